@@ -1,0 +1,10 @@
+add_library(ms_cli STATIC cli_main.cpp cli_library.cpp cli_bvh.cpp progress.cpp)
+target_link_libraries(ms_cli PUBLIC ms_motion ms_sketch PRIVATE CLI11::CLI11 nlohmann_json::nlohmann_json)
+
+if(MS_BUILD_GUI AND TARGET ms_gui)
+  add_executable(motionsketch main.cpp)
+  target_link_libraries(motionsketch PRIVATE ms_cli ms_gui)
+else()
+  add_executable(motionsketch main.cpp gui_unavailable.cpp)
+  target_link_libraries(motionsketch PRIVATE ms_cli)
+endif()

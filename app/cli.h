@@ -1,0 +1,37 @@
+// The command-line interface (docs/CONTRACTS.md): one executable, subcommands
+// that drive the same library code as the GUI.
+#pragma once
+
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace CLI {
+class App;
+}
+
+namespace ms::cli {
+
+// Exit statuses of every subcommand.
+constexpr int kOk = 0;
+constexpr int kNothing = 1;   // ran but found nothing / failed a requested check
+constexpr int kBadInput = 2;  // bad input or usage; message on stderr
+
+// A subcommand registers its options on `app` and sets `run`, called after parsing.
+using Runner = std::function<int()>;
+struct Registry {
+  std::vector<std::pair<CLI::App*, Runner>> commands;
+  void add(CLI::App* sub, Runner run) { commands.emplace_back(sub, std::move(run)); }
+};
+
+// One function per command family, each in its own cli_*.cpp.
+void addLibraryCommands(CLI::App& app, Registry& reg);
+void addBvhCommands(CLI::App& app, Registry& reg);
+
+// Runs the CLI; returns the exit status.
+int run(int argc, char** argv);
+
+// --db resolution shared by the commands: the flag, else the default path.
+std::string resolveDb(const std::string& flag);
+
+}  // namespace ms::cli

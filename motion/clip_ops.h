@@ -1,0 +1,58 @@
+// Operations on whole clips: resampling, concatenation with a cross-fade,
+// key-pose interpolation and key-pose extraction (paper 000, section 2).
+#pragma once
+
+#include <vector>
+
+#include "motion/clip.h"
+#include "motion/error.h"
+#include "motion/joint_roles.h"
+
+namespace ms {
+
+// The joint that carries the body through space: roles' root if given,
+// else the first joint whose position channels change over the clip, else 0.
+int motionRootJoint(const Clip& clip, const JointRoles* roles = nullptr);
+
+// Resamples to `fps` frames per second (> 0): translations linearly, rotations by slerp.
+// Keeps the clip's duration: frames = round((n - 1) * fps / oldFps) + 1.
+Clip resample(const Clip& clip, double fps);
+
+// Frames [first, last] (inclusive, clamped) of a clip.
+Clip subClip(const Clip& clip, int first, int last);
+
+// Moves and turns the whole clip about Y: world' = R_y(yawRadians) * world + offset.
+void transformClip(Clip& clip, double yawRadians, Vec3 offset);
+
+// Heading of the body about +Y at a frame, radians (atan2 of the forward
+// direction's x, z), from the hips' left-right axis. Needs roles.
+double headingYaw(const Clip& clip, int frame, const JointRoles& roles);
+
+// a followed by b, overlapping by `blendFrames` frames in which a fades out
+// while b fades in (rotations by slerp, smooth weight). b is first moved (and,
+// with roles, turned about Y) so its root continues from a's at the start of
+// the overlap. Both clips need the same skeleton; b is resampled to a's frame
+// rate if they differ. Result has a.frames + b.frames - blend frames.
+Expected<Clip> concatenate(const Clip& a, const Clip& b, int blendFrames, const JointRoles* roles = nullptr);
+
+// A key pose: the local transforms of every joint (#joints each) at a time.
+struct KeyPose {
+  double time = 0;  // seconds from the start of the motion, increasing
+  std::vector<Vec3> translations;
+  std::vector<Quat> rotations;
+};
+
+KeyPose keyPoseAt(const Clip& clip, int frame);
+// Interpolates key poses (at least one) into a clip sampled every frameTime
+// seconds: Catmull-Rom through the keys (Barry-Goldman form, with slerp for
+// rotations), so the motion passes every key without stopping at it.
+Clip interpolateKeyPoses(std::shared_ptr<const Skeleton> skeleton, const std::vector<KeyPose>& keys,
+                         double frameTime);
+
+// Key frames of a clip by curve simplification (Douglas-Peucker) over the
+// joints' world positions: every frame lies within `tolerance` (file units)
+// of the linear interpolation of its neighbouring keys, for every joint.
+// Always holds the first and last frame; sorted.
+std::vector<int> extractKeyFrames(const Clip& clip, double tolerance);
+
+}  // namespace ms

@@ -1,0 +1,30 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# One test binary per module; tests mirror the source tree.
+function(ms_add_test name)
+  cmake_parse_arguments(T "" "" "SOURCES;LIBS;LABELS" ${ARGN})
+  add_executable(${name} ${T_SOURCES})
+  target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE
+    MS_SHARED_DIR="${MS_SHARED_DIR}" MS_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+    MS_BINARY_DIR="${PROJECT_BINARY_DIR}")
+  gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST PROPERTIES LABELS "${T_LABELS}" TIMEOUT 300)
+endfunction()
+
+ms_add_test(test_motion
+  SOURCES motion/test_math.cpp motion/test_bvh.cpp motion/test_clip_ops.cpp motion/test_joint_roles.cpp
+          motion/test_library.cpp
+  LIBS ms_motion nlohmann_json::nlohmann_json LABELS unit)
+ms_add_test(test_sketch SOURCES sketch/test_document.cpp LIBS ms_sketch nlohmann_json::nlohmann_json LABELS unit)
+
+foreach(sub recon retrieval refine puppet nl ui)
+  if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${sub}/CMakeLists.txt")
+    add_subdirectory(${sub})
+  endif()
+endforeach()
+
+# End-to-end tests of the real executable (shell scripts).
+add_test(NAME cli_e2e COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/e2e/cli.sh $<TARGET_FILE:motionsketch> ${MS_SHARED_DIR}
+         ${CMAKE_CURRENT_SOURCE_DIR}/data)
+set_tests_properties(cli_e2e PROPERTIES LABELS "e2e" TIMEOUT 600 SKIP_RETURN_CODE 77)

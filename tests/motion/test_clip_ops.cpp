@@ -1,0 +1,100 @@
+#include <gtest/gtest.h>
+
+#include "../test_util.h"
+#include "motion/bvh.h"
+#include "motion/clip_ops.h"
+#include "motion/forward_kinematics.h"
+
+using namespace ms;
+
+namespace {
+Clip realClip(const std::string& name) {
+  auto c = loadBvhClip(ms::test::sharedDataDir() + "/" + name + ".bvh");
+  EXPECT_TRUE(c.ok());
+  return c.ok() ? *c : Clip{};
+}
+double maxPoseDistance(const Clip& a, int fa, const Clip& b, int fb) {
+  auto pa = framePositions(a, fa), pb = framePositions(b, fb);
+  double m = 0;
+  for (size_t j = 0; j < pa.size(); ++j) m = std::max(m, length(pa[j] - pb[j]));
+  return m;
+}
+}  // namespace
+
+TEST(ClipOps, ResampleKeepsDurationAndPoses) {
+  MS_REQUIRE_SHARED_DATA();
+  Clip c = realClip("dataset-1_walk_normal_001");
+  Clip r = resample(c, 60);
+  EXPECT_EQ(r.frameCount, (c.frameCount - 1) * 2 + 1);
+  EXPECT_NEAR(r.frameTime, 1.0 / 60, 1e-12);
+  for (int f = 0; f < c.frameCount; f += 7) EXPECT_LT(maxPoseDistance(c, f, r, 2 * f), 1e-2);  // Frame Time 0.0333333 is not exactly 1/30
+  Clip back = resample(r, c.fps());
+  EXPECT_EQ(back.frameCount, c.frameCount);
+  EXPECT_LT(maxPoseDistance(c, 11, back, 11), 1e-3);
+}
+
+TEST(ClipOps, ConcatenateCrossFadesAndContinuesRoot) {
+  MS_REQUIRE_SHARED_DATA();
+  Clip a = realClip("dataset-1_walk_normal_001");
+  Clip b = realClip("dataset-1_run_normal_001");
+  auto roles = mapJointRoles(*a.skeleton);
+  ASSERT_TRUE(roles.ok());
+  const int n = 10;
+  auto c = concatenate(a, b, n, &*roles);
+  ASSERT_TRUE(c.ok()) << c.error().str();
+  EXPECT_EQ(c->frameCount, a.frameCount + b.frameCount - n);
+  // Before the overlap the result is a.
+  EXPECT_LT(maxPoseDistance(*c, a.frameCount - n - 1, a, a.frameCount - n - 1), 1e-9);
+  // The root does not jump anywhere: every step is no bigger than the
+  // largest step inside either source clip (plus a margin).
+  int root = (*roles)[SketchJoint::root];
+  auto stepMax = [&](const Clip& x) {
+    double m = 0;
+    for (int f = 1; f < x.frameCount; ++f) {
+      Vec3 d = framePositions(x, f)[root] - framePositions(x, f - 1)[root];
+      m = std::max(m, std::hypot(d.x, d.z));
+    }
+    return m;
+  };
+  EXPECT_LT(stepMax(*c), 1.5 * std::max(stepMax(a), stepMax(b)));
+  // After the overlap, poses are b's (moved rigidly): same relative joint layout.
+  auto pc = framePositions(*c, c->frameCount - 1), pb = framePositions(b, b.frameCount - 1);
+  EXPECT_NEAR(length(pc[roles->joint[6]] - pc[root]), length(pb[roles->joint[6]] - pb[root]), 1e-6);
+}
+
+TEST(ClipOps, KeyPoseExtractionAndInterpolationReconstruct) {
+  MS_REQUIRE_SHARED_DATA();
+  Clip c = realClip("dataset-1_kick_normal_001");
+  auto keys = extractKeyFrames(c, 4.0);
+  ASSERT_GE(keys.size(), 2u);
+  EXPECT_EQ(keys.front(), 0);
+  EXPECT_EQ(keys.back(), c.frameCount - 1);
+  EXPECT_LT(keys.size(), size_t(c.frameCount) / 3) << "a few keys should describe the take";
+  std::vector<KeyPose> kp;
+  for (int f : keys) kp.push_back(keyPoseAt(c, f));
+  Clip r = interpolateKeyPoses(c.skeleton, kp, c.frameTime);
+  ASSERT_EQ(r.frameCount, c.frameCount);
+  // Passes through the keys exactly, and stays near the original between them.
+  for (int f : keys) EXPECT_LT(maxPoseDistance(c, f, r, f), 1e-6);
+  double worst = 0;
+  for (int f = 0; f < c.frameCount; ++f) worst = std::max(worst, maxPoseDistance(c, f, r, f));
+  EXPECT_LT(worst, 12.0);  // cm; the tolerance is on linear interpolation, the spline stays close
+  // Tighter tolerance gives more keys.
+  EXPECT_GT(extractKeyFrames(c, 1.0).size(), keys.size());
+}
+
+TEST(ClipOps, SubClipAndTransform) {
+  MS_REQUIRE_SHARED_DATA();
+  Clip c = realClip("dataset-1_bow_normal_001");
+  Clip s = subClip(c, 10, 19);
+  EXPECT_EQ(s.frameCount, 10);
+  EXPECT_LT(maxPoseDistance(c, 10, s, 0), 1e-12);
+  Clip t = s;
+  transformClip(t, M_PI / 2, {100, 0, 0});
+  auto a = framePositions(s, 3), b = framePositions(t, 3);
+  for (size_t j = 0; j < a.size(); ++j) {
+    EXPECT_NEAR(b[j].x, a[j].z + 100, 1e-6);
+    EXPECT_NEAR(b[j].z, -a[j].x, 1e-6);
+    EXPECT_NEAR(b[j].y, a[j].y, 1e-6);
+  }
+}

@@ -1,0 +1,105 @@
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include "../test_util.h"
+#include "sketch/document.h"
+
+using namespace ms;
+
+namespace {
+std::string fullFigure(double dx) {
+  nlohmann::ordered_json j = nlohmann::ordered_json::object();
+  for (int i = 0; i < kRequiredSketchJoints; ++i) j[sketchJointName(i)] = {dx + i * 10.5, 300 + i * 3.25};
+  return j.dump();
+}
+std::string sample() {
+  return std::string(R"({"format": "motionsketch.sketch", "version": 1, "future_key": {"a": [1, 2]},)") +
+         R"("canvas": {"width": 1600, "height": 1000, "dpi": 96},)" + R"("tpose": {"joints": )" + fullFigure(800) +
+         R"(}, "initial": {"joints": )" + fullFigure(400) +
+         R"(, "strokes": [{"points": [[1, 2, 0, 0.5], [3.25, 4, 0.016, 1, 10, -5]], "brush": "pencil"}]},)" +
+         R"("closing": {"joints": )" + fullFigure(1200) + R"(, "strokes": []},)" +
+         R"("trajectories": [{"joint": "r_ankle", "points": [[10, 20, 0, 1], [30, 40, 0.1, 0.8]], "color": "red"}],)" +
+         R"("settings": {"posture_weights": [1, 2, 0.5], "trajectory_threshold": 0.65, "theme": "dark"}})";
+}
+}  // namespace
+
+TEST(SketchDocument, InvalidInputsNameTheField) {
+  struct Case {
+    std::string text, field, message;
+  };
+  std::vector<Case> cases = {
+      {"{", "", "not valid JSON"},
+      {"[1, 2]", "", "JSON object"},
+      {R"({"version": 1})", "format", "motionsketch.sketch"},
+      {R"({"format": "motionsketch.sketch"})", "version", "integer"},
+      {R"({"format": "motionsketch.sketch", "version": 7})", "version", "7"},
+      {R"({"format": "motionsketch.sketch", "version": 1, "canvas": {"width": -5}})", "canvas.width", "positive"},
+      {R"({"format": "motionsketch.sketch", "version": 1, "initial": {"joints": {"l_knee": [1]}}})",
+       "initial.joints.l_knee", "[x, y]"},
+      {R"({"format": "motionsketch.sketch", "version": 1, "initial": {"strokes": [{"points": [[1, "a"]]}]}})",
+       "initial.strokes[0].points[0]", "finite"},
+      {R"({"format": "motionsketch.sketch", "version": 1, "trajectories": [{"joint": "l_foot", "points": []}]})",
+       "trajectories[0].joint", "l_foot"},
+      {R"({"format": "motionsketch.sketch", "version": 1, "trajectories": [{"joint": "l_ankle", "points": [[0, 0, 0, 3]]}]})",
+       "trajectories[0].points[0]", "pressure"},
+      {R"({"format": "motionsketch.sketch", "version": 1, "settings": {"posture_weights": [1, 2]}})",
+       "settings.posture_weights", "3 numbers"},
+  };
+  for (const auto& c : cases) {
+    auto d = parseSketch(c.text, "bad.msketch.json");
+    ASSERT_FALSE(d.ok()) << c.text;
+    EXPECT_EQ(d.error().file, "bad.msketch.json");
+    EXPECT_EQ(d.error().field, c.field) << c.text << " -> " << d.error().str();
+    EXPECT_NE(d.error().str().find(c.message), std::string::npos) << d.error().str();
+  }
+}
+
+TEST(SketchDocument, ValidationListsMissingJoints) {
+  auto d = parseSketch(R"({"format": "motionsketch.sketch", "version": 1, "initial": {"joints": {"root": [1, 2]}}})", "s.json");
+  ASSERT_TRUE(d.ok()) << d.error().str();
+  auto errs = validateSketch(*d, "s.json");
+  EXPECT_EQ(errs.size(), size_t(3 * kRequiredSketchJoints - 1));
+  bool found = false;
+  for (const auto& e : errs) found |= e.str() == "s.json: initial.joints.l_knee: missing";
+  EXPECT_TRUE(found);
+  auto full = parseSketch(sample(), "full.json");
+  ASSERT_TRUE(full.ok()) << full.error().str();
+  EXPECT_TRUE(validateSketch(*full).empty());
+}
+
+TEST(SketchDocument, RoundTripIsExactAndKeepsUnknownKeys) {
+  auto d = parseSketch(sample(), "a.json");
+  ASSERT_TRUE(d.ok()) << d.error().str();
+  EXPECT_EQ(d->initial.strokes.at(0).points.at(1).tiltX, 10);
+  EXPECT_EQ(d->trajectories.at(0).joint, SketchJoint::r_ankle);
+  EXPECT_DOUBLE_EQ(d->settings.postureWeights[1], 2);
+  std::string once = serializeSketch(*d);
+  auto d2 = parseSketch(once, "b.json");
+  ASSERT_TRUE(d2.ok());
+  EXPECT_EQ(serializeSketch(*d2), once);
+  // Same JSON content as the input: every known and unknown key survives.
+  auto in = nlohmann::json::parse(sample()), out = nlohmann::json::parse(once);
+  EXPECT_EQ(out["future_key"], in["future_key"]);
+  EXPECT_EQ(out["canvas"]["dpi"], 96);
+  EXPECT_EQ(out["initial"]["strokes"][0]["brush"], "pencil");
+  EXPECT_EQ(out["trajectories"][0]["color"], "red");
+  EXPECT_EQ(out["settings"]["theme"], "dark");
+  EXPECT_EQ(out["tpose"]["joints"], in["tpose"]["joints"]);
+  EXPECT_EQ(out["initial"]["strokes"][0]["points"], in["initial"]["strokes"][0]["points"]);
+}
+
+TEST(SketchDocument, SaveIsAtomicAndLoads) {
+  auto dir = ms::test::tempDir("sketch");
+  auto d = parseSketch(sample(), "a.json");
+  ASSERT_TRUE(d.ok());
+  std::string p = (dir / "x.msketch.json").string();
+  ASSERT_FALSE(saveSketch(*d, p).has_value());
+  auto back = loadSketch(p);
+  ASSERT_TRUE(back.ok());
+  EXPECT_EQ(serializeSketch(*back), serializeSketch(*d));
+  auto missing = loadSketch((dir / "none.json").string());
+  ASSERT_FALSE(missing.ok());
+  EXPECT_NE(missing.error().str().find("none.json"), std::string::npos);
+  std::filesystem::remove_all(dir);
+}

@@ -1,0 +1,1 @@
+# The GUI (issue: the drawing application) lands here.
