@@ -37,7 +37,7 @@ find_package(CLI11 CONFIG REQUIRED)
 
 add_subdirectory(motion)
 add_subdirectory(sketch)
-foreach(m recon retrieval refine puppet nl)
+foreach(m recon retrieval refine puppet nl)  # in dependency order
   if(EXISTS "${CMAKE_SOURCE_DIR}/${m}/CMakeLists.txt")
     add_subdirectory(${m})
   endif()

@@ -24,9 +24,13 @@ struct Registry {
   void add(CLI::App* sub, Runner run) { commands.emplace_back(sub, std::move(run)); }
 };
 
-// One function per command family, each in its own cli_*.cpp.
-void addLibraryCommands(CLI::App& app, Registry& reg);
-void addBvhCommands(CLI::App& app, Registry& reg);
+// A command family registers itself from its own cli_*.cpp with
+//   static const ms::cli::CommandFamily kFamily("retrieve", &addRetrieveCommands);
+// (app/ builds the CLI as an object library, so every family is linked).
+using AddCommands = void (*)(CLI::App& app, Registry& reg);
+struct CommandFamily {
+  CommandFamily(const char* name, AddCommands add);
+};
 
 // Runs the CLI; returns the exit status.
 int run(int argc, char** argv);

@@ -9,6 +9,7 @@
 
 namespace ms::cli {
 
+namespace {
 void addBvhCommands(CLI::App& app, Registry& reg) {
   auto* bvh = app.add_subcommand("bvh", "BVH file tools");
   bvh->require_subcommand(1);
@@ -54,5 +55,9 @@ void addBvhCommands(CLI::App& app, Registry& reg) {
     return bad ? kBadInput : kOk;
   });
 }
+
+}  // namespace
+
+static const CommandFamily kFamily("bvh", &addBvhCommands);
 
 }  // namespace ms::cli

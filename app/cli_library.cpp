@@ -19,6 +19,7 @@ struct LibraryArgs {
 };
 }  // namespace
 
+namespace {
 void addLibraryCommands(CLI::App& app, Registry& reg) {
   auto* lib = app.add_subcommand("library", "Manage the motion library (import BVH files, summary)");
   lib->require_subcommand(1);
@@ -77,5 +78,9 @@ void addLibraryCommands(CLI::App& app, Registry& reg) {
     return kOk;
   });
 }
+
+}  // namespace
+
+static const CommandFamily kFamily("library", &addLibraryCommands);
 
 }  // namespace ms::cli

@@ -1,1 +1,68 @@
-exit 77
+#!/usr/bin/env bash
+# End-to-end test of the command line: bvh check, library import (twice),
+# library info, and broken files that must exit 2 naming file and line.
+# Usage: cli.sh MOTIONSKETCH SHARED_DIR TEST_DATA_DIR
+set -uo pipefail
+exe=$1 shared=$2
+data="$shared/data/bandai-namco-1/data"
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+fail=0
+check() { if eval "$2"; then echo "ok: $1"; else echo "FAIL: $1"; fail=1; fi; }
+
+# Broken BVH files, written here: each must exit 2 with "file:line:" on stderr, within a second.
+good='HIERARCHY
+ROOT Hips
+{
+  OFFSET 0 0 0
+  CHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation
+  End Site
+  {
+    OFFSET 0 10 0
+  }
+}
+MOTION
+Frames: 2
+Frame Time: 0.0333
+0 0 0 0 0 0
+1 1 1 1 1 1'
+printf '%s\n' "$good" > "$tmp/good.bvh"
+printf '%s\n' "${good/Frames: 2/Frames: 5}" > "$tmp/truncated.bvh"
+printf '%s\n' "${good/1 1 1 1 1 1/1 1 1}" > "$tmp/short.bvh"
+printf '%s\n' "${good/Zrotation/Qrotation}" > "$tmp/channel.bvh"
+printf '%s\n' "${good/1 1 1 1 1 1/1 x 1 1 1 1}" > "$tmp/nonnumeric.bvh"
+printf '%s\n' "${good/Frames: 2/Frames: -2}" > "$tmp/negative.bvh"
+printf '%s\n' "${good/1 1 1 1 1 1/1 1 nan 1 1 1}" > "$tmp/nan.bvh"
+head -c 100 "$tmp/good.bvh" > "$tmp/cut.bvh"
+check "good file passes" "$exe bvh check $tmp/good.bvh >/dev/null 2>&1"
+for f in truncated short channel nonnumeric negative nan cut; do
+  start=$(date +%s%N)
+  $exe bvh check "$tmp/$f.bvh" >/dev/null 2>"$tmp/err"
+  rc=$?
+  took=$(( ($(date +%s%N) - start) / 1000000 ))
+  check "$f.bvh exits 2 naming file and line ($(head -c 120 "$tmp/err"))" "[ $rc -eq 2 ] && grep -q \"$tmp/$f.bvh:[0-9]\" $tmp/err && [ $took -lt 1000 ]"
+done
+
+if [ ! -d "$data" ]; then
+  echo "skipping the real-data part: no shared data at $data"
+  [ $fail -eq 0 ] && exit 77 || exit 1
+fi
+
+# expect NAME JSON PYTHON_EXPR EXPECTED: the expression over j must print EXPECTED.
+expect() {
+  got=$(printf '%s' "$2" | python3 -c "import json,sys; j=json.load(sys.stdin); print($3)" 2>&1)
+  if [ "$got" = "$4" ]; then echo "ok: $1"; else echo "FAIL: $1 (got '$got', expected '$4')"; fail=1; fi
+}
+out=$($exe bvh check "$data"/*.bvh --json)
+expect "bvh check: 174 files ok" "$out" 'sum(f["ok"] for f in j["files"])' 174
+expect "bvh check: 22 joints each (27 with end sites)" "$out" 'sorted(set(f["joints"] + f["end_sites"] for f in j["files"])), sorted(set(f["joints"] for f in j["files"]))' '[27] [22]'
+expect "bvh check: 31914 frames" "$out" 'sum(f["frames"] for f in j["files"])' 31914
+imp=$($exe library import "$data" --db "$tmp/lib.sqlite" --json)
+expect "import: 174 clips, 31914 frames" "$imp" 'j["imported"], j["frames"], len(j["failed"])' '174 31914 0'
+imp2=$($exe library import "$data" --db "$tmp/lib.sqlite" --json)
+expect "import again: 0 imported, 174 skipped" "$imp2" 'j["imported"], j["skipped"]' '0 174'
+info=$(MOTIONSKETCH_DB="$tmp/lib.sqlite" $exe library info --json)
+expect "info via MOTIONSKETCH_DB" "$info" 'j["clips"], j["frames"], j["skeletons"]' '174 31914 1'
+$exe library import "$tmp/truncated.bvh" --db "$tmp/lib.sqlite" --json > "$tmp/imp3" 2>/dev/null
+check "import lists a failed file with its error" "grep -q 'truncated.bvh:' $tmp/imp3"
+exit $fail

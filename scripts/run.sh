@@ -1,0 +1,21 @@
+#!/usr/bin/env bash
+# Builds motionsketch and opens it on its default library (as root on a fresh
+# Debian 12 machine): installs what is missing, builds, imports the Bandai
+# Namco clips from ../shared/data when the library is empty, starts the GUI.
+# Extra arguments go to the program (e.g. --open FILE.msketch.json).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bash scripts/deps.sh
+bash scripts/build.sh release
+exe=build/release/app/motionsketch
+data="$(cd .. && pwd)/shared/data/bandai-namco-1"
+clips=$("$exe" library info --json | python3 -c 'import json,sys; print(json.load(sys.stdin)["clips"])')
+if [ "$clips" = "0" ]; then
+  if [ -d "$data" ]; then
+    "$exe" library import "$data"
+  else
+    echo "motionsketch: the library is empty. Import a folder of BVH files with:" >&2
+    echo "  $exe library import DIR" >&2
+  fi
+fi
+exec "$exe" "$@"
