@@ -1,0 +1,11 @@
+file(GLOB MS_RECON_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+if(MS_RECON_SOURCES)
+  add_library(ms_recon STATIC ${MS_RECON_SOURCES})
+else()
+  add_library(ms_recon INTERFACE)  # header-only until orientation recovery lands
+endif()
+if(MS_RECON_SOURCES)
+  target_link_libraries(ms_recon PUBLIC ms_motion ms_sketch)
+else()
+  target_link_libraries(ms_recon INTERFACE ms_motion ms_sketch)
+endif()
