@@ -46,8 +46,11 @@ void addLibraryCommands(CLI::App& app, Registry& reg) {
     }
     for (const auto& f : r.failed) std::fprintf(stderr, "failed: %s\n", f.error.c_str());
     if (args->json) {
-      nlohmann::json j = {{"imported", r.imported}, {"skipped", r.skipped}, {"frames", r.frames},
-                          {"failed", nlohmann::json::array()}, {"db", (*lib)->path()}};
+      nlohmann::json j = {{"imported", r.imported},
+                          {"skipped", r.skipped},
+                          {"frames", r.frames},
+                          {"failed", nlohmann::json::array()},
+                          {"db", (*lib)->path()}};
       for (const auto& f : r.failed) j["failed"].push_back({{"file", f.file}, {"error", f.error}});
       std::cout << j.dump() << "\n";
     } else {
@@ -68,12 +71,16 @@ void addLibraryCommands(CLI::App& app, Registry& reg) {
     }
     LibraryInfo i = (*lib)->info();
     if (args->json) {
-      std::cout << nlohmann::json{{"clips", i.clips}, {"frames", i.frames}, {"skeletons", i.skeletons},
-                                  {"db", (*lib)->path()}}.dump()
+      std::cout << nlohmann::json{{"clips", i.clips},
+                                  {"frames", i.frames},
+                                  {"skeletons", i.skeletons},
+                                  {"db", (*lib)->path()}}
+                       .dump()
                 << "\n";
     } else {
       std::printf("%s: %d clips, %lld frames, %d skeletons\n", (*lib)->path().c_str(), i.clips, i.frames, i.skeletons);
-      if (i.clips == 0) std::printf("The library is empty: import a folder of BVH files with\n  motionsketch library import DIR\n");
+      if (i.clips == 0)
+        std::printf("The library is empty: import a folder of BVH files with\n  motionsketch library import DIR\n");
     }
     return kOk;
   });

@@ -6,8 +6,9 @@
 
 namespace ms::app {
 int runGui(int, char**) {
-  std::fprintf(stderr, "motionsketch: this build has no GUI (configured with MS_BUILD_GUI=OFF); "
-                       "use a subcommand, see --help\n");
+  std::fprintf(stderr,
+               "motionsketch: this build has no GUI (configured with MS_BUILD_GUI=OFF); "
+               "use a subcommand, see --help\n");
   return 2;
 }
 }  // namespace ms::app

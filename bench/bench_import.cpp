@@ -24,8 +24,10 @@ int main(int argc, char** argv) {
   int repeat = 5;
   for (int i = 1; i < argc; ++i) {
     std::string a = argv[i];
-    if (a == "--repeat" && i + 1 < argc) repeat = std::atoi(argv[++i]);
-    else data = a;
+    if (a == "--repeat" && i + 1 < argc)
+      repeat = std::atoi(argv[++i]);
+    else
+      data = a;
   }
   if (!fs::is_directory(data)) {
     std::fprintf(stderr, "bench_import: no data at %s\n", data.c_str());

@@ -26,7 +26,7 @@ constexpr long long kMaxBvhFrames = 50'000'000;
 
 struct BvhData {
   std::shared_ptr<Skeleton> skeleton;
-  double frameTime = 0;         // seconds
+  double frameTime = 0;  // seconds
   int frameCount = 0;
   std::vector<double> channels;  // frameCount x skeleton->channelCount(), file units / degrees
 };
@@ -37,8 +37,7 @@ Expected<BvhData> readBvhFile(const std::string& path);
 // Reads a BVH file into a clip named after the file stem.
 Expected<Clip> loadBvhClip(const std::string& path);
 
-std::string writeBvh(const Skeleton& skeleton, double frameTime, int frameCount,
-                     const std::vector<double>& channels);
+std::string writeBvh(const Skeleton& skeleton, double frameTime, int frameCount, const std::vector<double>& channels);
 std::string writeBvh(const Clip& clip);
 // Atomic write of a clip as BVH.
 std::optional<Error> saveBvhFile(const Clip& clip, const std::string& path);

@@ -59,8 +59,7 @@ bool parseDouble(std::string_view t, double& v) {
 }
 
 bool parseChannel(std::string_view t, Channel& c) {
-  static const char* names[] = {"Xposition", "Yposition", "Zposition",
-                                "Xrotation", "Yrotation", "Zrotation"};
+  static const char* names[] = {"Xposition", "Yposition", "Zposition", "Xrotation", "Yrotation", "Zrotation"};
   for (int i = 0; i < 6; ++i) {
     std::string_view n = names[i];
     if (t.size() == n.size() &&
@@ -98,9 +97,7 @@ class Parser {
   }
 
  private:
-  static std::string show(const Token& t) {
-    return t.text.empty() ? "end of file" : std::string(t.text.substr(0, 40));
-  }
+  static std::string show(const Token& t) { return t.text.empty() ? "end of file" : std::string(t.text.substr(0, 40)); }
   Error err(int line, std::string msg) { return Error{file_, line, "", std::move(msg)}; }
 
   std::optional<Error> expect(std::string_view word) {
@@ -123,7 +120,9 @@ class Parser {
   // Parses "name { OFFSET .. CHANNELS .. children }" after ROOT/JOINT.
   // Iterative over an explicit stack so deep hierarchies cannot overflow.
   std::optional<Error> parseJoint(Skeleton& s, int parent, int keywordLine) {
-    struct Frame { int joint; };
+    struct Frame {
+      int joint;
+    };
     std::vector<Frame> stack;
     auto open = [&](int par, int line) -> std::optional<Error> {
       std::string_view name = tok_.restOfLine();
@@ -215,7 +214,8 @@ class Parser {
     while (!rest.empty() && rest.front() == ' ') rest.erase(0, 1);
     if (rest.empty()) rest = std::string(tok_.next().text);
     double v;
-    if (!parseDouble(rest, v)) return err(line, std::string("expected a number for ") + what + ", found '" + rest.substr(0, 40) + "'");
+    if (!parseDouble(rest, v))
+      return err(line, std::string("expected a number for ") + what + ", found '" + rest.substr(0, 40) + "'");
     return v;
   }
 
@@ -226,11 +226,14 @@ class Parser {
     double fc = *frames;
     if (!std::isfinite(fc) || fc != std::floor(fc)) return err(framesLine, "frame count must be a whole number");
     if (fc < 0) return err(framesLine, "frame count is negative");
-    if (fc > double(kMaxBvhFrames)) return err(framesLine, "frame count " + std::to_string((long long)fc) + " is absurd (more than " + std::to_string(kMaxBvhFrames) + ")");
+    if (fc > double(kMaxBvhFrames))
+      return err(framesLine, "frame count " + std::to_string((long long)fc) + " is absurd (more than " +
+                                 std::to_string(kMaxBvhFrames) + ")");
     auto ft = keyValue("Frame Time", "seconds per frame");
     if (!ft) return ft.error();
     int ftLine = tok_.line();
-    if (!std::isfinite(*ft) || *ft <= 0 || *ft > 3600) return err(ftLine, "Frame Time must be a positive number of seconds");
+    if (!std::isfinite(*ft) || *ft <= 0 || *ft > 3600)
+      return err(ftLine, "Frame Time must be a positive number of seconds");
     out.frameTime = *ft;
     out.frameCount = int(fc);
     const int C = out.skeleton->channelCount();
@@ -296,9 +299,7 @@ class Parser {
 
 }  // namespace
 
-Expected<BvhData> parseBvh(std::string_view text, const std::string& fileName) {
-  return Parser(text, fileName).run();
-}
+Expected<BvhData> parseBvh(std::string_view text, const std::string& fileName) { return Parser(text, fileName).run(); }
 
 Expected<BvhData> readBvhFile(const std::string& path) {
   auto text = readWholeFile(path);

@@ -66,7 +66,8 @@ Clip subClip(const Clip& clip, int first, int last) {
   last = std::clamp(last, first, std::max(0, clip.frameCount - 1));
   const size_t J = clip.jointCount();
   out.frameCount = clip.frameCount ? last - first + 1 : 0;
-  out.translations.assign(clip.translations.begin() + first * J, clip.translations.begin() + (first + out.frameCount) * J);
+  out.translations.assign(clip.translations.begin() + first * J,
+                          clip.translations.begin() + (first + out.frameCount) * J);
   out.rotations.assign(clip.rotations.begin() + first * J, clip.rotations.begin() + (first + out.frameCount) * J);
   return out;
 }
@@ -157,8 +158,8 @@ Vec3 vlerp(Vec3 a, Vec3 b, double t) { return lerp(a, b, t); }
 // Barry-Goldman pyramid for a Catmull-Rom segment between p1 and p2
 // (knot times t0 < t1 < t2 < t3), any type with an interpolation function.
 template <class T, class L>
-T barryGoldman(const T& p0, const T& p1, const T& p2, const T& p3, double t0, double t1, double t2, double t3,
-               double t, L interp) {
+T barryGoldman(const T& p0, const T& p1, const T& p2, const T& p3, double t0, double t1, double t2, double t3, double t,
+               L interp) {
   T a1 = interp(p0, p1, param(t, t0, t1));
   T a2 = interp(p1, p2, param(t, t1, t2));
   T a3 = interp(p2, p3, param(t, t2, t3));
@@ -168,8 +169,7 @@ T barryGoldman(const T& p0, const T& p1, const T& p2, const T& p3, double t0, do
 }
 }  // namespace
 
-Clip interpolateKeyPoses(std::shared_ptr<const Skeleton> skeleton, const std::vector<KeyPose>& keys,
-                         double frameTime) {
+Clip interpolateKeyPoses(std::shared_ptr<const Skeleton> skeleton, const std::vector<KeyPose>& keys, double frameTime) {
   Clip out;
   out.skeleton = skeleton;
   out.frameTime = frameTime;

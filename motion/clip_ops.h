@@ -46,8 +46,7 @@ KeyPose keyPoseAt(const Clip& clip, int frame);
 // Interpolates key poses (at least one) into a clip sampled every frameTime
 // seconds: Catmull-Rom through the keys (Barry-Goldman form, with slerp for
 // rotations), so the motion passes every key without stopping at it.
-Clip interpolateKeyPoses(std::shared_ptr<const Skeleton> skeleton, const std::vector<KeyPose>& keys,
-                         double frameTime);
+Clip interpolateKeyPoses(std::shared_ptr<const Skeleton> skeleton, const std::vector<KeyPose>& keys, double frameTime);
 
 // Key frames of a clip by curve simplification (Douglas-Peucker) over the
 // joints' world positions: every frame lies within `tolerance` (file units)

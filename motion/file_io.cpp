@@ -51,8 +51,6 @@ std::optional<Error> writeFileAtomic(const std::string& path, const std::string&
   return std::nullopt;
 }
 
-std::string fileStem(const std::string& path) {
-  return std::filesystem::path(path).stem().string();
-}
+std::string fileStem(const std::string& path) { return std::filesystem::path(path).stem().string(); }
 
 }  // namespace ms

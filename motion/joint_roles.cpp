@@ -7,9 +7,9 @@
 namespace ms {
 namespace {
 
-const char* kNames[kSketchJointCount] = {
-    "root", "spine", "neck", "head", "l_shoulder", "l_elbow", "l_wrist", "r_shoulder", "r_elbow",
-    "r_wrist", "l_hip", "l_knee", "l_ankle", "r_hip", "r_knee", "r_ankle", "l_toe", "r_toe"};
+const char* kNames[kSketchJointCount] = {"root",    "spine",      "neck",    "head",    "l_shoulder", "l_elbow",
+                                         "l_wrist", "r_shoulder", "r_elbow", "r_wrist", "l_hip",      "l_knee",
+                                         "l_ankle", "r_hip",      "r_knee",  "r_ankle", "l_toe",      "r_toe"};
 
 // Lower-case, without a namespace prefix ("mixamorig:"), '_', '-', '.', ' '.
 std::string normalize(std::string_view name) {
@@ -78,12 +78,11 @@ std::optional<SketchJoint> sketchJointFromName(std::string_view name) {
 const std::vector<std::pair<SketchJoint, SketchJoint>>& sketchBones() {
   using J = SketchJoint;
   static const std::vector<std::pair<J, J>> b = {
-      {J::root, J::spine},       {J::spine, J::neck},        {J::neck, J::head},
-      {J::spine, J::l_shoulder}, {J::l_shoulder, J::l_elbow}, {J::l_elbow, J::l_wrist},
-      {J::spine, J::r_shoulder}, {J::r_shoulder, J::r_elbow}, {J::r_elbow, J::r_wrist},
-      {J::root, J::l_hip},       {J::l_hip, J::l_knee},       {J::l_knee, J::l_ankle},
-      {J::root, J::r_hip},       {J::r_hip, J::r_knee},       {J::r_knee, J::r_ankle},
-      {J::l_ankle, J::l_toe},    {J::r_ankle, J::r_toe}};
+      {J::root, J::spine},         {J::spine, J::neck},      {J::neck, J::head},        {J::spine, J::l_shoulder},
+      {J::l_shoulder, J::l_elbow}, {J::l_elbow, J::l_wrist}, {J::spine, J::r_shoulder}, {J::r_shoulder, J::r_elbow},
+      {J::r_elbow, J::r_wrist},    {J::root, J::l_hip},      {J::l_hip, J::l_knee},     {J::l_knee, J::l_ankle},
+      {J::root, J::r_hip},         {J::r_hip, J::r_knee},    {J::r_knee, J::r_ankle},   {J::l_ankle, J::l_toe},
+      {J::r_ankle, J::r_toe}};
   return b;
 }
 
@@ -108,7 +107,9 @@ Expected<JointRoles> mapJointRoles(const Skeleton& s, const RoleOverrides& overr
   std::string problems;
   for (const auto& [sj, name] : overrides) {
     int idx = s.find(name);
-    if (idx < 0) problems += std::string(problems.empty() ? "" : ", ") + sketchJointName(sj) + " (override '" + name + "' is not in the skeleton)";
+    if (idx < 0)
+      problems += std::string(problems.empty() ? "" : ", ") + sketchJointName(sj) + " (override '" + name +
+                  "' is not in the skeleton)";
     roles.joint[int(sj)] = idx;
   }
   std::vector<std::string> norm(s.joints.size());
@@ -138,8 +139,9 @@ Expected<JointRoles> mapJointRoles(const Skeleton& s, const RoleOverrides& overr
     if (roles.joint[i] < 0 && problems.find(kNames[i]) == std::string::npos)
       problems += std::string(problems.empty() ? "" : ", ") + kNames[i];
   if (!problems.empty())
-    return Error{"", 0, "", "cannot map the sketch joints onto this skeleton: " + problems +
-                                " (give an override file: {\"joints\": {\"l_wrist\": \"JointName\", ...}})"};
+    return Error{"", 0, "",
+                 "cannot map the sketch joints onto this skeleton: " + problems +
+                     " (give an override file: {\"joints\": {\"l_wrist\": \"JointName\", ...}})"};
   return roles;
 }
 

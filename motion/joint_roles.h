@@ -16,10 +16,24 @@
 namespace ms {
 
 enum class SketchJoint : int {
-  root, spine, neck, head,
-  l_shoulder, l_elbow, l_wrist, r_shoulder, r_elbow, r_wrist,
-  l_hip, l_knee, l_ankle, r_hip, r_knee, r_ankle,
-  l_toe, r_toe,  // optional
+  root,
+  spine,
+  neck,
+  head,
+  l_shoulder,
+  l_elbow,
+  l_wrist,
+  r_shoulder,
+  r_elbow,
+  r_wrist,
+  l_hip,
+  l_knee,
+  l_ankle,
+  r_hip,
+  r_knee,
+  r_ankle,
+  l_toe,
+  r_toe,  // optional
 };
 constexpr int kSketchJointCount = 18;
 constexpr int kRequiredSketchJoints = 16;  // the first 16 are required

@@ -7,8 +7,8 @@
 #include <algorithm>
 #include <atomic>
 #include <condition_variable>
-#include <cstring>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <map>
 #include <mutex>
@@ -35,13 +35,28 @@ class Stmt {
   }
   ~Stmt() { sqlite3_finalize(s_); }
   explicit operator bool() const { return s_ != nullptr; }
-  Stmt& bind(int i, std::int64_t v) { sqlite3_bind_int64(s_, i, v); return *this; }
-  Stmt& bind(int i, double v) { sqlite3_bind_double(s_, i, v); return *this; }
-  Stmt& bind(int i, const std::string& v) { sqlite3_bind_text(s_, i, v.data(), int(v.size()), SQLITE_TRANSIENT); return *this; }
-  Stmt& bindBlob(int i, const void* p, size_t n) { sqlite3_bind_blob64(s_, i, p, n, SQLITE_TRANSIENT); return *this; }
+  Stmt& bind(int i, std::int64_t v) {
+    sqlite3_bind_int64(s_, i, v);
+    return *this;
+  }
+  Stmt& bind(int i, double v) {
+    sqlite3_bind_double(s_, i, v);
+    return *this;
+  }
+  Stmt& bind(int i, const std::string& v) {
+    sqlite3_bind_text(s_, i, v.data(), int(v.size()), SQLITE_TRANSIENT);
+    return *this;
+  }
+  Stmt& bindBlob(int i, const void* p, size_t n) {
+    sqlite3_bind_blob64(s_, i, p, n, SQLITE_TRANSIENT);
+    return *this;
+  }
   bool step() { return sqlite3_step(s_) == SQLITE_ROW; }
   int run() { return sqlite3_step(s_); }
-  void reset() { sqlite3_reset(s_); sqlite3_clear_bindings(s_); }
+  void reset() {
+    sqlite3_reset(s_);
+    sqlite3_clear_bindings(s_);
+  }
   std::int64_t i64(int c) { return sqlite3_column_int64(s_, c); }
   double dbl(int c) { return sqlite3_column_double(s_, c); }
   std::string text(int c) {
@@ -97,8 +112,10 @@ std::vector<std::string> sidecarLabels(const fs::path& bvh) {
   auto j = nlohmann::json::parse(*text, nullptr, false);
   if (!j.is_object()) return out;
   for (auto& [k, v] : j.items()) {
-    if (v.is_string()) out.push_back(k + "=" + v.get<std::string>());
-    else if (v.is_number() || v.is_boolean()) out.push_back(k + "=" + v.dump());
+    if (v.is_string())
+      out.push_back(k + "=" + v.get<std::string>());
+    else if (v.is_number() || v.is_boolean())
+      out.push_back(k + "=" + v.dump());
   }
   return out;
 }
@@ -262,7 +279,9 @@ ImportReport Library::import(const std::vector<std::string>& paths, const Import
           sid = findSkel.i64(0);
         } else {
           addSkel.reset();
-          addSkel.bind(1, std::int64_t(sh)).bind(2, std::int64_t(sk.jointCount())).bind(3, writeBvh(sk, r.data->frameTime, 0, {}));
+          addSkel.bind(1, std::int64_t(sh))
+              .bind(2, std::int64_t(sk.jointCount()))
+              .bind(3, writeBvh(sk, r.data->frameTime, 0, {}));
           addSkel.run();
           sid = sqlite3_last_insert_rowid(db_);
         }
@@ -406,9 +425,12 @@ std::optional<std::string> Library::getData(std::int64_t clipId, const std::stri
 std::string defaultLibraryPath() {
   if (const char* e = std::getenv("MOTIONSKETCH_DB"); e && *e) return e;
   fs::path base;
-  if (const char* x = std::getenv("XDG_DATA_HOME"); x && *x) base = x;
-  else if (const char* h = std::getenv("HOME"); h && *h) base = fs::path(h) / ".local" / "share";
-  else base = fs::current_path();
+  if (const char* x = std::getenv("XDG_DATA_HOME"); x && *x)
+    base = x;
+  else if (const char* h = std::getenv("HOME"); h && *h)
+    base = fs::path(h) / ".local" / "share";
+  else
+    base = fs::current_path();
   fs::path dir = base / "motionsketch";
   std::error_code ec;
   fs::create_directories(dir, ec);

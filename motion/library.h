@@ -28,7 +28,7 @@ struct ClipRecord {
   std::string sourcePath;  // as found at import
   std::uint64_t contentHash = 0;
   std::int64_t skeletonId = 0;
-  double frameTime = 0;    // seconds
+  double frameTime = 0;  // seconds
   int frameCount = 0;
   std::vector<std::string> labels;
 };

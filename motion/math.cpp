@@ -23,8 +23,7 @@ Quat slerp(Quat a, Quat b, double t) {
     d = -d;
   }
   if (d > 0.9995) {
-    return normalized(Quat{a.w + (b.w - a.w) * t, a.x + (b.x - a.x) * t,
-                           a.y + (b.y - a.y) * t, a.z + (b.z - a.z) * t});
+    return normalized(Quat{a.w + (b.w - a.w) * t, a.x + (b.x - a.x) * t, a.y + (b.y - a.y) * t, a.z + (b.z - a.z) * t});
   }
   double th = std::acos(std::clamp(d, -1.0, 1.0));
   double s = std::sin(th);

@@ -7,8 +7,7 @@
 namespace ms {
 
 const char* channelName(Channel c) {
-  static const char* names[] = {"Xposition", "Yposition", "Zposition",
-                                "Xrotation", "Yrotation", "Zrotation"};
+  static const char* names[] = {"Xposition", "Yposition", "Zposition", "Xrotation", "Yrotation", "Zrotation"};
   return names[static_cast<int>(c)];
 }
 

@@ -21,7 +21,7 @@ struct Joint {
   Vec3 offset;                    // rest offset from the parent, file units (cm for Bandai Namco)
   std::vector<Channel> channels;  // in file order; 0, 3 or 6 entries (other counts allowed)
   bool hasEndSite = false;
-  Vec3 endSite;                   // End Site offset when hasEndSite
+  Vec3 endSite;  // End Site offset when hasEndSite
 };
 
 struct Skeleton {

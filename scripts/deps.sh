@@ -9,6 +9,7 @@ PACKAGES=(
   libceres-dev libeigen3-dev libopencv-dev
   libhidapi-dev libusb-1.0-0-dev libopenexr-dev
   liblink-grammar-dev wordnet-dev
+  clang libclang-rt-14-dev
   xvfb xauth xdotool x11-apps imagemagick python3
 )
 missing=()

@@ -136,8 +136,7 @@ SketchDocument readDocument(const Json& j) {
   if (!j.is_object()) throw ParseError{"", "expected a JSON object"};
   if (!j.contains("format") || j["format"] != "motionsketch.sketch")
     throw ParseError{"format", "expected \"motionsketch.sketch\" (is this a motionsketch sketch?)"};
-  if (!j.contains("version") || !j["version"].is_number_integer())
-    throw ParseError{"version", "expected an integer"};
+  if (!j.contains("version") || !j["version"].is_number_integer()) throw ParseError{"version", "expected an integer"};
   int version = j["version"].get<int>();
   if (version < 1 || version > SketchDocument::kVersion)
     throw ParseError{"version", "version " + std::to_string(version) + " is not one this program reads (1 to " +
@@ -256,13 +255,15 @@ std::optional<Error> saveSketch(const SketchDocument& doc, const std::string& pa
 
 std::vector<Error> validateSketch(const SketchDocument& d, const std::string& file) {
   std::vector<Error> out;
-  const std::pair<const char*, const Figure*> figs[] = {{"tpose", &d.tpose}, {"initial", &d.initial}, {"closing", &d.closing}};
+  const std::pair<const char*, const Figure*> figs[] = {
+      {"tpose", &d.tpose}, {"initial", &d.initial}, {"closing", &d.closing}};
   for (auto [name, fig] : figs)
     for (int i = 0; i < kRequiredSketchJoints; ++i)
       if (!fig->joints[i]) out.push_back({file, 0, std::string(name) + ".joints." + sketchJointName(i), "missing"});
   for (size_t i = 0; i < d.trajectories.size(); ++i)
     if (d.trajectories[i].points.size() < 2)
-      out.push_back({file, 0, "trajectories[" + std::to_string(i) + "].points", "a trajectory needs at least 2 points"});
+      out.push_back(
+          {file, 0, "trajectories[" + std::to_string(i) + "].points", "a trajectory needs at least 2 points"});
   return out;
 }
 

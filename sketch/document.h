@@ -18,9 +18,9 @@
 namespace ms {
 
 struct InkPoint {
-  double x = 0, y = 0;  // canvas pixels
-  double t = 0;         // seconds since the stroke began
-  double pressure = 1;  // 0..1
+  double x = 0, y = 0;          // canvas pixels
+  double t = 0;                 // seconds since the stroke began
+  double pressure = 1;          // 0..1
   double tiltX = 0, tiltY = 0;  // degrees; written only when non-zero
 };
 
@@ -49,7 +49,7 @@ struct Trajectory {
 
 struct SketchSettings {
   std::array<double, 3> postureWeights = {1, 1, 1};  // w1 (bone angle), w2 (length ratio), w3 (position)
-  double trajectoryThreshold = 0.7;                   // accept similarity >= this
+  double trajectoryThreshold = 0.7;                  // accept similarity >= this
   std::string extras;
 };
 

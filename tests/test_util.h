@@ -3,18 +3,18 @@
 
 #include <gtest/gtest.h>
 
+#include <unistd.h>
 #include <filesystem>
 #include <string>
-#include <unistd.h>
 
 namespace ms::test {
 
 inline std::string sharedDataDir() { return std::string(MS_SHARED_DIR) + "/data/bandai-namco-1/data"; }
 inline bool haveSharedData() { return std::filesystem::is_directory(sharedDataDir()); }
 
-#define MS_REQUIRE_SHARED_DATA()                                                                    \
-  if (!::ms::test::haveSharedData())                                                                \
-  GTEST_SKIP() << "shared motion data not found at " << ::ms::test::sharedDataDir()               \
+#define MS_REQUIRE_SHARED_DATA()                                                    \
+  if (!::ms::test::haveSharedData())                                                \
+  GTEST_SKIP() << "shared motion data not found at " << ::ms::test::sharedDataDir() \
                << " (the ../shared folder beside the checkout); skipping a test that needs real clips"
 
 inline std::filesystem::path tempDir(const std::string& name) {

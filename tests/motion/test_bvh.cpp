@@ -18,7 +18,8 @@ const char* kSmall =
     "  JOINT  Chest\n  {\n    OFFSET   0 10 0\n    CHANNELS 3 Xrotation Zrotation Yrotation\n"
     "    End Site\n    {\n      OFFSET 0 5 0\n    }\n  }\n"
     "  JOINT Leg\n  {\n    OFFSET 2 -1e1 0\n    CHANNELS 1 Zrotation\n"
-    "    JOINT Foot\n    {\n    OFFSET 0 -10 +0.0\n    CHANNELS 0\n    End Site\n    {\n    OFFSET 0 0 3\n    }\n  }\n  }\n"
+    "    JOINT Foot\n    {\n    OFFSET 0 -10 +0.0\n    CHANNELS 0\n    End Site\n    {\n    OFFSET 0 0 3\n    }\n  }\n "
+    " }\n"
     "}\n"
     "MOTION\nFrames:\t3\nFrame Time: 3.3333333e-2\n"
     "1 2 3 10 20 30 5 6 7 45\n"
@@ -119,15 +120,22 @@ TEST(Bvh, RandomCorruptionNeverCrashes) {
     for (int e = 0; e < edits; ++e) {
       size_t p = rng() % t.size();
       switch (rng() % 3) {
-        case 0: t[p] = char(rng() % 256); break;
-        case 1: t.erase(p, 1 + rng() % 10); break;
-        default: t.insert(p, 1, " \n{}-.e9"[rng() % 8]);
+        case 0:
+          t[p] = char(rng() % 256);
+          break;
+        case 1:
+          t.erase(p, 1 + rng() % 10);
+          break;
+        default:
+          t.insert(p, 1, " \n{}-.e9"[rng() % 8]);
       }
       if (t.empty()) t = "x";
     }
     auto d = parseBvh(t, "fuzz.bvh");
-    if (!d.ok()) EXPECT_FALSE(d.error().message.empty());
-    else EXPECT_EQ(d->channels.size(), size_t(d->frameCount) * d->skeleton->channelCount());
+    if (!d.ok())
+      EXPECT_FALSE(d.error().message.empty());
+    else
+      EXPECT_EQ(d->channels.size(), size_t(d->frameCount) * d->skeleton->channelCount());
   }
 }
 
@@ -152,10 +160,11 @@ TEST(Bvh, RealLibraryFilesParseAndRoundTrip) {
       double worst = 0;
       for (size_t i = 0; i < p1.size(); ++i) worst = std::max(worst, double(std::abs(p1[i] - p2[i])));
       EXPECT_LT(worst, 1e-3);
-      // And channels within 1e-4 except where the Euler angles alias.
+      // And the channels themselves within 1e-4 (these files keep the middle
+      // Euler angle within +-90 degrees, so no aliasing).
       int far = 0;
       for (size_t i = 0; i < d->channels.size(); ++i) far += std::abs(d->channels[i] - back->channels[i]) > 1e-4;
-      EXPECT_LT(far, int(d->channels.size() / 1000) + 1);
+      EXPECT_EQ(far, 0);
     }
   }
   EXPECT_EQ(files, 174);

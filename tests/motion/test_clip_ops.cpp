@@ -27,7 +27,8 @@ TEST(ClipOps, ResampleKeepsDurationAndPoses) {
   Clip r = resample(c, 60);
   EXPECT_EQ(r.frameCount, (c.frameCount - 1) * 2 + 1);
   EXPECT_NEAR(r.frameTime, 1.0 / 60, 1e-12);
-  for (int f = 0; f < c.frameCount; f += 7) EXPECT_LT(maxPoseDistance(c, f, r, 2 * f), 1e-2);  // Frame Time 0.0333333 is not exactly 1/30
+  for (int f = 0; f < c.frameCount; f += 7)
+    EXPECT_LT(maxPoseDistance(c, f, r, 2 * f), 1e-2);  // Frame Time 0.0333333 is not exactly 1/30
   Clip back = resample(r, c.fps());
   EXPECT_EQ(back.frameCount, c.frameCount);
   EXPECT_LT(maxPoseDistance(c, 11, back, 11), 1e-3);

@@ -14,11 +14,11 @@ Skeleton chain(const std::vector<std::string>& names) {
   for (size_t i = 0; i < names.size(); ++i) s.joints.push_back({names[i], i == 0 ? -1 : 0, {0, 1, 0}, {}, false, {}});
   return s;
 }
-const std::vector<std::string> kCmu = {"Hips", "LowerBack", "Spine", "Spine1", "Neck", "Neck1", "Head",
-                                       "LeftShoulder", "LeftArm", "LeftForeArm", "LeftHand", "RightShoulder",
-                                       "RightArm", "RightForeArm", "RightHand", "LHipJoint", "LeftUpLeg", "LeftLeg",
-                                       "LeftFoot", "LeftToeBase", "RHipJoint", "RightUpLeg", "RightLeg", "RightFoot",
-                                       "RightToeBase"};
+const std::vector<std::string> kCmu = {"Hips",      "LowerBack",     "Spine",        "Spine1",       "Neck",
+                                       "Neck1",     "Head",          "LeftShoulder", "LeftArm",      "LeftForeArm",
+                                       "LeftHand",  "RightShoulder", "RightArm",     "RightForeArm", "RightHand",
+                                       "LHipJoint", "LeftUpLeg",     "LeftLeg",      "LeftFoot",     "LeftToeBase",
+                                       "RHipJoint", "RightUpLeg",    "RightLeg",     "RightFoot",    "RightToeBase"};
 }  // namespace
 
 TEST(JointRoles, CmuNames) {
@@ -84,9 +84,9 @@ TEST(JointRoles, BandaiNamcoSkeleton) {
   ASSERT_TRUE(d.ok());
   auto r = mapJointRoles(*d->skeleton);
   ASSERT_TRUE(r.ok()) << r.error().str();
-  const char* expect[kSketchJointCount] = {"Hips", "Chest", "Neck", "Head", "UpperArm_L", "LowerArm_L", "Hand_L",
-                                           "UpperArm_R", "LowerArm_R", "Hand_R", "UpperLeg_L", "LowerLeg_L", "Foot_L",
-                                           "UpperLeg_R", "LowerLeg_R", "Foot_R", "Toes_L", "Toes_R"};
+  const char* expect[kSketchJointCount] = {"Hips",   "Chest",      "Neck",       "Head",   "UpperArm_L", "LowerArm_L",
+                                           "Hand_L", "UpperArm_R", "LowerArm_R", "Hand_R", "UpperLeg_L", "LowerLeg_L",
+                                           "Foot_L", "UpperLeg_R", "LowerLeg_R", "Foot_R", "Toes_L",     "Toes_R"};
   for (int i = 0; i < kSketchJointCount; ++i) EXPECT_EQ(d->skeleton->joints[r->joint[i]].name, expect[i]) << i;
   auto lengths = restBoneLengths(*d->skeleton, *r);
   for (size_t i = 0; i < 15; ++i) EXPECT_GT(lengths[i], 1.0) << i;

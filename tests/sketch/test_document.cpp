@@ -56,7 +56,8 @@ TEST(SketchDocument, InvalidInputsNameTheField) {
 }
 
 TEST(SketchDocument, ValidationListsMissingJoints) {
-  auto d = parseSketch(R"({"format": "motionsketch.sketch", "version": 1, "initial": {"joints": {"root": [1, 2]}}})", "s.json");
+  auto d = parseSketch(R"({"format": "motionsketch.sketch", "version": 1, "initial": {"joints": {"root": [1, 2]}}})",
+                       "s.json");
   ASSERT_TRUE(d.ok()) << d.error().str();
   auto errs = validateSketch(*d, "s.json");
   EXPECT_EQ(errs.size(), size_t(3 * kRequiredSketchJoints - 1));
