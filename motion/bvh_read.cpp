@@ -227,8 +227,7 @@ class Parser {
     if (!std::isfinite(fc) || fc != std::floor(fc)) return err(framesLine, "frame count must be a whole number");
     if (fc < 0) return err(framesLine, "frame count is negative");
     if (fc > double(kMaxBvhFrames))
-      return err(framesLine, "frame count " + std::to_string((long long)fc) + " is absurd (more than " +
-                                 std::to_string(kMaxBvhFrames) + ")");
+      return err(framesLine, "frame count is absurd (more than " + std::to_string(kMaxBvhFrames) + ")");
     auto ft = keyValue("Frame Time", "seconds per frame");
     if (!ft) return ft.error();
     int ftLine = tok_.line();

@@ -83,6 +83,7 @@ TEST(Bvh, BrokenFilesGiveErrorsWithFileAndLine) {
       {"inf", replace(ok, "1 2 3 10", "1 inf 3 10"), "not finite"},
       {"negative frames", replace(ok, "Frames:\t3", "Frames: -3"), "negative"},
       {"absurd frames", replace(ok, "Frames:\t3", "Frames: 99999999999"), "absurd"},
+      {"astronomic frames", replace(ok, "Frames:\t3", "Frames: 155555555555555555555555555555555"), "absurd"},
       {"fractional frames", replace(ok, "Frames:\t3", "Frames: 2.5"), "whole"},
       {"huge frames", replace(ok, "Frames:\t3", "Frames: 40000000"), "truncated"},
       {"bad frame time", replace(ok, "3.3333333e-2", "zero"), "number"},
@@ -137,6 +138,18 @@ TEST(Bvh, RandomCorruptionNeverCrashes) {
     else
       EXPECT_EQ(d->channels.size(), size_t(d->frameCount) * d->skeleton->channelCount());
   }
+}
+
+// Inputs that once crashed a fuzzer stay here as regression tests.
+TEST(Bvh, FuzzRegressionsAreRejectedCleanly) {
+  int n = 0;
+  for (const auto& e : std::filesystem::directory_iterator(std::string(MS_TEST_DATA_DIR) + "/fuzz/regressions")) {
+    if (e.path().extension() != ".bvh") continue;
+    auto d = readBvhFile(e.path().string());
+    if (!d.ok()) EXPECT_GT(d.error().line, 0) << d.error().str();
+    ++n;
+  }
+  EXPECT_GE(n, 1);
 }
 
 TEST(Bvh, RealLibraryFilesParseAndRoundTrip) {
