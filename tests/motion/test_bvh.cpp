@@ -146,7 +146,9 @@ TEST(Bvh, FuzzRegressionsAreRejectedCleanly) {
   for (const auto& e : std::filesystem::directory_iterator(std::string(MS_TEST_DATA_DIR) + "/fuzz/regressions")) {
     if (e.path().extension() != ".bvh") continue;
     auto d = readBvhFile(e.path().string());
-    if (!d.ok()) EXPECT_GT(d.error().line, 0) << d.error().str();
+    if (!d.ok()) {
+      EXPECT_GT(d.error().line, 0) << d.error().str();
+    }
     ++n;
   }
   EXPECT_GE(n, 1);
