@@ -1,0 +1,103 @@
+// Histogram search over a motion library (paper 000, section 4): the public
+// API the command line and the GUI's Search tab call.
+//
+//   auto index = HistogramIndex::build(library, {.division = 32});  // computes and stores missing histograms
+//   auto hits = index->queryByName("dataset-1_walk_normal_001", 5);   // the query clip itself left out
+//   auto hits2 = index->queryByClip(takeClip, 5);                     // a clip not in the library
+//   auto h = index->histograms(hits[0].clip);                         // 4 x division, for plotting
+//   auto m = index->matchKeyPoses(keyPoseSymbols(posesClip, 32));     // exact key-pose match
+//
+// Stored secondary data (Library::putData), per clip:
+//   kind "histogram8" / "histogram32", version kHistogramDataVersion: the
+//   symbol sequence and the paper's occurrence histograms;
+//   kind "histogram8-default" / "histogram32-default", version
+//   kImprovedDataVersion: the default method's descriptor.
+// Clips imported before (or by a library that does not know about them) get
+// them computed on the first build() and stored.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "motion/clip.h"
+#include "motion/error.h"
+#include "retrieval/histogram_descriptor.h"
+#include "retrieval/keypose_match.h"
+
+namespace ms {
+
+class Library;
+
+constexpr int kHistogramDataVersion = 1;
+constexpr int kImprovedDataVersion = 1;
+
+struct HistogramSearchOptions {
+  int division = 32;                               // 8 or 32
+  HistogramMethod method = HistogramMethod::improved;
+  ImprovedSettings settings;                       // only for the improved method
+  // Called as clips are processed: (done, total).
+  std::function<void(int, int)> progress;
+};
+
+struct HistogramHit {
+  int index = 0;        // into HistogramIndex::names()
+  std::string clip;
+  float dissimilarity = 0;
+};
+
+// Secondary data of one clip under one division.
+struct ClipHistogramData {
+  int frames = 0;
+  std::vector<std::uint8_t> symbols;  // frames x 4 (l_wrist, r_wrist, l_ankle, r_ankle)
+  std::vector<float> occurrence;      // 4 x division, eq. 4.1
+  std::vector<float> descriptor;      // the method's descriptor (layout().size floats)
+};
+
+// Computes the data of a clip (FK, body-local frame, symbols, histograms).
+Expected<ClipHistogramData> computeClipHistograms(const Clip& clip, const HistogramSearchOptions& options);
+
+class HistogramIndex {
+ public:
+  // Reads the stored histograms of every clip, computing and storing those missing.
+  static Expected<HistogramIndex> build(Library& library, const HistogramSearchOptions& options = {});
+  // An index over clips in memory (nothing stored).
+  static Expected<HistogramIndex> fromClips(const std::vector<Clip>& clips, const HistogramSearchOptions& options = {});
+
+  int size() const { return int(names_.size()); }
+  const std::vector<std::string>& names() const { return names_; }
+  std::optional<int> find(const std::string& clipName) const;
+  const HistogramSearchOptions& options() const { return options_; }
+  const DescriptorLayout& layout() const { return layout_; }
+  // Clips whose histograms had to be computed (not found in the library).
+  int computedCount() const { return computed_; }
+
+  // Ranked by dissimilarity, lowest first; `top` <= 0 = all.
+  std::vector<HistogramHit> queryByIndex(int clip, int top) const;  // the clip itself left out
+  Expected<std::vector<HistogramHit>> queryByName(const std::string& clipName, int top) const;
+  Expected<std::vector<HistogramHit>> queryByClip(const Clip& clip, int top) const;
+  std::vector<HistogramHit> queryByDescriptor(const float* descriptor, int top, int exclude = -1) const;
+  float dissimilarity(int a, int b) const;
+
+  // The four occurrence histograms (4 x division, eq. 4.1) and symbols of a clip.
+  const ClipHistogramData& data(int clip) const { return data_[clip]; }
+  std::optional<ClipHistogramData> histograms(const std::string& clipName) const;
+
+  // Exact key-pose match over every clip (keypose_match.h).
+  std::vector<KeyPoseMatch> matchKeyPoses(const std::vector<KeyPoseSymbols>& poses) const;
+
+ private:
+  HistogramSearchOptions options_;
+  DescriptorLayout layout_;
+  std::vector<std::string> names_;
+  std::vector<ClipHistogramData> data_;
+  std::vector<float> flat_;  // size() x layout_.size, contiguous for the scan
+  int computed_ = 0;
+  void finish();
+};
+
+}  // namespace ms
