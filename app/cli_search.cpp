@@ -27,7 +27,7 @@ double msSince(Clock::time_point t) { return std::chrono::duration<double, std::
 struct SearchArgs {
   std::string query, db, method = "default", classRegex, poses, frames;
   int division = 32, top = 10;
-  bool json = false;
+  bool json = false, mirror = false;
 };
 
 // The paper's all-class rows (Tables 4.1 and 4.2), on its own 61-motion database.
@@ -43,6 +43,7 @@ void addCommonOptions(CLI::App* c, SearchArgs& a) {
   c->add_option("--division", a.division, "Spatial quantisation: 8 octants or 32 subspaces")->check(CLI::IsMember({8, 32}));
   c->add_option("--method", a.method, "paper (section 4 as published) or default (improved)")
       ->check(CLI::IsMember({"paper", "default"}));
+  c->add_flag("--mirror", a.mirror, "Default method: also compare the query mirrored left/right (best of both)");
   c->add_flag("--json", a.json, "Print one JSON object on stdout");
 }
 
@@ -54,6 +55,7 @@ Expected<HistogramIndex> openIndex(const SearchArgs& a, std::unique_ptr<Library>
   HistogramSearchOptions o;
   o.division = a.division;
   o.method = a.method == "paper" ? HistogramMethod::paper : HistogramMethod::improved;
+  o.settings.mirrorInvariant = a.mirror;
   auto t0 = Clock::now();
   ProgressBar bar("histograms");
   o.progress = [&](int d, int t) {
@@ -145,7 +147,8 @@ int runEval(const SearchArgs& a) {
                           {"nearest_neighbor", s.nearestNeighbor}, {"count", s.count}};
   };
   if (a.json) {
-    nlohmann::json j = {{"method", a.method}, {"division", a.division}, {"classes", nlohmann::json::object()},
+    nlohmann::json j = {{"method", a.method}, {"division", a.division}, {"mirror", a.mirror},
+                        {"classes", nlohmann::json::object()},
                         {"all", scores(ev.all)}, {"excluded_classes", ev.excludedClasses},
                         {"excluded_reason", "a class with a single clip cannot be queried; left out of the averages"},
                         {"unlabelled_clips", nlohmann::json::array()},

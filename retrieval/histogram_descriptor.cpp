@@ -11,6 +11,8 @@ constexpr int kComVelocityBins = 1 + 8 * 3;   // still, then 3 speeds x 8 headin
 constexpr int kComVerticalBins = 6;           // down/still/up, turning right/none/left
 constexpr int kJointVelocityBins = 1 + 6 * 2;  // still, then 2 speeds x 6 axis directions
 constexpr int kTransitionBins = 7;            // unchanged, then -x +x -y +y -z +z
+constexpr int kTrunkBins = 5 * 3;             // pitch (back, upright, 3 forward) x roll (right, none, left)
+constexpr int kReachBins = 5 * 2;             // height (5) x horizontal reach (near, far)
 
 void addBlock(DescriptorLayout& l, std::string name, int size, float weight) {
   if (weight <= 0) return;
@@ -78,6 +80,9 @@ DescriptorLayout improvedLayout(int division, const ImprovedSettings& s) {
     addBlock(l, std::string(featureJointName(i)) + "_velocity", kJointVelocityBins, s.jointVelocityWeight);
   for (int i = 0; i < kFeatureJointCount; ++i)
     addBlock(l, std::string(featureJointName(i)) + "_transitions", kTransitionBins, s.transitionWeight);
+  addBlock(l, "trunk_lean", kTrunkBins, s.trunkWeight);
+  addBlock(l, "l_wrist_reach", kReachBins, s.reachWeight / 2);
+  addBlock(l, "r_wrist_reach", kReachBins, s.reachWeight / 2);
   return l;
 }
 
@@ -160,6 +165,27 @@ std::vector<float> improvedDescriptor(const BodyLocalMotion& m, int division, co
           moved = true;
         }
       if (!moved) d[b->offset] += 1;
+    }
+  }
+  if (auto* b = findBlock(l, "trunk_lean")) {
+    constexpr float deg = float(M_PI / 180);
+    for (int f = 0; f < n; ++f) {
+      float p = m.trunkPitch[f], r = m.trunkRoll[f];
+      int pb = p < -10 * deg ? 0 : (p < 10 * deg ? 1 : (p < 30 * deg ? 2 : (p < 55 * deg ? 3 : 4)));
+      int rb = r < -10 * deg ? 0 : (r < 10 * deg ? 1 : 2);
+      d[b->offset + pb * 3 + rb] += 1;
+    }
+  }
+  for (int side = 0; side < 2; ++side) {
+    auto* b = findBlock(l, side == 0 ? "l_wrist_reach" : "r_wrist_reach");
+    if (!b) break;
+    const float arm = float(m.armLength);
+    for (int f = 0; f < n; ++f) {
+      const float *w = m.joint(f, side), *sh = m.joint(f, kTrackedShoulderL + side);
+      float h = (w[1] - sh[1]) / arm, dx = w[0] - sh[0], dz = w[2] - sh[2];
+      float reach = std::sqrt(dx * dx + dz * dz) / arm;
+      int hb = h < -0.8f ? 0 : (h < -0.4f ? 1 : (h < 0.f ? 2 : (h < 0.4f ? 3 : 4)));
+      d[b->offset + hb * 2 + (reach < 0.5f ? 0 : 1)] += 1;
     }
   }
   for (const auto& b : l.blocks) normaliseSqrt(&d[b.offset], b.size);

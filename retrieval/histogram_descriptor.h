@@ -33,12 +33,17 @@ struct DescriptorLayout {
 // Every block is a histogram that sums to 1, stored as its square root
 // (so block distances are Hellinger distances).
 struct ImprovedSettings {
-  float spatialWeight = 1;       // the four whole-clip occurrence histograms
-  float pyramidWeight = 0.5f;    // the same over the first and second half of the clip
-  float comVelocityWeight = 2;   // centre-of-mass ground velocity: 8 headings x 3 speeds + still
+  // Weights of the block families (0 leaves a family out of the layout). The
+  // defaults were chosen on half of the Bandai Namco styles and checked on the
+  // other half (docs/search.md).
+  float spatialWeight = 0.5f;      // the four whole-clip occurrence histograms (eq. 4.1), per joint
+  float pyramidWeight = 0;         // the same over the first and second half of the clip (measured: no gain)
+  float comVelocityWeight = 6;     // centre-of-mass ground velocity: 8 headings x 3 speeds + still
   float comVerticalWeight = 0.5f;  // centre-of-mass vertical velocity (down / still / up) and turning
-  float jointVelocityWeight = 1;   // each feature joint's velocity relative to the centre of mass
-  float transitionWeight = 0.5f;   // which axis each feature joint's symbol changes along
+  float jointVelocityWeight = 0.5f;  // each feature joint's velocity relative to the centre of mass, per joint
+  float transitionWeight = 0;      // which axis each feature joint's symbol changes along (measured: no gain)
+  float trunkWeight = 1;           // trunk lean: 5 pitch x 3 roll bins
+  float reachWeight = 2;           // both wrists' height and reach relative to their shoulder
   bool mirrorInvariant = false;    // query also compared mirrored; the smaller dissimilarity wins
   bool operator==(const ImprovedSettings&) const = default;
 };

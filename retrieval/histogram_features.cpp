@@ -9,8 +9,10 @@ namespace ms {
 namespace {
 using J = SketchJoint;
 
-constexpr std::array<J, kTrackedJointCount> kTracked = {J::l_wrist, J::r_wrist, J::l_ankle, J::r_ankle,
-                                                        J::l_elbow, J::r_elbow, J::l_knee,  J::r_knee};
+constexpr std::array<J, kTrackedJointCount> kTracked = {J::l_wrist,    J::r_wrist,    J::l_ankle, J::r_ankle,
+                                                        J::l_elbow,    J::r_elbow,    J::l_knee,  J::r_knee,
+                                                        J::l_shoulder, J::r_shoulder, J::head};
+constexpr int kTrackedPairs = 10;  // tracked joints below this come in (left, right) pairs
 
 // Segment masses (fraction of body mass) and the position of each segment's
 // centre of mass along it (fraction from the proximal joint): de Leva, P.
@@ -115,6 +117,7 @@ BodyLocalMotion bodyLocalMotion(const Clip& clip, const JointRoles& roles) {
   m.division = divisionPointsOf(*clip.skeleton, roles);
   auto sp = standingPose(*clip.skeleton, roles);
   m.legLength = std::max(1e-6, sp[int(J::l_hip)].y - sp[int(J::l_ankle)].y);
+  m.armLength = std::max(1e-6, sp[int(J::l_shoulder)].y - sp[int(J::l_wrist)].y);
   const int n = clip.frameCount, nj = clip.jointCount();
   const bool hasToes = roles.has(J::l_toe) && roles.has(J::r_toe);
   std::vector<float> world(size_t(n) * nj * 3);
@@ -122,6 +125,8 @@ BodyLocalMotion bodyLocalMotion(const Clip& clip, const JointRoles& roles) {
   m.joints.resize(size_t(n) * kTrackedJointCount * 3);
   m.comVelocity.assign(size_t(n) * 3, 0.f);
   m.turnRate.assign(size_t(n), 0.f);
+  m.trunkPitch.assign(size_t(n), 0.f);
+  m.trunkRoll.assign(size_t(n), 0.f);
   std::vector<Vec3> com(n), left(n);
   std::array<Vec3, kSketchJointCount> p{};
   for (int f = 0; f < n; ++f) {
@@ -133,6 +138,9 @@ BodyLocalMotion bodyLocalMotion(const Clip& clip, const JointRoles& roles) {
     com[f] = centreOfMass(p, hasToes);
     left[f] = leftAxis(p);
     Vec3 fwd = cross(left[f], Vec3{0, 1, 0});
+    Vec3 trunk = at(p, J::neck) - (at(p, J::l_hip) + at(p, J::r_hip)) * 0.5;
+    m.trunkPitch[f] = float(std::atan2(dot(trunk, fwd), trunk.y));
+    m.trunkRoll[f] = float(std::atan2(dot(trunk, left[f]), trunk.y));
     float* out = &m.joints[size_t(f) * kTrackedJointCount * 3];
     for (int t = 0; t < kTrackedJointCount; ++t) {
       Vec3 d = at(p, kTracked[t]) - com[f];
@@ -170,7 +178,7 @@ BodyLocalMotion mirrored(const BodyLocalMotion& m) {
   r.division.xRight = -m.division.xLeft;
   for (int f = 0; f < m.frameCount; ++f) {
     for (int t = 0; t < kTrackedJointCount; ++t) {
-      int src = t ^ 1;  // tracked joints come in (left, right) pairs
+      int src = t < kTrackedPairs ? t ^ 1 : t;
       const float* a = m.joint(f, src);
       float* b = &r.joints[(size_t(f) * kTrackedJointCount + t) * 3];
       b[0] = -a[0];
@@ -179,6 +187,7 @@ BodyLocalMotion mirrored(const BodyLocalMotion& m) {
     }
     r.comVelocity[f * 3] = -m.comVelocity[f * 3];
     r.turnRate[f] = -m.turnRate[f];
+    r.trunkRoll[f] = -m.trunkRoll[f];
   }
   return r;
 }

@@ -24,7 +24,10 @@ const char* featureJointName(int i);
 
 // The canonical joints tracked per frame (feature joints first, then the
 // joints the division points and the extra features use).
-constexpr int kTrackedJointCount = 8;  // l_wrist r_wrist l_ankle r_ankle l_elbow r_elbow l_knee r_knee
+// l_wrist r_wrist l_ankle r_ankle l_elbow r_elbow l_knee r_knee l_shoulder r_shoulder head:
+// (left, right) pairs first, then the head.
+constexpr int kTrackedJointCount = 11;
+constexpr int kTrackedShoulderL = 8, kTrackedShoulderR = 9, kTrackedHead = 10;
 
 // The 32-subspace division points (section 4.2.2), body-local, file units.
 // Taken from the skeleton's upright standing pose with the arms hanging at
@@ -42,6 +45,7 @@ struct BodyLocalMotion {
   int frameCount = 0;
   double fps = 30;
   double legLength = 1;  // hip-knee + knee-ankle of the standing pose, file units (scale for speeds)
+  double armLength = 1;  // shoulder-elbow + elbow-wrist of the standing pose, file units
   DivisionPoints division;
   // frames x kTrackedJointCount x 3 (x left, y up, z forward), file units, origin = centre of mass.
   std::vector<float> joints;
@@ -49,6 +53,9 @@ struct BodyLocalMotion {
   std::vector<float> comVelocity;
   // frames: turning rate about +Y, radians per second (positive = turning left).
   std::vector<float> turnRate;
+  // frames: lean of the trunk (mid-hip -> neck) from vertical, radians:
+  // pitch > 0 leaning forward, roll > 0 leaning to the character's left.
+  std::vector<float> trunkPitch, trunkRoll;
 
   const float* joint(int frame, int j) const { return &joints[(size_t(frame) * kTrackedJointCount + j) * 3]; }
 };
@@ -73,7 +80,7 @@ Expected<BodyLocalMotion> bodyLocalMotion(const Clip& clip);
 BodyLocalMotion bodyLocalMotion(const Clip& clip, const JointRoles& roles);
 
 // The motion mirrored left/right (x negated, left and right joints swapped,
-// turning reversed).
+// turning and roll reversed).
 BodyLocalMotion mirrored(const BodyLocalMotion& m);
 
 }  // namespace ms

@@ -60,6 +60,8 @@ Expected<ClipHistogramData> computeClipHistograms(const Clip& clip, const Histog
   d.symbols = symbolSequence(*m, o.division);
   d.occurrence = occurrenceHistograms(d.symbols.data(), d.frames, o.division);
   d.descriptor = o.method == HistogramMethod::paper ? d.occurrence : improvedDescriptor(*m, o.division, o.settings);
+  if (o.method == HistogramMethod::improved && o.settings.mirrorInvariant)
+    d.mirrored = improvedDescriptor(mirrored(*m), o.division, o.settings);
   return d;
 }
 
@@ -139,15 +141,22 @@ std::optional<int> HistogramIndex::find(const std::string& name) const {
 }
 
 float HistogramIndex::dissimilarity(int a, int b) const {
-  return ms::dissimilarity(&flat_[size_t(a) * layout_.size], &flat_[size_t(b) * layout_.size], layout_);
+  float e = ms::dissimilarity(&flat_[size_t(a) * layout_.size], &flat_[size_t(b) * layout_.size], layout_);
+  if (!data_[a].mirrored.empty())
+    e = std::min(e, ms::dissimilarity(data_[a].mirrored.data(), &flat_[size_t(b) * layout_.size], layout_));
+  return e;
 }
 
-std::vector<HistogramHit> HistogramIndex::queryByDescriptor(const float* q, int top, int exclude) const {
+std::vector<HistogramHit> HistogramIndex::queryByDescriptor(const float* q, int top, int exclude,
+                                                            const float* qMirrored) const {
   std::vector<HistogramHit> hits;
   hits.reserve(size());
   for (int i = 0; i < size(); ++i) {
     if (i == exclude) continue;
-    hits.push_back({i, {}, ms::dissimilarity(q, &flat_[size_t(i) * layout_.size], layout_)});
+    const float* t = &flat_[size_t(i) * layout_.size];
+    float e = ms::dissimilarity(q, t, layout_);
+    if (qMirrored) e = std::min(e, ms::dissimilarity(qMirrored, t, layout_));
+    hits.push_back({i, {}, e});
   }
   auto less = [](const HistogramHit& a, const HistogramHit& b) {
     return a.dissimilarity < b.dissimilarity || (a.dissimilarity == b.dissimilarity && a.index < b.index);
@@ -160,7 +169,8 @@ std::vector<HistogramHit> HistogramIndex::queryByDescriptor(const float* q, int 
 }
 
 std::vector<HistogramHit> HistogramIndex::queryByIndex(int clip, int top) const {
-  return queryByDescriptor(&flat_[size_t(clip) * layout_.size], top, clip);
+  const auto& m = data_[clip].mirrored;
+  return queryByDescriptor(&flat_[size_t(clip) * layout_.size], top, clip, m.empty() ? nullptr : m.data());
 }
 
 Expected<std::vector<HistogramHit>> HistogramIndex::queryByName(const std::string& name, int top) const {
@@ -172,7 +182,8 @@ Expected<std::vector<HistogramHit>> HistogramIndex::queryByName(const std::strin
 Expected<std::vector<HistogramHit>> HistogramIndex::queryByClip(const Clip& clip, int top) const {
   auto d = computeClipHistograms(clip, options_);
   if (!d) return d.error();
-  return queryByDescriptor(d->descriptor.data(), top, find(clip.name).value_or(-1));
+  return queryByDescriptor(d->descriptor.data(), top, find(clip.name).value_or(-1),
+                           d->mirrored.empty() ? nullptr : d->mirrored.data());
 }
 
 std::optional<ClipHistogramData> HistogramIndex::histograms(const std::string& name) const {

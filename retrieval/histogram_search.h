@@ -34,7 +34,7 @@ namespace ms {
 class Library;
 
 constexpr int kHistogramDataVersion = 1;
-constexpr int kImprovedDataVersion = 1;
+constexpr int kImprovedDataVersion = 1;  // bump whenever the default ImprovedSettings or layout change
 
 struct HistogramSearchOptions {
   int division = 32;                               // 8 or 32
@@ -56,6 +56,7 @@ struct ClipHistogramData {
   std::vector<std::uint8_t> symbols;  // frames x 4 (l_wrist, r_wrist, l_ankle, r_ankle)
   std::vector<float> occurrence;      // 4 x division, eq. 4.1
   std::vector<float> descriptor;      // the method's descriptor (layout().size floats)
+  std::vector<float> mirrored;        // descriptor of the left/right mirrored motion (mirror-invariant option only)
 };
 
 // Computes the data of a clip (FK, body-local frame, symbols, histograms).
@@ -80,7 +81,10 @@ class HistogramIndex {
   std::vector<HistogramHit> queryByIndex(int clip, int top) const;  // the clip itself left out
   Expected<std::vector<HistogramHit>> queryByName(const std::string& clipName, int top) const;
   Expected<std::vector<HistogramHit>> queryByClip(const Clip& clip, int top) const;
-  std::vector<HistogramHit> queryByDescriptor(const float* descriptor, int top, int exclude = -1) const;
+  // With `mirroredDescriptor` (mirror-invariant option) each target scores the
+  // smaller dissimilarity of the two.
+  std::vector<HistogramHit> queryByDescriptor(const float* descriptor, int top, int exclude = -1,
+                                              const float* mirroredDescriptor = nullptr) const;
   float dissimilarity(int a, int b) const;
 
   // The four occurrence histograms (4 x division, eq. 4.1) and symbols of a clip.
