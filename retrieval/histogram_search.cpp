@@ -65,21 +65,27 @@ Expected<ClipHistogramData> computeClipHistograms(const Clip& clip, const Histog
   return d;
 }
 
-void HistogramIndex::finish() {
-  flat_.resize(size_t(size()) * layout_.size);
-  for (int i = 0; i < size(); ++i)
-    std::copy(data_[i].descriptor.begin(), data_[i].descriptor.end(), flat_.begin() + size_t(i) * layout_.size);
-}
-
 static DescriptorLayout layoutFor(const HistogramSearchOptions& o) {
   return o.method == HistogramMethod::paper ? paperLayout(o.division) : improvedLayout(o.division, o.settings);
 }
 
+HistogramIndex::HistogramIndex(const HistogramSearchOptions& o)
+    : options_(o), layout_(layoutFor(o)), scan_(scanLayout(layout_)) {}
+
+void HistogramIndex::add(std::string name, ClipHistogramData d) {
+  d.descriptor.resize(layout_.size, 0.f);
+  flat_.insert(flat_.end(), d.descriptor.begin(), d.descriptor.end());
+  if (quantised()) {
+    bytes_.resize(bytes_.size() + scan_.stride);
+    quantiseDescriptor(d.descriptor.data(), layout_, scan_, &bytes_[bytes_.size() - scan_.stride]);
+  }
+  names_.push_back(std::move(name));
+  data_.push_back(std::move(d));
+}
+
 Expected<HistogramIndex> HistogramIndex::build(Library& library, const HistogramSearchOptions& o) {
   if (o.division != 8 && o.division != 32) return badDivision();
-  HistogramIndex ix;
-  ix.options_ = o;
-  ix.layout_ = layoutFor(o);
+  HistogramIndex ix(o);
   const bool storeImproved = o.method == HistogramMethod::improved && o.settings == ImprovedSettings{};
   auto records = library.clips();
   int done = 0;
@@ -109,28 +115,22 @@ Expected<HistogramIndex> HistogramIndex::build(Library& library, const Histogram
       if (storeImproved) library.putData(r.id, improvedKind(o.division), kImprovedDataVersion, encodeFloats(d.descriptor));
       ++ix.computed_;
     }
-    ix.names_.push_back(r.name);
-    ix.data_.push_back(std::move(d));
+    ix.add(r.name, std::move(d));
     if (o.progress) o.progress(++done, int(records.size()));
   }
-  ix.finish();
   return ix;
 }
 
 Expected<HistogramIndex> HistogramIndex::fromClips(const std::vector<Clip>& clips, const HistogramSearchOptions& o) {
   if (o.division != 8 && o.division != 32) return badDivision();
-  HistogramIndex ix;
-  ix.options_ = o;
-  ix.layout_ = layoutFor(o);
+  HistogramIndex ix(o);
   for (const auto& c : clips) {
     auto d = computeClipHistograms(c, o);
     if (!d) return d.error();
-    ix.names_.push_back(c.name);
-    ix.data_.push_back(std::move(*d));
+    ix.add(c.name, std::move(*d));
     ++ix.computed_;
     if (o.progress) o.progress(ix.size(), int(clips.size()));
   }
-  ix.finish();
   return ix;
 }
 
@@ -140,31 +140,58 @@ std::optional<int> HistogramIndex::find(const std::string& name) const {
   return std::nullopt;
 }
 
+// Dissimilarity of query q (floats; qb = the same as bytes for the improved method) to a target.
+float HistogramIndex::score(const float* q, const std::uint8_t* qb, int t) const {
+  if (quantised()) return scanDissimilarity(qb, &bytes_[size_t(t) * scan_.stride], scan_);
+  return ms::dissimilarity(q, &flat_[size_t(t) * layout_.size], layout_);
+}
+
 float HistogramIndex::dissimilarity(int a, int b) const {
-  float e = ms::dissimilarity(&flat_[size_t(a) * layout_.size], &flat_[size_t(b) * layout_.size], layout_);
-  if (!data_[a].mirrored.empty())
-    e = std::min(e, ms::dissimilarity(data_[a].mirrored.data(), &flat_[size_t(b) * layout_.size], layout_));
+  const std::uint8_t* ab = quantised() ? &bytes_[size_t(a) * scan_.stride] : nullptr;
+  float e = score(&flat_[size_t(a) * layout_.size], ab, b);
+  if (!data_[a].mirrored.empty()) {
+    std::vector<std::uint8_t> mb(scan_.stride);
+    if (quantised()) quantiseDescriptor(data_[a].mirrored.data(), layout_, scan_, mb.data());
+    e = std::min(e, score(data_[a].mirrored.data(), mb.data(), b));
+  }
   return e;
 }
 
 std::vector<HistogramHit> HistogramIndex::queryByDescriptor(const float* q, int top, int exclude,
                                                             const float* qMirrored) const {
-  std::vector<HistogramHit> hits;
-  hits.reserve(size());
+  std::vector<std::uint8_t> qb, mb;
+  if (quantised()) {
+    qb.resize(scan_.stride);
+    quantiseDescriptor(q, layout_, scan_, qb.data());
+    if (qMirrored) {
+      mb.resize(scan_.stride);
+      quantiseDescriptor(qMirrored, layout_, scan_, mb.data());
+    }
+  }
+  // (score, index) pairs; with a top-k the k best so far are kept as a
+  // max-heap whose top bounds the scan of the next targets.
+  std::vector<std::pair<float, int>> best;
+  const size_t k = top <= 0 ? size_t(size()) : size_t(top);
+  best.reserve(std::min(k, size_t(size())) + 1);
   for (int i = 0; i < size(); ++i) {
     if (i == exclude) continue;
-    const float* t = &flat_[size_t(i) * layout_.size];
-    float e = ms::dissimilarity(q, t, layout_);
-    if (qMirrored) e = std::min(e, ms::dissimilarity(qMirrored, t, layout_));
-    hits.push_back({i, {}, e});
+    float bound = best.size() == k ? best.front().first : 3.4e38f;
+    float e = quantised() ? scanDissimilarity(qb.data(), &bytes_[size_t(i) * scan_.stride], scan_, bound)
+                          : score(q, qb.data(), i);
+    if (qMirrored) e = std::min(e, score(qMirrored, mb.data(), i));
+    if (best.size() < k) {
+      best.push_back({e, i});
+      std::push_heap(best.begin(), best.end());
+    } else if (e < best.front().first) {  // equal score: the earlier clip stays
+      std::pop_heap(best.begin(), best.end());
+      best.back() = {e, i};
+      std::push_heap(best.begin(), best.end());
+    }
   }
-  auto less = [](const HistogramHit& a, const HistogramHit& b) {
-    return a.dissimilarity < b.dissimilarity || (a.dissimilarity == b.dissimilarity && a.index < b.index);
-  };
-  size_t k = top <= 0 ? hits.size() : std::min(hits.size(), size_t(top));
-  std::partial_sort(hits.begin(), hits.begin() + k, hits.end(), less);
-  hits.resize(k);
-  for (auto& h : hits) h.clip = names_[h.index];
+  std::sort_heap(best.begin(), best.end());
+  std::vector<HistogramHit> hits;
+  hits.reserve(best.size());
+  for (const auto& [e, i] : best) hits.push_back({i, names_[i], e});
   return hits;
 }
 

@@ -27,6 +27,7 @@
 #include "motion/clip.h"
 #include "motion/error.h"
 #include "retrieval/histogram_descriptor.h"
+#include "retrieval/histogram_scan.h"
 #include "retrieval/keypose_match.h"
 
 namespace ms {
@@ -69,6 +70,11 @@ class HistogramIndex {
   // An index over clips in memory (nothing stored).
   static Expected<HistogramIndex> fromClips(const std::vector<Clip>& clips, const HistogramSearchOptions& options = {});
 
+  // An empty index to fill with add() (e.g. from data computed elsewhere).
+  explicit HistogramIndex(const HistogramSearchOptions& options = {});
+  // Appends one clip; its descriptor must have layout().size floats.
+  void add(std::string clipName, ClipHistogramData data);
+
   int size() const { return int(names_.size()); }
   const std::vector<std::string>& names() const { return names_; }
   std::optional<int> find(const std::string& clipName) const;
@@ -99,9 +105,12 @@ class HistogramIndex {
   DescriptorLayout layout_;
   std::vector<std::string> names_;
   std::vector<ClipHistogramData> data_;
-  std::vector<float> flat_;  // size() x layout_.size, contiguous for the scan
+  std::vector<float> flat_;           // size() x layout_.size (paper method: scanned as is, eq. 4.2)
+  ScanLayout scan_;                   // improved method: descriptors as bytes (histogram_scan.h)
+  std::vector<std::uint8_t> bytes_;   // size() x scan_.stride
+  bool quantised() const { return options_.method == HistogramMethod::improved; }
+  float score(const float* q, const std::uint8_t* qb, int target) const;
   int computed_ = 0;
-  void finish();
 };
 
 }  // namespace ms

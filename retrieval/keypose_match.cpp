@@ -1,5 +1,7 @@
 #include "retrieval/keypose_match.h"
 
+#include <cstring>
+
 #include "retrieval/histogram_quantise.h"
 
 namespace ms {
@@ -17,10 +19,13 @@ Expected<std::vector<KeyPoseSymbols>> keyPoseSymbols(const Clip& poses, int divi
 std::vector<int> matchKeyPoseSequence(const std::uint8_t* symbols, int frames, const std::vector<KeyPoseSymbols>& poses) {
   std::vector<int> at;
   if (poses.empty()) return at;
+  std::vector<std::uint32_t> want(poses.size());
+  for (size_t k = 0; k < poses.size(); ++k) std::memcpy(&want[k], poses[k].data(), 4);
   size_t k = 0;
   for (int f = 0; f < frames && k < poses.size(); ++f) {
-    const std::uint8_t* s = symbols + size_t(f) * 4;
-    if (s[0] == poses[k][0] && s[1] == poses[k][1] && s[2] == poses[k][2] && s[3] == poses[k][3]) {
+    std::uint32_t s;  // the frame's four symbols compared at once
+    std::memcpy(&s, symbols + size_t(f) * 4, 4);
+    if (s == want[k]) {
       at.push_back(f);
       ++k;
     }
