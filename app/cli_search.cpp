@@ -63,6 +63,8 @@ Expected<HistogramIndex> openIndex(const SearchArgs& a, std::unique_ptr<Library>
   };
   auto ix = HistogramIndex::build(*lib, o);
   buildMs = msSince(t0);
+  if (ix)
+    for (const auto& e : ix->skipped()) std::fprintf(stderr, "motionsketch: left out of the search: %s\n", e.str().c_str());
   return ix;
 }
 

@@ -103,12 +103,13 @@ Expected<HistogramIndex> HistogramIndex::build(Library& library, const Histogram
     }
     if (!haveSymbols || !haveDescriptor) {
       auto clip = library.loadClip(r.name);
-      if (!clip) return clip.error();
-      auto c = computeClipHistograms(*clip, o);
+      auto c = clip ? computeClipHistograms(*clip, o) : Expected<ClipHistogramData>(clip.error());
       if (!c) {
         Error e = c.error();
         if (e.file.empty()) e.file = r.name;
-        return e;
+        ix.skipped_.push_back(e);
+        if (o.progress) o.progress(++done, int(records.size()));
+        continue;
       }
       d = std::move(*c);
       library.putData(r.id, symbolsKind(o.division), kHistogramDataVersion, encodeSymbols(d));

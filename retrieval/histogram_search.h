@@ -65,7 +65,9 @@ Expected<ClipHistogramData> computeClipHistograms(const Clip& clip, const Histog
 
 class HistogramIndex {
  public:
-  // Reads the stored histograms of every clip, computing and storing those missing.
+  // Reads the stored histograms of every clip, computing and storing those
+  // missing. Clips that cannot be symbolised are left out (see skipped());
+  // only a bad option or an unreadable library is an error.
   static Expected<HistogramIndex> build(Library& library, const HistogramSearchOptions& options = {});
   // An index over clips in memory (nothing stored).
   static Expected<HistogramIndex> fromClips(const std::vector<Clip>& clips, const HistogramSearchOptions& options = {});
@@ -82,6 +84,9 @@ class HistogramIndex {
   const DescriptorLayout& layout() const { return layout_; }
   // Clips whose histograms had to be computed (not found in the library).
   int computedCount() const { return computed_; }
+  // Library clips left out of the index because their histograms could not be
+  // computed (e.g. a skeleton whose wrists and ankles cannot be mapped).
+  const std::vector<Error>& skipped() const { return skipped_; }
 
   // Ranked by dissimilarity, lowest first; `top` <= 0 = all.
   std::vector<HistogramHit> queryByIndex(int clip, int top) const;  // the clip itself left out
@@ -111,6 +116,7 @@ class HistogramIndex {
   bool quantised() const { return options_.method == HistogramMethod::improved; }
   float score(const float* q, const std::uint8_t* qb, int target) const;
   int computed_ = 0;
+  std::vector<Error> skipped_;
 };
 
 }  // namespace ms
