@@ -200,20 +200,8 @@ int runKeyPose(const SearchArgs& a) {
                           "'" + tok + "' is not a frame of " + a.poses + " (0.." + std::to_string(clip->frameCount - 1) + ")"});
       }
     }
-  } else {
-    for (int f = 0; f < clip->frameCount; ++f) frames.push_back(f);
   }
-  std::vector<KeyPose> keys;
-  for (size_t k = 0; k < frames.size(); ++k) {
-    keys.push_back(keyPoseAt(*clip, frames[k]));
-  }
-  Clip poses = restClip(clip->skeleton, int(keys.size()), clip->frameTime);
-  for (size_t k = 0; k < keys.size(); ++k)
-    for (int j = 0; j < poses.jointCount(); ++j) {
-      poses.translation(int(k), j) = keys[k].translations[j];
-      poses.rotation(int(k), j) = keys[k].rotations[j];
-    }
-  auto sym = keyPoseSymbols(poses, a.division);
+  auto sym = keyPoseSymbols(*clip, a.division, frames);
   if (!sym) return fail(sym.error());
   auto t0 = Clock::now();
   auto matches = ix->matchKeyPoses(*sym);

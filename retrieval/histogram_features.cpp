@@ -67,10 +67,10 @@ Vec3 centreOfMass(const std::array<Vec3, kSketchJointCount>& p, bool hasToes) {
   return c;  // masses sum to 1
 }
 
-std::array<Vec3, kSketchJointCount> standingPose(const Skeleton& s, const JointRoles& roles) {
-  auto rest = restPositions(s);
-  auto r = [&](J j) { return rest[roles[j]]; };
-  Vec3 up = normalized(r(J::neck) - r(J::root));
+std::array<Vec3, kSketchJointCount> standingPose(const std::array<Vec3, kSketchJointCount>& posed, bool hasToes) {
+  auto r = [&](J j) { return posed[int(j)]; };
+  Vec3 midHip = (r(J::l_hip) + r(J::r_hip)) * 0.5;
+  Vec3 up = normalized(r(J::neck) - midHip);
   Vec3 left = r(J::l_hip) - r(J::r_hip);
   left = normalized(left - up * dot(left, up));
   Vec3 fwd = cross(left, up);
@@ -92,15 +92,14 @@ std::array<Vec3, kSketchJointCount> standingPose(const Skeleton& s, const JointR
   hang(J::r_hip, J::r_knee);
   hang(J::r_knee, J::r_ankle);
   for (auto [ankle, toe] : {std::pair{J::l_ankle, J::l_toe}, std::pair{J::r_ankle, J::r_toe}}) {
-    double len = roles.has(toe) ? length(r(toe) - r(ankle)) : 0.0;
+    double len = hasToes ? length(r(toe) - r(ankle)) : 0.0;
     p[int(toe)] = p[int(ankle)] + Vec3{0, 0, len};
   }
   return p;
 }
 
-DivisionPoints divisionPointsOf(const Skeleton& s, const JointRoles& roles) {
-  auto p = standingPose(s, roles);
-  Vec3 c = centreOfMass(p, roles.has(J::l_toe) && roles.has(J::r_toe));
+DivisionPoints divisionPointsOf(const std::array<Vec3, kSketchJointCount>& p, bool hasToes) {
+  Vec3 c = centreOfMass(p, hasToes);
   auto q = [&](J j) { return at(p, j) - c; };
   DivisionPoints d;
   d.xLeft = 0.5 * (q(J::l_wrist).x + q(J::l_ankle).x);
@@ -114,14 +113,25 @@ BodyLocalMotion bodyLocalMotion(const Clip& clip, const JointRoles& roles) {
   BodyLocalMotion m;
   m.frameCount = clip.frameCount;
   m.fps = clip.fps();
-  m.division = divisionPointsOf(*clip.skeleton, roles);
-  auto sp = standingPose(*clip.skeleton, roles);
-  m.legLength = std::max(1e-6, sp[int(J::l_hip)].y - sp[int(J::l_ankle)].y);
-  m.armLength = std::max(1e-6, sp[int(J::l_shoulder)].y - sp[int(J::l_wrist)].y);
   const int n = clip.frameCount, nj = clip.jointCount();
   const bool hasToes = roles.has(J::l_toe) && roles.has(J::r_toe);
   std::vector<float> world(size_t(n) * nj * 3);
   clipPositions(clip, world);
+  auto canonical = [&](int f, std::array<Vec3, kSketchJointCount>& p) {
+    const float* w = &world[size_t(f) * nj * 3];
+    for (int k = 0; k < kSketchJointCount; ++k) {
+      int j = roles.joint[k];
+      p[k] = j >= 0 ? Vec3{w[j * 3], w[j * 3 + 1], w[j * 3 + 2]} : Vec3{};
+    }
+  };
+  if (n > 0) {
+    std::array<Vec3, kSketchJointCount> first{};
+    canonical(0, first);
+    auto sp = standingPose(first, hasToes);
+    m.division = divisionPointsOf(sp, hasToes);
+    m.legLength = std::max(1e-6, sp[int(J::l_hip)].y - sp[int(J::l_ankle)].y);
+    m.armLength = std::max(1e-6, sp[int(J::l_shoulder)].y - sp[int(J::l_wrist)].y);
+  }
   m.joints.resize(size_t(n) * kTrackedJointCount * 3);
   m.comVelocity.assign(size_t(n) * 3, 0.f);
   m.turnRate.assign(size_t(n), 0.f);
@@ -130,11 +140,7 @@ BodyLocalMotion bodyLocalMotion(const Clip& clip, const JointRoles& roles) {
   std::vector<Vec3> com(n), left(n);
   std::array<Vec3, kSketchJointCount> p{};
   for (int f = 0; f < n; ++f) {
-    const float* w = &world[size_t(f) * nj * 3];
-    for (int k = 0; k < kSketchJointCount; ++k) {
-      int j = roles.joint[k];
-      p[k] = j >= 0 ? Vec3{w[j * 3], w[j * 3 + 1], w[j * 3 + 2]} : Vec3{};
-    }
+    canonical(f, p);
     com[f] = centreOfMass(p, hasToes);
     left[f] = leftAxis(p);
     Vec3 fwd = cross(left[f], Vec3{0, 1, 0});

@@ -31,7 +31,7 @@ constexpr int kTrackedShoulderL = 8, kTrackedShoulderR = 9, kTrackedHead = 10;
 
 // The 32-subspace division points (section 4.2.2), body-local, file units.
 // Taken from the skeleton's upright standing pose with the arms hanging at
-// its sides (see standingPose): x: 0, xLeft = midpoint of left wrist and left
+// its sides (see standingPose, built from the clip's first frame): x: 0, xLeft = midpoint of left wrist and left
 // ankle, xRight = midpoint of right wrist and right ankle; y: 0, yUpper =
 // midpoint of shoulder and elbow (left/right averaged), yLower = midpoint of
 // knee and ankle (left/right averaged); z: 0.
@@ -61,17 +61,25 @@ struct BodyLocalMotion {
 };
 
 // Canonical joints (x left, y up, z forward; root at the origin) of the
-// standing reference pose: torso joints as in the rest pose, expressed along
-// its own up (root -> neck) and left (right hip -> left hip) axes; arms hanging
-// straight down from the shoulders and legs straight down from the hips, with
-// the rest pose's bone lengths. Index = SketchJoint.
-std::array<Vec3, kSketchJointCount> standingPose(const Skeleton& s, const JointRoles& roles);
+// standing reference pose built from one posed frame (canonical joints' world
+// positions, index = SketchJoint): the torso joints (root, chest, neck, head,
+// shoulders, hips) kept as they are relative to the root but expressed along
+// the trunk's own up axis (mid-hip -> neck) and left axis (right hip -> left
+// hip), so the torso stands upright; arms hanging straight down from the
+// shoulders and legs straight down from the hips with that frame's bone
+// lengths; toes pointing forward. The bone lengths and torso shape of a
+// skeleton do not change with its pose, so any frame gives (nearly) the same
+// standing pose; the library uses each clip's first frame. (Rest poses are not
+// used: some skeletons, such as the Bandai Namco one, have rest poses whose
+// limbs all lie along their bones' own axes.)
+std::array<Vec3, kSketchJointCount> standingPose(const std::array<Vec3, kSketchJointCount>& posed, bool hasToes);
 
 // Centre of mass of a pose given its canonical joint positions (index =
 // SketchJoint; toes optional, pass hasToes=false without them).
 Vec3 centreOfMass(const std::array<Vec3, kSketchJointCount>& p, bool hasToes);
 
-DivisionPoints divisionPointsOf(const Skeleton& s, const JointRoles& roles);
+// The division points of the standing pose above, relative to its centre of mass.
+DivisionPoints divisionPointsOf(const std::array<Vec3, kSketchJointCount>& standing, bool hasToes);
 
 // Forward kinematics plus the body-local transform of every frame.
 // Error if the skeleton's canonical joints cannot be mapped.

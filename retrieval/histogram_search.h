@@ -34,8 +34,8 @@ namespace ms {
 
 class Library;
 
-constexpr int kHistogramDataVersion = 1;
-constexpr int kImprovedDataVersion = 1;  // bump whenever the default ImprovedSettings or layout change
+constexpr int kHistogramDataVersion = 2;  // 2: division points from the clip's standing pose (not the rest pose)
+constexpr int kImprovedDataVersion = 2;  // bump whenever the default ImprovedSettings or layout change
 
 struct HistogramSearchOptions {
   int division = 32;                               // 8 or 32

@@ -1,18 +1,25 @@
 #include "retrieval/keypose_match.h"
 
 #include <cstring>
+#include <string>
 
 #include "retrieval/histogram_quantise.h"
 
 namespace ms {
 
-Expected<std::vector<KeyPoseSymbols>> keyPoseSymbols(const Clip& poses, int division) {
+Expected<std::vector<KeyPoseSymbols>> keyPoseSymbols(const Clip& poses, int division, const std::vector<int>& frames) {
   if (division != 8 && division != 32) return Error{"", 0, "division", "must be 8 or 32"};
+  for (int f : frames)
+    if (f < 0 || f >= poses.frameCount)
+      return Error{poses.name, 0, "frames", "frame " + std::to_string(f) + " is outside 0.." + std::to_string(poses.frameCount - 1)};
   auto m = bodyLocalMotion(poses);
   if (!m) return m.error();
-  std::vector<KeyPoseSymbols> out(m->frameCount);
-  for (int f = 0; f < m->frameCount; ++f)
-    for (int i = 0; i < kFeatureJointCount; ++i) out[f][i] = std::uint8_t(featureSymbol(*m, f, i, division));
+  std::vector<int> use = frames;
+  if (use.empty())
+    for (int f = 0; f < m->frameCount; ++f) use.push_back(f);
+  std::vector<KeyPoseSymbols> out(use.size());
+  for (size_t k = 0; k < use.size(); ++k)
+    for (int i = 0; i < kFeatureJointCount; ++i) out[k][i] = std::uint8_t(featureSymbol(*m, use[k], i, division));
   return out;
 }
 

@@ -24,8 +24,11 @@ struct KeyPoseMatch {
   std::vector<int> frames;  // frame matched for each key pose, increasing
 };
 
-// Symbols of every frame of `poses` (each frame is one key pose), division 8 or 32.
-Expected<std::vector<KeyPoseSymbols>> keyPoseSymbols(const Clip& poses, int division);
+// Symbols of the given frames of `poses` (each frame is one key pose; empty =
+// every frame), division 8 or 32, with the division points of the clip like
+// any library clip (its first frame's standing pose). Taking key poses as
+// frames of a whole clip gives exactly that clip's stored symbols.
+Expected<std::vector<KeyPoseSymbols>> keyPoseSymbols(const Clip& poses, int division, const std::vector<int>& frames = {});
 
 // Earliest in-order match of `poses` in a symbol sequence (frames x 4); empty if none.
 std::vector<int> matchKeyPoseSequence(const std::uint8_t* symbols, int frames, const std::vector<KeyPoseSymbols>& poses);

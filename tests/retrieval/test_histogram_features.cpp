@@ -5,6 +5,7 @@
 
 #include "motion/bvh.h"
 #include "motion/clip_ops.h"
+#include "motion/forward_kinematics.h"
 #include "retrieval/histogram_features.h"
 #include "retrieval/histogram_quantise.h"
 #include "../test_util.h"
@@ -24,7 +25,10 @@ TEST(HistogramFeatures, CentreOfMassOfTheStandingPoseIsNearThePelvis) {
   Clip walk = loadWalk();
   auto roles = mapJointRoles(*walk.skeleton);
   ASSERT_TRUE(roles.ok());
-  auto p = standingPose(*walk.skeleton, *roles);
+  std::array<Vec3, kSketchJointCount> posed{};
+  auto world = framePositions(walk, 40);
+  for (int k = 0; k < kSketchJointCount; ++k) posed[k] = world[roles->joint[k]];
+  auto p = standingPose(posed, true);
   Vec3 c = centreOfMass(p, true);
   using J = SketchJoint;
   // Upright: head above neck above root, ankles below knees below hips.
@@ -32,16 +36,24 @@ TEST(HistogramFeatures, CentreOfMassOfTheStandingPoseIsNearThePelvis) {
   EXPECT_LT(p[int(J::l_ankle)].y, p[int(J::l_knee)].y);
   EXPECT_GT(p[int(J::l_hip)].x, 0);  // x = the character's left
   EXPECT_LT(p[int(J::r_hip)].x, 0);
-  // Human centre of mass: a little above the hip joints, well below the chest, on the mid-line.
-  EXPECT_GT(c.y, p[int(J::l_hip)].y);
+  EXPECT_GT(p[int(J::l_shoulder)].x, 10);  // shoulders well apart (cm)
+  EXPECT_LT(p[int(J::r_shoulder)].x, -10);
+  // Human centre of mass: near the hip joints' height, well below the chest, on the mid-line.
+  EXPECT_GT(c.y, p[int(J::l_hip)].y - 5);
   EXPECT_LT(c.y, p[int(J::spine)].y);
-  EXPECT_NEAR(c.x, 0, 1.0);
-  DivisionPoints d = divisionPointsOf(*walk.skeleton, *roles);
-  EXPECT_LT(d.xRight, 0);
-  EXPECT_GT(d.xLeft, 0);
-  EXPECT_NEAR(d.xLeft, -d.xRight, 2.0);  // the skeleton is nearly symmetric
-  EXPECT_GT(d.yUpper, 0);
+  EXPECT_NEAR(c.x, 0, 2.0);
+  DivisionPoints d = divisionPointsOf(p, true);
+  EXPECT_LT(d.xRight, -5);
+  EXPECT_GT(d.xLeft, 5);
+  EXPECT_NEAR(d.xLeft, -d.xRight, 3.0);  // the skeleton is nearly symmetric
+  EXPECT_GT(d.yUpper, 10);
   EXPECT_LT(d.yLower, 0);
+  // Any frame of the same skeleton gives nearly the same standing pose.
+  auto world0 = framePositions(walk, 0);
+  for (int k = 0; k < kSketchJointCount; ++k) posed[k] = world0[roles->joint[k]];
+  DivisionPoints d0 = divisionPointsOf(standingPose(posed, true), true);
+  EXPECT_NEAR(d0.xLeft, d.xLeft, 1.5);
+  EXPECT_NEAR(d0.yUpper, d.yUpper, 1.5);
   EXPECT_LT(d.yLower, -40);  // knee-ankle midpoint is far below the centre of mass (cm)
 }
 

@@ -113,13 +113,7 @@ TEST(HistogramSearch, KeyPosesOfAClipFindThatClipAtOrBeforeTheirFrames) {
   auto clip = sharedLibrary().loadClip("dataset-1_guide_normal_001");
   ASSERT_TRUE(clip.ok());
   const std::vector<int> picked = {5, clip->frameCount / 2, clip->frameCount - 5};
-  Clip poses = restClip(clip->skeleton, 3, clip->frameTime);
-  for (int k = 0; k < 3; ++k)
-    for (int j = 0; j < poses.jointCount(); ++j) {
-      poses.translation(k, j) = clip->translation(picked[k], j);
-      poses.rotation(k, j) = clip->rotation(picked[k], j);
-    }
-  auto sym = keyPoseSymbols(poses, 32);
+  auto sym = keyPoseSymbols(*clip, 32, picked);
   ASSERT_TRUE(sym.ok());
   auto matches = ix->matchKeyPoses(*sym);
   const KeyPoseMatch* self = nullptr;
@@ -152,6 +146,11 @@ TEST(HistogramSearch, KeyPoseSequenceMustMatchInOrder) {
 TEST(HistogramSearch, BadRequestsAreErrors) {
   MS_REQUIRE_SHARED_DATA();
   HistogramSearchOptions o;
+  auto clip = sharedLibrary().loadClip("dataset-1_bow_normal_001");
+  ASSERT_TRUE(clip.ok());
+  auto outside = keyPoseSymbols(*clip, 32, {0, clip->frameCount});
+  ASSERT_FALSE(outside.ok());
+  EXPECT_NE(outside.error().str().find("frame"), std::string::npos);
   o.division = 27;
   auto bad = HistogramIndex::build(sharedLibrary(), o);
   ASSERT_FALSE(bad.ok());
