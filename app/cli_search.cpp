@@ -37,6 +37,23 @@ struct PaperRow {
 PaperRow paperAllClasses(int division) {
   return division == 32 ? PaperRow{0.566471, 0.711770, 0.786885} : PaperRow{0.533425, 0.687945, 0.655738};
 }
+struct PaperClassRow {
+  const char* name;
+  PaperRow row;
+  int count;
+};
+// Table 4.1 (32 divisions) and Table 4.2 (8 divisions), per class.
+std::vector<PaperClassRow> paperTable(int division) {
+  if (division == 32)
+    return {{"walk", {0.905229, 0.996732, 1.000000}, 18},          {"jump", {0.393939, 0.621212, 0.666667}, 12},
+            {"tumble", {0.400000, 0.555556, 0.800000}, 10},        {"rise", {0.523810, 0.666667, 1.000000}, 7},
+            {"sit down a chair", {0.533333, 0.633333, 0.833333}, 6}, {"kick by right leg", {0.416667, 0.666667, 0.250000}, 4},
+            {"throw by right hand", {0.250000, 0.333333, 0.250000}, 4}};
+  return {{"walk", {0.937908, 1.000000, 1.000000}, 18},          {"jump", {0.295455, 0.575758, 0.500000}, 12},
+          {"tumble", {0.377778, 0.688889, 0.700000}, 10},        {"rise", {0.380952, 0.547619, 0.428571}, 7},
+          {"sit down a chair", {0.666667, 0.666667, 0.833333}, 6}, {"kick by right leg", {0.250000, 0.333333, 0.250000}, 4},
+          {"throw by right hand", {0.166667, 0.250000, 0.000000}, 4}};
+}
 
 void addCommonOptions(CLI::App* c, SearchArgs& a) {
   c->add_option("--db", a.db, "Library file (default $MOTIONSKETCH_DB or the user data folder)");
@@ -161,6 +178,9 @@ int runEval(const SearchArgs& a) {
                           {"note", "the paper's own database (61 primitive motions cut from RIKIYA, 7 classes), not this library"}}},
                         {"timing_ms", {{"index", buildMs}, {"eval", evalMs}}}};
     for (const auto& [name, s] : ev.classes) j["classes"][name] = scores(s);
+    for (const auto& p : paperTable(a.division))
+      j["paper_all_classes"]["classes"][p.name] = {{"first_tier", p.row.first}, {"second_tier", p.row.second},
+                                                   {"nearest_neighbor", p.row.nearest}, {"count", p.count}};
     for (int i : ev.unlabelled) j["unlabelled_clips"].push_back(ix->names()[i]);
     std::cout << j.dump() << "\n";
   } else {
@@ -170,8 +190,11 @@ int runEval(const SearchArgs& a) {
       std::printf("%-22s %10.4f %10.4f %10.4f %6d\n", name.c_str(), s.firstTier, s.secondTier, s.nearestNeighbor, s.count);
     std::printf("%-22s %10.4f %10.4f %10.4f %6d\n", "all", ev.all.firstTier, ev.all.secondTier, ev.all.nearestNeighbor,
                 ev.all.count);
-    std::printf("%-22s %10.4f %10.4f %10.4f %6d   (%s, on the paper's own 61-motion database)\n", "paper: all classes",
-                paper.first, paper.second, paper.nearest, 61, a.division == 32 ? "Table 4.1" : "Table 4.2");
+    std::printf("\nThe paper's %s (its own database: 61 motions cut from RIKIYA, 7 classes; not this library):\n",
+                a.division == 32 ? "Table 4.1" : "Table 4.2");
+    for (const auto& p : paperTable(a.division))
+      std::printf("%-22s %10.4f %10.4f %10.4f %6d\n", p.name, p.row.first, p.row.second, p.row.nearest, p.count);
+    std::printf("%-22s %10.4f %10.4f %10.4f %6d\n", "all motion classes", paper.first, paper.second, paper.nearest, 61);
     for (const auto& c : ev.excludedClasses) std::printf("left out (single clip): %s\n", c.c_str());
     if (!ev.unlabelled.empty()) std::printf("%zu clips not matched by the class regex (targets only)\n", ev.unlabelled.size());
   }

@@ -65,14 +65,16 @@ int main(int argc, char** argv) {
   // body-local motion (FK + centre of mass + frame), and the full stored data per method.
   {
     const int reps = 3;
-    std::vector<double> fk, local, paper32, improved32, histOnly, improved32cpu, localCpu;
+    std::vector<double> fkCpu, fk, local, paper32, improved32, histOnly, improved32cpu, localCpu, histOnlyCpu;
     for (int r = 0; r < reps; ++r) {
       auto t0 = Clock::now();
+      double f0 = cpuMs();
       for (const auto& c : real) {
         auto p = clipPositions(c);
         if (p.empty()) std::abort();
       }
       fk.push_back(msSince(t0));
+      fkCpu.push_back(cpuMs() - f0);
       t0 = Clock::now();
       double c0 = cpuMs();
       std::vector<BodyLocalMotion> ms;
@@ -80,6 +82,7 @@ int main(int argc, char** argv) {
       local.push_back(msSince(t0));
       localCpu.push_back(cpuMs() - c0);
       t0 = Clock::now();
+      double h0 = cpuMs();
       for (const auto& m : ms) {
         auto s = symbolSequence(m, 32);
         auto h = occurrenceHistograms(s.data(), m.frameCount, 32);
@@ -87,6 +90,7 @@ int main(int argc, char** argv) {
         if (d.empty() || h.empty()) std::abort();
       }
       histOnly.push_back(msSince(t0));
+      histOnlyCpu.push_back(cpuMs() - h0);
       for (auto method : {HistogramMethod::paper, HistogramMethod::improved}) {
         HistogramSearchOptions o;
         o.method = method;
@@ -105,7 +109,9 @@ int main(int argc, char** argv) {
         {"histograms_from_body_local_motion", median(histOnly) * k},
         {"paper_32_total_incl_fk", median(paper32) * k},
         {"default_32_total_incl_fk", median(improved32) * k},
+        {"forward_kinematics_cpu", median(fkCpu) * k},
         {"body_local_motion_incl_fk_cpu", median(localCpu) * k},
+        {"histograms_from_body_local_motion_cpu", median(histOnlyCpu) * k},
         {"default_32_total_incl_fk_cpu", median(improved32cpu) * k},
         {"note", "total = what import / first search pays per clip: FK, centre of mass, body frame, symbols, "
                  "occurrence histograms and (default) the improved descriptor; one thread"}};

@@ -101,11 +101,15 @@ std::vector<float> paperDescriptor(const BodyLocalMotion& m, int division) {
 }
 
 std::vector<float> improvedDescriptor(const BodyLocalMotion& m, int division, const ImprovedSettings& s) {
+  return improvedDescriptor(m, symbolSequence(m, division), division, s);
+}
+
+std::vector<float> improvedDescriptor(const BodyLocalMotion& m, const std::vector<std::uint8_t>& sym, int division,
+                                      const ImprovedSettings& s) {
   DescriptorLayout l = improvedLayout(division, s);
   std::vector<float> d(l.size, 0.f);
   const int n = m.frameCount;
   if (n == 0) return d;
-  auto sym = symbolSequence(m, division);
   if (auto* b = findBlock(l, featureJointName(0))) spatialHistograms(sym, 0, n, division, &d[b->offset]);
   if (auto* b = findBlock(l, std::string(featureJointName(0)) + "@1/2")) {
     spatialHistograms(sym, 0, (n + 1) / 2, division, &d[b->offset]);

@@ -58,6 +58,9 @@ std::vector<float> occurrenceHistograms(const std::uint8_t* symbols, int frames,
 // Descriptor of a motion for a layout from paperLayout / improvedLayout.
 std::vector<float> paperDescriptor(const BodyLocalMotion& m, int division);
 std::vector<float> improvedDescriptor(const BodyLocalMotion& m, int division, const ImprovedSettings& s = {});
+// Same, reusing the motion's symbol sequence (symbolSequence(m, division)).
+std::vector<float> improvedDescriptor(const BodyLocalMotion& m, const std::vector<std::uint8_t>& symbols, int division,
+                                      const ImprovedSettings& s = {});
 
 // Weighted mean over blocks of ||q_b - t_b||, both of layout.size floats.
 float dissimilarity(const float* q, const float* t, const DescriptorLayout& layout);

@@ -59,7 +59,8 @@ Expected<ClipHistogramData> computeClipHistograms(const Clip& clip, const Histog
   d.frames = m->frameCount;
   d.symbols = symbolSequence(*m, o.division);
   d.occurrence = occurrenceHistograms(d.symbols.data(), d.frames, o.division);
-  d.descriptor = o.method == HistogramMethod::paper ? d.occurrence : improvedDescriptor(*m, o.division, o.settings);
+  d.descriptor =
+      o.method == HistogramMethod::paper ? d.occurrence : improvedDescriptor(*m, d.symbols, o.division, o.settings);
   if (o.method == HistogramMethod::improved && o.settings.mirrorInvariant)
     d.mirrored = improvedDescriptor(mirrored(*m), o.division, o.settings);
   return d;
