@@ -7,6 +7,7 @@
 #include "app/cli.h"
 #include "app/progress.h"
 #include "motion/library.h"
+#include "retrieval/histogram_search.h"
 
 namespace ms::cli {
 
@@ -15,8 +16,29 @@ struct LibraryArgs {
   std::vector<std::string> dirs;
   std::string db;
   bool json = false;
+  bool noHistograms = false;
   int threads = 0;
 };
+
+// Histogram search data (paper 000, section 4) for every division and method,
+// computed once at import so searches only read them. Returns the number of
+// clips whose histograms were computed now.
+int computeSearchData(Library& lib) {
+  int computed = 0;
+  for (int division : {32, 8})
+    for (HistogramMethod method : {HistogramMethod::improved, HistogramMethod::paper}) {
+      HistogramSearchOptions o;
+      o.division = division;
+      o.method = method;
+      auto index = HistogramIndex::build(lib, o);
+      if (!index) {
+        std::fprintf(stderr, "motionsketch: search histograms: %s\n", index.error().str().c_str());
+        continue;
+      }
+      computed += index->computedCount();
+    }
+  return computed;
+}
 }  // namespace
 
 namespace {
@@ -29,6 +51,8 @@ void addLibraryCommands(CLI::App& app, Registry& reg) {
   imp->add_option("paths", args->dirs, "Folders or BVH files")->required();
   imp->add_option("--db", args->db, "Library file (default $MOTIONSKETCH_DB or the user data folder)");
   imp->add_option("--threads", args->threads, "Parser threads (0 = all cores)");
+  imp->add_flag("--no-histograms", args->noHistograms,
+                "Do not compute the histogram-search data now (searches compute it on first use)");
   imp->add_flag("--json", args->json, "Print one JSON object on stdout");
   reg.add(imp, [args] {
     auto lib = Library::open(resolveDb(args->db));
@@ -45,12 +69,11 @@ void addLibraryCommands(CLI::App& app, Registry& reg) {
       r = (*lib)->import(args->dirs, opt);
     }
     for (const auto& f : r.failed) std::fprintf(stderr, "failed: %s\n", f.error.c_str());
+    int histograms = args->noHistograms ? 0 : computeSearchData(**lib);
     if (args->json) {
-      nlohmann::json j = {{"imported", r.imported},
-                          {"skipped", r.skipped},
-                          {"frames", r.frames},
-                          {"failed", nlohmann::json::array()},
-                          {"db", (*lib)->path()}};
+      nlohmann::json j = {{"imported", r.imported}, {"skipped", r.skipped},
+                          {"frames", r.frames},     {"failed", nlohmann::json::array()},
+                          {"db", (*lib)->path()},   {"histograms_computed", histograms}};
       for (const auto& f : r.failed) j["failed"].push_back({{"file", f.file}, {"error", f.error}});
       std::cout << j.dump() << "\n";
     } else {
