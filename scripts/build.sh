@@ -2,6 +2,8 @@
 # Configures and builds one configuration: build.sh release|asan
 set -euo pipefail
 cd "$(dirname "$0")/.."
+# ccache: paths relative to the checkout, so clones in other folders share hits.
+export CCACHE_BASEDIR="$PWD" CCACHE_NOHASHDIR=true
 kind=${1:-release}
 jobs=$(nproc)
 case "$kind" in

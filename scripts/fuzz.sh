@@ -4,6 +4,8 @@
 # leaves its input in build/fuzz/crash-* and fails the script.
 set -euo pipefail
 cd "$(dirname "$0")/.."
+# ccache: paths relative to the checkout, so clones in other folders share hits.
+export CCACHE_BASEDIR="$PWD" CCACHE_NOHASHDIR=true
 seconds=${1:-20}
 CC=clang CXX=clang++ cmake -S . -B build/fuzz -G Ninja -DCMAKE_BUILD_TYPE=Debug -DMS_FUZZ=ON -DMS_BUILD_GUI=OFF \
   -DMS_BUILD_TESTS=OFF -DMS_BUILD_BENCH=OFF >/dev/null
