@@ -1,0 +1,266 @@
+// Trajectory refinement (paper 001, section 5):
+//   Delta_motion = w1 Diff(TD) + w2 Delta_posture + w3 Diff(Z) + w4 Diff(V)
+// Sections: active joints; shared helpers; continuity solve; per-frame baseline.
+#include "refine/detail/trajectory_solve.h"
+
+#include <ceres/ceres.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <set>
+#include <string>
+
+#include "motion/forward_kinematics.h"
+#include "refine/detail/cost_functors.h"
+#include "refine/detail/frame_deltas.h"
+#include "refine/metrics.h"
+#include "refine/trajectory.h"
+
+namespace ms::refine_detail {
+
+// ---- active joints ----------------------------------------------------------
+
+std::vector<char> midFrameActiveJoints(const Skeleton& s, const JointRoles& roles,
+                                       const std::vector<TrajectoryTarget>& targets, const FootContacts& contacts) {
+  const int root = roles[SketchJoint::root];
+  std::vector<char> torso(s.jointCount(), 0);
+  if (roles.has(SketchJoint::spine)) {
+    markAncestors(s, root, roles[SketchJoint::spine], torso);
+    torso[roles[SketchJoint::spine]] = 1;
+  }
+  torso[root] = 1;
+  std::vector<char> active(s.jointCount(), 0);
+  auto add = [&](int joint) { markAncestors(s, root, joint, active); };
+  for (const auto& t : targets) add(t.joint);
+  for (size_t k = 0; k < contacts.joints.size(); ++k) {
+    bool any = false;
+    for (char p : contacts.planted[k]) any = any || p;
+    if (any) add(contacts.joints[k]);
+  }
+  // Only the canonical limb joints (upper arm, forearm, thigh, shin, foot,
+  // neck): a clavicle or a twist bone adds unknowns and no control.
+  std::vector<char> canonical(s.jointCount(), 0);
+  for (int k = 0; k < kSketchJointCount; ++k)
+    if (roles.has(SketchJoint(k))) canonical[roles[SketchJoint(k)]] = 1;
+  for (int j = 0; j < s.jointCount(); ++j)
+    if (torso[j] || !canonical[j]) active[j] = 0;
+  return active;
+}
+
+// ---- shared helpers ----------------------------------------------------------
+
+namespace {
+
+std::vector<double*> chainBlocks(FrameDeltas& d, const Chain& c) {
+  std::vector<double*> b{d.translation()};
+  for (int j : c.blockJoints) b.push_back(d.rotation(j));
+  return b;
+}
+
+// Joint limits in the all-frames solve: box bounds would make Ceres'
+// trust region add a projected line search (several Jacobians per step),
+// so the limit is a penalty on the part of a delta beyond it, and the
+// solution is clamped to the box afterwards.
+//   r_k = w * max(0, |delta_k| - limit)   [3 residuals, rad]
+struct SoftLimitResidual {
+  double limit, weight;
+  template <typename T>
+  bool operator()(const T* d, T* r) const {
+    for (int k = 0; k < 3; ++k) {
+      T excess = abs(d[k]) - T(limit);
+      r[k] = excess > T(0) ? T(weight) * excess : T(0);
+    }
+    return true;
+  }
+  static ceres::CostFunction* Create(double limit, double weight) {
+    return new ceres::AutoDiffCostFunction<SoftLimitResidual, 3, 3>(new SoftLimitResidual{limit, weight});
+  }
+};
+
+void clampRotations(FrameDeltas& d, const std::vector<char>& active, double limit) {
+  for (size_t j = 0; j < active.size(); ++j)
+    if (active[j])
+      for (int k = 0; k < 3; ++k) d.rotation(int(j))[k] = std::clamp(d.rotation(int(j))[k], -limit, limit);
+}
+
+void boundRotations(ceres::Problem& problem, FrameDeltas& d, const std::vector<char>& active, double limit) {
+  for (size_t j = 0; j < active.size(); ++j) {
+    if (!active[j] || !problem.HasParameterBlock(d.rotation(int(j)))) continue;
+    for (int k = 0; k < 3; ++k) {
+      problem.SetParameterLowerBound(d.rotation(int(j)), k, -limit);
+      problem.SetParameterUpperBound(d.rotation(int(j)), k, limit);
+    }
+  }
+}
+
+// Drawn point matched to each frame by the timing clip's projected path
+// (the source segment: refine/trajectory.h).
+std::vector<std::vector<Vec2>> matchTargets(const Clip& clip, const std::vector<TrajectoryTarget>& targets,
+                                            const SketchCamera& camera) {
+  std::vector<std::vector<Vec2>> out;
+  for (const auto& t : targets) out.push_back(correspondingPoints(projectedPath(clip, t.joint, camera), t.drawn));
+  return out;
+}
+
+// The canonical joints whose position the active joints (or the body
+// translation) move: they carry the depth and velocity terms.
+std::vector<int> trackedJoints(const Skeleton& s, const JointRoles& roles, const std::vector<char>& active) {
+  const int root = roles[SketchJoint::root];
+  std::set<int> tracked{root};
+  for (int k = 0; k < kSketchJointCount; ++k) {
+    if (!roles.has(SketchJoint(k))) continue;
+    int j = roles[SketchJoint(k)];
+    if (!isDescendantOrSelf(s, j, root)) continue;
+    for (int a = s.joints[j].parent; a >= 0 && a != s.joints[root].parent; a = s.joints[a].parent)
+      if (active[a]) tracked.insert(j);
+  }
+  return {tracked.begin(), tracked.end()};
+}
+
+ceres::Solver::Options solverOptions(const RefineOptions& o, bool sparse) {
+  ceres::Solver::Options so;
+  so.linear_solver_type = sparse ? ceres::SPARSE_NORMAL_CHOLESKY : ceres::DENSE_NORMAL_CHOLESKY;
+  if (const char* lib = std::getenv("MS_REFINE_SPARSE")) {
+    if (std::string(lib) == "eigen") so.sparse_linear_algebra_library_type = ceres::EIGEN_SPARSE;
+    if (std::string(lib) == "cx") so.sparse_linear_algebra_library_type = ceres::CX_SPARSE;
+  }
+  if (std::getenv("MS_REFINE_ITERS")) so.max_num_iterations = std::atoi(std::getenv("MS_REFINE_ITERS"));
+  so.max_num_iterations = o.maxIterations;
+  so.function_tolerance = 1e-6;
+  so.num_threads = std::max(1, o.threads);
+  so.logging_type = ceres::SILENT;
+  return so;
+}
+
+}  // namespace
+
+// ---- continuity solve --------------------------------------------------------
+
+int solveContinuity(Clip& clip, const Clip& timing, const JointRoles& roles,
+                    const std::vector<TrajectoryTarget>& targets, const FootContacts& contacts,
+                    const SketchCamera& camera, const RefineOptions& o) {
+  const Skeleton& s = *clip.skeleton;
+  const int n = clip.frameCount, root = roles[SketchJoint::root];
+  if (n < 3) return 0;
+  const FootContacts noContacts;
+  const FootContacts& feet = o.plantFeet ? contacts : noContacts;
+  std::vector<char> active = midFrameActiveJoints(s, roles, targets, feet);
+  std::vector<int> tracked = trackedJoints(s, roles, active);
+  const TrajectoryWeights& w = o.weights;
+  CameraParams cam = CameraParams::from(camera);
+  const Clip reference = clip;  // the blended motion: depth, velocity and chains refer to it
+
+  // Reference world positions of the tracked joints and plant positions.
+  std::vector<std::vector<Vec3>> P(n);
+  for (int f = 0; f < n; ++f) P[f] = framePositions(reference, f);
+  // A plant position per contact run: the end frame's position if the run
+  // touches an end (those frames are fixed), else the run's middle frame.
+  std::vector<std::vector<Vec3>> plant(feet.joints.size(), std::vector<Vec3>(n));
+  for (size_t k = 0; k < feet.joints.size(); ++k) {
+    for (int f = 0; f < n;) {
+      if (!feet.planted[k][f]) { ++f; continue; }
+      int g = f;
+      while (g + 1 < n && feet.planted[k][g + 1]) ++g;
+      int anchor = f == 0 ? 0 : (g == n - 1 ? n - 1 : (f + g) / 2);
+      for (int h = f; h <= g; ++h) plant[k][h] = P[anchor][feet.joints[k]];
+      f = g + 1;
+    }
+  }
+
+  std::vector<FrameDeltas> d(n, FrameDeltas(s.jointCount()));
+  std::vector<std::vector<Chain>> chains(n, std::vector<Chain>(s.jointCount()));
+  auto chain = [&](int f, int joint) -> const Chain& {
+    Chain& c = chains[f][joint];
+    if (c.links.empty()) c = buildChain(reference, f, root, joint, active);
+    return c;
+  };
+  const double limit = o.jointLimitDegrees * M_PI / 180.0;
+  int iterations = 0;
+  const auto matched = matchTargets(timing, targets, camera);
+  {
+    ceres::Problem::Options po;
+    ceres::Problem problem(po);
+    for (int f = 1; f + 1 < n; ++f) {
+      for (size_t t = 0; t < targets.size(); ++t) {
+        const Chain& c = chain(f, targets[t].joint);
+        problem.AddResidualBlock(ProjectedJointResidual::Create(c, cam, matched[t][f], w.trajectory), nullptr,
+                                 chainBlocks(d[f], c));
+      }
+      for (int j : tracked) {
+        const Chain& c = chain(f, j);
+        problem.AddResidualBlock(DepthChangeResidual::Create(c, cam, camera.depth(P[f][j]), w.depth), nullptr,
+                                 chainBlocks(d[f], c));
+      }
+      for (size_t k = 0; k < feet.joints.size(); ++k) {
+        if (!feet.planted[k][f]) continue;
+        const Chain& c = chain(f, feet.joints[k]);
+        problem.AddResidualBlock(FootPlantResidual::Create(c, plant[k][f], w.footPlant), nullptr,
+                                 chainBlocks(d[f], c));
+      }
+      problem.AddResidualBlock(DeltaPriorResidual::Create(w.rootShift), nullptr, d[f].translation());
+      for (int j = 0; j < s.jointCount(); ++j) {
+        if (!active[j]) continue;
+        problem.AddResidualBlock(DeltaPriorResidual::Create(w.posture), nullptr, d[f].rotation(j));
+        problem.AddResidualBlock(SoftLimitResidual::Create(limit, 100.0), nullptr, d[f].rotation(j));
+      }
+    }
+    // Diff(V) in joint space (cheap: no FK), over every frame triple.
+    for (int f = 1; f + 1 < n; ++f) {
+      problem.AddResidualBlock(DeltaVelocityChangeResidual::Create(w.velocity * w.translationVelocityScale), nullptr,
+                               d[f - 1].translation(), d[f].translation(), d[f + 1].translation());
+      for (int j = 0; j < s.jointCount(); ++j)
+        if (active[j])
+          problem.AddResidualBlock(DeltaVelocityChangeResidual::Create(w.velocity), nullptr, d[f - 1].rotation(j),
+                                   d[f].rotation(j), d[f + 1].rotation(j));
+    }
+    // The end frames were set by posture adjustment and stay fixed.
+    for (int f : {0, n - 1}) {
+      for (int j = -1; j < s.jointCount(); ++j) {
+        double* p = j < 0 ? d[f].translation() : d[f].rotation(j);
+        if (problem.HasParameterBlock(p)) problem.SetParameterBlockConstant(p);
+      }
+    }
+
+    ceres::Solver::Summary summary;
+    ceres::Solve(solverOptions(o, true), &problem, &summary);
+    if (std::getenv("MS_REFINE_DEBUG")) std::fprintf(stderr, "%s\n", summary.FullReport().c_str());
+    iterations += int(summary.iterations.size());
+    for (int f = 1; f + 1 < n; ++f) clampRotations(d[f], active, limit);
+  }
+  for (int f = 1; f + 1 < n; ++f) applyFrameDeltas(clip, f, root, active, d[f]);
+  return iterations;
+}
+
+// ---- per-frame baseline -------------------------------------------------------
+
+int solvePerFrame(Clip& clip, const Clip& timing, const JointRoles& roles,
+                  const std::vector<TrajectoryTarget>& targets, const SketchCamera& camera, const RefineOptions& o) {
+  const Skeleton& s = *clip.skeleton;
+  const int n = clip.frameCount, root = roles[SketchJoint::root];
+  std::vector<char> active = midFrameActiveJoints(s, roles, targets, FootContacts{});
+  CameraParams cam = CameraParams::from(camera);
+  const auto matched = matchTargets(timing, targets, camera);
+  const double limit = o.jointLimitDegrees * M_PI / 180.0;
+  int iterations = 0;
+  for (int f = 1; f + 1 < n; ++f) {
+    FrameDeltas d(s.jointCount());
+    ceres::Problem problem;
+    for (size_t t = 0; t < targets.size(); ++t) {
+      Chain c = buildChain(clip, f, root, targets[t].joint, active);
+      auto blocks = chainBlocks(d, c);
+      problem.AddResidualBlock(ProjectedJointResidual::Create(std::move(c), cam, matched[t][f], 1.0), nullptr,
+                               blocks);
+    }
+    boundRotations(problem, d, active, limit);
+    ceres::Solver::Summary summary;
+    ceres::Solve(solverOptions(o, false), &problem, &summary);
+    if (std::getenv("MS_REFINE_DEBUG")) std::fprintf(stderr, "perframe %d cost %g -> %g (%d it) %s\n", f, summary.initial_cost, summary.final_cost, int(summary.iterations.size()), summary.message.c_str());
+    iterations += int(summary.iterations.size());
+    applyFrameDeltas(clip, f, root, active, d);
+  }
+  return iterations;
+}
+
+}  // namespace ms::refine_detail

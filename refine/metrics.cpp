@@ -1,0 +1,79 @@
+#include "refine/metrics.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "motion/forward_kinematics.h"
+#include "refine/detail/frame_deltas.h"
+#include "refine/trajectory.h"
+
+namespace ms {
+
+double figureErrorPx(const Clip& clip, int frame, const JointRoles& roles, const Figure& figure,
+                     const SketchCamera& camera) {
+  std::vector<Vec3> P = framePositions(clip, frame);
+  double sum = 0;
+  int count = 0;
+  for (int s = 0; s < kSketchJointCount; ++s) {
+    if (!roles.has(SketchJoint(s)) || !figure.has(SketchJoint(s))) continue;
+    Vec2 d = camera.project(P[roles[SketchJoint(s)]]) - figure.at(SketchJoint(s));
+    sum += dot(d, d);
+    ++count;
+  }
+  return count ? std::sqrt(sum / count) : 0.0;
+}
+
+std::vector<Vec2> projectedPath(const Clip& clip, int joint, const SketchCamera& camera) {
+  std::vector<Vec2> path(clip.frameCount);
+  for (int f = 0; f < clip.frameCount; ++f) path[f] = camera.project(framePositions(clip, f)[joint]);
+  return path;
+}
+
+double trajectoryErrorPx(const Clip& clip, const Clip& timing, const JointRoles& roles,
+                         const SketchDocument& sketch, const SketchCamera& camera) {
+  double sum = 0;
+  long count = 0;
+  for (const Trajectory& t : sketch.trajectories) {
+    if (!roles.has(t.joint) || t.points.size() < 2) continue;
+    std::vector<Vec2> path = projectedPath(clip, roles[t.joint], camera);
+    std::vector<Vec2> target = correspondingPoints(projectedPath(timing, roles[t.joint], camera), strokePolyline(t.points));
+    for (size_t f = 0; f < path.size(); ++f) sum += dot(path[f] - target[f], path[f] - target[f]);
+    count += clip.frameCount;
+  }
+  return count ? std::sqrt(sum / count) : 0.0;
+}
+
+double jitter(const Clip& clip) {
+  const int n = clip.frameCount, J = clip.jointCount();
+  if (n < 4) return 0.0;
+  std::vector<float> P = clipPositions(clip);
+  double sum = 0;
+  for (int f = 0; f + 3 < n; ++f)
+    for (int j = 0; j < J; ++j) {
+      double d2 = 0;
+      for (int k = 0; k < 3; ++k) {
+        auto at = [&](int g) { return double(P[(size_t(g) * J + j) * 3 + k]); };
+        double d = at(f + 3) - 3 * at(f + 2) + 3 * at(f + 1) - at(f);
+        d2 += d * d;
+      }
+      sum += std::sqrt(d2);
+    }
+  return sum / (double(n - 3) * J);
+}
+
+double maxBoneLengthChange(const Clip& a, const Clip& b, int rootJoint) {
+  const Skeleton& s = *a.skeleton;
+  double worst = 0;
+  int n = std::min(a.frameCount, b.frameCount);
+  for (int f = 0; f < n; ++f) {
+    std::vector<Vec3> pa = framePositions(a, f), pb = framePositions(b, f);
+    for (int j = 0; j < s.jointCount(); ++j) {
+      int p = s.joints[j].parent;
+      if (p < 0 || j == rootJoint || !refine_detail::isDescendantOrSelf(s, j, rootJoint)) continue;
+      worst = std::max(worst, std::abs(length(pa[j] - pa[p]) - length(pb[j] - pb[p])));
+    }
+  }
+  return worst;
+}
+
+}  // namespace ms

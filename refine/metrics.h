@@ -1,0 +1,36 @@
+// Quality measures of a motion against a sketch (pixels on the canvas, file
+// units in 3D).
+#pragma once
+
+#include "motion/clip.h"
+#include "motion/joint_roles.h"
+#include "recon/camera.h"
+#include "sketch/document.h"
+
+namespace ms {
+
+// RMS distance between the projected canonical joints of `frame` and the
+// figure's joints, over joints present in both (0 if none), px.
+double figureErrorPx(const Clip& clip, int frame, const JointRoles& roles, const Figure& figure,
+                     const SketchCamera& camera);
+
+// RMS over all trajectories and frames of |projected joint - matched drawn
+// point|, where frame f is matched by the arc fraction of `timing`'s
+// projected path at f (refine/trajectory.h; `timing` is the source segment,
+// the same frame count as `clip`). Trajectories on unmapped joints are skipped.
+double trajectoryErrorPx(const Clip& clip, const Clip& timing, const JointRoles& roles,
+                         const SketchDocument& sketch, const SketchCamera& camera);
+
+// Projected path of one skeleton joint over every frame, px.
+std::vector<Vec2> projectedPath(const Clip& clip, int joint, const SketchCamera& camera);
+
+// Mean magnitude of the third difference of world joint positions over all
+// joints and frames, file units per frame^3 (0 below 4 frames).
+double jitter(const Clip& clip);
+
+// Largest change of any bone length (parent-child world distance) below
+// `rootJoint` between two clips of the same skeleton, file units. The
+// root's own offset is its translation, which refinement moves.
+double maxBoneLengthChange(const Clip& a, const Clip& b, int rootJoint);
+
+}  // namespace ms

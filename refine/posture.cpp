@@ -1,0 +1,119 @@
+#include "refine/posture.h"
+
+#include <ceres/ceres.h>
+
+#include <cmath>
+
+#include "refine/detail/cost_functors.h"
+#include "refine/detail/frame_deltas.h"
+#include "refine/metrics.h"
+
+namespace ms {
+
+using namespace refine_detail;
+
+namespace {
+
+std::vector<double*> chainBlocks(FrameDeltas& d, const Chain& c) {
+  std::vector<double*> b{d.translation()};
+  for (int j : c.blockJoints) b.push_back(d.rotation(j));
+  return b;
+}
+
+bool isDistalBone(SketchJoint child) {
+  return child == SketchJoint::l_wrist || child == SketchJoint::r_wrist || child == SketchJoint::l_ankle ||
+         child == SketchJoint::r_ankle;
+}
+
+}  // namespace
+
+PostureReport adjustPosture(Clip& clip, int frame, const JointRoles& roles, const Figure& fig,
+                            const SketchCamera& camera, const PostureOptions& o) {
+  PostureReport report;
+  report.errorBeforePx = figureErrorPx(clip, frame, roles, fig, camera);
+  const Skeleton& s = *clip.skeleton;
+  const int root = roles[SketchJoint::root];
+  auto present = [&](SketchJoint j) {
+    return roles.has(j) && fig.has(j) && isDescendantOrSelf(s, roles[j], root);
+  };
+
+  // Unknowns: the rotations of every joint above a sketched one.
+  std::vector<char> active(s.jointCount(), 0), canonical(s.jointCount(), 0);
+  for (int k = 0; k < kSketchJointCount; ++k) {
+    if (roles.has(SketchJoint(k))) canonical[roles[SketchJoint(k)]] = 1;
+    if (present(SketchJoint(k))) markAncestors(s, root, roles[SketchJoint(k)], active);
+  }
+  (void)canonical;
+
+  FrameDeltas d(s.jointCount());
+  CameraParams cam = CameraParams::from(camera);
+  ceres::Problem problem;
+  // Position term: every sketched joint.
+  for (int k = 0; k < kSketchJointCount; ++k) {
+    SketchJoint sj = SketchJoint(k);
+    if (!present(sj) || o.joint <= 0) continue;
+    Chain c = buildChain(clip, frame, root, roles[sj], active);
+    auto blocks = chainBlocks(d, c);
+    problem.AddResidualBlock(ProjectedJointResidual::Create(std::move(c), cam, fig.at(sj), o.joint), nullptr,
+                             blocks);
+  }
+  // Angle terms (w1, w2): every sketch bone whose parent joint is on the child's chain.
+  for (auto [a, b] : sketchBones()) {
+    if (!present(a) || !present(b)) continue;
+    Vec2 dir = fig.at(b) - fig.at(a);
+    if (length(dir) < 1.0) continue;  // a bone drawn end-on has no angle
+    Chain c = buildChain(clip, frame, root, roles[b], active);
+    int parentLink = c.find(roles[a]);
+    if (parentLink < 0 || parentLink + 1 == int(c.links.size())) continue;
+    double w = isDistalBone(b) ? o.angleDistal : o.angleProximal;
+    auto blocks = chainBlocks(d, c);
+    problem.AddResidualBlock(BoneAngleResidual::Create(std::move(c), parentLink, cam, dir, w), nullptr, blocks);
+  }
+  // Limb ratio term (w3).
+  const SketchJoint limbs[4][3] = {{SketchJoint::l_shoulder, SketchJoint::l_elbow, SketchJoint::l_wrist},
+                                   {SketchJoint::r_shoulder, SketchJoint::r_elbow, SketchJoint::r_wrist},
+                                   {SketchJoint::l_hip, SketchJoint::l_knee, SketchJoint::l_ankle},
+                                   {SketchJoint::r_hip, SketchJoint::r_knee, SketchJoint::r_ankle}};
+  for (const auto& limb : limbs) {
+    if (!present(limb[0]) || !present(limb[1]) || !present(limb[2]) || o.ratio <= 0) continue;
+    double proximal = length(fig.at(limb[0]) - fig.at(limb[1]));
+    double distal = length(fig.at(limb[2]) - fig.at(limb[1]));
+    if (proximal < 1.0 || distal < 1.0) continue;
+    Chain c = buildChain(clip, frame, root, roles[limb[2]], active);
+    int sl = c.find(roles[limb[0]]), el = c.find(roles[limb[1]]);
+    if (sl < 0 || el < 0) continue;
+    auto blocks = chainBlocks(d, c);
+    problem.AddResidualBlock(LimbRatioResidual::Create(std::move(c), sl, el, cam, distal / proximal, o.ratio),
+                             nullptr, blocks);
+  }
+  if (problem.NumResidualBlocks() == 0) {
+    report.errorAfterPx = report.errorBeforePx;
+    return report;
+  }
+  // Priors and joint limits.
+  const double limit = o.jointLimitDegrees * M_PI / 180.0;
+  problem.AddResidualBlock(DeltaPriorResidual::Create(o.rootShift), nullptr, d.translation());
+  for (int j = 0; j < s.jointCount(); ++j) {
+    if (!active[j]) continue;
+    problem.AddResidualBlock(DeltaPriorResidual::Create(o.prior), nullptr, d.rotation(j));
+    for (int k = 0; k < 3; ++k) {
+      problem.SetParameterLowerBound(d.rotation(j), k, -limit);
+      problem.SetParameterUpperBound(d.rotation(j), k, limit);
+    }
+  }
+
+  ceres::Solver::Options so;
+  so.linear_solver_type = ceres::DENSE_NORMAL_CHOLESKY;
+  so.max_num_iterations = o.maxIterations;
+  so.function_tolerance = 1e-7;
+  so.logging_type = ceres::SILENT;
+  ceres::Solver::Summary summary;
+  ceres::Solve(so, &problem, &summary);
+  report.iterations = int(summary.iterations.size());
+
+  applyFrameDeltas(clip, frame, root, active, d);
+  report.errorAfterPx = figureErrorPx(clip, frame, roles, fig, camera);
+  return report;
+}
+
+}  // namespace ms

@@ -1,0 +1,43 @@
+// Posture adjustment of one frame to a sketched figure (paper 001, section 5,
+// Figure 7): Delta_posture = w1 |theta - theta'| + w2 |alpha - alpha'|
+// + w3 |S1/S2 - 1| over the limbs, where theta/alpha are the projected angles
+// of a limb's proximal/distal bone and theta'/alpha' the sketched ones, and
+// S1, S2 the distal/proximal length ratio projected and sketched. Angles of
+// the torso and head bones enter with w1. The paper's term fixes only shape,
+// not where the figure stands, so a positional term (projected joint vs
+// sketched joint, px) is added with `joint` (0 gives the paper's term alone),
+// and a small prior keeps the pose near the source where the 2D sketch
+// leaves depth open. Solved with Ceres over local joint rotations and the
+// root translation; bone lengths are unchanged.
+#pragma once
+
+#include "motion/clip.h"
+#include "motion/joint_roles.h"
+#include "recon/camera.h"
+#include "sketch/document.h"
+
+namespace ms {
+
+struct PostureOptions {
+  double angleProximal = 20.0;  // w1, per radian (upper arm, thigh; torso, neck)
+  double angleDistal = 20.0;    // w2, per radian (forearm, shin)
+  double ratio = 5.0;           // w3, per unit of S1/S2 - 1
+  double joint = 1.0;           // per pixel of projected joint error
+  double prior = 1.0;           // per radian of rotation change
+  double rootShift = 0.01;      // per cm of root translation change
+  double jointLimitDegrees = 45;  // per-axis box bound on each rotation change
+  int maxIterations = 30;
+};
+
+struct PostureReport {
+  double errorBeforePx = 0, errorAfterPx = 0;  // RMS projected joint error
+  int iterations = 0;
+};
+
+// Adjusts frame `frame` of `clip` in place (rotations of the joints above
+// the sketched joints, and the root translation) so its projection under
+// `camera` matches `figure`. Joints absent from the figure are ignored.
+PostureReport adjustPosture(Clip& clip, int frame, const JointRoles& roles, const Figure& figure,
+                            const SketchCamera& camera, const PostureOptions& options = {});
+
+}  // namespace ms

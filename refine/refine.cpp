@@ -1,0 +1,96 @@
+#include "refine/refine.h"
+
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+
+#include "motion/clip_ops.h"
+#include "refine/blend.h"
+#include "refine/detail/frame_deltas.h"
+#include "refine/detail/trajectory_solve.h"
+#include "refine/metrics.h"
+#include "refine/trajectory.h"
+
+namespace ms {
+
+const char* refineMethodName(RefineMethod m) {
+  return m == RefineMethod::PaperPerFrame ? "paper-perframe" : "continuity";
+}
+
+Expected<RefineMethod> refineMethodFromName(const std::string& name) {
+  if (name == "continuity") return RefineMethod::Continuity;
+  if (name == "paper-perframe" || name == "paper") return RefineMethod::PaperPerFrame;
+  return Error{"", 0, "method", "unknown refine method '" + name + "' (expected continuity or paper-perframe)"};
+}
+
+RefineMetrics measureRefinement(const Clip& source, const Clip& refined, const JointRoles& roles,
+                                const SketchDocument& sketch, const SketchCamera& camera,
+                                const FootContactOptions& contactOptions) {
+  RefineMetrics m;
+  m.initialErrorPx = figureErrorPx(refined, 0, roles, sketch.initial, camera);
+  m.closingErrorPx = figureErrorPx(refined, refined.frameCount - 1, roles, sketch.closing, camera);
+  m.trajectoryErrorPx = trajectoryErrorPx(refined, source, roles, sketch, camera);
+  m.jitter = jitter(refined);
+  m.sourceJitter = jitter(source);
+  FootContacts contacts = detectFootContacts(source, roles, contactOptions);
+  m.footSkateCm = footSkate(refined, contacts);
+  m.sourceFootSkateCm = footSkate(source, contacts);
+  m.maxBoneLengthChange = maxBoneLengthChange(source, refined, roles[SketchJoint::root]);
+  return m;
+}
+
+Expected<RefineResult> refineSegment(const Clip& segment, const JointRoles& roles, const SketchDocument& sketch,
+                                     const SketchCamera& camera, const RefineOptions& o) {
+  using Clock = std::chrono::steady_clock;
+  auto ms = [](Clock::time_point a, Clock::time_point b) {
+    return std::chrono::duration<double, std::milli>(b - a).count();
+  };
+  if (!segment.skeleton) return Error{"", 0, "segment", "clip has no skeleton"};
+  if (segment.frameCount < 3)
+    return Error{"", 0, "segment", "needs at least 3 frames, has " + std::to_string(segment.frameCount)};
+  if (!roles.has(SketchJoint::root)) return Error{"", 0, "roles.root", "the root joint is not mapped"};
+  if (!(camera.scale > 0)) return Error{"", 0, "camera.scale", "must be > 0"};
+  const Skeleton& s = *segment.skeleton;
+  const int root = roles[SketchJoint::root];
+  std::vector<refine_detail::TrajectoryTarget> targets;
+  for (size_t i = 0; i < sketch.trajectories.size(); ++i) {
+    const Trajectory& t = sketch.trajectories[i];
+    std::string field = "trajectories[" + std::to_string(i) + "]";
+    if (!roles.has(t.joint))
+      return Error{"", 0, field + ".joint",
+                   std::string("joint '") + sketchJointName(t.joint) + "' is not mapped on this skeleton"};
+    if (!refine_detail::isDescendantOrSelf(s, roles[t.joint], root))
+      return Error{"", 0, field + ".joint", "joint is not below the root joint"};
+    if (t.points.size() < 2) return Error{"", 0, field + ".points", "needs at least 2 points"};
+    targets.push_back({roles[t.joint], strokePolyline(t.points)});
+  }
+
+  RefineResult r;
+  auto t0 = Clock::now();
+  Clip ends = segment;
+  const int last = segment.frameCount - 1;
+  PostureOptions po = o.posture;
+  po.jointLimitDegrees = o.jointLimitDegrees;
+  r.iterations += adjustPosture(ends, 0, roles, sketch.initial, camera, po).iterations;
+  r.iterations += adjustPosture(ends, last, roles, sketch.closing, camera, po).iterations;
+  auto t1 = Clock::now();
+  r.clip = blendToEndPoses(segment, keyPoseAt(ends, 0), keyPoseAt(ends, last));
+  auto t2 = Clock::now();
+  if (std::getenv("MS_REFINE_DEBUG"))
+    std::fprintf(stderr, "blended jitter %.3f traj %.2f (source jitter %.3f)\n", jitter(r.clip),
+                 trajectoryErrorPx(r.clip, segment, roles, sketch, camera), jitter(segment));
+  if (!targets.empty() || o.plantFeet) {
+    if (o.method == RefineMethod::PaperPerFrame) {
+      r.iterations += refine_detail::solvePerFrame(r.clip, segment, roles, targets, camera, o);
+    } else {
+      FootContacts contacts = detectFootContacts(segment, roles, o.contacts);
+      r.iterations += refine_detail::solveContinuity(r.clip, segment, roles, targets, contacts, camera, o);
+    }
+  }
+  auto t3 = Clock::now();
+  r.timing = {ms(t0, t3), ms(t0, t1), ms(t1, t2), ms(t2, t3)};
+  r.metrics = measureRefinement(segment, r.clip, roles, sketch, camera, o.contacts);
+  return r;
+}
+
+}  // namespace ms

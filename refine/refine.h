@@ -1,0 +1,107 @@
+// Sketch-based motion refinement (paper 001, section 5): make a retrieved
+// motion segment's projection agree with the sketch.
+//
+//   1. posture adjustment of the first and last frames to the initial and
+//      closing figures (refine/posture.h);
+//   2. blending those end changes through the segment (refine/blend.h);
+//   3. trajectory refinement of the frames in between against the drawn
+//      trajectory lines (refine/trajectory.h), either
+//        - RefineMethod::Continuity (default): all frames in one sparse
+//          Ceres problem, Delta_motion = w1 Diff(TD) + w2 Delta_posture
+//          + w3 Diff(Z) + w4 Diff(V), plus planted feet (refine/foot_contact.h);
+//        - RefineMethod::PaperPerFrame: the direct per-frame positional IK the
+//          paper shows flickering (its Figure 8 B), kept as the baseline.
+//
+// Units: canvas pixels (x right, y down) in 2D, the clip's file units (cm for
+// Bandai Namco) in 3D, radians for rotation deltas. Only joint rotations and
+// the root translation change: bone lengths are those of the source.
+//
+// Joint limits: every rotation may move, per axis of its local rotation
+// vector, at most `jointLimitDegrees` away from the source pose in the end
+// posture adjustment and at most that again away from the blended motion in
+// trajectory refinement (box bounds in posture adjustment and the per-frame
+// baseline; a penalty beyond the limit plus a final clamp in the all-frames
+// solve). The source pose is a captured
+// human pose, so the edit stays in a cone around one that is feasible.
+#pragma once
+
+#include <string>
+
+#include "motion/clip.h"
+#include "motion/error.h"
+#include "motion/joint_roles.h"
+#include "recon/camera.h"
+#include "refine/foot_contact.h"
+#include "refine/posture.h"
+#include "sketch/document.h"
+
+namespace ms {
+
+enum class RefineMethod { Continuity, PaperPerFrame };
+const char* refineMethodName(RefineMethod m);  // "continuity", "paper-perframe"
+Expected<RefineMethod> refineMethodFromName(const std::string& name);
+
+// Weights of Delta_motion for the frames between the ends. Residual units:
+// TD in px, depth in cm, velocity change in rad/frame^2 (second difference
+// of a joint's rotation delta) and cm/frame^2 (body translation), posture in
+// rad, plant in cm.
+struct TrajectoryWeights {
+  double trajectory = 1.0;   // w1, Diff(TD): projected joint vs drawn line point
+  double posture = 2.0;      // w2, Delta_posture: rotation delta from the blended pose
+  double depth = 0.5;        // w3, Diff(Z): view depth vs the blended motion
+  double velocity = 200.0;   // w4, Diff(V): velocity change vs the blended motion
+  double translationVelocityScale = 0.1;  // w4 factor for the body translation (per cm, not rad)
+  double rootShift = 0.05;   // prior on the body translation delta
+  double footPlant = 6.0;    // planted foot vs its plant position
+};
+
+struct RefineOptions {
+  RefineMethod method = RefineMethod::Continuity;
+  PostureOptions posture;
+  TrajectoryWeights weights;
+  double jointLimitDegrees = 45;  // per-axis bound of a rotation delta (see above)
+  bool plantFeet = true;          // Continuity only
+  FootContactOptions contacts;
+  int maxIterations = 15;         // Ceres iterations of the all-frames solve
+  int threads = 1;
+};
+
+// Quality of a refined segment against its sketch.
+struct RefineMetrics {
+  double initialErrorPx = 0;     // RMS, projected frame 0 joints vs initial figure
+  double closingErrorPx = 0;     // RMS, projected last frame joints vs closing figure
+  double trajectoryErrorPx = 0;  // RMS over all trajectories and frames (refine/trajectory.h)
+  double jitter = 0;             // mean |third difference| of world joint positions, cm/frame^3
+  double sourceJitter = 0;       // the same for the unedited source segment
+  double footSkateCm = 0;        // mean horizontal foot slide per frame while the source was planted
+  double sourceFootSkateCm = 0;
+  double maxBoneLengthChange = 0;  // max |bone length - source bone length| over frames, file units
+};
+
+struct RefineTiming {
+  double totalMs = 0, postureMs = 0, blendMs = 0, trajectoryMs = 0;
+};
+
+struct RefineResult {
+  Clip clip;  // same skeleton, frame count and frame time as the source segment
+  RefineMetrics metrics;
+  RefineTiming timing;
+  int iterations = 0;  // Ceres iterations over all solves
+};
+
+// Refines `segment` (e.g. subClip of a library clip) to the sketch seen
+// through `camera`. The segment needs at least 3 frames; figure joints that
+// are absent or unmapped are left out; a trajectory on an unmapped joint or
+// with fewer than 2 points is an error naming "trajectories[i]".
+// Trajectory lines are taken to span the whole segment (first point near
+// frame 0's joint); see refine/trajectory.h for the correspondence.
+Expected<RefineResult> refineSegment(const Clip& segment, const JointRoles& roles, const SketchDocument& sketch,
+                                     const SketchCamera& camera, const RefineOptions& options = {});
+
+// The metrics of any motion against a sketch (refined is compared with source
+// for jitter, skating and bone lengths).
+RefineMetrics measureRefinement(const Clip& source, const Clip& refined, const JointRoles& roles,
+                                const SketchDocument& sketch, const SketchCamera& camera,
+                                const FootContactOptions& contacts = {});
+
+}  // namespace ms

@@ -1,0 +1,33 @@
+// Drawn trajectory lines against projected joint paths.
+//
+// Correspondence (used by the solve and by the metric): a drawn line is taken
+// to span the whole segment. It is oriented so it starts at the end nearer
+// the joint's projection at frame 0, and both the drawn polyline and the
+// projected joint path of the *source* segment (the retrieved motion, before
+// any change) are parameterised by normalised arc length u in [0, 1]. Frame f,
+// at arc fraction u_f of the source path, corresponds to the drawn line's
+// point at the same fraction u_f: the motion keeps the source's timing along
+// its path (a joint that holds still is matched to one place) and takes the
+// drawn shape. The correspondence depends only on source, sketch and camera,
+// so every method is measured against the same points. The trajectory error
+// of a refined clip is the RMS over frames of |refined path(f) - drawn(u_f)|.
+#pragma once
+
+#include <vector>
+
+#include "motion/math.h"
+#include "sketch/document.h"
+
+namespace ms {
+
+std::vector<Vec2> strokePolyline(const std::vector<InkPoint>& points);
+// Normalised arc length at each vertex (0 .. 1; all 0 for a path of no length).
+std::vector<double> arcFractions(const std::vector<Vec2>& path);
+// The point at arc fraction u (clamped to [0, 1]) along a polyline.
+Vec2 pointAtArcFraction(const std::vector<Vec2>& line, const std::vector<double>& lineFractions, double u);
+// The drawn point matched to every frame of the path (path.size() points).
+std::vector<Vec2> correspondingPoints(const std::vector<Vec2>& path, const std::vector<Vec2>& drawn);
+// Sum of squared distances |path(f) - drawn(u_f)|^2 over frames.
+double trajectorySquaredError(const std::vector<Vec2>& path, const std::vector<Vec2>& drawn);
+
+}  // namespace ms
