@@ -1,0 +1,142 @@
+// `motionsketch refine SKETCH [--db F] [--result K] --out OUT.bvh [--json]`
+// (docs/CONTRACTS.md): takes retrieval result K, refines it to the sketch
+// (refine/refine.h) and writes the motion as BVH on the source skeleton.
+// `--clip NAME --start S --end E` names the segment directly instead; the
+// camera is then fitted to the sketch's initial and closing figures.
+#include <CLI/CLI.hpp>
+#include <cstdio>
+#include <iostream>
+#include <nlohmann/json.hpp>
+
+#include "app/cli.h"
+#include "motion/bvh.h"
+#include "motion/clip_ops.h"
+#include "motion/library.h"
+#include "refine/fit_camera.h"
+#include "refine/refine.h"
+#include "sketch/document.h"
+
+namespace ms::cli {
+
+namespace {
+
+struct RefineArgs {
+  std::string sketch, db, out, clip, method = "continuity";
+  int result = 0, start = -1, end = -1;
+  bool json = false;
+};
+
+struct ChosenSegment {
+  std::string clip;
+  int start = 0, end = 0;  // inclusive frames of the library clip
+  Clip segment;
+  SketchCamera camera;
+  double cameraFitPx = -1;  // RMS of the fitted camera; -1 when retrieval gave the camera
+};
+
+// The one place that asks retrieval (issue 4) for result K. Until the
+// retrieval module is merged this reports that the segment must be named.
+Expected<ChosenSegment> retrieveResult(const Library&, const SketchDocument&, int k, const std::string& sketchPath) {
+  return Error{sketchPath, 0, "--result",
+               "retrieval is not part of this build yet; name the segment with --clip NAME --start S --end E "
+               "(result " + std::to_string(k) + " requested)"};
+}
+
+Expected<ChosenSegment> explicitSegment(const Library& lib, const SketchDocument& doc, const RefineArgs& a,
+                                        const JointRoles*& rolesOut, Expected<JointRoles>& roles) {
+  auto clip = lib.loadClip(a.clip);
+  if (!clip) return Error{lib.path(), 0, "--clip", "no clip named '" + a.clip + "' in the library"};
+  if (a.start < 0 || a.end <= a.start || a.end >= clip->frameCount)
+    return Error{"", 0, "--start/--end",
+                 "need 0 <= start < end < " + std::to_string(clip->frameCount) + " (frames of " + a.clip + "), got " +
+                     std::to_string(a.start) + ".." + std::to_string(a.end)};
+  roles = mapJointRoles(*clip->skeleton);
+  if (!roles) return roles.error();
+  rolesOut = &*roles;
+  ChosenSegment c;
+  c.clip = a.clip, c.start = a.start, c.end = a.end;
+  c.segment = subClip(*clip, a.start, a.end);
+  auto fit = fitSketchCamera(c.segment, *roles, doc);
+  if (!fit) return fit.error();
+  c.camera = fit->camera;
+  c.cameraFitPx = fit->rmsPx;
+  return c;
+}
+
+int runRefine(const RefineArgs& a) {
+  auto fail = [](const Error& e) {
+    std::fprintf(stderr, "motionsketch refine: %s\n", e.str().c_str());
+    return kBadInput;
+  };
+  auto doc = loadSketch(a.sketch);
+  if (!doc) return fail(doc.error());
+  auto method = refineMethodFromName(a.method);
+  if (!method) return fail(method.error());
+  auto lib = Library::open(resolveDb(a.db));
+  if (!lib) return fail(lib.error());
+
+  Expected<JointRoles> roles = Error{};
+  const JointRoles* rolesPtr = nullptr;
+  Expected<ChosenSegment> chosen = a.clip.empty() ? retrieveResult(**lib, *doc, a.result, a.sketch)
+                                                  : explicitSegment(**lib, *doc, a, rolesPtr, roles);
+  if (!chosen) return fail(chosen.error());
+  if (!rolesPtr) {
+    roles = mapJointRoles(*chosen->segment.skeleton);
+    if (!roles) return fail(roles.error());
+  }
+
+  RefineOptions opt;
+  opt.method = *method;
+  auto r = refineSegment(chosen->segment, *roles, *doc, chosen->camera, opt);
+  if (!r) {
+    Error e = r.error();
+    e.file = a.sketch;
+    return fail(e);
+  }
+  r->clip.name = chosen->clip + "_refined";
+  if (auto e = saveBvhFile(r->clip, a.out)) return fail(*e);
+
+  const RefineMetrics& m = r->metrics;
+  if (a.json) {
+    nlohmann::json j = {
+        {"clip", chosen->clip}, {"start_frame", chosen->start}, {"end_frame", chosen->end}, {"out", a.out},
+        {"method", refineMethodName(*method)},
+        {"metrics", {{"initial_error_px", m.initialErrorPx}, {"closing_error_px", m.closingErrorPx},
+                     {"trajectory_error_px", m.trajectoryErrorPx}, {"jitter", m.jitter},
+                     {"source_jitter", m.sourceJitter}, {"foot_skate_cm", m.footSkateCm},
+                     {"source_foot_skate_cm", m.sourceFootSkateCm},
+                     {"max_bone_length_change", m.maxBoneLengthChange}}},
+        {"camera", {{"scale", chosen->camera.scale},
+                    {"fit_rms_px", chosen->cameraFitPx < 0 ? nlohmann::json() : nlohmann::json(chosen->cameraFitPx)}}},
+        {"timing_ms", {{"total", r->timing.totalMs}, {"posture", r->timing.postureMs},
+                       {"blend", r->timing.blendMs}, {"trajectory", r->timing.trajectoryMs}}}};
+    std::cout << j.dump() << "\n";
+  } else {
+    std::printf("%s frames %d..%d refined (%s) -> %s\n  initial %.2f px, closing %.2f px, trajectories %.2f px, "
+                "jitter %.3f (source %.3f)\n",
+                chosen->clip.c_str(), chosen->start, chosen->end, refineMethodName(*method), a.out.c_str(),
+                m.initialErrorPx, m.closingErrorPx, m.trajectoryErrorPx, m.jitter, m.sourceJitter);
+  }
+  return kOk;
+}
+
+void addRefineCommands(CLI::App& app, Registry& reg) {
+  auto args = std::make_shared<RefineArgs>();
+  auto* cmd = app.add_subcommand("refine", "Refine a retrieved motion segment to a sketch and write it as BVH");
+  cmd->add_option("sketch", args->sketch, "Sketch document (*.msketch.json)")->required();
+  cmd->add_option("--db", args->db, "Library file (default $MOTIONSKETCH_DB or the user data folder)");
+  cmd->add_option("--result", args->result, "Retrieval result to refine (0 = best)");
+  cmd->add_option("--out", args->out, "Output BVH file")->required();
+  cmd->add_option("--clip", args->clip, "Refine this library clip's segment instead of a retrieval result");
+  cmd->add_option("--start", args->start, "First frame of the --clip segment (0-based)");
+  cmd->add_option("--end", args->end, "Last frame of the --clip segment (inclusive)");
+  cmd->add_option("--method", args->method, "continuity (default) or paper-perframe (the paper's per-frame IK)");
+  cmd->add_flag("--json", args->json, "Print one JSON object on stdout");
+  reg.add(cmd, [args] { return runRefine(*args); });
+}
+
+}  // namespace
+
+static const CommandFamily kFamily("refine", &addRefineCommands);
+
+}  // namespace ms::cli

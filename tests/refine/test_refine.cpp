@@ -1,0 +1,182 @@
+// Refinement on real clips: a segment of clip A refined to a sketch drawn
+// from the projection of a different clip B (refine/synthetic_sketch.h).
+#include <gtest/gtest.h>
+
+#include "../test_util.h"
+#include "motion/bvh.h"
+#include "motion/clip_ops.h"
+#include "refine/fit_camera.h"
+#include "refine/metrics.h"
+#include "refine/redraw.h"
+#include "refine/refine.h"
+#include "refine/synthetic_sketch.h"
+
+using namespace ms;
+
+namespace {
+
+struct Case {
+  Clip source, drawnFrom;
+  JointRoles roles;
+  SketchCamera camera;
+  SketchDocument sketch;
+};
+
+Case makeCase(const std::string& a, const std::string& b, std::vector<SketchJoint> lines, double yaw) {
+  Case c;
+  auto ca = loadBvhClip(ms::test::sharedDataDir() + "/" + a + ".bvh");
+  auto cb = loadBvhClip(ms::test::sharedDataDir() + "/" + b + ".bvh");
+  EXPECT_TRUE(ca.ok() && cb.ok());
+  c.roles = *mapJointRoles(*ca->skeleton);
+  c.source = subClip(*ca, ca->frameCount / 3, ca->frameCount / 3 + 59);
+  int sb = std::min(cb->frameCount / 3, cb->frameCount - 60);
+  c.drawnFrom = subClip(*cb, sb, sb + 59);
+  alignClipTo(c.drawnFrom, c.source, c.roles);
+  c.camera = cameraForClip(c.source, 0, yaw, 5, 1000.0);
+  c.sketch = sketchFromClip(c.drawnFrom, c.roles, c.camera, lines);
+  return c;
+}
+
+}  // namespace
+
+TEST(Refine, InvalidInputsAreErrorsNamingTheField) {
+  MS_REQUIRE_SHARED_DATA();
+  Case c = makeCase("dataset-1_bye_normal_001", "dataset-1_bye_happy_001", {SketchJoint::r_wrist}, -20);
+  auto shortClip = refineSegment(subClip(c.source, 0, 1), c.roles, c.sketch, c.camera);
+  ASSERT_FALSE(shortClip.ok());
+  EXPECT_EQ(shortClip.error().field, "segment");
+
+  SketchDocument onePoint = c.sketch;
+  onePoint.trajectories[0].points.resize(1);
+  auto r1 = refineSegment(c.source, c.roles, onePoint, c.camera);
+  ASSERT_FALSE(r1.ok());
+  EXPECT_EQ(r1.error().field, "trajectories[0].points");
+
+  JointRoles noToes = c.roles;
+  noToes.joint[int(SketchJoint::l_toe)] = -1;
+  SketchDocument toeLine = c.sketch;
+  toeLine.trajectories[0].joint = SketchJoint::l_toe;
+  auto r2 = refineSegment(c.source, noToes, toeLine, c.camera);
+  ASSERT_FALSE(r2.ok());
+  EXPECT_EQ(r2.error().field, "trajectories[0].joint");
+
+  SketchCamera flat = c.camera;
+  flat.scale = 0;
+  EXPECT_FALSE(refineSegment(c.source, c.roles, c.sketch, flat).ok());
+  EXPECT_FALSE(refineMethodFromName("fastest").ok());
+}
+
+TEST(Refine, MatchesTheSketchKeepsBonesAndIsSmootherThanPerFrameIk) {
+  MS_REQUIRE_SHARED_DATA();
+  Case c = makeCase("dataset-1_bye_normal_001", "dataset-1_bye_happy_001",
+                    {SketchJoint::r_wrist, SketchJoint::l_wrist}, -20);
+  RefineMetrics before = measureRefinement(c.source, c.source, c.roles, c.sketch, c.camera);
+  ASSERT_GT(before.trajectoryErrorPx, 30);  // there is something to correct
+
+  auto r = refineSegment(c.source, c.roles, c.sketch, c.camera);
+  ASSERT_TRUE(r.ok()) << r.error().str();
+  const RefineMetrics& m = r->metrics;
+  EXPECT_LT(m.initialErrorPx, 3.0);
+  EXPECT_LT(m.closingErrorPx, 3.0);
+  EXPECT_LT(m.trajectoryErrorPx, 5.0);
+  EXPECT_LT(m.maxBoneLengthChange, 1e-6);
+  EXPECT_EQ(r->clip.frameCount, c.source.frameCount);
+
+  RefineOptions paper;
+  paper.method = RefineMethod::PaperPerFrame;
+  auto p = refineSegment(c.source, c.roles, c.sketch, c.camera, paper);
+  ASSERT_TRUE(p.ok());
+  EXPECT_GT(p->metrics.jitter, 3.0 * m.jitter) << "continuity " << m.jitter << " per-frame " << p->metrics.jitter;
+  EXPECT_LT(m.footSkateCm, p->metrics.footSkateCm);
+}
+
+TEST(Refine, PlantedFeetDoNotSkate) {
+  MS_REQUIRE_SHARED_DATA();
+  Case c = makeCase("dataset-1_kick_normal_001", "dataset-1_kick_normal_001", {SketchJoint::r_wrist}, 80);
+  // Sketch from A's own segment with perturbed arms and legs.
+  Clip perturbed = perturbJoints(c.source, c.roles, {SketchJoint::r_wrist, SketchJoint::r_ankle}, 12.0);
+  c.sketch = sketchFromClip(perturbed, c.roles, c.camera, {SketchJoint::r_wrist, SketchJoint::r_ankle});
+  FootContacts contacts = detectFootContacts(c.source, c.roles);
+  int planted = 0;
+  for (const auto& p : contacts.planted)
+    for (char x : p) planted += x;
+  ASSERT_GT(planted, 10);
+  auto r = refineSegment(c.source, c.roles, c.sketch, c.camera);
+  ASSERT_TRUE(r.ok());
+  EXPECT_LT(r->metrics.footSkateCm, r->metrics.sourceFootSkateCm + 0.1);
+  EXPECT_LT(r->metrics.initialErrorPx, 3.0);
+  EXPECT_LT(r->metrics.closingErrorPx, 3.0);
+}
+
+TEST(Refine, FittedCameraRecoversTheProjection) {
+  MS_REQUIRE_SHARED_DATA();
+  Case c = makeCase("dataset-1_walk_normal_001", "dataset-1_walk_normal_001", {}, 35);
+  // Sketch of the source itself: the fit must find the camera that drew it.
+  c.sketch = sketchFromClip(c.source, c.roles, c.camera, {});
+  auto fit = fitSketchCamera(c.source, c.roles, c.sketch);
+  ASSERT_TRUE(fit.ok()) << fit.error().str();
+  EXPECT_LT(fit->rmsPx, 1.0);
+  EXPECT_NEAR(fit->camera.scale, c.camera.scale, 0.01 * c.camera.scale);
+  EXPECT_NEAR(fit->yawDegrees, 35, 0.5);
+  EXPECT_NEAR(fit->elevationDegrees, 5, 0.5);
+  SketchDocument empty;
+  EXPECT_FALSE(fitSketchCamera(c.source, c.roles, empty).ok());
+}
+
+TEST(Refine, FootContactsAlternateInAWalk) {
+  MS_REQUIRE_SHARED_DATA();
+  auto a = loadBvhClip(ms::test::sharedDataDir() + "/dataset-1_walk_normal_001.bvh");
+  ASSERT_TRUE(a.ok());
+  JointRoles roles = *mapJointRoles(*a->skeleton);
+  FootContacts c = detectFootContacts(*a, roles);
+  ASSERT_GE(c.joints.size(), 2u);
+  int left = 0, right = 0, both = 0;
+  for (int f = 0; f < a->frameCount; ++f) {
+    left += c.planted[0][f], right += c.planted[1][f];
+    both += c.planted[0][f] && c.planted[1][f];
+  }
+  EXPECT_GT(left, a->frameCount / 5);
+  EXPECT_GT(right, a->frameCount / 5);
+  EXPECT_LT(both, std::min(left, right));  // a walk has single-support phases
+}
+
+TEST(Refine, RedrawingChangesTheMotionAndUndoRestoresIt) {
+  MS_REQUIRE_SHARED_DATA();
+  Case c = makeCase("dataset-1_bye_normal_001", "dataset-1_bye_happy_001", {SketchJoint::r_wrist}, -20);
+  auto s = startEditSession(c.source, c.roles, c.sketch, c.camera);
+  ASSERT_TRUE(s.ok());
+  Clip before = s->current.result.clip;
+  // Overdraw the middle third of the wrist line 60 px higher.
+  const auto& pts = c.sketch.trajectories[0].points;
+  std::vector<InkPoint> stroke;
+  for (size_t i = pts.size() / 3; i <= 2 * pts.size() / 3; ++i) {
+    InkPoint p = pts[i];
+    double w = std::sin(M_PI * (i - pts.size() / 3.0) / (pts.size() / 3.0));
+    p.y -= 60 * w;
+    stroke.push_back(p);
+  }
+  ASSERT_FALSE(overdrawTrajectory(*s, 0, stroke).has_value());
+  EXPECT_EQ(s->undoStack.size(), 1u);
+  EXPECT_LT(s->current.result.metrics.trajectoryErrorPx, 5.0);
+  double moved = 0;
+  for (int f = 0; f < before.frameCount; ++f)
+    for (int j = 0; j < before.jointCount(); ++j)
+      moved = std::max(moved, angle(conjugate(before.rotation(f, j)) * s->current.result.clip.rotation(f, j)));
+  EXPECT_GT(moved, 0.05);
+
+  ASSERT_FALSE(dragFigureJoint(*s, EditedFigure::Closing, SketchJoint::l_wrist,
+                               s->current.sketch.closing.at(SketchJoint::l_wrist) + Vec2{15, -10})
+                   .has_value());
+  EXPECT_LT(s->current.result.metrics.closingErrorPx, 3.0);
+  EXPECT_TRUE(undoEdit(*s));
+  EXPECT_TRUE(undoEdit(*s));
+  EXPECT_FALSE(undoEdit(*s));
+  for (int f = 0; f < before.frameCount; ++f)
+    for (int j = 0; j < before.jointCount(); ++j)
+      EXPECT_EQ(dot(before.rotation(f, j), s->current.result.clip.rotation(f, j)),
+                dot(before.rotation(f, j), before.rotation(f, j)));
+
+  EXPECT_TRUE(overdrawTrajectory(*s, 5, stroke).has_value());
+  EXPECT_TRUE(redrawTrajectory(*s, 0, {}).has_value());
+  EXPECT_TRUE(s->undoStack.empty());
+}
