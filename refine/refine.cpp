@@ -1,8 +1,6 @@
 #include "refine/refine.h"
 
 #include <chrono>
-#include <cstdio>
-#include <cstdlib>
 
 #include "motion/clip_ops.h"
 #include "refine/blend.h"
@@ -76,9 +74,6 @@ Expected<RefineResult> refineSegment(const Clip& segment, const JointRoles& role
   auto t1 = Clock::now();
   r.clip = blendToEndPoses(segment, keyPoseAt(ends, 0), keyPoseAt(ends, last));
   auto t2 = Clock::now();
-  if (std::getenv("MS_REFINE_DEBUG"))
-    std::fprintf(stderr, "blended jitter %.3f traj %.2f (source jitter %.3f)\n", jitter(r.clip),
-                 trajectoryErrorPx(r.clip, segment, roles, sketch, camera), jitter(segment));
   if (!targets.empty() || o.plantFeet) {
     if (o.method == RefineMethod::PaperPerFrame) {
       r.iterations += refine_detail::solvePerFrame(r.clip, segment, roles, targets, camera, o);

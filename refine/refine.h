@@ -47,8 +47,8 @@ Expected<RefineMethod> refineMethodFromName(const std::string& name);
 // rad, plant in cm.
 struct TrajectoryWeights {
   double trajectory = 1.0;   // w1, Diff(TD): projected joint vs drawn line point
-  double posture = 2.0;      // w2, Delta_posture: rotation delta from the blended pose
-  double depth = 0.5;        // w3, Diff(Z): view depth vs the blended motion
+  double posture = 1.0;      // w2, Delta_posture: rotation delta from the blended pose
+  double depth = 0.1;        // w3, Diff(Z): view depth vs the blended motion
   double velocity = 200.0;   // w4, Diff(V): velocity change vs the blended motion
   double translationVelocityScale = 0.1;  // w4 factor for the body translation (per cm, not rad)
   double rootShift = 0.05;   // prior on the body translation delta
@@ -59,10 +59,10 @@ struct RefineOptions {
   RefineMethod method = RefineMethod::Continuity;
   PostureOptions posture;
   TrajectoryWeights weights;
-  double jointLimitDegrees = 45;  // per-axis bound of a rotation delta (see above)
+  double jointLimitDegrees = 60;  // per-axis bound of a rotation delta (see above)
   bool plantFeet = true;          // Continuity only
   FootContactOptions contacts;
-  int maxIterations = 15;         // Ceres iterations of the all-frames solve
+  int maxIterations = 25;         // Ceres iterations of the all-frames solve
   int threads = 1;
 };
 

@@ -7,8 +7,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 #include <set>
 #include <string>
 
@@ -122,11 +120,9 @@ std::vector<int> trackedJoints(const Skeleton& s, const JointRoles& roles, const
 ceres::Solver::Options solverOptions(const RefineOptions& o, bool sparse) {
   ceres::Solver::Options so;
   so.linear_solver_type = sparse ? ceres::SPARSE_NORMAL_CHOLESKY : ceres::DENSE_NORMAL_CHOLESKY;
-  if (const char* lib = std::getenv("MS_REFINE_SPARSE")) {
-    if (std::string(lib) == "eigen") so.sparse_linear_algebra_library_type = ceres::EIGEN_SPARSE;
-    if (std::string(lib) == "cx") so.sparse_linear_algebra_library_type = ceres::CX_SPARSE;
-  }
-  if (std::getenv("MS_REFINE_ITERS")) so.max_num_iterations = std::atoi(std::getenv("MS_REFINE_ITERS"));
+  // Measured on bench_refine: Eigen's sparse Cholesky beats SuiteSparse's
+  // supernodal one on these small banded systems (~2000 unknowns).
+  so.sparse_linear_algebra_library_type = ceres::EIGEN_SPARSE;
   so.max_num_iterations = o.maxIterations;
   so.function_tolerance = 1e-6;
   so.num_threads = std::max(1, o.threads);
@@ -225,7 +221,6 @@ int solveContinuity(Clip& clip, const Clip& timing, const JointRoles& roles,
 
     ceres::Solver::Summary summary;
     ceres::Solve(solverOptions(o, true), &problem, &summary);
-    if (std::getenv("MS_REFINE_DEBUG")) std::fprintf(stderr, "%s\n", summary.FullReport().c_str());
     iterations += int(summary.iterations.size());
     for (int f = 1; f + 1 < n; ++f) clampRotations(d[f], active, limit);
   }
@@ -256,7 +251,6 @@ int solvePerFrame(Clip& clip, const Clip& timing, const JointRoles& roles,
     boundRotations(problem, d, active, limit);
     ceres::Solver::Summary summary;
     ceres::Solve(solverOptions(o, false), &problem, &summary);
-    if (std::getenv("MS_REFINE_DEBUG")) std::fprintf(stderr, "perframe %d cost %g -> %g (%d it) %s\n", f, summary.initial_cost, summary.final_cost, int(summary.iterations.size()), summary.message.c_str());
     iterations += int(summary.iterations.size());
     applyFrameDeltas(clip, f, root, active, d);
   }

@@ -1,0 +1,93 @@
+// `motionsketch refine` end to end: library import, a sketch file drawn from
+// another clip, --clip/--start/--end, JSON metrics, the BVH it writes.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+
+#include "../test_util.h"
+#include "motion/bvh.h"
+#include "motion/clip_ops.h"
+#include "motion/forward_kinematics.h"
+#include "motion/library.h"
+#include "refine/synthetic_sketch.h"
+
+using namespace ms;
+
+namespace {
+std::string runCapture(const std::string& cmd, int* status) {
+  std::string out;
+  FILE* p = popen(cmd.c_str(), "r");
+  char buf[4096];
+  size_t n;
+  while ((n = fread(buf, 1, sizeof buf, p)) > 0) out.append(buf, n);
+  int rc = pclose(p);
+  *status = WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
+  return out;
+}
+}  // namespace
+
+TEST(CliRefine, RefinesANamedSegmentAndWritesAValidBvh) {
+  MS_REQUIRE_SHARED_DATA();
+  const std::string exe = std::string(MS_BINARY_DIR) + "/app/motionsketch";
+  if (!std::filesystem::exists(exe)) GTEST_SKIP() << "motionsketch not built at " << exe;
+  auto dir = ms::test::tempDir("cli-refine");
+  const std::string a = "dataset-1_bye_normal_001", b = "dataset-1_bye_happy_001";
+  {
+    auto lib = Library::open((dir / "lib.sqlite").string());
+    ASSERT_TRUE(lib.ok());
+    auto rep = (*lib)->import({ms::test::sharedDataDir() + "/" + a + ".bvh"});
+    ASSERT_EQ(rep.imported, 1);
+  }
+  auto ca = loadBvhClip(ms::test::sharedDataDir() + "/" + a + ".bvh");
+  auto cb = loadBvhClip(ms::test::sharedDataDir() + "/" + b + ".bvh");
+  ASSERT_TRUE(ca.ok() && cb.ok());
+  JointRoles roles = *mapJointRoles(*ca->skeleton);
+  Clip segA = subClip(*ca, 37, 96), segB = subClip(*cb, 36, 95);
+  alignClipTo(segB, segA, roles);
+  SketchCamera cam = cameraForClip(segA, 0, -20, 5, 1000);
+  SketchDocument doc = sketchFromClip(segB, roles, cam, {SketchJoint::r_wrist, SketchJoint::l_wrist});
+  const std::string sketch = (dir / "s.msketch.json").string(), out = (dir / "out.bvh").string();
+  ASSERT_FALSE(saveSketch(doc, sketch).has_value());
+
+  int status = 0;
+  std::string json = runCapture(exe + " refine " + sketch + " --db " + (dir / "lib.sqlite").string() + " --clip " + a +
+                                    " --start 37 --end 96 --out " + out + " --json",
+                                &status);
+  ASSERT_EQ(status, 0) << json;
+  auto j = nlohmann::json::parse(json);
+  EXPECT_EQ(j["clip"], a);
+  EXPECT_EQ(j["start_frame"], 37);
+  EXPECT_EQ(j["end_frame"], 96);
+  EXPECT_LT(j["metrics"]["initial_error_px"].get<double>(), 3.0);
+  EXPECT_LT(j["metrics"]["closing_error_px"].get<double>(), 3.0);
+  for (const char* k : {"trajectory_error_px", "jitter"}) EXPECT_TRUE(j["metrics"].contains(k));
+
+  auto written = loadBvhClip(out);
+  ASSERT_TRUE(written.ok()) << written.error().str();
+  ASSERT_EQ(written->frameCount, 60);
+  // Bone lengths (below the moving root) are the source's.
+  int root = roles[SketchJoint::root];
+  for (int f : {0, 30, 59}) {
+    auto p = framePositions(*written, f), q = framePositions(segA, f);
+    for (int k = 0; k < written->jointCount(); ++k) {
+      int par = written->skeleton->joints[k].parent;
+      if (par < 0 || k == root || par < root) continue;
+      EXPECT_NEAR(length(p[k] - p[par]), length(q[k] - q[par]), 1e-3);
+    }
+  }
+  std::string check = runCapture(exe + " bvh check " + out + " --json", &status);
+  EXPECT_EQ(status, 0) << check;
+
+  // Usage errors exit 2: a segment beyond the clip, an unknown method.
+  runCapture(exe + " refine " + sketch + " --db " + (dir / "lib.sqlite").string() + " --clip " + a +
+                 " --start 37 --end 9999 --out " + out + " 2>/dev/null",
+             &status);
+  EXPECT_EQ(status, 2);
+  runCapture(exe + " refine " + sketch + " --db " + (dir / "lib.sqlite").string() + " --clip " + a +
+                 " --start 37 --end 96 --method magic --out " + out + " 2>/dev/null",
+             &status);
+  EXPECT_EQ(status, 2);
+}
