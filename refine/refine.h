@@ -21,7 +21,7 @@
 // posture adjustment and at most that again away from the blended motion in
 // trajectory refinement (box bounds in posture adjustment and the per-frame
 // baseline; a penalty beyond the limit plus a final clamp in the all-frames
-// solve). The source pose is a captured
+// solve, where bounds would cost a projected line search per step). The source pose is a captured
 // human pose, so the edit stays in a cone around one that is feasible.
 #pragma once
 

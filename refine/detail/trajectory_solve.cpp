@@ -57,26 +57,6 @@ std::vector<double*> chainBlocks(FrameDeltas& d, const Chain& c) {
   return b;
 }
 
-// Joint limits in the all-frames solve: box bounds would make Ceres'
-// trust region add a projected line search (several Jacobians per step),
-// so the limit is a penalty on the part of a delta beyond it, and the
-// solution is clamped to the box afterwards.
-//   r_k = w * max(0, |delta_k| - limit)   [3 residuals, rad]
-struct SoftLimitResidual {
-  double limit, weight;
-  template <typename T>
-  bool operator()(const T* d, T* r) const {
-    for (int k = 0; k < 3; ++k) {
-      T excess = abs(d[k]) - T(limit);
-      r[k] = excess > T(0) ? T(weight) * excess : T(0);
-    }
-    return true;
-  }
-  static ceres::CostFunction* Create(double limit, double weight) {
-    return new ceres::AutoDiffCostFunction<SoftLimitResidual, 3, 3>(new SoftLimitResidual{limit, weight});
-  }
-};
-
 void clampRotations(FrameDeltas& d, const std::vector<char>& active, double limit) {
   for (size_t j = 0; j < active.size(); ++j)
     if (active[j])
