@@ -62,7 +62,7 @@ struct RefineOptions {
   double jointLimitDegrees = 60;  // per-axis bound of a rotation delta (see above)
   bool plantFeet = true;          // Continuity only
   FootContactOptions contacts;
-  int maxIterations = 25;         // Ceres iterations of the all-frames solve
+  int maxIterations = 10;         // Ceres iterations of the all-frames solve
   int threads = 1;
 };
 
