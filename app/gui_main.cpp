@@ -1,0 +1,266 @@
+// The GUI entry: flags, the GLFW window (OpenGL 3.3 core, HiDPI aware, size
+// and layout remembered), Dear ImGui, pen input, the frame loop, autosave,
+// the quit prompt, and the headless hooks (--screenshot, --quit-after-frames,
+// --bench-frames).
+#include <GLFW/glfw3.h>
+#include <imgui.h>
+#include <imgui_impl_glfw.h>
+#include <imgui_impl_opengl3.h>
+#include <nlohmann/json.hpp>
+#include <time.h>
+
+#include <CLI/CLI.hpp>
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+
+#include "app/gui.h"
+#include "app/gui_bench.h"
+#include "app/gui_pen.h"
+#include "app/gui_retrieval.h"
+#include "motion/file_io.h"
+#include "ui/commands.h"
+#include "ui/image_export.h"
+#include "ui/panels.h"
+
+namespace ms::app {
+
+namespace {
+struct GuiOptions {
+  std::string open, db, screenshot, savePath, recoveryFile, tab = "sketch", settingsFile;
+  int quitAfterFrames = 0, benchFrames = 0, width = 1600, height = 900;
+  double autosaveSeconds = 3;
+  bool noRecovery = false;
+};
+
+std::string configDir() {
+  const char* x = std::getenv("XDG_CONFIG_HOME");
+  const char* home = std::getenv("HOME");
+  return x && *x ? std::string(x) + "/motionsketch" : std::string(home ? home : "/tmp") + "/.config/motionsketch";
+}
+std::string stateDir() {
+  const char* x = std::getenv("XDG_STATE_HOME");
+  const char* home = std::getenv("HOME");
+  return x && *x ? std::string(x) + "/motionsketch" : std::string(home ? home : "/tmp") + "/.local/state/motionsketch";
+}
+
+// Everything the GLFW callbacks need.
+struct WindowContext {
+  ui::AppState* state = nullptr;
+  PenInput* pen = nullptr;
+};
+
+void onCursor(GLFWwindow* w, double x, double y) {
+  auto* ctx = static_cast<WindowContext*>(glfwGetWindowUserPointer(w));
+  if (ctx->pen) ctx->pen->poll();
+  PenReading r = ctx->pen ? ctx->pen->reading() : PenReading{};
+  ctx->state->penQueue.push_back({x, y, glfwGetTime(), r.pressure, r.tiltX, r.tiltY, r.eraser});
+  if (ctx->state->penQueue.size() > 4096) ctx->state->penQueue.pop_front();
+}
+
+void onClose(GLFWwindow* w) {
+  auto* ctx = static_cast<WindowContext*>(glfwGetWindowUserPointer(w));
+  if (!ctx->state->quitConfirmed) {
+    glfwSetWindowShouldClose(w, GLFW_FALSE);
+    ctx->state->quitRequested = true;
+  }
+}
+
+void loadFont(float scale) {
+  ImGuiIO& io = ImGui::GetIO();
+  for (const char* f : {"/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf", "/usr/share/fonts/truetype/liberation/LiberationSans-Regular.ttf",
+                        "/usr/share/fonts/truetype/noto/NotoSans-Regular.ttf"})
+    if (std::filesystem::exists(f) && io.Fonts->AddFontFromFileTTF(f, 15.0f * scale)) return;
+  ImFontConfig cfg;
+  cfg.SizePixels = 13.0f * scale;
+  io.Fonts->AddFontDefault(&cfg);
+}
+
+void applyStyle(float scale) {
+  ImGui::StyleColorsDark();
+  ImGuiStyle& st = ImGui::GetStyle();
+  st.WindowRounding = 0;
+  st.FrameRounding = 4;
+  st.GrabRounding = 4;
+  st.TabRounding = 4;
+  st.FramePadding = ImVec2(8, 5);
+  st.ItemSpacing = ImVec2(8, 6);
+  st.WindowPadding = ImVec2(10, 10);
+  st.Colors[ImGuiCol_WindowBg] = ImVec4(0.12f, 0.13f, 0.15f, 1);
+  st.Colors[ImGuiCol_Header] = ImVec4(0.22f, 0.30f, 0.42f, 1);
+  st.Colors[ImGuiCol_HeaderHovered] = ImVec4(0.28f, 0.38f, 0.52f, 1);
+  st.ScaleAllSizes(scale);
+}
+
+std::vector<std::uint8_t> readFramebuffer(int w, int h) {
+  std::vector<std::uint8_t> px(size_t(w) * h * 4), flipped(px.size());
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glReadBuffer(GL_BACK);
+  glReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, px.data());
+  for (int y = 0; y < h; ++y) std::copy_n(&px[size_t(h - 1 - y) * w * 4], size_t(w) * 4, &flipped[size_t(y) * w * 4]);
+  return flipped;
+}
+
+double threadCpuSeconds() {
+  timespec ts;
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return ts.tv_sec + ts.tv_nsec * 1e-9;
+}
+}  // namespace
+
+int runGui(int argc, char** argv) {
+  GuiOptions o;
+  CLI::App cli{"motionsketch: draw stick figures, get 3D motion"};
+  cli.add_option("--open", o.open, "sketch file to open (*.msketch.json)");
+  cli.add_option("--db", o.db, "motion library file (default: $MOTIONSKETCH_DB or ~/.local/share/motionsketch/library.sqlite)");
+  cli.add_option("--screenshot", o.screenshot, "write a PNG of the window after the last frame (with --quit-after-frames)");
+  cli.add_option("--quit-after-frames", o.quitAfterFrames, "quit after N frames (no prompts)");
+  cli.add_option("--save-path", o.savePath, "where Save writes when the sketch has no file yet");
+  cli.add_option("--recovery-file", o.recoveryFile, "autosave file (default: ~/.local/state/motionsketch/recovery.msketch.json)");
+  cli.add_option("--autosave-seconds", o.autosaveSeconds, "seconds between autosaves of unsaved changes");
+  cli.add_option("--tab", o.tab, "side tab to show: sketch, glove, script, search");
+  cli.add_option("--settings-file", o.settingsFile, "window size and layout file (default: ~/.config/motionsketch/gui.json)");
+  cli.add_option("--width", o.width, "initial window width");
+  cli.add_option("--height", o.height, "initial window height");
+  cli.add_option("--bench-frames", o.benchFrames, "benchmark: draw N frames with a 10,000-point sketch, print JSON, quit");
+  try {
+    cli.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return cli.exit(e) == 0 ? 0 : 2;
+  }
+
+  std::string settingsPath = o.settingsFile.empty() ? configDir() + "/gui.json" : o.settingsFile;
+  ui::Layout layout;
+  int winW = o.width, winH = o.height;
+  bool sizeGiven = cli.count("--width") || cli.count("--height");
+  if (auto text = readWholeFile(settingsPath); text && o.quitAfterFrames == 0 && o.benchFrames == 0) {
+    auto j = nlohmann::json::parse(*text, nullptr, false);
+    if (j.is_object()) {
+      if (!sizeGiven) winW = j.value("width", winW), winH = j.value("height", winH);
+      layout.leftWidth = j.value("left_width", layout.leftWidth);
+      layout.rightFraction = j.value("right_fraction", layout.rightFraction);
+    }
+  }
+
+  if (!glfwInit()) {
+    std::fprintf(stderr, "motionsketch: cannot open a window (no display? set DISPLAY or use xvfb-run)\n");
+    return 2;
+  }
+  glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
+  glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
+  glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
+  glfwWindowHint(GLFW_SCALE_TO_MONITOR, GLFW_TRUE);
+  GLFWwindow* window = glfwCreateWindow(winW, winH, "motionsketch", nullptr, nullptr);
+  if (!window) {
+    std::fprintf(stderr, "motionsketch: cannot create an OpenGL 3.3 window\n");
+    glfwTerminate();
+    return 2;
+  }
+  glfwMakeContextCurrent(window);
+  glfwSwapInterval(o.benchFrames > 0 ? 0 : 1);
+  float xs = 1, ys = 1;
+  glfwGetWindowContentScale(window, &xs, &ys);
+  layout.uiScale = std::max(1.0f, xs);
+
+  ui::AppState state;
+  auto pen = PenInput::open();
+  WindowContext ctx{&state, pen.get()};
+  glfwSetWindowUserPointer(window, &ctx);
+  // Our callbacks first: ImGui's backend chains to them.
+  glfwSetCursorPosCallback(window, onCursor);
+  glfwSetWindowCloseCallback(window, onClose);
+
+  IMGUI_CHECKVERSION();
+  ImGui::CreateContext();
+  ImGui::GetIO().IniFilename = nullptr;  // the layout is ours (settingsPath)
+  applyStyle(layout.uiScale);
+  loadFont(layout.uiScale);
+  ImGui_ImplGlfw_InitForOpenGL(window, true);
+  ImGui_ImplOpenGL3_Init("#version 330 core");
+
+  state.savePath = o.savePath;
+  state.recoveryPath = o.recoveryFile.empty() ? stateDir() + "/recovery.msketch.json" : o.recoveryFile;
+  state.autosaveSeconds = o.autosaveSeconds;
+  if (o.tab == "glove") state.tab = ui::SideTab::glove;
+  else if (o.tab == "script") state.tab = ui::SideTab::script;
+  else if (o.tab == "search") state.tab = ui::SideTab::search;
+  if (pen) ui::postMessage(state, ui::Message::info, "Pen input: " + std::to_string(pen->devices().size()) + " tablet device(s) found");
+  wireRetrieval(state);
+  openLibrary(state, o.db.empty() ? defaultLibraryPath() : o.db);
+  if (!o.open.empty() && ui::openDocument(state, o.open)) {
+    // Start where the document needs work.
+    bool hasT = state.doc.tpose.has(SketchJoint::root), hasPost = !state.doc.initial.strokes.empty() || state.doc.initial.has(SketchJoint::root);
+    ui::setStep(state, !hasT ? ui::WorkflowStep::tpose : !hasPost ? ui::WorkflowStep::postures : ui::WorkflowStep::labels);
+  }
+  if (o.benchFrames > 0) fillBenchSketch(state);
+  ui::checkRecovery(state);
+
+  std::vector<double> frameCpu, frameWall;
+  int frame = 0;
+  double last = glfwGetTime();
+  while (!glfwWindowShouldClose(window)) {
+    double cpu0 = threadCpuSeconds(), wall0 = glfwGetTime();
+    bool busy = state.playing || state.penDown || o.quitAfterFrames > 0 || o.benchFrames > 0;
+    if (busy) glfwPollEvents();
+    else glfwWaitEventsTimeout(0.1);  // idle: wake for input or the autosave clock
+    if (pen) pen->poll();
+    state.now = glfwGetTime();
+    ui::advancePlayback(state, state.now - last);
+    last = state.now;
+    ImGui_ImplOpenGL3_NewFrame();
+    ImGui_ImplGlfw_NewFrame();
+    ImGui::NewFrame();
+    ui::drawMainWindow(state, layout);
+    ImGui::Render();
+    int fbw, fbh;
+    glfwGetFramebufferSize(window, &fbw, &fbh);
+    glViewport(0, 0, fbw, fbh);
+    glClearColor(0.1f, 0.1f, 0.12f, 1);
+    glClear(GL_COLOR_BUFFER_BIT);
+    ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+    ++frame;
+    bool lastFrame = o.quitAfterFrames > 0 && frame >= o.quitAfterFrames;
+    std::string shot = lastFrame && !o.screenshot.empty() ? o.screenshot : state.pendingScreenshot;
+    if (!shot.empty()) {
+      if (auto err = ui::writePng(shot, fbw, fbh, readFramebuffer(fbw, fbh))) ui::postMessage(state, ui::Message::error, err->str());
+      else if (shot == state.pendingScreenshot) ui::postMessage(state, ui::Message::info, "Exported " + shot);
+      state.pendingScreenshot.clear();
+    }
+    glfwSwapBuffers(window);
+    ui::autosaveIfDue(state);
+    if (o.benchFrames > 0) {
+      glFinish();
+      frameCpu.push_back(threadCpuSeconds() - cpu0);
+      frameWall.push_back(glfwGetTime() - wall0);
+      if (frame >= o.benchFrames) break;
+    }
+    if (lastFrame) break;
+    if (state.quitConfirmed) glfwSetWindowShouldClose(window, GLFW_TRUE);
+    else if (state.quitRequested && !state.dirty) glfwSetWindowShouldClose(window, GLFW_TRUE), state.quitConfirmed = true;
+  }
+  if (o.benchFrames > 0) printBenchJson(state, frameCpu, frameWall);
+
+  // A clean exit needs no recovery file (unsaved changes were declined at the prompt).
+  if (o.quitAfterFrames == 0 && o.benchFrames == 0) {
+    if (state.quitConfirmed) {
+      std::error_code ec;
+      std::filesystem::remove(state.recoveryPath, ec);
+      std::filesystem::remove(state.recoveryPath + ".origin", ec);
+    }
+    int w, h;
+    glfwGetWindowSize(window, &w, &h);
+    nlohmann::json j{{"width", w}, {"height", h}, {"left_width", layout.leftWidth}, {"right_fraction", layout.rightFraction}};
+    std::error_code ec;
+    std::filesystem::create_directories(std::filesystem::path(settingsPath).parent_path(), ec);
+    writeFileAtomic(settingsPath, j.dump(2));
+  }
+  ImGui_ImplOpenGL3_Shutdown();
+  ImGui_ImplGlfw_Shutdown();
+  ImGui::DestroyContext();
+  glfwDestroyWindow(window);
+  glfwTerminate();
+  return 0;
+}
+
+}  // namespace ms::app

@@ -1,0 +1,131 @@
+// Everything the panels show or change, in one struct. The instance is owned
+// by app/ (app/gui_main.cpp); panels (ui/*_panel.cpp) read it and change it
+// only through the named commands of ui/commands.h, which also feed undo.
+// Canvas pixels have y down; the 3D view is Y up in file units (cm).
+#pragma once
+
+#include <deque>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "motion/clip.h"
+#include "motion/error.h"
+#include "motion/joint_roles.h"
+#include "motion/library.h"
+#include "recon/camera.h"
+#include "sketch/document.h"
+#include "sketch/edit_history.h"
+#include "sketch/ink.h"
+#include "ui/view_math.h"
+
+namespace ms::ui {
+
+enum class Layer { tpose, initial, closing, trajectories };
+constexpr int kLayerCount = 4;
+const char* layerName(Layer l);
+
+enum class Tool { pen, eraser, label };
+enum class SideTab { sketch, glove, script, search };
+enum class WorkflowStep { tpose = 0, postures = 1, labels = 2, trajectories = 3, findMotion = 4 };
+
+// One pen/mouse sample as it arrived (every motion event, not once a frame).
+struct PenSample {
+  double screenX = 0, screenY = 0;  // window pixels (ImGui coordinates)
+  double time = 0;                  // seconds, glfwGetTime clock
+  double pressure = 1;              // 0..1
+  double tiltX = 0, tiltY = 0;      // degrees
+  bool eraser = false;              // the pen's eraser end
+};
+
+// A ranked retrieval result (filled by the retrieval library when wired).
+struct RetrievalResult {
+  int clipIndex = -1;  // index into AppState::clips
+  int startFrame = 0, endFrame = 0;
+  double score = 0;  // lower = better
+  std::optional<SketchCamera> camera;
+};
+// Set by app/ when a retrieval library is linked; empty until then.
+using RetrieveFunction = std::function<Expected<std::vector<RetrievalResult>>(const SketchDocument&)>;
+
+struct Message {
+  enum Tier { info, warning, error } tier = info;
+  std::string text;
+};
+
+struct AppState {
+  // --- document
+  SketchDocument doc;
+  EditHistory history;
+  std::string documentPath;  // "" = never saved
+  std::string savePath;      // default target of Save when documentPath is empty (--save-path)
+  bool dirty = false;
+  std::optional<std::string> documentError;  // why the last open failed (shown in the window)
+
+  // --- recovery
+  std::string recoveryPath;        // autosave target
+  double autosaveSeconds = 3.0;
+  double lastAutosaveTime = 0;     // glfwGetTime clock
+  bool autosavedSinceEdit = true;
+  std::optional<SketchDocument> recoveryOffer;  // found at start-up, awaiting the user's choice
+  std::string recoveryOfferInfo;
+
+  // --- canvas
+  Layer layer = Layer::initial;
+  Tool tool = Tool::pen;
+  CanvasView canvas;
+  double inkWidth = 3.5;          // pixels at full pressure
+  double smoothing = 0.5;         // 0..1
+  std::optional<Stroke> liveStroke;  // being drawn
+  double liveStrokeStart = 0;
+  InkSmoother smoother;
+  std::deque<PenSample> penQueue;  // filled by the input callbacks, drained by the canvas
+  bool penDown = false;            // mouse button / pen tip currently held on the canvas
+  SketchJoint labelJoint = SketchJoint::root;  // the joint the label tool places next
+  std::optional<SketchJoint> draggingJoint;
+  std::optional<int> draggingTrajectory;
+  bool canvasHovered = false;
+
+  // --- workflow
+  WorkflowStep step = WorkflowStep::tpose;
+  double tposeHeightPixels = 420;  // canvas pixels, for "generate from library"
+  SideTab tab = SideTab::sketch;
+
+  // --- library and 3D view
+  std::unique_ptr<Library> library;
+  std::string libraryPath;
+  std::optional<std::string> libraryMessage;  // e.g. how to import when empty
+  std::vector<Clip> clips;
+  std::optional<JointRoles> roles;  // of clips' skeleton
+  int previewClip = -1;             // clip shown in the 3D view
+  std::vector<float> previewPositions;  // frames x joints x 3 of previewClip
+  double playTime = 0;              // seconds into the shown range
+  int frame = 0;
+  int rangeStart = 0, rangeEnd = 0;  // frames shown (inclusive), e.g. a retrieval result
+  bool playing = false, loop = true, onionSkin = true, showRibbons = true;
+  ViewCamera camera;
+  std::optional<SketchCamera> sketchCamera;  // the recovered camera of the chosen result
+
+  // --- retrieval
+  RetrieveFunction retrieve;
+  std::vector<RetrievalResult> results;
+  int chosenResult = -1;
+
+  // --- shell
+  std::vector<Message> messages;  // newest last; the status bar shows the last
+  bool quitRequested = false;     // window close asked; may prompt
+  bool quitConfirmed = false;
+  bool showSavePrompt = false, showOpenPrompt = false, showExportPrompt = false;
+  std::string pathInput;          // text of the open / save-as / export prompt
+  std::string pendingScreenshot;  // --screenshot path, written by app/ after the frame
+  std::string lastExport;
+  double now = 0;                 // seconds, set each frame
+};
+
+Figure& layerFigure(SketchDocument& doc, Layer l);  // tpose / initial / closing (trajectories -> initial)
+const Figure& layerFigure(const SketchDocument& doc, Layer l);
+int totalInkPoints(const SketchDocument& doc);
+
+}  // namespace ms::ui

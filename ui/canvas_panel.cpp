@@ -1,0 +1,216 @@
+// The pen canvas: paper, layers (active one in full colour, the others
+// faint), joints, trajectories with arrowheads, the live stroke, and the
+// input that turns pen samples into commands.
+#include <imgui.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "sketch/ink.h"
+#include "ui/commands.h"
+#include "ui/panels.h"
+
+namespace ms::ui {
+
+LayerColor layerColor(Layer l) {
+  switch (l) {
+    case Layer::tpose: return {110, 120, 140};
+    case Layer::initial: return {36, 104, 214};
+    case Layer::closing: return {214, 84, 36};
+    case Layer::trajectories: return {24, 150, 84};
+  }
+  return {0, 0, 0};
+}
+
+namespace {
+ImU32 rgba(LayerColor c, float a) { return IM_COL32(c.r, c.g, c.b, int(255 * a)); }
+ImVec2 iv(Vec2 v) { return ImVec2(float(v.x), float(v.y)); }
+
+void drawInk(ImDrawList* dl, const CanvasView& v, const std::vector<InkPoint>& pts, ImU32 col, double baseWidth) {
+  if (pts.empty()) return;
+  double scale = v.scale();
+  if (pts.size() == 1) {
+    dl->AddCircleFilled(iv(v.toScreen({pts[0].x, pts[0].y})), float(0.5 * inkWidth(pts[0].pressure, baseWidth) * scale), col);
+    return;
+  }
+  Vec2 prev = v.toScreen({pts[0].x, pts[0].y});
+  for (size_t i = 1; i < pts.size(); ++i) {
+    Vec2 cur = v.toScreen({pts[i].x, pts[i].y});
+    float w = float(std::max(1.0, inkWidth(0.5 * (pts[i].pressure + pts[i - 1].pressure), baseWidth) * scale));
+    dl->AddLine(iv(prev), iv(cur), col, w);
+    prev = cur;
+  }
+}
+
+void drawArrowhead(ImDrawList* dl, const CanvasView& v, const std::vector<InkPoint>& pts, ImU32 col) {
+  if (pts.size() < 2) return;
+  Vec2 tip = v.toScreen({pts.back().x, pts.back().y});
+  // Direction over the last ~12 screen pixels of the stroke.
+  Vec2 from = tip;
+  for (int i = int(pts.size()) - 2; i >= 0; --i) {
+    from = v.toScreen({pts[i].x, pts[i].y});
+    if (length(tip - from) > 12) break;
+  }
+  Vec2 d = tip - from;
+  double l = length(d);
+  if (l < 1e-6) return;
+  d = d * (1.0 / l);
+  Vec2 n{-d.y, d.x};
+  double s = 12;
+  dl->AddTriangleFilled(iv(tip + d * 3), iv(tip - d * s + n * (s * 0.55)), iv(tip - d * s - n * (s * 0.55)), col);
+}
+
+void drawFigure(ImDrawList* dl, const AppState& s, Layer layer, float alpha) {
+  const Figure& f = layerFigure(s.doc, layer);
+  LayerColor c = layerColor(layer);
+  for (const auto& st : f.strokes) drawInk(dl, s.canvas, st.points, rgba(c, alpha), s.inkWidth);
+  // Joints: a ring per labelled joint; names only on the active layer.
+  bool active = layer == s.layer;
+  for (int j = 0; j < kSketchJointCount; ++j) {
+    if (!f.joints[j]) continue;
+    Vec2 p = *f.joints[j];
+    if (active && s.draggingJoint && int(*s.draggingJoint) == j) continue;
+    ImVec2 q = iv(s.canvas.toScreen(p));
+    float r = active ? 5.5f : 3.5f;
+    dl->AddCircleFilled(q, r, IM_COL32(255, 255, 255, int(230 * alpha)));
+    dl->AddCircle(q, r, rgba(c, alpha), 16, 2.0f);
+    if (active && s.step == WorkflowStep::labels)
+      dl->AddText(ImVec2(q.x + 7, q.y - 7), IM_COL32(40, 40, 50, 220), sketchJointName(j));
+  }
+}
+
+void drawPaper(ImDrawList* dl, const CanvasView& v) {
+  Vec2 w = v.canvasSize;
+  ImVec2 c[4] = {iv(v.toScreen({0, 0})), iv(v.toScreen({w.x, 0})), iv(v.toScreen({w.x, w.y})), iv(v.toScreen({0, w.y}))};
+  ImVec2 sh(4, 5);
+  dl->AddQuadFilled(ImVec2(c[0].x + sh.x, c[0].y + sh.y), ImVec2(c[1].x + sh.x, c[1].y + sh.y),
+                    ImVec2(c[2].x + sh.x, c[2].y + sh.y), ImVec2(c[3].x + sh.x, c[3].y + sh.y), IM_COL32(0, 0, 0, 70));
+  dl->AddQuadFilled(c[0], c[1], c[2], c[3], IM_COL32(250, 248, 242, 255));
+  // Light 100 px grid helps keep proportions.
+  for (double x = 100; x < w.x; x += 100) dl->AddLine(iv(v.toScreen({x, 0})), iv(v.toScreen({x, w.y})), IM_COL32(200, 205, 215, 90));
+  for (double y = 100; y < w.y; y += 100) dl->AddLine(iv(v.toScreen({0, y})), iv(v.toScreen({w.x, y})), IM_COL32(200, 205, 215, 90));
+}
+
+void handleInput(AppState& s, bool hovered) {
+  ImGuiIO& io = ImGui::GetIO();
+  CanvasView& v = s.canvas;
+  Vec2 mouse{io.MousePos.x, io.MousePos.y};
+  // View: wheel zooms about the cursor, middle drag pans, right drag rotates.
+  if (hovered && io.MouseWheel != 0) v.zoomAbout(mouse, std::pow(1.15, io.MouseWheel));
+  if (hovered && ImGui::IsMouseDragging(ImGuiMouseButton_Middle, 0)) v.pan = v.pan + Vec2{io.MouseDelta.x, io.MouseDelta.y};
+  if (hovered && ImGui::IsMouseDragging(ImGuiMouseButton_Right, 0)) v.rotationDegrees += io.MouseDelta.x * 0.3;
+
+  double pickRadius = 10.0 / v.scale();  // 10 screen pixels, in canvas pixels
+  if (hovered && ImGui::IsMouseClicked(ImGuiMouseButton_Left) && !s.penDown) {
+    Vec2 c = v.toCanvas(mouse);
+    bool eraser = s.tool == Tool::eraser || (!s.penQueue.empty() && s.penQueue.back().eraser);
+    s.penDown = true;
+    if (s.layer == Layer::trajectories && !eraser) {
+      for (int t = 0; t < int(s.doc.trajectories.size()); ++t) {
+        const auto& p = s.doc.trajectories[t].points;
+        if (!p.empty() && length(Vec2{p[0].x, p[0].y} - c) <= pickRadius) s.draggingTrajectory = t;
+      }
+    }
+    if (s.tool == Tool::label && s.layer != Layer::trajectories) {
+      const Figure& f = layerFigure(s.doc, s.layer);
+      for (int j = 0; j < kSketchJointCount; ++j)
+        if (f.joints[j] && length(*f.joints[j] - c) <= pickRadius) s.draggingJoint = SketchJoint(j);
+      if (!s.draggingJoint) {
+        setJoint(s, s.layer, s.labelJoint, c);
+        nextLabelJoint(s);
+      }
+    } else if (!s.draggingTrajectory && !eraser) {
+      double pressure = s.penQueue.empty() ? 1.0 : s.penQueue.back().pressure;
+      beginStroke(s, c, io.MouseClickedTime[0] > 0 ? s.now : s.now, pressure, 0, 0);
+    }
+    s.penQueue.clear();
+  }
+  if (s.penDown) {
+    bool eraser = s.tool == Tool::eraser;
+    for (const PenSample& p : s.penQueue) {
+      Vec2 c = v.toCanvas({p.screenX, p.screenY});
+      if (eraser || p.eraser) eraseAt(s, c, 8.0 / v.scale());
+      else if (s.liveStroke) extendStroke(s, c, p.time, p.pressure, p.tiltX, p.tiltY);
+    }
+    if (!ImGui::IsMouseDown(ImGuiMouseButton_Left)) {
+      Vec2 c = v.toCanvas(mouse);
+      if (s.draggingJoint) setJoint(s, s.layer, *s.draggingJoint, c, "Move joint");
+      if (s.draggingTrajectory) {
+        SketchJoint best = SketchJoint::root;
+        double bestD = 1e300;
+        for (int j = 0; j < kSketchJointCount; ++j)
+          if (s.doc.initial.joints[j] && length(*s.doc.initial.joints[j] - c) < bestD)
+            bestD = length(*s.doc.initial.joints[j] - c), best = SketchJoint(j);
+        if (bestD < 1e300) rebindTrajectory(s, *s.draggingTrajectory, best);
+      }
+      s.draggingJoint.reset();
+      s.draggingTrajectory.reset();
+      endStroke(s);
+      s.penDown = false;
+    }
+  }
+  s.penQueue.clear();
+}
+}  // namespace
+
+void drawCanvas(AppState& s) {
+  ImVec2 origin = ImGui::GetCursorScreenPos();
+  ImVec2 size = ImGui::GetContentRegionAvail();
+  if (size.x < 50 || size.y < 50) return;
+  s.canvas.panelOrigin = {origin.x, origin.y};
+  s.canvas.panelSize = {size.x, size.y};
+  s.canvas.canvasSize = {s.doc.canvasWidth, s.doc.canvasHeight};
+  ImGui::InvisibleButton("canvas", size, ImGuiButtonFlags_MouseButtonLeft | ImGuiButtonFlags_MouseButtonMiddle |
+                                             ImGuiButtonFlags_MouseButtonRight);
+  bool hovered = ImGui::IsItemHovered() || s.penDown;
+  s.canvasHovered = hovered;
+  ImDrawList* dl = ImGui::GetWindowDrawList();
+  dl->PushClipRect(origin, ImVec2(origin.x + size.x, origin.y + size.y), true);
+  dl->AddRectFilled(origin, ImVec2(origin.x + size.x, origin.y + size.y), IM_COL32(58, 61, 68, 255));
+  drawPaper(dl, s.canvas);
+  // Faint references first, active layer last and in full colour.
+  for (Layer l : {Layer::tpose, Layer::initial, Layer::closing})
+    if (l != s.layer) drawFigure(dl, s, l, s.layer == Layer::trajectories && l == Layer::initial ? 0.55f : 0.22f);
+  if (s.layer != Layer::trajectories) drawFigure(dl, s, s.layer, 1.0f);
+  float trajAlpha = s.layer == Layer::trajectories ? 1.0f : 0.45f;
+  LayerColor tc = layerColor(Layer::trajectories);
+  for (const auto& t : s.doc.trajectories) {
+    drawInk(dl, s.canvas, t.points, rgba(tc, trajAlpha), s.inkWidth);
+    drawArrowhead(dl, s.canvas, t.points, rgba(tc, trajAlpha));
+    if (!t.points.empty()) {
+      ImVec2 q = iv(s.canvas.toScreen({t.points[0].x, t.points[0].y}));
+      dl->AddCircle(q, 6, rgba(tc, trajAlpha), 16, 2);
+      if (s.layer == Layer::trajectories) dl->AddText(ImVec2(q.x + 8, q.y + 2), rgba(tc, 1), sketchJointName(t.joint));
+    }
+  }
+  if (s.liveStroke) {
+    LayerColor lc = layerColor(s.layer);
+    drawInk(dl, s.canvas, s.liveStroke->points, rgba(lc, 1), s.inkWidth);
+  }
+  handleInput(s, hovered);
+  ImGuiIO& io = ImGui::GetIO();
+  if (s.draggingJoint) dl->AddCircleFilled(io.MousePos, 6, rgba(layerColor(s.layer), 1));
+  if (hovered && s.tool == Tool::label && s.layer != Layer::trajectories && !s.draggingJoint)
+    dl->AddText(ImVec2(io.MousePos.x + 12, io.MousePos.y + 10), IM_COL32(20, 20, 30, 255), sketchJointName(s.labelJoint));
+  if (hovered && s.tool == Tool::eraser) dl->AddCircle(io.MousePos, 8, IM_COL32(200, 40, 40, 220), 20, 1.5f);
+  // Layer badge, top-left of the canvas area.
+  LayerColor lc = layerColor(s.layer);
+  char badge[160];
+  std::snprintf(badge, sizeof badge, "%s  -  %s", layerName(s.layer),
+                s.tool == Tool::pen ? "Pen" : s.tool == Tool::eraser ? "Eraser" : "Label joints");
+  ImVec2 bp(origin.x + 10, origin.y + 10), ts = ImGui::CalcTextSize(badge);
+  dl->AddRectFilled(bp, ImVec2(bp.x + ts.x + 20, bp.y + ts.y + 10), IM_COL32(lc.r, lc.g, lc.b, 235), 5);
+  dl->AddText(ImVec2(bp.x + 10, bp.y + 5), IM_COL32(255, 255, 255, 255), badge);
+  if (s.documentError) {
+    ImVec2 es = ImGui::CalcTextSize(s.documentError->c_str(), nullptr, false, size.x - 80);
+    ImVec2 ep(origin.x + 30, origin.y + size.y * 0.5f - es.y * 0.5f - 20);
+    dl->AddRectFilled(ep, ImVec2(ep.x + size.x - 60, ep.y + es.y + 44), IM_COL32(120, 28, 28, 240), 6);
+    dl->AddText(ImGui::GetFont(), ImGui::GetFontSize(), ImVec2(ep.x + 12, ep.y + 10), IM_COL32(255, 255, 255, 255),
+                s.documentError->c_str(), nullptr, size.x - 84);
+    dl->AddText(ImVec2(ep.x + 12, ep.y + es.y + 20), IM_COL32(255, 220, 220, 255),
+                "The canvas holds a new, empty sketch. File > Open to try another file.");
+  }
+  dl->PopClipRect();
+}
+
+}  // namespace ms::ui

@@ -1,0 +1,413 @@
+// Commands, in sections: messages; strokes and joints; selection; files and
+// recovery; library and playback; retrieval.
+#include "ui/commands.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+
+#include "motion/file_io.h"
+#include "motion/forward_kinematics.h"
+#include "sketch/joint_suggestion.h"
+#include "sketch/tpose_figure.h"
+
+namespace ms::ui {
+
+const char* layerName(Layer l) {
+  switch (l) {
+    case Layer::tpose: return "T-pose";
+    case Layer::initial: return "Initial posture";
+    case Layer::closing: return "Closing posture";
+    case Layer::trajectories: return "Trajectory lines";
+  }
+  return "?";
+}
+
+Figure& layerFigure(SketchDocument& doc, Layer l) {
+  return l == Layer::tpose ? doc.tpose : l == Layer::closing ? doc.closing : doc.initial;
+}
+const Figure& layerFigure(const SketchDocument& doc, Layer l) {
+  return l == Layer::tpose ? doc.tpose : l == Layer::closing ? doc.closing : doc.initial;
+}
+
+int totalInkPoints(const SketchDocument& doc) {
+  int n = 0;
+  for (const Figure* f : {&doc.tpose, &doc.initial, &doc.closing})
+    for (const auto& s : f->strokes) n += int(s.points.size());
+  for (const auto& t : doc.trajectories) n += int(t.points.size());
+  return n;
+}
+
+void postMessage(AppState& s, Message::Tier tier, std::string text) {
+  std::fprintf(stderr, "motionsketch: %s\n", text.c_str());
+  s.messages.push_back({tier, std::move(text)});
+  if (s.messages.size() > 50) s.messages.erase(s.messages.begin());
+}
+
+static void edit(AppState& s, const std::string& label) {
+  s.history.record(label, s.doc);
+  s.dirty = true;
+  s.autosavedSinceEdit = false;
+}
+
+// ---------------------------------------------------------------- strokes
+void beginStroke(AppState& s, Vec2 c, double time, double pressure, double tiltX, double tiltY) {
+  s.liveStroke = Stroke{};
+  s.liveStrokeStart = time;
+  s.smoother.strength = s.smoothing;
+  s.smoother.begin();
+  s.liveStroke->points.push_back(s.smoother.add({c.x, c.y, 0, pressure, tiltX, tiltY}));
+}
+
+void extendStroke(AppState& s, Vec2 c, double time, double pressure, double tiltX, double tiltY) {
+  if (!s.liveStroke) return;
+  auto& pts = s.liveStroke->points;
+  InkPoint raw{c.x, c.y, std::max(0.0, time - s.liveStrokeStart), pressure, tiltX, tiltY};
+  if (!pts.empty() && std::hypot(raw.x - s.smoother.last.x, raw.y - s.smoother.last.y) < 0.25) return;
+  pts.push_back(s.smoother.add(raw));
+}
+
+static double distanceToJoint(const Figure& f, Vec2 p, SketchJoint* nearest) {
+  double best = 1e300;
+  for (int j = 0; j < kSketchJointCount; ++j)
+    if (f.joints[j]) {
+      double d = length(*f.joints[j] - p);
+      if (d < best) best = d, *nearest = SketchJoint(j);
+    }
+  return best;
+}
+
+void endStroke(AppState& s) {
+  if (!s.liveStroke) return;
+  Stroke stroke = std::move(*s.liveStroke);
+  s.liveStroke.reset();
+  if (stroke.points.empty()) return;
+  if (s.layer == Layer::trajectories) {
+    // A trajectory binds to the initial-posture joint nearest its start.
+    SketchJoint j = SketchJoint::root;
+    Vec2 start{stroke.points.front().x, stroke.points.front().y};
+    double d = distanceToJoint(s.doc.initial, start, &j);
+    edit(s, "Draw trajectory");
+    s.doc.trajectories.push_back({j, std::move(stroke.points), ""});
+    if (d > 60) postMessage(s, Message::warning, std::string("Trajectory bound to ") + sketchJointName(j) +
+                                                     " (nearest joint, but far from its start: drag its start to rebind)");
+    return;
+  }
+  edit(s, "Draw stroke");
+  layerFigure(s.doc, s.layer).strokes.push_back(std::move(stroke));
+}
+
+void eraseAt(AppState& s, Vec2 c, double radius) {
+  if (s.layer == Layer::trajectories) {
+    for (int i = int(s.doc.trajectories.size()) - 1; i >= 0; --i)
+      if (distanceToPolyline(s.doc.trajectories[i].points, c) <= radius) {
+        edit(s, "Erase trajectory");
+        s.doc.trajectories.erase(s.doc.trajectories.begin() + i);
+      }
+    return;
+  }
+  Figure& f = layerFigure(s.doc, s.layer);
+  auto hits = strokesNear(f, c, radius);
+  if (hits.empty()) return;
+  edit(s, "Erase stroke");
+  for (auto it = hits.rbegin(); it != hits.rend(); ++it) f.strokes.erase(f.strokes.begin() + *it);
+}
+
+void setJoint(AppState& s, Layer layer, SketchJoint j, Vec2 c, const std::string& label) {
+  edit(s, label + " " + sketchJointName(j));
+  layerFigure(s.doc, layer).set(j, c);
+}
+
+void clearJoint(AppState& s, Layer layer, SketchJoint j) {
+  if (!layerFigure(s.doc, layer).has(j)) return;
+  edit(s, std::string("Remove joint ") + sketchJointName(j));
+  layerFigure(s.doc, layer).joints[int(j)].reset();
+}
+
+void acceptJointSuggestions(AppState& s, Layer layer) {
+  Figure& f = layerFigure(s.doc, layer);
+  const Figure& templ = s.doc.tpose;
+  JointSuggestion sug = suggestJoints(templ, f);
+  bool any = false;
+  for (int j = 0; j < kSketchJointCount; ++j) any |= sug.joints[j] && !f.joints[j];
+  if (!any) {
+    postMessage(s, Message::warning, templ.joints[0] ? "Nothing to suggest: draw the posture first"
+                                                     : "Suggestions need the T-pose joints: label or generate the T-pose first");
+    return;
+  }
+  edit(s, "Suggest joints");
+  for (int j = 0; j < kSketchJointCount; ++j)
+    if (sug.joints[j] && !f.joints[j]) f.joints[j] = sug.joints[j];
+}
+
+void clearLayer(AppState& s, Layer layer) {
+  edit(s, std::string("Clear ") + layerName(layer));
+  if (layer == Layer::trajectories) s.doc.trajectories.clear();
+  else layerFigure(s.doc, layer) = Figure{};
+}
+
+void rebindTrajectory(AppState& s, int t, SketchJoint j) {
+  if (t < 0 || t >= int(s.doc.trajectories.size()) || s.doc.trajectories[t].joint == j) return;
+  edit(s, std::string("Rebind trajectory to ") + sketchJointName(j));
+  s.doc.trajectories[t].joint = j;
+}
+
+bool generateTPoseFromLibrary(AppState& s) {
+  if (s.clips.empty() || !s.roles) {
+    postMessage(s, Message::warning, "No library skeleton loaded: import a BVH folder first (see the 3D view)");
+    return false;
+  }
+  auto lengths = restBoneLengths(*s.clips.front().skeleton, *s.roles);
+  double scale = tposeScaleForHeight(lengths, s.tposeHeightPixels);
+  // Root placed so the figure stands centred in the left third of the canvas.
+  Figure probe = tposeFigure(lengths, {0, 0}, scale);
+  double top = 0;
+  for (auto& j : probe.joints) if (j) top = std::min(top, j->y);
+  Vec2 root{s.doc.canvasWidth * 0.2, 0.5 * (s.doc.canvasHeight - s.tposeHeightPixels) - top};
+  edit(s, "Generate T-pose");
+  s.doc.tpose = tposeFigure(lengths, root, scale);
+  return true;
+}
+
+void undo(AppState& s) {
+  std::string label = s.history.undoLabel();
+  if (s.history.undo(s.doc)) {
+    s.dirty = true, s.autosavedSinceEdit = false;
+    postMessage(s, Message::info, "Undid " + label);
+  }
+}
+void redo(AppState& s) {
+  std::string label = s.history.redoLabel();
+  if (s.history.redo(s.doc)) {
+    s.dirty = true, s.autosavedSinceEdit = false;
+    postMessage(s, Message::info, "Redid " + label);
+  }
+}
+
+// ---------------------------------------------------------------- selection
+void setLayer(AppState& s, Layer l) { s.layer = l; }
+void setTool(AppState& s, Tool t) { s.tool = t; }
+void setStep(AppState& s, WorkflowStep step) {
+  s.step = step;
+  switch (step) {
+    case WorkflowStep::tpose: s.layer = Layer::tpose, s.tool = Tool::pen; break;
+    case WorkflowStep::postures: if (s.layer != Layer::closing) s.layer = Layer::initial; s.tool = Tool::pen; break;
+    case WorkflowStep::labels: if (s.layer == Layer::trajectories) s.layer = Layer::initial; s.tool = Tool::label; nextLabelJoint(s); break;
+    case WorkflowStep::trajectories: s.layer = Layer::trajectories, s.tool = Tool::pen; break;
+    case WorkflowStep::findMotion: break;
+  }
+}
+void nextLabelJoint(AppState& s) {
+  const Figure& f = layerFigure(s.doc, s.layer);
+  for (int k = 0; k < kSketchJointCount; ++k) {
+    int j = (int(s.labelJoint) + k) % kSketchJointCount;
+    if (!f.joints[j]) {
+      s.labelJoint = SketchJoint(j);
+      return;
+    }
+  }
+}
+
+// ---------------------------------------------------------------- files
+void newDocument(AppState& s) {
+  s.doc = SketchDocument{};
+  s.history.clear();
+  s.documentPath.clear();
+  s.dirty = false;
+  s.documentError.reset();
+}
+
+bool openDocument(AppState& s, const std::string& path) {
+  auto d = loadSketch(path);
+  if (!d) {
+    s.documentError = "Could not open " + path + ":\n" + d.error().str();
+    postMessage(s, Message::error, *s.documentError);
+    return false;
+  }
+  s.doc = std::move(*d);
+  s.history.clear();
+  s.documentPath = path;
+  s.dirty = false;
+  s.documentError.reset();
+  s.canvas.canvasSize = {s.doc.canvasWidth, s.doc.canvasHeight};
+  postMessage(s, Message::info, "Opened " + path);
+  return true;
+}
+
+bool saveDocument(AppState& s, const std::string& path) {
+  std::string target = !path.empty() ? path : !s.documentPath.empty() ? s.documentPath : s.savePath;
+  if (target.empty()) {
+    s.showSavePrompt = true;
+    return false;
+  }
+  if (auto err = saveSketch(s.doc, target)) {
+    postMessage(s, Message::error, "Save failed: " + err->str());
+    return false;
+  }
+  s.documentPath = target;
+  s.dirty = false;
+  if (!s.recoveryPath.empty()) {
+    std::error_code ec;
+    std::filesystem::remove(s.recoveryPath, ec);
+    std::filesystem::remove(s.recoveryPath + ".origin", ec);
+  }
+  s.autosavedSinceEdit = true;
+  postMessage(s, Message::info, "Saved " + target);
+  return true;
+}
+
+bool autosaveIfDue(AppState& s) {
+  if (s.recoveryPath.empty() || !s.dirty || s.autosavedSinceEdit || s.recoveryOffer) return false;
+  if (s.now - s.lastAutosaveTime < s.autosaveSeconds) return false;
+  s.lastAutosaveTime = s.now;
+  std::error_code ec;
+  std::filesystem::create_directories(std::filesystem::path(s.recoveryPath).parent_path(), ec);
+  if (auto err = writeFileAtomic(s.recoveryPath, serializeSketch(s.doc))) {
+    postMessage(s, Message::warning, "Autosave failed: " + err->str());
+    return false;
+  }
+  writeFileAtomic(s.recoveryPath + ".origin", s.documentPath);
+  s.autosavedSinceEdit = true;
+  return true;
+}
+
+void checkRecovery(AppState& s) {
+  if (s.recoveryPath.empty() || !std::filesystem::exists(s.recoveryPath)) return;
+  auto d = loadSketch(s.recoveryPath);
+  if (!d) {
+    postMessage(s, Message::warning, "Ignoring an unreadable recovery file: " + d.error().str());
+    return;
+  }
+  auto origin = readWholeFile(s.recoveryPath + ".origin");
+  std::string from = origin && !origin->empty() ? *origin : "an unsaved sketch";
+  s.recoveryOfferInfo = "motionsketch did not close cleanly. An autosaved copy of " + from + " (" +
+                        std::to_string(totalInkPoints(*d)) + " ink points) can be recovered.";
+  s.recoveryOffer = std::move(*d);
+  postMessage(s, Message::info, "Recovery file found: " + s.recoveryPath);
+}
+
+void acceptRecovery(AppState& s) {
+  if (!s.recoveryOffer) return;
+  auto origin = readWholeFile(s.recoveryPath + ".origin");
+  edit(s, "Recover autosave");
+  s.doc = std::move(*s.recoveryOffer);
+  s.recoveryOffer.reset();
+  if (origin && !origin->empty()) s.documentPath = *origin;
+  s.canvas.canvasSize = {s.doc.canvasWidth, s.doc.canvasHeight};
+  postMessage(s, Message::info, "Recovered the autosaved sketch (save it to keep it)");
+}
+
+void discardRecovery(AppState& s) {
+  s.recoveryOffer.reset();
+  std::error_code ec;
+  std::filesystem::remove(s.recoveryPath, ec);
+  std::filesystem::remove(s.recoveryPath + ".origin", ec);
+  postMessage(s, Message::info, "Discarded the recovery file");
+}
+
+// ---------------------------------------------------------------- library
+void openLibrary(AppState& s, const std::string& path) {
+  s.libraryPath = path;
+  auto lib = Library::open(path);
+  if (!lib) {
+    s.libraryMessage = "Could not open the motion library " + path + ": " + lib.error().str();
+    postMessage(s, Message::error, *s.libraryMessage);
+    return;
+  }
+  s.library = std::move(*lib);
+  s.clips = s.library->loadAllClips();
+  if (s.clips.empty()) {
+    s.libraryMessage = "The motion library is empty (" + path + ").\nImport a folder of BVH files:\n"
+                       "  motionsketch library import FOLDER --db " + path;
+    return;
+  }
+  auto roles = mapJointRoles(*s.clips.front().skeleton);
+  if (roles) s.roles = *roles;
+  else postMessage(s, Message::warning, "Library skeleton has unmapped joints: " + roles.error().str());
+  s.libraryMessage.reset();
+  showClip(s, 0);
+}
+
+void showClip(AppState& s, int clipIndex, int startFrame, int endFrame) {
+  if (clipIndex < 0 || clipIndex >= int(s.clips.size())) return;
+  const Clip& c = s.clips[clipIndex];
+  if (c.frameCount <= 0) return;
+  if (s.previewClip != clipIndex) s.previewPositions = clipPositions(c);
+  s.previewClip = clipIndex;
+  s.rangeStart = std::clamp(startFrame, 0, c.frameCount - 1);
+  s.rangeEnd = endFrame < 0 ? c.frameCount - 1 : std::clamp(endFrame, s.rangeStart, c.frameCount - 1);
+  s.frame = s.rangeStart;
+  s.playTime = 0;
+  // Centre the orbit on the clip's average root position.
+  Vec3 sum;
+  int J = c.jointCount(), n = 0;
+  for (int f = s.rangeStart; f <= s.rangeEnd; ++f, ++n) {
+    const float* p = &s.previewPositions[(size_t(f) * J) * 3];
+    sum = sum + Vec3{p[0], p[1], p[2]};
+  }
+  if (n > 0) s.camera.target = Vec3{sum.x / n, 85, sum.z / n};
+}
+
+void advancePlayback(AppState& s, double dt) {
+  if (!s.playing || s.previewClip < 0) return;
+  const Clip& c = s.clips[s.previewClip];
+  s.playTime += dt;
+  int frames = s.rangeEnd - s.rangeStart + 1;
+  int f = int(s.playTime / c.frameTime);
+  if (f >= frames) {
+    if (s.loop) {
+      s.playTime = std::fmod(s.playTime, frames * c.frameTime);
+      f = int(s.playTime / c.frameTime);
+    } else {
+      f = frames - 1;
+      s.playing = false;
+    }
+  }
+  s.frame = s.rangeStart + std::clamp(f, 0, frames - 1);
+}
+
+void setFrame(AppState& s, int frame) {
+  if (s.previewClip < 0) return;
+  s.frame = std::clamp(frame, s.rangeStart, s.rangeEnd);
+  s.playTime = (s.frame - s.rangeStart) * s.clips[s.previewClip].frameTime;
+}
+
+void viewFromSketchCamera(AppState& s) {
+  if (!s.sketchCamera) return;
+  s.camera.fixedRotation = s.sketchCamera->rotation;
+  s.camera.orthographic = true;
+}
+
+// ---------------------------------------------------------------- retrieval
+void runRetrieval(AppState& s) {
+  if (!s.retrieve) {
+    postMessage(s, Message::info, "Retrieval is not available in this build yet");
+    return;
+  }
+  auto problems = validateSketch(s.doc);
+  if (!problems.empty()) {
+    postMessage(s, Message::warning, "Cannot search yet: " + problems.front().str() +
+                                         (problems.size() > 1 ? " (and " + std::to_string(problems.size() - 1) + " more)" : ""));
+    return;
+  }
+  auto r = s.retrieve(s.doc);
+  if (!r) {
+    postMessage(s, Message::error, "Retrieval failed: " + r.error().str());
+    return;
+  }
+  s.results = std::move(*r);
+  s.chosenResult = -1;
+  if (!s.results.empty()) chooseResult(s, 0);
+  postMessage(s, Message::info, std::to_string(s.results.size()) + " motions found");
+}
+
+void chooseResult(AppState& s, int index) {
+  if (index < 0 || index >= int(s.results.size())) return;
+  s.chosenResult = index;
+  const auto& r = s.results[index];
+  showClip(s, r.clipIndex, r.startFrame, r.endFrame);
+  s.sketchCamera = r.camera;
+}
+
+}  // namespace ms::ui

@@ -1,0 +1,51 @@
+// Named commands over the application state: every change a panel makes
+// goes through one of these, and every document edit records undo.
+#pragma once
+
+#include <string>
+
+#include "ui/app_state.h"
+
+namespace ms::ui {
+
+void postMessage(AppState& s, Message::Tier tier, std::string text);
+
+// --- document edits (all undoable)
+void beginStroke(AppState& s, Vec2 canvas, double time, double pressure, double tiltX, double tiltY);
+void extendStroke(AppState& s, Vec2 canvas, double time, double pressure, double tiltX, double tiltY);
+void endStroke(AppState& s);  // commits the live stroke to the active layer ("Draw stroke")
+void eraseAt(AppState& s, Vec2 canvas, double radiusCanvas);  // removes strokes under the eraser
+void setJoint(AppState& s, Layer layer, SketchJoint j, Vec2 canvas, const std::string& label = "Place joint");
+void clearJoint(AppState& s, Layer layer, SketchJoint j);
+void acceptJointSuggestions(AppState& s, Layer layer);  // fills the missing joints from suggestJoints
+void clearLayer(AppState& s, Layer layer);
+void rebindTrajectory(AppState& s, int trajectory, SketchJoint j);
+bool generateTPoseFromLibrary(AppState& s);  // needs a loaded library skeleton
+void undo(AppState& s);
+void redo(AppState& s);
+
+// --- selection (not undoable)
+void setLayer(AppState& s, Layer l);
+void setTool(AppState& s, Tool t);
+void setStep(AppState& s, WorkflowStep step);
+void nextLabelJoint(AppState& s);  // advances labelJoint to the next missing joint of the layer
+
+// --- files
+void newDocument(AppState& s);
+bool openDocument(AppState& s, const std::string& path);  // errors go to documentError, never a crash
+bool saveDocument(AppState& s, const std::string& path);  // "" = documentPath, else savePath
+bool autosaveIfDue(AppState& s);                          // writes recoveryPath when dirty and due
+void checkRecovery(AppState& s);                          // at start-up: offer the recovery file
+void acceptRecovery(AppState& s);
+void discardRecovery(AppState& s);
+
+// --- library and 3D view
+void openLibrary(AppState& s, const std::string& path);  // loads clips; sets libraryMessage when empty
+void showClip(AppState& s, int clipIndex, int startFrame = 0, int endFrame = -1);
+void advancePlayback(AppState& s, double dt);
+void setFrame(AppState& s, int frame);
+void viewFromSketchCamera(AppState& s);
+void runRetrieval(AppState& s);
+void chooseResult(AppState& s, int index);
+
+}  // namespace ms::ui

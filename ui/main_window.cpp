@@ -1,0 +1,188 @@
+// Main window layout and the shell around the panels: menu bar, status
+// bar, keyboard shortcuts and the modal prompts (recovery, unsaved changes,
+// open / save-as / export paths).
+#include <imgui.h>
+
+#include <algorithm>
+
+#include "ui/commands.h"
+#include "ui/panels.h"
+
+namespace ms::ui {
+
+namespace {
+constexpr ImGuiWindowFlags kPanelFlags = ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse |
+                                         ImGuiWindowFlags_NoBringToFrontOnFocus | ImGuiWindowFlags_NoSavedSettings;
+
+void place(float x, float y, float w, float h) {
+  ImGui::SetNextWindowPos(ImVec2(x, y));
+  ImGui::SetNextWindowSize(ImVec2(std::max(w, 10.f), std::max(h, 10.f)));
+}
+
+bool pathPrompt(const char* id, const char* what, AppState& s, bool* open) {
+  bool done = false;
+  if (*open) ImGui::OpenPopup(id);
+  if (ImGui::BeginPopupModal(id, nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+    ImGui::TextUnformatted(what);
+    char buf[1024];
+    std::snprintf(buf, sizeof buf, "%s", s.pathInput.c_str());
+    ImGui::SetNextItemWidth(520);
+    if (ImGui::IsWindowAppearing()) ImGui::SetKeyboardFocusHere();
+    bool enter = ImGui::InputText("##path", buf, sizeof buf, ImGuiInputTextFlags_EnterReturnsTrue);
+    s.pathInput = buf;
+    if (ImGui::Button("OK", ImVec2(100, 0)) || enter) done = true, *open = false, ImGui::CloseCurrentPopup();
+    ImGui::SameLine();
+    if (ImGui::Button("Cancel", ImVec2(100, 0)) || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape)))
+      *open = false, ImGui::CloseCurrentPopup();
+    ImGui::EndPopup();
+  }
+  return done && !s.pathInput.empty();
+}
+}  // namespace
+
+void drawMenuBar(AppState& s) {
+  if (!ImGui::BeginMainMenuBar()) return;
+  if (ImGui::BeginMenu("File")) {
+    if (ImGui::MenuItem("New", "Ctrl+N")) newDocument(s);
+    if (ImGui::MenuItem("Open...", "Ctrl+O")) s.showOpenPrompt = true, s.pathInput = s.documentPath;
+    if (ImGui::MenuItem("Save", "Ctrl+S")) saveDocument(s, "");
+    if (ImGui::MenuItem("Save As...", "Ctrl+Shift+S")) s.showSavePrompt = true, s.pathInput = s.documentPath;
+    ImGui::Separator();
+    if (ImGui::MenuItem("Export canvas PNG...")) s.pendingScreenshot.clear(), s.showExportPrompt = true, s.pathInput = "canvas.png";
+    if (ImGui::MenuItem("Export 3D view EXR...")) s.showExportPrompt = true, s.pathInput = "view.exr";
+    ImGui::Separator();
+    if (ImGui::MenuItem("Quit", "Ctrl+Q")) s.quitRequested = true;
+    ImGui::EndMenu();
+  }
+  if (ImGui::BeginMenu("Edit")) {
+    std::string u = "Undo " + s.history.undoLabel(), r = "Redo " + s.history.redoLabel();
+    if (ImGui::MenuItem(u.c_str(), "Ctrl+Z", false, s.history.canUndo())) undo(s);
+    if (ImGui::MenuItem(r.c_str(), "Ctrl+Shift+Z", false, s.history.canRedo())) redo(s);
+    ImGui::Separator();
+    if (ImGui::MenuItem("Clear active layer")) clearLayer(s, s.layer);
+    ImGui::EndMenu();
+  }
+  if (ImGui::BeginMenu("View")) {
+    if (ImGui::MenuItem("Fit canvas")) s.canvas.pan = {}, s.canvas.zoom = 1, s.canvas.rotationDegrees = 0;
+    if (ImGui::MenuItem("Rotate canvas 15 deg")) s.canvas.rotationDegrees += 15;
+    ImGui::EndMenu();
+  }
+  std::string title = (s.documentPath.empty() ? std::string("untitled sketch") : s.documentPath) + (s.dirty ? "  *" : "");
+  float w = ImGui::CalcTextSize(title.c_str()).x;
+  ImGui::SameLine(std::max(ImGui::GetWindowWidth() - w - 20, 300.0f));
+  ImGui::TextDisabled("%s", title.c_str());
+  ImGui::EndMainMenuBar();
+}
+
+void drawStatusBar(AppState& s) {
+  if (!s.messages.empty()) {
+    const Message& m = s.messages.back();
+    ImVec4 col = m.tier == Message::error ? ImVec4(1, 0.45f, 0.4f, 1) : m.tier == Message::warning ? ImVec4(1, 0.8f, 0.4f, 1)
+                                                                                                    : ImVec4(0.75f, 0.8f, 0.88f, 1);
+    ImGui::TextColored(col, "%s", m.text.c_str());
+  } else {
+    ImGui::TextDisabled("Ready. Draw with the pen; wheel zooms, middle drag pans, right drag rotates the canvas.");
+  }
+  ImGui::SameLine(std::max(ImGui::GetWindowWidth() - 430, 200.0f));
+  ImGui::TextDisabled("%d ink points   %d trajectories   library: %d clips", totalInkPoints(s.doc),
+                      int(s.doc.trajectories.size()), int(s.clips.size()));
+}
+
+void handleShortcuts(AppState& s) {
+  ImGuiIO& io = ImGui::GetIO();
+  if (io.WantTextInput) return;
+  // Letter keys: GLFW key codes of letters are their upper-case ASCII codes.
+  auto pressed = [](int key) { return ImGui::IsKeyPressed(key, false); };
+  if (io.KeyCtrl) {
+    if (pressed('S')) io.KeyShift ? (void)(s.showSavePrompt = true, s.pathInput = s.documentPath) : (void)saveDocument(s, "");
+    if (pressed('O')) s.showOpenPrompt = true, s.pathInput = s.documentPath;
+    if (pressed('N')) newDocument(s);
+    if (pressed('Q')) s.quitRequested = true;
+    if (pressed('Z')) io.KeyShift ? redo(s) : undo(s);
+    if (pressed('Y')) redo(s);
+    return;
+  }
+  if (pressed('P')) setTool(s, Tool::pen);
+  if (pressed('E')) setTool(s, Tool::eraser);
+  if (pressed('L')) setTool(s, Tool::label);
+  if (pressed(' ')) s.playing = !s.playing;
+}
+
+void drawPrompts(AppState& s) {
+  if (s.recoveryOffer) ImGui::OpenPopup("Recover sketch?");
+  if (ImGui::BeginPopupModal("Recover sketch?", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+    ImGui::PushTextWrapPos(460);
+    ImGui::TextUnformatted(s.recoveryOfferInfo.c_str());
+    ImGui::PopTextWrapPos();
+    ImGui::Spacing();
+    bool enter = ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Enter), false);
+    if (ImGui::Button("Recover (Enter)", ImVec2(160, 0)) || enter) acceptRecovery(s), ImGui::CloseCurrentPopup();
+    ImGui::SameLine();
+    if (ImGui::Button("Discard", ImVec2(120, 0))) discardRecovery(s), ImGui::CloseCurrentPopup();
+    ImGui::EndPopup();
+  }
+  if (s.quitRequested && !s.dirty) s.quitConfirmed = true;
+  if (s.quitRequested && s.dirty && !s.quitConfirmed) ImGui::OpenPopup("Unsaved changes");
+  if (ImGui::BeginPopupModal("Unsaved changes", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+    ImGui::Text("The sketch has changes that are not saved.");
+    if (ImGui::Button("Save and quit", ImVec2(140, 0))) {
+      if (saveDocument(s, "")) s.quitConfirmed = true;
+      ImGui::CloseCurrentPopup();
+    }
+    ImGui::SameLine();
+    if (ImGui::Button("Quit without saving", ImVec2(170, 0))) s.quitConfirmed = true, ImGui::CloseCurrentPopup();
+    ImGui::SameLine();
+    if (ImGui::Button("Cancel", ImVec2(100, 0))) s.quitRequested = false, ImGui::CloseCurrentPopup();
+    ImGui::EndPopup();
+  }
+  if (pathPrompt("Open sketch", "Sketch file (*.msketch.json):", s, &s.showOpenPrompt)) openDocument(s, s.pathInput);
+  if (pathPrompt("Save sketch as", "Save the sketch to:", s, &s.showSavePrompt)) saveDocument(s, s.pathInput);
+  if (pathPrompt("Export", "Export to (.png = whole window, .exr = 3D view with Z and joint ids):", s, &s.showExportPrompt)) {
+    const std::string& p = s.pathInput;
+    if (p.size() > 4 && p.substr(p.size() - 4) == ".exr") exportViewportExr(s, p, 960, 720);
+    else s.pendingScreenshot = p;
+  }
+}
+
+void drawMainWindow(AppState& s, Layout& layout) {
+  handleShortcuts(s);
+  drawMenuBar(s);
+  ImGuiIO& io = ImGui::GetIO();
+  float top = ImGui::GetFrameHeight();
+  float statusH = ImGui::GetFrameHeightWithSpacing() + 6;
+  float W = io.DisplaySize.x, H = io.DisplaySize.y - top - statusH;
+  float left = std::clamp(layout.leftWidth * layout.uiScale, 200.0f, W * 0.45f);
+  float rest = W - left;
+  float right = std::clamp(rest * layout.rightFraction, 200.0f, rest * 0.6f);
+  float centre = rest - right;
+  float timelineH = ImGui::GetFrameHeightWithSpacing() * 2 + 24;
+
+  place(0, top, left, H);
+  if (ImGui::Begin("Workflow", nullptr, kPanelFlags | ImGuiWindowFlags_NoTitleBar)) drawSideTabs(s);
+  ImGui::End();
+
+  place(left, top, centre, H);
+  ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, ImVec2(0, 0));
+  if (ImGui::Begin("Canvas", nullptr, kPanelFlags | ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoScrollbar |
+                                          ImGuiWindowFlags_NoScrollWithMouse))
+    drawCanvas(s);
+  ImGui::End();
+  ImGui::PopStyleVar();
+
+  place(left + centre, top, right, H - timelineH);
+  if (ImGui::Begin("3D view", nullptr, kPanelFlags | ImGuiWindowFlags_NoScrollbar | ImGuiWindowFlags_NoScrollWithMouse))
+    drawViewport(s);
+  ImGui::End();
+
+  place(left + centre, top + H - timelineH, right, timelineH);
+  if (ImGui::Begin("Timeline", nullptr, kPanelFlags | ImGuiWindowFlags_NoScrollbar)) drawTimeline(s);
+  ImGui::End();
+
+  place(0, top + H, W, statusH);
+  if (ImGui::Begin("Status", nullptr, kPanelFlags | ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoScrollbar)) drawStatusBar(s);
+  ImGui::End();
+
+  drawPrompts(s);
+}
+
+}  // namespace ms::ui

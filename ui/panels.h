@@ -1,0 +1,41 @@
+// The panels of the main window. Each reads AppState and changes it only
+// through ui/commands.h. drawMainWindow lays them out:
+//   menu bar | left: side tabs (Sketch workflow, Glove, Script, Search)
+//            | centre: pen canvas | right: 3D viewport over the timeline
+//   status bar; modal prompts (recovery, unsaved changes, paths).
+#pragma once
+
+#include "ui/app_state.h"
+#include "ui/scene.h"
+
+namespace ms::ui {
+
+struct Layout {
+  float leftWidth = 330;        // pixels (unscaled)
+  float rightFraction = 0.36f;  // of the width right of the left panel
+  float uiScale = 1.0f;         // HiDPI content scale
+};
+
+void drawMainWindow(AppState& s, Layout& layout);
+
+void drawMenuBar(AppState& s);
+void drawSideTabs(AppState& s);
+void drawWorkflow(AppState& s);  // the Sketch tab
+void drawCanvas(AppState& s);
+void drawViewport(AppState& s);
+void drawTimeline(AppState& s);
+void drawStatusBar(AppState& s);
+void drawPrompts(AppState& s);
+void handleShortcuts(AppState& s);
+
+// The 3D view's content for the current frame (grid, skeleton, onion skin,
+// ribbons of bound trajectories). No ImGui; used on screen and for EXR.
+Scene buildViewportScene(const AppState& s, bool withJointIds);
+// Writes the current 3D view (width x height) as OpenEXR (R, G, B, A, Z, jointId).
+bool exportViewportExr(AppState& s, const std::string& path, int width, int height);
+
+// Layer colours (0..255 RGB), shared by canvas, panels and tests.
+struct LayerColor { int r, g, b; };
+LayerColor layerColor(Layer l);
+
+}  // namespace ms::ui

@@ -1,0 +1,108 @@
+// The 3D viewport (orbit with left drag, pan with middle drag, zoom with the
+// wheel) with its toolbar, and the timeline under it.
+#include <imgui.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "ui/commands.h"
+#include "ui/image_export.h"
+#include "ui/panels.h"
+#include "ui/scene_draw_list.h"
+#include "ui/scene_raster.h"
+
+namespace ms::ui {
+
+bool exportViewportExr(AppState& s, const std::string& path, int width, int height) {
+  RasterSceneRenderer r;
+  r.render(buildViewportScene(s, true), s.camera, width, height);
+  if (auto err = writeExr(path, r.image)) {
+    postMessage(s, Message::error, "EXR export failed: " + err->str());
+    return false;
+  }
+  s.lastExport = path;
+  postMessage(s, Message::info, "Exported the 3D view to " + path + " (RGBA, Z, jointId)");
+  return true;
+}
+
+void drawViewport(AppState& s) {
+  // Toolbar.
+  if (ImGui::Button("Front")) s.camera.fixedRotation.reset(), s.camera.orthographic = false, s.camera.yawDegrees = 0, s.camera.pitchDegrees = 5;
+  ImGui::SameLine();
+  if (ImGui::Button("Side")) s.camera.fixedRotation.reset(), s.camera.orthographic = false, s.camera.yawDegrees = 90, s.camera.pitchDegrees = 5;
+  ImGui::SameLine();
+  ImGui::BeginDisabled(!s.sketchCamera);
+  if (ImGui::Button("Sketch camera")) viewFromSketchCamera(s);
+  ImGui::EndDisabled();
+  if (!s.sketchCamera && ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled))
+    ImGui::SetTooltip("Available once a retrieval result gives the sketch's recovered camera");
+  ImGui::SameLine();
+  ImGui::Checkbox("Onion", &s.onionSkin);
+  ImGui::SameLine();
+  ImGui::Checkbox("Ribbons", &s.showRibbons);
+  ImGui::SameLine();
+  if (ImGui::Button("EXR...")) {
+    s.showExportPrompt = true;
+    s.pathInput = "view.exr";
+  }
+  if (!s.clips.empty()) {
+    ImGui::SetNextItemWidth(-1);
+    const char* cur = s.previewClip >= 0 ? s.clips[s.previewClip].name.c_str() : "(none)";
+    if (ImGui::BeginCombo("##clip", cur)) {
+      for (int i = 0; i < int(s.clips.size()); ++i)
+        if (ImGui::Selectable(s.clips[i].name.c_str(), i == s.previewClip)) showClip(s, i);
+      ImGui::EndCombo();
+    }
+  }
+
+  ImVec2 origin = ImGui::GetCursorScreenPos();
+  ImVec2 size = ImGui::GetContentRegionAvail();
+  if (size.x < 20 || size.y < 20) return;
+  ImGui::InvisibleButton("viewport", size, ImGuiButtonFlags_MouseButtonLeft | ImGuiButtonFlags_MouseButtonMiddle);
+  ImGuiIO& io = ImGui::GetIO();
+  if (ImGui::IsItemActive() && ImGui::IsMouseDragging(ImGuiMouseButton_Left, 0)) s.camera.orbit(io.MouseDelta.x, io.MouseDelta.y);
+  if (ImGui::IsItemActive() && ImGui::IsMouseDragging(ImGuiMouseButton_Middle, 0)) s.camera.panBy(io.MouseDelta.x, io.MouseDelta.y, size.y);
+  if (ImGui::IsItemHovered() && io.MouseWheel != 0) s.camera.zoomBy(io.MouseWheel);
+  ImDrawList* dl = ImGui::GetWindowDrawList();
+  dl->PushClipRect(origin, ImVec2(origin.x + size.x, origin.y + size.y), true);
+  dl->AddRectFilledMultiColor(origin, ImVec2(origin.x + size.x, origin.y + size.y), IM_COL32(44, 48, 58, 255),
+                              IM_COL32(44, 48, 58, 255), IM_COL32(22, 24, 29, 255), IM_COL32(22, 24, 29, 255));
+  DrawListSceneRenderer r;
+  r.list = dl;
+  r.origin = {origin.x, origin.y};
+  r.render(buildViewportScene(s, false), s.camera, int(size.x), int(size.y));
+  if (s.libraryMessage) {
+    ImVec2 p(origin.x + 14, origin.y + 14);
+    dl->AddText(ImGui::GetFont(), ImGui::GetFontSize(), p, IM_COL32(255, 210, 120, 255), s.libraryMessage->c_str(), nullptr,
+                size.x - 28);
+  } else if (s.previewClip >= 0) {
+    const char* what = s.chosenResult >= 0 ? "Retrieved motion" : "Library preview";
+    char label[256];
+    std::snprintf(label, sizeof label, "%s: %s", what, s.clips[s.previewClip].name.c_str());
+    dl->AddText(ImVec2(origin.x + 10, origin.y + 8), IM_COL32(220, 225, 235, 230), label);
+  }
+  dl->AddText(ImVec2(origin.x + 10, origin.y + size.y - 22), IM_COL32(150, 155, 170, 200),
+              "drag: orbit   middle drag: pan   wheel: zoom");
+  dl->PopClipRect();
+}
+
+void drawTimeline(AppState& s) {
+  if (s.previewClip < 0) {
+    ImGui::TextDisabled("Timeline: no motion loaded");
+    return;
+  }
+  if (ImGui::Button(s.playing ? "Pause" : "Play", ImVec2(60, 0))) s.playing = !s.playing;
+  ImGui::SameLine();
+  ImGui::Checkbox("Loop", &s.loop);
+  ImGui::SameLine();
+  int f = s.frame;
+  ImGui::SetNextItemWidth(-110);
+  if (ImGui::SliderInt("##frame", &f, s.rangeStart, s.rangeEnd)) setFrame(s, f);
+  ImGui::SameLine();
+  const Clip& c = s.clips[s.previewClip];
+  ImGui::Text("frame %d / %d", s.frame, s.rangeEnd);
+  ImGui::TextDisabled("%.2f s of %.2f s at %.0f fps", (s.frame - s.rangeStart) * c.frameTime,
+                      (s.rangeEnd - s.rangeStart + 1) * c.frameTime, c.fps());
+}
+
+}  // namespace ms::ui

@@ -1,0 +1,52 @@
+// The 3D view's scene for the current frame: ground grid, onion skin of key
+// poses along the shown range, ribbons of the joints bound to trajectory
+// lines, and the skeleton of the current frame.
+#include <algorithm>
+
+#include "ui/panels.h"
+
+namespace ms::ui {
+
+namespace {
+std::vector<Vec3> poseAt(const AppState& s, int frame) {
+  const Clip& c = s.clips[s.previewClip];
+  int J = c.jointCount();
+  std::vector<Vec3> out(J);
+  const float* p = &s.previewPositions[size_t(frame) * J * 3];
+  for (int j = 0; j < J; ++j) out[j] = {p[3 * j], p[3 * j + 1], p[3 * j + 2]};
+  return out;
+}
+}  // namespace
+
+Scene buildViewportScene(const AppState& s, bool withJointIds) {
+  Scene scene;
+  addGroundGrid(scene, 50, 500);
+  if (s.previewClip < 0 || s.previewClip >= int(s.clips.size())) return scene;
+  const Clip& c = s.clips[s.previewClip];
+  std::vector<int> parents;
+  for (const auto& j : c.skeleton->joints) parents.push_back(j.parent);
+  if (s.onionSkin && s.rangeEnd > s.rangeStart) {
+    const int ghosts = 4;
+    for (int g = 0; g <= ghosts; ++g) {
+      int f = s.rangeStart + (s.rangeEnd - s.rangeStart) * g / ghosts;
+      if (std::abs(f - s.frame) < 3) continue;
+      float t = float(g) / ghosts;
+      Rgba col{0.45f + 0.4f * t, 0.55f, 0.95f - 0.5f * t, 0.30f};
+      addSkeleton(scene, poseAt(s, f), parents, col, col, 1.6, false);
+    }
+  }
+  if (s.showRibbons && s.roles) {
+    LayerColor lc = layerColor(Layer::trajectories);
+    for (const auto& t : s.doc.trajectories) {
+      int j = (*s.roles)[t.joint];
+      if (j < 0) continue;
+      std::vector<Vec3> path;
+      for (int f = s.rangeStart; f <= s.rangeEnd; ++f) path.push_back(poseAt(s, f)[j]);
+      addRibbon(scene, path, {lc.r / 255.f, lc.g / 255.f, lc.b / 255.f, 0.9f}, 1.5);
+    }
+  }
+  addSkeleton(scene, poseAt(s, s.frame), parents, {0.86f, 0.82f, 0.74f, 1}, {0.95f, 0.62f, 0.25f, 1}, 2.6, withJointIds);
+  return scene;
+}
+
+}  // namespace ms::ui

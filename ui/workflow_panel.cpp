@@ -1,0 +1,180 @@
+// The Sketch tab: the guided five-step workflow, showing where the user is.
+#include <imgui.h>
+
+#include <string>
+
+#include "ui/commands.h"
+#include "ui/panels.h"
+
+namespace ms::ui {
+
+namespace {
+int jointCount(const Figure& f, bool requiredOnly) {
+  int n = 0;
+  for (int j = 0; j < (requiredOnly ? kRequiredSketchJoints : kSketchJointCount); ++j) n += f.joints[j].has_value();
+  return n;
+}
+bool stepDone(const AppState& s, WorkflowStep st) {
+  switch (st) {
+    case WorkflowStep::tpose: return jointCount(s.doc.tpose, true) == kRequiredSketchJoints || !s.doc.tpose.strokes.empty();
+    case WorkflowStep::postures: return !s.doc.initial.strokes.empty() && !s.doc.closing.strokes.empty();
+    case WorkflowStep::labels:
+      return jointCount(s.doc.tpose, true) == kRequiredSketchJoints && jointCount(s.doc.initial, true) == kRequiredSketchJoints &&
+             jointCount(s.doc.closing, true) == kRequiredSketchJoints;
+    case WorkflowStep::trajectories: return !s.doc.trajectories.empty();
+    case WorkflowStep::findMotion: return s.chosenResult >= 0;
+  }
+  return false;
+}
+const char* kStepTitles[] = {"1  T-pose", "2  Initial and closing postures", "3  Label joints", "4  Trajectory lines",
+                             "5  Find motion"};
+
+// A coloured marker: filled = done, ring = current, dim = to do.
+void stepMarker(bool done, bool current) {
+  ImDrawList* dl = ImGui::GetWindowDrawList();
+  ImVec2 p = ImGui::GetCursorScreenPos();
+  float h = ImGui::GetFrameHeight();
+  ImVec2 c(p.x + h * 0.5f, p.y + h * 0.5f);
+  if (done) dl->AddCircleFilled(c, h * 0.3f, IM_COL32(70, 190, 110, 255));
+  else if (current) dl->AddCircle(c, h * 0.3f, IM_COL32(240, 190, 60, 255), 16, 2.5f);
+  else dl->AddCircle(c, h * 0.3f, IM_COL32(140, 140, 150, 200), 16, 1.5f);
+  ImGui::Dummy(ImVec2(h, h));
+  ImGui::SameLine();
+}
+
+void layerButtons(AppState& s, std::initializer_list<Layer> layers) {
+  for (Layer l : layers) {
+    LayerColor c = layerColor(l);
+    bool on = s.layer == l;
+    ImGui::PushStyleColor(ImGuiCol_Button, on ? ImVec4(c.r / 255.f, c.g / 255.f, c.b / 255.f, 1) : ImVec4(0.25f, 0.27f, 0.31f, 1));
+    if (ImGui::Button(layerName(l))) setLayer(s, l);
+    ImGui::PopStyleColor();
+    ImGui::SameLine();
+  }
+  ImGui::NewLine();
+}
+
+void toolButtons(AppState& s) {
+  const char* names[] = {"Pen (P)", "Eraser (E)", "Label (L)"};
+  for (int t = 0; t < 3; ++t) {
+    if (ImGui::RadioButton(names[t], s.tool == Tool(t))) setTool(s, Tool(t));
+    if (t < 2) ImGui::SameLine();
+  }
+}
+
+void jointChecklist(AppState& s) {
+  const Figure& f = layerFigure(s.doc, s.layer);
+  ImGui::TextDisabled("Click a joint to place it next; drag placed joints to move.");
+  if (ImGui::BeginTable("joints", 3, ImGuiTableFlags_SizingStretchSame)) {
+    for (int j = 0; j < kSketchJointCount; ++j) {
+      ImGui::TableNextColumn();
+      bool has = f.joints[j].has_value();
+      bool next = s.tool == Tool::label && s.labelJoint == SketchJoint(j);
+      ImVec4 col = has ? ImVec4(0.45f, 0.85f, 0.55f, 1) : isOptional(SketchJoint(j)) ? ImVec4(0.6f, 0.6f, 0.65f, 1) : ImVec4(1, 0.45f, 0.4f, 1);
+      ImGui::PushStyleColor(ImGuiCol_Text, col);
+      std::string label = std::string(next ? "> " : "") + sketchJointName(j);
+      if (ImGui::Selectable(label.c_str(), next)) {
+        s.labelJoint = SketchJoint(j);
+        setTool(s, Tool::label);
+      }
+      ImGui::PopStyleColor();
+    }
+    ImGui::EndTable();
+  }
+  int missing = kRequiredSketchJoints - jointCount(f, true);
+  if (missing > 0) ImGui::TextColored(ImVec4(1, 0.55f, 0.45f, 1), "%d required joint%s missing on %s", missing,
+                                       missing == 1 ? "" : "s", layerName(s.layer));
+  else ImGui::TextColored(ImVec4(0.45f, 0.85f, 0.55f, 1), "All required joints placed on %s", layerName(s.layer));
+}
+}  // namespace
+
+void drawWorkflow(AppState& s) {
+  int current = int(s.step);
+  for (int i = 0; i < 5; ++i) {
+    WorkflowStep st = WorkflowStep(i);
+    stepMarker(stepDone(s, st), i == current);
+    ImGui::SetNextItemOpen(i == current, ImGuiCond_Always);
+    bool open = ImGui::CollapsingHeader(kStepTitles[i]);
+    if (ImGui::IsItemClicked() && i != current) setStep(s, st);
+    if (!open) continue;
+    ImGui::Indent(8);
+    switch (st) {
+      case WorkflowStep::tpose:
+        ImGui::TextWrapped("Draw the character standing in a T-pose, facing you, or generate it from the library skeleton.");
+        layerButtons(s, {Layer::tpose});
+        toolButtons(s);
+        {
+          float h = float(s.tposeHeightPixels);
+          ImGui::SetNextItemWidth(140);
+          if (ImGui::SliderFloat("figure height (px)", &h, 150, 900, "%.0f")) s.tposeHeightPixels = h;
+        }
+        ImGui::BeginDisabled(s.clips.empty());
+        if (ImGui::Button("Generate T-pose from library skeleton")) generateTPoseFromLibrary(s);
+        ImGui::EndDisabled();
+        if (s.clips.empty()) ImGui::TextDisabled("(needs a motion library; see the 3D view)");
+        break;
+      case WorkflowStep::postures:
+        ImGui::TextWrapped("Draw the first and the last posture of the motion freehand. The T-pose stays faint as a reference.");
+        layerButtons(s, {Layer::initial, Layer::closing});
+        toolButtons(s);
+        ImGui::Text("Strokes: initial %d, closing %d", int(s.doc.initial.strokes.size()), int(s.doc.closing.strokes.size()));
+        ImGui::SetNextItemWidth(140);
+        {
+          float sm = float(s.smoothing), w = float(s.inkWidth);
+          if (ImGui::SliderFloat("smoothing", &sm, 0, 1, "%.2f")) s.smoothing = sm;
+          ImGui::SetNextItemWidth(140);
+          if (ImGui::SliderFloat("ink width", &w, 1, 12, "%.1f px")) s.inkWidth = w;
+        }
+        break;
+      case WorkflowStep::labels:
+        ImGui::TextWrapped("Place the joints on each figure. Suggest fits the T-pose proportions to your strokes; then confirm or drag.");
+        layerButtons(s, {Layer::tpose, Layer::initial, Layer::closing});
+        if (ImGui::Button("Suggest missing joints")) acceptJointSuggestions(s, s.layer);
+        ImGui::SameLine();
+        if (ImGui::Button("Remove selected")) clearJoint(s, s.layer, s.labelJoint);
+        jointChecklist(s);
+        break;
+      case WorkflowStep::trajectories:
+        ImGui::TextWrapped("Draw a line from a joint of the initial posture along its path. It binds to the joint it starts at; drag its start to rebind.");
+        layerButtons(s, {Layer::trajectories});
+        for (int t = 0; t < int(s.doc.trajectories.size()); ++t) {
+          ImGui::PushID(t);
+          auto& tr = s.doc.trajectories[t];
+          ImGui::SetNextItemWidth(110);
+          if (ImGui::BeginCombo("##joint", sketchJointName(tr.joint))) {
+            for (int j = 0; j < kSketchJointCount; ++j)
+              if (ImGui::Selectable(sketchJointName(j), tr.joint == SketchJoint(j))) rebindTrajectory(s, t, SketchJoint(j));
+            ImGui::EndCombo();
+          }
+          ImGui::SameLine();
+          ImGui::Text("line %d, %d points", t + 1, int(tr.points.size()));
+          ImGui::PopID();
+        }
+        if (s.doc.trajectories.empty()) ImGui::TextDisabled("No trajectory lines yet.");
+        break;
+      case WorkflowStep::findMotion:
+        if (!s.retrieve) {
+          ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1, 0.8f, 0.45f, 1));
+          ImGui::TextWrapped("Retrieval is not available yet: the motion search library is still being built. "
+                             "When it lands, this step ranks library segments that match your postures and "
+                             "trajectories; pick one to see it in the 3D view.");
+          ImGui::PopStyleColor();
+        } else {
+          if (ImGui::Button("Find motion")) runRetrieval(s);
+          for (int r = 0; r < int(s.results.size()); ++r) {
+            const auto& res = s.results[r];
+            std::string name = res.clipIndex >= 0 && res.clipIndex < int(s.clips.size()) ? s.clips[res.clipIndex].name : "?";
+            char line[256];
+            std::snprintf(line, sizeof line, "%d. %s  frames %d-%d  score %.3f", r + 1, name.c_str(), res.startFrame,
+                          res.endFrame, res.score);
+            if (ImGui::Selectable(line, s.chosenResult == r)) chooseResult(s, r);
+          }
+        }
+        break;
+    }
+    ImGui::Unindent(8);
+    ImGui::Spacing();
+  }
+}
+
+}  // namespace ms::ui
