@@ -59,6 +59,17 @@ void onCursor(GLFWwindow* w, double x, double y) {
   if (ctx->state->penQueue.size() > 4096) ctx->state->penQueue.pop_front();
 }
 
+void onKey(GLFWwindow* w, int key, int, int action, int mods) {
+  if (action != GLFW_PRESS && action != GLFW_REPEAT) return;
+  auto* ctx = static_cast<WindowContext*>(glfwGetWindowUserPointer(w));
+  int k = 0;
+  if (key >= GLFW_KEY_A && key <= GLFW_KEY_Z) k = 'A' + (key - GLFW_KEY_A);
+  else if (key == GLFW_KEY_SPACE) k = ' ';
+  else if (key == GLFW_KEY_ENTER || key == GLFW_KEY_KP_ENTER) k = ui::kKeyEnter;
+  else if (key == GLFW_KEY_ESCAPE) k = ui::kKeyEscape;
+  if (k) ctx->state->keyPresses.push_back({k, (mods & GLFW_MOD_CONTROL) != 0, (mods & GLFW_MOD_SHIFT) != 0});
+}
+
 void onClose(GLFWwindow* w) {
   auto* ctx = static_cast<WindowContext*>(glfwGetWindowUserPointer(w));
   if (!ctx->state->quitConfirmed) {
@@ -170,6 +181,7 @@ int runGui(int argc, char** argv) {
   // Our callbacks first: ImGui's backend chains to them.
   glfwSetCursorPosCallback(window, onCursor);
   glfwSetWindowCloseCallback(window, onClose);
+  glfwSetKeyCallback(window, onKey);
 
   IMGUI_CHECKVERSION();
   ImGui::CreateContext();
@@ -193,6 +205,7 @@ int runGui(int argc, char** argv) {
     bool hasT = state.doc.tpose.has(SketchJoint::root), hasPost = !state.doc.initial.strokes.empty() || state.doc.initial.has(SketchJoint::root);
     ui::setStep(state, !hasT ? ui::WorkflowStep::tpose : !hasPost ? ui::WorkflowStep::postures : ui::WorkflowStep::labels);
   }
+  else ui::setStep(state, ui::WorkflowStep::tpose);
   if (o.benchFrames > 0) fillBenchSketch(state);
   ui::checkRecovery(state);
 

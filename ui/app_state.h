@@ -40,6 +40,14 @@ struct PenSample {
   bool eraser = false;              // the pen's eraser end
 };
 
+// A key press as it arrived (queued so a press and release within one frame
+// still count). key: 'A'..'Z', ' ', kKeyEnter, kKeyEscape.
+struct KeyPress {
+  int key = 0;
+  bool ctrl = false, shift = false;
+};
+constexpr int kKeyEnter = 13, kKeyEscape = 27;
+
 // A ranked retrieval result (filled by the retrieval library when wired).
 struct RetrievalResult {
   int clipIndex = -1;  // index into AppState::clips
@@ -87,6 +95,8 @@ struct AppState {
   std::optional<SketchJoint> draggingJoint;
   std::optional<int> draggingTrajectory;
   bool canvasHovered = false;
+  bool pointerSeen = false;        // the pointer has moved since start (hides cursor hints in headless shots)
+  std::vector<KeyPress> keyPresses;  // filled by the key callback, drained by handleShortcuts
 
   // --- workflow
   WorkflowStep step = WorkflowStep::tpose;

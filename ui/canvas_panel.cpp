@@ -190,6 +190,8 @@ void drawCanvas(AppState& s) {
   handleInput(s, hovered);
   ImGuiIO& io = ImGui::GetIO();
   if (s.draggingJoint) dl->AddCircleFilled(io.MousePos, 6, rgba(layerColor(s.layer), 1));
+  if (!s.penQueue.empty()) s.pointerSeen = true;
+  hovered = hovered && s.pointerSeen;
   if (hovered && s.tool == Tool::label && s.layer != Layer::trajectories && !s.draggingJoint)
     dl->AddText(ImVec2(io.MousePos.x + 12, io.MousePos.y + 10), IM_COL32(20, 20, 30, 255), sketchJointName(s.labelJoint));
   if (hovered && s.tool == Tool::eraser) dl->AddCircle(io.MousePos, 8, IM_COL32(200, 40, 40, 220), 20, 1.5f);

@@ -90,22 +90,30 @@ void drawStatusBar(AppState& s) {
 
 void handleShortcuts(AppState& s) {
   ImGuiIO& io = ImGui::GetIO();
+  std::vector<KeyPress> keys;
+  keys.swap(s.keyPresses);
   if (io.WantTextInput) return;
-  // Letter keys: GLFW key codes of letters are their upper-case ASCII codes.
-  auto pressed = [](int key) { return ImGui::IsKeyPressed(key, false); };
-  if (io.KeyCtrl) {
-    if (pressed('S')) io.KeyShift ? (void)(s.showSavePrompt = true, s.pathInput = s.documentPath) : (void)saveDocument(s, "");
-    if (pressed('O')) s.showOpenPrompt = true, s.pathInput = s.documentPath;
-    if (pressed('N')) newDocument(s);
-    if (pressed('Q')) s.quitRequested = true;
-    if (pressed('Z')) io.KeyShift ? redo(s) : undo(s);
-    if (pressed('Y')) redo(s);
-    return;
+  for (const KeyPress& k : keys) {
+    if (s.recoveryOffer) {  // the recovery prompt takes Enter / Escape first
+      if (k.key == kKeyEnter) acceptRecovery(s);
+      if (k.key == kKeyEscape) discardRecovery(s);
+      continue;
+    }
+    if (k.ctrl) {
+      if (k.key == 'S' && k.shift) s.showSavePrompt = true, s.pathInput = s.documentPath;
+      else if (k.key == 'S') saveDocument(s, "");
+      if (k.key == 'O') s.showOpenPrompt = true, s.pathInput = s.documentPath;
+      if (k.key == 'N') newDocument(s);
+      if (k.key == 'Q') s.quitRequested = true;
+      if (k.key == 'Z') k.shift ? redo(s) : undo(s);
+      if (k.key == 'Y') redo(s);
+      continue;
+    }
+    if (k.key == 'P') setTool(s, Tool::pen);
+    if (k.key == 'E') setTool(s, Tool::eraser);
+    if (k.key == 'L') setTool(s, Tool::label);
+    if (k.key == ' ') s.playing = !s.playing;
   }
-  if (pressed('P')) setTool(s, Tool::pen);
-  if (pressed('E')) setTool(s, Tool::eraser);
-  if (pressed('L')) setTool(s, Tool::label);
-  if (pressed(' ')) s.playing = !s.playing;
 }
 
 void drawPrompts(AppState& s) {
@@ -115,10 +123,10 @@ void drawPrompts(AppState& s) {
     ImGui::TextUnformatted(s.recoveryOfferInfo.c_str());
     ImGui::PopTextWrapPos();
     ImGui::Spacing();
-    bool enter = ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Enter), false);
-    if (ImGui::Button("Recover (Enter)", ImVec2(160, 0)) || enter) acceptRecovery(s), ImGui::CloseCurrentPopup();
+    if (ImGui::Button("Recover (Enter)", ImVec2(160, 0))) acceptRecovery(s);
     ImGui::SameLine();
-    if (ImGui::Button("Discard", ImVec2(120, 0))) discardRecovery(s), ImGui::CloseCurrentPopup();
+    if (ImGui::Button("Discard (Esc)", ImVec2(140, 0))) discardRecovery(s);
+    if (!s.recoveryOffer) ImGui::CloseCurrentPopup();
     ImGui::EndPopup();
   }
   if (s.quitRequested && !s.dirty) s.quitConfirmed = true;

@@ -1,0 +1,87 @@
+#!/usr/bin/env bash
+# End-to-end: the real program under Xvfb, driven like a person would.
+# Draws a stroke with xdotool (press, move, release), saves with Ctrl+S and
+# checks the file holds the stroke with sensible points; Ctrl+Z removes it;
+# a process killed with -9 offers its autosave on the next start.
+# Usage: gui_draw.sh MOTIONSKETCH
+APP=$1
+source "$(dirname "$0")/gui_lib.sh"
+start_xvfb
+WORK=$(mktemp -d)
+export HOME=$WORK/home XDG_CONFIG_HOME=$WORK/config XDG_STATE_HOME=$WORK/state
+mkdir -p "$HOME"
+SAVED=$WORK/drawn.msketch.json
+LOG=$WORK/app.log
+ARGS=(--db "$WORK/empty.sqlite" --save-path "$SAVED" --recovery-file "$WORK/recovery.msketch.json" --autosave-seconds 1
+      --width 1600 --height 900)
+
+start_app() {
+  "$APP" "${ARGS[@]}" >>"$LOG" 2>&1 &
+  APP_PID=$!
+  wait_window
+}
+
+draw_stroke() {  # x0 y0 dx dy steps (screen pixels)
+  local x=$1 y=$2
+  xdotool mousemove --sync $x $y; sleep 0.2
+  xdotool mousedown 1; sleep 0.1
+  for i in $(seq 1 $5); do
+    xdotool mousemove $((x + i * $3)) $((y + i * $4)); sleep 0.02
+  done
+  sleep 0.1; xdotool mouseup 1; sleep 0.3
+}
+
+# Prints the stroke summary of a saved sketch; fails on malformed points.
+check_doc() {
+  python3 - "$1" <<'PY'
+import json, sys
+d = json.load(open(sys.argv[1]))
+assert d["format"] == "motionsketch.sketch", d.get("format")
+W, H = d["canvas"]["width"], d["canvas"]["height"]
+strokes = [s for f in ("tpose", "initial", "closing") for s in d.get(f, {}).get("strokes", [])]
+for s in strokes:
+    pts = s["points"]
+    xs = [p[0] for p in pts]; ys = [p[1] for p in pts]; ts = [p[2] for p in pts]
+    assert all(0 <= x <= W and 0 <= y <= H for x, y in zip(xs, ys)), "points outside the canvas"
+    assert all(b >= a for a, b in zip(ts, ts[1:])), "time goes backwards"
+    assert all(0 <= p[3] <= 1 for p in pts), "pressure out of range"
+    print("stroke", len(pts), round(max(xs) - min(xs), 1), round(max(ys) - min(ys), 1), round(ts[-1], 3),
+          "dir", 1 if xs[-1] > xs[0] else -1)
+print("strokes", len(strokes))
+PY
+}
+
+start_app
+draw_stroke 600 400 8 3 30
+xdotool key ctrl+s; sleep 1
+[ -f "$SAVED" ] || fail "Ctrl+S did not write $SAVED"
+OUT=$(check_doc "$SAVED") || fail "saved document is malformed: $OUT"
+echo "$OUT"
+echo "$OUT" | grep -q '^strokes 1$' || fail "expected exactly one stroke after drawing"
+read -r _ N DX DY T DIRW DIR <<<"$(echo "$OUT" | grep '^stroke ')"
+[ "$N" -ge 10 ] || fail "stroke has only $N points"
+python3 -c "import sys; dx,dy=float('$DX'),float('$DY'); sys.exit(0 if dx > 150 and dx > 2*dy else 1)" ||
+  fail "stroke extent $DX x $DY canvas px does not match a 240 x 90 screen-pixel drag"
+[ "$DIR" = 1 ] || fail "stroke runs against the drawing direction"
+python3 -c "import sys; sys.exit(0 if float('$T') > 0.2 else 1)" || fail "stroke time $T s is too short for a 0.6 s drag"
+
+xdotool key ctrl+z; sleep 0.5
+xdotool key ctrl+s; sleep 1
+OUT=$(check_doc "$SAVED") || fail "document malformed after undo: $OUT"
+echo "$OUT" | grep -q '^strokes 0$' || fail "undo did not remove the stroke: $OUT"
+echo "undo: ok"
+
+# Crash recovery: draw, let autosave run, kill -9, restart.
+draw_stroke 500 500 6 -2 25
+sleep 2.5
+[ -f "$WORK/recovery.msketch.json" ] || fail "no autosave written within 2.5 s"
+kill -9 $APP_PID; wait $APP_PID 2>/dev/null; APP_PID=
+start_app
+grep -q "Recovery file found" "$LOG" || fail "the restarted program did not offer the recovery file"
+xdotool mousemove 800 450; xdotool key Return; sleep 0.5
+xdotool key ctrl+s; sleep 1
+OUT=$(check_doc "$SAVED") || fail "recovered document malformed: $OUT"
+echo "$OUT" | grep -q '^strokes 1$' || fail "recovery did not bring back the stroke: $OUT"
+echo "recovery: ok"
+kill $APP_PID; APP_PID=
+echo "PASS"
