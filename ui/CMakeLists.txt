@@ -17,7 +17,7 @@ list(FILTER MS_APP_GUI_SOURCES EXCLUDE REGEX "gui_unavailable\\.cpp$")
 # The panels and rendering, without a window: unit tests link this.
 add_library(ms_ui STATIC ${MS_UI_SOURCES})
 target_include_directories(ms_ui PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(ms_ui PUBLIC ms_motion ms_sketch PkgConfig::IMGUI PRIVATE PkgConfig::OPENEXR)
+target_link_libraries(ms_ui PUBLIC ms_motion ms_sketch PkgConfig::IMGUI PkgConfig::OPENEXR)
 foreach(m ms_recon ms_retrieval)
   if(TARGET ${m})
     target_link_libraries(ms_ui PUBLIC ${m})

@@ -7,22 +7,20 @@ need xdotool
 need python3
 
 start_xvfb() {
-  local d
-  for d in $(seq 91 130); do
-    [ -e /tmp/.X11-unix/X$d ] || [ -e /tmp/.X$d-lock ] && continue
-    Xvfb :$d -screen 0 1600x900x24 -nolisten tcp >/dev/null 2>&1 &
-    XVFB_PID=$!
-    for _ in $(seq 1 50); do
-      [ -e /tmp/.X11-unix/X$d ] && break
-      sleep 0.1
-    done
-    if kill -0 $XVFB_PID 2>/dev/null && [ -e /tmp/.X11-unix/X$d ]; then
-      export DISPLAY=:$d
-      return 0
-    fi
-  done
-  echo "SKIP: could not start an X server (Xvfb)"
-  exit 77
+  # -displayfd lets the server pick a free display (no race with other servers).
+  local fifo
+  fifo=$(mktemp -u)
+  mkfifo "$fifo"
+  Xvfb -displayfd 3 -screen 0 1600x900x24 -nolisten tcp 3>"$fifo" >/dev/null 2>&1 &
+  XVFB_PID=$!
+  local d=""
+  read -r -t 10 d <"$fifo"
+  rm -f "$fifo"
+  if [ -z "$d" ] || ! kill -0 $XVFB_PID 2>/dev/null; then
+    echo "SKIP: could not start an X server (Xvfb)"
+    exit 77
+  fi
+  export DISPLAY=:$d
 }
 
 cleanup() {

@@ -1,0 +1,49 @@
+#!/usr/bin/env bash
+# End-to-end: screenshots of the real program under Xvfb. Each side tab with
+# a sketch and the real library open must give a picture that is not blank;
+# a broken and a foreign sketch file must open with an error in the window
+# (exit 0, no crash), and the error must name the file and field.
+# Usage: gui_screens.sh MOTIONSKETCH SHARED_DIR TEST_DATA_DIR [OUT_DIR]
+APP=$1 SHARED=$2 DATA=$3 OUTDIR=${4:-}
+source "$(dirname "$0")/gui_lib.sh"
+start_xvfb
+WORK=$(mktemp -d)
+export HOME=$WORK/home XDG_CONFIG_HOME=$WORK/config XDG_STATE_HOME=$WORK/state
+mkdir -p "$HOME"
+[ -n "$OUTDIR" ] || OUTDIR=$WORK/shots
+mkdir -p "$OUTDIR"
+LOG=$WORK/app.log
+DB=$WORK/library.sqlite
+if [ -d "$SHARED/data/bandai-namco-1/data" ]; then
+  "$APP" library import "$SHARED/data/bandai-namco-1/data" --db "$DB" >/dev/null 2>&1 || fail "library import failed"
+else
+  echo "note: shared motion data absent; screenshots use an empty library"
+fi
+
+shot() {  # name, then program arguments
+  local name=$1; shift
+  "$APP" --db "$DB" --recovery-file "$WORK/rec.json" --width 1600 --height 900 --screenshot "$OUTDIR/$name.png" \
+    --quit-after-frames 30 "$@" >"$LOG" 2>&1
+  local rc=$?
+  [ $rc = 0 ] || fail "$name: exit status $rc"
+  [ -f "$OUTDIR/$name.png" ] || fail "$name: no screenshot written"
+  read -r W H STD COLOURS <<<"$(png_stats "$OUTDIR/$name.png")"
+  echo "$name: ${W}x${H} stddev $STD, $COLOURS colours"
+  [ "$W" = 1600 ] && [ "$H" = 900 ] || fail "$name: screenshot is ${W}x${H}, expected the 1600x900 window"
+  python3 -c "import sys; sys.exit(0 if float('$STD') > 20 and int('$COLOURS') > 200 else 1)" ||
+    fail "$name: screenshot looks blank (stddev $STD, $COLOURS colours)"
+}
+
+for tab in sketch glove script search; do
+  shot "tab_$tab" --open "$DATA/wave.msketch.json" --tab $tab
+done
+shot new_sketch
+shot broken --open "$DATA/broken.msketch.json"
+grep -q "broken.msketch.json" "$LOG" && grep -q "initial.joints.l_knee" "$LOG" ||
+  fail "the broken file's error does not name the file and field: $(cat "$LOG")"
+shot foreign --open "$DATA/foreign.msketch.json"
+grep -q "Could not open" "$LOG" || fail "a foreign JSON file was not reported"
+shot missing --open "$WORK/does-not-exist.msketch.json"
+grep -q "does-not-exist" "$LOG" || fail "a missing file was not reported"
+echo "screenshots in $OUTDIR"
+echo "PASS"

@@ -1,0 +1,17 @@
+# Tests of the drawing application: sketch ink/undo/T-pose units, the UI
+# state and commands headless, the software renderer and EXR export, the pen
+# valuator decoding, and end-to-end tests of the real window under Xvfb.
+file(GLOB MS_SKETCH_INK_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_sketch_*.cpp)
+ms_add_test(test_sketch_ink SOURCES ${MS_SKETCH_INK_TESTS} LIBS ms_sketch ms_motion LABELS unit)
+target_compile_definitions(test_sketch_ink PRIVATE MS_UI_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+
+if(TARGET ms_gui)
+  file(GLOB MS_UI_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_ui_*.cpp)
+  ms_add_test(test_ui SOURCES ${MS_UI_TESTS} LIBS ms_gui LABELS unit)
+  target_compile_definitions(test_ui PRIVATE MS_UI_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+
+  add_test(NAME gui_draw_e2e COMMAND bash ${PROJECT_SOURCE_DIR}/tests/e2e/gui_draw.sh $<TARGET_FILE:motionsketch>)
+  add_test(NAME gui_screens_e2e COMMAND bash ${PROJECT_SOURCE_DIR}/tests/e2e/gui_screens.sh $<TARGET_FILE:motionsketch>
+           ${MS_SHARED_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/data)
+  set_tests_properties(gui_draw_e2e gui_screens_e2e PROPERTIES LABELS "e2e;gui" TIMEOUT 300 SKIP_RETURN_CODE 77)
+endif()

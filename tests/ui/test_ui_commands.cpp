@@ -1,0 +1,171 @@
+// The application state and its commands, headless (no window, no ImGui frame).
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "../test_util.h"
+#include "motion/file_io.h"
+#include "ui/commands.h"
+
+using namespace ms;
+using namespace ms::ui;
+
+namespace {
+void drawLine(AppState& s, Vec2 a, Vec2 b, int n) {
+  beginStroke(s, a, 0, 1, 0, 0);
+  for (int i = 1; i <= n; ++i) extendStroke(s, a + (b - a) * (double(i) / n), i * 0.01, 0.5, 0, 0);
+  endStroke(s);
+}
+}  // namespace
+
+TEST(UiCommands, BadFilesGiveAnErrorAndKeepTheAppWorking) {
+  AppState s;
+  s.doc.initial.strokes.push_back({{{1, 2}}, ""});
+  for (const char* f : {"broken.msketch.json", "foreign.msketch.json", "absent.msketch.json"}) {
+    EXPECT_FALSE(openDocument(s, std::string(MS_UI_TEST_DATA) + "/" + f));
+    ASSERT_TRUE(s.documentError) << f;
+    EXPECT_NE(s.documentError->find(f), std::string::npos) << *s.documentError;
+    EXPECT_EQ(s.doc.initial.strokes.size(), 1u) << "a failed open keeps the current sketch";
+  }
+  EXPECT_NE(s.documentError->find("absent"), std::string::npos);
+  EXPECT_TRUE(openDocument(s, std::string(MS_UI_TEST_DATA) + "/wave.msketch.json"));
+  EXPECT_FALSE(s.documentError);
+  EXPECT_FALSE(s.dirty);
+}
+
+TEST(UiCommands, StrokesGoToTheActiveLayerAndUndoRemovesThem) {
+  AppState s;
+  s.smoothing = 0;
+  for (Layer l : {Layer::tpose, Layer::initial, Layer::closing}) {
+    setLayer(s, l);
+    drawLine(s, {100, 100}, {300, 200}, 20);
+    EXPECT_EQ(layerFigure(s.doc, l).strokes.size(), 1u);
+    const auto& p = layerFigure(s.doc, l).strokes[0].points;
+    EXPECT_EQ(p.size(), 21u);
+    EXPECT_DOUBLE_EQ(p.back().x, 300);
+    EXPECT_DOUBLE_EQ(p[5].pressure, 0.5);
+  }
+  EXPECT_TRUE(s.dirty);
+  undo(s);
+  EXPECT_TRUE(s.doc.closing.strokes.empty());
+  EXPECT_EQ(s.doc.initial.strokes.size(), 1u);
+  redo(s);
+  EXPECT_EQ(s.doc.closing.strokes.size(), 1u);
+  // The eraser removes only strokes under it, undoably.
+  setLayer(s, Layer::initial);
+  drawLine(s, {100, 600}, {300, 600}, 10);
+  eraseAt(s, {200, 601}, 3);
+  EXPECT_EQ(s.doc.initial.strokes.size(), 1u);
+  undo(s);
+  EXPECT_EQ(s.doc.initial.strokes.size(), 2u);
+}
+
+TEST(UiCommands, TrajectoriesBindToTheNearestInitialJointAndRebind) {
+  AppState s;
+  setJoint(s, Layer::initial, SketchJoint::l_wrist, {400, 300});
+  setJoint(s, Layer::initial, SketchJoint::r_ankle, {200, 700});
+  setLayer(s, Layer::trajectories);
+  drawLine(s, {405, 296}, {600, 200}, 10);
+  drawLine(s, {190, 705}, {100, 650}, 10);
+  ASSERT_EQ(s.doc.trajectories.size(), 2u);
+  EXPECT_EQ(s.doc.trajectories[0].joint, SketchJoint::l_wrist);
+  EXPECT_EQ(s.doc.trajectories[1].joint, SketchJoint::r_ankle);
+  rebindTrajectory(s, 0, SketchJoint::head);
+  EXPECT_EQ(s.doc.trajectories[0].joint, SketchJoint::head);
+  EXPECT_EQ(s.history.undoLabel(), "Rebind trajectory to head");
+  undo(s);
+  EXPECT_EQ(s.doc.trajectories[0].joint, SketchJoint::l_wrist);
+}
+
+TEST(UiCommands, SaveAutosaveAndRecovery) {
+  auto dir = ms::test::tempDir("ui-recovery");
+  AppState s;
+  s.recoveryPath = (dir / "recovery.msketch.json").string();
+  s.autosaveSeconds = 2;
+  drawLine(s, {10, 10}, {50, 60}, 8);
+  s.now = 1;
+  EXPECT_FALSE(autosaveIfDue(s)) << "not due before autosaveSeconds";
+  s.now = 2.5;
+  EXPECT_TRUE(autosaveIfDue(s));
+  EXPECT_FALSE(autosaveIfDue(s)) << "nothing new to save";
+  // A new session finds it.
+  AppState t;
+  t.recoveryPath = s.recoveryPath;
+  checkRecovery(t);
+  ASSERT_TRUE(t.recoveryOffer);
+  acceptRecovery(t);
+  ASSERT_EQ(t.doc.initial.strokes.size(), 1u);
+  EXPECT_EQ(t.doc.initial.strokes[0].points.size(), 9u);
+  EXPECT_TRUE(t.dirty);
+  // Saving writes the document and drops the recovery file.
+  std::string target = (dir / "saved.msketch.json").string();
+  EXPECT_TRUE(saveDocument(t, target));
+  EXPECT_FALSE(std::filesystem::exists(t.recoveryPath));
+  auto back = loadSketch(target);
+  ASSERT_TRUE(back.ok());
+  EXPECT_EQ(serializeSketch(*back), serializeSketch(t.doc));
+  // Without a path Save asks for one instead of writing somewhere.
+  AppState u;
+  EXPECT_FALSE(saveDocument(u, ""));
+  EXPECT_TRUE(u.showSavePrompt);
+  // An unreadable recovery file is ignored with a warning.
+  writeFileAtomic(s.recoveryPath, "{not json");
+  AppState v;
+  v.recoveryPath = s.recoveryPath;
+  checkRecovery(v);
+  EXPECT_FALSE(v.recoveryOffer);
+  ASSERT_FALSE(v.messages.empty());
+  EXPECT_EQ(v.messages.back().tier, Message::warning);
+}
+
+TEST(UiCommands, EmptyLibrarySaysHowToImport) {
+  auto dir = ms::test::tempDir("ui-emptylib");
+  AppState s;
+  openLibrary(s, (dir / "lib.sqlite").string());
+  ASSERT_TRUE(s.libraryMessage);
+  EXPECT_NE(s.libraryMessage->find("library import"), std::string::npos);
+  EXPECT_FALSE(generateTPoseFromLibrary(s));
+  runRetrieval(s);  // not wired in this build: a message, not a crash
+  EXPECT_FALSE(s.messages.empty());
+}
+
+TEST(UiCommands, LibraryPlaybackAndGeneratedTPose) {
+  MS_REQUIRE_SHARED_DATA();
+  auto dir = ms::test::tempDir("ui-lib");
+  std::string db = (dir / "lib.sqlite").string();
+  {
+    auto lib = Library::open(db);
+    ASSERT_TRUE(lib.ok());
+    (*lib)->import({ms::test::sharedDataDir() + "/dataset-1_bow_active_001.bvh",
+                    ms::test::sharedDataDir() + "/dataset-1_walk-back_active_001.bvh"});
+  }
+  AppState s;
+  openLibrary(s, db);
+  ASSERT_EQ(s.clips.size(), 2u);
+  ASSERT_TRUE(s.roles);
+  EXPECT_EQ(s.previewClip, 0);
+  EXPECT_EQ(s.previewPositions.size(), size_t(s.clips[0].frameCount) * s.clips[0].jointCount() * 3);
+  ASSERT_TRUE(generateTPoseFromLibrary(s));
+  for (int j = 0; j < kRequiredSketchJoints; ++j) EXPECT_TRUE(s.doc.tpose.joints[j]) << sketchJointName(j);
+  double top = 1e9, bottom = -1e9;
+  for (auto& j : s.doc.tpose.joints) if (j) top = std::min(top, j->y), bottom = std::max(bottom, j->y);
+  EXPECT_NEAR(bottom - top, s.tposeHeightPixels, 1e-6);
+  EXPECT_GT(top, 0);
+  EXPECT_LT(bottom, s.doc.canvasHeight);
+  undo(s);
+  EXPECT_FALSE(s.doc.tpose.has(SketchJoint::root));
+  // Playback: advances at the clip's rate, loops or stops at the end.
+  showClip(s, 1, 10, 40);
+  EXPECT_EQ(s.frame, 10);
+  s.playing = true;
+  advancePlayback(s, 5 * s.clips[1].frameTime + 1e-6);
+  EXPECT_EQ(s.frame, 15);
+  advancePlayback(s, 30 * s.clips[1].frameTime);
+  EXPECT_EQ(s.frame, 10 + (35 % 31));
+  s.loop = false;
+  advancePlayback(s, 100);
+  EXPECT_EQ(s.frame, 40);
+  EXPECT_FALSE(s.playing);
+  setFrame(s, 1000);
+  EXPECT_EQ(s.frame, 40);
+}

@@ -1,0 +1,128 @@
+// View math, the software renderer's depth and joint-id channels, EXR
+// export, and the pen valuator decoding.
+#include <gtest/gtest.h>
+
+#include <ImfChannelList.h>
+#include <ImfFrameBuffer.h>
+#include <ImfHeader.h>
+#include <ImfInputFile.h>
+
+#include <cmath>
+#include <random>
+
+#include "../test_util.h"
+#include "app/gui_pen.h"
+#include "ui/image_export.h"
+#include "ui/scene_raster.h"
+#include "ui/view_math.h"
+
+using namespace ms;
+using namespace ms::ui;
+
+TEST(CanvasView, ScreenAndCanvasAreInversesAndZoomKeepsTheAnchor) {
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> u(-1, 1);
+  for (int k = 0; k < 200; ++k) {
+    CanvasView v;
+    v.panelOrigin = {300 + 50 * u(rng), 40};
+    v.panelSize = {800 + 100 * u(rng), 700};
+    v.pan = {100 * u(rng), 100 * u(rng)};
+    v.zoom = std::exp(u(rng));
+    v.rotationDegrees = 180 * u(rng);
+    Vec2 c{800 + 700 * u(rng), 500 + 400 * u(rng)};
+    Vec2 back = v.toCanvas(v.toScreen(c));
+    EXPECT_NEAR(back.x, c.x, 1e-9);
+    EXPECT_NEAR(back.y, c.y, 1e-9);
+    Vec2 anchor{600 + 100 * u(rng), 400 + 100 * u(rng)};
+    Vec2 under = v.toCanvas(anchor);
+    v.zoomAbout(anchor, 1.5);
+    Vec2 after = v.toScreen(under);
+    EXPECT_NEAR(after.x, anchor.x, 1e-6);
+    EXPECT_NEAR(after.y, anchor.y, 1e-6);
+  }
+  CanvasView v;
+  v.panelSize = {800, 500};
+  Vec2 centre = v.toScreen({800, 500});
+  EXPECT_NEAR(centre.x, 400, 1e-9);  // canvas centre at panel centre
+  EXPECT_NEAR(centre.y, 250, 1e-9);
+}
+
+TEST(ViewCamera, TargetAtCentreUpIsUpAndNearerIsLarger) {
+  ViewCamera c;
+  for (double yaw : {0.0, 45.0, 170.0})
+    for (double pitch : {-30.0, 0.0, 40.0}) {
+      c.yawDegrees = yaw, c.pitchDegrees = pitch;
+      ProjectedPoint p = c.project(c.target, 800, 600);
+      EXPECT_NEAR(p.x, 400, 1e-9);
+      EXPECT_NEAR(p.y, 300, 1e-9);
+      EXPECT_NEAR(p.depth, c.distance, 1e-9);
+      EXPECT_LT(c.project(c.target + Vec3{0, 10, 0}, 800, 600).y, 300);  // Y up is screen up
+    }
+  ProjectedPoint behind = c.project(c.target + ms::rotate(conjugate(c.rotation()), Vec3{0, 0, 2 * c.distance}), 800, 600);
+  EXPECT_FALSE(behind.visible);
+  EXPECT_GT(c.pixelRadius(5, 100, 600), c.pixelRadius(5, 400, 600));
+}
+
+TEST(RasterRenderer, DepthAndJointIdChannelsAndExrRoundTrip) {
+  Scene scene;
+  addGroundGrid(scene, 50, 200);
+  std::vector<Vec3> pose = {{0, 90, 0}, {0, 130, 0}, {0, 160, 0}, {25, 90, 0}};
+  addSkeleton(scene, pose, {-1, 0, 1, 0}, {0.8f, 0.8f, 0.8f, 1}, {1, 0.5f, 0.2f, 1}, 2.5, true);
+  ViewCamera cam;
+  cam.target = {0, 110, 0};
+  cam.yawDegrees = 0, cam.pitchDegrees = 0;
+  RasterSceneRenderer r;
+  r.render(scene, cam, 320, 240);
+  const RasterImage& im = r.image;
+  ASSERT_EQ(im.depth.size(), 320u * 240u);
+  for (int j = 0; j < 4; ++j) {
+    ProjectedPoint p = cam.project(pose[j], 320, 240);
+    size_t i = size_t(int(p.y)) * 320 + int(p.x);
+    EXPECT_EQ(im.jointId[i], float(j)) << "joint " << j;
+    EXPECT_NEAR(im.depth[i], cam.distance, 4.0);
+  }
+  EXPECT_TRUE(std::isinf(im.depth[5]));  // top-left corner: empty
+  EXPECT_EQ(im.jointId[5], -1.0f);
+  auto dir = ms::test::tempDir("ui-exr");
+  std::string path = (dir / "view.exr").string();
+  ASSERT_FALSE(writeExr(path, im));
+  Imf::InputFile in(path.c_str());
+  std::vector<std::string> names;
+  for (auto it = in.header().channels().begin(); it != in.header().channels().end(); ++it) names.push_back(it.name());
+  for (const char* c : {"A", "B", "G", "R", "Z", "jointId"}) EXPECT_NE(std::find(names.begin(), names.end(), c), names.end()) << c;
+  std::vector<float> ids(320 * 240);
+  Imf::FrameBuffer fb;
+  fb.insert("jointId", Imf::Slice(Imf::FLOAT, (char*)ids.data(), sizeof(float), sizeof(float) * 320));
+  in.setFrameBuffer(fb);
+  in.readPixels(0, 239);
+  EXPECT_EQ(ids, im.jointId);
+  EXPECT_TRUE(writeExr((dir / "no-such-dir" / "x.exr").string(), im).has_value());
+}
+
+TEST(PenValuators, PackedValuesFollowTheMaskBits) {
+  app::PenDevice d;
+  d.pressure = {2, 0, 2048};
+  d.tiltX = {3, -64, 63};
+  d.tiltY = {4, -64, 63};
+  // Valuators 0, 1 (x, y), 2 (pressure) and 4 (tilt y) present; 3 absent.
+  unsigned char mask[1] = {0b00010111};
+  double values[4] = {1000, 2000, 1024, -20};
+  app::PenReading prev;
+  prev.tiltX = 11;
+  app::PenReading r = app::decodePenValuators(d, mask, 1, values, 4, prev);
+  EXPECT_DOUBLE_EQ(r.pressure, 0.5);
+  EXPECT_DOUBLE_EQ(r.tiltX, 11);  // absent: keeps the previous reading
+  EXPECT_DOUBLE_EQ(r.tiltY, -20);
+  EXPECT_FALSE(r.eraser);
+  // Pressure beyond the range is clamped; a second mask byte is read.
+  d.pressure = {9, 0, 1000};
+  d.eraser = true;
+  unsigned char mask2[2] = {0b00000001, 0b00000010};
+  double values2[2] = {5, 4000};
+  r = app::decodePenValuators(d, mask2, 2, values2, 2, {});
+  EXPECT_DOUBLE_EQ(r.pressure, 1.0);
+  EXPECT_TRUE(r.eraser);
+  // Fewer values than set bits: stops without reading past the array.
+  r = app::decodePenValuators(d, mask2, 2, values2, 1, {});
+  EXPECT_DOUBLE_EQ(r.pressure, 1.0);  // default, valuator 9 not reached
+}
