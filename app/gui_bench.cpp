@@ -37,7 +37,7 @@ void fillBenchSketch(ui::AppState& s) {
   ui::setStep(s, ui::WorkflowStep::labels);
 }
 
-void printBenchJson(const ui::AppState& s, std::vector<double> cpu, std::vector<double> wall) {
+void printBenchJson(const ui::AppState& s, std::vector<double> cpu, std::vector<double> wall, int inkLayerRedraws) {
   auto median = [](std::vector<double> v) {
     if (v.empty()) return 0.0;
     std::sort(v.begin(), v.end());
@@ -63,6 +63,7 @@ void printBenchJson(const ui::AppState& s, std::vector<double> cpu, std::vector<
                                    "llvmpipe rasteriser threads not included"},
                    {"gl_renderer", renderer ? renderer : "?"},
                    {"hardware_threads", std::thread::hardware_concurrency()},
+                   {"ink_layer_redraws", inkLayerRedraws},
                    {"target_ms", 8}};
   std::printf("%s\n", j.dump(2).c_str());
 }

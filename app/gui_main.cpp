@@ -17,6 +17,7 @@
 
 #include "app/gui.h"
 #include "app/gui_bench.h"
+#include "app/gui_layer_cache.h"
 #include "app/gui_pen.h"
 #include "app/gui_retrieval.h"
 #include "motion/file_io.h"
@@ -175,6 +176,8 @@ int runGui(int argc, char** argv) {
   layout.uiScale = std::max(1.0f, xs);
 
   ui::AppState state;
+  GlLayerCache inkCache;
+  state.inkCache = &inkCache;
   auto pen = PenInput::open();
   WindowContext ctx{&state, pen.get()};
   glfwSetWindowUserPointer(window, &ctx);
@@ -252,7 +255,8 @@ int runGui(int argc, char** argv) {
     if (state.quitConfirmed) glfwSetWindowShouldClose(window, GLFW_TRUE);
     else if (state.quitRequested && !state.dirty) glfwSetWindowShouldClose(window, GLFW_TRUE), state.quitConfirmed = true;
   }
-  if (o.benchFrames > 0) printBenchJson(state, frameCpu, frameWall);
+  if (o.benchFrames > 0) printBenchJson(state, frameCpu, frameWall, inkCache.redraws);
+  state.inkCache = nullptr;
 
   // A clean exit needs no recovery file (unsaved changes were declined at the prompt).
   if (o.quitAfterFrames == 0 && o.benchFrames == 0) {

@@ -4,6 +4,7 @@
 // Canvas pixels have y down; the 3D view is Y up in file units (cm).
 #pragma once
 
+#include <cstdint>
 #include <deque>
 #include <functional>
 #include <memory>
@@ -58,6 +59,18 @@ struct RetrievalResult {
 // Set by app/ when a retrieval library is linked; empty until then.
 using RetrieveFunction = std::function<Expected<std::vector<RetrievalResult>>(const SketchDocument&)>;
 
+// An offscreen cache for a panel's static drawing (the canvas's committed
+// ink): redrawn only when its key changes, shown as one texture otherwise.
+// Implemented over OpenGL by app/ (app/gui_layer_cache.cpp); without one
+// (tests, headless) the canvas draws directly every frame.
+class LayerCache {
+ public:
+  virtual ~LayerCache() = default;
+  // fill draws in screen pixels into the given draw list (an ImDrawList*).
+  // Returns the texture (an ImTextureID) covering origin..origin+size.
+  virtual void* get(std::uint64_t key, Vec2 origin, Vec2 size, const std::function<void(void* drawList)>& fill) = 0;
+};
+
 struct Message {
   enum Tier { info, warning, error } tier = info;
   std::string text;
@@ -67,6 +80,7 @@ struct AppState {
   // --- document
   SketchDocument doc;
   EditHistory history;
+  std::uint64_t docRevision = 0;  // bumped by every change of doc (edits, undo, open)
   std::string documentPath;  // "" = never saved
   std::string savePath;      // default target of Save when documentPath is empty (--save-path)
   bool dirty = false;
@@ -95,6 +109,7 @@ struct AppState {
   std::optional<SketchJoint> draggingJoint;
   std::optional<int> draggingTrajectory;
   bool canvasHovered = false;
+  LayerCache* inkCache = nullptr;  // owned by app/; may be null
   bool pointerSeen = false;        // the pointer has moved since start (hides cursor hints in headless shots)
   std::vector<KeyPress> keyPresses;  // filled by the key callback, drained by handleShortcuts
 

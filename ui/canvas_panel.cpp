@@ -5,6 +5,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 
 #include "sketch/ink.h"
 #include "ui/commands.h"
@@ -74,8 +76,16 @@ void drawFigure(ImDrawList* dl, const AppState& s, Layer layer, float alpha) {
     float r = active ? 5.5f : 3.5f;
     dl->AddCircleFilled(q, r, IM_COL32(255, 255, 255, int(230 * alpha)));
     dl->AddCircle(q, r, rgba(c, alpha), 16, 2.0f);
-    if (active && s.step == WorkflowStep::labels)
-      dl->AddText(ImVec2(q.x + 7, q.y - 7), IM_COL32(40, 40, 50, 220), sketchJointName(j));
+    if (active && s.step == WorkflowStep::labels) {
+      // Name on the side away from the body's centre line, so left and right names do not collide.
+      const char* name = sketchJointName(j);
+      float fs = ImGui::GetFontSize() * 0.8f;
+      float w = ImGui::GetFont()->CalcTextSizeA(fs, 1e9f, 0, name).x;
+      bool right = !f.has(SketchJoint::root) || p.x >= f.at(SketchJoint::root).x;
+      if (j <= int(SketchJoint::head)) right = true;
+      ImVec2 at(right ? q.x + 8 : q.x - 8 - w, q.y - fs * 0.5f);
+      dl->AddText(ImGui::GetFont(), fs, at, IM_COL32(60, 64, 80, 230), name);
+    }
   }
 }
 
@@ -89,6 +99,42 @@ void drawPaper(ImDrawList* dl, const CanvasView& v) {
   // Light 100 px grid helps keep proportions.
   for (double x = 100; x < w.x; x += 100) dl->AddLine(iv(v.toScreen({x, 0})), iv(v.toScreen({x, w.y})), IM_COL32(200, 205, 215, 90));
   for (double y = 100; y < w.y; y += 100) dl->AddLine(iv(v.toScreen({0, y})), iv(v.toScreen({w.x, y})), IM_COL32(200, 205, 215, 90));
+}
+
+// Everything on the canvas that changes only with the document or the view:
+// drawn every frame, or once into s.inkCache until its key changes.
+void drawCommittedInk(ImDrawList* dl, const AppState& s, ImVec2 origin, ImVec2 size) {
+  dl->AddRectFilled(origin, ImVec2(origin.x + size.x, origin.y + size.y), IM_COL32(58, 61, 68, 255));
+  drawPaper(dl, s.canvas);
+  // Faint references first, active layer last and in full colour.
+  for (Layer l : {Layer::tpose, Layer::initial, Layer::closing})
+    if (l != s.layer) drawFigure(dl, s, l, s.layer == Layer::trajectories && l == Layer::initial ? 0.55f : 0.22f);
+  if (s.layer != Layer::trajectories) drawFigure(dl, s, s.layer, 1.0f);
+  float trajAlpha = s.layer == Layer::trajectories ? 1.0f : 0.45f;
+  LayerColor tc = layerColor(Layer::trajectories);
+  for (const auto& t : s.doc.trajectories) {
+    drawInk(dl, s.canvas, t.points, rgba(tc, trajAlpha), s.inkWidth);
+    drawArrowhead(dl, s.canvas, t.points, rgba(tc, trajAlpha));
+    if (!t.points.empty()) {
+      ImVec2 q = iv(s.canvas.toScreen({t.points[0].x, t.points[0].y}));
+      dl->AddCircle(q, 6, rgba(tc, trajAlpha), 16, 2);
+      if (s.layer == Layer::trajectories) dl->AddText(ImVec2(q.x + 8, q.y + 2), rgba(tc, 1), sketchJointName(t.joint));
+    }
+  }
+}
+
+std::uint64_t inkCacheKey(const AppState& s) {
+  std::uint64_t h = 1469598103934665603ull;
+  auto mix = [&](double v) {
+    std::uint64_t b;
+    std::memcpy(&b, &v, sizeof b);
+    h = (h ^ b) * 1099511628211ull;
+  };
+  for (double v : {double(s.docRevision), double(s.layer), double(s.step), double(s.tool), s.canvas.pan.x, s.canvas.pan.y,
+                   s.canvas.zoom, s.canvas.rotationDegrees, s.canvas.panelOrigin.x, s.canvas.panelOrigin.y,
+                   s.canvas.panelSize.x, s.canvas.panelSize.y, s.inkWidth, s.draggingJoint ? double(*s.draggingJoint) : -1.0})
+    mix(v);
+  return h;
 }
 
 void handleInput(AppState& s, bool hovered) {
@@ -166,22 +212,12 @@ void drawCanvas(AppState& s) {
   s.canvasHovered = hovered;
   ImDrawList* dl = ImGui::GetWindowDrawList();
   dl->PushClipRect(origin, ImVec2(origin.x + size.x, origin.y + size.y), true);
-  dl->AddRectFilled(origin, ImVec2(origin.x + size.x, origin.y + size.y), IM_COL32(58, 61, 68, 255));
-  drawPaper(dl, s.canvas);
-  // Faint references first, active layer last and in full colour.
-  for (Layer l : {Layer::tpose, Layer::initial, Layer::closing})
-    if (l != s.layer) drawFigure(dl, s, l, s.layer == Layer::trajectories && l == Layer::initial ? 0.55f : 0.22f);
-  if (s.layer != Layer::trajectories) drawFigure(dl, s, s.layer, 1.0f);
-  float trajAlpha = s.layer == Layer::trajectories ? 1.0f : 0.45f;
-  LayerColor tc = layerColor(Layer::trajectories);
-  for (const auto& t : s.doc.trajectories) {
-    drawInk(dl, s.canvas, t.points, rgba(tc, trajAlpha), s.inkWidth);
-    drawArrowhead(dl, s.canvas, t.points, rgba(tc, trajAlpha));
-    if (!t.points.empty()) {
-      ImVec2 q = iv(s.canvas.toScreen({t.points[0].x, t.points[0].y}));
-      dl->AddCircle(q, 6, rgba(tc, trajAlpha), 16, 2);
-      if (s.layer == Layer::trajectories) dl->AddText(ImVec2(q.x + 8, q.y + 2), rgba(tc, 1), sketchJointName(t.joint));
-    }
+  if (s.inkCache) {
+    void* tex = s.inkCache->get(inkCacheKey(s), s.canvas.panelOrigin, s.canvas.panelSize,
+                                [&](void* list) { drawCommittedInk(static_cast<ImDrawList*>(list), s, origin, size); });
+    dl->AddImage(tex, origin, ImVec2(origin.x + size.x, origin.y + size.y), ImVec2(0, 1), ImVec2(1, 0));
+  } else {
+    drawCommittedInk(dl, s, origin, size);
   }
   if (s.liveStroke) {
     LayerColor lc = layerColor(s.layer);

@@ -47,6 +47,7 @@ void postMessage(AppState& s, Message::Tier tier, std::string text) {
 
 static void edit(AppState& s, const std::string& label) {
   s.history.record(label, s.doc);
+  ++s.docRevision;
   s.dirty = true;
   s.autosavedSinceEdit = false;
 }
@@ -173,6 +174,7 @@ bool generateTPoseFromLibrary(AppState& s) {
 void undo(AppState& s) {
   std::string label = s.history.undoLabel();
   if (s.history.undo(s.doc)) {
+    ++s.docRevision;
     s.dirty = true, s.autosavedSinceEdit = false;
     postMessage(s, Message::info, "Undid " + label);
   }
@@ -180,6 +182,7 @@ void undo(AppState& s) {
 void redo(AppState& s) {
   std::string label = s.history.redoLabel();
   if (s.history.redo(s.doc)) {
+    ++s.docRevision;
     s.dirty = true, s.autosavedSinceEdit = false;
     postMessage(s, Message::info, "Redid " + label);
   }
@@ -212,6 +215,7 @@ void nextLabelJoint(AppState& s) {
 // ---------------------------------------------------------------- files
 void newDocument(AppState& s) {
   s.doc = SketchDocument{};
+  ++s.docRevision;
   s.history.clear();
   s.documentPath.clear();
   s.dirty = false;
@@ -226,6 +230,7 @@ bool openDocument(AppState& s, const std::string& path) {
     return false;
   }
   s.doc = std::move(*d);
+  ++s.docRevision;
   s.history.clear();
   s.documentPath = path;
   s.dirty = false;
@@ -292,6 +297,7 @@ void acceptRecovery(AppState& s) {
   auto origin = readWholeFile(s.recoveryPath + ".origin");
   edit(s, "Recover autosave");
   s.doc = std::move(*s.recoveryOffer);
+  ++s.docRevision;
   s.recoveryOffer.reset();
   if (origin && !origin->empty()) s.documentPath = *origin;
   s.canvas.canvasSize = {s.doc.canvasWidth, s.doc.canvasHeight};

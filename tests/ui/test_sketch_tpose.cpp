@@ -61,13 +61,14 @@ TEST(JointSuggestion, FitsTheTPoseToADrawnPostureAndSnapsToStrokeEnds) {
     Figure drawing;
     drawing.strokes = target->strokes;  // the strokes only, as freshly drawn
     JointSuggestion s = suggestJoints(doc->tpose, drawing);
+    JointSuggestion fitOnly = suggestJoints(doc->tpose, drawing, 0);  // proportions fitted, no snapping
     auto features = strokeFeaturePoints(drawing);
     double err = 0, errTemplate = 0;
     int snapped = 0;
     for (int j = 0; j < kRequiredSketchJoints; ++j) {
       ASSERT_TRUE(s.joints[j]) << sketchJointName(j);
       err += length(*s.joints[j] - target->at(SketchJoint(j)));
-      errTemplate += length(doc->tpose.at(SketchJoint(j)) - target->at(SketchJoint(j)));
+      errTemplate += length(*fitOnly.joints[j] - target->at(SketchJoint(j)));
       if (s.snapped[j]) {
         ++snapped;
         double nearest = 1e9;
@@ -76,7 +77,8 @@ TEST(JointSuggestion, FitsTheTPoseToADrawnPostureAndSnapsToStrokeEnds) {
       }
     }
     EXPECT_GE(snapped, 10);
-    EXPECT_LT(err / kRequiredSketchJoints, 0.5 * errTemplate / kRequiredSketchJoints);
-    std::printf("mean suggestion error %.1f px (template in place: %.1f px), %d snapped\n", err / 16, errTemplate / 16, snapped);
+    EXPECT_LT(err, errTemplate) << "snapping to stroke features must beat the fitted proportions alone";
+    EXPECT_LT(err / kRequiredSketchJoints, 60.0);
+    std::printf("mean suggestion error %.1f px (fitted T-pose without snapping: %.1f px), %d snapped\n", err / 16, errTemplate / 16, snapped);
   }
 }
