@@ -29,7 +29,7 @@ namespace ms::app {
 
 namespace {
 struct GuiOptions {
-  std::string open, db, screenshot, savePath, recoveryFile, tab = "sketch", settingsFile;
+  std::string open, db, screenshot, exportExr, exportCanvas, savePath, recoveryFile, tab = "sketch", settingsFile;
   int quitAfterFrames = 0, benchFrames = 0, width = 1600, height = 900;
   double autosaveSeconds = 3;
   bool noRecovery = false;
@@ -105,12 +105,14 @@ void applyStyle(float scale) {
   st.ScaleAllSizes(scale);
 }
 
-std::vector<std::uint8_t> readFramebuffer(int w, int h) {
+// Pixels of the back buffer rectangle (x, y from the top-left, framebuffer pixels), rows top first.
+std::vector<std::uint8_t> readFramebuffer(int x, int y, int w, int h, int fbHeight) {
   std::vector<std::uint8_t> px(size_t(w) * h * 4), flipped(px.size());
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
   glReadBuffer(GL_BACK);
-  glReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, px.data());
-  for (int y = 0; y < h; ++y) std::copy_n(&px[size_t(h - 1 - y) * w * 4], size_t(w) * 4, &flipped[size_t(y) * w * 4]);
+  glReadPixels(x, fbHeight - y - h, w, h, GL_RGBA, GL_UNSIGNED_BYTE, px.data());
+  for (int r = 0; r < h; ++r) std::copy_n(&px[size_t(h - 1 - r) * w * 4], size_t(w) * 4, &flipped[size_t(r) * w * 4]);
+  for (size_t i = 3; i < flipped.size(); i += 4) flipped[i] = 255;  // the window is opaque
   return flipped;
 }
 
@@ -127,6 +129,8 @@ int runGui(int argc, char** argv) {
   cli.add_option("--open", o.open, "sketch file to open (*.msketch.json)");
   cli.add_option("--db", o.db, "motion library file (default: $MOTIONSKETCH_DB or ~/.local/share/motionsketch/library.sqlite)");
   cli.add_option("--screenshot", o.screenshot, "write a PNG of the window after the last frame (with --quit-after-frames)");
+  cli.add_option("--export-exr", o.exportExr, "after the first frames, export the 3D view as OpenEXR (RGBA, Z, jointId)");
+  cli.add_option("--export-canvas", o.exportCanvas, "after the first frames, export the canvas as PNG");
   cli.add_option("--quit-after-frames", o.quitAfterFrames, "quit after N frames (no prompts)");
   cli.add_option("--save-path", o.savePath, "where Save writes when the sketch has no file yet");
   cli.add_option("--recovery-file", o.recoveryFile, "autosave file (default: ~/.local/state/motionsketch/recovery.msketch.json)");
@@ -238,10 +242,24 @@ int runGui(int argc, char** argv) {
     ++frame;
     bool lastFrame = o.quitAfterFrames > 0 && frame >= o.quitAfterFrames;
     std::string shot = lastFrame && !o.screenshot.empty() ? o.screenshot : state.pendingScreenshot;
+    if (frame == 3 && !o.exportExr.empty()) ui::exportViewportExr(state, o.exportExr, 960, 720);
+    if (frame == 3 && !o.exportCanvas.empty()) state.pendingCanvasPng = o.exportCanvas;
     if (!shot.empty()) {
-      if (auto err = ui::writePng(shot, fbw, fbh, readFramebuffer(fbw, fbh))) ui::postMessage(state, ui::Message::error, err->str());
+      if (auto err = ui::writePng(shot, fbw, fbh, readFramebuffer(0, 0, fbw, fbh, fbh))) ui::postMessage(state, ui::Message::error, err->str());
       else if (shot == state.pendingScreenshot) ui::postMessage(state, ui::Message::info, "Exported " + shot);
       state.pendingScreenshot.clear();
+    }
+    if (!state.pendingCanvasPng.empty()) {
+      // The canvas panel's rectangle, in framebuffer pixels.
+      float sx = ImGui::GetIO().DisplayFramebufferScale.x, sy = ImGui::GetIO().DisplayFramebufferScale.y;
+      int x = int(state.canvas.panelOrigin.x * sx), y = int(state.canvas.panelOrigin.y * sy);
+      int w = std::min(int(state.canvas.panelSize.x * sx), fbw - x), h = std::min(int(state.canvas.panelSize.y * sy), fbh - y);
+      if (w > 0 && h > 0) {
+        if (auto err = ui::writePng(state.pendingCanvasPng, w, h, readFramebuffer(x, y, w, h, fbh)))
+          ui::postMessage(state, ui::Message::error, err->str());
+        else ui::postMessage(state, ui::Message::info, "Exported the canvas to " + state.pendingCanvasPng);
+      }
+      state.pendingCanvasPng.clear();
     }
     glfwSwapBuffers(window);
     ui::autosaveIfDue(state);

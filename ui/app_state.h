@@ -144,7 +144,8 @@ struct AppState {
   bool quitConfirmed = false;
   bool showSavePrompt = false, showOpenPrompt = false, showExportPrompt = false;
   std::string pathInput;          // text of the open / save-as / export prompt
-  std::string pendingScreenshot;  // --screenshot path, written by app/ after the frame
+  std::string pendingScreenshot;  // whole-window PNG, written by app/ after the frame
+  std::string pendingCanvasPng;   // canvas-only PNG (File > Export canvas), written by app/ after the frame
   std::string lastExport;
   double now = 0;                 // seconds, set each frame
 };

@@ -48,7 +48,7 @@ void drawMenuBar(AppState& s) {
     if (ImGui::MenuItem("Save", "Ctrl+S")) saveDocument(s, "");
     if (ImGui::MenuItem("Save As...", "Ctrl+Shift+S")) s.showSavePrompt = true, s.pathInput = s.documentPath;
     ImGui::Separator();
-    if (ImGui::MenuItem("Export canvas PNG...")) s.pendingScreenshot.clear(), s.showExportPrompt = true, s.pathInput = "canvas.png";
+    if (ImGui::MenuItem("Export canvas PNG...")) s.showExportPrompt = true, s.pathInput = "canvas.png";
     if (ImGui::MenuItem("Export 3D view EXR...")) s.showExportPrompt = true, s.pathInput = "view.exr";
     ImGui::Separator();
     if (ImGui::MenuItem("Quit", "Ctrl+Q")) s.quitRequested = true;
@@ -79,7 +79,8 @@ void drawStatusBar(AppState& s) {
     const Message& m = s.messages.back();
     ImVec4 col = m.tier == Message::error ? ImVec4(1, 0.45f, 0.4f, 1) : m.tier == Message::warning ? ImVec4(1, 0.8f, 0.4f, 1)
                                                                                                     : ImVec4(0.75f, 0.8f, 0.88f, 1);
-    ImGui::TextColored(col, "%s", m.text.c_str());
+    std::string first = m.text.substr(0, m.text.find('\n'));  // one line; the full text is in the log
+    ImGui::TextColored(col, "%s", first.c_str());
   } else {
     ImGui::TextDisabled("Ready. Draw with the pen; wheel zooms, middle drag pans, right drag rotates the canvas.");
   }
@@ -145,10 +146,10 @@ void drawPrompts(AppState& s) {
   }
   if (pathPrompt("Open sketch", "Sketch file (*.msketch.json):", s, &s.showOpenPrompt)) openDocument(s, s.pathInput);
   if (pathPrompt("Save sketch as", "Save the sketch to:", s, &s.showSavePrompt)) saveDocument(s, s.pathInput);
-  if (pathPrompt("Export", "Export to (.png = whole window, .exr = 3D view with Z and joint ids):", s, &s.showExportPrompt)) {
+  if (pathPrompt("Export", "Export to (.png = the canvas, .exr = the 3D view with Z and joint ids):", s, &s.showExportPrompt)) {
     const std::string& p = s.pathInput;
     if (p.size() > 4 && p.substr(p.size() - 4) == ".exr") exportViewportExr(s, p, 960, 720);
-    else s.pendingScreenshot = p;
+    else s.pendingCanvasPng = p;
   }
 }
 

@@ -14,7 +14,9 @@ void placeholder(const char* title, const char* what, const char* status) {
   ImGui::Separator();
   ImGui::TextWrapped("%s", what);
   ImGui::Spacing();
-  ImGui::TextDisabled("%s", status);
+  ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
+  ImGui::TextWrapped("%s", status);
+  ImGui::PopStyleColor();
 }
 }  // namespace
 

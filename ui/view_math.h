@@ -37,7 +37,7 @@ struct ProjectedPoint {
 struct ViewCamera {
   Vec3 target{0, 90, 0};  // orbit centre, file units
   double yawDegrees = 35, pitchDegrees = 12;
-  double distance = 520;       // file units from target
+  double distance = 400;       // file units from target
   double fovYDegrees = 40;
   bool orthographic = false;
   std::optional<Quat> fixedRotation;  // world -> view (e.g. the sketch's recovered camera)

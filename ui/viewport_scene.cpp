@@ -26,7 +26,7 @@ Scene buildViewportScene(const AppState& s, bool withJointIds) {
   std::vector<int> parents;
   for (const auto& j : c.skeleton->joints) parents.push_back(j.parent);
   if (s.onionSkin && s.rangeEnd > s.rangeStart) {
-    const int ghosts = 4;
+    const int ghosts = 3;
     for (int g = 0; g <= ghosts; ++g) {
       int f = s.rangeStart + (s.rangeEnd - s.rangeStart) * g / ghosts;
       if (std::abs(f - s.frame) < 3) continue;

@@ -45,5 +45,5 @@ wait_window() {
 
 # Pixel statistics of a PNG: prints "width height stddev distinct_colours".
 png_stats() {
-  python3 "$(dirname "${BASH_SOURCE[0]}")/png_stats.py" "$1"
+  python3 "$(dirname "${BASH_SOURCE[0]}")/png_stats.py" "$@"
 }

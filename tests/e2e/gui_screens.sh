@@ -37,7 +37,18 @@ shot() {  # name, then program arguments
 for tab in sketch glove script search; do
   shot "tab_$tab" --open "$DATA/wave.msketch.json" --tab $tab
 done
-shot new_sketch
+shot new_sketch --export-canvas "$OUTDIR/new_canvas.png"
+# The canvas must show the sketch's figures: the exported canvas of the
+# opened sketch has far more distinct colours (ink of three layers,
+# joints, trajectories) than the empty paper of a new sketch.
+shot canvas_export --open "$DATA/wave.msketch.json" --export-canvas "$OUTDIR/wave_canvas.png" --export-exr "$OUTDIR/view.exr"
+read -r CW CH _ WAVE_COLOURS <<<"$(png_stats "$OUTDIR/wave_canvas.png")"
+read -r _ _ _ NEW_COLOURS <<<"$(png_stats "$OUTDIR/new_canvas.png")"
+echo "canvas export: ${CW}x${CH}, $WAVE_COLOURS colours with the sketch, $NEW_COLOURS on empty paper"
+[ "$CW" -lt 1600 ] && [ "$CW" -gt 300 ] || fail "canvas export is ${CW} wide: not the canvas panel"
+[ "$WAVE_COLOURS" -gt $((NEW_COLOURS * 2)) ] || fail "the opened sketch's ink does not show on the canvas"
+python3 -c "import sys; d=open('$OUTDIR/view.exr','rb').read(); sys.exit(0 if d[:4]==b'\x76\x2f\x31\x01' and all(c in d for c in (b'jointId', b'Z\0', b'R\0', b'A\0')) else 1)" ||
+  fail "the 3D view EXR is missing or lacks its channels"
 shot broken --open "$DATA/broken.msketch.json"
 grep -q "broken.msketch.json" "$LOG" && grep -q "initial.joints.l_knee" "$LOG" ||
   fail "the broken file's error does not name the file and field: $(cat "$LOG")"

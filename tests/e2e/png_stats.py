@@ -31,11 +31,13 @@ def read_png(path):
         rows.append(line); prev = line
     return w, h, bpp, rows
 
+# Optional region: x0 y0 x1 y1 (pixels) after the file name.
 w, h, bpp, rows = read_png(sys.argv[1])
+x0, y0, x1, y1 = (int(v) for v in sys.argv[2:6]) if len(sys.argv) >= 6 else (0, 0, w, h)
 vals, colours = [], set()
-for y in range(0, h, 3):
+for y in range(y0, min(y1, h), 3):
     r = rows[y]
-    for x in range(0, w, 3):
+    for x in range(x0, min(x1, w), 3):
         px = tuple(r[x * bpp:x * bpp + 3]); colours.add(px); vals.append(sum(px) / 3)
 mean = sum(vals) / len(vals)
 std = (sum((v - mean) ** 2 for v in vals) / len(vals)) ** 0.5
