@@ -23,7 +23,7 @@ fi
 shot() {  # name, then program arguments
   local name=$1; shift
   "$APP" --db "$DB" --recovery-file "$WORK/rec.json" --width 1600 --height 900 --screenshot "$OUTDIR/$name.png" \
-    --quit-after-frames 30 "$@" >"$LOG" 2>&1
+    --quit-after-frames 8 "$@" >"$LOG" 2>&1
   local rc=$?
   [ $rc = 0 ] || fail "$name: exit status $rc"
   [ -f "$OUTDIR/$name.png" ] || fail "$name: no screenshot written"
