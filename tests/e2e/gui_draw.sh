@@ -83,5 +83,18 @@ xdotool key ctrl+s; sleep 1
 OUT=$(check_doc "$SAVED") || fail "recovered document malformed: $OUT"
 echo "$OUT" | grep -q '^strokes 1$' || fail "recovery did not bring back the stroke: $OUT"
 echo "recovery: ok"
-kill $APP_PID; APP_PID=
+
+# Quitting with unsaved changes prompts instead of quitting; once saved, it quits.
+draw_stroke 650 350 5 5 15
+xdotool key ctrl+q; sleep 1.5
+kill -0 $APP_PID 2>/dev/null || fail "the program quit with unsaved changes without asking"
+xdotool key ctrl+s
+for _ in $(seq 1 50); do kill -0 $APP_PID 2>/dev/null || break; sleep 0.1; done
+kill -0 $APP_PID 2>/dev/null && fail "the program did not quit after the changes were saved"
+wait $APP_PID; RC=$?; APP_PID=
+[ $RC = 0 ] || fail "exit status $RC after quitting"
+OUT=$(check_doc "$SAVED") || fail "document malformed after quit: $OUT"
+echo "$OUT" | grep -q '^strokes 2$' || fail "the stroke drawn before quitting was not saved: $OUT"
+[ -f "$WORK/recovery.msketch.json" ] && fail "a clean quit left the recovery file behind"
+echo "quit prompt: ok"
 echo "PASS"
