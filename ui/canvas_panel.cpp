@@ -219,6 +219,16 @@ void drawCanvas(AppState& s) {
   } else {
     drawCommittedInk(dl, s, origin, size);
   }
+  bool layerEmpty = s.layer == Layer::trajectories ? s.doc.trajectories.empty()
+                                                   : layerFigure(s.doc, s.layer).strokes.empty() && !layerFigure(s.doc, s.layer).has(SketchJoint::root);
+  if (layerEmpty && !s.liveStroke && !s.documentError) {
+    const char* hint = s.layer == Layer::tpose ? "Draw the T-pose here with the pen, or generate it from the library (left panel)"
+                       : s.layer == Layer::trajectories ? "Draw a line starting at a joint of the initial posture"
+                                                        : "Draw the posture here with the pen";
+    ImVec2 ts = ImGui::CalcTextSize(hint);
+    Vec2 c = s.canvas.toScreen(s.canvas.canvasSize * 0.5);
+    dl->AddText(ImVec2(float(c.x) - ts.x * 0.5f, float(c.y) - ts.y * 0.5f), IM_COL32(150, 150, 160, 255), hint);
+  }
   if (s.liveStroke) {
     LayerColor lc = layerColor(s.layer);
     drawInk(dl, s.canvas, s.liveStroke->points, rgba(lc, 1), s.inkWidth);
