@@ -27,7 +27,8 @@ InkPoint InkSmoother::add(const InkPoint& raw) {
 std::vector<InkPoint> smoothStroke(const std::vector<InkPoint>& raw, double strength) {
   std::vector<InkPoint> out;
   out.reserve(raw.size());
-  InkSmoother s{strength};
+  InkSmoother s;
+  s.strength = strength;
   for (const auto& p : raw) out.push_back(s.add(p));
   if (raw.size() > 1) out.back() = raw.back();
   return out;

@@ -54,7 +54,8 @@ TEST(InkSmoothing, StrengthZeroIsRawAndMoreStrengthIsSmoother) {
 }
 
 TEST(InkSmoothing, FastMovesAreFollowedCloserThanSlowOnes) {
-  InkSmoother slow{0.8}, fast{0.8};
+  InkSmoother slow, fast;
+  slow.strength = fast.strength = 0.8;
   slow.add({0, 0}), fast.add({0, 0});
   InkPoint a = slow.add({4, 0}), b = fast.add({60, 0});
   EXPECT_LT(a.x / 4, b.x / 60);
