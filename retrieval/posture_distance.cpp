@@ -1,0 +1,47 @@
+#include "retrieval/posture_distance.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "motion/joint_roles.h"
+
+namespace ms {
+
+double angleDifference(double a, double b) {
+  double d = std::fmod(std::abs(a - b), 2 * std::numbers::pi);
+  return d > std::numbers::pi ? 2 * std::numbers::pi - d : d;
+}
+
+PostureFeatures postureFeatures(std::span<const Vec2, kPostureJoints> j, std::span<const double, 15> ref) {
+  PostureFeatures f;
+  const auto& bones = sketchBones();
+  for (int b = 0; b < 15; ++b) {
+    Vec2 d = j[int(bones[b].second)] - j[int(bones[b].first)];
+    f.angle[b] = std::atan2(d.x, d.y);  // angle to +Y
+    f.ratio[b] = ref[b] > 0 ? length(d) / ref[b] : 0;
+  }
+  double minX = j[0].x, maxX = j[0].x, minY = j[0].y, maxY = j[0].y;
+  for (const Vec2& p : j) {
+    minX = std::min(minX, p.x), maxX = std::max(maxX, p.x);
+    minY = std::min(minY, p.y), maxY = std::max(maxY, p.y);
+  }
+  // A figure seen exactly edge-on can have a (near) zero-width box; keep each
+  // side at least a tenth of the other so the division stays finite.
+  double w = maxX - minX, h = maxY - minY, big = std::max({w, h, 1e-12});
+  w = std::max(w, 0.1 * big), h = std::max(h, 0.1 * big);
+  for (int i = 1; i < kPostureJoints; ++i) f.relative[i - 1] = {(j[i].x - j[0].x) / w, (j[i].y - j[0].y) / h};
+  return f;
+}
+
+double postureDistance(const PostureFeatures& p, const PostureFeatures& s, const PostureWeights& w) {
+  double angles = 0, ratios = 0, positions = 0;
+  for (int i = 0; i < 15; ++i) {
+    angles += angleDifference(s.angle[i], p.angle[i]);
+    ratios += std::abs(s.ratio[i] - p.ratio[i]);
+    positions += length(s.relative[i] - p.relative[i]);
+  }
+  return w.boneAngle * angles + w.lengthRatio * ratios + w.position * positions;
+}
+
+}  // namespace ms

@@ -1,0 +1,50 @@
+// Projected-posture distance (paper 001, section 4.1):
+//
+//   Dist(P, S) = sum_i w1 |l2i - l1i| + sum_i w2 |b2i - b1i| + sum_i w3 |(j2i - R1) - (j1i - R0)|
+//
+// P is a database pose projected into the view, S the sketched figure.
+//   l  angle between a bone's direction and +Y (radians; the difference is
+//      taken on the circle, so it lies in [0, pi]);
+//   b  bone length ratio: projected length / 3D length for P, sketched
+//      length / T-pose sketched length for S (unitless, about 0..1);
+//   j  joint position relative to the root, inside the figure's own
+//      bounding box: ((x - Rx) / width, (y - Ry) / height) (unitless);
+//      |.| is the Euclidean norm.
+// Bones: the 15 stick-figure bones (sketchBones() without toes); joints: the
+// 15 required joints other than the root.
+#pragma once
+
+#include <array>
+#include <span>
+
+#include "motion/math.h"
+
+namespace ms {
+
+constexpr int kPostureJoints = 16;  // root .. r_ankle (SketchJoint order)
+
+struct PostureWeights {
+  double boneAngle = 1;    // w1, per radian
+  double lengthRatio = 1;  // w2
+  double position = 1;     // w3, per bounding box
+};
+
+struct PostureFeatures {
+  std::array<double, 15> angle{};  // l, radians in (-pi, pi]
+  std::array<double, 15> ratio{};  // b
+  std::array<Vec2, 15> relative{};  // j - R, joints 1..15, bounding-box units
+};
+
+// `joints`: the 16 posture joints in view coordinates (x right, y up), any
+// unit; `referenceLengths`: 15 bone lengths in the same unit the ratios are
+// taken against (3D lengths for a projection, T-pose lengths for a sketch).
+PostureFeatures postureFeatures(std::span<const Vec2, kPostureJoints> joints,
+                                std::span<const double, 15> referenceLengths);
+
+// Dist(P, S) above.
+double postureDistance(const PostureFeatures& p, const PostureFeatures& s, const PostureWeights& w);
+
+// |a - b| on the circle, radians in [0, pi].
+double angleDifference(double a, double b);
+
+}  // namespace ms

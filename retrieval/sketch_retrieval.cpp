@@ -1,0 +1,482 @@
+// Sketch retrieval, both methods. Sections:
+//   1. sketch checks and sketch-side quantities (scale, normals, features)
+//   2. shared helpers (threads, clustering, trajectories)
+//   3. the paper's method
+//   4. the improved (default) method
+//   5. SketchRetriever
+#include "retrieval/sketch_retrieval.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <thread>
+
+#include "recon/sketch_view.h"
+#include "retrieval/posture_kernel.h"
+#include "retrieval/trajectory_distance.h"
+
+namespace ms {
+
+const char* retrievalMethodName(RetrievalMethod m) { return m == RetrievalMethod::paper ? "paper" : "default"; }
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double msSince(Clock::time_point t) { return std::chrono::duration<double, std::milli>(Clock::now() - t).count(); }
+
+// ---------------------------------------------------------------- 1. sketch
+
+struct SketchSide {
+  double scale = 1;  // canvas pixels per file unit
+  double figureHeight = 1;  // T-pose bounding-box height, pixels
+  PostureWeights weights;
+  double trajectoryThreshold = 0.7;
+  std::array<PelvisRecovery, 2> recovery;  // initial, closing
+  std::array<PostureFeatures, 2> features;
+  std::array<Vec2, 2> rootCanvas;
+  struct Line {
+    int joint = 0;  // posture joint 0..15 (toes follow their ankle)
+    std::vector<Vec2> points;  // canvas pixels, median-filtered
+  };
+  std::vector<Line> lines;
+};
+
+const Figure& figureOf(const SketchDocument& d, int k) { return k == 0 ? d.initial : d.closing; }
+const char* figureName(int k) { return k == 0 ? "initial" : "closing"; }
+
+std::optional<Error> checkCanvas(const SketchDocument& d, const std::string& file) {
+  const double W = d.canvasWidth, H = d.canvasHeight;
+  auto far = [&](double x, double y) {
+    return !std::isfinite(x) || !std::isfinite(y) || x < -W || x > 2 * W || y < -H || y > 2 * H;
+  };
+  auto where = [&](double x, double y) {
+    char buf[160];
+    std::snprintf(buf, sizeof buf, "at (%.0f, %.0f), far outside the %.0fx%.0f canvas", x, y, W, H);
+    return std::string(buf);
+  };
+  const std::pair<const char*, const Figure*> figs[] = {{"tpose", &d.tpose}, {"initial", &d.initial}, {"closing", &d.closing}};
+  for (auto [name, fig] : figs)
+    for (int j = 0; j < kSketchJointCount; ++j)
+      if (fig->joints[j] && far(fig->joints[j]->x, fig->joints[j]->y))
+        return Error{file, 0, std::string(name) + ".joints." + sketchJointName(j), where(fig->joints[j]->x, fig->joints[j]->y)};
+  for (size_t i = 0; i < d.trajectories.size(); ++i)
+    for (size_t k = 0; k < d.trajectories[i].points.size(); ++k) {
+      const InkPoint& p = d.trajectories[i].points[k];
+      if (far(p.x, p.y))
+        return Error{file, 0, "trajectories[" + std::to_string(i) + "].points[" + std::to_string(k) + "] (" +
+                                  sketchJointName(d.trajectories[i].joint) + ")",
+                     where(p.x, p.y)};
+    }
+  return std::nullopt;
+}
+
+std::array<Vec2, kPostureJoints> figureView(const Figure& f) {
+  std::array<Vec2, kPostureJoints> v;
+  for (int j = 0; j < kPostureJoints; ++j) v[j] = canvasToView(f.at(SketchJoint(j)));
+  return v;
+}
+
+Expected<SketchSide> prepareSketch(const SketchDocument& d, const std::array<double, 15>& bones3D,
+                                   const RetrievalOptions& o, PelvisPivot pivot, const std::string& file,
+                                   std::vector<std::string>& notes) {
+  auto problems = validateSketch(d, file);
+  if (!problems.empty()) {
+    Error e = problems.front();
+    if (problems.size() > 1) e.message += " (and " + std::to_string(problems.size() - 1) + " more problems)";
+    return e;
+  }
+  if (auto e = checkCanvas(d, file)) return *e;
+  SketchSide s;
+  auto scale = tposeScale(d.tpose, bones3D, file);
+  if (!scale) return scale.error();
+  s.scale = *scale;
+  double minY = 1e300, maxY = -1e300;
+  for (int j = 0; j < kPostureJoints; ++j) minY = std::min(minY, d.tpose.at(SketchJoint(j)).y), maxY = std::max(maxY, d.tpose.at(SketchJoint(j)).y);
+  s.figureHeight = std::max(1.0, maxY - minY);
+  const auto& sw = d.settings.postureWeights;
+  s.weights = o.weights ? *o.weights : PostureWeights{sw[0], sw[1], sw[2]};
+  s.trajectoryThreshold = o.trajectoryThreshold ? *o.trajectoryThreshold : d.settings.trajectoryThreshold;
+  PelvisTemplate tpl = pelvisTemplate(d.tpose, pivot);
+  auto tposeView = figureView(d.tpose);
+  std::array<double, 15> tposeLengths;
+  const auto& bones = sketchBones();
+  for (int b = 0; b < 15; ++b) tposeLengths[b] = length(tposeView[int(bones[b].second)] - tposeView[int(bones[b].first)]);
+  for (int k = 0; k < 2; ++k) {
+    const Figure& f = figureOf(d, k);
+    auto rec = recoverFigureNormals(f, tpl, pivot);
+    if (!rec) {
+      Error e = rec.error();
+      e.file = file, e.field = std::string(figureName(k)) + ".joints." + (pivot == PelvisPivot::root ? "root" : "spine");
+      return e;
+    }
+    if (rec->clamped) notes.push_back(std::string(figureName(k)) + ": pelvis foreshortened past the T-pose; depth clamped to 0");
+    if (rec->edgeOn) notes.push_back(std::string(figureName(k)) + ": pelvis plane seen edge-on; the two normals nearly agree");
+    s.recovery[k] = *rec;
+    auto view = figureView(f);
+    s.features[k] = postureFeatures(view, tposeLengths);
+    s.rootCanvas[k] = f.at(SketchJoint::root);
+  }
+  for (const Trajectory& t : d.trajectories) {
+    SketchSide::Line line;
+    int j = int(t.joint);
+    line.joint = j == int(SketchJoint::l_toe) ? int(SketchJoint::l_ankle) : j == int(SketchJoint::r_toe) ? int(SketchJoint::r_ankle) : j;
+    std::vector<Vec2> raw;
+    for (const InkPoint& p : t.points) raw.push_back({p.x, p.y});
+    line.points = medianFilter(raw, o.medianWindow);
+    s.lines.push_back(std::move(line));
+  }
+  return s;
+}
+
+// ---------------------------------------------------------------- 2. helpers
+
+template <class F>
+void parallelClips(int clips, int threads, F&& f) {
+  threads = std::max(1, std::min(threads, clips));
+  if (threads == 1) {
+    for (int c = 0; c < clips; ++c) f(c);
+    return;
+  }
+  std::vector<std::thread> pool;
+  for (int t = 0; t < threads; ++t)
+    pool.emplace_back([&, t] {
+      for (int c = t; c < clips; c += threads) f(c);
+    });
+  for (auto& th : pool) th.join();
+}
+
+// Runs of hit frames (dist < threshold) no more than `gap` frames apart;
+// the representative of each run is its lowest-distance frame.
+std::vector<int> clusterRepresentatives(const std::vector<float>& dist, int begin, int end, double threshold, int gap) {
+  std::vector<int> reps;
+  int best = -1, last = -1000000;
+  for (int g = begin; g < end; ++g) {
+    if (!(dist[g] < threshold)) continue;
+    if (g - last > gap && best >= 0) reps.push_back(best), best = -1;
+    if (best < 0 || dist[g] < dist[best]) best = g;
+    last = g;
+  }
+  if (best >= 0) reps.push_back(best);
+  return reps;
+}
+
+// Frames in [begin, end) that are the minimum of dist within +-radius.
+std::vector<int> localMinima(const std::vector<float>& dist, int begin, int end, int radius) {
+  std::vector<int> out;
+  for (int g = begin; g < end; ++g) {
+    bool isMin = true;
+    for (int k = std::max(begin, g - radius); k < std::min(end, g + radius + 1) && isMin; ++k)
+      if (dist[k] < dist[g] || (dist[k] == dist[g] && k < g)) isMin = false;
+    if (isMin) out.push_back(g);
+  }
+  return out;
+}
+
+Vec3 normalOf(const PostureStore& s, int g) { return s.pelvisNormal(g); }
+
+double clipScale(const SketchSide& s, const StoredClip& c, const std::array<double, 15>& mean) {
+  double sm = 0, sc = 0;
+  for (int b = 0; b < 15; ++b) sm += mean[b], sc += c.boneLengths[b];
+  return sc > 0 ? s.scale * sm / sc : s.scale;
+}
+
+// Canvas path of a posture joint over store frames [g0, g1] under a camera.
+std::vector<Vec2> projectedPath(const PostureStore& st, int joint, int g0, int g1, const SketchCamera& cam) {
+  std::vector<Vec2> out;
+  out.reserve(g1 - g0 + 1);
+  for (int g = g0; g <= g1; ++g) out.push_back(cam.project(st.worldJoint(g, joint)));
+  return out;
+}
+
+}  // namespace
+
+std::array<Vec2, kPostureJoints> projectStoreFrame(const PostureStore& st, int g, Quat worldToView) {
+  std::array<Vec2, kPostureJoints> out;
+  Quat q = worldToView * st.fromCanonical(g);  // canonical -> view
+  out[0] = {0, 0};
+  for (int j = 1; j < kPostureJoints; ++j) {
+    Vec3 v = rotate(q, st.canonicalJoint(g, j));
+    out[j] = {v.x, v.y};
+  }
+  return out;
+}
+
+namespace {
+
+// ---------------------------------------------------------------- 3. paper
+
+std::vector<RetrievalResult> retrievePaper(const PostureStore& st, const std::array<double, 15>& meanBones,
+                                           const SketchSide& s, const RetrievalOptions& o, RetrievalStats& stats) {
+  auto t0 = Clock::now();
+  const int N = st.frames;
+  std::array<std::vector<float>, 2> dist;
+  std::array<std::vector<std::uint8_t>, 2> which;
+  for (int fig = 0; fig < 2; ++fig) dist[fig].assign(N, 0.f), which[fig].assign(N, 0);
+  parallelClips(int(st.clips.size()), o.threads, [&](int c) {
+    const StoredClip& clip = st.clips[c];
+    std::array<double, 15> len;
+    for (int b = 0; b < 15; ++b) len[b] = clip.boneLengths[b];
+    for (int g = clip.firstFrame; g < clip.firstFrame + clip.frameCount; ++g) {
+      // Every frame re-projected on the fly: world pose, its pelvis normal,
+      // the alignment matrix per recovered normal, projection, Dist.
+      Vec3 nd = normalOf(st, g);
+      Vec3 root = st.rootPosition(g);
+      std::array<Vec3, kPostureJoints> rel;
+      for (int j = 0; j < kPostureJoints; ++j) rel[j] = st.worldJoint(g, j) - root;
+      for (int fig = 0; fig < 2; ++fig) {
+        double best = std::numeric_limits<double>::infinity();
+        int bestK = 0;
+        for (int k = 0; k < 2; ++k) {
+          Quat worldToView = conjugate(alignmentRotation(s.recovery[fig].normals[k], nd));
+          std::array<Vec2, kPostureJoints> p;
+          for (int j = 0; j < kPostureJoints; ++j) {
+            Vec3 v = rotate(worldToView, rel[j]);
+            p[j] = {v.x, v.y};
+          }
+          double d = postureDistance(postureFeatures(p, len), s.features[fig], s.weights);
+          if (d < best) best = d, bestK = k;
+        }
+        dist[fig][g] = float(best), which[fig][g] = std::uint8_t(bestK);
+      }
+    }
+  });
+  stats.framesCompared = 4LL * N;
+  stats.postureMs = msSince(t0);
+
+  auto t1 = Clock::now();
+  struct Candidate {
+    int clip, gi, gc;
+  };
+  std::vector<Candidate> cands;
+  for (int c = 0; c < int(st.clips.size()); ++c) {
+    const StoredClip& clip = st.clips[c];
+    const int b = clip.firstFrame, e = b + clip.frameCount;
+    auto ri = clusterRepresentatives(dist[0], b, e, o.postureThreshold, o.clusterGapFrames);
+    auto rc = clusterRepresentatives(dist[1], b, e, o.postureThreshold, o.clusterGapFrames);
+    stats.initialHits += int(ri.size()), stats.closingHits += int(rc.size());
+    const int maxFrames = int(std::lround(o.maxDurationSeconds / clip.frameTime));
+    for (int gi : ri)
+      for (int gc : rc)
+        if (gc > gi && gc - gi <= maxFrames) cands.push_back({c, gi, gc});
+  }
+  stats.candidateSegments = int(cands.size());
+  stats.segmentMs = msSince(t1);
+
+  auto t2 = Clock::now();
+  std::vector<std::vector<TurningAngle>> drawn;
+  for (const auto& line : s.lines) drawn.push_back(turningAngles(line.points));
+  std::vector<RetrievalResult> out;
+  for (const Candidate& cd : cands) {
+    const StoredClip& clip = st.clips[cd.clip];
+    const int k = which[0][cd.gi];
+    Vec3 n = s.recovery[0].normals[k];
+    Quat worldToView = conjugate(alignmentRotation(n, normalOf(st, cd.gi)));
+    SketchCamera cam = anchoredCamera(worldToView, clipScale(s, clip, meanBones), st.rootPosition(cd.gi), s.rootCanvas[0]);
+    double sim = 1;
+    bool ok = true;
+    for (size_t l = 0; l < s.lines.size() && ok; ++l) {
+      auto path = projectedPath(st, s.lines[l].joint, cd.gi, cd.gc, cam);
+      double v = turningAngleSimilarity(turningAngles(path), drawn[l], o.turningEpsilon);
+      sim = std::min(sim, v);
+      ok = v >= s.trajectoryThreshold;
+    }
+    if (!ok) continue;
+    RetrievalResult r;
+    r.clip = clip.name, r.startFrame = cd.gi - clip.firstFrame, r.endFrame = cd.gc - clip.firstFrame;
+    r.initialDistance = dist[0][cd.gi], r.closingDistance = dist[1][cd.gc];
+    r.score = r.initialDistance + r.closingDistance;
+    r.trajectorySimilarity = sim, r.pelvisNormal = n, r.camera = cam;
+    out.push_back(std::move(r));
+  }
+  std::stable_sort(out.begin(), out.end(), [](const auto& a, const auto& b) { return a.score < b.score; });
+  if (int(out.size()) > o.top) out.resize(o.top);
+  stats.trajectoryMs = msSince(t2);
+  return out;
+}
+
+// ---------------------------------------------------------------- 4. improved
+
+struct Scored {
+  int clip = 0, gi = 0, gc = 0;
+  double di = 0, dc = 0, sim = 1, offset = 0, score = 0;
+  Vec3 normal;
+  Quat worldToView;
+};
+
+std::vector<RetrievalResult> retrieveImproved(const PostureStore& st, const std::array<double, 15>& meanBones,
+                                              const SketchSide& s, const RetrievalOptions& o, RetrievalStats& stats) {
+  auto t0 = Clock::now();
+  const int N = st.frames;
+  // Pass A: both figures against every frame under a set of view yaws
+  // relative to the body (every 30 degrees, plus the yaws of the two
+  // recovered pelvis normals), one canonical -> view matrix per yaw for the
+  // whole library; per frame the minimum over the yaws and its yaw.
+  std::vector<double> yawSet;
+  for (int k = 0; k < 12; ++k) yawSet.push_back(k * std::numbers::pi / 6);
+  for (int k = 0; k < 2; ++k) yawSet.push_back(-normalAngles(s.recovery[0].normals[k]).beta);
+  const double elevation0 = o.elevationDegrees * std::numbers::pi / 180;
+  std::vector<ViewRows> views;
+  for (double y : yawSet) views.push_back(viewRows(rotationX(elevation0) * rotationY(y)));
+  std::array<std::vector<float>, 2> dist;
+  std::vector<std::uint8_t> bestYaw(N, 0);
+  std::array<PostureTarget, 2> targets;
+  for (int fig = 0; fig < 2; ++fig) {
+    dist[fig].assign(N, 0.f);
+    targets[fig] = postureTarget(s.features[fig], s.weights);
+  }
+  parallelClips(int(st.clips.size()), o.threads, [&](int c) {
+    const StoredClip& clip = st.clips[c];
+    std::vector<float> tmp(clip.frameCount);
+    const int b = clip.firstFrame, e = b + clip.frameCount;
+    for (int fig = 0; fig < 2; ++fig) {
+      float* d = dist[fig].data() + b;
+      std::fill(d, d + clip.frameCount, std::numeric_limits<float>::infinity());
+      for (size_t y = 0; y < views.size(); ++y) {
+        postureDistanceRun(st, b, e, clip.inverseBoneLengths, views[y], targets[fig], tmp.data());
+        for (int k = 0; k < clip.frameCount; ++k)
+          if (tmp[k] < d[k]) {
+            d[k] = tmp[k];
+            if (fig == 0) bestYaw[b + k] = std::uint8_t(y);
+          }
+      }
+    }
+  });
+  stats.framesCompared = 2LL * N * (long long)views.size();
+  stats.postureMs = msSince(t0);
+
+  // Pass B: per-clip local minima of the initial distance, the best kept;
+  // for each, the best local minima of the closing distance after it.
+  auto t1 = Clock::now();
+  const int radius = std::max(1, o.clusterGapFrames);
+  std::vector<std::pair<float, int>> initial;
+  for (const StoredClip& clip : st.clips)
+    for (int g : localMinima(dist[0], clip.firstFrame, clip.firstFrame + clip.frameCount, radius))
+      initial.push_back({dist[0][g], g});
+  stats.initialHits = int(initial.size());
+  if (int(initial.size()) > o.initialCandidates) {
+    std::nth_element(initial.begin(), initial.begin() + o.initialCandidates, initial.end());
+    initial.resize(o.initialCandidates);
+  }
+  std::vector<Scored> pairs;
+  for (auto [d, gi] : initial) {
+    const int c = st.clipOfFrame(gi);
+    const StoredClip& clip = st.clips[c];
+    const int end = std::min(clip.firstFrame + clip.frameCount, gi + 1 + int(std::lround(o.maxDurationSeconds / clip.frameTime)));
+    auto mins = localMinima(dist[1], gi + 1, end, radius);
+    std::sort(mins.begin(), mins.end(), [&](int a, int b) { return dist[1][a] < dist[1][b]; });
+    if (int(mins.size()) > o.closingCandidates) mins.resize(o.closingCandidates);
+    stats.closingHits += int(mins.size());
+    for (int gc : mins) {
+      Scored p;
+      p.clip = c, p.gi = gi, p.gc = gc;
+      pairs.push_back(p);
+    }
+  }
+  stats.candidateSegments = int(pairs.size());
+
+  // Pass C: one camera per segment. Yaw (around the best yaw of pass A)
+  // and elevation are refined; the start and end frames are both scored
+  // under the same camera.
+  std::vector<std::pair<double, double>> refine;  // (yaw offset, elevation), radians
+  const double deg = std::numbers::pi / 180;
+  for (double dy = -o.yawRefineDegrees; dy <= o.yawRefineDegrees + 1e-9; dy += 10)
+    for (double e : o.elevationRefineDegrees) refine.push_back({dy * deg, e * deg});
+  std::vector<std::vector<Vec2>> drawn;
+  std::vector<std::vector<TurningAngle>> drawnAngles;
+  for (const auto& line : s.lines) {
+    drawn.push_back(resampleByArcLength(line.points, o.trajectorySamples));
+    drawnAngles.push_back(turningAngles(drawn.back()));
+  }
+  parallelClips(int(pairs.size()), o.threads, [&](int pi) {
+    Scored& p = pairs[pi];
+    const StoredClip& clip = st.clips[p.clip];
+    std::array<double, 15> len;
+    for (int b = 0; b < 15; ++b) len[b] = clip.boneLengths[b];
+    const Quat toCanonical = conjugate(st.fromCanonical(p.gi));
+    const double yaw0 = yawSet[bestYaw[p.gi]];
+    double best = std::numeric_limits<double>::infinity();
+    for (auto [dy, e] : refine) {
+      Quat worldToView = rotationX(e) * rotationY(yaw0 + dy) * toCanonical;
+      double di = postureDistance(postureFeatures(projectStoreFrame(st, p.gi, worldToView), len), s.features[0], s.weights);
+      if (di > best) continue;
+      double dc = postureDistance(postureFeatures(projectStoreFrame(st, p.gc, worldToView), len), s.features[1], s.weights);
+      if (di + dc < best) best = di + dc, p.di = di, p.dc = dc, p.worldToView = worldToView;
+    }
+    p.normal = rotate(p.worldToView, st.pelvisNormal(p.gi));
+    SketchCamera cam = anchoredCamera(p.worldToView, clipScale(s, clip, meanBones), st.rootPosition(p.gi), s.rootCanvas[0]);
+    p.sim = 1, p.offset = 0;
+    for (size_t l = 0; l < s.lines.size(); ++l) {
+      auto path = resampleByArcLength(projectedPath(st, s.lines[l].joint, p.gi, p.gc, cam), o.trajectorySamples);
+      p.sim = std::min(p.sim, turningAngleSimilarity(turningAngles(path), drawnAngles[l], o.turningEpsilon));
+      double off = 0;
+      for (size_t q = 0; q < path.size(); ++q) off += length(path[q] - drawn[l][q]);
+      p.offset += off / double(path.size()) / s.figureHeight / double(s.lines.size());
+    }
+    p.score = p.di + p.dc + o.trajectoryWeight * (1 - p.sim) + o.positionWeight * p.offset;
+  });
+  stats.segmentMs = msSince(t1);
+
+  auto t2 = Clock::now();
+  std::sort(pairs.begin(), pairs.end(), [](const Scored& a, const Scored& b) { return a.score < b.score; });
+  std::vector<RetrievalResult> out;
+  std::vector<const Scored*> kept;
+  for (const Scored& p : pairs) {
+    if (int(out.size()) >= o.top) break;
+    if (o.filterTrajectories && !s.lines.empty() && p.sim < s.trajectoryThreshold) continue;
+    bool dup = false;  // overlaps a better segment of the same clip by half the shorter
+    for (const Scored* q : kept)
+      if (q->clip == p.clip) {
+        int ov = std::min(q->gc, p.gc) - std::max(q->gi, p.gi) + 1;
+        if (2 * ov >= std::min(q->gc - q->gi, p.gc - p.gi) + 1) dup = true;
+      }
+    if (dup) continue;
+    kept.push_back(&p);
+    const StoredClip& clip = st.clips[p.clip];
+    RetrievalResult r;
+    r.clip = clip.name, r.startFrame = p.gi - clip.firstFrame, r.endFrame = p.gc - clip.firstFrame;
+    r.score = p.score, r.initialDistance = p.di, r.closingDistance = p.dc, r.trajectorySimilarity = p.sim;
+    r.pelvisNormal = p.normal;
+    r.camera = anchoredCamera(p.worldToView, clipScale(s, clip, meanBones), st.rootPosition(p.gi), s.rootCanvas[0]);
+    out.push_back(std::move(r));
+  }
+  stats.trajectoryMs = msSince(t2);
+  return out;
+}
+
+}  // namespace
+
+// ---------------------------------------------------------------- 5. retriever
+
+SketchRetriever SketchRetriever::build(std::span<const Clip> clips, const RetrieverBuildOptions& options) {
+  SketchRetriever r;
+  r.store_ = buildPostureStore(clips, {options.pivot, options.threads});
+  double frames = 0;
+  for (const StoredClip& c : r.store_.clips) {
+    for (int b = 0; b < 15; ++b) r.meanBoneLengths_[b] += double(c.boneLengths[b]) * c.frameCount;
+    frames += c.frameCount;
+  }
+  if (frames > 0)
+    for (double& l : r.meanBoneLengths_) l /= frames;
+  return r;
+}
+
+Expected<std::vector<RetrievalResult>> SketchRetriever::retrieve(const SketchDocument& sketch, const RetrievalOptions& o,
+                                                                  RetrievalStats* statsOut, const std::string& file) const {
+  auto t0 = Clock::now();
+  RetrievalStats stats;
+  auto side = prepareSketch(sketch, meanBoneLengths_, o, store_.pivot, file, stats.notes);
+  if (!side) return side.error();
+  if (store_.frames == 0) return Error{file, 0, "", "the library holds no clips with the canonical joints"};
+  for (int k = 0; k < 2; ++k) stats.initialNormals[k] = side->recovery[0].normals[k], stats.closingNormals[k] = side->recovery[1].normals[k];
+  RetrievalOptions opt = o;
+  opt.top = std::max(1, o.top);
+  auto out = o.method == RetrievalMethod::paper ? retrievePaper(store_, meanBoneLengths_, *side, opt, stats)
+                                                : retrieveImproved(store_, meanBoneLengths_, *side, opt, stats);
+  stats.totalMs = msSince(t0);
+  if (statsOut) *statsOut = stats;
+  return out;
+}
+
+}  // namespace ms

@@ -1,0 +1,121 @@
+// Sketch to motion segments (paper 001, section 4): from a sketch's T-pose,
+// initial and closing figures and trajectory lines, the library segments
+// whose projections match, ranked.
+//
+// Two methods over the same flat per-frame store (posture_store.h):
+//  - paper:   the method as written. Every frame is re-projected under both
+//             recovered pelvis normals of each figure with the alignment
+//             R_y(-b')R_x(a')R_x(-a)R_y(b) built per frame; hits are frames
+//             with Dist < threshold (default 10), clustered per clip (one
+//             representative per run of neighbouring hits); segments run
+//             from an initial representative to a later closing one within
+//             the maximum duration; every trajectory line must reach
+//             similarity >= threshold (0.7) against its joint's projected
+//             path (median filter, turning angles, TAD).
+//             score = initial_distance + closing_distance.
+//  - improved (`--method default`): the same Dist in float SIMD over the
+//             canonical store under a set of view yaws relative to the body
+//             (every 30 degrees plus the recovered normals' yaws: robust to
+//             a badly drawn pelvis), no absolute threshold (per-clip local
+//             minima of the initial distance, the best `initialCandidates`
+//             kept), the closing frame searched and scored under the one
+//             camera of the segment, yaw and elevation refined, and
+//             trajectories resampled by arc length before TAD plus a
+//             position term. score = initial_distance + closing_distance
+//             + trajectoryWeight * (1 - similarity) + positionWeight * mean
+//             trajectory offset / figure height.
+#pragma once
+
+#include <optional>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "motion/clip.h"
+#include "motion/error.h"
+#include "recon/camera.h"
+#include "recon/pelvis_plane.h"
+#include "retrieval/posture_distance.h"
+#include "retrieval/posture_store.h"
+#include "sketch/document.h"
+
+namespace ms {
+
+enum class RetrievalMethod { paper, improved };
+const char* retrievalMethodName(RetrievalMethod m);  // "paper" / "default"
+
+struct RetrievalOptions {
+  RetrievalMethod method = RetrievalMethod::improved;
+  int top = 10;                                // results returned, >= 1
+  std::optional<PostureWeights> weights;       // w1, w2, w3; default: the sketch's settings
+  std::optional<double> trajectoryThreshold;   // accept similarity >= this; default: the sketch's (0.7)
+  double postureThreshold = 10;                // paper: a frame is a hit when Dist < this
+  double turningEpsilon = 0.5;                 // cost 0 when |dsin| + |dcos| < epsilon
+  int medianWindow = 5;                        // points, for the drawn trajectory
+  double maxDurationSeconds = 10;              // initial to closing frame
+  int clusterGapFrames = 3;                    // paper: hits this close form one cluster
+  int threads = 2;
+  // improved method only
+  int initialCandidates = 300;   // per-clip local minima of the initial distance kept
+  int closingCandidates = 3;     // local minima of the closing distance per initial candidate
+  double elevationDegrees = 10;  // view elevation of the coarse yaw search (pass A)
+  double yawRefineDegrees = 20;  // yaw refined around the coarse best (+-), step 10 degrees
+  std::vector<double> elevationRefineDegrees = {0, 10, 20};  // elevations tried in the refinement
+  int trajectorySamples = 24;    // arc-length resampling before TAD
+  double trajectoryWeight = 4;   // on (1 - similarity)
+  double positionWeight = 4;     // on mean trajectory offset / figure height
+  bool filterTrajectories = false;  // also drop segments below the trajectory threshold
+};
+
+struct RetrievalResult {
+  std::string clip;
+  int startFrame = 0, endFrame = 0;  // clip frames, 0-based, inclusive
+  double score = 0;                  // lower is better (see the header comment)
+  double initialDistance = 0;        // Dist of the initial figure and the start frame
+  double closingDistance = 0;        // Dist of the closing figure and the end frame
+  double trajectorySimilarity = 1;   // min over the trajectory lines (1 when none)
+  Vec3 pelvisNormal;                 // the recovered sketch normal used (view coordinates)
+  // The view under which the clip's world positions project onto the
+  // drawing: start frame aligned to the initial figure, its root on the
+  // sketched root, scale from the T-pose.
+  SketchCamera camera;
+};
+
+struct RetrievalStats {
+  double totalMs = 0, postureMs = 0, segmentMs = 0, trajectoryMs = 0;
+  long long framesCompared = 0;  // frame x normal x figure projections
+  int initialHits = 0, closingHits = 0, candidateSegments = 0;
+  std::array<Vec3, 2> initialNormals, closingNormals;
+  std::vector<std::string> notes;  // clamped pelvis, edge-on figure, ...
+};
+
+struct RetrieverBuildOptions {
+  PelvisPivot pivot = PelvisPivot::spine;
+  int threads = 2;
+};
+
+class SketchRetriever {
+ public:
+  // Builds the per-frame store from a library's clips (Library::loadAllClips()).
+  static SketchRetriever build(std::span<const Clip> clips, const RetrieverBuildOptions& options = {});
+
+  // Errors (field names the joint): missing joints (validateSketch), joints
+  // far outside the canvas, a zero-length T-pose bone, a pelvis with no plane.
+  Expected<std::vector<RetrievalResult>> retrieve(const SketchDocument& sketch, const RetrievalOptions& options,
+                                                  RetrievalStats* stats = nullptr,
+                                                  const std::string& fileName = "") const;
+
+  const PostureStore& store() const { return store_; }
+  // Mean 3D posture bone lengths of the library (file units), for the scale.
+  const std::array<double, 15>& meanBoneLengths() const { return meanBoneLengths_; }
+
+ private:
+  PostureStore store_;
+  std::array<double, 15> meanBoneLengths_{};
+};
+
+// Projected 2D posture joints (view units, y up) of a store frame under a
+// world->view rotation: the 16 posture joints relative to the root.
+std::array<Vec2, kPostureJoints> projectStoreFrame(const PostureStore& store, int frame, Quat worldToView);
+
+}  // namespace ms

@@ -1,0 +1,53 @@
+// Synthetic sketches drawn from a library segment the way an artist would:
+// a frontal T-pose at the skeleton's proportions, the initial and closing
+// postures and the motion line of a joint under one view, with noise. Used
+// by the evaluation harness, tests and the refine stage.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "motion/clip.h"
+#include "motion/error.h"
+#include "motion/joint_roles.h"
+#include "recon/camera.h"
+#include "sketch/document.h"
+
+namespace ms {
+
+struct SketchNoise {
+  double jointJitterPx = 0;       // Gaussian sigma of each drawn joint, pixels
+  double boneLengthError = 0;     // each drawn bone scaled by U(1 - e, 1 + e) (0.15 = up to 15%)
+  double trajectoryJitterPx = 0;  // Gaussian sigma of each trajectory point, pixels
+  int trajectoryPoints = 40;      // points per motion line
+  bool unevenSampling = true;     // sample times uniform random (sorted) instead of even
+  double scalePxPerUnit = 2.5;    // canvas pixels per file unit (cm)
+  bool randomPlacement = true;    // the figure anywhere on the canvas (else centred)
+  int trajectories = 1;           // motion lines: the joints with the longest projected paths
+  double canvasWidth = 1600, canvasHeight = 1000;
+};
+
+struct SyntheticSketch {
+  SketchDocument doc;
+  SketchCamera camera;  // the true view (world -> canvas) of the postures and lines
+  std::vector<SketchJoint> trajectoryJoints;
+};
+
+// World -> view rotation of a view turned `yawDegrees` about +Y and then
+// tilted `elevationDegrees` about +X (positive looks down on the figure).
+Quat syntheticViewRotation(double yawDegrees, double elevationDegrees);
+
+// Frames [startFrame, endFrame] of `clip` (0 <= start < end < frames).
+Expected<SyntheticSketch> syntheticSketchWithCamera(const Clip& clip, const JointRoles& roles, int startFrame,
+                                                    int endFrame, double yawDegrees, double elevationDegrees,
+                                                    const SketchNoise& noise, std::uint32_t seed);
+
+inline Expected<SketchDocument> syntheticSketch(const Clip& clip, const JointRoles& roles, int startFrame, int endFrame,
+                                                double yawDegrees, double elevationDegrees, const SketchNoise& noise,
+                                                std::uint32_t seed) {
+  auto s = syntheticSketchWithCamera(clip, roles, startFrame, endFrame, yawDegrees, elevationDegrees, noise, seed);
+  if (!s) return s.error();
+  return std::move(s->doc);
+}
+
+}  // namespace ms
