@@ -81,13 +81,7 @@ std::array<Vec2, kPostureJoints> figureView(const Figure& f) {
 Expected<SketchSide> prepareSketch(const SketchDocument& d, const std::array<double, 15>& bones3D,
                                    const RetrievalOptions& o, PelvisPivot pivot, const std::string& file,
                                    std::vector<std::string>& notes) {
-  auto problems = validateSketch(d, file);
-  if (!problems.empty()) {
-    Error e = problems.front();
-    if (problems.size() > 1) e.message += " (and " + std::to_string(problems.size() - 1) + " more problems)";
-    return e;
-  }
-  if (auto e = checkCanvas(d, file)) return *e;
+  if (auto e = checkSketchForRetrieval(d, file)) return *e;
   SketchSide s;
   auto scale = tposeScale(d.tpose, bones3D, file);
   if (!scale) return scale.error();
@@ -191,6 +185,25 @@ std::vector<Vec2> projectedPath(const PostureStore& st, int joint, int g0, int g
 }
 
 }  // namespace
+
+std::optional<Error> checkSketchForRetrieval(const SketchDocument& d, const std::string& file) {
+  auto problems = validateSketch(d, file);
+  if (!problems.empty()) {
+    Error e = problems.front();
+    if (problems.size() > 1) e.message += " (and " + std::to_string(problems.size() - 1) + " more problems)";
+    return e;
+  }
+  if (auto e = checkCanvas(d, file)) return e;
+  const auto& bones = sketchBones();
+  for (int b = 0; b < kPostureBones; ++b) {
+    auto [p, c] = bones[b];
+    if (length(d.tpose.at(c) - d.tpose.at(p)) < 0.5)
+      return Error{file, 0, std::string("tpose.joints.") + sketchJointName(c),
+                   std::string("T-pose bone ") + sketchJointName(p) + "-" + sketchJointName(c) +
+                       " has zero length on the canvas"};
+  }
+  return std::nullopt;
+}
 
 std::array<Vec2, kPostureJoints> projectStoreFrame(const PostureStore& st, int g, Quat worldToView) {
   std::array<Vec2, kPostureJoints> out;

@@ -114,6 +114,12 @@ class SketchRetriever {
   std::array<double, 15> meanBoneLengths_{};
 };
 
+// The checks retrieve() makes before touching the library: missing joints
+// (validateSketch), joints far outside the canvas (more than a canvas width
+// or height beyond its edges, or not finite), T-pose bones of zero length on
+// the canvas. The field names the joint, e.g. "tpose.joints.l_elbow".
+std::optional<Error> checkSketchForRetrieval(const SketchDocument& sketch, const std::string& fileName = "");
+
 // Projected 2D posture joints (view units, y up) of a store frame under a
 // world->view rotation: the 16 posture joints relative to the root.
 std::array<Vec2, kPostureJoints> projectStoreFrame(const PostureStore& store, int frame, Quat worldToView);

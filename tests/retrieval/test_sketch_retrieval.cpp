@@ -1,0 +1,165 @@
+// Sketch retrieval on the real Bandai Namco clips (skips without the shared data).
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "motion/forward_kinematics.h"
+#include "motion/library.h"
+#include "recon/sketch_view.h"
+#include "retrieval/posture_kernel.h"
+#include "retrieval/sketch_retrieval.h"
+#include "retrieval/synthetic_sketch.h"
+#include "tests/test_util.h"
+
+using namespace ms;
+
+namespace {
+
+struct Shared {
+  std::vector<Clip> clips;
+  SketchRetriever retriever;
+  JointRoles roles;
+};
+
+const Shared& shared() {
+  static Shared* s = [] {
+    auto* out = new Shared;
+    auto lib = Library::open(":memory:");
+    (*lib)->import({test::sharedDataDir()});
+    out->clips = (*lib)->loadAllClips();
+    out->retriever = SketchRetriever::build(out->clips);
+    out->roles = *mapJointRoles(*out->clips[0].skeleton);
+    return out;
+  }();
+  return *s;
+}
+
+bool overlapsHalf(const RetrievalResult& r, const std::string& clip, int s, int e) {
+  if (r.clip != clip) return false;
+  int ov = std::min(r.endFrame, e) - std::max(r.startFrame, s) + 1;
+  return 2 * ov >= e - s + 1;
+}
+
+SketchDocument cleanSketch(const Shared& sh, int clip, int start, int end, double yaw, std::uint32_t seed) {
+  SketchNoise noise;  // no noise
+  auto doc = syntheticSketch(sh.clips[clip], sh.roles, start, end, yaw, 10, noise, seed);
+  EXPECT_TRUE(doc.ok());
+  return *doc;
+}
+
+}  // namespace
+
+// Bad sketches: each error names the joint at fault.
+TEST(SketchRetrieval, BadSketchesNameTheJoint) {
+  MS_REQUIRE_SHARED_DATA();
+  const Shared& sh = shared();
+  SketchDocument good = cleanSketch(sh, 0, 10, 60, 30, 1);
+  RetrievalOptions o;
+  {
+    SketchDocument d = good;
+    d.initial.joints[int(SketchJoint::l_knee)].reset();
+    auto r = sh.retriever.retrieve(d, o, nullptr, "s.msketch.json");
+    ASSERT_FALSE(r.ok());
+    EXPECT_EQ(r.error().field, "initial.joints.l_knee");
+  }
+  {
+    SketchDocument d = good;
+    d.closing.set(SketchJoint::r_wrist, {1e6, 10});
+    auto r = sh.retriever.retrieve(d, o);
+    ASSERT_FALSE(r.ok());
+    EXPECT_EQ(r.error().field, "closing.joints.r_wrist");
+    EXPECT_NE(r.error().message.find("outside"), std::string::npos);
+  }
+  {
+    SketchDocument d = good;
+    d.tpose.set(SketchJoint::r_elbow, d.tpose.at(SketchJoint::r_shoulder));
+    auto r = sh.retriever.retrieve(d, o);
+    ASSERT_FALSE(r.ok());
+    EXPECT_EQ(r.error().field, "tpose.joints.r_elbow");
+    EXPECT_NE(r.error().message.find("zero length"), std::string::npos);
+  }
+  EXPECT_TRUE(sh.retriever.retrieve(good, o).ok());
+}
+
+// Feature memory stays under 200 bytes a frame; every clip is in the store.
+TEST(SketchRetrieval, StoreIsCompact) {
+  MS_REQUIRE_SHARED_DATA();
+  const PostureStore& st = shared().retriever.store();
+  EXPECT_EQ(st.frames, 31914);
+  EXPECT_EQ(st.clips.size(), 174u);
+  EXPECT_LT(double(st.featureBytes()) / st.frames, 200.0);
+  // Reconstructed world joints agree with forward kinematics to the quantum.
+  const Clip& c = shared().clips[3];
+  auto p = framePositions(c, 17);
+  int g = st.clips[3].firstFrame + 17;
+  for (int j = 0; j < kPostureJoints; ++j)
+    EXPECT_LT(length(st.worldJoint(g, j) - p[shared().roles.joint[j]]), 0.02) << j;
+}
+
+// The SIMD kernel computes the same Dist as the scalar reference.
+TEST(SketchRetrieval, KernelMatchesScalarDistance) {
+  MS_REQUIRE_SHARED_DATA();
+  const Shared& sh = shared();
+  const PostureStore& st = sh.retriever.store();
+  std::mt19937 rng(3);
+  SketchDocument d = cleanSketch(sh, 5, 0, 40, 70, 2);
+  std::array<Vec2, kPostureJoints> fig;
+  for (int j = 0; j < kPostureJoints; ++j) fig[j] = canvasToView(d.initial.at(SketchJoint(j)));
+  std::array<double, 15> ref;
+  for (int b = 0; b < 15; ++b) ref[b] = 40;
+  PostureFeatures sk = postureFeatures(fig, ref);
+  PostureWeights w{1, 0.5, 2};
+  Quat view = rotationX(0.2) * rotationY(1.1);
+  const StoredClip& clip = st.clips[7];
+  std::vector<float> out(clip.frameCount);
+  postureDistanceRun(st, clip.firstFrame, clip.firstFrame + clip.frameCount, clip.inverseBoneLengths, viewRows(view),
+                     postureTarget(sk, w), out.data());
+  std::array<double, 15> len;
+  for (int b = 0; b < 15; ++b) len[b] = clip.boneLengths[b];
+  for (int k = 0; k < clip.frameCount; ++k) {
+    int g = clip.firstFrame + k;
+    double ref = postureDistance(postureFeatures(projectStoreFrame(st, g, view * conjugate(st.fromCanonical(g))), len), sk, w);
+    EXPECT_NEAR(out[k], ref, 1e-3 * std::max(1.0, ref)) << k;
+  }
+}
+
+// Noise-free sketches of library segments: the default method ranks the
+// true segment first, the paper's method finds it in its top 5; the result's
+// camera lays the start frame onto the drawn initial figure.
+TEST(SketchRetrieval, FindsCleanSegments) {
+  MS_REQUIRE_SHARED_DATA();
+  const Shared& sh = shared();
+  std::mt19937 rng(21);
+  int firstDefault = 0, top5Paper = 0, n = 8;
+  for (int i = 0; i < n; ++i) {
+    int c = std::uniform_int_distribution<int>(0, int(sh.clips.size()) - 1)(rng);
+    int len = 45, start = std::uniform_int_distribution<int>(0, sh.clips[c].frameCount - len - 1)(rng);
+    double yaw = std::uniform_real_distribution<double>(0, 360)(rng);
+    SketchDocument d = cleanSketch(sh, c, start, start + len, yaw, rng());
+    RetrievalOptions o;
+    o.top = 5;
+    auto def = sh.retriever.retrieve(d, o);
+    ASSERT_TRUE(def.ok());
+    ASSERT_FALSE(def->empty());
+    if (overlapsHalf(def->front(), sh.clips[c].name, start, start + len)) {
+      ++firstDefault;
+      // The camera of the result projects its start frame onto the drawing.
+      const RetrievalResult& r = def->front();
+      auto p = framePositions(sh.clips[c], r.startFrame);
+      double err = 0;
+      for (int j = 0; j < kPostureJoints; ++j) err += length(r.camera.project(p[sh.roles.joint[j]]) - d.initial.at(SketchJoint(j)));
+      EXPECT_LT(err / kPostureJoints, 15.0) << "mean pixel error of the result camera";
+      EXPECT_LE(r.score, (*def)[def->size() - 1].score);
+    }
+    o.method = RetrievalMethod::paper;
+    auto pap = sh.retriever.retrieve(d, o);
+    ASSERT_TRUE(pap.ok());
+    for (const auto& r : *pap)
+      if (overlapsHalf(r, sh.clips[c].name, start, start + len)) {
+        ++top5Paper;
+        break;
+      }
+  }
+  EXPECT_GE(firstDefault, n - 1);
+  EXPECT_GE(top5Paper, n / 2);
+}
