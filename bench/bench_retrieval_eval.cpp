@@ -53,12 +53,23 @@ int main(int argc, char** argv) {
   unsigned seed = 1;
   PelvisPivot pivot = PelvisPivot::spine;
   std::vector<int> levels = {0, 1, 2, 3};
+  RetrievalOptions base;  // tuning knobs of the default method, from the command line
+  bool defaultOnly = false;
   for (int i = 1; i < argc; ++i) {
     std::string a = argv[i];
     if (a == "--data" && i + 1 < argc) data = argv[++i];
     else if (a == "--queries" && i + 1 < argc) queries = std::atoi(argv[++i]);
     else if (a == "--seed" && i + 1 < argc) seed = unsigned(std::atoi(argv[++i]));
     else if (a == "--pivot" && i + 1 < argc) pivot = std::string(argv[++i]) == "root" ? PelvisPivot::root : PelvisPivot::spine;
+    else if (a == "--weights" && i + 1 < argc) {
+      PostureWeights w;
+      std::sscanf(argv[++i], "%lf,%lf,%lf", &w.boneAngle, &w.lengthRatio, &w.position);
+      base.weights = w;
+    } else if (a == "--trajectory-weight" && i + 1 < argc) base.trajectoryWeight = std::atof(argv[++i]);
+    else if (a == "--position-weight" && i + 1 < argc) base.positionWeight = std::atof(argv[++i]);
+    else if (a == "--initial-candidates" && i + 1 < argc) base.initialCandidates = std::atoi(argv[++i]);
+    else if (a == "--closing-candidates" && i + 1 < argc) base.closingCandidates = std::atoi(argv[++i]);
+    else if (a == "--default-only") defaultOnly = true;
     else if (a == "--levels" && i + 1 < argc) {
       levels.clear();
       for (char c : std::string(argv[++i])) if (c >= '0' && c <= '3') levels.push_back(c - '0');
@@ -101,8 +112,8 @@ int main(int argc, char** argv) {
       noise.scalePxPerUnit = std::uniform_real_distribution<double>(1.8, 3.0)(rng);
       auto sk = syntheticSketchWithCamera(clip, roles, start, end, yaw, elev, noise, rng());
       if (!sk) continue;
-      for (int m = 0; m < 2; ++m) {
-        RetrievalOptions o;
+      for (int m = defaultOnly ? 1 : 0; m < 2; ++m) {
+        RetrievalOptions o = base;
         o.method = m == 0 ? RetrievalMethod::paper : RetrievalMethod::improved;
         o.top = 5;
         RetrievalStats st;

@@ -117,7 +117,38 @@ __attribute__((target_clones("avx2", "default"))) void runBlock(const std::int16
     for (int k = 0; k < n; ++k) out[base + k] = acc[k];
   }
 }
+__attribute__((target_clones("avx2", "default"))) void runPositionBlock(const std::int16_t* const* rows, int count,
+                                                                         float quantum, const ViewRows& view,
+                                                                         const float* tx, const float* ty, float* out) {
+  const v8 ax = splat(view.x[0] * quantum), bx = splat(view.x[1] * quantum), cx = splat(view.x[2] * quantum);
+  const v8 ay = splat(view.y[0] * quantum), by = splat(view.y[1] * quantum), cy = splat(view.y[2] * quantum);
+  for (int base = 0; base < count; base += kLanes) {
+    v8 acc = splat(0.f);
+    for (int j = 1; j < kPostureJoints; ++j) {
+      v8s X, Y, Z;  // rows are padded (kStorePadding)
+      std::memcpy(&X, rows[(j - 1) * 3] + base, sizeof X);
+      std::memcpy(&Y, rows[(j - 1) * 3 + 1] + base, sizeof Y);
+      std::memcpy(&Z, rows[(j - 1) * 3 + 2] + base, sizeof Z);
+      v8 x = __builtin_convertvector(X, v8), y = __builtin_convertvector(Y, v8), z = __builtin_convertvector(Z, v8);
+      v8 ex = ax * x + bx * y + cx * z - tx[j - 1], ey = ay * x + by * y + cy * z - ty[j - 1];
+      acc += vsqrt(ex * ex + ey * ey);
+    }
+    const int n = std::min(kLanes, count - base);
+    for (int k = 0; k < n; ++k) out[base + k] = acc[k];
+  }
+}
+
 }  // namespace
+
+void positionDistanceRun(const PostureStore& store, int begin, int end, const ViewRows& view,
+                         const std::array<float, 15>& targetX, const std::array<float, 15>& targetY, float* out) {
+  const std::int16_t* rows[45];
+  for (int f = begin; f < end; f += kBlock) {
+    const int count = std::min(kBlock, end - f);
+    for (int r = 0; r < 45; ++r) rows[r] = store.canonical[r].data() + f;
+    runPositionBlock(rows, count, store.quantum, view, targetX.data(), targetY.data(), out + (f - begin));
+  }
+}
 
 float fastAtan2(float y, float x) { return atan2Inline(y, x); }
 

@@ -31,6 +31,30 @@ Vec3 PostureStore::worldJoint(int frame, int joint) const {
   return rootPosition(frame) + rotate(fromCanonical(frame), canonicalJoint(frame, joint));
 }
 
+bool appendPostureStore(PostureStore& into, const PostureStore& part) {
+  if (into.frames == 0 && into.clips.empty()) {
+    into = part;
+    return true;
+  }
+  if (into.quantum != part.quantum || into.pivot != part.pivot) return false;
+  const size_t old = size_t(into.frames);
+  for (int r = 0; r < 45; ++r) {
+    auto& row = into.canonical[r];
+    row.resize(old);
+    row.insert(row.end(), part.canonical[r].begin(), part.canonical[r].end());  // keeps the padding at the end
+  }
+  into.root.insert(into.root.end(), part.root.begin(), part.root.end());
+  into.alpha.insert(into.alpha.end(), part.alpha.begin(), part.alpha.end());
+  into.beta.insert(into.beta.end(), part.beta.begin(), part.beta.end());
+  for (StoredClip c : part.clips) {
+    c.firstFrame += into.frames;
+    into.clips.push_back(std::move(c));
+  }
+  into.skipped.insert(into.skipped.end(), part.skipped.begin(), part.skipped.end());
+  into.frames += part.frames;
+  return true;
+}
+
 namespace {
 
 struct ClipWork {

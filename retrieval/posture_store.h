@@ -74,6 +74,10 @@ struct PostureStoreOptions {
   int threads = 2;
 };
 
+// Appends `part` (same quantum and pivot) after the frames of `into`.
+// Returns false, leaving `into` unchanged, when they differ.
+bool appendPostureStore(PostureStore& into, const PostureStore& part);
+
 // FK of every clip, canonicalised and quantised. Clips whose skeleton lacks
 // a required joint role are skipped (listed in `skipped`).
 PostureStore buildPostureStore(std::span<const Clip> clips, const PostureStoreOptions& options = {});

@@ -36,6 +36,8 @@ struct SketchSide {
   std::array<PelvisRecovery, 2> recovery;  // initial, closing
   std::array<PostureFeatures, 2> features;
   std::array<Vec2, 2> rootCanvas;
+  // Joints 1..15 relative to the root, view coordinates divided by the scale (file units).
+  std::array<std::array<float, 15>, 2> relX, relY;
   struct Line {
     int joint = 0;  // posture joint 0..15 (toes follow their ankle)
     std::vector<Vec2> points;  // canvas pixels, median-filtered
@@ -110,6 +112,8 @@ Expected<SketchSide> prepareSketch(const SketchDocument& d, const std::array<dou
     s.recovery[k] = *rec;
     auto view = figureView(f);
     s.features[k] = postureFeatures(view, tposeLengths);
+    for (int j = 1; j < kPostureJoints; ++j)
+      s.relX[k][j - 1] = float((view[j].x - view[0].x) / s.scale), s.relY[k][j - 1] = float((view[j].y - view[0].y) / s.scale);
     s.rootCanvas[k] = f.at(SketchJoint::root);
   }
   for (const Trajectory& t : d.trajectories) {
@@ -334,11 +338,7 @@ std::vector<RetrievalResult> retrieveImproved(const PostureStore& st, const std:
   for (double y : yawSet) views.push_back(viewRows(rotationX(elevation0) * rotationY(y)));
   std::array<std::vector<float>, 2> dist;
   std::vector<std::uint8_t> bestYaw(N, 0);
-  std::array<PostureTarget, 2> targets;
-  for (int fig = 0; fig < 2; ++fig) {
-    dist[fig].assign(N, 0.f);
-    targets[fig] = postureTarget(s.features[fig], s.weights);
-  }
+  for (int fig = 0; fig < 2; ++fig) dist[fig].assign(N, 0.f);
   parallelClips(int(st.clips.size()), o.threads, [&](int c) {
     const StoredClip& clip = st.clips[c];
     std::vector<float> tmp(clip.frameCount);
@@ -347,7 +347,7 @@ std::vector<RetrievalResult> retrieveImproved(const PostureStore& st, const std:
       float* d = dist[fig].data() + b;
       std::fill(d, d + clip.frameCount, std::numeric_limits<float>::infinity());
       for (size_t y = 0; y < views.size(); ++y) {
-        postureDistanceRun(st, b, e, clip.inverseBoneLengths, views[y], targets[fig], tmp.data());
+        positionDistanceRun(st, b, e, views[y], s.relX[fig], s.relY[fig], tmp.data());
         for (int k = 0; k < clip.frameCount; ++k)
           if (tmp[k] < d[k]) {
             d[k] = tmp[k];
@@ -402,21 +402,43 @@ std::vector<RetrievalResult> retrieveImproved(const PostureStore& st, const std:
     drawn.push_back(resampleByArcLength(line.points, o.trajectorySamples));
     drawnAngles.push_back(turningAngles(drawn.back()));
   }
+  // Per initial candidate: Dist of the initial figure under every refined
+  // view, the best few kept; then each of its segments scores the closing
+  // figure under those views and keeps the view with the lowest sum.
+  std::vector<std::vector<std::pair<double, Quat>>> views0(initial.size());
+  std::vector<int> firstPair(initial.size() + 1, 0);
+  for (size_t i = 0, k = 0; i < initial.size(); ++i) {
+    firstPair[i] = int(k);
+    while (k < pairs.size() && pairs[k].gi == initial[i].second) ++k;
+    firstPair[i + 1] = int(k);
+  }
+  parallelClips(int(initial.size()), o.threads, [&](int ii) {
+    const int gi = initial[ii].second;
+    const StoredClip& clip = st.clips[st.clipOfFrame(gi)];
+    std::array<double, 15> len;
+    for (int b = 0; b < 15; ++b) len[b] = clip.boneLengths[b];
+    const Quat toCanonical = conjugate(st.fromCanonical(gi));
+    const double yaw0 = yawSet[bestYaw[gi]];
+    auto& v = views0[ii];
+    for (auto [dy, e] : refine) {
+      Quat worldToView = rotationX(e) * rotationY(yaw0 + dy) * toCanonical;
+      v.push_back({postureDistance(postureFeatures(projectStoreFrame(st, gi, worldToView), len), s.features[0], s.weights),
+                   worldToView});
+    }
+    std::sort(v.begin(), v.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+    if (v.size() > size_t(o.viewsPerCandidate)) v.resize(size_t(o.viewsPerCandidate));
+    for (int pi = firstPair[ii]; pi < firstPair[ii + 1]; ++pi) {
+      Scored& p = pairs[pi];
+      double best = std::numeric_limits<double>::infinity();
+      for (const auto& [di, worldToView] : v) {
+        double dc = postureDistance(postureFeatures(projectStoreFrame(st, p.gc, worldToView), len), s.features[1], s.weights);
+        if (di + dc < best) best = di + dc, p.di = di, p.dc = dc, p.worldToView = worldToView;
+      }
+    }
+  });
   parallelClips(int(pairs.size()), o.threads, [&](int pi) {
     Scored& p = pairs[pi];
     const StoredClip& clip = st.clips[p.clip];
-    std::array<double, 15> len;
-    for (int b = 0; b < 15; ++b) len[b] = clip.boneLengths[b];
-    const Quat toCanonical = conjugate(st.fromCanonical(p.gi));
-    const double yaw0 = yawSet[bestYaw[p.gi]];
-    double best = std::numeric_limits<double>::infinity();
-    for (auto [dy, e] : refine) {
-      Quat worldToView = rotationX(e) * rotationY(yaw0 + dy) * toCanonical;
-      double di = postureDistance(postureFeatures(projectStoreFrame(st, p.gi, worldToView), len), s.features[0], s.weights);
-      if (di > best) continue;
-      double dc = postureDistance(postureFeatures(projectStoreFrame(st, p.gc, worldToView), len), s.features[1], s.weights);
-      if (di + dc < best) best = di + dc, p.di = di, p.dc = dc, p.worldToView = worldToView;
-    }
     p.normal = rotate(p.worldToView, st.pelvisNormal(p.gi));
     SketchCamera cam = anchoredCamera(p.worldToView, clipScale(s, clip, meanBones), st.rootPosition(p.gi), s.rootCanvas[0]);
     p.sim = 1, p.offset = 0;
@@ -463,8 +485,12 @@ std::vector<RetrievalResult> retrieveImproved(const PostureStore& st, const std:
 // ---------------------------------------------------------------- 5. retriever
 
 SketchRetriever SketchRetriever::build(std::span<const Clip> clips, const RetrieverBuildOptions& options) {
+  return fromStore(buildPostureStore(clips, {options.pivot, options.threads}));
+}
+
+SketchRetriever SketchRetriever::fromStore(PostureStore store) {
   SketchRetriever r;
-  r.store_ = buildPostureStore(clips, {options.pivot, options.threads});
+  r.store_ = std::move(store);
   double frames = 0;
   for (const StoredClip& c : r.store_.clips) {
     for (int b = 0; b < 15; ++b) r.meanBoneLengths_[b] += double(c.boneLengths[b]) * c.frameCount;

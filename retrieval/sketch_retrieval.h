@@ -56,8 +56,9 @@ struct RetrievalOptions {
   int clusterGapFrames = 3;                    // paper: hits this close form one cluster
   int threads = 2;
   // improved method only
-  int initialCandidates = 300;   // per-clip local minima of the initial distance kept
+  int initialCandidates = 400;   // per-clip local minima of the coarse initial distance kept
   int closingCandidates = 3;     // local minima of the closing distance per initial candidate
+  int viewsPerCandidate = 3;     // refined views of an initial candidate tried on its closing frames
   double elevationDegrees = 10;  // view elevation of the coarse yaw search (pass A)
   double yawRefineDegrees = 20;  // yaw refined around the coarse best (+-), step 10 degrees
   std::vector<double> elevationRefineDegrees = {0, 10, 20};  // elevations tried in the refinement
@@ -98,6 +99,8 @@ class SketchRetriever {
  public:
   // Builds the per-frame store from a library's clips (Library::loadAllClips()).
   static SketchRetriever build(std::span<const Clip> clips, const RetrieverBuildOptions& options = {});
+  // Over a store built elsewhere (e.g. appended in parts for a large library).
+  static SketchRetriever fromStore(PostureStore store);
 
   // Errors (field names the joint): missing joints (validateSketch), joints
   // far outside the canvas, a zero-length T-pose bone, a pelvis with no plane.
