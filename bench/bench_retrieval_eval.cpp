@@ -70,6 +70,8 @@ int main(int argc, char** argv) {
     else if (a == "--initial-candidates" && i + 1 < argc) base.initialCandidates = std::atoi(argv[++i]);
     else if (a == "--closing-candidates" && i + 1 < argc) base.closingCandidates = std::atoi(argv[++i]);
     else if (a == "--default-only") defaultOnly = true;
+    else if (a == "--paper-distance-weight" && i + 1 < argc) base.paperDistanceWeight = std::atof(argv[++i]);
+    else if (a == "--centroid-weight" && i + 1 < argc) base.centroidWeight = std::atof(argv[++i]);
     else if (a == "--levels" && i + 1 < argc) {
       levels.clear();
       for (char c : std::string(argv[++i])) if (c >= '0' && c <= '3') levels.push_back(c - '0');
@@ -131,6 +133,15 @@ int main(int argc, char** argv) {
             t.h5++;
             break;
           }
+        if (std::getenv("MS_EVAL_VERBOSE") && m == 1 && (res->empty() || !hit(res->front(), clip.name, start, end))) {
+          std::fprintf(stderr, "\nmiss: %s %d-%d yaw %.0f elev %.0f\n", clip.name.c_str(), start, end, yaw, elev);
+          for (size_t k = 0; k < res->size() && k < 5; ++k) {
+            const auto& r = (*res)[k];
+            std::fprintf(stderr, "  %zu %s %d-%d score %.2f di %.2f dc %.2f sim %.2f%s\n", k, r.clip.c_str(), r.startFrame,
+                         r.endFrame, r.score, r.initialDistance, r.closingDistance, r.trajectorySimilarity,
+                         hit(r, clip.name, start, end) ? "  <== true" : "");
+          }
+        }
         if (m == 1) {
           // True pelvis normal in the view against the nearer recovered one.
           const StoredClip* sc = nullptr;

@@ -29,12 +29,14 @@ ViewRows viewRows(Quat canonicalToView);
 void postureDistanceRun(const PostureStore& store, int begin, int end, const std::array<float, 15>& inverseBoneLengths,
                         const ViewRows& view, const PostureTarget& target, float* out);
 
-// The coarse prefilter of the default method: out[k] = sum over the 15
-// non-root joints of |projected (x, y) - target| (file units), the joints
-// relative to the root; `targetX/Y` are the sketched joints relative to the
-// sketched root divided by the sketch scale (view coordinates, y up).
+// The coarse prefilter of the default method: out[k] = sum over the 16
+// posture joints of |projected (x, y) - target| (file units), both relative
+// to their figure's centroid (the mean of the 16 joints: steadier than the
+// root alone under jitter); `targetX/Y` are the sketched joints minus their
+// centroid, divided by the sketch scale (view coordinates, y up).
 void positionDistanceRun(const PostureStore& store, int begin, int end, const ViewRows& view,
-                         const std::array<float, 15>& targetX, const std::array<float, 15>& targetY, float* out);
+                         const std::array<float, kPostureJoints>& targetX, const std::array<float, kPostureJoints>& targetY,
+                         float* out);
 
 // atan2(y, x) in float, branch-free, |error| < 2e-5 rad.
 float fastAtan2(float y, float x);

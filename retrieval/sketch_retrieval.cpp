@@ -36,8 +36,9 @@ struct SketchSide {
   std::array<PelvisRecovery, 2> recovery;  // initial, closing
   std::array<PostureFeatures, 2> features;
   std::array<Vec2, 2> rootCanvas;
-  // Joints 1..15 relative to the root, view coordinates divided by the scale (file units).
-  std::array<std::array<float, 15>, 2> relX, relY;
+  // The 16 joints relative to their centroid, view coordinates divided by the scale (file units).
+  std::array<std::array<float, kPostureJoints>, 2> relX, relY;
+  std::array<Vec2, 2> centroidCanvas;
   struct Line {
     int joint = 0;  // posture joint 0..15 (toes follow their ankle)
     std::vector<Vec2> points;  // canvas pixels, median-filtered
@@ -112,8 +113,11 @@ Expected<SketchSide> prepareSketch(const SketchDocument& d, const std::array<dou
     s.recovery[k] = *rec;
     auto view = figureView(f);
     s.features[k] = postureFeatures(view, tposeLengths);
-    for (int j = 1; j < kPostureJoints; ++j)
-      s.relX[k][j - 1] = float((view[j].x - view[0].x) / s.scale), s.relY[k][j - 1] = float((view[j].y - view[0].y) / s.scale);
+    Vec2 mean{0, 0};
+    for (const Vec2& v : view) mean = mean + v * (1.0 / kPostureJoints);
+    s.centroidCanvas[k] = {mean.x, -mean.y};
+    for (int j = 0; j < kPostureJoints; ++j)
+      s.relX[k][j] = float((view[j].x - mean.x) / s.scale), s.relY[k][j] = float((view[j].y - mean.y) / s.scale);
     s.rootCanvas[k] = f.at(SketchJoint::root);
   }
   for (const Trajectory& t : d.trajectories) {
@@ -186,6 +190,25 @@ std::vector<Vec2> projectedPath(const PostureStore& st, int joint, int g0, int g
   out.reserve(g1 - g0 + 1);
   for (int g = g0; g <= g1; ++g) out.push_back(cam.project(st.worldJoint(g, joint)));
   return out;
+}
+
+// Mean distance (pixels) between the sketched joints and the projected ones,
+// both about their centroids, as a percentage of the T-pose figure's height.
+double centroidOffset(const PostureStore& st, int g, Quat worldToView, double scale, const SketchSide& s, int fig) {
+  auto p = projectStoreFrame(st, g, worldToView);
+  Vec2 mean{0, 0};
+  for (const Vec2& q : p) mean = mean + q * (1.0 / kPostureJoints);
+  double sum = 0;
+  for (int j = 0; j < kPostureJoints; ++j)
+    sum += length(Vec2{(p[j].x - mean.x) - s.relX[fig][j], (p[j].y - mean.y) - s.relY[fig][j]});
+  return 100.0 * scale * sum / kPostureJoints / s.figureHeight;
+}
+
+// The camera putting the start frame's joint centroid on the sketched one.
+SketchCamera centroidCamera(const PostureStore& st, int g, Quat worldToView, double scale, const SketchSide& s) {
+  Vec3 c{0, 0, 0};
+  for (int j = 0; j < kPostureJoints; ++j) c = c + st.worldJoint(g, j) * (1.0 / kPostureJoints);
+  return anchoredCamera(worldToView, scale, c, s.centroidCanvas[0]);
 }
 
 }  // namespace
@@ -420,10 +443,13 @@ std::vector<RetrievalResult> retrieveImproved(const PostureStore& st, const std:
     const Quat toCanonical = conjugate(st.fromCanonical(gi));
     const double yaw0 = yawSet[bestYaw[gi]];
     auto& v = views0[ii];
+    const double scale = clipScale(s, clip, meanBones);
     for (auto [dy, e] : refine) {
       Quat worldToView = rotationX(e) * rotationY(yaw0 + dy) * toCanonical;
-      v.push_back({postureDistance(postureFeatures(projectStoreFrame(st, gi, worldToView), len), s.features[0], s.weights),
-                   worldToView});
+      double d = o.paperDistanceWeight *
+                     postureDistance(postureFeatures(projectStoreFrame(st, gi, worldToView), len), s.features[0], s.weights) +
+                 o.centroidWeight * centroidOffset(st, gi, worldToView, scale, s, 0);
+      v.push_back({d, worldToView});
     }
     std::sort(v.begin(), v.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
     if (v.size() > size_t(o.viewsPerCandidate)) v.resize(size_t(o.viewsPerCandidate));
@@ -431,7 +457,9 @@ std::vector<RetrievalResult> retrieveImproved(const PostureStore& st, const std:
       Scored& p = pairs[pi];
       double best = std::numeric_limits<double>::infinity();
       for (const auto& [di, worldToView] : v) {
-        double dc = postureDistance(postureFeatures(projectStoreFrame(st, p.gc, worldToView), len), s.features[1], s.weights);
+        double dc = o.paperDistanceWeight *
+                        postureDistance(postureFeatures(projectStoreFrame(st, p.gc, worldToView), len), s.features[1], s.weights) +
+                    o.centroidWeight * centroidOffset(st, p.gc, worldToView, scale, s, 1);
         if (di + dc < best) best = di + dc, p.di = di, p.dc = dc, p.worldToView = worldToView;
       }
     }
@@ -440,7 +468,7 @@ std::vector<RetrievalResult> retrieveImproved(const PostureStore& st, const std:
     Scored& p = pairs[pi];
     const StoredClip& clip = st.clips[p.clip];
     p.normal = rotate(p.worldToView, st.pelvisNormal(p.gi));
-    SketchCamera cam = anchoredCamera(p.worldToView, clipScale(s, clip, meanBones), st.rootPosition(p.gi), s.rootCanvas[0]);
+    SketchCamera cam = centroidCamera(st, p.gi, p.worldToView, clipScale(s, clip, meanBones), s);
     p.sim = 1, p.offset = 0;
     for (size_t l = 0; l < s.lines.size(); ++l) {
       auto path = resampleByArcLength(projectedPath(st, s.lines[l].joint, p.gi, p.gc, cam), o.trajectorySamples);
@@ -473,7 +501,7 @@ std::vector<RetrievalResult> retrieveImproved(const PostureStore& st, const std:
     r.clip = clip.name, r.startFrame = p.gi - clip.firstFrame, r.endFrame = p.gc - clip.firstFrame;
     r.score = p.score, r.initialDistance = p.di, r.closingDistance = p.dc, r.trajectorySimilarity = p.sim;
     r.pelvisNormal = p.normal;
-    r.camera = anchoredCamera(p.worldToView, clipScale(s, clip, meanBones), st.rootPosition(p.gi), s.rootCanvas[0]);
+    r.camera = centroidCamera(st, p.gi, p.worldToView, clipScale(s, clip, meanBones), s);
     out.push_back(std::move(r));
   }
   stats.trajectoryMs = msSince(t2);
