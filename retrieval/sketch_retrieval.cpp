@@ -194,8 +194,7 @@ std::vector<Vec2> projectedPath(const PostureStore& st, int joint, int g0, int g
 
 // Mean distance (pixels) between the sketched joints and the projected ones,
 // both about their centroids, as a percentage of the T-pose figure's height.
-double centroidOffset(const PostureStore& st, int g, Quat worldToView, double scale, const SketchSide& s, int fig) {
-  auto p = projectStoreFrame(st, g, worldToView);
+double centroidOffset(const std::array<Vec2, kPostureJoints>& p, double scale, const SketchSide& s, int fig) {
   Vec2 mean{0, 0};
   for (const Vec2& q : p) mean = mean + q * (1.0 / kPostureJoints);
   double sum = 0;
@@ -361,29 +360,30 @@ std::vector<RetrievalResult> retrieveImproved(const PostureStore& st, const std:
   for (double y : yawSet) views.push_back(viewRows(rotationX(elevation0) * rotationY(y)));
   std::array<std::vector<float>, 2> dist;
   std::vector<std::uint8_t> bestYaw(N, 0);
-  for (int fig = 0; fig < 2; ++fig) dist[fig].assign(N, 0.f);
+  for (int fig = 0; fig < 2; ++fig) dist[fig].assign(N, std::numeric_limits<float>::infinity());
+  // Coarse distances of one figure over store frames [b, e) of one clip.
+  auto coarse = [&](int fig, int b, int e) {
+    std::vector<float> tmp(e - b);
+    float* d = dist[fig].data() + b;
+    for (size_t y = 0; y < views.size(); ++y) {
+      positionDistanceRun(st, b, e, views[y], s.relX[fig], s.relY[fig], tmp.data());
+      for (int k = 0; k < e - b; ++k)
+        if (tmp[k] < d[k]) {
+          d[k] = tmp[k];
+          if (fig == 0) bestYaw[b + k] = std::uint8_t(y);
+        }
+    }
+  };
   parallelClips(int(st.clips.size()), o.threads, [&](int c) {
     const StoredClip& clip = st.clips[c];
-    std::vector<float> tmp(clip.frameCount);
-    const int b = clip.firstFrame, e = b + clip.frameCount;
-    for (int fig = 0; fig < 2; ++fig) {
-      float* d = dist[fig].data() + b;
-      std::fill(d, d + clip.frameCount, std::numeric_limits<float>::infinity());
-      for (size_t y = 0; y < views.size(); ++y) {
-        positionDistanceRun(st, b, e, views[y], s.relX[fig], s.relY[fig], tmp.data());
-        for (int k = 0; k < clip.frameCount; ++k)
-          if (tmp[k] < d[k]) {
-            d[k] = tmp[k];
-            if (fig == 0) bestYaw[b + k] = std::uint8_t(y);
-          }
-      }
-    }
+    coarse(0, clip.firstFrame, clip.firstFrame + clip.frameCount);
   });
-  stats.framesCompared = 2LL * N * (long long)views.size();
-  stats.postureMs = msSince(t0);
+  long long compared = N;
 
   // Pass B: per-clip local minima of the initial distance, the best kept;
-  // for each, the best local minima of the closing distance after it.
+  // the closing figure is compared only over the frames that can close one
+  // of their segments (the union of their windows); for each initial
+  // candidate the best local minima of the closing distance after it.
   auto t1 = Clock::now();
   const int radius = std::max(1, o.clusterGapFrames);
   std::vector<std::pair<float, int>> initial;
@@ -395,12 +395,32 @@ std::vector<RetrievalResult> retrieveImproved(const PostureStore& st, const std:
     std::nth_element(initial.begin(), initial.begin() + o.initialCandidates, initial.end());
     initial.resize(o.initialCandidates);
   }
+  std::sort(initial.begin(), initial.end(), [](const auto& a, const auto& b) { return a.second < b.second; });
+  auto windowEnd = [&](int gi) {
+    const StoredClip& clip = st.clips[st.clipOfFrame(gi)];
+    return std::min(clip.firstFrame + clip.frameCount, gi + 1 + int(std::lround(o.maxDurationSeconds / clip.frameTime)));
+  };
+  std::vector<std::pair<int, int>> windows;  // merged [begin, end), each inside one clip
+  for (auto [d, gi] : initial) {
+    int b = gi + 1, e = windowEnd(gi);
+    if (b >= e) continue;
+    if (!windows.empty() && b <= windows.back().second && st.clipOfFrame(b) == st.clipOfFrame(windows.back().first))
+      windows.back().second = std::max(windows.back().second, e);
+    else
+      windows.push_back({b, e});
+  }
+  parallelClips(int(windows.size()), o.threads, [&](int w) {
+    coarse(1, windows[w].first, windows[w].second);
+  });
+  for (auto [b, e] : windows) compared += e - b;
+  stats.framesCompared = compared * (long long)views.size();
+  stats.postureMs = msSince(t0);
   std::vector<Scored> pairs;
   for (auto [d, gi] : initial) {
     const int c = st.clipOfFrame(gi);
     const StoredClip& clip = st.clips[c];
-    const int end = std::min(clip.firstFrame + clip.frameCount, gi + 1 + int(std::lround(o.maxDurationSeconds / clip.frameTime)));
-    auto mins = localMinima(dist[1], gi + 1, end, radius);
+    (void)clip;
+    auto mins = localMinima(dist[1], gi + 1, windowEnd(gi), radius);
     std::sort(mins.begin(), mins.end(), [&](int a, int b) { return dist[1][a] < dist[1][b]; });
     if (int(mins.size()) > o.closingCandidates) mins.resize(o.closingCandidates);
     stats.closingHits += int(mins.size());
@@ -446,9 +466,10 @@ std::vector<RetrievalResult> retrieveImproved(const PostureStore& st, const std:
     const double scale = clipScale(s, clip, meanBones);
     for (auto [dy, e] : refine) {
       Quat worldToView = rotationX(e) * rotationY(yaw0 + dy) * toCanonical;
-      double d = o.paperDistanceWeight *
-                     postureDistance(postureFeatures(projectStoreFrame(st, gi, worldToView), len), s.features[0], s.weights) +
-                 o.centroidWeight * centroidOffset(st, gi, worldToView, scale, s, 0);
+      auto proj = projectStoreFrame(st, gi, worldToView);
+      double d = o.centroidWeight * centroidOffset(proj, scale, s, 0);
+      if (o.paperDistanceWeight != 0)
+        d += o.paperDistanceWeight * postureDistance(postureFeatures(proj, len), s.features[0], s.weights);
       v.push_back({d, worldToView});
     }
     std::sort(v.begin(), v.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
@@ -457,9 +478,10 @@ std::vector<RetrievalResult> retrieveImproved(const PostureStore& st, const std:
       Scored& p = pairs[pi];
       double best = std::numeric_limits<double>::infinity();
       for (const auto& [di, worldToView] : v) {
-        double dc = o.paperDistanceWeight *
-                        postureDistance(postureFeatures(projectStoreFrame(st, p.gc, worldToView), len), s.features[1], s.weights) +
-                    o.centroidWeight * centroidOffset(st, p.gc, worldToView, scale, s, 1);
+        auto proj = projectStoreFrame(st, p.gc, worldToView);
+        double dc = o.centroidWeight * centroidOffset(proj, scale, s, 1);
+        if (o.paperDistanceWeight != 0)
+          dc += o.paperDistanceWeight * postureDistance(postureFeatures(proj, len), s.features[1], s.weights);
         if (di + dc < best) best = di + dc, p.di = di, p.dc = dc, p.worldToView = worldToView;
       }
     }

@@ -62,11 +62,11 @@ struct RetrievalOptions {
   double elevationDegrees = 10;  // view elevation of the coarse yaw search (pass A)
   double yawRefineDegrees = 20;  // yaw refined around the coarse best (+-), step 10 degrees
   std::vector<double> elevationRefineDegrees = {0, 10, 20};  // elevations tried in the refinement
-  double paperDistanceWeight = 1;  // on the paper's Dist in the initial / closing distance
+  double paperDistanceWeight = 0.3;  // on the paper's Dist in the initial / closing distance
   double centroidWeight = 1;       // on the mean joint offset about the centroid, % of figure height
   int trajectorySamples = 24;    // arc-length resampling before TAD
-  double trajectoryWeight = 4;   // on (1 - similarity)
-  double positionWeight = 4;     // on mean trajectory offset / figure height
+  double trajectoryWeight = 10;  // on (1 - similarity)
+  double positionWeight = 30;    // on mean trajectory offset / figure height
   bool filterTrajectories = false;  // also drop segments below the trajectory threshold
 };
 
