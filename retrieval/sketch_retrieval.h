@@ -13,17 +13,21 @@
 //             similarity >= threshold (0.7) against its joint's projected
 //             path (median filter, turning angles, TAD).
 //             score = initial_distance + closing_distance.
-//  - improved (`--method default`): the same Dist in float SIMD over the
-//             canonical store under a set of view yaws relative to the body
-//             (every 30 degrees plus the recovered normals' yaws: robust to
-//             a badly drawn pelvis), no absolute threshold (per-clip local
-//             minima of the initial distance, the best `initialCandidates`
-//             kept), the closing frame searched and scored under the one
-//             camera of the segment, yaw and elevation refined, and
-//             trajectories resampled by arc length before TAD plus a
-//             position term. score = initial_distance + closing_distance
-//             + trajectoryWeight * (1 - similarity) + positionWeight * mean
-//             trajectory offset / figure height.
+//  - improved (`--method default`): a coarse SIMD pass over the canonical
+//             store under 14 view yaws relative to the body (every 30
+//             degrees plus the recovered normals' yaws: robust to a badly
+//             drawn pelvis) with a joint-position distance about the
+//             figures' centroids; per-clip local minima of the initial
+//             figure (the best `initialCandidates`), the closing figure only
+//             over the frames that can close their segments; views refined
+//             per candidate (yaw, elevation) and one camera per segment for
+//             both figures; trajectories resampled by arc length before TAD
+//             plus a position term. No absolute threshold: it ranks.
+//             initial/closing distance = paperDistanceWeight * Dist
+//               + centroidWeight * mean joint offset about the centroid (% of
+//               the T-pose figure's height);
+//             score = initial + closing + trajectoryWeight * (1 - similarity)
+//               + positionWeight * mean trajectory offset / figure height.
 #pragma once
 
 #include <optional>
@@ -74,13 +78,14 @@ struct RetrievalResult {
   std::string clip;
   int startFrame = 0, endFrame = 0;  // clip frames, 0-based, inclusive
   double score = 0;                  // lower is better (see the header comment)
-  double initialDistance = 0;        // Dist of the initial figure and the start frame
-  double closingDistance = 0;        // Dist of the closing figure and the end frame
+  double initialDistance = 0;        // initial figure vs start frame (the method's distance, above)
+  double closingDistance = 0;        // closing figure vs end frame
   double trajectorySimilarity = 1;   // min over the trajectory lines (1 when none)
-  Vec3 pelvisNormal;                 // the recovered sketch normal used (view coordinates)
+  Vec3 pelvisNormal;                 // paper: the recovered sketch normal used; default: the start
+                                     // frame's pelvis normal under the camera (view coordinates)
   // The view under which the clip's world positions project onto the
-  // drawing: start frame aligned to the initial figure, its root on the
-  // sketched root, scale from the T-pose.
+  // drawing: start frame aligned to the initial figure, scale from the
+  // T-pose; anchored at the roots (paper) or the joint centroids (default).
   SketchCamera camera;
 };
 
