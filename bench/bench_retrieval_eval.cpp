@@ -70,6 +70,7 @@ int main(int argc, char** argv) {
     else if (a == "--initial-candidates" && i + 1 < argc) base.initialCandidates = std::atoi(argv[++i]);
     else if (a == "--closing-candidates" && i + 1 < argc) base.closingCandidates = std::atoi(argv[++i]);
     else if (a == "--default-only") defaultOnly = true;
+    else if (a == "--coarse-yaws" && i + 1 < argc) base.coarseYaws = std::atoi(argv[++i]);
     else if (a == "--paper-distance-weight" && i + 1 < argc) base.paperDistanceWeight = std::atof(argv[++i]);
     else if (a == "--centroid-weight" && i + 1 < argc) base.centroidWeight = std::atof(argv[++i]);
     else if (a == "--levels" && i + 1 < argc) {

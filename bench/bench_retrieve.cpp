@@ -74,7 +74,7 @@ struct Query {
 };
 
 struct MethodRun {
-  std::vector<double> totalMs;
+  std::vector<double> totalMs, postureMs, segmentMs, trajectoryMs;
   int hit5 = 0;
 };
 
@@ -86,7 +86,8 @@ MethodRun runQueries(const SketchRetriever& r, const std::vector<Query>& qs, Ret
     RetrievalStats st;
     auto res = r.retrieve(qs[i].doc, o, &st);
     if (!res) continue;
-    out.totalMs.push_back(st.totalMs);
+    out.totalMs.push_back(st.totalMs), out.postureMs.push_back(st.postureMs), out.segmentMs.push_back(st.segmentMs),
+        out.trajectoryMs.push_back(st.trajectoryMs);
     for (const auto& x : *res)
       if (x.clip == qs[i].clip && 2 * (std::min(x.endFrame, qs[i].end) - std::max(x.startFrame, qs[i].start) + 1) >=
                                       qs[i].end - qs[i].start + 1) {
@@ -99,6 +100,9 @@ MethodRun runQueries(const SketchRetriever& r, const std::vector<Query>& qs, Ret
 
 nlohmann::json summary(const MethodRun& r) {
   return {{"median_ms", median(r.totalMs)},
+          {"median_coarse_pass_ms", median(r.postureMs)},
+          {"median_segments_ms", median(r.segmentMs)},
+          {"median_ranking_ms", median(r.trajectoryMs)},
           {"max_ms", r.totalMs.empty() ? 0 : *std::max_element(r.totalMs.begin(), r.totalMs.end())},
           {"queries", r.totalMs.size()},
           {"hit_at_5", r.totalMs.empty() ? 0 : double(r.hit5) / r.totalMs.size()}};

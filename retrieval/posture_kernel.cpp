@@ -122,24 +122,25 @@ __attribute__((target_clones("avx2", "default"))) void runPositionBlock(const st
                                                                          const float* tx, const float* ty, float* out) {
   const v8 ax = splat(view.x[0] * quantum), bx = splat(view.x[1] * quantum), cx = splat(view.x[2] * quantum);
   const v8 ay = splat(view.y[0] * quantum), by = splat(view.y[1] * quantum), cy = splat(view.y[2] * quantum);
-  const v8 inv16 = splat(1.f / kPostureJoints);
+  const v8 invCount = splat(1.f / kCoarseJointCount);
   for (int base = 0; base < count; base += kLanes) {
-    v8 u[kPostureJoints], v[kPostureJoints];
-    u[0] = v[0] = splat(0.f);
+    v8 u[kCoarseJointCount], v[kCoarseJointCount];
+    u[0] = v[0] = splat(0.f);  // the root (kCoarseJoints[0])
     v8 mu = u[0], mv = u[0];
-    for (int j = 1; j < kPostureJoints; ++j) {
+    for (int i = 1; i < kCoarseJointCount; ++i) {
+      const int j = kCoarseJoints[i];
       v8s X, Y, Z;  // rows are padded (kStorePadding)
       std::memcpy(&X, rows[(j - 1) * 3] + base, sizeof X);
       std::memcpy(&Y, rows[(j - 1) * 3 + 1] + base, sizeof Y);
       std::memcpy(&Z, rows[(j - 1) * 3 + 2] + base, sizeof Z);
       v8 x = __builtin_convertvector(X, v8), y = __builtin_convertvector(Y, v8), z = __builtin_convertvector(Z, v8);
-      u[j] = ax * x + bx * y + cx * z, v[j] = ay * x + by * y + cy * z;
-      mu += u[j], mv += v[j];
+      u[i] = ax * x + bx * y + cx * z, v[i] = ay * x + by * y + cy * z;
+      mu += u[i], mv += v[i];
     }
-    mu *= inv16, mv *= inv16;
+    mu *= invCount, mv *= invCount;
     v8 acc = splat(0.f);
-    for (int j = 0; j < kPostureJoints; ++j) {
-      v8 ex = u[j] - mu - tx[j], ey = v[j] - mv - ty[j];
+    for (int i = 0; i < kCoarseJointCount; ++i) {
+      v8 ex = u[i] - mu - tx[i], ey = v[i] - mv - ty[i];
       acc += vsqrt(ex * ex + ey * ey);
     }
     const int n = std::min(kLanes, count - base);
@@ -150,8 +151,8 @@ __attribute__((target_clones("avx2", "default"))) void runPositionBlock(const st
 }  // namespace
 
 void positionDistanceRun(const PostureStore& store, int begin, int end, const ViewRows& view,
-                         const std::array<float, kPostureJoints>& targetX, const std::array<float, kPostureJoints>& targetY,
-                         float* out) {
+                         const std::array<float, kCoarseJointCount>& targetX,
+                         const std::array<float, kCoarseJointCount>& targetY, float* out) {
   const std::int16_t* rows[45];
   for (int f = begin; f < end; f += kBlock) {
     const int count = std::min(kBlock, end - f);

@@ -29,14 +29,19 @@ ViewRows viewRows(Quat canonicalToView);
 void postureDistanceRun(const PostureStore& store, int begin, int end, const std::array<float, 15>& inverseBoneLengths,
                         const ViewRows& view, const PostureTarget& target, float* out);
 
-// The coarse prefilter of the default method: out[k] = sum over the 16
-// posture joints of |projected (x, y) - target| (file units), both relative
-// to their figure's centroid (the mean of the 16 joints: steadier than the
-// root alone under jitter); `targetX/Y` are the sketched joints minus their
-// centroid, divided by the sketch scale (view coordinates, y up).
+// The joints of the coarse prefilter: root, head, elbows, wrists, knees,
+// ankles (the ones that tell postures apart; the torso joints add little).
+constexpr int kCoarseJointCount = 10;
+constexpr std::array<int, kCoarseJointCount> kCoarseJoints = {0, 3, 5, 6, 8, 9, 11, 12, 14, 15};
+
+// The coarse prefilter of the default method: out[k] = sum over the coarse
+// joints of |projected (x, y) - target| (file units), both relative to their
+// figure's centroid (the mean of the coarse joints: steadier than the root
+// alone under jitter); `targetX/Y` are the sketched coarse joints minus
+// their centroid, divided by the sketch scale (view coordinates, y up).
 void positionDistanceRun(const PostureStore& store, int begin, int end, const ViewRows& view,
-                         const std::array<float, kPostureJoints>& targetX, const std::array<float, kPostureJoints>& targetY,
-                         float* out);
+                         const std::array<float, kCoarseJointCount>& targetX,
+                         const std::array<float, kCoarseJointCount>& targetY, float* out);
 
 // atan2(y, x) in float, branch-free, |error| < 2e-5 rad.
 float fastAtan2(float y, float x);

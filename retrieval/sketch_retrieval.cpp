@@ -39,6 +39,8 @@ struct SketchSide {
   // The 16 joints relative to their centroid, view coordinates divided by the scale (file units).
   std::array<std::array<float, kPostureJoints>, 2> relX, relY;
   std::array<Vec2, 2> centroidCanvas;
+  // The coarse joints (posture_kernel.h) about their own centroid, file units.
+  std::array<std::array<float, kCoarseJointCount>, 2> coarseX, coarseY;
   struct Line {
     int joint = 0;  // posture joint 0..15 (toes follow their ankle)
     std::vector<Vec2> points;  // canvas pixels, median-filtered
@@ -118,6 +120,12 @@ Expected<SketchSide> prepareSketch(const SketchDocument& d, const std::array<dou
     s.centroidCanvas[k] = {mean.x, -mean.y};
     for (int j = 0; j < kPostureJoints; ++j)
       s.relX[k][j] = float((view[j].x - mean.x) / s.scale), s.relY[k][j] = float((view[j].y - mean.y) / s.scale);
+    Vec2 coarseMean{0, 0};
+    for (int j : kCoarseJoints) coarseMean = coarseMean + view[j] * (1.0 / kCoarseJointCount);
+    for (int i = 0; i < kCoarseJointCount; ++i) {
+      s.coarseX[k][i] = float((view[kCoarseJoints[i]].x - coarseMean.x) / s.scale);
+      s.coarseY[k][i] = float((view[kCoarseJoints[i]].y - coarseMean.y) / s.scale);
+    }
     s.rootCanvas[k] = f.at(SketchJoint::root);
   }
   for (const Trajectory& t : d.trajectories) {
@@ -184,11 +192,13 @@ double clipScale(const SketchSide& s, const StoredClip& c, const std::array<doub
   return sc > 0 ? s.scale * sm / sc : s.scale;
 }
 
-// Canvas path of a posture joint over store frames [g0, g1] under a camera.
-std::vector<Vec2> projectedPath(const PostureStore& st, int joint, int g0, int g1, const SketchCamera& cam) {
+// Canvas path of a posture joint over store frames [g0, g1] under a camera,
+// every `step` frames (and the last one).
+std::vector<Vec2> projectedPath(const PostureStore& st, int joint, int g0, int g1, const SketchCamera& cam, int step = 1) {
   std::vector<Vec2> out;
-  out.reserve(g1 - g0 + 1);
-  for (int g = g0; g <= g1; ++g) out.push_back(cam.project(st.worldJoint(g, joint)));
+  out.reserve((g1 - g0) / step + 2);
+  for (int g = g0; g <= g1; g += step) out.push_back(cam.project(st.worldJoint(g, joint)));
+  if ((g1 - g0) % step) out.push_back(cam.project(st.worldJoint(g1, joint)));
   return out;
 }
 
@@ -353,7 +363,8 @@ std::vector<RetrievalResult> retrieveImproved(const PostureStore& st, const std:
   // recovered pelvis normals), one canonical -> view matrix per yaw for the
   // whole library; per frame the minimum over the yaws and its yaw.
   std::vector<double> yawSet;
-  for (int k = 0; k < 12; ++k) yawSet.push_back(k * std::numbers::pi / 6);
+  const int yaws = o.coarseYaws > 0 ? o.coarseYaws : (N <= 200000 ? 12 : 8);
+  for (int k = 0; k < yaws; ++k) yawSet.push_back(k * 2 * std::numbers::pi / yaws);
   for (int k = 0; k < 2; ++k) yawSet.push_back(-normalAngles(s.recovery[0].normals[k]).beta);
   const double elevation0 = o.elevationDegrees * std::numbers::pi / 180;
   std::vector<ViewRows> views;
@@ -366,7 +377,7 @@ std::vector<RetrievalResult> retrieveImproved(const PostureStore& st, const std:
     std::vector<float> tmp(e - b);
     float* d = dist[fig].data() + b;
     for (size_t y = 0; y < views.size(); ++y) {
-      positionDistanceRun(st, b, e, views[y], s.relX[fig], s.relY[fig], tmp.data());
+      positionDistanceRun(st, b, e, views[y], s.coarseX[fig], s.coarseY[fig], tmp.data());
       for (int k = 0; k < e - b; ++k)
         if (tmp[k] < d[k]) {
           d[k] = tmp[k];
@@ -486,14 +497,21 @@ std::vector<RetrievalResult> retrieveImproved(const PostureStore& st, const std:
       }
     }
   });
-  parallelClips(int(pairs.size()), o.threads, [&](int pi) {
+  // Trajectories only for the best segments by posture (the rest cannot
+  // overtake them: the trajectory terms are small beside a posture gap).
+  std::sort(pairs.begin(), pairs.end(), [](const Scored& a, const Scored& b) { return a.di + a.dc < b.di + b.dc; });
+  const int withTrajectories = std::min(int(pairs.size()), std::max(o.top, o.trajectoryCandidates));
+  for (int pi = withTrajectories; pi < int(pairs.size()); ++pi)
+    pairs[pi].sim = 0, pairs[pi].offset = 1, pairs[pi].score = std::numeric_limits<double>::infinity();
+  parallelClips(withTrajectories, o.threads, [&](int pi) {
     Scored& p = pairs[pi];
     const StoredClip& clip = st.clips[p.clip];
     p.normal = rotate(p.worldToView, st.pelvisNormal(p.gi));
     SketchCamera cam = centroidCamera(st, p.gi, p.worldToView, clipScale(s, clip, meanBones), s);
     p.sim = 1, p.offset = 0;
     for (size_t l = 0; l < s.lines.size(); ++l) {
-      auto path = resampleByArcLength(projectedPath(st, s.lines[l].joint, p.gi, p.gc, cam), o.trajectorySamples);
+      // Every second frame is plenty before resampling to trajectorySamples points.
+      auto path = resampleByArcLength(projectedPath(st, s.lines[l].joint, p.gi, p.gc, cam, 2), o.trajectorySamples);
       p.sim = std::min(p.sim, turningAngleSimilarity(turningAngles(path), drawnAngles[l], o.turningEpsilon));
       double off = 0;
       for (size_t q = 0; q < path.size(); ++q) off += length(path[q] - drawn[l][q]);

@@ -15,7 +15,7 @@
 //             score = initial_distance + closing_distance.
 //  - improved (`--method default`): a coarse SIMD pass over the canonical
 //             store under 14 view yaws relative to the body (every 30
-//             degrees plus the recovered normals' yaws: robust to a badly
+//             degrees, 45 above 200,000 frames, plus the recovered normals' yaws: robust to a badly
 //             drawn pelvis) with a joint-position distance about the
 //             figures' centroids; per-clip local minima of the initial
 //             figure (the best `initialCandidates`), the closing figure only
@@ -63,12 +63,15 @@ struct RetrievalOptions {
   int initialCandidates = 400;   // per-clip local minima of the coarse initial distance kept
   int closingCandidates = 3;     // local minima of the closing distance per initial candidate
   int viewsPerCandidate = 3;     // refined views of an initial candidate tried on its closing frames
+  int coarseYaws = 0;            // view yaws of the coarse pass (every 360 / n degrees) plus the 2 normals';
+                                 // 0 = 12 up to 200,000 frames, 8 above (speed)
   double elevationDegrees = 10;  // view elevation of the coarse yaw search (pass A)
   double yawRefineDegrees = 20;  // yaw refined around the coarse best (+-), step 10 degrees
   std::vector<double> elevationRefineDegrees = {0, 10, 20};  // elevations tried in the refinement
   double paperDistanceWeight = 0.3;  // on the paper's Dist in the initial / closing distance
   double centroidWeight = 1;       // on the mean joint offset about the centroid, % of figure height
   int trajectorySamples = 24;    // arc-length resampling before TAD
+  int trajectoryCandidates = 150;  // segments (best by posture) whose trajectories are compared
   double trajectoryWeight = 10;  // on (1 - similarity)
   double positionWeight = 30;    // on mean trajectory offset / figure height
   bool filterTrajectories = false;  // also drop segments below the trajectory threshold
