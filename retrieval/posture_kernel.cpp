@@ -117,47 +117,71 @@ __attribute__((target_clones("avx2", "default"))) void runBlock(const std::int16
     for (int k = 0; k < n; ++k) out[base + k] = acc[k];
   }
 }
-__attribute__((target_clones("avx2", "default"))) void runPositionBlock(const std::int16_t* const* rows, int count,
-                                                                         float quantum, const ViewRows& view,
-                                                                         const float* tx, const float* ty, float* out) {
-  const v8 ax = splat(view.x[0] * quantum), bx = splat(view.x[1] * quantum), cx = splat(view.x[2] * quantum);
-  const v8 ay = splat(view.y[0] * quantum), by = splat(view.y[1] * quantum), cy = splat(view.y[2] * quantum);
+// One block of up to kBlock sampled frames, already gathered into `q`
+// (27 rows: x, y, z of the 9 non-root coarse joints), under every view:
+// per frame the minimum distance and the view giving it.
+__attribute__((target_clones("avx2", "default"))) void runCoarseBlock(const std::int16_t (*q)[kBlock], int count,
+                                                                       float quantum, const ViewRows* views, int nViews,
+                                                                       const float* tx, const float* ty, float* outMin,
+                                                                       std::uint8_t* outView) {
   const v8 invCount = splat(1.f / kCoarseJointCount);
   for (int base = 0; base < count; base += kLanes) {
-    v8 u[kCoarseJointCount], v[kCoarseJointCount];
-    u[0] = v[0] = splat(0.f);  // the root (kCoarseJoints[0])
-    v8 mu = u[0], mv = u[0];
+    v8 x[kCoarseJointCount], y[kCoarseJointCount], z[kCoarseJointCount];
     for (int i = 1; i < kCoarseJointCount; ++i) {
-      const int j = kCoarseJoints[i];
-      v8s X, Y, Z;  // rows are padded (kStorePadding)
-      std::memcpy(&X, rows[(j - 1) * 3] + base, sizeof X);
-      std::memcpy(&Y, rows[(j - 1) * 3 + 1] + base, sizeof Y);
-      std::memcpy(&Z, rows[(j - 1) * 3 + 2] + base, sizeof Z);
-      v8 x = __builtin_convertvector(X, v8), y = __builtin_convertvector(Y, v8), z = __builtin_convertvector(Z, v8);
-      u[i] = ax * x + bx * y + cx * z, v[i] = ay * x + by * y + cy * z;
-      mu += u[i], mv += v[i];
+      v8s X, Y, Z;
+      std::memcpy(&X, q[(i - 1) * 3] + base, sizeof X);
+      std::memcpy(&Y, q[(i - 1) * 3 + 1] + base, sizeof Y);
+      std::memcpy(&Z, q[(i - 1) * 3 + 2] + base, sizeof Z);
+      x[i] = __builtin_convertvector(X, v8), y[i] = __builtin_convertvector(Y, v8), z[i] = __builtin_convertvector(Z, v8);
     }
-    mu *= invCount, mv *= invCount;
-    v8 acc = splat(0.f);
-    for (int i = 0; i < kCoarseJointCount; ++i) {
-      v8 ex = u[i] - mu - tx[i], ey = v[i] - mv - ty[i];
-      acc += vsqrt(ex * ex + ey * ey);
+    v8 best = splat(3.4e38f), bestView = splat(0.f);
+    for (int w = 0; w < nViews; ++w) {
+      const ViewRows& view = views[w];
+      const v8 ax = splat(view.x[0] * quantum), bx = splat(view.x[1] * quantum), cx = splat(view.x[2] * quantum);
+      const v8 ay = splat(view.y[0] * quantum), by = splat(view.y[1] * quantum), cy = splat(view.y[2] * quantum);
+      v8 u[kCoarseJointCount], v[kCoarseJointCount];
+      u[0] = v[0] = splat(0.f);  // the root (kCoarseJoints[0])
+      v8 mu = u[0], mv = u[0];
+      for (int i = 1; i < kCoarseJointCount; ++i) {
+        u[i] = ax * x[i] + bx * y[i] + cx * z[i], v[i] = ay * x[i] + by * y[i] + cy * z[i];
+        mu += u[i], mv += v[i];
+      }
+      mu *= invCount, mv *= invCount;
+      v8 acc = splat(0.f);
+      for (int i = 0; i < kCoarseJointCount; ++i) {
+        v8 ex = u[i] - mu - tx[i], ey = v[i] - mv - ty[i];
+        acc += vsqrt(ex * ex + ey * ey);
+      }
+      bestView = acc < best ? splat(float(w)) : bestView;
+      best = vmin(acc, best);
     }
     const int n = std::min(kLanes, count - base);
-    for (int k = 0; k < n; ++k) out[base + k] = acc[k];
+    for (int k = 0; k < n; ++k) outMin[base + k] = best[k], outView[base + k] = std::uint8_t(bestView[k]);
   }
 }
 
 }  // namespace
 
-void positionDistanceRun(const PostureStore& store, int begin, int end, const ViewRows& view,
-                         const std::array<float, kCoarseJointCount>& targetX,
-                         const std::array<float, kCoarseJointCount>& targetY, float* out) {
-  const std::int16_t* rows[45];
-  for (int f = begin; f < end; f += kBlock) {
-    const int count = std::min(kBlock, end - f);
-    for (int r = 0; r < 45; ++r) rows[r] = store.canonical[r].data() + f;
-    runPositionBlock(rows, count, store.quantum, view, targetX.data(), targetY.data(), out + (f - begin));
+void coarseDistanceRun(const PostureStore& store, int begin, int end, int stride, std::span<const ViewRows> views,
+                       const std::array<float, kCoarseJointCount>& targetX,
+                       const std::array<float, kCoarseJointCount>& targetY, float* outMin, std::uint8_t* outView) {
+  alignas(32) std::int16_t q[27][kBlock];
+  stride = std::max(1, stride);
+  const int samples = (end - begin + stride - 1) / stride;
+  for (int k0 = 0; k0 < samples; k0 += kBlock) {
+    const int count = std::min(kBlock, samples - k0);
+    for (int i = 1; i < kCoarseJointCount; ++i)
+      for (int a = 0; a < 3; ++a) {
+        const std::int16_t* row = store.canonical[(kCoarseJoints[i] - 1) * 3 + a].data() + begin + size_t(k0) * stride;
+        std::int16_t* dst = q[(i - 1) * 3 + a];
+        if (stride == 1) std::memcpy(dst, row, sizeof q[0]);  // rows are padded (kStorePadding)
+        else {
+          for (int k = 0; k < count; ++k) dst[k] = row[size_t(k) * stride];
+          for (int k = count; k < kBlock; ++k) dst[k] = 0;
+        }
+      }
+    runCoarseBlock(q, count, store.quantum, views.data(), int(views.size()), targetX.data(), targetY.data(), outMin + k0,
+                   outView + k0);
   }
 }
 

@@ -4,6 +4,8 @@
 #pragma once
 
 #include <array>
+#include <cstdint>
+#include <span>
 
 #include "motion/math.h"
 #include "retrieval/posture_distance.h"
@@ -34,14 +36,16 @@ void postureDistanceRun(const PostureStore& store, int begin, int end, const std
 constexpr int kCoarseJointCount = 10;
 constexpr std::array<int, kCoarseJointCount> kCoarseJoints = {0, 3, 5, 6, 8, 9, 11, 12, 14, 15};
 
-// The coarse prefilter of the default method: out[k] = sum over the coarse
-// joints of |projected (x, y) - target| (file units), both relative to their
-// figure's centroid (the mean of the coarse joints: steadier than the root
-// alone under jitter); `targetX/Y` are the sketched coarse joints minus
-// their centroid, divided by the sketch scale (view coordinates, y up).
-void positionDistanceRun(const PostureStore& store, int begin, int end, const ViewRows& view,
-                         const std::array<float, kCoarseJointCount>& targetX,
-                         const std::array<float, kCoarseJointCount>& targetY, float* out);
+// The coarse prefilter of the default method: for the store frames begin,
+// begin + stride, ... < end (one clip), outMin[k] = the minimum over `views`
+// (at most 255) of the sum over the coarse joints of |projected (x, y) -
+// target| (file units), both relative to their figure's centroid (the mean
+// of the coarse joints: steadier than the root alone under jitter), and
+// outView[k] the view giving it. `targetX/Y` are the sketched coarse joints
+// minus their centroid, divided by the sketch scale (view, y up).
+void coarseDistanceRun(const PostureStore& store, int begin, int end, int stride, std::span<const ViewRows> views,
+                       const std::array<float, kCoarseJointCount>& targetX,
+                       const std::array<float, kCoarseJointCount>& targetY, float* outMin, std::uint8_t* outView);
 
 // atan2(y, x) in float, branch-free, |error| < 2e-5 rad.
 float fastAtan2(float y, float x);

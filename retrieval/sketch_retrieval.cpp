@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <numbers>
 #include <thread>
@@ -243,11 +244,11 @@ std::optional<Error> checkSketchForRetrieval(const SketchDocument& d, const std:
 
 std::array<Vec2, kPostureJoints> projectStoreFrame(const PostureStore& st, int g, Quat worldToView) {
   std::array<Vec2, kPostureJoints> out;
-  Quat q = worldToView * st.fromCanonical(g);  // canonical -> view
+  const Mat3 m = toMatrix(worldToView * st.fromCanonical(g));  // canonical -> view
   out[0] = {0, 0};
   for (int j = 1; j < kPostureJoints; ++j) {
-    Vec3 v = rotate(q, st.canonicalJoint(g, j));
-    out[j] = {v.x, v.y};
+    Vec3 c = st.canonicalJoint(g, j);
+    out[j] = {m.m[0][0] * c.x + m.m[0][1] * c.y + m.m[0][2] * c.z, m.m[1][0] * c.x + m.m[1][1] * c.y + m.m[1][2] * c.z};
   }
   return out;
 }
@@ -372,31 +373,32 @@ std::vector<RetrievalResult> retrieveImproved(const PostureStore& st, const std:
   std::array<std::vector<float>, 2> dist;
   std::vector<std::uint8_t> bestYaw(N, 0);
   for (int fig = 0; fig < 2; ++fig) dist[fig].assign(N, std::numeric_limits<float>::infinity());
-  // Coarse distances of one figure over store frames [b, e) of one clip.
+  // Coarse distances of one figure over store frames [b, e) of one clip,
+  // every `stride`-th frame (the others stay +inf, so local minima fall on
+  // sampled frames).
+  const int stride = o.coarseStride > 0 ? o.coarseStride : (N <= 200000 ? 1 : 2);
   auto coarse = [&](int fig, int b, int e) {
-    std::vector<float> tmp(e - b);
-    float* d = dist[fig].data() + b;
-    for (size_t y = 0; y < views.size(); ++y) {
-      positionDistanceRun(st, b, e, views[y], s.coarseX[fig], s.coarseY[fig], tmp.data());
-      for (int k = 0; k < e - b; ++k)
-        if (tmp[k] < d[k]) {
-          d[k] = tmp[k];
-          if (fig == 0) bestYaw[b + k] = std::uint8_t(y);
-        }
+    const int n = (e - b + stride - 1) / stride;
+    std::vector<float> best(n);
+    std::vector<std::uint8_t> which(n);
+    coarseDistanceRun(st, b, e, stride, views, s.coarseX[fig], s.coarseY[fig], best.data(), which.data());
+    for (int k = 0; k < n; ++k) {
+      dist[fig][b + k * stride] = best[k];
+      if (fig == 0) bestYaw[b + k * stride] = which[k];
     }
   };
   parallelClips(int(st.clips.size()), o.threads, [&](int c) {
     const StoredClip& clip = st.clips[c];
     coarse(0, clip.firstFrame, clip.firstFrame + clip.frameCount);
   });
-  long long compared = N;
+  long long compared = N / stride;
 
   // Pass B: per-clip local minima of the initial distance, the best kept;
   // the closing figure is compared only over the frames that can close one
   // of their segments (the union of their windows); for each initial
   // candidate the best local minima of the closing distance after it.
   auto t1 = Clock::now();
-  const int radius = std::max(1, o.clusterGapFrames);
+  const int radius = std::max(stride, o.clusterGapFrames);
   std::vector<std::pair<float, int>> initial;
   for (const StoredClip& clip : st.clips)
     for (int g : localMinima(dist[0], clip.firstFrame, clip.firstFrame + clip.frameCount, radius))
@@ -423,7 +425,7 @@ std::vector<RetrievalResult> retrieveImproved(const PostureStore& st, const std:
   parallelClips(int(windows.size()), o.threads, [&](int w) {
     coarse(1, windows[w].first, windows[w].second);
   });
-  for (auto [b, e] : windows) compared += e - b;
+  for (auto [b, e] : windows) compared += (e - b) / stride;
   stats.framesCompared = compared * (long long)views.size();
   stats.postureMs = msSince(t0);
   std::vector<Scored> pairs;
@@ -475,12 +477,19 @@ std::vector<RetrievalResult> retrieveImproved(const PostureStore& st, const std:
     const double yaw0 = yawSet[bestYaw[gi]];
     auto& v = views0[ii];
     const double scale = clipScale(s, clip, meanBones);
+    // The centroid term for every refined view first (cheap); the paper's
+    // Dist (atan2 per bone) only for the best `viewsWithDistance` of them.
+    std::vector<std::pair<double, Quat>> byCentroid;
     for (auto [dy, e] : refine) {
       Quat worldToView = rotationX(e) * rotationY(yaw0 + dy) * toCanonical;
-      auto proj = projectStoreFrame(st, gi, worldToView);
-      double d = o.centroidWeight * centroidOffset(proj, scale, s, 0);
+      byCentroid.push_back({o.centroidWeight * centroidOffset(projectStoreFrame(st, gi, worldToView), scale, s, 0), worldToView});
+    }
+    std::sort(byCentroid.begin(), byCentroid.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+    byCentroid.resize(std::min(byCentroid.size(), size_t(o.viewsWithDistance)));
+    for (auto [d, worldToView] : byCentroid) {
       if (o.paperDistanceWeight != 0)
-        d += o.paperDistanceWeight * postureDistance(postureFeatures(proj, len), s.features[0], s.weights);
+        d += o.paperDistanceWeight *
+             postureDistance(postureFeatures(projectStoreFrame(st, gi, worldToView), len), s.features[0], s.weights);
       v.push_back({d, worldToView});
     }
     std::sort(v.begin(), v.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
