@@ -479,18 +479,23 @@ std::vector<RetrievalResult> retrieveImproved(const PostureStore& st, const std:
     const double scale = clipScale(s, clip, meanBones);
     // The centroid term for every refined view first (cheap); the paper's
     // Dist (atan2 per bone) only for the best `viewsWithDistance` of them.
-    std::vector<std::pair<double, Quat>> byCentroid;
+    struct View {
+      double d;
+      Quat worldToView;
+      std::array<Vec2, kPostureJoints> proj;
+    };
+    std::vector<View> byCentroid;
     for (auto [dy, e] : refine) {
       Quat worldToView = rotationX(e) * rotationY(yaw0 + dy) * toCanonical;
-      byCentroid.push_back({o.centroidWeight * centroidOffset(projectStoreFrame(st, gi, worldToView), scale, s, 0), worldToView});
+      auto proj = projectStoreFrame(st, gi, worldToView);
+      byCentroid.push_back({o.centroidWeight * centroidOffset(proj, scale, s, 0), worldToView, proj});
     }
-    std::sort(byCentroid.begin(), byCentroid.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+    std::sort(byCentroid.begin(), byCentroid.end(), [](const View& a, const View& b) { return a.d < b.d; });
     byCentroid.resize(std::min(byCentroid.size(), size_t(o.viewsWithDistance)));
-    for (auto [d, worldToView] : byCentroid) {
-      if (o.paperDistanceWeight != 0)
-        d += o.paperDistanceWeight *
-             postureDistance(postureFeatures(projectStoreFrame(st, gi, worldToView), len), s.features[0], s.weights);
-      v.push_back({d, worldToView});
+    for (const View& w : byCentroid) {
+      double d = w.d;
+      if (o.paperDistanceWeight != 0) d += o.paperDistanceWeight * postureDistance(postureFeatures(w.proj, len), s.features[0], s.weights);
+      v.push_back({d, w.worldToView});
     }
     std::sort(v.begin(), v.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
     if (v.size() > size_t(o.viewsPerCandidate)) v.resize(size_t(o.viewsPerCandidate));
