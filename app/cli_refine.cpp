@@ -3,6 +3,7 @@
 // (refine/refine.h) and writes the motion as BVH on the source skeleton.
 // `--clip NAME --start S --end E` names the segment directly instead; the
 // camera is then fitted to the sketch's initial and closing figures.
+#include <algorithm>
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <iostream>
@@ -14,6 +15,7 @@
 #include "motion/library.h"
 #include "refine/fit_camera.h"
 #include "refine/refine.h"
+#include "retrieval/sketch_retrieval.h"
 #include "sketch/document.h"
 
 namespace ms::cli {
@@ -36,10 +38,29 @@ struct ChosenSegment {
 
 // The one place that asks retrieval (issue 4) for result K. Until the
 // retrieval module is merged this reports that the segment must be named.
-Expected<ChosenSegment> retrieveResult(const Library&, const SketchDocument&, int k, const std::string& sketchPath) {
-  return Error{sketchPath, 0, "--result",
-               "retrieval is not part of this build yet; name the segment with --clip NAME --start S --end E "
-               "(result " + std::to_string(k) + " requested)"};
+Expected<ChosenSegment> retrieveResult(const Library& lib, const SketchDocument& doc, int k, const std::string& sketchPath) {
+  if (k < 0) return Error{sketchPath, 0, "--result", "must be 0 or more"};
+  std::vector<Clip> clips = lib.loadAllClips();
+  if (clips.empty()) return Error{lib.path(), 0, "", "the library is empty; import BVH files with `motionsketch library import DIR`"};
+  SketchRetriever retriever = SketchRetriever::build(clips);
+  RetrievalOptions opt;
+  opt.top = k + 1;
+  auto results = retriever.retrieve(doc, opt, nullptr, sketchPath);
+  if (!results) return results.error();
+  if (int(results->size()) <= k)
+    return Error{sketchPath, 0, "--result",
+                 "retrieval found " + std::to_string(results->size()) + " result(s), result " + std::to_string(k) +
+                     " requested"};
+  const RetrievalResult& r = (*results)[size_t(k)];
+  auto it = std::find_if(clips.begin(), clips.end(), [&](const Clip& c) { return c.name == r.clip; });
+  if (it == clips.end()) return Error{lib.path(), 0, "", "retrieved clip '" + r.clip + "' is not in the library"};
+  ChosenSegment c;
+  c.clip = r.clip;
+  c.start = r.startFrame;
+  c.end = r.endFrame;
+  c.segment = subClip(*it, r.startFrame, r.endFrame);
+  c.camera = r.camera;
+  return c;
 }
 
 Expected<ChosenSegment> explicitSegment(const Library& lib, const SketchDocument& doc, const RefineArgs& a,
