@@ -1,18 +1,47 @@
-// How to wire retrieval when retrieval/sketch_retrieval.h lands: inside the
-// #if below, build a SketchRetriever over s.clips once (after openLibrary),
-// and set
-//   s.retrieve = [&s, retriever](const SketchDocument& doc) -> Expected<std::vector<ui::RetrievalResult>> {
-//     auto ranked = retriever->retrieve(doc, {});           // clip, start, end, score, camera
-//     convert each to ui::RetrievalResult{clipIndex, startFrame, endFrame, score, camera};
-//   };
-// Nothing else changes: the Find-motion step, the result list, the 3D view and
-// "Sketch camera" already read AppState::results / sketchCamera.
+// Wires the sketch retriever (retrieval/sketch_retrieval.h) into the
+// Find-motion step. The retriever's per-frame store is built on the first
+// search from the clips the window loaded, and rebuilt when they change.
 #include "app/gui_retrieval.h"
+
+#include <memory>
+
+#include "retrieval/sketch_retrieval.h"
 
 namespace ms::app {
 
 void wireRetrieval(ui::AppState& s) {
-  (void)s;  // retrieval/sketch_retrieval.h is not in this build yet
+  struct Cache {
+    std::unique_ptr<SketchRetriever> retriever;
+    const Clip* builtFrom = nullptr;
+    size_t clipCount = 0;
+  };
+  auto cache = std::make_shared<Cache>();
+  s.retrieve = [&s, cache](const SketchDocument& doc) -> Expected<std::vector<ui::RetrievalResult>> {
+    if (s.clips.empty())
+      return Error{"", 0, "", "the library is empty: import a folder of BVH files (motionsketch library import DIR)"};
+    if (!cache->retriever || cache->builtFrom != s.clips.data() || cache->clipCount != s.clips.size()) {
+      cache->retriever = std::make_unique<SketchRetriever>(SketchRetriever::build(s.clips));
+      cache->builtFrom = s.clips.data();
+      cache->clipCount = s.clips.size();
+    }
+    RetrievalOptions opt;
+    opt.top = 10;
+    auto ranked = cache->retriever->retrieve(doc, opt);
+    if (!ranked) return ranked.error();
+    std::vector<ui::RetrievalResult> out;
+    for (const RetrievalResult& r : *ranked) {
+      ui::RetrievalResult u;
+      for (size_t i = 0; i < s.clips.size(); ++i)
+        if (s.clips[i].name == r.clip) u.clipIndex = int(i);
+      if (u.clipIndex < 0) continue;
+      u.startFrame = r.startFrame;
+      u.endFrame = r.endFrame;
+      u.score = r.score;
+      u.camera = r.camera;
+      out.push_back(u);
+    }
+    return out;
+  };
 }
 
 }  // namespace ms::app

@@ -30,5 +30,5 @@ target_link_libraries(imgui_backends PUBLIC PkgConfig::IMGUI PkgConfig::GLFW3 Op
 target_compile_options(imgui_backends PRIVATE -w)
 
 add_library(ms_gui STATIC ${MS_APP_GUI_SOURCES})
-target_link_libraries(ms_gui PUBLIC ms_ui imgui_backends PkgConfig::GLFW3 PkgConfig::XI OpenGL::GL
+target_link_libraries(ms_gui PUBLIC ms_ui ms_retrieval imgui_backends PkgConfig::GLFW3 PkgConfig::XI OpenGL::GL
                       CLI11::CLI11 nlohmann_json::nlohmann_json)
