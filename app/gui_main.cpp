@@ -20,6 +20,7 @@
 #include "app/gui_layer_cache.h"
 #include "app/gui_pen.h"
 #include "app/gui_retrieval.h"
+#include "app/gui_search.h"
 #include "motion/file_io.h"
 #include "ui/commands.h"
 #include "ui/image_export.h"
@@ -30,6 +31,7 @@ namespace ms::app {
 namespace {
 struct GuiOptions {
   std::string open, db, screenshot, exportExr, exportCanvas, savePath, recoveryFile, tab = "sketch", settingsFile;
+  std::string searchQuery;  // --search-query: run a Search-tab query at start-up
   int quitAfterFrames = 0, benchFrames = 0, width = 1600, height = 900;
   double autosaveSeconds = 3;
   bool noRecovery = false;
@@ -136,6 +138,7 @@ int runGui(int argc, char** argv) {
   cli.add_option("--recovery-file", o.recoveryFile, "autosave file (default: ~/.local/state/motionsketch/recovery.msketch.json)");
   cli.add_option("--autosave-seconds", o.autosaveSeconds, "seconds between autosaves of unsaved changes");
   cli.add_option("--tab", o.tab, "side tab to show: sketch, glove, script, search");
+  cli.add_option("--search-query", o.searchQuery, "run a histogram search for this library clip at start-up (Search tab)");
   cli.add_option("--settings-file", o.settingsFile, "window size and layout file (default: ~/.config/motionsketch/gui.json)");
   cli.add_option("--width", o.width, "initial window width");
   cli.add_option("--height", o.height, "initial window height");
@@ -206,6 +209,7 @@ int runGui(int argc, char** argv) {
   else if (o.tab == "search") state.tab = ui::SideTab::search;
   if (pen) ui::postMessage(state, ui::Message::info, "Pen input: " + std::to_string(pen->devices().size()) + " tablet device(s) found");
   wireRetrieval(state);
+  wireHistogramSearch(state);
   openLibrary(state, o.db.empty() ? defaultLibraryPath() : o.db);
   if (!o.open.empty() && ui::openDocument(state, o.open)) {
     // Start where the document needs work.
@@ -214,6 +218,16 @@ int runGui(int argc, char** argv) {
   }
   else ui::setStep(state, ui::WorkflowStep::tpose);
   if (o.benchFrames > 0) fillBenchSketch(state);
+  if (!o.searchQuery.empty()) {
+    for (int i = 0; i < int(state.clips.size()); ++i)
+      if (state.clips[i].name == o.searchQuery) state.search.query.clipIndex = i;
+    if (state.search.query.clipIndex < 0) {
+      ui::postMessage(state, ui::Message::error, "--search-query: no clip named '" + o.searchQuery + "' in the library");
+    } else {
+      ui::runHistogramSearch(state);
+      ui::selectSearchHit(state, 0);
+    }
+  }
   ui::checkRecovery(state);
 
   std::vector<double> frameCpu, frameWall;

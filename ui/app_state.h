@@ -59,6 +59,35 @@ struct RetrievalResult {
 // Set by app/ when a retrieval library is linked; empty until then.
 using RetrieveFunction = std::function<Expected<std::vector<RetrievalResult>>(const SketchDocument&)>;
 
+// Histogram search (Search tab): ranked library clips for a query.
+struct HistogramSearchHit {
+  int clipIndex = -1;        // index into AppState::clips
+  double dissimilarity = 0;  // lower = more alike
+};
+struct HistogramQuery {
+  int clipIndex = -1;                  // a library clip, or
+  std::optional<int> resultStart, resultEnd;  // with clipIndex: only these frames (the sketch result)
+  int division = 32;                   // 8 or 32
+  bool paperMethod = false;            // eq. 4.2 on the paper's histograms instead of the default descriptor
+};
+struct HistogramSearchAnswer {
+  std::vector<HistogramSearchHit> hits;
+  std::vector<float> queryHistograms;  // 4 x division (l_wrist, r_wrist, l_ankle, r_ankle), eq. 4.1
+};
+// Set by app/ (app/gui_search.cpp); empty when no search library is linked.
+using HistogramSearchFunction = std::function<Expected<HistogramSearchAnswer>(const HistogramQuery&)>;
+// The four occurrence histograms of a library clip (4 x division).
+using ClipHistogramFunction = std::function<std::vector<float>(int clipIndex, int division)>;
+
+struct SearchTabState {
+  HistogramQuery query;
+  bool queryFromResult = false;  // use the chosen sketch result as the query
+  std::vector<HistogramSearchHit> hits;
+  std::vector<float> queryHistograms, selectedHistograms;
+  int selected = -1;
+  std::string queryLabel;
+};
+
 // An offscreen cache for a panel's static drawing (the canvas's committed
 // ink): redrawn only when its key changes, shown as one texture otherwise.
 // Implemented over OpenGL by app/ (app/gui_layer_cache.cpp); without one
@@ -137,6 +166,11 @@ struct AppState {
   RetrieveFunction retrieve;
   std::vector<RetrievalResult> results;
   int chosenResult = -1;
+
+  // --- histogram search (Search tab)
+  HistogramSearchFunction histogramSearch;
+  ClipHistogramFunction clipHistograms;
+  SearchTabState search;
 
   // --- shell
   std::vector<Message> messages;  // newest last; the status bar shows the last

@@ -416,4 +416,59 @@ void chooseResult(AppState& s, int index) {
   s.sketchCamera = r.camera;
 }
 
+// --- histogram search ------------------------------------------------------
+
+void runHistogramSearch(AppState& s) {
+  if (!s.histogramSearch) {
+    postMessage(s, Message::warning, "Histogram search is not available in this build");
+    return;
+  }
+  HistogramQuery q = s.search.query;
+  if (s.search.queryFromResult) {
+    if (s.chosenResult < 0 || s.chosenResult >= int(s.results.size())) {
+      postMessage(s, Message::warning, "Choose a sketch result first (Sketch tab, step 5)");
+      return;
+    }
+    const auto& r = s.results[s.chosenResult];
+    q.clipIndex = r.clipIndex;
+    q.resultStart = r.startFrame;
+    q.resultEnd = r.endFrame;
+  } else {
+    q.resultStart.reset();
+    q.resultEnd.reset();
+  }
+  if (q.clipIndex < 0 || q.clipIndex >= int(s.clips.size())) {
+    postMessage(s, Message::warning, "Pick a query clip first");
+    return;
+  }
+  auto answer = s.histogramSearch(q);
+  if (!answer) {
+    postMessage(s, Message::error, "Search: " + answer.error().str());
+    return;
+  }
+  s.search.hits = std::move(answer->hits);
+  s.search.queryHistograms = std::move(answer->queryHistograms);
+  s.search.selected = -1;
+  s.search.selectedHistograms.clear();
+  s.search.queryLabel = s.clips[q.clipIndex].name;
+  if (q.resultStart)
+    s.search.queryLabel += " frames " + std::to_string(*q.resultStart) + "-" + std::to_string(*q.resultEnd);
+  postMessage(s, Message::info, "Search: " + std::to_string(s.search.hits.size()) + " clips ranked for " + s.search.queryLabel);
+}
+
+void selectSearchHit(AppState& s, int index) {
+  if (index < 0 || index >= int(s.search.hits.size())) return;
+  s.search.selected = index;
+  int clip = s.search.hits[index].clipIndex;
+  showClip(s, clip);
+  if (s.clipHistograms) s.search.selectedHistograms = s.clipHistograms(clip, s.search.query.division);
+}
+
+void searchFromSelectedHit(AppState& s) {
+  if (s.search.selected < 0 || s.search.selected >= int(s.search.hits.size())) return;
+  s.search.query.clipIndex = s.search.hits[s.search.selected].clipIndex;
+  s.search.queryFromResult = false;
+  runHistogramSearch(s);
+}
+
 }  // namespace ms::ui

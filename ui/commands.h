@@ -47,5 +47,10 @@ void setFrame(AppState& s, int frame);
 void viewFromSketchCamera(AppState& s);
 void runRetrieval(AppState& s);
 void chooseResult(AppState& s, int index);
+// Search tab: runs the query in s.search.query (or the chosen sketch result);
+// results and histograms land in s.search; errors go to the status bar.
+void runHistogramSearch(AppState& s);
+void selectSearchHit(AppState& s, int index);  // shows it in the 3D view, loads its histograms
+void searchFromSelectedHit(AppState& s);       // the selected hit becomes the query
 
 }  // namespace ms::ui

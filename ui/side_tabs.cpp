@@ -2,6 +2,9 @@
 // Until then each says plainly what it will do.
 #include <imgui.h>
 
+#include <algorithm>
+#include <cstdio>
+
 #include "ui/commands.h"
 #include "ui/panels.h"
 
@@ -19,6 +22,80 @@ void placeholder(const char* title, const char* what, const char* status) {
   ImGui::PopStyleColor();
 }
 }  // namespace
+
+// Four histograms (l_wrist, r_wrist, l_ankle, r_ankle) of `h` (4 x division).
+static void histogramPlots(const char* id, const std::vector<float>& h, int division, float width) {
+  static const char* names[4] = {"left wrist", "right wrist", "left ankle", "right ankle"};
+  if (int(h.size()) < 4 * division) {
+    ImGui::TextDisabled("(no histograms)");
+    return;
+  }
+  float top = 0;
+  for (float v : h) top = std::max(top, v);
+  for (int j = 0; j < 4; ++j) {
+    ImGui::PushID(j);
+    ImGui::PlotHistogram("##h", h.data() + j * division, division, 0, names[j], 0.0f, top * 1.05f,
+                         ImVec2(width, 46));
+    ImGui::PopID();
+  }
+  (void)id;
+}
+
+static void drawSearchTab(AppState& s) {
+  ImGui::Spacing();
+  ImGui::TextColored(ImVec4(0.95f, 0.8f, 0.45f, 1), "Histogram search");
+  ImGui::Separator();
+  if (!s.histogramSearch || s.clips.empty()) {
+    ImGui::TextWrapped("Find library motions by example: wrist and ankle positions are quantised into occurrence "
+                       "histograms and compared. %s",
+                       s.clips.empty() ? "The library is empty: import a BVH folder first." : "Not available in this build.");
+    return;
+  }
+  SearchTabState& t = s.search;
+  ImGui::TextDisabled("Query");
+  if (ImGui::RadioButton("Library clip", !t.queryFromResult)) t.queryFromResult = false;
+  ImGui::SameLine();
+  if (ImGui::RadioButton("Sketch result", t.queryFromResult)) t.queryFromResult = true;
+  if (!t.queryFromResult) {
+    const char* cur = t.query.clipIndex >= 0 && t.query.clipIndex < int(s.clips.size())
+                          ? s.clips[t.query.clipIndex].name.c_str() : "(pick a clip)";
+    ImGui::SetNextItemWidth(-1);
+    if (ImGui::BeginCombo("##queryclip", cur)) {
+      for (int i = 0; i < int(s.clips.size()); ++i)
+        if (ImGui::Selectable(s.clips[i].name.c_str(), i == t.query.clipIndex)) t.query.clipIndex = i;
+      ImGui::EndCombo();
+    }
+  } else if (s.chosenResult < 0) {
+    ImGui::TextDisabled("No sketch result chosen yet (Sketch tab, step 5).");
+  }
+  ImGui::RadioButton("32 subspaces", &t.query.division, 32);
+  ImGui::SameLine();
+  ImGui::RadioButton("8 octants", &t.query.division, 8);
+  ImGui::Checkbox("Paper's method (eq. 4.2)", &t.query.paperMethod);
+  if (ImGui::Button("Search", ImVec2(-1, 0))) runHistogramSearch(s);
+  if (t.hits.empty()) return;
+
+  ImGui::Spacing();
+  ImGui::TextDisabled("Results for %s", t.queryLabel.c_str());
+  ImGui::BeginChild("hits", ImVec2(0, 150), true);
+  for (int i = 0; i < int(t.hits.size()); ++i) {
+    const auto& h = t.hits[i];
+    char line[256];
+    std::snprintf(line, sizeof line, "%2d. %.3f  %s", i + 1, h.dissimilarity, s.clips[h.clipIndex].name.c_str());
+    if (ImGui::Selectable(line, t.selected == i)) selectSearchHit(s, i);
+  }
+  ImGui::EndChild();
+  if (t.selected >= 0 && ImGui::Button("Search from this result", ImVec2(-1, 0))) searchFromSelectedHit(s);
+
+  float w = (ImGui::GetContentRegionAvail().x - 8) * 0.5f;
+  ImGui::Columns(2, "hist", false);
+  ImGui::TextDisabled("query");
+  histogramPlots("q", t.queryHistograms, t.query.division, w);
+  ImGui::NextColumn();
+  ImGui::TextDisabled("%s", t.selected >= 0 ? "selected result" : "select a result");
+  if (t.selected >= 0) histogramPlots("r", t.selectedHistograms, t.query.division, w);
+  ImGui::Columns(1);
+}
 
 void drawSideTabs(AppState& s) {
   if (!ImGui::BeginTabBar("sidetabs")) return;
@@ -48,14 +125,7 @@ void drawSideTabs(AppState& s) {
                     "scheduled on a timetable and joined into one clip.",
                     "Coming with the script issue.");
         break;
-      case SideTab::search:
-        placeholder("Histogram search",
-                    "Find library motions by example: wrist and ankle positions are quantised into "
-                    "occurrence histograms and compared, with an exact key-pose match to refine the hits. "
-                    "Results open in the 3D view.",
-                    "Coming with the histogram search issue.");
-        if (s.library) ImGui::TextDisabled("Library ready: %d clips loaded.", int(s.clips.size()));
-        break;
+      case SideTab::search: drawSearchTab(s); break;
     }
     ImGui::EndChild();
     ImGui::EndTabItem();

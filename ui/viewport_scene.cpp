@@ -25,6 +25,10 @@ Scene buildViewportScene(const AppState& s, bool withJointIds) {
   const Clip& c = s.clips[s.previewClip];
   std::vector<int> parents;
   for (const auto& j : c.skeleton->joints) parents.push_back(j.parent);
+  // Joints above the one that carries the body (e.g. Bandai Namco's static
+  // joint_Root at the origin) are not part of the figure: no bone to them.
+  int bodyRoot = s.roles ? (*s.roles)[SketchJoint::root] : -1;
+  if (bodyRoot > 0) parents[bodyRoot] = -1;
   if (s.onionSkin && s.rangeEnd > s.rangeStart) {
     const int ghosts = 3;
     for (int g = 0; g <= ghosts; ++g) {

@@ -37,6 +37,11 @@ shot() {  # name, then program arguments
 for tab in sketch glove script search; do
   shot "tab_$tab" --open "$DATA/wave.msketch.json" --tab $tab
 done
+if [ -d "$SHARED/data/bandai-namco-1/data" ]; then
+  # The Search tab ranks clips for a query and shows walks first for a walk.
+  shot search_walk --tab search --search-query dataset-1_walk_normal_001
+  grep -q "Search: [0-9]* clips ranked for dataset-1_walk_normal_001" "$LOG" || fail "the Search tab did not rank clips: $(cat "$LOG")"
+fi
 shot new_sketch --export-canvas "$OUTDIR/new_canvas.png"
 # The canvas must show the sketch's figures: the exported canvas of the
 # opened sketch has far more distinct colours (ink of three layers,
