@@ -26,6 +26,11 @@ if(MS_FUZZ)
   add_compile_options(-fsanitize=fuzzer-no-link)
 endif()
 if(MS_SANITIZE)
+  # Eigen switches to its own aligned allocator under AddressSanitizer, which
+  # frees with a layout that Debian's libceres (built without it) did not
+  # allocate with; keep plain malloc, as the library does (x86-64 malloc is
+  # 16-byte aligned).
+  add_compile_definitions(EIGEN_MALLOC_ALREADY_ALIGNED=1)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
 endif()
