@@ -32,6 +32,7 @@ namespace {
 struct GuiOptions {
   std::string open, db, screenshot, exportExr, exportCanvas, savePath, recoveryFile, tab = "sketch", settingsFile;
   std::string searchQuery;  // --search-query: run a Search-tab query at start-up
+  std::string keyPoses;     // --key-poses CLIP:F1,F2,...: run an exact key-pose match at start-up
   int quitAfterFrames = 0, benchFrames = 0, width = 1600, height = 900;
   double autosaveSeconds = 3;
   bool noRecovery = false;
@@ -138,6 +139,7 @@ int runGui(int argc, char** argv) {
   cli.add_option("--recovery-file", o.recoveryFile, "autosave file (default: ~/.local/state/motionsketch/recovery.msketch.json)");
   cli.add_option("--autosave-seconds", o.autosaveSeconds, "seconds between autosaves of unsaved changes");
   cli.add_option("--tab", o.tab, "side tab to show: sketch, glove, script, search");
+  cli.add_option("--key-poses", o.keyPoses, "CLIP:F1,F2,...: exact key-pose match of these frames at start-up (Search tab)");
   cli.add_option("--search-query", o.searchQuery, "run a histogram search for this library clip at start-up (Search tab)");
   cli.add_option("--settings-file", o.settingsFile, "window size and layout file (default: ~/.config/motionsketch/gui.json)");
   cli.add_option("--width", o.width, "initial window width");
@@ -226,6 +228,29 @@ int runGui(int argc, char** argv) {
     } else {
       ui::runHistogramSearch(state);
       ui::selectSearchHit(state, 0);
+    }
+  }
+  if (!o.keyPoses.empty()) {
+    size_t colon = o.keyPoses.rfind(':');
+    std::string name = o.keyPoses.substr(0, colon);
+    int clip = -1;
+    for (int i = 0; i < int(state.clips.size()); ++i)
+      if (state.clips[i].name == name) clip = i;
+    if (clip < 0 || colon == std::string::npos) {
+      ui::postMessage(state, ui::Message::error, "--key-poses: expected CLIP:F1,F2,... with a library clip, got '" + o.keyPoses + "'");
+    } else {
+      std::string list = o.keyPoses.substr(colon + 1);
+      for (size_t p = 0; p < list.size();) {
+        size_t q = list.find(',', p);
+        std::string item = list.substr(p, q == std::string::npos ? std::string::npos : q - p);
+        char* end = nullptr;
+        long f = std::strtol(item.c_str(), &end, 10);
+        if (!item.empty() && end && *end == 0 && f >= 0 && f < state.clips[clip].frameCount)
+          state.search.keyPoses.push_back({clip, int(f)});
+        if (q == std::string::npos) break;
+        p = q + 1;
+      }
+      ui::runKeyPoseSearch(state);
     }
   }
   ui::checkRecovery(state);

@@ -58,6 +58,24 @@ void wireHistogramSearch(ui::AppState& s) {
     if (auto d = computeClipHistograms(query, o)) a.queryHistograms = d->occurrence;
     return a;
   };
+  s.keyPoseSearch = [&s, indexFor, clipIndexOf](const std::vector<ui::KeyPoseRef>& refs,
+                                                 int division) -> Expected<std::vector<ui::KeyPoseHit>> {
+    auto index = indexFor(division, false);
+    if (!index) return index.error();
+    std::vector<KeyPoseSymbols> poses;
+    for (const auto& r : refs) {
+      if (r.clipIndex < 0 || r.clipIndex >= int(s.clips.size())) return Error{"", 0, "key pose", "no such clip"};
+      auto sym = keyPoseSymbols(s.clips[r.clipIndex], division, {r.frame});
+      if (!sym) return sym.error();
+      poses.insert(poses.end(), sym->begin(), sym->end());
+    }
+    std::vector<ui::KeyPoseHit> out;
+    for (const auto& m : (*index)->matchKeyPoses(poses)) {
+      int ci = clipIndexOf(m.clip);
+      if (ci >= 0) out.push_back({ci, m.frames});
+    }
+    return out;
+  };
   s.clipHistograms = [&s, indexFor](int clipIndex, int division) -> std::vector<float> {
     auto index = indexFor(division, false);
     if (!index || clipIndex < 0 || clipIndex >= int(s.clips.size())) return {};

@@ -76,6 +76,17 @@ struct HistogramSearchAnswer {
 };
 // Set by app/ (app/gui_search.cpp); empty when no search library is linked.
 using HistogramSearchFunction = std::function<Expected<HistogramSearchAnswer>(const HistogramQuery&)>;
+// Exact key-pose match: key poses are frames of library clips; the answer
+// lists clips whose symbol sequence holds them in order, with the frames.
+struct KeyPoseRef {
+  int clipIndex = -1;
+  int frame = 0;
+};
+struct KeyPoseHit {
+  int clipIndex = -1;
+  std::vector<int> frames;  // matched frame per key pose, increasing
+};
+using KeyPoseSearchFunction = std::function<Expected<std::vector<KeyPoseHit>>(const std::vector<KeyPoseRef>&, int division)>;
 // The four occurrence histograms of a library clip (4 x division).
 using ClipHistogramFunction = std::function<std::vector<float>(int clipIndex, int division)>;
 
@@ -86,6 +97,9 @@ struct SearchTabState {
   std::vector<float> queryHistograms, selectedHistograms;
   int selected = -1;
   std::string queryLabel;
+  std::vector<KeyPoseRef> keyPoses;  // picked from the 3D view's clip and frame
+  std::vector<KeyPoseHit> keyPoseHits;
+  bool keyPoseSearched = false;
 };
 
 // An offscreen cache for a panel's static drawing (the canvas's committed
@@ -170,6 +184,7 @@ struct AppState {
   // --- histogram search (Search tab)
   HistogramSearchFunction histogramSearch;
   ClipHistogramFunction clipHistograms;
+  KeyPoseSearchFunction keyPoseSearch;
   SearchTabState search;
 
   // --- shell

@@ -471,4 +471,32 @@ void searchFromSelectedHit(AppState& s) {
   runHistogramSearch(s);
 }
 
+void addKeyPoseFromView(AppState& s) {
+  if (s.previewClip < 0 || s.previewClip >= int(s.clips.size())) {
+    postMessage(s, Message::warning, "Show a clip in the 3D view first, then pick its frame as a key pose");
+    return;
+  }
+  s.search.keyPoses.push_back({s.previewClip, s.frame});
+  s.search.keyPoseSearched = false;
+}
+
+void clearKeyPoses(AppState& s) {
+  s.search.keyPoses.clear();
+  s.search.keyPoseHits.clear();
+  s.search.keyPoseSearched = false;
+}
+
+void runKeyPoseSearch(AppState& s) {
+  if (!s.keyPoseSearch || s.search.keyPoses.empty()) return;
+  auto hits = s.keyPoseSearch(s.search.keyPoses, s.search.query.division);
+  if (!hits) {
+    postMessage(s, Message::error, "Key-pose search: " + hits.error().str());
+    return;
+  }
+  s.search.keyPoseHits = std::move(*hits);
+  s.search.keyPoseSearched = true;
+  postMessage(s, Message::info, "Key-pose search: " + std::to_string(s.search.keyPoseHits.size()) +
+                                    " clips hold the " + std::to_string(s.search.keyPoses.size()) + " key poses in order");
+}
+
 }  // namespace ms::ui

@@ -52,5 +52,8 @@ void chooseResult(AppState& s, int index);
 void runHistogramSearch(AppState& s);
 void selectSearchHit(AppState& s, int index);  // shows it in the 3D view, loads its histograms
 void searchFromSelectedHit(AppState& s);       // the selected hit becomes the query
+void addKeyPoseFromView(AppState& s);          // the 3D view's clip and frame become a key pose
+void clearKeyPoses(AppState& s);
+void runKeyPoseSearch(AppState& s);
 
 }  // namespace ms::ui

@@ -41,6 +41,38 @@ static void histogramPlots(const char* id, const std::vector<float>& h, int divi
   (void)id;
 }
 
+// Exact key-pose match: pick frames in the 3D view, find clips holding them in order.
+static void drawKeyPoseSearch(AppState& s) {
+  SearchTabState& t = s.search;
+  if (!t.keyPoses.empty()) ImGui::SetNextItemOpen(true, ImGuiCond_Once);
+  if (!ImGui::CollapsingHeader("Exact key-pose match")) return;
+  ImGui::TextWrapped("Scrub the 3D view to a pose and add it; clips whose quantised wrists and ankles pass "
+                     "through every key pose in order are listed with the frames.");
+  if (ImGui::Button("Add 3D view frame")) addKeyPoseFromView(s);
+  ImGui::SameLine();
+  if (ImGui::Button("Clear")) clearKeyPoses(s);
+  ImGui::SameLine();
+  ImGui::BeginDisabled(t.keyPoses.empty());
+  if (ImGui::Button("Match")) runKeyPoseSearch(s);
+  ImGui::EndDisabled();
+  for (size_t k = 0; k < t.keyPoses.size(); ++k)
+    ImGui::BulletText("%s frame %d", s.clips[t.keyPoses[k].clipIndex].name.c_str(), t.keyPoses[k].frame);
+  if (!t.keyPoseSearched) return;
+  if (t.keyPoseHits.empty()) ImGui::TextDisabled("No clip holds these key poses in order.");
+  ImGui::BeginChild("keyhits", ImVec2(0, std::min(120.0f, 20.0f + 18.0f * float(t.keyPoseHits.size()))), true);
+  for (size_t i = 0; i < t.keyPoseHits.size(); ++i) {
+    const KeyPoseHit& h = t.keyPoseHits[i];
+    std::string frames;
+    for (int f : h.frames) frames += (frames.empty() ? "" : ", ") + std::to_string(f);
+    std::string line = s.clips[h.clipIndex].name + "  @ " + frames;
+    ImGui::PushID(int(i));
+    if (ImGui::Selectable(line.c_str(), false) && !h.frames.empty())
+      showClip(s, h.clipIndex, h.frames.front(), h.frames.back());
+    ImGui::PopID();
+  }
+  ImGui::EndChild();
+}
+
 static void drawSearchTab(AppState& s) {
   ImGui::Spacing();
   ImGui::TextColored(ImVec4(0.95f, 0.8f, 0.45f, 1), "Histogram search");
@@ -73,6 +105,7 @@ static void drawSearchTab(AppState& s) {
   ImGui::RadioButton("8 octants", &t.query.division, 8);
   ImGui::Checkbox("Paper's method (eq. 4.2)", &t.query.paperMethod);
   if (ImGui::Button("Search", ImVec2(-1, 0))) runHistogramSearch(s);
+  drawKeyPoseSearch(s);
   if (t.hits.empty()) return;
 
   ImGui::Spacing();

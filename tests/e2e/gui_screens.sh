@@ -41,6 +41,10 @@ if [ -d "$SHARED/data/bandai-namco-1/data" ]; then
   # The Search tab ranks clips for a query and shows walks first for a walk.
   shot search_walk --tab search --search-query dataset-1_walk_normal_001
   grep -q "Search: [0-9]* clips ranked for dataset-1_walk_normal_001" "$LOG" || fail "the Search tab did not rank clips: $(cat "$LOG")"
+  # Three frames of a clip, as key poses, are found at least in that clip.
+  shot keypose_walk --tab search --key-poses dataset-1_walk_normal_001:10,40,70
+  grep -q "Key-pose search: [1-9][0-9]* clips hold the 3 key poses in order" "$LOG" ||
+    fail "the key-pose match found nothing for a clip's own frames: $(cat "$LOG")"
 fi
 shot new_sketch --export-canvas "$OUTDIR/new_canvas.png"
 # The canvas must show the sketch's figures: the exported canvas of the
