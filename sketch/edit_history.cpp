@@ -10,22 +10,21 @@ void EditHistory::record(const std::string& label, const SketchDocument& doc) {
   redoStack.clear();
 }
 
-bool EditHistory::undo(SketchDocument& doc) {
-  if (undoStack.empty()) return false;
-  Entry e = std::move(undoStack.back());
-  undoStack.pop_back();
-  redoStack.push_back({e.label, std::move(doc)});
+namespace {
+// Undo and redo are one move: the top of `from` becomes the document, and
+// the document it replaces goes on `to` under the same label.
+bool swapTop(std::vector<EditHistory::Entry>& from, std::vector<EditHistory::Entry>& to, SketchDocument& doc) {
+  if (from.empty()) return false;
+  EditHistory::Entry e = std::move(from.back());
+  from.pop_back();
+  to.push_back({e.label, std::move(doc)});
   doc = std::move(e.before);
   return true;
 }
+}  // namespace
 
-bool EditHistory::redo(SketchDocument& doc) {
-  if (redoStack.empty()) return false;
-  Entry e = std::move(redoStack.back());
-  redoStack.pop_back();
-  undoStack.push_back({e.label, std::move(doc)});
-  doc = std::move(e.before);
-  return true;
-}
+bool EditHistory::undo(SketchDocument& doc) { return swapTop(undoStack, redoStack, doc); }
+
+bool EditHistory::redo(SketchDocument& doc) { return swapTop(redoStack, undoStack, doc); }
 
 }  // namespace ms
