@@ -20,24 +20,13 @@ struct LibraryArgs {
   int threads = 0;
 };
 
-// Histogram search data (paper 000, section 4) for every division and method,
-// computed once at import so searches only read them. Returns the number of
-// clips whose histograms were computed now.
-int computeSearchData(Library& lib) {
-  int computed = 0;
-  for (int division : {32, 8})
-    for (HistogramMethod method : {HistogramMethod::improved, HistogramMethod::paper}) {
-      HistogramSearchOptions o;
-      o.division = division;
-      o.method = method;
-      auto index = HistogramIndex::build(lib, o);
-      if (!index) {
-        std::fprintf(stderr, "motionsketch: search histograms: %s\n", index.error().str().c_str());
-        continue;
-      }
-      computed += index->computedCount();
-    }
-  return computed;
+// Histogram search data (paper 000, section 4) for both divisions and
+// methods, computed once at import so searches only read it. Returns the
+// number of clips whose data was computed now.
+int computeSearchData(Library& lib, int threads) {
+  auto r = storeSearchData(lib, threads);
+  for (const auto& e : r.skipped) std::fprintf(stderr, "motionsketch: search histograms: %s\n", e.str().c_str());
+  return r.computed;
 }
 }  // namespace
 
@@ -69,7 +58,7 @@ void addLibraryCommands(CLI::App& app, Registry& reg) {
       r = (*lib)->import(args->dirs, opt);
     }
     for (const auto& f : r.failed) std::fprintf(stderr, "failed: %s\n", f.error.c_str());
-    int histograms = args->noHistograms ? 0 : computeSearchData(**lib);
+    int histograms = args->noHistograms ? 0 : computeSearchData(**lib, args->threads);
     if (args->json) {
       nlohmann::json j = {{"imported", r.imported}, {"skipped", r.skipped},
                           {"frames", r.frames},     {"failed", nlohmann::json::array()},

@@ -139,7 +139,8 @@ int runGui(int argc, char** argv) {
   cli.add_option("--recovery-file", o.recoveryFile, "autosave file (default: ~/.local/state/motionsketch/recovery.msketch.json)");
   cli.add_option("--autosave-seconds", o.autosaveSeconds, "seconds between autosaves of unsaved changes");
   cli.add_option("--tab", o.tab, "side tab to show: sketch, glove, script, search");
-  cli.add_option("--key-poses", o.keyPoses, "CLIP:F1,F2,...: exact key-pose match of these frames at start-up (Search tab)");
+  cli.add_option("--key-poses", o.keyPoses, "CLIP:F1,F2,...: exact key-pose match of these frames at start-up (Search tab); "
+                 "'sketch': of the opened sketch's initial and closing figures (best Find-motion result)");
   cli.add_option("--search-query", o.searchQuery, "run a histogram search for this library clip at start-up (Search tab)");
   cli.add_option("--settings-file", o.settingsFile, "window size and layout file (default: ~/.config/motionsketch/gui.json)");
   cli.add_option("--width", o.width, "initial window width");
@@ -230,7 +231,13 @@ int runGui(int argc, char** argv) {
       ui::selectSearchHit(state, 0);
     }
   }
-  if (!o.keyPoses.empty()) {
+  if (o.keyPoses == "sketch") {
+    // The opened sketch's initial and closing figures, as the best Find-motion result's end frames.
+    ui::runRetrieval(state);
+    if (!state.results.empty()) ui::chooseResult(state, 0);
+    ui::keyPosesFromSketch(state);
+    ui::runKeyPoseSearch(state);
+  } else if (!o.keyPoses.empty()) {
     size_t colon = o.keyPoses.rfind(':');
     std::string name = o.keyPoses.substr(0, colon);
     int clip = -1;

@@ -15,6 +15,7 @@
 #include "motion/bvh.h"
 #include "motion/clip_ops.h"
 #include "motion/forward_kinematics.h"
+#include "motion/library.h"
 #include "retrieval/histogram_quantise.h"
 #include "retrieval/histogram_search.h"
 
@@ -115,6 +116,41 @@ int main(int argc, char** argv) {
         {"default_32_total_incl_fk_cpu", median(improved32cpu) * k},
         {"note", "total = what import / first search pays per clip: FK, centre of mass, body frame, symbols, "
                  "occurrence histograms and (default) the improved descriptor; one thread"}};
+  }
+
+  // What `library import` pays for the search data: storeSearchData on a
+  // freshly imported library (both divisions, the paper's symbols and
+  // histograms and the default descriptor, from the stored FK positions, one
+  // transaction), on one thread (CPU time) and on every core (wall time).
+  {
+    std::vector<double> oneCpu, oneWall, allWall;
+    long long frames = 0;
+    for (int r = 0; r < 3; ++r)
+      for (int threads : {1, 0}) {
+        auto lib = Library::open(":memory:");
+        if (!lib) std::abort();
+        (*lib)->import({data});
+        auto t0 = Clock::now();
+        double c0 = cpuMs();
+        auto rep = storeSearchData(**lib, threads);
+        double wall = msSince(t0), cpu = cpuMs() - c0;
+        if (rep.computed == 0 || !rep.skipped.empty()) std::abort();
+        frames = rep.frames;
+        if (threads == 1) {
+          oneCpu.push_back(cpu);
+          oneWall.push_back(wall);
+        } else {
+          allWall.push_back(wall);
+        }
+      }
+    double k = 1000.0 / double(frames);
+    out["import_search_data_ms_per_1000_frames"] = {
+        {"one_thread_cpu", median(oneCpu) * k},
+        {"one_thread_wall", median(oneWall) * k},
+        {"all_threads_wall", median(allWall) * k},
+        {"note", "storeSearchData after import: decode clips, body-local motion once per clip from the stored "
+                 "positions, symbols + occurrence histograms + default descriptor for 8 and 32 divisions, stored "
+                 "in one transaction; the bar (paper 000 issue) is 1 ms per 1,000 frames"}};
   }
 
   // 10,000 clips: the real ones plus variants (sub-clip of 40-100 % of the

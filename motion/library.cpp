@@ -390,12 +390,15 @@ Expected<Clip> Library::loadClip(const std::string& name) const {
   return *c;
 }
 
-std::vector<Clip> Library::loadAllClips() const {
+std::map<std::int64_t, std::shared_ptr<const Skeleton>> Library::skeletons() const {
   std::map<std::int64_t, std::shared_ptr<const Skeleton>> skels;
-  {
-    Stmt s(db_, "SELECT id, hierarchy FROM skeletons");
-    while (s.step()) skels[s.i64(0)] = skeletonFromHierarchy(s.text(1));
-  }
+  Stmt s(db_, "SELECT id, hierarchy FROM skeletons");
+  while (s.step()) skels[s.i64(0)] = skeletonFromHierarchy(s.text(1));
+  return skels;
+}
+
+std::vector<Clip> Library::loadAllClips() const {
+  auto skels = skeletons();
   std::vector<Clip> out;
   Stmt s(db_, (std::string("SELECT ") + kRecordColumns + ", channels FROM clips ORDER BY name").c_str());
   while (s.step()) {
@@ -411,6 +414,20 @@ void Library::putData(std::int64_t clipId, const std::string& kind, int version,
   Stmt s(db_, "INSERT OR REPLACE INTO clip_data(clip_id, kind, version, data) VALUES(?,?,?,?)");
   s.bind(1, clipId).bind(2, kind).bind(3, std::int64_t(version)).bindBlob(4, bytes.data(), bytes.size());
   s.run();
+}
+
+void Library::putDataMany(const std::vector<ClipDataRow>& rows) {
+  if (rows.empty()) return;
+  exec(db_, "BEGIN IMMEDIATE");
+  {
+    Stmt s(db_, "INSERT OR REPLACE INTO clip_data(clip_id, kind, version, data) VALUES(?,?,?,?)");
+    for (const auto& r : rows) {
+      s.reset();
+      s.bind(1, r.clipId).bind(2, r.kind).bind(3, std::int64_t(r.version)).bindBlob(4, r.bytes.data(), r.bytes.size());
+      s.run();
+    }
+  }
+  exec(db_, "COMMIT");
 }
 
 std::optional<std::string> Library::getData(std::int64_t clipId, const std::string& kind, int version) const {

@@ -10,6 +10,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -51,6 +52,14 @@ struct ImportOptions {
   std::function<void(int, int, const std::string&)> progress;
 };
 
+// One row of secondary data (Library::putDataMany).
+struct ClipDataRow {
+  std::int64_t clipId = 0;
+  std::string kind;
+  int version = 0;
+  std::string bytes;
+};
+
 struct LibraryInfo {
   int clips = 0;
   long long frames = 0;
@@ -76,11 +85,15 @@ class Library {
   Expected<Clip> loadClip(const std::string& name) const;
   // Every clip, decoded; clips of one skeleton share one Skeleton object.
   std::vector<Clip> loadAllClips() const;
+  // Every skeleton, by ClipRecord::skeletonId (parsed once each).
+  std::map<std::int64_t, std::shared_ptr<const Skeleton>> skeletons() const;
 
   // Secondary data per clip and kind ("histogram8", "features", ...);
   // dropped when the clip is re-imported with new content.
   void putData(std::int64_t clipId, const std::string& kind, int version, const std::string& bytes);
   std::optional<std::string> getData(std::int64_t clipId, const std::string& kind, int version) const;
+  // Many rows in one transaction (one disk sync instead of one per row).
+  void putDataMany(const std::vector<ClipDataRow>& rows);
 
  private:
   explicit Library(sqlite3* db, std::string path) : db_(db), path_(std::move(path)) {}

@@ -110,13 +110,18 @@ DivisionPoints divisionPointsOf(const std::array<Vec3, kSketchJointCount>& p, bo
 }
 
 BodyLocalMotion bodyLocalMotion(const Clip& clip, const JointRoles& roles) {
+  std::vector<float> world(size_t(clip.frameCount) * clip.jointCount() * 3);
+  clipPositions(clip, world);
+  return bodyLocalMotion(clip, roles, world);
+}
+
+BodyLocalMotion bodyLocalMotion(const Clip& clip, const JointRoles& roles, std::span<const float> world) {
+  if (world.size() != size_t(clip.frameCount) * clip.jointCount() * 3) return bodyLocalMotion(clip, roles);
   BodyLocalMotion m;
   m.frameCount = clip.frameCount;
   m.fps = clip.fps();
   const int n = clip.frameCount, nj = clip.jointCount();
   const bool hasToes = roles.has(J::l_toe) && roles.has(J::r_toe);
-  std::vector<float> world(size_t(n) * nj * 3);
-  clipPositions(clip, world);
   auto canonical = [&](int f, std::array<Vec3, kSketchJointCount>& p) {
     const float* w = &world[size_t(f) * nj * 3];
     for (int k = 0; k < kSketchJointCount; ++k) {

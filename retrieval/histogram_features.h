@@ -9,6 +9,7 @@
 #pragma once
 
 #include <array>
+#include <span>
 #include <vector>
 
 #include "motion/clip.h"
@@ -86,6 +87,10 @@ DivisionPoints divisionPointsOf(const std::array<Vec3, kSketchJointCount>& stand
 Expected<BodyLocalMotion> bodyLocalMotion(const Clip& clip);
 // Same, with roles already mapped (faster when the caller caches them).
 BodyLocalMotion bodyLocalMotion(const Clip& clip, const JointRoles& roles);
+// Same, from the clip's world joint positions already computed (frames x
+// joints x 3 floats, as clipPositions gives and the library stores at import
+// as "positions_f32"); `world` must have frameCount * jointCount * 3 floats.
+BodyLocalMotion bodyLocalMotion(const Clip& clip, const JointRoles& roles, std::span<const float> world);
 
 // The motion mirrored left/right (x negated, left and right joints swapped,
 // turning and roll reversed).

@@ -1,7 +1,10 @@
 #include "retrieval/histogram_search.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cstring>
+#include <map>
+#include <thread>
 
 #include "motion/joint_roles.h"
 #include "motion/library.h"
@@ -50,20 +53,136 @@ Error badDivision() { return Error{"", 0, "division", "must be 8 or 32"}; }
 
 }  // namespace
 
+Expected<ClipHistogramData> computeClipHistograms(const BodyLocalMotion& m, const HistogramSearchOptions& o) {
+  if (o.division != 8 && o.division != 32) return badDivision();
+  if (m.frameCount <= 0) return Error{"", 0, "frames", "clip has no frames"};
+  ClipHistogramData d;
+  d.frames = m.frameCount;
+  d.symbols = symbolSequence(m, o.division);
+  d.occurrence = occurrenceHistograms(d.symbols.data(), d.frames, o.division);
+  d.descriptor =
+      o.method == HistogramMethod::paper ? d.occurrence : improvedDescriptor(m, d.symbols, o.division, o.settings);
+  if (o.method == HistogramMethod::improved && o.settings.mirrorInvariant)
+    d.mirrored = improvedDescriptor(mirrored(m), o.division, o.settings);
+  return d;
+}
+
 Expected<ClipHistogramData> computeClipHistograms(const Clip& clip, const HistogramSearchOptions& o) {
   if (o.division != 8 && o.division != 32) return badDivision();
   if (clip.frameCount <= 0) return Error{clip.name, 0, "frames", "clip has no frames"};
   auto m = bodyLocalMotion(clip);
   if (!m) return m.error();
-  ClipHistogramData d;
-  d.frames = m->frameCount;
-  d.symbols = symbolSequence(*m, o.division);
-  d.occurrence = occurrenceHistograms(d.symbols.data(), d.frames, o.division);
-  d.descriptor =
-      o.method == HistogramMethod::paper ? d.occurrence : improvedDescriptor(*m, d.symbols, o.division, o.settings);
-  if (o.method == HistogramMethod::improved && o.settings.mirrorInvariant)
-    d.mirrored = improvedDescriptor(mirrored(*m), o.division, o.settings);
-  return d;
+  return computeClipHistograms(*m, o);
+}
+
+SearchDataReport storeSearchData(Library& library, int threads, const std::function<void(int, int)>& progress) {
+  SearchDataReport report;
+  constexpr int kDivisions[] = {32, 8};
+  auto has = [&](std::int64_t id) {
+    for (int division : kDivisions)
+      if (!library.getData(id, symbolsKind(division), kHistogramDataVersion) ||
+          !library.getData(id, improvedKind(division), kImprovedDataVersion))
+        return false;
+    return true;
+  };
+  std::vector<std::int64_t> missingIds;
+  for (const auto& r : library.clips())
+    if (!has(r.id)) missingIds.push_back(r.id);
+  if (missingIds.empty()) return report;
+
+  // The clips' skeletons (parsed once each) and the world positions stored
+  // at import; the motion itself is decoded (and FK redone) only for a clip
+  // whose stored positions are missing or do not fit.
+  struct Job {
+    std::int64_t id;
+    Clip clip;  // name, skeleton, frame time and count; translations/rotations only if decoded
+    std::string positions;
+    std::vector<ClipDataRow> rows;
+    std::optional<Error> error;
+  };
+  std::vector<Job> jobs;
+  {
+    auto skels = library.skeletons();
+    std::sort(missingIds.begin(), missingIds.end());
+    for (const auto& r : library.clips()) {
+      if (!std::binary_search(missingIds.begin(), missingIds.end(), r.id)) continue;
+      Job j{r.id, {}, library.getData(r.id, "positions_f32", 1).value_or(std::string()), {}, {}};
+      j.clip.name = r.name;
+      j.clip.skeleton = skels[r.skeletonId];
+      j.clip.frameTime = r.frameTime;
+      j.clip.frameCount = r.frameCount;
+      size_t expected = size_t(r.frameCount) * j.clip.jointCount() * 3 * sizeof(float);
+      if (!j.clip.skeleton || j.positions.size() != expected) {
+        auto full = library.loadClip(r.name);
+        if (full) j.clip = std::move(*full);
+        else j.error = full.error();
+        j.positions.clear();
+      }
+      jobs.push_back(std::move(j));
+    }
+  }
+
+  std::map<const Skeleton*, Expected<JointRoles>> rolesOf;
+  for (const auto& j : jobs)
+    if (j.clip.skeleton && !rolesOf.count(j.clip.skeleton.get()))
+      rolesOf.emplace(j.clip.skeleton.get(), mapJointRoles(*j.clip.skeleton));
+
+  auto work = [&](Job& j) {
+    if (j.error) return;
+    if (j.clip.frameCount <= 0 || !j.clip.skeleton) {
+      j.error = Error{j.clip.name, 0, "frames", "clip has no frames"};
+      return;
+    }
+    const auto& roles = rolesOf.at(j.clip.skeleton.get());
+    if (!roles) {
+      Error e = roles.error();
+      e.file = j.clip.name;
+      j.error = e;
+      return;
+    }
+    std::span<const float> world(reinterpret_cast<const float*>(j.positions.data()), j.positions.size() / 4);
+    BodyLocalMotion m = bodyLocalMotion(j.clip, *roles, world);
+    for (int division : kDivisions) {
+      HistogramSearchOptions o;
+      o.division = division;
+      ClipHistogramData d;
+      d.frames = m.frameCount;
+      d.symbols = symbolSequence(m, division);
+      d.occurrence = occurrenceHistograms(d.symbols.data(), d.frames, division);
+      d.descriptor = improvedDescriptor(m, d.symbols, division, o.settings);
+      j.rows.push_back({j.id, symbolsKind(division), kHistogramDataVersion, encodeSymbols(d)});
+      j.rows.push_back({j.id, improvedKind(division), kImprovedDataVersion, encodeFloats(d.descriptor)});
+    }
+    j.positions.clear();
+  };
+  if (threads <= 0) threads = int(std::max(1u, std::thread::hardware_concurrency()));
+  threads = std::min<int>(threads, int(jobs.size()));
+  std::atomic<int> next{0}, done{0};
+  auto loop = [&] {
+    for (int i; (i = next++) < int(jobs.size());) {
+      work(jobs[i]);
+      int d = ++done;
+      if (progress && threads == 1) progress(d, int(jobs.size()));
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int t = 1; t < threads; ++t) pool.emplace_back(loop);
+  loop();
+  for (auto& t : pool) t.join();
+  if (progress && threads > 1) progress(int(jobs.size()), int(jobs.size()));
+
+  std::vector<ClipDataRow> rows;
+  for (auto& j : jobs) {
+    if (j.error) {
+      report.skipped.push_back(*j.error);
+      continue;
+    }
+    ++report.computed;
+    report.frames += j.clip.frameCount;
+    for (auto& r : j.rows) rows.push_back(std::move(r));
+  }
+  library.putDataMany(rows);
+  return report;
 }
 
 static DescriptorLayout layoutFor(const HistogramSearchOptions& o) {
@@ -89,6 +208,7 @@ Expected<HistogramIndex> HistogramIndex::build(Library& library, const Histogram
   HistogramIndex ix(o);
   const bool storeImproved = o.method == HistogramMethod::improved && o.settings == ImprovedSettings{};
   auto records = library.clips();
+  std::vector<ClipDataRow> rows;  // computed now, written in one transaction
   int done = 0;
   for (const auto& r : records) {
     ClipHistogramData d;
@@ -113,13 +233,14 @@ Expected<HistogramIndex> HistogramIndex::build(Library& library, const Histogram
         continue;
       }
       d = std::move(*c);
-      library.putData(r.id, symbolsKind(o.division), kHistogramDataVersion, encodeSymbols(d));
-      if (storeImproved) library.putData(r.id, improvedKind(o.division), kImprovedDataVersion, encodeFloats(d.descriptor));
+      rows.push_back({r.id, symbolsKind(o.division), kHistogramDataVersion, encodeSymbols(d)});
+      if (storeImproved) rows.push_back({r.id, improvedKind(o.division), kImprovedDataVersion, encodeFloats(d.descriptor)});
       ++ix.computed_;
     }
     ix.add(r.name, std::move(d));
     if (o.progress) o.progress(++done, int(records.size()));
   }
+  library.putDataMany(rows);
   return ix;
 }
 

@@ -27,6 +27,7 @@
 #include "motion/clip.h"
 #include "motion/error.h"
 #include "retrieval/histogram_descriptor.h"
+#include "retrieval/histogram_features.h"
 #include "retrieval/histogram_scan.h"
 #include "retrieval/keypose_match.h"
 
@@ -62,6 +63,24 @@ struct ClipHistogramData {
 
 // Computes the data of a clip (FK, body-local frame, symbols, histograms).
 Expected<ClipHistogramData> computeClipHistograms(const Clip& clip, const HistogramSearchOptions& options);
+// Same, from the clip's body-local motion (histogram_features.h) computed once
+// and shared by several divisions and methods.
+Expected<ClipHistogramData> computeClipHistograms(const BodyLocalMotion& motion, const HistogramSearchOptions& options);
+
+struct SearchDataReport {
+  int computed = 0;           // clips whose data was computed and stored now
+  long long frames = 0;       // their frames
+  std::vector<Error> skipped; // clips that cannot be symbolised (unmappable skeleton, no frames)
+};
+
+// What `library import` runs: stores the data every search reads (both
+// divisions; the paper's symbols and occurrence histograms and the default
+// method's descriptor) for each clip that lacks some of it. Each clip's
+// body-local motion is computed once, from the world positions the import
+// stored ("positions_f32", so no forward kinematics is redone), on `threads`
+// threads (0 = all cores); everything is written in one transaction.
+SearchDataReport storeSearchData(Library& library, int threads = 0,
+                                 const std::function<void(int, int)>& progress = {});
 
 class HistogramIndex {
  public:

@@ -480,6 +480,18 @@ void addKeyPoseFromView(AppState& s) {
   s.search.keyPoseSearched = false;
 }
 
+void keyPosesFromSketch(AppState& s) {
+  if (s.chosenResult < 0 || s.chosenResult >= int(s.results.size())) {
+    postMessage(s, Message::warning, "Choose a Find-motion result first (Sketch tab, step 5): its first and last "
+                                     "frames are the 3D postures of the initial and closing figures");
+    return;
+  }
+  const RetrievalResult& r = s.results[s.chosenResult];
+  s.search.keyPoses = {{r.clipIndex, r.startFrame}, {r.clipIndex, r.endFrame}};
+  s.search.keyPoseHits.clear();
+  s.search.keyPoseSearched = false;
+}
+
 void clearKeyPoses(AppState& s) {
   s.search.keyPoses.clear();
   s.search.keyPoseHits.clear();

@@ -53,6 +53,9 @@ void runHistogramSearch(AppState& s);
 void selectSearchHit(AppState& s, int index);  // shows it in the 3D view, loads its histograms
 void searchFromSelectedHit(AppState& s);       // the selected hit becomes the query
 void addKeyPoseFromView(AppState& s);          // the 3D view's clip and frame become a key pose
+// The chosen sketch result's first and last frames (the 3D postures of the
+// initial and closing figures) become the key poses.
+void keyPosesFromSketch(AppState& s);
 void clearKeyPoses(AppState& s);
 void runKeyPoseSearch(AppState& s);
 

@@ -46,14 +46,20 @@ static void drawKeyPoseSearch(AppState& s) {
   SearchTabState& t = s.search;
   if (!t.keyPoses.empty()) ImGui::SetNextItemOpen(true, ImGuiCond_Once);
   if (!ImGui::CollapsingHeader("Exact key-pose match")) return;
-  ImGui::TextWrapped("Scrub the 3D view to a pose and add it; clips whose quantised wrists and ankles pass "
-                     "through every key pose in order are listed with the frames.");
+  ImGui::TextWrapped("Scrub the 3D view to a pose and add it, or take the sketch's initial and closing postures; "
+                     "clips whose quantised wrists and ankles pass through every key pose in order are listed "
+                     "with the frames.");
   if (ImGui::Button("Add 3D view frame")) addKeyPoseFromView(s);
   ImGui::SameLine();
-  if (ImGui::Button("Clear")) clearKeyPoses(s);
-  ImGui::SameLine();
+  ImGui::BeginDisabled(s.chosenResult < 0);
+  if (ImGui::Button("From sketch figures")) keyPosesFromSketch(s);
+  if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled))
+    ImGui::SetTooltip("The initial and closing figures, as the 3D postures of the chosen Find-motion result");
+  ImGui::EndDisabled();
   ImGui::BeginDisabled(t.keyPoses.empty());
   if (ImGui::Button("Match")) runKeyPoseSearch(s);
+  ImGui::SameLine();
+  if (ImGui::Button("Clear")) clearKeyPoses(s);
   ImGui::EndDisabled();
   for (size_t k = 0; k < t.keyPoses.size(); ++k)
     ImGui::BulletText("%s frame %d", s.clips[t.keyPoses[k].clipIndex].name.c_str(), t.keyPoses[k].frame);

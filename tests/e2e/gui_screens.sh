@@ -45,6 +45,11 @@ if [ -d "$SHARED/data/bandai-namco-1/data" ]; then
   shot keypose_walk --tab search --key-poses dataset-1_walk_normal_001:10,40,70
   grep -q "Key-pose search: [1-9][0-9]* clips hold the 3 key poses in order" "$LOG" ||
     fail "the key-pose match found nothing for a clip's own frames: $(cat "$LOG")"
+  # The sketch's initial and closing figures as key poses: Find motion on the
+  # sketch, its best result's end frames, matched at least in that clip.
+  shot keypose_sketch --tab search --open "$DATA/wave.msketch.json" --key-poses sketch
+  grep -q "Key-pose search: [1-9][0-9]* clips hold the 2 key poses in order" "$LOG" ||
+    fail "key poses from the sketch figures found nothing: $(cat "$LOG")"
 fi
 shot new_sketch --export-canvas "$OUTDIR/new_canvas.png"
 # The canvas must show the sketch's figures: the exported canvas of the

@@ -161,3 +161,40 @@ TEST(HistogramSearch, BadRequestsAreErrors) {
   ASSERT_FALSE(missing.ok());
   EXPECT_NE(missing.error().str().find("no-such-clip"), std::string::npos);
 }
+
+// The import path (storeSearchData: stored FK positions, one body-local motion
+// per clip for both divisions) stores exactly what a search computes from the
+// clip itself, and a second run has nothing left to do.
+TEST(HistogramSearch, ImportPathStoresWhatTheSearchComputes) {
+  MS_REQUIRE_SHARED_DATA();
+  auto dir = ms::test::tempDir("histogram-import");
+  auto lib = Library::open((dir / "lib.sqlite").string());
+  ASSERT_TRUE(lib.ok());
+  ASSERT_EQ((*lib)->import({ms::test::sharedDataDir()}).imported, 174);
+  auto rep = storeSearchData(**lib, 2);
+  EXPECT_EQ(rep.computed, 174);
+  EXPECT_TRUE(rep.skipped.empty());
+  EXPECT_EQ(rep.frames, (*lib)->info().frames);
+  EXPECT_EQ(storeSearchData(**lib, 2).computed, 0);
+  for (int division : {8, 32})
+    for (auto method : {HistogramMethod::paper, HistogramMethod::improved}) {
+      HistogramSearchOptions o;
+      o.division = division;
+      o.method = method;
+      auto ix = HistogramIndex::build(**lib, o);
+      ASSERT_TRUE(ix.ok());
+      EXPECT_EQ(ix->computedCount(), 0) << division;  // all read back from the library
+      for (const char* name : {"dataset-1_walk_normal_001", "dataset-1_punch_normal_002"}) {
+        auto clip = (*lib)->loadClip(name);
+        ASSERT_TRUE(clip.ok());
+        auto fresh = computeClipHistograms(*clip, o);
+        ASSERT_TRUE(fresh.ok());
+        auto stored = ix->histograms(name);
+        ASSERT_TRUE(stored.has_value());
+        EXPECT_EQ(stored->symbols, fresh->symbols) << name << " " << division;
+        ASSERT_EQ(stored->descriptor.size(), fresh->descriptor.size());
+        for (size_t i = 0; i < fresh->descriptor.size(); ++i)
+          EXPECT_NEAR(stored->descriptor[i], fresh->descriptor[i], 1e-5) << name << " " << i;
+      }
+    }
+}
