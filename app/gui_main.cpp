@@ -141,7 +141,7 @@ int runGui(int argc, char** argv) {
   cli.add_option("--tab", o.tab, "side tab to show: sketch, glove, script, search");
   cli.add_option("--key-poses", o.keyPoses, "CLIP:F1,F2,...: exact key-pose match of these frames at start-up (Search tab); "
                  "'sketch': of the opened sketch's initial and closing figures (best Find-motion result)");
-  cli.add_option("--search-query", o.searchQuery, "run a histogram search for this library clip at start-up (Search tab)");
+  cli.add_option("--search-query", o.searchQuery, "run a histogram search for this library clip, or this take (a .bvh file), at start-up (Search tab)");
   cli.add_option("--settings-file", o.settingsFile, "window size and layout file (default: ~/.config/motionsketch/gui.json)");
   cli.add_option("--width", o.width, "initial window width");
   cli.add_option("--height", o.height, "initial window height");
@@ -221,7 +221,13 @@ int runGui(int argc, char** argv) {
   }
   else ui::setStep(state, ui::WorkflowStep::tpose);
   if (o.benchFrames > 0) fillBenchSketch(state);
-  if (!o.searchQuery.empty()) {
+  if (o.searchQuery.size() > 4 && o.searchQuery.ends_with(".bvh")) {
+    // A take file outside the library.
+    state.search.queryFromTake = true;
+    state.search.takePath = o.searchQuery;
+    ui::runHistogramSearch(state);
+    ui::selectSearchHit(state, 0);
+  } else if (!o.searchQuery.empty()) {
     for (int i = 0; i < int(state.clips.size()); ++i)
       if (state.clips[i].name == o.searchQuery) state.search.query.clipIndex = i;
     if (state.search.query.clipIndex < 0) {

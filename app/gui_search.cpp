@@ -6,6 +6,7 @@
 #include <map>
 #include <memory>
 
+#include "motion/bvh.h"
 #include "motion/clip_ops.h"
 #include "retrieval/histogram_search.h"
 
@@ -43,11 +44,21 @@ void wireHistogramSearch(ui::AppState& s) {
   s.histogramSearch = [&s, indexFor, clipIndexOf](const ui::HistogramQuery& q) -> Expected<ui::HistogramSearchAnswer> {
     auto index = indexFor(q.division, q.paperMethod);
     if (!index) return index.error();
-    if (q.clipIndex < 0 || q.clipIndex >= int(s.clips.size())) return Error{"", 0, "query", "no query clip"};
-    const Clip& clip = s.clips[q.clipIndex];
-    Clip query = q.resultStart ? subClip(clip, *q.resultStart, q.resultEnd.value_or(clip.frameCount - 1)) : clip;
-    // A whole library clip is searched by name, so it is left out of its own results.
-    auto hits = q.resultStart ? (*index)->queryByClip(query, 50) : (*index)->queryByName(clip.name, 50);
+    Clip query;
+    Expected<std::vector<HistogramHit>> hits = Error{};
+    if (!q.takePath.empty()) {
+      // A take outside the library (errors name the file and line).
+      auto take = loadBvhClip(q.takePath);
+      if (!take) return take.error();
+      query = std::move(*take);
+      hits = (*index)->queryByClip(query, 50);
+    } else {
+      if (q.clipIndex < 0 || q.clipIndex >= int(s.clips.size())) return Error{"", 0, "query", "no query clip"};
+      const Clip& clip = s.clips[q.clipIndex];
+      query = q.resultStart ? subClip(clip, *q.resultStart, q.resultEnd.value_or(clip.frameCount - 1)) : clip;
+      // A whole library clip is searched by name, so it is left out of its own results.
+      hits = q.resultStart ? (*index)->queryByClip(query, 50) : (*index)->queryByName(clip.name, 50);
+    }
     if (!hits) return hits.error();
     ui::HistogramSearchAnswer a;
     for (const auto& h : *hits) {

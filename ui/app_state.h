@@ -66,7 +66,8 @@ struct HistogramSearchHit {
 };
 struct HistogramQuery {
   int clipIndex = -1;                  // a library clip, or
-  std::optional<int> resultStart, resultEnd;  // with clipIndex: only these frames (the sketch result)
+  std::optional<int> resultStart, resultEnd;  // with clipIndex: only these frames (the sketch result), or
+  std::string takePath;                // a take outside the library: a BVH file (e.g. a glove/puppet take)
   int division = 32;                   // 8 or 32
   bool paperMethod = false;            // eq. 4.2 on the paper's histograms instead of the default descriptor
 };
@@ -93,6 +94,8 @@ using ClipHistogramFunction = std::function<std::vector<float>(int clipIndex, in
 struct SearchTabState {
   HistogramQuery query;
   bool queryFromResult = false;  // use the chosen sketch result as the query
+  bool queryFromTake = false;    // use a take file (BVH) as the query
+  std::string takePath;
   std::vector<HistogramSearchHit> hits;
   std::vector<float> queryHistograms, selectedHistograms;
   int selected = -1;

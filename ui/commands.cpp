@@ -424,7 +424,16 @@ void runHistogramSearch(AppState& s) {
     return;
   }
   HistogramQuery q = s.search.query;
-  if (s.search.queryFromResult) {
+  q.takePath.clear();
+  if (s.search.queryFromTake) {
+    if (s.search.takePath.empty()) {
+      postMessage(s, Message::warning, "Type the path of a take (a BVH file) first");
+      return;
+    }
+    q.takePath = s.search.takePath;
+    q.resultStart.reset();
+    q.resultEnd.reset();
+  } else if (s.search.queryFromResult) {
     if (s.chosenResult < 0 || s.chosenResult >= int(s.results.size())) {
       postMessage(s, Message::warning, "Choose a sketch result first (Sketch tab, step 5)");
       return;
@@ -437,7 +446,7 @@ void runHistogramSearch(AppState& s) {
     q.resultStart.reset();
     q.resultEnd.reset();
   }
-  if (q.clipIndex < 0 || q.clipIndex >= int(s.clips.size())) {
+  if (q.takePath.empty() && (q.clipIndex < 0 || q.clipIndex >= int(s.clips.size()))) {
     postMessage(s, Message::warning, "Pick a query clip first");
     return;
   }
@@ -450,7 +459,7 @@ void runHistogramSearch(AppState& s) {
   s.search.queryHistograms = std::move(answer->queryHistograms);
   s.search.selected = -1;
   s.search.selectedHistograms.clear();
-  s.search.queryLabel = s.clips[q.clipIndex].name;
+  s.search.queryLabel = q.takePath.empty() ? s.clips[q.clipIndex].name : "take " + q.takePath;
   if (q.resultStart)
     s.search.queryLabel += " frames " + std::to_string(*q.resultStart) + "-" + std::to_string(*q.resultEnd);
   postMessage(s, Message::info, "Search: " + std::to_string(s.search.hits.size()) + " clips ranked for " + s.search.queryLabel);
@@ -468,6 +477,7 @@ void searchFromSelectedHit(AppState& s) {
   if (s.search.selected < 0 || s.search.selected >= int(s.search.hits.size())) return;
   s.search.query.clipIndex = s.search.hits[s.search.selected].clipIndex;
   s.search.queryFromResult = false;
+  s.search.queryFromTake = false;
   runHistogramSearch(s);
 }
 

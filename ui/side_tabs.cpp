@@ -91,10 +91,20 @@ static void drawSearchTab(AppState& s) {
   }
   SearchTabState& t = s.search;
   ImGui::TextDisabled("Query");
-  if (ImGui::RadioButton("Library clip", !t.queryFromResult)) t.queryFromResult = false;
+  if (ImGui::RadioButton("Library clip", !t.queryFromResult && !t.queryFromTake))
+    t.queryFromResult = false, t.queryFromTake = false;
   ImGui::SameLine();
-  if (ImGui::RadioButton("Sketch result", t.queryFromResult)) t.queryFromResult = true;
-  if (!t.queryFromResult) {
+  if (ImGui::RadioButton("Sketch result", t.queryFromResult)) t.queryFromResult = true, t.queryFromTake = false;
+  ImGui::SameLine();
+  if (ImGui::RadioButton("Take", t.queryFromTake)) t.queryFromTake = true, t.queryFromResult = false;
+  if (t.queryFromTake) {
+    char buf[1024];
+    std::snprintf(buf, sizeof buf, "%s", t.takePath.c_str());
+    ImGui::SetNextItemWidth(-1);
+    if (ImGui::InputTextWithHint("##takepath", "path of a take (.bvh)", buf, sizeof buf)) t.takePath = buf;
+    if (ImGui::IsItemHovered())
+      ImGui::SetTooltip("A recorded take outside the library, as BVH (the Glove tab's takes, once it records)");
+  } else if (!t.queryFromResult) {
     const char* cur = t.query.clipIndex >= 0 && t.query.clipIndex < int(s.clips.size())
                           ? s.clips[t.query.clipIndex].name.c_str() : "(pick a clip)";
     ImGui::SetNextItemWidth(-1);

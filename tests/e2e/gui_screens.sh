@@ -41,6 +41,14 @@ if [ -d "$SHARED/data/bandai-namco-1/data" ]; then
   # The Search tab ranks clips for a query and shows walks first for a walk.
   shot search_walk --tab search --search-query dataset-1_walk_normal_001
   grep -q "Search: [0-9]* clips ranked for dataset-1_walk_normal_001" "$LOG" || fail "the Search tab did not rank clips: $(cat "$LOG")"
+  # A take outside the library (a BVH file) as the query: walks come first.
+  shot search_take --tab search --search-query "$SHARED/data/bandai-namco-1/data/dataset-1_walk_happy_001.bvh"
+  grep -q "Search: [0-9]* clips ranked for take .*dataset-1_walk_happy_001.bvh" "$LOG" ||
+    fail "the Search tab did not rank clips for a take file: $(cat "$LOG")"
+  # A broken take names the file.
+  printf 'HIERARCHY\nROOT Hips\n{\n' >"$WORK/broken_take.bvh"
+  shot search_broken_take --tab search --search-query "$WORK/broken_take.bvh"
+  grep -q "Search: .*broken_take.bvh" "$LOG" || fail "a broken take gave no error naming it: $(cat "$LOG")"
   # Three frames of a clip, as key poses, are found at least in that clip.
   shot keypose_walk --tab search --key-poses dataset-1_walk_normal_001:10,40,70
   grep -q "Key-pose search: [1-9][0-9]* clips hold the 3 key poses in order" "$LOG" ||
