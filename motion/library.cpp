@@ -147,7 +147,7 @@ Expected<std::unique_ptr<Library>> Library::open(const std::string& path) {
     return Error{path, 0, "", "cannot open library: " + msg};
   }
   sqlite3_busy_timeout(db, 5000);
-  exec(db, "PRAGMA journal_mode=WAL; PRAGMA synchronous=NORMAL; PRAGMA foreign_keys=ON;");
+  exec(db, "PRAGMA journal_mode=WAL; PRAGMA synchronous=NORMAL; PRAGMA foreign_keys=ON; PRAGMA mmap_size=1073741824;");
   char* err = nullptr;
   if (sqlite3_exec(db, kSchema, nullptr, nullptr, &err) != SQLITE_OK) {
     std::string msg = err ? err : "schema error";
