@@ -24,6 +24,7 @@
 #include "motion/file_io.h"
 #include "ui/commands.h"
 #include "ui/image_export.h"
+#include "ui/motion_edit.h"
 #include "ui/panels.h"
 
 namespace ms::app {
@@ -33,6 +34,9 @@ struct GuiOptions {
   std::string open, db, screenshot, exportExr, exportCanvas, savePath, recoveryFile, tab = "sketch", settingsFile;
   std::string searchQuery;  // --search-query: run a Search-tab query at start-up
   std::string keyPoses;     // --key-poses CLIP:F1,F2,...: run an exact key-pose match at start-up
+  std::string dumpMotion;   // --dump-motion: write every refined motion shown as BVH here
+  int applyResult = -1;     // --apply-result K: Find motion, choose result K and apply it at start-up
+  bool printCanvasView = false;
   int quitAfterFrames = 0, benchFrames = 0, width = 1600, height = 900;
   double autosaveSeconds = 3;
   bool noRecovery = false;
@@ -141,6 +145,9 @@ int runGui(int argc, char** argv) {
   cli.add_option("--tab", o.tab, "side tab to show: sketch, glove, script, search");
   cli.add_option("--key-poses", o.keyPoses, "CLIP:F1,F2,...: exact key-pose match of these frames at start-up (Search tab)");
   cli.add_option("--search-query", o.searchQuery, "run a histogram search for this library clip at start-up (Search tab)");
+  cli.add_option("--apply-result", o.applyResult, "after --open: find motion, choose result K (0 = best) and apply (refine) it");
+  cli.add_option("--dump-motion", o.dumpMotion, "write the refined motion as BVH to this file each time it changes");
+  cli.add_flag("--print-canvas-view", o.printCanvasView, "print the canvas-to-window mapping after the first frames (tests)");
   cli.add_option("--settings-file", o.settingsFile, "window size and layout file (default: ~/.config/motionsketch/gui.json)");
   cli.add_option("--width", o.width, "initial window width");
   cli.add_option("--height", o.height, "initial window height");
@@ -253,6 +260,18 @@ int runGui(int argc, char** argv) {
       ui::runKeyPoseSearch(state);
     }
   }
+  state.dumpMotionPath = o.dumpMotion;
+  if (o.applyResult >= 0) {
+    ui::setStep(state, ui::WorkflowStep::findMotion);
+    ui::runRetrieval(state);
+    if (o.applyResult < int(state.results.size())) {
+      ui::chooseResult(state, o.applyResult);
+      ui::applyChosenResult(state);
+    } else {
+      ui::postMessage(state, ui::Message::error, "--apply-result: " + std::to_string(state.results.size()) + " result(s), result " +
+                                                     std::to_string(o.applyResult) + " asked for");
+    }
+  }
   ui::checkRecovery(state);
 
   std::vector<double> frameCpu, frameWall;
@@ -260,7 +279,7 @@ int runGui(int argc, char** argv) {
   double last = glfwGetTime();
   while (!glfwWindowShouldClose(window)) {
     double cpu0 = threadCpuSeconds(), wall0 = glfwGetTime();
-    bool busy = state.playing || state.penDown || o.quitAfterFrames > 0 || o.benchFrames > 0;
+    bool busy = state.playing || state.penDown || ui::motionRefining(state) || o.quitAfterFrames > 0 || o.benchFrames > 0;
     if (busy) glfwPollEvents();
     else glfwWaitEventsTimeout(0.1);  // idle: wake for input or the autosave clock
     if (pen) pen->poll();
@@ -283,6 +302,12 @@ int runGui(int argc, char** argv) {
     std::string shot = lastFrame && !o.screenshot.empty() ? o.screenshot : state.pendingScreenshot;
     if (frame == 3 && !o.exportExr.empty()) ui::exportViewportExr(state, o.exportExr, 960, 720);
     if (frame == 3 && !o.exportCanvas.empty()) state.pendingCanvasPng = o.exportCanvas;
+    if (frame == 3 && o.printCanvasView) {
+      Vec2 zero = state.canvas.toScreen({0, 0}), unit = state.canvas.toScreen({1000, 1000});
+      std::printf("canvas view: screen = (%.3f, %.3f) + canvas * (%.6f, %.6f)\n", zero.x, zero.y, (unit.x - zero.x) / 1000,
+                  (unit.y - zero.y) / 1000);
+      std::fflush(stdout);
+    }
     if (!shot.empty()) {
       if (auto err = ui::writePng(shot, fbw, fbh, readFramebuffer(0, 0, fbw, fbh, fbh))) ui::postMessage(state, ui::Message::error, err->str());
       else if (shot == state.pendingScreenshot) ui::postMessage(state, ui::Message::info, "Exported " + shot);
@@ -313,6 +338,7 @@ int runGui(int argc, char** argv) {
     else if (state.quitRequested && !state.dirty) glfwSetWindowShouldClose(window, GLFW_TRUE), state.quitConfirmed = true;
   }
   if (o.benchFrames > 0) printBenchJson(state, frameCpu, frameWall, inkCache.redraws);
+  ui::finishMotionEdit(state);
   state.inkCache = nullptr;
 
   // A clean exit needs no recovery file (unsaved changes were declined at the prompt).

@@ -56,6 +56,14 @@ struct RetrievalResult {
   double score = 0;  // lower = better
   std::optional<SketchCamera> camera;
 };
+// A result's stick figure at its first, middle and last frame, projected
+// through its camera (or from the front) and scaled into a unit box
+// (x 0..3 for the three poses side by side, y 0..1 down), for the list.
+struct ResultThumbnail {
+  std::vector<std::vector<Vec2>> poses;  // 3 x joints
+  std::vector<int> parents;              // bone to draw per joint (-1 none)
+};
+struct MotionEditor;  // ui/motion_edit.cpp
 // Set by app/ when a retrieval library is linked; empty until then.
 using RetrieveFunction = std::function<Expected<std::vector<RetrievalResult>>(const SketchDocument&)>;
 
@@ -148,6 +156,7 @@ struct AppState {
   InkSmoother smoother;
   std::deque<PenSample> penQueue;  // filled by the input callbacks, drained by the canvas
   bool penDown = false;            // mouse button / pen tip currently held on the canvas
+  bool eraseRecorded = false;      // this eraser drag already has its undo step
   SketchJoint labelJoint = SketchJoint::root;  // the joint the label tool places next
   std::optional<SketchJoint> draggingJoint;
   std::optional<int> draggingTrajectory;
@@ -175,11 +184,18 @@ struct AppState {
   bool playing = false, loop = true, onionSkin = true, showRibbons = true;
   ViewCamera camera;
   std::optional<SketchCamera> sketchCamera;  // the recovered camera of the chosen result
+  bool previewEdited = false;       // previewPositions hold a refined motion over rangeStart..rangeEnd
+  bool followRoot = false;          // keep the orbit centre on the body's root while playing
 
   // --- retrieval
   RetrieveFunction retrieve;
   std::vector<RetrievalResult> results;
   int chosenResult = -1;
+  std::vector<ResultThumbnail> resultThumbnails;  // one per result, filled by runRetrieval
+
+  // --- applied (refined) motion, edited by redrawing (ui/motion_edit.h)
+  std::shared_ptr<MotionEditor> motionEditor;  // null until a result is applied
+  std::string dumpMotionPath;  // --dump-motion: every installed refined motion is written here as BVH
 
   // --- histogram search (Search tab)
   HistogramSearchFunction histogramSearch;

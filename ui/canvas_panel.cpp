@@ -151,6 +151,7 @@ void handleInput(AppState& s, bool hovered) {
     Vec2 c = v.toCanvas(mouse);
     bool eraser = s.tool == Tool::eraser || (!s.penQueue.empty() && s.penQueue.back().eraser);
     s.penDown = true;
+    beginErase(s);
     if (s.layer == Layer::trajectories && !eraser) {
       for (int t = 0; t < int(s.doc.trajectories.size()); ++t) {
         const auto& p = s.doc.trajectories[t].points;

@@ -11,6 +11,8 @@
 #include "motion/forward_kinematics.h"
 #include "sketch/joint_suggestion.h"
 #include "sketch/tpose_figure.h"
+#include "ui/motion_edit.h"
+#include "ui/panels.h"
 
 namespace ms::ui {
 
@@ -84,6 +86,18 @@ void endStroke(AppState& s) {
   Stroke stroke = std::move(*s.liveStroke);
   s.liveStroke.reset();
   if (stroke.points.empty()) return;
+  if (s.layer == Layer::trajectories && motionApplied(s)) {
+    // Editing by redrawing: a stroke over a line replaces that part of it,
+    // one from a line's start replaces the line; the motion follows
+    // (ui/motion_edit.h re-refines once the document changed).
+    double snap = 30.0 / std::max(1e-6, s.canvas.scale());  // 30 screen pixels
+    TrajectoryStrokeEdit e = classifyTrajectoryStroke(s.doc, stroke.points, snap);
+    if (e.kind != TrajectoryStrokeEdit::newLine) {
+      edit(s, e.kind == TrajectoryStrokeEdit::overdraw ? "Overdraw trajectory" : "Redraw trajectory");
+      s.doc.trajectories[e.trajectory].points = std::move(e.points);
+      return;
+    }
+  }
   if (s.layer == Layer::trajectories) {
     // A trajectory binds to the initial-posture joint nearest its start.
     SketchJoint j = SketchJoint::root;
@@ -99,11 +113,26 @@ void endStroke(AppState& s) {
   layerFigure(s.doc, s.layer).strokes.push_back(std::move(stroke));
 }
 
+// One undo step per eraser drag: the first hit of a drag records it, later
+// hits of the same drag only change the document.
+static void eraseEdit(AppState& s, const char* label) {
+  if (!s.eraseRecorded) {
+    edit(s, label);
+    s.eraseRecorded = true;
+    return;
+  }
+  ++s.docRevision;
+  s.dirty = true;
+  s.autosavedSinceEdit = false;
+}
+
+void beginErase(AppState& s) { s.eraseRecorded = false; }
+
 void eraseAt(AppState& s, Vec2 c, double radius) {
   if (s.layer == Layer::trajectories) {
     for (int i = int(s.doc.trajectories.size()) - 1; i >= 0; --i)
       if (distanceToPolyline(s.doc.trajectories[i].points, c) <= radius) {
-        edit(s, "Erase trajectory");
+        eraseEdit(s, "Erase");
         s.doc.trajectories.erase(s.doc.trajectories.begin() + i);
       }
     return;
@@ -111,7 +140,7 @@ void eraseAt(AppState& s, Vec2 c, double radius) {
   Figure& f = layerFigure(s.doc, s.layer);
   auto hits = strokesNear(f, c, radius);
   if (hits.empty()) return;
-  edit(s, "Erase stroke");
+  eraseEdit(s, "Erase");
   for (auto it = hits.rbegin(); it != hits.rend(); ++it) f.strokes.erase(f.strokes.begin() + *it);
 }
 
@@ -339,7 +368,10 @@ void showClip(AppState& s, int clipIndex, int startFrame, int endFrame) {
   if (clipIndex < 0 || clipIndex >= int(s.clips.size())) return;
   const Clip& c = s.clips[clipIndex];
   if (c.frameCount <= 0) return;
-  if (s.previewClip != clipIndex) s.previewPositions = clipPositions(c);
+  // Another clip or range than the applied result's: back to library motion.
+  if (s.motionEditor && (clipIndex != s.previewClip || startFrame != s.rangeStart || endFrame != s.rangeEnd))
+    dropAppliedMotion(s);
+  if (s.previewClip != clipIndex || s.previewEdited) s.previewPositions = clipPositions(c), s.previewEdited = false;
   s.previewClip = clipIndex;
   s.rangeStart = std::clamp(startFrame, 0, c.frameCount - 1);
   s.rangeEnd = endFrame < 0 ? c.frameCount - 1 : std::clamp(endFrame, s.rangeStart, c.frameCount - 1);
@@ -404,6 +436,12 @@ void runRetrieval(AppState& s) {
   }
   s.results = std::move(*r);
   s.chosenResult = -1;
+  s.resultThumbnails.clear();
+  for (const auto& res : s.results)
+    s.resultThumbnails.push_back(res.clipIndex >= 0 && res.clipIndex < int(s.clips.size())
+                                     ? makeResultThumbnail(s.clips[res.clipIndex], s.roles ? &*s.roles : nullptr,
+                                                           res.startFrame, res.endFrame, res.camera)
+                                     : ResultThumbnail{});
   if (!s.results.empty()) chooseResult(s, 0);
   postMessage(s, Message::info, std::to_string(s.results.size()) + " motions found");
 }

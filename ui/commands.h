@@ -14,6 +14,7 @@ void postMessage(AppState& s, Message::Tier tier, std::string text);
 void beginStroke(AppState& s, Vec2 canvas, double time, double pressure, double tiltX, double tiltY);
 void extendStroke(AppState& s, Vec2 canvas, double time, double pressure, double tiltX, double tiltY);
 void endStroke(AppState& s);  // commits the live stroke to the active layer ("Draw stroke")
+void beginErase(AppState& s);  // at the start of an eraser drag: the drag is one undo step
 void eraseAt(AppState& s, Vec2 canvas, double radiusCanvas);  // removes strokes under the eraser
 void setJoint(AppState& s, Layer layer, SketchJoint j, Vec2 canvas, const std::string& label = "Place joint");
 void clearJoint(AppState& s, Layer layer, SketchJoint j);

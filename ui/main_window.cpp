@@ -6,6 +6,7 @@
 #include <algorithm>
 
 #include "ui/commands.h"
+#include "ui/motion_edit.h"
 #include "ui/panels.h"
 
 namespace ms::ui {
@@ -50,6 +51,8 @@ void drawMenuBar(AppState& s) {
     ImGui::Separator();
     if (ImGui::MenuItem("Export canvas PNG...")) s.showExportPrompt = true, s.pathInput = "canvas.png";
     if (ImGui::MenuItem("Export 3D view EXR...")) s.showExportPrompt = true, s.pathInput = "view.exr";
+    if (ImGui::MenuItem("Export refined motion BVH...", nullptr, false, motionApplied(s)))
+      s.showExportPrompt = true, s.pathInput = "refined.bvh";
     ImGui::Separator();
     if (ImGui::MenuItem("Quit", "Ctrl+Q")) s.quitRequested = true;
     ImGui::EndMenu();
@@ -146,14 +149,41 @@ void drawPrompts(AppState& s) {
   }
   if (pathPrompt("Open sketch", "Sketch file (*.msketch.json):", s, &s.showOpenPrompt)) openDocument(s, s.pathInput);
   if (pathPrompt("Save sketch as", "Save the sketch to:", s, &s.showSavePrompt)) saveDocument(s, s.pathInput);
-  if (pathPrompt("Export", "Export to (.png = the canvas, .exr = the 3D view with Z and joint ids):", s, &s.showExportPrompt)) {
+  if (pathPrompt("Export", "Export to (.png = the canvas, .exr = the 3D view with Z and joint ids, .bvh = the refined motion):",
+                 s, &s.showExportPrompt)) {
     const std::string& p = s.pathInput;
     if (p.size() > 4 && p.substr(p.size() - 4) == ".exr") exportViewportExr(s, p, 960, 720);
+    else if (p.size() > 4 && p.substr(p.size() - 4) == ".bvh") exportMotionBvh(s, p);
     else s.pendingCanvasPng = p;
   }
 }
 
+namespace {
+// A draggable vertical bar between two panels; returns the drag in pixels.
+float splitter(const char* id, float x, float y, float h) {
+  const float w = 6;
+  ImGui::SetNextWindowPos(ImVec2(x - w * 0.5f, y));
+  ImGui::SetNextWindowSize(ImVec2(w, h));
+  ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, ImVec2(0, 0));
+  ImGui::PushStyleVar(ImGuiStyleVar_WindowMinSize, ImVec2(1, 1));
+  float dx = 0;
+  if (ImGui::Begin(id, nullptr, kPanelFlags | ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoScrollbar |
+                                    ImGuiWindowFlags_NoBackground)) {
+    ImGui::InvisibleButton("##bar", ImVec2(w, h));
+    bool active = ImGui::IsItemActive(), hovered = ImGui::IsItemHovered();
+    if (active || hovered) ImGui::SetMouseCursor(ImGuiMouseCursor_ResizeEW);
+    if (active) dx = ImGui::GetIO().MouseDelta.x;
+    ImU32 col = active ? IM_COL32(120, 160, 230, 255) : hovered ? IM_COL32(100, 110, 130, 255) : IM_COL32(40, 43, 50, 255);
+    ImGui::GetWindowDrawList()->AddRectFilled(ImVec2(x - 1.5f, y), ImVec2(x + 1.5f, y + h), col);
+  }
+  ImGui::End();
+  ImGui::PopStyleVar(2);
+  return dx;
+}
+}  // namespace
+
 void drawMainWindow(AppState& s, Layout& layout) {
+  updateMotionEdit(s);
   handleShortcuts(s);
   drawMenuBar(s);
   ImGuiIO& io = ImGui::GetIO();
@@ -190,6 +220,12 @@ void drawMainWindow(AppState& s, Layout& layout) {
   place(0, top + H, W, statusH);
   if (ImGui::Begin("Status", nullptr, kPanelFlags | ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoScrollbar)) drawStatusBar(s);
   ImGui::End();
+
+  // Splitters: left panel | canvas | 3D view; the layout is saved with the window size.
+  if (float dx = splitter("##split_left", left, top, H); dx != 0)
+    layout.leftWidth = std::clamp((left + dx) / layout.uiScale, 200.0f / layout.uiScale, W * 0.45f / layout.uiScale);
+  if (float dx = splitter("##split_right", left + centre, top, H); dx != 0)
+    layout.rightFraction = std::clamp((right - dx) / std::max(rest, 1.0f), 0.15f, 0.6f);
 
   drawPrompts(s);
 }

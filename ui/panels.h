@@ -34,6 +34,11 @@ Scene buildViewportScene(const AppState& s, bool withJointIds);
 // Writes the current 3D view (width x height) as OpenEXR (R, G, B, A, Z, jointId).
 bool exportViewportExr(AppState& s, const std::string& path, int width, int height);
 
+// Find-motion result thumbnails (ui/result_thumbnails.cpp).
+ResultThumbnail makeResultThumbnail(const Clip& clip, const JointRoles* roles, int startFrame, int endFrame,
+                                    const std::optional<SketchCamera>& camera);
+void drawResultThumbnail(void* drawList, const ResultThumbnail& t, Vec2 origin, Vec2 size);  // an ImDrawList*
+
 // Layer colours (0..255 RGB), shared by canvas, panels and tests.
 struct LayerColor { int r, g, b; };
 LayerColor layerColor(Layer l);

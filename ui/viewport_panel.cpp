@@ -7,6 +7,7 @@
 
 #include "ui/commands.h"
 #include "ui/image_export.h"
+#include "ui/motion_edit.h"
 #include "ui/panels.h"
 #include "ui/scene_draw_list.h"
 #include "ui/scene_raster.h"
@@ -41,6 +42,9 @@ void drawViewport(AppState& s) {
   ImGui::SameLine();
   ImGui::Checkbox("Ribbons", &s.showRibbons);
   ImGui::SameLine();
+  ImGui::Checkbox("Follow", &s.followRoot);
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("Keep the body centred: the orbit follows its root");
+  ImGui::SameLine();
   if (ImGui::Button("EXR...")) {
     s.showExportPrompt = true;
     s.pathInput = "view.exr";
@@ -63,6 +67,12 @@ void drawViewport(AppState& s) {
   if (ImGui::IsItemActive() && ImGui::IsMouseDragging(ImGuiMouseButton_Left, 0)) s.camera.orbit(io.MouseDelta.x, io.MouseDelta.y);
   if (ImGui::IsItemActive() && ImGui::IsMouseDragging(ImGuiMouseButton_Middle, 0)) s.camera.panBy(io.MouseDelta.x, io.MouseDelta.y, size.y);
   if (ImGui::IsItemHovered() && io.MouseWheel != 0) s.camera.zoomBy(io.MouseWheel);
+  if (s.followRoot && s.previewClip >= 0 && s.roles && (*s.roles)[SketchJoint::root] >= 0) {
+    // The orbit centre follows the body root horizontally (a walk stays centred).
+    int J = s.clips[s.previewClip].jointCount(), root = (*s.roles)[SketchJoint::root];
+    const float* p = &s.previewPositions[(size_t(s.frame) * J + root) * 3];
+    s.camera.target.x = p[0], s.camera.target.z = p[2];
+  }
   ImDrawList* dl = ImGui::GetWindowDrawList();
   dl->PushClipRect(origin, ImVec2(origin.x + size.x, origin.y + size.y), true);
   dl->AddRectFilledMultiColor(origin, ImVec2(origin.x + size.x, origin.y + size.y), IM_COL32(44, 48, 58, 255),
@@ -76,10 +86,17 @@ void drawViewport(AppState& s) {
     dl->AddText(ImGui::GetFont(), ImGui::GetFontSize(), p, IM_COL32(255, 210, 120, 255), s.libraryMessage->c_str(), nullptr,
                 size.x - 28);
   } else if (s.previewClip >= 0) {
-    const char* what = s.chosenResult >= 0 ? "Retrieved motion" : "Library preview";
+    const char* what = motionApplied(s) ? "Refined motion" : s.chosenResult >= 0 ? "Retrieved motion" : "Library preview";
     char label[256];
     std::snprintf(label, sizeof label, "%s: %s", what, s.clips[s.previewClip].name.c_str());
     dl->AddText(ImVec2(origin.x + 10, origin.y + 8), IM_COL32(220, 225, 235, 230), label);
+  }
+  if (motionRefining(s)) {
+    const char* t = "refining...";
+    ImVec2 ts = ImGui::CalcTextSize(t);
+    ImVec2 p(origin.x + size.x - ts.x - 18, origin.y + 8);
+    dl->AddRectFilled(ImVec2(p.x - 6, p.y - 3), ImVec2(p.x + ts.x + 6, p.y + ts.y + 3), IM_COL32(200, 140, 40, 230), 4);
+    dl->AddText(p, IM_COL32(255, 255, 255, 255), t);
   }
   dl->AddText(ImVec2(origin.x + 10, origin.y + size.y - 22), IM_COL32(150, 155, 170, 200),
               "drag: orbit   middle drag: pan   wheel: zoom");

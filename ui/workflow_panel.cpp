@@ -4,6 +4,7 @@
 #include <string>
 
 #include "ui/commands.h"
+#include "ui/motion_edit.h"
 #include "ui/panels.h"
 
 namespace ms::ui {
@@ -86,6 +87,50 @@ void jointChecklist(AppState& s) {
                                        missing == 1 ? "" : "s", layerName(s.layer));
   else ImGui::TextColored(ImVec4(0.45f, 0.85f, 0.55f, 1), "All required joints placed on %s", layerName(s.layer));
 }
+// Apply the chosen result (refine it to the sketch), then edit by redrawing.
+void findMotionApplyControls(AppState& s) {
+  MotionEditInfo info = motionEditInfo(s);
+  if (s.chosenResult >= 0 && !info.applied) {
+    ImGui::SameLine();
+    if (ImGui::Button("Apply (refine to sketch)")) applyChosenResult(s);
+  }
+  if (!info.applied) return;
+  ImGui::SameLine();
+  if (ImGui::Button("Unapply")) {
+    dropAppliedMotion(s);
+    return;
+  }
+  if (info.refining) {
+    ImGui::TextColored(ImVec4(1, 0.8f, 0.4f, 1), "refining...");
+  } else if (info.refinements > 0) {
+    ImGui::TextColored(ImVec4(0.45f, 0.85f, 0.55f, 1), "Refined: ends %.1f / %.1f px, lines %.1f px (%.0f ms)",
+                       info.initialErrorPx, info.closingErrorPx, info.trajectoryErrorPx, info.lastRefineMs);
+  }
+  ImGui::TextWrapped("Edit by redrawing: on the trajectory layer, draw over part of a line to replace it, or from a "
+                     "line's start to redraw it; drag joints of the postures (Label tool). Ctrl+Z undoes the stroke "
+                     "and its motion.");
+  if (ImGui::Button("Export motion BVH...")) s.showExportPrompt = true, s.pathInput = "refined.bvh";
+}
+
+// Ranked results, each with a thumbnail of its first, middle and last pose.
+void resultList(AppState& s) {
+  const float h = 46;
+  for (int r = 0; r < int(s.results.size()); ++r) {
+    const auto& res = s.results[r];
+    ImGui::PushID(r);
+    std::string name = res.clipIndex >= 0 && res.clipIndex < int(s.clips.size()) ? s.clips[res.clipIndex].name : "?";
+    if (name.rfind("dataset-1_", 0) == 0) name = name.substr(10);
+    char line[256];
+    std::snprintf(line, sizeof line, "%d. %s\nframes %d-%d  score %.3f", r + 1, name.c_str(), res.startFrame,
+                  res.endFrame, res.score);
+    ImVec2 p = ImGui::GetCursorScreenPos();
+    if (ImGui::Selectable("##result", s.chosenResult == r, 0, ImVec2(0, h))) chooseResult(s, r);
+    if (r < int(s.resultThumbnails.size()))
+      drawResultThumbnail(ImGui::GetWindowDrawList(), s.resultThumbnails[r], {p.x + 2, p.y + 2}, {3 * (h - 4), h - 4});
+    ImGui::GetWindowDrawList()->AddText(ImVec2(p.x + 3 * (h - 4) + 10, p.y + 4), ImGui::GetColorU32(ImGuiCol_Text), line);
+    ImGui::PopID();
+  }
+}
 }  // namespace
 
 void drawWorkflow(AppState& s) {
@@ -161,14 +206,8 @@ void drawWorkflow(AppState& s) {
           ImGui::PopStyleColor();
         } else {
           if (ImGui::Button("Find motion")) runRetrieval(s);
-          for (int r = 0; r < int(s.results.size()); ++r) {
-            const auto& res = s.results[r];
-            std::string name = res.clipIndex >= 0 && res.clipIndex < int(s.clips.size()) ? s.clips[res.clipIndex].name : "?";
-            char line[256];
-            std::snprintf(line, sizeof line, "%d. %s  frames %d-%d  score %.3f", r + 1, name.c_str(), res.startFrame,
-                          res.endFrame, res.score);
-            if (ImGui::Selectable(line, s.chosenResult == r)) chooseResult(s, r);
-          }
+          findMotionApplyControls(s);
+          resultList(s);
         }
         break;
     }

@@ -1,0 +1,202 @@
+// Editing an applied motion by redrawing, headless: how a pen-up stroke on
+// the trajectory layer changes the document, one undo step per eraser drag,
+// result thumbnails, and (with the shared data) apply -> overdraw -> the
+// motion changes -> undo restores it exactly -> redo.
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <thread>
+
+#include "../test_util.h"
+#include "motion/bvh.h"
+#include "motion/clip_ops.h"
+#include "refine/synthetic_sketch.h"
+#include "ui/commands.h"
+#include "ui/motion_edit.h"
+#include "ui/panels.h"
+
+using namespace ms;
+using namespace ms::ui;
+
+namespace {
+std::vector<InkPoint> polyline(std::initializer_list<Vec2> corners, int perSegment) {
+  std::vector<InkPoint> out;
+  std::vector<Vec2> c(corners);
+  for (size_t k = 0; k + 1 < c.size(); ++k)
+    for (int i = 0; i < perSegment; ++i) {
+      Vec2 p = c[k] + (c[k + 1] - c[k]) * (double(i) / perSegment);
+      out.push_back({p.x, p.y, 0.01 * out.size(), 1, 0, 0});
+    }
+  out.push_back({c.back().x, c.back().y, 0.01 * out.size(), 1, 0, 0});
+  return out;
+}
+
+void drawStroke(AppState& s, const std::vector<InkPoint>& pts) {
+  beginStroke(s, {pts[0].x, pts[0].y}, 0, 1, 0, 0);
+  for (size_t i = 1; i < pts.size(); ++i) extendStroke(s, {pts[i].x, pts[i].y}, 0.01 * i, 1, 0, 0);
+  endStroke(s);
+}
+
+// Waits (calling the per-frame update) until no refinement runs.
+bool waitForRefinement(AppState& s, double seconds = 60) {
+  auto t0 = std::chrono::steady_clock::now();
+  do {
+    updateMotionEdit(s);
+    if (!motionRefining(s)) return true;
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  } while (std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() < seconds);
+  return false;
+}
+
+std::vector<float> shownRange(const AppState& s) {
+  int J = s.clips[s.previewClip].jointCount();
+  return {s.previewPositions.begin() + size_t(s.rangeStart) * J * 3, s.previewPositions.begin() + size_t(s.rangeEnd + 1) * J * 3};
+}
+}  // namespace
+
+TEST(UiMotionEdit, StrokesOverALineOverdrawItFromItsStartRedrawItElseAreNew) {
+  SketchDocument doc;
+  doc.trajectories.push_back({SketchJoint::l_wrist, polyline({{100, 100}, {500, 100}}, 40), ""});
+  // Leaves the line at x=200, bulges down to y=200, rejoins at x=400.
+  auto bump = polyline({{200, 104}, {300, 200}, {400, 97}}, 10);
+  TrajectoryStrokeEdit e = classifyTrajectoryStroke(doc, bump, 20);
+  ASSERT_EQ(e.kind, TrajectoryStrokeEdit::overdraw);
+  EXPECT_EQ(e.trajectory, 0);
+  // 10 line points before x=200, the 21 stroke points, 10 after x=400.
+  EXPECT_EQ(e.points.size(), 10u + bump.size() + 10u);
+  EXPECT_DOUBLE_EQ(e.points.front().x, 100);
+  EXPECT_DOUBLE_EQ(e.points.back().x, 500);
+  double maxY = 0;
+  for (auto& p : e.points) maxY = std::max(maxY, p.y);
+  EXPECT_DOUBLE_EQ(maxY, 200);
+  // Drawn against the line's direction, the part is turned round.
+  std::vector<InkPoint> back(bump.rbegin(), bump.rend());
+  TrajectoryStrokeEdit r = classifyTrajectoryStroke(doc, back, 20);
+  ASSERT_EQ(r.kind, TrajectoryStrokeEdit::overdraw);
+  EXPECT_DOUBLE_EQ(r.points.front().x, 100);
+  EXPECT_DOUBLE_EQ(r.points.back().x, 500);
+  // From the line's start away from it: the line is drawn anew.
+  auto fresh = polyline({{102, 98}, {300, 400}}, 20);
+  TrajectoryStrokeEdit d = classifyTrajectoryStroke(doc, fresh, 20);
+  ASSERT_EQ(d.kind, TrajectoryStrokeEdit::redraw);
+  EXPECT_EQ(d.points.size(), fresh.size());
+  // Far from every line: a new line.
+  EXPECT_EQ(classifyTrajectoryStroke(doc, polyline({{800, 800}, {900, 700}}, 5), 20).kind, TrajectoryStrokeEdit::newLine);
+  // Both ends at the same line point is no overdraw (and not from its start either).
+  EXPECT_EQ(classifyTrajectoryStroke(doc, polyline({{300, 100}, {300, 300}, {301, 101}}, 5), 20).kind,
+            TrajectoryStrokeEdit::newLine);
+}
+
+TEST(UiMotionEdit, OneUndoStepPerEraserDrag) {
+  AppState s;
+  s.smoothing = 0;
+  setLayer(s, Layer::initial);
+  for (double y : {100.0, 200.0, 300.0}) drawStroke(s, polyline({{100, y}, {400, y}}, 10));
+  ASSERT_EQ(s.doc.initial.strokes.size(), 3u);
+  beginErase(s);  // one drag across all three strokes
+  for (double y = 90; y <= 310; y += 5) eraseAt(s, {250, y}, 4);
+  EXPECT_TRUE(s.doc.initial.strokes.empty());
+  EXPECT_EQ(s.history.undoLabel(), "Erase");
+  undo(s);
+  EXPECT_EQ(s.doc.initial.strokes.size(), 3u) << "one undo brings back everything the drag erased";
+  // Two drags are two steps.
+  beginErase(s);
+  eraseAt(s, {250, 100}, 4);
+  beginErase(s);
+  eraseAt(s, {250, 200}, 4);
+  EXPECT_EQ(s.doc.initial.strokes.size(), 1u);
+  undo(s);
+  EXPECT_EQ(s.doc.initial.strokes.size(), 2u);
+}
+
+TEST(UiMotionEdit, ApplyOverdrawUndoRedoAndExport) {
+  MS_REQUIRE_SHARED_DATA();
+  auto dir = ms::test::tempDir("ui-motion-edit");
+  std::string db = (dir / "lib.sqlite").string();
+  {
+    auto lib = Library::open(db);
+    ASSERT_TRUE(lib.ok());
+    (*lib)->import({ms::test::sharedDataDir() + "/dataset-1_bye_normal_001.bvh"});
+  }
+  AppState s;
+  openLibrary(s, db);
+  ASSERT_EQ(s.clips.size(), 1u);
+  ASSERT_TRUE(s.roles);
+  // The sketch a perfect artist would draw of frames 20..79, with the left wrist's line.
+  const int a = 20, b = 79;
+  Clip segment = subClip(s.clips[0], a, b);
+  SketchCamera cam = cameraForClip(segment, 0, 25, 5, 700);
+  s.doc = sketchFromClip(segment, *s.roles, cam, {SketchJoint::l_wrist});
+  s.canvas.canvasSize = {s.doc.canvasWidth, s.doc.canvasHeight};
+  s.canvas.panelSize = s.canvas.canvasSize * (1 / 0.94);  // 1 screen pixel per canvas pixel
+  s.smoothing = 0;
+  s.results = {RetrievalResult{0, a, b, 0.0, cam}};
+  chooseResult(s, 0);
+  ASSERT_TRUE(applyChosenResult(s));
+  EXPECT_TRUE(motionApplied(s));
+  EXPECT_EQ(s.layer, Layer::trajectories);
+  ASSERT_TRUE(waitForRefinement(s));
+  ASSERT_EQ(motionEditInfo(s).refinements, 1);
+  EXPECT_LT(motionEditInfo(s).trajectoryErrorPx, 10);
+  std::vector<float> before = shownRange(s);
+
+  // Overdraw the middle of the wrist line, 120 px higher.
+  const auto line = s.doc.trajectories[0].points;
+  ASSERT_GE(line.size(), 40u);
+  size_t i0 = line.size() / 4, i1 = 3 * line.size() / 4;
+  std::vector<InkPoint> stroke;
+  for (size_t i = i0; i <= i1; ++i) {
+    double u = double(i - i0) / double(i1 - i0);
+    stroke.push_back({line[i].x, line[i].y - 120 * std::sin(M_PI * u), 0, 1, 0, 0});
+  }
+  drawStroke(s, stroke);
+  ASSERT_EQ(s.doc.trajectories.size(), 1u) << "an overdraw edits the line, it adds none";
+  EXPECT_EQ(s.history.undoLabel(), "Overdraw trajectory");
+  std::uint64_t editedKey = refinementKey(s.doc);
+  updateMotionEdit(s);
+  EXPECT_TRUE(motionRefining(s)) << "the edit starts a refinement on the worker";
+  ASSERT_TRUE(waitForRefinement(s));
+  std::vector<float> after = shownRange(s);
+  ASSERT_EQ(after.size(), before.size());
+  // The wrist rose in the middle of the motion (y up, cm).
+  int J = s.clips[0].jointCount(), wrist = (*s.roles)[SketchJoint::l_wrist], mid = (b - a) / 2;
+  double rise = after[(size_t(mid) * J + wrist) * 3 + 1] - before[(size_t(mid) * J + wrist) * 3 + 1];
+  EXPECT_GT(rise, 5) << "the refined wrist follows the raised line";
+
+  // Undo: the previous line and, at once, its motion.
+  undo(s);
+  updateMotionEdit(s);
+  EXPECT_FALSE(motionRefining(s)) << "the previous motion is kept, not refined again";
+  EXPECT_EQ(shownRange(s), before);
+  EXPECT_EQ(s.doc.trajectories[0].points.size(), line.size());
+  redo(s);
+  updateMotionEdit(s);
+  EXPECT_FALSE(motionRefining(s));
+  EXPECT_EQ(refinementKey(s.doc), editedKey);
+  EXPECT_EQ(shownRange(s), after);
+
+  // Export writes the shown motion on the source skeleton.
+  std::string out = (dir / "refined.bvh").string();
+  ASSERT_TRUE(exportMotionBvh(s, out));
+  auto back = loadBvhClip(out);
+  ASSERT_TRUE(back.ok()) << back.error().str();
+  EXPECT_EQ(back->frameCount, b - a + 1);
+  EXPECT_EQ(back->jointCount(), J);
+
+  // Thumbnails: three poses inside their cells.
+  ResultThumbnail t = makeResultThumbnail(s.clips[0], &*s.roles, a, b, cam);
+  ASSERT_EQ(t.poses.size(), 3u);
+  for (size_t k = 0; k < 3; ++k)
+    for (int j = 0; j < J; ++j)
+      if (t.parents[j] >= 0) {
+        EXPECT_GE(t.poses[k][j].x, double(k) - 0.01);
+        EXPECT_LE(t.poses[k][j].x, double(k) + 1.01);
+        EXPECT_GE(t.poses[k][j].y, 0.0);
+        EXPECT_LE(t.poses[k][j].y, 1.0);
+      }
+
+  // Showing another clip range leaves the refined motion.
+  showClip(s, 0, 0, 10);
+  EXPECT_FALSE(motionApplied(s));
+  EXPECT_FALSE(s.previewEdited);
+}

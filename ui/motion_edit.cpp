@@ -1,0 +1,287 @@
+// The applied motion and its re-refinement on a worker thread (see
+// ui/motion_edit.h). One refinement runs at a time; when the document moves
+// on while it runs, the next one starts for the newest state once it lands.
+#include "ui/motion_edit.h"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <cstring>
+#include <map>
+#include <memory>
+#include <thread>
+
+#include "motion/bvh.h"
+#include "motion/clip_ops.h"
+#include "motion/forward_kinematics.h"
+#include "refine/redraw.h"
+#include "sketch/ink.h"
+#include "ui/commands.h"
+
+namespace ms::ui {
+
+namespace {
+// One refinement on the worker: inputs copied in, result out, `done` last.
+struct RefineJob {
+  std::uint64_t key = 0;
+  SketchDocument doc;
+  Expected<RefineResult> result = Error{"", 0, "", "not run"};
+  double wallMs = 0;
+  std::atomic<bool> done{false};
+};
+}  // namespace
+
+struct MotionEditor {
+  int resultIndex = -1, clipIndex = -1, startFrame = 0, endFrame = 0;
+  EditSession session;  // source segment, roles, camera, options; current = the shown motion
+  std::map<std::uint64_t, std::shared_ptr<const RefineResult>> byKey;  // every motion refined so far
+  std::uint64_t shownKey = 0, failedKey = 0;
+  bool hasShown = false;
+  std::shared_ptr<RefineJob> job;  // running, or null
+  std::thread worker;
+  int refinements = 0;
+  double lastRefineMs = 0;
+  int framesWhileRefining = 0;         // UI frames drawn while the job ran
+  double longestFrameGapMs = 0;        // longest time between two of them
+  std::chrono::steady_clock::time_point lastFrame;
+
+  ~MotionEditor() {
+    if (worker.joinable()) worker.join();
+  }
+};
+
+namespace {
+void mix(std::uint64_t& h, double v) {
+  std::uint64_t b;
+  std::memcpy(&b, &v, sizeof b);
+  h = (h ^ b) * 1099511628211ull;
+}
+void mixFigureJoints(std::uint64_t& h, const Figure& f) {
+  for (const auto& j : f.joints) {
+    if (j) mix(h, j->x), mix(h, j->y);
+    else mix(h, -1e300);
+  }
+}
+
+void startJob(MotionEditor& e, const SketchDocument& doc, std::uint64_t key) {
+  if (e.worker.joinable()) e.worker.join();  // the previous job is done (checked by the caller)
+  auto job = std::make_shared<RefineJob>();
+  job->key = key;
+  job->doc = doc;
+  e.job = job;
+  e.framesWhileRefining = 0;
+  e.longestFrameGapMs = 0;
+  e.lastFrame = std::chrono::steady_clock::now();
+  // Copies only: the worker never touches the application state.
+  e.worker = std::thread([job, source = e.session.source, roles = e.session.roles, camera = e.session.camera,
+                          options = e.session.options] {
+    auto t0 = std::chrono::steady_clock::now();
+    job->result = refineSegment(source, roles, job->doc, camera, options);
+    job->wallMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    job->done.store(true, std::memory_order_release);
+  });
+}
+
+// Shows `r` in the 3D view: the refined frames replace the shown range of
+// the preview positions (same skeleton, same frame count).
+void install(AppState& s, MotionEditor& e, std::uint64_t key, const std::shared_ptr<const RefineResult>& r) {
+  if (s.previewClip != e.clipIndex || s.previewPositions.empty()) return;  // (showing another clip drops the editor)
+  const Clip& c = s.clips[e.clipIndex];
+  int J = c.jointCount();
+  std::vector<float> refined = clipPositions(r->clip);
+  int frames = std::min(r->clip.frameCount, e.endFrame - e.startFrame + 1);
+  std::copy_n(refined.begin(), size_t(frames) * J * 3, s.previewPositions.begin() + size_t(e.startFrame) * J * 3);
+  s.previewEdited = true;
+  e.shownKey = key;
+  e.hasShown = true;
+  e.session.current = {s.doc, *r};
+  if (!s.dumpMotionPath.empty()) {
+    Clip out = r->clip;
+    out.name = c.name + "_refined";
+    if (auto err = saveBvhFile(out, s.dumpMotionPath)) postMessage(s, Message::error, "Motion dump failed: " + err->str());
+    else postMessage(s, Message::info, "Motion written to " + s.dumpMotionPath);
+  }
+}
+}  // namespace
+
+std::uint64_t refinementKey(const SketchDocument& doc) {
+  std::uint64_t h = 1469598103934665603ull;
+  mixFigureJoints(h, doc.initial);
+  mixFigureJoints(h, doc.closing);
+  mix(h, double(doc.trajectories.size()));
+  for (const auto& t : doc.trajectories) {
+    mix(h, double(int(t.joint)));
+    mix(h, double(t.points.size()));
+    for (const auto& p : t.points) mix(h, p.x), mix(h, p.y);
+  }
+  return h;
+}
+
+bool motionApplied(const AppState& s) { return s.motionEditor != nullptr; }
+bool motionRefining(const AppState& s) { return s.motionEditor && s.motionEditor->job; }
+
+bool applyChosenResult(AppState& s) {
+  if (s.chosenResult < 0 || s.chosenResult >= int(s.results.size())) {
+    postMessage(s, Message::warning, "Choose a Find-motion result first");
+    return false;
+  }
+  const RetrievalResult& r = s.results[s.chosenResult];
+  if (!r.camera || !s.roles || r.clipIndex < 0 || r.clipIndex >= int(s.clips.size())) {
+    postMessage(s, Message::warning, "This result cannot be refined (no recovered camera or joint roles)");
+    return false;
+  }
+  if (r.endFrame - r.startFrame < 2) {
+    postMessage(s, Message::warning, "This result is too short to refine (needs 3 frames)");
+    return false;
+  }
+  dropAppliedMotion(s);
+  auto e = std::make_shared<MotionEditor>();
+  e->resultIndex = s.chosenResult;
+  e->clipIndex = r.clipIndex;
+  e->startFrame = r.startFrame;
+  e->endFrame = r.endFrame;
+  e->session.source = subClip(s.clips[r.clipIndex], r.startFrame, r.endFrame);
+  e->session.roles = *s.roles;
+  e->session.camera = *r.camera;
+  s.motionEditor = e;
+  showClip(s, r.clipIndex, r.startFrame, r.endFrame);
+  // Ready to edit: the pen on the trajectory layer overdraws lines.
+  s.layer = Layer::trajectories;
+  s.tool = Tool::pen;
+  startJob(*e, s.doc, refinementKey(s.doc));
+  postMessage(s, Message::info, "Refining " + s.clips[r.clipIndex].name + " to the sketch...");
+  return true;
+}
+
+void dropAppliedMotion(AppState& s) {
+  if (!s.motionEditor) return;
+  // A running worker finishes on its own copies; joining it here would block.
+  if (s.motionEditor->worker.joinable()) s.motionEditor->worker.detach();
+  s.motionEditor.reset();
+  if (s.previewEdited && s.previewClip >= 0) {
+    int clip = s.previewClip, a = s.rangeStart, b = s.rangeEnd;
+    s.previewClip = -1;  // forces showClip to recompute the positions
+    showClip(s, clip, a, b);
+  }
+  s.previewEdited = false;
+}
+
+void updateMotionEdit(AppState& s) {
+  if (!s.motionEditor) return;
+  MotionEditor& e = *s.motionEditor;
+  if (e.job && !e.job->done.load(std::memory_order_acquire)) {
+    auto now = std::chrono::steady_clock::now();
+    e.longestFrameGapMs = std::max(e.longestFrameGapMs, std::chrono::duration<double, std::milli>(now - e.lastFrame).count());
+    e.lastFrame = now;
+    ++e.framesWhileRefining;
+  }
+  if (e.job && e.job->done.load(std::memory_order_acquire)) {
+    auto job = std::move(e.job);
+    e.worker.join();
+    if (job->result) {
+      auto r = std::make_shared<const RefineResult>(std::move(*job->result));
+      e.byKey[job->key] = r;
+      ++e.refinements;
+      e.lastRefineMs = job->wallMs;
+      if (job->key == refinementKey(s.doc)) {
+        install(s, e, job->key, r);
+        char line[300];
+        std::snprintf(line, sizeof line,
+                      "Refined motion: end poses %.1f / %.1f px, trajectories %.1f px (%.0f ms on the worker; "
+                      "%d frames drawn meanwhile, longest gap %.0f ms)",
+                      r->metrics.initialErrorPx, r->metrics.closingErrorPx, r->metrics.trajectoryErrorPx, job->wallMs,
+                      e.framesWhileRefining, e.longestFrameGapMs);
+        postMessage(s, Message::info, line);
+      }
+    } else {
+      e.failedKey = job->key;
+      postMessage(s, Message::warning, "Refinement failed: " + job->result.error().str());
+    }
+  }
+  if (e.job || s.penDown || s.draggingJoint) return;
+  std::uint64_t key = refinementKey(s.doc);
+  if (e.hasShown && key == e.shownKey) return;
+  if (key == e.failedKey) return;
+  if (auto it = e.byKey.find(key); it != e.byKey.end()) {
+    install(s, e, key, it->second);  // undo / redo: the motion of that state, at once
+    return;
+  }
+  startJob(e, s.doc, key);
+}
+
+void finishMotionEdit(AppState& s) {
+  if (s.motionEditor && s.motionEditor->worker.joinable()) s.motionEditor->worker.join();
+}
+
+bool exportMotionBvh(AppState& s, const std::string& path) {
+  if (!s.motionEditor || !s.motionEditor->hasShown) {
+    postMessage(s, Message::warning, "No refined motion to export: apply a Find-motion result first");
+    return false;
+  }
+  const MotionEditor& e = *s.motionEditor;
+  Clip out = e.session.current.result.clip;
+  out.name = s.clips[e.clipIndex].name + "_refined";
+  if (auto err = saveBvhFile(out, path)) {
+    postMessage(s, Message::error, "BVH export failed: " + err->str());
+    return false;
+  }
+  s.lastExport = path;
+  postMessage(s, Message::info, "Exported the refined motion to " + path);
+  return true;
+}
+
+MotionEditInfo motionEditInfo(const AppState& s) {
+  MotionEditInfo info;
+  if (!s.motionEditor) return info;
+  const MotionEditor& e = *s.motionEditor;
+  info.applied = true;
+  info.refining = e.job != nullptr;
+  info.refinements = e.refinements;
+  info.lastRefineMs = e.lastRefineMs;
+  if (e.hasShown) {
+    const RefineMetrics& m = e.session.current.result.metrics;
+    info.initialErrorPx = m.initialErrorPx, info.closingErrorPx = m.closingErrorPx, info.trajectoryErrorPx = m.trajectoryErrorPx;
+  }
+  if (e.clipIndex >= 0 && e.clipIndex < int(s.clips.size())) info.clipName = s.clips[e.clipIndex].name;
+  return info;
+}
+
+TrajectoryStrokeEdit classifyTrajectoryStroke(const SketchDocument& doc, const std::vector<InkPoint>& stroke,
+                                              double snap) {
+  TrajectoryStrokeEdit out;
+  if (stroke.size() < 2) return out;
+  // Nearest line vertex to p (overdrawLine's own test) and its distance.
+  auto nearest = [](const std::vector<InkPoint>& line, const InkPoint& p) {
+    size_t best = 0;
+    double bestD = 1e300;
+    for (size_t i = 0; i < line.size(); ++i)
+      if (double d = std::hypot(line[i].x - p.x, line[i].y - p.y); d < bestD) bestD = d, best = i;
+    return std::pair{best, bestD};
+  };
+  double bestOver = 1e300, bestRedraw = 1e300;
+  int over = -1, redrawIdx = -1;
+  for (int t = 0; t < int(doc.trajectories.size()); ++t) {
+    const auto& line = doc.trajectories[t].points;
+    if (line.size() < 2) continue;
+    auto [ia, da] = nearest(line, stroke.front());
+    auto [ib, db] = nearest(line, stroke.back());
+    // Both ends on the line, at different places along it: overdraw.
+    if (da <= snap && db <= snap && ia != ib && da + db < bestOver) bestOver = da + db, over = t;
+    // Starts at the line's start and leaves it: a new version of the line.
+    double ds = std::hypot(line.front().x - stroke.front().x, line.front().y - stroke.front().y);
+    if (ds <= snap && db > snap && ds < bestRedraw) bestRedraw = ds, redrawIdx = t;
+  }
+  if (over >= 0) {
+    out.kind = TrajectoryStrokeEdit::overdraw;
+    out.trajectory = over;
+    out.points = overdrawLine(doc.trajectories[over].points, stroke, snap);
+  } else if (redrawIdx >= 0) {
+    out.kind = TrajectoryStrokeEdit::redraw;
+    out.trajectory = redrawIdx;
+    out.points = stroke;
+  }
+  return out;
+}
+
+}  // namespace ms::ui

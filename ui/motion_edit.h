@@ -1,0 +1,66 @@
+// Applying a Find-motion result and editing it by redrawing (issue 5,
+// paper 001 section 5). Applying refines the chosen segment to the sketch
+// (refine/redraw.h's EditSession holds the source segment, roles, camera and
+// options). From then on the refined motion follows the document: whenever
+// the parts that refinement reads change (the initial and closing joints,
+// the trajectory lines), the segment is re-refined from its source on a
+// worker thread and the 3D view shows the result when it lands. The input
+// never waits for it.
+//
+// Undo and redo are the document's: every refined motion is kept by the
+// document state it was refined for, so undoing an overdraw brings back the
+// previous stroke and, at once, the motion that went with it.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "sketch/document.h"
+#include "ui/app_state.h"
+
+namespace ms::ui {
+
+// Refines the chosen result (s.chosenResult) to the sketch; the motion shows
+// when refinement lands. Needs a result with a camera and joint roles.
+bool applyChosenResult(AppState& s);
+// Stops editing: the 3D view goes back to the unrefined library clip.
+void dropAppliedMotion(AppState& s);
+bool motionApplied(const AppState& s);
+bool motionRefining(const AppState& s);  // a refinement is running on the worker
+// Once a frame: collects a finished refinement, starts the next one when the
+// document changed, installs cached motions (undo / redo) at once.
+void updateMotionEdit(AppState& s);
+// Waits for a running refinement (at exit).
+void finishMotionEdit(AppState& s);
+// Writes the shown refined motion as BVH on the source skeleton (atomic).
+bool exportMotionBvh(AppState& s, const std::string& path);
+
+// What the panels show about the applied motion.
+struct MotionEditInfo {
+  bool applied = false, refining = false;
+  int refinements = 0;           // completed refinements since applying
+  double lastRefineMs = 0;       // wall time of the last one
+  double initialErrorPx = 0, closingErrorPx = 0, trajectoryErrorPx = 0;
+  std::string clipName;
+};
+MotionEditInfo motionEditInfo(const AppState& s);
+
+// The parts of a sketch refinement reads (figure joints, trajectory lines
+// with their joints and points), hashed: equal keys give equal motions.
+std::uint64_t refinementKey(const SketchDocument& doc);
+
+// Pen-up on the trajectory layer while a motion is applied: how the stroke
+// changes the document. A stroke whose both ends lie within snapCanvas of a
+// line overdraws it (refine/redraw.h overdrawLine); one that starts within
+// snapCanvas of a line's first point and ends away from it redraws that
+// line whole; anything else is a new line (index -1).
+struct TrajectoryStrokeEdit {
+  enum Kind { newLine, overdraw, redraw } kind = newLine;
+  int trajectory = -1;
+  std::vector<InkPoint> points;  // the line's new points (overdraw / redraw)
+};
+TrajectoryStrokeEdit classifyTrajectoryStroke(const SketchDocument& doc, const std::vector<InkPoint>& stroke,
+                                              double snapCanvas);
+
+}  // namespace ms::ui
