@@ -122,6 +122,14 @@ class LayerCache {
   virtual void* get(std::uint64_t key, Vec2 origin, Vec2 size, const std::function<void(void* drawList)>& fill) = 0;
 };
 
+// The Open / Save-as dialog (ui/file_dialog.cpp).
+struct FileBrowser {
+  bool open = false, shown = false, saving = false;
+  std::string folder, name;  // the folder listed, the file name typed or picked
+  std::string listedFolder, listError;
+  std::vector<std::string> dirs, files;  // sorted; files are *.msketch.json
+};
+
 struct Message {
   enum Tier { info, warning, error } tier = info;
   std::string text;
@@ -208,7 +216,8 @@ struct AppState {
   bool quitRequested = false;     // window close asked; may prompt
   bool quitConfirmed = false;
   bool showSavePrompt = false, showOpenPrompt = false, showExportPrompt = false;
-  std::string pathInput;          // text of the open / save-as / export prompt
+  std::string pathInput;          // text of the export prompt
+  FileBrowser browser;            // Open / Save-as
   std::string pendingScreenshot;  // whole-window PNG, written by app/ after the frame
   std::string pendingCanvasPng;   // canvas-only PNG (File > Export canvas), written by app/ after the frame
   std::string lastExport;

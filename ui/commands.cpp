@@ -11,6 +11,7 @@
 #include "motion/forward_kinematics.h"
 #include "sketch/joint_suggestion.h"
 #include "sketch/tpose_figure.h"
+#include "ui/joint_snap.h"
 #include "ui/motion_edit.h"
 #include "ui/panels.h"
 
@@ -158,7 +159,7 @@ void clearJoint(AppState& s, Layer layer, SketchJoint j) {
 void acceptJointSuggestions(AppState& s, Layer layer) {
   Figure& f = layerFigure(s.doc, layer);
   const Figure& templ = s.doc.tpose;
-  JointSuggestion sug = suggestJoints(templ, f);
+  JointSuggestion sug = suggestJointsSnapped(templ, f);  // ends, corners and crossings
   bool any = false;
   for (int j = 0; j < kSketchJointCount; ++j) any |= sug.joints[j] && !f.joints[j];
   if (!any) {

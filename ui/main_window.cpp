@@ -147,8 +147,8 @@ void drawPrompts(AppState& s) {
     if (ImGui::Button("Cancel", ImVec2(100, 0))) s.quitRequested = false, ImGui::CloseCurrentPopup();
     ImGui::EndPopup();
   }
-  if (pathPrompt("Open sketch", "Sketch file (*.msketch.json):", s, &s.showOpenPrompt)) openDocument(s, s.pathInput);
-  if (pathPrompt("Save sketch as", "Save the sketch to:", s, &s.showSavePrompt)) saveDocument(s, s.pathInput);
+  if (s.showOpenPrompt || s.showSavePrompt) openFileBrowser(s, s.showSavePrompt), s.showOpenPrompt = s.showSavePrompt = false;
+  if (auto path = drawFileBrowser(s)) s.browser.saving ? (void)saveDocument(s, *path) : (void)openDocument(s, *path);
   if (pathPrompt("Export", "Export to (.png = the canvas, .exr = the 3D view with Z and joint ids, .bvh = the refined motion):",
                  s, &s.showExportPrompt)) {
     const std::string& p = s.pathInput;

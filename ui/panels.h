@@ -34,6 +34,11 @@ Scene buildViewportScene(const AppState& s, bool withJointIds);
 // Writes the current 3D view (width x height) as OpenEXR (R, G, B, A, Z, jointId).
 bool exportViewportExr(AppState& s, const std::string& path, int width, int height);
 
+// Open / Save-as dialog: openFileBrowser shows it; drawFileBrowser (every
+// frame) returns the chosen path once.
+void openFileBrowser(AppState& s, bool saving);
+std::optional<std::string> drawFileBrowser(AppState& s);
+
 // Find-motion result thumbnails (ui/result_thumbnails.cpp).
 ResultThumbnail makeResultThumbnail(const Clip& clip, const JointRoles* roles, int startFrame, int endFrame,
                                     const std::optional<SketchCamera>& camera);
