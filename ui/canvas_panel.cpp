@@ -10,6 +10,7 @@
 
 #include "sketch/ink.h"
 #include "ui/commands.h"
+#include "ui/motion_edit.h"
 #include "ui/panels.h"
 
 namespace ms::ui {
@@ -152,7 +153,9 @@ void handleInput(AppState& s, bool hovered) {
     bool eraser = s.tool == Tool::eraser || (!s.penQueue.empty() && s.penQueue.back().eraser);
     s.penDown = true;
     beginErase(s);
-    if (s.layer == Layer::trajectories && !eraser) {
+    // Rebinding by dragging a line's start; while a motion is applied the pen
+    // draws there instead (a stroke from a line's start redraws the line).
+    if (s.layer == Layer::trajectories && !eraser && !motionApplied(s)) {
       for (int t = 0; t < int(s.doc.trajectories.size()); ++t) {
         const auto& p = s.doc.trajectories[t].points;
         if (!p.empty() && length(Vec2{p[0].x, p[0].y} - c) <= pickRadius) s.draggingTrajectory = t;

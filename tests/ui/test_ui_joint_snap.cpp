@@ -28,7 +28,7 @@ Figure templateFigure() {
   Figure t;
   t.set(SketchJoint::head, {0, 0});
   t.set(SketchJoint::neck, {0, 20});
-  t.set(SketchJoint::chest, {0, 75});
+  t.set(SketchJoint::spine, {0, 75});
   t.set(SketchJoint::l_wrist, {100, 75});
   t.set(SketchJoint::r_wrist, {-100, 75});
   t.set(SketchJoint::root, {0, 150});
@@ -63,17 +63,17 @@ TEST(UiJointSnap, FindsCrossingsOfStrokesAndOfAStrokeWithItself) {
   EXPECT_TRUE(strokeCrossings(bend).empty());
 }
 
-TEST(UiJointSnap, TheChestSnapsToWhereTheArmsCrossTheBody) {
+TEST(UiJointSnap, TheSpineSnapsToWhereTheArmsCrossTheBody) {
   Figure t = templateFigure(), f = drawnFigure();
-  // Fitted to the drawing's extent the chest lands 20 px below the crossing,
+  // Fitted to the drawing's extent the spine joint lands 20 px below the crossing,
   // where no stroke end or corner is: ends and corners alone leave it there.
   JointSuggestion plain = suggestJoints(t, f);
-  ASSERT_TRUE(plain.joints[int(SketchJoint::chest)]);
-  EXPECT_FALSE(plain.snapped[int(SketchJoint::chest)]);
-  EXPECT_TRUE(near(*plain.joints[int(SketchJoint::chest)], {500, 250}));
+  ASSERT_TRUE(plain.joints[int(SketchJoint::spine)]);
+  EXPECT_FALSE(plain.snapped[int(SketchJoint::spine)]);
+  EXPECT_TRUE(near(*plain.joints[int(SketchJoint::spine)], {500, 250}));
   JointSuggestion snapped = suggestJointsSnapped(t, f);
-  EXPECT_TRUE(snapped.snapped[int(SketchJoint::chest)]);
-  EXPECT_TRUE(near(*snapped.joints[int(SketchJoint::chest)], {500, 230}));
+  EXPECT_TRUE(snapped.snapped[int(SketchJoint::spine)]);
+  EXPECT_TRUE(near(*snapped.joints[int(SketchJoint::spine)], {500, 230}));
   EXPECT_TRUE(near(*snapped.joints[int(SketchJoint::root)], {500, 400}));
   EXPECT_TRUE(near(*snapped.joints[int(SketchJoint::head)], {500, 100}));
   // The workflow's "Suggest missing joints" uses it.
@@ -81,8 +81,8 @@ TEST(UiJointSnap, TheChestSnapsToWhereTheArmsCrossTheBody) {
   s.doc.tpose = t;
   s.doc.initial = f;
   acceptJointSuggestions(s, Layer::initial);
-  ASSERT_TRUE(s.doc.initial.has(SketchJoint::chest));
-  EXPECT_TRUE(near(s.doc.initial.at(SketchJoint::chest), {500, 230}));
+  ASSERT_TRUE(s.doc.initial.has(SketchJoint::spine));
+  EXPECT_TRUE(near(s.doc.initial.at(SketchJoint::spine), {500, 230}));
   undo(s);
-  EXPECT_FALSE(s.doc.initial.has(SketchJoint::chest));
+  EXPECT_FALSE(s.doc.initial.has(SketchJoint::spine));
 }
