@@ -38,26 +38,33 @@ void drawViewport(AppState& s) {
   if (!s.sketchCamera && ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled))
     ImGui::SetTooltip("Available once a retrieval result gives the sketch's recovered camera");
   ImGui::SameLine();
-  ImGui::Checkbox("Onion", &s.onionSkin);
-  ImGui::SameLine();
-  ImGui::Checkbox("Ribbons", &s.showRibbons);
-  ImGui::SameLine();
-  ImGui::Checkbox("Follow", &s.followRoot);
-  if (ImGui::IsItemHovered()) ImGui::SetTooltip("Keep the body centred: the orbit follows its root");
-  ImGui::SameLine();
   if (ImGui::Button("EXR...")) {
     s.showExportPrompt = true;
     s.pathInput = "view.exr";
   }
+  if (motionApplied(s)) {
+    ImGui::SameLine();
+    if (ImGui::Button("BVH...")) s.showExportPrompt = true, s.pathInput = "refined.bvh";
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("Export the refined motion as BVH");
+  }
+  // Second row: the clip, then the display options.
+  float options = ImGui::CalcTextSize("Onion Ribbons Follow").x + 3 * (ImGui::GetFrameHeight() + 14);
   if (!s.clips.empty()) {
-    ImGui::SetNextItemWidth(-1);
+    ImGui::SetNextItemWidth(std::max(80.0f, ImGui::GetContentRegionAvail().x - options));
     const char* cur = s.previewClip >= 0 ? s.clips[s.previewClip].name.c_str() : "(none)";
     if (ImGui::BeginCombo("##clip", cur)) {
       for (int i = 0; i < int(s.clips.size()); ++i)
         if (ImGui::Selectable(s.clips[i].name.c_str(), i == s.previewClip)) showClip(s, i);
       ImGui::EndCombo();
     }
+    ImGui::SameLine();
   }
+  ImGui::Checkbox("Onion", &s.onionSkin);
+  ImGui::SameLine();
+  ImGui::Checkbox("Ribbons", &s.showRibbons);
+  ImGui::SameLine();
+  ImGui::Checkbox("Follow", &s.followRoot);
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("Keep the body centred: the orbit follows its root");
 
   ImVec2 origin = ImGui::GetCursorScreenPos();
   ImVec2 size = ImGui::GetContentRegionAvail();

@@ -103,8 +103,10 @@ void findMotionApplyControls(AppState& s) {
   if (info.refining) {
     ImGui::TextColored(ImVec4(1, 0.8f, 0.4f, 1), "refining...");
   } else if (info.refinements > 0) {
-    ImGui::TextColored(ImVec4(0.45f, 0.85f, 0.55f, 1), "Refined: ends %.1f / %.1f px, lines %.1f px (%.0f ms)",
-                       info.initialErrorPx, info.closingErrorPx, info.trajectoryErrorPx, info.lastRefineMs);
+    ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(0.45f, 0.85f, 0.55f, 1));
+    ImGui::TextWrapped("Refined (%.0f ms): end poses %.1f / %.1f px, lines %.1f px from the sketch", info.lastRefineMs,
+                       info.initialErrorPx, info.closingErrorPx, info.trajectoryErrorPx);
+    ImGui::PopStyleColor();
   }
   ImGui::TextWrapped("Edit by redrawing: on the trajectory layer, draw over part of a line to replace it, or from a "
                      "line's start to redraw it; drag joints of the postures (Label tool). Ctrl+Z undoes the stroke "

@@ -20,11 +20,13 @@ mkdir -p "$OUTDIR"
 LOG=$WORK/app.log
 DB=$WORK/library.sqlite
 MOTION=$WORK/motion.bvh
-SKETCH=$DATA/wave.msketch.json
+SKETCH=$WORK/wave.msketch.json  # a copy: Ctrl+S below saves over it
+cp "$DATA/wave.msketch.json" "$SKETCH"
+cp "$SKETCH" "$WORK/original.msketch.json"
 "$APP" library import "$SHARED/data/bandai-namco-1/data" --db "$DB" >/dev/null 2>&1 || fail "library import failed"
 
 "$APP" --db "$DB" --open "$SKETCH" --apply-result 0 --dump-motion "$MOTION" --print-canvas-view \
-  --recovery-file "$WORK/rec.json" --save-path "$WORK/saved.msketch.json" --width 1600 --height 900 >"$LOG" 2>&1 &
+  --recovery-file "$WORK/rec.json" --width 1600 --height 900 >"$LOG" 2>&1 &
 APP_PID=$!
 wait_window
 
@@ -84,7 +86,8 @@ def frames(p):
     return [list(map(float, l.split())) for l in t[3:] if l.strip()]
 a, b = frames(sys.argv[1]), frames(sys.argv[2])
 assert len(a) == len(b), (len(a), len(b))
-diff = max(abs(x - y) for fa, fb in zip(a, b) for x, y in zip(fa, fb))
+# Channels are cm and degrees; an angle that wraps round is no change.
+diff = max(min(abs(x - y), abs(abs(x - y) - 360)) for fa, fb in zip(a, b) for x, y in zip(fa, fb))
 print("largest channel change after the overdraw: %.2f" % diff)
 sys.exit(0 if diff > 1.0 else 1)
 PY
@@ -100,9 +103,9 @@ cmp -s "$MOTION" "$WORK/m1.bvh" || fail "Ctrl+Shift+Z did not bring back the edi
 echo "redo: edited motion back"
 # Both restorations came from the kept motions, not from refining again.
 [ "$(grep -c 'Refined motion:' "$LOG")" = 2 ] || fail "undo / redo refined again: $(grep 'Refined motion:' "$LOG")"
-# The saved sketch holds the overdrawn line (more points than drawn: 25 stroke points replace half the line).
+# Ctrl+S saves the sketch with the overdrawn (raised) wrist line.
 xdotool key ctrl+s; sleep 1
-python3 - "$SKETCH" "$WORK/saved.msketch.json" <<'PY' || fail "the saved sketch does not hold the overdrawn line"
+python3 - "$WORK/original.msketch.json" "$SKETCH" <<'PY' || fail "the saved sketch does not hold the overdrawn line"
 import json, sys
 a = next(t for t in json.load(open(sys.argv[1]))["trajectories"] if t["joint"] == "l_wrist")["points"]
 b = next(t for t in json.load(open(sys.argv[2]))["trajectories"] if t["joint"] == "l_wrist")["points"]
