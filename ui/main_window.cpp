@@ -167,13 +167,16 @@ float splitter(const char* id, float x, float y, float h) {
   ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, ImVec2(0, 0));
   ImGui::PushStyleVar(ImGuiStyleVar_WindowMinSize, ImVec2(1, 1));
   float dx = 0;
-  if (ImGui::Begin(id, nullptr, kPanelFlags | ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoScrollbar |
-                                    ImGuiWindowFlags_NoBackground)) {
+  // Not kPanelFlags: ImGui puts NoBringToFrontOnFocus windows at the bottom,
+  // and the bar must lie above the panels it separates.
+  if (ImGui::Begin(id, nullptr, ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse |
+                                    ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoTitleBar |
+                                    ImGuiWindowFlags_NoScrollbar | ImGuiWindowFlags_NoBackground)) {
     ImGui::InvisibleButton("##bar", ImVec2(w, h));
     bool active = ImGui::IsItemActive(), hovered = ImGui::IsItemHovered();
     if (active || hovered) ImGui::SetMouseCursor(ImGuiMouseCursor_ResizeEW);
     if (active) dx = ImGui::GetIO().MouseDelta.x;
-    ImU32 col = active ? IM_COL32(120, 160, 230, 255) : hovered ? IM_COL32(100, 110, 130, 255) : IM_COL32(40, 43, 50, 255);
+    ImU32 col = active ? IM_COL32(120, 160, 230, 255) : hovered ? IM_COL32(100, 110, 130, 255) : IM_COL32(70, 74, 84, 255);
     ImGui::GetWindowDrawList()->AddRectFilled(ImVec2(x - 1.5f, y), ImVec2(x + 1.5f, y + h), col);
   }
   ImGui::End();

@@ -97,4 +97,35 @@ OUT=$(check_doc "$SAVED") || fail "document malformed after quit: $OUT"
 echo "$OUT" | grep -q '^strokes 2$' || fail "the stroke drawn before quitting was not saved: $OUT"
 [ -f "$WORK/recovery.msketch.json" ] && fail "a clean quit left the recovery file behind"
 echo "quit prompt: ok"
+
+# Layout and dialogs: drag the splitter between canvas and 3D view 100 px to
+# the left (the 3D view widens), Save As through the folder browser by typing
+# a name, and quit: the layout file keeps the wider 3D view.
+ARGS+=(--open "$SAVED")
+start_app
+# Default layout at 1600 px: left 330, the 3D view 36% of the remaining 1270 px.
+SPLIT_X=$((1600 - 1270 * 36 / 100))
+xdotool mousemove --sync $SPLIT_X 500; sleep 0.3
+xdotool mousedown 1; sleep 0.2
+for i in $(seq 1 10); do xdotool mousemove $((SPLIT_X - 10 * i)) 500; sleep 0.05; done
+sleep 0.2; xdotool mouseup 1; sleep 0.3
+xdotool key ctrl+shift+s; sleep 1
+import -window root "$WORK/save_as.png" 2>/dev/null && [ -n "${SHOTS:-}" ] && cp "$WORK/save_as.png" "$SHOTS/"
+xdotool key ctrl+a; xdotool type --delay 60 second; sleep 0.3
+xdotool keydown Return; sleep 0.15; xdotool keyup Return; sleep 1
+[ -f "$WORK/second.msketch.json" ] || fail "Save As through the dialog did not write second.msketch.json"
+OUT=$(check_doc "$WORK/second.msketch.json") || fail "the saved-as document is malformed: $OUT"
+echo "$OUT" | grep -q '^strokes 2$' || fail "the saved-as document lost strokes: $OUT"
+echo "save as dialog: ok"
+xdotool key ctrl+q
+for _ in $(seq 1 50); do kill -0 $APP_PID 2>/dev/null || break; sleep 0.1; done
+kill -0 $APP_PID 2>/dev/null && fail "the program did not quit"
+wait $APP_PID; APP_PID=
+python3 - "$XDG_CONFIG_HOME/motionsketch/gui.json" <<'PY' || fail "the splitter drag was not kept in the layout file"
+import json, sys
+j = json.load(open(sys.argv[1]))
+print("layout: right_fraction %.3f (default 0.360)" % j["right_fraction"])
+sys.exit(0 if j["right_fraction"] > 0.40 else 1)
+PY
+echo "splitter layout: ok"
 echo "PASS"
