@@ -203,6 +203,7 @@ struct AppState {
 
   // --- applied (refined) motion, edited by redrawing (ui/motion_edit.h)
   std::shared_ptr<MotionEditor> motionEditor;  // null until a result is applied
+  std::vector<std::shared_ptr<MotionEditor>> retiredEditors;  // dropped while refining; joined when done
   std::string dumpMotionPath;  // --dump-motion: every installed refined motion is written here as BVH
 
   // --- histogram search (Search tab)

@@ -244,6 +244,7 @@ void nextLabelJoint(AppState& s) {
 
 // ---------------------------------------------------------------- files
 void newDocument(AppState& s) {
+  dropAppliedMotion(s);  // the refined motion belongs to the old sketch
   s.doc = SketchDocument{};
   ++s.docRevision;
   s.history.clear();
@@ -259,6 +260,7 @@ bool openDocument(AppState& s, const std::string& path) {
     postMessage(s, Message::error, *s.documentError);
     return false;
   }
+  dropAppliedMotion(s);
   s.doc = std::move(*d);
   ++s.docRevision;
   s.history.clear();
@@ -410,6 +412,13 @@ void setFrame(AppState& s, int frame) {
   if (s.previewClip < 0) return;
   s.frame = std::clamp(frame, s.rangeStart, s.rangeEnd);
   s.playTime = (s.frame - s.rangeStart) * s.clips[s.previewClip].frameTime;
+}
+
+void followRoot(AppState& s) {
+  if (!s.followRoot || s.previewClip < 0 || !s.roles || (*s.roles)[SketchJoint::root] < 0) return;
+  int J = s.clips[s.previewClip].jointCount(), root = (*s.roles)[SketchJoint::root];
+  const float* p = &s.previewPositions[(size_t(s.frame) * J + root) * 3];
+  s.camera.target.x = p[0], s.camera.target.z = p[2];
 }
 
 void viewFromSketchCamera(AppState& s) {

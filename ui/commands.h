@@ -46,6 +46,7 @@ void showClip(AppState& s, int clipIndex, int startFrame = 0, int endFrame = -1)
 void advancePlayback(AppState& s, double dt);
 void setFrame(AppState& s, int frame);
 void viewFromSketchCamera(AppState& s);
+void followRoot(AppState& s);  // with s.followRoot: the orbit centre moves with the body root (x, z)
 void runRetrieval(AppState& s);
 void chooseResult(AppState& s, int index);
 // Search tab: runs the query in s.search.query (or the chosen sketch result);

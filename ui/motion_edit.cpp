@@ -156,8 +156,9 @@ bool applyChosenResult(AppState& s) {
 
 void dropAppliedMotion(AppState& s) {
   if (!s.motionEditor) return;
-  // A running worker finishes on its own copies; joining it here would block.
-  if (s.motionEditor->worker.joinable()) s.motionEditor->worker.detach();
+  // A running worker finishes on its own copies; joining it here would block,
+  // so the editor is kept aside until its job is done.
+  if (s.motionEditor->job) s.retiredEditors.push_back(std::move(s.motionEditor));
   s.motionEditor.reset();
   if (s.previewEdited && s.previewClip >= 0) {
     int clip = s.previewClip, a = s.rangeStart, b = s.rangeEnd;
@@ -168,6 +169,7 @@ void dropAppliedMotion(AppState& s) {
 }
 
 void updateMotionEdit(AppState& s) {
+  std::erase_if(s.retiredEditors, [](const auto& e) { return e->job->done.load(std::memory_order_acquire); });
   if (!s.motionEditor) return;
   MotionEditor& e = *s.motionEditor;
   if (e.job && !e.job->done.load(std::memory_order_acquire)) {
@@ -212,6 +214,7 @@ void updateMotionEdit(AppState& s) {
 
 void finishMotionEdit(AppState& s) {
   if (s.motionEditor && s.motionEditor->worker.joinable()) s.motionEditor->worker.join();
+  s.retiredEditors.clear();  // each joins its worker
 }
 
 bool exportMotionBvh(AppState& s, const std::string& path) {

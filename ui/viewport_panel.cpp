@@ -74,12 +74,7 @@ void drawViewport(AppState& s) {
   if (ImGui::IsItemActive() && ImGui::IsMouseDragging(ImGuiMouseButton_Left, 0)) s.camera.orbit(io.MouseDelta.x, io.MouseDelta.y);
   if (ImGui::IsItemActive() && ImGui::IsMouseDragging(ImGuiMouseButton_Middle, 0)) s.camera.panBy(io.MouseDelta.x, io.MouseDelta.y, size.y);
   if (ImGui::IsItemHovered() && io.MouseWheel != 0) s.camera.zoomBy(io.MouseWheel);
-  if (s.followRoot && s.previewClip >= 0 && s.roles && (*s.roles)[SketchJoint::root] >= 0) {
-    // The orbit centre follows the body root horizontally (a walk stays centred).
-    int J = s.clips[s.previewClip].jointCount(), root = (*s.roles)[SketchJoint::root];
-    const float* p = &s.previewPositions[(size_t(s.frame) * J + root) * 3];
-    s.camera.target.x = p[0], s.camera.target.z = p[2];
-  }
+  followRoot(s);
   ImDrawList* dl = ImGui::GetWindowDrawList();
   dl->PushClipRect(origin, ImVec2(origin.x + size.x, origin.y + size.y), true);
   dl->AddRectFilledMultiColor(origin, ImVec2(origin.x + size.x, origin.y + size.y), IM_COL32(44, 48, 58, 255),

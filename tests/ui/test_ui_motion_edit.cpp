@@ -175,6 +175,27 @@ TEST(UiMotionEdit, ApplyOverdrawUndoRedoAndExport) {
   EXPECT_EQ(refinementKey(s.doc), editedKey);
   EXPECT_EQ(shownRange(s), after);
 
+  // Dragging a joint of the closing figure re-refines: the last frame follows.
+  Vec2 hand = s.doc.closing.at(SketchJoint::r_wrist);
+  setJoint(s, Layer::closing, SketchJoint::r_wrist, hand + Vec2{0, -60}, "Move joint");
+  ASSERT_TRUE(waitForRefinement(s));
+  EXPECT_EQ(motionEditInfo(s).refinements, 3);
+  std::vector<float> dragged = shownRange(s);
+  int rw = (*s.roles)[SketchJoint::r_wrist], last = b - a;
+  EXPECT_GT(dragged[(size_t(last) * J + rw) * 3 + 1] - after[(size_t(last) * J + rw) * 3 + 1], 3)
+      << "the right wrist of the last frame rose with the dragged joint";
+  undo(s);
+  updateMotionEdit(s);
+  EXPECT_EQ(shownRange(s), after);
+
+  // Follow: the orbit centre keeps the body root.
+  s.followRoot = true;
+  setFrame(s, a + 30);
+  followRoot(s);
+  int root = (*s.roles)[SketchJoint::root];
+  EXPECT_FLOAT_EQ(float(s.camera.target.x), s.previewPositions[(size_t(a + 30) * J + root) * 3]);
+  EXPECT_FLOAT_EQ(float(s.camera.target.z), s.previewPositions[(size_t(a + 30) * J + root) * 3 + 2]);
+
   // Export writes the shown motion on the source skeleton.
   std::string out = (dir / "refined.bvh").string();
   ASSERT_TRUE(exportMotionBvh(s, out));
@@ -195,8 +216,18 @@ TEST(UiMotionEdit, ApplyOverdrawUndoRedoAndExport) {
         EXPECT_LE(t.poses[k][j].y, 1.0);
       }
 
-  // Showing another clip range leaves the refined motion.
+  // Showing another clip range leaves the refined motion, and so does a new sketch.
   showClip(s, 0, 0, 10);
   EXPECT_FALSE(motionApplied(s));
   EXPECT_FALSE(s.previewEdited);
+  showClip(s, 0, a, b);
+  ASSERT_TRUE(applyChosenResult(s));
+  newDocument(s);  // while refining: the job finishes aside, nothing waits for it
+  EXPECT_FALSE(motionApplied(s));
+  EXPECT_EQ(s.retiredEditors.size(), 1u);
+  for (int i = 0; i < 12000 && !s.retiredEditors.empty(); ++i) {
+    updateMotionEdit(s);
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  EXPECT_TRUE(s.retiredEditors.empty());
 }
