@@ -160,6 +160,7 @@ int runGui(int argc, char** argv) {
 
   std::string settingsPath = o.settingsFile.empty() ? configDir() + "/gui.json" : o.settingsFile;
   ui::Layout layout;
+  bool followRootSetting = true;
   int winW = o.width, winH = o.height;
   bool sizeGiven = cli.count("--width") || cli.count("--height");
   if (auto text = readWholeFile(settingsPath); text && o.quitAfterFrames == 0 && o.benchFrames == 0) {
@@ -168,6 +169,7 @@ int runGui(int argc, char** argv) {
       if (!sizeGiven) winW = j.value("width", winW), winH = j.value("height", winH);
       layout.leftWidth = j.value("left_width", layout.leftWidth);
       layout.rightFraction = j.value("right_fraction", layout.rightFraction);
+      followRootSetting = j.value("follow_root", followRootSetting);
     }
   }
 
@@ -192,6 +194,7 @@ int runGui(int argc, char** argv) {
   layout.uiScale = std::max(1.0f, xs);
 
   ui::AppState state;
+  state.followRoot = followRootSetting;
   GlLayerCache inkCache;
   state.inkCache = &inkCache;
   auto pen = PenInput::open();
@@ -350,7 +353,8 @@ int runGui(int argc, char** argv) {
     }
     int w, h;
     glfwGetWindowSize(window, &w, &h);
-    nlohmann::json j{{"width", w}, {"height", h}, {"left_width", layout.leftWidth}, {"right_fraction", layout.rightFraction}};
+    nlohmann::json j{{"width", w}, {"height", h}, {"left_width", layout.leftWidth}, {"right_fraction", layout.rightFraction},
+                     {"follow_root", state.followRoot}};
     std::error_code ec;
     std::filesystem::create_directories(std::filesystem::path(settingsPath).parent_path(), ec);
     writeFileAtomic(settingsPath, j.dump(2));

@@ -193,7 +193,7 @@ struct AppState {
   ViewCamera camera;
   std::optional<SketchCamera> sketchCamera;  // the recovered camera of the chosen result
   bool previewEdited = false;       // previewPositions hold a refined motion over rangeStart..rangeEnd
-  bool followRoot = false;          // keep the orbit centre on the body's root while playing
+  bool followRoot = true;           // keep the orbit centre on the body's root (a walk stays in view)
 
   // --- retrieval
   RetrieveFunction retrieve;

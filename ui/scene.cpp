@@ -4,14 +4,16 @@
 
 namespace ms::ui {
 
-void addGroundGrid(Scene& scene, double spacing, double halfExtent) {
+void addGroundGrid(Scene& scene, double spacing, double halfExtent, Vec3 around) {
   int n = int(std::floor(halfExtent / spacing));
+  // Lines stay at world multiples of spacing; the patch moves with `around`.
+  long cx = std::lround(around.x / spacing), cz = std::lround(around.z / spacing);
+  auto alpha = [](long k) { return k == 0 ? 0.55f : (k % 5 == 0 ? 0.35f : 0.18f); };
+  double x0 = (cx - n) * spacing, x1 = (cx + n) * spacing, z0 = (cz - n) * spacing, z1 = (cz + n) * spacing;
   for (int i = -n; i <= n; ++i) {
-    double v = i * spacing;
-    float a = i == 0 ? 0.55f : (i % 5 == 0 ? 0.35f : 0.18f);
-    Rgba c{0.75f, 0.78f, 0.85f, a};
-    scene.primitives.push_back({ScenePrimitive::Line, {v, 0, -halfExtent}, {v, 0, halfExtent}, 0, c, -1});
-    scene.primitives.push_back({ScenePrimitive::Line, {-halfExtent, 0, v}, {halfExtent, 0, v}, 0, c, -1});
+    double x = (cx + i) * spacing, z = (cz + i) * spacing;
+    scene.primitives.push_back({ScenePrimitive::Line, {x, 0, z0}, {x, 0, z1}, 0, {0.75f, 0.78f, 0.85f, alpha(cx + i)}, -1});
+    scene.primitives.push_back({ScenePrimitive::Line, {x0, 0, z}, {x1, 0, z}, 0, {0.75f, 0.78f, 0.85f, alpha(cz + i)}, -1});
   }
 }
 

@@ -35,8 +35,9 @@ class SceneRenderer {
   virtual void render(const Scene& scene, const ViewCamera& camera, int width, int height) = 0;
 };
 
-// Ground grid on Y = 0: lines every `spacing` units out to +-halfExtent.
-void addGroundGrid(Scene& scene, double spacing, double halfExtent);
+// Ground grid on Y = 0: lines at world multiples of `spacing` within
+// +-halfExtent of `around` (x, z), so the patch moves with the view.
+void addGroundGrid(Scene& scene, double spacing, double halfExtent, Vec3 around = {});
 // Shaded bones (parent -> child) and joints of one pose (#joints world positions).
 void addSkeleton(Scene& scene, const std::vector<Vec3>& world, const std::vector<int>& parents, Rgba bone,
                  Rgba joint, double boneRadius, bool withIds);

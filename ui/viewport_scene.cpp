@@ -20,7 +20,7 @@ std::vector<Vec3> poseAt(const AppState& s, int frame) {
 
 Scene buildViewportScene(const AppState& s, bool withJointIds) {
   Scene scene;
-  addGroundGrid(scene, 50, 500);
+  addGroundGrid(scene, 50, 500, s.camera.target);
   if (s.previewClip < 0 || s.previewClip >= int(s.clips.size())) return scene;
   const Clip& c = s.clips[s.previewClip];
   std::vector<int> parents;
