@@ -109,8 +109,19 @@ void findMotionApplyControls(AppState& s) {
     ImGui::PopStyleColor();
   }
   ImGui::TextWrapped("Edit by redrawing: on the trajectory layer, draw over part of a line to replace it, or from a "
-                     "line's start to redraw it; drag joints of the postures (Label tool). Ctrl+Z undoes the stroke "
-                     "and its motion.");
+                     "line's start to redraw it; on a posture, drag its joints. Ctrl+Z undoes the stroke and its motion.");
+  // What the pen edits: the lines (pen) or a posture's joints (label tool, drag).
+  const struct { Layer layer; const char* name; } targets[] = {
+      {Layer::trajectories, "Lines"}, {Layer::initial, "Initial joints"}, {Layer::closing, "Closing joints"}};
+  for (const auto& t : targets) {
+    LayerColor c = layerColor(t.layer);
+    bool on = s.layer == t.layer;
+    ImGui::PushStyleColor(ImGuiCol_Button, on ? ImVec4(c.r / 255.f, c.g / 255.f, c.b / 255.f, 1) : ImVec4(0.25f, 0.27f, 0.31f, 1));
+    if (ImGui::Button(t.name)) setLayer(s, t.layer), setTool(s, t.layer == Layer::trajectories ? Tool::pen : Tool::label);
+    ImGui::PopStyleColor();
+    ImGui::SameLine();
+  }
+  ImGui::NewLine();
   if (ImGui::Button("Export motion BVH...")) s.showExportPrompt = true, s.pathInput = "refined.bvh";
 }
 
