@@ -56,6 +56,14 @@ struct RetrievalResult {
   double score = 0;  // lower = better
   std::optional<SketchCamera> camera;
 };
+// A result's stick figure at its first, middle and last frame, projected
+// through its camera (or from the front) and scaled into a unit box
+// (x 0..3 for the three poses side by side, y 0..1 down), for the list.
+struct ResultThumbnail {
+  std::vector<std::vector<Vec2>> poses;  // 3 x joints
+  std::vector<int> parents;              // bone to draw per joint (-1 none)
+};
+struct MotionEditor;  // ui/motion_edit.cpp
 // Set by app/ when a retrieval library is linked; empty until then.
 using RetrieveFunction = std::function<Expected<std::vector<RetrievalResult>>(const SketchDocument&)>;
 
@@ -117,6 +125,14 @@ class LayerCache {
   virtual void* get(std::uint64_t key, Vec2 origin, Vec2 size, const std::function<void(void* drawList)>& fill) = 0;
 };
 
+// The Open / Save-as dialog (ui/file_dialog.cpp).
+struct FileBrowser {
+  bool open = false, shown = false, saving = false;
+  std::string folder, name;  // the folder listed, the file name typed or picked
+  std::string listedFolder, listError;
+  std::vector<std::string> dirs, files;  // sorted; files are *.msketch.json
+};
+
 struct Message {
   enum Tier { info, warning, error } tier = info;
   std::string text;
@@ -151,6 +167,7 @@ struct AppState {
   InkSmoother smoother;
   std::deque<PenSample> penQueue;  // filled by the input callbacks, drained by the canvas
   bool penDown = false;            // mouse button / pen tip currently held on the canvas
+  bool eraseRecorded = false;      // this eraser drag already has its undo step
   SketchJoint labelJoint = SketchJoint::root;  // the joint the label tool places next
   std::optional<SketchJoint> draggingJoint;
   std::optional<int> draggingTrajectory;
@@ -178,11 +195,19 @@ struct AppState {
   bool playing = false, loop = true, onionSkin = true, showRibbons = true;
   ViewCamera camera;
   std::optional<SketchCamera> sketchCamera;  // the recovered camera of the chosen result
+  bool previewEdited = false;       // previewPositions hold a refined motion over rangeStart..rangeEnd
+  bool followRoot = true;           // keep the orbit centre on the body's root (a walk stays in view)
 
   // --- retrieval
   RetrieveFunction retrieve;
   std::vector<RetrievalResult> results;
   int chosenResult = -1;
+  std::vector<ResultThumbnail> resultThumbnails;  // one per result, filled by runRetrieval
+
+  // --- applied (refined) motion, edited by redrawing (ui/motion_edit.h)
+  std::shared_ptr<MotionEditor> motionEditor;  // null until a result is applied
+  std::vector<std::shared_ptr<MotionEditor>> retiredEditors;  // dropped while refining; joined when done
+  std::string dumpMotionPath;  // --dump-motion: every installed refined motion is written here as BVH
 
   // --- histogram search (Search tab)
   HistogramSearchFunction histogramSearch;
@@ -195,7 +220,8 @@ struct AppState {
   bool quitRequested = false;     // window close asked; may prompt
   bool quitConfirmed = false;
   bool showSavePrompt = false, showOpenPrompt = false, showExportPrompt = false;
-  std::string pathInput;          // text of the open / save-as / export prompt
+  std::string pathInput;          // text of the export prompt
+  FileBrowser browser;            // Open / Save-as
   std::string pendingScreenshot;  // whole-window PNG, written by app/ after the frame
   std::string pendingCanvasPng;   // canvas-only PNG (File > Export canvas), written by app/ after the frame
   std::string lastExport;

@@ -10,6 +10,7 @@
 
 #include "sketch/ink.h"
 #include "ui/commands.h"
+#include "ui/motion_edit.h"
 #include "ui/panels.h"
 
 namespace ms::ui {
@@ -151,7 +152,10 @@ void handleInput(AppState& s, bool hovered) {
     Vec2 c = v.toCanvas(mouse);
     bool eraser = s.tool == Tool::eraser || (!s.penQueue.empty() && s.penQueue.back().eraser);
     s.penDown = true;
-    if (s.layer == Layer::trajectories && !eraser) {
+    beginErase(s);
+    // Rebinding by dragging a line's start; while a motion is applied the pen
+    // draws there instead (a stroke from a line's start redraws the line).
+    if (s.layer == Layer::trajectories && !eraser && !motionApplied(s)) {
       for (int t = 0; t < int(s.doc.trajectories.size()); ++t) {
         const auto& p = s.doc.trajectories[t].points;
         if (!p.empty() && length(Vec2{p[0].x, p[0].y} - c) <= pickRadius) s.draggingTrajectory = t;

@@ -14,6 +14,7 @@ void postMessage(AppState& s, Message::Tier tier, std::string text);
 void beginStroke(AppState& s, Vec2 canvas, double time, double pressure, double tiltX, double tiltY);
 void extendStroke(AppState& s, Vec2 canvas, double time, double pressure, double tiltX, double tiltY);
 void endStroke(AppState& s);  // commits the live stroke to the active layer ("Draw stroke")
+void beginErase(AppState& s);  // at the start of an eraser drag: the drag is one undo step
 void eraseAt(AppState& s, Vec2 canvas, double radiusCanvas);  // removes strokes under the eraser
 void setJoint(AppState& s, Layer layer, SketchJoint j, Vec2 canvas, const std::string& label = "Place joint");
 void clearJoint(AppState& s, Layer layer, SketchJoint j);
@@ -45,6 +46,7 @@ void showClip(AppState& s, int clipIndex, int startFrame = 0, int endFrame = -1)
 void advancePlayback(AppState& s, double dt);
 void setFrame(AppState& s, int frame);
 void viewFromSketchCamera(AppState& s);
+void followRoot(AppState& s);  // with s.followRoot: the orbit centre moves with the body root (x, z)
 void runRetrieval(AppState& s);
 void chooseResult(AppState& s, int index);
 // Search tab: runs the query in s.search.query (or the chosen sketch result);

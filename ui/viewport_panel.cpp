@@ -7,6 +7,7 @@
 
 #include "ui/commands.h"
 #include "ui/image_export.h"
+#include "ui/motion_edit.h"
 #include "ui/panels.h"
 #include "ui/scene_draw_list.h"
 #include "ui/scene_raster.h"
@@ -37,23 +38,33 @@ void drawViewport(AppState& s) {
   if (!s.sketchCamera && ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled))
     ImGui::SetTooltip("Available once a retrieval result gives the sketch's recovered camera");
   ImGui::SameLine();
-  ImGui::Checkbox("Onion", &s.onionSkin);
-  ImGui::SameLine();
-  ImGui::Checkbox("Ribbons", &s.showRibbons);
-  ImGui::SameLine();
   if (ImGui::Button("EXR...")) {
     s.showExportPrompt = true;
     s.pathInput = "view.exr";
   }
+  if (motionApplied(s)) {
+    ImGui::SameLine();
+    if (ImGui::Button("BVH...")) s.showExportPrompt = true, s.pathInput = "refined.bvh";
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("Export the refined motion as BVH");
+  }
+  // Second row: the clip, then the display options.
+  float options = ImGui::CalcTextSize("Onion Ribbons Follow").x + 3 * (ImGui::GetFrameHeight() + 14);
   if (!s.clips.empty()) {
-    ImGui::SetNextItemWidth(-1);
+    ImGui::SetNextItemWidth(std::max(80.0f, ImGui::GetContentRegionAvail().x - options));
     const char* cur = s.previewClip >= 0 ? s.clips[s.previewClip].name.c_str() : "(none)";
     if (ImGui::BeginCombo("##clip", cur)) {
       for (int i = 0; i < int(s.clips.size()); ++i)
         if (ImGui::Selectable(s.clips[i].name.c_str(), i == s.previewClip)) showClip(s, i);
       ImGui::EndCombo();
     }
+    ImGui::SameLine();
   }
+  ImGui::Checkbox("Onion", &s.onionSkin);
+  ImGui::SameLine();
+  ImGui::Checkbox("Ribbons", &s.showRibbons);
+  ImGui::SameLine();
+  ImGui::Checkbox("Follow", &s.followRoot);
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("Keep the body centred: the orbit follows its root");
 
   ImVec2 origin = ImGui::GetCursorScreenPos();
   ImVec2 size = ImGui::GetContentRegionAvail();
@@ -63,6 +74,7 @@ void drawViewport(AppState& s) {
   if (ImGui::IsItemActive() && ImGui::IsMouseDragging(ImGuiMouseButton_Left, 0)) s.camera.orbit(io.MouseDelta.x, io.MouseDelta.y);
   if (ImGui::IsItemActive() && ImGui::IsMouseDragging(ImGuiMouseButton_Middle, 0)) s.camera.panBy(io.MouseDelta.x, io.MouseDelta.y, size.y);
   if (ImGui::IsItemHovered() && io.MouseWheel != 0) s.camera.zoomBy(io.MouseWheel);
+  followRoot(s);
   ImDrawList* dl = ImGui::GetWindowDrawList();
   dl->PushClipRect(origin, ImVec2(origin.x + size.x, origin.y + size.y), true);
   dl->AddRectFilledMultiColor(origin, ImVec2(origin.x + size.x, origin.y + size.y), IM_COL32(44, 48, 58, 255),
@@ -76,10 +88,17 @@ void drawViewport(AppState& s) {
     dl->AddText(ImGui::GetFont(), ImGui::GetFontSize(), p, IM_COL32(255, 210, 120, 255), s.libraryMessage->c_str(), nullptr,
                 size.x - 28);
   } else if (s.previewClip >= 0) {
-    const char* what = s.chosenResult >= 0 ? "Retrieved motion" : "Library preview";
+    const char* what = motionApplied(s) ? "Refined motion" : s.chosenResult >= 0 ? "Retrieved motion" : "Library preview";
     char label[256];
     std::snprintf(label, sizeof label, "%s: %s", what, s.clips[s.previewClip].name.c_str());
     dl->AddText(ImVec2(origin.x + 10, origin.y + 8), IM_COL32(220, 225, 235, 230), label);
+  }
+  if (motionRefining(s)) {
+    const char* t = "refining...";
+    ImVec2 ts = ImGui::CalcTextSize(t);
+    ImVec2 p(origin.x + size.x - ts.x - 18, origin.y + 8);
+    dl->AddRectFilled(ImVec2(p.x - 6, p.y - 3), ImVec2(p.x + ts.x + 6, p.y + ts.y + 3), IM_COL32(200, 140, 40, 230), 4);
+    dl->AddText(p, IM_COL32(255, 255, 255, 255), t);
   }
   dl->AddText(ImVec2(origin.x + 10, origin.y + size.y - 22), IM_COL32(150, 155, 170, 200),
               "drag: orbit   middle drag: pan   wheel: zoom");
