@@ -1,6 +1,8 @@
 // `motionsketch refine SKETCH [--db F] [--result K] --out OUT.bvh [--json]`
 // (docs/CONTRACTS.md): takes retrieval result K, refines it to the sketch
-// (refine/refine.h) and writes the motion as BVH on the source skeleton.
+// (refine/refine.h) and writes the motion on the source skeleton: BVH, or
+// glTF 2.0 when OUT ends in .gltf (embedded buffer) or .glb (binary),
+// motion/gltf_write.h.
 // `--clip NAME --start S --end E` names the segment directly instead; the
 // camera is then fitted to the sketch's initial and closing figures.
 #include <algorithm>
@@ -12,6 +14,7 @@
 #include "app/cli.h"
 #include "motion/bvh.h"
 #include "motion/clip_ops.h"
+#include "motion/gltf_write.h"
 #include "motion/library.h"
 #include "refine/fit_camera.h"
 #include "refine/refine.h"
@@ -115,7 +118,7 @@ int runRefine(const RefineArgs& a) {
     return fail(e);
   }
   r->clip.name = chosen->clip + "_refined";
-  if (auto e = saveBvhFile(r->clip, a.out)) return fail(*e);
+  if (auto e = isGltfPath(a.out) ? saveGltfFile(r->clip, a.out) : saveBvhFile(r->clip, a.out)) return fail(*e);
 
   const RefineMetrics& m = r->metrics;
   if (a.json) {
@@ -143,15 +146,16 @@ int runRefine(const RefineArgs& a) {
 
 void addRefineCommands(CLI::App& app, Registry& reg) {
   auto args = std::make_shared<RefineArgs>();
-  auto* cmd = app.add_subcommand("refine", "Refine a retrieved motion segment to a sketch and write it as BVH");
+  auto* cmd = app.add_subcommand("refine", "Refine a retrieved motion segment to a sketch and write it as BVH or glTF");
   cmd->add_option("sketch", args->sketch, "Sketch document (*.msketch.json)")->required();
   cmd->add_option("--db", args->db, "Library file (default $MOTIONSKETCH_DB or the user data folder)");
   cmd->add_option("--result", args->result, "Retrieval result to refine (0 = best)");
-  cmd->add_option("--out", args->out, "Output BVH file")->required();
+  cmd->add_option("--out", args->out, "Output file: .bvh, or .gltf / .glb for glTF 2.0")->required();
   cmd->add_option("--clip", args->clip, "Refine this library clip's segment instead of a retrieval result");
   cmd->add_option("--start", args->start, "First frame of the --clip segment (0-based)");
   cmd->add_option("--end", args->end, "Last frame of the --clip segment (inclusive)");
-  cmd->add_option("--method", args->method, "continuity (default) or paper-perframe (the paper's per-frame IK)");
+  cmd->add_option("--method", args->method, "continuity (default: smooth spline displacement), continuity-frames (every frame's joints free) or "
+                  "paper-perframe (the paper's per-frame IK)");
   cmd->add_flag("--json", args->json, "Print one JSON object on stdout");
   reg.add(cmd, [args] { return runRefine(*args); });
 }

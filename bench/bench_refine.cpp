@@ -1,14 +1,21 @@
 // Benchmark of sketch-based refinement (issue 5): a 60-frame segment of clip
 // A refined to a sketch drawn from the projection of a different clip B (or
 // of A with perturbed joints), with two trajectory lines, a 1000 px high
-// figure. Both methods on the same input; median time of the default.
+// figure. Every method on the same input (continuity = spline displacement,
+// the default; continuity-frames = all frames' joints free, the previous
+// default; paper-perframe = the paper's per-frame IK baseline), each with its
+// median time over the repeats; "median_ms_all_cases" is the default's.
 // Data: ../shared/data/bandai-namco-1 (Bandai Namco, 30 fps, cm).
-// Usage: bench_refine [--repeats N] [--threads T]   -> JSON on stdout
+// Usage: bench_refine [--repeats N] [--threads T] [--spacing FRAMES] [--iterations N]   -> JSON on stdout
+// (diagnostics: --spacing / --iterations override the default method's spline spacing and
+// iteration cap, --frames-iterations the continuity-frames cap, --plant-feet 0|1,
+// --movable-plants 0|1 and --velocity W the foot policy and w4 of both continuity solves)
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstring>
 #include <iostream>
+#include <optional>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <thread>
@@ -47,9 +54,16 @@ double median(std::vector<double> v) {
 
 int main(int argc, char** argv) {
   int repeats = 15, threads = 1;
+  RefineOptions defaults;
   for (int i = 1; i + 1 < argc; ++i) {
     if (!std::strcmp(argv[i], "--repeats")) repeats = std::atoi(argv[++i]);
     else if (!std::strcmp(argv[i], "--threads")) threads = std::atoi(argv[++i]);
+    else if (!std::strcmp(argv[i], "--spacing")) defaults.splineSpacingFrames = std::atof(argv[++i]);
+    else if (!std::strcmp(argv[i], "--iterations")) defaults.splineMaxIterations = std::atoi(argv[++i]);
+    else if (!std::strcmp(argv[i], "--frames-iterations")) defaults.maxIterations = std::atoi(argv[++i]);
+    else if (!std::strcmp(argv[i], "--plant-feet")) defaults.plantFeet = std::atoi(argv[++i]) != 0;
+    else if (!std::strcmp(argv[i], "--movable-plants")) defaults.movablePlants = std::atoi(argv[++i]) != 0;
+    else if (!std::strcmp(argv[i], "--velocity")) defaults.weights.velocity = std::atof(argv[++i]);
   }
   const std::string dir = std::string(MS_SHARED_DIR) + "/data/bandai-namco-1/data/";
   const std::vector<Case> cases = {
@@ -62,7 +76,11 @@ int main(int argc, char** argv) {
   nlohmann::json out = {{"benchmark", "refine"},
                         {"machine", {{"hardware_threads", std::thread::hardware_concurrency()}}},
                         {"data", "bandai-namco-1"}, {"segment_frames", 60}, {"figure_height_px", 1000},
-                        {"ceres_threads", threads}, {"repeats", repeats}, {"cases", nlohmann::json::array()}};
+                        {"ceres_threads", threads}, {"repeats", repeats},
+                        {"spline_spacing_frames", defaults.splineSpacingFrames},
+                        {"spline_max_iterations", defaults.splineMaxIterations},
+                        {"frames_max_iterations", defaults.maxIterations}, {"plant_feet", defaults.plantFeet},
+                        {"movable_plants", defaults.movablePlants}, {"velocity_weight", defaults.weights.velocity}, {"cases", nlohmann::json::array()}};
   std::vector<double> allTimes;
   for (const Case& c : cases) {
     auto a = loadBvhClip(dir + c.a + ".bvh");
@@ -99,35 +117,65 @@ int main(int argc, char** argv) {
     nlohmann::json cj = {{"source", c.a}, {"sketch_from", bName}, {"yaw_deg", c.yaw},
                          {"elevation_deg", c.elevation}, {"lines", nlohmann::json::array()}};
     for (SketchJoint j : c.lines) cj["lines"].push_back(sketchJointName(j));
-    RefineOptions opt;
+    RefineOptions opt = defaults;
     opt.threads = threads;
     auto unedited = measureRefinement(segA, segA, *roles, doc, cam, opt.contacts);
     cj["unedited"] = {{"initial_error_px", unedited.initialErrorPx}, {"closing_error_px", unedited.closingErrorPx},
                       {"trajectory_error_px", unedited.trajectoryErrorPx}, {"jitter", unedited.jitter},
                       {"foot_skate_cm", unedited.footSkateCm}};
-    std::vector<double> times;
-    RefineResult best;
-    for (int r = 0; r < std::max(1, repeats); ++r) {
-      auto res = refineSegment(segA, *roles, doc, cam, opt);
-      if (!res) {
-        std::fprintf(stderr, "bench_refine: %s\n", res.error().str().c_str());
-        return 2;
+    // Every method, `repeats` runs each; the last run's metrics, the median time.
+    auto runMethod = [&](RefineMethod method, std::vector<double>& times) -> std::optional<RefineResult> {
+      RefineOptions mo = opt;
+      mo.method = method;
+      std::optional<RefineResult> last;
+      for (int r = 0; r < std::max(1, repeats); ++r) {
+        auto res = refineSegment(segA, *roles, doc, cam, mo);
+        if (!res) {
+          std::fprintf(stderr, "bench_refine: %s\n", res.error().str().c_str());
+          return std::nullopt;
+        }
+        times.push_back(res->timing.totalMs);
+        last = std::move(*res);
       }
-      times.push_back(res->timing.totalMs);
-      best = std::move(*res);
-    }
-    cj["continuity"] = metricsJson(best);
-    cj["continuity"]["median_ms"] = median(times);
-    allTimes.insert(allTimes.end(), times.begin(), times.end());
-    RefineOptions base = opt;
-    base.method = RefineMethod::PaperPerFrame;
-    auto pb = refineSegment(segA, *roles, doc, cam, base);
-    cj["paper_perframe"] = metricsJson(*pb);
-    cj["jitter_ratio_baseline_over_continuity"] = pb->metrics.jitter / std::max(best.metrics.jitter, 1e-12);
-    cj["jitter_ratio_continuity_over_source"] = best.metrics.jitter / std::max(best.metrics.sourceJitter, 1e-12);
+      return last;
+    };
+    std::vector<double> tSpline, tFrames, tPaper;
+    auto spline = runMethod(RefineMethod::Continuity, tSpline);
+    auto frames = runMethod(RefineMethod::ContinuityFrames, tFrames);
+    auto paper = runMethod(RefineMethod::PaperPerFrame, tPaper);
+    if (!spline || !frames || !paper) return 2;
+    allTimes.insert(allTimes.end(), tSpline.begin(), tSpline.end());
+    cj["continuity"] = metricsJson(*spline);
+    cj["continuity"]["median_ms"] = median(tSpline);
+    cj["continuity_frames"] = metricsJson(*frames);
+    cj["continuity_frames"]["median_ms"] = median(tFrames);
+    cj["paper_perframe"] = metricsJson(*paper);
+    cj["paper_perframe"]["median_ms"] = median(tPaper);
+    auto ratio = [](double a, double b) { return a / std::max(b, 1e-12); };
+    const RefineMetrics& sm = spline->metrics;
+    cj["jitter_ratio_baseline_over_continuity"] = ratio(paper->metrics.jitter, sm.jitter);
+    cj["jitter_ratio_continuity_over_source"] = ratio(sm.jitter, sm.sourceJitter);
+    cj["jitter_ratio_baseline_over_continuity_frames"] = ratio(paper->metrics.jitter, frames->metrics.jitter);
+    cj["jitter_ratio_continuity_frames_over_source"] = ratio(frames->metrics.jitter, sm.sourceJitter);
+    // One line per case for reports: ms, trajectory px, end px, jitter ratios.
+    cj["summary"] = {
+        {"continuity", {{"ms", median(tSpline)}, {"trajectory_px", sm.trajectoryErrorPx},
+                        {"end_px", std::max(sm.initialErrorPx, sm.closingErrorPx)},
+                        {"jitter_vs_source", ratio(sm.jitter, sm.sourceJitter)},
+                        {"baseline_jitter_over_this", ratio(paper->metrics.jitter, sm.jitter)},
+                        {"foot_skate_cm", sm.footSkateCm}}},
+        {"continuity_frames", {{"ms", median(tFrames)}, {"trajectory_px", frames->metrics.trajectoryErrorPx},
+                               {"end_px", std::max(frames->metrics.initialErrorPx, frames->metrics.closingErrorPx)},
+                               {"jitter_vs_source", ratio(frames->metrics.jitter, sm.sourceJitter)},
+                               {"baseline_jitter_over_this", ratio(paper->metrics.jitter, frames->metrics.jitter)},
+                               {"foot_skate_cm", frames->metrics.footSkateCm}}},
+        {"paper_perframe", {{"ms", median(tPaper)}, {"trajectory_px", paper->metrics.trajectoryErrorPx},
+                            {"end_px", std::max(paper->metrics.initialErrorPx, paper->metrics.closingErrorPx)},
+                            {"jitter_vs_source", ratio(paper->metrics.jitter, sm.sourceJitter)},
+                            {"foot_skate_cm", paper->metrics.footSkateCm}}}};
     out["cases"].push_back(cj);
   }
-  out["median_ms_all_cases"] = median(allTimes);
+  out["median_ms_all_cases"] = median(allTimes);  // the default method (continuity)
   std::cout << out.dump(2) << "\n";
   return 0;
 }

@@ -1,5 +1,7 @@
 add_library(ms_motion STATIC
   math.cpp error.cpp file_io.cpp skeleton.cpp clip.cpp
-  bvh_read.cpp bvh_write.cpp forward_kinematics.cpp joint_roles.cpp clip_ops.cpp library.cpp)
+  bvh_read.cpp bvh_write.cpp forward_kinematics.cpp joint_roles.cpp clip_ops.cpp library.cpp gltf_write.cpp)
 target_include_directories(ms_motion PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(ms_motion PUBLIC Threads::Threads PRIVATE SQLite::SQLite3 nlohmann_json::nlohmann_json)
+# glTF export (gltf_write.cpp): Debian's tinygltf shared library.
+find_package(TinyGLTF REQUIRED)
+target_link_libraries(ms_motion PUBLIC Threads::Threads PRIVATE SQLite::SQLite3 nlohmann_json::nlohmann_json TinyGLTF::TinyGLTF)

@@ -12,13 +12,20 @@
 namespace ms {
 
 const char* refineMethodName(RefineMethod m) {
-  return m == RefineMethod::PaperPerFrame ? "paper-perframe" : "continuity";
+  switch (m) {
+    case RefineMethod::PaperPerFrame: return "paper-perframe";
+    case RefineMethod::ContinuityFrames: return "continuity-frames";
+    case RefineMethod::Continuity: break;
+  }
+  return "continuity";
 }
 
 Expected<RefineMethod> refineMethodFromName(const std::string& name) {
   if (name == "continuity") return RefineMethod::Continuity;
   if (name == "paper-perframe" || name == "paper") return RefineMethod::PaperPerFrame;
-  return Error{"", 0, "method", "unknown refine method '" + name + "' (expected continuity or paper-perframe)"};
+  if (name == "continuity-frames") return RefineMethod::ContinuityFrames;
+  return Error{"", 0, "method",
+               "unknown refine method '" + name + "' (expected continuity, continuity-frames or paper-perframe)"};
 }
 
 RefineMetrics measureRefinement(const Clip& source, const Clip& refined, const JointRoles& roles,
@@ -77,9 +84,12 @@ Expected<RefineResult> refineSegment(const Clip& segment, const JointRoles& role
   if (!targets.empty() || o.plantFeet) {
     if (o.method == RefineMethod::PaperPerFrame) {
       r.iterations += refine_detail::solvePerFrame(r.clip, segment, roles, targets, camera, o);
-    } else {
+    } else if (o.method == RefineMethod::ContinuityFrames) {
       FootContacts contacts = detectFootContacts(segment, roles, o.contacts);
       r.iterations += refine_detail::solveContinuity(r.clip, segment, roles, targets, contacts, camera, o);
+    } else {
+      FootContacts contacts = detectFootContacts(segment, roles, o.contacts);
+      r.iterations += refine_detail::solveContinuitySpline(r.clip, segment, roles, targets, contacts, camera, o);
     }
   }
   auto t3 = Clock::now();

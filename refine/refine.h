@@ -5,12 +5,32 @@
 //      closing figures (refine/posture.h);
 //   2. blending those end changes through the segment (refine/blend.h);
 //   3. trajectory refinement of the frames in between against the drawn
-//      trajectory lines (refine/trajectory.h), either
-//        - RefineMethod::Continuity (default): all frames in one sparse
-//          Ceres problem, Delta_motion = w1 Diff(TD) + w2 Delta_posture
-//          + w3 Diff(Z) + w4 Diff(V), plus planted feet (refine/foot_contact.h);
-//        - RefineMethod::PaperPerFrame: the direct per-frame positional IK the
-//          paper shows flickering (its Figure 8 B), kept as the baseline.
+//      trajectory lines (refine/trajectory.h), one of
+//        - RefineMethod::Continuity (default, "continuity"): Delta_motion =
+//          w1 Diff(TD) + w2 Delta_posture + w3 Diff(Z) + w4 Diff(V) plus
+//          planted feet, solved for a smooth low-dimensional displacement:
+//          every joint's rotation delta (and the body translation delta) is
+//          a cubic B-spline with a control every `splineSpacingFrames`
+//          frames, evaluated at every frame, with trajectory, depth and
+//          plant residuals at every frame (refine/detail/displacement_spline.h);
+//        - RefineMethod::ContinuityFrames ("continuity-frames"): the same
+//          terms with every frame's every joint a free unknown (one sparse
+//          Ceres problem over all frames; the previous default);
+//        - RefineMethod::PaperPerFrame ("paper-perframe"): the direct
+//          per-frame positional IK the paper shows flickering (its Figure 8 B),
+//          kept as the baseline.
+//
+// Foot policy (Continuity and ContinuityFrames, `plantFeet`): a foot joint
+// (ankle, toe) planted in the source (refine/foot_contact.h) is held still
+// for each contact run: its world position over the run's frames equals one
+// plant position. With `movablePlants` (default) that plant position is one
+// free 3D unknown per run, pulled loosely toward the source's plant across
+// the floor (weights.plantPriorHorizontal) and firmly in height
+// (weights.plantPriorVertical): a drawn ankle or toe line that contradicts
+// the planted foot moves where the foot stands, never makes it slide. A run
+// that includes frame 0 or n-1 keeps that end frame's position (the end
+// poses are fixed by posture adjustment). With `movablePlants = false` every
+// plant is pinned to the source's position (the plant wins over the line).
 //
 // Units: canvas pixels (x right, y down) in 2D, the clip's file units (cm for
 // Bandai Namco) in 3D, radians for rotation deltas. Only joint rotations and
@@ -37,8 +57,8 @@
 
 namespace ms {
 
-enum class RefineMethod { Continuity, PaperPerFrame };
-const char* refineMethodName(RefineMethod m);  // "continuity", "paper-perframe"
+enum class RefineMethod { Continuity, PaperPerFrame, ContinuityFrames };
+const char* refineMethodName(RefineMethod m);  // "continuity", "paper-perframe", "continuity-frames"
 Expected<RefineMethod> refineMethodFromName(const std::string& name);
 
 // Weights of Delta_motion for the frames between the ends. Residual units:
@@ -53,6 +73,8 @@ struct TrajectoryWeights {
   double translationVelocityScale = 0.1;  // w4 factor for the body translation (per cm, not rad)
   double rootShift = 0.05;   // prior on the body translation delta
   double footPlant = 6.0;    // planted foot vs its plant position
+  double plantPriorHorizontal = 0.3;  // movable plant vs the source's, across the floor (per cm)
+  double plantPriorVertical = 3.0;    // movable plant vs the source's, in height (per cm)
 };
 
 struct RefineOptions {
@@ -60,9 +82,12 @@ struct RefineOptions {
   PostureOptions posture;
   TrajectoryWeights weights;
   double jointLimitDegrees = 60;  // per-axis bound of a rotation delta (see above)
-  bool plantFeet = true;          // Continuity only
+  bool plantFeet = true;          // Continuity and ContinuityFrames
+  bool movablePlants = true;      // foot policy (above); false pins plants to the source
   FootContactOptions contacts;
-  int maxIterations = 10;         // Ceres iterations of the all-frames solve
+  int maxIterations = 10;         // Ceres iterations of the ContinuityFrames solve
+  double splineSpacingFrames = 5;  // Continuity: frames between displacement controls
+  int splineMaxIterations = 20;   // Continuity: Ceres iterations
   int threads = 1;
 };
 

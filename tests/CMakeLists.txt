@@ -1,4 +1,5 @@
 find_package(GTest REQUIRED)
+find_package(TinyGLTF REQUIRED)  # test_gltf_write reads files back with its loader
 include(GoogleTest)
 
 # One test binary per module; tests mirror the source tree.
@@ -14,8 +15,8 @@ endfunction()
 
 ms_add_test(test_motion
   SOURCES motion/test_math.cpp motion/test_bvh.cpp motion/test_clip_ops.cpp motion/test_joint_roles.cpp
-          motion/test_library.cpp
-  LIBS ms_motion nlohmann_json::nlohmann_json LABELS unit)
+          motion/test_library.cpp motion/test_gltf_write.cpp
+  LIBS ms_motion nlohmann_json::nlohmann_json TinyGLTF::TinyGLTF LABELS unit)
 ms_add_test(test_sketch SOURCES sketch/test_document.cpp LIBS ms_sketch nlohmann_json::nlohmann_json LABELS unit)
 
 foreach(sub recon retrieval refine puppet nl ui)

@@ -227,6 +227,49 @@ struct FootPlantResidual {
   }
 };
 
+// Foot contact with a movable plant (the default foot policy, refine/refine.h):
+// during a contact run the foot joint stays at one plant position y, itself
+// an unknown shared by the run's frames, so the foot cannot slide inside the
+// run but where it stands can follow a drawn line.
+//   r = w * (P_target - y)   [3 residuals, cm]; y is the block after the chain's.
+struct MovablePlantResidual {
+  static constexpr int kResiduals = 3;
+  Chain chain;
+  double weight;
+  template <typename T>
+  bool operator()(T const* const* p, T* r) const {
+    std::array<T, 3 * kMaxChainLinks> P;
+    chainPositions(chain, p, P.data());
+    const T* x = &P[3 * (chain.links.size() - 1)];
+    const T* y = p[chainBlockCount(chain)];
+    for (int k = 0; k < 3; ++k) r[k] = T(weight) * (x[k] - y[k]);
+    return true;
+  }
+  static ceres::CostFunction* Create(Chain chain, double weight) {
+    int blocks = chainBlockCount(chain) + 1;
+    return makeChainCost(MovablePlantResidual{std::move(chain), weight}, blocks);
+  }
+};
+
+// Where a movable plant may go: near the source's plant position, loosely
+// across the floor and firmly in height (the foot stays on the ground).
+//   r = (wh (y_x - s_x), wv (y_y - s_y), wh (y_z - s_z))   [3 residuals, cm]
+struct PlantPriorResidual {
+  double source[3];
+  double horizontal, vertical;
+  template <typename T>
+  bool operator()(const T* y, T* r) const {
+    r[0] = T(horizontal) * (y[0] - T(source[0]));
+    r[1] = T(vertical) * (y[1] - T(source[1]));
+    r[2] = T(horizontal) * (y[2] - T(source[2]));
+    return true;
+  }
+  static ceres::CostFunction* Create(Vec3 source, double horizontal, double vertical) {
+    return new ceres::AutoDiffCostFunction<PlantPriorResidual, 3, 3>(
+        new PlantPriorResidual{{source.x, source.y, source.z}, horizontal, vertical});
+  }
+};
+
 // Diff(V) in joint space: the velocity change between consecutive frames
 // should be the reference motion's, (v_{f+1} - v_f) - (vref_{f+1} - vref_f).
 // With a joint's value = reference (+) delta, that is the second difference

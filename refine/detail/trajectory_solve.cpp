@@ -47,9 +47,7 @@ std::vector<char> midFrameActiveJoints(const Skeleton& s, const JointRoles& role
   return active;
 }
 
-// ---- shared helpers ----------------------------------------------------------
-
-namespace {
+// ---- shared helpers (detail/trajectory_solve.h) -------------------------------
 
 std::vector<double*> chainBlocks(FrameDeltas& d, const Chain& c) {
   std::vector<double*> b{d.translation()};
@@ -97,7 +95,7 @@ std::vector<int> trackedJoints(const Skeleton& s, const JointRoles& roles, const
   return {tracked.begin(), tracked.end()};
 }
 
-ceres::Solver::Options solverOptions(const RefineOptions& o, bool sparse) {
+static ceres::Solver::Options solverOptions(const RefineOptions& o, bool sparse) {
   ceres::Solver::Options so;
   so.linear_solver_type = sparse ? ceres::SPARSE_NORMAL_CHOLESKY : ceres::DENSE_NORMAL_CHOLESKY;
   // Measured on bench_refine: Eigen's sparse Cholesky beats SuiteSparse's
@@ -110,7 +108,28 @@ ceres::Solver::Options solverOptions(const RefineOptions& o, bool sparse) {
   return so;
 }
 
-}  // namespace
+std::vector<ContactRun> contactRuns(const FootContacts& feet, const std::vector<std::vector<Vec3>>& positions) {
+  std::vector<ContactRun> runs;
+  const int n = int(positions.size());
+  for (size_t k = 0; k < feet.joints.size(); ++k) {
+    for (int f = 0; f < n;) {
+      if (!feet.planted[k][f]) {
+        ++f;
+        continue;
+      }
+      int g = f;
+      while (g + 1 < n && feet.planted[k][g + 1]) ++g;
+      ContactRun r;
+      r.foot = int(k), r.first = f, r.last = g;
+      r.touchesEnd = f == 0 || g == n - 1;
+      r.anchorFrame = f == 0 ? 0 : (g == n - 1 ? n - 1 : (f + g) / 2);
+      r.plant = positions[r.anchorFrame][feet.joints[k]];
+      runs.push_back(r);
+      f = g + 1;
+    }
+  }
+  return runs;
+}
 
 // ---- continuity solve --------------------------------------------------------
 
@@ -131,19 +150,10 @@ int solveContinuity(Clip& clip, const Clip& timing, const JointRoles& roles,
   // Reference world positions of the tracked joints and plant positions.
   std::vector<std::vector<Vec3>> P(n);
   for (int f = 0; f < n; ++f) P[f] = framePositions(reference, f);
-  // A plant position per contact run: the end frame's position if the run
-  // touches an end (those frames are fixed), else the run's middle frame.
+  // A plant position per contact run (detail/trajectory_solve.h), fixed.
   std::vector<std::vector<Vec3>> plant(feet.joints.size(), std::vector<Vec3>(n));
-  for (size_t k = 0; k < feet.joints.size(); ++k) {
-    for (int f = 0; f < n;) {
-      if (!feet.planted[k][f]) { ++f; continue; }
-      int g = f;
-      while (g + 1 < n && feet.planted[k][g + 1]) ++g;
-      int anchor = f == 0 ? 0 : (g == n - 1 ? n - 1 : (f + g) / 2);
-      for (int h = f; h <= g; ++h) plant[k][h] = P[anchor][feet.joints[k]];
-      f = g + 1;
-    }
-  }
+  for (const ContactRun& run : contactRuns(feet, P))
+    for (int h = run.first; h <= run.last; ++h) plant[run.foot][h] = run.plant;
 
   std::vector<FrameDeltas> d(n, FrameDeltas(s.jointCount()));
   std::vector<std::vector<Chain>> chains(n, std::vector<Chain>(s.jointCount()));

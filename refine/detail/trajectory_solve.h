@@ -29,9 +29,46 @@ int solveContinuity(Clip& clip, const Clip& timing, const JointRoles& roles,
                     const std::vector<TrajectoryTarget>& targets, const FootContacts& contacts,
                     const SketchCamera& camera, const RefineOptions& options);
 
+// Continuity-constrained refinement on a smooth low-dimensional displacement
+// (detail/displacement_spline.h): per-joint rotation deltas and the body
+// translation delta are cubic B-splines with a control every
+// options.splineSpacingFrames frames; trajectory, depth and plant residuals
+// at every frame. Frames 0 and n-1 stay as they are. Returns Ceres iterations.
+int solveContinuitySpline(Clip& clip, const Clip& timing, const JointRoles& roles,
+                          const std::vector<TrajectoryTarget>& targets, const FootContacts& contacts,
+                          const SketchCamera& camera, const RefineOptions& options);
+
 // The paper's baseline: direct positional IK of each frame on its own.
 int solvePerFrame(Clip& clip, const Clip& timing, const JointRoles& roles,
                   const std::vector<TrajectoryTarget>& targets, const SketchCamera& camera,
                   const RefineOptions& options);
+
+// ---- helpers shared by the solves ----
+
+struct FrameDeltas;
+struct Chain;
+
+// Parameter blocks of a chain cost: the translation delta, then the chain's
+// active joints' rotation deltas.
+std::vector<double*> chainBlocks(FrameDeltas& d, const Chain& c);
+// Clamps every active rotation delta to [-limit, limit] per axis.
+void clampRotations(FrameDeltas& d, const std::vector<char>& active, double limit);
+// Drawn point matched to each frame by the timing clip's projected path.
+std::vector<std::vector<Vec2>> matchTargets(const Clip& timing, const std::vector<TrajectoryTarget>& targets,
+                                            const SketchCamera& camera);
+// Canonical joints moved by the active joints or the body translation (they
+// carry the depth term).
+std::vector<int> trackedJoints(const Skeleton& s, const JointRoles& roles, const std::vector<char>& active);
+
+// One contact run of one foot joint: frames first..last planted.
+struct ContactRun {
+  int foot = -1;            // index into FootContacts::joints
+  int first = 0, last = 0;  // frames, inclusive
+  bool touchesEnd = false;  // includes frame 0 or n-1 (whose pose is fixed)
+  int anchorFrame = 0;      // the end frame it touches, else its middle frame
+  Vec3 plant;               // the foot's position at anchorFrame in `positions`
+};
+// positions[f][joint]: world joint positions of the reference motion.
+std::vector<ContactRun> contactRuns(const FootContacts& feet, const std::vector<std::vector<Vec3>>& positions);
 
 }  // namespace ms::refine_detail

@@ -10,6 +10,7 @@
 #include "../test_util.h"
 #include "motion/bvh.h"
 #include "motion/clip_ops.h"
+#include "motion/file_io.h"
 #include "motion/forward_kinematics.h"
 #include "motion/library.h"
 #include "refine/synthetic_sketch.h"
@@ -80,6 +81,20 @@ TEST(CliRefine, RefinesANamedSegmentAndWritesAValidBvh) {
   }
   std::string check = runCapture(exe + " bvh check " + out + " --json", &status);
   EXPECT_EQ(status, 0) << check;
+
+  // glTF by extension (binary .glb: the "glTF" magic), with the previous all-frames method.
+  const std::string glb = (dir / "out.glb").string();
+  std::string gj = runCapture(exe + " refine " + sketch + " --db " + (dir / "lib.sqlite").string() + " --clip " + a +
+                                  " --start 37 --end 96 --method continuity-frames --out " + glb + " --json",
+                              &status);
+  ASSERT_EQ(status, 0) << gj;
+  EXPECT_EQ(nlohmann::json::parse(gj)["method"], "continuity-frames");
+  {
+    auto bytes = readWholeFile(glb);
+    ASSERT_TRUE(bytes.ok());
+    ASSERT_GT(bytes->size(), 12u);
+    EXPECT_EQ(bytes->substr(0, 4), "glTF");
+  }
 
   // Usage errors exit 2: a segment beyond the clip, an unknown method.
   runCapture(exe + " refine " + sketch + " --db " + (dir / "lib.sqlite").string() + " --clip " + a +

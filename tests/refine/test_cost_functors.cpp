@@ -10,6 +10,8 @@
 
 #include "motion/clip.h"
 #include "refine/detail/cost_functors.h"
+#include "refine/detail/displacement_spline.h"
+#include "refine/detail/spline_cost.h"
 
 using namespace ms;
 using namespace ms::refine_detail;
@@ -152,4 +154,98 @@ TEST(CostFunctors, ProjectedJointResidualIsZeroOnItsOwnProjection) {
   ASSERT_TRUE(cost->Evaluate(p.data(), r, nullptr));
   EXPECT_NEAR(r[0], 0, 1e-9);
   EXPECT_NEAR(r[1], 0, 1e-9);
+}
+
+TEST(CostFunctors, MovablePlantAndItsPriorMatchFiniteDifferences) {
+  std::mt19937 rng(5);
+  Clip c = randomArm(rng);
+  Chain wrist = buildChain(c, 0, 0, 4, allActive(5));
+  ceres::CostFunction* plant = MovablePlantResidual::Create(wrist, 6.0);
+  ASSERT_EQ(plant->parameter_block_sizes().size(), 6u);  // translation, 4 rotations, plant
+  expectJacobiansMatch(plant, rng, "movable plant");
+  expectJacobiansMatch(PlantPriorResidual::Create({1, 2, 3}, 0.3, 3.0), rng, "plant prior");
+}
+
+TEST(CostFunctors, MovablePlantIsZeroWhenThePlantIsTheFoot) {
+  std::mt19937 rng(6);
+  Clip c = randomArm(rng);
+  Chain wrist = buildChain(c, 0, 0, 4, allActive(5));
+  std::vector<double> zeros(18, 0.0);
+  std::vector<const double*> p;
+  for (int b = 0; b < 5; ++b) p.push_back(zeros.data() + 3 * b);
+  double P[15];
+  chainPositions(wrist, p.data(), P);
+  double y[3] = {P[12], P[13], P[14]};
+  p.push_back(y);
+  std::unique_ptr<ceres::CostFunction> cost(MovablePlantResidual::Create(wrist, 6.0));
+  double r[3];
+  ASSERT_TRUE(cost->Evaluate(p.data(), r, nullptr));
+  for (double x : r) EXPECT_NEAR(x, 0, 1e-9);
+  y[1] += 1.0;  // 1 cm above the foot: -6 in y
+  ASSERT_TRUE(cost->Evaluate(p.data(), r, nullptr));
+  EXPECT_NEAR(r[1], -6.0, 1e-9);
+}
+
+TEST(CostFunctors, SplineFrameCostMatchesFiniteDifferencesAndTheInnerCost) {
+  std::mt19937 rng(7);
+  Clip c = randomArm(rng);
+  CameraParams cam = CameraParams::from(someCamera());
+  Chain wrist = buildChain(c, 0, 0, 4, allActive(5));
+  const std::array<double, 4> w = {0.1, 0.5, 0.35, 0.05};
+  // Chain blocks only (5 x 4 controls) and chain + one direct block (plant).
+  ceres::CostFunction* projected =
+      new SplineFrameCost(ProjectedJointResidual::Create(wrist, cam, {700, 400}, 1.0), 5, w);
+  ASSERT_EQ(projected->parameter_block_sizes().size(), 20u);
+  expectJacobiansMatch(projected, rng, "spline projected joint");
+  ceres::CostFunction* plant = new SplineFrameCost(MovablePlantResidual::Create(wrist, 6.0), 5, w);
+  ASSERT_EQ(plant->parameter_block_sizes().size(), 21u);
+  expectJacobiansMatch(plant, rng, "spline movable plant");
+
+  // With every control equal to x, the spline cost is the inner cost at x
+  // (the weights sum to 1).
+  std::unique_ptr<ceres::CostFunction> inner(ProjectedJointResidual::Create(wrist, cam, {700, 400}, 1.0));
+  std::unique_ptr<ceres::CostFunction> spline(
+      new SplineFrameCost(ProjectedJointResidual::Create(wrist, cam, {700, 400}, 1.0), 5, {0.2, 0.3, 0.4, 0.1}));
+  std::normal_distribution<double> n(0, 0.2);
+  std::vector<std::array<double, 3>> x(5);
+  for (auto& b : x)
+    for (double& v : b) v = n(rng);
+  std::vector<const double*> ip, sp;
+  for (auto& b : x) ip.push_back(b.data());
+  for (auto& b : x)
+    for (int i = 0; i < 4; ++i) sp.push_back(b.data());
+  double ri[2], rs[2];
+  ASSERT_TRUE(inner->Evaluate(ip.data(), ri, nullptr));
+  ASSERT_TRUE(spline->Evaluate(sp.data(), rs, nullptr));
+  EXPECT_NEAR(ri[0], rs[0], 1e-9);
+  EXPECT_NEAR(ri[1], rs[1], 1e-9);
+}
+
+TEST(DisplacementSpline, IsAPartitionOfUnityInterpolatingTheEndsAndReproducingLines) {
+  DisplacementSpline s = makeDisplacementSpline(60, 5);
+  EXPECT_EQ(s.controls, 12 + 3);  // ceil(59 / 5) spans
+  // Greville abscissae as control values reproduce u (linear precision).
+  const int m = s.controls - 3;
+  std::vector<double> knots(4, 0.0);
+  for (int i = 1; i < m; ++i) knots.push_back(double(i) / m);
+  for (int i = 0; i < 4; ++i) knots.push_back(1.0);
+  std::vector<double> greville(s.controls);
+  for (int i = 0; i < s.controls; ++i) greville[i] = (knots[i + 1] + knots[i + 2] + knots[i + 3]) / 3;
+  for (int f = 0; f < 60; ++f) {
+    double sum = 0, value = 0;
+    for (int i = 0; i < 4; ++i) {
+      EXPECT_GE(s.weights[f][i], -1e-12);
+      sum += s.weights[f][i];
+      value += s.weights[f][i] * greville[s.firstControl[f] + i];
+    }
+    EXPECT_NEAR(sum, 1.0, 1e-12) << "frame " << f;
+    EXPECT_NEAR(value, f / 59.0, 1e-12) << "frame " << f;
+    EXPECT_GE(s.firstControl[f], 0);
+    EXPECT_LE(s.firstControl[f] + 3, s.controls - 1);
+  }
+  EXPECT_EQ(s.firstControl[0], 0);
+  EXPECT_NEAR(s.weights[0][0], 1.0, 1e-12);
+  EXPECT_EQ(s.firstControl[59] + 3, s.controls - 1);
+  EXPECT_NEAR(s.weights[59][3], 1.0, 1e-12);
+  EXPECT_EQ(makeDisplacementSpline(3, 5).controls, 4);  // one span
 }
