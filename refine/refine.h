@@ -87,7 +87,8 @@ struct RefineOptions {
   FootContactOptions contacts;
   int maxIterations = 10;         // Ceres iterations of the ContinuityFrames solve
   double splineSpacingFrames = 5;  // Continuity: frames between displacement controls
-  int splineMaxIterations = 20;   // Continuity: Ceres iterations
+  int splineMaxIterations = 12;   // Continuity: Levenberg-Marquardt iterations
+  double splineTolerance = 2e-3;  // Continuity: stop when a step lowers the cost by less than this fraction
   int threads = 1;
 };
 

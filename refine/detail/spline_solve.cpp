@@ -5,39 +5,65 @@
 // block of 3 for the body translation delta and one per active joint, plus
 // one plant position per movable contact run. Per frame f in 1 .. n-2:
 //   Diff(TD)  ProjectedJointResidual on the spline delta at f (per line);
-//   Diff(Z)   DepthChangeResidual per tracked joint;
+//   Diff(Z)   DepthChangeResidual per tracked joint (every other frame);
 //   plants    MovablePlantResidual (or pinned: the plant block constant).
 // Per control: Delta_posture (DeltaPriorResidual, w2 sqrt(h)), the soft
 // joint limit, and Diff(V) as the second difference of consecutive controls
 // (DeltaVelocityChangeResidual, w4 sqrt(h) / h^2, h = frames per span: the
 // spline's acceleration is that difference over h^2, summed over h frames).
+//
+// Solver: Levenberg-Marquardt written here rather than ceres::Solve. The
+// per-frame residuals are Ceres autodiff functors (refine/detail/
+// cost_functors.h) evaluated on the frame's delta; their Gauss-Newton
+// normal equations are accumulated in the frame's own small space (its
+// translation and active joints, its plants) and then projected onto the
+// four controls of the frame (H_ik += w_i w_k H_f, the chain rule of
+// SplineFrameCost). Giving Ceres the spline costs directly makes it form
+// J^T J over four times the blocks per residual, which measured slower than
+// the all-frames solve; here the normal matrix is built once per step and
+// factored sparsely (Eigen SimplicialLDLT, AMD ordering, pattern analysed once).
 #include <ceres/ceres.h>
 
+#include <Eigen/Sparse>
+#include <Eigen/SparseCholesky>
+
 #include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
 #include <cmath>
 
 #include "motion/forward_kinematics.h"
 #include "refine/detail/cost_functors.h"
 #include "refine/detail/displacement_spline.h"
 #include "refine/detail/frame_deltas.h"
-#include "refine/detail/spline_cost.h"
 #include "refine/detail/trajectory_solve.h"
 
 namespace ms::refine_detail {
 
 namespace {
 
-// The spline blocks of a chain cost at frame f: for each chain block
-// (translation, then the chain's active joints) its four controls.
-std::vector<double*> splineBlocks(std::vector<FrameDeltas>& controls, const DisplacementSpline& spline, int f,
-                                  const Chain& c) {
-  std::vector<double*> b;
-  const int first = spline.firstControl[f];
-  for (int i = 0; i < SplineFrameCost::kControls; ++i) b.push_back(controls[first + i].translation());
-  for (int j : c.blockJoints)
-    for (int i = 0; i < SplineFrameCost::kControls; ++i) b.push_back(controls[first + i].rotation(j));
-  return b;
-}
+// One per-frame residual: an inner cost over frame slots (0 = the body
+// translation, 1 + a = active joint a) and optionally a plant (last block).
+struct Term {
+  std::unique_ptr<ceres::CostFunction> cost;
+  std::vector<int> slots;  // per chain block
+  int plant = -1;
+};
+
+// Unknown layout: control i (1 .. C-2) holds 3 * S values (S slots), then 3 per plant.
+struct Layout {
+  int slotsPerFrame = 0, freeControls = 0, plants = 0;
+  int control(int i, int slot) const { return ((i - 1) * slotsPerFrame + slot) * 3; }
+  int plant(int p) const { return (freeControls * slotsPerFrame + p) * 3; }
+  int size() const { return (freeControls * slotsPerFrame + plants) * 3; }
+};
+
+struct LinearTerm {  // r = w * (sum_k coef_k x[index_k + e]) for e = 0..2, minus target
+  std::vector<std::pair<int, double>> entries;  // (unknown offset, coefficient)
+  double weight;
+  double target[3] = {0, 0, 0};
+};
 
 }  // namespace
 
@@ -57,89 +83,294 @@ int solveContinuitySpline(Clip& clip, const Clip& timing, const JointRoles& role
   const DisplacementSpline spline = makeDisplacementSpline(n, o.splineSpacingFrames);
   const int C = spline.controls;
   const double h = double(n - 1) / (C - 3);  // frames per span
+  std::vector<int> slotOf(s.jointCount(), -1), activeJoints;
+  for (int j = 0; j < s.jointCount(); ++j)
+    if (active[j]) slotOf[j] = 1 + int(activeJoints.size()), activeJoints.push_back(j);
 
   std::vector<std::vector<Vec3>> P(n);
   for (int f = 0; f < n; ++f) P[f] = framePositions(reference, f);
   const std::vector<ContactRun> runs = contactRuns(feet, P);
-  std::vector<std::array<double, 3>> plant(runs.size());
-  for (size_t r = 0; r < runs.size(); ++r) plant[r] = {runs[r].plant.x, runs[r].plant.y, runs[r].plant.z};
+  // Plants: movable runs are unknowns; others are fixed values.
+  Layout L;
+  L.slotsPerFrame = 1 + int(activeJoints.size());
+  L.freeControls = C - 2;
+  std::vector<int> plantUnknown(runs.size(), -1);
+  for (size_t r = 0; r < runs.size(); ++r)
+    if (o.movablePlants && !runs[r].touchesEnd) plantUnknown[r] = L.plants++;
+  const int N = L.size();
+  Eigen::VectorXd x = Eigen::VectorXd::Zero(N);
+  std::vector<std::array<double, 3>> fixedPlant(runs.size());
+  for (size_t r = 0; r < runs.size(); ++r) fixedPlant[r] = {runs[r].plant.x, runs[r].plant.y, runs[r].plant.z};
+  for (size_t r = 0; r < runs.size(); ++r)
+    if (plantUnknown[r] >= 0)
+      for (int k = 0; k < 3; ++k) x[L.plant(plantUnknown[r]) + k] = fixedPlant[r][k];
 
-  std::vector<FrameDeltas> controls(C, FrameDeltas(s.jointCount()));
-  const double limit = o.jointLimitDegrees * M_PI / 180.0;
+  // Per-frame residuals.
   const auto matched = matchTargets(timing, targets, camera);
-  ceres::Problem problem;
-  auto add = [&](ceres::CostFunction* inner, int f, const Chain& c, double* extra) {
-    auto blocks = splineBlocks(controls, spline, f, c);
-    if (extra) blocks.push_back(extra);
-    problem.AddResidualBlock(new SplineFrameCost(inner, chainBlockCount(c), spline.weights[f]), nullptr, blocks);
+  std::vector<std::vector<Term>> terms(n);
+  auto addTerm = [&](int f, ceres::CostFunction* cost, const Chain& c, int plant) {
+    Term t;
+    t.cost.reset(cost);
+    t.slots.push_back(0);
+    for (int j : c.blockJoints) t.slots.push_back(slotOf[j]);
+    t.plant = plant;
+    terms[f].push_back(std::move(t));
   };
   for (int f = 1; f + 1 < n; ++f) {
     for (size_t t = 0; t < targets.size(); ++t) {
       Chain c = buildChain(reference, f, root, targets[t].joint, active);
-      add(ProjectedJointResidual::Create(c, cam, matched[t][f], w.trajectory), f, c, nullptr);
+      addTerm(f, ProjectedJointResidual::Create(c, cam, matched[t][f], w.trajectory), c, -1);
     }
-    for (int j : tracked) {
-      Chain c = buildChain(reference, f, root, j, active);
-      add(DepthChangeResidual::Create(c, cam, camera.depth(P[f][j]), w.depth), f, c, nullptr);
-    }
+    // Diff(Z) on every other frame with sqrt(2) the weight: the displacement
+    // is smooth over a span of several frames, so this keeps the term's
+    // total and halves its cost.
+    if (f % 2 == 0 || f == n - 2)
+      for (int j : tracked) {
+        Chain c = buildChain(reference, f, root, j, active);
+        const double wz = w.depth * (f == n - 2 && f % 2 ? 1.0 : M_SQRT2);
+        addTerm(f, DepthChangeResidual::Create(c, cam, camera.depth(P[f][j]), wz), c, -1);
+      }
   }
-  for (size_t r = 0; r < runs.size(); ++r) {
-    const ContactRun& run = runs[r];
-    for (int f = std::max(run.first, 1); f <= std::min(run.last, n - 2); ++f) {
-      Chain c = buildChain(reference, f, root, feet.joints[run.foot], active);
-      add(MovablePlantResidual::Create(c, w.footPlant), f, c, plant[r].data());
+  for (size_t r = 0; r < runs.size(); ++r)
+    for (int f = std::max(runs[r].first, 1); f <= std::min(runs[r].last, n - 2); ++f) {
+      Chain c = buildChain(reference, f, root, feet.joints[runs[r].foot], active);
+      addTerm(f, MovablePlantResidual::Create(c, w.footPlant), c, int(r));
     }
-    if (!problem.HasParameterBlock(plant[r].data())) continue;
-    if (run.touchesEnd || !o.movablePlants) {
-      problem.SetParameterBlockConstant(plant[r].data());
-    } else {
-      problem.AddResidualBlock(PlantPriorResidual::Create(run.plant, w.plantPriorHorizontal, w.plantPriorVertical),
-                               nullptr, plant[r].data());
-    }
-  }
-  // Per-control terms (controls 0 and C-1 are the end frames: fixed at zero).
+
+  // Quadratic terms on the unknowns: priors, Diff(V) on controls, plant priors.
   const double sh = std::sqrt(h);
-  for (int i = 1; i + 1 < C; ++i) {
-    problem.AddResidualBlock(DeltaPriorResidual::Create(w.rootShift * sh), nullptr, controls[i].translation());
-    problem.AddResidualBlock(
-        DeltaVelocityChangeResidual::Create(w.velocity * w.translationVelocityScale * sh / (h * h)), nullptr,
-        controls[i - 1].translation(), controls[i].translation(), controls[i + 1].translation());
-    for (int j = 0; j < s.jointCount(); ++j) {
-      if (!active[j]) continue;
-      problem.AddResidualBlock(DeltaPriorResidual::Create(w.posture * sh), nullptr, controls[i].rotation(j));
-      problem.AddResidualBlock(SoftLimitResidual::Create(limit, 100.0), nullptr, controls[i].rotation(j));
-      problem.AddResidualBlock(DeltaVelocityChangeResidual::Create(w.velocity * sh / (h * h)), nullptr,
-                               controls[i - 1].rotation(j), controls[i].rotation(j), controls[i + 1].rotation(j));
+  std::vector<LinearTerm> linear;
+  for (int i = 1; i + 1 < C; ++i)
+    for (int slot = 0; slot < L.slotsPerFrame; ++slot) {
+      bool translation = slot == 0;
+      linear.push_back({{{L.control(i, slot), 1.0}}, (translation ? w.rootShift : w.posture) * sh});
+      LinearTerm v{{}, w.velocity * (translation ? w.translationVelocityScale : 1.0) * sh / (h * h)};
+      for (int k = -1; k <= 1; ++k)
+        if (i + k >= 1 && i + k <= C - 2) v.entries.push_back({L.control(i + k, slot), k == 0 ? -2.0 : 1.0});
+      linear.push_back(v);
     }
-  }
-  for (int i : {0, C - 1})
-    for (int j = -1; j < s.jointCount(); ++j) {
-      double* p = j < 0 ? controls[i].translation() : controls[i].rotation(j);
-      if (problem.HasParameterBlock(p)) problem.SetParameterBlockConstant(p);
-    }
+  const double limit = o.jointLimitDegrees * M_PI / 180.0, limitWeight = 100.0;
 
-  ceres::Solver::Options so;
-  so.linear_solver_type = ceres::SPARSE_NORMAL_CHOLESKY;
-  so.sparse_linear_algebra_library_type = ceres::EIGEN_SPARSE;
-  so.max_num_iterations = o.splineMaxIterations;
-  so.function_tolerance = 1e-6;
-  so.num_threads = std::max(1, o.threads);
-  so.logging_type = ceres::SILENT;
-  ceres::Solver::Summary summary;
-  ceres::Solve(so, &problem, &summary);
-  for (int i = 1; i + 1 < C; ++i) clampRotations(controls[i], active, limit);
-
-  // Every frame's delta from the spline (convex combination of controls).
-  for (int f = 1; f + 1 < n; ++f) {
-    FrameDeltas d(s.jointCount());
-    for (int i = 0; i < SplineFrameCost::kControls; ++i) {
+  // Cost, and (with H, g) the Gauss-Newton normal equations at x.
+  std::vector<double> deltaBuf(size_t(n) * 3 * L.slotsPerFrame);
+  auto frameDelta = [&](const Eigen::VectorXd& xv, int f) {
+    double* d = &deltaBuf[size_t(f) * 3 * L.slotsPerFrame];
+    std::fill(d, d + 3 * L.slotsPerFrame, 0.0);
+    for (int i = 0; i < 4; ++i) {
+      int c = spline.firstControl[f] + i;
+      if (c < 1 || c > C - 2) continue;
       const double wi = spline.weights[f][i];
-      const FrameDeltas& c = controls[spline.firstControl[f] + i];
-      for (size_t k = 0; k < d.v.size(); ++k) d.v[k] += wi * c.v[k];
+      for (int e = 0; e < 3 * L.slotsPerFrame; ++e) d[e] += wi * xv[L.control(c, 0) + e];
     }
-    applyFrameDeltas(clip, f, root, active, d);
+    return d;
+  };
+  auto plantPtr = [&](const Eigen::VectorXd& xv, int r) -> const double* {
+    return plantUnknown[r] >= 0 ? xv.data() + L.plant(plantUnknown[r]) : fixedPlant[r].data();
+  };
+  Eigen::MatrixXd H(N, N);
+  Eigen::VectorXd g(N);
+  auto evaluate = [&](const Eigen::VectorXd& xv, bool withJacobians) {
+    double cost = 0;
+    if (withJacobians) H.setZero(), g.setZero();
+    const int S3 = 3 * L.slotsPerFrame;
+    Eigen::MatrixXd Hf;
+    Eigen::VectorXd gf;
+    for (int f = 1; f + 1 < n; ++f) {
+      const double* d = frameDelta(xv, f);
+      // Local space: the frame's slots, then the plants it touches (3 each).
+      std::vector<int> framePlants;
+      for (const Term& t : terms[f])
+        if (t.plant >= 0 && plantUnknown[t.plant] >= 0 &&
+            std::find(framePlants.begin(), framePlants.end(), t.plant) == framePlants.end())
+          framePlants.push_back(t.plant);
+      const int Lf = S3 + 3 * int(framePlants.size());
+      if (withJacobians) Hf.setZero(Lf, Lf), gf.setZero(Lf);
+      for (const Term& t : terms[f]) {
+        const double* blocks[kMaxBlocks + 1];
+        int local[kMaxBlocks + 1];
+        int nb = 0;
+        for (int slot : t.slots) local[nb] = 3 * slot, blocks[nb++] = d + 3 * slot;
+        if (t.plant >= 0) {
+          blocks[nb] = plantPtr(xv, t.plant);
+          int pi = int(std::find(framePlants.begin(), framePlants.end(), t.plant) - framePlants.begin());
+          local[nb++] = plantUnknown[t.plant] >= 0 ? S3 + 3 * pi : -1;
+        }
+        const int nr = t.cost->num_residuals();
+        double r[3], jac[kMaxBlocks + 1][9];
+        double* jp[kMaxBlocks + 1];
+        for (int b = 0; b < nb; ++b) jp[b] = jac[b];
+        t.cost->Evaluate(blocks, r, withJacobians ? jp : nullptr);
+        for (int k = 0; k < nr; ++k) cost += r[k] * r[k];
+        if (!withJacobians) continue;
+        for (int a = 0; a < nb; ++a) {
+          if (local[a] < 0) continue;
+          for (int p = 0; p < 3; ++p) {
+            double gp = 0;
+            for (int k = 0; k < nr; ++k) gp += jac[a][3 * k + p] * r[k];
+            gf[local[a] + p] += gp;
+          }
+          for (int b = 0; b < nb; ++b) {
+            if (local[b] < 0) continue;
+            for (int p = 0; p < 3; ++p)
+              for (int q = 0; q < 3; ++q) {
+                double v = 0;
+                for (int k = 0; k < nr; ++k) v += jac[a][3 * k + p] * jac[b][3 * k + q];
+                Hf(local[a] + p, local[b] + q) += v;
+              }
+          }
+        }
+      }
+      if (!withJacobians) continue;
+      // Project onto the unknowns: slot entries through the frame's controls.
+      int ctrl[4];
+      double wt[4];
+      int nc = 0;
+      for (int i = 0; i < 4; ++i) {
+        int c = spline.firstControl[f] + i;
+        if (c >= 1 && c <= C - 2 && spline.weights[f][i] != 0) ctrl[nc] = c, wt[nc++] = spline.weights[f][i];
+      }
+      // Block form of H_ck += w_c w_k H_f (slots), H_cp += w_c H_f (slot-plant), H_pp += H_f.
+      const int np = int(framePlants.size());
+      for (int i = 0; i < nc; ++i) {
+        const int ci = L.control(ctrl[i], 0);
+        g.segment(ci, S3) += wt[i] * gf.head(S3);
+        for (int k = 0; k < nc; ++k)
+          H.block(ci, L.control(ctrl[k], 0), S3, S3) += (wt[i] * wt[k]) * Hf.topLeftCorner(S3, S3);
+        for (int p = 0; p < np; ++p) {
+          const int gp = L.plant(plantUnknown[framePlants[p]]);
+          H.block(ci, gp, S3, 3) += wt[i] * Hf.block(0, S3 + 3 * p, S3, 3);
+          H.block(gp, ci, 3, S3) += wt[i] * Hf.block(S3 + 3 * p, 0, 3, S3);
+        }
+      }
+      for (int p = 0; p < np; ++p) {
+        const int gp = L.plant(plantUnknown[framePlants[p]]);
+        g.segment(gp, 3) += gf.segment(S3 + 3 * p, 3);
+        for (int q = 0; q < np; ++q)
+          H.block(gp, L.plant(plantUnknown[framePlants[q]]), 3, 3) += Hf.block(S3 + 3 * p, S3 + 3 * q, 3, 3);
+      }
+    }
+    for (const LinearTerm& t : linear)
+      for (int e = 0; e < 3; ++e) {
+        double r = -t.target[e];
+        for (auto [idx, coef] : t.entries) r += coef * xv[idx + e];
+        r *= t.weight;
+        cost += r * r;
+        if (!withJacobians) continue;
+        for (auto [i1, c1] : t.entries) {
+          g[i1 + e] += t.weight * c1 * r;
+          for (auto [i2, c2] : t.entries) H(i1 + e, i2 + e) += t.weight * t.weight * c1 * c2;
+        }
+      }
+    for (int i = 1; i + 1 < C; ++i)  // soft joint limits on controls (the convex hull bounds every frame)
+      for (int slot = 1; slot < L.slotsPerFrame; ++slot)
+        for (int e = 0; e < 3; ++e) {
+          const int idx = L.control(i, slot) + e;
+          const double excess = std::abs(xv[idx]) - limit;
+          if (excess <= 0) continue;
+          const double r = limitWeight * excess, jac = limitWeight * (xv[idx] > 0 ? 1.0 : -1.0);
+          cost += r * r;
+          if (withJacobians) g[idx] += jac * r, H(idx, idx) += jac * jac;
+        }
+    for (size_t rr = 0; rr < runs.size(); ++rr) {
+      if (plantUnknown[rr] < 0) continue;
+      const int idx = L.plant(plantUnknown[rr]);
+      const double wk[3] = {w.plantPriorHorizontal, w.plantPriorVertical, w.plantPriorHorizontal};
+      for (int e = 0; e < 3; ++e) {
+        const double r = wk[e] * (xv[idx + e] - fixedPlant[rr][e]);
+        cost += r * r;
+        if (withJacobians) g[idx + e] += wk[e] * r, H(idx + e, idx + e) += wk[e] * wk[e];
+      }
+    }
+    return 0.5 * cost;
+  };
+
+  using Clock = std::chrono::steady_clock;
+  double tEval = 0, tFactor = 0, tTrial = 0;
+  auto since = [](Clock::time_point a) { return std::chrono::duration<double, std::milli>(Clock::now() - a).count(); };
+  auto tStart = Clock::now();
+  // Levenberg-Marquardt on the sparse normal equations.
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt;
+  bool analysed = false;
+  std::vector<std::pair<int, int>> pattern;
+  double lambda = 1e-4, nu = 2;
+  auto t0 = Clock::now();
+  double cost = evaluate(x, true);
+  tEval += since(t0);
+  int iterations = 0;
+  for (int it = 0; it < o.splineMaxIterations; ++it) {
+    ++iterations;
+    if (pattern.empty())
+      for (int c = 0; c < N; ++c)
+        for (int r = c; r < N; ++r)
+          if (H(r, c) != 0 || r == c) pattern.push_back({r, c});
+    bool accepted = false;
+    for (int attempt = 0; attempt < 8 && !accepted; ++attempt) {
+      std::vector<Eigen::Triplet<double>> trip;
+      trip.reserve(pattern.size());
+      for (auto [r, c] : pattern)
+        trip.emplace_back(r, c, r == c ? H(r, c) * (1 + lambda) + 1e-9 : H(r, c));
+      auto tf = Clock::now();
+      Eigen::SparseMatrix<double> A(N, N);
+      A.setFromTriplets(trip.begin(), trip.end());
+      if (!analysed) ldlt.analyzePattern(A), analysed = true;
+      ldlt.factorize(A);
+      if (ldlt.info() != Eigen::Success) {
+        lambda *= 10;
+        continue;
+      }
+      Eigen::VectorXd step = ldlt.solve(-g);
+      tFactor += since(tf);
+      Eigen::VectorXd trial = x + step;
+      auto tt = Clock::now();
+      double trialCost = evaluate(trial, false);
+      tTrial += since(tt);
+      // Gain ratio against the model decrease -(g.step + 0.5 step.H.step)
+      // (Nielsen's damping update).
+      Eigen::VectorXd Hs = H * step;
+      const double predicted = -(g.dot(step) + 0.5 * step.dot(Hs));
+      const double rho = predicted > 0 ? (cost - trialCost) / predicted : -1;
+      if (std::getenv("MS_REFINE_PROFILE"))
+        std::fprintf(stderr, "  it %d lambda %.1e cost %.4g -> %.4g rho %.2f\n", it, lambda, cost, trialCost, rho);
+      if (trialCost < cost) {
+        const double decrease = (cost - trialCost) / std::max(cost, 1e-12);
+        x = trial;
+        lambda *= std::max(1.0 / 3, 1 - std::pow(2 * rho - 1, 3));
+        lambda = std::max(lambda, 1e-9);
+        nu = 2;
+        accepted = true;
+        if (decrease < o.splineTolerance) it = o.splineMaxIterations;  // converged
+        else {
+          auto te = Clock::now();
+          cost = evaluate(x, true);
+          tEval += since(te);
+        }
+      } else {
+        lambda *= nu;
+        nu *= 2;
+      }
+    }
+    if (!accepted) break;
   }
-  return int(summary.iterations.size());
+  if (std::getenv("MS_REFINE_PROFILE"))
+    std::fprintf(stderr, "spline solve: N=%d nnz=%zu iterations=%d eval %.1f ms, factor %.1f ms, trial %.1f ms, total %.1f ms\n",
+                 N, pattern.size(), iterations, tEval, tFactor, tTrial, since(tStart));
+
+  // Clamp controls to the limits, then every frame's delta from the spline.
+  for (int i = 1; i + 1 < C; ++i)
+    for (int slot = 1; slot < L.slotsPerFrame; ++slot)
+      for (int e = 0; e < 3; ++e) {
+        double& v = x[L.control(i, slot) + e];
+        v = std::clamp(v, -limit, limit);
+      }
+  for (int f = 1; f + 1 < n; ++f) {
+    const double* d = frameDelta(x, f);
+    FrameDeltas fd(s.jointCount());
+    for (int e = 0; e < 3; ++e) fd.translation()[e] = d[e];
+    for (int j : activeJoints)
+      for (int e = 0; e < 3; ++e) fd.rotation(j)[e] = d[3 * slotOf[j] + e];
+    applyFrameDeltas(clip, f, root, active, fd);
+  }
+  return iterations;
 }
 
 }  // namespace ms::refine_detail

@@ -11,7 +11,6 @@
 #include "motion/clip.h"
 #include "refine/detail/cost_functors.h"
 #include "refine/detail/displacement_spline.h"
-#include "refine/detail/spline_cost.h"
 
 using namespace ms;
 using namespace ms::refine_detail;
@@ -184,41 +183,6 @@ TEST(CostFunctors, MovablePlantIsZeroWhenThePlantIsTheFoot) {
   y[1] += 1.0;  // 1 cm above the foot: -6 in y
   ASSERT_TRUE(cost->Evaluate(p.data(), r, nullptr));
   EXPECT_NEAR(r[1], -6.0, 1e-9);
-}
-
-TEST(CostFunctors, SplineFrameCostMatchesFiniteDifferencesAndTheInnerCost) {
-  std::mt19937 rng(7);
-  Clip c = randomArm(rng);
-  CameraParams cam = CameraParams::from(someCamera());
-  Chain wrist = buildChain(c, 0, 0, 4, allActive(5));
-  const std::array<double, 4> w = {0.1, 0.5, 0.35, 0.05};
-  // Chain blocks only (5 x 4 controls) and chain + one direct block (plant).
-  ceres::CostFunction* projected =
-      new SplineFrameCost(ProjectedJointResidual::Create(wrist, cam, {700, 400}, 1.0), 5, w);
-  ASSERT_EQ(projected->parameter_block_sizes().size(), 20u);
-  expectJacobiansMatch(projected, rng, "spline projected joint");
-  ceres::CostFunction* plant = new SplineFrameCost(MovablePlantResidual::Create(wrist, 6.0), 5, w);
-  ASSERT_EQ(plant->parameter_block_sizes().size(), 21u);
-  expectJacobiansMatch(plant, rng, "spline movable plant");
-
-  // With every control equal to x, the spline cost is the inner cost at x
-  // (the weights sum to 1).
-  std::unique_ptr<ceres::CostFunction> inner(ProjectedJointResidual::Create(wrist, cam, {700, 400}, 1.0));
-  std::unique_ptr<ceres::CostFunction> spline(
-      new SplineFrameCost(ProjectedJointResidual::Create(wrist, cam, {700, 400}, 1.0), 5, {0.2, 0.3, 0.4, 0.1}));
-  std::normal_distribution<double> n(0, 0.2);
-  std::vector<std::array<double, 3>> x(5);
-  for (auto& b : x)
-    for (double& v : b) v = n(rng);
-  std::vector<const double*> ip, sp;
-  for (auto& b : x) ip.push_back(b.data());
-  for (auto& b : x)
-    for (int i = 0; i < 4; ++i) sp.push_back(b.data());
-  double ri[2], rs[2];
-  ASSERT_TRUE(inner->Evaluate(ip.data(), ri, nullptr));
-  ASSERT_TRUE(spline->Evaluate(sp.data(), rs, nullptr));
-  EXPECT_NEAR(ri[0], rs[0], 1e-9);
-  EXPECT_NEAR(ri[1], rs[1], 1e-9);
 }
 
 TEST(DisplacementSpline, IsAPartitionOfUnityInterpolatingTheEndsAndReproducingLines) {
