@@ -9,7 +9,7 @@
 // Usage: bench_refine [--repeats N] [--threads T] [--spacing FRAMES] [--iterations N]   -> JSON on stdout
 // (diagnostics: --spacing / --iterations override the default method's spline spacing and
 // iteration cap, --frames-iterations the continuity-frames cap, --plant-feet 0|1,
-// --movable-plants 0|1 and --velocity W the foot policy and w4 of both continuity solves)
+// --movable-plants 0|1, --velocity W and --foot-plant W the foot policy, w4 and the plant weight of both continuity solves)
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -64,6 +64,7 @@ int main(int argc, char** argv) {
     else if (!std::strcmp(argv[i], "--plant-feet")) defaults.plantFeet = std::atoi(argv[++i]) != 0;
     else if (!std::strcmp(argv[i], "--movable-plants")) defaults.movablePlants = std::atoi(argv[++i]) != 0;
     else if (!std::strcmp(argv[i], "--velocity")) defaults.weights.velocity = std::atof(argv[++i]);
+    else if (!std::strcmp(argv[i], "--foot-plant")) defaults.weights.footPlant = defaults.weights.footPlantSpline = std::atof(argv[++i]);
   }
   const std::string dir = std::string(MS_SHARED_DIR) + "/data/bandai-namco-1/data/";
   const std::vector<Case> cases = {

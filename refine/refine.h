@@ -72,7 +72,9 @@ struct TrajectoryWeights {
   double velocity = 200.0;   // w4, Diff(V): velocity change vs the blended motion
   double translationVelocityScale = 0.1;  // w4 factor for the body translation (per cm, not rad)
   double rootShift = 0.05;   // prior on the body translation delta
-  double footPlant = 6.0;    // planted foot vs its plant position
+  double footPlant = 6.0;    // planted foot vs its plant position (continuity-frames)
+  double footPlantSpline = 10.0;  // the same in the spline solve (Continuity): its smooth displacement
+                                  // cannot absorb per-frame corrections, so the plant needs more weight
   double plantPriorHorizontal = 0.3;  // movable plant vs the source's, across the floor (per cm)
   double plantPriorVertical = 3.0;    // movable plant vs the source's, in height (per cm)
 };

@@ -134,7 +134,7 @@ int solveContinuitySpline(Clip& clip, const Clip& timing, const JointRoles& role
   for (size_t r = 0; r < runs.size(); ++r)
     for (int f = std::max(runs[r].first, 1); f <= std::min(runs[r].last, n - 2); ++f) {
       Chain c = buildChain(reference, f, root, feet.joints[runs[r].foot], active);
-      addTerm(f, MovablePlantResidual::Create(c, w.footPlant), c, int(r));
+      addTerm(f, MovablePlantResidual::Create(c, w.footPlantSpline), c, int(r));
     }
 
   // Quadratic terms on the unknowns: priors, Diff(V) on controls, plant priors.
@@ -329,8 +329,6 @@ int solveContinuitySpline(Clip& clip, const Clip& timing, const JointRoles& role
       Eigen::VectorXd Hs = H * step;
       const double predicted = -(g.dot(step) + 0.5 * step.dot(Hs));
       const double rho = predicted > 0 ? (cost - trialCost) / predicted : -1;
-      if (std::getenv("MS_REFINE_PROFILE"))
-        std::fprintf(stderr, "  it %d lambda %.1e cost %.4g -> %.4g rho %.2f\n", it, lambda, cost, trialCost, rho);
       if (trialCost < cost) {
         const double decrease = (cost - trialCost) / std::max(cost, 1e-12);
         x = trial;
@@ -351,7 +349,7 @@ int solveContinuitySpline(Clip& clip, const Clip& timing, const JointRoles& role
     }
     if (!accepted) break;
   }
-  if (std::getenv("MS_REFINE_PROFILE"))
+  if (std::getenv("MS_REFINE_PROFILE"))  // diagnostics for bench_refine runs
     std::fprintf(stderr, "spline solve: N=%d nnz=%zu iterations=%d eval %.1f ms, factor %.1f ms, trial %.1f ms, total %.1f ms\n",
                  N, pattern.size(), iterations, tEval, tFactor, tTrial, since(tStart));
 
