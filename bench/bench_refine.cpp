@@ -64,6 +64,7 @@ int main(int argc, char** argv) {
     else if (!std::strcmp(argv[i], "--plant-feet")) defaults.plantFeet = std::atoi(argv[++i]) != 0;
     else if (!std::strcmp(argv[i], "--movable-plants")) defaults.movablePlants = std::atoi(argv[++i]) != 0;
     else if (!std::strcmp(argv[i], "--velocity")) defaults.weights.velocity = std::atof(argv[++i]);
+    else if (!std::strcmp(argv[i], "--posture-iterations")) defaults.posture.maxIterations = std::atoi(argv[++i]);
     else if (!std::strcmp(argv[i], "--foot-plant")) defaults.weights.footPlant = defaults.weights.footPlantSpline = std::atof(argv[++i]);
   }
   const std::string dir = std::string(MS_SHARED_DIR) + "/data/bandai-namco-1/data/";

@@ -3,6 +3,8 @@
 #include <ceres/ceres.h>
 
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 
 #include "refine/detail/cost_functors.h"
 #include "refine/detail/frame_deltas.h"
@@ -110,6 +112,11 @@ PostureReport adjustPosture(Clip& clip, int frame, const JointRoles& roles, cons
   ceres::Solver::Summary summary;
   ceres::Solve(so, &problem, &summary);
   report.iterations = int(summary.iterations.size());
+  if (std::getenv("MS_REFINE_PROFILE"))  // diagnostics for bench_refine runs
+    std::fprintf(stderr, "posture: %d residual blocks, %d iterations, total %.1f ms (preprocess %.1f, jacobians %.1f, linear %.1f)\n",
+                 problem.NumResidualBlocks(), report.iterations, 1e3 * summary.total_time_in_seconds,
+                 1e3 * summary.preprocessor_time_in_seconds, 1e3 * summary.jacobian_evaluation_time_in_seconds,
+                 1e3 * summary.linear_solver_time_in_seconds);
 
   applyFrameDeltas(clip, frame, root, active, d);
   report.errorAfterPx = figureErrorPx(clip, frame, roles, fig, camera);
