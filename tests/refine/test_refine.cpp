@@ -180,3 +180,46 @@ TEST(Refine, RedrawingChangesTheMotionAndUndoRestoresIt) {
   EXPECT_TRUE(redrawTrajectory(*s, 0, {}).has_value());
   EXPECT_TRUE(s->undoStack.empty());
 }
+
+TEST(Refine, MovablePlantsFollowAnAnkleLineWithoutSkating) {
+  MS_REQUIRE_SHARED_DATA();
+  // Kick: the source's right foot is planted for part of the segment while
+  // the drawn ankle line (from the perturbed leg) asks it to stand elsewhere.
+  Case c = makeCase("dataset-1_kick_normal_001", "dataset-1_kick_normal_001", {SketchJoint::r_ankle}, 80);
+  Clip perturbed = perturbJoints(c.source, c.roles, {SketchJoint::r_wrist, SketchJoint::r_ankle}, 12.0);
+  c.sketch = sketchFromClip(perturbed, c.roles, c.camera, {SketchJoint::r_ankle, SketchJoint::r_wrist});
+  RefineOptions movable, pinned;
+  pinned.movablePlants = false;
+  auto m = refineSegment(c.source, c.roles, c.sketch, c.camera, movable);
+  auto p = refineSegment(c.source, c.roles, c.sketch, c.camera, pinned);
+  ASSERT_TRUE(m.ok() && p.ok());
+  EXPECT_LT(m->metrics.trajectoryErrorPx, 0.6 * p->metrics.trajectoryErrorPx)
+      << "movable " << m->metrics.trajectoryErrorPx << " pinned " << p->metrics.trajectoryErrorPx;
+  EXPECT_LT(m->metrics.footSkateCm, m->metrics.sourceFootSkateCm + 0.1);
+  EXPECT_LT(m->metrics.jitter, 1.5 * m->metrics.sourceJitter);
+}
+
+TEST(Refine, EveryMethodIsSelectableAndTheSplineSolveIsSmootherThanPerFrameIk) {
+  MS_REQUIRE_SHARED_DATA();
+  Case c = makeCase("dataset-1_bye_normal_001", "dataset-1_bye_happy_001",
+                    {SketchJoint::r_wrist, SketchJoint::l_wrist}, -20);
+  for (const char* name : {"continuity", "continuity-frames", "paper-perframe"}) {
+    auto method = refineMethodFromName(name);
+    ASSERT_TRUE(method.ok()) << name;
+    EXPECT_STREQ(refineMethodName(*method), name);
+  }
+  RefineOptions frames, paper;
+  frames.method = RefineMethod::ContinuityFrames;
+  paper.method = RefineMethod::PaperPerFrame;
+  auto s = refineSegment(c.source, c.roles, c.sketch, c.camera);
+  auto f = refineSegment(c.source, c.roles, c.sketch, c.camera, frames);
+  auto q = refineSegment(c.source, c.roles, c.sketch, c.camera, paper);
+  ASSERT_TRUE(s.ok() && f.ok() && q.ok());
+  // The spline and the all-frames solve reach the drawn lines; the spline's
+  // displacement keeps jitter near the source's, below the all-frames solve's.
+  EXPECT_LT(s->metrics.trajectoryErrorPx, 5.0);
+  EXPECT_LT(f->metrics.trajectoryErrorPx, 5.0);
+  EXPECT_LT(s->metrics.jitter, 1.5 * s->metrics.sourceJitter);
+  EXPECT_LT(s->metrics.jitter, f->metrics.jitter);
+  EXPECT_GT(q->metrics.jitter, 3.0 * s->metrics.jitter);
+}
