@@ -14,6 +14,7 @@
 #include <chrono>
 #include <cstdio>
 #include <cstring>
+#include <ctime>
 #include <iostream>
 #include <optional>
 #include <nlohmann/json.hpp>
@@ -83,7 +84,7 @@ int main(int argc, char** argv) {
                         {"spline_max_iterations", defaults.splineMaxIterations},
                         {"frames_max_iterations", defaults.maxIterations}, {"plant_feet", defaults.plantFeet},
                         {"movable_plants", defaults.movablePlants}, {"velocity_weight", defaults.weights.velocity}, {"cases", nlohmann::json::array()}};
-  std::vector<double> allTimes;
+  std::vector<double> allTimes, allCpu;
   for (const Case& c : cases) {
     auto a = loadBvhClip(dir + c.a + ".bvh");
     if (!a) {
@@ -126,12 +127,24 @@ int main(int argc, char** argv) {
                       {"trajectory_error_px", unedited.trajectoryErrorPx}, {"jitter", unedited.jitter},
                       {"foot_skate_cm", unedited.footSkateCm}};
     // Every method, `repeats` runs each; the last run's metrics, the median time.
+    // Process CPU time beside wall time: on a shared, loaded machine it is
+    // close to what a run takes on an idle one (all threads of the run counted).
+    auto cpuMs = [] {
+      timespec ts;
+      clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+      return ts.tv_sec * 1e3 + ts.tv_nsec * 1e-6;
+    };
+    std::vector<double> cpuSpline, cpuFrames, cpuPaper;
     auto runMethod = [&](RefineMethod method, std::vector<double>& times) -> std::optional<RefineResult> {
+      std::vector<double>& cpu = method == RefineMethod::Continuity ? cpuSpline
+                                 : method == RefineMethod::ContinuityFrames ? cpuFrames : cpuPaper;
       RefineOptions mo = opt;
       mo.method = method;
       std::optional<RefineResult> last;
       for (int r = 0; r < std::max(1, repeats); ++r) {
+        const double c0 = cpuMs();
         auto res = refineSegment(segA, *roles, doc, cam, mo);
+        cpu.push_back(cpuMs() - c0);
         if (!res) {
           std::fprintf(stderr, "bench_refine: %s\n", res.error().str().c_str());
           return std::nullopt;
@@ -149,10 +162,14 @@ int main(int argc, char** argv) {
     allTimes.insert(allTimes.end(), tSpline.begin(), tSpline.end());
     cj["continuity"] = metricsJson(*spline);
     cj["continuity"]["median_ms"] = median(tSpline);
+    cj["continuity"]["median_cpu_ms"] = median(cpuSpline);
+    allCpu.insert(allCpu.end(), cpuSpline.begin(), cpuSpline.end());
     cj["continuity_frames"] = metricsJson(*frames);
     cj["continuity_frames"]["median_ms"] = median(tFrames);
+    cj["continuity_frames"]["median_cpu_ms"] = median(cpuFrames);
     cj["paper_perframe"] = metricsJson(*paper);
     cj["paper_perframe"]["median_ms"] = median(tPaper);
+    cj["paper_perframe"]["median_cpu_ms"] = median(cpuPaper);
     auto ratio = [](double a, double b) { return a / std::max(b, 1e-12); };
     const RefineMetrics& sm = spline->metrics;
     cj["jitter_ratio_baseline_over_continuity"] = ratio(paper->metrics.jitter, sm.jitter);
@@ -161,23 +178,24 @@ int main(int argc, char** argv) {
     cj["jitter_ratio_continuity_frames_over_source"] = ratio(frames->metrics.jitter, sm.sourceJitter);
     // One line per case for reports: ms, trajectory px, end px, jitter ratios.
     cj["summary"] = {
-        {"continuity", {{"ms", median(tSpline)}, {"trajectory_px", sm.trajectoryErrorPx},
+        {"continuity", {{"ms", median(tSpline)}, {"cpu_ms", median(cpuSpline)}, {"trajectory_px", sm.trajectoryErrorPx},
                         {"end_px", std::max(sm.initialErrorPx, sm.closingErrorPx)},
                         {"jitter_vs_source", ratio(sm.jitter, sm.sourceJitter)},
                         {"baseline_jitter_over_this", ratio(paper->metrics.jitter, sm.jitter)},
                         {"foot_skate_cm", sm.footSkateCm}}},
-        {"continuity_frames", {{"ms", median(tFrames)}, {"trajectory_px", frames->metrics.trajectoryErrorPx},
+        {"continuity_frames", {{"ms", median(tFrames)}, {"cpu_ms", median(cpuFrames)}, {"trajectory_px", frames->metrics.trajectoryErrorPx},
                                {"end_px", std::max(frames->metrics.initialErrorPx, frames->metrics.closingErrorPx)},
                                {"jitter_vs_source", ratio(frames->metrics.jitter, sm.sourceJitter)},
                                {"baseline_jitter_over_this", ratio(paper->metrics.jitter, frames->metrics.jitter)},
                                {"foot_skate_cm", frames->metrics.footSkateCm}}},
-        {"paper_perframe", {{"ms", median(tPaper)}, {"trajectory_px", paper->metrics.trajectoryErrorPx},
+        {"paper_perframe", {{"ms", median(tPaper)}, {"cpu_ms", median(cpuPaper)}, {"trajectory_px", paper->metrics.trajectoryErrorPx},
                             {"end_px", std::max(paper->metrics.initialErrorPx, paper->metrics.closingErrorPx)},
                             {"jitter_vs_source", ratio(paper->metrics.jitter, sm.sourceJitter)},
                             {"foot_skate_cm", paper->metrics.footSkateCm}}}};
     out["cases"].push_back(cj);
   }
   out["median_ms_all_cases"] = median(allTimes);  // the default method (continuity)
+  out["median_cpu_ms_all_cases"] = median(allCpu);
   std::cout << out.dump(2) << "\n";
   return 0;
 }

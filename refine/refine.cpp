@@ -1,6 +1,7 @@
 #include "refine/refine.h"
 
 #include <chrono>
+#include <thread>
 
 #include "motion/clip_ops.h"
 #include "refine/blend.h"
@@ -76,8 +77,13 @@ Expected<RefineResult> refineSegment(const Clip& segment, const JointRoles& role
   const int last = segment.frameCount - 1;
   PostureOptions po = o.posture;
   po.jointLimitDegrees = o.jointLimitDegrees;
+  // The two end postures are independent problems on different frames of
+  // `ends` (disjoint memory): the closing one runs on a second thread.
+  PostureReport closing;
+  std::thread closingThread([&] { closing = adjustPosture(ends, last, roles, sketch.closing, camera, po); });
   r.iterations += adjustPosture(ends, 0, roles, sketch.initial, camera, po).iterations;
-  r.iterations += adjustPosture(ends, last, roles, sketch.closing, camera, po).iterations;
+  closingThread.join();
+  r.iterations += closing.iterations;
   auto t1 = Clock::now();
   r.clip = blendToEndPoses(segment, keyPoseAt(ends, 0), keyPoseAt(ends, last));
   auto t2 = Clock::now();
