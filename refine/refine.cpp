@@ -78,11 +78,15 @@ Expected<RefineResult> refineSegment(const Clip& segment, const JointRoles& role
   PostureOptions po = o.posture;
   po.jointLimitDegrees = o.jointLimitDegrees;
   // The two end postures are independent problems on different frames of
-  // `ends` (disjoint memory): the closing one runs on a second thread.
+  // `ends` (disjoint memory): with options.threads >= 2 the closing one runs
+  // on a second thread.
   PostureReport closing;
-  std::thread closingThread([&] { closing = adjustPosture(ends, last, roles, sketch.closing, camera, po); });
+  auto closingPosture = [&] { closing = adjustPosture(ends, last, roles, sketch.closing, camera, po); };
+  std::thread closingThread;
+  if (o.threads >= 2) closingThread = std::thread(closingPosture);
   r.iterations += adjustPosture(ends, 0, roles, sketch.initial, camera, po).iterations;
-  closingThread.join();
+  if (o.threads >= 2) closingThread.join();
+  else closingPosture();
   r.iterations += closing.iterations;
   auto t1 = Clock::now();
   r.clip = blendToEndPoses(segment, keyPoseAt(ends, 0), keyPoseAt(ends, last));

@@ -91,7 +91,7 @@ struct RefineOptions {
   double splineSpacingFrames = 5;  // Continuity: frames between displacement controls
   int splineMaxIterations = 12;   // Continuity: Levenberg-Marquardt iterations
   double splineTolerance = 2e-3;  // Continuity: stop when a step lowers the cost by less than this fraction
-  int threads = 1;
+  int threads = 1;  // >= 2: Ceres threads, the end postures in parallel, two threads in the spline solve
 };
 
 // Quality of a refined segment against its sketch.

@@ -31,6 +31,7 @@
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <thread>
 #include <cmath>
 
 #include "motion/forward_kinematics.h"
@@ -169,85 +170,107 @@ int solveContinuitySpline(Clip& clip, const Clip& timing, const JointRoles& role
   };
   Eigen::MatrixXd H(N, N);
   Eigen::VectorXd g(N);
+  const bool twoThreads = o.threads >= 2 && n >= 16;  // RefineOptions::threads
+  Eigen::MatrixXd H2(twoThreads ? N : 0, twoThreads ? N : 0);
+  Eigen::VectorXd g2(twoThreads ? N : 0);
   auto evaluate = [&](const Eigen::VectorXd& xv, bool withJacobians) {
     double cost = 0;
     if (withJacobians) H.setZero(), g.setZero();
     const int S3 = 3 * L.slotsPerFrame;
-    Eigen::MatrixXd Hf;
-    Eigen::VectorXd gf;
-    for (int f = 1; f + 1 < n; ++f) {
-      const double* d = frameDelta(xv, f);
-      // Local space: the frame's slots, then the plants it touches (3 each).
-      std::vector<int> framePlants;
-      for (const Term& t : terms[f])
-        if (t.plant >= 0 && plantUnknown[t.plant] >= 0 &&
-            std::find(framePlants.begin(), framePlants.end(), t.plant) == framePlants.end())
-          framePlants.push_back(t.plant);
-      const int Lf = S3 + 3 * int(framePlants.size());
-      if (withJacobians) Hf.setZero(Lf, Lf), gf.setZero(Lf);
-      for (const Term& t : terms[f]) {
-        const double* blocks[kMaxBlocks + 1];
-        int local[kMaxBlocks + 1];
-        int nb = 0;
-        for (int slot : t.slots) local[nb] = 3 * slot, blocks[nb++] = d + 3 * slot;
-        if (t.plant >= 0) {
-          blocks[nb] = plantPtr(xv, t.plant);
-          int pi = int(std::find(framePlants.begin(), framePlants.end(), t.plant) - framePlants.begin());
-          local[nb++] = plantUnknown[t.plant] >= 0 ? S3 + 3 * pi : -1;
+    // Frames f0 .. f1-1 into (Ht, gt); returns their sum of squares.
+    auto frames = [&](int f0, int f1, Eigen::MatrixXd& Ht, Eigen::VectorXd& gt) {
+      double partial = 0;
+      Eigen::MatrixXd Hf;
+      Eigen::VectorXd gf;
+      for (int f = f0; f < f1; ++f) {
+        const double* d = frameDelta(xv, f);
+        // Local space: the frame's slots, then the plants it touches (3 each).
+        std::vector<int> framePlants;
+        for (const Term& t : terms[f])
+          if (t.plant >= 0 && plantUnknown[t.plant] >= 0 &&
+              std::find(framePlants.begin(), framePlants.end(), t.plant) == framePlants.end())
+            framePlants.push_back(t.plant);
+        const int Lf = S3 + 3 * int(framePlants.size());
+        if (withJacobians) Hf.setZero(Lf, Lf), gf.setZero(Lf);
+        for (const Term& t : terms[f]) {
+          const double* blocks[kMaxBlocks + 1];
+          int local[kMaxBlocks + 1];
+          int nb = 0;
+          for (int slot : t.slots) local[nb] = 3 * slot, blocks[nb++] = d + 3 * slot;
+          if (t.plant >= 0) {
+            blocks[nb] = plantPtr(xv, t.plant);
+            int pi = int(std::find(framePlants.begin(), framePlants.end(), t.plant) - framePlants.begin());
+            local[nb++] = plantUnknown[t.plant] >= 0 ? S3 + 3 * pi : -1;
+          }
+          const int nr = t.cost->num_residuals();
+          double r[3], jac[kMaxBlocks + 1][9];
+          double* jp[kMaxBlocks + 1];
+          for (int b = 0; b < nb; ++b) jp[b] = jac[b];
+          t.cost->Evaluate(blocks, r, withJacobians ? jp : nullptr);
+          for (int k = 0; k < nr; ++k) partial += r[k] * r[k];
+          if (!withJacobians) continue;
+          for (int a = 0; a < nb; ++a) {
+            if (local[a] < 0) continue;
+            for (int p = 0; p < 3; ++p) {
+              double gp = 0;
+              for (int k = 0; k < nr; ++k) gp += jac[a][3 * k + p] * r[k];
+              gf[local[a] + p] += gp;
+            }
+            for (int b = 0; b < nb; ++b) {
+              if (local[b] < 0) continue;
+              for (int p = 0; p < 3; ++p)
+                for (int q = 0; q < 3; ++q) {
+                  double v = 0;
+                  for (int k = 0; k < nr; ++k) v += jac[a][3 * k + p] * jac[b][3 * k + q];
+                  Hf(local[a] + p, local[b] + q) += v;
+                }
+            }
+          }
         }
-        const int nr = t.cost->num_residuals();
-        double r[3], jac[kMaxBlocks + 1][9];
-        double* jp[kMaxBlocks + 1];
-        for (int b = 0; b < nb; ++b) jp[b] = jac[b];
-        t.cost->Evaluate(blocks, r, withJacobians ? jp : nullptr);
-        for (int k = 0; k < nr; ++k) cost += r[k] * r[k];
         if (!withJacobians) continue;
-        for (int a = 0; a < nb; ++a) {
-          if (local[a] < 0) continue;
-          for (int p = 0; p < 3; ++p) {
-            double gp = 0;
-            for (int k = 0; k < nr; ++k) gp += jac[a][3 * k + p] * r[k];
-            gf[local[a] + p] += gp;
-          }
-          for (int b = 0; b < nb; ++b) {
-            if (local[b] < 0) continue;
-            for (int p = 0; p < 3; ++p)
-              for (int q = 0; q < 3; ++q) {
-                double v = 0;
-                for (int k = 0; k < nr; ++k) v += jac[a][3 * k + p] * jac[b][3 * k + q];
-                Hf(local[a] + p, local[b] + q) += v;
-              }
+        // Project onto the unknowns: slot entries through the frame's controls.
+        int ctrl[4];
+        double wt[4];
+        int nc = 0;
+        for (int i = 0; i < 4; ++i) {
+          int c = spline.firstControl[f] + i;
+          if (c >= 1 && c <= C - 2 && spline.weights[f][i] != 0) ctrl[nc] = c, wt[nc++] = spline.weights[f][i];
+        }
+        // Block form of H_ck += w_c w_k H_f (slots), H_cp += w_c H_f (slot-plant), H_pp += H_f.
+        const int np = int(framePlants.size());
+        for (int i = 0; i < nc; ++i) {
+          const int ci = L.control(ctrl[i], 0);
+          gt.segment(ci, S3) += wt[i] * gf.head(S3);
+          for (int k = 0; k < nc; ++k)
+            Ht.block(ci, L.control(ctrl[k], 0), S3, S3) += (wt[i] * wt[k]) * Hf.topLeftCorner(S3, S3);
+          for (int p = 0; p < np; ++p) {
+            const int gp = L.plant(plantUnknown[framePlants[p]]);
+            Ht.block(ci, gp, S3, 3) += wt[i] * Hf.block(0, S3 + 3 * p, S3, 3);
+            Ht.block(gp, ci, 3, S3) += wt[i] * Hf.block(S3 + 3 * p, 0, 3, S3);
           }
         }
-      }
-      if (!withJacobians) continue;
-      // Project onto the unknowns: slot entries through the frame's controls.
-      int ctrl[4];
-      double wt[4];
-      int nc = 0;
-      for (int i = 0; i < 4; ++i) {
-        int c = spline.firstControl[f] + i;
-        if (c >= 1 && c <= C - 2 && spline.weights[f][i] != 0) ctrl[nc] = c, wt[nc++] = spline.weights[f][i];
-      }
-      // Block form of H_ck += w_c w_k H_f (slots), H_cp += w_c H_f (slot-plant), H_pp += H_f.
-      const int np = int(framePlants.size());
-      for (int i = 0; i < nc; ++i) {
-        const int ci = L.control(ctrl[i], 0);
-        g.segment(ci, S3) += wt[i] * gf.head(S3);
-        for (int k = 0; k < nc; ++k)
-          H.block(ci, L.control(ctrl[k], 0), S3, S3) += (wt[i] * wt[k]) * Hf.topLeftCorner(S3, S3);
         for (int p = 0; p < np; ++p) {
           const int gp = L.plant(plantUnknown[framePlants[p]]);
-          H.block(ci, gp, S3, 3) += wt[i] * Hf.block(0, S3 + 3 * p, S3, 3);
-          H.block(gp, ci, 3, S3) += wt[i] * Hf.block(S3 + 3 * p, 0, 3, S3);
+          gt.segment(gp, 3) += gf.segment(S3 + 3 * p, 3);
+          for (int q = 0; q < np; ++q)
+            Ht.block(gp, L.plant(plantUnknown[framePlants[q]]), 3, 3) += Hf.block(S3 + 3 * p, S3 + 3 * q, 3, 3);
         }
       }
-      for (int p = 0; p < np; ++p) {
-        const int gp = L.plant(plantUnknown[framePlants[p]]);
-        g.segment(gp, 3) += gf.segment(S3 + 3 * p, 3);
-        for (int q = 0; q < np; ++q)
-          H.block(gp, L.plant(plantUnknown[framePlants[q]]), 3, 3) += Hf.block(S3 + 3 * p, S3 + 3 * q, 3, 3);
-      }
+      return partial;
+    };
+    // With options.threads >= 2, two threads over the frames (each its own
+    // accumulator; the frames' deltas are disjoint slices of deltaBuf).
+    const int mid = (n - 1) / 2;
+    if (twoThreads) {
+      double second = 0;
+      if (withJacobians) H2.setZero(), g2.setZero();
+      std::thread worker([&] { second = frames(mid, n - 1, H2, g2); });
+      cost += frames(1, mid, H, g);
+      worker.join();
+      cost += second;
+      if (withJacobians) H += H2, g += g2;
+    } else {
+      cost += frames(1, n - 1, H, g);
     }
     for (const LinearTerm& t : linear)
       for (int e = 0; e < 3; ++e) {
