@@ -6,19 +6,22 @@
 // one plant position per movable contact run. Per frame f in 1 .. n-2:
 //   Diff(TD)  ProjectedJointResidual on the spline delta at f (per line);
 //   Diff(Z)   DepthChangeResidual per tracked joint (every other frame);
-//   plants    MovablePlantResidual (or pinned: the plant block constant).
-// Per control: Delta_posture (DeltaPriorResidual, w2 sqrt(h)), the soft
-// joint limit, and Diff(V) as the second difference of consecutive controls
-// (DeltaVelocityChangeResidual, w4 sqrt(h) / h^2, h = frames per span: the
-// spline's acceleration is that difference over h^2, summed over h frames).
+//   plants    MovablePlantResidual (a pinned plant is a fixed value, not an unknown).
+// Per control, quadratic terms (LinearTerm below): Delta_posture (w2 sqrt(h)
+// times the delta, as DeltaPriorResidual), the soft joint limit (as
+// SoftLimitResidual), and Diff(V) as the second difference of consecutive
+// controls (as DeltaVelocityChangeResidual, w4 sqrt(h) / h^2, h = frames per
+// span: the spline's acceleration is that difference over h^2, summed over h
+// frames). Each movable plant has PlantPriorResidual's prior.
 //
 // Solver: Levenberg-Marquardt written here rather than ceres::Solve. The
 // per-frame residuals are Ceres autodiff functors (refine/detail/
 // cost_functors.h) evaluated on the frame's delta; their Gauss-Newton
 // normal equations are accumulated in the frame's own small space (its
 // translation and active joints, its plants) and then projected onto the
-// four controls of the frame (H_ik += w_i w_k H_f, the chain rule of
-// SplineFrameCost). Giving Ceres the spline costs directly makes it form
+// four controls of the frame (H_ik += w_i w_k H_f, the chain rule through
+// delta(f) = sum_i w_i c_i). Giving Ceres the spline costs directly (a first
+// version of this file did, with a wrapper CostFunction) makes it form
 // J^T J over four times the blocks per residual, which measured slower than
 // the all-frames solve; here the normal matrix is built once per step and
 // factored sparsely (Eigen SimplicialLDLT, AMD ordering, pattern analysed once).

@@ -33,7 +33,8 @@ int solveContinuity(Clip& clip, const Clip& timing, const JointRoles& roles,
 // (detail/displacement_spline.h): per-joint rotation deltas and the body
 // translation delta are cubic B-splines with a control every
 // options.splineSpacingFrames frames; trajectory, depth and plant residuals
-// at every frame. Frames 0 and n-1 stay as they are. Returns Ceres iterations.
+// at every frame (detail/spline_solve.cpp). Frames 0 and n-1 stay as they
+// are. Returns Levenberg-Marquardt iterations.
 int solveContinuitySpline(Clip& clip, const Clip& timing, const JointRoles& roles,
                           const std::vector<TrajectoryTarget>& targets, const FootContacts& contacts,
                           const SketchCamera& camera, const RefineOptions& options);
