@@ -1,6 +1,7 @@
 #include "refine/refine.h"
 
 #include <chrono>
+#include <thread>
 
 #include "motion/clip_ops.h"
 #include "refine/blend.h"
@@ -12,13 +13,20 @@
 namespace ms {
 
 const char* refineMethodName(RefineMethod m) {
-  return m == RefineMethod::PaperPerFrame ? "paper-perframe" : "continuity";
+  switch (m) {
+    case RefineMethod::PaperPerFrame: return "paper-perframe";
+    case RefineMethod::ContinuityFrames: return "continuity-frames";
+    case RefineMethod::Continuity: break;
+  }
+  return "continuity";
 }
 
 Expected<RefineMethod> refineMethodFromName(const std::string& name) {
   if (name == "continuity") return RefineMethod::Continuity;
   if (name == "paper-perframe" || name == "paper") return RefineMethod::PaperPerFrame;
-  return Error{"", 0, "method", "unknown refine method '" + name + "' (expected continuity or paper-perframe)"};
+  if (name == "continuity-frames") return RefineMethod::ContinuityFrames;
+  return Error{"", 0, "method",
+               "unknown refine method '" + name + "' (expected continuity, continuity-frames or paper-perframe)"};
 }
 
 RefineMetrics measureRefinement(const Clip& source, const Clip& refined, const JointRoles& roles,
@@ -69,17 +77,29 @@ Expected<RefineResult> refineSegment(const Clip& segment, const JointRoles& role
   const int last = segment.frameCount - 1;
   PostureOptions po = o.posture;
   po.jointLimitDegrees = o.jointLimitDegrees;
+  // The two end postures are independent problems on different frames of
+  // `ends` (disjoint memory): with options.threads >= 2 the closing one runs
+  // on a second thread.
+  PostureReport closing;
+  auto closingPosture = [&] { closing = adjustPosture(ends, last, roles, sketch.closing, camera, po); };
+  std::thread closingThread;
+  if (o.threads >= 2) closingThread = std::thread(closingPosture);
   r.iterations += adjustPosture(ends, 0, roles, sketch.initial, camera, po).iterations;
-  r.iterations += adjustPosture(ends, last, roles, sketch.closing, camera, po).iterations;
+  if (o.threads >= 2) closingThread.join();
+  else closingPosture();
+  r.iterations += closing.iterations;
   auto t1 = Clock::now();
   r.clip = blendToEndPoses(segment, keyPoseAt(ends, 0), keyPoseAt(ends, last));
   auto t2 = Clock::now();
   if (!targets.empty() || o.plantFeet) {
     if (o.method == RefineMethod::PaperPerFrame) {
       r.iterations += refine_detail::solvePerFrame(r.clip, segment, roles, targets, camera, o);
-    } else {
+    } else if (o.method == RefineMethod::ContinuityFrames) {
       FootContacts contacts = detectFootContacts(segment, roles, o.contacts);
       r.iterations += refine_detail::solveContinuity(r.clip, segment, roles, targets, contacts, camera, o);
+    } else {
+      FootContacts contacts = detectFootContacts(segment, roles, o.contacts);
+      r.iterations += refine_detail::solveContinuitySpline(r.clip, segment, roles, targets, contacts, camera, o);
     }
   }
   auto t3 = Clock::now();

@@ -1,0 +1,400 @@
+// The default continuity solve (refine/refine.h, RefineMethod::Continuity):
+// Delta_motion = w1 Diff(TD) + w2 Delta_posture + w3 Diff(Z) + w4 Diff(V)
+// over a cubic B-spline displacement (detail/displacement_spline.h) instead
+// of every frame's every joint. Unknowns: per free control i (1 .. C-2) one
+// block of 3 for the body translation delta and one per active joint, plus
+// one plant position per movable contact run. Per frame f in 1 .. n-2:
+//   Diff(TD)  ProjectedJointResidual on the spline delta at f (per line);
+//   Diff(Z)   DepthChangeResidual per tracked joint (every other frame);
+//   plants    MovablePlantResidual (a pinned plant is a fixed value, not an unknown).
+// Per control, quadratic terms (LinearTerm below): Delta_posture (w2 sqrt(h)
+// times the delta, as DeltaPriorResidual), the soft joint limit (as
+// SoftLimitResidual), and Diff(V) as the second difference of consecutive
+// controls (as DeltaVelocityChangeResidual, w4 sqrt(h) / h^2, h = frames per
+// span: the spline's acceleration is that difference over h^2, summed over h
+// frames). Each movable plant has PlantPriorResidual's prior.
+//
+// Solver: Levenberg-Marquardt written here rather than ceres::Solve. The
+// per-frame residuals are Ceres autodiff functors (refine/detail/
+// cost_functors.h) evaluated on the frame's delta; their Gauss-Newton
+// normal equations are accumulated in the frame's own small space (its
+// translation and active joints, its plants) and then projected onto the
+// four controls of the frame (H_ik += w_i w_k H_f, the chain rule through
+// delta(f) = sum_i w_i c_i). Giving Ceres the spline costs directly (a first
+// version of this file did, with a wrapper CostFunction) makes it form
+// J^T J over four times the blocks per residual, which measured slower than
+// the all-frames solve; here the normal matrix is built once per step and
+// factored sparsely (Eigen SimplicialLDLT, AMD ordering, pattern analysed once).
+#include <ceres/ceres.h>
+
+#include <Eigen/Sparse>
+#include <Eigen/SparseCholesky>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <thread>
+#include <cmath>
+
+#include "motion/forward_kinematics.h"
+#include "refine/detail/cost_functors.h"
+#include "refine/detail/displacement_spline.h"
+#include "refine/detail/frame_deltas.h"
+#include "refine/detail/trajectory_solve.h"
+
+namespace ms::refine_detail {
+
+namespace {
+
+// One per-frame residual: an inner cost over frame slots (0 = the body
+// translation, 1 + a = active joint a) and optionally a plant (last block).
+struct Term {
+  std::unique_ptr<ceres::CostFunction> cost;
+  std::vector<int> slots;  // per chain block
+  int plant = -1;
+};
+
+// Unknown layout: control i (1 .. C-2) holds 3 * S values (S slots), then 3 per plant.
+struct Layout {
+  int slotsPerFrame = 0, freeControls = 0, plants = 0;
+  int control(int i, int slot) const { return ((i - 1) * slotsPerFrame + slot) * 3; }
+  int plant(int p) const { return (freeControls * slotsPerFrame + p) * 3; }
+  int size() const { return (freeControls * slotsPerFrame + plants) * 3; }
+};
+
+struct LinearTerm {  // r = w * (sum_k coef_k x[index_k + e]) for e = 0..2, minus target
+  std::vector<std::pair<int, double>> entries;  // (unknown offset, coefficient)
+  double weight;
+  double target[3] = {0, 0, 0};
+};
+
+}  // namespace
+
+int solveContinuitySpline(Clip& clip, const Clip& timing, const JointRoles& roles,
+                          const std::vector<TrajectoryTarget>& targets, const FootContacts& contacts,
+                          const SketchCamera& camera, const RefineOptions& o) {
+  const Skeleton& s = *clip.skeleton;
+  const int n = clip.frameCount, root = roles[SketchJoint::root];
+  if (n < 3) return 0;
+  const FootContacts noContacts;
+  const FootContacts& feet = o.plantFeet ? contacts : noContacts;
+  const std::vector<char> active = midFrameActiveJoints(s, roles, targets, feet);
+  const std::vector<int> tracked = trackedJoints(s, roles, active);
+  const TrajectoryWeights& w = o.weights;
+  const CameraParams cam = CameraParams::from(camera);
+  const Clip reference = clip;  // the blended motion
+  const DisplacementSpline spline = makeDisplacementSpline(n, o.splineSpacingFrames);
+  const int C = spline.controls;
+  const double h = double(n - 1) / (C - 3);  // frames per span
+  std::vector<int> slotOf(s.jointCount(), -1), activeJoints;
+  for (int j = 0; j < s.jointCount(); ++j)
+    if (active[j]) slotOf[j] = 1 + int(activeJoints.size()), activeJoints.push_back(j);
+
+  std::vector<std::vector<Vec3>> P(n);
+  for (int f = 0; f < n; ++f) P[f] = framePositions(reference, f);
+  const std::vector<ContactRun> runs = contactRuns(feet, P);
+  // Plants: movable runs are unknowns; others are fixed values.
+  Layout L;
+  L.slotsPerFrame = 1 + int(activeJoints.size());
+  L.freeControls = C - 2;
+  std::vector<int> plantUnknown(runs.size(), -1);
+  for (size_t r = 0; r < runs.size(); ++r)
+    if (o.movablePlants && !runs[r].touchesEnd) plantUnknown[r] = L.plants++;
+  const int N = L.size();
+  Eigen::VectorXd x = Eigen::VectorXd::Zero(N);
+  std::vector<std::array<double, 3>> fixedPlant(runs.size());
+  for (size_t r = 0; r < runs.size(); ++r) fixedPlant[r] = {runs[r].plant.x, runs[r].plant.y, runs[r].plant.z};
+  for (size_t r = 0; r < runs.size(); ++r)
+    if (plantUnknown[r] >= 0)
+      for (int k = 0; k < 3; ++k) x[L.plant(plantUnknown[r]) + k] = fixedPlant[r][k];
+
+  // Per-frame residuals.
+  const auto matched = matchTargets(timing, targets, camera);
+  std::vector<std::vector<Term>> terms(n);
+  auto addTerm = [&](int f, ceres::CostFunction* cost, const Chain& c, int plant) {
+    Term t;
+    t.cost.reset(cost);
+    t.slots.push_back(0);
+    for (int j : c.blockJoints) t.slots.push_back(slotOf[j]);
+    t.plant = plant;
+    terms[f].push_back(std::move(t));
+  };
+  for (int f = 1; f + 1 < n; ++f) {
+    for (size_t t = 0; t < targets.size(); ++t) {
+      Chain c = buildChain(reference, f, root, targets[t].joint, active);
+      addTerm(f, ProjectedJointResidual::Create(c, cam, matched[t][f], w.trajectory), c, -1);
+    }
+    // Diff(Z) on every other frame with sqrt(2) the weight: the displacement
+    // is smooth over a span of several frames, so this keeps the term's
+    // total and halves its cost.
+    if (f % 2 == 0 || f == n - 2)
+      for (int j : tracked) {
+        Chain c = buildChain(reference, f, root, j, active);
+        const double wz = w.depth * (f == n - 2 && f % 2 ? 1.0 : M_SQRT2);
+        addTerm(f, DepthChangeResidual::Create(c, cam, camera.depth(P[f][j]), wz), c, -1);
+      }
+  }
+  for (size_t r = 0; r < runs.size(); ++r)
+    for (int f = std::max(runs[r].first, 1); f <= std::min(runs[r].last, n - 2); ++f) {
+      Chain c = buildChain(reference, f, root, feet.joints[runs[r].foot], active);
+      addTerm(f, MovablePlantResidual::Create(c, w.footPlantSpline), c, int(r));
+    }
+
+  // Quadratic terms on the unknowns: priors, Diff(V) on controls, plant priors.
+  const double sh = std::sqrt(h);
+  std::vector<LinearTerm> linear;
+  for (int i = 1; i + 1 < C; ++i)
+    for (int slot = 0; slot < L.slotsPerFrame; ++slot) {
+      bool translation = slot == 0;
+      linear.push_back({{{L.control(i, slot), 1.0}}, (translation ? w.rootShift : w.posture) * sh});
+      LinearTerm v{{}, w.velocity * (translation ? w.translationVelocityScale : 1.0) * sh / (h * h)};
+      for (int k = -1; k <= 1; ++k)
+        if (i + k >= 1 && i + k <= C - 2) v.entries.push_back({L.control(i + k, slot), k == 0 ? -2.0 : 1.0});
+      linear.push_back(v);
+    }
+  const double limit = o.jointLimitDegrees * M_PI / 180.0, limitWeight = 100.0;
+
+  // Cost, and (with H, g) the Gauss-Newton normal equations at x.
+  std::vector<double> deltaBuf(size_t(n) * 3 * L.slotsPerFrame);
+  auto frameDelta = [&](const Eigen::VectorXd& xv, int f) {
+    double* d = &deltaBuf[size_t(f) * 3 * L.slotsPerFrame];
+    std::fill(d, d + 3 * L.slotsPerFrame, 0.0);
+    for (int i = 0; i < 4; ++i) {
+      int c = spline.firstControl[f] + i;
+      if (c < 1 || c > C - 2) continue;
+      const double wi = spline.weights[f][i];
+      for (int e = 0; e < 3 * L.slotsPerFrame; ++e) d[e] += wi * xv[L.control(c, 0) + e];
+    }
+    return d;
+  };
+  auto plantPtr = [&](const Eigen::VectorXd& xv, int r) -> const double* {
+    return plantUnknown[r] >= 0 ? xv.data() + L.plant(plantUnknown[r]) : fixedPlant[r].data();
+  };
+  Eigen::MatrixXd H(N, N);
+  Eigen::VectorXd g(N);
+  const bool twoThreads = o.threads >= 2 && n >= 16;  // RefineOptions::threads
+  Eigen::MatrixXd H2(twoThreads ? N : 0, twoThreads ? N : 0);
+  Eigen::VectorXd g2(twoThreads ? N : 0);
+  auto evaluate = [&](const Eigen::VectorXd& xv, bool withJacobians) {
+    double cost = 0;
+    if (withJacobians) H.setZero(), g.setZero();
+    const int S3 = 3 * L.slotsPerFrame;
+    // Frames f0 .. f1-1 into (Ht, gt); returns their sum of squares.
+    auto frames = [&](int f0, int f1, Eigen::MatrixXd& Ht, Eigen::VectorXd& gt) {
+      double partial = 0;
+      Eigen::MatrixXd Hf;
+      Eigen::VectorXd gf;
+      for (int f = f0; f < f1; ++f) {
+        const double* d = frameDelta(xv, f);
+        // Local space: the frame's slots, then the plants it touches (3 each).
+        std::vector<int> framePlants;
+        for (const Term& t : terms[f])
+          if (t.plant >= 0 && plantUnknown[t.plant] >= 0 &&
+              std::find(framePlants.begin(), framePlants.end(), t.plant) == framePlants.end())
+            framePlants.push_back(t.plant);
+        const int Lf = S3 + 3 * int(framePlants.size());
+        if (withJacobians) Hf.setZero(Lf, Lf), gf.setZero(Lf);
+        for (const Term& t : terms[f]) {
+          const double* blocks[kMaxBlocks + 1];
+          int local[kMaxBlocks + 1];
+          int nb = 0;
+          for (int slot : t.slots) local[nb] = 3 * slot, blocks[nb++] = d + 3 * slot;
+          if (t.plant >= 0) {
+            blocks[nb] = plantPtr(xv, t.plant);
+            int pi = int(std::find(framePlants.begin(), framePlants.end(), t.plant) - framePlants.begin());
+            local[nb++] = plantUnknown[t.plant] >= 0 ? S3 + 3 * pi : -1;
+          }
+          const int nr = t.cost->num_residuals();
+          double r[3], jac[kMaxBlocks + 1][9];
+          double* jp[kMaxBlocks + 1];
+          for (int b = 0; b < nb; ++b) jp[b] = jac[b];
+          t.cost->Evaluate(blocks, r, withJacobians ? jp : nullptr);
+          for (int k = 0; k < nr; ++k) partial += r[k] * r[k];
+          if (!withJacobians) continue;
+          for (int a = 0; a < nb; ++a) {
+            if (local[a] < 0) continue;
+            for (int p = 0; p < 3; ++p) {
+              double gp = 0;
+              for (int k = 0; k < nr; ++k) gp += jac[a][3 * k + p] * r[k];
+              gf[local[a] + p] += gp;
+            }
+            for (int b = 0; b < nb; ++b) {
+              if (local[b] < 0) continue;
+              for (int p = 0; p < 3; ++p)
+                for (int q = 0; q < 3; ++q) {
+                  double v = 0;
+                  for (int k = 0; k < nr; ++k) v += jac[a][3 * k + p] * jac[b][3 * k + q];
+                  Hf(local[a] + p, local[b] + q) += v;
+                }
+            }
+          }
+        }
+        if (!withJacobians) continue;
+        // Project onto the unknowns: slot entries through the frame's controls.
+        int ctrl[4];
+        double wt[4];
+        int nc = 0;
+        for (int i = 0; i < 4; ++i) {
+          int c = spline.firstControl[f] + i;
+          if (c >= 1 && c <= C - 2 && spline.weights[f][i] != 0) ctrl[nc] = c, wt[nc++] = spline.weights[f][i];
+        }
+        // Block form of H_ck += w_c w_k H_f (slots), H_cp += w_c H_f (slot-plant), H_pp += H_f.
+        const int np = int(framePlants.size());
+        for (int i = 0; i < nc; ++i) {
+          const int ci = L.control(ctrl[i], 0);
+          gt.segment(ci, S3) += wt[i] * gf.head(S3);
+          for (int k = 0; k < nc; ++k)
+            Ht.block(ci, L.control(ctrl[k], 0), S3, S3) += (wt[i] * wt[k]) * Hf.topLeftCorner(S3, S3);
+          for (int p = 0; p < np; ++p) {
+            const int gp = L.plant(plantUnknown[framePlants[p]]);
+            Ht.block(ci, gp, S3, 3) += wt[i] * Hf.block(0, S3 + 3 * p, S3, 3);
+            Ht.block(gp, ci, 3, S3) += wt[i] * Hf.block(S3 + 3 * p, 0, 3, S3);
+          }
+        }
+        for (int p = 0; p < np; ++p) {
+          const int gp = L.plant(plantUnknown[framePlants[p]]);
+          gt.segment(gp, 3) += gf.segment(S3 + 3 * p, 3);
+          for (int q = 0; q < np; ++q)
+            Ht.block(gp, L.plant(plantUnknown[framePlants[q]]), 3, 3) += Hf.block(S3 + 3 * p, S3 + 3 * q, 3, 3);
+        }
+      }
+      return partial;
+    };
+    // With options.threads >= 2, two threads over the frames (each its own
+    // accumulator; the frames' deltas are disjoint slices of deltaBuf).
+    const int mid = (n - 1) / 2;
+    if (twoThreads) {
+      double second = 0;
+      if (withJacobians) H2.setZero(), g2.setZero();
+      std::thread worker([&] { second = frames(mid, n - 1, H2, g2); });
+      cost += frames(1, mid, H, g);
+      worker.join();
+      cost += second;
+      if (withJacobians) H += H2, g += g2;
+    } else {
+      cost += frames(1, n - 1, H, g);
+    }
+    for (const LinearTerm& t : linear)
+      for (int e = 0; e < 3; ++e) {
+        double r = -t.target[e];
+        for (auto [idx, coef] : t.entries) r += coef * xv[idx + e];
+        r *= t.weight;
+        cost += r * r;
+        if (!withJacobians) continue;
+        for (auto [i1, c1] : t.entries) {
+          g[i1 + e] += t.weight * c1 * r;
+          for (auto [i2, c2] : t.entries) H(i1 + e, i2 + e) += t.weight * t.weight * c1 * c2;
+        }
+      }
+    for (int i = 1; i + 1 < C; ++i)  // soft joint limits on controls (the convex hull bounds every frame)
+      for (int slot = 1; slot < L.slotsPerFrame; ++slot)
+        for (int e = 0; e < 3; ++e) {
+          const int idx = L.control(i, slot) + e;
+          const double excess = std::abs(xv[idx]) - limit;
+          if (excess <= 0) continue;
+          const double r = limitWeight * excess, jac = limitWeight * (xv[idx] > 0 ? 1.0 : -1.0);
+          cost += r * r;
+          if (withJacobians) g[idx] += jac * r, H(idx, idx) += jac * jac;
+        }
+    for (size_t rr = 0; rr < runs.size(); ++rr) {
+      if (plantUnknown[rr] < 0) continue;
+      const int idx = L.plant(plantUnknown[rr]);
+      const double wk[3] = {w.plantPriorHorizontal, w.plantPriorVertical, w.plantPriorHorizontal};
+      for (int e = 0; e < 3; ++e) {
+        const double r = wk[e] * (xv[idx + e] - fixedPlant[rr][e]);
+        cost += r * r;
+        if (withJacobians) g[idx + e] += wk[e] * r, H(idx + e, idx + e) += wk[e] * wk[e];
+      }
+    }
+    return 0.5 * cost;
+  };
+
+  using Clock = std::chrono::steady_clock;
+  double tEval = 0, tFactor = 0, tTrial = 0;
+  auto since = [](Clock::time_point a) { return std::chrono::duration<double, std::milli>(Clock::now() - a).count(); };
+  auto tStart = Clock::now();
+  // Levenberg-Marquardt on the sparse normal equations.
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt;
+  bool analysed = false;
+  std::vector<std::pair<int, int>> pattern;
+  double lambda = 1e-4, nu = 2;
+  auto t0 = Clock::now();
+  double cost = evaluate(x, true);
+  tEval += since(t0);
+  int iterations = 0;
+  for (int it = 0; it < o.splineMaxIterations; ++it) {
+    ++iterations;
+    if (pattern.empty())
+      for (int c = 0; c < N; ++c)
+        for (int r = c; r < N; ++r)
+          if (H(r, c) != 0 || r == c) pattern.push_back({r, c});
+    bool accepted = false;
+    for (int attempt = 0; attempt < 8 && !accepted; ++attempt) {
+      std::vector<Eigen::Triplet<double>> trip;
+      trip.reserve(pattern.size());
+      for (auto [r, c] : pattern)
+        trip.emplace_back(r, c, r == c ? H(r, c) * (1 + lambda) + 1e-9 : H(r, c));
+      auto tf = Clock::now();
+      Eigen::SparseMatrix<double> A(N, N);
+      A.setFromTriplets(trip.begin(), trip.end());
+      if (!analysed) ldlt.analyzePattern(A), analysed = true;
+      ldlt.factorize(A);
+      if (ldlt.info() != Eigen::Success) {
+        lambda *= 10;
+        continue;
+      }
+      Eigen::VectorXd step = ldlt.solve(-g);
+      tFactor += since(tf);
+      Eigen::VectorXd trial = x + step;
+      auto tt = Clock::now();
+      double trialCost = evaluate(trial, false);
+      tTrial += since(tt);
+      // Gain ratio against the model decrease -(g.step + 0.5 step.H.step)
+      // (Nielsen's damping update).
+      Eigen::VectorXd Hs = H * step;
+      const double predicted = -(g.dot(step) + 0.5 * step.dot(Hs));
+      const double rho = predicted > 0 ? (cost - trialCost) / predicted : -1;
+      if (trialCost < cost) {
+        const double decrease = (cost - trialCost) / std::max(cost, 1e-12);
+        x = trial;
+        lambda *= std::max(1.0 / 3, 1 - std::pow(2 * rho - 1, 3));
+        lambda = std::max(lambda, 1e-9);
+        nu = 2;
+        accepted = true;
+        if (decrease < o.splineTolerance) it = o.splineMaxIterations;  // converged
+        else {
+          auto te = Clock::now();
+          cost = evaluate(x, true);
+          tEval += since(te);
+        }
+      } else {
+        lambda *= nu;
+        nu *= 2;
+      }
+    }
+    if (!accepted) break;
+  }
+  if (std::getenv("MS_REFINE_PROFILE"))  // diagnostics for bench_refine runs
+    std::fprintf(stderr, "spline solve: N=%d nnz=%zu iterations=%d eval %.1f ms, factor %.1f ms, trial %.1f ms, total %.1f ms\n",
+                 N, pattern.size(), iterations, tEval, tFactor, tTrial, since(tStart));
+
+  // Clamp controls to the limits, then every frame's delta from the spline.
+  for (int i = 1; i + 1 < C; ++i)
+    for (int slot = 1; slot < L.slotsPerFrame; ++slot)
+      for (int e = 0; e < 3; ++e) {
+        double& v = x[L.control(i, slot) + e];
+        v = std::clamp(v, -limit, limit);
+      }
+  for (int f = 1; f + 1 < n; ++f) {
+    const double* d = frameDelta(x, f);
+    FrameDeltas fd(s.jointCount());
+    for (int e = 0; e < 3; ++e) fd.translation()[e] = d[e];
+    for (int j : activeJoints)
+      for (int e = 0; e < 3; ++e) fd.rotation(j)[e] = d[3 * slotOf[j] + e];
+    applyFrameDeltas(clip, f, root, active, fd);
+  }
+  return iterations;
+}
+
+}  // namespace ms::refine_detail
