@@ -70,6 +70,14 @@ int main(int argc, char** argv) {
     else if (a == "--initial-candidates" && i + 1 < argc) base.initialCandidates = std::atoi(argv[++i]);
     else if (a == "--closing-candidates" && i + 1 < argc) base.closingCandidates = std::atoi(argv[++i]);
     else if (a == "--default-only") defaultOnly = true;
+    else if (a == "--bone-vector-weight" && i + 1 < argc) base.boneVectorWeight = std::atof(argv[++i]);
+    else if (a == "--bone-direction-weight" && i + 1 < argc) base.boneDirectionWeight = std::atof(argv[++i]);
+    else if (a == "--align-trajectories" && i + 1 < argc) base.alignTrajectories = std::atoi(argv[++i]) != 0;
+    else if (a == "--trajectory-samples" && i + 1 < argc) base.trajectorySamples = std::atoi(argv[++i]);
+    else if (a == "--trim-worst" && i + 1 < argc) base.trimWorst = std::atoi(argv[++i]);
+    else if (a == "--views-per-candidate" && i + 1 < argc) base.viewsPerCandidate = std::atoi(argv[++i]);
+    else if (a == "--views-with-distance" && i + 1 < argc) base.viewsWithDistance = std::atoi(argv[++i]);
+    else if (a == "--trajectory-candidates" && i + 1 < argc) base.trajectoryCandidates = std::atoi(argv[++i]);
     else if (a == "--coarse-yaws" && i + 1 < argc) base.coarseYaws = std::atoi(argv[++i]);
     else if (a == "--paper-distance-weight" && i + 1 < argc) base.paperDistanceWeight = std::atof(argv[++i]);
     else if (a == "--centroid-weight" && i + 1 < argc) base.centroidWeight = std::atof(argv[++i]);

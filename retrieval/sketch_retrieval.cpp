@@ -40,6 +40,8 @@ struct SketchSide {
   // The 16 joints relative to their centroid, view coordinates divided by the scale (file units).
   std::array<std::array<float, kPostureJoints>, 2> relX, relY;
   std::array<Vec2, 2> centroidCanvas;
+  // The 15 posture bones (child - parent), view coordinates divided by the scale (file units).
+  std::array<std::array<Vec2, kPostureBones>, 2> bone;
   // The coarse joints (posture_kernel.h) about their own centroid, file units.
   std::array<std::array<float, kCoarseJointCount>, 2> coarseX, coarseY;
   struct Line {
@@ -127,6 +129,8 @@ Expected<SketchSide> prepareSketch(const SketchDocument& d, const std::array<dou
       s.coarseX[k][i] = float((view[kCoarseJoints[i]].x - coarseMean.x) / s.scale);
       s.coarseY[k][i] = float((view[kCoarseJoints[i]].y - coarseMean.y) / s.scale);
     }
+    for (int b = 0; b < kPostureBones; ++b)
+      s.bone[k][b] = (view[int(bones[b].second)] - view[int(bones[b].first)]) * (1.0 / s.scale);
     s.rootCanvas[k] = f.at(SketchJoint::root);
   }
   for (const Trajectory& t : d.trajectories) {
@@ -203,15 +207,55 @@ std::vector<Vec2> projectedPath(const PostureStore& st, int joint, int g0, int g
   return out;
 }
 
+// Mean of the n values without the `trim` largest (a badly drawn joint or
+// bone does not dominate). Reorders the values.
+template <size_t N>
+double trimmedMean(std::array<double, N>& v, int trim) {
+  const int keep = std::max(1, int(N) - std::max(0, trim));
+  if (keep < int(N)) std::nth_element(v.begin(), v.begin() + keep, v.end());
+  double sum = 0;
+  for (int i = 0; i < keep; ++i) sum += v[i];
+  return sum / keep;
+}
+
 // Mean distance (pixels) between the sketched joints and the projected ones,
 // both about their centroids, as a percentage of the T-pose figure's height.
-double centroidOffset(const std::array<Vec2, kPostureJoints>& p, double scale, const SketchSide& s, int fig) {
+double centroidOffset(const std::array<Vec2, kPostureJoints>& p, double scale, const SketchSide& s, int fig, int trim = 0) {
   Vec2 mean{0, 0};
   for (const Vec2& q : p) mean = mean + q * (1.0 / kPostureJoints);
-  double sum = 0;
+  std::array<double, kPostureJoints> d;
   for (int j = 0; j < kPostureJoints; ++j)
-    sum += length(Vec2{(p[j].x - mean.x) - s.relX[fig][j], (p[j].y - mean.y) - s.relY[fig][j]});
-  return 100.0 * scale * sum / kPostureJoints / s.figureHeight;
+    d[j] = length(Vec2{(p[j].x - mean.x) - s.relX[fig][j], (p[j].y - mean.y) - s.relY[fig][j]});
+  return 100.0 * scale * trimmedMean(d, trim) / s.figureHeight;
+}
+
+// The bone terms (RetrievalOptions::boneVectorWeight, boneDirectionWeight),
+// percent of the T-pose figure's height, each a trimmed mean over the bones.
+double boneTerms(const std::array<Vec2, kPostureJoints>& p, double scale, const SketchSide& s, int fig,
+                 const RetrievalOptions& o) {
+  if (o.boneVectorWeight == 0 && o.boneDirectionWeight == 0) return 0;
+  const auto& bones = sketchBones();
+  std::array<double, kPostureBones> vec, dir;
+  for (int b = 0; b < kPostureBones; ++b) {
+    const Vec2 pb = p[int(bones[b].second)] - p[int(bones[b].first)];
+    const Vec2 sb = s.bone[fig][b];
+    vec[b] = length(pb - sb);
+    const double lp = length(pb), ls = length(sb);
+    dir[b] = lp > 1e-9 && ls > 1e-9 ? length(pb * (1 / lp) - sb * (1 / ls)) * std::min(lp, ls) : 0;
+  }
+  const double k = 100.0 * scale / s.figureHeight;
+  double out = 0;
+  if (o.boneVectorWeight != 0) out += o.boneVectorWeight * k * trimmedMean(vec, o.trimWorst);
+  if (o.boneDirectionWeight != 0) out += o.boneDirectionWeight * k * trimmedMean(dir, o.trimWorst);
+  return out;
+}
+
+// The position part of the default method's figure distance (without the paper's Dist).
+double shapeDistance(const std::array<Vec2, kPostureJoints>& p, double scale, const SketchSide& s, int fig,
+                     const RetrievalOptions& o) {
+  double d = boneTerms(p, scale, s, fig, o);
+  if (o.centroidWeight != 0) d += o.centroidWeight * centroidOffset(p, scale, s, fig, o.trimWorst);
+  return d;
 }
 
 // The camera putting the start frame's joint centroid on the sketched one.
@@ -488,7 +532,7 @@ std::vector<RetrievalResult> retrieveImproved(const PostureStore& st, const std:
     for (auto [dy, e] : refine) {
       Quat worldToView = rotationX(e) * rotationY(yaw0 + dy) * toCanonical;
       auto proj = projectStoreFrame(st, gi, worldToView);
-      byCentroid.push_back({o.centroidWeight * centroidOffset(proj, scale, s, 0), worldToView, proj});
+      byCentroid.push_back({shapeDistance(proj, scale, s, 0, o), worldToView, proj});
     }
     std::sort(byCentroid.begin(), byCentroid.end(), [](const View& a, const View& b) { return a.d < b.d; });
     byCentroid.resize(std::min(byCentroid.size(), size_t(o.viewsWithDistance)));
@@ -504,7 +548,7 @@ std::vector<RetrievalResult> retrieveImproved(const PostureStore& st, const std:
       double best = std::numeric_limits<double>::infinity();
       for (const auto& [di, worldToView] : v) {
         auto proj = projectStoreFrame(st, p.gc, worldToView);
-        double dc = o.centroidWeight * centroidOffset(proj, scale, s, 1);
+        double dc = shapeDistance(proj, scale, s, 1, o);
         if (o.paperDistanceWeight != 0)
           dc += o.paperDistanceWeight * postureDistance(postureFeatures(proj, len), s.features[1], s.weights);
         if (di + dc < best) best = di + dc, p.di = di, p.dc = dc, p.worldToView = worldToView;
@@ -527,8 +571,14 @@ std::vector<RetrievalResult> retrieveImproved(const PostureStore& st, const std:
       // Every second frame is plenty before resampling to trajectorySamples points.
       auto path = resampleByArcLength(projectedPath(st, s.lines[l].joint, p.gi, p.gc, cam, 2), o.trajectorySamples);
       p.sim = std::min(p.sim, turningAngleSimilarity(turningAngles(path), drawnAngles[l], o.turningEpsilon));
+      // The drawn line is free of the figures' bone-length errors: with
+      // alignTrajectories it is compared after the best translation (its
+      // mean offset), so the noisy figure anchor does not blur its shape.
+      Vec2 shift{0, 0};
+      if (o.alignTrajectories)
+        for (size_t q = 0; q < path.size(); ++q) shift = shift + (drawn[l][q] - path[q]) * (1.0 / double(path.size()));
       double off = 0;
-      for (size_t q = 0; q < path.size(); ++q) off += length(path[q] - drawn[l][q]);
+      for (size_t q = 0; q < path.size(); ++q) off += length(path[q] + shift - drawn[l][q]);
       p.offset += off / double(path.size()) / s.figureHeight / double(s.lines.size());
     }
     p.score = p.di + p.dc + o.trajectoryWeight * (1 - p.sim) + o.positionWeight * p.offset;

@@ -61,7 +61,7 @@ struct RetrievalOptions {
   int threads = 2;
   // improved method only
   int initialCandidates = 400;   // per-clip local minima of the coarse initial distance kept
-  int closingCandidates = 3;     // local minima of the closing distance per initial candidate
+  int closingCandidates = 6;     // local minima of the closing distance per initial candidate
   int viewsPerCandidate = 3;     // refined views of an initial candidate tried on its closing frames
   int viewsWithDistance = 15;    // refined views (best by the centroid term) that also get the paper's Dist
   int coarseYaws = 0;            // view yaws of the coarse pass (every 360 / n degrees) plus the 2 normals';
@@ -70,13 +70,22 @@ struct RetrievalOptions {
   double elevationDegrees = 10;  // view elevation of the coarse yaw search (pass A)
   double yawRefineDegrees = 20;  // yaw refined around the coarse best (+-), step 10 degrees
   std::vector<double> elevationRefineDegrees = {0, 10, 20};  // elevations tried in the refinement
-  double paperDistanceWeight = 0.3;  // on the paper's Dist in the initial / closing distance
+  double paperDistanceWeight = 0.6;  // on the paper's Dist in the initial / closing distance
   double centroidWeight = 1;       // on the mean joint offset about the centroid, % of figure height
   int trajectorySamples = 24;    // arc-length resampling before TAD
   int trajectoryCandidates = 150;  // segments (best by posture) whose trajectories are compared
   double trajectoryWeight = 10;  // on (1 - similarity)
-  double positionWeight = 30;    // on mean trajectory offset / figure height
+  double positionWeight = 15;    // on mean trajectory offset / figure height
   bool filterTrajectories = false;  // also drop segments below the trajectory threshold
+  // Bone terms of the initial / closing distance (percent of the T-pose
+  // figure's height, mean over the 15 posture bones, like the centroid term):
+  //   vector:    |sketched bone / scale - projected bone|
+  //   direction: |unit sketched - unit projected| * min(both lengths)
+  //              (blind to drawn bone lengths, which are off by up to 15%)
+  double boneVectorWeight = 1;
+  double boneDirectionWeight = 0;
+  bool alignTrajectories = false;  // position term after the best translation of the projected path
+  int trimWorst = 0;  // the worst this many joints / bones left out of each term (a badly drawn limb)
 };
 
 struct RetrievalResult {
