@@ -5,6 +5,7 @@
 #include <numbers>
 
 #include "motion/joint_roles.h"
+#include "retrieval/posture_kernel.h"
 
 namespace ms {
 
@@ -41,6 +42,30 @@ double postureDistance(const PostureFeatures& p, const PostureFeatures& s, const
     ratios += std::abs(s.ratio[i] - p.ratio[i]);
     positions += length(s.relative[i] - p.relative[i]);
   }
+  return w.boneAngle * angles + w.lengthRatio * ratios + w.position * positions;
+}
+
+double postureDistanceFast(std::span<const Vec2, kPostureJoints> j, std::span<const double, 15> ref,
+                           const PostureFeatures& s, const PostureWeights& w) {
+  const auto& bones = sketchBones();
+  double angles = 0, ratios = 0, positions = 0;
+  for (int b = 0; b < 15; ++b) {
+    const Vec2 d = j[int(bones[b].second)] - j[int(bones[b].first)];
+    double a = std::abs(double(fastAtan2(float(d.x), float(d.y))) - s.angle[b]);
+    if (a > std::numbers::pi) a = 2 * std::numbers::pi - a;
+    angles += a;
+    ratios += std::abs(s.ratio[b] - (ref[b] > 0 ? length(d) / ref[b] : 0));
+  }
+  double minX = j[0].x, maxX = j[0].x, minY = j[0].y, maxY = j[0].y;
+  for (const Vec2& p : j) {
+    minX = std::min(minX, p.x), maxX = std::max(maxX, p.x);
+    minY = std::min(minY, p.y), maxY = std::max(maxY, p.y);
+  }
+  double bw = maxX - minX, bh = maxY - minY, big = std::max({bw, bh, 1e-12});
+  bw = std::max(bw, 0.1 * big), bh = std::max(bh, 0.1 * big);
+  const double iw = 1 / bw, ih = 1 / bh;
+  for (int i = 1; i < kPostureJoints; ++i)
+    positions += length(s.relative[i - 1] - Vec2{(j[i].x - j[0].x) * iw, (j[i].y - j[0].y) * ih});
   return w.boneAngle * angles + w.lengthRatio * ratios + w.position * positions;
 }
 

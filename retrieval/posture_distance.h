@@ -44,6 +44,12 @@ PostureFeatures postureFeatures(std::span<const Vec2, kPostureJoints> joints,
 // Dist(P, S) above.
 double postureDistance(const PostureFeatures& p, const PostureFeatures& s, const PostureWeights& w);
 
+// Dist(postureFeatures(joints, referenceLengths), s, w) in one pass with a
+// float atan2 (|error| < 2e-5 rad per bone angle): the default retrieval
+// method's per-candidate scoring, where std::atan2 dominated.
+double postureDistanceFast(std::span<const Vec2, kPostureJoints> joints, std::span<const double, 15> referenceLengths,
+                           const PostureFeatures& s, const PostureWeights& w);
+
 // |a - b| on the circle, radians in [0, pi].
 double angleDifference(double a, double b);
 

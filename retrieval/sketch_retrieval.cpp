@@ -538,7 +538,7 @@ std::vector<RetrievalResult> retrieveImproved(const PostureStore& st, const std:
     byCentroid.resize(std::min(byCentroid.size(), size_t(o.viewsWithDistance)));
     for (const View& w : byCentroid) {
       double d = w.d;
-      if (o.paperDistanceWeight != 0) d += o.paperDistanceWeight * postureDistance(postureFeatures(w.proj, len), s.features[0], s.weights);
+      if (o.paperDistanceWeight != 0) d += o.paperDistanceWeight * postureDistanceFast(w.proj, len, s.features[0], s.weights);
       v.push_back({d, w.worldToView});
     }
     std::sort(v.begin(), v.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
@@ -550,7 +550,7 @@ std::vector<RetrievalResult> retrieveImproved(const PostureStore& st, const std:
         auto proj = projectStoreFrame(st, p.gc, worldToView);
         double dc = shapeDistance(proj, scale, s, 1, o);
         if (o.paperDistanceWeight != 0)
-          dc += o.paperDistanceWeight * postureDistance(postureFeatures(proj, len), s.features[1], s.weights);
+          dc += o.paperDistanceWeight * postureDistanceFast(proj, len, s.features[1], s.weights);
         if (di + dc < best) best = di + dc, p.di = di, p.dc = dc, p.worldToView = worldToView;
       }
     }

@@ -63,7 +63,7 @@ struct RetrievalOptions {
   int initialCandidates = 400;   // per-clip local minima of the coarse initial distance kept
   int closingCandidates = 6;     // local minima of the closing distance per initial candidate
   int viewsPerCandidate = 3;     // refined views of an initial candidate tried on its closing frames
-  int viewsWithDistance = 15;    // refined views (best by the centroid term) that also get the paper's Dist
+  int viewsWithDistance = 8;     // refined views (best by the centroid term) that also get the paper's Dist
   int coarseYaws = 0;            // view yaws of the coarse pass (every 360 / n degrees) plus the 2 normals';
                                  // 0 = 12 up to 200,000 frames, 8 above (speed)
   int coarseStride = 0;          // frames between coarse samples; 0 = 1 up to 200,000 frames, 2 above

@@ -77,3 +77,23 @@ TEST(PostureKernel, FastAtan2) {
   EXPECT_NEAR(fastAtan2(0, -1), float(std::numbers::pi), 1e-5f);
   EXPECT_NEAR(fastAtan2(1, 0), float(std::numbers::pi / 2), 1e-5f);
 }
+
+// The one-pass float-atan2 distance of the default method equals
+// Dist(postureFeatures(...)) up to the float atan2's error.
+TEST(PostureDistance, FastEqualsReference) {
+  std::mt19937 rng(5);
+  PostureWeights w{1.0, 0.7, 1.3};
+  for (int i = 0; i < 300; ++i) {
+    auto a = randomFigure(rng), b = randomFigure(rng);
+    auto refA = lengthsOf(a), refB = lengthsOf(b);
+    for (double& l : refA) l *= 1.2;
+    PostureFeatures sketch = postureFeatures(b, refB);
+    const double slow = postureDistance(postureFeatures(a, refA), sketch, w);
+    const double fast = postureDistanceFast(a, refA, sketch, w);
+    EXPECT_NEAR(fast, slow, 1e-3 * (1 + slow));
+  }
+  // Identical figures: 0.
+  auto a = randomFigure(rng);
+  auto ref = lengthsOf(a);
+  EXPECT_NEAR(postureDistanceFast(a, ref, postureFeatures(a, ref), w), 0, 1e-3);
+}

@@ -163,3 +163,40 @@ TEST(SketchRetrieval, FindsCleanSegments) {
   EXPECT_GE(firstDefault, n - 1);
   EXPECT_GE(top5Paper, n / 2);
 }
+
+// Sketches drawn like the evaluation's high noise level (every bone off by
+// up to 15%, 10 px joint jitter, jittered unevenly sampled motion line,
+// random yaw and elevation): the default method still puts the true segment
+// in its top 5 for most of them and ranks it at least as well as the paper's
+// method (which, with its threshold, mostly finds nothing at this noise).
+TEST(SketchRetrieval, FindsNoisySegments) {
+  MS_REQUIRE_SHARED_DATA();
+  const Shared& sh = shared();
+  std::mt19937 rng(33);
+  int top5Default = 0, top5Paper = 0, n = 12;
+  for (int i = 0; i < n; ++i) {
+    int c = std::uniform_int_distribution<int>(0, int(sh.clips.size()) - 1)(rng);
+    int len = std::min(60, sh.clips[c].frameCount - 2);
+    int start = std::uniform_int_distribution<int>(0, sh.clips[c].frameCount - len - 1)(rng);
+    SketchNoise noise;
+    noise.jointJitterPx = 10, noise.boneLengthError = 0.15, noise.trajectoryJitterPx = 10;
+    double yaw = std::uniform_real_distribution<double>(0, 360)(rng);
+    double elevation = std::uniform_real_distribution<double>(-7, 25)(rng);
+    auto d = syntheticSketch(sh.clips[c], sh.roles, start, start + len, yaw, elevation, noise, rng());
+    ASSERT_TRUE(d.ok());
+    for (int m = 0; m < 2; ++m) {
+      RetrievalOptions o;
+      o.top = 5;
+      o.method = m == 0 ? RetrievalMethod::improved : RetrievalMethod::paper;
+      auto res = sh.retriever.retrieve(*d, o);
+      ASSERT_TRUE(res.ok());
+      for (const auto& r : *res)
+        if (overlapsHalf(r, sh.clips[c].name, start, start + len)) {
+          ++(m == 0 ? top5Default : top5Paper);
+          break;
+        }
+    }
+  }
+  EXPECT_GE(top5Default, 9) << "of " << n;
+  EXPECT_GE(top5Default, top5Paper);
+}
