@@ -74,6 +74,7 @@ int main(int argc, char** argv) {
     else if (a == "--bone-direction-weight" && i + 1 < argc) base.boneDirectionWeight = std::atof(argv[++i]);
     else if (a == "--align-trajectories" && i + 1 < argc) base.alignTrajectories = std::atoi(argv[++i]) != 0;
     else if (a == "--trajectory-samples" && i + 1 < argc) base.trajectorySamples = std::atoi(argv[++i]);
+    else if (a == "--paired-candidates" && i + 1 < argc) base.pairedCandidates = std::atoi(argv[++i]);
     else if (a == "--trim-worst" && i + 1 < argc) base.trimWorst = std::atoi(argv[++i]);
     else if (a == "--views-per-candidate" && i + 1 < argc) base.viewsPerCandidate = std::atoi(argv[++i]);
     else if (a == "--views-with-distance" && i + 1 < argc) base.viewsWithDistance = std::atoi(argv[++i]);

@@ -235,11 +235,12 @@ double boneTerms(const std::array<Vec2, kPostureJoints>& p, double scale, const 
                  const RetrievalOptions& o) {
   if (o.boneVectorWeight == 0 && o.boneDirectionWeight == 0) return 0;
   const auto& bones = sketchBones();
-  std::array<double, kPostureBones> vec, dir;
+  std::array<double, kPostureBones> vec{}, dir{};
   for (int b = 0; b < kPostureBones; ++b) {
     const Vec2 pb = p[int(bones[b].second)] - p[int(bones[b].first)];
     const Vec2 sb = s.bone[fig][b];
     vec[b] = length(pb - sb);
+    if (o.boneDirectionWeight == 0) continue;
     const double lp = length(pb), ls = length(sb);
     dir[b] = lp > 1e-9 && ls > 1e-9 ? length(pb * (1 / lp) - sb * (1 / ls)) * std::min(lp, ls) : 0;
   }
@@ -298,6 +299,18 @@ std::array<Vec2, kPostureJoints> projectStoreFrame(const PostureStore& st, int g
 }
 
 namespace {
+
+// projectStoreFrame with the frame's canonical -> view rotation given.
+std::array<Vec2, kPostureJoints> projectCanonicalFrame(const PostureStore& st, int g, Quat canonicalToView) {
+  std::array<Vec2, kPostureJoints> out;
+  const Mat3 m = toMatrix(canonicalToView);
+  out[0] = {0, 0};
+  for (int j = 1; j < kPostureJoints; ++j) {
+    Vec3 c = st.canonicalJoint(g, j);
+    out[j] = {m.m[0][0] * c.x + m.m[0][1] * c.y + m.m[0][2] * c.z, m.m[1][0] * c.x + m.m[1][1] * c.y + m.m[1][2] * c.z};
+  }
+  return out;
+}
 
 // ---------------------------------------------------------------- 3. paper
 
@@ -512,46 +525,76 @@ std::vector<RetrievalResult> retrieveImproved(const PostureStore& st, const std:
     while (k < pairs.size() && pairs[k].gi == initial[i].second) ++k;
     firstPair[i + 1] = int(k);
   }
+  // The refined view rotations (elevation, yaw offset) and the coarse yaws,
+  // once per query (no sin / cos per candidate).
+  std::vector<Quat> refineRotations, yawRotations;
+  for (auto [dy, e] : refine) refineRotations.push_back(rotationX(e) * rotationY(dy));
+  for (double y : yawSet) yawRotations.push_back(rotationY(y));
+  std::vector<double> initialDistance(initial.size(), std::numeric_limits<double>::infinity());
   parallelClips(int(initial.size()), o.threads, [&](int ii) {
     const int gi = initial[ii].second;
     const StoredClip& clip = st.clips[st.clipOfFrame(gi)];
     std::array<double, 15> len;
     for (int b = 0; b < 15; ++b) len[b] = clip.boneLengths[b];
-    const Quat toCanonical = conjugate(st.fromCanonical(gi));
-    const double yaw0 = yawSet[bestYaw[gi]];
+    const Quat yaw0 = yawRotations[bestYaw[gi]];
     auto& v = views0[ii];
     const double scale = clipScale(s, clip, meanBones);
-    // The centroid term for every refined view first (cheap); the paper's
+    // The shape terms for every refined view first (cheap); the paper's
     // Dist (atan2 per bone) only for the best `viewsWithDistance` of them.
     struct View {
       double d;
-      Quat worldToView;
+      Quat canonicalToView;
       std::array<Vec2, kPostureJoints> proj;
     };
-    std::vector<View> byCentroid;
-    for (auto [dy, e] : refine) {
-      Quat worldToView = rotationX(e) * rotationY(yaw0 + dy) * toCanonical;
-      auto proj = projectStoreFrame(st, gi, worldToView);
-      byCentroid.push_back({shapeDistance(proj, scale, s, 0, o), worldToView, proj});
+    std::vector<View> byShape;
+    byShape.reserve(refineRotations.size());
+    for (const Quat& r : refineRotations) {
+      const Quat canonicalToView = r * yaw0;
+      auto proj = projectCanonicalFrame(st, gi, canonicalToView);
+      byShape.push_back({shapeDistance(proj, scale, s, 0, o), canonicalToView, proj});
     }
-    std::sort(byCentroid.begin(), byCentroid.end(), [](const View& a, const View& b) { return a.d < b.d; });
-    byCentroid.resize(std::min(byCentroid.size(), size_t(o.viewsWithDistance)));
-    for (const View& w : byCentroid) {
+    std::sort(byShape.begin(), byShape.end(), [](const View& a, const View& b) { return a.d < b.d; });
+    byShape.resize(std::min(byShape.size(), size_t(o.viewsWithDistance)));
+    for (const View& w : byShape) {
       double d = w.d;
       if (o.paperDistanceWeight != 0) d += o.paperDistanceWeight * postureDistanceFast(w.proj, len, s.features[0], s.weights);
-      v.push_back({d, w.worldToView});
+      v.push_back({d, w.canonicalToView});
     }
     std::sort(v.begin(), v.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
     if (v.size() > size_t(o.viewsPerCandidate)) v.resize(size_t(o.viewsPerCandidate));
+    if (!v.empty()) initialDistance[ii] = v.front().first;
+  });
+  // Only the best `pairedCandidates` initial candidates by their refined
+  // distance have their closing frames scored (the closing half of a
+  // segment cannot make up for a far worse start).
+  double cut = std::numeric_limits<double>::infinity();
+  if (o.pairedCandidates > 0 && int(initial.size()) > o.pairedCandidates) {
+    std::vector<double> sorted = initialDistance;
+    std::nth_element(sorted.begin(), sorted.begin() + (o.pairedCandidates - 1), sorted.end());
+    cut = sorted[o.pairedCandidates - 1];
+  }
+  std::vector<int> paired;
+  for (int ii = 0; ii < int(initial.size()); ++ii)
+    if (initialDistance[ii] <= cut && int(paired.size()) < std::max(o.pairedCandidates, 1) * 2) paired.push_back(ii);
+  for (Scored& p : pairs) p.di = p.dc = std::numeric_limits<double>::infinity();
+  parallelClips(int(paired.size()), o.threads, [&](int k) {
+    const int ii = paired[k];
+    const StoredClip& clip = st.clips[st.clipOfFrame(initial[ii].second)];
+    std::array<double, 15> len;
+    for (int b = 0; b < 15; ++b) len[b] = clip.boneLengths[b];
+    const double scale = clipScale(s, clip, meanBones);
+    const Quat toCanonical = conjugate(st.fromCanonical(initial[ii].second));
     for (int pi = firstPair[ii]; pi < firstPair[ii + 1]; ++pi) {
       Scored& p = pairs[pi];
+      // The closing frame in the initial frame's canonical coordinates.
+      const Quat closingToInitial = toCanonical * st.fromCanonical(p.gc);
       double best = std::numeric_limits<double>::infinity();
-      for (const auto& [di, worldToView] : v) {
-        auto proj = projectStoreFrame(st, p.gc, worldToView);
+      for (const auto& [di, canonicalToView] : views0[ii]) {
+        auto proj = projectCanonicalFrame(st, p.gc, canonicalToView * closingToInitial);
         double dc = shapeDistance(proj, scale, s, 1, o);
         if (o.paperDistanceWeight != 0)
           dc += o.paperDistanceWeight * postureDistanceFast(proj, len, s.features[1], s.weights);
-        if (di + dc < best) best = di + dc, p.di = di, p.dc = dc, p.worldToView = worldToView;
+        if (di + dc < best) best = di + dc, p.di = di, p.dc = dc, p.worldToView = canonicalToView * toCanonical;
       }
     }
   });
@@ -590,7 +633,7 @@ std::vector<RetrievalResult> retrieveImproved(const PostureStore& st, const std:
   std::vector<RetrievalResult> out;
   std::vector<const Scored*> kept;
   for (const Scored& p : pairs) {
-    if (int(out.size()) >= o.top) break;
+    if (int(out.size()) >= o.top || !std::isfinite(p.score)) break;
     if (o.filterTrajectories && !s.lines.empty() && p.sim < s.trajectoryThreshold) continue;
     bool dup = false;  // overlaps a better segment of the same clip by half the shorter
     for (const Scored* q : kept)
