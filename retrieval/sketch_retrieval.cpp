@@ -450,10 +450,9 @@ std::vector<RetrievalResult> retrieveImproved(const PostureStore& st, const std:
   });
   long long compared = N / stride;
 
-  // Pass B: per-clip local minima of the initial distance, the best kept;
-  // the closing figure is compared only over the frames that can close one
-  // of their segments (the union of their windows); for each initial
-  // candidate the best local minima of the closing distance after it.
+  // Pass B: per-clip local minima of the initial distance, the best
+  // `initialCandidates` kept (their refinement and the closing figure's
+  // coarse pass follow in pass C).
   auto t1 = Clock::now();
   const int radius = std::max(stride, o.clusterGapFrames);
   std::vector<std::pair<float, int>> initial;
@@ -466,41 +465,6 @@ std::vector<RetrievalResult> retrieveImproved(const PostureStore& st, const std:
     initial.resize(o.initialCandidates);
   }
   std::sort(initial.begin(), initial.end(), [](const auto& a, const auto& b) { return a.second < b.second; });
-  auto windowEnd = [&](int gi) {
-    const StoredClip& clip = st.clips[st.clipOfFrame(gi)];
-    return std::min(clip.firstFrame + clip.frameCount, gi + 1 + int(std::lround(o.maxDurationSeconds / clip.frameTime)));
-  };
-  std::vector<std::pair<int, int>> windows;  // merged [begin, end), each inside one clip
-  for (auto [d, gi] : initial) {
-    int b = gi + 1, e = windowEnd(gi);
-    if (b >= e) continue;
-    if (!windows.empty() && b <= windows.back().second && st.clipOfFrame(b) == st.clipOfFrame(windows.back().first))
-      windows.back().second = std::max(windows.back().second, e);
-    else
-      windows.push_back({b, e});
-  }
-  parallelClips(int(windows.size()), o.threads, [&](int w) {
-    coarse(1, windows[w].first, windows[w].second);
-  });
-  for (auto [b, e] : windows) compared += (e - b) / stride;
-  stats.framesCompared = compared * (long long)views.size();
-  stats.postureMs = msSince(t0);
-  std::vector<Scored> pairs;
-  for (auto [d, gi] : initial) {
-    const int c = st.clipOfFrame(gi);
-    const StoredClip& clip = st.clips[c];
-    (void)clip;
-    auto mins = localMinima(dist[1], gi + 1, windowEnd(gi), radius);
-    std::sort(mins.begin(), mins.end(), [&](int a, int b) { return dist[1][a] < dist[1][b]; });
-    if (int(mins.size()) > o.closingCandidates) mins.resize(o.closingCandidates);
-    stats.closingHits += int(mins.size());
-    for (int gc : mins) {
-      Scored p;
-      p.clip = c, p.gi = gi, p.gc = gc;
-      pairs.push_back(p);
-    }
-  }
-  stats.candidateSegments = int(pairs.size());
 
   // Pass C: one camera per segment. Yaw (around the best yaw of pass A)
   // and elevation are refined; the start and end frames are both scored
@@ -519,12 +483,6 @@ std::vector<RetrievalResult> retrieveImproved(const PostureStore& st, const std:
   // view, the best few kept; then each of its segments scores the closing
   // figure under those views and keeps the view with the lowest sum.
   std::vector<std::vector<std::pair<double, Quat>>> views0(initial.size());
-  std::vector<int> firstPair(initial.size() + 1, 0);
-  for (size_t i = 0, k = 0; i < initial.size(); ++i) {
-    firstPair[i] = int(k);
-    while (k < pairs.size() && pairs[k].gi == initial[i].second) ++k;
-    firstPair[i + 1] = int(k);
-  }
   // The refined view rotations (elevation, yaw offset) and the coarse yaws,
   // once per query (no sin / cos per candidate).
   std::vector<Quat> refineRotations, yawRotations;
@@ -576,6 +534,51 @@ std::vector<RetrievalResult> retrieveImproved(const PostureStore& st, const std:
   std::vector<int> paired;
   for (int ii = 0; ii < int(initial.size()); ++ii)
     if (initialDistance[ii] <= cut && int(paired.size()) < std::max(o.pairedCandidates, 1) * 2) paired.push_back(ii);
+  // The closing figure is compared only over the frames that can close the
+  // paired candidates' segments (the union of their windows); for each the
+  // best local minima of the closing distance after it.
+  auto windowEnd = [&](int gi) {
+    const StoredClip& clip = st.clips[st.clipOfFrame(gi)];
+    return std::min(clip.firstFrame + clip.frameCount, gi + 1 + int(std::lround(o.maxDurationSeconds / clip.frameTime)));
+  };
+  std::vector<std::pair<int, int>> windows;  // merged [begin, end), each inside one clip
+  for (int ii : paired) {
+    const int gi = initial[ii].second;
+    int b = gi + 1, e = windowEnd(gi);
+    if (b >= e) continue;
+    if (!windows.empty() && b <= windows.back().second && st.clipOfFrame(b) == st.clipOfFrame(windows.back().first))
+      windows.back().second = std::max(windows.back().second, e);
+    else
+      windows.push_back({b, e});
+  }
+  parallelClips(int(windows.size()), o.threads, [&](int w) {
+    coarse(1, windows[w].first, windows[w].second);
+  });
+  for (auto [b, e] : windows) compared += (e - b) / stride;
+  stats.framesCompared = compared * (long long)views.size();
+  stats.postureMs = msSince(t0);
+  std::vector<Scored> pairs;
+  std::vector<int> firstPair(initial.size() + 1, 0);
+  for (int ii = 0, k = 0; ii < int(initial.size()); ++ii) {
+    firstPair[ii] = int(pairs.size());
+    while (k < int(paired.size()) && paired[k] < ii) ++k;
+    if (k >= int(paired.size()) || paired[k] != ii) continue;
+    const int gi = initial[ii].second;
+    const int c = st.clipOfFrame(gi);
+    const StoredClip& clip = st.clips[c];
+    (void)clip;
+    auto mins = localMinima(dist[1], gi + 1, windowEnd(gi), radius);
+    std::sort(mins.begin(), mins.end(), [&](int a, int b) { return dist[1][a] < dist[1][b]; });
+    if (int(mins.size()) > o.closingCandidates) mins.resize(o.closingCandidates);
+    stats.closingHits += int(mins.size());
+    for (int gc : mins) {
+      Scored p;
+      p.clip = c, p.gi = gi, p.gc = gc;
+      pairs.push_back(p);
+    }
+  }
+  firstPair[initial.size()] = int(pairs.size());
+  stats.candidateSegments = int(pairs.size());
   for (Scored& p : pairs) p.di = p.dc = std::numeric_limits<double>::infinity();
   parallelClips(int(paired.size()), o.threads, [&](int k) {
     const int ii = paired[k];
