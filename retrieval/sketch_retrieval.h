@@ -23,8 +23,11 @@
 //             per candidate (yaw, elevation) and one camera per segment for
 //             both figures; trajectories resampled by arc length before TAD
 //             plus a position term. No absolute threshold: it ranks.
+//             Closing frames are scored only for the best `pairedCandidates`
+//             initial candidates by their refined distance.
 //             initial/closing distance = paperDistanceWeight * Dist
-//               + centroidWeight * mean joint offset about the centroid (% of
+//               + centroidWeight * mean joint offset about the centroid
+//               + boneVectorWeight * mean bone-vector offset (both % of
 //               the T-pose figure's height);
 //             score = initial + closing + trajectoryWeight * (1 - similarity)
 //               + positionWeight * mean trajectory offset / figure height.
