@@ -74,6 +74,15 @@ int main(int argc, char** argv) {
     else if (a == "--bone-direction-weight" && i + 1 < argc) base.boneDirectionWeight = std::atof(argv[++i]);
     else if (a == "--align-trajectories" && i + 1 < argc) base.alignTrajectories = std::atoi(argv[++i]) != 0;
     else if (a == "--trajectory-samples" && i + 1 < argc) base.trajectorySamples = std::atoi(argv[++i]);
+    else if (a == "--refine-elevations" && i + 1 < argc) {
+      base.elevationRefineDegrees.clear();
+      std::string list = argv[++i];
+      for (size_t p = 0; p < list.size();) {
+        size_t q = list.find(',', p);
+        base.elevationRefineDegrees.push_back(std::atof(list.substr(p, q - p).c_str()));
+        p = q == std::string::npos ? list.size() : q + 1;
+      }
+    } else if (a == "--coarse-elevation" && i + 1 < argc) base.elevationDegrees = std::atof(argv[++i]);
     else if (a == "--paired-candidates" && i + 1 < argc) base.pairedCandidates = std::atoi(argv[++i]);
     else if (a == "--trim-worst" && i + 1 < argc) base.trimWorst = std::atoi(argv[++i]);
     else if (a == "--views-per-candidate" && i + 1 < argc) base.viewsPerCandidate = std::atoi(argv[++i]);
