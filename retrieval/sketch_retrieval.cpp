@@ -40,6 +40,8 @@ struct SketchSide {
   // The 16 joints relative to their centroid, view coordinates divided by the scale (file units).
   std::array<std::array<float, kPostureJoints>, 2> relX, relY;
   std::array<Vec2, 2> centroidCanvas;
+  // The 15 posture bones (child - parent), view coordinates divided by the scale (file units).
+  std::array<std::array<Vec2, kPostureBones>, 2> bone;
   // The coarse joints (posture_kernel.h) about their own centroid, file units.
   std::array<std::array<float, kCoarseJointCount>, 2> coarseX, coarseY;
   struct Line {
@@ -127,6 +129,8 @@ Expected<SketchSide> prepareSketch(const SketchDocument& d, const std::array<dou
       s.coarseX[k][i] = float((view[kCoarseJoints[i]].x - coarseMean.x) / s.scale);
       s.coarseY[k][i] = float((view[kCoarseJoints[i]].y - coarseMean.y) / s.scale);
     }
+    for (int b = 0; b < kPostureBones; ++b)
+      s.bone[k][b] = (view[int(bones[b].second)] - view[int(bones[b].first)]) * (1.0 / s.scale);
     s.rootCanvas[k] = f.at(SketchJoint::root);
   }
   for (const Trajectory& t : d.trajectories) {
@@ -203,15 +207,56 @@ std::vector<Vec2> projectedPath(const PostureStore& st, int joint, int g0, int g
   return out;
 }
 
+// Mean of the n values without the `trim` largest (a badly drawn joint or
+// bone does not dominate). Reorders the values.
+template <size_t N>
+double trimmedMean(std::array<double, N>& v, int trim) {
+  const int keep = std::max(1, int(N) - std::max(0, trim));
+  if (keep < int(N)) std::nth_element(v.begin(), v.begin() + keep, v.end());
+  double sum = 0;
+  for (int i = 0; i < keep; ++i) sum += v[i];
+  return sum / keep;
+}
+
 // Mean distance (pixels) between the sketched joints and the projected ones,
 // both about their centroids, as a percentage of the T-pose figure's height.
-double centroidOffset(const std::array<Vec2, kPostureJoints>& p, double scale, const SketchSide& s, int fig) {
+double centroidOffset(const std::array<Vec2, kPostureJoints>& p, double scale, const SketchSide& s, int fig, int trim = 0) {
   Vec2 mean{0, 0};
   for (const Vec2& q : p) mean = mean + q * (1.0 / kPostureJoints);
-  double sum = 0;
+  std::array<double, kPostureJoints> d;
   for (int j = 0; j < kPostureJoints; ++j)
-    sum += length(Vec2{(p[j].x - mean.x) - s.relX[fig][j], (p[j].y - mean.y) - s.relY[fig][j]});
-  return 100.0 * scale * sum / kPostureJoints / s.figureHeight;
+    d[j] = length(Vec2{(p[j].x - mean.x) - s.relX[fig][j], (p[j].y - mean.y) - s.relY[fig][j]});
+  return 100.0 * scale * trimmedMean(d, trim) / s.figureHeight;
+}
+
+// The bone terms (RetrievalOptions::boneVectorWeight, boneDirectionWeight),
+// percent of the T-pose figure's height, each a trimmed mean over the bones.
+double boneTerms(const std::array<Vec2, kPostureJoints>& p, double scale, const SketchSide& s, int fig,
+                 const RetrievalOptions& o) {
+  if (o.boneVectorWeight == 0 && o.boneDirectionWeight == 0) return 0;
+  const auto& bones = sketchBones();
+  std::array<double, kPostureBones> vec{}, dir{};
+  for (int b = 0; b < kPostureBones; ++b) {
+    const Vec2 pb = p[int(bones[b].second)] - p[int(bones[b].first)];
+    const Vec2 sb = s.bone[fig][b];
+    vec[b] = length(pb - sb);
+    if (o.boneDirectionWeight == 0) continue;
+    const double lp = length(pb), ls = length(sb);
+    dir[b] = lp > 1e-9 && ls > 1e-9 ? length(pb * (1 / lp) - sb * (1 / ls)) * std::min(lp, ls) : 0;
+  }
+  const double k = 100.0 * scale / s.figureHeight;
+  double out = 0;
+  if (o.boneVectorWeight != 0) out += o.boneVectorWeight * k * trimmedMean(vec, o.trimWorst);
+  if (o.boneDirectionWeight != 0) out += o.boneDirectionWeight * k * trimmedMean(dir, o.trimWorst);
+  return out;
+}
+
+// The position part of the default method's figure distance (without the paper's Dist).
+double shapeDistance(const std::array<Vec2, kPostureJoints>& p, double scale, const SketchSide& s, int fig,
+                     const RetrievalOptions& o) {
+  double d = boneTerms(p, scale, s, fig, o);
+  if (o.centroidWeight != 0) d += o.centroidWeight * centroidOffset(p, scale, s, fig, o.trimWorst);
+  return d;
 }
 
 // The camera putting the start frame's joint centroid on the sketched one.
@@ -254,6 +299,18 @@ std::array<Vec2, kPostureJoints> projectStoreFrame(const PostureStore& st, int g
 }
 
 namespace {
+
+// projectStoreFrame with the frame's canonical -> view rotation given.
+std::array<Vec2, kPostureJoints> projectCanonicalFrame(const PostureStore& st, int g, Quat canonicalToView) {
+  std::array<Vec2, kPostureJoints> out;
+  const Mat3 m = toMatrix(canonicalToView);
+  out[0] = {0, 0};
+  for (int j = 1; j < kPostureJoints; ++j) {
+    Vec3 c = st.canonicalJoint(g, j);
+    out[j] = {m.m[0][0] * c.x + m.m[0][1] * c.y + m.m[0][2] * c.z, m.m[1][0] * c.x + m.m[1][1] * c.y + m.m[1][2] * c.z};
+  }
+  return out;
+}
 
 // ---------------------------------------------------------------- 3. paper
 
@@ -393,10 +450,9 @@ std::vector<RetrievalResult> retrieveImproved(const PostureStore& st, const std:
   });
   long long compared = N / stride;
 
-  // Pass B: per-clip local minima of the initial distance, the best kept;
-  // the closing figure is compared only over the frames that can close one
-  // of their segments (the union of their windows); for each initial
-  // candidate the best local minima of the closing distance after it.
+  // Pass B: per-clip local minima of the initial distance, the best
+  // `initialCandidates` kept (their refinement and the closing figure's
+  // coarse pass follow in pass C).
   auto t1 = Clock::now();
   const int radius = std::max(stride, o.clusterGapFrames);
   std::vector<std::pair<float, int>> initial;
@@ -409,41 +465,6 @@ std::vector<RetrievalResult> retrieveImproved(const PostureStore& st, const std:
     initial.resize(o.initialCandidates);
   }
   std::sort(initial.begin(), initial.end(), [](const auto& a, const auto& b) { return a.second < b.second; });
-  auto windowEnd = [&](int gi) {
-    const StoredClip& clip = st.clips[st.clipOfFrame(gi)];
-    return std::min(clip.firstFrame + clip.frameCount, gi + 1 + int(std::lround(o.maxDurationSeconds / clip.frameTime)));
-  };
-  std::vector<std::pair<int, int>> windows;  // merged [begin, end), each inside one clip
-  for (auto [d, gi] : initial) {
-    int b = gi + 1, e = windowEnd(gi);
-    if (b >= e) continue;
-    if (!windows.empty() && b <= windows.back().second && st.clipOfFrame(b) == st.clipOfFrame(windows.back().first))
-      windows.back().second = std::max(windows.back().second, e);
-    else
-      windows.push_back({b, e});
-  }
-  parallelClips(int(windows.size()), o.threads, [&](int w) {
-    coarse(1, windows[w].first, windows[w].second);
-  });
-  for (auto [b, e] : windows) compared += (e - b) / stride;
-  stats.framesCompared = compared * (long long)views.size();
-  stats.postureMs = msSince(t0);
-  std::vector<Scored> pairs;
-  for (auto [d, gi] : initial) {
-    const int c = st.clipOfFrame(gi);
-    const StoredClip& clip = st.clips[c];
-    (void)clip;
-    auto mins = localMinima(dist[1], gi + 1, windowEnd(gi), radius);
-    std::sort(mins.begin(), mins.end(), [&](int a, int b) { return dist[1][a] < dist[1][b]; });
-    if (int(mins.size()) > o.closingCandidates) mins.resize(o.closingCandidates);
-    stats.closingHits += int(mins.size());
-    for (int gc : mins) {
-      Scored p;
-      p.clip = c, p.gi = gi, p.gc = gc;
-      pairs.push_back(p);
-    }
-  }
-  stats.candidateSegments = int(pairs.size());
 
   // Pass C: one camera per segment. Yaw (around the best yaw of pass A)
   // and elevation are refined; the start and end frames are both scored
@@ -462,52 +483,121 @@ std::vector<RetrievalResult> retrieveImproved(const PostureStore& st, const std:
   // view, the best few kept; then each of its segments scores the closing
   // figure under those views and keeps the view with the lowest sum.
   std::vector<std::vector<std::pair<double, Quat>>> views0(initial.size());
-  std::vector<int> firstPair(initial.size() + 1, 0);
-  for (size_t i = 0, k = 0; i < initial.size(); ++i) {
-    firstPair[i] = int(k);
-    while (k < pairs.size() && pairs[k].gi == initial[i].second) ++k;
-    firstPair[i + 1] = int(k);
-  }
+  // The refined view rotations (elevation, yaw offset) and the coarse yaws,
+  // once per query (no sin / cos per candidate).
+  std::vector<Quat> refineRotations, yawRotations;
+  for (auto [dy, e] : refine) refineRotations.push_back(rotationX(e) * rotationY(dy));
+  for (double y : yawSet) yawRotations.push_back(rotationY(y));
+  std::vector<double> initialDistance(initial.size(), std::numeric_limits<double>::infinity());
   parallelClips(int(initial.size()), o.threads, [&](int ii) {
     const int gi = initial[ii].second;
     const StoredClip& clip = st.clips[st.clipOfFrame(gi)];
     std::array<double, 15> len;
     for (int b = 0; b < 15; ++b) len[b] = clip.boneLengths[b];
-    const Quat toCanonical = conjugate(st.fromCanonical(gi));
-    const double yaw0 = yawSet[bestYaw[gi]];
+    const Quat yaw0 = yawRotations[bestYaw[gi]];
     auto& v = views0[ii];
     const double scale = clipScale(s, clip, meanBones);
-    // The centroid term for every refined view first (cheap); the paper's
+    // The shape terms for every refined view first (cheap); the paper's
     // Dist (atan2 per bone) only for the best `viewsWithDistance` of them.
     struct View {
       double d;
-      Quat worldToView;
+      Quat canonicalToView;
       std::array<Vec2, kPostureJoints> proj;
     };
-    std::vector<View> byCentroid;
-    for (auto [dy, e] : refine) {
-      Quat worldToView = rotationX(e) * rotationY(yaw0 + dy) * toCanonical;
-      auto proj = projectStoreFrame(st, gi, worldToView);
-      byCentroid.push_back({o.centroidWeight * centroidOffset(proj, scale, s, 0), worldToView, proj});
+    std::vector<View> byShape;
+    byShape.reserve(refineRotations.size());
+    for (const Quat& r : refineRotations) {
+      const Quat canonicalToView = r * yaw0;
+      auto proj = projectCanonicalFrame(st, gi, canonicalToView);
+      byShape.push_back({shapeDistance(proj, scale, s, 0, o), canonicalToView, proj});
     }
-    std::sort(byCentroid.begin(), byCentroid.end(), [](const View& a, const View& b) { return a.d < b.d; });
-    byCentroid.resize(std::min(byCentroid.size(), size_t(o.viewsWithDistance)));
-    for (const View& w : byCentroid) {
+    std::sort(byShape.begin(), byShape.end(), [](const View& a, const View& b) { return a.d < b.d; });
+    byShape.resize(std::min(byShape.size(), size_t(o.viewsWithDistance)));
+    for (const View& w : byShape) {
       double d = w.d;
-      if (o.paperDistanceWeight != 0) d += o.paperDistanceWeight * postureDistance(postureFeatures(w.proj, len), s.features[0], s.weights);
-      v.push_back({d, w.worldToView});
+      if (o.paperDistanceWeight != 0) d += o.paperDistanceWeight * postureDistanceFast(w.proj, len, s.features[0], s.weights);
+      v.push_back({d, w.canonicalToView});
     }
     std::sort(v.begin(), v.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
     if (v.size() > size_t(o.viewsPerCandidate)) v.resize(size_t(o.viewsPerCandidate));
+    if (!v.empty()) initialDistance[ii] = v.front().first;
+  });
+  // Only the best `pairedCandidates` initial candidates by their refined
+  // distance have their closing frames scored (the closing half of a
+  // segment cannot make up for a far worse start).
+  double cut = std::numeric_limits<double>::infinity();
+  if (o.pairedCandidates > 0 && int(initial.size()) > o.pairedCandidates) {
+    std::vector<double> sorted = initialDistance;
+    std::nth_element(sorted.begin(), sorted.begin() + (o.pairedCandidates - 1), sorted.end());
+    cut = sorted[o.pairedCandidates - 1];
+  }
+  std::vector<int> paired;
+  for (int ii = 0; ii < int(initial.size()); ++ii)
+    if (initialDistance[ii] <= cut && int(paired.size()) < std::max(o.pairedCandidates, 1) * 2) paired.push_back(ii);
+  // The closing figure is compared only over the frames that can close the
+  // paired candidates' segments (the union of their windows); for each the
+  // best local minima of the closing distance after it.
+  auto windowEnd = [&](int gi) {
+    const StoredClip& clip = st.clips[st.clipOfFrame(gi)];
+    return std::min(clip.firstFrame + clip.frameCount, gi + 1 + int(std::lround(o.maxDurationSeconds / clip.frameTime)));
+  };
+  std::vector<std::pair<int, int>> windows;  // merged [begin, end), each inside one clip
+  for (int ii : paired) {
+    const int gi = initial[ii].second;
+    int b = gi + 1, e = windowEnd(gi);
+    if (b >= e) continue;
+    if (!windows.empty() && b <= windows.back().second && st.clipOfFrame(b) == st.clipOfFrame(windows.back().first))
+      windows.back().second = std::max(windows.back().second, e);
+    else
+      windows.push_back({b, e});
+  }
+  parallelClips(int(windows.size()), o.threads, [&](int w) {
+    coarse(1, windows[w].first, windows[w].second);
+  });
+  for (auto [b, e] : windows) compared += (e - b) / stride;
+  stats.framesCompared = compared * (long long)views.size();
+  stats.postureMs = msSince(t0);
+  std::vector<Scored> pairs;
+  std::vector<int> firstPair(initial.size() + 1, 0);
+  for (int ii = 0, k = 0; ii < int(initial.size()); ++ii) {
+    firstPair[ii] = int(pairs.size());
+    while (k < int(paired.size()) && paired[k] < ii) ++k;
+    if (k >= int(paired.size()) || paired[k] != ii) continue;
+    const int gi = initial[ii].second;
+    const int c = st.clipOfFrame(gi);
+    const StoredClip& clip = st.clips[c];
+    (void)clip;
+    auto mins = localMinima(dist[1], gi + 1, windowEnd(gi), radius);
+    std::sort(mins.begin(), mins.end(), [&](int a, int b) { return dist[1][a] < dist[1][b]; });
+    if (int(mins.size()) > o.closingCandidates) mins.resize(o.closingCandidates);
+    stats.closingHits += int(mins.size());
+    for (int gc : mins) {
+      Scored p;
+      p.clip = c, p.gi = gi, p.gc = gc;
+      pairs.push_back(p);
+    }
+  }
+  firstPair[initial.size()] = int(pairs.size());
+  stats.candidateSegments = int(pairs.size());
+  for (Scored& p : pairs) p.di = p.dc = std::numeric_limits<double>::infinity();
+  parallelClips(int(paired.size()), o.threads, [&](int k) {
+    const int ii = paired[k];
+    const StoredClip& clip = st.clips[st.clipOfFrame(initial[ii].second)];
+    std::array<double, 15> len;
+    for (int b = 0; b < 15; ++b) len[b] = clip.boneLengths[b];
+    const double scale = clipScale(s, clip, meanBones);
+    const Quat toCanonical = conjugate(st.fromCanonical(initial[ii].second));
     for (int pi = firstPair[ii]; pi < firstPair[ii + 1]; ++pi) {
       Scored& p = pairs[pi];
+      // The closing frame in the initial frame's canonical coordinates.
+      const Quat closingToInitial = toCanonical * st.fromCanonical(p.gc);
       double best = std::numeric_limits<double>::infinity();
-      for (const auto& [di, worldToView] : v) {
-        auto proj = projectStoreFrame(st, p.gc, worldToView);
-        double dc = o.centroidWeight * centroidOffset(proj, scale, s, 1);
+      for (const auto& [di, canonicalToView] : views0[ii]) {
+        auto proj = projectCanonicalFrame(st, p.gc, canonicalToView * closingToInitial);
+        double dc = shapeDistance(proj, scale, s, 1, o);
         if (o.paperDistanceWeight != 0)
-          dc += o.paperDistanceWeight * postureDistance(postureFeatures(proj, len), s.features[1], s.weights);
-        if (di + dc < best) best = di + dc, p.di = di, p.dc = dc, p.worldToView = worldToView;
+          dc += o.paperDistanceWeight * postureDistanceFast(proj, len, s.features[1], s.weights);
+        if (di + dc < best) best = di + dc, p.di = di, p.dc = dc, p.worldToView = canonicalToView * toCanonical;
       }
     }
   });
@@ -527,8 +617,14 @@ std::vector<RetrievalResult> retrieveImproved(const PostureStore& st, const std:
       // Every second frame is plenty before resampling to trajectorySamples points.
       auto path = resampleByArcLength(projectedPath(st, s.lines[l].joint, p.gi, p.gc, cam, 2), o.trajectorySamples);
       p.sim = std::min(p.sim, turningAngleSimilarity(turningAngles(path), drawnAngles[l], o.turningEpsilon));
+      // The drawn line is free of the figures' bone-length errors: with
+      // alignTrajectories it is compared after the best translation (its
+      // mean offset), so the noisy figure anchor does not blur its shape.
+      Vec2 shift{0, 0};
+      if (o.alignTrajectories)
+        for (size_t q = 0; q < path.size(); ++q) shift = shift + (drawn[l][q] - path[q]) * (1.0 / double(path.size()));
       double off = 0;
-      for (size_t q = 0; q < path.size(); ++q) off += length(path[q] - drawn[l][q]);
+      for (size_t q = 0; q < path.size(); ++q) off += length(path[q] + shift - drawn[l][q]);
       p.offset += off / double(path.size()) / s.figureHeight / double(s.lines.size());
     }
     p.score = p.di + p.dc + o.trajectoryWeight * (1 - p.sim) + o.positionWeight * p.offset;
@@ -540,7 +636,7 @@ std::vector<RetrievalResult> retrieveImproved(const PostureStore& st, const std:
   std::vector<RetrievalResult> out;
   std::vector<const Scored*> kept;
   for (const Scored& p : pairs) {
-    if (int(out.size()) >= o.top) break;
+    if (int(out.size()) >= o.top || !std::isfinite(p.score)) break;
     if (o.filterTrajectories && !s.lines.empty() && p.sim < s.trajectoryThreshold) continue;
     bool dup = false;  // overlaps a better segment of the same clip by half the shorter
     for (const Scored* q : kept)
