@@ -9,7 +9,8 @@
 // Usage: bench_refine [--repeats N] [--threads T] [--spacing FRAMES] [--iterations N]   -> JSON on stdout
 // (diagnostics: --spacing / --iterations override the default method's spline spacing and
 // iteration cap, --frames-iterations the continuity-frames cap, --plant-feet 0|1,
-// --movable-plants 0|1, --velocity W and --foot-plant W the foot policy, w4 and the plant weight of both continuity solves)
+// --movable-plants 0|1, --foot-intent 0|1 (a foot line drawn moving drops the plant), --foot-stationary CM,
+// --velocity W and --foot-plant W the foot policy, w4 and the plant weight of both continuity solves)
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -41,6 +42,7 @@ nlohmann::json metricsJson(const RefineResult& r) {
   return {{"initial_error_px", m.initialErrorPx}, {"closing_error_px", m.closingErrorPx},
           {"trajectory_error_px", m.trajectoryErrorPx}, {"jitter", m.jitter}, {"source_jitter", m.sourceJitter},
           {"foot_skate_cm", m.footSkateCm}, {"source_foot_skate_cm", m.sourceFootSkateCm},
+          {"kept_plant_skate_cm", m.keptPlantSkateCm}, {"source_kept_plant_skate_cm", m.sourceKeptPlantSkateCm},
           {"max_bone_length_change_cm", m.maxBoneLengthChange}, {"iterations", r.iterations},
           {"timing_ms", {{"total", r.timing.totalMs}, {"posture", r.timing.postureMs},
                          {"blend", r.timing.blendMs}, {"trajectory", r.timing.trajectoryMs}}}};
@@ -66,6 +68,8 @@ int main(int argc, char** argv) {
     else if (!std::strcmp(argv[i], "--movable-plants")) defaults.movablePlants = std::atoi(argv[++i]) != 0;
     else if (!std::strcmp(argv[i], "--velocity")) defaults.weights.velocity = std::atof(argv[++i]);
     else if (!std::strcmp(argv[i], "--posture-iterations")) defaults.posture.maxIterations = std::atoi(argv[++i]);
+    else if (!std::strcmp(argv[i], "--foot-intent")) defaults.drawnFeetOverridePlants = std::atoi(argv[++i]) != 0;
+    else if (!std::strcmp(argv[i], "--foot-stationary")) defaults.drawnFootStationaryCm = std::atof(argv[++i]);
     else if (!std::strcmp(argv[i], "--foot-plant")) defaults.weights.footPlant = defaults.weights.footPlantSpline = std::atof(argv[++i]);
   }
   const std::string dir = std::string(MS_SHARED_DIR) + "/data/bandai-namco-1/data/";
@@ -83,7 +87,9 @@ int main(int argc, char** argv) {
                         {"spline_spacing_frames", defaults.splineSpacingFrames},
                         {"spline_max_iterations", defaults.splineMaxIterations},
                         {"frames_max_iterations", defaults.maxIterations}, {"plant_feet", defaults.plantFeet},
-                        {"movable_plants", defaults.movablePlants}, {"velocity_weight", defaults.weights.velocity}, {"cases", nlohmann::json::array()}};
+                        {"movable_plants", defaults.movablePlants},
+                        {"drawn_feet_override_plants", defaults.drawnFeetOverridePlants},
+                        {"drawn_foot_stationary_cm", defaults.drawnFootStationaryCm}, {"velocity_weight", defaults.weights.velocity}, {"cases", nlohmann::json::array()}};
   std::vector<double> allTimes, allCpu;
   for (const Case& c : cases) {
     auto a = loadBvhClip(dir + c.a + ".bvh");
@@ -182,16 +188,19 @@ int main(int argc, char** argv) {
                         {"end_px", std::max(sm.initialErrorPx, sm.closingErrorPx)},
                         {"jitter_vs_source", ratio(sm.jitter, sm.sourceJitter)},
                         {"baseline_jitter_over_this", ratio(paper->metrics.jitter, sm.jitter)},
-                        {"foot_skate_cm", sm.footSkateCm}}},
+                        {"foot_skate_cm", sm.footSkateCm}, {"kept_plant_skate_cm", sm.keptPlantSkateCm},
+                        {"source_kept_plant_skate_cm", sm.sourceKeptPlantSkateCm}}},
         {"continuity_frames", {{"ms", median(tFrames)}, {"cpu_ms", median(cpuFrames)}, {"trajectory_px", frames->metrics.trajectoryErrorPx},
                                {"end_px", std::max(frames->metrics.initialErrorPx, frames->metrics.closingErrorPx)},
                                {"jitter_vs_source", ratio(frames->metrics.jitter, sm.sourceJitter)},
                                {"baseline_jitter_over_this", ratio(paper->metrics.jitter, frames->metrics.jitter)},
-                               {"foot_skate_cm", frames->metrics.footSkateCm}}},
+                               {"foot_skate_cm", frames->metrics.footSkateCm},
+                               {"kept_plant_skate_cm", frames->metrics.keptPlantSkateCm}}},
         {"paper_perframe", {{"ms", median(tPaper)}, {"cpu_ms", median(cpuPaper)}, {"trajectory_px", paper->metrics.trajectoryErrorPx},
                             {"end_px", std::max(paper->metrics.initialErrorPx, paper->metrics.closingErrorPx)},
                             {"jitter_vs_source", ratio(paper->metrics.jitter, sm.sourceJitter)},
-                            {"foot_skate_cm", paper->metrics.footSkateCm}}}};
+                            {"foot_skate_cm", paper->metrics.footSkateCm},
+                            {"kept_plant_skate_cm", paper->metrics.keptPlantSkateCm}}}};
     out["cases"].push_back(cj);
   }
   out["median_ms_all_cases"] = median(allTimes);  // the default method (continuity)

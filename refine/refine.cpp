@@ -5,6 +5,7 @@
 
 #include "motion/clip_ops.h"
 #include "refine/blend.h"
+#include "refine/detail/foot_intent.h"
 #include "refine/detail/frame_deltas.h"
 #include "refine/detail/trajectory_solve.h"
 #include "refine/metrics.h"
@@ -32,6 +33,15 @@ Expected<RefineMethod> refineMethodFromName(const std::string& name) {
 RefineMetrics measureRefinement(const Clip& source, const Clip& refined, const JointRoles& roles,
                                 const SketchDocument& sketch, const SketchCamera& camera,
                                 const FootContactOptions& contactOptions) {
+  RefineOptions o;
+  o.contacts = contactOptions;
+  return measureRefinement(source, refined, roles, sketch, camera, o);
+}
+
+RefineMetrics measureRefinement(const Clip& source, const Clip& refined, const JointRoles& roles,
+                                const SketchDocument& sketch, const SketchCamera& camera,
+                                const RefineOptions& options) {
+  const FootContactOptions& contactOptions = options.contacts;
   RefineMetrics m;
   m.initialErrorPx = figureErrorPx(refined, 0, roles, sketch.initial, camera);
   m.closingErrorPx = figureErrorPx(refined, refined.frameCount - 1, roles, sketch.closing, camera);
@@ -41,6 +51,18 @@ RefineMetrics measureRefinement(const Clip& source, const Clip& refined, const J
   FootContacts contacts = detectFootContacts(source, roles, contactOptions);
   m.footSkateCm = footSkate(refined, contacts);
   m.sourceFootSkateCm = footSkate(source, contacts);
+  // The plants the foot policy keeps (detail/foot_intent.h), from the lines on mapped joints.
+  FootContacts kept = contacts;
+  if (options.drawnFeetOverridePlants) {
+    std::vector<refine_detail::TrajectoryTarget> targets;
+    for (const Trajectory& t : sketch.trajectories)
+      if (roles.has(t.joint) && t.points.size() >= 2) targets.push_back({roles[t.joint], strokePolyline(t.points)});
+    auto matched = refine_detail::matchTargets(source, targets, camera);
+    kept = refine_detail::resolveFootIntent(contacts, source, roles, targets, matched, camera, options.drawnFootStationaryCm)
+               .contacts;
+  }
+  m.keptPlantSkateCm = footSkate(refined, kept);
+  m.sourceKeptPlantSkateCm = footSkate(source, kept);
   m.maxBoneLengthChange = maxBoneLengthChange(source, refined, roles[SketchJoint::root]);
   return m;
 }
@@ -104,7 +126,7 @@ Expected<RefineResult> refineSegment(const Clip& segment, const JointRoles& role
   }
   auto t3 = Clock::now();
   r.timing = {ms(t0, t3), ms(t0, t1), ms(t1, t2), ms(t2, t3)};
-  r.metrics = measureRefinement(segment, r.clip, roles, sketch, camera, o.contacts);
+  r.metrics = measureRefinement(segment, r.clip, roles, sketch, camera, o);
   return r;
 }
 

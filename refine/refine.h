@@ -32,6 +32,20 @@
 // poses are fixed by posture adjustment). With `movablePlants = false` every
 // plant is pinned to the source's position (the plant wins over the line).
 //
+// Intent of a foot with a drawn line (`drawnFeetOverridePlants`, default;
+// refine/detail/foot_intent.h): a foot has a line when a trajectory is drawn
+// on its ankle or toe. Each of its source contact runs stays a plant only
+// where that line is itself (nearly) stationary over the run: every matched
+// drawn point within `drawnFootStationaryCm` (times the camera's px per cm)
+// of the run's mean; a line on the foot's other joint (ankle line, toe run)
+// gets half the ankle-to-toe length more, as the foot may pivot on a planted
+// toe). Where the artist drew the foot moving, the run is
+// dropped and the foot follows the line (the edit, not skating). During a
+// kept run, the line on that joint is matched to one target, its drawn
+// points' mean over the run, so the plant meets one drawn point instead of a
+// drifting one. Feet without a line keep all their plants. Metrics:
+// footSkateCm counts every source contact, keptPlantSkateCm only the kept ones.
+//
 // Units: canvas pixels (x right, y down) in 2D, the clip's file units (cm for
 // Bandai Namco) in 3D, radians for rotation deltas. Only joint rotations and
 // the root translation change: bone lengths are those of the source.
@@ -86,6 +100,9 @@ struct RefineOptions {
   double jointLimitDegrees = 60;  // per-axis bound of a rotation delta (see above)
   bool plantFeet = true;          // Continuity and ContinuityFrames
   bool movablePlants = true;      // foot policy (above); false pins plants to the source
+  bool drawnFeetOverridePlants = true;  // foot policy (above): a foot line drawn moving drops the plant
+  double drawnFootStationaryCm = 4.0;   // a foot line is stationary over a run within this (cm at the
+                                        // sketch's scale) of its mean
   FootContactOptions contacts;
   int maxIterations = 10;         // Ceres iterations of the ContinuityFrames solve
   double splineSpacingFrames = 5;  // Continuity: frames between displacement controls
@@ -103,6 +120,10 @@ struct RefineMetrics {
   double sourceJitter = 0;       // the same for the unedited source segment
   double footSkateCm = 0;        // mean horizontal foot slide per frame while the source was planted
   double sourceFootSkateCm = 0;
+  // The same over the plants the foot policy keeps (a foot line drawn moving
+  // drops its runs: following the line there is the edit, not skating).
+  double keptPlantSkateCm = 0;
+  double sourceKeptPlantSkateCm = 0;
   double maxBoneLengthChange = 0;  // max |bone length - source bone length| over frames, file units
 };
 
@@ -131,5 +152,10 @@ Expected<RefineResult> refineSegment(const Clip& segment, const JointRoles& role
 RefineMetrics measureRefinement(const Clip& source, const Clip& refined, const JointRoles& roles,
                                 const SketchDocument& sketch, const SketchCamera& camera,
                                 const FootContactOptions& contacts = {});
+// The same with the contact options and foot policy of `options` (as
+// refineSegment measures its result).
+RefineMetrics measureRefinement(const Clip& source, const Clip& refined, const JointRoles& roles,
+                                const SketchDocument& sketch, const SketchCamera& camera,
+                                const RefineOptions& options);
 
 }  // namespace ms

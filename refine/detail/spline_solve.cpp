@@ -40,6 +40,7 @@
 #include "motion/forward_kinematics.h"
 #include "refine/detail/cost_functors.h"
 #include "refine/detail/displacement_spline.h"
+#include "refine/detail/foot_intent.h"
 #include "refine/detail/frame_deltas.h"
 #include "refine/detail/trajectory_solve.h"
 
@@ -77,8 +78,10 @@ int solveContinuitySpline(Clip& clip, const Clip& timing, const JointRoles& role
   const Skeleton& s = *clip.skeleton;
   const int n = clip.frameCount, root = roles[SketchJoint::root];
   if (n < 3) return 0;
-  const FootContacts noContacts;
-  const FootContacts& feet = o.plantFeet ? contacts : noContacts;
+  // Drawn points per frame, and the foot intent policy (detail/foot_intent.h):
+  // which plants a foot line keeps, and one target per kept plant.
+  auto matched = matchTargets(timing, targets, camera);
+  const FootContacts feet = footPolicy(contacts, timing, roles, targets, matched, camera, o);
   const std::vector<char> active = midFrameActiveJoints(s, roles, targets, feet);
   const std::vector<int> tracked = trackedJoints(s, roles, active);
   const TrajectoryWeights& w = o.weights;
@@ -110,7 +113,6 @@ int solveContinuitySpline(Clip& clip, const Clip& timing, const JointRoles& role
       for (int k = 0; k < 3; ++k) x[L.plant(plantUnknown[r]) + k] = fixedPlant[r][k];
 
   // Per-frame residuals.
-  const auto matched = matchTargets(timing, targets, camera);
   std::vector<std::vector<Term>> terms(n);
   auto addTerm = [&](int f, ceres::CostFunction* cost, const Chain& c, int plant) {
     Term t;

@@ -12,6 +12,7 @@
 
 #include "motion/forward_kinematics.h"
 #include "refine/detail/cost_functors.h"
+#include "refine/detail/foot_intent.h"
 #include "refine/detail/frame_deltas.h"
 #include "refine/metrics.h"
 #include "refine/trajectory.h"
@@ -80,6 +81,14 @@ std::vector<std::vector<Vec2>> matchTargets(const Clip& clip, const std::vector<
   return out;
 }
 
+FootContacts footPolicy(const FootContacts& source, const Clip& timing, const JointRoles& roles,
+                        const std::vector<TrajectoryTarget>& targets, std::vector<std::vector<Vec2>>& matched,
+                        const SketchCamera& camera, const RefineOptions& o) {
+  if (!o.plantFeet) return {};
+  if (!o.drawnFeetOverridePlants) return source;
+  return resolveFootIntent(source, timing, roles, targets, matched, camera, o.drawnFootStationaryCm).contacts;
+}
+
 // The canonical joints whose position the active joints (or the body
 // translation) move: they carry the depth and velocity terms.
 std::vector<int> trackedJoints(const Skeleton& s, const JointRoles& roles, const std::vector<char>& active) {
@@ -139,8 +148,8 @@ int solveContinuity(Clip& clip, const Clip& timing, const JointRoles& roles,
   const Skeleton& s = *clip.skeleton;
   const int n = clip.frameCount, root = roles[SketchJoint::root];
   if (n < 3) return 0;
-  const FootContacts noContacts;
-  const FootContacts& feet = o.plantFeet ? contacts : noContacts;
+  auto matched = matchTargets(timing, targets, camera);
+  const FootContacts feet = footPolicy(contacts, timing, roles, targets, matched, camera, o);
   std::vector<char> active = midFrameActiveJoints(s, roles, targets, feet);
   std::vector<int> tracked = trackedJoints(s, roles, active);
   const TrajectoryWeights& w = o.weights;
@@ -164,7 +173,6 @@ int solveContinuity(Clip& clip, const Clip& timing, const JointRoles& roles,
   };
   const double limit = o.jointLimitDegrees * M_PI / 180.0;
   int iterations = 0;
-  const auto matched = matchTargets(timing, targets, camera);
   {
     ceres::Problem::Options po;
     ceres::Problem problem(po);

@@ -57,6 +57,13 @@ void clampRotations(FrameDeltas& d, const std::vector<char>& active, double limi
 // Drawn point matched to each frame by the timing clip's projected path.
 std::vector<std::vector<Vec2>> matchTargets(const Clip& timing, const std::vector<TrajectoryTarget>& targets,
                                             const SketchCamera& camera);
+// The contacts a continuity solve plants: none without options.plantFeet,
+// else the source's under the foot intent policy (detail/foot_intent.h,
+// options.drawnFeetOverridePlants), which may also set a kept plant's frames
+// of `matched` to one drawn point.
+FootContacts footPolicy(const FootContacts& source, const Clip& timing, const JointRoles& roles,
+                        const std::vector<TrajectoryTarget>& targets, std::vector<std::vector<Vec2>>& matched,
+                        const SketchCamera& camera, const RefineOptions& options);
 // Canonical joints moved by the active joints or the body translation (they
 // carry the depth term).
 std::vector<int> trackedJoints(const Skeleton& s, const JointRoles& roles, const std::vector<char>& active);

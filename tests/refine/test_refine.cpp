@@ -223,3 +223,46 @@ TEST(Refine, EveryMethodIsSelectableAndTheSplineSolveIsSmootherThanPerFrameIk) {
   EXPECT_LT(s->metrics.jitter, f->metrics.jitter);
   EXPECT_GT(q->metrics.jitter, 3.0 * s->metrics.jitter);
 }
+
+TEST(Refine, AFootLineDrawnMovingAcrossAPlantIsFollowedAndAFootWithoutALineStaysPlanted) {
+  MS_REQUIRE_SHARED_DATA();
+  // Slash: in the source both feet are planted over the whole segment (runs
+  // touching both ends, so a plant cannot move); the sketch, from another
+  // slash, draws the right ankle moving. The left foot has no line.
+  Case c = makeCase("dataset-1_slash_normal_001", "dataset-1_slash_normal_002", {SketchJoint::r_ankle}, 45);
+  const FootContacts contacts = detectFootContacts(c.source, c.roles);
+  int leftPlanted = 0, rightPlanted = 0;
+  for (size_t k = 0; k < contacts.joints.size(); ++k)
+    for (char p : contacts.planted[k]) {
+      if (contacts.joints[k] == c.roles[SketchJoint::l_ankle]) leftPlanted += p;
+      if (contacts.joints[k] == c.roles[SketchJoint::r_ankle]) rightPlanted += p;
+    }
+  ASSERT_GT(leftPlanted, 30);
+  ASSERT_GT(rightPlanted, 30);
+
+  RefineOptions intent, plantWins;
+  plantWins.drawnFeetOverridePlants = false;
+  auto r = refineSegment(c.source, c.roles, c.sketch, c.camera, intent);
+  auto old = refineSegment(c.source, c.roles, c.sketch, c.camera, plantWins);
+  ASSERT_TRUE(r.ok() && old.ok());
+  // The right foot follows its line (with the plant kept it stays ~110 px off)...
+  EXPECT_LT(r->metrics.trajectoryErrorPx, 10.0) << "plant kept against the line: " << old->metrics.trajectoryErrorPx;
+  EXPECT_LT(r->metrics.trajectoryErrorPx, 0.2 * old->metrics.trajectoryErrorPx);
+  EXPECT_LT(r->metrics.initialErrorPx, 3.0);
+  EXPECT_LT(r->metrics.closingErrorPx, 3.0);
+  // (Here the left foot, with no line, still slides ~2 cm/frame, about as
+  // much as with the plant kept: reaching the drawn right ankle drags the
+  // body. Known weakness, see the issue 5 report.)
+
+  // Kick, right ankle line from the perturbed leg: the line is nearly still
+  // over the ankle's runs and moves by less than the pivot slack over the
+  // toe's, so every run stays a plant and none skates.
+  Case k = makeCase("dataset-1_kick_normal_001", "dataset-1_kick_normal_001", {SketchJoint::r_ankle}, 80);
+  Clip perturbed = perturbJoints(k.source, k.roles, {SketchJoint::r_wrist, SketchJoint::r_ankle}, 12.0);
+  k.sketch = sketchFromClip(perturbed, k.roles, k.camera, {SketchJoint::r_ankle, SketchJoint::r_wrist});
+  auto kr = refineSegment(k.source, k.roles, k.sketch, k.camera, intent);
+  ASSERT_TRUE(kr.ok());
+  EXPECT_DOUBLE_EQ(kr->metrics.sourceKeptPlantSkateCm, kr->metrics.sourceFootSkateCm);  // nothing dropped
+  EXPECT_LT(kr->metrics.keptPlantSkateCm, kr->metrics.sourceKeptPlantSkateCm + 0.1);
+  EXPECT_LT(kr->metrics.trajectoryErrorPx, 10.0);
+}

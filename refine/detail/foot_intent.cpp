@@ -1,0 +1,94 @@
+#include "refine/detail/foot_intent.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+
+#include "motion/forward_kinematics.h"
+
+namespace ms::refine_detail {
+
+namespace {
+
+// The foot (0 left, 1 right) a skeleton joint belongs to, or -1.
+int footSide(const JointRoles& roles, int joint) {
+  for (SketchJoint s : {SketchJoint::l_ankle, SketchJoint::l_toe})
+    if (roles.has(s) && roles[s] == joint) return 0;
+  for (SketchJoint s : {SketchJoint::r_ankle, SketchJoint::r_toe})
+    if (roles.has(s) && roles[s] == joint) return 1;
+  return -1;
+}
+
+Vec2 meanOver(const std::vector<Vec2>& points, int first, int last) {
+  Vec2 sum{0, 0};
+  for (int f = first; f <= last; ++f) sum = sum + points[f];
+  return sum * (1.0 / (last - first + 1));
+}
+
+}  // namespace
+
+FootIntent resolveFootIntent(const FootContacts& source, const Clip& sourceClip, const JointRoles& roles,
+                             const std::vector<TrajectoryTarget>& targets, std::vector<std::vector<Vec2>>& matched,
+                             const SketchCamera& camera, double stationaryCm) {
+  FootIntent out;
+  out.contacts = source;
+  const double tolerancePx = stationaryCm * camera.scale;
+  const bool verbose = std::getenv("MS_REFINE_PROFILE") != nullptr;
+  const std::vector<std::vector<Vec2>> drawn = matched;  // decisions on the unchanged points
+  // Ankle to toe (file units), per foot, at the source's first frame.
+  const std::vector<Vec3> P = framePositions(sourceClip, 0);
+  double footLengths[2] = {0, 0};
+  if (roles.has(SketchJoint::l_ankle) && roles.has(SketchJoint::l_toe))
+    footLengths[0] = length(P[roles[SketchJoint::l_toe]] - P[roles[SketchJoint::l_ankle]]);
+  if (roles.has(SketchJoint::r_ankle) && roles.has(SketchJoint::r_toe))
+    footLengths[1] = length(P[roles[SketchJoint::r_toe]] - P[roles[SketchJoint::r_ankle]]);
+  for (size_t k = 0; k < source.joints.size(); ++k) {
+    const int joint = source.joints[k], side = footSide(roles, joint);
+    std::vector<size_t> lines;  // the lines drawn on this foot
+    for (size_t t = 0; t < targets.size(); ++t)
+      if (side >= 0 && footSide(roles, targets[t].joint) == side) lines.push_back(t);
+    if (lines.empty()) continue;
+    const double footLength = footLengths[side];
+    std::vector<char>& planted = out.contacts.planted[k];
+    const int n = int(planted.size());
+    for (int f = 0; f < n;) {
+      if (!planted[f]) {
+        ++f;
+        continue;
+      }
+      int g = f;
+      while (g + 1 < n && planted[g + 1]) ++g;
+      // Over the run, the farthest a line's point gets from its mean, minus
+      // the slack of a line on the foot's other joint: the foot can pivot
+      // on a planted toe (heel rising), so the ankle's line may move half
+      // a foot length while the toe stays.
+      double excess = 0;  // px
+      for (size_t t : lines) {
+        const Vec2 mean = meanOver(drawn[t], f, g);
+        double spread = 0;
+        for (int h = f; h <= g; ++h) spread = std::max(spread, length(drawn[t][h] - mean));
+        const double slack = targets[t].joint == joint ? 0.0 : 0.5 * footLength * camera.scale;
+        excess = std::max(excess, spread - slack);
+      }
+      const bool keep = excess <= tolerancePx;
+      if (verbose)
+        std::fprintf(stderr, "foot intent: joint %d frames %d..%d drawn spread beyond slack %.1f px (tolerance %.1f): %s\n",
+                     joint, f, g, excess, tolerancePx, keep ? "plant" : "follow the line");
+      if (keep) {
+        ++out.keptRuns;
+        for (size_t t : lines)
+          if (targets[t].joint == joint) {
+            const Vec2 mean = meanOver(drawn[t], f, g);
+            for (int h = f; h <= g; ++h) matched[t][h] = mean;
+          }
+      } else {
+        ++out.droppedRuns;
+        std::fill(planted.begin() + f, planted.begin() + g + 1, char(0));
+      }
+      f = g + 1;
+    }
+  }
+  return out;
+}
+
+}  // namespace ms::refine_detail
