@@ -106,7 +106,7 @@ struct RefineOptions {
   FootContactOptions contacts;
   int maxIterations = 10;         // Ceres iterations of the ContinuityFrames solve
   double splineSpacingFrames = 5;  // Continuity: frames between displacement controls
-  int splineMaxIterations = 12;   // Continuity: Levenberg-Marquardt iterations
+  int splineMaxIterations = 25;   // Continuity: Levenberg-Marquardt iterations (most cases stop earlier, by tolerance)
   double splineTolerance = 2e-3;  // Continuity: stop when a step lowers the cost by less than this fraction
   int threads = 1;  // >= 2: Ceres threads, the end postures in parallel, two threads in the spline solve
 };
