@@ -249,8 +249,7 @@ int runGui(int argc, char** argv) {
   }
   if (o.keyPoses == "sketch") {
     // The opened sketch's initial and closing figures, as the best Find-motion result's end frames.
-    ui::runRetrieval(state);
-    if (!state.results.empty()) ui::chooseResult(state, 0);
+    ui::runRetrieval(state);  // chooses the best result
     ui::keyPosesFromSketch(state);
     ui::runKeyPoseSearch(state);
   } else if (!o.keyPoses.empty()) {

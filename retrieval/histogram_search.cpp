@@ -143,15 +143,16 @@ SearchDataReport storeSearchData(Library& library, int threads, const std::funct
     std::span<const float> world(reinterpret_cast<const float*>(j.positions.data()), j.positions.size() / 4);
     BodyLocalMotion m = bodyLocalMotion(j.clip, *roles, world);
     for (int division : kDivisions) {
-      HistogramSearchOptions o;
+      HistogramSearchOptions o;  // the default method: its descriptor and the paper's symbols and histograms
       o.division = division;
-      ClipHistogramData d;
-      d.frames = m.frameCount;
-      d.symbols = symbolSequence(m, division);
-      d.occurrence = occurrenceHistograms(d.symbols.data(), d.frames, division);
-      d.descriptor = improvedDescriptor(m, d.symbols, division, o.settings);
-      j.rows.push_back({j.id, symbolsKind(division), kHistogramDataVersion, encodeSymbols(d)});
-      j.rows.push_back({j.id, improvedKind(division), kImprovedDataVersion, encodeFloats(d.descriptor)});
+      auto d = computeClipHistograms(m, o);
+      if (!d) {
+        j.error = d.error();
+        j.error->file = j.clip.name;
+        return;
+      }
+      j.rows.push_back({j.id, symbolsKind(division), kHistogramDataVersion, encodeSymbols(*d)});
+      j.rows.push_back({j.id, improvedKind(division), kImprovedDataVersion, encodeFloats(d->descriptor)});
     }
     j.positions.clear();
   };

@@ -545,9 +545,8 @@ void keyPosesFromSketch(AppState& s) {
     return;
   }
   const RetrievalResult& r = s.results[s.chosenResult];
+  clearKeyPoses(s);
   s.search.keyPoses = {{r.clipIndex, r.startFrame}, {r.clipIndex, r.endFrame}};
-  s.search.keyPoseHits.clear();
-  s.search.keyPoseSearched = false;
 }
 
 void clearKeyPoses(AppState& s) {

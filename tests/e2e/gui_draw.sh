@@ -7,9 +7,7 @@
 APP=$1
 source "$(dirname "$0")/gui_lib.sh"
 start_xvfb
-WORK=$(mktemp -d)
-export HOME=$WORK/home XDG_CONFIG_HOME=$WORK/config XDG_STATE_HOME=$WORK/state
-mkdir -p "$HOME"
+private_workdir
 SAVED=$WORK/drawn.msketch.json
 LOG=$WORK/app.log
 ARGS=(--db "$WORK/empty.sqlite" --save-path "$SAVED" --recovery-file "$WORK/recovery.msketch.json" --autosave-seconds 1

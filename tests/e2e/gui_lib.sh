@@ -24,6 +24,17 @@ start_xvfb() {
   export DISPLAY=:$d
 }
 
+# A private work folder ($WORK) with its own HOME and XDG folders, so the
+# program under test never reads or writes the user's settings or library;
+# OUTDIR (screenshots) defaults to a folder inside it.
+private_workdir() {
+  WORK=$(mktemp -d)
+  export HOME=$WORK/home XDG_CONFIG_HOME=$WORK/config XDG_STATE_HOME=$WORK/state
+  mkdir -p "$HOME"
+  [ -n "${OUTDIR:-}" ] || OUTDIR=$WORK/shots
+  mkdir -p "$OUTDIR"
+}
+
 cleanup() {
   [ -n "${APP_PID:-}" ] && kill -9 $APP_PID 2>/dev/null
   [ -n "${XVFB_PID:-}" ] && kill $XVFB_PID 2>/dev/null

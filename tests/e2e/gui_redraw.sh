@@ -12,11 +12,7 @@ source "$(dirname "$0")/gui_lib.sh"
 need import
 [ -d "$SHARED/data/bandai-namco-1/data" ] || { echo "SKIP: shared motion data absent"; exit 77; }
 start_xvfb
-WORK=$(mktemp -d)
-export HOME=$WORK/home XDG_CONFIG_HOME=$WORK/config XDG_STATE_HOME=$WORK/state
-mkdir -p "$HOME"
-[ -n "$OUTDIR" ] || OUTDIR=$WORK/shots
-mkdir -p "$OUTDIR"
+private_workdir
 LOG=$WORK/app.log
 DB=$WORK/library.sqlite
 MOTION=$WORK/motion.bvh

@@ -7,11 +7,7 @@
 APP=$1 SHARED=$2 DATA=$3 OUTDIR=${4:-}
 source "$(dirname "$0")/gui_lib.sh"
 start_xvfb
-WORK=$(mktemp -d)
-export HOME=$WORK/home XDG_CONFIG_HOME=$WORK/config XDG_STATE_HOME=$WORK/state
-mkdir -p "$HOME"
-[ -n "$OUTDIR" ] || OUTDIR=$WORK/shots
-mkdir -p "$OUTDIR"
+private_workdir
 LOG=$WORK/app.log
 DB=$WORK/library.sqlite
 if [ -d "$SHARED/data/bandai-namco-1/data" ]; then
