@@ -1,0 +1,180 @@
+// Held-out benchmark of the whole `motionsketch refine SKETCH` path (issue 5):
+// a sketch drawn from a random segment of clip B (a perfect artist's
+// projection: random yaw all around, some elevation, a 1000 px high figure,
+// two trajectory lines on random limb ends), retrieval over the library
+// *without* B (B's own results are skipped, so there is something to
+// correct), then refinement of the best remaining result under retrieval's
+// camera, exactly as the command does. Reports per case and the share of
+// cases inside each of the issue's bars, for the default method and the
+// per-frame baseline on the same inputs. None of these cases is tuned on.
+// Data: ../shared/data/bandai-namco-1 (Bandai Namco, 30 fps, cm).
+// Usage: bench_refine_heldout [--cases N] [--seed S] [--data DIR]   -> JSON on stdout
+#include <algorithm>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <iostream>
+#include <nlohmann/json.hpp>
+#include <random>
+#include <string>
+
+#include "motion/bvh.h"
+#include "motion/clip_ops.h"
+#include "motion/forward_kinematics.h"
+#include "refine/refine.h"
+#include "refine/synthetic_sketch.h"
+#include "retrieval/sketch_retrieval.h"
+
+using namespace ms;
+
+namespace {
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v.empty() ? 0 : v[v.size() / 2];
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  int cases = 30;
+  unsigned seed = 101;
+  std::string data = std::string(MS_SHARED_DIR) + "/data/bandai-namco-1/data";
+  for (int i = 1; i + 1 < argc; ++i) {
+    if (!std::strcmp(argv[i], "--cases")) cases = std::atoi(argv[++i]);
+    else if (!std::strcmp(argv[i], "--seed")) seed = unsigned(std::atol(argv[++i]));
+    else if (!std::strcmp(argv[i], "--data")) data = argv[++i];
+  }
+  std::vector<Clip> clips;
+  std::vector<std::string> paths;
+  for (const auto& e : std::filesystem::directory_iterator(data))
+    if (e.path().extension() == ".bvh") paths.push_back(e.path().string());
+  std::sort(paths.begin(), paths.end());
+  for (const auto& p : paths) {
+    auto c = loadBvhClip(p);
+    if (!c) {
+      std::fprintf(stderr, "bench_refine_heldout: %s\n", c.error().str().c_str());
+      return 2;
+    }
+    clips.push_back(std::move(*c));
+  }
+  if (clips.empty()) {
+    std::fprintf(stderr, "bench_refine_heldout: no BVH clips in %s\n", data.c_str());
+    return 2;
+  }
+  auto roles = mapJointRoles(*clips[0].skeleton);
+  if (!roles) {
+    std::fprintf(stderr, "bench_refine_heldout: %s\n", roles.error().str().c_str());
+    return 2;
+  }
+  SketchRetriever retriever = SketchRetriever::build(clips);
+  const SketchJoint ends[] = {SketchJoint::l_wrist, SketchJoint::r_wrist, SketchJoint::l_ankle, SketchJoint::r_ankle};
+
+  std::mt19937 rng(seed);
+  nlohmann::json out = {{"benchmark", "refine_heldout"}, {"seed", seed}, {"figure_height_px", 1000},
+                        {"cases", nlohmann::json::array()}};
+  struct Tally {
+    int n = 0, end = 0, traj = 0, jitterSource = 0, jitterBaseline = 0, all = 0;
+    std::vector<double> ms, trajPx, endPx, jitterRatio;
+  } t;
+  for (int q = 0; q < cases; ++q) {
+    const Clip& b = clips[std::uniform_int_distribution<size_t>(0, clips.size() - 1)(rng)];
+    int len = std::min(std::uniform_int_distribution<int>(40, 90)(rng), b.frameCount - 1);
+    int start = std::uniform_int_distribution<int>(0, b.frameCount - 1 - len)(rng);
+    Clip segB = subClip(b, start, start + len);
+    // The artist draws the T-pose beside the figures: move the segment so its
+    // first frame stands where the rest pose stands (x, z of the root at 0).
+    {
+      Vec3 r0 = segB.translation(0, 0);
+      transformClip(segB, 0.0, Vec3{-r0.x, 0.0, -r0.z});
+    }
+    double yaw = std::uniform_real_distribution<double>(0, 360)(rng);
+    double elev = std::uniform_real_distribution<double>(0, 15)(rng);
+    int l0 = std::uniform_int_distribution<int>(0, 3)(rng), l1 = (l0 + std::uniform_int_distribution<int>(1, 3)(rng)) % 4;
+    std::vector<SketchJoint> lines = {ends[l0], ends[l1]};
+    SketchCamera drawCam = cameraForClip(segB, 0, yaw, elev, 1000.0);
+    SketchDocument doc = sketchFromClip(segB, *roles, drawCam, lines);
+    // The T-pose is drawn facing the viewer (retrieval takes the scale from
+    // it), at the same scale, centred on the canvas.
+    {
+      SketchCamera front = drawCam;
+      front.rotation = Quat{};
+      std::vector<Vec3> rest = restPositions(*segB.skeleton);
+      Vec3 c{};
+      for (const Vec3& p : rest) c = c + p * (1.0 / rest.size());
+      front.offset = {doc.canvasWidth / 2 - front.scale * c.x, doc.canvasHeight / 2 + front.scale * c.y};
+      doc.tpose = Figure{};
+      for (int k = 0; k < kSketchJointCount; ++k)
+        if (roles->has(SketchJoint(k))) doc.tpose.set(SketchJoint(k), front.project(rest[(*roles)[SketchJoint(k)]]));
+    }
+
+    RetrievalOptions ro;
+    ro.top = 10;
+    auto res = retriever.retrieve(doc, ro);
+    nlohmann::json cj = {{"sketch_from", b.name}, {"frames", {start, start + len}}, {"yaw_deg", yaw},
+                         {"elevation_deg", elev}, {"lines", {sketchJointName(lines[0]), sketchJointName(lines[1])}}};
+    const RetrievalResult* chosen = nullptr;
+    if (res)
+      for (const auto& r : *res)
+        if (r.clip != b.name) {
+          chosen = &r;
+          break;
+        }
+    if (!chosen) {
+      cj["error"] = res ? "no result from another clip" : res.error().str();
+      out["cases"].push_back(cj);
+      continue;
+    }
+    const Clip* a = nullptr;
+    for (const auto& c : clips)
+      if (c.name == chosen->clip) a = &c;
+    Clip segA = subClip(*a, chosen->startFrame, chosen->endFrame);
+    cj["refined"] = {{"clip", chosen->clip}, {"frames", {chosen->startFrame, chosen->endFrame}}};
+    RefineOptions def;
+    auto r = refineSegment(segA, *roles, doc, chosen->camera, def);
+    RefineOptions base;
+    base.method = RefineMethod::PaperPerFrame;
+    auto p = refineSegment(segA, *roles, doc, chosen->camera, base);
+    if (!r || !p) {
+      cj["error"] = (!r ? r.error() : p.error()).str();
+      out["cases"].push_back(cj);
+      continue;
+    }
+    const RefineMetrics& m = r->metrics;
+    const double endPx = std::max(m.initialErrorPx, m.closingErrorPx);
+    const double jitterRatio = m.jitter / std::max(m.sourceJitter, 1e-12);
+    const double baselineRatio = p->metrics.jitter / std::max(m.jitter, 1e-12);
+    const RefineMetrics unedited = measureRefinement(segA, segA, *roles, doc, chosen->camera, def);
+    cj["unedited"] = {{"end_px", std::max(unedited.initialErrorPx, unedited.closingErrorPx)},
+                      {"trajectory_px", unedited.trajectoryErrorPx}};
+    cj["continuity"] = {{"ms", r->timing.totalMs}, {"end_px", endPx}, {"trajectory_px", m.trajectoryErrorPx},
+                        {"jitter_vs_source", jitterRatio}, {"baseline_jitter_over_this", baselineRatio},
+                        {"foot_skate_cm", m.footSkateCm}, {"source_foot_skate_cm", m.sourceFootSkateCm},
+                        {"max_bone_length_change_cm", m.maxBoneLengthChange}};
+    cj["paper_perframe"] = {{"ms", p->timing.totalMs},
+                            {"end_px", std::max(p->metrics.initialErrorPx, p->metrics.closingErrorPx)},
+                            {"trajectory_px", p->metrics.trajectoryErrorPx}};
+    out["cases"].push_back(cj);
+    t.n++;
+    bool okEnd = endPx <= 3, okTraj = m.trajectoryErrorPx <= 5, okJs = jitterRatio <= 1.5, okJb = baselineRatio >= 3;
+    t.end += okEnd, t.traj += okTraj, t.jitterSource += okJs, t.jitterBaseline += okJb;
+    t.all += okEnd && okTraj && okJs && okJb;
+    t.ms.push_back(r->timing.totalMs), t.trajPx.push_back(m.trajectoryErrorPx), t.endPx.push_back(endPx);
+    t.jitterRatio.push_back(jitterRatio);
+    std::fprintf(stderr, "\r%d/%d", q + 1, cases);
+  }
+  std::fprintf(stderr, "\n");
+  auto share = [&](int k) { return t.n ? double(k) / t.n : 0.0; };
+  out["summary"] = {{"refined_cases", t.n},
+                    {"within_end_3px", share(t.end)},
+                    {"within_trajectory_5px", share(t.traj)},
+                    {"jitter_within_1_5x_source", share(t.jitterSource)},
+                    {"jitter_3x_below_baseline", share(t.jitterBaseline)},
+                    {"within_all_bars", share(t.all)},
+                    {"median_ms", median(t.ms)},
+                    {"median_trajectory_px", median(t.trajPx)},
+                    {"median_end_px", median(t.endPx)},
+                    {"median_jitter_vs_source", median(t.jitterRatio)}};
+  std::cout << out.dump(1) << "\n";
+  return 0;
+}
