@@ -2,13 +2,14 @@
 // a sketch drawn from a random segment of clip B (a perfect artist's
 // projection: random yaw all around, some elevation, a 1000 px high figure,
 // two trajectory lines on random limb ends), retrieval over the library
-// *without* B (B's own results are skipped, so there is something to
-// correct), then refinement of the best remaining result under retrieval's
+// *without* B (so there is something to correct), then refinement of the best remaining result under retrieval's
 // camera, exactly as the command does. Reports per case and the share of
 // cases inside each of the bars, for the default method and the
 // per-frame baseline on the same inputs. None of these cases is tuned on.
 // Data: ../shared/data/bandai-namco-1 (Bandai Namco, 30 fps, cm).
-// Usage: bench_refine_heldout [--cases N] [--seed S] [--data DIR]   -> JSON on stdout
+// Usage: bench_refine_heldout [--cases N] [--seed S] [--data DIR] [--dump-dir DIR]   -> JSON on stdout
+// (--dump-dir writes each case's sketch, case_NN.msketch.json, to run `motionsketch refine` on it against a
+// library without the sketch's clip)
 #include <algorithm>
 #include <cstdio>
 #include <cstring>
@@ -40,10 +41,12 @@ int main(int argc, char** argv) {
   int cases = 30;
   unsigned seed = 101;
   std::string data = std::string(MS_SHARED_DIR) + "/data/bandai-namco-1/data";
+  std::string dumpDir;  // where to write each case's sketch (case_NN.msketch.json), for the command line
   for (int i = 1; i + 1 < argc; ++i) {
     if (!std::strcmp(argv[i], "--cases")) cases = std::atoi(argv[++i]);
     else if (!std::strcmp(argv[i], "--seed")) seed = unsigned(std::atol(argv[++i]));
     else if (!std::strcmp(argv[i], "--data")) data = argv[++i];
+    else if (!std::strcmp(argv[i], "--dump-dir")) dumpDir = argv[++i];
   }
   std::vector<Clip> clips;
   std::vector<std::string> paths;
@@ -67,7 +70,6 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "bench_refine_heldout: %s\n", roles.error().str().c_str());
     return 2;
   }
-  SketchRetriever retriever = SketchRetriever::build(clips);
   const SketchJoint ends[] = {SketchJoint::l_wrist, SketchJoint::r_wrist, SketchJoint::l_ankle, SketchJoint::r_ankle};
 
   std::mt19937 rng(seed);
@@ -108,20 +110,25 @@ int main(int argc, char** argv) {
         if (roles->has(SketchJoint(k))) doc.tpose.set(SketchJoint(k), front.project(rest[(*roles)[SketchJoint(k)]]));
     }
 
+    if (!dumpDir.empty()) {
+      char name[64];
+      std::snprintf(name, sizeof name, "/case_%02d.msketch.json", q);
+      if (auto e = saveSketch(doc, dumpDir + name)) std::fprintf(stderr, "bench_refine_heldout: %s\n", e->str().c_str());
+    }
+    // A library without B (retrieval's candidate pruning would otherwise
+    // spend its places on B's frames).
+    std::vector<Clip> others;
+    for (const Clip& c : clips)
+      if (c.name != b.name) others.push_back(c);
+    SketchRetriever retriever = SketchRetriever::build(others);
     RetrievalOptions ro;
-    ro.top = 10;
+    ro.top = 1;
     auto res = retriever.retrieve(doc, ro);
     nlohmann::json cj = {{"sketch_from", b.name}, {"frames", {start, start + len}}, {"yaw_deg", yaw},
                          {"elevation_deg", elev}, {"lines", {sketchJointName(lines[0]), sketchJointName(lines[1])}}};
-    const RetrievalResult* chosen = nullptr;
-    if (res)
-      for (const auto& r : *res)
-        if (r.clip != b.name) {
-          chosen = &r;
-          break;
-        }
+    const RetrievalResult* chosen = res && !res->empty() ? &res->front() : nullptr;
     if (!chosen) {
-      cj["error"] = res ? "no result from another clip" : res.error().str();
+      cj["error"] = res ? "no result" : res.error().str();
       out["cases"].push_back(cj);
       continue;
     }
