@@ -130,7 +130,7 @@ int runRefine(const RefineArgs& a) {
                      {"source_jitter", m.sourceJitter}, {"foot_skate_cm", m.footSkateCm},
                      {"source_foot_skate_cm", m.sourceFootSkateCm},
                      {"max_bone_length_change", m.maxBoneLengthChange}}},
-        {"camera", {{"scale", chosen->camera.scale},
+        {"camera", {{"scale", r->camera.scale}, {"given_scale", chosen->camera.scale},
                     {"fit_rms_px", chosen->cameraFitPx < 0 ? nlohmann::json() : nlohmann::json(chosen->cameraFitPx)}}},
         {"timing_ms", {{"total", r->timing.totalMs}, {"posture", r->timing.postureMs},
                        {"blend", r->timing.blendMs}, {"trajectory", r->timing.trajectoryMs}}}};

@@ -1,5 +1,6 @@
 #include "refine/fit_camera.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <utility>
@@ -82,6 +83,41 @@ Expected<CameraFit> fitSketchCamera(const Clip& segment, const JointRoles& roles
     }
   if (!std::isfinite(best.rmsPx)) return Error{"", 0, "initial.joints", "no camera maps the segment onto the sketch"};
   return best;
+}
+
+SketchCamera cameraReachingSketch(const Clip& segment, const JointRoles& roles, const SketchDocument& sketch,
+                                  const SketchCamera& camera, double maxGrowth) {
+  if (segment.frameCount < 1 || !(camera.scale > 0) || !segment.skeleton) return camera;
+  const Skeleton& s = *segment.skeleton;
+  double growth = 1;
+  std::pair<int, const Figure*> ends[2] = {{0, &sketch.initial}, {segment.frameCount - 1, &sketch.closing}};
+  for (auto [frame, fig] : ends) {
+    std::vector<Vec3> P = framePositions(segment, frame);
+    for (auto [a, b] : sketchBones()) {
+      if (!roles.has(a) || !roles.has(b) || !fig->has(a) || !fig->has(b)) continue;
+      // Reach of the bone: the links from b's joint up to a's.
+      const int top = roles[a];
+      double reach = 0;
+      int j = roles[b];
+      for (; j >= 0 && j != top; j = s.joints[j].parent)
+        if (s.joints[j].parent >= 0) reach += length(P[j] - P[s.joints[j].parent]);
+      if (j != top || !(reach > 1e-9)) continue;  // a is not an ancestor of b
+      growth = std::max(growth, length(fig->at(b) - fig->at(a)) / (reach * camera.scale));
+    }
+  }
+  if (growth <= 1) return camera;
+  SketchCamera grown = camera;
+  grown.scale = camera.scale * std::min(growth * 1.01, maxGrowth);
+  // Keep the first frame's joint centroid in place.
+  std::vector<Vec3> P = framePositions(segment, 0);
+  Vec3 c{};
+  int n = 0;
+  for (int k = 0; k < kSketchJointCount; ++k)
+    if (roles.has(SketchJoint(k))) c = c + P[roles[SketchJoint(k)]], ++n;
+  if (n == 0) return grown;
+  c = c * (1.0 / n);
+  grown.offset = grown.offset + (camera.project(c) - grown.project(c));
+  return grown;
 }
 
 }  // namespace ms

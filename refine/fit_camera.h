@@ -26,4 +26,19 @@ struct CameraFit {
 // Error (field "initial.joints") when fewer than 3 joints are drawn and mapped.
 Expected<CameraFit> fitSketchCamera(const Clip& segment, const JointRoles& roles, const SketchDocument& sketch);
 
+// The camera grown, if need be, so that every bone drawn on the initial and
+// closing figures can be reached by the segment's bones: a bone of 3D
+// length L seen through a scaled orthographic camera is at most L * scale
+// long on the canvas, so a drawn bone longer than that cannot be matched by
+// any pose and posture adjustment stops some pixels short. The scale taken
+// from the T-pose figure (retrieval's camera) comes out a few percent small
+// whenever the drawn T-pose is foreshortened or loosely drawn. Returns
+// `camera` with scale * min(g * 1.01, maxGrowth), g the largest ratio of a
+// drawn bone to its reach (bones spanning several skeleton links, such as
+// chest to shoulder, reach the sum of the links), when g > 1; the offset is
+// moved so the segment's first-frame joint centroid stays where it was on
+// the canvas. A camera the sketch does not outgrow comes back unchanged.
+SketchCamera cameraReachingSketch(const Clip& segment, const JointRoles& roles, const SketchDocument& sketch,
+                                  const SketchCamera& camera, double maxGrowth = 1.5);
+
 }  // namespace ms

@@ -1,5 +1,7 @@
 #include "refine/refine.h"
 
+#include "refine/fit_camera.h"
+
 #include <chrono>
 #include <thread>
 
@@ -68,7 +70,7 @@ RefineMetrics measureRefinement(const Clip& source, const Clip& refined, const J
 }
 
 Expected<RefineResult> refineSegment(const Clip& segment, const JointRoles& roles, const SketchDocument& sketch,
-                                     const SketchCamera& camera, const RefineOptions& o) {
+                                     const SketchCamera& givenCamera, const RefineOptions& o) {
   using Clock = std::chrono::steady_clock;
   auto ms = [](Clock::time_point a, Clock::time_point b) {
     return std::chrono::duration<double, std::milli>(b - a).count();
@@ -77,7 +79,9 @@ Expected<RefineResult> refineSegment(const Clip& segment, const JointRoles& role
   if (segment.frameCount < 3)
     return Error{"", 0, "segment", "needs at least 3 frames, has " + std::to_string(segment.frameCount)};
   if (!roles.has(SketchJoint::root)) return Error{"", 0, "roles.root", "the root joint is not mapped"};
-  if (!(camera.scale > 0)) return Error{"", 0, "camera.scale", "must be > 0"};
+  if (!(givenCamera.scale > 0)) return Error{"", 0, "camera.scale", "must be > 0"};
+  const SketchCamera camera =
+      o.growCameraToReach ? cameraReachingSketch(segment, roles, sketch, givenCamera) : givenCamera;
   const Skeleton& s = *segment.skeleton;
   const int root = roles[SketchJoint::root];
   std::vector<refine_detail::TrajectoryTarget> targets;
@@ -94,6 +98,7 @@ Expected<RefineResult> refineSegment(const Clip& segment, const JointRoles& role
   }
 
   RefineResult r;
+  r.camera = camera;
   auto t0 = Clock::now();
   Clip ends = segment;
   const int last = segment.frameCount - 1;

@@ -109,6 +109,11 @@ struct RefineOptions {
   int splineMaxIterations = 25;   // Continuity: Levenberg-Marquardt iterations (most cases stop earlier, by tolerance)
   double splineTolerance = 2e-3;  // Continuity: stop when a step lowers the cost by less than this fraction
   int threads = 1;  // >= 2: Ceres threads, the end postures in parallel, two threads in the spline solve
+  // Grow the camera's scale where a drawn end-figure bone is longer than the
+  // segment's bone can reach under it (refine/fit_camera.h,
+  // cameraReachingSketch): without it posture adjustment stops short of the
+  // figure. The camera used is RefineResult::camera.
+  bool growCameraToReach = true;
 };
 
 // Quality of a refined segment against its sketch.
@@ -133,6 +138,7 @@ struct RefineTiming {
 
 struct RefineResult {
   Clip clip;  // same skeleton, frame count and frame time as the source segment
+  SketchCamera camera;  // the camera the motion was refined and measured under (see growCameraToReach)
   RefineMetrics metrics;
   RefineTiming timing;
   int iterations = 0;  // Ceres iterations over all solves
