@@ -9,7 +9,8 @@
 // Data: ../shared/data/bandai-namco-1 (Bandai Namco, 30 fps, cm).
 // Usage: bench_refine_heldout [--cases N] [--seed S] [--data DIR] [--dump-dir DIR]   -> JSON on stdout
 // (--dump-dir writes each case's sketch, case_NN.msketch.json, to run `motionsketch refine` on it against a
-// library without the sketch's clip)
+// library without the sketch's clip; --trajectory-weight W, --velocity W, --posture-weight W, --spacing F,
+// --iterations N, --joint-limit DEG, --grow-camera 0|1 change the default method's knobs, for both methods)
 #include <algorithm>
 #include <cstdio>
 #include <cstring>
@@ -41,12 +42,20 @@ int main(int argc, char** argv) {
   int cases = 30;
   unsigned seed = 101;
   std::string data = std::string(MS_SHARED_DIR) + "/data/bandai-namco-1/data";
+  RefineOptions def;  // the default method; the flags below change its knobs (diagnostics)
   std::string dumpDir;  // where to write each case's sketch (case_NN.msketch.json), for the command line
   for (int i = 1; i + 1 < argc; ++i) {
     if (!std::strcmp(argv[i], "--cases")) cases = std::atoi(argv[++i]);
     else if (!std::strcmp(argv[i], "--seed")) seed = unsigned(std::atol(argv[++i]));
     else if (!std::strcmp(argv[i], "--data")) data = argv[++i];
     else if (!std::strcmp(argv[i], "--dump-dir")) dumpDir = argv[++i];
+    else if (!std::strcmp(argv[i], "--trajectory-weight")) def.weights.trajectory = std::atof(argv[++i]);
+    else if (!std::strcmp(argv[i], "--velocity")) def.weights.velocity = std::atof(argv[++i]);
+    else if (!std::strcmp(argv[i], "--posture-weight")) def.weights.posture = std::atof(argv[++i]);
+    else if (!std::strcmp(argv[i], "--spacing")) def.splineSpacingFrames = std::atof(argv[++i]);
+    else if (!std::strcmp(argv[i], "--iterations")) def.splineMaxIterations = std::atoi(argv[++i]);
+    else if (!std::strcmp(argv[i], "--joint-limit")) def.jointLimitDegrees = std::atof(argv[++i]);
+    else if (!std::strcmp(argv[i], "--grow-camera")) def.growCameraToReach = std::atoi(argv[++i]) != 0;
   }
   std::vector<Clip> clips;
   std::vector<std::string> paths;
@@ -137,9 +146,8 @@ int main(int argc, char** argv) {
       if (c.name == chosen->clip) a = &c;
     Clip segA = subClip(*a, chosen->startFrame, chosen->endFrame);
     cj["refined"] = {{"clip", chosen->clip}, {"frames", {chosen->startFrame, chosen->endFrame}}};
-    RefineOptions def;
     auto r = refineSegment(segA, *roles, doc, chosen->camera, def);
-    RefineOptions base;
+    RefineOptions base = def;
     base.method = RefineMethod::PaperPerFrame;
     auto p = refineSegment(segA, *roles, doc, chosen->camera, base);
     if (!r || !p) {
