@@ -10,7 +10,9 @@
 // (diagnostics: --spacing / --iterations override the default method's spline spacing and
 // iteration cap, --frames-iterations the continuity-frames cap, --plant-feet 0|1,
 // --movable-plants 0|1, --foot-intent 0|1 (a foot line drawn moving drops the plant), --foot-stationary CM,
-// --velocity W and --foot-plant W the foot policy, w4 and the plant weight of both continuity solves)
+// --velocity W and --foot-plant W the foot policy, w4 and the plant weight of both continuity solves,
+// --free-torso 0|1 and --torso-prior X the torso freed for arm lines and its prior factor,
+// --extra-cases 1 adds held-out cases reported apart)
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -57,6 +59,7 @@ double median(std::vector<double> v) {
 
 int main(int argc, char** argv) {
   int repeats = 15, threads = 1;
+  bool extraCases = false;
   RefineOptions defaults;
   for (int i = 1; i + 1 < argc; ++i) {
     if (!std::strcmp(argv[i], "--repeats")) repeats = std::atoi(argv[++i]);
@@ -71,6 +74,9 @@ int main(int argc, char** argv) {
     else if (!std::strcmp(argv[i], "--foot-intent")) defaults.drawnFeetOverridePlants = std::atoi(argv[++i]) != 0;
     else if (!std::strcmp(argv[i], "--foot-stationary")) defaults.drawnFootStationaryCm = std::atof(argv[++i]);
     else if (!std::strcmp(argv[i], "--foot-plant")) defaults.weights.footPlant = defaults.weights.footPlantSpline = std::atof(argv[++i]);
+    else if (!std::strcmp(argv[i], "--free-torso")) defaults.freeTorsoForArmLines = std::atoi(argv[++i]) != 0;
+    else if (!std::strcmp(argv[i], "--torso-prior")) defaults.weights.torsoPostureScale = std::atof(argv[++i]);
+    else if (!std::strcmp(argv[i], "--extra-cases")) extraCases = std::atoi(argv[++i]) != 0;
   }
   const std::string dir = std::string(MS_SHARED_DIR) + "/data/bandai-namco-1/data/";
   const std::vector<Case> cases = {
@@ -79,6 +85,16 @@ int main(int argc, char** argv) {
       {"dataset-1_bye_normal_001", "dataset-1_bye_happy_001", {SketchJoint::r_wrist, SketchJoint::l_wrist}, -20, 0},
       {"dataset-1_slash_normal_001", "dataset-1_slash_normal_002", {SketchJoint::r_wrist, SketchJoint::r_ankle}, 45, 15},
       {"dataset-1_kick_normal_001", "", {SketchJoint::r_ankle, SketchJoint::r_wrist}, 80, 10},
+  };
+  // --extra-cases 1: other clip pairs, lines and views, reported apart
+  // ("extra_cases", "median_ms_extra_cases") and never used for tuning.
+  const std::vector<Case> extra = {
+      {"dataset-1_guide_normal_001", "dataset-1_guide_happy_001", {SketchJoint::r_wrist, SketchJoint::l_wrist}, 10, 5},
+      {"dataset-1_run_normal_001", "dataset-1_run_active_001", {SketchJoint::l_wrist, SketchJoint::r_ankle}, 70, 5},
+      {"dataset-1_bow_normal_001", "dataset-1_bow_proud_001", {SketchJoint::head, SketchJoint::r_wrist}, -40, 10},
+      {"dataset-1_walk-left_normal_001", "dataset-1_walk-left_sad_001", {SketchJoint::l_wrist, SketchJoint::r_ankle}, 30, 5},
+      {"dataset-1_byebye_normal_001", "dataset-1_byebye_angry_001", {SketchJoint::r_wrist, SketchJoint::l_wrist}, 0, 0},
+      {"dataset-1_dash_normal_001", "dataset-1_dash_tired_001", {SketchJoint::r_wrist, SketchJoint::l_ankle}, 90, 10},
   };
   nlohmann::json out = {{"benchmark", "refine"},
                         {"machine", {{"hardware_threads", std::thread::hardware_concurrency()}}},
@@ -89,9 +105,15 @@ int main(int argc, char** argv) {
                         {"frames_max_iterations", defaults.maxIterations}, {"plant_feet", defaults.plantFeet},
                         {"movable_plants", defaults.movablePlants},
                         {"drawn_feet_override_plants", defaults.drawnFeetOverridePlants},
-                        {"drawn_foot_stationary_cm", defaults.drawnFootStationaryCm}, {"velocity_weight", defaults.weights.velocity}, {"cases", nlohmann::json::array()}};
-  std::vector<double> allTimes, allCpu;
-  for (const Case& c : cases) {
+                        {"drawn_foot_stationary_cm", defaults.drawnFootStationaryCm}, {"velocity_weight", defaults.weights.velocity},
+                        {"free_torso_for_arm_lines", defaults.freeTorsoForArmLines},
+                        {"torso_posture_scale", defaults.weights.torsoPostureScale}, {"cases", nlohmann::json::array()}};
+  std::vector<double> allTimes, allCpu, extraTimes, extraCpu;
+  std::vector<Case> allCases = cases;
+  if (extraCases) allCases.insert(allCases.end(), extra.begin(), extra.end());
+  for (size_t ci = 0; ci < allCases.size(); ++ci) {
+    const Case& c = allCases[ci];
+    const bool isExtra = ci >= cases.size();
     auto a = loadBvhClip(dir + c.a + ".bvh");
     if (!a) {
       std::fprintf(stderr, "bench_refine: %s\n", a.error().str().c_str());
@@ -165,11 +187,11 @@ int main(int argc, char** argv) {
     auto frames = runMethod(RefineMethod::ContinuityFrames, tFrames);
     auto paper = runMethod(RefineMethod::PaperPerFrame, tPaper);
     if (!spline || !frames || !paper) return 2;
-    allTimes.insert(allTimes.end(), tSpline.begin(), tSpline.end());
+    (isExtra ? extraTimes : allTimes).insert((isExtra ? extraTimes : allTimes).end(), tSpline.begin(), tSpline.end());
     cj["continuity"] = metricsJson(*spline);
     cj["continuity"]["median_ms"] = median(tSpline);
     cj["continuity"]["median_cpu_ms"] = median(cpuSpline);
-    allCpu.insert(allCpu.end(), cpuSpline.begin(), cpuSpline.end());
+    (isExtra ? extraCpu : allCpu).insert((isExtra ? extraCpu : allCpu).end(), cpuSpline.begin(), cpuSpline.end());
     cj["continuity_frames"] = metricsJson(*frames);
     cj["continuity_frames"]["median_ms"] = median(tFrames);
     cj["continuity_frames"]["median_cpu_ms"] = median(cpuFrames);
@@ -201,7 +223,11 @@ int main(int argc, char** argv) {
                             {"jitter_vs_source", ratio(paper->metrics.jitter, sm.sourceJitter)},
                             {"foot_skate_cm", paper->metrics.footSkateCm},
                             {"kept_plant_skate_cm", paper->metrics.keptPlantSkateCm}}}};
-    out["cases"].push_back(cj);
+    out[isExtra ? "extra_cases" : "cases"].push_back(cj);
+  }
+  if (extraCases) {
+    out["median_ms_extra_cases"] = median(extraTimes);
+    out["median_cpu_ms_extra_cases"] = median(extraCpu);
   }
   out["median_ms_all_cases"] = median(allTimes);  // the default method (continuity)
   out["median_cpu_ms_all_cases"] = median(allCpu);

@@ -36,7 +36,8 @@ double trajectoryErrorPx(const Clip& clip, const Clip& timing, const JointRoles&
   for (const Trajectory& t : sketch.trajectories) {
     if (!roles.has(t.joint) || t.points.size() < 2) continue;
     std::vector<Vec2> path = projectedPath(clip, roles[t.joint], camera);
-    std::vector<Vec2> target = correspondingPoints(projectedPath(timing, roles[t.joint], camera), strokePolyline(t.points));
+    std::vector<Vec2> timingPath = projectedPath(timing, roles[t.joint], camera);
+    std::vector<Vec2> target = matchByArcFraction(timingPath, orientedSketchLine(t, sketch, timingPath));
     for (size_t f = 0; f < path.size(); ++f) sum += dot(path[f] - target[f], path[f] - target[f]);
     count += clip.frameCount;
   }

@@ -56,7 +56,9 @@ RefineMetrics measureRefinement(const Clip& source, const Clip& refined, const J
   if (options.drawnFeetOverridePlants) {
     std::vector<refine_detail::TrajectoryTarget> targets;
     for (const Trajectory& t : sketch.trajectories)
-      if (roles.has(t.joint) && t.points.size() >= 2) targets.push_back({roles[t.joint], strokePolyline(t.points)});
+      if (roles.has(t.joint) && t.points.size() >= 2)
+        targets.push_back(
+            {roles[t.joint], orientedSketchLine(t, sketch, projectedPath(source, roles[t.joint], camera))});
     auto matched = refine_detail::matchTargets(source, targets, camera);
     kept = refine_detail::resolveFootIntent(contacts, source, roles, targets, matched, camera, options.drawnFootStationaryCm)
                .contacts;
@@ -90,7 +92,7 @@ Expected<RefineResult> refineSegment(const Clip& segment, const JointRoles& role
     if (!refine_detail::isDescendantOrSelf(s, roles[t.joint], root))
       return Error{"", 0, field + ".joint", "joint is not below the root joint"};
     if (t.points.size() < 2) return Error{"", 0, field + ".points", "needs at least 2 points"};
-    targets.push_back({roles[t.joint], strokePolyline(t.points)});
+    targets.push_back({roles[t.joint], orientedSketchLine(t, sketch, projectedPath(segment, roles[t.joint], camera))});
   }
 
   RefineResult r;

@@ -86,6 +86,7 @@ struct TrajectoryWeights {
   double velocity = 200.0;   // w4, Diff(V): velocity change vs the blended motion
   double translationVelocityScale = 0.1;  // w4 factor for the body translation (per cm, not rad)
   double rootShift = 0.05;   // prior on the body translation delta
+  double torsoPostureScale = 4.0;  // w2 factor for spine, chest and clavicle (RefineOptions::freeTorsoForArmLines)
   double footPlant = 6.0;    // planted foot vs its plant position (continuity-frames)
   double footPlantSpline = 10.0;  // the same in the spline solve (Continuity): its smooth displacement
                                   // cannot absorb per-frame corrections, so the plant needs more weight
@@ -98,6 +99,8 @@ struct RefineOptions {
   PostureOptions posture;
   TrajectoryWeights weights;
   double jointLimitDegrees = 60;  // per-axis bound of a rotation delta (see above)
+  bool freeTorsoForArmLines = true;  // a line on an arm or the head also frees spine, chest, clavicle
+                                     // (heavier prior: weights.torsoPostureScale); every method
   bool plantFeet = true;          // Continuity and ContinuityFrames
   bool movablePlants = true;      // foot policy (above); false pins plants to the source
   bool drawnFeetOverridePlants = true;  // foot policy (above): a foot line drawn moving drops the plant

@@ -32,15 +32,42 @@ Vec2 pointAtArcFraction(const std::vector<Vec2>& line, const std::vector<double>
   return line[i - 1] + (line[i] - line[i - 1]) * t;
 }
 
+std::vector<Vec2> matchByArcFraction(const std::vector<Vec2>& path, const std::vector<Vec2>& drawn) {
+  std::vector<double> pu = arcFractions(path), du = arcFractions(drawn);
+  std::vector<Vec2> out(path.size());
+  for (size_t f = 0; f < path.size(); ++f) out[f] = pointAtArcFraction(drawn, du, pu[f]);
+  return out;
+}
+
 std::vector<Vec2> correspondingPoints(const std::vector<Vec2>& path, const std::vector<Vec2>& drawnIn) {
   std::vector<Vec2> drawn = drawnIn;
   if (!path.empty() && drawn.size() > 1 &&
       length(drawn.back() - path.front()) < length(drawn.front() - path.front()))
     std::reverse(drawn.begin(), drawn.end());
-  std::vector<double> pu = arcFractions(path), du = arcFractions(drawn);
-  std::vector<Vec2> out(path.size());
-  for (size_t f = 0; f < path.size(); ++f) out[f] = pointAtArcFraction(drawn, du, pu[f]);
-  return out;
+  return matchByArcFraction(path, drawn);
+}
+
+std::vector<Vec2> orientedSketchLine(const Trajectory& t, const SketchDocument& sketch,
+                                     const std::vector<Vec2>& sourcePath) {
+  std::vector<Vec2> drawn = strokePolyline(t.points);
+  if (drawn.size() < 2) return drawn;
+  const bool a = sketch.initial.has(t.joint), b = sketch.closing.has(t.joint);
+  if (!a && !b) {
+    if (!sourcePath.empty() && length(drawn.back() - sourcePath.front()) < length(drawn.front() - sourcePath.front()))
+      std::reverse(drawn.begin(), drawn.end());
+    return drawn;
+  }
+  double forward = 0, backward = 0;
+  if (a) {
+    forward += length(drawn.front() - sketch.initial.at(t.joint));
+    backward += length(drawn.back() - sketch.initial.at(t.joint));
+  }
+  if (b) {
+    forward += length(drawn.back() - sketch.closing.at(t.joint));
+    backward += length(drawn.front() - sketch.closing.at(t.joint));
+  }
+  if (backward < forward) std::reverse(drawn.begin(), drawn.end());
+  return drawn;
 }
 
 double trajectorySquaredError(const std::vector<Vec2>& path, const std::vector<Vec2>& drawn) {

@@ -1,8 +1,12 @@
 // Drawn trajectory lines against projected joint paths.
 //
 // Correspondence (used by the solve and by the metric): a drawn line is taken
-// to span the whole segment. It is oriented so it starts at the end nearer
-// the joint's projection at frame 0, and both the drawn polyline and the
+// to span the whole segment. It is oriented (orientedSketchLine) to run from
+// the initial figure's joint to the closing figure's: the end poses are
+// fitted to those figures, so frame 0 starts there. Only where neither figure
+// has the joint is it oriented to start at the end nearer the source path's
+// frame 0 (a line whose motion returns near its start, a punch, could
+// otherwise be matched backwards). Both the drawn polyline and the
 // projected joint path of the *source* segment (the retrieved motion, before
 // any change) are parameterised by normalised arc length u in [0, 1]. Frame f,
 // at arc fraction u_f of the source path, corresponds to the drawn line's
@@ -25,8 +29,17 @@ std::vector<Vec2> strokePolyline(const std::vector<InkPoint>& points);
 std::vector<double> arcFractions(const std::vector<Vec2>& path);
 // The point at arc fraction u (clamped to [0, 1]) along a polyline.
 Vec2 pointAtArcFraction(const std::vector<Vec2>& line, const std::vector<double>& lineFractions, double u);
-// The drawn point matched to every frame of the path (path.size() points).
+// The drawn point matched to every frame of the path (path.size() points),
+// the line first oriented to start at the end nearer path.front().
 std::vector<Vec2> correspondingPoints(const std::vector<Vec2>& path, const std::vector<Vec2>& drawn);
+// The same for a line already oriented (first point = frame 0's end).
+std::vector<Vec2> matchByArcFraction(const std::vector<Vec2>& path, const std::vector<Vec2>& orientedDrawn);
+// The polyline of `t` oriented from the sketch's initial figure joint to its
+// closing figure joint (whichever of them has t.joint; both: the orientation
+// with the smaller sum of end distances); if neither has it, from the end
+// nearer sourcePath.front(). px.
+std::vector<Vec2> orientedSketchLine(const Trajectory& t, const SketchDocument& sketch,
+                                     const std::vector<Vec2>& sourcePath);
 // Sum of squared distances |path(f) - drawn(u_f)|^2 over frames.
 double trajectorySquaredError(const std::vector<Vec2>& path, const std::vector<Vec2>& drawn);
 

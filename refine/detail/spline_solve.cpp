@@ -82,7 +82,7 @@ int solveContinuitySpline(Clip& clip, const Clip& timing, const JointRoles& role
   // which plants a foot line keeps, and one target per kept plant.
   auto matched = matchTargets(timing, targets, camera);
   const FootContacts feet = footPolicy(contacts, timing, roles, targets, matched, camera, o);
-  const std::vector<char> active = midFrameActiveJoints(s, roles, targets, feet);
+  const std::vector<char> active = midFrameActiveJoints(s, roles, targets, feet, o.freeTorsoForArmLines);
   const std::vector<int> tracked = trackedJoints(s, roles, active);
   const TrajectoryWeights& w = o.weights;
   const CameraParams cam = CameraParams::from(camera);
@@ -149,7 +149,9 @@ int solveContinuitySpline(Clip& clip, const Clip& timing, const JointRoles& role
   for (int i = 1; i + 1 < C; ++i)
     for (int slot = 0; slot < L.slotsPerFrame; ++slot) {
       bool translation = slot == 0;
-      linear.push_back({{{L.control(i, slot), 1.0}}, (translation ? w.rootShift : w.posture) * sh});
+      const bool torsoSlot = !translation && active[activeJoints[slot - 1]] == kTorsoJoint;
+      linear.push_back(
+          {{{L.control(i, slot), 1.0}}, (translation ? w.rootShift : w.posture * (torsoSlot ? w.torsoPostureScale : 1.0)) * sh});
       LinearTerm v{{}, w.velocity * (translation ? w.translationVelocityScale : 1.0) * sh / (h * h)};
       for (int k = -1; k <= 1; ++k)
         if (i + k >= 1 && i + k <= C - 2) v.entries.push_back({L.control(i + k, slot), k == 0 ? -2.0 : 1.0});

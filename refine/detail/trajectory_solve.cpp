@@ -22,7 +22,8 @@ namespace ms::refine_detail {
 // ---- active joints ----------------------------------------------------------
 
 std::vector<char> midFrameActiveJoints(const Skeleton& s, const JointRoles& roles,
-                                       const std::vector<TrajectoryTarget>& targets, const FootContacts& contacts) {
+                                       const std::vector<TrajectoryTarget>& targets, const FootContacts& contacts,
+                                       bool freeTorso) {
   const int root = roles[SketchJoint::root];
   std::vector<char> torso(s.jointCount(), 0);
   if (roles.has(SketchJoint::spine)) {
@@ -39,12 +40,25 @@ std::vector<char> midFrameActiveJoints(const Skeleton& s, const JointRoles& role
     if (any) add(contacts.joints[k]);
   }
   // Only the canonical limb joints (upper arm, forearm, thigh, shin, foot,
-  // neck): a clavicle or a twist bone adds unknowns and no control.
+  // neck): a twist bone adds unknowns and no control.
   std::vector<char> canonical(s.jointCount(), 0);
   for (int k = 0; k < kSketchJointCount; ++k)
     if (roles.has(SketchJoint(k))) canonical[roles[SketchJoint(k)]] = 1;
-  for (int j = 0; j < s.jointCount(); ++j)
-    if (torso[j] || !canonical[j]) active[j] = 0;
+  // With freeTorso, a line on a joint below the spine role (an arm, the
+  // head) also frees the joints between the root and that limb: spine, chest
+  // and clavicle (kTorsoJoint, a heavier posture prior), so a wrist that the
+  // arm alone cannot bring to its line leans the upper body.
+  std::vector<char> upper(s.jointCount(), 0);
+  if (freeTorso)
+    for (const auto& t : targets)
+      for (SketchJoint limb : {SketchJoint::l_shoulder, SketchJoint::r_shoulder, SketchJoint::neck})
+        if (roles.has(limb) && isDescendantOrSelf(s, t.joint, roles[limb]) && t.joint != roles[limb])
+          markAncestors(s, root, roles[limb], upper);  // above the limb's first joint, up to the root
+  for (int j = 0; j < s.jointCount(); ++j) {
+    if (!active[j]) continue;
+    if (upper[j] && j != root) active[j] = kTorsoJoint;
+    else if (torso[j] || !canonical[j]) active[j] = 0;
+  }
   return active;
 }
 
@@ -77,7 +91,7 @@ void boundRotations(ceres::Problem& problem, FrameDeltas& d, const std::vector<c
 std::vector<std::vector<Vec2>> matchTargets(const Clip& clip, const std::vector<TrajectoryTarget>& targets,
                                             const SketchCamera& camera) {
   std::vector<std::vector<Vec2>> out;
-  for (const auto& t : targets) out.push_back(correspondingPoints(projectedPath(clip, t.joint, camera), t.drawn));
+  for (const auto& t : targets) out.push_back(matchByArcFraction(projectedPath(clip, t.joint, camera), t.drawn));
   return out;
 }
 
@@ -150,7 +164,7 @@ int solveContinuity(Clip& clip, const Clip& timing, const JointRoles& roles,
   if (n < 3) return 0;
   auto matched = matchTargets(timing, targets, camera);
   const FootContacts feet = footPolicy(contacts, timing, roles, targets, matched, camera, o);
-  std::vector<char> active = midFrameActiveJoints(s, roles, targets, feet);
+  std::vector<char> active = midFrameActiveJoints(s, roles, targets, feet, o.freeTorsoForArmLines);
   std::vector<int> tracked = trackedJoints(s, roles, active);
   const TrajectoryWeights& w = o.weights;
   CameraParams cam = CameraParams::from(camera);
@@ -196,7 +210,9 @@ int solveContinuity(Clip& clip, const Clip& timing, const JointRoles& roles,
       problem.AddResidualBlock(DeltaPriorResidual::Create(w.rootShift), nullptr, d[f].translation());
       for (int j = 0; j < s.jointCount(); ++j) {
         if (!active[j]) continue;
-        problem.AddResidualBlock(DeltaPriorResidual::Create(w.posture), nullptr, d[f].rotation(j));
+        problem.AddResidualBlock(
+            DeltaPriorResidual::Create(w.posture * (active[j] == kTorsoJoint ? w.torsoPostureScale : 1.0)), nullptr,
+            d[f].rotation(j));
         problem.AddResidualBlock(SoftLimitResidual::Create(limit, 100.0), nullptr, d[f].rotation(j));
       }
     }
@@ -232,7 +248,7 @@ int solvePerFrame(Clip& clip, const Clip& timing, const JointRoles& roles,
                   const std::vector<TrajectoryTarget>& targets, const SketchCamera& camera, const RefineOptions& o) {
   const Skeleton& s = *clip.skeleton;
   const int n = clip.frameCount, root = roles[SketchJoint::root];
-  std::vector<char> active = midFrameActiveJoints(s, roles, targets, FootContacts{});
+  std::vector<char> active = midFrameActiveJoints(s, roles, targets, FootContacts{}, o.freeTorsoForArmLines);
   CameraParams cam = CameraParams::from(camera);
   const auto matched = matchTargets(timing, targets, camera);
   const double limit = o.jointLimitDegrees * M_PI / 180.0;

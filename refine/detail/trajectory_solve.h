@@ -13,14 +13,18 @@ namespace ms::refine_detail {
 
 struct TrajectoryTarget {
   int joint = -1;                  // skeleton joint
-  std::vector<Vec2> drawn;         // the drawn polyline, px
+  std::vector<Vec2> drawn;         // the drawn polyline, px, oriented (orientedSketchLine, refine/trajectory.h)
 };
 
-// Which joints the mid-frame solve moves: the limb joints above each
-// trajectory joint and planted foot (not the torso: spine and above root),
-// so a wrist line moves the arm and the body translation, not the back.
+// Which joints the mid-frame solve moves: the canonical limb joints above
+// each trajectory joint and planted foot (1), and with `freeTorso`, for a
+// line on an arm or the head, the spine, chest and clavicle above it
+// (kTorsoJoint: its posture prior is weights.torsoPostureScale heavier, so
+// the back moves only where the arm cannot reach). Never the root rotation.
+constexpr char kTorsoJoint = 2;
 std::vector<char> midFrameActiveJoints(const Skeleton& s, const JointRoles& roles,
-                                       const std::vector<TrajectoryTarget>& targets, const FootContacts& contacts);
+                                       const std::vector<TrajectoryTarget>& targets, const FootContacts& contacts,
+                                       bool freeTorso);
 
 // Continuity-constrained refinement, all frames in one sparse problem;
 // frames 0 and n-1 stay as they are. Returns Ceres iterations.
