@@ -1,6 +1,7 @@
 // Arc-length correspondence, overdrawing a line, blending end changes.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <memory>
 
 #include "motion/clip.h"
@@ -101,4 +102,32 @@ TEST(Blend, EndsAreTheNewPosesAndTheMiddleIsBetween) {
   EXPECT_NEAR(angle(out.rotation(5, 1)), 0.4, 1e-9);
   EXPECT_NEAR(out.translation(5, 0).x, 2.5, 1e-9);
   for (int f = 1; f < 11; ++f) EXPECT_GE(out.translation(f, 0).x, out.translation(f - 1, 0).x);
+}
+
+TEST(Trajectory, LineIsOrientedByTheEndFiguresNotBySourcePathNearness) {
+  // A punch: the wrist goes out and comes back near where it started. The
+  // source path starts nearer the drawn line's last point, but the initial
+  // figure's wrist is at the first: the line must not be matched backwards.
+  SketchDocument doc;
+  Trajectory t;
+  t.joint = SketchJoint::r_wrist;
+  t.points = line({{0, 0}, {100, 0}, {8, 0}});
+  doc.initial.set(SketchJoint::r_wrist, {1, 1});
+  doc.closing.set(SketchJoint::r_wrist, {9, 2});
+  std::vector<Vec2> source = {{7, 3}, {60, 3}, {6, 3}};
+  EXPECT_EQ(correspondingPoints(source, strokePolyline(t.points)).front().x, 8);  // by nearness: backwards
+  std::vector<Vec2> oriented = orientedSketchLine(t, doc, source);
+  EXPECT_EQ(oriented.front().x, 0);
+  EXPECT_EQ(matchByArcFraction(source, oriented).front().x, 0);
+  EXPECT_NEAR(matchByArcFraction(source, oriented).back().x, 8, 1e-9);
+
+  // Drawn the other way round: reversed to start at the initial figure.
+  std::reverse(t.points.begin(), t.points.end());
+  EXPECT_EQ(orientedSketchLine(t, doc, source).front().x, 0);
+  // Only the closing figure has the joint: it decides alone.
+  SketchDocument closingOnly;
+  closingOnly.closing.set(SketchJoint::r_wrist, {1, 1});
+  EXPECT_EQ(orientedSketchLine(t, closingOnly, source).back().x, 0);
+  // Neither figure: the end nearer the source path's frame 0 comes first.
+  EXPECT_EQ(orientedSketchLine(t, SketchDocument{}, source).front().x, 8);
 }

@@ -1,0 +1,93 @@
+// What lets the default solve reach the drawn lines: lines oriented by the
+// end figures, and the torso freed for arm lines (refine/refine.h).
+#include <gtest/gtest.h>
+
+#include "../test_util.h"
+#include "motion/bvh.h"
+#include "motion/clip_ops.h"
+#include "refine/detail/trajectory_solve.h"
+#include "refine/refine.h"
+#include "refine/synthetic_sketch.h"
+
+using namespace ms;
+
+namespace {
+
+struct Punch {
+  Clip source;
+  JointRoles roles;
+  SketchCamera camera;
+  SketchDocument sketch;
+};
+
+// bench_refine's punch case: punch_normal_001 refined to punch_normal_002's
+// wrists, whose lines return near where they start.
+Punch makePunch() {
+  Punch p;
+  auto a = loadBvhClip(ms::test::sharedDataDir() + "/dataset-1_punch_normal_001.bvh");
+  auto b = loadBvhClip(ms::test::sharedDataDir() + "/dataset-1_punch_normal_002.bvh");
+  EXPECT_TRUE(a.ok() && b.ok());
+  p.roles = *mapJointRoles(*a->skeleton);
+  p.source = subClip(*a, a->frameCount / 3, a->frameCount / 3 + 59);
+  int sb = std::min(b->frameCount / 3, b->frameCount - 60);
+  Clip drawn = subClip(*b, sb, sb + 59);
+  alignClipTo(drawn, p.source, p.roles);
+  p.camera = cameraForClip(p.source, 0, 30, 10, 1000.0);
+  p.sketch = sketchFromClip(drawn, p.roles, p.camera, {SketchJoint::r_wrist, SketchJoint::l_wrist});
+  return p;
+}
+
+}  // namespace
+
+TEST(RefineReach, ArmLinesFreeSpineChestAndClavicleButNotTheRoot) {
+  MS_REQUIRE_SHARED_DATA();
+  auto a = loadBvhClip(ms::test::sharedDataDir() + "/dataset-1_punch_normal_001.bvh");
+  ASSERT_TRUE(a.ok());
+  const Skeleton& s = *a->skeleton;
+  JointRoles roles = *mapJointRoles(s);
+  std::vector<refine_detail::TrajectoryTarget> wrist{{roles[SketchJoint::r_wrist], {{0, 0}, {1, 1}}}};
+  auto with = refine_detail::midFrameActiveJoints(s, roles, wrist, {}, true);
+  auto without = refine_detail::midFrameActiveJoints(s, roles, wrist, {}, false);
+  int clavicle = s.joints[roles[SketchJoint::r_shoulder]].parent;
+  for (int j : {roles[SketchJoint::spine], s.joints[roles[SketchJoint::spine]].parent, clavicle}) {
+    EXPECT_EQ(with[j], refine_detail::kTorsoJoint) << s.joints[j].name;
+    EXPECT_EQ(without[j], 0) << s.joints[j].name;
+  }
+  for (int j : {roles[SketchJoint::r_shoulder], roles[SketchJoint::r_elbow]}) {
+    EXPECT_EQ(with[j], 1);
+    EXPECT_EQ(without[j], 1);
+  }
+  EXPECT_EQ(with[roles[SketchJoint::root]], 0);
+  EXPECT_EQ(with[roles[SketchJoint::l_shoulder]], 0);
+  // A leg line alone frees no torso joint.
+  std::vector<refine_detail::TrajectoryTarget> ankle{{roles[SketchJoint::l_ankle], {{0, 0}, {1, 1}}}};
+  auto leg = refine_detail::midFrameActiveJoints(s, roles, ankle, {}, true);
+  EXPECT_EQ(leg[roles[SketchJoint::spine]], 0);
+  EXPECT_EQ(leg[roles[SketchJoint::l_hip]], 1);
+}
+
+TEST(RefineReach, APunchLineThatReturnsNearItsStartIsFollowedForwards) {
+  MS_REQUIRE_SHARED_DATA();
+  Punch p = makePunch();
+  RefineMetrics before = measureRefinement(p.source, p.source, p.roles, p.sketch, p.camera);
+  ASSERT_GT(before.trajectoryErrorPx, 100);
+  auto r = refineSegment(p.source, p.roles, p.sketch, p.camera);
+  ASSERT_TRUE(r.ok()) << r.error().str();
+  // Matched backwards (by nearness to the source path's start) it stopped at 26 px.
+  EXPECT_LT(r->metrics.trajectoryErrorPx, 6.0);
+  EXPECT_LT(r->metrics.jitter, 1.5 * r->metrics.sourceJitter);
+  EXPECT_LT(std::max(r->metrics.initialErrorPx, r->metrics.closingErrorPx), 3.0);
+}
+
+TEST(RefineReach, FreeingTheTorsoBringsTheWristsCloserToTheirLines) {
+  MS_REQUIRE_SHARED_DATA();
+  Punch p = makePunch();
+  RefineOptions armsOnly;
+  armsOnly.freeTorsoForArmLines = false;
+  auto torso = refineSegment(p.source, p.roles, p.sketch, p.camera);
+  auto arms = refineSegment(p.source, p.roles, p.sketch, p.camera, armsOnly);
+  ASSERT_TRUE(torso.ok() && arms.ok());
+  EXPECT_LT(torso->metrics.trajectoryErrorPx, 0.7 * arms->metrics.trajectoryErrorPx)
+      << "torso " << torso->metrics.trajectoryErrorPx << " arms only " << arms->metrics.trajectoryErrorPx;
+  EXPECT_LT(torso->metrics.maxBoneLengthChange, 1e-6);
+}
