@@ -15,6 +15,10 @@
 // drawn shape. The correspondence depends only on source, sketch and camera,
 // so every method is measured against the same points. The trajectory error
 // of a refined clip is the RMS over frames of |refined path(f) - drawn(u_f)|.
+// (Until the orientation by the end figures, a line was oriented by nearness
+// to the source path's frame 0 alone, in the metric too; the definition is
+// otherwise unchanged. bench_refine's punch measured 26.4 px that way, with
+// the solve following the line backwards.)
 #pragma once
 
 #include <vector>
