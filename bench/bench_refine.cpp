@@ -26,6 +26,7 @@
 
 #include "motion/bvh.h"
 #include "motion/clip_ops.h"
+#include "refine/metrics.h"
 #include "refine/refine.h"
 #include "refine/synthetic_sketch.h"
 
@@ -182,6 +183,17 @@ int main(int argc, char** argv) {
       }
       return last;
     };
+    {  // Diagnostic: end postures and blending alone (no lines, no plants), how much jitter they add.
+      SketchDocument endsOnly = doc;
+      endsOnly.trajectories.clear();
+      RefineOptions eo = opt;
+      eo.plantFeet = false;
+      auto ends = refineSegment(segA, *roles, endsOnly, cam, eo);
+      if (ends) cj["ends_and_blend_only_jitter_vs_source"] = ends->metrics.jitter / std::max(ends->metrics.sourceJitter, 1e-12);
+    }
+    // The clip the sketch was drawn from: a line copied from a livelier
+    // motion carries its higher jitter to whatever follows it.
+    cj["drawn_from_jitter_vs_source"] = jitter(segB) / std::max(jitter(segA), 1e-12);
     std::vector<double> tSpline, tFrames, tPaper;
     auto spline = runMethod(RefineMethod::Continuity, tSpline);
     auto frames = runMethod(RefineMethod::ContinuityFrames, tFrames);
@@ -223,6 +235,15 @@ int main(int argc, char** argv) {
                             {"jitter_vs_source", ratio(paper->metrics.jitter, sm.sourceJitter)},
                             {"foot_skate_cm", paper->metrics.footSkateCm},
                             {"kept_plant_skate_cm", paper->metrics.keptPlantSkateCm}}}};
+    // Trajectory error of the default per line (which line limits a case).
+    for (const Trajectory& t : doc.trajectories) {
+      SketchDocument one = doc;
+      one.trajectories = {t};
+      cj["summary"]["continuity"]["per_line_px"][sketchJointName(t.joint)] =
+          trajectoryErrorPx(spline->clip, segA, *roles, one, cam);
+      cj["summary"]["paper_perframe"]["per_line_px"][sketchJointName(t.joint)] =
+          trajectoryErrorPx(paper->clip, segA, *roles, one, cam);
+    }
     out[isExtra ? "extra_cases" : "cases"].push_back(cj);
   }
   if (extraCases) {
