@@ -27,10 +27,34 @@ bool isDistalBone(SketchJoint child) {
          child == SketchJoint::r_ankle;
 }
 
+// A held foot stays at its height:  r = w * (P_target.y - height)   [1 residual, cm]
+struct FootHeightResidual {
+  static constexpr int kResiduals = 1;
+  Chain chain;
+  double height;
+  double weight;
+  template <typename T>
+  bool operator()(T const* const* p, T* r) const {
+    std::array<T, 3 * kMaxChainLinks> P;
+    chainPositions(chain, p, P.data());
+    r[0] = T(weight) * (P[3 * (chain.links.size() - 1) + 1] - T(height));
+    return true;
+  }
+  static ceres::CostFunction* Create(Chain chain, double height, double weight) {
+    int blocks = chainBlockCount(chain);
+    return makeChainCost(FootHeightResidual{std::move(chain), height, weight}, blocks);
+  }
+};
+
 }  // namespace
 
 PostureReport adjustPosture(Clip& clip, int frame, const JointRoles& roles, const Figure& fig,
                             const SketchCamera& camera, const PostureOptions& o) {
+  return adjustPosture(clip, frame, roles, fig, camera, o, {});
+}
+
+PostureReport adjustPosture(Clip& clip, int frame, const JointRoles& roles, const Figure& fig,
+                            const SketchCamera& camera, const PostureOptions& o, const std::vector<FootHold>& holds) {
   PostureReport report;
   report.errorBeforePx = figureErrorPx(clip, frame, roles, fig, camera);
   const Skeleton& s = *clip.skeleton;
@@ -88,6 +112,14 @@ PostureReport adjustPosture(Clip& clip, int frame, const JointRoles& roles, cons
     problem.AddResidualBlock(LimbRatioResidual::Create(std::move(c), sl, el, cam, distal / proximal, o.ratio),
                              nullptr, blocks);
   }
+  // Held feet (only when the figure moves their chain).
+  if (problem.NumResidualBlocks() > 0 && o.footHeight > 0)
+    for (const FootHold& hold : holds) {
+      if (hold.joint < 0 || !isDescendantOrSelf(s, hold.joint, root)) continue;
+      Chain c = buildChain(clip, frame, root, hold.joint, active);
+      auto blocks = chainBlocks(d, c);
+      problem.AddResidualBlock(FootHeightResidual::Create(std::move(c), hold.height, o.footHeight), nullptr, blocks);
+    }
   if (problem.NumResidualBlocks() == 0) {
     report.errorAfterPx = report.errorBeforePx;
     return report;

@@ -11,6 +11,8 @@
 // root translation; bone lengths are unchanged.
 #pragma once
 
+#include <vector>
+
 #include "motion/clip.h"
 #include "motion/joint_roles.h"
 #include "recon/camera.h"
@@ -27,6 +29,18 @@ struct PostureOptions {
   double rootShift = 0.01;      // per cm of root translation change
   double jointLimitDegrees = 45;  // per-axis box bound on each rotation change
   int maxIterations = 30;
+  // Per cm of height change of a foot joint held on the floor (FootHold
+  // below). The 2D figure leaves the body's depth open; a held foot fixes it
+  // at the floor, so the adjusted end pose does not sink through the ground
+  // while it moves to match the figure. 0 ignores the holds.
+  double footHeight = 0.0;
+};
+
+// A foot joint planted in the source at the adjusted frame: its world
+// height (file units, Y up) should stay `height`.
+struct FootHold {
+  int joint = -1;  // skeleton joint (ankle or toe)
+  double height = 0;
 };
 
 struct PostureReport {
@@ -39,5 +53,9 @@ struct PostureReport {
 // `camera` matches `figure`. Joints absent from the figure are ignored.
 PostureReport adjustPosture(Clip& clip, int frame, const JointRoles& roles, const Figure& figure,
                             const SketchCamera& camera, const PostureOptions& options = {});
+// The same with feet held on the floor (options.footHeight, per hold).
+PostureReport adjustPosture(Clip& clip, int frame, const JointRoles& roles, const Figure& figure,
+                            const SketchCamera& camera, const PostureOptions& options,
+                            const std::vector<FootHold>& holds);
 
 }  // namespace ms

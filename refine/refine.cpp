@@ -4,6 +4,7 @@
 #include <thread>
 
 #include "motion/clip_ops.h"
+#include "motion/forward_kinematics.h"
 #include "refine/blend.h"
 #include "refine/detail/foot_intent.h"
 #include "refine/detail/frame_deltas.h"
@@ -61,6 +62,7 @@ RefineMetrics measureRefinement(const Clip& source, const Clip& refined, const J
     kept = refine_detail::resolveFootIntent(contacts, source, roles, targets, matched, camera, options.drawnFootStationaryCm)
                .contacts;
   }
+  if (options.plantFeet) kept = refine_detail::endConsistentPlants(kept, refined, options);
   m.keptPlantSkateCm = footSkate(refined, kept);
   m.sourceKeptPlantSkateCm = footSkate(source, kept);
   m.maxBoneLengthChange = maxBoneLengthChange(source, refined, roles[SketchJoint::root]);
@@ -102,11 +104,23 @@ Expected<RefineResult> refineSegment(const Clip& segment, const JointRoles& role
   // The two end postures are independent problems on different frames of
   // `ends` (disjoint memory): with options.threads >= 2 the closing one runs
   // on a second thread.
+  // Feet planted in the source at an end frame stay on the floor there
+  // (PostureOptions::footHeight).
+  const FootContacts sourceContacts = detectFootContacts(segment, roles, o.contacts);
+  auto holdsAt = [&](int frame) {
+    std::vector<FootHold> holds;
+    if (!o.plantFeet) return holds;
+    const std::vector<Vec3> P = framePositions(segment, frame);
+    for (size_t k = 0; k < sourceContacts.joints.size(); ++k)
+      if (sourceContacts.planted[k][frame]) holds.push_back({sourceContacts.joints[k], P[sourceContacts.joints[k]].y});
+    return holds;
+  };
+  const std::vector<FootHold> holdsFirst = holdsAt(0), holdsLast = holdsAt(last);
   PostureReport closing;
-  auto closingPosture = [&] { closing = adjustPosture(ends, last, roles, sketch.closing, camera, po); };
+  auto closingPosture = [&] { closing = adjustPosture(ends, last, roles, sketch.closing, camera, po, holdsLast); };
   std::thread closingThread;
   if (o.threads >= 2) closingThread = std::thread(closingPosture);
-  r.iterations += adjustPosture(ends, 0, roles, sketch.initial, camera, po).iterations;
+  r.iterations += adjustPosture(ends, 0, roles, sketch.initial, camera, po, holdsFirst).iterations;
   if (o.threads >= 2) closingThread.join();
   else closingPosture();
   r.iterations += closing.iterations;
@@ -117,11 +131,9 @@ Expected<RefineResult> refineSegment(const Clip& segment, const JointRoles& role
     if (o.method == RefineMethod::PaperPerFrame) {
       r.iterations += refine_detail::solvePerFrame(r.clip, segment, roles, targets, camera, o);
     } else if (o.method == RefineMethod::ContinuityFrames) {
-      FootContacts contacts = detectFootContacts(segment, roles, o.contacts);
-      r.iterations += refine_detail::solveContinuity(r.clip, segment, roles, targets, contacts, camera, o);
+      r.iterations += refine_detail::solveContinuity(r.clip, segment, roles, targets, sourceContacts, camera, o);
     } else {
-      FootContacts contacts = detectFootContacts(segment, roles, o.contacts);
-      r.iterations += refine_detail::solveContinuitySpline(r.clip, segment, roles, targets, contacts, camera, o);
+      r.iterations += refine_detail::solveContinuitySpline(r.clip, segment, roles, targets, sourceContacts, camera, o);
     }
   }
   auto t3 = Clock::now();

@@ -103,6 +103,9 @@ struct RefineOptions {
   bool drawnFeetOverridePlants = true;  // foot policy (above): a foot line drawn moving drops the plant
   double drawnFootStationaryCm = 4.0;   // a foot line is stationary over a run within this (cm at the
                                         // sketch's scale) of its mean
+  double endPlantGapCm = 2.0;  // a plant over the whole segment whose adjusted end poses put the foot
+                               // farther apart than this (cm) is split, its middle third released
+                               // (detail/foot_intent.h, releaseContradictedPlants); <= 0 never splits
   FootContactOptions contacts;
   int maxIterations = 10;         // Ceres iterations of the ContinuityFrames solve
   double splineSpacingFrames = 5;  // Continuity: frames between displacement controls

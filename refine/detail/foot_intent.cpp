@@ -1,6 +1,7 @@
 #include "refine/detail/foot_intent.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 
@@ -87,6 +88,22 @@ FootIntent resolveFootIntent(const FootContacts& source, const Clip& sourceClip,
       }
       f = g + 1;
     }
+  }
+  return out;
+}
+
+FootContacts releaseContradictedPlants(const FootContacts& contacts, const Clip& ends, double maxGapCm) {
+  FootContacts out = contacts;
+  const int n = ends.frameCount;
+  if (n < 3) return out;
+  const std::vector<Vec3> first = framePositions(ends, 0), last = framePositions(ends, n - 1);
+  for (size_t k = 0; k < out.joints.size(); ++k) {
+    std::vector<char>& planted = out.planted[k];
+    if (int(planted.size()) != n || !std::all_of(planted.begin(), planted.end(), [](char p) { return p != 0; }))
+      continue;  // only a run over every frame touches both ends
+    const Vec3 a = first[out.joints[k]], b = last[out.joints[k]];
+    if (std::hypot(b.x - a.x, b.z - a.z) <= maxGapCm) continue;
+    std::fill(planted.begin() + n / 3, planted.begin() + (2 * n) / 3, char(0));
   }
   return out;
 }

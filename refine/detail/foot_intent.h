@@ -35,4 +35,12 @@ FootIntent resolveFootIntent(const FootContacts& source, const Clip& sourceClip,
                              const std::vector<TrajectoryTarget>& targets, std::vector<std::vector<Vec2>>& matched,
                              const SketchCamera& camera, double stationaryCm);
 
+// A contact run over the whole segment touches frames 0 and n-1, whose poses
+// posture adjustment fixed; when the foot stands more than `maxGapCm` apart
+// (horizontally, file units) in those two poses of `ends`, one plant cannot
+// hold at both ends (anchored at frame 0 it would jump at the last frame).
+// Such a run is split: its middle third is released (the foot steps there)
+// and each end keeps a plant of its own. Other runs are unchanged.
+FootContacts releaseContradictedPlants(const FootContacts& contacts, const Clip& ends, double maxGapCm);
+
 }  // namespace ms::refine_detail

@@ -81,7 +81,8 @@ int solveContinuitySpline(Clip& clip, const Clip& timing, const JointRoles& role
   // Drawn points per frame, and the foot intent policy (detail/foot_intent.h):
   // which plants a foot line keeps, and one target per kept plant.
   auto matched = matchTargets(timing, targets, camera);
-  const FootContacts feet = footPolicy(contacts, timing, roles, targets, matched, camera, o);
+  const FootContacts feet =
+      endConsistentPlants(footPolicy(contacts, timing, roles, targets, matched, camera, o), clip, o);
   const std::vector<char> active = midFrameActiveJoints(s, roles, targets, feet);
   const std::vector<int> tracked = trackedJoints(s, roles, active);
   const TrajectoryWeights& w = o.weights;

@@ -89,6 +89,11 @@ FootContacts footPolicy(const FootContacts& source, const Clip& timing, const Jo
   return resolveFootIntent(source, timing, roles, targets, matched, camera, o.drawnFootStationaryCm).contacts;
 }
 
+FootContacts endConsistentPlants(const FootContacts& feet, const Clip& ends, const RefineOptions& o) {
+  if (o.endPlantGapCm <= 0) return feet;
+  return releaseContradictedPlants(feet, ends, o.endPlantGapCm);
+}
+
 // The canonical joints whose position the active joints (or the body
 // translation) move: they carry the depth and velocity terms.
 std::vector<int> trackedJoints(const Skeleton& s, const JointRoles& roles, const std::vector<char>& active) {
@@ -149,7 +154,8 @@ int solveContinuity(Clip& clip, const Clip& timing, const JointRoles& roles,
   const int n = clip.frameCount, root = roles[SketchJoint::root];
   if (n < 3) return 0;
   auto matched = matchTargets(timing, targets, camera);
-  const FootContacts feet = footPolicy(contacts, timing, roles, targets, matched, camera, o);
+  const FootContacts feet =
+      endConsistentPlants(footPolicy(contacts, timing, roles, targets, matched, camera, o), clip, o);
   std::vector<char> active = midFrameActiveJoints(s, roles, targets, feet);
   std::vector<int> tracked = trackedJoints(s, roles, active);
   const TrajectoryWeights& w = o.weights;

@@ -64,6 +64,9 @@ std::vector<std::vector<Vec2>> matchTargets(const Clip& timing, const std::vecto
 FootContacts footPolicy(const FootContacts& source, const Clip& timing, const JointRoles& roles,
                         const std::vector<TrajectoryTarget>& targets, std::vector<std::vector<Vec2>>& matched,
                         const SketchCamera& camera, const RefineOptions& options);
+// `feet` with every whole-segment plant the adjusted end poses of `ends`
+// contradict split in two (options.endPlantGapCm; detail/foot_intent.h).
+FootContacts endConsistentPlants(const FootContacts& feet, const Clip& ends, const RefineOptions& options);
 // Canonical joints moved by the active joints or the body translation (they
 // carry the depth term).
 std::vector<int> trackedJoints(const Skeleton& s, const JointRoles& roles, const std::vector<char>& active);

@@ -250,9 +250,20 @@ TEST(Refine, AFootLineDrawnMovingAcrossAPlantIsFollowedAndAFootWithoutALineStays
   EXPECT_LT(r->metrics.trajectoryErrorPx, 0.2 * old->metrics.trajectoryErrorPx);
   EXPECT_LT(r->metrics.initialErrorPx, 3.0);
   EXPECT_LT(r->metrics.closingErrorPx, 3.0);
-  // (Here the left foot, with no line, still slides ~2 cm/frame, about as
-  // much as with the plant kept: reaching the drawn right ankle drags the
-  // body. Known weakness, see the issue 5 report.)
+  // The left foot has no line; the closing figure (the other slash ends a
+  // lunge ~1 m on) puts it 70 cm from where frame 0 has it, so its
+  // whole-segment plant is split (RefineOptions::endPlantGapCm): each end
+  // keeps a plant, the foot steps in the middle third. One plant anchored at
+  // frame 0 made the foot jump ~50 cm over the last two frames (kept-plant
+  // skate 2.1 cm/frame, jitter 11.5x the source's).
+  EXPECT_LT(r->metrics.keptPlantSkateCm, 0.3);
+  EXPECT_LT(r->metrics.jitter, 5.0 * r->metrics.sourceJitter);
+  RefineOptions unsplit;
+  unsplit.endPlantGapCm = 0;
+  auto u = refineSegment(c.source, c.roles, c.sketch, c.camera, unsplit);
+  ASSERT_TRUE(u.ok());
+  EXPECT_GT(u->metrics.keptPlantSkateCm, 1.0);  // the jump the split removes
+  EXPECT_LT(r->metrics.jitter, 0.5 * u->metrics.jitter);
 
   // Kick, right ankle line from the perturbed leg: the line is nearly still
   // over the ankle's runs and moves by less than the pivot slack over the
