@@ -10,7 +10,9 @@
 // (diagnostics: --spacing / --iterations override the default method's spline spacing and
 // iteration cap, --frames-iterations the continuity-frames cap, --plant-feet 0|1,
 // --movable-plants 0|1, --foot-intent 0|1 (a foot line drawn moving drops the plant), --foot-stationary CM,
-// --velocity W and --foot-plant W the foot policy, w4 and the plant weight of both continuity solves)
+// --velocity W and --foot-plant W the foot policy, w4 and the plant weight of both continuity solves;
+// --posture-fused 0|1, --posture-tolerance T the end posture solve's evaluation and stopping tolerance,
+// --end-plant-gap CM the split of contradicted whole-segment plants, --foot-height W held feet in the end posture)
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -70,6 +72,10 @@ int main(int argc, char** argv) {
     else if (!std::strcmp(argv[i], "--posture-iterations")) defaults.posture.maxIterations = std::atoi(argv[++i]);
     else if (!std::strcmp(argv[i], "--foot-intent")) defaults.drawnFeetOverridePlants = std::atoi(argv[++i]) != 0;
     else if (!std::strcmp(argv[i], "--foot-stationary")) defaults.drawnFootStationaryCm = std::atof(argv[++i]);
+    else if (!std::strcmp(argv[i], "--posture-fused")) defaults.posture.fusedChains = std::atoi(argv[++i]) != 0;
+    else if (!std::strcmp(argv[i], "--posture-tolerance")) defaults.posture.functionTolerance = std::atof(argv[++i]);
+    else if (!std::strcmp(argv[i], "--end-plant-gap")) defaults.endPlantGapCm = std::atof(argv[++i]);
+    else if (!std::strcmp(argv[i], "--foot-height")) defaults.posture.footHeight = std::atof(argv[++i]);
     else if (!std::strcmp(argv[i], "--foot-plant")) defaults.weights.footPlant = defaults.weights.footPlantSpline = std::atof(argv[++i]);
   }
   const std::string dir = std::string(MS_SHARED_DIR) + "/data/bandai-namco-1/data/";
@@ -89,7 +95,11 @@ int main(int argc, char** argv) {
                         {"frames_max_iterations", defaults.maxIterations}, {"plant_feet", defaults.plantFeet},
                         {"movable_plants", defaults.movablePlants},
                         {"drawn_feet_override_plants", defaults.drawnFeetOverridePlants},
-                        {"drawn_foot_stationary_cm", defaults.drawnFootStationaryCm}, {"velocity_weight", defaults.weights.velocity}, {"cases", nlohmann::json::array()}};
+                        {"drawn_foot_stationary_cm", defaults.drawnFootStationaryCm}, {"velocity_weight", defaults.weights.velocity},
+                        {"posture_fused_chains", defaults.posture.fusedChains},
+                        {"posture_function_tolerance", defaults.posture.functionTolerance},
+                        {"end_plant_gap_cm", defaults.endPlantGapCm}, {"posture_foot_height", defaults.posture.footHeight},
+                        {"cases", nlohmann::json::array()}};
   std::vector<double> allTimes, allCpu;
   for (const Case& c : cases) {
     auto a = loadBvhClip(dir + c.a + ".bvh");
@@ -140,7 +150,7 @@ int main(int argc, char** argv) {
       clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
       return ts.tv_sec * 1e3 + ts.tv_nsec * 1e-6;
     };
-    std::vector<double> cpuSpline, cpuFrames, cpuPaper;
+    std::vector<double> cpuSpline, cpuFrames, cpuPaper, posturePerRun;
     auto runMethod = [&](RefineMethod method, std::vector<double>& times) -> std::optional<RefineResult> {
       std::vector<double>& cpu = method == RefineMethod::Continuity ? cpuSpline
                                  : method == RefineMethod::ContinuityFrames ? cpuFrames : cpuPaper;
@@ -156,6 +166,7 @@ int main(int argc, char** argv) {
           return std::nullopt;
         }
         times.push_back(res->timing.totalMs);
+        if (method == RefineMethod::Continuity) posturePerRun.push_back(res->timing.postureMs);
         last = std::move(*res);
       }
       return last;
@@ -169,6 +180,7 @@ int main(int argc, char** argv) {
     cj["continuity"] = metricsJson(*spline);
     cj["continuity"]["median_ms"] = median(tSpline);
     cj["continuity"]["median_cpu_ms"] = median(cpuSpline);
+    cj["continuity"]["median_posture_ms"] = median(posturePerRun);
     allCpu.insert(allCpu.end(), cpuSpline.begin(), cpuSpline.end());
     cj["continuity_frames"] = metricsJson(*frames);
     cj["continuity_frames"]["median_ms"] = median(tFrames);

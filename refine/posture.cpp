@@ -46,6 +46,54 @@ struct FootHeightResidual {
   }
 };
 
+// Every term of Delta_posture (and the joint term) that ends at one sketched
+// joint, on that joint's chain: the same residuals as ProjectedJointResidual,
+// BoneAngleResidual and LimbRatioResidual (refine/detail/cost_functors.h),
+// from one evaluation of the chain. Unused parts give 0.
+//   r[0..1] = wj (Pi(P_target) - s)                     [px]
+//   r[2]    = wa atan2(u x v, u . v), u = Pi(P_target) - Pi(P_parentLink)   [rad]
+//   r[3]    = wr (S1 / S2 - 1)                          [1]
+struct SketchedJointResidual {
+  static constexpr int kResiduals = 4;
+  Chain chain;
+  CameraParams camera;
+  double target[2] = {0, 0};
+  double jointWeight = 0;
+  int parentLink = -1;  // angle term: the bone's parent joint in the chain, -1 = none
+  double sketchDir[2] = {1, 0};
+  double angleWeight = 0;
+  int proximalLink = -1, middleLink = -1;  // ratio term (chain to a wrist / ankle), -1 = none
+  double sketchRatio = 1;
+  double ratioWeight = 0;
+  template <typename T>
+  bool operator()(T const* const* p, T* r) const {
+    std::array<T, 3 * kMaxChainLinks> P;
+    chainPositions(chain, p, P.data());
+    T b[2];
+    camera.project(&P[3 * (chain.links.size() - 1)], b);
+    r[0] = T(jointWeight) * (b[0] - T(target[0]));
+    r[1] = T(jointWeight) * (b[1] - T(target[1]));
+    r[2] = T(0), r[3] = T(0);
+    if (parentLink >= 0) {
+      T a[2];
+      camera.project(&P[3 * parentLink], a);
+      T ux = b[0] - a[0], uy = b[1] - a[1];
+      T cr = ux * T(sketchDir[1]) - uy * T(sketchDir[0]);
+      T dt = ux * T(sketchDir[0]) + uy * T(sketchDir[1]);
+      r[2] = T(angleWeight) * atan2(cr, dt);
+    }
+    if (proximalLink >= 0) {
+      T sp[2], e[2];
+      camera.project(&P[3 * proximalLink], sp);
+      camera.project(&P[3 * middleLink], e);
+      T distal = sqrt((b[0] - e[0]) * (b[0] - e[0]) + (b[1] - e[1]) * (b[1] - e[1]) + T(1e-9));
+      T proximal = sqrt((sp[0] - e[0]) * (sp[0] - e[0]) + (sp[1] - e[1]) * (sp[1] - e[1]) + T(1e-9));
+      r[3] = T(ratioWeight) * (distal / proximal / T(sketchRatio) - T(1));
+    }
+    return true;
+  }
+};
+
 }  // namespace
 
 PostureReport adjustPosture(Clip& clip, int frame, const JointRoles& roles, const Figure& fig,
@@ -74,10 +122,28 @@ PostureReport adjustPosture(Clip& clip, int frame, const JointRoles& roles, cons
   FrameDeltas d(s.jointCount());
   CameraParams cam = CameraParams::from(camera);
   ceres::Problem problem;
+  // The terms per sketched joint (fused, PostureOptions::fusedChains), or
+  // one block per term below.
+  std::vector<SketchedJointResidual> fused(kSketchJointCount);
+  std::vector<char> used(kSketchJointCount, 0);
+  auto fusedAt = [&](SketchJoint sj) -> SketchedJointResidual& {
+    SketchedJointResidual& f = fused[int(sj)];
+    if (!used[int(sj)]) {
+      used[int(sj)] = 1;
+      f.chain = buildChain(clip, frame, root, roles[sj], active);
+      f.camera = cam;
+      f.target[0] = fig.at(sj).x, f.target[1] = fig.at(sj).y;
+    }
+    return f;
+  };
   // Position term: every sketched joint.
   for (int k = 0; k < kSketchJointCount; ++k) {
     SketchJoint sj = SketchJoint(k);
     if (!present(sj) || o.joint <= 0) continue;
+    if (o.fusedChains) {
+      fusedAt(sj).jointWeight = o.joint;
+      continue;
+    }
     Chain c = buildChain(clip, frame, root, roles[sj], active);
     auto blocks = chainBlocks(d, c);
     problem.AddResidualBlock(ProjectedJointResidual::Create(std::move(c), cam, fig.at(sj), o.joint), nullptr,
@@ -92,6 +158,11 @@ PostureReport adjustPosture(Clip& clip, int frame, const JointRoles& roles, cons
     int parentLink = c.find(roles[a]);
     if (parentLink < 0 || parentLink + 1 == int(c.links.size())) continue;
     double w = isDistalBone(b) ? o.angleDistal : o.angleProximal;
+    if (o.fusedChains && fusedAt(b).parentLink < 0) {
+      SketchedJointResidual& f = fusedAt(b);
+      f.parentLink = parentLink, f.sketchDir[0] = dir.x, f.sketchDir[1] = dir.y, f.angleWeight = w;
+      continue;
+    }
     auto blocks = chainBlocks(d, c);
     problem.AddResidualBlock(BoneAngleResidual::Create(std::move(c), parentLink, cam, dir, w), nullptr, blocks);
   }
@@ -108,9 +179,20 @@ PostureReport adjustPosture(Clip& clip, int frame, const JointRoles& roles, cons
     Chain c = buildChain(clip, frame, root, roles[limb[2]], active);
     int sl = c.find(roles[limb[0]]), el = c.find(roles[limb[1]]);
     if (sl < 0 || el < 0) continue;
+    if (o.fusedChains && fusedAt(limb[2]).proximalLink < 0) {
+      SketchedJointResidual& f = fusedAt(limb[2]);
+      f.proximalLink = sl, f.middleLink = el, f.sketchRatio = distal / proximal, f.ratioWeight = o.ratio;
+      continue;
+    }
     auto blocks = chainBlocks(d, c);
     problem.AddResidualBlock(LimbRatioResidual::Create(std::move(c), sl, el, cam, distal / proximal, o.ratio),
                              nullptr, blocks);
+  }
+  for (int k = 0; k < kSketchJointCount; ++k) {
+    if (!used[k]) continue;
+    const int blocks = chainBlockCount(fused[k].chain);
+    auto params = chainBlocks(d, fused[k].chain);
+    problem.AddResidualBlock(makeChainCost(std::move(fused[k]), blocks), nullptr, params);
   }
   // Held feet (only when the figure moves their chain).
   if (problem.NumResidualBlocks() > 0 && o.footHeight > 0)
@@ -139,7 +221,7 @@ PostureReport adjustPosture(Clip& clip, int frame, const JointRoles& roles, cons
   ceres::Solver::Options so;
   so.linear_solver_type = ceres::DENSE_NORMAL_CHOLESKY;
   so.max_num_iterations = o.maxIterations;
-  so.function_tolerance = 1e-7;
+  so.function_tolerance = o.functionTolerance;
   so.logging_type = ceres::SILENT;
   ceres::Solver::Summary summary;
   ceres::Solve(so, &problem, &summary);

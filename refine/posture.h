@@ -29,11 +29,19 @@ struct PostureOptions {
   double rootShift = 0.01;      // per cm of root translation change
   double jointLimitDegrees = 45;  // per-axis box bound on each rotation change
   int maxIterations = 30;
+  double functionTolerance = 1e-7;  // Ceres: stop when a step lowers the cost by less than this fraction
   // Per cm of height change of a foot joint held on the floor (FootHold
   // below). The 2D figure leaves the body's depth open; a held foot fixes it
   // at the floor, so the adjusted end pose does not sink through the ground
   // while it moves to match the figure. 0 ignores the holds.
   double footHeight = 0.0;
+  // How the same objective is evaluated. true (default): one Ceres residual
+  // block per sketched joint's chain, holding that joint's position term,
+  // the angle term of the bone ending there and the limb ratio term ending
+  // there (one forward kinematics and one autodiff pass instead of up to
+  // three). false: one block per term, as the paper lists them. Both give
+  // the same sum of squares (bench_refine --posture-fused 0|1).
+  bool fusedChains = true;
 };
 
 // A foot joint planted in the source at the adjusted frame: its world

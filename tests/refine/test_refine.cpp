@@ -277,3 +277,25 @@ TEST(Refine, AFootLineDrawnMovingAcrossAPlantIsFollowedAndAFootWithoutALineStays
   EXPECT_LT(kr->metrics.keptPlantSkateCm, kr->metrics.sourceKeptPlantSkateCm + 0.1);
   EXPECT_LT(kr->metrics.trajectoryErrorPx, 10.0);
 }
+
+TEST(Refine, FusedPostureBlocksSolveTheSameObjectiveAsOneBlockPerTerm) {
+  MS_REQUIRE_SHARED_DATA();
+  // Punch's closing figure (from another punch) is far from the source pose.
+  Case c = makeCase("dataset-1_punch_normal_001", "dataset-1_punch_normal_002", {}, 30);
+  const int last = c.source.frameCount - 1;
+  for (double joint : {1.0, 0.0}) {  // with the joint term, and the paper's term alone
+    PostureOptions fused, perTerm;
+    fused.joint = perTerm.joint = joint;
+    perTerm.fusedChains = false;
+    Clip a = c.source, b = c.source;
+    PostureReport ra = adjustPosture(a, last, c.roles, c.sketch.closing, c.camera, fused);
+    PostureReport rb = adjustPosture(b, last, c.roles, c.sketch.closing, c.camera, perTerm);
+    ASSERT_GT(ra.errorBeforePx, 20.0);
+    if (joint > 0) EXPECT_LT(ra.errorAfterPx, 3.0);
+    EXPECT_NEAR(ra.errorAfterPx, rb.errorAfterPx, 1e-3) << "joint weight " << joint;
+    double worst = 0;
+    for (int j = 0; j < a.jointCount(); ++j)
+      worst = std::max(worst, angle(conjugate(a.rotation(last, j)) * b.rotation(last, j)));
+    EXPECT_LT(worst, 1e-4) << "joint weight " << joint;
+  }
+}
