@@ -29,8 +29,14 @@
 // (weights.plantPriorVertical): a drawn ankle or toe line that contradicts
 // the planted foot moves where the foot stands, never makes it slide. A run
 // that includes frame 0 or n-1 keeps that end frame's position (the end
-// poses are fixed by posture adjustment). With `movablePlants = false` every
-// plant is pinned to the source's position (the plant wins over the line).
+// poses are fixed by posture adjustment). A run over the whole segment whose
+// two adjusted end poses put the foot more than `endPlantGapCm` apart (the
+// end figures ask the foot to be elsewhere at the end, e.g. a sketch that
+// ends a lunge away) cannot be one plant: it is split into a plant at each
+// end with the middle third released, where the foot steps
+// (detail/foot_intent.h, releaseContradictedPlants). With
+// `movablePlants = false` every plant is pinned to the source's position
+// (the plant wins over the line).
 //
 // Intent of a foot with a drawn line (`drawnFeetOverridePlants`, default;
 // refine/detail/foot_intent.h): a foot has a line when a trajectory is drawn

@@ -291,7 +291,9 @@ TEST(Refine, FusedPostureBlocksSolveTheSameObjectiveAsOneBlockPerTerm) {
     PostureReport ra = adjustPosture(a, last, c.roles, c.sketch.closing, c.camera, fused);
     PostureReport rb = adjustPosture(b, last, c.roles, c.sketch.closing, c.camera, perTerm);
     ASSERT_GT(ra.errorBeforePx, 20.0);
-    if (joint > 0) EXPECT_LT(ra.errorAfterPx, 3.0);
+    if (joint > 0) {
+      EXPECT_LT(ra.errorAfterPx, 3.0);
+    }
     EXPECT_NEAR(ra.errorAfterPx, rb.errorAfterPx, 1e-3) << "joint weight " << joint;
     double worst = 0;
     for (int j = 0; j < a.jointCount(); ++j)
