@@ -46,50 +46,53 @@ struct FootHeightResidual {
   }
 };
 
-// Every term of Delta_posture (and the joint term) that ends at one sketched
-// joint, on that joint's chain: the same residuals as ProjectedJointResidual,
-// BoneAngleResidual and LimbRatioResidual (refine/detail/cost_functors.h),
-// from one evaluation of the chain. Unused parts give 0.
-//   r[0..1] = wj (Pi(P_target) - s)                     [px]
-//   r[2]    = wa atan2(u x v, u . v), u = Pi(P_target) - Pi(P_parentLink)   [rad]
-//   r[3]    = wr (S1 / S2 - 1)                          [1]
-struct SketchedJointResidual {
-  static constexpr int kResiduals = 4;
+// The terms of Delta_posture (and the joint term) of every sketched joint on
+// one chain, evaluated together: the same residuals as
+// ProjectedJointResidual, BoneAngleResidual and LimbRatioResidual
+// (refine/detail/cost_functors.h) from one forward kinematics of the chain.
+// A chain runs to its deepest sketched joint (a wrist, toe, head) and holds
+// the terms of the sketched joints on it that no deeper chain took.
+//   per position term:  wj (Pi(P_link) - s)                          [2, px]
+//   per angle term:     wa atan2(u x v, u . v), u = Pi(P_child) - Pi(P_parent)   [1, rad]
+//   per ratio term:     wr (S1 / S2 - 1)                             [1]
+// Unused residuals (up to kResiduals) are 0.
+struct ChainTermsResidual {
+  static constexpr int kResiduals = 24;
+  struct Position { int link; double target[2]; double weight; };
+  struct Angle { int parent, child; double dir[2]; double weight; };
+  struct Ratio { int proximal, middle, distal; double ratio, weight; };
   Chain chain;
   CameraParams camera;
-  double target[2] = {0, 0};
-  double jointWeight = 0;
-  int parentLink = -1;  // angle term: the bone's parent joint in the chain, -1 = none
-  double sketchDir[2] = {1, 0};
-  double angleWeight = 0;
-  int proximalLink = -1, middleLink = -1;  // ratio term (chain to a wrist / ankle), -1 = none
-  double sketchRatio = 1;
-  double ratioWeight = 0;
+  std::vector<Position> positions;
+  std::vector<Angle> angles;
+  std::vector<Ratio> ratios;
+  int residualCount() const { return 2 * int(positions.size()) + int(angles.size()) + int(ratios.size()); }
   template <typename T>
   bool operator()(T const* const* p, T* r) const {
     std::array<T, 3 * kMaxChainLinks> P;
     chainPositions(chain, p, P.data());
-    T b[2];
-    camera.project(&P[3 * (chain.links.size() - 1)], b);
-    r[0] = T(jointWeight) * (b[0] - T(target[0]));
-    r[1] = T(jointWeight) * (b[1] - T(target[1]));
-    r[2] = T(0), r[3] = T(0);
-    if (parentLink >= 0) {
-      T a[2];
-      camera.project(&P[3 * parentLink], a);
-      T ux = b[0] - a[0], uy = b[1] - a[1];
-      T cr = ux * T(sketchDir[1]) - uy * T(sketchDir[0]);
-      T dt = ux * T(sketchDir[0]) + uy * T(sketchDir[1]);
-      r[2] = T(angleWeight) * atan2(cr, dt);
+    std::array<T, 2 * kMaxChainLinks> c;
+    for (size_t i = 0; i < chain.links.size(); ++i) camera.project(&P[3 * i], &c[2 * i]);
+    int k = 0;
+    for (const Position& t : positions) {
+      r[k++] = T(t.weight) * (c[2 * t.link] - T(t.target[0]));
+      r[k++] = T(t.weight) * (c[2 * t.link + 1] - T(t.target[1]));
     }
-    if (proximalLink >= 0) {
-      T sp[2], e[2];
-      camera.project(&P[3 * proximalLink], sp);
-      camera.project(&P[3 * middleLink], e);
-      T distal = sqrt((b[0] - e[0]) * (b[0] - e[0]) + (b[1] - e[1]) * (b[1] - e[1]) + T(1e-9));
+    for (const Angle& t : angles) {
+      T ux = c[2 * t.child] - c[2 * t.parent], uy = c[2 * t.child + 1] - c[2 * t.parent + 1];
+      T cr = ux * T(t.dir[1]) - uy * T(t.dir[0]);
+      T dt = ux * T(t.dir[0]) + uy * T(t.dir[1]);
+      r[k++] = T(t.weight) * atan2(cr, dt);
+    }
+    for (const Ratio& t : ratios) {
+      const T* w = &c[2 * t.distal];
+      const T* e = &c[2 * t.middle];
+      const T* sp = &c[2 * t.proximal];
+      T distal = sqrt((w[0] - e[0]) * (w[0] - e[0]) + (w[1] - e[1]) * (w[1] - e[1]) + T(1e-9));
       T proximal = sqrt((sp[0] - e[0]) * (sp[0] - e[0]) + (sp[1] - e[1]) * (sp[1] - e[1]) + T(1e-9));
-      r[3] = T(ratioWeight) * (distal / proximal / T(sketchRatio) - T(1));
+      r[k++] = T(t.weight) * (distal / proximal / T(t.ratio) - T(1));
     }
+    for (; k < kResiduals; ++k) r[k] = T(0);
     return true;
   }
 };
@@ -122,27 +125,47 @@ PostureReport adjustPosture(Clip& clip, int frame, const JointRoles& roles, cons
   FrameDeltas d(s.jointCount());
   CameraParams cam = CameraParams::from(camera);
   ceres::Problem problem;
-  // The terms per sketched joint (fused, PostureOptions::fusedChains), or
-  // one block per term below.
-  std::vector<SketchedJointResidual> fused(kSketchJointCount);
+  // The terms on shared chains (PostureOptions::fusedChains), or one block
+  // per term below. A sketched joint's host: its deepest sketched
+  // descendant-or-self (depth = ancestors), whose chain passes through it.
+  auto depth = [&](int j) {
+    int n = 0;
+    for (int a = j; a >= 0; a = s.joints[a].parent) ++n;
+    return n;
+  };
+  std::vector<int> hostOf(kSketchJointCount, -1);
+  for (int k = 0; k < kSketchJointCount; ++k) {
+    if (!present(SketchJoint(k))) continue;
+    for (int h = 0; h < kSketchJointCount; ++h)
+      if (present(SketchJoint(h)) && isDescendantOrSelf(s, roles[SketchJoint(h)], roles[SketchJoint(k)]) &&
+          (hostOf[k] < 0 || depth(roles[SketchJoint(h)]) > depth(roles[SketchJoint(hostOf[k])])))
+        hostOf[k] = h;
+  }
+  std::vector<ChainTermsResidual> fused(kSketchJointCount);
   std::vector<char> used(kSketchJointCount, 0);
-  auto fusedAt = [&](SketchJoint sj) -> SketchedJointResidual& {
-    SketchedJointResidual& f = fused[int(sj)];
-    if (!used[int(sj)]) {
-      used[int(sj)] = 1;
-      f.chain = buildChain(clip, frame, root, roles[sj], active);
+  // The chain holding joint sj's terms and sj's link in it (or nullptr when it is full).
+  auto hostFor = [&](SketchJoint sj, int extraResiduals) -> ChainTermsResidual* {
+    const int h = hostOf[int(sj)];
+    if (h < 0) return nullptr;
+    ChainTermsResidual& f = fused[h];
+    if (!used[h]) {
+      used[h] = 1;
+      f.chain = buildChain(clip, frame, root, roles[SketchJoint(h)], active);
       f.camera = cam;
-      f.target[0] = fig.at(sj).x, f.target[1] = fig.at(sj).y;
     }
-    return f;
+    if (f.residualCount() + extraResiduals > ChainTermsResidual::kResiduals) return nullptr;
+    return &f;
   };
   // Position term: every sketched joint.
   for (int k = 0; k < kSketchJointCount; ++k) {
     SketchJoint sj = SketchJoint(k);
     if (!present(sj) || o.joint <= 0) continue;
-    if (o.fusedChains) {
-      fusedAt(sj).jointWeight = o.joint;
-      continue;
+    if (ChainTermsResidual* f = o.fusedChains ? hostFor(sj, 2) : nullptr) {
+      const int link = f->chain.find(roles[sj]);
+      if (link >= 0) {
+        f->positions.push_back({link, {fig.at(sj).x, fig.at(sj).y}, o.joint});
+        continue;
+      }
     }
     Chain c = buildChain(clip, frame, root, roles[sj], active);
     auto blocks = chainBlocks(d, c);
@@ -158,10 +181,12 @@ PostureReport adjustPosture(Clip& clip, int frame, const JointRoles& roles, cons
     int parentLink = c.find(roles[a]);
     if (parentLink < 0 || parentLink + 1 == int(c.links.size())) continue;
     double w = isDistalBone(b) ? o.angleDistal : o.angleProximal;
-    if (o.fusedChains && fusedAt(b).parentLink < 0) {
-      SketchedJointResidual& f = fusedAt(b);
-      f.parentLink = parentLink, f.sketchDir[0] = dir.x, f.sketchDir[1] = dir.y, f.angleWeight = w;
-      continue;
+    if (ChainTermsResidual* f = o.fusedChains ? hostFor(b, 1) : nullptr) {
+      const int parent = f->chain.find(roles[a]), child = f->chain.find(roles[b]);
+      if (parent >= 0 && child > parent) {
+        f->angles.push_back({parent, child, {dir.x, dir.y}, w});
+        continue;
+      }
     }
     auto blocks = chainBlocks(d, c);
     problem.AddResidualBlock(BoneAngleResidual::Create(std::move(c), parentLink, cam, dir, w), nullptr, blocks);
@@ -179,17 +204,20 @@ PostureReport adjustPosture(Clip& clip, int frame, const JointRoles& roles, cons
     Chain c = buildChain(clip, frame, root, roles[limb[2]], active);
     int sl = c.find(roles[limb[0]]), el = c.find(roles[limb[1]]);
     if (sl < 0 || el < 0) continue;
-    if (o.fusedChains && fusedAt(limb[2]).proximalLink < 0) {
-      SketchedJointResidual& f = fusedAt(limb[2]);
-      f.proximalLink = sl, f.middleLink = el, f.sketchRatio = distal / proximal, f.ratioWeight = o.ratio;
-      continue;
+    if (ChainTermsResidual* f = o.fusedChains ? hostFor(limb[2], 1) : nullptr) {
+      const int hs = f->chain.find(roles[limb[0]]), he = f->chain.find(roles[limb[1]]),
+                hw = f->chain.find(roles[limb[2]]);
+      if (hs >= 0 && he >= 0 && hw >= 0) {
+        f->ratios.push_back({hs, he, hw, distal / proximal, o.ratio});
+        continue;
+      }
     }
     auto blocks = chainBlocks(d, c);
     problem.AddResidualBlock(LimbRatioResidual::Create(std::move(c), sl, el, cam, distal / proximal, o.ratio),
                              nullptr, blocks);
   }
   for (int k = 0; k < kSketchJointCount; ++k) {
-    if (!used[k]) continue;
+    if (!used[k] || fused[k].residualCount() == 0) continue;
     const int blocks = chainBlockCount(fused[k].chain);
     auto params = chainBlocks(d, fused[k].chain);
     problem.AddResidualBlock(makeChainCost(std::move(fused[k]), blocks), nullptr, params);

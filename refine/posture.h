@@ -36,11 +36,11 @@ struct PostureOptions {
   // while it moves to match the figure. 0 ignores the holds.
   double footHeight = 0.0;
   // How the same objective is evaluated. true (default): one Ceres residual
-  // block per sketched joint's chain, holding that joint's position term,
-  // the angle term of the bone ending there and the limb ratio term ending
-  // there (one forward kinematics and one autodiff pass instead of up to
-  // three). false: one block per term, as the paper lists them. Both give
-  // the same sum of squares (bench_refine --posture-fused 0|1).
+  // block per chain to a deepest sketched joint (wrist, toe, head), holding
+  // the position, bone angle and limb ratio terms of the sketched joints on
+  // it (one forward kinematics and one autodiff pass per chain). false: one
+  // block per term, each on its own chain, as the paper lists them. Both
+  // give the same sum of squares (bench_refine --posture-fused 0|1).
   bool fusedChains = true;
 };
 
