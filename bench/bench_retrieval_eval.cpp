@@ -91,6 +91,13 @@ int main(int argc, char** argv) {
     else if (a == "--coarse-yaws" && i + 1 < argc) base.coarseYaws = std::atoi(argv[++i]);
     else if (a == "--paper-distance-weight" && i + 1 < argc) base.paperDistanceWeight = std::atof(argv[++i]);
     else if (a == "--centroid-weight" && i + 1 < argc) base.centroidWeight = std::atof(argv[++i]);
+    else if (a == "--fit-candidates" && i + 1 < argc) base.fitCandidates = std::atoi(argv[++i]);
+    else if (a == "--fit-weight" && i + 1 < argc) base.fitWeight = std::atof(argv[++i]);
+    else if (a == "--fit-joint-sigma" && i + 1 < argc) base.fitJointSigmaPx = std::atof(argv[++i]);
+    else if (a == "--fit-line-sigma" && i + 1 < argc) base.fitLineSigmaPx = std::atof(argv[++i]);
+    else if (a == "--fit-line-weight" && i + 1 < argc) base.fitLineWeight = std::atof(argv[++i]);
+    else if (a == "--fit-scale-sigma" && i + 1 < argc) base.fitScaleSigma = std::atof(argv[++i]);
+    else if (a == "--fit-iterations" && i + 1 < argc) base.fitIterations = std::atoi(argv[++i]);
     else if (a == "--levels" && i + 1 < argc) {
       levels.clear();
       for (char c : std::string(argv[++i])) if (c >= '0' && c <= '3') levels.push_back(c - '0');

@@ -16,6 +16,7 @@
 
 #include "recon/sketch_view.h"
 #include "retrieval/posture_kernel.h"
+#include "retrieval/segment_fit.h"
 #include "retrieval/trajectory_distance.h"
 
 namespace ms {
@@ -37,6 +38,7 @@ struct SketchSide {
   std::array<PelvisRecovery, 2> recovery;  // initial, closing
   std::array<PostureFeatures, 2> features;
   std::array<Vec2, 2> rootCanvas;
+  std::array<std::array<Vec2, kPostureJoints>, 2> canvasJoints;  // the 16 posture joints, canvas pixels
   // The 16 joints relative to their centroid, view coordinates divided by the scale (file units).
   std::array<std::array<float, kPostureJoints>, 2> relX, relY;
   std::array<Vec2, 2> centroidCanvas;
@@ -132,6 +134,7 @@ Expected<SketchSide> prepareSketch(const SketchDocument& d, const std::array<dou
     for (int b = 0; b < kPostureBones; ++b)
       s.bone[k][b] = (view[int(bones[b].second)] - view[int(bones[b].first)]) * (1.0 / s.scale);
     s.rootCanvas[k] = f.at(SketchJoint::root);
+    for (int j = 0; j < kPostureJoints; ++j) s.canvasJoints[k][j] = f.at(SketchJoint(j));
   }
   for (const Trajectory& t : d.trajectories) {
     SketchSide::Line line;
@@ -407,7 +410,7 @@ std::vector<RetrievalResult> retrievePaper(const PostureStore& st, const std::ar
 
 struct Scored {
   int clip = 0, gi = 0, gc = 0;
-  double di = 0, dc = 0, sim = 1, offset = 0, score = 0;
+  double di = 0, dc = 0, sim = 1, offset = 0, score = 0, fitCost = 0;
   Vec3 normal;
   Quat worldToView;
 };
@@ -629,10 +632,42 @@ std::vector<RetrievalResult> retrieveImproved(const PostureStore& st, const std:
     }
     p.score = p.di + p.dc + o.trajectoryWeight * (1 - p.sim) + o.positionWeight * p.offset;
   });
+  std::sort(pairs.begin(), pairs.end(), [](const Scored& a, const Scored& b) { return a.score < b.score; });
+  // Re-ranking: the best `fitCandidates` segments get one camera fitted to
+  // both figures and the lines (segment_fit.h); their score gains
+  // fitWeight * the fit's cost, and they rank before the others.
+  const int fitted = std::min(int(pairs.size()), std::max(0, o.fitCandidates));
+  if (fitted > 0 && o.fitWeight != 0) {
+    SegmentSketch sk;
+    sk.figure = s.canvasJoints;
+    for (const auto& line : s.lines) sk.lines.push_back(line.points);
+    SegmentFitOptions fo;
+    fo.jointSigmaPx = o.fitJointSigmaPx, fo.lineSigmaPx = o.fitLineSigmaPx, fo.lineWeight = o.fitLineWeight;
+    fo.scaleSigma = o.fitScaleSigma, fo.iterations = o.fitIterations;
+    parallelClips(fitted, o.threads, [&](int pi) {
+      Scored& p = pairs[pi];
+      if (!std::isfinite(p.score)) return;
+      SegmentPoses poses;
+      for (int j = 0; j < kPostureJoints; ++j)
+        poses.figure[0][j] = st.worldJoint(p.gi, j), poses.figure[1][j] = st.worldJoint(p.gc, j);
+      const int step = p.gc - p.gi > 120 ? 2 : 1;
+      for (const auto& line : s.lines) {
+        std::vector<Vec3> path;
+        for (int g = p.gi; g <= p.gc; g += step) path.push_back(st.worldJoint(g, line.joint));
+        if ((p.gc - p.gi) % step) path.push_back(st.worldJoint(p.gc, line.joint));
+        poses.paths.push_back(std::move(path));
+      }
+      const StoredClip& clip = st.clips[p.clip];
+      SketchCamera start = centroidCamera(st, p.gi, p.worldToView, clipScale(s, clip, meanBones), s);
+      SegmentFit fit = fitSegmentCamera(sk, poses, start, fo);
+      p.fitCost = fit.cost;
+      p.score += o.fitWeight * fit.cost;
+    });
+    std::stable_sort(pairs.begin(), pairs.begin() + fitted, [](const Scored& a, const Scored& b) { return a.score < b.score; });
+  }
   stats.segmentMs = msSince(t1);
 
   auto t2 = Clock::now();
-  std::sort(pairs.begin(), pairs.end(), [](const Scored& a, const Scored& b) { return a.score < b.score; });
   std::vector<RetrievalResult> out;
   std::vector<const Scored*> kept;
   for (const Scored& p : pairs) {

@@ -90,6 +90,16 @@ struct RetrievalOptions {
   double boneDirectionWeight = 0;
   bool alignTrajectories = false;  // position term after the best translation of the projected path
   int trimWorst = 0;  // the worst this many joints / bones left out of each term (a badly drawn limb)
+  // Re-ranking (segment_fit.h): the best `fitCandidates` segments by the
+  // score above get one camera fitted jointly to both figures and the lines;
+  // score += fitWeight * the fit's cost (a negative log-likelihood).
+  int fitCandidates = 40;        // 0 = off
+  double fitWeight = 1;
+  double fitJointSigmaPx = 8;    // drawn joint jitter assumed by the fit
+  double fitLineSigmaPx = 10;    // drawn trajectory point jitter assumed by the fit
+  double fitLineWeight = 1;      // on the lines' part of the fit's cost
+  double fitScaleSigma = 0.05;   // relative error of the T-pose's scale
+  int fitIterations = 6;
 };
 
 struct RetrievalResult {

@@ -1,0 +1,249 @@
+#include "retrieval/segment_fit.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "recon/pelvis_plane.h"
+#include "recon/sketch_view.h"
+#include "sketch/document.h"
+
+namespace ms {
+
+std::vector<int> monotoneAssignment(const std::vector<Vec2>& q, const std::vector<Vec2>& p, double* costOut) {
+  const int n = int(q.size()), m = int(p.size());
+  std::vector<int> a(size_t(std::max(n, 0)), 0);
+  if (n == 0 || m == 0) {
+    if (costOut) *costOut = 0;
+    return a;
+  }
+  auto c = [&](int i, int j) {
+    const Vec2 d = q[i] - p[j];
+    return dot(d, d);
+  };
+  if (n == 1) {
+    if (costOut) *costOut = c(0, 0);
+    return a;
+  }
+  const double inf = std::numeric_limits<double>::infinity();
+  // D[j] = best cost of points 0..i with point i on frame j;
+  // from[i][j] = the frame of point i - 1 on that best warp.
+  std::vector<double> D(static_cast<size_t>(m), inf), nextRow(static_cast<size_t>(m), 0.0);
+  std::vector<int> from(size_t(n) * size_t(m), 0);
+  D[0] = c(0, 0);
+  for (int i = 1; i < n; ++i) {
+    double best = inf;
+    int arg = 0;
+    for (int j = 0; j < m; ++j) {
+      if (D[j] < best) best = D[j], arg = j;  // min over frames j' <= j
+      nextRow[j] = best + c(i, j);
+      from[size_t(i) * m + j] = arg;
+    }
+    std::swap(D, nextRow);
+  }
+  if (costOut) *costOut = D[m - 1];
+  a[n - 1] = m - 1;
+  for (int i = n - 1; i > 0; --i) a[i - 1] = from[size_t(i) * m + a[i]];
+  return a;
+}
+
+namespace {
+
+constexpr int kParams = 5;  // yaw, elevation, log scale, offset x, offset y
+
+struct Camera {
+  Mat3 m;
+  double s;
+  Vec2 o;
+  Vec2 project(const Vec3& w) const {
+    const double vx = m.m[0][0] * w.x + m.m[0][1] * w.y + m.m[0][2] * w.z;
+    const double vy = m.m[1][0] * w.x + m.m[1][1] * w.y + m.m[1][2] * w.z;
+    return {s * vx + o.x, -s * vy + o.y};
+  }
+};
+
+struct Problem {
+  const SegmentSketch& sketch;
+  const SegmentPoses& poses;
+  const SketchCamera& start;
+  const SegmentFitOptions& o;
+
+  Quat rotation(const double* x) const { return rotationX(x[1]) * start.rotation * rotationY(x[0]); }
+  Camera camera(const double* x) const {
+    return {toMatrix(rotation(x)), start.scale * std::exp(x[2]), {start.offset.x + x[3], start.offset.y + x[4]}};
+  }
+};
+
+// Quantities held fixed during one step: the bones' along-sigmas and the warps.
+struct Frozen {
+  std::array<std::array<double, kPostureBones>, 2> alongSigma{};
+  std::vector<std::vector<int>> warp;
+};
+
+// Normalised residuals at x under the frozen sigmas / warps, appended to r
+// (weights folded in); the parts of the cost into `parts` if given.
+void residuals(const Problem& P, const Frozen& F, const double* x, std::vector<double>& r, SegmentFit* parts) {
+  r.clear();
+  const Camera cam = P.camera(x);
+  const auto& bones = sketchBones();
+  const double sp = std::sqrt(2.0) * P.o.jointSigmaPx;
+  double bone = 0, root = 0, line = 0;
+  for (int k = 0; k < 2; ++k) {
+    std::array<Vec2, kPostureJoints> proj;
+    for (int j = 0; j < kPostureJoints; ++j) proj[j] = cam.project(P.poses.figure[k][j]);
+    for (int b = 0; b < kPostureBones; ++b) {
+      const int pa = int(bones[b].first), ch = int(bones[b].second);
+      const Vec2 pb = proj[ch] - proj[pa], sb = P.sketch.figure[k][ch] - P.sketch.figure[k][pa];
+      const double L = length(pb);
+      const Vec2 u = L > 1e-6 ? pb * (1 / L) : Vec2{1, 0};
+      const Vec2 d = sb - pb;
+      const double ra = dot(d, u) / F.alongSigma[k][b], rp = (u.x * d.y - u.y * d.x) / sp;
+      r.push_back(ra), r.push_back(rp);
+      bone += 0.5 * (ra * ra + rp * rp);
+    }
+    const Vec2 d = P.sketch.figure[k][0] - proj[0];
+    r.push_back(d.x / P.o.jointSigmaPx), r.push_back(d.y / P.o.jointSigmaPx);
+    root += 0.5 * dot(d, d) / (P.o.jointSigmaPx * P.o.jointSigmaPx);
+  }
+  const double lw = std::sqrt(std::max(0.0, P.o.lineWeight)) / P.o.lineSigmaPx;
+  for (size_t l = 0; l < P.sketch.lines.size(); ++l) {
+    const auto& q = P.sketch.lines[l];
+    const auto& path = P.poses.paths[l];
+    for (size_t i = 0; i < q.size(); ++i) {
+      const Vec2 d = q[i] - cam.project(path[size_t(F.warp[l][i])]);
+      r.push_back(d.x * lw), r.push_back(d.y * lw);
+      line += 0.5 * dot(d, d) * lw * lw;
+    }
+  }
+  const double rs = x[2] / P.o.scaleSigma;
+  r.push_back(rs);
+  if (parts) {
+    // The Gaussian normaliser of the along-bone sigmas, so a pose whose bones
+    // project longer gains nothing from their looser tolerance.
+    for (int k = 0; k < 2; ++k)
+      for (int b = 0; b < kPostureBones; ++b) bone += std::log(F.alongSigma[k][b] / sp);
+    parts->boneCost = bone, parts->rootCost = root, parts->lineCost = line, parts->scaleCost = 0.5 * rs * rs;
+    parts->cost = bone + root + line + parts->scaleCost;
+  }
+}
+
+// Re-solves the sigmas and warps for the camera at x.
+void freeze(const Problem& P, const double* x, Frozen& F) {
+  const Camera cam = P.camera(x);
+  const auto& bones = sketchBones();
+  const double t2 = P.o.boneTolerance * P.o.boneTolerance / 3, j2 = 2 * P.o.jointSigmaPx * P.o.jointSigmaPx;
+  for (int k = 0; k < 2; ++k)
+    for (int b = 0; b < kPostureBones; ++b) {
+      const double L = length(cam.project(P.poses.figure[k][int(bones[b].second)]) -
+                              cam.project(P.poses.figure[k][int(bones[b].first)]));
+      F.alongSigma[k][b] = std::sqrt(t2 * L * L + j2);
+    }
+  F.warp.resize(P.sketch.lines.size());
+  std::vector<Vec2> proj;
+  for (size_t l = 0; l < P.sketch.lines.size(); ++l) {
+    proj.clear();
+    for (const Vec3& w : P.poses.paths[l]) proj.push_back(cam.project(w));
+    F.warp[l] = monotoneAssignment(P.sketch.lines[l], proj);
+  }
+}
+
+// Solves the kParams x kParams system A d = b (A symmetric positive definite
+// after damping) by Gaussian elimination with partial pivoting.
+bool solve(std::array<std::array<double, kParams>, kParams> A, std::array<double, kParams> b, std::array<double, kParams>& d) {
+  for (int c = 0; c < kParams; ++c) {
+    int piv = c;
+    for (int r = c + 1; r < kParams; ++r)
+      if (std::abs(A[r][c]) > std::abs(A[piv][c])) piv = r;
+    if (std::abs(A[piv][c]) < 1e-300) return false;
+    std::swap(A[c], A[piv]), std::swap(b[c], b[piv]);
+    for (int r = c + 1; r < kParams; ++r) {
+      const double f = A[r][c] / A[c][c];
+      for (int k = c; k < kParams; ++k) A[r][k] -= f * A[c][k];
+      b[r] -= f * b[c];
+    }
+  }
+  for (int c = kParams - 1; c >= 0; --c) {
+    double v = b[c];
+    for (int k = c + 1; k < kParams; ++k) v -= A[c][k] * d[k];
+    d[c] = v / A[c][c];
+  }
+  return true;
+}
+
+double sumSquares(const std::vector<double>& r) {
+  double s = 0;
+  for (double v : r) s += v * v;
+  return s;
+}
+
+}  // namespace
+
+SegmentFit fitSegmentCamera(const SegmentSketch& sketch, const SegmentPoses& poses, const SketchCamera& start,
+                            const SegmentFitOptions& o) {
+  const Problem P{sketch, poses, start, o};
+  double x[kParams] = {0, 0, 0, 0, 0};
+  Frozen F;
+  freeze(P, x, F);
+  std::vector<double> r, rh;
+  residuals(P, F, x, r, nullptr);
+  double cost = sumSquares(r);
+  double lambda = 1e-3;
+  const double step[kParams] = {1e-5, 1e-5, 1e-5, 1e-3, 1e-3};
+  int it = 0;
+  for (; it < o.iterations; ++it) {
+    // Forward-difference Jacobian of the residuals (warps, sigmas frozen).
+    const size_t n = r.size();
+    std::vector<std::array<double, kParams>> J(n);
+    for (int p = 0; p < kParams; ++p) {
+      double xh[kParams];
+      std::copy(x, x + kParams, xh);
+      xh[p] += step[p];
+      residuals(P, F, xh, rh, nullptr);
+      for (size_t i = 0; i < n; ++i) J[i][p] = (rh[i] - r[i]) / step[p];
+    }
+    std::array<std::array<double, kParams>, kParams> A{};
+    std::array<double, kParams> g{};
+    for (size_t i = 0; i < n; ++i)
+      for (int a = 0; a < kParams; ++a) {
+        g[a] -= J[i][a] * r[i];
+        for (int b = 0; b < kParams; ++b) A[a][b] += J[i][a] * J[i][b];
+      }
+    bool improved = false;
+    for (int tries = 0; tries < 6 && !improved; ++tries) {
+      auto D = A;
+      for (int a = 0; a < kParams; ++a) D[a][a] += lambda * std::max(A[a][a], 1e-9);
+      std::array<double, kParams> d{};
+      if (!solve(D, g, d)) break;
+      double xn[kParams];
+      for (int a = 0; a < kParams; ++a) xn[a] = x[a] + d[a];
+      residuals(P, F, xn, rh, nullptr);
+      const double c = sumSquares(rh);
+      if (c < cost) {
+        std::copy(xn, xn + kParams, x);
+        improved = true;
+        lambda = std::max(1e-7, lambda * 0.3);
+      } else {
+        lambda *= 10;
+      }
+    }
+    if (!improved) break;
+    // New sigmas and warps for the new camera, then the residuals under them.
+    freeze(P, x, F);
+    residuals(P, F, x, r, nullptr);
+    const double before = cost;
+    cost = sumSquares(r);
+    if (before - cost < 1e-4 * before) {
+      ++it;
+      break;
+    }
+  }
+  SegmentFit fit;
+  residuals(P, F, x, r, &fit);
+  fit.iterations = it;
+  fit.camera.rotation = P.rotation(x);
+  fit.camera.scale = start.scale * std::exp(x[2]);
+  fit.camera.offset = {start.offset.x + x[3], start.offset.y + x[4]};
+  return fit;
+}
+
+}  // namespace ms
