@@ -109,8 +109,23 @@ void residuals(const Problem& P, const Frozen& F, const double* x, std::vector<d
   for (size_t l = 0; l < P.sketch.lines.size(); ++l) {
     const auto& q = P.sketch.lines[l];
     const auto& path = P.poses.paths[l];
+    const int m = int(path.size());
     for (size_t i = 0; i < q.size(); ++i) {
-      const Vec2 d = q[i] - cam.project(path[size_t(F.warp[l][i])]);
+      // The nearest point of the projected path on the two pieces around the
+      // warped frame (the ends stay on the path's ends): no jump between frames.
+      const int a = F.warp[l][i];
+      const Vec2 pa = cam.project(path[size_t(a)]);
+      Vec2 d = q[i] - pa;
+      if (i > 0 && i + 1 < q.size())
+        for (int b : {a - 1, a + 1}) {
+          if (b < 0 || b >= m) continue;
+          const Vec2 e = cam.project(path[size_t(b)]) - pa;
+          const double ee = dot(e, e);
+          if (ee <= 1e-12) continue;
+          const double t = std::clamp(dot(q[i] - pa, e) / ee, 0.0, 1.0);
+          const Vec2 dd = q[i] - (pa + e * t);
+          if (dot(dd, dd) < dot(d, d)) d = dd;
+        }
       r.push_back(d.x * lw), r.push_back(d.y * lw);
       line += 0.5 * dot(d, d) * lw * lw;
     }
@@ -209,6 +224,7 @@ SegmentFit fitSegmentCamera(const SegmentSketch& sketch, const SegmentPoses& pos
         for (int b = 0; b < kParams; ++b) A[a][b] += J[i][a] * J[i][b];
       }
     bool improved = false;
+    double accepted = cost;
     for (int tries = 0; tries < 6 && !improved; ++tries) {
       auto D = A;
       for (int a = 0; a < kParams; ++a) D[a][a] += lambda * std::max(A[a][a], 1e-9);
@@ -219,6 +235,7 @@ SegmentFit fitSegmentCamera(const SegmentSketch& sketch, const SegmentPoses& pos
       residuals(P, F, xn, rh, nullptr);
       const double c = sumSquares(rh);
       if (c < cost) {
+        accepted = c;
         std::copy(xn, xn + kParams, x);
         improved = true;
         lambda = std::max(1e-7, lambda * 0.3);
@@ -227,12 +244,13 @@ SegmentFit fitSegmentCamera(const SegmentSketch& sketch, const SegmentPoses& pos
       }
     }
     if (!improved) break;
-    // New sigmas and warps for the new camera, then the residuals under them.
+    // New sigmas and warps for the new camera, then the residuals under them
+    // (the next step's starting cost). Stop once a step gains little.
+    const double gain = cost - accepted;
     freeze(P, x, F);
     residuals(P, F, x, r, nullptr);
-    const double before = cost;
     cost = sumSquares(r);
-    if (before - cost < 1e-4 * before) {
+    if (gain < 1e-6 * cost) {
       ++it;
       break;
     }
