@@ -98,6 +98,7 @@ int main(int argc, char** argv) {
     else if (a == "--fit-line-weight" && i + 1 < argc) base.fitLineWeight = std::atof(argv[++i]);
     else if (a == "--fit-scale-sigma" && i + 1 < argc) base.fitScaleSigma = std::atof(argv[++i]);
     else if (a == "--fit-iterations" && i + 1 < argc) base.fitIterations = std::atoi(argv[++i]);
+    else if (a == "--fit-path-points" && i + 1 < argc) base.fitPathPoints = std::atoi(argv[++i]);
     else if (a == "--levels" && i + 1 < argc) {
       levels.clear();
       for (char c : std::string(argv[++i])) if (c >= '0' && c <= '3') levels.push_back(c - '0');
@@ -124,7 +125,7 @@ int main(int argc, char** argv) {
   std::mt19937 rng(seed);
   for (int li : levels) {
     const Level& L = kLevels[li];
-    struct Tally { int h1 = 0, h5 = 0, n = 0, empty = 0; double ms = 0, pms = 0, sms = 0, tms = 0; } tally[2];
+    struct Tally { int h1 = 0, h5 = 0, n = 0, empty = 0; double ms = 0, pms = 0, sms = 0, tms = 0, rms = 0; } tally[2];
     double normalErr = 0;
     int normalN = 0;
     for (int q = 0; q < queries; ++q) {
@@ -151,7 +152,7 @@ int main(int argc, char** argv) {
           continue;
         }
         Tally& t = tally[m];
-        t.n++, t.ms += st.totalMs, t.pms += st.postureMs, t.sms += st.segmentMs, t.tms += st.trajectoryMs;
+        t.n++, t.ms += st.totalMs, t.pms += st.postureMs, t.sms += st.segmentMs, t.tms += st.trajectoryMs, t.rms += st.rerankMs;
         if (res->empty()) t.empty++;
         for (size_t k = 0; k < res->size(); ++k)
           if (hit((*res)[k], clip.name, start, end)) {
@@ -191,7 +192,7 @@ int main(int argc, char** argv) {
                                           {"hit_at_5", t.n ? double(t.h5) / t.n : 0},
                                           {"no_result", t.empty},
                                           {"queries", t.n},
-                                          {"mean_ms", t.n ? t.ms / t.n : 0}, {"mean_posture_ms", t.n ? t.pms / t.n : 0}, {"mean_segment_ms", t.n ? t.sms / t.n : 0}, {"mean_trajectory_ms", t.n ? t.tms / t.n : 0}};
+                                          {"mean_ms", t.n ? t.ms / t.n : 0}, {"mean_posture_ms", t.n ? t.pms / t.n : 0}, {"mean_segment_ms", t.n ? t.sms / t.n : 0}, {"mean_trajectory_ms", t.n ? t.tms / t.n : 0}, {"mean_rerank_ms", t.n ? t.rms / t.n : 0}};
     }
     out["levels"][L.name] = lj;
   }

@@ -80,58 +80,116 @@ struct Frozen {
   std::vector<std::vector<int>> warp;
 };
 
-// Normalised residuals at x under the frozen sigmas / warps, appended to r
-// (weights folded in); the parts of the cost into `parts` if given.
-void residuals(const Problem& P, const Frozen& F, const double* x, std::vector<double>& r, SegmentFit* parts) {
+using Row = std::array<double, kParams>;
+
+// A projected point and its derivatives by the 5 parameters at the current
+// camera: yaw about world +Y (before the view), elevation about view +X
+// (after), log scale, offset x, offset y.
+struct ProjectedPoint {
+  Vec2 p;
+  std::array<Vec2, kParams> d;
+};
+ProjectedPoint projectWithDerivatives(const Camera& c, const Vec3& w) {
+  auto rowDot = [&](int r, const Vec3& v) { return c.m.m[r][0] * v.x + c.m.m[r][1] * v.y + c.m.m[r][2] * v.z; };
+  const double vx = rowDot(0, w), vy = rowDot(1, w), vz = rowDot(2, w);
+  const Vec3 gy{w.z, 0, -w.x};  // d/dyaw of R_y(yaw) w, before the view
+  ProjectedPoint out;
+  out.p = {c.s * vx + c.o.x, -c.s * vy + c.o.y};
+  out.d[0] = {c.s * rowDot(0, gy), -c.s * rowDot(1, gy)};
+  out.d[1] = {0, c.s * vz};  // R_x: dy'/de = -z
+  out.d[2] = {c.s * vx, -c.s * vy};
+  out.d[3] = {1, 0};
+  out.d[4] = {0, 1};
+  return out;
+}
+
+// Normalised residuals at x under the frozen sigmas / warps into r (weights
+// folded in), their derivatives into J if given (the warp's interpolation
+// parameter held fixed), the parts of the cost into `parts` if given.
+void residuals(const Problem& P, const Frozen& F, const double* x, std::vector<double>& r, std::vector<Row>* J,
+               SegmentFit* parts) {
   r.clear();
+  if (J) J->clear();
   const Camera cam = P.camera(x);
   const auto& bones = sketchBones();
-  const double sp = std::sqrt(2.0) * P.o.jointSigmaPx;
+  const double sj = P.o.jointSigmaPx, sp = std::sqrt(2.0) * sj;
   double bone = 0, root = 0, line = 0;
+  auto push = [&](double v, const Row& row) {
+    r.push_back(v);
+    if (J) J->push_back(row);
+  };
   for (int k = 0; k < 2; ++k) {
-    std::array<Vec2, kPostureJoints> proj;
-    for (int j = 0; j < kPostureJoints; ++j) proj[j] = cam.project(P.poses.figure[k][j]);
+    std::array<ProjectedPoint, kPostureJoints> proj;
+    for (int j = 0; j < kPostureJoints; ++j)
+      if (J) proj[j] = projectWithDerivatives(cam, P.poses.figure[k][j]);
+      else proj[j].p = cam.project(P.poses.figure[k][j]);
     for (int b = 0; b < kPostureBones; ++b) {
       const int pa = int(bones[b].first), ch = int(bones[b].second);
-      const Vec2 pb = proj[ch] - proj[pa], sb = P.sketch.figure[k][ch] - P.sketch.figure[k][pa];
+      const Vec2 pb = proj[ch].p - proj[pa].p, sb = P.sketch.figure[k][ch] - P.sketch.figure[k][pa];
       const double L = length(pb);
-      const Vec2 u = L > 1e-6 ? pb * (1 / L) : Vec2{1, 0};
+      const bool ok = L > 1e-6;
+      const Vec2 u = ok ? pb * (1 / L) : Vec2{1, 0};
       const Vec2 d = sb - pb;
-      const double ra = dot(d, u) / F.alongSigma[k][b], rp = (u.x * d.y - u.y * d.x) / sp;
-      r.push_back(ra), r.push_back(rp);
+      const double sa = F.alongSigma[k][b];
+      const double ra = dot(d, u) / sa, rp = (u.x * d.y - u.y * d.x) / sp;
+      Row ja{}, jp{};
+      for (int q = 0; q < kParams && J; ++q) {
+        const Vec2 dpb = proj[ch].d[q] - proj[pa].d[q];
+        const Vec2 du = ok ? (dpb - u * dot(u, dpb)) * (1 / L) : Vec2{0, 0};
+        ja[q] = (-dot(dpb, u) + dot(d, du)) / sa;
+        jp[q] = (du.x * d.y - u.x * dpb.y - du.y * d.x + u.y * dpb.x) / sp;
+      }
+      push(ra, ja), push(rp, jp);
       bone += 0.5 * (ra * ra + rp * rp);
     }
-    const Vec2 d = P.sketch.figure[k][0] - proj[0];
-    r.push_back(d.x / P.o.jointSigmaPx), r.push_back(d.y / P.o.jointSigmaPx);
-    root += 0.5 * dot(d, d) / (P.o.jointSigmaPx * P.o.jointSigmaPx);
+    const Vec2 d = P.sketch.figure[k][0] - proj[0].p;
+    Row jx{}, jy{};
+    for (int q = 0; q < kParams && J; ++q) jx[q] = -proj[0].d[q].x / sj, jy[q] = -proj[0].d[q].y / sj;
+    push(d.x / sj, jx), push(d.y / sj, jy);
+    root += 0.5 * dot(d, d) / (sj * sj);
   }
   const double lw = std::sqrt(std::max(0.0, P.o.lineWeight)) / P.o.lineSigmaPx;
+  std::vector<Vec2> path;
   for (size_t l = 0; l < P.sketch.lines.size(); ++l) {
     const auto& q = P.sketch.lines[l];
-    const auto& path = P.poses.paths[l];
+    path.clear();
+    for (const Vec3& w : P.poses.paths[l]) path.push_back(cam.project(w));
     const int m = int(path.size());
     for (size_t i = 0; i < q.size(); ++i) {
       // The nearest point of the projected path on the two pieces around the
       // warped frame (the ends stay on the path's ends): no jump between frames.
       const int a = F.warp[l][i];
-      const Vec2 pa = cam.project(path[size_t(a)]);
+      const Vec2 pa = path[size_t(a)];
       Vec2 d = q[i] - pa;
+      int other = a;
+      double tBest = 0;
       if (i > 0 && i + 1 < q.size())
         for (int b : {a - 1, a + 1}) {
           if (b < 0 || b >= m) continue;
-          const Vec2 e = cam.project(path[size_t(b)]) - pa;
+          const Vec2 e = path[size_t(b)] - pa;
           const double ee = dot(e, e);
           if (ee <= 1e-12) continue;
           const double t = std::clamp(dot(q[i] - pa, e) / ee, 0.0, 1.0);
           const Vec2 dd = q[i] - (pa + e * t);
-          if (dot(dd, dd) < dot(d, d)) d = dd;
+          if (dot(dd, dd) < dot(d, d)) d = dd, other = b, tBest = t;
         }
-      r.push_back(d.x * lw), r.push_back(d.y * lw);
+      Row jx{}, jy{};
+      if (J) {
+        const ProjectedPoint da = projectWithDerivatives(cam, P.poses.paths[l][size_t(a)]);
+        const ProjectedPoint db = other == a ? da : projectWithDerivatives(cam, P.poses.paths[l][size_t(other)]);
+        for (int c = 0; c < kParams; ++c) {
+          const Vec2 dp = da.d[c] * (1 - tBest) + db.d[c] * tBest;
+          jx[c] = -dp.x * lw, jy[c] = -dp.y * lw;
+        }
+      }
+      push(d.x * lw, jx), push(d.y * lw, jy);
       line += 0.5 * dot(d, d) * lw * lw;
     }
   }
   const double rs = x[2] / P.o.scaleSigma;
-  r.push_back(rs);
+  Row js{};
+  js[2] = 1 / P.o.scaleSigma;
+  push(rs, js);
   if (parts) {
     // The Gaussian normaliser of the along-bone sigmas, so a pose whose bones
     // project longer gains nothing from their looser tolerance.
@@ -200,29 +258,24 @@ SegmentFit fitSegmentCamera(const SegmentSketch& sketch, const SegmentPoses& pos
   Frozen F;
   freeze(P, x, F);
   std::vector<double> r, rh;
-  residuals(P, F, x, r, nullptr);
-  double cost = sumSquares(r);
+  std::vector<Row> J;
+  double cost = 0;
   double lambda = 1e-3;
-  const double step[kParams] = {1e-5, 1e-5, 1e-5, 1e-3, 1e-3};
   int it = 0;
   for (; it < o.iterations; ++it) {
-    // Forward-difference Jacobian of the residuals (warps, sigmas frozen).
+    // The Jacobian at x (warps, sigmas frozen).
+    residuals(P, F, x, r, &J, nullptr);
+    cost = sumSquares(r);
     const size_t n = r.size();
-    std::vector<std::array<double, kParams>> J(n);
-    for (int p = 0; p < kParams; ++p) {
-      double xh[kParams];
-      std::copy(x, x + kParams, xh);
-      xh[p] += step[p];
-      residuals(P, F, xh, rh, nullptr);
-      for (size_t i = 0; i < n; ++i) J[i][p] = (rh[i] - r[i]) / step[p];
-    }
     std::array<std::array<double, kParams>, kParams> A{};
     std::array<double, kParams> g{};
     for (size_t i = 0; i < n; ++i)
       for (int a = 0; a < kParams; ++a) {
         g[a] -= J[i][a] * r[i];
-        for (int b = 0; b < kParams; ++b) A[a][b] += J[i][a] * J[i][b];
+        for (int b = a; b < kParams; ++b) A[a][b] += J[i][a] * J[i][b];
       }
+    for (int a = 0; a < kParams; ++a)
+      for (int b = 0; b < a; ++b) A[a][b] = A[b][a];
     bool improved = false;
     double accepted = cost;
     for (int tries = 0; tries < 6 && !improved; ++tries) {
@@ -232,7 +285,7 @@ SegmentFit fitSegmentCamera(const SegmentSketch& sketch, const SegmentPoses& pos
       if (!solve(D, g, d)) break;
       double xn[kParams];
       for (int a = 0; a < kParams; ++a) xn[a] = x[a] + d[a];
-      residuals(P, F, xn, rh, nullptr);
+      residuals(P, F, xn, rh, nullptr, nullptr);
       const double c = sumSquares(rh);
       if (c < cost) {
         accepted = c;
@@ -244,19 +297,16 @@ SegmentFit fitSegmentCamera(const SegmentSketch& sketch, const SegmentPoses& pos
       }
     }
     if (!improved) break;
-    // New sigmas and warps for the new camera, then the residuals under them
-    // (the next step's starting cost). Stop once a step gains little.
-    const double gain = cost - accepted;
+    // New sigmas and warps for the new camera (the next step starts under
+    // them). Stop once a step gains little.
     freeze(P, x, F);
-    residuals(P, F, x, r, nullptr);
-    cost = sumSquares(r);
-    if (gain < 1e-6 * cost) {
+    if (cost - accepted < 1e-4 * accepted + 1e-3) {
       ++it;
       break;
     }
   }
   SegmentFit fit;
-  residuals(P, F, x, r, &fit);
+  residuals(P, F, x, r, nullptr, &fit);
   fit.iterations = it;
   fit.camera.rotation = P.rotation(x);
   fit.camera.scale = start.scale * std::exp(x[2]);

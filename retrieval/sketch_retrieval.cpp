@@ -637,6 +637,7 @@ std::vector<RetrievalResult> retrieveImproved(const PostureStore& st, const std:
   // both figures and the lines (segment_fit.h); their score gains
   // fitWeight * the fit's cost, and they rank before the others.
   const int fitted = std::min(int(pairs.size()), std::max(0, o.fitCandidates));
+  const auto tFit = Clock::now();
   if (fitted > 0 && o.fitWeight != 0) {
     SegmentSketch sk;
     sk.figure = s.canvasJoints;
@@ -650,7 +651,7 @@ std::vector<RetrievalResult> retrieveImproved(const PostureStore& st, const std:
       SegmentPoses poses;
       for (int j = 0; j < kPostureJoints; ++j)
         poses.figure[0][j] = st.worldJoint(p.gi, j), poses.figure[1][j] = st.worldJoint(p.gc, j);
-      const int step = p.gc - p.gi > 120 ? 2 : 1;
+      const int step = std::max(1, (p.gc - p.gi + o.fitPathPoints - 2) / std::max(1, o.fitPathPoints - 1));
       for (const auto& line : s.lines) {
         std::vector<Vec3> path;
         for (int g = p.gi; g <= p.gc; g += step) path.push_back(st.worldJoint(g, line.joint));
@@ -665,6 +666,7 @@ std::vector<RetrievalResult> retrieveImproved(const PostureStore& st, const std:
     });
     std::stable_sort(pairs.begin(), pairs.begin() + fitted, [](const Scored& a, const Scored& b) { return a.score < b.score; });
   }
+  stats.rerankMs = msSince(tFit);
   stats.segmentMs = msSince(t1);
 
   auto t2 = Clock::now();

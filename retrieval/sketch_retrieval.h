@@ -100,6 +100,7 @@ struct RetrievalOptions {
   double fitLineWeight = 1;      // on the lines' part of the fit's cost
   double fitScaleSigma = 0.05;   // relative error of the T-pose's scale
   int fitIterations = 6;
+  int fitPathPoints = 48;        // frames of a segment's path the lines are warped onto (evenly spaced, at most about this many)
 };
 
 struct RetrievalResult {
@@ -119,6 +120,7 @@ struct RetrievalResult {
 
 struct RetrievalStats {
   double totalMs = 0, postureMs = 0, segmentMs = 0, trajectoryMs = 0;
+  double rerankMs = 0;  // default method: the camera fits of the best segments (part of segmentMs)
   long long framesCompared = 0;  // frame x normal x figure projections
   int initialHits = 0, closingHits = 0, candidateSegments = 0;
   std::array<Vec3, 2> initialNormals, closingNormals;
