@@ -175,10 +175,16 @@ void residuals(const Problem& P, const Frozen& F, const double* x, std::vector<d
         }
       Row jx{}, jy{};
       if (J) {
+        // d = q - (pa + e t), t = <q - pa, e> / <e, e> while inside (0, 1).
         const ProjectedPoint da = projectWithDerivatives(cam, P.poses.paths[l][size_t(a)]);
         const ProjectedPoint db = other == a ? da : projectWithDerivatives(cam, P.poses.paths[l][size_t(other)]);
+        const Vec2 e = path[size_t(other)] - pa, w = q[i] - pa;
+        const double ee = dot(e, e);
+        const bool inside = other != a && tBest > 0 && tBest < 1 && ee > 1e-12;
         for (int c = 0; c < kParams; ++c) {
-          const Vec2 dp = da.d[c] * (1 - tBest) + db.d[c] * tBest;
+          const Vec2 de = db.d[c] - da.d[c];
+          const double dt = inside ? (-dot(da.d[c], e) + dot(w, de) - 2 * tBest * dot(e, de)) / ee : 0.0;
+          const Vec2 dp = da.d[c] + de * tBest + e * dt;
           jx[c] = -dp.x * lw, jy[c] = -dp.y * lw;
         }
       }
