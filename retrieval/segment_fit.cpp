@@ -207,7 +207,7 @@ void residuals(const Problem& P, const Frozen& F, const double* x, std::vector<d
 }
 
 // Re-solves the sigmas and warps for the camera at x.
-void freeze(const Problem& P, const double* x, Frozen& F) {
+void freeze(const Problem& P, const double* x, Frozen& F, bool rewarp) {
   const Camera cam = P.camera(x);
   const auto& bones = sketchBones();
   const double t2 = P.o.boneTolerance * P.o.boneTolerance / 3, j2 = 2 * P.o.jointSigmaPx * P.o.jointSigmaPx;
@@ -217,6 +217,7 @@ void freeze(const Problem& P, const double* x, Frozen& F) {
                               cam.project(P.poses.figure[k][int(bones[b].first)]));
       F.alongSigma[k][b] = std::sqrt(t2 * L * L + j2);
     }
+  if (!rewarp) return;
   F.warp.resize(P.sketch.lines.size());
   std::vector<Vec2> proj;
   for (size_t l = 0; l < P.sketch.lines.size(); ++l) {
@@ -262,7 +263,7 @@ SegmentFit fitSegmentCamera(const SegmentSketch& sketch, const SegmentPoses& pos
   const Problem P{sketch, poses, start, o};
   double x[kParams] = {0, 0, 0, 0, 0};
   Frozen F;
-  freeze(P, x, F);
+  freeze(P, x, F, true);
   std::vector<double> r, rh;
   std::vector<Row> J;
   double cost = 0;
@@ -303,9 +304,11 @@ SegmentFit fitSegmentCamera(const SegmentSketch& sketch, const SegmentPoses& pos
       }
     }
     if (!improved) break;
-    // New sigmas and warps for the new camera (the next step starts under
-    // them). Stop once a step gains little.
-    freeze(P, x, F);
+    // New sigmas (and, after the first `rewarpSteps` steps, warps) for the
+    // new camera: the next step starts under them. Later steps keep the warp
+    // (the nearest point still slides between neighbouring frames). Stop
+    // once a step gains little.
+    freeze(P, x, F, it < o.rewarpSteps);
     if (cost - accepted < 1e-4 * accepted + 1e-3) {
       ++it;
       break;

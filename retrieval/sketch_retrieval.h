@@ -64,7 +64,7 @@ struct RetrievalOptions {
   int threads = 2;
   // improved method only
   int initialCandidates = 400;   // per-clip local minima of the coarse initial distance kept
-  int closingCandidates = 6;     // local minima of the closing distance per initial candidate
+  int closingCandidates = 8;     // local minima of the closing distance per initial candidate
   int pairedCandidates = 200;  // initial candidates (best by refined distance) whose closing frames are scored; 0 = all
   int viewsPerCandidate = 3;     // refined views of an initial candidate tried on its closing frames
   int viewsWithDistance = 8;     // refined views (best by the centroid term) that also get the paper's Dist
