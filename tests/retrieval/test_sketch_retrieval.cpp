@@ -1,6 +1,7 @@
 // Sketch retrieval on the real Bandai Namco clips (skips without the shared data).
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <random>
 
 #include "motion/forward_kinematics.h"
@@ -199,4 +200,41 @@ TEST(SketchRetrieval, FindsNoisySegments) {
   }
   EXPECT_GE(top5Default, 9) << "of " << n;
   EXPECT_GE(top5Default, top5Paper);
+}
+
+// The re-ranking by a joint camera fit (segment_fit.h) puts the drawn
+// segment first more often than the score it refines, on high-noise sketches
+// of short segments (where other cycles of the same clip compete).
+TEST(SketchRetrieval, CameraFitReRankingFindsMoreFirst) {
+  MS_REQUIRE_SHARED_DATA();
+  const Shared& sh = shared();
+  std::mt19937 rng(21);
+  int first[2] = {0, 0}, refused = 0;
+  const int n = 100;
+  for (int i = 0; i < n; ++i) {
+    int c = std::uniform_int_distribution<int>(0, int(sh.clips.size()) - 1)(rng);
+    int len = std::min(std::uniform_int_distribution<int>(20, 90)(rng), sh.clips[c].frameCount - 2);
+    int start = std::uniform_int_distribution<int>(0, sh.clips[c].frameCount - len - 1)(rng);
+    SketchNoise noise;
+    noise.jointJitterPx = 10, noise.boneLengthError = 0.15, noise.trajectoryJitterPx = 10;
+    noise.scalePxPerUnit = std::uniform_real_distribution<double>(1.8, 3.0)(rng);
+    double yaw = std::uniform_real_distribution<double>(0, 360)(rng);
+    double elevation = std::uniform_real_distribution<double>(-7, 25)(rng);
+    auto d = syntheticSketch(sh.clips[c], sh.roles, start, start + len, yaw, elevation, noise, rng());
+    ASSERT_TRUE(d.ok());
+    for (int m = 0; m < 2; ++m) {
+      RetrievalOptions o;
+      o.top = 5;
+      if (m == 0) o.fitCandidates = 0;
+      auto res = sh.retriever.retrieve(*d, o);
+      if (!res.ok()) {  // a noisy pelvis can have no plane (exit 2 in the CLI); both methods refuse it alike
+        ++refused;
+        break;
+      }
+      if (!res->empty() && overlapsHalf(res->front(), sh.clips[c].name, start, start + len)) ++first[m];
+    }
+  }
+  std::printf("first without the fit %d, with %d of %d (%d refused)\n", first[0], first[1], n, refused);
+  EXPECT_LE(refused, 4);
+  EXPECT_GE(first[1], first[0] + 5) << "of " << n;  // measured 66 -> 77 of 100
 }
