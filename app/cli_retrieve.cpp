@@ -17,7 +17,7 @@ namespace {
 
 struct RetrieveArgs {
   std::string sketch, db, method = "default", pivot = "spine";
-  int top = 10, threads = 2;
+  int top = 10, threads = 2, rerank = RetrievalOptions{}.fitCandidates;
   double threshold = 10;
   std::optional<double> trajectoryThreshold;
   bool json = false;
@@ -58,6 +58,7 @@ int runRetrieve(const RetrieveArgs& a) {
   RetrievalOptions o;
   o.method = a.method == "paper" ? RetrievalMethod::paper : RetrievalMethod::improved;
   o.top = a.top, o.threads = a.threads, o.postureThreshold = a.threshold;
+  o.fitCandidates = a.rerank;
   o.trajectoryThreshold = a.trajectoryThreshold;
   RetrievalStats st;
   auto res = retriever.retrieve(*doc, o, &st, a.sketch);
@@ -89,6 +90,7 @@ int runRetrieve(const RetrieveArgs& a) {
     }
     j["timing_ms"] = {{"total", st.totalMs},          {"posture", st.postureMs},
                       {"segments", st.segmentMs},     {"trajectory", st.trajectoryMs},
+                      {"rerank", st.rerankMs},
                       {"load_library", loadMs},        {"build_features", buildMs}};
     j["candidates"] = {{"initial", st.initialHits}, {"closing", st.closingHits}, {"segments", st.candidateSegments}};
     j["notes"] = st.notes;
@@ -119,6 +121,8 @@ void addRetrieveCommands(CLI::App& app, Registry& reg) {
   cmd->add_option("--threshold", args->threshold, "Paper method: posture distance threshold of a hit");
   cmd->add_option("--trajectory-threshold", args->trajectoryThreshold, "Trajectory similarity to accept (default: the sketch's, 0.7)");
   cmd->add_option("--threads", args->threads, "Search threads")->check(CLI::PositiveNumber);
+  cmd->add_option("--rerank", args->rerank, "Default method: best segments re-ranked by a camera fit to the whole sketch (0 = off)")
+      ->check(CLI::NonNegativeNumber);
   cmd->add_flag("--json", args->json, "Print one JSON object on stdout");
   reg.add(cmd, [args] { return runRetrieve(*args); });
 }

@@ -31,6 +31,11 @@
 //               the T-pose figure's height);
 //             score = initial + closing + trajectoryWeight * (1 - similarity)
 //               + positionWeight * mean trajectory offset / figure height.
+//             Re-ranking: the best `fitCandidates` segments by that score get
+//             one camera (yaw, elevation, scale, offset) fitted to both
+//             figures and the lines at once (segment_fit.h); score +=
+//             fitWeight * the fit's negative log-likelihood, and they rank
+//             before the rest.
 #pragma once
 
 #include <optional>
