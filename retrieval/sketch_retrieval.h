@@ -70,7 +70,7 @@ struct RetrievalOptions {
   // improved method only
   int initialCandidates = 400;   // per-clip local minima of the coarse initial distance kept
   int closingCandidates = 8;     // local minima of the closing distance per initial candidate
-  int pairedCandidates = 200;  // initial candidates (best by refined distance) whose closing frames are scored; 0 = all
+  int pairedCandidates = 300;  // initial candidates (best by refined distance) whose closing frames are scored; 0 = all
   int viewsPerCandidate = 3;     // refined views of an initial candidate tried on its closing frames
   int viewsWithDistance = 8;     // refined views (best by the centroid term) that also get the paper's Dist
   int coarseYaws = 0;            // view yaws of the coarse pass (every 360 / n degrees) plus the 2 normals';
