@@ -636,6 +636,26 @@ std::vector<RetrievalResult> retrieveImproved(const PostureStore& st, const std:
   // Re-ranking: the best `fitCandidates` segments get one camera fitted to
   // both figures and the lines (segment_fit.h); their score gains
   // fitWeight * the fit's cost, and they rank before the others.
+  // Near-copies of a better segment (same clip, both ends within
+  // `fitDistinctFrames`) are passed over, so the fits cover more segments.
+  if (o.fitDistinctFrames > 0 && o.fitCandidates > 0) {
+    std::vector<char> chosen(pairs.size(), 0);
+    std::vector<const Scored*> picked;
+    for (size_t i = 0; i < pairs.size() && int(picked.size()) < o.fitCandidates; ++i) {
+      const Scored& p = pairs[i];
+      if (!std::isfinite(p.score)) break;
+      bool near = false;
+      for (const Scored* q : picked)
+        if (q->clip == p.clip && std::abs(q->gi - p.gi) <= o.fitDistinctFrames && std::abs(q->gc - p.gc) <= o.fitDistinctFrames)
+          near = true;
+      if (!near) chosen[i] = 1, picked.push_back(&p);
+    }
+    std::vector<Scored> ordered;
+    ordered.reserve(pairs.size());
+    for (size_t i = 0; i < pairs.size(); ++i) if (chosen[i]) ordered.push_back(pairs[i]);
+    for (size_t i = 0; i < pairs.size(); ++i) if (!chosen[i]) ordered.push_back(pairs[i]);
+    pairs.swap(ordered);
+  }
   const int fitted = std::min(int(pairs.size()), std::max(0, o.fitCandidates));
   const auto tFit = Clock::now();
   if (fitted > 0 && o.fitWeight != 0) {

@@ -105,6 +105,7 @@ struct RetrievalOptions {
   double fitLineWeight = 1;      // on the lines' part of the fit's cost
   double fitScaleSigma = 0.05;   // relative error of the T-pose's scale
   int fitIterations = 6;
+  int fitDistinctFrames = 0;     // segments whose both ends lie this close to a better one's are not fitted; 0 = fit all
   int fitPathPoints = 48;        // frames of a segment's path the lines are warped onto (evenly spaced, at most about this many)
 };
 
