@@ -148,10 +148,11 @@ void residuals(const Problem& P, const Frozen& F, const double* x, std::vector<d
     push(d.x / sj, jx), push(d.y / sj, jy);
     root += 0.5 * dot(d, d) / (sj * sj);
   }
-  const double lw = std::sqrt(std::max(0.0, P.o.lineWeight)) / P.o.lineSigmaPx;
   std::vector<Vec2> path;
   for (size_t l = 0; l < P.sketch.lines.size(); ++l) {
     const auto& q = P.sketch.lines[l];
+    const double own = l < P.sketch.lineWeights.size() ? P.sketch.lineWeights[l] : 1.0;
+    const double lw = std::sqrt(std::max(0.0, P.o.lineWeight * own)) / P.o.lineSigmaPx;
     path.clear();
     for (const Vec3& w : P.poses.paths[l]) path.push_back(cam.project(w));
     const int m = int(path.size());

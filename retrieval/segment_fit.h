@@ -41,6 +41,7 @@ namespace ms {
 struct SegmentSketch {
   std::array<std::array<Vec2, kPostureJoints>, 2> figure;  // initial, closing: 16 posture joints
   std::vector<std::vector<Vec2>> lines;                    // drawn trajectory points, in drawing order
+  std::vector<double> lineWeights;                         // per line, on its part of the cost (empty: 1 each)
 };
 
 // The candidate segment, world coordinates (file units).

@@ -661,7 +661,17 @@ std::vector<RetrievalResult> retrieveImproved(const PostureStore& st, const std:
   if (fitted > 0 && o.fitWeight != 0) {
     SegmentSketch sk;
     sk.figure = s.canvasJoints;
-    for (const auto& line : s.lines) sk.lines.push_back(line.points);
+    // Each line as `fitLinePoints` points (evenly by index, ends kept),
+    // weighted as that many: the pen's sampling rate does not weigh a line.
+    for (const auto& line : s.lines) {
+      const int n = int(line.points.size()), k = std::max(2, o.fitLinePoints);
+      std::vector<Vec2> pts;
+      if (n <= k) pts = line.points;
+      else
+        for (int i = 0; i < k; ++i) pts.push_back(line.points[size_t(std::lround(double(i) * (n - 1) / (k - 1)))]);
+      sk.lineWeights.push_back(pts.empty() ? 1.0 : double(k) / double(pts.size()));
+      sk.lines.push_back(std::move(pts));
+    }
     SegmentFitOptions fo;
     fo.jointSigmaPx = o.fitJointSigmaPx, fo.lineSigmaPx = o.fitLineSigmaPx, fo.lineWeight = o.fitLineWeight;
     fo.scaleSigma = o.fitScaleSigma, fo.iterations = o.fitIterations;
@@ -685,6 +695,11 @@ std::vector<RetrievalResult> retrieveImproved(const PostureStore& st, const std:
       p.score += o.fitWeight * fit.cost;
     });
     std::stable_sort(pairs.begin(), pairs.begin() + fitted, [](const Scored& a, const Scored& b) { return a.score < b.score; });
+    // The segments left unfitted keep their order after the fitted ones and
+    // scores that stay in order: theirs plus the largest fitted cost.
+    double worst = 0;
+    for (int pi = 0; pi < fitted; ++pi) worst = std::max(worst, o.fitWeight * pairs[pi].fitCost);
+    for (int pi = fitted; pi < int(pairs.size()); ++pi) pairs[pi].score += worst;
   }
   stats.rerankMs = msSince(tFit);
   stats.segmentMs = msSince(t1);

@@ -106,6 +106,7 @@ struct RetrievalOptions {
   double fitScaleSigma = 0.05;   // relative error of the T-pose's scale
   int fitIterations = 6;
   int fitDistinctFrames = 0;     // segments whose both ends lie this close to a better one's are not fitted; 0 = fit all
+  int fitLinePoints = 40;        // drawn points per line in the fit (more are thinned; each line weighs as this many)
   int fitPathPoints = 48;        // frames of a segment's path the lines are warped onto (evenly spaced, at most about this many)
 };
 
