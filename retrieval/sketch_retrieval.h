@@ -98,7 +98,7 @@ struct RetrievalOptions {
   // Re-ranking (segment_fit.h): the best `fitCandidates` segments by the
   // score above get one camera fitted jointly to both figures and the lines;
   // score += fitWeight * the fit's cost (a negative log-likelihood).
-  int fitCandidates = 40;        // 0 = off
+  int fitCandidates = 30;        // 0 = off
   double fitWeight = 1;
   double fitJointSigmaPx = 8;    // drawn joint jitter assumed by the fit
   double fitLineSigmaPx = 10;    // drawn trajectory point jitter assumed by the fit
