@@ -91,6 +91,15 @@ int main(int argc, char** argv) {
     else if (a == "--coarse-yaws" && i + 1 < argc) base.coarseYaws = std::atoi(argv[++i]);
     else if (a == "--paper-distance-weight" && i + 1 < argc) base.paperDistanceWeight = std::atof(argv[++i]);
     else if (a == "--centroid-weight" && i + 1 < argc) base.centroidWeight = std::atof(argv[++i]);
+    else if (a == "--fit-candidates" && i + 1 < argc) base.fitCandidates = std::atoi(argv[++i]);
+    else if (a == "--fit-weight" && i + 1 < argc) base.fitWeight = std::atof(argv[++i]);
+    else if (a == "--fit-joint-sigma" && i + 1 < argc) base.fitJointSigmaPx = std::atof(argv[++i]);
+    else if (a == "--fit-line-sigma" && i + 1 < argc) base.fitLineSigmaPx = std::atof(argv[++i]);
+    else if (a == "--fit-line-weight" && i + 1 < argc) base.fitLineWeight = std::atof(argv[++i]);
+    else if (a == "--fit-scale-sigma" && i + 1 < argc) base.fitScaleSigma = std::atof(argv[++i]);
+    else if (a == "--fit-iterations" && i + 1 < argc) base.fitIterations = std::atoi(argv[++i]);
+    else if (a == "--fit-path-points" && i + 1 < argc) base.fitPathPoints = std::atoi(argv[++i]);
+    else if (a == "--fit-distinct-frames" && i + 1 < argc) base.fitDistinctFrames = std::atoi(argv[++i]);
     else if (a == "--levels" && i + 1 < argc) {
       levels.clear();
       for (char c : std::string(argv[++i])) if (c >= '0' && c <= '3') levels.push_back(c - '0');
@@ -117,7 +126,7 @@ int main(int argc, char** argv) {
   std::mt19937 rng(seed);
   for (int li : levels) {
     const Level& L = kLevels[li];
-    struct Tally { int h1 = 0, h5 = 0, n = 0, empty = 0; double ms = 0, pms = 0, sms = 0, tms = 0; } tally[2];
+    struct Tally { int h1 = 0, h5 = 0, n = 0, empty = 0; double ms = 0, pms = 0, sms = 0, tms = 0, rms = 0; } tally[2];
     double normalErr = 0;
     int normalN = 0;
     for (int q = 0; q < queries; ++q) {
@@ -144,7 +153,7 @@ int main(int argc, char** argv) {
           continue;
         }
         Tally& t = tally[m];
-        t.n++, t.ms += st.totalMs, t.pms += st.postureMs, t.sms += st.segmentMs, t.tms += st.trajectoryMs;
+        t.n++, t.ms += st.totalMs, t.pms += st.postureMs, t.sms += st.segmentMs, t.tms += st.trajectoryMs, t.rms += st.rerankMs;
         if (res->empty()) t.empty++;
         for (size_t k = 0; k < res->size(); ++k)
           if (hit((*res)[k], clip.name, start, end)) {
@@ -184,7 +193,7 @@ int main(int argc, char** argv) {
                                           {"hit_at_5", t.n ? double(t.h5) / t.n : 0},
                                           {"no_result", t.empty},
                                           {"queries", t.n},
-                                          {"mean_ms", t.n ? t.ms / t.n : 0}, {"mean_posture_ms", t.n ? t.pms / t.n : 0}, {"mean_segment_ms", t.n ? t.sms / t.n : 0}, {"mean_trajectory_ms", t.n ? t.tms / t.n : 0}};
+                                          {"mean_ms", t.n ? t.ms / t.n : 0}, {"mean_posture_ms", t.n ? t.pms / t.n : 0}, {"mean_segment_ms", t.n ? t.sms / t.n : 0}, {"mean_trajectory_ms", t.n ? t.tms / t.n : 0}, {"mean_rerank_ms", t.n ? t.rms / t.n : 0}};
     }
     out["levels"][L.name] = lj;
   }

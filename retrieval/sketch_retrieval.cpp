@@ -16,6 +16,7 @@
 
 #include "recon/sketch_view.h"
 #include "retrieval/posture_kernel.h"
+#include "retrieval/segment_fit.h"
 #include "retrieval/trajectory_distance.h"
 
 namespace ms {
@@ -37,6 +38,7 @@ struct SketchSide {
   std::array<PelvisRecovery, 2> recovery;  // initial, closing
   std::array<PostureFeatures, 2> features;
   std::array<Vec2, 2> rootCanvas;
+  std::array<std::array<Vec2, kPostureJoints>, 2> canvasJoints;  // the 16 posture joints, canvas pixels
   // The 16 joints relative to their centroid, view coordinates divided by the scale (file units).
   std::array<std::array<float, kPostureJoints>, 2> relX, relY;
   std::array<Vec2, 2> centroidCanvas;
@@ -132,6 +134,7 @@ Expected<SketchSide> prepareSketch(const SketchDocument& d, const std::array<dou
     for (int b = 0; b < kPostureBones; ++b)
       s.bone[k][b] = (view[int(bones[b].second)] - view[int(bones[b].first)]) * (1.0 / s.scale);
     s.rootCanvas[k] = f.at(SketchJoint::root);
+    for (int j = 0; j < kPostureJoints; ++j) s.canvasJoints[k][j] = f.at(SketchJoint(j));
   }
   for (const Trajectory& t : d.trajectories) {
     SketchSide::Line line;
@@ -407,7 +410,7 @@ std::vector<RetrievalResult> retrievePaper(const PostureStore& st, const std::ar
 
 struct Scored {
   int clip = 0, gi = 0, gc = 0;
-  double di = 0, dc = 0, sim = 1, offset = 0, score = 0;
+  double di = 0, dc = 0, sim = 1, offset = 0, score = 0, fitCost = 0;
   Vec3 normal;
   Quat worldToView;
 };
@@ -629,10 +632,79 @@ std::vector<RetrievalResult> retrieveImproved(const PostureStore& st, const std:
     }
     p.score = p.di + p.dc + o.trajectoryWeight * (1 - p.sim) + o.positionWeight * p.offset;
   });
+  std::sort(pairs.begin(), pairs.end(), [](const Scored& a, const Scored& b) { return a.score < b.score; });
+  // Re-ranking: the best `fitCandidates` segments get one camera fitted to
+  // both figures and the lines (segment_fit.h); their score gains
+  // fitWeight * the fit's cost, and they rank before the others.
+  // Near-copies of a better segment (same clip, both ends within
+  // `fitDistinctFrames`) are passed over, so the fits cover more segments.
+  if (o.fitDistinctFrames > 0 && o.fitCandidates > 0) {
+    std::vector<char> chosen(pairs.size(), 0);
+    std::vector<const Scored*> picked;
+    for (size_t i = 0; i < pairs.size() && int(picked.size()) < o.fitCandidates; ++i) {
+      const Scored& p = pairs[i];
+      if (!std::isfinite(p.score)) break;
+      bool near = false;
+      for (const Scored* q : picked)
+        if (q->clip == p.clip && std::abs(q->gi - p.gi) <= o.fitDistinctFrames && std::abs(q->gc - p.gc) <= o.fitDistinctFrames)
+          near = true;
+      if (!near) chosen[i] = 1, picked.push_back(&p);
+    }
+    std::vector<Scored> ordered;
+    ordered.reserve(pairs.size());
+    for (size_t i = 0; i < pairs.size(); ++i) if (chosen[i]) ordered.push_back(pairs[i]);
+    for (size_t i = 0; i < pairs.size(); ++i) if (!chosen[i]) ordered.push_back(pairs[i]);
+    pairs.swap(ordered);
+  }
+  const int fitted = std::min(int(pairs.size()), std::max(0, o.fitCandidates));
+  const auto tFit = Clock::now();
+  if (fitted > 0 && o.fitWeight != 0) {
+    SegmentSketch sk;
+    sk.figure = s.canvasJoints;
+    // Each line as `fitLinePoints` points (evenly by index, ends kept),
+    // weighted as that many: the pen's sampling rate does not weigh a line.
+    for (const auto& line : s.lines) {
+      const int n = int(line.points.size()), k = std::max(2, o.fitLinePoints);
+      std::vector<Vec2> pts;
+      if (n <= k) pts = line.points;
+      else
+        for (int i = 0; i < k; ++i) pts.push_back(line.points[size_t(std::lround(double(i) * (n - 1) / (k - 1)))]);
+      sk.lineWeights.push_back(pts.empty() ? 1.0 : double(k) / double(pts.size()));
+      sk.lines.push_back(std::move(pts));
+    }
+    SegmentFitOptions fo;
+    fo.jointSigmaPx = o.fitJointSigmaPx, fo.lineSigmaPx = o.fitLineSigmaPx, fo.lineWeight = o.fitLineWeight;
+    fo.scaleSigma = o.fitScaleSigma, fo.iterations = o.fitIterations;
+    parallelClips(fitted, o.threads, [&](int pi) {
+      Scored& p = pairs[pi];
+      if (!std::isfinite(p.score)) return;
+      SegmentPoses poses;
+      for (int j = 0; j < kPostureJoints; ++j)
+        poses.figure[0][j] = st.worldJoint(p.gi, j), poses.figure[1][j] = st.worldJoint(p.gc, j);
+      const int step = std::max(1, (p.gc - p.gi + o.fitPathPoints - 2) / std::max(1, o.fitPathPoints - 1));
+      for (const auto& line : s.lines) {
+        std::vector<Vec3> path;
+        for (int g = p.gi; g <= p.gc; g += step) path.push_back(st.worldJoint(g, line.joint));
+        if ((p.gc - p.gi) % step) path.push_back(st.worldJoint(p.gc, line.joint));
+        poses.paths.push_back(std::move(path));
+      }
+      const StoredClip& clip = st.clips[p.clip];
+      SketchCamera start = centroidCamera(st, p.gi, p.worldToView, clipScale(s, clip, meanBones), s);
+      SegmentFit fit = fitSegmentCamera(sk, poses, start, fo);
+      p.fitCost = fit.cost;
+      p.score += o.fitWeight * fit.cost;
+    });
+    std::stable_sort(pairs.begin(), pairs.begin() + fitted, [](const Scored& a, const Scored& b) { return a.score < b.score; });
+    // The segments left unfitted keep their order after the fitted ones and
+    // scores that stay in order: theirs plus the largest fitted cost.
+    double worst = 0;
+    for (int pi = 0; pi < fitted; ++pi) worst = std::max(worst, o.fitWeight * pairs[pi].fitCost);
+    for (int pi = fitted; pi < int(pairs.size()); ++pi) pairs[pi].score += worst;
+  }
+  stats.rerankMs = msSince(tFit);
   stats.segmentMs = msSince(t1);
 
   auto t2 = Clock::now();
-  std::sort(pairs.begin(), pairs.end(), [](const Scored& a, const Scored& b) { return a.score < b.score; });
   std::vector<RetrievalResult> out;
   std::vector<const Scored*> kept;
   for (const Scored& p : pairs) {

@@ -31,6 +31,11 @@
 //               the T-pose figure's height);
 //             score = initial + closing + trajectoryWeight * (1 - similarity)
 //               + positionWeight * mean trajectory offset / figure height.
+//             Re-ranking: the best `fitCandidates` segments by that score get
+//             one camera (yaw, elevation, scale, offset) fitted to both
+//             figures and the lines at once (segment_fit.h); score +=
+//             fitWeight * the fit's negative log-likelihood, and they rank
+//             before the rest.
 #pragma once
 
 #include <optional>
@@ -64,8 +69,8 @@ struct RetrievalOptions {
   int threads = 2;
   // improved method only
   int initialCandidates = 400;   // per-clip local minima of the coarse initial distance kept
-  int closingCandidates = 6;     // local minima of the closing distance per initial candidate
-  int pairedCandidates = 200;  // initial candidates (best by refined distance) whose closing frames are scored; 0 = all
+  int closingCandidates = 8;     // local minima of the closing distance per initial candidate
+  int pairedCandidates = 300;  // initial candidates (best by refined distance) whose closing frames are scored; 0 = all
   int viewsPerCandidate = 3;     // refined views of an initial candidate tried on its closing frames
   int viewsWithDistance = 8;     // refined views (best by the centroid term) that also get the paper's Dist
   int coarseYaws = 0;            // view yaws of the coarse pass (every 360 / n degrees) plus the 2 normals';
@@ -90,6 +95,19 @@ struct RetrievalOptions {
   double boneDirectionWeight = 0;
   bool alignTrajectories = false;  // position term after the best translation of the projected path
   int trimWorst = 0;  // the worst this many joints / bones left out of each term (a badly drawn limb)
+  // Re-ranking (segment_fit.h): the best `fitCandidates` segments by the
+  // score above get one camera fitted jointly to both figures and the lines;
+  // score += fitWeight * the fit's cost (a negative log-likelihood).
+  int fitCandidates = 30;        // 0 = off
+  double fitWeight = 1;
+  double fitJointSigmaPx = 8;    // drawn joint jitter assumed by the fit
+  double fitLineSigmaPx = 10;    // drawn trajectory point jitter assumed by the fit
+  double fitLineWeight = 1;      // on the lines' part of the fit's cost
+  double fitScaleSigma = 0.05;   // relative error of the T-pose's scale
+  int fitIterations = 6;
+  int fitDistinctFrames = 0;     // segments whose both ends lie this close to a better one's are not fitted; 0 = fit all
+  int fitLinePoints = 40;        // drawn points per line in the fit (more are thinned; each line weighs as this many)
+  int fitPathPoints = 48;        // frames of a segment's path the lines are warped onto (evenly spaced, at most about this many)
 };
 
 struct RetrievalResult {
@@ -109,6 +127,7 @@ struct RetrievalResult {
 
 struct RetrievalStats {
   double totalMs = 0, postureMs = 0, segmentMs = 0, trajectoryMs = 0;
+  double rerankMs = 0;  // default method: the camera fits of the best segments (part of segmentMs)
   long long framesCompared = 0;  // frame x normal x figure projections
   int initialHits = 0, closingHits = 0, candidateSegments = 0;
   std::array<Vec3, 2> initialNormals, closingNormals;
