@@ -540,6 +540,10 @@ std::vector<RetrievalResult> retrieveImproved(const PostureStore& st, const std:
   // The closing figure is compared only over the frames that can close the
   // paired candidates' segments (the union of their windows); for each the
   // best local minima of the closing distance after it.
+  auto windowBegin = [&](int gi) {
+    const StoredClip& clip = st.clips[st.clipOfFrame(gi)];
+    return gi + std::max(1, int(std::lround(o.minDurationSeconds / clip.frameTime)));
+  };
   auto windowEnd = [&](int gi) {
     const StoredClip& clip = st.clips[st.clipOfFrame(gi)];
     return std::min(clip.firstFrame + clip.frameCount, gi + 1 + int(std::lround(o.maxDurationSeconds / clip.frameTime)));
@@ -547,7 +551,7 @@ std::vector<RetrievalResult> retrieveImproved(const PostureStore& st, const std:
   std::vector<std::pair<int, int>> windows;  // merged [begin, end), each inside one clip
   for (int ii : paired) {
     const int gi = initial[ii].second;
-    int b = gi + 1, e = windowEnd(gi);
+    int b = windowBegin(gi), e = windowEnd(gi);
     if (b >= e) continue;
     if (!windows.empty() && b <= windows.back().second && st.clipOfFrame(b) == st.clipOfFrame(windows.back().first))
       windows.back().second = std::max(windows.back().second, e);
@@ -570,7 +574,7 @@ std::vector<RetrievalResult> retrieveImproved(const PostureStore& st, const std:
     const int c = st.clipOfFrame(gi);
     const StoredClip& clip = st.clips[c];
     (void)clip;
-    auto mins = localMinima(dist[1], gi + 1, windowEnd(gi), radius);
+    auto mins = localMinima(dist[1], windowBegin(gi), windowEnd(gi), radius);
     std::sort(mins.begin(), mins.end(), [&](int a, int b) { return dist[1][a] < dist[1][b]; });
     if (int(mins.size()) > o.closingCandidates) mins.resize(o.closingCandidates);
     stats.closingHits += int(mins.size());

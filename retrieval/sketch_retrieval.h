@@ -68,6 +68,11 @@ struct RetrievalOptions {
   int clusterGapFrames = 3;                    // paper: hits this close form one cluster
   int threads = 2;
   // improved method only
+  // Shortest segment (initial to closing frame): a drawing of two postures
+  // and motion lines is a motion, not a still; without it a pair of nearly
+  // equal adjacent frames (0.03 s) could outrank the segment the lines draw,
+  // and refinement needs at least 3 frames. 0.2 s = 6 frames at 30 fps.
+  double minDurationSeconds = 0.2;
   int initialCandidates = 400;   // per-clip local minima of the coarse initial distance kept
   int closingCandidates = 8;     // local minima of the closing distance per initial candidate
   int pairedCandidates = 300;  // initial candidates (best by refined distance) whose closing frames are scored; 0 = all

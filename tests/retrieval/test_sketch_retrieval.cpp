@@ -238,3 +238,36 @@ TEST(SketchRetrieval, CameraFitReRankingFindsMoreFirst) {
   EXPECT_LE(refused, 4);
   EXPECT_GE(first[1], first[0] + 5) << "of " << n;  // measured 66 -> 77 of 100
 }
+
+// No result is shorter than `minDurationSeconds` (a drawing of two postures
+// and motion lines is a motion; refinement needs at least 3 frames), whatever
+// the setting, on sketches of 20-90 frame segments.
+TEST(SketchRetrieval, ResultsSpanTheMinimumDuration) {
+  MS_REQUIRE_SHARED_DATA();
+  const Shared& sh = shared();
+  std::mt19937 rng(5);
+  int shortWithout = 0;
+  for (int i = 0; i < 12; ++i) {
+    int c = std::uniform_int_distribution<int>(0, int(sh.clips.size()) - 1)(rng);
+    int len = std::min(std::uniform_int_distribution<int>(20, 90)(rng), sh.clips[c].frameCount - 2);
+    int start = std::uniform_int_distribution<int>(0, sh.clips[c].frameCount - len - 1)(rng);
+    SketchNoise noise;
+    noise.jointJitterPx = 6, noise.boneLengthError = 0.1, noise.trajectoryJitterPx = 6;
+    auto d = syntheticSketch(sh.clips[c], sh.roles, start, start + len,
+                             std::uniform_real_distribution<double>(0, 360)(rng), 10, noise, rng());
+    ASSERT_TRUE(d.ok());
+    for (double minSeconds : {0.0, 0.2, 0.5}) {
+      RetrievalOptions o;
+      o.top = 10;
+      o.minDurationSeconds = minSeconds;
+      auto res = sh.retriever.retrieve(*d, o);
+      ASSERT_TRUE(res.ok());
+      const int minFrames = std::max(1, int(std::lround(minSeconds * 30)));
+      for (const auto& r : *res) {
+        EXPECT_GE(r.endFrame - r.startFrame, minFrames) << r.clip << " " << r.startFrame << "-" << r.endFrame;
+        if (minSeconds == 0 && r.endFrame - r.startFrame < 6) ++shortWithout;
+      }
+    }
+  }
+  std::printf("results under 0.2 s without the minimum: %d of 120\n", shortWithout);
+}
