@@ -43,6 +43,7 @@ int main(int argc, char** argv) {
   unsigned seed = 101;
   std::string data = std::string(MS_SHARED_DIR) + "/data/bandai-namco-1/data";
   RefineOptions def;  // the default method; the flags below change its knobs (diagnostics)
+  bool fitCamera = RetrievalOptions{}.resultCameraFromFit;  // --fit-camera 0|1: retrieval's result camera
   std::string dumpDir;  // where to write each case's sketch (case_NN.msketch.json), for the command line
   for (int i = 1; i + 1 < argc; ++i) {
     if (!std::strcmp(argv[i], "--cases")) cases = std::atoi(argv[++i]);
@@ -55,6 +56,7 @@ int main(int argc, char** argv) {
     else if (!std::strcmp(argv[i], "--spacing")) def.splineSpacingFrames = std::atof(argv[++i]);
     else if (!std::strcmp(argv[i], "--iterations")) def.splineMaxIterations = std::atoi(argv[++i]);
     else if (!std::strcmp(argv[i], "--joint-limit")) def.jointLimitDegrees = std::atof(argv[++i]);
+    else if (!std::strcmp(argv[i], "--fit-camera")) fitCamera = std::atoi(argv[++i]) != 0;
     else if (!std::strcmp(argv[i], "--free-torso")) def.freeTorsoForArmLines = std::atoi(argv[++i]) != 0;
     else if (!std::strcmp(argv[i], "--grow-camera")) def.growCameraToReach = std::atoi(argv[++i]) != 0;
   }
@@ -133,6 +135,7 @@ int main(int argc, char** argv) {
     SketchRetriever retriever = SketchRetriever::build(others);
     RetrievalOptions ro;
     ro.top = 1;
+    ro.resultCameraFromFit = fitCamera;
     auto res = retriever.retrieve(doc, ro);
     nlohmann::json cj = {{"sketch_from", b.name}, {"frames", {start, start + len}}, {"yaw_deg", yaw},
                          {"elevation_deg", elev}, {"lines", {sketchJointName(lines[0]), sketchJointName(lines[1])}}};

@@ -413,6 +413,7 @@ struct Scored {
   double di = 0, dc = 0, sim = 1, offset = 0, score = 0, fitCost = 0;
   Vec3 normal;
   Quat worldToView;
+  std::optional<SketchCamera> fitCamera;  // the re-ranking's camera (step 6), when fitted
 };
 
 std::vector<RetrievalResult> retrieveImproved(const PostureStore& st, const std::array<double, 15>& meanBones,
@@ -697,6 +698,7 @@ std::vector<RetrievalResult> retrieveImproved(const PostureStore& st, const std:
       SegmentFit fit = fitSegmentCamera(sk, poses, start, fo);
       p.fitCost = fit.cost;
       p.score += o.fitWeight * fit.cost;
+      p.fitCamera = fit.camera;
     });
     std::stable_sort(pairs.begin(), pairs.begin() + fitted, [](const Scored& a, const Scored& b) { return a.score < b.score; });
     // The segments left unfitted keep their order after the fitted ones and
@@ -727,7 +729,8 @@ std::vector<RetrievalResult> retrieveImproved(const PostureStore& st, const std:
     r.clip = clip.name, r.startFrame = p.gi - clip.firstFrame, r.endFrame = p.gc - clip.firstFrame;
     r.score = p.score, r.initialDistance = p.di, r.closingDistance = p.dc, r.trajectorySimilarity = p.sim;
     r.pelvisNormal = p.normal;
-    r.camera = centroidCamera(st, p.gi, p.worldToView, clipScale(s, clip, meanBones), s);
+    r.camera = o.resultCameraFromFit && p.fitCamera ? *p.fitCamera
+                                                    : centroidCamera(st, p.gi, p.worldToView, clipScale(s, clip, meanBones), s);
     out.push_back(std::move(r));
   }
   stats.trajectoryMs = msSince(t2);

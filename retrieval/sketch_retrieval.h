@@ -73,6 +73,12 @@ struct RetrievalOptions {
   // equal adjacent frames (0.03 s) could outrank the segment the lines draw,
   // and refinement needs at least 3 frames. 0.2 s = 6 frames at 30 fps.
   double minDurationSeconds = 0.2;
+  // A re-ranked result's camera is the one fitted to the whole drawing
+  // (step 6 in docs/retrieval.md) instead of the centroid-anchored one. Off:
+  // on 70 held-out refine cases (bench_refine_heldout --fit-camera 1, seeds
+  // 202 and 303) it gave more lines within 5 px (87% against 83%) but more
+  // jitter, and fewer cases within every refine bar (36% against 41%).
+  bool resultCameraFromFit = false;
   int initialCandidates = 400;   // per-clip local minima of the coarse initial distance kept
   int closingCandidates = 8;     // local minima of the closing distance per initial candidate
   int pairedCandidates = 300;  // initial candidates (best by refined distance) whose closing frames are scored; 0 = all
