@@ -1,7 +1,5 @@
 #include "refine/refine.h"
 
-#include "refine/fit_camera.h"
-
 #include <chrono>
 #include <thread>
 
@@ -11,6 +9,7 @@
 #include "refine/detail/foot_intent.h"
 #include "refine/detail/frame_deltas.h"
 #include "refine/detail/trajectory_solve.h"
+#include "refine/fit_camera.h"
 #include "refine/metrics.h"
 #include "refine/trajectory.h"
 
