@@ -39,11 +39,18 @@ std::vector<Vec2> matchByArcFraction(const std::vector<Vec2>& path, const std::v
   return out;
 }
 
-std::vector<Vec2> correspondingPoints(const std::vector<Vec2>& path, const std::vector<Vec2>& drawnIn) {
-  std::vector<Vec2> drawn = drawnIn;
+namespace {
+// Reverses `drawn` when its last point is nearer path's first point than its own first point is.
+void orientToStartNear(std::vector<Vec2>& drawn, const std::vector<Vec2>& path) {
   if (!path.empty() && drawn.size() > 1 &&
       length(drawn.back() - path.front()) < length(drawn.front() - path.front()))
     std::reverse(drawn.begin(), drawn.end());
+}
+}  // namespace
+
+std::vector<Vec2> correspondingPoints(const std::vector<Vec2>& path, const std::vector<Vec2>& drawnIn) {
+  std::vector<Vec2> drawn = drawnIn;
+  orientToStartNear(drawn, path);
   return matchByArcFraction(path, drawn);
 }
 
@@ -53,8 +60,7 @@ std::vector<Vec2> orientedSketchLine(const Trajectory& t, const SketchDocument& 
   if (drawn.size() < 2) return drawn;
   const bool a = sketch.initial.has(t.joint), b = sketch.closing.has(t.joint);
   if (!a && !b) {
-    if (!sourcePath.empty() && length(drawn.back() - sourcePath.front()) < length(drawn.front() - sourcePath.front()))
-      std::reverse(drawn.begin(), drawn.end());
+    orientToStartNear(drawn, sourcePath);
     return drawn;
   }
   double forward = 0, backward = 0;
