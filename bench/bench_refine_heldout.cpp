@@ -10,7 +10,7 @@
 // Usage: bench_refine_heldout [--cases N] [--seed S] [--data DIR] [--dump-dir DIR]   -> JSON on stdout
 // (--dump-dir writes each case's sketch, case_NN.msketch.json, to run `motionsketch refine` on it against a
 // library without the sketch's clip; --trajectory-weight W, --velocity W, --posture-weight W, --spacing F,
-// --iterations N, --joint-limit DEG, --free-torso 0|1, --grow-camera 0|1 change the default method's knobs, for both methods)
+// --iterations N, --joint-limit DEG, --free-torso 0|1, --foot-stationary CM, --grow-camera 0|1 change the default method's knobs, for both methods)
 #include <algorithm>
 #include <cstdio>
 #include <cstring>
@@ -57,6 +57,7 @@ int main(int argc, char** argv) {
     else if (!std::strcmp(argv[i], "--iterations")) def.splineMaxIterations = std::atoi(argv[++i]);
     else if (!std::strcmp(argv[i], "--joint-limit")) def.jointLimitDegrees = std::atof(argv[++i]);
     else if (!std::strcmp(argv[i], "--fit-camera")) fitCamera = std::atoi(argv[++i]) != 0;
+    else if (!std::strcmp(argv[i], "--foot-stationary")) def.drawnFootStationaryCm = std::atof(argv[++i]);
     else if (!std::strcmp(argv[i], "--free-torso")) def.freeTorsoForArmLines = std::atoi(argv[++i]) != 0;
     else if (!std::strcmp(argv[i], "--grow-camera")) def.growCameraToReach = std::atoi(argv[++i]) != 0;
   }
