@@ -9,6 +9,21 @@
 
 namespace ms {
 
+namespace {
+// Width and height of the figure's bounding box. A figure seen exactly
+// edge-on can have a (near) zero-width box; each side is kept at least a
+// tenth of the other so the division stays finite.
+Vec2 boundingBoxSides(std::span<const Vec2, kPostureJoints> j) {
+  double minX = j[0].x, maxX = j[0].x, minY = j[0].y, maxY = j[0].y;
+  for (const Vec2& p : j) {
+    minX = std::min(minX, p.x), maxX = std::max(maxX, p.x);
+    minY = std::min(minY, p.y), maxY = std::max(maxY, p.y);
+  }
+  double w = maxX - minX, h = maxY - minY, big = std::max({w, h, 1e-12});
+  return {std::max(w, 0.1 * big), std::max(h, 0.1 * big)};
+}
+}  // namespace
+
 double angleDifference(double a, double b) {
   double d = std::fmod(std::abs(a - b), 2 * std::numbers::pi);
   return d > std::numbers::pi ? 2 * std::numbers::pi - d : d;
@@ -22,16 +37,8 @@ PostureFeatures postureFeatures(std::span<const Vec2, kPostureJoints> j, std::sp
     f.angle[b] = std::atan2(d.x, d.y);  // angle to +Y
     f.ratio[b] = ref[b] > 0 ? length(d) / ref[b] : 0;
   }
-  double minX = j[0].x, maxX = j[0].x, minY = j[0].y, maxY = j[0].y;
-  for (const Vec2& p : j) {
-    minX = std::min(minX, p.x), maxX = std::max(maxX, p.x);
-    minY = std::min(minY, p.y), maxY = std::max(maxY, p.y);
-  }
-  // A figure seen exactly edge-on can have a (near) zero-width box; keep each
-  // side at least a tenth of the other so the division stays finite.
-  double w = maxX - minX, h = maxY - minY, big = std::max({w, h, 1e-12});
-  w = std::max(w, 0.1 * big), h = std::max(h, 0.1 * big);
-  for (int i = 1; i < kPostureJoints; ++i) f.relative[i - 1] = {(j[i].x - j[0].x) / w, (j[i].y - j[0].y) / h};
+  const Vec2 box = boundingBoxSides(j);
+  for (int i = 1; i < kPostureJoints; ++i) f.relative[i - 1] = {(j[i].x - j[0].x) / box.x, (j[i].y - j[0].y) / box.y};
   return f;
 }
 
@@ -56,14 +63,8 @@ double postureDistanceFast(std::span<const Vec2, kPostureJoints> j, std::span<co
     angles += a;
     ratios += std::abs(s.ratio[b] - (ref[b] > 0 ? length(d) / ref[b] : 0));
   }
-  double minX = j[0].x, maxX = j[0].x, minY = j[0].y, maxY = j[0].y;
-  for (const Vec2& p : j) {
-    minX = std::min(minX, p.x), maxX = std::max(maxX, p.x);
-    minY = std::min(minY, p.y), maxY = std::max(maxY, p.y);
-  }
-  double bw = maxX - minX, bh = maxY - minY, big = std::max({bw, bh, 1e-12});
-  bw = std::max(bw, 0.1 * big), bh = std::max(bh, 0.1 * big);
-  const double iw = 1 / bw, ih = 1 / bh;
+  const Vec2 box = boundingBoxSides(j);
+  const double iw = 1 / box.x, ih = 1 / box.y;
   for (int i = 1; i < kPostureJoints; ++i)
     positions += length(s.relative[i - 1] - Vec2{(j[i].x - j[0].x) * iw, (j[i].y - j[0].y) * ih});
   return w.boneAngle * angles + w.lengthRatio * ratios + w.position * positions;
