@@ -12,30 +12,17 @@
 #include "refine/metrics.h"
 #include "refine/refine.h"
 #include "refine/synthetic_sketch.h"
+#include "refine_case.h"
 
 using namespace ms;
 
 namespace {
 
-struct Case {
-  Clip source;
-  JointRoles roles;
-  SketchCamera drawn;  // the camera the sketch was drawn with
-  SketchDocument sketch;
-};
+using Case = test::RefineCase;  // camera: the one the sketch was drawn with
 
 Case makeCase() {
-  Case c;
-  auto a = loadBvhClip(ms::test::sharedDataDir() + "/dataset-1_walk_normal_001.bvh");
-  auto b = loadBvhClip(ms::test::sharedDataDir() + "/dataset-1_walk_happy_001.bvh");
-  EXPECT_TRUE(a.ok() && b.ok());
-  c.roles = *mapJointRoles(*a->skeleton);
-  c.source = subClip(*a, 60, 119);
-  Clip from = subClip(*b, 60, 119);
-  alignClipTo(from, c.source, c.roles);
-  c.drawn = cameraForClip(c.source, 0, 40, 8, 1000.0);
-  c.sketch = sketchFromClip(from, c.roles, c.drawn, {SketchJoint::r_wrist});
-  return c;
+  return test::makeRefineCase("dataset-1_walk_normal_001", "dataset-1_walk_happy_001", {SketchJoint::r_wrist}, 40, 8,
+                              60);
 }
 
 SketchCamera shrunk(const SketchCamera& cam, double factor) {
@@ -51,17 +38,17 @@ TEST(CameraReach, AReachableSketchLeavesTheCameraAlone) {
   Case c = makeCase();
   // Drawn from the same skeleton through this very camera: every drawn bone is
   // at most its 3D length times the scale.
-  SketchCamera same = cameraReachingSketch(c.source, c.roles, c.sketch, c.drawn);
-  EXPECT_NEAR(same.scale, c.drawn.scale, 0.02 * c.drawn.scale);
+  SketchCamera same = cameraReachingSketch(c.source, c.roles, c.sketch, c.camera);
+  EXPECT_NEAR(same.scale, c.camera.scale, 0.02 * c.camera.scale);
 }
 
 TEST(CameraReach, GrowsASmallScaleSoTheEndFiguresAreMet) {
   MS_REQUIRE_SHARED_DATA();
   Case c = makeCase();
-  const SketchCamera small = shrunk(c.drawn, 0.95);
+  const SketchCamera small = shrunk(c.camera, 0.95);
   SketchCamera grown = cameraReachingSketch(c.source, c.roles, c.sketch, small);
-  EXPECT_GT(grown.scale, 0.99 * c.drawn.scale);
-  EXPECT_LT(grown.scale, 1.10 * c.drawn.scale);
+  EXPECT_GT(grown.scale, 0.99 * c.camera.scale);
+  EXPECT_LT(grown.scale, 1.10 * c.camera.scale);
   // The first frame's joint centroid stays where it was on the canvas.
   std::vector<Vec3> P = framePositions(c.source, 0);
   Vec3 centroid{};
@@ -90,6 +77,6 @@ TEST(CameraReach, GrowsASmallScaleSoTheEndFiguresAreMet) {
 TEST(CameraReach, GrowthIsCapped) {
   MS_REQUIRE_SHARED_DATA();
   Case c = makeCase();
-  SketchCamera tiny = shrunk(c.drawn, 0.25);
+  SketchCamera tiny = shrunk(c.camera, 0.25);
   EXPECT_NEAR(cameraReachingSketch(c.source, c.roles, c.sketch, tiny, 1.5).scale, 1.5 * tiny.scale, 1e-9);
 }

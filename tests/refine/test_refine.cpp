@@ -10,31 +10,16 @@
 #include "refine/redraw.h"
 #include "refine/refine.h"
 #include "refine/synthetic_sketch.h"
+#include "refine_case.h"
 
 using namespace ms;
 
 namespace {
 
-struct Case {
-  Clip source, drawnFrom;
-  JointRoles roles;
-  SketchCamera camera;
-  SketchDocument sketch;
-};
+using Case = test::RefineCase;
 
-Case makeCase(const std::string& a, const std::string& b, std::vector<SketchJoint> lines, double yaw) {
-  Case c;
-  auto ca = loadBvhClip(ms::test::sharedDataDir() + "/" + a + ".bvh");
-  auto cb = loadBvhClip(ms::test::sharedDataDir() + "/" + b + ".bvh");
-  EXPECT_TRUE(ca.ok() && cb.ok());
-  c.roles = *mapJointRoles(*ca->skeleton);
-  c.source = subClip(*ca, ca->frameCount / 3, ca->frameCount / 3 + 59);
-  int sb = std::min(cb->frameCount / 3, cb->frameCount - 60);
-  c.drawnFrom = subClip(*cb, sb, sb + 59);
-  alignClipTo(c.drawnFrom, c.source, c.roles);
-  c.camera = cameraForClip(c.source, 0, yaw, 5, 1000.0);
-  c.sketch = sketchFromClip(c.drawnFrom, c.roles, c.camera, lines);
-  return c;
+Case makeCase(const std::string& a, const std::string& b, const std::vector<SketchJoint>& lines, double yaw) {
+  return test::makeRefineCase(a, b, lines, yaw);
 }
 
 }  // namespace

@@ -8,33 +8,17 @@
 #include "refine/detail/trajectory_solve.h"
 #include "refine/refine.h"
 #include "refine/synthetic_sketch.h"
+#include "refine_case.h"
 
 using namespace ms;
 
 namespace {
 
-struct Punch {
-  Clip source;
-  JointRoles roles;
-  SketchCamera camera;
-  SketchDocument sketch;
-};
-
 // bench_refine's punch case: punch_normal_001 refined to punch_normal_002's
 // wrists, whose lines return near where they start.
-Punch makePunch() {
-  Punch p;
-  auto a = loadBvhClip(ms::test::sharedDataDir() + "/dataset-1_punch_normal_001.bvh");
-  auto b = loadBvhClip(ms::test::sharedDataDir() + "/dataset-1_punch_normal_002.bvh");
-  EXPECT_TRUE(a.ok() && b.ok());
-  p.roles = *mapJointRoles(*a->skeleton);
-  p.source = subClip(*a, a->frameCount / 3, a->frameCount / 3 + 59);
-  int sb = std::min(b->frameCount / 3, b->frameCount - 60);
-  Clip drawn = subClip(*b, sb, sb + 59);
-  alignClipTo(drawn, p.source, p.roles);
-  p.camera = cameraForClip(p.source, 0, 30, 10, 1000.0);
-  p.sketch = sketchFromClip(drawn, p.roles, p.camera, {SketchJoint::r_wrist, SketchJoint::l_wrist});
-  return p;
+test::RefineCase makePunch() {
+  return test::makeRefineCase("dataset-1_punch_normal_001", "dataset-1_punch_normal_002",
+                              {SketchJoint::r_wrist, SketchJoint::l_wrist}, 30, 10);
 }
 
 }  // namespace
@@ -68,7 +52,7 @@ TEST(RefineReach, ArmLinesFreeSpineChestAndClavicleButNotTheRoot) {
 
 TEST(RefineReach, APunchLineThatReturnsNearItsStartIsFollowedForwards) {
   MS_REQUIRE_SHARED_DATA();
-  Punch p = makePunch();
+  test::RefineCase p = makePunch();
   RefineMetrics before = measureRefinement(p.source, p.source, p.roles, p.sketch, p.camera);
   ASSERT_GT(before.trajectoryErrorPx, 100);
   auto r = refineSegment(p.source, p.roles, p.sketch, p.camera);
@@ -81,7 +65,7 @@ TEST(RefineReach, APunchLineThatReturnsNearItsStartIsFollowedForwards) {
 
 TEST(RefineReach, FreeingTheTorsoBringsTheWristsCloserToTheirLines) {
   MS_REQUIRE_SHARED_DATA();
-  Punch p = makePunch();
+  test::RefineCase p = makePunch();
   RefineOptions armsOnly;
   armsOnly.freeTorsoForArmLines = false;
   auto torso = refineSegment(p.source, p.roles, p.sketch, p.camera);
