@@ -47,29 +47,18 @@ Figure toFigure(const Joints& j) {
 
 }  // namespace
 
-Expected<SyntheticSketch> syntheticSketchWithCamera(const Clip& clip, const JointRoles& roles, int start, int end,
-                                                    double yawDegrees, double elevationDegrees, const SketchNoise& noise,
-                                                    std::uint32_t seed) {
-  if (!clip.skeleton || start < 0 || end <= start || end >= clip.frameCount)
-    return Error{"", 0, "segment", "frames " + std::to_string(start) + ".." + std::to_string(end) + " not inside clip '" +
-                                       clip.name + "' of " + std::to_string(clip.frameCount) + " frames"};
-  std::mt19937 rng(seed);
-  SyntheticSketch out;
-  SketchDocument& doc = out.doc;
-  doc.canvasWidth = noise.canvasWidth, doc.canvasHeight = noise.canvasHeight;
-  const double s = noise.scalePxPerUnit;
-
-  // T-pose, facing the viewer: torso bones keep their direction in the
-  // body's frontal plane (from the start frame), limbs straight out/down;
-  // every bone at its full 3D length.
-  auto p0 = framePositions(clip, start);
+Figure frontalTPose(const Clip& clip, const JointRoles& roles, int frame, double pxPerUnit, Vec2 rootCanvas) {
+  // Torso bones keep their direction in the body's frontal plane; limbs
+  // straight out / down.
+  const double s = pxPerUnit;
+  auto p0 = framePositions(clip, frame);
   auto at = [&](SketchJoint j) { return p0[roles[j]]; };
   Vec3 lateral = at(SketchJoint::l_hip) - at(SketchJoint::r_hip);
   lateral.y = 0;
   lateral = normalized(lateral);
   const Vec3 up{0, 1, 0};
   Joints tpose;
-  tpose[int(SketchJoint::root)] = Vec2{doc.canvasWidth / 2, doc.canvasHeight * 0.55};
+  tpose[int(SketchJoint::root)] = rootCanvas;
   for (auto [p, c] : sketchBones()) {
     if (!roles.has(p) || !roles.has(c)) continue;
     Vec3 v = at(c) - at(p);
@@ -90,6 +79,23 @@ Expected<SyntheticSketch> syntheticSketchWithCamera(const Clip& clip, const Join
     Vec2 parent = *tpose[int(p)];
     tpose[int(c)] = Vec2{parent.x + dir.x * len * s, parent.y - dir.y * len * s};
   }
+  return toFigure(tpose);
+}
+
+Expected<SyntheticSketch> syntheticSketchWithCamera(const Clip& clip, const JointRoles& roles, int start, int end,
+                                                    double yawDegrees, double elevationDegrees, const SketchNoise& noise,
+                                                    std::uint32_t seed) {
+  if (!clip.skeleton || start < 0 || end <= start || end >= clip.frameCount)
+    return Error{"", 0, "segment", "frames " + std::to_string(start) + ".." + std::to_string(end) + " not inside clip '" +
+                                       clip.name + "' of " + std::to_string(clip.frameCount) + " frames"};
+  std::mt19937 rng(seed);
+  SyntheticSketch out;
+  SketchDocument& doc = out.doc;
+  doc.canvasWidth = noise.canvasWidth, doc.canvasHeight = noise.canvasHeight;
+  const double s = noise.scalePxPerUnit;
+
+  auto p0 = framePositions(clip, start);
+  Joints tpose = frontalTPose(clip, roles, start, s, Vec2{doc.canvasWidth / 2, doc.canvasHeight * 0.55}).joints;
   scaleBones(tpose, rng, noise.boneLengthError);
   jitter(tpose, rng, noise.jointJitterPx);
   doc.tpose = toFigure(tpose);

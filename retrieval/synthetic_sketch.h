@@ -37,6 +37,12 @@ struct SyntheticSketch {
 // tilted `elevationDegrees` about +X (positive looks down on the figure).
 Quat syntheticViewRotation(double yawDegrees, double elevationDegrees);
 
+// The T-pose an artist draws beside the figures: facing the viewer, torso
+// bones in the body's frontal plane at `frame`, arms straight out, legs
+// straight down, every bone at its full 3D length times `pxPerUnit`, the
+// root at `rootCanvas` (canvas pixels, y down). No noise.
+Figure frontalTPose(const Clip& clip, const JointRoles& roles, int frame, double pxPerUnit, Vec2 rootCanvas);
+
 // Frames [startFrame, endFrame] of `clip` (0 <= start < end < frames).
 Expected<SyntheticSketch> syntheticSketchWithCamera(const Clip& clip, const JointRoles& roles, int startFrame,
                                                     int endFrame, double yawDegrees, double elevationDegrees,
