@@ -28,6 +28,7 @@
 
 #include "motion/bvh.h"
 #include "motion/clip_ops.h"
+#include "refine/fit_camera.h"
 #include "refine/metrics.h"
 #include "refine/refine.h"
 #include "refine/synthetic_sketch.h"
@@ -63,6 +64,8 @@ double median(std::vector<double> v) {
 int main(int argc, char** argv) {
   int repeats = 15, threads = 1;
   bool extraCases = false;
+  bool fitCamera = false;  // --fit-camera 1: refine under the camera fitted to the figures, as `refine --clip` does
+  CameraFitOptions cameraFit;  // --place-each-figure 0|1
   RefineOptions defaults;
   for (int i = 1; i + 1 < argc; ++i) {
     if (!std::strcmp(argv[i], "--repeats")) repeats = std::atoi(argv[++i]);
@@ -84,6 +87,10 @@ int main(int argc, char** argv) {
     else if (!std::strcmp(argv[i], "--free-torso")) defaults.freeTorsoForArmLines = std::atoi(argv[++i]) != 0;
     else if (!std::strcmp(argv[i], "--torso-prior")) defaults.weights.torsoPostureScale = std::atof(argv[++i]);
     else if (!std::strcmp(argv[i], "--extra-cases")) extraCases = std::atoi(argv[++i]) != 0;
+    else if (!std::strcmp(argv[i], "--fit-camera")) fitCamera = std::atoi(argv[++i]) != 0;
+    else if (!std::strcmp(argv[i], "--place-each-figure")) cameraFit.placeEachFigure = std::atoi(argv[++i]) != 0;
+    else if (!std::strcmp(argv[i], "--tpose-scale")) cameraFit.scaleFromTPose = std::atoi(argv[++i]) != 0;
+    else if (!std::strcmp(argv[i], "--tpose-scale-tolerance")) cameraFit.tposeScaleTolerance = std::atof(argv[++i]);
   }
   const std::string dir = std::string(MS_SHARED_DIR) + "/data/bandai-namco-1/data/";
   const std::vector<Case> cases = {
@@ -155,6 +162,14 @@ int main(int argc, char** argv) {
     }
     SketchCamera cam = cameraForClip(segA, 0, c.yaw, c.elevation, 1000.0);
     SketchDocument doc = sketchFromClip(segB, *roles, cam, c.lines);
+    if (fitCamera) {
+      auto fit = fitSketchCamera(segA, *roles, doc, cameraFit);
+      if (!fit) {
+        std::fprintf(stderr, "bench_refine: %s\n", fit.error().str().c_str());
+        return 2;
+      }
+      cam = fit->camera;
+    }
 
     nlohmann::json cj = {{"source", c.a}, {"sketch_from", bName}, {"yaw_deg", c.yaw},
                          {"elevation_deg", c.elevation}, {"lines", nlohmann::json::array()}};

@@ -26,7 +26,6 @@
 #include "refine/refine.h"
 #include "refine/synthetic_sketch.h"
 #include "retrieval/sketch_retrieval.h"
-#include "retrieval/synthetic_sketch.h"
 
 using namespace ms;
 
@@ -110,13 +109,6 @@ int main(int argc, char** argv) {
     std::vector<SketchJoint> lines = {ends[l0], ends[l1]};
     SketchCamera drawCam = cameraForClip(segB, 0, yaw, elev, 1000.0);
     SketchDocument doc = sketchFromClip(segB, *roles, drawCam, lines);
-    // The T-pose is drawn upright, facing the viewer, at the same scale,
-    // centred on the canvas (retrieval takes the scale from it and measures
-    // its terms against its height). Until session 4 this drew the
-    // skeleton's rest pose, which lies along +X in these files: a figure
-    // 84 px high, which blew up retrieval's height-relative terms.
-    doc.tpose = frontalTPose(segB, *roles, 0, drawCam.scale, Vec2{doc.canvasWidth / 2, doc.canvasHeight / 2});
-
     if (!dumpDir.empty()) {
       char name[64];
       std::snprintf(name, sizeof name, "/case_%02d.msketch.json", q);

@@ -15,35 +15,51 @@ namespace {
 struct Pairs {
   std::vector<Vec3> world;
   std::vector<Vec2> canvas;
+  std::vector<int> figure;  // 0 initial, 1 closing
 };
 
 // Closed-form scale and offset for one rotation; rms = inf if the best
-// scale is not positive (that rotation would mirror the figure).
-CameraFit fitForRotation(const Pairs& p, double yawDeg, double elevDeg) {
+// scale is not positive (that rotation would mirror the figure). With
+// maxScale > 0 the scale is kept within [minScale, maxScale]. With
+// `placeEach` the scale is fitted to both figures' shapes, each about its
+// own centroid, the offset places the initial figure, and rms measures the
+// shapes (each figure at its best placement); otherwise one offset for all.
+CameraFit fitForRotation(const Pairs& p, double yawDeg, double elevDeg, bool placeEach, double minScale,
+                         double maxScale) {
   CameraFit fit;
   fit.yawDegrees = yawDeg, fit.elevationDegrees = elevDeg;
   fit.camera.rotation = axisAngle({1, 0, 0}, elevDeg * M_PI / 180) * axisAngle({0, 1, 0}, yawDeg * M_PI / 180);
   const size_t n = p.world.size();
   std::vector<Vec2> a(n);
-  Vec2 am{}, cm{};
+  Vec2 am[2] = {}, cm[2] = {};
+  int count[2] = {0, 0};
   for (size_t i = 0; i < n; ++i) {
     Vec3 v = fit.camera.toView(p.world[i]);
     a[i] = {v.x, -v.y};
-    am = am + a[i] * (1.0 / n);
-    cm = cm + p.canvas[i] * (1.0 / n);
+    const int g = placeEach ? p.figure[i] : 0;
+    am[g] = am[g] + a[i], cm[g] = cm[g] + p.canvas[i], ++count[g];
   }
+  for (int g = 0; g < 2; ++g)
+    if (count[g]) am[g] = am[g] * (1.0 / count[g]), cm[g] = cm[g] * (1.0 / count[g]);
+  auto group = [&](size_t i) { return placeEach ? p.figure[i] : 0; };
   double num = 0, den = 0;
-  for (size_t i = 0; i < n; ++i) num += dot(a[i] - am, p.canvas[i] - cm), den += dot(a[i] - am, a[i] - am);
+  for (size_t i = 0; i < n; ++i) {
+    const int g = group(i);
+    num += dot(a[i] - am[g], p.canvas[i] - cm[g]), den += dot(a[i] - am[g], a[i] - am[g]);
+  }
   double s = den > 0 ? num / den : 0;
+  if (s > 0 && maxScale > 0) s = std::clamp(s, minScale, maxScale);  // a mirroring rotation stays out
   if (!(s > 0)) {
     fit.rmsPx = std::numeric_limits<double>::infinity();
     return fit;
   }
   fit.camera.scale = s;
-  fit.camera.offset = cm - am * s;
+  const int g0 = count[0] ? 0 : 1;  // the initial figure places the camera (the closing one if alone)
+  fit.camera.offset = cm[g0] - am[g0] * s;
   double sum = 0;
   for (size_t i = 0; i < n; ++i) {
-    Vec2 d = fit.camera.project(p.world[i]) - p.canvas[i];
+    const int g = group(i);
+    Vec2 d = (a[i] - am[g]) * s - (p.canvas[i] - cm[g]);
     sum += dot(d, d);
   }
   fit.rmsPx = std::sqrt(sum / n);
@@ -53,7 +69,8 @@ CameraFit fitForRotation(const Pairs& p, double yawDeg, double elevDeg) {
 
 }  // namespace
 
-Expected<CameraFit> fitSketchCamera(const Clip& segment, const JointRoles& roles, const SketchDocument& sketch) {
+Expected<CameraFit> fitSketchCamera(const Clip& segment, const JointRoles& roles, const SketchDocument& sketch,
+                                    const CameraFitOptions& options) {
   if (segment.frameCount < 1) return Error{"", 0, "segment", "has no frames"};
   Pairs p;
   std::pair<int, const Figure*> ends[2] = {{0, &sketch.initial}, {segment.frameCount - 1, &sketch.closing}};
@@ -63,22 +80,39 @@ Expected<CameraFit> fitSketchCamera(const Clip& segment, const JointRoles& roles
       if (!roles.has(SketchJoint(k)) || !fig->has(SketchJoint(k))) continue;
       p.world.push_back(P[roles[SketchJoint(k)]]);
       p.canvas.push_back(fig->at(SketchJoint(k)));
+      p.figure.push_back(fig == &sketch.initial ? 0 : 1);
     }
   }
   if (p.world.size() < 3)
     return Error{"", 0, "initial.joints", "need at least 3 drawn joints to fit the camera, have " +
                                               std::to_string(p.world.size())};
+  // The T-pose's scale: drawn bone lengths over the rest pose's.
+  double tposeScale = 0;
+  if (options.scaleFromTPose && segment.skeleton) {
+    const std::vector<double> rest = restBoneLengths(*segment.skeleton, roles);
+    const auto& bones = sketchBones();
+    double drawn = 0, world = 0;
+    int used = 0;
+    for (size_t b = 0; b < bones.size() && b < rest.size(); ++b) {
+      auto [x, y] = bones[b];
+      if (!(rest[b] > 0) || !sketch.tpose.has(x) || !sketch.tpose.has(y)) continue;
+      drawn += length(sketch.tpose.at(y) - sketch.tpose.at(x)), world += rest[b], ++used;
+    }
+    if (used >= 3 && world > 0 && drawn > 0) tposeScale = drawn / world;
+  }
+  const double minScale = tposeScale * (1 - options.tposeScaleTolerance);
+  const double maxScale = tposeScale * (1 + options.tposeScaleTolerance);
   CameraFit best;
   best.rmsPx = std::numeric_limits<double>::infinity();
   for (double yaw = 0; yaw < 360; yaw += 5)
     for (double elev = -45; elev <= 75; elev += 5) {
-      CameraFit f = fitForRotation(p, yaw, elev);
+      CameraFit f = fitForRotation(p, yaw, elev, options.placeEachFigure, minScale, maxScale);
       if (f.rmsPx < best.rmsPx) best = f;
     }
   const double y0 = best.yawDegrees, e0 = best.elevationDegrees;
   for (double dy = -5; dy <= 5; dy += 0.25)
     for (double de = -5; de <= 5; de += 0.25) {
-      CameraFit f = fitForRotation(p, y0 + dy, e0 + de);
+      CameraFit f = fitForRotation(p, y0 + dy, e0 + de, options.placeEachFigure, minScale, maxScale);
       if (f.rmsPx < best.rmsPx) best = f;
     }
   if (!std::isfinite(best.rmsPx)) return Error{"", 0, "initial.joints", "no camera maps the segment onto the sketch"};

@@ -3,7 +3,8 @@
 // figures: least squares over the joints drawn in both, with the rotation
 // restricted to a yaw about world Y followed by an elevation about the view
 // X axis (the paper's upright viewer; no roll), and scale and offset solved
-// in closed form for each rotation. The rotation is searched on a 5 degree
+// in closed form for each rotation (the scale kept near the T-pose's, see
+// CameraFitOptions). The rotation is searched on a 5 degree
 // grid (yaw all round, elevation -45..75) and then refined on a 0.25 degree
 // grid around the best cell.
 #pragma once
@@ -16,15 +17,40 @@
 
 namespace ms {
 
+struct CameraFitOptions {
+  // false (default): one offset for both figures, so where the closing
+  // figure stands relative to the initial one is part of the fit. true:
+  // rotation and scale fitted to the two figures' shapes, each about its own
+  // joint centroid, the offset placing the initial figure (the travel left
+  // to refinement's root translation). Measured with `bench_refine
+  // --fit-camera 1 --place-each-figure 0|1` (with the T-pose's scale): true
+  // put punch's closing pose 14 px and walk's initial pose 5 px off, so it
+  // is off.
+  bool placeEachFigure = false;
+  // true (default): the fitted scale is kept within +-tposeScaleTolerance
+  // of the T-pose figure's (its drawn bone lengths over the rest pose's, as
+  // retrieval takes it) when at least 3 of its bones are drawn. The end
+  // figures are drawn from another motion than the segment's: where the
+  // sketch travels much farther than the segment (a run drawn from a faster
+  // run), the scale that best spreads the segment over both figures was
+  // 3.5x the true one, and no end pose could be reached. growCameraToReach
+  // (refine.h) later grows the scale where a drawn bone is out of reach.
+  // Measured with `bench_refine --extra-cases 1 --fit-camera 1
+  // --tpose-scale 0|1`.
+  bool scaleFromTPose = true;
+  double tposeScaleTolerance = 0.15;  // a drawn bone's length is off by up to about this much
+};
+
 struct CameraFit {
   SketchCamera camera;
-  double rmsPx = 0;  // RMS joint distance at the fit
+  double rmsPx = 0;  // RMS joint distance at the fit (placeEachFigure: of each figure at its best placement)
   double yawDegrees = 0, elevationDegrees = 0;
   int joints = 0;    // correspondences used
 };
 
 // Error (field "initial.joints") when fewer than 3 joints are drawn and mapped.
-Expected<CameraFit> fitSketchCamera(const Clip& segment, const JointRoles& roles, const SketchDocument& sketch);
+Expected<CameraFit> fitSketchCamera(const Clip& segment, const JointRoles& roles, const SketchDocument& sketch,
+                                    const CameraFitOptions& options = {});
 
 // The camera grown, if need be, so that every bone drawn on the initial and
 // closing figures can be reached by the segment's bones: a bone of 3D

@@ -6,6 +6,7 @@
 
 #include "motion/clip_ops.h"
 #include "motion/forward_kinematics.h"
+#include "retrieval/synthetic_sketch.h"
 
 namespace ms {
 
@@ -39,7 +40,9 @@ SketchDocument sketchFromClip(const Clip& clip, const JointRoles& roles, const S
                               const std::vector<SketchJoint>& trajectoryJoints, double W, double H) {
   SketchDocument doc;
   doc.canvasWidth = W, doc.canvasHeight = H;
-  doc.tpose = figureOf(restPositions(*clip.skeleton), roles, cam);
+  // Upright and frontal, as an artist draws it (the rest pose of these
+  // files lies along +X), at the camera's scale, centred on the canvas.
+  doc.tpose = frontalTPose(clip, roles, 0, cam.scale, Vec2{W / 2, H / 2});
   doc.initial = figureOf(framePositions(clip, 0), roles, cam);
   doc.closing = figureOf(framePositions(clip, clip.frameCount - 1), roles, cam);
   for (SketchJoint j : trajectoryJoints) {

@@ -20,7 +20,7 @@ SketchCamera cameraForClip(const Clip& clip, int frame, double yawDegrees, doubl
                            double figureHeightPx, double canvasWidth = 1600, double canvasHeight = 1200);
 
 // The sketch a perfect artist would draw of `clip` through `camera`: T-pose
-// from the rest pose, initial = frame 0, closing = last frame, one
+// upright and frontal at the camera's scale (retrieval's frontalTPose), initial = frame 0, closing = last frame, one
 // trajectory per joint in `trajectoryJoints` (one point per frame, t = frame
 // time). Canvas size from the camera helper's defaults unless given.
 SketchDocument sketchFromClip(const Clip& clip, const JointRoles& roles, const SketchCamera& camera,

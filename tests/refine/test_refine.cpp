@@ -108,6 +108,39 @@ TEST(Refine, FittedCameraRecoversTheProjection) {
   EXPECT_FALSE(fitSketchCamera(c.source, c.roles, empty).ok());
 }
 
+TEST(Refine, FittedCameraTakesItsScaleFromTheTPose) {
+  MS_REQUIRE_SHARED_DATA();
+  Case c = makeCase("dataset-1_walk_normal_001", "dataset-1_walk_normal_001", {}, 35);
+  c.sketch = sketchFromClip(c.source, c.roles, c.camera, {});
+  // The closing figure drawn three figure heights farther on than the
+  // segment travels (a sketch of a much faster run): no one camera maps both
+  // figures, and a scale fitted to them stretches to cover the extra travel.
+  for (auto& j : c.sketch.closing.joints)
+    if (j) j->x += 3000;
+  CameraFitOptions fitted;
+  fitted.scaleFromTPose = false;
+  auto loose = fitSketchCamera(c.source, c.roles, c.sketch, fitted);
+  auto fromTPose = fitSketchCamera(c.source, c.roles, c.sketch);
+  ASSERT_TRUE(loose.ok() && fromTPose.ok());
+  EXPECT_GT(loose->camera.scale, 1.5 * c.camera.scale);
+  // The T-pose's scale: its drawn bones over the rest pose's.
+  const std::vector<double> rest = restBoneLengths(*c.source.skeleton, c.roles);
+  double drawn = 0, world = 0;
+  for (size_t b = 0; b < sketchBones().size(); ++b) {
+    auto [x, y] = sketchBones()[b];
+    if (rest[b] > 0 && c.sketch.tpose.has(x) && c.sketch.tpose.has(y))
+      drawn += length(c.sketch.tpose.at(y) - c.sketch.tpose.at(x)), world += rest[b];
+  }
+  const double tposeScale = drawn / world;
+  EXPECT_NEAR(tposeScale, c.camera.scale, 0.03 * c.camera.scale);
+  EXPECT_NEAR(fromTPose->camera.scale, 1.15 * tposeScale, 0.01 * c.camera.scale);
+  // Without a T-pose the scale is fitted.
+  c.sketch.tpose = Figure{};
+  auto noTPose = fitSketchCamera(c.source, c.roles, c.sketch);
+  ASSERT_TRUE(noTPose.ok());
+  EXPECT_NEAR(noTPose->camera.scale, loose->camera.scale, 1e-9 * c.camera.scale);
+}
+
 TEST(Refine, FootContactsAlternateInAWalk) {
   MS_REQUIRE_SHARED_DATA();
   auto a = loadBvhClip(ms::test::sharedDataDir() + "/dataset-1_walk_normal_001.bvh");
