@@ -44,6 +44,7 @@ int main(int argc, char** argv) {
   std::string data = std::string(MS_SHARED_DIR) + "/data/bandai-namco-1/data";
   RefineOptions def;  // the default method; the flags below change its knobs (diagnostics)
   bool fitCamera = RetrievalOptions{}.resultCameraFromFit;  // --fit-camera 0|1: retrieval's result camera
+  double figureJitterPx = 0, boneError = 0;  // --figure-jitter PX, --bone-error FRACTION: a hand's noise on the figures
   std::string dumpDir;  // where to write each case's sketch (case_NN.msketch.json), for the command line
   for (int i = 1; i + 1 < argc; ++i) {
     if (!std::strcmp(argv[i], "--cases")) cases = std::atoi(argv[++i]);
@@ -59,6 +60,8 @@ int main(int argc, char** argv) {
     else if (!std::strcmp(argv[i], "--fit-camera")) fitCamera = std::atoi(argv[++i]) != 0;
     else if (!std::strcmp(argv[i], "--foot-stationary")) def.drawnFootStationaryCm = std::atof(argv[++i]);
     else if (!std::strcmp(argv[i], "--free-torso")) def.freeTorsoForArmLines = std::atoi(argv[++i]) != 0;
+    else if (!std::strcmp(argv[i], "--figure-jitter")) figureJitterPx = std::atof(argv[++i]);
+    else if (!std::strcmp(argv[i], "--bone-error")) boneError = std::atof(argv[++i]);
     else if (!std::strcmp(argv[i], "--grow-camera")) def.growCameraToReach = std::atoi(argv[++i]) != 0;
   }
   std::vector<Clip> clips;
@@ -109,6 +112,37 @@ int main(int argc, char** argv) {
     std::vector<SketchJoint> lines = {ends[l0], ends[l1]};
     SketchCamera drawCam = cameraForClip(segB, 0, yaw, elev, 1000.0);
     SketchDocument doc = sketchFromClip(segB, *roles, drawCam, lines);
+    // A hand's noise on the three figures (its own generator, so the cases
+    // drawn are the same with and without it): each bone redrawn from the
+    // root outward at U(1 - e, 1 + e) its length, then every joint moved by
+    // N(0, sigma) px.
+    if (figureJitterPx > 0 || boneError > 0) {
+      std::mt19937 noise(seed * 7919u + unsigned(q));
+      const SketchDocument clean = doc;
+      std::uniform_real_distribution<double> u(1 - boneError, 1 + boneError);
+      std::normal_distribution<double> n(0, std::max(1e-12, figureJitterPx));
+      for (Figure* f : {&doc.tpose, &doc.initial, &doc.closing}) {
+        Figure redrawn = *f;
+        for (auto [a, c] : sketchBones())
+          if (f->has(a) && f->has(c)) redrawn.set(c, redrawn.at(a) + (f->at(c) - f->at(a)) * u(noise));
+        for (auto& j : redrawn.joints)
+          if (j && figureJitterPx > 0) j = Vec2{j->x + n(noise), j->y + n(noise)};
+        *f = redrawn;
+      }
+      // The artist draws each line on from the figures' joints: a line is
+      // moved by its joint's noise on the initial figure at its start, on
+      // the closing figure at its end, blended along its points.
+      for (Trajectory& tr : doc.trajectories) {
+        if (tr.points.size() < 2 || !clean.initial.has(tr.joint) || !clean.closing.has(tr.joint)) continue;
+        const Vec2 d0 = doc.initial.at(tr.joint) - clean.initial.at(tr.joint);
+        const Vec2 d1 = doc.closing.at(tr.joint) - clean.closing.at(tr.joint);
+        for (size_t i = 0; i < tr.points.size(); ++i) {
+          const double u = double(i) / double(tr.points.size() - 1);
+          const Vec2 d = d0 * (1 - u) + d1 * u;
+          tr.points[i].x += d.x, tr.points[i].y += d.y;
+        }
+      }
+    }
     if (!dumpDir.empty()) {
       char name[64];
       std::snprintf(name, sizeof name, "/case_%02d.msketch.json", q);
