@@ -31,17 +31,17 @@ CameraFit fitForRotation(const Pairs& p, double yawDeg, double elevDeg, bool pla
   fit.camera.rotation = axisAngle({1, 0, 0}, elevDeg * M_PI / 180) * axisAngle({0, 1, 0}, yawDeg * M_PI / 180);
   const size_t n = p.world.size();
   std::vector<Vec2> a(n);
+  auto group = [&](size_t i) { return placeEach ? p.figure[i] : 0; };
   Vec2 am[2] = {}, cm[2] = {};
   int count[2] = {0, 0};
   for (size_t i = 0; i < n; ++i) {
     Vec3 v = fit.camera.toView(p.world[i]);
     a[i] = {v.x, -v.y};
-    const int g = placeEach ? p.figure[i] : 0;
+    const int g = group(i);
     am[g] = am[g] + a[i], cm[g] = cm[g] + p.canvas[i], ++count[g];
   }
   for (int g = 0; g < 2; ++g)
     if (count[g]) am[g] = am[g] * (1.0 / count[g]), cm[g] = cm[g] * (1.0 / count[g]);
-  auto group = [&](size_t i) { return placeEach ? p.figure[i] : 0; };
   double num = 0, den = 0;
   for (size_t i = 0; i < n; ++i) {
     const int g = group(i);
