@@ -14,7 +14,9 @@
 // --free-torso 0|1 and --torso-prior X the torso freed for arm lines and its prior factor,
 // --posture-fused 0|1, --posture-tolerance T the end posture solve's evaluation and stopping tolerance,
 // --end-plant-gap CM the split of contradicted whole-segment plants, --foot-height W held feet in the end posture,
-// --extra-cases 1 adds held-out cases reported apart)
+// --extra-cases 1 adds held-out cases reported apart, --foot-rule noise|constant the foot stillness rule
+// (--foot-stationary CM is the constant rule's bound; --foot-floor CM and --foot-noise-factor X the noise
+// rule's), --line-noise PX [--line-noise-seed S] a hand's low-frequency wobble on every drawn line)
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -30,6 +32,7 @@
 #include "motion/clip_ops.h"
 #include "refine/metrics.h"
 #include "refine/refine.h"
+#include "refine/pen_wobble.h"
 #include "refine/synthetic_sketch.h"
 
 using namespace ms;
@@ -64,6 +67,8 @@ int main(int argc, char** argv) {
   int repeats = 15, threads = 1;
   bool extraCases = false;
   RefineOptions defaults;
+  double lineNoisePx = 0;  // --line-noise PX: a hand's wobble on every drawn line (refine/pen_wobble.h)
+  unsigned lineNoiseSeed = 1;
   for (int i = 1; i + 1 < argc; ++i) {
     if (!std::strcmp(argv[i], "--repeats")) repeats = std::atoi(argv[++i]);
     else if (!std::strcmp(argv[i], "--threads")) threads = std::atoi(argv[++i]);
@@ -76,6 +81,12 @@ int main(int argc, char** argv) {
     else if (!std::strcmp(argv[i], "--posture-iterations")) defaults.posture.maxIterations = std::atoi(argv[++i]);
     else if (!std::strcmp(argv[i], "--foot-intent")) defaults.drawnFeetOverridePlants = std::atoi(argv[++i]) != 0;
     else if (!std::strcmp(argv[i], "--foot-stationary")) defaults.drawnFootStationaryCm = std::atof(argv[++i]);
+    else if (!std::strcmp(argv[i], "--foot-rule"))
+      defaults.drawnFootStillness = !std::strcmp(argv[++i], "constant") ? FootStillnessRule::ConstantCm : FootStillnessRule::LineNoise;
+    else if (!std::strcmp(argv[i], "--foot-noise-factor")) defaults.drawnFootNoiseFactor = std::atof(argv[++i]);
+    else if (!std::strcmp(argv[i], "--foot-floor")) defaults.drawnFootFloorCm = std::atof(argv[++i]);
+    else if (!std::strcmp(argv[i], "--line-noise")) lineNoisePx = std::atof(argv[++i]);
+    else if (!std::strcmp(argv[i], "--line-noise-seed")) lineNoiseSeed = unsigned(std::atol(argv[++i]));
     else if (!std::strcmp(argv[i], "--posture-fused")) defaults.posture.fusedChains = std::atoi(argv[++i]) != 0;
     else if (!std::strcmp(argv[i], "--posture-tolerance")) defaults.posture.functionTolerance = std::atof(argv[++i]);
     else if (!std::strcmp(argv[i], "--end-plant-gap")) defaults.endPlantGapCm = std::atof(argv[++i]);
@@ -118,6 +129,9 @@ int main(int argc, char** argv) {
                         {"posture_fused_chains", defaults.posture.fusedChains},
                         {"posture_function_tolerance", defaults.posture.functionTolerance},
                         {"end_plant_gap_cm", defaults.endPlantGapCm}, {"posture_foot_height", defaults.posture.footHeight},
+                        {"foot_stillness_rule", defaults.drawnFootStillness == FootStillnessRule::ConstantCm ? "constant" : "noise"},
+                        {"foot_noise_factor", defaults.drawnFootNoiseFactor}, {"foot_floor_cm", defaults.drawnFootFloorCm},
+                        {"line_noise_px", lineNoisePx}, {"line_noise_seed", lineNoiseSeed},
                         {"cases", nlohmann::json::array()}};
   std::vector<double> allTimes, allCpu, extraTimes, extraCpu;
   std::vector<Case> allCases = cases;
@@ -155,6 +169,7 @@ int main(int argc, char** argv) {
     }
     SketchCamera cam = cameraForClip(segA, 0, c.yaw, c.elevation, 1000.0);
     SketchDocument doc = sketchFromClip(segB, *roles, cam, c.lines);
+    addPenWobble(doc, lineNoisePx, lineNoiseSeed + unsigned(ci));
 
     nlohmann::json cj = {{"source", c.a}, {"sketch_from", bName}, {"yaw_deg", c.yaw},
                          {"elevation_deg", c.elevation}, {"lines", nlohmann::json::array()}};

@@ -10,7 +10,9 @@
 // Usage: bench_refine_heldout [--cases N] [--seed S] [--data DIR] [--dump-dir DIR]   -> JSON on stdout
 // (--dump-dir writes each case's sketch, case_NN.msketch.json, to run `motionsketch refine` on it against a
 // library without the sketch's clip; --trajectory-weight W, --velocity W, --posture-weight W, --spacing F,
-// --iterations N, --joint-limit DEG, --free-torso 0|1, --foot-stationary CM, --grow-camera 0|1 change the default method's knobs, for both methods)
+// --iterations N, --joint-limit DEG, --free-torso 0|1, --foot-stationary CM, --grow-camera 0|1 change the default method's knobs, for both methods;
+// --foot-rule noise|constant, --foot-floor CM, --foot-noise-factor X the foot stillness rule (refine/refine.h);
+// --line-noise PX [--line-noise-seed S] adds a hand's low-frequency wobble to every drawn line, refine/pen_wobble.h)
 #include <algorithm>
 #include <cstdio>
 #include <cstring>
@@ -24,6 +26,7 @@
 #include "motion/clip_ops.h"
 #include "motion/forward_kinematics.h"
 #include "refine/refine.h"
+#include "refine/pen_wobble.h"
 #include "refine/synthetic_sketch.h"
 #include "retrieval/sketch_retrieval.h"
 
@@ -43,6 +46,8 @@ int main(int argc, char** argv) {
   unsigned seed = 101;
   std::string data = std::string(MS_SHARED_DIR) + "/data/bandai-namco-1/data";
   RefineOptions def;  // the default method; the flags below change its knobs (diagnostics)
+  double lineNoisePx = 0;  // --line-noise PX: a hand's wobble on every drawn line (refine/pen_wobble.h)
+  unsigned lineNoiseSeed = 1;
   bool fitCamera = RetrievalOptions{}.resultCameraFromFit;  // --fit-camera 0|1: retrieval's result camera
   std::string dumpDir;  // where to write each case's sketch (case_NN.msketch.json), for the command line
   for (int i = 1; i + 1 < argc; ++i) {
@@ -58,6 +63,12 @@ int main(int argc, char** argv) {
     else if (!std::strcmp(argv[i], "--joint-limit")) def.jointLimitDegrees = std::atof(argv[++i]);
     else if (!std::strcmp(argv[i], "--fit-camera")) fitCamera = std::atoi(argv[++i]) != 0;
     else if (!std::strcmp(argv[i], "--foot-stationary")) def.drawnFootStationaryCm = std::atof(argv[++i]);
+    else if (!std::strcmp(argv[i], "--foot-rule"))
+      def.drawnFootStillness = !std::strcmp(argv[++i], "constant") ? FootStillnessRule::ConstantCm : FootStillnessRule::LineNoise;
+    else if (!std::strcmp(argv[i], "--foot-noise-factor")) def.drawnFootNoiseFactor = std::atof(argv[++i]);
+    else if (!std::strcmp(argv[i], "--foot-floor")) def.drawnFootFloorCm = std::atof(argv[++i]);
+    else if (!std::strcmp(argv[i], "--line-noise")) lineNoisePx = std::atof(argv[++i]);
+    else if (!std::strcmp(argv[i], "--line-noise-seed")) lineNoiseSeed = unsigned(std::atol(argv[++i]));
     else if (!std::strcmp(argv[i], "--free-torso")) def.freeTorsoForArmLines = std::atoi(argv[++i]) != 0;
     else if (!std::strcmp(argv[i], "--grow-camera")) def.growCameraToReach = std::atoi(argv[++i]) != 0;
   }
@@ -87,6 +98,9 @@ int main(int argc, char** argv) {
 
   std::mt19937 rng(seed);
   nlohmann::json out = {{"benchmark", "refine_heldout"}, {"seed", seed}, {"figure_height_px", 1000},
+                        {"foot_stillness_rule", def.drawnFootStillness == FootStillnessRule::ConstantCm ? "constant" : "noise"},
+                        {"foot_stationary_cm", def.drawnFootStationaryCm}, {"foot_noise_factor", def.drawnFootNoiseFactor},
+                        {"foot_floor_cm", def.drawnFootFloorCm}, {"line_noise_px", lineNoisePx}, {"line_noise_seed", lineNoiseSeed},
                         {"cases", nlohmann::json::array()}};
   struct Tally {
     int n = 0, end = 0, traj = 0, jitterSource = 0, jitterBaseline = 0, all = 0;
@@ -109,6 +123,7 @@ int main(int argc, char** argv) {
     std::vector<SketchJoint> lines = {ends[l0], ends[l1]};
     SketchCamera drawCam = cameraForClip(segB, 0, yaw, elev, 1000.0);
     SketchDocument doc = sketchFromClip(segB, *roles, drawCam, lines);
+    addPenWobble(doc, lineNoisePx, lineNoiseSeed + unsigned(q));
     // The T-pose is drawn facing the viewer (retrieval takes the scale from
     // it), at the same scale, centred on the canvas.
     {
@@ -170,7 +185,8 @@ int main(int argc, char** argv) {
     cj["continuity"] = {{"ms", r->timing.totalMs}, {"end_px", endPx}, {"trajectory_px", m.trajectoryErrorPx},
                         {"jitter_vs_source", jitterRatio}, {"baseline_jitter_over_this", baselineRatio},
                         {"foot_skate_cm", m.footSkateCm}, {"source_foot_skate_cm", m.sourceFootSkateCm},
-                        {"max_bone_length_change_cm", m.maxBoneLengthChange}};
+                        {"max_bone_length_change_cm", m.maxBoneLengthChange},
+                        {"kept_plant_skate_cm", m.keptPlantSkateCm}, {"source_kept_plant_skate_cm", m.sourceKeptPlantSkateCm}};
     cj["paper_perframe"] = {{"ms", p->timing.totalMs},
                             {"end_px", std::max(p->metrics.initialErrorPx, p->metrics.closingErrorPx)},
                             {"trajectory_px", p->metrics.trajectoryErrorPx}};

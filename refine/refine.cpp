@@ -62,7 +62,7 @@ RefineMetrics measureRefinement(const Clip& source, const Clip& refined, const J
         targets.push_back(
             {roles[t.joint], orientedSketchLine(t, sketch, projectedPath(source, roles[t.joint], camera))});
     auto matched = refine_detail::matchTargets(source, targets, camera);
-    kept = refine_detail::resolveFootIntent(contacts, source, roles, targets, matched, camera, options.drawnFootStationaryCm)
+    kept = refine_detail::resolveFootIntent(contacts, source, roles, targets, matched, camera, options)
                .contacts;
   }
   if (options.plantFeet) kept = refine_detail::endConsistentPlants(kept, refined, options);

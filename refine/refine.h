@@ -41,12 +41,23 @@
 // Intent of a foot with a drawn line (`drawnFeetOverridePlants`, default;
 // refine/detail/foot_intent.h): a foot has a line when a trajectory is drawn
 // on its ankle or toe. Each of its source contact runs stays a plant only
-// where that line is itself (nearly) stationary over the run: every matched
-// drawn point within `drawnFootStationaryCm` (times the camera's px per cm)
-// of the run's mean; a line on the foot's other joint (ankle line, toe run)
-// gets half the ankle-to-toe length more, as the foot may pivot on a planted
-// toe). Where the artist drew the foot moving, the run is
-// dropped and the foot follows the line (the edit, not skating). During a
+// where that line is itself still over the run, up to the pen's own wobble
+// (`drawnFootStillness`): with FootStillnessRule::LineNoise (default) the
+// line's pen noise sigma (px, detail/line_noise.h: how far its points stray
+// from a local straight fit) is measured once, and over the run the matched
+// drawn points less the source's projected path of that joint (what the line
+// asks beyond the source's own small roll and slide in contact) have a
+// travel (the displacement of their straight-line fit in time, first to last
+// frame) and a spread (farthest point from their mean) that must
+// both stay within drawnFootFloorCm (times the camera's px per cm) +
+// drawnFootNoiseFactor x sigma: a clean line that drifts steadily, even by a
+// centimetre, drops the plant; a hand's wobble of a few px in place keeps it.
+// FootStillnessRule::ConstantCm is the previous rule: every matched point
+// within `drawnFootStationaryCm` of the run's mean. Under both, a line on the
+// foot's other joint (ankle line, toe run) gets half the ankle-to-toe length
+// of slack, as the foot may pivot on a planted toe. Where the artist drew the
+// foot moving, the run is dropped and the foot follows the line (the edit,
+// not skating). During a
 // kept run, the line on that joint is matched to one target, its drawn
 // points' mean over the run, so the plant meets one drawn point instead of a
 // drifting one. Feet without a line keep all their plants. Metrics:
@@ -78,6 +89,8 @@
 namespace ms {
 
 enum class RefineMethod { Continuity, PaperPerFrame, ContinuityFrames };
+// When a drawn foot line counts as still over a contact run (foot policy above).
+enum class FootStillnessRule { LineNoise, ConstantCm };
 const char* refineMethodName(RefineMethod m);  // "continuity", "paper-perframe", "continuity-frames"
 Expected<RefineMethod> refineMethodFromName(const std::string& name);
 
@@ -110,8 +123,11 @@ struct RefineOptions {
   bool plantFeet = true;          // Continuity and ContinuityFrames
   bool movablePlants = true;      // foot policy (above); false pins plants to the source
   bool drawnFeetOverridePlants = true;  // foot policy (above): a foot line drawn moving drops the plant
-  double drawnFootStationaryCm = 4.0;   // a foot line is stationary over a run within this (cm at the
-                                        // sketch's scale) of its mean
+  FootStillnessRule drawnFootStillness = FootStillnessRule::LineNoise;  // when a foot line is still over a run
+  double drawnFootStationaryCm = 4.0;   // ConstantCm: every matched point within this (cm at the sketch's
+                                        // scale) of the run's mean (the previous rule)
+  double drawnFootNoiseFactor = 4.0;    // LineNoise: the run's drawn travel and spread within
+  double drawnFootFloorCm = 1.0;        // floor (cm at the sketch's scale) + factor x the line's pen noise (px)
   double endPlantGapCm = 2.0;  // a plant over the whole segment whose adjusted end poses put the foot
                                // farther apart than this (cm) is split, its middle third released
                                // (detail/foot_intent.h, releaseContradictedPlants); <= 0 never splits

@@ -6,6 +6,8 @@
 #include <cstdlib>
 
 #include "motion/forward_kinematics.h"
+#include "refine/detail/line_noise.h"
+#include "refine/metrics.h"
 
 namespace ms::refine_detail {
 
@@ -28,12 +30,32 @@ Vec2 meanOver(const std::vector<Vec2>& points, int first, int last) {
 
 }  // namespace
 
+RunMotion drawnRunMotion(const std::vector<Vec2>& points, int first, int last) {
+  RunMotion m;
+  const Vec2 mean = meanOver(points, first, last);
+  const double mid = 0.5 * (first + last);
+  Vec2 slope{0, 0};  // least squares: sum (h - mid)(p_h - mean) / sum (h - mid)^2, px per frame
+  double sumSq = 0;
+  for (int h = first; h <= last; ++h) {
+    m.spread = std::max(m.spread, length(points[h] - mean));
+    slope = slope + (points[h] - mean) * (h - mid);
+    sumSq += (h - mid) * (h - mid);
+  }
+  if (sumSq > 0) m.travel = length(slope * (1.0 / sumSq)) * (last - first);
+  return m;
+}
+
+bool runStill(const RunMotion& motion, double noisePx, double slackPx, double pxPerCm, const RefineOptions& o) {
+  if (o.drawnFootStillness == FootStillnessRule::ConstantCm)
+    return motion.spread - slackPx <= o.drawnFootStationaryCm * pxPerCm;
+  return std::max(motion.travel, motion.spread) - slackPx <= o.drawnFootFloorCm * pxPerCm + o.drawnFootNoiseFactor * noisePx;
+}
+
 FootIntent resolveFootIntent(const FootContacts& source, const Clip& sourceClip, const JointRoles& roles,
                              const std::vector<TrajectoryTarget>& targets, std::vector<std::vector<Vec2>>& matched,
-                             const SketchCamera& camera, double stationaryCm) {
+                             const SketchCamera& camera, const RefineOptions& options) {
   FootIntent out;
   out.contacts = source;
-  const double tolerancePx = stationaryCm * camera.scale;
   const bool verbose = std::getenv("MS_REFINE_PROFILE") != nullptr;
   const std::vector<std::vector<Vec2>> drawn = matched;  // decisions on the unchanged points
   // Ankle to toe (file units), per foot, at the source's first frame.
@@ -43,12 +65,24 @@ FootIntent resolveFootIntent(const FootContacts& source, const Clip& sourceClip,
     footLengths[0] = length(P[roles[SketchJoint::l_toe]] - P[roles[SketchJoint::l_ankle]]);
   if (roles.has(SketchJoint::r_ankle) && roles.has(SketchJoint::r_toe))
     footLengths[1] = length(P[roles[SketchJoint::r_toe]] - P[roles[SketchJoint::r_ankle]]);
+  std::vector<double> noise(targets.size(), -1.0);  // pen noise per line (px), measured on first use
+  // Per line, its drawn points less the source's projected path of that
+  // joint: what the line asks beyond the source's own motion (a planted
+  // source foot still rolls and slides a little).
+  std::vector<std::vector<Vec2>> relative(targets.size());
   for (size_t k = 0; k < source.joints.size(); ++k) {
     const int joint = source.joints[k], side = footSide(roles, joint);
     std::vector<size_t> lines;  // the lines drawn on this foot
     for (size_t t = 0; t < targets.size(); ++t)
       if (side >= 0 && footSide(roles, targets[t].joint) == side) lines.push_back(t);
     if (lines.empty()) continue;
+    for (size_t t : lines)
+      if (noise[t] < 0) {
+        noise[t] = drawnLineNoisePx(targets[t].drawn);
+        const std::vector<Vec2> path = projectedPath(sourceClip, targets[t].joint, camera);
+        relative[t] = drawn[t];
+        for (size_t h = 0; h < path.size() && h < relative[t].size(); ++h) relative[t][h] = drawn[t][h] - path[h];
+      }
     const double footLength = footLengths[side];
     std::vector<char>& planted = out.contacts.planted[k];
     const int n = int(planted.size());
@@ -59,22 +93,23 @@ FootIntent resolveFootIntent(const FootContacts& source, const Clip& sourceClip,
       }
       int g = f;
       while (g + 1 < n && planted[g + 1]) ++g;
-      // Over the run, the farthest a line's point gets from its mean, minus
-      // the slack of a line on the foot's other joint: the foot can pivot
-      // on a planted toe (heel rising), so the ankle's line may move half
-      // a foot length while the toe stays.
-      double excess = 0;  // px
+      // Every line of the foot must be still over the run. A line on the
+      // foot's other joint gets the pivot slack: the foot can pivot on a
+      // planted toe (heel rising), so the ankle's line may move half a foot
+      // length while the toe stays.
+      bool keep = true;
       for (size_t t : lines) {
-        const Vec2 mean = meanOver(drawn[t], f, g);
-        double spread = 0;
-        for (int h = f; h <= g; ++h) spread = std::max(spread, length(drawn[t][h] - mean));
+        const RunMotion motion = drawnRunMotion(relative[t], f, g);
         const double slack = targets[t].joint == joint ? 0.0 : 0.5 * footLength * camera.scale;
-        excess = std::max(excess, spread - slack);
+        const bool still = runStill(motion, noise[t], slack, camera.scale, options);
+        if (verbose)
+          std::fprintf(stderr,
+                       "foot intent: joint %d frames %d..%d line on joint %d beyond the source: travel %.1f spread %.1f slack %.1f "
+                       "noise %.1f px: %s\n",
+                       joint, f, g, targets[t].joint, motion.travel, motion.spread, slack, noise[t],
+                       still ? "still" : "moves");
+        keep = keep && still;
       }
-      const bool keep = excess <= tolerancePx;
-      if (verbose)
-        std::fprintf(stderr, "foot intent: joint %d frames %d..%d drawn spread beyond slack %.1f px (tolerance %.1f): %s\n",
-                     joint, f, g, excess, tolerancePx, keep ? "plant" : "follow the line");
       if (keep) {
         ++out.keptRuns;
         for (size_t t : lines)

@@ -22,18 +22,33 @@ struct FootIntent {
 
 // A foot "has a line" when a trajectory is drawn on its ankle or toe (either
 // joint's line counts for both joints of that foot). For each contact run of
-// such a foot joint: if every line of that foot is stationary over the run
-// (each matched drawn point within `stationaryCm` * camera.scale px of the
-// run's mean; a line on the foot's other joint gets half the ankle-to-toe
-// length of slack more, as the foot can pivot on a planted toe or heel),
-// the run stays a plant and the line on that very joint is
-// matched to its mean over the run at every frame of the run (one target for
-// one plant); otherwise the run is dropped. Runs of feet without a line are
-// kept unchanged. matched[t][f]: drawn point per target and frame (px),
-// from matchTargets; changed in place. `sourceClip`: the source segment (foot lengths).
+// such a foot joint: if every line of that foot is still over the run (the
+// rule of options.drawnFootStillness, refine/refine.h "Foot policy": runStill
+// below; a line on the foot's other joint gets half the ankle-to-toe length
+// of slack, as the foot can pivot on a planted toe or heel), the run stays a
+// plant and the line on that very joint is matched to its mean over the run
+// at every frame of the run (one target for one plant); otherwise the run is
+// dropped. Runs of feet without a line are kept unchanged. matched[t][f]:
+// drawn point per target and frame (px), from matchTargets; changed in
+// place. `sourceClip`: the source segment (foot lengths).
 FootIntent resolveFootIntent(const FootContacts& source, const Clip& sourceClip, const JointRoles& roles,
                              const std::vector<TrajectoryTarget>& targets, std::vector<std::vector<Vec2>>& matched,
-                             const SketchCamera& camera, double stationaryCm);
+                             const SketchCamera& camera, const RefineOptions& options);
+
+// How much a sequence of points moves over frames first..last (px); the
+// policy measures a line's matched points less the source's projected path
+// of the line's joint (what the line asks beyond the source's own motion).
+struct RunMotion {
+  double travel = 0;  // |displacement| of their least-squares straight-line fit in time, first to last frame
+  double spread = 0;  // farthest point from their mean
+};
+RunMotion drawnRunMotion(const std::vector<Vec2>& points, int first, int last);
+
+// Whether a line with that motion over a run, pen noise `noisePx`
+// (detail/line_noise.h) and pivot slack `slackPx` is still:
+//   LineNoise:  max(travel, spread) - slack <= floorCm * pxPerCm + noiseFactor * noisePx;
+//   ConstantCm: spread - slack <= stationaryCm * pxPerCm.
+bool runStill(const RunMotion& motion, double noisePx, double slackPx, double pxPerCm, const RefineOptions& options);
 
 // A contact run over the whole segment touches frames 0 and n-1, whose poses
 // posture adjustment fixed; when the foot stands more than `maxGapCm` apart

@@ -100,7 +100,7 @@ FootContacts footPolicy(const FootContacts& source, const Clip& timing, const Jo
                         const SketchCamera& camera, const RefineOptions& o) {
   if (!o.plantFeet) return {};
   if (!o.drawnFeetOverridePlants) return source;
-  return resolveFootIntent(source, timing, roles, targets, matched, camera, o.drawnFootStationaryCm).contacts;
+  return resolveFootIntent(source, timing, roles, targets, matched, camera, o).contacts;
 }
 
 FootContacts endConsistentPlants(const FootContacts& feet, const Clip& ends, const RefineOptions& o) {

@@ -250,17 +250,25 @@ TEST(Refine, AFootLineDrawnMovingAcrossAPlantIsFollowedAndAFootWithoutALineStays
   EXPECT_GT(u->metrics.keptPlantSkateCm, 1.0);  // the jump the split removes
   EXPECT_LT(r->metrics.jitter, 0.5 * u->metrics.jitter);
 
-  // Kick, right ankle line from the perturbed leg: the line is nearly still
-  // over the ankle's runs and moves by less than the pivot slack over the
-  // toe's, so every run stays a plant and none skates.
+  // Kick, right ankle line from the perturbed leg: under the previous,
+  // constant rule (4 cm) the line is still enough over the ankle's runs and
+  // moves by less than the pivot slack over the toe's, so every run stays a
+  // plant and none skates. (The default rule sees the clean line drift 1-2.5
+  // cm over two runs and drops them: tests/refine/test_foot_intent.cpp.)
   Case k = makeCase("dataset-1_kick_normal_001", "dataset-1_kick_normal_001", {SketchJoint::r_ankle}, 80);
   Clip perturbed = perturbJoints(k.source, k.roles, {SketchJoint::r_wrist, SketchJoint::r_ankle}, 12.0);
   k.sketch = sketchFromClip(perturbed, k.roles, k.camera, {SketchJoint::r_ankle, SketchJoint::r_wrist});
-  auto kr = refineSegment(k.source, k.roles, k.sketch, k.camera, intent);
+  RefineOptions constantRule;
+  constantRule.drawnFootStillness = FootStillnessRule::ConstantCm;
+  auto kr = refineSegment(k.source, k.roles, k.sketch, k.camera, constantRule);
   ASSERT_TRUE(kr.ok());
   EXPECT_DOUBLE_EQ(kr->metrics.sourceKeptPlantSkateCm, kr->metrics.sourceFootSkateCm);  // nothing dropped
   EXPECT_LT(kr->metrics.keptPlantSkateCm, kr->metrics.sourceKeptPlantSkateCm + 0.1);
   EXPECT_LT(kr->metrics.trajectoryErrorPx, 10.0);
+  auto kn = refineSegment(k.source, k.roles, k.sketch, k.camera, intent);
+  ASSERT_TRUE(kn.ok());
+  EXPECT_LT(kn->metrics.keptPlantSkateCm, kn->metrics.sourceKeptPlantSkateCm + 0.1);
+  EXPECT_LT(kn->metrics.trajectoryErrorPx, kr->metrics.trajectoryErrorPx);
 }
 
 TEST(Refine, FusedPostureBlocksSolveTheSameObjectiveAsOneBlockPerTerm) {
