@@ -99,14 +99,16 @@ FootIntent resolveFootIntent(const FootContacts& source, const Clip& sourceClip,
       // length while the toe stays.
       bool keep = true;
       for (size_t t : lines) {
-        const RunMotion motion = drawnRunMotion(relative[t], f, g);
+        // The constant rule measures the drawn points themselves, as it always did.
+        const bool constant = options.drawnFootStillness == FootStillnessRule::ConstantCm;
+        const RunMotion motion = drawnRunMotion(constant ? drawn[t] : relative[t], f, g);
         const double slack = targets[t].joint == joint ? 0.0 : 0.5 * footLength * camera.scale;
         const bool still = runStill(motion, noise[t], slack, camera.scale, options);
         if (verbose)
           std::fprintf(stderr,
-                       "foot intent: joint %d frames %d..%d line on joint %d beyond the source: travel %.1f spread %.1f slack %.1f "
+                       "foot intent: joint %d frames %d..%d line on joint %d%s: travel %.1f spread %.1f slack %.1f "
                        "noise %.1f px: %s\n",
-                       joint, f, g, targets[t].joint, motion.travel, motion.spread, slack, noise[t],
+                       joint, f, g, targets[t].joint, constant ? "" : " beyond the source", motion.travel, motion.spread, slack, noise[t],
                        still ? "still" : "moves");
         keep = keep && still;
       }

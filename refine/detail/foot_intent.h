@@ -44,8 +44,10 @@ struct RunMotion {
 };
 RunMotion drawnRunMotion(const std::vector<Vec2>& points, int first, int last);
 
-// Whether a line with that motion over a run, pen noise `noisePx`
-// (detail/line_noise.h) and pivot slack `slackPx` is still:
+// Whether a line with that motion over a run (of its matched points less
+// the source's path under LineNoise, of the matched points themselves under
+// ConstantCm, as before), pen noise `noisePx` (detail/line_noise.h) and pivot
+// slack `slackPx` is still:
 //   LineNoise:  max(travel, spread) - slack <= floorCm * pxPerCm + noiseFactor * noisePx;
 //   ConstantCm: spread - slack <= stationaryCm * pxPerCm.
 bool runStill(const RunMotion& motion, double noisePx, double slackPx, double pxPerCm, const RefineOptions& options);
