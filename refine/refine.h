@@ -127,7 +127,10 @@ struct RefineOptions {
   double drawnFootStationaryCm = 4.0;   // ConstantCm: every matched point within this (cm at the sketch's
                                         // scale) of the run's mean (the previous rule)
   double drawnFootNoiseFactor = 4.0;    // LineNoise: the run's drawn travel and spread within
-  double drawnFootFloorCm = 1.0;        // floor (cm at the sketch's scale) + factor x the line's pen noise (px)
+  double drawnFootFloorCm = 1.0;        // floor (cm at the sketch's scale) + factor x the line's pen noise (px).
+                                        // Measured on the tests' kick (feet drawn where the source's stand,
+                                        // 10 wobble seeds): a 0.5 cm floor drops plants on 9/10 seeds of a
+                                        // 3 px wobble, 0.75 cm on 6/10; 1 cm on none (1 of 10 at 8 px)
   double endPlantGapCm = 2.0;  // a plant over the whole segment whose adjusted end poses put the foot
                                // farther apart than this (cm) is split, its middle third released
                                // (detail/foot_intent.h, releaseContradictedPlants); <= 0 never splits
