@@ -14,7 +14,8 @@
 // --free-torso 0|1 and --torso-prior X the torso freed for arm lines and its prior factor,
 // --posture-fused 0|1, --posture-tolerance T the end posture solve's evaluation and stopping tolerance,
 // --end-plant-gap CM the split of contradicted whole-segment plants, --foot-height W held feet in the end posture,
-// --extra-cases 1 adds held-out cases reported apart)
+// --extra-cases 1 adds held-out cases reported apart, --adaptive-limit DEG the end posture's widest adaptive
+// joint limit, 0 = the fixed box)
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -84,6 +85,7 @@ int main(int argc, char** argv) {
     else if (!std::strcmp(argv[i], "--free-torso")) defaults.freeTorsoForArmLines = std::atoi(argv[++i]) != 0;
     else if (!std::strcmp(argv[i], "--torso-prior")) defaults.weights.torsoPostureScale = std::atof(argv[++i]);
     else if (!std::strcmp(argv[i], "--extra-cases")) extraCases = std::atoi(argv[++i]) != 0;
+    else if (!std::strcmp(argv[i], "--adaptive-limit")) defaults.posture.adaptiveLimitMaxDegrees = std::atof(argv[++i]);
   }
   const std::string dir = std::string(MS_SHARED_DIR) + "/data/bandai-namco-1/data/";
   const std::vector<Case> cases = {
@@ -118,6 +120,7 @@ int main(int argc, char** argv) {
                         {"posture_fused_chains", defaults.posture.fusedChains},
                         {"posture_function_tolerance", defaults.posture.functionTolerance},
                         {"end_plant_gap_cm", defaults.endPlantGapCm}, {"posture_foot_height", defaults.posture.footHeight},
+                        {"posture_adaptive_limit_max_deg", defaults.posture.adaptiveLimitMaxDegrees},
                         {"cases", nlohmann::json::array()}};
   std::vector<double> allTimes, allCpu, extraTimes, extraCpu;
   std::vector<Case> allCases = cases;

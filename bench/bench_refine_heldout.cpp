@@ -10,7 +10,8 @@
 // Usage: bench_refine_heldout [--cases N] [--seed S] [--data DIR] [--dump-dir DIR]   -> JSON on stdout
 // (--dump-dir writes each case's sketch, case_NN.msketch.json, to run `motionsketch refine` on it against a
 // library without the sketch's clip; --trajectory-weight W, --velocity W, --posture-weight W, --spacing F,
-// --iterations N, --joint-limit DEG, --free-torso 0|1, --foot-stationary CM, --grow-camera 0|1 change the default method's knobs, for both methods)
+// --iterations N, --joint-limit DEG, --free-torso 0|1, --foot-stationary CM, --grow-camera 0|1, --adaptive-limit DEG (end posture's widest adaptive joint limit,
+// 0 = the fixed box) change the default method's knobs, for both methods)
 #include <algorithm>
 #include <cstdio>
 #include <cstring>
@@ -60,6 +61,7 @@ int main(int argc, char** argv) {
     else if (!std::strcmp(argv[i], "--foot-stationary")) def.drawnFootStationaryCm = std::atof(argv[++i]);
     else if (!std::strcmp(argv[i], "--free-torso")) def.freeTorsoForArmLines = std::atoi(argv[++i]) != 0;
     else if (!std::strcmp(argv[i], "--grow-camera")) def.growCameraToReach = std::atoi(argv[++i]) != 0;
+    else if (!std::strcmp(argv[i], "--adaptive-limit")) def.posture.adaptiveLimitMaxDegrees = std::atof(argv[++i]);
   }
   std::vector<Clip> clips;
   std::vector<std::string> paths;
@@ -170,7 +172,7 @@ int main(int argc, char** argv) {
     cj["continuity"] = {{"ms", r->timing.totalMs}, {"end_px", endPx}, {"trajectory_px", m.trajectoryErrorPx},
                         {"jitter_vs_source", jitterRatio}, {"baseline_jitter_over_this", baselineRatio},
                         {"foot_skate_cm", m.footSkateCm}, {"source_foot_skate_cm", m.sourceFootSkateCm},
-                        {"max_bone_length_change_cm", m.maxBoneLengthChange}};
+                        {"max_bone_length_change_cm", m.maxBoneLengthChange}, {"posture_ms", r->timing.postureMs}};
     cj["paper_perframe"] = {{"ms", p->timing.totalMs},
                             {"end_px", std::max(p->metrics.initialErrorPx, p->metrics.closingErrorPx)},
                             {"trajectory_px", p->metrics.trajectoryErrorPx}};

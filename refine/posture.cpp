@@ -2,6 +2,7 @@
 
 #include <ceres/ceres.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -9,6 +10,7 @@
 #include "refine/detail/cost_functors.h"
 #include "refine/detail/frame_deltas.h"
 #include "refine/metrics.h"
+#include "motion/forward_kinematics.h"
 
 namespace ms {
 
@@ -234,8 +236,11 @@ PostureReport adjustPosture(Clip& clip, int frame, const JointRoles& roles, cons
     report.errorAfterPx = report.errorBeforePx;
     return report;
   }
-  // Priors and joint limits.
+  // Priors and joint limits: a box of `limit` per axis around the source
+  // rotation, widened below where the figure presses on it.
   const double limit = o.jointLimitDegrees * M_PI / 180.0;
+  const double widest = std::max(limit, o.adaptiveLimitMaxDegrees * M_PI / 180.0);
+  std::vector<double> bound(3 * size_t(s.jointCount()), limit);  // per joint and axis, rad
   problem.AddResidualBlock(DeltaPriorResidual::Create(o.rootShift), nullptr, d.translation());
   for (int j = 0; j < s.jointCount(); ++j) {
     if (!active[j]) continue;
@@ -254,6 +259,39 @@ PostureReport adjustPosture(Clip& clip, int frame, const JointRoles& roles, cons
   ceres::Solver::Summary summary;
   ceres::Solve(so, &problem, &summary);
   report.iterations = int(summary.iterations.size());
+  // Adaptive limits: while the figure is not reached and some rotation sits
+  // on its bound, widen exactly those axes (by adaptiveLimitStepDegrees, up
+  // to adaptiveLimitMaxDegrees) and solve on from where the last solve
+  // stopped. Joints the figure does not press keep the box of `limit`.
+  const double step = o.adaptiveLimitStepDegrees * M_PI / 180.0;
+  auto errorNow = [&] {
+    Clip trial = clip;
+    applyFrameDeltas(trial, frame, root, active, d);
+    return figureErrorPx(trial, frame, roles, fig, camera);
+  };
+  for (int round = 0; round < o.adaptiveLimitRounds && widest > limit && step > 0; ++round) {
+    if (errorNow() <= o.adaptiveLimitAbovePx) break;
+    int widened = 0;
+    for (int j = 0; j < s.jointCount(); ++j) {
+      if (!active[j]) continue;
+      double* r = d.rotation(j);
+      for (int k = 0; k < 3; ++k) {
+        double& b = bound[3 * size_t(j) + k];
+        if (std::abs(r[k]) < b - 1e-6 || b >= widest) continue;
+        b = std::min(b + step, widest);
+        problem.SetParameterLowerBound(r, k, -b);
+        problem.SetParameterUpperBound(r, k, b);
+        ++widened;
+      }
+    }
+    if (widened == 0) break;
+    ceres::Solve(so, &problem, &summary);
+    report.iterations += int(summary.iterations.size());
+    ++report.limitRounds;
+  }
+  for (int j = 0; j < s.jointCount(); ++j)
+    for (int k = 0; k < 3; ++k)
+      report.widestLimitDegrees = std::max(report.widestLimitDegrees, active[j] ? bound[3 * size_t(j) + k] * 180 / M_PI : 0.0);
   if (std::getenv("MS_REFINE_PROFILE"))  // diagnostics for bench_refine runs
     std::fprintf(stderr, "posture: %d residual blocks, %d iterations, total %.1f ms (preprocess %.1f, jacobians %.1f, linear %.1f)\n",
                  problem.NumResidualBlocks(), report.iterations, 1e3 * summary.total_time_in_seconds,
@@ -262,6 +300,35 @@ PostureReport adjustPosture(Clip& clip, int frame, const JointRoles& roles, cons
 
   applyFrameDeltas(clip, frame, root, active, d);
   report.errorAfterPx = figureErrorPx(clip, frame, roles, fig, camera);
+  if (std::getenv("MS_POSTURE_DEBUG")) {
+    std::fprintf(stderr, "posture frame %d: %.2f -> %.2f px, %s\n  dt = %.1f %.1f %.1f cm\n", frame,
+                 report.errorBeforePx, report.errorAfterPx, summary.BriefReport().c_str(), d.v[0], d.v[1], d.v[2]);
+    std::vector<Vec3> P = framePositions(clip, frame);
+    for (int k = 0; k < kSketchJointCount; ++k) {
+      if (!present(SketchJoint(k))) continue;
+      Vec2 e = camera.project(P[roles[SketchJoint(k)]]) - fig.at(SketchJoint(k));
+      std::fprintf(stderr, "  %-12s err %6.2f px\n", sketchJointName(SketchJoint(k)), length(e));
+    }
+    const SketchJoint limbs3[4][3] = {{SketchJoint::l_shoulder, SketchJoint::l_elbow, SketchJoint::l_wrist},
+                                      {SketchJoint::r_shoulder, SketchJoint::r_elbow, SketchJoint::r_wrist},
+                                      {SketchJoint::l_hip, SketchJoint::l_knee, SketchJoint::l_ankle},
+                                      {SketchJoint::r_hip, SketchJoint::r_knee, SketchJoint::r_ankle}};
+    for (const auto& l : limbs3) {
+      Vec3 a = P[roles[l[1]]] - P[roles[l[0]]], b = P[roles[l[2]]] - P[roles[l[1]]];
+      std::fprintf(stderr, "  bend at %-8s %6.1f deg\n", sketchJointName(l[1]),
+                   std::acos(std::clamp(dot(a, b) / (length(a) * length(b)), -1.0, 1.0)) * 180 / M_PI);
+    }
+    for (int j = 0; j < s.jointCount(); ++j) {
+      if (!active[j]) continue;
+      const double* r = d.rotation(j);
+      std::fprintf(stderr, "  %-14s delta %6.1f %6.1f %6.1f deg%s\n", s.joints[j].name.c_str(), r[0] * 180 / M_PI,
+                   r[1] * 180 / M_PI, r[2] * 180 / M_PI,
+                   (std::abs(r[0]) > bound[3 * j] - 1e-4 || std::abs(r[1]) > bound[3 * j + 1] - 1e-4 ||
+                    std::abs(r[2]) > bound[3 * j + 2] - 1e-4)
+                       ? "  AT LIMIT"
+                       : "");
+    }
+  }
   return report;
 }
 

@@ -28,6 +28,17 @@ struct PostureOptions {
   double prior = 1.0;           // per radian of rotation change
   double rootShift = 0.01;      // per cm of root translation change
   double jointLimitDegrees = 45;  // per-axis box bound on each rotation change
+  // Adaptive joint limits: when the solve ends farther than
+  // adaptiveLimitAbovePx (RMS) from the figure with rotations on their
+  // bound, only those axes get adaptiveLimitStepDegrees more room, up to
+  // adaptiveLimitMaxDegrees from the source pose, and the solve goes on from
+  // where it stopped (at most adaptiveLimitRounds times). A source elbow
+  // bent 90 degrees cannot otherwise straighten to a drawn straight arm.
+  // adaptiveLimitMaxDegrees <= jointLimitDegrees keeps the fixed box.
+  double adaptiveLimitAbovePx = 1.0;
+  double adaptiveLimitStepDegrees = 30;
+  double adaptiveLimitMaxDegrees = 120;
+  int adaptiveLimitRounds = 2;
   int maxIterations = 30;
   double functionTolerance = 1e-7;  // Ceres: stop when a step lowers the cost by less than this fraction
   // Per cm of height change of a foot joint held on the floor (FootHold
@@ -54,6 +65,8 @@ struct FootHold {
 struct PostureReport {
   double errorBeforePx = 0, errorAfterPx = 0;  // RMS projected joint error
   int iterations = 0;
+  int limitRounds = 0;              // solves with widened limits (PostureOptions::adaptiveLimit*)
+  double widestLimitDegrees = 0;    // the widest per-axis bound of any solved rotation at the end
 };
 
 // Adjusts frame `frame` of `clip` in place (rotations of the joints above
