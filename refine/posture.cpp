@@ -293,8 +293,8 @@ PostureReport adjustPosture(Clip& clip, int frame, const JointRoles& roles, cons
     for (int k = 0; k < 3; ++k)
       report.widestLimitDegrees = std::max(report.widestLimitDegrees, active[j] ? bound[3 * size_t(j) + k] * 180 / M_PI : 0.0);
   if (std::getenv("MS_REFINE_PROFILE"))  // diagnostics for bench_refine runs
-    std::fprintf(stderr, "posture: %d residual blocks, %d iterations, total %.1f ms (preprocess %.1f, jacobians %.1f, linear %.1f)\n",
-                 problem.NumResidualBlocks(), report.iterations, 1e3 * summary.total_time_in_seconds,
+    std::fprintf(stderr, "posture: %d residual blocks, %d iterations, %d widening rounds, last solve %.1f ms (preprocess %.1f, jacobians %.1f, linear %.1f)\n",
+                 problem.NumResidualBlocks(), report.iterations, report.limitRounds, 1e3 * summary.total_time_in_seconds,
                  1e3 * summary.preprocessor_time_in_seconds, 1e3 * summary.jacobian_evaluation_time_in_seconds,
                  1e3 * summary.linear_solver_time_in_seconds);
 

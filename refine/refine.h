@@ -62,7 +62,10 @@
 // trajectory refinement (box bounds in posture adjustment and the per-frame
 // baseline; a penalty beyond the limit plus a final clamp in the all-frames
 // solve, where bounds would cost a projected line search per step). The source pose is a captured
-// human pose, so the edit stays in a cone around one that is feasible.
+// human pose, so the edit stays in a cone around one that is feasible. In the end posture
+// adjustment only, an axis the figure presses on its bound while the figure is still unreached
+// gets more room, up to PostureOptions::adaptiveLimitMaxDegrees (refine/posture.h): a source
+// elbow bent 90 degrees can straighten to a drawn straight arm; joints not pressed keep the box.
 #pragma once
 
 #include <string>
