@@ -15,7 +15,8 @@
 // --posture-fused 0|1, --posture-tolerance T the end posture solve's evaluation and stopping tolerance,
 // --end-plant-gap CM the split of contradicted whole-segment plants, --foot-height W held feet in the end posture,
 // --extra-cases 1 adds held-out cases reported apart, --adaptive-limit DEG the end posture's widest adaptive
-// joint limit, 0 = the fixed box)
+// joint limit, 0 = the fixed box, --hinge-side W elbows and knees
+// kept bending to the source's side in the end posture, 0 = free)
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -86,6 +87,7 @@ int main(int argc, char** argv) {
     else if (!std::strcmp(argv[i], "--torso-prior")) defaults.weights.torsoPostureScale = std::atof(argv[++i]);
     else if (!std::strcmp(argv[i], "--extra-cases")) extraCases = std::atoi(argv[++i]) != 0;
     else if (!std::strcmp(argv[i], "--adaptive-limit")) defaults.posture.adaptiveLimitMaxDegrees = std::atof(argv[++i]);
+    else if (!std::strcmp(argv[i], "--hinge-side")) defaults.posture.hingeSide = std::atof(argv[++i]);
   }
   const std::string dir = std::string(MS_SHARED_DIR) + "/data/bandai-namco-1/data/";
   const std::vector<Case> cases = {

@@ -11,7 +11,8 @@
 // (--dump-dir writes each case's sketch, case_NN.msketch.json, to run `motionsketch refine` on it against a
 // library without the sketch's clip; --trajectory-weight W, --velocity W, --posture-weight W, --spacing F,
 // --iterations N, --joint-limit DEG, --free-torso 0|1, --foot-stationary CM, --grow-camera 0|1, --adaptive-limit DEG (end posture's widest adaptive joint limit,
-// 0 = the fixed box) change the default method's knobs, for both methods)
+// 0 = the fixed box), --hinge-side W (end posture's elbows and knees kept bending to the source's side,
+// 0 = free) change the default method's knobs, for both methods)
 #include <algorithm>
 #include <cstdio>
 #include <cstring>
@@ -62,6 +63,7 @@ int main(int argc, char** argv) {
     else if (!std::strcmp(argv[i], "--free-torso")) def.freeTorsoForArmLines = std::atoi(argv[++i]) != 0;
     else if (!std::strcmp(argv[i], "--grow-camera")) def.growCameraToReach = std::atoi(argv[++i]) != 0;
     else if (!std::strcmp(argv[i], "--adaptive-limit")) def.posture.adaptiveLimitMaxDegrees = std::atof(argv[++i]);
+    else if (!std::strcmp(argv[i], "--hinge-side")) def.posture.hingeSide = std::atof(argv[++i]);
   }
   std::vector<Clip> clips;
   std::vector<std::string> paths;

@@ -48,6 +48,46 @@ struct FootHeightResidual {
   }
 };
 
+// An elbow or knee bends to the side it bends in the source, never through
+// straight to the other side (a hinge). In the upper bone's frame the upper
+// bone is the middle joint's offset a and the lower bone R exp(delta) b (b
+// the end joint's offset, R the middle joint's source rotation), so the bend
+// normal n = a x R exp(delta) b depends on the middle joint's delta alone.
+//   r = w * max(0, -(n . n0) / (|a| |b|))   [1 residual; n0 the source's unit normal]
+// (n . n0 / (|a| |b|) is the sine of the bend where the normals agree.)
+struct HingeSideResidual {
+  double a[3], b[3], R[4], n0[3];
+  double weight;
+  template <typename T>
+  bool operator()(const T* d, T* r) const {
+    T e[4], q[4], Rq[4] = {T(R[0]), T(R[1]), T(R[2]), T(R[3])};
+    ceres::AngleAxisToQuaternion(d, e);
+    ceres::QuaternionProduct(Rq, e, q);
+    T bt[3] = {T(b[0]), T(b[1]), T(b[2])}, l[3];
+    ceres::UnitQuaternionRotatePoint(q, bt, l);
+    T n[3] = {T(a[1]) * l[2] - T(a[2]) * l[1], T(a[2]) * l[0] - T(a[0]) * l[2], T(a[0]) * l[1] - T(a[1]) * l[0]};
+    const double scale = std::sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]) * std::sqrt(b[0] * b[0] + b[1] * b[1] + b[2] * b[2]);
+    T side = (n[0] * T(n0[0]) + n[1] * T(n0[1]) + n[2] * T(n0[2])) / T(scale);
+    r[0] = side < T(0) ? -T(weight) * side : T(0);
+    return true;
+  }
+};
+
+// The hinge residual of joint `mid` (child `end`) at `frame`, or nullptr
+// when the source bends it by less than minBendDegrees (no side to keep).
+ceres::CostFunction* hingeSideCost(const Clip& clip, int frame, int mid, int end, double weight,
+                                   double minBendDegrees) {
+  HingeSideResidual h;
+  Vec3 a = clip.translation(frame, mid), b = clip.translation(frame, end);
+  Quat R = clip.rotation(frame, mid);
+  Vec3 l = rotate(R, b), n = cross(a, l);
+  const double la = length(a), lb = length(b);
+  if (!(la > 1e-9 && lb > 1e-9) || length(n) < la * lb * std::sin(minBendDegrees * M_PI / 180)) return nullptr;
+  n = n * (1.0 / length(n));
+  h = {{a.x, a.y, a.z}, {b.x, b.y, b.z}, {R.w, R.x, R.y, R.z}, {n.x, n.y, n.z}, weight};
+  return new ceres::AutoDiffCostFunction<HingeSideResidual, 1, 3>(new HingeSideResidual(h));
+}
+
 // The terms of Delta_posture (and the joint term) of every sketched joint on
 // one chain, evaluated together: the same residuals as
 // ProjectedJointResidual, BoneAngleResidual and LimbRatioResidual
@@ -248,6 +288,21 @@ PostureReport adjustPosture(Clip& clip, int frame, const JointRoles& roles, cons
     for (int k = 0; k < 3; ++k) {
       problem.SetParameterLowerBound(d.rotation(j), k, -limit);
       problem.SetParameterUpperBound(d.rotation(j), k, limit);
+    }
+  }
+
+  // Elbows and knees keep the side they bend to (HingeSideResidual).
+  if (o.hingeSide > 0) {
+    const SketchJoint hinges[4][2] = {{SketchJoint::l_elbow, SketchJoint::l_wrist},
+                                      {SketchJoint::r_elbow, SketchJoint::r_wrist},
+                                      {SketchJoint::l_knee, SketchJoint::l_ankle},
+                                      {SketchJoint::r_knee, SketchJoint::r_ankle}};
+    for (const auto& h : hinges) {
+      if (!roles.has(h[0]) || !roles.has(h[1])) continue;
+      const int mid = roles[h[0]], end = roles[h[1]];
+      if (!active[mid] || s.joints[end].parent != mid) continue;
+      if (ceres::CostFunction* cost = hingeSideCost(clip, frame, mid, end, o.hingeSide, o.hingeMinBendDegrees))
+        problem.AddResidualBlock(cost, nullptr, d.rotation(mid));
     }
   }
 

@@ -39,6 +39,12 @@ struct PostureOptions {
   double adaptiveLimitStepDegrees = 30;
   double adaptiveLimitMaxDegrees = 120;
   int adaptiveLimitRounds = 2;
+  // Elbows and knees bend only to the side the source bends them (a hinge
+  // does not bend backwards through straight): per unit of the sine of a
+  // backwards bend. Joints the source bends by less than hingeMinBendDegrees
+  // have no side to keep. 0 leaves the side free.
+  double hingeSide = 200;
+  double hingeMinBendDegrees = 10;
   int maxIterations = 30;
   double functionTolerance = 1e-7;  // Ceres: stop when a step lowers the cost by less than this fraction
   // Per cm of height change of a foot joint held on the floor (FootHold

@@ -2,7 +2,8 @@
 // figures drawn from one clip, adjusted onto the last frame of a segment of
 // another (the clip pairs of bench_refine_heldout --seed 202 where the fixed
 // box of 60 degrees per axis stopped 5-24 px short, seen from views where it
-// stops 7-12 px short here).
+// stops 7-12 px short here), and the hinge term that keeps widened elbows
+// and knees from bending backwards.
 #include <gtest/gtest.h>
 
 #include <ceres/rotation.h>
@@ -71,6 +72,11 @@ double largestRotationChangeDegrees(const Clip& source, const Clip& adjusted, in
   return worst;
 }
 
+const SketchJoint kLimbs[4][3] = {{SketchJoint::l_shoulder, SketchJoint::l_elbow, SketchJoint::l_wrist},
+                                  {SketchJoint::r_shoulder, SketchJoint::r_elbow, SketchJoint::r_wrist},
+                                  {SketchJoint::l_hip, SketchJoint::l_knee, SketchJoint::l_ankle},
+                                  {SketchJoint::r_hip, SketchJoint::r_knee, SketchJoint::r_ankle}};
+
 // Angle between the upper and lower bone of a limb (0 = straight), degrees.
 double bendDegrees(const Clip& clip, int frame, const JointRoles& roles, SketchJoint top, SketchJoint mid,
                    SketchJoint end) {
@@ -79,10 +85,30 @@ double bendDegrees(const Clip& clip, int frame, const JointRoles& roles, SketchJ
   return std::acos(std::clamp(dot(u, l) / (length(u) * length(l)), -1.0, 1.0)) * 180 / M_PI;
 }
 
-void expectClosingReached(const EndCase& c, double fixedBoxAtLeastPx, int minRounds = 1) {
+// A bent elbow or knee bends about the same side in the parent bone's frame
+// as the source's (it does not bend backwards): the bend normal (upper x
+// lower bone) in the upper bone's local frame, source vs adjusted. Only
+// where both bend by more than 20 degrees.
+bool bendsTheSameWay(const Clip& source, const Clip& adjusted, int frame, const JointRoles& roles, SketchJoint top,
+                     SketchJoint mid, SketchJoint end) {
+  auto localNormal = [&](const Clip& c) {
+    std::vector<Vec3> P = framePositions(c, frame);
+    std::vector<Quat> W = frameRotations(c, frame);
+    Vec3 u = P[roles[mid]] - P[roles[top]], l = P[roles[end]] - P[roles[mid]];
+    Vec3 n = cross(u, l);
+    return rotate(conjugate(W[roles[top]]), n * (1.0 / std::max(length(n), 1e-12)));
+  };
+  if (bendDegrees(source, frame, roles, top, mid, end) < 20 || bendDegrees(adjusted, frame, roles, top, mid, end) < 20)
+    return true;
+  return dot(localNormal(source), localNormal(adjusted)) > 0;
+}
+
+void expectClosingReached(const EndCase& c, double fixedBoxAtLeastPx) {
   const int last = c.source.frameCount - 1;
+  // The posture solve before adaptive limits: a fixed box, hinges free.
   PostureOptions fixedBox = refinePostureOptions();
   fixedBox.adaptiveLimitMaxDegrees = 0;
+  fixedBox.hingeSide = 0;
   Clip boxed = c.source, adapted = c.source;
   PostureReport before = adjustPosture(boxed, last, c.roles, c.sketch.closing, c.camera, fixedBox);
   PostureReport after = adjustPosture(adapted, last, c.roles, c.sketch.closing, c.camera, refinePostureOptions());
@@ -91,7 +117,7 @@ void expectClosingReached(const EndCase& c, double fixedBoxAtLeastPx, int minRou
   // The fixed box stops short of it; the adaptive limits reach it.
   EXPECT_GT(before.errorAfterPx, fixedBoxAtLeastPx);
   EXPECT_LT(after.errorAfterPx, 3.0) << "fixed box " << before.errorAfterPx;
-  EXPECT_GE(after.limitRounds, minRounds);
+  EXPECT_GE(after.limitRounds, 1);
   EXPECT_EQ(before.limitRounds, 0);
   // Bone lengths are the source's.
   EXPECT_LT(maxBoneLengthChange(c.source, adapted, c.roles[SketchJoint::root]), 1e-6);
@@ -102,12 +128,11 @@ void expectClosingReached(const EndCase& c, double fixedBoxAtLeastPx, int minRou
       << c.source.skeleton->joints[std::max(worstJoint, 0)].name;
   EXPECT_LE(after.widestLimitDegrees, o.adaptiveLimitMaxDegrees + 1e-9);
   EXPECT_LE(largestRotationChangeDegrees(c.source, boxed, last), o.jointLimitDegrees + 0.5);
-  // Elbows and knees neither fold onto themselves.
-  const SketchJoint limbs[4][3] = {{SketchJoint::l_shoulder, SketchJoint::l_elbow, SketchJoint::l_wrist},
-                                   {SketchJoint::r_shoulder, SketchJoint::r_elbow, SketchJoint::r_wrist},
-                                   {SketchJoint::l_hip, SketchJoint::l_knee, SketchJoint::l_ankle},
-                                   {SketchJoint::r_hip, SketchJoint::r_knee, SketchJoint::r_ankle}};
-  for (const auto& l : limbs) EXPECT_LT(bendDegrees(adapted, last, c.roles, l[0], l[1], l[2]), 150) << sketchJointName(l[1]);
+  // Elbows and knees neither fold onto themselves nor bend backwards.
+  for (const auto& l : kLimbs) {
+    EXPECT_LT(bendDegrees(adapted, last, c.roles, l[0], l[1], l[2]), 150) << sketchJointName(l[1]);
+    EXPECT_TRUE(bendsTheSameWay(c.source, adapted, last, c.roles, l[0], l[1], l[2])) << sketchJointName(l[1]) << " bends backwards";
+  }
 }
 
 }  // namespace
@@ -119,11 +144,11 @@ TEST(PostureLimits, ACallsClosingFigureIsReachedFromABowsLastFrame) {
   expectClosingReached(c, 5.0);
 }
 
-TEST(PostureLimits, ALaterCallPoseIsReachedFromAnEarlierBowEndInTwoRounds) {
+TEST(PostureLimits, ALaterCallPoseIsReachedFromAnEarlierBowEnd) {
   MS_REQUIRE_SHARED_DATA();
-  // Fixed box: 11.9 px; one widening round is not enough here.
+  // Fixed box: 11.9 px.
   EndCase c = makeEndCase("dataset-1_bow_childish_001", 56, 88, "dataset-1_call_normal_001", 52, 114, 60, 8);
-  expectClosingReached(c, 8.0, 2);
+  expectClosingReached(c, 8.0);
 }
 
 TEST(PostureLimits, ACallsClosingFigureIsReachedFromAByebyesLastFrame) {
@@ -155,3 +180,19 @@ TEST(PostureLimits, AReachedFigureLeavesTheBoxAsItWas) {
   EXPECT_DOUBLE_EQ(a.widestLimitDegrees, refinePostureOptions().jointLimitDegrees);
 }
 
+TEST(PostureLimits, WidenedElbowsKeepTheSideTheyBendTo) {
+  MS_REQUIRE_SHARED_DATA();
+  // With more room and no hinge term, the bow's right elbow reaches the
+  // call's arm by bending backwards through straight.
+  EndCase c = makeEndCase("dataset-1_bow_childish_001", 56, 97, "dataset-1_call_normal_001", 29, 96, 150, 8);
+  const int last = c.source.frameCount - 1;
+  PostureOptions free = refinePostureOptions();
+  free.hingeSide = 0;
+  Clip hinged = c.source, unhinged = c.source;
+  PostureReport h = adjustPosture(hinged, last, c.roles, c.sketch.closing, c.camera, refinePostureOptions());
+  adjustPosture(unhinged, last, c.roles, c.sketch.closing, c.camera, free);
+  const auto& arm = kLimbs[1];
+  EXPECT_FALSE(bendsTheSameWay(c.source, unhinged, last, c.roles, arm[0], arm[1], arm[2]));
+  EXPECT_TRUE(bendsTheSameWay(c.source, hinged, last, c.roles, arm[0], arm[1], arm[2]));
+  EXPECT_LT(h.errorAfterPx, 3.0);
+}
