@@ -9,8 +9,8 @@
 
 #include "refine/detail/cost_functors.h"
 #include "refine/detail/frame_deltas.h"
-#include "refine/metrics.h"
 #include "motion/forward_kinematics.h"
+#include "refine/metrics.h"
 
 namespace ms {
 
@@ -319,10 +319,15 @@ PostureReport adjustPosture(Clip& clip, int frame, const JointRoles& roles, cons
   // to adaptiveLimitMaxDegrees) and solve on from where the last solve
   // stopped. Joints the figure does not press keep the box of `limit`.
   const double step = o.adaptiveLimitStepDegrees * M_PI / 180.0;
-  auto errorNow = [&] {
-    Clip trial = clip;
-    applyFrameDeltas(trial, frame, root, active, d);
-    return figureErrorPx(trial, frame, roles, fig, camera);
+  auto errorNow = [&] {  // reads only `frame` (the other end may be adjusted on another thread)
+    Clip trial;
+    trial.skeleton = clip.skeleton;
+    trial.frameCount = 1;
+    const size_t J = size_t(clip.jointCount());
+    trial.translations.assign(clip.translations.begin() + frame * J, clip.translations.begin() + (frame + 1) * J);
+    trial.rotations.assign(clip.rotations.begin() + frame * J, clip.rotations.begin() + (frame + 1) * J);
+    applyFrameDeltas(trial, 0, root, active, d);
+    return figureErrorPx(trial, 0, roles, fig, camera);
   };
   for (int round = 0; round < o.adaptiveLimitRounds && widest > limit && step > 0; ++round) {
     if (errorNow() <= o.adaptiveLimitAbovePx) break;
