@@ -16,7 +16,11 @@
 // --end-plant-gap CM the split of contradicted whole-segment plants, --foot-height W held feet in the end posture,
 // --extra-cases 1 adds held-out cases reported apart, --foot-rule noise|constant the foot stillness rule
 // (--foot-stationary CM is the constant rule's bound; --foot-floor CM and --foot-noise-factor X the noise
-// rule's), --line-noise PX [--line-noise-seed S] a hand's low-frequency wobble on every drawn line)
+// rule's), --line-noise PX [--line-noise-seed S] a hand's low-frequency wobble on every drawn line,
+// --adaptive-limit DEG the end posture's widest adaptive joint limit, 0 = the fixed box, --hinge-side W
+// elbows and knees kept bending to the source's side in the end posture, 0 = free, --fit-camera 1 the
+// camera `refine --clip` fits instead of the drawing's, with --place-each-figure 0|1, --tpose-scale 0|1
+// and --tpose-scale-tolerance F its options)
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -102,6 +106,8 @@ int main(int argc, char** argv) {
     else if (!std::strcmp(argv[i], "--place-each-figure")) cameraFit.placeEachFigure = std::atoi(argv[++i]) != 0;
     else if (!std::strcmp(argv[i], "--tpose-scale")) cameraFit.scaleFromTPose = std::atoi(argv[++i]) != 0;
     else if (!std::strcmp(argv[i], "--tpose-scale-tolerance")) cameraFit.tposeScaleTolerance = std::atof(argv[++i]);
+    else if (!std::strcmp(argv[i], "--adaptive-limit")) defaults.posture.adaptiveLimitMaxDegrees = std::atof(argv[++i]);
+    else if (!std::strcmp(argv[i], "--hinge-side")) defaults.posture.hingeSide = std::atof(argv[++i]);
   }
   const std::string dir = std::string(MS_SHARED_DIR) + "/data/bandai-namco-1/data/";
   const std::vector<Case> cases = {
@@ -139,6 +145,7 @@ int main(int argc, char** argv) {
                         {"foot_stillness_rule", defaults.drawnFootStillness == FootStillnessRule::ConstantCm ? "constant" : "noise"},
                         {"foot_noise_factor", defaults.drawnFootNoiseFactor}, {"foot_floor_cm", defaults.drawnFootFloorCm},
                         {"line_noise_px", lineNoisePx}, {"line_noise_seed", lineNoiseSeed},
+                        {"posture_adaptive_limit_max_deg", defaults.posture.adaptiveLimitMaxDegrees},
                         {"cases", nlohmann::json::array()}};
   std::vector<double> allTimes, allCpu, extraTimes, extraCpu;
   std::vector<Case> allCases = cases;

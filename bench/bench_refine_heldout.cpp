@@ -10,9 +10,12 @@
 // Usage: bench_refine_heldout [--cases N] [--seed S] [--data DIR] [--dump-dir DIR]   -> JSON on stdout
 // (--dump-dir writes each case's sketch, case_NN.msketch.json, to run `motionsketch refine` on it against a
 // library without the sketch's clip; --trajectory-weight W, --velocity W, --posture-weight W, --spacing F,
-// --iterations N, --joint-limit DEG, --free-torso 0|1, --foot-stationary CM, --grow-camera 0|1 change the default method's knobs, for both methods;
-// --foot-rule noise|constant, --foot-floor CM, --foot-noise-factor X the foot stillness rule (refine/refine.h);
-// --line-noise PX [--line-noise-seed S] adds a hand's low-frequency wobble to every drawn line, refine/pen_wobble.h)
+// --iterations N, --joint-limit DEG, --free-torso 0|1, --foot-stationary CM, --grow-camera 0|1,
+// --adaptive-limit DEG (end posture's widest adaptive joint limit, 0 = the fixed box), --hinge-side W (end
+// posture's elbows and knees kept bending to the source's side, 0 = free) change the default method's knobs,
+// for both methods; --foot-rule noise|constant, --foot-floor CM, --foot-noise-factor X the foot stillness
+// rule (refine/refine.h); --line-noise PX [--line-noise-seed S] adds a hand's low-frequency wobble to every
+// drawn line, refine/pen_wobble.h; --figure-jitter PX and --bone-error F a hand's noise on the figures)
 #include <algorithm>
 #include <cstdio>
 #include <cstring>
@@ -74,6 +77,8 @@ int main(int argc, char** argv) {
     else if (!std::strcmp(argv[i], "--figure-jitter")) figureJitterPx = std::atof(argv[++i]);
     else if (!std::strcmp(argv[i], "--bone-error")) boneError = std::atof(argv[++i]);
     else if (!std::strcmp(argv[i], "--grow-camera")) def.growCameraToReach = std::atoi(argv[++i]) != 0;
+    else if (!std::strcmp(argv[i], "--adaptive-limit")) def.posture.adaptiveLimitMaxDegrees = std::atof(argv[++i]);
+    else if (!std::strcmp(argv[i], "--hinge-side")) def.posture.hingeSide = std::atof(argv[++i]);
   }
   std::vector<Clip> clips;
   std::vector<std::string> paths;
@@ -206,7 +211,8 @@ int main(int argc, char** argv) {
                         {"jitter_vs_source", jitterRatio}, {"baseline_jitter_over_this", baselineRatio},
                         {"foot_skate_cm", m.footSkateCm}, {"source_foot_skate_cm", m.sourceFootSkateCm},
                         {"max_bone_length_change_cm", m.maxBoneLengthChange},
-                        {"kept_plant_skate_cm", m.keptPlantSkateCm}, {"source_kept_plant_skate_cm", m.sourceKeptPlantSkateCm}};
+                        {"kept_plant_skate_cm", m.keptPlantSkateCm}, {"source_kept_plant_skate_cm", m.sourceKeptPlantSkateCm},
+                        {"posture_ms", r->timing.postureMs}};
     cj["paper_perframe"] = {{"ms", p->timing.totalMs},
                             {"end_px", std::max(p->metrics.initialErrorPx, p->metrics.closingErrorPx)},
                             {"trajectory_px", p->metrics.trajectoryErrorPx}};

@@ -2,12 +2,14 @@
 
 #include <ceres/ceres.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 
 #include "refine/detail/cost_functors.h"
 #include "refine/detail/frame_deltas.h"
+#include "motion/forward_kinematics.h"
 #include "refine/metrics.h"
 
 namespace ms {
@@ -45,6 +47,46 @@ struct FootHeightResidual {
     return makeChainCost(FootHeightResidual{std::move(chain), height, weight}, blocks);
   }
 };
+
+// An elbow or knee bends to the side it bends in the source, never through
+// straight to the other side (a hinge). In the upper bone's frame the upper
+// bone is the middle joint's offset a and the lower bone R exp(delta) b (b
+// the end joint's offset, R the middle joint's source rotation), so the bend
+// normal n = a x R exp(delta) b depends on the middle joint's delta alone.
+//   r = w * max(0, -(n . n0) / (|a| |b|))   [1 residual; n0 the source's unit normal]
+// (n . n0 / (|a| |b|) is the sine of the bend where the normals agree.)
+struct HingeSideResidual {
+  double a[3], b[3], R[4], n0[3];
+  double weight;
+  template <typename T>
+  bool operator()(const T* d, T* r) const {
+    T e[4], q[4], Rq[4] = {T(R[0]), T(R[1]), T(R[2]), T(R[3])};
+    ceres::AngleAxisToQuaternion(d, e);
+    ceres::QuaternionProduct(Rq, e, q);
+    T bt[3] = {T(b[0]), T(b[1]), T(b[2])}, l[3];
+    ceres::UnitQuaternionRotatePoint(q, bt, l);
+    T n[3] = {T(a[1]) * l[2] - T(a[2]) * l[1], T(a[2]) * l[0] - T(a[0]) * l[2], T(a[0]) * l[1] - T(a[1]) * l[0]};
+    const double scale = std::sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]) * std::sqrt(b[0] * b[0] + b[1] * b[1] + b[2] * b[2]);
+    T side = (n[0] * T(n0[0]) + n[1] * T(n0[1]) + n[2] * T(n0[2])) / T(scale);
+    r[0] = side < T(0) ? -T(weight) * side : T(0);
+    return true;
+  }
+};
+
+// The hinge residual of joint `mid` (child `end`) at `frame`, or nullptr
+// when the source bends it by less than minBendDegrees (no side to keep).
+ceres::CostFunction* hingeSideCost(const Clip& clip, int frame, int mid, int end, double weight,
+                                   double minBendDegrees) {
+  HingeSideResidual h;
+  Vec3 a = clip.translation(frame, mid), b = clip.translation(frame, end);
+  Quat R = clip.rotation(frame, mid);
+  Vec3 l = rotate(R, b), n = cross(a, l);
+  const double la = length(a), lb = length(b);
+  if (!(la > 1e-9 && lb > 1e-9) || length(n) < la * lb * std::sin(minBendDegrees * M_PI / 180)) return nullptr;
+  n = n * (1.0 / length(n));
+  h = {{a.x, a.y, a.z}, {b.x, b.y, b.z}, {R.w, R.x, R.y, R.z}, {n.x, n.y, n.z}, weight};
+  return new ceres::AutoDiffCostFunction<HingeSideResidual, 1, 3>(new HingeSideResidual(h));
+}
 
 // The terms of Delta_posture (and the joint term) of every sketched joint on
 // one chain, evaluated together: the same residuals as
@@ -234,8 +276,11 @@ PostureReport adjustPosture(Clip& clip, int frame, const JointRoles& roles, cons
     report.errorAfterPx = report.errorBeforePx;
     return report;
   }
-  // Priors and joint limits.
+  // Priors and joint limits: a box of `limit` per axis around the source
+  // rotation, widened below where the figure presses on it.
   const double limit = o.jointLimitDegrees * M_PI / 180.0;
+  const double widest = std::max(limit, o.adaptiveLimitMaxDegrees * M_PI / 180.0);
+  std::vector<double> bound(3 * size_t(s.jointCount()), limit);  // per joint and axis, rad
   problem.AddResidualBlock(DeltaPriorResidual::Create(o.rootShift), nullptr, d.translation());
   for (int j = 0; j < s.jointCount(); ++j) {
     if (!active[j]) continue;
@@ -243,6 +288,21 @@ PostureReport adjustPosture(Clip& clip, int frame, const JointRoles& roles, cons
     for (int k = 0; k < 3; ++k) {
       problem.SetParameterLowerBound(d.rotation(j), k, -limit);
       problem.SetParameterUpperBound(d.rotation(j), k, limit);
+    }
+  }
+
+  // Elbows and knees keep the side they bend to (HingeSideResidual).
+  if (o.hingeSide > 0) {
+    const SketchJoint hinges[4][2] = {{SketchJoint::l_elbow, SketchJoint::l_wrist},
+                                      {SketchJoint::r_elbow, SketchJoint::r_wrist},
+                                      {SketchJoint::l_knee, SketchJoint::l_ankle},
+                                      {SketchJoint::r_knee, SketchJoint::r_ankle}};
+    for (const auto& h : hinges) {
+      if (!roles.has(h[0]) || !roles.has(h[1])) continue;
+      const int mid = roles[h[0]], end = roles[h[1]];
+      if (!active[mid] || s.joints[end].parent != mid) continue;
+      if (ceres::CostFunction* cost = hingeSideCost(clip, frame, mid, end, o.hingeSide, o.hingeMinBendDegrees))
+        problem.AddResidualBlock(cost, nullptr, d.rotation(mid));
     }
   }
 
@@ -254,14 +314,81 @@ PostureReport adjustPosture(Clip& clip, int frame, const JointRoles& roles, cons
   ceres::Solver::Summary summary;
   ceres::Solve(so, &problem, &summary);
   report.iterations = int(summary.iterations.size());
+  // Adaptive limits: while the figure is not reached and some rotation sits
+  // on its bound, widen exactly those axes (by adaptiveLimitStepDegrees, up
+  // to adaptiveLimitMaxDegrees) and solve on from where the last solve
+  // stopped. Joints the figure does not press keep the box of `limit`.
+  const double step = o.adaptiveLimitStepDegrees * M_PI / 180.0;
+  auto errorNow = [&] {  // reads only `frame` (the other end may be adjusted on another thread)
+    Clip trial;
+    trial.skeleton = clip.skeleton;
+    trial.frameCount = 1;
+    const size_t J = size_t(clip.jointCount());
+    trial.translations.assign(clip.translations.begin() + frame * J, clip.translations.begin() + (frame + 1) * J);
+    trial.rotations.assign(clip.rotations.begin() + frame * J, clip.rotations.begin() + (frame + 1) * J);
+    applyFrameDeltas(trial, 0, root, active, d);
+    return figureErrorPx(trial, 0, roles, fig, camera);
+  };
+  for (int round = 0; round < o.adaptiveLimitRounds && widest > limit && step > 0; ++round) {
+    if (errorNow() <= o.adaptiveLimitAbovePx) break;
+    int widened = 0;
+    for (int j = 0; j < s.jointCount(); ++j) {
+      if (!active[j]) continue;
+      double* r = d.rotation(j);
+      for (int k = 0; k < 3; ++k) {
+        double& b = bound[3 * size_t(j) + k];
+        if (std::abs(r[k]) < b - 1e-6 || b >= widest) continue;
+        b = std::min(b + step, widest);
+        problem.SetParameterLowerBound(r, k, -b);
+        problem.SetParameterUpperBound(r, k, b);
+        ++widened;
+      }
+    }
+    if (widened == 0) break;
+    ceres::Solve(so, &problem, &summary);
+    report.iterations += int(summary.iterations.size());
+    ++report.limitRounds;
+  }
+  for (int j = 0; j < s.jointCount(); ++j)
+    for (int k = 0; k < 3; ++k)
+      report.widestLimitDegrees = std::max(report.widestLimitDegrees, active[j] ? bound[3 * size_t(j) + k] * 180 / M_PI : 0.0);
   if (std::getenv("MS_REFINE_PROFILE"))  // diagnostics for bench_refine runs
-    std::fprintf(stderr, "posture: %d residual blocks, %d iterations, total %.1f ms (preprocess %.1f, jacobians %.1f, linear %.1f)\n",
-                 problem.NumResidualBlocks(), report.iterations, 1e3 * summary.total_time_in_seconds,
+    std::fprintf(stderr, "posture: %d residual blocks, %d iterations, %d widening rounds, last solve %.1f ms (preprocess %.1f, jacobians %.1f, linear %.1f)\n",
+                 problem.NumResidualBlocks(), report.iterations, report.limitRounds, 1e3 * summary.total_time_in_seconds,
                  1e3 * summary.preprocessor_time_in_seconds, 1e3 * summary.jacobian_evaluation_time_in_seconds,
                  1e3 * summary.linear_solver_time_in_seconds);
 
   applyFrameDeltas(clip, frame, root, active, d);
   report.errorAfterPx = figureErrorPx(clip, frame, roles, fig, camera);
+  if (std::getenv("MS_POSTURE_DEBUG")) {
+    std::fprintf(stderr, "posture frame %d: %.2f -> %.2f px, %s\n  dt = %.1f %.1f %.1f cm\n", frame,
+                 report.errorBeforePx, report.errorAfterPx, summary.BriefReport().c_str(), d.v[0], d.v[1], d.v[2]);
+    std::vector<Vec3> P = framePositions(clip, frame);
+    for (int k = 0; k < kSketchJointCount; ++k) {
+      if (!present(SketchJoint(k))) continue;
+      Vec2 e = camera.project(P[roles[SketchJoint(k)]]) - fig.at(SketchJoint(k));
+      std::fprintf(stderr, "  %-12s err %6.2f px\n", sketchJointName(SketchJoint(k)), length(e));
+    }
+    const SketchJoint limbs3[4][3] = {{SketchJoint::l_shoulder, SketchJoint::l_elbow, SketchJoint::l_wrist},
+                                      {SketchJoint::r_shoulder, SketchJoint::r_elbow, SketchJoint::r_wrist},
+                                      {SketchJoint::l_hip, SketchJoint::l_knee, SketchJoint::l_ankle},
+                                      {SketchJoint::r_hip, SketchJoint::r_knee, SketchJoint::r_ankle}};
+    for (const auto& l : limbs3) {
+      Vec3 a = P[roles[l[1]]] - P[roles[l[0]]], b = P[roles[l[2]]] - P[roles[l[1]]];
+      std::fprintf(stderr, "  bend at %-8s %6.1f deg\n", sketchJointName(l[1]),
+                   std::acos(std::clamp(dot(a, b) / (length(a) * length(b)), -1.0, 1.0)) * 180 / M_PI);
+    }
+    for (int j = 0; j < s.jointCount(); ++j) {
+      if (!active[j]) continue;
+      const double* r = d.rotation(j);
+      std::fprintf(stderr, "  %-14s delta %6.1f %6.1f %6.1f deg%s\n", s.joints[j].name.c_str(), r[0] * 180 / M_PI,
+                   r[1] * 180 / M_PI, r[2] * 180 / M_PI,
+                   (std::abs(r[0]) > bound[3 * j] - 1e-4 || std::abs(r[1]) > bound[3 * j + 1] - 1e-4 ||
+                    std::abs(r[2]) > bound[3 * j + 2] - 1e-4)
+                       ? "  AT LIMIT"
+                       : "");
+    }
+  }
   return report;
 }
 
