@@ -14,7 +14,7 @@
 // --free-torso 0|1 and --torso-prior X the torso freed for arm lines and its prior factor,
 // --posture-fused 0|1, --posture-tolerance T the end posture solve's evaluation and stopping tolerance,
 // --end-plant-gap CM the split of contradicted whole-segment plants, --foot-height W held feet in the end posture,
-// --extra-cases 1 adds held-out cases reported apart)
+// --extra-cases 1 adds held-out cases reported apart, --frames-method 0 skips continuity-frames: profiling)
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -63,6 +63,7 @@ double median(std::vector<double> v) {
 int main(int argc, char** argv) {
   int repeats = 15, threads = 1;
   bool extraCases = false;
+  bool framesMethod = true;  // --frames-method 0: skip continuity-frames (its fields repeat the default's)
   RefineOptions defaults;
   for (int i = 1; i + 1 < argc; ++i) {
     if (!std::strcmp(argv[i], "--repeats")) repeats = std::atoi(argv[++i]);
@@ -84,6 +85,7 @@ int main(int argc, char** argv) {
     else if (!std::strcmp(argv[i], "--free-torso")) defaults.freeTorsoForArmLines = std::atoi(argv[++i]) != 0;
     else if (!std::strcmp(argv[i], "--torso-prior")) defaults.weights.torsoPostureScale = std::atof(argv[++i]);
     else if (!std::strcmp(argv[i], "--extra-cases")) extraCases = std::atoi(argv[++i]) != 0;
+    else if (!std::strcmp(argv[i], "--frames-method")) framesMethod = std::atoi(argv[++i]) != 0;
   }
   const std::string dir = std::string(MS_SHARED_DIR) + "/data/bandai-namco-1/data/";
   const std::vector<Case> cases = {
@@ -207,7 +209,7 @@ int main(int argc, char** argv) {
     cj["drawn_from_jitter_vs_source"] = jitter(segB) / std::max(jitter(segA), 1e-12);
     std::vector<double> tSpline, tFrames, tPaper;
     auto spline = runMethod(RefineMethod::Continuity, tSpline);
-    auto frames = runMethod(RefineMethod::ContinuityFrames, tFrames);
+    auto frames = framesMethod ? runMethod(RefineMethod::ContinuityFrames, tFrames) : spline;
     auto paper = runMethod(RefineMethod::PaperPerFrame, tPaper);
     if (!spline || !frames || !paper) return 2;
     (isExtra ? extraTimes : allTimes).insert((isExtra ? extraTimes : allTimes).end(), tSpline.begin(), tSpline.end());

@@ -120,7 +120,9 @@ struct RefineOptions {
   double splineSpacingFrames = 5;  // Continuity: frames between displacement controls
   int splineMaxIterations = 25;   // Continuity: Levenberg-Marquardt iterations (most cases stop earlier, by tolerance)
   double splineTolerance = 2e-3;  // Continuity: stop when a step lowers the cost by less than this fraction
-  int threads = 1;  // >= 2: Ceres threads, the end postures in parallel, two threads in the spline solve
+  bool splineReferenceSolver = false;  // Continuity: the previous linear algebra and autodiff Jacobians
+                                       // (same objective and steps, slower; detail/spline_solve.cpp), for tests
+  int threads = 1;  // >= 2: Ceres threads, the end postures in parallel
   // Grow the camera's scale where a drawn end-figure bone is longer than the
   // segment's bone can reach under it (refine/fit_camera.h,
   // cameraReachingSketch): without it posture adjustment stops short of the

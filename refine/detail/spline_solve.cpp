@@ -14,17 +14,24 @@
 // span: the spline's acceleration is that difference over h^2, summed over h
 // frames). Each movable plant has PlantPriorResidual's prior.
 //
-// Solver: Levenberg-Marquardt written here rather than ceres::Solve. The
-// per-frame residuals are Ceres autodiff functors (refine/detail/
-// cost_functors.h) evaluated on the frame's delta; their Gauss-Newton
-// normal equations are accumulated in the frame's own small space (its
-// translation and active joints, its plants) and then projected onto the
-// four controls of the frame (H_ik += w_i w_k H_f, the chain rule through
-// delta(f) = sum_i w_i c_i). Giving Ceres the spline costs directly (a first
-// version of this file did, with a wrapper CostFunction) makes it form
-// J^T J over four times the blocks per residual, which measured slower than
-// the all-frames solve; here the normal matrix is built once per step and
-// factored sparsely (Eigen SimplicialLDLT, AMD ordering, pattern analysed once).
+// Solver: Levenberg-Marquardt written here rather than ceres::Solve. Each
+// frame's residuals (the functors of refine/detail/cost_functors.h) and their
+// Jacobians are stacked in the frame's own small space (its translation and
+// active joints, its plants); the frame's Gauss-Newton block J^T J is then
+// projected onto the four controls of the frame (H_ik += w_i w_k H_f, the
+// chain rule through delta(f) = sum_i w_i c_i). Giving Ceres the spline
+// costs directly (a first version of this file did, with a wrapper
+// CostFunction) makes it form J^T J over four times the blocks per residual,
+// which measured slower than the all-frames solve.
+//
+// The Jacobians are the closed form of detail/chain_jacobian.h (the
+// residuals are linear in the chain target's position), and the normal
+// matrix is block-banded (detail/block_band.h: control blocks coupled to +-3
+// neighbours, the plants by Schur complement), factored by blocks. With
+// RefineOptions::splineReferenceSolver the Jacobians come from the Ceres
+// autodiff functors and the assembled matrix is factored by Eigen's
+// SimplicialLDLT (AMD ordering), as before: the same objective and steps,
+// kept to check the fast path against (tests/refine/test_spline_solver.cpp).
 #include <ceres/ceres.h>
 
 #include <Eigen/Sparse>
@@ -32,12 +39,13 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <thread>
-#include <cmath>
 
 #include "motion/forward_kinematics.h"
+#include "refine/detail/block_band.h"
+#include "refine/detail/chain_jacobian.h"
 #include "refine/detail/cost_functors.h"
 #include "refine/detail/displacement_spline.h"
 #include "refine/detail/foot_intent.h"
@@ -48,12 +56,20 @@ namespace ms::refine_detail {
 
 namespace {
 
-// One per-frame residual: an inner cost over frame slots (0 = the body
-// translation, 1 + a = active joint a) and optionally a plant (last block).
+// One per-frame residual on the position x of its chain's target:
+//   projected  r = w (Pi(x) - target)       (ProjectedJointResidual)
+//   depth      r = w (view(x).z - depth)    (DepthChangeResidual)
+//   plant      r = w (x - y), y the plant   (MovablePlantResidual)
+// `cost` is the same residual as a Ceres autodiff functor (the reference path).
 struct Term {
+  enum Kind { projectedJoint, depthChange, movablePlant } kind;
+  Chain chain;
+  double target[2] = {0, 0};  // projected: px; depth: target[0], cm
+  double weight = 1;
   std::unique_ptr<ceres::CostFunction> cost;
   std::vector<int> slots;  // per chain block
-  int plant = -1;
+  int plant = -1;          // plant run (kind plant)
+  int residuals() const { return kind == projectedJoint ? 2 : kind == depthChange ? 1 : 3; }
 };
 
 // Unknown layout: control i (1 .. C-2) holds 3 * S values (S slots), then 3 per plant.
@@ -70,6 +86,44 @@ struct LinearTerm {  // r = w * (sum_k coef_k x[index_k + e]) for e = 0..2, minu
   double target[3] = {0, 0, 0};
 };
 
+// Residuals of `t` at blocks (the chain's, then the plant's) into r, and
+// with J their Jacobian, row-major residuals x 3 * blocks, by the closed form
+// of detail/chain_jacobian.h.
+void evaluateAnalytic(const Term& t, const double* const* blocks, const CameraParams& cam, const double* camRot,
+                      double* r, double* J) {
+  const int cb = chainBlockCount(t.chain), cols = 3 * (cb + (t.kind == Term::movablePlant ? 1 : 0));
+  double x[3], dx[3 * 3 * (kMaxChainLinks + 1)];
+  chainTargetJacobian(t.chain, blocks, x, J ? dx : nullptr);
+  const int dxCols = 3 * cb;
+  // Rows of dr/dx: residual k = w * (a_k . x) + constant.
+  double a[3][3];
+  int nr = t.residuals();
+  if (t.kind == Term::projectedJoint) {
+    double c[2];
+    cam.project(x, c);
+    r[0] = t.weight * (c[0] - t.target[0]);
+    r[1] = t.weight * (c[1] - t.target[1]);
+    for (int k = 0; k < 3; ++k) a[0][k] = cam.scale * camRot[k], a[1][k] = -cam.scale * camRot[3 + k];
+  } else if (t.kind == Term::depthChange) {
+    double v[3];
+    cam.view(x, v);
+    r[0] = t.weight * (v[2] - t.target[0]);
+    for (int k = 0; k < 3; ++k) a[0][k] = camRot[6 + k];
+  } else {
+    const double* y = blocks[cb];
+    for (int k = 0; k < 3; ++k) r[k] = t.weight * (x[k] - y[k]);
+    for (int i = 0; i < 3; ++i)
+      for (int k = 0; k < 3; ++k) a[i][k] = i == k ? 1.0 : 0.0;
+  }
+  if (!J) return;
+  for (int i = 0; i < nr; ++i) {
+    for (int col = 0; col < dxCols; ++col)
+      J[i * cols + col] = t.weight * (a[i][0] * dx[col] + a[i][1] * dx[dxCols + col] + a[i][2] * dx[2 * dxCols + col]);
+    if (t.kind == Term::movablePlant)
+      for (int k = 0; k < 3; ++k) J[i * cols + dxCols + k] = i == k ? -t.weight : 0.0;
+  }
+}
+
 }  // namespace
 
 int solveContinuitySpline(Clip& clip, const Clip& timing, const JointRoles& roles,
@@ -78,6 +132,7 @@ int solveContinuitySpline(Clip& clip, const Clip& timing, const JointRoles& role
   const Skeleton& s = *clip.skeleton;
   const int n = clip.frameCount, root = roles[SketchJoint::root];
   if (n < 3) return 0;
+  const bool reference = o.splineReferenceSolver;
   // Drawn points per frame, and the foot intent policy (detail/foot_intent.h):
   // which plants a foot line keeps, and one target per kept plant.
   auto matched = matchTargets(timing, targets, camera);
@@ -87,7 +142,9 @@ int solveContinuitySpline(Clip& clip, const Clip& timing, const JointRoles& role
   const std::vector<int> tracked = trackedJoints(s, roles, active);
   const TrajectoryWeights& w = o.weights;
   const CameraParams cam = CameraParams::from(camera);
-  const Clip reference = clip;  // the blended motion
+  double camRot[9];
+  ceres::QuaternionToRotation(cam.q, camRot);
+  const Clip blended = clip;  // the blended motion
   const DisplacementSpline spline = makeDisplacementSpline(n, o.splineSpacingFrames);
   const int C = spline.controls;
   const double h = double(n - 1) / (C - 3);  // frames per span
@@ -96,7 +153,7 @@ int solveContinuitySpline(Clip& clip, const Clip& timing, const JointRoles& role
     if (active[j]) slotOf[j] = 1 + int(activeJoints.size()), activeJoints.push_back(j);
 
   std::vector<std::vector<Vec3>> P(n);
-  for (int f = 0; f < n; ++f) P[f] = framePositions(reference, f);
+  for (int f = 0; f < n; ++f) P[f] = framePositions(blended, f);
   const std::vector<ContactRun> runs = contactRuns(feet, P);
   // Plants: movable runs are unknowns; others are fixed values.
   Layout L;
@@ -115,34 +172,40 @@ int solveContinuitySpline(Clip& clip, const Clip& timing, const JointRoles& role
 
   // Per-frame residuals.
   std::vector<std::vector<Term>> terms(n);
-  auto addTerm = [&](int f, ceres::CostFunction* cost, const Chain& c, int plant) {
+  auto addTerm = [&](int f, Term::Kind kind, Chain c, const double* target, double weight, int plant) {
     Term t;
-    t.cost.reset(cost);
+    t.kind = kind;
+    t.weight = weight;
+    t.plant = plant;
     t.slots.push_back(0);
     for (int j : c.blockJoints) t.slots.push_back(slotOf[j]);
-    t.plant = plant;
+    if (target) t.target[0] = target[0], t.target[1] = kind == Term::projectedJoint ? target[1] : 0.0;
+    if (reference) {
+      if (kind == Term::projectedJoint) t.cost.reset(ProjectedJointResidual::Create(c, cam, {target[0], target[1]}, weight));
+      else if (kind == Term::depthChange) t.cost.reset(DepthChangeResidual::Create(c, cam, target[0], weight));
+      else t.cost.reset(MovablePlantResidual::Create(c, weight));
+    }
+    t.chain = std::move(c);
     terms[f].push_back(std::move(t));
   };
   for (int f = 1; f + 1 < n; ++f) {
     for (size_t t = 0; t < targets.size(); ++t) {
-      Chain c = buildChain(reference, f, root, targets[t].joint, active);
-      addTerm(f, ProjectedJointResidual::Create(c, cam, matched[t][f], w.trajectory), c, -1);
+      const double target[2] = {matched[t][f].x, matched[t][f].y};
+      addTerm(f, Term::projectedJoint, buildChain(blended, f, root, targets[t].joint, active), target, w.trajectory, -1);
     }
     // Diff(Z) on every other frame with sqrt(2) the weight: the displacement
     // is smooth over a span of several frames, so this keeps the term's
     // total and halves its cost.
     if (f % 2 == 0 || f == n - 2)
       for (int j : tracked) {
-        Chain c = buildChain(reference, f, root, j, active);
-        const double wz = w.depth * (f == n - 2 && f % 2 ? 1.0 : M_SQRT2);
-        addTerm(f, DepthChangeResidual::Create(c, cam, camera.depth(P[f][j]), wz), c, -1);
+        const double wz = w.depth * (f == n - 2 && f % 2 ? 1.0 : M_SQRT2), depth = camera.depth(P[f][j]);
+        addTerm(f, Term::depthChange, buildChain(blended, f, root, j, active), &depth, wz, -1);
       }
   }
   for (size_t r = 0; r < runs.size(); ++r)
-    for (int f = std::max(runs[r].first, 1); f <= std::min(runs[r].last, n - 2); ++f) {
-      Chain c = buildChain(reference, f, root, feet.joints[runs[r].foot], active);
-      addTerm(f, MovablePlantResidual::Create(c, w.footPlantSpline), c, int(r));
-    }
+    for (int f = std::max(runs[r].first, 1); f <= std::min(runs[r].last, n - 2); ++f)
+      addTerm(f, Term::movablePlant, buildChain(blended, f, root, feet.joints[runs[r].foot], active), nullptr,
+              w.footPlantSpline, int(r));
 
   // Quadratic terms on the unknowns: priors, Diff(V) on controls, plant priors.
   const double sh = std::sqrt(h);
@@ -160,125 +223,124 @@ int solveContinuitySpline(Clip& clip, const Clip& timing, const JointRoles& role
     }
   const double limit = o.jointLimitDegrees * M_PI / 180.0, limitWeight = 100.0;
 
+  // Per frame: the movable plants it touches (its local space is its slots,
+  // then 3 per such plant).
+  const int S3 = 3 * L.slotsPerFrame;
+  std::vector<std::vector<int>> framePlants(n);
+  for (int f = 1; f + 1 < n; ++f)
+    for (const Term& t : terms[f]) {
+      if (t.plant >= 0 && plantUnknown[t.plant] >= 0 &&
+          std::find(framePlants[f].begin(), framePlants[f].end(), t.plant) == framePlants[f].end())
+        framePlants[f].push_back(t.plant);
+    }
+
   // Cost, and (with H, g) the Gauss-Newton normal equations at x.
-  std::vector<double> deltaBuf(size_t(n) * 3 * L.slotsPerFrame);
+  std::vector<double> deltaBuf(size_t(n) * S3);
   auto frameDelta = [&](const Eigen::VectorXd& xv, int f) {
-    double* d = &deltaBuf[size_t(f) * 3 * L.slotsPerFrame];
-    std::fill(d, d + 3 * L.slotsPerFrame, 0.0);
+    double* d = &deltaBuf[size_t(f) * S3];
+    std::fill(d, d + S3, 0.0);
     for (int i = 0; i < 4; ++i) {
       int c = spline.firstControl[f] + i;
       if (c < 1 || c > C - 2) continue;
       const double wi = spline.weights[f][i];
-      for (int e = 0; e < 3 * L.slotsPerFrame; ++e) d[e] += wi * xv[L.control(c, 0) + e];
+      for (int e = 0; e < S3; ++e) d[e] += wi * xv[L.control(c, 0) + e];
     }
     return d;
   };
   auto plantPtr = [&](const Eigen::VectorXd& xv, int r) -> const double* {
     return plantUnknown[r] >= 0 ? xv.data() + L.plant(plantUnknown[r]) : fixedPlant[r].data();
   };
-  Eigen::MatrixXd H(N, N);
+  BlockBandMatrix H(C - 2, S3, 3, 3 * L.plants);
   Eigen::VectorXd g(N);
-  const bool twoThreads = o.threads >= 2 && n >= 16;  // RefineOptions::threads
-  Eigen::MatrixXd H2(twoThreads ? N : 0, twoThreads ? N : 0);
-  Eigen::VectorXd g2(twoThreads ? N : 0);
+  const int Nc = H.controlSize();
+  Eigen::MatrixXd Hf, HssFull;
+  Eigen::VectorXd gf;
   auto evaluate = [&](const Eigen::VectorXd& xv, bool withJacobians) {
     double cost = 0;
     if (withJacobians) H.setZero(), g.setZero();
-    const int S3 = 3 * L.slotsPerFrame;
-    // Frames f0 .. f1-1 into (Ht, gt); returns their sum of squares.
-    auto frames = [&](int f0, int f1, Eigen::MatrixXd& Ht, Eigen::VectorXd& gt) {
-      double partial = 0;
-      Eigen::MatrixXd Hf;
-      Eigen::VectorXd gf;
-      for (int f = f0; f < f1; ++f) {
-        const double* d = frameDelta(xv, f);
-        // Local space: the frame's slots, then the plants it touches (3 each).
-        std::vector<int> framePlants;
-        for (const Term& t : terms[f])
-          if (t.plant >= 0 && plantUnknown[t.plant] >= 0 &&
-              std::find(framePlants.begin(), framePlants.end(), t.plant) == framePlants.end())
-            framePlants.push_back(t.plant);
-        const int Lf = S3 + 3 * int(framePlants.size());
-        if (withJacobians) Hf.setZero(Lf, Lf), gf.setZero(Lf);
-        for (const Term& t : terms[f]) {
-          const double* blocks[kMaxBlocks + 1];
-          int local[kMaxBlocks + 1];
-          int nb = 0;
-          for (int slot : t.slots) local[nb] = 3 * slot, blocks[nb++] = d + 3 * slot;
-          if (t.plant >= 0) {
-            blocks[nb] = plantPtr(xv, t.plant);
-            int pi = int(std::find(framePlants.begin(), framePlants.end(), t.plant) - framePlants.begin());
-            local[nb++] = plantUnknown[t.plant] >= 0 ? S3 + 3 * pi : -1;
-          }
-          const int nr = t.cost->num_residuals();
-          double r[3], jac[kMaxBlocks + 1][9];
+    for (int f = 1; f + 1 < n; ++f) {
+      const double* d = frameDelta(xv, f);
+      const std::vector<int>& fp = framePlants[f];
+      const int Lf = S3 + 3 * int(fp.size());
+      if (withJacobians) Hf.setZero(Lf, Lf), gf.setZero(Lf);
+      for (const Term& t : terms[f]) {
+        const double* blocks[kMaxBlocks + 1];
+        int local[kMaxBlocks + 1];
+        int nb = 0;
+        for (int slot : t.slots) local[nb] = 3 * slot, blocks[nb++] = d + 3 * slot;
+        if (t.plant >= 0) {
+          blocks[nb] = plantPtr(xv, t.plant);
+          const int pi = int(std::find(fp.begin(), fp.end(), t.plant) - fp.begin());
+          local[nb++] = plantUnknown[t.plant] >= 0 ? S3 + 3 * pi : -1;
+        }
+        const int nr = t.residuals(), cols = 3 * nb;
+        double r[3], jac[3 * 3 * (kMaxBlocks + 1)];  // row-major, nr x cols
+        if (reference) {  // Ceres autodiff: one nr x 3 block per parameter block
+          double blockJac[kMaxBlocks + 1][9];
           double* jp[kMaxBlocks + 1];
-          for (int b = 0; b < nb; ++b) jp[b] = jac[b];
+          for (int b = 0; b < nb; ++b) jp[b] = blockJac[b];
           t.cost->Evaluate(blocks, r, withJacobians ? jp : nullptr);
-          for (int k = 0; k < nr; ++k) partial += r[k] * r[k];
-          if (!withJacobians) continue;
-          for (int a = 0; a < nb; ++a) {
-            if (local[a] < 0) continue;
-            for (int p = 0; p < 3; ++p) {
-              double gp = 0;
-              for (int k = 0; k < nr; ++k) gp += jac[a][3 * k + p] * r[k];
-              gf[local[a] + p] += gp;
-            }
-            for (int b = 0; b < nb; ++b) {
-              if (local[b] < 0) continue;
-              for (int p = 0; p < 3; ++p)
-                for (int q = 0; q < 3; ++q) {
-                  double v = 0;
-                  for (int k = 0; k < nr; ++k) v += jac[a][3 * k + p] * jac[b][3 * k + q];
-                  Hf(local[a] + p, local[b] + q) += v;
-                }
-            }
-          }
+          if (withJacobians)
+            for (int b = 0; b < nb; ++b)
+              for (int k = 0; k < nr; ++k)
+                for (int p = 0; p < 3; ++p) jac[k * cols + 3 * b + p] = blockJac[b][3 * k + p];
+        } else {
+          evaluateAnalytic(t, blocks, cam, camRot, r, withJacobians ? jac : nullptr);
         }
+        for (int k = 0; k < nr; ++k) cost += r[k] * r[k];
         if (!withJacobians) continue;
-        // Project onto the unknowns: slot entries through the frame's controls.
-        int ctrl[4];
-        double wt[4];
-        int nc = 0;
-        for (int i = 0; i < 4; ++i) {
-          int c = spline.firstControl[f] + i;
-          if (c >= 1 && c <= C - 2 && spline.weights[f][i] != 0) ctrl[nc] = c, wt[nc++] = spline.weights[f][i];
-        }
-        // Block form of H_ck += w_c w_k H_f (slots), H_cp += w_c H_f (slot-plant), H_pp += H_f.
-        const int np = int(framePlants.size());
-        for (int i = 0; i < nc; ++i) {
-          const int ci = L.control(ctrl[i], 0);
-          gt.segment(ci, S3) += wt[i] * gf.head(S3);
-          for (int k = 0; k < nc; ++k)
-            Ht.block(ci, L.control(ctrl[k], 0), S3, S3) += (wt[i] * wt[k]) * Hf.topLeftCorner(S3, S3);
-          for (int p = 0; p < np; ++p) {
-            const int gp = L.plant(plantUnknown[framePlants[p]]);
-            Ht.block(ci, gp, S3, 3) += wt[i] * Hf.block(0, S3 + 3 * p, S3, 3);
-            Ht.block(gp, ci, 3, S3) += wt[i] * Hf.block(S3 + 3 * p, 0, 3, S3);
+        // J^T J and J^T r by the term's 3-wide blocks (lower triangle of Hf: local[a] >= local[b]).
+        for (int a = 0; a < nb; ++a) {
+          if (local[a] < 0) continue;
+          for (int p = 0; p < 3; ++p) {
+            double gp = 0;
+            for (int k = 0; k < nr; ++k) gp += jac[k * cols + 3 * a + p] * r[k];
+            gf[local[a] + p] += gp;
           }
-        }
-        for (int p = 0; p < np; ++p) {
-          const int gp = L.plant(plantUnknown[framePlants[p]]);
-          gt.segment(gp, 3) += gf.segment(S3 + 3 * p, 3);
-          for (int q = 0; q < np; ++q)
-            Ht.block(gp, L.plant(plantUnknown[framePlants[q]]), 3, 3) += Hf.block(S3 + 3 * p, S3 + 3 * q, 3, 3);
+          for (int b = 0; b < nb; ++b) {
+            if (local[b] < 0 || local[b] > local[a]) continue;
+            for (int p = 0; p < 3; ++p)
+              for (int q = 0; q < 3; ++q) {
+                double v = 0;
+                for (int k = 0; k < nr; ++k) v += jac[k * cols + 3 * a + p] * jac[k * cols + 3 * b + q];
+                Hf(local[a] + p, local[b] + q) += v;
+              }
+          }
         }
       }
-      return partial;
-    };
-    // With options.threads >= 2, two threads over the frames (each its own
-    // accumulator; the frames' deltas are disjoint slices of deltaBuf).
-    const int mid = (n - 1) / 2;
-    if (twoThreads) {
-      double second = 0;
-      if (withJacobians) H2.setZero(), g2.setZero();
-      std::thread worker([&] { second = frames(mid, n - 1, H2, g2); });
-      cost += frames(1, mid, H, g);
-      worker.join();
-      cost += second;
-      if (withJacobians) H += H2, g += g2;
-    } else {
-      cost += frames(1, n - 1, H, g);
+      if (!withJacobians) continue;
+      // Project onto the unknowns: slot entries through the frame's controls.
+      int ctrl[4];
+      double wt[4];
+      int nc = 0;
+      for (int i = 0; i < 4; ++i) {
+        int c = spline.firstControl[f] + i;
+        if (c >= 1 && c <= C - 2 && spline.weights[f][i] != 0) ctrl[nc] = c, wt[nc++] = spline.weights[f][i];
+      }
+      // Block form of H_ck += w_c w_k H_f (slots), H_cp += w_c H_f (slot-plant), H_pp += H_f,
+      // lower triangles (controls ascend: ctrl[i] >= ctrl[k] for i >= k).
+      const int np = int(fp.size());
+      const auto Hss = Hf.topLeftCorner(S3, S3);
+      HssFull = Hss.selfadjointView<Eigen::Lower>();
+      for (int i = 0; i < nc; ++i) {
+        const int ci = L.control(ctrl[i], 0);
+        g.segment(ci, S3) += wt[i] * gf.head(S3);
+        for (int k = 0; k <= i; ++k) H.block(ctrl[i] - 1, ctrl[i] - ctrl[k]) += (wt[i] * wt[k]) * HssFull;
+        for (int p = 0; p < np; ++p)
+          H.coupling.block(ci, L.plant(plantUnknown[fp[p]]) - Nc, S3, 3) += wt[i] * Hf.block(S3 + 3 * p, 0, 3, S3).transpose();
+      }
+      for (int p = 0; p < np; ++p) {
+        const int gp = L.plant(plantUnknown[fp[p]]);
+        g.segment(gp, 3) += gf.segment(S3 + 3 * p, 3);
+        for (int q = 0; q < np; ++q) {
+          const int gq = L.plant(plantUnknown[fp[q]]);
+          // Hf's lower triangle holds (S3 + 3 max(p, q), S3 + 3 min(p, q)).
+          Eigen::Matrix3d b = p >= q ? Eigen::Matrix3d(Hf.block(S3 + 3 * p, S3 + 3 * q, 3, 3))
+                                     : Eigen::Matrix3d(Hf.block(S3 + 3 * q, S3 + 3 * p, 3, 3).transpose());
+          if (p == q) b = Eigen::Matrix3d(b.selfadjointView<Eigen::Lower>());
+          if (gp >= gq) H.corner.block(gp - Nc, gq - Nc, 3, 3) += b;
+        }
+      }
     }
     for (const LinearTerm& t : linear)
       for (int e = 0; e < 3; ++e) {
@@ -289,7 +351,7 @@ int solveContinuitySpline(Clip& clip, const Clip& timing, const JointRoles& role
         if (!withJacobians) continue;
         for (auto [i1, c1] : t.entries) {
           g[i1 + e] += t.weight * c1 * r;
-          for (auto [i2, c2] : t.entries) H(i1 + e, i2 + e) += t.weight * t.weight * c1 * c2;
+          for (auto [i2, c2] : t.entries) H.accumulateLower(i1 + e, i2 + e, t.weight * t.weight * c1 * c2);
         }
       }
     for (int i = 1; i + 1 < C; ++i)  // soft joint limits on controls (the convex hull bounds every frame)
@@ -300,7 +362,7 @@ int solveContinuitySpline(Clip& clip, const Clip& timing, const JointRoles& role
           if (excess <= 0) continue;
           const double r = limitWeight * excess, jac = limitWeight * (xv[idx] > 0 ? 1.0 : -1.0);
           cost += r * r;
-          if (withJacobians) g[idx] += jac * r, H(idx, idx) += jac * jac;
+          if (withJacobians) g[idx] += jac * r, H.accumulateLower(idx, idx, jac * jac);
         }
     for (size_t rr = 0; rr < runs.size(); ++rr) {
       if (plantUnknown[rr] < 0) continue;
@@ -309,7 +371,7 @@ int solveContinuitySpline(Clip& clip, const Clip& timing, const JointRoles& role
       for (int e = 0; e < 3; ++e) {
         const double r = wk[e] * (xv[idx + e] - fixedPlant[rr][e]);
         cost += r * r;
-        if (withJacobians) g[idx + e] += wk[e] * r, H(idx + e, idx + e) += wk[e] * wk[e];
+        if (withJacobians) g[idx + e] += wk[e] * r, H.accumulateLower(idx + e, idx + e, wk[e] * wk[e]);
       }
     }
     return 0.5 * cost;
@@ -317,12 +379,15 @@ int solveContinuitySpline(Clip& clip, const Clip& timing, const JointRoles& role
 
   using Clock = std::chrono::steady_clock;
   double tEval = 0, tFactor = 0, tTrial = 0;
+  int attempts = 0;
   auto since = [](Clock::time_point a) { return std::chrono::duration<double, std::milli>(Clock::now() - a).count(); };
   auto tStart = Clock::now();
-  // Levenberg-Marquardt on the sparse normal equations.
-  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt;
+  // Levenberg-Marquardt on the normal equations.
+  BlockBandCholesky band;
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt;  // the reference path
   bool analysed = false;
   std::vector<std::pair<int, int>> pattern;
+  const bool sparseLdlt = std::getenv("MS_SPLINE_LDLT") != nullptr;
   double lambda = 1e-4, nu = 2;
   auto t0 = Clock::now();
   double cost = evaluate(x, true);
@@ -330,26 +395,37 @@ int solveContinuitySpline(Clip& clip, const Clip& timing, const JointRoles& role
   int iterations = 0;
   for (int it = 0; it < o.splineMaxIterations; ++it) {
     ++iterations;
-    if (pattern.empty())
-      for (int c = 0; c < N; ++c)
-        for (int r = c; r < N; ++r)
-          if (H(r, c) != 0 || r == c) pattern.push_back({r, c});
     bool accepted = false;
     for (int attempt = 0; attempt < 8 && !accepted; ++attempt) {
-      std::vector<Eigen::Triplet<double>> trip;
-      trip.reserve(pattern.size());
-      for (auto [r, c] : pattern)
-        trip.emplace_back(r, c, r == c ? H(r, c) * (1 + lambda) + 1e-9 : H(r, c));
+      ++attempts;
       auto tf = Clock::now();
-      Eigen::SparseMatrix<double> A(N, N);
-      A.setFromTriplets(trip.begin(), trip.end());
-      if (!analysed) ldlt.analyzePattern(A), analysed = true;
-      ldlt.factorize(A);
-      if (ldlt.info() != Eigen::Success) {
-        lambda *= 10;
-        continue;
+      Eigen::VectorXd step;
+      if (reference || sparseLdlt) {
+        // The previous path: the pattern of the first normal matrix (its
+        // non-zeros and the diagonal), analysed once.
+        if (pattern.empty()) pattern = H.lowerPattern();
+        std::vector<Eigen::Triplet<double>> trip;
+        trip.reserve(pattern.size());
+        for (auto [r, c] : pattern) {
+          const double v = H.lower(r, c);
+          trip.emplace_back(r, c, r == c ? v * (1 + lambda) + 1e-9 : v);
+        }
+        Eigen::SparseMatrix<double> A(N, N);
+        A.setFromTriplets(trip.begin(), trip.end());
+        if (!analysed) ldlt.analyzePattern(A), analysed = true;
+        ldlt.factorize(A);
+        if (ldlt.info() != Eigen::Success) {
+          lambda *= 10;
+          continue;
+        }
+        step = ldlt.solve(-g);
+      } else {
+        if (!band.factor(H, lambda, 1e-9)) {
+          lambda *= 10;
+          continue;
+        }
+        step = band.solve(-g);
       }
-      Eigen::VectorXd step = ldlt.solve(-g);
       tFactor += since(tf);
       Eigen::VectorXd trial = x + step;
       auto tt = Clock::now();
@@ -357,7 +433,7 @@ int solveContinuitySpline(Clip& clip, const Clip& timing, const JointRoles& role
       tTrial += since(tt);
       // Gain ratio against the model decrease -(g.step + 0.5 step.H.step)
       // (Nielsen's damping update).
-      Eigen::VectorXd Hs = H * step;
+      Eigen::VectorXd Hs = H.multiply(step);
       const double predicted = -(g.dot(step) + 0.5 * step.dot(Hs));
       const double rho = predicted > 0 ? (cost - trialCost) / predicted : -1;
       if (trialCost < cost) {
@@ -381,8 +457,11 @@ int solveContinuitySpline(Clip& clip, const Clip& timing, const JointRoles& role
     if (!accepted) break;
   }
   if (std::getenv("MS_REFINE_PROFILE"))  // diagnostics for bench_refine runs
-    std::fprintf(stderr, "spline solve: N=%d nnz=%zu iterations=%d eval %.1f ms, factor %.1f ms, trial %.1f ms, total %.1f ms\n",
-                 N, pattern.size(), iterations, tEval, tFactor, tTrial, since(tStart));
+    std::fprintf(stderr,
+                 "spline solve%s: N=%d plants=%d nnz=%zu iterations=%d attempts=%d eval %.1f ms, factor %.1f ms, trial %.1f ms, "
+                 "total %.1f ms\n",
+                 reference ? " (reference)" : sparseLdlt ? " (ldlt)" : "", N, L.plants, pattern.size(), iterations, attempts, tEval, tFactor, tTrial,
+                 since(tStart));
 
   // Clamp controls to the limits, then every frame's delta from the spline.
   for (int i = 1; i + 1 < C; ++i)

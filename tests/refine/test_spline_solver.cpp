@@ -1,0 +1,166 @@
+// The spline solve's fast path (closed-form chain Jacobians,
+// detail/chain_jacobian.h; block-banded Cholesky with the plants by Schur
+// complement, detail/block_band.h) against what it replaced: Ceres autodiff
+// of the same functors, a dense LLT of the assembled matrix, and the whole
+// solve with RefineOptions::splineReferenceSolver (autodiff + Eigen's
+// SimplicialLDLT) on real clips.
+#include <ceres/ceres.h>
+#include <gtest/gtest.h>
+
+#include <Eigen/Dense>
+
+#include <cmath>
+#include <memory>
+#include <random>
+
+#include "../test_util.h"
+#include "motion/forward_kinematics.h"
+#include "refine/detail/block_band.h"
+#include "refine/detail/chain_jacobian.h"
+#include "refine/detail/cost_functors.h"
+#include "refine/refine.h"
+#include "refine_case.h"
+
+using namespace ms;
+using namespace ms::refine_detail;
+
+namespace {
+
+// root -> spine -> chest -> shoulder -> elbow -> wrist, every joint rotated.
+Clip randomChain(std::mt19937& rng) {
+  auto s = std::make_shared<Skeleton>();
+  const Vec3 offsets[6] = {{0, 90, 0}, {0, 12, 1}, {0, 14, -1}, {15, 10, 2}, {25, 0, 0}, {22, 0, 0}};
+  for (int j = 0; j < 6; ++j) {
+    Joint jt;
+    jt.name = "j" + std::to_string(j);
+    jt.parent = j - 1;
+    jt.offset = offsets[j];
+    s->joints.push_back(jt);
+  }
+  Clip c = restClip(s, 1, 1.0 / 30);
+  std::normal_distribution<double> n(0, 0.4);
+  for (int j = 0; j < 6; ++j) c.rotation(0, j) = normalized(Quat{1, n(rng), n(rng), n(rng)});
+  return c;
+}
+
+}  // namespace
+
+TEST(SplineSolver, ClosedFormChainJacobianEqualsAutodiff) {
+  std::mt19937 rng(11);
+  std::normal_distribution<double> n(0, 0.5);
+  SketchCamera sc;
+  sc.rotation = normalized(Quat{0.9, 0.1, 0.4, 0.05});
+  sc.scale = 5.5;
+  sc.offset = {800, 600};
+  const CameraParams cam = CameraParams::from(sc);
+  for (int trial = 0; trial < 20; ++trial) {
+    Clip c = randomChain(rng);
+    // Some joints inactive (folded into the anchor or fixed links).
+    std::vector<char> active = {char(trial % 2), 1, char(trial % 3 != 0), 1, 1, 0};
+    Chain chain = buildChain(c, 0, 0, 5, active);
+    const int blocks = 1 + int(chain.blockJoints.size());
+    std::vector<double> values(3 * blocks);
+    // Small and large deltas (the series branch of J_r below 1e-4 rad too).
+    for (double& v : values) v = trial < 3 ? 1e-6 * n(rng) : n(rng);
+    std::vector<const double*> p;
+    for (int b = 0; b < blocks; ++b) p.push_back(values.data() + 3 * b);
+    double x[3], J[3 * 3 * (kMaxChainLinks + 1)];
+    chainTargetJacobian(chain, p.data(), x, J);
+    // Autodiff of the depth functor row by row gives d(view(x))/dp; use the
+    // plant functor instead (r = x - y, so dr/dp = dx/dp exactly).
+    std::unique_ptr<ceres::CostFunction> plantCost(MovablePlantResidual::Create(chain, 1.0));
+    std::vector<double> zeroPlant(3, 0.0);
+    p.push_back(zeroPlant.data());
+    double r[3], ad[kMaxChainLinks + 2][9];
+    double* jp[kMaxChainLinks + 2];
+    for (int b = 0; b <= blocks; ++b) jp[b] = ad[b];
+    ASSERT_TRUE(plantCost->Evaluate(p.data(), r, jp));
+    for (int k = 0; k < 3; ++k) EXPECT_NEAR(x[k], r[k], 1e-9);
+    for (int b = 0; b < blocks; ++b)
+      for (int k = 0; k < 3; ++k)
+        for (int q = 0; q < 3; ++q)
+          EXPECT_NEAR(J[k * 3 * blocks + 3 * b + q], ad[b][3 * k + q], 1e-8) << "trial " << trial << " block " << b;
+    // And the projection through the camera: ProjectedJointResidual's value.
+    std::unique_ptr<ceres::CostFunction> proj(ProjectedJointResidual::Create(chain, cam, {0, 0}, 1.0));
+    p.pop_back();
+    double c2[2];
+    ASSERT_TRUE(proj->Evaluate(p.data(), c2, nullptr));
+    double cx[2];
+    cam.project(x, cx);
+    EXPECT_NEAR(c2[0], cx[0], 1e-9);
+    EXPECT_NEAR(c2[1], cx[1], 1e-9);
+  }
+}
+
+TEST(SplineSolver, BlockBandCholeskySolvesLikeDenseLlt) {
+  std::mt19937 rng(5);
+  std::normal_distribution<double> n(0, 1);
+  const int blocks = 9, bs = 6, bw = 3, extra = 9;
+  // M = J^T J + I with J's rows touching 4 consecutive blocks (a frame) and
+  // some plant columns, as the spline solve builds it.
+  const int N = blocks * bs + extra;
+  Eigen::MatrixXd J = Eigen::MatrixXd::Zero(200, N);
+  for (int row = 0; row < 200; ++row) {
+    const int first = row % (blocks - bw);
+    for (int c = first * bs; c < (first + bw + 1) * bs; ++c) J(row, c) = n(rng);
+    if (row % 3 == 0)
+      for (int c = blocks * bs + (row / 3) % 3 * 3; c < blocks * bs + (row / 3) % 3 * 3 + 3; ++c) J(row, c) = n(rng);
+  }
+  Eigen::MatrixXd dense = J.transpose() * J + Eigen::MatrixXd::Identity(N, N);
+  BlockBandMatrix m(blocks, bs, bw, extra);
+  for (int r = 0; r < N; ++r)
+    for (int c = 0; c <= r; ++c)
+      if (dense(r, c) != 0 && (r >= blocks * bs || c >= blocks * bs || r / bs - c / bs <= bw))
+        m.accumulateLower(r, c, dense(r, c));
+  Eigen::VectorXd x = Eigen::VectorXd::NullaryExpr(N, [&] { return n(rng); });
+  EXPECT_LT((m.multiply(x) - dense * x).norm(), 1e-9 * (dense * x).norm());
+  const double lambda = 0.3;
+  Eigen::MatrixXd damped = dense;
+  damped.diagonal() = damped.diagonal() * (1 + lambda) + Eigen::VectorXd::Constant(N, 1e-9);
+  BlockBandCholesky chol;
+  ASSERT_TRUE(chol.factor(m, lambda, 1e-9));
+  Eigen::VectorXd got = chol.solve(x), want = damped.llt().solve(x);
+  EXPECT_LT((got - want).norm(), 1e-9 * want.norm());
+  // Not positive definite: reported, not a wrong answer.
+  BlockBandMatrix bad = m;
+  bad.block(4, 0)(2, 2) = -1e6;
+  EXPECT_FALSE(chol.factor(bad, 0, 0));
+}
+
+namespace {
+
+// Max world joint distance between two clips over all frames (cm).
+double maxJointDistance(const Clip& a, const Clip& b) {
+  double worst = 0;
+  for (int f = 0; f < a.frameCount; ++f) {
+    auto pa = framePositions(a, f), pb = framePositions(b, f);
+    for (size_t j = 0; j < pa.size(); ++j) worst = std::max(worst, length(pa[j] - pb[j]));
+  }
+  return worst;
+}
+
+void expectSameAsReferenceSolver(const test::RefineCase& c) {
+  RefineOptions fast, ref;
+  ref.splineReferenceSolver = true;
+  auto a = refineSegment(c.source, c.roles, c.sketch, c.camera, fast);
+  auto b = refineSegment(c.source, c.roles, c.sketch, c.camera, ref);
+  ASSERT_TRUE(a.ok() && b.ok());
+  // The refinement moves joints by tens of cm; the two solvers take the same
+  // steps up to rounding, so they agree to far below a pixel.
+  const double moved = maxJointDistance(a->clip, c.source);
+  EXPECT_GT(moved, 5.0);
+  EXPECT_LT(maxJointDistance(a->clip, b->clip), 0.05) << "moved " << moved;
+  EXPECT_NEAR(a->metrics.trajectoryErrorPx, b->metrics.trajectoryErrorPx, 0.02);
+  EXPECT_NEAR(a->metrics.jitter, b->metrics.jitter, 0.01 * b->metrics.jitter);
+}
+
+}  // namespace
+
+TEST(SplineSolver, SameSolutionAsTheReferenceSolverOnRealClips) {
+  MS_REQUIRE_SHARED_DATA();
+  // Arm lines (torso freed), and a foot line with movable plants (the Schur part).
+  expectSameAsReferenceSolver(test::makeRefineCase("dataset-1_punch_normal_001", "dataset-1_punch_normal_002",
+                                                   {SketchJoint::r_wrist, SketchJoint::l_wrist}, 30, 10));
+  expectSameAsReferenceSolver(test::makeRefineCase("dataset-1_walk_normal_001", "dataset-1_walk_happy_001",
+                                                   {SketchJoint::r_wrist, SketchJoint::l_ankle}, 60, 5));
+}
