@@ -68,6 +68,7 @@ int main(int argc, char** argv) {
   for (int i = 1; i + 1 < argc; ++i) {
     if (!std::strcmp(argv[i], "--repeats")) repeats = std::atoi(argv[++i]);
     else if (!std::strcmp(argv[i], "--threads")) threads = std::atoi(argv[++i]);
+    else if (!std::strcmp(argv[i], "--adaptive-knots")) defaults.splineAdaptiveKnots = std::atof(argv[++i]);
     else if (!std::strcmp(argv[i], "--spacing")) defaults.splineSpacingFrames = std::atof(argv[++i]);
     else if (!std::strcmp(argv[i], "--iterations")) defaults.splineMaxIterations = std::atoi(argv[++i]);
     else if (!std::strcmp(argv[i], "--frames-iterations")) defaults.maxIterations = std::atoi(argv[++i]);

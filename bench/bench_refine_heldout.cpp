@@ -53,6 +53,7 @@ int main(int argc, char** argv) {
     else if (!std::strcmp(argv[i], "--trajectory-weight")) def.weights.trajectory = std::atof(argv[++i]);
     else if (!std::strcmp(argv[i], "--velocity")) def.weights.velocity = std::atof(argv[++i]);
     else if (!std::strcmp(argv[i], "--posture-weight")) def.weights.posture = std::atof(argv[++i]);
+    else if (!std::strcmp(argv[i], "--adaptive-knots")) def.splineAdaptiveKnots = std::atof(argv[++i]);
     else if (!std::strcmp(argv[i], "--spacing")) def.splineSpacingFrames = std::atof(argv[++i]);
     else if (!std::strcmp(argv[i], "--iterations")) def.splineMaxIterations = std::atoi(argv[++i]);
     else if (!std::strcmp(argv[i], "--joint-limit")) def.jointLimitDegrees = std::atof(argv[++i]);

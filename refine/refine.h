@@ -118,6 +118,8 @@ struct RefineOptions {
   FootContactOptions contacts;
   int maxIterations = 10;         // Ceres iterations of the ContinuityFrames solve
   double splineSpacingFrames = 5;  // Continuity: frames between displacement controls
+  double splineAdaptiveKnots = 0;  // Continuity: > 0 places the same number of knots closer where the lines'
+                                   // needed correction changes fast (detail/displacement_spline.h; strength)
   int splineMaxIterations = 25;   // Continuity: Levenberg-Marquardt iterations (most cases stop earlier, by tolerance)
   double splineTolerance = 2e-3;  // Continuity: stop when a step lowers the cost by less than this fraction
   bool splineReferenceSolver = false;  // Continuity: the previous linear algebra and autodiff Jacobians

@@ -93,7 +93,7 @@ bool BlockBandCholesky::factor(const BlockBandMatrix& m, double lambda, double e
     }
     for (int d1 = 1; d1 <= bandwidth_ && i + d1 < blocks_; ++d1)  // A_jl -= L_ji L_li^T, i < l <= j
       for (int d2 = 1; d2 <= d1; ++d2) {
-        if (d1 == d2) L(i + d1, 0).noalias() -= L(i + d1, d1) * L(i + d1, d1).transpose();
+        if (d1 == d2) L(i + d1, 0).selfadjointView<Eigen::Lower>().rankUpdate(L(i + d1, d1), -1.0);
         else L(i + d1, d1 - d2).noalias() -= L(i + d1, d1) * L(i + d2, d2).transpose();
       }
   }

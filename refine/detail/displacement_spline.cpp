@@ -29,25 +29,63 @@ std::array<double, 4> basisFunctions(const std::vector<double>& knots, int span,
 
 }  // namespace
 
-DisplacementSpline makeDisplacementSpline(int frames, double spacing) {
+namespace {
+
+int spanCount(int frames, double spacing) {
+  return std::max(1, int(std::ceil((frames - 1) / std::max(spacing, 1e-9) - 1e-9)));
+}
+
+DisplacementSpline splineOnKnots(int frames, std::vector<double> interior) {
   DisplacementSpline s;
   s.frames = frames;
-  const int m = std::max(1, int(std::ceil((frames - 1) / std::max(spacing, 1e-9) - 1e-9)));
+  const int m = int(interior.size()) + 1;
   s.controls = m + 3;
-  std::vector<double> knots;
-  for (int i = 0; i < 4; ++i) knots.push_back(0.0);
-  for (int i = 1; i < m; ++i) knots.push_back(double(i) / m);
-  for (int i = 0; i < 4; ++i) knots.push_back(1.0);
+  for (int i = 0; i < 4; ++i) s.knots.push_back(0.0);
+  for (double k : interior) s.knots.push_back(k);
+  for (int i = 0; i < 4; ++i) s.knots.push_back(1.0);
   s.firstControl.resize(frames);
   s.weights.resize(frames);
   for (int f = 0; f < frames; ++f) {
-    double u = frames > 1 ? double(f) / (frames - 1) : 0.0;
-    int k = std::min(int(std::floor(u * m)), m - 1);  // knot span [k/m, (k+1)/m)
-    int span = k + 3;                                   // its index in `knots`
+    const double u = frames > 1 ? double(f) / (frames - 1) : 0.0;
+    int k = 0;  // knot span [knots[k + 3], knots[k + 4]), the last one closed
+    while (k + 1 < m && u >= s.knots[k + 4]) ++k;
+    const int span = k + 3;  // its index in `knots`
     s.firstControl[f] = span - 3;
-    s.weights[f] = basisFunctions(knots, span, u);
+    s.weights[f] = basisFunctions(s.knots, span, u);
   }
   return s;
+}
+
+}  // namespace
+
+DisplacementSpline makeDisplacementSpline(int frames, double spacing) {
+  const int m = spanCount(frames, spacing);
+  std::vector<double> interior;
+  for (int i = 1; i < m; ++i) interior.push_back(double(i) / m);
+  return splineOnKnots(frames, interior);
+}
+
+DisplacementSpline makeDisplacementSpline(int frames, double spacing, const std::vector<double>& density,
+                                          double minSpanFrames) {
+  const int m = spanCount(frames, spacing);
+  if (frames < 3 || int(density.size()) != frames) return makeDisplacementSpline(frames, spacing);
+  // Cumulative density over frame intervals (trapezoids), u = f / (frames - 1).
+  std::vector<double> cum(frames, 0.0);
+  for (int f = 1; f < frames; ++f) cum[f] = cum[f - 1] + 0.5 * (density[f - 1] + density[f]);
+  const double total = cum.back();
+  const double minSpan = std::min(minSpanFrames, (frames - 1) / double(m)) / (frames - 1);
+  std::vector<double> interior;
+  int f = 1;
+  for (int i = 1; i < m; ++i) {
+    const double target = total * i / m;
+    while (f < frames - 1 && cum[f] < target) ++f;
+    const double t = cum[f] > cum[f - 1] ? (target - cum[f - 1]) / (cum[f] - cum[f - 1]) : 1.0;
+    interior.push_back((f - 1 + std::clamp(t, 0.0, 1.0)) / (frames - 1));
+  }
+  // Spans at least minSpan: forward then backward passes.
+  for (int i = 0; i < m - 1; ++i) interior[i] = std::max(interior[i], (i == 0 ? 0.0 : interior[i - 1]) + minSpan);
+  for (int i = m - 2; i >= 0; --i) interior[i] = std::min(interior[i], (i == m - 2 ? 1.0 : interior[i + 1]) - minSpan);
+  return splineOnKnots(frames, interior);
 }
 
 }  // namespace ms::refine_detail

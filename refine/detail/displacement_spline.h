@@ -24,9 +24,18 @@ struct DisplacementSpline {
   int controls = 0;                             // m + 3
   std::vector<int> firstControl;                // per frame: index of the first of its 4 controls
   std::vector<std::array<double, 4>> weights;   // per frame: N_first .. N_first+3 at u_f
+  std::vector<double> knots;                    // 0,0,0,0, interior, 1,1,1,1 (u = f / (frames - 1))
 };
 
 // spacingFrames > 0 (frames per span, rounded so spans are equal); frames >= 2.
 DisplacementSpline makeDisplacementSpline(int frames, double spacingFrames);
+
+// The same number of spans with the interior knots where the cumulative
+// `density` (per frame, > 0; e.g. how fast the needed correction changes)
+// reaches i / m of its total, so spans are shorter where it is high; spans
+// stay at least `minSpanFrames` long. A constant density gives the uniform
+// spline above.
+DisplacementSpline makeDisplacementSpline(int frames, double spacingFrames, const std::vector<double>& density,
+                                          double minSpanFrames = 2.0);
 
 }  // namespace ms::refine_detail

@@ -124,6 +124,28 @@ void evaluateAnalytic(const Term& t, const double* const* blocks, const CameraPa
   }
 }
 
+// Where the displacement must change fast (RefineOptions::splineAdaptiveKnots):
+// per frame 1 + strength * c(f) / mean(c), c(f) the summed speed (px/frame)
+// of the lines' initial residuals, drawn point minus projected joint.
+std::vector<double> correctionDensity(const std::vector<std::vector<Vec3>>& P,
+                                      const std::vector<TrajectoryTarget>& targets,
+                                      const std::vector<std::vector<Vec2>>& matched, const SketchCamera& camera,
+                                      double strength) {
+  const int n = int(P.size());
+  std::vector<double> c(n, 0.0);
+  for (size_t t = 0; t < targets.size(); ++t) {
+    auto residual = [&](int f) { return matched[t][f] - camera.project(P[f][targets[t].joint]); };
+    for (int f = 0; f < n; ++f)
+      c[f] += 0.5 * length(residual(std::min(f + 1, n - 1)) - residual(std::max(f - 1, 0)));
+  }
+  double mean = 0;
+  for (double v : c) mean += v / n;
+  std::vector<double> density(n, 1.0);
+  if (mean > 1e-9)
+    for (int f = 0; f < n; ++f) density[f] = 1 + strength * c[f] / mean;
+  return density;
+}
+
 }  // namespace
 
 int solveContinuitySpline(Clip& clip, const Clip& timing, const JointRoles& roles,
@@ -145,15 +167,18 @@ int solveContinuitySpline(Clip& clip, const Clip& timing, const JointRoles& role
   double camRot[9];
   ceres::QuaternionToRotation(cam.q, camRot);
   const Clip blended = clip;  // the blended motion
-  const DisplacementSpline spline = makeDisplacementSpline(n, o.splineSpacingFrames);
+  std::vector<std::vector<Vec3>> P(n);
+  for (int f = 0; f < n; ++f) P[f] = framePositions(blended, f);
+  const DisplacementSpline spline = o.splineAdaptiveKnots > 0
+                                        ? makeDisplacementSpline(n, o.splineSpacingFrames,
+                                                                 correctionDensity(P, targets, matched, camera, o.splineAdaptiveKnots))
+                                        : makeDisplacementSpline(n, o.splineSpacingFrames);
   const int C = spline.controls;
   const double h = double(n - 1) / (C - 3);  // frames per span
   std::vector<int> slotOf(s.jointCount(), -1), activeJoints;
   for (int j = 0; j < s.jointCount(); ++j)
     if (active[j]) slotOf[j] = 1 + int(activeJoints.size()), activeJoints.push_back(j);
 
-  std::vector<std::vector<Vec3>> P(n);
-  for (int f = 0; f < n; ++f) P[f] = framePositions(blended, f);
   const std::vector<ContactRun> runs = contactRuns(feet, P);
   // Plants: movable runs are unknowns; others are fixed values.
   Layout L;
@@ -387,7 +412,6 @@ int solveContinuitySpline(Clip& clip, const Clip& timing, const JointRoles& role
   Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt;  // the reference path
   bool analysed = false;
   std::vector<std::pair<int, int>> pattern;
-  const bool sparseLdlt = std::getenv("MS_SPLINE_LDLT") != nullptr;
   double lambda = 1e-4, nu = 2;
   auto t0 = Clock::now();
   double cost = evaluate(x, true);
@@ -400,7 +424,7 @@ int solveContinuitySpline(Clip& clip, const Clip& timing, const JointRoles& role
       ++attempts;
       auto tf = Clock::now();
       Eigen::VectorXd step;
-      if (reference || sparseLdlt) {
+      if (reference) {
         // The previous path: the pattern of the first normal matrix (its
         // non-zeros and the diagonal), analysed once.
         if (pattern.empty()) pattern = H.lowerPattern();
@@ -460,7 +484,7 @@ int solveContinuitySpline(Clip& clip, const Clip& timing, const JointRoles& role
     std::fprintf(stderr,
                  "spline solve%s: N=%d plants=%d nnz=%zu iterations=%d attempts=%d eval %.1f ms, factor %.1f ms, trial %.1f ms, "
                  "total %.1f ms\n",
-                 reference ? " (reference)" : sparseLdlt ? " (ldlt)" : "", N, L.plants, pattern.size(), iterations, attempts, tEval, tFactor, tTrial,
+                 reference ? " (reference)" : "", N, L.plants, pattern.size(), iterations, attempts, tEval, tFactor, tTrial,
                  since(tStart));
 
   // Clamp controls to the limits, then every frame's delta from the spline.

@@ -18,6 +18,7 @@
 #include "refine/detail/block_band.h"
 #include "refine/detail/chain_jacobian.h"
 #include "refine/detail/cost_functors.h"
+#include "refine/detail/displacement_spline.h"
 #include "refine/refine.h"
 #include "refine_case.h"
 
@@ -163,4 +164,41 @@ TEST(SplineSolver, SameSolutionAsTheReferenceSolverOnRealClips) {
                                                    {SketchJoint::r_wrist, SketchJoint::l_wrist}, 30, 10));
   expectSameAsReferenceSolver(test::makeRefineCase("dataset-1_walk_normal_001", "dataset-1_walk_happy_001",
                                                    {SketchJoint::r_wrist, SketchJoint::l_ankle}, 60, 5));
+}
+
+TEST(SplineSolver, AdaptiveKnotsKeepTheSplineAndShortenSpansWhereTheDensityIsHigh) {
+  const int n = 60;
+  // Constant density: the uniform spline.
+  DisplacementSpline uniform = makeDisplacementSpline(n, 3), flat = makeDisplacementSpline(n, 3, std::vector<double>(n, 2.0));
+  ASSERT_EQ(uniform.controls, flat.controls);
+  for (int f = 0; f < n; ++f) {
+    EXPECT_EQ(uniform.firstControl[f], flat.firstControl[f]);
+    for (int i = 0; i < 4; ++i) EXPECT_NEAR(uniform.weights[f][i], flat.weights[f][i], 1e-9);
+  }
+  // Density 8x higher over frames 20..29: more knots there, none shorter than the minimum span.
+  std::vector<double> density(n, 1.0);
+  for (int f = 20; f < 30; ++f) density[f] = 8;
+  uniform = makeDisplacementSpline(n, 5);
+  DisplacementSpline s = makeDisplacementSpline(n, 5, density, 2.0);
+  EXPECT_EQ(s.controls, uniform.controls);
+  int inside = 0, uniformInside = 0;
+  for (size_t k = 4; k + 4 < s.knots.size(); ++k) {
+    const double f = s.knots[k] * (n - 1), fu = uniform.knots[k] * (n - 1);
+    inside += f >= 20 && f < 30;
+    uniformInside += fu >= 20 && fu < 30;
+    EXPECT_GE((s.knots[k] - s.knots[k - 1]) * (n - 1), 2.0 - 1e-9);
+  }
+  EXPECT_GE((1.0 - s.knots[s.knots.size() - 5]) * (n - 1), 2.0 - 1e-9);
+  EXPECT_GE(inside, 2 * uniformInside);
+  // Still a partition of unity, non-negative, with the ends interpolated.
+  for (int f = 0; f < n; ++f) {
+    double sum = 0;
+    for (int i = 0; i < 4; ++i) {
+      EXPECT_GE(s.weights[f][i], -1e-12);
+      sum += s.weights[f][i];
+    }
+    EXPECT_NEAR(sum, 1.0, 1e-12);
+  }
+  EXPECT_NEAR(s.weights[0][0], 1.0, 1e-12);
+  EXPECT_NEAR(s.weights[n - 1][3], 1.0, 1e-12);
 }
