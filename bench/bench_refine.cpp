@@ -8,7 +8,7 @@
 // Data: ../shared/data/bandai-namco-1 (Bandai Namco, 30 fps, cm).
 // Usage: bench_refine [--repeats N] [--threads T] [--spacing FRAMES] [--iterations N]   -> JSON on stdout
 // (diagnostics: --spacing / --iterations override the default method's spline spacing and
-// iteration cap, --frames-iterations the continuity-frames cap, --plant-feet 0|1,
+// iteration cap, --adaptive-knots S its knot placement (RefineOptions::splineAdaptiveKnots, 0 = uniform), --frames-iterations the continuity-frames cap, --plant-feet 0|1,
 // --movable-plants 0|1, --foot-intent 0|1 (a foot line drawn moving drops the plant), --foot-stationary CM,
 // --velocity W and --foot-plant W the foot policy, w4 and the plant weight of both continuity solves,
 // --free-torso 0|1 and --torso-prior X the torso freed for arm lines and its prior factor,
@@ -111,6 +111,7 @@ int main(int argc, char** argv) {
                         {"data", "bandai-namco-1"}, {"segment_frames", 60}, {"figure_height_px", 1000},
                         {"ceres_threads", threads}, {"repeats", repeats},
                         {"spline_spacing_frames", defaults.splineSpacingFrames},
+                        {"spline_adaptive_knots", defaults.splineAdaptiveKnots},
                         {"spline_max_iterations", defaults.splineMaxIterations},
                         {"frames_max_iterations", defaults.maxIterations}, {"plant_feet", defaults.plantFeet},
                         {"movable_plants", defaults.movablePlants},

@@ -9,7 +9,7 @@
 // Data: ../shared/data/bandai-namco-1 (Bandai Namco, 30 fps, cm).
 // Usage: bench_refine_heldout [--cases N] [--seed S] [--data DIR] [--dump-dir DIR]   -> JSON on stdout
 // (--dump-dir writes each case's sketch, case_NN.msketch.json, to run `motionsketch refine` on it against a
-// library without the sketch's clip; --trajectory-weight W, --velocity W, --posture-weight W, --spacing F,
+// library without the sketch's clip; --trajectory-weight W, --velocity W, --posture-weight W, --spacing F, --adaptive-knots S,
 // --iterations N, --joint-limit DEG, --free-torso 0|1, --foot-stationary CM, --grow-camera 0|1 change the default method's knobs, for both methods)
 #include <algorithm>
 #include <cstdio>

@@ -11,8 +11,10 @@
 //          planted feet, solved for a smooth low-dimensional displacement:
 //          every joint's rotation delta (and the body translation delta) is
 //          a cubic B-spline with a control every `splineSpacingFrames`
-//          frames, evaluated at every frame, with trajectory, depth and
-//          plant residuals at every frame (refine/detail/displacement_spline.h);
+//          frames on average, its knots closer where the drawn lines ask for
+//          a fast-changing correction (`splineAdaptiveKnots`), evaluated at
+//          every frame, with trajectory, depth and plant residuals at every
+//          frame (refine/detail/displacement_spline.h);
 //        - RefineMethod::ContinuityFrames ("continuity-frames"): the same
 //          terms with every frame's every joint a free unknown (one sparse
 //          Ceres problem over all frames; the previous default);
@@ -117,9 +119,10 @@ struct RefineOptions {
                                // (detail/foot_intent.h, releaseContradictedPlants); <= 0 never splits
   FootContactOptions contacts;
   int maxIterations = 10;         // Ceres iterations of the ContinuityFrames solve
-  double splineSpacingFrames = 5;  // Continuity: frames between displacement controls
-  double splineAdaptiveKnots = 0;  // Continuity: > 0 places the same number of knots closer where the lines'
-                                   // needed correction changes fast (detail/displacement_spline.h; strength)
+  double splineSpacingFrames = 3;  // Continuity: frames between displacement controls (on average, see below)
+  double splineAdaptiveKnots = 0.5;  // Continuity: > 0 places the same number of knots closer where the lines'
+                                     // needed correction changes fast, 0 = uniform (detail/displacement_spline.h;
+                                     // the density is 1 + this * the residual speed over its mean)
   int splineMaxIterations = 25;   // Continuity: Levenberg-Marquardt iterations (most cases stop earlier, by tolerance)
   double splineTolerance = 2e-3;  // Continuity: stop when a step lowers the cost by less than this fraction
   bool splineReferenceSolver = false;  // Continuity: the previous linear algebra and autodiff Jacobians
