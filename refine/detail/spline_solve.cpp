@@ -12,11 +12,13 @@
 // SoftLimitResidual), and Diff(V) as the second difference of consecutive
 // controls (as DeltaVelocityChangeResidual, w4 sqrt(h) / h^2, h = frames per
 // span: the spline's acceleration is that difference over h^2, summed over h
-// frames). Each movable plant has PlantPriorResidual's prior.
+// frames; with RefineOptions::splineAdaptiveKnots the spans differ and h is
+// their mean, so the term is a smoothness prior on the controls rather than
+// the exact acceleration). Each movable plant has PlantPriorResidual's prior.
 //
 // Solver: Levenberg-Marquardt written here rather than ceres::Solve. Each
 // frame's residuals (the functors of refine/detail/cost_functors.h) and their
-// Jacobians are stacked in the frame's own small space (its translation and
+// Jacobians are accumulated in the frame's own small space (its translation and
 // active joints, its plants); the frame's Gauss-Newton block J^T J is then
 // projected onto the four controls of the frame (H_ik += w_i w_k H_f, the
 // chain rule through delta(f) = sum_i w_i c_i). Giving Ceres the spline
