@@ -202,3 +202,20 @@ TEST(SplineSolver, AdaptiveKnotsKeepTheSplineAndShortenSpansWhereTheDensityIsHig
   EXPECT_NEAR(s.weights[0][0], 1.0, 1e-12);
   EXPECT_NEAR(s.weights[n - 1][3], 1.0, 1e-12);
 }
+
+TEST(SplineSolver, DenserAdaptiveKnotsFollowTheLinesCloserWithoutAddingJitter) {
+  MS_REQUIRE_SHARED_DATA();
+  // The walk of bench_refine: a wrist and an ankle line from a happier walk.
+  auto c = test::makeRefineCase("dataset-1_walk_normal_001", "dataset-1_walk_happy_001",
+                                {SketchJoint::r_wrist, SketchJoint::l_ankle}, 60, 5);
+  RefineOptions coarse;  // the previous default: a control every 5 frames, uniform knots
+  coarse.splineSpacingFrames = 5;
+  coarse.splineAdaptiveKnots = 0;
+  auto now = refineSegment(c.source, c.roles, c.sketch, c.camera);
+  auto before = refineSegment(c.source, c.roles, c.sketch, c.camera, coarse);
+  ASSERT_TRUE(now.ok() && before.ok());
+  EXPECT_LT(now->metrics.trajectoryErrorPx, 0.75 * before->metrics.trajectoryErrorPx)
+      << now->metrics.trajectoryErrorPx << " vs " << before->metrics.trajectoryErrorPx;
+  EXPECT_LT(now->metrics.jitter, 1.1 * before->metrics.jitter);
+  EXPECT_LT(now->metrics.maxBoneLengthChange, 1e-6);
+}
