@@ -8,7 +8,8 @@
 // Data: ../shared/data/bandai-namco-1 (Bandai Namco, 30 fps, cm).
 // Usage: bench_refine [--repeats N] [--threads T] [--spacing FRAMES] [--iterations N]   -> JSON on stdout
 // (diagnostics: --spacing / --iterations override the default method's spline spacing and
-// iteration cap, --adaptive-knots S its knot placement (RefineOptions::splineAdaptiveKnots, 0 = uniform), --frames-iterations the continuity-frames cap, --plant-feet 0|1,
+// iteration cap, --adaptive-knots S its knot placement (RefineOptions::splineAdaptiveKnots, 0 = uniform),
+// --torso-velocity X the w4 factor of spine, chest and clavicle, --frames-iterations the continuity-frames cap, --plant-feet 0|1,
 // --movable-plants 0|1, --foot-intent 0|1 (a foot line drawn moving drops the plant), --foot-stationary CM,
 // --velocity W and --foot-plant W the foot policy, w4 and the plant weight of both continuity solves,
 // --free-torso 0|1 and --torso-prior X the torso freed for arm lines and its prior factor,
@@ -68,6 +69,7 @@ int main(int argc, char** argv) {
   for (int i = 1; i + 1 < argc; ++i) {
     if (!std::strcmp(argv[i], "--repeats")) repeats = std::atoi(argv[++i]);
     else if (!std::strcmp(argv[i], "--threads")) threads = std::atoi(argv[++i]);
+    else if (!std::strcmp(argv[i], "--torso-velocity")) defaults.weights.torsoVelocityScale = std::atof(argv[++i]);
     else if (!std::strcmp(argv[i], "--adaptive-knots")) defaults.splineAdaptiveKnots = std::atof(argv[++i]);
     else if (!std::strcmp(argv[i], "--spacing")) defaults.splineSpacingFrames = std::atof(argv[++i]);
     else if (!std::strcmp(argv[i], "--iterations")) defaults.splineMaxIterations = std::atoi(argv[++i]);

@@ -9,7 +9,7 @@
 // Data: ../shared/data/bandai-namco-1 (Bandai Namco, 30 fps, cm).
 // Usage: bench_refine_heldout [--cases N] [--seed S] [--data DIR] [--dump-dir DIR]   -> JSON on stdout
 // (--dump-dir writes each case's sketch, case_NN.msketch.json, to run `motionsketch refine` on it against a
-// library without the sketch's clip; --trajectory-weight W, --velocity W, --posture-weight W, --spacing F, --adaptive-knots S,
+// library without the sketch's clip; --trajectory-weight W, --velocity W, --posture-weight W, --spacing F, --adaptive-knots S, --torso-velocity X,
 // --iterations N, --joint-limit DEG, --free-torso 0|1, --foot-stationary CM, --grow-camera 0|1 change the default method's knobs, for both methods)
 #include <algorithm>
 #include <cstdio>
@@ -53,6 +53,7 @@ int main(int argc, char** argv) {
     else if (!std::strcmp(argv[i], "--trajectory-weight")) def.weights.trajectory = std::atof(argv[++i]);
     else if (!std::strcmp(argv[i], "--velocity")) def.weights.velocity = std::atof(argv[++i]);
     else if (!std::strcmp(argv[i], "--posture-weight")) def.weights.posture = std::atof(argv[++i]);
+    else if (!std::strcmp(argv[i], "--torso-velocity")) def.weights.torsoVelocityScale = std::atof(argv[++i]);
     else if (!std::strcmp(argv[i], "--adaptive-knots")) def.splineAdaptiveKnots = std::atof(argv[++i]);
     else if (!std::strcmp(argv[i], "--spacing")) def.splineSpacingFrames = std::atof(argv[++i]);
     else if (!std::strcmp(argv[i], "--iterations")) def.splineMaxIterations = std::atoi(argv[++i]);

@@ -95,6 +95,7 @@ struct TrajectoryWeights {
   double translationVelocityScale = 0.1;  // w4 factor for the body translation (per cm, not rad)
   double rootShift = 0.05;   // prior on the body translation delta
   double torsoPostureScale = 4.0;  // w2 factor for spine, chest and clavicle (RefineOptions::freeTorsoForArmLines)
+  double torsoVelocityScale = 1.0;  // w4 factor for spine, chest and clavicle (Continuity)
   double footPlant = 6.0;    // planted foot vs its plant position (continuity-frames)
   double footPlantSpline = 10.0;  // the same in the spline solve (Continuity): its smooth displacement
                                   // cannot absorb per-frame corrections, so the plant needs more weight

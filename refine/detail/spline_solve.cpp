@@ -243,7 +243,7 @@ int solveContinuitySpline(Clip& clip, const Clip& timing, const JointRoles& role
       const bool torsoSlot = !translation && active[activeJoints[slot - 1]] == kTorsoJoint;
       linear.push_back(
           {{{L.control(i, slot), 1.0}}, (translation ? w.rootShift : w.posture * (torsoSlot ? w.torsoPostureScale : 1.0)) * sh});
-      LinearTerm v{{}, w.velocity * (translation ? w.translationVelocityScale : 1.0) * sh / (h * h)};
+      LinearTerm v{{}, w.velocity * (translation ? w.translationVelocityScale : torsoSlot ? w.torsoVelocityScale : 1.0) * sh / (h * h)};
       for (int k = -1; k <= 1; ++k)
         if (i + k >= 1 && i + k <= C - 2) v.entries.push_back({L.control(i + k, slot), k == 0 ? -2.0 : 1.0});
       linear.push_back(v);
