@@ -8,7 +8,8 @@
 // Data: ../shared/data/bandai-namco-1 (Bandai Namco, 30 fps, cm).
 // Usage: bench_refine [--repeats N] [--threads T] [--spacing FRAMES] [--iterations N]   -> JSON on stdout
 // (diagnostics: --spacing / --iterations override the default method's spline spacing and
-// iteration cap, --frames-iterations the continuity-frames cap, --plant-feet 0|1,
+// iteration cap, --adaptive-knots S its knot placement (RefineOptions::splineAdaptiveKnots, 0 = uniform),
+// --torso-velocity X the w4 factor of spine, chest and clavicle, --frames-iterations the continuity-frames cap, --plant-feet 0|1,
 // --movable-plants 0|1, --foot-intent 0|1 (a foot line drawn moving drops the plant), --foot-stationary CM,
 // --velocity W and --foot-plant W the foot policy, w4 and the plant weight of both continuity solves,
 // --free-torso 0|1 and --torso-prior X the torso freed for arm lines and its prior factor,
@@ -20,7 +21,7 @@
 // --adaptive-limit DEG the end posture's widest adaptive joint limit, 0 = the fixed box, --hinge-side W
 // elbows and knees kept bending to the source's side in the end posture, 0 = free, --fit-camera 1 the
 // camera `refine --clip` fits instead of the drawing's, with --place-each-figure 0|1, --tpose-scale 0|1
-// and --tpose-scale-tolerance F its options)
+// and --tpose-scale-tolerance F its options, --frames-method 0 skips continuity-frames: profiling)
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -73,12 +74,15 @@ int main(int argc, char** argv) {
   bool extraCases = false;
   bool fitCamera = false;  // --fit-camera 1: refine under the camera fitted to the figures, as `refine --clip` does
   CameraFitOptions cameraFit;  // --place-each-figure 0|1
+  bool framesMethod = true;  // --frames-method 0: skip continuity-frames (its fields repeat the default's)
   RefineOptions defaults;
   double lineNoisePx = 0;  // --line-noise PX: a hand's wobble on every drawn line (refine/pen_wobble.h)
   unsigned lineNoiseSeed = 1;
   for (int i = 1; i + 1 < argc; ++i) {
     if (!std::strcmp(argv[i], "--repeats")) repeats = std::atoi(argv[++i]);
     else if (!std::strcmp(argv[i], "--threads")) threads = std::atoi(argv[++i]);
+    else if (!std::strcmp(argv[i], "--torso-velocity")) defaults.weights.torsoVelocityScale = std::atof(argv[++i]);
+    else if (!std::strcmp(argv[i], "--adaptive-knots")) defaults.splineAdaptiveKnots = std::atof(argv[++i]);
     else if (!std::strcmp(argv[i], "--spacing")) defaults.splineSpacingFrames = std::atof(argv[++i]);
     else if (!std::strcmp(argv[i], "--iterations")) defaults.splineMaxIterations = std::atoi(argv[++i]);
     else if (!std::strcmp(argv[i], "--frames-iterations")) defaults.maxIterations = std::atoi(argv[++i]);
@@ -108,6 +112,7 @@ int main(int argc, char** argv) {
     else if (!std::strcmp(argv[i], "--tpose-scale-tolerance")) cameraFit.tposeScaleTolerance = std::atof(argv[++i]);
     else if (!std::strcmp(argv[i], "--adaptive-limit")) defaults.posture.adaptiveLimitMaxDegrees = std::atof(argv[++i]);
     else if (!std::strcmp(argv[i], "--hinge-side")) defaults.posture.hingeSide = std::atof(argv[++i]);
+    else if (!std::strcmp(argv[i], "--frames-method")) framesMethod = std::atoi(argv[++i]) != 0;
   }
   const std::string dir = std::string(MS_SHARED_DIR) + "/data/bandai-namco-1/data/";
   const std::vector<Case> cases = {
@@ -132,6 +137,7 @@ int main(int argc, char** argv) {
                         {"data", "bandai-namco-1"}, {"segment_frames", 60}, {"figure_height_px", 1000},
                         {"ceres_threads", threads}, {"repeats", repeats},
                         {"spline_spacing_frames", defaults.splineSpacingFrames},
+                        {"spline_adaptive_knots", defaults.splineAdaptiveKnots},
                         {"spline_max_iterations", defaults.splineMaxIterations},
                         {"frames_max_iterations", defaults.maxIterations}, {"plant_feet", defaults.plantFeet},
                         {"movable_plants", defaults.movablePlants},
@@ -244,7 +250,7 @@ int main(int argc, char** argv) {
     cj["drawn_from_jitter_vs_source"] = jitter(segB) / std::max(jitter(segA), 1e-12);
     std::vector<double> tSpline, tFrames, tPaper;
     auto spline = runMethod(RefineMethod::Continuity, tSpline);
-    auto frames = runMethod(RefineMethod::ContinuityFrames, tFrames);
+    auto frames = framesMethod ? runMethod(RefineMethod::ContinuityFrames, tFrames) : spline;
     auto paper = runMethod(RefineMethod::PaperPerFrame, tPaper);
     if (!spline || !frames || !paper) return 2;
     (isExtra ? extraTimes : allTimes).insert((isExtra ? extraTimes : allTimes).end(), tSpline.begin(), tSpline.end());

@@ -11,8 +11,10 @@
 //          planted feet, solved for a smooth low-dimensional displacement:
 //          every joint's rotation delta (and the body translation delta) is
 //          a cubic B-spline with a control every `splineSpacingFrames`
-//          frames, evaluated at every frame, with trajectory, depth and
-//          plant residuals at every frame (refine/detail/displacement_spline.h);
+//          frames on average, its knots closer where the drawn lines ask for
+//          a fast-changing correction (`splineAdaptiveKnots`), evaluated at
+//          every frame, with trajectory, depth and plant residuals at every
+//          frame (refine/detail/displacement_spline.h);
 //        - RefineMethod::ContinuityFrames ("continuity-frames"): the same
 //          terms with every frame's every joint a free unknown (one sparse
 //          Ceres problem over all frames; the previous default);
@@ -109,6 +111,7 @@ struct TrajectoryWeights {
   double translationVelocityScale = 0.1;  // w4 factor for the body translation (per cm, not rad)
   double rootShift = 0.05;   // prior on the body translation delta
   double torsoPostureScale = 4.0;  // w2 factor for spine, chest and clavicle (RefineOptions::freeTorsoForArmLines)
+  double torsoVelocityScale = 1.0;  // w4 factor for spine, chest and clavicle (Continuity)
   double footPlant = 6.0;    // planted foot vs its plant position (continuity-frames)
   double footPlantSpline = 10.0;  // the same in the spline solve (Continuity): its smooth displacement
                                   // cannot absorb per-frame corrections, so the plant needs more weight
@@ -139,10 +142,15 @@ struct RefineOptions {
                                // (detail/foot_intent.h, releaseContradictedPlants); <= 0 never splits
   FootContactOptions contacts;
   int maxIterations = 10;         // Ceres iterations of the ContinuityFrames solve
-  double splineSpacingFrames = 5;  // Continuity: frames between displacement controls
+  double splineSpacingFrames = 3;  // Continuity: frames between displacement controls (on average, see below)
+  double splineAdaptiveKnots = 0.5;  // Continuity: > 0 places the same number of knots closer where the lines'
+                                     // needed correction changes fast, 0 = uniform (detail/displacement_spline.h;
+                                     // the density is 1 + this * the residual speed over its mean)
   int splineMaxIterations = 25;   // Continuity: Levenberg-Marquardt iterations (most cases stop earlier, by tolerance)
   double splineTolerance = 2e-3;  // Continuity: stop when a step lowers the cost by less than this fraction
-  int threads = 1;  // >= 2: Ceres threads, the end postures in parallel, two threads in the spline solve
+  bool splineReferenceSolver = false;  // Continuity: the previous linear algebra and autodiff Jacobians
+                                       // (same objective and steps, slower; detail/spline_solve.cpp), for tests
+  int threads = 1;  // >= 2: Ceres threads, the end postures in parallel
   // Grow the camera's scale where a drawn end-figure bone is longer than the
   // segment's bone can reach under it (refine/fit_camera.h,
   // cameraReachingSketch): without it posture adjustment stops short of the
