@@ -13,7 +13,7 @@
 //   dP_target / d delta_t = I,
 //
 // with J_r(phi) = I - (1 - cos t) / t^2 [phi]_x + (t - sin t) / t^3 [phi]_x^2,
-// t = |phi| (its series below 1e-4 rad). tests/refine/test_chain_jacobian.cpp
+// t = |phi| (its series below 1e-4 rad). tests/refine/test_spline_solver.cpp
 // checks it against the Ceres autodiff of chainPositions.
 #pragma once
 
