@@ -7,9 +7,9 @@
 #include <cstdio>
 #include <cstdlib>
 
+#include "motion/forward_kinematics.h"
 #include "refine/detail/cost_functors.h"
 #include "refine/detail/frame_deltas.h"
-#include "motion/forward_kinematics.h"
 #include "refine/metrics.h"
 
 namespace ms {
