@@ -33,6 +33,7 @@
 #include "refine/pen_wobble.h"
 #include "refine/synthetic_sketch.h"
 #include "retrieval/sketch_retrieval.h"
+#include "retrieval/synthetic_sketch.h"
 
 using namespace ms;
 
@@ -135,22 +136,11 @@ int main(int argc, char** argv) {
     SketchCamera drawCam = cameraForClip(segB, 0, yaw, elev, 1000.0);
     SketchDocument doc = sketchFromClip(segB, *roles, drawCam, lines);
     // A hand's noise on the three figures (its own generator, so the cases
-    // drawn are the same with and without it): each bone redrawn from the
-    // root outward at U(1 - e, 1 + e) its length, then every joint moved by
-    // N(0, sigma) px.
+    // drawn are the same with and without it; retrieval's addFigureNoise).
     if (figureJitterPx > 0 || boneError > 0) {
       std::mt19937 noise(seed * 7919u + unsigned(q));
       const SketchDocument clean = doc;
-      std::uniform_real_distribution<double> u(1 - boneError, 1 + boneError);
-      std::normal_distribution<double> n(0, std::max(1e-12, figureJitterPx));
-      for (Figure* f : {&doc.tpose, &doc.initial, &doc.closing}) {
-        Figure redrawn = *f;
-        for (auto [a, c] : sketchBones())
-          if (f->has(a) && f->has(c)) redrawn.set(c, redrawn.at(a) + (f->at(c) - f->at(a)) * u(noise));
-        for (auto& j : redrawn.joints)
-          if (j && figureJitterPx > 0) j = Vec2{j->x + n(noise), j->y + n(noise)};
-        *f = redrawn;
-      }
+      for (Figure* f : {&doc.tpose, &doc.initial, &doc.closing}) addFigureNoise(*f, noise, boneError, figureJitterPx);
       // The artist draws each line on from the figures' joints: a line is
       // moved by its joint's noise on the initial figure at its start, on
       // the closing figure at its end, blended along its points.

@@ -47,6 +47,11 @@ Figure toFigure(const Joints& j) {
 
 }  // namespace
 
+void addFigureNoise(Figure& figure, std::mt19937& rng, double boneLengthError, double jitterPx) {
+  scaleBones(figure.joints, rng, boneLengthError);
+  jitter(figure.joints, rng, jitterPx);
+}
+
 Figure frontalTPose(const Clip& clip, const JointRoles& roles, int frame, double pxPerUnit, Vec2 rootCanvas) {
   // Torso bones keep their direction in the body's frontal plane; limbs
   // straight out / down.
@@ -95,10 +100,8 @@ Expected<SyntheticSketch> syntheticSketchWithCamera(const Clip& clip, const Join
   const double s = noise.scalePxPerUnit;
 
   auto p0 = framePositions(clip, start);
-  Joints tpose = frontalTPose(clip, roles, start, s, Vec2{doc.canvasWidth / 2, doc.canvasHeight * 0.55}).joints;
-  scaleBones(tpose, rng, noise.boneLengthError);
-  jitter(tpose, rng, noise.jointJitterPx);
-  doc.tpose = toFigure(tpose);
+  doc.tpose = frontalTPose(clip, roles, start, s, Vec2{doc.canvasWidth / 2, doc.canvasHeight * 0.55});
+  addFigureNoise(doc.tpose, rng, noise.boneLengthError, noise.jointJitterPx);
 
   // Postures under the view; the figure placed on the canvas.
   SketchCamera cam{syntheticViewRotation(yawDegrees, elevationDegrees), s, {0, 0}};
@@ -129,9 +132,9 @@ Expected<SyntheticSketch> syntheticSketchWithCamera(const Clip& clip, const Join
     Joints j;
     for (int i = 0; i < kSketchJointCount; ++i)
       if (roles.joint[i] >= 0) j[i] = cam.project((*poses[k])[roles.joint[i]]);
-    scaleBones(j, rng, noise.boneLengthError);
-    jitter(j, rng, noise.jointJitterPx);
-    (k == 0 ? doc.initial : doc.closing) = toFigure(j);
+    Figure& f = k == 0 ? doc.initial : doc.closing;
+    f = toFigure(j);
+    addFigureNoise(f, rng, noise.boneLengthError, noise.jointJitterPx);
   }
 
   // Motion lines of the joints whose projected paths are longest.

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cstdint>
+#include <random>
 #include <vector>
 
 #include "motion/clip.h"
@@ -42,6 +43,12 @@ Quat syntheticViewRotation(double yawDegrees, double elevationDegrees);
 // straight down, every bone at its full 3D length times `pxPerUnit`, the
 // root at `rootCanvas` (canvas pixels, y down). No noise.
 Figure frontalTPose(const Clip& clip, const JointRoles& roles, int frame, double pxPerUnit, Vec2 rootCanvas);
+
+// A hand's noise on a drawn figure, as the synthetic sketches below draw it:
+// each bone redrawn from the root outward at U(1 - e, 1 + e) its length
+// (e = boneLengthError; none when <= 0), then every joint moved by
+// N(0, jitterPx) on each axis (none when <= 0).
+void addFigureNoise(Figure& figure, std::mt19937& rng, double boneLengthError, double jitterPx);
 
 // Frames [startFrame, endFrame] of `clip` (0 <= start < end < frames).
 Expected<SyntheticSketch> syntheticSketchWithCamera(const Clip& clip, const JointRoles& roles, int startFrame,
