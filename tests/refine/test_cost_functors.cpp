@@ -11,6 +11,7 @@
 #include "motion/clip.h"
 #include "refine/detail/cost_functors.h"
 #include "refine/detail/displacement_spline.h"
+#include "random_chain.h"
 
 using namespace ms;
 using namespace ms::refine_detail;
@@ -19,20 +20,7 @@ namespace {
 
 // root -> spine -> shoulder -> elbow -> wrist, 5 joints, every joint rotated.
 Clip randomArm(std::mt19937& rng) {
-  auto s = std::make_shared<Skeleton>();
-  const Vec3 offsets[5] = {{0, 90, 0}, {0, 20, 0}, {15, 10, 2}, {25, 0, 0}, {22, 0, 0}};
-  for (int j = 0; j < 5; ++j) {
-    Joint jt;
-    jt.name = "j" + std::to_string(j);
-    jt.parent = j - 1;
-    jt.offset = offsets[j];
-    s->joints.push_back(jt);
-  }
-  Clip c = restClip(s, 2, 1.0 / 30);
-  std::normal_distribution<double> n(0, 0.3);
-  for (int f = 0; f < 2; ++f)
-    for (int j = 0; j < 5; ++j) c.rotation(f, j) = normalized(Quat{1, n(rng), n(rng), n(rng)});
-  return c;
+  return test::randomChainClip(rng, {{0, 90, 0}, {0, 20, 0}, {15, 10, 2}, {25, 0, 0}, {22, 0, 0}}, 2, 0.3);
 }
 
 SketchCamera someCamera() {

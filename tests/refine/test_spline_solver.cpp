@@ -20,6 +20,7 @@
 #include "refine/detail/cost_functors.h"
 #include "refine/detail/displacement_spline.h"
 #include "refine/refine.h"
+#include "random_chain.h"
 #include "refine_case.h"
 
 using namespace ms;
@@ -29,19 +30,7 @@ namespace {
 
 // root -> spine -> chest -> shoulder -> elbow -> wrist, every joint rotated.
 Clip randomChain(std::mt19937& rng) {
-  auto s = std::make_shared<Skeleton>();
-  const Vec3 offsets[6] = {{0, 90, 0}, {0, 12, 1}, {0, 14, -1}, {15, 10, 2}, {25, 0, 0}, {22, 0, 0}};
-  for (int j = 0; j < 6; ++j) {
-    Joint jt;
-    jt.name = "j" + std::to_string(j);
-    jt.parent = j - 1;
-    jt.offset = offsets[j];
-    s->joints.push_back(jt);
-  }
-  Clip c = restClip(s, 1, 1.0 / 30);
-  std::normal_distribution<double> n(0, 0.4);
-  for (int j = 0; j < 6; ++j) c.rotation(0, j) = normalized(Quat{1, n(rng), n(rng), n(rng)});
-  return c;
+  return test::randomChainClip(rng, {{0, 90, 0}, {0, 12, 1}, {0, 14, -1}, {15, 10, 2}, {25, 0, 0}, {22, 0, 0}}, 1, 0.4);
 }
 
 }  // namespace
