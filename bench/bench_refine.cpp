@@ -15,7 +15,7 @@
 // --free-torso 0|1 and --torso-prior X the torso freed for arm lines and its prior factor,
 // --posture-fused 0|1, --posture-tolerance T the end posture solve's evaluation and stopping tolerance,
 // --end-plant-gap CM the split of contradicted whole-segment plants, --foot-height W held feet in the end posture,
-// --extra-cases 1 adds held-out cases reported apart, --foot-rule noise|constant the foot stillness rule
+// --trajectory-weight W w1, --extra-cases 1 adds held-out cases reported apart, --foot-rule noise|constant the foot stillness rule
 // (--foot-stationary CM is the constant rule's bound; --foot-floor CM and --foot-noise-factor X the noise
 // rule's), --line-noise PX [--line-noise-seed S] a hand's low-frequency wobble on every drawn line,
 // --adaptive-limit DEG the end posture's widest adaptive joint limit, 0 = the fixed box, --hinge-side W
@@ -89,6 +89,7 @@ int main(int argc, char** argv) {
     else if (!std::strcmp(argv[i], "--plant-feet")) defaults.plantFeet = std::atoi(argv[++i]) != 0;
     else if (!std::strcmp(argv[i], "--movable-plants")) defaults.movablePlants = std::atoi(argv[++i]) != 0;
     else if (!std::strcmp(argv[i], "--velocity")) defaults.weights.velocity = std::atof(argv[++i]);
+    else if (!std::strcmp(argv[i], "--trajectory-weight")) defaults.weights.trajectory = std::atof(argv[++i]);
     else if (!std::strcmp(argv[i], "--posture-iterations")) defaults.posture.maxIterations = std::atoi(argv[++i]);
     else if (!std::strcmp(argv[i], "--foot-intent")) defaults.drawnFeetOverridePlants = std::atoi(argv[++i]) != 0;
     else if (!std::strcmp(argv[i], "--foot-stationary")) defaults.drawnFootStationaryCm = std::atof(argv[++i]);

@@ -16,8 +16,12 @@
 // posture's elbows and knees kept bending to the source's side, 0 = free) change the default method's knobs,
 // for both methods; --foot-rule noise|constant, --foot-floor CM, --foot-noise-factor X the foot stillness
 // rule (refine/refine.h); --line-noise PX [--line-noise-seed S] adds a hand's low-frequency wobble to every
-// drawn line, refine/pen_wobble.h; --figure-jitter PX and --bone-error F a hand's noise on the figures)
+// drawn line, refine/pen_wobble.h; --figure-jitter PX and --bone-error F a hand's noise on the figures;
+// --lines moving puts the two lines on the limb ends that travel farthest instead of two at random;
+// --min-duration S retrieval's shortest segment; --joint-jitter 1 adds, per case, the four joints whose
+// jitter the edit raised most, [name, result, source, baseline])
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
@@ -29,6 +33,7 @@
 #include "motion/bvh.h"
 #include "motion/clip_ops.h"
 #include "motion/forward_kinematics.h"
+#include "refine/metrics.h"
 #include "refine/refine.h"
 #include "refine/pen_wobble.h"
 #include "refine/synthetic_sketch.h"
@@ -44,6 +49,25 @@ double median(std::vector<double> v) {
   return v.empty() ? 0 : v[v.size() / 2];
 }
 
+// Mean |third difference| of each joint's world position, file units per frame^3.
+std::vector<double> perJointJitter(const Clip& clip) {
+  const int n = clip.frameCount, J = clip.jointCount();
+  std::vector<double> out(J, 0.0);
+  if (n < 4) return out;
+  const std::vector<float> P = clipPositions(clip);
+  for (int f = 0; f + 3 < n; ++f)
+    for (int j = 0; j < J; ++j) {
+      double d2 = 0;
+      for (int k = 0; k < 3; ++k) {
+        auto at = [&](int g) { return double(P[(size_t(g) * J + j) * 3 + k]); };
+        const double d = at(f + 3) - 3 * at(f + 2) + 3 * at(f + 1) - at(f);
+        d2 += d * d;
+      }
+      out[j] += std::sqrt(d2) / double(n - 3);
+    }
+  return out;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -55,12 +79,18 @@ int main(int argc, char** argv) {
   unsigned lineNoiseSeed = 1;
   bool fitCamera = RetrievalOptions{}.resultCameraFromFit;  // --fit-camera 0|1: retrieval's result camera
   double figureJitterPx = 0, boneError = 0;  // --figure-jitter PX, --bone-error FRACTION: a hand's noise on the figures
+  double minDuration = RetrievalOptions{}.minDurationSeconds;  // --min-duration S: retrieval's shortest segment
+  bool jointJitter = false;  // --joint-jitter 1: per case, the joints whose jitter the edit raised most
+  bool movingLines = false;  // --lines moving: on the two limb ends that travel farthest (default: two at random)
   std::string dumpDir;  // where to write each case's sketch (case_NN.msketch.json), for the command line
   for (int i = 1; i + 1 < argc; ++i) {
     if (!std::strcmp(argv[i], "--cases")) cases = std::atoi(argv[++i]);
     else if (!std::strcmp(argv[i], "--seed")) seed = unsigned(std::atol(argv[++i]));
     else if (!std::strcmp(argv[i], "--data")) data = argv[++i];
     else if (!std::strcmp(argv[i], "--dump-dir")) dumpDir = argv[++i];
+    else if (!std::strcmp(argv[i], "--min-duration")) minDuration = std::atof(argv[++i]);
+    else if (!std::strcmp(argv[i], "--joint-jitter")) jointJitter = std::atoi(argv[++i]) != 0;
+    else if (!std::strcmp(argv[i], "--lines")) movingLines = !std::strcmp(argv[++i], "moving");
     else if (!std::strcmp(argv[i], "--trajectory-weight")) def.weights.trajectory = std::atof(argv[++i]);
     else if (!std::strcmp(argv[i], "--velocity")) def.weights.velocity = std::atof(argv[++i]);
     else if (!std::strcmp(argv[i], "--posture-weight")) def.weights.posture = std::atof(argv[++i]);
@@ -134,6 +164,19 @@ int main(int argc, char** argv) {
     int l0 = std::uniform_int_distribution<int>(0, 3)(rng), l1 = (l0 + std::uniform_int_distribution<int>(1, 3)(rng)) % 4;
     std::vector<SketchJoint> lines = {ends[l0], ends[l1]};
     SketchCamera drawCam = cameraForClip(segB, 0, yaw, elev, 1000.0);
+    if (movingLines) {
+      // The artist draws lines for the joints that move: the two limb ends
+      // whose projected paths are longest.
+      std::vector<std::pair<double, SketchJoint>> travel;
+      for (SketchJoint e : ends) {
+        const std::vector<Vec2> path = projectedPath(segB, (*roles)[e], drawCam);
+        double L = 0;
+        for (size_t i = 1; i < path.size(); ++i) L += std::hypot(path[i].x - path[i - 1].x, path[i].y - path[i - 1].y);
+        travel.push_back({-L, e});
+      }
+      std::sort(travel.begin(), travel.end());
+      lines = {travel[0].second, travel[1].second};
+    }
     SketchDocument doc = sketchFromClip(segB, *roles, drawCam, lines);
     // A hand's noise on the three figures (its own generator, so the cases
     // drawn are the same with and without it; retrieval's addFigureNoise).
@@ -170,6 +213,7 @@ int main(int argc, char** argv) {
     RetrievalOptions ro;
     ro.top = 1;
     ro.resultCameraFromFit = fitCamera;
+    ro.minDurationSeconds = minDuration;
     auto res = retriever.retrieve(doc, ro);
     nlohmann::json cj = {{"sketch_from", b.name}, {"frames", {start, start + len}}, {"yaw_deg", yaw},
                          {"elevation_deg", elev}, {"lines", {sketchJointName(lines[0]), sketchJointName(lines[1])}}};
@@ -206,6 +250,33 @@ int main(int argc, char** argv) {
                         {"max_bone_length_change_cm", m.maxBoneLengthChange},
                         {"kept_plant_skate_cm", m.keptPlantSkateCm}, {"source_kept_plant_skate_cm", m.sourceKeptPlantSkateCm},
                         {"posture_ms", r->timing.postureMs}};
+    // Diagnostics of the pair: the drawn clip's own jitter over the refined
+    // source's (what following the drawing faithfully would bring), and per
+    // line the drawn length over the source segment's projected path length
+    // (how much faster the refined joint must travel).
+    cj["sketch_jitter_vs_source"] = jitter(segB) / std::max(m.sourceJitter, 1e-12);
+    {
+      auto arc = [](const auto& pts) {
+        double L = 0;
+        for (size_t i = 1; i < pts.size(); ++i) L += std::hypot(pts[i].x - pts[i - 1].x, pts[i].y - pts[i - 1].y);
+        return L;
+      };
+      nlohmann::json ratios = nlohmann::json::array();
+      for (const Trajectory& tr : doc.trajectories)
+        ratios.push_back(arc(tr.points) / std::max(arc(projectedPath(segA, (*roles)[tr.joint], chosen->camera)), 1e-9));
+      cj["line_over_path"] = ratios;
+    }
+    if (jointJitter) {
+      // The four joints whose jitter the edit raised most: result, source, baseline.
+      const std::vector<double> jr = perJointJitter(r->clip), js = perJointJitter(segA), jp = perJointJitter(p->clip);
+      std::vector<int> order(jr.size());
+      for (size_t j = 0; j < order.size(); ++j) order[j] = int(j);
+      std::sort(order.begin(), order.end(), [&](int x, int y) { return jr[x] - js[x] > jr[y] - js[y]; });
+      nlohmann::json jj = nlohmann::json::array();
+      for (int k = 0; k < 4 && k < int(order.size()); ++k)
+        jj.push_back({a->skeleton->joints[order[k]].name, jr[order[k]], js[order[k]], jp[order[k]]});
+      cj["joint_jitter"] = jj;
+    }
     cj["paper_perframe"] = {{"ms", p->timing.totalMs},
                             {"end_px", std::max(p->metrics.initialErrorPx, p->metrics.closingErrorPx)},
                             {"trajectory_px", p->metrics.trajectoryErrorPx}};
