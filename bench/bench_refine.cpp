@@ -90,6 +90,8 @@ int main(int argc, char** argv) {
     else if (!std::strcmp(argv[i], "--movable-plants")) defaults.movablePlants = std::atoi(argv[++i]) != 0;
     else if (!std::strcmp(argv[i], "--velocity")) defaults.weights.velocity = std::atof(argv[++i]);
     else if (!std::strcmp(argv[i], "--trajectory-weight")) defaults.weights.trajectory = std::atof(argv[++i]);
+    else if (!std::strcmp(argv[i], "--line-tolerance")) defaults.splineLineTolerancePx = std::atof(argv[++i]);
+    else if (!std::strcmp(argv[i], "--line-rounds")) defaults.splineLineRounds = std::atoi(argv[++i]);
     else if (!std::strcmp(argv[i], "--posture-iterations")) defaults.posture.maxIterations = std::atoi(argv[++i]);
     else if (!std::strcmp(argv[i], "--foot-intent")) defaults.drawnFeetOverridePlants = std::atoi(argv[++i]) != 0;
     else if (!std::strcmp(argv[i], "--foot-stationary")) defaults.drawnFootStationaryCm = std::atof(argv[++i]);

@@ -92,6 +92,8 @@ int main(int argc, char** argv) {
     else if (!std::strcmp(argv[i], "--joint-jitter")) jointJitter = std::atoi(argv[++i]) != 0;
     else if (!std::strcmp(argv[i], "--lines")) movingLines = !std::strcmp(argv[++i], "moving");
     else if (!std::strcmp(argv[i], "--trajectory-weight")) def.weights.trajectory = std::atof(argv[++i]);
+    else if (!std::strcmp(argv[i], "--line-tolerance")) def.splineLineTolerancePx = std::atof(argv[++i]);
+    else if (!std::strcmp(argv[i], "--line-rounds")) def.splineLineRounds = std::atoi(argv[++i]);
     else if (!std::strcmp(argv[i], "--velocity")) def.weights.velocity = std::atof(argv[++i]);
     else if (!std::strcmp(argv[i], "--posture-weight")) def.weights.posture = std::atof(argv[++i]);
     else if (!std::strcmp(argv[i], "--torso-velocity")) def.weights.torsoVelocityScale = std::atof(argv[++i]);

@@ -146,6 +146,10 @@ struct RefineOptions {
   double splineAdaptiveKnots = 0.5;  // Continuity: > 0 places the same number of knots closer where the lines'
                                      // needed correction changes fast, 0 = uniform (detail/displacement_spline.h;
                                      // the density is 1 + this * the residual speed over its mean)
+  double splineLineTolerancePx = 5;  // Continuity: a line left farther than this (RMS, px) from the drawing
+  int splineLineRounds = 2;          // gets twice the weight and the solve goes on, at most this many rounds
+                                     // (0 = the weights as set; detail/spline_solve.cpp). 4 px instead of 5
+                                     // raised lines already within 5 px and their jitter (walk 2.06 -> 2.15x)
   int splineMaxIterations = 25;   // Continuity: Levenberg-Marquardt iterations (most cases stop earlier, by tolerance)
   double splineTolerance = 2e-3;  // Continuity: stop when a step lowers the cost by less than this fraction
   bool splineReferenceSolver = false;  // Continuity: the previous linear algebra and autodiff Jacobians

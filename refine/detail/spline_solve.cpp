@@ -71,6 +71,7 @@ struct Term {
   std::unique_ptr<ceres::CostFunction> cost;
   std::vector<int> slots;  // per chain block
   int plant = -1;          // plant run (kind plant)
+  int line = -1;           // trajectory line (kind projected)
   int residuals() const { return kind == projectedJoint ? 2 : kind == depthChange ? 1 : 3; }
 };
 
@@ -219,6 +220,7 @@ int solveContinuitySpline(Clip& clip, const Clip& timing, const JointRoles& role
     for (size_t t = 0; t < targets.size(); ++t) {
       const double target[2] = {matched[t][f].x, matched[t][f].y};
       addTerm(f, Term::projectedJoint, buildChain(blended, f, root, targets[t].joint, active), target, w.trajectory, -1);
+      terms[f].back().line = int(t);
     }
     // Diff(Z) on every other frame with sqrt(2) the weight: the displacement
     // is smooth over a span of several frames, so this keeps the term's
@@ -277,6 +279,7 @@ int solveContinuitySpline(Clip& clip, const Clip& timing, const JointRoles& role
   auto plantPtr = [&](const Eigen::VectorXd& xv, int r) -> const double* {
     return plantUnknown[r] >= 0 ? xv.data() + L.plant(plantUnknown[r]) : fixedPlant[r].data();
   };
+  double plantScale = 1;  // on the plant terms and priors (raised with the lines, below)
   BlockBandMatrix H(C - 2, S3, 3, 3 * L.plants);
   Eigen::VectorXd g(N);
   const int Nc = H.controlSize();
@@ -394,7 +397,8 @@ int solveContinuitySpline(Clip& clip, const Clip& timing, const JointRoles& role
     for (size_t rr = 0; rr < runs.size(); ++rr) {
       if (plantUnknown[rr] < 0) continue;
       const int idx = L.plant(plantUnknown[rr]);
-      const double wk[3] = {w.plantPriorHorizontal, w.plantPriorVertical, w.plantPriorHorizontal};
+      const double wk[3] = {plantScale * w.plantPriorHorizontal, plantScale * w.plantPriorVertical,
+                            plantScale * w.plantPriorHorizontal};
       for (int e = 0; e < 3; ++e) {
         const double r = wk[e] * (xv[idx + e] - fixedPlant[rr][e]);
         cost += r * r;
@@ -419,6 +423,7 @@ int solveContinuitySpline(Clip& clip, const Clip& timing, const JointRoles& role
   double cost = evaluate(x, true);
   tEval += since(t0);
   int iterations = 0;
+  auto levenbergMarquardt = [&] {
   for (int it = 0; it < o.splineMaxIterations; ++it) {
     ++iterations;
     bool accepted = false;
@@ -481,6 +486,52 @@ int solveContinuitySpline(Clip& clip, const Clip& timing, const JointRoles& role
       }
     }
     if (!accepted) break;
+  }
+  };
+  levenbergMarquardt();
+  // A line the solve left farther than splineLineTolerancePx (RMS over the
+  // frames between the ends) from the drawing gets twice the weight and the
+  // solve goes on from where it stopped, up to splineLineRounds times: the
+  // fixed weights balance smoothness against the lines for a typical drawing,
+  // and where they leave one line visibly off (a body that must travel much
+  // farther than the source's), the artist's line wins over smoothness. Not
+  // over a planted foot: the plant terms and priors are raised alike, so a
+  // line never gains on a plant it contradicts (the foot policy decided that).
+  for (int round = 0; round < o.splineLineRounds && o.splineLineTolerancePx > 0 && !targets.empty(); ++round) {
+    std::vector<double> sum(targets.size(), 0.0);
+    std::vector<int> count(targets.size(), 0);
+    for (int f = 1; f + 1 < n; ++f) {
+      const double* d = frameDelta(x, f);
+      for (const Term& t : terms[f]) {
+        if (t.kind != Term::projectedJoint) continue;
+        const double* blocks[kMaxBlocks + 1];
+        int nb = 0;
+        for (int slot : t.slots) blocks[nb++] = d + 3 * slot;
+        double r[3];
+        if (reference) t.cost->Evaluate(blocks, r, nullptr);
+        else evaluateAnalytic(t, blocks, cam, camRot, r, nullptr);
+        sum[t.line] += (r[0] * r[0] + r[1] * r[1]) / (t.weight * t.weight);
+        count[t.line]++;
+      }
+    }
+    std::vector<char> raise(targets.size(), 0);
+    bool any = false;
+    for (size_t l = 0; l < targets.size(); ++l)
+      if (count[l] && std::sqrt(sum[l] / count[l]) > o.splineLineTolerancePx) raise[l] = 1, any = true;
+    if (!any) break;
+    plantScale *= 2;
+    for (int f = 1; f + 1 < n; ++f)
+      for (Term& t : terms[f]) {
+        const bool line = t.kind == Term::projectedJoint && raise[t.line], plant = t.kind == Term::movablePlant;
+        if (!line && !plant) continue;
+        t.weight *= 2;
+        if (reference && line)
+          t.cost.reset(ProjectedJointResidual::Create(t.chain, cam, {t.target[0], t.target[1]}, t.weight));
+        if (reference && plant) t.cost.reset(MovablePlantResidual::Create(t.chain, t.weight));
+      }
+    cost = evaluate(x, true);
+    lambda = 1e-4, nu = 2;
+    levenbergMarquardt();
   }
   if (std::getenv("MS_REFINE_PROFILE"))  // diagnostics for bench_refine runs
     std::fprintf(stderr,

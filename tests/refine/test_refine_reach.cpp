@@ -2,6 +2,8 @@
 // end figures, and the torso freed for arm lines (refine/refine.h).
 #include <gtest/gtest.h>
 
+#include <cstdio>
+
 #include "../test_util.h"
 #include "motion/bvh.h"
 #include "motion/clip_ops.h"
@@ -66,12 +68,35 @@ TEST(RefineReach, APunchLineThatReturnsNearItsStartIsFollowedForwards) {
 TEST(RefineReach, FreeingTheTorsoBringsTheWristsCloserToTheirLines) {
   MS_REQUIRE_SHARED_DATA();
   test::RefineCase p = makePunch();
-  RefineOptions armsOnly;
+  RefineOptions torsoFree, armsOnly;
+  torsoFree.splineLineRounds = armsOnly.splineLineRounds = 0;  // the weights as set, on both sides
   armsOnly.freeTorsoForArmLines = false;
-  auto torso = refineSegment(p.source, p.roles, p.sketch, p.camera);
+  auto torso = refineSegment(p.source, p.roles, p.sketch, p.camera, torsoFree);
   auto arms = refineSegment(p.source, p.roles, p.sketch, p.camera, armsOnly);
   ASSERT_TRUE(torso.ok() && arms.ok());
   EXPECT_LT(torso->metrics.trajectoryErrorPx, 0.7 * arms->metrics.trajectoryErrorPx)
       << "torso " << torso->metrics.trajectoryErrorPx << " arms only " << arms->metrics.trajectoryErrorPx;
   EXPECT_LT(torso->metrics.maxBoneLengthChange, 1e-6);
+}
+
+TEST(RefineReach, ALineLeftOffTheDrawingGetsMoreWeightUntilItIsWithinTolerance) {
+  MS_REQUIRE_SHARED_DATA();
+  // A dash drawn from another dash's wrists: the body must travel farther
+  // than the source's, and the weights as set leave the lines 6.9 px off
+  // (4.3 px once raised; measured on main when this was added).
+  auto c = test::makeRefineCase("dataset-1_dash_tired_001", "dataset-1_dash_sad_001",
+                                {SketchJoint::l_wrist, SketchJoint::r_wrist}, 40, 5);
+  RefineOptions fixed;
+  fixed.splineLineRounds = 0;
+  auto asSet = refineSegment(c.source, c.roles, c.sketch, c.camera, fixed);
+  auto raised = refineSegment(c.source, c.roles, c.sketch, c.camera);
+  ASSERT_TRUE(asSet.ok() && raised.ok());
+  std::printf("weights as set %.2f px (jitter %.3f), raised %.2f px (jitter %.3f), source jitter %.3f\n",
+              asSet->metrics.trajectoryErrorPx, asSet->metrics.jitter, raised->metrics.trajectoryErrorPx,
+              raised->metrics.jitter, raised->metrics.sourceJitter);
+  EXPECT_GT(asSet->metrics.trajectoryErrorPx, RefineOptions{}.splineLineTolerancePx);
+  EXPECT_LT(raised->metrics.trajectoryErrorPx, RefineOptions{}.splineLineTolerancePx);
+  EXPECT_LT(raised->metrics.jitter, 1.5 * raised->metrics.sourceJitter);
+  EXPECT_LT(std::max(raised->metrics.initialErrorPx, raised->metrics.closingErrorPx), 3.0);
+  EXPECT_LT(raised->metrics.maxBoneLengthChange, 1e-6);
 }

@@ -197,10 +197,11 @@ TEST(SplineSolver, DenserAdaptiveKnotsFollowTheLinesCloserWithoutAddingJitter) {
   // The walk of bench_refine: a wrist and an ankle line from a happier walk.
   auto c = test::makeRefineCase("dataset-1_walk_normal_001", "dataset-1_walk_happy_001",
                                 {SketchJoint::r_wrist, SketchJoint::l_ankle}, 60, 5);
-  RefineOptions coarse;  // the previous default: a control every 5 frames, uniform knots
+  RefineOptions fine, coarse;  // coarse: the previous default, a control every 5 frames, uniform knots
   coarse.splineSpacingFrames = 5;
   coarse.splineAdaptiveKnots = 0;
-  auto now = refineSegment(c.source, c.roles, c.sketch, c.camera);
+  fine.splineLineRounds = coarse.splineLineRounds = 0;  // the weights as set, on both sides
+  auto now = refineSegment(c.source, c.roles, c.sketch, c.camera, fine);
   auto before = refineSegment(c.source, c.roles, c.sketch, c.camera, coarse);
   ASSERT_TRUE(now.ok() && before.ok());
   // Measured after the merge with adaptive posture limits and the noise foot
