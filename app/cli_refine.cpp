@@ -26,7 +26,7 @@ namespace ms::cli {
 namespace {
 
 struct RefineArgs {
-  std::string sketch, db, out, clip, method = "continuity";
+  std::string sketch, db, out, clip, method = "continuity", lineTiming = "minimum-jerk";
   int result = 0, start = -1, end = -1;
   bool json = false;
 };
@@ -96,6 +96,8 @@ int runRefine(const RefineArgs& a) {
   if (!doc) return fail(doc.error());
   auto method = refineMethodFromName(a.method);
   if (!method) return fail(method.error());
+  if (a.lineTiming != "minimum-jerk" && a.lineTiming != "arc-fraction")
+    return fail(Error{"", 0, "--line-timing", "unknown '" + a.lineTiming + "' (minimum-jerk or arc-fraction)"});
   auto lib = Library::open(resolveDb(a.db));
   if (!lib) return fail(lib.error());
 
@@ -111,6 +113,7 @@ int runRefine(const RefineArgs& a) {
 
   RefineOptions opt;
   opt.method = *method;
+  opt.lineTiming.mode = a.lineTiming == "arc-fraction" ? LineTiming::ArcFraction : LineTiming::MinimumJerk;
   auto r = refineSegment(chosen->segment, *roles, *doc, chosen->camera, opt);
   if (!r) {
     Error e = r.error();
@@ -124,9 +127,11 @@ int runRefine(const RefineArgs& a) {
   if (a.json) {
     nlohmann::json j = {
         {"clip", chosen->clip}, {"start_frame", chosen->start}, {"end_frame", chosen->end}, {"out", a.out},
-        {"method", refineMethodName(*method)},
+        {"method", refineMethodName(*method)}, {"line_timing", lineTimingName(opt.lineTiming.mode)},
         {"metrics", {{"initial_error_px", m.initialErrorPx}, {"closing_error_px", m.closingErrorPx},
-                     {"trajectory_error_px", m.trajectoryErrorPx}, {"jitter", m.jitter},
+                     {"trajectory_error_px", m.trajectoryErrorPx},
+                     {"trajectory_arc_fraction_error_px", m.trajectoryArcFractionErrorPx},
+                     {"trajectory_nearest_error_px", m.trajectoryNearestErrorPx}, {"jitter", m.jitter},
                      {"source_jitter", m.sourceJitter}, {"foot_skate_cm", m.footSkateCm},
                      {"source_foot_skate_cm", m.sourceFootSkateCm},
                      {"max_bone_length_change", m.maxBoneLengthChange}}},
@@ -156,6 +161,9 @@ void addRefineCommands(CLI::App& app, Registry& reg) {
   cmd->add_option("--end", args->end, "Last frame of the --clip segment (inclusive)");
   cmd->add_option("--method", args->method, "continuity (default: smooth spline displacement), continuity-frames (every frame's joints free) or "
                   "paper-perframe (the paper's per-frame IK)");
+  cmd->add_option("--line-timing", args->lineTiming,
+                  "minimum-jerk (default: each frame's point on a drawn line by the least jerk) or arc-fraction "
+                  "(the source's pace along its own path)");
   cmd->add_flag("--json", args->json, "Print one JSON object on stdout");
   reg.add(cmd, [args] { return runRefine(*args); });
 }

@@ -54,7 +54,7 @@ struct Case {
 nlohmann::json metricsJson(const RefineResult& r) {
   const RefineMetrics& m = r.metrics;
   return {{"initial_error_px", m.initialErrorPx}, {"closing_error_px", m.closingErrorPx},
-          {"trajectory_error_px", m.trajectoryErrorPx}, {"jitter", m.jitter}, {"source_jitter", m.sourceJitter},
+          {"trajectory_error_px", m.trajectoryErrorPx}, {"trajectory_arc_fraction_px", m.trajectoryArcFractionErrorPx}, {"trajectory_nearest_px", m.trajectoryNearestErrorPx}, {"jitter", m.jitter}, {"source_jitter", m.sourceJitter},
           {"foot_skate_cm", m.footSkateCm}, {"source_foot_skate_cm", m.sourceFootSkateCm},
           {"kept_plant_skate_cm", m.keptPlantSkateCm}, {"source_kept_plant_skate_cm", m.sourceKeptPlantSkateCm},
           {"max_bone_length_change_cm", m.maxBoneLengthChange}, {"iterations", r.iterations},
@@ -90,6 +90,9 @@ int main(int argc, char** argv) {
     else if (!std::strcmp(argv[i], "--movable-plants")) defaults.movablePlants = std::atoi(argv[++i]) != 0;
     else if (!std::strcmp(argv[i], "--velocity")) defaults.weights.velocity = std::atof(argv[++i]);
     else if (!std::strcmp(argv[i], "--trajectory-weight")) defaults.weights.trajectory = std::atof(argv[++i]);
+    else if (!std::strcmp(argv[i], "--line-timing"))
+      defaults.lineTiming.mode = !std::strcmp(argv[++i], "arc-fraction") ? LineTiming::ArcFraction : LineTiming::MinimumJerk;
+    else if (!std::strcmp(argv[i], "--source-pace")) defaults.lineTiming.sourcePace = std::atof(argv[++i]);
     else if (!std::strcmp(argv[i], "--line-tolerance")) defaults.splineLineTolerancePx = std::atof(argv[++i]);
     else if (!std::strcmp(argv[i], "--line-rounds")) defaults.splineLineRounds = std::atoi(argv[++i]);
     else if (!std::strcmp(argv[i], "--posture-iterations")) defaults.posture.maxIterations = std::atoi(argv[++i]);

@@ -92,6 +92,9 @@ int main(int argc, char** argv) {
     else if (!std::strcmp(argv[i], "--joint-jitter")) jointJitter = std::atoi(argv[++i]) != 0;
     else if (!std::strcmp(argv[i], "--lines")) movingLines = !std::strcmp(argv[++i], "moving");
     else if (!std::strcmp(argv[i], "--trajectory-weight")) def.weights.trajectory = std::atof(argv[++i]);
+    else if (!std::strcmp(argv[i], "--line-timing"))
+      def.lineTiming.mode = !std::strcmp(argv[++i], "arc-fraction") ? LineTiming::ArcFraction : LineTiming::MinimumJerk;
+    else if (!std::strcmp(argv[i], "--source-pace")) def.lineTiming.sourcePace = std::atof(argv[++i]);
     else if (!std::strcmp(argv[i], "--line-tolerance")) def.splineLineTolerancePx = std::atof(argv[++i]);
     else if (!std::strcmp(argv[i], "--line-rounds")) def.splineLineRounds = std::atoi(argv[++i]);
     else if (!std::strcmp(argv[i], "--velocity")) def.weights.velocity = std::atof(argv[++i]);
@@ -247,6 +250,8 @@ int main(int argc, char** argv) {
     cj["unedited"] = {{"end_px", std::max(unedited.initialErrorPx, unedited.closingErrorPx)},
                       {"trajectory_px", unedited.trajectoryErrorPx}};
     cj["continuity"] = {{"ms", r->timing.totalMs}, {"end_px", endPx}, {"trajectory_px", m.trajectoryErrorPx},
+                        {"trajectory_arc_fraction_px", m.trajectoryArcFractionErrorPx},
+                        {"trajectory_nearest_px", m.trajectoryNearestErrorPx},
                         {"jitter_vs_source", jitterRatio}, {"baseline_jitter_over_this", baselineRatio},
                         {"foot_skate_cm", m.footSkateCm}, {"source_foot_skate_cm", m.sourceFootSkateCm},
                         {"max_bone_length_change_cm", m.maxBoneLengthChange},
@@ -269,6 +274,13 @@ int main(int argc, char** argv) {
       cj["line_over_path"] = ratios;
     }
     if (jointJitter) {
+      // The end postures and their blend alone (the sketch without its lines).
+      SketchDocument ends = doc;
+      ends.trajectories.clear();
+      RefineOptions blendOnly = def;
+      blendOnly.plantFeet = false;
+      if (auto b = refineSegment(segA, *roles, ends, chosen->camera, blendOnly))
+        cj["ends_and_blend_jitter_vs_source"] = b->metrics.jitter / std::max(m.sourceJitter, 1e-12);
       // The four joints whose jitter the edit raised most: result, source, baseline.
       const std::vector<double> jr = perJointJitter(r->clip), js = perJointJitter(segA), jp = perJointJitter(p->clip);
       std::vector<int> order(jr.size());

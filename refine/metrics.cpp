@@ -30,16 +30,39 @@ std::vector<Vec2> projectedPath(const Clip& clip, int joint, const SketchCamera&
 }
 
 double trajectoryErrorPx(const Clip& clip, const Clip& timing, const JointRoles& roles,
-                         const SketchDocument& sketch, const SketchCamera& camera) {
+                         const SketchDocument& sketch, const SketchCamera& camera, const LineTimingOptions& lineTiming) {
   double sum = 0;
   long count = 0;
   for (const Trajectory& t : sketch.trajectories) {
     if (!roles.has(t.joint) || t.points.size() < 2) continue;
     std::vector<Vec2> path = projectedPath(clip, roles[t.joint], camera);
     std::vector<Vec2> timingPath = projectedPath(timing, roles[t.joint], camera);
-    std::vector<Vec2> target = matchByArcFraction(timingPath, orientedSketchLine(t, sketch, timingPath));
+    std::vector<Vec2> target =
+        timeDrawnLine(timing, roles, roles[t.joint], camera, orientedSketchLine(t, sketch, timingPath), lineTiming);
     for (size_t f = 0; f < path.size(); ++f) sum += dot(path[f] - target[f], path[f] - target[f]);
     count += clip.frameCount;
+  }
+  return count ? std::sqrt(sum / count) : 0.0;
+}
+
+double trajectoryNearestErrorPx(const Clip& clip, const JointRoles& roles, const SketchDocument& sketch,
+                                const SketchCamera& camera) {
+  double sum = 0;
+  long count = 0;
+  for (const Trajectory& t : sketch.trajectories) {
+    if (!roles.has(t.joint) || t.points.size() < 2) continue;
+    const std::vector<Vec2> line = strokePolyline(t.points);
+    for (const Vec2& p : projectedPath(clip, roles[t.joint], camera)) {
+      double best = 1e300;
+      for (size_t i = 1; i < line.size(); ++i) {
+        const Vec2 a = line[i - 1], d = line[i] - a;
+        const double dd = dot(d, d), u = dd > 0 ? std::clamp(dot(p - a, d) / dd, 0.0, 1.0) : 0.0;
+        const Vec2 q = a + d * u;
+        best = std::min(best, dot(p - q, p - q));
+      }
+      sum += best;
+      ++count;
+    }
   }
   return count ? std::sqrt(sum / count) : 0.0;
 }

@@ -5,6 +5,7 @@
 #include "motion/clip.h"
 #include "motion/joint_roles.h"
 #include "recon/camera.h"
+#include "refine/line_timing.h"
 #include "sketch/document.h"
 
 namespace ms {
@@ -15,11 +16,18 @@ double figureErrorPx(const Clip& clip, int frame, const JointRoles& roles, const
                      const SketchCamera& camera);
 
 // RMS over all trajectories and frames of |projected joint - matched drawn
-// point|, where frame f is matched by the arc fraction of `timing`'s
-// projected path at f (refine/trajectory.h; `timing` is the source segment,
-// the same frame count as `clip`). Trajectories on unmapped joints are skipped.
+// point|, where frame f is matched to the drawn line by `lineTiming` from
+// `timing`'s projected path (refine/line_timing.h, refine/trajectory.h;
+// `timing` is the source segment, the same frame count as `clip`).
+// Trajectories on unmapped joints are skipped.
 double trajectoryErrorPx(const Clip& clip, const Clip& timing, const JointRoles& roles,
-                         const SketchDocument& sketch, const SketchCamera& camera);
+                         const SketchDocument& sketch, const SketchCamera& camera,
+                         const LineTimingOptions& lineTiming = {});
+// The same without a time correspondence: RMS over trajectories and frames
+// of the projected joint's distance to the nearest point of its drawn line
+// (a lower bound of every correspondence's error).
+double trajectoryNearestErrorPx(const Clip& clip, const JointRoles& roles, const SketchDocument& sketch,
+                                const SketchCamera& camera);
 
 // Projected path of one skeleton joint over every frame, px.
 std::vector<Vec2> projectedPath(const Clip& clip, int joint, const SketchCamera& camera);

@@ -47,7 +47,10 @@ RefineMetrics measureRefinement(const Clip& source, const Clip& refined, const J
   RefineMetrics m;
   m.initialErrorPx = figureErrorPx(refined, 0, roles, sketch.initial, camera);
   m.closingErrorPx = figureErrorPx(refined, refined.frameCount - 1, roles, sketch.closing, camera);
-  m.trajectoryErrorPx = trajectoryErrorPx(refined, source, roles, sketch, camera);
+  m.trajectoryErrorPx = trajectoryErrorPx(refined, source, roles, sketch, camera, options.lineTiming);
+  m.trajectoryArcFractionErrorPx =
+      trajectoryErrorPx(refined, source, roles, sketch, camera, {LineTiming::ArcFraction});
+  m.trajectoryNearestErrorPx = trajectoryNearestErrorPx(refined, roles, sketch, camera);
   m.jitter = jitter(refined);
   m.sourceJitter = jitter(source);
   FootContacts contacts = detectFootContacts(source, roles, contactOptions);
@@ -61,7 +64,7 @@ RefineMetrics measureRefinement(const Clip& source, const Clip& refined, const J
       if (roles.has(t.joint) && t.points.size() >= 2)
         targets.push_back(
             {roles[t.joint], orientedSketchLine(t, sketch, projectedPath(source, roles[t.joint], camera))});
-    auto matched = refine_detail::matchTargets(source, targets, camera);
+    auto matched = refine_detail::matchTargets(source, roles, targets, camera, options.lineTiming);
     kept = refine_detail::resolveFootIntent(contacts, source, roles, targets, matched, camera, options)
                .contacts;
   }

@@ -88,6 +88,7 @@
 #include "motion/joint_roles.h"
 #include "recon/camera.h"
 #include "refine/foot_contact.h"
+#include "refine/line_timing.h"
 #include "refine/posture.h"
 #include "sketch/document.h"
 
@@ -150,6 +151,7 @@ struct RefineOptions {
   int splineLineRounds = 2;          // gets twice the weight and the solve goes on, at most this many rounds
                                      // (0 = the weights as set; detail/spline_solve.cpp). 4 px instead of 5
                                      // raised lines already within 5 px and their jitter (walk 2.06 -> 2.15x)
+  LineTimingOptions lineTiming;   // every method: which drawn point each frame is pulled to (refine/line_timing.h)
   int splineMaxIterations = 25;   // Continuity: Levenberg-Marquardt iterations (most cases stop earlier, by tolerance)
   double splineTolerance = 2e-3;  // Continuity: stop when a step lowers the cost by less than this fraction
   bool splineReferenceSolver = false;  // Continuity: the previous linear algebra and autodiff Jacobians
@@ -166,7 +168,10 @@ struct RefineOptions {
 struct RefineMetrics {
   double initialErrorPx = 0;     // RMS, projected frame 0 joints vs initial figure
   double closingErrorPx = 0;     // RMS, projected last frame joints vs closing figure
-  double trajectoryErrorPx = 0;  // RMS over all trajectories and frames (refine/trajectory.h)
+  double trajectoryErrorPx = 0;  // RMS over all trajectories and frames (refine/trajectory.h), each frame
+                                 // against its drawn point under options.lineTiming (refine/line_timing.h)
+  double trajectoryArcFractionErrorPx = 0;  // the same under LineTiming::ArcFraction (the previous definition)
+  double trajectoryNearestErrorPx = 0;      // each frame against the nearest point of its line (no timing)
   double jitter = 0;             // mean |third difference| of world joint positions, cm/frame^3
   double sourceJitter = 0;       // the same for the unedited source segment
   double footSkateCm = 0;        // mean horizontal foot slide per frame while the source was planted

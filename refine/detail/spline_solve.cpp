@@ -160,7 +160,7 @@ int solveContinuitySpline(Clip& clip, const Clip& timing, const JointRoles& role
   const bool reference = o.splineReferenceSolver;
   // Drawn points per frame, and the foot intent policy (detail/foot_intent.h):
   // which plants a foot line keeps, and one target per kept plant.
-  auto matched = matchTargets(timing, targets, camera);
+  auto matched = matchTargets(timing, roles, targets, camera, o.lineTiming);
   const FootContacts feet =
       endConsistentPlants(footPolicy(contacts, timing, roles, targets, matched, camera, o), clip, o);
   const std::vector<char> active = midFrameActiveJoints(s, roles, targets, feet, o.freeTorsoForArmLines);

@@ -88,10 +88,11 @@ void boundRotations(ceres::Problem& problem, FrameDeltas& d, const std::vector<c
 
 // Drawn point matched to each frame by the timing clip's projected path
 // (the source segment: refine/trajectory.h).
-std::vector<std::vector<Vec2>> matchTargets(const Clip& clip, const std::vector<TrajectoryTarget>& targets,
-                                            const SketchCamera& camera) {
+std::vector<std::vector<Vec2>> matchTargets(const Clip& clip, const JointRoles& roles,
+                                            const std::vector<TrajectoryTarget>& targets, const SketchCamera& camera,
+                                            const LineTimingOptions& lineTiming) {
   std::vector<std::vector<Vec2>> out;
-  for (const auto& t : targets) out.push_back(matchByArcFraction(projectedPath(clip, t.joint, camera), t.drawn));
+  for (const auto& t : targets) out.push_back(timeDrawnLine(clip, roles, t.joint, camera, t.drawn, lineTiming));
   return out;
 }
 
@@ -167,7 +168,7 @@ int solveContinuity(Clip& clip, const Clip& timing, const JointRoles& roles,
   const Skeleton& s = *clip.skeleton;
   const int n = clip.frameCount, root = roles[SketchJoint::root];
   if (n < 3) return 0;
-  auto matched = matchTargets(timing, targets, camera);
+  auto matched = matchTargets(timing, roles, targets, camera, o.lineTiming);
   const FootContacts feet =
       endConsistentPlants(footPolicy(contacts, timing, roles, targets, matched, camera, o), clip, o);
   std::vector<char> active = midFrameActiveJoints(s, roles, targets, feet, o.freeTorsoForArmLines);
@@ -256,7 +257,7 @@ int solvePerFrame(Clip& clip, const Clip& timing, const JointRoles& roles,
   const int n = clip.frameCount, root = roles[SketchJoint::root];
   std::vector<char> active = midFrameActiveJoints(s, roles, targets, FootContacts{}, o.freeTorsoForArmLines);
   CameraParams cam = CameraParams::from(camera);
-  const auto matched = matchTargets(timing, targets, camera);
+  const auto matched = matchTargets(timing, roles, targets, camera, o.lineTiming);
   const double limit = o.jointLimitDegrees * M_PI / 180.0;
   int iterations = 0;
   for (int f = 1; f + 1 < n; ++f) {

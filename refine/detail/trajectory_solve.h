@@ -59,8 +59,10 @@ std::vector<double*> chainBlocks(FrameDeltas& d, const Chain& c);
 // Clamps every active rotation delta to [-limit, limit] per axis.
 void clampRotations(FrameDeltas& d, const std::vector<char>& active, double limit);
 // Drawn point matched to each frame by the timing clip's projected path.
-std::vector<std::vector<Vec2>> matchTargets(const Clip& timing, const std::vector<TrajectoryTarget>& targets,
-                                            const SketchCamera& camera);
+// (options.lineTiming, refine/line_timing.h).
+std::vector<std::vector<Vec2>> matchTargets(const Clip& timing, const JointRoles& roles,
+                                            const std::vector<TrajectoryTarget>& targets, const SketchCamera& camera,
+                                            const LineTimingOptions& lineTiming);
 // The contacts a continuity solve plants: none without options.plantFeet,
 // else the source's under the foot intent policy (detail/foot_intent.h,
 // options.drawnFeetOverridePlants), which may also set a kept plant's frames

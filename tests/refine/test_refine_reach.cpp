@@ -82,10 +82,10 @@ TEST(RefineReach, FreeingTheTorsoBringsTheWristsCloserToTheirLines) {
 TEST(RefineReach, ALineLeftOffTheDrawingGetsMoreWeightUntilItIsWithinTolerance) {
   MS_REQUIRE_SHARED_DATA();
   // A dash drawn from another dash's wrists: the body must travel farther
-  // than the source's, and the weights as set leave the lines 6.9 px off
-  // (4.3 px once raised; measured on main when this was added).
+  // than the source's, and the weights as set leave the lines 5.7 px off
+  // (3.6 px once raised; measured on main when this was added).
   auto c = test::makeRefineCase("dataset-1_dash_tired_001", "dataset-1_dash_sad_001",
-                                {SketchJoint::l_wrist, SketchJoint::r_wrist}, 40, 5);
+                                {SketchJoint::l_wrist, SketchJoint::r_wrist}, 100, 5);
   RefineOptions fixed;
   fixed.splineLineRounds = 0;
   auto asSet = refineSegment(c.source, c.roles, c.sketch, c.camera, fixed);

@@ -1,0 +1,63 @@
+// When, along its drawn line, each frame of a segment should be: the time
+// correspondence between a drawn trajectory line and the frames (used by the
+// solve and by the trajectory metric, refine/trajectory.h).
+//
+// A drawn line has a shape but no timing. Two ways to give it one:
+//  - LineTiming::ArcFraction: frame f, at arc fraction u_f of the source
+//    segment's projected path of that joint, takes the drawn point at the
+//    same fraction (the source's pace along its own path).
+//  - LineTiming::MinimumJerk (default): the drawn arc length s_f of every
+//    frame minimises the jerk of the target point gamma(s_f) (its third
+//    difference, px / frame^3) plus a prior that keeps s_f near the source's
+//    pace u_f L (weight `sourcePace` per px), s monotone, s_0 = 0 and
+//    s_{n-1} = L, the ends on the end figures. Where the source's joint holds
+//    still (`still` frames: slower than holdSpeed, a planted foot, a resting
+//    hand) s_f stays u_f L, so the target holds still there exactly as under
+//    the arc fraction: a walk's ankle line keeps its steps where the source's
+//    feet are planted, and the foot policy's decisions are unchanged. A hand traces a path with the
+//    least jerk (Flash & Hogan 1985): it slows where the path turns. Under
+//    the arc fraction, a drawn line whose turns do not fall where the
+//    source's path turns (a wave of another amplitude, a walk's arm swing of
+//    another length) is crossed at full speed at its turn-arounds, and the
+//    targets jerk 2-4x more than the clip the line was drawn from (bench
+//    case walk: drawn clip's wrist path 5.4 px/f^3, arc-fraction targets
+//    19.0). Solved with Ceres (one scalar per frame, banded).
+// Units: px and frames.
+#pragma once
+
+#include <vector>
+
+#include "motion/clip.h"
+#include "motion/joint_roles.h"
+#include "motion/math.h"
+#include "recon/camera.h"
+
+namespace ms {
+
+enum class LineTiming { ArcFraction, MinimumJerk };
+const char* lineTimingName(LineTiming t);  // "arc-fraction" / "minimum-jerk"
+
+struct LineTimingOptions {
+  LineTiming mode = LineTiming::MinimumJerk;
+  double sourcePace = 0.1;  // MinimumJerk: weight of |s_f - u_f L| (px) against the jerk (px / frame^3)
+  double holdSpeed = 0.3;   // file units per frame (cm; 9 cm/s, a resting hand): still below it. 1 cm/frame held
+                            // a walk's wrists at their slow swing ends, where the timing matters (bench walk
+                            // wrist 1.75x -> 1.71x the source's jitter at 0.3)
+  int maxIterations = 30;
+};
+
+// The drawn point matched to every frame of `sourcePath` (one per frame);
+// `orientedDrawn` runs from frame 0's end (orientedSketchLine).
+// `still` (empty, or one per frame): where the source's joint holds still.
+std::vector<Vec2> timeDrawnLine(const std::vector<Vec2>& sourcePath, const std::vector<Vec2>& orientedDrawn,
+                                const LineTimingOptions& options = {}, const std::vector<char>& still = {});
+
+// The same for skeleton joint `joint` of the source segment `timing` under
+// `camera`: its projected path, and its still frames: speed below
+// options.holdSpeed (central difference), and for an ankle or toe every
+// frame where the source plants that foot's ankle or toe
+// (detectFootContacts; a foot rolling on its planted toe lifts the ankle).
+std::vector<Vec2> timeDrawnLine(const Clip& timing, const JointRoles& roles, int joint, const SketchCamera& camera,
+                                const std::vector<Vec2>& orientedDrawn, const LineTimingOptions& options = {});
+
+}  // namespace ms
