@@ -18,7 +18,8 @@
 // rule (refine/refine.h); --line-noise PX [--line-noise-seed S] adds a hand's low-frequency wobble to every
 // drawn line, refine/pen_wobble.h; --figure-jitter PX and --bone-error F a hand's noise on the figures;
 // --lines moving puts the two lines on the limb ends that travel farthest instead of two at random;
-// --min-duration S retrieval's shortest segment; --joint-jitter 1 adds, per case, the four joints whose
+// --min-duration S retrieval's shortest segment; --duration-prior W, --duration-prior-seconds S, --speed-weight W,
+// --speed-floor F retrieval's over-short segment costs (RetrievalOptions); --joint-jitter 1 adds, per case, the four joints whose
 // jitter the edit raised most, [name, result, source, baseline])
 #include <algorithm>
 #include <cmath>
@@ -80,6 +81,7 @@ int main(int argc, char** argv) {
   bool fitCamera = RetrievalOptions{}.resultCameraFromFit;  // --fit-camera 0|1: retrieval's result camera
   double figureJitterPx = 0, boneError = 0;  // --figure-jitter PX, --bone-error FRACTION: a hand's noise on the figures
   double minDuration = RetrievalOptions{}.minDurationSeconds;  // --min-duration S: retrieval's shortest segment
+  RetrievalOptions retrievalKnobs;  // --duration-prior W, --duration-prior-seconds S, --speed-weight W, --speed-floor F
   bool jointJitter = false;  // --joint-jitter 1: per case, the joints whose jitter the edit raised most
   bool movingLines = false;  // --lines moving: on the two limb ends that travel farthest (default: two at random)
   std::string dumpDir;  // where to write each case's sketch (case_NN.msketch.json), for the command line
@@ -89,6 +91,10 @@ int main(int argc, char** argv) {
     else if (!std::strcmp(argv[i], "--data")) data = argv[++i];
     else if (!std::strcmp(argv[i], "--dump-dir")) dumpDir = argv[++i];
     else if (!std::strcmp(argv[i], "--min-duration")) minDuration = std::atof(argv[++i]);
+    else if (!std::strcmp(argv[i], "--duration-prior")) retrievalKnobs.durationPriorWeight = std::atof(argv[++i]);
+    else if (!std::strcmp(argv[i], "--duration-prior-seconds")) retrievalKnobs.durationPriorSeconds = std::atof(argv[++i]);
+    else if (!std::strcmp(argv[i], "--speed-weight")) retrievalKnobs.speedWeight = std::atof(argv[++i]);
+    else if (!std::strcmp(argv[i], "--speed-floor")) retrievalKnobs.speedFloor = std::atof(argv[++i]);
     else if (!std::strcmp(argv[i], "--joint-jitter")) jointJitter = std::atoi(argv[++i]) != 0;
     else if (!std::strcmp(argv[i], "--lines")) movingLines = !std::strcmp(argv[++i], "moving");
     else if (!std::strcmp(argv[i], "--trajectory-weight")) def.weights.trajectory = std::atof(argv[++i]);
@@ -142,7 +148,9 @@ int main(int argc, char** argv) {
   nlohmann::json out = {{"benchmark", "refine_heldout"}, {"seed", seed}, {"figure_height_px", 1000},
                         {"foot_stillness_rule", def.drawnFootStillness == FootStillnessRule::ConstantCm ? "constant" : "noise"},
                         {"foot_stationary_cm", def.drawnFootStationaryCm}, {"foot_noise_factor", def.drawnFootNoiseFactor},
-                        {"foot_floor_cm", def.drawnFootFloorCm}, {"line_noise_px", lineNoisePx}, {"line_noise_seed", lineNoiseSeed},
+                        {"foot_floor_cm", def.drawnFootFloorCm}, {"duration_prior", retrievalKnobs.durationPriorWeight},
+                        {"duration_prior_seconds", retrievalKnobs.durationPriorSeconds}, {"speed_weight", retrievalKnobs.speedWeight},
+                        {"speed_floor", retrievalKnobs.speedFloor}, {"line_noise_px", lineNoisePx}, {"line_noise_seed", lineNoiseSeed},
                         {"cases", nlohmann::json::array()}};
   struct Tally {
     int n = 0, end = 0, traj = 0, jitterSource = 0, jitterBaseline = 0, all = 0;
@@ -210,7 +218,7 @@ int main(int argc, char** argv) {
     for (const Clip& c : clips)
       if (c.name != b.name) others.push_back(c);
     SketchRetriever retriever = SketchRetriever::build(others);
-    RetrievalOptions ro;
+    RetrievalOptions ro = retrievalKnobs;
     ro.top = 1;
     ro.resultCameraFromFit = fitCamera;
     ro.minDurationSeconds = minDuration;

@@ -100,6 +100,10 @@ int main(int argc, char** argv) {
     else if (a == "--fit-iterations" && i + 1 < argc) base.fitIterations = std::atoi(argv[++i]);
     else if (a == "--fit-path-points" && i + 1 < argc) base.fitPathPoints = std::atoi(argv[++i]);
     else if (a == "--fit-distinct-frames" && i + 1 < argc) base.fitDistinctFrames = std::atoi(argv[++i]);
+    else if (a == "--duration-prior" && i + 1 < argc) base.durationPriorWeight = std::atof(argv[++i]);
+    else if (a == "--duration-prior-seconds" && i + 1 < argc) base.durationPriorSeconds = std::atof(argv[++i]);
+    else if (a == "--speed-weight" && i + 1 < argc) base.speedWeight = std::atof(argv[++i]);
+    else if (a == "--speed-floor" && i + 1 < argc) base.speedFloor = std::atof(argv[++i]);
     else if (a == "--levels" && i + 1 < argc) {
       levels.clear();
       for (char c : std::string(argv[++i])) if (c >= '0' && c <= '3') levels.push_back(c - '0');
@@ -123,6 +127,8 @@ int main(int argc, char** argv) {
   out["data"] = {{"clips", clips.size()}, {"frames", retriever.store().frames}, {"dir", data}};
   out["pelvis_pivot"] = pelvisPivotName(pivot);
   out["queries_per_level"] = queries;
+  out["over_short"] = {{"duration_prior", base.durationPriorWeight}, {"duration_prior_seconds", base.durationPriorSeconds},
+                       {"speed_weight", base.speedWeight}, {"speed_floor", base.speedFloor}};
   std::mt19937 rng(seed);
   for (int li : levels) {
     const Level& L = kLevels[li];

@@ -17,6 +17,7 @@
 #include "recon/sketch_view.h"
 #include "retrieval/posture_kernel.h"
 #include "retrieval/segment_fit.h"
+#include "retrieval/segment_prior.h"
 #include "retrieval/trajectory_distance.h"
 
 namespace ms {
@@ -411,6 +412,7 @@ std::vector<RetrievalResult> retrievePaper(const PostureStore& st, const std::ar
 struct Scored {
   int clip = 0, gi = 0, gc = 0;
   double di = 0, dc = 0, sim = 1, offset = 0, score = 0, fitCost = 0;
+  double prior = 0;  // the over-short segment costs (segment_prior.h)
   Vec3 normal;
   Quat worldToView;
   std::optional<SketchCamera> fitCamera;  // the re-ranking's camera (step 6), when fitted
@@ -634,8 +636,10 @@ std::vector<RetrievalResult> retrieveImproved(const PostureStore& st, const std:
       double off = 0;
       for (size_t q = 0; q < path.size(); ++q) off += length(path[q] + shift - drawn[l][q]);
       p.offset += off / double(path.size()) / s.figureHeight / double(s.lines.size());
+      p.prior += lineSpeedCost(pathLength(drawn[l]), pathLength(path), o.speedFloor * s.figureHeight, o.speedWeight);
     }
-    p.score = p.di + p.dc + o.trajectoryWeight * (1 - p.sim) + o.positionWeight * p.offset;
+    p.prior += durationPriorCost((p.gc - p.gi) * clip.frameTime, o.durationPriorWeight, o.durationPriorSeconds);
+    p.score = p.di + p.dc + o.trajectoryWeight * (1 - p.sim) + o.positionWeight * p.offset + p.prior;
   });
   std::sort(pairs.begin(), pairs.end(), [](const Scored& a, const Scored& b) { return a.score < b.score; });
   // Re-ranking: the best `fitCandidates` segments get one camera fitted to

@@ -73,6 +73,17 @@ struct RetrievalOptions {
   // equal adjacent frames (0.03 s) could outrank the segment the lines draw,
   // and refinement needs at least 3 frames. 0.2 s = 6 frames at 30 fps.
   double minDurationSeconds = 0.2;
+  // Soft preferences against over-short segments (segment_prior.h), added to
+  // the score before the re-ranking picks its segments (so they also decide
+  // which segments are fitted); nats, like the fit's cost. 0 = off.
+  //   duration: durationPriorWeight * max(0, ln(durationPriorSeconds / D))
+  //   speed:    speedWeight * sum over lines of max(0, ln((drawn + F) / (path + F))),
+  //             lengths of the 24-point resampled line and projected path, pixels,
+  //             F = speedFloor * the T-pose figure's height
+  double durationPriorWeight = 0;
+  double durationPriorSeconds = 1.0;
+  double speedWeight = 0;
+  double speedFloor = 0.05;
   // A re-ranked result's camera is the one fitted to the whole drawing
   // (step 6 in docs/retrieval.md) instead of the centroid-anchored one. Off:
   // on 70 held-out refine cases (bench_refine_heldout --fit-camera 1, seeds

@@ -1,0 +1,19 @@
+#include "retrieval/segment_prior.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace ms {
+
+double durationPriorCost(double seconds, double weight, double priorSeconds) {
+  if (weight == 0 || priorSeconds <= 0) return 0;
+  return weight * std::max(0.0, std::log(priorSeconds / std::max(seconds, 1e-6)));
+}
+
+double lineSpeedCost(double drawnPx, double pathPx, double floorPx, double weight) {
+  if (weight == 0) return 0;
+  const double f = std::max(floorPx, 1e-6);
+  return weight * std::max(0.0, std::log((std::max(drawnPx, 0.0) + f) / (std::max(pathPx, 0.0) + f)));
+}
+
+}  // namespace ms
