@@ -80,9 +80,9 @@ struct RetrievalOptions {
   //   speed:    speedWeight * sum over lines of max(0, ln((drawn + F) / (path + F))),
   //             lengths of the 24-point resampled line and projected path, pixels,
   //             F = speedFloor * the T-pose figure's height
-  double durationPriorWeight = 0;
+  double durationPriorWeight = 6;
   double durationPriorSeconds = 1.0;
-  double speedWeight = 0;
+  double speedWeight = 5;
   double speedFloor = 0.05;
   // A re-ranked result's camera is the one fitted to the whole drawing
   // (step 6 in docs/retrieval.md) instead of the centroid-anchored one. Off:
