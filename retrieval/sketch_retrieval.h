@@ -30,7 +30,16 @@
 //               + boneVectorWeight * mean bone-vector offset (both % of
 //               the T-pose figure's height);
 //             score = initial + closing + trajectoryWeight * (1 - similarity)
-//               + positionWeight * mean trajectory offset / figure height.
+//               + positionWeight * mean trajectory offset / figure height
+//               + the over-short costs (segment_prior.h, nats):
+//                 durationPriorWeight * max(0, ln(durationPriorSeconds / D))
+//                 + speedWeight * sum over lines of max(0, ln((drawn + F) / (path + F)))
+//               (D the segment's duration; drawn / path the line's and its
+//               joint's projected path's lengths, F = speedFloor * figure
+//               height: lines on still joints cost nothing). They stop a 0.2 s
+//               segment between two alike frames answering a long sketch whose
+//               two figures look alike, without forbidding quick motions;
+//               0 = off.
 //             Re-ranking: the best `fitCandidates` segments by that score get
 //             one camera (yaw, elevation, scale, offset) fitted to both
 //             figures and the lines at once (segment_fit.h); score +=
