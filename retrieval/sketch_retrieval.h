@@ -30,7 +30,16 @@
 //               + boneVectorWeight * mean bone-vector offset (both % of
 //               the T-pose figure's height);
 //             score = initial + closing + trajectoryWeight * (1 - similarity)
-//               + positionWeight * mean trajectory offset / figure height.
+//               + positionWeight * mean trajectory offset / figure height
+//               + the over-short costs (segment_prior.h, nats):
+//                 durationPriorWeight * max(0, ln(durationPriorSeconds / D))
+//                 + speedWeight * sum over lines of max(0, ln((drawn + F) / (path + F)))
+//               (D the segment's duration; drawn / path the line's and its
+//               joint's projected path's lengths, F = speedFloor * figure
+//               height: lines on still joints cost nothing). They stop a 0.2 s
+//               segment between two alike frames answering a long sketch whose
+//               two figures look alike, without forbidding quick motions;
+//               0 = off.
 //             Re-ranking: the best `fitCandidates` segments by that score get
 //             one camera (yaw, elevation, scale, offset) fitted to both
 //             figures and the lines at once (segment_fit.h); score +=
@@ -73,6 +82,17 @@ struct RetrievalOptions {
   // equal adjacent frames (0.03 s) could outrank the segment the lines draw,
   // and refinement needs at least 3 frames. 0.2 s = 6 frames at 30 fps.
   double minDurationSeconds = 0.2;
+  // Soft preferences against over-short segments (segment_prior.h), added to
+  // the score before the re-ranking picks its segments (so they also decide
+  // which segments are fitted); nats, like the fit's cost. 0 = off.
+  //   duration: durationPriorWeight * max(0, ln(durationPriorSeconds / D))
+  //   speed:    speedWeight * sum over lines of max(0, ln((drawn + F) / (path + F))),
+  //             lengths of the 24-point resampled line and projected path, pixels,
+  //             F = speedFloor * the T-pose figure's height
+  double durationPriorWeight = 6;
+  double durationPriorSeconds = 1.0;
+  double speedWeight = 5;
+  double speedFloor = 0.05;
   // A re-ranked result's camera is the one fitted to the whole drawing
   // (step 6 in docs/retrieval.md) instead of the centroid-anchored one. Off:
   // on 70 held-out refine cases (bench_refine_heldout --fit-camera 1, seeds
