@@ -1,6 +1,8 @@
 // Drawn trajectory lines against projected joint paths.
 //
-// Correspondence (used by the solve and by the metric): a drawn line is taken
+// Correspondence (used by the solve and by the metric; which one is
+// RefineOptions::lineTiming, refine/line_timing.h: the minimum-jerk timing by
+// default, the arc fraction below as LineTiming::ArcFraction): a drawn line is taken
 // to span the whole segment. It is oriented (orientedSketchLine) to run from
 // the initial figure's joint to the closing figure's: the end poses are
 // fitted to those figures, so frame 0 starts there. Only where neither figure
