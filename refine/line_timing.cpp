@@ -158,7 +158,8 @@ std::vector<Vec2> timeDrawnLine(const Clip& timing, const JointRoles& roles, int
     still[f] = 0.5 * length(P[std::min(f + 1, n - 1)] - P[std::max(f - 1, 0)]) < o.holdSpeed;
   }
   // A foot's ankle and toe: the frames where the source plants either.
-  for (auto [ankle, toe] : {std::pair{SketchJoint::l_ankle, SketchJoint::l_toe}, std::pair{SketchJoint::r_ankle, SketchJoint::r_toe}}) {
+  for (auto [ankle, toe] :
+       {std::pair{SketchJoint::l_ankle, SketchJoint::l_toe}, std::pair{SketchJoint::r_ankle, SketchJoint::r_toe}}) {
     const bool isAnkle = roles.has(ankle) && roles[ankle] == joint, isToe = roles.has(toe) && roles[toe] == joint;
     if (!isAnkle && !isToe) continue;
     const FootContacts contacts = detectFootContacts(timing, roles);

@@ -423,70 +423,70 @@ int solveContinuitySpline(Clip& clip, const Clip& timing, const JointRoles& role
   double cost = evaluate(x, true);
   tEval += since(t0);
   int iterations = 0;
-  auto levenbergMarquardt = [&] {
-  for (int it = 0; it < o.splineMaxIterations; ++it) {
-    ++iterations;
-    bool accepted = false;
-    for (int attempt = 0; attempt < 8 && !accepted; ++attempt) {
-      ++attempts;
-      auto tf = Clock::now();
-      Eigen::VectorXd step;
-      if (reference) {
-        // The previous path: the pattern of the first normal matrix (its
-        // non-zeros and the diagonal), analysed once.
-        if (pattern.empty()) pattern = H.lowerPattern();
-        std::vector<Eigen::Triplet<double>> trip;
-        trip.reserve(pattern.size());
-        for (auto [r, c] : pattern) {
-          const double v = H.lower(r, c);
-          trip.emplace_back(r, c, r == c ? v * (1 + lambda) + 1e-9 : v);
+  auto levenbergMarquardt = [&] {  // from x, cost, lambda: on until converged or out of iterations
+    for (int it = 0; it < o.splineMaxIterations; ++it) {
+      ++iterations;
+      bool accepted = false;
+      for (int attempt = 0; attempt < 8 && !accepted; ++attempt) {
+        ++attempts;
+        auto tf = Clock::now();
+        Eigen::VectorXd step;
+        if (reference) {
+          // The previous path: the pattern of the first normal matrix (its
+          // non-zeros and the diagonal), analysed once.
+          if (pattern.empty()) pattern = H.lowerPattern();
+          std::vector<Eigen::Triplet<double>> trip;
+          trip.reserve(pattern.size());
+          for (auto [r, c] : pattern) {
+            const double v = H.lower(r, c);
+            trip.emplace_back(r, c, r == c ? v * (1 + lambda) + 1e-9 : v);
+          }
+          Eigen::SparseMatrix<double> A(N, N);
+          A.setFromTriplets(trip.begin(), trip.end());
+          if (!analysed) ldlt.analyzePattern(A), analysed = true;
+          ldlt.factorize(A);
+          if (ldlt.info() != Eigen::Success) {
+            lambda *= 10;
+            continue;
+          }
+          step = ldlt.solve(-g);
+        } else {
+          if (!band.factor(H, lambda, 1e-9)) {
+            lambda *= 10;
+            continue;
+          }
+          step = band.solve(-g);
         }
-        Eigen::SparseMatrix<double> A(N, N);
-        A.setFromTriplets(trip.begin(), trip.end());
-        if (!analysed) ldlt.analyzePattern(A), analysed = true;
-        ldlt.factorize(A);
-        if (ldlt.info() != Eigen::Success) {
-          lambda *= 10;
-          continue;
+        tFactor += since(tf);
+        Eigen::VectorXd trial = x + step;
+        auto tt = Clock::now();
+        double trialCost = evaluate(trial, false);
+        tTrial += since(tt);
+        // Gain ratio against the model decrease -(g.step + 0.5 step.H.step)
+        // (Nielsen's damping update).
+        Eigen::VectorXd Hs = H.multiply(step);
+        const double predicted = -(g.dot(step) + 0.5 * step.dot(Hs));
+        const double rho = predicted > 0 ? (cost - trialCost) / predicted : -1;
+        if (trialCost < cost) {
+          const double decrease = (cost - trialCost) / std::max(cost, 1e-12);
+          x = trial;
+          lambda *= std::max(1.0 / 3, 1 - std::pow(2 * rho - 1, 3));
+          lambda = std::max(lambda, 1e-9);
+          nu = 2;
+          accepted = true;
+          if (decrease < o.splineTolerance) it = o.splineMaxIterations;  // converged
+          else {
+            auto te = Clock::now();
+            cost = evaluate(x, true);
+            tEval += since(te);
+          }
+        } else {
+          lambda *= nu;
+          nu *= 2;
         }
-        step = ldlt.solve(-g);
-      } else {
-        if (!band.factor(H, lambda, 1e-9)) {
-          lambda *= 10;
-          continue;
-        }
-        step = band.solve(-g);
       }
-      tFactor += since(tf);
-      Eigen::VectorXd trial = x + step;
-      auto tt = Clock::now();
-      double trialCost = evaluate(trial, false);
-      tTrial += since(tt);
-      // Gain ratio against the model decrease -(g.step + 0.5 step.H.step)
-      // (Nielsen's damping update).
-      Eigen::VectorXd Hs = H.multiply(step);
-      const double predicted = -(g.dot(step) + 0.5 * step.dot(Hs));
-      const double rho = predicted > 0 ? (cost - trialCost) / predicted : -1;
-      if (trialCost < cost) {
-        const double decrease = (cost - trialCost) / std::max(cost, 1e-12);
-        x = trial;
-        lambda *= std::max(1.0 / 3, 1 - std::pow(2 * rho - 1, 3));
-        lambda = std::max(lambda, 1e-9);
-        nu = 2;
-        accepted = true;
-        if (decrease < o.splineTolerance) it = o.splineMaxIterations;  // converged
-        else {
-          auto te = Clock::now();
-          cost = evaluate(x, true);
-          tEval += since(te);
-        }
-      } else {
-        lambda *= nu;
-        nu *= 2;
-      }
+      if (!accepted) break;
     }
-    if (!accepted) break;
-  }
   };
   levenbergMarquardt();
   // A line the solve left farther than splineLineTolerancePx (RMS over the
