@@ -50,25 +50,6 @@ double median(std::vector<double> v) {
   return v.empty() ? 0 : v[v.size() / 2];
 }
 
-// Mean |third difference| of each joint's world position, file units per frame^3.
-std::vector<double> perJointJitter(const Clip& clip) {
-  const int n = clip.frameCount, J = clip.jointCount();
-  std::vector<double> out(J, 0.0);
-  if (n < 4) return out;
-  const std::vector<float> P = clipPositions(clip);
-  for (int f = 0; f + 3 < n; ++f)
-    for (int j = 0; j < J; ++j) {
-      double d2 = 0;
-      for (int k = 0; k < 3; ++k) {
-        auto at = [&](int g) { return double(P[(size_t(g) * J + j) * 3 + k]); };
-        const double d = at(f + 3) - 3 * at(f + 2) + 3 * at(f + 1) - at(f);
-        d2 += d * d;
-      }
-      out[j] += std::sqrt(d2) / double(n - 3);
-    }
-  return out;
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -82,7 +63,7 @@ int main(int argc, char** argv) {
   double figureJitterPx = 0, boneError = 0;  // --figure-jitter PX, --bone-error FRACTION: a hand's noise on the figures
   double minDuration = RetrievalOptions{}.minDurationSeconds;  // --min-duration S: retrieval's shortest segment
   RetrievalOptions retrievalKnobs;  // --duration-prior W, --duration-prior-seconds S, --speed-weight W, --speed-floor F
-  bool jointJitter = false;  // --joint-jitter 1: per case, the joints whose jitter the edit raised most
+  bool jointBreakdown = false;  // --joint-jitter 1: per case, the joints whose jitter the edit raised most
   bool movingLines = false;  // --lines moving: on the two limb ends that travel farthest (default: two at random)
   std::string dumpDir;  // where to write each case's sketch (case_NN.msketch.json), for the command line
   for (int i = 1; i + 1 < argc; ++i) {
@@ -95,7 +76,7 @@ int main(int argc, char** argv) {
     else if (!std::strcmp(argv[i], "--duration-prior-seconds")) retrievalKnobs.durationPriorSeconds = std::atof(argv[++i]);
     else if (!std::strcmp(argv[i], "--speed-weight")) retrievalKnobs.speedWeight = std::atof(argv[++i]);
     else if (!std::strcmp(argv[i], "--speed-floor")) retrievalKnobs.speedFloor = std::atof(argv[++i]);
-    else if (!std::strcmp(argv[i], "--joint-jitter")) jointJitter = std::atoi(argv[++i]) != 0;
+    else if (!std::strcmp(argv[i], "--joint-jitter")) jointBreakdown = std::atoi(argv[++i]) != 0;
     else if (!std::strcmp(argv[i], "--lines")) movingLines = !std::strcmp(argv[++i], "moving");
     else if (!std::strcmp(argv[i], "--trajectory-weight")) def.weights.trajectory = std::atof(argv[++i]);
     else if (!std::strcmp(argv[i], "--line-timing"))
@@ -281,7 +262,7 @@ int main(int argc, char** argv) {
         ratios.push_back(arc(tr.points) / std::max(arc(projectedPath(segA, (*roles)[tr.joint], chosen->camera)), 1e-9));
       cj["line_over_path"] = ratios;
     }
-    if (jointJitter) {
+    if (jointBreakdown) {
       // The end postures and their blend alone (the sketch without its lines).
       SketchDocument ends = doc;
       ends.trajectories.clear();
@@ -290,7 +271,7 @@ int main(int argc, char** argv) {
       if (auto b = refineSegment(segA, *roles, ends, chosen->camera, blendOnly))
         cj["ends_and_blend_jitter_vs_source"] = b->metrics.jitter / std::max(m.sourceJitter, 1e-12);
       // The four joints whose jitter the edit raised most: result, source, baseline.
-      const std::vector<double> jr = perJointJitter(r->clip), js = perJointJitter(segA), jp = perJointJitter(p->clip);
+      const std::vector<double> jr = ms::jointJitter(r->clip), js = ms::jointJitter(segA), jp = ms::jointJitter(p->clip);
       std::vector<int> order(jr.size());
       for (size_t j = 0; j < order.size(); ++j) order[j] = int(j);
       std::sort(order.begin(), order.end(), [&](int x, int y) { return jr[x] - js[x] > jr[y] - js[y]; });

@@ -67,11 +67,11 @@ double trajectoryNearestErrorPx(const Clip& clip, const JointRoles& roles, const
   return count ? std::sqrt(sum / count) : 0.0;
 }
 
-double jitter(const Clip& clip) {
+std::vector<double> jointJitter(const Clip& clip) {
   const int n = clip.frameCount, J = clip.jointCount();
-  if (n < 4) return 0.0;
+  std::vector<double> out(J, 0.0);
+  if (n < 4) return out;
   std::vector<float> P = clipPositions(clip);
-  double sum = 0;
   for (int f = 0; f + 3 < n; ++f)
     for (int j = 0; j < J; ++j) {
       double d2 = 0;
@@ -80,9 +80,17 @@ double jitter(const Clip& clip) {
         double d = at(f + 3) - 3 * at(f + 2) + 3 * at(f + 1) - at(f);
         d2 += d * d;
       }
-      sum += std::sqrt(d2);
+      out[j] += std::sqrt(d2);
     }
-  return sum / (double(n - 3) * J);
+  for (double& v : out) v /= double(n - 3);
+  return out;
+}
+
+double jitter(const Clip& clip) {
+  const std::vector<double> perJoint = jointJitter(clip);
+  double sum = 0;
+  for (double v : perJoint) sum += v;
+  return perJoint.empty() || clip.frameCount < 4 ? 0.0 : sum / double(perJoint.size());
 }
 
 double maxBoneLengthChange(const Clip& a, const Clip& b, int rootJoint) {

@@ -35,6 +35,8 @@ std::vector<Vec2> projectedPath(const Clip& clip, int joint, const SketchCamera&
 // Mean magnitude of the third difference of world joint positions over all
 // joints and frames, file units per frame^3 (0 below 4 frames).
 double jitter(const Clip& clip);
+// The same per joint (over frames), one per skeleton joint; jitter() is their mean.
+std::vector<double> jointJitter(const Clip& clip);
 
 // Largest change of any bone length (parent-child world distance) below
 // `rootJoint` between two clips of the same skeleton, file units. The
