@@ -50,6 +50,14 @@ double median(std::vector<double> v) {
   return v.empty() ? 0 : v[v.size() / 2];
 }
 
+// Length of a polyline of points with .x and .y (canvas px).
+template <class Points>
+double polylineLength(const Points& pts) {
+  double L = 0;
+  for (size_t i = 1; i < pts.size(); ++i) L += std::hypot(pts[i].x - pts[i - 1].x, pts[i].y - pts[i - 1].y);
+  return L;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -162,12 +170,7 @@ int main(int argc, char** argv) {
       // The artist draws lines for the joints that move: the two limb ends
       // whose projected paths are longest.
       std::vector<std::pair<double, SketchJoint>> travel;
-      for (SketchJoint e : ends) {
-        const std::vector<Vec2> path = projectedPath(segB, (*roles)[e], drawCam);
-        double L = 0;
-        for (size_t i = 1; i < path.size(); ++i) L += std::hypot(path[i].x - path[i - 1].x, path[i].y - path[i - 1].y);
-        travel.push_back({-L, e});
-      }
+      for (SketchJoint e : ends) travel.push_back({-polylineLength(projectedPath(segB, (*roles)[e], drawCam)), e});
       std::sort(travel.begin(), travel.end());
       lines = {travel[0].second, travel[1].second};
     }
@@ -251,17 +254,11 @@ int main(int argc, char** argv) {
     // line the drawn length over the source segment's projected path length
     // (how much faster the refined joint must travel).
     cj["sketch_jitter_vs_source"] = jitter(segB) / std::max(m.sourceJitter, 1e-12);
-    {
-      auto arc = [](const auto& pts) {
-        double L = 0;
-        for (size_t i = 1; i < pts.size(); ++i) L += std::hypot(pts[i].x - pts[i - 1].x, pts[i].y - pts[i - 1].y);
-        return L;
-      };
-      nlohmann::json ratios = nlohmann::json::array();
-      for (const Trajectory& tr : doc.trajectories)
-        ratios.push_back(arc(tr.points) / std::max(arc(projectedPath(segA, (*roles)[tr.joint], chosen->camera)), 1e-9));
-      cj["line_over_path"] = ratios;
-    }
+    nlohmann::json ratios = nlohmann::json::array();
+    for (const Trajectory& tr : doc.trajectories)
+      ratios.push_back(polylineLength(tr.points) /
+                       std::max(polylineLength(projectedPath(segA, (*roles)[tr.joint], chosen->camera)), 1e-9));
+    cj["line_over_path"] = ratios;
     if (jointBreakdown) {
       // The end postures and their blend alone (the sketch without its lines).
       SketchDocument ends = doc;
