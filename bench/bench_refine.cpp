@@ -6,20 +6,11 @@
 // default; paper-perframe = the paper's per-frame IK baseline), each with its
 // median time over the repeats; "median_ms_all_cases" is the default's.
 // Data: ../shared/data/bandai-namco-1 (Bandai Namco, 30 fps, cm).
-// Usage: bench_refine [--repeats N] [--threads T] [--spacing FRAMES] [--iterations N]   -> JSON on stdout
-// (diagnostics: --spacing / --iterations override the default method's spline spacing and
-// iteration cap, --adaptive-knots S its knot placement (RefineOptions::splineAdaptiveKnots, 0 = uniform),
-// --torso-velocity X the w4 factor of spine, chest and clavicle, --frames-iterations the continuity-frames cap, --plant-feet 0|1,
-// --movable-plants 0|1, --foot-intent 0|1 (a foot line drawn moving drops the plant), --foot-stationary CM,
-// --velocity W and --foot-plant W the foot policy, w4 and the plant weight of both continuity solves,
-// --free-torso 0|1 and --torso-prior X the torso freed for arm lines and its prior factor,
-// --posture-fused 0|1, --posture-tolerance T the end posture solve's evaluation and stopping tolerance,
-// --end-plant-gap CM the split of contradicted whole-segment plants, --foot-height W held feet in the end posture,
-// --trajectory-weight W w1, --extra-cases 1 adds held-out cases reported apart, --foot-rule noise|constant the foot stillness rule
-// (--foot-stationary CM is the constant rule's bound; --foot-floor CM and --foot-noise-factor X the noise
-// rule's), --line-noise PX [--line-noise-seed S] a hand's low-frequency wobble on every drawn line,
-// --adaptive-limit DEG the end posture's widest adaptive joint limit, 0 = the fixed box, --hinge-side W
-// elbows and knees kept bending to the source's side in the end posture, 0 = free, --fit-camera 1 the
+// Usage: bench_refine [--repeats N] [--threads T] [knobs]   -> JSON on stdout
+// (diagnostics: the RefineOptions knobs of bench/refine_knobs.h (--spacing, --iterations, --velocity,
+// --foot-rule, --line-timing, ...) change the default method's, --extra-cases 1 adds held-out cases
+// reported apart, --line-noise PX [--line-noise-seed S] a hand's low-frequency wobble on every drawn line,
+// --fit-camera 1 the
 // camera `refine --clip` fits instead of the drawing's, with --place-each-figure 0|1, --tpose-scale 0|1
 // and --tpose-scale-tolerance F its options, --frames-method 0 skips continuity-frames: profiling)
 #include <algorithm>
@@ -37,6 +28,7 @@
 #include "motion/clip_ops.h"
 #include "refine/fit_camera.h"
 #include "refine/metrics.h"
+#include "bench/refine_knobs.h"
 #include "refine/refine.h"
 #include "refine/pen_wobble.h"
 #include "refine/synthetic_sketch.h"
@@ -79,45 +71,16 @@ int main(int argc, char** argv) {
   double lineNoisePx = 0;  // --line-noise PX: a hand's wobble on every drawn line (refine/pen_wobble.h)
   unsigned lineNoiseSeed = 1;
   for (int i = 1; i + 1 < argc; ++i) {
+    if (bench::parseRefineKnob(argv, i, defaults)) continue;
     if (!std::strcmp(argv[i], "--repeats")) repeats = std::atoi(argv[++i]);
     else if (!std::strcmp(argv[i], "--threads")) threads = std::atoi(argv[++i]);
-    else if (!std::strcmp(argv[i], "--torso-velocity")) defaults.weights.torsoVelocityScale = std::atof(argv[++i]);
-    else if (!std::strcmp(argv[i], "--adaptive-knots")) defaults.splineAdaptiveKnots = std::atof(argv[++i]);
-    else if (!std::strcmp(argv[i], "--spacing")) defaults.splineSpacingFrames = std::atof(argv[++i]);
-    else if (!std::strcmp(argv[i], "--iterations")) defaults.splineMaxIterations = std::atoi(argv[++i]);
-    else if (!std::strcmp(argv[i], "--frames-iterations")) defaults.maxIterations = std::atoi(argv[++i]);
-    else if (!std::strcmp(argv[i], "--plant-feet")) defaults.plantFeet = std::atoi(argv[++i]) != 0;
-    else if (!std::strcmp(argv[i], "--movable-plants")) defaults.movablePlants = std::atoi(argv[++i]) != 0;
-    else if (!std::strcmp(argv[i], "--velocity")) defaults.weights.velocity = std::atof(argv[++i]);
-    else if (!std::strcmp(argv[i], "--trajectory-weight")) defaults.weights.trajectory = std::atof(argv[++i]);
-    else if (!std::strcmp(argv[i], "--line-timing"))
-      defaults.lineTiming.mode = !std::strcmp(argv[++i], "arc-fraction") ? LineTiming::ArcFraction : LineTiming::MinimumJerk;
-    else if (!std::strcmp(argv[i], "--source-pace")) defaults.lineTiming.sourcePace = std::atof(argv[++i]);
-    else if (!std::strcmp(argv[i], "--line-tolerance")) defaults.splineLineTolerancePx = std::atof(argv[++i]);
-    else if (!std::strcmp(argv[i], "--line-rounds")) defaults.splineLineRounds = std::atoi(argv[++i]);
-    else if (!std::strcmp(argv[i], "--posture-iterations")) defaults.posture.maxIterations = std::atoi(argv[++i]);
-    else if (!std::strcmp(argv[i], "--foot-intent")) defaults.drawnFeetOverridePlants = std::atoi(argv[++i]) != 0;
-    else if (!std::strcmp(argv[i], "--foot-stationary")) defaults.drawnFootStationaryCm = std::atof(argv[++i]);
-    else if (!std::strcmp(argv[i], "--foot-rule"))
-      defaults.drawnFootStillness = !std::strcmp(argv[++i], "constant") ? FootStillnessRule::ConstantCm : FootStillnessRule::LineNoise;
-    else if (!std::strcmp(argv[i], "--foot-noise-factor")) defaults.drawnFootNoiseFactor = std::atof(argv[++i]);
-    else if (!std::strcmp(argv[i], "--foot-floor")) defaults.drawnFootFloorCm = std::atof(argv[++i]);
     else if (!std::strcmp(argv[i], "--line-noise")) lineNoisePx = std::atof(argv[++i]);
     else if (!std::strcmp(argv[i], "--line-noise-seed")) lineNoiseSeed = unsigned(std::atol(argv[++i]));
-    else if (!std::strcmp(argv[i], "--posture-fused")) defaults.posture.fusedChains = std::atoi(argv[++i]) != 0;
-    else if (!std::strcmp(argv[i], "--posture-tolerance")) defaults.posture.functionTolerance = std::atof(argv[++i]);
-    else if (!std::strcmp(argv[i], "--end-plant-gap")) defaults.endPlantGapCm = std::atof(argv[++i]);
-    else if (!std::strcmp(argv[i], "--foot-height")) defaults.posture.footHeight = std::atof(argv[++i]);
-    else if (!std::strcmp(argv[i], "--foot-plant")) defaults.weights.footPlant = defaults.weights.footPlantSpline = std::atof(argv[++i]);
-    else if (!std::strcmp(argv[i], "--free-torso")) defaults.freeTorsoForArmLines = std::atoi(argv[++i]) != 0;
-    else if (!std::strcmp(argv[i], "--torso-prior")) defaults.weights.torsoPostureScale = std::atof(argv[++i]);
     else if (!std::strcmp(argv[i], "--extra-cases")) extraCases = std::atoi(argv[++i]) != 0;
     else if (!std::strcmp(argv[i], "--fit-camera")) fitCamera = std::atoi(argv[++i]) != 0;
     else if (!std::strcmp(argv[i], "--place-each-figure")) cameraFit.placeEachFigure = std::atoi(argv[++i]) != 0;
     else if (!std::strcmp(argv[i], "--tpose-scale")) cameraFit.scaleFromTPose = std::atoi(argv[++i]) != 0;
     else if (!std::strcmp(argv[i], "--tpose-scale-tolerance")) cameraFit.tposeScaleTolerance = std::atof(argv[++i]);
-    else if (!std::strcmp(argv[i], "--adaptive-limit")) defaults.posture.adaptiveLimitMaxDegrees = std::atof(argv[++i]);
-    else if (!std::strcmp(argv[i], "--hinge-side")) defaults.posture.hingeSide = std::atof(argv[++i]);
     else if (!std::strcmp(argv[i], "--frames-method")) framesMethod = std::atoi(argv[++i]) != 0;
   }
   const std::string dir = std::string(MS_SHARED_DIR) + "/data/bandai-namco-1/data/";

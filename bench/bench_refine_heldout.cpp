@@ -9,13 +9,8 @@
 // Data: ../shared/data/bandai-namco-1 (Bandai Namco, 30 fps, cm).
 // Usage: bench_refine_heldout [--cases N] [--seed S] [--data DIR] [--dump-dir DIR]   -> JSON on stdout
 // (--dump-dir writes each case's sketch, case_NN.msketch.json, to run `motionsketch refine` on it against a
-// library without the sketch's clip; --trajectory-weight W, --velocity W, --posture-weight W, --spacing F,
-// --adaptive-knots S, --torso-velocity X,
-// --iterations N, --joint-limit DEG, --free-torso 0|1, --foot-stationary CM, --grow-camera 0|1,
-// --adaptive-limit DEG (end posture's widest adaptive joint limit, 0 = the fixed box), --hinge-side W (end
-// posture's elbows and knees kept bending to the source's side, 0 = free) change the default method's knobs,
-// for both methods; --foot-rule noise|constant, --foot-floor CM, --foot-noise-factor X the foot stillness
-// rule (refine/refine.h); --line-noise PX [--line-noise-seed S] adds a hand's low-frequency wobble to every
+// library without the sketch's clip; the RefineOptions knobs of bench/refine_knobs.h change the default
+// method's knobs, for both methods; --line-noise PX [--line-noise-seed S] adds a hand's low-frequency wobble to every
 // drawn line, refine/pen_wobble.h; --figure-jitter PX and --bone-error F a hand's noise on the figures;
 // --lines moving puts the two lines on the limb ends that travel farthest instead of two at random;
 // --min-duration S retrieval's shortest segment; --duration-prior W, --duration-prior-seconds S, --speed-weight W,
@@ -35,6 +30,7 @@
 #include "motion/clip_ops.h"
 #include "motion/forward_kinematics.h"
 #include "refine/metrics.h"
+#include "bench/refine_knobs.h"
 #include "refine/refine.h"
 #include "refine/pen_wobble.h"
 #include "refine/synthetic_sketch.h"
@@ -75,6 +71,7 @@ int main(int argc, char** argv) {
   bool movingLines = false;  // --lines moving: on the two limb ends that travel farthest (default: two at random)
   std::string dumpDir;  // where to write each case's sketch (case_NN.msketch.json), for the command line
   for (int i = 1; i + 1 < argc; ++i) {
+    if (bench::parseRefineKnob(argv, i, def)) continue;
     if (!std::strcmp(argv[i], "--cases")) cases = std::atoi(argv[++i]);
     else if (!std::strcmp(argv[i], "--seed")) seed = unsigned(std::atol(argv[++i]));
     else if (!std::strcmp(argv[i], "--data")) data = argv[++i];
@@ -86,33 +83,11 @@ int main(int argc, char** argv) {
     else if (!std::strcmp(argv[i], "--speed-floor")) retrievalKnobs.speedFloor = std::atof(argv[++i]);
     else if (!std::strcmp(argv[i], "--joint-jitter")) jointBreakdown = std::atoi(argv[++i]) != 0;
     else if (!std::strcmp(argv[i], "--lines")) movingLines = !std::strcmp(argv[++i], "moving");
-    else if (!std::strcmp(argv[i], "--trajectory-weight")) def.weights.trajectory = std::atof(argv[++i]);
-    else if (!std::strcmp(argv[i], "--line-timing"))
-      def.lineTiming.mode = !std::strcmp(argv[++i], "arc-fraction") ? LineTiming::ArcFraction : LineTiming::MinimumJerk;
-    else if (!std::strcmp(argv[i], "--source-pace")) def.lineTiming.sourcePace = std::atof(argv[++i]);
-    else if (!std::strcmp(argv[i], "--line-tolerance")) def.splineLineTolerancePx = std::atof(argv[++i]);
-    else if (!std::strcmp(argv[i], "--line-rounds")) def.splineLineRounds = std::atoi(argv[++i]);
-    else if (!std::strcmp(argv[i], "--velocity")) def.weights.velocity = std::atof(argv[++i]);
-    else if (!std::strcmp(argv[i], "--posture-weight")) def.weights.posture = std::atof(argv[++i]);
-    else if (!std::strcmp(argv[i], "--torso-velocity")) def.weights.torsoVelocityScale = std::atof(argv[++i]);
-    else if (!std::strcmp(argv[i], "--adaptive-knots")) def.splineAdaptiveKnots = std::atof(argv[++i]);
-    else if (!std::strcmp(argv[i], "--spacing")) def.splineSpacingFrames = std::atof(argv[++i]);
-    else if (!std::strcmp(argv[i], "--iterations")) def.splineMaxIterations = std::atoi(argv[++i]);
-    else if (!std::strcmp(argv[i], "--joint-limit")) def.jointLimitDegrees = std::atof(argv[++i]);
     else if (!std::strcmp(argv[i], "--fit-camera")) fitCamera = std::atoi(argv[++i]) != 0;
-    else if (!std::strcmp(argv[i], "--foot-stationary")) def.drawnFootStationaryCm = std::atof(argv[++i]);
-    else if (!std::strcmp(argv[i], "--foot-rule"))
-      def.drawnFootStillness = !std::strcmp(argv[++i], "constant") ? FootStillnessRule::ConstantCm : FootStillnessRule::LineNoise;
-    else if (!std::strcmp(argv[i], "--foot-noise-factor")) def.drawnFootNoiseFactor = std::atof(argv[++i]);
-    else if (!std::strcmp(argv[i], "--foot-floor")) def.drawnFootFloorCm = std::atof(argv[++i]);
     else if (!std::strcmp(argv[i], "--line-noise")) lineNoisePx = std::atof(argv[++i]);
     else if (!std::strcmp(argv[i], "--line-noise-seed")) lineNoiseSeed = unsigned(std::atol(argv[++i]));
-    else if (!std::strcmp(argv[i], "--free-torso")) def.freeTorsoForArmLines = std::atoi(argv[++i]) != 0;
     else if (!std::strcmp(argv[i], "--figure-jitter")) figureJitterPx = std::atof(argv[++i]);
     else if (!std::strcmp(argv[i], "--bone-error")) boneError = std::atof(argv[++i]);
-    else if (!std::strcmp(argv[i], "--grow-camera")) def.growCameraToReach = std::atoi(argv[++i]) != 0;
-    else if (!std::strcmp(argv[i], "--adaptive-limit")) def.posture.adaptiveLimitMaxDegrees = std::atof(argv[++i]);
-    else if (!std::strcmp(argv[i], "--hinge-side")) def.posture.hingeSide = std::atof(argv[++i]);
   }
   std::vector<Clip> clips;
   std::vector<std::string> paths;
