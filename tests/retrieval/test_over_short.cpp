@@ -7,34 +7,17 @@
 
 #include <cmath>
 
-#include "motion/library.h"
 #include "retrieval/segment_prior.h"
 #include "retrieval/sketch_retrieval.h"
 #include "retrieval/synthetic_sketch.h"
+#include "tests/retrieval/shared_library.h"
 #include "tests/test_util.h"
 
 using namespace ms;
 
 namespace {
 
-struct Shared {
-  std::vector<Clip> clips;
-  JointRoles roles;
-};
-
-const Shared& shared() {
-  static Shared* s = [] {
-    auto* out = new Shared;
-    auto lib = Library::open(":memory:");
-    (*lib)->import({test::sharedDataDir()});
-    out->clips = (*lib)->loadAllClips();
-    out->roles = *mapJointRoles(*out->clips[0].skeleton);
-    return out;
-  }();
-  return *s;
-}
-
-int clipIndex(const Shared& sh, const std::string& suffix) {
+int clipIndex(const test::SharedLibrary& sh, const std::string& suffix) {
   for (size_t c = 0; c < sh.clips.size(); ++c) {
     const std::string& n = sh.clips[c].name;
     if (n.size() >= suffix.size() && n.compare(n.size() - suffix.size(), suffix.size(), suffix) == 0) return int(c);
@@ -91,7 +74,7 @@ TEST(OverShort, CostsAreZeroWhereTheyClaim) {
 // a segment of at least half the drawn length.
 TEST(OverShort, LongSketchWithAlikeFiguresGetsAComparableSegment) {
   MS_REQUIRE_SHARED_DATA();
-  const Shared& sh = shared();
+  const test::SharedLibrary& sh = test::sharedLibrary();
   const int b = clipIndex(sh, "guide_chimpira_001");
   ASSERT_GE(b, 0);
   std::vector<Clip> others;
@@ -113,8 +96,8 @@ TEST(OverShort, LongSketchWithAlikeFiguresGetsAComparableSegment) {
 // not a longer one around it.
 TEST(OverShort, QuickMotionsStillGetShortSegments) {
   MS_REQUIRE_SHARED_DATA();
-  const Shared& sh = shared();
-  const SketchRetriever r = SketchRetriever::build(sh.clips);
+  const test::SharedLibrary& sh = test::sharedLibrary();
+  const SketchRetriever& r = sh.retriever();
   struct Case {
     const char* clip;
     int start, end;  // the 9-frame window in which a limb end travels farthest

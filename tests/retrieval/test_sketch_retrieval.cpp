@@ -5,35 +5,16 @@
 #include <random>
 
 #include "motion/forward_kinematics.h"
-#include "motion/library.h"
 #include "recon/sketch_view.h"
 #include "retrieval/posture_kernel.h"
 #include "retrieval/sketch_retrieval.h"
 #include "retrieval/synthetic_sketch.h"
+#include "tests/retrieval/shared_library.h"
 #include "tests/test_util.h"
 
 using namespace ms;
 
 namespace {
-
-struct Shared {
-  std::vector<Clip> clips;
-  SketchRetriever retriever;
-  JointRoles roles;
-};
-
-const Shared& shared() {
-  static Shared* s = [] {
-    auto* out = new Shared;
-    auto lib = Library::open(":memory:");
-    (*lib)->import({test::sharedDataDir()});
-    out->clips = (*lib)->loadAllClips();
-    out->retriever = SketchRetriever::build(out->clips);
-    out->roles = *mapJointRoles(*out->clips[0].skeleton);
-    return out;
-  }();
-  return *s;
-}
 
 bool overlapsHalf(const RetrievalResult& r, const std::string& clip, int s, int e) {
   if (r.clip != clip) return false;
@@ -41,7 +22,7 @@ bool overlapsHalf(const RetrievalResult& r, const std::string& clip, int s, int 
   return 2 * ov >= e - s + 1;
 }
 
-SketchDocument cleanSketch(const Shared& sh, int clip, int start, int end, double yaw, std::uint32_t seed) {
+SketchDocument cleanSketch(const test::SharedLibrary& sh, int clip, int start, int end, double yaw, std::uint32_t seed) {
   SketchNoise noise;  // no noise
   auto doc = syntheticSketch(sh.clips[clip], sh.roles, start, end, yaw, 10, noise, seed);
   EXPECT_TRUE(doc.ok());
@@ -53,20 +34,20 @@ SketchDocument cleanSketch(const Shared& sh, int clip, int start, int end, doubl
 // Bad sketches: each error names the joint at fault.
 TEST(SketchRetrieval, BadSketchesNameTheJoint) {
   MS_REQUIRE_SHARED_DATA();
-  const Shared& sh = shared();
+  const test::SharedLibrary& sh = test::sharedLibrary();
   SketchDocument good = cleanSketch(sh, 0, 10, 60, 30, 1);
   RetrievalOptions o;
   {
     SketchDocument d = good;
     d.initial.joints[int(SketchJoint::l_knee)].reset();
-    auto r = sh.retriever.retrieve(d, o, nullptr, "s.msketch.json");
+    auto r = sh.retriever().retrieve(d, o, nullptr, "s.msketch.json");
     ASSERT_FALSE(r.ok());
     EXPECT_EQ(r.error().field, "initial.joints.l_knee");
   }
   {
     SketchDocument d = good;
     d.closing.set(SketchJoint::r_wrist, {1e6, 10});
-    auto r = sh.retriever.retrieve(d, o);
+    auto r = sh.retriever().retrieve(d, o);
     ASSERT_FALSE(r.ok());
     EXPECT_EQ(r.error().field, "closing.joints.r_wrist");
     EXPECT_NE(r.error().message.find("outside"), std::string::npos);
@@ -74,34 +55,34 @@ TEST(SketchRetrieval, BadSketchesNameTheJoint) {
   {
     SketchDocument d = good;
     d.tpose.set(SketchJoint::r_elbow, d.tpose.at(SketchJoint::r_shoulder));
-    auto r = sh.retriever.retrieve(d, o);
+    auto r = sh.retriever().retrieve(d, o);
     ASSERT_FALSE(r.ok());
     EXPECT_EQ(r.error().field, "tpose.joints.r_elbow");
     EXPECT_NE(r.error().message.find("zero length"), std::string::npos);
   }
-  EXPECT_TRUE(sh.retriever.retrieve(good, o).ok());
+  EXPECT_TRUE(sh.retriever().retrieve(good, o).ok());
 }
 
 // Feature memory stays under 200 bytes a frame; every clip is in the store.
 TEST(SketchRetrieval, StoreIsCompact) {
   MS_REQUIRE_SHARED_DATA();
-  const PostureStore& st = shared().retriever.store();
+  const PostureStore& st = test::sharedLibrary().retriever().store();
   EXPECT_EQ(st.frames, 31914);
   EXPECT_EQ(st.clips.size(), 174u);
   EXPECT_LT(double(st.featureBytes()) / st.frames, 200.0);
   // Reconstructed world joints agree with forward kinematics to the quantum.
-  const Clip& c = shared().clips[3];
+  const Clip& c = test::sharedLibrary().clips[3];
   auto p = framePositions(c, 17);
   int g = st.clips[3].firstFrame + 17;
   for (int j = 0; j < kPostureJoints; ++j)
-    EXPECT_LT(length(st.worldJoint(g, j) - p[shared().roles.joint[j]]), 0.02) << j;
+    EXPECT_LT(length(st.worldJoint(g, j) - p[test::sharedLibrary().roles.joint[j]]), 0.02) << j;
 }
 
 // The SIMD kernel computes the same Dist as the scalar reference.
 TEST(SketchRetrieval, KernelMatchesScalarDistance) {
   MS_REQUIRE_SHARED_DATA();
-  const Shared& sh = shared();
-  const PostureStore& st = sh.retriever.store();
+  const test::SharedLibrary& sh = test::sharedLibrary();
+  const PostureStore& st = sh.retriever().store();
   std::mt19937 rng(3);
   SketchDocument d = cleanSketch(sh, 5, 0, 40, 70, 2);
   std::array<Vec2, kPostureJoints> fig;
@@ -129,7 +110,7 @@ TEST(SketchRetrieval, KernelMatchesScalarDistance) {
 // camera lays the start frame onto the drawn initial figure.
 TEST(SketchRetrieval, FindsCleanSegments) {
   MS_REQUIRE_SHARED_DATA();
-  const Shared& sh = shared();
+  const test::SharedLibrary& sh = test::sharedLibrary();
   std::mt19937 rng(21);
   int firstDefault = 0, top5Paper = 0, n = 8;
   for (int i = 0; i < n; ++i) {
@@ -139,7 +120,7 @@ TEST(SketchRetrieval, FindsCleanSegments) {
     SketchDocument d = cleanSketch(sh, c, start, start + len, yaw, rng());
     RetrievalOptions o;
     o.top = 5;
-    auto def = sh.retriever.retrieve(d, o);
+    auto def = sh.retriever().retrieve(d, o);
     ASSERT_TRUE(def.ok());
     ASSERT_FALSE(def->empty());
     if (overlapsHalf(def->front(), sh.clips[c].name, start, start + len)) {
@@ -153,7 +134,7 @@ TEST(SketchRetrieval, FindsCleanSegments) {
       EXPECT_LE(r.score, (*def)[def->size() - 1].score);
     }
     o.method = RetrievalMethod::paper;
-    auto pap = sh.retriever.retrieve(d, o);
+    auto pap = sh.retriever().retrieve(d, o);
     ASSERT_TRUE(pap.ok());
     for (const auto& r : *pap)
       if (overlapsHalf(r, sh.clips[c].name, start, start + len)) {
@@ -172,7 +153,7 @@ TEST(SketchRetrieval, FindsCleanSegments) {
 // method (which, with its threshold, mostly finds nothing at this noise).
 TEST(SketchRetrieval, FindsNoisySegments) {
   MS_REQUIRE_SHARED_DATA();
-  const Shared& sh = shared();
+  const test::SharedLibrary& sh = test::sharedLibrary();
   std::mt19937 rng(33);
   int top5Default = 0, top5Paper = 0, n = 12;
   for (int i = 0; i < n; ++i) {
@@ -189,7 +170,7 @@ TEST(SketchRetrieval, FindsNoisySegments) {
       RetrievalOptions o;
       o.top = 5;
       o.method = m == 0 ? RetrievalMethod::improved : RetrievalMethod::paper;
-      auto res = sh.retriever.retrieve(*d, o);
+      auto res = sh.retriever().retrieve(*d, o);
       ASSERT_TRUE(res.ok());
       for (const auto& r : *res)
         if (overlapsHalf(r, sh.clips[c].name, start, start + len)) {
@@ -207,7 +188,7 @@ TEST(SketchRetrieval, FindsNoisySegments) {
 // of short segments (where other cycles of the same clip compete).
 TEST(SketchRetrieval, CameraFitReRankingFindsMoreFirst) {
   MS_REQUIRE_SHARED_DATA();
-  const Shared& sh = shared();
+  const test::SharedLibrary& sh = test::sharedLibrary();
   std::mt19937 rng(21);
   int first[2] = {0, 0}, refused = 0;
   const int n = 100;
@@ -226,7 +207,7 @@ TEST(SketchRetrieval, CameraFitReRankingFindsMoreFirst) {
       RetrievalOptions o;
       o.top = 5;
       if (m == 0) o.fitCandidates = 0;
-      auto res = sh.retriever.retrieve(*d, o);
+      auto res = sh.retriever().retrieve(*d, o);
       if (!res.ok()) {  // a noisy pelvis can have no plane (exit 2 in the CLI); both methods refuse it alike
         ++refused;
         break;
@@ -244,7 +225,7 @@ TEST(SketchRetrieval, CameraFitReRankingFindsMoreFirst) {
 // the setting, on sketches of 20-90 frame segments.
 TEST(SketchRetrieval, ResultsSpanTheMinimumDuration) {
   MS_REQUIRE_SHARED_DATA();
-  const Shared& sh = shared();
+  const test::SharedLibrary& sh = test::sharedLibrary();
   std::mt19937 rng(5);
   int shortWithout = 0;
   for (int i = 0; i < 12; ++i) {
@@ -260,7 +241,7 @@ TEST(SketchRetrieval, ResultsSpanTheMinimumDuration) {
       RetrievalOptions o;
       o.top = 10;
       o.minDurationSeconds = minSeconds;
-      auto res = sh.retriever.retrieve(*d, o);
+      auto res = sh.retriever().retrieve(*d, o);
       ASSERT_TRUE(res.ok());
       const int minFrames = std::max(1, int(std::lround(minSeconds * 30)));
       for (const auto& r : *res) {
