@@ -122,7 +122,7 @@ int main(int argc, char** argv) {
                         {"line_noise_px", lineNoisePx}, {"line_noise_seed", lineNoiseSeed},
                         {"posture_adaptive_limit_max_deg", defaults.posture.adaptiveLimitMaxDegrees},
                         {"cases", nlohmann::json::array()}};
-  std::vector<double> allTimes, allCpu, extraTimes, extraCpu;
+  std::vector<double> allTimes, allCpu, extraTimes, extraCpu, allMin, extraMin;
   std::vector<Case> allCases = cases;
   if (extraCases) allCases.insert(allCases.end(), extra.begin(), extra.end());
   for (size_t ci = 0; ci < allCases.size(); ++ci) {
@@ -227,6 +227,11 @@ int main(int argc, char** argv) {
     cj["continuity"]["median_ms"] = median(tSpline);
     cj["continuity"]["median_cpu_ms"] = median(cpuSpline);
     cj["continuity"]["median_posture_ms"] = median(posturePerRun);
+    // The fastest run: on a shared host other work only ever adds time, so
+    // the least disturbed run is the steadiest figure to compare changes by.
+    cj["continuity"]["min_ms"] = *std::min_element(tSpline.begin(), tSpline.end());
+    cj["continuity"]["min_cpu_ms"] = *std::min_element(cpuSpline.begin(), cpuSpline.end());
+    (isExtra ? extraMin : allMin).push_back(cj["continuity"]["min_ms"].get<double>());
     (isExtra ? extraCpu : allCpu).insert((isExtra ? extraCpu : allCpu).end(), cpuSpline.begin(), cpuSpline.end());
     cj["continuity_frames"] = metricsJson(*frames);
     cj["continuity_frames"]["median_ms"] = median(tFrames);
@@ -273,9 +278,11 @@ int main(int argc, char** argv) {
   if (extraCases) {
     out["median_ms_extra_cases"] = median(extraTimes);
     out["median_cpu_ms_extra_cases"] = median(extraCpu);
+    out["median_min_ms_extra_cases"] = median(extraMin);
   }
   out["median_ms_all_cases"] = median(allTimes);  // the default method (continuity)
   out["median_cpu_ms_all_cases"] = median(allCpu);
+  out["median_min_ms_all_cases"] = median(allMin);  // per case its fastest run, then the median over cases
   std::cout << out.dump(2) << "\n";
   return 0;
 }

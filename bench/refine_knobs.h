@@ -41,6 +41,8 @@ inline bool parseRefineKnob(char** argv, int& i, RefineOptions& o) {
   else if (is("--spacing")) o.splineSpacingFrames = real();
   else if (is("--adaptive-knots")) o.splineAdaptiveKnots = real();
   else if (is("--iterations")) o.splineMaxIterations = integer();
+  else if (is("--spline-tolerance")) o.splineTolerance = real();
+  else if (is("--step-length")) o.splineStepLength = integer() != 0;
   else if (is("--frames-iterations")) o.maxIterations = integer();
   else if (is("--line-timing"))
     o.lineTiming.mode = !std::strcmp(argv[++i], "arc-fraction") ? LineTiming::ArcFraction : LineTiming::MinimumJerk;

@@ -153,7 +153,10 @@ struct RefineOptions {
                                      // raised lines already within 5 px and their jitter (walk 2.06 -> 2.15x)
   LineTimingOptions lineTiming;   // every method: which drawn point each frame is pulled to (refine/line_timing.h)
   int splineMaxIterations = 25;   // Continuity: Levenberg-Marquardt iterations (most cases stop earlier, by tolerance)
-  double splineTolerance = 2e-3;  // Continuity: stop when a step lowers the cost by less than this fraction
+  double splineTolerance = 5e-3;  // Continuity: stop when a step lowers the cost by less than this fraction
+                                  // (2e-3 before the shortened steps below, which reach it in fewer steps)
+  bool splineStepLength = true;  // Continuity: shorten a step that overshoots to the least of the cost's
+                                 // parabola along it (false = full steps, the previous solve)
   bool splineReferenceSolver = false;  // Continuity: the previous linear algebra and autodiff Jacobians
                                        // (same objective and steps, slower; detail/spline_solve.cpp), for tests
   int threads = 1;  // >= 2: Ceres threads, the end postures in parallel

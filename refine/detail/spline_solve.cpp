@@ -422,7 +422,29 @@ int solveContinuitySpline(Clip& clip, const Clip& timing, const JointRoles& role
   auto t0 = Clock::now();
   double cost = evaluate(x, true);
   tEval += since(t0);
-  int iterations = 0;
+  int iterations = 0, shortenedSteps = 0;
+  // Step length (RefineOptions::splineStepLength): the cost along the step,
+  // f(a) ~ f(0) + a g.step + a^2 c with c from f(1), is least at
+  // a* = -g.step / 2c. Where the lines and the priors pull against each
+  // other the Gauss-Newton model misses curvature and the full step
+  // overshoots (gain ratios of 0.2-0.4 over many iterations); a* < 0.9
+  // is tried (never below 0.1), and kept where it costs less. On return
+  // `trial` and `trialCost` are the point taken; true when shortened.
+  auto shortened = [&](const Eigen::VectorXd& step, Eigen::VectorXd& trial, double& trialCost) {
+    if (!o.splineStepLength) return false;
+    const double slope = g.dot(step), c = trialCost - cost - slope;
+    if (!(slope < 0) || !(c > 0)) return false;
+    const double a = std::max(0.1, -slope / (2 * c));
+    if (a >= 0.9) return false;
+    Eigen::VectorXd shorter = x + a * step;
+    auto tt = Clock::now();
+    const double shorterCost = evaluate(shorter, false);
+    tTrial += since(tt);
+    if (!(shorterCost < trialCost)) return false;
+    trial = std::move(shorter), trialCost = shorterCost;
+    ++shortenedSteps;
+    return true;
+  };
   auto levenbergMarquardt = [&] {  // from x, cost, lambda: on until converged or out of iterations
     for (int it = 0; it < o.splineMaxIterations; ++it) {
       ++iterations;
@@ -467,10 +489,13 @@ int solveContinuitySpline(Clip& clip, const Clip& timing, const JointRoles& role
         Eigen::VectorXd Hs = H.multiply(step);
         const double predicted = -(g.dot(step) + 0.5 * step.dot(Hs));
         const double rho = predicted > 0 ? (cost - trialCost) / predicted : -1;
+        shortened(step, trial, trialCost);
         if (trialCost < cost) {
           const double decrease = (cost - trialCost) / std::max(cost, 1e-12);
           x = trial;
-          lambda *= std::max(1.0 / 3, 1 - std::pow(2 * rho - 1, 3));
+          // Where only a shortened step went down hill (rho <= 0 for the full
+          // step), damp more.
+          lambda *= rho > 0 ? std::max(1.0 / 3, 1 - std::pow(2 * rho - 1, 3)) : 2.0;
           lambda = std::max(lambda, 1e-9);
           nu = 2;
           accepted = true;
@@ -535,9 +560,9 @@ int solveContinuitySpline(Clip& clip, const Clip& timing, const JointRoles& role
   }
   if (std::getenv("MS_REFINE_PROFILE"))  // diagnostics for bench_refine runs
     std::fprintf(stderr,
-                 "spline solve%s: N=%d plants=%d nnz=%zu iterations=%d attempts=%d eval %.1f ms, factor %.1f ms, trial %.1f ms, "
+                 "spline solve%s: N=%d plants=%d nnz=%zu iterations=%d shortened=%d attempts=%d eval %.1f ms, factor %.1f ms, trial %.1f ms, "
                  "total %.1f ms\n",
-                 reference ? " (reference)" : "", N, L.plants, pattern.size(), iterations, attempts, tEval, tFactor, tTrial,
+                 reference ? " (reference)" : "", N, L.plants, pattern.size(), iterations, shortenedSteps, attempts, tEval, tFactor, tTrial,
                  since(tStart));
 
   // Clamp controls to the limits, then every frame's delta from the spline.
