@@ -62,7 +62,7 @@ double median(std::vector<double> v) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  int repeats = 15, threads = 1;
+  int repeats = 15, threads = RefineOptions{}.threads;
   bool extraCases = false;
   bool fitCamera = false;  // --fit-camera 1: refine under the camera fitted to the figures, as `refine --clip` does
   CameraFitOptions cameraFit;  // --place-each-figure 0|1

@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <deque>
+#include <mutex>
 
 #include "motion/forward_kinematics.h"
 #include "refine/foot_contact.h"
@@ -96,6 +98,59 @@ class MonotoneResidual : public ceres::SizedCostFunction<1, 1, 1> {
   double weight_;
 };
 
+// The last few minimum-jerk timings and their inputs. One refinement asks
+// for the same line's timing three times (the solve, the trajectory metric,
+// the kept plants), a redraw asks again for the lines it left alone, and
+// each solve is a few milliseconds; the answer is a pure function of the
+// inputs, compared here in full.
+class TimingMemo {
+ public:
+  bool find(const std::vector<Vec2>& path, const std::vector<Vec2>& drawn, const LineTimingOptions& o,
+            const std::vector<char>& still, std::vector<Vec2>& out) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    for (const Entry& e : entries_)
+      if (same(e, path, drawn, o, still)) {
+        out = e.out;
+        return true;
+      }
+    return false;
+  }
+  void add(const std::vector<Vec2>& path, const std::vector<Vec2>& drawn, const LineTimingOptions& o,
+           const std::vector<char>& still, const std::vector<Vec2>& out) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (entries_.size() >= kEntries) entries_.pop_front();
+    entries_.push_back({path, drawn, o, still, out});
+  }
+
+ private:
+  static constexpr size_t kEntries = 16;
+  struct Entry {
+    std::vector<Vec2> path, drawn;
+    LineTimingOptions options;
+    std::vector<char> still;
+    std::vector<Vec2> out;
+  };
+  static bool samePoints(const std::vector<Vec2>& a, const std::vector<Vec2>& b) {
+    if (a.size() != b.size()) return false;
+    for (size_t i = 0; i < a.size(); ++i)
+      if (a[i].x != b[i].x || a[i].y != b[i].y) return false;
+    return true;
+  }
+  static bool same(const Entry& e, const std::vector<Vec2>& path, const std::vector<Vec2>& drawn,
+                   const LineTimingOptions& o, const std::vector<char>& still) {
+    return e.options.mode == o.mode && e.options.sourcePace == o.sourcePace && e.options.holdSpeed == o.holdSpeed &&
+           e.options.maxIterations == o.maxIterations && e.still == still && samePoints(e.path, path) &&
+           samePoints(e.drawn, drawn);
+  }
+  std::mutex mutex_;
+  std::deque<Entry> entries_;
+};
+
+TimingMemo& timingMemo() {
+  static TimingMemo memo;
+  return memo;
+}
+
 }  // namespace
 
 std::vector<Vec2> timeDrawnLine(const std::vector<Vec2>& sourcePath, const std::vector<Vec2>& orientedDrawn,
@@ -105,6 +160,8 @@ std::vector<Vec2> timeDrawnLine(const std::vector<Vec2>& sourcePath, const std::
   const double L = line.total();
   if (o.mode == LineTiming::ArcFraction || n < 5 || L <= 1e-6) return matchByArcFraction(sourcePath, orientedDrawn);
 
+  std::vector<Vec2> out;
+  if (timingMemo().find(sourcePath, orientedDrawn, o, still, out)) return out;
   const std::vector<double> u = arcFractions(sourcePath);
   std::vector<double> s(n);
   for (int f = 0; f < n; ++f) s[f] = u[f] * L;
@@ -138,11 +195,12 @@ std::vector<Vec2> timeDrawnLine(const std::vector<Vec2>& sourcePath, const std::
   ceres::Solver::Summary summary;
   ceres::Solve(so, &problem, &summary);
 
-  std::vector<Vec2> out(n);
+  out.resize(n);
   for (int f = 0; f < n; ++f) {
     Vec2 t;
     line.at(f == 0 ? 0.0 : f + 1 == n ? L : s[f], out[f], t);
   }
+  timingMemo().add(sourcePath, orientedDrawn, o, still, out);
   return out;
 }
 

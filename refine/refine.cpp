@@ -130,6 +130,9 @@ Expected<RefineResult> refineSegment(const Clip& segment, const JointRoles& role
   std::thread closingThread;
   if (o.threads >= 2) closingThread = std::thread(closingPosture);
   r.iterations += adjustPosture(ends, 0, roles, sketch.initial, camera, po, holdsFirst).iterations;
+  // The lines' timing depends on the segment alone: found here while the
+  // closing posture runs, it is remembered for the solve (line_timing.cpp).
+  if (o.threads >= 2) (void)refine_detail::matchTargets(segment, roles, targets, camera, o.lineTiming);
   if (o.threads >= 2) closingThread.join();
   else closingPosture();
   r.iterations += closing.iterations;

@@ -159,7 +159,8 @@ struct RefineOptions {
                                  // parabola along it (false = full steps, the previous solve)
   bool splineReferenceSolver = false;  // Continuity: the previous linear algebra and autodiff Jacobians
                                        // (same objective and steps, slower; detail/spline_solve.cpp), for tests
-  int threads = 1;  // >= 2: Ceres threads, the end postures in parallel
+  int threads = 2;  // >= 2: Ceres threads; the closing posture on a second thread while the initial
+                    // posture and the lines' timing run (1: all on the calling thread)
   // Grow the camera's scale where a drawn end-figure bone is longer than the
   // segment's bone can reach under it (refine/fit_camera.h,
   // cameraReachingSketch): without it posture adjustment stops short of the
