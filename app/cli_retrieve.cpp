@@ -1,4 +1,5 @@
-// `motionsketch retrieve SKETCH [--db F] [--top K] [--method paper|default] [--json]`:
+// `motionsketch retrieve SKETCH [--db F] [--top K] [--method paper|default]
+// [--duration-prior W] [--speed-weight W] [--json]`:
 // sketch to ranked motion segments (docs/retrieval.md).
 #include <CLI/CLI.hpp>
 #include <chrono>
@@ -19,6 +20,7 @@ struct RetrieveArgs {
   std::string sketch, db, method = "default", pivot = "spine";
   int top = 10, threads = 2, rerank = RetrievalOptions{}.fitCandidates;
   double threshold = 10;
+  double durationPrior = RetrievalOptions{}.durationPriorWeight, speedWeight = RetrievalOptions{}.speedWeight;
   std::optional<double> trajectoryThreshold;
   bool json = false;
 };
@@ -60,6 +62,7 @@ int runRetrieve(const RetrieveArgs& a) {
   o.top = a.top, o.threads = a.threads, o.postureThreshold = a.threshold;
   o.fitCandidates = a.rerank;
   o.trajectoryThreshold = a.trajectoryThreshold;
+  o.durationPriorWeight = a.durationPrior, o.speedWeight = a.speedWeight;
   RetrievalStats st;
   auto res = retriever.retrieve(*doc, o, &st, a.sketch);
   if (!res) {
@@ -123,6 +126,12 @@ void addRetrieveCommands(CLI::App& app, Registry& reg) {
   cmd->add_option("--threads", args->threads, "Search threads")->check(CLI::PositiveNumber);
   cmd->add_option("--rerank", args->rerank, "Default method: best segments re-ranked by a camera fit to the whole sketch (0 = off)")
       ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--duration-prior", args->durationPrior,
+                  "Default method: cost (nats) of a segment shorter than 1 s, per ln(1 s / duration) (0 = off)")
+      ->check(CLI::Range(0.0, 100.0));
+  cmd->add_option("--speed-weight", args->speedWeight,
+                  "Default method: cost (nats) of lines drawn longer than the segment's paths, per ln of the ratio (0 = off)")
+      ->check(CLI::Range(0.0, 100.0));
   cmd->add_flag("--json", args->json, "Print one JSON object on stdout");
   reg.add(cmd, [args] { return runRetrieve(*args); });
 }
