@@ -139,3 +139,34 @@ TEST(LineTiming, TheRefinedMotionFollowsTheLineAsCloselyAndJittersLess) {
   EXPECT_LT(jerk->metrics.footSkateCm, arc->metrics.footSkateCm + 0.05);
   EXPECT_NEAR(arc->metrics.trajectoryErrorPx, arc->metrics.trajectoryArcFractionErrorPx, 1e-9);
 }
+
+TEST(LineTiming, ARememberedTimingIsTheTimingOfItsOwnInputs) {
+  MS_REQUIRE_SHARED_DATA();
+  // timeDrawnLine remembers its last answers (line_timing.cpp): asked again
+  // for a line it answers the same, for a changed line it solves anew, and
+  // after more lines than it keeps it solves again to the same answer.
+  auto c = test::makeRefineCase("dataset-1_walk_normal_001", "dataset-1_walk_happy_001", {SketchJoint::r_wrist}, 60, 5);
+  const int wrist = c.roles[SketchJoint::r_wrist];
+  const std::vector<Vec2> source = projectedPath(c.source, wrist, c.camera);
+  const std::vector<Vec2> line = orientedSketchLine(c.sketch.trajectories[0], c.sketch, source);
+  const std::vector<Vec2> first = timeDrawnLine(source, line);
+  expectSamePoints(timeDrawnLine(source, line), first);
+  std::vector<Vec2> moved = line;
+  moved[moved.size() / 2].x += 40;  // one vertex of the drawing moved
+  const std::vector<Vec2> other = timeDrawnLine(source, moved);
+  double differs = 0;
+  for (size_t f = 0; f < other.size(); ++f) differs = std::max(differs, length(other[f] - first[f]));
+  EXPECT_GT(differs, 1.0);
+  LineTimingOptions slower;
+  slower.sourcePace = 1.0;  // other options: not the remembered answer either
+  const std::vector<Vec2> paced = timeDrawnLine(source, line, slower);
+  differs = 0;
+  for (size_t f = 0; f < paced.size(); ++f) differs = std::max(differs, length(paced[f] - first[f]));
+  EXPECT_GT(differs, 0.1);
+  for (int k = 0; k < 20; ++k) {  // more lines than the memory holds
+    std::vector<Vec2> shifted = line;
+    for (Vec2& p : shifted) p.y += 1 + k;
+    (void)timeDrawnLine(source, shifted);
+  }
+  expectSamePoints(timeDrawnLine(source, line), first);
+}

@@ -212,3 +212,38 @@ TEST(SplineSolver, DenserAdaptiveKnotsFollowTheLinesCloserWithoutAddingJitter) {
   EXPECT_LT(now->metrics.jitter, 1.1 * before->metrics.jitter);
   EXPECT_LT(now->metrics.maxBoneLengthChange, 1e-6);
 }
+
+TEST(SplineSolver, ShortenedStepsReachTheSameMotionInFewerIterations) {
+  MS_REQUIRE_SHARED_DATA();
+  // bench_refine's walk: the lines and the priors pull against each other,
+  // and full Gauss-Newton steps overshoot (gain ratios 0.2-0.4) for many
+  // iterations. Measured: 61 iterations in all (the two postures included)
+  // with shortened steps, 71 without; the same trajectory error and jitter.
+  auto c = test::makeRefineCase("dataset-1_walk_normal_001", "dataset-1_walk_happy_001",
+                                {SketchJoint::r_wrist, SketchJoint::l_ankle}, 60, 5);
+  RefineOptions shortened, full;
+  full.splineStepLength = false;
+  auto a = refineSegment(c.source, c.roles, c.sketch, c.camera, shortened);
+  auto b = refineSegment(c.source, c.roles, c.sketch, c.camera, full);
+  ASSERT_TRUE(a.ok() && b.ok());
+  EXPECT_LT(a->iterations, b->iterations - 5);
+  EXPECT_LT(a->metrics.trajectoryErrorPx, b->metrics.trajectoryErrorPx + 0.3);
+  EXPECT_LT(a->metrics.jitter, 1.05 * b->metrics.jitter);
+  EXPECT_LT(a->metrics.trajectoryErrorPx, 5.0);
+}
+
+TEST(SplineSolver, OneOrTwoThreadsGiveTheSameMotion) {
+  MS_REQUIRE_SHARED_DATA();
+  // threads 2 adjusts the closing posture on a second thread and times the
+  // lines meanwhile: the same arithmetic as on one thread.
+  auto c = test::makeRefineCase("dataset-1_punch_normal_001", "dataset-1_punch_normal_002",
+                                {SketchJoint::r_wrist, SketchJoint::l_wrist}, 30, 10);
+  RefineOptions one, two;
+  one.threads = 1, two.threads = 2;
+  auto a = refineSegment(c.source, c.roles, c.sketch, c.camera, one);
+  auto b = refineSegment(c.source, c.roles, c.sketch, c.camera, two);
+  ASSERT_TRUE(a.ok() && b.ok());
+  EXPECT_GT(maxJointDistance(a->clip, c.source), 5.0);
+  EXPECT_LT(maxJointDistance(a->clip, b->clip), 1e-9);
+  EXPECT_EQ(a->iterations, b->iterations);
+}
