@@ -154,7 +154,7 @@ struct RefineOptions {
   LineTimingOptions lineTiming;   // every method: which drawn point each frame is pulled to (refine/line_timing.h)
   int splineMaxIterations = 25;   // Continuity: Levenberg-Marquardt iterations (most cases stop earlier, by tolerance)
   double splineTolerance = 5e-3;  // Continuity: stop when a step lowers the cost by less than this fraction
-                                  // (2e-3 before the shortened steps below, which reach it in fewer steps)
+                                  // (2e-3 before splineStepLength; with it, 5e-3 kept the held-out shares)
   bool splineStepLength = true;  // Continuity: shorten a step that overshoots to the least of the cost's
                                  // parabola along it (false = full steps, the previous solve)
   bool splineReferenceSolver = false;  // Continuity: the previous linear algebra and autodiff Jacobians
