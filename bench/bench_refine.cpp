@@ -29,6 +29,7 @@
 #include "refine/fit_camera.h"
 #include "refine/metrics.h"
 #include "bench/refine_knobs.h"
+#include "refine/line_timing.h"
 #include "refine/refine.h"
 #include "refine/pen_wobble.h"
 #include "refine/synthetic_sketch.h"
@@ -193,6 +194,7 @@ int main(int argc, char** argv) {
       mo.method = method;
       std::optional<RefineResult> last;
       for (int r = 0; r < std::max(1, repeats); ++r) {
+        forgetLineTimings();  // each run times the lines anew, as a first refinement of a sketch does
         const double c0 = cpuMs();
         auto res = refineSegment(segA, *roles, doc, cam, mo);
         cpu.push_back(cpuMs() - c0);

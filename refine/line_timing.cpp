@@ -121,6 +121,10 @@ class TimingMemo {
     if (entries_.size() >= kEntries) entries_.pop_front();
     entries_.push_back({path, drawn, o, still, out});
   }
+  void clear() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    entries_.clear();
+  }
 
  private:
   static constexpr size_t kEntries = 16;
@@ -152,6 +156,8 @@ TimingMemo& timingMemo() {
 }
 
 }  // namespace
+
+void forgetLineTimings() { timingMemo().clear(); }
 
 std::vector<Vec2> timeDrawnLine(const std::vector<Vec2>& sourcePath, const std::vector<Vec2>& orientedDrawn,
                                 const LineTimingOptions& o, const std::vector<char>& still) {

@@ -60,4 +60,10 @@ std::vector<Vec2> timeDrawnLine(const std::vector<Vec2>& sourcePath, const std::
 std::vector<Vec2> timeDrawnLine(const Clip& timing, const JointRoles& roles, int joint, const SketchCamera& camera,
                                 const std::vector<Vec2>& orientedDrawn, const LineTimingOptions& options = {});
 
+// timeDrawnLine remembers its last few minimum-jerk answers with their
+// inputs (a refinement asks for each line three times; a redraw again for
+// the lines it left alone). Forgets them: for benchmarks that time a
+// refinement repeatedly on the same lines, as a first refinement would run.
+void forgetLineTimings();
+
 }  // namespace ms
