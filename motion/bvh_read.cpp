@@ -133,6 +133,10 @@ class Parser {
         while (!name.empty() && (name.back() == ' ' || name.back() == '\t')) name.remove_suffix(1);
       }
       if (name.empty()) return err(line, "expected a joint name after ROOT/JOINT");
+      // A brace in a name would not survive a write and read back ("Hip{ {"
+      // is read as "Hip" and a brace on its line).
+      if (name.find_first_of("{}") != std::string_view::npos)
+        return err(line, "joint name '" + std::string(name) + "' contains a brace");
       if (int(s.joints.size()) >= kMaxBvhJoints)
         return err(line, "more than " + std::to_string(kMaxBvhJoints) + " joints");
       std::string n(name);

@@ -12,6 +12,11 @@ void appendNumber(std::string& out, double v) {
   char buf[64];
   // Fixed with 6 decimals: round trip well inside 1e-4, short and diff-friendly.
   auto r = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::fixed, 6);
+  if (r.ec != std::errc()) {  // too long in fixed form (|v| >= ~1e57): the shortest exact form, with exponent
+    r = std::to_chars(buf, buf + sizeof buf, v);
+    out.append(buf, r.ptr);
+    return;
+  }
   // Trim trailing zeros ("12.500000" -> "12.5", "3.000000" -> "3").
   char* e = r.ptr;
   char* dot = std::find(buf, e, '.');

@@ -63,6 +63,19 @@ TEST(Bvh, WriteThenReadKeepsChannels) {
   EXPECT_EQ(e->skeleton->hash(), d->skeleton->hash());
 }
 
+TEST(Bvh, HugeValuesSurviveAWriteAndReadBack) {
+  // Found by the fuzzer: a value too long for the fixed 6-decimal form was
+  // written as whatever the buffer held.
+  auto d = parseBvh(replace(kSmall, "1 2 3 10", "1.5555555555555555e98 2 -3e300 10"), "huge.bvh");
+  ASSERT_TRUE(d.ok()) << d.error().str();
+  Clip c = clipFromChannels(d->skeleton, d->frameTime, d->frameCount, d->channels);
+  auto e = parseBvh(writeBvh(c), "written.bvh");
+  ASSERT_TRUE(e.ok()) << e.error().str();
+  ASSERT_EQ(e->channels.size(), d->channels.size());
+  for (size_t i = 0; i < d->channels.size(); ++i)
+    EXPECT_NEAR(e->channels[i], d->channels[i], 1e-4 * std::max(1.0, std::abs(d->channels[i]))) << i;
+}
+
 // Every kind of broken file: an error naming the file and a line, quickly.
 TEST(Bvh, BrokenFilesGiveErrorsWithFileAndLine) {
   const std::string ok = kSmall;
@@ -94,6 +107,7 @@ TEST(Bvh, BrokenFilesGiveErrorsWithFileAndLine) {
       {"missing offset", replace(ok, "OFFSET   0 10 0", "0 10 0"), "OFFSET"},
       {"bad offset", replace(ok, "OFFSET   0 10 0", "OFFSET 0 x 0"), "OFFSET"},
       {"missing brace", replace(ok, "  JOINT  Chest\n  {", "  JOINT  Chest\n"), "'{'"},
+      {"brace in a name", replace(ok, "JOINT Leg", "JOINT Leg{{"), "contains a brace"},
       {"no motion", ok.substr(0, ok.find("MOTION")), "MOTION"},
   };
   std::string many = "HIERARCHY\nROOT r0\n{\nOFFSET 0 0 0\nCHANNELS 3 Xrotation Yrotation Zrotation\n";
