@@ -209,6 +209,8 @@ Expected<SketchDocument> parseSketch(const std::string& text, const std::string&
     size_t upto = std::min(size_t(e.byte), text.size());
     int line = 1 + int(std::count(text.begin(), text.begin() + long(upto), '\n'));
     return Error{fileName, line, "", std::string("not valid JSON: ") + e.what()};
+  } catch (const Json::exception& e) {  // a number too large for a double (out_of_range 406): no byte offset
+    return Error{fileName, 0, "", std::string("not valid JSON: ") + e.what()};
   }
   try {
     return readDocument(j);

@@ -30,6 +30,7 @@ TEST(SketchDocument, InvalidInputsNameTheField) {
   };
   std::vector<Case> cases = {
       {"{", "", "not valid JSON"},
+      {R"({"format": 1e99999})", "", "number overflow"},  // found by the fuzzer: threw out of the parser
       {"[1, 2]", "", "JSON object"},
       {R"({"version": 1})", "format", "motionsketch.sketch"},
       {R"({"format": "motionsketch.sketch"})", "version", "integer"},
