@@ -231,9 +231,10 @@ int main(int argc, char** argv) {
     cj["continuity"]["median_posture_ms"] = median(posturePerRun);
     // The fastest run: on a shared host other work only ever adds time, so
     // the least disturbed run is the steadiest figure to compare changes by.
-    cj["continuity"]["min_ms"] = *std::min_element(tSpline.begin(), tSpline.end());
+    const double fastest = *std::min_element(tSpline.begin(), tSpline.end());
+    cj["continuity"]["min_ms"] = fastest;
     cj["continuity"]["min_cpu_ms"] = *std::min_element(cpuSpline.begin(), cpuSpline.end());
-    (isExtra ? extraMin : allMin).push_back(cj["continuity"]["min_ms"].get<double>());
+    (isExtra ? extraMin : allMin).push_back(fastest);
     (isExtra ? extraCpu : allCpu).insert((isExtra ? extraCpu : allCpu).end(), cpuSpline.begin(), cpuSpline.end());
     cj["continuity_frames"] = metricsJson(*frames);
     cj["continuity_frames"]["median_ms"] = median(tFrames);

@@ -48,6 +48,28 @@ double arcPosition(Vec2 q, const std::vector<Vec2>& line) {
   return at;
 }
 
+// bench_refine's walk with one line, on `joint`, drawn from a happier walk:
+// the case, the joint's skeleton index, its source path and the oriented line.
+struct WalkLine {
+  test::RefineCase c;
+  int joint;
+  std::vector<Vec2> source, line;
+};
+WalkLine walkLine(SketchJoint joint) {
+  WalkLine w{test::makeRefineCase("dataset-1_walk_normal_001", "dataset-1_walk_happy_001", {joint}, 60, 5), -1, {}, {}};
+  w.joint = w.c.roles[joint];
+  w.source = projectedPath(w.c.source, w.joint, w.c.camera);
+  w.line = orientedSketchLine(w.c.sketch.trajectories[0], w.c.sketch, w.source);
+  return w;
+}
+
+// Largest distance between corresponding points of two paths of one length.
+double maxDistance(const std::vector<Vec2>& a, const std::vector<Vec2>& b) {
+  double worst = 0;
+  for (size_t i = 0; i < a.size() && i < b.size(); ++i) worst = std::max(worst, length(a[i] - b[i]));
+  return worst;
+}
+
 void expectSamePoints(const std::vector<Vec2>& a, const std::vector<Vec2>& b) {
   ASSERT_EQ(a.size(), b.size());
   for (size_t i = 0; i < a.size(); ++i) EXPECT_LT(length(a[i] - b[i]), 1e-12) << i;
@@ -89,10 +111,8 @@ TEST(LineTiming, MinimumJerkTargetsStayOnTheLineInOrderAndJerkLessThanTheArcFrac
 
 TEST(LineTiming, AFootLineHoldsStillWhereTheSourcePlantsTheFoot) {
   MS_REQUIRE_SHARED_DATA();
-  auto c = test::makeRefineCase("dataset-1_walk_normal_001", "dataset-1_walk_happy_001", {SketchJoint::l_ankle}, 60, 5);
-  const int ankle = c.roles[SketchJoint::l_ankle];
-  const std::vector<Vec2> source = projectedPath(c.source, ankle, c.camera);
-  const std::vector<Vec2> line = orientedSketchLine(c.sketch.trajectories[0], c.sketch, source);
+  const WalkLine w = walkLine(SketchJoint::l_ankle);
+  const auto& [c, ankle, source, line] = w;
   const std::vector<Vec2> arc = matchByArcFraction(source, line);
   const std::vector<Vec2> jerk = timeDrawnLine(c.source, c.roles, ankle, c.camera, line);
   const FootContacts contacts = detectFootContacts(c.source, c.roles);
@@ -145,24 +165,17 @@ TEST(LineTiming, ARememberedTimingIsTheTimingOfItsOwnInputs) {
   // timeDrawnLine remembers its last answers (line_timing.cpp): asked again
   // for a line it answers the same, for a changed line it solves anew, and
   // after more lines than it keeps it solves again to the same answer.
-  auto c = test::makeRefineCase("dataset-1_walk_normal_001", "dataset-1_walk_happy_001", {SketchJoint::r_wrist}, 60, 5);
-  const int wrist = c.roles[SketchJoint::r_wrist];
-  const std::vector<Vec2> source = projectedPath(c.source, wrist, c.camera);
-  const std::vector<Vec2> line = orientedSketchLine(c.sketch.trajectories[0], c.sketch, source);
+  const WalkLine w = walkLine(SketchJoint::r_wrist);
+  const std::vector<Vec2>& source = w.source;
+  const std::vector<Vec2>& line = w.line;
   const std::vector<Vec2> first = timeDrawnLine(source, line);
   expectSamePoints(timeDrawnLine(source, line), first);
   std::vector<Vec2> moved = line;
   moved[moved.size() / 2].x += 40;  // one vertex of the drawing moved
-  const std::vector<Vec2> other = timeDrawnLine(source, moved);
-  double differs = 0;
-  for (size_t f = 0; f < other.size(); ++f) differs = std::max(differs, length(other[f] - first[f]));
-  EXPECT_GT(differs, 1.0);
+  EXPECT_GT(maxDistance(timeDrawnLine(source, moved), first), 1.0);
   LineTimingOptions slower;
   slower.sourcePace = 1.0;  // other options: not the remembered answer either
-  const std::vector<Vec2> paced = timeDrawnLine(source, line, slower);
-  differs = 0;
-  for (size_t f = 0; f < paced.size(); ++f) differs = std::max(differs, length(paced[f] - first[f]));
-  EXPECT_GT(differs, 0.1);
+  EXPECT_GT(maxDistance(timeDrawnLine(source, line, slower), first), 0.1);
   for (int k = 0; k < 20; ++k) {  // more lines than the memory holds
     std::vector<Vec2> shifted = line;
     for (Vec2& p : shifted) p.y += 1 + k;
