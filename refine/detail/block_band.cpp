@@ -1,5 +1,7 @@
 #include "refine/detail/block_band.h"
 
+#include "refine/detail/band_kernels.h"
+
 #include <algorithm>
 #include <cassert>
 
@@ -72,82 +74,54 @@ std::vector<std::pair<int, int>> BlockBandMatrix::lowerPattern() const {
 }
 
 bool BlockBandCholesky::factor(const BlockBandMatrix& m, double lambda, double epsilon) {
-  blocks_ = m.blocks, blockSize_ = m.blockSize, bandwidth_ = m.bandwidth, extra_ = m.extra;
-  const int W = bandwidth_ + 1;
-  factor_ = m.band;
-  auto L = [&](int i, int d) -> Eigen::MatrixXd& { return factor_[size_t(i) * W + d]; };
-  for (int i = 0; i < blocks_; ++i) {
-    Eigen::MatrixXd& D = L(i, 0);
-    D.diagonal() = D.diagonal() * (1 + lambda) + Eigen::VectorXd::Constant(blockSize_, epsilon);
+  shape_ = {m.blocks, m.blockSize, m.bandwidth};
+  extra_ = m.extra;
+  const int bs = shape_.blockSize, B = bs * bs;
+  factor_.resize(m.band.size() * size_t(B));
+  for (size_t k = 0; k < m.band.size(); ++k) std::copy(m.band[k].data(), m.band[k].data() + B, &factor_[k * B]);
+  for (int i = 0; i < shape_.blocks; ++i) {
+    double* D = &factor_[size_t(i) * (shape_.bandwidth + 1) * B];
+    for (int e = 0; e < bs; ++e) D[e * (bs + 1)] = D[e * (bs + 1)] * (1 + lambda) + epsilon;
   }
-  for (int i = 0; i < blocks_; ++i) {
-    Eigen::LLT<Eigen::MatrixXd> llt(L(i, 0));
-    if (llt.info() != Eigen::Success) return false;
-    L(i, 0) = llt.matrixL();
-    const auto Lii = L(i, 0).triangularView<Eigen::Lower>();
-    for (int d = 1; d <= bandwidth_ && i + d < blocks_; ++d)  // L_ji = A_ji L_ii^-T
-{
-      Eigen::MatrixXd t = L(i + d, d).transpose();
-      Lii.solveInPlace(t);
-      L(i + d, d) = t.transpose();
-    }
-    for (int d1 = 1; d1 <= bandwidth_ && i + d1 < blocks_; ++d1)  // A_jl -= L_ji L_li^T, i < l <= j
-      for (int d2 = 1; d2 <= d1; ++d2) {
-        if (d1 == d2) L(i + d1, 0).selfadjointView<Eigen::Lower>().rankUpdate(L(i + d1, d1), -1.0);
-        else L(i + d1, d1 - d2).noalias() -= L(i + d1, d1) * L(i + d2, d2).transpose();
-      }
-  }
+  const BandKernels& kernels = bandKernels();
+  if (!kernels.factor(factor_.data(), shape_)) return false;
   if (extra_ == 0) return true;
   coupling_ = m.coupling;
-  Eigen::MatrixXd S = m.corner.selfadjointView<Eigen::Lower>();
+  Eigen::MatrixXd S = m.corner;
   S.diagonal() = S.diagonal() * (1 + lambda) + Eigen::VectorXd::Constant(extra_, epsilon);
   // Y = L^-1 B column group by column group (3 per plant): a plant's rows
   // start at its run's first control, and L^-1 fills only downward.
-  const int nc = blocks_ * blockSize_;
+  const int nc = shape_.rows();
   Eigen::MatrixXd Y = coupling_;
-  std::vector<int> first(extra_, blocks_);
+  std::vector<int> first(extra_, shape_.blocks);
   for (int c = 0; c < extra_; ++c)
     for (int r = 0; r < nc; ++r)
       if (Y(r, c) != 0) {
-        first[c] = r / blockSize_;
+        first[c] = r / bs;
         break;
       }
   for (int c0 = 0; c0 < extra_;) {
     int c1 = c0 + 1;
     while (c1 < extra_ && first[c1] == first[c0]) ++c1;
-    if (first[c0] < blocks_) bandSolveInPlace(Y.middleCols(c0, c1 - c0), false, first[c0]);
+    if (first[c0] < shape_.blocks) kernels.solve(factor_.data(), shape_, Y.col(c0).data(), c1 - c0, nc, first[c0], false);
     c0 = c1;
   }
-  S.noalias() -= Y.transpose() * Y;
+  kernels.subtractGram(Y.data(), nc, extra_, S.data());  // S = C - (L^-1 B)^T (L^-1 B), lower triangle
   schur_.compute(S);
   return schur_.info() == Eigen::Success;
 }
 
-void BlockBandCholesky::bandSolveInPlace(Eigen::Ref<Eigen::MatrixXd> x, bool back, int firstBlock) const {
-  const int bs = blockSize_, W = bandwidth_ + 1;
-  auto L = [&](int i, int d) -> const Eigen::MatrixXd& { return factor_[size_t(i) * W + d]; };
-  for (int j = firstBlock; j < blocks_; ++j) {  // L y = x
-    for (int d = 1; d <= bandwidth_ && j - d >= firstBlock; ++d) x.middleRows(j * bs, bs).noalias() -= L(j, d) * x.middleRows((j - d) * bs, bs);
-    L(j, 0).triangularView<Eigen::Lower>().solveInPlace(x.middleRows(j * bs, bs));
-  }
-  if (!back) return;
-  for (int i = blocks_ - 1; i >= 0; --i) {  // L^T z = y
-    for (int d = 1; d <= bandwidth_ && i + d < blocks_; ++d)
-      x.middleRows(i * bs, bs).noalias() -= L(i + d, d).transpose() * x.middleRows((i + d) * bs, bs);
-    L(i, 0).triangularView<Eigen::Lower>().transpose().solveInPlace(x.middleRows(i * bs, bs));
-  }
-}
-
 Eigen::VectorXd BlockBandCholesky::solve(const Eigen::VectorXd& rhs) const {
-  const int nc = blocks_ * blockSize_;
-  Eigen::MatrixXd z = rhs.head(nc);
-  bandSolveInPlace(z, true);
+  const int nc = shape_.rows();
+  const BandKernels& kernels = bandKernels();
+  Eigen::VectorXd z = rhs.head(nc);
+  kernels.solve(factor_.data(), shape_, z.data(), 1, nc, 0, true);
   if (extra_ == 0) return z;
   // y = S^-1 (b_p - B^T A^-1 b_c), then x_c = A^-1 (b_c - B y).
   Eigen::VectorXd x(nc + extra_);
   x.tail(extra_) = schur_.solve(rhs.tail(extra_) - coupling_.transpose() * z);
-  Eigen::MatrixXd w = rhs.head(nc) - coupling_ * x.tail(extra_);
-  bandSolveInPlace(w, true);
+  Eigen::VectorXd w = rhs.head(nc) - coupling_ * x.tail(extra_);
+  kernels.solve(factor_.data(), shape_, w.data(), 1, nc, 0, true);
   x.head(nc) = w;
   return x;
 }

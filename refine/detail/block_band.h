@@ -13,12 +13,16 @@
 // Cholesky of A by blocks (right-looking; the band has no fill), then the
 // plants by their Schur complement S = C - B^T A^-1 B (small, dense):
 // O(blocks * bandwidth^2 * blockSize^3) instead of a sparse factorisation of
-// the assembled matrix. Only the lower triangle is stored.
+// the assembled matrix. Only the lower triangle is stored. The block
+// arithmetic is detail/band_kernels.h's, in an AVX2 + FMA build where the
+// processor has both (half the factorisation time of the baseline build).
 #pragma once
 
 #include <Eigen/Core>
 #include <Eigen/Cholesky>
 #include <vector>
+
+#include "refine/detail/band_kernels.h"
 
 namespace ms::refine_detail {
 
@@ -55,11 +59,9 @@ class BlockBandCholesky {
   Eigen::VectorXd solve(const Eigen::VectorXd& rhs) const;
 
  private:
-  // L^-1 rhs from block `firstBlock` on (rhs is zero above it), then with
-  // `back` L^-T of that: A^-1 rhs.
-  void bandSolveInPlace(Eigen::Ref<Eigen::MatrixXd> rhs, bool back, int firstBlock = 0) const;
-  int blocks_ = 0, blockSize_ = 0, bandwidth_ = 0, extra_ = 0;
-  std::vector<Eigen::MatrixXd> factor_;  // L of A, BlockBandMatrix::band's layout
+  BandShape shape_;
+  int extra_ = 0;
+  std::vector<double> factor_;           // L of A, by detail/band_kernels.h's layout
   Eigen::MatrixXd coupling_;             // B
   Eigen::LLT<Eigen::MatrixXd> schur_;    // of S = C - B^T A^-1 B = C - (L^-1 B)^T (L^-1 B)
 };
