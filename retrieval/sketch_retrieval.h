@@ -193,8 +193,8 @@ class SketchRetriever {
 };
 
 // The checks retrieve() makes before touching the library: missing joints
-// (validateSketch), joints far outside the canvas (more than a canvas width
-// or height beyond its edges, or not finite), T-pose bones of zero length on
+// (validateSketch), joints far outside the canvas (more than 20 canvas widths
+// or heights beyond its edges, or not finite), T-pose bones of zero length on
 // the canvas. The field names the joint, e.g. "tpose.joints.l_elbow".
 std::optional<Error> checkSketchForRetrieval(const SketchDocument& sketch, const std::string& fileName = "");
 

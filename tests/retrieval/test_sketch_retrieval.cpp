@@ -63,6 +63,35 @@ TEST(SketchRetrieval, BadSketchesNameTheJoint) {
   EXPECT_TRUE(sh.retriever().retrieve(good, o).ok());
 }
 
+// A drawing that leaves the canvas (a dash drawn from its start pose's place
+// ends thousands of pixels beyond the edge) is retrieved as it would be on
+// the canvas: the features are relative, so moving the whole drawing changes
+// nothing.
+TEST(SketchRetrieval, ADrawingOffTheCanvasIsRetrievedAsOnIt) {
+  MS_REQUIRE_SHARED_DATA();
+  const test::SharedLibrary& sh = test::sharedLibrary();
+  const SketchDocument good = cleanSketch(sh, 0, 10, 60, 30, 1);
+  SketchDocument moved = good;
+  const double dx = 3 * good.canvasWidth, dy = -2 * good.canvasHeight;
+  for (Figure* f : {&moved.tpose, &moved.initial, &moved.closing})
+    for (auto& j : f->joints)
+      if (j) j->x += dx, j->y += dy;
+  for (auto& line : moved.trajectories)
+    for (InkPoint& p : line.points) p.x += dx, p.y += dy;
+  RetrievalOptions o;
+  auto a = sh.retriever().retrieve(good, o), b = sh.retriever().retrieve(moved, o);
+  ASSERT_TRUE(a.ok());
+  ASSERT_TRUE(b.ok()) << b.error().str();
+  ASSERT_FALSE(a->empty());
+  ASSERT_EQ(a->size(), b->size());
+  for (size_t k = 0; k < std::min<size_t>(a->size(), 5); ++k) {
+    EXPECT_EQ((*a)[k].clip, (*b)[k].clip);
+    EXPECT_EQ((*a)[k].startFrame, (*b)[k].startFrame);
+    EXPECT_EQ((*a)[k].endFrame, (*b)[k].endFrame);
+    EXPECT_NEAR((*a)[k].score, (*b)[k].score, 1e-3 * std::abs((*a)[k].score) + 1e-6);
+  }
+}
+
 // Feature memory stays under 200 bytes a frame; every clip is in the store.
 TEST(SketchRetrieval, StoreIsCompact) {
   MS_REQUIRE_SHARED_DATA();
