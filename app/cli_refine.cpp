@@ -27,7 +27,7 @@ namespace {
 
 struct RefineArgs {
   std::string sketch, db, out, clip, method = "continuity", lineTiming = "minimum-jerk";
-  int result = 0, start = -1, end = -1;
+  int result = 0, start = -1, end = -1, threads = RefineOptions{}.threads;
   bool json = false;
 };
 
@@ -41,13 +41,17 @@ struct ChosenSegment {
 
 // The one place that asks retrieval (issue 4) for result K. Until the
 // retrieval module is merged this reports that the segment must be named.
-Expected<ChosenSegment> retrieveResult(const Library& lib, const SketchDocument& doc, int k, const std::string& sketchPath) {
+Expected<ChosenSegment> retrieveResult(const Library& lib, const SketchDocument& doc, int k, int threads,
+                                       const std::string& sketchPath) {
   if (k < 0) return Error{sketchPath, 0, "--result", "must be 0 or more"};
   std::vector<Clip> clips = lib.loadAllClips();
   if (clips.empty()) return Error{lib.path(), 0, "", "the library is empty; import BVH files with `motionsketch library import DIR`"};
-  SketchRetriever retriever = SketchRetriever::build(clips);
+  RetrieverBuildOptions build;
+  build.threads = threads;
+  SketchRetriever retriever = SketchRetriever::build(clips, build);
   RetrievalOptions opt;
   opt.top = k + 1;
+  opt.threads = threads;
   auto results = retriever.retrieve(doc, opt, nullptr, sketchPath);
   if (!results) return results.error();
   if (int(results->size()) <= k)
@@ -103,7 +107,7 @@ int runRefine(const RefineArgs& a) {
 
   Expected<JointRoles> roles = Error{};
   const JointRoles* rolesPtr = nullptr;
-  Expected<ChosenSegment> chosen = a.clip.empty() ? retrieveResult(**lib, *doc, a.result, a.sketch)
+  Expected<ChosenSegment> chosen = a.clip.empty() ? retrieveResult(**lib, *doc, a.result, a.threads, a.sketch)
                                                   : explicitSegment(**lib, *doc, a, rolesPtr, roles);
   if (!chosen) return fail(chosen.error());
   if (!rolesPtr) {
@@ -113,6 +117,7 @@ int runRefine(const RefineArgs& a) {
 
   RefineOptions opt;
   opt.method = *method;
+  opt.threads = a.threads;
   opt.lineTiming.mode = a.lineTiming == "arc-fraction" ? LineTiming::ArcFraction : LineTiming::MinimumJerk;
   auto r = refineSegment(chosen->segment, *roles, *doc, chosen->camera, opt);
   if (!r) {
@@ -164,6 +169,9 @@ void addRefineCommands(CLI::App& app, Registry& reg) {
   cmd->add_option("--line-timing", args->lineTiming,
                   "minimum-jerk (default: each frame's point on a drawn line by the least jerk) or arc-fraction "
                   "(the source's pace along its own path)");
+  cmd->add_option("--threads", args->threads,
+                  "Threads for retrieval and refinement (default 2: the closing posture beside the initial one)")
+      ->check(CLI::Range(1, 64));
   cmd->add_flag("--json", args->json, "Print one JSON object on stdout");
   reg.add(cmd, [args] { return runRefine(*args); });
 }

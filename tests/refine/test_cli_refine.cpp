@@ -82,6 +82,16 @@ TEST(CliRefine, RefinesANamedSegmentAndWritesAValidBvh) {
   std::string check = runCapture(exe + " bvh check " + out + " --json", &status);
   EXPECT_EQ(status, 0) << check;
 
+  // One thread: the same motion (the second thread only runs the closing
+  // posture beside the initial one).
+  const std::string out1 = (dir / "out1.bvh").string();
+  std::string j1 = runCapture(exe + " refine " + sketch + " --db " + (dir / "lib.sqlite").string() + " --clip " + a +
+                                  " --start 37 --end 96 --threads 1 --out " + out1 + " --json",
+                              &status);
+  ASSERT_EQ(status, 0) << j1;
+  EXPECT_EQ(nlohmann::json::parse(j1)["metrics"], j["metrics"]);
+  EXPECT_EQ(*readWholeFile(out1), *readWholeFile(out));
+
   // glTF by extension (binary .glb: the "glTF" magic), with the previous all-frames method.
   const std::string glb = (dir / "out.glb").string();
   std::string gj = runCapture(exe + " refine " + sketch + " --db " + (dir / "lib.sqlite").string() + " --clip " + a +
@@ -105,4 +115,9 @@ TEST(CliRefine, RefinesANamedSegmentAndWritesAValidBvh) {
                  " --start 37 --end 96 --method magic --out " + out + " 2>/dev/null",
              &status);
   EXPECT_EQ(status, 2);
+  std::string err = runCapture(exe + " refine " + sketch + " --db " + (dir / "lib.sqlite").string() + " --clip " + a +
+                                   " --start 37 --end 96 --threads 0 --out " + out + " 2>&1",
+                               &status);
+  EXPECT_EQ(status, 2);
+  EXPECT_NE(err.find("--threads"), std::string::npos) << err;
 }
