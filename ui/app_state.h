@@ -160,6 +160,7 @@ struct AppState {
   Layer layer = Layer::initial;
   Tool tool = Tool::pen;
   CanvasView canvas;
+  bool fitDrawingPending = false;  // fitDrawing before the panel had a size: the canvas panel does it
   double inkWidth = 3.5;          // pixels at full pressure
   double smoothing = 0.5;         // 0..1
   std::optional<Stroke> liveStroke;  // being drawn

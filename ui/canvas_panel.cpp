@@ -210,6 +210,7 @@ void drawCanvas(AppState& s) {
   s.canvas.panelOrigin = {origin.x, origin.y};
   s.canvas.panelSize = {size.x, size.y};
   s.canvas.canvasSize = {s.doc.canvasWidth, s.doc.canvasHeight};
+  if (s.fitDrawingPending) fitDrawing(s);
   ImGui::InvisibleButton("canvas", size, ImGuiButtonFlags_MouseButtonLeft | ImGuiButtonFlags_MouseButtonMiddle |
                                              ImGuiButtonFlags_MouseButtonRight);
   bool hovered = ImGui::IsItemHovered() || s.penDown;

@@ -268,8 +268,45 @@ bool openDocument(AppState& s, const std::string& path) {
   s.dirty = false;
   s.documentError.reset();
   s.canvas.canvasSize = {s.doc.canvasWidth, s.doc.canvasHeight};
-  postMessage(s, Message::info, "Opened " + path);
+  const auto bounds = drawingBounds(s.doc);
+  if (bounds && (bounds->first.x < 0 || bounds->first.y < 0 || bounds->second.x > s.doc.canvasWidth ||
+                 bounds->second.y > s.doc.canvasHeight)) {
+    fitDrawing(s);
+    postMessage(s, Message::info, "Opened " + path + ": the drawing reaches beyond the canvas, so the view shows all of it (View > Fit canvas returns)");
+  } else {
+    postMessage(s, Message::info, "Opened " + path);
+  }
   return true;
+}
+
+std::optional<std::pair<Vec2, Vec2>> drawingBounds(const SketchDocument& d) {
+  Vec2 lo{1e300, 1e300}, hi{-1e300, -1e300};
+  auto add = [&](double x, double y) {
+    lo = {std::min(lo.x, x), std::min(lo.y, y)};
+    hi = {std::max(hi.x, x), std::max(hi.y, y)};
+  };
+  for (const Figure* f : {&d.tpose, &d.initial, &d.closing}) {
+    for (const auto& j : f->joints)
+      if (j) add(j->x, j->y);
+    for (const Stroke& st : f->strokes)
+      for (const InkPoint& p : st.points) add(p.x, p.y);
+  }
+  for (const Trajectory& t : d.trajectories)
+    for (const InkPoint& p : t.points) add(p.x, p.y);
+  if (lo.x > hi.x) return std::nullopt;
+  return std::pair{lo, hi};
+}
+
+void fitDrawing(AppState& s) {
+  s.canvas.canvasSize = {s.doc.canvasWidth, s.doc.canvasHeight};
+  const auto bounds = drawingBounds(s.doc);
+  // A margin of 4% of the larger side, so joints on the rim stay pickable.
+  Vec2 lo{0, 0}, hi = s.canvas.canvasSize;
+  if (bounds) {
+    const double margin = 0.04 * std::max(bounds->second.x - bounds->first.x, bounds->second.y - bounds->first.y);
+    lo = bounds->first - Vec2{margin, margin}, hi = bounds->second + Vec2{margin, margin};
+  }
+  s.fitDrawingPending = !s.canvas.showCanvasRect(lo, hi);
 }
 
 bool saveDocument(AppState& s, const std::string& path) {

@@ -2,7 +2,9 @@
 // goes through one of these, and every document edit records undo.
 #pragma once
 
+#include <optional>
 #include <string>
+#include <utility>
 
 #include "ui/app_state.h"
 
@@ -34,6 +36,14 @@ void nextLabelJoint(AppState& s);  // advances labelJoint to the next missing jo
 // --- files
 void newDocument(AppState& s);
 bool openDocument(AppState& s, const std::string& path);  // errors go to documentError, never a crash
+// View > Fit drawing: the view shows every figure joint, stroke and line (the
+// canvas when there are none); until the canvas panel has a size it is done
+// there (fitDrawingPending). openDocument does it for a drawing that leaves
+// the canvas (a dash drawn from its start pose's place ends beyond it).
+void fitDrawing(AppState& s);
+// The rectangle (canvas pixels, lo and hi corners) of every figure joint,
+// stroke point and line point of the document; nullopt when it has none.
+std::optional<std::pair<Vec2, Vec2>> drawingBounds(const SketchDocument& d);
 bool saveDocument(AppState& s, const std::string& path);  // "" = documentPath, else savePath
 bool autosaveIfDue(AppState& s);                          // writes recoveryPath when dirty and due
 void checkRecovery(AppState& s);                          // at start-up: offer the recovery file

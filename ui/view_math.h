@@ -26,6 +26,10 @@ struct CanvasView {
   Vec2 toCanvas(Vec2 screen) const;
   // Zooms by `factor` keeping the canvas point under `screenAnchor` fixed.
   void zoomAbout(Vec2 screenAnchor, double factor);
+  // Unrotated, centred on the canvas rectangle lo..hi (canvas pixels), which
+  // fills the panel as the canvas does at zoom 1. False (the view unchanged)
+  // before the panel has a size or for an empty rectangle.
+  bool showCanvasRect(Vec2 lo, Vec2 hi);
 };
 
 struct ProjectedPoint {

@@ -33,6 +33,42 @@ TEST(UiCommands, BadFilesGiveAnErrorAndKeepTheAppWorking) {
   EXPECT_FALSE(s.dirty);
 }
 
+// A sketch whose closing figure and lines end far beyond the canvas opens
+// with the view on the whole drawing; one on the canvas keeps the view.
+TEST(UiCommands, ADrawingBeyondTheCanvasOpensWithAllOfItInView) {
+  AppState s;
+  s.canvas.panelOrigin = {200, 30};
+  s.canvas.panelSize = {900, 640};
+  s.canvas.zoom = 1.7;
+  ASSERT_TRUE(openDocument(s, std::string(MS_UI_TEST_DATA) + "/wave.msketch.json"));
+  EXPECT_EQ(s.canvas.zoom, 1.7) << "a drawing on the canvas keeps the view";
+  SketchDocument far = s.doc;
+  const double dx = 2.5 * far.canvasWidth;
+  for (auto& j : far.closing.joints)
+    if (j) j->x += dx;
+  for (Stroke& st : far.closing.strokes)
+    for (InkPoint& p : st.points) p.x += dx;
+  const auto dir = ms::test::tempDir("ui-far-drawing");
+  const std::string path = (dir / "far.msketch.json").string();
+  ASSERT_FALSE(saveSketch(far, path).has_value());
+  ASSERT_TRUE(openDocument(s, path));
+  EXPECT_FALSE(s.fitDrawingPending);
+  EXPECT_NE(s.messages.back().text.find("beyond the canvas"), std::string::npos) << s.messages.back().text;
+  for (const Figure* f : {&s.doc.tpose, &s.doc.initial, &s.doc.closing})
+    for (const auto& j : f->joints) {
+      if (!j) continue;
+      const Vec2 p = s.canvas.toScreen(*j);
+      EXPECT_GT(p.x, s.canvas.panelOrigin.x);
+      EXPECT_LT(p.x, s.canvas.panelOrigin.x + s.canvas.panelSize.x);
+      EXPECT_GT(p.y, s.canvas.panelOrigin.y);
+      EXPECT_LT(p.y, s.canvas.panelOrigin.y + s.canvas.panelSize.y);
+    }
+  // Before the panel has a size the fit waits for it.
+  AppState fresh;
+  ASSERT_TRUE(openDocument(fresh, path));
+  EXPECT_TRUE(fresh.fitDrawingPending);
+}
+
 TEST(UiCommands, StrokesGoToTheActiveLayerAndUndoRemovesThem) {
   AppState s;
   s.smoothing = 0;

@@ -19,6 +19,42 @@
 using namespace ms;
 using namespace ms::ui;
 
+// A rectangle shown by showCanvasRect lies in the panel, centred, and fills
+// it along one side as the canvas does at zoom 1 (94%).
+TEST(CanvasView, AShownRectangleFillsThePanelCentred) {
+  std::mt19937 rng(8);
+  std::uniform_real_distribution<double> u(0, 1);
+  for (int k = 0; k < 200; ++k) {
+    CanvasView v;
+    v.panelOrigin = {300 * u(rng), 40};
+    v.panelSize = {400 + 800 * u(rng), 300 + 600 * u(rng)};
+    v.pan = {100 * u(rng), -100 * u(rng)};
+    v.zoom = 0.2 + 3 * u(rng);
+    v.rotationDegrees = 90 * u(rng);
+    const Vec2 lo{-6000 * u(rng), -3000 * u(rng)}, hi = lo + Vec2{100 + 9000 * u(rng), 100 + 4000 * u(rng)};
+    ASSERT_TRUE(v.showCanvasRect(lo, hi));
+    EXPECT_EQ(v.rotationDegrees, 0);
+    const Vec2 a = v.toScreen(lo), b = v.toScreen(hi), mid = v.toScreen((lo + hi) * 0.5);
+    const Vec2 centre = v.panelOrigin + v.panelSize * 0.5;
+    EXPECT_NEAR(mid.x, centre.x, 1e-6);
+    EXPECT_NEAR(mid.y, centre.y, 1e-6);
+    for (Vec2 p : {a, b}) {
+      EXPECT_GE(p.x, v.panelOrigin.x - 1e-6);
+      EXPECT_LE(p.x, v.panelOrigin.x + v.panelSize.x + 1e-6);
+      EXPECT_GE(p.y, v.panelOrigin.y - 1e-6);
+      EXPECT_LE(p.y, v.panelOrigin.y + v.panelSize.y + 1e-6);
+    }
+    if (v.zoom > 0.05 && v.zoom < 40)
+      EXPECT_NEAR(std::max((b.x - a.x) / v.panelSize.x, (b.y - a.y) / v.panelSize.y), 0.94, 1e-9);
+  }
+  CanvasView unsized;
+  EXPECT_FALSE(unsized.showCanvasRect({0, 0}, {100, 100}));
+  CanvasView v;
+  v.panelSize = {800, 600};
+  EXPECT_FALSE(v.showCanvasRect({5, 5}, {5, 5}));
+  EXPECT_EQ(v.zoom, 1.0);
+}
+
 TEST(CanvasView, ScreenAndCanvasAreInversesAndZoomKeepsTheAnchor) {
   std::mt19937 rng(3);
   std::uniform_real_distribution<double> u(-1, 1);
