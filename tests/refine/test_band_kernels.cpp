@@ -20,26 +20,26 @@ struct BandCase {
   std::vector<double> band;   // its blocks in the kernels' layout
 };
 
-// A = J^T J + I, J's rows touching bandwidth + 1 consecutive blocks (as a
-// frame's residuals touch four spline controls).
+// A random symmetric band matrix made positive definite by its diagonal
+// (Gershgorin: every off-diagonal entry within 0.5 / blockSize, the diagonal
+// 2 bandwidth + 2), built by blocks: the largest case (21 blocks of 45) stays
+// quick under the sanitizers.
 BandCase randomBand(int blocks, int blockSize, int bandwidth, unsigned seed) {
   std::mt19937 rng(seed);
-  std::normal_distribution<double> n(0, 1);
+  std::uniform_real_distribution<double> u(-0.5 / blockSize, 0.5 / blockSize);
   BandCase c;
   c.shape = {blocks, blockSize, bandwidth};
-  const int N = c.shape.rows();
-  Eigen::MatrixXd J = Eigen::MatrixXd::Zero(3 * N, N);
-  for (int row = 0; row < J.rows(); ++row) {
-    const int first = row % (blocks - bandwidth);
-    for (int col = first * blockSize; col < (first + bandwidth + 1) * blockSize; ++col) J(row, col) = n(rng);
-  }
-  c.dense = J.transpose() * J + Eigen::MatrixXd::Identity(N, N);
-  const int W = bandwidth + 1, B = blockSize * blockSize;
+  const int N = c.shape.rows(), W = bandwidth + 1, B = blockSize * blockSize;
+  c.dense = Eigen::MatrixXd::Zero(N, N);
   c.band.assign(size_t(blocks) * W * B, 0.0);
   for (int i = 0; i < blocks; ++i)
     for (int d = 0; d <= bandwidth && d <= i; ++d) {
+      Eigen::MatrixXd m = Eigen::MatrixXd::NullaryExpr(blockSize, blockSize, [&] { return u(rng); });
+      if (d == 0) m = (m + m.transpose()).eval() * 0.5 + Eigen::MatrixXd::Identity(blockSize, blockSize) * (2.0 * bandwidth + 2);
+      c.dense.block(i * blockSize, (i - d) * blockSize, blockSize, blockSize) = m;
+      c.dense.block((i - d) * blockSize, i * blockSize, blockSize, blockSize) = m.transpose();
       Eigen::Map<Eigen::MatrixXd> block(&c.band[(size_t(i) * W + d) * B], blockSize, blockSize);
-      block = c.dense.block(i * blockSize, (i - d) * blockSize, blockSize, blockSize);
+      block = m;
       if (d == 0) block.triangularView<Eigen::StrictlyUpper>().setConstant(1e300);  // must not be read
     }
   return c;
