@@ -67,6 +67,33 @@ echo "canvas export: ${CW}x${CH}, $WAVE_COLOURS colours with the sketch, $NEW_CO
 [ "$WAVE_COLOURS" -gt $((NEW_COLOURS * 2)) ] || fail "the opened sketch's ink does not show on the canvas"
 python3 -c "import sys; d=open('$OUTDIR/view.exr','rb').read(); sys.exit(0 if d[:4]==b'\x76\x2f\x31\x01' and all(c in d for c in (b'jointId', b'Z\0', b'R\0', b'A\0')) else 1)" ||
   fail "the 3D view EXR is missing or lacks its channels"
+# A sketch whose closing figure lies 2.5 canvas widths right of the canvas
+# (a dash drawn from its start pose's place) opens with every joint of its
+# three figures inside the canvas panel.
+python3 - "$DATA/wave.msketch.json" "$WORK/far.msketch.json" <<'PY'
+import json, sys
+d = json.load(open(sys.argv[1]))
+dx = 2.5 * d["canvas"]["width"]
+for name, p in d["closing"]["joints"].items():
+    p[0] += dx
+for st in d["closing"].get("strokes", []):
+    for p in st["points"]:
+        p[0] += dx
+json.dump(d, open(sys.argv[2], "w"))
+PY
+shot far_drawing --open "$WORK/far.msketch.json" --print-canvas-view
+grep -q "the drawing reaches beyond the canvas" "$LOG" || fail "the far drawing was not fitted: $(cat "$LOG")"
+python3 - "$WORK/far.msketch.json" "$LOG" <<'PY' || fail "a joint of the far drawing lies outside the canvas panel: $(grep 'canvas view' "$LOG")"
+import json, re, sys
+d = json.load(open(sys.argv[1]))
+m = re.search(r"canvas view: screen = \(([-\d.]+), ([-\d.]+)\) \+ canvas \* \(([-\d.]+), ([-\d.]+)\)", open(sys.argv[2]).read())
+x0, y0, sx, sy = map(float, m.groups())
+xs = [x0 + sx * p[0] for f in ("tpose", "initial", "closing") for p in d[f]["joints"].values()]
+ys = [y0 + sy * p[1] for f in ("tpose", "initial", "closing") for p in d[f]["joints"].values()]
+print("far drawing on screen: x %.0f..%.0f, y %.0f..%.0f" % (min(xs), max(xs), min(ys), max(ys)))
+# The canvas panel lies between the workflow column and the 3D view of the 1600x900 window.
+sys.exit(0 if min(xs) > 320 and max(xs) < 1140 and min(ys) > 20 and max(ys) < 880 else 1)
+PY
 shot broken --open "$DATA/broken.msketch.json"
 grep -q "broken.msketch.json" "$LOG" && grep -q "initial.joints.l_knee" "$LOG" ||
   fail "the broken file's error does not name the file and field: $(cat "$LOG")"
