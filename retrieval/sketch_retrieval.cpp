@@ -58,16 +58,11 @@ const Figure& figureOf(const SketchDocument& d, int k) { return k == 0 ? d.initi
 const char* figureName(int k) { return k == 0 ? "initial" : "closing"; }
 
 std::optional<Error> checkCanvas(const SketchDocument& d, const std::string& file) {
-  // A figure may leave the canvas: a run or a dash drawn from the start
-  // pose's place travels several canvas widths (held-out sketches of the
-  // library's dashes reach 4,000 px beyond the edge). Beyond kFarCanvases
-  // canvas sizes a point is a broken file, not a drawing.
-  constexpr double kFarCanvases = 20;
+  // A figure may leave the canvas (held-out sketches of the library's dashes
+  // reach 4,000 px beyond its edge); farOutsideCanvas (sketch/document.h)
+  // is what a broken file looks like.
   const double W = d.canvasWidth, H = d.canvasHeight;
-  auto far = [&](double x, double y) {
-    return !std::isfinite(x) || !std::isfinite(y) || x < -kFarCanvases * W || x > (1 + kFarCanvases) * W ||
-           y < -kFarCanvases * H || y > (1 + kFarCanvases) * H;
-  };
+  auto far = [&](double x, double y) { return farOutsideCanvas(d, x, y); };
   auto where = [&](double x, double y) {
     char buf[160];
     std::snprintf(buf, sizeof buf, "at (%.0f, %.0f), far outside the %.0fx%.0f canvas", x, y, W, H);

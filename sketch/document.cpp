@@ -255,6 +255,12 @@ std::optional<Error> saveSketch(const SketchDocument& doc, const std::string& pa
   return writeFileAtomic(path, serializeSketch(doc));
 }
 
+bool farOutsideCanvas(const SketchDocument& d, double x, double y) {
+  const double W = d.canvasWidth, H = d.canvasHeight;
+  return !std::isfinite(x) || !std::isfinite(y) || x < -kFarCanvases * W || x > (1 + kFarCanvases) * W ||
+         y < -kFarCanvases * H || y > (1 + kFarCanvases) * H;
+}
+
 std::vector<Error> validateSketch(const SketchDocument& d, const std::string& file) {
   std::vector<Error> out;
   const std::pair<const char*, const Figure*> figs[] = {

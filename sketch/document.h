@@ -75,4 +75,11 @@ std::optional<Error> saveSketch(const SketchDocument& doc, const std::string& pa
 // closing present. One Error per problem, field like "initial.joints.l_knee".
 std::vector<Error> validateSketch(const SketchDocument& doc, const std::string& fileName = "");
 
+// A drawing may leave its canvas (a dash drawn from its start pose's place
+// ends thousands of pixels beyond it); a point more than kFarCanvases canvas
+// widths or heights beyond the edges, or not finite, is a broken file, not a
+// drawing. Retrieval refuses it; the GUI's view ignores it.
+inline constexpr double kFarCanvases = 20;
+bool farOutsideCanvas(const SketchDocument& doc, double x, double y);
+
 }  // namespace ms

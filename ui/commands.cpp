@@ -282,6 +282,7 @@ bool openDocument(AppState& s, const std::string& path) {
 std::optional<std::pair<Vec2, Vec2>> drawingBounds(const SketchDocument& d) {
   Vec2 lo{1e300, 1e300}, hi{-1e300, -1e300};
   auto add = [&](double x, double y) {
+    if (farOutsideCanvas(d, x, y)) return;  // a broken point would send the view to infinity
     lo = {std::min(lo.x, x), std::min(lo.y, y)};
     hi = {std::max(hi.x, x), std::max(hi.y, y)};
   };

@@ -42,7 +42,8 @@ bool openDocument(AppState& s, const std::string& path);  // errors go to docume
 // the canvas (a dash drawn from its start pose's place ends beyond it).
 void fitDrawing(AppState& s);
 // The rectangle (canvas pixels, lo and hi corners) of every figure joint,
-// stroke point and line point of the document; nullopt when it has none.
+// stroke point and line point of the document, leaving out points far
+// outside the canvas (farOutsideCanvas); nullopt when it has none.
 std::optional<std::pair<Vec2, Vec2>> drawingBounds(const SketchDocument& d);
 bool saveDocument(AppState& s, const std::string& path);  // "" = documentPath, else savePath
 bool autosaveIfDue(AppState& s);                          // writes recoveryPath when dirty and due

@@ -67,6 +67,14 @@ TEST(UiCommands, ADrawingBeyondTheCanvasOpensWithAllOfItInView) {
   AppState fresh;
   ASSERT_TRUE(openDocument(fresh, path));
   EXPECT_TRUE(fresh.fitDrawingPending);
+  // A broken point (far beyond 20 canvases) is left out: the view stays
+  // on the drawing instead of going to infinity.
+  SketchDocument broken = far;
+  broken.initial.set(SketchJoint::head, {1e300, 5});
+  const auto withBroken = drawingBounds(broken), without = drawingBounds(far);
+  ASSERT_TRUE(withBroken && without);
+  EXPECT_EQ(withBroken->second.x, without->second.x);
+  EXPECT_LT(withBroken->second.x, 21 * far.canvasWidth);
 }
 
 TEST(UiCommands, StrokesGoToTheActiveLayerAndUndoRemovesThem) {
