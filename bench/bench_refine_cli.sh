@@ -18,9 +18,9 @@ APP=$BUILD/app/motionsketch
 SKETCHES=$WORK/seed_$SEED
 mkdir -p "$SKETCHES" "$WORK/libs"
 "$BUILD/bench/bench_refine_heldout" --cases "$CASES" --seed "$SEED" --dump-dir "$SKETCHES" >"$SKETCHES/bench.json" 2>/dev/null
-python3 - "$APP" "$DATA" "$SKETCHES" "$WORK/libs" <<'PY'
+python3 - "$APP" "$DATA" "$SKETCHES" "$WORK/libs" "$SEED" <<'PY'
 import json, os, subprocess, sys
-app, data, sketches, libs = sys.argv[1:]
+app, data, sketches, libs, seed = sys.argv[1:]
 cases = json.load(open(os.path.join(sketches, "bench.json")))["cases"]
 
 def library_without(clip):
@@ -66,6 +66,6 @@ n = max(len(rows), 1)
 share = {b: round(sum(r[b] for r in rows) / n, 3) for b in bars + ("all",)}
 share["errors"] = sum("error" in r for r in rows)
 share["bvh_check_failed"] = sum(r.get("bvh_check_ok") is False for r in rows)
-print(json.dumps({"benchmark": "refine_cli", "seed": int(os.path.basename(sketches)[5:]), "cases": rows,
+print(json.dumps({"benchmark": "refine_cli", "seed": int(seed), "cases": rows,
                   "share": share}, indent=1))
 PY

@@ -61,22 +61,21 @@ std::optional<Error> checkCanvas(const SketchDocument& d, const std::string& fil
   // A figure may leave the canvas (held-out sketches of the library's dashes
   // reach 4,000 px beyond its edge); farOutsideCanvas (sketch/document.h)
   // is what a broken file looks like.
-  const double W = d.canvasWidth, H = d.canvasHeight;
-  auto far = [&](double x, double y) { return farOutsideCanvas(d, x, y); };
   auto where = [&](double x, double y) {
     char buf[160];
-    std::snprintf(buf, sizeof buf, "at (%.0f, %.0f), far outside the %.0fx%.0f canvas", x, y, W, H);
+    std::snprintf(buf, sizeof buf, "at (%.0f, %.0f), far outside the %.0fx%.0f canvas", x, y, d.canvasWidth,
+                  d.canvasHeight);
     return std::string(buf);
   };
   const std::pair<const char*, const Figure*> figs[] = {{"tpose", &d.tpose}, {"initial", &d.initial}, {"closing", &d.closing}};
   for (auto [name, fig] : figs)
     for (int j = 0; j < kSketchJointCount; ++j)
-      if (fig->joints[j] && far(fig->joints[j]->x, fig->joints[j]->y))
+      if (fig->joints[j] && farOutsideCanvas(d, fig->joints[j]->x, fig->joints[j]->y))
         return Error{file, 0, std::string(name) + ".joints." + sketchJointName(j), where(fig->joints[j]->x, fig->joints[j]->y)};
   for (size_t i = 0; i < d.trajectories.size(); ++i)
     for (size_t k = 0; k < d.trajectories[i].points.size(); ++k) {
       const InkPoint& p = d.trajectories[i].points[k];
-      if (far(p.x, p.y))
+      if (farOutsideCanvas(d, p.x, p.y))
         return Error{file, 0, "trajectories[" + std::to_string(i) + "].points[" + std::to_string(k) + "] (" +
                                   sketchJointName(d.trajectories[i].joint) + ")",
                      where(p.x, p.y)};
