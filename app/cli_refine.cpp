@@ -26,7 +26,7 @@ namespace ms::cli {
 namespace {
 
 struct RefineArgs {
-  std::string sketch, db, out, clip, method = "continuity", lineTiming = "minimum-jerk";
+  std::string sketch, db, out, clip, method = "continuity", lineTiming = "minimum-jerk", blend = "character";
   int result = 0, start = -1, end = -1, threads = RefineOptions{}.threads;
   bool json = false;
 };
@@ -100,6 +100,12 @@ int runRefine(const RefineArgs& a) {
   if (!doc) return fail(doc.error());
   auto method = refineMethodFromName(a.method);
   if (!method) return fail(method.error());
+  auto blend = blendSpaceFromName(a.blend);
+  if (!blend) {
+    Error e = blend.error();
+    e.field = "--blend";
+    return fail(e);
+  }
   if (a.lineTiming != "minimum-jerk" && a.lineTiming != "arc-fraction")
     return fail(Error{"", 0, "--line-timing", "unknown '" + a.lineTiming + "' (minimum-jerk or arc-fraction)"});
   auto lib = Library::open(resolveDb(a.db));
@@ -118,6 +124,7 @@ int runRefine(const RefineArgs& a) {
   RefineOptions opt;
   opt.method = *method;
   opt.threads = a.threads;
+  opt.blendSpace = *blend;
   opt.lineTiming.mode = a.lineTiming == "arc-fraction" ? LineTiming::ArcFraction : LineTiming::MinimumJerk;
   auto r = refineSegment(chosen->segment, *roles, *doc, chosen->camera, opt);
   if (!r) {
@@ -133,6 +140,7 @@ int runRefine(const RefineArgs& a) {
     nlohmann::json j = {
         {"clip", chosen->clip}, {"start_frame", chosen->start}, {"end_frame", chosen->end}, {"out", a.out},
         {"method", refineMethodName(*method)}, {"line_timing", lineTimingName(opt.lineTiming.mode)},
+        {"blend", blendSpaceName(opt.blendSpace)},
         {"metrics", {{"initial_error_px", m.initialErrorPx}, {"closing_error_px", m.closingErrorPx},
                      {"trajectory_error_px", m.trajectoryErrorPx},
                      {"trajectory_arc_fraction_error_px", m.trajectoryArcFractionErrorPx},
@@ -169,6 +177,9 @@ void addRefineCommands(CLI::App& app, Registry& reg) {
   cmd->add_option("--line-timing", args->lineTiming,
                   "minimum-jerk (default: each frame's point on a drawn line by the least jerk) or arc-fraction "
                   "(the source's pace along its own path)");
+  cmd->add_option("--blend", args->blend,
+                  "character (default: the end changes blended in the character frame) or local (on each joint's "
+                  "own rotation, the previous blend)");
   cmd->add_option("--threads", args->threads,
                   "Threads for retrieval and refinement (default 2: the closing posture beside the initial one)")
       ->check(CLI::Range(1, 64));

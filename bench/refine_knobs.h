@@ -9,7 +9,7 @@
 //   --frames-iterations N  the continuity-frames cap
 //   --line-timing minimum-jerk|arc-fraction, --source-pace W   refine/line_timing.h
 //   --line-tolerance PX, --line-rounds N   lines left off get more weight (RefineOptions)
-//   --joint-limit DEG, --grow-camera 0|1
+//   --joint-limit DEG, --grow-camera 0|1, --blend character|local (refine/blend.h)
 //   --plant-feet 0|1, --movable-plants 0|1, --foot-intent 0|1, --end-plant-gap CM
 //   --foot-rule noise|constant, --foot-stationary CM (constant), --foot-floor CM and
 //     --foot-noise-factor X (noise)   the foot stillness rule
@@ -50,6 +50,7 @@ inline bool parseRefineKnob(char** argv, int& i, RefineOptions& o) {
   else if (is("--line-tolerance")) o.splineLineTolerancePx = real();
   else if (is("--line-rounds")) o.splineLineRounds = integer();
   else if (is("--joint-limit")) o.jointLimitDegrees = real();
+  else if (is("--blend")) o.blendSpace = !std::strcmp(argv[++i], "local") ? BlendSpace::Local : BlendSpace::Character;
   else if (is("--grow-camera")) o.growCameraToReach = integer() != 0;
   else if (is("--plant-feet")) o.plantFeet = integer() != 0;
   else if (is("--movable-plants")) o.movablePlants = integer() != 0;

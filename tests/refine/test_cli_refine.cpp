@@ -92,6 +92,17 @@ TEST(CliRefine, RefinesANamedSegmentAndWritesAValidBvh) {
   EXPECT_EQ(nlohmann::json::parse(j1)["metrics"], j["metrics"]);
   EXPECT_EQ(*readWholeFile(out1), *readWholeFile(out));
 
+  // The previous blend on request: the same end poses, another motion between.
+  EXPECT_EQ(j["blend"], "character");
+  const std::string outLocal = (dir / "out_local.bvh").string();
+  std::string jl = runCapture(exe + " refine " + sketch + " --db " + (dir / "lib.sqlite").string() + " --clip " + a +
+                                  " --start 37 --end 96 --blend local --out " + outLocal + " --json",
+                              &status);
+  ASSERT_EQ(status, 0) << jl;
+  EXPECT_EQ(nlohmann::json::parse(jl)["blend"], "local");
+  EXPECT_LT(nlohmann::json::parse(jl)["metrics"]["closing_error_px"].get<double>(), 3.0);
+  EXPECT_NE(*readWholeFile(outLocal), *readWholeFile(out));
+
   // glTF by extension (binary .glb: the "glTF" magic), with the previous all-frames method.
   const std::string glb = (dir / "out.glb").string();
   std::string gj = runCapture(exe + " refine " + sketch + " --db " + (dir / "lib.sqlite").string() + " --clip " + a +
@@ -120,4 +131,9 @@ TEST(CliRefine, RefinesANamedSegmentAndWritesAValidBvh) {
                                &status);
   EXPECT_EQ(status, 2);
   EXPECT_NE(err.find("--threads"), std::string::npos) << err;
+  err = runCapture(exe + " refine " + sketch + " --db " + (dir / "lib.sqlite").string() + " --clip " + a +
+                       " --start 37 --end 96 --blend world --out " + out + " 2>&1",
+                   &status);
+  EXPECT_EQ(status, 2);
+  EXPECT_NE(err.find("--blend"), std::string::npos) << err;
 }

@@ -2,10 +2,14 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstdio>
 #include <memory>
 
+#include "../test_util.h"
+#include "motion/bvh.h"
 #include "motion/clip.h"
 #include "refine/blend.h"
+#include "refine/metrics.h"
 #include "refine/redraw.h"
 #include "refine/trajectory.h"
 
@@ -130,4 +134,96 @@ TEST(Trajectory, LineIsOrientedByTheEndFiguresNotBySourcePathNearness) {
   EXPECT_EQ(orientedSketchLine(t, closingOnly, source).back().x, 0);
   // Neither figure: the end nearer the source path's frame 0 comes first.
   EXPECT_EQ(orientedSketchLine(t, SketchDocument{}, source).front().x, 8);
+}
+
+TEST(Blend, BothSpacesEndAtTheNewPosesAndCharacterKeepsAnUnchangedChildsRotation) {
+  // A chain root - upper - lower - tip with a moving source; the new end poses
+  // turn `upper` only (its local rotation), so in the character frame `lower`
+  // changes exactly as `upper` does and keeps its source rotation throughout.
+  auto s = std::make_shared<Skeleton>();
+  auto add = [&](const char* name, int parent, Vec3 offset) {
+    Joint j;
+    j.name = name;
+    j.parent = parent;
+    j.offset = offset;
+    j.channels = {Channel::Zrotation, Channel::Xrotation, Channel::Yrotation};
+    if (parent < 0) j.channels.insert(j.channels.begin(), {Channel::Xposition, Channel::Yposition, Channel::Zposition});
+    s->joints.push_back(j);
+  };
+  add("root", -1, {0, 0, 0});
+  add("upper", 0, {0, 10, 0});
+  add("lower", 1, {0, 10, 0});
+  add("tip", 2, {0, 10, 0});
+  Clip src = restClip(s, 21, 1.0 / 30);
+  for (int f = 0; f < 21; ++f)
+    for (int j = 0; j < 4; ++j)
+      src.rotation(f, j) = axisAngle(normalized(Vec3{0.3 * j + 0.1, 1.0, 0.2 * f}), 0.05 * f + 0.2 * j);
+  KeyPose first = keyPoseAt(src, 0), last = keyPoseAt(src, 20);
+  first.rotations[1] = normalized(first.rotations[1] * axisAngle({0, 0, 1}, 0.7));
+  last.rotations[1] = normalized(last.rotations[1] * axisAngle({1, 0, 0}, -0.5));
+  last.rotations[0] = normalized(axisAngle({0, 1, 0}, 0.4) * last.rotations[0]);
+  for (BlendSpace space : {BlendSpace::Character, BlendSpace::Local}) {
+    SCOPED_TRACE(blendSpaceName(space));
+    Clip out = blendToEndPoses(src, first, last, space);
+    for (int j = 0; j < 4; ++j) {
+      EXPECT_NEAR(angle(conjugate(out.rotation(0, j)) * first.rotations[j]), 0, 1e-9);
+      EXPECT_NEAR(angle(conjugate(out.rotation(20, j)) * last.rotations[j]), 0, 1e-9);
+    }
+    for (int f = 1; f < 20; ++f) {
+      // Unchanged joints below a changed one: their own rotation is the source's.
+      // (1e-6: the angle of a near-identity quaternion, by acos, rounds to ~1e-8.)
+      EXPECT_NEAR(angle(conjugate(out.rotation(f, 2)) * src.rotation(f, 2)), 0, 1e-6) << f;
+      EXPECT_NEAR(angle(conjugate(out.rotation(f, 3)) * src.rotation(f, 3)), 0, 1e-6) << f;
+      // The changed one moves smoothly between its two end changes.
+      EXPECT_GT(angle(conjugate(out.rotation(f, 1)) * src.rotation(f, 1)), 0.01) << f;
+    }
+  }
+  EXPECT_TRUE(blendSpaceFromName("character") && blendSpaceFromName("local"));
+  EXPECT_EQ(blendSpaceFromName("world").error().field, "blend");
+}
+
+TEST(Blend, TheCharacterFrameAddsLessJitterToCapturedMotion) {
+  MS_REQUIRE_SHARED_DATA();
+  // The same end changes (an arm raised, a forearm and a knee bent, the back
+  // turned) blended through segments of captured clips: in the character
+  // frame the captured wobble keeps moving the limbs as it did, so the blend
+  // adds less of it than the local blend does.
+  double added[2] = {0, 0};
+  int segments = 0;
+  for (const char* name : {"dataset-1_walk_normal_001", "dataset-1_bye_normal_001", "dataset-1_punch_normal_001",
+                           "dataset-1_bow_active_001", "dataset-1_dash_normal_001", "dataset-1_byebye_happy_001"}) {
+    auto clip = loadBvhClip(ms::test::sharedDataDir() + "/" + name + ".bvh");
+    ASSERT_TRUE(clip) << clip.error().str();
+    const Skeleton& s = *clip->skeleton;
+    for (int start : {10, 70}) {
+      const int n = 60;
+      if (start + n > clip->frameCount) continue;
+      Clip seg = subClip(*clip, start, start + n - 1);
+      KeyPose first = keyPoseAt(seg, 0), last = keyPoseAt(seg, n - 1);
+      auto turn = [&](KeyPose& k, const char* joint, Vec3 axis, double radians) {
+        const int j = s.find(joint);
+        ASSERT_GE(j, 0) << joint;
+        k.rotations[j] = normalized(k.rotations[j] * axisAngle(normalized(axis), radians));
+      };
+      turn(first, "UpperArm_R", {0, 0, 1}, 0.6);
+      turn(first, "LowerArm_L", {0, 1, 0}, -0.5);
+      turn(first, "LowerLeg_R", {1, 0, 0}, 0.4);
+      turn(last, "UpperArm_R", {1, 0, 1}, -0.5);
+      turn(last, "Spine", {0, 1, 0}, 0.3);
+      turn(last, "LowerLeg_L", {1, 0, 0}, 0.5);
+      const double source = jitter(seg);
+      ASSERT_GT(source, 0);
+      for (BlendSpace space : {BlendSpace::Character, BlendSpace::Local}) {
+        const double ratio = jitter(blendToEndPoses(seg, first, last, space)) / source;
+        added[space == BlendSpace::Local] += ratio - 1;
+        std::printf("%s %d %s: jitter %.3fx the source's\n", name, start, blendSpaceName(space), ratio);
+      }
+      ++segments;
+    }
+  }
+  ASSERT_GE(segments, 8);
+  const double character = added[0] / segments, local = added[1] / segments;
+  std::printf("added jitter, mean over %d segments: character %.3f, local %.3f of the source's\n", segments, character,
+              local);
+  EXPECT_LT(character, 0.5 * local);
 }
