@@ -8,6 +8,8 @@
 # then the share of cases within each bar. A refine error counts as a case
 # outside every bar.
 # Usage: bench/bench_refine_cli.sh BUILD_DIR [SEED] [CASES] [WORK_DIR]
+#   REFINE_ARGS (environment) is added to both refine runs, e.g.
+#   REFINE_ARGS="--blend local" for the previous blend.
 #   WORK_DIR keeps the sketches and the libraries (one per left-out clip)
 #   between runs; default a temporary folder, removed afterwards.
 set -eu
@@ -35,7 +37,8 @@ def library_without(clip):
     return db
 
 def refine(sketch, db, method, out):
-    r = subprocess.run([app, "refine", sketch, "--db", db, "--out", out, "--method", method, "--json"],
+    r = subprocess.run([app, "refine", sketch, "--db", db, "--out", out, "--method", method, "--json"] +
+                       os.environ.get("REFINE_ARGS", "").split(),
                        capture_output=True, text=True)
     return (json.loads(r.stdout) if r.returncode == 0 else None), r.stderr.strip()
 
