@@ -1,6 +1,10 @@
 #include "refine/blend.h"
 
+#include <algorithm>
 #include <cassert>
+#include <cmath>
+
+#include "motion/clip_ops.h"
 
 namespace ms {
 
@@ -14,43 +18,77 @@ Expected<BlendSpace> blendSpaceFromName(const std::string& name) {
 
 namespace {
 
-// Orientation of every joint in the character frame: the product of the
-// local rotations from below its root down to the joint (identity for a root).
+// World orientation of every joint from local rotations.
 template <class Rotation>
-void characterOrientations(const Skeleton& s, Rotation rotation, std::vector<Quat>& g) {
-  g.resize(s.joints.size());
+void worldOrientations(const Skeleton& s, Rotation rotation, std::vector<Quat>& w) {
+  w.resize(s.joints.size());
   for (int j = 0; j < s.jointCount(); ++j) {
     const int p = s.joints[j].parent;
-    g[j] = p < 0 ? Quat{} : normalized(g[p] * rotation(j));
+    w[j] = p < 0 ? normalized(rotation(j)) : normalized(w[p] * rotation(j));
   }
+}
+
+// The body's heading about +Y per frame (headingYaw), unwrapped and smoothed
+// by a Gaussian of `sigmaFrames` (ends held), so the frame it defines turns
+// with the body but not with the pelvis's sway.
+std::vector<double> smoothHeading(const Clip& clip, const JointRoles& roles, double sigmaFrames) {
+  const int n = clip.frameCount;
+  std::vector<double> yaw(n);
+  for (int f = 0; f < n; ++f) {
+    yaw[f] = headingYaw(clip, f, roles);
+    if (f > 0) yaw[f] = yaw[f - 1] + std::remainder(yaw[f] - yaw[f - 1], 2 * M_PI);
+  }
+  const int r = int(std::ceil(3 * sigmaFrames));
+  std::vector<double> out(n);
+  for (int f = 0; f < n; ++f) {
+    double sum = 0, weight = 0;
+    for (int k = -r; k <= r; ++k) {
+      const double w = std::exp(-0.5 * k * k / (sigmaFrames * sigmaFrames));
+      sum += w * yaw[std::clamp(f + k, 0, n - 1)];
+      weight += w;
+    }
+    out[f] = sum / weight;
+  }
+  return out;
 }
 
 }  // namespace
 
-Clip blendToEndPoses(const Clip& source, const KeyPose& first, const KeyPose& last, BlendSpace space) {
+Clip blendToEndPoses(const Clip& source, const KeyPose& first, const KeyPose& last, BlendSpace space,
+                     const JointRoles* roles) {
   Clip out = source;
   const Skeleton& s = *source.skeleton;
   const int n = source.frameCount, J = source.jointCount();
   assert(int(first.rotations.size()) == J && int(last.rotations.size()) == J);
   if (n == 0) return out;
-  const bool character = space == BlendSpace::Character;
-  // The end changes: in the character frame (on the left of a root's
-  // rotation, in the world), or on the right of each local rotation.
-  std::vector<Quat> d0(J), d1(J), g0, g1, n0, n1;
-  if (character) {
-    characterOrientations(s, [&](int j) { return source.rotation(0, j); }, g0);
-    characterOrientations(s, [&](int j) { return source.rotation(n - 1, j); }, g1);
-    characterOrientations(s, [&](int j) { return first.rotations[j]; }, n0);
-    characterOrientations(s, [&](int j) { return last.rotations[j]; }, n1);
+  // Joints that change in the heading frame (Character): the body root and
+  // every joint below it. The rest change on the right of their own rotation.
+  const int bodyRoot = roles ? (*roles)[SketchJoint::root] : 0;
+  std::vector<char> inFrame(J, 0);
+  if (space == BlendSpace::Character && bodyRoot >= 0 && bodyRoot < J)
+    for (int j = 0; j < J; ++j) {
+      const int p = s.joints[j].parent;
+      inFrame[j] = j == bodyRoot || (p >= 0 && inFrame[p]);
+    }
+  std::vector<Quat> heading(n);
+  if (space == BlendSpace::Character && roles) {
+    const std::vector<double> yaw = smoothHeading(source, *roles, 3.0);
+    for (int f = 0; f < n; ++f) heading[f] = axisAngle({0, 1, 0}, yaw[f]);
   }
+  // The end changes: D = H W' W^-1 H^-1 in the heading frame (W world
+  // orientations of the source and the new pose, H the source's heading at
+  // that end), or d = R^-1 R' on the right of the local rotation.
+  std::vector<Quat> d0(J), d1(J), w0, w1, v0, v1;
+  worldOrientations(s, [&](int j) { return source.rotation(0, j); }, w0);
+  worldOrientations(s, [&](int j) { return source.rotation(n - 1, j); }, w1);
+  worldOrientations(s, [&](int j) { return first.rotations[j]; }, v0);
+  worldOrientations(s, [&](int j) { return last.rotations[j]; }, v1);
+  const Quat h0 = heading[0], h1 = heading[n - 1];
   std::vector<Vec3> t0(J), t1(J);
   for (int j = 0; j < J; ++j) {
-    if (character && s.joints[j].parent < 0) {
-      d0[j] = normalized(first.rotations[j] * conjugate(source.rotation(0, j)));
-      d1[j] = normalized(last.rotations[j] * conjugate(source.rotation(n - 1, j)));
-    } else if (character) {
-      d0[j] = normalized(n0[j] * conjugate(g0[j]));
-      d1[j] = normalized(n1[j] * conjugate(g1[j]));
+    if (inFrame[j]) {
+      d0[j] = normalized(conjugate(h0) * v0[j] * conjugate(w0[j]) * h0);
+      d1[j] = normalized(conjugate(h1) * v1[j] * conjugate(w1[j]) * h1);
     } else {
       d0[j] = normalized(conjugate(source.rotation(0, j)) * first.rotations[j]);
       d1[j] = normalized(conjugate(source.rotation(n - 1, j)) * last.rotations[j]);
@@ -58,27 +96,26 @@ Clip blendToEndPoses(const Clip& source, const KeyPose& first, const KeyPose& la
     t0[j] = first.translations[j] - source.translation(0, j);
     t1[j] = last.translations[j] - source.translation(n - 1, j);
   }
-  std::vector<Quat> g, blended(J);
+  std::vector<Quat> w, blended(J);
   for (int f = 0; f < n; ++f) {
     const double x = n > 1 ? double(f) / (n - 1) : 0.0;
-    const double w = x * x * (3 - 2 * x);  // smoothstep: zero slope at both ends
-    if (character) characterOrientations(s, [&](int j) { return source.rotation(f, j); }, g);
+    const double a = x * x * (3 - 2 * x);  // smoothstep: zero slope at both ends
+    worldOrientations(s, [&](int j) { return source.rotation(f, j); }, w);
     for (int j = 0; j < J; ++j) {
-      const Quat change = slerp(Quat{}, d0[j], 1 - w) * slerp(Quat{}, d1[j], w);
+      const Quat change = slerp(Quat{}, d0[j], 1 - a) * slerp(Quat{}, d1[j], a);
       const int p = s.joints[j].parent;
-      if (character && p < 0) {
-        out.rotation(f, j) = normalized(change * source.rotation(f, j));
-        blended[j] = Quat{};
-      } else if (character) {
-        blended[j] = normalized(change * g[j]);
-        out.rotation(f, j) = normalized(conjugate(blended[p]) * blended[j]);
+      if (inFrame[j]) {
+        // W' = H change H^-1 W; the local rotation is read back under the new parent.
+        blended[j] = normalized(heading[f] * change * conjugate(heading[f]) * w[j]);
+        out.rotation(f, j) = p < 0 ? blended[j] : normalized(conjugate(blended[p]) * blended[j]);
       } else {
         out.rotation(f, j) = normalized(source.rotation(f, j) * change);
+        blended[j] = p < 0 ? out.rotation(f, j) : normalized(blended[p] * out.rotation(f, j));
       }
-      out.translation(f, j) = source.translation(f, j) + t0[j] * (1 - w) + t1[j] * w;
+      out.translation(f, j) = source.translation(f, j) + t0[j] * (1 - a) + t1[j] * a;
     }
   }
-  // The ends exactly as given (the character frame's products round).
+  // The ends exactly as given (the products above round).
   for (int j = 0; j < J; ++j) {
     out.rotation(0, j) = first.rotations[j];
     out.rotation(n - 1, j) = last.rotations[j];

@@ -137,7 +137,7 @@ Expected<RefineResult> refineSegment(const Clip& segment, const JointRoles& role
   else closingPosture();
   r.iterations += closing.iterations;
   auto t1 = Clock::now();
-  r.clip = blendToEndPoses(segment, keyPoseAt(ends, 0), keyPoseAt(ends, last), o.blendSpace);
+  r.clip = blendToEndPoses(segment, keyPoseAt(ends, 0), keyPoseAt(ends, last), o.blendSpace, &roles);
   auto t2 = Clock::now();
   if (!targets.empty() || o.plantFeet) {
     if (o.method == RefineMethod::PaperPerFrame) {

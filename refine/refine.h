@@ -127,11 +127,11 @@ struct RefineOptions {
   // How the end changes are blended through the segment (refine/blend.h),
   // every method. Character (default) against Local (the previous blend),
   // bench_refine_heldout --cases 80, seeds 202/303/404 (240 cases): the end
-  // changes blended alone raise the source's jitter by 2.4% against 14.8% on
+  // changes blended alone raise the source's jitter by 2.5% against 14.8% on
   // average (--joint-jitter 1); refined, jitter 1.15x against 1.22x the
-  // source's (mean), lines 1.86 against 2.04 px, foot skate 0.13 against
+  // source's (mean), lines 1.85 against 2.04 px, foot skate 0.13 against
   // 0.16 cm (source 0.11); within all four bars of issue 5, 0.68 against 0.65
-  // of cases (seeds 505/606/707: 0.70 against 0.68; with hand noise, 0.69
+  // of cases (seeds 505/606/707: 0.72 against 0.68; with hand noise, 0.69
   // against 0.57).
   BlendSpace blendSpace = BlendSpace::Character;
   TrajectoryWeights weights;

@@ -8,6 +8,7 @@
 #include "../test_util.h"
 #include "motion/bvh.h"
 #include "motion/clip.h"
+#include "motion/forward_kinematics.h"
 #include "refine/blend.h"
 #include "refine/metrics.h"
 #include "refine/redraw.h"
@@ -182,6 +183,44 @@ TEST(Blend, BothSpacesEndAtTheNewPosesAndCharacterKeepsAnUnchangedChildsRotation
   EXPECT_EQ(blendSpaceFromName("world").error().field, "blend");
 }
 
+TEST(Blend, AChangeStaysWithTheBodyAsItTurns) {
+  MS_REQUIRE_SHARED_DATA();
+  // A walk turned progressively by 90 degrees about the vertical, its right
+  // upper arm turned 40 degrees the same way (on its own rotation) at both
+  // ends: in between, the arm stays turned about 40 degrees relative to the
+  // pelvis. In the world's frame (no roles) the two ends' changes have axes
+  // 90 degrees apart, and mid-way the change is smaller and about another axis.
+  auto clip = loadBvhClip(ms::test::sharedDataDir() + "/dataset-1_walk_normal_001.bvh");
+  ASSERT_TRUE(clip) << clip.error().str();
+  auto roles = mapJointRoles(*clip->skeleton);
+  ASSERT_TRUE(roles) << roles.error().str();
+  Clip src = subClip(*clip, 20, 79);
+  const int n = src.frameCount, hips = (*roles)[SketchJoint::root], arm = clip->skeleton->find("UpperArm_R");
+  ASSERT_GE(arm, 0);
+  for (int f = 0; f < n; ++f)
+    src.rotation(f, hips) = normalized(axisAngle({0, 1, 0}, M_PI / 2 * f / (n - 1)) * src.rotation(f, hips));
+  const Quat raise = axisAngle({0, 0, 1}, 40 * M_PI / 180);
+  KeyPose first = keyPoseAt(src, 0), last = keyPoseAt(src, n - 1);
+  first.rotations[arm] = normalized(first.rotations[arm] * raise);
+  last.rotations[arm] = normalized(last.rotations[arm] * raise);
+  // The arm's change relative to the pelvis at frame f, degrees.
+  auto change = [&](const Clip& c, int f) {
+    const std::vector<Quat> a = frameRotations(src, f), b = frameRotations(c, f);
+    return angle(conjugate(conjugate(a[hips]) * a[arm]) * (conjugate(b[hips]) * b[arm])) * 180 / M_PI;
+  };
+  const Clip character = blendToEndPoses(src, first, last, BlendSpace::Character, &*roles);
+  const Clip local = blendToEndPoses(src, first, last, BlendSpace::Local, &*roles);
+  const Clip world = blendToEndPoses(src, first, last, BlendSpace::Character, nullptr);
+  for (int f : {0, n / 4, n / 2, 3 * n / 4, n - 1}) {
+    // Measured 37.9-40: the arm swings, so the same change on its own
+    // rotation at both ends is two slightly different changes in the body's
+    // frame, and between them the blend is a little smaller.
+    EXPECT_NEAR(change(character, f), 40, 3) << f;
+    EXPECT_NEAR(change(local, f), 40, 1e-6) << f;
+  }
+  EXPECT_LT(change(world, n / 2), 30);  // measured 23.4
+}
+
 TEST(Blend, TheCharacterFrameAddsLessJitterToCapturedMotion) {
   MS_REQUIRE_SHARED_DATA();
   // The same end changes (an arm raised, a forearm and a knee bent, the back
@@ -195,6 +234,8 @@ TEST(Blend, TheCharacterFrameAddsLessJitterToCapturedMotion) {
     auto clip = loadBvhClip(ms::test::sharedDataDir() + "/" + name + ".bvh");
     ASSERT_TRUE(clip) << clip.error().str();
     const Skeleton& s = *clip->skeleton;
+    auto roles = mapJointRoles(s);
+    ASSERT_TRUE(roles) << roles.error().str();
     for (int start : {10, 70}) {
       const int n = 60;
       if (start + n > clip->frameCount) continue;
@@ -214,7 +255,7 @@ TEST(Blend, TheCharacterFrameAddsLessJitterToCapturedMotion) {
       const double source = jitter(seg);
       ASSERT_GT(source, 0);
       for (BlendSpace space : {BlendSpace::Character, BlendSpace::Local}) {
-        const double ratio = jitter(blendToEndPoses(seg, first, last, space)) / source;
+        const double ratio = jitter(blendToEndPoses(seg, first, last, space, &*roles)) / source;
         added[space == BlendSpace::Local] += ratio - 1;
         std::printf("%s %d %s: jitter %.3fx the source's\n", name, start, blendSpaceName(space), ratio);
       }
