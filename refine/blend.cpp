@@ -63,26 +63,29 @@ Clip blendToEndPoses(const Clip& source, const KeyPose& first, const KeyPose& la
   if (n == 0) return out;
   // Joints that change in the heading frame (Character): the body root and
   // every joint below it. The rest change on the right of their own rotation.
+  const bool character = space == BlendSpace::Character;
   const int bodyRoot = roles ? (*roles)[SketchJoint::root] : 0;
   std::vector<char> inFrame(J, 0);
-  if (space == BlendSpace::Character && bodyRoot >= 0 && bodyRoot < J)
+  if (character && bodyRoot >= 0 && bodyRoot < J)
     for (int j = 0; j < J; ++j) {
       const int p = s.joints[j].parent;
       inFrame[j] = j == bodyRoot || (p >= 0 && inFrame[p]);
     }
   std::vector<Quat> heading(n);
-  if (space == BlendSpace::Character && roles) {
+  if (character && roles) {
     const std::vector<double> yaw = smoothHeading(source, *roles, 3.0);
     for (int f = 0; f < n; ++f) heading[f] = axisAngle({0, 1, 0}, yaw[f]);
   }
-  // The end changes: D = H W' W^-1 H^-1 in the heading frame (W world
+  // The end changes: D = H^-1 W' W^-1 H in the heading frame (W world
   // orientations of the source and the new pose, H the source's heading at
   // that end), or d = R^-1 R' on the right of the local rotation.
   std::vector<Quat> d0(J), d1(J), w0, w1, v0, v1;
-  worldOrientations(s, [&](int j) { return source.rotation(0, j); }, w0);
-  worldOrientations(s, [&](int j) { return source.rotation(n - 1, j); }, w1);
-  worldOrientations(s, [&](int j) { return first.rotations[j]; }, v0);
-  worldOrientations(s, [&](int j) { return last.rotations[j]; }, v1);
+  if (character) {
+    worldOrientations(s, [&](int j) { return source.rotation(0, j); }, w0);
+    worldOrientations(s, [&](int j) { return source.rotation(n - 1, j); }, w1);
+    worldOrientations(s, [&](int j) { return first.rotations[j]; }, v0);
+    worldOrientations(s, [&](int j) { return last.rotations[j]; }, v1);
+  }
   const Quat h0 = heading[0], h1 = heading[n - 1];
   std::vector<Vec3> t0(J), t1(J);
   for (int j = 0; j < J; ++j) {
@@ -100,7 +103,7 @@ Clip blendToEndPoses(const Clip& source, const KeyPose& first, const KeyPose& la
   for (int f = 0; f < n; ++f) {
     const double x = n > 1 ? double(f) / (n - 1) : 0.0;
     const double a = x * x * (3 - 2 * x);  // smoothstep: zero slope at both ends
-    worldOrientations(s, [&](int j) { return source.rotation(f, j); }, w);
+    if (character) worldOrientations(s, [&](int j) { return source.rotation(f, j); }, w);
     for (int j = 0; j < J; ++j) {
       const Quat change = slerp(Quat{}, d0[j], 1 - a) * slerp(Quat{}, d1[j], a);
       const int p = s.joints[j].parent;

@@ -228,11 +228,11 @@ TEST(Refine, EveryMethodIsSelectableAndTheSplineSolveIsSmootherThanPerFrameIk) {
   }
   // The solvers compared on the local blend, under which these bounds were
   // measured: the all-frames solve 0.0263 cm/f^3 against the spline's 0.0287
-  // (source 0.0192). Under the default character-frame blend (refine/blend.h)
-  // this wave measures 0.0284 and 0.0315 (1.64x the source's): the waving
-  // arm, straightened to the figure, keeps its captured jitter, which the
-  // local blend happened to damp. Over 240 held-out cases the character blend
-  // lowers the mean jitter (RefineOptions::blendSpace).
+  // (source 0.0192). Under the default blend (BlendSpace::Character,
+  // refine/blend.h) this wave measures 0.0283 and 0.0315 (1.64x the
+  // source's): the waving arm, straightened to the figure, keeps its captured
+  // jitter, which the local blend happened to damp. Over 240 held-out cases
+  // the default blend lowers the mean jitter (RefineOptions::blendSpace).
   RefineOptions spline, frames, paper;
   for (RefineOptions* o : {&spline, &frames, &paper}) o->blendSpace = BlendSpace::Local;
   frames.method = RefineMethod::ContinuityFrames;

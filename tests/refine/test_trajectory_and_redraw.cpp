@@ -139,8 +139,9 @@ TEST(Trajectory, LineIsOrientedByTheEndFiguresNotBySourcePathNearness) {
 
 TEST(Blend, BothSpacesEndAtTheNewPosesAndCharacterKeepsAnUnchangedChildsRotation) {
   // A chain root - upper - lower - tip with a moving source; the new end poses
-  // turn `upper` only (its local rotation), so in the character frame `lower`
-  // changes exactly as `upper` does and keeps its source rotation throughout.
+  // turn `upper` only (its local rotation), so under Character (here without
+  // roles: the world's frame) `lower` changes exactly as `upper` does and
+  // keeps its source rotation throughout.
   auto s = std::make_shared<Skeleton>();
   auto add = [&](const char* name, int parent, Vec3 offset) {
     Joint j;
@@ -224,9 +225,10 @@ TEST(Blend, AChangeStaysWithTheBodyAsItTurns) {
 TEST(Blend, TheCharacterFrameAddsLessJitterToCapturedMotion) {
   MS_REQUIRE_SHARED_DATA();
   // The same end changes (an arm raised, a forearm and a knee bent, the back
-  // turned) blended through segments of captured clips: in the character
-  // frame the captured wobble keeps moving the limbs as it did, so the blend
-  // adds less of it than the local blend does.
+  // turned) blended through segments of captured clips: in the body's
+  // heading frame the captured wobble keeps moving the limbs as it did, so
+  // the blend adds less of it than the local blend does (measured: 1.5%
+  // against 23% of the source's jitter, mean over 8 segments).
   double added[2] = {0, 0};
   int segments = 0;
   for (const char* name : {"dataset-1_walk_normal_001", "dataset-1_bye_normal_001", "dataset-1_punch_normal_001",
