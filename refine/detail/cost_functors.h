@@ -231,23 +231,26 @@ struct FootPlantResidual {
 // during a contact run the foot joint stays at one plant position y, itself
 // an unknown shared by the run's frames, so the foot cannot slide inside the
 // run but where it stands can follow a drawn line.
-//   r = w * (P_target - y)   [3 residuals, cm]; y is the block after the chain's.
+//   r = w * (P_target - y - offset)   [3 residuals, cm]; y is the block after the chain's.
 struct MovablePlantResidual {
   static constexpr int kResiduals = 3;
   Chain chain;
   double weight;
+  double offset[3];  // where the foot should be relative to the plant at this frame (detail/trajectory_solve.h, runPlantAt)
   template <typename T>
   bool operator()(T const* const* p, T* r) const {
     std::array<T, 3 * kMaxChainLinks> P;
     chainPositions(chain, p, P.data());
     const T* x = &P[3 * (chain.links.size() - 1)];
     const T* y = p[chainBlockCount(chain)];
-    for (int k = 0; k < 3; ++k) r[k] = T(weight) * (x[k] - y[k]);
+    for (int k = 0; k < 3; ++k) r[k] = T(weight) * (x[k] - y[k] - T(offset[k]));
     return true;
   }
-  static ceres::CostFunction* Create(Chain chain, double weight) {
+  static ceres::CostFunction* Create(Chain chain, double weight, const double* offset = nullptr) {
     int blocks = chainBlockCount(chain) + 1;
-    return makeChainCost(MovablePlantResidual{std::move(chain), weight}, blocks);
+    MovablePlantResidual m{std::move(chain), weight, {0, 0, 0}};
+    if (offset) m.offset[0] = offset[0], m.offset[1] = offset[1], m.offset[2] = offset[2];
+    return makeChainCost(std::move(m), blocks);
   }
 };
 

@@ -61,12 +61,12 @@ namespace {
 // One per-frame residual on the position x of its chain's target:
 //   projected  r = w (Pi(x) - target)       (ProjectedJointResidual)
 //   depth      r = w (view(x).z - depth)    (DepthChangeResidual)
-//   plant      r = w (x - y), y the plant   (MovablePlantResidual)
+//   plant      r = w (x - y - o), y the plant, o the frame's offset from it (MovablePlantResidual)
 // `cost` is the same residual as a Ceres autodiff functor (the reference path).
 struct Term {
   enum Kind { projectedJoint, depthChange, movablePlant } kind;
   Chain chain;
-  double target[2] = {0, 0};  // projected: px; depth: target[0], cm
+  double target[3] = {0, 0, 0};  // projected: px; depth: target[0], cm; plant: offset from the run's plant, cm
   double weight = 1;
   std::unique_ptr<ceres::CostFunction> cost;
   std::vector<int> slots;  // per chain block
@@ -114,7 +114,7 @@ void evaluateAnalytic(const Term& t, const double* const* blocks, const CameraPa
     for (int k = 0; k < 3; ++k) a[0][k] = camRot[6 + k];
   } else {
     const double* y = blocks[cb];
-    for (int k = 0; k < 3; ++k) r[k] = t.weight * (x[k] - y[k]);
+    for (int k = 0; k < 3; ++k) r[k] = t.weight * (x[k] - y[k] - t.target[k]);
     for (int i = 0; i < 3; ++i)
       for (int k = 0; k < 3; ++k) a[i][k] = i == k ? 1.0 : 0.0;
   }
@@ -208,10 +208,11 @@ int solveContinuitySpline(Clip& clip, const Clip& timing, const JointRoles& role
     t.slots.push_back(0);
     for (int j : c.blockJoints) t.slots.push_back(slotOf[j]);
     if (target) t.target[0] = target[0], t.target[1] = kind == Term::projectedJoint ? target[1] : 0.0;
+    if (target && kind == Term::movablePlant) t.target[1] = target[1], t.target[2] = target[2];
     if (reference) {
       if (kind == Term::projectedJoint) t.cost.reset(ProjectedJointResidual::Create(c, cam, {target[0], target[1]}, weight));
       else if (kind == Term::depthChange) t.cost.reset(DepthChangeResidual::Create(c, cam, target[0], weight));
-      else t.cost.reset(MovablePlantResidual::Create(c, weight));
+      else t.cost.reset(MovablePlantResidual::Create(c, weight, t.target));
     }
     t.chain = std::move(c);
     terms[f].push_back(std::move(t));
@@ -232,9 +233,12 @@ int solveContinuitySpline(Clip& clip, const Clip& timing, const JointRoles& role
       }
   }
   for (size_t r = 0; r < runs.size(); ++r)
-    for (int f = std::max(runs[r].first, 1); f <= std::min(runs[r].last, n - 2); ++f)
-      addTerm(f, Term::movablePlant, buildChain(blended, f, root, feet.joints[runs[r].foot], active), nullptr,
+    for (int f = std::max(runs[r].first, 1); f <= std::min(runs[r].last, n - 2); ++f) {
+      const Vec3 d = runPlantAt(runs[r], f) - runs[r].plant;  // (detail/trajectory_solve.h)
+      const double offset[3] = {d.x, d.y, d.z};
+      addTerm(f, Term::movablePlant, buildChain(blended, f, root, feet.joints[runs[r].foot], active), offset,
               w.footPlantSpline, int(r));
+    }
 
   // Quadratic terms on the unknowns: priors, Diff(V) on controls, plant priors.
   const double sh = std::sqrt(h);
@@ -552,7 +556,7 @@ int solveContinuitySpline(Clip& clip, const Clip& timing, const JointRoles& role
         t.weight *= 2;
         if (reference && line)
           t.cost.reset(ProjectedJointResidual::Create(t.chain, cam, {t.target[0], t.target[1]}, t.weight));
-        if (reference && plant) t.cost.reset(MovablePlantResidual::Create(t.chain, t.weight));
+        if (reference && plant) t.cost.reset(MovablePlantResidual::Create(t.chain, t.weight, t.target));
       }
     cost = evaluate(x, true);
     lambda = 1e-4, nu = 2;

@@ -153,11 +153,18 @@ std::vector<ContactRun> contactRuns(const FootContacts& feet, const std::vector<
       r.touchesEnd = f == 0 || g == n - 1;
       r.anchorFrame = f == 0 ? 0 : (g == n - 1 ? n - 1 : (f + g) / 2);
       r.plant = positions[r.anchorFrame][feet.joints[k]];
+      r.lastPlant = positions[f == 0 && g == n - 1 ? g : r.anchorFrame][feet.joints[k]];
       runs.push_back(r);
       f = g + 1;
     }
   }
   return runs;
+}
+
+Vec3 runPlantAt(const ContactRun& run, int frame) {
+  if (run.last <= run.first) return run.plant;
+  const double x = std::clamp(double(frame - run.first) / (run.last - run.first), 0.0, 1.0);
+  return run.plant + (run.lastPlant - run.plant) * (x * x * (3 - 2 * x));
 }
 
 // ---- continuity solve --------------------------------------------------------
@@ -183,7 +190,7 @@ int solveContinuity(Clip& clip, const Clip& timing, const JointRoles& roles,
   // A plant position per contact run (detail/trajectory_solve.h), fixed.
   std::vector<std::vector<Vec3>> plant(feet.joints.size(), std::vector<Vec3>(n));
   for (const ContactRun& run : contactRuns(feet, P))
-    for (int h = run.first; h <= run.last; ++h) plant[run.foot][h] = run.plant;
+    for (int h = run.first; h <= run.last; ++h) plant[run.foot][h] = runPlantAt(run, h);
 
   std::vector<FrameDeltas> d(n, FrameDeltas(s.jointCount()));
   std::vector<std::vector<Chain>> chains(n, std::vector<Chain>(s.jointCount()));

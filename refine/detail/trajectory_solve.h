@@ -84,8 +84,17 @@ struct ContactRun {
   bool touchesEnd = false;  // includes frame 0 or n-1 (whose pose is fixed)
   int anchorFrame = 0;      // the end frame it touches, else its middle frame
   Vec3 plant;               // the foot's position at anchorFrame in `positions`
+  Vec3 lastPlant;           // a run over the whole segment: the foot's position at its last frame
 };
 // positions[f][joint]: world joint positions of the reference motion.
 std::vector<ContactRun> contactRuns(const FootContacts& feet, const std::vector<std::vector<Vec3>>& positions);
+// Where the run holds the foot at `frame`: its plant, except over a run of
+// the whole segment, whose two end poses (fixed by posture adjustment) may
+// put the foot a little apart (up to RefineOptions::endPlantGapCm; farther
+// runs are split, detail/foot_intent.h). That run moves from the first end's
+// position to the last's by a smoothstep over the run, instead of holding
+// the first and meeting the last in one frame (a pop of up to 2 cm, and the
+// jitter of it).
+Vec3 runPlantAt(const ContactRun& run, int frame);
 
 }  // namespace ms::refine_detail

@@ -5,6 +5,7 @@
 #include "../test_util.h"
 #include "motion/bvh.h"
 #include "motion/clip_ops.h"
+#include "motion/forward_kinematics.h"
 #include "refine/fit_camera.h"
 #include "refine/metrics.h"
 #include "refine/redraw.h"
@@ -299,8 +300,10 @@ TEST(Refine, AFootLineDrawnMovingAcrossAPlantIsFollowedAndAFootWithoutALineStays
   unsplit.endPlantGapCm = 0;
   auto u = refineSegment(c.source, c.roles, c.sketch, c.camera, unsplit);
   ASSERT_TRUE(u.ok());
-  EXPECT_GT(u->metrics.keptPlantSkateCm, 1.0);  // the jump the split removes
-  EXPECT_LT(r->metrics.jitter, 0.5 * u->metrics.jitter);
+  // Unsplit, the one plant would glide the 70 cm from one end's position to
+  // the other's over the segment (detail/trajectory_solve.h, runPlantAt; it
+  // used to jump there in the last frames): skating the split removes.
+  EXPECT_GT(u->metrics.keptPlantSkateCm, 1.0);
 
   // Kick, right ankle line from the perturbed leg: under the previous,
   // constant rule (4 cm) the line is still enough over the ankle's runs and
@@ -321,6 +324,32 @@ TEST(Refine, AFootLineDrawnMovingAcrossAPlantIsFollowedAndAFootWithoutALineStays
   ASSERT_TRUE(kn.ok());
   EXPECT_LT(kn->metrics.keptPlantSkateCm, kn->metrics.sourceKeptPlantSkateCm + 0.1);
   EXPECT_LT(kn->metrics.trajectoryErrorPx, kr->metrics.trajectoryErrorPx);
+}
+
+TEST(Refine, AFootPlantedOverTheWholeSegmentMeetsBothEndPosesWithoutAPop) {
+  MS_REQUIRE_SHARED_DATA();
+  // A wave: both feet planted from the first frame to the last. The adjusted
+  // end poses put each foot about 1 cm apart (under the 2 cm that would split
+  // the plant). The plant moves between the two smoothly; holding the first
+  // end's position made the foot jump the whole gap into the last frame, and
+  // the feet jitter 6-12x the source's.
+  Case c = makeCase("dataset-1_bye_normal_001", "dataset-1_bye_happy_001",
+                    {SketchJoint::r_wrist, SketchJoint::l_wrist}, -20);
+  auto r = refineSegment(c.source, c.roles, c.sketch, c.camera);
+  ASSERT_TRUE(r.ok());
+  const int n = r->clip.frameCount;
+  const std::vector<double> js = jointJitter(c.source), jr = jointJitter(r->clip);
+  for (SketchJoint foot : {SketchJoint::l_ankle, SketchJoint::r_ankle}) {
+    const int j = c.roles[foot];
+    const double gap = length(framePositions(r->clip, n - 1)[j] - framePositions(r->clip, 0)[j]);
+    double largestStep = 0;
+    for (int f = 1; f < n; ++f)
+      largestStep = std::max(largestStep, length(framePositions(r->clip, f)[j] - framePositions(r->clip, f - 1)[j]));
+    EXPECT_GT(gap, 0.5) << sketchJointName(foot);  // what the plant must cross
+    EXPECT_LT(largestStep, 0.25 * gap) << sketchJointName(foot);
+    EXPECT_LT(jr[j], 2.0 * js[j]) << sketchJointName(foot);
+  }
+  EXPECT_LT(r->metrics.jitter, 1.5 * r->metrics.sourceJitter);
 }
 
 TEST(Refine, FusedPostureBlocksSolveTheSameObjectiveAsOneBlockPerTerm) {
