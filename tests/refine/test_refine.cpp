@@ -227,39 +227,31 @@ TEST(Refine, EveryMethodIsSelectableAndTheSplineSolveIsSmootherThanPerFrameIk) {
     ASSERT_TRUE(method.ok()) << name;
     EXPECT_STREQ(refineMethodName(*method), name);
   }
-  // The solvers compared on the local blend, under which these bounds were
-  // measured: the all-frames solve 0.0263 cm/f^3 against the spline's 0.0287
-  // (source 0.0192). Under the default blend (BlendSpace::Character,
-  // refine/blend.h) this wave measures 0.0283 and 0.0315 (1.64x the
-  // source's): the waving arm, straightened to the figure, keeps its captured
-  // jitter, which the local blend happened to damp. Over 240 held-out cases
-  // the default blend lowers the mean jitter (RefineOptions::blendSpace).
-  RefineOptions spline, frames, paper;
-  for (RefineOptions* o : {&spline, &frames, &paper}) o->blendSpace = BlendSpace::Local;
+  RefineOptions frames, paper;
   frames.method = RefineMethod::ContinuityFrames;
   paper.method = RefineMethod::PaperPerFrame;
-  auto s = refineSegment(c.source, c.roles, c.sketch, c.camera, spline);
+  auto s = refineSegment(c.source, c.roles, c.sketch, c.camera);
   auto f = refineSegment(c.source, c.roles, c.sketch, c.camera, frames);
   auto q = refineSegment(c.source, c.roles, c.sketch, c.camera, paper);
   ASSERT_TRUE(s.ok() && f.ok() && q.ok());
   // The spline and the all-frames solve reach the drawn lines with jitter
   // near the source's. Under the arc-fraction line timing the spline was the
   // smoother; under the minimum-jerk timing (refine/line_timing.h) both
-  // follow smoother targets and the spline stays within 10%.
+  // follow smoother targets and the all-frames solve measured 0.0249 cm/f^3
+  // against the spline's 0.0267 (source 0.0192): the spline stays within 10%.
   EXPECT_LT(s->metrics.trajectoryErrorPx, 5.0);
   EXPECT_LT(f->metrics.trajectoryErrorPx, 5.0);
   EXPECT_LT(s->metrics.jitter, 1.5 * s->metrics.sourceJitter);
   EXPECT_LT(f->metrics.jitter, 1.5 * f->metrics.sourceJitter);
   EXPECT_LT(s->metrics.jitter, 1.1 * f->metrics.jitter);
   EXPECT_GT(q->metrics.jitter, 3.0 * s->metrics.jitter);
-  // The default blend: the lines reached, far smoother than per-frame IK.
-  auto sd = refineSegment(c.source, c.roles, c.sketch, c.camera);
-  paper.blendSpace = BlendSpace::Character;
-  auto qd = refineSegment(c.source, c.roles, c.sketch, c.camera, paper);
-  ASSERT_TRUE(sd.ok() && qd.ok());
-  EXPECT_LT(sd->metrics.trajectoryErrorPx, 5.0);
-  EXPECT_LT(sd->metrics.jitter, 2.0 * sd->metrics.sourceJitter);
-  EXPECT_GT(qd->metrics.jitter, 3.0 * sd->metrics.jitter);
+  // The previous blend (refine/blend.h) on the same case: 0.0238 and 0.0229.
+  RefineOptions local;
+  local.blendSpace = BlendSpace::Local;
+  auto sl = refineSegment(c.source, c.roles, c.sketch, c.camera, local);
+  ASSERT_TRUE(sl.ok());
+  EXPECT_LT(sl->metrics.trajectoryErrorPx, 5.0);
+  EXPECT_LT(sl->metrics.jitter, 1.5 * sl->metrics.sourceJitter);
 }
 
 TEST(Refine, AFootLineDrawnMovingAcrossAPlantIsFollowedAndAFootWithoutALineStaysPlanted) {

@@ -220,9 +220,9 @@ TEST(SplineSolver, ShortenedStepsReachTheSameMotionInFewerIterations) {
   // iterations. Measured under the local blend: 61 iterations in all (the
   // two postures included) with shortened steps, 71 without; the same
   // trajectory error and jitter. Under the default blend (refine/blend.h)
-  // this walk takes 64 iterations against 61, while
-  // bench_refine's five cases still take 300 against 328 and 36-39 ms
-  // against 52-54 ms median with shortened steps.
+  // this walk takes 64 iterations against 66, while bench_refine's five
+  // cases still take 300 against 328 and 36-39 ms against 52-54 ms median
+  // with shortened steps.
   auto c = test::makeRefineCase("dataset-1_walk_normal_001", "dataset-1_walk_happy_001",
                                 {SketchJoint::r_wrist, SketchJoint::l_ankle}, 60, 5);
   RefineOptions shortened, full;
