@@ -31,7 +31,9 @@
 // (weights.plantPriorVertical): a drawn ankle or toe line that contradicts
 // the planted foot moves where the foot stands, never makes it slide. A run
 // that includes frame 0 or n-1 keeps that end frame's position (the end
-// poses are fixed by posture adjustment). A run over the whole segment whose
+// poses are fixed by posture adjustment); one that includes both moves
+// smoothly from the first's position to the last's (detail/trajectory_solve.h,
+// runPlantAt). A run over the whole segment whose
 // two adjusted end poses put the foot more than `endPlantGapCm` apart (the
 // end figures ask the foot to be elsewhere at the end, e.g. a sketch that
 // ends a lunge away) cannot be one plant: it is split into a plant at each

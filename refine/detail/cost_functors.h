@@ -230,7 +230,8 @@ struct FootPlantResidual {
 // Foot contact with a movable plant (the default foot policy, refine/refine.h):
 // during a contact run the foot joint stays at one plant position y, itself
 // an unknown shared by the run's frames, so the foot cannot slide inside the
-// run but where it stands can follow a drawn line.
+// run but where it stands can follow a drawn line. (A fixed run over the
+// whole segment has a per-frame offset from its plant: runPlantAt.)
 //   r = w * (P_target - y - offset)   [3 residuals, cm]; y is the block after the chain's.
 struct MovablePlantResidual {
   static constexpr int kResiduals = 3;
