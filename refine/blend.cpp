@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "motion/clip_ops.h"
+#include "motion/forward_kinematics.h"
 
 namespace ms {
 
@@ -18,14 +19,12 @@ Expected<BlendSpace> blendSpaceFromName(const std::string& name) {
 
 namespace {
 
-// World orientation of every joint from local rotations.
-template <class Rotation>
-void worldOrientations(const Skeleton& s, Rotation rotation, std::vector<Quat>& w) {
-  w.resize(s.joints.size());
-  for (int j = 0; j < s.jointCount(); ++j) {
-    const int p = s.joints[j].parent;
-    w[j] = p < 0 ? normalized(rotation(j)) : normalized(w[p] * rotation(j));
-  }
+// World orientation of every joint of a key pose (motion/forward_kinematics.h).
+std::vector<Quat> worldOrientations(const Skeleton& s, const KeyPose& k) {
+  std::vector<Vec3> p(s.joints.size());
+  std::vector<Quat> w(s.joints.size());
+  poseWorldPositions(s, k.translations.data(), k.rotations.data(), p.data(), w.data());
+  return w;
 }
 
 // The body's heading about +Y per frame (headingYaw), unwrapped and smoothed
@@ -81,10 +80,8 @@ Clip blendToEndPoses(const Clip& source, const KeyPose& first, const KeyPose& la
   // that end), or d = R^-1 R' on the right of the local rotation.
   std::vector<Quat> d0(J), d1(J), w0, w1, v0, v1;
   if (character) {
-    worldOrientations(s, [&](int j) { return source.rotation(0, j); }, w0);
-    worldOrientations(s, [&](int j) { return source.rotation(n - 1, j); }, w1);
-    worldOrientations(s, [&](int j) { return first.rotations[j]; }, v0);
-    worldOrientations(s, [&](int j) { return last.rotations[j]; }, v1);
+    w0 = frameRotations(source, 0), w1 = frameRotations(source, n - 1);
+    v0 = worldOrientations(s, first), v1 = worldOrientations(s, last);
   }
   const Quat h0 = heading[0], h1 = heading[n - 1];
   std::vector<Vec3> t0(J), t1(J);
@@ -103,7 +100,7 @@ Clip blendToEndPoses(const Clip& source, const KeyPose& first, const KeyPose& la
   for (int f = 0; f < n; ++f) {
     const double x = n > 1 ? double(f) / (n - 1) : 0.0;
     const double a = x * x * (3 - 2 * x);  // smoothstep: zero slope at both ends
-    if (character) worldOrientations(s, [&](int j) { return source.rotation(f, j); }, w);
+    if (character) w = frameRotations(source, f);
     for (int j = 0; j < J; ++j) {
       const Quat change = slerp(Quat{}, d0[j], 1 - a) * slerp(Quat{}, d1[j], a);
       const int p = s.joints[j].parent;
@@ -113,7 +110,8 @@ Clip blendToEndPoses(const Clip& source, const KeyPose& first, const KeyPose& la
         out.rotation(f, j) = p < 0 ? blended[j] : normalized(conjugate(blended[p]) * blended[j]);
       } else {
         out.rotation(f, j) = normalized(source.rotation(f, j) * change);
-        blended[j] = p < 0 ? out.rotation(f, j) : normalized(blended[p] * out.rotation(f, j));
+        // The new world orientation, for joints in the heading frame below it.
+        if (character) blended[j] = p < 0 ? out.rotation(f, j) : normalized(blended[p] * out.rotation(f, j));
       }
       out.translation(f, j) = source.translation(f, j) + t0[j] * (1 - a) + t1[j] * a;
     }
