@@ -12,7 +12,8 @@
 // library without the sketch's clip; the RefineOptions knobs of bench/refine_knobs.h change the default
 // method's knobs, for both methods; --line-noise PX [--line-noise-seed S] adds a hand's low-frequency wobble to every
 // drawn line, refine/pen_wobble.h; --figure-jitter PX and --bone-error F a hand's noise on the figures;
-// --lines moving puts the two lines on the limb ends that travel farthest instead of two at random;
+// --lines moving puts the two lines on the limb ends that travel farthest instead of two at random, --lines any on
+// two distinct canonical joints at random (any of the 18: root, head, elbows, knees, toes too);
 // --min-duration S retrieval's shortest segment; --duration-prior W, --duration-prior-seconds S, --speed-weight W,
 // --speed-floor F retrieval's over-short segment costs (RetrievalOptions); --joint-jitter 1 adds, per case, the four joints whose
 // jitter the edit raised most, [name, result, source, baseline])
@@ -69,6 +70,7 @@ int main(int argc, char** argv) {
   RetrievalOptions retrievalKnobs;  // --duration-prior W, --duration-prior-seconds S, --speed-weight W, --speed-floor F
   bool jointBreakdown = false;  // --joint-jitter 1: per case, the joints whose jitter the edit raised most
   bool movingLines = false;  // --lines moving: on the two limb ends that travel farthest (default: two at random)
+  bool anyLines = false;     // --lines any: on two distinct canonical joints at random, any of the 18
   std::string dumpDir;  // where to write each case's sketch (case_NN.msketch.json), for the command line
   for (int i = 1; i + 1 < argc; ++i) {
     if (bench::parseRefineKnob(argv, i, def)) continue;
@@ -82,7 +84,11 @@ int main(int argc, char** argv) {
     else if (!std::strcmp(argv[i], "--speed-weight")) retrievalKnobs.speedWeight = std::atof(argv[++i]);
     else if (!std::strcmp(argv[i], "--speed-floor")) retrievalKnobs.speedFloor = std::atof(argv[++i]);
     else if (!std::strcmp(argv[i], "--joint-jitter")) jointBreakdown = std::atoi(argv[++i]) != 0;
-    else if (!std::strcmp(argv[i], "--lines")) movingLines = !std::strcmp(argv[++i], "moving");
+    else if (!std::strcmp(argv[i], "--lines")) {
+      ++i;
+      movingLines = !std::strcmp(argv[i], "moving");
+      anyLines = !std::strcmp(argv[i], "any");
+    }
     else if (!std::strcmp(argv[i], "--fit-camera")) fitCamera = std::atoi(argv[++i]) != 0;
     else if (!std::strcmp(argv[i], "--line-noise")) lineNoisePx = std::atof(argv[++i]);
     else if (!std::strcmp(argv[i], "--line-noise-seed")) lineNoiseSeed = unsigned(std::atol(argv[++i]));
@@ -141,6 +147,15 @@ int main(int argc, char** argv) {
     int l0 = std::uniform_int_distribution<int>(0, 3)(rng), l1 = (l0 + std::uniform_int_distribution<int>(1, 3)(rng)) % 4;
     std::vector<SketchJoint> lines = {ends[l0], ends[l1]};
     SketchCamera drawCam = cameraForClip(segB, 0, yaw, elev, 1000.0);
+    if (anyLines) {
+      // Lines on any two joints (own generator, so the segments and views are
+      // those of the default cases).
+      std::mt19937 pick(seed * 104729u + unsigned(q));
+      const int count = kSketchJointCount;
+      int a = std::uniform_int_distribution<int>(0, count - 1)(pick);
+      int c = (a + std::uniform_int_distribution<int>(1, count - 1)(pick)) % count;
+      lines = {SketchJoint(a), SketchJoint(c)};
+    }
     if (movingLines) {
       // The artist draws lines for the joints that move: the two limb ends
       // whose projected paths are longest.

@@ -140,6 +140,10 @@ struct RefineOptions {
   double jointLimitDegrees = 60;  // per-axis bound of a rotation delta (see above)
   bool freeTorsoForArmLines = true;  // a line on an arm or the head also frees spine, chest, clavicle
                                      // (heavier prior: weights.torsoPostureScale); every method
+  bool freeTorsoForTorsoLines = true;  // a line on a shoulder, the neck or the chest frees the clavicle, chest
+                                       // and spine below it, a line on a hip the pelvis's rotation (the same
+                                       // heavier prior; detail/trajectory_solve.h); every method. Without it
+                                       // a torso line moves only the body translation.
   bool plantFeet = true;          // Continuity and ContinuityFrames
   bool movablePlants = true;      // foot policy (above); false pins plants to the source
   bool drawnFeetOverridePlants = true;  // foot policy (above): a foot line drawn moving drops the plant

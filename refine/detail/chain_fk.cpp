@@ -7,7 +7,8 @@
 
 namespace ms::refine_detail {
 
-Chain buildChain(const Clip& ref, int frame, int rootJoint, int target, const std::vector<char>& active) {
+Chain buildChain(const Clip& ref, int frame, int rootJoint, int target, const std::vector<char>& active,
+                 int counterChild) {
   const Skeleton& s = *ref.skeleton;
   std::vector<int> path;
   for (int j = target; j >= 0; j = s.joints[j].parent) {
@@ -46,6 +47,7 @@ Chain buildChain(const Clip& ref, int frame, int rootJoint, int target, const st
     if (i + 1 < path.size() && active[j]) {
       c.blockJoints.push_back(j);
       l.block = int(c.blockJoints.size());
+      l.leverOnly = j == rootJoint && counterChild >= 0 && path[i + 1] == counterChild;
     }
     c.links.push_back(l);
   }

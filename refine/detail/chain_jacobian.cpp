@@ -34,6 +34,12 @@ void chainTargetJacobian(const Chain& c, const double* const* p, double position
   const int blocks = 1 + int(c.blockJoints.size()), cols = 3 * blocks;
   // Per rotation block: its pivot P_k and M_k = W_k J_r(delta_k) (3 x 3).
   double pivot[kMaxChainLinks + 1][3], M[kMaxChainLinks + 1][9];
+  // A leverOnly block turns only the next link's offset: its lever ends
+  // there, not at the target (chain_fk.h).
+  double leverEnd[kMaxChainLinks + 1][3];
+  bool lever[kMaxChainLinks + 1] = {};
+  double carry[4];
+  int pendingLever = -1;
   double W[4] = {c.anchorRot[0], c.anchorRot[1], c.anchorRot[2], c.anchorRot[3]};
   const double* dt = p[c.translationBlock];
   double P[3] = {c.anchorPos[0] + dt[0], c.anchorPos[1] + dt[1], c.anchorPos[2] + dt[2]};
@@ -42,6 +48,11 @@ void chainTargetJacobian(const Chain& c, const double* const* p, double position
     double rt[3];
     ceres::UnitQuaternionRotatePoint(W, l.T, rt);
     for (int k = 0; k < 3; ++k) P[k] += rt[k];
+    if (pendingLever >= 0) {
+      for (int k = 0; k < 3; ++k) leverEnd[pendingLever][k] = P[k];
+      for (int k = 0; k < 4; ++k) W[k] = carry[k];
+      pendingLever = -1;
+    }
     if (i + 1 == c.links.size()) break;
     double WR[4];
     ceres::QuaternionProduct(W, l.R, WR);
@@ -50,6 +61,11 @@ void chainTargetJacobian(const Chain& c, const double* const* p, double position
       ceres::AngleAxisToQuaternion(p[l.block], e);
       ceres::QuaternionProduct(WR, e, WRe);
       for (int k = 0; k < 4; ++k) W[k] = WRe[k];
+      if (l.leverOnly) {
+        for (int k = 0; k < 4; ++k) carry[k] = WR[k];
+        pendingLever = l.block;
+        lever[l.block] = true;
+      }
       if (!jacobian) continue;
       double Rw[9], Jr[9];
       ceres::QuaternionToRotation(W, Rw);
@@ -71,7 +87,8 @@ void chainTargetJacobian(const Chain& c, const double* const* p, double position
     for (int col = 0; col < cols; ++col) jacobian[r * cols + col] = 0;
   for (int k = 0; k < 3; ++k) jacobian[k * cols + 3 * c.translationBlock + k] = 1;
   for (int b = 1; b < blocks; ++b) {
-    const double d[3] = {P[0] - pivot[b][0], P[1] - pivot[b][1], P[2] - pivot[b][2]};
+    const double* end = lever[b] ? leverEnd[b] : P;
+    const double d[3] = {end[0] - pivot[b][0], end[1] - pivot[b][1], end[2] - pivot[b][2]};
     const double negCross[9] = {0, d[2], -d[1], -d[2], 0, d[0], d[1], -d[0], 0};  // -[d]_x
     for (int r = 0; r < 3; ++r)
       for (int col = 0; col < 3; ++col) {

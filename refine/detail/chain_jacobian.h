@@ -12,7 +12,9 @@
 //   dP_target / d delta_k = -[P_target - P_k]_x  W_k  J_r(delta_k),
 //   dP_target / d delta_t = I,
 //
-// with J_r(phi) = I - (1 - cos t) / t^2 [phi]_x + (t - sin t) / t^3 [phi]_x^2,
+// (for a leverOnly link, P_target is replaced by the next link's position:
+// its delta turns only that offset), with
+// J_r(phi) = I - (1 - cos t) / t^2 [phi]_x + (t - sin t) / t^3 [phi]_x^2,
 // t = |phi| (its series below 1e-4 rad). tests/refine/test_spline_solver.cpp
 // checks it against the Ceres autodiff of chainPositions.
 #pragma once

@@ -6,7 +6,8 @@
 
 namespace ms::refine_detail {
 
-void applyFrameDeltas(Clip& clip, int frame, int root, const std::vector<char>& active, const FrameDeltas& d) {
+void applyFrameDeltas(Clip& clip, int frame, int root, const std::vector<char>& active, const FrameDeltas& d,
+                      int counterChild) {
   const Skeleton& s = *clip.skeleton;
   int parent = s.joints[root].parent;
   Quat parentRot;
@@ -18,6 +19,11 @@ void applyFrameDeltas(Clip& clip, int frame, int root, const std::vector<char>& 
     double q[4];
     ceres::AngleAxisToQuaternion(d.v.data() + 3 + 3 * j, q);
     clip.rotation(frame, j) = normalized(clip.rotation(frame, j) * Quat{q[0], q[1], q[2], q[3]});
+  }
+  if (counterChild >= 0 && active[root]) {
+    double q[4];
+    ceres::AngleAxisToQuaternion(d.v.data() + 3 + 3 * root, q);
+    clip.rotation(frame, counterChild) = normalized(conjugate(Quat{q[0], q[1], q[2], q[3]}) * clip.rotation(frame, counterChild));
   }
 }
 

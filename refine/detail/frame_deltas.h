@@ -18,8 +18,13 @@ struct FrameDeltas {
 };
 
 // R_j <- R_j * exp(delta_j) for active joints; root translation moved by the
-// world delta (expressed in the root's parent frame).
-void applyFrameDeltas(Clip& clip, int frame, int rootJoint, const std::vector<char>& active, const FrameDeltas& d);
+// world delta (expressed in the root's parent frame). With `counterChild`
+// (a child of the root, detail/chain_fk.h's buildChain) and the root
+// rotation active, that child's rotation is also turned back by the root's
+// delta, R_c <- exp(-delta_root) R_c (* exp(delta_c) if active), so the
+// subtree below it keeps its world orientation.
+void applyFrameDeltas(Clip& clip, int frame, int rootJoint, const std::vector<char>& active, const FrameDeltas& d,
+                      int counterChild = -1);
 
 // Marks every joint strictly above `target` up to and including rootJoint
 // (nothing when target is not below rootJoint).

@@ -163,7 +163,8 @@ int solveContinuitySpline(Clip& clip, const Clip& timing, const JointRoles& role
   auto matched = matchTargets(timing, roles, targets, camera, o.lineTiming);
   const FootContacts feet =
       endConsistentPlants(footPolicy(contacts, timing, roles, targets, matched, camera, o), clip, o);
-  const std::vector<char> active = midFrameActiveJoints(s, roles, targets, feet, o.freeTorsoForArmLines);
+  const std::vector<char> active = midFrameActiveJoints(s, roles, targets, feet, o.freeTorsoForArmLines, o.freeTorsoForTorsoLines);
+  const int counter = pelvisCounterChild(s, roles, active);
   const std::vector<int> tracked = trackedJoints(s, roles, active);
   const TrajectoryWeights& w = o.weights;
   const CameraParams cam = CameraParams::from(camera);
@@ -220,7 +221,7 @@ int solveContinuitySpline(Clip& clip, const Clip& timing, const JointRoles& role
   for (int f = 1; f + 1 < n; ++f) {
     for (size_t t = 0; t < targets.size(); ++t) {
       const double target[2] = {matched[t][f].x, matched[t][f].y};
-      addTerm(f, Term::projectedJoint, buildChain(blended, f, root, targets[t].joint, active), target, w.trajectory, -1);
+      addTerm(f, Term::projectedJoint, buildChain(blended, f, root, targets[t].joint, active, counter), target, w.trajectory, -1);
       terms[f].back().line = int(t);
     }
     // Diff(Z) on every other frame with sqrt(2) the weight: the displacement
@@ -229,14 +230,14 @@ int solveContinuitySpline(Clip& clip, const Clip& timing, const JointRoles& role
     if (f % 2 == 0 || f == n - 2)
       for (int j : tracked) {
         const double wz = w.depth * (f == n - 2 && f % 2 ? 1.0 : M_SQRT2), depth = camera.depth(P[f][j]);
-        addTerm(f, Term::depthChange, buildChain(blended, f, root, j, active), &depth, wz, -1);
+        addTerm(f, Term::depthChange, buildChain(blended, f, root, j, active, counter), &depth, wz, -1);
       }
   }
   for (size_t r = 0; r < runs.size(); ++r)
     for (int f = std::max(runs[r].first, 1); f <= std::min(runs[r].last, n - 2); ++f) {
       const Vec3 d = runPlantAt(runs[r], f) - runs[r].plant;  // (detail/trajectory_solve.h)
       const double offset[3] = {d.x, d.y, d.z};
-      addTerm(f, Term::movablePlant, buildChain(blended, f, root, feet.joints[runs[r].foot], active), offset,
+      addTerm(f, Term::movablePlant, buildChain(blended, f, root, feet.joints[runs[r].foot], active, counter), offset,
               w.footPlantSpline, int(r));
     }
 
@@ -582,7 +583,7 @@ int solveContinuitySpline(Clip& clip, const Clip& timing, const JointRoles& role
     for (int e = 0; e < 3; ++e) fd.translation()[e] = d[e];
     for (int j : activeJoints)
       for (int e = 0; e < 3; ++e) fd.rotation(j)[e] = d[3 * slotOf[j] + e];
-    applyFrameDeltas(clip, f, root, active, fd);
+    applyFrameDeltas(clip, f, root, active, fd, counter);
   }
   return iterations;
 }

@@ -23,7 +23,7 @@ namespace ms::refine_detail {
 
 std::vector<char> midFrameActiveJoints(const Skeleton& s, const JointRoles& roles,
                                        const std::vector<TrajectoryTarget>& targets, const FootContacts& contacts,
-                                       bool freeTorso) {
+                                       bool freeTorso, bool torsoLines) {
   const int root = roles[SketchJoint::root];
   std::vector<char> torso(s.jointCount(), 0);
   if (roles.has(SketchJoint::spine)) {
@@ -49,17 +49,35 @@ std::vector<char> midFrameActiveJoints(const Skeleton& s, const JointRoles& role
   // and clavicle (kTorsoJoint, a heavier posture prior), so a wrist that the
   // arm alone cannot bring to its line leans the upper body.
   std::vector<char> upper(s.jointCount(), 0);
-  if (freeTorso)
-    for (const auto& t : targets)
+  bool pelvis = false;
+  for (const auto& t : targets) {
+    if (freeTorso)
       for (SketchJoint limb : {SketchJoint::l_shoulder, SketchJoint::r_shoulder, SketchJoint::neck})
         if (roles.has(limb) && isDescendantOrSelf(s, t.joint, roles[limb]) && t.joint != roles[limb])
           markAncestors(s, root, roles[limb], upper);  // above the limb's first joint, up to the root
+    if (!torsoLines) continue;
+    // A line on the torso: a shoulder, the neck or the chest moves with the
+    // joints below it down to the root; a hip only with the pelvis.
+    for (SketchJoint part : {SketchJoint::l_shoulder, SketchJoint::r_shoulder, SketchJoint::neck, SketchJoint::spine})
+      if (roles.has(part) && t.joint == roles[part]) markAncestors(s, root, t.joint, upper);
+    for (SketchJoint hip : {SketchJoint::l_hip, SketchJoint::r_hip})
+      if (roles.has(hip) && t.joint == roles[hip]) pelvis = true;
+  }
   for (int j = 0; j < s.jointCount(); ++j) {
     if (!active[j]) continue;
     if (upper[j] && j != root) active[j] = kTorsoJoint;
     else if (torso[j] || !canonical[j]) active[j] = 0;
   }
+  if (pelvis) active[root] = kTorsoJoint;
   return active;
+}
+
+int pelvisCounterChild(const Skeleton& s, const JointRoles& roles, const std::vector<char>& active) {
+  const int root = roles[SketchJoint::root];
+  if (!active[root] || !roles.has(SketchJoint::spine)) return -1;
+  for (int j = roles[SketchJoint::spine]; j >= 0; j = s.joints[j].parent)
+    if (s.joints[j].parent == root) return j;
+  return -1;
 }
 
 // ---- shared helpers (detail/trajectory_solve.h) -------------------------------
@@ -178,7 +196,8 @@ int solveContinuity(Clip& clip, const Clip& timing, const JointRoles& roles,
   auto matched = matchTargets(timing, roles, targets, camera, o.lineTiming);
   const FootContacts feet =
       endConsistentPlants(footPolicy(contacts, timing, roles, targets, matched, camera, o), clip, o);
-  std::vector<char> active = midFrameActiveJoints(s, roles, targets, feet, o.freeTorsoForArmLines);
+  std::vector<char> active = midFrameActiveJoints(s, roles, targets, feet, o.freeTorsoForArmLines, o.freeTorsoForTorsoLines);
+  const int counter = pelvisCounterChild(s, roles, active);
   std::vector<int> tracked = trackedJoints(s, roles, active);
   const TrajectoryWeights& w = o.weights;
   CameraParams cam = CameraParams::from(camera);
@@ -196,7 +215,7 @@ int solveContinuity(Clip& clip, const Clip& timing, const JointRoles& roles,
   std::vector<std::vector<Chain>> chains(n, std::vector<Chain>(s.jointCount()));
   auto chain = [&](int f, int joint) -> const Chain& {
     Chain& c = chains[f][joint];
-    if (c.links.empty()) c = buildChain(reference, f, root, joint, active);
+    if (c.links.empty()) c = buildChain(reference, f, root, joint, active, counter);
     return c;
   };
   const double limit = o.jointLimitDegrees * M_PI / 180.0;
@@ -252,7 +271,7 @@ int solveContinuity(Clip& clip, const Clip& timing, const JointRoles& roles,
     iterations += int(summary.iterations.size());
     for (int f = 1; f + 1 < n; ++f) clampRotations(d[f], active, limit);
   }
-  for (int f = 1; f + 1 < n; ++f) applyFrameDeltas(clip, f, root, active, d[f]);
+  for (int f = 1; f + 1 < n; ++f) applyFrameDeltas(clip, f, root, active, d[f], counter);
   return iterations;
 }
 
@@ -262,7 +281,8 @@ int solvePerFrame(Clip& clip, const Clip& timing, const JointRoles& roles,
                   const std::vector<TrajectoryTarget>& targets, const SketchCamera& camera, const RefineOptions& o) {
   const Skeleton& s = *clip.skeleton;
   const int n = clip.frameCount, root = roles[SketchJoint::root];
-  std::vector<char> active = midFrameActiveJoints(s, roles, targets, FootContacts{}, o.freeTorsoForArmLines);
+  std::vector<char> active = midFrameActiveJoints(s, roles, targets, FootContacts{}, o.freeTorsoForArmLines, o.freeTorsoForTorsoLines);
+  const int counter = pelvisCounterChild(s, roles, active);
   CameraParams cam = CameraParams::from(camera);
   const auto matched = matchTargets(timing, roles, targets, camera, o.lineTiming);
   const double limit = o.jointLimitDegrees * M_PI / 180.0;
@@ -271,7 +291,7 @@ int solvePerFrame(Clip& clip, const Clip& timing, const JointRoles& roles,
     FrameDeltas d(s.jointCount());
     ceres::Problem problem;
     for (size_t t = 0; t < targets.size(); ++t) {
-      Chain c = buildChain(clip, f, root, targets[t].joint, active);
+      Chain c = buildChain(clip, f, root, targets[t].joint, active, counter);
       auto blocks = chainBlocks(d, c);
       problem.AddResidualBlock(ProjectedJointResidual::Create(std::move(c), cam, matched[t][f], 1.0), nullptr,
                                blocks);
@@ -280,7 +300,7 @@ int solvePerFrame(Clip& clip, const Clip& timing, const JointRoles& roles,
     ceres::Solver::Summary summary;
     ceres::Solve(solverOptions(o, false), &problem, &summary);
     iterations += int(summary.iterations.size());
-    applyFrameDeltas(clip, f, root, active, d);
+    applyFrameDeltas(clip, f, root, active, d, counter);
   }
   return iterations;
 }

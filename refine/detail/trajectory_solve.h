@@ -20,11 +20,22 @@ struct TrajectoryTarget {
 // each trajectory joint and planted foot (1), and with `freeTorso`, for a
 // line on an arm or the head, the spine, chest and clavicle above it
 // (kTorsoJoint: its posture prior is weights.torsoPostureScale heavier, so
-// the back moves only where the arm cannot reach). Never the root rotation.
+// the back moves only where the arm cannot reach). With `torsoLines`
+// (RefineOptions::freeTorsoForTorsoLines), a line on the torso itself frees
+// what moves it: on a shoulder or the neck, the clavicle, chest and spine
+// below it; on the chest (spine role), the spine joints below it; on a hip,
+// the root rotation (the pelvis turns) -- all kTorsoJoint. Without it such
+// a line has only the body translation, shared with every other line. The
+// root rotation is free only for a hip line.
 constexpr char kTorsoJoint = 2;
 std::vector<char> midFrameActiveJoints(const Skeleton& s, const JointRoles& roles,
                                        const std::vector<TrajectoryTarget>& targets, const FootContacts& contacts,
-                                       bool freeTorso);
+                                       bool freeTorso, bool torsoLines = false);
+// Where the root rotation is active (a hip line), the root's child towards
+// the chest, which counter-rotates so the upper body keeps its world
+// orientation while the pelvis turns (buildChain's counterChild,
+// applyFrameDeltas); else -1.
+int pelvisCounterChild(const Skeleton& s, const JointRoles& roles, const std::vector<char>& active);
 
 // Continuity-constrained refinement, all frames in one sparse problem;
 // frames 0 and n-1 stay as they are. Returns Ceres iterations.

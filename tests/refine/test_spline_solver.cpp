@@ -19,6 +19,7 @@
 #include "refine/detail/chain_jacobian.h"
 #include "refine/detail/cost_functors.h"
 #include "refine/detail/displacement_spline.h"
+#include "refine/detail/frame_deltas.h"
 #include "refine/refine.h"
 #include "random_chain.h"
 #include "refine_case.h"
@@ -47,7 +48,10 @@ TEST(SplineSolver, ClosedFormChainJacobianEqualsAutodiff) {
     Clip c = randomChain(rng);
     // Some joints inactive (folded into the anchor or fixed links).
     std::vector<char> active = {char(trial % 2), 1, char(trial % 3 != 0), 1, 1, 0};
-    Chain chain = buildChain(c, 0, 0, 5, active);
+    // Some with the root turned and its child counter-rotated (a hip line's pelvis).
+    const int counter = trial % 4 == 1 ? 1 : -1;
+    Chain chain = buildChain(c, 0, 0, 5, active, counter);
+    ASSERT_EQ(chain.links[0].leverOnly, counter >= 0);
     const int blocks = 1 + int(chain.blockJoints.size());
     std::vector<double> values(3 * blocks);
     // Small and large deltas (the series branch of J_r below 1e-4 rad too).
@@ -79,6 +83,17 @@ TEST(SplineSolver, ClosedFormChainJacobianEqualsAutodiff) {
     cam.project(x, cx);
     EXPECT_NEAR(c2[0], cx[0], 1e-9);
     EXPECT_NEAR(c2[1], cx[1], 1e-9);
+    // The deltas written into the clip (applyFrameDeltas) put the joint where the chain says.
+    FrameDeltas d(c.skeleton->jointCount());
+    for (int k = 0; k < 3; ++k) d.translation()[k] = values[k];
+    for (size_t b = 0; b < chain.blockJoints.size(); ++b)
+      for (int k = 0; k < 3; ++k) d.rotation(chain.blockJoints[b])[k] = values[3 * (b + 1) + k];
+    Clip applied = c;
+    applyFrameDeltas(applied, 0, 0, active, d, counter);
+    const Vec3 fk = framePositions(applied, 0)[5];
+    EXPECT_NEAR(fk.x, x[0], 1e-9) << "trial " << trial;
+    EXPECT_NEAR(fk.y, x[1], 1e-9) << "trial " << trial;
+    EXPECT_NEAR(fk.z, x[2], 1e-9) << "trial " << trial;
   }
 }
 
