@@ -28,6 +28,7 @@ namespace {
 struct RefineArgs {
   std::string sketch, db, out, clip, method = "continuity", lineTiming = "minimum-jerk", blend = "character";
   int result = 0, start = -1, end = -1, threads = RefineOptions{}.threads;
+  double lowPassHz = RefineOptions{}.sourceLowPassHz;
   bool json = false;
 };
 
@@ -125,6 +126,7 @@ int runRefine(const RefineArgs& a) {
   opt.method = *method;
   opt.threads = a.threads;
   opt.blendSpace = *blend;
+  opt.sourceLowPassHz = a.lowPassHz;
   opt.lineTiming.mode = a.lineTiming == "arc-fraction" ? LineTiming::ArcFraction : LineTiming::MinimumJerk;
   auto r = refineSegment(chosen->segment, *roles, *doc, chosen->camera, opt);
   if (!r) {
@@ -140,7 +142,7 @@ int runRefine(const RefineArgs& a) {
     nlohmann::json j = {
         {"clip", chosen->clip}, {"start_frame", chosen->start}, {"end_frame", chosen->end}, {"out", a.out},
         {"method", refineMethodName(*method)}, {"line_timing", lineTimingName(opt.lineTiming.mode)},
-        {"blend", blendSpaceName(opt.blendSpace)},
+        {"blend", blendSpaceName(opt.blendSpace)}, {"low_pass_hz", opt.sourceLowPassHz},
         {"metrics", {{"initial_error_px", m.initialErrorPx}, {"closing_error_px", m.closingErrorPx},
                      {"trajectory_error_px", m.trajectoryErrorPx},
                      {"trajectory_arc_fraction_error_px", m.trajectoryArcFractionErrorPx},
@@ -180,6 +182,10 @@ void addRefineCommands(CLI::App& app, Registry& reg) {
   cmd->add_option("--blend", args->blend,
                   "character (default: the end changes blended in the character frame) or local (on each joint's "
                   "own rotation, the previous blend)");
+  cmd->add_option("--low-pass", args->lowPassHz,
+                  "Cleanup low-pass of the retrieved segment before refining, Hz (default 6; 0 = the capture as "
+                  "it is)")
+      ->check(CLI::Range(0.0, 1000.0));
   cmd->add_option("--threads", args->threads,
                   "Threads for retrieval and refinement (default 2: the closing posture beside the initial one)")
       ->check(CLI::Range(1, 64));

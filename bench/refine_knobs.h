@@ -5,6 +5,7 @@
 //   --posture-weight W     w2            --torso-velocity X    w4 factor of spine, chest, clavicle
 //   --torso-prior X        w2 factor of the torso freed for arm lines (--free-torso 0|1)
 //   --torso-lines 0|1      a line on the torso frees the joints that move it (freeTorsoForTorsoLines)
+//   --low-pass HZ          the segment's cleanup low-pass before refining (0 = off; sourceLowPassHz)
 //   --foot-plant W         plant weight of both continuity solves
 //   --spacing F, --adaptive-knots S, --iterations N   the spline's spacing, knot placement, iteration cap
 //   --frames-iterations N  the continuity-frames cap
@@ -40,6 +41,7 @@ inline bool parseRefineKnob(char** argv, int& i, RefineOptions& o) {
   else if (is("--foot-plant")) o.weights.footPlant = o.weights.footPlantSpline = real();
   else if (is("--free-torso")) o.freeTorsoForArmLines = integer() != 0;
   else if (is("--torso-lines")) o.freeTorsoForTorsoLines = integer() != 0;
+  else if (is("--low-pass")) o.sourceLowPassHz = real();
   else if (is("--spacing")) o.splineSpacingFrames = real();
   else if (is("--adaptive-knots")) o.splineAdaptiveKnots = real();
   else if (is("--iterations")) o.splineMaxIterations = integer();

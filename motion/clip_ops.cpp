@@ -72,6 +72,45 @@ Clip subClip(const Clip& clip, int first, int last) {
   return out;
 }
 
+void lowPassClip(Clip& clip, double cutoffHz) {
+  const int n = clip.frameCount, J = clip.jointCount();
+  if (cutoffHz <= 0 || n < 3 || J == 0) return;
+  const double sigma = std::sqrt(std::log(2.0)) / (2 * M_PI * cutoffHz) / clip.frameTime;  // frames
+  const int radius = std::min(int(std::ceil(3 * sigma)), n - 1);
+  if (radius < 1) return;
+  std::vector<double> w(radius + 1);
+  for (int k = 0; k <= radius; ++k) w[k] = std::exp(-0.5 * k * k / (sigma * sigma));
+  const Clip in = clip;
+  // Frame g of the motion continued beyond [0, n-1] by odd reflection.
+  auto rotationAt = [&](int g, int j) {
+    if (g < 0) return in.rotation(0, j) * conjugate(in.rotation(-g, j)) * in.rotation(0, j);
+    if (g >= n) return in.rotation(n - 1, j) * conjugate(in.rotation(2 * (n - 1) - g, j)) * in.rotation(n - 1, j);
+    return in.rotation(g, j);
+  };
+  auto translationAt = [&](int g, int j) {
+    if (g < 0) return in.translation(0, j) * 2.0 - in.translation(-g, j);
+    if (g >= n) return in.translation(n - 1, j) * 2.0 - in.translation(2 * (n - 1) - g, j);
+    return in.translation(g, j);
+  };
+  for (int f = 0; f < n; ++f)
+    for (int j = 0; j < J; ++j) {
+      const Quat c = in.rotation(f, j);
+      Quat sum{0, 0, 0, 0};
+      Vec3 t{0, 0, 0};
+      double total = 0;
+      for (int k = -radius; k <= radius; ++k) {
+        const double wk = w[std::abs(k)];
+        Quat q = rotationAt(f + k, j);
+        if (q.w * c.w + q.x * c.x + q.y * c.y + q.z * c.z < 0) q = Quat{-q.w, -q.x, -q.y, -q.z};
+        sum = Quat{sum.w + wk * q.w, sum.x + wk * q.x, sum.y + wk * q.y, sum.z + wk * q.z};
+        t = t + translationAt(f + k, j) * wk;
+        total += wk;
+      }
+      clip.rotation(f, j) = normalized(sum);
+      clip.translation(f, j) = t * (1.0 / total);
+    }
+}
+
 void transformClip(Clip& clip, double yaw, Vec3 offset) {
   // Joint 0 is a root (parents come first): changing every root's local
   // transform moves the whole body rigidly.

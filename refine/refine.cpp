@@ -42,14 +42,15 @@ RefineMetrics measureRefinement(const Clip& source, const Clip& refined, const J
 
 RefineMetrics measureRefinement(const Clip& source, const Clip& refined, const JointRoles& roles,
                                 const SketchDocument& sketch, const SketchCamera& camera,
-                                const RefineOptions& options) {
+                                const RefineOptions& options, const Clip* timingClip) {
   const FootContactOptions& contactOptions = options.contacts;
+  const Clip& timing = timingClip ? *timingClip : source;
   RefineMetrics m;
   m.initialErrorPx = figureErrorPx(refined, 0, roles, sketch.initial, camera);
   m.closingErrorPx = figureErrorPx(refined, refined.frameCount - 1, roles, sketch.closing, camera);
-  m.trajectoryErrorPx = trajectoryErrorPx(refined, source, roles, sketch, camera, options.lineTiming);
+  m.trajectoryErrorPx = trajectoryErrorPx(refined, timing, roles, sketch, camera, options.lineTiming);
   m.trajectoryArcFractionErrorPx =
-      trajectoryErrorPx(refined, source, roles, sketch, camera, {LineTiming::ArcFraction});
+      trajectoryErrorPx(refined, timing, roles, sketch, camera, {LineTiming::ArcFraction});
   m.trajectoryNearestErrorPx = trajectoryNearestErrorPx(refined, roles, sketch, camera);
   m.jitter = jitter(refined);
   m.sourceJitter = jitter(source);
@@ -63,9 +64,9 @@ RefineMetrics measureRefinement(const Clip& source, const Clip& refined, const J
     for (const Trajectory& t : sketch.trajectories)
       if (roles.has(t.joint) && t.points.size() >= 2)
         targets.push_back(
-            {roles[t.joint], orientedSketchLine(t, sketch, projectedPath(source, roles[t.joint], camera))});
-    auto matched = refine_detail::matchTargets(source, roles, targets, camera, options.lineTiming);
-    kept = refine_detail::resolveFootIntent(contacts, source, roles, targets, matched, camera, options)
+            {roles[t.joint], orientedSketchLine(t, sketch, projectedPath(timing, roles[t.joint], camera))});
+    auto matched = refine_detail::matchTargets(timing, roles, targets, camera, options.lineTiming);
+    kept = refine_detail::resolveFootIntent(contacts, timing, roles, targets, matched, camera, options)
                .contacts;
   }
   if (options.plantFeet) kept = refine_detail::endConsistentPlants(kept, refined, options);
@@ -75,19 +76,24 @@ RefineMetrics measureRefinement(const Clip& source, const Clip& refined, const J
   return m;
 }
 
-Expected<RefineResult> refineSegment(const Clip& segment, const JointRoles& roles, const SketchDocument& sketch,
+Expected<RefineResult> refineSegment(const Clip& source, const JointRoles& roles, const SketchDocument& sketch,
                                      const SketchCamera& givenCamera, const RefineOptions& o) {
   using Clock = std::chrono::steady_clock;
   auto ms = [](Clock::time_point a, Clock::time_point b) {
     return std::chrono::duration<double, std::milli>(b - a).count();
   };
-  if (!segment.skeleton) return Error{"", 0, "segment", "clip has no skeleton"};
-  if (segment.frameCount < 3)
-    return Error{"", 0, "segment", "needs at least 3 frames, has " + std::to_string(segment.frameCount)};
+  if (!source.skeleton) return Error{"", 0, "segment", "clip has no skeleton"};
+  if (source.frameCount < 3)
+    return Error{"", 0, "segment", "needs at least 3 frames, has " + std::to_string(source.frameCount)};
+  auto t0 = Clock::now();
+  // Every method refines the cleaned-up capture (RefineOptions::sourceLowPassHz);
+  // the metrics compare with the segment as given.
+  Clip segment = source;
+  lowPassClip(segment, o.sourceLowPassHz);
   if (!roles.has(SketchJoint::root)) return Error{"", 0, "roles.root", "the root joint is not mapped"};
   if (!(givenCamera.scale > 0)) return Error{"", 0, "camera.scale", "must be > 0"};
   const SketchCamera camera =
-      o.growCameraToReach ? cameraReachingSketch(segment, roles, sketch, givenCamera) : givenCamera;
+      o.growCameraToReach ? cameraReachingSketch(source, roles, sketch, givenCamera) : givenCamera;
   const Skeleton& s = *segment.skeleton;
   const int root = roles[SketchJoint::root];
   std::vector<refine_detail::TrajectoryTarget> targets;
@@ -105,7 +111,6 @@ Expected<RefineResult> refineSegment(const Clip& segment, const JointRoles& role
 
   RefineResult r;
   r.camera = camera;
-  auto t0 = Clock::now();
   Clip ends = segment;
   const int last = segment.frameCount - 1;
   PostureOptions po = o.posture;
@@ -115,7 +120,10 @@ Expected<RefineResult> refineSegment(const Clip& segment, const JointRoles& role
   // on a second thread.
   // Feet planted in the source at an end frame stay on the floor there
   // (PostureOptions::footHeight).
-  const FootContacts sourceContacts = detectFootContacts(segment, roles, o.contacts);
+  // Contacts are found on the capture as recorded: the cleanup filter blurs
+  // the feet's landing speeds, and contact runs found on it differ by frames
+  // (a walk's ankle line was then followed 18 px off instead of 4.8).
+  const FootContacts sourceContacts = detectFootContacts(source, roles, o.contacts);
   auto holdsAt = [&](int frame) {
     std::vector<FootHold> holds;
     if (!o.plantFeet) return holds;
@@ -150,7 +158,7 @@ Expected<RefineResult> refineSegment(const Clip& segment, const JointRoles& role
   }
   auto t3 = Clock::now();
   r.timing = {ms(t0, t3), ms(t0, t1), ms(t1, t2), ms(t2, t3)};
-  r.metrics = measureRefinement(segment, r.clip, roles, sketch, camera, o);
+  r.metrics = measureRefinement(source, r.clip, roles, sketch, camera, o, &segment);
   return r;
 }
 

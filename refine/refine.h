@@ -136,6 +136,14 @@ struct RefineOptions {
   // of cases (seeds 505/606/707: 0.72 against 0.68; with hand noise, 0.69
   // against 0.57).
   BlendSpace blendSpace = BlendSpace::Character;
+  // The retrieved segment is cleaned up by a low-pass filter before every
+  // method (motion/clip_ops.h, lowPassClip: a Gaussian falling to 1/sqrt(2)
+  // at this frequency), Hz; 0 = the capture as it is (the paper). 6 Hz is
+  // the usual cleanup of captured marker data; at 30 fps it moves the joints
+  // 0.3 cm RMS on average (measured below) and takes out the frame-to-frame
+  // shake the edit would otherwise carry. Metrics compare with the segment as
+  // given.
+  double sourceLowPassHz = 6.0;
   TrajectoryWeights weights;
   double jointLimitDegrees = 60;  // per-axis bound of a rotation delta (see above)
   bool freeTorsoForArmLines = true;  // a line on an arm or the head also frees spine, chest, clavicle
@@ -231,9 +239,14 @@ RefineMetrics measureRefinement(const Clip& source, const Clip& refined, const J
                                 const SketchDocument& sketch, const SketchCamera& camera,
                                 const FootContactOptions& contacts = {});
 // The same with the contact options and foot policy of `options` (as
-// refineSegment measures its result).
+// refineSegment measures its result). `timing` (default: source) is the clip
+// whose projected paths time the drawn lines (refine/line_timing.h) and
+// decide the foot policy (the contacts are the source's): refineSegment passes the cleaned-up segment its
+// solve used (RefineOptions::sourceLowPassHz), so a line is measured against
+// the drawn points the solve was asked to meet; jitter, skating and bone
+// lengths are always against `source`.
 RefineMetrics measureRefinement(const Clip& source, const Clip& refined, const JointRoles& roles,
                                 const SketchDocument& sketch, const SketchCamera& camera,
-                                const RefineOptions& options);
+                                const RefineOptions& options, const Clip* timing = nullptr);
 
 }  // namespace ms

@@ -99,3 +99,74 @@ TEST(ClipOps, SubClipAndTransform) {
     EXPECT_NEAR(b[j].y, a[j].y, 1e-6);
   }
 }
+
+namespace {
+// One joint turning about a fixed axis by angle(t) degrees and moving along
+// x by position(t) cm, at 30 fps.
+template <typename Angle, typename Position>
+Clip oneJointClip(int frames, Angle angle, Position position) {
+  auto s = std::make_shared<Skeleton>();
+  Joint j;
+  j.name = "root";
+  j.parent = -1;
+  s->joints.push_back(j);
+  Clip c = restClip(s, frames, 1.0 / 30);
+  for (int f = 0; f < frames; ++f) {
+    const double t = f / 30.0;
+    c.rotation(f, 0) = axisAngle(normalized(Vec3{0.3, 1, 0.2}), angle(t) * M_PI / 180);
+    c.translation(f, 0) = {position(t), 0, 0};
+  }
+  return c;
+}
+double angleAt(const Clip& c, int f) {
+  return 2 * std::atan2(std::sqrt(c.rotation(f, 0).x * c.rotation(f, 0).x + c.rotation(f, 0).y * c.rotation(f, 0).y +
+                                  c.rotation(f, 0).z * c.rotation(f, 0).z),
+                        c.rotation(f, 0).w) * 180 / M_PI;
+}
+}  // namespace
+
+TEST(ClipOps, LowPassKeepsSteadyMotionAndItsEnds) {
+  // A steady turn and a steady glide are linear in time: the Gaussian and the
+  // odd reflection beyond the ends keep them, the end frames included.
+  Clip c = oneJointClip(40, [](double t) { return 10 + 90 * t; }, [](double t) { return 5 + 120 * t; });
+  Clip f = c;
+  lowPassClip(f, 6);
+  for (int k = 0; k < c.frameCount; ++k) {
+    EXPECT_NEAR(angleAt(f, k), angleAt(c, k), 1e-9) << k;
+    EXPECT_NEAR(f.translation(k, 0).x, c.translation(k, 0).x, 1e-9) << k;
+  }
+  Clip off = c;
+  lowPassClip(off, 0);
+  for (int k = 0; k < c.frameCount; ++k) EXPECT_EQ(angleAt(off, k), angleAt(c, k));
+}
+
+TEST(ClipOps, LowPassFallsToHalfPowerAtItsCutoff) {
+  // Sinusoids of 1, 6 and 12 Hz through the 6 Hz filter: measured in the
+  // middle of a long clip, their amplitude is kept, falls to 1/sqrt(2), and
+  // falls to a quarter (Gaussian: 2^-4 of the power at twice the cutoff).
+  for (double hz : {1.0, 6.0, 12.0}) {
+    Clip c = oneJointClip(300, [&](double t) { return 20 + 5 * std::sin(2 * M_PI * hz * t); },
+                          [&](double t) { return 3 * std::sin(2 * M_PI * hz * t); });
+    lowPassClip(c, 6);
+    double amplitude = 0;
+    for (int k = 100; k < 200; ++k) amplitude = std::max(amplitude, std::abs(c.translation(k, 0).x) / 3);
+    const double expected = std::pow(0.5, hz * hz / 72);  // exp(-ln 2 (f / fc)^2 / 2)
+    EXPECT_NEAR(amplitude, expected, hz > 5 ? 0.05 : 0.01) << hz << " Hz";
+    double rotation = 0;
+    for (int k = 100; k < 200; ++k) rotation = std::max(rotation, std::abs(angleAt(c, k) - 20) / 5);
+    EXPECT_NEAR(rotation, expected, hz > 5 ? 0.05 : 0.01) << hz << " Hz";
+  }
+}
+
+TEST(ClipOps, LowPassOfCapturedMotionMovesItLittle) {
+  MS_REQUIRE_SHARED_DATA();
+  for (const char* name : {"dataset-1_walk_normal_001", "dataset-1_punch_normal_001", "dataset-1_dash_proud_001"}) {
+    Clip c = realClip(name), f = c;
+    lowPassClip(f, 6);
+    double worst = 0;
+    for (int k = 0; k < c.frameCount; ++k) worst = std::max(worst, maxPoseDistance(c, k, f, k));
+    std::printf("%s: the 6 Hz cleanup moves a joint at most %.2f cm\n", name, worst);
+    EXPECT_GT(worst, 0.01) << name;  // it does filter
+    EXPECT_LT(worst, 5.0) << name;
+  }
+}

@@ -88,10 +88,14 @@ TEST(RefineReach, ALineLeftOffTheDrawingGetsMoreWeightUntilItIsWithinTolerance) 
   // (3.6 px once raised; measured on main when this was added).
   auto c = test::makeRefineCase("dataset-1_dash_tired_001", "dataset-1_dash_sad_001",
                                 {SketchJoint::l_wrist, SketchJoint::r_wrist}, 100, 5);
-  RefineOptions fixed;
+  // On the capture as it is (RefineOptions::sourceLowPassHz = 0): cleaned
+  // up, this dash is followed within 4.6 px by the weights as set, and the
+  // raise is not needed.
+  RefineOptions fixed, raisedOptions;
   fixed.splineLineRounds = 0;
+  fixed.sourceLowPassHz = raisedOptions.sourceLowPassHz = 0;
   auto asSet = refineSegment(c.source, c.roles, c.sketch, c.camera, fixed);
-  auto raised = refineSegment(c.source, c.roles, c.sketch, c.camera);
+  auto raised = refineSegment(c.source, c.roles, c.sketch, c.camera, raisedOptions);
   ASSERT_TRUE(asSet.ok() && raised.ok());
   std::printf("weights as set %.2f px (jitter %.3f), raised %.2f px (jitter %.3f), source jitter %.3f\n",
               asSet->metrics.trajectoryErrorPx, asSet->metrics.jitter, raised->metrics.trajectoryErrorPx,

@@ -242,6 +242,7 @@ TEST(SplineSolver, ShortenedStepsReachTheSameMotionInFewerIterations) {
                                 {SketchJoint::r_wrist, SketchJoint::l_ankle}, 60, 5);
   RefineOptions shortened, full;
   shortened.blendSpace = full.blendSpace = BlendSpace::Local;
+  shortened.sourceLowPassHz = full.sourceLowPassHz = 0;  // measured on the capture as it is
   full.splineStepLength = false;
   auto a = refineSegment(c.source, c.roles, c.sketch, c.camera, shortened);
   auto b = refineSegment(c.source, c.roles, c.sketch, c.camera, full);
