@@ -139,10 +139,13 @@ struct RefineOptions {
   // The retrieved segment is cleaned up by a low-pass filter before every
   // method (motion/clip_ops.h, lowPassClip: a Gaussian falling to 1/sqrt(2)
   // at this frequency), Hz; 0 = the capture as it is (the paper). 6 Hz is
-  // the usual cleanup of captured marker data; at 30 fps it moves the joints
-  // 0.3 cm RMS on average (measured below) and takes out the frame-to-frame
-  // shake the edit would otherwise carry. Metrics compare with the segment as
-  // given.
+  // in the range captured marker data is cleaned up at; over the 174 library
+  // clips it moves the joints 0.18 cm RMS and lowers their jitter to 0.67 of
+  // the capture's. bench_refine_heldout --cases 80, 240 cases per set, 6 Hz
+  // against 0: within all four bars of issue 5, 0.80 against 0.69 (seeds
+  // 202/303/404), 0.83 against 0.72 (505/606/707), 0.79 against 0.69 (hand
+  // noise); jitter 0.81x against 1.13x the source's (mean). Foot contacts are
+  // the capture's (refineSegment); metrics compare with the segment as given.
   double sourceLowPassHz = 6.0;
   TrajectoryWeights weights;
   double jointLimitDegrees = 60;  // per-axis bound of a rotation delta (see above)
