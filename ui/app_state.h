@@ -198,6 +198,8 @@ struct AppState {
   std::optional<SketchCamera> sketchCamera;  // the recovered camera of the chosen result
   bool previewEdited = false;       // previewPositions hold a refined motion over rangeStart..rangeEnd
   bool followRoot = true;           // keep the orbit centre on the body's root (a walk stays in view)
+  bool cleanupCapture = true;       // refine the applied result after the capture's cleanup low-pass
+                                    // (RefineOptions::sourceLowPassHz); off: the capture as it is
 
   // --- retrieval
   RetrieveFunction retrieve;

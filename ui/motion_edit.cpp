@@ -25,6 +25,7 @@ namespace {
 // One refinement on the worker: inputs copied in, result out, `done` last.
 struct RefineJob {
   std::uint64_t key = 0;
+  int generation = 0;  // MotionEditor::generation when started
   SketchDocument doc;
   Expected<RefineResult> result = Error{"", 0, "", "not run"};
   double wallMs = 0;
@@ -38,6 +39,7 @@ struct MotionEditor {
   std::map<std::uint64_t, std::shared_ptr<const RefineResult>> byKey;  // every motion refined so far
   std::uint64_t shownKey = 0, failedKey = 0;
   bool hasShown = false;
+  int generation = 0;  // bumped when the options change: older jobs' results are dropped
   std::shared_ptr<RefineJob> job;  // running, or null
   std::thread worker;
   int refinements = 0;
@@ -68,6 +70,7 @@ void startJob(MotionEditor& e, const SketchDocument& doc, std::uint64_t key) {
   if (e.worker.joinable()) e.worker.join();  // the previous job is done (checked by the caller)
   auto job = std::make_shared<RefineJob>();
   job->key = key;
+  job->generation = e.generation;
   job->doc = doc;
   e.job = job;
   e.framesWhileRefining = 0;
@@ -144,6 +147,7 @@ bool applyChosenResult(AppState& s) {
   e->session.source = subClip(s.clips[r.clipIndex], r.startFrame, r.endFrame);
   e->session.roles = *s.roles;
   e->session.camera = *r.camera;
+  e->session.options.sourceLowPassHz = s.cleanupCapture ? RefineOptions{}.sourceLowPassHz : 0.0;
   s.motionEditor = e;
   showClip(s, r.clipIndex, r.startFrame, r.endFrame);
   // Ready to edit: the pen on the trajectory layer overdraws lines.
@@ -152,6 +156,21 @@ bool applyChosenResult(AppState& s) {
   startJob(*e, s.doc, refinementKey(s.doc));
   postMessage(s, Message::info, "Refining " + s.clips[r.clipIndex].name + " to the sketch...");
   return true;
+}
+
+void setCaptureCleanup(AppState& s, bool on) {
+  s.cleanupCapture = on;
+  if (!s.motionEditor) return;
+  MotionEditor& e = *s.motionEditor;
+  const double hz = on ? RefineOptions{}.sourceLowPassHz : 0.0;
+  if (e.session.options.sourceLowPassHz == hz) return;
+  e.session.options.sourceLowPassHz = hz;
+  ++e.generation;
+  e.byKey.clear();  // undo / redo motions were refined under the old setting
+  e.shownKey = 0;   // the shown motion stays until the new one lands
+  e.failedKey = 0;
+  postMessage(s, Message::info, on ? "Refining again after the capture's 6 Hz cleanup..."
+                                   : "Refining again on the capture as it is...");
 }
 
 void dropAppliedMotion(AppState& s) {
@@ -181,7 +200,9 @@ void updateMotionEdit(AppState& s) {
   if (e.job && e.job->done.load(std::memory_order_acquire)) {
     auto job = std::move(e.job);
     e.worker.join();
-    if (job->result) {
+    if (job->generation != e.generation) {
+      // Refined under options since changed: refine again below.
+    } else if (job->result) {
       auto r = std::make_shared<const RefineResult>(std::move(*job->result));
       e.byKey[job->key] = r;
       ++e.refinements;

@@ -27,6 +27,11 @@ bool applyChosenResult(AppState& s);
 // Stops editing: the 3D view goes back to the unrefined library clip.
 void dropAppliedMotion(AppState& s);
 bool motionApplied(const AppState& s);
+// Turns the capture's cleanup low-pass (AppState::cleanupCapture) on or off;
+// an applied motion is refined again under the new setting (the motions
+// refined under the old one are forgotten, and a refinement still running
+// under it is not shown).
+void setCaptureCleanup(AppState& s, bool on);
 bool motionRefining(const AppState& s);  // a refinement is running on the worker
 // Once a frame: collects a finished refinement, starts the next one when the
 // document changed, installs cached motions (undo / redo) at once.

@@ -87,6 +87,16 @@ void jointChecklist(AppState& s) {
                                        missing == 1 ? "" : "s", layerName(s.layer));
   else ImGui::TextColored(ImVec4(0.45f, 0.85f, 0.55f, 1), "All required joints placed on %s", layerName(s.layer));
 }
+
+// Whether the applied result is refined after the capture's cleanup low-pass.
+void captureCleanupCheckbox(AppState& s) {
+  bool cleanup = s.cleanupCapture;
+  if (ImGui::Checkbox("Clean up capture (6 Hz)", &cleanup)) setCaptureCleanup(s, cleanup);
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip("Refine the segment after a 6 Hz low-pass, the usual cleanup of captured motion: it takes out\n"
+                      "frame-to-frame shake (joints move 0.2 cm RMS). Off: the capture exactly as recorded.");
+}
+
 // Apply the chosen result (refine it to the sketch), then edit by redrawing.
 void findMotionApplyControls(AppState& s) {
   MotionEditInfo info = motionEditInfo(s);
@@ -94,12 +104,16 @@ void findMotionApplyControls(AppState& s) {
     ImGui::SameLine();
     if (ImGui::Button("Apply (refine to sketch)")) applyChosenResult(s);
   }
-  if (!info.applied) return;
+  if (!info.applied) {
+    if (s.chosenResult >= 0) captureCleanupCheckbox(s);
+    return;
+  }
   ImGui::SameLine();
   if (ImGui::Button("Unapply")) {
     dropAppliedMotion(s);
     return;
   }
+  captureCleanupCheckbox(s);
   if (info.refining) {
     ImGui::TextColored(ImVec4(1, 0.8f, 0.4f, 1), "refining...");
   } else if (info.refinements > 0) {

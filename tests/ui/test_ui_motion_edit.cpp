@@ -10,6 +10,8 @@
 #include "../test_util.h"
 #include "motion/bvh.h"
 #include "motion/clip_ops.h"
+#include "motion/forward_kinematics.h"
+#include "refine/refine.h"
 #include "refine/synthetic_sketch.h"
 #include "ui/commands.h"
 #include "ui/motion_edit.h"
@@ -230,4 +232,64 @@ TEST(UiMotionEdit, ApplyOverdrawUndoRedoAndExport) {
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
   }
   EXPECT_TRUE(s.retiredEditors.empty());
+}
+
+TEST(UiMotionEdit, TheCaptureCleanupTogglesAndTheMotionIsRefinedAgain) {
+  MS_REQUIRE_SHARED_DATA();
+  auto dir = ms::test::tempDir("ui-motion-cleanup");
+  std::string db = (dir / "lib.sqlite").string();
+  {
+    auto lib = Library::open(db);
+    ASSERT_TRUE(lib.ok());
+    (*lib)->import({ms::test::sharedDataDir() + "/dataset-1_walk_normal_001.bvh",
+                    ms::test::sharedDataDir() + "/dataset-1_walk_happy_001.bvh"});
+  }
+  AppState s;
+  openLibrary(s, db);
+  ASSERT_EQ(s.clips.size(), 2u);
+  ASSERT_TRUE(s.roles);
+  int walk = s.clips[0].name == "dataset-1_walk_normal_001" ? 0 : 1, other = 1 - walk;
+  // A sketch of the other walk's wrist, applied to this walk's frames 30..89.
+  const int a = 30, b = 89;
+  Clip segment = subClip(s.clips[walk], a, b), drawn = subClip(s.clips[other], a, b);
+  alignClipTo(drawn, segment, *s.roles);
+  SketchCamera cam = cameraForClip(segment, 0, 60, 5, 700);
+  s.doc = sketchFromClip(drawn, *s.roles, cam, {SketchJoint::r_wrist});
+  s.results = {RetrievalResult{walk, a, b, 0.0, cam}};
+  chooseResult(s, 0);
+  ASSERT_TRUE(s.cleanupCapture) << "on by default, as RefineOptions";
+  ASSERT_TRUE(applyChosenResult(s));
+  ASSERT_TRUE(waitForRefinement(s));
+  const std::vector<float> cleaned = shownRange(s);
+
+  // Off, and on again while the refinement under "off" runs: that one is
+  // never shown, and the cleaned motion is refined anew (the cache was dropped).
+  const int refinedBefore = motionEditInfo(s).refinements;
+  setCaptureCleanup(s, false);
+  updateMotionEdit(s);
+  ASSERT_TRUE(motionRefining(s));
+  setCaptureCleanup(s, true);
+  ASSERT_TRUE(waitForRefinement(s));
+  EXPECT_EQ(shownRange(s), cleaned);
+  EXPECT_EQ(motionEditInfo(s).refinements, refinedBefore + 1) << "the run under \"off\" is dropped, not counted";
+  // Off: the capture as it is, exactly what refineSegment gives without the filter.
+  setCaptureCleanup(s, false);
+  updateMotionEdit(s);
+  EXPECT_TRUE(motionRefining(s));
+  ASSERT_TRUE(waitForRefinement(s));
+  EXPECT_FALSE(s.cleanupCapture);
+  const std::vector<float> raw = shownRange(s);
+  ASSERT_EQ(raw.size(), cleaned.size());
+  RefineOptions asIs;
+  asIs.sourceLowPassHz = 0;
+  auto expected = refineSegment(segment, *s.roles, s.doc, cam, asIs);
+  ASSERT_TRUE(expected.ok());
+  std::vector<float> want = clipPositions(expected->clip);
+  ASSERT_EQ(want.size(), raw.size());
+  double differs = 0;
+  for (size_t i = 0; i < raw.size(); ++i) {
+    EXPECT_NEAR(raw[i], want[i], 1e-3) << i;
+    differs = std::max(differs, double(std::abs(raw[i] - cleaned[i])));
+  }
+  EXPECT_GT(differs, 0.05) << "the two settings refine different motions";
 }
