@@ -103,6 +103,19 @@ TEST(CliRefine, RefinesANamedSegmentAndWritesAValidBvh) {
   EXPECT_LT(nlohmann::json::parse(jl)["metrics"]["closing_error_px"].get<double>(), 3.0);
   EXPECT_NE(*readWholeFile(outLocal), *readWholeFile(out));
 
+  // The capture as it is on request (--low-pass 0): the source's jitter is
+  // the same (it is the segment as given), the motion another.
+  EXPECT_EQ(j["low_pass_hz"].get<double>(), 6.0);
+  const std::string outRaw = (dir / "out_raw.bvh").string();
+  std::string jr = runCapture(exe + " refine " + sketch + " --db " + (dir / "lib.sqlite").string() + " --clip " + a +
+                                  " --start 37 --end 96 --low-pass 0 --out " + outRaw + " --json",
+                              &status);
+  ASSERT_EQ(status, 0) << jr;
+  EXPECT_EQ(nlohmann::json::parse(jr)["low_pass_hz"].get<double>(), 0.0);
+  EXPECT_EQ(nlohmann::json::parse(jr)["metrics"]["source_jitter"], j["metrics"]["source_jitter"]);
+  EXPECT_LT(nlohmann::json::parse(jr)["metrics"]["closing_error_px"].get<double>(), 3.0);
+  EXPECT_NE(*readWholeFile(outRaw), *readWholeFile(out));
+
   // glTF by extension (binary .glb: the "glTF" magic), with the previous all-frames method.
   const std::string glb = (dir / "out.glb").string();
   std::string gj = runCapture(exe + " refine " + sketch + " --db " + (dir / "lib.sqlite").string() + " --clip " + a +
@@ -136,4 +149,9 @@ TEST(CliRefine, RefinesANamedSegmentAndWritesAValidBvh) {
                    &status);
   EXPECT_EQ(status, 2);
   EXPECT_NE(err.find("--blend"), std::string::npos) << err;
+  err = runCapture(exe + " refine " + sketch + " --db " + (dir / "lib.sqlite").string() + " --clip " + a +
+                       " --start 37 --end 96 --low-pass -1 --out " + out + " 2>&1",
+                   &status);
+  EXPECT_EQ(status, 2);
+  EXPECT_NE(err.find("--low-pass"), std::string::npos) << err;
 }
