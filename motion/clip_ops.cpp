@@ -92,6 +92,14 @@ void lowPassClip(Clip& clip, double cutoffHz) {
     if (g >= n) return in.translation(n - 1, j) * 2.0 - in.translation(2 * (n - 1) - g, j);
     return in.translation(g, j);
   };
+  // A joint whose translation never changes (a bone's offset) keeps it
+  // exactly: bone lengths stay the capture's to the last bit.
+  std::vector<char> moves(J, 0);
+  for (int j = 0; j < J; ++j)
+    for (int f = 1; f < n && !moves[j]; ++f) {
+      const Vec3 a = in.translation(f, j), b = in.translation(0, j);
+      moves[j] = a.x != b.x || a.y != b.y || a.z != b.z;
+    }
   for (int f = 0; f < n; ++f)
     for (int j = 0; j < J; ++j) {
       const Quat c = in.rotation(f, j);
@@ -107,7 +115,7 @@ void lowPassClip(Clip& clip, double cutoffHz) {
         total += wk;
       }
       clip.rotation(f, j) = normalized(sum);
-      clip.translation(f, j) = t * (1.0 / total);
+      if (moves[j]) clip.translation(f, j) = t * (1.0 / total);
     }
 }
 

@@ -26,8 +26,9 @@ Clip subClip(const Clip& clip, int first, int last);
 // `cutoffHz` (sigma = sqrt(ln 2) / (2 pi cutoffHz) seconds; 6 Hz at 30 fps is
 // 0.66 frames, in the 4-8 Hz range biomechanics filters marker data at).
 // Rotations are averaged as quaternions (each turned into the hemisphere of
-// the frame's own, then normalised), translations linearly. Beyond the ends
-// the motion is continued by odd reflection (x(-k) = 2 x(0) - x(k), for
+// the frame's own, then normalised), translations linearly; a translation
+// that never changes (a bone's offset) is kept exactly. Beyond the ends the
+// motion is continued by odd reflection (x(-k) = 2 x(0) - x(k), for
 // rotations q0 conj(q_k) q0), so an end keeps its pose's trend instead of
 // being pulled towards stillness. cutoffHz <= 0, or fewer than 3 frames,
 // leaves the clip as it is.

@@ -166,6 +166,22 @@ TEST(ClipOps, LowPassOfCapturedMotionMovesItLittle) {
     double worst = 0;
     for (int k = 0; k < c.frameCount; ++k) worst = std::max(worst, maxPoseDistance(c, k, f, k));
     std::printf("%s: the 6 Hz cleanup moves a joint at most %.2f cm\n", name, worst);
+    // A bone's offset (a translation that never changes) is kept to the bit.
+    int fixedJoints = 0;
+    for (int j = 0; j < c.jointCount(); ++j) {
+      bool fixed = true;
+      for (int k = 1; k < c.frameCount && fixed; ++k)
+        fixed = c.translation(k, j).x == c.translation(0, j).x && c.translation(k, j).y == c.translation(0, j).y &&
+                c.translation(k, j).z == c.translation(0, j).z;
+      if (!fixed) continue;
+      ++fixedJoints;
+      for (int k = 0; k < c.frameCount; ++k) {
+        EXPECT_EQ(f.translation(k, j).x, c.translation(k, j).x);
+        EXPECT_EQ(f.translation(k, j).y, c.translation(k, j).y);
+        EXPECT_EQ(f.translation(k, j).z, c.translation(k, j).z);
+      }
+    }
+    EXPECT_GT(fixedJoints, 10) << name;
     EXPECT_GT(worst, 0.01) << name;  // it does filter
     EXPECT_LT(worst, 5.0) << name;
   }
