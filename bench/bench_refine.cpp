@@ -114,6 +114,8 @@ int main(int argc, char** argv) {
                         {"drawn_feet_override_plants", defaults.drawnFeetOverridePlants},
                         {"drawn_foot_stationary_cm", defaults.drawnFootStationaryCm}, {"velocity_weight", defaults.weights.velocity},
                         {"free_torso_for_arm_lines", defaults.freeTorsoForArmLines},
+                        {"free_torso_for_torso_lines", defaults.freeTorsoForTorsoLines},
+                        {"source_low_pass_hz", defaults.sourceLowPassHz},
                         {"torso_posture_scale", defaults.weights.torsoPostureScale},
                         {"posture_fused_chains", defaults.posture.fusedChains},
                         {"posture_function_tolerance", defaults.posture.functionTolerance},

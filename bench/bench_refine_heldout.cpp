@@ -126,6 +126,8 @@ int main(int argc, char** argv) {
                         {"foot_floor_cm", def.drawnFootFloorCm}, {"duration_prior", retrievalKnobs.durationPriorWeight},
                         {"duration_prior_seconds", retrievalKnobs.durationPriorSeconds}, {"speed_weight", retrievalKnobs.speedWeight},
                         {"speed_floor", retrievalKnobs.speedFloor}, {"line_noise_px", lineNoisePx}, {"line_noise_seed", lineNoiseSeed},
+                        {"source_low_pass_hz", def.sourceLowPassHz}, {"free_torso_for_torso_lines", def.freeTorsoForTorsoLines},
+                        {"lines", anyLines ? "any" : movingLines ? "moving" : "limb ends"},
                         {"cases", nlohmann::json::array()}};
   struct Tally {
     int n = 0, end = 0, traj = 0, jitterSource = 0, jitterBaseline = 0, all = 0;
