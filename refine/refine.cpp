@@ -85,13 +85,13 @@ Expected<RefineResult> refineSegment(const Clip& source, const JointRoles& roles
   if (!source.skeleton) return Error{"", 0, "segment", "clip has no skeleton"};
   if (source.frameCount < 3)
     return Error{"", 0, "segment", "needs at least 3 frames, has " + std::to_string(source.frameCount)};
+  if (!roles.has(SketchJoint::root)) return Error{"", 0, "roles.root", "the root joint is not mapped"};
+  if (!(givenCamera.scale > 0)) return Error{"", 0, "camera.scale", "must be > 0"};
   auto t0 = Clock::now();
   // Every method refines the cleaned-up capture (RefineOptions::sourceLowPassHz);
   // the metrics compare with the segment as given.
   Clip segment = source;
   lowPassClip(segment, o.sourceLowPassHz);
-  if (!roles.has(SketchJoint::root)) return Error{"", 0, "roles.root", "the root joint is not mapped"};
-  if (!(givenCamera.scale > 0)) return Error{"", 0, "camera.scale", "must be > 0"};
   const SketchCamera camera =
       o.growCameraToReach ? cameraReachingSketch(source, roles, sketch, givenCamera) : givenCamera;
   const Skeleton& s = *segment.skeleton;

@@ -244,10 +244,11 @@ RefineMetrics measureRefinement(const Clip& source, const Clip& refined, const J
 // The same with the contact options and foot policy of `options` (as
 // refineSegment measures its result). `timing` (default: source) is the clip
 // whose projected paths time the drawn lines (refine/line_timing.h) and
-// decide the foot policy (the contacts are the source's): refineSegment passes the cleaned-up segment its
-// solve used (RefineOptions::sourceLowPassHz), so a line is measured against
-// the drawn points the solve was asked to meet; jitter, skating and bone
-// lengths are always against `source`.
+// decide the foot policy (the contacts are the source's): refineSegment
+// passes the cleaned-up segment its solve used
+// (RefineOptions::sourceLowPassHz), so a line is measured against the drawn
+// points the solve was asked to meet; jitter, skating and bone lengths are
+// always against `source`.
 RefineMetrics measureRefinement(const Clip& source, const Clip& refined, const JointRoles& roles,
                                 const SketchDocument& sketch, const SketchCamera& camera,
                                 const RefineOptions& options, const Clip* timing = nullptr);
