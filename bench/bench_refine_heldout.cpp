@@ -88,8 +88,7 @@ int main(int argc, char** argv) {
       ++i;
       movingLines = !std::strcmp(argv[i], "moving");
       anyLines = !std::strcmp(argv[i], "any");
-    }
-    else if (!std::strcmp(argv[i], "--fit-camera")) fitCamera = std::atoi(argv[++i]) != 0;
+    } else if (!std::strcmp(argv[i], "--fit-camera")) fitCamera = std::atoi(argv[++i]) != 0;
     else if (!std::strcmp(argv[i], "--line-noise")) lineNoisePx = std::atof(argv[++i]);
     else if (!std::strcmp(argv[i], "--line-noise-seed")) lineNoiseSeed = unsigned(std::atol(argv[++i]));
     else if (!std::strcmp(argv[i], "--figure-jitter")) figureJitterPx = std::atof(argv[++i]);
@@ -126,7 +125,8 @@ int main(int argc, char** argv) {
                         {"foot_floor_cm", def.drawnFootFloorCm}, {"duration_prior", retrievalKnobs.durationPriorWeight},
                         {"duration_prior_seconds", retrievalKnobs.durationPriorSeconds}, {"speed_weight", retrievalKnobs.speedWeight},
                         {"speed_floor", retrievalKnobs.speedFloor}, {"line_noise_px", lineNoisePx}, {"line_noise_seed", lineNoiseSeed},
-                        {"source_low_pass_hz", def.sourceLowPassHz}, {"free_torso_for_torso_lines", def.freeTorsoForTorsoLines},
+                        {"source_low_pass_hz", def.sourceLowPassHz},
+                        {"free_torso_for_torso_lines", def.freeTorsoForTorsoLines},
                         {"lines", anyLines ? "any" : movingLines ? "moving" : "limb ends"},
                         {"cases", nlohmann::json::array()}};
   struct Tally {

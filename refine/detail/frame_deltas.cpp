@@ -23,7 +23,8 @@ void applyFrameDeltas(Clip& clip, int frame, int root, const std::vector<char>& 
   if (counterChild >= 0 && active[root]) {
     double q[4];
     ceres::AngleAxisToQuaternion(d.v.data() + 3 + 3 * root, q);
-    clip.rotation(frame, counterChild) = normalized(conjugate(Quat{q[0], q[1], q[2], q[3]}) * clip.rotation(frame, counterChild));
+    const Quat back = conjugate(Quat{q[0], q[1], q[2], q[3]});
+    clip.rotation(frame, counterChild) = normalized(back * clip.rotation(frame, counterChild));
   }
 }
 

@@ -163,7 +163,8 @@ int solveContinuitySpline(Clip& clip, const Clip& timing, const JointRoles& role
   auto matched = matchTargets(timing, roles, targets, camera, o.lineTiming);
   const FootContacts feet =
       endConsistentPlants(footPolicy(contacts, timing, roles, targets, matched, camera, o), clip, o);
-  const std::vector<char> active = midFrameActiveJoints(s, roles, targets, feet, o.freeTorsoForArmLines, o.freeTorsoForTorsoLines);
+  const std::vector<char> active =
+      midFrameActiveJoints(s, roles, targets, feet, o.freeTorsoForArmLines, o.freeTorsoForTorsoLines);
   const int counter = pelvisCounterChild(s, roles, active);
   const std::vector<int> tracked = trackedJoints(s, roles, active);
   const TrajectoryWeights& w = o.weights;
@@ -221,7 +222,8 @@ int solveContinuitySpline(Clip& clip, const Clip& timing, const JointRoles& role
   for (int f = 1; f + 1 < n; ++f) {
     for (size_t t = 0; t < targets.size(); ++t) {
       const double target[2] = {matched[t][f].x, matched[t][f].y};
-      addTerm(f, Term::projectedJoint, buildChain(blended, f, root, targets[t].joint, active, counter), target, w.trajectory, -1);
+      addTerm(f, Term::projectedJoint, buildChain(blended, f, root, targets[t].joint, active, counter), target,
+              w.trajectory, -1);
       terms[f].back().line = int(t);
     }
     // Diff(Z) on every other frame with sqrt(2) the weight: the displacement
@@ -237,8 +239,8 @@ int solveContinuitySpline(Clip& clip, const Clip& timing, const JointRoles& role
     for (int f = std::max(runs[r].first, 1); f <= std::min(runs[r].last, n - 2); ++f) {
       const Vec3 d = runPlantAt(runs[r], f) - runs[r].plant;  // (detail/trajectory_solve.h)
       const double offset[3] = {d.x, d.y, d.z};
-      addTerm(f, Term::movablePlant, buildChain(blended, f, root, feet.joints[runs[r].foot], active, counter), offset,
-              w.footPlantSpline, int(r));
+      addTerm(f, Term::movablePlant, buildChain(blended, f, root, feet.joints[runs[r].foot], active, counter),
+              offset, w.footPlantSpline, int(r));
     }
 
   // Quadratic terms on the unknowns: priors, Diff(V) on controls, plant priors.

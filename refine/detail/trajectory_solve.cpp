@@ -196,7 +196,8 @@ int solveContinuity(Clip& clip, const Clip& timing, const JointRoles& roles,
   auto matched = matchTargets(timing, roles, targets, camera, o.lineTiming);
   const FootContacts feet =
       endConsistentPlants(footPolicy(contacts, timing, roles, targets, matched, camera, o), clip, o);
-  std::vector<char> active = midFrameActiveJoints(s, roles, targets, feet, o.freeTorsoForArmLines, o.freeTorsoForTorsoLines);
+  std::vector<char> active =
+      midFrameActiveJoints(s, roles, targets, feet, o.freeTorsoForArmLines, o.freeTorsoForTorsoLines);
   const int counter = pelvisCounterChild(s, roles, active);
   std::vector<int> tracked = trackedJoints(s, roles, active);
   const TrajectoryWeights& w = o.weights;
@@ -281,7 +282,8 @@ int solvePerFrame(Clip& clip, const Clip& timing, const JointRoles& roles,
                   const std::vector<TrajectoryTarget>& targets, const SketchCamera& camera, const RefineOptions& o) {
   const Skeleton& s = *clip.skeleton;
   const int n = clip.frameCount, root = roles[SketchJoint::root];
-  std::vector<char> active = midFrameActiveJoints(s, roles, targets, FootContacts{}, o.freeTorsoForArmLines, o.freeTorsoForTorsoLines);
+  std::vector<char> active =
+      midFrameActiveJoints(s, roles, targets, FootContacts{}, o.freeTorsoForArmLines, o.freeTorsoForTorsoLines);
   const int counter = pelvisCounterChild(s, roles, active);
   CameraParams cam = CameraParams::from(camera);
   const auto matched = matchTargets(timing, roles, targets, camera, o.lineTiming);

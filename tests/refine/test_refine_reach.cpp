@@ -175,8 +175,8 @@ TEST(RefineReach, LinesOnTheTorsoAreFollowed) {
     ASSERT_TRUE(freed.ok() && fixed.ok());
     const RefineMetrics& m = freed->metrics;
     const double drawnJitter = jitter(c.drawnFrom);
-    std::printf("%s from %s: lines %.2f px (translation only %.2f px), jitter %.3f (translation only %.3f, source %.3f, "
-                "drawn from %.3f)\n",
+    std::printf("%s from %s: lines %.2f px (translation only %.2f px), jitter %.3f (translation only %.3f, "
+                "source %.3f, drawn from %.3f)\n",
                 k.a, k.b, m.trajectoryErrorPx, fixed->metrics.trajectoryErrorPx, m.jitter, fixed->metrics.jitter,
                 m.sourceJitter, drawnJitter);
     // Measured when this was added: 4.7 / 3.4 / 1.3 / 4.7 px against 27.4 / 4.6 / 6.5 / 16.5 px.
