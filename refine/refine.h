@@ -1,6 +1,8 @@
 // Sketch-based motion refinement (paper 001, section 5): make a retrieved
 // motion segment's projection agree with the sketch.
 //
+//   0. the segment's cleanup low-pass (RefineOptions::sourceLowPassHz, 6 Hz;
+//      not in the paper, 0 turns it off);
 //   1. posture adjustment of the first and last frames to the initial and
 //      closing figures (refine/posture.h);
 //   2. blending those end changes through the segment (refine/blend.h);
