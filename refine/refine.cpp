@@ -42,15 +42,14 @@ RefineMetrics measureRefinement(const Clip& source, const Clip& refined, const J
 
 RefineMetrics measureRefinement(const Clip& source, const Clip& refined, const JointRoles& roles,
                                 const SketchDocument& sketch, const SketchCamera& camera,
-                                const RefineOptions& options, const Clip* timingClip) {
+                                const RefineOptions& options) {
   const FootContactOptions& contactOptions = options.contacts;
-  const Clip& timing = timingClip ? *timingClip : source;
   RefineMetrics m;
   m.initialErrorPx = figureErrorPx(refined, 0, roles, sketch.initial, camera);
   m.closingErrorPx = figureErrorPx(refined, refined.frameCount - 1, roles, sketch.closing, camera);
-  m.trajectoryErrorPx = trajectoryErrorPx(refined, timing, roles, sketch, camera, options.lineTiming);
+  m.trajectoryErrorPx = trajectoryErrorPx(refined, source, roles, sketch, camera, options.lineTiming);
   m.trajectoryArcFractionErrorPx =
-      trajectoryErrorPx(refined, timing, roles, sketch, camera, {LineTiming::ArcFraction});
+      trajectoryErrorPx(refined, source, roles, sketch, camera, {LineTiming::ArcFraction});
   m.trajectoryNearestErrorPx = trajectoryNearestErrorPx(refined, roles, sketch, camera);
   m.jitter = jitter(refined);
   m.sourceJitter = jitter(source);
@@ -64,9 +63,9 @@ RefineMetrics measureRefinement(const Clip& source, const Clip& refined, const J
     for (const Trajectory& t : sketch.trajectories)
       if (roles.has(t.joint) && t.points.size() >= 2)
         targets.push_back(
-            {roles[t.joint], orientedSketchLine(t, sketch, projectedPath(timing, roles[t.joint], camera))});
-    auto matched = refine_detail::matchTargets(timing, roles, targets, camera, options.lineTiming);
-    kept = refine_detail::resolveFootIntent(contacts, timing, roles, targets, matched, camera, options)
+            {roles[t.joint], orientedSketchLine(t, sketch, projectedPath(source, roles[t.joint], camera))});
+    auto matched = refine_detail::matchTargets(source, roles, targets, camera, options.lineTiming);
+    kept = refine_detail::resolveFootIntent(contacts, source, roles, targets, matched, camera, options)
                .contacts;
   }
   if (options.plantFeet) kept = refine_detail::endConsistentPlants(kept, refined, options);
@@ -88,8 +87,15 @@ Expected<RefineResult> refineSegment(const Clip& source, const JointRoles& roles
   if (!roles.has(SketchJoint::root)) return Error{"", 0, "roles.root", "the root joint is not mapped"};
   if (!(givenCamera.scale > 0)) return Error{"", 0, "camera.scale", "must be > 0"};
   auto t0 = Clock::now();
-  // Every method refines the cleaned-up capture (RefineOptions::sourceLowPassHz);
-  // the metrics compare with the segment as given.
+  // Every method refines the cleaned-up capture (RefineOptions::sourceLowPassHz).
+  // What the capture as given decides stays the capture's: the feet's
+  // contacts, the lines' timing (each frame's drawn point, from the source's
+  // own pace and stillness), the camera's growth and the metrics. Found on
+  // the filtered segment, contact runs moved by a frame where the filter
+  // blurs the feet's landing (a walk's ankle line ended 18 px off instead of
+  // 4.8), and the minimum-jerk timing often chose another correspondence:
+  // measured against the lines timed on the captured path, the motions were
+  // more than 3 px off in half of 160 held-out cases (up to 44 px: dashes, runs).
   Clip segment = source;
   lowPassClip(segment, o.sourceLowPassHz);
   const SketchCamera camera =
@@ -106,7 +112,7 @@ Expected<RefineResult> refineSegment(const Clip& source, const JointRoles& roles
     if (!refine_detail::isDescendantOrSelf(s, roles[t.joint], root))
       return Error{"", 0, field + ".joint", "joint is not below the root joint"};
     if (t.points.size() < 2) return Error{"", 0, field + ".points", "needs at least 2 points"};
-    targets.push_back({roles[t.joint], orientedSketchLine(t, sketch, projectedPath(segment, roles[t.joint], camera))});
+    targets.push_back({roles[t.joint], orientedSketchLine(t, sketch, projectedPath(source, roles[t.joint], camera))});
   }
 
   RefineResult r;
@@ -120,9 +126,6 @@ Expected<RefineResult> refineSegment(const Clip& source, const JointRoles& roles
   // on a second thread.
   // Feet planted in the source at an end frame stay on the floor there
   // (PostureOptions::footHeight).
-  // Contacts are found on the capture as recorded: the cleanup filter blurs
-  // the feet's landing speeds, and contact runs found on it differ by frames
-  // (a walk's ankle line was then followed 18 px off instead of 4.8).
   const FootContacts sourceContacts = detectFootContacts(source, roles, o.contacts);
   auto holdsAt = [&](int frame) {
     std::vector<FootHold> holds;
@@ -140,7 +143,7 @@ Expected<RefineResult> refineSegment(const Clip& source, const JointRoles& roles
   r.iterations += adjustPosture(ends, 0, roles, sketch.initial, camera, po, holdsFirst).iterations;
   // The lines' timing depends on the segment alone: found here while the
   // closing posture runs, it is remembered for the solve (line_timing.cpp).
-  if (o.threads >= 2) (void)refine_detail::matchTargets(segment, roles, targets, camera, o.lineTiming);
+  if (o.threads >= 2) (void)refine_detail::matchTargets(source, roles, targets, camera, o.lineTiming);
   if (o.threads >= 2) closingThread.join();
   else closingPosture();
   r.iterations += closing.iterations;
@@ -149,16 +152,16 @@ Expected<RefineResult> refineSegment(const Clip& source, const JointRoles& roles
   auto t2 = Clock::now();
   if (!targets.empty() || o.plantFeet) {
     if (o.method == RefineMethod::PaperPerFrame) {
-      r.iterations += refine_detail::solvePerFrame(r.clip, segment, roles, targets, camera, o);
+      r.iterations += refine_detail::solvePerFrame(r.clip, source, roles, targets, camera, o);
     } else if (o.method == RefineMethod::ContinuityFrames) {
-      r.iterations += refine_detail::solveContinuity(r.clip, segment, roles, targets, sourceContacts, camera, o);
+      r.iterations += refine_detail::solveContinuity(r.clip, source, roles, targets, sourceContacts, camera, o);
     } else {
-      r.iterations += refine_detail::solveContinuitySpline(r.clip, segment, roles, targets, sourceContacts, camera, o);
+      r.iterations += refine_detail::solveContinuitySpline(r.clip, source, roles, targets, sourceContacts, camera, o);
     }
   }
   auto t3 = Clock::now();
   r.timing = {ms(t0, t3), ms(t0, t1), ms(t1, t2), ms(t2, t3)};
-  r.metrics = measureRefinement(source, r.clip, roles, sketch, camera, o, &segment);
+  r.metrics = measureRefinement(source, r.clip, roles, sketch, camera, o);
   return r;
 }
 

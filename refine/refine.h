@@ -146,8 +146,9 @@ struct RefineOptions {
   // the capture's. bench_refine_heldout --cases 80, 240 cases per set, 6 Hz
   // against 0: within all four bars of issue 5, 0.80 against 0.69 (seeds
   // 202/303/404), 0.83 against 0.72 (505/606/707), 0.79 against 0.69 (hand
-  // noise); jitter 0.81x against 1.13x the source's (mean). Foot contacts are
-  // the capture's (refineSegment); metrics compare with the segment as given.
+  // noise); jitter 0.81x against 1.13x the source's (mean). Foot contacts,
+  // the lines' timing and the metrics are the capture's as given
+  // (refineSegment).
   double sourceLowPassHz = 6.0;
   TrajectoryWeights weights;
   double jointLimitDegrees = 60;  // per-axis bound of a rotation delta (see above)
@@ -244,15 +245,9 @@ RefineMetrics measureRefinement(const Clip& source, const Clip& refined, const J
                                 const SketchDocument& sketch, const SketchCamera& camera,
                                 const FootContactOptions& contacts = {});
 // The same with the contact options and foot policy of `options` (as
-// refineSegment measures its result). `timing` (default: source) is the clip
-// whose projected paths time the drawn lines (refine/line_timing.h) and
-// decide the foot policy (the contacts are the source's): refineSegment
-// passes the cleaned-up segment its solve used
-// (RefineOptions::sourceLowPassHz), so a line is measured against the drawn
-// points the solve was asked to meet; jitter, skating and bone lengths are
-// always against `source`.
+// refineSegment measures its result).
 RefineMetrics measureRefinement(const Clip& source, const Clip& refined, const JointRoles& roles,
                                 const SketchDocument& sketch, const SketchCamera& camera,
-                                const RefineOptions& options, const Clip* timing = nullptr);
+                                const RefineOptions& options);
 
 }  // namespace ms

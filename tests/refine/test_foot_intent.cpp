@@ -74,9 +74,6 @@ TEST(FootIntent, ACleanFootLineThatDriftsDropsThePlantAndTheAnkleFollowsIt) {
   test::RefineCase k = kickCase({SketchJoint::r_wrist, SketchJoint::r_ankle});
   RefineOptions noiseRule, constantRule;
   constantRule.drawnFootStillness = FootStillnessRule::ConstantCm;
-  // On the capture as it is, so the decision intentOf makes on k.source is
-  // the solve's and lineErrorPx times the line as the solve did.
-  noiseRule.sourceLowPassHz = constantRule.sourceLowPassHz = 0;
   EXPECT_GE(intentOf(k, noiseRule).droppedRuns, 2);
   EXPECT_EQ(intentOf(k, constantRule).droppedRuns, 0);  // 4 cm: every run kept, the ankle held back
   auto r = refineSegment(k.source, k.roles, k.sketch, k.camera, noiseRule);
