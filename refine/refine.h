@@ -144,8 +144,8 @@ struct RefineOptions {
   // in the range captured marker data is cleaned up at; over the 174 library
   // clips it moves the joints 0.18 cm RMS and lowers their jitter to 0.67 of
   // the capture's. bench_refine_heldout --cases 80, 240 cases per set, 6 Hz
-  // against 0: within all four bars of issue 5, 0.80 against 0.69 (seeds
-  // 202/303/404), 0.83 against 0.72 (505/606/707), 0.79 against 0.69 (hand
+  // against 0: within all four bars of issue 5, 0.81 against 0.69 (seeds
+  // 202/303/404), 0.83 against 0.72 (505/606/707), 0.80 against 0.69 (hand
   // noise); jitter 0.81x against 1.13x the source's (mean). Foot contacts,
   // the lines' timing and the metrics are the capture's as given
   // (refineSegment).
