@@ -54,8 +54,10 @@ inline bool parseRefineKnob(char** argv, int& i, RefineOptions& o) {
   else if (is("--line-tolerance")) o.splineLineTolerancePx = real();
   else if (is("--line-rounds")) o.splineLineRounds = integer();
   else if (is("--joint-limit")) o.jointLimitDegrees = real();
-  else if (is("--blend")) o.blendSpace = !std::strcmp(argv[++i], "local") ? BlendSpace::Local : BlendSpace::Character;
-  else if (is("--grow-camera")) o.growCameraToReach = integer() != 0;
+  else if (is("--blend")) {
+    auto b = blendSpaceFromName(argv[++i]);  // refine/blend.h; anything else: the default
+    o.blendSpace = b ? *b : BlendSpace::Character;
+  } else if (is("--grow-camera")) o.growCameraToReach = integer() != 0;
   else if (is("--plant-feet")) o.plantFeet = integer() != 0;
   else if (is("--movable-plants")) o.movablePlants = integer() != 0;
   else if (is("--foot-intent")) o.drawnFeetOverridePlants = integer() != 0;

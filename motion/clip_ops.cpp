@@ -111,7 +111,7 @@ void lowPassClip(Clip& clip, double cutoffHz) {
         Quat q = rotationAt(f + k, j);
         if (q.w * c.w + q.x * c.x + q.y * c.y + q.z * c.z < 0) q = Quat{-q.w, -q.x, -q.y, -q.z};
         sum = Quat{sum.w + wk * q.w, sum.x + wk * q.x, sum.y + wk * q.y, sum.z + wk * q.z};
-        t = t + translationAt(f + k, j) * wk;
+        if (moves[j]) t = t + translationAt(f + k, j) * wk;
         total += wk;
       }
       clip.rotation(f, j) = normalized(sum);

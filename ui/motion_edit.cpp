@@ -66,6 +66,9 @@ void mixFigureJoints(std::uint64_t& h, const Figure& f) {
   }
 }
 
+// The segment's cleanup low-pass under AppState::cleanupCapture.
+double cleanupHz(bool on) { return on ? RefineOptions{}.sourceLowPassHz : 0.0; }
+
 void startJob(MotionEditor& e, const SketchDocument& doc, std::uint64_t key) {
   if (e.worker.joinable()) e.worker.join();  // the previous job is done (checked by the caller)
   auto job = std::make_shared<RefineJob>();
@@ -147,7 +150,7 @@ bool applyChosenResult(AppState& s) {
   e->session.source = subClip(s.clips[r.clipIndex], r.startFrame, r.endFrame);
   e->session.roles = *s.roles;
   e->session.camera = *r.camera;
-  e->session.options.sourceLowPassHz = s.cleanupCapture ? RefineOptions{}.sourceLowPassHz : 0.0;
+  e->session.options.sourceLowPassHz = cleanupHz(s.cleanupCapture);
   s.motionEditor = e;
   showClip(s, r.clipIndex, r.startFrame, r.endFrame);
   // Ready to edit: the pen on the trajectory layer overdraws lines.
@@ -162,7 +165,7 @@ void setCaptureCleanup(AppState& s, bool on) {
   s.cleanupCapture = on;
   if (!s.motionEditor) return;
   MotionEditor& e = *s.motionEditor;
-  const double hz = on ? RefineOptions{}.sourceLowPassHz : 0.0;
+  const double hz = cleanupHz(on);
   if (e.session.options.sourceLowPassHz == hz) return;
   e.session.options.sourceLowPassHz = hz;
   ++e.generation;

@@ -209,8 +209,7 @@ int solveContinuitySpline(Clip& clip, const Clip& timing, const JointRoles& role
     t.plant = plant;
     t.slots.push_back(0);
     for (int j : c.blockJoints) t.slots.push_back(slotOf[j]);
-    if (target) t.target[0] = target[0], t.target[1] = kind == Term::projectedJoint ? target[1] : 0.0;
-    if (target && kind == Term::movablePlant) t.target[1] = target[1], t.target[2] = target[2];
+    if (target) std::copy_n(target, kind == Term::projectedJoint ? 2 : kind == Term::depthChange ? 1 : 3, t.target);
     if (reference) {
       if (kind == Term::projectedJoint) t.cost.reset(ProjectedJointResidual::Create(c, cam, {target[0], target[1]}, weight));
       else if (kind == Term::depthChange) t.cost.reset(DepthChangeResidual::Create(c, cam, target[0], weight));
