@@ -16,13 +16,17 @@
 // two distinct canonical joints at random (any of the 18: root, head, elbows, knees, toes too);
 // --min-duration S retrieval's shortest segment; --duration-prior W, --duration-prior-seconds S, --speed-weight W,
 // --speed-floor F retrieval's over-short segment costs (RetrievalOptions); --joint-jitter 1 adds, per case, the four joints whose
-// jitter the edit raised most, [name, result, source, baseline])
+// jitter the edit raised most, [name, result, source, baseline]; --redraw 1 adds, per case, an overdraw of the
+// middle of the first line (a bump of 4% of the figure's height between its arc fractions 0.35 and 0.65,
+// refine/redraw.h) and how much of the motion it changed inside and outside the frames timed on that part)
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <iostream>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <random>
 #include <string>
@@ -33,7 +37,10 @@
 #include "refine/metrics.h"
 #include "bench/refine_knobs.h"
 #include "refine/refine.h"
+#include "refine/line_timing.h"
 #include "refine/pen_wobble.h"
+#include "refine/redraw.h"
+#include "refine/trajectory.h"
 #include "refine/synthetic_sketch.h"
 #include "retrieval/sketch_retrieval.h"
 #include "retrieval/synthetic_sketch.h"
@@ -55,6 +62,118 @@ double polylineLength(const Points& pts) {
   return L;
 }
 
+// World positions of the canonical joints in every frame, file units.
+std::vector<std::vector<Vec3>> canonicalPositions(const Clip& clip, const JointRoles& roles) {
+  std::vector<std::vector<Vec3>> out;
+  for (int f = 0; f < clip.frameCount; ++f) {
+    const std::vector<Vec3> P = framePositions(clip, f);
+    std::vector<Vec3> row;
+    for (int j = 0; j < kSketchJointCount; ++j)
+      if (roles.has(SketchJoint(j))) row.push_back(P[roles[SketchJoint(j)]]);
+    out.push_back(std::move(row));
+  }
+  return out;
+}
+
+// Largest distance of a stroke point to a polyline, px.
+double farthestFromPath(const std::vector<InkPoint>& stroke, const std::vector<Vec2>& path) {
+  double farthest = 0;
+  for (const InkPoint& q : stroke) {
+    double best = 1e300;
+    for (size_t i = 1; i < path.size(); ++i) {
+      const Vec2 a = path[i - 1], d = path[i] - a, p{q.x, q.y};
+      const double dd = dot(d, d), t = dd > 0 ? std::clamp(dot(p - a, d) / dd, 0.0, 1.0) : 0.0;
+      best = std::min(best, length(p - (a + d * t)));
+    }
+    farthest = std::max(farthest, best);
+  }
+  return farthest;
+}
+
+// --redraw 1: the artist overdraws the middle of the first line (its arc
+// fractions 0.35 to 0.65) with a bump of 40 px (4% of the 1000 px figure)
+// across that part's chord (refine/redraw.h overdrawTrajectory, with or
+// without EditSession::keepLineTiming). Frames whose drawn point, in the
+// unedited refinement's timing, lies on that part are "inside"; frames at
+// least 3 frames from every inside frame are "outside". Reports the RMS
+// change of the canonical joints (cm) inside and outside and the largest
+// outside (an edit is local when the outside barely moves), how far the
+// outside frames' drawn points moved along the line (px), how far the stroke
+// passes from the edited joint's new path (the largest distance of a stroke
+// point, px: a motion that cuts across the bump leaves its top far away), the
+// edited sketch's line error and jitter, and the redraw's time.
+nlohmann::json measureOverdraw(const Clip& segA, const JointRoles& roles, const SketchDocument& doc,
+                               const SketchCamera& camera, const RefineOptions& o, bool keepTiming) {
+  const Trajectory& tr = doc.trajectories[0];
+  const std::vector<Vec2> line = strokePolyline(tr.points);
+  const std::vector<double> u = arcFractions(line);
+  size_t ia = 0, ib = 0;
+  while (ia + 1 < u.size() && u[ia] < 0.35) ++ia;
+  while (ib + 1 < u.size() && u[ib] < 0.65) ++ib;
+  const Vec2 chord = line[ib] - line[ia];
+  const double chordLen = length(chord);
+  if (ib <= ia + 1 || chordLen < 1.0) return {{"skipped", "the line's middle is too short"}};
+  const Vec2 normal{-chord.y / chordLen, chord.x / chordLen};
+  std::vector<InkPoint> stroke;
+  for (size_t i = ia; i <= ib; ++i) {
+    const double t = (u[i] - u[ia]) / std::max(u[ib] - u[ia], 1e-12);
+    InkPoint p = tr.points[i];
+    p.x += 40.0 * std::sin(M_PI * t) * normal.x, p.y += 40.0 * std::sin(M_PI * t) * normal.y;
+    stroke.push_back(p);
+  }
+  auto session = startEditSession(segA, roles, doc, camera, o);
+  if (!session) return {{"error", session.error().str()}};
+  session->keepLineTiming = keepTiming;
+  const auto t0 = std::chrono::steady_clock::now();
+  if (auto e = overdrawTrajectory(*session, 0, stroke)) return {{"error", e->str()}};
+  const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  const RefineResult &was = session->undoStack.back().result, &now = session->current.result;
+  // Each frame's place along the line as drawn, and its point, before and
+  // after the edit: the timings the two refinements used.
+  auto placesAlong = [](const std::vector<InkPoint>& pts, const LineTime& t, std::vector<double>& arc) {
+    const std::vector<Vec2> l = strokePolyline(pts);
+    const std::vector<double> frac = arcFractions(l);
+    const double total = polylineLength(pts);
+    arc = measuredFrom(t, false, total).arc;
+    std::vector<Vec2> out;
+    for (double x : arc) out.push_back(pointAtArcFraction(l, frac, total > 0 ? x / total : 0.0));
+    return out;
+  };
+  std::vector<double> arcBefore, arcAfter;
+  const std::vector<Vec2> timed = placesAlong(tr.points, was.lineTimes[0], arcBefore);
+  const std::vector<Vec2> timedAfter =
+      placesAlong(session->current.sketch.trajectories[0].points, now.lineTimes[0], arcAfter);
+  const double lineLength = polylineLength(tr.points);
+  const int n = segA.frameCount;
+  std::vector<char> inside(n, 0);
+  for (int f = 0; f < n; ++f) inside[f] = arcBefore[f] >= u[ia] * lineLength && arcBefore[f] <= u[ib] * lineLength;
+  const auto P0 = canonicalPositions(was.clip, roles), P1 = canonicalPositions(now.clip, roles);
+  const int joints = std::max<int>(1, int(P0[0].size()));
+  double sIn = 0, sOut = 0, maxOut = 0, shift2 = 0;
+  int nIn = 0, nOut = 0;
+  for (int f = 0; f < n; ++f) {
+    bool near = false;
+    for (int g = std::max(0, f - 3); g <= std::min(n - 1, f + 3); ++g) near = near || inside[g];
+    if (!inside[f] && !near) shift2 += dot(timedAfter[f] - timed[f], timedAfter[f] - timed[f]);
+    for (int j = 0; j < int(P0[f].size()); ++j) {
+      const Vec3 d = P1[f][j] - P0[f][j];
+      const double d2 = d.x * d.x + d.y * d.y + d.z * d.z;
+      if (inside[f]) sIn += d2, ++nIn;
+      else if (!near) sOut += d2, ++nOut, maxOut = std::max(maxOut, std::sqrt(d2));
+    }
+  }
+  return {{"ms", ms},
+          {"inside_frames", nIn / joints},
+          {"outside_frames", nOut / joints},
+          {"inside_rms_cm", nIn ? std::sqrt(sIn / nIn) : 0.0},
+          {"outside_rms_cm", nOut ? std::sqrt(sOut / nOut) : 0.0},
+          {"outside_max_cm", maxOut},
+          {"outside_target_shift_px", nOut ? std::sqrt(shift2 / (nOut / joints)) : 0.0},
+          {"stroke_coverage_px", farthestFromPath(stroke, projectedPath(now.clip, roles[tr.joint], now.camera))},
+          {"trajectory_px", now.metrics.trajectoryErrorPx},
+          {"jitter_vs_source", now.metrics.jitter / std::max(now.metrics.sourceJitter, 1e-12)}};
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -71,6 +190,8 @@ int main(int argc, char** argv) {
   bool jointBreakdown = false;  // --joint-jitter 1: per case, the joints whose jitter the edit raised most
   bool movingLines = false;  // --lines moving: on the two limb ends that travel farthest (default: two at random)
   bool anyLines = false;     // --lines any: on two distinct canonical joints at random, any of the 18
+  bool redraw = false;       // --redraw 1: overdraw the middle of the first line and measure what changed where
+  bool keepTiming = true;    // --keep-timing 0: the redraw times the edited line afresh (EditSession::keepLineTiming)
   std::string dumpDir;  // where to write each case's sketch (case_NN.msketch.json), for the command line
   for (int i = 1; i + 1 < argc; ++i) {
     if (bench::parseRefineKnob(argv, i, def)) continue;
@@ -84,6 +205,8 @@ int main(int argc, char** argv) {
     else if (!std::strcmp(argv[i], "--speed-weight")) retrievalKnobs.speedWeight = std::atof(argv[++i]);
     else if (!std::strcmp(argv[i], "--speed-floor")) retrievalKnobs.speedFloor = std::atof(argv[++i]);
     else if (!std::strcmp(argv[i], "--joint-jitter")) jointBreakdown = std::atoi(argv[++i]) != 0;
+    else if (!std::strcmp(argv[i], "--redraw")) redraw = std::atoi(argv[++i]) != 0;
+    else if (!std::strcmp(argv[i], "--keep-timing")) keepTiming = std::atoi(argv[++i]) != 0;
     else if (!std::strcmp(argv[i], "--lines")) {
       ++i;
       movingLines = !std::strcmp(argv[i], "moving");
@@ -132,6 +255,7 @@ int main(int argc, char** argv) {
   struct Tally {
     int n = 0, end = 0, traj = 0, jitterSource = 0, jitterBaseline = 0, all = 0;
     std::vector<double> ms, trajPx, endPx, jitterRatio;
+    std::map<std::string, std::vector<double>> redraw;  // --redraw 1: per measure, over the cases
   } t;
   for (int q = 0; q < cases; ++q) {
     const Clip& b = clips[std::uniform_int_distribution<size_t>(0, clips.size() - 1)(rng)];
@@ -269,6 +393,12 @@ int main(int argc, char** argv) {
         jj.push_back({a->skeleton->joints[order[k]].name, jr[order[k]], js[order[k]], jp[order[k]]});
       cj["joint_jitter"] = jj;
     }
+    if (redraw) {
+      cj["redraw"] = measureOverdraw(segA, *roles, doc, chosen->camera, def, keepTiming);
+      if (cj["redraw"].contains("ms"))
+        for (const char* k : {"ms", "outside_rms_cm", "outside_max_cm", "stroke_coverage_px", "trajectory_px"})
+          t.redraw[k].push_back(cj["redraw"][k].get<double>());
+    }
     cj["paper_perframe"] = {{"ms", p->timing.totalMs},
                             {"end_px", std::max(p->metrics.initialErrorPx, p->metrics.closingErrorPx)},
                             {"trajectory_px", p->metrics.trajectoryErrorPx}};
@@ -293,6 +423,11 @@ int main(int argc, char** argv) {
                     {"median_trajectory_px", median(t.trajPx)},
                     {"median_end_px", median(t.endPx)},
                     {"median_jitter_vs_source", median(t.jitterRatio)}};
+  if (redraw) {
+    nlohmann::json r = {{"keep_line_timing", keepTiming}, {"cases", t.redraw["ms"].size()}};
+    for (const auto& [k, v] : t.redraw) r["median_" + k] = median(v);
+    out["summary"]["redraw"] = r;
+  }
   std::cout << out.dump(1) << "\n";
   return 0;
 }

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <deque>
 #include <mutex>
 
@@ -106,20 +107,20 @@ class MonotoneResidual : public ceres::SizedCostFunction<1, 1, 1> {
 class TimingMemo {
  public:
   bool find(const std::vector<Vec2>& path, const std::vector<Vec2>& drawn, const LineTimingOptions& o,
-            const std::vector<char>& still, std::vector<Vec2>& out) {
+            const std::vector<char>& still, const std::vector<double>& kept, std::vector<double>& out) {
     std::lock_guard<std::mutex> lock(mutex_);
     for (const Entry& e : entries_)
-      if (same(e, path, drawn, o, still)) {
+      if (same(e, path, drawn, o, still, kept)) {
         out = e.out;
         return true;
       }
     return false;
   }
   void add(const std::vector<Vec2>& path, const std::vector<Vec2>& drawn, const LineTimingOptions& o,
-           const std::vector<char>& still, const std::vector<Vec2>& out) {
+           const std::vector<char>& still, const std::vector<double>& kept, const std::vector<double>& out) {
     std::lock_guard<std::mutex> lock(mutex_);
     if (entries_.size() >= kEntries) entries_.pop_front();
-    entries_.push_back({path, drawn, o, still, out});
+    entries_.push_back({path, drawn, o, still, kept, out});
   }
   void clear() {
     std::lock_guard<std::mutex> lock(mutex_);
@@ -132,7 +133,7 @@ class TimingMemo {
     std::vector<Vec2> path, drawn;
     LineTimingOptions options;
     std::vector<char> still;
-    std::vector<Vec2> out;
+    std::vector<double> kept, out;
   };
   static bool samePoints(const std::vector<Vec2>& a, const std::vector<Vec2>& b) {
     if (a.size() != b.size()) return false;
@@ -140,11 +141,15 @@ class TimingMemo {
       if (a[i].x != b[i].x || a[i].y != b[i].y) return false;
     return true;
   }
+  // Bit for bit, so that NaN (not kept) equals NaN.
+  static bool sameValues(const std::vector<double>& a, const std::vector<double>& b) {
+    return a.size() == b.size() && (a.empty() || std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0);
+  }
   static bool same(const Entry& e, const std::vector<Vec2>& path, const std::vector<Vec2>& drawn,
-                   const LineTimingOptions& o, const std::vector<char>& still) {
+                   const LineTimingOptions& o, const std::vector<char>& still, const std::vector<double>& kept) {
     return e.options.mode == o.mode && e.options.sourcePace == o.sourcePace && e.options.holdSpeed == o.holdSpeed &&
-           e.options.maxIterations == o.maxIterations && e.still == still && samePoints(e.path, path) &&
-           samePoints(e.drawn, drawn);
+           e.options.maxIterations == o.maxIterations && e.still == still && sameValues(e.kept, kept) &&
+           samePoints(e.path, path) && samePoints(e.drawn, drawn);
   }
   std::mutex mutex_;
   std::deque<Entry> entries_;
@@ -155,68 +160,14 @@ TimingMemo& timingMemo() {
   return memo;
 }
 
-}  // namespace
-
-void forgetLineTimings() { timingMemo().clear(); }
-
-std::vector<Vec2> timeDrawnLine(const std::vector<Vec2>& sourcePath, const std::vector<Vec2>& orientedDrawn,
-                                const LineTimingOptions& o, const std::vector<char>& still) {
-  const int n = int(sourcePath.size());
-  const ArcLine line(orientedDrawn);
-  const double L = line.total();
-  if (o.mode == LineTiming::ArcFraction || n < 5 || L <= 1e-6) return matchByArcFraction(sourcePath, orientedDrawn);
-
-  std::vector<Vec2> out;
-  if (timingMemo().find(sourcePath, orientedDrawn, o, still, out)) return out;
-  const std::vector<double> u = arcFractions(sourcePath);
-  std::vector<double> s(n);
-  for (int f = 0; f < n; ++f) s[f] = u[f] * L;
-  s.front() = 0, s.back() = L;
-
-  ceres::Problem::Options po;
-  po.cost_function_ownership = ceres::TAKE_OWNERSHIP;
-  ceres::Problem problem(po);
-  for (int f = 0; f < n; ++f) problem.AddParameterBlock(&s[f], 1);
-  for (int f = 0; f + 3 < n; ++f)
-    problem.AddResidualBlock(new JerkResidual(&line), nullptr, &s[f], &s[f + 1], &s[f + 2], &s[f + 3]);
-  for (int f = 1; f + 1 < n; ++f) problem.AddResidualBlock(new PaceResidual(u[f] * L, o.sourcePace), nullptr, &s[f]);
-  for (int f = 0; f + 1 < n; ++f) problem.AddResidualBlock(new MonotoneResidual(10.0), nullptr, &s[f], &s[f + 1]);
-  problem.SetParameterBlockConstant(&s.front());
-  problem.SetParameterBlockConstant(&s.back());
-  for (int f = 1; f + 1 < n; ++f) {
-    if (int(still.size()) == n && still[f]) {
-      problem.SetParameterBlockConstant(&s[f]);
-      continue;
-    }
-    problem.SetParameterLowerBound(&s[f], 0, 0.0);
-    problem.SetParameterUpperBound(&s[f], 0, L);
-  }
-  ceres::Solver::Options so;
-  so.linear_solver_type = ceres::SPARSE_NORMAL_CHOLESKY;
-  so.sparse_linear_algebra_library_type = ceres::EIGEN_SPARSE;
-  so.max_num_iterations = o.maxIterations;
-  so.function_tolerance = 1e-6;
-  so.num_threads = 1;
-  so.logging_type = ceres::SILENT;
-  ceres::Solver::Summary summary;
-  ceres::Solve(so, &problem, &summary);
-
-  out.resize(n);
-  for (int f = 0; f < n; ++f) {
-    Vec2 t;
-    line.at(f == 0 ? 0.0 : f + 1 == n ? L : s[f], out[f], t);
-  }
-  timingMemo().add(sourcePath, orientedDrawn, o, still, out);
-  return out;
-}
-
-std::vector<Vec2> timeDrawnLine(const Clip& timing, const JointRoles& roles, int joint, const SketchCamera& camera,
-                                const std::vector<Vec2>& orientedDrawn, const LineTimingOptions& o) {
+// The projected path of `joint` and where it holds still (see line_timing.h).
+void pathAndStill(const Clip& timing, const JointRoles& roles, int joint, const SketchCamera& camera,
+                  const LineTimingOptions& o, std::vector<Vec2>& path, std::vector<char>& still) {
   const int n = timing.frameCount;
   std::vector<Vec3> P(n);
   for (int f = 0; f < n; ++f) P[f] = framePositions(timing, f)[joint];
-  std::vector<Vec2> path(n);
-  std::vector<char> still(n, 0);
+  path.assign(n, Vec2{});
+  still.assign(n, 0);
   for (int f = 0; f < n; ++f) {
     path[f] = camera.project(P[f]);
     still[f] = 0.5 * length(P[std::min(f + 1, n - 1)] - P[std::max(f - 1, 0)]) < o.holdSpeed;
@@ -233,7 +184,120 @@ std::vector<Vec2> timeDrawnLine(const Clip& timing, const JointRoles& roles, int
         for (int f = 0; f < n; ++f) still[f] = still[f] || contacts.planted[k][f];
     }
   }
-  return timeDrawnLine(path, orientedDrawn, o, still);
+}
+
+}  // namespace
+
+void forgetLineTimings() { timingMemo().clear(); }
+
+LineTime measuredFrom(const LineTime& t, bool fromLast, double lineLength) {
+  if (t.fromLast == fromLast) return t;
+  LineTime out{t.arc, fromLast};
+  for (double& a : out.arc) a = lineLength - a;
+  return out;
+}
+
+std::vector<double> timeDrawnLineArcs(const std::vector<Vec2>& sourcePath, const std::vector<Vec2>& orientedDrawn,
+                                      const LineTimingOptions& o, const std::vector<char>& still,
+                                      const std::vector<double>& kept) {
+  const int n = int(sourcePath.size());
+  const ArcLine line(orientedDrawn);
+  const double L = line.total();
+  const std::vector<double> u = arcFractions(sourcePath);
+  // Each frame's starting place and the prior's: the source's pace (its arc
+  // fraction) across the whole line, or with kept frames across each part
+  // between two of them.
+  std::vector<double> s(n);
+  std::vector<char> held(n, 0);  // kept frames
+  for (int f = 0; f < n; ++f) s[f] = u[f] * L;
+  if (int(kept.size()) == n && n >= 2) {
+    for (int f = 1; f + 1 < n; ++f)
+      if (std::isfinite(kept[f])) s[f] = std::clamp(kept[f], 0.0, L), held[f] = 1;
+    s.front() = 0, s.back() = L;
+    for (int prev = 0, f = 1; f < n; ++f) {
+      if (!held[f] && f + 1 < n) continue;
+      const double u0 = u[prev], u1 = u[f], s0 = s[prev], s1 = s[f];
+      for (int g = prev + 1; g < f; ++g) {
+        const double w = u1 - u0 > 1e-12 ? (u[g] - u0) / (u1 - u0) : double(g - prev) / double(f - prev);
+        s[g] = s0 + w * (s1 - s0);
+      }
+      prev = f;
+    }
+  }
+  s.front() = 0, s.back() = L;
+  if (o.mode == LineTiming::ArcFraction || n < 5 || L <= 1e-6) return s;
+
+  std::vector<double> out;
+  if (timingMemo().find(sourcePath, orientedDrawn, o, still, kept, out)) return out;
+  const std::vector<double> pace = s;
+
+  ceres::Problem::Options po;
+  po.cost_function_ownership = ceres::TAKE_OWNERSHIP;
+  ceres::Problem problem(po);
+  for (int f = 0; f < n; ++f) problem.AddParameterBlock(&s[f], 1);
+  for (int f = 0; f + 3 < n; ++f)
+    problem.AddResidualBlock(new JerkResidual(&line), nullptr, &s[f], &s[f + 1], &s[f + 2], &s[f + 3]);
+  for (int f = 1; f + 1 < n; ++f) problem.AddResidualBlock(new PaceResidual(pace[f], o.sourcePace), nullptr, &s[f]);
+  for (int f = 0; f + 1 < n; ++f) problem.AddResidualBlock(new MonotoneResidual(10.0), nullptr, &s[f], &s[f + 1]);
+  problem.SetParameterBlockConstant(&s.front());
+  problem.SetParameterBlockConstant(&s.back());
+  int free = 0;
+  for (int f = 1; f + 1 < n; ++f) {
+    if (held[f] || (int(still.size()) == n && still[f])) {
+      problem.SetParameterBlockConstant(&s[f]);
+      continue;
+    }
+    ++free;
+    problem.SetParameterLowerBound(&s[f], 0, 0.0);
+    problem.SetParameterUpperBound(&s[f], 0, L);
+  }
+  if (free > 0) {
+    ceres::Solver::Options so;
+    so.linear_solver_type = ceres::SPARSE_NORMAL_CHOLESKY;
+    so.sparse_linear_algebra_library_type = ceres::EIGEN_SPARSE;
+    so.max_num_iterations = o.maxIterations;
+    so.function_tolerance = 1e-6;
+    so.num_threads = 1;
+    so.logging_type = ceres::SILENT;
+    ceres::Solver::Summary summary;
+    ceres::Solve(so, &problem, &summary);
+  }
+  timingMemo().add(sourcePath, orientedDrawn, o, still, kept, s);
+  return s;
+}
+
+std::vector<Vec2> timeDrawnLine(const std::vector<Vec2>& sourcePath, const std::vector<Vec2>& orientedDrawn,
+                                const LineTimingOptions& o, const std::vector<char>& still,
+                                const std::vector<double>& kept) {
+  const int n = int(sourcePath.size());
+  const ArcLine line(orientedDrawn);
+  if (kept.empty() && (o.mode == LineTiming::ArcFraction || n < 5 || line.total() <= 1e-6))
+    return matchByArcFraction(sourcePath, orientedDrawn);
+  const std::vector<double> s = timeDrawnLineArcs(sourcePath, orientedDrawn, o, still, kept);
+  std::vector<Vec2> out(n);
+  for (int f = 0; f < n; ++f) {
+    Vec2 t;
+    line.at(s[f], out[f], t);
+  }
+  return out;
+}
+
+std::vector<double> timeDrawnLineArcs(const Clip& timing, const JointRoles& roles, int joint,
+                                      const SketchCamera& camera, const std::vector<Vec2>& orientedDrawn,
+                                      const LineTimingOptions& o, const std::vector<double>& kept) {
+  std::vector<Vec2> path;
+  std::vector<char> still;
+  pathAndStill(timing, roles, joint, camera, o, path, still);
+  return timeDrawnLineArcs(path, orientedDrawn, o, still, kept);
+}
+
+std::vector<Vec2> timeDrawnLine(const Clip& timing, const JointRoles& roles, int joint, const SketchCamera& camera,
+                                const std::vector<Vec2>& orientedDrawn, const LineTimingOptions& o,
+                                const std::vector<double>& kept) {
+  std::vector<Vec2> path;
+  std::vector<char> still;
+  pathAndStill(timing, roles, joint, camera, o, path, still);
+  return timeDrawnLine(path, orientedDrawn, o, still, kept);
 }
 
 }  // namespace ms

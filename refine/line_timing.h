@@ -22,6 +22,14 @@
 //    targets jerk 2-4x more than the clip the line was drawn from (bench
 //    case walk: drawn clip's wrist path 5.4 px/f^3, arc-fraction targets
 //    19.0). Solved with Ceres (one scalar per frame, banded).
+//
+// Kept timing (editing, refine/redraw.h): a line can carry where each frame
+// was along it (a LineTime, from an earlier refinement). Kept frames stay
+// at their places; frames marked NaN are timed anew between their kept
+// neighbours by the same rule (the source's pace across that part, and
+// under MinimumJerk the least jerk with the kept frames held). An overdraw
+// keeps the frames on the parts of the line it did not touch, so the motion
+// there stays as it was, and only the redrawn part is timed again.
 // Units: px and frames.
 #pragma once
 
@@ -46,11 +54,30 @@ struct LineTimingOptions {
   int maxIterations = 30;
 };
 
-// The drawn point matched to every frame of `sourcePath` (one per frame);
-// `orientedDrawn` runs from frame 0's end (orientedSketchLine).
-// `still` (empty, or one per frame): where the source's joint holds still.
+// One line's timing: per frame, the arc length (px) of its drawn point along
+// the line, measured from the line's first point as drawn, or from its last
+// when `fromLast`. NaN: not kept (timed anew).
+struct LineTime {
+  std::vector<double> arc;
+  bool fromLast = false;
+};
+// Per sketch trajectory (same index); an empty `arc` times that line afresh.
+using LineTimes = std::vector<LineTime>;
+
+// Arc lengths along `orientedDrawn` (px from its first point) of the drawn
+// point matched to every frame of `sourcePath` (one per frame; frame 0 at 0,
+// the last frame at the line's length). `orientedDrawn` runs from frame 0's
+// end (orientedSketchLine). `still` (empty, or one per frame): where the
+// source's joint holds still. `kept` (empty, or one per frame, measured along
+// `orientedDrawn`): the frames' kept places, NaN where timed anew (the two
+// end frames are always at the line's ends).
+std::vector<double> timeDrawnLineArcs(const std::vector<Vec2>& sourcePath, const std::vector<Vec2>& orientedDrawn,
+                                      const LineTimingOptions& options = {}, const std::vector<char>& still = {},
+                                      const std::vector<double>& kept = {});
+// The same as points on the line (one per frame).
 std::vector<Vec2> timeDrawnLine(const std::vector<Vec2>& sourcePath, const std::vector<Vec2>& orientedDrawn,
-                                const LineTimingOptions& options = {}, const std::vector<char>& still = {});
+                                const LineTimingOptions& options = {}, const std::vector<char>& still = {},
+                                const std::vector<double>& kept = {});
 
 // The same for skeleton joint `joint` of the source segment `timing` under
 // `camera`: its projected path, and its still frames: speed below
@@ -58,7 +85,15 @@ std::vector<Vec2> timeDrawnLine(const std::vector<Vec2>& sourcePath, const std::
 // frame where the source plants that foot's ankle or toe
 // (detectFootContacts; a foot rolling on its planted toe lifts the ankle).
 std::vector<Vec2> timeDrawnLine(const Clip& timing, const JointRoles& roles, int joint, const SketchCamera& camera,
-                                const std::vector<Vec2>& orientedDrawn, const LineTimingOptions& options = {});
+                                const std::vector<Vec2>& orientedDrawn, const LineTimingOptions& options = {},
+                                const std::vector<double>& kept = {});
+std::vector<double> timeDrawnLineArcs(const Clip& timing, const JointRoles& roles, int joint,
+                                      const SketchCamera& camera, const std::vector<Vec2>& orientedDrawn,
+                                      const LineTimingOptions& options = {}, const std::vector<double>& kept = {});
+
+// `t`'s arcs measured from the other end of a line `lineLength` px long
+// (NaN stays NaN); `t` itself when fromLast already equals `fromLast`.
+LineTime measuredFrom(const LineTime& t, bool fromLast, double lineLength);
 
 // timeDrawnLine remembers its last few minimum-jerk answers with their
 // inputs (a refinement asks for each line three times; a redraw again for

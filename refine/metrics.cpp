@@ -29,16 +29,30 @@ std::vector<Vec2> projectedPath(const Clip& clip, int joint, const SketchCamera&
   return path;
 }
 
+std::vector<double> keptArcsAlongOrientedLine(const LineTimes& kept, size_t index, const SketchDocument& sketch,
+                                              const std::vector<Vec2>& timingPath) {
+  if (index >= kept.size() || index >= sketch.trajectories.size() || kept[index].arc.size() != timingPath.size())
+    return {};
+  const Trajectory& t = sketch.trajectories[index];
+  const std::vector<Vec2> line = strokePolyline(t.points);
+  double total = 0;
+  for (size_t i = 1; i < line.size(); ++i) total += length(line[i] - line[i - 1]);
+  return measuredFrom(kept[index], sketchLineRunsBackward(t, sketch, timingPath), total).arc;
+}
+
 double trajectoryErrorPx(const Clip& clip, const Clip& timing, const JointRoles& roles,
-                         const SketchDocument& sketch, const SketchCamera& camera, const LineTimingOptions& lineTiming) {
+                         const SketchDocument& sketch, const SketchCamera& camera, const LineTimingOptions& lineTiming,
+                         const LineTimes& kept) {
   double sum = 0;
   long count = 0;
-  for (const Trajectory& t : sketch.trajectories) {
+  for (size_t i = 0; i < sketch.trajectories.size(); ++i) {
+    const Trajectory& t = sketch.trajectories[i];
     if (!roles.has(t.joint) || t.points.size() < 2) continue;
     std::vector<Vec2> path = projectedPath(clip, roles[t.joint], camera);
     std::vector<Vec2> timingPath = projectedPath(timing, roles[t.joint], camera);
-    std::vector<Vec2> target =
-        timeDrawnLine(timing, roles, roles[t.joint], camera, orientedSketchLine(t, sketch, timingPath), lineTiming);
+    std::vector<Vec2> target = timeDrawnLine(timing, roles, roles[t.joint], camera,
+                                             orientedSketchLine(t, sketch, timingPath), lineTiming,
+                                             keptArcsAlongOrientedLine(kept, i, sketch, timingPath));
     for (size_t f = 0; f < path.size(); ++f) sum += dot(path[f] - target[f], path[f] - target[f]);
     count += clip.frameCount;
   }

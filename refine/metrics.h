@@ -20,9 +20,16 @@ double figureErrorPx(const Clip& clip, int frame, const JointRoles& roles, const
 // `timing`'s projected path (refine/line_timing.h, refine/trajectory.h;
 // `timing` is the source segment, the same frame count as `clip`).
 // Trajectories on unmapped joints are skipped.
+// `kept` (RefineOptions::keptLineTimes): the lines' kept timing, as the solve had it.
 double trajectoryErrorPx(const Clip& clip, const Clip& timing, const JointRoles& roles,
                          const SketchDocument& sketch, const SketchCamera& camera,
-                         const LineTimingOptions& lineTiming = {});
+                         const LineTimingOptions& lineTiming = {}, const LineTimes& kept = {});
+
+// Trajectory `index`'s kept timing as arc lengths along its line oriented
+// by orientedSketchLine against `timingPath` (its joint's projected source
+// path); empty when none is kept for it or it has not one value per frame.
+std::vector<double> keptArcsAlongOrientedLine(const LineTimes& kept, size_t index, const SketchDocument& sketch,
+                                              const std::vector<Vec2>& timingPath);
 // The same without a time correspondence: RMS over trajectories and frames
 // of the projected joint's distance to the nearest point of its drawn line
 // (a lower bound of every correspondence's error).

@@ -19,8 +19,20 @@ std::pair<size_t, double> nearestPoint(const std::vector<InkPoint>& line, const 
   return {best, bestD};
 }
 
+// Cumulative arc length at each point, px.
+std::vector<double> cumulativeArc(const std::vector<InkPoint>& line) {
+  std::vector<double> s(line.size(), 0.0);
+  for (size_t i = 1; i < line.size(); ++i)
+    s[i] = s[i - 1] + std::hypot(line[i].x - line[i - 1].x, line[i].y - line[i - 1].y);
+  return s;
+}
+
+bool samePoint(const InkPoint& a, const InkPoint& b) { return a.x == b.x && a.y == b.y; }
+
 std::optional<Error> apply(EditSession& s, SketchDocument edited) {
-  auto r = refineSegment(s.source, s.roles, edited, s.camera, s.options);
+  RefineOptions o = s.options;
+  if (s.keepLineTiming) o.keptLineTimes = carryLineTimes(s.current.sketch, s.current.result.lineTimes, edited);
+  auto r = refineSegment(s.source, s.roles, edited, s.camera, o);
   if (!r) return r.error();
   s.undoStack.push_back(std::move(s.current));
   s.current = {std::move(edited), std::move(*r)};
@@ -50,6 +62,74 @@ std::vector<InkPoint> overdrawLine(const std::vector<InkPoint>& line, const std:
   std::vector<InkPoint> out(line.begin(), line.begin() + a);
   out.insert(out.end(), stroke.begin(), stroke.end());
   out.insert(out.end(), line.begin() + b + 1, line.end());
+  return out;
+}
+
+namespace {
+// carryLineTime for a complete timing measured from the lines' first points
+// (frame 0 at the first point); empty when nothing is kept.
+std::vector<double> carryForward(const std::vector<InkPoint>& before, const std::vector<double>& raw,
+                                 const std::vector<InkPoint>& after) {
+  const size_t nb = before.size(), na = after.size();
+  const int n = int(raw.size());
+  size_t k = 0, m = 0;  // points kept at the start and at the end
+  while (k < nb && k < na && samePoint(before[k], after[k])) ++k;
+  while (m + k < nb && m + k < na && samePoint(before[nb - 1 - m], after[na - 1 - m])) ++m;
+  if ((k == 0 && m == 0) || n < 2) return {};
+  const std::vector<double> arcB = cumulativeArc(before), arcA = cumulativeArc(after);
+  // The kept start ends at before's point k-1; the kept end starts at
+  // before's point nb-m, which is after's point na-m (without a kept end,
+  // the last frame stays at the line's end).
+  constexpr double eps = 1e-9;
+  const double startEnd = k > 0 ? arcB[k - 1] : -1.0;
+  const double endStart = m > 0 ? arcB[nb - m] : std::numeric_limits<double>::infinity();
+  const double shift = m > 0 ? arcA[na - m] - arcB[nb - m] : arcA.back() - arcB.back();
+  // Kept: the frames up to fa (the run on the kept start) and from fb on
+  // (the run on the kept end).
+  int fa = 0, fb = n - 1;
+  while (fa + 1 < n - 1 && raw[fa + 1] <= startEnd + eps) ++fa;
+  while (fb - 1 > fa && raw[fb - 1] >= endStart - eps) --fb;
+  auto place = [&](int f) { return f <= fa ? raw[f] : raw[f] + shift; };
+  // A longer stroke needs the motion to go faster somewhere. The frames
+  // timed anew take at most twice, on average, the speed at which they
+  // crossed the line before (a joint that held still counted as moving at
+  // the line's mean speed): where the new part is too long for that, kept
+  // frames next to it are timed anew as well, alternately on either side.
+  constexpr double kMostSpeedUp = 2.0;
+  const double meanSpeed = arcB.back() / double(n - 1);
+  auto tooFast = [&] {
+    return place(fb) - place(fa) > kMostSpeedUp * std::max(raw[fb] - raw[fa], meanSpeed * (fb - fa)) * (1 + 1e-9);
+  };
+  for (bool side = true; tooFast() && (fa > 0 || fb < n - 1); side = !side) {
+    if (side && fa > 0) --fa;
+    else if (!side && fb < n - 1) ++fb;
+  }
+  std::vector<double> out(n, std::numeric_limits<double>::quiet_NaN());
+  for (int f = 0; f <= fa; ++f) out[f] = raw[f];
+  for (int f = fb; f < n; ++f) out[f] = raw[f] + shift;
+  return out;
+}
+}  // namespace
+
+LineTime carryLineTime(const std::vector<InkPoint>& before, const LineTime& times,
+                       const std::vector<InkPoint>& after) {
+  if (before.size() == after.size() && std::equal(before.begin(), before.end(), after.begin(), samePoint))
+    return times;
+  for (double x : times.arc)
+    if (!std::isfinite(x)) return {};  // (a refinement's timing is complete)
+  if (times.fromLast) {
+    // Frame 0 at the last point: the same on the lines read backwards.
+    const std::vector<InkPoint> b(before.rbegin(), before.rend()), a(after.rbegin(), after.rend());
+    return {carryForward(b, times.arc, a), true};
+  }
+  return {carryForward(before, times.arc, after), false};
+}
+
+LineTimes carryLineTimes(const SketchDocument& before, const LineTimes& times, const SketchDocument& after) {
+  LineTimes out(after.trajectories.size());
+  for (size_t i = 0; i < after.trajectories.size() && i < before.trajectories.size() && i < times.size(); ++i)
+    if (before.trajectories[i].joint == after.trajectories[i].joint)
+      out[i] = carryLineTime(before.trajectories[i].points, times[i], after.trajectories[i].points);
   return out;
 }
 

@@ -4,6 +4,14 @@
 // follows. Every edit re-refines the *source* segment against the edited
 // sketch (so edits never accumulate drift) and pushes the previous state on
 // an undo stack.
+//
+// An edit keeps the lines' timing where it did not touch them
+// (carryLineTimes): after an overdraw, the frames on the parts of the line
+// before and after the new stroke stay where they were along it, and only
+// the frames on the replaced part are timed again, across the new stroke.
+// Timed afresh instead, the whole line is re-timed to its new length and
+// the motion moves outside the edit too (bench_refine_heldout --redraw 1
+// measures both).
 #pragma once
 
 #include <optional>
@@ -25,6 +33,23 @@ namespace ms {
 std::vector<InkPoint> overdrawLine(const std::vector<InkPoint>& line, const std::vector<InkPoint>& stroke,
                                    double snapPx = 30.0);
 
+// The timing a line keeps across an edit: `before` was timed as `times`,
+// `after` is the edited line. Where `after` keeps before's first and last
+// points (an overdraw), frames on the kept start keep their places, frames on
+// the kept end keep theirs (moved along by the middle's change of length),
+// and frames on the replaced part are NaN: timed anew across the new part.
+// A longer new part needs the motion to go faster there: the frames timed
+// anew may cross it at most twice as fast, on average, as they crossed the
+// line before (a joint that held still counted at the line's mean speed);
+// beyond that, kept frames beside it are timed anew too, alternately on
+// either side. An unchanged line keeps `times`; a line that keeps neither end
+// (redrawn whole) keeps nothing (empty arc).
+LineTime carryLineTime(const std::vector<InkPoint>& before, const LineTime& times,
+                       const std::vector<InkPoint>& after);
+// Per trajectory of `after`: carried from `before`'s trajectory of the same
+// index and joint, else nothing kept.
+LineTimes carryLineTimes(const SketchDocument& before, const LineTimes& times, const SketchDocument& after);
+
 enum class EditedFigure { Initial, Closing };
 
 struct EditState {
@@ -39,6 +64,7 @@ struct EditSession {
   RefineOptions options;
   EditState current;
   std::vector<EditState> undoStack;  // most recent last
+  bool keepLineTiming = true;  // edits keep the lines' timing where they leave the lines alone (carryLineTimes)
 };
 
 // Refines `source` to `sketch` and starts a session on the result.

@@ -15,6 +15,17 @@
 
 namespace ms {
 
+namespace {
+// Trajectory `index` of the sketch as the solve's target: its skeleton joint,
+// its line oriented from frame 0's end, and the line's kept timing along it.
+refine_detail::TrajectoryTarget lineTarget(const SketchDocument& sketch, size_t index, const Clip& source,
+                                           const JointRoles& roles, const SketchCamera& camera, const LineTimes& kept) {
+  const Trajectory& t = sketch.trajectories[index];
+  const std::vector<Vec2> path = projectedPath(source, roles[t.joint], camera);
+  return {roles[t.joint], orientedSketchLine(t, sketch, path), keptArcsAlongOrientedLine(kept, index, sketch, path)};
+}
+}  // namespace
+
 const char* refineMethodName(RefineMethod m) {
   switch (m) {
     case RefineMethod::PaperPerFrame: return "paper-perframe";
@@ -47,9 +58,10 @@ RefineMetrics measureRefinement(const Clip& source, const Clip& refined, const J
   RefineMetrics m;
   m.initialErrorPx = figureErrorPx(refined, 0, roles, sketch.initial, camera);
   m.closingErrorPx = figureErrorPx(refined, refined.frameCount - 1, roles, sketch.closing, camera);
-  m.trajectoryErrorPx = trajectoryErrorPx(refined, source, roles, sketch, camera, options.lineTiming);
+  m.trajectoryErrorPx =
+      trajectoryErrorPx(refined, source, roles, sketch, camera, options.lineTiming, options.keptLineTimes);
   m.trajectoryArcFractionErrorPx =
-      trajectoryErrorPx(refined, source, roles, sketch, camera, {LineTiming::ArcFraction});
+      trajectoryErrorPx(refined, source, roles, sketch, camera, {LineTiming::ArcFraction}, options.keptLineTimes);
   m.trajectoryNearestErrorPx = trajectoryNearestErrorPx(refined, roles, sketch, camera);
   m.jitter = jitter(refined);
   m.sourceJitter = jitter(source);
@@ -60,10 +72,9 @@ RefineMetrics measureRefinement(const Clip& source, const Clip& refined, const J
   FootContacts kept = contacts;
   if (options.drawnFeetOverridePlants) {
     std::vector<refine_detail::TrajectoryTarget> targets;
-    for (const Trajectory& t : sketch.trajectories)
-      if (roles.has(t.joint) && t.points.size() >= 2)
-        targets.push_back(
-            {roles[t.joint], orientedSketchLine(t, sketch, projectedPath(source, roles[t.joint], camera))});
+    for (size_t i = 0; i < sketch.trajectories.size(); ++i)
+      if (const Trajectory& t = sketch.trajectories[i]; roles.has(t.joint) && t.points.size() >= 2)
+        targets.push_back(lineTarget(sketch, i, source, roles, camera, options.keptLineTimes));
     auto matched = refine_detail::matchTargets(source, roles, targets, camera, options.lineTiming);
     kept = refine_detail::resolveFootIntent(contacts, source, roles, targets, matched, camera, options)
                .contacts;
@@ -112,7 +123,7 @@ Expected<RefineResult> refineSegment(const Clip& source, const JointRoles& roles
     if (!refine_detail::isDescendantOrSelf(s, roles[t.joint], root))
       return Error{"", 0, field + ".joint", "joint is not below the root joint"};
     if (t.points.size() < 2) return Error{"", 0, field + ".points", "needs at least 2 points"};
-    targets.push_back({roles[t.joint], orientedSketchLine(t, sketch, projectedPath(source, roles[t.joint], camera))});
+    targets.push_back(lineTarget(sketch, i, source, roles, camera, o.keptLineTimes));
   }
 
   RefineResult r;
@@ -162,6 +173,15 @@ Expected<RefineResult> refineSegment(const Clip& source, const JointRoles& roles
   auto t3 = Clock::now();
   r.timing = {ms(t0, t3), ms(t0, t1), ms(t1, t2), ms(t2, t3)};
   r.metrics = measureRefinement(source, r.clip, roles, sketch, camera, o);
+  // Where each frame was along each line (what an edit keeps; remembered
+  // from the solve's own timing, line_timing.cpp).
+  for (size_t i = 0; i < targets.size(); ++i) {
+    const Trajectory& t = sketch.trajectories[i];
+    const std::vector<Vec2> path = projectedPath(source, targets[i].joint, camera);
+    r.lineTimes.push_back({timeDrawnLineArcs(source, roles, targets[i].joint, camera, targets[i].drawn, o.lineTiming,
+                                             targets[i].kept),
+                           sketchLineRunsBackward(t, sketch, path)});
+  }
   return r;
 }
 

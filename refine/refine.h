@@ -197,6 +197,10 @@ struct RefineOptions {
   // cameraReachingSketch): without it posture adjustment stops short of the
   // figure. The camera used is RefineResult::camera.
   bool growCameraToReach = true;
+  // Editing (refine/redraw.h): per sketch trajectory, where each frame was
+  // along the line in an earlier refinement (refine/line_timing.h LineTime;
+  // empty or a wrong length: timed afresh). The solve and the metrics use it.
+  LineTimes keptLineTimes;
 };
 
 // Quality of a refined segment against its sketch.
@@ -228,6 +232,7 @@ struct RefineResult {
   RefineMetrics metrics;
   RefineTiming timing;
   int iterations = 0;  // Ceres iterations over all solves
+  LineTimes lineTimes;  // per sketch trajectory: where each frame was matched along it (what an edit keeps)
 };
 
 // Refines `segment` (e.g. subClip of a library clip) to the sketch seen

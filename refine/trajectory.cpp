@@ -54,15 +54,12 @@ std::vector<Vec2> correspondingPoints(const std::vector<Vec2>& path, const std::
   return matchByArcFraction(path, drawn);
 }
 
-std::vector<Vec2> orientedSketchLine(const Trajectory& t, const SketchDocument& sketch,
-                                     const std::vector<Vec2>& sourcePath) {
-  std::vector<Vec2> drawn = strokePolyline(t.points);
-  if (drawn.size() < 2) return drawn;
+bool sketchLineRunsBackward(const Trajectory& t, const SketchDocument& sketch, const std::vector<Vec2>& sourcePath) {
+  const std::vector<Vec2> drawn = strokePolyline(t.points);
+  if (drawn.size() < 2) return false;
   const bool a = sketch.initial.has(t.joint), b = sketch.closing.has(t.joint);
-  if (!a && !b) {
-    orientToStartNear(drawn, sourcePath);
-    return drawn;
-  }
+  if (!a && !b)
+    return !sourcePath.empty() && length(drawn.back() - sourcePath.front()) < length(drawn.front() - sourcePath.front());
   double forward = 0, backward = 0;
   if (a) {
     forward += length(drawn.front() - sketch.initial.at(t.joint));
@@ -72,7 +69,13 @@ std::vector<Vec2> orientedSketchLine(const Trajectory& t, const SketchDocument& 
     forward += length(drawn.back() - sketch.closing.at(t.joint));
     backward += length(drawn.front() - sketch.closing.at(t.joint));
   }
-  if (backward < forward) std::reverse(drawn.begin(), drawn.end());
+  return backward < forward;
+}
+
+std::vector<Vec2> orientedSketchLine(const Trajectory& t, const SketchDocument& sketch,
+                                     const std::vector<Vec2>& sourcePath) {
+  std::vector<Vec2> drawn = strokePolyline(t.points);
+  if (sketchLineRunsBackward(t, sketch, sourcePath)) std::reverse(drawn.begin(), drawn.end());
   return drawn;
 }
 

@@ -46,6 +46,8 @@ std::vector<Vec2> matchByArcFraction(const std::vector<Vec2>& path, const std::v
 // nearer sourcePath.front(). px.
 std::vector<Vec2> orientedSketchLine(const Trajectory& t, const SketchDocument& sketch,
                                      const std::vector<Vec2>& sourcePath);
+// Whether orientedSketchLine runs `t` from its last point as drawn.
+bool sketchLineRunsBackward(const Trajectory& t, const SketchDocument& sketch, const std::vector<Vec2>& sourcePath);
 // Sum of squared distances |path(f) - drawn(u_f)|^2 over frames.
 double trajectorySquaredError(const std::vector<Vec2>& path, const std::vector<Vec2>& drawn);
 

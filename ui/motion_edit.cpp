@@ -79,9 +79,15 @@ void startJob(MotionEditor& e, const SketchDocument& doc, std::uint64_t key) {
   e.framesWhileRefining = 0;
   e.longestFrameGapMs = 0;
   e.lastFrame = std::chrono::steady_clock::now();
+  // The lines keep their timing where the document changed nothing of them
+  // since the shown motion (refine/redraw.h, carryLineTimes): an overdraw
+  // re-times only the frames on its stroke.
+  RefineOptions options = e.session.options;
+  if (e.hasShown && e.session.keepLineTiming)
+    options.keptLineTimes = carryLineTimes(e.session.current.sketch, e.session.current.result.lineTimes, doc);
   // Copies only: the worker never touches the application state.
   e.worker = std::thread([job, source = e.session.source, roles = e.session.roles, camera = e.session.camera,
-                          options = e.session.options] {
+                          options = std::move(options)] {
     auto t0 = std::chrono::steady_clock::now();
     job->result = refineSegment(source, roles, job->doc, camera, options);
     job->wallMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();

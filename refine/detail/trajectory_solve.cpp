@@ -110,7 +110,7 @@ std::vector<std::vector<Vec2>> matchTargets(const Clip& clip, const JointRoles& 
                                             const std::vector<TrajectoryTarget>& targets, const SketchCamera& camera,
                                             const LineTimingOptions& lineTiming) {
   std::vector<std::vector<Vec2>> out;
-  for (const auto& t : targets) out.push_back(timeDrawnLine(clip, roles, t.joint, camera, t.drawn, lineTiming));
+  for (const auto& t : targets) out.push_back(timeDrawnLine(clip, roles, t.joint, camera, t.drawn, lineTiming, t.kept));
   return out;
 }
 

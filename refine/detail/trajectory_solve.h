@@ -14,6 +14,8 @@ namespace ms::refine_detail {
 struct TrajectoryTarget {
   int joint = -1;                  // skeleton joint
   std::vector<Vec2> drawn;         // the drawn polyline, px, oriented (orientedSketchLine, refine/trajectory.h)
+  std::vector<double> kept;        // empty, or per frame the kept arc length along `drawn` (NaN: timed anew;
+                                   // refine/line_timing.h)
 };
 
 // Which joints the mid-frame solve moves: the canonical limb joints above

@@ -200,6 +200,58 @@ TEST(Refine, RedrawingChangesTheMotionAndUndoRestoresIt) {
   EXPECT_TRUE(s->undoStack.empty());
 }
 
+TEST(Refine, AnOverdrawLeavesTheMotionAwayFromItAsItWas) {
+  MS_REQUIRE_SHARED_DATA();
+  // The bye's wrist line (91 px), its middle third overdrawn 30 px higher.
+  // The source's wrist moves slowly for most of the segment and crosses most
+  // of the line in its last 8 frames.
+  Case c = makeCase("dataset-1_bye_normal_001", "dataset-1_bye_happy_001", {SketchJoint::r_wrist}, -20);
+  const auto& pts = c.sketch.trajectories[0].points;
+  std::vector<InkPoint> stroke;
+  for (size_t i = pts.size() / 3; i <= 2 * pts.size() / 3; ++i) {
+    InkPoint p = pts[i];
+    p.y -= 30 * std::sin(M_PI * (i - pts.size() / 3.0) / (pts.size() / 3.0));
+    stroke.push_back(p);
+  }
+  auto kept = startEditSession(c.source, c.roles, c.sketch, c.camera);
+  auto fresh = startEditSession(c.source, c.roles, c.sketch, c.camera);
+  ASSERT_TRUE(kept.ok() && fresh.ok());
+  fresh->keepLineTiming = false;
+  ASSERT_FALSE(overdrawTrajectory(*kept, 0, stroke).has_value());
+  ASSERT_FALSE(overdrawTrajectory(*fresh, 0, stroke).has_value());
+  const LineTime& was = kept->undoStack.back().result.lineTimes[0];
+  const LineTime& now = kept->current.result.lineTimes[0];
+  ASSERT_EQ(was.arc.size(), now.arc.size());
+  ASSERT_EQ(was.fromLast, now.fromLast);
+  // The frames on the line's untouched start keep their places along it.
+  double startEnd = 0;
+  for (size_t i = 1; i < pts.size() / 3; ++i) startEnd += std::hypot(pts[i].x - pts[i - 1].x, pts[i].y - pts[i - 1].y);
+  int onStart = 0;
+  while (onStart < int(was.arc.size()) && was.arc[onStart] <= startEnd) ++onStart;
+  ASSERT_GT(onStart, 20);
+  int keptFrames = 0;
+  while (keptFrames < int(now.arc.size()) && now.arc[keptFrames] == was.arc[keptFrames]) ++keptFrames;
+  EXPECT_GE(keptFrames, onStart - 8) << "the frames next to the detour may give it time, no more";
+  // Away from the detour the motion stays as it was; timed afresh, it moves there too.
+  auto largestMove = [&](const Clip& a, const Clip& b, int frames) {
+    double m = 0;
+    for (int f = 0; f < frames; ++f) {
+      const auto pa = framePositions(a, f), pb = framePositions(b, f);
+      for (size_t j = 0; j < pa.size(); ++j) m = std::max(m, length(pa[j] - pb[j]));
+    }
+    return m;
+  };
+  const int away = keptFrames - 6;
+  const double keptMove = largestMove(kept->undoStack.back().result.clip, kept->current.result.clip, away);
+  const double freshMove = largestMove(fresh->undoStack.back().result.clip, fresh->current.result.clip, away);
+  // (Measured: 0.20 cm kept, 2.40 cm afresh over frames 0..46; what moves
+  // there is the continuity solve's smooth spread of the change.)
+  EXPECT_LT(keptMove, 0.5) << "cm";
+  EXPECT_LT(keptMove, 0.25 * freshMove) << "cm";
+  EXPECT_LT(kept->current.result.metrics.trajectoryErrorPx, 5.0) << "the new line is followed";
+  EXPECT_LT(kept->current.result.metrics.trajectoryErrorPx, fresh->current.result.metrics.trajectoryErrorPx + 1.0);
+}
+
 TEST(Refine, MovablePlantsFollowAnAnkleLineWithoutSkating) {
   MS_REQUIRE_SHARED_DATA();
   // Kick: the source's right foot is planted for part of the segment while

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <memory>
 
@@ -81,6 +82,101 @@ TEST(Redraw, StrokeFarFromTheLineReplacesItWhole) {
   auto out = overdrawLine(old, stroke, 5);
   ASSERT_EQ(out.size(), 2u);
   EXPECT_EQ(out[0].y, 100);
+}
+
+namespace {
+// A straight line x = 0..100 px, one point per px, and a timing of 21
+// frames crossing it at 5 px per frame.
+std::vector<InkPoint> straightLine() {
+  std::vector<Vec2> pts;
+  for (int x = 0; x <= 100; ++x) pts.push_back({double(x), 0});
+  return line(pts);
+}
+LineTime evenTiming() {
+  LineTime t;
+  for (int f = 0; f <= 20; ++f) t.arc.push_back(5.0 * f);
+  return t;
+}
+// The straight line with its points 40..60 replaced by a detour up to
+// `height` px and back (overdrawLine's result), and that detour's length.
+std::vector<InkPoint> withDetour(double height, double& detourLength) {
+  std::vector<Vec2> detour;
+  for (int y = 0; y <= int(height); ++y) detour.push_back({40, double(y)});
+  for (int x = 41; x <= 59; ++x) detour.push_back({double(x), height});
+  for (int y = int(height); y >= 0; --y) detour.push_back({60, double(y)});
+  detourLength = 2 * height + 20;
+  const auto old = straightLine();
+  return overdrawLine(old, line(detour), 1.0);
+}
+}  // namespace
+
+TEST(Redraw, AnOverdrawKeepsTheTimingOfTheLineItLeftAlone) {
+  const auto old = straightLine();
+  const LineTime t = evenTiming();
+  // Unchanged: the timing as it was, bit for bit.
+  LineTime same = carryLineTime(old, t, old);
+  EXPECT_EQ(same.arc, t.arc);
+  // A detour 5 px high over x = 40..60 (length 30 instead of 20).
+  double detour = 0;
+  const auto edited = withDetour(5, detour);
+  ASSERT_EQ(edited.size(), 40u + (6 + 19 + 6) + 40u);
+  const LineTime c = carryLineTime(old, t, edited);
+  ASSERT_EQ(c.arc.size(), t.arc.size());
+  EXPECT_FALSE(c.fromLast);
+  // The detour leaves the line at x = 40 and rejoins it at x = 60. Frames
+  // 0..8 (x <= 40) lie on the kept start: unchanged. Frames 12..20 (x >= 60)
+  // on the kept end: moved along by the 10 px the detour adds. Frames 9..11
+  // lay on the replaced part: timed anew.
+  const double shift = 40 + detour - 60;
+  ASSERT_EQ(shift, 10);
+  for (int f = 0; f <= 8; ++f) EXPECT_EQ(c.arc[f], t.arc[f]) << f;
+  for (int f = 9; f <= 11; ++f) EXPECT_TRUE(std::isnan(c.arc[f])) << f;
+  for (int f = 12; f <= 20; ++f) EXPECT_NEAR(c.arc[f], t.arc[f] + shift, 1e-9) << f;
+  // The same measured from the line's last point (a line oriented backwards:
+  // frame 0 at x = 100).
+  LineTime back;
+  for (int f = 0; f <= 20; ++f) back.arc.push_back(5.0 * f);
+  back.fromLast = true;
+  const LineTime cb = carryLineTime(old, back, edited);
+  ASSERT_EQ(cb.arc.size(), back.arc.size());
+  EXPECT_TRUE(cb.fromLast);
+  for (int f = 0; f <= 8; ++f) EXPECT_EQ(cb.arc[f], back.arc[f]) << f;  // x >= 60, measured from x = 100
+  for (int f = 9; f <= 11; ++f) EXPECT_TRUE(std::isnan(cb.arc[f])) << f;
+  for (int f = 12; f <= 20; ++f) EXPECT_NEAR(cb.arc[f], back.arc[f] + shift, 1e-9) << f;
+}
+
+TEST(Redraw, ALongerDetourTakesTimeFromTheFramesBesideIt) {
+  const auto old = straightLine();
+  const LineTime t = evenTiming();
+  // 20 px high: 60 px where there were 20. Frames 8..12 crossed 20 px (x 40
+  // to 60) and would now cross 60, three times as fast. Two kept frames on
+  // either side are timed anew too: frames 6..14 cross 80 px where they
+  // crossed 40.
+  double detour = 0;
+  const LineTime c = carryLineTime(old, t, withDetour(20, detour));
+  ASSERT_EQ(c.arc.size(), t.arc.size());
+  for (int f = 0; f <= 20; ++f) EXPECT_EQ(std::isnan(c.arc[f]), f >= 7 && f <= 13) << f;
+  // A detour as long as the whole line: every frame is timed anew but the ends.
+  const LineTime all = carryLineTime(old, t, withDetour(60, detour));
+  ASSERT_EQ(all.arc.size(), t.arc.size());
+  EXPECT_EQ(all.arc.front(), 0.0);
+  for (int f = 1; f < 20; ++f) EXPECT_TRUE(std::isnan(all.arc[f])) << f;
+}
+
+TEST(Redraw, ALineRedrawnWholeOrOnAnotherJointKeepsNoTiming) {
+  const auto old = straightLine();
+  const LineTime t = evenTiming();
+  EXPECT_TRUE(carryLineTime(old, t, line({{0, 50}, {100, 50}})).arc.empty());
+  SketchDocument a, b;
+  a.trajectories = {{SketchJoint::r_wrist, old}, {SketchJoint::l_ankle, old}};
+  b = a;
+  b.trajectories[1].joint = SketchJoint::r_ankle;
+  b.trajectories.push_back({SketchJoint::head, old});
+  const LineTimes carried = carryLineTimes(a, {t, t}, b);
+  ASSERT_EQ(carried.size(), 3u);
+  EXPECT_EQ(carried[0].arc, t.arc);
+  EXPECT_TRUE(carried[1].arc.empty()) << "another joint";
+  EXPECT_TRUE(carried[2].arc.empty()) << "a new line";
 }
 
 TEST(Blend, EndsAreTheNewPosesAndTheMiddleIsBetween) {
