@@ -5,12 +5,14 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <cmath>
 #include <thread>
 
 #include "../test_util.h"
 #include "motion/bvh.h"
 #include "motion/clip_ops.h"
 #include "motion/forward_kinematics.h"
+#include "refine/redraw.h"
 #include "refine/refine.h"
 #include "refine/synthetic_sketch.h"
 #include "ui/commands.h"
@@ -292,4 +294,77 @@ TEST(UiMotionEdit, TheCaptureCleanupTogglesAndTheMotionIsRefinedAgain) {
     differs = std::max(differs, double(std::abs(raw[i] - cleaned[i])));
   }
   EXPECT_GT(differs, 0.05) << "the two settings refine different motions";
+}
+
+TEST(UiMotionEdit, AnOverdrawKeepsTheMotionAwayFromIt) {
+  MS_REQUIRE_SHARED_DATA();
+  auto dir = ms::test::tempDir("ui-motion-keep");
+  std::string db = (dir / "lib.sqlite").string();
+  {
+    auto lib = Library::open(db);
+    ASSERT_TRUE(lib.ok());
+    (*lib)->import({ms::test::sharedDataDir() + "/dataset-1_bye_normal_001.bvh"});
+  }
+  AppState s;
+  openLibrary(s, db);
+  ASSERT_EQ(s.clips.size(), 1u);
+  ASSERT_TRUE(s.roles);
+  // The waving hand's line of frames 20..79 (66 px), its middle fifth
+  // overdrawn with a bump of 10 px.
+  const int a = 20, b = 79;
+  Clip segment = subClip(s.clips[0], a, b);
+  SketchCamera cam = cameraForClip(segment, 0, 25, 5, 700);
+  s.doc = sketchFromClip(segment, *s.roles, cam, {SketchJoint::r_wrist});
+  s.smoothing = 0;
+  s.results = {RetrievalResult{0, a, b, 0.0, cam}};
+  chooseResult(s, 0);
+  ASSERT_TRUE(applyChosenResult(s));
+  ASSERT_TRUE(waitForRefinement(s));
+  const std::vector<float> before = shownRange(s);
+  const SketchDocument docBefore = s.doc;
+  const auto line = s.doc.trajectories[0].points;
+  ASSERT_GE(line.size(), 40u);
+  const size_t i0 = 2 * line.size() / 5, i1 = 3 * line.size() / 5;
+  std::vector<InkPoint> stroke;
+  for (size_t i = i0; i <= i1; ++i)
+    stroke.push_back({line[i].x, line[i].y - 10 * std::sin(M_PI * double(i - i0) / double(i1 - i0)), 0, 1, 0, 0});
+  drawStroke(s, stroke);
+  ASSERT_EQ(s.history.undoLabel(), "Overdraw trajectory");
+  ASSERT_TRUE(waitForRefinement(s));
+  const std::vector<float> after = shownRange(s);
+  ASSERT_EQ(after.size(), before.size());
+
+  // The motion shown is the refinement under the timing carried from the
+  // motion before (refine/redraw.h carryLineTimes), not timed afresh.
+  const RefineOptions defaults;
+  auto was = refineSegment(segment, *s.roles, docBefore, cam, defaults);
+  ASSERT_TRUE(was.ok());
+  RefineOptions carried = defaults;
+  carried.keptLineTimes = carryLineTimes(docBefore, was->lineTimes, s.doc);
+  ASSERT_EQ(carried.keptLineTimes.size(), 1u);
+  const std::vector<double>& kept = carried.keptLineTimes[0].arc;
+  ASSERT_EQ(int(kept.size()), b - a + 1);
+  auto withKept = refineSegment(segment, *s.roles, s.doc, cam, carried);
+  auto fresh = refineSegment(segment, *s.roles, s.doc, cam, defaults);
+  ASSERT_TRUE(withKept.ok() && fresh.ok());
+  const std::vector<float> want = clipPositions(withKept->clip), afresh = clipPositions(fresh->clip);
+  ASSERT_EQ(want.size(), after.size());
+  for (size_t i = 0; i < after.size(); ++i) EXPECT_NEAR(after[i], want[i], 1e-3) << i;
+  // Before the frames the stroke re-timed, the motion barely moved; timed
+  // afresh, it would have moved there too.
+  int first = 0;
+  while (first < int(kept.size()) && std::isfinite(kept[first])) ++first;
+  ASSERT_GT(first, 12) << "frames kept on the line's start";
+  const int J = s.clips[0].jointCount(), away = (first - 6) * J * 3;
+  double keptMove = 0, freshMove = 0;
+  for (int i = 0; i < away; i += 3) {
+    auto dist = [&](const std::vector<float>& p) {
+      return std::hypot(p[i] - before[i], p[i + 1] - before[i + 1], p[i + 2] - before[i + 2]);
+    };
+    keptMove = std::max(keptMove, double(dist(after)));
+    freshMove = std::max(freshMove, double(dist(afresh)));
+  }
+  // (Measured: frames 0..24 kept; over frames 0..18 the joints moved at most
+  // 0.21 cm, and 2.05 cm timed afresh.)
+  EXPECT_LT(keptMove, 0.25 * freshMove) << "cm";
 }
