@@ -56,6 +56,22 @@ std::vector<float> shownRange(const AppState& s) {
   int J = s.clips[s.previewClip].jointCount();
   return {s.previewPositions.begin() + size_t(s.rangeStart) * J * 3, s.previewPositions.begin() + size_t(s.rangeEnd + 1) * J * 3};
 }
+// Opens a new library of the given shared clips (names without .bvh) in
+// `s`, in the test folder `name` (returned).
+std::filesystem::path openClips(AppState& s, const std::string& name, const std::vector<std::string>& clips) {
+  auto dir = ms::test::tempDir(name);
+  std::string db = (dir / "lib.sqlite").string();
+  {
+    auto lib = Library::open(db);
+    EXPECT_TRUE(lib.ok());
+    if (!lib.ok()) return dir;
+    std::vector<std::string> paths;
+    for (const auto& c : clips) paths.push_back(ms::test::sharedDataDir() + "/" + c + ".bvh");
+    (*lib)->import(paths);
+  }
+  openLibrary(s, db);
+  return dir;
+}
 }  // namespace
 
 TEST(UiMotionEdit, StrokesOverALineOverdrawItFromItsStartRedrawItElseAreNew) {
@@ -115,15 +131,8 @@ TEST(UiMotionEdit, OneUndoStepPerEraserDrag) {
 
 TEST(UiMotionEdit, ApplyOverdrawUndoRedoAndExport) {
   MS_REQUIRE_SHARED_DATA();
-  auto dir = ms::test::tempDir("ui-motion-edit");
-  std::string db = (dir / "lib.sqlite").string();
-  {
-    auto lib = Library::open(db);
-    ASSERT_TRUE(lib.ok());
-    (*lib)->import({ms::test::sharedDataDir() + "/dataset-1_bye_normal_001.bvh"});
-  }
   AppState s;
-  openLibrary(s, db);
+  const auto dir = openClips(s, "ui-motion-edit", {"dataset-1_bye_normal_001"});
   ASSERT_EQ(s.clips.size(), 1u);
   ASSERT_TRUE(s.roles);
   // The sketch a perfect artist would draw of frames 20..79, with the left wrist's line.
@@ -238,16 +247,8 @@ TEST(UiMotionEdit, ApplyOverdrawUndoRedoAndExport) {
 
 TEST(UiMotionEdit, TheCaptureCleanupTogglesAndTheMotionIsRefinedAgain) {
   MS_REQUIRE_SHARED_DATA();
-  auto dir = ms::test::tempDir("ui-motion-cleanup");
-  std::string db = (dir / "lib.sqlite").string();
-  {
-    auto lib = Library::open(db);
-    ASSERT_TRUE(lib.ok());
-    (*lib)->import({ms::test::sharedDataDir() + "/dataset-1_walk_normal_001.bvh",
-                    ms::test::sharedDataDir() + "/dataset-1_walk_happy_001.bvh"});
-  }
   AppState s;
-  openLibrary(s, db);
+  openClips(s, "ui-motion-cleanup", {"dataset-1_walk_normal_001", "dataset-1_walk_happy_001"});
   ASSERT_EQ(s.clips.size(), 2u);
   ASSERT_TRUE(s.roles);
   int walk = s.clips[0].name == "dataset-1_walk_normal_001" ? 0 : 1, other = 1 - walk;
@@ -298,15 +299,8 @@ TEST(UiMotionEdit, TheCaptureCleanupTogglesAndTheMotionIsRefinedAgain) {
 
 TEST(UiMotionEdit, AnOverdrawKeepsTheMotionAwayFromIt) {
   MS_REQUIRE_SHARED_DATA();
-  auto dir = ms::test::tempDir("ui-motion-keep");
-  std::string db = (dir / "lib.sqlite").string();
-  {
-    auto lib = Library::open(db);
-    ASSERT_TRUE(lib.ok());
-    (*lib)->import({ms::test::sharedDataDir() + "/dataset-1_bye_normal_001.bvh"});
-  }
   AppState s;
-  openLibrary(s, db);
+  openClips(s, "ui-motion-keep", {"dataset-1_bye_normal_001"});
   ASSERT_EQ(s.clips.size(), 1u);
   ASSERT_TRUE(s.roles);
   // The waving hand's line of frames 20..79 (66 px), its middle fifth
