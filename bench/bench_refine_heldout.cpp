@@ -92,8 +92,8 @@ double farthestFromPath(const std::vector<InkPoint>& stroke, const std::vector<V
 
 // --redraw 1: the artist overdraws the middle of the first line (its arc
 // fractions 0.35 to 0.65) with a bump of 40 px (4% of the 1000 px figure)
-// across that part's chord (refine/redraw.h overdrawTrajectory, with or
-// without EditSession::keepLineTiming). Frames whose drawn point, in the
+// across that part's chord (refine/redraw.h overdrawTrajectory, under
+// --keep-timing / --keep-motion: EditOptions). Frames whose drawn point, in the
 // unedited refinement's timing, lies on that part are "inside"; frames at
 // least 3 frames from every inside frame are "outside". Reports the RMS
 // change of the canonical joints (cm) inside and outside and the largest
@@ -103,7 +103,7 @@ double farthestFromPath(const std::vector<InkPoint>& stroke, const std::vector<V
 // point, px: a motion that cuts across the bump leaves its top far away), the
 // edited sketch's line error and jitter, and the redraw's time.
 nlohmann::json measureOverdraw(const Clip& segA, const JointRoles& roles, const SketchDocument& doc,
-                               const SketchCamera& camera, const RefineOptions& o, bool keepTiming) {
+                               const SketchCamera& camera, const RefineOptions& o, const EditOptions& edit) {
   const Trajectory& tr = doc.trajectories[0];
   const std::vector<Vec2> line = strokePolyline(tr.points);
   const std::vector<double> u = arcFractions(line);
@@ -123,7 +123,7 @@ nlohmann::json measureOverdraw(const Clip& segA, const JointRoles& roles, const 
   }
   auto session = startEditSession(segA, roles, doc, camera, o);
   if (!session) return {{"error", session.error().str()}};
-  session->keepLineTiming = keepTiming;
+  session->edit = edit;
   const auto t0 = std::chrono::steady_clock::now();
   if (auto e = overdrawTrajectory(*session, 0, stroke)) return {{"error", e->str()}};
   const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
@@ -191,7 +191,8 @@ int main(int argc, char** argv) {
   bool movingLines = false;  // --lines moving: on the two limb ends that travel farthest (default: two at random)
   bool anyLines = false;     // --lines any: on two distinct canonical joints at random, any of the 18
   bool redraw = false;       // --redraw 1: overdraw the middle of the first line and measure what changed where
-  bool keepTiming = true;    // --keep-timing 0: the redraw times the edited line afresh (EditSession::keepLineTiming)
+  EditOptions edit;  // --keep-timing 0: the redraw times the edited line afresh; --keep-motion 0: it re-refines
+                     // every frame; --fade F: frames of the fade (refine/redraw.h EditOptions)
   std::string dumpDir;  // where to write each case's sketch (case_NN.msketch.json), for the command line
   for (int i = 1; i + 1 < argc; ++i) {
     if (bench::parseRefineKnob(argv, i, def)) continue;
@@ -206,7 +207,9 @@ int main(int argc, char** argv) {
     else if (!std::strcmp(argv[i], "--speed-floor")) retrievalKnobs.speedFloor = std::atof(argv[++i]);
     else if (!std::strcmp(argv[i], "--joint-jitter")) jointBreakdown = std::atoi(argv[++i]) != 0;
     else if (!std::strcmp(argv[i], "--redraw")) redraw = std::atoi(argv[++i]) != 0;
-    else if (!std::strcmp(argv[i], "--keep-timing")) keepTiming = std::atoi(argv[++i]) != 0;
+    else if (!std::strcmp(argv[i], "--keep-timing")) edit.keepLineTiming = std::atoi(argv[++i]) != 0;
+    else if (!std::strcmp(argv[i], "--keep-motion")) edit.keepMotion = std::atoi(argv[++i]) != 0;
+    else if (!std::strcmp(argv[i], "--fade")) edit.fadeFrames = std::atoi(argv[++i]);
     else if (!std::strcmp(argv[i], "--lines")) {
       ++i;
       movingLines = !std::strcmp(argv[i], "moving");
@@ -394,7 +397,7 @@ int main(int argc, char** argv) {
       cj["joint_jitter"] = jj;
     }
     if (redraw) {
-      cj["redraw"] = measureOverdraw(segA, *roles, doc, chosen->camera, def, keepTiming);
+      cj["redraw"] = measureOverdraw(segA, *roles, doc, chosen->camera, def, edit);
       if (cj["redraw"].contains("ms"))
         for (const char* k : {"ms", "outside_rms_cm", "outside_max_cm", "stroke_coverage_px", "trajectory_px"})
           t.redraw[k].push_back(cj["redraw"][k].get<double>());
@@ -424,7 +427,8 @@ int main(int argc, char** argv) {
                     {"median_end_px", median(t.endPx)},
                     {"median_jitter_vs_source", median(t.jitterRatio)}};
   if (redraw) {
-    nlohmann::json r = {{"keep_line_timing", keepTiming}, {"cases", t.redraw["ms"].size()}};
+    nlohmann::json r = {{"keep_line_timing", edit.keepLineTiming}, {"keep_motion", edit.keepMotion},
+                        {"fade_frames", edit.fadeFrames}, {"cases", t.redraw["ms"].size()}};
     for (const auto& [k, v] : t.redraw) r["median_" + k] = median(v);
     out["summary"]["redraw"] = r;
   }

@@ -30,9 +30,7 @@ std::vector<double> cumulativeArc(const std::vector<InkPoint>& line) {
 bool samePoint(const InkPoint& a, const InkPoint& b) { return a.x == b.x && a.y == b.y; }
 
 std::optional<Error> apply(EditSession& s, SketchDocument edited) {
-  RefineOptions o = s.options;
-  if (s.keepLineTiming) o.keptLineTimes = carryLineTimes(s.current.sketch, s.current.result.lineTimes, edited);
-  auto r = refineSegment(s.source, s.roles, edited, s.camera, o);
+  auto r = refineEdit(s.source, s.roles, s.camera, s.options, &s.current, edited, s.edit);
   if (!r) return r.error();
   s.undoStack.push_back(std::move(s.current));
   s.current = {std::move(edited), std::move(*r)};
@@ -131,6 +129,64 @@ LineTimes carryLineTimes(const SketchDocument& before, const LineTimes& times, c
     if (before.trajectories[i].joint == after.trajectories[i].joint)
       out[i] = carryLineTime(before.trajectories[i].points, times[i], after.trajectories[i].points);
   return out;
+}
+
+namespace {
+bool sameJoints(const Figure& a, const Figure& b) {
+  for (int j = 0; j < kSketchJointCount; ++j) {
+    if (a.joints[j].has_value() != b.joints[j].has_value()) return false;
+    if (a.joints[j] && (a.joints[j]->x != b.joints[j]->x || a.joints[j]->y != b.joints[j]->y)) return false;
+  }
+  return true;
+}
+}  // namespace
+
+Expected<RefineResult> refineEdit(const Clip& source, const JointRoles& roles, const SketchCamera& camera,
+                                  const RefineOptions& options, const EditState* previous,
+                                  const SketchDocument& edited, const EditOptions& edit) {
+  if (!previous || !edit.keepLineTiming) return refineSegment(source, roles, edited, camera, options);
+  RefineOptions o = options;
+  o.keptLineTimes = carryLineTimes(previous->sketch, previous->result.lineTimes, edited);
+  auto r = refineSegment(source, roles, edited, camera, o);
+  const Clip& was = previous->result.clip;
+  if (!r || !edit.keepMotion || was.frameCount != r->clip.frameCount || was.skeleton != r->clip.skeleton ||
+      edited.trajectories.size() != previous->sketch.trajectories.size() || !sameJoints(previous->sketch.initial, edited.initial) || !sameJoints(previous->sketch.closing, edited.closing))
+    return r;
+  // How much of the new motion each frame takes: all of it where a line was
+  // re-timed (or timed afresh), fading to none over fadeFrames beside.
+  const int n = r->clip.frameCount;
+  std::vector<double> take(n, 0.0);
+  for (size_t i = 0; i < edited.trajectories.size(); ++i) {
+    const std::vector<double>* kept = i < o.keptLineTimes.size() ? &o.keptLineTimes[i].arc : nullptr;
+    for (int f = 0; f < n; ++f)
+      if (!kept || int(kept->size()) != n || !std::isfinite((*kept)[f])) take[f] = 1.0;
+  }
+  const int fade = std::max(0, edit.fadeFrames);
+  std::vector<double> w = take;
+  for (int f = 0; f < n; ++f) {
+    if (take[f] == 1.0) continue;
+    int d = fade + 1;
+    for (int g = std::max(0, f - fade); g <= std::min(n - 1, f + fade); ++g)
+      if (take[g] == 1.0) d = std::min(d, std::abs(g - f));
+    const double x = 1.0 - double(d) / double(fade + 1);  // 1 beside a re-timed frame, 0 beyond the fade
+    w[f] = x <= 0 ? 0.0 : x * x * x * (x * (6 * x - 15) + 10);  // smootherstep: no jerk step at either end
+  }
+  Clip blended = r->clip;
+  const int J = blended.jointCount();
+  for (int f = 0; f < n; ++f) {
+    if (w[f] == 1.0) continue;
+    for (int j = 0; j < J; ++j) {
+      if (w[f] == 0.0) {
+        blended.rotation(f, j) = was.rotation(f, j), blended.translation(f, j) = was.translation(f, j);
+        continue;
+      }
+      blended.rotation(f, j) = slerp(was.rotation(f, j), r->clip.rotation(f, j), w[f]);
+      blended.translation(f, j) = was.translation(f, j) + (r->clip.translation(f, j) - was.translation(f, j)) * w[f];
+    }
+  }
+  r->clip = std::move(blended);
+  r->metrics = measureRefinement(source, r->clip, roles, edited, r->camera, o);
+  return r;
 }
 
 Expected<EditSession> startEditSession(Clip source, const JointRoles& roles, const SketchDocument& sketch,

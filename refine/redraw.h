@@ -10,8 +10,11 @@
 // before and after the new stroke stay where they were along it, and only
 // the frames on the replaced part are timed again, across the new stroke.
 // Timed afresh instead, the whole line is re-timed to its new length and
-// the motion moves outside the edit too (bench_refine_heldout --redraw 1
-// measures both).
+// the motion moves outside the edit too. And where no line was re-timed, the
+// motion stays the one shown before the edit (EditOptions::keepMotion): the
+// new refinement is cross-faded into it over a few frames beside the
+// re-timed ones, so an overdraw changes the motion where the stroke is and
+// nowhere else (bench_refine_heldout --redraw 1 measures each way).
 #pragma once
 
 #include <optional>
@@ -57,6 +60,22 @@ struct EditState {
   RefineResult result;
 };
 
+// How an edit treats what it did not touch.
+struct EditOptions {
+  bool keepLineTiming = true;  // the lines keep their timing where the edit left them alone (carryLineTimes)
+  bool keepMotion = true;      // with keepLineTiming: frames on which no line was re-timed keep the previous
+                               // motion, when the end figures are unchanged (not after a figure's joint moved)
+  int fadeFrames = 8;          // keepMotion: the new motion fades into the previous one over this many frames
+};
+
+// Refines `source` to the edited sketch as an edit of `previous`: the state
+// shown before it, refined from the same source, camera and options (null:
+// a first refinement, refineSegment as it is). The result's metrics are the
+// cross-faded motion's.
+Expected<RefineResult> refineEdit(const Clip& source, const JointRoles& roles, const SketchCamera& camera,
+                                  const RefineOptions& options, const EditState* previous,
+                                  const SketchDocument& edited, const EditOptions& edit = {});
+
 struct EditSession {
   Clip source;  // the retrieved segment, never modified
   JointRoles roles;
@@ -64,7 +83,7 @@ struct EditSession {
   RefineOptions options;
   EditState current;
   std::vector<EditState> undoStack;  // most recent last
-  bool keepLineTiming = true;  // edits keep the lines' timing where they leave the lines alone (carryLineTimes)
+  EditOptions edit;
 };
 
 // Refines `source` to `sketch` and starts a session on the result.

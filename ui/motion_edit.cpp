@@ -10,6 +10,7 @@
 #include <cstring>
 #include <map>
 #include <memory>
+#include <optional>
 #include <thread>
 
 #include "motion/bvh.h"
@@ -40,6 +41,7 @@ struct MotionEditor {
   std::uint64_t shownKey = 0, failedKey = 0;
   bool hasShown = false;
   int generation = 0;  // bumped when the options change: older jobs' results are dropped
+  int shownGeneration = 0;  // the generation the shown motion was refined under
   std::shared_ptr<RefineJob> job;  // running, or null
   std::thread worker;
   int refinements = 0;
@@ -79,17 +81,17 @@ void startJob(MotionEditor& e, const SketchDocument& doc, std::uint64_t key) {
   e.framesWhileRefining = 0;
   e.longestFrameGapMs = 0;
   e.lastFrame = std::chrono::steady_clock::now();
-  // The lines keep their timing where the document changed nothing of them
-  // since the shown motion (refine/redraw.h, carryLineTimes): an overdraw
-  // re-times only the frames on its stroke.
-  RefineOptions options = e.session.options;
-  if (e.hasShown && e.session.keepLineTiming)
-    options.keptLineTimes = carryLineTimes(e.session.current.sketch, e.session.current.result.lineTimes, doc);
+  // An edit of the shown motion (refine/redraw.h, refineEdit): the lines keep
+  // their timing where the document changed nothing of them, and the motion
+  // stays where no line was re-timed. Not after the options changed: the
+  // shown motion was refined under the old ones.
+  std::optional<EditState> previous;
+  if (e.hasShown && e.shownGeneration == e.generation) previous = e.session.current;
   // Copies only: the worker never touches the application state.
   e.worker = std::thread([job, source = e.session.source, roles = e.session.roles, camera = e.session.camera,
-                          options = std::move(options)] {
+                          options = e.session.options, edit = e.session.edit, previous = std::move(previous)] {
     auto t0 = std::chrono::steady_clock::now();
-    job->result = refineSegment(source, roles, job->doc, camera, options);
+    job->result = refineEdit(source, roles, camera, options, previous ? &*previous : nullptr, job->doc, edit);
     job->wallMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     job->done.store(true, std::memory_order_release);
   });
@@ -107,6 +109,7 @@ void install(AppState& s, MotionEditor& e, std::uint64_t key, const std::shared_
   s.previewEdited = true;
   e.shownKey = key;
   e.hasShown = true;
+  e.shownGeneration = e.generation;
   e.session.current = {s.doc, *r};
   if (!s.dumpMotionPath.empty()) {
     Clip out = r->clip;

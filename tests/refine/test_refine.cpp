@@ -213,12 +213,15 @@ TEST(Refine, AnOverdrawLeavesTheMotionAwayFromItAsItWas) {
     p.y -= 30 * std::sin(M_PI * (i - pts.size() / 3.0) / (pts.size() / 3.0));
     stroke.push_back(p);
   }
+  // Three ways: the default (the lines' timing and the motion kept where the
+  // edit left them alone), the timing alone, and everything afresh.
   auto kept = startEditSession(c.source, c.roles, c.sketch, c.camera);
+  auto timing = startEditSession(c.source, c.roles, c.sketch, c.camera);
   auto fresh = startEditSession(c.source, c.roles, c.sketch, c.camera);
-  ASSERT_TRUE(kept.ok() && fresh.ok());
-  fresh->keepLineTiming = false;
-  ASSERT_FALSE(overdrawTrajectory(*kept, 0, stroke).has_value());
-  ASSERT_FALSE(overdrawTrajectory(*fresh, 0, stroke).has_value());
+  ASSERT_TRUE(kept.ok() && timing.ok() && fresh.ok());
+  timing->edit.keepMotion = false;
+  fresh->edit.keepLineTiming = false;
+  for (EditSession* e : {&*kept, &*timing, &*fresh}) ASSERT_FALSE(overdrawTrajectory(*e, 0, stroke).has_value());
   const LineTime& was = kept->undoStack.back().result.lineTimes[0];
   const LineTime& now = kept->current.result.lineTimes[0];
   ASSERT_EQ(was.arc.size(), now.arc.size());
@@ -232,24 +235,43 @@ TEST(Refine, AnOverdrawLeavesTheMotionAwayFromItAsItWas) {
   int keptFrames = 0;
   while (keptFrames < int(now.arc.size()) && now.arc[keptFrames] == was.arc[keptFrames]) ++keptFrames;
   EXPECT_GE(keptFrames, onStart - 8) << "the frames next to the detour may give it time, no more";
-  // Away from the detour the motion stays as it was; timed afresh, it moves there too.
-  auto largestMove = [&](const Clip& a, const Clip& b, int frames) {
+  // Away from the detour: the default keeps the motion as it was, exactly;
+  // the timing alone moves it a little (the continuity solve's smooth spread
+  // of the change), afresh it moves more.
+  auto largestMove = [&](const Clip& a, const Clip& b, int from, int to) {
     double m = 0;
-    for (int f = 0; f < frames; ++f) {
+    for (int f = from; f < to; ++f) {
       const auto pa = framePositions(a, f), pb = framePositions(b, f);
       for (size_t j = 0; j < pa.size(); ++j) m = std::max(m, length(pa[j] - pb[j]));
     }
     return m;
   };
+  auto moved = [&](const EditSession& e, int from, int to) {
+    return largestMove(e.undoStack.back().result.clip, e.current.result.clip, from, to);
+  };
+  const int fade = kept->edit.fadeFrames, n = c.source.frameCount;
+  ASSERT_GT(keptFrames - fade, 10);
+  EXPECT_EQ(moved(*kept, 0, keptFrames - fade), 0.0);
   const int away = keptFrames - 6;
-  const double keptMove = largestMove(kept->undoStack.back().result.clip, kept->current.result.clip, away);
-  const double freshMove = largestMove(fresh->undoStack.back().result.clip, fresh->current.result.clip, away);
-  // (Measured: 0.20 cm kept, 2.40 cm afresh over frames 0..46; what moves
-  // there is the continuity solve's smooth spread of the change.)
-  EXPECT_LT(keptMove, 0.5) << "cm";
-  EXPECT_LT(keptMove, 0.25 * freshMove) << "cm";
+  // (Measured: 0.20 cm with the timing alone, 2.40 cm afresh, over frames 0..46.)
+  EXPECT_LT(moved(*timing, 0, away), 0.5) << "cm";
+  EXPECT_LT(moved(*timing, 0, away), 0.25 * moved(*fresh, 0, away)) << "cm";
+  // Where the line was re-timed, the default is the refinement under the kept timing.
+  const LineTime carried =
+      carryLineTime(pts, was, kept->current.sketch.trajectories[0].points);
+  ASSERT_EQ(int(carried.arc.size()), n);
+  int retimed = 0;
+  for (int f = 0; f < n; ++f) {
+    if (std::isfinite(carried.arc[f])) continue;
+    ++retimed;
+    EXPECT_LT(largestMove(kept->current.result.clip, timing->current.result.clip, f, f + 1), 1e-9) << f;
+  }
+  EXPECT_GE(retimed, 3);
+  // (The source crosses that part in 3 frames: the wrist rises 0.73 cm there.)
+  EXPECT_GT(moved(*kept, keptFrames, n), 0.3) << "cm: the wrist follows the detour";
   EXPECT_LT(kept->current.result.metrics.trajectoryErrorPx, 5.0) << "the new line is followed";
   EXPECT_LT(kept->current.result.metrics.trajectoryErrorPx, fresh->current.result.metrics.trajectoryErrorPx + 1.0);
+  EXPECT_LT(kept->current.result.metrics.jitter, 1.5 * kept->current.result.metrics.sourceJitter);
 }
 
 TEST(Refine, MovablePlantsFollowAnAnkleLineWithoutSkating) {

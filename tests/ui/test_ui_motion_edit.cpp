@@ -328,37 +328,38 @@ TEST(UiMotionEdit, AnOverdrawKeepsTheMotionAwayFromIt) {
   const std::vector<float> after = shownRange(s);
   ASSERT_EQ(after.size(), before.size());
 
-  // The motion shown is the refinement under the timing carried from the
-  // motion before (refine/redraw.h carryLineTimes), not timed afresh.
+  // The motion shown is the edit of the motion before (refine/redraw.h
+  // refineEdit): the line's timing kept where the stroke left it alone, and
+  // the motion too, where no frame was re-timed.
   const RefineOptions defaults;
   auto was = refineSegment(segment, *s.roles, docBefore, cam, defaults);
   ASSERT_TRUE(was.ok());
-  RefineOptions carried = defaults;
-  carried.keptLineTimes = carryLineTimes(docBefore, was->lineTimes, s.doc);
-  ASSERT_EQ(carried.keptLineTimes.size(), 1u);
-  const std::vector<double>& kept = carried.keptLineTimes[0].arc;
-  ASSERT_EQ(int(kept.size()), b - a + 1);
-  auto withKept = refineSegment(segment, *s.roles, s.doc, cam, carried);
+  const EditState previous{docBefore, *was};
+  auto edit = refineEdit(segment, *s.roles, cam, defaults, &previous, s.doc);
   auto fresh = refineSegment(segment, *s.roles, s.doc, cam, defaults);
-  ASSERT_TRUE(withKept.ok() && fresh.ok());
-  const std::vector<float> want = clipPositions(withKept->clip), afresh = clipPositions(fresh->clip);
+  ASSERT_TRUE(edit.ok() && fresh.ok());
+  const std::vector<float> want = clipPositions(edit->clip), afresh = clipPositions(fresh->clip);
   ASSERT_EQ(want.size(), after.size());
   for (size_t i = 0; i < after.size(); ++i) EXPECT_NEAR(after[i], want[i], 1e-3) << i;
-  // Before the frames the stroke re-timed, the motion barely moved; timed
-  // afresh, it would have moved there too.
+  // Before the frames the stroke re-timed (and the fade into them), the
+  // motion is as it was; timed afresh, it would have moved there too.
+  const LineTimes carried = carryLineTimes(docBefore, was->lineTimes, s.doc);
+  ASSERT_EQ(carried.size(), 1u);
+  const std::vector<double>& kept = carried[0].arc;
+  ASSERT_EQ(int(kept.size()), b - a + 1);
   int first = 0;
   while (first < int(kept.size()) && std::isfinite(kept[first])) ++first;
   ASSERT_GT(first, 12) << "frames kept on the line's start";
-  const int J = s.clips[0].jointCount(), away = (first - 6) * J * 3;
-  double keptMove = 0, freshMove = 0;
-  for (int i = 0; i < away; i += 3) {
+  const int J = s.clips[0].jointCount(), away = (first - EditOptions{}.fadeFrames) * J * 3;
+  double keptMove = 0, freshMove = 0, editMove = 0;
+  for (int i = 0; i < int(after.size()); i += 3) {
     auto dist = [&](const std::vector<float>& p) {
-      return std::hypot(p[i] - before[i], p[i + 1] - before[i + 1], p[i + 2] - before[i + 2]);
+      return double(std::hypot(p[i] - before[i], p[i + 1] - before[i + 1], p[i + 2] - before[i + 2]));
     };
-    keptMove = std::max(keptMove, double(dist(after)));
-    freshMove = std::max(freshMove, double(dist(afresh)));
+    if (i < away) keptMove = std::max(keptMove, dist(after)), freshMove = std::max(freshMove, dist(afresh));
+    else editMove = std::max(editMove, dist(after));
   }
-  // (Measured: frames 0..24 kept; over frames 0..18 the joints moved at most
-  // 0.21 cm, and 2.05 cm timed afresh.)
-  EXPECT_LT(keptMove, 0.25 * freshMove) << "cm";
+  EXPECT_EQ(keptMove, 0.0) << "cm";
+  EXPECT_GT(freshMove, 1.0) << "cm";
+  EXPECT_GT(editMove, 0.5) << "cm: the stroke changed the motion";
 }
