@@ -41,7 +41,7 @@ refine_detail::FootIntent intentOf(const test::RefineCase& c, const RefineOption
   std::vector<refine_detail::TrajectoryTarget> targets;
   for (const Trajectory& t : c.sketch.trajectories)
     targets.push_back(
-        {c.roles[t.joint], orientedSketchLine(t, c.sketch, projectedPath(c.source, c.roles[t.joint], c.camera))});
+        {c.roles[t.joint], orientedSketchLine(t, c.sketch, projectedPath(c.source, c.roles[t.joint], c.camera)), {}});
   auto matched = refine_detail::matchTargets(c.source, c.roles, targets, c.camera, RefineOptions{}.lineTiming);
   return refine_detail::resolveFootIntent(detectFootContacts(c.source, c.roles), c.source, c.roles, targets, matched,
                                           c.camera, o);

@@ -198,17 +198,24 @@ TEST(LineTiming, KeptFramesStayAndTheFramesBetweenAreTimedAcrossTheirPart) {
   for (int f = 20; f <= 30; ++f) kept[f] = std::numeric_limits<double>::quiet_NaN();
   const std::vector<double> part = timeDrawnLineArcs(w.source, w.line, {}, {}, kept);
   ASSERT_EQ(int(part.size()), n);
-  for (int f = 0; f < n; ++f)
-    if (f < 20 || f > 30) EXPECT_EQ(part[f], fresh[f]) << f;
+  for (int f = 0; f < n; ++f) {
+    if (f < 20 || f > 30) {
+      EXPECT_EQ(part[f], fresh[f]) << f;
+    }
+  }
   for (int f = 20; f <= 31; ++f) EXPECT_GE(part[f], part[f - 1] - 1e-6) << "in order along the line, frame " << f;
   // The memory tells a kept timing from a fresh one.
   EXPECT_EQ(timeDrawnLineArcs(w.source, w.line), fresh);
   // Under the arc fraction the frames between keep the source's pace across their part.
   const std::vector<double> u = arcFractions(w.source);
   const std::vector<double> arc = timeDrawnLineArcs(w.source, w.line, {LineTiming::ArcFraction}, {}, kept);
-  for (int f = 0; f < n; ++f)
-    if (f < 20 || f > 30) EXPECT_EQ(arc[f], fresh[f]) << f;
-    else EXPECT_NEAR(arc[f], fresh[19] + (u[f] - u[19]) / (u[31] - u[19]) * (fresh[31] - fresh[19]), 1e-9) << f;
+  for (int f = 0; f < n; ++f) {
+    if (f < 20 || f > 30) {
+      EXPECT_EQ(arc[f], fresh[f]) << f;
+    } else {
+      EXPECT_NEAR(arc[f], fresh[19] + (u[f] - u[19]) / (u[31] - u[19]) * (fresh[31] - fresh[19]), 1e-9) << f;
+    }
+  }
   // The points are the line's at those arc lengths, and the minimum-jerk
   // timing of the part jerks less than the source's pace across it.
   const std::vector<Vec2> pts = timeDrawnLine(w.source, w.line, {}, {}, kept);

@@ -33,7 +33,7 @@ TEST(RefineReach, ArmLinesFreeSpineChestAndClavicleButNotTheRoot) {
   ASSERT_TRUE(a.ok());
   const Skeleton& s = *a->skeleton;
   JointRoles roles = *mapJointRoles(s);
-  std::vector<refine_detail::TrajectoryTarget> wrist{{roles[SketchJoint::r_wrist], {{0, 0}, {1, 1}}}};
+  std::vector<refine_detail::TrajectoryTarget> wrist{{roles[SketchJoint::r_wrist], {{0, 0}, {1, 1}}, {}}};
   auto with = refine_detail::midFrameActiveJoints(s, roles, wrist, {}, true);
   auto without = refine_detail::midFrameActiveJoints(s, roles, wrist, {}, false);
   int clavicle = s.joints[roles[SketchJoint::r_shoulder]].parent;
@@ -48,7 +48,7 @@ TEST(RefineReach, ArmLinesFreeSpineChestAndClavicleButNotTheRoot) {
   EXPECT_EQ(with[roles[SketchJoint::root]], 0);
   EXPECT_EQ(with[roles[SketchJoint::l_shoulder]], 0);
   // A leg line alone frees no torso joint.
-  std::vector<refine_detail::TrajectoryTarget> ankle{{roles[SketchJoint::l_ankle], {{0, 0}, {1, 1}}}};
+  std::vector<refine_detail::TrajectoryTarget> ankle{{roles[SketchJoint::l_ankle], {{0, 0}, {1, 1}}, {}}};
   auto leg = refine_detail::midFrameActiveJoints(s, roles, ankle, {}, true);
   EXPECT_EQ(leg[roles[SketchJoint::spine]], 0);
   EXPECT_EQ(leg[roles[SketchJoint::l_hip]], 1);
@@ -115,7 +115,7 @@ TEST(RefineReach, TorsoLinesFreeTheJointsThatMoveThem) {
   JointRoles roles = *mapJointRoles(s);
   const int root = roles[SketchJoint::root], chest = roles[SketchJoint::spine];
   auto activeFor = [&](SketchJoint j, bool torsoLines) {
-    std::vector<refine_detail::TrajectoryTarget> line{{roles[j], {{0, 0}, {1, 1}}}};
+    std::vector<refine_detail::TrajectoryTarget> line{{roles[j], {{0, 0}, {1, 1}}, {}}};
     return refine_detail::midFrameActiveJoints(s, roles, line, {}, true, torsoLines);
   };
   // Every joint strictly between the root and `j`.

@@ -168,10 +168,13 @@ TEST(Redraw, ALineRedrawnWholeOrOnAnotherJointKeepsNoTiming) {
   const LineTime t = evenTiming();
   EXPECT_TRUE(carryLineTime(old, t, line({{0, 50}, {100, 50}})).arc.empty());
   SketchDocument a, b;
-  a.trajectories = {{SketchJoint::r_wrist, old}, {SketchJoint::l_ankle, old}};
+  a.trajectories.resize(2);
+  a.trajectories[0].joint = SketchJoint::r_wrist, a.trajectories[1].joint = SketchJoint::l_ankle;
+  a.trajectories[0].points = a.trajectories[1].points = old;
   b = a;
   b.trajectories[1].joint = SketchJoint::r_ankle;
-  b.trajectories.push_back({SketchJoint::head, old});
+  b.trajectories.push_back(a.trajectories[0]);
+  b.trajectories.back().joint = SketchJoint::head;
   const LineTimes carried = carryLineTimes(a, {t, t}, b);
   ASSERT_EQ(carried.size(), 3u);
   EXPECT_EQ(carried[0].arc, t.arc);
