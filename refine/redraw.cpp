@@ -149,8 +149,12 @@ Expected<RefineResult> refineEdit(const Clip& source, const JointRoles& roles, c
   o.keptLineTimes = carryLineTimes(previous->sketch, previous->result.lineTimes, edited);
   auto r = refineSegment(source, roles, edited, camera, o);
   const Clip& was = previous->result.clip;
+  // The motion is kept only where the edit could leave it: the same lines
+  // (one may have changed) and the same end figures (a moved joint changes
+  // the end pose, blended through the whole segment).
   if (!r || !edit.keepMotion || was.frameCount != r->clip.frameCount || was.skeleton != r->clip.skeleton ||
-      edited.trajectories.size() != previous->sketch.trajectories.size() || !sameJoints(previous->sketch.initial, edited.initial) || !sameJoints(previous->sketch.closing, edited.closing))
+      edited.trajectories.size() != previous->sketch.trajectories.size() ||
+      !sameJoints(previous->sketch.initial, edited.initial) || !sameJoints(previous->sketch.closing, edited.closing))
     return r;
   // How much of the new motion each frame takes: all of it where a line was
   // re-timed (or timed afresh), fading to none over fadeFrames beside.
@@ -169,7 +173,7 @@ Expected<RefineResult> refineEdit(const Clip& source, const JointRoles& roles, c
     for (int g = std::max(0, f - fade); g <= std::min(n - 1, f + fade); ++g)
       if (take[g] == 1.0) d = std::min(d, std::abs(g - f));
     const double x = 1.0 - double(d) / double(fade + 1);  // 1 beside a re-timed frame, 0 beyond the fade
-    w[f] = x <= 0 ? 0.0 : x * x * x * (x * (6 * x - 15) + 10);  // smootherstep: no jerk step at either end
+    w[f] = x <= 0 ? 0.0 : x * x * x * (x * (6 * x - 15) + 10);  // smootherstep: no velocity or acceleration step
   }
   Clip blended = r->clip;
   const int J = blended.jointCount();

@@ -59,7 +59,8 @@ bool sketchLineRunsBackward(const Trajectory& t, const SketchDocument& sketch, c
   if (drawn.size() < 2) return false;
   const bool a = sketch.initial.has(t.joint), b = sketch.closing.has(t.joint);
   if (!a && !b)
-    return !sourcePath.empty() && length(drawn.back() - sourcePath.front()) < length(drawn.front() - sourcePath.front());
+    return !sourcePath.empty() &&
+           length(drawn.back() - sourcePath.front()) < length(drawn.front() - sourcePath.front());
   double forward = 0, backward = 0;
   if (a) {
     forward += length(drawn.front() - sketch.initial.at(t.joint));

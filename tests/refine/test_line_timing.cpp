@@ -222,6 +222,7 @@ TEST(LineTiming, KeptFramesStayAndTheFramesBetweenAreTimedAcrossTheirPart) {
   const std::vector<Vec2> paced = timeDrawnLine(w.source, w.line, {LineTiming::ArcFraction}, {}, kept);
   ASSERT_EQ(int(pts.size()), n);
   for (int f = 0; f < n; ++f) EXPECT_LT(std::abs(arcPosition(pts[f], w.line) - part[f]), 1e-6) << f;
-  const std::vector<Vec2> window(pts.begin() + 16, pts.begin() + 35), pacedWindow(paced.begin() + 16, paced.begin() + 35);
+  const std::vector<Vec2> window(pts.begin() + 16, pts.begin() + 35);
+  const std::vector<Vec2> pacedWindow(paced.begin() + 16, paced.begin() + 35);
   EXPECT_LT(pathJerk(window), 0.75 * pathJerk(pacedWindow));
 }
