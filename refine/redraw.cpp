@@ -197,7 +197,7 @@ Expected<EditSession> startEditSession(Clip source, const JointRoles& roles, con
                                        const SketchCamera& camera, const RefineOptions& options) {
   auto r = refineSegment(source, roles, sketch, camera, options);
   if (!r) return r.error();
-  EditSession s{std::move(source), roles, camera, options, {sketch, std::move(*r)}, {}};
+  EditSession s{std::move(source), roles, camera, options, {sketch, std::move(*r)}, {}, {}};
   return s;
 }
 
