@@ -104,7 +104,7 @@ TEST(HistogramFeatures, MirroringTwiceGivesTheMotionBack) {
 
 TEST(HistogramFeatures, UnmappableSkeletonIsAnErrorNotACrash) {
   auto s = std::make_shared<Skeleton>();
-  s->joints.push_back({"Only", -1, {}, {Channel::Xposition, Channel::Yposition, Channel::Zposition}});
+  s->joints.push_back({"Only", -1, {}, {Channel::Xposition, Channel::Yposition, Channel::Zposition}, false, {}});
   Clip c = restClip(s, 3, 1.0 / 30);
   c.name = "odd";
   auto m = bodyLocalMotion(c);

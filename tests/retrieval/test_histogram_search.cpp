@@ -123,7 +123,9 @@ TEST(HistogramSearch, KeyPosesOfAClipFindThatClipAtOrBeforeTheirFrames) {
   ASSERT_EQ(self->frames.size(), 3u);
   for (int k = 0; k < 3; ++k) {
     EXPECT_LE(self->frames[k], picked[k]);  // earliest in-order match
-    if (k) EXPECT_GT(self->frames[k], self->frames[k - 1]);
+    if (k) {
+      EXPECT_GT(self->frames[k], self->frames[k - 1]);
+    }
     const auto* s = &ix->data(ix->find(clip->name).value()).symbols[size_t(self->frames[k]) * 4];
     for (int i = 0; i < 4; ++i) EXPECT_EQ(s[i], (*sym)[k][i]);
   }

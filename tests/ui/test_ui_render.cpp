@@ -44,8 +44,9 @@ TEST(CanvasView, AShownRectangleFillsThePanelCentred) {
       EXPECT_GE(p.y, v.panelOrigin.y - 1e-6);
       EXPECT_LE(p.y, v.panelOrigin.y + v.panelSize.y + 1e-6);
     }
-    if (v.zoom > 0.05 && v.zoom < 40)
+    if (v.zoom > 0.05 && v.zoom < 40) {
       EXPECT_NEAR(std::max((b.x - a.x) / v.panelSize.x, (b.y - a.y) / v.panelSize.y), 0.94, 1e-9);
+    }
   }
   CanvasView unsized;
   EXPECT_FALSE(unsized.showCanvasRect({0, 0}, {100, 100}));
