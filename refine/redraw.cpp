@@ -190,6 +190,7 @@ Expected<RefineResult> refineEdit(const Clip& source, const JointRoles& roles, c
   }
   r->clip = std::move(blended);
   r->metrics = measureRefinement(source, r->clip, roles, edited, r->camera, o);
+  r->editWeights = std::move(w);
   return r;
 }
 

@@ -233,6 +233,8 @@ struct RefineResult {
   RefineTiming timing;
   int iterations = 0;  // Ceres iterations over all solves
   LineTimes lineTimes;  // per sketch trajectory: where each frame was matched along it (what an edit keeps)
+  std::vector<double> editWeights;  // refineEdit keeping the motion (refine/redraw.h): per frame, how much of
+                                    // the new refinement it took (0: the previous motion); empty otherwise
 };
 
 // Refines `segment` (e.g. subClip of a library clip) to the sketch seen

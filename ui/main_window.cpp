@@ -79,16 +79,26 @@ void drawMenuBar(AppState& s) {
 }
 
 void drawStatusBar(AppState& s) {
+  const float countsX = std::max(ImGui::GetWindowWidth() - 430, 200.0f);
   if (!s.messages.empty()) {
     const Message& m = s.messages.back();
     ImVec4 col = m.tier == Message::error ? ImVec4(1, 0.45f, 0.4f, 1) : m.tier == Message::warning ? ImVec4(1, 0.8f, 0.4f, 1)
                                                                                                     : ImVec4(0.75f, 0.8f, 0.88f, 1);
     std::string first = m.text.substr(0, m.text.find('\n'));  // one line; the full text is in the log
-    ImGui::TextColored(col, "%s", first.c_str());
+    // Cut to the room left of the counts (the whole line on hover).
+    const float room = countsX - ImGui::GetCursorPosX() - 12;
+    std::string shown = first;
+    if (ImGui::CalcTextSize(shown.c_str()).x > room) {
+      size_t n = shown.size();
+      while (n > 0 && ImGui::CalcTextSize((first.substr(0, n) + "...").c_str()).x > room) --n;
+      shown = first.substr(0, n) + "...";
+    }
+    ImGui::TextColored(col, "%s", shown.c_str());
+    if (shown != first && ImGui::IsItemHovered()) ImGui::SetTooltip("%s", first.c_str());
   } else {
     ImGui::TextDisabled("Ready. Draw with the pen; wheel zooms, middle drag pans, right drag rotates the canvas.");
   }
-  ImGui::SameLine(std::max(ImGui::GetWindowWidth() - 430, 200.0f));
+  ImGui::SameLine(countsX);
   ImGui::TextDisabled("%d ink points   %d trajectories   library: %d clips", totalInkPoints(s.doc),
                       int(s.doc.trajectories.size()), int(s.clips.size()));
 }

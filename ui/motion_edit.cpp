@@ -227,7 +227,16 @@ void updateMotionEdit(AppState& s) {
                       "%d frames drawn meanwhile, longest gap %.0f ms)",
                       r->metrics.initialErrorPx, r->metrics.closingErrorPx, r->metrics.trajectoryErrorPx, job->wallMs,
                       e.framesWhileRefining, e.longestFrameGapMs);
-        postMessage(s, Message::info, line);
+        std::string text = line;
+        const MotionEditInfo info = motionEditInfo(s);
+        if (!info.editedFrames.empty()) {
+          text += "; the edit changed frames";
+          for (size_t k = 0; k < info.editedFrames.size(); ++k)
+            text += (k ? ", " : " ") + std::to_string(info.startFrame + info.editedFrames[k].first) + "-" +
+                    std::to_string(info.startFrame + info.editedFrames[k].second);
+          text += ", the rest kept";
+        }
+        postMessage(s, Message::info, text);
       }
     } else {
       e.failedKey = job->key;
@@ -278,8 +287,15 @@ MotionEditInfo motionEditInfo(const AppState& s) {
   if (e.hasShown) {
     const RefineMetrics& m = e.session.current.result.metrics;
     info.initialErrorPx = m.initialErrorPx, info.closingErrorPx = m.closingErrorPx, info.trajectoryErrorPx = m.trajectoryErrorPx;
+    const std::vector<double>& w = e.session.current.result.editWeights;
+    for (int f = 0; f < int(w.size()); ++f) {
+      if (w[f] <= 0) continue;
+      if (info.editedFrames.empty() || info.editedFrames.back().second != f - 1) info.editedFrames.push_back({f, f});
+      else info.editedFrames.back().second = f;
+    }
   }
   if (e.clipIndex >= 0 && e.clipIndex < int(s.clips.size())) info.clipName = s.clips[e.clipIndex].name;
+  info.startFrame = e.startFrame;
   return info;
 }
 

@@ -14,6 +14,7 @@
 
 #include <cstdint>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "sketch/document.h"
@@ -48,6 +49,12 @@ struct MotionEditInfo {
   double lastRefineMs = 0;       // wall time of the last one
   double initialErrorPx = 0, closingErrorPx = 0, trajectoryErrorPx = 0;
   std::string clipName;
+  int startFrame = 0;  // the refined segment's first frame in the clip
+  // The shown motion's frames (0 = the segment's first) the last edit
+  // changed, fully or in part (RefineResult::editWeights), as [first, last]
+  // ranges; empty when it changed them all (a first refinement, a moved
+  // figure joint, a line redrawn whole).
+  std::vector<std::pair<int, int>> editedFrames;
 };
 MotionEditInfo motionEditInfo(const AppState& s);
 

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
 
 #include "ui/commands.h"
 #include "ui/image_export.h"
@@ -117,6 +118,25 @@ void drawTimeline(AppState& s) {
   int f = s.frame;
   ImGui::SetNextItemWidth(-110);
   if (ImGui::SliderInt("##frame", &f, s.rangeStart, s.rangeEnd)) setFrame(s, f);
+  // The frames the last edit changed: a band along the slider's foot (the
+  // rest of the motion is the one shown before the edit).
+  const MotionEditInfo edit = motionEditInfo(s);
+  if (!edit.editedFrames.empty() && s.rangeEnd > s.rangeStart) {
+    const ImVec2 a = ImGui::GetItemRectMin(), b = ImGui::GetItemRectMax();
+    const bool hovered = ImGui::IsItemHovered();
+    auto x = [&](double frame) {
+      return a.x + float((frame - s.rangeStart) / double(s.rangeEnd - s.rangeStart)) * (b.x - a.x);
+    };
+    std::string ranges;
+    for (auto [first, last] : edit.editedFrames) {
+      const int f0 = edit.startFrame + first, f1 = edit.startFrame + last;
+      ImGui::GetWindowDrawList()->AddRectFilled(ImVec2(x(f0 - 0.5), b.y - 4), ImVec2(x(f1 + 0.5), b.y),
+                                                IM_COL32(60, 200, 120, 230), 1.0f);
+      ranges += (ranges.empty() ? "" : ", ") + std::to_string(f0) + "-" + std::to_string(f1);
+    }
+    if (hovered) ImGui::SetTooltip("The last edit changed frames %s; the rest is the motion shown before it",
+                                   ranges.c_str());
+  }
   ImGui::SameLine();
   const Clip& c = s.clips[s.previewClip];
   ImGui::Text("frame %d / %d", s.frame, s.rangeEnd);

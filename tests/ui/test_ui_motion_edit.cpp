@@ -362,4 +362,18 @@ TEST(UiMotionEdit, AnOverdrawKeepsTheMotionAwayFromIt) {
   EXPECT_EQ(keptMove, 0.0) << "cm";
   EXPECT_GT(freshMove, 1.0) << "cm";
   EXPECT_GT(editMove, 0.5) << "cm: the stroke changed the motion";
+  // What the timeline shows: the frames the edit changed, the re-timed ones
+  // and their fade, in one range.
+  const MotionEditInfo info = motionEditInfo(s);
+  ASSERT_EQ(info.editedFrames.size(), 1u);
+  EXPECT_EQ(info.startFrame, a);
+  EXPECT_EQ(info.editedFrames[0].first, first - EditOptions{}.fadeFrames);
+  int last = int(kept.size()) - 1;
+  while (last > 0 && std::isfinite(kept[last])) --last;
+  EXPECT_EQ(info.editedFrames[0].second, std::min(b - a, last + EditOptions{}.fadeFrames));
+  // A moved figure joint changes the whole motion: no range.
+  setJoint(s, Layer::closing, SketchJoint::r_wrist, s.doc.closing.at(SketchJoint::r_wrist) + Vec2{0, -20},
+           "Move joint");
+  ASSERT_TRUE(waitForRefinement(s));
+  EXPECT_TRUE(motionEditInfo(s).editedFrames.empty());
 }
