@@ -5,7 +5,8 @@
 # the left-wrist line with xdotool (press, move, release), and checks that
 # the refined motion changed (--dump-motion writes each motion shown as BVH),
 # that Ctrl+Z brings back the previous motion byte for byte and Ctrl+Shift+Z
-# the edited one, and that the refinement did not block the window.
+# the edited one, that the edit changed only the frames it reported (the
+# rest of the motion kept), and that the refinement did not block the window.
 # Usage: gui_redraw.sh MOTIONSKETCH SHARED_DIR TEST_DATA_DIR [OUT_DIR]
 APP=$1 SHARED=$2 DATA=$3 OUTDIR=${4:-}
 source "$(dirname "$0")/gui_lib.sh"
@@ -86,6 +87,24 @@ assert len(a) == len(b), (len(a), len(b))
 diff = max(min(abs(x - y), abs(abs(x - y) - 360)) for fa, fb in zip(a, b) for x, y in zip(fa, fb))
 print("largest channel change after the overdraw: %.2f" % diff)
 sys.exit(0 if diff > 1.0 else 1)
+PY
+# The edit changed the motion where the stroke is and kept the rest: the
+# status line names the changed frames, and only as many frames, in one run,
+# differ between the two motions.
+RANGE=$(echo "$LAST" | sed -n 's/.*the edit changed frames \([0-9]*\)-\([0-9]*\), the rest kept.*/\1 \2/p')
+[ -n "$RANGE" ] || fail "the status line does not say which frames the edit changed: $LAST"
+python3 - "$WORK/m0.bvh" "$WORK/m1.bvh" $RANGE <<'PY' || fail "the overdraw changed frames outside the range it reported"
+import sys
+def frames(p):
+    t = open(p).read().split("MOTION")[1].split("\n")
+    return [l.split() for l in t[3:] if l.strip()]
+a, b = frames(sys.argv[1]), frames(sys.argv[2])
+first, last = int(sys.argv[3]), int(sys.argv[4])
+changed = [i for i, (fa, fb) in enumerate(zip(a, b)) if fa != fb]
+print("frames changed: %d of %d, in one run: %s; reported %d-%d" %
+      (len(changed), len(a), changed == list(range(changed[0], changed[-1] + 1)), first, last))
+sys.exit(0 if changed and len(changed) <= last - first + 1 < len(a) and
+         changed == list(range(changed[0], changed[-1] + 1)) else 1)
 PY
 
 xdotool key ctrl+z
