@@ -89,9 +89,13 @@ void drawStatusBar(AppState& s) {
     const float room = countsX - ImGui::GetCursorPosX() - 12;
     std::string shown = first;
     if (ImGui::CalcTextSize(shown.c_str()).x > room) {
-      size_t n = shown.size();
-      while (n > 0 && ImGui::CalcTextSize((first.substr(0, n) + "...").c_str()).x > room) --n;
-      shown = first.substr(0, n) + "...";
+      size_t lo = 0, hi = first.size();  // the longest prefix that fits with "..."
+      while (lo < hi) {
+        const size_t mid = (lo + hi + 1) / 2;
+        if (ImGui::CalcTextSize((first.substr(0, mid) + "...").c_str()).x <= room) lo = mid;
+        else hi = mid - 1;
+      }
+      shown = first.substr(0, lo) + "...";
     }
     ImGui::TextColored(col, "%s", shown.c_str());
     if (shown != first && ImGui::IsItemHovered()) ImGui::SetTooltip("%s", first.c_str());

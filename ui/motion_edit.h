@@ -52,8 +52,9 @@ struct MotionEditInfo {
   int startFrame = 0;  // the refined segment's first frame in the clip
   // The shown motion's frames (0 = the segment's first) the last edit
   // changed, fully or in part (RefineResult::editWeights), as [first, last]
-  // ranges; empty when it changed them all (a first refinement, a moved
-  // figure joint, a line redrawn whole).
+  // ranges; empty when the motion was refined without keeping any of the
+  // previous one (a first refinement, a moved figure joint, a line added or
+  // removed).
   std::vector<std::pair<int, int>> editedFrames;
 };
 MotionEditInfo motionEditInfo(const AppState& s);
