@@ -18,7 +18,8 @@
 // --speed-floor F retrieval's over-short segment costs (RetrievalOptions); --joint-jitter 1 adds, per case, the four joints whose
 // jitter the edit raised most, [name, result, source, baseline]; --redraw 1 adds, per case, an overdraw of the
 // middle of the first line (a bump of 4% of the figure's height between its arc fractions 0.35 and 0.65,
-// refine/redraw.h) and how much of the motion it changed inside and outside the frames timed on that part)
+// refine/redraw.h) and how much of the motion it changed inside and outside the frames timed on that part, with
+// --keep-timing 0 (re-time the whole line), --keep-motion 0 (re-refine every frame), --fade F (EditOptions))
 #include <algorithm>
 #include <chrono>
 #include <cmath>
