@@ -272,6 +272,26 @@ TEST(Refine, AnOverdrawLeavesTheMotionAwayFromItAsItWas) {
   EXPECT_LT(kept->current.result.metrics.trajectoryErrorPx, 5.0) << "the new line is followed";
   EXPECT_LT(kept->current.result.metrics.trajectoryErrorPx, fresh->current.result.metrics.trajectoryErrorPx + 1.0);
   EXPECT_LT(kept->current.result.metrics.jitter, 1.5 * kept->current.result.metrics.sourceJitter);
+  // The weights say the same: none on the kept start, all on the re-timed frames.
+  const std::vector<double>& w = kept->current.result.editWeights;
+  ASSERT_EQ(int(w.size()), n);
+  for (int f = 0; f < keptFrames - fade; ++f) EXPECT_EQ(w[f], 0.0) << f;
+  for (int f = 0; f < n; ++f) {
+    if (!std::isfinite(carried.arc[f])) {
+      EXPECT_EQ(w[f], 1.0) << f;
+    }
+  }
+  // A line redrawn whole (no point in common) is timed afresh: every frame changes.
+  std::vector<InkPoint> redrawn = pts;
+  for (InkPoint& p : redrawn) p.y += 4;
+  ASSERT_FALSE(redrawTrajectory(*kept, 0, redrawn).has_value());
+  ASSERT_EQ(int(kept->current.result.editWeights.size()), n);
+  for (double x : kept->current.result.editWeights) EXPECT_EQ(x, 1.0);
+  // A moved figure joint changes the end pose through the whole segment: nothing kept.
+  ASSERT_FALSE(dragFigureJoint(*kept, EditedFigure::Closing, SketchJoint::r_wrist,
+                               kept->current.sketch.closing.at(SketchJoint::r_wrist) + Vec2{0, -10})
+                   .has_value());
+  EXPECT_TRUE(kept->current.result.editWeights.empty());
 }
 
 TEST(Refine, MovablePlantsFollowAnAnkleLineWithoutSkating) {
