@@ -6,6 +6,7 @@
 #include "motion/forward_kinematics.h"
 #include "refine/detail/frame_deltas.h"
 #include "refine/trajectory.h"
+#include "sketch/ink.h"
 
 namespace ms {
 
@@ -34,10 +35,7 @@ std::vector<double> keptArcsAlongOrientedLine(const LineTimes& kept, size_t inde
   if (index >= kept.size() || index >= sketch.trajectories.size() || kept[index].arc.size() != timingPath.size())
     return {};
   const Trajectory& t = sketch.trajectories[index];
-  const std::vector<Vec2> line = strokePolyline(t.points);
-  double total = 0;
-  for (size_t i = 1; i < line.size(); ++i) total += length(line[i] - line[i - 1]);
-  return measuredFrom(kept[index], sketchLineRunsBackward(t, sketch, timingPath), total).arc;
+  return measuredFrom(kept[index], sketchLineRunsBackward(t, sketch, timingPath), strokeLength(t.points)).arc;
 }
 
 double trajectoryErrorPx(const Clip& clip, const Clip& timing, const JointRoles& roles,

@@ -17,11 +17,14 @@ namespace ms {
 
 namespace {
 // Trajectory `index` of the sketch as the solve's target: its skeleton joint,
-// its line oriented from frame 0's end, and the line's kept timing along it.
+// its line oriented from frame 0's end, and the line's kept timing along it;
+// `runsBackward` (when given): whether that orientation reverses the line.
 refine_detail::TrajectoryTarget lineTarget(const SketchDocument& sketch, size_t index, const Clip& source,
-                                           const JointRoles& roles, const SketchCamera& camera, const LineTimes& kept) {
+                                           const JointRoles& roles, const SketchCamera& camera, const LineTimes& kept,
+                                           bool* runsBackward = nullptr) {
   const Trajectory& t = sketch.trajectories[index];
   const std::vector<Vec2> path = projectedPath(source, roles[t.joint], camera);
+  if (runsBackward) *runsBackward = sketchLineRunsBackward(t, sketch, path);
   return {roles[t.joint], orientedSketchLine(t, sketch, path), keptArcsAlongOrientedLine(kept, index, sketch, path)};
 }
 }  // namespace
@@ -114,6 +117,7 @@ Expected<RefineResult> refineSegment(const Clip& source, const JointRoles& roles
   const Skeleton& s = *segment.skeleton;
   const int root = roles[SketchJoint::root];
   std::vector<refine_detail::TrajectoryTarget> targets;
+  std::vector<bool> linesBackward;  // per target: its oriented line runs from the last point drawn
   for (size_t i = 0; i < sketch.trajectories.size(); ++i) {
     const Trajectory& t = sketch.trajectories[i];
     std::string field = "trajectories[" + std::to_string(i) + "]";
@@ -123,7 +127,9 @@ Expected<RefineResult> refineSegment(const Clip& source, const JointRoles& roles
     if (!refine_detail::isDescendantOrSelf(s, roles[t.joint], root))
       return Error{"", 0, field + ".joint", "joint is not below the root joint"};
     if (t.points.size() < 2) return Error{"", 0, field + ".points", "needs at least 2 points"};
-    targets.push_back(lineTarget(sketch, i, source, roles, camera, o.keptLineTimes));
+    bool backward = false;
+    targets.push_back(lineTarget(sketch, i, source, roles, camera, o.keptLineTimes, &backward));
+    linesBackward.push_back(backward);
   }
 
   RefineResult r;
@@ -175,13 +181,10 @@ Expected<RefineResult> refineSegment(const Clip& source, const JointRoles& roles
   r.metrics = measureRefinement(source, r.clip, roles, sketch, camera, o);
   // Where each frame was along each line (what an edit keeps; remembered
   // from the solve's own timing, line_timing.cpp).
-  for (size_t i = 0; i < targets.size(); ++i) {
-    const Trajectory& t = sketch.trajectories[i];
-    const std::vector<Vec2> path = projectedPath(source, targets[i].joint, camera);
+  for (size_t i = 0; i < targets.size(); ++i)
     r.lineTimes.push_back({timeDrawnLineArcs(source, roles, targets[i].joint, camera, targets[i].drawn, o.lineTiming,
                                              targets[i].kept),
-                           sketchLineRunsBackward(t, sketch, path)});
-  }
+                           linesBackward[i]});
   return r;
 }
 

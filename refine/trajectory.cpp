@@ -55,20 +55,19 @@ std::vector<Vec2> correspondingPoints(const std::vector<Vec2>& path, const std::
 }
 
 bool sketchLineRunsBackward(const Trajectory& t, const SketchDocument& sketch, const std::vector<Vec2>& sourcePath) {
-  const std::vector<Vec2> drawn = strokePolyline(t.points);
-  if (drawn.size() < 2) return false;
+  if (t.points.size() < 2) return false;
+  const Vec2 first{t.points.front().x, t.points.front().y}, last{t.points.back().x, t.points.back().y};
   const bool a = sketch.initial.has(t.joint), b = sketch.closing.has(t.joint);
   if (!a && !b)
-    return !sourcePath.empty() &&
-           length(drawn.back() - sourcePath.front()) < length(drawn.front() - sourcePath.front());
+    return !sourcePath.empty() && length(last - sourcePath.front()) < length(first - sourcePath.front());
   double forward = 0, backward = 0;
   if (a) {
-    forward += length(drawn.front() - sketch.initial.at(t.joint));
-    backward += length(drawn.back() - sketch.initial.at(t.joint));
+    forward += length(first - sketch.initial.at(t.joint));
+    backward += length(last - sketch.initial.at(t.joint));
   }
   if (b) {
-    forward += length(drawn.back() - sketch.closing.at(t.joint));
-    backward += length(drawn.front() - sketch.closing.at(t.joint));
+    forward += length(last - sketch.closing.at(t.joint));
+    backward += length(first - sketch.closing.at(t.joint));
   }
   return backward < forward;
 }
