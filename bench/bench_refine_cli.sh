@@ -62,6 +62,7 @@ for i, c in enumerate(cases):
             "jitter_vs_source": m["jitter"] <= 1.5 * m["source_jitter"],
             "jitter_vs_baseline": p["jitter"] >= 3 * m["jitter"],
             "bvh_check_ok": check.returncode == 0 and json.loads(check.stdout)["files"][0]["ok"],
+            "jitter": m["jitter"], "source_jitter": m["source_jitter"], "baseline_jitter": p["jitter"],
         })
         row["all"] = all(row[b] for b in bars)
     rows.append(row)
@@ -69,6 +70,11 @@ n = max(len(rows), 1)
 share = {b: round(sum(r[b] for r in rows) / n, 3) for b in bars + ("all",)}
 share["errors"] = sum("error" in r for r in rows)
 share["bvh_check_failed"] = sum(r.get("bvh_check_ok") is False for r in rows)
+ratios = sorted(r["baseline_jitter"] / r["jitter"] for r in rows if r.get("jitter"))
+if ratios:  # how far below the baseline's jitter ours is, over the cases
+    share["baseline_over_ours_median"] = round(ratios[len(ratios) // 2], 2)
+    share["baseline_over_ours_of_means"] = round(
+        sum(r["baseline_jitter"] for r in rows if r.get("jitter")) / sum(r["jitter"] for r in rows if r.get("jitter")), 2)
 print(json.dumps({"benchmark": "refine_cli", "seed": int(seed), "cases": rows,
                   "share": share}, indent=1))
 PY
