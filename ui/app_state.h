@@ -22,6 +22,10 @@
 #include "sketch/ink.h"
 #include "ui/view_math.h"
 
+namespace ms {
+struct SavedMotion;  // refine/saved_motion.h
+}
+
 namespace ms::ui {
 
 enum class Layer { tpose, initial, closing, trajectories };
@@ -209,6 +213,12 @@ struct AppState {
 
   // --- applied (refined) motion, edited by redrawing (ui/motion_edit.h)
   std::shared_ptr<MotionEditor> motionEditor;  // null until a result is applied
+  // The motion saved with the opened sketch (refine/saved_motion.h) while it
+  // is not shown: restored once the library has its clip; written back on
+  // save as long as no other motion replaced it (a library without the clip
+  // does not lose it). Null once restored.
+  std::shared_ptr<const SavedMotion> savedMotion;
+  bool savedMotionTried = false;  // restoring it was tried (and failed, with a message)
   std::vector<std::shared_ptr<MotionEditor>> retiredEditors;  // dropped while refining; joined when done
   std::string dumpMotionPath;  // --dump-motion: every installed refined motion is written here as BVH
 

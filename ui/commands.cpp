@@ -245,6 +245,7 @@ void nextLabelJoint(AppState& s) {
 // ---------------------------------------------------------------- files
 void newDocument(AppState& s) {
   dropAppliedMotion(s);  // the refined motion belongs to the old sketch
+  s.savedMotion.reset();
   s.doc = SketchDocument{};
   ++s.docRevision;
   s.history.clear();
@@ -276,6 +277,7 @@ bool openDocument(AppState& s, const std::string& path) {
   } else {
     postMessage(s, Message::info, "Opened " + path);
   }
+  takeSavedMotionOf(s, s.doc, path);  // (after "Opened": a message about it stays on the status line)
   return true;
 }
 
@@ -316,7 +318,7 @@ bool saveDocument(AppState& s, const std::string& path) {
     s.showSavePrompt = true;
     return false;
   }
-  if (auto err = saveSketch(s.doc, target)) {
+  if (auto err = saveSketch(documentToSave(s), target)) {
     postMessage(s, Message::error, "Save failed: " + err->str());
     return false;
   }
@@ -338,7 +340,7 @@ bool autosaveIfDue(AppState& s) {
   s.lastAutosaveTime = s.now;
   std::error_code ec;
   std::filesystem::create_directories(std::filesystem::path(s.recoveryPath).parent_path(), ec);
-  if (auto err = writeFileAtomic(s.recoveryPath, serializeSketch(s.doc))) {
+  if (auto err = writeFileAtomic(s.recoveryPath, serializeSketch(documentToSave(s)))) {
     postMessage(s, Message::warning, "Autosave failed: " + err->str());
     return false;
   }
@@ -366,12 +368,14 @@ void acceptRecovery(AppState& s) {
   if (!s.recoveryOffer) return;
   auto origin = readWholeFile(s.recoveryPath + ".origin");
   edit(s, "Recover autosave");
+  dropAppliedMotion(s);
   s.doc = std::move(*s.recoveryOffer);
   ++s.docRevision;
   s.recoveryOffer.reset();
   if (origin && !origin->empty()) s.documentPath = *origin;
   s.canvas.canvasSize = {s.doc.canvasWidth, s.doc.canvasHeight};
   postMessage(s, Message::info, "Recovered the autosaved sketch (save it to keep it)");
+  takeSavedMotionOf(s, s.doc, s.recoveryPath);
 }
 
 void discardRecovery(AppState& s) {

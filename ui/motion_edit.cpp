@@ -17,6 +17,7 @@
 #include "motion/clip_ops.h"
 #include "motion/forward_kinematics.h"
 #include "refine/redraw.h"
+#include "refine/saved_motion.h"
 #include "sketch/ink.h"
 #include "ui/commands.h"
 
@@ -42,6 +43,7 @@ struct MotionEditor {
   bool hasShown = false;
   int generation = 0;  // bumped when the options change: older jobs' results are dropped
   int shownGeneration = 0;  // the generation the shown motion was refined under
+  double shownLowPassHz = 0;  // the cleanup it was refined under
   std::shared_ptr<RefineJob> job;  // running, or null
   std::thread worker;
   int refinements = 0;
@@ -110,6 +112,7 @@ void install(AppState& s, MotionEditor& e, std::uint64_t key, const std::shared_
   e.shownKey = key;
   e.hasShown = true;
   e.shownGeneration = e.generation;
+  e.shownLowPassHz = e.session.options.sourceLowPassHz;
   e.session.current = {s.doc, *r};
   if (!s.dumpMotionPath.empty()) {
     Clip out = r->clip;
@@ -151,6 +154,7 @@ bool applyChosenResult(AppState& s) {
     return false;
   }
   dropAppliedMotion(s);
+  s.savedMotion.reset();  // this motion replaces the one saved with the sketch
   auto e = std::make_shared<MotionEditor>();
   e->resultIndex = s.chosenResult;
   e->clipIndex = r.clipIndex;
@@ -199,7 +203,85 @@ void dropAppliedMotion(AppState& s) {
   s.previewEdited = false;
 }
 
+namespace {
+// The motion saved with the sketch, shown as if it had just been refined:
+// the same segment, camera and cleanup, and its lines' timing, so the next
+// edit keeps what it would have kept before the sketch was closed.
+void restoreSavedMotion(AppState& s) {
+  s.savedMotionTried = true;
+  const std::shared_ptr<const SavedMotion> saved = s.savedMotion;  // (reset below)
+  const SavedMotion& m = *saved;
+  auto fail = [&](const std::string& why) {
+    postMessage(s, Message::warning, "The motion saved with the sketch is not shown: " + why +
+                                         " (it stays in the file until another motion is applied)");
+  };
+  int ci = -1;
+  for (int c = 0; c < int(s.clips.size()); ++c)
+    if (s.clips[c].name == m.clip) ci = c;
+  if (ci < 0) return fail("the library has no clip '" + m.clip + "'");
+  if (m.endFrame >= s.clips[ci].frameCount)
+    return fail("clip '" + m.clip + "' has " + std::to_string(s.clips[ci].frameCount) + " frames, the motion ends at " +
+                std::to_string(m.endFrame));
+  auto e = std::make_shared<MotionEditor>();
+  e->clipIndex = ci;
+  e->startFrame = m.startFrame;
+  e->endFrame = m.endFrame;
+  e->session.source = subClip(s.clips[ci], m.startFrame, m.endFrame);
+  e->session.roles = *s.roles;
+  e->session.camera = sketchCameraOf(m.camera);
+  e->session.options.sourceLowPassHz = m.lowPassHz;
+  auto r = ms::restoreSavedMotion(m, e->session.source, e->session.roles, s.doc, e->session.options);
+  if (!r) return fail(r.error().str());
+  dropAppliedMotion(s);
+  s.cleanupCapture = m.lowPassHz > 0;
+  showClip(s, ci, m.startFrame, m.endFrame);  // (before the editor: showing another range drops one)
+  s.motionEditor = e;
+  auto shown = std::make_shared<const RefineResult>(std::move(*r));
+  e->byKey[m.sketchKey] = shown;
+  install(s, *e, m.sketchKey, shown);
+  if (m.refinedFor) e->session.current.sketch = *m.refinedFor;  // the next refinement edits from it
+  s.layer = Layer::trajectories;
+  s.tool = Tool::pen;
+  s.savedMotion.reset();
+  postMessage(s, Message::info, "Showing the motion saved with the sketch: " + m.clip + " frames " +
+                                    std::to_string(m.startFrame) + "-" + std::to_string(m.endFrame));
+}
+}  // namespace
+
+std::shared_ptr<const SavedMotion> motionToSave(const AppState& s) {
+  if (s.motionEditor && s.motionEditor->hasShown) {
+    const MotionEditor& e = *s.motionEditor;
+    // Shown while an edit refines: the motion belongs to the sketch before it.
+    const std::uint64_t key = refinementKey(e.session.current.sketch);
+    const bool stale = key != refinementKey(s.doc);
+    return std::make_shared<const SavedMotion>(savedMotionOf(s.clips[e.clipIndex].name, e.startFrame, e.endFrame,
+                                                             e.session.camera, e.shownLowPassHz, key,
+                                                             e.session.current.result,
+                                                             stale ? &e.session.current.sketch : nullptr));
+  }
+  return s.savedMotion;
+}
+
+SketchDocument documentToSave(const AppState& s) {
+  SketchDocument d = s.doc;
+  d.extras = extrasWithSavedMotion(d.extras, motionToSave(s).get());
+  return d;
+}
+
+void takeSavedMotionOf(AppState& s, SketchDocument& doc, const std::string& fileName) {
+  s.savedMotion.reset();
+  s.savedMotionTried = false;
+  auto m = takeSavedMotion(doc.extras, fileName);
+  if (!m) return;
+  if (!*m) {
+    postMessage(s, Message::warning, "Ignoring the motion saved with the sketch: " + m->error().str());
+    return;
+  }
+  s.savedMotion = std::make_shared<const SavedMotion>(std::move(**m));
+}
+
 void updateMotionEdit(AppState& s) {
+  if (s.savedMotion && !s.savedMotionTried && !s.clips.empty() && s.roles) restoreSavedMotion(s);
   std::erase_if(s.retiredEditors, [](const auto& e) { return e->job->done.load(std::memory_order_acquire); });
   if (!s.motionEditor) return;
   MotionEditor& e = *s.motionEditor;
@@ -221,6 +303,7 @@ void updateMotionEdit(AppState& s) {
       e.lastRefineMs = job->wallMs;
       if (job->key == refinementKey(s.doc)) {
         install(s, e, job->key, r);
+        s.dirty = true, s.autosavedSinceEdit = false;  // saving writes the motion with the sketch
         char line[300];
         std::snprintf(line, sizeof line,
                       "Refined motion: end poses %.1f / %.1f px, trajectories %.1f px (%.0f ms on the worker; "

@@ -34,11 +34,24 @@ bool motionApplied(const AppState& s);
 // under it is not shown).
 void setCaptureCleanup(AppState& s, bool on);
 bool motionRefining(const AppState& s);  // a refinement is running on the worker
-// Once a frame: collects a finished refinement, starts the next one when the
+// Once a frame: restores the motion saved with the sketch (once the library
+// has its clip; a sketch edited since it was refined is refined on from it
+// as an edit), collects a finished refinement, starts the next one when the
 // document changed, installs cached motions (undo / redo) at once.
 void updateMotionEdit(AppState& s);
 // Waits for a running refinement (at exit).
 void finishMotionEdit(AppState& s);
+// The motion saving the sketch writes with it (refine/saved_motion.h): the
+// shown refined motion, else the one read with the sketch and not restored
+// (AppState::savedMotion); null when there is none.
+std::shared_ptr<const SavedMotion> motionToSave(const AppState& s);
+// The sketch document as saving writes it: s.doc with its "motion".
+SketchDocument documentToSave(const AppState& s);
+// Takes the saved motion out of a document just read (it is not part of the
+// sketch the user edits) into AppState::savedMotion, to be restored by
+// updateMotionEdit once the library has its clip; a malformed one is
+// reported and dropped, the sketch still opens.
+void takeSavedMotionOf(AppState& s, SketchDocument& doc, const std::string& fileName);
 // Writes the shown refined motion as BVH on the source skeleton (atomic).
 bool exportMotionBvh(AppState& s, const std::string& path);
 

@@ -1,10 +1,12 @@
-// libFuzzer target: the sketch document parser; accepted documents must
-// serialize and parse back to the same text.
+// libFuzzer target: the sketch document parser, and the motion saved with a
+// sketch (sketch/saved_motion.h) in its extras; accepted documents and
+// motions must serialize and parse back to the same text.
 #include <cstdint>
 #include <cstdlib>
 #include <string>
 
 #include "sketch/document.h"
+#include "sketch/saved_motion.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   std::string text(reinterpret_cast<const char*>(data), size);
@@ -17,5 +19,13 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   std::string once = ms::serializeSketch(*d);
   auto back = ms::parseSketch(once, "rt.msketch.json");
   if (!back.ok() || ms::serializeSketch(*back) != once) std::abort();
+  auto motion = ms::takeSavedMotion(d->extras, "fuzz.msketch.json");
+  if (motion && !motion->ok() && motion->error().message.empty()) std::abort();
+  if (motion && motion->ok()) {
+    const std::string saved = ms::extrasWithSavedMotion(d->extras, &**motion);
+    std::string again = saved;
+    auto reread = ms::takeSavedMotion(again);
+    if (!reread || !reread->ok() || ms::extrasWithSavedMotion(again, &**reread) != saved) std::abort();
+  }
   return 0;
 }

@@ -11,9 +11,11 @@
 #include "../test_util.h"
 #include "motion/bvh.h"
 #include "motion/clip_ops.h"
+#include "motion/file_io.h"
 #include "motion/forward_kinematics.h"
 #include "refine/redraw.h"
 #include "refine/refine.h"
+#include "refine/saved_motion.h"
 #include "refine/synthetic_sketch.h"
 #include "ui/commands.h"
 #include "ui/motion_edit.h"
@@ -376,4 +378,188 @@ TEST(UiMotionEdit, AnOverdrawKeepsTheMotionAwayFromIt) {
            "Move joint");
   ASSERT_TRUE(waitForRefinement(s));
   EXPECT_TRUE(motionEditInfo(s).editedFrames.empty());
+}
+
+TEST(UiMotionEdit, TheMotionIsSavedWithTheSketchAndShownWhenItIsOpenedAgain) {
+  MS_REQUIRE_SHARED_DATA();
+  AppState s;
+  const auto dir = openClips(s, "ui-motion-save", {"dataset-1_bye_normal_001"});
+  ASSERT_EQ(s.clips.size(), 1u);
+  ASSERT_TRUE(s.roles);
+  const int a = 20, b = 79;
+  Clip segment = subClip(s.clips[0], a, b);
+  SketchCamera cam = cameraForClip(segment, 0, 25, 5, 700);
+  s.doc = sketchFromClip(segment, *s.roles, cam, {SketchJoint::r_wrist});
+  s.smoothing = 0;
+  s.results = {RetrievalResult{0, a, b, 0.0, cam}};
+  chooseResult(s, 0);
+  ASSERT_TRUE(applyChosenResult(s));
+  ASSERT_TRUE(waitForRefinement(s));
+  EXPECT_TRUE(s.dirty) << "an applied motion is not in the file yet";
+  // An overdraw on the line's middle fifth: the motion kept away from it.
+  auto bump = [](const std::vector<InkPoint>& line, double from, double to, double height) {
+    const size_t i0 = size_t(from * line.size()), i1 = size_t(to * line.size());
+    std::vector<InkPoint> stroke;
+    for (size_t i = i0; i <= i1; ++i)
+      stroke.push_back({line[i].x, line[i].y - height * std::sin(M_PI * double(i - i0) / double(i1 - i0)), 0, 1, 0, 0});
+    return stroke;
+  };
+  drawStroke(s, bump(s.doc.trajectories[0].points, 0.4, 0.6, 10));
+  ASSERT_TRUE(waitForRefinement(s));
+  ASSERT_FALSE(motionEditInfo(s).editedFrames.empty());
+  const std::vector<float> shown = shownRange(s);
+  const std::string path = (dir / "saved.msketch.json").string();
+  ASSERT_TRUE(saveDocument(s, path));
+  EXPECT_FALSE(s.dirty);
+
+  // Opened again in another session on the same library: the edited motion
+  // shows at once, as it was (no refinement runs), with its metrics.
+  AppState t;
+  t.smoothing = 0;
+  openLibrary(t, (dir / "lib.sqlite").string());
+  ASSERT_TRUE(openDocument(t, path));
+  EXPECT_EQ(t.doc.extras.find("\"motion\""), std::string::npos) << "the motion is not part of the sketch edited";
+  updateMotionEdit(t);
+  ASSERT_TRUE(motionApplied(t)) << (t.messages.empty() ? "" : t.messages.back().text);
+  EXPECT_FALSE(motionRefining(t));
+  EXPECT_EQ(shownRange(t), shown) << "the motion read back is the one shown, bit for bit";
+  EXPECT_FALSE(t.dirty);
+  EXPECT_EQ(t.rangeStart, a);
+  EXPECT_EQ(t.rangeEnd, b);
+  const MotionEditInfo was = motionEditInfo(s), back = motionEditInfo(t);
+  EXPECT_NEAR(back.trajectoryErrorPx, was.trajectoryErrorPx, 1e-9);
+  EXPECT_NEAR(back.closingErrorPx, was.closingErrorPx, 1e-9);
+  EXPECT_EQ(back.clipName, "dataset-1_bye_normal_001");
+  // Editing goes on as if the sketch had stayed open: the same overdraw of
+  // another part gives the same motion in both sessions (the lines' timing
+  // and the kept motion came back too).
+  drawStroke(s, bump(s.doc.trajectories[0].points, 0.7, 0.85, 8));
+  drawStroke(t, bump(t.doc.trajectories[0].points, 0.7, 0.85, 8));
+  ASSERT_TRUE(waitForRefinement(s));
+  ASSERT_TRUE(waitForRefinement(t));
+  const std::vector<float> next = shownRange(s), nextBack = shownRange(t);
+  ASSERT_EQ(next.size(), nextBack.size());
+  double largest = 0, changed = 0;
+  for (size_t i = 0; i < next.size(); ++i)
+    largest = std::max(largest, double(std::abs(next[i] - nextBack[i]))),
+    changed = std::max(changed, double(std::abs(next[i] - shown[i])));
+  EXPECT_LT(largest, 1e-4) << "cm";
+  EXPECT_GT(changed, 0.2) << "cm: the second overdraw changed the motion";
+  EXPECT_EQ(motionEditInfo(t).editedFrames, motionEditInfo(s).editedFrames);
+
+  // A library without the clip: the sketch opens without the motion, says
+  // why, and saving it keeps the motion in the file.
+  AppState u;
+  openClips(u, "ui-motion-save-other", {"dataset-1_bow_active_001"});
+  ASSERT_TRUE(openDocument(u, path));
+  updateMotionEdit(u);
+  EXPECT_FALSE(motionApplied(u));
+  ASSERT_FALSE(u.messages.empty());
+  EXPECT_NE(u.messages.back().text.find("no clip 'dataset-1_bye_normal_001'"), std::string::npos)
+      << u.messages.back().text;
+  const std::string kept = (dir / "kept.msketch.json").string();
+  ASSERT_TRUE(saveDocument(u, kept));
+  auto reread = loadSketch(kept);
+  ASSERT_TRUE(reread.ok());
+  auto m = takeSavedMotion(reread->extras, kept);
+  ASSERT_TRUE(m && m->ok());
+  EXPECT_EQ((*m)->clip, "dataset-1_bye_normal_001");
+  EXPECT_EQ((*m)->startFrame, a);
+  // Opened in the first library, it shows the first edit's motion again.
+  AppState v;
+  openLibrary(v, (dir / "lib.sqlite").string());
+  ASSERT_TRUE(openDocument(v, kept));
+  updateMotionEdit(v);
+  ASSERT_TRUE(motionApplied(v));
+  EXPECT_EQ(shownRange(v), shown);
+
+  // A malformed motion: the sketch opens all the same, the message names the field.
+  auto text = readWholeFile(path);
+  ASSERT_TRUE(text.ok());
+  std::string broken = *text;
+  const size_t at = broken.find("\"clip\": \"dataset-1_bye_normal_001\"");
+  ASSERT_NE(at, std::string::npos);
+  broken.replace(at, std::string("\"clip\": \"dataset-1_bye_normal_001\"").size(), "\"clip\": 3");
+  const std::string bad = (dir / "broken.msketch.json").string();
+  ASSERT_FALSE(writeFileAtomic(bad, broken).has_value());
+  AppState w;
+  openLibrary(w, (dir / "lib.sqlite").string());
+  ASSERT_TRUE(openDocument(w, bad));
+  updateMotionEdit(w);
+  EXPECT_FALSE(motionApplied(w));
+  bool named = false;
+  for (const Message& msg : w.messages) named |= msg.text.find("motion.clip") != std::string::npos;
+  EXPECT_TRUE(named);
+}
+
+TEST(UiMotionEdit, AutosaveKeepsTheEditedMotionForRecovery) {
+  MS_REQUIRE_SHARED_DATA();
+  AppState s;
+  const auto dir = openClips(s, "ui-motion-recover", {"dataset-1_bye_normal_001"});
+  ASSERT_EQ(s.clips.size(), 1u);
+  ASSERT_TRUE(s.roles);
+  s.recoveryPath = (dir / "recovery.msketch.json").string();
+  s.autosaveSeconds = 1;
+  const int a = 10, b = 69;
+  Clip segment = subClip(s.clips[0], a, b);
+  SketchCamera cam = cameraForClip(segment, 0, -20, 5, 800);
+  s.doc = sketchFromClip(segment, *s.roles, cam, {SketchJoint::r_wrist});
+  s.smoothing = 0;
+  s.results = {RetrievalResult{0, a, b, 0.0, cam}};
+  chooseResult(s, 0);
+  ASSERT_TRUE(applyChosenResult(s));
+  ASSERT_TRUE(waitForRefinement(s));
+  // Applying alone is a change worth an autosave: the file has no motion yet.
+  s.now = 10;
+  ASSERT_TRUE(autosaveIfDue(s));
+  const auto line = s.doc.trajectories[0].points;
+  std::vector<InkPoint> stroke;
+  const size_t i0 = line.size() / 3, i1 = line.size() / 2;
+  for (size_t i = i0; i <= i1; ++i)
+    stroke.push_back({line[i].x + 12 * std::sin(M_PI * double(i - i0) / double(i1 - i0)), line[i].y, 0, 1, 0, 0});
+  drawStroke(s, stroke);
+  ASSERT_EQ(s.history.undoLabel(), "Overdraw trajectory");
+  // The autosave comes due while the edit refines: it writes the motion shown
+  // then (refined for the sketch before the stroke).
+  s.now = 20;
+  ASSERT_TRUE(autosaveIfDue(s));
+  const std::string midway = (dir / "midway.msketch.json").string();
+  std::filesystem::copy_file(s.recoveryPath, midway, std::filesystem::copy_options::overwrite_existing);
+  ASSERT_TRUE(waitForRefinement(s));
+  // The edit landed: its motion is worth another autosave.
+  s.now = 30;
+  ASSERT_TRUE(autosaveIfDue(s));
+  const std::vector<float> shown = shownRange(s);
+
+  // The program did not close cleanly; the next session recovers the sketch and its motion.
+  AppState t;
+  openLibrary(t, (dir / "lib.sqlite").string());
+  t.recoveryPath = s.recoveryPath;
+  checkRecovery(t);
+  ASSERT_TRUE(t.recoveryOffer);
+  acceptRecovery(t);
+  updateMotionEdit(t);
+  ASSERT_TRUE(motionApplied(t));
+  EXPECT_FALSE(motionRefining(t)) << "the motion saved is the one of the sketch recovered";
+  EXPECT_EQ(shownRange(t), shown);
+
+  // Recovered from the autosave written while the edit refined: the motion
+  // before the stroke shows, and the stroke is refined as an edit of it,
+  // to the motion the first session reached.
+  AppState m;
+  openLibrary(m, (dir / "lib.sqlite").string());
+  m.recoveryPath = midway;
+  checkRecovery(m);
+  ASSERT_TRUE(m.recoveryOffer);
+  acceptRecovery(m);
+  updateMotionEdit(m);
+  ASSERT_TRUE(motionApplied(m));
+  EXPECT_TRUE(motionRefining(m)) << "the sketch moved on from the motion saved";
+  ASSERT_TRUE(waitForRefinement(m));
+  const std::vector<float> again = shownRange(m);
+  ASSERT_EQ(again.size(), shown.size());
+  double largest = 0;
+  for (size_t i = 0; i < shown.size(); ++i) largest = std::max(largest, double(std::abs(again[i] - shown[i])));
+  EXPECT_LT(largest, 1e-4) << "cm";
+  EXPECT_FALSE(motionEditInfo(m).editedFrames.empty()) << "refined as an edit, the rest kept";
 }

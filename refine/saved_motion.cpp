@@ -1,0 +1,71 @@
+#include "refine/saved_motion.h"
+
+namespace ms {
+
+namespace {
+SavedCamera savedCameraOf(const SketchCamera& c) { return {c.rotation, c.scale, c.offset}; }
+}  // namespace
+
+SketchCamera sketchCameraOf(const SavedCamera& c) {
+  SketchCamera s;
+  s.rotation = c.rotation, s.scale = c.scale, s.offset = c.offset;
+  return s;
+}
+
+SavedMotion savedMotionOf(const std::string& clipName, int startFrame, int endFrame, const SketchCamera& camera,
+                          double lowPassHz, std::uint64_t sketchKey, const RefineResult& r,
+                          const SketchDocument* refinedFor) {
+  SavedMotion m;
+  m.clip = clipName;
+  m.startFrame = startFrame;
+  m.endFrame = endFrame;
+  const Skeleton& s = *r.clip.skeleton;
+  m.skeletonHash = s.hash();
+  m.joints = s.jointCount();
+  m.lowPassHz = lowPassHz;
+  m.sketchKey = sketchKey;
+  m.camera = savedCameraOf(camera);
+  m.refinedCamera = savedCameraOf(r.camera);
+  std::vector<int> pj;
+  for (int j = 0; j < s.jointCount(); ++j)
+    if (s.hasPositionChannels(j)) pj.push_back(j), m.positionJoints.push_back(s.joints[j].name);
+  m.rotations = r.clip.rotations;
+  for (int f = 0; f < r.clip.frameCount; ++f)
+    for (int j : pj) m.positions.push_back(r.clip.translation(f, j));
+  for (const LineTime& t : r.lineTimes) m.lineTimes.push_back({t.fromLast, t.arc});
+  if (refinedFor) m.refinedFor = *refinedFor;
+  return m;
+}
+
+Expected<RefineResult> restoreSavedMotion(const SavedMotion& m, const Clip& source, const JointRoles& roles,
+                                          const SketchDocument& sketch, const RefineOptions& options) {
+  const Skeleton& s = *source.skeleton;
+  if (s.hash() != m.skeletonHash || s.jointCount() != m.joints)
+    return Error{"", 0, "motion.skeleton_hash", "the saved motion is on another skeleton than clip '" + m.clip + "'"};
+  if (source.frameCount != m.frameCount())
+    return Error{"", 0, "motion.end_frame",
+                 "the saved motion has " + std::to_string(m.frameCount()) + " frames, the segment " +
+                     std::to_string(source.frameCount)};
+  if (m.rotations.size() != size_t(m.frameCount()) * m.joints ||
+      m.positions.size() != size_t(m.frameCount()) * m.positionJoints.size())
+    return Error{"", 0, "motion.frames", "expected one rotation per joint and one position per position joint per frame"};
+  std::vector<int> pj;
+  for (const std::string& name : m.positionJoints) {
+    int j = s.find(name);
+    if (j < 0) return Error{"", 0, "motion.position_joints", "no joint '" + name + "' in clip '" + m.clip + "'"};
+    pj.push_back(j);
+  }
+  RefineResult r;
+  r.clip = source;
+  r.clip.rotations = m.rotations;
+  for (int f = 0; f < source.frameCount; ++f)
+    for (size_t k = 0; k < pj.size(); ++k) r.clip.translation(f, pj[k]) = m.positions[f * pj.size() + k];
+  r.camera = sketchCameraOf(m.refinedCamera);
+  for (const SavedLineTime& t : m.lineTimes) r.lineTimes.push_back({t.arc, t.fromLast});
+  RefineOptions o = options;
+  o.keptLineTimes = r.lineTimes;  // measured along the timing it was shown with
+  r.metrics = measureRefinement(source, r.clip, roles, m.refinedFor ? *m.refinedFor : sketch, r.camera, o);
+  return r;
+}
+
+}  // namespace ms

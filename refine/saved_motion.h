@@ -1,0 +1,37 @@
+// The applied motion saved with its sketch (sketch/saved_motion.h, the
+// file format) made from a refinement, and restored as one: the motion
+// shown, its cameras and its lines' timing, so an edit after the sketch is
+// opened again keeps what it would have kept before it was closed.
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+#include "motion/clip.h"
+#include "motion/error.h"
+#include "motion/joint_roles.h"
+#include "recon/camera.h"
+#include "refine/refine.h"
+#include "sketch/document.h"
+#include "sketch/saved_motion.h"
+
+namespace ms {
+
+// The motion `r` refined from frames start..end of clip `clipName`, starting
+// from `camera` with the cleanup `lowPassHz`, for the sketch state keyed
+// `sketchKey`: `refinedFor` when that is not the document it is saved in.
+SavedMotion savedMotionOf(const std::string& clipName, int startFrame, int endFrame, const SketchCamera& camera,
+                          double lowPassHz, std::uint64_t sketchKey, const RefineResult& r,
+                          const SketchDocument* refinedFor = nullptr);
+
+SketchCamera sketchCameraOf(const SavedCamera& c);
+
+// The saved motion as a refinement of `source` (frames startFrame..endFrame
+// of the clip it names): its clip, refined camera and line timing, and
+// metrics measured against the sketch it was refined for (m.refinedFor, else
+// `sketch`) as refineSegment measures them. An Error
+// when it does not fit `source` (another skeleton or frame count).
+Expected<RefineResult> restoreSavedMotion(const SavedMotion& m, const Clip& source, const JointRoles& roles,
+                                          const SketchDocument& sketch, const RefineOptions& options);
+
+}  // namespace ms

@@ -1,0 +1,182 @@
+// The motion saved with a sketch (sketch/saved_motion.h): written into the
+// document's extras, read back exactly, other unknown keys kept, and every
+// malformed field named.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <nlohmann/json.hpp>
+
+#include "sketch/document.h"
+#include "sketch/saved_motion.h"
+
+using namespace ms;
+
+namespace {
+// A 3-frame motion of 2 joints, the first with position channels, with
+// numbers that print with every digit.
+SavedMotion smallMotion() {
+  SavedMotion m;
+  m.clip = "dataset-1_walk_old_001";
+  m.startFrame = 10, m.endFrame = 12;
+  m.skeletonHash = 0x9f2c00000000abcdull;
+  m.joints = 2;
+  m.lowPassHz = 6;
+  m.sketchKey = 0xfedcba9876543210ull;
+  m.camera = {{std::sqrt(0.5), 0, std::sqrt(0.5), 0}, 1.0 / 3.0, {800.125, 0.1 + 0.2}};
+  m.refinedCamera = {{1, 0, 0, 0}, 2.0 / 3.0, {-1e-17, 5e300}};
+  m.positionJoints = {"Hips"};
+  for (int f = 0; f < 3; ++f) {
+    const double a = 0.1 * f + 1e-13;
+    m.rotations.push_back({std::cos(a), std::sin(a), 0, 0});
+    m.rotations.push_back({std::cos(a / 3), 0, 0, std::sin(a / 3)});
+    m.positions.push_back({f / 7.0, 93.000000000001, -f * 1e-9});
+  }
+  m.lineTimes = {{false, {0, 12.5 / 3, 40}}, {true, {}}};
+  return m;
+}
+
+void expectSame(const SavedMotion& a, const SavedMotion& b) {
+  EXPECT_EQ(a.clip, b.clip);
+  EXPECT_EQ(a.startFrame, b.startFrame);
+  EXPECT_EQ(a.endFrame, b.endFrame);
+  EXPECT_EQ(a.skeletonHash, b.skeletonHash);
+  EXPECT_EQ(a.joints, b.joints);
+  EXPECT_EQ(a.lowPassHz, b.lowPassHz);
+  EXPECT_EQ(a.sketchKey, b.sketchKey);
+  for (auto [x, y] : {std::pair{&a.camera, &b.camera}, std::pair{&a.refinedCamera, &b.refinedCamera}}) {
+    EXPECT_EQ(x->rotation.w, y->rotation.w);
+    EXPECT_EQ(x->rotation.y, y->rotation.y);
+    EXPECT_EQ(x->scale, y->scale);
+    EXPECT_EQ(x->offset.x, y->offset.x);
+    EXPECT_EQ(x->offset.y, y->offset.y);
+  }
+  EXPECT_EQ(a.positionJoints, b.positionJoints);
+  ASSERT_EQ(a.rotations.size(), b.rotations.size());
+  for (size_t i = 0; i < a.rotations.size(); ++i) {
+    EXPECT_EQ(a.rotations[i].w, b.rotations[i].w);
+    EXPECT_EQ(a.rotations[i].x, b.rotations[i].x);
+    EXPECT_EQ(a.rotations[i].z, b.rotations[i].z);
+  }
+  ASSERT_EQ(a.positions.size(), b.positions.size());
+  for (size_t i = 0; i < a.positions.size(); ++i) {
+    EXPECT_EQ(a.positions[i].x, b.positions[i].x);
+    EXPECT_EQ(a.positions[i].y, b.positions[i].y);
+    EXPECT_EQ(a.positions[i].z, b.positions[i].z);
+  }
+  ASSERT_EQ(a.lineTimes.size(), b.lineTimes.size());
+  for (size_t k = 0; k < a.lineTimes.size(); ++k) {
+    EXPECT_EQ(a.lineTimes[k].fromLast, b.lineTimes[k].fromLast);
+    EXPECT_EQ(a.lineTimes[k].arc, b.lineTimes[k].arc);
+  }
+  EXPECT_EQ(a.refinedFor.has_value(), b.refinedFor.has_value());
+}
+
+SketchDocument someSketch() {
+  SketchDocument d;
+  d.initial.joints[int(SketchJoint::root)] = Vec2{400, 540};
+  d.trajectories.push_back({SketchJoint::r_wrist, {{100, 100, 0, 1, 0, 0}, {200, 150.5, 0.1, 0.5, 0, 0}}, ""});
+  d.extras = R"({"studio_tag": {"take": 7}})";
+  return d;
+}
+
+// The error reading `motion` (JSON text) in a document gives, as "field: message".
+std::string errorOf(const std::string& motion) {
+  std::string extras = R"({"motion": )" + motion + "}";
+  auto m = takeSavedMotion(extras, "x.msketch.json");
+  if (!m) return "no motion";
+  if (m->ok()) return "ok";
+  EXPECT_EQ(m->error().file, "x.msketch.json");
+  EXPECT_TRUE(extras.empty()) << "the key is taken out all the same";
+  return m->error().field + ": " + m->error().message;
+}
+}  // namespace
+
+TEST(SavedMotion, ASketchFileCarriesTheMotionExactlyAndKeepsItsOtherKeys) {
+  SketchDocument d = someSketch();
+  const SavedMotion m = smallMotion();
+  d.extras = extrasWithSavedMotion(d.extras, &m);
+  // Through the file's text, as saving and opening go.
+  auto back = parseSketch(serializeSketch(d), "saved.msketch.json");
+  ASSERT_TRUE(back.ok()) << back.error().str();
+  EXPECT_NE(back->extras.find("studio_tag"), std::string::npos);
+  auto read = takeSavedMotion(back->extras, "saved.msketch.json");
+  ASSERT_TRUE(read && read->ok()) << (read ? read->error().str() : "none");
+  expectSame(m, **read);
+  EXPECT_EQ(nlohmann::json::parse(back->extras), nlohmann::json::parse(R"({"studio_tag": {"take": 7}})"))
+      << "taking the motion leaves the other unknown keys";
+  // Taken once, it is gone; removing it from extras that lack it changes nothing.
+  EXPECT_FALSE(takeSavedMotion(back->extras));
+  EXPECT_EQ(extrasWithSavedMotion(back->extras, nullptr), back->extras);
+  EXPECT_EQ(extrasWithSavedMotion("", nullptr), "");
+  // Setting it again replaces the one there.
+  SavedMotion other = m;
+  other.clip = "dataset-1_run_old_001";
+  std::string twice = extrasWithSavedMotion(extrasWithSavedMotion("", &m), &other);
+  auto latest = takeSavedMotion(twice);
+  ASSERT_TRUE(latest && latest->ok());
+  EXPECT_EQ((*latest)->clip, "dataset-1_run_old_001");
+}
+
+TEST(SavedMotion, TheSketchAnEditWasRefinedForTravelsWithIt) {
+  SavedMotion m = smallMotion();
+  SketchDocument before = someSketch();
+  before.extras.clear();
+  before.trajectories[0].points.push_back({260.25, 170, 0.2, 1, 0, 0});
+  m.refinedFor = before;
+  SketchDocument d = someSketch();
+  d.extras = extrasWithSavedMotion(d.extras, &m);
+  auto back = parseSketch(serializeSketch(d), "saved.msketch.json");
+  ASSERT_TRUE(back.ok());
+  auto read = takeSavedMotion(back->extras);
+  ASSERT_TRUE(read && read->ok()) << read->error().str();
+  ASSERT_TRUE((*read)->refinedFor);
+  EXPECT_EQ(serializeSketch(*(*read)->refinedFor), serializeSketch(before));
+}
+
+TEST(SavedMotion, AMalformedMotionIsAnErrorNamingItsField) {
+  const SavedMotion m = smallMotion();
+  const nlohmann::json good = nlohmann::json::parse(extrasWithSavedMotion("", &m))["motion"];
+  ASSERT_EQ(errorOf(good.dump()), "ok");
+  auto with = [&](const std::string& pointer, const nlohmann::json& v) {
+    nlohmann::json j = good;
+    j[nlohmann::json::json_pointer(pointer)] = v;
+    return errorOf(j.dump());
+  };
+  auto without = [&](const std::string& key) {
+    nlohmann::json j = good;
+    j.erase(key);
+    return errorOf(j.dump());
+  };
+  EXPECT_EQ(errorOf("[1, 2]"), "motion: expected an object");
+  EXPECT_EQ(without("clip"), "motion.clip: missing");
+  EXPECT_EQ(with("/clip", 3), "motion.clip: expected a clip name");
+  EXPECT_EQ(with("/start_frame", -1), "motion.start_frame: expected an integer in 0..1073741824");
+  EXPECT_EQ(with("/end_frame", 11), "motion.end_frame: expected at least 2 frames after start_frame");
+  EXPECT_EQ(with("/skeleton_hash", "12g4"), "motion.skeleton_hash: expected hexadecimal digits");
+  EXPECT_EQ(with("/skeleton_hash", 12), "motion.skeleton_hash: expected a hexadecimal string");
+  EXPECT_EQ(with("/low_pass_hz", -2), "motion.low_pass_hz: expected 0 or more");
+  EXPECT_EQ(with("/camera/scale", 0), "motion.camera.scale: expected a positive number");
+  EXPECT_EQ(with("/refined_camera/rotation", nlohmann::json::array({1, 1, 0, 0})),
+            "motion.refined_camera.rotation: expected unit quaternions (w, x, y, z)");
+  EXPECT_EQ(with("/camera/offset", nlohmann::json::array({1})), "motion.camera.offset: expected 2 values, found 1");
+  EXPECT_EQ(with("/frames/1/rotations/4", 2.0), "motion.frames[1].rotations: expected unit quaternions (w, x, y, z)");
+  EXPECT_EQ(with("/frames/2/rotations", nlohmann::json::array({1, 0, 0, 0})),
+            "motion.frames[2].rotations: expected 8 values, found 4");
+  EXPECT_EQ(with("/frames/0/positions/1", "93"), "motion.frames[0].positions: expected a finite number");
+  EXPECT_EQ(with("/position_joints/0", 5), "motion.position_joints[0]: expected a joint name");
+  {
+    nlohmann::json j = good;
+    j["frames"].erase(2);
+    EXPECT_EQ(errorOf(j.dump()), "motion.frames: expected 3 values, found 2");
+  }
+  EXPECT_EQ(with("/line_times/0/arc", nlohmann::json::array({0, 1})),
+            "motion.line_times[0].arc: expected 3 values (one per frame) or none");
+  EXPECT_EQ(with("/line_times/1/from_last", 1), "motion.line_times[1].from_last: expected true or false");
+  EXPECT_EQ(with("/refined_for", nlohmann::json::object({{"format", "motionsketch.sketch"}, {"version", 99}})).substr(0, 26),
+            "motion.refined_for.version");
+  // Extras without a motion, or not an object, have none to take.
+  std::string none = R"({"studio_tag": 1})";
+  EXPECT_FALSE(takeSavedMotion(none));
+  std::string garbage = "not json";
+  EXPECT_FALSE(takeSavedMotion(garbage));
+}
