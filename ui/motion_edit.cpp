@@ -240,6 +240,7 @@ void restoreSavedMotion(AppState& s) {
   e->byKey[m.sketchKey] = shown;
   install(s, *e, m.sketchKey, shown);
   if (m.refinedFor) e->session.current.sketch = *m.refinedFor;  // the next refinement edits from it
+  s.step = WorkflowStep::findMotion;  // where Export and Unapply are
   s.layer = Layer::trajectories;
   s.tool = Tool::pen;
   s.savedMotion.reset();
@@ -368,6 +369,7 @@ MotionEditInfo motionEditInfo(const AppState& s) {
   info.refinements = e.refinements;
   info.lastRefineMs = e.lastRefineMs;
   if (e.hasShown) {
+    info.shown = true;
     const RefineMetrics& m = e.session.current.result.metrics;
     info.initialErrorPx = m.initialErrorPx, info.closingErrorPx = m.closingErrorPx, info.trajectoryErrorPx = m.trajectoryErrorPx;
     const std::vector<double>& w = e.session.current.result.editWeights;

@@ -58,6 +58,7 @@ bool exportMotionBvh(AppState& s, const std::string& path);
 // What the panels show about the applied motion.
 struct MotionEditInfo {
   bool applied = false, refining = false;
+  bool shown = false;            // a refined motion is shown (refined, or opened with the sketch)
   int refinements = 0;           // completed refinements since applying
   double lastRefineMs = 0;       // wall time of the last one
   double initialErrorPx = 0, closingErrorPx = 0, trajectoryErrorPx = 0;

@@ -23,7 +23,7 @@ bool stepDone(const AppState& s, WorkflowStep st) {
       return jointCount(s.doc.tpose, true) == kRequiredSketchJoints && jointCount(s.doc.initial, true) == kRequiredSketchJoints &&
              jointCount(s.doc.closing, true) == kRequiredSketchJoints;
     case WorkflowStep::trajectories: return !s.doc.trajectories.empty();
-    case WorkflowStep::findMotion: return s.chosenResult >= 0;
+    case WorkflowStep::findMotion: return s.chosenResult >= 0 || motionApplied(s);
   }
   return false;
 }
@@ -119,6 +119,11 @@ void findMotionApplyControls(AppState& s) {
   } else if (info.refinements > 0) {
     ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(0.45f, 0.85f, 0.55f, 1));
     ImGui::TextWrapped("Refined (%.0f ms): end poses %.1f / %.1f px, lines %.1f px from the sketch", info.lastRefineMs,
+                       info.initialErrorPx, info.closingErrorPx, info.trajectoryErrorPx);
+    ImGui::PopStyleColor();
+  } else if (info.shown) {
+    ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(0.45f, 0.85f, 0.55f, 1));
+    ImGui::TextWrapped("Saved with the sketch: end poses %.1f / %.1f px, lines %.1f px from the sketch",
                        info.initialErrorPx, info.closingErrorPx, info.trajectoryErrorPx);
     ImGui::PopStyleColor();
   }
@@ -231,6 +236,7 @@ void drawWorkflow(AppState& s) {
                              "When it lands, this step ranks library segments that match your postures and "
                              "trajectories; pick one to see it in the 3D view.");
           ImGui::PopStyleColor();
+          if (motionApplied(s)) findMotionApplyControls(s);  // a motion opened with the sketch
         } else {
           if (ImGui::Button("Find motion")) runRetrieval(s);
           findMotionApplyControls(s);

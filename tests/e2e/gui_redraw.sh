@@ -6,7 +6,9 @@
 # the refined motion changed (--dump-motion writes each motion shown as BVH),
 # that Ctrl+Z brings back the previous motion byte for byte and Ctrl+Shift+Z
 # the edited one, that the edit changed only the frames it reported (the
-# rest of the motion kept), and that the refinement did not block the window.
+# rest of the motion kept), that the refinement did not block the window,
+# and that the sketch saved with Ctrl+S brings the edited motion back when
+# the program opens it again.
 # Usage: gui_redraw.sh MOTIONSKETCH SHARED_DIR TEST_DATA_DIR [OUT_DIR]
 APP=$1 SHARED=$2 DATA=$3 OUTDIR=${4:-}
 source "$(dirname "$0")/gui_lib.sh"
@@ -127,5 +129,27 @@ b = next(t for t in json.load(open(sys.argv[2]))["trajectories"] if t["joint"] =
 print("wrist line: %d points before, %d after; top %.0f -> %.0f" % (len(a), len(b), min(p[1] for p in a), min(p[1] for p in b)))
 sys.exit(0 if min(p[1] for p in b) < min(p[1] for p in a) - 40 else 1)
 PY
+# The sketch was saved with its motion: the program, closed and started
+# again on the saved sketch, shows the edited motion at once, byte for byte,
+# without refining anything.
+python3 - "$SKETCH" <<'PY' || fail "the saved sketch holds no motion"
+import json, sys
+m = json.load(open(sys.argv[1])).get("motion")
+assert m, "no motion key"
+print("saved motion: %s frames %d-%d, %d frames" % (m["clip"], m["start_frame"], m["end_frame"], len(m["frames"])))
+PY
+kill $APP_PID; wait $APP_PID 2>/dev/null
+LOG=$WORK/app_reopened.log
+MOTION=$WORK/reopened.bvh
+"$APP" --db "$DB" --open "$SKETCH" --dump-motion "$MOTION" --recovery-file "$WORK/rec2.json" \
+  --width 1600 --height 900 >"$LOG" 2>&1 &
+APP_PID=$!
+wait_window
+wait_writes 1
+grep -q "Showing the motion saved with the sketch" "$LOG" || fail "the saved motion was not shown"
+cmp -s "$MOTION" "$WORK/m1.bvh" || fail "the motion shown after opening the sketch again is not the edited one"
+[ "$(grep -c 'Refined motion:' "$LOG")" = 0 ] || fail "opening the sketch refined again: $(grep 'Refined motion:' "$LOG")"
+echo "reopened: the edited motion shows again, byte for byte, nothing refined"
+shot redraw_3_reopened
 echo "screenshots in $OUTDIR"
 echo "PASS"
