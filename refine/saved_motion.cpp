@@ -14,7 +14,7 @@ SketchCamera sketchCameraOf(const SavedCamera& c) {
 
 SavedMotion savedMotionOf(const std::string& clipName, int startFrame, int endFrame, const SketchCamera& camera,
                           double lowPassHz, std::uint64_t sketchKey, const RefineResult& r,
-                          const SketchDocument* refinedFor) {
+                          const SketchDocument* refinedFor, const Clip* source) {
   SavedMotion m;
   m.clip = clipName;
   m.startFrame = startFrame;
@@ -26,9 +26,18 @@ SavedMotion savedMotionOf(const std::string& clipName, int startFrame, int endFr
   m.sketchKey = sketchKey;
   m.camera = savedCameraOf(camera);
   m.refinedCamera = savedCameraOf(r.camera);
+  const bool sameSource = source && source->skeleton == r.clip.skeleton && source->frameCount == r.clip.frameCount;
+  auto moved = [&](int j) {
+    if (!sameSource) return true;
+    for (int f = 0; f < r.clip.frameCount; ++f) {
+      const Vec3 &a = r.clip.translation(f, j), &b = source->translation(f, j);
+      if (a.x != b.x || a.y != b.y || a.z != b.z) return true;
+    }
+    return false;
+  };
   std::vector<int> pj;
   for (int j = 0; j < s.jointCount(); ++j)
-    if (s.hasPositionChannels(j)) pj.push_back(j), m.positionJoints.push_back(s.joints[j].name);
+    if (s.hasPositionChannels(j) && moved(j)) pj.push_back(j), m.positionJoints.push_back(s.joints[j].name);
   m.rotations = r.clip.rotations;
   for (int f = 0; f < r.clip.frameCount; ++f)
     for (int j : pj) m.positions.push_back(r.clip.translation(f, j));

@@ -20,9 +20,12 @@ namespace ms {
 // The motion `r` refined from frames start..end of clip `clipName`, starting
 // from `camera` with the cleanup `lowPassHz`, for the sketch state keyed
 // `sketchKey`: `refinedFor` when that is not the document it is saved in.
+// With the `source` segment, only the positions refinement moved are kept
+// (every Bandai Namco joint has position channels, but only the body's
+// translation changes): the rest are the source's when restored.
 SavedMotion savedMotionOf(const std::string& clipName, int startFrame, int endFrame, const SketchCamera& camera,
                           double lowPassHz, std::uint64_t sketchKey, const RefineResult& r,
-                          const SketchDocument* refinedFor = nullptr);
+                          const SketchDocument* refinedFor = nullptr, const Clip* source = nullptr);
 
 SketchCamera sketchCameraOf(const SavedCamera& c);
 

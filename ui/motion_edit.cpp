@@ -258,7 +258,8 @@ std::shared_ptr<const SavedMotion> motionToSave(const AppState& s) {
     return std::make_shared<const SavedMotion>(savedMotionOf(s.clips[e.clipIndex].name, e.startFrame, e.endFrame,
                                                              e.session.camera, e.shownLowPassHz, key,
                                                              e.session.current.result,
-                                                             stale ? &e.session.current.sketch : nullptr));
+                                                             stale ? &e.session.current.sketch : nullptr,
+                                                             &e.session.source));
   }
   return s.savedMotion;
 }

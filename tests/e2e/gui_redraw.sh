@@ -133,10 +133,11 @@ PY
 # again on the saved sketch, shows the edited motion at once, byte for byte,
 # without refining anything.
 python3 - "$SKETCH" <<'PY' || fail "the saved sketch holds no motion"
-import json, sys
+import json, os, sys
 m = json.load(open(sys.argv[1])).get("motion")
 assert m, "no motion key"
-print("saved motion: %s frames %d-%d, %d frames" % (m["clip"], m["start_frame"], m["end_frame"], len(m["frames"])))
+print("saved motion: %s frames %d-%d, %d frames, positions of %s; sketch file %d KB" %
+      (m["clip"], m["start_frame"], m["end_frame"], len(m["frames"]), m["position_joints"], os.path.getsize(sys.argv[1]) // 1024))
 PY
 kill $APP_PID; wait $APP_PID 2>/dev/null
 LOG=$WORK/app_reopened.log

@@ -31,7 +31,10 @@ TEST(SavedMotion, ARestoredEditGoesOnAsIfTheSketchHadStayedOpen) {
 
   // Saved into the sketch file and read back.
   const SavedMotion saved = savedMotionOf("dataset-1_walk_normal_001", 20, 79, c.camera, session->options.sourceLowPassHz,
-                                          42, shown.result);
+                                          42, shown.result, nullptr, &c.source);
+  // Only the joints whose translation refinement moved carry positions.
+  ASSERT_FALSE(saved.positionJoints.empty());
+  EXPECT_LT(saved.positionJoints.size(), 3u) << saved.positionJoints[0];
   SketchDocument file = shown.sketch;
   file.extras = extrasWithSavedMotion(file.extras, &saved);
   auto opened = parseSketch(serializeSketch(file), "walk.msketch.json");
