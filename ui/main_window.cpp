@@ -5,6 +5,7 @@
 
 #include <algorithm>
 
+#include "motion/gltf_write.h"
 #include "ui/commands.h"
 #include "ui/motion_edit.h"
 #include "ui/panels.h"
@@ -51,7 +52,7 @@ void drawMenuBar(AppState& s) {
     ImGui::Separator();
     if (ImGui::MenuItem("Export canvas PNG...")) s.showExportPrompt = true, s.pathInput = "canvas.png";
     if (ImGui::MenuItem("Export 3D view EXR...")) s.showExportPrompt = true, s.pathInput = "view.exr";
-    if (ImGui::MenuItem("Export refined motion BVH...", nullptr, false, motionApplied(s)))
+    if (ImGui::MenuItem("Export refined motion (BVH / glTF)...", nullptr, false, motionApplied(s)))
       s.showExportPrompt = true, s.pathInput = "refined.bvh";
     ImGui::Separator();
     if (ImGui::MenuItem("Quit", "Ctrl+Q")) s.quitRequested = true;
@@ -164,11 +165,13 @@ void drawPrompts(AppState& s) {
   }
   if (s.showOpenPrompt || s.showSavePrompt) openFileBrowser(s, s.showSavePrompt), s.showOpenPrompt = s.showSavePrompt = false;
   if (auto path = drawFileBrowser(s)) s.browser.saving ? (void)saveDocument(s, *path) : (void)openDocument(s, *path);
-  if (pathPrompt("Export", "Export to (.png = the canvas, .exr = the 3D view with Z and joint ids, .bvh = the refined motion):",
+  if (pathPrompt("Export",
+                 "Export to (.png = the canvas, .exr = the 3D view with Z and joint ids, .bvh / .gltf / .glb = the "
+                 "refined motion):",
                  s, &s.showExportPrompt)) {
     const std::string& p = s.pathInput;
     if (p.size() > 4 && p.substr(p.size() - 4) == ".exr") exportViewportExr(s, p, 960, 720);
-    else if (p.size() > 4 && p.substr(p.size() - 4) == ".bvh") exportMotionBvh(s, p);
+    else if ((p.size() > 4 && p.substr(p.size() - 4) == ".bvh") || isGltfPath(p)) exportMotion(s, p);
     else s.pendingCanvasPng = p;
   }
 }

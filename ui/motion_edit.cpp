@@ -16,6 +16,7 @@
 #include "motion/bvh.h"
 #include "motion/clip_ops.h"
 #include "motion/forward_kinematics.h"
+#include "motion/gltf_write.h"
 #include "refine/redraw.h"
 #include "refine/saved_motion.h"
 #include "sketch/ink.h"
@@ -344,7 +345,7 @@ void finishMotionEdit(AppState& s) {
   s.retiredEditors.clear();  // each joins its worker
 }
 
-bool exportMotionBvh(AppState& s, const std::string& path) {
+bool exportMotion(AppState& s, const std::string& path) {
   if (!s.motionEditor || !s.motionEditor->hasShown) {
     postMessage(s, Message::warning, "No refined motion to export: apply a Find-motion result first");
     return false;
@@ -352,8 +353,9 @@ bool exportMotionBvh(AppState& s, const std::string& path) {
   const MotionEditor& e = *s.motionEditor;
   Clip out = e.session.current.result.clip;
   out.name = s.clips[e.clipIndex].name + "_refined";
-  if (auto err = saveBvhFile(out, path)) {
-    postMessage(s, Message::error, "BVH export failed: " + err->str());
+  const bool gltf = isGltfPath(path);
+  if (auto err = gltf ? saveGltfFile(out, path) : saveBvhFile(out, path)) {
+    postMessage(s, Message::error, std::string(gltf ? "glTF" : "BVH") + " export failed: " + err->str());
     return false;
   }
   s.lastExport = path;

@@ -52,8 +52,9 @@ SketchDocument documentToSave(const AppState& s);
 // updateMotionEdit once the library has its clip; a malformed one is
 // reported and dropped, the sketch still opens.
 void takeSavedMotionOf(AppState& s, SketchDocument& doc, const std::string& fileName);
-// Writes the shown refined motion as BVH on the source skeleton (atomic).
-bool exportMotionBvh(AppState& s, const std::string& path);
+// Writes the shown refined motion on the source skeleton (atomic): glTF 2.0
+// when the path ends in .gltf or .glb (motion/gltf_write.h), else BVH.
+bool exportMotion(AppState& s, const std::string& path);
 
 // What the panels show about the applied motion.
 struct MotionEditInfo {

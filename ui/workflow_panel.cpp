@@ -141,7 +141,8 @@ void findMotionApplyControls(AppState& s) {
     ImGui::SameLine();
   }
   ImGui::NewLine();
-  if (ImGui::Button("Export motion BVH...")) s.showExportPrompt = true, s.pathInput = "refined.bvh";
+  if (ImGui::Button("Export motion...")) s.showExportPrompt = true, s.pathInput = "refined.bvh";
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("BVH on the source skeleton; a path ending in .gltf or .glb writes glTF 2.0");
 }
 
 // Ranked results, each with a thumbnail of its first, middle and last pose.

@@ -6,6 +6,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <nlohmann/json.hpp>
 #include <thread>
 
 #include "../test_util.h"
@@ -213,11 +214,23 @@ TEST(UiMotionEdit, ApplyOverdrawUndoRedoAndExport) {
 
   // Export writes the shown motion on the source skeleton.
   std::string out = (dir / "refined.bvh").string();
-  ASSERT_TRUE(exportMotionBvh(s, out));
+  ASSERT_TRUE(exportMotion(s, out));
   auto back = loadBvhClip(out);
   ASSERT_TRUE(back.ok()) << back.error().str();
   EXPECT_EQ(back->frameCount, b - a + 1);
   EXPECT_EQ(back->jointCount(), J);
+  // A .glb path writes binary glTF of the same motion, a .gltf path text glTF.
+  const std::string glb = (dir / "refined.glb").string(), gltf = (dir / "refined.gltf").string();
+  ASSERT_TRUE(exportMotion(s, glb));
+  ASSERT_TRUE(exportMotion(s, gltf));
+  auto glbBytes = readWholeFile(glb), gltfText = readWholeFile(gltf);
+  ASSERT_TRUE(glbBytes.ok() && gltfText.ok());
+  EXPECT_EQ(glbBytes->substr(0, 4), "glTF");
+  const auto g = nlohmann::json::parse(*gltfText);
+  ASSERT_EQ(g["animations"].size(), 1u);
+  EXPECT_EQ(g["nodes"].size(), size_t(J));
+  const int timeAccessor = g["animations"][0]["samplers"][0]["input"];
+  EXPECT_EQ(g["accessors"][timeAccessor]["count"], b - a + 1) << "one key per frame of the motion shown";
 
   // Thumbnails: three poses inside their cells.
   ResultThumbnail t = makeResultThumbnail(s.clips[0], &*s.roles, a, b, cam);
