@@ -19,7 +19,8 @@
 // jitter the edit raised most, [name, result, source, baseline]; --redraw 1 adds, per case, an overdraw of the
 // middle of the first line (a bump of 4% of the figure's height between its arc fractions 0.35 and 0.65,
 // refine/redraw.h) and how much of the motion it changed inside and outside the frames timed on that part, with
-// --keep-timing 0 (re-time the whole line), --keep-motion 0 (re-refine every frame), --fade F (EditOptions))
+// --keep-timing 0 (re-time the whole line), --keep-motion 0 (re-refine every frame), --fade F,
+// --fade-tolerance PX (EditOptions))
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -211,6 +212,7 @@ int main(int argc, char** argv) {
     else if (!std::strcmp(argv[i], "--keep-timing")) edit.keepLineTiming = std::atoi(argv[++i]) != 0;
     else if (!std::strcmp(argv[i], "--keep-motion")) edit.keepMotion = std::atoi(argv[++i]) != 0;
     else if (!std::strcmp(argv[i], "--fade")) edit.fadeFrames = std::atoi(argv[++i]);
+    else if (!std::strcmp(argv[i], "--fade-tolerance")) edit.fadeTolerancePx = std::atof(argv[++i]);
     else if (!std::strcmp(argv[i], "--lines")) {
       ++i;
       movingLines = !std::strcmp(argv[i], "moving");
@@ -429,7 +431,8 @@ int main(int argc, char** argv) {
                     {"median_jitter_vs_source", median(t.jitterRatio)}};
   if (redraw) {
     nlohmann::json r = {{"keep_line_timing", edit.keepLineTiming}, {"keep_motion", edit.keepMotion},
-                        {"fade_frames", edit.fadeFrames}, {"cases", t.redraw["ms"].size()}};
+                        {"fade_frames", edit.fadeFrames}, {"fade_tolerance_px", edit.fadeTolerancePx},
+                        {"cases", t.redraw["ms"].size()}};
     for (const auto& [k, v] : t.redraw) r["median_" + k] = median(v);
     out["summary"]["redraw"] = r;
   }

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include "motion/forward_kinematics.h"
+
 namespace ms {
 
 namespace {
@@ -166,28 +168,68 @@ Expected<RefineResult> refineEdit(const Clip& source, const JointRoles& roles, c
       if (!kept || int(kept->size()) != n || !std::isfinite((*kept)[f])) take[f] = 1.0;
   }
   const int fade = std::max(0, edit.fadeFrames);
-  std::vector<double> w = take;
-  for (int f = 0; f < n; ++f) {
-    if (take[f] == 1.0) continue;
-    int d = fade + 1;
-    for (int g = std::max(0, f - fade); g <= std::min(n - 1, f + fade); ++g)
-      if (take[g] == 1.0) d = std::min(d, std::abs(g - f));
-    const double x = 1.0 - double(d) / double(fade + 1);  // 1 beside a re-timed frame, 0 beyond the fade
-    w[f] = x <= 0 ? 0.0 : x * x * x * (x * (6 * x - 15) + 10);  // smootherstep: no velocity or acceleration step
-  }
-  Clip blended = r->clip;
-  const int J = blended.jointCount();
-  for (int f = 0; f < n; ++f) {
-    if (w[f] == 1.0) continue;
+  auto weights = [&] {
+    std::vector<double> w = take;
+    for (int f = 0; f < n; ++f) {
+      if (take[f] == 1.0) continue;
+      int d = fade + 1;
+      for (int g = std::max(0, f - fade); g <= std::min(n - 1, f + fade); ++g)
+        if (take[g] == 1.0) d = std::min(d, std::abs(g - f));
+      const double x = 1.0 - double(d) / double(fade + 1);  // 1 beside a re-timed frame, 0 beyond the fade
+      w[f] = x <= 0 ? 0.0 : x * x * x * (x * (6 * x - 15) + 10);  // smootherstep: no velocity or acceleration step
+    }
+    return w;
+  };
+  const int J = r->clip.jointCount();
+  auto blendFrame = [&](Clip& out, int f, double w) {
     for (int j = 0; j < J; ++j) {
-      if (w[f] == 0.0) {
-        blended.rotation(f, j) = was.rotation(f, j), blended.translation(f, j) = was.translation(f, j);
+      if (w == 0.0) {
+        out.rotation(f, j) = was.rotation(f, j), out.translation(f, j) = was.translation(f, j);
         continue;
       }
-      blended.rotation(f, j) = slerp(was.rotation(f, j), r->clip.rotation(f, j), w[f]);
-      blended.translation(f, j) = was.translation(f, j) + (r->clip.translation(f, j) - was.translation(f, j)) * w[f];
+      out.rotation(f, j) = slerp(was.rotation(f, j), r->clip.rotation(f, j), w);
+      out.translation(f, j) = was.translation(f, j) + (r->clip.translation(f, j) - was.translation(f, j)) * w;
     }
+  };
+  // Where to fade. Two refinements may reach the same drawn point through
+  // different postures (the arm, the back and the body's translation share
+  // the reach); faded joint by joint, the point between them leaves the line
+  // (by 90 px in a dash after a few edits). Where a line's joint, faded,
+  // strays more than fadeTolerancePx from between its two projections, the
+  // new motion takes two frames more on that side, until the fade lies where
+  // the two postures agree.
+  std::vector<int> lineJoints;
+  for (const Trajectory& t : edited.trajectories)
+    if (roles.has(t.joint)) lineJoints.push_back(roles[t.joint]);
+  std::vector<double> w = weights();
+  Clip blended = r->clip;
+  for (int round = 0; edit.fadeTolerancePx > 0 && round < n; ++round) {
+    w = weights();
+    bool grown = false;
+    for (int f = 0; f < n; ++f) {
+      if (w[f] <= 0 || w[f] >= 1) continue;
+      blendFrame(blended, f, w[f]);
+      const std::vector<Vec3> P = framePositions(blended, f), A = framePositions(was, f), B = framePositions(r->clip, f);
+      bool strays = false;
+      for (int j : lineJoints) {
+        const Vec2 a = r->camera.project(A[j]), b = r->camera.project(B[j]), p = r->camera.project(P[j]);
+        strays |= length(p - (a + (b - a) * w[f])) > edit.fadeTolerancePx;
+      }
+      if (!strays) continue;
+      int g = -1;  // the nearest frame taking the new motion
+      for (int k = 1; k <= fade && g < 0; ++k)
+        if (f - k >= 0 && take[f - k] == 1.0) g = f - k;
+        else if (f + k < n && take[f + k] == 1.0) g = f + k;
+      if (g < 0) continue;
+      const int step = g < f ? 1 : -1;  // toward f, away from the new motion
+      for (int k = 1; k <= 2; ++k)
+        if (g + step * k >= 0 && g + step * k < n) take[g + step * k] = 1.0;
+      grown = true;
+      f = g > f ? g : f + fade;  // on past this band
+    }
+    if (!grown) break;
   }
+  for (int f = 0; f < n; ++f) blendFrame(blended, f, w[f]);
   r->clip = std::move(blended);
   r->metrics = measureRefinement(source, r->clip, roles, edited, r->camera, o);
   r->editWeights = std::move(w);

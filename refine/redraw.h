@@ -66,6 +66,11 @@ struct EditOptions {
   bool keepMotion = true;      // with keepLineTiming: frames on which no line was re-timed keep the previous
                                // motion, when the end figures are unchanged (not after a figure's joint moved)
   int fadeFrames = 8;          // keepMotion: the new motion fades into the previous one over this many frames
+  // keepMotion: a fade where a line's joint, faded, strays more than this
+  // from between the two motions' projections (px) moves outward, the new
+  // motion taking more frames, until it does not (0: the fade stays beside
+  // the re-timed frames).
+  double fadeTolerancePx = 3.0;
 };
 
 // Refines `source` to the edited sketch as an edit of `previous`: the state

@@ -464,3 +464,61 @@ TEST(Refine, FusedPostureBlocksSolveTheSameObjectiveAsOneBlockPerTerm) {
     EXPECT_LT(worst, 1e-4) << "joint weight " << joint;
   }
 }
+
+TEST(Refine, AnEditFadesWhereTheTwoMotionsReachTheLineAlike) {
+  MS_REQUIRE_SHARED_DATA();
+  // A dash, both its lines overdrawn by turns (bumps of 25 px up and down on
+  // parts of their first two thirds). After a few edits the shown motion
+  // and a new refinement reach the wrist's line through different postures
+  // (back and arm 30-70 degrees apart): faded joint by joint beside the
+  // re-timed frames, the wrist left its line by up to 90 px.
+  Case c = makeCase("dataset-1_dash_active_001", "dataset-1_dash_happy_001", {SketchJoint::r_wrist, SketchJoint::l_ankle},
+                    30);
+  auto moved = startEditSession(c.source, c.roles, c.sketch, c.camera);
+  auto beside = startEditSession(c.source, c.roles, c.sketch, c.camera);
+  ASSERT_TRUE(moved.ok() && beside.ok());
+  beside->edit.fadeTolerancePx = 0;  // the fade stays beside the re-timed frames
+  double worstMoved = 0, worstBeside = 0, linesMoved = 0, linesBeside = 0;  // the largest over the edits
+  for (int k = 0; k < 8; ++k) {
+    for (EditSession* s : {&*moved, &*beside}) {
+      const auto& line = s->current.sketch.trajectories[k % 2].points;
+      const size_t i0 = size_t((0.2 + 0.07 * (k % 3)) * line.size()), i1 = size_t((0.5 + 0.1 * (k % 2)) * line.size());
+      std::vector<InkPoint> stroke;
+      for (size_t i = i0; i <= i1; ++i) {
+        InkPoint q = line[i];
+        q.y -= (k % 2 ? -25 : 25) * std::sin(M_PI * double(i - i0) / double(i1 - i0));
+        stroke.push_back(q);
+      }
+      ASSERT_FALSE(overdrawTrajectory(*s, k % 2, stroke).has_value());
+      // On the fade's frames, the wrist as faded against between the two
+      // motions' wrists (the shown one before, the new refinement).
+      const EditState& before = s->undoStack.back();
+      RefineOptions o;
+      o.keptLineTimes = carryLineTimes(before.sketch, before.result.lineTimes, s->current.sketch);
+      auto fresh = refineSegment(c.source, c.roles, s->current.sketch, c.camera, o);
+      ASSERT_TRUE(fresh.ok());
+      const std::vector<double>& w = s->current.result.editWeights;
+      ASSERT_EQ(int(w.size()), c.source.frameCount);
+      const int wrist = c.roles[SketchJoint::r_wrist];
+      const SketchCamera& cam = s->current.result.camera;
+      double worst = 0;
+      for (int f = 0; f < c.source.frameCount; ++f) {
+        if (w[f] <= 0 || w[f] >= 1) continue;
+        const Vec2 a = cam.project(framePositions(before.result.clip, f)[wrist]);
+        const Vec2 b = cam.project(framePositions(fresh->clip, f)[wrist]);
+        const Vec2 p = cam.project(framePositions(s->current.result.clip, f)[wrist]);
+        worst = std::max(worst, length(p - (a + (b - a) * w[f])));
+      }
+      (s == &*moved ? worstMoved : worstBeside) = std::max(s == &*moved ? worstMoved : worstBeside, worst);
+      double& lines = s == &*moved ? linesMoved : linesBeside;
+      lines = std::max(lines, s->current.result.metrics.trajectoryErrorPx);
+    }
+  }
+  // (Measured: the wrist strayed 57.5 px beside the re-timed frames, at
+  // most 1.9 px moved outward; lines at worst 10.9 px against 6.4, after
+  // edit 4, where the new refinement itself is 6.0 px from them.)
+  EXPECT_GT(worstBeside, 30.0) << "px";
+  EXPECT_LE(worstMoved, moved->edit.fadeTolerancePx) << "px";
+  EXPECT_LT(linesMoved, 0.7 * linesBeside) << "px";
+  EXPECT_LT(moved->current.result.metrics.jitter, 1.05 * beside->current.result.metrics.jitter);
+}
