@@ -213,6 +213,7 @@ int main(int argc, char** argv) {
     else if (!std::strcmp(argv[i], "--keep-motion")) edit.keepMotion = std::atoi(argv[++i]) != 0;
     else if (!std::strcmp(argv[i], "--fade")) edit.fadeFrames = std::atoi(argv[++i]);
     else if (!std::strcmp(argv[i], "--fade-tolerance")) edit.fadeTolerancePx = std::atof(argv[++i]);
+    else if (!std::strcmp(argv[i], "--timing-ease")) edit.timingEaseFrames = std::atoi(argv[++i]);
     else if (!std::strcmp(argv[i], "--lines")) {
       ++i;
       movingLines = !std::strcmp(argv[i], "moving");
@@ -432,6 +433,7 @@ int main(int argc, char** argv) {
   if (redraw) {
     nlohmann::json r = {{"keep_line_timing", edit.keepLineTiming}, {"keep_motion", edit.keepMotion},
                         {"fade_frames", edit.fadeFrames}, {"fade_tolerance_px", edit.fadeTolerancePx},
+                        {"timing_ease_frames", edit.timingEaseFrames},
                         {"cases", t.redraw["ms"].size()}};
     for (const auto& [k, v] : t.redraw) r["median_" + k] = median(v);
     out["summary"]["redraw"] = r;

@@ -69,7 +69,7 @@ namespace {
 // carryLineTime for a complete timing measured from the lines' first points
 // (frame 0 at the first point); empty when nothing is kept.
 std::vector<double> carryForward(const std::vector<InkPoint>& before, const std::vector<double>& raw,
-                                 const std::vector<InkPoint>& after) {
+                                 const std::vector<InkPoint>& after, int easeFrames) {
   const size_t nb = before.size(), na = after.size();
   const int n = int(raw.size());
   size_t k = 0, m = 0;  // points kept at the start and at the end
@@ -104,6 +104,8 @@ std::vector<double> carryForward(const std::vector<InkPoint>& before, const std:
     if (side && fa > 0) --fa;
     else if (!side && fb < n - 1) ++fb;
   }
+  // The pace eases into the new part: easeFrames more on either side are timed anew.
+  if (fa < fb - 1) fa = std::max(0, fa - easeFrames), fb = std::min(n - 1, fb + easeFrames);
   std::vector<double> out(n, std::numeric_limits<double>::quiet_NaN());
   for (int f = 0; f <= fa; ++f) out[f] = raw[f];
   for (int f = fb; f < n; ++f) out[f] = raw[f] + shift;
@@ -112,7 +114,7 @@ std::vector<double> carryForward(const std::vector<InkPoint>& before, const std:
 }  // namespace
 
 LineTime carryLineTime(const std::vector<InkPoint>& before, const LineTime& times,
-                       const std::vector<InkPoint>& after) {
+                       const std::vector<InkPoint>& after, int easeFrames) {
   if (before.size() == after.size() && std::equal(before.begin(), before.end(), after.begin(), samePoint))
     return times;
   for (double x : times.arc)
@@ -120,16 +122,17 @@ LineTime carryLineTime(const std::vector<InkPoint>& before, const LineTime& time
   if (times.fromLast) {
     // Frame 0 at the last point: the same on the lines read backwards.
     const std::vector<InkPoint> b(before.rbegin(), before.rend()), a(after.rbegin(), after.rend());
-    return {carryForward(b, times.arc, a), true};
+    return {carryForward(b, times.arc, a, easeFrames), true};
   }
-  return {carryForward(before, times.arc, after), false};
+  return {carryForward(before, times.arc, after, easeFrames), false};
 }
 
-LineTimes carryLineTimes(const SketchDocument& before, const LineTimes& times, const SketchDocument& after) {
+LineTimes carryLineTimes(const SketchDocument& before, const LineTimes& times, const SketchDocument& after,
+                         int easeFrames) {
   LineTimes out(after.trajectories.size());
   for (size_t i = 0; i < after.trajectories.size() && i < before.trajectories.size() && i < times.size(); ++i)
     if (before.trajectories[i].joint == after.trajectories[i].joint)
-      out[i] = carryLineTime(before.trajectories[i].points, times[i], after.trajectories[i].points);
+      out[i] = carryLineTime(before.trajectories[i].points, times[i], after.trajectories[i].points, easeFrames);
   return out;
 }
 
@@ -148,7 +151,7 @@ Expected<RefineResult> refineEdit(const Clip& source, const JointRoles& roles, c
                                   const SketchDocument& edited, const EditOptions& edit) {
   if (!previous || !edit.keepLineTiming) return refineSegment(source, roles, edited, camera, options);
   RefineOptions o = options;
-  o.keptLineTimes = carryLineTimes(previous->sketch, previous->result.lineTimes, edited);
+  o.keptLineTimes = carryLineTimes(previous->sketch, previous->result.lineTimes, edited, edit.timingEaseFrames);
   auto r = refineSegment(source, roles, edited, camera, o);
   const Clip& was = previous->result.clip;
   // The motion is kept only where the edit could leave it: the same lines

@@ -48,10 +48,11 @@ std::vector<InkPoint> overdrawLine(const std::vector<InkPoint>& line, const std:
 // either side. An unchanged line keeps `times`; a line that keeps neither end
 // (redrawn whole) keeps nothing (empty arc).
 LineTime carryLineTime(const std::vector<InkPoint>& before, const LineTime& times,
-                       const std::vector<InkPoint>& after);
+                       const std::vector<InkPoint>& after, int easeFrames = 0);
 // Per trajectory of `after`: carried from `before`'s trajectory of the same
 // index and joint, else nothing kept.
-LineTimes carryLineTimes(const SketchDocument& before, const LineTimes& times, const SketchDocument& after);
+LineTimes carryLineTimes(const SketchDocument& before, const LineTimes& times, const SketchDocument& after,
+                         int easeFrames = 0);
 
 enum class EditedFigure { Initial, Closing };
 
@@ -63,6 +64,7 @@ struct EditState {
 // How an edit treats what it did not touch.
 struct EditOptions {
   bool keepLineTiming = true;  // the lines keep their timing where the edit left them alone (carryLineTimes)
+  int timingEaseFrames = 2;    // keepLineTiming: frames beside the re-timed ones timed anew too (carryLineTimes)
   bool keepMotion = true;      // with keepLineTiming: frames on which no line was re-timed keep the previous
                                // motion, when the end figures are unchanged (not after a figure's joint moved)
   int fadeFrames = 8;          // keepMotion: the new motion fades into the previous one over this many frames

@@ -221,6 +221,9 @@ TEST(Refine, AnOverdrawLeavesTheMotionAwayFromItAsItWas) {
   ASSERT_TRUE(kept.ok() && timing.ok() && fresh.ok());
   timing->edit.keepMotion = false;
   fresh->edit.keepLineTiming = false;
+  // The frames exactly as they were along the line (the pace's ease into the
+  // re-timed part is asked of Redraw.ThePaceEasesIntoTheRetimedPart).
+  kept->edit.timingEaseFrames = timing->edit.timingEaseFrames = 0;
   for (EditSession* e : {&*kept, &*timing, &*fresh}) ASSERT_FALSE(overdrawTrajectory(*e, 0, stroke).has_value());
   const LineTime& was = kept->undoStack.back().result.lineTimes[0];
   const LineTime& now = kept->current.result.lineTimes[0];
@@ -471,7 +474,7 @@ TEST(Refine, AnEditFadesWhereTheTwoMotionsReachTheLineAlike) {
   // parts of their first two thirds). After a few edits the shown motion
   // and a new refinement reach the wrist's line through different postures
   // (back and arm 30-70 degrees apart): faded joint by joint beside the
-  // re-timed frames, the wrist left its line by up to 90 px.
+  // re-timed frames, the wrist leaves its line by tens of pixels.
   Case c = makeCase("dataset-1_dash_active_001", "dataset-1_dash_happy_001", {SketchJoint::r_wrist, SketchJoint::l_ankle},
                     30);
   auto moved = startEditSession(c.source, c.roles, c.sketch, c.camera);
@@ -514,9 +517,9 @@ TEST(Refine, AnEditFadesWhereTheTwoMotionsReachTheLineAlike) {
       lines = std::max(lines, s->current.result.metrics.trajectoryErrorPx);
     }
   }
-  // (Measured: the wrist strayed 57.5 px beside the re-timed frames, at
-  // most 1.9 px moved outward; lines at worst 10.9 px against 6.4, after
-  // edit 4, where the new refinement itself is 6.0 px from them.)
+  // (Measured: the wrist strayed up to 170 px from between them beside the
+  // re-timed frames, at most 2.9 px with the fade moved outward; the lines
+  // at worst 27.7 px from the sketch against 7.9.)
   EXPECT_GT(worstBeside, 30.0) << "px";
   EXPECT_LE(worstMoved, moved->edit.fadeTolerancePx) << "px";
   EXPECT_LT(linesMoved, 0.7 * linesBeside) << "px";

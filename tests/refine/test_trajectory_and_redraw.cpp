@@ -145,6 +145,28 @@ TEST(Redraw, AnOverdrawKeepsTheTimingOfTheLineItLeftAlone) {
   for (int f = 12; f <= 20; ++f) EXPECT_NEAR(cb.arc[f], back.arc[f] + shift, 1e-9) << f;
 }
 
+TEST(Redraw, ThePaceEasesIntoTheRetimedPart) {
+  // The 5 px detour of the test above, with two frames of ease: frames 7..13
+  // are timed anew instead of 9..11; the rest is kept as without it.
+  const auto old = straightLine();
+  const LineTime t = evenTiming();
+  double detour = 0;
+  const auto edited = withDetour(5, detour);
+  const LineTime plain = carryLineTime(old, t, edited), eased = carryLineTime(old, t, edited, 2);
+  ASSERT_EQ(eased.arc.size(), t.arc.size());
+  for (int f = 0; f <= 20; ++f) {
+    if (f >= 7 && f <= 13) EXPECT_TRUE(std::isnan(eased.arc[f])) << f;
+    else EXPECT_EQ(eased.arc[f], plain.arc[f]) << f;
+  }
+  // Near the line's ends the ease stops at the first and last frames.
+  double longDetour = 0;
+  const LineTime all = carryLineTime(old, t, withDetour(60, longDetour), 2);
+  EXPECT_EQ(all.arc.front(), 0.0);
+  EXPECT_NEAR(all.arc.back(), t.arc.back() + longDetour - 20, 1e-9);
+  // An unchanged line keeps its timing, eased or not.
+  EXPECT_EQ(carryLineTime(old, t, old, 2).arc, t.arc);
+}
+
 TEST(Redraw, ALongerDetourTakesTimeFromTheFramesBesideIt) {
   const auto old = straightLine();
   const LineTime t = evenTiming();

@@ -358,7 +358,7 @@ TEST(UiMotionEdit, AnOverdrawKeepsTheMotionAwayFromIt) {
   for (size_t i = 0; i < after.size(); ++i) EXPECT_NEAR(after[i], want[i], 1e-3) << i;
   // Before the frames the stroke re-timed (and the fade into them), the
   // motion is as it was; timed afresh, it would have moved there too.
-  const LineTimes carried = carryLineTimes(docBefore, was->lineTimes, s.doc);
+  const LineTimes carried = carryLineTimes(docBefore, was->lineTimes, s.doc, EditOptions{}.timingEaseFrames);
   ASSERT_EQ(carried.size(), 1u);
   const std::vector<double>& kept = carried[0].arc;
   ASSERT_EQ(int(kept.size()), b - a + 1);
