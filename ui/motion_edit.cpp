@@ -45,6 +45,7 @@ struct MotionEditor {
   int generation = 0;  // bumped when the options change: older jobs' results are dropped
   int shownGeneration = 0;  // the generation the shown motion was refined under
   double shownLowPassHz = 0;  // the cleanup it was refined under
+  bool afresh = false;        // the next refinement ignores the shown motion (refineAfresh)
   std::shared_ptr<RefineJob> job;  // running, or null
   std::thread worker;
   int refinements = 0;
@@ -89,7 +90,8 @@ void startJob(MotionEditor& e, const SketchDocument& doc, std::uint64_t key) {
   // stays where no line was re-timed. Not after the options changed: the
   // shown motion was refined under the old ones.
   std::optional<EditState> previous;
-  if (e.hasShown && e.shownGeneration == e.generation) previous = e.session.current;
+  if (e.hasShown && e.shownGeneration == e.generation && !e.afresh) previous = e.session.current;
+  e.afresh = false;
   // Copies only: the worker never touches the application state.
   e.worker = std::thread([job, source = e.session.source, roles = e.session.roles, camera = e.session.camera,
                           options = e.session.options, edit = e.session.edit, previous = std::move(previous)] {
@@ -188,6 +190,16 @@ void setCaptureCleanup(AppState& s, bool on) {
   e.failedKey = 0;
   postMessage(s, Message::info, on ? "Refining again after the capture's 6 Hz cleanup..."
                                    : "Refining again on the capture as it is...");
+}
+
+void refineAfresh(AppState& s) {
+  if (!s.motionEditor) return;
+  MotionEditor& e = *s.motionEditor;
+  e.afresh = true;
+  e.shownKey = 0;  // (the shown motion stays until the new one lands)
+  e.failedKey = 0;
+  e.byKey.erase(refinementKey(s.doc));
+  postMessage(s, Message::info, "Refining the whole segment afresh, the lines timed anew...");
 }
 
 void dropAppliedMotion(AppState& s) {

@@ -25,6 +25,10 @@ namespace ms::ui {
 // Refines the chosen result (s.chosenResult) to the sketch; the motion shows
 // when refinement lands. Needs a result with a camera and joint roles.
 bool applyChosenResult(AppState& s);
+// Refines the applied segment again as if first applied: every frame, the
+// lines timed anew, nothing kept of the shown motion (edits keep it where
+// their stroke was not; after many edits their seams add up).
+void refineAfresh(AppState& s);
 // Stops editing: the 3D view goes back to the unrefined library clip.
 void dropAppliedMotion(AppState& s);
 bool motionApplied(const AppState& s);

@@ -113,6 +113,14 @@ void findMotionApplyControls(AppState& s) {
     dropAppliedMotion(s);
     return;
   }
+  ImGui::SameLine();
+  ImGui::BeginDisabled(info.refining);
+  if (ImGui::Button("Refine afresh")) refineAfresh(s);
+  ImGui::EndDisabled();
+  if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled))
+    ImGui::SetTooltip("Refine the whole segment again from the capture, the lines timed anew.\n"
+                      "An edit keeps the motion where its stroke was not; after many edits\n"
+                      "their seams add up, and this smooths them out.");
   captureCleanupCheckbox(s);
   if (info.refining) {
     ImGui::TextColored(ImVec4(1, 0.8f, 0.4f, 1), "refining...");

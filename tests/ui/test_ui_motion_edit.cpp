@@ -386,6 +386,23 @@ TEST(UiMotionEdit, AnOverdrawKeepsTheMotionAwayFromIt) {
   int last = int(kept.size()) - 1;
   while (last > 0 && std::isfinite(kept[last])) --last;
   EXPECT_EQ(info.editedFrames[0].second, std::min(b - a, last + EditOptions{}.fadeFrames));
+  // Refine afresh: the whole segment again, as a first refinement of the sketch.
+  refineAfresh(s);
+  EXPECT_TRUE(motionApplied(s));
+  ASSERT_TRUE(waitForRefinement(s));
+  const std::vector<float> again = shownRange(s);
+  ASSERT_EQ(again.size(), afresh.size());
+  for (size_t i = 0; i < again.size(); ++i) ASSERT_NEAR(again[i], afresh[i], 1e-3) << i;
+  EXPECT_TRUE(motionEditInfo(s).editedFrames.empty());
+  // Undo brings back the sketch before the overdraw and its motion at once.
+  undo(s);
+  updateMotionEdit(s);
+  EXPECT_FALSE(motionRefining(s));
+  EXPECT_EQ(shownRange(s), before);
+  redo(s);
+  updateMotionEdit(s);
+  EXPECT_FALSE(motionRefining(s)) << "the afresh motion is the one kept for this state";
+  EXPECT_EQ(shownRange(s), again);
   // A moved figure joint changes the whole motion: no range.
   setJoint(s, Layer::closing, SketchJoint::r_wrist, s.doc.closing.at(SketchJoint::r_wrist) + Vec2{0, -20},
            "Move joint");
