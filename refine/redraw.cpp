@@ -197,7 +197,7 @@ Expected<RefineResult> refineEdit(const Clip& source, const JointRoles& roles, c
   // Where to fade. Two refinements may reach the same drawn point through
   // different postures (the arm, the back and the body's translation share
   // the reach); faded joint by joint, the point between them leaves the line
-  // (by 90 px in a dash after a few edits). Where a line's joint, faded,
+  // (by tens of pixels in a dash after a few edits). Where a line's joint, faded,
   // strays more than fadeTolerancePx from between its two projections, the
   // new motion takes two frames more on that side, until the fade lies where
   // the two postures agree.

@@ -108,8 +108,7 @@ SavedMotion readSavedMotion(const Json& j) {
   }
   const int n = m.frameCount();
   const Json& frames = array(member(j, "frames", f), f + ".frames", size_t(n));
-  m.rotations.reserve(size_t(n) * m.joints);
-  m.positions.reserve(size_t(n) * m.positionJoints.size());
+  // (No reserve from the counts claimed: the arrays read bound the memory.)
   for (int i = 0; i < n; ++i) {
     const std::string ff = f + ".frames[" + std::to_string(i) + "]";
     if (!frames[i].is_object()) throw ParseError{ff, "expected an object"};

@@ -23,7 +23,7 @@
 #include "ui/view_math.h"
 
 namespace ms {
-struct SavedMotion;  // refine/saved_motion.h
+struct SavedMotion;  // sketch/saved_motion.h
 }
 
 namespace ms::ui {
@@ -213,7 +213,7 @@ struct AppState {
 
   // --- applied (refined) motion, edited by redrawing (ui/motion_edit.h)
   std::shared_ptr<MotionEditor> motionEditor;  // null until a result is applied
-  // The motion saved with the opened sketch (refine/saved_motion.h) while it
+  // The motion saved with the opened sketch (sketch/saved_motion.h) while it
   // is not shown: restored once the library has its clip; written back on
   // save as long as no other motion replaced it (a library without the clip
   // does not lose it). Null once restored.

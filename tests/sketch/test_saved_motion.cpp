@@ -174,6 +174,16 @@ TEST(SavedMotion, AMalformedMotionIsAnErrorNamingItsField) {
   EXPECT_EQ(with("/line_times/1/from_last", 1), "motion.line_times[1].from_last: expected true or false");
   EXPECT_EQ(with("/refined_for", nlohmann::json::object({{"format", "motionsketch.sketch"}, {"version", 99}})).substr(0, 26),
             "motion.refined_for.version");
+  // Counts claimed beyond what the file holds cost nothing: 5001 empty
+  // frames of 100000 joints are an error at the first frame.
+  {
+    nlohmann::json j = good;
+    j["end_frame"] = 10 + 5000;
+    j["joints"] = 100000;
+    j["frames"] = nlohmann::json::array();
+    for (int i = 0; i <= 5000; ++i) j["frames"].push_back(nlohmann::json::object());
+    EXPECT_EQ(errorOf(j.dump()), "motion.frames[0].rotations: missing");
+  }
   // Extras without a motion, or not an object, have none to take.
   std::string none = R"({"studio_tag": 1})";
   EXPECT_FALSE(takeSavedMotion(none));
