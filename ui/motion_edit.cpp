@@ -220,7 +220,7 @@ namespace {
 // The motion saved with the sketch, shown as if it had just been refined:
 // the same segment, camera and cleanup, and its lines' timing, so the next
 // edit keeps what it would have kept before the sketch was closed.
-void restoreSavedMotion(AppState& s) {
+void showSavedMotion(AppState& s) {
   s.savedMotionTried = true;
   const std::shared_ptr<const SavedMotion> saved = s.savedMotion;  // (reset below)
   const SavedMotion& m = *saved;
@@ -296,7 +296,7 @@ void takeSavedMotionOf(AppState& s, SketchDocument& doc, const std::string& file
 }
 
 void updateMotionEdit(AppState& s) {
-  if (s.savedMotion && !s.savedMotionTried && !s.clips.empty() && s.roles) restoreSavedMotion(s);
+  if (s.savedMotion && !s.savedMotionTried && !s.clips.empty() && s.roles) showSavedMotion(s);
   std::erase_if(s.retiredEditors, [](const auto& e) { return e->job->done.load(std::memory_order_acquire); });
   if (!s.motionEditor) return;
   MotionEditor& e = *s.motionEditor;
