@@ -11,6 +11,7 @@
 #include "refine/redraw.h"
 #include "refine/refine.h"
 #include "refine/synthetic_sketch.h"
+#include "../bump_stroke.h"
 #include "refine_case.h"
 
 using namespace ms;
@@ -484,14 +485,8 @@ TEST(Refine, AnEditFadesWhereTheTwoMotionsReachTheLineAlike) {
   double worstMoved = 0, worstBeside = 0, linesMoved = 0, linesBeside = 0;  // the largest over the edits
   for (int k = 0; k < 8; ++k) {
     for (EditSession* s : {&*moved, &*beside}) {
-      const auto& line = s->current.sketch.trajectories[k % 2].points;
-      const size_t i0 = size_t((0.2 + 0.07 * (k % 3)) * line.size()), i1 = size_t((0.5 + 0.1 * (k % 2)) * line.size());
-      std::vector<InkPoint> stroke;
-      for (size_t i = i0; i <= i1; ++i) {
-        InkPoint q = line[i];
-        q.y -= (k % 2 ? -25 : 25) * std::sin(M_PI * double(i - i0) / double(i1 - i0));
-        stroke.push_back(q);
-      }
+      const std::vector<InkPoint> stroke = test::bumpStroke(s->current.sketch.trajectories[k % 2].points,
+                                                            0.2 + 0.07 * (k % 3), 0.5 + 0.1 * (k % 2), k % 2 ? -25 : 25);
       ASSERT_FALSE(overdrawTrajectory(*s, k % 2, stroke).has_value());
       // On the fade's frames, the wrist as faded against between the two
       // motions' wrists (the shown one before, the new refinement).

@@ -6,6 +6,7 @@
 #include "motion/forward_kinematics.h"
 #include "refine/redraw.h"
 #include "refine/saved_motion.h"
+#include "../bump_stroke.h"
 #include "refine_case.h"
 
 using namespace ms;
@@ -18,14 +19,7 @@ TEST(SavedMotion, ARestoredEditGoesOnAsIfTheSketchHadStayedOpen) {
   auto session = startEditSession(c.source, c.roles, c.sketch, c.camera);
   ASSERT_TRUE(session.ok()) << session.error().str();
   // An overdraw of the wrist line's middle: an edit that keeps the motion elsewhere.
-  auto bump = [](const std::vector<InkPoint>& line, double from, double to, double height) {
-    const size_t i0 = size_t(from * line.size()), i1 = size_t(to * line.size());
-    std::vector<InkPoint> stroke;
-    for (size_t i = i0; i <= i1; ++i)
-      stroke.push_back({line[i].x, line[i].y - height * std::sin(M_PI * double(i - i0) / double(i1 - i0)), 0, 1, 0, 0});
-    return stroke;
-  };
-  ASSERT_FALSE(overdrawTrajectory(*session, 0, bump(session->current.sketch.trajectories[0].points, 0.3, 0.5, 25)));
+  ASSERT_FALSE(overdrawTrajectory(*session, 0, ms::test::bumpStroke(session->current.sketch.trajectories[0].points, 0.3, 0.5, 25)));
   ASSERT_FALSE(session->current.result.editWeights.empty());
   const EditState& shown = session->current;
 
@@ -62,7 +56,7 @@ TEST(SavedMotion, ARestoredEditGoesOnAsIfTheSketchHadStayedOpen) {
   // The next overdraw, from the restored state and from the one shown: the same motion.
   const EditState back{*opened, *restored};
   SketchDocument next = shown.sketch;
-  next.trajectories[0].points = overdrawLine(next.trajectories[0].points, bump(next.trajectories[0].points, 0.6, 0.8, -20));
+  next.trajectories[0].points = overdrawLine(next.trajectories[0].points, ms::test::bumpStroke(next.trajectories[0].points, 0.6, 0.8, -20));
   auto fromShown = refineEdit(c.source, c.roles, c.camera, session->options, &shown, next);
   auto fromBack = refineEdit(c.source, c.roles, c.camera, session->options, &back, next);
   ASSERT_TRUE(fromShown.ok() && fromBack.ok());

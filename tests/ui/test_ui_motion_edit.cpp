@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 #include <thread>
 
+#include "../bump_stroke.h"
 #include "../test_util.h"
 #include "motion/bvh.h"
 #include "motion/clip_ops.h"
@@ -74,6 +75,23 @@ std::filesystem::path openClips(AppState& s, const std::string& name, const std:
   }
   openLibrary(s, db);
   return dir;
+}
+
+// Frames a..b of the first clip, drawn as a perfect artist would (the right
+// wrist's line) through a camera turned by `yaw` with a `height` px figure,
+// chosen as a Find-motion result and applied; true once refined.
+struct AppliedWave {
+  Clip segment;
+  SketchCamera cam;
+};
+bool applyWristSketch(AppState& s, int a, int b, double yaw, double height, AppliedWave& out) {
+  out.segment = subClip(s.clips[0], a, b);
+  out.cam = cameraForClip(out.segment, 0, yaw, 5, height);
+  s.doc = sketchFromClip(out.segment, *s.roles, out.cam, {SketchJoint::r_wrist});
+  s.smoothing = 0;
+  s.results = {RetrievalResult{0, a, b, 0.0, out.cam}};
+  chooseResult(s, 0);
+  return applyChosenResult(s) && waitForRefinement(s);
 }
 }  // namespace
 
@@ -321,14 +339,10 @@ TEST(UiMotionEdit, AnOverdrawKeepsTheMotionAwayFromIt) {
   // The waving hand's line of frames 20..79 (66 px), its middle fifth
   // overdrawn with a bump of 10 px.
   const int a = 20, b = 79;
-  Clip segment = subClip(s.clips[0], a, b);
-  SketchCamera cam = cameraForClip(segment, 0, 25, 5, 700);
-  s.doc = sketchFromClip(segment, *s.roles, cam, {SketchJoint::r_wrist});
-  s.smoothing = 0;
-  s.results = {RetrievalResult{0, a, b, 0.0, cam}};
-  chooseResult(s, 0);
-  ASSERT_TRUE(applyChosenResult(s));
-  ASSERT_TRUE(waitForRefinement(s));
+  AppliedWave w;
+  ASSERT_TRUE(applyWristSketch(s, a, b, 25, 700, w));
+  const Clip& segment = w.segment;
+  const SketchCamera& cam = w.cam;
   const std::vector<float> before = shownRange(s);
   const SketchDocument docBefore = s.doc;
   const auto line = s.doc.trajectories[0].points;
@@ -417,24 +431,11 @@ TEST(UiMotionEdit, TheMotionIsSavedWithTheSketchAndShownWhenItIsOpenedAgain) {
   ASSERT_EQ(s.clips.size(), 1u);
   ASSERT_TRUE(s.roles);
   const int a = 20, b = 79;
-  Clip segment = subClip(s.clips[0], a, b);
-  SketchCamera cam = cameraForClip(segment, 0, 25, 5, 700);
-  s.doc = sketchFromClip(segment, *s.roles, cam, {SketchJoint::r_wrist});
-  s.smoothing = 0;
-  s.results = {RetrievalResult{0, a, b, 0.0, cam}};
-  chooseResult(s, 0);
-  ASSERT_TRUE(applyChosenResult(s));
-  ASSERT_TRUE(waitForRefinement(s));
+  AppliedWave applied;
+  ASSERT_TRUE(applyWristSketch(s, a, b, 25, 700, applied));
   EXPECT_TRUE(s.dirty) << "an applied motion is not in the file yet";
   // An overdraw on the line's middle fifth: the motion kept away from it.
-  auto bump = [](const std::vector<InkPoint>& line, double from, double to, double height) {
-    const size_t i0 = size_t(from * line.size()), i1 = size_t(to * line.size());
-    std::vector<InkPoint> stroke;
-    for (size_t i = i0; i <= i1; ++i)
-      stroke.push_back({line[i].x, line[i].y - height * std::sin(M_PI * double(i - i0) / double(i1 - i0)), 0, 1, 0, 0});
-    return stroke;
-  };
-  drawStroke(s, bump(s.doc.trajectories[0].points, 0.4, 0.6, 10));
+  drawStroke(s, ms::test::bumpStroke(s.doc.trajectories[0].points, 0.4, 0.6, 10));
   ASSERT_TRUE(waitForRefinement(s));
   ASSERT_FALSE(motionEditInfo(s).editedFrames.empty());
   const std::vector<float> shown = shownRange(s);
@@ -463,8 +464,8 @@ TEST(UiMotionEdit, TheMotionIsSavedWithTheSketchAndShownWhenItIsOpenedAgain) {
   // Editing goes on as if the sketch had stayed open: the same overdraw of
   // another part gives the same motion in both sessions (the lines' timing
   // and the kept motion came back too).
-  drawStroke(s, bump(s.doc.trajectories[0].points, 0.7, 0.85, 8));
-  drawStroke(t, bump(t.doc.trajectories[0].points, 0.7, 0.85, 8));
+  drawStroke(s, ms::test::bumpStroke(s.doc.trajectories[0].points, 0.7, 0.85, 8));
+  drawStroke(t, ms::test::bumpStroke(t.doc.trajectories[0].points, 0.7, 0.85, 8));
   ASSERT_TRUE(waitForRefinement(s));
   ASSERT_TRUE(waitForRefinement(t));
   const std::vector<float> next = shownRange(s), nextBack = shownRange(t);
@@ -530,15 +531,8 @@ TEST(UiMotionEdit, AutosaveKeepsTheEditedMotionForRecovery) {
   ASSERT_TRUE(s.roles);
   s.recoveryPath = (dir / "recovery.msketch.json").string();
   s.autosaveSeconds = 1;
-  const int a = 10, b = 69;
-  Clip segment = subClip(s.clips[0], a, b);
-  SketchCamera cam = cameraForClip(segment, 0, -20, 5, 800);
-  s.doc = sketchFromClip(segment, *s.roles, cam, {SketchJoint::r_wrist});
-  s.smoothing = 0;
-  s.results = {RetrievalResult{0, a, b, 0.0, cam}};
-  chooseResult(s, 0);
-  ASSERT_TRUE(applyChosenResult(s));
-  ASSERT_TRUE(waitForRefinement(s));
+  AppliedWave applied;
+  ASSERT_TRUE(applyWristSketch(s, 10, 69, -20, 800, applied));
   // Applying alone is a change worth an autosave: the file has no motion yet.
   s.now = 10;
   ASSERT_TRUE(autosaveIfDue(s));
