@@ -204,6 +204,12 @@ Expected<RefineResult> refineEdit(const Clip& source, const JointRoles& roles, c
   std::vector<int> lineJoints;
   for (const Trajectory& t : edited.trajectories)
     if (roles.has(t.joint)) lineJoints.push_back(roles[t.joint]);
+  // The two motions' joints per frame, found once for every round that asks.
+  std::vector<std::vector<Vec3>> wasAt(n), newAt(n);
+  auto positionsOf = [](std::vector<std::vector<Vec3>>& memo, const Clip& c, int f) -> const std::vector<Vec3>& {
+    if (memo[f].empty()) memo[f] = framePositions(c, f);
+    return memo[f];
+  };
   std::vector<double> w = weights();
   Clip blended = r->clip;
   for (int round = 0; edit.fadeTolerancePx > 0 && round < n; ++round) {
@@ -212,7 +218,9 @@ Expected<RefineResult> refineEdit(const Clip& source, const JointRoles& roles, c
     for (int f = 0; f < n; ++f) {
       if (w[f] <= 0 || w[f] >= 1) continue;
       blendFrame(blended, f, w[f]);
-      const std::vector<Vec3> P = framePositions(blended, f), A = framePositions(was, f), B = framePositions(r->clip, f);
+      const std::vector<Vec3> P = framePositions(blended, f);
+      const std::vector<Vec3>& A = positionsOf(wasAt, was, f);
+      const std::vector<Vec3>& B = positionsOf(newAt, r->clip, f);
       bool strays = false;
       for (int j : lineJoints) {
         const Vec2 a = r->camera.project(A[j]), b = r->camera.project(B[j]), p = r->camera.project(P[j]);
