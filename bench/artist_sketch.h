@@ -1,0 +1,210 @@
+// Benchmark support: sketches drawn the way people draw them. A person's
+// stick figure has its own proportions (legs, arms, torso, head, hip and
+// shoulder widths), consistent across the T-pose, the two postures and the
+// lines of one drawing; the hand adds noise; the performance drawn is one
+// the library does not hold, sometimes its mirror image (the other hand).
+// Header-only: each bench_*.cpp is one program (bench/CMakeLists.txt).
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+#include <memory>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "motion/clip.h"
+#include "motion/clip_ops.h"
+#include "motion/forward_kinematics.h"
+#include "motion/joint_roles.h"
+#include "motion/mirror.h"
+#include "refine/pen_wobble.h"
+#include "refine/synthetic_sketch.h"
+#include "refine/trajectory.h"
+#include "retrieval/synthetic_sketch.h"
+
+namespace ms::bench {
+
+// Factors on the skeleton's bone lengths, per body part (1 = the skeleton's).
+struct ArtistStyle {
+  double legs = 1, arms = 1, torso = 1, head = 1, hips = 1, shoulders = 1;
+};
+
+// Legs 20-50% shorter or longer, hips and shoulders 0.7-1.3x as wide, the
+// torso 1-1.35x as long, arms 0.85-1.2x, the head 0.8-1.5x.
+inline ArtistStyle randomArtistStyle(std::mt19937& rng) {
+  auto u = [&](double a, double b) { return std::uniform_real_distribution<double>(a, b)(rng); };
+  ArtistStyle s;
+  s.legs = u(0, 1) < 0.5 ? u(0.5, 0.8) : u(1.2, 1.5);
+  s.arms = u(0.85, 1.2), s.torso = u(1.0, 1.35), s.head = u(0.8, 1.5);
+  s.hips = u(0.7, 1.3), s.shoulders = u(0.7, 1.3);
+  return s;
+}
+
+namespace detail {
+inline bool descendantOrSelf(const Skeleton& s, int j, int ancestor) {
+  for (int a = j; a >= 0; a = s.joints[a].parent)
+    if (a == ancestor) return true;
+  return false;
+}
+}  // namespace detail
+
+// The factor of the bone from joint j's parent to j.
+inline double partFactor(const Skeleton& s, const JointRoles& roles, int j, const ArtistStyle& st) {
+  using detail::descendantOrSelf;
+  auto is = [&](SketchJoint r) { return roles.has(r) ? roles[r] : -2; };
+  const int lh = is(SketchJoint::l_hip), rh = is(SketchJoint::r_hip), ls = is(SketchJoint::l_shoulder),
+            rs = is(SketchJoint::r_shoulder), chest = is(SketchJoint::spine), neck = is(SketchJoint::neck);
+  if (s.joints[j].parent < 0) return 1;
+  if (j == lh || j == rh) return st.hips;
+  if ((lh >= 0 && descendantOrSelf(s, j, lh)) || (rh >= 0 && descendantOrSelf(s, j, rh))) return st.legs;
+  if (j != ls && j != rs && ((ls >= 0 && descendantOrSelf(s, j, ls)) || (rs >= 0 && descendantOrSelf(s, j, rs))))
+    return st.arms;
+  for (int sh : {ls, rs})
+    if (sh >= 0 && descendantOrSelf(s, sh, j) && chest >= 0 && j != chest && descendantOrSelf(s, j, chest))
+      return st.shoulders;
+  if (neck >= 0 && j != neck && descendantOrSelf(s, j, neck)) return st.head;
+  return st.torso;
+}
+
+// The clip on a skeleton of the artist's proportions: every bone offset (rest
+// and per frame, End Sites too) times its part's factor; rotations and the
+// root translation unchanged.
+inline Clip withArtistProportions(const Clip& clip, const JointRoles& roles, const ArtistStyle& st) {
+  auto s = std::make_shared<Skeleton>(*clip.skeleton);
+  Clip out = clip;
+  for (int j = 0; j < s->jointCount(); ++j) {
+    const double k = partFactor(*clip.skeleton, roles, j, st);
+    if (s->joints[j].parent < 0) continue;
+    s->joints[j].offset = s->joints[j].offset * k;
+    s->joints[j].endSite = s->joints[j].endSite * partFactor(*clip.skeleton, roles, j, st);
+    for (int f = 0; f < clip.frameCount; ++f) out.translation(f, j) = clip.translation(f, j) * k;
+  }
+  out.skeleton = s;
+  return out;
+}
+
+struct DrawingOptions {
+  double artistShare = 0.75;   // share of drawings with the artist's own proportions (else the skeleton's)
+  double mirrorShare = 0.5;    // share of performances drawn as their mirror image
+  double figureJitterPx = 4;   // per drawn joint (1000 px high figure)
+  double boneError = 0.08;     // each drawn bone's length off by up to this fraction
+  double lineWobblePx = 2;     // a hand's low-frequency wobble on the lines (refine/pen_wobble.h)
+  int minFrames = 40, maxFrames = 90;
+};
+
+struct Drawing {
+  SketchDocument doc;
+  Clip truth;              // the performance drawn (mirrored when `mirrored`), skeleton proportions
+  std::string clip;        // the library clip it came from
+  int startFrame = 0, endFrame = 0;
+  bool mirrored = false, artist = false;
+  ArtistStyle style;
+  double yawDegrees = 0, elevationDegrees = 0;
+  std::vector<SketchJoint> lines;
+};
+
+inline double polylineLength(const std::vector<Vec2>& p) {
+  double L = 0;
+  for (size_t i = 1; i < p.size(); ++i) L += length(p[i] - p[i - 1]);
+  return L;
+}
+
+// A drawing of a random segment of `b` from a random view (all around,
+// 0-15 degrees from above; a 1000 px high figure): the T-pose, both postures
+// and lines on the two joints among root, wrists and ankles that travel
+// farthest on the canvas, in the artist's proportions, with a hand's noise.
+inline Drawing drawPerformance(const Clip& b, const JointRoles& roles, std::mt19937& rng, const DrawingOptions& o) {
+  Drawing d;
+  auto u = [&](double a, double c) { return std::uniform_real_distribution<double>(a, c)(rng); };
+  const int len = std::min(std::uniform_int_distribution<int>(o.minFrames, o.maxFrames)(rng), b.frameCount - 1);
+  d.startFrame = std::uniform_int_distribution<int>(0, b.frameCount - 1 - len)(rng);
+  d.endFrame = d.startFrame + len;
+  d.clip = b.name;
+  Clip seg = subClip(b, d.startFrame, d.endFrame);
+  d.mirrored = u(0, 1) < o.mirrorShare;
+  if (d.mirrored) seg = mirrorClip(seg);
+  // The artist draws the T-pose beside the figures: the segment starts where the rest pose stands.
+  const Vec3 r0 = seg.translation(0, 0);
+  transformClip(seg, 0.0, Vec3{-r0.x, 0.0, -r0.z});
+  d.truth = seg;
+  d.artist = u(0, 1) < o.artistShare;
+  if (d.artist) d.style = randomArtistStyle(rng);
+  d.yawDegrees = u(0, 360), d.elevationDegrees = u(0, 15);
+  const SketchCamera cam = cameraForClip(seg, 0, d.yawDegrees, d.elevationDegrees, 1000.0);
+  const Clip drawn = d.artist ? withArtistProportions(seg, roles, d.style) : seg;
+  std::vector<std::pair<double, SketchJoint>> travel;
+  for (SketchJoint j : {SketchJoint::root, SketchJoint::l_wrist, SketchJoint::r_wrist, SketchJoint::l_ankle,
+                        SketchJoint::r_ankle})
+    travel.push_back({-polylineLength(projectedPath(drawn, roles[j], cam)), j});
+  std::sort(travel.begin(), travel.end());
+  d.lines = {travel[0].second, travel[1].second};
+  d.doc = sketchFromClip(drawn, roles, cam, d.lines);
+  const SketchDocument clean = d.doc;
+  for (Figure* f : {&d.doc.tpose, &d.doc.initial, &d.doc.closing}) addFigureNoise(*f, rng, o.boneError, o.figureJitterPx);
+  // Each line is drawn on from the figures' joints as drawn.
+  for (Trajectory& tr : d.doc.trajectories) {
+    if (tr.points.size() < 2) continue;
+    const Vec2 d0 = d.doc.initial.at(tr.joint) - clean.initial.at(tr.joint);
+    const Vec2 d1 = d.doc.closing.at(tr.joint) - clean.closing.at(tr.joint);
+    for (size_t i = 0; i < tr.points.size(); ++i) {
+      const double t = double(i) / double(tr.points.size() - 1);
+      tr.points[i].x += d0.x * (1 - t) + d1.x * t, tr.points[i].y += d0.y * (1 - t) + d1.y * t;
+    }
+  }
+  addPenWobble(d.doc, o.lineWobblePx, unsigned(rng()));
+  return d;
+}
+
+// Action class of a Bandai Namco clip name ("dataset-1_walk-left_happy_001"
+// -> "walk-left"), with the classes a reader takes as the same action
+// merged: run = dash, wave = bye = byebye.
+inline std::string actionClass(const std::string& clipName) {
+  std::string n = clipName;
+  if (const size_t m = n.find(kMirroredSuffix); m != std::string::npos) n.resize(m);
+  const size_t a = n.find('_'), b = a == std::string::npos ? a : n.find('_', a + 1);
+  std::string c = a == std::string::npos ? n : n.substr(a + 1, b == std::string::npos ? b : b - a - 1);
+  if (c == "dash") c = "run";
+  if (c == "bye" || c == "byebye") c = "wave";
+  return c;
+}
+
+// Mean angle (degrees) between the 15 posture bones of two poses, each in
+// its own body's heading frame (turned about Y so the hips face +Z): how far
+// apart the poses are, whatever the view and place.
+inline double poseAngleDegrees(const Clip& a, int fa, const Clip& b, int fb, const JointRoles& roles) {
+  auto bones = [&](const Clip& c, int f) {
+    const std::vector<Vec3> P = framePositions(c, f);
+    Vec3 lat = P[roles[SketchJoint::l_hip]] - P[roles[SketchJoint::r_hip]];
+    const double yaw = std::atan2(lat.z, lat.x);  // lateral onto +X
+    const double cy = std::cos(yaw), sy = std::sin(yaw);
+    std::vector<Vec3> out;
+    const auto all = sketchBones();
+    for (int k = 0; k < 15; ++k) {
+      auto [p, q] = all[k];
+      if (!roles.has(p) || !roles.has(q)) continue;
+      Vec3 v = P[roles[q]] - P[roles[p]];
+      out.push_back(normalized(Vec3{cy * v.x + sy * v.z, v.y, -sy * v.x + cy * v.z}));
+    }
+    return out;
+  };
+  const std::vector<Vec3> x = bones(a, fa), y = bones(b, fb);
+  double sum = 0;
+  for (size_t k = 0; k < x.size() && k < y.size(); ++k)
+    sum += std::acos(std::clamp(dot(x[k], y[k]), -1.0, 1.0)) * 180 / M_PI;
+  return x.empty() ? 0 : sum / double(x.size());
+}
+
+// Height of the lowest joint of each frame (file units, Y up).
+inline std::vector<double> lowestJointHeights(const Clip& c) {
+  std::vector<double> h;
+  for (int f = 0; f < c.frameCount; ++f) {
+    const std::vector<Vec3> P = framePositions(c, f);
+    double m = 1e300;
+    for (const Vec3& p : P) m = std::min(m, p.y);
+    h.push_back(m);
+  }
+  return h;
+}
+
+}  // namespace ms::bench
