@@ -27,6 +27,7 @@ namespace {
 
 struct RefineArgs {
   std::string sketch, db, out, clip, method = "continuity", lineTiming = "minimum-jerk", blend = "character";
+  std::string figures = "proportions";
   int result = 0, start = -1, end = -1, threads = RefineOptions{}.threads;
   double lowPassHz = RefineOptions{}.sourceLowPassHz;
   bool json = false;
@@ -109,6 +110,9 @@ int runRefine(const RefineArgs& a) {
   }
   if (a.lineTiming != "minimum-jerk" && a.lineTiming != "arc-fraction")
     return fail(Error{"", 0, "--line-timing", "unknown '" + a.lineTiming + "' (minimum-jerk or arc-fraction)"});
+  const std::optional<FigureReading> reading = figureReadingFromName(a.figures);
+  if (!reading)
+    return fail(Error{"", 0, "--figures", "unknown '" + a.figures + "' (proportions, positions or paper)"});
   auto lib = Library::open(resolveDb(a.db));
   if (!lib) return fail(lib.error());
 
@@ -127,6 +131,7 @@ int runRefine(const RefineArgs& a) {
   opt.threads = a.threads;
   opt.blendSpace = *blend;
   opt.sourceLowPassHz = a.lowPassHz;
+  opt.posture.reading = *reading;
   opt.lineTiming.mode = a.lineTiming == "arc-fraction" ? LineTiming::ArcFraction : LineTiming::MinimumJerk;
   auto r = refineSegment(chosen->segment, *roles, *doc, chosen->camera, opt);
   if (!r) {
@@ -138,6 +143,10 @@ int runRefine(const RefineArgs& a) {
   if (auto e = isGltfPath(a.out) ? saveGltfFile(r->clip, a.out) : saveBvhFile(r->clip, a.out)) return fail(*e);
 
   const RefineMetrics& m = r->metrics;
+  auto agreement = [](const FigureAgreement& f) {
+    return nlohmann::json{{"bones", f.bones}, {"mean_bone_angle_deg", f.meanAngleDegrees},
+                          {"mean_foreshortening_error", f.meanForeshorteningError}, {"unmet", f.unmet}};
+  };
   if (a.json) {
     nlohmann::json j = {
         {"clip", chosen->clip}, {"start_frame", chosen->start}, {"end_frame", chosen->end}, {"out", a.out},
@@ -149,7 +158,10 @@ int runRefine(const RefineArgs& a) {
                      {"trajectory_nearest_error_px", m.trajectoryNearestErrorPx}, {"jitter", m.jitter},
                      {"source_jitter", m.sourceJitter}, {"foot_skate_cm", m.footSkateCm},
                      {"source_foot_skate_cm", m.sourceFootSkateCm},
-                     {"max_bone_length_change", m.maxBoneLengthChange}}},
+                     {"max_bone_length_change", m.maxBoneLengthChange},
+                     {"read_trajectory_error_px", m.readTrajectoryErrorPx}}},
+        {"figures", {{"reading", figureReadingName(*reading)}, {"initial", agreement(m.initialAgreement)},
+                     {"closing", agreement(m.closingAgreement)}}},
         {"camera", {{"scale", r->camera.scale}, {"given_scale", chosen->camera.scale},
                     {"fit_rms_px", chosen->cameraFitPx < 0 ? nlohmann::json() : nlohmann::json(chosen->cameraFitPx)}}},
         {"timing_ms", {{"total", r->timing.totalMs}, {"posture", r->timing.postureMs},
@@ -189,6 +201,10 @@ void addRefineCommands(CLI::App& app, Registry& reg) {
   cmd->add_option("--threads", args->threads,
                   "Threads for retrieval and refinement (default 2: the closing posture beside the initial one)")
       ->check(CLI::Range(1, 64));
+  cmd->add_option("--figures", args->figures,
+                  "How the end figures are read: proportions (default: each bone's direction and foreshortening "
+                  "against the T-pose, feet on the floor), positions (the drawn joint positions, the previous "
+                  "default) or paper (the paper's posture terms alone)");
   cmd->add_flag("--json", args->json, "Print one JSON object on stdout");
   reg.add(cmd, [args] { return runRefine(*args); });
 }

@@ -18,6 +18,7 @@
 #include "motion/forward_kinematics.h"
 #include "motion/joint_roles.h"
 #include "motion/mirror.h"
+#include "refine/metrics.h"
 #include "refine/pen_wobble.h"
 #include "refine/synthetic_sketch.h"
 #include "refine/trajectory.h"

@@ -11,6 +11,7 @@
 //   --frames-iterations N  the continuity-frames cap
 //   --line-timing minimum-jerk|arc-fraction, --source-pace W   refine/line_timing.h
 //   --line-tolerance PX, --line-rounds N   lines left off get more weight (RefineOptions)
+//   --figures proportions|positions|paper   how the end figures are read (refine/posture.h)
 //   --joint-limit DEG, --grow-camera 0|1, --blend character|local (refine/blend.h)
 //   --plant-feet 0|1, --movable-plants 0|1, --foot-intent 0|1, --end-plant-gap CM
 //   --foot-rule noise|constant, --foot-stationary CM (constant), --foot-floor CM and

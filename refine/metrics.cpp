@@ -24,6 +24,49 @@ double figureErrorPx(const Clip& clip, int frame, const JointRoles& roles, const
   return count ? std::sqrt(sum / count) : 0.0;
 }
 
+namespace {
+// A bone counts as unmet this far beyond its tolerance (a solve stops at
+// the tolerance's edge): 1 degree, 0.03 of its length.
+constexpr double kUnmetAngleRad = M_PI / 180, kUnmetForeshortening = 0.03;
+}  // namespace
+
+BoneTolerance boneTolerance(const DrawnBone& b, const DrawingImprecision& imp) {
+  const double jitter = 1.5 * std::sqrt(2.0) * imp.jitterPx;
+  BoneTolerance t;
+  t.angleRad = std::atan2(jitter, std::max(b.lengthPx, 1.0)) + 0.1 * M_PI / 180;
+  t.foreshortening = imp.lengthSigma + jitter / std::max(b.tposeLengthPx, 1.0) + 0.002;
+  return t;
+}
+
+FigureAgreement figureAgreement(const Clip& clip, int frame, const JointRoles& roles, const Figure& figure,
+                                const Figure& tpose, const SketchCamera& camera, const DrawingImprecision& imp) {
+  FigureAgreement a;
+  const std::vector<Vec3> P = framePositions(clip, frame);
+  for (auto [parent, child] : sketchBones()) {
+    if (!roles.has(parent) || !roles.has(child)) continue;
+    const std::optional<DrawnBone> drawn = readDrawnBone(figure, tpose, parent, child);
+    if (!drawn) continue;
+    const Vec3 bone = P[roles[child]] - P[roles[parent]];
+    const double full = camera.scale * length(bone);
+    if (!(full > 1e-9)) continue;
+    const Vec2 u = camera.project(P[roles[child]]) - camera.project(P[roles[parent]]);
+    const double lu = length(u);
+    const double angle = lu > 1e-9 && drawn->lengthPx > 1e-9
+                             ? std::abs(std::atan2(u.x * drawn->direction.y - u.y * drawn->direction.x,
+                                                   u.x * drawn->direction.x + u.y * drawn->direction.y))
+                             : 0.0;
+    const double fore = std::abs(lu / full - std::min(drawn->foreshortening, 1.0));
+    const BoneTolerance tol = boneTolerance(*drawn, imp);
+    ++a.bones;
+    a.meanAngleDegrees += angle * 180 / M_PI;
+    a.meanForeshorteningError += fore;
+    if (angle > tol.angleRad + kUnmetAngleRad || fore > tol.foreshortening + kUnmetForeshortening)
+      a.unmet.push_back(std::string(sketchJointName(parent)) + "-" + sketchJointName(child));
+  }
+  if (a.bones) a.meanAngleDegrees /= a.bones, a.meanForeshorteningError /= a.bones;
+  return a;
+}
+
 std::vector<Vec2> projectedPath(const Clip& clip, int joint, const SketchCamera& camera) {
   std::vector<Vec2> path(clip.frameCount);
   for (int f = 0; f < clip.frameCount; ++f) path[f] = camera.project(framePositions(clip, f)[joint]);

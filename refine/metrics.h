@@ -7,6 +7,10 @@
 #include "recon/camera.h"
 #include "refine/line_timing.h"
 #include "sketch/document.h"
+#include "sketch/figure_reading.h"
+
+#include <string>
+#include <vector>
 
 namespace ms {
 
@@ -14,6 +18,31 @@ namespace ms {
 // figure's joints, over joints present in both (0 if none), px.
 double figureErrorPx(const Clip& clip, int frame, const JointRoles& roles, const Figure& figure,
                      const SketchCamera& camera);
+
+// A drawn bone's tolerance, from the drawing's own imprecision
+// (sketch/figure_reading.h): its direction is known to within
+// atan(1.5 sqrt(2) jitter / drawn length) + 0.1 degree, its foreshortening
+// to within lengthSigma + 1.5 sqrt(2) jitter / T-pose length + 0.002.
+struct BoneTolerance {
+  double angleRad = 0;
+  double foreshortening = 0;
+};
+BoneTolerance boneTolerance(const DrawnBone& bone, const DrawingImprecision& imprecision);
+
+// How a posture agrees with a figure read in the drawing's own proportions:
+// per drawn posture bone (the 15 of the stick figure and the toes), the
+// projected bone's direction and foreshortening (projected length over the
+// scale times its 3D length) against the drawn ones (the foreshortening
+// capped at 1: no bone is longer than itself).
+struct FigureAgreement {
+  int bones = 0;                        // bones compared
+  double meanAngleDegrees = 0;          // mean |projected - drawn direction|
+  double meanForeshorteningError = 0;   // mean |projected - drawn foreshortening|
+  std::vector<std::string> unmet;       // bones over 1 degree or 0.03 beyond their tolerance, "l_knee-l_ankle"
+};
+FigureAgreement figureAgreement(const Clip& clip, int frame, const JointRoles& roles, const Figure& figure,
+                                const Figure& tpose, const SketchCamera& camera,
+                                const DrawingImprecision& imprecision);
 
 // RMS over all trajectories and frames of |projected joint - matched drawn
 // point|, where frame f is matched to the drawn line by `lineTiming` from

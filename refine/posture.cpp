@@ -139,6 +139,134 @@ struct ChainTermsResidual {
   }
 };
 
+// sign(e) max(0, |e| - t): zero inside the tolerance, linear beyond it.
+template <typename T>
+T deadZone(T e, double t) {
+  if (e > T(t)) return e - T(t);
+  if (e < T(-t)) return e + T(t);
+  return T(0) * e;
+}
+
+// A posture bone read in the drawing's own proportions (FigureReading::
+// Proportions): the projected bone u = Pi(child) - Pi(parent) against the
+// drawn direction v and foreshortening f (drawn length over the T-pose's,
+// capped at 1), each beyond its tolerance only:
+//   r0 = wd * deadZone(atan2(u x v, u . v), td)              [rad]
+//   r1 = wf * deadZone(|u| / (s L) - f, tf)                  [1]
+// with s L the bone's full length on the canvas (scale x 3D length).
+struct DrawnBoneResidual {
+  static constexpr int kResiduals = 2;
+  Chain chain;  // to the child joint; the parent is chain.links[parentLink]
+  int parentLink = 0;
+  CameraParams camera;
+  double dir[2] = {0, 0};
+  double foreshortening = 1, fullPx = 1;
+  double angleTolerance = 0, foreshorteningTolerance = 0;
+  double directionWeight = 0, foreshorteningWeight = 0;
+  template <typename T>
+  bool operator()(T const* const* p, T* r) const {
+    std::array<T, 3 * kMaxChainLinks> P;
+    chainPositions(chain, p, P.data());
+    T a[2], b[2];
+    camera.project(&P[3 * parentLink], a);
+    camera.project(&P[3 * (chain.links.size() - 1)], b);
+    const T ux = b[0] - a[0], uy = b[1] - a[1];
+    const T cr = ux * T(dir[1]) - uy * T(dir[0]), dt = ux * T(dir[0]) + uy * T(dir[1]);
+    r[0] = T(directionWeight) * deadZone(atan2(cr, dt), angleTolerance);
+    const T len = sqrt(ux * ux + uy * uy + T(1e-9));
+    r[1] = T(foreshorteningWeight) * deadZone(len / T(fullPx) - T(foreshortening), foreshorteningTolerance);
+    return true;
+  }
+};
+
+// Where the root stands across the view (canvas x): r = w (Pi(root).x - x')   [1, px]
+struct RootAcrossResidual {
+  static constexpr int kResiduals = 1;
+  Chain chain;  // to the root
+  CameraParams camera;
+  double x = 0, weight = 0;
+  template <typename T>
+  bool operator()(T const* const* p, T* r) const {
+    std::array<T, 3 * kMaxChainLinks> P;
+    chainPositions(chain, p, P.data());
+    T c[2];
+    camera.project(&P[3 * (chain.links.size() - 1)], c);
+    r[0] = T(weight) * (c[0] - T(x));
+    return true;
+  }
+};
+
+// A joint never goes below the floor: r = w max(0, floor - y)   [1, cm]
+struct BelowFloorResidual {
+  static constexpr int kResiduals = 1;
+  Chain chain;
+  double floor = 0, weight = 0;
+  template <typename T>
+  bool operator()(T const* const* p, T* r) const {
+    std::array<T, 3 * kMaxChainLinks> P;
+    chainPositions(chain, p, P.data());
+    const T y = P[3 * (chain.links.size() - 1) + 1];
+    r[0] = y < T(floor) ? T(weight) * (T(floor) - y) : T(0) * y;
+    return true;
+  }
+};
+
+// The Proportions reading's terms: a DrawnBoneResidual per drawn bone
+// whose parent joint lies on the child's chain, the root across the view,
+// and every mapped joint above the floor. Returns the blocks added.
+int addDrawnFigureTerms(ceres::Problem& problem, FrameDeltas& d, const Clip& clip, int frame, const JointRoles& roles,
+                        const Figure& fig, const PostureDrawing& drawing, const SketchCamera& camera,
+                        const PostureOptions& o, const std::vector<char>& active) {
+  const Skeleton& s = *clip.skeleton;
+  const int root = roles[SketchJoint::root];
+  const CameraParams cam = CameraParams::from(camera);
+  const std::vector<Vec3> P = framePositions(clip, frame);
+  int added = 0;
+  for (auto [a, b] : sketchBones()) {
+    if (!roles.has(a) || !roles.has(b) || !isDescendantOrSelf(s, roles[b], root)) continue;
+    const std::optional<DrawnBone> drawn = readDrawnBone(fig, *drawing.tpose, a, b);
+    if (!drawn) continue;
+    Chain c = buildChain(clip, frame, root, roles[b], active);
+    const int parentLink = c.find(roles[a]);
+    if (parentLink < 0 || parentLink + 1 == int(c.links.size())) continue;
+    const double full = camera.scale * length(P[roles[b]] - P[roles[a]]);
+    if (!(full > 1e-6)) continue;
+    const BoneTolerance tol = boneTolerance(*drawn, drawing.imprecision);
+    DrawnBoneResidual r;
+    r.parentLink = parentLink, r.camera = cam;
+    r.dir[0] = drawn->direction.x, r.dir[1] = drawn->direction.y;
+    r.foreshortening = std::min(drawn->foreshortening, 1.0), r.fullPx = full;
+    r.angleTolerance = tol.angleRad, r.foreshorteningTolerance = tol.foreshortening;
+    // A bone drawn nearly end-on has no reliable direction.
+    r.directionWeight = o.drawnDirection * std::min(1.0, drawn->foreshortening / 0.3);
+    r.foreshorteningWeight = o.drawnForeshortening;
+    const int blocks = chainBlockCount(c);
+    auto params = chainBlocks(d, c);
+    r.chain = std::move(c);
+    problem.AddResidualBlock(makeChainCost(std::move(r), blocks), nullptr, params);
+    ++added;
+  }
+  if (fig.has(SketchJoint::root) && o.joint > 0) {
+    Chain c = buildChain(clip, frame, root, root, active);
+    const int blocks = chainBlockCount(c);
+    auto params = chainBlocks(d, c);
+    problem.AddResidualBlock(makeChainCost(RootAcrossResidual{std::move(c), cam, fig.at(SketchJoint::root).x, o.joint}, blocks),
+                             nullptr, params);
+    ++added;
+  }
+  if (std::isfinite(drawing.floorHeight) && o.belowFloor > 0 && added > 0)
+    for (int k = 0; k < kSketchJointCount; ++k) {
+      const SketchJoint sj = SketchJoint(k);
+      if (!roles.has(sj) || sj == SketchJoint::root || !isDescendantOrSelf(s, roles[sj], root)) continue;
+      Chain c = buildChain(clip, frame, root, roles[sj], active);
+      const int blocks = chainBlockCount(c);
+      auto params = chainBlocks(d, c);
+      problem.AddResidualBlock(
+          makeChainCost(BelowFloorResidual{std::move(c), drawing.floorHeight, o.belowFloor}, blocks), nullptr, params);
+    }
+  return added;
+}
+
 }  // namespace
 
 PostureReport adjustPosture(Clip& clip, int frame, const JointRoles& roles, const Figure& fig,
@@ -146,8 +274,32 @@ PostureReport adjustPosture(Clip& clip, int frame, const JointRoles& roles, cons
   return adjustPosture(clip, frame, roles, fig, camera, o, {});
 }
 
+const char* figureReadingName(FigureReading r) {
+  switch (r) {
+    case FigureReading::Positions: return "positions";
+    case FigureReading::Paper: return "paper";
+    case FigureReading::Proportions: break;
+  }
+  return "proportions";
+}
+
+std::optional<FigureReading> figureReadingFromName(const std::string& name) {
+  for (FigureReading r : {FigureReading::Proportions, FigureReading::Positions, FigureReading::Paper})
+    if (name == figureReadingName(r)) return r;
+  return std::nullopt;
+}
+
 PostureReport adjustPosture(Clip& clip, int frame, const JointRoles& roles, const Figure& fig,
                             const SketchCamera& camera, const PostureOptions& o, const std::vector<FootHold>& holds) {
+  return adjustPosture(clip, frame, roles, fig, camera, o, holds, PostureDrawing{});
+}
+
+PostureReport adjustPosture(Clip& clip, int frame, const JointRoles& roles, const Figure& fig,
+                            const SketchCamera& camera, const PostureOptions& options,
+                            const std::vector<FootHold>& holds, const PostureDrawing& drawing) {
+  const bool byProportions = options.reading == FigureReading::Proportions && drawing.tpose;
+  PostureOptions o = options;
+  if (o.reading == FigureReading::Paper) o.joint = 0;  // the paper's Delta_posture alone
   PostureReport report;
   report.errorBeforePx = figureErrorPx(clip, frame, roles, fig, camera);
   const Skeleton& s = *clip.skeleton;
@@ -198,6 +350,7 @@ PostureReport adjustPosture(Clip& clip, int frame, const JointRoles& roles, cons
     if (f.residualCount() + extraResiduals > ChainTermsResidual::kResiduals) return nullptr;
     return &f;
   };
+  if (!byProportions) {
   // Position term: every sketched joint.
   for (int k = 0; k < kSketchJointCount; ++k) {
     SketchJoint sj = SketchJoint(k);
@@ -264,13 +417,17 @@ PostureReport adjustPosture(Clip& clip, int frame, const JointRoles& roles, cons
     auto params = chainBlocks(d, fused[k].chain);
     problem.AddResidualBlock(makeChainCost(std::move(fused[k]), blocks), nullptr, params);
   }
+  } else {
+    addDrawnFigureTerms(problem, d, clip, frame, roles, fig, drawing, camera, o, active);
+  }
   // Held feet (only when the figure moves their chain).
-  if (problem.NumResidualBlocks() > 0 && o.footHeight > 0)
+  const double holdWeight = byProportions ? o.drawnFootHold : o.footHeight;
+  if (problem.NumResidualBlocks() > 0 && holdWeight > 0)
     for (const FootHold& hold : holds) {
       if (hold.joint < 0 || !isDescendantOrSelf(s, hold.joint, root)) continue;
       Chain c = buildChain(clip, frame, root, hold.joint, active);
       auto blocks = chainBlocks(d, c);
-      problem.AddResidualBlock(FootHeightResidual::Create(std::move(c), hold.height, o.footHeight), nullptr, blocks);
+      problem.AddResidualBlock(FootHeightResidual::Create(std::move(c), hold.height, holdWeight), nullptr, blocks);
     }
   if (problem.NumResidualBlocks() == 0) {
     report.errorAfterPx = report.errorBeforePx;
@@ -329,8 +486,20 @@ PostureReport adjustPosture(Clip& clip, int frame, const JointRoles& roles, cons
     applyFrameDeltas(trial, 0, root, active, d);
     return figureErrorPx(trial, 0, roles, fig, camera);
   };
+  // Under the Proportions reading the figure is reached when every drawn
+  // bone is within its tolerance.
+  auto unmetBones = [&] {
+    Clip trial;
+    trial.skeleton = clip.skeleton;
+    trial.frameCount = 1;
+    const size_t J = size_t(clip.jointCount());
+    trial.translations.assign(clip.translations.begin() + frame * J, clip.translations.begin() + (frame + 1) * J);
+    trial.rotations.assign(clip.rotations.begin() + frame * J, clip.rotations.begin() + (frame + 1) * J);
+    applyFrameDeltas(trial, 0, root, active, d);
+    return figureAgreement(trial, 0, roles, fig, *drawing.tpose, camera, drawing.imprecision).unmet.size();
+  };
   for (int round = 0; round < o.adaptiveLimitRounds && widest > limit && step > 0; ++round) {
-    if (errorNow() <= o.adaptiveLimitAbovePx) break;
+    if (byProportions ? unmetBones() == 0 : errorNow() <= o.adaptiveLimitAbovePx) break;
     int widened = 0;
     for (int j = 0; j < s.jointCount(); ++j) {
       if (!active[j]) continue;

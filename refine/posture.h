@@ -11,16 +11,44 @@
 // root translation; bone lengths are unchanged.
 #pragma once
 
+#include <limits>
+#include <optional>
+#include <string>
 #include <vector>
 
 #include "motion/clip.h"
 #include "motion/joint_roles.h"
 #include "recon/camera.h"
 #include "sketch/document.h"
+#include "sketch/figure_reading.h"
 
 namespace ms {
 
+// What of a drawn figure the adjusted pose must meet.
+//   Proportions (default): per drawn bone, its 2D direction and its
+//     foreshortening against the drawing's T-pose (sketch/figure_reading.h),
+//     each within the drawing's own imprecision (refine/metrics.h
+//     boneTolerance; a dead zone, so the pose changes only as much as the
+//     drawing asks), plus where the root stands across the view; feet held
+//     on the floor, no joint below it. The artist's proportions cancel: no
+//     knee bends and no spine leans to meet a drawn length.
+//   Positions: the drawn joint positions (`joint`) with the paper's terms,
+//     the camera grown where a bone cannot reach (the previous default).
+//   Paper: the paper's Delta_posture alone (angles and limb ratio, no joint
+//     positions).
+enum class FigureReading { Proportions, Positions, Paper };
+const char* figureReadingName(FigureReading r);  // "proportions", "positions", "paper"
+std::optional<FigureReading> figureReadingFromName(const std::string& name);
+
 struct PostureOptions {
+  FigureReading reading = FigureReading::Proportions;
+  // Proportions: weights per radian of direction and per unit of
+  // foreshortening beyond the tolerance, per cm of a held foot's height
+  // change and of a joint below the floor.
+  double drawnDirection = 20.0;
+  double drawnForeshortening = 20.0;
+  double drawnFootHold = 5.0;
+  double belowFloor = 10.0;
   double angleProximal = 20.0;  // w1, per radian (upper arm, thigh; torso, neck)
   double angleDistal = 20.0;    // w2, per radian (forearm, shin)
   double ratio = 5.0;           // w3, per unit of S1/S2 - 1
@@ -75,6 +103,15 @@ struct PostureReport {
   double widestLimitDegrees = 0;    // the widest per-axis bound of any solved rotation at the end
 };
 
+// What the Proportions reading needs besides the figure: the drawing's
+// T-pose (without it the figure is read by Positions), its imprecision and
+// the floor's height (file units, Y up; NaN: no floor).
+struct PostureDrawing {
+  const Figure* tpose = nullptr;
+  DrawingImprecision imprecision;
+  double floorHeight = std::numeric_limits<double>::quiet_NaN();
+};
+
 // Adjusts frame `frame` of `clip` in place (rotations of the joints above
 // the sketched joints, and the root translation) so its projection under
 // `camera` matches `figure`. Joints absent from the figure are ignored.
@@ -84,5 +121,9 @@ PostureReport adjustPosture(Clip& clip, int frame, const JointRoles& roles, cons
 PostureReport adjustPosture(Clip& clip, int frame, const JointRoles& roles, const Figure& figure,
                             const SketchCamera& camera, const PostureOptions& options,
                             const std::vector<FootHold>& holds);
+// The same read as options.reading says, with the drawing's T-pose and floor.
+PostureReport adjustPosture(Clip& clip, int frame, const JointRoles& roles, const Figure& figure,
+                            const SketchCamera& camera, const PostureOptions& options,
+                            const std::vector<FootHold>& holds, const PostureDrawing& drawing);
 
 }  // namespace ms

@@ -1,6 +1,9 @@
 #include "refine/refine.h"
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
+#include <limits>
 #include <thread>
 
 #include "motion/clip_ops.h"
@@ -26,6 +29,64 @@ refine_detail::TrajectoryTarget lineTarget(const SketchDocument& sketch, size_t 
   const std::vector<Vec2> path = projectedPath(source, roles[t.joint], camera);
   if (runsBackward) *runsBackward = sketchLineRunsBackward(t, sketch, path);
   return {roles[t.joint], orientedSketchLine(t, sketch, path), keptArcsAlongOrientedLine(kept, index, sketch, path)};
+}
+
+// Height of the floor the source stands on: its lowest joint over the segment
+// (file units, Y up).
+double sourceFloor(const Clip& source) {
+  double floor = std::numeric_limits<double>::infinity();
+  for (int f = 0; f < source.frameCount; ++f)
+    for (const Vec3& p : framePositions(source, f)) floor = std::min(floor, p.y);
+  return floor;
+}
+
+// The sketch's lines read relative to the body (FigureReading::Proportions):
+// where the adjusted end poses put a line's joint differs from where the
+// figure drew it by the artist's proportions, so each line is moved by that
+// offset at its two ends, blended along its arc, and keeps its shape.
+SketchDocument linesReadOnTheBody(const SketchDocument& sketch, const Clip& ends, const JointRoles& roles,
+                                  const SketchCamera& camera, const std::vector<bool>& backward) {
+  SketchDocument read = sketch;
+  const std::vector<Vec3> first = framePositions(ends, 0), last = framePositions(ends, ends.frameCount - 1);
+  size_t target = 0;
+  for (Trajectory& t : read.trajectories) {
+    if (!roles.has(t.joint) || t.points.size() < 2) continue;
+    const bool runsBackward = target < backward.size() && backward[target];
+    ++target;
+    const int j = roles[t.joint];
+    const Vec2 d0 = sketch.initial.has(t.joint) ? camera.project(first[j]) - sketch.initial.at(t.joint) : Vec2{0, 0};
+    const Vec2 d1 = sketch.closing.has(t.joint) ? camera.project(last[j]) - sketch.closing.at(t.joint) : Vec2{0, 0};
+    const std::vector<double> u = arcFractions(strokePolyline(t.points));
+    for (size_t i = 0; i < t.points.size(); ++i) {
+      const double w = runsBackward ? 1 - u[i] : u[i];
+      const Vec2 d = d0 * (1 - w) + d1 * w;
+      t.points[i].x += d.x, t.points[i].y += d.y;
+    }
+  }
+  return read;
+}
+
+// Where a frame puts a joint below the floor by more than `slack`, the body
+// is raised by the depth (eased in and out over a few frames), never lowered.
+void liftAboveFloor(Clip& clip, double floor, double slack, int root) {
+  const int n = clip.frameCount;
+  std::vector<double> deficit(n, 0.0);
+  bool any = false;
+  for (int f = 0; f < n; ++f) {
+    double low = std::numeric_limits<double>::infinity();
+    for (const Vec3& p : framePositions(clip, f)) low = std::min(low, p.y);
+    deficit[f] = std::max(0.0, floor - slack - low);
+    any = any || deficit[f] > 0;
+  }
+  if (!any) return;
+  const int reach = 4;
+  std::vector<double> lift(n, 0.0);
+  for (int f = 0; f < n; ++f)
+    for (int g = std::max(0, f - reach); g <= std::min(n - 1, f + reach); ++g) {
+      const double ease = 0.5 + 0.5 * std::cos(M_PI * std::abs(f - g) / (reach + 1));
+      lift[f] = std::max(lift[f], deficit[g] * (std::abs(f - g) <= 1 ? 1.0 : ease));
+    }
+  for (int f = 0; f < n; ++f) clip.translation(f, root).y += lift[f];
 }
 }  // namespace
 
@@ -112,8 +173,12 @@ Expected<RefineResult> refineSegment(const Clip& source, const JointRoles& roles
   // more than 3 px off in half of 160 held-out cases (up to 44 px: dashes, runs).
   Clip segment = source;
   lowPassClip(segment, o.sourceLowPassHz);
-  const SketchCamera camera =
-      o.growCameraToReach ? cameraReachingSketch(source, roles, sketch, givenCamera) : givenCamera;
+  // Read in the drawing's proportions, the camera's scale is the T-pose's:
+  // it is not grown to make a drawn bone reachable.
+  const bool byProportions = o.posture.reading == FigureReading::Proportions;
+  const SketchCamera camera = o.growCameraToReach && !byProportions
+                                  ? cameraReachingSketch(source, roles, sketch, givenCamera)
+                                  : givenCamera;
   const Skeleton& s = *segment.skeleton;
   const int root = roles[SketchJoint::root];
   std::vector<refine_detail::TrajectoryTarget> targets;
@@ -153,17 +218,33 @@ Expected<RefineResult> refineSegment(const Clip& source, const JointRoles& roles
     return holds;
   };
   const std::vector<FootHold> holdsFirst = holdsAt(0), holdsLast = holdsAt(last);
+  PostureDrawing drawing;
+  drawing.tpose = &sketch.tpose;
+  drawing.imprecision = estimateImprecision(sketch.tpose);
+  if (o.plantFeet) drawing.floorHeight = sourceFloor(source);
   PostureReport closing;
-  auto closingPosture = [&] { closing = adjustPosture(ends, last, roles, sketch.closing, camera, po, holdsLast); };
+  auto closingPosture = [&] {
+    closing = adjustPosture(ends, last, roles, sketch.closing, camera, po, holdsLast, drawing);
+  };
   std::thread closingThread;
   if (o.threads >= 2) closingThread = std::thread(closingPosture);
-  r.iterations += adjustPosture(ends, 0, roles, sketch.initial, camera, po, holdsFirst).iterations;
+  r.iterations += adjustPosture(ends, 0, roles, sketch.initial, camera, po, holdsFirst, drawing).iterations;
   // The lines' timing depends on the segment alone: found here while the
   // closing posture runs, it is remembered for the solve (line_timing.cpp).
-  if (o.threads >= 2) (void)refine_detail::matchTargets(source, roles, targets, camera, o.lineTiming);
+  if (o.threads >= 2 && !byProportions)
+    (void)refine_detail::matchTargets(source, roles, targets, camera, o.lineTiming);
   if (o.threads >= 2) closingThread.join();
   else closingPosture();
   r.iterations += closing.iterations;
+  // Read in the drawing's proportions, the lines are followed relative to
+  // the body (linesReadOnTheBody).
+  SketchDocument read;
+  if (byProportions && !targets.empty()) {
+    read = linesReadOnTheBody(sketch, ends, roles, camera, linesBackward);
+    targets.clear();
+    for (size_t i = 0; i < read.trajectories.size(); ++i)
+      targets.push_back(lineTarget(read, i, source, roles, camera, o.keptLineTimes));
+  }
   auto t1 = Clock::now();
   r.clip = blendToEndPoses(segment, keyPoseAt(ends, 0), keyPoseAt(ends, last), o.blendSpace, &roles);
   auto t2 = Clock::now();
@@ -176,9 +257,18 @@ Expected<RefineResult> refineSegment(const Clip& source, const JointRoles& roles
       r.iterations += refine_detail::solveContinuitySpline(r.clip, source, roles, targets, sourceContacts, camera, o);
     }
   }
+  if (byProportions && o.plantFeet) liftAboveFloor(r.clip, drawing.floorHeight, 0.5, root);
   auto t3 = Clock::now();
   r.timing = {ms(t0, t3), ms(t0, t1), ms(t1, t2), ms(t2, t3)};
   r.metrics = measureRefinement(source, r.clip, roles, sketch, camera, o);
+  if (byProportions && !read.trajectories.empty())
+    r.metrics.readTrajectoryErrorPx =
+        trajectoryErrorPx(r.clip, source, roles, read, camera, o.lineTiming, o.keptLineTimes);
+  else
+    r.metrics.readTrajectoryErrorPx = r.metrics.trajectoryErrorPx;
+  r.metrics.initialAgreement = figureAgreement(r.clip, 0, roles, sketch.initial, sketch.tpose, camera, drawing.imprecision);
+  r.metrics.closingAgreement =
+      figureAgreement(r.clip, last, roles, sketch.closing, sketch.tpose, camera, drawing.imprecision);
   // Where each frame was along each line (what an edit keeps; remembered
   // from the solve's own timing, line_timing.cpp).
   for (size_t i = 0; i < targets.size(); ++i)

@@ -94,6 +94,7 @@
 #include "refine/blend.h"
 #include "refine/foot_contact.h"
 #include "refine/line_timing.h"
+#include "refine/metrics.h"
 #include "refine/posture.h"
 #include "sketch/document.h"
 
@@ -195,7 +196,8 @@ struct RefineOptions {
   // Grow the camera's scale where a drawn end-figure bone is longer than the
   // segment's bone can reach under it (refine/fit_camera.h,
   // cameraReachingSketch): without it posture adjustment stops short of the
-  // figure. The camera used is RefineResult::camera.
+  // figure. The camera used is RefineResult::camera. Only for
+  // FigureReading::Positions: read in proportions, the scale is the T-pose's.
   bool growCameraToReach = true;
   // Editing (refine/redraw.h): per sketch trajectory, where each frame was
   // along the line in an earlier refinement (refine/line_timing.h LineTime;
@@ -220,6 +222,13 @@ struct RefineMetrics {
   double keptPlantSkateCm = 0;
   double sourceKeptPlantSkateCm = 0;
   double maxBoneLengthChange = 0;  // max |bone length - source bone length| over frames, file units
+  // The lines as read (PostureOptions::reading Proportions: moved onto the
+  // body by the artist's proportions at their ends, refine.cpp
+  // linesReadOnTheBody; otherwise as drawn), RMS px like trajectoryErrorPx.
+  double readTrajectoryErrorPx = 0;
+  // Each end figure read in the drawing's proportions (refine/metrics.h):
+  // the 2D bone-angle agreement and the bones left unmet.
+  FigureAgreement initialAgreement, closingAgreement;
 };
 
 struct RefineTiming {

@@ -26,10 +26,6 @@ std::shared_ptr<Skeleton> smallSkeleton() {
   add("Tail_L", 0, {0, 0, -10});
   return s;
 }
-Quat axisAngle(Vec3 axis, double rad) {
-  const double h = std::sin(rad / 2), n = length(axis);
-  return {std::cos(rad / 2), axis.x / n * h, axis.y / n * h, axis.z / n * h};
-}
 }  // namespace
 
 TEST(Mirror, PartnersPairLeftAndRightByName) {
@@ -43,10 +39,10 @@ TEST(Mirror, EveryJointLandsOnItsPartnersReflection) {
   Clip c = restClip(s, 2, 1.0 / 30);
   c.name = "test";
   c.translation(1, 0) = {12, 85, -7};
-  c.rotation(1, 0) = axisAngle({0.3, 1, 0.2}, 0.7);
-  c.rotation(1, 2) = axisAngle({1, 0.1, 0.4}, -0.9);
-  c.rotation(1, 4) = axisAngle({0.2, 0.5, 1}, 0.4);
-  c.rotation(1, 6) = axisAngle({0, 0, 1}, 0.3);
+  c.rotation(1, 0) = axisAngle(normalized(Vec3{0.3, 1, 0.2}), 0.7);
+  c.rotation(1, 2) = axisAngle(normalized(Vec3{1, 0.1, 0.4}), -0.9);
+  c.rotation(1, 4) = axisAngle(normalized(Vec3{0.2, 0.5, 1}), 0.4);
+  c.rotation(1, 6) = axisAngle(normalized(Vec3{0, 0, 1}), 0.3);
   const Clip m = mirrorClip(c);
   EXPECT_EQ(m.name, std::string("test") + kMirroredSuffix);
   const std::vector<int> p = mirrorPartners(*s);

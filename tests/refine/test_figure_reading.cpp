@@ -1,0 +1,137 @@
+// Drawings as people make them: a figure in the artist's own proportions is
+// read by its bones' directions and foreshortening against its T-pose
+// (refine/posture.h FigureReading::Proportions), so refinement keeps a
+// natural 3D pose and the feet on the floor instead of bending the body to
+// meet drawn lengths.
+#include <gtest/gtest.h>
+
+#include "../test_util.h"
+#include "bench/artist_sketch.h"
+#include "motion/bvh.h"
+#include "refine/metrics.h"
+#include "refine/refine.h"
+#include "sketch/figure_reading.h"
+
+using namespace ms;
+
+namespace {
+Clip load(const std::string& name) {
+  auto c = loadBvhClip(ms::test::sharedDataDir() + "/" + name + ".bvh");
+  EXPECT_TRUE(c.ok());
+  return c.ok() ? *c : Clip{};
+}
+
+// A sketch of `truth` as an artist of `style` draws it (exact, no noise),
+// with lines on the root and the right ankle.
+SketchDocument artistSketch(const Clip& truth, const JointRoles& roles, const bench::ArtistStyle& style,
+                            SketchCamera& camera, double yaw) {
+  camera = cameraForClip(truth, 0, yaw, 8, 1000.0);
+  const Clip drawn = bench::withArtistProportions(truth, roles, style);
+  return sketchFromClip(drawn, roles, camera, {SketchJoint::root, SketchJoint::r_ankle});
+}
+
+double medianOf(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v[v.size() / 2];
+}
+}  // namespace
+
+TEST(FigureReading, ADrawnBoneIsItsDirectionAndForeshorteningAgainstTheTPose) {
+  Figure tpose, posture;
+  tpose.set(SketchJoint::l_hip, {100, 100});
+  tpose.set(SketchJoint::l_knee, {100, 300});
+  posture.set(SketchJoint::l_hip, {0, 0});
+  posture.set(SketchJoint::l_knee, {60, 80});
+  auto b = readDrawnBone(posture, tpose, SketchJoint::l_hip, SketchJoint::l_knee);
+  ASSERT_TRUE(b.has_value());
+  EXPECT_DOUBLE_EQ(b->foreshortening, 0.5);
+  EXPECT_DOUBLE_EQ(b->direction.x, 0.6);
+  EXPECT_DOUBLE_EQ(b->direction.y, 0.8);
+  // A missing joint or a T-pose bone under a pixel: nothing to read.
+  EXPECT_FALSE(readDrawnBone(posture, tpose, SketchJoint::l_knee, SketchJoint::l_ankle));
+  tpose.set(SketchJoint::l_knee, {100, 100.5});
+  EXPECT_FALSE(readDrawnBone(posture, tpose, SketchJoint::l_hip, SketchJoint::l_knee));
+}
+
+TEST(FigureReading, ATPoseTellsHowPreciselyItWasDrawn) {
+  MS_REQUIRE_SHARED_DATA();
+  const Clip c = load("dataset-1_walk_normal_001");
+  const JointRoles roles = *mapJointRoles(*c.skeleton);
+  const Figure exact = frontalTPose(c, roles, 0, 2.5, {800, 500});
+  const DrawingImprecision e = estimateImprecision(exact);
+  EXPECT_LT(e.lengthSigma, 0.02);
+  EXPECT_LT(e.jitterPx, 0.5);
+  // A hand's noise shows, and more of it shows more.
+  double sigma[2], jitter[2];
+  for (int k = 0; k < 2; ++k) {
+    double s = 0, j = 0;
+    for (unsigned seed = 1; seed <= 20; ++seed) {
+      Figure f = exact;
+      std::mt19937 rng(seed);
+      addFigureNoise(f, rng, k ? 0.15 : 0.05, k ? 8 : 2);
+      const DrawingImprecision n = estimateImprecision(f);
+      s += n.lengthSigma, j += n.jitterPx;
+    }
+    sigma[k] = s / 20, jitter[k] = j / 20;
+  }
+  EXPECT_GT(sigma[0], e.lengthSigma + 0.01);
+  EXPECT_GT(sigma[1], sigma[0] * 1.8);
+  EXPECT_GT(jitter[0], 0.8);
+  EXPECT_GT(jitter[1], jitter[0] * 2.5);
+  // No limbs at all: the defaults.
+  EXPECT_DOUBLE_EQ(estimateImprecision(Figure{}).lengthSigma, DrawingImprecision{}.lengthSigma);
+}
+
+// The source segment is the performance drawn, so the honest refinement
+// changes nearly nothing; drawn with long legs and a long torso, the
+// positional reading bends and lifts the body to meet the drawn joints.
+TEST(FigureReading, AnArtistsProportionsDoNotBendTheBody) {
+  MS_REQUIRE_SHARED_DATA();
+  const Clip walk = load("dataset-1_walk_normal_001");
+  const JointRoles roles = *mapJointRoles(*walk.skeleton);
+  const Clip truth = subClip(walk, 40, 99);
+  bench::ArtistStyle style;
+  style.legs = 1.4, style.torso = 1.25, style.hips = 1.2, style.head = 1.3;
+  SketchCamera camera;
+  const SketchDocument sketch = artistSketch(truth, roles, style, camera, 35);
+  const std::vector<double> lowSource = bench::lowestJointHeights(truth);
+  double pose[2], lift[2];
+  int unmet = 0;
+  for (int k = 0; k < 2; ++k) {
+    RefineOptions o;
+    o.posture.reading = k == 0 ? FigureReading::Proportions : FigureReading::Positions;
+    auto r = refineSegment(truth, roles, sketch, camera, o);
+    ASSERT_TRUE(r.ok()) << r.error().str();
+    const int last = truth.frameCount - 1;
+    pose[k] = 0.5 * (bench::poseAngleDegrees(r->clip, 0, truth, 0, roles) +
+                     bench::poseAngleDegrees(r->clip, last, truth, last, roles));
+    lift[k] = medianOf(bench::lowestJointHeights(r->clip)) - medianOf(lowSource);
+    if (k == 0) {
+      unmet = int(r->metrics.initialAgreement.unmet.size() + r->metrics.closingAgreement.unmet.size());
+      EXPECT_EQ(r->camera.scale, camera.scale) << "the T-pose's scale, not grown";
+      EXPECT_LT(r->metrics.initialAgreement.meanAngleDegrees, 2.0);
+      EXPECT_LT(r->metrics.closingAgreement.meanAngleDegrees, 2.0);
+    }
+  }
+  EXPECT_LT(pose[0], 3.0) << "read in proportions, the pose stays the one drawn";
+  EXPECT_GT(pose[1], pose[0] + 3.0) << "the positional reading bends the body to meet the drawn lengths";
+  EXPECT_LT(std::abs(lift[0]), 1.5) << "feet stay on the floor";
+  EXPECT_LE(unmet, 2);
+}
+
+// Drawn in the skeleton's own proportions, exactly, a figure is met to the
+// pixel as before.
+TEST(FigureReading, AnExactProjectionIsStillMetToThePixel) {
+  MS_REQUIRE_SHARED_DATA();
+  const Clip walk = load("dataset-1_walk_normal_001");
+  const JointRoles roles = *mapJointRoles(*walk.skeleton);
+  const Clip truth = subClip(walk, 40, 99);
+  const Clip source = perturbJoints(truth, roles, {SketchJoint::l_wrist, SketchJoint::r_knee}, 12);
+  SketchCamera camera;
+  const SketchDocument sketch = artistSketch(truth, roles, bench::ArtistStyle{}, camera, 120);
+  auto r = refineSegment(source, roles, sketch, camera, RefineOptions{});
+  ASSERT_TRUE(r.ok()) << r.error().str();
+  EXPECT_LT(r->metrics.initialErrorPx, 3.0);
+  EXPECT_LT(r->metrics.closingErrorPx, 3.0);
+  EXPECT_TRUE(r->metrics.initialAgreement.unmet.empty());
+}
