@@ -59,6 +59,7 @@ inline bool parseRefineKnob(char** argv, int& i, RefineOptions& o) {
     auto b = blendSpaceFromName(argv[++i]);  // refine/blend.h; anything else: the default
     o.blendSpace = b ? *b : BlendSpace::Character;
   } else if (is("--grow-camera")) o.growCameraToReach = integer() != 0;
+  else if (is("--figures")) o.posture.reading = figureReadingFromName(argv[++i]).value_or(FigureReading::Proportions);
   else if (is("--plant-feet")) o.plantFeet = integer() != 0;
   else if (is("--movable-plants")) o.movablePlants = integer() != 0;
   else if (is("--foot-intent")) o.drawnFeetOverridePlants = integer() != 0;

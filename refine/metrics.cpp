@@ -42,7 +42,8 @@ FigureAgreement figureAgreement(const Clip& clip, int frame, const JointRoles& r
                                 const Figure& tpose, const SketchCamera& camera, const DrawingImprecision& imp) {
   FigureAgreement a;
   const std::vector<Vec3> P = framePositions(clip, frame);
-  for (auto [parent, child] : sketchBones()) {
+  for (int k = 0; k < 15; ++k) {  // the stick figure's bones (a frontal T-pose shows no foot's length)
+    auto [parent, child] = sketchBones()[k];
     if (!roles.has(parent) || !roles.has(child)) continue;
     const std::optional<DrawnBone> drawn = readDrawnBone(figure, tpose, parent, child);
     if (!drawn) continue;

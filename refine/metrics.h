@@ -30,7 +30,7 @@ struct BoneTolerance {
 BoneTolerance boneTolerance(const DrawnBone& bone, const DrawingImprecision& imprecision);
 
 // How a posture agrees with a figure read in the drawing's own proportions:
-// per drawn posture bone (the 15 of the stick figure and the toes), the
+// per drawn posture bone (the 15 of the stick figure), the
 // projected bone's direction and foreshortening (projected length over the
 // scale times its 3D length) against the drawn ones (the foreshortening
 // capped at 1: no bone is longer than itself).

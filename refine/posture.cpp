@@ -179,19 +179,33 @@ struct DrawnBoneResidual {
   }
 };
 
-// Where the root stands across the view (canvas x): r = w (Pi(root).x - x')   [1, px]
-struct RootAcrossResidual {
-  static constexpr int kResiduals = 1;
+// Where the root stands on the canvas: r = w (Pi(root) - s')   [2, px]
+// (the body's height is held by RootHeightResidual and the feet, so a root
+// drawn higher or lower is met by moving in depth, or left).
+struct RootPlaceResidual {
+  static constexpr int kResiduals = 2;
   Chain chain;  // to the root
   CameraParams camera;
-  double x = 0, weight = 0;
+  double target[2] = {0, 0};
+  double weight = 0;
   template <typename T>
   bool operator()(T const* const* p, T* r) const {
     std::array<T, 3 * kMaxChainLinks> P;
     chainPositions(chain, p, P.data());
     T c[2];
     camera.project(&P[3 * (chain.links.size() - 1)], c);
-    r[0] = T(weight) * (c[0] - T(x));
+    r[0] = T(weight) * (c[0] - T(target[0]));
+    r[1] = T(weight) * (c[1] - T(target[1]));
+    return true;
+  }
+};
+
+// The body keeps its height: r = w dt.y   [1, cm] on the translation delta.
+struct RootHeightResidual {
+  double weight = 0;
+  template <typename T>
+  bool operator()(const T* dt, T* r) const {
+    r[0] = T(weight) * dt[1];
     return true;
   }
 };
@@ -222,7 +236,9 @@ int addDrawnFigureTerms(ceres::Problem& problem, FrameDeltas& d, const Clip& cli
   const CameraParams cam = CameraParams::from(camera);
   const std::vector<Vec3> P = framePositions(clip, frame);
   int added = 0;
-  for (auto [a, b] : sketchBones()) {
+  // The 15 stick-figure bones: a frontal T-pose shows no foot's length (the toes point at the viewer).
+  for (int k = 0; k < 15; ++k) {
+    auto [a, b] = sketchBones()[k];
     if (!roles.has(a) || !roles.has(b) || !isDescendantOrSelf(s, roles[b], root)) continue;
     const std::optional<DrawnBone> drawn = readDrawnBone(fig, *drawing.tpose, a, b);
     if (!drawn) continue;
@@ -250,8 +266,12 @@ int addDrawnFigureTerms(ceres::Problem& problem, FrameDeltas& d, const Clip& cli
     Chain c = buildChain(clip, frame, root, root, active);
     const int blocks = chainBlockCount(c);
     auto params = chainBlocks(d, c);
-    problem.AddResidualBlock(makeChainCost(RootAcrossResidual{std::move(c), cam, fig.at(SketchJoint::root).x, o.joint}, blocks),
+    const Vec2 at = fig.at(SketchJoint::root);
+    problem.AddResidualBlock(makeChainCost(RootPlaceResidual{std::move(c), cam, {at.x, at.y}, o.joint}, blocks),
                              nullptr, params);
+    problem.AddResidualBlock(new ceres::AutoDiffCostFunction<RootHeightResidual, 1, 3>(
+                                 new RootHeightResidual{o.bodyHeight}),
+                             nullptr, d.translation());
     ++added;
   }
   if (std::isfinite(drawing.floorHeight) && o.belowFloor > 0 && added > 0)

@@ -29,7 +29,8 @@ namespace ms {
 //     foreshortening against the drawing's T-pose (sketch/figure_reading.h),
 //     each within the drawing's own imprecision (refine/metrics.h
 //     boneTolerance; a dead zone, so the pose changes only as much as the
-//     drawing asks), plus where the root stands across the view; feet held
+//     drawing asks), plus where the root stands (met across the view and in
+//     depth, the body keeping its height); feet held
 //     on the floor, no joint below it. The artist's proportions cancel: no
 //     knee bends and no spine leans to meet a drawn length.
 //   Positions: the drawn joint positions (`joint`) with the paper's terms,
@@ -49,6 +50,8 @@ struct PostureOptions {
   double drawnForeshortening = 20.0;
   double drawnFootHold = 5.0;
   double belowFloor = 10.0;
+  double bodyHeight = 2.0;  // Proportions: per cm of the body's height change (the root's drawn place is met
+                            // across the view and in depth; the feet decide the height)
   double angleProximal = 20.0;  // w1, per radian (upper arm, thigh; torso, neck)
   double angleDistal = 20.0;    // w2, per radian (forearm, shin)
   double ratio = 5.0;           // w3, per unit of S1/S2 - 1

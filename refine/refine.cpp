@@ -66,6 +66,49 @@ SketchDocument linesReadOnTheBody(const SketchDocument& sketch, const Clip& ends
   return read;
 }
 
+// Read in the drawing's proportions, where the figures stand is their roots,
+// not their joints' centroid (which the artist's proportions move): the
+// camera's offset moves by the mean of the two ends' drawn root less the
+// source's projected root. Rotation and scale are kept.
+SketchCamera placedOnRoots(const Clip& source, const JointRoles& roles, const SketchDocument& sketch,
+                           SketchCamera camera) {
+  const int root = roles[SketchJoint::root];
+  Vec2 shift{0, 0};
+  int n = 0;
+  if (sketch.initial.has(SketchJoint::root))
+    shift = shift + (sketch.initial.at(SketchJoint::root) - camera.project(framePositions(source, 0)[root])), ++n;
+  if (sketch.closing.has(SketchJoint::root))
+    shift = shift + (sketch.closing.at(SketchJoint::root) -
+                     camera.project(framePositions(source, source.frameCount - 1)[root])),
+    ++n;
+  if (n) camera.offset = camera.offset + shift * (1.0 / n);
+  return camera;
+}
+
+// How precisely the drawing was made (sketch/figure_reading.h), with a
+// second witness: a T-pose whose bones keep the skeleton's proportions
+// bone for bone (an exact projection) was drawn to that precision, however
+// unequal the skeleton's own left and right limbs are.
+DrawingImprecision drawingImprecision(const Figure& tpose, const Clip& source, const JointRoles& roles) {
+  DrawingImprecision imp = estimateImprecision(tpose);
+  const std::vector<Vec3> P = framePositions(source, 0);
+  std::vector<double> ratio;
+  double drawn = 0, full = 0;
+  for (int k = 0; k < 15; ++k) {
+    auto [a, b] = sketchBones()[k];
+    if (!roles.has(a) || !roles.has(b) || !tpose.has(a) || !tpose.has(b)) continue;
+    const double l2 = length(tpose.at(b) - tpose.at(a)), l3 = length(P[roles[b]] - P[roles[a]]);
+    if (!(l3 > 1e-9)) continue;
+    ratio.push_back(l2 / l3), drawn += l2, full += l3;
+  }
+  if (ratio.size() < 8 || !(drawn > 0)) return imp;
+  const double scale = drawn / full;
+  double e2 = 0;
+  for (double r : ratio) e2 += (r / scale - 1) * (r / scale - 1);
+  imp.lengthSigma = std::min(imp.lengthSigma, std::sqrt(e2 / double(ratio.size())));
+  return imp;
+}
+
 // Where a frame puts a joint below the floor by more than `slack`, the body
 // is raised by the depth (eased in and out over a few frames), never lowered.
 void liftAboveFloor(Clip& clip, double floor, double slack, int root) {
@@ -176,9 +219,9 @@ Expected<RefineResult> refineSegment(const Clip& source, const JointRoles& roles
   // Read in the drawing's proportions, the camera's scale is the T-pose's:
   // it is not grown to make a drawn bone reachable.
   const bool byProportions = o.posture.reading == FigureReading::Proportions;
-  const SketchCamera camera = o.growCameraToReach && !byProportions
-                                  ? cameraReachingSketch(source, roles, sketch, givenCamera)
-                                  : givenCamera;
+  const SketchCamera camera = byProportions            ? placedOnRoots(source, roles, sketch, givenCamera)
+                              : o.growCameraToReach ? cameraReachingSketch(source, roles, sketch, givenCamera)
+                                                    : givenCamera;
   const Skeleton& s = *segment.skeleton;
   const int root = roles[SketchJoint::root];
   std::vector<refine_detail::TrajectoryTarget> targets;
@@ -220,7 +263,7 @@ Expected<RefineResult> refineSegment(const Clip& source, const JointRoles& roles
   const std::vector<FootHold> holdsFirst = holdsAt(0), holdsLast = holdsAt(last);
   PostureDrawing drawing;
   drawing.tpose = &sketch.tpose;
-  drawing.imprecision = estimateImprecision(sketch.tpose);
+  drawing.imprecision = drawingImprecision(sketch.tpose, source, roles);
   if (o.plantFeet) drawing.floorHeight = sourceFloor(source);
   PostureReport closing;
   auto closingPosture = [&] {
