@@ -15,7 +15,7 @@ endfunction()
 
 ms_add_test(test_motion
   SOURCES motion/test_math.cpp motion/test_bvh.cpp motion/test_clip_ops.cpp motion/test_joint_roles.cpp
-          motion/test_library.cpp motion/test_gltf_write.cpp
+          motion/test_library.cpp motion/test_gltf_write.cpp motion/test_key_poses.cpp
   LIBS ms_motion nlohmann_json::nlohmann_json TinyGLTF::TinyGLTF LABELS unit)
 ms_add_test(test_sketch SOURCES sketch/test_document.cpp sketch/test_saved_motion.cpp LIBS ms_sketch nlohmann_json::nlohmann_json LABELS unit)
 

@@ -1,0 +1,152 @@
+// Sections: per-segment error; greedy insertion; pruning pass.
+#include "motion/key_extract.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "motion/forward_kinematics.h"
+
+namespace ms {
+
+namespace {
+
+using detail::KeyRef;
+
+struct Extractor {
+  const Clip& clip;
+  const FootRig* rig;
+  const std::vector<std::uint8_t>& planted;
+  const KeyInterpolationOptions& interp;
+  int J = 0;
+  std::vector<Vec3> source;  // frames x joints, world positions
+  // Scratch for one segment: local T / R and world positions.
+  std::vector<Vec3> T, P;
+  std::vector<Quat> R;
+  std::vector<Vec3> rotT, traT, limbT;  // the clip's own tangents (KeyTangents::captured)
+
+  KeyRef ref(int f) const {
+    const bool tangents = !rotT.empty();
+    return {f,
+            &clip.translation(f, 0),
+            &clip.rotation(f, 0),
+            planted.empty() ? nullptr : &planted[size_t(f) * 2],
+            tangents ? &rotT[size_t(f) * J] : nullptr,
+            tangents ? &traT[size_t(f) * J] : nullptr,
+            limbT.empty() ? nullptr : &limbT[size_t(f) * kLimbCount * 2]};
+  }
+
+  // Errors of the frames of segment s of `keys` into err (indexed by frame).
+  void segmentErrors(const std::vector<KeyRef>& keys, int s, std::vector<double>& err) {
+    const int f0 = keys[s].frame, f1 = keys[s + 1].frame, frames = f1 - f0 + 1;
+    if (T.size() < size_t(frames) * J) {
+      T.resize(size_t(frames) * J);
+      R.resize(size_t(frames) * J);
+    }
+    detail::interpolateSegment(*clip.skeleton, keys, s, rig, interp, T.data(), R.data());
+    for (int i = 0; i < frames; ++i) {
+      poseWorldPositions(*clip.skeleton, &T[size_t(i) * J], &R[size_t(i) * J], P.data());
+      const Vec3* src = &source[size_t(f0 + i) * J];
+      double e = 0;
+      for (int j = 0; j < J; ++j) {
+        const Vec3 d = P[j] - src[j];
+        e = std::max(e, dot(d, d));
+      }
+      err[f0 + i] = std::sqrt(e);
+    }
+  }
+
+  void segmentsErrors(const std::vector<KeyRef>& keys, int s0, int s1, std::vector<double>& err) {
+    for (int s = std::max(0, s0); s <= std::min(s1, int(keys.size()) - 2); ++s) segmentErrors(keys, s, err);
+  }
+};
+
+}  // namespace
+
+KeyExtraction extractKeyPoses(const Clip& clip, const FootRig* rig, const std::vector<std::uint8_t>& planted,
+                              const KeyExtractionOptions& o) {
+  KeyExtraction out;
+  const int n = clip.frameCount;
+  if (n == 0) return out;
+  if (n == 1) {
+    out.keys = {0};
+    return out;
+  }
+  Extractor x{clip, rig, planted, o.interpolation, clip.jointCount(), {}, {}, {}, {}, {}, {}, {}};
+  if (o.interpolation.tangents == KeyTangents::captured) {
+    clipTangents(clip, x.rotT, x.traT, o.tangentHalfWindow);
+    if (rig) x.limbT = clipLimbTangents(clip, *rig, o.tangentHalfWindow);
+  }
+  x.source.resize(size_t(n) * x.J);
+  x.P.resize(x.J);
+  for (int f = 0; f < n; ++f)
+    poseWorldPositions(*clip.skeleton, &clip.translation(f, 0), &clip.rotation(f, 0), &x.source[size_t(f) * x.J]);
+
+  // Greedy insertion at the worst frame. A new key k changes the tangents
+  // of keys k-wide..k+wide, so segments k-1-wide..k+wide.
+  const int wide = tangentReach(o.interpolation, !x.rotT.empty());
+  std::vector<KeyRef> keys = {x.ref(0), x.ref(n - 1)};
+  std::vector<double> err(n, 0.0);
+  x.segmentsErrors(keys, 0, 0, err);
+  for (;;) {
+    const int worst = int(std::max_element(err.begin(), err.end()) - err.begin());
+    if (err[worst] <= o.maxError) break;
+    auto it = std::lower_bound(keys.begin(), keys.end(), worst, [](const KeyRef& k, int f) { return k.frame < f; });
+    if (it != keys.end() && it->frame == worst) break;  // a key already: cannot improve (not expected)
+    const int k = int(it - keys.begin());
+    keys.insert(keys.begin() + k, x.ref(worst));
+    x.segmentsErrors(keys, k - 1 - wide, k + wide, err);
+  }
+
+  // Pruning: drop a key where the merged neighbourhood stays within tolerance.
+  // Keys are tried from the one whose neighbourhood errs least.
+  if (o.method == KeyExtractionMethod::greedyPrune && keys.size() > 2) {
+    std::vector<double> trial = err;
+    bool removed = true;
+    while (removed) {
+      removed = false;
+      for (int k = 1; k + 1 < int(keys.size()); ++k) {
+        std::vector<KeyRef> without = keys;
+        without.erase(without.begin() + k);
+        // Removing key k changes segments k-1-wide..k-1+wide of the shorter list.
+        const int s0 = std::max(0, k - 1 - wide), s1 = std::min(int(without.size()) - 2, k - 1 + wide);
+        const int f0 = without[s0].frame, f1 = without[s1 + 1].frame;
+        x.segmentsErrors(without, s0, s1, trial);
+        const bool ok = *std::max_element(trial.begin() + f0, trial.begin() + f1 + 1) <= o.maxError;
+        if (ok) {
+          std::copy(trial.begin() + f0, trial.begin() + f1 + 1, err.begin() + f0);
+          keys = std::move(without);
+          removed = true;
+          --k;
+        } else {
+          std::copy(err.begin() + f0, err.begin() + f1 + 1, trial.begin() + f0);
+        }
+      }
+    }
+  }
+  for (const KeyRef& k : keys) out.keys.push_back(k.frame);
+  out.worstFrame = int(std::max_element(err.begin(), err.end()) - err.begin());
+  out.maxError = err[out.worstFrame];
+  return out;
+}
+
+double maxJointDistance(const Clip& a, const Clip& b, int* worstFrame) {
+  const int n = std::min(a.frameCount, b.frameCount), J = std::min(a.jointCount(), b.jointCount());
+  std::vector<Vec3> pa(a.jointCount()), pb(b.jointCount());
+  double worst = 0;
+  int at = 0;
+  for (int f = 0; f < n; ++f) {
+    poseWorldPositions(*a.skeleton, &a.translation(f, 0), &a.rotation(f, 0), pa.data());
+    poseWorldPositions(*b.skeleton, &b.translation(f, 0), &b.rotation(f, 0), pb.data());
+    for (int j = 0; j < J; ++j) {
+      const double d = length(pa[j] - pb[j]);
+      if (d > worst) {
+        worst = d;
+        at = f;
+      }
+    }
+  }
+  if (worstFrame) *worstFrame = at;
+  return worst;
+}
+
+}  // namespace ms

@@ -1,0 +1,121 @@
+// A motion as key poses, and the motion interpolated through them (paper
+// 000, section 2.3, InterpolationBox). Interpolation, per joint:
+//   rotations: a cubic Hermite curve in the tangent space of the segment's
+//     first key, q(u) = q_a exp(h(u)), h(0) = 0, h(1) = log(q_a^-1 q_b), end
+//     tangents the keys' angular velocities by the non-uniform Catmull-Rom
+//     (Bessel) rule, so the curve passes every key without stopping there
+//     and its velocity is continuous through keys (to first order in the
+//     angle between neighbouring keys);
+//   translations (the root's path): the same cubic Hermite on the vectors.
+// Keys keep their frame numbers (timing). A foot planted at both keys of a
+// segment, within `plantRadius` of the same spot, is held there through the
+// segment by two-bone leg IK (its world rotation slerped between the keys').
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <span>
+#include <vector>
+
+#include "motion/clip.h"
+#include "motion/foot_plant.h"
+
+namespace ms {
+
+struct KeyPoseTrack {
+  std::shared_ptr<const Skeleton> skeleton;
+  double frameTime = 1.0 / 30.0;  // seconds per frame
+  int frameCount = 0;             // frames of the motion the keys make
+  std::vector<int> frames;        // key frame numbers, strictly increasing, in [0, frameCount)
+  std::vector<Vec3> translations;  // keys x joints, local (file units)
+  std::vector<Quat> rotations;     // keys x joints, local
+  std::vector<std::uint8_t> planted;  // keys x 2 (left, right foot), 1 = planted
+  // Optional tangents (KeyTangents::captured): keys x joints, per frame; a
+  // rotation's as an angular velocity in the key's own joint frame
+  // (radians per frame), a translation's in file units per frame.
+  std::vector<Vec3> rotationTangents, translationTangents;
+  // keys x kLimbCount x 2: each limb end's world velocity (file units per
+  // frame) and angular velocity in its own world frame (radians per frame).
+  std::vector<Vec3> limbTangents;
+
+  int keyCount() const { return int(frames.size()); }
+  int jointCount() const { return skeleton ? skeleton->jointCount() : 0; }
+  Vec3* keyTranslations(int k) { return &translations[size_t(k) * jointCount()]; }
+  Quat* keyRotations(int k) { return &rotations[size_t(k) * jointCount()]; }
+  const Vec3* keyTranslations(int k) const { return &translations[size_t(k) * jointCount()]; }
+  const Quat* keyRotations(int k) const { return &rotations[size_t(k) * jointCount()]; }
+};
+
+// Tangents at a key: the derivative of the polynomial through it and its
+// neighbours, one each side (non-uniform Catmull-Rom / Bessel) or two each
+// side (a fourth-order estimate: on captured walks, the same tolerance
+// needs about a quarter fewer keys; docs/keys.md).
+// captured: each key carries its own tangent (the capture's velocity at
+// that frame, like the tangent handles of an animation tool's key), where
+// the track has them; the others fall back to fivePoint.
+enum class KeyTangents { catmullRom, fivePoint, captured };
+
+struct KeyInterpolationOptions {
+  KeyTangents tangents = KeyTangents::captured;
+  bool holdPlantedFeet = true;
+  double plantRadius = 4.0;  // cm: a foot planted at both keys, this close horizontally, is held
+  // Ankles and wrists follow their own curves in world space (two-bone IK)
+  // instead of the end of the interpolated joint chain; errors along a
+  // chain of interpolated rotations add up at its end (docs/keys.md).
+  bool limbPaths = false;
+};
+
+// Keys at `frames` (sorted, unique, in range) of a clip, with its planted
+// feet (`planted`: frames x 2 from detectPlantedFeet, or empty for none).
+// With `tangents` (captured), each key also takes the clip's velocity at its frame.
+// rig (may be null) is needed for the limb tangents.
+// The tangents are fitted over 2 * tangentHalfWindow + 1 frames (clipTangents).
+constexpr int kTangentHalfWindow = 1;
+KeyPoseTrack keyPoseTrack(const Clip& clip, std::span<const int> frames, std::span<const std::uint8_t> planted = {},
+                          KeyTangents tangents = KeyTangents::captured, const FootRig* rig = nullptr,
+                          int tangentHalfWindow = kTangentHalfWindow);
+
+// The clip's velocity at every frame (frames x joints each), as
+// KeyPoseTrack's tangents: the slope of the least-squares line through the
+// frames within halfWindow (1 = central differences), one-sided at the ends.
+void clipTangents(const Clip& clip, std::vector<Vec3>& rotationTangents, std::vector<Vec3>& translationTangents,
+                  int halfWindow = kTangentHalfWindow);
+// Limb-end velocities of every frame (frames x kLimbCount x 2), as limbTangents.
+std::vector<Vec3> clipLimbTangents(const Clip& clip, const FootRig& rig, int halfWindow = kTangentHalfWindow);
+
+// The motion through the keys: track.frameCount frames (before the first
+// key and after the last, that key's pose is held). rig may be null.
+Clip buildKeyPoseClip(const KeyPoseTrack& track, const FootRig* rig, const KeyInterpolationOptions& options = {});
+
+// Re-interpolates, in place, the frames that depend on key `key` (after it
+// was edited): from key-3 to key+3 (with fivePoint tangents; key-2 to
+// key+2 with catmullRom). `clip` is a previous buildKeyPoseClip of
+// the same key frames.
+void rebuildAroundKey(const KeyPoseTrack& track, int key, const FootRig* rig, const KeyInterpolationOptions& options,
+                      Clip& clip);
+
+// How many keys each side a key's tangent reads (captured tangents: none,
+// where every key has its own).
+inline int tangentReach(const KeyInterpolationOptions& o, bool everyKeyHasTangents = false) {
+  if (o.tangents == KeyTangents::captured && everyKeyHasTangents) return 0;
+  return o.tangents == KeyTangents::catmullRom ? 1 : 2;
+}
+
+namespace detail {
+// One key as the interpolation reads it.
+struct KeyRef {
+  int frame = 0;
+  const Vec3* translations = nullptr;  // #joints
+  const Quat* rotations = nullptr;     // #joints
+  const std::uint8_t* planted = nullptr;  // 2 flags, or null
+  const Vec3* rotationTangents = nullptr;     // #joints, or null (derived from the neighbours)
+  const Vec3* translationTangents = nullptr;  // #joints, or null
+  const Vec3* limbTangents = nullptr;         // kLimbCount x (position, rotation) velocities, or null
+};
+// Writes frames keys[s].frame .. keys[s+1].frame of segment s into T / R
+// (pointers to that first frame's row; rows of #joints). Needs K >= 2.
+void interpolateSegment(const Skeleton& skeleton, std::span<const KeyRef> keys, int s, const FootRig* rig,
+                        const KeyInterpolationOptions& options, Vec3* T, Quat* R);
+}  // namespace detail
+
+}  // namespace ms
