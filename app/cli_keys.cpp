@@ -107,7 +107,10 @@ int runExtract(const KeysArgs& a) {
   Rigging rig = rigging(*clip->skeleton);
   KeyExtractionOptions o;
   o.maxError = a.maxError;
-  o.method = a.method == "greedy" ? KeyExtractionMethod::greedy : KeyExtractionMethod::greedyPrune;
+  o.method = a.method == "greedy"      ? KeyExtractionMethod::greedy
+             : a.method == "bottom-up" ? KeyExtractionMethod::bottomUp
+             : a.method == "fewest"    ? KeyExtractionMethod::fewest
+                                       : KeyExtractionMethod::greedyPrune;
   o.interpolation.holdPlantedFeet = !a.noFeet;
   std::vector<std::uint8_t> planted;
   if (rig.rig && !a.noFeet) planted = detectPlantedFeet(*clip, *rig.rig);
@@ -238,8 +241,9 @@ void addKeysCommands(CLI::App& app, Registry& reg) {
   ex->add_option("clip", ka->clip, "A library clip name or a BVH file")->required();
   ex->add_option("--db", ka->db, "Library file (default $MOTIONSKETCH_DB or the user data folder)");
   ex->add_option("--max-error", ka->maxError, "Largest joint distance allowed at any frame, cm (default 2)");
-  ex->add_option("--method", ka->method, "greedy-prune (default) or greedy (no pruning pass)")
-      ->check(CLI::IsMember({"greedy-prune", "greedy"}));
+  ex->add_option("--method", ka->method,
+                 "greedy-prune (default), greedy (no pruning pass), bottom-up (merging), fewest (both, fewer kept)")
+      ->check(CLI::IsMember({"greedy-prune", "greedy", "bottom-up", "fewest"}));
   ex->add_flag("--no-feet", ka->noFeet, "Do not hold planted feet between keys");
   ex->add_flag("--json", ka->json, "Print one JSON object on stdout");
   reg.add(ex, [ka] { return runExtract(*ka); });

@@ -3,6 +3,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <queue>
 
 #include "motion/forward_kinematics.h"
 
@@ -21,7 +23,7 @@ struct Extractor {
   std::vector<Vec3> source;  // frames x joints, world positions
   // Scratch for one segment: local T / R and world positions.
   std::vector<Vec3> T, P;
-  std::vector<Quat> R;
+  std::vector<Quat> R, W;
   std::vector<Vec3> rotT, traT, limbT;  // the clip's own tangents (KeyTangents::captured)
 
   KeyRef ref(int f) const {
@@ -44,7 +46,7 @@ struct Extractor {
     }
     detail::interpolateSegment(*clip.skeleton, keys, s, rig, interp, T.data(), R.data());
     for (int i = 0; i < frames; ++i) {
-      poseWorldPositions(*clip.skeleton, &T[size_t(i) * J], &R[size_t(i) * J], P.data());
+      poseWorldPositions(*clip.skeleton, &T[size_t(i) * J], &R[size_t(i) * J], P.data(), W.data());
       const Vec3* src = &source[size_t(f0 + i) * J];
       double e = 0;
       for (int j = 0; j < J; ++j) {
@@ -55,15 +57,87 @@ struct Extractor {
     }
   }
 
+  // Largest error of the frames strictly between a and b with only those two
+  // as keys (captured tangents: nothing else matters); stops above `stop`.
+  double pairError(int a, int b, double stop, std::vector<double>* err = nullptr) {
+    const KeyRef pair[2] = {ref(a), ref(b)};
+    const int frames = b - a + 1;
+    if (T.size() < size_t(frames) * J) {
+      T.resize(size_t(frames) * J);
+      R.resize(size_t(frames) * J);
+    }
+    detail::interpolateSegment(*clip.skeleton, pair, 0, rig, interp, T.data(), R.data());
+    double worst = 0;
+    for (int i = 1; i < frames - 1; ++i) {
+      poseWorldPositions(*clip.skeleton, &T[size_t(i) * J], &R[size_t(i) * J], P.data(), W.data());
+      const Vec3* src = &source[size_t(a + i) * J];
+      double e = 0;
+      for (int j = 0; j < J; ++j) {
+        const Vec3 d = P[j] - src[j];
+        e = std::max(e, dot(d, d));
+      }
+      e = std::sqrt(e);
+      if (err) (*err)[a + i] = e;
+      worst = std::max(worst, e);
+      if (worst > stop) return worst;
+    }
+    return worst;
+  }
+
   void segmentsErrors(const std::vector<KeyRef>& keys, int s0, int s1, std::vector<double>& err) {
     for (int s = std::max(0, s0); s <= std::min(s1, int(keys.size()) - 2); ++s) segmentErrors(keys, s, err);
   }
 };
 
+// Bottom-up merging (Keogh, Chu, Hart & Pazzani, "An online algorithm for
+// segmenting time series", ICDM 2001: every frame a key, then the key whose
+// removal costs least goes, while that cost is within tolerance). With
+// captured tangents removing key k changes only the segment from its
+// previous to its next key, so each step re-prices just the two neighbours.
+std::vector<int> bottomUp(Extractor& x, int n, double tol) {
+  std::vector<int> prev(n), next(n);
+  for (int f = 0; f < n; ++f) {
+    prev[f] = f - 1;
+    next[f] = f + 1;
+  }
+  std::vector<double> cost(n, std::numeric_limits<double>::infinity());
+  using Entry = std::pair<double, int>;
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> heap;
+  auto price = [&](int k) {
+    cost[k] = x.pairError(prev[k], next[k], tol);
+    if (cost[k] <= tol) heap.push({cost[k], k});
+  };
+  for (int k = 1; k + 1 < n; ++k) price(k);
+  std::vector<char> alive(n, 1);
+  while (!heap.empty()) {
+    auto [c, k] = heap.top();
+    heap.pop();
+    if (!alive[k] || c != cost[k]) continue;  // stale
+    alive[k] = 0;
+    const int p = prev[k], q = next[k];
+    next[p] = q;
+    prev[q] = p;
+    if (p > 0) price(p);
+    if (q < n - 1) price(q);
+  }
+  std::vector<int> keys;
+  for (int f = 0; f < n; f = next[f]) keys.push_back(f);
+  return keys;
+}
+
 }  // namespace
 
 KeyExtraction extractKeyPoses(const Clip& clip, const FootRig* rig, const std::vector<std::uint8_t>& planted,
                               const KeyExtractionOptions& o) {
+  if (o.method == KeyExtractionMethod::fewest) {
+    KeyExtractionOptions each = o;
+    each.method = KeyExtractionMethod::greedyPrune;
+    KeyExtraction top = extractKeyPoses(clip, rig, planted, each);
+    if (o.interpolation.tangents != KeyTangents::captured) return top;
+    each.method = KeyExtractionMethod::bottomUp;
+    KeyExtraction bottom = extractKeyPoses(clip, rig, planted, each);
+    return bottom.keys.size() < top.keys.size() ? bottom : top;
+  }
   KeyExtraction out;
   const int n = clip.frameCount;
   if (n == 0) return out;
@@ -71,15 +145,26 @@ KeyExtraction extractKeyPoses(const Clip& clip, const FootRig* rig, const std::v
     out.keys = {0};
     return out;
   }
-  Extractor x{clip, rig, planted, o.interpolation, clip.jointCount(), {}, {}, {}, {}, {}, {}, {}};
+  Extractor x{clip, rig, planted, o.interpolation, clip.jointCount(), {}, {}, {}, {}, {}, {}, {}, {}};
   if (o.interpolation.tangents == KeyTangents::captured) {
     clipTangents(clip, x.rotT, x.traT, o.tangentHalfWindow);
-    if (rig) x.limbT = clipLimbTangents(clip, *rig, o.tangentHalfWindow);
+    if (rig && o.interpolation.limbPaths) x.limbT = clipLimbTangents(clip, *rig, o.tangentHalfWindow);
   }
   x.source.resize(size_t(n) * x.J);
   x.P.resize(x.J);
+  x.W.resize(x.J);
   for (int f = 0; f < n; ++f)
     poseWorldPositions(*clip.skeleton, &clip.translation(f, 0), &clip.rotation(f, 0), &x.source[size_t(f) * x.J]);
+
+  if (o.method == KeyExtractionMethod::bottomUp && !x.rotT.empty()) {
+    out.keys = bottomUp(x, n, o.maxError);
+    std::vector<double> err(n, 0.0);
+    for (size_t i = 0; i + 1 < out.keys.size(); ++i)
+      x.pairError(out.keys[i], out.keys[i + 1], std::numeric_limits<double>::infinity(), &err);
+    out.worstFrame = int(std::max_element(err.begin(), err.end()) - err.begin());
+    out.maxError = err[out.worstFrame];
+    return out;
+  }
 
   // Greedy insertion at the worst frame. A new key k changes the tangents
   // of keys k-wide..k+wide, so segments k-1-wide..k+wide.

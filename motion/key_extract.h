@@ -14,6 +14,10 @@
 // (An exact dynamic programme over frames does not apply: a Catmull-Rom
 // segment's error depends on the keys beyond its ends, not on its ends
 // alone.) KeyExtractionMethod::greedy skips the pruning pass.
+// KeyExtractionMethod::bottomUp merges instead (Keogh et al., "An online
+// algorithm for segmenting time series", ICDM 2001): every frame a key,
+// then the cheapest removal while it stays within tolerance. Neither wins on
+// every clip; fewest runs both and keeps the smaller key set (twice the time).
 #pragma once
 
 #include <cstdint>
@@ -24,7 +28,7 @@
 
 namespace ms {
 
-enum class KeyExtractionMethod { greedy, greedyPrune };
+enum class KeyExtractionMethod { greedy, greedyPrune, bottomUp, fewest };
 
 struct KeyExtractionOptions {
   double maxError = 2.0;  // cm (file units): largest joint distance allowed at any frame

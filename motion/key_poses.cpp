@@ -83,14 +83,22 @@ void followLimbPaths(const Skeleton& sk, std::span<const KeyRef> keys, int s, co
                      const double* weightsA, const double* weightsB, int nA, int offB, int nB, bool captured,
                      const FootRig& rig, const KeyInterpolationOptions& o, int frames, Vec3* T, Quat* R) {
   const int J = sk.jointCount();
-  // FK of the keys of the union window (at most 6).
+  const KeyRef& a = keys[s];
+  const KeyRef& b = keys[s + 1];
+  const bool anyHeld = o.holdPlantedFeet && a.planted && b.planted &&
+                       ((a.planted[0] && b.planted[0]) || (a.planted[1] && b.planted[1]));
+  if (!o.limbPaths && !anyHeld) return;
+  // FK of the keys of the union window (at most 6; only a and b when no
+  // limb follows its own path).
+  if (!o.limbPaths) {
+    win += s - win[0];
+    nwin = 2;
+  }
   std::vector<Vec3> P(size_t(nwin) * J);
   std::vector<Quat> W(size_t(nwin) * J);
   for (int m = 0; m < nwin; ++m)
     poseWorldPositions(sk, keys[win[m]].translations, keys[win[m]].rotations, &P[size_t(m) * J], &W[size_t(m) * J]);
   const int ma = s - win[0], mb = s + 1 - win[0];
-  const KeyRef& a = keys[s];
-  const KeyRef& b = keys[s + 1];
   const double dt = b.frame - a.frame;
   for (int limb = 0; limb < kLimbCount; ++limb) {
     const TwoBoneChain& c = rig.limb(limb);

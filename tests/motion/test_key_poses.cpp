@@ -146,9 +146,17 @@ TEST(KeyPoses, ExtractedKeysReproduceEveryJointWithinTheTolerance) {
       const double err = maxJointDistance(b, r.clip);
       EXPECT_LE(err, tol + 1e-9) << name << " tolerance " << tol;
       EXPECT_NEAR(err, x.maxError, 1e-9);
-      // Pruning never adds keys.
+      // Pruning never adds keys; the other methods hold the tolerance too.
       o.method = KeyExtractionMethod::greedy;
       EXPECT_LE(x.keys.size(), extractKeyPoses(r.clip, &r.rig, r.planted, o).keys.size());
+      o.method = KeyExtractionMethod::bottomUp;
+      KeyExtraction bu = extractKeyPoses(r.clip, &r.rig, r.planted, o);
+      Clip bb = buildKeyPoseClip(keyPoseTrack(r.clip, bu.keys, r.planted, KeyTangents::captured, &r.rig), &r.rig);
+      EXPECT_LE(maxJointDistance(bb, r.clip), tol + 1e-9);
+      EXPECT_EQ(bu.keys.front(), 0);
+      EXPECT_EQ(bu.keys.back(), r.clip.frameCount - 1);
+      o.method = KeyExtractionMethod::fewest;
+      EXPECT_EQ(extractKeyPoses(r.clip, &r.rig, r.planted, o).keys.size(), std::min(x.keys.size(), bu.keys.size()));
     }
   }
 }

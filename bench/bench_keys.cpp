@@ -1,0 +1,138 @@
+// Key poses: extraction of a 1,000-frame motion (greedy insertion + pruning,
+// 2 cm), rebuilding a 300-frame motion after one key's edit
+// (rebuildAroundKey) and building it whole, and the share of frames kept
+// over every clip of the library at 2 cm. Prints one JSON object.
+// Data: ../shared/data/bandai-namco-1 (Bandai Namco, 30 fps, cm).
+// Usage: bench_keys [--repeat N] [--max-error CM] [--method fewest|greedy-prune|bottom-up|greedy]
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <ctime>
+#include <filesystem>
+#include <iostream>
+#include <map>
+#include <nlohmann/json.hpp>
+
+#include "motion/bvh.h"
+#include "motion/clip_ops.h"
+#include "motion/concat.h"
+#include "motion/key_extract.h"
+
+using namespace ms;
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+namespace {
+double msSince(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
+double cpuMs() { return 1000.0 * double(std::clock()) / CLOCKS_PER_SEC; }
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v.empty() ? 0 : v[v.size() / 2];
+}
+}  // namespace
+
+int main(int argc, char** argv) {
+  int repeat = 7;
+  double tol = 2.0;
+  KeyExtractionMethod method = KeyExtractionMethod::greedyPrune;
+  std::string methodName = "greedy-prune";
+  for (int i = 1; i + 1 < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--repeat") repeat = std::max(1, std::atoi(argv[++i]));
+    if (a == "--max-error") tol = std::atof(argv[++i]);
+    if (a == "--method") {
+      const std::string m = argv[++i];
+      method = m == "greedy" ? KeyExtractionMethod::greedy
+               : m == "bottom-up" ? KeyExtractionMethod::bottomUp
+               : m == "fewest" ? KeyExtractionMethod::fewest
+                               : KeyExtractionMethod::greedyPrune;
+      methodName = m;
+    }
+  }
+  const std::string dir = std::string(MS_SHARED_DIR) + "/data/bandai-namco-1/data/";
+  if (!fs::is_directory(dir)) {
+    std::fprintf(stderr, "bench_keys: no data at %s\n", dir.c_str());
+    return 2;
+  }
+  std::vector<Clip> walks;
+  for (const char* n : {"dataset-1_walk_normal_001", "dataset-1_walk_happy_001", "dataset-1_walk_sad_001",
+                        "dataset-1_walk_old_001", "dataset-1_walk_proud_001"}) {
+    auto c = loadBvhClip(dir + n + ".bvh");
+    if (!c) return std::fprintf(stderr, "%s\n", c.error().str().c_str()), 2;
+    walks.push_back(*c);
+  }
+  auto roles = mapJointRoles(*walks[0].skeleton);
+  auto rig = footRig(*roles);
+  auto joined = concatenateParts(walks, {}, &*roles);
+  Clip thousand = subClip(joined->clip, 0, 999);
+
+  KeyExtractionOptions o;
+  o.maxError = tol;
+  o.method = method;
+  std::vector<double> wall, cpu;
+  KeyExtraction x;
+  for (int r = 0; r < repeat; ++r) {
+    auto t0 = Clock::now();
+    const double c0 = cpuMs();
+    const auto planted = detectPlantedFeet(thousand, *rig);
+    x = extractKeyPoses(thousand, &*rig, planted, o);
+    wall.push_back(msSince(t0));
+    cpu.push_back(cpuMs() - c0);
+  }
+
+  // 300 frames: one key edited, rebuilt around it; and the whole build.
+  Clip three = subClip(thousand, 0, 299);
+  const auto planted300 = detectPlantedFeet(three, *rig);
+  KeyExtraction x300 = extractKeyPoses(three, &*rig, planted300, o);
+  KeyPoseTrack track = keyPoseTrack(three, x300.keys, planted300, KeyTangents::captured, &*rig);
+  Clip built = buildKeyPoseClip(track, &*rig);
+  std::vector<double> rebuild, whole;
+  const int wrist = (*roles)[SketchJoint::r_elbow];
+  for (int r = 0; r < repeat * 10; ++r) {
+    const int key = 1 + r % std::max(1, track.keyCount() - 2);
+    track.keyRotations(key)[wrist] = normalized(axisAngle({0, 0, 1}, 0.01) * track.keyRotations(key)[wrist]);
+    auto t0 = Clock::now();
+    rebuildAroundKey(track, key, &*rig, {}, built);
+    rebuild.push_back(msSince(t0));
+    t0 = Clock::now();
+    Clip again = buildKeyPoseClip(track, &*rig);
+    whole.push_back(msSince(t0));
+  }
+
+  // The library at the tolerance: share of frames kept per clip.
+  nlohmann::json classes = nlohmann::json::object();
+  std::map<std::string, std::vector<double>> shares;
+  double worstError = 0;
+  for (const auto& e : fs::directory_iterator(dir)) {
+    if (e.path().extension() != ".bvh") continue;
+    auto c = loadBvhClip(e.path().string());
+    if (!c) continue;
+    const auto planted = detectPlantedFeet(*c, *rig);
+    KeyExtraction k = extractKeyPoses(*c, &*rig, planted, o);
+    Clip b = buildKeyPoseClip(keyPoseTrack(*c, k.keys, planted, KeyTangents::captured, &*rig), &*rig);
+    worstError = std::max(worstError, maxJointDistance(*c, b));
+    std::string name = c->name.substr(c->name.find('_') + 1);
+    name = name.substr(0, name.find('_'));
+    shares[name].push_back(double(k.keys.size()) / c->frameCount);
+  }
+  for (auto& [name, v] : shares) {
+    std::sort(v.begin(), v.end());
+    int over = int(std::count_if(v.begin(), v.end(), [](double s) { return s > 0.25; }));
+    classes[name] = {{"clips", v.size()}, {"median_share", v[v.size() / 2]}, {"max_share", v.back()},
+                     {"over_a_quarter", over}};
+  }
+  nlohmann::json out = {
+      {"machine", "shared 2-core host (other builds running); medians of the runs"},
+      {"data", "bandai-namco-1"},
+      {"max_error_cm", tol},
+      {"method", methodName},
+      {"extract_1000_frames",
+       {{"frames", thousand.frameCount}, {"keys", x.keys.size()}, {"max_error_cm", x.maxError},
+        {"wall_ms_median", median(wall)}, {"cpu_ms_median", median(cpu)}, {"wall_ms_min", *std::min_element(wall.begin(), wall.end())}}},
+      {"edit_300_frames",
+       {{"keys", track.keyCount()}, {"rebuild_around_key_ms_median", median(rebuild)},
+        {"build_whole_ms_median", median(whole)}}},
+      {"library", {{"largest_rebuilt_error_cm", worstError}, {"classes", classes}}}};
+  std::cout << out.dump(2) << "\n";
+  return 0;
+}
