@@ -65,4 +65,24 @@ info=$(MOTIONSKETCH_DB="$tmp/lib.sqlite" $exe library info --json)
 expect "info via MOTIONSKETCH_DB" "$info" 'j["clips"], j["frames"], j["skeletons"]' '174 31914 1'
 $exe library import "$tmp/truncated.bvh" --db "$tmp/lib.sqlite" --json > "$tmp/imp3" 2>/dev/null
 check "import lists a failed file with its error" "grep -q 'truncated.bvh:' $tmp/imp3"
+# Key poses and concatenation (docs/keys.md).
+walk=dataset-1_walk_normal_001 bow=dataset-1_bow_normal_001
+kx=$($exe keys extract $bow --db "$tmp/lib.sqlite" --max-error 2 --json)
+expect "keys extract: a bow kept in at most a quarter of its frames, ends kept" "$kx" \
+  '4 * len(j["keys"]) <= j["frames"], j["keys"][0], j["keys"][-1] == j["frames"] - 1, j["max_error_cm"] <= 2' 'True 0 True True'
+keys=$(printf '%s' "$kx" | python3 -c 'import json,sys; print(",".join(map(str, json.load(sys.stdin)["keys"])))')
+kb=$($exe keys build "$data/$bow.bvh" --keys "$keys" --out "$tmp/bow_keys.bvh" --json)
+expect "keys build from a BVH path: same frames, within 2.5 cm" "$kb" 'j["frames"], j["max_error_cm"] <= 2.5' '138 True'
+expect "keys build wrote a BVH of 138 frames" "$($exe bvh check "$tmp/bow_keys.bvh" --json)" 'j["files"][0]["frames"]' 138
+cc=$($exe concat $walk $bow --sequence 0,1,0 --blend 10 --db "$tmp/lib.sqlite" --out "$tmp/aba.bvh" --json)
+expect "concat A B A: frames summed less 10 per seam, two seams" "$cc" 'j["frames"], j["seams"]' '508 [185, 313]'
+$exe concat "$data/$walk.bvh" "$tmp/good.bvh" --out "$tmp/x.bvh" 2>"$tmp/err"
+rc=$?
+check "concat of two skeletons exits 2 ($(head -c 100 "$tmp/err"))" "[ $rc -eq 2 ] && grep -q skeleton $tmp/err"
+$exe keys build $walk --db "$tmp/lib.sqlite" --keys 0,40,20 --out "$tmp/x.bvh" 2>"$tmp/err"
+rc=$?
+check "keys build with keys out of order exits 2 naming --keys" "[ $rc -eq 2 ] && grep -q -- --keys $tmp/err"
+$exe concat $walk --sequence 0,3 --db "$tmp/lib.sqlite" --out "$tmp/x.bvh" 2>"$tmp/err"
+rc=$?
+check "concat with an id beyond the table exits 2 naming --sequence" "[ $rc -eq 2 ] && grep -q -- --sequence $tmp/err"
 exit $fail
