@@ -84,7 +84,7 @@ int main(int argc, char** argv) {
   Clip three = subClip(thousand, 0, 299);
   const auto planted300 = detectPlantedFeet(three, *rig);
   KeyExtraction x300 = extractKeyPoses(three, &*rig, planted300, o);
-  KeyPoseTrack track = keyPoseTrack(three, x300.keys, planted300, KeyTangents::captured, &*rig);
+  KeyPoseTrack track = keyPoseTrack(three, x300.keys, planted300, KeyTangents::capturedSides, &*rig);
   Clip built = buildKeyPoseClip(track, &*rig);
   std::vector<double> rebuild, whole;
   const int wrist = (*roles)[SketchJoint::r_elbow];
@@ -109,7 +109,7 @@ int main(int argc, char** argv) {
     if (!c) continue;
     const auto planted = detectPlantedFeet(*c, *rig);
     KeyExtraction k = extractKeyPoses(*c, &*rig, planted, o);
-    Clip b = buildKeyPoseClip(keyPoseTrack(*c, k.keys, planted, KeyTangents::captured, &*rig), &*rig);
+    Clip b = buildKeyPoseClip(keyPoseTrack(*c, k.keys, planted, KeyTangents::capturedSides, &*rig), &*rig);
     worstError = std::max(worstError, maxJointDistance(*c, b));
     std::string name = c->name.substr(c->name.find('_') + 1);
     name = name.substr(0, name.find('_'));

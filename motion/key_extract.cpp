@@ -24,7 +24,7 @@ struct Extractor {
   // Scratch for one segment: local T / R and world positions.
   std::vector<Vec3> T, P;
   std::vector<Quat> R, W;
-  std::vector<Vec3> rotT, traT, limbT;  // the clip's own tangents (KeyTangents::captured)
+  std::vector<Vec3> rotT, traT, limbT, rotIn, traIn;  // the clip's own tangents (KeyTangents::captured)
 
   KeyRef ref(int f) const {
     const bool tangents = !rotT.empty();
@@ -34,7 +34,9 @@ struct Extractor {
             planted.empty() ? nullptr : &planted[size_t(f) * 2],
             tangents ? &rotT[size_t(f) * J] : nullptr,
             tangents ? &traT[size_t(f) * J] : nullptr,
-            limbT.empty() ? nullptr : &limbT[size_t(f) * kLimbCount * 2]};
+            limbT.empty() ? nullptr : &limbT[size_t(f) * kLimbCount * 2],
+            rotIn.empty() ? nullptr : &rotIn[size_t(f) * J],
+            rotIn.empty() ? nullptr : &traIn[size_t(f) * J]};
   }
 
   // Errors of the frames of segment s of `keys` into err (indexed by frame).
@@ -133,7 +135,7 @@ KeyExtraction extractKeyPoses(const Clip& clip, const FootRig* rig, const std::v
     KeyExtractionOptions each = o;
     each.method = KeyExtractionMethod::greedyPrune;
     KeyExtraction top = extractKeyPoses(clip, rig, planted, each);
-    if (o.interpolation.tangents != KeyTangents::captured) return top;
+    if (tangentReach(o.interpolation, true) != 0) return top;
     each.method = KeyExtractionMethod::bottomUp;
     KeyExtraction bottom = extractKeyPoses(clip, rig, planted, each);
     return bottom.keys.size() < top.keys.size() ? bottom : top;
@@ -145,8 +147,11 @@ KeyExtraction extractKeyPoses(const Clip& clip, const FootRig* rig, const std::v
     out.keys = {0};
     return out;
   }
-  Extractor x{clip, rig, planted, o.interpolation, clip.jointCount(), {}, {}, {}, {}, {}, {}, {}, {}};
-  if (o.interpolation.tangents == KeyTangents::captured) {
+  Extractor x{clip, rig, planted, o.interpolation, clip.jointCount(), {}, {}, {}, {}, {}, {}, {}, {}, {}, {}};
+  if (o.interpolation.tangents == KeyTangents::capturedSides) {
+    clipSideTangents(clip, x.rotT, x.traT, x.rotIn, x.traIn);
+    if (rig && o.interpolation.limbPaths) x.limbT = clipLimbTangents(clip, *rig, o.tangentHalfWindow);
+  } else if (o.interpolation.tangents == KeyTangents::captured) {
     clipTangents(clip, x.rotT, x.traT, o.tangentHalfWindow);
     if (rig && o.interpolation.limbPaths) x.limbT = clipLimbTangents(clip, *rig, o.tangentHalfWindow);
   }

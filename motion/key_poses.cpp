@@ -156,7 +156,7 @@ void interpolateSegment(const Skeleton& sk, std::span<const KeyRef> keys, int s,
   const int frames = b.frame - a.frame + 1;
   // Neighbourhoods of keys a and b for their tangents.
   const int wide = tangentReach(o);
-  const bool captured = o.tangents == KeyTangents::captured;
+  const bool captured = o.tangents == KeyTangents::captured || o.tangents == KeyTangents::capturedSides;
   auto window = [&](int i, int* idx, double* x) {
     const int lo = std::max(0, i - wide), hi = std::min(K - 1, i + wide);
     int m = 0;
@@ -182,7 +182,7 @@ void interpolateSegment(const Skeleton& sk, std::span<const KeyRef> keys, int s,
     for (int m = 0; m < nb; ++m)
       if (ib[m] != s + 1) mb = mb + relativeLog(qb, keys[ib[m]].rotations[j]) * wb[m];
     if (captured && a.rotationTangents) ma = a.rotationTangents[j];
-    if (captured && b.rotationTangents) mb = b.rotationTangents[j];
+    if (captured && b.rotationTangents) mb = b.rotationInTangents ? b.rotationInTangents[j] : b.rotationTangents[j];
     ma = ma * dt;
     mb = mb * dt;
     // Translation: the same curve on the vectors (constant offsets stay exact).
@@ -193,7 +193,8 @@ void interpolateSegment(const Skeleton& sk, std::span<const KeyRef> keys, int s,
       for (int m = 0; m < na; ++m) va = va + keys[ia[m]].translations[j] * wa[m];
       for (int m = 0; m < nb; ++m) vb = vb + keys[ib[m]].translations[j] * wb[m];
       if (captured && a.translationTangents) va = a.translationTangents[j];
-      if (captured && b.translationTangents) vb = b.translationTangents[j];
+      if (captured && b.translationTangents)
+        vb = b.translationInTangents ? b.translationInTangents[j] : b.translationTangents[j];
       va = va * dt;
       vb = vb * dt;
     }
@@ -250,6 +251,37 @@ void clipTangents(const Clip& c, std::vector<Vec3>& rot, std::vector<Vec3>& tra,
     }
 }
 
+void clipSideTangents(const Clip& c, std::vector<Vec3>& rotOut, std::vector<Vec3>& traOut, std::vector<Vec3>& rotIn,
+                      std::vector<Vec3>& traIn) {
+  const int n = c.frameCount, J = c.jointCount();
+  rotOut.assign(size_t(n) * J, Vec3{});
+  traOut.assign(size_t(n) * J, Vec3{});
+  rotIn.assign(size_t(n) * J, Vec3{});
+  traIn.assign(size_t(n) * J, Vec3{});
+  if (n < 2) return;
+  for (int f = 0; f < n; ++f)
+    for (int j = 0; j < J; ++j) {
+      const Quat q = c.rotation(f, j);
+      const Vec3 t = c.translation(f, j);
+      const size_t at = size_t(f) * J + j;
+      // x'(f) ~ (-3 x(f) + 4 x(f+1) - x(f+2)) / 2, with x(f) = 0 in f's frame.
+      if (f + 2 < n) {
+        rotOut[at] = relativeLog(q, c.rotation(f + 1, j)) * 2.0 - relativeLog(q, c.rotation(f + 2, j)) * 0.5;
+        traOut[at] = (c.translation(f + 1, j) - t) * 2.0 - (c.translation(f + 2, j) - t) * 0.5;
+      } else if (f + 1 < n) {
+        rotOut[at] = relativeLog(q, c.rotation(f + 1, j));
+        traOut[at] = c.translation(f + 1, j) - t;
+      }
+      if (f >= 2) {
+        rotIn[at] = relativeLog(c.rotation(f - 1, j), q) * 2.0 - relativeLog(c.rotation(f - 2, j), q) * 0.5;
+        traIn[at] = (t - c.translation(f - 1, j)) * 2.0 - (t - c.translation(f - 2, j)) * 0.5;
+      } else if (f >= 1) {
+        rotIn[at] = relativeLog(c.rotation(f - 1, j), q);
+        traIn[at] = t - c.translation(f - 1, j);
+      }
+    }
+}
+
 std::vector<Vec3> clipLimbTangents(const Clip& c, const FootRig& rig, int halfWindow) {
   const int n = c.frameCount, J = c.jointCount();
   std::vector<Vec3> out(size_t(n) * kLimbCount * 2);
@@ -287,12 +319,22 @@ KeyPoseTrack keyPoseTrack(const Clip& clip, std::span<const int> frames, std::sp
     t.planted.push_back(have ? planted[size_t(f) * 2] : 0);
     t.planted.push_back(have ? planted[size_t(f) * 2 + 1] : 0);
   }
-  if (tangents == KeyTangents::captured) {
-    std::vector<Vec3> rot, tra;
-    clipTangents(clip, rot, tra, tangentHalfWindow);
+  if (tangents == KeyTangents::captured || tangents == KeyTangents::capturedSides) {
+    std::vector<Vec3> rot, tra, rotIn, traIn;
+    if (tangents == KeyTangents::capturedSides)
+      clipSideTangents(clip, rot, tra, rotIn, traIn);
+    else
+      clipTangents(clip, rot, tra, tangentHalfWindow);
+    auto take = [&](std::vector<Vec3>& to, const std::vector<Vec3>& from, int f) {
+      to.insert(to.end(), &from[size_t(f) * J], &from[size_t(f) * J] + J);
+    };
     for (int f : frames) {
-      t.rotationTangents.insert(t.rotationTangents.end(), &rot[size_t(f) * J], &rot[size_t(f) * J] + J);
-      t.translationTangents.insert(t.translationTangents.end(), &tra[size_t(f) * J], &tra[size_t(f) * J] + J);
+      take(t.rotationTangents, rot, f);
+      take(t.translationTangents, tra, f);
+      if (!rotIn.empty()) {
+        take(t.rotationInTangents, rotIn, f);
+        take(t.translationInTangents, traIn, f);
+      }
     }
     if (rig) {
       const std::vector<Vec3> limbs = clipLimbTangents(clip, *rig, tangentHalfWindow);
@@ -310,7 +352,9 @@ std::vector<detail::KeyRef> keyRefs(const KeyPoseTrack& t) {
     refs[k] = {t.frames[k], t.keyTranslations(k), t.keyRotations(k), &t.planted[size_t(k) * 2],
                t.rotationTangents.empty() ? nullptr : &t.rotationTangents[size_t(k) * t.jointCount()],
                t.translationTangents.empty() ? nullptr : &t.translationTangents[size_t(k) * t.jointCount()],
-               t.limbTangents.empty() ? nullptr : &t.limbTangents[size_t(k) * kLimbCount * 2]};
+               t.limbTangents.empty() ? nullptr : &t.limbTangents[size_t(k) * kLimbCount * 2],
+               t.rotationInTangents.empty() ? nullptr : &t.rotationInTangents[size_t(k) * t.jointCount()],
+               t.translationInTangents.empty() ? nullptr : &t.translationInTangents[size_t(k) * t.jointCount()]};
   return refs;
 }
 

@@ -34,6 +34,8 @@ struct KeyPoseTrack {
   // rotation's as an angular velocity in the key's own joint frame
   // (radians per frame), a translation's in file units per frame.
   std::vector<Vec3> rotationTangents, translationTangents;
+  // capturedSides: the in-tangents (the above are then the out-tangents).
+  std::vector<Vec3> rotationInTangents, translationInTangents;
   // keys x kLimbCount x 2: each limb end's world velocity (file units per
   // frame) and angular velocity in its own world frame (radians per frame).
   std::vector<Vec3> limbTangents;
@@ -53,10 +55,15 @@ struct KeyPoseTrack {
 // captured: each key carries its own tangent (the capture's velocity at
 // that frame, like the tangent handles of an animation tool's key), where
 // the track has them; the others fall back to fivePoint.
-enum class KeyTangents { catmullRom, fivePoint, captured };
+// capturedSides (default): each key carries two tangents, the capture's
+// velocity just before it (in) and just after it (out), by second-order
+// one-sided differences (frames f-2..f and f..f+2), so a segment reads the
+// capture only within itself; the velocity at a key changes as much as the
+// capture's own does over those frames (a heel strike stays sharp).
+enum class KeyTangents { catmullRom, fivePoint, captured, capturedSides };
 
 struct KeyInterpolationOptions {
-  KeyTangents tangents = KeyTangents::captured;
+  KeyTangents tangents = KeyTangents::capturedSides;
   bool holdPlantedFeet = true;
   double plantRadius = 4.0;  // cm: a foot planted at both keys, this close horizontally, is held
   // Ankles and wrists follow their own curves in world space (two-bone IK)
@@ -72,7 +79,7 @@ struct KeyInterpolationOptions {
 // The tangents are fitted over 2 * tangentHalfWindow + 1 frames (clipTangents).
 constexpr int kTangentHalfWindow = 1;
 KeyPoseTrack keyPoseTrack(const Clip& clip, std::span<const int> frames, std::span<const std::uint8_t> planted = {},
-                          KeyTangents tangents = KeyTangents::captured, const FootRig* rig = nullptr,
+                          KeyTangents tangents = KeyTangents::capturedSides, const FootRig* rig = nullptr,
                           int tangentHalfWindow = kTangentHalfWindow);
 
 // The clip's velocity at every frame (frames x joints each), as
@@ -81,6 +88,10 @@ KeyPoseTrack keyPoseTrack(const Clip& clip, std::span<const int> frames, std::sp
 void clipTangents(const Clip& clip, std::vector<Vec3>& rotationTangents, std::vector<Vec3>& translationTangents,
                   int halfWindow = kTangentHalfWindow);
 // Limb-end velocities of every frame (frames x kLimbCount x 2), as limbTangents.
+// The capture's one-sided velocities (capturedSides): out from frames
+// f..f+2, in from f-2..f (first order where only one frame is left).
+void clipSideTangents(const Clip& clip, std::vector<Vec3>& rotationOut, std::vector<Vec3>& translationOut,
+                      std::vector<Vec3>& rotationIn, std::vector<Vec3>& translationIn);
 std::vector<Vec3> clipLimbTangents(const Clip& clip, const FootRig& rig, int halfWindow = kTangentHalfWindow);
 
 // The motion through the keys: track.frameCount frames (before the first
@@ -97,7 +108,8 @@ void rebuildAroundKey(const KeyPoseTrack& track, int key, const FootRig* rig, co
 // How many keys each side a key's tangent reads (captured tangents: none,
 // where every key has its own).
 inline int tangentReach(const KeyInterpolationOptions& o, bool everyKeyHasTangents = false) {
-  if (o.tangents == KeyTangents::captured && everyKeyHasTangents) return 0;
+  const bool captured = o.tangents == KeyTangents::captured || o.tangents == KeyTangents::capturedSides;
+  if (captured && everyKeyHasTangents) return 0;
   return o.tangents == KeyTangents::catmullRom ? 1 : 2;
 }
 
@@ -111,6 +123,8 @@ struct KeyRef {
   const Vec3* rotationTangents = nullptr;     // #joints, or null (derived from the neighbours)
   const Vec3* translationTangents = nullptr;  // #joints, or null
   const Vec3* limbTangents = nullptr;         // kLimbCount x (position, rotation) velocities, or null
+  const Vec3* rotationInTangents = nullptr;     // #joints, or null (the tangents above serve both sides)
+  const Vec3* translationInTangents = nullptr;  // #joints, or null
 };
 // Writes frames keys[s].frame .. keys[s+1].frame of segment s into T / R
 // (pointers to that first frame's row; rows of #joints). Needs K >= 2.

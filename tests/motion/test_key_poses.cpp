@@ -94,7 +94,7 @@ TEST(KeyPoses, TheMotionPassesEveryKeyAndEveryFrameAsKeyIsTheClip) {
     std::vector<int> keys;
     for (int f = 0; f < r.clip.frameCount; f += 9) keys.push_back(f);
     if (keys.back() != r.clip.frameCount - 1) keys.push_back(r.clip.frameCount - 1);
-    for (KeyTangents t : {KeyTangents::catmullRom, KeyTangents::fivePoint, KeyTangents::captured}) {
+    for (KeyTangents t : {KeyTangents::catmullRom, KeyTangents::fivePoint, KeyTangents::captured, KeyTangents::capturedSides}) {
       KeyInterpolationOptions o;
       o.tangents = t;
       Clip b = buildKeyPoseClip(keyPoseTrack(r.clip, keys, r.planted, t, &r.rig), &r.rig, o);
@@ -106,7 +106,7 @@ TEST(KeyPoses, TheMotionPassesEveryKeyAndEveryFrameAsKeyIsTheClip) {
     }
     std::vector<int> all(r.clip.frameCount);
     for (int f = 0; f < r.clip.frameCount; ++f) all[f] = f;
-    Clip same = buildKeyPoseClip(keyPoseTrack(r.clip, all, r.planted, KeyTangents::captured, &r.rig), &r.rig);
+    Clip same = buildKeyPoseClip(keyPoseTrack(r.clip, all, r.planted, KeyTangents::capturedSides, &r.rig), &r.rig);
     EXPECT_LT(maxJointDistance(same, r.clip), 1e-6) << name;
   }
 }
@@ -142,7 +142,7 @@ TEST(KeyPoses, ExtractedKeysReproduceEveryJointWithinTheTolerance) {
       EXPECT_TRUE(std::is_sorted(x.keys.begin(), x.keys.end()));
       EXPECT_LE(x.maxError, tol);
       // The motion keys build makes from those keys (the same interpolation).
-      Clip b = buildKeyPoseClip(keyPoseTrack(r.clip, x.keys, r.planted, KeyTangents::captured, &r.rig), &r.rig);
+      Clip b = buildKeyPoseClip(keyPoseTrack(r.clip, x.keys, r.planted, KeyTangents::capturedSides, &r.rig), &r.rig);
       const double err = maxJointDistance(b, r.clip);
       EXPECT_LE(err, tol + 1e-9) << name << " tolerance " << tol;
       EXPECT_NEAR(err, x.maxError, 1e-9);
@@ -151,7 +151,7 @@ TEST(KeyPoses, ExtractedKeysReproduceEveryJointWithinTheTolerance) {
       EXPECT_LE(x.keys.size(), extractKeyPoses(r.clip, &r.rig, r.planted, o).keys.size());
       o.method = KeyExtractionMethod::bottomUp;
       KeyExtraction bu = extractKeyPoses(r.clip, &r.rig, r.planted, o);
-      Clip bb = buildKeyPoseClip(keyPoseTrack(r.clip, bu.keys, r.planted, KeyTangents::captured, &r.rig), &r.rig);
+      Clip bb = buildKeyPoseClip(keyPoseTrack(r.clip, bu.keys, r.planted, KeyTangents::capturedSides, &r.rig), &r.rig);
       EXPECT_LE(maxJointDistance(bb, r.clip), tol + 1e-9);
       EXPECT_EQ(bu.keys.front(), 0);
       EXPECT_EQ(bu.keys.back(), r.clip.frameCount - 1);
@@ -192,7 +192,7 @@ TEST(KeyPoses, AFootPlantedAtTwoKeysStaysPlantedBetweenThem) {
       std::vector<int> keys = {0, f, e, n - 1};
       KeyInterpolationOptions held, free;
       free.holdPlantedFeet = false;
-      auto track = keyPoseTrack(r.clip, keys, r.planted, KeyTangents::captured, &r.rig);
+      auto track = keyPoseTrack(r.clip, keys, r.planted, KeyTangents::capturedSides, &r.rig);
       Clip a = buildKeyPoseClip(track, &r.rig, held), b = buildKeyPoseClip(track, &r.rig, free);
       auto drift = [&](const Clip& c) {
         double m = 0;
@@ -213,7 +213,7 @@ TEST(KeyPoses, RebuildingAroundAnEditedKeyEqualsBuildingAfresh) {
   MS_REQUIRE_SHARED_DATA();
   Rigged r = rigged("dataset-1_walk_normal_001");
   std::vector<int> keys = {0, 10, 20, 30, 45, 60, 80, 100, 130, r.clip.frameCount - 1};
-  for (KeyTangents t : {KeyTangents::catmullRom, KeyTangents::fivePoint, KeyTangents::captured}) {
+  for (KeyTangents t : {KeyTangents::catmullRom, KeyTangents::fivePoint, KeyTangents::captured, KeyTangents::capturedSides}) {
     KeyInterpolationOptions o;
     o.tangents = t;
     KeyPoseTrack track = keyPoseTrack(r.clip, keys, r.planted, t, &r.rig);
