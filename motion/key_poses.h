@@ -2,10 +2,10 @@
 // 000, section 2.3, InterpolationBox). Interpolation, per joint:
 //   rotations: a cubic Hermite curve in the tangent space of the segment's
 //     first key, q(u) = q_a exp(h(u)), h(0) = 0, h(1) = log(q_a^-1 q_b), end
-//     tangents the keys' angular velocities by the non-uniform Catmull-Rom
-//     (Bessel) rule, so the curve passes every key without stopping there
-//     and its velocity is continuous through keys (to first order in the
-//     angle between neighbouring keys);
+//     tangents the keys' angular velocities (KeyTangents: the capture's own
+//     on each side of the key by default, or from the neighbouring keys by
+//     the non-uniform Catmull-Rom rule), so the curve passes every key
+//     without stopping there;
 //   translations (the root's path): the same cubic Hermite on the vectors.
 // Keys keep their frame numbers (timing). A foot planted at both keys of a
 // segment, within `plantRadius` of the same spot, is held there through the
