@@ -93,7 +93,7 @@ Rigging rigging(const Skeleton& s) {
 // --- keys extract ---------------------------------------------------------
 
 struct KeysArgs {
-  std::string clip, db, keys, out, method = "greedy-prune";
+  std::string clip, db, keys, out, method = "auto";
   double maxError = 2.0;
   bool json = false, noFeet = false;
 };
@@ -110,6 +110,7 @@ int runExtract(const KeysArgs& a) {
   o.method = a.method == "greedy"      ? KeyExtractionMethod::greedy
              : a.method == "bottom-up" ? KeyExtractionMethod::bottomUp
              : a.method == "fewest"    ? KeyExtractionMethod::fewest
+             : a.method == "auto"      ? KeyExtractionMethod::automatic
                                        : KeyExtractionMethod::greedyPrune;
   o.interpolation.holdPlantedFeet = !a.noFeet;
   std::vector<std::uint8_t> planted;
@@ -117,13 +118,12 @@ int runExtract(const KeysArgs& a) {
   KeyExtraction x = extractKeyPoses(*clip, rig.rig ? &*rig.rig : nullptr, planted, o);
   const double ms = msSince(t0);
   if (a.json) {
-    std::cout << nlohmann::json{{"clip", clip->name},       {"frames", clip->frameCount},
-                                {"keys", x.keys},           {"key_count", x.keys.size()},
-                                {"max_error_cm", x.maxError}, {"worst_frame", x.worstFrame},
-                                {"tolerance_cm", a.maxError}, {"method", a.method},
-                                {"timing_ms", {{"extract", ms}}}}
-                     .dump()
-              << "\n";
+    std::cout
+        << nlohmann::json{{"clip", clip->name},         {"frames", clip->frameCount}, {"keys", x.keys},
+                          {"key_count", x.keys.size()}, {"max_error_cm", x.maxError}, {"worst_frame", x.worstFrame},
+                          {"tolerance_cm", a.maxError}, {"method", a.method},         {"timing_ms", {{"extract", ms}}}}
+               .dump()
+        << "\n";
   } else {
     std::printf("%s: %zu keys of %d frames (largest joint error %.2f cm at frame %d, tolerance %.2f)\n",
                 clip->name.c_str(), x.keys.size(), clip->frameCount, x.maxError, x.worstFrame, a.maxError);
@@ -144,11 +144,13 @@ int runBuild(const KeysArgs& a) {
   for (size_t i = 0; i < keys->size(); ++i) {
     const int f = (*keys)[i];
     if (f < 0 || f >= clip->frameCount)
-      return fail(Error{"", 0, "--keys", "frame " + std::to_string(f) + " is outside the clip (0.." +
-                                              std::to_string(clip->frameCount - 1) + ")"});
+      return fail(Error{
+          "", 0, "--keys",
+          "frame " + std::to_string(f) + " is outside the clip (0.." + std::to_string(clip->frameCount - 1) + ")"});
     if (i > 0 && f <= (*keys)[i - 1])
-      return fail(Error{"", 0, "--keys", "frames must increase (" + std::to_string((*keys)[i - 1]) + " then " +
-                                              std::to_string(f) + ")"});
+      return fail(
+          Error{"", 0, "--keys",
+                "frames must increase (" + std::to_string((*keys)[i - 1]) + " then " + std::to_string(f) + ")"});
   }
   auto t0 = Clock::now();
   Rigging rig = rigging(*clip->skeleton);
@@ -164,8 +166,12 @@ int runBuild(const KeysArgs& a) {
   const double err = maxJointDistance(*clip, built, &worst);
   if (auto e = writeMotion(built, a.out)) return fail(*e);
   if (a.json)
-    std::cout << nlohmann::json{{"clip", clip->name}, {"frames", built.frameCount}, {"out", a.out},
-                                {"keys", *keys},      {"max_error_cm", err},       {"worst_frame", worst},
+    std::cout << nlohmann::json{{"clip", clip->name},
+                                {"frames", built.frameCount},
+                                {"out", a.out},
+                                {"keys", *keys},
+                                {"max_error_cm", err},
+                                {"worst_frame", worst},
                                 {"timing_ms", {{"build", ms}}}}
                      .dump()
               << "\n";
@@ -201,8 +207,9 @@ int runConcat(const ConcatArgs& a) {
     if (!s) return fail(s.error());
     for (int id : *s)
       if (id < 0 || id >= int(table.size()))
-        return fail(Error{"", 0, "--sequence", "id " + std::to_string(id) + " is not in the table (0.." +
-                                                    std::to_string(table.size() - 1) + ")"});
+        return fail(
+            Error{"", 0, "--sequence",
+                  "id " + std::to_string(id) + " is not in the table (0.." + std::to_string(table.size() - 1) + ")"});
     order = *s;
   }
   std::vector<Clip> parts;
@@ -221,8 +228,12 @@ int runConcat(const ConcatArgs& a) {
     nlohmann::json parts_json = nlohmann::json::array();
     for (size_t i = 0; i < parts.size(); ++i)
       parts_json.push_back({{"id", order[i]}, {"clip", parts[i].name}, {"frames", parts[i].frameCount}});
-    std::cout << nlohmann::json{{"frames", r->clip.frameCount}, {"out", a.out},          {"seams", r->seams},
-                                {"blend", a.blend},              {"parts", parts_json}, {"timing_ms", {{"concat", ms}}}}
+    std::cout << nlohmann::json{{"frames", r->clip.frameCount},
+                                {"out", a.out},
+                                {"seams", r->seams},
+                                {"blend", a.blend},
+                                {"parts", parts_json},
+                                {"timing_ms", {{"concat", ms}}}}
                      .dump()
               << "\n";
   } else {
@@ -242,8 +253,9 @@ void addKeysCommands(CLI::App& app, Registry& reg) {
   ex->add_option("--db", ka->db, "Library file (default $MOTIONSKETCH_DB or the user data folder)");
   ex->add_option("--max-error", ka->maxError, "Largest joint distance allowed at any frame, cm (default 2)");
   ex->add_option("--method", ka->method,
-                 "greedy-prune (default), greedy (no pruning pass), bottom-up (merging), fewest (both, fewer kept)")
-      ->check(CLI::IsMember({"greedy-prune", "greedy", "bottom-up", "fewest"}));
+                 "auto (default: fewest up to 500 frames, else greedy-prune), greedy-prune, greedy (no pruning "
+                 "pass), bottom-up (merging), fewest (both, the fewer keys kept)")
+      ->check(CLI::IsMember({"auto", "greedy-prune", "greedy", "bottom-up", "fewest"}));
   ex->add_flag("--no-feet", ka->noFeet, "Do not hold planted feet between keys");
   ex->add_flag("--json", ka->json, "Print one JSON object on stdout");
   reg.add(ex, [ka] { return runExtract(*ka); });

@@ -3,7 +3,7 @@
 // (rebuildAroundKey) and building it whole, and the share of frames kept
 // over every clip of the library at 2 cm. Prints one JSON object.
 // Data: ../shared/data/bandai-namco-1 (Bandai Namco, 30 fps, cm).
-// Usage: bench_keys [--repeat N] [--max-error CM] [--method fewest|greedy-prune|bottom-up|greedy]
+// Usage: bench_keys [--repeat N] [--max-error CM] [--method auto|fewest|greedy-prune|bottom-up|greedy]
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -34,18 +34,19 @@ double median(std::vector<double> v) {
 int main(int argc, char** argv) {
   int repeat = 7;
   double tol = 2.0;
-  KeyExtractionMethod method = KeyExtractionMethod::greedyPrune;
-  std::string methodName = "greedy-prune";
+  KeyExtractionMethod method = KeyExtractionMethod::automatic;
+  std::string methodName = "auto";
   for (int i = 1; i + 1 < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--repeat") repeat = std::max(1, std::atoi(argv[++i]));
     if (a == "--max-error") tol = std::atof(argv[++i]);
     if (a == "--method") {
       const std::string m = argv[++i];
-      method = m == "greedy" ? KeyExtractionMethod::greedy
+      method = m == "greedy"      ? KeyExtractionMethod::greedy
                : m == "bottom-up" ? KeyExtractionMethod::bottomUp
-               : m == "fewest" ? KeyExtractionMethod::fewest
-                               : KeyExtractionMethod::greedyPrune;
+               : m == "fewest"    ? KeyExtractionMethod::fewest
+               : m == "auto"      ? KeyExtractionMethod::automatic
+                                  : KeyExtractionMethod::greedyPrune;
       methodName = m;
     }
   }
@@ -118,21 +119,25 @@ int main(int argc, char** argv) {
   for (auto& [name, v] : shares) {
     std::sort(v.begin(), v.end());
     int over = int(std::count_if(v.begin(), v.end(), [](double s) { return s > 0.25; }));
-    classes[name] = {{"clips", v.size()}, {"median_share", v[v.size() / 2]}, {"max_share", v.back()},
-                     {"over_a_quarter", over}};
+    classes[name] = {
+        {"clips", v.size()}, {"median_share", v[v.size() / 2]}, {"max_share", v.back()}, {"over_a_quarter", over}};
   }
-  nlohmann::json out = {
-      {"machine", "shared 2-core host (other builds running); medians of the runs"},
-      {"data", "bandai-namco-1"},
-      {"max_error_cm", tol},
-      {"method", methodName},
-      {"extract_1000_frames",
-       {{"frames", thousand.frameCount}, {"keys", x.keys.size()}, {"max_error_cm", x.maxError},
-        {"wall_ms_median", median(wall)}, {"cpu_ms_median", median(cpu)}, {"wall_ms_min", *std::min_element(wall.begin(), wall.end())}}},
-      {"edit_300_frames",
-       {{"keys", track.keyCount()}, {"rebuild_around_key_ms_median", median(rebuild)},
-        {"build_whole_ms_median", median(whole)}}},
-      {"library", {{"largest_rebuilt_error_cm", worstError}, {"classes", classes}}}};
+  nlohmann::json out = {{"machine", "shared 2-core host (other builds running); medians of the runs"},
+                        {"data", "bandai-namco-1"},
+                        {"max_error_cm", tol},
+                        {"method", methodName},
+                        {"extract_1000_frames",
+                         {{"frames", thousand.frameCount},
+                          {"keys", x.keys.size()},
+                          {"max_error_cm", x.maxError},
+                          {"wall_ms_median", median(wall)},
+                          {"cpu_ms_median", median(cpu)},
+                          {"wall_ms_min", *std::min_element(wall.begin(), wall.end())}}},
+                        {"edit_300_frames",
+                         {{"keys", track.keyCount()},
+                          {"rebuild_around_key_ms_median", median(rebuild)},
+                          {"build_whole_ms_median", median(whole)}}},
+                        {"library", {{"largest_rebuilt_error_cm", worstError}, {"classes", classes}}}};
   std::cout << out.dump(2) << "\n";
   return 0;
 }

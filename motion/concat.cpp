@@ -79,8 +79,8 @@ Expected<int> join(Clip& out, Clip b, const ConcatOptions& o, const JointRoles* 
   if (blend > out.frameCount || blend > b.frameCount)
     return Error{"", 0, "--blend",
                  "a cross-fade of " + std::to_string(blend) + " frames is longer than a part ('" + b.name + "', " +
-                     std::to_string(b.frameCount) + " frames; the motion before it " +
-                     std::to_string(out.frameCount) + ")"};
+                     std::to_string(b.frameCount) + " frames; the motion before it " + std::to_string(out.frameCount) +
+                     ")"};
   const int J = out.jointCount();
   const int start = out.frameCount - blend;
   const int joinA = blend > 0 ? start : out.frameCount - 1;
@@ -144,8 +144,9 @@ Expected<ConcatResult> concatenateParts(std::span<const Clip> parts, const Conca
   for (const Clip& p : parts) {
     if (!p.skeleton || p.frameCount == 0) return Error{"", 0, "", "part '" + p.name + "' has no frames"};
     if (p.skeleton->hash() != parts[0].skeleton->hash())
-      return Error{"", 0, "", "part '" + p.name + "' has another skeleton than '" + parts[0].name +
-                                  "' (joint names, hierarchy or channels differ)"};
+      return Error{"", 0, "",
+                   "part '" + p.name + "' has another skeleton than '" + parts[0].name +
+                       "' (joint names, hierarchy or channels differ)"};
   }
   std::optional<FootRig> rig;
   if (roles) rig = footRig(*roles);

@@ -131,6 +131,12 @@ std::vector<int> bottomUp(Extractor& x, int n, double tol) {
 
 KeyExtraction extractKeyPoses(const Clip& clip, const FootRig* rig, const std::vector<std::uint8_t>& planted,
                               const KeyExtractionOptions& o) {
+  if (o.method == KeyExtractionMethod::automatic) {
+    KeyExtractionOptions chosen = o;
+    chosen.method =
+        clip.frameCount <= kFewestMaxFrames ? KeyExtractionMethod::fewest : KeyExtractionMethod::greedyPrune;
+    return extractKeyPoses(clip, rig, planted, chosen);
+  }
   if (o.method == KeyExtractionMethod::fewest) {
     KeyExtractionOptions each = o;
     each.method = KeyExtractionMethod::greedyPrune;

@@ -17,7 +17,9 @@
 // KeyExtractionMethod::bottomUp merges instead (Keogh et al., "An online
 // algorithm for segmenting time series", ICDM 2001): every frame a key,
 // then the cheapest removal while it stays within tolerance. Neither wins on
-// every clip; fewest runs both and keeps the smaller key set (twice the time).
+// every clip; fewest runs both and keeps the smaller key set (twice the
+// time). automatic (default): fewest up to kFewestMaxFrames frames, where
+// both together stay well within 50 ms, else greedyPrune.
 #pragma once
 
 #include <cstdint>
@@ -28,11 +30,13 @@
 
 namespace ms {
 
-enum class KeyExtractionMethod { greedy, greedyPrune, bottomUp, fewest };
+constexpr int kFewestMaxFrames = 500;
+
+enum class KeyExtractionMethod { greedy, greedyPrune, bottomUp, fewest, automatic };
 
 struct KeyExtractionOptions {
   double maxError = 2.0;  // cm (file units): largest joint distance allowed at any frame
-  KeyExtractionMethod method = KeyExtractionMethod::greedyPrune;
+  KeyExtractionMethod method = KeyExtractionMethod::automatic;
   KeyInterpolationOptions interpolation;
   int tangentHalfWindow = kTangentHalfWindow;  // as keyPoseTrack's (captured tangents)
 };

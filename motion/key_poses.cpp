@@ -85,8 +85,8 @@ void followLimbPaths(const Skeleton& sk, std::span<const KeyRef> keys, int s, co
   const int J = sk.jointCount();
   const KeyRef& a = keys[s];
   const KeyRef& b = keys[s + 1];
-  const bool anyHeld = o.holdPlantedFeet && a.planted && b.planted &&
-                       ((a.planted[0] && b.planted[0]) || (a.planted[1] && b.planted[1]));
+  const bool anyHeld =
+      o.holdPlantedFeet && a.planted && b.planted && ((a.planted[0] && b.planted[0]) || (a.planted[1] && b.planted[1]));
   if (!o.limbPaths && !anyHeld) return;
   // FK of the keys of the union window (at most 6; only a and b when no
   // limb follows its own path).
@@ -349,7 +349,10 @@ namespace {
 std::vector<detail::KeyRef> keyRefs(const KeyPoseTrack& t) {
   std::vector<detail::KeyRef> refs(t.keyCount());
   for (int k = 0; k < t.keyCount(); ++k)
-    refs[k] = {t.frames[k], t.keyTranslations(k), t.keyRotations(k), &t.planted[size_t(k) * 2],
+    refs[k] = {t.frames[k],
+               t.keyTranslations(k),
+               t.keyRotations(k),
+               &t.planted[size_t(k) * 2],
                t.rotationTangents.empty() ? nullptr : &t.rotationTangents[size_t(k) * t.jointCount()],
                t.translationTangents.empty() ? nullptr : &t.translationTangents[size_t(k) * t.jointCount()],
                t.limbTangents.empty() ? nullptr : &t.limbTangents[size_t(k) * kLimbCount * 2],
@@ -395,8 +398,7 @@ Clip buildKeyPoseClip(const KeyPoseTrack& t, const FootRig* rig, const KeyInterp
   return c;
 }
 
-void rebuildAroundKey(const KeyPoseTrack& t, int key, const FootRig* rig, const KeyInterpolationOptions& o,
-                      Clip& c) {
+void rebuildAroundKey(const KeyPoseTrack& t, int key, const FootRig* rig, const KeyInterpolationOptions& o, Clip& c) {
   if (t.keyCount() == 0 || c.frameCount != t.frameCount) return;
   if (key == 0 || key == t.keyCount() - 1) holdEnds(t, c);
   const int wide = tangentReach(o);

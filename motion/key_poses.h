@@ -24,11 +24,11 @@ namespace ms {
 
 struct KeyPoseTrack {
   std::shared_ptr<const Skeleton> skeleton;
-  double frameTime = 1.0 / 30.0;  // seconds per frame
-  int frameCount = 0;             // frames of the motion the keys make
-  std::vector<int> frames;        // key frame numbers, strictly increasing, in [0, frameCount)
-  std::vector<Vec3> translations;  // keys x joints, local (file units)
-  std::vector<Quat> rotations;     // keys x joints, local
+  double frameTime = 1.0 / 30.0;      // seconds per frame
+  int frameCount = 0;                 // frames of the motion the keys make
+  std::vector<int> frames;            // key frame numbers, strictly increasing, in [0, frameCount)
+  std::vector<Vec3> translations;     // keys x joints, local (file units)
+  std::vector<Quat> rotations;        // keys x joints, local
   std::vector<std::uint8_t> planted;  // keys x 2 (left, right foot), 1 = planted
   // Optional tangents (KeyTangents::captured): keys x joints, per frame; a
   // rotation's as an angular velocity in the key's own joint frame
@@ -117,12 +117,12 @@ namespace detail {
 // One key as the interpolation reads it.
 struct KeyRef {
   int frame = 0;
-  const Vec3* translations = nullptr;  // #joints
-  const Quat* rotations = nullptr;     // #joints
-  const std::uint8_t* planted = nullptr;  // 2 flags, or null
-  const Vec3* rotationTangents = nullptr;     // #joints, or null (derived from the neighbours)
-  const Vec3* translationTangents = nullptr;  // #joints, or null
-  const Vec3* limbTangents = nullptr;         // kLimbCount x (position, rotation) velocities, or null
+  const Vec3* translations = nullptr;           // #joints
+  const Quat* rotations = nullptr;              // #joints
+  const std::uint8_t* planted = nullptr;        // 2 flags, or null
+  const Vec3* rotationTangents = nullptr;       // #joints, or null (derived from the neighbours)
+  const Vec3* translationTangents = nullptr;    // #joints, or null
+  const Vec3* limbTangents = nullptr;           // kLimbCount x (position, rotation) velocities, or null
   const Vec3* rotationInTangents = nullptr;     // #joints, or null (the tangents above serve both sides)
   const Vec3* translationInTangents = nullptr;  // #joints, or null
 };

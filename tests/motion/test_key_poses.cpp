@@ -94,7 +94,8 @@ TEST(KeyPoses, TheMotionPassesEveryKeyAndEveryFrameAsKeyIsTheClip) {
     std::vector<int> keys;
     for (int f = 0; f < r.clip.frameCount; f += 9) keys.push_back(f);
     if (keys.back() != r.clip.frameCount - 1) keys.push_back(r.clip.frameCount - 1);
-    for (KeyTangents t : {KeyTangents::catmullRom, KeyTangents::fivePoint, KeyTangents::captured, KeyTangents::capturedSides}) {
+    for (KeyTangents t :
+         {KeyTangents::catmullRom, KeyTangents::fivePoint, KeyTangents::captured, KeyTangents::capturedSides}) {
       KeyInterpolationOptions o;
       o.tangents = t;
       Clip b = buildKeyPoseClip(keyPoseTrack(r.clip, keys, r.planted, t, &r.rig), &r.rig, o);
@@ -135,6 +136,7 @@ TEST(KeyPoses, ExtractedKeysReproduceEveryJointWithinTheTolerance) {
     for (double tol : {1.0, 2.0, 4.0}) {
       KeyExtractionOptions o;
       o.maxError = tol;
+      o.method = KeyExtractionMethod::greedyPrune;
       KeyExtraction x = extractKeyPoses(r.clip, &r.rig, r.planted, o);
       ASSERT_GE(x.keys.size(), 2u);
       EXPECT_EQ(x.keys.front(), 0);
@@ -213,7 +215,8 @@ TEST(KeyPoses, RebuildingAroundAnEditedKeyEqualsBuildingAfresh) {
   MS_REQUIRE_SHARED_DATA();
   Rigged r = rigged("dataset-1_walk_normal_001");
   std::vector<int> keys = {0, 10, 20, 30, 45, 60, 80, 100, 130, r.clip.frameCount - 1};
-  for (KeyTangents t : {KeyTangents::catmullRom, KeyTangents::fivePoint, KeyTangents::captured, KeyTangents::capturedSides}) {
+  for (KeyTangents t :
+       {KeyTangents::catmullRom, KeyTangents::fivePoint, KeyTangents::captured, KeyTangents::capturedSides}) {
     KeyInterpolationOptions o;
     o.tangents = t;
     KeyPoseTrack track = keyPoseTrack(r.clip, keys, r.planted, t, &r.rig);
