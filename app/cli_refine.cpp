@@ -160,7 +160,7 @@ int runRefine(const RefineArgs& a) {
                      {"source_foot_skate_cm", m.sourceFootSkateCm},
                      {"max_bone_length_change", m.maxBoneLengthChange},
                      {"read_trajectory_error_px", m.readTrajectoryErrorPx}}},
-        {"figures", {{"reading", figureReadingName(*reading)}, {"initial", agreement(m.initialAgreement)},
+        {"figures", {{"reading", figureReadingName(r->reading)}, {"asked", figureReadingName(*reading)}, {"initial", agreement(m.initialAgreement)},
                      {"closing", agreement(m.closingAgreement)}}},
         {"camera", {{"scale", r->camera.scale}, {"given_scale", chosen->camera.scale},
                     {"fit_rms_px", chosen->cameraFitPx < 0 ? nlohmann::json() : nlohmann::json(chosen->cameraFitPx)}}},

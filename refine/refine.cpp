@@ -89,8 +89,10 @@ SketchCamera placedOnRoots(const Clip& source, const JointRoles& roles, const Sk
 // second witness: a T-pose whose bones keep the skeleton's proportions
 // bone for bone (an exact projection) was drawn to that precision, however
 // unequal the skeleton's own left and right limbs are.
-DrawingImprecision drawingImprecision(const Figure& tpose, const Clip& source, const JointRoles& roles) {
+DrawingImprecision drawingImprecision(const Figure& tpose, const Clip& source, const JointRoles& roles,
+                                      double* skeletonAgreement = nullptr) {
   DrawingImprecision imp = estimateImprecision(tpose);
+  if (skeletonAgreement) *skeletonAgreement = std::numeric_limits<double>::infinity();
   const std::vector<Vec3> P = framePositions(source, 0);
   std::vector<double> ratio;
   double drawn = 0, full = 0;
@@ -105,9 +107,14 @@ DrawingImprecision drawingImprecision(const Figure& tpose, const Clip& source, c
   const double scale = drawn / full;
   double e2 = 0;
   for (double r : ratio) e2 += (r / scale - 1) * (r / scale - 1);
-  imp.lengthSigma = std::min(imp.lengthSigma, std::sqrt(e2 / double(ratio.size())));
+  const double agreement = std::sqrt(e2 / double(ratio.size()));
+  if (skeletonAgreement) *skeletonAgreement = agreement;
+  imp.lengthSigma = std::min(imp.lengthSigma, agreement);
   return imp;
 }
+
+// See refineSegment: a T-pose this close to the skeleton's proportions is a projection of it.
+constexpr double kProjectionAgreement = 0.02;
 
 // Where a frame puts a joint below the floor by more than `slack`, the body
 // is raised by the depth (eased in and out over a few frames), never lowered.
@@ -217,8 +224,18 @@ Expected<RefineResult> refineSegment(const Clip& source, const JointRoles& roles
   Clip segment = source;
   lowPassClip(segment, o.sourceLowPassHz);
   // Read in the drawing's proportions, the camera's scale is the T-pose's:
-  // it is not grown to make a drawn bone reachable.
-  const bool byProportions = o.posture.reading == FigureReading::Proportions;
+  // it is not grown to make a drawn bone reachable. A T-pose whose bones
+  // keep the skeleton's proportions to within kProjectionAgreement (RMS of
+  // each bone's drawn over 3D length against their mean) is a projection of
+  // this skeleton, drawn to the pixel: its joints are read where they are
+  // drawn (FigureReading::Positions).
+  double skeletonAgreement = 0;
+  const DrawingImprecision imprecision = drawingImprecision(sketch.tpose, source, roles, &skeletonAgreement);
+  const FigureReading reading = o.posture.reading == FigureReading::Proportions &&
+                                        skeletonAgreement <= kProjectionAgreement
+                                    ? FigureReading::Positions
+                                    : o.posture.reading;
+  const bool byProportions = reading == FigureReading::Proportions;
   const SketchCamera camera = byProportions            ? placedOnRoots(source, roles, sketch, givenCamera)
                               : o.growCameraToReach ? cameraReachingSketch(source, roles, sketch, givenCamera)
                                                     : givenCamera;
@@ -242,9 +259,11 @@ Expected<RefineResult> refineSegment(const Clip& source, const JointRoles& roles
 
   RefineResult r;
   r.camera = camera;
+  r.reading = reading;
   Clip ends = segment;
   const int last = segment.frameCount - 1;
   PostureOptions po = o.posture;
+  po.reading = reading;
   po.jointLimitDegrees = o.jointLimitDegrees;
   // The two end postures are independent problems on different frames of
   // `ends` (disjoint memory): with options.threads >= 2 the closing one runs
@@ -263,7 +282,7 @@ Expected<RefineResult> refineSegment(const Clip& source, const JointRoles& roles
   const std::vector<FootHold> holdsFirst = holdsAt(0), holdsLast = holdsAt(last);
   PostureDrawing drawing;
   drawing.tpose = &sketch.tpose;
-  drawing.imprecision = drawingImprecision(sketch.tpose, source, roles);
+  drawing.imprecision = imprecision;
   if (o.plantFeet) drawing.floorHeight = sourceFloor(source);
   PostureReport closing;
   auto closingPosture = [&] {

@@ -238,6 +238,11 @@ struct RefineTiming {
 struct RefineResult {
   Clip clip;  // same skeleton, frame count and frame time as the source segment
   SketchCamera camera;  // the camera the motion was refined and measured under (see growCameraToReach)
+  // How the end figures were read: options.posture.reading, except that a
+  // T-pose in the skeleton's own proportions (each drawn bone within 2% RMS
+  // of its 3D length times their common scale: an exact projection) is read
+  // by Positions under Proportions.
+  FigureReading reading = FigureReading::Proportions;
   RefineMetrics metrics;
   RefineTiming timing;
   int iterations = 0;  // Ceres iterations over all solves
