@@ -14,6 +14,7 @@
 #include "app/cli.h"
 #include "motion/bvh.h"
 #include "motion/clip_ops.h"
+#include "motion/mirror.h"
 #include "motion/gltf_write.h"
 #include "motion/library.h"
 #include "refine/fit_camera.h"
@@ -35,7 +36,8 @@ struct RefineArgs {
 struct ChosenSegment {
   std::string clip;
   int start = 0, end = 0;  // inclusive frames of the library clip
-  Clip segment;
+  Clip segment;  // mirrorClip of the library segment when `mirrored`
+  bool mirrored = false;
   SketchCamera camera;
   double cameraFitPx = -1;  // RMS of the fitted camera; -1 when retrieval gave the camera
 };
@@ -67,6 +69,10 @@ Expected<ChosenSegment> retrieveResult(const Library& lib, const SketchDocument&
   c.start = r.startFrame;
   c.end = r.endFrame;
   c.segment = subClip(*it, r.startFrame, r.endFrame);
+  // A mirrored result's camera projects the mirrored segment (the other
+  // hand) onto the sketch: that is what is refined and written.
+  c.mirrored = r.mirrored;
+  if (r.mirrored) c.segment = mirrorClip(c.segment);
   c.camera = r.camera;
   return c;
 }
@@ -134,13 +140,14 @@ int runRefine(const RefineArgs& a) {
     e.file = a.sketch;
     return fail(e);
   }
-  r->clip.name = chosen->clip + "_refined";
+  r->clip.name = chosen->clip + (chosen->mirrored ? "_mirrored" : "") + "_refined";
   if (auto e = isGltfPath(a.out) ? saveGltfFile(r->clip, a.out) : saveBvhFile(r->clip, a.out)) return fail(*e);
 
   const RefineMetrics& m = r->metrics;
   if (a.json) {
     nlohmann::json j = {
-        {"clip", chosen->clip}, {"start_frame", chosen->start}, {"end_frame", chosen->end}, {"out", a.out},
+        {"clip", chosen->clip}, {"start_frame", chosen->start}, {"end_frame", chosen->end},
+        {"mirrored", chosen->mirrored}, {"out", a.out},
         {"method", refineMethodName(*method)}, {"line_timing", lineTimingName(opt.lineTiming.mode)},
         {"blend", blendSpaceName(opt.blendSpace)}, {"low_pass_hz", opt.sourceLowPassHz},
         {"metrics", {{"initial_error_px", m.initialErrorPx}, {"closing_error_px", m.closingErrorPx},
@@ -156,9 +163,10 @@ int runRefine(const RefineArgs& a) {
                        {"blend", r->timing.blendMs}, {"trajectory", r->timing.trajectoryMs}}}};
     std::cout << j.dump() << "\n";
   } else {
-    std::printf("%s frames %d..%d refined (%s) -> %s\n  initial %.2f px, closing %.2f px, trajectories %.2f px, "
+    std::printf("%s%s frames %d..%d refined (%s) -> %s\n  initial %.2f px, closing %.2f px, trajectories %.2f px, "
                 "jitter %.3f (source %.3f)\n",
-                chosen->clip.c_str(), chosen->start, chosen->end, refineMethodName(*method), a.out.c_str(),
+                chosen->clip.c_str(), chosen->mirrored ? " (mirrored)" : "", chosen->start, chosen->end,
+                refineMethodName(*method), a.out.c_str(),
                 m.initialErrorPx, m.closingErrorPx, m.trajectoryErrorPx, m.jitter, m.sourceJitter);
   }
   return kOk;

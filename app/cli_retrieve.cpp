@@ -22,7 +22,7 @@ struct RetrieveArgs {
   double threshold = 10;
   double durationPrior = RetrievalOptions{}.durationPriorWeight, speedWeight = RetrievalOptions{}.speedWeight;
   std::optional<double> trajectoryThreshold;
-  bool json = false;
+  bool json = false, noMirrored = false;
 };
 
 using Clock = std::chrono::steady_clock;
@@ -61,6 +61,7 @@ int runRetrieve(const RetrieveArgs& a) {
   o.method = a.method == "paper" ? RetrievalMethod::paper : RetrievalMethod::improved;
   o.top = a.top, o.threads = a.threads, o.postureThreshold = a.threshold;
   o.fitCandidates = a.rerank;
+  o.includeMirrored = !a.noMirrored;
   o.trajectoryThreshold = a.trajectoryThreshold;
   o.durationPriorWeight = a.durationPrior, o.speedWeight = a.speedWeight;
   RetrievalStats st;
@@ -85,6 +86,7 @@ int runRetrieve(const RetrieveArgs& a) {
                               {"initial_distance", r.initialDistance},
                               {"closing_distance", r.closingDistance},
                               {"trajectory_similarity", r.trajectorySimilarity},
+                              {"mirrored", r.mirrored},
                               {"pelvis_normal", {r.pelvisNormal.x, r.pelvisNormal.y, r.pelvisNormal.z}},
                               {"camera",
                                {{"rotation", {c.rotation.w, c.rotation.x, c.rotation.y, c.rotation.z}},
@@ -103,9 +105,9 @@ int runRetrieve(const RetrieveArgs& a) {
                 st.totalMs, retriever.store().frames);
     for (size_t i = 0; i < res->size(); ++i) {
       const auto& r = (*res)[i];
-      std::printf("%2zu  %-40s frames %4d-%4d  score %7.3f  initial %6.3f  closing %6.3f  trajectory %.2f\n", i,
+      std::printf("%2zu  %-40s frames %4d-%4d  score %7.3f  initial %6.3f  closing %6.3f  trajectory %.2f%s\n", i,
                   r.clip.c_str(), r.startFrame, r.endFrame, r.score, r.initialDistance, r.closingDistance,
-                  r.trajectorySimilarity);
+                  r.trajectorySimilarity, r.mirrored ? "  mirrored" : "");
     }
   }
   return res->empty() ? kNothing : kOk;
@@ -132,6 +134,7 @@ void addRetrieveCommands(CLI::App& app, Registry& reg) {
   cmd->add_option("--speed-weight", args->speedWeight,
                   "Default method: cost (nats) of lines drawn longer than the segment's paths, per ln of the ratio (0 = off)")
       ->check(CLI::Range(0.0, 100.0));
+  cmd->add_flag("--no-mirrored", args->noMirrored, "Search the library's clips only, not their mirror images");
   cmd->add_flag("--json", args->json, "Print one JSON object on stdout");
   reg.add(cmd, [args] { return runRetrieve(*args); });
 }

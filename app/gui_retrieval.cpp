@@ -38,6 +38,7 @@ void wireRetrieval(ui::AppState& s) {
       u.endFrame = r.endFrame;
       u.score = r.score;
       u.camera = r.camera;
+      u.mirrored = r.mirrored;
       out.push_back(u);
     }
     return out;

@@ -38,7 +38,7 @@ const Level kLevels[] = {
 };
 
 bool hit(const RetrievalResult& r, const std::string& clip, int s, int e) {
-  if (r.clip != clip) return false;
+  if (r.clip != clip || r.mirrored) return false;  // the sketch is of the clip itself, not its mirror image
   int ov = std::min(r.endFrame, e) - std::max(r.startFrame, s) + 1;
   return 2 * ov >= e - s + 1;
 }
@@ -72,6 +72,10 @@ int main(int argc, char** argv) {
     else if (a == "--default-only") defaultOnly = true;
     else if (a == "--bone-vector-weight" && i + 1 < argc) base.boneVectorWeight = std::atof(argv[++i]);
     else if (a == "--bone-direction-weight" && i + 1 < argc) base.boneDirectionWeight = std::atof(argv[++i]);
+    else if (a == "--drawn-angle-weight" && i + 1 < argc) base.drawnBoneAngleWeight = std::atof(argv[++i]);
+    else if (a == "--drawn-foreshortening-weight" && i + 1 < argc) base.drawnForeshorteningWeight = std::atof(argv[++i]);
+    else if (a == "--mirrored-cost" && i + 1 < argc) base.mirroredCost = std::atof(argv[++i]);
+    else if (a == "--mirrored" && i + 1 < argc) base.includeMirrored = std::atoi(argv[++i]) != 0;
     else if (a == "--align-trajectories" && i + 1 < argc) base.alignTrajectories = std::atoi(argv[++i]) != 0;
     else if (a == "--trajectory-samples" && i + 1 < argc) base.trajectorySamples = std::atoi(argv[++i]);
     else if (a == "--refine-elevations" && i + 1 < argc) {

@@ -17,6 +17,7 @@
 
 #include "motion/clip_ops.h"
 #include "motion/library.h"
+#include "motion/mirror.h"
 #include "retrieval/sketch_retrieval.h"
 #include "retrieval/synthetic_sketch.h"
 
@@ -78,18 +79,19 @@ struct MethodRun {
   int hit5 = 0;
 };
 
-MethodRun runQueries(const SketchRetriever& r, const std::vector<Query>& qs, RetrievalMethod m, int threads, size_t limit) {
+MethodRun runQueries(const SketchRetriever& r, const std::vector<Query>& qs, RetrievalMethod m, int threads, size_t limit,
+                     bool mirrored = true) {
   MethodRun out;
   for (size_t i = 0; i < qs.size() && i < limit; ++i) {
     RetrievalOptions o;
-    o.method = m, o.top = 5, o.threads = threads;
+    o.method = m, o.top = 5, o.threads = threads, o.includeMirrored = mirrored;
     RetrievalStats st;
     auto res = r.retrieve(qs[i].doc, o, &st);
     if (!res) continue;
     out.totalMs.push_back(st.totalMs), out.postureMs.push_back(st.postureMs), out.segmentMs.push_back(st.segmentMs),
         out.trajectoryMs.push_back(st.trajectoryMs);
     for (const auto& x : *res)
-      if (x.clip == qs[i].clip && 2 * (std::min(x.endFrame, qs[i].end) - std::max(x.startFrame, qs[i].start) + 1) >=
+      if (x.clip == qs[i].clip && !x.mirrored && 2 * (std::min(x.endFrame, qs[i].end) - std::max(x.startFrame, qs[i].start) + 1) >=
                                       qs[i].end - qs[i].start + 1) {
         ++out.hit5;
         break;
@@ -156,15 +158,42 @@ int main(int argc, char** argv) {
   SketchRetriever small = SketchRetriever::build(clips, {PelvisPivot::spine, threads});
   double buildSmall = msSince(t0);
   runQueries(small, qs, RetrievalMethod::improved, threads, 2);  // warm-up
-  MethodRun d = runQueries(small, qs, RetrievalMethod::improved, threads, qs.size());
+  // Mirrored clips at build time instead of query time: the library and
+  // its mirror images in one store (twice the frames), searched without
+  // mirroring the drawing.
+  t0 = Clock::now();
+  std::vector<Clip> withMirrors = clips;
+  for (const Clip& c : clips) withMirrors.push_back(mirrorClip(c));
+  SketchRetriever doubled = SketchRetriever::build(withMirrors, {PelvisPivot::spine, threads});
+  const double buildDoubled = msSince(t0);
+  // Interleaved by query (same load for every variant): mirrored at query
+  // time (the default), no mirrored clips, mirrored at build time.
+  MethodRun d, dn, db;
+  for (size_t i = 0; i < qs.size(); ++i) {
+    const std::vector<Query> one = {qs[i]};
+    auto add = [](MethodRun& into, const MethodRun& r) {
+      for (size_t k = 0; k < r.totalMs.size(); ++k)
+        into.totalMs.push_back(r.totalMs[k]), into.postureMs.push_back(r.postureMs[k]),
+            into.segmentMs.push_back(r.segmentMs[k]), into.trajectoryMs.push_back(r.trajectoryMs[k]);
+      into.hit5 += r.hit5;
+    };
+    add(d, runQueries(small, one, RetrievalMethod::improved, threads, 1, true));
+    add(dn, runQueries(small, one, RetrievalMethod::improved, threads, 1, false));
+    add(db, runQueries(doubled, one, RetrievalMethod::improved, threads, 1, false));
+  }
   MethodRun p = runQueries(small, qs, RetrievalMethod::paper, threads, qs.size());
   out["library_31914"] = {{"frames", small.store().frames},
                           {"build_ms", buildSmall},
                           {"bytes_per_frame", double(small.store().featureBytes()) / small.store().frames},
                           {"default", summary(d)},
+                          {"default_without_mirrored", summary(dn)},
+                          {"default_mirrored_at_build", summary(db)},
+                          {"mirrored_at_build_frames", doubled.store().frames},
+                          {"mirrored_at_build_build_ms", buildDoubled},
                           {"paper", summary(p)},
                           {"paper_over_default", median(p.totalMs) / std::max(1e-9, median(d.totalMs))}};
-  std::fprintf(stderr, "31,914 frames: default %.1f ms, paper %.1f ms (median)\n", median(d.totalMs), median(p.totalMs));
+  std::fprintf(stderr, "31,914 frames: default %.1f ms (without mirrored %.1f, mirrored at build %.1f), paper %.1f ms (median)\n",
+               median(d.totalMs), median(dn.totalMs), median(db.totalMs), median(p.totalMs));
 
   // A million frames: the clips and their mirrors, time-warped (resampled by
   // a factor, then played at 30 fps again) until the count is reached.
@@ -196,11 +225,13 @@ int main(int argc, char** argv) {
   SketchRetriever large = SketchRetriever::fromStore(std::move(big));
   runQueries(large, qs, RetrievalMethod::improved, threads, 1);  // warm-up
   MethodRun dl = runQueries(large, qs, RetrievalMethod::improved, threads, qs.size());
+  MethodRun dln = runQueries(large, qs, RetrievalMethod::improved, threads, qs.size(), false);
   MethodRun pl = runQueries(large, qs, RetrievalMethod::paper, threads, size_t(paperBig));
   out["library_1M"] = {{"frames", large.store().frames},
                        {"build_ms", buildBig},
                        {"bytes_per_frame", double(large.store().featureBytes()) / large.store().frames},
                        {"default", summary(dl)},
+                       {"default_without_mirrored", summary(dln)},
                        {"paper", summary(pl)},
                        {"paper_over_default", median(pl.totalMs) / std::max(1e-9, median(dl.totalMs))},
                        {"note", "hit_at_5 counts only the original clip; its warped copies are near-duplicates"}};

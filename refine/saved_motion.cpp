@@ -14,11 +14,12 @@ SketchCamera sketchCameraOf(const SavedCamera& c) {
 
 SavedMotion savedMotionOf(const std::string& clipName, int startFrame, int endFrame, const SketchCamera& camera,
                           double lowPassHz, std::uint64_t sketchKey, const RefineResult& r,
-                          const SketchDocument* refinedFor, const Clip* source) {
+                          const SketchDocument* refinedFor, const Clip* source, bool mirrored) {
   SavedMotion m;
   m.clip = clipName;
   m.startFrame = startFrame;
   m.endFrame = endFrame;
+  m.mirrored = mirrored;
   const Skeleton& s = *r.clip.skeleton;
   m.skeletonHash = s.hash();
   m.joints = s.jointCount();

@@ -17,7 +17,8 @@
 
 namespace ms {
 
-// The motion `r` refined from frames start..end of clip `clipName`, starting
+// The motion `r` refined from frames start..end of clip `clipName` (its
+// mirror image, motion/mirror.h, when `mirrored`), starting
 // from `camera` with the cleanup `lowPassHz`, for the sketch state keyed
 // `sketchKey`: `refinedFor` when that is not the document it is saved in.
 // With the `source` segment, only the positions refinement moved are kept
@@ -25,12 +26,14 @@ namespace ms {
 // translation changes): the rest are the source's when restored.
 SavedMotion savedMotionOf(const std::string& clipName, int startFrame, int endFrame, const SketchCamera& camera,
                           double lowPassHz, std::uint64_t sketchKey, const RefineResult& r,
-                          const SketchDocument* refinedFor = nullptr, const Clip* source = nullptr);
+                          const SketchDocument* refinedFor = nullptr, const Clip* source = nullptr,
+                          bool mirrored = false);
 
 SketchCamera sketchCameraOf(const SavedCamera& c);
 
 // The saved motion as a refinement of `source` (frames startFrame..endFrame
-// of the clip it names): its clip, refined camera and line timing, and
+// of the clip it names, mirrorClip of them when m.mirrored: the caller
+// mirrors): its clip, refined camera and line timing, and
 // metrics measured against the sketch it was refined for (m.refinedFor, else
 // `sketch`) as refineSegment measures them. An Error
 // when it does not fit `source` (another skeleton or frame count).

@@ -15,6 +15,7 @@
 #include <thread>
 
 #include "recon/sketch_view.h"
+#include "retrieval/mirror_sketch.h"
 #include "retrieval/posture_kernel.h"
 #include "retrieval/segment_fit.h"
 #include "retrieval/segment_prior.h"
@@ -33,6 +34,7 @@ double msSince(Clock::time_point t) { return std::chrono::duration<double, std::
 
 struct SketchSide {
   double scale = 1;  // canvas pixels per file unit
+  double canvasWidth = 1600;  // pixels
   double figureHeight = 1;  // T-pose bounding-box height, pixels
   PostureWeights weights;
   double trajectoryThreshold = 0.7;
@@ -97,6 +99,7 @@ Expected<SketchSide> prepareSketch(const SketchDocument& d, const std::array<dou
   auto scale = tposeScale(d.tpose, bones3D, file);
   if (!scale) return scale.error();
   s.scale = *scale;
+  s.canvasWidth = d.canvasWidth;
   double minY = 1e300, maxY = -1e300;
   for (int j = 0; j < kPostureJoints; ++j) minY = std::min(minY, d.tpose.at(SketchJoint(j)).y), maxY = std::max(maxY, d.tpose.at(SketchJoint(j)).y);
   s.figureHeight = std::max(1.0, maxY - minY);
@@ -233,6 +236,33 @@ double centroidOffset(const std::array<Vec2, kPostureJoints>& p, double scale, c
   return 100.0 * scale * trimmedMean(d, trim) / s.figureHeight;
 }
 
+// The drawn-proportion term (RetrievalOptions::drawnBoneAngleWeight,
+// drawnForeshorteningWeight): per bone, its 2D direction and its
+// foreshortening, the quantities an artist's drawing gets right whatever its
+// proportions (section 3 of paper 001: lengths against the T-pose). Mean over
+// the 15 bones of
+//   wA * |angle drawn - angle projected| * min(1, 2 min(f drawn, f projected))
+//   + wF * |f drawn - f projected|,
+// f drawn = drawn length / drawn T-pose length, f projected = projected
+// length / 3D length (the clip's); radians. A bone seen end-on has no
+// direction to speak of: its angle counts less below half its length.
+double drawnProportionTerm(const std::array<Vec2, kPostureJoints>& p, const std::array<double, 15>& len,
+                           const SketchSide& s, int fig, const RetrievalOptions& o) {
+  if (o.drawnBoneAngleWeight == 0 && o.drawnForeshorteningWeight == 0) return 0;
+  const auto& bones = sketchBones();
+  const PostureFeatures& f = s.features[fig];
+  double sum = 0;
+  for (int b = 0; b < kPostureBones; ++b) {
+    const Vec2 pb = p[int(bones[b].second)] - p[int(bones[b].first)];
+    const double fp = len[b] > 0 ? length(pb) / len[b] : 0, fs = f.ratio[b];
+    double a = std::abs(double(fastAtan2(float(pb.x), float(pb.y))) - f.angle[b]);
+    if (a > std::numbers::pi) a = 2 * std::numbers::pi - a;
+    sum += o.drawnBoneAngleWeight * a * std::min(1.0, 2 * std::min(fp, fs)) +
+           o.drawnForeshorteningWeight * std::abs(fs - fp);
+  }
+  return sum / kPostureBones;
+}
+
 // The bone terms (RetrievalOptions::boneVectorWeight, boneDirectionWeight),
 // percent of the T-pose figure's height, each a trimmed mean over the bones.
 double boneTerms(const std::array<Vec2, kPostureJoints>& p, double scale, const SketchSide& s, int fig,
@@ -256,9 +286,9 @@ double boneTerms(const std::array<Vec2, kPostureJoints>& p, double scale, const 
 }
 
 // The position part of the default method's figure distance (without the paper's Dist).
-double shapeDistance(const std::array<Vec2, kPostureJoints>& p, double scale, const SketchSide& s, int fig,
-                     const RetrievalOptions& o) {
-  double d = boneTerms(p, scale, s, fig, o);
+double shapeDistance(const std::array<Vec2, kPostureJoints>& p, double scale, const std::array<double, 15>& len,
+                     const SketchSide& s, int fig, const RetrievalOptions& o) {
+  double d = boneTerms(p, scale, s, fig, o) + drawnProportionTerm(p, len, s, fig, o);
   if (o.centroidWeight != 0) d += o.centroidWeight * centroidOffset(p, scale, s, fig, o.trimWorst);
   return d;
 }
@@ -411,6 +441,7 @@ std::vector<RetrievalResult> retrievePaper(const PostureStore& st, const std::ar
 
 struct Scored {
   int clip = 0, gi = 0, gc = 0;
+  int side = 0;  // 0: the drawing, 1: its mirror image (a mirrored clip)
   double di = 0, dc = 0, sim = 1, offset = 0, score = 0, fitCost = 0;
   double prior = 0;  // the over-short segment costs (segment_prior.h)
   Vec3 normal;
@@ -419,58 +450,75 @@ struct Scored {
 };
 
 std::vector<RetrievalResult> retrieveImproved(const PostureStore& st, const std::array<double, 15>& meanBones,
-                                              const SketchSide& s, const RetrievalOptions& o, RetrievalStats& stats) {
+                                              const std::vector<const SketchSide*>& sides, const RetrievalOptions& o,
+                                              RetrievalStats& stats) {
   auto t0 = Clock::now();
   const int N = st.frames;
+  // Side m = 0: the drawing; m = 1 (when given): its mirror image
+  // (mirror_sketch.h), whose matches are the mirrored clips' matches. Both
+  // sides' candidates compete for the same budgets below, so after the
+  // coarse pass a mirrored search costs little more than one side.
+  const int M = int(sides.size());
   // Pass A: both figures against every frame under a set of view yaws
   // relative to the body (every 30 degrees, plus the yaws of the two
   // recovered pelvis normals), one canonical -> view matrix per yaw for the
   // whole library; per frame the minimum over the yaws and its yaw.
-  std::vector<double> yawSet;
+  std::array<std::vector<double>, 2> yawSet;
   const int yaws = o.coarseYaws > 0 ? o.coarseYaws : (N <= 200000 ? 12 : 8);
-  for (int k = 0; k < yaws; ++k) yawSet.push_back(k * 2 * std::numbers::pi / yaws);
-  for (int k = 0; k < 2; ++k) yawSet.push_back(-normalAngles(s.recovery[0].normals[k]).beta);
   const double elevation0 = o.elevationDegrees * std::numbers::pi / 180;
-  std::vector<ViewRows> views;
-  for (double y : yawSet) views.push_back(viewRows(rotationX(elevation0) * rotationY(y)));
-  std::array<std::vector<float>, 2> dist;
-  std::vector<std::uint8_t> bestYaw(N, 0);
-  for (int fig = 0; fig < 2; ++fig) dist[fig].assign(N, std::numeric_limits<float>::infinity());
+  std::array<std::vector<ViewRows>, 2> views;
+  std::array<std::array<std::vector<float>, 2>, 2> dist;  // [side][figure][frame]
+  std::array<std::vector<std::uint8_t>, 2> bestYaw;
+  for (int m = 0; m < M; ++m) {
+    for (int k = 0; k < yaws; ++k) yawSet[m].push_back(k * 2 * std::numbers::pi / yaws);
+    for (int k = 0; k < 2; ++k) yawSet[m].push_back(-normalAngles(sides[m]->recovery[0].normals[k]).beta);
+    for (double y : yawSet[m]) views[m].push_back(viewRows(rotationX(elevation0) * rotationY(y)));
+    bestYaw[m].assign(N, 0);
+    for (int fig = 0; fig < 2; ++fig) dist[m][fig].assign(N, std::numeric_limits<float>::infinity());
+  }
   // Coarse distances of one figure over store frames [b, e) of one clip,
   // every `stride`-th frame (the others stay +inf, so local minima fall on
   // sampled frames).
   const int stride = o.coarseStride > 0 ? o.coarseStride : (N <= 200000 ? 1 : 2);
-  auto coarse = [&](int fig, int b, int e) {
+  auto coarse = [&](int m, int fig, int b, int e) {
     const int n = (e - b + stride - 1) / stride;
     std::vector<float> best(n);
     std::vector<std::uint8_t> which(n);
-    coarseDistanceRun(st, b, e, stride, views, s.coarseX[fig], s.coarseY[fig], best.data(), which.data());
+    coarseDistanceRun(st, b, e, stride, views[m], sides[m]->coarseX[fig], sides[m]->coarseY[fig], best.data(),
+                      which.data());
     for (int k = 0; k < n; ++k) {
-      dist[fig][b + k * stride] = best[k];
-      if (fig == 0) bestYaw[b + k * stride] = which[k];
+      dist[m][fig][b + k * stride] = best[k];
+      if (fig == 0) bestYaw[m][b + k * stride] = which[k];
     }
   };
-  parallelClips(int(st.clips.size()), o.threads, [&](int c) {
-    const StoredClip& clip = st.clips[c];
-    coarse(0, clip.firstFrame, clip.firstFrame + clip.frameCount);
+  parallelClips(int(st.clips.size()) * M, o.threads, [&](int cm) {
+    const StoredClip& clip = st.clips[cm / M];
+    coarse(cm % M, 0, clip.firstFrame, clip.firstFrame + clip.frameCount);
   });
-  long long compared = N / stride;
+  long long compared = (long long)M * (N / stride);
 
   // Pass B: per-clip local minima of the initial distance, the best
   // `initialCandidates` kept (their refinement and the closing figure's
   // coarse pass follow in pass C).
   auto t1 = Clock::now();
   const int radius = std::max(stride, o.clusterGapFrames);
-  std::vector<std::pair<float, int>> initial;
-  for (const StoredClip& clip : st.clips)
-    for (int g : localMinima(dist[0], clip.firstFrame, clip.firstFrame + clip.frameCount, radius))
-      initial.push_back({dist[0][g], g});
+  struct Initial {
+    float d;
+    int g, m;  // store frame, side
+  };
+  std::vector<Initial> initial;
+  for (int m = 0; m < M; ++m)
+    for (const StoredClip& clip : st.clips)
+      for (int g : localMinima(dist[m][0], clip.firstFrame, clip.firstFrame + clip.frameCount, radius))
+        initial.push_back({dist[m][0][g], g, m});
   stats.initialHits = int(initial.size());
   if (int(initial.size()) > o.initialCandidates) {
-    std::nth_element(initial.begin(), initial.begin() + o.initialCandidates, initial.end());
+    std::nth_element(initial.begin(), initial.begin() + o.initialCandidates, initial.end(),
+                     [](const Initial& a, const Initial& b) { return a.d < b.d; });
     initial.resize(o.initialCandidates);
   }
-  std::sort(initial.begin(), initial.end(), [](const auto& a, const auto& b) { return a.second < b.second; });
+  std::sort(initial.begin(), initial.end(),
+            [](const Initial& a, const Initial& b) { return a.m != b.m ? a.m < b.m : a.g < b.g; });
 
   // Pass C: one camera per segment. Yaw (around the best yaw of pass A)
   // and elevation are refined; the start and end frames are both scored
@@ -479,28 +527,32 @@ std::vector<RetrievalResult> retrieveImproved(const PostureStore& st, const std:
   const double deg = std::numbers::pi / 180;
   for (double dy = -o.yawRefineDegrees; dy <= o.yawRefineDegrees + 1e-9; dy += 10)
     for (double e : o.elevationRefineDegrees) refine.push_back({dy * deg, e * deg});
-  std::vector<std::vector<Vec2>> drawn;
-  std::vector<std::vector<TurningAngle>> drawnAngles;
-  for (const auto& line : s.lines) {
-    drawn.push_back(resampleByArcLength(line.points, o.trajectorySamples));
-    drawnAngles.push_back(turningAngles(drawn.back()));
-  }
+  std::array<std::vector<std::vector<Vec2>>, 2> drawn;
+  std::array<std::vector<std::vector<TurningAngle>>, 2> drawnAngles;
+  for (int m = 0; m < M; ++m)
+    for (const auto& line : sides[m]->lines) {
+      drawn[m].push_back(resampleByArcLength(line.points, o.trajectorySamples));
+      drawnAngles[m].push_back(turningAngles(drawn[m].back()));
+    }
   // Per initial candidate: Dist of the initial figure under every refined
   // view, the best few kept; then each of its segments scores the closing
   // figure under those views and keeps the view with the lowest sum.
   std::vector<std::vector<std::pair<double, Quat>>> views0(initial.size());
   // The refined view rotations (elevation, yaw offset) and the coarse yaws,
   // once per query (no sin / cos per candidate).
-  std::vector<Quat> refineRotations, yawRotations;
+  std::vector<Quat> refineRotations;
+  std::array<std::vector<Quat>, 2> yawRotations;
   for (auto [dy, e] : refine) refineRotations.push_back(rotationX(e) * rotationY(dy));
-  for (double y : yawSet) yawRotations.push_back(rotationY(y));
+  for (int m = 0; m < M; ++m)
+    for (double y : yawSet[m]) yawRotations[m].push_back(rotationY(y));
   std::vector<double> initialDistance(initial.size(), std::numeric_limits<double>::infinity());
   parallelClips(int(initial.size()), o.threads, [&](int ii) {
-    const int gi = initial[ii].second;
+    const int gi = initial[ii].g, m = initial[ii].m;
+    const SketchSide& s = *sides[m];
     const StoredClip& clip = st.clips[st.clipOfFrame(gi)];
     std::array<double, 15> len;
     for (int b = 0; b < 15; ++b) len[b] = clip.boneLengths[b];
-    const Quat yaw0 = yawRotations[bestYaw[gi]];
+    const Quat yaw0 = yawRotations[m][bestYaw[m][gi]];
     auto& v = views0[ii];
     const double scale = clipScale(s, clip, meanBones);
     // The shape terms for every refined view first (cheap); the paper's
@@ -515,7 +567,7 @@ std::vector<RetrievalResult> retrieveImproved(const PostureStore& st, const std:
     for (const Quat& r : refineRotations) {
       const Quat canonicalToView = r * yaw0;
       auto proj = projectCanonicalFrame(st, gi, canonicalToView);
-      byShape.push_back({shapeDistance(proj, scale, s, 0, o), canonicalToView, proj});
+      byShape.push_back({shapeDistance(proj, scale, len, s, 0, o), canonicalToView, proj});
     }
     std::sort(byShape.begin(), byShape.end(), [](const View& a, const View& b) { return a.d < b.d; });
     byShape.resize(std::min(byShape.size(), size_t(o.viewsWithDistance)));
@@ -551,21 +603,23 @@ std::vector<RetrievalResult> retrieveImproved(const PostureStore& st, const std:
     const StoredClip& clip = st.clips[st.clipOfFrame(gi)];
     return std::min(clip.firstFrame + clip.frameCount, gi + 1 + int(std::lround(o.maxDurationSeconds / clip.frameTime)));
   };
-  std::vector<std::pair<int, int>> windows;  // merged [begin, end), each inside one clip
+  struct Window {
+    int b, e, m;  // merged [b, e), inside one clip, of side m
+  };
+  std::vector<Window> windows;
   for (int ii : paired) {
-    const int gi = initial[ii].second;
+    const int gi = initial[ii].g, m = initial[ii].m;
     int b = windowBegin(gi), e = windowEnd(gi);
     if (b >= e) continue;
-    if (!windows.empty() && b <= windows.back().second && st.clipOfFrame(b) == st.clipOfFrame(windows.back().first))
-      windows.back().second = std::max(windows.back().second, e);
+    if (!windows.empty() && windows.back().m == m && b <= windows.back().e &&
+        st.clipOfFrame(b) == st.clipOfFrame(windows.back().b))
+      windows.back().e = std::max(windows.back().e, e);
     else
-      windows.push_back({b, e});
+      windows.push_back({b, e, m});
   }
-  parallelClips(int(windows.size()), o.threads, [&](int w) {
-    coarse(1, windows[w].first, windows[w].second);
-  });
-  for (auto [b, e] : windows) compared += (e - b) / stride;
-  stats.framesCompared = compared * (long long)views.size();
+  parallelClips(int(windows.size()), o.threads, [&](int w) { coarse(windows[w].m, 1, windows[w].b, windows[w].e); });
+  for (const Window& w : windows) compared += (w.e - w.b) / stride;
+  stats.framesCompared = compared * (long long)views[0].size();
   stats.postureMs = msSince(t0);
   std::vector<Scored> pairs;
   std::vector<int> firstPair(initial.size() + 1, 0);
@@ -573,17 +627,16 @@ std::vector<RetrievalResult> retrieveImproved(const PostureStore& st, const std:
     firstPair[ii] = int(pairs.size());
     while (k < int(paired.size()) && paired[k] < ii) ++k;
     if (k >= int(paired.size()) || paired[k] != ii) continue;
-    const int gi = initial[ii].second;
+    const int gi = initial[ii].g, m = initial[ii].m;
     const int c = st.clipOfFrame(gi);
-    const StoredClip& clip = st.clips[c];
-    (void)clip;
-    auto mins = localMinima(dist[1], windowBegin(gi), windowEnd(gi), radius);
-    std::sort(mins.begin(), mins.end(), [&](int a, int b) { return dist[1][a] < dist[1][b]; });
+    const std::vector<float>& closing = dist[m][1];
+    auto mins = localMinima(closing, windowBegin(gi), windowEnd(gi), radius);
+    std::sort(mins.begin(), mins.end(), [&](int a, int b) { return closing[a] < closing[b]; });
     if (int(mins.size()) > o.closingCandidates) mins.resize(o.closingCandidates);
     stats.closingHits += int(mins.size());
     for (int gc : mins) {
       Scored p;
-      p.clip = c, p.gi = gi, p.gc = gc;
+      p.clip = c, p.gi = gi, p.gc = gc, p.side = m;
       pairs.push_back(p);
     }
   }
@@ -592,11 +645,12 @@ std::vector<RetrievalResult> retrieveImproved(const PostureStore& st, const std:
   for (Scored& p : pairs) p.di = p.dc = std::numeric_limits<double>::infinity();
   parallelClips(int(paired.size()), o.threads, [&](int k) {
     const int ii = paired[k];
-    const StoredClip& clip = st.clips[st.clipOfFrame(initial[ii].second)];
+    const SketchSide& s = *sides[initial[ii].m];
+    const StoredClip& clip = st.clips[st.clipOfFrame(initial[ii].g)];
     std::array<double, 15> len;
     for (int b = 0; b < 15; ++b) len[b] = clip.boneLengths[b];
     const double scale = clipScale(s, clip, meanBones);
-    const Quat toCanonical = conjugate(st.fromCanonical(initial[ii].second));
+    const Quat toCanonical = conjugate(st.fromCanonical(initial[ii].g));
     for (int pi = firstPair[ii]; pi < firstPair[ii + 1]; ++pi) {
       Scored& p = pairs[pi];
       // The closing frame in the initial frame's canonical coordinates.
@@ -604,7 +658,7 @@ std::vector<RetrievalResult> retrieveImproved(const PostureStore& st, const std:
       double best = std::numeric_limits<double>::infinity();
       for (const auto& [di, canonicalToView] : views0[ii]) {
         auto proj = projectCanonicalFrame(st, p.gc, canonicalToView * closingToInitial);
-        double dc = shapeDistance(proj, scale, s, 1, o);
+        double dc = shapeDistance(proj, scale, len, s, 1, o);
         if (o.paperDistanceWeight != 0)
           dc += o.paperDistanceWeight * postureDistanceFast(proj, len, s.features[1], s.weights);
         if (di + dc < best) best = di + dc, p.di = di, p.dc = dc, p.worldToView = canonicalToView * toCanonical;
@@ -619,6 +673,8 @@ std::vector<RetrievalResult> retrieveImproved(const PostureStore& st, const std:
     pairs[pi].sim = 0, pairs[pi].offset = 1, pairs[pi].score = std::numeric_limits<double>::infinity();
   parallelClips(withTrajectories, o.threads, [&](int pi) {
     Scored& p = pairs[pi];
+    const SketchSide& s = *sides[p.side];
+    const auto& drawnLines = drawn[p.side];
     const StoredClip& clip = st.clips[p.clip];
     p.normal = rotate(p.worldToView, st.pelvisNormal(p.gi));
     SketchCamera cam = centroidCamera(st, p.gi, p.worldToView, clipScale(s, clip, meanBones), s);
@@ -626,19 +682,20 @@ std::vector<RetrievalResult> retrieveImproved(const PostureStore& st, const std:
     for (size_t l = 0; l < s.lines.size(); ++l) {
       // Every second frame is plenty before resampling to trajectorySamples points.
       auto path = resampleByArcLength(projectedPath(st, s.lines[l].joint, p.gi, p.gc, cam, 2), o.trajectorySamples);
-      p.sim = std::min(p.sim, turningAngleSimilarity(turningAngles(path), drawnAngles[l], o.turningEpsilon));
+      p.sim = std::min(p.sim, turningAngleSimilarity(turningAngles(path), drawnAngles[p.side][l], o.turningEpsilon));
       // The drawn line is free of the figures' bone-length errors: with
       // alignTrajectories it is compared after the best translation (its
       // mean offset), so the noisy figure anchor does not blur its shape.
       Vec2 shift{0, 0};
       if (o.alignTrajectories)
-        for (size_t q = 0; q < path.size(); ++q) shift = shift + (drawn[l][q] - path[q]) * (1.0 / double(path.size()));
+        for (size_t q = 0; q < path.size(); ++q) shift = shift + (drawnLines[l][q] - path[q]) * (1.0 / double(path.size()));
       double off = 0;
-      for (size_t q = 0; q < path.size(); ++q) off += length(path[q] + shift - drawn[l][q]);
+      for (size_t q = 0; q < path.size(); ++q) off += length(path[q] + shift - drawnLines[l][q]);
       p.offset += off / double(path.size()) / s.figureHeight / double(s.lines.size());
-      p.prior += lineSpeedCost(pathLength(drawn[l]), pathLength(path), o.speedFloor * s.figureHeight, o.speedWeight);
+      p.prior += lineSpeedCost(pathLength(drawnLines[l]), pathLength(path), o.speedFloor * s.figureHeight, o.speedWeight);
     }
     p.prior += durationPriorCost((p.gc - p.gi) * clip.frameTime, o.durationPriorWeight, o.durationPriorSeconds);
+    if (p.side == 1) p.prior += o.mirroredCost;
     p.score = p.di + p.dc + o.trajectoryWeight * (1 - p.sim) + o.positionWeight * p.offset + p.prior;
   });
   std::sort(pairs.begin(), pairs.end(), [](const Scored& a, const Scored& b) { return a.score < b.score; });
@@ -655,7 +712,7 @@ std::vector<RetrievalResult> retrieveImproved(const PostureStore& st, const std:
       if (!std::isfinite(p.score)) break;
       bool near = false;
       for (const Scored* q : picked)
-        if (q->clip == p.clip && std::abs(q->gi - p.gi) <= o.fitDistinctFrames && std::abs(q->gc - p.gc) <= o.fitDistinctFrames)
+        if (q->clip == p.clip && q->side == p.side && std::abs(q->gi - p.gi) <= o.fitDistinctFrames && std::abs(q->gc - p.gc) <= o.fitDistinctFrames)
           near = true;
       if (!near) chosen[i] = 1, picked.push_back(&p);
     }
@@ -668,18 +725,21 @@ std::vector<RetrievalResult> retrieveImproved(const PostureStore& st, const std:
   const int fitted = std::min(int(pairs.size()), std::max(0, o.fitCandidates));
   const auto tFit = Clock::now();
   if (fitted > 0 && o.fitWeight != 0) {
-    SegmentSketch sk;
-    sk.figure = s.canvasJoints;
-    // Each line as `fitLinePoints` points (evenly by index, ends kept),
-    // weighted as that many: the pen's sampling rate does not weigh a line.
-    for (const auto& line : s.lines) {
-      const int n = int(line.points.size()), k = std::max(2, o.fitLinePoints);
-      std::vector<Vec2> pts;
-      if (n <= k) pts = line.points;
-      else
-        for (int i = 0; i < k; ++i) pts.push_back(line.points[size_t(std::lround(double(i) * (n - 1) / (k - 1)))]);
-      sk.lineWeights.push_back(pts.empty() ? 1.0 : double(k) / double(pts.size()));
-      sk.lines.push_back(std::move(pts));
+    std::array<SegmentSketch, 2> sketches;
+    for (int m = 0; m < M; ++m) {
+      SegmentSketch& sk = sketches[m];
+      sk.figure = sides[m]->canvasJoints;
+      // Each line as `fitLinePoints` points (evenly by index, ends kept),
+      // weighted as that many: the pen's sampling rate does not weigh a line.
+      for (const auto& line : sides[m]->lines) {
+        const int n = int(line.points.size()), k = std::max(2, o.fitLinePoints);
+        std::vector<Vec2> pts;
+        if (n <= k) pts = line.points;
+        else
+          for (int i = 0; i < k; ++i) pts.push_back(line.points[size_t(std::lround(double(i) * (n - 1) / (k - 1)))]);
+        sk.lineWeights.push_back(pts.empty() ? 1.0 : double(k) / double(pts.size()));
+        sk.lines.push_back(std::move(pts));
+      }
     }
     SegmentFitOptions fo;
     fo.jointSigmaPx = o.fitJointSigmaPx, fo.lineSigmaPx = o.fitLineSigmaPx, fo.lineWeight = o.fitLineWeight;
@@ -687,6 +747,7 @@ std::vector<RetrievalResult> retrieveImproved(const PostureStore& st, const std:
     parallelClips(fitted, o.threads, [&](int pi) {
       Scored& p = pairs[pi];
       if (!std::isfinite(p.score)) return;
+      const SketchSide& s = *sides[p.side];
       SegmentPoses poses;
       for (int j = 0; j < kPostureJoints; ++j)
         poses.figure[0][j] = st.worldJoint(p.gi, j), poses.figure[1][j] = st.worldJoint(p.gc, j);
@@ -699,7 +760,7 @@ std::vector<RetrievalResult> retrieveImproved(const PostureStore& st, const std:
       }
       const StoredClip& clip = st.clips[p.clip];
       SketchCamera start = centroidCamera(st, p.gi, p.worldToView, clipScale(s, clip, meanBones), s);
-      SegmentFit fit = fitSegmentCamera(sk, poses, start, fo);
+      SegmentFit fit = fitSegmentCamera(sketches[p.side], poses, start, fo);
       p.fitCost = fit.cost;
       p.score += o.fitWeight * fit.cost;
       p.fitCamera = fit.camera;
@@ -719,12 +780,17 @@ std::vector<RetrievalResult> retrieveImproved(const PostureStore& st, const std:
   std::vector<const Scored*> kept;
   for (const Scored& p : pairs) {
     if (int(out.size()) >= o.top || !std::isfinite(p.score)) break;
+    const SketchSide& s = *sides[p.side];
     if (o.filterTrajectories && !s.lines.empty() && p.sim < s.trajectoryThreshold) continue;
-    bool dup = false;  // overlaps a better segment of the same clip by half the shorter
+    // A segment overlapping a better one of the same clip by half the
+    // shorter is a duplicate; a clip's mirror image showing the same segment
+    // is one too, unless it fits about as well (within mirrorDuplicateMargin).
+    bool dup = false;
     for (const Scored* q : kept)
       if (q->clip == p.clip) {
         int ov = std::min(q->gc, p.gc) - std::max(q->gi, p.gi) + 1;
-        if (2 * ov >= std::min(q->gc - q->gi, p.gc - p.gi) + 1) dup = true;
+        if (2 * ov < std::min(q->gc - q->gi, p.gc - p.gi) + 1) continue;
+        if (q->side == p.side || p.score > q->score + o.mirrorDuplicateMargin) dup = true;
       }
     if (dup) continue;
     kept.push_back(&p);
@@ -735,6 +801,13 @@ std::vector<RetrievalResult> retrieveImproved(const PostureStore& st, const std:
     r.pelvisNormal = p.normal;
     r.camera = o.resultCameraFromFit && p.fitCamera ? *p.fitCamera
                                                     : centroidCamera(st, p.gi, p.worldToView, clipScale(s, clip, meanBones), s);
+    if (p.side == 1) {
+      // Found for the drawing's mirror image on the clip: the drawing's
+      // camera for the mirrored clip (mirror_sketch.h).
+      r.mirrored = true;
+      r.camera = mirrorCamera(r.camera, s.canvasWidth);
+      r.pelvisNormal.x = -r.pelvisNormal.x;
+    }
     out.push_back(std::move(r));
   }
   stats.trajectoryMs = msSince(t2);
@@ -772,8 +845,37 @@ Expected<std::vector<RetrievalResult>> SketchRetriever::retrieve(const SketchDoc
   for (int k = 0; k < 2; ++k) stats.initialNormals[k] = side->recovery[0].normals[k], stats.closingNormals[k] = side->recovery[1].normals[k];
   RetrievalOptions opt = o;
   opt.top = std::max(1, o.top);
-  auto out = o.method == RetrievalMethod::paper ? retrievePaper(store_, meanBoneLengths_, *side, opt, stats)
-                                                : retrieveImproved(store_, meanBoneLengths_, *side, opt, stats);
+  // The mirrored clips: the drawing's mirror image searched on the clips
+  // (mirror_sketch.h). Its notes are the drawing's own, mirrored; not repeated.
+  std::optional<SketchSide> mirrored;
+  if (o.includeMirrored) {
+    std::vector<std::string> mirroredNotes;
+    auto m = prepareSketch(mirrorSketch(sketch), meanBoneLengths_, o, store_.pivot, file, mirroredNotes);
+    if (!m) return m.error();
+    mirrored = std::move(*m);
+  }
+  std::vector<RetrievalResult> out;
+  if (o.method == RetrievalMethod::paper) {
+    out = retrievePaper(store_, meanBoneLengths_, *side, opt, stats);
+    if (mirrored) {
+      RetrievalStats ms;
+      auto more = retrievePaper(store_, meanBoneLengths_, *mirrored, opt, ms);
+      for (RetrievalResult& r : more) {
+        r.mirrored = true, r.camera = mirrorCamera(r.camera, sketch.canvasWidth);
+        r.pelvisNormal = {-r.pelvisNormal.x, r.pelvisNormal.y, r.pelvisNormal.z};
+        out.push_back(std::move(r));
+      }
+      std::stable_sort(out.begin(), out.end(), [](const auto& a, const auto& b) { return a.score < b.score; });
+      if (int(out.size()) > opt.top) out.resize(opt.top);
+      stats.framesCompared += ms.framesCompared, stats.postureMs += ms.postureMs, stats.segmentMs += ms.segmentMs;
+      stats.trajectoryMs += ms.trajectoryMs, stats.initialHits += ms.initialHits, stats.closingHits += ms.closingHits;
+      stats.candidateSegments += ms.candidateSegments;
+    }
+  } else {
+    std::vector<const SketchSide*> sides = {&*side};
+    if (mirrored) sides.push_back(&*mirrored);
+    out = retrieveImproved(store_, meanBoneLengths_, sides, opt, stats);
+  }
   stats.totalMs = msSince(t0);
   if (statsOut) *statsOut = stats;
   return out;

@@ -76,6 +76,18 @@ struct RetrievalOptions {
   double maxDurationSeconds = 10;              // initial to closing frame
   int clusterGapFrames = 3;                    // paper: hits this close form one cluster
   int threads = 2;
+  // Mirrored clips (motion/mirror.h) searched too, both methods: the
+  // drawing's mirror image matched against the clips (mirror_sketch.h);
+  // their results have `mirrored` set. Default method: both halves' candidates share
+  // the candidate budgets below. Off: the library's clips only.
+  bool includeMirrored = true;
+  // Default method: a clip's mirror image showing the same segment as a
+  // better result of that clip (overlapping by half) is left out unless its
+  // score is within this of that result's (both fit).
+  double mirrorDuplicateMargin = 1;
+  // Default method: added to a mirrored segment's score (a drawing that fits
+  // a clip and a mirror image about as well is taken as the clip).
+  double mirroredCost = 5;
   // improved method only
   // Shortest segment (initial to closing frame): a drawing of two postures
   // and motion lines is a motion, not a still; without it a pair of nearly
@@ -124,6 +136,12 @@ struct RetrievalOptions {
   //              (blind to drawn bone lengths, which are off by up to 15%)
   double boneVectorWeight = 1;
   double boneDirectionWeight = 0;
+  // The drawing's own proportions (issue 22): per bone its 2D direction
+  // (per radian) and its foreshortening, drawn length / drawn T-pose length
+  // against projected length / 3D length (per unit), mean over the 15 bones
+  // (blind to how long the artist draws legs, torso or hips).
+  double drawnBoneAngleWeight = 0;
+  double drawnForeshorteningWeight = 0;
   bool alignTrajectories = false;  // position term after the best translation of the projected path
   int trimWorst = 0;  // the worst this many joints / bones left out of each term (a badly drawn limb)
   // Re-ranking (segment_fit.h): the best `fitCandidates` segments by the
@@ -153,7 +171,13 @@ struct RetrievalResult {
   // The view under which the clip's world positions project onto the
   // drawing: start frame aligned to the initial figure, scale from the
   // T-pose; anchored at the roots (paper) or the joint centroids (default).
+  // For a mirrored result: the view under which the mirrored segment's
+  // world positions (mirrorClip(subClip(clip, startFrame, endFrame)))
+  // project onto the drawing.
   SketchCamera camera;
+  // The match is the clip's mirror image (motion/mirror.h: the other hand);
+  // `clip` names the library clip it mirrors.
+  bool mirrored = false;
 };
 
 struct RetrievalStats {

@@ -93,6 +93,10 @@ SavedMotion readSavedMotion(const Json& j) {
   m.startFrame = integer(member(j, "start_frame", f), f + ".start_frame", 0, 1 << 30);
   m.endFrame = integer(member(j, "end_frame", f), f + ".end_frame", 0, 1 << 30);
   if (m.endFrame - m.startFrame < 2) throw ParseError{f + ".end_frame", "expected at least 2 frames after start_frame"};
+  if (auto it = j.find("mirrored"); it != j.end()) {
+    if (!it->is_boolean()) throw ParseError{f + ".mirrored", "expected true or false"};
+    m.mirrored = it->get<bool>();
+  }
   m.skeletonHash = hexNumber(member(j, "skeleton_hash", f), f + ".skeleton_hash");
   m.joints = integer(member(j, "joints", f), f + ".joints", 1, 100000);
   m.lowPassHz = number(member(j, "low_pass_hz", f), f + ".low_pass_hz");
@@ -182,6 +186,7 @@ std::string extrasWithSavedMotion(const std::string& extras, const SavedMotion* 
                    {"position_joints", m->positionJoints},
                    {"frames", std::move(frames)},
                    {"line_times", std::move(lines)}};
+    if (m->mirrored) e["motion"]["mirrored"] = true;  // absent: false (files before it)
     if (m->refinedFor) e["motion"]["refined_for"] = Json::parse(serializeSketch(*m->refinedFor));
   }
   return e.empty() ? std::string() : e.dump();

@@ -10,6 +10,8 @@
 // sketch is closed.
 //
 //   "motion": {"clip": "dataset-1_walk_old_001", "start_frame": 10, "end_frame": 70,
+//              "mirrored": true,  (optional, false when absent: the segment's mirror image,
+//                                  motion/mirror.h, was refined)
 //              "skeleton_hash": "9f2c...", "joints": 24, "low_pass_hz": 6,
 //              "sketch_key": "4be1...",  (the sketch state it was refined for)
 //              "camera": {"rotation": [w, x, y, z], "scale": s, "offset": [x, y]},
@@ -49,6 +51,7 @@ struct SavedLineTime {  // refine/line_timing.h LineTime's fields
 struct SavedMotion {
   std::string clip;                  // library clip name (BVH file stem)
   int startFrame = 0, endFrame = 0;  // the refined segment of it, inclusive
+  bool mirrored = false;             // refined from mirrorClip of that segment (motion/mirror.h)
   std::uint64_t skeletonHash = 0;    // Skeleton::hash() of the clip's skeleton
   int joints = 0;
   double lowPassHz = 0;              // RefineOptions::sourceLowPassHz it was refined under

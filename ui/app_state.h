@@ -58,7 +58,8 @@ struct RetrievalResult {
   int clipIndex = -1;  // index into AppState::clips
   int startFrame = 0, endFrame = 0;
   double score = 0;  // lower = better
-  std::optional<SketchCamera> camera;
+  std::optional<SketchCamera> camera;  // for a mirrored result: of the mirrored segment
+  bool mirrored = false;  // the clip's mirror image (motion/mirror.h, the other hand)
 };
 // A result's stick figure at its first, middle and last frame, projected
 // through its camera (or from the front) and scaled into a unit box
@@ -200,6 +201,7 @@ struct AppState {
   bool playing = false, loop = true, onionSkin = true, showRibbons = true;
   ViewCamera camera;
   std::optional<SketchCamera> sketchCamera;  // the recovered camera of the chosen result
+  bool previewMirrored = false;     // previewPositions are of previewClip's mirror image (motion/mirror.h)
   bool previewEdited = false;       // previewPositions hold a refined motion over rangeStart..rangeEnd
   bool followRoot = true;           // keep the orbit centre on the body's root (a walk stays in view)
   bool cleanupCapture = true;       // refine the applied result after the capture's cleanup low-pass

@@ -9,6 +9,7 @@
 
 #include "motion/file_io.h"
 #include "motion/forward_kinematics.h"
+#include "motion/mirror.h"
 #include "sketch/joint_suggestion.h"
 #include "sketch/tpose_figure.h"
 #include "ui/joint_snap.h"
@@ -409,14 +410,17 @@ void openLibrary(AppState& s, const std::string& path) {
   showClip(s, 0);
 }
 
-void showClip(AppState& s, int clipIndex, int startFrame, int endFrame) {
+void showClip(AppState& s, int clipIndex, int startFrame, int endFrame, bool mirrored) {
   if (clipIndex < 0 || clipIndex >= int(s.clips.size())) return;
   const Clip& c = s.clips[clipIndex];
   if (c.frameCount <= 0) return;
   // Another clip or range than the applied result's: back to library motion.
-  if (s.motionEditor && (clipIndex != s.previewClip || startFrame != s.rangeStart || endFrame != s.rangeEnd))
+  if (s.motionEditor && (clipIndex != s.previewClip || startFrame != s.rangeStart || endFrame != s.rangeEnd ||
+                         mirrored != s.previewMirrored))
     dropAppliedMotion(s);
-  if (s.previewClip != clipIndex || s.previewEdited) s.previewPositions = clipPositions(c), s.previewEdited = false;
+  if (s.previewClip != clipIndex || s.previewEdited || s.previewMirrored != mirrored)
+    s.previewPositions = clipPositions(mirrored ? mirrorClip(c) : c), s.previewEdited = false;
+  s.previewMirrored = mirrored;
   s.previewClip = clipIndex;
   s.rangeStart = std::clamp(startFrame, 0, c.frameCount - 1);
   s.rangeEnd = endFrame < 0 ? c.frameCount - 1 : std::clamp(endFrame, s.rangeStart, c.frameCount - 1);
@@ -491,7 +495,9 @@ void runRetrieval(AppState& s) {
   s.resultThumbnails.clear();
   for (const auto& res : s.results)
     s.resultThumbnails.push_back(res.clipIndex >= 0 && res.clipIndex < int(s.clips.size())
-                                     ? makeResultThumbnail(s.clips[res.clipIndex], s.roles ? &*s.roles : nullptr,
+                                     ? makeResultThumbnail(res.mirrored ? mirrorClip(s.clips[res.clipIndex])
+                                                                        : s.clips[res.clipIndex],
+                                                           s.roles ? &*s.roles : nullptr,
                                                            res.startFrame, res.endFrame, res.camera)
                                      : ResultThumbnail{});
   if (!s.results.empty()) chooseResult(s, 0);
@@ -502,7 +508,7 @@ void chooseResult(AppState& s, int index) {
   if (index < 0 || index >= int(s.results.size())) return;
   s.chosenResult = index;
   const auto& r = s.results[index];
-  showClip(s, r.clipIndex, r.startFrame, r.endFrame);
+  showClip(s, r.clipIndex, r.startFrame, r.endFrame, r.mirrored);
   s.sketchCamera = r.camera;
 }
 

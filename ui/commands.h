@@ -53,7 +53,8 @@ void discardRecovery(AppState& s);
 
 // --- library and 3D view
 void openLibrary(AppState& s, const std::string& path);  // loads clips; sets libraryMessage when empty
-void showClip(AppState& s, int clipIndex, int startFrame = 0, int endFrame = -1);
+// `mirrored`: the clip's mirror image (motion/mirror.h).
+void showClip(AppState& s, int clipIndex, int startFrame = 0, int endFrame = -1, bool mirrored = false);
 void advancePlayback(AppState& s, double dt);
 void setFrame(AppState& s, int frame);
 void viewFromSketchCamera(AppState& s);

@@ -17,6 +17,7 @@
 #include "motion/clip_ops.h"
 #include "motion/forward_kinematics.h"
 #include "motion/gltf_write.h"
+#include "motion/mirror.h"
 #include "refine/redraw.h"
 #include "refine/saved_motion.h"
 #include "sketch/ink.h"
@@ -38,6 +39,7 @@ struct RefineJob {
 
 struct MotionEditor {
   int resultIndex = -1, clipIndex = -1, startFrame = 0, endFrame = 0;
+  bool mirrored = false;  // the source is mirrorClip of the clip's segment (motion/mirror.h)
   EditSession session;  // source segment, roles, camera, options; current = the shown motion
   std::map<std::uint64_t, std::shared_ptr<const RefineResult>> byKey;  // every motion refined so far
   std::uint64_t shownKey = 0, failedKey = 0;
@@ -163,17 +165,21 @@ bool applyChosenResult(AppState& s) {
   e->clipIndex = r.clipIndex;
   e->startFrame = r.startFrame;
   e->endFrame = r.endFrame;
+  // A mirrored result refines the mirrored segment (its camera is that one's).
+  e->mirrored = r.mirrored;
   e->session.source = subClip(s.clips[r.clipIndex], r.startFrame, r.endFrame);
+  if (r.mirrored) e->session.source = mirrorClip(e->session.source);
   e->session.roles = *s.roles;
   e->session.camera = *r.camera;
   e->session.options.sourceLowPassHz = cleanupHz(s.cleanupCapture);
   s.motionEditor = e;
-  showClip(s, r.clipIndex, r.startFrame, r.endFrame);
+  showClip(s, r.clipIndex, r.startFrame, r.endFrame, r.mirrored);
   // Ready to edit: the pen on the trajectory layer overdraws lines.
   s.layer = Layer::trajectories;
   s.tool = Tool::pen;
   startJob(*e, s.doc, refinementKey(s.doc));
-  postMessage(s, Message::info, "Refining " + s.clips[r.clipIndex].name + " to the sketch...");
+  postMessage(s, Message::info, "Refining " + s.clips[r.clipIndex].name + (r.mirrored ? " (mirrored)" : "") +
+                                    " to the sketch...");
   return true;
 }
 
@@ -210,8 +216,9 @@ void dropAppliedMotion(AppState& s) {
   s.motionEditor.reset();
   if (s.previewEdited && s.previewClip >= 0) {
     int clip = s.previewClip, a = s.rangeStart, b = s.rangeEnd;
+    const bool mirrored = s.previewMirrored;
     s.previewClip = -1;  // forces showClip to recompute the positions
-    showClip(s, clip, a, b);
+    showClip(s, clip, a, b, mirrored);
   }
   s.previewEdited = false;
 }
@@ -239,7 +246,9 @@ void showSavedMotion(AppState& s) {
   e->clipIndex = ci;
   e->startFrame = m.startFrame;
   e->endFrame = m.endFrame;
+  e->mirrored = m.mirrored;
   e->session.source = subClip(s.clips[ci], m.startFrame, m.endFrame);
+  if (m.mirrored) e->session.source = mirrorClip(e->session.source);
   e->session.roles = *s.roles;
   e->session.camera = sketchCameraOf(m.camera);
   e->session.options.sourceLowPassHz = m.lowPassHz;
@@ -247,7 +256,7 @@ void showSavedMotion(AppState& s) {
   if (!r) return fail(r.error().str());
   dropAppliedMotion(s);
   s.cleanupCapture = m.lowPassHz > 0;
-  showClip(s, ci, m.startFrame, m.endFrame);  // (before the editor: showing another range drops one)
+  showClip(s, ci, m.startFrame, m.endFrame, m.mirrored);  // (before the editor: showing another range drops one)
   s.motionEditor = e;
   auto shown = std::make_shared<const RefineResult>(std::move(*r));
   e->byKey[m.sketchKey] = shown;
@@ -257,7 +266,8 @@ void showSavedMotion(AppState& s) {
   s.layer = Layer::trajectories;
   s.tool = Tool::pen;
   s.savedMotion.reset();
-  postMessage(s, Message::info, "Showing the motion saved with the sketch: " + m.clip + " frames " +
+  postMessage(s, Message::info, "Showing the motion saved with the sketch: " + m.clip +
+                                    (m.mirrored ? " (mirrored)" : "") + " frames " +
                                     std::to_string(m.startFrame) + "-" + std::to_string(m.endFrame));
 }
 }  // namespace
@@ -272,7 +282,7 @@ std::shared_ptr<const SavedMotion> motionToSave(const AppState& s) {
                                                              e.session.camera, e.shownLowPassHz, key,
                                                              e.session.current.result,
                                                              stale ? &e.session.current.sketch : nullptr,
-                                                             &e.session.source));
+                                                             &e.session.source, e.mirrored));
   }
   return s.savedMotion;
 }

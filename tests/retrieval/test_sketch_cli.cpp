@@ -8,7 +8,9 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "motion/bvh.h"
 #include "motion/library.h"
+#include "motion/mirror.h"
 #include "retrieval/synthetic_sketch.h"
 #include "tests/test_util.h"
 
@@ -63,7 +65,8 @@ TEST(SketchCli, RetrieveGoodAndBadSketches) {
   auto j = nlohmann::json::parse(ok.out);
   ASSERT_FALSE(j["results"].empty());
   EXPECT_EQ(j["results"][0]["clip"], "dataset-1_walk_normal_001");
-  for (const char* k : {"start_frame", "end_frame", "score", "initial_distance", "closing_distance",
+  EXPECT_EQ(j["results"][0]["mirrored"], false);
+  for (const char* k : {"start_frame", "end_frame", "mirrored", "score", "initial_distance", "closing_distance",
                         "trajectory_similarity", "pelvis_normal"})
     EXPECT_TRUE(j["results"][0].contains(k)) << k;
   EXPECT_TRUE(j["timing_ms"].contains("total"));
@@ -92,5 +95,52 @@ TEST(SketchCli, RetrieveGoodAndBadSketches) {
     EXPECT_NE(r.err.find(path), std::string::npos) << b.name << ": " << r.err;
     EXPECT_TRUE(r.out.empty()) << b.name;
   }
+  std::filesystem::remove_all(dir);
+}
+
+// A drawing of a wave with the other hand: `retrieve --json` says the best
+// result is the clip's mirror image, `--no-mirrored` finds no mirrored
+// result, and `refine` refines and writes that mirror image (its JSON says
+// mirrored; the BVH is on the clip's skeleton).
+TEST(SketchCli, RetrieveAndRefineSayMirrored) {
+  MS_REQUIRE_SHARED_DATA();
+  if (!std::filesystem::exists(exe())) GTEST_SKIP() << "no executable at " << exe();
+  auto dir = test::tempDir("sketch-cli-mirrored");
+  const std::string db = (dir / "lib.sqlite").string();
+  {
+    auto lib = Library::open(db);
+    ASSERT_TRUE(lib.ok());
+    (*lib)->import({test::sharedDataDir()});
+  }
+  auto lib = Library::open(db);
+  auto clip = (*lib)->loadClip("dataset-1_byebye_normal_001");
+  ASSERT_TRUE(clip.ok());
+  auto roles = mapJointRoles(*clip->skeleton);
+  SketchNoise noise;
+  noise.jointJitterPx = 2, noise.boneLengthError = 0.05, noise.trajectoryJitterPx = 2;
+  const int start = clip->frameCount / 3, end = start + 45;
+  auto doc = syntheticSketch(mirrorClip(*clip), *roles, start, end, 20, 8, noise, 3);
+  ASSERT_TRUE(doc.ok());
+  const std::string path = (dir / "left-handed.msketch.json").string();
+  ASSERT_FALSE(saveSketch(*doc, path));
+  CliRun r = run("retrieve " + path + " --db " + db + " --top 5 --json", dir);
+  ASSERT_EQ(r.status, 0) << r.err;
+  auto j = nlohmann::json::parse(r.out);
+  ASSERT_FALSE(j["results"].empty());
+  EXPECT_EQ(j["results"][0]["clip"], clip->name);
+  EXPECT_EQ(j["results"][0]["mirrored"], true);
+  CliRun plain = run("retrieve " + path + " --db " + db + " --top 5 --no-mirrored --json", dir);
+  ASSERT_EQ(plain.status, 0) << plain.err;
+  for (const auto& x : nlohmann::json::parse(plain.out)["results"]) EXPECT_EQ(x["mirrored"], false);
+  const std::string out = (dir / "refined.bvh").string();
+  CliRun ref = run("refine " + path + " --db " + db + " --out " + out + " --json", dir);
+  ASSERT_EQ(ref.status, 0) << ref.err;
+  auto rj = nlohmann::json::parse(ref.out);
+  EXPECT_EQ(rj["clip"], clip->name);
+  EXPECT_EQ(rj["mirrored"], true);
+  EXPECT_LT(rj["metrics"]["initial_error_px"].get<double>(), 15.0);
+  auto written = loadBvhClip(out);
+  ASSERT_TRUE(written.ok()) << written.error().str();
+  EXPECT_EQ(written->skeleton->hash(), clip->skeleton->hash());
   std::filesystem::remove_all(dir);
 }

@@ -17,7 +17,7 @@ using namespace ms;
 namespace {
 
 bool overlapsHalf(const RetrievalResult& r, const std::string& clip, int s, int e) {
-  if (r.clip != clip) return false;
+  if (r.clip != clip || r.mirrored) return false;
   int ov = std::min(r.endFrame, e) - std::max(r.startFrame, s) + 1;
   return 2 * ov >= e - s + 1;
 }

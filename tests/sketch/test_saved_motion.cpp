@@ -69,6 +69,7 @@ void expectSame(const SavedMotion& a, const SavedMotion& b) {
     EXPECT_EQ(a.lineTimes[k].arc, b.lineTimes[k].arc);
   }
   EXPECT_EQ(a.refinedFor.has_value(), b.refinedFor.has_value());
+  EXPECT_EQ(a.mirrored, b.mirrored);
 }
 
 SketchDocument someSketch() {
@@ -115,6 +116,26 @@ TEST(SavedMotion, ASketchFileCarriesTheMotionExactlyAndKeepsItsOtherKeys) {
   auto latest = takeSavedMotion(twice);
   ASSERT_TRUE(latest && latest->ok());
   EXPECT_EQ((*latest)->clip, "dataset-1_run_old_001");
+}
+
+// A mirrored motion (refined from the segment's mirror image) says so;
+// files without the key, as written before it, read as not mirrored, and a
+// motion that is not mirrored is written without it.
+TEST(SavedMotion, MirroredIsKeptAndAbsentMeansNot) {
+  SavedMotion m = smallMotion();
+  const nlohmann::json plain = nlohmann::json::parse(extrasWithSavedMotion("", &m))["motion"];
+  EXPECT_FALSE(plain.contains("mirrored"));
+  std::string extras = R"({"motion": )" + plain.dump() + "}";
+  auto read = takeSavedMotion(extras);
+  ASSERT_TRUE(read && read->ok());
+  EXPECT_FALSE((*read)->mirrored);
+  m.mirrored = true;
+  extras = extrasWithSavedMotion("", &m);
+  EXPECT_EQ(nlohmann::json::parse(extras)["motion"]["mirrored"], true);
+  auto back = takeSavedMotion(extras);
+  ASSERT_TRUE(back && back->ok());
+  EXPECT_TRUE((*back)->mirrored);
+  expectSame(m, **back);
 }
 
 TEST(SavedMotion, TheSketchAnEditWasRefinedForTravelsWithIt) {
@@ -172,6 +193,7 @@ TEST(SavedMotion, AMalformedMotionIsAnErrorNamingItsField) {
   EXPECT_EQ(with("/line_times/0/arc", nlohmann::json::array({0, 1})),
             "motion.line_times[0].arc: expected 3 values (one per frame) or none");
   EXPECT_EQ(with("/line_times/1/from_last", 1), "motion.line_times[1].from_last: expected true or false");
+  EXPECT_EQ(with("/mirrored", "yes"), "motion.mirrored: expected true or false");
   EXPECT_EQ(with("/refined_for", nlohmann::json::object({{"format", "motionsketch.sketch"}, {"version", 99}})).substr(0, 26),
             "motion.refined_for.version");
   // Counts claimed beyond what the file holds cost nothing: 5001 empty

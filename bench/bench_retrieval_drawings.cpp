@@ -1,0 +1,233 @@
+// Retrieval on drawings of performances the library does not hold
+// (bench/artist_sketch.h): a random segment of a clip B drawn from a random
+// view, in the artist's own proportions or the skeleton's, sometimes as its
+// mirror image (the other hand), then retrieved from the library without B.
+// Counts the share whose first result is the same action (actionClass, with
+// walk-left and walk-right swapped for a mirrored drawing or result) and
+// whose top 5 hold it, and the same for a looser "walk family" (walk,
+// walk-left, walk-right, walk-back all walk); per kind of drawing (artist:
+// own proportions, not mirrored; exact: skeleton proportions, not mirrored;
+// mirrored: mirrored, own proportions 3 times in 4) and per method variant:
+//   paper             --method paper (mirrored clips included)
+//   previous          the default before the drawing-proportion terms (mirrored clips included)
+//   previous_unmirrored  the same without mirrored clips
+//   default           today's default
+// Clips whose action no other clip performs (dance-short, kick, respond) are
+// not drawn: there is nothing of the same action to find. Prints one JSON object.
+// Usage: bench_retrieval_drawings [--data DIR] [--seeds 1,2,3] [--clips N]
+//        [--angle-weight W] [--foreshortening-weight W] [--centroid-weight W] [--bone-vector-weight W]
+//        [--paper-distance-weight W] [--fit-weight W] [--fit-joint-sigma PX] [--align-trajectories 0|1]
+//        [--position-weight W] [--trajectory-weight W] [--variants paper,previous,previous_unmirrored,default]
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <random>
+#include <set>
+
+#include "refine/metrics.h"  // (before artist_sketch.h, which uses projectedPath)
+#include "bench/artist_sketch.h"
+#include "motion/library.h"
+#include "retrieval/sketch_retrieval.h"
+
+using namespace ms;
+
+namespace {
+
+// The action a reader sees: actionClass, with left and right walks swapped in a mirror image.
+std::string seenAction(const std::string& clip, bool mirrored) {
+  std::string c = bench::actionClass(clip);
+  if (mirrored && c == "walk-left") return "walk-right";
+  if (mirrored && c == "walk-right") return "walk-left";
+  return c;
+}
+std::string walkFamily(const std::string& action) { return action.rfind("walk", 0) == 0 ? "walk" : action; }
+
+// The store without clip k (its frames cut out, the later clips moved up).
+PostureStore storeWithout(const PostureStore& s, int k) {
+  PostureStore out;
+  out.pivot = s.pivot, out.quantum = s.quantum;
+  const StoredClip& cut = s.clips[k];
+  const int b = cut.firstFrame, n = cut.frameCount;
+  out.frames = s.frames - n;
+  out.canonical.resize(s.canonical.size());
+  for (size_t r = 0; r < s.canonical.size(); ++r) {
+    const auto& row = s.canonical[r];
+    auto& o = out.canonical[r];
+    o.reserve(row.size() - n);
+    o.insert(o.end(), row.begin(), row.begin() + b);
+    o.insert(o.end(), row.begin() + b + n, row.end());  // with the padding
+  }
+  out.root.insert(out.root.end(), s.root.begin(), s.root.begin() + size_t(b) * 3);
+  out.root.insert(out.root.end(), s.root.begin() + size_t(b + n) * 3, s.root.end());
+  for (auto [src, dst] : {std::pair{&s.alpha, &out.alpha}, std::pair{&s.beta, &out.beta}}) {
+    dst->insert(dst->end(), src->begin(), src->begin() + b);
+    dst->insert(dst->end(), src->begin() + b + n, src->end());
+  }
+  for (int c = 0; c < int(s.clips.size()); ++c) {
+    if (c == k) continue;
+    StoredClip sc = s.clips[c];
+    if (c > k) sc.firstFrame -= n;
+    out.clips.push_back(sc);
+  }
+  return out;
+}
+
+struct Tally {
+  int n = 0, first = 0, top5 = 0, firstWalk = 0, top5Walk = 0, firstMirrored = 0;
+  double ms = 0;
+  nlohmann::json json() const {
+    auto share = [&](int k) { return n ? double(k) / n : 0.0; };
+    return {{"cases", n},
+            {"first_same_action", share(first)},
+            {"top5_same_action", share(top5)},
+            {"first_walk_family", share(firstWalk)},
+            {"top5_walk_family", share(top5Walk)},
+            {"first_result_mirrored", share(firstMirrored)},
+            {"mean_ms", n ? ms / n : 0.0}};
+  }
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::string data = std::string(MS_SHARED_DIR) + "/data/bandai-namco-1/data";
+  std::vector<unsigned> seeds = {1, 2, 3};
+  int clipsPerSeed = 24;
+  RetrievalOptions now;  // today's default, knobs from the command line
+  std::vector<std::string> variants = {"paper", "previous", "previous_unmirrored", "default"};
+  bool verbose = std::getenv("MS_EVAL_VERBOSE") != nullptr;
+  auto list = [](const std::string& s) {
+    std::vector<std::string> out;
+    for (size_t p = 0; p <= s.size();) {
+      size_t q = s.find(',', p);
+      if (q == std::string::npos) q = s.size();
+      if (q > p) out.push_back(s.substr(p, q - p));
+      p = q + 1;
+    }
+    return out;
+  };
+  for (int i = 1; i < argc; ++i) {
+    std::string a = argv[i];
+    auto next = [&] { return i + 1 < argc ? std::string(argv[++i]) : std::string(); };
+    if (a == "--data") data = next();
+    else if (a == "--seeds") {
+      seeds.clear();
+      for (const auto& s : list(next())) seeds.push_back(unsigned(std::stoul(s)));
+    } else if (a == "--clips") clipsPerSeed = std::stoi(next());
+    else if (a == "--angle-weight") now.drawnBoneAngleWeight = std::stod(next());
+    else if (a == "--foreshortening-weight") now.drawnForeshorteningWeight = std::stod(next());
+    else if (a == "--centroid-weight") now.centroidWeight = std::stod(next());
+    else if (a == "--bone-vector-weight") now.boneVectorWeight = std::stod(next());
+    else if (a == "--paper-distance-weight") now.paperDistanceWeight = std::stod(next());
+    else if (a == "--fit-weight") now.fitWeight = std::stod(next());
+    else if (a == "--fit-joint-sigma") now.fitJointSigmaPx = std::stod(next());
+    else if (a == "--align-trajectories") now.alignTrajectories = std::stoi(next()) != 0;
+    else if (a == "--position-weight") now.positionWeight = std::stod(next());
+    else if (a == "--trajectory-weight") now.trajectoryWeight = std::stod(next());
+    else if (a == "--mirrored-cost") now.mirroredCost = std::stod(next());
+    else if (a == "--initial-candidates") now.initialCandidates = std::stoi(next());
+    else if (a == "--paired-candidates") now.pairedCandidates = std::stoi(next());
+    else if (a == "--variants") variants = list(next());
+    else {
+      std::fprintf(stderr, "bench_retrieval_drawings: unknown argument %s (see the file's header)\n", a.c_str());
+      return 2;
+    }
+  }
+  if (!std::filesystem::is_directory(data)) {
+    std::fprintf(stderr, "bench_retrieval_drawings: no data at %s\n", data.c_str());
+    return 2;
+  }
+  auto lib = Library::open(":memory:");
+  (*lib)->import({data});
+  std::vector<Clip> clips = (*lib)->loadAllClips();
+  const JointRoles roles = *mapJointRoles(*clips[0].skeleton);
+  const SketchRetriever all = SketchRetriever::build(clips);
+  std::map<std::string, int> perAction;
+  for (const Clip& c : clips) perAction[bench::actionClass(c.name)]++;
+  std::vector<int> eligible;
+  for (int i = 0; i < int(clips.size()); ++i)
+    if (perAction[bench::actionClass(clips[i].name)] >= 2) eligible.push_back(i);
+
+  auto optionsOf = [&](const std::string& v) {
+    RetrievalOptions o = now;
+    if (v == "paper") o.method = RetrievalMethod::paper;
+    if (v == "previous" || v == "previous_unmirrored") {
+      o = RetrievalOptions{};
+      o.drawnBoneAngleWeight = 0, o.drawnForeshorteningWeight = 0;
+      o.centroidWeight = 1, o.boneVectorWeight = 1, o.paperDistanceWeight = 0.6, o.fitWeight = 1;
+      o.includeMirrored = v == "previous";
+    }
+    o.top = 5;
+    return o;
+  };
+  const char* kinds[] = {"artist", "exact", "mirrored"};
+  std::map<std::string, std::map<std::string, Tally>> tally;  // [kind][variant]
+  for (unsigned seed : seeds) {
+    std::mt19937 rng(seed);
+    for (int k = 0; k < clipsPerSeed; ++k) {
+      const int ci = eligible[std::uniform_int_distribution<size_t>(0, eligible.size() - 1)(rng)];
+      const Clip& b = clips[ci];
+      int si = -1;
+      for (int c = 0; c < int(all.store().clips.size()); ++c)
+        if (all.store().clips[c].name == b.name) si = c;
+      if (si < 0) continue;
+      const SketchRetriever others = SketchRetriever::fromStore(storeWithout(all.store(), si));
+      for (int kind = 0; kind < 3; ++kind) {
+        bench::DrawingOptions dopt;
+        dopt.artistShare = kind == 0 ? 1 : kind == 1 ? 0 : 0.75;
+        dopt.mirrorShare = kind == 2 ? 1 : 0;
+        const bench::Drawing d = bench::drawPerformance(b, roles, rng, dopt);
+        const std::string truth = seenAction(d.clip, d.mirrored);
+        for (const std::string& v : variants) {
+          RetrievalStats st;
+          auto res = others.retrieve(d.doc, optionsOf(v), &st);
+          if (!res) {
+            std::fprintf(stderr, "query failed: %s\n", res.error().str().c_str());
+            continue;
+          }
+          for (Tally* t : {&tally[kinds[kind]][v], &tally["all"][v]}) {
+            t->n++, t->ms += st.totalMs;
+            bool found = false, foundWalk = false;
+            for (size_t r = 0; r < res->size(); ++r) {
+              const std::string seen = seenAction((*res)[r].clip, (*res)[r].mirrored);
+              if (r == 0) {
+                t->first += seen == truth, t->firstWalk += walkFamily(seen) == walkFamily(truth);
+                t->firstMirrored += (*res)[r].mirrored;
+              }
+              found |= seen == truth, foundWalk |= walkFamily(seen) == walkFamily(truth);
+            }
+            t->top5 += found, t->top5Walk += foundWalk;
+          }
+          if (verbose && (res->empty() || seenAction(res->front().clip, res->front().mirrored) != truth)) {
+            std::fprintf(stderr, "\nmiss [%s %s] %s %d-%d%s%s yaw %.0f:", kinds[kind], v.c_str(), d.clip.c_str(),
+                         d.startFrame, d.endFrame, d.mirrored ? " mirrored" : "", d.artist ? " artist" : "",
+                         d.yawDegrees);
+            for (size_t r = 0; r < res->size(); ++r)
+              std::fprintf(stderr, " | %s%s %.1f", (*res)[r].clip.c_str() + 10, (*res)[r].mirrored ? " (m)" : "",
+                           (*res)[r].score);
+          }
+        }
+      }
+      std::fprintf(stderr, "\rseed %u: %d/%d", seed, k + 1, clipsPerSeed);
+    }
+    std::fprintf(stderr, "\n");
+  }
+  nlohmann::json out;
+  out["benchmark"] = "retrieval_drawings";
+  out["data"] = {{"clips", clips.size()}, {"frames", all.store().frames}, {"eligible_clips", eligible.size()}};
+  out["seeds"] = seeds;
+  out["clips_per_seed"] = clipsPerSeed;
+  out["default_knobs"] = {{"drawn_bone_angle_weight", now.drawnBoneAngleWeight},
+                          {"drawn_foreshortening_weight", now.drawnForeshorteningWeight},
+                          {"centroid_weight", now.centroidWeight},
+                          {"bone_vector_weight", now.boneVectorWeight},
+                          {"paper_distance_weight", now.paperDistanceWeight},
+                          {"fit_weight", now.fitWeight}};
+  for (auto& [kind, byVariant] : tally)
+    for (auto& [v, t] : byVariant) out["results"][kind][v] = t.json();
+  std::cout << out.dump(2) << "\n";
+  return 0;
+}
