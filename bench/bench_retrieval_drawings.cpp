@@ -27,9 +27,9 @@
 #include <random>
 #include <set>
 
-#include "refine/metrics.h"  // (before artist_sketch.h, which uses projectedPath)
 #include "bench/artist_sketch.h"
 #include "motion/library.h"
+#include "refine/metrics.h"  // (before artist_sketch.h, which uses projectedPath)
 #include "retrieval/sketch_retrieval.h"
 
 using namespace ms;
@@ -112,25 +112,41 @@ int main(int argc, char** argv) {
   for (int i = 1; i < argc; ++i) {
     std::string a = argv[i];
     auto next = [&] { return i + 1 < argc ? std::string(argv[++i]) : std::string(); };
-    if (a == "--data") data = next();
+    if (a == "--data")
+      data = next();
     else if (a == "--seeds") {
       seeds.clear();
       for (const auto& s : list(next())) seeds.push_back(unsigned(std::stoul(s)));
-    } else if (a == "--clips") clipsPerSeed = std::stoi(next());
-    else if (a == "--angle-weight") now.drawnBoneAngleWeight = std::stod(next());
-    else if (a == "--foreshortening-weight") now.drawnForeshorteningWeight = std::stod(next());
-    else if (a == "--centroid-weight") now.centroidWeight = std::stod(next());
-    else if (a == "--bone-vector-weight") now.boneVectorWeight = std::stod(next());
-    else if (a == "--paper-distance-weight") now.paperDistanceWeight = std::stod(next());
-    else if (a == "--fit-weight") now.fitWeight = std::stod(next());
-    else if (a == "--fit-joint-sigma") now.fitJointSigmaPx = std::stod(next());
-    else if (a == "--align-trajectories") now.alignTrajectories = std::stoi(next()) != 0;
-    else if (a == "--position-weight") now.positionWeight = std::stod(next());
-    else if (a == "--trajectory-weight") now.trajectoryWeight = std::stod(next());
-    else if (a == "--mirrored-cost") now.mirroredCost = std::stod(next());
-    else if (a == "--initial-candidates") now.initialCandidates = std::stoi(next());
-    else if (a == "--paired-candidates") now.pairedCandidates = std::stoi(next());
-    else if (a == "--variants") variants = list(next());
+    } else if (a == "--clips")
+      clipsPerSeed = std::stoi(next());
+    else if (a == "--angle-weight")
+      now.drawnBoneAngleWeight = std::stod(next());
+    else if (a == "--foreshortening-weight")
+      now.drawnForeshorteningWeight = std::stod(next());
+    else if (a == "--centroid-weight")
+      now.centroidWeight = std::stod(next());
+    else if (a == "--bone-vector-weight")
+      now.boneVectorWeight = std::stod(next());
+    else if (a == "--paper-distance-weight")
+      now.paperDistanceWeight = std::stod(next());
+    else if (a == "--fit-weight")
+      now.fitWeight = std::stod(next());
+    else if (a == "--fit-joint-sigma")
+      now.fitJointSigmaPx = std::stod(next());
+    else if (a == "--align-trajectories")
+      now.alignTrajectories = std::stoi(next()) != 0;
+    else if (a == "--position-weight")
+      now.positionWeight = std::stod(next());
+    else if (a == "--trajectory-weight")
+      now.trajectoryWeight = std::stod(next());
+    else if (a == "--mirrored-cost")
+      now.mirroredCost = std::stod(next());
+    else if (a == "--initial-candidates")
+      now.initialCandidates = std::stoi(next());
+    else if (a == "--paired-candidates")
+      now.pairedCandidates = std::stoi(next());
+    else if (a == "--variants")
+      variants = list(next());
     else {
       std::fprintf(stderr, "bench_retrieval_drawings: unknown argument %s (see the file's header)\n", a.c_str());
       return 2;

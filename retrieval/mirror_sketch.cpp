@@ -4,21 +4,36 @@ namespace ms {
 
 SketchJoint mirrorPartner(SketchJoint j) {
   switch (j) {
-    case SketchJoint::l_shoulder: return SketchJoint::r_shoulder;
-    case SketchJoint::l_elbow: return SketchJoint::r_elbow;
-    case SketchJoint::l_wrist: return SketchJoint::r_wrist;
-    case SketchJoint::r_shoulder: return SketchJoint::l_shoulder;
-    case SketchJoint::r_elbow: return SketchJoint::l_elbow;
-    case SketchJoint::r_wrist: return SketchJoint::l_wrist;
-    case SketchJoint::l_hip: return SketchJoint::r_hip;
-    case SketchJoint::l_knee: return SketchJoint::r_knee;
-    case SketchJoint::l_ankle: return SketchJoint::r_ankle;
-    case SketchJoint::r_hip: return SketchJoint::l_hip;
-    case SketchJoint::r_knee: return SketchJoint::l_knee;
-    case SketchJoint::r_ankle: return SketchJoint::l_ankle;
-    case SketchJoint::l_toe: return SketchJoint::r_toe;
-    case SketchJoint::r_toe: return SketchJoint::l_toe;
-    default: return j;
+    case SketchJoint::l_shoulder:
+      return SketchJoint::r_shoulder;
+    case SketchJoint::l_elbow:
+      return SketchJoint::r_elbow;
+    case SketchJoint::l_wrist:
+      return SketchJoint::r_wrist;
+    case SketchJoint::r_shoulder:
+      return SketchJoint::l_shoulder;
+    case SketchJoint::r_elbow:
+      return SketchJoint::l_elbow;
+    case SketchJoint::r_wrist:
+      return SketchJoint::l_wrist;
+    case SketchJoint::l_hip:
+      return SketchJoint::r_hip;
+    case SketchJoint::l_knee:
+      return SketchJoint::r_knee;
+    case SketchJoint::l_ankle:
+      return SketchJoint::r_ankle;
+    case SketchJoint::r_hip:
+      return SketchJoint::l_hip;
+    case SketchJoint::r_knee:
+      return SketchJoint::l_knee;
+    case SketchJoint::r_ankle:
+      return SketchJoint::l_ankle;
+    case SketchJoint::l_toe:
+      return SketchJoint::r_toe;
+    case SketchJoint::r_toe:
+      return SketchJoint::l_toe;
+    default:
+      return j;
   }
 }
 

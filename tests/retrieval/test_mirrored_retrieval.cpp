@@ -96,7 +96,8 @@ TEST(MirroredRetrieval, AMirroredWaveFindsTheMirroredClipFirst) {
     ASSERT_FALSE(res->empty());
     ++tried;
     const RetrievalResult& r = res->front();
-    if (r.clip == clip.name && r.mirrored && std::min(r.endFrame, end) - std::max(r.startFrame, start) + 1 >= (end - start + 1) / 2) {
+    if (r.clip == clip.name && r.mirrored &&
+        std::min(r.endFrame, end) - std::max(r.startFrame, start) + 1 >= (end - start + 1) / 2) {
       ++found;
       const Clip shown = mirrorClip(subClip(clip, r.startFrame, r.endFrame));
       const auto p = framePositions(shown, 0);
