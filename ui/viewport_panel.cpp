@@ -91,7 +91,8 @@ void drawViewport(AppState& s) {
   } else if (s.previewClip >= 0) {
     const char* what = motionApplied(s) ? "Refined motion" : s.chosenResult >= 0 ? "Retrieved motion" : "Library preview";
     char label[256];
-    std::snprintf(label, sizeof label, "%s: %s", what, s.clips[s.previewClip].name.c_str());
+    std::snprintf(label, sizeof label, "%s: %s%s", what, s.clips[s.previewClip].name.c_str(),
+                  s.previewMirrored ? " (mirrored)" : "");
     dl->AddText(ImVec2(origin.x + 10, origin.y + 8), IM_COL32(220, 225, 235, 230), label);
   }
   if (motionRefining(s)) {

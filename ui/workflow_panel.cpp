@@ -162,8 +162,8 @@ void resultList(AppState& s) {
     std::string name = res.clipIndex >= 0 && res.clipIndex < int(s.clips.size()) ? s.clips[res.clipIndex].name : "?";
     if (name.rfind("dataset-1_", 0) == 0) name = name.substr(10);
     char line[256];
-    std::snprintf(line, sizeof line, "%d. %s%s\nframes %d-%d  score %.3f", r + 1, name.c_str(),
-                  res.mirrored ? " (mirrored)" : "", res.startFrame, res.endFrame, res.score);
+    std::snprintf(line, sizeof line, "%d. %s\n%sframes %d-%d  score %.3f", r + 1, name.c_str(),
+                  res.mirrored ? "mirrored, " : "", res.startFrame, res.endFrame, res.score);
     ImVec2 p = ImGui::GetCursorScreenPos();
     if (ImGui::Selectable("##result", s.chosenResult == r, 0, ImVec2(0, h))) chooseResult(s, r);
     if (r < int(s.resultThumbnails.size()))
