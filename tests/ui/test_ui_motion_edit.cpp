@@ -15,6 +15,7 @@
 #include "motion/clip_ops.h"
 #include "motion/file_io.h"
 #include "motion/forward_kinematics.h"
+#include "motion/mirror.h"
 #include "refine/redraw.h"
 #include "refine/refine.h"
 #include "refine/saved_motion.h"
@@ -586,4 +587,42 @@ TEST(UiMotionEdit, AutosaveKeepsTheEditedMotionForRecovery) {
   for (size_t i = 0; i < shown.size(); ++i) largest = std::max(largest, double(std::abs(again[i] - shown[i])));
   EXPECT_LT(largest, 1e-4) << "cm";
   EXPECT_FALSE(motionEditInfo(m).editedFrames.empty()) << "refined as an edit, the rest kept";
+}
+
+// A mirrored result (the other hand): Apply refines the segment's mirror
+// image, shown in the 3D view as such, and the motion saved with the sketch
+// comes back mirrored when the sketch is opened again (the same positions
+// bit for bit; an unmirrored source would put every joint's offset on the
+// other side).
+TEST(UiMotionEdit, AMirroredResultIsRefinedSavedAndShownMirrored) {
+  MS_REQUIRE_SHARED_DATA();
+  AppState s;
+  const auto dir = openClips(s, "ui-motion-mirrored", {"dataset-1_bye_normal_001"});
+  ASSERT_EQ(s.clips.size(), 1u);
+  ASSERT_TRUE(s.roles);
+  const int a = 20, b = 79;
+  const Clip mirrored = mirrorClip(subClip(s.clips[0], a, b));
+  const SketchCamera cam = cameraForClip(mirrored, 0, 25, 5, 700);
+  s.doc = sketchFromClip(mirrored, *s.roles, cam, {SketchJoint::l_wrist});
+  s.smoothing = 0;
+  RetrievalResult r{0, a, b, 0.0, cam};
+  r.mirrored = true;
+  s.results = {r};
+  chooseResult(s, 0);
+  EXPECT_TRUE(s.previewMirrored);
+  ASSERT_TRUE(applyChosenResult(s) && waitForRefinement(s));
+  const MotionEditInfo info = motionEditInfo(s);
+  EXPECT_LT(info.initialErrorPx, 3.0) << "the mirrored segment under its camera is the drawing";
+  EXPECT_LT(info.closingErrorPx, 3.0);
+  const std::vector<float> shown = shownRange(s);
+  const std::string path = (dir / "mirrored.msketch.json").string();
+  ASSERT_TRUE(saveDocument(s, path));
+  AppState t;
+  t.smoothing = 0;
+  openLibrary(t, (dir / "lib.sqlite").string());
+  ASSERT_TRUE(openDocument(t, path));
+  updateMotionEdit(t);
+  ASSERT_TRUE(motionApplied(t)) << (t.messages.empty() ? "" : t.messages.back().text);
+  EXPECT_TRUE(t.previewMirrored);
+  EXPECT_EQ(shownRange(t), shown);
 }
