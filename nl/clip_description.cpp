@@ -172,23 +172,40 @@ double unitsPerMetre(const Clip& clip) {
   return std::fabs(clip.translation(0, root).y) > 10 ? 100.0 : 1.0;
 }
 
-void measureClip(const Clip& clip, MotionFrame& f) {
-  f.duration = clip.duration();
-  if (clip.frameCount < 2 || !clip.skeleton) return;
-  auto roles = mapJointRoles(*clip.skeleton);
+namespace {
+// Root travel and turn over frames [a, b].
+void measureTravel(const Clip& clip, const JointRoles* roles, int a, int b, MotionFrame& f) {
   double upm = unitsPerMetre(clip);
   int root = roles ? (*roles)[SketchJoint::root] : motionRootJoint(clip);
-  double h0 = roles ? headingYaw(clip, 0, *roles) : 0;
-  double h1 = roles ? headingYaw(clip, clip.frameCount - 1, *roles) : 0;
+  double h0 = roles ? headingYaw(clip, a, *roles) : 0;
+  double h1 = roles ? headingYaw(clip, b, *roles) : 0;
   Vec3 fwd{std::sin(h0), 0, std::cos(h0)}, left{std::cos(h0), 0, -std::sin(h0)};
   // The character's left is +X when it faces +Z (clip_ops.h headingYaw).
-  Vec3 d = clip.translation(clip.frameCount - 1, root) - clip.translation(0, root);
+  Vec3 d = clip.translation(b, root) - clip.translation(a, root);
   f.travelForward = dot(d, fwd) / upm;
   f.travelLeft = dot(d, left) / upm;
   double turn = h1 - h0;
   while (turn > M_PI) turn -= 2 * M_PI;
   while (turn < -M_PI) turn += 2 * M_PI;
   f.turnDeg = turn * 180 / M_PI;
+}
+}  // namespace
+
+void measureClip(const Clip& clip, MotionFrame& f) {
+  f.duration = clip.duration();
+  f.clipStart = 0;
+  if (clip.frameCount < 2 || !clip.skeleton) return;
+  auto roles = mapJointRoles(*clip.skeleton);
+  const JointRoles* rp = roles ? &*roles : nullptr;
+  double upm = unitsPerMetre(clip);
+  int root = roles ? (*roles)[SketchJoint::root] : motionRootJoint(clip);
+  double h0 = roles ? headingYaw(clip, 0, *roles) : 0;
+  Vec3 fwd{std::sin(h0), 0, std::cos(h0)};
+  // A long in-place take (a dance) is used for its first seconds.
+  const double kLongTake = 8.0;
+  if (!f.contact && !f.locomotion && f.duration > kLongTake) f.duration = kLongTake;
+  int lastFrame = std::min(clip.frameCount - 1, int(std::lround(f.duration / clip.frameTime)));
+  measureTravel(clip, rp, 0, lastFrame, f);
   if (!f.contact || !roles) return;
   // Contact: the frame where an end-effector of the named kind reaches
   // farthest ahead of where the body stood; the side that reaches farther.
@@ -212,6 +229,14 @@ void measureClip(const Clip& clip, MotionFrame& f) {
     }
   }
   f.contact->verticalRange = {true, std::max(0.0, f.contact->vertical - 0.6), f.contact->vertical + 0.6};
+  // A take of several blows: the one around the farthest reach, from 1 s before it to 0.9 s after.
+  double tc = f.contact->time;
+  f.clipStart = std::max(0.0, tc - 1.0);
+  double end = std::min(clip.duration(), tc + 0.9);
+  f.duration = end - f.clipStart;
+  f.contact->time = tc - f.clipStart;
+  measureTravel(clip, rp, int(std::lround(f.clipStart / clip.frameTime)),
+                std::min(clip.frameCount - 1, int(std::lround(end / clip.frameTime))), f);
 }
 
 }  // namespace ms::nl

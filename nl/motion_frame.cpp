@@ -82,6 +82,7 @@ json motionFrameToJson(const MotionFrame& f) {
             {"cooperative_default", f.cooperativeDefault.empty() ? json(nullptr) : json(f.cooperativeDefault)},
             {"weights", json::array()},
             {"duration", f.duration},
+            {"clip_start", f.clipStart},
             {"travel", {f.travelForward, f.travelLeft}},
             {"turn_deg", f.turnDeg},
             {"locomotion", f.locomotion},
@@ -129,6 +130,7 @@ Expected<MotionFrame> motionFrameFromJson(const json& j, const std::string& wher
       std::copy(w.begin(), w.end(), f.weights);
     }
     f.duration = j.value("duration", 0.0);
+    f.clipStart = j.value("clip_start", 0.0);
     if (j.contains("travel")) {
       auto t = j["travel"].get<std::vector<double>>();
       if (t.size() != 2) return bad("travel", "expected [forward, left]");

@@ -103,12 +103,28 @@ SearchResult searchMotion(const MotionDatabase& db, const SearchQuery& q, const 
     cands = candidatesFor({q.verb.substr(0, q.verb.find(' '))});
     via = "verb";
   }
-  if (cands.empty() && lex) {
-    auto syn = lex->verbSynonyms(q.verb, 3);
+  // Verbs too general to stand for a motion when reached through WordNet ("fall" is a kind of "go").
+  static const std::set<std::string> kGeneral{"go",   "move",  "come",   "get",  "make", "do",   "be",
+                                              "have", "change", "travel", "act", "take", "put",  "set",
+                                              "give", "cause", "use",    "turn", "hit",  "touch", "run",
+                                              "strike", "show", "direct", "guide", "walk", "step"};
+  auto specific = [&](std::vector<std::string> v) {
+    v.erase(std::remove_if(v.begin() + (v.empty() ? 0 : 1), v.end(),
+                           [&](const std::string& w) { return kGeneral.count(w) > 0; }),
+            v.end());
+    return v;
+  };
+  if (cands.empty() && lex && q.expand) {
+    auto syn = specific(lex->verbSynonyms(q.verb, 2));
     cands = candidatesFor(syn);
     via = "synonym";
     if (cands.empty()) {
-      cands = candidatesFor(lex->verbHypernyms(q.verb, 2, 2));
+      auto hyper = lex->verbHypernyms(q.verb, 1, 2);
+      hyper.erase(std::remove_if(hyper.begin(), hyper.end(), [&](const std::string& w) { return kGeneral.count(w) > 0; }),
+                  hyper.end());
+      // "stroll" is a kind of "walk": a hypernym may be general itself when it is the whole answer.
+      if (hyper.empty()) hyper = lex->verbHypernyms(q.verb, 1, 1);
+      cands = candidatesFor(hyper);
       via = "hypernym";
     }
     if (cands.empty()) {

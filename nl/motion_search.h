@@ -30,6 +30,7 @@ struct SearchQuery {
   std::optional<double> contactHeight;             // metres above the ground (object, or a body part)
   std::string instrumentName;                      // "" none
   std::optional<double> instrumentSize, instrumentWeight;
+  bool expand = true;  // look through WordNet when no motion has the verb itself
 };
 
 struct Candidate {

@@ -40,10 +40,12 @@ bool isReachVerb(const std::string& v) {
 // Verbs whose motion needs the agent next to its target.
 bool needsContact(const std::string& v, const MotionFrame* f) {
   if (f && f->contact) return true;
-  return isReachVerb(v) || words::usesHeldObject(v) ||
-         std::set<std::string>{"hug", "kiss", "shake", "push", "pull", "slap", "grab", "tackle", "embrace",
-                               "punch", "kick", "hit", "strike", "stab", "choke", "lift", "carry", "help"}
-             .count(v) > 0;
+  static const std::set<std::string> contact{
+      "hug",   "kiss",  "shake", "push", "pull",  "slap",  "grab",  "tackle", "embrace", "punch", "kick",
+      "hit",   "strike", "stab", "choke", "lift", "carry", "help",  "slash",  "cut",     "slice", "chop",
+      "hack",  "smack", "bash",  "whack", "beat", "jab",   "poke",  "knock",  "tap",     "pat",   "drink",
+      "pour",  "eat",   "attack", "smash", "thrust", "club", "punch out", "trip", "grab hold"};
+  return isReachVerb(v) || contact.count(v) > 0;
 }
 
 struct CharacterState {
@@ -217,6 +219,7 @@ class Scheduler {
     if (c) {
       const MotionFrame& f = db_.frames[c->frame];
       e.clip = f.clip;
+      e.clipStart = f.clipStart;
       e.motionFrame = c->frame;
       e.score = c->score;
       e.via = c->via;
@@ -262,6 +265,7 @@ class Scheduler {
     if (c) {
       const MotionFrame& f = db_.frames[c->frame];
       e.clip = f.clip;
+      e.clipStart = f.clipStart;
       e.motionFrame = c->frame;
       e.score = c->score;
       e.via = c->via;
@@ -295,6 +299,7 @@ class Scheduler {
     if (!r.ranked.empty()) {
       const MotionFrame& f = db_.frames[r.ranked[0].frame];
       e.clip = f.clip;
+      e.clipStart = f.clipStart;
       e.motionFrame = r.ranked[0].frame;
       e.end = t + f.duration;
     } else {
@@ -368,6 +373,8 @@ class Scheduler {
     p.ready = readyTime(id);
     double t = p.ready;
     SearchQuery sq = queryFor(q);
+    // Reaching verbs go to a procedural reach rather than to a loose synonym ("take" is also "guide").
+    sq.expand = !isReachVerb(q.verb);
     p.found = searchMotion(db_, sq, lex_);
     if (p.found.ranked.empty() && !q.instrument.empty() && q.instrumentHeld) {
       // The held object is only the paper's default instrument: try without it.
@@ -385,7 +392,16 @@ class Scheduler {
     }
     if (!p.found.ranked.empty()) p.pick = 0;
     else p.procedural = true;
-    const MotionFrame* f = p.pick >= 0 ? &db_.frames[p.found.ranked[0].frame] : nullptr;
+    // A locomotion to a place: a take that travels (a few are captured in place).
+    if (p.pick >= 0 && db_.frames[p.found.ranked[0].frame].locomotion && !q.target.empty())
+      for (size_t k = 0; k < p.found.ranked.size(); ++k) {
+        const MotionFrame& g = db_.frames[p.found.ranked[k].frame];
+        if (std::hypot(g.travelForward, g.travelLeft) > 0.3) {
+          p.pick = int(k);
+          break;
+        }
+      }
+    const MotionFrame* f = p.pick >= 0 ? &db_.frames[p.found.ranked[size_t(p.pick)].frame] : nullptr;
     // Posture first, then the instrument, then the place (VI.C).
     if (f) t = changePosture(q.agent, f->initialPosture, t, id);
     else t = changePosture(q.agent, Posture::standing, t, id);
@@ -398,6 +414,7 @@ class Scheduler {
       take.agentType = sq.agentType;
       take.targetKind = "object";
       take.targetName = q.instrument;
+      take.expand = false;
       auto r = searchMotion(db_, take, lex_);
       t = reachFor(q.agent, "take", q.instrument, at, t, id, true, r.ranked.empty() ? nullptr : &r.ranked[0]);
       takeObject(q.agent, q.instrument);
@@ -468,6 +485,7 @@ class Scheduler {
       e.character = q.agent;
       e.verb = q.verb;
       e.clip = f->clip;
+      e.clipStart = f->clipStart;
       e.motionFrame = c->frame;
       e.score = c->score;
       e.via = c->via;
@@ -535,6 +553,7 @@ class Scheduler {
     e.character = q.target;
     e.verb = f.cooperativeDefault;
     e.clip = g.clip;
+    e.clipStart = g.clipStart;
     e.motionFrame = r.ranked[0].frame;
     e.score = r.ranked[0].score;
     e.via = "cooperative";

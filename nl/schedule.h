@@ -21,6 +21,7 @@ struct TimetableEntry {
   std::string character;
   std::string verb;
   std::string clip;            // library clip; "" when procedural (or a wait)
+  double clipStart = 0;        // seconds into the clip where the motion begins
   double start = 0, end = 0;   // seconds
   bool automatic = false;
   bool procedural = false;     // made by the program (turn, reach by IK, posture change)

@@ -79,6 +79,7 @@ json scriptResultToJson(const ScriptResult& r, const MotionDatabase& db) {
     json j = {{"character", e.character},
               {"verb", e.verb},
               {"clip", nameOrNull(e.clip)},
+              {"clip_start", e.clipStart},
               {"start", e.start},
               {"end", e.end},
               {"automatic", e.automatic},

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <optional>
 
 #include "motion/clip_ops.h"
 #include "motion/forward_kinematics.h"
@@ -89,6 +90,7 @@ struct Loaded {
   int root = 0;
   double h0 = 0;
   Vec3 root0{};
+  std::optional<JointRoles> roles;
 };
 }  // namespace
 
@@ -103,6 +105,7 @@ Expected<std::vector<CharacterAnimation>> synthesizeScript(const ScriptResult& r
     Loaded l;
     l.clip = resample(*c, o.fps);
     auto roles = mapJointRoles(*l.clip.skeleton);
+    if (roles) l.roles = *roles;
     l.root = roles ? (*roles)[SketchJoint::root] : motionRootJoint(l.clip);
     l.h0 = roles ? headingYaw(l.clip, 0, *roles) : 0;
     l.root0 = l.clip.translation(0, l.root);
@@ -175,7 +178,10 @@ Expected<std::vector<CharacterAnimation>> synthesizeScript(const ScriptResult& r
           p.t[l->root] = {pos.x, p.t[l->root].y, pos.z};
           if (cf == 0 && g > f0) seams.push_back(g);
         } else if (l) {
-          p = placed(l->clip, int(std::lround(tau * o.fps)), l->root, l->h0, l->root0, from, e.facingFromDeg * kDeg);
+          int first = std::clamp(int(std::lround(e.clipStart * o.fps)), 0, l->clip.frameCount - 1);
+          double h0 = l->roles ? headingYaw(l->clip, first, *l->roles) : l->h0;
+          p = placed(l->clip, first + int(std::lround(tau * o.fps)), l->root, h0, l->clip.translation(first, l->root),
+                     from, e.facingFromDeg * kDeg);
         } else {
           // Procedural: the held pose turned, carried, and for a reach the arm bent onto the object.
           double dyaw = (e.facingToDeg - e.facingFromDeg) * kDeg;

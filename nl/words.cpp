@@ -151,7 +151,7 @@ bool usesHeldObject(const std::string& l) {
   static const Set s{"hit",  "strike", "smack",  "bash",  "whack", "beat",  "club",  "slash", "stab",  "cut",
                      "slice", "chop",  "hack",   "swing", "throw", "toss",  "hurl",  "give",  "hand",  "pass",
                      "offer", "show",  "drink",  "pour",  "put",   "place", "set",   "lay",   "drop",  "shoot",
-                     "poke", "fire",   "brandish", "wave", "point", "aim",  "put down", "set down", "hand over",
+                     "poke", "fire",   "brandish", "aim",  "put down", "set down", "hand over",
                      "thrust", "jab", "attack", "smash", "knock", "eat", "lend"};
   return in(s, l);
 }
