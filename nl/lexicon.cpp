@@ -47,6 +47,9 @@ const char* kVerbFields[] = {"body",    "change",      "cognition",  "communicat
                              "perception",  "possession", "social",  "stative",       "weather"};
 }  // namespace
 
+static bool isUncached(const std::string& word, WordClass cls);
+static bool collocationUncached(const std::string& verb, const std::string& particle);
+
 Expected<std::shared_ptr<Lexicon>> Lexicon::open() {
   std::lock_guard<std::mutex> lock(wordnetMutex());
   static bool opened = false, ok = false;
@@ -78,6 +81,18 @@ std::string Lexicon::verbLemma(const std::string& word) const {
 }
 
 bool Lexicon::is(const std::string& word, WordClass cls) const {
+  return !cached("i|" + word + "|" + std::to_string(int(cls)), [&] {
+            return isUncached(word, cls) ? std::vector<std::string>{"1"} : std::vector<std::string>{};
+          }).empty();
+}
+
+bool Lexicon::hasVerbCollocation(const std::string& verb, const std::string& particle) const {
+  return !cached("c|" + verb + "|" + particle, [&] {
+            return collocationUncached(verb, particle) ? std::vector<std::string>{"1"} : std::vector<std::string>{};
+          }).empty();
+}
+
+static bool isUncached(const std::string& word, WordClass cls) {
   std::lock_guard<std::mutex> lock(wordnetMutex());
   CStr c(underscored(word));
   int pos = int(cls);
@@ -85,7 +100,7 @@ bool Lexicon::is(const std::string& word, WordClass cls) const {
   return morphstr(c.get(), pos) != nullptr;
 }
 
-bool Lexicon::hasVerbCollocation(const std::string& verb, const std::string& particle) const {
+static bool collocationUncached(const std::string& verb, const std::string& particle) {
   std::lock_guard<std::mutex> lock(wordnetMutex());
   CStr c(underscored(verb + "_" + particle));
   return in_wn(c.get(), VERB) != 0;
@@ -104,7 +119,7 @@ std::string Lexicon::verbField(const std::string& lemma) const {
   return field;
 }
 
-std::vector<std::string> Lexicon::verbFields(const std::string& lemma, int senses) const {
+static std::vector<std::string> verbFieldsUncached(const std::string& lemma, int senses) {
   std::vector<std::string> out;
   std::lock_guard<std::mutex> lock(wordnetMutex());
   CStr c(underscored(lemma));
@@ -118,7 +133,7 @@ std::vector<std::string> Lexicon::verbFields(const std::string& lemma, int sense
   return out;
 }
 
-std::vector<std::string> Lexicon::verbSynonyms(const std::string& lemma, int senses) const {
+static std::vector<std::string> verbSynonymsUncached(const std::string& lemma, int senses) {
   std::vector<std::string> out;
   std::set<std::string> seen;
   addUnique(out, seen, lower(lemma));
@@ -132,7 +147,7 @@ std::vector<std::string> Lexicon::verbSynonyms(const std::string& lemma, int sen
   return out;
 }
 
-std::vector<std::string> Lexicon::verbHypernyms(const std::string& lemma, int depth, int senses) const {
+static std::vector<std::string> verbHypernymsUncached(const std::string& lemma, int depth, int senses) {
   std::vector<std::string> out;
   std::set<std::string> seen{lower(lemma)};
   std::lock_guard<std::mutex> lock(wordnetMutex());
@@ -155,7 +170,7 @@ std::vector<std::string> Lexicon::verbHypernyms(const std::string& lemma, int de
   return out;
 }
 
-std::vector<std::string> Lexicon::adverbRelatives(const std::string& adverb) const {
+static std::vector<std::string> adverbRelativesUncached(const std::string& adverb) {
   std::vector<std::string> out;
   std::set<std::string> seen{lower(adverb)};
   std::lock_guard<std::mutex> lock(wordnetMutex());
@@ -174,6 +189,35 @@ std::vector<std::string> Lexicon::adverbRelatives(const std::string& adverb) con
     free_syns(head);
   }
   return out;
+}
+
+
+std::vector<std::string> Lexicon::verbFields(const std::string& lemma, int senses) const {
+  return cached("f|" + lemma + "|" + std::to_string(senses), [&] { return verbFieldsUncached(lemma, senses); });
+}
+
+std::vector<std::string> Lexicon::verbSynonyms(const std::string& lemma, int senses) const {
+  return cached("s|" + lemma + "|" + std::to_string(senses), [&] { return verbSynonymsUncached(lemma, senses); });
+}
+
+std::vector<std::string> Lexicon::verbHypernyms(const std::string& lemma, int depth, int senses) const {
+  return cached("h|" + lemma + "|" + std::to_string(depth) + "|" + std::to_string(senses), [&] { return verbHypernymsUncached(lemma, depth, senses); });
+}
+
+std::vector<std::string> Lexicon::adverbRelatives(const std::string& adverb) const {
+  return cached("a|" + adverb, [&] { return adverbRelativesUncached(adverb); });
+}
+
+std::vector<std::string> Lexicon::cached(const std::string& key,
+                                         const std::function<std::vector<std::string>()>& make) const {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    auto it = listCache_.find(key);
+    if (it != listCache_.end()) return it->second;
+  }
+  auto v = make();
+  std::lock_guard<std::mutex> lock(mutex_);
+  return listCache_.emplace(key, std::move(v)).first->second;
 }
 
 }  // namespace ms::nl

@@ -3,6 +3,7 @@
 // process-wide lock; results of verb look-ups are cached.
 #pragma once
 
+#include <functional>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -43,6 +44,9 @@ class Lexicon {
   Lexicon() = default;
   mutable std::mutex mutex_;
   mutable std::map<std::string, std::string> lemmaCache_;
+  // Results of the list look-ups, by "kind|word|senses|depth" (WordNet reads its files each time).
+  mutable std::map<std::string, std::vector<std::string>> listCache_;
+  std::vector<std::string> cached(const std::string& key, const std::function<std::vector<std::string>()>& make) const;
 };
 
 }  // namespace ms::nl

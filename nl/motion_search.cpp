@@ -43,7 +43,17 @@ bool adverbMatches(const std::string& q, const MotionFrame& f, const Lexicon* le
   return false;
 }
 
+// A: 0 when the adverbs match, 1 when not (the share of the query's adverbs
+// the frame lacks). A direction the frame moves in (walk left) and the query
+// does not ask for counts as a mismatch.
 double adverbDistance(const std::vector<std::string>& qa, const MotionFrame& f, const Lexicon* lex) {
+  static const std::set<std::string> directions{"back", "backward", "backwards", "left", "right", "sideways"};
+  for (const auto& a : f.adverbs)
+    if (directions.count(a)) {
+      bool asked = false;
+      for (const auto& q : qa) asked = asked || (directions.count(q) && adverbMatches(q, f, lex));
+      if (!asked) return 1;
+    }
   if (qa.empty()) return f.adverbs.empty() ? 0 : 1;
   int miss = 0;
   for (const auto& a : qa)
@@ -209,6 +219,9 @@ SearchResult searchMotion(const MotionDatabase& db, const SearchQuery& q, const 
     bool pa = db.frames[a.frame].verbs.front() == q.verb, pb = db.frames[b.frame].verbs.front() == q.verb;
     if (pa != pb) return pa;
     if (a.terms[6] != b.terms[6]) return a.terms[6] < b.terms[6];
+    // Then the plainest: the fewest adverbs beyond those asked for.
+    size_t ea = db.frames[a.frame].adverbs.size(), eb = db.frames[b.frame].adverbs.size();
+    if (ea != eb) return ea < eb;
     return db.frames[a.frame].id < db.frames[b.frame].id;
   });
   return res;
