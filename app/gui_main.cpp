@@ -26,6 +26,7 @@
 #include "ui/image_export.h"
 #include "ui/motion_edit.h"
 #include "ui/panels.h"
+#include "ui/script_tab.h"
 
 namespace ms::app {
 
@@ -33,6 +34,8 @@ namespace {
 struct GuiOptions {
   std::string open, db, screenshot, exportExr, exportCanvas, savePath, recoveryFile, tab = "sketch", settingsFile;
   std::string searchQuery;  // --search-query: run a Search-tab query at start-up
+  std::string scriptText, scriptScene;  // --script-text / --script-scene: make a Script-tab animation at start-up
+  double scriptTime = -1;               // --script-time: show it paused at this second
   std::string keyPoses;     // --key-poses CLIP:F1,F2,...: run an exact key-pose match at start-up
   std::string dumpMotion;   // --dump-motion: write every refined motion shown as BVH here
   int applyResult = -1;     // --apply-result K: Find motion, choose result K and apply it at start-up
@@ -145,6 +148,9 @@ int runGui(int argc, char** argv) {
   cli.add_option("--tab", o.tab, "side tab to show: sketch, glove, script, search");
   cli.add_option("--key-poses", o.keyPoses, "CLIP:F1,F2,...: exact key-pose match of these frames at start-up (Search tab); "
                  "'sketch': of the opened sketch's initial and closing figures (best Find-motion result)");
+  cli.add_option("--script-text", o.scriptText, "make the Script tab's animation from this text at start-up");
+  cli.add_option("--script-scene", o.scriptScene, "scene file (*.scene.json) for --script-text");
+  cli.add_option("--script-time", o.scriptTime, "with --script-text: pause the animation at this second");
   cli.add_option("--search-query", o.searchQuery, "run a histogram search for this library clip, or this take (a .bvh file), at start-up (Search tab)");
   cli.add_option("--apply-result", o.applyResult, "after --open: find motion, choose result K (0 = best) and apply (refine) it");
   cli.add_option("--dump-motion", o.dumpMotion, "write the refined motion as BVH to this file each time it changes");
@@ -246,6 +252,18 @@ int runGui(int argc, char** argv) {
       ui::runHistogramSearch(state);
       ui::selectSearchHit(state, 0);
     }
+  }
+  if (!o.scriptText.empty()) {
+    ui::ScriptTabState& st = ui::scriptTabState(state);
+    st.text = o.scriptText;
+    bool sceneOk = true;
+    if (!o.scriptScene.empty()) {
+      auto sc = nl::readSceneFile(o.scriptScene);
+      if (sc) st.scene = *sc;
+      else ui::postMessage(state, ui::Message::error, "--script-scene: " + sc.error().str()), sceneOk = false;
+    }
+    if (sceneOk) ui::runScriptCommand(state);
+    if (o.scriptTime >= 0) st.time = o.scriptTime, st.playing = false;
   }
   if (o.keyPoses == "sketch") {
     // The opened sketch's initial and closing figures, as the best Find-motion result's end frames.

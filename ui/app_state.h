@@ -28,6 +28,8 @@ struct SavedMotion;  // sketch/saved_motion.h
 
 namespace ms::ui {
 
+struct ScriptTabState;  // ui/script_tab.h
+
 enum class Layer { tpose, initial, closing, trajectories };
 constexpr int kLayerCount = 4;
 const char* layerName(Layer l);
@@ -227,6 +229,7 @@ struct AppState {
   ClipHistogramFunction clipHistograms;
   KeyPoseSearchFunction keyPoseSearch;
   SearchTabState search;
+  std::shared_ptr<ScriptTabState> scriptTab;  // the Script tab (ui/script_tab.h), made on first use
 
   // --- shell
   std::vector<Message> messages;  // newest last; the status bar shows the last

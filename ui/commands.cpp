@@ -1,6 +1,7 @@
 // Commands, in sections: messages; strokes and joints; selection; files and
 // recovery; library and playback; retrieval.
 #include "ui/commands.h"
+#include "ui/script_tab.h"
 
 #include <algorithm>
 #include <cmath>
@@ -458,6 +459,7 @@ void setFrame(AppState& s, int frame) {
 
 void followRoot(AppState& s) {
   if (!s.followRoot || s.previewClip < 0 || !s.roles || (*s.roles)[SketchJoint::root] < 0) return;
+  if (s.tab == SideTab::script && s.scriptTab && !s.scriptTab->animation.empty()) return;  // it follows its own
   int J = s.clips[s.previewClip].jointCount(), root = (*s.roles)[SketchJoint::root];
   const float* p = &s.previewPositions[(size_t(s.frame) * J + root) * 3];
   s.camera.target.x = p[0], s.camera.target.z = p[2];

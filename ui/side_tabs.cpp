@@ -7,6 +7,7 @@
 
 #include "ui/commands.h"
 #include "ui/panels.h"
+#include "ui/script_tab.h"
 
 namespace ms::ui {
 
@@ -167,13 +168,7 @@ void drawSideTabs(AppState& s) {
                     "Record a take as a clip and refine it on the timeline.",
                     "Coming with the glove issue. No device is read yet.");
         break;
-      case SideTab::script:
-        placeholder("Script",
-                    "Type what the character does (\"A man walks to the door, then waves twice\"). "
-                    "Sentences become query frames with timing; matching motions from the library are "
-                    "scheduled on a timetable and joined into one clip.",
-                    "Coming with the script issue.");
-        break;
+      case SideTab::script: drawScriptTab(s); break;
       case SideTab::search: drawSearchTab(s); break;
     }
     ImGui::EndChild();

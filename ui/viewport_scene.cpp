@@ -4,6 +4,7 @@
 #include <algorithm>
 
 #include "ui/panels.h"
+#include "ui/script_tab.h"
 
 namespace ms::ui {
 
@@ -21,6 +22,7 @@ std::vector<Vec3> poseAt(const AppState& s, int frame) {
 Scene buildViewportScene(const AppState& s, bool withJointIds) {
   Scene scene;
   addGroundGrid(scene, 50, 500, s.camera.target);
+  if (addScriptFigures(s, scene)) return scene;  // the Script tab's characters instead of a clip
   if (s.previewClip < 0 || s.previewClip >= int(s.clips.size())) return scene;
   const Clip& c = s.clips[s.previewClip];
   std::vector<int> parents;
