@@ -3,6 +3,8 @@
 // scheduled. Prints JSON. Usage: bench_script [--db LIB] [--repeats N]
 // (without --db the Bandai Namco clips under MS_SHARED_DIR are imported into
 // a temporary library first).
+#include <unistd.h>
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstring>
@@ -11,8 +13,6 @@
 #include <nlohmann/json.hpp>
 #include <string>
 #include <thread>
-#include <unistd.h>
-#include <algorithm>
 
 #include "motion/library.h"
 #include "nl/motion_store.h"
@@ -33,23 +33,41 @@ const char* kScene = R"({"format": "motionsketch.scene", "version": 1,
               {"name": "table", "position": [-1, 0.75, 1], "size": 1.2, "weight": 20},
               {"name": "cup", "position": [-1, 0.8, 1], "size": 0.1, "weight": 0.2}]})";
 
-const char* kSentences[] = {
-    "Neo waves to Jack.", "At the same time, Jack takes the red bottle.", "Jack hits Neo with it.",
-    "Neo falls.", "Trinity walks to the door.", "Jack sadly bows to Trinity.", "Neo runs to the table.",
-    "Trinity kicks Neo in the stomach.", "Jack picks up the cup and drinks.", "Neo punches Jack angrily.",
-    "While Jack walks to the door, Neo dances.", "Trinity gives Neo the knife.", "Neo slashes Jack with the knife.",
-    "Jack walks back.", "Trinity proudly points at the door.", "Jack calls Neo.", "Neo thinks about Trinity.",
-    "They wave to each other.", "Jack puts the cup on the table.", "Neo walks to the door after Trinity bows.",
-    "Trinity happily dances.", "Jack tries to stand up.", "Neo kicks the red bottle twice.",
-    "Trinity walks tiredly to Jack and hugs him.", "Jack knows Neo."};
+const char* kSentences[] = {"Neo waves to Jack.",
+                            "At the same time, Jack takes the red bottle.",
+                            "Jack hits Neo with it.",
+                            "Neo falls.",
+                            "Trinity walks to the door.",
+                            "Jack sadly bows to Trinity.",
+                            "Neo runs to the table.",
+                            "Trinity kicks Neo in the stomach.",
+                            "Jack picks up the cup and drinks.",
+                            "Neo punches Jack angrily.",
+                            "While Jack walks to the door, Neo dances.",
+                            "Trinity gives Neo the knife.",
+                            "Neo slashes Jack with the knife.",
+                            "Jack walks back.",
+                            "Trinity proudly points at the door.",
+                            "Jack calls Neo.",
+                            "Neo thinks about Trinity.",
+                            "They wave to each other.",
+                            "Jack puts the cup on the table.",
+                            "Neo walks to the door after Trinity bows.",
+                            "Trinity happily dances.",
+                            "Jack tries to stand up.",
+                            "Neo kicks the red bottle twice.",
+                            "Trinity walks tiredly to Jack and hugs him.",
+                            "Jack knows Neo."};
 }  // namespace
 
 int main(int argc, char** argv) {
   std::string dbPath;
   int repeats = 5;
   for (int i = 1; i + 1 < argc; ++i) {
-    if (!std::strcmp(argv[i], "--db")) dbPath = argv[++i];
-    else if (!std::strcmp(argv[i], "--repeats")) repeats = std::atoi(argv[++i]);
+    if (!std::strcmp(argv[i], "--db"))
+      dbPath = argv[++i];
+    else if (!std::strcmp(argv[i], "--repeats"))
+      repeats = std::atoi(argv[++i]);
   }
   std::string tmp;
   if (dbPath.empty()) {
@@ -99,23 +117,22 @@ int main(int argc, char** argv) {
   int handled = 0;
   for (int i = 0; i < int(last.understanding.frames.size()); ++i)
     if (last.schedule.mainEntry[size_t(i)] >= 0) ++handled;
-  nlohmann::json out = {
-      {"machine", {{"cores", std::thread::hardware_concurrency()}}},
-      {"data", "Bandai Namco dataset-1 (174 clips)"},
-      {"sentences", 100},
-      {"query_frames", last.understanding.frames.size()},
-      {"frames_with_motion", handled},
-      {"unhandled", last.understanding.unhandled.size() + last.schedule.unhandled.size()},
-      {"timetable_entries", last.schedule.entries.size()},
-      {"load_dictionaries_ms", loadDictMs},
-      {"load_motion_frames_first_ms", loadDbFirstMs},
-      {"load_motion_frames_ms", loadDbMs},
-      {"motion_frames", db->frames.size()},
-      {"script_ms", {{"median", runs[runs.size() / 2]}, {"min", runs.front()}, {"max", runs.back()}}},
-      {"parse_ms_last", last.parseMs},
-      {"schedule_ms_last", last.scheduleMs},
-      {"synthesis_ms", synthMs},
-      {"animation_seconds", anim ? double(anim->front().clip.frameCount) / 30.0 : 0.0}};
+  nlohmann::json out = {{"machine", {{"cores", std::thread::hardware_concurrency()}}},
+                        {"data", "Bandai Namco dataset-1 (174 clips)"},
+                        {"sentences", 100},
+                        {"query_frames", last.understanding.frames.size()},
+                        {"frames_with_motion", handled},
+                        {"unhandled", last.understanding.unhandled.size() + last.schedule.unhandled.size()},
+                        {"timetable_entries", last.schedule.entries.size()},
+                        {"load_dictionaries_ms", loadDictMs},
+                        {"load_motion_frames_first_ms", loadDbFirstMs},
+                        {"load_motion_frames_ms", loadDbMs},
+                        {"motion_frames", db->frames.size()},
+                        {"script_ms", {{"median", runs[runs.size() / 2]}, {"min", runs.front()}, {"max", runs.back()}}},
+                        {"parse_ms_last", last.parseMs},
+                        {"schedule_ms_last", last.scheduleMs},
+                        {"synthesis_ms", synthMs},
+                        {"animation_seconds", anim ? double(anim->front().clip.frameCount) / 30.0 : 0.0}};
   std::cout << out.dump(2) << "\n";
   if (!tmp.empty()) std::filesystem::remove(tmp);
   return 0;

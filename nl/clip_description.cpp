@@ -14,22 +14,23 @@ struct ActionRule {
   std::vector<std::string> verbs;
   std::vector<std::string> adverbs;  // added to the style's
   bool locomotion = false;
-  const char* targetKind = nullptr;  // optional target of this kind
-  const char* contactType = nullptr; // "hit" for blows
-  const char* effector = nullptr;    // "wrist" or "ankle": which side is measured
-  bool instrument = false;           // swung with a hand-held object
+  const char* targetKind = nullptr;   // optional target of this kind
+  const char* contactType = nullptr;  // "hit" for blows
+  const char* effector = nullptr;     // "wrist" or "ankle": which side is measured
+  bool instrument = false;            // swung with a hand-held object
   std::vector<std::string> cooperative;
   const char* cooperativeDefault = nullptr;
 };
 
-const std::vector<std::string> kBlowReactions = {"fall", "fall down", "stagger", "react", "flinch", "collapse",
-                                                 "recoil", "stumble", "reel", "fall back", "double over"};
+const std::vector<std::string> kBlowReactions = {"fall",   "fall down", "stagger",    "react",
+                                                 "flinch", "collapse",  "recoil",     "stumble",
+                                                 "reel",   "fall back", "double over"};
 
 const std::map<std::string, ActionRule>& actionRules() {
   static const std::map<std::string, ActionRule> rules = {
       {"walk",
-       {{"walk", "step", "go", "move", "stroll", "approach", "come", "head", "walk over", "walk up", "walk in",
-         "enter", "march", "wander", "amble", "advance", "follow"},
+       {{"walk", "step", "go", "move", "stroll", "approach", "come", "head", "walk over", "walk up", "walk in", "enter",
+         "march", "wander", "amble", "advance", "follow"},
         {},
         true,
         "any"}},

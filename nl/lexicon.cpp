@@ -42,9 +42,9 @@ void addUnique(std::vector<std::string>& out, std::set<std::string>& seen, const
   if (seen.insert(w).second) out.push_back(w);
 }
 
-const char* kVerbFields[] = {"body",    "change",      "cognition",  "communication", "competition",
-                             "consumption", "contact", "creation",   "emotion",       "motion",
-                             "perception",  "possession", "social",  "stative",       "weather"};
+const char* kVerbFields[] = {"body",        "change",     "cognition", "communication", "competition",
+                             "consumption", "contact",    "creation",  "emotion",       "motion",
+                             "perception",  "possession", "social",    "stative",       "weather"};
 }  // namespace
 
 static bool isUncached(const std::string& word, WordClass cls);
@@ -72,8 +72,10 @@ std::string Lexicon::verbLemma(const std::string& word) const {
   {
     std::lock_guard<std::mutex> lock(wordnetMutex());
     CStr c(w);
-    if (char* base = morphstr(c.get(), VERB)) lemma = spaced(base);
-    else if (in_wn(c.get(), VERB)) lemma = spaced(w.c_str());
+    if (char* base = morphstr(c.get(), VERB))
+      lemma = spaced(base);
+    else if (in_wn(c.get(), VERB))
+      lemma = spaced(w.c_str());
   }
   std::lock_guard<std::mutex> lock(mutex_);
   lemmaCache_[w] = lemma;
@@ -191,7 +193,6 @@ static std::vector<std::string> adverbRelativesUncached(const std::string& adver
   return out;
 }
 
-
 std::vector<std::string> Lexicon::verbFields(const std::string& lemma, int senses) const {
   return cached("f|" + lemma + "|" + std::to_string(senses), [&] { return verbFieldsUncached(lemma, senses); });
 }
@@ -201,7 +202,8 @@ std::vector<std::string> Lexicon::verbSynonyms(const std::string& lemma, int sen
 }
 
 std::vector<std::string> Lexicon::verbHypernyms(const std::string& lemma, int depth, int senses) const {
-  return cached("h|" + lemma + "|" + std::to_string(depth) + "|" + std::to_string(senses), [&] { return verbHypernymsUncached(lemma, depth, senses); });
+  return cached("h|" + lemma + "|" + std::to_string(depth) + "|" + std::to_string(senses),
+                [&] { return verbHypernymsUncached(lemma, depth, senses); });
 }
 
 std::vector<std::string> Lexicon::adverbRelatives(const std::string& adverb) const {

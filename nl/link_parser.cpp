@@ -121,10 +121,10 @@ Linkage LinkParser::parse(const std::vector<std::string>& tokens,
       Linkage l;
       l.nullCount = nulls;
       l.cost = linkage_disjunct_cost(lk);
-      for (int w = 0; w < linkage_get_num_words(lk); ++w) l.words.push_back(splitWord(linkage_get_word(lk, w)));
-      for (int k = 0; k < linkage_get_num_links(lk); ++k)
-        l.links.push_back({linkage_get_link_label(lk, k), int(linkage_get_link_lword(lk, k)),
-                           int(linkage_get_link_rword(lk, k))});
+      for (int w = 0; w < int(linkage_get_num_words(lk)); ++w) l.words.push_back(splitWord(linkage_get_word(lk, w)));
+      for (int k = 0; k < int(linkage_get_num_links(lk)); ++k)
+        l.links.push_back(
+            {linkage_get_link_label(lk, k), int(linkage_get_link_lword(lk, k)), int(linkage_get_link_rword(lk, k))});
       linkage_delete(lk);
       alignWords(l, tokens);
       double score = (preference ? preference(l) : 0.0) + 0.1 * l.cost + 0.001 * i;

@@ -20,7 +20,7 @@ struct LinkWord {
 };
 
 struct Link {
-  std::string label;  // "Ss*s", "Os", "MVp", ...
+  std::string label;        // "Ss*s", "Os", "MVp", ...
   int left = 0, right = 0;  // word indices (0 = LEFT-WALL)
 };
 

@@ -10,7 +10,9 @@ using nlohmann::json;
 json rangeJson(const Range& r) { return r.set ? json::array({r.lo, r.hi}) : json(nullptr); }
 json roleJson(const RoleSpec& r) {
   if (!r.present) return nullptr;
-  return {{"kind", r.kind}, {"ref", r.ref.empty() ? json(nullptr) : json(r.ref)}, {"size", rangeJson(r.size)},
+  return {{"kind", r.kind},
+          {"ref", r.ref.empty() ? json(nullptr) : json(r.ref)},
+          {"size", rangeJson(r.size)},
           {"weight", rangeJson(r.weight)}};
 }
 
@@ -161,8 +163,8 @@ Expected<MotionFrame> motionFrameFromJson(const json& j, const std::string& wher
 }
 
 std::vector<CharacterType> defaultCharacters() {
-  return {{"human", "", {}},        {"man", "human", {}},   {"woman", "human", {}}, {"child", "human", {}},
-          {"elder", "human", {}},   {"giant", "human", {}}, {"thug", "human", {}}};
+  return {{"human", "", {}},      {"man", "human", {}},   {"woman", "human", {}}, {"child", "human", {}},
+          {"elder", "human", {}}, {"giant", "human", {}}, {"thug", "human", {}}};
 }
 
 }  // namespace ms::nl

@@ -40,24 +40,24 @@ struct Contact {
 };
 
 struct MotionFrame {
-  std::string id;    // unique: clip name, or clip name + "@" + agent
-  std::string clip;  // library clip (BVH stem)
+  std::string id;                  // unique: clip name, or clip name + "@" + agent
+  std::string clip;                // library clip (BVH stem)
   std::string agent = "human";     // character type (M_agent_ref)
   std::vector<std::string> verbs;  // M_motion_strings, the first the motion's own name
   RoleSpec instrument, target;
   std::optional<Contact> contact;
   Posture initialPosture = Posture::standing, finalPosture = Posture::standing;
-  std::vector<std::string> adverbs;      // M_adverb_strings
-  std::vector<std::string> cooperative;  // verbs of the other character's reaction ("fall")
-  std::string cooperativeDefault;        // the reaction made when the text gives none ("respond"), "" none
+  std::vector<std::string> adverbs;           // M_adverb_strings
+  std::vector<std::string> cooperative;       // verbs of the other character's reaction ("fall")
+  std::string cooperativeDefault;             // the reaction made when the text gives none ("respond"), "" none
   double weights[7] = {1, 1, 1, 1, 1, 1, 1};  // w0..w6 of eq. 1
   // From the clip (over the segment used): seconds; root travel over the clip in the body's frame at
   // its start (metres forward, to its left); heading change (degrees, + = to the left).
   double duration = 0;
   double clipStart = 0;  // seconds into the clip where the motion starts (a long take holds several)
   double travelForward = 0, travelLeft = 0, turnDeg = 0;
-  bool locomotion = false;  // a walk/run cycle: may be looped along a path
-  bool userDefined = false; // written by a person: kept when clips are re-described
+  bool locomotion = false;   // a walk/run cycle: may be looped along a path
+  bool userDefined = false;  // written by a person: kept when clips are re-described
 };
 
 struct CharacterType {

@@ -64,12 +64,12 @@ double adverbDistance(const std::vector<std::string>& qa, const MotionFrame& f, 
 
 std::optional<double> bodyPartHeight(const std::string& p) {
   static const std::map<std::string, double> h = {
-      {"head", 1.6},    {"face", 1.6},  {"forehead", 1.65}, {"nose", 1.58}, {"jaw", 1.52},     {"chin", 1.5},
-      {"cheek", 1.55},  {"ear", 1.6},   {"eye", 1.62},      {"mouth", 1.55}, {"temple", 1.62}, {"neck", 1.45},
-      {"throat", 1.45}, {"shoulder", 1.4}, {"chest", 1.3},  {"back", 1.25}, {"arm", 1.2},      {"arms", 1.2},
-      {"elbow", 1.1},   {"ribs", 1.15}, {"side", 1.15},     {"stomach", 1.05}, {"belly", 1.0}, {"gut", 1.0},
-      {"hip", 0.95},    {"groin", 0.85}, {"hand", 0.85},    {"hands", 0.85}, {"wrist", 0.85},  {"thigh", 0.7},
-      {"leg", 0.6},     {"legs", 0.6},  {"knee", 0.5},      {"shin", 0.35}, {"ankle", 0.1},    {"foot", 0.05},
+      {"head", 1.6},    {"face", 1.6},     {"forehead", 1.65}, {"nose", 1.58},    {"jaw", 1.52},    {"chin", 1.5},
+      {"cheek", 1.55},  {"ear", 1.6},      {"eye", 1.62},      {"mouth", 1.55},   {"temple", 1.62}, {"neck", 1.45},
+      {"throat", 1.45}, {"shoulder", 1.4}, {"chest", 1.3},     {"back", 1.25},    {"arm", 1.2},     {"arms", 1.2},
+      {"elbow", 1.1},   {"ribs", 1.15},    {"side", 1.15},     {"stomach", 1.05}, {"belly", 1.0},   {"gut", 1.0},
+      {"hip", 0.95},    {"groin", 0.85},   {"hand", 0.85},     {"hands", 0.85},   {"wrist", 0.85},  {"thigh", 0.7},
+      {"leg", 0.6},     {"legs", 0.6},     {"knee", 0.5},      {"shin", 0.35},    {"ankle", 0.1},   {"foot", 0.05},
       {"feet", 0.05},   {"body", 1.2}};
   auto it = h.find(p);
   if (it == h.end()) return std::nullopt;
@@ -114,10 +114,10 @@ SearchResult searchMotion(const MotionDatabase& db, const SearchQuery& q, const 
     via = "verb";
   }
   // Verbs too general to stand for a motion when reached through WordNet ("fall" is a kind of "go").
-  static const std::set<std::string> kGeneral{"go",   "move",  "come",   "get",  "make", "do",   "be",
-                                              "have", "change", "travel", "act", "take", "put",  "set",
-                                              "give", "cause", "use",    "turn", "hit",  "touch", "run",
-                                              "strike", "show", "direct", "guide", "walk", "step"};
+  static const std::set<std::string> kGeneral{"go",     "move",   "come",   "get",   "make", "do",    "be",
+                                              "have",   "change", "travel", "act",   "take", "put",   "set",
+                                              "give",   "cause",  "use",    "turn",  "hit",  "touch", "run",
+                                              "strike", "show",   "direct", "guide", "walk", "step"};
   auto specific = [&](std::vector<std::string> v) {
     v.erase(std::remove_if(v.begin() + (v.empty() ? 0 : 1), v.end(),
                            [&](const std::string& w) { return kGeneral.count(w) > 0; }),
@@ -130,8 +130,9 @@ SearchResult searchMotion(const MotionDatabase& db, const SearchQuery& q, const 
     via = "synonym";
     if (cands.empty()) {
       auto hyper = lex->verbHypernyms(q.verb, 1, 2);
-      hyper.erase(std::remove_if(hyper.begin(), hyper.end(), [&](const std::string& w) { return kGeneral.count(w) > 0; }),
-                  hyper.end());
+      hyper.erase(
+          std::remove_if(hyper.begin(), hyper.end(), [&](const std::string& w) { return kGeneral.count(w) > 0; }),
+          hyper.end());
       // "stroll" is a kind of "walk": a hypernym may be general itself when it is the whole answer.
       if (hyper.empty()) hyper = lex->verbHypernyms(q.verb, 1, 1);
       cands = candidatesFor(hyper);
@@ -152,8 +153,8 @@ SearchResult searchMotion(const MotionDatabase& db, const SearchQuery& q, const 
     }
   }
   if (cands.empty()) {
-    res.reason = "no motion named \"" + q.verb + "\"" + (lex ? " (nor a WordNet synonym, hypernym or hyponym of it)" : "") +
-                 " for a " + q.agentType;
+    res.reason = "no motion named \"" + q.verb + "\"" +
+                 (lex ? " (nor a WordNet synonym, hypernym or hyponym of it)" : "") + " for a " + q.agentType;
     return res;
   }
   // Step 2: filters on roles, ranges and the contact height.

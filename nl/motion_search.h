@@ -24,7 +24,7 @@ struct SearchQuery {
   std::string agentType;  // the character's type in the hierarchy
   Posture posture = Posture::standing;
   std::vector<std::string> adverbs;
-  std::string targetKind;      // "character", "object", "" none
+  std::string targetKind;  // "character", "object", "" none
   std::string targetName;
   std::optional<double> targetSize, targetWeight;  // metres, kilograms (objects)
   std::optional<double> contactHeight;             // metres above the ground (object, or a body part)
@@ -34,10 +34,10 @@ struct SearchQuery {
 };
 
 struct Candidate {
-  int frame = -1;     // index into MotionDatabase::frames
-  double score = 0;   // E of eq. 1
+  int frame = -1;        // index into MotionDatabase::frames
+  double score = 0;      // E of eq. 1
   double terms[7] = {};  // R_target, R_instrument, D_vertical, D_horizontal, F, A, H (unweighted)
-  std::string via;    // "verb", "synonym", "hypernym", "hyponym"
+  std::string via;       // "verb", "synonym", "hypernym", "hyponym"
 };
 
 struct SearchResult {

@@ -95,8 +95,10 @@ Expected<MotionDatabase> loadMotionDatabase(const Library& library, MotionStoreR
         json j = json::parse(columnText(st, 3), nullptr, false);
         auto f = motionFrameFromJson(j, "nl_motion_frames[" + id + "].frame");
         if (!f) return Error{library.path(), 0, f.error().field, f.error().message};
-        if (f->userDefined) userFrames.push_back(*f);
-        else byClip[columnText(st, 1)].push_back({std::uint64_t(sqlite3_column_int64(st, 2)), *f});
+        if (f->userDefined)
+          userFrames.push_back(*f);
+        else
+          byClip[columnText(st, 1)].push_back({std::uint64_t(sqlite3_column_int64(st, 2)), *f});
       }
       sqlite3_finalize(st);
     }
@@ -149,8 +151,10 @@ Expected<MotionDatabase> loadMotionDatabase(const Library& library, MotionStoreR
   // A person's frames replace described ones of the same id.
   for (auto& u : userFrames) {
     int i = db.indexOf(u.id);
-    if (i >= 0) db.frames[size_t(i)] = u;
-    else db.frames.push_back(u);
+    if (i >= 0)
+      db.frames[size_t(i)] = u;
+    else
+      db.frames.push_back(u);
   }
   if (report) *report = rep;
   return db;
@@ -158,14 +162,16 @@ Expected<MotionDatabase> loadMotionDatabase(const Library& library, MotionStoreR
 
 std::optional<Error> storeMotionFrame(const std::string& libraryPath, const MotionFrame& frame) {
   Db d;
-  if (!openDb(libraryPath, d, true) || !exec(d.db, kSchema)) return Error{libraryPath, 0, "", "cannot open for writing"};
+  if (!openDb(libraryPath, d, true) || !exec(d.db, kSchema))
+    return Error{libraryPath, 0, "", "cannot open for writing"};
   if (!putFrame(d.db, frame, 0)) return Error{libraryPath, 0, "nl_motion_frames", sqlite3_errmsg(d.db)};
   return std::nullopt;
 }
 
 std::optional<Error> storeCharacterType(const std::string& libraryPath, const CharacterType& type) {
   Db d;
-  if (!openDb(libraryPath, d, true) || !exec(d.db, kSchema)) return Error{libraryPath, 0, "", "cannot open for writing"};
+  if (!openDb(libraryPath, d, true) || !exec(d.db, kSchema))
+    return Error{libraryPath, 0, "", "cannot open for writing"};
   if (!putCharacter(d.db, type)) return Error{libraryPath, 0, "nl_characters", sqlite3_errmsg(d.db)};
   return std::nullopt;
 }

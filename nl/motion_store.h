@@ -16,9 +16,9 @@
 namespace ms::nl {
 
 struct MotionStoreReport {
-  int described = 0;  // frames made and measured in this call
-  int loaded = 0;     // frames read back as stored
-  bool stored = true; // false when the file could not be written (then kept in memory only)
+  int described = 0;   // frames made and measured in this call
+  int loaded = 0;      // frames read back as stored
+  bool stored = true;  // false when the file could not be written (then kept in memory only)
 };
 
 // Loads (describing and storing what is missing) the database for a library.

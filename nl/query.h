@@ -39,9 +39,9 @@ struct TemporalConstraint {
 struct Unhandled {
   int sentence = 0;
   std::string sentenceText;
-  std::string verb;    // lemma, "" when the sentence as a whole is not understood
-  std::string reason;  // why no motion is made
-  int queryFrame = -1; // the frame, when one was made but has no motion
+  std::string verb;     // lemma, "" when the sentence as a whole is not understood
+  std::string reason;   // why no motion is made
+  int queryFrame = -1;  // the frame, when one was made but has no motion
 };
 
 struct SentenceSpan {

@@ -66,9 +66,12 @@ struct Reader {
 
 const char* postureName(Posture p) {
   switch (p) {
-    case Posture::standing: return "standing";
-    case Posture::sitting: return "sitting";
-    case Posture::lying: return "lying";
+    case Posture::standing:
+      return "standing";
+    case Posture::sitting:
+      return "sitting";
+    case Posture::lying:
+      return "lying";
   }
   return "standing";
 }
@@ -126,7 +129,8 @@ Expected<Scene> parseScene(const std::string& text, const std::string& fileName)
       if (c.type.empty()) return Error{fileName, 0, where + ".type", "empty"};
       if (!posture.empty()) {
         auto p = postureFromName(posture);
-        if (!p) return Error{fileName, 0, where + ".posture", "expected standing, sitting or lying, got \"" + posture + "\""};
+        if (!p)
+          return Error{fileName, 0, where + ".posture", "expected standing, sitting or lying, got \"" + posture + "\""};
         c.posture = *p;
       }
       c.gender = lower(c.gender);

@@ -22,8 +22,8 @@ struct SceneCharacter {
   Vec3 position{0, 0, 0};      // metres
   double facingDeg = 0;        // degrees about +Y, 0 = +Z
   Posture posture = Posture::standing;
-  std::string gender;          // optional: "male", "female" or "" (pronoun resolution)
-  std::string holding;         // optional: name of an object held at the start
+  std::string gender;   // optional: "male", "female" or "" (pronoun resolution)
+  std::string holding;  // optional: name of an object held at the start
 };
 
 struct SceneObject {

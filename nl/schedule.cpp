@@ -27,13 +27,12 @@ Vec3 flat(Vec3 v) { return {v.x, 0, v.z}; }
 double flatDistance(Vec3 a, Vec3 b) { return length(flat(b - a)); }
 
 bool isReachVerb(const std::string& v) {
-  static const std::set<std::string> s{"take",   "pick up", "pick",  "grab",   "get",    "seize",  "lift",
-                                       "touch",  "reach",   "give",  "hand",   "pass",   "offer",  "put",
-                                       "place",  "set",     "lay",   "put down", "set down", "drop", "hold",
-                                       "collect", "fetch",  "snatch", "grasp", "catch",  "press",  "push",
-                                       "open",   "close",   "shut",  "knock",  "tap",    "pat",    "hand over",
-                                       "lift up", "take up", "receive", "show", "pull",  "poke",   "deliver",
-                                       "bring",  "return",  "raise"};
+  static const std::set<std::string> s{
+      "take",     "pick up", "pick",  "grab",    "get",   "seize",   "lift",  "touch",     "reach",
+      "give",     "hand",    "pass",  "offer",   "put",   "place",   "set",   "lay",       "put down",
+      "set down", "drop",    "hold",  "collect", "fetch", "snatch",  "grasp", "catch",     "press",
+      "push",     "open",    "close", "shut",    "knock", "tap",     "pat",   "hand over", "lift up",
+      "take up",  "receive", "show",  "pull",    "poke",  "deliver", "bring", "return",    "raise"};
   return s.count(v) > 0;
 }
 
@@ -41,10 +40,10 @@ bool isReachVerb(const std::string& v) {
 bool needsContact(const std::string& v, const MotionFrame* f) {
   if (f && f->contact) return true;
   static const std::set<std::string> contact{
-      "hug",   "kiss",  "shake", "push", "pull",  "slap",  "grab",  "tackle", "embrace", "punch", "kick",
-      "hit",   "strike", "stab", "choke", "lift", "carry", "help",  "slash",  "cut",     "slice", "chop",
-      "hack",  "smack", "bash",  "whack", "beat", "jab",   "poke",  "knock",  "tap",     "pat",   "drink",
-      "pour",  "eat",   "attack", "smash", "thrust", "club", "punch out", "trip", "grab hold"};
+      "hug",  "kiss",   "shake",  "push",  "pull",   "slap",  "grab",      "tackle", "embrace",  "punch", "kick",
+      "hit",  "strike", "stab",   "choke", "lift",   "carry", "help",      "slash",  "cut",      "slice", "chop",
+      "hack", "smack",  "bash",   "whack", "beat",   "jab",   "poke",      "knock",  "tap",      "pat",   "drink",
+      "pour", "eat",    "attack", "smash", "thrust", "club",  "punch out", "trip",   "grab hold"};
   return isReachVerb(v) || contact.count(v) > 0;
 }
 
@@ -66,8 +65,7 @@ class Scheduler {
   Scheduler(const Understanding& u, const Scene& scene, const MotionDatabase& db, const Lexicon* lex,
             const ScheduleOptions& o)
       : u_(u), scene_(scene), db_(db), lex_(lex), o_(o) {
-    for (const auto& c : scene.characters)
-      chars_[c.name] = {flat(c.position), c.facingDeg, c.posture, c.holding, 0.0};
+    for (const auto& c : scene.characters) chars_[c.name] = {flat(c.position), c.facingDeg, c.posture, c.holding, 0.0};
     for (const auto& ob : scene.objects) objs_[ob.name] = {ob.position, ""};
     for (const auto& c : scene.characters)
       if (!c.holding.empty()) objs_[c.holding].holder = c.name;
@@ -330,7 +328,7 @@ class Scheduler {
   struct Plan {
     double ready = 0, start = 0, duration = 0;
     SearchResult found;
-    int pick = -1;          // ranked index chosen
+    int pick = -1;  // ranked index chosen
     bool procedural = false;
     std::string reason;
   };
@@ -390,8 +388,10 @@ class Scheduler {
       p.reason = p.found.reason;
       return p;
     }
-    if (!p.found.ranked.empty()) p.pick = 0;
-    else p.procedural = true;
+    if (!p.found.ranked.empty())
+      p.pick = 0;
+    else
+      p.procedural = true;
     // A locomotion to a place: a take that travels (a few are captured in place).
     if (p.pick >= 0 && db_.frames[p.found.ranked[0].frame].locomotion && !q.target.empty())
       for (size_t k = 0; k < p.found.ranked.size(); ++k) {
@@ -403,8 +403,10 @@ class Scheduler {
       }
     const MotionFrame* f = p.pick >= 0 ? &db_.frames[p.found.ranked[size_t(p.pick)].frame] : nullptr;
     // Posture first, then the instrument, then the place (VI.C).
-    if (f) t = changePosture(q.agent, f->initialPosture, t, id);
-    else t = changePosture(q.agent, Posture::standing, t, id);
+    if (f)
+      t = changePosture(q.agent, f->initialPosture, t, id);
+    else
+      t = changePosture(q.agent, Posture::standing, t, id);
     bool useInstrument = !q.instrument.empty() && !instrumentDropped_.count(id);
     if (useInstrument && chars_[q.agent].holding != q.instrument && !words::isTransfer(q.verb)) {
       Vec3 at = objs_[q.instrument].position;
@@ -457,8 +459,8 @@ class Scheduler {
     if (p.pick < 0 && !p.procedural) {
       mainEnd_[id] = start;
       chars_[q.agent].freeAt = std::max(chars_[q.agent].freeAt, p.ready);
-      sched_.unhandled.push_back({q.sentence, u_.sentences.empty() ? "" : u_.sentences[size_t(q.sentence)].text,
-                                  q.verb, p.reason, id});
+      sched_.unhandled.push_back(
+          {q.sentence, u_.sentences.empty() ? "" : u_.sentences[size_t(q.sentence)].text, q.verb, p.reason, id});
       return;
     }
     CharacterState& s = chars_[q.agent];
@@ -518,8 +520,8 @@ class Scheduler {
       std::string held = s.holding;
       s.holding.clear();
       objs_[held].holder.clear();
-      if (q.targetKind == "character" && (q.verb == "give" || q.verb == "hand" || q.verb == "pass" ||
-                                         q.verb == "offer" || q.verb == "hand over"))
+      if (q.targetKind == "character" &&
+          (q.verb == "give" || q.verb == "hand" || q.verb == "pass" || q.verb == "offer" || q.verb == "hand over"))
         takeObject(q.target, held);
       else if (where)
         objs_[held].position = *where;

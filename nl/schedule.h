@@ -20,22 +20,22 @@ namespace ms::nl {
 struct TimetableEntry {
   std::string character;
   std::string verb;
-  std::string clip;            // library clip; "" when procedural (or a wait)
-  double clipStart = 0;        // seconds into the clip where the motion begins
-  double start = 0, end = 0;   // seconds
+  std::string clip;           // library clip; "" when procedural (or a wait)
+  double clipStart = 0;       // seconds into the clip where the motion begins
+  double start = 0, end = 0;  // seconds
   bool automatic = false;
-  bool procedural = false;     // made by the program (turn, reach by IK, posture change)
-  int forQuery = -1;           // the query frame it serves
-  int motionFrame = -1;        // index into MotionDatabase::frames, -1 none
-  double score = 0;            // E of eq. 1 for the chosen frame
-  std::string via;             // how the verb found the motion ("verb", "synonym", ...)
-  bool loop = false;           // a locomotion cycle repeated along the path
-  Vec3 from{}, to{};           // root position at start and end, metres (Y = 0)
+  bool procedural = false;  // made by the program (turn, reach by IK, posture change)
+  int forQuery = -1;        // the query frame it serves
+  int motionFrame = -1;     // index into MotionDatabase::frames, -1 none
+  double score = 0;         // E of eq. 1 for the chosen frame
+  std::string via;          // how the verb found the motion ("verb", "synonym", ...)
+  bool loop = false;        // a locomotion cycle repeated along the path
+  Vec3 from{}, to{};        // root position at start and end, metres (Y = 0)
   double facingFromDeg = 0, facingToDeg = 0;
-  std::string object;          // the object reached for (procedural take/put)
-  Vec3 reachPoint{};           // where the hand goes (procedural reach), metres
-  std::string contactType;     // "hold", "release", "hit" or ""
-  double contactTime = -1;     // seconds from the entry's start
+  std::string object;       // the object reached for (procedural take/put)
+  Vec3 reachPoint{};        // where the hand goes (procedural reach), metres
+  std::string contactType;  // "hold", "release", "hit" or ""
+  double contactTime = -1;  // seconds from the entry's start
   std::string endEffector;
 };
 
@@ -48,11 +48,11 @@ struct ScheduleOptions {
 };
 
 struct Schedule {
-  std::vector<TimetableEntry> entries;  // by start time
-  std::vector<int> processOrder;        // query frame ids
+  std::vector<TimetableEntry> entries;          // by start time
+  std::vector<int> processOrder;                // query frame ids
   std::vector<TemporalConstraint> constraints;  // the text's, rule-4 offsets filled
-  std::vector<Unhandled> unhandled;     // frames with no motion
-  std::vector<int> mainEntry;           // per query frame: its entry index, -1 none
+  std::vector<Unhandled> unhandled;             // frames with no motion
+  std::vector<int> mainEntry;                   // per query frame: its entry index, -1 none
 };
 
 Schedule scheduleScript(const Understanding& u, const Scene& scene, const MotionDatabase& db, const Lexicon* lexicon,

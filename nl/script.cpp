@@ -102,7 +102,9 @@ json scriptResultToJson(const ScriptResult& r, const MotionDatabase& db) {
   }
   out["unhandled"] = json::array();
   auto addUnhandled = [&](const Unhandled& u) {
-    json j = {{"sentence", u.sentenceText}, {"reason", u.reason}, {"verb", nameOrNull(u.verb)},
+    json j = {{"sentence", u.sentenceText},
+              {"reason", u.reason},
+              {"verb", nameOrNull(u.verb)},
               {"sentence_index", u.sentence}};
     if (u.queryFrame >= 0) j["query_frame"] = u.queryFrame;
     out["unhandled"].push_back(std::move(j));

@@ -23,7 +23,8 @@ struct Pose {
 Pose poseOf(const Clip& c, int f) {
   f = std::clamp(f, 0, c.frameCount - 1);
   Pose p;
-  p.t.assign(c.translations.begin() + size_t(f) * c.jointCount(), c.translations.begin() + size_t(f + 1) * c.jointCount());
+  p.t.assign(c.translations.begin() + size_t(f) * c.jointCount(),
+             c.translations.begin() + size_t(f + 1) * c.jointCount());
   p.r.assign(c.rotations.begin() + size_t(f) * c.jointCount(), c.rotations.begin() + size_t(f + 1) * c.jointCount());
   return p;
 }

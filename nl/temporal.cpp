@@ -74,7 +74,8 @@ std::vector<TemporalConstraint> temporalConstraints(const std::vector<StepInfo>&
         serial(cur, prev, "before");
         before[b][a] = true;
       } else {
-        serial(prev, cur, cur.marker == "before" ? "before" : (isFirstMarker(prev.marker) ? prev.marker : "text order"));
+        serial(prev, cur,
+               cur.marker == "before" ? "before" : (isFirstMarker(prev.marker) ? prev.marker : "text order"));
         before[a][b] = true;
       }
     }

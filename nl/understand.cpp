@@ -26,11 +26,11 @@ bool isNounTag(const std::string& t) {
 
 // Per token: the tag and links of the chosen linkage.
 struct Parsed {
-  std::vector<std::string> tag;    // per token
-  std::vector<bool> linked;        // per token
+  std::vector<std::string> tag;                                      // per token
+  std::vector<bool> linked;                                          // per token
   std::vector<std::vector<std::pair<std::string, int>>> rightLinks;  // token -> (label, token to its right)
   std::vector<std::vector<std::pair<std::string, int>>> leftLinks;   // token -> (label, token to its left)
-  std::vector<std::string> wordTag;  // per linkage word (for and.j-v etc.)
+  std::vector<std::string> wordTag;                                  // per linkage word (for and.j-v etc.)
   Linkage linkage;
 };
 
@@ -42,9 +42,9 @@ struct Context {
 
 // A verb occurrence and what the analysis finds about it.
 struct Clause {
-  int verb = -1;       // token
-  int aux = -1;        // a be/do/have/modal token before it, -1 none
-  int particle = -1;   // token of a particle joined to the lemma
+  int verb = -1;          // token
+  int aux = -1;           // a be/do/have/modal token before it, -1 none
+  int particle = -1;      // token of a particle joined to the lemma
   int lateParticle = -1;  // the same, after the object ("picks the book up")
   std::string lemma;
   bool passive = false;
@@ -61,13 +61,13 @@ struct Clause {
 };
 
 struct Discourse {
-  std::vector<int> mentioned;     // entity indices, most recent last
-  std::vector<int> lastGroup;     // last group of two or more characters named together
-  std::vector<int> lastAgents;    // agents of the previous clause
-  std::vector<int> lastTargets;   // character targets of the previous clause
+  std::vector<int> mentioned;              // entity indices, most recent last
+  std::vector<int> lastGroup;              // last group of two or more characters named together
+  std::vector<int> lastAgents;             // agents of the previous clause
+  std::vector<int> lastTargets;            // character targets of the previous clause
   std::map<int, std::string> genderGuess;  // from Link Grammar's given-name lists (.m / .f)
-  std::map<int, int> holding;     // character entity -> object entity
-  std::map<int, int> lastFrameOf; // character entity -> its last frame id
+  std::map<int, int> holding;              // character entity -> object entity
+  std::map<int, int> lastFrameOf;          // character entity -> its last frame id
   void mention(int e) {
     mentioned.erase(std::remove(mentioned.begin(), mentioned.end(), e), mentioned.end());
     mentioned.push_back(e);
@@ -141,11 +141,11 @@ bool verbToken(const Sentence& s, const Parsed& p, const Lexicon& lex, int i) {
   if (lex.verbLemma(t.lower).empty()) return false;
   int prev = i - 1;
   while (prev >= 0 && (s.tokens[prev].lower.ends_with("ly") || words::isTemporalAdverb(s.tokens[prev].lower))) --prev;
-  bool afterSubject = prev < 0 ? false
-                               : (s.tokens[prev].entity >= 0 && s.tokens[prev].entityHead &&
-                                  s.tokens[prev].entity < 1000) ||
-                                     words::isSubjectPronoun(s.tokens[prev].lower) || s.tokens[prev].lower == "and" ||
-                                     s.tokens[prev].lower == "then" || s.tokens[prev].lower == "to";
+  bool afterSubject = prev < 0
+                          ? false
+                          : (s.tokens[prev].entity >= 0 && s.tokens[prev].entityHead && s.tokens[prev].entity < 1000) ||
+                                words::isSubjectPronoun(s.tokens[prev].lower) || s.tokens[prev].lower == "and" ||
+                                s.tokens[prev].lower == "then" || s.tokens[prev].lower == "to";
   if (!afterSubject) return false;
   if (prev >= 0 && s.tokens[prev].lower == "to" && (prev == 0 || !isVerbTag(p.tag[prev - 1]))) {
     // "to <word>" after a noun ("walks to door") is a preposition's object.
@@ -156,8 +156,7 @@ bool verbToken(const Sentence& s, const Parsed& p, const Lexicon& lex, int i) {
   // A noun Link Grammar linked as a noun phrase (after a determiner) stays a noun.
   if (isNounTag(p.tag[i]) && p.linked[i]) {
     const std::string& before = s.tokens[prev].lower;
-    if (before != "and" && before != "then" && !words::isSubjectPronoun(before) &&
-        !(s.tokens[prev].entity >= 0))
+    if (before != "and" && before != "then" && !words::isSubjectPronoun(before) && !(s.tokens[prev].entity >= 0))
       return false;
     // "Jack walks" read as a noun phrase: accept; "the walks": refused above.
   }
@@ -219,8 +218,7 @@ class SentenceAnalysis {
         k.stateBe = true;
       }
       if (k.aux >= 0 && words::isBeForm(tok(k.aux).lower) &&
-          (p_.tag[i] == "v-d" || p_.tag[i] == "w-d" || p_.tag[i] == "q-d" ||
-           (!w.ends_with("ing") && w != k.lemma)))
+          (p_.tag[i] == "v-d" || p_.tag[i] == "w-d" || p_.tag[i] == "q-d" || (!w.ends_with("ing") && w != k.lemma)))
         k.passive = true;
       if (words::isDoForm(w) && i + 1 < size() &&
           (tok(i + 1).lower == "it" || tok(i + 1).lower == "so" || tok(i + 1).lower == "that" ||
@@ -310,8 +308,8 @@ class SentenceAnalysis {
     }
     // Positional: the words right before the verb (adverbs skipped).
     int i = head - 1;
-    while (i >= 0 && (tok(i).lower.ends_with("ly") || words::isTemporalAdverb(tok(i).lower) ||
-                      p_.tag[i] == "e" || words::isModal(tok(i).lower)))
+    while (i >= 0 && (tok(i).lower.ends_with("ly") || words::isTemporalAdverb(tok(i).lower) || p_.tag[i] == "e" ||
+                      words::isModal(tok(i).lower)))
       --i;
     if (subj < 0 && i >= 0 && (tok(i).entity >= 0 || words::isPronoun(tok(i).lower))) subj = i;
     if (subj < 0 && i >= 0 && !tok(i).punctuation && tok(i).lower != "and" && tok(i).lower != "then" &&
@@ -336,8 +334,9 @@ class SentenceAnalysis {
         if (last >= 0) {
           cl.agents = groupBefore(last);
           cl.subjectBegin = subj;
-          while (cl.subjectBegin > 0 && (tok(cl.subjectBegin - 1).entity >= 0 || tok(cl.subjectBegin - 1).lower == "and" ||
-                                         tok(cl.subjectBegin - 1).lower == "," || tok(cl.subjectBegin - 1).lower == "the"))
+          while (cl.subjectBegin > 0 &&
+                 (tok(cl.subjectBegin - 1).entity >= 0 || tok(cl.subjectBegin - 1).lower == "and" ||
+                  tok(cl.subjectBegin - 1).lower == "," || tok(cl.subjectBegin - 1).lower == "the"))
             --cl.subjectBegin;
         }
         if (cl.agents.empty()) subj = i;
@@ -345,8 +344,9 @@ class SentenceAnalysis {
       if (cl.agents.empty() && tok(subj).entity >= 0) {
         cl.agents = groupBefore(subj);
         cl.subjectBegin = subj;
-        while (cl.subjectBegin > 0 && (tok(cl.subjectBegin - 1).entity >= 0 || tok(cl.subjectBegin - 1).lower == "and" ||
-                                       tok(cl.subjectBegin - 1).lower == "the"))
+        while (cl.subjectBegin > 0 &&
+               (tok(cl.subjectBegin - 1).entity >= 0 || tok(cl.subjectBegin - 1).lower == "and" ||
+                tok(cl.subjectBegin - 1).lower == "the"))
           --cl.subjectBegin;
       } else if (cl.agents.empty() && words::isPronoun(tok(subj).lower)) {
         cl.agents = resolveSubjectPronoun(tok(subj).lower, cl.lemma);
@@ -371,8 +371,10 @@ class SentenceAnalysis {
     }
     if (cl.agents.empty()) {
       // Shared subject ("... and smiles"), else the previous agents.
-      if (k > 0) cl.agents = cl_[k - 1].agents, cl.objectSubject = cl_[k - 1].objectSubject;
-      else cl.agents = d_.lastAgents;
+      if (k > 0)
+        cl.agents = cl_[k - 1].agents, cl.objectSubject = cl_[k - 1].objectSubject;
+      else
+        cl.agents = d_.lastAgents;
     }
     for (int a : cl.agents) {
       d_.mention(a);
@@ -525,6 +527,7 @@ class SentenceAnalysis {
 struct Arguments {
   std::vector<int> objects1, objects2;  // bare noun phrases, in order (each may list several joined by "and")
   std::vector<int> placeTargets;        // "to the door", "at Neo"
+  size_t firstPlaceGroup = 0;           // how many of placeTargets the first phrase names ("to Neo and Jack")
   std::vector<int> withTargets;         // "with Neo" (a character)
   std::vector<int> instruments;         // "with the knife"
   std::string bodyPart;
@@ -539,8 +542,7 @@ struct Arguments {
 // Everything below needs the analysis class; kept in this file for the shared helpers.
 namespace {
 
-Arguments readArguments(const Context& c, const Sentence& s, const Parsed& p, SentenceAnalysis& an,
-                        const Clause& cl) {
+Arguments readArguments(const Context& c, const Sentence& s, const Parsed& p, SentenceAnalysis& an, const Clause& cl) {
   Arguments a;
   std::string prep;
   int bareCount = 0;
@@ -563,10 +565,12 @@ Arguments readArguments(const Context& c, const Sentence& s, const Parsed& p, Se
       lastWasBare = true;
     } else if (prep == "with") {
       for (int e : es) (c.entities[e].character ? a.withTargets : a.instruments).push_back(e);
-    } else if (prep == "from" || prep == "off" || prep == "out" || prep == "of" || prep == "about" ||
-               prep == "for" || prep == "without") {
+    } else if (prep == "from" || prep == "off" || prep == "out" || prep == "of" || prep == "about" || prep == "for" ||
+               prep == "without") {
       // a source, a topic: no role in the motion
     } else {
+      if (a.placeTargets.empty() || (joined && a.firstPlaceGroup == a.placeTargets.size()))
+        a.firstPlaceGroup += es.size();
       a.placeTargets.insert(a.placeTargets.end(), es.begin(), es.end());
     }
   };
@@ -617,7 +621,8 @@ Arguments readArguments(const Context& c, const Sentence& s, const Parsed& p, Se
         continue;
       }
     }
-    if (words::isPreposition(w) && !(words::isDirection(w) && (t + 1 >= cl.argEnd || words::isPreposition(tk[t + 1].lower)))) {
+    if (words::isPreposition(w) &&
+        !(words::isDirection(w) && (t + 1 >= cl.argEnd || words::isPreposition(tk[t + 1].lower)))) {
       if (w == "front" || w == "next") continue;
       prep = w;
       if ((w == "in" || w == "next") && t + 2 < cl.argEnd && (tk[t + 1].lower == "front" || tk[t + 1].lower == "to")) {
@@ -672,7 +677,8 @@ Expected<Understanding> understandScript(const std::string& text, Scene& scene, 
   for (const auto& ch : scene.characters)
     if (!ch.holding.empty())
       for (size_t e = 0; e < entities.size(); ++e)
-        if (!entities[e].character && entities[e].name == ch.holding) d.holding[int(&ch - &scene.characters[0])] = int(e);
+        if (!entities[e].character && entities[e].name == ch.holding)
+          d.holding[int(&ch - &scene.characters[0])] = int(e);
   std::vector<StepInfo> steps;
   int stepIndex = 0;
   for (size_t si = 0; si < sentences.size(); ++si) {
@@ -790,16 +796,17 @@ Expected<Understanding> understandScript(const std::string& text, Scene& scene, 
       if (!a.objects1.empty() && !a.objects2.empty()) {
         targets = a.objects1;
         instruments.insert(instruments.begin(), a.objects2.begin(), a.objects2.end());
-      } else if (!a.objects1.empty() && !a.placeTargets.empty() && words::isTransfer(cl.lemma)) {
+      } else if (!a.objects1.empty() && !a.placeTargets.empty() && words::isTransfer(cl.lemma) &&
+                 !entities[a.objects1.front()].character) {
         instruments.insert(instruments.begin(), a.objects1.begin(), a.objects1.end());
         targets = {a.placeTargets.front()};
       } else if (!a.objects1.empty()) {
         if (targets.empty()) targets = a.objects1;
       } else if (!a.placeTargets.empty()) {
-        if (targets.empty()) targets = {a.placeTargets.front()};
-        for (size_t x = 1; x < a.placeTargets.size(); ++x)
-          if (!entities[a.placeTargets[x]].character && entities[targets[0]].character) {
-          }
+        // "bows to Trinity and Jack": every name of the first phrase.
+        if (targets.empty())
+          targets.assign(a.placeTargets.begin(),
+                         a.placeTargets.begin() + std::ptrdiff_t(std::max<size_t>(1, a.firstPlaceGroup)));
       }
       if (targets.empty() && !a.withTargets.empty()) targets = a.withTargets;
       std::vector<std::pair<int, int>> pairs;  // (agent, target) per frame

@@ -116,8 +116,8 @@ void drawSentences(ScriptTabState& t) {
     for (const auto& x : u.unhandled)
       if (x.sentence == int(i)) ++missing;
     ImVec4 col = missing == 0 && made > 0 ? ImVec4(0.45f, 0.85f, 0.45f, 1)
-                 : made > 0              ? ImVec4(0.95f, 0.75f, 0.3f, 1)
-                                         : ImVec4(0.95f, 0.4f, 0.35f, 1);
+                 : made > 0               ? ImVec4(0.95f, 0.75f, 0.3f, 1)
+                                          : ImVec4(0.95f, 0.4f, 0.35f, 1);
     ImGui::PushID(int(i));
     ImGui::TextColored(col, "%s", sp.text.c_str());
     ImVec2 a = ImGui::GetItemRectMin(), b = ImGui::GetItemRectMax();
@@ -135,9 +135,11 @@ void drawSentences(ScriptTabState& t) {
           }
         }
       for (const auto& x : u.unhandled)
-        if (x.sentence == int(i)) ImGui::TextColored(ImVec4(0.95f, 0.5f, 0.4f, 1), "%s: %s", x.verb.c_str(), x.reason.c_str());
+        if (x.sentence == int(i))
+          ImGui::TextColored(ImVec4(0.95f, 0.5f, 0.4f, 1), "%s: %s", x.verb.c_str(), x.reason.c_str());
       for (const auto& x : t.result->schedule.unhandled)
-        if (x.sentence == int(i)) ImGui::TextColored(ImVec4(0.95f, 0.5f, 0.4f, 1), "%s: %s", x.verb.c_str(), x.reason.c_str());
+        if (x.sentence == int(i))
+          ImGui::TextColored(ImVec4(0.95f, 0.5f, 0.4f, 1), "%s: %s", x.verb.c_str(), x.reason.c_str());
       ImGui::EndTooltip();
     }
     ImGui::PopID();
@@ -198,8 +200,10 @@ void drawSceneList(ScriptTabState& t) {
     if (ImGui::SmallButton("x")) removeObj = int(i);
     ImGui::PopID();
   }
-  if (ImGui::SmallButton("+ object")) t.scene.objects.push_back({"object" + std::to_string(t.scene.objects.size() + 1), {1, 0.8, 1}, 0.3, 1});
-  if (removeChar >= 0 && t.scene.characters.size() > 1) t.scene.characters.erase(t.scene.characters.begin() + removeChar);
+  if (ImGui::SmallButton("+ object"))
+    t.scene.objects.push_back({"object" + std::to_string(t.scene.objects.size() + 1), {1, 0.8, 1}, 0.3, 1});
+  if (removeChar >= 0 && t.scene.characters.size() > 1)
+    t.scene.characters.erase(t.scene.characters.begin() + removeChar);
   if (removeObj >= 0) t.scene.objects.erase(t.scene.objects.begin() + removeObj);
 }
 
@@ -241,7 +245,8 @@ void drawGantt(ScriptTabState& t) {
       dl->AddRectFilled(a, b, fill, 3);
       if (e.automatic) dl->AddRect(a, b, IM_COL32(200, 220, 255, 255), 3, 0, 1.0f);
       if (e.procedural)
-        for (float x = a.x; x < b.x; x += 6) dl->AddLine(ImVec2(x, b.y), ImVec2(std::min(b.x, x + 4), a.y), IM_COL32(255, 255, 255, 70));
+        for (float x = a.x; x < b.x; x += 6)
+          dl->AddLine(ImVec2(x, b.y), ImVec2(std::min(b.x, x + 4), a.y), IM_COL32(255, 255, 255, 70));
       if (b.x - a.x > 30) {
         dl->PushClipRect(a, b, true);
         dl->AddText(ImVec2(a.x + 3, a.y + 2), IM_COL32(20, 20, 20, 255), e.verb.c_str());
@@ -294,8 +299,9 @@ void drawScriptTab(AppState& s) {
   ImGui::Spacing();
   ImGui::TextColored(ImVec4(0.95f, 0.8f, 0.45f, 1), "Script");
   ImGui::Separator();
-  ImGui::TextWrapped("Write what the characters do. Each action verb becomes a query frame; motions are found in the "
-                     "library, scheduled, and joined into one animation per character.");
+  ImGui::TextWrapped(
+      "Write what the characters do. Each action verb becomes a query frame; motions are found in the "
+      "library, scheduled, and joined into one animation per character.");
   char buf[8192];
   std::snprintf(buf, sizeof buf, "%s", t.text.c_str());
   if (ImGui::InputTextMultiline("##script", buf, sizeof buf, ImVec2(-1, 110))) t.text = buf;
@@ -315,8 +321,8 @@ void drawScriptTab(AppState& s) {
 bool addScriptFigures(const AppState& s, Scene& scene) {
   if (s.tab != SideTab::script || !s.scriptTab || s.scriptTab->animation.empty()) return false;
   const ScriptTabState& t = *s.scriptTab;
-  static const Rgba colors[] = {{0.95f, 0.62f, 0.25f, 1}, {0.45f, 0.7f, 0.95f, 1}, {0.6f, 0.9f, 0.5f, 1},
-                                {0.9f, 0.5f, 0.8f, 1}};
+  static const Rgba colors[] = {
+      {0.95f, 0.62f, 0.25f, 1}, {0.45f, 0.7f, 0.95f, 1}, {0.6f, 0.9f, 0.5f, 1}, {0.9f, 0.5f, 0.8f, 1}};
   for (size_t c = 0; c < t.animation.size(); ++c) {
     const Clip& clip = t.animation[c].clip;
     int J = clip.jointCount();
@@ -337,7 +343,8 @@ bool addScriptFigures(const AppState& s, Scene& scene) {
   double upm = 100;
   for (const auto& o : t.result->scene.objects) {
     Vec3 at = o.position * upm;
-    addRibbon(scene, {at - Vec3{0, o.size * upm * 0.5, 0}, at + Vec3{0, o.size * upm * 0.5, 0}}, {0.9f, 0.3f, 0.3f, 1}, 3);
+    addRibbon(scene, {at - Vec3{0, o.size * upm * 0.5, 0}, at + Vec3{0, o.size * upm * 0.5, 0}}, {0.9f, 0.3f, 0.3f, 1},
+              3);
   }
   return true;
 }

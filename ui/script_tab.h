@@ -20,18 +20,18 @@ struct AppState;
 struct Scene;
 
 struct ScriptTabState {
-  std::string text;        // the script being edited
-  nl::Scene scene;         // characters and objects, edited in the list
+  std::string text;                          // the script being edited
+  nl::Scene scene;                           // characters and objects, edited in the list
   std::unique_ptr<nl::ScriptEngine> engine;  // dictionaries, loaded on first use
   std::optional<nl::MotionDatabase> db;      // motion frames of the open library
   std::optional<nl::ScriptResult> result;    // the last run
   std::vector<nl::CharacterAnimation> animation;
   std::vector<std::vector<float>> positions;  // per character: frames x joints x 3 (file units)
-  std::string status;      // last outcome, shown under the buttons
+  std::string status;                         // last outcome, shown under the buttons
   bool playing = false;
-  double time = 0;         // seconds into the animation
+  double time = 0;  // seconds into the animation
   double lastNow = -1;
-  int hoveredFrame = -1;   // query frame under the mouse
+  int hoveredFrame = -1;  // query frame under the mouse
 };
 
 ScriptTabState& scriptTabState(AppState& s);

@@ -46,9 +46,9 @@ Fixture* fixture() {
   return f.get();
 }
 
-#define REQUIRE_FIXTURE()                                                                             \
-  MS_REQUIRE_SHARED_DATA();                                                                           \
-  Fixture* fx = fixture();                                                                            \
+#define REQUIRE_FIXTURE()   \
+  MS_REQUIRE_SHARED_DATA(); \
+  Fixture* fx = fixture();  \
   if (!fx) GTEST_SKIP() << "Link Grammar or WordNet missing (scripts/deps.sh), or the import failed";
 
 ScriptResult run(Fixture* fx, const std::string& text) {

@@ -113,6 +113,12 @@ const std::vector<Case>& cases() {
       {"Jack grabs the knife and stabs Neo.", {"Jack grab > knife", "Jack stab > Neo with knife"}, {}},
       {"Jack and Trinity look at each other.", {"Jack look > Trinity", "Trinity look > Jack"}, {}},
       {"Trinity kicks Jack in the stomach.", {"Trinity kick > Jack in stomach"}, {}},
+      {"Neo pushes Jack against the door.", {"Neo push > Jack"}, {}},
+      {"Neo bows to Trinity and Jack.", {"Neo bow > Trinity", "Neo bow > Jack"}, {}},
+      {"Jack is walking to the door.", {"Jack walk > door"}, {}},
+      {"Trinity picks the book up.", {"Trinity pick up > book"}, {}},
+      {"Jack hands the cup to Neo.", {"Jack hand > Neo with cup"}, {}},
+      {"Jack, Neo and Trinity bow.", {"Jack bow", "Neo bow", "Trinity bow"}, {}},
   };
   return c;
 }
