@@ -535,6 +535,7 @@ struct Arguments {
   bool reciprocal = false;  // "each other"
   int repeat = 1;
   std::vector<std::string> unknownNouns;  // nouns that name nothing in the scene
+  std::string unknownName;                // a capitalised name WordNet does not know ("Morpheus")
 };
 
 }  // namespace
@@ -637,6 +638,14 @@ Arguments readArguments(const Context& c, const Sentence& s, const Parsed& p, Se
       continue;
     }
     if (words::isDeterminer(w)) continue;
+    // A person's name the scene does not have: Link Grammar's given-name
+    // lists (.m .f .b), or a capitalised word nobody knows.
+    const std::string& tg = p.tag[size_t(t)];
+    if (t > 0 && std::isupper(static_cast<unsigned char>(k.text[0])) && a.unknownName.empty() &&
+        (tg == "m" || tg == "f" || tg == "b" ||
+         (tg.empty() && !c.lex.is(w, WordClass::noun) && !c.lex.is(w, WordClass::verb) &&
+          !c.lex.is(w, WordClass::adverb) && !c.lex.is(w, WordClass::adjective))))
+      a.unknownName = k.text;
     bool adverb = p.tag[t] == "e" || (w.ends_with("ly") && c.lex.is(w, WordClass::adverb));
     if (adverb && !words::isTemporalAdverb(w)) {
       a.adverbs.push_back(w);
@@ -756,6 +765,9 @@ Expected<Understanding> understandScript(const std::string& text, Scene& scene, 
         continue;
       }
       Arguments a = readArguments(c, s, p, an, cl);
+      if (!a.unknownName.empty() && !scene.implicit)
+        return Error{options.sceneFile, 0, "sentence " + std::to_string(si + 1),
+                     "\"" + a.unknownName + "\" is not a character or object of the scene (in \"" + s.text + "\")"};
       for (const auto& adv : adverbsBefore(c, s, p, cl))
         if (std::find(a.adverbs.begin(), a.adverbs.end(), adv) == a.adverbs.end())
           a.adverbs.insert(a.adverbs.begin(), adv);

@@ -130,6 +130,9 @@ TEST(NlUnderstand, InvalidInputs) {
   auto bad = understandScript("Morpheus waves to Jack.", scene, *dictionaries().parser, *dictionaries().lexicon);
   ASSERT_FALSE(bad.ok());
   EXPECT_NE(bad.error().message.find("Morpheus"), std::string::npos) << bad.error().str();
+  auto target = understandScript("Jack waves to Morpheus.", scene, *dictionaries().parser, *dictionaries().lexicon);
+  ASSERT_FALSE(target.ok());
+  EXPECT_NE(target.error().message.find("Morpheus"), std::string::npos) << target.error().str();
   auto guard = understandScript("The guard waves.", scene, *dictionaries().parser, *dictionaries().lexicon);
   ASSERT_FALSE(guard.ok());
   EXPECT_NE(guard.error().message.find("guard"), std::string::npos);
