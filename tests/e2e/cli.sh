@@ -65,4 +65,26 @@ info=$(MOTIONSKETCH_DB="$tmp/lib.sqlite" $exe library info --json)
 expect "info via MOTIONSKETCH_DB" "$info" 'j["clips"], j["frames"], j["skeletons"]' '174 31914 1'
 $exe library import "$tmp/truncated.bvh" --db "$tmp/lib.sqlite" --json > "$tmp/imp3" 2>/dev/null
 check "import lists a failed file with its error" "grep -q 'truncated.bvh:' $tmp/imp3"
+# script: the paper's example; automatic walk and take; bad scene and unknown characters exit 2.
+cat > "$tmp/s.scene.json" <<'SCENE'
+{"format": "motionsketch.scene", "version": 1,
+ "characters": [{"name": "Jack", "position": [0, 0, 0]}, {"name": "Neo", "position": [4, 0, 0], "facing_deg": -90}],
+ "objects": [{"name": "red bottle", "position": [1.5, 0.9, 0.3], "size": 0.25, "weight": 0.5}]}
+SCENE
+sc=$($exe script --scene "$tmp/s.scene.json" --db "$tmp/lib.sqlite" --json \
+     --text "Neo waves to Jack. At the same time, Jack takes the red bottle. Jack hits Neo with it. Jack thinks.")
+expect "script: frames" "$sc" '[(q["agent"], q["verb"], q["target"], q["instrument"]) for q in j["query_frames"]]' \
+  "[('Neo', 'wave', 'Jack', None), ('Jack', 'take', 'red bottle', None), ('Jack', 'hit', 'Neo', 'red bottle')]"
+expect "script: constraints" "$sc" 'sorted((c["type"], c.get("a", c.get("before")), c.get("b", c.get("after"))) for c in j["constraints"])' \
+  "[('serial', 0, 2), ('serial', 1, 2), ('sync', 0, 1)]"
+expect "script: Jack walks to Neo before the blow" "$sc" 'any(e["automatic"] and e["verb"] == "walk" and e["for_query"] == 2 for e in j["timetable"])' True
+expect "script: the take is procedural" "$sc" '[(e["procedural"], e["clip"]) for e in j["timetable"] if e["for_query"] == 1 and not e["automatic"]]' "[(True, None)]"
+expect "script: think unhandled" "$sc" '[u["verb"] for u in j["unhandled"]]' "['think']"
+$exe script --scene "$tmp/s.scene.json" --db "$tmp/lib.sqlite" --json --text "Morpheus waves." >/dev/null 2>"$tmp/err"
+rc=$?
+check "script: unknown character exits 2 naming it" "[ $rc = 2 ] && grep -q Morpheus $tmp/err"
+echo '{"format": "motionsketch.scene", "version": 1, "characters": [{"name": "A", "position": [0, 0]}]}' >"$tmp/bad.scene.json"
+$exe script --scene "$tmp/bad.scene.json" --db "$tmp/lib.sqlite" --json --text "A waves." >/dev/null 2>"$tmp/err"
+rc=$?
+check "script: malformed scene exits 2 naming the field" "[ $rc = 2 ] && grep -q 'characters.0..position' $tmp/err"
 exit $fail
