@@ -66,6 +66,7 @@ int runScript(const ScriptArgs& a) {
     std::fprintf(stderr, "motionsketch script: %s\n", r.error().str().c_str());
     return kBadInput;
   }
+  for (const auto& w : r->warnings) std::fprintf(stderr, "motionsketch script: warning: %s\n", w.c_str());
   nlohmann::json out = nl::scriptResultToJson(*r, *db);
   if (!a.outDir.empty()) {
     std::error_code ec;

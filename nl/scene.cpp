@@ -127,6 +127,7 @@ Expected<Scene> parseScene(const std::string& text, const std::string& fileName)
           !r.text(cs[i], "holding", where, c.holding, false))
         return bad();
       if (c.type.empty()) return Error{fileName, 0, where + ".type", "empty"};
+      c.type = lower(c.type);
       if (!posture.empty()) {
         auto p = postureFromName(posture);
         if (!p)

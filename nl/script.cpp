@@ -31,7 +31,15 @@ Expected<ScriptResult> ScriptEngine::run(const std::string& text, const Scene& s
   ScriptResult r;
   r.scene = sceneIn;
   if (!r.scene.implicit)
-    if (auto err = checkCharacterTypes(r.scene, db.typeNames(), sceneFile)) return *err;
+    if (auto err = checkCharacterTypes(r.scene, db.typeNames(), sceneFile)) {
+      // A type the hierarchy lacks: the character is still animated, as the base character.
+      for (auto& c : r.scene.characters)
+        if (!db.character(c.type)) {
+          r.warnings.push_back(err->file + ": character \"" + c.name + "\" has type \"" + c.type +
+                               "\", not in the hierarchy; taken as \"human\"");
+          c.type = "human";
+        }
+    }
   auto t0 = std::chrono::steady_clock::now();
   UnderstandOptions uo;
   uo.knownMotion = [&db](const std::string& v) { return db.hasVerb(v); };
@@ -115,6 +123,7 @@ json scriptResultToJson(const ScriptResult& r, const MotionDatabase& db) {
   for (const auto& e : r.schedule.entries) end = std::max(end, e.end);
   out["duration"] = end;
   out["timing_ms"] = {{"parse", r.parseMs}, {"schedule", r.scheduleMs}};
+  out["warnings"] = r.warnings;
   return out;
 }
 

@@ -24,6 +24,7 @@ struct ScriptResult {
   Understanding understanding;
   Schedule schedule;
   double parseMs = 0, scheduleMs = 0;
+  std::vector<std::string> warnings;  // e.g. a character type the hierarchy lacks (taken as its root, "human")
 };
 
 class ScriptEngine {
@@ -33,8 +34,9 @@ class ScriptEngine {
   const LinkParser& parser() const { return *parser_; }
   const Lexicon& lexicon() const { return *lexicon_; }
 
-  // Errors: an unknown character type in the scene, an agent that is not in
-  // the scene (both named). `sceneFile` only names the scene in messages.
+  // Errors: an agent that is not in the scene (named). A character type the
+  // hierarchy lacks is taken as "human", with a warning naming it.
+  // `sceneFile` only names the scene in messages.
   Expected<ScriptResult> run(const std::string& text, const Scene& scene, const MotionDatabase& db,
                              const std::string& sceneFile = "", const ScheduleOptions& options = {}) const;
 

@@ -71,10 +71,13 @@ TEST(NlScript, InvalidInputs) {
   EXPECT_NE(bad.error().str().find("Morpheus"), std::string::npos);
   Scene s = test::testScene();
   s.characters[0].type = "dragon";
+  // A type the hierarchy lacks: animated as a human, with a warning naming it.
   auto badType = fx->engine->run("Jack waves.", s, fx->db, "s.json");
-  ASSERT_FALSE(badType.ok());
-  EXPECT_NE(badType.error().str().find("dragon"), std::string::npos);
-  EXPECT_NE(badType.error().str().find("Jack"), std::string::npos);
+  ASSERT_TRUE(badType.ok());
+  ASSERT_EQ(badType->warnings.size(), 1u);
+  EXPECT_NE(badType->warnings[0].find("dragon"), std::string::npos);
+  EXPECT_NE(badType->warnings[0].find("Jack"), std::string::npos);
+  EXPECT_GE(badType->schedule.mainEntry[0], 0);
 }
 
 TEST(NlScript, MotionFramesAreStoredInTheLibrary) {
