@@ -124,11 +124,12 @@ int main(int argc, char** argv) {
     for (const RetrievalResult& r : *res) inTop5 = inTop5 || bench::actionClass(r.clip) == want;
     top5 += inTop5;
     const RetrievalResult& chosen = res->front();
-    cj["retrieved"] = {{"clip", chosen.clip}, {"frames", {chosen.startFrame, chosen.endFrame}}};
+    cj["retrieved"] = {{"clip", chosen.clip}, {"frames", {chosen.startFrame, chosen.endFrame}}, {"mirrored", chosen.mirrored}};
     const Clip* a = nullptr;
     for (const auto& c : clips)
       if (c.name == chosen.clip) a = &c;
-    const Clip segA = subClip(*a, chosen.startFrame, chosen.endFrame);
+    const Clip segA = chosen.mirrored ? mirrorClip(subClip(*a, chosen.startFrame, chosen.endFrame))
+                                      : subClip(*a, chosen.startFrame, chosen.endFrame);
     const int lastA = segA.frameCount - 1, lastT = d.truth.frameCount - 1;
     const double retrievedPose = 0.5 * (bench::poseAngleDegrees(segA, 0, d.truth, 0, *roles) +
                                         bench::poseAngleDegrees(segA, lastA, d.truth, lastT, *roles));
