@@ -58,6 +58,15 @@ void TrackerStreamParser::feed(std::span<const std::uint8_t> bytes, std::vector<
       continue;
     }
     if (i + kHeader + size_t(size) > n) break;  // wait for the payload
+    // A tag met by chance in the data is told from a record by what follows: the next record's
+    // tag (after an optional CR/LF) or the end of what has arrived.
+    size_t e = i + kHeader + size_t(size);
+    for (int k = 0; k < 2 && e < n && (buf_[e] == '\r' || buf_[e] == '\n'); ++k) ++e;
+    if (e + 2 <= n && !tagAt(profile_, &buf_[e])) {
+      ++stats_.badRecords;
+      ++i, ++stats_.bytesSkipped;
+      continue;
+    }
     const std::uint8_t* pl = h + kHeader;
     TrackerRecord r;
     r.station = h[2];

@@ -43,25 +43,27 @@ double lowestJoint(const Clip& c, int f) {
 }
 
 TEST_P(PuppetChecks, LoweringTheTrackerPutsBothAnklesOnTheFloorKneesBent) {
-  // 150 cm to 40 cm over 2 s, then held 1.5 s.
-  Clip c = runText(makeReplay(3.5, 60, [](double t) {
-                     PuppetInput in;
-                     in.trackerPosCm = {0, ramp(t, 0, 2, 150, 40), 0};
-                     return in;
-                   }),
-                   GetParam());
-  // At 150 cm the feet hang in the air.
-  EXPECT_GT(jointAt(c, 0, "Foot_L").y, 30);
-  for (int f = 0; f < c.frameCount; ++f) ASSERT_GE(lowestJoint(c, f), -1e-3) << "frame " << f;
-  int last = c.frameCount - 1;
-  EXPECT_NEAR(jointAt(c, last, "Hips").y, 40, 0.5);
-  for (const char* side : {"_L", "_R"}) {
-    std::string s(side);
-    Vec3 hip = jointAt(c, last, ("UpperLeg" + s).c_str()), knee = jointAt(c, last, ("LowerLeg" + s).c_str()),
-         ankle = jointAt(c, last, ("Foot" + s).c_str());
-    EXPECT_LE(ankle.y, 2.0) << s;
-    EXPECT_GE(ankle.y, 0.0) << s;
-    EXPECT_LT(bendDeg(hip, knee, ankle), 150) << s;
+  // 150 cm to 40 cm over 2 s, or at once, then held 1.5 s.
+  for (double rampSeconds : {2.0, 0.0}) {
+    Clip c = runText(makeReplay(2 + 1.5, 60, [rampSeconds](double t) {
+                       PuppetInput in;
+                       in.trackerPosCm = {0, rampSeconds > 0 ? ramp(t, 0, 2, 150, 40) : (t < 2 ? 150.0 : 40.0), 0};
+                       return in;
+                     }),
+                     GetParam());
+    // At 150 cm the feet hang in the air.
+    EXPECT_GT(jointAt(c, 0, "Foot_L").y, 30);
+    for (int f = 0; f < c.frameCount; ++f) ASSERT_GE(lowestJoint(c, f), -1e-3) << "frame " << f;
+    int last = c.frameCount - 1;
+    EXPECT_NEAR(jointAt(c, last, "Hips").y, 40, 0.5);
+    for (const char* side : {"_L", "_R"}) {
+      std::string s(side);
+      Vec3 hip = jointAt(c, last, ("UpperLeg" + s).c_str()), knee = jointAt(c, last, ("LowerLeg" + s).c_str()),
+           ankle = jointAt(c, last, ("Foot" + s).c_str());
+      EXPECT_LE(ankle.y, 2.0) << s << " ramp " << rampSeconds;
+      EXPECT_GE(ankle.y, 0.0) << s;
+      EXPECT_LT(bendDeg(hip, knee, ankle), 150) << s << " ramp " << rampSeconds;
+    }
   }
 }
 
@@ -105,8 +107,7 @@ TEST_P(PuppetChecks, TrackerPitchPitchesTheTorso) {
   }
 }
 
-TEST_P(PuppetChecks, WalkingWithAForwardOffsetAdvancesAlongTheHeading) {
-  if (GetParam().mode != Mode::walk) GTEST_SKIP() << "walking mode only";
+TEST(PuppetWalk, AForwardOffsetHeldThreeSecondsAdvancesAlongTheHeading) {
   for (double heading : {0.0, 90.0}) {
     // Turn to the heading first (eq. 3.4 accumulates the yaw), then 10 cm forward for 3 s.
     double turnFrames = heading / 10.0;  // 10 degrees a frame at 30 fps
@@ -118,7 +119,7 @@ TEST_P(PuppetChecks, WalkingWithAForwardOffsetAdvancesAlongTheHeading) {
                        in.trackerEulerDeg = {0, turning ? 10.0 : 0.0, 0};
                        return in;
                      }),
-                     GetParam());
+                     Variant{Mode::walk, LimbModel::kinematic});
     int start = int(std::ceil(turnSeconds * 30)) + 1, last = c.frameCount - 1;
     double h = heading * M_PI / 180;
     Vec3 fwd{std::sin(h), 0, std::cos(h)};
