@@ -16,6 +16,8 @@
 #include "puppet/puppet_engine.h"
 #include "puppet/puppet_skeleton.h"
 #include "puppet/replay.h"
+#include "puppet/session.h"
+#include "motion/forward_kinematics.h"
 
 using namespace ms;
 using namespace ms::puppet;
@@ -67,6 +69,46 @@ nlohmann::json runMode(Mode mode, LimbModel limbs, int updates, const BodyModel&
           {"worst_after_first_ms", *std::max_element(ms.begin() + 1, ms.end())}};
 }
 
+// The two marionette limb models side by side on the checks' situations, by FK of the take.
+nlohmann::json compareLimbs(const BodyModel& model) {
+  auto run = [&](LimbModel limbs, auto at, double seconds) {
+    std::vector<ReplayEvent> ev;
+    for (int i = 0; i <= int(seconds * 60); ++i) {
+      ReplayEvent e;
+      e.t = i / 60.0;
+      PuppetInput in = at(e.t);
+      e.fingers = in.fingersDeg, e.trackerPos = in.trackerPosCm, e.trackerEuler = in.trackerEulerDeg;
+      ev.push_back(e);
+    }
+    ReplayRunOptions o;
+    o.engine.mode = Mode::marionette;
+    o.engine.limbs = limbs;
+    return runReplay(ev, model, defaultMapping(), o).clip;
+  };
+  auto joint = [](const Clip& c, int f, const char* n) { return framePositions(c, f)[c.skeleton->find(n)]; };
+  nlohmann::json out = nlohmann::json::object();
+  for (LimbModel l : {LimbModel::bullet, LimbModel::kinematic}) {
+    nlohmann::json r;
+    Clip lower = run(l, [](double t) { PuppetInput in; in.trackerPosCm = {0, t < 2 ? 150 - 55 * t : 40.0, 0}; return in; }, 3.5);
+    int last = lower.frameCount - 1;
+    Vec3 hip = joint(lower, last, "UpperLeg_L"), knee = joint(lower, last, "LowerLeg_L"), ankle = joint(lower, last, "Foot_L");
+    Vec3 u = normalized(hip - knee), v = normalized(ankle - knee);
+    r["lowered_ankle_y_cm"] = ankle.y;
+    r["lowered_knee_y_cm"] = knee.y;
+    r["lowered_knee_angle_deg"] = std::acos(std::clamp(dot(u, v), -1.0, 1.0)) * 180 / M_PI;
+    Clip curl = run(l, [](double t) { PuppetInput in; in.trackerPosCm = {0, 150, 0}; in.fingersDeg[2] = in.fingersDeg[3] = std::min(90.0, 90 * t); return in; }, 3);
+    last = curl.frameCount - 1;
+    r["curl_hand_above_shoulder_cm"] = joint(curl, last, "Hand_L").y - joint(curl, last, "UpperArm_L").y;
+    // A sudden 40-degree pitch held: how far the hands still travel in the second after the torso stopped.
+    Clip pitch = run(l, [](double t) { PuppetInput in; in.trackerPosCm = {0, 140, 0}; in.trackerEulerDeg = {t < 1 ? 0.0 : 40.0, 0, 0}; return in; }, 3);
+    double travel = 0;
+    for (int f = 31; f < 61 && f + 1 < pitch.frameCount; ++f) travel += length(joint(pitch, f + 1, "Hand_L") - joint(pitch, f, "Hand_L"));
+    r["pitch_hand_travel_after_stop_cm"] = travel;
+    out[l == LimbModel::bullet ? "bullet" : "kinematic"] = r;
+  }
+  return out;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -86,6 +128,7 @@ int main(int argc, char** argv) {
   for (auto [m, l] : {std::pair{Mode::puppet, LimbModel::kinematic}, std::pair{Mode::marionette, LimbModel::kinematic},
                       std::pair{Mode::marionette, LimbModel::bullet}, std::pair{Mode::walk, LimbModel::kinematic}})
     out["results"].push_back(runMode(m, l, updates, *model));
+  out["limb_models"] = compareLimbs(*model);
   std::printf("%s\n", out.dump(2).c_str());
   return 0;
 }

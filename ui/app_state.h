@@ -20,6 +20,7 @@
 #include "sketch/document.h"
 #include "sketch/edit_history.h"
 #include "sketch/ink.h"
+#include "ui/glove_tab_state.h"
 #include "ui/view_math.h"
 
 namespace ms {
@@ -227,6 +228,9 @@ struct AppState {
   ClipHistogramFunction clipHistograms;
   KeyPoseSearchFunction keyPoseSearch;
   SearchTabState search;
+
+  // --- glove puppeteering (Glove tab)
+  GloveTabState glove;
 
   // --- shell
   std::vector<Message> messages;  // newest last; the status bar shows the last

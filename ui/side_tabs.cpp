@@ -6,6 +6,7 @@
 #include <cstdio>
 
 #include "ui/commands.h"
+#include "ui/glove_tab.h"
 #include "ui/panels.h"
 
 namespace ms::ui {
@@ -155,18 +156,14 @@ void drawSideTabs(AppState& s) {
   for (const auto& t : tabs) {
     ImGuiTabItemFlags flags = 0;
     if (s.tab == t.tab && ImGui::GetFrameCount() < 3) flags |= ImGuiTabItemFlags_SetSelected;
+    if (t.tab == SideTab::search && s.glove.openSearchTab) flags |= ImGuiTabItemFlags_SetSelected;
     if (!ImGui::BeginTabItem(t.name, nullptr, flags)) continue;
     if (ImGui::GetFrameCount() >= 3) s.tab = t.tab;
+    if (t.tab == SideTab::search) s.glove.openSearchTab = false;
     ImGui::BeginChild("tabbody");
     switch (t.tab) {
       case SideTab::sketch: drawWorkflow(s); break;
-      case SideTab::glove:
-        placeholder("Glove puppeteering",
-                    "Drive the character live with a data glove (5DT, P5) and a 6-DOF tracker (Polhemus): "
-                    "finger bends move the limbs like a puppet or a marionette, the tracker moves the body. "
-                    "Record a take as a clip and refine it on the timeline.",
-                    "Coming with the glove issue. No device is read yet.");
-        break;
+      case SideTab::glove: drawGloveTab(s); break;
       case SideTab::script:
         placeholder("Script",
                     "Type what the character does (\"A man walks to the door, then waves twice\"). "

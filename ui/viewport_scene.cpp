@@ -21,6 +21,11 @@ std::vector<Vec3> poseAt(const AppState& s, int frame) {
 Scene buildViewportScene(const AppState& s, bool withJointIds) {
   Scene scene;
   addGroundGrid(scene, 50, 500, s.camera.target);
+  if (s.tab == SideTab::glove && !s.glove.livePositions.empty()) {  // the puppet, live
+    addSkeleton(scene, s.glove.livePositions, s.glove.parents, {0.86f, 0.82f, 0.74f, 1}, {0.45f, 0.85f, 0.55f, 1},
+                2.6, withJointIds);
+    return scene;
+  }
   if (s.previewClip < 0 || s.previewClip >= int(s.clips.size())) return scene;
   const Clip& c = s.clips[s.previewClip];
   std::vector<int> parents;
