@@ -3,6 +3,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
 
 #include "puppet/glove_report.h"
 #include "puppet/replay.h"
@@ -165,6 +168,7 @@ TEST(PuppetTrackerRecord, ResynchronisesOnTheTagAndCountsGarbage) {
   std::vector<TrackerRecord> pieces;
   for (size_t i = 0; i < stream.size(); i += 3)
     parser.feed(std::span(stream).subspan(i, std::min<size_t>(3, stream.size() - i)), pieces);
+  parser.finish(pieces);
   EXPECT_EQ(pieces.size(), 2u);
 }
 
@@ -190,6 +194,29 @@ TEST(PuppetTrackerRecord, DecoderFeedsRawLinesThroughTheSameParsers) {
   EXPECT_EQ(d.stats().gloveReports, 1);
   EXPECT_EQ(d.stats().gloveReportsSkipped, 1);
   EXPECT_EQ(d.stats().tracker.records, 1);
+}
+
+// Inputs that once failed a fuzzer: a chance tag inside a record, told apart the same way whether
+// the bytes come at once or in pieces.
+TEST(PuppetTrackerRecord, FuzzRegressionsParseAlikeWholeAndInPieces) {
+  int n = 0;
+  for (const auto& e : std::filesystem::directory_iterator(std::string(MS_PUPPET_FUZZ_DIR) + "/regressions")) {
+    if (e.path().filename().string().rfind("tracker_", 0) != 0) continue;
+    std::ifstream f(e.path(), std::ios::binary);
+    std::vector<std::uint8_t> bytes((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+    ASSERT_FALSE(bytes.empty());
+    TrackerProfile p;
+    std::span<const std::uint8_t> body(bytes.data() + 1, bytes.size() - 1);
+    auto whole = parseTrackerRecords(p, body);
+    TrackerStreamParser parser(p);
+    std::vector<TrackerRecord> pieces;
+    size_t piece = 1 + bytes[0] % 64;
+    for (size_t i = 0; i < body.size(); i += piece) parser.feed(body.subspan(i, std::min(piece, body.size() - i)), pieces);
+    parser.finish(pieces);
+    EXPECT_EQ(pieces.size(), whole.size()) << e.path();
+    ++n;
+  }
+  EXPECT_GE(n, 1);
 }
 
 }  // namespace
