@@ -146,7 +146,7 @@ void InputDecoder::apply(const ReplayEvent& e, PuppetInput& in) {
   if (e.usb) {
     ++stats_.usbTransfers;
     records_.clear();
-    tracker_.feed(*e.usb, records_);
+    tracker_.feed(*e.usb, records_, true);
     if (!records_.empty()) {
       in.trackerPosCm = records_.back().positionCm;
       in.trackerEulerDeg = records_.back().eulerDeg;

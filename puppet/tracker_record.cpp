@@ -39,8 +39,13 @@ int neededPayload(const TrackerProfile& p) {
 
 }  // namespace
 
-void TrackerStreamParser::feed(std::span<const std::uint8_t> bytes, std::vector<TrackerRecord>& out) {
+void TrackerStreamParser::feed(std::span<const std::uint8_t> bytes, std::vector<TrackerRecord>& out,
+                               bool transferEnd) {
   buf_.insert(buf_.end(), bytes.begin(), bytes.end());
+  parse(out, false, transferEnd);
+}
+
+void TrackerStreamParser::parse(std::vector<TrackerRecord>& out, bool atEnd, bool transferEnd) {
   size_t i = 0;
   const size_t n = buf_.size();
   const int need = neededPayload(profile_);
@@ -49,7 +54,11 @@ void TrackerStreamParser::feed(std::span<const std::uint8_t> bytes, std::vector<
       ++i, ++stats_.bytesSkipped;
       continue;
     }
-    if (i + kHeader > n) break;  // wait for the rest of the header
+    if (i + kHeader > n) {
+      if (!atEnd) break;  // wait for the rest of the header
+      ++i, ++stats_.bytesSkipped;
+      continue;
+    }
     const std::uint8_t* h = &buf_[i];
     int size = int(h[6]) | int(h[7]) << 8;
     if (size > profile_.maxPayload || size < need) {
@@ -57,11 +66,17 @@ void TrackerStreamParser::feed(std::span<const std::uint8_t> bytes, std::vector<
       ++i, ++stats_.bytesSkipped;  // a tag by chance: resynchronise after it
       continue;
     }
-    if (i + kHeader + size_t(size) > n) break;  // wait for the payload
+    if (i + kHeader + size_t(size) > n) {
+      if (!atEnd) break;  // wait for the payload
+      ++stats_.badRecords;  // truncated at the end of the stream
+      ++i, ++stats_.bytesSkipped;
+      continue;
+    }
     // A tag met by chance in the data is told from a record by what follows: the next record's
-    // tag (after an optional CR/LF) or the end of what has arrived.
+    // tag (after an optional CR/LF) or the end of the stream; until that is known, wait.
     size_t e = i + kHeader + size_t(size);
     for (int k = 0; k < 2 && e < n && (buf_[e] == '\r' || buf_[e] == '\n'); ++k) ++e;
+    if (e + 2 > n && !atEnd && !(transferEnd && e == n)) break;
     if (e + 2 <= n && !tagAt(profile_, &buf_[e])) {
       ++stats_.badRecords;
       ++i, ++stats_.bytesSkipped;
@@ -98,7 +113,8 @@ void TrackerStreamParser::feed(std::span<const std::uint8_t> bytes, std::vector<
   }
 }
 
-void TrackerStreamParser::finish() {
+void TrackerStreamParser::finish(std::vector<TrackerRecord>& out) {
+  parse(out, true, true);
   if (!buf_.empty()) {
     ++stats_.badRecords;
     stats_.bytesSkipped += (long long)buf_.size();
@@ -111,7 +127,7 @@ std::vector<TrackerRecord> parseTrackerRecords(const TrackerProfile& p, std::spa
   TrackerStreamParser parser(p);
   std::vector<TrackerRecord> out;
   parser.feed(bytes, out);
-  parser.finish();
+  parser.finish(out);
   if (stats) *stats = parser.stats();
   return out;
 }

@@ -55,14 +55,18 @@ struct TrackerParseStats {
 class TrackerStreamParser {
  public:
   explicit TrackerStreamParser(TrackerProfile p = {}) : profile_(std::move(p)) {}
-  // Appends every complete record in `bytes` (plus what was buffered) to `out`.
-  void feed(std::span<const std::uint8_t> bytes, std::vector<TrackerRecord>& out);
-  // Drops a buffered partial record, counting it (end of stream).
-  void finish();
+  // Appends every complete record in `bytes` (plus what was buffered) to `out`. A record is given
+  // once the next one's tag follows it, or (transferEnd) when it ends exactly where the transfer
+  // ends, as a device's bulk transfer does.
+  void feed(std::span<const std::uint8_t> bytes, std::vector<TrackerRecord>& out, bool transferEnd = false);
+  // End of stream: the records still buffered (a record is only given once what follows it is
+  // known), then drops and counts what is left.
+  void finish(std::vector<TrackerRecord>& out);
   const TrackerParseStats& stats() const { return stats_; }
   const TrackerProfile& profile() const { return profile_; }
 
  private:
+  void parse(std::vector<TrackerRecord>& out, bool atEnd, bool transferEnd);
   TrackerProfile profile_;
   std::vector<std::uint8_t> buf_;
   TrackerParseStats stats_;

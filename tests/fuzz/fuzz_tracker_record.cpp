@@ -23,7 +23,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   TrackerStreamParser parser(profile);
   std::vector<TrackerRecord> pieces;
   for (size_t i = 0; i < bytes.size(); i += piece) parser.feed(bytes.subspan(i, std::min(piece, bytes.size() - i)), pieces);
-  // Records found in pieces are records of the whole (a piece boundary may only delay the look-ahead).
-  if (pieces.size() > whole.size() + 1) std::abort();
+  parser.finish(pieces);
+  // Pieces give exactly the records of the whole.
+  if (pieces.size() != whole.size()) std::abort();
+  for (size_t i = 0; i < whole.size(); ++i)
+    if (pieces[i].station != whole[i].station || !(pieces[i].positionCm.x == whole[i].positionCm.x)) std::abort();
   return 0;
 }
