@@ -79,26 +79,25 @@ int runPuppet(const PuppetArgs& a) {
   if (auto err = saveBvhFile(r.clip, a.out)) return fail(*err);
   const DecodeStats& d = r.decode;
   if (a.json) {
-    nlohmann::json j = {
-        {"frames", r.frames},
-        {"out", a.out},
-        {"fps", o.fps},
-        {"mode", a.mode},
-        {"limbs", a.limbs},
-        {"skeleton", sk.from},
-        {"samples", d.events},
-        {"glove_reports", d.gloveReports},
-        {"tracker_records", d.tracker.records},
-        {"reports_skipped", d.gloveReportsSkipped + d.tracker.badRecords},
-        {"tracker_bytes_skipped", d.tracker.bytesSkipped},
-        {"frames_feet_on_floor", r.framesFeetOnFloor},
-        {"frames_hands_on_floor", r.framesHandsOnFloor},
-        {"steps", r.steps},
-        {"timing_ms", {{"per_frame", r.perFrameMsMedian}, {"per_frame_max", r.perFrameMsMax}}}};
+    nlohmann::json j = {{"frames", r.frames},
+                        {"out", a.out},
+                        {"fps", o.fps},
+                        {"mode", a.mode},
+                        {"limbs", a.limbs},
+                        {"skeleton", sk.from},
+                        {"samples", d.events},
+                        {"glove_reports", d.gloveReports},
+                        {"tracker_records", d.tracker.records},
+                        {"reports_skipped", d.gloveReportsSkipped + d.tracker.badRecords},
+                        {"tracker_bytes_skipped", d.tracker.bytesSkipped},
+                        {"frames_feet_on_floor", r.framesFeetOnFloor},
+                        {"frames_hands_on_floor", r.framesHandsOnFloor},
+                        {"steps", r.steps},
+                        {"timing_ms", {{"per_frame", r.perFrameMsMedian}, {"per_frame_max", r.perFrameMsMax}}}};
     std::cout << j.dump() << "\n";
   } else {
-    std::printf("%s: %d frames at %g fps (%s, %s limbs) from %lld samples; %.3f ms per frame (median)\n",
-                a.out.c_str(), r.frames, o.fps, a.mode.c_str(), a.limbs.c_str(), d.events, r.perFrameMsMedian);
+    std::printf("%s: %d frames at %g fps (%s, %s limbs) from %lld samples; %.3f ms per frame (median)\n", a.out.c_str(),
+                r.frames, o.fps, a.mode.c_str(), a.limbs.c_str(), d.events, r.perFrameMsMedian);
   }
   return kOk;
 }

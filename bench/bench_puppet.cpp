@@ -13,11 +13,11 @@
 #include <string>
 #include <thread>
 
+#include "motion/forward_kinematics.h"
 #include "puppet/puppet_engine.h"
 #include "puppet/puppet_skeleton.h"
 #include "puppet/replay.h"
 #include "puppet/session.h"
-#include "motion/forward_kinematics.h"
 
 using namespace ms;
 using namespace ms::puppet;
@@ -50,8 +50,8 @@ nlohmann::json runMode(Mode mode, LimbModel limbs, int updates, const BodyModel&
     e.t = t;
     e.hid = gloveReport(0.5 + 0.5 * std::sin(t * 2.1));
     std::array<float, 3> p, eul;
-    toDeviceAxes(tp, {0, 90 + 60 * std::sin(t * 0.9), mode == Mode::walk ? 10.0 : 0.0},
-                 {30 * std::sin(t * 0.7), 0, 0}, p, eul);
+    toDeviceAxes(tp, {0, 90 + 60 * std::sin(t * 0.9), mode == Mode::walk ? 10.0 : 0.0}, {30 * std::sin(t * 0.7), 0, 0},
+                 p, eul);
     e.usb = encodeTrackerRecord(tp, 1, p, eul);
     auto start = std::chrono::steady_clock::now();
     decoder.apply(e, in);
@@ -61,7 +61,9 @@ nlohmann::json runMode(Mode mode, LimbModel limbs, int updates, const BodyModel&
   std::vector<double> sorted = ms;
   std::sort(sorted.begin(), sorted.end());
   return {{"mode", modeName(mode)},
-          {"limbs", mode == Mode::puppet ? "none" : limbs == LimbModel::bullet ? "bullet" : "kinematic"},
+          {"limbs", mode == Mode::puppet         ? "none"
+                    : limbs == LimbModel::bullet ? "bullet"
+                                                 : "kinematic"},
           {"updates", updates},
           {"median_ms", sorted[sorted.size() / 2]},
           {"p99_ms", sorted[size_t(sorted.size() * 0.99)]},
@@ -89,20 +91,45 @@ nlohmann::json compareLimbs(const BodyModel& model) {
   nlohmann::json out = nlohmann::json::object();
   for (LimbModel l : {LimbModel::bullet, LimbModel::kinematic}) {
     nlohmann::json r;
-    Clip lower = run(l, [](double t) { PuppetInput in; in.trackerPosCm = {0, t < 2 ? 150 - 55 * t : 40.0, 0}; return in; }, 3.5);
+    Clip lower = run(
+        l,
+        [](double t) {
+          PuppetInput in;
+          in.trackerPosCm = {0, t < 2 ? 150 - 55 * t : 40.0, 0};
+          return in;
+        },
+        3.5);
     int last = lower.frameCount - 1;
-    Vec3 hip = joint(lower, last, "UpperLeg_L"), knee = joint(lower, last, "LowerLeg_L"), ankle = joint(lower, last, "Foot_L");
+    Vec3 hip = joint(lower, last, "UpperLeg_L"), knee = joint(lower, last, "LowerLeg_L"),
+         ankle = joint(lower, last, "Foot_L");
     Vec3 u = normalized(hip - knee), v = normalized(ankle - knee);
     r["lowered_ankle_y_cm"] = ankle.y;
     r["lowered_knee_y_cm"] = knee.y;
     r["lowered_knee_angle_deg"] = std::acos(std::clamp(dot(u, v), -1.0, 1.0)) * 180 / M_PI;
-    Clip curl = run(l, [](double t) { PuppetInput in; in.trackerPosCm = {0, 150, 0}; in.fingersDeg[2] = in.fingersDeg[3] = std::min(90.0, 90 * t); return in; }, 3);
+    Clip curl = run(
+        l,
+        [](double t) {
+          PuppetInput in;
+          in.trackerPosCm = {0, 150, 0};
+          in.fingersDeg[2] = in.fingersDeg[3] = std::min(90.0, 90 * t);
+          return in;
+        },
+        3);
     last = curl.frameCount - 1;
     r["curl_hand_above_shoulder_cm"] = joint(curl, last, "Hand_L").y - joint(curl, last, "UpperArm_L").y;
     // A sudden 40-degree pitch held: how far the hands still travel in the second after the torso stopped.
-    Clip pitch = run(l, [](double t) { PuppetInput in; in.trackerPosCm = {0, 140, 0}; in.trackerEulerDeg = {t < 1 ? 0.0 : 40.0, 0, 0}; return in; }, 3);
+    Clip pitch = run(
+        l,
+        [](double t) {
+          PuppetInput in;
+          in.trackerPosCm = {0, 140, 0};
+          in.trackerEulerDeg = {t < 1 ? 0.0 : 40.0, 0, 0};
+          return in;
+        },
+        3);
     double travel = 0;
-    for (int f = 31; f < 61 && f + 1 < pitch.frameCount; ++f) travel += length(joint(pitch, f + 1, "Hand_L") - joint(pitch, f, "Hand_L"));
+    for (int f = 31; f < 61 && f + 1 < pitch.frameCount; ++f)
+      travel += length(joint(pitch, f + 1, "Hand_L") - joint(pitch, f, "Hand_L"));
     r["pitch_hand_travel_after_stop_cm"] = travel;
     out[l == LimbModel::bullet ? "bullet" : "kinematic"] = r;
   }

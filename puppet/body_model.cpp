@@ -72,8 +72,7 @@ Expected<BodyModel> makeBodyModel(std::shared_ptr<const Skeleton> skeleton) {
     j.ankle[k] = n("Foot");
     j.toe[k] = n("Toes");
   }
-  if (!miss.empty())
-    return Error{"", 0, "skeleton", "not the Bandai Namco hierarchy: no joint named " + miss};
+  if (!miss.empty()) return Error{"", 0, "skeleton", "not the Bandai Namco hierarchy: no joint named " + miss};
   if (s.joints[j.hips].parent != j.root || s.joints[j.root].parent != -1)
     return Error{"", 0, "skeleton", "Hips must be the only child of the root joint_Root"};
 

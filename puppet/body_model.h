@@ -30,11 +30,11 @@ struct BodyJoints {
 struct BodyModel {
   std::shared_ptr<const Skeleton> skeleton;
   BodyJoints j;
-  std::vector<Vec3> standing;      // standing world positions, Hips at the origin, #joints (cm)
-  std::vector<Quat> standingRot;   // the skeleton's world rotations in the standing pose, #joints
-  std::vector<Vec3> boneVector;    // standing[j] - standing[parent], #joints (zero for roots)
+  std::vector<Vec3> standing;     // standing world positions, Hips at the origin, #joints (cm)
+  std::vector<Quat> standingRot;  // the skeleton's world rotations in the standing pose, #joints
+  std::vector<Vec3> boneVector;   // standing[j] - standing[parent], #joints (zero for roots)
   double upperArm = 0, foreArm = 0, thigh = 0, shin = 0;  // bone lengths (cm)
-  double standingHipsHeight = 0;   // Hips height (cm) with the ankles at the contact height, legs straight
+  double standingHipsHeight = 0;  // Hips height (cm) with the ankles at the contact height, legs straight
 };
 
 // The standing model of a skeleton with the Bandai Namco joint names

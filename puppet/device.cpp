@@ -65,8 +65,10 @@ void ThreadedDevice::run() {
         std::lock_guard<std::mutex> lock(mu_);
         bool was = status_.message == "unplugged";
         status_.connected = open;
-        if (open) status_.message = was ? "reconnected" : "connected";
-        else if (status_.message != "unplugged") status_.message = err.empty() ? "not found" : err;
+        if (open)
+          status_.message = was ? "reconnected" : "connected";
+        else if (status_.message != "unplugged")
+          status_.message = err.empty() ? "not found" : err;
       }
       if (!open) {
         std::this_thread::sleep_for(std::chrono::milliseconds(200));

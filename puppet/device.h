@@ -22,8 +22,8 @@ namespace ms::puppet {
 
 struct DeviceStatus {
   bool connected = false;
-  std::string message;      // what happened last, for the user ("unplugged", "reconnected", ...)
-  long long reports = 0;    // reports / transfers delivered
+  std::string message;    // what happened last, for the user ("unplugged", "reconnected", ...)
+  long long reports = 0;  // reports / transfers delivered
   long long disconnects = 0;
 };
 

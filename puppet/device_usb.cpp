@@ -37,7 +37,8 @@ class UsbTransport : public Transport {
       std::vector<unsigned char> b(cmd.begin(), cmd.end());
       libusb_bulk_transfer(h_, std::uint8_t(c_.outEndpoint), b.data(), int(b.size()), &done, 50);
       // A write that fills whole packets is ended by a zero-length packet (DEVICES.md).
-      if (!b.empty() && b.size() % 64 == 0) libusb_bulk_transfer(h_, std::uint8_t(c_.outEndpoint), nullptr, 0, &done, 50);
+      if (!b.empty() && b.size() % 64 == 0)
+        libusb_bulk_transfer(h_, std::uint8_t(c_.outEndpoint), nullptr, 0, &done, 50);
     }
     return true;
   }

@@ -180,14 +180,24 @@ Expected<GloveProfile> parseGloveProfile(std::string_view text, const std::strin
 }
 
 std::string gloveProfileToJson(const GloveProfile& p) {
-  nlohmann::json j = {{"format", "motionsketch.glove_profile"}, {"version", 1}, {"name", p.name},
-                      {"vendor_id", p.vendorId}, {"product_id", p.productId}, {"report_id", p.reportId},
-                      {"report_size", p.reportSize}, {"fingers", p.fingerSensor}, {"flat", p.flat},
-                      {"fist", p.fist}, {"max_bend_deg", p.maxBendDeg}};
+  nlohmann::json j = {{"format", "motionsketch.glove_profile"},
+                      {"version", 1},
+                      {"name", p.name},
+                      {"vendor_id", p.vendorId},
+                      {"product_id", p.productId},
+                      {"report_id", p.reportId},
+                      {"report_size", p.reportSize},
+                      {"fingers", p.fingerSensor},
+                      {"flat", p.flat},
+                      {"fist", p.fist},
+                      {"max_bend_deg", p.maxBendDeg}};
   j["sensors"] = nlohmann::json::array();
   for (const auto& s : p.sensors)
-    j["sensors"].push_back({{"offset", s.offset}, {"width", s.width}, {"endian", s.bigEndian ? "big" : "little"},
-                            {"signed", s.isSigned}, {"scale", s.scale}});
+    j["sensors"].push_back({{"offset", s.offset},
+                            {"width", s.width},
+                            {"endian", s.bigEndian ? "big" : "little"},
+                            {"signed", s.isSigned},
+                            {"scale", s.scale}});
   return j.dump(2) + "\n";
 }
 

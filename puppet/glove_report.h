@@ -28,8 +28,8 @@
 namespace ms::puppet {
 
 struct SensorField {
-  int offset = 0;        // byte offset in the report (after the report id byte, if the profile has one)
-  int width = 2;         // 1, 2 or 4 bytes
+  int offset = 0;  // byte offset in the report (after the report id byte, if the profile has one)
+  int width = 2;   // 1, 2 or 4 bytes
   bool bigEndian = true;
   bool isSigned = true;
   double scale = 1.0 / 4096;

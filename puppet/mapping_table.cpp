@@ -10,8 +10,9 @@
 namespace ms::puppet {
 
 const std::array<const char*, kPuppetJoints> kPuppetJointNames = {
-    "Hips",       "Spine",      "Chest",      "Neck",       "Head",       "Shoulder_L", "UpperArm_L", "LowerArm_L", "Shoulder_R",
-    "UpperArm_R", "LowerArm_R", "UpperLeg_L", "LowerLeg_L", "Foot_L",     "UpperLeg_R", "LowerLeg_R", "Foot_R"};
+    "Hips",       "Spine",      "Chest",      "Neck",       "Head",       "Shoulder_L",
+    "UpperArm_L", "LowerArm_L", "Shoulder_R", "UpperArm_R", "LowerArm_R", "UpperLeg_L",
+    "LowerLeg_L", "Foot_L",     "UpperLeg_R", "LowerLeg_R", "Foot_R"};
 
 namespace {
 
@@ -20,7 +21,9 @@ int jointRow(const char* name) {
     if (std::string_view(kPuppetJointNames[i]) == name) return i * 3;
   return -1;
 }
-void set(MappingTable& t, const char* joint, int axis, int finger, double a) { t.pi[jointRow(joint) + axis][finger] = a; }
+void set(MappingTable& t, const char* joint, int axis, int finger, double a) {
+  t.pi[jointRow(joint) + axis][finger] = a;
+}
 
 }  // namespace
 
@@ -35,7 +38,7 @@ MappingSet defaultMapping() {
   set(limbs, "LowerArm_R", 0, 5, -0.3);
   for (int f : {0, 1}) set(limbs, "UpperLeg_L", 0, f, -0.5), set(limbs, "LowerLeg_L", 0, f, 0.5);  // thumb
   for (int f : {8, 9}) set(limbs, "UpperLeg_R", 0, f, -0.5), set(limbs, "LowerLeg_R", 0, f, 0.5);  // little
-  for (int f : {6, 7}) set(limbs, "Neck", 0, f, 0.2);  // ring: nod
+  for (int f : {6, 7}) set(limbs, "Neck", 0, f, 0.2);                                              // ring: nod
   MappingTable spread;
   spread.name = "spread";
   for (int f : {2, 3}) set(spread, "UpperArm_L", 2, f, 0.9);
@@ -49,7 +52,7 @@ MappingSet defaultMapping() {
 PuppetAngles applyTable(const MappingTable& t, const GloveAngles& h) {
   PuppetAngles p{};
   for (int r = 0; r < kPiRows; ++r) {
-    double v = t.pi[r][kGloveAngles];  // b_i
+    double v = t.pi[r][kGloveAngles];                               // b_i
     for (int k = 0; k < kGloveAngles; ++k) v += t.pi[r][k] * h[k];  // eq. 3.1
     p[r] = std::clamp(v, t.minDeg, t.maxDeg);
   }
@@ -88,7 +91,8 @@ Expected<MappingSet> parseMapping(std::string_view text, const std::string& file
     std::string where = "tables[" + std::to_string(ti) + "]";
     if (!tj.is_object()) return bad(where, "expected an object");
     MappingTable t;
-    t.name = tj.contains("name") && tj["name"].is_string() ? tj["name"].get<std::string>() : "table " + std::to_string(ti);
+    t.name =
+        tj.contains("name") && tj["name"].is_string() ? tj["name"].get<std::string>() : "table " + std::to_string(ti);
     if (tj.contains("limits_deg")) {
       const auto& l = tj["limits_deg"];
       if (!l.is_array() || l.size() != 2 || !l[0].is_number() || !l[1].is_number() ||
@@ -129,7 +133,9 @@ Expected<MappingSet> readMappingFile(const std::string& path) {
 }
 
 std::string mappingToJson(const MappingSet& m) {
-  nlohmann::json j = {{"format", "motionsketch.puppet_mapping"}, {"version", 1}, {"joints", m.joints},
+  nlohmann::json j = {{"format", "motionsketch.puppet_mapping"},
+                      {"version", 1},
+                      {"joints", m.joints},
                       {"cross_fade_s", m.crossFadeSeconds}};
   j["tables"] = nlohmann::json::array();
   for (const auto& t : m.tables) {

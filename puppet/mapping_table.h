@@ -24,9 +24,9 @@
 namespace ms::puppet {
 
 constexpr int kPuppetJoints = 17;
-constexpr int kGloveAngles = 10;                 // thumb first, proximal then middle joint per finger
-constexpr int kPiRows = kPuppetJoints * 3;       // joint * 3 + axis (0 = x, 1 = y, 2 = z)
-constexpr int kPiCols = kGloveAngles + 1;        // ten coefficients a_{i,k} and b_i
+constexpr int kGloveAngles = 10;            // thumb first, proximal then middle joint per finger
+constexpr int kPiRows = kPuppetJoints * 3;  // joint * 3 + axis (0 = x, 1 = y, 2 = z)
+constexpr int kPiCols = kGloveAngles + 1;   // ten coefficients a_{i,k} and b_i
 extern const std::array<const char*, kPuppetJoints> kPuppetJointNames;
 
 using GloveAngles = std::array<double, kGloveAngles>;  // degrees
@@ -39,7 +39,7 @@ struct MappingTable {
 };
 
 struct MappingSet {
-  std::vector<std::string> joints;  // kPuppetJoints names of the skeleton's joints
+  std::vector<std::string> joints;   // kPuppetJoints names of the skeleton's joints
   std::vector<MappingTable> tables;  // at least one
   double crossFadeSeconds = 0.3;     // a table switch blends the two tables' outputs over this time
 };
@@ -65,9 +65,9 @@ struct DemoPair {
 };
 struct FitReport {
   int pairs = 0;
-  double rmsDeg = 0;        // over every angle of every pair
-  double maxDeg = 0;        // the largest single residual
-  int worstRow = -1;        // row (joint * 3 + axis) of maxDeg
+  double rmsDeg = 0;           // over every angle of every pair
+  double maxDeg = 0;           // the largest single residual
+  int worstRow = -1;           // row (joint * 3 + axis) of maxDeg
   double conditionNumber = 0;  // of the regularised normal matrix
 };
 MappingTable learnTable(const std::vector<DemoPair>& pairs, double lambda, const MappingTable& prior,

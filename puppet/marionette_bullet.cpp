@@ -59,7 +59,8 @@ struct BulletLimbs::Impl {
     shapes.push_back(std::move(plane));
     auto ball = std::make_unique<btSphereShape>(0.05f);
     states.push_back(std::make_unique<btDefaultMotionState>(btTransform::getIdentity()));
-    bodies.push_back(std::make_unique<btRigidBody>(btRigidBody::btRigidBodyConstructionInfo(0, states.back().get(), ball.get())));
+    bodies.push_back(
+        std::make_unique<btRigidBody>(btRigidBody::btRigidBodyConstructionInfo(0, states.back().get(), ball.get())));
     torso = bodies.back().get();
     torso->setCollisionFlags(torso->getCollisionFlags() | btCollisionObject::CF_KINEMATIC_OBJECT |
                              btCollisionObject::CF_NO_CONTACT_RESPONSE);
@@ -165,7 +166,8 @@ struct BulletLimbs::Impl {
     const int finger[4][2] = {{2, 3}, {4, 5}, {0, 1}, {8, 9}};
     for (int i = 0; i < 4; ++i) {
       const Limb& L = limbs[i];
-      double c = std::clamp((in.fingersDeg[finger[i][0]] + in.fingersDeg[finger[i][1]]) / (2 * o.fullCurlDeg), 0.0, 1.0);
+      double c =
+          std::clamp((in.fingersDeg[finger[i][0]] + in.fingersDeg[finger[i][1]]) / (2 * o.fullCurlDeg), 0.0, 1.0);
       Vec3 anchor;
       double rest;
       string(L, pos, fwd, left, c, anchor, rest);

@@ -18,9 +18,12 @@ double curl(const GloveAngles& h, int a, int b, double full) {
 
 const char* modeName(Mode m) {
   switch (m) {
-    case Mode::puppet: return "puppet";
-    case Mode::marionette: return "marionette";
-    case Mode::walk: return "walk";
+    case Mode::puppet:
+      return "puppet";
+    case Mode::marionette:
+      return "marionette";
+    case Mode::walk:
+      return "walk";
   }
   return "?";
 }

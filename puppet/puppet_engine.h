@@ -98,12 +98,12 @@ class PuppetEngine {
     double heading = 0;  // radians
     Vec3 foot[2];        // planted ground positions (y = 0)
     double footHeading[2] = {0, 0};
-    int swing = -1;      // foot in the air, -1 none
-    double s = 0;        // swing progress 0..1
+    int swing = -1;  // foot in the air, -1 none
+    double s = 0;    // swing progress 0..1
     Vec3 from, to;
     double toHeading = 0;
   } walk_;
-  std::optional<Vec3> plant_[2];  // where a foot landed (marionette, puppet)
+  std::optional<Vec3> plant_[2];                    // where a foot landed (marionette, puppet)
   bool touched_[4] = {false, false, false, false};  // limbs ground contact placed in this update
   std::unique_ptr<BulletLimbs> bullet_;
   bool bulletFresh_ = true;

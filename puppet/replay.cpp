@@ -13,17 +13,22 @@ std::optional<std::vector<std::uint8_t>> parseHex(std::string_view s) {
   int hi = -1;
   for (char c : s) {
     int v;
-    if (c >= '0' && c <= '9') v = c - '0';
-    else if (c >= 'a' && c <= 'f') v = c - 'a' + 10;
-    else if (c >= 'A' && c <= 'F') v = c - 'A' + 10;
+    if (c >= '0' && c <= '9')
+      v = c - '0';
+    else if (c >= 'a' && c <= 'f')
+      v = c - 'a' + 10;
+    else if (c >= 'A' && c <= 'F')
+      v = c - 'A' + 10;
     else if (c == ' ' || c == ':' || c == '-' || c == '\t') {
       if (hi >= 0) return std::nullopt;  // separators only between whole bytes
       continue;
     } else {
       return std::nullopt;
     }
-    if (hi < 0) hi = v;
-    else out.push_back(std::uint8_t(hi << 4 | v)), hi = -1;
+    if (hi < 0)
+      hi = v;
+    else
+      out.push_back(std::uint8_t(hi << 4 | v)), hi = -1;
   }
   if (hi >= 0) return std::nullopt;
   return out;

@@ -12,8 +12,8 @@ namespace {
 constexpr int kHeader = 8;
 
 float readF32(const std::uint8_t* p) {
-  std::uint32_t u = std::uint32_t(p[0]) | std::uint32_t(p[1]) << 8 | std::uint32_t(p[2]) << 16 |
-                    std::uint32_t(p[3]) << 24;
+  std::uint32_t u =
+      std::uint32_t(p[0]) | std::uint32_t(p[1]) << 8 | std::uint32_t(p[2]) << 16 | std::uint32_t(p[3]) << 24;
   float f;
   std::memcpy(&f, &u, 4);
   return f;
@@ -39,8 +39,7 @@ int neededPayload(const TrackerProfile& p) {
 
 }  // namespace
 
-void TrackerStreamParser::feed(std::span<const std::uint8_t> bytes, std::vector<TrackerRecord>& out,
-                               bool transferEnd) {
+void TrackerStreamParser::feed(std::span<const std::uint8_t> bytes, std::vector<TrackerRecord>& out, bool transferEnd) {
   buf_.insert(buf_.end(), bytes.begin(), bytes.end());
   parse(out, false, transferEnd);
 }
@@ -67,7 +66,7 @@ void TrackerStreamParser::parse(std::vector<TrackerRecord>& out, bool atEnd, boo
       continue;
     }
     if (i + kHeader + size_t(size) > n) {
-      if (!atEnd) break;  // wait for the payload
+      if (!atEnd) break;    // wait for the payload
       ++stats_.badRecords;  // truncated at the end of the stream
       ++i, ++stats_.bytesSkipped;
       continue;
@@ -155,7 +154,7 @@ std::vector<std::uint8_t> encodeTrackerRecord(const TrackerProfile& p, int stati
   put(p.positionOffset, pos);
   put(p.eulerOffset, euler);
   std::string tag = p.tags.empty() ? "LY" : p.tags[0];
-  std::vector<std::uint8_t> out = {std::uint8_t(tag[0]), std::uint8_t(tag[1]), std::uint8_t(station), 0x43, 0, 0,
+  std::vector<std::uint8_t> out = {std::uint8_t(tag[0]),      std::uint8_t(tag[1]),   std::uint8_t(station), 0x43, 0, 0,
                                    std::uint8_t(size & 0xff), std::uint8_t(size >> 8)};
   out.reserve(out.size() + fields.size());
   for (std::uint8_t b : fields) out.push_back(b);
@@ -202,7 +201,8 @@ Expected<TrackerProfile> parseTrackerProfile(std::string_view text, const std::s
                                  std::tuple{"euler_axes", &p.eulerAxis, &p.eulerSign}}) {
     if (!j.contains(key)) continue;
     const json& a = j[key];
-    if (!a.is_array() || a.size() != 3) return bad(key, "expected three signed device axes like [\"+y\", \"-z\", \"+x\"]");
+    if (!a.is_array() || a.size() != 3)
+      return bad(key, "expected three signed device axes like [\"+y\", \"-z\", \"+x\"]");
     for (int k = 0; k < 3; ++k) {
       std::string s = a[k].is_string() ? a[k].get<std::string>() : "";
       if (s.size() != 2 || (s[0] != '+' && s[0] != '-') || s[1] < 'x' || s[1] > 'z')

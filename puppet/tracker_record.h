@@ -26,11 +26,11 @@ struct TrackerProfile {
   std::string name = "Polhemus Liberty/Patriot binary (O*,2,4,1)";
   int vendorId = 0x0f44, productId = 0;  // 0 = any
   std::vector<std::string> tags = {"LY", "PA", "LU"};
-  int station = 0;                  // 0 = every station
-  int positionOffset = 0;           // payload byte offset of 3 float32; -1 = none
-  int eulerOffset = 12;             // payload byte offset of 3 float32 degrees; -1 = none
-  double positionScale = 1.0;       // cm per device unit (2.54 for inches)
-  std::array<int, 3> positionAxis = {1, 2, 0};     // our x, y, z take device axis ...
+  int station = 0;                                  // 0 = every station
+  int positionOffset = 0;                           // payload byte offset of 3 float32; -1 = none
+  int eulerOffset = 12;                             // payload byte offset of 3 float32 degrees; -1 = none
+  double positionScale = 1.0;                       // cm per device unit (2.54 for inches)
+  std::array<int, 3> positionAxis = {1, 2, 0};      // our x, y, z take device axis ...
   std::array<double, 3> positionSign = {1, -1, 1};  // ... times this sign
   std::array<int, 3> eulerAxis = {1, 0, 2};         // our pitch, heading, roll take device angle ...
   std::array<double, 3> eulerSign = {1, -1, 1};

@@ -30,7 +30,8 @@ void PuppetEngine::walkMode(const PuppetInput& in, Vec3 eul, Vec3 posCm, double 
     w.init = true;
   }
   // theta^Y_{i+1} = theta^Y_i + theta^Y_MS, once per frame at the reference rate.
-  if (std::abs(eul.y) > options_.yawDeadZoneDeg) w.heading = wrapAngle(w.heading + eul.y * kDeg * dt * options_.referenceFps);
+  if (std::abs(eul.y) > options_.yawDeadZoneDeg)
+    w.heading = wrapAngle(w.heading + eul.y * kDeg * dt * options_.referenceFps);
   Vec3 fwd = headingForward(w.heading), left = headingLeft(w.heading);
   double lift = 0;
   Vec3 feet[2] = {w.foot[0], w.foot[1]};

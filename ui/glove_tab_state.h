@@ -17,20 +17,20 @@ namespace ms::ui {
 struct GloveTabState {
   std::shared_ptr<puppet::BodyModel> model;  // built on first use (the library's skeleton, else built in)
   std::unique_ptr<puppet::PuppetEngine> engine;
-  puppet::EngineOptions options;              // mode, limbs, calibration
-  puppet::VirtualGlove glove;                 // the sliders' state
+  puppet::EngineOptions options;               // mode, limbs, calibration
+  puppet::VirtualGlove glove;                  // the sliders' state
   std::unique_ptr<puppet::TakeRecorder> take;  // frames at 30 fps while recording
   bool recording = false;
-  double lastUpdate = -1;       // s.now of the last solver update
-  double recordClock = 0;       // seconds recorded
-  double nextRecordFrame = 0;   // when the next take frame is due
+  double lastUpdate = -1;           // s.now of the last solver update
+  double recordClock = 0;           // seconds recorded
+  double nextRecordFrame = 0;       // when the next take frame is due
   int trimStart = 0, trimEnd = -1;  // frames of the take kept on save (inclusive; -1 = last)
   std::string takeName = "glove_take";
-  std::string savedTakePath;    // the last take saved (BVH), for "search with this take"
+  std::string savedTakePath;        // the last take saved (BVH), for "search with this take"
   std::vector<Vec3> livePositions;  // the puppet now, #joints (drawn in the 3D view while the tab is open)
   std::vector<int> parents;
-  std::string status;           // what happened last (device, take), shown in the tab
-  bool openSearchTab = false;   // the tab bar selects the Search tab on the next frame
+  std::string status;          // what happened last (device, take), shown in the tab
+  bool openSearchTab = false;  // the tab bar selects the Search tab on the next frame
 };
 
 }  // namespace ms::ui

@@ -88,6 +88,8 @@ void drawViewport(AppState& s) {
     ImVec2 p(origin.x + 14, origin.y + 14);
     dl->AddText(ImGui::GetFont(), ImGui::GetFontSize(), p, IM_COL32(255, 210, 120, 255), s.libraryMessage->c_str(), nullptr,
                 size.x - 28);
+  } else if (s.tab == SideTab::glove && !s.glove.livePositions.empty()) {
+    dl->AddText(ImVec2(origin.x + 10, origin.y + 8), IM_COL32(220, 225, 235, 230), "Glove puppet (live)");
   } else if (s.previewClip >= 0) {
     const char* what = motionApplied(s) ? "Refined motion" : s.chosenResult >= 0 ? "Retrieved motion" : "Library preview";
     char label[256];

@@ -22,7 +22,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   size_t piece = 1 + data[0] % 64;
   TrackerStreamParser parser(profile);
   std::vector<TrackerRecord> pieces;
-  for (size_t i = 0; i < bytes.size(); i += piece) parser.feed(bytes.subspan(i, std::min(piece, bytes.size() - i)), pieces);
+  for (size_t i = 0; i < bytes.size(); i += piece)
+    parser.feed(bytes.subspan(i, std::min(piece, bytes.size() - i)), pieces);
   parser.finish(pieces);
   // Pieces give exactly the records of the whole.
   if (pieces.size() != whole.size()) std::abort();

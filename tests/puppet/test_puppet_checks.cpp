@@ -17,7 +17,9 @@ struct Variant {
   Mode mode;
   LimbModel limbs;
   std::string name() const {
-    return std::string(modeName(mode)) + (mode == Mode::puppet ? "" : limbs == LimbModel::bullet ? "_bullet" : "_kinematic");
+    return std::string(modeName(mode)) + (mode == Mode::puppet         ? ""
+                                          : limbs == LimbModel::bullet ? "_bullet"
+                                                                       : "_kinematic");
   }
 };
 
@@ -45,12 +47,14 @@ double lowestJoint(const Clip& c, int f) {
 TEST_P(PuppetChecks, LoweringTheTrackerPutsBothAnklesOnTheFloorKneesBent) {
   // 150 cm to 40 cm over 2 s, or at once, then held 1.5 s.
   for (double rampSeconds : {2.0, 0.0}) {
-    Clip c = runText(makeReplay(2 + 1.5, 60, [rampSeconds](double t) {
-                       PuppetInput in;
-                       in.trackerPosCm = {0, rampSeconds > 0 ? ramp(t, 0, 2, 150, 40) : (t < 2 ? 150.0 : 40.0), 0};
-                       return in;
-                     }),
-                     GetParam());
+    Clip c = runText(
+        makeReplay(2 + 1.5, 60,
+                   [rampSeconds](double t) {
+                     PuppetInput in;
+                     in.trackerPosCm = {0, rampSeconds > 0 ? ramp(t, 0, 2, 150, 40) : (t < 2 ? 150.0 : 40.0), 0};
+                     return in;
+                   }),
+        GetParam());
     // At 150 cm the feet hang in the air.
     EXPECT_GT(jointAt(c, 0, "Foot_L").y, 30);
     for (int f = 0; f < c.frameCount; ++f) ASSERT_GE(lowestJoint(c, f), -1e-3) << "frame " << f;
@@ -69,12 +73,13 @@ TEST_P(PuppetChecks, LoweringTheTrackerPutsBothAnklesOnTheFloorKneesBent) {
 
 TEST_P(PuppetChecks, CurlingIndexRaisesLeftHandThirdFingerRightHand) {
   for (int finger : {2, 4}) {
-    Clip c = runText(makeReplay(3, 60, [finger](double t) {
-                       PuppetInput in;
-                       in.trackerPosCm = {0, 150, 0};
-                       in.fingersDeg[finger] = in.fingersDeg[finger + 1] = ramp(t, 0.5, 1.5, 0, 90);
-                       return in;
-                     }),
+    Clip c = runText(makeReplay(3, 60,
+                                [finger](double t) {
+                                  PuppetInput in;
+                                  in.trackerPosCm = {0, 150, 0};
+                                  in.fingersDeg[finger] = in.fingersDeg[finger + 1] = ramp(t, 0.5, 1.5, 0, 90);
+                                  return in;
+                                }),
                      GetParam());
     int last = c.frameCount - 1;
     const char* hand = finger == 2 ? "Hand_L" : "Hand_R";
@@ -89,12 +94,13 @@ TEST_P(PuppetChecks, CurlingIndexRaisesLeftHandThirdFingerRightHand) {
 
 TEST_P(PuppetChecks, TrackerPitchPitchesTheTorso) {
   for (double pitch : {40.0, -30.0}) {
-    Clip c = runText(makeReplay(2.5, 60, [pitch](double t) {
-                       PuppetInput in;
-                       in.trackerPosCm = {0, 130, 0};
-                       in.trackerEulerDeg = {ramp(t, 0, 1, 0, pitch), 0, 0};
-                       return in;
-                     }),
+    Clip c = runText(makeReplay(2.5, 60,
+                                [pitch](double t) {
+                                  PuppetInput in;
+                                  in.trackerPosCm = {0, 130, 0};
+                                  in.trackerEulerDeg = {ramp(t, 0, 1, 0, pitch), 0, 0};
+                                  return in;
+                                }),
                      GetParam());
     int last = c.frameCount - 1;
     Vec3 up = normalized(jointAt(c, last, "Neck") - jointAt(c, last, "Hips"));
@@ -112,13 +118,14 @@ TEST(PuppetWalk, AForwardOffsetHeldThreeSecondsAdvancesAlongTheHeading) {
     // Turn to the heading first (eq. 3.4 accumulates the yaw), then 10 cm forward for 3 s.
     double turnFrames = heading / 10.0;  // 10 degrees a frame at 30 fps
     double turnSeconds = turnFrames / 30.0;
-    Clip c = runText(makeReplay(turnSeconds + 3.2, 60, [&](double t) {
-                       PuppetInput in;
-                       bool turning = t < turnSeconds;
-                       in.trackerPosCm = {0, 92, turning ? 0.0 : 10.0};
-                       in.trackerEulerDeg = {0, turning ? 10.0 : 0.0, 0};
-                       return in;
-                     }),
+    Clip c = runText(makeReplay(turnSeconds + 3.2, 60,
+                                [&](double t) {
+                                  PuppetInput in;
+                                  bool turning = t < turnSeconds;
+                                  in.trackerPosCm = {0, 92, turning ? 0.0 : 10.0};
+                                  in.trackerEulerDeg = {0, turning ? 10.0 : 0.0, 0};
+                                  return in;
+                                }),
                      Variant{Mode::walk, LimbModel::kinematic});
     int start = int(std::ceil(turnSeconds * 30)) + 1, last = c.frameCount - 1;
     double h = heading * M_PI / 180;

@@ -55,7 +55,8 @@ TEST(PuppetMapping, FileRoundTripsAndBadFieldsAreNamed) {
   } bad[] = {
       {"[]", ""},
       {R"({"format":"motionsketch.puppet_mapping","version":1})", "tables"},
-      {R"({"format":"motionsketch.puppet_mapping","version":1,"tables":[{"rows":{"Tail":{}}}]})", "tables[0].rows.Tail"},
+      {R"({"format":"motionsketch.puppet_mapping","version":1,"tables":[{"rows":{"Tail":{}}}]})",
+       "tables[0].rows.Tail"},
       {R"({"format":"motionsketch.puppet_mapping","version":1,"tables":[{"rows":{"Hips":{"w":[]}}}]})",
        "tables[0].rows.Hips.w"},
       {R"({"format":"motionsketch.puppet_mapping","version":1,"tables":[{"rows":{"Hips":{"x":[1,2]}}}]})",

@@ -82,7 +82,7 @@ TEST(PuppetGloveReport, FiveDtReportsDecodeBigEndianSignedAndScaled) {
   GloveAngles a = gloveAngles(p, *s);
   EXPECT_DOUBLE_EQ(a[2], 45);  // index proximal
   EXPECT_DOUBLE_EQ(a[3], 90);
-  EXPECT_DOUBLE_EQ(a[0], 0);   // clamped at the flat hand
+  EXPECT_DOUBLE_EQ(a[0], 0);  // clamped at the flat hand
   // The 5-sensor glove drives both joints of a finger from one sensor.
   GloveAngles b = gloveAngles(fiveDtUltra5Profile(), *s);
   EXPECT_DOUBLE_EQ(b[2], b[3]);
@@ -181,7 +181,8 @@ TEST(PuppetTrackerRecord, DecoderFeedsRawLinesThroughTheSameParsers) {
   v[6] = v[7] = 1.0;
   std::string text = "{\"t\": 0, \"usb\": \"" + toHex(std::vector<std::uint8_t>(rec.begin(), rec.begin() + 12)) +
                      "\"}\n{\"t\": 0.01, \"usb\": \"" + toHex(std::vector<std::uint8_t>(rec.begin() + 12, rec.end())) +
-                     "\"}\n{\"t\": 0.02, \"hid\": \"" + toHex(fiveDtReport(v)) + "\"}\n{\"t\": 0.03, \"hid\": \"0102\"}\n";
+                     "\"}\n{\"t\": 0.02, \"hid\": \"" + toHex(fiveDtReport(v)) +
+                     "\"}\n{\"t\": 0.03, \"hid\": \"0102\"}\n";
   auto events = parseReplay(text, "raw.glove.jsonl");
   ASSERT_TRUE(events.ok()) << events.error().str();
   InputDecoder d(fiveDtUltra14Profile(), tp);
@@ -211,7 +212,8 @@ TEST(PuppetTrackerRecord, FuzzRegressionsParseAlikeWholeAndInPieces) {
     TrackerStreamParser parser(p);
     std::vector<TrackerRecord> pieces;
     size_t piece = 1 + bytes[0] % 64;
-    for (size_t i = 0; i < body.size(); i += piece) parser.feed(body.subspan(i, std::min(piece, body.size() - i)), pieces);
+    for (size_t i = 0; i < body.size(); i += piece)
+      parser.feed(body.subspan(i, std::min(piece, body.size() - i)), pieces);
     parser.finish(pieces);
     EXPECT_EQ(pieces.size(), whole.size()) << e.path();
     ++n;
