@@ -67,6 +67,14 @@ int runPuppet(const PuppetArgs& a) {
   }
   auto events = readReplayFile(a.replay);
   if (!events) return fail(events.error());
+  if (!events->empty()) {
+    double span = events->back().t - events->front().t;
+    const double maxFrames = 500000;  // 4.6 hours at 30 fps, about 600 MB of take
+    if (span * o.fps > maxFrames)
+      return fail({a.replay, 0, "t",
+                   "the replay spans " + std::to_string(span) + " s: more than " + std::to_string(int(maxFrames)) +
+                       " frames at --fps"});
+  }
   SkeletonSource sk = findPuppetSkeleton(resolveDb(a.db), defaultSharedDataDir());
   auto model = makeBodyModel(sk.skeleton);
   if (!model) return fail(model.error());
