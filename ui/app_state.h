@@ -20,6 +20,7 @@
 #include "sketch/document.h"
 #include "sketch/edit_history.h"
 #include "sketch/ink.h"
+#include "ui/glove_tab_state.h"
 #include "ui/view_math.h"
 
 namespace ms {
@@ -232,6 +233,9 @@ struct AppState {
   KeyPoseSearchFunction keyPoseSearch;
   SearchTabState search;
   std::shared_ptr<ScriptTabState> scriptTab;  // the Script tab (ui/script_tab.h), made on first use
+
+  // --- glove puppeteering (Glove tab)
+  GloveTabState glove;
 
   // --- shell
   std::vector<Message> messages;  // newest last; the status bar shows the last
