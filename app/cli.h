@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "motion/library.h"
+
 namespace CLI {
 class App;
 }
@@ -16,6 +18,7 @@ namespace ms::cli {
 constexpr int kOk = 0;
 constexpr int kNothing = 1;   // ran but found nothing / failed a requested check
 constexpr int kBadInput = 2;  // bad input or usage; message on stderr
+constexpr int kBusy = 3;      // the library is locked by another program's write; try again
 
 // A subcommand registers its options on `app` and sets `run`, called after parsing.
 using Runner = std::function<int()>;
@@ -36,6 +39,13 @@ struct CommandFamily {
 int run(int argc, char** argv);
 
 // --db resolution shared by the commands: the flag, else the default path.
+// (An explicit empty --db is refused in run(), before any command.)
 std::string resolveDb(const std::string& flag);
+
+// Opens the library of --db `flag` for a command: LibraryMode::readOnly for
+// commands that only read, create only for `library import` / `library init`.
+// On failure prints "motionsketch: <error>" and sets `status` (kBusy for a
+// locked library, else kBadInput).
+Expected<std::unique_ptr<Library>> openLibraryForCommand(const std::string& flag, LibraryMode mode, int& status);
 
 }  // namespace ms::cli

@@ -17,6 +17,7 @@ struct LibraryArgs {
   std::string db;
   bool json = false;
   bool noHistograms = false;
+  bool replace = false;
   int threads = 0;
 };
 
@@ -42,50 +43,75 @@ void addLibraryCommands(CLI::App& app, Registry& reg) {
   imp->add_option("--threads", args->threads, "Parser threads (0 = all cores)");
   imp->add_flag("--no-histograms", args->noHistograms,
                 "Do not compute the histogram-search data now (searches compute it on first use)");
+  imp->add_flag("--replace", args->replace,
+                "Replace a library clip of the same name imported from another file (refused by default)");
   imp->add_flag("--json", args->json, "Print one JSON object on stdout");
   reg.add(imp, [args] {
-    auto lib = Library::open(resolveDb(args->db));
-    if (!lib) {
-      std::fprintf(stderr, "motionsketch: %s\n", lib.error().str().c_str());
-      return kBadInput;
-    }
+    int status = kOk;
+    auto lib = openLibraryForCommand(args->db, LibraryMode::create, status);
+    if (!lib) return status;
     ImportReport r;
     {
       ProgressBar bar("importing");
       ImportOptions opt;
       opt.threads = args->threads;
+      opt.replace = args->replace;
       opt.progress = [&](int d, int t, const std::string& f) { bar.update(d, t, f); };
       r = (*lib)->import(args->dirs, opt);
     }
-    for (const auto& f : r.failed) std::fprintf(stderr, "failed: %s\n", f.error.c_str());
+    int clashes = 0;
+    for (const auto& f : r.failed) {
+      std::fprintf(stderr, "%s: %s\n", f.nameClash ? "refused" : "failed", f.error.c_str());
+      clashes += f.nameClash;
+    }
     int histograms = args->noHistograms ? 0 : computeSearchData(**lib, args->threads);
     if (args->json) {
       nlohmann::json j = {{"imported", r.imported}, {"skipped", r.skipped},
                           {"frames", r.frames},     {"failed", nlohmann::json::array()},
-                          {"db", (*lib)->path()},   {"histograms_computed", histograms}};
-      for (const auto& f : r.failed) j["failed"].push_back({{"file", f.file}, {"error", f.error}});
+                          {"db", (*lib)->path()},   {"histograms_computed", histograms},
+                          {"replaced", r.replaced}, {"name_clashes", clashes}};
+      for (const auto& f : r.failed)
+        j["failed"].push_back({{"file", f.file}, {"error", f.error}, {"name_clash", f.nameClash}});
       std::cout << j.dump() << "\n";
     } else {
       std::printf("imported %d clips (%lld frames), skipped %d unchanged, %zu failed -> %s\n", r.imported, r.frames,
                   r.skipped, r.failed.size(), (*lib)->path().c_str());
     }
-    return r.failed.empty() ? kOk : kNothing;
+    // A name clash is refused input (2); files that would not parse or store, 1.
+    return clashes ? kBadInput : r.failed.empty() ? kOk : kNothing;
+  });
+
+  auto* init = lib->add_subcommand("init", "Create an empty library (import also creates one)");
+  init->add_option("--db", args->db, "Library file (default $MOTIONSKETCH_DB or the user data folder)");
+  init->add_flag("--json", args->json, "Print one JSON object on stdout");
+  reg.add(init, [args] {
+    int status = kOk;
+    auto lib = openLibraryForCommand(args->db, LibraryMode::create, status);
+    if (!lib) return status;
+    LibraryInfo i = (*lib)->info();
+    if (args->json)
+      std::cout << nlohmann::json{{"db", (*lib)->path()}, {"clips", i.clips}, {"schema_version", (*lib)->schemaVersion()}}
+                       .dump()
+                << "\n";
+    else
+      std::printf("%s: motionsketch library (schema %d), %d clips\n", (*lib)->path().c_str(), (*lib)->schemaVersion(),
+                  i.clips);
+    return kOk;
   });
 
   auto* info = lib->add_subcommand("info", "Summarise the library");
   info->add_option("--db", args->db, "Library file");
   info->add_flag("--json", args->json, "Print one JSON object on stdout");
   reg.add(info, [args] {
-    auto lib = Library::open(resolveDb(args->db));
-    if (!lib) {
-      std::fprintf(stderr, "motionsketch: %s\n", lib.error().str().c_str());
-      return kBadInput;
-    }
+    int status = kOk;
+    auto lib = openLibraryForCommand(args->db, LibraryMode::readOnly, status);
+    if (!lib) return status;
     LibraryInfo i = (*lib)->info();
     if (args->json) {
       std::cout << nlohmann::json{{"clips", i.clips},
                                   {"frames", i.frames},
                                   {"skeletons", i.skeletons},
+                                  {"schema_version", (*lib)->schemaVersion()},
                                   {"db", (*lib)->path()}}
                        .dump()
                 << "\n";

@@ -1,6 +1,7 @@
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <cstdio>
+#include <string>
 
 #include "app/cli.h"
 #include "motion/library.h"
@@ -18,9 +19,34 @@ CommandFamily::CommandFamily(const char* name, AddCommands add) { families().emp
 
 std::string resolveDb(const std::string& flag) { return flag.empty() ? defaultLibraryPath() : flag; }
 
+Expected<std::unique_ptr<Library>> openLibraryForCommand(const std::string& flag, LibraryMode mode, int& status) {
+  auto lib = Library::open(resolveDb(flag), mode);
+  if (!lib) {
+    std::fprintf(stderr, "motionsketch: %s\n", lib.error().str().c_str());
+    status = lib.error().message.rfind(kLibraryBusyMessage, 0) == 0 ? kBusy : kBadInput;
+  }
+  return lib;
+}
+
+namespace {
+// `--db ""` (or `--db=`) would silently mean the default library.
+bool emptyDbFlag(int argc, char** argv) {
+  for (int i = 1; i < argc; ++i) {
+    std::string a = argv[i];
+    if (a == "--") break;
+    if (a == "--db=" || (a == "--db" && i + 1 < argc && argv[i + 1][0] == 0)) return true;
+  }
+  return false;
+}
+}  // namespace
+
 int run(int argc, char** argv) {
   CLI::App app{"motionsketch: pen drawings to 3D character motion. With no subcommand it opens the GUI."};
   app.require_subcommand(1);
+  if (emptyDbFlag(argc, argv)) {
+    std::fprintf(stderr, "motionsketch: --db: empty library path (leave --db out for the default library)\n");
+    return kBadInput;
+  }
   Registry reg;
   // Registration order depends on link order: sort for a stable --help.
   auto fams = families();

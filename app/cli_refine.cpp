@@ -13,6 +13,7 @@
 
 #include "app/cli.h"
 #include "motion/bvh.h"
+#include "motion/bvh_layout.h"
 #include "motion/clip_ops.h"
 #include "motion/gltf_write.h"
 #include "motion/library.h"
@@ -26,7 +27,8 @@ namespace ms::cli {
 namespace {
 
 struct RefineArgs {
-  std::string sketch, db, out, clip, method = "continuity", lineTiming = "minimum-jerk", blend = "character";
+  std::string sketch, db, out, clip, method = "continuity", lineTiming = "minimum-jerk", blend = "character",
+                                    bvhLayout = "source";
   int result = 0, start = -1, end = -1, threads = RefineOptions{}.threads;
   double lowPassHz = RefineOptions{}.sourceLowPassHz;
   bool json = false;
@@ -107,10 +109,13 @@ int runRefine(const RefineArgs& a) {
     e.field = "--blend";
     return fail(e);
   }
+  auto layout = bvhLayoutFromName(a.bvhLayout);
+  if (!layout) return fail(layout.error());
   if (a.lineTiming != "minimum-jerk" && a.lineTiming != "arc-fraction")
     return fail(Error{"", 0, "--line-timing", "unknown '" + a.lineTiming + "' (minimum-jerk or arc-fraction)"});
-  auto lib = Library::open(resolveDb(a.db));
-  if (!lib) return fail(lib.error());
+  int status = kOk;
+  auto lib = openLibraryForCommand(a.db, LibraryMode::readOnly, status);
+  if (!lib) return status;
 
   Expected<JointRoles> roles = Error{};
   const JointRoles* rolesPtr = nullptr;
@@ -135,12 +140,16 @@ int runRefine(const RefineArgs& a) {
     return fail(e);
   }
   r->clip.name = chosen->clip + "_refined";
-  if (auto e = isGltfPath(a.out) ? saveGltfFile(r->clip, a.out) : saveBvhFile(r->clip, a.out)) return fail(*e);
+  // On the source clip's own hierarchy (its OFFSETs and End Sites), not the library skeleton's.
+  auto own = (*lib)->clipSkeleton(chosen->clip);
+  if (own) r->clip = withOwnHierarchy(r->clip, *own);
+  if (auto e = isGltfPath(a.out) ? saveGltfFile(r->clip, a.out) : saveBvhFileAs(r->clip, a.out, *layout)) return fail(*e);
 
   const RefineMetrics& m = r->metrics;
   if (a.json) {
     nlohmann::json j = {
         {"clip", chosen->clip}, {"start_frame", chosen->start}, {"end_frame", chosen->end}, {"out", a.out},
+        {"bvh_layout", a.bvhLayout},
         {"method", refineMethodName(*method)}, {"line_timing", lineTimingName(opt.lineTiming.mode)},
         {"blend", blendSpaceName(opt.blendSpace)}, {"low_pass_hz", opt.sourceLowPassHz},
         {"metrics", {{"initial_error_px", m.initialErrorPx}, {"closing_error_px", m.closingErrorPx},
@@ -171,6 +180,9 @@ void addRefineCommands(CLI::App& app, Registry& reg) {
   cmd->add_option("--db", args->db, "Library file (default $MOTIONSKETCH_DB or the user data folder)");
   cmd->add_option("--result", args->result, "Retrieval result to refine (0 = best)");
   cmd->add_option("--out", args->out, "Output file: .bvh, or .gltf / .glb for glTF 2.0")->required();
+  cmd->add_option("--bvh-layout", args->bvhLayout,
+                  "source (default: the source clip's own hierarchy, channels and End Sites) or common (six channels "
+                  "on the root, three rotations elsewhere, offsets as bone vectors: what every reader takes alike)");
   cmd->add_option("--clip", args->clip, "Refine this library clip's segment instead of a retrieval result");
   cmd->add_option("--start", args->start, "First frame of the --clip segment (0-based)");
   cmd->add_option("--end", args->end, "Last frame of the --clip segment (inclusive)");

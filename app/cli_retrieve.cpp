@@ -39,11 +39,9 @@ int runRetrieve(const RetrieveArgs& a) {
     return kBadInput;
   }
   auto t0 = Clock::now();
-  auto lib = Library::open(resolveDb(a.db));
-  if (!lib) {
-    std::fprintf(stderr, "motionsketch: %s\n", lib.error().str().c_str());
-    return kBadInput;
-  }
+  int status = kOk;
+  auto lib = openLibraryForCommand(a.db, LibraryMode::readOnly, status);
+  if (!lib) return status;
   std::vector<Clip> clips = (*lib)->loadAllClips();
   double loadMs = msSince(t0);
   if (clips.empty()) {

@@ -66,7 +66,8 @@ void addCommonOptions(CLI::App* c, SearchArgs& a) {
 
 // Opens the library and builds the index, computing missing histograms (stored for next time).
 Expected<HistogramIndex> openIndex(const SearchArgs& a, std::unique_ptr<Library>& lib, double& buildMs) {
-  auto l = Library::open(resolveDb(a.db));
+  // Read-write: histograms computed now are stored for the next search.
+  auto l = Library::open(resolveDb(a.db), LibraryMode::readWrite);
   if (!l) return l.error();
   lib = std::move(*l);
   HistogramSearchOptions o;
@@ -111,7 +112,7 @@ int runSearch(const SearchArgs& a) {
   std::unique_ptr<Library> lib;
   double buildMs = 0;
   auto ix = openIndex(a, lib, buildMs);
-  if (!ix) return fail(ix.error());
+  if (!ix) return ix.error().message.rfind(kLibraryBusyMessage, 0) == 0 ? (fail(ix.error()), kBusy) : fail(ix.error());
   auto t0 = Clock::now();
   Expected<std::vector<HistogramHit>> hits = Error{};
   if (!looksLikeFile(a.query) && ix->find(a.query)) {
@@ -151,7 +152,7 @@ int runEval(const SearchArgs& a) {
   std::unique_ptr<Library> lib;
   double buildMs = 0;
   auto ix = openIndex(a, lib, buildMs);
-  if (!ix) return fail(ix.error());
+  if (!ix) return ix.error().message.rfind(kLibraryBusyMessage, 0) == 0 ? (fail(ix.error()), kBusy) : fail(ix.error());
   std::vector<std::string> labels;
   for (const auto& n : ix->names()) {
     std::smatch m;
@@ -205,7 +206,7 @@ int runKeyPose(const SearchArgs& a) {
   std::unique_ptr<Library> lib;
   double buildMs = 0;
   auto ix = openIndex(a, lib, buildMs);
-  if (!ix) return fail(ix.error());
+  if (!ix) return ix.error().message.rfind(kLibraryBusyMessage, 0) == 0 ? (fail(ix.error()), kBusy) : fail(ix.error());
   auto clip = loadQueryClip(a.poses, *lib);
   if (!clip) return fail(clip.error());
   std::vector<int> frames;

@@ -38,7 +38,7 @@ struct GuiOptions {
   int applyResult = -1;     // --apply-result K: Find motion, choose result K and apply it at start-up
   bool printCanvasView = false;
   int quitAfterFrames = 0, benchFrames = 0, width = 1600, height = 900;
-  double autosaveSeconds = 3;
+  double autosaveSeconds = 1;
   bool noRecovery = false;
 };
 

@@ -1,6 +1,6 @@
 add_library(ms_motion STATIC
   math.cpp error.cpp file_io.cpp skeleton.cpp clip.cpp
-  bvh_read.cpp bvh_write.cpp forward_kinematics.cpp joint_roles.cpp clip_ops.cpp library.cpp gltf_write.cpp)
+  text_limits.cpp bvh_read.cpp bvh_write.cpp bvh_layout.cpp forward_kinematics.cpp joint_roles.cpp clip_ops.cpp library_schema.cpp library.cpp gltf_write.cpp)
 target_include_directories(ms_motion PUBLIC ${PROJECT_SOURCE_DIR})
 # glTF export (gltf_write.cpp): Debian's tinygltf shared library.
 find_package(TinyGLTF REQUIRED)

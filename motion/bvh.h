@@ -21,8 +21,12 @@
 
 namespace ms {
 
+// Limits (docs/limits.md): beyond them a file is refused from its header,
+// before its frames are read, so memory stays bounded.
 constexpr int kMaxBvhJoints = 10000;
-constexpr long long kMaxBvhFrames = 50'000'000;
+constexpr long long kMaxBvhFrames = 200'000;        // 55 min at 60 fps
+constexpr long long kMaxBvhValues = 20'000'000;     // frames x channels: 160 MB as doubles
+constexpr long long kMaxBvhFileBytes = 640ll << 20;  // text; 32 bytes per value at the value limit
 
 struct BvhData {
   std::shared_ptr<Skeleton> skeleton;
@@ -33,6 +37,9 @@ struct BvhData {
 
 // `fileName` is used only in error messages.
 Expected<BvhData> parseBvh(std::string_view text, const std::string& fileName);
+// The file's text, refused early (from its header, or its size) when it is
+// beyond the limits above.
+Expected<std::string> readBvhText(const std::string& path);
 Expected<BvhData> readBvhFile(const std::string& path);
 // Reads a BVH file into a clip named after the file stem.
 Expected<Clip> loadBvhClip(const std::string& path);

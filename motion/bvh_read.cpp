@@ -2,6 +2,7 @@
 // frame lines with std::from_chars.
 #include <algorithm>
 #include <charconv>
+#include <cstdio>
 #include <cmath>
 #include <unordered_set>
 
@@ -78,7 +79,8 @@ bool iequals(std::string_view a, std::string_view b) {
 
 class Parser {
  public:
-  Parser(std::string_view text, const std::string& file) : text_(text), tok_(text), file_(file) {}
+  Parser(std::string_view text, const std::string& file, bool headerOnly = false)
+      : text_(text), tok_(text), file_(file), headerOnly_(headerOnly) {}
 
   Expected<BvhData> run() {
     BvhData out;
@@ -231,7 +233,9 @@ class Parser {
     if (!std::isfinite(fc) || fc != std::floor(fc)) return err(framesLine, "frame count must be a whole number");
     if (fc < 0) return err(framesLine, "frame count is negative");
     if (fc > double(kMaxBvhFrames))
-      return err(framesLine, "frame count is absurd (more than " + std::to_string(kMaxBvhFrames) + ")");
+      return err(framesLine, "frame count " + (fc < 1e15 ? std::to_string((long long)fc) : std::string("over 1e15")) +
+                                 " is absurd: more than the limit of " + std::to_string(kMaxBvhFrames) +
+                                 " frames per clip (docs/limits.md)");
     auto ft = keyValue("Frame Time", "seconds per frame");
     if (!ft) return ft.error();
     int ftLine = tok_.line();
@@ -240,6 +244,10 @@ class Parser {
     out.frameTime = *ft;
     out.frameCount = int(fc);
     const int C = out.skeleton->channelCount();
+    if (double(C) * fc > double(kMaxBvhValues))
+      return err(framesLine, std::to_string(out.frameCount) + " frames of " + std::to_string(C) + " channels exceed the "
+                             "limit of " + std::to_string(kMaxBvhValues) + " values per clip (docs/limits.md)");
+    if (headerOnly_) return out;
 
     // Frame lines start after the Frame Time line.
     size_t i = tok_.pos();
@@ -298,14 +306,36 @@ class Parser {
   std::string file_;
   std::optional<Token> pending_;
   std::unordered_set<std::string> names_;
+  bool headerOnly_ = false;
 };
 
 }  // namespace
 
 Expected<BvhData> parseBvh(std::string_view text, const std::string& fileName) { return Parser(text, fileName).run(); }
 
+Expected<std::string> readBvhText(const std::string& path) {
+  // The header first (its frame count and channels say how much the frames
+  // will take), from the file's first MiB; a header longer than that is
+  // checked after the whole read, which the file size bounds.
+  std::FILE* f = std::fopen(path.c_str(), "rb");
+  if (f) {
+    std::string head(1 << 20, '\0');
+    head.resize(std::fread(head.data(), 1, head.size(), f));
+    std::fclose(f);
+    size_t motion = head.find("Frame Time");
+    if (motion != std::string::npos) {
+      size_t eol = head.find('\n', motion);
+      if (eol != std::string::npos) {
+        auto h = Parser(std::string_view(head).substr(0, eol), path, true).run();
+        if (!h && h.error().message.find("limit") != std::string::npos) return h.error();
+      }
+    }
+  }
+  return readWholeFile(path, kMaxBvhFileBytes);
+}
+
 Expected<BvhData> readBvhFile(const std::string& path) {
-  auto text = readWholeFile(path);
+  auto text = readBvhText(path);
   if (!text) return text.error();
   return parseBvh(*text, path);
 }

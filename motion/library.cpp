@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <atomic>
 #include <condition_variable>
+#include <cmath>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
@@ -20,6 +21,7 @@
 #include "motion/file_io.h"
 #include "motion/forward_kinematics.h"
 #include "motion/hash.h"
+#include "motion/text_limits.h"
 
 namespace fs = std::filesystem;
 
@@ -35,25 +37,27 @@ class Stmt {
   }
   ~Stmt() { sqlite3_finalize(s_); }
   explicit operator bool() const { return s_ != nullptr; }
+  // A statement that failed to prepare steps to SQLITE_ERROR, never crashes.
   Stmt& bind(int i, std::int64_t v) {
-    sqlite3_bind_int64(s_, i, v);
+    if (s_) sqlite3_bind_int64(s_, i, v);
     return *this;
   }
   Stmt& bind(int i, double v) {
-    sqlite3_bind_double(s_, i, v);
+    if (s_) sqlite3_bind_double(s_, i, v);
     return *this;
   }
   Stmt& bind(int i, const std::string& v) {
-    sqlite3_bind_text(s_, i, v.data(), int(v.size()), SQLITE_TRANSIENT);
+    if (s_) sqlite3_bind_text(s_, i, v.data(), int(v.size()), SQLITE_TRANSIENT);
     return *this;
   }
   Stmt& bindBlob(int i, const void* p, size_t n) {
-    sqlite3_bind_blob64(s_, i, p, n, SQLITE_TRANSIENT);
+    if (s_) sqlite3_bind_blob64(s_, i, p, n, SQLITE_TRANSIENT);
     return *this;
   }
-  bool step() { return sqlite3_step(s_) == SQLITE_ROW; }
-  int run() { return sqlite3_step(s_); }
+  bool step() { return s_ && sqlite3_step(s_) == SQLITE_ROW; }
+  int run() { return s_ ? sqlite3_step(s_) : SQLITE_ERROR; }
   void reset() {
+    if (!s_) return;
     sqlite3_reset(s_);
     sqlite3_clear_bindings(s_);
   }
@@ -74,23 +78,9 @@ class Stmt {
 
 void exec(sqlite3* db, const char* sql) { sqlite3_exec(db, sql, nullptr, nullptr, nullptr); }
 
-const char* kSchema = R"sql(
-CREATE TABLE IF NOT EXISTS meta(key TEXT PRIMARY KEY, value TEXT);
-CREATE TABLE IF NOT EXISTS skeletons(
-  id INTEGER PRIMARY KEY, hash INTEGER UNIQUE NOT NULL, joints INTEGER NOT NULL, hierarchy TEXT NOT NULL);
-CREATE TABLE IF NOT EXISTS clips(
-  id INTEGER PRIMARY KEY, name TEXT UNIQUE NOT NULL, source_path TEXT NOT NULL,
-  content_hash INTEGER NOT NULL, skeleton_id INTEGER NOT NULL REFERENCES skeletons(id),
-  frame_time REAL NOT NULL, frames INTEGER NOT NULL, labels TEXT NOT NULL, channels BLOB NOT NULL);
-CREATE TABLE IF NOT EXISTS clip_data(
-  clip_id INTEGER NOT NULL REFERENCES clips(id) ON DELETE CASCADE, kind TEXT NOT NULL,
-  version INTEGER NOT NULL, data BLOB NOT NULL, PRIMARY KEY(clip_id, kind));
-INSERT OR IGNORE INTO meta VALUES('format', 'motionsketch.library');
-INSERT OR IGNORE INTO meta VALUES('version', '1');
-)sql";
-
 std::vector<std::string> parseLabels(const std::string& json) {
   std::vector<std::string> out;
+  if (checkJsonDepth(json, "")) return out;
   auto j = nlohmann::json::parse(json, nullptr, false);
   if (j.is_array())
     for (auto& v : j)
@@ -106,8 +96,8 @@ std::vector<std::string> sidecarLabels(const fs::path& bvh) {
   std::vector<std::string> out;
   std::error_code ec;
   if (!fs::is_regular_file(side, ec)) return out;
-  auto text = readWholeFile(side.string());
-  if (!text) return out;
+  auto text = readWholeFile(side.string(), 1 << 20);
+  if (!text || checkJsonDepth(*text, side.string())) return out;
   auto j = nlohmann::json::parse(*text, nullptr, false);
   if (!j.is_object()) return out;
   for (auto& [k, v] : j.items()) {
@@ -119,57 +109,51 @@ std::vector<std::string> sidecarLabels(const fs::path& bvh) {
   return out;
 }
 
-struct Parsed {
-  std::string file;
+}  // namespace
+
+struct ParsedFile {
+  std::string file;        // as found
+  std::string sourcePath;  // absolute, stored
   std::uint64_t hash = 0;
   bool unchanged = false;
+  bool nameClash = false;
   std::optional<BvhData> data;
   std::string error;
   std::vector<float> positions;  // FK, frames x joints x 3
   std::vector<std::string> labels;
 };
 
-}  // namespace
-
 // --- open ------------------------------------------------------------------
 
-Expected<std::unique_ptr<Library>> Library::open(const std::string& path) {
-  if (path != ":memory:") {
+Expected<std::unique_ptr<Library>> Library::open(const std::string& path, LibraryMode mode) {
+  if (mode == LibraryMode::create && path != ":memory:" && !path.empty()) {
     std::error_code ec;
     fs::path parent = fs::path(path).parent_path();
     if (!parent.empty()) fs::create_directories(parent, ec);
   }
-  sqlite3* db = nullptr;
-  if (sqlite3_open_v2(path.c_str(), &db, SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE, nullptr) != SQLITE_OK) {
-    std::string msg = db ? sqlite3_errmsg(db) : "cannot open";
-    sqlite3_close(db);
-    return Error{path, 0, "", "cannot open library: " + msg};
-  }
-  sqlite3_busy_timeout(db, 5000);
-  exec(db, "PRAGMA journal_mode=WAL; PRAGMA synchronous=NORMAL; PRAGMA foreign_keys=ON; PRAGMA mmap_size=1073741824;");
-  char* err = nullptr;
-  if (sqlite3_exec(db, kSchema, nullptr, nullptr, &err) != SQLITE_OK) {
-    std::string msg = err ? err : "schema error";
-    sqlite3_free(err);
-    sqlite3_close(db);
-    return Error{path, 0, "", "not a motionsketch library (" + msg + ")"};
-  }
-  {
-    Stmt s(db, "SELECT value FROM meta WHERE key='format'");
-    if (!s || !s.step() || s.text(0) != "motionsketch.library") {
-      sqlite3_close(db);
-      return Error{path, 0, "", "not a motionsketch library"};
-    }
-  }
-  return std::unique_ptr<Library>(new Library(db, path));
+  auto opened = openLibraryDatabase(path, mode);
+  if (!opened) return opened.error();
+  return std::unique_ptr<Library>(new Library(opened->db, path, opened->version, opened->readOnly));
 }
 
 Library::~Library() { sqlite3_close(db_); }
 
 // --- import ----------------------------------------------------------------
 
-ImportReport Library::import(const std::vector<std::string>& paths, const ImportOptions& options) {
-  ImportReport report;
+namespace {
+std::string absolutePath(const std::string& p) {
+  std::error_code ec;
+  fs::path a = fs::weakly_canonical(fs::absolute(p, ec), ec);
+  return ec ? fs::absolute(p).lexically_normal().string() : a.string();
+}
+
+struct KnownClip {
+  std::uint64_t hash = 0;
+  std::string sourcePath;
+  bool hasHierarchy = false;
+};
+
+std::vector<std::string> collectBvhFiles(const std::vector<std::string>& paths, ImportReport& report) {
   std::vector<std::string> files;
   for (const auto& p : paths) {
     std::error_code ec;
@@ -189,12 +173,106 @@ ImportReport Library::import(const std::vector<std::string>& paths, const Import
     }
   }
   std::sort(files.begin(), files.end());
+  return files;
+}
 
-  // Known clips: name -> hash.
-  std::map<std::string, std::uint64_t> known;
+// Reads, hashes and parses one file (worker thread).
+ParsedFile parseFile(const std::string& file, const std::map<std::string, KnownClip>& known, bool replace) {
+  ParsedFile r;
+  r.file = file;
+  r.sourcePath = absolutePath(file);
+  auto text = readBvhText(file);
+  if (!text) {
+    r.error = text.error().str();
+    return r;
+  }
+  Fnv1a h;
+  h.add(text->data(), text->size());
+  r.hash = h.value();
+  auto k = known.find(fileStem(file));
+  if (k != known.end() && k->second.hash == r.hash && k->second.hasHierarchy) {
+    r.unchanged = true;
+    return r;
+  }
+  if (k != known.end() && k->second.hash != r.hash && k->second.sourcePath != r.sourcePath && !replace) {
+    r.nameClash = true;
+    r.error = file + ": clip name '" + fileStem(file) + "' is already in the library, from " +
+              k->second.sourcePath + ", with other content: not replaced (rename the file, or import with --replace)";
+    return r;
+  }
+  auto d = parseBvh(*text, file);
+  if (!d) {
+    r.error = d.error().str();
+    return r;
+  }
+  Clip c = clipFromChannels(d->skeleton, d->frameTime, d->frameCount, d->channels);
+  r.positions = clipPositions(c);
+  r.labels = sidecarLabels(file);
+  r.data = std::move(*d);
+  return r;
+}
+}  // namespace
+
+std::optional<std::string> Library::storeClip(const ParsedFile& r, bool replacing) {
+  auto fail = [&](const char* what) {
+    std::string msg = std::string(what) + ": " + sqlite3_errmsg(db_);
+    exec(db_, "ROLLBACK");
+    return std::optional<std::string>(r.file + ": " + msg);
+  };
+  if (sqlite3_exec(db_, "BEGIN IMMEDIATE", nullptr, nullptr, nullptr) != SQLITE_OK)
+    return r.file + ": cannot start writing (" + sqlite3_errmsg(db_) + ")";
+  const Skeleton& sk = *r.data->skeleton;
+  const std::uint64_t sh = sk.hash();
+  std::int64_t sid = 0;
   {
-    Stmt s(db_, "SELECT name, content_hash FROM clips");
-    while (s.step()) known[s.text(0)] = std::uint64_t(s.i64(1));
+    Stmt find(db_, "SELECT id FROM skeletons WHERE hash=?");
+    find.bind(1, std::int64_t(sh));
+    if (find.step()) {
+      sid = find.i64(0);
+    } else {
+      Stmt add(db_, "INSERT INTO skeletons(hash, joints, hierarchy) VALUES(?,?,?)");
+      add.bind(1, std::int64_t(sh)).bind(2, std::int64_t(sk.jointCount())).bind(3, writeBvh(sk, r.data->frameTime, 0, {}));
+      if (add.run() != SQLITE_DONE) return fail("cannot store its skeleton");
+      sid = sqlite3_last_insert_rowid(db_);
+    }
+  }
+  const std::string name = fileStem(r.file);
+  {
+    Stmt del(db_, "DELETE FROM clips WHERE name=?");
+    del.bind(1, name);
+    if (del.run() != SQLITE_DONE) return fail(replacing ? "cannot replace the old clip" : "cannot update the clip");
+  }
+  const auto& ch = r.data->channels;
+  Stmt add(db_,
+           "INSERT INTO clips(name, source_path, content_hash, skeleton_id, frame_time, frames, labels, channels,"
+           " hierarchy) VALUES(?,?,?,?,?,?,?,?,?)");
+  add.bind(1, name).bind(2, r.sourcePath).bind(3, std::int64_t(r.hash)).bind(4, sid);
+  add.bind(5, r.data->frameTime).bind(6, std::int64_t(r.data->frameCount)).bind(7, nlohmann::json(r.labels).dump());
+  add.bindBlob(8, ch.empty() ? static_cast<const void*>("") : ch.data(), ch.size() * sizeof(double));
+  add.bind(9, writeBvh(sk, r.data->frameTime, 0, {}));
+  if (add.run() != SQLITE_DONE) return fail("cannot store");
+  const std::int64_t cid = sqlite3_last_insert_rowid(db_);
+  Stmt data(db_, "INSERT OR REPLACE INTO clip_data(clip_id, kind, version, data) VALUES(?,?,?,?)");
+  data.bind(1, cid).bind(2, std::string("positions_f32")).bind(3, std::int64_t(1));
+  data.bindBlob(4, r.positions.empty() ? static_cast<const void*>("") : r.positions.data(),
+                r.positions.size() * sizeof(float));
+  if (data.run() != SQLITE_DONE) return fail("cannot store its joint positions");
+  if (sqlite3_exec(db_, "COMMIT", nullptr, nullptr, nullptr) != SQLITE_OK) return fail("cannot commit");
+  return std::nullopt;
+}
+
+ImportReport Library::import(const std::vector<std::string>& paths, const ImportOptions& options) {
+  ImportReport report;
+  if (readOnly_) {
+    report.failed.push_back({path_, "the library file is read-only: nothing imported"});
+    return report;
+  }
+  std::vector<std::string> files = collectBvhFiles(paths, report);
+
+  std::map<std::string, KnownClip> known;
+  {
+    Stmt s(db_, "SELECT name, content_hash, source_path, hierarchy IS NOT NULL FROM clips");
+    while (s.step()) known[s.text(0)] = {std::uint64_t(s.i64(1)), s.text(2), s.i64(3) != 0};
   }
   // Two files with one stem would collide on the clip name: first wins.
   std::map<std::string, std::string> stemOwner;
@@ -205,34 +283,21 @@ ImportReport Library::import(const std::vector<std::string>& paths, const Import
   }
 
   const int n = int(files.size());
-  std::vector<Parsed> results(n);
+  std::vector<ParsedFile> results(n);
   std::vector<char> ready(n, 0);
   std::mutex m;
   std::condition_variable cv;
   std::atomic<int> next{0};
   auto work = [&] {
     for (int i; (i = next.fetch_add(1)) < n;) {
-      Parsed r;
-      r.file = files[i];
+      ParsedFile r;
       if (duplicate[i]) {
-        r.error = "clip name '" + fileStem(files[i]) + "' is already taken by " + stemOwner.at(fileStem(files[i]));
-      } else if (auto text = readWholeFile(files[i]); !text) {
-        r.error = text.error().str();
+        r.file = files[i];
+        r.nameClash = true;
+        r.error = files[i] + ": clip name '" + fileStem(files[i]) + "' is already taken by " +
+                  stemOwner.at(fileStem(files[i])) + " in this import";
       } else {
-        Fnv1a h;
-        h.add(text->data(), text->size());
-        r.hash = h.value();
-        auto k = known.find(fileStem(files[i]));
-        if (k != known.end() && k->second == r.hash) {
-          r.unchanged = true;
-        } else if (auto d = parseBvh(*text, files[i]); !d) {
-          r.error = d.error().str();
-        } else {
-          Clip c = clipFromChannels(d->skeleton, d->frameTime, d->frameCount, d->channels);
-          r.positions = clipPositions(c);
-          r.labels = sidecarLabels(files[i]);
-          r.data = std::move(*d);
-        }
+        r = parseFile(files[i], known, options.replace);
       }
       std::lock_guard<std::mutex> lock(m);
       results[i] = std::move(r);
@@ -245,71 +310,30 @@ ImportReport Library::import(const std::vector<std::string>& paths, const Import
   std::vector<std::thread> pool;
   for (int t = 0; t < threads && n > 0; ++t) pool.emplace_back(work);
 
-  exec(db_, "BEGIN");
-  Stmt findSkel(db_, "SELECT id FROM skeletons WHERE hash=?");
-  Stmt addSkel(db_, "INSERT INTO skeletons(hash, joints, hierarchy) VALUES(?,?,?)");
-  Stmt delClip(db_, "DELETE FROM clips WHERE name=?");
-  Stmt addClip(db_,
-               "INSERT INTO clips(name, source_path, content_hash, skeleton_id, frame_time, frames, labels, channels)"
-               " VALUES(?,?,?,?,?,?,?,?)");
-  Stmt addData(db_, "INSERT OR REPLACE INTO clip_data(clip_id, kind, version, data) VALUES(?,?,?,?)");
-  std::map<std::uint64_t, std::int64_t> skelIds;
   for (int i = 0; i < n; ++i) {
-    Parsed r;
+    ParsedFile r;
     {
       std::unique_lock<std::mutex> lock(m);
       cv.wait(lock, [&] { return ready[i] != 0; });
       r = std::move(results[i]);
     }
     if (!r.error.empty()) {
-      report.failed.push_back({r.file, r.error});
+      report.failed.push_back({r.file, r.error, r.nameClash});
     } else if (r.unchanged) {
       ++report.skipped;
     } else {
-      const Skeleton& sk = *r.data->skeleton;
-      std::uint64_t sh = sk.hash();
-      std::int64_t sid;
-      if (auto it = skelIds.find(sh); it != skelIds.end()) {
-        sid = it->second;
+      auto k = known.find(fileStem(r.file));
+      const bool replacing = k != known.end() && k->second.sourcePath != r.sourcePath && k->second.hash != r.hash;
+      if (auto e = storeClip(r, replacing)) {
+        report.failed.push_back({r.file, *e});
       } else {
-        findSkel.reset();
-        findSkel.bind(1, std::int64_t(sh));
-        if (findSkel.step()) {
-          sid = findSkel.i64(0);
-        } else {
-          addSkel.reset();
-          addSkel.bind(1, std::int64_t(sh))
-              .bind(2, std::int64_t(sk.jointCount()))
-              .bind(3, writeBvh(sk, r.data->frameTime, 0, {}));
-          addSkel.run();
-          sid = sqlite3_last_insert_rowid(db_);
-        }
-        skelIds[sh] = sid;
-      }
-      std::string name = fileStem(r.file);
-      delClip.reset();
-      delClip.bind(1, name);
-      delClip.run();
-      nlohmann::json labels = r.labels;
-      addClip.reset();
-      addClip.bind(1, name).bind(2, r.file).bind(3, std::int64_t(r.hash)).bind(4, sid);
-      addClip.bind(5, r.data->frameTime).bind(6, std::int64_t(r.data->frameCount)).bind(7, labels.dump());
-      addClip.bindBlob(8, r.data->channels.data(), r.data->channels.size() * sizeof(double));
-      if (addClip.run() != SQLITE_DONE) {
-        report.failed.push_back({r.file, std::string("cannot store: ") + sqlite3_errmsg(db_)});
-      } else {
-        std::int64_t cid = sqlite3_last_insert_rowid(db_);
-        addData.reset();
-        addData.bind(1, cid).bind(2, std::string("positions_f32")).bind(3, std::int64_t(1));
-        addData.bindBlob(4, r.positions.data(), r.positions.size() * sizeof(float));
-        addData.run();
         ++report.imported;
+        report.replaced += replacing;
         report.frames += r.data->frameCount;
       }
     }
     if (options.progress) options.progress(i + 1, n, r.file);
   }
-  exec(db_, "COMMIT");
   for (auto& t : pool) t.join();
   return report;
 }
@@ -361,15 +385,18 @@ std::optional<ClipRecord> Library::findClip(const std::string& name) const {
 namespace {
 std::shared_ptr<const Skeleton> skeletonFromHierarchy(const std::string& text) {
   auto d = parseBvh(text, "library skeleton");
-  return d ? std::shared_ptr<const Skeleton>(d->skeleton) : nullptr;
+  return d && d->frameCount == 0 ? std::shared_ptr<const Skeleton>(d->skeleton) : nullptr;
 }
 
 std::optional<Clip> decodeClip(const ClipRecord& r, std::shared_ptr<const Skeleton> sk, const std::string& blob) {
-  if (!sk) return std::nullopt;
-  size_t C = size_t(sk->channelCount());
+  if (!sk || !(r.frameTime > 0) || !std::isfinite(r.frameTime) || r.frameCount < 0 || r.frameCount > kMaxBvhFrames)
+    return std::nullopt;
+  const size_t C = size_t(sk->channelCount());
   if (blob.size() != size_t(r.frameCount) * C * sizeof(double)) return std::nullopt;
   std::vector<double> ch(blob.size() / sizeof(double));
-  std::memcpy(ch.data(), blob.data(), blob.size());
+  if (!blob.empty()) std::memcpy(ch.data(), blob.data(), blob.size());
+  for (double v : ch)
+    if (!std::isfinite(v)) return std::nullopt;
   Clip c = clipFromChannels(sk, r.frameTime, r.frameCount, ch);
   c.name = r.name;
   c.labels = r.labels;
@@ -377,16 +404,43 @@ std::optional<Clip> decodeClip(const ClipRecord& r, std::shared_ptr<const Skelet
 }
 }  // namespace
 
+Expected<Clip> decodeStoredClip(const std::string& hierarchy, double frameTime, long long frames,
+                                const std::string& blob, const std::string& where) {
+  auto sk = parseBvh(hierarchy, where + " hierarchy");
+  if (!sk) return sk.error();
+  if (sk->frameCount != 0) return Error{where, 0, "hierarchy", "a stored hierarchy holds no frames"};
+  if (frames < 0 || frames > kMaxBvhFrames) return Error{where, 0, "frames", "frame count out of range"};
+  ClipRecord r;
+  r.name = where;
+  r.frameTime = frameTime;
+  r.frameCount = int(frames);
+  auto c = decodeClip(r, std::shared_ptr<const Skeleton>(sk->skeleton), blob);
+  if (!c) return Error{where, 0, "channels", "stored motion is damaged (size, frame time or values)"};
+  return *c;
+}
+
 Expected<Clip> Library::loadClip(const std::string& name) const {
+  // The clip's own hierarchy where it was stored (schema 2), else its skeleton's.
+  const std::string own = version_ >= 2 ? "COALESCE(c.hierarchy, k.hierarchy)" : "k.hierarchy";
   Stmt s(db_,
-         "SELECT c.id, c.name, c.source_path, c.content_hash, c.skeleton_id, c.frame_time, c.frames, c.labels,"
-         " c.channels, k.hierarchy FROM clips c JOIN skeletons k ON k.id = c.skeleton_id WHERE c.name=?");
+         ("SELECT c.id, c.name, c.source_path, c.content_hash, c.skeleton_id, c.frame_time, c.frames, c.labels,"
+          " c.channels, " + own + " FROM clips c JOIN skeletons k ON k.id = c.skeleton_id WHERE c.name=?").c_str());
   s.bind(1, name);
   if (!s.step()) return Error{path_, 0, "", "no clip named '" + name + "' in the library"};
   ClipRecord r = readRecord(s);
   auto c = decodeClip(r, skeletonFromHierarchy(s.text(9)), s.blob(8));
   if (!c) return Error{path_, 0, "clips." + name, "stored motion is damaged"};
   return *c;
+}
+
+Expected<std::shared_ptr<const Skeleton>> Library::clipSkeleton(const std::string& name) const {
+  const std::string own = version_ >= 2 ? "COALESCE(c.hierarchy, k.hierarchy)" : "k.hierarchy";
+  Stmt s(db_, ("SELECT " + own + " FROM clips c JOIN skeletons k ON k.id = c.skeleton_id WHERE c.name=?").c_str());
+  s.bind(1, name);
+  if (!s.step()) return Error{path_, 0, "", "no clip named '" + name + "' in the library"};
+  auto sk = skeletonFromHierarchy(s.text(0));
+  if (!sk) return Error{path_, 0, "clips." + name + ".hierarchy", "stored hierarchy is damaged"};
+  return sk;
 }
 
 std::map<std::int64_t, std::shared_ptr<const Skeleton>> Library::skeletons() const {
@@ -410,14 +464,15 @@ std::vector<Clip> Library::loadAllClips() const {
 // --- secondary data --------------------------------------------------------
 
 void Library::putData(std::int64_t clipId, const std::string& kind, int version, const std::string& bytes) {
+  if (readOnly_) return;  // secondary data is recomputed by whoever needs it
   Stmt s(db_, "INSERT OR REPLACE INTO clip_data(clip_id, kind, version, data) VALUES(?,?,?,?)");
   s.bind(1, clipId).bind(2, kind).bind(3, std::int64_t(version)).bindBlob(4, bytes.data(), bytes.size());
   s.run();
 }
 
 void Library::putDataMany(const std::vector<ClipDataRow>& rows) {
-  if (rows.empty()) return;
-  exec(db_, "BEGIN IMMEDIATE");
+  if (rows.empty() || readOnly_) return;
+  if (sqlite3_exec(db_, "BEGIN IMMEDIATE", nullptr, nullptr, nullptr) != SQLITE_OK) return;
   {
     Stmt s(db_, "INSERT OR REPLACE INTO clip_data(clip_id, kind, version, data) VALUES(?,?,?,?)");
     for (const auto& r : rows) {
@@ -426,7 +481,7 @@ void Library::putDataMany(const std::vector<ClipDataRow>& rows) {
       s.run();
     }
   }
-  exec(db_, "COMMIT");
+  if (sqlite3_exec(db_, "COMMIT", nullptr, nullptr, nullptr) != SQLITE_OK) exec(db_, "ROLLBACK");
 }
 
 std::optional<std::string> Library::getData(std::int64_t clipId, const std::string& kind, int version) const {

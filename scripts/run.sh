@@ -9,7 +9,8 @@ bash scripts/deps.sh
 bash scripts/build.sh release
 exe=build/release/app/motionsketch
 data="$(cd .. && pwd)/shared/data/bandai-namco-1"
-clips=$("$exe" library info --json | python3 -c 'import json,sys; print(json.load(sys.stdin)["clips"])')
+# No library yet (info exits 2) counts as empty.
+clips=$("$exe" library info --json 2>/dev/null | python3 -c 'import json,sys; print(json.load(sys.stdin)["clips"])' 2>/dev/null || echo 0)
 if [ "$clips" = "0" ]; then
   if [ -d "$data" ]; then
     "$exe" library import "$data"

@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "motion/file_io.h"
+#include "motion/text_limits.h"
 
 namespace ms {
 namespace {
@@ -39,8 +40,15 @@ void mergeExtras(Json& obj, const std::string& extras) {
     if (!obj.contains(it.key())) obj[it.key()] = it.value();
 }
 
-void readPoints(const Json& arr, const std::string& field, std::vector<InkPoint>& out) {
+void readPoints(const Json& arr, const std::string& field, std::vector<InkPoint>& out, size_t& total) {
   if (!arr.is_array()) throw ParseError{field, "expected an array of points"};
+  if (arr.size() > size_t(kMaxStrokePoints))
+    throw ParseError{field, std::to_string(arr.size()) + " points, more than the limit of " +
+                                std::to_string(kMaxStrokePoints) + " per stroke (docs/limits.md)"};
+  total += arr.size();
+  if (total > size_t(kMaxSketchPoints))
+    throw ParseError{field, "more than the limit of " + std::to_string(kMaxSketchPoints) +
+                                " points in one sketch (docs/limits.md)"};
   out.reserve(arr.size());
   for (size_t i = 0; i < arr.size(); ++i) {
     const Json& p = arr[i];
@@ -74,7 +82,7 @@ Json writePoints(const std::vector<InkPoint>& pts) {
   return a;
 }
 
-Figure readFigure(const Json& j, const std::string& name) {
+Figure readFigure(const Json& j, const std::string& name, size_t& total) {
   Figure fig;
   if (!j.is_object()) throw ParseError{name, "expected an object"};
   fig.extras = extrasOf(j, {"joints", "strokes"});
@@ -100,11 +108,14 @@ Figure readFigure(const Json& j, const std::string& name) {
   if (j.contains("strokes")) {
     const Json& ss = j["strokes"];
     if (!ss.is_array()) throw ParseError{name + ".strokes", "expected an array"};
+    if (ss.size() > size_t(kMaxFigureStrokes))
+      throw ParseError{name + ".strokes", std::to_string(ss.size()) + " strokes, more than the limit of " +
+                                              std::to_string(kMaxFigureStrokes) + " (docs/limits.md)"};
     for (size_t i = 0; i < ss.size(); ++i) {
       std::string f = name + ".strokes[" + std::to_string(i) + "]";
       if (!ss[i].is_object() || !ss[i].contains("points")) throw ParseError{f, "expected {\"points\": [...]}"};
       Stroke s;
-      readPoints(ss[i]["points"], f + ".points", s.points);
+      readPoints(ss[i]["points"], f + ".points", s.points, total);
       s.extras = extrasOf(ss[i], {"points"});
       fig.strokes.push_back(std::move(s));
     }
@@ -142,6 +153,7 @@ SketchDocument readDocument(const Json& j) {
     throw ParseError{"version", "version " + std::to_string(version) + " is not one this program reads (1 to " +
                                     std::to_string(SketchDocument::kVersion) + ")"};
   SketchDocument d;
+  size_t total = 0;  // points read so far
   d.extras = extrasOf(j, {"format", "version", "canvas", "tpose", "initial", "closing", "trajectories", "settings"});
   if (j.contains("canvas")) {
     const Json& c = j["canvas"];
@@ -155,12 +167,15 @@ SketchDocument readDocument(const Json& j) {
     if (c.contains("height")) d.canvasHeight = c["height"].get<double>();
     d.canvasExtras = extrasOf(c, {"width", "height"});
   }
-  if (j.contains("tpose")) d.tpose = readFigure(j["tpose"], "tpose");
-  if (j.contains("initial")) d.initial = readFigure(j["initial"], "initial");
-  if (j.contains("closing")) d.closing = readFigure(j["closing"], "closing");
+  if (j.contains("tpose")) d.tpose = readFigure(j["tpose"], "tpose", total);
+  if (j.contains("initial")) d.initial = readFigure(j["initial"], "initial", total);
+  if (j.contains("closing")) d.closing = readFigure(j["closing"], "closing", total);
   if (j.contains("trajectories")) {
     const Json& ts = j["trajectories"];
     if (!ts.is_array()) throw ParseError{"trajectories", "expected an array"};
+    if (ts.size() > size_t(kMaxTrajectories))
+      throw ParseError{"trajectories", std::to_string(ts.size()) + " lines, more than the limit of " +
+                                           std::to_string(kMaxTrajectories) + " (docs/limits.md)"};
     for (size_t i = 0; i < ts.size(); ++i) {
       std::string f = "trajectories[" + std::to_string(i) + "]";
       const Json& t = ts[i];
@@ -171,7 +186,7 @@ SketchDocument readDocument(const Json& j) {
       Trajectory tr;
       tr.joint = *sj;
       if (!t.contains("points")) throw ParseError{f + ".points", "missing"};
-      readPoints(t["points"], f + ".points", tr.points);
+      readPoints(t["points"], f + ".points", tr.points, total);
       tr.extras = extrasOf(t, {"joint", "points"});
       d.trajectories.push_back(std::move(tr));
     }
@@ -201,6 +216,11 @@ SketchDocument readDocument(const Json& j) {
 }  // namespace
 
 Expected<SketchDocument> parseSketch(const std::string& text, const std::string& fileName) {
+  if (text.size() > size_t(kMaxSketchFileBytes))
+    return Error{fileName, 0, "", "sketch file of " + std::to_string(text.size()) + " bytes, more than the limit of " +
+                                      std::to_string(kMaxSketchFileBytes) + " (docs/limits.md)"};
+  // nlohmann's DOM copies and dumps recursively: refuse deep nesting first.
+  if (auto e = checkJsonDepth(text, fileName)) return *e;
   Json j;
   try {
     j = Json::parse(text);
@@ -222,7 +242,7 @@ Expected<SketchDocument> parseSketch(const std::string& text, const std::string&
 }
 
 Expected<SketchDocument> loadSketch(const std::string& path) {
-  auto text = readWholeFile(path);
+  auto text = readWholeFile(path, kMaxSketchFileBytes);
   if (!text) return text.error();
   return parseSketch(*text, path);
 }

@@ -63,6 +63,14 @@ struct SketchDocument {
   std::string canvasExtras;  // unknown keys of "canvas"
 };
 
+// Limits of a sketch file (docs/limits.md); beyond them parseSketch and
+// loadSketch return an Error naming the limit, in bounded memory.
+inline constexpr long long kMaxSketchFileBytes = 16ll << 20;  // 16 MiB of JSON text
+inline constexpr int kMaxStrokePoints = 20000;                 // per stroke or line (100 s of a 200 Hz pen)
+inline constexpr int kMaxSketchPoints = 200000;                // all strokes and lines together
+inline constexpr int kMaxTrajectories = 64;                    // motion lines
+inline constexpr int kMaxFigureStrokes = 2000;                 // strokes per figure
+
 // Parses the JSON text of a sketch. Structural problems (not JSON, wrong
 // types, unknown joint in a trajectory, newer version) are errors naming
 // the field, e.g. "trajectories[2].joint: unknown joint 'l_foot'".

@@ -15,9 +15,10 @@ endfunction()
 
 ms_add_test(test_motion
   SOURCES motion/test_math.cpp motion/test_bvh.cpp motion/test_clip_ops.cpp motion/test_joint_roles.cpp
-          motion/test_library.cpp motion/test_gltf_write.cpp
-  LIBS ms_motion nlohmann_json::nlohmann_json TinyGLTF::TinyGLTF LABELS unit)
-ms_add_test(test_sketch SOURCES sketch/test_document.cpp sketch/test_saved_motion.cpp LIBS ms_sketch nlohmann_json::nlohmann_json LABELS unit)
+          motion/test_library.cpp motion/test_gltf_write.cpp motion/test_library_reliability.cpp
+          motion/test_file_io.cpp motion/test_bvh_limits_layout.cpp
+  LIBS ms_motion nlohmann_json::nlohmann_json TinyGLTF::TinyGLTF SQLite::SQLite3 LABELS unit)
+ms_add_test(test_sketch SOURCES sketch/test_document.cpp sketch/test_saved_motion.cpp sketch/test_document_limits.cpp LIBS ms_sketch nlohmann_json::nlohmann_json LABELS unit)
 
 foreach(sub recon retrieval refine puppet nl ui)
   if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${sub}/CMakeLists.txt")

@@ -154,7 +154,8 @@ struct AppState {
 
   // --- recovery
   std::string recoveryPath;        // autosave target
-  double autosaveSeconds = 3.0;
+  double autosaveSeconds = 1.0;    // at most this much of an edit is lost to a crash
+  bool autosaveAtPenUp = false;    // a stroke ended: autosave now, not at the next interval
   double lastAutosaveTime = 0;     // glfwGetTime clock
   bool autosavedSinceEdit = true;
   std::optional<SketchDocument> recoveryOffer;  // found at start-up, awaiting the user's choice

@@ -87,6 +87,7 @@ void endStroke(AppState& s) {
   Stroke stroke = std::move(*s.liveStroke);
   s.liveStroke.reset();
   if (stroke.points.empty()) return;
+  s.autosaveAtPenUp = true;  // the finished stroke goes to the recovery file at once
   if (s.layer == Layer::trajectories && motionApplied(s)) {
     // Editing by redrawing: a stroke over a line replaces that part of it,
     // one from a line's start replaces the line; the motion follows
@@ -336,7 +337,9 @@ bool saveDocument(AppState& s, const std::string& path) {
 
 bool autosaveIfDue(AppState& s) {
   if (s.recoveryPath.empty() || !s.dirty || s.autosavedSinceEdit || s.recoveryOffer) return false;
-  if (s.now - s.lastAutosaveTime < s.autosaveSeconds) return false;
+  const bool penUp = s.autosaveAtPenUp && !s.penDown;
+  if (!penUp && s.now - s.lastAutosaveTime < s.autosaveSeconds) return false;
+  s.autosaveAtPenUp = false;
   s.lastAutosaveTime = s.now;
   std::error_code ec;
   std::filesystem::create_directories(std::filesystem::path(s.recoveryPath).parent_path(), ec);
@@ -389,7 +392,13 @@ void discardRecovery(AppState& s) {
 // ---------------------------------------------------------------- library
 void openLibrary(AppState& s, const std::string& path) {
   s.libraryPath = path;
-  auto lib = Library::open(path);
+  // Read-write without creating: only `motionsketch library import` makes a library.
+  auto lib = Library::open(path, LibraryMode::readWrite);
+  if (!lib && lib.error().message.rfind(kLibraryMissingMessage, 0) == 0) {
+    s.libraryMessage = "There is no motion library at " + path + " yet.\nImport a folder of BVH files:\n"
+                       "  motionsketch library import FOLDER --db " + path;
+    return;
+  }
   if (!lib) {
     s.libraryMessage = "Could not open the motion library " + path + ": " + lib.error().str();
     postMessage(s, Message::error, *s.libraryMessage);

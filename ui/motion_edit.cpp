@@ -3,6 +3,8 @@
 // on while it runs, the next one starts for the newest state once it lands.
 #include "ui/motion_edit.h"
 
+#include "motion/bvh_layout.h"
+
 #include <algorithm>
 #include <atomic>
 #include <chrono>
@@ -120,6 +122,8 @@ void install(AppState& s, MotionEditor& e, std::uint64_t key, const std::shared_
   if (!s.dumpMotionPath.empty()) {
     Clip out = r->clip;
     out.name = c.name + "_refined";
+    if (s.library)
+      if (auto own = s.library->clipSkeleton(c.name)) out = withOwnHierarchy(out, *own);
     if (auto err = saveBvhFile(out, s.dumpMotionPath)) postMessage(s, Message::error, "Motion dump failed: " + err->str());
     else postMessage(s, Message::info, "Motion written to " + s.dumpMotionPath);
   }
@@ -365,6 +369,9 @@ bool exportMotion(AppState& s, const std::string& path) {
   const MotionEditor& e = *s.motionEditor;
   Clip out = e.session.current.result.clip;
   out.name = s.clips[e.clipIndex].name + "_refined";
+  // On the source clip's own hierarchy (its OFFSETs and End Sites), not the library skeleton's.
+  if (s.library)
+    if (auto own = s.library->clipSkeleton(s.clips[e.clipIndex].name)) out = withOwnHierarchy(out, *own);
   const bool gltf = isGltfPath(path);
   if (auto err = gltf ? saveGltfFile(out, path) : saveBvhFile(out, path)) {
     postMessage(s, Message::error, std::string(gltf ? "glTF" : "BVH") + " export failed: " + err->str());

@@ -98,7 +98,7 @@ TEST(Bvh, BrokenFilesGiveErrorsWithFileAndLine) {
       {"absurd frames", replace(ok, "Frames:\t3", "Frames: 99999999999"), "absurd"},
       {"astronomic frames", replace(ok, "Frames:\t3", "Frames: 155555555555555555555555555555555"), "absurd"},
       {"fractional frames", replace(ok, "Frames:\t3", "Frames: 2.5"), "whole"},
-      {"huge frames", replace(ok, "Frames:\t3", "Frames: 40000000"), "truncated"},
+      {"huge frames", replace(ok, "Frames:\t3", "Frames: 40000000"), "limit of 200000 frames"},
       {"bad frame time", replace(ok, "3.3333333e-2", "zero"), "number"},
       {"zero frame time", replace(ok, "3.3333333e-2", "0"), "positive"},
       {"duplicate joint", replace(ok, "JOINT Leg", "JOINT Chest"), "duplicate"},

@@ -126,10 +126,17 @@ TEST(UiCommands, SaveAutosaveAndRecovery) {
   AppState s;
   s.recoveryPath = (dir / "recovery.msketch.json").string();
   s.autosaveSeconds = 2;
+  s.now = 0.5;
+  s.lastAutosaveTime = 0.4;
   drawLine(s, {10, 10}, {50, 60}, 8);
+  // Pen-up saves the stroke at once, not at the next interval.
+  EXPECT_TRUE(autosaveIfDue(s)) << "a finished stroke is autosaved at pen-up";
+  EXPECT_FALSE(autosaveIfDue(s)) << "nothing new to save";
+  setJoint(s, s.layer, SketchJoint::root, {20, 20}, "Place root");  // an edit without pen-up waits for the interval
+  ASSERT_TRUE(s.dirty);
   s.now = 1;
   EXPECT_FALSE(autosaveIfDue(s)) << "not due before autosaveSeconds";
-  s.now = 2.5;
+  s.now = 2.6;
   EXPECT_TRUE(autosaveIfDue(s));
   EXPECT_FALSE(autosaveIfDue(s)) << "nothing new to save";
   // A new session finds it.
