@@ -78,7 +78,7 @@ void addLibraryCommands(CLI::App& app, Registry& reg) {
                   r.skipped, r.failed.size(), (*lib)->path().c_str());
     }
     // A name clash is refused input (2); files that would not parse or store, 1.
-    return clashes ? kBadInput : r.failed.empty() ? kOk : kNothing;
+    return r.busy ? kBusy : clashes ? kBadInput : r.failed.empty() ? kOk : kNothing;
   });
 
   auto* init = lib->add_subcommand("init", "Create an empty library (import also creates one)");

@@ -294,12 +294,14 @@ int runGui(int argc, char** argv) {
   double last = glfwGetTime();
   while (!glfwWindowShouldClose(window)) {
     double cpu0 = threadCpuSeconds(), wall0 = glfwGetTime();
-    bool busy = state.playing || state.penDown || ui::motionRefining(state) || o.quitAfterFrames > 0 || o.benchFrames > 0;
+    bool busy = state.playing || state.penDown || ui::motionRefining(state) || state.retrievalJob || o.quitAfterFrames > 0 ||
+                o.benchFrames > 0;
     if (busy) glfwPollEvents();
     else glfwWaitEventsTimeout(0.1);  // idle: wake for input or the autosave clock
     if (pen) pen->poll();
     state.now = glfwGetTime();
     ui::advancePlayback(state, state.now - last);
+    ui::pollRetrieval(state);
     last = state.now;
     ImGui_ImplOpenGL3_NewFrame();
     ImGui_ImplGlfw_NewFrame();

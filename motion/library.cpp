@@ -326,6 +326,15 @@ ImportReport Library::import(const std::vector<std::string>& paths, const Import
       const bool replacing = k != known.end() && k->second.sourcePath != r.sourcePath && k->second.hash != r.hash;
       if (auto e = storeClip(r, replacing)) {
         report.failed.push_back({r.file, *e});
+        if ((sqlite3_errcode(db_) & 0xff) == SQLITE_BUSY) {
+          // Another writer held the lock past the wait: stop instead of waiting once per file.
+          report.failed.push_back({path_, std::string(kLibraryBusyMessage) + ": import stopped after " +
+                                              std::to_string(i) + " of " + std::to_string(n) +
+                                              " files; run it again to do the rest"});
+          report.busy = true;
+          next.store(n);
+          break;
+        }
       } else {
         ++report.imported;
         report.replaced += replacing;

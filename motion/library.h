@@ -56,6 +56,7 @@ struct ImportReport {
   int replaced = 0;  // of `imported`: clips that replaced another file's clip of the same name (--replace)
   std::vector<ImportFailure> failed;
   long long frames = 0;  // frames of the clips imported in this run
+  bool busy = false;     // stopped: another program held the library's write lock past the wait
 };
 
 struct ImportOptions {

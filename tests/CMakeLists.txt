@@ -30,3 +30,7 @@ endforeach()
 add_test(NAME cli_e2e COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/e2e/cli.sh $<TARGET_FILE:motionsketch> ${MS_SHARED_DIR}
          ${CMAKE_CURRENT_SOURCE_DIR}/data)
 set_tests_properties(cli_e2e PROPERTIES LABELS "e2e" TIMEOUT 600 SKIP_RETURN_CODE 77)
+# kill -9 during imports: the library stays whole and a last import completes it.
+add_test(NAME import_kill_e2e COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/e2e/import_kill.sh $<TARGET_FILE:motionsketch>
+         ${MS_SHARED_DIR} 6)
+set_tests_properties(import_kill_e2e PROPERTIES LABELS "e2e" TIMEOUT 600 SKIP_RETURN_CODE 77)

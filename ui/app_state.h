@@ -4,12 +4,14 @@
 // Canvas pixels have y down; the 3D view is Y up in file units (cm).
 #pragma once
 
+#include <atomic>
 #include <cstdint>
 #include <deque>
 #include <functional>
 #include <memory>
 #include <optional>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "motion/clip.h"
@@ -70,6 +72,19 @@ struct ResultThumbnail {
 struct MotionEditor;  // ui/motion_edit.cpp
 // Set by app/ when a retrieval library is linked; empty until then.
 using RetrieveFunction = std::function<Expected<std::vector<RetrievalResult>>(const SketchDocument&)>;
+
+// A Find-motion search on a worker thread (ui/commands.h startRetrieval):
+// the window keeps drawing; Cancel drops its answer.
+struct RetrievalJob {
+  std::thread worker;
+  std::atomic<bool> done{false};
+  bool cancelled = false;
+  double startedAt = 0;  // AppState::now when started
+  std::optional<Expected<std::vector<RetrievalResult>>> answer;  // written by the worker before `done`
+  ~RetrievalJob() {
+    if (worker.joinable()) worker.join();
+  }
+};
 
 // Histogram search (Search tab): ranked library clips for a query.
 struct HistogramSearchHit {
@@ -208,6 +223,7 @@ struct AppState {
 
   // --- retrieval
   RetrieveFunction retrieve;
+  std::unique_ptr<RetrievalJob> retrievalJob;  // the running search, if any
   std::vector<RetrievalResult> results;
   int chosenResult = -1;
   std::vector<ResultThumbnail> resultThumbnails;  // one per result, filled by runRetrieval

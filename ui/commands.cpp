@@ -479,18 +479,59 @@ void viewFromSketchCamera(AppState& s) {
 }
 
 // ---------------------------------------------------------------- retrieval
-void runRetrieval(AppState& s) {
+namespace {
+bool readyToRetrieve(AppState& s) {
   if (!s.retrieve) {
     postMessage(s, Message::info, "Retrieval is not available in this build yet");
-    return;
+    return false;
   }
   auto problems = validateSketch(s.doc);
   if (!problems.empty()) {
     postMessage(s, Message::warning, "Cannot search yet: " + problems.front().str() +
                                          (problems.size() > 1 ? " (and " + std::to_string(problems.size() - 1) + " more)" : ""));
-    return;
+    return false;
   }
-  auto r = s.retrieve(s.doc);
+  return true;
+}
+
+void installResults(AppState& s, Expected<std::vector<RetrievalResult>> r);
+}  // namespace
+
+void runRetrieval(AppState& s) {
+  if (readyToRetrieve(s)) installResults(s, s.retrieve(s.doc));
+}
+
+bool retrievalRunning(const AppState& s) { return s.retrievalJob && !s.retrievalJob->cancelled; }
+
+void startRetrieval(AppState& s) {
+  if (s.retrievalJob) return;  // one at a time (a cancelled one still finishing included)
+  if (!readyToRetrieve(s)) return;
+  auto job = std::make_unique<RetrievalJob>();
+  job->startedAt = s.now;
+  RetrievalJob* j = job.get();
+  RetrieveFunction retrieve = s.retrieve;
+  job->worker = std::thread([j, retrieve, doc = s.doc] {
+    j->answer = retrieve(doc);
+    j->done.store(true, std::memory_order_release);
+  });
+  s.retrievalJob = std::move(job);
+}
+
+void cancelRetrieval(AppState& s) {
+  if (!s.retrievalJob || s.retrievalJob->cancelled) return;
+  s.retrievalJob->cancelled = true;
+  postMessage(s, Message::info, "Search cancelled");
+}
+
+void pollRetrieval(AppState& s) {
+  if (!s.retrievalJob || !s.retrievalJob->done.load(std::memory_order_acquire)) return;
+  std::unique_ptr<RetrievalJob> job = std::move(s.retrievalJob);
+  job->worker.join();
+  if (!job->cancelled) installResults(s, std::move(*job->answer));
+}
+
+namespace {
+void installResults(AppState& s, Expected<std::vector<RetrievalResult>> r) {
   if (!r) {
     postMessage(s, Message::error, "Retrieval failed: " + r.error().str());
     return;
@@ -506,6 +547,7 @@ void runRetrieval(AppState& s) {
   if (!s.results.empty()) chooseResult(s, 0);
   postMessage(s, Message::info, std::to_string(s.results.size()) + " motions found");
 }
+}  // namespace
 
 void chooseResult(AppState& s, int index) {
   if (index < 0 || index >= int(s.results.size())) return;

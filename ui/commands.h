@@ -58,7 +58,11 @@ void advancePlayback(AppState& s, double dt);
 void setFrame(AppState& s, int frame);
 void viewFromSketchCamera(AppState& s);
 void followRoot(AppState& s);  // with s.followRoot: the orbit centre moves with the body root (x, z)
-void runRetrieval(AppState& s);
+void runRetrieval(AppState& s);          // searches now (start-up flags, tests)
+void startRetrieval(AppState& s);        // searches on a worker thread (the Find motion button)
+void pollRetrieval(AppState& s);         // each frame: shows a finished search's results
+void cancelRetrieval(AppState& s);       // drops the running search's answer
+bool retrievalRunning(const AppState& s);
 void chooseResult(AppState& s, int index);
 // Search tab: runs the query in s.search.query (or the chosen sketch result);
 // results and histograms land in s.search; errors go to the status bar.

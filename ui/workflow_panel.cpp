@@ -247,7 +247,15 @@ void drawWorkflow(AppState& s) {
           ImGui::PopStyleColor();
           if (motionApplied(s)) findMotionApplyControls(s);  // a motion opened with the sketch
         } else {
-          if (ImGui::Button("Find motion")) runRetrieval(s);
+          if (retrievalRunning(s)) {
+            ImGui::Text("Searching the library... %.1f s", s.now - s.retrievalJob->startedAt);
+            ImGui::SameLine();
+            if (ImGui::Button("Cancel")) cancelRetrieval(s);
+          } else if (s.retrievalJob) {
+            ImGui::TextDisabled("Finishing the cancelled search...");
+          } else if (ImGui::Button("Find motion")) {
+            startRetrieval(s);
+          }
           findMotionApplyControls(s);
           resultList(s);
         }

@@ -3,7 +3,7 @@
 # library info, and broken files that must exit 2 naming file and line.
 # Usage: cli.sh MOTIONSKETCH SHARED_DIR TEST_DATA_DIR
 set -uo pipefail
-exe=$1 shared=$2
+exe=$1 shared=$2 testdata=${3:-$(dirname "$0")/../data}
 data="$shared/data/bandai-namco-1/data"
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
@@ -43,6 +43,41 @@ for f in truncated short channel nonnumeric negative nan cut; do
   check "$f.bvh exits 2 naming file and line ($(head -c 120 "$tmp/err"))" "[ $rc -eq 2 ] && grep -q \"$tmp/$f.bvh:[0-9]\" $tmp/err && [ $took -lt 1000 ]"
 done
 
+# Reliability of inputs and outputs (issue 21) that need no shared data.
+printf '%s\n' "${good/Frames: 2/Frames: 2000000}" > "$tmp/long.bvh"
+$exe bvh check "$tmp/long.bvh" >/dev/null 2>"$tmp/err"; rc=$?
+check "a 2,000,000-frame BVH is refused from its header, naming the limit" "[ $rc -eq 2 ] && grep -q 'long.bvh:[0-9]*:.*limit of 200000 frames' $tmp/err"
+$exe library info --db "" >/dev/null 2>"$tmp/err"; rc=$?
+check "--db '' is an error, not the default library" "[ $rc -eq 2 ] && grep -q 'empty library path' $tmp/err"
+$exe library info --db "$tmp/typo.sqlite" >/dev/null 2>"$tmp/err"; rc=$?
+check "a mistyped --db is an error and creates nothing" "[ $rc -eq 2 ] && [ ! -e $tmp/typo.sqlite ] && grep -q 'no motionsketch library' $tmp/err"
+: > "$tmp/empty.sqlite"
+$exe library info --db "$tmp/empty.sqlite" >/dev/null 2>&1; rc=$?
+check "an empty file is not a library for info (exit 2, still empty)" "[ $rc -eq 2 ] && [ ! -s $tmp/empty.sqlite ]"
+python3 -c "import sqlite3,sys; c=sqlite3.connect(sys.argv[1]); c.execute('create table t(x)'); c.execute('insert into t values(1)'); c.commit()" "$tmp/foreign.sqlite"
+cp "$tmp/foreign.sqlite" "$tmp/foreign.orig"
+for cmd in "library info" "library import $tmp/good.bvh" "library init"; do
+  $exe $cmd --db "$tmp/foreign.sqlite" >/dev/null 2>"$tmp/err"; rc=$?
+  check "foreign SQLite file: '$cmd' exits 2, file unchanged" "[ $rc -eq 2 ] && grep -q 'not a motionsketch library' $tmp/err && cmp -s $tmp/foreign.sqlite $tmp/foreign.orig"
+done
+$exe library init --db "$tmp/newer.sqlite" --json >/dev/null
+python3 -c "import sqlite3,sys; c=sqlite3.connect(sys.argv[1]); c.execute('pragma user_version=99'); c.commit()" "$tmp/newer.sqlite"
+cp "$tmp/newer.sqlite" "$tmp/newer.orig"
+for cmd in "library info" "library import $tmp/good.bvh"; do
+  $exe $cmd --db "$tmp/newer.sqlite" >/dev/null 2>"$tmp/err"; rc=$?
+  check "newer library: '$cmd' exits 2, file unchanged" "[ $rc -eq 2 ] && grep -q 'made by a newer motionsketch' $tmp/err && cmp -s $tmp/newer.sqlite $tmp/newer.orig"
+done
+python3 -c "import sqlite3,sys; c=sqlite3.connect(sys.argv[1]); c.execute('alter table clips drop column labels'); c.commit()" "$tmp/newer.orig"
+python3 -c "import sqlite3,sys; c=sqlite3.connect(sys.argv[1]); c.execute('pragma user_version=2'); c.commit()" "$tmp/newer.orig"
+$exe library import "$tmp/good.bvh" --db "$tmp/newer.orig" >/dev/null 2>"$tmp/err"; rc=$?
+check "a clips table lacking a column: import exits 2 naming it" "[ $rc -eq 2 ] && grep -q \"lacks column 'labels'\" $tmp/err"
+deep=$(python3 -c "print('{\"format\": \"motionsketch.sketch\", \"version\": 1, \"x\": ' + '['*100000 + ']'*100000 + '}')")
+printf '%s' "$deep" > "$tmp/deep.msketch.json"
+for cmd in "retrieve" "refine --out $tmp/deep.bvh"; do
+  $exe $cmd "$tmp/deep.msketch.json" --db "$tmp/newer.sqlite" >/dev/null 2>"$tmp/err"; rc=$?
+  check "$cmd: a sketch nested 100,000 deep exits 2 naming the file" "[ $rc -eq 2 ] && grep -q 'deep.msketch.json.*deeper than 64' $tmp/err"
+done
+
 if [ ! -d "$data" ]; then
   echo "skipping the real-data part: no shared data at $data"
   [ $fail -eq 0 ] && exit 77 || exit 1
@@ -65,4 +100,41 @@ info=$(MOTIONSKETCH_DB="$tmp/lib.sqlite" $exe library info --json)
 expect "info via MOTIONSKETCH_DB" "$info" 'j["clips"], j["frames"], j["skeletons"]' '174 31914 1'
 $exe library import "$tmp/truncated.bvh" --db "$tmp/lib.sqlite" --json > "$tmp/imp3" 2>/dev/null
 check "import lists a failed file with its error" "grep -q 'truncated.bvh:' $tmp/imp3"
+
+# A folder holding a different file of a library clip's name: refused, then --replace.
+mkdir -p "$tmp/other"
+cp "$data/dataset-1_walk_normal_001.bvh" "$tmp/other/dataset-1_bow_active_001.bvh"
+cp "$tmp/lib.sqlite" "$tmp/lib2.sqlite"
+$exe library import "$tmp/other" --db "$tmp/lib2.sqlite" --json >"$tmp/clash" 2>"$tmp/err"; rc=$?
+expect "a clashing clip name is refused, nothing replaced" "$(cat $tmp/clash)" 'j["imported"], j["name_clashes"], j["failed"][0]["name_clash"]' '0 1 True'
+check "  ... with exit 2 and a message" "[ $rc -eq 2 ] && grep -q 'already in the library' $tmp/err"
+info=$($exe library info --db "$tmp/lib2.sqlite" --json)
+expect "  ... the library keeps its 31914 frames" "$info" 'j["frames"]' 31914
+rep=$($exe library import "$tmp/other" --db "$tmp/lib2.sqlite" --replace --json 2>/dev/null)
+expect "--replace replaces it" "$rep" 'j["imported"], j["replaced"]' '1 1'
+# A read-only library can be listed (as an unprivileged user when run as root) and is not changed.
+cp "$tmp/lib.sqlite" "$tmp/ro.sqlite"; chmod 444 "$tmp/ro.sqlite"; cp "$tmp/ro.sqlite" "$tmp/ro.orig"
+chmod 755 "$tmp"
+asuser=""
+[ "$(id -u)" = 0 ] && command -v setpriv >/dev/null && asuser="setpriv --reuid=65534 --regid=65534 --clear-groups"
+ro=$($asuser $exe library info --db "$tmp/ro.sqlite" --json 2>"$tmp/err")
+expect "a read-only library is listed" "$ro" 'j["clips"]' 174
+check "  ... and left unchanged" "cmp -s $tmp/ro.sqlite $tmp/ro.orig"
+# Exports: the source clip's own hierarchy; devices refused; symlinks written through.
+sketch="$testdata/../ui/data/wave.msketch.json"
+seg="--clip dataset-1_bow_normal_001 --start 10 --end 60"
+$exe refine "$sketch" --db "$tmp/lib.sqlite" $seg --out "$tmp/own.bvh" --json >/dev/null 2>"$tmp/err"
+check "refine --out keeps the source clip's End Sites (10 cm head)" "grep -A2 'End Site' $tmp/own.bvh | grep -q 'OFFSET 10 0 0'"
+hips=$(awk '/JOINT Hips/{getline; getline; print; exit}' "$data/dataset-1_bow_normal_001.bvh" | tr -s ' \t' ' ')
+check "  ... and its own Hips OFFSET ($hips)" "awk '/JOINT Hips/{getline; getline; print; exit}' $tmp/own.bvh | tr -s ' \t' ' ' | grep -qF \"$hips\""
+$exe refine "$sketch" --db "$tmp/lib.sqlite" $seg --bvh-layout common --out "$tmp/common.bvh" >/dev/null 2>&1
+check "--bvh-layout common: 6 channels on the root, 3 elsewhere" "[ \$(grep -c 'CHANNELS 6' $tmp/common.bvh) -eq 1 ] && [ \$(grep -c 'CHANNELS 3' $tmp/common.bvh) -eq 21 ]"
+$exe refine "$sketch" --db "$tmp/lib.sqlite" $seg --out /dev/full >/dev/null 2>"$tmp/err"; rc=$?
+check "refine --out /dev/full is refused and the device stays" "[ $rc -eq 2 ] && [ -c /dev/full ] && grep -q 'not a regular file' $tmp/err"
+mkfifo "$tmp/fifo.bvh"
+$exe refine "$sketch" --db "$tmp/lib.sqlite" $seg --out "$tmp/fifo.bvh" >/dev/null 2>&1; rc=$?
+check "refine --out FIFO is refused and the FIFO stays" "[ $rc -eq 2 ] && [ -p $tmp/fifo.bvh ]"
+echo old > "$tmp/target.bvh"; ln -s target.bvh "$tmp/link.bvh"
+$exe refine "$sketch" --db "$tmp/lib.sqlite" $seg --out "$tmp/link.bvh" >/dev/null 2>&1
+check "refine --out a symlink writes its target and keeps the link" "[ -L $tmp/link.bvh ] && grep -q HIERARCHY $tmp/target.bvh"
 exit $fail

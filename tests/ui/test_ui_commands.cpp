@@ -1,7 +1,9 @@
 // The application state and its commands, headless (no window, no ImGui frame).
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <filesystem>
+#include <thread>
 
 #include "../test_util.h"
 #include "motion/file_io.h"
@@ -219,4 +221,33 @@ TEST(UiCommands, LibraryPlaybackAndGeneratedTPose) {
   EXPECT_FALSE(s.playing);
   setFrame(s, 1000);
   EXPECT_EQ(s.frame, 40);
+}
+
+TEST(UiCommands, FindMotionRunsOffTheUiThreadAndCanBeCancelled) {
+  AppState s;
+  ASSERT_TRUE(openDocument(s, std::string(MS_UI_TEST_DATA) + "/wave.msketch.json"));
+  std::atomic<int> calls{0};
+  s.retrieve = [&calls](const SketchDocument&) -> Expected<std::vector<RetrievalResult>> {
+    ++calls;
+    RetrievalResult r;
+    r.clipIndex = -1;  // no library clip: results shown without a preview
+    r.score = 1.5;
+    return std::vector<RetrievalResult>{r};
+  };
+  startRetrieval(s);
+  ASSERT_TRUE(s.retrievalJob);
+  EXPECT_TRUE(retrievalRunning(s));
+  startRetrieval(s);  // one search at a time
+  while (s.retrievalJob) pollRetrieval(s), std::this_thread::yield();
+  EXPECT_EQ(calls.load(), 1);
+  ASSERT_EQ(s.results.size(), 1u);
+  EXPECT_EQ(s.results[0].score, 1.5);
+  // Cancelled: its answer is dropped.
+  s.results.clear();
+  startRetrieval(s);
+  cancelRetrieval(s);
+  EXPECT_FALSE(retrievalRunning(s));
+  while (s.retrievalJob) pollRetrieval(s), std::this_thread::yield();
+  EXPECT_EQ(calls.load(), 2);
+  EXPECT_TRUE(s.results.empty());
 }

@@ -136,6 +136,35 @@ TEST(RasterRenderer, DepthAndJointIdChannelsAndExrRoundTrip) {
   EXPECT_TRUE(writeExr((dir / "no-such-dir" / "x.exr").string(), im).has_value());
 }
 
+TEST(RasterRenderer, ExrColourIsLinearLight) {
+  RasterImage im;
+  im.width = 2, im.height = 1;
+  im.rgba = {0.5f, 1.0f, 0.0f, 0.25f, 0.04f, 0.2f, 0.8f, 1.0f};  // display (sRGB) colours
+  im.depth = {1, 2};
+  im.jointId = {-1, 0};
+  auto dir = ms::test::tempDir("ui-exr-linear");
+  std::string path = (dir / "linear.exr").string();
+  ASSERT_FALSE(writeExr(path, im));
+  Imf::InputFile in(path.c_str());
+  std::vector<float> rgba(8);
+  Imf::FrameBuffer fb;
+  const char* names[4] = {"R", "G", "B", "A"};
+  for (int k = 0; k < 4; ++k)
+    fb.insert(names[k], Imf::Slice(Imf::FLOAT, (char*)(rgba.data() + k), 4 * sizeof(float), 8 * sizeof(float)));
+  in.setFrameBuffer(fb);
+  in.readPixels(0, 0);
+  EXPECT_NEAR(rgba[0], 0.21404f, 1e-4) << "sRGB 0.5 is 21.4% linear light";
+  EXPECT_NEAR(rgba[1], 1.0f, 1e-6);
+  EXPECT_NEAR(rgba[2], 0.0f, 1e-6);
+  EXPECT_NEAR(rgba[3], 0.25f, 1e-6) << "alpha is not a colour";
+  EXPECT_NEAR(rgba[4], 0.04f / 12.92f, 1e-6) << "the linear toe";
+  EXPECT_NEAR(rgba[6], 0.60383f, 1e-4);
+  // Devices are refused, not replaced.
+  EXPECT_TRUE(writeExr("/dev/full", im).has_value());
+  EXPECT_TRUE(writePng("/dev/full", 1, 1, {0, 0, 0, 255}).has_value());
+  std::filesystem::remove_all(dir);
+}
+
 TEST(PenValuators, PackedValuesFollowTheMaskBits) {
   app::PenDevice d;
   d.pressure = {2, 0, 2048};
