@@ -22,6 +22,7 @@
 #include "app/gui_retrieval.h"
 #include "app/gui_search.h"
 #include "motion/file_io.h"
+#include "motion/text_limits.h"
 #include "ui/commands.h"
 #include "ui/image_export.h"
 #include "ui/motion_edit.h"
@@ -164,13 +165,18 @@ int runGui(int argc, char** argv) {
   bool followRootSetting = true;
   int winW = o.width, winH = o.height;
   bool sizeGiven = cli.count("--width") || cli.count("--height");
-  if (auto text = readWholeFile(settingsPath); text && o.quitAfterFrames == 0 && o.benchFrames == 0) {
+  if (auto text = readWholeFile(settingsPath, 1 << 20);
+      text && !checkJsonDepth(*text, settingsPath) && o.quitAfterFrames == 0 && o.benchFrames == 0) {
     auto j = nlohmann::json::parse(*text, nullptr, false);
     if (j.is_object()) {
-      if (!sizeGiven) winW = j.value("width", winW), winH = j.value("height", winH);
-      layout.leftWidth = j.value("left_width", layout.leftWidth);
-      layout.rightFraction = j.value("right_fraction", layout.rightFraction);
-      followRootSetting = j.value("follow_root", followRootSetting);
+      try {  // a value of the wrong type: the defaults, not a crash at start-up
+        if (!sizeGiven) winW = j.value("width", winW), winH = j.value("height", winH);
+        layout.leftWidth = j.value("left_width", layout.leftWidth);
+        layout.rightFraction = j.value("right_fraction", layout.rightFraction);
+        followRootSetting = j.value("follow_root", followRootSetting);
+      } catch (const nlohmann::json::exception& e) {
+        std::fprintf(stderr, "motionsketch: ignoring %s: %s\n", settingsPath.c_str(), e.what());
+      }
     }
   }
 

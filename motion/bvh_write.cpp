@@ -29,12 +29,20 @@ void appendNumber(std::string& out, double v) {
   out += s;
 }
 
+// Shortest form that reads back to the same double: OFFSETs are kept exactly.
+void appendExact(std::string& out, double v) {
+  if (v == 0) v = 0;  // no "-0"
+  char buf[64];
+  auto r = std::to_chars(buf, buf + sizeof buf, v);
+  out.append(buf, r.ptr);
+}
+
 void appendVec(std::string& out, Vec3 v) {
-  appendNumber(out, v.x);
+  appendExact(out, v.x);
   out += ' ';
-  appendNumber(out, v.y);
+  appendExact(out, v.y);
   out += ' ';
-  appendNumber(out, v.z);
+  appendExact(out, v.z);
 }
 
 }  // namespace

@@ -128,7 +128,7 @@ check "refine --out keeps the source clip's End Sites (10 cm head)" "grep -A2 'E
 hips=$(awk '/JOINT Hips/{getline; getline; print; exit}' "$data/dataset-1_bow_normal_001.bvh" | tr -s ' \t' ' ')
 check "  ... and its own Hips OFFSET ($hips)" "awk '/JOINT Hips/{getline; getline; print; exit}' $tmp/own.bvh | tr -s ' \t' ' ' | grep -qF \"$hips\""
 $exe refine "$sketch" --db "$tmp/lib.sqlite" $seg --bvh-layout common --out "$tmp/common.bvh" >/dev/null 2>&1
-check "--bvh-layout common: 6 channels on the root, 3 elsewhere" "[ \$(grep -c 'CHANNELS 6' $tmp/common.bvh) -eq 1 ] && [ \$(grep -c 'CHANNELS 3' $tmp/common.bvh) -eq 21 ]"
+check "--bvh-layout common: 6 channels on the root (joint_Root folded into Hips), 3 on the 20 others" "[ \$(grep -c 'CHANNELS 6' $tmp/common.bvh) -eq 1 ] && [ \$(grep -c 'CHANNELS 3' $tmp/common.bvh) -eq 20 ] && grep -q 'ROOT Hips' $tmp/common.bvh"
 $exe refine "$sketch" --db "$tmp/lib.sqlite" $seg --out /dev/full >/dev/null 2>"$tmp/err"; rc=$?
 check "refine --out /dev/full is refused and the device stays" "[ $rc -eq 2 ] && [ -c /dev/full ] && grep -q 'not a regular file' $tmp/err"
 mkfifo "$tmp/fifo.bvh"
