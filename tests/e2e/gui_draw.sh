@@ -10,7 +10,7 @@ start_xvfb
 private_workdir
 SAVED=$WORK/drawn.msketch.json
 LOG=$WORK/app.log
-ARGS=(--db "$WORK/empty.sqlite" --save-path "$SAVED" --recovery-file "$WORK/recovery.msketch.json" --autosave-seconds 1
+ARGS=(--db "$WORK/empty.sqlite" --save-path "$SAVED" --recovery-file "$WORK/recovery.msketch.json" --autosave-seconds 30
       --width 1600 --height 900)
 
 start_app() {
@@ -69,10 +69,11 @@ OUT=$(check_doc "$SAVED") || fail "document malformed after undo: $OUT"
 echo "$OUT" | grep -q '^strokes 0$' || fail "undo did not remove the stroke: $OUT"
 echo "undo: ok"
 
-# Crash recovery: draw, let autosave run, kill -9, restart.
+# Crash recovery: draw, kill -9 within a second of pen-up, restart. The
+# autosave interval is 30 s here: only the save at pen-up can keep the stroke.
 draw_stroke 500 500 6 -2 25
-sleep 2.5
-[ -f "$WORK/recovery.msketch.json" ] || fail "no autosave written within 2.5 s"
+for _ in $(seq 1 10); do [ -f "$WORK/recovery.msketch.json" ] && break; sleep 0.1; done
+[ -f "$WORK/recovery.msketch.json" ] || fail "no autosave written within 1 s of pen-up"
 kill -9 $APP_PID; wait $APP_PID 2>/dev/null; APP_PID=
 start_app
 grep -q "Recovery file found" "$LOG" || fail "the restarted program did not offer the recovery file"

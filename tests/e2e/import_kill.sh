@@ -10,7 +10,7 @@ data="$shared/data/bandai-namco-1/data"
 if [ ! -d "$data" ]; then echo "skipping: no shared data at $data"; exit 77; fi
 tmp=$(mktemp -d)
 full="$tmp/full"
-trap 'umount "$full" 2>/dev/null; rm -rf "$tmp"' EXIT
+trap 'mountpoint -q "$full" 2>/dev/null && umount "$full"; rm -rf "$tmp"' EXIT
 db="$tmp/lib.sqlite"
 fail=0
 check() { if eval "$2"; then echo "ok: $1"; else echo "FAIL: $1"; fail=1; fi; }
@@ -68,7 +68,7 @@ if mount -t tmpfs -o size=3m tmpfs "$full" 2>/dev/null; then
   read -r ok fk n < <(dbcheck "$full/lib.sqlite")
   check "full disk: $imported reported imported = $n clips in the library, $failed failed, $fkerr foreign-key errors" \
     "[ $imported -eq $n ] && [ $failed -gt 0 ] && [ $fkerr -eq 0 ] && [ '$ok' = ok ] && [ $fk -eq 0 ]"
-  umount "$full"
+  for k in 1 2 3 4 5 6; do umount "$full" 2>/dev/null && break; sleep 0.5; done
 else
   echo "skipping the full-disk part: cannot mount a tmpfs here"
 fi
