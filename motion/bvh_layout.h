@@ -29,7 +29,7 @@ Clip withOwnHierarchy(const Clip& clip, std::shared_ptr<const Skeleton> own);
 
 struct CommonLayoutResult {
   Clip clip;
-  double maxTranslationMiss = 0;  // file units: largest distance from a varying joint translation to its mean
+  double maxTranslationMiss = 0;         // file units: largest distance from a varying joint translation to its mean
   std::vector<std::string> foldedRoots;  // names of roots folded into their child
 };
 // Same joint world positions as `clip` in every frame (within maxTranslationMiss).

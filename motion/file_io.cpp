@@ -66,8 +66,9 @@ Expected<std::string> readWholeFile(const std::string& path, long long maxBytes)
     }
     if (S_ISREG(st.st_mode) && st.st_size > maxBytes) {
       std::fclose(f);
-      return Error{path, 0, "", "file of " + std::to_string(st.st_size) + " bytes, more than the limit of " +
-                                    std::to_string(maxBytes) + " (docs/limits.md)"};
+      return Error{path, 0, "",
+                   "file of " + std::to_string(st.st_size) + " bytes, more than the limit of " +
+                       std::to_string(maxBytes) + " (docs/limits.md)"};
     }
   }
   std::string data;

@@ -272,7 +272,10 @@ ImportReport Library::import(const std::vector<std::string>& paths, const Import
   std::map<std::string, KnownClip> known;
   {
     Stmt s(db_, "SELECT name, content_hash, source_path, hierarchy IS NOT NULL FROM clips");
-    while (s.step()) known[s.text(0)] = {std::uint64_t(s.i64(1)), s.text(2), s.i64(3) != 0};
+    // Libraries of schema 1 stored paths as given (maybe relative): taken from the current folder.
+    while (s.step())
+      known[s.text(0)] = {std::uint64_t(s.i64(1)),
+                          fs::path(s.text(2)).is_absolute() ? s.text(2) : absolutePath(s.text(2)), s.i64(3) != 0};
   }
   // Two files with one stem would collide on the clip name: first wins.
   std::map<std::string, std::string> stemOwner;

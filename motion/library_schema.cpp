@@ -45,8 +45,8 @@ const std::map<std::string, std::vector<std::string>>& requiredColumns() {
   static const std::map<std::string, std::vector<std::string>> cols = {
       {"meta", {"key", "value"}},
       {"skeletons", {"id", "hash", "joints", "hierarchy"}},
-      {"clips", {"id", "name", "source_path", "content_hash", "skeleton_id", "frame_time", "frames", "labels",
-                 "channels"}},
+      {"clips",
+       {"id", "name", "source_path", "content_hash", "skeleton_id", "frame_time", "frames", "labels", "channels"}},
       {"clip_data", {"clip_id", "kind", "version", "data"}}};
   return cols;
 }
@@ -57,8 +57,7 @@ Expected<std::set<std::string>> columnsOf(sqlite3* db, const std::string& path, 
   std::string sql = "SELECT name FROM pragma_table_info('" + table + "')";
   int rc = sqlite3_prepare_v2(db, sql.c_str(), -1, &s, nullptr);
   if (rc != SQLITE_OK) return sqliteError(path, db, rc, "cannot read the schema");
-  while ((rc = sqlite3_step(s)) == SQLITE_ROW)
-    out.insert(reinterpret_cast<const char*>(sqlite3_column_text(s, 0)));
+  while ((rc = sqlite3_step(s)) == SQLITE_ROW) out.insert(reinterpret_cast<const char*>(sqlite3_column_text(s, 0)));
   sqlite3_finalize(s);
   if (rc != SQLITE_DONE) return sqliteError(path, db, rc, "cannot read the schema");
   return out;
@@ -160,7 +159,9 @@ std::optional<Error> migrateLibrarySchema(sqlite3* db, const std::string& path, 
       std::string m = msg ? msg : sqlite3_errstr(rc);
       sqlite3_free(msg);
       sqlite3_exec(db, "ROLLBACK", nullptr, nullptr, nullptr);
-      return sqliteError(path, nullptr, rc, std::string(*now == 0 ? "cannot create the library" : "cannot update the library schema") + " (" + m + ")");
+      return sqliteError(
+          path, nullptr, rc,
+          std::string(*now == 0 ? "cannot create the library" : "cannot update the library schema") + " (" + m + ")");
     }
   }
   rc = sqlite3_exec(db, "COMMIT", nullptr, nullptr, nullptr);
@@ -200,8 +201,9 @@ Expected<OpenedDatabase> openLibraryDatabase(const std::string& path, LibraryMod
   struct stat st;
   const bool exists = memory || ::stat(path.c_str(), &st) == 0;
   if (!exists && mode != LibraryMode::create)
-    return Error{path, 0, "", std::string(kLibraryMissingMessage) +
-                                  " here (create one with: motionsketch library import DIR --db " + path + ")"};
+    return Error{path, 0, "",
+                 std::string(kLibraryMissingMessage) + " here (create one with: motionsketch library import DIR --db " +
+                     path + ")"};
   if (exists && !memory && !S_ISREG(st.st_mode)) return Error{path, 0, "", "not a motionsketch library (not a file)"};
 
   OpenedDatabase out;
@@ -219,8 +221,9 @@ Expected<OpenedDatabase> openLibraryDatabase(const std::string& path, LibraryMod
   // writers wait for another import's or search's file transaction to end.
   sqlite3_busy_timeout(out.db, mode == LibraryMode::readOnly ? 5000 : 30000);
   auto version = validateLibrarySchema(out.db, path);
-  if (!version && mode == LibraryMode::readOnly && (version.error().message.find("unable to open") != std::string::npos ||
-                                                    version.error().message.find("readonly") != std::string::npos)) {
+  if (!version && mode == LibraryMode::readOnly &&
+      (version.error().message.find("unable to open") != std::string::npos ||
+       version.error().message.find("readonly") != std::string::npos)) {
     // A WAL library in a folder we cannot write (no -shm file can be made): read it as immutable.
     closeDb(out.db);
     if (sqlite3_open_v2(fileUri(path, "?immutable=1").c_str(), &out.db, SQLITE_OPEN_URI | SQLITE_OPEN_READONLY,
@@ -233,9 +236,9 @@ Expected<OpenedDatabase> openLibraryDatabase(const std::string& path, LibraryMod
   }
   if (*version == 0 && mode != LibraryMode::create) {
     closeDb(out.db);
-    return Error{path, 0, "", std::string(kLibraryMissingMessage) +
-                                  " in this empty file (create one with: motionsketch library import DIR --db " +
-                                  path + ")"};
+    return Error{path, 0, "",
+                 std::string(kLibraryMissingMessage) +
+                     " in this empty file (create one with: motionsketch library import DIR --db " + path + ")"};
   }
   out.readOnly = mode == LibraryMode::readOnly || sqlite3_db_readonly(out.db, "main") == 1;
   out.version = *version;
@@ -253,7 +256,8 @@ Expected<OpenedDatabase> openLibraryDatabase(const std::string& path, LibraryMod
     sqlite3_exec(out.db, "PRAGMA synchronous=NORMAL", nullptr, nullptr, nullptr);
   } else if (*version < kLibrarySchemaVersion && *version != 1) {
     closeDb(out.db);
-    return Error{path, 0, "", "library schema version " + std::to_string(*version) + " cannot be read without migrating it"};
+    return Error{path, 0, "",
+                 "library schema version " + std::to_string(*version) + " cannot be read without migrating it"};
   }
   sqlite3_exec(out.db, "PRAGMA foreign_keys=ON", nullptr, nullptr, nullptr);
   sqlite3_exec(out.db, "PRAGMA mmap_size=268435456", nullptr, nullptr, nullptr);

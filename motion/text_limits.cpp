@@ -9,8 +9,10 @@ std::optional<Error> checkJsonDepth(std::string_view text, const std::string& fi
     const char c = text[i];
     if (c == '\n') ++line;
     if (inString) {
-      if (c == '\\') ++i;  // the escaped character cannot end the string
-      else if (c == '"') inString = false;
+      if (c == '\\')
+        ++i;  // the escaped character cannot end the string
+      else if (c == '"')
+        inString = false;
       continue;
     }
     if (c == '"') {

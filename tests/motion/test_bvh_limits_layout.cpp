@@ -22,10 +22,12 @@ TEST(BvhLimits, AFileClaimingMoreFramesThanTheLimitIsRefusedFromItsHeader) {
     f << head;
     for (int i = 0; i < 1000; ++i) f << "0 0 0 0 0 0\n";
   }
-  for (auto r : {readBvhText((dir / "long.bvh").string()).ok() ? std::optional<Error>() :
-                     std::optional<Error>(readBvhText((dir / "long.bvh").string()).error()),
-                 readBvhFile((dir / "long.bvh").string()).ok() ? std::optional<Error>() :
-                     std::optional<Error>(readBvhFile((dir / "long.bvh").string()).error())}) {
+  for (auto r : {readBvhText((dir / "long.bvh").string()).ok()
+                     ? std::optional<Error>()
+                     : std::optional<Error>(readBvhText((dir / "long.bvh").string()).error()),
+                 readBvhFile((dir / "long.bvh").string()).ok()
+                     ? std::optional<Error>()
+                     : std::optional<Error>(readBvhFile((dir / "long.bvh").string()).error())}) {
     ASSERT_TRUE(r.has_value());
     EXPECT_EQ(r->line, 12) << r->str();
     EXPECT_NE(r->message.find("limit of 200000 frames"), std::string::npos) << r->str();

@@ -17,8 +17,8 @@ TEST(FileIo, DevicesFifosAndFoldersAreRefusedAndLeftAlone) {
   auto dir = ms::test::tempDir("fileio-refuse");
   ASSERT_EQ(::mkfifo((dir / "fifo").c_str(), 0644), 0);
   fs::create_directories(dir / "folder");
-  for (const std::string p : {std::string("/dev/full"), std::string("/dev/null"), (dir / "fifo").string(),
-                              (dir / "folder").string()}) {
+  for (const std::string p :
+       {std::string("/dev/full"), std::string("/dev/null"), (dir / "fifo").string(), (dir / "folder").string()}) {
     struct stat before;
     ASSERT_EQ(::lstat(p.c_str(), &before), 0) << p;
     auto e = writeFileAtomic(p, "data");
@@ -32,8 +32,8 @@ TEST(FileIo, DevicesFifosAndFoldersAreRefusedAndLeftAlone) {
   }
   // Nothing left beside them.
   int entries = 0;
-  for (auto& e : fs::directory_iterator(dir)) entries += !e.path().filename().string().starts_with("fifo") &&
-                                                        e.path().filename() != "folder";
+  for (auto& e : fs::directory_iterator(dir))
+    entries += !e.path().filename().string().starts_with("fifo") && e.path().filename() != "folder";
   EXPECT_EQ(entries, 0);
   fs::remove_all(dir);
 }

@@ -3,9 +3,9 @@
 #include <gtest/gtest.h>
 #include <sqlite3.h>
 
-#include <filesystem>
 #include <cmath>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 
 #include "../test_util.h"
@@ -91,8 +91,8 @@ TEST(LibraryReliability, NewerAndForeignFilesAreRefusedAndLeftByteForByte) {
   { ASSERT_TRUE(Library::open(newer.string()).ok()); }
   sql(newer, "PRAGMA user_version = 99;");
   sql(foreign, "CREATE TABLE t(x); INSERT INTO t VALUES(1);");
-  for (const auto& [file, words] : {std::pair{newer, "made by a newer motionsketch"},
-                                    std::pair{foreign, "not a motionsketch library"}}) {
+  for (const auto& [file, words] :
+       {std::pair{newer, "made by a newer motionsketch"}, std::pair{foreign, "not a motionsketch library"}}) {
     const std::string before = bytesOf(file);
     for (LibraryMode m : {LibraryMode::readOnly, LibraryMode::readWrite, LibraryMode::create}) {
       auto lib = Library::open(file.string(), m);
@@ -181,8 +181,9 @@ TEST(LibraryReliability, ASchemaOneLibraryIsReadAndMigrated) {
     ASSERT_EQ((*lib)->import({shared(kBowNormal)}).imported, 1);
   }
   // As the program before schema 2 left it.
-  sql(db, "ALTER TABLE clips DROP COLUMN hierarchy; UPDATE meta SET value='1' WHERE key='version';"
-          " PRAGMA user_version = 0;");
+  sql(db,
+      "ALTER TABLE clips DROP COLUMN hierarchy; UPDATE meta SET value='1' WHERE key='version';"
+      " PRAGMA user_version = 0;");
   const std::string before = bytesOf(db);
   {
     auto ro = Library::open(db.string(), LibraryMode::readOnly);
@@ -257,13 +258,14 @@ TEST(LibraryReliability, EachClipKeepsItsOwnHierarchyThroughImportExportAndReimp
 }
 
 TEST(LibraryReliability, StoredBlobsThatDoNotFitAreRefused) {
-  const std::string h = "HIERARCHY\nROOT a\n{\nOFFSET 0 0 0\nCHANNELS 3 Zrotation Xrotation Yrotation\n}\nMOTION\n"
-                        "Frames: 0\nFrame Time: 0.1\n";
+  const std::string h =
+      "HIERARCHY\nROOT a\n{\nOFFSET 0 0 0\nCHANNELS 3 Zrotation Xrotation Yrotation\n}\nMOTION\n"
+      "Frames: 0\nFrame Time: 0.1\n";
   std::string two(2 * 3 * sizeof(double), '\0');
   EXPECT_TRUE(decodeStoredClip(h, 0.1, 2, two, "x").ok());
-  EXPECT_FALSE(decodeStoredClip(h, 0.1, 3, two, "x").ok());    // blob too short
-  EXPECT_FALSE(decodeStoredClip(h, 0.1, -1, two, "x").ok());   // negative frames
-  EXPECT_FALSE(decodeStoredClip(h, 0.0, 2, two, "x").ok());    // no frame time
+  EXPECT_FALSE(decodeStoredClip(h, 0.1, 3, two, "x").ok());   // blob too short
+  EXPECT_FALSE(decodeStoredClip(h, 0.1, -1, two, "x").ok());  // negative frames
+  EXPECT_FALSE(decodeStoredClip(h, 0.0, 2, two, "x").ok());   // no frame time
   EXPECT_FALSE(decodeStoredClip("HIER", 0.1, 2, two, "x").ok());
   double nan = std::nan("");
   std::memcpy(two.data(), &nan, sizeof nan);
