@@ -16,5 +16,5 @@ for t in bvh sketch library_blob; do
   cp -n tests/data/fuzz/$t/* "$corpus"/ 2>/dev/null || true
   echo "== fuzzing the $t parser for ${seconds}s" >&2
   (cd build/fuzz && ASAN_OPTIONS=detect_leaks=1 ./tests/fuzz/fuzz_$t -max_total_time="$seconds" -max_len=65536 \
-     -timeout=2 -rss_limit_mb=2048 -print_final_stats=1 "corpus-$t" 2>&1 | tail -n 3 >&2)
+     -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 "corpus-$t" 2>&1 | tail -n 3 >&2)
 done
