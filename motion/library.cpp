@@ -213,14 +213,38 @@ ParsedFile parseFile(const std::string& file, const std::map<std::string, KnownC
 }
 }  // namespace
 
-std::optional<std::string> Library::storeClip(const ParsedFile& r, bool replacing) {
+std::optional<std::string> Library::storeClip(const ParsedFile& r, bool replace, Stored& outcome) {
   auto fail = [&](const char* what) {
     std::string msg = std::string(what) + ": " + sqlite3_errmsg(db_);
     exec(db_, "ROLLBACK");
     return std::optional<std::string>(r.file + ": " + msg);
   };
+  outcome = Stored::written;
   if (sqlite3_exec(db_, "BEGIN IMMEDIATE", nullptr, nullptr, nullptr) != SQLITE_OK)
     return r.file + ": cannot start writing (" + sqlite3_errmsg(db_) + ")";
+  bool replacing = false;
+  {
+    Stmt cur(db_, "SELECT content_hash, source_path, hierarchy IS NOT NULL FROM clips WHERE name=?");
+    cur.bind(1, fileStem(r.file));
+    if (cur.step()) {
+      const std::string stored = cur.text(1);
+      const bool samePath = (fs::path(stored).is_absolute() ? stored : absolutePath(stored)) == r.sourcePath;
+      if (std::uint64_t(cur.i64(0)) == r.hash && cur.i64(2) != 0) {
+        exec(db_, "ROLLBACK");
+        outcome = Stored::unchanged;
+        return std::nullopt;
+      }
+      if (std::uint64_t(cur.i64(0)) != r.hash && !samePath) {
+        if (!replace) {
+          exec(db_, "ROLLBACK");
+          outcome = Stored::clash;
+          return r.file + ": clip name '" + fileStem(r.file) + "' is already in the library, from " + stored +
+                 ", with other content: not replaced (rename the file, or import with --replace)";
+        }
+        replacing = true;
+      }
+    }
+  }
   const Skeleton& sk = *r.data->skeleton;
   const std::uint64_t sh = sk.hash();
   std::int64_t sid = 0;
@@ -258,6 +282,7 @@ std::optional<std::string> Library::storeClip(const ParsedFile& r, bool replacin
                 r.positions.size() * sizeof(float));
   if (data.run() != SQLITE_DONE) return fail("cannot store its joint positions");
   if (sqlite3_exec(db_, "COMMIT", nullptr, nullptr, nullptr) != SQLITE_OK) return fail("cannot commit");
+  if (replacing) outcome = Stored::replaced;
   return std::nullopt;
 }
 
@@ -325,10 +350,9 @@ ImportReport Library::import(const std::vector<std::string>& paths, const Import
     } else if (r.unchanged) {
       ++report.skipped;
     } else {
-      auto k = known.find(fileStem(r.file));
-      const bool replacing = k != known.end() && k->second.sourcePath != r.sourcePath && k->second.hash != r.hash;
-      if (auto e = storeClip(r, replacing)) {
-        report.failed.push_back({r.file, *e});
+      Stored outcome;
+      if (auto e = storeClip(r, options.replace, outcome)) {
+        report.failed.push_back({r.file, *e, outcome == Stored::clash});
         if ((sqlite3_errcode(db_) & 0xff) == SQLITE_BUSY) {
           // Another writer held the lock past the wait: stop instead of waiting once per file.
           report.failed.push_back({path_, std::string(kLibraryBusyMessage) + ": import stopped after " +
@@ -338,9 +362,11 @@ ImportReport Library::import(const std::vector<std::string>& paths, const Import
           next.store(n);
           break;
         }
+      } else if (outcome == Stored::unchanged) {
+        ++report.skipped;  // stored meanwhile by another import
       } else {
         ++report.imported;
-        report.replaced += replacing;
+        report.replaced += outcome == Stored::replaced;
         report.frames += r.data->frameCount;
       }
     }

@@ -122,7 +122,11 @@ class Library {
   Library(sqlite3* db, std::string path, int version, bool readOnly)
       : db_(db), path_(std::move(path)), version_(version), readOnly_(readOnly) {}
   // Writes one parsed file in its own transaction; an error text on failure.
-  std::optional<std::string> storeClip(const ParsedFile& r, bool replacing);
+  // Under the write lock it looks again at the clip of that name (another
+  // import may have stored it meanwhile): same content -> `unchanged`;
+  // another file's other content -> refused as a clash unless `replace`.
+  enum class Stored { written, replaced, unchanged, clash };
+  std::optional<std::string> storeClip(const ParsedFile& r, bool replace, Stored& outcome);
   sqlite3* db_;
   std::string path_;
   int version_ = 0;

@@ -7,6 +7,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <thread>
 
 #include "../test_util.h"
 #include "motion/bvh.h"
@@ -270,4 +271,25 @@ TEST(LibraryReliability, StoredBlobsThatDoNotFitAreRefused) {
   double nan = std::nan("");
   std::memcpy(two.data(), &nan, sizeof nan);
   EXPECT_FALSE(decodeStoredClip(h, 0.1, 2, two, "x").ok());
+}
+
+TEST(LibraryReliability, TwoImportsAtOnceStoreEachClipOnceAndCountHonestly) {
+  MS_REQUIRE_SHARED_DATA();
+  auto dir = ms::test::tempDir("lib-concurrent");
+  fs::create_directories(dir / "in");
+  for (const char* n : {kBowActive, kBowNormal, "dataset-1_walk_normal_001", "dataset-1_kick_normal_001"})
+    fs::copy_file(shared(n), dir / "in" / (std::string(n) + ".bvh"));
+  const std::string db = (dir / "lib.sqlite").string();
+  { ASSERT_TRUE(Library::open(db).ok()); }
+  ImportReport a, b;
+  std::thread ta([&] { a = (*Library::open(db, LibraryMode::readWrite))->import({(dir / "in").string()}); });
+  std::thread tb([&] { b = (*Library::open(db, LibraryMode::readWrite))->import({(dir / "in").string()}); });
+  ta.join();
+  tb.join();
+  EXPECT_TRUE(a.failed.empty() && b.failed.empty());
+  EXPECT_EQ(a.imported + b.imported, 4) << "a clip stored twice, or lost";
+  EXPECT_EQ(a.imported + a.skipped, 4);
+  EXPECT_EQ(b.imported + b.skipped, 4);
+  EXPECT_EQ((*Library::open(db, LibraryMode::readOnly))->info().clips, 4);
+  fs::remove_all(dir);
 }
