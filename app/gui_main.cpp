@@ -22,6 +22,7 @@
 #include "app/gui_retrieval.h"
 #include "app/gui_search.h"
 #include "motion/file_io.h"
+#include "motion/text_limits.h"
 #include "ui/commands.h"
 #include "ui/image_export.h"
 #include "ui/motion_edit.h"
@@ -41,7 +42,7 @@ struct GuiOptions {
   int applyResult = -1;     // --apply-result K: Find motion, choose result K and apply it at start-up
   bool printCanvasView = false;
   int quitAfterFrames = 0, benchFrames = 0, width = 1600, height = 900;
-  double autosaveSeconds = 3;
+  double autosaveSeconds = 1;
   bool noRecovery = false;
 };
 
@@ -170,13 +171,18 @@ int runGui(int argc, char** argv) {
   bool followRootSetting = true;
   int winW = o.width, winH = o.height;
   bool sizeGiven = cli.count("--width") || cli.count("--height");
-  if (auto text = readWholeFile(settingsPath); text && o.quitAfterFrames == 0 && o.benchFrames == 0) {
+  if (auto text = readWholeFile(settingsPath, 1 << 20);
+      text && !checkJsonDepth(*text, settingsPath) && o.quitAfterFrames == 0 && o.benchFrames == 0) {
     auto j = nlohmann::json::parse(*text, nullptr, false);
     if (j.is_object()) {
-      if (!sizeGiven) winW = j.value("width", winW), winH = j.value("height", winH);
-      layout.leftWidth = j.value("left_width", layout.leftWidth);
-      layout.rightFraction = j.value("right_fraction", layout.rightFraction);
-      followRootSetting = j.value("follow_root", followRootSetting);
+      try {  // a value of the wrong type: the defaults, not a crash at start-up
+        if (!sizeGiven) winW = j.value("width", winW), winH = j.value("height", winH);
+        layout.leftWidth = j.value("left_width", layout.leftWidth);
+        layout.rightFraction = j.value("right_fraction", layout.rightFraction);
+        followRootSetting = j.value("follow_root", followRootSetting);
+      } catch (const nlohmann::json::exception& e) {
+        std::fprintf(stderr, "motionsketch: ignoring %s: %s\n", settingsPath.c_str(), e.what());
+      }
     }
   }
 
@@ -312,12 +318,14 @@ int runGui(int argc, char** argv) {
   double last = glfwGetTime();
   while (!glfwWindowShouldClose(window)) {
     double cpu0 = threadCpuSeconds(), wall0 = glfwGetTime();
-    bool busy = state.playing || state.penDown || ui::motionRefining(state) || o.quitAfterFrames > 0 || o.benchFrames > 0;
+    bool busy = state.playing || state.penDown || ui::motionRefining(state) || state.retrievalJob || o.quitAfterFrames > 0 ||
+                o.benchFrames > 0;
     if (busy) glfwPollEvents();
     else glfwWaitEventsTimeout(0.1);  // idle: wake for input or the autosave clock
     if (pen) pen->poll();
     state.now = glfwGetTime();
     ui::advancePlayback(state, state.now - last);
+    ui::pollRetrieval(state);
     last = state.now;
     ImGui_ImplOpenGL3_NewFrame();
     ImGui_ImplGlfw_NewFrame();

@@ -16,8 +16,9 @@ endfunction()
 ms_add_test(test_motion
   SOURCES motion/test_math.cpp motion/test_bvh.cpp motion/test_clip_ops.cpp motion/test_joint_roles.cpp
           motion/test_library.cpp motion/test_gltf_write.cpp motion/test_mirror.cpp motion/test_key_poses.cpp
-  LIBS ms_motion nlohmann_json::nlohmann_json TinyGLTF::TinyGLTF LABELS unit)
-ms_add_test(test_sketch SOURCES sketch/test_document.cpp sketch/test_saved_motion.cpp LIBS ms_sketch nlohmann_json::nlohmann_json LABELS unit)
+          motion/test_library_reliability.cpp motion/test_file_io.cpp motion/test_bvh_limits_layout.cpp
+  LIBS ms_motion nlohmann_json::nlohmann_json TinyGLTF::TinyGLTF SQLite::SQLite3 LABELS unit)
+ms_add_test(test_sketch SOURCES sketch/test_document.cpp sketch/test_saved_motion.cpp sketch/test_document_limits.cpp LIBS ms_sketch nlohmann_json::nlohmann_json LABELS unit)
 
 foreach(sub recon retrieval refine puppet nl ui)
   if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${sub}/CMakeLists.txt")
@@ -29,3 +30,7 @@ endforeach()
 add_test(NAME cli_e2e COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/e2e/cli.sh $<TARGET_FILE:motionsketch> ${MS_SHARED_DIR}
          ${CMAKE_CURRENT_SOURCE_DIR}/data)
 set_tests_properties(cli_e2e PROPERTIES LABELS "e2e" TIMEOUT 600 SKIP_RETURN_CODE 77)
+# kill -9 during imports: the library stays whole and a last import completes it.
+add_test(NAME import_kill_e2e COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/e2e/import_kill.sh $<TARGET_FILE:motionsketch>
+         ${MS_SHARED_DIR} 6)
+set_tests_properties(import_kill_e2e PROPERTIES LABELS "e2e" TIMEOUT 600 SKIP_RETURN_CODE 77)

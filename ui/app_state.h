@@ -4,12 +4,14 @@
 // Canvas pixels have y down; the 3D view is Y up in file units (cm).
 #pragma once
 
+#include <atomic>
 #include <cstdint>
 #include <deque>
 #include <functional>
 #include <memory>
 #include <optional>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "motion/clip.h"
@@ -74,6 +76,19 @@ struct ResultThumbnail {
 struct MotionEditor;  // ui/motion_edit.cpp
 // Set by app/ when a retrieval library is linked; empty until then.
 using RetrieveFunction = std::function<Expected<std::vector<RetrievalResult>>(const SketchDocument&)>;
+
+// A Find-motion search on a worker thread (ui/commands.h startRetrieval):
+// the window keeps drawing; Cancel drops its answer.
+struct RetrievalJob {
+  std::thread worker;
+  std::atomic<bool> done{false};
+  bool cancelled = false;
+  double startedAt = 0;  // AppState::now when started
+  std::optional<Expected<std::vector<RetrievalResult>>> answer;  // written by the worker before `done`
+  ~RetrievalJob() {
+    if (worker.joinable()) worker.join();
+  }
+};
 
 // Histogram search (Search tab): ranked library clips for a query.
 struct HistogramSearchHit {
@@ -158,7 +173,8 @@ struct AppState {
 
   // --- recovery
   std::string recoveryPath;        // autosave target
-  double autosaveSeconds = 3.0;
+  double autosaveSeconds = 1.0;    // at most this much of an edit is lost to a crash
+  bool autosaveAtPenUp = false;    // a stroke ended: autosave now, not at the next interval
   double lastAutosaveTime = 0;     // glfwGetTime clock
   bool autosavedSinceEdit = true;
   std::optional<SketchDocument> recoveryOffer;  // found at start-up, awaiting the user's choice
@@ -212,6 +228,7 @@ struct AppState {
 
   // --- retrieval
   RetrieveFunction retrieve;
+  std::unique_ptr<RetrievalJob> retrievalJob;  // the running search, if any
   std::vector<RetrievalResult> results;
   int chosenResult = -1;
   std::vector<ResultThumbnail> resultThumbnails;  // one per result, filled by runRetrieval

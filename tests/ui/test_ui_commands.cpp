@@ -1,7 +1,9 @@
 // The application state and its commands, headless (no window, no ImGui frame).
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <filesystem>
+#include <thread>
 
 #include "../test_util.h"
 #include "motion/file_io.h"
@@ -126,10 +128,17 @@ TEST(UiCommands, SaveAutosaveAndRecovery) {
   AppState s;
   s.recoveryPath = (dir / "recovery.msketch.json").string();
   s.autosaveSeconds = 2;
+  s.now = 0.5;
+  s.lastAutosaveTime = 0.4;
   drawLine(s, {10, 10}, {50, 60}, 8);
+  // Pen-up saves the stroke at once, not at the next interval.
+  EXPECT_TRUE(autosaveIfDue(s)) << "a finished stroke is autosaved at pen-up";
+  EXPECT_FALSE(autosaveIfDue(s)) << "nothing new to save";
+  setJoint(s, s.layer, SketchJoint::root, {20, 20}, "Place root");  // an edit without pen-up waits for the interval
+  ASSERT_TRUE(s.dirty);
   s.now = 1;
   EXPECT_FALSE(autosaveIfDue(s)) << "not due before autosaveSeconds";
-  s.now = 2.5;
+  s.now = 2.6;
   EXPECT_TRUE(autosaveIfDue(s));
   EXPECT_FALSE(autosaveIfDue(s)) << "nothing new to save";
   // A new session finds it.
@@ -212,4 +221,33 @@ TEST(UiCommands, LibraryPlaybackAndGeneratedTPose) {
   EXPECT_FALSE(s.playing);
   setFrame(s, 1000);
   EXPECT_EQ(s.frame, 40);
+}
+
+TEST(UiCommands, FindMotionRunsOffTheUiThreadAndCanBeCancelled) {
+  AppState s;
+  ASSERT_TRUE(openDocument(s, std::string(MS_UI_TEST_DATA) + "/wave.msketch.json"));
+  std::atomic<int> calls{0};
+  s.retrieve = [&calls](const SketchDocument&) -> Expected<std::vector<RetrievalResult>> {
+    ++calls;
+    RetrievalResult r;
+    r.clipIndex = -1;  // no library clip: results shown without a preview
+    r.score = 1.5;
+    return std::vector<RetrievalResult>{r};
+  };
+  startRetrieval(s);
+  ASSERT_TRUE(s.retrievalJob);
+  EXPECT_TRUE(retrievalRunning(s));
+  startRetrieval(s);  // one search at a time
+  while (s.retrievalJob) pollRetrieval(s), std::this_thread::yield();
+  EXPECT_EQ(calls.load(), 1);
+  ASSERT_EQ(s.results.size(), 1u);
+  EXPECT_EQ(s.results[0].score, 1.5);
+  // Cancelled: its answer is dropped.
+  s.results.clear();
+  startRetrieval(s);
+  cancelRetrieval(s);
+  EXPECT_FALSE(retrievalRunning(s));
+  while (s.retrievalJob) pollRetrieval(s), std::this_thread::yield();
+  EXPECT_EQ(calls.load(), 2);
+  EXPECT_TRUE(s.results.empty());
 }
