@@ -1,5 +1,5 @@
-// Side tabs: Sketch (the workflow) and the three tabs later issues fill.
-// Until then each says plainly what it will do.
+// Side tabs: Sketch (the workflow), Glove (ui/glove_tab.cpp), Script
+// (ui/script_tab.cpp) and Search (below).
 #include <imgui.h>
 
 #include <algorithm>
@@ -11,19 +11,6 @@
 #include "ui/script_tab.h"
 
 namespace ms::ui {
-
-namespace {
-void placeholder(const char* title, const char* what, const char* status) {
-  ImGui::Spacing();
-  ImGui::TextColored(ImVec4(0.95f, 0.8f, 0.45f, 1), "%s", title);
-  ImGui::Separator();
-  ImGui::TextWrapped("%s", what);
-  ImGui::Spacing();
-  ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
-  ImGui::TextWrapped("%s", status);
-  ImGui::PopStyleColor();
-}
-}  // namespace
 
 // Four histograms (l_wrist, r_wrist, l_ankle, r_ankle) of `h` (4 x division).
 static void histogramPlots(const char* id, const std::vector<float>& h, int division, float width) {
@@ -105,7 +92,7 @@ static void drawSearchTab(AppState& s) {
     ImGui::SetNextItemWidth(-1);
     if (ImGui::InputTextWithHint("##takepath", "path of a take (.bvh)", buf, sizeof buf)) t.takePath = buf;
     if (ImGui::IsItemHovered())
-      ImGui::SetTooltip("A recorded take outside the library, as BVH (the Glove tab's takes, once it records)");
+      ImGui::SetTooltip("A recorded take outside the library, as BVH (a take the Glove tab recorded)");
   } else if (!t.queryFromResult) {
     const char* cur = t.query.clipIndex >= 0 && t.query.clipIndex < int(s.clips.size())
                           ? s.clips[t.query.clipIndex].name.c_str() : "(pick a clip)";

@@ -21,14 +21,20 @@ shot() { import -window root "$OUTDIR/$1.png" || fail "screenshot $1"; echo "scr
 shot script_0_open
 
 # The script box (left panel, under the tab's words): select all, type anew.
-xdotool mousemove --sync 160 215 click 1; sleep 0.3
-xdotool key ctrl+a; sleep 0.1
+xdotool mousemove --sync 160 215 click 1; sleep 0.8
+xdotool key ctrl+a; sleep 0.4
+xdotool key Delete; sleep 0.4
+# The box empty whatever ctrl+a did: the caret to the end, then back over all of it.
+xdotool key ctrl+End; sleep 0.2
+xdotool key --repeat 160 --delay 15 BackSpace; sleep 1
 xdotool type --delay 15 "Jack walks to Neo. Jack punches Neo angrily. Neo thinks."
 sleep 0.3
-# "Make animation" under the box.
+# "Make animation" under the box; wait for the report it adds (the tab may
+# have made the default script's animation at start-up).
+before=$(grep -c "Script: [0-9]* query frames" "$LOG")
 xdotool mousemove --sync 68 293 click 1
-for _ in $(seq 1 100); do
-  grep -q "Script: [0-9]* query frames" "$LOG" && break
+for _ in $(seq 1 300); do
+  [ "$(grep -c "Script: [0-9]* query frames" "$LOG")" -gt "$before" ] && break
   kill -0 $APP_PID 2>/dev/null || fail "the program exited"
   sleep 0.1
 done

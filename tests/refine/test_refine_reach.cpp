@@ -168,7 +168,11 @@ TEST(RefineReach, LinesOnTheTorsoAreFollowed) {
   };
   for (const Case& k : cases) {
     auto c = test::makeRefineCase(k.a, k.b, k.lines, k.yaw);
+    // Drawn from another performer's proportions, the default would read the
+    // figures in them (refine/posture.h) and leave the lines as drawn by
+    // design; this test is about the lines' freedoms, met where drawn.
     RefineOptions on, off;
+    on.posture.reading = off.posture.reading = FigureReading::Positions;
     off.freeTorsoForTorsoLines = false;
     auto freed = refineSegment(c.source, c.roles, c.sketch, c.camera, on);
     auto fixed = refineSegment(c.source, c.roles, c.sketch, c.camera, off);
