@@ -36,6 +36,7 @@
 #include "motion/bvh.h"
 #include "motion/clip_ops.h"
 #include "motion/forward_kinematics.h"
+#include "motion/mirror.h"
 #include "refine/metrics.h"
 #include "bench/refine_knobs.h"
 #include "refine/refine.h"
@@ -347,7 +348,9 @@ int main(int argc, char** argv) {
     for (const auto& c : clips)
       if (c.name == chosen->clip) a = &c;
     Clip segA = subClip(*a, chosen->startFrame, chosen->endFrame);
-    cj["refined"] = {{"clip", chosen->clip}, {"frames", {chosen->startFrame, chosen->endFrame}}};
+    if (chosen->mirrored) segA = mirrorClip(segA);  // the result is the segment's mirror image
+    cj["refined"] = {{"clip", chosen->clip}, {"frames", {chosen->startFrame, chosen->endFrame}},
+                     {"mirrored", chosen->mirrored}};
     auto r = refineSegment(segA, *roles, doc, chosen->camera, def);
     RefineOptions base = def;
     base.method = RefineMethod::PaperPerFrame;
