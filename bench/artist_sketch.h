@@ -86,18 +86,18 @@ inline Clip withArtistProportions(const Clip& clip, const JointRoles& roles, con
 }
 
 struct DrawingOptions {
-  double artistShare = 0.75;   // share of drawings with the artist's own proportions (else the skeleton's)
-  double mirrorShare = 0.5;    // share of performances drawn as their mirror image
-  double figureJitterPx = 4;   // per drawn joint (1000 px high figure)
-  double boneError = 0.08;     // each drawn bone's length off by up to this fraction
-  double lineWobblePx = 2;     // a hand's low-frequency wobble on the lines (refine/pen_wobble.h)
+  double artistShare = 0.75;  // share of drawings with the artist's own proportions (else the skeleton's)
+  double mirrorShare = 0.5;   // share of performances drawn as their mirror image
+  double figureJitterPx = 4;  // per drawn joint (1000 px high figure)
+  double boneError = 0.08;    // each drawn bone's length off by up to this fraction
+  double lineWobblePx = 2;    // a hand's low-frequency wobble on the lines (refine/pen_wobble.h)
   int minFrames = 40, maxFrames = 90;
 };
 
 struct Drawing {
   SketchDocument doc;
-  Clip truth;              // the performance drawn (mirrored when `mirrored`), skeleton proportions
-  std::string clip;        // the library clip it came from
+  Clip truth;        // the performance drawn (mirrored when `mirrored`), skeleton proportions
+  std::string clip;  // the library clip it came from
   int startFrame = 0, endFrame = 0;
   bool mirrored = false, artist = false;
   ArtistStyle style;
@@ -135,14 +135,15 @@ inline Drawing drawPerformance(const Clip& b, const JointRoles& roles, std::mt19
   const SketchCamera cam = cameraForClip(seg, 0, d.yawDegrees, d.elevationDegrees, 1000.0);
   const Clip drawn = d.artist ? withArtistProportions(seg, roles, d.style) : seg;
   std::vector<std::pair<double, SketchJoint>> travel;
-  for (SketchJoint j : {SketchJoint::root, SketchJoint::l_wrist, SketchJoint::r_wrist, SketchJoint::l_ankle,
-                        SketchJoint::r_ankle})
+  for (SketchJoint j :
+       {SketchJoint::root, SketchJoint::l_wrist, SketchJoint::r_wrist, SketchJoint::l_ankle, SketchJoint::r_ankle})
     travel.push_back({-polylineLength(projectedPath(drawn, roles[j], cam)), j});
   std::sort(travel.begin(), travel.end());
   d.lines = {travel[0].second, travel[1].second};
   d.doc = sketchFromClip(drawn, roles, cam, d.lines);
   const SketchDocument clean = d.doc;
-  for (Figure* f : {&d.doc.tpose, &d.doc.initial, &d.doc.closing}) addFigureNoise(*f, rng, o.boneError, o.figureJitterPx);
+  for (Figure* f : {&d.doc.tpose, &d.doc.initial, &d.doc.closing})
+    addFigureNoise(*f, rng, o.boneError, o.figureJitterPx);
   // Each line is drawn on from the figures' joints as drawn.
   for (Trajectory& tr : d.doc.trajectories) {
     if (tr.points.size() < 2) continue;

@@ -55,11 +55,16 @@ int main(int argc, char** argv) {
   bench::DrawingOptions drawing;
   std::vector<std::string> readings = {"proportions", "positions", "paper"};
   for (int i = 1; i + 1 < argc; ++i) {
-    if (!std::strcmp(argv[i], "--cases")) cases = std::atoi(argv[++i]);
-    else if (!std::strcmp(argv[i], "--seed")) seed = unsigned(std::atol(argv[++i]));
-    else if (!std::strcmp(argv[i], "--data")) data = argv[++i];
-    else if (!std::strcmp(argv[i], "--artist-share")) drawing.artistShare = std::atof(argv[++i]);
-    else if (!std::strcmp(argv[i], "--mirror-share")) drawing.mirrorShare = std::atof(argv[++i]);
+    if (!std::strcmp(argv[i], "--cases"))
+      cases = std::atoi(argv[++i]);
+    else if (!std::strcmp(argv[i], "--seed"))
+      seed = unsigned(std::atol(argv[++i]));
+    else if (!std::strcmp(argv[i], "--data"))
+      data = argv[++i];
+    else if (!std::strcmp(argv[i], "--artist-share"))
+      drawing.artistShare = std::atof(argv[++i]);
+    else if (!std::strcmp(argv[i], "--mirror-share"))
+      drawing.mirrorShare = std::atof(argv[++i]);
     else if (!std::strcmp(argv[i], "--readings")) {
       readings.clear();
       std::stringstream ss(argv[++i]);
@@ -90,9 +95,13 @@ int main(int argc, char** argv) {
     return 2;
   }
   std::mt19937 rng(seed);
-  nlohmann::json out = {{"benchmark", "drawings"}, {"seed", seed}, {"artist_share", drawing.artistShare},
-                        {"mirror_share", drawing.mirrorShare}, {"figure_jitter_px", drawing.figureJitterPx},
-                        {"bone_error", drawing.boneError}, {"line_wobble_px", drawing.lineWobblePx},
+  nlohmann::json out = {{"benchmark", "drawings"},
+                        {"seed", seed},
+                        {"artist_share", drawing.artistShare},
+                        {"mirror_share", drawing.mirrorShare},
+                        {"figure_jitter_px", drawing.figureJitterPx},
+                        {"bone_error", drawing.boneError},
+                        {"line_wobble_px", drawing.lineWobblePx},
                         {"cases", nlohmann::json::array()}};
   std::map<std::string, Tally> tally;
   int retrieved = 0, top1 = 0, top5 = 0;
@@ -106,8 +115,12 @@ int main(int argc, char** argv) {
     RetrievalOptions ro;
     ro.top = 5;
     auto res = retriever.retrieve(d.doc, ro);
-    nlohmann::json cj = {{"sketch_from", b.name}, {"frames", {d.startFrame, d.endFrame}}, {"mirrored", d.mirrored},
-                         {"artist", d.artist}, {"yaw_deg", d.yawDegrees}, {"elevation_deg", d.elevationDegrees},
+    nlohmann::json cj = {{"sketch_from", b.name},
+                         {"frames", {d.startFrame, d.endFrame}},
+                         {"mirrored", d.mirrored},
+                         {"artist", d.artist},
+                         {"yaw_deg", d.yawDegrees},
+                         {"elevation_deg", d.elevationDegrees},
                          {"lines", {sketchJointName(d.lines[0]), sketchJointName(d.lines[1])}}};
     if (d.artist)
       cj["style"] = {{"legs", d.style.legs}, {"arms", d.style.arms}, {"torso", d.style.torso},
@@ -124,7 +137,8 @@ int main(int argc, char** argv) {
     for (const RetrievalResult& r : *res) inTop5 = inTop5 || bench::actionClass(r.clip) == want;
     top5 += inTop5;
     const RetrievalResult& chosen = res->front();
-    cj["retrieved"] = {{"clip", chosen.clip}, {"frames", {chosen.startFrame, chosen.endFrame}}, {"mirrored", chosen.mirrored}};
+    cj["retrieved"] = {
+        {"clip", chosen.clip}, {"frames", {chosen.startFrame, chosen.endFrame}}, {"mirrored", chosen.mirrored}};
     const Clip* a = nullptr;
     for (const auto& c : clips)
       if (c.name == chosen.clip) a = &c;
@@ -138,8 +152,10 @@ int main(int argc, char** argv) {
     const double floor = *std::min_element(lowSource.begin(), lowSource.end());
     for (const std::string& name : readings) {
       RefineOptions o;
-      if (name == "positions") o.posture.reading = FigureReading::Positions;
-      else if (name == "paper") o.posture.reading = FigureReading::Paper;
+      if (name == "positions")
+        o.posture.reading = FigureReading::Positions;
+      else if (name == "paper")
+        o.posture.reading = FigureReading::Paper;
       auto r = refineSegment(segA, *roles, d.doc, chosen.camera, o);
       if (!r) {
         cj[name] = {{"error", r.error().str()}};
@@ -161,11 +177,16 @@ int main(int argc, char** argv) {
       t.linePx.push_back(m.trajectoryErrorPx), t.readLinePx.push_back(m.readTrajectoryErrorPx);
       t.angle.push_back(angle), t.ms.push_back(r->timing.totalMs);
       t.jitterRatio.push_back(m.jitter / std::max(m.sourceJitter, 1e-12));
-      cj[name] = {{"pose_error_deg", pose}, {"lowest_joint_lift_cm", lift}, {"below_floor_cm", below},
-                  {"end_px", std::max(m.initialErrorPx, m.closingErrorPx)}, {"trajectory_px", m.trajectoryErrorPx},
-                  {"read_trajectory_px", m.readTrajectoryErrorPx}, {"bone_angle_deg", angle},
+      cj[name] = {{"pose_error_deg", pose},
+                  {"lowest_joint_lift_cm", lift},
+                  {"below_floor_cm", below},
+                  {"end_px", std::max(m.initialErrorPx, m.closingErrorPx)},
+                  {"trajectory_px", m.trajectoryErrorPx},
+                  {"read_trajectory_px", m.readTrajectoryErrorPx},
+                  {"bone_angle_deg", angle},
                   {"unmet_bones", m.initialAgreement.unmet.size() + m.closingAgreement.unmet.size()},
-                  {"jitter_vs_source", m.jitter / std::max(m.sourceJitter, 1e-12)}, {"ms", r->timing.totalMs}};
+                  {"jitter_vs_source", m.jitter / std::max(m.sourceJitter, 1e-12)},
+                  {"ms", r->timing.totalMs}};
     }
     out["cases"].push_back(cj);
     std::fprintf(stderr, "\r%d/%d", q + 1, cases);

@@ -23,7 +23,8 @@ std::string counterpartName(const std::string& n) {
     const std::string f = from;
     if (const size_t at = n.find(f); at != std::string::npos) return n.substr(0, at) + to + n.substr(at + f.size());
   }
-  for (const auto& [from, to] : {std::pair{"L_", "R_"}, std::pair{"R_", "L_"}, std::pair{"l_", "r_"}, std::pair{"r_", "l_"}})
+  for (const auto& [from, to] :
+       {std::pair{"L_", "R_"}, std::pair{"R_", "L_"}, std::pair{"l_", "r_"}, std::pair{"r_", "l_"}})
     if (n.rfind(from, 0) == 0) return to + n.substr(2);
   return "";
 }

@@ -496,7 +496,9 @@ PostureReport adjustPosture(Clip& clip, int frame, const JointRoles& roles, cons
   // to adaptiveLimitMaxDegrees) and solve on from where the last solve
   // stopped. Joints the figure does not press keep the box of `limit`.
   const double step = o.adaptiveLimitStepDegrees * M_PI / 180.0;
-  auto errorNow = [&] {  // reads only `frame` (the other end may be adjusted on another thread)
+  // The adjusted frame alone, as the solve has it now (reads only `frame`:
+  // the other end may be adjusted on another thread).
+  auto trialFrame = [&] {
     Clip trial;
     trial.skeleton = clip.skeleton;
     trial.frameCount = 1;
@@ -504,22 +506,18 @@ PostureReport adjustPosture(Clip& clip, int frame, const JointRoles& roles, cons
     trial.translations.assign(clip.translations.begin() + frame * J, clip.translations.begin() + (frame + 1) * J);
     trial.rotations.assign(clip.rotations.begin() + frame * J, clip.rotations.begin() + (frame + 1) * J);
     applyFrameDeltas(trial, 0, root, active, d);
-    return figureErrorPx(trial, 0, roles, fig, camera);
+    return trial;
   };
-  // Under the Proportions reading the figure is reached when every drawn
-  // bone is within its tolerance.
-  auto unmetBones = [&] {
-    Clip trial;
-    trial.skeleton = clip.skeleton;
-    trial.frameCount = 1;
-    const size_t J = size_t(clip.jointCount());
-    trial.translations.assign(clip.translations.begin() + frame * J, clip.translations.begin() + (frame + 1) * J);
-    trial.rotations.assign(clip.rotations.begin() + frame * J, clip.rotations.begin() + (frame + 1) * J);
-    applyFrameDeltas(trial, 0, root, active, d);
-    return figureAgreement(trial, 0, roles, fig, *drawing.tpose, camera, drawing.imprecision).unmet.size();
+  // The figure is reached when its joints are within adaptiveLimitAbovePx,
+  // or under the Proportions reading when every drawn bone is within its tolerance.
+  auto reached = [&] {
+    const Clip trial = trialFrame();
+    if (byProportions)
+      return figureAgreement(trial, 0, roles, fig, *drawing.tpose, camera, drawing.imprecision).unmet.empty();
+    return figureErrorPx(trial, 0, roles, fig, camera) <= o.adaptiveLimitAbovePx;
   };
   for (int round = 0; round < o.adaptiveLimitRounds && widest > limit && step > 0; ++round) {
-    if (byProportions ? unmetBones() == 0 : errorNow() <= o.adaptiveLimitAbovePx) break;
+    if (reached()) break;
     int widened = 0;
     for (int j = 0; j < s.jointCount(); ++j) {
       if (!active[j]) continue;

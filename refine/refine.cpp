@@ -328,7 +328,8 @@ Expected<RefineResult> refineSegment(const Clip& source, const JointRoles& roles
         trajectoryErrorPx(r.clip, source, roles, read, camera, o.lineTiming, o.keptLineTimes);
   else
     r.metrics.readTrajectoryErrorPx = r.metrics.trajectoryErrorPx;
-  r.metrics.initialAgreement = figureAgreement(r.clip, 0, roles, sketch.initial, sketch.tpose, camera, drawing.imprecision);
+  r.metrics.initialAgreement =
+      figureAgreement(r.clip, 0, roles, sketch.initial, sketch.tpose, camera, drawing.imprecision);
   r.metrics.closingAgreement =
       figureAgreement(r.clip, last, roles, sketch.closing, sketch.tpose, camera, drawing.imprecision);
   // Where each frame was along each line (what an edit keeps; remembered

@@ -14,10 +14,10 @@ namespace ms {
 // drawn length over the same bone's length in the T-pose (1 = in the image
 // plane; the artist's proportions cancel).
 struct DrawnBone {
-  Vec2 direction;                // unit, canvas (y down)
-  double foreshortening = 1;     // drawn length / T-pose length, >= 0 (a hand may draw it over 1)
-  double lengthPx = 0;           // drawn length in the posture
-  double tposeLengthPx = 0;      // drawn length in the T-pose
+  Vec2 direction;             // unit, canvas (y down)
+  double foreshortening = 1;  // drawn length / T-pose length, >= 0 (a hand may draw it over 1)
+  double lengthPx = 0;        // drawn length in the posture
+  double tposeLengthPx = 0;   // drawn length in the T-pose
 };
 
 // The bone parent -> child of `figure` read against `tpose`; none when a
