@@ -131,7 +131,8 @@ TEST(SketchCli, RetrieveAndRefineSayMirrored) {
   EXPECT_EQ(j["results"][0]["mirrored"], true);
   CliRun plain = run("retrieve " + path + " --db " + db + " --top 5 --no-mirrored --json", dir);
   ASSERT_EQ(plain.status, 0) << plain.err;
-  for (const auto& x : nlohmann::json::parse(plain.out)["results"]) EXPECT_EQ(x["mirrored"], false);
+  const nlohmann::json plainJson = nlohmann::json::parse(plain.out);  // alive through the loop
+  for (const auto& x : plainJson["results"]) EXPECT_EQ(x["mirrored"], false);
   const std::string out = (dir / "refined.bvh").string();
   CliRun ref = run("refine " + path + " --db " + db + " --out " + out + " --json", dir);
   ASSERT_EQ(ref.status, 0) << ref.err;
