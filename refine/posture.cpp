@@ -179,27 +179,6 @@ struct DrawnBoneResidual {
   }
 };
 
-// Where the root stands on the canvas: r = w (Pi(root) - s')   [2, px]
-// (the body's height is held by RootHeightResidual and the feet, so a root
-// drawn higher or lower is met by moving in depth, or left).
-struct RootPlaceResidual {
-  static constexpr int kResiduals = 2;
-  Chain chain;  // to the root
-  CameraParams camera;
-  double target[2] = {0, 0};
-  double weight = 0;
-  template <typename T>
-  bool operator()(T const* const* p, T* r) const {
-    std::array<T, 3 * kMaxChainLinks> P;
-    chainPositions(chain, p, P.data());
-    T c[2];
-    camera.project(&P[3 * (chain.links.size() - 1)], c);
-    r[0] = T(weight) * (c[0] - T(target[0]));
-    r[1] = T(weight) * (c[1] - T(target[1]));
-    return true;
-  }
-};
-
 // The body keeps its height: r = w dt.y   [1, cm] on the translation delta.
 struct RootHeightResidual {
   double weight = 0;
@@ -264,10 +243,11 @@ int addDrawnFigureTerms(ceres::Problem& problem, FrameDeltas& d, const Clip& cli
   }
   if (fig.has(SketchJoint::root) && o.joint > 0) {
     Chain c = buildChain(clip, frame, root, root, active);
-    const int blocks = chainBlockCount(c);
     auto params = chainBlocks(d, c);
-    const Vec2 at = fig.at(SketchJoint::root);
-    problem.AddResidualBlock(makeChainCost(RootPlaceResidual{std::move(c), cam, {at.x, at.y}, o.joint}, blocks),
+    // Where the root stands on the canvas; the body's height is held by
+    // RootHeightResidual and the feet, so a root drawn higher or lower is met
+    // by moving in depth, or left.
+    problem.AddResidualBlock(ProjectedJointResidual::Create(std::move(c), cam, fig.at(SketchJoint::root), o.joint),
                              nullptr, params);
     problem.AddResidualBlock(new ceres::AutoDiffCostFunction<RootHeightResidual, 1, 3>(
                                  new RootHeightResidual{o.bodyHeight}),
