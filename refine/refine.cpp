@@ -116,6 +116,32 @@ DrawingImprecision drawingImprecision(const Figure& tpose, const Clip& source, c
 // See refineSegment: a T-pose this close to the skeleton's proportions is a projection of it.
 constexpr double kProjectionAgreement = 0.02;
 
+// How refineSegment reads the drawing: the figure reading, the drawing's
+// imprecision and the camera. Read in the drawing's proportions, the camera's
+// scale is the T-pose's: it is not grown to make a drawn bone reachable. A
+// T-pose whose bones keep the skeleton's proportions to within
+// kProjectionAgreement (RMS of each bone's drawn over 3D length against their
+// mean) is a projection of this skeleton, drawn to the pixel: its joints are
+// read where they are drawn (FigureReading::Positions).
+struct DrawingRead {
+  FigureReading reading = FigureReading::Proportions;
+  DrawingImprecision imprecision;
+  SketchCamera camera;
+};
+DrawingRead readDrawing(const Clip& source, const JointRoles& roles, const SketchDocument& sketch,
+                        const SketchCamera& givenCamera, const RefineOptions& o) {
+  DrawingRead d;
+  double skeletonAgreement = 0;
+  d.imprecision = drawingImprecision(sketch.tpose, source, roles, &skeletonAgreement);
+  d.reading = o.posture.reading == FigureReading::Proportions && skeletonAgreement <= kProjectionAgreement
+                  ? FigureReading::Positions
+                  : o.posture.reading;
+  d.camera = d.reading == FigureReading::Proportions ? placedOnRoots(source, roles, sketch, givenCamera)
+             : o.growCameraToReach                  ? cameraReachingSketch(source, roles, sketch, givenCamera)
+                                                    : givenCamera;
+  return d;
+}
+
 // Where a frame puts a joint below the floor by more than `slack`, the body
 // is raised by the depth (eased in and out over a few frames), never lowered.
 void liftAboveFloor(Clip& clip, double floor, double slack, int root) {
@@ -223,22 +249,10 @@ Expected<RefineResult> refineSegment(const Clip& source, const JointRoles& roles
   // more than 3 px off in half of 160 held-out cases (up to 44 px: dashes, runs).
   Clip segment = source;
   lowPassClip(segment, o.sourceLowPassHz);
-  // Read in the drawing's proportions, the camera's scale is the T-pose's:
-  // it is not grown to make a drawn bone reachable. A T-pose whose bones
-  // keep the skeleton's proportions to within kProjectionAgreement (RMS of
-  // each bone's drawn over 3D length against their mean) is a projection of
-  // this skeleton, drawn to the pixel: its joints are read where they are
-  // drawn (FigureReading::Positions).
-  double skeletonAgreement = 0;
-  const DrawingImprecision imprecision = drawingImprecision(sketch.tpose, source, roles, &skeletonAgreement);
-  const FigureReading reading = o.posture.reading == FigureReading::Proportions &&
-                                        skeletonAgreement <= kProjectionAgreement
-                                    ? FigureReading::Positions
-                                    : o.posture.reading;
+  const DrawingRead drawn = readDrawing(source, roles, sketch, givenCamera, o);
+  const FigureReading reading = drawn.reading;
   const bool byProportions = reading == FigureReading::Proportions;
-  const SketchCamera camera = byProportions            ? placedOnRoots(source, roles, sketch, givenCamera)
-                              : o.growCameraToReach ? cameraReachingSketch(source, roles, sketch, givenCamera)
-                                                    : givenCamera;
+  const SketchCamera& camera = drawn.camera;
   const Skeleton& s = *segment.skeleton;
   const int root = roles[SketchJoint::root];
   std::vector<refine_detail::TrajectoryTarget> targets;
@@ -282,7 +296,7 @@ Expected<RefineResult> refineSegment(const Clip& source, const JointRoles& roles
   const std::vector<FootHold> holdsFirst = holdsAt(0), holdsLast = holdsAt(last);
   PostureDrawing drawing;
   drawing.tpose = &sketch.tpose;
-  drawing.imprecision = imprecision;
+  drawing.imprecision = drawn.imprecision;
   if (o.plantFeet) drawing.floorHeight = sourceFloor(source);
   PostureReport closing;
   auto closingPosture = [&] {
