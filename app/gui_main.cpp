@@ -17,6 +17,7 @@
 
 #include "app/gui.h"
 #include "app/gui_bench.h"
+#include "app/gui_key_queue.h"
 #include "app/gui_layer_cache.h"
 #include "app/gui_pen.h"
 #include "app/gui_retrieval.h"
@@ -61,7 +62,25 @@ std::string stateDir() {
 struct WindowContext {
   ui::AppState* state = nullptr;
   PenInput* pen = nullptr;
+  KeyQueue keys;  // key and text events on their way to ImGui's callbacks
+  GLFWkeyfun imguiKey = nullptr;
+  GLFWcharfun imguiChar = nullptr;
 };
+
+void queueKey(GLFWwindow* w, int key, int scancode, int action, int mods) {
+  static_cast<WindowContext*>(glfwGetWindowUserPointer(w))->keys.push({false, key, scancode, action, mods, 0});
+}
+void queueChar(GLFWwindow* w, unsigned codepoint) {
+  static_cast<WindowContext*>(glfwGetWindowUserPointer(w))->keys.push({true, 0, 0, 0, 0, codepoint});
+}
+// This frame's share of the queued key and text events, to ImGui (which
+// chains the keys to onKey).
+void deliverKeys(GLFWwindow* w, WindowContext& ctx) {
+  ctx.keys.deliverFrame([&](const KeyEvent& e) {
+    if (e.character && ctx.imguiChar) ctx.imguiChar(w, e.codepoint);
+    else if (!e.character && ctx.imguiKey) ctx.imguiKey(w, e.key, e.scancode, e.action, e.mods);
+  });
+}
 
 void onCursor(GLFWwindow* w, double x, double y) {
   auto* ctx = static_cast<WindowContext*>(glfwGetWindowUserPointer(w));
@@ -211,7 +230,9 @@ int runGui(int argc, char** argv) {
   GlLayerCache inkCache;
   state.inkCache = &inkCache;
   auto pen = PenInput::open();
-  WindowContext ctx{&state, pen.get()};
+  WindowContext ctx;
+  ctx.state = &state;
+  ctx.pen = pen.get();
   glfwSetWindowUserPointer(window, &ctx);
   // Our callbacks first: ImGui's backend chains to them.
   glfwSetCursorPosCallback(window, onCursor);
@@ -224,6 +245,8 @@ int runGui(int argc, char** argv) {
   applyStyle(layout.uiScale);
   loadFont(layout.uiScale);
   ImGui_ImplGlfw_InitForOpenGL(window, true);
+  ctx.imguiKey = glfwSetKeyCallback(window, queueKey);
+  ctx.imguiChar = glfwSetCharCallback(window, queueChar);
   ImGui_ImplOpenGL3_Init("#version 330 core");
 
   state.savePath = o.savePath;
@@ -319,7 +342,7 @@ int runGui(int argc, char** argv) {
   while (!glfwWindowShouldClose(window)) {
     double cpu0 = threadCpuSeconds(), wall0 = glfwGetTime();
     bool busy = state.playing || state.penDown || ui::motionRefining(state) || state.retrievalJob || o.quitAfterFrames > 0 ||
-                o.benchFrames > 0;
+                o.benchFrames > 0 || ctx.keys.pending() > 0;
     if (busy) glfwPollEvents();
     else glfwWaitEventsTimeout(0.1);  // idle: wake for input or the autosave clock
     if (pen) pen->poll();
@@ -327,6 +350,7 @@ int runGui(int argc, char** argv) {
     ui::advancePlayback(state, state.now - last);
     ui::pollRetrieval(state);
     last = state.now;
+    deliverKeys(window, ctx);
     ImGui_ImplOpenGL3_NewFrame();
     ImGui_ImplGlfw_NewFrame();
     ImGui::NewFrame();

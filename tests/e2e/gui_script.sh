@@ -22,13 +22,12 @@ shot script_0_open
 
 # The script box (left panel, under the tab's words): select all, type anew.
 xdotool mousemove --sync 160 215 click 1; sleep 0.8
-xdotool key ctrl+a; sleep 0.4
-xdotool key Delete; sleep 0.4
-# The box empty whatever ctrl+a did: the caret to the end, then back over all of it.
-xdotool key ctrl+End; sleep 0.2
-xdotool key --repeat 160 --delay 15 BackSpace; sleep 1
+# Quick taps, as xdotool sends them: the program must see each one even when
+# a frame is slow (app/gui_key_queue.h).
+xdotool key ctrl+a; sleep 0.6
+xdotool key Delete; sleep 0.6
 xdotool type --delay 15 "Jack walks to Neo. Jack punches Neo angrily. Neo thinks."
-sleep 0.3
+sleep 1
 # "Make animation" under the box; wait for the report it adds (the tab may
 # have made the default script's animation at start-up).
 before=$(grep -c "Script: [0-9]* query frames" "$LOG")
