@@ -676,233 +676,278 @@ std::vector<std::string> adverbsBefore(const Context& c, const Sentence& s, cons
 
 // ---- the whole script ---------------------------------------------------
 
-Expected<Understanding> understandScript(const std::string& text, Scene& scene, const LinkParser& parser,
-                                         const Lexicon& lexicon, const UnderstandOptions& options) {
-  Understanding u;
-  std::vector<Sentence> sentences = splitSentences(text);
-  std::vector<Entity> entities = sceneEntities(scene);
-  Context c{lexicon, entities, options};
-  Discourse d;
-  for (const auto& ch : scene.characters)
-    if (!ch.holding.empty())
-      for (size_t e = 0; e < entities.size(); ++e)
-        if (!entities[e].character && entities[e].name == ch.holding)
-          d.holding[int(&ch - &scene.characters[0])] = int(e);
-  std::vector<StepInfo> steps;
-  int stepIndex = 0;
-  for (size_t si = 0; si < sentences.size(); ++si) {
-    Sentence& s = sentences[si];
+namespace {
+
+// A scene made from the text: capitalised words before a verb become characters.
+void addImplicitCharacters(Sentence& s, Scene& scene, std::vector<Entity>& entities, const Lexicon& lexicon) {
+  for (size_t t = 0; t < s.tokens.size(); ++t) {
+    Token& k = s.tokens[t];
+    if (k.entity >= 0 || k.punctuation || !std::isupper(static_cast<unsigned char>(k.text[0]))) continue;
+    if (isFunctionWord(k.lower) || words::isTemporalAdverb(k.lower) || k.lower.ends_with("ly")) continue;
+    if (t == 0 && (lexicon.is(k.lower, WordClass::verb) || lexicon.is(k.lower, WordClass::adverb)) &&
+        !lexicon.is(k.lower, WordClass::noun))
+      continue;
+    SceneCharacter ch;
+    ch.name = k.text;
+    ch.position = {2.0 * double(scene.characters.size()), 0, 0};
+    scene.characters.push_back(ch);
+    entities = sceneEntities(scene);
     markEntities(s, entities);
-    if (scene.implicit) {
-      // A scene made from the text: capitalised words before a verb become characters.
-      for (size_t t = 0; t < s.tokens.size(); ++t) {
-        Token& k = s.tokens[t];
-        if (k.entity >= 0 || k.punctuation || !std::isupper(static_cast<unsigned char>(k.text[0]))) continue;
-        if (isFunctionWord(k.lower) || words::isTemporalAdverb(k.lower) || k.lower.ends_with("ly")) continue;
-        if (t == 0 && (lexicon.is(k.lower, WordClass::verb) || lexicon.is(k.lower, WordClass::adverb)) &&
-            !lexicon.is(k.lower, WordClass::noun))
-          continue;
-        SceneCharacter ch;
-        ch.name = k.text;
-        ch.position = {2.0 * double(scene.characters.size()), 0, 0};
-        scene.characters.push_back(ch);
-        entities = sceneEntities(scene);
-        markEntities(s, entities);
-      }
-    }
-    Parsed p = parseSentence(s, parser, lexicon);
-    SentenceAnalysis an(c, s, p, d, int(si));
+  }
+}
+
+// Why clause k is not made into motion (empty: it is an action): an
+// intention's object, a state, a non-action verb (by the word lists, or by
+// WordNet: its most frequent sense is mental or a state, and none of its
+// first senses is a bodily motion or contact), an aspectual verb framing
+// the next, an object as subject.
+std::string notAnAction(const std::vector<Clause>& clauses, size_t k, const Sentence& s, const Context& c) {
+  const Clause& cl = clauses[k];
+  const bool known = c.options.knownMotion && c.options.knownMotion(cl.lemma);
+  if (cl.infinitiveOf >= 0 && words::isIntention(clauses[cl.infinitiveOf].lemma))
+    return "not done: what \"" + clauses[cl.infinitiveOf].lemma + "\" is about";
+  if (cl.stateBe) return "a state of the scene (\"" + s.text + "\"), not an action";
+  if (const char* why = words::nonActionReason(cl.lemma)) {
+    if (!known) return std::string("\"") + cl.lemma + "\": " + why;
+  } else if (!known && !cl.doIt) {
+    auto fields = c.lex.verbFields(cl.lemma, 3);
+    std::string field = fields.empty() ? "" : fields[0];
+    bool physical = false;
+    for (const auto& f : fields)
+      physical = physical || f == "body" || f == "contact" || f == "motion" || f == "possession" ||
+                 f == "competition" || f == "consumption" || f == "creation";
+    if ((field == "cognition" || field == "emotion" || field == "stative") && !physical)
+      return "\"" + cl.lemma + "\": WordNet files it under verb." + field + ", not a motion";
+  }
+  const bool governsInfinitive = k + 1 < clauses.size() && clauses[k + 1].infinitiveOf == int(k);
+  if (governsInfinitive && words::isAspectual(cl.lemma))
+    return "\"" + cl.lemma + "\" frames the action that follows it";
+  if (cl.objectSubject >= 0)
+    return "\"" + c.entities[cl.objectSubject].name + "\" is an object; objects' motions are not made";
+  return "";
+}
+
+// Roles (paper V.A): two bare nouns give target and instrument; a transfer's
+// object with a place is the instrument; "with" an object is the instrument.
+void assignRoles(const Clause& cl, const Arguments& a, const std::vector<Entity>& entities,
+                 const std::vector<int>& passiveTargets, std::vector<int>& targets, std::vector<int>& instruments) {
+  instruments = a.instruments;
+  if (!passiveTargets.empty()) targets = passiveTargets;
+  if (!a.objects1.empty() && !a.objects2.empty()) {
+    targets = a.objects1;
+    instruments.insert(instruments.begin(), a.objects2.begin(), a.objects2.end());
+  } else if (!a.objects1.empty() && !a.placeTargets.empty() && words::isTransfer(cl.lemma) &&
+             !entities[a.objects1.front()].character) {
+    instruments.insert(instruments.begin(), a.objects1.begin(), a.objects1.end());
+    targets = {a.placeTargets.front()};
+  } else if (!a.objects1.empty()) {
+    if (targets.empty()) targets = a.objects1;
+  } else if (!a.placeTargets.empty()) {
+    // "bows to Trinity and Jack": every name of the first phrase.
+    if (targets.empty())
+      targets.assign(a.placeTargets.begin(),
+                     a.placeTargets.begin() + std::ptrdiff_t(std::max<size_t>(1, a.firstPlaceGroup)));
+  }
+  if (targets.empty() && !a.withTargets.empty()) targets = a.withTargets;
+}
+
+// (agent, target) per query frame: each agent on each target, or around the
+// group for "each other".
+std::vector<std::pair<int, int>> agentTargetPairs(const std::vector<int>& agents, const std::vector<int>& targets,
+                                                  bool reciprocal) {
+  std::vector<std::pair<int, int>> pairs;
+  if (reciprocal && agents.size() > 1) {
+    for (size_t x = 0; x < agents.size(); ++x) pairs.push_back({agents[x], agents[(x + 1) % agents.size()]});
+    return pairs;
+  }
+  for (int ag : agents) {
+    if (targets.empty()) pairs.push_back({ag, -1});
+    for (int t : targets)
+      if (t != ag || agents.size() == 1) pairs.push_back({ag, t});
+  }
+  return pairs;
+}
+
+// Holding: taking verbs pick the target object up; releasing verbs put it
+// down (a giving verb hands it to its target character).
+void updateHolding(Discourse& d, int agent, const QueryFrame& last, const std::vector<Entity>& entities) {
+  if (words::isTaking(last.verb) && last.targetKind == "object") {
+    for (size_t e = 0; e < entities.size(); ++e)
+      if (entities[e].name == last.target) d.holding[agent] = int(e);
+  } else if (words::isReleasing(last.verb) && d.holding.count(agent)) {
+    int held = d.holding[agent];
+    d.holding.erase(agent);
+    if ((last.verb == "give" || last.verb == "hand" || last.verb == "pass" || last.verb == "hand over") &&
+        last.targetKind == "character")
+      for (size_t e = 0; e < entities.size(); ++e)
+        if (entities[e].name == last.target) d.holding[int(e)] = held;
+  }
+}
+
+// The script read sentence by sentence into u.
+class ScriptReader {
+ public:
+  ScriptReader(Scene& scene, const LinkParser& parser, const Lexicon& lexicon, const UnderstandOptions& options)
+      : scene_(scene),
+        parser_(parser),
+        lexicon_(lexicon),
+        options_(options),
+        entities_(sceneEntities(scene)),
+        c_{lexicon, entities_, options} {
+    for (const auto& ch : scene.characters)
+      if (!ch.holding.empty())
+        for (size_t e = 0; e < entities_.size(); ++e)
+          if (!entities_[e].character && entities_[e].name == ch.holding)
+            d_.holding[int(&ch - &scene.characters[0])] = int(e);
+  }
+  Expected<Understanding> read(const std::string& text) {
+    std::vector<Sentence> sentences = splitSentences(text);
+    for (size_t si = 0; si < sentences.size(); ++si)
+      if (auto ok = readSentence(sentences[si], int(si)); !ok) return ok.error();
+    u_.constraints = temporalConstraints(steps_);
+    return std::move(u_);
+  }
+
+ private:
+  Error sentenceError(int si, const std::string& what) const {
+    return Error{options_.sceneFile, 0, "sentence " + std::to_string(si + 1), what};
+  }
+  Expected<bool> readSentence(Sentence& s, int si) {
+    markEntities(s, entities_);
+    if (scene_.implicit) addImplicitCharacters(s, scene_, entities_, lexicon_);
+    Parsed p = parseSentence(s, parser_, lexicon_);
+    SentenceAnalysis an(c_, s, p, d_, si);
     std::vector<Clause> clauses = an.clauses();
     SentenceSpan span{s.charBegin, s.charEnd, s.text, 0, 0};
-    auto unhandled = [&](const std::string& verb, const std::string& reason, int frame) {
-      u.unhandled.push_back({int(si), s.text, verb, reason, frame});
-      ++span.unhandled;
-    };
-    if (clauses.empty()) unhandled("", "no verb found", -1);
+    if (clauses.empty()) unhandled(span, si, "", "no verb found");
     for (size_t k = 0; k < clauses.size(); ++k) {
       Clause& cl = clauses[k];
-      const Token& vt = s.tokens[cl.verb];
-      if (!cl.unknownSubject.empty()) {
-        return Error{options.sceneFile, 0, "sentence " + std::to_string(si + 1),
-                     "\"" + cl.unknownSubject + "\" is not a character of the scene (in \"" + s.text + "\")"};
-      }
-      bool governsInfinitive = k + 1 < clauses.size() && clauses[k + 1].infinitiveOf == int(k);
-      if (cl.infinitiveOf >= 0 && words::isIntention(clauses[cl.infinitiveOf].lemma)) {
-        unhandled(cl.lemma, "not done: what \"" + clauses[cl.infinitiveOf].lemma + "\" is about", -1);
+      if (!cl.unknownSubject.empty())
+        return sentenceError(si,
+                             "\"" + cl.unknownSubject + "\" is not a character of the scene (in \"" + s.text + "\")");
+      if (std::string why = notAnAction(clauses, k, s, c_); !why.empty()) {
+        const bool intention = cl.infinitiveOf >= 0 && words::isIntention(clauses[cl.infinitiveOf].lemma);
+        unhandled(span, si, cl.stateBe && !intention ? "be" : cl.lemma, why);
         continue;
       }
-      if (cl.stateBe) {
-        unhandled("be", "a state of the scene (\"" + s.text + "\"), not an action", -1);
-        continue;
-      }
-      if (const char* why = words::nonActionReason(cl.lemma)) {
-        bool known = options.knownMotion && options.knownMotion(cl.lemma);
-        if (!known && !(cl.lemma == "have" && false)) {
-          unhandled(cl.lemma, std::string("\"") + cl.lemma + "\": " + why, -1);
-          continue;
-        }
-      } else if (!(options.knownMotion && options.knownMotion(cl.lemma)) && !cl.doIt) {
-        // Non-action by WordNet: its most frequent sense is mental or a state, and
-        // none of its first senses is a bodily motion or contact.
-        auto fields = lexicon.verbFields(cl.lemma, 3);
-        std::string field = fields.empty() ? "" : fields[0];
-        bool physical = false;
-        for (const auto& f : fields)
-          physical = physical || f == "body" || f == "contact" || f == "motion" || f == "possession" ||
-                     f == "competition" || f == "consumption" || f == "creation";
-        if ((field == "cognition" || field == "emotion" || field == "stative") && !physical) {
-          unhandled(cl.lemma, "\"" + cl.lemma + "\": WordNet files it under verb." + field + ", not a motion", -1);
-          continue;
-        }
-      }
-      if (governsInfinitive && words::isAspectual(cl.lemma)) {
-        unhandled(cl.lemma, "\"" + cl.lemma + "\" frames the action that follows it", -1);
-        continue;
-      }
-      if (cl.objectSubject >= 0) {
-        unhandled(cl.lemma, "\"" + entities[cl.objectSubject].name + "\" is an object; objects' motions are not made",
-                  -1);
-        continue;
-      }
-      Arguments a = readArguments(c, s, p, an, cl);
-      if (!a.unknownName.empty() && !scene.implicit)
-        return Error{options.sceneFile, 0, "sentence " + std::to_string(si + 1),
-                     "\"" + a.unknownName + "\" is not a character or object of the scene (in \"" + s.text + "\")"};
-      for (const auto& adv : adverbsBefore(c, s, p, cl))
+      Arguments a = readArguments(c_, s, p, an, cl);
+      if (!a.unknownName.empty() && !scene_.implicit)
+        return sentenceError(
+            si, "\"" + a.unknownName + "\" is not a character or object of the scene (in \"" + s.text + "\")");
+      for (const auto& adv : adverbsBefore(c_, s, p, cl))
         if (std::find(a.adverbs.begin(), a.adverbs.end(), adv) == a.adverbs.end())
           a.adverbs.insert(a.adverbs.begin(), adv);
-      std::vector<int> agents = cl.agents;
-      // Passive: "Neo is hit by Jack".
-      std::vector<int> passiveTargets;
-      if (cl.passive) {
-        passiveTargets = agents;
-        agents.clear();
-        // the "by" phrase went to placeTargets
-        for (int e : a.placeTargets)
-          if (entities[e].character) agents.push_back(e);
-        a.placeTargets.clear();
-      }
-      if (agents.empty()) {
-        if (cl.passive)
-          unhandled(cl.lemma, "a state of the scene (passive without \"by\": no one acts), not an action", -1);
-        else
-          unhandled(cl.lemma, "no agent: no character of the scene performs it", -1);
-        continue;
-      }
-      // "does it twice": the agent's last action again.
-      std::vector<QueryFrame> repeatOf;
-      if (cl.doIt) {
-        for (int ag : agents) {
-          auto it = d.lastFrameOf.find(ag);
-          if (it != d.lastFrameOf.end()) repeatOf.push_back(u.frames[it->second]);
-        }
-        if (repeatOf.empty()) {
-          unhandled("do", "\"does it\" refers to no earlier action", -1);
-          continue;
-        }
-      }
-      // Roles (paper V.A): two bare nouns give target and instrument; a
-      // transfer's object with a place is the instrument; "with" an object is the instrument.
-      std::vector<int> targets, instruments = a.instruments;
-      if (!passiveTargets.empty()) targets = passiveTargets;
-      if (!a.objects1.empty() && !a.objects2.empty()) {
-        targets = a.objects1;
-        instruments.insert(instruments.begin(), a.objects2.begin(), a.objects2.end());
-      } else if (!a.objects1.empty() && !a.placeTargets.empty() && words::isTransfer(cl.lemma) &&
-                 !entities[a.objects1.front()].character) {
-        instruments.insert(instruments.begin(), a.objects1.begin(), a.objects1.end());
-        targets = {a.placeTargets.front()};
-      } else if (!a.objects1.empty()) {
-        if (targets.empty()) targets = a.objects1;
-      } else if (!a.placeTargets.empty()) {
-        // "bows to Trinity and Jack": every name of the first phrase.
-        if (targets.empty())
-          targets.assign(a.placeTargets.begin(),
-                         a.placeTargets.begin() + std::ptrdiff_t(std::max<size_t>(1, a.firstPlaceGroup)));
-      }
-      if (targets.empty() && !a.withTargets.empty()) targets = a.withTargets;
-      std::vector<std::pair<int, int>> pairs;  // (agent, target) per frame
-      if (a.reciprocal && agents.size() > 1) {
-        for (size_t x = 0; x < agents.size(); ++x) pairs.push_back({agents[x], agents[(x + 1) % agents.size()]});
-      } else {
-        for (int ag : agents) {
-          if (targets.empty()) pairs.push_back({ag, -1});
-          for (int t : targets)
-            if (t != ag || agents.size() == 1) pairs.push_back({ag, t});
-        }
-      }
-      StepInfo step;
-      step.sentence = int(si);
-      step.marker = cl.marker;
-      step.clauseInSentence = int(k);
-      step.multiAgent = agents.size() > 1;
-      for (auto [ag, tg] : pairs) {
-        int agentChar = ag;  // entity index == character index (characters come first)
-        std::vector<QueryFrame> made;
-        if (cl.doIt) {
-          for (const auto& r : repeatOf)
-            if (r.agent == entities[ag].name) made.push_back(r);
-        } else {
-          QueryFrame q;
-          q.agent = entities[ag].name;
-          q.verb = cl.lemma;
-          if (tg >= 0) {
-            q.target = entities[tg].name;
-            q.targetKind = entities[tg].character ? "character" : "object";
-          }
-          if (!instruments.empty()) q.instrument = entities[instruments.front()].name;
-          if (q.instrument.empty() && words::usesHeldObject(cl.lemma) && d.holding.count(agentChar)) {
-            q.instrument = entities[d.holding[agentChar]].name;
-            q.instrumentHeld = true;
-          }
-          q.adverbs = a.adverbs;
-          q.bodyPart = q.targetKind == "character" || q.target.empty() ? a.bodyPart : "";
-          made.push_back(q);
-        }
-        int times = std::max(a.repeat, 1);
-        for (int r = 0; r < times; ++r)
-          for (QueryFrame q : made) {
-            q.id = int(u.frames.size());
-            q.sentence = int(si);
-            q.step = stepIndex;
-            q.charBegin = vt.charBegin;
-            q.charEnd = s.tokens[cl.particle >= 0 ? cl.particle : cl.verb].charEnd;
-            q.words = s.text.substr(size_t(q.charBegin - s.charBegin), size_t(q.charEnd - q.charBegin));
-            step.frames.push_back(q.id);
-            step.agentOf.push_back(ag);
-            d.lastFrameOf[ag] = q.id;
-            u.frames.push_back(q);
-            ++span.frames;
-          }
-        // Holding: taking verbs pick the target object up; releasing verbs put it down.
-        const QueryFrame& last = u.frames.back();
-        if (words::isTaking(last.verb) && last.targetKind == "object") {
-          for (size_t e = 0; e < entities.size(); ++e)
-            if (entities[e].name == last.target) d.holding[agentChar] = int(e);
-        } else if (words::isReleasing(last.verb) && d.holding.count(agentChar)) {
-          int held = d.holding[agentChar];
-          d.holding.erase(agentChar);
-          if ((last.verb == "give" || last.verb == "hand" || last.verb == "pass" || last.verb == "hand over") &&
-              last.targetKind == "character")
-            for (size_t e = 0; e < entities.size(); ++e)
-              if (entities[e].name == last.target) d.holding[int(e)] = held;
-        }
-      }
-      for (int t : targets) d.mention(t);
-      for (int t : instruments) d.mention(t);
-      d.lastAgents = agents;
-      d.lastTargets.clear();
-      for (int t : targets)
-        if (entities[t].character) d.lastTargets.push_back(t);
-      if (!step.frames.empty()) {
-        steps.push_back(std::move(step));
-        ++stepIndex;
+      readClause(s, si, int(k), cl, a, span);
+    }
+    u_.sentences.push_back(span);
+    return true;
+  }
+  void unhandled(SentenceSpan& span, int si, const std::string& verb, const std::string& reason) {
+    u_.unhandled.push_back({si, span.text, verb, reason, -1});
+    ++span.unhandled;
+  }
+  // One action clause into query frames (one per agent and target, repeated).
+  void readClause(const Sentence& s, int si, int k, const Clause& cl, Arguments& a, SentenceSpan& span) {
+    std::vector<int> agents = cl.agents;
+    // Passive: "Neo is hit by Jack"; the "by" phrase went to placeTargets.
+    std::vector<int> passiveTargets;
+    if (cl.passive) {
+      passiveTargets = agents;
+      agents.clear();
+      for (int e : a.placeTargets)
+        if (entities_[e].character) agents.push_back(e);
+      a.placeTargets.clear();
+    }
+    if (agents.empty()) {
+      unhandled(span, si, cl.lemma,
+                cl.passive ? "a state of the scene (passive without \"by\": no one acts), not an action"
+                           : "no agent: no character of the scene performs it");
+      return;
+    }
+    // "does it twice": the agent's last action again.
+    std::vector<QueryFrame> repeatOf;
+    if (cl.doIt) {
+      for (int ag : agents)
+        if (auto it = d_.lastFrameOf.find(ag); it != d_.lastFrameOf.end()) repeatOf.push_back(u_.frames[it->second]);
+      if (repeatOf.empty()) {
+        unhandled(span, si, "do", "\"does it\" refers to no earlier action");
+        return;
       }
     }
-    u.sentences.push_back(span);
+    std::vector<int> targets, instruments;
+    assignRoles(cl, a, entities_, passiveTargets, targets, instruments);
+    StepInfo step;
+    step.sentence = si;
+    step.marker = cl.marker;
+    step.clauseInSentence = k;
+    step.multiAgent = agents.size() > 1;
+    for (auto [ag, tg] : agentTargetPairs(agents, targets, a.reciprocal)) {
+      std::vector<QueryFrame> made;
+      if (cl.doIt) {
+        for (const auto& r : repeatOf)
+          if (r.agent == entities_[ag].name) made.push_back(r);
+      } else {
+        made.push_back(queryFrame(cl, a, ag, tg, instruments));
+      }
+      for (int r = 0; r < std::max(a.repeat, 1); ++r)
+        for (QueryFrame q : made) {
+          q.id = int(u_.frames.size());
+          q.sentence = si;
+          q.step = int(steps_.size());
+          q.charBegin = s.tokens[cl.verb].charBegin;
+          q.charEnd = s.tokens[cl.particle >= 0 ? cl.particle : cl.verb].charEnd;
+          q.words = s.text.substr(size_t(q.charBegin - s.charBegin), size_t(q.charEnd - q.charBegin));
+          step.frames.push_back(q.id);
+          step.agentOf.push_back(ag);
+          d_.lastFrameOf[ag] = q.id;
+          u_.frames.push_back(q);
+          ++span.frames;
+        }
+      updateHolding(d_, ag, u_.frames.back(), entities_);  // entity index == character index (characters first)
+    }
+    for (int t : targets) d_.mention(t);
+    for (int t : instruments) d_.mention(t);
+    d_.lastAgents = agents;
+    d_.lastTargets.clear();
+    for (int t : targets)
+      if (entities_[t].character) d_.lastTargets.push_back(t);
+    if (!step.frames.empty()) steps_.push_back(std::move(step));
   }
-  u.constraints = temporalConstraints(steps);
-  return u;
+  QueryFrame queryFrame(const Clause& cl, const Arguments& a, int agent, int target,
+                        const std::vector<int>& instruments) {
+    QueryFrame q;
+    q.agent = entities_[agent].name;
+    q.verb = cl.lemma;
+    if (target >= 0) {
+      q.target = entities_[target].name;
+      q.targetKind = entities_[target].character ? "character" : "object";
+    }
+    if (!instruments.empty()) q.instrument = entities_[instruments.front()].name;
+    if (q.instrument.empty() && words::usesHeldObject(cl.lemma) && d_.holding.count(agent)) {
+      q.instrument = entities_[d_.holding[agent]].name;
+      q.instrumentHeld = true;
+    }
+    q.adverbs = a.adverbs;
+    q.bodyPart = q.targetKind == "character" || q.target.empty() ? a.bodyPart : "";
+    return q;
+  }
+
+  Scene& scene_;
+  const LinkParser& parser_;
+  const Lexicon& lexicon_;
+  const UnderstandOptions& options_;
+  std::vector<Entity> entities_;
+  Context c_;
+  Discourse d_;
+  Understanding u_;
+  std::vector<StepInfo> steps_;
+};
+
+}  // namespace
+
+Expected<Understanding> understandScript(const std::string& text, Scene& scene, const LinkParser& parser,
+                                         const Lexicon& lexicon, const UnderstandOptions& options) {
+  return ScriptReader(scene, parser, lexicon, options).read(text);
 }
 
 }  // namespace ms::nl

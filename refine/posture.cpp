@@ -4,8 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
+#include <functional>
 
 #include "motion/forward_kinematics.h"
 #include "refine/detail/cost_functors.h"
@@ -66,7 +65,8 @@ struct HingeSideResidual {
     T bt[3] = {T(b[0]), T(b[1]), T(b[2])}, l[3];
     ceres::UnitQuaternionRotatePoint(q, bt, l);
     T n[3] = {T(a[1]) * l[2] - T(a[2]) * l[1], T(a[2]) * l[0] - T(a[0]) * l[2], T(a[0]) * l[1] - T(a[1]) * l[0]};
-    const double scale = std::sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]) * std::sqrt(b[0] * b[0] + b[1] * b[1] + b[2] * b[2]);
+    const double scale =
+        std::sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]) * std::sqrt(b[0] * b[0] + b[1] * b[1] + b[2] * b[2]);
     T side = (n[0] * T(n0[0]) + n[1] * T(n0[1]) + n[2] * T(n0[2])) / T(scale);
     r[0] = side < T(0) ? -T(weight) * side : T(0);
     return true;
@@ -100,9 +100,20 @@ ceres::CostFunction* hingeSideCost(const Clip& clip, int frame, int mid, int end
 // Unused residuals (up to kResiduals) are 0.
 struct ChainTermsResidual {
   static constexpr int kResiduals = 24;
-  struct Position { int link; double target[2]; double weight; };
-  struct Angle { int parent, child; double dir[2]; double weight; };
-  struct Ratio { int proximal, middle, distal; double ratio, weight; };
+  struct Position {
+    int link;
+    double target[2];
+    double weight;
+  };
+  struct Angle {
+    int parent, child;
+    double dir[2];
+    double weight;
+  };
+  struct Ratio {
+    int proximal, middle, distal;
+    double ratio, weight;
+  };
   Chain chain;
   CameraParams camera;
   std::vector<Position> positions;
@@ -249,9 +260,9 @@ int addDrawnFigureTerms(ceres::Problem& problem, FrameDeltas& d, const Clip& cli
     // by moving in depth, or left.
     problem.AddResidualBlock(ProjectedJointResidual::Create(std::move(c), cam, fig.at(SketchJoint::root), o.joint),
                              nullptr, params);
-    problem.AddResidualBlock(new ceres::AutoDiffCostFunction<RootHeightResidual, 1, 3>(
-                                 new RootHeightResidual{o.bodyHeight}),
-                             nullptr, d.translation());
+    problem.AddResidualBlock(
+        new ceres::AutoDiffCostFunction<RootHeightResidual, 1, 3>(new RootHeightResidual{o.bodyHeight}), nullptr,
+        d.translation());
     ++added;
   }
   if (std::isfinite(drawing.floorHeight) && o.belowFloor > 0 && added > 0)
@@ -267,6 +278,233 @@ int addDrawnFigureTerms(ceres::Problem& problem, FrameDeltas& d, const Clip& cli
   return added;
 }
 
+// The frame being adjusted and its figure.
+struct PostureFrame {
+  const Clip& clip;
+  int frame;
+  const JointRoles& roles;
+  const Figure& fig;
+  const Skeleton& s;
+  int root;
+  bool present(SketchJoint j) const { return roles.has(j) && fig.has(j) && isDescendantOrSelf(s, roles[j], root); }
+};
+
+// The Positions and Paper readings' terms: each sketched joint's position,
+// each bone's angle (w1, w2) and each limb's ratio (w3); with
+// PostureOptions::fusedChains those on one chain share one block.
+class PositionReadingTerms {
+ public:
+  PositionReadingTerms(const PostureFrame& pf, const std::vector<char>& active, const CameraParams& cam)
+      : pf_(pf),
+        active_(active),
+        cam_(cam),
+        hostOf_(kSketchJointCount, -1),
+        fused_(kSketchJointCount),
+        used_(kSketchJointCount, 0) {
+    // A sketched joint's host: its deepest sketched descendant-or-self
+    // (depth = ancestors), whose chain passes through it.
+    const Skeleton& s = pf.s;
+    auto depth = [&](int j) {
+      int n = 0;
+      for (int a = j; a >= 0; a = s.joints[a].parent) ++n;
+      return n;
+    };
+    for (int k = 0; k < kSketchJointCount; ++k) {
+      if (!pf.present(SketchJoint(k))) continue;
+      for (int h = 0; h < kSketchJointCount; ++h)
+        if (pf.present(SketchJoint(h)) && isDescendantOrSelf(s, pf.roles[SketchJoint(h)], pf.roles[SketchJoint(k)]) &&
+            (hostOf_[k] < 0 || depth(pf.roles[SketchJoint(h)]) > depth(pf.roles[SketchJoint(hostOf_[k])])))
+          hostOf_[k] = h;
+    }
+  }
+  void add(ceres::Problem& problem, FrameDeltas& d, const PostureOptions& o) {
+    addPositions(problem, d, o);
+    addAngles(problem, d, o);
+    addRatios(problem, d, o);
+    for (int k = 0; k < kSketchJointCount; ++k) {
+      if (!used_[k] || fused_[k].residualCount() == 0) continue;
+      const int blocks = chainBlockCount(fused_[k].chain);
+      auto params = chainBlocks(d, fused_[k].chain);
+      problem.AddResidualBlock(makeChainCost(std::move(fused_[k]), blocks), nullptr, params);
+    }
+  }
+
+ private:
+  Chain chainTo(SketchJoint sj) const { return buildChain(pf_.clip, pf_.frame, pf_.root, pf_.roles[sj], active_); }
+  // The chain holding joint sj's terms (nullptr when it is full).
+  ChainTermsResidual* hostFor(SketchJoint sj, int extraResiduals) {
+    const int h = hostOf_[int(sj)];
+    if (h < 0) return nullptr;
+    ChainTermsResidual& f = fused_[h];
+    if (!used_[h]) {
+      used_[h] = 1;
+      f.chain = chainTo(SketchJoint(h));
+      f.camera = cam_;
+    }
+    if (f.residualCount() + extraResiduals > ChainTermsResidual::kResiduals) return nullptr;
+    return &f;
+  }
+  void addPositions(ceres::Problem& problem, FrameDeltas& d, const PostureOptions& o) {
+    for (int k = 0; k < kSketchJointCount; ++k) {
+      SketchJoint sj = SketchJoint(k);
+      if (!pf_.present(sj) || o.joint <= 0) continue;
+      if (ChainTermsResidual* f = o.fusedChains ? hostFor(sj, 2) : nullptr) {
+        const int link = f->chain.find(pf_.roles[sj]);
+        if (link >= 0) {
+          f->positions.push_back({link, {pf_.fig.at(sj).x, pf_.fig.at(sj).y}, o.joint});
+          continue;
+        }
+      }
+      Chain c = chainTo(sj);
+      auto blocks = chainBlocks(d, c);
+      problem.AddResidualBlock(ProjectedJointResidual::Create(std::move(c), cam_, pf_.fig.at(sj), o.joint), nullptr,
+                               blocks);
+    }
+  }
+  // Every sketch bone whose parent joint is on the child's chain.
+  void addAngles(ceres::Problem& problem, FrameDeltas& d, const PostureOptions& o) {
+    for (auto [a, b] : sketchBones()) {
+      if (!pf_.present(a) || !pf_.present(b)) continue;
+      Vec2 dir = pf_.fig.at(b) - pf_.fig.at(a);
+      if (length(dir) < 1.0) continue;  // a bone drawn end-on has no angle
+      Chain c = chainTo(b);
+      int parentLink = c.find(pf_.roles[a]);
+      if (parentLink < 0 || parentLink + 1 == int(c.links.size())) continue;
+      double w = isDistalBone(b) ? o.angleDistal : o.angleProximal;
+      if (ChainTermsResidual* f = o.fusedChains ? hostFor(b, 1) : nullptr) {
+        const int parent = f->chain.find(pf_.roles[a]), child = f->chain.find(pf_.roles[b]);
+        if (parent >= 0 && child > parent) {
+          f->angles.push_back({parent, child, {dir.x, dir.y}, w});
+          continue;
+        }
+      }
+      auto blocks = chainBlocks(d, c);
+      problem.AddResidualBlock(BoneAngleResidual::Create(std::move(c), parentLink, cam_, dir, w), nullptr, blocks);
+    }
+  }
+  void addRatios(ceres::Problem& problem, FrameDeltas& d, const PostureOptions& o) {
+    const SketchJoint limbs[4][3] = {{SketchJoint::l_shoulder, SketchJoint::l_elbow, SketchJoint::l_wrist},
+                                     {SketchJoint::r_shoulder, SketchJoint::r_elbow, SketchJoint::r_wrist},
+                                     {SketchJoint::l_hip, SketchJoint::l_knee, SketchJoint::l_ankle},
+                                     {SketchJoint::r_hip, SketchJoint::r_knee, SketchJoint::r_ankle}};
+    const JointRoles& roles = pf_.roles;
+    for (const auto& limb : limbs) {
+      if (!pf_.present(limb[0]) || !pf_.present(limb[1]) || !pf_.present(limb[2]) || o.ratio <= 0) continue;
+      double proximal = length(pf_.fig.at(limb[0]) - pf_.fig.at(limb[1]));
+      double distal = length(pf_.fig.at(limb[2]) - pf_.fig.at(limb[1]));
+      if (proximal < 1.0 || distal < 1.0) continue;
+      Chain c = chainTo(limb[2]);
+      int sl = c.find(roles[limb[0]]), el = c.find(roles[limb[1]]);
+      if (sl < 0 || el < 0) continue;
+      if (ChainTermsResidual* f = o.fusedChains ? hostFor(limb[2], 1) : nullptr) {
+        const int hs = f->chain.find(roles[limb[0]]), he = f->chain.find(roles[limb[1]]),
+                  hw = f->chain.find(roles[limb[2]]);
+        if (hs >= 0 && he >= 0 && hw >= 0) {
+          f->ratios.push_back({hs, he, hw, distal / proximal, o.ratio});
+          continue;
+        }
+      }
+      auto blocks = chainBlocks(d, c);
+      problem.AddResidualBlock(LimbRatioResidual::Create(std::move(c), sl, el, cam_, distal / proximal, o.ratio),
+                               nullptr, blocks);
+    }
+  }
+
+  const PostureFrame& pf_;
+  const std::vector<char>& active_;
+  const CameraParams cam_;
+  std::vector<int> hostOf_;
+  std::vector<ChainTermsResidual> fused_;
+  std::vector<char> used_;
+};
+
+// Held feet (only when the figure moves their chain).
+void addFootHolds(ceres::Problem& problem, FrameDeltas& d, const PostureFrame& pf, const std::vector<char>& active,
+                  const std::vector<FootHold>& holds, double weight) {
+  if (problem.NumResidualBlocks() == 0 || weight <= 0) return;
+  for (const FootHold& hold : holds) {
+    if (hold.joint < 0 || !isDescendantOrSelf(pf.s, hold.joint, pf.root)) continue;
+    Chain c = buildChain(pf.clip, pf.frame, pf.root, hold.joint, active);
+    auto blocks = chainBlocks(d, c);
+    problem.AddResidualBlock(FootHeightResidual::Create(std::move(c), hold.height, weight), nullptr, blocks);
+  }
+}
+
+// Priors and joint limits: a box of `limit` per axis around the source
+// rotation; and elbows and knees keep the side they bend to
+// (HingeSideResidual).
+void addPriorsAndLimits(ceres::Problem& problem, FrameDeltas& d, const PostureFrame& pf,
+                        const std::vector<char>& active, const PostureOptions& o, double limit) {
+  problem.AddResidualBlock(DeltaPriorResidual::Create(o.rootShift), nullptr, d.translation());
+  for (int j = 0; j < pf.s.jointCount(); ++j) {
+    if (!active[j]) continue;
+    problem.AddResidualBlock(DeltaPriorResidual::Create(o.prior), nullptr, d.rotation(j));
+    for (int k = 0; k < 3; ++k) {
+      problem.SetParameterLowerBound(d.rotation(j), k, -limit);
+      problem.SetParameterUpperBound(d.rotation(j), k, limit);
+    }
+  }
+  if (o.hingeSide <= 0) return;
+  const SketchJoint hinges[4][2] = {{SketchJoint::l_elbow, SketchJoint::l_wrist},
+                                    {SketchJoint::r_elbow, SketchJoint::r_wrist},
+                                    {SketchJoint::l_knee, SketchJoint::l_ankle},
+                                    {SketchJoint::r_knee, SketchJoint::r_ankle}};
+  for (const auto& h : hinges) {
+    if (!pf.roles.has(h[0]) || !pf.roles.has(h[1])) continue;
+    const int mid = pf.roles[h[0]], end = pf.roles[h[1]];
+    if (!active[mid] || pf.s.joints[end].parent != mid) continue;
+    if (ceres::CostFunction* cost = hingeSideCost(pf.clip, pf.frame, mid, end, o.hingeSide, o.hingeMinBendDegrees))
+      problem.AddResidualBlock(cost, nullptr, d.rotation(mid));
+  }
+}
+
+// The solve, then adaptive limits: while the figure is not reached and some
+// rotation sits on its bound, widen exactly those axes (by
+// adaptiveLimitStepDegrees, up to adaptiveLimitMaxDegrees) and solve on from
+// where the last solve stopped. Joints the figure does not press keep the
+// box of `limit`. `reached` reads the deltas as they are.
+void solveWithAdaptiveLimits(ceres::Problem& problem, FrameDeltas& d, const PostureFrame& pf,
+                             const std::vector<char>& active, const PostureOptions& o, double limit,
+                             const std::function<bool()>& reached, PostureReport& report) {
+  ceres::Solver::Options so;
+  so.linear_solver_type = ceres::DENSE_NORMAL_CHOLESKY;
+  so.max_num_iterations = o.maxIterations;
+  so.function_tolerance = o.functionTolerance;
+  so.logging_type = ceres::SILENT;
+  ceres::Solver::Summary summary;
+  ceres::Solve(so, &problem, &summary);
+  report.iterations = int(summary.iterations.size());
+  const double widest = std::max(limit, o.adaptiveLimitMaxDegrees * M_PI / 180.0);
+  const double step = o.adaptiveLimitStepDegrees * M_PI / 180.0;
+  std::vector<double> bound(3 * size_t(pf.s.jointCount()), limit);  // per joint and axis, rad
+  for (int round = 0; round < o.adaptiveLimitRounds && widest > limit && step > 0; ++round) {
+    if (reached()) break;
+    int widened = 0;
+    for (int j = 0; j < pf.s.jointCount(); ++j) {
+      if (!active[j]) continue;
+      double* r = d.rotation(j);
+      for (int k = 0; k < 3; ++k) {
+        double& b = bound[3 * size_t(j) + k];
+        if (std::abs(r[k]) < b - 1e-6 || b >= widest) continue;
+        b = std::min(b + step, widest);
+        problem.SetParameterLowerBound(r, k, -b);
+        problem.SetParameterUpperBound(r, k, b);
+        ++widened;
+      }
+    }
+    if (widened == 0) break;
+    ceres::Solve(so, &problem, &summary);
+    report.iterations += int(summary.iterations.size());
+    ++report.limitRounds;
+  }
+  for (int j = 0; j < pf.s.jointCount(); ++j)
+    for (int k = 0; k < 3; ++k)
+      report.widestLimitDegrees =
+          std::max(report.widestLimitDegrees, active[j] ? bound[3 * size_t(j) + k] * 180 / M_PI : 0.0);
+  report.residualBlocks = problem.NumResidualBlocks();
+  report.lastSolveMs = 1e3 * summary.total_time_in_seconds;
+}
+
 }  // namespace
 
 PostureReport adjustPosture(Clip& clip, int frame, const JointRoles& roles, const Figure& fig,
@@ -276,9 +514,12 @@ PostureReport adjustPosture(Clip& clip, int frame, const JointRoles& roles, cons
 
 const char* figureReadingName(FigureReading r) {
   switch (r) {
-    case FigureReading::Positions: return "positions";
-    case FigureReading::Paper: return "paper";
-    case FigureReading::Proportions: break;
+    case FigureReading::Positions:
+      return "positions";
+    case FigureReading::Paper:
+      return "paper";
+    case FigureReading::Proportions:
+      break;
   }
   return "proportions";
 }
@@ -304,178 +545,27 @@ PostureReport adjustPosture(Clip& clip, int frame, const JointRoles& roles, cons
   report.errorBeforePx = figureErrorPx(clip, frame, roles, fig, camera);
   const Skeleton& s = *clip.skeleton;
   const int root = roles[SketchJoint::root];
-  auto present = [&](SketchJoint j) {
-    return roles.has(j) && fig.has(j) && isDescendantOrSelf(s, roles[j], root);
-  };
+  const PostureFrame pf{clip, frame, roles, fig, s, root};
 
   // Unknowns: the rotations of every joint above a sketched one.
-  std::vector<char> active(s.jointCount(), 0), canonical(s.jointCount(), 0);
-  for (int k = 0; k < kSketchJointCount; ++k) {
-    if (roles.has(SketchJoint(k))) canonical[roles[SketchJoint(k)]] = 1;
-    if (present(SketchJoint(k))) markAncestors(s, root, roles[SketchJoint(k)], active);
-  }
-  (void)canonical;
+  std::vector<char> active(s.jointCount(), 0);
+  for (int k = 0; k < kSketchJointCount; ++k)
+    if (pf.present(SketchJoint(k))) markAncestors(s, root, roles[SketchJoint(k)], active);
 
   FrameDeltas d(s.jointCount());
-  CameraParams cam = CameraParams::from(camera);
   ceres::Problem problem;
-  // The terms on shared chains (PostureOptions::fusedChains), or one block
-  // per term below. A sketched joint's host: its deepest sketched
-  // descendant-or-self (depth = ancestors), whose chain passes through it.
-  auto depth = [&](int j) {
-    int n = 0;
-    for (int a = j; a >= 0; a = s.joints[a].parent) ++n;
-    return n;
-  };
-  std::vector<int> hostOf(kSketchJointCount, -1);
-  for (int k = 0; k < kSketchJointCount; ++k) {
-    if (!present(SketchJoint(k))) continue;
-    for (int h = 0; h < kSketchJointCount; ++h)
-      if (present(SketchJoint(h)) && isDescendantOrSelf(s, roles[SketchJoint(h)], roles[SketchJoint(k)]) &&
-          (hostOf[k] < 0 || depth(roles[SketchJoint(h)]) > depth(roles[SketchJoint(hostOf[k])])))
-        hostOf[k] = h;
-  }
-  std::vector<ChainTermsResidual> fused(kSketchJointCount);
-  std::vector<char> used(kSketchJointCount, 0);
-  // The chain holding joint sj's terms and sj's link in it (or nullptr when it is full).
-  auto hostFor = [&](SketchJoint sj, int extraResiduals) -> ChainTermsResidual* {
-    const int h = hostOf[int(sj)];
-    if (h < 0) return nullptr;
-    ChainTermsResidual& f = fused[h];
-    if (!used[h]) {
-      used[h] = 1;
-      f.chain = buildChain(clip, frame, root, roles[SketchJoint(h)], active);
-      f.camera = cam;
-    }
-    if (f.residualCount() + extraResiduals > ChainTermsResidual::kResiduals) return nullptr;
-    return &f;
-  };
-  if (!byProportions) {
-  // Position term: every sketched joint.
-  for (int k = 0; k < kSketchJointCount; ++k) {
-    SketchJoint sj = SketchJoint(k);
-    if (!present(sj) || o.joint <= 0) continue;
-    if (ChainTermsResidual* f = o.fusedChains ? hostFor(sj, 2) : nullptr) {
-      const int link = f->chain.find(roles[sj]);
-      if (link >= 0) {
-        f->positions.push_back({link, {fig.at(sj).x, fig.at(sj).y}, o.joint});
-        continue;
-      }
-    }
-    Chain c = buildChain(clip, frame, root, roles[sj], active);
-    auto blocks = chainBlocks(d, c);
-    problem.AddResidualBlock(ProjectedJointResidual::Create(std::move(c), cam, fig.at(sj), o.joint), nullptr,
-                             blocks);
-  }
-  // Angle terms (w1, w2): every sketch bone whose parent joint is on the child's chain.
-  for (auto [a, b] : sketchBones()) {
-    if (!present(a) || !present(b)) continue;
-    Vec2 dir = fig.at(b) - fig.at(a);
-    if (length(dir) < 1.0) continue;  // a bone drawn end-on has no angle
-    Chain c = buildChain(clip, frame, root, roles[b], active);
-    int parentLink = c.find(roles[a]);
-    if (parentLink < 0 || parentLink + 1 == int(c.links.size())) continue;
-    double w = isDistalBone(b) ? o.angleDistal : o.angleProximal;
-    if (ChainTermsResidual* f = o.fusedChains ? hostFor(b, 1) : nullptr) {
-      const int parent = f->chain.find(roles[a]), child = f->chain.find(roles[b]);
-      if (parent >= 0 && child > parent) {
-        f->angles.push_back({parent, child, {dir.x, dir.y}, w});
-        continue;
-      }
-    }
-    auto blocks = chainBlocks(d, c);
-    problem.AddResidualBlock(BoneAngleResidual::Create(std::move(c), parentLink, cam, dir, w), nullptr, blocks);
-  }
-  // Limb ratio term (w3).
-  const SketchJoint limbs[4][3] = {{SketchJoint::l_shoulder, SketchJoint::l_elbow, SketchJoint::l_wrist},
-                                   {SketchJoint::r_shoulder, SketchJoint::r_elbow, SketchJoint::r_wrist},
-                                   {SketchJoint::l_hip, SketchJoint::l_knee, SketchJoint::l_ankle},
-                                   {SketchJoint::r_hip, SketchJoint::r_knee, SketchJoint::r_ankle}};
-  for (const auto& limb : limbs) {
-    if (!present(limb[0]) || !present(limb[1]) || !present(limb[2]) || o.ratio <= 0) continue;
-    double proximal = length(fig.at(limb[0]) - fig.at(limb[1]));
-    double distal = length(fig.at(limb[2]) - fig.at(limb[1]));
-    if (proximal < 1.0 || distal < 1.0) continue;
-    Chain c = buildChain(clip, frame, root, roles[limb[2]], active);
-    int sl = c.find(roles[limb[0]]), el = c.find(roles[limb[1]]);
-    if (sl < 0 || el < 0) continue;
-    if (ChainTermsResidual* f = o.fusedChains ? hostFor(limb[2], 1) : nullptr) {
-      const int hs = f->chain.find(roles[limb[0]]), he = f->chain.find(roles[limb[1]]),
-                hw = f->chain.find(roles[limb[2]]);
-      if (hs >= 0 && he >= 0 && hw >= 0) {
-        f->ratios.push_back({hs, he, hw, distal / proximal, o.ratio});
-        continue;
-      }
-    }
-    auto blocks = chainBlocks(d, c);
-    problem.AddResidualBlock(LimbRatioResidual::Create(std::move(c), sl, el, cam, distal / proximal, o.ratio),
-                             nullptr, blocks);
-  }
-  for (int k = 0; k < kSketchJointCount; ++k) {
-    if (!used[k] || fused[k].residualCount() == 0) continue;
-    const int blocks = chainBlockCount(fused[k].chain);
-    auto params = chainBlocks(d, fused[k].chain);
-    problem.AddResidualBlock(makeChainCost(std::move(fused[k]), blocks), nullptr, params);
-  }
-  } else {
+  if (byProportions)
     addDrawnFigureTerms(problem, d, clip, frame, roles, fig, drawing, camera, o, active);
-  }
-  // Held feet (only when the figure moves their chain).
-  const double holdWeight = byProportions ? o.drawnFootHold : o.footHeight;
-  if (problem.NumResidualBlocks() > 0 && holdWeight > 0)
-    for (const FootHold& hold : holds) {
-      if (hold.joint < 0 || !isDescendantOrSelf(s, hold.joint, root)) continue;
-      Chain c = buildChain(clip, frame, root, hold.joint, active);
-      auto blocks = chainBlocks(d, c);
-      problem.AddResidualBlock(FootHeightResidual::Create(std::move(c), hold.height, holdWeight), nullptr, blocks);
-    }
+  else
+    PositionReadingTerms(pf, active, CameraParams::from(camera)).add(problem, d, o);
+  addFootHolds(problem, d, pf, active, holds, byProportions ? o.drawnFootHold : o.footHeight);
   if (problem.NumResidualBlocks() == 0) {
     report.errorAfterPx = report.errorBeforePx;
     return report;
   }
-  // Priors and joint limits: a box of `limit` per axis around the source
-  // rotation, widened below where the figure presses on it.
   const double limit = o.jointLimitDegrees * M_PI / 180.0;
-  const double widest = std::max(limit, o.adaptiveLimitMaxDegrees * M_PI / 180.0);
-  std::vector<double> bound(3 * size_t(s.jointCount()), limit);  // per joint and axis, rad
-  problem.AddResidualBlock(DeltaPriorResidual::Create(o.rootShift), nullptr, d.translation());
-  for (int j = 0; j < s.jointCount(); ++j) {
-    if (!active[j]) continue;
-    problem.AddResidualBlock(DeltaPriorResidual::Create(o.prior), nullptr, d.rotation(j));
-    for (int k = 0; k < 3; ++k) {
-      problem.SetParameterLowerBound(d.rotation(j), k, -limit);
-      problem.SetParameterUpperBound(d.rotation(j), k, limit);
-    }
-  }
+  addPriorsAndLimits(problem, d, pf, active, o, limit);
 
-  // Elbows and knees keep the side they bend to (HingeSideResidual).
-  if (o.hingeSide > 0) {
-    const SketchJoint hinges[4][2] = {{SketchJoint::l_elbow, SketchJoint::l_wrist},
-                                      {SketchJoint::r_elbow, SketchJoint::r_wrist},
-                                      {SketchJoint::l_knee, SketchJoint::l_ankle},
-                                      {SketchJoint::r_knee, SketchJoint::r_ankle}};
-    for (const auto& h : hinges) {
-      if (!roles.has(h[0]) || !roles.has(h[1])) continue;
-      const int mid = roles[h[0]], end = roles[h[1]];
-      if (!active[mid] || s.joints[end].parent != mid) continue;
-      if (ceres::CostFunction* cost = hingeSideCost(clip, frame, mid, end, o.hingeSide, o.hingeMinBendDegrees))
-        problem.AddResidualBlock(cost, nullptr, d.rotation(mid));
-    }
-  }
-
-  ceres::Solver::Options so;
-  so.linear_solver_type = ceres::DENSE_NORMAL_CHOLESKY;
-  so.max_num_iterations = o.maxIterations;
-  so.function_tolerance = o.functionTolerance;
-  so.logging_type = ceres::SILENT;
-  ceres::Solver::Summary summary;
-  ceres::Solve(so, &problem, &summary);
-  report.iterations = int(summary.iterations.size());
-  // Adaptive limits: while the figure is not reached and some rotation sits
-  // on its bound, widen exactly those axes (by adaptiveLimitStepDegrees, up
-  // to adaptiveLimitMaxDegrees) and solve on from where the last solve
-  // stopped. Joints the figure does not press keep the box of `limit`.
-  const double step = o.adaptiveLimitStepDegrees * M_PI / 180.0;
   // The adjusted frame alone, as the solve has it now (reads only `frame`:
   // the other end may be adjusted on another thread).
   auto trialFrame = [&] {
@@ -496,66 +586,9 @@ PostureReport adjustPosture(Clip& clip, int frame, const JointRoles& roles, cons
       return figureAgreement(trial, 0, roles, fig, *drawing.tpose, camera, drawing.imprecision).unmet.empty();
     return figureErrorPx(trial, 0, roles, fig, camera) <= o.adaptiveLimitAbovePx;
   };
-  for (int round = 0; round < o.adaptiveLimitRounds && widest > limit && step > 0; ++round) {
-    if (reached()) break;
-    int widened = 0;
-    for (int j = 0; j < s.jointCount(); ++j) {
-      if (!active[j]) continue;
-      double* r = d.rotation(j);
-      for (int k = 0; k < 3; ++k) {
-        double& b = bound[3 * size_t(j) + k];
-        if (std::abs(r[k]) < b - 1e-6 || b >= widest) continue;
-        b = std::min(b + step, widest);
-        problem.SetParameterLowerBound(r, k, -b);
-        problem.SetParameterUpperBound(r, k, b);
-        ++widened;
-      }
-    }
-    if (widened == 0) break;
-    ceres::Solve(so, &problem, &summary);
-    report.iterations += int(summary.iterations.size());
-    ++report.limitRounds;
-  }
-  for (int j = 0; j < s.jointCount(); ++j)
-    for (int k = 0; k < 3; ++k)
-      report.widestLimitDegrees = std::max(report.widestLimitDegrees, active[j] ? bound[3 * size_t(j) + k] * 180 / M_PI : 0.0);
-  if (std::getenv("MS_REFINE_PROFILE"))  // diagnostics for bench_refine runs
-    std::fprintf(stderr, "posture: %d residual blocks, %d iterations, %d widening rounds, last solve %.1f ms (preprocess %.1f, jacobians %.1f, linear %.1f)\n",
-                 problem.NumResidualBlocks(), report.iterations, report.limitRounds, 1e3 * summary.total_time_in_seconds,
-                 1e3 * summary.preprocessor_time_in_seconds, 1e3 * summary.jacobian_evaluation_time_in_seconds,
-                 1e3 * summary.linear_solver_time_in_seconds);
-
+  solveWithAdaptiveLimits(problem, d, pf, active, o, limit, reached, report);
   applyFrameDeltas(clip, frame, root, active, d);
   report.errorAfterPx = figureErrorPx(clip, frame, roles, fig, camera);
-  if (std::getenv("MS_POSTURE_DEBUG")) {
-    std::fprintf(stderr, "posture frame %d: %.2f -> %.2f px, %s\n  dt = %.1f %.1f %.1f cm\n", frame,
-                 report.errorBeforePx, report.errorAfterPx, summary.BriefReport().c_str(), d.v[0], d.v[1], d.v[2]);
-    std::vector<Vec3> P = framePositions(clip, frame);
-    for (int k = 0; k < kSketchJointCount; ++k) {
-      if (!present(SketchJoint(k))) continue;
-      Vec2 e = camera.project(P[roles[SketchJoint(k)]]) - fig.at(SketchJoint(k));
-      std::fprintf(stderr, "  %-12s err %6.2f px\n", sketchJointName(SketchJoint(k)), length(e));
-    }
-    const SketchJoint limbs3[4][3] = {{SketchJoint::l_shoulder, SketchJoint::l_elbow, SketchJoint::l_wrist},
-                                      {SketchJoint::r_shoulder, SketchJoint::r_elbow, SketchJoint::r_wrist},
-                                      {SketchJoint::l_hip, SketchJoint::l_knee, SketchJoint::l_ankle},
-                                      {SketchJoint::r_hip, SketchJoint::r_knee, SketchJoint::r_ankle}};
-    for (const auto& l : limbs3) {
-      Vec3 a = P[roles[l[1]]] - P[roles[l[0]]], b = P[roles[l[2]]] - P[roles[l[1]]];
-      std::fprintf(stderr, "  bend at %-8s %6.1f deg\n", sketchJointName(l[1]),
-                   std::acos(std::clamp(dot(a, b) / (length(a) * length(b)), -1.0, 1.0)) * 180 / M_PI);
-    }
-    for (int j = 0; j < s.jointCount(); ++j) {
-      if (!active[j]) continue;
-      const double* r = d.rotation(j);
-      std::fprintf(stderr, "  %-14s delta %6.1f %6.1f %6.1f deg%s\n", s.joints[j].name.c_str(), r[0] * 180 / M_PI,
-                   r[1] * 180 / M_PI, r[2] * 180 / M_PI,
-                   (std::abs(r[0]) > bound[3 * j] - 1e-4 || std::abs(r[1]) > bound[3 * j + 1] - 1e-4 ||
-                    std::abs(r[2]) > bound[3 * j + 2] - 1e-4)
-                       ? "  AT LIMIT"
-                       : "");
-    }
-  }
   return report;
 }
 

@@ -104,6 +104,8 @@ struct PostureReport {
   int iterations = 0;
   int limitRounds = 0;              // solves with widened limits (PostureOptions::adaptiveLimit*)
   double widestLimitDegrees = 0;    // the widest per-axis bound of any solved rotation at the end
+  int residualBlocks = 0;           // of the problem solved
+  double lastSolveMs = 0;           // the last Ceres solve's time
 };
 
 // What the Proportions reading needs besides the figure: the drawing's

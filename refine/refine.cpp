@@ -137,8 +137,8 @@ DrawingRead readDrawing(const Clip& source, const JointRoles& roles, const Sketc
                   ? FigureReading::Positions
                   : o.posture.reading;
   d.camera = d.reading == FigureReading::Proportions ? placedOnRoots(source, roles, sketch, givenCamera)
-             : o.growCameraToReach                  ? cameraReachingSketch(source, roles, sketch, givenCamera)
-                                                    : givenCamera;
+             : o.growCameraToReach                   ? cameraReachingSketch(source, roles, sketch, givenCamera)
+                                                     : givenCamera;
   return d;
 }
 
@@ -168,9 +168,12 @@ void liftAboveFloor(Clip& clip, double floor, double slack, int root) {
 
 const char* refineMethodName(RefineMethod m) {
   switch (m) {
-    case RefineMethod::PaperPerFrame: return "paper-perframe";
-    case RefineMethod::ContinuityFrames: return "continuity-frames";
-    case RefineMethod::Continuity: break;
+    case RefineMethod::PaperPerFrame:
+      return "paper-perframe";
+    case RefineMethod::ContinuityFrames:
+      return "continuity-frames";
+    case RefineMethod::Continuity:
+      break;
   }
   return "continuity";
 }
@@ -216,8 +219,7 @@ RefineMetrics measureRefinement(const Clip& source, const Clip& refined, const J
       if (const Trajectory& t = sketch.trajectories[i]; roles.has(t.joint) && t.points.size() >= 2)
         targets.push_back(lineTarget(sketch, i, source, roles, camera, options.keptLineTimes));
     auto matched = refine_detail::matchTargets(source, roles, targets, camera, options.lineTiming);
-    kept = refine_detail::resolveFootIntent(contacts, source, roles, targets, matched, camera, options)
-               .contacts;
+    kept = refine_detail::resolveFootIntent(contacts, source, roles, targets, matched, camera, options).contacts;
   }
   if (options.plantFeet) kept = refine_detail::endConsistentPlants(kept, refined, options);
   m.keptPlantSkateCm = footSkate(refined, kept);
@@ -225,6 +227,113 @@ RefineMetrics measureRefinement(const Clip& source, const Clip& refined, const J
   m.maxBoneLengthChange = maxBoneLengthChange(source, refined, roles[SketchJoint::root]);
   return m;
 }
+
+namespace {
+// The sketch's lines as solve targets, each with whether its oriented line
+// runs from the last point drawn; an error names the line's field.
+struct DrawnLines {
+  std::vector<refine_detail::TrajectoryTarget> targets;
+  std::vector<bool> backward;
+};
+Expected<DrawnLines> drawnLines(const SketchDocument& sketch, const Clip& source, const JointRoles& roles,
+                                const SketchCamera& camera, const RefineOptions& o) {
+  DrawnLines lines;
+  const Skeleton& s = *source.skeleton;
+  for (size_t i = 0; i < sketch.trajectories.size(); ++i) {
+    const Trajectory& t = sketch.trajectories[i];
+    std::string field = "trajectories[" + std::to_string(i) + "]";
+    if (!roles.has(t.joint))
+      return Error{"", 0, field + ".joint",
+                   std::string("joint '") + sketchJointName(t.joint) + "' is not mapped on this skeleton"};
+    if (!refine_detail::isDescendantOrSelf(s, roles[t.joint], roles[SketchJoint::root]))
+      return Error{"", 0, field + ".joint", "joint is not below the root joint"};
+    if (t.points.size() < 2) return Error{"", 0, field + ".points", "needs at least 2 points"};
+    bool backward = false;
+    lines.targets.push_back(lineTarget(sketch, i, source, roles, camera, o.keptLineTimes, &backward));
+    lines.backward.push_back(backward);
+  }
+  return lines;
+}
+
+// The end postures adjusted on a copy of the segment (its frames 0 and n-1).
+// Feet planted in the source at an end frame stay on the floor there
+// (PostureOptions::footHeight).
+struct EndPostures {
+  Clip ends;
+  PostureDrawing drawing;
+  PostureReport initial, closing;
+};
+EndPostures adjustEndPostures(const Clip& source, const Clip& segment, const JointRoles& roles,
+                              const SketchDocument& sketch, const DrawingRead& drawn,
+                              const FootContacts& sourceContacts,
+                              const std::vector<refine_detail::TrajectoryTarget>& targets, const RefineOptions& o) {
+  EndPostures e{segment, {}, {}, {}};
+  const int last = segment.frameCount - 1;
+  PostureOptions po = o.posture;
+  po.reading = drawn.reading;
+  po.jointLimitDegrees = o.jointLimitDegrees;
+  auto holdsAt = [&](int frame) {
+    std::vector<FootHold> holds;
+    if (!o.plantFeet) return holds;
+    const std::vector<Vec3> P = framePositions(segment, frame);
+    for (size_t k = 0; k < sourceContacts.joints.size(); ++k)
+      if (sourceContacts.planted[k][frame]) holds.push_back({sourceContacts.joints[k], P[sourceContacts.joints[k]].y});
+    return holds;
+  };
+  const std::vector<FootHold> holdsFirst = holdsAt(0), holdsLast = holdsAt(last);
+  e.drawing.tpose = &sketch.tpose;
+  e.drawing.imprecision = drawn.imprecision;
+  if (o.plantFeet) e.drawing.floorHeight = sourceFloor(source);
+  // The two are independent problems on different frames of `ends`
+  // (disjoint memory): with options.threads >= 2 the closing one runs on a
+  // second thread.
+  auto closingPosture = [&] {
+    e.closing = adjustPosture(e.ends, last, roles, sketch.closing, drawn.camera, po, holdsLast, e.drawing);
+  };
+  std::thread closingThread;
+  if (o.threads >= 2) closingThread = std::thread(closingPosture);
+  e.initial = adjustPosture(e.ends, 0, roles, sketch.initial, drawn.camera, po, holdsFirst, e.drawing);
+  // The lines' timing depends on the segment alone: found here while the
+  // closing posture runs, it is remembered for the solve (line_timing.cpp).
+  if (o.threads >= 2 && drawn.reading != FigureReading::Proportions)
+    (void)refine_detail::matchTargets(source, roles, targets, drawn.camera, o.lineTiming);
+  if (o.threads >= 2)
+    closingThread.join();
+  else
+    closingPosture();
+  return e;
+}
+
+// The trajectory solve of options.method on r.clip (the blended motion).
+void solveLines(RefineResult& r, const Clip& source, const JointRoles& roles,
+                const std::vector<refine_detail::TrajectoryTarget>& targets, const FootContacts& sourceContacts,
+                const SketchCamera& camera, const RefineOptions& o) {
+  if (targets.empty() && !o.plantFeet) return;
+  if (o.method == RefineMethod::PaperPerFrame) {
+    r.trajectorySolve.iterations = refine_detail::solvePerFrame(r.clip, source, roles, targets, camera, o);
+  } else if (o.method == RefineMethod::ContinuityFrames) {
+    r.trajectorySolve.iterations =
+        refine_detail::solveContinuity(r.clip, source, roles, targets, sourceContacts, camera, o);
+  } else {
+    r.trajectorySolve = refine_detail::solveContinuitySpline(r.clip, source, roles, targets, sourceContacts, camera, o);
+  }
+}
+
+// r.metrics, with the lines as read (`read`, or the sketch's own) and the
+// figures' agreement.
+void measureResult(RefineResult& r, const Clip& source, const JointRoles& roles, const SketchDocument& sketch,
+                   const SketchDocument& read, const DrawingImprecision& imprecision, const RefineOptions& o) {
+  r.metrics = measureRefinement(source, r.clip, roles, sketch, r.camera, o);
+  if (!read.trajectories.empty())
+    r.metrics.readTrajectoryErrorPx =
+        trajectoryErrorPx(r.clip, source, roles, read, r.camera, o.lineTiming, o.keptLineTimes);
+  else
+    r.metrics.readTrajectoryErrorPx = r.metrics.trajectoryErrorPx;
+  r.metrics.initialAgreement = figureAgreement(r.clip, 0, roles, sketch.initial, sketch.tpose, r.camera, imprecision);
+  r.metrics.closingAgreement =
+      figureAgreement(r.clip, r.clip.frameCount - 1, roles, sketch.closing, sketch.tpose, r.camera, imprecision);
+}
+}  // namespace
 
 Expected<RefineResult> refineSegment(const Clip& source, const JointRoles& roles, const SketchDocument& sketch,
                                      const SketchCamera& givenCamera, const RefineOptions& o) {
@@ -243,115 +352,49 @@ Expected<RefineResult> refineSegment(const Clip& source, const JointRoles& roles
   // contacts, the lines' timing (each frame's drawn point, from the source's
   // own pace and stillness), the camera's growth and the metrics. Found on
   // the filtered segment, contact runs moved by a frame where the filter
-  // blurs the feet's landing (a walk's ankle line ended 18 px off instead of
-  // 4.8), and the minimum-jerk timing often chose another correspondence:
-  // measured against the lines timed on the captured path, the motions were
-  // more than 3 px off in half of 160 held-out cases (up to 44 px: dashes, runs).
+  // blurs the feet's landing, and the minimum-jerk timing often chose
+  // another correspondence (docs/refine.md).
   Clip segment = source;
   lowPassClip(segment, o.sourceLowPassHz);
   const DrawingRead drawn = readDrawing(source, roles, sketch, givenCamera, o);
-  const FigureReading reading = drawn.reading;
-  const bool byProportions = reading == FigureReading::Proportions;
+  const bool byProportions = drawn.reading == FigureReading::Proportions;
   const SketchCamera& camera = drawn.camera;
-  const Skeleton& s = *segment.skeleton;
-  const int root = roles[SketchJoint::root];
-  std::vector<refine_detail::TrajectoryTarget> targets;
-  std::vector<bool> linesBackward;  // per target: its oriented line runs from the last point drawn
-  for (size_t i = 0; i < sketch.trajectories.size(); ++i) {
-    const Trajectory& t = sketch.trajectories[i];
-    std::string field = "trajectories[" + std::to_string(i) + "]";
-    if (!roles.has(t.joint))
-      return Error{"", 0, field + ".joint",
-                   std::string("joint '") + sketchJointName(t.joint) + "' is not mapped on this skeleton"};
-    if (!refine_detail::isDescendantOrSelf(s, roles[t.joint], root))
-      return Error{"", 0, field + ".joint", "joint is not below the root joint"};
-    if (t.points.size() < 2) return Error{"", 0, field + ".points", "needs at least 2 points"};
-    bool backward = false;
-    targets.push_back(lineTarget(sketch, i, source, roles, camera, o.keptLineTimes, &backward));
-    linesBackward.push_back(backward);
-  }
+  auto lines = drawnLines(sketch, source, roles, camera, o);
+  if (!lines) return lines.error();
+  std::vector<refine_detail::TrajectoryTarget>& targets = lines->targets;
 
   RefineResult r;
   r.camera = camera;
-  r.reading = reading;
-  Clip ends = segment;
-  const int last = segment.frameCount - 1;
-  PostureOptions po = o.posture;
-  po.reading = reading;
-  po.jointLimitDegrees = o.jointLimitDegrees;
-  // The two end postures are independent problems on different frames of
-  // `ends` (disjoint memory): with options.threads >= 2 the closing one runs
-  // on a second thread.
-  // Feet planted in the source at an end frame stay on the floor there
-  // (PostureOptions::footHeight).
+  r.reading = drawn.reading;
   const FootContacts sourceContacts = detectFootContacts(source, roles, o.contacts);
-  auto holdsAt = [&](int frame) {
-    std::vector<FootHold> holds;
-    if (!o.plantFeet) return holds;
-    const std::vector<Vec3> P = framePositions(segment, frame);
-    for (size_t k = 0; k < sourceContacts.joints.size(); ++k)
-      if (sourceContacts.planted[k][frame]) holds.push_back({sourceContacts.joints[k], P[sourceContacts.joints[k]].y});
-    return holds;
-  };
-  const std::vector<FootHold> holdsFirst = holdsAt(0), holdsLast = holdsAt(last);
-  PostureDrawing drawing;
-  drawing.tpose = &sketch.tpose;
-  drawing.imprecision = drawn.imprecision;
-  if (o.plantFeet) drawing.floorHeight = sourceFloor(source);
-  PostureReport closing;
-  auto closingPosture = [&] {
-    closing = adjustPosture(ends, last, roles, sketch.closing, camera, po, holdsLast, drawing);
-  };
-  std::thread closingThread;
-  if (o.threads >= 2) closingThread = std::thread(closingPosture);
-  r.iterations += adjustPosture(ends, 0, roles, sketch.initial, camera, po, holdsFirst, drawing).iterations;
-  // The lines' timing depends on the segment alone: found here while the
-  // closing posture runs, it is remembered for the solve (line_timing.cpp).
-  if (o.threads >= 2 && !byProportions)
-    (void)refine_detail::matchTargets(source, roles, targets, camera, o.lineTiming);
-  if (o.threads >= 2) closingThread.join();
-  else closingPosture();
-  r.iterations += closing.iterations;
+  EndPostures e = adjustEndPostures(source, segment, roles, sketch, drawn, sourceContacts, targets, o);
+  r.initialPosture = e.initial, r.closingPosture = e.closing;
+  r.iterations += e.initial.iterations + e.closing.iterations;
   // Read in the drawing's proportions, the lines are followed relative to
   // the body (linesReadOnTheBody).
   SketchDocument read;
   if (byProportions && !targets.empty()) {
-    read = linesReadOnTheBody(sketch, ends, roles, camera, linesBackward);
+    read = linesReadOnTheBody(sketch, e.ends, roles, camera, lines->backward);
     targets.clear();
     for (size_t i = 0; i < read.trajectories.size(); ++i)
       targets.push_back(lineTarget(read, i, source, roles, camera, o.keptLineTimes));
   }
   auto t1 = Clock::now();
-  r.clip = blendToEndPoses(segment, keyPoseAt(ends, 0), keyPoseAt(ends, last), o.blendSpace, &roles);
+  const int last = segment.frameCount - 1;
+  r.clip = blendToEndPoses(segment, keyPoseAt(e.ends, 0), keyPoseAt(e.ends, last), o.blendSpace, &roles);
   auto t2 = Clock::now();
-  if (!targets.empty() || o.plantFeet) {
-    if (o.method == RefineMethod::PaperPerFrame) {
-      r.iterations += refine_detail::solvePerFrame(r.clip, source, roles, targets, camera, o);
-    } else if (o.method == RefineMethod::ContinuityFrames) {
-      r.iterations += refine_detail::solveContinuity(r.clip, source, roles, targets, sourceContacts, camera, o);
-    } else {
-      r.iterations += refine_detail::solveContinuitySpline(r.clip, source, roles, targets, sourceContacts, camera, o);
-    }
-  }
-  if (byProportions && o.plantFeet) liftAboveFloor(r.clip, drawing.floorHeight, 0.5, root);
+  solveLines(r, source, roles, targets, sourceContacts, camera, o);
+  r.iterations += r.trajectorySolve.iterations;
+  if (byProportions && o.plantFeet) liftAboveFloor(r.clip, e.drawing.floorHeight, 0.5, roles[SketchJoint::root]);
   auto t3 = Clock::now();
   r.timing = {ms(t0, t3), ms(t0, t1), ms(t1, t2), ms(t2, t3)};
-  r.metrics = measureRefinement(source, r.clip, roles, sketch, camera, o);
-  if (byProportions && !read.trajectories.empty())
-    r.metrics.readTrajectoryErrorPx =
-        trajectoryErrorPx(r.clip, source, roles, read, camera, o.lineTiming, o.keptLineTimes);
-  else
-    r.metrics.readTrajectoryErrorPx = r.metrics.trajectoryErrorPx;
-  r.metrics.initialAgreement =
-      figureAgreement(r.clip, 0, roles, sketch.initial, sketch.tpose, camera, drawing.imprecision);
-  r.metrics.closingAgreement =
-      figureAgreement(r.clip, last, roles, sketch.closing, sketch.tpose, camera, drawing.imprecision);
+  measureResult(r, source, roles, sketch, read, e.drawing.imprecision, o);
   // Where each frame was along each line (what an edit keeps; remembered
   // from the solve's own timing, line_timing.cpp).
   for (size_t i = 0; i < targets.size(); ++i)
-    r.lineTimes.push_back({timeDrawnLineArcs(source, roles, targets[i].joint, camera, targets[i].drawn, o.lineTiming,
-                                             targets[i].kept),
-                           linesBackward[i]});
+    r.lineTimes.push_back(
+        {timeDrawnLineArcs(source, roles, targets[i].joint, camera, targets[i].drawn, o.lineTiming, targets[i].kept),
+         lines->backward[i]});
   return r;
 }
 

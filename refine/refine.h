@@ -235,6 +235,17 @@ struct RefineTiming {
   double totalMs = 0, postureMs = 0, blendMs = 0, trajectoryMs = 0;
 };
 
+// What the continuity spline solve did (RefineMethod::Continuity; the other
+// methods fill iterations alone).
+struct TrajectorySolveReport {
+  int iterations = 0;  // Levenberg-Marquardt iterations
+  int attempts = 0;    // damped systems solved
+  int shortenedSteps = 0;
+  int unknowns = 0, plants = 0;
+  size_t nonZeros = 0;  // of the reference path's normal matrix (0 on the fast path)
+  double evaluateMs = 0, factorMs = 0, trialMs = 0, totalMs = 0;
+};
+
 struct RefineResult {
   Clip clip;  // same skeleton, frame count and frame time as the source segment
   SketchCamera camera;  // the camera the motion was refined and measured under (see growCameraToReach)
@@ -246,6 +257,8 @@ struct RefineResult {
   RefineMetrics metrics;
   RefineTiming timing;
   int iterations = 0;  // Ceres iterations over all solves
+  PostureReport initialPosture, closingPosture;
+  TrajectorySolveReport trajectorySolve;
   LineTimes lineTimes;  // per sketch trajectory: where each frame was matched along it (what an edit keeps)
   std::vector<double> editWeights;  // refineEdit keeping the motion (refine/redraw.h): per frame, how much of
                                     // the new refinement it took (0: the previous motion); empty otherwise

@@ -32,6 +32,7 @@ struct BlockBandMatrix {
   Eigen::MatrixXd coupling;           // B
   Eigen::MatrixXd corner;             // C (lower triangle used)
 
+  BlockBandMatrix() = default;
   BlockBandMatrix(int blocks, int blockSize, int bandwidth, int extra);
   int size() const { return blocks * blockSize + extra; }
   int controlSize() const { return blocks * blockSize; }

@@ -2,8 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 
 #include "motion/forward_kinematics.h"
 #include "refine/detail/line_noise.h"
@@ -56,7 +54,6 @@ FootIntent resolveFootIntent(const FootContacts& source, const Clip& sourceClip,
                              const SketchCamera& camera, const RefineOptions& options) {
   FootIntent out;
   out.contacts = source;
-  const bool verbose = std::getenv("MS_REFINE_PROFILE") != nullptr;
   const std::vector<std::vector<Vec2>> drawn = matched;  // decisions on the unchanged points
   // Ankle to toe (file units), per foot, at the source's first frame.
   const std::vector<Vec3> P = framePositions(sourceClip, 0);
@@ -104,12 +101,7 @@ FootIntent resolveFootIntent(const FootContacts& source, const Clip& sourceClip,
         const RunMotion motion = drawnRunMotion(constant ? drawn[t] : relative[t], f, g);
         const double slack = targets[t].joint == joint ? 0.0 : 0.5 * footLength * camera.scale;
         const bool still = runStill(motion, noise[t], slack, camera.scale, options);
-        if (verbose)
-          std::fprintf(stderr,
-                       "foot intent: joint %d frames %d..%d line on joint %d%s: travel %.1f spread %.1f slack %.1f "
-                       "noise %.1f px: %s\n",
-                       joint, f, g, targets[t].joint, constant ? "" : " beyond the source", motion.travel, motion.spread, slack, noise[t],
-                       still ? "still" : "moves");
+        out.judgements.push_back({joint, f, g, targets[t].joint, !constant, motion.travel, motion.spread, slack, noise[t], still});
         keep = keep && still;
       }
       if (keep) {

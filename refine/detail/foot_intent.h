@@ -14,10 +14,20 @@
 
 namespace ms::refine_detail {
 
+// One line judged over one contact run (what decided keptRuns / droppedRuns).
+struct FootRunJudgement {
+  int joint = -1, first = 0, last = 0;  // the run: its foot joint and frames
+  int lineJoint = -1;                   // the joint the line is drawn on
+  bool beyondSource = false;            // measured beyond the source's own path (else the drawn points)
+  double travelPx = 0, spreadPx = 0, slackPx = 0, noisePx = 0;
+  bool still = false;
+};
+
 struct FootIntent {
   FootContacts contacts;  // the source's contacts minus the runs a drawn line moves
   int keptRuns = 0;       // runs of a foot with a line, kept as plants
   int droppedRuns = 0;    // runs of a foot with a line, dropped (the foot follows the line)
+  std::vector<FootRunJudgement> judgements;
 };
 
 // A foot "has a line" when a trajectory is drawn on its ankle or toe (either

@@ -51,10 +51,10 @@ int solveContinuity(Clip& clip, const Clip& timing, const JointRoles& roles,
 // translation delta are cubic B-splines with a control every
 // options.splineSpacingFrames frames; trajectory, depth and plant residuals
 // at every frame (detail/spline_solve.cpp). Frames 0 and n-1 stay as they
-// are. Returns Levenberg-Marquardt iterations.
-int solveContinuitySpline(Clip& clip, const Clip& timing, const JointRoles& roles,
-                          const std::vector<TrajectoryTarget>& targets, const FootContacts& contacts,
-                          const SketchCamera& camera, const RefineOptions& options);
+// are.
+TrajectorySolveReport solveContinuitySpline(Clip& clip, const Clip& timing, const JointRoles& roles,
+                                        const std::vector<TrajectoryTarget>& targets, const FootContacts& contacts,
+                                        const SketchCamera& camera, const RefineOptions& options);
 
 // The paper's baseline: direct positional IK of each frame on its own.
 int solvePerFrame(Clip& clip, const Clip& timing, const JointRoles& roles,
