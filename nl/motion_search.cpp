@@ -76,6 +76,115 @@ std::optional<double> bodyPartHeight(const std::string& p) {
   return it->second;
 }
 
+namespace {
+
+using Candidates = std::vector<std::pair<int, int>>;  // (frame, inheritance steps)
+
+// Step 1: motion name and agent (the agent's type or a base of it), with
+// overrides: a nearer type that overrides the verb hides its bases' motions.
+Candidates candidatesFor(const MotionDatabase& db, const std::vector<std::string>& lineage,
+                         const std::vector<std::string>& verbs) {
+  Candidates out;
+  for (size_t step = 0; step < lineage.size(); ++step) {
+    bool hidden = false;
+    for (size_t nearer = 0; nearer < step && !hidden; ++nearer)
+      if (const CharacterType* c = db.character(lineage[nearer]))
+        for (const auto& v : verbs)
+          hidden = hidden || std::find(c->overrides.begin(), c->overrides.end(), v) != c->overrides.end();
+    if (hidden) continue;
+    for (size_t i = 0; i < db.frames.size(); ++i) {
+      const MotionFrame& f = db.frames[i];
+      if (f.agent != lineage[step]) continue;
+      for (const auto& v : verbs)
+        if (hasVerb(f, v)) {
+          out.push_back({int(i), int(step)});
+          break;
+        }
+    }
+  }
+  return out;
+}
+
+// Without a motion of the verb's own: its WordNet synonyms, then its
+// hypernyms, then the motions whose verb is a hyponym of it (hit -> punch).
+// `via` says which answered.
+Candidates candidatesByWordNet(const MotionDatabase& db, const std::vector<std::string>& lineage,
+                               const std::string& verb, const Lexicon& lex, std::string& via) {
+  // Verbs too general to stand for a motion when reached through WordNet ("fall" is a kind of "go").
+  static const std::set<std::string> kGeneral{"go",     "move",   "come",   "get",   "make", "do",    "be",
+                                              "have",   "change", "travel", "act",   "take", "put",   "set",
+                                              "give",   "cause",  "use",    "turn",  "hit",  "touch", "run",
+                                              "strike", "show",   "direct", "guide", "walk", "step"};
+  auto general = [&](const std::string& w) { return kGeneral.count(w) > 0; };
+  std::vector<std::string> syn = lex.verbSynonyms(verb, 2);
+  syn.erase(std::remove_if(syn.begin() + (syn.empty() ? 0 : 1), syn.end(), general), syn.end());
+  Candidates cands = candidatesFor(db, lineage, syn);
+  via = "synonym";
+  if (cands.empty()) {
+    auto hyper = lex.verbHypernyms(verb, 1, 2);
+    hyper.erase(std::remove_if(hyper.begin(), hyper.end(), general), hyper.end());
+    // "stroll" is a kind of "walk": a hypernym may be general itself when it is the whole answer.
+    if (hyper.empty()) hyper = lex.verbHypernyms(verb, 1, 1);
+    cands = candidatesFor(db, lineage, hyper);
+    via = "hypernym";
+  }
+  if (cands.empty()) {
+    std::set<std::string> names;
+    for (const auto& f : db.frames)
+      for (const auto& v : f.verbs) names.insert(v);
+    std::vector<std::string> hypo;
+    for (const auto& v : names) {
+      auto hy = lex.verbHypernyms(v, 2, 2);
+      if (std::find(hy.begin(), hy.end(), verb) != hy.end()) hypo.push_back(v);
+    }
+    cands = candidatesFor(db, lineage, hypo);
+    via = "hyponym";
+  }
+  return cands;
+}
+
+// Step 2: why motion frame f does not fit the query's roles, ranges and
+// contact height ("" when it fits; "-" when a named role is another thing,
+// which says nothing about the motions in general).
+std::string misfit(const MotionFrame& f, const SearchQuery& q) {
+  const bool qTarget = !q.targetKind.empty(), qInstr = !q.instrumentName.empty();
+  if (qTarget && !f.target.present) return "the motions found take no target";
+  if (qInstr && !f.instrument.present) return "the motions found use no instrument";
+  if (qTarget && !kindFits(f.target.kind, q.targetKind)) return "the motions found take a target of another kind";
+  if (qTarget && !f.target.ref.empty() && f.target.ref != q.targetName) return "-";
+  if (qInstr && !f.instrument.ref.empty() && f.instrument.ref != q.instrumentName) return "-";
+  if (q.targetSize && !f.target.size.contains(*q.targetSize)) return "the target's size is outside the motions' ranges";
+  if (q.targetWeight && !f.target.weight.contains(*q.targetWeight))
+    return "the target's weight is outside the motions' ranges";
+  if (q.instrumentSize && !f.instrument.size.contains(*q.instrumentSize))
+    return "the instrument's size is outside the motions' ranges";
+  if (q.instrumentWeight && !f.instrument.weight.contains(*q.instrumentWeight))
+    return "the instrument's weight is outside the motions' ranges";
+  if (q.contactHeight && f.contact && !f.contact->verticalRange.contains(*q.contactHeight))
+    return "the contact height is outside the motions' reach";
+  return "";
+}
+
+// Step 3: eq. 1, the weighted sum of the seven terms.
+Candidate scored(const MotionFrame& f, int frame, int steps, int depth, const SearchQuery& q, const std::string& via,
+                 const Lexicon* lex) {
+  const bool qTarget = !q.targetKind.empty(), qInstr = !q.instrumentName.empty();
+  Candidate c;
+  c.frame = frame;
+  c.via = via;
+  c.terms[0] = roleDistance(f.target, qTarget, q.targetSize, q.targetWeight);
+  c.terms[1] = roleDistance(f.instrument, qInstr, q.instrumentSize, q.instrumentWeight);
+  c.terms[2] = (q.contactHeight && f.contact) ? std::min(1.0, std::fabs(f.contact->vertical - *q.contactHeight)) : 0;
+  c.terms[3] = 0;  // the horizontal offset is taken up by the automatic approach (VI.C)
+  c.terms[4] = f.initialPosture == q.posture ? 0 : 1;
+  c.terms[5] = adverbDistance(q.adverbs, f, lex);
+  c.terms[6] = double(steps) / double(depth);
+  for (int k = 0; k < 7; ++k) c.score += f.weights[k] * c.terms[k];
+  return c;
+}
+
+}  // namespace
+
 SearchResult searchMotion(const MotionDatabase& db, const SearchQuery& q, const Lexicon* lex) {
   SearchResult res;
   std::vector<std::string> lineage = db.lineage(q.agentType);
@@ -83,133 +192,26 @@ SearchResult searchMotion(const MotionDatabase& db, const SearchQuery& q, const 
     res.reason = "character type \"" + q.agentType + "\" is not in the hierarchy";
     return res;
   }
-  // Step 1: motion name and agent (the agent's type or a base of it), with
-  // overrides: a nearer type that overrides the verb hides its bases' motions.
-  auto candidatesFor = [&](const std::vector<std::string>& verbs) {
-    std::vector<std::pair<int, int>> out;  // (frame, inheritance steps)
-    for (size_t step = 0; step < lineage.size(); ++step) {
-      bool hidden = false;
-      for (size_t nearer = 0; nearer < step && !hidden; ++nearer)
-        if (const CharacterType* c = db.character(lineage[nearer]))
-          for (const auto& v : verbs)
-            hidden = hidden || std::find(c->overrides.begin(), c->overrides.end(), v) != c->overrides.end();
-      if (hidden) continue;
-      for (size_t i = 0; i < db.frames.size(); ++i) {
-        const MotionFrame& f = db.frames[i];
-        if (f.agent != lineage[step]) continue;
-        for (const auto& v : verbs)
-          if (hasVerb(f, v)) {
-            out.push_back({int(i), int(step)});
-            break;
-          }
-      }
-    }
-    return out;
-  };
-  std::vector<std::pair<int, int>> cands = candidatesFor({q.verb});
+  Candidates cands = candidatesFor(db, lineage, {q.verb});
   std::string via = "verb";
-  if (cands.empty() && q.verb.find(' ') != std::string::npos) {
-    // "walk over" without a motion of its own: its verb alone.
-    cands = candidatesFor({q.verb.substr(0, q.verb.find(' '))});
-    via = "verb";
-  }
-  // Verbs too general to stand for a motion when reached through WordNet ("fall" is a kind of "go").
-  static const std::set<std::string> kGeneral{"go",     "move",   "come",   "get",   "make", "do",    "be",
-                                              "have",   "change", "travel", "act",   "take", "put",   "set",
-                                              "give",   "cause",  "use",    "turn",  "hit",  "touch", "run",
-                                              "strike", "show",   "direct", "guide", "walk", "step"};
-  auto specific = [&](std::vector<std::string> v) {
-    v.erase(std::remove_if(v.begin() + (v.empty() ? 0 : 1), v.end(),
-                           [&](const std::string& w) { return kGeneral.count(w) > 0; }),
-            v.end());
-    return v;
-  };
-  if (cands.empty() && lex && q.expand) {
-    auto syn = specific(lex->verbSynonyms(q.verb, 2));
-    cands = candidatesFor(syn);
-    via = "synonym";
-    if (cands.empty()) {
-      auto hyper = lex->verbHypernyms(q.verb, 1, 2);
-      hyper.erase(
-          std::remove_if(hyper.begin(), hyper.end(), [&](const std::string& w) { return kGeneral.count(w) > 0; }),
-          hyper.end());
-      // "stroll" is a kind of "walk": a hypernym may be general itself when it is the whole answer.
-      if (hyper.empty()) hyper = lex->verbHypernyms(q.verb, 1, 1);
-      cands = candidatesFor(hyper);
-      via = "hypernym";
-    }
-    if (cands.empty()) {
-      // Hyponyms: motions whose own verb is a kind of the query verb (hit -> punch).
-      std::set<std::string> names;
-      for (const auto& f : db.frames)
-        for (const auto& v : f.verbs) names.insert(v);
-      std::vector<std::string> hypo;
-      for (const auto& v : names) {
-        auto hy = lex->verbHypernyms(v, 2, 2);
-        if (std::find(hy.begin(), hy.end(), q.verb) != hy.end()) hypo.push_back(v);
-      }
-      cands = candidatesFor(hypo);
-      via = "hyponym";
-    }
-  }
+  // "walk over" without a motion of its own: its verb alone.
+  if (cands.empty() && q.verb.find(' ') != std::string::npos)
+    cands = candidatesFor(db, lineage, {q.verb.substr(0, q.verb.find(' '))});
+  if (cands.empty() && lex && q.expand) cands = candidatesByWordNet(db, lineage, q.verb, *lex, via);
   if (cands.empty()) {
     res.reason = "no motion named \"" + q.verb + "\"" +
                  (lex ? " (nor a WordNet synonym, hypernym or hyponym of it)" : "") + " for a " + q.agentType;
     return res;
   }
-  // Step 2: filters on roles, ranges and the contact height.
-  int depth = std::max(1, int(lineage.size()) - 1);
+  const int depth = std::max(1, int(lineage.size()) - 1);
   std::string excluded;
   for (auto [i, steps] : cands) {
     const MotionFrame& f = db.frames[i];
-    bool qTarget = !q.targetKind.empty(), qInstr = !q.instrumentName.empty();
-    if (qTarget && !f.target.present) {
-      excluded = "the motions found take no target";
+    if (std::string why = misfit(f, q); !why.empty()) {
+      if (why != "-") excluded = why;
       continue;
     }
-    if (qInstr && !f.instrument.present) {
-      excluded = "the motions found use no instrument";
-      continue;
-    }
-    if (qTarget && !kindFits(f.target.kind, q.targetKind)) {
-      excluded = "the motions found take a target of another kind";
-      continue;
-    }
-    if (qTarget && !f.target.ref.empty() && f.target.ref != q.targetName) continue;
-    if (qInstr && !f.instrument.ref.empty() && f.instrument.ref != q.instrumentName) continue;
-    if (q.targetSize && !f.target.size.contains(*q.targetSize)) {
-      excluded = "the target's size is outside the motions' ranges";
-      continue;
-    }
-    if (q.targetWeight && !f.target.weight.contains(*q.targetWeight)) {
-      excluded = "the target's weight is outside the motions' ranges";
-      continue;
-    }
-    if (q.instrumentSize && !f.instrument.size.contains(*q.instrumentSize)) {
-      excluded = "the instrument's size is outside the motions' ranges";
-      continue;
-    }
-    if (q.instrumentWeight && !f.instrument.weight.contains(*q.instrumentWeight)) {
-      excluded = "the instrument's weight is outside the motions' ranges";
-      continue;
-    }
-    if (q.contactHeight && f.contact && !f.contact->verticalRange.contains(*q.contactHeight)) {
-      excluded = "the contact height is outside the motions' reach";
-      continue;
-    }
-    // Step 3: eq. 1.
-    Candidate c;
-    c.frame = i;
-    c.via = via;
-    c.terms[0] = roleDistance(f.target, qTarget, q.targetSize, q.targetWeight);
-    c.terms[1] = roleDistance(f.instrument, qInstr, q.instrumentSize, q.instrumentWeight);
-    c.terms[2] = (q.contactHeight && f.contact) ? std::min(1.0, std::fabs(f.contact->vertical - *q.contactHeight)) : 0;
-    c.terms[3] = 0;  // the horizontal offset is taken up by the automatic approach (VI.C)
-    c.terms[4] = f.initialPosture == q.posture ? 0 : 1;
-    c.terms[5] = adverbDistance(q.adverbs, f, lex);
-    c.terms[6] = double(steps) / double(depth);
-    for (int k = 0; k < 7; ++k) c.score += f.weights[k] * c.terms[k];
-    res.ranked.push_back(c);
+    res.ranked.push_back(scored(f, i, steps, depth, q, via, lex));
   }
   if (res.ranked.empty()) {
     res.reason = "motions named \"" + q.verb + "\" exist but none fits: " + excluded;

@@ -93,136 +93,164 @@ struct Loaded {
   Vec3 root0{};
   std::optional<JointRoles> roles;
 };
-}  // namespace
 
-Expected<std::vector<CharacterAnimation>> synthesizeScript(const ScriptResult& r, const Library& library,
-                                                           const MotionDatabase& db, const SynthesisOptions& o) {
-  std::map<std::string, Loaded> clips;
-  auto load = [&](const std::string& name) -> const Loaded* {
-    auto it = clips.find(name);
-    if (it != clips.end()) return &it->second;
-    auto c = library.loadClip(name);
+// Library clips resampled to the animation's rate, loaded once.
+class ClipCache {
+ public:
+  ClipCache(const Library& library, double fps) : library_(library), fps_(fps) {}
+  const Loaded* load(const std::string& name) {
+    auto it = clips_.find(name);
+    if (it != clips_.end()) return &it->second;
+    auto c = library_.loadClip(name);
     if (!c) return nullptr;
     Loaded l;
-    l.clip = resample(*c, o.fps);
+    l.clip = resample(*c, fps_);
     auto roles = mapJointRoles(*l.clip.skeleton);
     if (roles) l.roles = *roles;
     l.root = roles ? (*roles)[SketchJoint::root] : motionRootJoint(l.clip);
     l.h0 = roles ? headingYaw(l.clip, 0, *roles) : 0;
     l.root0 = l.clip.translation(0, l.root);
-    return &clips.emplace(name, std::move(l)).first->second;
-  };
-  // The standing pose: the first frame of a described in-place clip of normal style.
-  const Loaded* stand = nullptr;
+    return &clips_.emplace(name, std::move(l)).first->second;
+  }
+
+ private:
+  const Library& library_;
+  double fps_;
+  std::map<std::string, Loaded> clips_;
+};
+
+// The standing pose's clip: the first frame of a described in-place clip of
+// normal style, else the library's first clip.
+Expected<const Loaded*> standingClip(ClipCache& cache, const Library& library, const MotionDatabase& db) {
   for (const char* pref : {"_respond_normal", "_bow_normal", "_call_normal", "_walk_normal"})
     for (const auto& f : db.frames)
-      if (!stand && f.clip.find(pref) != std::string::npos) stand = load(f.clip);
-  if (!stand) {
-    auto all = library.clips();
-    if (all.empty()) return Error{library.path(), 0, "", "the library has no clips to animate with"};
-    stand = load(all.front().name);
-    if (!stand) return Error{library.path(), 0, "", "cannot load clip " + all.front().name};
-  }
-  const Skeleton& skel = *stand->clip.skeleton;
-  double upm = unitsPerMetre(stand->clip);
-  auto roles = mapJointRoles(skel);
+      if (f.clip.find(pref) != std::string::npos)
+        if (const Loaded* l = cache.load(f.clip)) return l;
+  auto all = library.clips();
+  if (all.empty()) return Error{library.path(), 0, "", "the library has no clips to animate with"};
+  const Loaded* l = cache.load(all.front().name);
+  if (!l) return Error{library.path(), 0, "", "cannot load clip " + all.front().name};
+  return l;
+}
+
+// The right arm that reaches for objects (procedural entries).
+struct ReachArm {
   int shoulder = -1, elbow = -1, wrist = -1;
-  if (roles) {
-    shoulder = (*roles)[SketchJoint::r_shoulder];
-    elbow = (*roles)[SketchJoint::r_elbow];
-    wrist = (*roles)[SketchJoint::r_wrist];
+};
+
+// Frame g of entry e (frames f0 .. f1), the root moving from `from` to `to`
+// (file units): a locomotion cycle looped along the path, the library clip
+// placed, or (no clip) the held pose turned, carried, and for a reach the arm
+// bent onto the object.
+Pose entryPose(const TimetableEntry& e, const Loaded* l, int g, int f0, int f1, const Vec3& from, const Vec3& to,
+               const Pose& held, const Loaded& stand, const ReachArm& arm, double upm, double fps,
+               std::vector<int>& seams) {
+  const double u = double(g - f0) / double(std::max(1, f1 - f0));  // 0..1 through the entry
+  const double tau = (g - f0) / fps;                               // seconds into the entry
+  Pose p;
+  if (l && e.loop) {
+    int cf = int(std::fmod(tau * fps, double(std::max(1, l->clip.frameCount - 1))));
+    double yaw = std::atan2(to.x - from.x, to.z - from.z);
+    p = poseOf(l->clip, cf);
+    Quat turn = axisAngle({0, 1, 0}, yaw - l->h0);
+    p.r[l->root] = turn * p.r[l->root];
+    Vec3 pos = lerp(from, to, u);
+    p.t[l->root] = {pos.x, p.t[l->root].y, pos.z};
+    if (cf == 0 && g > f0) seams.push_back(g);
+  } else if (l) {
+    int first = std::clamp(int(std::lround(e.clipStart * fps)), 0, l->clip.frameCount - 1);
+    double h0 = l->roles ? headingYaw(l->clip, first, *l->roles) : l->h0;
+    p = placed(l->clip, first + int(std::lround(tau * fps)), l->root, h0, l->clip.translation(first, l->root), from,
+               e.facingFromDeg * kDeg);
+  } else {
+    double dyaw = (e.facingToDeg - e.facingFromDeg) * kDeg;
+    p = turnedPose(held, stand.root, dyaw * std::min(1.0, u * 1.2), lerp(from, to, u));
+    if (e.verb != "turn" && e.verb != "walk" && !e.contactType.empty())
+      reachArm(*stand.clip.skeleton, p, arm.shoulder, arm.elbow, arm.wrist, e.reachPoint * upm, std::sin(M_PI * u));
+  }
+  return p;
+}
+
+// Cross-fades: each seam eases from the pose before it into the new motion.
+void crossFadeSeams(Clip& c, const std::vector<int>& seams, int blendFrames, int root) {
+  for (int s : seams) {
+    if (s <= 0 || s >= c.frameCount) continue;
+    Pose prev = poseOf(c, s - 1);
+    for (int k = 0; k < blendFrames && s + k < c.frameCount; ++k) {
+      double w = double(k + 1) / double(blendFrames + 1);
+      w = w * w * (3 - 2 * w);
+      Pose cur = poseOf(c, s + k);
+      for (int j = 0; j < c.jointCount(); ++j) {
+        cur.r[j] = slerp(prev.r[j], cur.r[j], w);
+        if (j != root) cur.t[j] = lerp(prev.t[j], cur.t[j], w);
+      }
+      cur.t[root].y = prev.t[root].y + (cur.t[root].y - prev.t[root].y) * w;
+      writePose(c, s + k, cur);
+    }
+  }
+}
+
+// One character's animation over `frames` frames: its timetable entries in
+// order, the held pose between them.
+CharacterAnimation animateCharacter(const SceneCharacter& ch, const ScriptResult& r, ClipCache& cache,
+                                    const Loaded& stand, const ReachArm& arm, int frames, const SynthesisOptions& o) {
+  const double upm = unitsPerMetre(stand.clip);
+  CharacterAnimation anim;
+  anim.character = ch.name;
+  Clip& c = anim.clip;
+  c.name = ch.name;
+  c.skeleton = stand.clip.skeleton;
+  c.frameTime = 1.0 / o.fps;
+  c.frameCount = frames;
+  c.translations.resize(size_t(frames) * c.jointCount());
+  c.rotations.resize(size_t(frames) * c.jointCount());
+  Pose held = placed(stand.clip, 0, stand.root, stand.h0, stand.root0, ch.position * upm, ch.facingDeg * kDeg);
+  std::vector<int> seams;
+  int f = 0;
+  auto holdUntil = [&](int until) {
+    for (; f < std::min(until, frames); ++f) writePose(c, f, held);
+  };
+  for (const auto& e : r.schedule.entries) {
+    if (e.character != ch.name) continue;
+    int f0 = std::clamp(int(std::lround(e.start * o.fps)), 0, frames - 1);
+    int f1 = std::clamp(int(std::lround(e.end * o.fps)), f0 + 1, frames);
+    holdUntil(f0);
+    if (f > f0) f0 = f;
+    if (f0 > 0) seams.push_back(f0);
+    const Loaded* l = e.clip.empty() ? nullptr : cache.load(e.clip);
+    const Vec3 from = e.from * upm, to = e.to * upm;
+    for (int g = f0; g < f1; ++g)
+      writePose(c, g, entryPose(e, l, g, f0, f1, from, to, held, stand, arm, upm, o.fps, seams));
+    f = f1;
+    held = poseOf(c, f1 - 1);
+    if (!l) {
+      // A procedural entry leaves the pose as it was, turned: undo the arm.
+      double dyaw = (e.facingToDeg - e.facingFromDeg) * kDeg;
+      held = turnedPose(poseOf(c, f0 > 0 ? f0 - 1 : 0), stand.root, dyaw, to);
+    }
+  }
+  holdUntil(frames);
+  crossFadeSeams(c, seams, o.blendFrames, stand.root);
+  return anim;
+}
+}  // namespace
+
+Expected<std::vector<CharacterAnimation>> synthesizeScript(const ScriptResult& r, const Library& library,
+                                                           const MotionDatabase& db, const SynthesisOptions& o) {
+  ClipCache cache(library, o.fps);
+  auto stand = standingClip(cache, library, db);
+  if (!stand) return stand.error();
+  ReachArm arm;
+  if (auto roles = mapJointRoles(*(*stand)->clip.skeleton)) {
+    arm.shoulder = (*roles)[SketchJoint::r_shoulder];
+    arm.elbow = (*roles)[SketchJoint::r_elbow];
+    arm.wrist = (*roles)[SketchJoint::r_wrist];
   }
   double duration = 0;
   for (const auto& e : r.schedule.entries) duration = std::max(duration, e.end);
-  int frames = int(std::ceil(duration * o.fps)) + 1;
+  const int frames = int(std::ceil(duration * o.fps)) + 1;
   std::vector<CharacterAnimation> out;
-  for (const auto& ch : r.scene.characters) {
-    CharacterAnimation anim;
-    anim.character = ch.name;
-    Clip& c = anim.clip;
-    c.name = ch.name;
-    c.skeleton = stand->clip.skeleton;
-    c.frameTime = 1.0 / o.fps;
-    c.frameCount = frames;
-    c.translations.resize(size_t(frames) * c.jointCount());
-    c.rotations.resize(size_t(frames) * c.jointCount());
-    Vec3 at = ch.position * upm;
-    double facing = ch.facingDeg * kDeg;
-    Pose held = placed(stand->clip, 0, stand->root, stand->h0, stand->root0, at, facing);
-    std::vector<int> seams;
-    int f = 0;
-    auto holdUntil = [&](int until) {
-      for (; f < std::min(until, frames); ++f) writePose(c, f, held);
-    };
-    for (const auto& e : r.schedule.entries) {
-      if (e.character != ch.name) continue;
-      int f0 = std::clamp(int(std::lround(e.start * o.fps)), 0, frames - 1);
-      int f1 = std::clamp(int(std::lround(e.end * o.fps)), f0 + 1, frames);
-      holdUntil(f0);
-      if (f > f0) f0 = f;
-      if (f0 > 0) seams.push_back(f0);
-      const Loaded* l = e.clip.empty() ? nullptr : load(e.clip);
-      Vec3 from = e.from * upm, to = e.to * upm;
-      double n = double(std::max(1, f1 - f0));
-      for (int g = f0; g < f1; ++g) {
-        double u = double(g - f0) / n;  // 0..1 through the entry
-        double tau = (g - f0) / o.fps;  // seconds into the entry
-        Pose p;
-        if (l && e.loop) {
-          // A locomotion cycle along the path: the clip loops, the root follows the path.
-          int cf = int(std::fmod(tau * o.fps, double(std::max(1, l->clip.frameCount - 1))));
-          double yaw = std::atan2(to.x - from.x, to.z - from.z);
-          p = poseOf(l->clip, cf);
-          Quat turn = axisAngle({0, 1, 0}, yaw - l->h0);
-          p.r[l->root] = turn * p.r[l->root];
-          Vec3 pos = lerp(from, to, u);
-          p.t[l->root] = {pos.x, p.t[l->root].y, pos.z};
-          if (cf == 0 && g > f0) seams.push_back(g);
-        } else if (l) {
-          int first = std::clamp(int(std::lround(e.clipStart * o.fps)), 0, l->clip.frameCount - 1);
-          double h0 = l->roles ? headingYaw(l->clip, first, *l->roles) : l->h0;
-          p = placed(l->clip, first + int(std::lround(tau * o.fps)), l->root, h0, l->clip.translation(first, l->root),
-                     from, e.facingFromDeg * kDeg);
-        } else {
-          // Procedural: the held pose turned, carried, and for a reach the arm bent onto the object.
-          double dyaw = (e.facingToDeg - e.facingFromDeg) * kDeg;
-          Vec3 pos = lerp(from, to, u);
-          p = turnedPose(held, stand->root, dyaw * std::min(1.0, u * 1.2) - (g > f0 ? 0 : 0), pos);
-          if (!e.object.empty() || e.verb != "turn") {
-            if (e.verb != "turn" && e.verb != "walk" && !e.contactType.empty())
-              reachArm(skel, p, shoulder, elbow, wrist, e.reachPoint * upm, std::sin(M_PI * u));
-          }
-        }
-        writePose(c, g, p);
-      }
-      f = f1;
-      held = poseOf(c, f1 - 1);
-      if (!l) {
-        // A procedural entry leaves the pose as it was, turned: undo the arm.
-        double dyaw = (e.facingToDeg - e.facingFromDeg) * kDeg;
-        Pose base = poseOf(c, f0 > 0 ? f0 - 1 : 0);
-        held = turnedPose(base, stand->root, dyaw, to);
-      }
-    }
-    holdUntil(frames);
-    // Cross-fades: each seam eases from the pose before it into the new motion.
-    for (int s : seams) {
-      if (s <= 0 || s >= frames) continue;
-      Pose prev = poseOf(c, s - 1);
-      for (int k = 0; k < o.blendFrames && s + k < frames; ++k) {
-        double w = double(k + 1) / double(o.blendFrames + 1);
-        w = w * w * (3 - 2 * w);
-        Pose cur = poseOf(c, s + k);
-        for (int j = 0; j < c.jointCount(); ++j) {
-          cur.r[j] = slerp(prev.r[j], cur.r[j], w);
-          if (j != stand->root) cur.t[j] = lerp(prev.t[j], cur.t[j], w);
-        }
-        cur.t[stand->root].y = prev.t[stand->root].y + (cur.t[stand->root].y - prev.t[stand->root].y) * w;
-        writePose(c, s + k, cur);
-      }
-    }
-    out.push_back(std::move(anim));
-  }
+  for (const auto& ch : r.scene.characters) out.push_back(animateCharacter(ch, r, cache, **stand, arm, frames, o));
   return out;
 }
 
