@@ -19,10 +19,10 @@
 #include "motion/joint_roles.h"
 #include "motion/mirror.h"
 #include "refine/metrics.h"
-#include "refine/pen_wobble.h"
-#include "refine/synthetic_sketch.h"
+#include "testsupport/pen_wobble.h"
+#include "testsupport/refine_sketch.h"
 #include "refine/trajectory.h"
-#include "retrieval/synthetic_sketch.h"
+#include "testsupport/synthetic_sketch.h"
 
 namespace ms::bench {
 
@@ -90,7 +90,7 @@ struct DrawingOptions {
   double mirrorShare = 0.5;   // share of performances drawn as their mirror image
   double figureJitterPx = 4;  // per drawn joint (1000 px high figure)
   double boneError = 0.08;    // each drawn bone's length off by up to this fraction
-  double lineWobblePx = 2;    // a hand's low-frequency wobble on the lines (refine/pen_wobble.h)
+  double lineWobblePx = 2;    // a hand's low-frequency wobble on the lines (testsupport/pen_wobble.h)
   int minFrames = 40, maxFrames = 90;
 };
 

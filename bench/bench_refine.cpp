@@ -31,8 +31,8 @@
 #include "bench/refine_knobs.h"
 #include "refine/line_timing.h"
 #include "refine/refine.h"
-#include "refine/pen_wobble.h"
-#include "refine/synthetic_sketch.h"
+#include "testsupport/pen_wobble.h"
+#include "testsupport/refine_sketch.h"
 
 using namespace ms;
 
@@ -69,7 +69,7 @@ int main(int argc, char** argv) {
   CameraFitOptions cameraFit;  // --place-each-figure 0|1
   bool framesMethod = true;  // --frames-method 0: skip continuity-frames (its fields repeat the default's)
   RefineOptions defaults;
-  double lineNoisePx = 0;  // --line-noise PX: a hand's wobble on every drawn line (refine/pen_wobble.h)
+  double lineNoisePx = 0;  // --line-noise PX: a hand's wobble on every drawn line (testsupport/pen_wobble.h)
   unsigned lineNoiseSeed = 1;
   for (int i = 1; i + 1 < argc; ++i) {
     if (bench::parseRefineKnob(argv, i, defaults)) continue;

@@ -11,7 +11,7 @@
 // (--dump-dir writes each case's sketch, case_NN.msketch.json, to run `motionsketch refine` on it against a
 // library without the sketch's clip; the RefineOptions knobs of bench/refine_knobs.h change the default
 // method's knobs, for both methods; --line-noise PX [--line-noise-seed S] adds a hand's low-frequency wobble to every
-// drawn line, refine/pen_wobble.h; --figure-jitter PX and --bone-error F a hand's noise on the figures;
+// drawn line, testsupport/pen_wobble.h; --figure-jitter PX and --bone-error F a hand's noise on the figures;
 // --lines moving puts the two lines on the limb ends that travel farthest instead of two at random, --lines any on
 // two distinct canonical joints at random (any of the 18: root, head, elbows, knees, toes too);
 // --min-duration S retrieval's shortest segment; --duration-prior W, --duration-prior-seconds S, --speed-weight W,
@@ -41,12 +41,12 @@
 #include "bench/refine_knobs.h"
 #include "refine/refine.h"
 #include "refine/line_timing.h"
-#include "refine/pen_wobble.h"
+#include "testsupport/pen_wobble.h"
 #include "refine/redraw.h"
 #include "refine/trajectory.h"
-#include "refine/synthetic_sketch.h"
+#include "testsupport/refine_sketch.h"
 #include "retrieval/sketch_retrieval.h"
-#include "retrieval/synthetic_sketch.h"
+#include "testsupport/synthetic_sketch.h"
 
 using namespace ms;
 
@@ -184,7 +184,7 @@ int main(int argc, char** argv) {
   unsigned seed = 101;
   std::string data = std::string(MS_SHARED_DIR) + "/data/bandai-namco-1/data";
   RefineOptions def;  // the default method; the flags below change its knobs (diagnostics)
-  double lineNoisePx = 0;  // --line-noise PX: a hand's wobble on every drawn line (refine/pen_wobble.h)
+  double lineNoisePx = 0;  // --line-noise PX: a hand's wobble on every drawn line (testsupport/pen_wobble.h)
   unsigned lineNoiseSeed = 1;
   bool fitCamera = RetrievalOptions{}.resultCameraFromFit;  // --fit-camera 0|1: retrieval's result camera
   double figureJitterPx = 0, boneError = 0;  // --figure-jitter PX, --bone-error FRACTION: a hand's noise on the figures

@@ -19,7 +19,7 @@
 #include "motion/library.h"
 #include "motion/mirror.h"
 #include "retrieval/sketch_retrieval.h"
-#include "retrieval/synthetic_sketch.h"
+#include "testsupport/synthetic_sketch.h"
 
 using namespace ms;
 using Clock = std::chrono::steady_clock;

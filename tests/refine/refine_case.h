@@ -1,6 +1,6 @@
 // Shared set-up of the refinement tests (one test binary): a 60-frame
 // segment of clip A and a sketch drawn from the projection of clip B's
-// segment, aligned to A's first frame (refine/synthetic_sketch.h).
+// segment, aligned to A's first frame (testsupport/refine_sketch.h).
 #pragma once
 
 #include <gtest/gtest.h>
@@ -12,7 +12,7 @@
 #include "../test_util.h"
 #include "motion/bvh.h"
 #include "motion/clip_ops.h"
-#include "refine/synthetic_sketch.h"
+#include "testsupport/refine_sketch.h"
 
 namespace ms::test {
 

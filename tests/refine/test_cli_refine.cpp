@@ -13,7 +13,7 @@
 #include "motion/file_io.h"
 #include "motion/forward_kinematics.h"
 #include "motion/library.h"
-#include "refine/synthetic_sketch.h"
+#include "testsupport/refine_sketch.h"
 
 using namespace ms;
 

@@ -8,9 +8,9 @@
 #include "refine/detail/foot_intent.h"
 #include "refine/detail/line_noise.h"
 #include "refine/metrics.h"
-#include "refine/pen_wobble.h"
+#include "testsupport/pen_wobble.h"
 #include "refine/refine.h"
-#include "refine/synthetic_sketch.h"
+#include "testsupport/refine_sketch.h"
 #include "refine/trajectory.h"
 #include "refine_case.h"
 

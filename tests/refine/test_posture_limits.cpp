@@ -20,7 +20,7 @@
 #include "refine/metrics.h"
 #include "refine/posture.h"
 #include "refine/refine.h"
-#include "refine/synthetic_sketch.h"
+#include "testsupport/refine_sketch.h"
 
 using namespace ms;
 

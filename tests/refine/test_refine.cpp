@@ -1,5 +1,5 @@
 // Refinement on real clips: a segment of clip A refined to a sketch drawn
-// from the projection of a different clip B (refine/synthetic_sketch.h).
+// from the projection of a different clip B (testsupport/refine_sketch.h).
 #include <gtest/gtest.h>
 
 #include "../test_util.h"
@@ -10,7 +10,7 @@
 #include "refine/metrics.h"
 #include "refine/redraw.h"
 #include "refine/refine.h"
-#include "refine/synthetic_sketch.h"
+#include "testsupport/refine_sketch.h"
 #include "../bump_stroke.h"
 #include "refine_case.h"
 

@@ -11,7 +11,7 @@
 #include "refine/detail/trajectory_solve.h"
 #include "refine/metrics.h"
 #include "refine/refine.h"
-#include "refine/synthetic_sketch.h"
+#include "testsupport/refine_sketch.h"
 #include "refine_case.h"
 
 using namespace ms;

@@ -10,7 +10,7 @@
 #include "motion/mirror.h"
 #include "retrieval/mirror_sketch.h"
 #include "retrieval/sketch_retrieval.h"
-#include "retrieval/synthetic_sketch.h"
+#include "testsupport/synthetic_sketch.h"
 #include "tests/retrieval/shared_library.h"
 #include "tests/test_util.h"
 

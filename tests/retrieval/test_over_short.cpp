@@ -9,7 +9,7 @@
 
 #include "retrieval/segment_prior.h"
 #include "retrieval/sketch_retrieval.h"
-#include "retrieval/synthetic_sketch.h"
+#include "testsupport/synthetic_sketch.h"
 #include "tests/retrieval/shared_library.h"
 #include "tests/test_util.h"
 

@@ -11,7 +11,7 @@
 #include "motion/bvh.h"
 #include "motion/library.h"
 #include "motion/mirror.h"
-#include "retrieval/synthetic_sketch.h"
+#include "testsupport/synthetic_sketch.h"
 #include "tests/test_util.h"
 
 using namespace ms;

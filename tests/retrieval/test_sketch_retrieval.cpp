@@ -8,7 +8,7 @@
 #include "recon/sketch_view.h"
 #include "retrieval/posture_kernel.h"
 #include "retrieval/sketch_retrieval.h"
-#include "retrieval/synthetic_sketch.h"
+#include "testsupport/synthetic_sketch.h"
 #include "tests/retrieval/shared_library.h"
 #include "tests/test_util.h"
 

@@ -19,7 +19,7 @@
 #include "refine/redraw.h"
 #include "refine/refine.h"
 #include "refine/saved_motion.h"
-#include "refine/synthetic_sketch.h"
+#include "testsupport/refine_sketch.h"
 #include "ui/commands.h"
 #include "ui/motion_edit.h"
 #include "ui/panels.h"

@@ -1,4 +1,4 @@
-#include "refine/synthetic_sketch.h"
+#include "testsupport/refine_sketch.h"
 
 #include <algorithm>
 #include <cmath>
@@ -6,7 +6,7 @@
 
 #include "motion/clip_ops.h"
 #include "motion/forward_kinematics.h"
-#include "retrieval/synthetic_sketch.h"
+#include "testsupport/synthetic_sketch.h"
 
 namespace ms {
 

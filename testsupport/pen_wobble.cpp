@@ -1,4 +1,4 @@
-#include "refine/pen_wobble.h"
+#include "testsupport/pen_wobble.h"
 
 #include <cmath>
 #include <random>

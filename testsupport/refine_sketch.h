@@ -1,6 +1,5 @@
 // Test and benchmark support: a sketch made by projecting a 3D motion, so
-// refinement has a known answer. (Retrieval has its own helper for its
-// tests; this one serves refine/ until then.)
+// refinement has a known answer.
 #pragma once
 
 #include <vector>

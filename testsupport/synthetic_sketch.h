@@ -1,7 +1,7 @@
 // Synthetic sketches drawn from a library segment the way an artist would:
 // a frontal T-pose at the skeleton's proportions, the initial and closing
-// postures and the motion line of a joint under one view, with noise. Used
-// by the evaluation harness, tests and the refine stage.
+// postures and the motion line of a joint under one view, with noise. Test
+// and benchmark support: the evaluation harness and the tests.
 #pragma once
 
 #include <cstdint>

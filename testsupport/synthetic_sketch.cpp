@@ -1,4 +1,4 @@
-#include "retrieval/synthetic_sketch.h"
+#include "testsupport/synthetic_sketch.h"
 
 #include <algorithm>
 #include <cmath>
