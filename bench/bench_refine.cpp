@@ -196,7 +196,7 @@ int main(int argc, char** argv) {
       mo.method = method;
       std::optional<RefineResult> last;
       for (int r = 0; r < std::max(1, repeats); ++r) {
-        forgetLineTimings();  // each run times the lines anew, as a first refinement of a sketch does
+        // Each run times the lines anew (refineSegment's own memo), as a first refinement of a sketch does.
         const double c0 = cpuMs();
         auto res = refineSegment(segA, *roles, doc, cam, mo);
         cpu.push_back(cpuMs() - c0);

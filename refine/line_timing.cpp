@@ -99,67 +99,6 @@ class MonotoneResidual : public ceres::SizedCostFunction<1, 1, 1> {
   double weight_;
 };
 
-// The last few minimum-jerk timings and their inputs. One refinement asks
-// for the same line's timing three times (the solve, the trajectory metric,
-// the kept plants), a redraw asks again for the lines it left alone, and
-// each solve is a few milliseconds; the answer is a pure function of the
-// inputs, compared here in full.
-class TimingMemo {
- public:
-  bool find(const std::vector<Vec2>& path, const std::vector<Vec2>& drawn, const LineTimingOptions& o,
-            const std::vector<char>& still, const std::vector<double>& kept, std::vector<double>& out) {
-    std::lock_guard<std::mutex> lock(mutex_);
-    for (const Entry& e : entries_)
-      if (same(e, path, drawn, o, still, kept)) {
-        out = e.out;
-        return true;
-      }
-    return false;
-  }
-  void add(const std::vector<Vec2>& path, const std::vector<Vec2>& drawn, const LineTimingOptions& o,
-           const std::vector<char>& still, const std::vector<double>& kept, const std::vector<double>& out) {
-    std::lock_guard<std::mutex> lock(mutex_);
-    if (entries_.size() >= kEntries) entries_.pop_front();
-    entries_.push_back({path, drawn, o, still, kept, out});
-  }
-  void clear() {
-    std::lock_guard<std::mutex> lock(mutex_);
-    entries_.clear();
-  }
-
- private:
-  static constexpr size_t kEntries = 16;
-  struct Entry {
-    std::vector<Vec2> path, drawn;
-    LineTimingOptions options;
-    std::vector<char> still;
-    std::vector<double> kept, out;
-  };
-  static bool samePoints(const std::vector<Vec2>& a, const std::vector<Vec2>& b) {
-    if (a.size() != b.size()) return false;
-    for (size_t i = 0; i < a.size(); ++i)
-      if (a[i].x != b[i].x || a[i].y != b[i].y) return false;
-    return true;
-  }
-  // Bit for bit, so that NaN (not kept) equals NaN.
-  static bool sameValues(const std::vector<double>& a, const std::vector<double>& b) {
-    return a.size() == b.size() && (a.empty() || std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0);
-  }
-  static bool same(const Entry& e, const std::vector<Vec2>& path, const std::vector<Vec2>& drawn,
-                   const LineTimingOptions& o, const std::vector<char>& still, const std::vector<double>& kept) {
-    return e.options.mode == o.mode && e.options.sourcePace == o.sourcePace && e.options.holdSpeed == o.holdSpeed &&
-           e.options.maxIterations == o.maxIterations && e.still == still && sameValues(e.kept, kept) &&
-           samePoints(e.path, path) && samePoints(e.drawn, drawn);
-  }
-  std::mutex mutex_;
-  std::deque<Entry> entries_;
-};
-
-TimingMemo& timingMemo() {
-  static TimingMemo memo;
-  return memo;
-}
-
 // The projected path of `joint` and where it holds still (see line_timing.h).
 void pathAndStill(const Clip& timing, const JointRoles& roles, int joint, const SketchCamera& camera,
                   const LineTimingOptions& o, std::vector<Vec2>& path, std::vector<char>& still) {
@@ -188,7 +127,60 @@ void pathAndStill(const Clip& timing, const JointRoles& roles, int joint, const 
 
 }  // namespace
 
-void forgetLineTimings() { timingMemo().clear(); }
+// The last few minimum-jerk timings and their inputs, compared in full
+// (the answer is a pure function of them).
+struct LineTimingMemo::Impl {
+  static constexpr size_t kEntries = 16;
+  struct Entry {
+    std::vector<Vec2> path, drawn;
+    LineTimingOptions options;
+    std::vector<char> still;
+    std::vector<double> kept, out;
+  };
+  static bool samePoints(const std::vector<Vec2>& a, const std::vector<Vec2>& b) {
+    if (a.size() != b.size()) return false;
+    for (size_t i = 0; i < a.size(); ++i)
+      if (a[i].x != b[i].x || a[i].y != b[i].y) return false;
+    return true;
+  }
+  // Bit for bit, so that NaN (not kept) equals NaN.
+  static bool sameValues(const std::vector<double>& a, const std::vector<double>& b) {
+    return a.size() == b.size() && (a.empty() || std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0);
+  }
+  static bool same(const Entry& e, const std::vector<Vec2>& path, const std::vector<Vec2>& drawn,
+                   const LineTimingOptions& o, const std::vector<char>& still, const std::vector<double>& kept) {
+    return e.options.mode == o.mode && e.options.sourcePace == o.sourcePace && e.options.holdSpeed == o.holdSpeed &&
+           e.options.maxIterations == o.maxIterations && e.still == still && sameValues(e.kept, kept) &&
+           samePoints(e.path, path) && samePoints(e.drawn, drawn);
+  }
+  std::mutex mutex;
+  std::deque<Entry> entries;
+};
+
+LineTimingMemo::LineTimingMemo() : impl_(std::make_unique<Impl>()) {}
+LineTimingMemo::~LineTimingMemo() = default;
+
+bool LineTimingMemo::find(const std::vector<Vec2>& path, const std::vector<Vec2>& drawn, const LineTimingOptions& o,
+                          const std::vector<char>& still, const std::vector<double>& kept,
+                          std::vector<double>& out) const {
+  std::lock_guard<std::mutex> lock(impl_->mutex);
+  for (const Impl::Entry& e : impl_->entries)
+    if (Impl::same(e, path, drawn, o, still, kept)) {
+      out = e.out;
+      return true;
+    }
+  return false;
+}
+
+void LineTimingMemo::add(const std::vector<Vec2>& path, const std::vector<Vec2>& drawn, const LineTimingOptions& o,
+                         const std::vector<char>& still, const std::vector<double>& kept,
+                         const std::vector<double>& out) {
+  std::lock_guard<std::mutex> lock(impl_->mutex);
+  if (impl_->entries.size() >= Impl::kEntries) impl_->entries.pop_front();
+  LineTimingOptions stored = o;
+  stored.memo = nullptr;
+  impl_->entries.push_back({path, drawn, stored, still, kept, out});
+}
 
 LineTime measuredFrom(const LineTime& t, bool fromLast, double lineLength) {
   if (t.fromLast == fromLast) return t;
@@ -228,7 +220,7 @@ std::vector<double> timeDrawnLineArcs(const std::vector<Vec2>& sourcePath, const
   if (o.mode == LineTiming::ArcFraction || n < 5 || L <= 1e-6) return s;
 
   std::vector<double> out;
-  if (timingMemo().find(sourcePath, orientedDrawn, o, still, kept, out)) return out;
+  if (o.memo && o.memo->find(sourcePath, orientedDrawn, o, still, kept, out)) return out;
   const std::vector<double> pace = s;
 
   ceres::Problem::Options po;
@@ -262,7 +254,7 @@ std::vector<double> timeDrawnLineArcs(const std::vector<Vec2>& sourcePath, const
     ceres::Solver::Summary summary;
     ceres::Solve(so, &problem, &summary);
   }
-  timingMemo().add(sourcePath, orientedDrawn, o, still, kept, s);
+  if (o.memo) o.memo->add(sourcePath, orientedDrawn, o, still, kept, s);
   return s;
 }
 

@@ -33,6 +33,7 @@
 // Units: px and frames.
 #pragma once
 
+#include <memory>
 #include <vector>
 
 #include "motion/clip.h"
@@ -45,6 +46,8 @@ namespace ms {
 enum class LineTiming { ArcFraction, MinimumJerk };
 const char* lineTimingName(LineTiming t);  // "arc-fraction" / "minimum-jerk"
 
+class LineTimingMemo;
+
 struct LineTimingOptions {
   LineTiming mode = LineTiming::MinimumJerk;
   double sourcePace = 0.1;  // MinimumJerk: weight of |s_f - u_f L| (px) against the jerk (px / frame^3)
@@ -52,6 +55,28 @@ struct LineTimingOptions {
                             // a walk's wrists at their slow swing ends, where the timing matters (bench walk
                             // wrist 1.75x -> 1.71x the source's jitter at 0.3)
   int maxIterations = 30;
+  // Remembers minimum-jerk answers for asks that repeat (null: each ask is
+  // timed afresh). Its owner keeps it alive while the options are in use.
+  LineTimingMemo* memo = nullptr;
+};
+
+// The last few minimum-jerk timings with their inputs: one refinement asks
+// for each line's timing three times (the solve, the trajectory metric, the
+// kept plants), a redraw again for the lines it left alone. Thread-safe.
+class LineTimingMemo {
+ public:
+  LineTimingMemo();
+  ~LineTimingMemo();
+  LineTimingMemo(const LineTimingMemo&) = delete;
+  LineTimingMemo& operator=(const LineTimingMemo&) = delete;
+  bool find(const std::vector<Vec2>& path, const std::vector<Vec2>& drawn, const LineTimingOptions& options,
+            const std::vector<char>& still, const std::vector<double>& kept, std::vector<double>& out) const;
+  void add(const std::vector<Vec2>& path, const std::vector<Vec2>& drawn, const LineTimingOptions& options,
+           const std::vector<char>& still, const std::vector<double>& kept, const std::vector<double>& out);
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
 };
 
 // One line's timing: per frame, the arc length (px) of its drawn point along
@@ -94,11 +119,5 @@ std::vector<double> timeDrawnLineArcs(const Clip& timing, const JointRoles& role
 // `t`'s arcs measured from the other end of a line `lineLength` px long
 // (NaN stays NaN); `t` itself when fromLast already equals `fromLast`.
 LineTime measuredFrom(const LineTime& t, bool fromLast, double lineLength);
-
-// timeDrawnLine remembers its last few minimum-jerk answers with their
-// inputs (a refinement asks for each line three times; a redraw again for
-// the lines it left alone). Forgets them: for benchmarks that time a
-// refinement repeatedly on the same lines, as a first refinement would run.
-void forgetLineTimings();
 
 }  // namespace ms

@@ -249,9 +249,11 @@ Expected<RefineResult> refineEdit(const Clip& source, const JointRoles& roles, c
 
 Expected<EditSession> startEditSession(Clip source, const JointRoles& roles, const SketchDocument& sketch,
                                        const SketchCamera& camera, const RefineOptions& options) {
-  auto r = refineSegment(source, roles, sketch, camera, options);
+  EditSession s{std::move(source), roles, camera, options, {}, {}, {}};
+  if (!s.options.lineTiming.memo) s.options.lineTiming.memo = s.timingMemo.get();
+  auto r = refineSegment(s.source, roles, sketch, camera, s.options);
   if (!r) return r.error();
-  EditSession s{std::move(source), roles, camera, options, {sketch, std::move(*r)}, {}, {}};
+  s.current = {sketch, std::move(*r)};
   return s;
 }
 

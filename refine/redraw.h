@@ -17,6 +17,7 @@
 // nowhere else (bench_refine_heldout --redraw 1 measures each way).
 #pragma once
 
+#include <memory>
 #include <optional>
 #include <vector>
 
@@ -92,6 +93,9 @@ struct EditSession {
   EditState current;
   std::vector<EditState> undoStack;  // most recent last
   EditOptions edit;
+  // The lines' timings, remembered across edits (options.lineTiming.memo
+  // points here).
+  std::shared_ptr<LineTimingMemo> timingMemo = std::make_shared<LineTimingMemo>();
 };
 
 // Refines `source` to `sketch` and starts a session on the result.

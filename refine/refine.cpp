@@ -336,7 +336,11 @@ void measureResult(RefineResult& r, const Clip& source, const JointRoles& roles,
 }  // namespace
 
 Expected<RefineResult> refineSegment(const Clip& source, const JointRoles& roles, const SketchDocument& sketch,
-                                     const SketchCamera& givenCamera, const RefineOptions& o) {
+                                     const SketchCamera& givenCamera, const RefineOptions& options) {
+  // The lines' timings are asked for several times in one refinement.
+  LineTimingMemo ownMemo;
+  RefineOptions o = options;
+  if (!o.lineTiming.memo) o.lineTiming.memo = &ownMemo;
   using Clock = std::chrono::steady_clock;
   auto ms = [](Clock::time_point a, Clock::time_point b) {
     return std::chrono::duration<double, std::milli>(b - a).count();

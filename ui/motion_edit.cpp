@@ -98,7 +98,9 @@ void startJob(MotionEditor& e, const SketchDocument& doc, std::uint64_t key) {
   e.afresh = false;
   // Copies only: the worker never touches the application state.
   e.worker = std::thread([job, source = e.session.source, roles = e.session.roles, camera = e.session.camera,
-                          options = e.session.options, edit = e.session.edit, previous = std::move(previous)] {
+                          options = e.session.options, edit = e.session.edit, previous = std::move(previous),
+                          memo = e.session.timingMemo]() mutable {
+    options.lineTiming.memo = memo.get();  // the lines' timings, remembered across edits
     auto t0 = std::chrono::steady_clock::now();
     job->result = refineEdit(source, roles, camera, options, previous ? &*previous : nullptr, job->doc, edit);
     job->wallMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
