@@ -64,7 +64,8 @@ void addLibraryCommands(CLI::App& app, Registry& reg) {
       std::fprintf(stderr, "%s: %s\n", f.nameClash ? "refused" : "failed", f.error.c_str());
       clashes += f.nameClash;
     }
-    int histograms = args->noHistograms ? 0 : computeSearchData(**lib, args->threads);
+    int histograms = args->noHistograms || r.unreachable ? 0 : computeSearchData(**lib, args->threads);
+    if (auto f = (*lib)->failure(); f && !r.unreachable) std::fprintf(stderr, "motionsketch: %s\n", f->str().c_str());
     if (args->json) {
       nlohmann::json j = {{"imported", r.imported}, {"skipped", r.skipped},
                           {"frames", r.frames},     {"failed", nlohmann::json::array()},
@@ -77,7 +78,8 @@ void addLibraryCommands(CLI::App& app, Registry& reg) {
       std::printf("imported %d clips (%lld frames), skipped %d unchanged, %zu failed -> %s\n", r.imported, r.frames,
                   r.skipped, r.failed.size(), (*lib)->path().c_str());
     }
-    // A name clash is refused input (2); files that would not parse or store, 1.
+    // A name clash or a server gone away is an error (2); files that would not parse or store, 1.
+    if (r.unreachable || (*lib)->failure()) return kBadInput;
     return r.busy ? kBusy : clashes ? kBadInput : r.failed.empty() ? kOk : kNothing;
   });
 
@@ -89,6 +91,10 @@ void addLibraryCommands(CLI::App& app, Registry& reg) {
     auto lib = openLibraryForCommand(args->db, LibraryMode::create, status);
     if (!lib) return status;
     LibraryInfo i = (*lib)->info();
+    if (auto f = (*lib)->failure()) {
+      std::fprintf(stderr, "motionsketch: %s\n", f->str().c_str());
+      return kBadInput;
+    }
     if (args->json)
       std::cout << nlohmann::json{{"db", (*lib)->path()}, {"clips", i.clips}, {"schema_version", (*lib)->schemaVersion()}}
                        .dump()
@@ -107,6 +113,10 @@ void addLibraryCommands(CLI::App& app, Registry& reg) {
     auto lib = openLibraryForCommand(args->db, LibraryMode::readOnly, status);
     if (!lib) return status;
     LibraryInfo i = (*lib)->info();
+    if (auto f = (*lib)->failure()) {
+      std::fprintf(stderr, "motionsketch: %s\n", f->str().c_str());
+      return kBadInput;
+    }
     if (args->json) {
       std::cout << nlohmann::json{{"clips", i.clips},
                                   {"frames", i.frames},

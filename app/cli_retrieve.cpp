@@ -44,6 +44,10 @@ int runRetrieve(const RetrieveArgs& a) {
   if (!lib) return status;
   std::vector<Clip> clips = (*lib)->loadAllClips();
   double loadMs = msSince(t0);
+  if (auto f = (*lib)->failure()) {
+    std::fprintf(stderr, "motionsketch: %s\n", f->str().c_str());
+    return kBadInput;
+  }
   if (clips.empty()) {
     std::fprintf(stderr, "motionsketch: %s: the library is empty (motionsketch library import DIR)\n", (*lib)->path().c_str());
     return kNothing;

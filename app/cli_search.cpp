@@ -81,6 +81,7 @@ Expected<HistogramIndex> openIndex(const SearchArgs& a, std::unique_ptr<Library>
   };
   auto ix = HistogramIndex::build(*lib, o);
   buildMs = msSince(t0);
+  if (auto f = lib->failure()) return *f;  // a server library that went away mid-read
   if (ix)
     for (const auto& e : ix->skipped()) std::fprintf(stderr, "motionsketch: left out of the search: %s\n", e.str().c_str());
   return ix;

@@ -1,7 +1,11 @@
-// The motion library: one SQLite file holding clips, their skeletons and the
-// secondary data later stages compute (features, histograms, motion frames).
+// The motion library: clips, their skeletons and the secondary data later
+// stages compute (features, histograms, motion frames), behind one store
+// interface with two implementations chosen by the location given to
+// Library::open (--db / $MOTIONSKETCH_DB):
+//   a path             an SQLite file (motion/library_sqlite.h), the embedded default
+//   postgresql://...   a PostgreSQL server through libpq (motion/library_pg.h; also postgres://)
 //
-// Schema (version 2, PRAGMA user_version; versions and migrations in
+// SQLite schema (version 2, PRAGMA user_version; versions and migrations in
 // motion/library_schema.h):
 //   meta(key, value)                                   format = motionsketch.library
 //   skeletons(id, hash UNIQUE, joints, hierarchy)      hierarchy = BVH text, 0 frames: the motion space
@@ -10,6 +14,7 @@
 //         frames, labels JSON, channels BLOB,          channels = frames x C float64 (little-endian)
 //         hierarchy)                                   the clip's own BVH hierarchy (OFFSETs, End Sites)
 //   clip_data(clip_id, kind, version, data BLOB)      secondary data, per kind
+// The server schema is the same in spirit (docs/formats.md).
 //
 // Imports commit one transaction per file: a killed import keeps every file
 // it finished and the next run does the rest. A clip name already taken by a
@@ -28,8 +33,6 @@
 #include "motion/clip.h"
 #include "motion/error.h"
 #include "motion/library_schema.h"
-
-struct sqlite3;
 
 namespace ms {
 
@@ -57,6 +60,7 @@ struct ImportReport {
   std::vector<ImportFailure> failed;
   long long frames = 0;  // frames of the clips imported in this run
   bool busy = false;     // stopped: another program held the library's write lock past the wait
+  bool unreachable = false;  // stopped: the library server went away (or timed out) mid-import
 };
 
 struct ImportOptions {
@@ -82,56 +86,82 @@ struct LibraryInfo {
   int skeletons = 0;
 };
 
+// One import's view of a clip already stored (Library::knownClips).
+struct KnownClip {
+  std::uint64_t hash = 0;
+  std::string sourcePath;
+  bool hasHierarchy = false;
+};
+
 class Library {
  public:
-  // Opens a library file (motion/library_schema.h: modes, version check,
-  // migration). ":memory:" works for tests. The default creates the file.
-  static Expected<std::unique_ptr<Library>> open(const std::string& path, LibraryMode mode = LibraryMode::create);
-  ~Library();
+  // Opens a library: a file path (motion/library_schema.h: modes, version
+  // check, migration; ":memory:" works for tests; the default creates the
+  // file) or a postgresql:// URI (motion/library_pg.h).
+  static Expected<std::unique_ptr<Library>> open(const std::string& location, LibraryMode mode = LibraryMode::create);
+  virtual ~Library() = default;
   Library(const Library&) = delete;
   Library& operator=(const Library&) = delete;
 
+  // Printable location: the file path, or the server URI without any password.
   const std::string& path() const { return path_; }
+  // Cannot write: a read-only open or file, or a server role without write rights.
   bool readOnly() const { return readOnly_; }
   int schemaVersion() const { return version_; }
 
   // Imports every *.bvh under each path (a file or a folder, recursively).
   ImportReport import(const std::vector<std::string>& paths, const ImportOptions& options = {});
 
-  LibraryInfo info() const;
-  std::vector<ClipRecord> clips() const;
-  std::optional<ClipRecord> findClip(const std::string& name) const;
-  Expected<Clip> loadClip(const std::string& name) const;
+  virtual LibraryInfo info() const = 0;
+  virtual std::vector<ClipRecord> clips() const = 0;
+  virtual std::optional<ClipRecord> findClip(const std::string& name) const = 0;
+  virtual Expected<Clip> loadClip(const std::string& name) const = 0;
   // Every clip, decoded; clips of one skeleton share one Skeleton object.
-  std::vector<Clip> loadAllClips() const;
+  virtual std::vector<Clip> loadAllClips() const = 0;
   // The clip's own hierarchy as imported (its OFFSETs, End Sites, channel
   // order); for a clip imported before schema 2, the library skeleton's.
   // Same joints and channels as the clip's library skeleton.
-  Expected<std::shared_ptr<const Skeleton>> clipSkeleton(const std::string& name) const;
+  virtual Expected<std::shared_ptr<const Skeleton>> clipSkeleton(const std::string& name) const = 0;
   // Every skeleton, by ClipRecord::skeletonId (parsed once each).
-  std::map<std::int64_t, std::shared_ptr<const Skeleton>> skeletons() const;
+  virtual std::map<std::int64_t, std::shared_ptr<const Skeleton>> skeletons() const = 0;
 
   // Secondary data per clip and kind ("histogram8", "features", ...);
   // dropped when the clip is re-imported with new content.
-  void putData(std::int64_t clipId, const std::string& kind, int version, const std::string& bytes);
-  std::optional<std::string> getData(std::int64_t clipId, const std::string& kind, int version) const;
+  virtual void putData(std::int64_t clipId, const std::string& kind, int version, const std::string& bytes) = 0;
+  virtual std::optional<std::string> getData(std::int64_t clipId, const std::string& kind, int version) const = 0;
   // Many rows in one transaction (one disk sync instead of one per row).
-  void putDataMany(const std::vector<ClipDataRow>& rows);
+  virtual void putDataMany(const std::vector<ClipDataRow>& rows) = 0;
 
- private:
-  Library(sqlite3* db, std::string path, int version, bool readOnly)
-      : db_(db), path_(std::move(path)), version_(version), readOnly_(readOnly) {}
-  // Writes one parsed file in its own transaction; an error text on failure.
-  // Under the write lock it looks again at the clip of that name (another
-  // import may have stored it meanwhile): same content -> `unchanged`;
-  // another file's other content -> refused as a clash unless `replace`.
-  enum class Stored { written, replaced, unchanged, clash };
-  std::optional<std::string> storeClip(const ParsedFile& r, bool replace, Stored& outcome);
-  sqlite3* db_;
+  // The last error of a store that can lose its connection (the server
+  // store after open), else nullopt. Reads that failed returned empty.
+  virtual std::optional<Error> failure() const { return std::nullopt; }
+
+ protected:
+  Library(std::string path, int version, bool readOnly)
+      : path_(std::move(path)), version_(version), readOnly_(readOnly) {}
+  // The store side of import(). storeClip writes one parsed file in its own
+  // transaction; an error text on failure. Under the write lock it looks
+  // again at the clip of that name (another import may have stored it
+  // meanwhile): same content -> `unchanged`; another file's other content ->
+  // refused as a clash unless `replace`. `busy`: the write lock was held past
+  // the wait; `unreachable`: the server went away. Both stop the import.
+  enum class Stored { written, replaced, unchanged, clash, busy, unreachable };
+  virtual std::optional<std::string> storeClip(const ParsedFile& r, bool replace, Stored& outcome) = 0;
+  // Every stored clip by name (source paths absolute), read once per import.
+  virtual std::map<std::string, KnownClip> knownClips() const = 0;
+  // Why import() refuses a read-only library.
+  virtual std::string readOnlyReason() const { return "the library file is read-only: nothing imported"; }
+
   std::string path_;
   int version_ = 0;
   bool readOnly_ = false;
 };
+
+// Whether a --db location names a server ("postgresql://" or "postgres://").
+bool isServerLocation(const std::string& location);
+// A location fit to print: a server URI without its password (user:pw@ and
+// ?password=...); a file path as it is.
+std::string printableLocation(const std::string& location);
 
 // $MOTIONSKETCH_DB, else $XDG_DATA_HOME/motionsketch/library.sqlite, else
 // ~/.local/share/motionsketch/library.sqlite (its folder is created).

@@ -26,6 +26,8 @@ constexpr int kLibrarySchemaVersion = 2;
 // Message prefixes the CLI maps to exit statuses (app/cli_library.cpp).
 inline constexpr const char* kLibraryBusyMessage = "the library is busy";
 inline constexpr const char* kLibraryMissingMessage = "no motionsketch library";
+// A server library that cannot be reached, or stopped answering (exit 2).
+inline constexpr const char* kLibraryUnreachableMessage = "the library server is unreachable";
 
 enum class LibraryMode {
   readOnly,   // never writes; a read-only file can be read

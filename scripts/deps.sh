@@ -9,6 +9,7 @@ PACKAGES=(
   libceres-dev libeigen3-dev libopencv-dev libtinygltf-dev
   libhidapi-dev libusb-1.0-0-dev libopenexr-dev libbullet-dev
   liblink-grammar-dev wordnet-dev
+  libpq-dev postgresql
   clang libclang-rt-14-dev
   xvfb xauth xdotool x11-apps imagemagick python3
 )

@@ -18,6 +18,20 @@ ms_add_test(test_motion
           motion/test_library.cpp motion/test_gltf_write.cpp motion/test_mirror.cpp motion/test_key_poses.cpp
           motion/test_library_reliability.cpp motion/test_file_io.cpp motion/test_bvh_limits_layout.cpp
   LIBS ms_motion nlohmann_json::nlohmann_json TinyGLTF::TinyGLTF SQLite::SQLite3 LABELS unit)
+# The library stores, the same cases on an SQLite file and on a PostgreSQL
+# server: a throwaway cluster (tests/e2e/pg_cluster.sh) started by a fixture;
+# without a server installed the server cases skip with the reason.
+set(MS_PG_DIR ${PROJECT_BINARY_DIR}/tests/pg_cluster)
+add_test(NAME pg_cluster_start COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/e2e/pg_cluster.sh start ${MS_PG_DIR})
+set_tests_properties(pg_cluster_start PROPERTIES FIXTURES_SETUP pg_cluster LABELS "pg" TIMEOUT 120)
+add_test(NAME pg_cluster_stop COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/e2e/pg_cluster.sh stop ${MS_PG_DIR})
+set_tests_properties(pg_cluster_stop PROPERTIES FIXTURES_CLEANUP pg_cluster LABELS "pg" TIMEOUT 120)
+add_executable(test_library_stores motion/test_library_stores.cpp)
+target_link_libraries(test_library_stores PRIVATE ms_motion GTest::gtest GTest::gtest_main)
+target_compile_definitions(test_library_stores PRIVATE MS_SHARED_DIR="${MS_SHARED_DIR}")
+gtest_discover_tests(test_library_stores DISCOVERY_MODE PRE_TEST PROPERTIES LABELS "unit;pg" TIMEOUT 300
+                     FIXTURES_REQUIRED pg_cluster ENVIRONMENT "MS_PG_DIR=${MS_PG_DIR}")
+
 ms_add_test(test_sketch SOURCES sketch/test_document.cpp sketch/test_saved_motion.cpp sketch/test_document_limits.cpp LIBS ms_sketch nlohmann_json::nlohmann_json LABELS unit)
 
 foreach(sub recon retrieval refine puppet nl ui)
@@ -34,3 +48,9 @@ set_tests_properties(cli_e2e PROPERTIES LABELS "e2e" TIMEOUT 600 SKIP_RETURN_COD
 add_test(NAME import_kill_e2e COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/e2e/import_kill.sh $<TARGET_FILE:motionsketch>
          ${MS_SHARED_DIR} 6)
 set_tests_properties(import_kill_e2e PROPERTIES LABELS "e2e" TIMEOUT 600 SKIP_RETURN_CODE 77)
+# The command line on a PostgreSQL library: the 174 clips, the same rankings as a file library, two imports
+# at once, a reader role, a stopped server (its own second cluster). Skips (77) without a server or data.
+add_test(NAME pg_cli_e2e COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/e2e/pg_cli.sh $<TARGET_FILE:motionsketch> ${MS_SHARED_DIR}
+         ${CMAKE_CURRENT_SOURCE_DIR})
+set_tests_properties(pg_cli_e2e PROPERTIES LABELS "e2e;pg" TIMEOUT 600 SKIP_RETURN_CODE 77
+                     FIXTURES_REQUIRED pg_cluster ENVIRONMENT "MS_PG_DIR=${MS_PG_DIR}")

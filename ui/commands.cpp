@@ -392,10 +392,11 @@ void discardRecovery(AppState& s) {
 }
 
 // ---------------------------------------------------------------- library
-void openLibrary(AppState& s, const std::string& path) {
-  s.libraryPath = path;
+void openLibrary(AppState& s, const std::string& location) {
+  s.libraryPath = location;
+  const std::string path = printableLocation(location);  // a server URI without its password
   // Read-write without creating: only `motionsketch library import` makes a library.
-  auto lib = Library::open(path, LibraryMode::readWrite);
+  auto lib = Library::open(location, LibraryMode::readWrite);
   if (!lib && lib.error().message.rfind(kLibraryMissingMessage, 0) == 0) {
     s.libraryMessage = "There is no motion library at " + path + " yet.\nImport a folder of BVH files:\n"
                        "  motionsketch library import FOLDER --db " + path;
