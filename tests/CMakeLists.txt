@@ -29,7 +29,7 @@ set_tests_properties(pg_cluster_stop PROPERTIES FIXTURES_CLEANUP pg_cluster LABE
 add_executable(test_library_stores motion/test_library_stores.cpp)
 target_link_libraries(test_library_stores PRIVATE ms_motion GTest::gtest GTest::gtest_main)
 target_compile_definitions(test_library_stores PRIVATE MS_SHARED_DIR="${MS_SHARED_DIR}")
-gtest_discover_tests(test_library_stores DISCOVERY_MODE PRE_TEST PROPERTIES LABELS "unit;pg" TIMEOUT 300
+gtest_discover_tests(test_library_stores DISCOVERY_MODE PRE_TEST PROPERTIES LABELS unit TIMEOUT 300
                      FIXTURES_REQUIRED pg_cluster ENVIRONMENT "MS_PG_DIR=${MS_PG_DIR}")
 
 ms_add_test(test_sketch SOURCES sketch/test_document.cpp sketch/test_saved_motion.cpp sketch/test_document_limits.cpp LIBS ms_sketch nlohmann_json::nlohmann_json LABELS unit)

@@ -23,7 +23,7 @@ fail=0
 check() { if eval "$2"; then echo "ok: $1"; else echo "FAIL: $1"; fail=1; fi; }
 bin=$(cat "$MS_PG_DIR/bin")
 admin=$(cat "$MS_PG_DIR/uri")
-sql() { "$bin/psql" -X -At -v ON_ERROR_STOP=1 "${admin/\/motionsketch\?//$1?}" -c "$2"; }
+sql() { PGOPTIONS="-c client_min_messages=warning" "$bin/psql" -X -At -v ON_ERROR_STOP=1 "${admin/\/motionsketch\?//$1?}" -c "$2"; }
 dburi() { echo "${admin/\/motionsketch\?//$1?}"; }
 port=$(cat "$MS_PG_DIR/port")
 json() { python3 -c "import json,sys; j=json.loads(sys.stdin.read()); print($1)"; }
