@@ -81,7 +81,10 @@ nlohmann::json startJson(const Start& s) {
 
 int main(int argc, char** argv) {
   std::string data = std::string(MS_SHARED_DIR) + "/data/bandai-namco-1/data", uri;
-  std::string sketchPath = (fs::path(__FILE__).parent_path() / "../tests/ui/data/wave.msketch.json").string();
+  // Default sketch: the checkout's, from build/<config>/bench/bench_pg.
+  std::error_code ec;
+  std::string sketchPath =
+      (fs::canonical(argv[0], ec).parent_path() / "../../../tests/ui/data/wave.msketch.json").lexically_normal().string();
   int repeat = 3;
   for (int i = 1; i < argc; ++i) {
     std::string a = argv[i];

@@ -25,20 +25,25 @@ using pg::Param;
 
 // Version 1. Ids are bigserial; content hashes are the FNV-1a of the file as
 // int8 (two's complement, as in the SQLite file); channels are the same
-// little-endian float64 bytes as the file library's blob.
+// little-endian float64 bytes as the file library's blob. `changed` is the
+// content_version of the transaction that wrote the row (local copies pull
+// the rows changed since their version).
 const char* kCreateSchema = R"sql(
 CREATE TABLE meta(key text PRIMARY KEY, value text NOT NULL);
 CREATE TABLE library_state(id int PRIMARY KEY CHECK (id = 1), content_version bigint NOT NULL);
 CREATE TABLE skeletons(
-  id bigserial PRIMARY KEY, hash bigint UNIQUE NOT NULL, joints int NOT NULL, hierarchy text NOT NULL);
+  id bigserial PRIMARY KEY, hash bigint UNIQUE NOT NULL, joints int NOT NULL, hierarchy text NOT NULL,
+  changed bigint NOT NULL);
 CREATE TABLE clips(
   id bigserial PRIMARY KEY, name text UNIQUE NOT NULL, source_path text NOT NULL,
   content_hash bigint NOT NULL, skeleton_id bigint NOT NULL REFERENCES skeletons(id),
   frame_time double precision NOT NULL, frames int NOT NULL, labels text NOT NULL, channels bytea NOT NULL,
-  hierarchy text);
+  hierarchy text, changed bigint NOT NULL);
 CREATE TABLE clip_data(
   clip_id bigint NOT NULL REFERENCES clips(id) ON DELETE CASCADE, kind text NOT NULL,
-  version int NOT NULL, data bytea NOT NULL, PRIMARY KEY(clip_id, kind));
+  version int NOT NULL, data bytea NOT NULL, changed bigint NOT NULL, PRIMARY KEY(clip_id, kind));
+CREATE INDEX clips_changed ON clips(changed);
+CREATE INDEX clip_data_changed ON clip_data(changed);
 INSERT INTO library_state VALUES(1, 1);
 INSERT INTO meta VALUES('format', 'motionsketch.library'), ('schema_version', '1'),
   ('library_id', md5(random()::text || clock_timestamp()::text));
@@ -234,8 +239,11 @@ std::optional<std::string> PgLibrary::storeClip(const ParsedFile& r, bool replac
   outcome = Stored::written;
   const std::string name = fileStem(r.file);
   // The state row's lock serialises writers: what is read below is what the other imports committed.
-  if (!c_->exec("BEGIN") || !c_->exec("UPDATE library_state SET content_version = content_version + 1"))
-    return fail("cannot start writing");
+  std::optional<std::string> version;
+  if (c_->exec("BEGIN"))
+    version = c_->value("UPDATE library_state SET content_version = content_version + 1 RETURNING content_version");
+  if (!version) return fail("cannot start writing");
+  const Param changed = Param::text(*version);
   cache_.invalidate();
   bool replacing = false;
   std::vector<std::vector<std::string>> cur;
@@ -264,21 +272,21 @@ std::optional<std::string> PgLibrary::storeClip(const ParsedFile& r, bool replac
   const Param skHash = Param::integer(std::int64_t(sk.hash()));
   auto sid = c_->value("SELECT id FROM skeletons WHERE hash = $1", {skHash});
   if (!sid && c_->failure() == pg::Failure::none)
-    sid = c_->value("INSERT INTO skeletons(hash, joints, hierarchy) VALUES($1, $2, $3) RETURNING id",
-                    {skHash, Param::integer(sk.jointCount()), Param::text(hierarchy)});
+    sid = c_->value("INSERT INTO skeletons(hash, joints, hierarchy, changed) VALUES($1, $2, $3, $4) RETURNING id",
+                    {skHash, Param::integer(sk.jointCount()), Param::text(hierarchy), changed});
   if (!sid) return fail("cannot store its skeleton");
   if (!c_->exec("DELETE FROM clips WHERE name = $1", {Param::text(name)}))
     return fail(replacing ? "cannot replace the old clip" : "cannot update the clip");
   const auto& ch = r.data->channels;
   auto cid = c_->value(
-      "INSERT INTO clips(name, source_path, content_hash, skeleton_id, frame_time, frames, labels, channels, hierarchy)"
-      " VALUES($1, $2, $3, $4, $5, $6, $7, $8, $9) RETURNING id",
+      "INSERT INTO clips(name, source_path, content_hash, skeleton_id, frame_time, frames, labels, channels, hierarchy,"
+      " changed) VALUES($1, $2, $3, $4, $5, $6, $7, $8, $9, $10) RETURNING id",
       {Param::text(name), Param::text(r.sourcePath), Param::integer(std::int64_t(r.hash)), Param::text(*sid),
        Param::real(r.data->frameTime), Param::integer(r.data->frameCount), Param::text(nlohmann::json(r.labels).dump()),
-       Param::bytes(ch.data(), ch.size() * sizeof(double)), Param::text(hierarchy)});
+       Param::bytes(ch.data(), ch.size() * sizeof(double)), Param::text(hierarchy), changed});
   if (!cid) return fail("cannot store");
-  if (!c_->exec("INSERT INTO clip_data(clip_id, kind, version, data) VALUES($1, 'positions_f32', 1, $2)",
-                {Param::text(*cid), Param::bytes(r.positions.data(), r.positions.size() * sizeof(float))}))
+  if (!c_->exec("INSERT INTO clip_data(clip_id, kind, version, data, changed) VALUES($1, 'positions_f32', 1, $2, $3)",
+                {Param::text(*cid), Param::bytes(r.positions.data(), r.positions.size() * sizeof(float)), changed}))
     return fail("cannot store its joint positions");
   if (!c_->exec("COMMIT")) return fail("cannot commit");
   if (replacing) outcome = Stored::replaced;
@@ -303,11 +311,11 @@ void PgLibrary::putDataMany(const std::vector<ClipDataRow>& rows) {
                                    : std::nullopt;
   if (!version) return fail();
   for (const auto& r : rows)
-    if (!c_->exec("INSERT INTO clip_data(clip_id, kind, version, data) SELECT $1, $2, $3, $4 WHERE EXISTS "
-                  "(SELECT 1 FROM clips WHERE id = $1) ON CONFLICT (clip_id, kind) DO UPDATE SET version = "
-                  "EXCLUDED.version, data = EXCLUDED.data",
+    if (!c_->exec("INSERT INTO clip_data(clip_id, kind, version, data, changed) SELECT $1, $2, $3, $4, $5 WHERE "
+                  "EXISTS (SELECT 1 FROM clips WHERE id = $1) ON CONFLICT (clip_id, kind) DO UPDATE SET version = "
+                  "EXCLUDED.version, data = EXCLUDED.data, changed = EXCLUDED.changed",
                   {Param::integer(r.clipId), Param::text(r.kind), Param::integer(r.version),
-                   Param::bytes(r.bytes.data(), r.bytes.size())}))
+                   Param::bytes(r.bytes.data(), r.bytes.size()), Param::text(*version)}))
       return fail();
   if (!c_->exec("COMMIT")) return fail();
   // The local copy follows when nobody else wrote since it was pulled.

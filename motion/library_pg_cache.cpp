@@ -64,6 +64,38 @@ class Insert {
   sqlite3_stmt* s_ = nullptr;
   bool ok_ = true;
 };
+
+// Rows written after server version `since` (every row when since < 0) into
+// `db`, inside the caller's transactions. Clip rows are never changed in
+// place (a changed clip is a new row with a new id), so a clip is new here or
+// gone from the server; gone clips (and their data) are deleted.
+bool copyRows(Connection& c, sqlite3* db, long long since) {
+  const std::string after = since < 0 ? "" : " WHERE changed > " + std::to_string(since);
+  const char* verb = since < 0 ? "INSERT" : "INSERT OR REPLACE";
+  bool ok = true;
+  if (since >= 0) {
+    run(db, "CREATE TEMP TABLE IF NOT EXISTS server_ids(id INTEGER PRIMARY KEY)");
+    run(db, "DELETE FROM server_ids");
+    Insert ids(db, "INSERT INTO server_ids(id) VALUES(?)");
+    ok = c.stream("SELECT id FROM clips", {}, [&](const std::vector<Field>& f) { ids.row(f, "i"); }) && ids.ok() &&
+         run(db, "DELETE FROM clip_data WHERE clip_id NOT IN (SELECT id FROM server_ids)") &&
+         run(db, "DELETE FROM clips WHERE id NOT IN (SELECT id FROM server_ids)");
+  }
+  Insert sk(db, (std::string(verb) + " INTO skeletons(id, hash, joints, hierarchy) VALUES(?,?,?,?)").c_str());
+  ok = ok && c.stream("SELECT id, hash, joints, hierarchy FROM skeletons" + after, {},
+                      [&](const std::vector<Field>& f) { sk.row(f, "iiit"); }) && sk.ok();
+  Insert cl(db, (std::string(verb) +
+                 " INTO clips(id, name, source_path, content_hash, skeleton_id, frame_time, frames, labels, "
+                 "channels, hierarchy) VALUES(?,?,?,?,?,?,?,?,?,?)")
+                    .c_str());
+  ok = ok && c.stream("SELECT id, name, source_path, content_hash, skeleton_id, frame_time, frames, labels, channels,"
+                      " hierarchy FROM clips" + after,
+                      {}, [&](const std::vector<Field>& f) { cl.row(f, "ittiidittt"); }) && cl.ok();
+  Insert cd(db, (std::string(verb) + " INTO clip_data(clip_id, kind, version, data) VALUES(?,?,?,?)").c_str());
+  ok = ok && c.stream("SELECT clip_id, kind, version, data FROM clip_data" + after, {},
+                      [&](const std::vector<Field>& f) { cd.row(f, "itib"); }) && cd.ok();
+  return ok;
+}
 }  // namespace
 
 // --- file names ------------------------------------------------------------
@@ -103,21 +135,58 @@ std::optional<Error> LocalCopy::sync(Connection& c) {
     return std::nullopt;
   }
   std::error_code ec;
-  if (!file_.empty() && fs::exists(file_, ec)) {
-    // Another program (or an earlier run) may have pulled this version already.
+  if (!lib_ && !file_.empty() && fs::exists(file_, ec)) {
+    // Another program (or an earlier run) may have pulled this version, or an older one, already.
     auto opened = openLibraryDatabase(file_, LibraryMode::readWrite);
     if (opened) {
       auto lib = std::make_unique<SqliteLibrary>(opened->db, file_, opened->version, false);
-      if (metaValue(opened->db, "pg_library_id") == id_ &&
-          metaValue(opened->db, "pg_content_version") == std::to_string(server)) {
+      auto kept = metaValue(opened->db, "pg_content_version");
+      if (metaValue(opened->db, "pg_library_id") == id_ && kept) {
         lib_ = std::move(lib);
-        version_ = server;
-        stale_ = false;
-        return std::nullopt;
+        version_ = std::atoll(kept->c_str());
       }
     }
   }
-  return pull(c);
+  if (lib_ && version_ == server) {
+    stale_ = false;
+    return std::nullopt;
+  }
+  if (lib_ && version_ >= 0 && version_ < server) {
+    if (auto e = update(c); !e) return std::nullopt;
+    else if (c.failure() == Failure::unreachable || c.failure() == Failure::timeout) return e;
+  }
+  return pull(c);  // no copy, another library's, newer than the server (restored from a backup), or damaged
+}
+
+// --- incremental update ----------------------------------------------------
+
+std::optional<Error> LocalCopy::update(Connection& c) {
+  sqlite3* db = lib_->handle();
+  auto fail = [&](Error e) {
+    c.exec("ROLLBACK");
+    run(db, "ROLLBACK");
+    return std::optional<Error>(e);
+  };
+  if (!c.exec("BEGIN ISOLATION LEVEL REPEATABLE READ READ ONLY")) return fail(c.error("cannot read the library"));
+  auto v = c.value("SELECT content_version FROM library_state");
+  if (!v) return fail(c.error("cannot read the library's version"));
+  // Under the copy's write lock: another program may have brought it up meanwhile.
+  if (!run(db, "BEGIN IMMEDIATE")) return fail(Error{where_, 0, "", "the local copy is busy"});
+  auto kept = metaValue(db, "pg_content_version");
+  const long long since = kept ? std::atoll(kept->c_str()) : -1;
+  if (since < 0 || since > std::atoll(v->c_str()))
+    return fail(Error{where_, 0, "", "the local copy does not fit the server"});
+  if (!copyRows(c, db, since))
+    return fail(c.failure() != Failure::none ? c.error("cannot read the library")
+                                             : Error{where_, 0, "", "cannot write the local copy " + file_ + ": " +
+                                                                        sqlite3_errmsg(db)});
+  c.exec("COMMIT");
+  if (!setMeta(db, "pg_content_version", *v) || !run(db, "COMMIT"))
+    return fail(Error{where_, 0, "", "cannot write the local copy " + file_ + ": " + sqlite3_errmsg(db)});
+  version_ = std::atoll(v->c_str());
+  stale_ = false;
+  pulled_ = true;
+  return std::nullopt;
 }
 
 // --- bulk pull -------------------------------------------------------------
@@ -143,21 +212,7 @@ std::optional<Error> LocalCopy::pull(Connection& c) {
   auto v = c.value("SELECT content_version FROM library_state");
   if (!v) return fail(c.error("cannot read the library's version"));
   run(db, "BEGIN");
-  bool ok = true;
-  {
-    Insert sk(db, "INSERT INTO skeletons(id, hash, joints, hierarchy) VALUES(?,?,?,?)");
-    ok = ok && c.stream("SELECT id, hash, joints, hierarchy FROM skeletons", {},
-                        [&](const std::vector<Field>& f) { sk.row(f, "iiit"); }) && sk.ok();
-    Insert cl(db,
-              "INSERT INTO clips(id, name, source_path, content_hash, skeleton_id, frame_time, frames, labels, "
-              "channels, hierarchy) VALUES(?,?,?,?,?,?,?,?,?,?)");
-    ok = ok && c.stream("SELECT id, name, source_path, content_hash, skeleton_id, frame_time, frames, labels, channels,"
-                        " hierarchy FROM clips",
-                        {}, [&](const std::vector<Field>& f) { cl.row(f, "ittiidittt"); }) && cl.ok();
-    Insert cd(db, "INSERT INTO clip_data(clip_id, kind, version, data) VALUES(?,?,?,?)");
-    ok = ok && c.stream("SELECT clip_id, kind, version, data FROM clip_data", {},
-                        [&](const std::vector<Field>& f) { cd.row(f, "itib"); }) && cd.ok();
-  }
+  bool ok = copyRows(c, db, -1);
   if (!ok) return fail(c.failure() != Failure::none ? c.error("cannot read the library")
                                                     : Error{where_, 0, "", "cannot write the local copy " + tmp +
                                                                                ": " + sqlite3_errmsg(db)});

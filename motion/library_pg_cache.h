@@ -19,8 +19,9 @@ class LocalCopy {
  public:
   // `libraryId` (meta.library_id) and the printable URI name the file.
   LocalCopy(std::string libraryId, std::string where);
-  // Up to the server's content version: nothing when current, the file when
-  // it holds that version, else one bulk pull in a repeatable-read snapshot.
+  // Up to the server's content version, in one repeatable-read snapshot:
+  // nothing when current; the rows changed since (`changed` > the copy's
+  // version) when the file holds an older version; else one bulk pull.
   std::optional<Error> sync(Connection& c);
   // The copy; null before sync() and after invalidate().
   SqliteLibrary* current() const { return stale_ ? nullptr : lib_.get(); }
@@ -35,7 +36,8 @@ class LocalCopy {
   bool lastSyncPulled() const { return pulled_; }
 
  private:
-  std::optional<Error> pull(Connection& c);
+  std::optional<Error> pull(Connection& c);    // the whole library into a new file
+  std::optional<Error> update(Connection& c);  // the rows changed since the copy's version, in place
   std::string id_, where_, file_;
   std::unique_ptr<SqliteLibrary> lib_;
   long long version_ = -1;

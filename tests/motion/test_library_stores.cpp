@@ -102,6 +102,12 @@ TEST_P(Store, ImportIsIncrementalReadsBackAndDropsStaleData) {
   auto rec2 = (*lib)->findClip(kClips[1]);
   ASSERT_TRUE(rec2);
   EXPECT_FALSE((*lib)->getData(rec2->id, "test", 1));
+  EXPECT_EQ((*lib)->clips().size(), 3u) << "the replaced clip is still there";
+  auto ro2 = Library::open(location_, LibraryMode::readOnly);
+  ASSERT_TRUE(ro2.ok());
+  EXPECT_EQ((*ro2)->clips().size(), 3u);
+  EXPECT_EQ((*ro2)->findClip(kClips[1])->id, rec2->id);
+  EXPECT_EQ((*ro2)->loadAllClips().size(), 3u);
   EXPECT_FALSE((*lib)->failure());
 }
 
@@ -258,6 +264,10 @@ TEST_P(ServerStore, TheLocalCopyIsPulledOnlyWhenTheLibraryChanged) {
   auto ro = Library::open(location_, LibraryMode::readOnly);
   ASSERT_TRUE(ro.ok());
   EXPECT_EQ((*ro)->clips().size(), 3u) << "a changed library was read from a stale copy";
+  EXPECT_EQ(copyInode(), first) << "the copy was pulled whole again instead of the changed rows only";
+  auto c = (*ro)->loadClip(kClips[2]);
+  ASSERT_TRUE(c.ok()) << c.error().str();
+  EXPECT_EQ(clipPositions(*c), clipPositions(*loadBvhClip(shared(kClips[2]))));
 }
 
 TEST_P(ServerStore, NewerForeignAndUnreachableServersAreClearErrors) {
