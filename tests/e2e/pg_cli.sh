@@ -14,6 +14,9 @@ if [ -z "${MS_PG_DIR:-}" ] || [ ! -f "$MS_PG_DIR/uri" ]; then
   exit 77
 fi
 if [ ! -d "$data" ]; then echo "SKIP: no shared data at $data"; exit 77; fi
+if $exe library info --db postgresql://127.0.0.1:1/x 2>&1 | grep -q "built without PostgreSQL"; then
+  echo "SKIP: this motionsketch was built without PostgreSQL"; exit 77
+fi
 tmp=$(mktemp -d)
 second="$tmp/second"
 cleanup() { bash "$(dirname "$0")/pg_cluster.sh" stop "$second" >/dev/null 2>&1; rm -rf "$tmp"; }

@@ -12,6 +12,8 @@
 #include <optional>
 #include <string>
 
+#include "motion/library.h"
+
 namespace ms::test {
 
 inline std::string pgFile(const std::string& name) {
@@ -25,6 +27,9 @@ inline std::string pgFile(const std::string& name) {
 
 // Why no server is there ("" when there is one).
 inline std::string pgSkipReason() {
+  if (auto probe = Library::open("postgresql://127.0.0.1:1/x", LibraryMode::readOnly);
+      !probe && probe.error().message.find("built without PostgreSQL") != std::string::npos)
+    return probe.error().message;
   const char* d = std::getenv("MS_PG_DIR");
   if (!d || !*d) return "MS_PG_DIR is not set (run through ctest: the pg_cluster fixture starts a server)";
   if (auto s = pgFile("skip"); !s.empty()) return s;
