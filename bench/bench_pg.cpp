@@ -74,8 +74,12 @@ Start startOnce(const std::string& location, const SketchDocument& sketch) {
 }
 
 nlohmann::json startJson(const Start& s) {
-  return {{"open_and_read_clips_ms", s.openLoadMs}, {"build_features_ms", s.buildMs}, {"query_ms", s.queryMs},
-          {"search_start_ms", s.searchMs},          {"frames", s.frames},         {"top_clip", s.firstClip}};
+  return {{"open_and_read_clips_ms", s.openLoadMs},
+          {"build_features_ms", s.buildMs},
+          {"query_ms", s.queryMs},
+          {"search_start_ms", s.searchMs},
+          {"frames", s.frames},
+          {"top_clip", s.firstClip}};
 }
 }  // namespace
 
@@ -83,15 +87,20 @@ int main(int argc, char** argv) {
   std::string data = std::string(MS_SHARED_DIR) + "/data/bandai-namco-1/data", uri;
   // Default sketch: the checkout's, from build/<config>/bench/bench_pg.
   std::error_code ec;
-  std::string sketchPath =
-      (fs::canonical(argv[0], ec).parent_path() / "../../../tests/ui/data/wave.msketch.json").lexically_normal().string();
+  std::string sketchPath = (fs::canonical(argv[0], ec).parent_path() / "../../../tests/ui/data/wave.msketch.json")
+                               .lexically_normal()
+                               .string();
   int repeat = 3;
   for (int i = 1; i < argc; ++i) {
     std::string a = argv[i];
-    if (a == "--db" && i + 1 < argc) uri = argv[++i];
-    else if (a == "--data" && i + 1 < argc) data = argv[++i];
-    else if (a == "--sketch" && i + 1 < argc) sketchPath = argv[++i];
-    else if (a == "--repeat" && i + 1 < argc) repeat = std::max(1, std::atoi(argv[++i]));
+    if (a == "--db" && i + 1 < argc)
+      uri = argv[++i];
+    else if (a == "--data" && i + 1 < argc)
+      data = argv[++i];
+    else if (a == "--sketch" && i + 1 < argc)
+      sketchPath = argv[++i];
+    else if (a == "--repeat" && i + 1 < argc)
+      repeat = std::max(1, std::atoi(argv[++i]));
     else {
       std::fprintf(stderr, "usage: bench_pg --db postgresql://... [--data DIR] [--sketch F] [--repeat N]\n");
       return 2;
@@ -111,8 +120,11 @@ int main(int argc, char** argv) {
   setenv("MOTIONSKETCH_CACHE_DIR", (tmp / "cache").c_str(), 1);
   const std::string file = (tmp / "lib.sqlite").string();
 
-  nlohmann::json out = {{"benchmark", "library stores"}, {"machine", {{"cores", std::thread::hardware_concurrency()}}},
-                        {"data", data}, {"server", printableLocation(uri)}, {"repeat", repeat}};
+  nlohmann::json out = {{"benchmark", "library stores"},
+                        {"machine", {{"cores", std::thread::hardware_concurrency()}}},
+                        {"data", data},
+                        {"server", printableLocation(uri)},
+                        {"repeat", repeat}};
   for (const std::string& store : {"sqlite", "postgresql"}) {
     const std::string location = store == "sqlite" ? file : uri;
     std::vector<double> importMs, histogramMs;

@@ -8,10 +8,10 @@
 #include <nlohmann/json.hpp>
 
 #include "motion/bvh.h"
+#include "motion/file_io.h"
 #include "motion/library_pg_cache.h"
 #include "motion/library_pg_conn.h"
 #include "motion/library_sqlite.h"
-#include "motion/file_io.h"
 #include "motion/library_store.h"
 
 namespace fs = std::filesystem;
@@ -83,8 +83,10 @@ Expected<int> serverSchemaVersion(pg::Connection& c) {
   if (!meta) return c.error("cannot read the library");
   if (*meta != "t") return 0;
   auto format = c.value("SELECT value FROM meta WHERE key = 'format'");
-  if (c.failure() == pg::Failure::other) format.reset();  // a 'meta' without motionsketch's columns
-  else if (c.failure() != pg::Failure::none) return c.error("cannot read the library");
+  if (c.failure() == pg::Failure::other)
+    format.reset();  // a 'meta' without motionsketch's columns
+  else if (c.failure() != pg::Failure::none)
+    return c.error("cannot read the library");
   if (format.value_or("") != "motionsketch.library")
     return Error{c.where(), 0, "", "not a motionsketch library (a database with a table 'meta' of another program)"};
   auto v = c.value("SELECT value FROM meta WHERE key = 'schema_version'");
@@ -123,8 +125,7 @@ std::optional<Error> createOrMigrate(pg::Connection& c, int from) {
   }
   for (const auto& m : kMigrations)
     if (m.from >= *now && m.from < kPgLibrarySchemaVersion && !c.exec(m.sql)) return fail(m.what);
-  if (!c.exec("UPDATE meta SET value = $1 WHERE key = 'schema_version'",
-              {Param::integer(kPgLibrarySchemaVersion)}) ||
+  if (!c.exec("UPDATE meta SET value = $1 WHERE key = 'schema_version'", {Param::integer(kPgLibrarySchemaVersion)}) ||
       !c.exec("COMMIT"))
     return fail("cannot write the library");
   return std::nullopt;
@@ -306,8 +307,9 @@ void PgLibrary::putDataMany(const std::vector<ClipDataRow>& rows) {
     failure_ = c_->error("cannot store secondary data");
     c_->exec("ROLLBACK");
   };
-  auto version = c_->exec("BEGIN") ? c_->value("UPDATE library_state SET content_version = content_version + 1 "
-                                               "RETURNING content_version")
+  auto version = c_->exec("BEGIN") ? c_->value(
+                                         "UPDATE library_state SET content_version = content_version + 1 "
+                                         "RETURNING content_version")
                                    : std::nullopt;
   if (!version) return fail();
   for (const auto& r : rows)
@@ -335,8 +337,9 @@ Expected<std::unique_ptr<Library>> openPgLibrary(const std::string& uri, Library
   if (!version) return version.error();
   if (*version == 0 && mode != LibraryMode::create) return Error{where, 0, "", noLibraryMessage(where)};
   const bool canWrite =
-      conn.value("SELECT has_table_privilege('clips', 'INSERT') AND has_table_privilege('clip_data', 'INSERT')"
-                 " AND has_table_privilege('library_state', 'UPDATE')")
+      conn.value(
+              "SELECT has_table_privilege('clips', 'INSERT') AND has_table_privilege('clip_data', 'INSERT')"
+              " AND has_table_privilege('library_state', 'UPDATE')")
           .value_or("f") == "t";
   if (*version == 0 && !canWrite && conn.failure() == pg::Failure::none) {
     // No tables yet: may this role create them?

@@ -51,11 +51,16 @@ class Insert {
     sqlite3_reset(s_);
     for (int i = 0; kinds[i]; ++i) {
       const Field& v = f[size_t(i)];
-      if (v.null) sqlite3_bind_null(s_, i + 1);
-      else if (kinds[i] == 'i') sqlite3_bind_int64(s_, i + 1, v.i64());
-      else if (kinds[i] == 'd') sqlite3_bind_double(s_, i + 1, v.f64());
-      else if (kinds[i] == 't') sqlite3_bind_text(s_, i + 1, v.data, v.size, SQLITE_STATIC);
-      else sqlite3_bind_blob(s_, i + 1, v.size ? v.data : "", v.size, SQLITE_STATIC);
+      if (v.null)
+        sqlite3_bind_null(s_, i + 1);
+      else if (kinds[i] == 'i')
+        sqlite3_bind_int64(s_, i + 1, v.i64());
+      else if (kinds[i] == 'd')
+        sqlite3_bind_double(s_, i + 1, v.f64());
+      else if (kinds[i] == 't')
+        sqlite3_bind_text(s_, i + 1, v.data, v.size, SQLITE_STATIC);
+      else
+        sqlite3_bind_blob(s_, i + 1, v.size ? v.data : "", v.size, SQLITE_STATIC);
     }
     if (sqlite3_step(s_) != SQLITE_DONE) ok_ = false;
   }
@@ -82,18 +87,26 @@ bool copyRows(Connection& c, sqlite3* db, long long since) {
          run(db, "DELETE FROM clips WHERE id NOT IN (SELECT id FROM server_ids)");
   }
   Insert sk(db, (std::string(verb) + " INTO skeletons(id, hash, joints, hierarchy) VALUES(?,?,?,?)").c_str());
-  ok = ok && c.stream("SELECT id, hash, joints, hierarchy FROM skeletons" + after, {},
-                      [&](const std::vector<Field>& f) { sk.row(f, "iiit"); }) && sk.ok();
+  ok = ok &&
+       c.stream("SELECT id, hash, joints, hierarchy FROM skeletons" + after, {},
+                [&](const std::vector<Field>& f) { sk.row(f, "iiit"); }) &&
+       sk.ok();
   Insert cl(db, (std::string(verb) +
                  " INTO clips(id, name, source_path, content_hash, skeleton_id, frame_time, frames, labels, "
                  "channels, hierarchy) VALUES(?,?,?,?,?,?,?,?,?,?)")
                     .c_str());
-  ok = ok && c.stream("SELECT id, name, source_path, content_hash, skeleton_id, frame_time, frames, labels, channels,"
-                      " hierarchy FROM clips" + after,
-                      {}, [&](const std::vector<Field>& f) { cl.row(f, "ittiidittt"); }) && cl.ok();
+  ok = ok &&
+       c.stream(
+           "SELECT id, name, source_path, content_hash, skeleton_id, frame_time, frames, labels, channels,"
+           " hierarchy FROM clips" +
+               after,
+           {}, [&](const std::vector<Field>& f) { cl.row(f, "ittiidittt"); }) &&
+       cl.ok();
   Insert cd(db, (std::string(verb) + " INTO clip_data(clip_id, kind, version, data) VALUES(?,?,?,?)").c_str());
-  ok = ok && c.stream("SELECT clip_id, kind, version, data FROM clip_data" + after, {},
-                      [&](const std::vector<Field>& f) { cd.row(f, "itib"); }) && cd.ok();
+  ok = ok &&
+       c.stream("SELECT clip_id, kind, version, data FROM clip_data" + after, {},
+                [&](const std::vector<Field>& f) { cd.row(f, "itib"); }) &&
+       cd.ok();
   return ok;
 }
 }  // namespace
@@ -102,10 +115,14 @@ bool copyRows(Connection& c, sqlite3* db, long long since) {
 
 std::string localCopyFolder() {
   fs::path dir;
-  if (const char* e = std::getenv("MOTIONSKETCH_CACHE_DIR"); e && *e) dir = e;
-  else if (const char* x = std::getenv("XDG_CACHE_HOME"); x && *x) dir = fs::path(x) / "motionsketch";
-  else if (const char* h = std::getenv("HOME"); h && *h) dir = fs::path(h) / ".cache" / "motionsketch";
-  else return "";
+  if (const char* e = std::getenv("MOTIONSKETCH_CACHE_DIR"); e && *e)
+    dir = e;
+  else if (const char* x = std::getenv("XDG_CACHE_HOME"); x && *x)
+    dir = fs::path(x) / "motionsketch";
+  else if (const char* h = std::getenv("HOME"); h && *h)
+    dir = fs::path(h) / ".cache" / "motionsketch";
+  else
+    return "";
   std::error_code ec;
   fs::create_directories(dir, ec);
   return ec ? "" : dir.string();
@@ -152,8 +169,10 @@ std::optional<Error> LocalCopy::sync(Connection& c) {
     return std::nullopt;
   }
   if (lib_ && version_ >= 0 && version_ < server) {
-    if (auto e = update(c); !e) return std::nullopt;
-    else if (c.failure() == Failure::unreachable || c.failure() == Failure::timeout) return e;
+    if (auto e = update(c); !e)
+      return std::nullopt;
+    else if (c.failure() == Failure::unreachable || c.failure() == Failure::timeout)
+      return e;
   }
   return pull(c);  // no copy, another library's, newer than the server (restored from a backup), or damaged
 }
@@ -177,9 +196,9 @@ std::optional<Error> LocalCopy::update(Connection& c) {
   if (since < 0 || since > std::atoll(v->c_str()))
     return fail(Error{where_, 0, "", "the local copy does not fit the server"});
   if (!copyRows(c, db, since))
-    return fail(c.failure() != Failure::none ? c.error("cannot read the library")
-                                             : Error{where_, 0, "", "cannot write the local copy " + file_ + ": " +
-                                                                        sqlite3_errmsg(db)});
+    return fail(c.failure() != Failure::none
+                    ? c.error("cannot read the library")
+                    : Error{where_, 0, "", "cannot write the local copy " + file_ + ": " + sqlite3_errmsg(db)});
   c.exec("COMMIT");
   if (!setMeta(db, "pg_content_version", *v) || !run(db, "COMMIT"))
     return fail(Error{where_, 0, "", "cannot write the local copy " + file_ + ": " + sqlite3_errmsg(db)});
@@ -213,9 +232,10 @@ std::optional<Error> LocalCopy::pull(Connection& c) {
   if (!v) return fail(c.error("cannot read the library's version"));
   run(db, "BEGIN");
   bool ok = copyRows(c, db, -1);
-  if (!ok) return fail(c.failure() != Failure::none ? c.error("cannot read the library")
-                                                    : Error{where_, 0, "", "cannot write the local copy " + tmp +
-                                                                               ": " + sqlite3_errmsg(db)});
+  if (!ok)
+    return fail(c.failure() != Failure::none
+                    ? c.error("cannot read the library")
+                    : Error{where_, 0, "", "cannot write the local copy " + tmp + ": " + sqlite3_errmsg(db)});
   c.exec("COMMIT");
   if (!setMeta(db, "pg_library_id", id_) || !setMeta(db, "pg_content_version", *v) || !run(db, "COMMIT"))
     return fail(Error{where_, 0, "", "cannot write the local copy " + tmp + ": " + sqlite3_errmsg(db)});
@@ -243,8 +263,10 @@ void LocalCopy::applied(long long version, const std::vector<ClipDataRow>& rows)
     return;
   }
   lib_->putDataMany(rows);
-  if (setMeta(lib_->handle(), "pg_content_version", std::to_string(version))) version_ = version;
-  else stale_ = true;
+  if (setMeta(lib_->handle(), "pg_content_version", std::to_string(version)))
+    version_ = version;
+  else
+    stale_ = true;
 }
 
 }  // namespace ms::pg

@@ -83,12 +83,13 @@ Expected<std::unique_ptr<Connection>> Connection::connect(const std::string& uri
   if (PQstatus(c) != CONNECTION_OK) {
     std::string m = trimmed(PQerrorMessage(c));
     PQfinish(c);
-    const bool auth = m.find("authentication failed") != std::string::npos ||
-                      m.find("password") != std::string::npos || m.find("does not exist") != std::string::npos;
+    const bool auth = m.find("authentication failed") != std::string::npos || m.find("password") != std::string::npos ||
+                      m.find("does not exist") != std::string::npos;
     if (auth) return Error{where, 0, "", "the library server refused the connection (" + m + ")"};
     return Error{where, 0, "", std::string(kLibraryUnreachableMessage) + " (" + m + ")"};
   }
-  PQsetNoticeProcessor(c, [](void*, const char*) {}, nullptr);  // server notices are not the user's business
+  PQsetNoticeProcessor(
+      c, [](void*, const char*) {}, nullptr);  // server notices are not the user's business
   std::unique_ptr<Connection> conn(new Connection(c, where));
   // A statement that runs too long (a server that stopped answering) ends in an error, not a hang.
   if (conn->value("SHOW statement_timeout").value_or("0") == "0") conn->exec("SET statement_timeout = '60s'");
@@ -181,8 +182,7 @@ bool Connection::stream(const std::string& sql, const std::vector<Param>& params
     if (ok && PQresultStatus(r) == PGRES_SINGLE_TUPLE) {
       const int m = PQnfields(r);
       fields.assign(size_t(m), Field{});
-      for (int j = 0; j < m; ++j)
-        fields[j] = {PQgetvalue(r, 0, j), PQgetlength(r, 0, j), PQgetisnull(r, 0, j) != 0};
+      for (int j = 0; j < m; ++j) fields[j] = {PQgetvalue(r, 0, j), PQgetlength(r, 0, j), PQgetisnull(r, 0, j) != 0};
       row(fields);
     }
     PQclear(r);
@@ -201,7 +201,8 @@ Error Connection::error(const std::string& what) const {
       return Error{where_, 0, "",
                    std::string(kLibraryUnreachableMessage) + " (" + what + ": no answer within the statement timeout)"};
     case Failure::busy:
-      return Error{where_, 0, "", std::string(kLibraryBusyMessage) + ": another program holds its write lock (" + what + ")"};
+      return Error{where_, 0, "",
+                   std::string(kLibraryBusyMessage) + ": another program holds its write lock (" + what + ")"};
     default:
       return Error{where_, 0, "", what + ": " + message_};
   }

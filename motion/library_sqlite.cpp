@@ -138,7 +138,9 @@ std::optional<std::string> SqliteLibrary::storeClip(const ParsedFile& r, bool re
       sid = find.i64(0);
     } else {
       Stmt add(db_, "INSERT INTO skeletons(hash, joints, hierarchy) VALUES(?,?,?)");
-      add.bind(1, std::int64_t(sh)).bind(2, std::int64_t(sk.jointCount())).bind(3, writeBvh(sk, r.data->frameTime, 0, {}));
+      add.bind(1, std::int64_t(sh))
+          .bind(2, std::int64_t(sk.jointCount()))
+          .bind(3, writeBvh(sk, r.data->frameTime, 0, {}));
       if (add.run() != SQLITE_DONE) return fail("cannot store its skeleton");
       sid = sqlite3_last_insert_rowid(db_);
     }
@@ -216,9 +218,10 @@ std::optional<ClipRecord> SqliteLibrary::findClip(const std::string& name) const
 Expected<Clip> SqliteLibrary::loadClip(const std::string& name) const {
   // The clip's own hierarchy where it was stored (schema 2), else its skeleton's.
   const std::string own = version_ >= 2 ? "COALESCE(c.hierarchy, k.hierarchy)" : "k.hierarchy";
-  Stmt s(db_,
-         ("SELECT c.id, c.name, c.source_path, c.content_hash, c.skeleton_id, c.frame_time, c.frames, c.labels,"
-          " c.channels, " + own + " FROM clips c JOIN skeletons k ON k.id = c.skeleton_id WHERE c.name=?").c_str());
+  Stmt s(db_, ("SELECT c.id, c.name, c.source_path, c.content_hash, c.skeleton_id, c.frame_time, c.frames, c.labels,"
+               " c.channels, " +
+               own + " FROM clips c JOIN skeletons k ON k.id = c.skeleton_id WHERE c.name=?")
+                  .c_str());
   s.bind(1, name);
   if (!s.step()) return Error{path_, 0, "", "no clip named '" + name + "' in the library"};
   ClipRecord r = readRecord(s);

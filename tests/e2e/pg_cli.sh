@@ -95,6 +95,17 @@ check "no password in the reader's messages" "! grep -q 'cli-Reader-Pw' $tmp/ro.
 $exe library info --db "postgresql://ms_cli_reader:Wrong-Pw-1@127.0.0.1:$port/ms_cli" >/dev/null 2>"$tmp/wp.err"; rc=$?
 check "a wrong password exits 2 without repeating it ($rc)" "[ $rc -eq 2 ] && ! grep -q 'Wrong-Pw-1' $tmp/wp.err"
 
+# A server that stops answering (a table held by another session): the statement timeout ends the wait, exit 2.
+PGOPTIONS="-c client_min_messages=warning" "$bin/psql" -X -q "$(dburi ms_cli)" \
+  -c "BEGIN; LOCK TABLE clips IN ACCESS EXCLUSIVE MODE; SELECT pg_sleep(25); COMMIT;" >/dev/null 2>&1 &
+locker=$!
+sleep 1
+PGOPTIONS="-c statement_timeout=2s" timeout 60 $exe library info --db "$db" >/dev/null 2>"$tmp/hang.err"; rc=$?
+check "a server that stops answering: exit 2, not a hang ($rc: $(head -c 200 $tmp/hang.err))" \
+  "[ $rc -eq 2 ] && grep -q 'no answer within the statement timeout' $tmp/hang.err"
+sql postgres "SELECT pg_terminate_backend(pid) FROM pg_stat_activity WHERE datname = 'ms_cli' AND query LIKE '%pg_sleep%' AND pid <> pg_backend_pid()" >/dev/null
+wait $locker 2>/dev/null
+
 # A stopped server: exit 2 with a clear message, never a hang.
 if bash "$(dirname "$0")/pg_cluster.sh" start "$second" >/dev/null; then
   s2=$(cat "$second/uri")

@@ -37,9 +37,8 @@ inline std::string pgSkipReason() {
   return "";
 }
 
-#define MS_REQUIRE_PG_SERVER()                                          \
-  if (auto why = ::ms::test::pgSkipReason(); !why.empty())              \
-  GTEST_SKIP() << "no PostgreSQL server for this test: " << why
+#define MS_REQUIRE_PG_SERVER() \
+  if (auto why = ::ms::test::pgSkipReason(); !why.empty()) GTEST_SKIP() << "no PostgreSQL server for this test: " << why
 
 // Runs SQL as the superuser on database `db` (psql); its output, or nullopt on failure.
 inline std::optional<std::string> psql(const std::string& sql, const std::string& db = "motionsketch") {

@@ -46,7 +46,8 @@ class Store : public ::testing::TestWithParam<std::string> {
   fs::path input(std::initializer_list<const char*> names) {
     fs::path in = dir_ / "in";
     fs::create_directories(in);
-    for (const char* n : names) fs::copy_file(shared(n), in / (std::string(n) + ".bvh"), fs::copy_options::skip_existing);
+    for (const char* n : names)
+      fs::copy_file(shared(n), in / (std::string(n) + ".bvh"), fs::copy_options::skip_existing);
     return in;
   }
   fs::path dir_;
@@ -177,8 +178,7 @@ TEST_P(Store, OnlyCreateMakesALibraryAndAReadOnlyOpenCannotImport) {
   EXPECT_EQ((*Library::open(location_, LibraryMode::readOnly))->info().clips, 0);
 }
 
-INSTANTIATE_TEST_SUITE_P(Both, Store, ::testing::Values("sqlite", "postgresql"),
-                         [](const auto& i) { return i.param; });
+INSTANTIATE_TEST_SUITE_P(Both, Store, ::testing::Values("sqlite", "postgresql"), [](const auto& i) { return i.param; });
 
 // --- the server store only -------------------------------------------------
 
@@ -192,10 +192,11 @@ TEST_P(ServerStore, AReaderRoleCannotImportAndNoPasswordIsEverShown) {
     ASSERT_TRUE(lib.ok()) << lib.error().str();
     ASSERT_EQ((*lib)->import({in.string()}).imported, 2);
   }
-  ms::test::psql("DROP ROLE IF EXISTS ms_test_reader; DROP ROLE IF EXISTS ms_test_writer; "
-                 "CREATE ROLE ms_test_reader LOGIN PASSWORD 'r3ader-Secret' IN ROLE motionsketch_reader; "
-                 "CREATE ROLE ms_test_writer LOGIN PASSWORD 'wr1ter-Secret' IN ROLE motionsketch_writer",
-                 dbName_);
+  ms::test::psql(
+      "DROP ROLE IF EXISTS ms_test_reader; DROP ROLE IF EXISTS ms_test_writer; "
+      "CREATE ROLE ms_test_reader LOGIN PASSWORD 'r3ader-Secret' IN ROLE motionsketch_reader; "
+      "CREATE ROLE ms_test_writer LOGIN PASSWORD 'wr1ter-Secret' IN ROLE motionsketch_writer",
+      dbName_);
   const std::string readerUri = ms::test::pgTcpUri(dbName_, "ms_test_reader", "r3ader-Secret");
   auto reader = Library::open(readerUri, LibraryMode::create);  // what `library import` asks for
   ASSERT_TRUE(reader.ok()) << reader.error().str();
@@ -298,13 +299,40 @@ TEST_P(ServerStore, NewerForeignAndUnreachableServersAreClearErrors) {
       << malformed.error().str();
 }
 
+TEST_P(ServerStore, AServerThatGoesAwayMidSessionStopsTheImportWithAClearError) {
+  MS_REQUIRE_SHARED_DATA();
+  auto lib = Library::open(location_);
+  ASSERT_TRUE(lib.ok()) << lib.error().str();
+  ASSERT_EQ((*lib)->import({input({kClips[0]}).string()}).imported, 1);
+  // The server ends this program's session (as a restart or a failover would).
+  ms::test::psql("SELECT pg_terminate_backend(pid) FROM pg_stat_activity WHERE datname = '" + dbName_ +
+                     "' AND application_name = 'motionsketch'",
+                 "postgres");
+  fs::path more = dir_ / "more";
+  fs::create_directories(more);
+  fs::copy_file(shared(kClips[1]), more / (std::string(kClips[1]) + ".bvh"));
+  fs::copy_file(shared(kClips[2]), more / (std::string(kClips[2]) + ".bvh"));
+  auto r = (*lib)->import({more.string()});
+  EXPECT_TRUE(r.unreachable);
+  EXPECT_EQ(r.imported, 0);
+  ASSERT_FALSE(r.failed.empty());
+  EXPECT_NE(r.failed.back().error.find("the library server is unreachable"), std::string::npos)
+      << r.failed.back().error;
+  EXPECT_EQ(r.failed.size(), 2u) << "the import went on after the server had gone";
+  (*lib)->info();
+  ASSERT_TRUE((*lib)->failure());
+  EXPECT_EQ((*lib)->failure()->message.rfind("the library server is unreachable", 0), 0u) << (*lib)->failure()->str();
+  EXPECT_EQ(*ms::test::psql("SELECT count(*) FROM clips", dbName_), "1");
+}
+
 INSTANTIATE_TEST_SUITE_P(Server, ServerStore, ::testing::Values("postgresql"), [](const auto& i) { return i.param; });
 
 TEST(LibraryLocation, ServerURIsArePrintedWithoutTheirPassword) {
   EXPECT_TRUE(isServerLocation("postgresql://h/db"));
   EXPECT_TRUE(isServerLocation("postgres://h/db"));
   EXPECT_FALSE(isServerLocation("/home/a/postgresql://x"));
-  EXPECT_EQ(printableLocation("postgresql://ann:s3cret@db.studio:5432/motion"), "postgresql://ann@db.studio:5432/motion");
+  EXPECT_EQ(printableLocation("postgresql://ann:s3cret@db.studio:5432/motion"),
+            "postgresql://ann@db.studio:5432/motion");
   EXPECT_EQ(printableLocation("postgresql://ann:p%40ss@h/m?sslmode=require&password=x&application_name=a"),
             "postgresql://ann@h/m?sslmode=require&application_name=a");
   EXPECT_EQ(printableLocation("postgresql:///m?host=%2Ftmp%2Fs&Password=x"), "postgresql:///m?host=%2Ftmp%2Fs");
