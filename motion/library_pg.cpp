@@ -312,13 +312,16 @@ void PgLibrary::putDataMany(const std::vector<ClipDataRow>& rows) {
                                          "RETURNING content_version")
                                    : std::nullopt;
   if (!version) return fail();
+  std::vector<std::vector<Param>> sets;
+  sets.reserve(rows.size());
   for (const auto& r : rows)
-    if (!c_->exec("INSERT INTO clip_data(clip_id, kind, version, data, changed) SELECT $1, $2, $3, $4, $5 WHERE "
-                  "EXISTS (SELECT 1 FROM clips WHERE id = $1) ON CONFLICT (clip_id, kind) DO UPDATE SET version = "
-                  "EXCLUDED.version, data = EXCLUDED.data, changed = EXCLUDED.changed",
-                  {Param::integer(r.clipId), Param::text(r.kind), Param::integer(r.version),
-                   Param::bytes(r.bytes.data(), r.bytes.size()), Param::text(*version)}))
-      return fail();
+    sets.push_back({Param::integer(r.clipId), Param::text(r.kind), Param::integer(r.version),
+                    Param::bytes(r.bytes.data(), r.bytes.size()), Param::text(*version)});
+  if (!c_->execMany("INSERT INTO clip_data(clip_id, kind, version, data, changed) SELECT $1, $2, $3, $4, $5 WHERE "
+                    "EXISTS (SELECT 1 FROM clips WHERE id = $1) ON CONFLICT (clip_id, kind) DO UPDATE SET version = "
+                    "EXCLUDED.version, data = EXCLUDED.data, changed = EXCLUDED.changed",
+                    sets))
+    return fail();
   if (!c_->exec("COMMIT")) return fail();
   // The local copy follows when nobody else wrote since it was pulled.
   cache_.applied(std::atoll(version->c_str()), rows);

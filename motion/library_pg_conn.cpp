@@ -159,6 +159,37 @@ bool Connection::exec(const std::string& sql, const std::vector<Param>& params,
   return ok;
 }
 
+bool Connection::execMany(const std::string& sql, const std::vector<std::vector<Param>>& paramSets) {
+  failure_ = Failure::none;
+  if (paramSets.empty()) return true;
+  if (!PQenterPipelineMode(c_)) return check(nullptr);
+  bool ok = true;
+  for (const auto& ps : paramSets) {
+    Params p(ps);
+    if (!PQsendQueryParams(c_, sql.c_str(), int(ps.size()), nullptr, p.values.data(), p.lengths.data(),
+                           p.formats.data(), 0)) {
+      ok = check(nullptr);
+      break;
+    }
+  }
+  if (ok && !PQpipelineSync(c_)) ok = check(nullptr);
+  // Every statement's result (then a null), up to the sync point; after an error the rest are "aborted".
+  for (bool synced = !ok; !synced;) {
+    PGresult* r = PQgetResult(c_);
+    if (!r) {
+      if (PQstatus(c_) == CONNECTION_BAD) ok = ok && check(nullptr), synced = true;
+      continue;
+    }
+    const ExecStatusType st = PQresultStatus(r);
+    if (st == PGRES_PIPELINE_SYNC) synced = true;
+    else if (st != PGRES_PIPELINE_ABORTED && st != PGRES_COMMAND_OK && st != PGRES_TUPLES_OK && ok) ok = check(r);
+    else if (st == PGRES_PIPELINE_ABORTED && ok) ok = false, failure_ = Failure::other, message_ = "pipeline aborted";
+    PQclear(r);
+  }
+  PQexitPipelineMode(c_);
+  return ok;
+}
+
 std::optional<std::string> Connection::value(const std::string& sql, const std::vector<Param>& params) {
   std::vector<std::vector<std::string>> rows;
   if (!exec(sql, params, &rows) || rows.empty() || rows[0].empty()) return std::nullopt;

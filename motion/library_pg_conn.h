@@ -49,6 +49,9 @@ class Connection {
   // Runs a statement; rows of a query in text format into `rows` when given.
   bool exec(const std::string& sql, const std::vector<Param>& params = {},
             std::vector<std::vector<std::string>>* rows = nullptr);
+  // Runs one statement once per parameter set, pipelined (libpq pipeline mode:
+  // one round trip for all); false at the first that fails.
+  bool execMany(const std::string& sql, const std::vector<std::vector<Param>>& paramSets);
   // Runs a query with binary results, one call per row (libpq single-row mode: the result is never held whole).
   bool stream(const std::string& sql, const std::vector<Param>& params,
               const std::function<void(const std::vector<Field>&)>& row);

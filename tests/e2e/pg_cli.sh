@@ -43,6 +43,8 @@ check "import into the server exits 0 ($rc)" "[ $rc -eq 0 ]"
 check "import: 174 imported" "[ \"\$(json 'j[\"imported\"]' <"$tmp/imp.json")\" = 174 ]"
 $exe library import "$data" --db "$tmp/lib.sqlite" --json >/dev/null 2>&1
 check "the rows are in the server" "[ \"\$(sql ms_cli 'SELECT count(*), sum(frames) FROM clips')\" = '174|31914' ]"
+check "the search data is in the server (positions + 4 histogram kinds per clip)" \
+  "[ \"\$(sql ms_cli 'SELECT count(*) FROM clip_data')\" = 870 ]"
 $exe library info --db "$db" --json >"$tmp/info.json" 2>"$tmp/info.err"; rc=$?
 check "library info exits 0 ($rc)" "[ $rc -eq 0 ]"
 check "library info: 174 clips, 31914 frames" \
