@@ -52,5 +52,10 @@ set_tests_properties(import_kill_e2e PROPERTIES LABELS "e2e" TIMEOUT 600 SKIP_RE
 # at once, a reader role, a stopped server (its own second cluster). Skips (77) without a server or data.
 add_test(NAME pg_cli_e2e COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/e2e/pg_cli.sh $<TARGET_FILE:motionsketch> ${MS_SHARED_DIR}
          ${CMAKE_CURRENT_SOURCE_DIR})
+if(TARGET ms_gui)
+  # The GUI with an unreachable server library: the error posted, the drawing kept.
+  add_test(NAME gui_pg_e2e COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/e2e/gui_pg.sh $<TARGET_FILE:motionsketch>)
+  set_tests_properties(gui_pg_e2e PROPERTIES LABELS "e2e;gui;pg" TIMEOUT 300 SKIP_RETURN_CODE 77)
+endif()
 set_tests_properties(pg_cli_e2e PROPERTIES LABELS "e2e;pg" TIMEOUT 600 SKIP_RETURN_CODE 77
                      FIXTURES_REQUIRED pg_cluster ENVIRONMENT "MS_PG_DIR=${MS_PG_DIR}")
