@@ -12,6 +12,8 @@
 namespace ms::cli {
 
 namespace {
+constexpr const char* kDbHelp = "Library file or postgresql:// URI (default $MOTIONSKETCH_DB or the user data folder)";
+
 struct LibraryArgs {
   std::vector<std::string> dirs;
   std::string db;
@@ -39,7 +41,7 @@ void addLibraryCommands(CLI::App& app, Registry& reg) {
 
   auto* imp = lib->add_subcommand("import", "Import every BVH file under the given folders (incremental)");
   imp->add_option("paths", args->dirs, "Folders or BVH files")->required();
-  imp->add_option("--db", args->db, "Library file (default $MOTIONSKETCH_DB or the user data folder)");
+  imp->add_option("--db", args->db, kDbHelp);
   imp->add_option("--threads", args->threads, "Parser threads (0 = all cores)");
   imp->add_flag("--no-histograms", args->noHistograms,
                 "Do not compute the histogram-search data now (searches compute it on first use)");
@@ -84,7 +86,7 @@ void addLibraryCommands(CLI::App& app, Registry& reg) {
   });
 
   auto* init = lib->add_subcommand("init", "Create an empty library (import also creates one)");
-  init->add_option("--db", args->db, "Library file (default $MOTIONSKETCH_DB or the user data folder)");
+  init->add_option("--db", args->db, kDbHelp);
   init->add_flag("--json", args->json, "Print one JSON object on stdout");
   reg.add(init, [args] {
     int status = kOk;
@@ -106,7 +108,7 @@ void addLibraryCommands(CLI::App& app, Registry& reg) {
   });
 
   auto* info = lib->add_subcommand("info", "Summarise the library");
-  info->add_option("--db", args->db, "Library file");
+  info->add_option("--db", args->db, kDbHelp);
   info->add_flag("--json", args->json, "Print one JSON object on stdout");
   reg.add(info, [args] {
     int status = kOk;

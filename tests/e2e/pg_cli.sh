@@ -49,6 +49,8 @@ $exe library info --db "$db" --json >"$tmp/info.json" 2>"$tmp/info.err"; rc=$?
 check "library info exits 0 ($rc)" "[ $rc -eq 0 ]"
 check "library info: 174 clips, 31914 frames" \
   "[ \"\$(json 'j[\"clips\"], j[\"frames\"]' <"$tmp/info.json")\" = '174 31914' ]"
+envinfo=$(MOTIONSKETCH_DB="$db" $exe library info --json 2>/dev/null | json 'j["clips"]')
+check "\$MOTIONSKETCH_DB=postgresql://... is the default library ($envinfo clips)" "[ \"$envinfo\" = 174 ]"
 again=$($exe library import "$data" --db "$db" --json 2>/dev/null | json 'j["imported"], j["skipped"]')
 check "import again: 0 imported, 174 skipped ($again)" "[ \"$again\" = '0 174' ]"
 
