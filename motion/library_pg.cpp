@@ -52,10 +52,21 @@ INSERT INTO meta VALUES('format', 'motionsketch.library'), ('schema_version', '1
 // Group roles: members of motionsketch_reader may read, of motionsketch_writer also import.
 const char* kRoles = R"sql(
 DO $$ BEGIN
-  IF NOT EXISTS (SELECT 1 FROM pg_roles WHERE rolname = 'motionsketch_reader') THEN
-    CREATE ROLE motionsketch_reader NOLOGIN; END IF;
-  IF NOT EXISTS (SELECT 1 FROM pg_roles WHERE rolname = 'motionsketch_writer') THEN
-    CREATE ROLE motionsketch_writer NOLOGIN IN ROLE motionsketch_reader; END IF;
+  -- Roles are the cluster's: another database's library may be making them at this moment.
+  BEGIN
+    IF NOT EXISTS (SELECT 1 FROM pg_roles WHERE rolname = 'motionsketch_reader') THEN
+      CREATE ROLE motionsketch_reader NOLOGIN; END IF;
+  EXCEPTION WHEN duplicate_object OR unique_violation THEN NULL;
+  END;
+  BEGIN
+    IF NOT EXISTS (SELECT 1 FROM pg_roles WHERE rolname = 'motionsketch_writer') THEN
+      CREATE ROLE motionsketch_writer NOLOGIN; END IF;
+  EXCEPTION WHEN duplicate_object OR unique_violation THEN NULL;
+  END;
+  BEGIN
+    GRANT motionsketch_reader TO motionsketch_writer;
+  EXCEPTION WHEN duplicate_object OR unique_violation THEN NULL;
+  END;
 END $$;
 GRANT SELECT ON meta, library_state, skeletons, clips, clip_data TO motionsketch_reader;
 GRANT UPDATE ON library_state TO motionsketch_writer;
