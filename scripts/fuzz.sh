@@ -9,9 +9,9 @@ export CCACHE_BASEDIR="$PWD" CCACHE_NOHASHDIR=true
 seconds=${1:-20}
 CC=clang CXX=clang++ cmake -S . -B build/fuzz -G Ninja -DCMAKE_BUILD_TYPE=Debug -DMS_FUZZ=ON -DMS_BUILD_GUI=OFF \
   -DMS_BUILD_TESTS=OFF -DMS_BUILD_BENCH=OFF >/dev/null
-cmake --build build/fuzz --target fuzz_bvh fuzz_sketch fuzz_library_blob fuzz_scene fuzz_glove_report fuzz_tracker_record \
+cmake --build build/fuzz --target fuzz_bvh fuzz_sketch fuzz_library_blob fuzz_library_location fuzz_scene fuzz_glove_report fuzz_tracker_record \
   fuzz_replay fuzz_mapping -j "$(nproc)"
-for t in bvh sketch library_blob scene glove_report tracker_record replay mapping; do
+for t in bvh sketch library_blob library_location scene glove_report tracker_record replay mapping; do
   corpus=build/fuzz/corpus-$t
   mkdir -p "$corpus"
   cp -n tests/data/fuzz/$t/* "$corpus"/ 2>/dev/null || true
