@@ -12,6 +12,8 @@
 namespace ms::cli {
 
 namespace {
+constexpr const char* kDbHelp = "Library file or postgresql:// URI (default $MOTIONSKETCH_DB or the user data folder)";
+
 struct LibraryArgs {
   std::vector<std::string> dirs;
   std::string db;
@@ -39,7 +41,7 @@ void addLibraryCommands(CLI::App& app, Registry& reg) {
 
   auto* imp = lib->add_subcommand("import", "Import every BVH file under the given folders (incremental)");
   imp->add_option("paths", args->dirs, "Folders or BVH files")->required();
-  imp->add_option("--db", args->db, "Library file (default $MOTIONSKETCH_DB or the user data folder)");
+  imp->add_option("--db", args->db, kDbHelp);
   imp->add_option("--threads", args->threads, "Parser threads (0 = all cores)");
   imp->add_flag("--no-histograms", args->noHistograms,
                 "Do not compute the histogram-search data now (searches compute it on first use)");
@@ -64,7 +66,8 @@ void addLibraryCommands(CLI::App& app, Registry& reg) {
       std::fprintf(stderr, "%s: %s\n", f.nameClash ? "refused" : "failed", f.error.c_str());
       clashes += f.nameClash;
     }
-    int histograms = args->noHistograms ? 0 : computeSearchData(**lib, args->threads);
+    int histograms = args->noHistograms || r.unreachable ? 0 : computeSearchData(**lib, args->threads);
+    if (auto f = (*lib)->failure(); f && !r.unreachable) std::fprintf(stderr, "motionsketch: %s\n", f->str().c_str());
     if (args->json) {
       nlohmann::json j = {{"imported", r.imported}, {"skipped", r.skipped},
                           {"frames", r.frames},     {"failed", nlohmann::json::array()},
@@ -77,18 +80,23 @@ void addLibraryCommands(CLI::App& app, Registry& reg) {
       std::printf("imported %d clips (%lld frames), skipped %d unchanged, %zu failed -> %s\n", r.imported, r.frames,
                   r.skipped, r.failed.size(), (*lib)->path().c_str());
     }
-    // A name clash is refused input (2); files that would not parse or store, 1.
+    // A name clash or a server gone away is an error (2); files that would not parse or store, 1.
+    if (r.unreachable || (*lib)->failure()) return kBadInput;
     return r.busy ? kBusy : clashes ? kBadInput : r.failed.empty() ? kOk : kNothing;
   });
 
   auto* init = lib->add_subcommand("init", "Create an empty library (import also creates one)");
-  init->add_option("--db", args->db, "Library file (default $MOTIONSKETCH_DB or the user data folder)");
+  init->add_option("--db", args->db, kDbHelp);
   init->add_flag("--json", args->json, "Print one JSON object on stdout");
   reg.add(init, [args] {
     int status = kOk;
     auto lib = openLibraryForCommand(args->db, LibraryMode::create, status);
     if (!lib) return status;
     LibraryInfo i = (*lib)->info();
+    if (auto f = (*lib)->failure()) {
+      std::fprintf(stderr, "motionsketch: %s\n", f->str().c_str());
+      return kBadInput;
+    }
     if (args->json)
       std::cout << nlohmann::json{{"db", (*lib)->path()}, {"clips", i.clips}, {"schema_version", (*lib)->schemaVersion()}}
                        .dump()
@@ -100,13 +108,17 @@ void addLibraryCommands(CLI::App& app, Registry& reg) {
   });
 
   auto* info = lib->add_subcommand("info", "Summarise the library");
-  info->add_option("--db", args->db, "Library file");
+  info->add_option("--db", args->db, kDbHelp);
   info->add_flag("--json", args->json, "Print one JSON object on stdout");
   reg.add(info, [args] {
     int status = kOk;
     auto lib = openLibraryForCommand(args->db, LibraryMode::readOnly, status);
     if (!lib) return status;
     LibraryInfo i = (*lib)->info();
+    if (auto f = (*lib)->failure()) {
+      std::fprintf(stderr, "motionsketch: %s\n", f->str().c_str());
+      return kBadInput;
+    }
     if (args->json) {
       std::cout << nlohmann::json{{"clips", i.clips},
                                   {"frames", i.frames},
