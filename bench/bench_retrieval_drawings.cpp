@@ -2,22 +2,32 @@
 // (bench/artist_sketch.h): a random segment of a clip B drawn from a random
 // view, in the artist's own proportions or the skeleton's, sometimes as its
 // mirror image (the other hand), then retrieved from the library without B.
-// Counts the share whose first result is the same action (actionClass, with
-// walk-left and walk-right swapped for a mirrored drawing or result) and
-// whose top 5 hold it, and the same for a looser "walk family" (walk,
-// walk-left, walk-right, walk-back all walk); per kind of drawing (artist:
-// own proportions, not mirrored; exact: skeleton proportions, not mirrored;
-// mirrored: mirrored, own proportions 3 times in 4) and per method variant:
+// Counts the share whose first result is the same action and whose top 5
+// hold it, three ways:
+//   same action (issue 22: "walk for a walk, run or dash for a run, a wave
+//               of either hand for a wave"): actionClass, with walk-left and
+//               walk-right (forward walks whose travel is 15-40 degrees off
+//               the facing, the heading constant) counted as walk; walk-back
+//               (travel reversed against the body) stays apart;
+//   same label: actionClass as is (walk-left and walk-right apart, swapped
+//               for a mirrored drawing or result), the stricter reading;
+//   walk family: walk, walk-left, walk-right and walk-back all walk, looser.
+// Per kind of drawing (artist: own proportions, not mirrored; exact:
+// skeleton proportions, not mirrored; mirrored: mirrored, own proportions 3
+// times in 4) and per method variant:
 //   paper             --method paper (mirrored clips included)
-//   previous          the default before the drawing-proportion terms (mirrored clips included)
+//   previous          the default before branch retr: the drawing not read in the library's
+//                     proportions, no travel costs (mirrored clips included)
 //   previous_unmirrored  the same without mirrored clips
-//   default           today's default
+//   default           today's default (knobs from the command line)
 // Clips whose action no other clip performs (dance-short, kick, respond) are
 // not drawn: there is nothing of the same action to find. Prints one JSON object.
-// Usage: bench_retrieval_drawings [--data DIR] [--seeds 1,2,3] [--clips N]
-//        [--angle-weight W] [--foreshortening-weight W] [--centroid-weight W] [--bone-vector-weight W]
-//        [--paper-distance-weight W] [--fit-weight W] [--fit-joint-sigma PX] [--align-trajectories 0|1]
-//        [--position-weight W] [--trajectory-weight W] [--variants paper,previous,previous_unmirrored,default]
+// Usage: bench_retrieval_drawings [--data DIR] [--seeds 1,2,3] [--clips N] [--variants paper,previous,...]
+//        [--library-proportions 0|1] [--unlined-travel-weight W] [--line-overrun-weight W] [--travel-margin R]
+//        [--centroid-weight W] [--bone-vector-weight W] [--paper-distance-weight W] [--fit-weight W]
+//        [--fit-joint-sigma PX] [--fit-candidates N] [--fit-line-weight W] [--fit-scale-sigma S]
+//        [--trajectory-candidates N] [--align-trajectories 0|1] [--position-weight W] [--trajectory-weight W]
+//        [--mirrored-cost C] [--initial-candidates N] [--paired-candidates N]
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
@@ -44,6 +54,10 @@ std::string seenAction(const std::string& clip, bool mirrored) {
   return c;
 }
 std::string walkFamily(const std::string& action) { return action.rfind("walk", 0) == 0 ? "walk" : action; }
+// The issue's action: walk-left and walk-right are walks; walk-back is not.
+std::string issueAction(const std::string& action) {
+  return action == "walk-left" || action == "walk-right" ? "walk" : action;
+}
 
 // The store without clip k (its frames cut out, the later clips moved up).
 PostureStore storeWithout(const PostureStore& s, int k) {
@@ -76,13 +90,15 @@ PostureStore storeWithout(const PostureStore& s, int k) {
 }
 
 struct Tally {
-  int n = 0, first = 0, top5 = 0, firstWalk = 0, top5Walk = 0, firstMirrored = 0;
+  int n = 0, first = 0, top5 = 0, firstLabel = 0, top5Label = 0, firstWalk = 0, top5Walk = 0, firstMirrored = 0;
   double ms = 0;
   nlohmann::json json() const {
     auto share = [&](int k) { return n ? double(k) / n : 0.0; };
     return {{"cases", n},
             {"first_same_action", share(first)},
             {"top5_same_action", share(top5)},
+            {"first_same_label", share(firstLabel)},
+            {"top5_same_label", share(top5Label)},
             {"first_walk_family", share(firstWalk)},
             {"top5_walk_family", share(top5Walk)},
             {"first_result_mirrored", share(firstMirrored)},
@@ -112,17 +128,23 @@ int main(int argc, char** argv) {
   for (int i = 1; i < argc; ++i) {
     std::string a = argv[i];
     auto next = [&] { return i + 1 < argc ? std::string(argv[++i]) : std::string(); };
-    if (a == "--data")
+    if (a == "--help" || a == "-h") {
+      std::printf(
+          "usage: bench_retrieval_drawings [--data DIR] [--seeds 1,2,3] [--clips N] [--variants "
+          "paper,previous,previous_unmirrored,default]\n  knobs of the default variant: --library-proportions 0|1 "
+          "--unlined-travel-weight W --line-overrun-weight W --travel-margin R --centroid-weight W "
+          "--bone-vector-weight W --paper-distance-weight W --fit-weight W --fit-joint-sigma PX --fit-candidates N "
+          "--fit-line-weight W --fit-scale-sigma S --trajectory-candidates N --align-trajectories 0|1 "
+          "--position-weight W --trajectory-weight W --mirrored-cost C --initial-candidates N --paired-candidates N\n"
+          "  MS_EVAL_VERBOSE=1 lists the misses on stderr. Prints one JSON object.\n");
+      return 0;
+    } else if (a == "--data")
       data = next();
     else if (a == "--seeds") {
       seeds.clear();
       for (const auto& s : list(next())) seeds.push_back(unsigned(std::stoul(s)));
     } else if (a == "--clips")
       clipsPerSeed = std::stoi(next());
-    else if (a == "--angle-weight")
-      now.drawnBoneAngleWeight = std::stod(next());
-    else if (a == "--foreshortening-weight")
-      now.drawnForeshorteningWeight = std::stod(next());
     else if (a == "--centroid-weight")
       now.centroidWeight = std::stod(next());
     else if (a == "--bone-vector-weight")
@@ -145,6 +167,24 @@ int main(int argc, char** argv) {
       now.initialCandidates = std::stoi(next());
     else if (a == "--paired-candidates")
       now.pairedCandidates = std::stoi(next());
+    else if (a == "--library-proportions")
+      now.libraryProportions = std::stoi(next()) != 0;
+    else if (a == "--unlined-travel-weight")
+      now.unlinedTravelWeight = std::stod(next());
+    else if (a == "--line-overrun-weight")
+      now.lineOverrunWeight = std::stod(next());
+    else if (a == "--travel-margin")
+      now.travelMargin = std::stod(next());
+    else if (a == "--fit-candidates")
+      now.fitCandidates = std::stoi(next());
+    else if (a == "--trajectory-candidates")
+      now.trajectoryCandidates = std::stoi(next());
+    else if (a == "--fit-line-weight")
+      now.fitLineWeight = std::stod(next());
+    else if (a == "--fit-scale-sigma")
+      now.fitScaleSigma = std::stod(next());
+    else if (a == "--proportion-tolerance")
+      now.proportionTolerance = std::stod(next());
     else if (a == "--variants")
       variants = list(next());
     else {
@@ -171,9 +211,10 @@ int main(int argc, char** argv) {
     RetrievalOptions o = now;
     if (v == "paper") o.method = RetrievalMethod::paper;
     if (v == "previous" || v == "previous_unmirrored") {
+      // The default before the drawing was read in the library's proportions
+      // and the travel costs (branch retr).
       o = RetrievalOptions{};
-      o.drawnBoneAngleWeight = 0, o.drawnForeshorteningWeight = 0;
-      o.centroidWeight = 1, o.boneVectorWeight = 1, o.paperDistanceWeight = 0.6, o.fitWeight = 1;
+      o.libraryProportions = false, o.unlinedTravelWeight = 0, o.lineOverrunWeight = 0;
       o.includeMirrored = v == "previous";
     }
     o.top = 5;
@@ -206,18 +247,21 @@ int main(int argc, char** argv) {
           }
           for (Tally* t : {&tally[kinds[kind]][v], &tally["all"][v]}) {
             t->n++, t->ms += st.totalMs;
-            bool found = false, foundWalk = false;
+            bool found = false, foundLabel = false, foundWalk = false;
             for (size_t r = 0; r < res->size(); ++r) {
               const std::string seen = seenAction((*res)[r].clip, (*res)[r].mirrored);
+              const bool same = issueAction(seen) == issueAction(truth), label = seen == truth,
+                         walk = walkFamily(seen) == walkFamily(truth);
               if (r == 0) {
-                t->first += seen == truth, t->firstWalk += walkFamily(seen) == walkFamily(truth);
+                t->first += same, t->firstLabel += label, t->firstWalk += walk;
                 t->firstMirrored += (*res)[r].mirrored;
               }
-              found |= seen == truth, foundWalk |= walkFamily(seen) == walkFamily(truth);
+              found |= same, foundLabel |= label, foundWalk |= walk;
             }
-            t->top5 += found, t->top5Walk += foundWalk;
+            t->top5 += found, t->top5Label += foundLabel, t->top5Walk += foundWalk;
           }
-          if (verbose && (res->empty() || seenAction(res->front().clip, res->front().mirrored) != truth)) {
+          if (verbose && (res->empty() || issueAction(seenAction(res->front().clip, res->front().mirrored)) !=
+                                               issueAction(truth))) {
             std::fprintf(stderr, "\nmiss [%s %s] %s %d-%d%s%s yaw %.0f:", kinds[kind], v.c_str(), d.clip.c_str(),
                          d.startFrame, d.endFrame, d.mirrored ? " mirrored" : "", d.artist ? " artist" : "",
                          d.yawDegrees);
@@ -236,8 +280,10 @@ int main(int argc, char** argv) {
   out["data"] = {{"clips", clips.size()}, {"frames", all.store().frames}, {"eligible_clips", eligible.size()}};
   out["seeds"] = seeds;
   out["clips_per_seed"] = clipsPerSeed;
-  out["default_knobs"] = {{"drawn_bone_angle_weight", now.drawnBoneAngleWeight},
-                          {"drawn_foreshortening_weight", now.drawnForeshorteningWeight},
+  out["default_knobs"] = {{"library_proportions", now.libraryProportions},
+                          {"unlined_travel_weight", now.unlinedTravelWeight},
+                          {"line_overrun_weight", now.lineOverrunWeight},
+                          {"travel_margin", now.travelMargin},
                           {"centroid_weight", now.centroidWeight},
                           {"bone_vector_weight", now.boneVectorWeight},
                           {"paper_distance_weight", now.paperDistanceWeight},

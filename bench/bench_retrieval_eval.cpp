@@ -72,9 +72,12 @@ int main(int argc, char** argv) {
     else if (a == "--default-only") defaultOnly = true;
     else if (a == "--bone-vector-weight" && i + 1 < argc) base.boneVectorWeight = std::atof(argv[++i]);
     else if (a == "--bone-direction-weight" && i + 1 < argc) base.boneDirectionWeight = std::atof(argv[++i]);
-    else if (a == "--drawn-angle-weight" && i + 1 < argc) base.drawnBoneAngleWeight = std::atof(argv[++i]);
-    else if (a == "--drawn-foreshortening-weight" && i + 1 < argc) base.drawnForeshorteningWeight = std::atof(argv[++i]);
     else if (a == "--mirrored-cost" && i + 1 < argc) base.mirroredCost = std::atof(argv[++i]);
+    else if (a == "--library-proportions" && i + 1 < argc) base.libraryProportions = std::atoi(argv[++i]) != 0;
+    else if (a == "--unlined-travel-weight" && i + 1 < argc) base.unlinedTravelWeight = std::atof(argv[++i]);
+    else if (a == "--line-overrun-weight" && i + 1 < argc) base.lineOverrunWeight = std::atof(argv[++i]);
+    else if (a == "--travel-margin" && i + 1 < argc) base.travelMargin = std::atof(argv[++i]);
+    else if (a == "--proportion-tolerance" && i + 1 < argc) base.proportionTolerance = std::atof(argv[++i]);
     else if (a == "--mirrored" && i + 1 < argc) base.includeMirrored = std::atoi(argv[++i]) != 0;
     else if (a == "--align-trajectories" && i + 1 < argc) base.alignTrajectories = std::atoi(argv[++i]) != 0;
     else if (a == "--trajectory-samples" && i + 1 < argc) base.trajectorySamples = std::atoi(argv[++i]);

@@ -16,4 +16,11 @@ double lineSpeedCost(double drawnPx, double pathPx, double floorPx, double weigh
   return weight * std::max(0.0, std::log((std::max(drawnPx, 0.0) + f) / (std::max(pathPx, 0.0) + f)));
 }
 
+double travelOverrunCost(double referencePx, double pathPx, double floorPx, double margin, double weight) {
+  if (weight == 0) return 0;
+  const double f = std::max(floorPx, 1e-6);
+  const double r = (std::max(pathPx, 0.0) + f) / (std::max(referencePx, 0.0) + f);
+  return weight * std::max(0.0, std::log(r) - std::log(std::max(margin, 1.0)));
+}
+
 }  // namespace ms

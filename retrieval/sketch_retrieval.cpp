@@ -15,6 +15,7 @@
 #include <thread>
 
 #include "recon/sketch_view.h"
+#include "retrieval/drawn_proportions.h"
 #include "retrieval/mirror_sketch.h"
 #include "retrieval/posture_kernel.h"
 #include "retrieval/segment_fit.h"
@@ -45,6 +46,7 @@ struct SketchSide {
   // The 16 joints relative to their centroid, view coordinates divided by the scale (file units).
   std::array<std::array<float, kPostureJoints>, 2> relX, relY;
   std::array<Vec2, 2> centroidCanvas;
+  Vec2 resultAnchor;  // canvas: the initial figure's joint centroid as drawn (results' cameras put the start frame's there)
   // The 15 posture bones (child - parent), view coordinates divided by the scale (file units).
   std::array<std::array<Vec2, kPostureBones>, 2> bone;
   // The coarse joints (posture_kernel.h) about their own centroid, file units.
@@ -137,6 +139,7 @@ Expected<SketchSide> prepareSketch(const SketchDocument& d, const std::array<dou
     }
     for (int b = 0; b < kPostureBones; ++b)
       s.bone[k][b] = (view[int(bones[b].second)] - view[int(bones[b].first)]) * (1.0 / s.scale);
+    if (k == 0) s.resultAnchor = s.centroidCanvas[0];
     s.rootCanvas[k] = f.at(SketchJoint::root);
     for (int j = 0; j < kPostureJoints; ++j) s.canvasJoints[k][j] = f.at(SketchJoint(j));
   }
@@ -236,33 +239,6 @@ double centroidOffset(const std::array<Vec2, kPostureJoints>& p, double scale, c
   return 100.0 * scale * trimmedMean(d, trim) / s.figureHeight;
 }
 
-// The drawn-proportion term (RetrievalOptions::drawnBoneAngleWeight,
-// drawnForeshorteningWeight): per bone, its 2D direction and its
-// foreshortening, the quantities an artist's drawing gets right whatever its
-// proportions (section 3 of paper 001: lengths against the T-pose). Mean over
-// the 15 bones of
-//   wA * |angle drawn - angle projected| * min(1, 2 min(f drawn, f projected))
-//   + wF * |f drawn - f projected|,
-// f drawn = drawn length / drawn T-pose length, f projected = projected
-// length / 3D length (the clip's); radians. A bone seen end-on has no
-// direction to speak of: its angle counts less below half its length.
-double drawnProportionTerm(const std::array<Vec2, kPostureJoints>& p, const std::array<double, 15>& len,
-                           const SketchSide& s, int fig, const RetrievalOptions& o) {
-  if (o.drawnBoneAngleWeight == 0 && o.drawnForeshorteningWeight == 0) return 0;
-  const auto& bones = sketchBones();
-  const PostureFeatures& f = s.features[fig];
-  double sum = 0;
-  for (int b = 0; b < kPostureBones; ++b) {
-    const Vec2 pb = p[int(bones[b].second)] - p[int(bones[b].first)];
-    const double fp = len[b] > 0 ? length(pb) / len[b] : 0, fs = f.ratio[b];
-    double a = std::abs(double(fastAtan2(float(pb.x), float(pb.y))) - f.angle[b]);
-    if (a > std::numbers::pi) a = 2 * std::numbers::pi - a;
-    sum += o.drawnBoneAngleWeight * a * std::min(1.0, 2 * std::min(fp, fs)) +
-           o.drawnForeshorteningWeight * std::abs(fs - fp);
-  }
-  return sum / kPostureBones;
-}
-
 // The bone terms (RetrievalOptions::boneVectorWeight, boneDirectionWeight),
 // percent of the T-pose figure's height, each a trimmed mean over the bones.
 double boneTerms(const std::array<Vec2, kPostureJoints>& p, double scale, const SketchSide& s, int fig,
@@ -286,18 +262,20 @@ double boneTerms(const std::array<Vec2, kPostureJoints>& p, double scale, const 
 }
 
 // The position part of the default method's figure distance (without the paper's Dist).
-double shapeDistance(const std::array<Vec2, kPostureJoints>& p, double scale, const std::array<double, 15>& len,
-                     const SketchSide& s, int fig, const RetrievalOptions& o) {
-  double d = boneTerms(p, scale, s, fig, o) + drawnProportionTerm(p, len, s, fig, o);
+double shapeDistance(const std::array<Vec2, kPostureJoints>& p, double scale, const SketchSide& s, int fig,
+                     const RetrievalOptions& o) {
+  double d = boneTerms(p, scale, s, fig, o);
   if (o.centroidWeight != 0) d += o.centroidWeight * centroidOffset(p, scale, s, fig, o.trimWorst);
   return d;
 }
 
-// The camera putting the start frame's joint centroid on the sketched one.
-SketchCamera centroidCamera(const PostureStore& st, int g, Quat worldToView, double scale, const SketchSide& s) {
+// The camera putting the start frame's joint centroid on the sketched one
+// (as read, or with `asDrawn` as drawn: SketchSide::resultAnchor).
+SketchCamera centroidCamera(const PostureStore& st, int g, Quat worldToView, double scale, const SketchSide& s,
+                            bool asDrawn = false) {
   Vec3 c{0, 0, 0};
   for (int j = 0; j < kPostureJoints; ++j) c = c + st.worldJoint(g, j) * (1.0 / kPostureJoints);
-  return anchoredCamera(worldToView, scale, c, s.centroidCanvas[0]);
+  return anchoredCamera(worldToView, scale, c, asDrawn ? s.resultAnchor : s.centroidCanvas[0]);
 }
 
 }  // namespace
@@ -567,7 +545,7 @@ std::vector<RetrievalResult> retrieveImproved(const PostureStore& st, const std:
     for (const Quat& r : refineRotations) {
       const Quat canonicalToView = r * yaw0;
       auto proj = projectCanonicalFrame(st, gi, canonicalToView);
-      byShape.push_back({shapeDistance(proj, scale, len, s, 0, o), canonicalToView, proj});
+      byShape.push_back({shapeDistance(proj, scale, s, 0, o), canonicalToView, proj});
     }
     std::sort(byShape.begin(), byShape.end(), [](const View& a, const View& b) { return a.d < b.d; });
     byShape.resize(std::min(byShape.size(), size_t(o.viewsWithDistance)));
@@ -658,7 +636,7 @@ std::vector<RetrievalResult> retrieveImproved(const PostureStore& st, const std:
       double best = std::numeric_limits<double>::infinity();
       for (const auto& [di, canonicalToView] : views0[ii]) {
         auto proj = projectCanonicalFrame(st, p.gc, canonicalToView * closingToInitial);
-        double dc = shapeDistance(proj, scale, len, s, 1, o);
+        double dc = shapeDistance(proj, scale, s, 1, o);
         if (o.paperDistanceWeight != 0)
           dc += o.paperDistanceWeight * postureDistanceFast(proj, len, s.features[1], s.weights);
         if (di + dc < best) best = di + dc, p.di = di, p.dc = dc, p.worldToView = canonicalToView * toCanonical;
@@ -693,6 +671,21 @@ std::vector<RetrievalResult> retrieveImproved(const PostureStore& st, const std:
       for (size_t q = 0; q < path.size(); ++q) off += length(path[q] + shift - drawnLines[l][q]);
       p.offset += off / double(path.size()) / s.figureHeight / double(s.lines.size());
       p.prior += lineSpeedCost(pathLength(drawnLines[l]), pathLength(path), o.speedFloor * s.figureHeight, o.speedWeight);
+      p.prior += travelOverrunCost(pathLength(drawnLines[l]), pathLength(path), o.speedFloor * s.figureHeight,
+                                   o.travelMargin, o.lineOverrunWeight);
+    }
+    if (o.unlinedTravelWeight != 0 && !s.lines.empty()) {
+      double shortest = std::numeric_limits<double>::infinity();
+      for (const auto& line : drawnLines) shortest = std::min(shortest, pathLength(line));
+      for (SketchJoint j : {SketchJoint::root, SketchJoint::l_wrist, SketchJoint::r_wrist, SketchJoint::l_ankle,
+                            SketchJoint::r_ankle}) {
+        bool lined = false;
+        for (const auto& line : s.lines) lined |= line.joint == int(j);
+        if (lined) continue;
+        const double travel = pathLength(projectedPath(st, int(j), p.gi, p.gc, cam, 2));
+        p.prior += travelOverrunCost(shortest, travel, o.speedFloor * s.figureHeight, o.travelMargin,
+                                     o.unlinedTravelWeight);
+      }
     }
     p.prior += durationPriorCost((p.gc - p.gi) * clip.frameTime, o.durationPriorWeight, o.durationPriorSeconds);
     if (p.side == 1) p.prior += o.mirroredCost;
@@ -800,7 +793,7 @@ std::vector<RetrievalResult> retrieveImproved(const PostureStore& st, const std:
     r.score = p.score, r.initialDistance = p.di, r.closingDistance = p.dc, r.trajectorySimilarity = p.sim;
     r.pelvisNormal = p.normal;
     r.camera = o.resultCameraFromFit && p.fitCamera ? *p.fitCamera
-                                                    : centroidCamera(st, p.gi, p.worldToView, clipScale(s, clip, meanBones), s);
+                                                    : centroidCamera(st, p.gi, p.worldToView, clipScale(s, clip, meanBones), s, true);
     if (p.side == 1) {
       // Found for the drawing's mirror image on the clip: the drawing's
       // camera for the mirrored clip (mirror_sketch.h).
@@ -812,6 +805,13 @@ std::vector<RetrievalResult> retrieveImproved(const PostureStore& st, const std:
   }
   stats.trajectoryMs = msSince(t2);
   return out;
+}
+
+// Mean of a figure's 16 posture joints, canvas pixels.
+Vec2 drawnCentroid(const Figure& f) {
+  Vec2 c{0, 0};
+  for (int j = 0; j < kPostureJoints; ++j) c = c + f.at(SketchJoint(j)) * (1.0 / kPostureJoints);
+  return c;
 }
 
 }  // namespace
@@ -839,8 +839,15 @@ Expected<std::vector<RetrievalResult>> SketchRetriever::retrieve(const SketchDoc
                                                                   RetrievalStats* statsOut, const std::string& file) const {
   auto t0 = Clock::now();
   RetrievalStats stats;
-  auto side = prepareSketch(sketch, meanBoneLengths_, o, store_.pivot, file, stats.notes);
+  if (auto e = checkSketchForRetrieval(sketch, file)) return *e;
+  // Default method: the drawing read in the library's proportions
+  // (drawn_proportions.h); results' cameras still anchor on the figure as drawn.
+  const bool read = o.method == RetrievalMethod::improved && o.libraryProportions;
+  const SketchDocument readSketch = read ? inLibraryProportions(sketch, meanBoneLengths_, o.proportionTolerance, o.fitJointSigmaPx) : SketchDocument{};
+  const SketchDocument& used = read ? readSketch : sketch;
+  auto side = prepareSketch(used, meanBoneLengths_, o, store_.pivot, file, stats.notes);
   if (!side) return side.error();
+  side->resultAnchor = drawnCentroid(sketch.initial);
   if (store_.frames == 0) return Error{file, 0, "", "the library holds no clips with the canonical joints"};
   for (int k = 0; k < 2; ++k) stats.initialNormals[k] = side->recovery[0].normals[k], stats.closingNormals[k] = side->recovery[1].normals[k];
   RetrievalOptions opt = o;
@@ -850,8 +857,9 @@ Expected<std::vector<RetrievalResult>> SketchRetriever::retrieve(const SketchDoc
   std::optional<SketchSide> mirrored;
   if (o.includeMirrored) {
     std::vector<std::string> mirroredNotes;
-    auto m = prepareSketch(mirrorSketch(sketch), meanBoneLengths_, o, store_.pivot, file, mirroredNotes);
+    auto m = prepareSketch(mirrorSketch(used), meanBoneLengths_, o, store_.pivot, file, mirroredNotes);
     if (!m) return m.error();
+    m->resultAnchor = drawnCentroid(mirrorSketch(sketch).initial);
     mirrored = std::move(*m);
   }
   std::vector<RetrievalResult> out;

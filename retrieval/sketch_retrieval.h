@@ -89,6 +89,13 @@ struct RetrievalOptions {
   // a clip and a mirror image about as well is taken as the clip).
   double mirroredCost = 5;
   // improved method only
+  // The drawing read in the library's proportions (drawn_proportions.h: each
+  // posture bone keeps its drawn direction and its foreshortening against
+  // the T-pose and gets the library's length; lines move with their joints).
+  bool libraryProportions = true;
+  // A part drawn within this share of the library's length (plus its joints'
+  // jitter, fitJointSigmaPx) is left as drawn (drawn_proportions.h).
+  double proportionTolerance = 0.1;
   // Shortest segment (initial to closing frame): a drawing of two postures
   // and motion lines is a motion, not a still; without it a pair of nearly
   // equal adjacent frames (0.03 s) could outrank the segment the lines draw,
@@ -105,6 +112,12 @@ struct RetrievalOptions {
   double durationPriorSeconds = 1.0;
   double speedWeight = 5;
   double speedFloor = 0.05;
+  // Which joints move (segment_prior.h, travel): an unlined root, wrist or
+  // ankle travelling more than travelMargin times the shortest drawn line,
+  // and a drawn line's joint travelling more than that times the line; nats. 0 = off.
+  double unlinedTravelWeight = 40;
+  double lineOverrunWeight = 40;
+  double travelMargin = 1.5;
   // A re-ranked result's camera is the one fitted to the whole drawing
   // (step 6 in docs/retrieval.md) instead of the centroid-anchored one. Off:
   // on 70 held-out refine cases (bench_refine_heldout --fit-camera 1, seeds
@@ -136,12 +149,6 @@ struct RetrievalOptions {
   //              (blind to drawn bone lengths, which are off by up to 15%)
   double boneVectorWeight = 1;
   double boneDirectionWeight = 0;
-  // The drawing's own proportions (issue 22): per bone its 2D direction
-  // (per radian) and its foreshortening, drawn length / drawn T-pose length
-  // against projected length / 3D length (per unit), mean over the 15 bones
-  // (blind to how long the artist draws legs, torso or hips).
-  double drawnBoneAngleWeight = 0;
-  double drawnForeshorteningWeight = 0;
   bool alignTrajectories = false;  // position term after the best translation of the projected path
   int trimWorst = 0;  // the worst this many joints / bones left out of each term (a badly drawn limb)
   // Re-ranking (segment_fit.h): the best `fitCandidates` segments by the
