@@ -115,6 +115,7 @@ int main(int argc, char** argv) {
   RetrievalOptions now;  // today's default, knobs from the command line
   std::vector<std::string> variants = {"paper", "previous", "previous_unmirrored", "default"};
   bool verbose = std::getenv("MS_EVAL_VERBOSE") != nullptr;
+  int asked = 5;  // results asked for (the counts use the first 5; more only show in the misses' ranks)
   auto list = [](const std::string& s) {
     std::vector<std::string> out;
     for (size_t p = 0; p <= s.size();) {
@@ -131,7 +132,7 @@ int main(int argc, char** argv) {
     if (a == "--help" || a == "-h") {
       std::printf(
           "usage: bench_retrieval_drawings [--data DIR] [--seeds 1,2,3] [--clips N] [--variants "
-          "paper,previous,previous_unmirrored,default]\n  knobs of the default variant: --library-proportions 0|1 "
+          "paper,previous,previous_unmirrored,default] [--top N]\n  knobs of the default variant: --library-proportions 0|1 "
           "--unlined-travel-weight W --line-overrun-weight W --travel-margin R --centroid-weight W "
           "--bone-vector-weight W --paper-distance-weight W --fit-weight W --fit-joint-sigma PX --fit-candidates N "
           "--fit-line-weight W --fit-scale-sigma S --trajectory-candidates N --align-trajectories 0|1 "
@@ -185,6 +186,8 @@ int main(int argc, char** argv) {
       now.fitScaleSigma = std::stod(next());
     else if (a == "--proportion-tolerance")
       now.proportionTolerance = std::stod(next());
+    else if (a == "--top")
+      asked = std::stoi(next());
     else if (a == "--variants")
       variants = list(next());
     else {
@@ -217,7 +220,7 @@ int main(int argc, char** argv) {
       o.libraryProportions = false, o.unlinedTravelWeight = 0, o.lineOverrunWeight = 0;
       o.includeMirrored = v == "previous";
     }
-    o.top = 5;
+    o.top = std::max(5, asked);
     return o;
   };
   const char* kinds[] = {"artist", "exact", "mirrored"};
@@ -248,7 +251,7 @@ int main(int argc, char** argv) {
           for (Tally* t : {&tally[kinds[kind]][v], &tally["all"][v]}) {
             t->n++, t->ms += st.totalMs;
             bool found = false, foundLabel = false, foundWalk = false;
-            for (size_t r = 0; r < res->size(); ++r) {
+            for (size_t r = 0; r < res->size() && r < 5; ++r) {
               const std::string seen = seenAction((*res)[r].clip, (*res)[r].mirrored);
               const bool same = issueAction(seen) == issueAction(truth), label = seen == truth,
                          walk = walkFamily(seen) == walkFamily(truth);
@@ -265,7 +268,11 @@ int main(int argc, char** argv) {
             std::fprintf(stderr, "\nmiss [%s %s] %s %d-%d%s%s yaw %.0f:", kinds[kind], v.c_str(), d.clip.c_str(),
                          d.startFrame, d.endFrame, d.mirrored ? " mirrored" : "", d.artist ? " artist" : "",
                          d.yawDegrees);
-            for (size_t r = 0; r < res->size(); ++r)
+            int rank = -1;
+            for (size_t r = 0; r < res->size() && rank < 0; ++r)
+              if (issueAction(seenAction((*res)[r].clip, (*res)[r].mirrored)) == issueAction(truth)) rank = int(r);
+            std::fprintf(stderr, " rank %d:", rank);
+            for (size_t r = 0; r < res->size() && r < 5; ++r)
               std::fprintf(stderr, " | %s%s %.1f", (*res)[r].clip.c_str() + 10, (*res)[r].mirrored ? " (m)" : "",
                            (*res)[r].score);
           }

@@ -47,8 +47,8 @@ DrawnProportions drawnProportions(const Figure& tpose, const std::array<double, 
   for (int b = 0; b < 15; ++b) {
     const int part = kPart[b];
     const double k0 = have[part] > 1e-9 ? std::clamp(want[part] / have[part], 0.4, 2.5) : 1.0;
-    const double t = std::max(0.0, tolerance) + 2 * std::max(0.0, jitterPx) * std::sqrt(count[part]) /
-                                                    std::max(have[part], 1e-9);
+    const double t =
+        std::max(0.0, tolerance) + 2 * std::max(0.0, jitterPx) * std::sqrt(count[part]) / std::max(have[part], 1e-9);
     const double l = std::log(k0), dead = std::log1p(t);
     out.boneFactor[b] = std::exp(std::copysign(std::max(0.0, std::abs(l) - dead), l));
   }
@@ -56,7 +56,7 @@ DrawnProportions drawnProportions(const Figure& tpose, const std::array<double, 
 }
 
 SketchDocument inLibraryProportions(const SketchDocument& d, const std::array<double, 15>& L, double tolerance,
-                                   double jitterPx) {
+                                    double jitterPx) {
   const DrawnProportions p = drawnProportions(d.tpose, L, tolerance, jitterPx);
   SketchDocument out = d;
   out.tpose = rebuilt(d.tpose, p);

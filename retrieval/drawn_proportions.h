@@ -39,6 +39,6 @@ DrawnProportions drawnProportions(const Figure& tpose, const std::array<double, 
 // library's proportions, and its lines moved with their joints (above).
 // Strokes, settings and canvas unchanged; toes follow their ankle.
 SketchDocument inLibraryProportions(const SketchDocument& sketch, const std::array<double, 15>& boneLengths3D,
-                                   double tolerance = 0.1, double jitterPx = 8);
+                                    double tolerance = 0.1, double jitterPx = 8);
 
 }  // namespace ms

@@ -114,3 +114,15 @@ TEST(OverShort, QuickMotionsStillGetShortSegments) {
     EXPECT_LE(std::abs(top.endFrame - c.end), 2) << c.clip;
   }
 }
+
+// The travel costs (which joints move): nothing within the margin or at
+// weight 0; beyond it, w * (ln r - ln margin), growing with the overrun;
+// the floor makes still joints (both lengths short) free.
+TEST(OverShort, TravelOverrunCostIsZeroWithinTheMarginAndGrowsBeyondIt) {
+  EXPECT_EQ(travelOverrunCost(100, 140, 10, 1.5, 40), 0);
+  EXPECT_EQ(travelOverrunCost(100, 400, 10, 1.5, 0), 0);
+  EXPECT_EQ(travelOverrunCost(400, 100, 10, 1.5, 40), 0);  // a path shorter than the reference is free
+  EXPECT_NEAR(travelOverrunCost(90, 390, 10, 1.5, 40), 40 * (std::log(4.0) - std::log(1.5)), 1e-9);
+  EXPECT_GT(travelOverrunCost(100, 800, 10, 1.5, 40), travelOverrunCost(100, 400, 10, 1.5, 40));
+  EXPECT_LT(travelOverrunCost(1, 8, 50, 1.5, 40), 1e-9);  // both within the floor
+}

@@ -235,6 +235,9 @@ TEST(SketchRetrieval, CameraFitReRankingFindsMoreFirst) {
     for (int m = 0; m < 2; ++m) {
       RetrievalOptions o;
       o.top = 5;
+      // The fit's own effect, on the score it was measured against (the
+      // travel costs, which lift the score before the fit, off in both).
+      o.unlinedTravelWeight = 0, o.lineOverrunWeight = 0;
       if (m == 0) o.fitCandidates = 0;
       auto res = sh.retriever().retrieve(*d, o);
       if (!res.ok()) {  // a noisy pelvis can have no plane (exit 2 in the CLI); both methods refuse it alike
@@ -246,7 +249,7 @@ TEST(SketchRetrieval, CameraFitReRankingFindsMoreFirst) {
   }
   std::printf("first without the fit %d, with %d of %d (%d refused)\n", first[0], first[1], n, refused);
   EXPECT_LE(refused, 4);
-  EXPECT_GE(first[1], first[0] + 5) << "of " << n;  // measured 66 -> 77 of 100
+  EXPECT_GE(first[1], first[0] + 5) << "of " << n;  // measured 68 -> 76 of 100
 }
 
 // No result is shorter than `minDurationSeconds` (a drawing of two postures
