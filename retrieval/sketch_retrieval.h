@@ -13,7 +13,10 @@
 //             similarity >= threshold (0.7) against its joint's projected
 //             path (median filter, turning angles, TAD).
 //             score = initial_distance + closing_distance.
-//  - improved (`--method default`): a coarse SIMD pass over the canonical
+//  - improved (`--method default`): the drawing first read in the library's
+//             proportions (drawn_proportions.h: per bone its drawn direction
+//             and foreshortening against the T-pose, the library's length);
+//             then a coarse SIMD pass over the canonical
 //             store under 14 view yaws relative to the body (every 30
 //             degrees, 45 above 200,000 frames, plus the recovered normals' yaws: robust to a badly
 //             drawn pelvis) with a joint-position distance about the
@@ -34,9 +37,13 @@
 //               + the over-short costs (segment_prior.h, nats):
 //                 durationPriorWeight * max(0, ln(durationPriorSeconds / D))
 //                 + speedWeight * sum over lines of max(0, ln((drawn + F) / (path + F)))
+//               + the travel costs (segment_prior.h, which joints move):
+//                 unlinedTravelWeight * per unlined root / wrist / ankle
+//                 max(0, ln((path + F) / (shortest line + F)) - ln travelMargin)
+//                 + lineOverrunWeight * per line max(0, ln((path + F) / (drawn + F)) - ln travelMargin)
 //               (D the segment's duration; drawn / path the line's and its
 //               joint's projected path's lengths, F = speedFloor * figure
-//               height: lines on still joints cost nothing). They stop a 0.2 s
+//               height: lines on still joints cost nothing). The over-short costs stop a 0.2 s
 //               segment between two alike frames answering a long sketch whose
 //               two figures look alike, without forbidding quick motions;
 //               0 = off.
