@@ -13,7 +13,10 @@
 //             similarity >= threshold (0.7) against its joint's projected
 //             path (median filter, turning angles, TAD).
 //             score = initial_distance + closing_distance.
-//  - improved (`--method default`): a coarse SIMD pass over the canonical
+//  - improved (`--method default`): the drawing first read in the library's
+//             proportions (drawn_proportions.h: per bone its drawn direction
+//             and foreshortening against the T-pose, the library's length);
+//             then a coarse SIMD pass over the canonical
 //             store under 14 view yaws relative to the body (every 30
 //             degrees, 45 above 200,000 frames, plus the recovered normals' yaws: robust to a badly
 //             drawn pelvis) with a joint-position distance about the
@@ -34,9 +37,13 @@
 //               + the over-short costs (segment_prior.h, nats):
 //                 durationPriorWeight * max(0, ln(durationPriorSeconds / D))
 //                 + speedWeight * sum over lines of max(0, ln((drawn + F) / (path + F)))
+//               + the travel costs (segment_prior.h, which joints move):
+//                 unlinedTravelWeight * per unlined root / wrist / ankle
+//                 max(0, ln((path + F) / (shortest line + F)) - ln travelMargin)
+//                 + lineOverrunWeight * per line max(0, ln((path + F) / (drawn + F)) - ln travelMargin)
 //               (D the segment's duration; drawn / path the line's and its
 //               joint's projected path's lengths, F = speedFloor * figure
-//               height: lines on still joints cost nothing). They stop a 0.2 s
+//               height: lines on still joints cost nothing). The over-short costs stop a 0.2 s
 //               segment between two alike frames answering a long sketch whose
 //               two figures look alike, without forbidding quick motions;
 //               0 = off.
@@ -89,6 +96,13 @@ struct RetrievalOptions {
   // a clip and a mirror image about as well is taken as the clip).
   double mirroredCost = 5;
   // improved method only
+  // The drawing read in the library's proportions (drawn_proportions.h: each
+  // posture bone keeps its drawn direction and its foreshortening against
+  // the T-pose and gets the library's length; lines move with their joints).
+  bool libraryProportions = true;
+  // A part drawn within this share of the library's length (plus its joints'
+  // jitter, fitJointSigmaPx) is left as drawn (drawn_proportions.h).
+  double proportionTolerance = 0.1;
   // Shortest segment (initial to closing frame): a drawing of two postures
   // and motion lines is a motion, not a still; without it a pair of nearly
   // equal adjacent frames (0.03 s) could outrank the segment the lines draw,
@@ -105,6 +119,12 @@ struct RetrievalOptions {
   double durationPriorSeconds = 1.0;
   double speedWeight = 5;
   double speedFloor = 0.05;
+  // Which joints move (segment_prior.h, travel): an unlined root, wrist or
+  // ankle travelling more than travelMargin times the shortest drawn line,
+  // and a drawn line's joint travelling more than that times the line; nats. 0 = off.
+  double unlinedTravelWeight = 40;
+  double lineOverrunWeight = 40;
+  double travelMargin = 1.5;
   // A re-ranked result's camera is the one fitted to the whole drawing
   // (step 6 in docs/retrieval.md) instead of the centroid-anchored one. Off:
   // on 70 held-out refine cases (bench_refine_heldout --fit-camera 1, seeds
@@ -136,12 +156,6 @@ struct RetrievalOptions {
   //              (blind to drawn bone lengths, which are off by up to 15%)
   double boneVectorWeight = 1;
   double boneDirectionWeight = 0;
-  // The drawing's own proportions (issue 22): per bone its 2D direction
-  // (per radian) and its foreshortening, drawn length / drawn T-pose length
-  // against projected length / 3D length (per unit), mean over the 15 bones
-  // (blind to how long the artist draws legs, torso or hips).
-  double drawnBoneAngleWeight = 0;
-  double drawnForeshorteningWeight = 0;
   bool alignTrajectories = false;  // position term after the best translation of the projected path
   int trimWorst = 0;  // the worst this many joints / bones left out of each term (a badly drawn limb)
   // Re-ranking (segment_fit.h): the best `fitCandidates` segments by the
