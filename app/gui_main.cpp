@@ -400,7 +400,7 @@ int runGui(int argc, char** argv) {
     }
     if (lastFrame) break;
     if (state.quitConfirmed) glfwSetWindowShouldClose(window, GLFW_TRUE);
-    else if (state.quitRequested && !state.dirty) glfwSetWindowShouldClose(window, GLFW_TRUE), state.quitConfirmed = true;
+    else if (state.quitRequested && !ui::hasUnsavedChanges(state)) glfwSetWindowShouldClose(window, GLFW_TRUE), state.quitConfirmed = true;
   }
   if (o.benchFrames > 0) printBenchJson(state, frameCpu, frameWall, inkCache.redraws);
   ui::finishMotionEdit(state);

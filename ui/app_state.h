@@ -156,9 +156,24 @@ struct FileBrowser {
   std::vector<std::string> dirs, files;  // sorted; files are *.msketch.json
 };
 
+struct AppState;
+
 struct Message {
   enum Tier { info, warning, error } tier = info;
   std::string text;
+  // What the message is about, so it goes when that changes: "" = the
+  // status line only; a step's topic (messageTopic) shows it in that step
+  // of the Sketch tab, and changing step or fixing the condition clears it.
+  std::string topic;
+};
+
+// An action that replaces the document (New, Open, Quit) waiting for the
+// user's answer because the sketch has unsaved changes (ui/commands.h
+// replaceDocument): Save / Discard / Cancel.
+struct PendingReplace {
+  std::string what;  // e.g. "opening wave.msketch.json", for the prompt
+  std::function<void(AppState&)> run;
+  bool awaitingSave = false;  // Save chosen with no file yet: runs once the Save-as dialog saved
 };
 
 struct AppState {
@@ -168,7 +183,15 @@ struct AppState {
   std::uint64_t docRevision = 0;  // bumped by every change of doc (edits, undo, open)
   std::string documentPath;  // "" = never saved
   std::string savePath;      // default target of Save when documentPath is empty (--save-path)
-  bool dirty = false;
+  bool dirty = false;  // changed since the last autosave / save (drives autosave; "unsaved" is hasUnsavedChanges)
+  // The saved file's content: a hash of the sketch as serialized and of the
+  // motion saved with it, at the last open, save or New (a new sketch: an
+  // empty one). Unsaved = the document differs from it (undo back = saved).
+  std::uint64_t savedContentHash = 0;
+  bool savedContentKnown = false;
+  std::uint64_t unsavedCheckedRevision = ~0ull, unsavedCheckedMotion = 0;  // cache of hasUnsavedChanges
+  bool unsavedCached = false;
+  std::optional<PendingReplace> pendingReplace;  // waiting for Save / Discard / Cancel
   std::optional<std::string> documentError;  // why the last open failed (shown in the window)
 
   // --- recovery

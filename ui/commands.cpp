@@ -44,13 +44,67 @@ int totalInkPoints(const SketchDocument& doc) {
   return n;
 }
 
-void postMessage(AppState& s, Message::Tier tier, std::string text) {
+void postMessage(AppState& s, Message::Tier tier, std::string text, std::string topic) {
   std::fprintf(stderr, "motionsketch: %s\n", text.c_str());
-  s.messages.push_back({tier, std::move(text)});
+  if (!topic.empty()) clearMessages(s, topic);  // the newest word on a topic replaces the older ones
+  s.messages.push_back({tier, std::move(text), std::move(topic)});
   if (s.messages.size() > 50) s.messages.erase(s.messages.begin());
 }
 
+void clearMessages(AppState& s, const std::string& topic) {
+  std::erase_if(s.messages, [&](const Message& m) { return m.topic == topic; });
+}
+
+const char* stepTopic(WorkflowStep step) {
+  switch (step) {
+    case WorkflowStep::tpose: return "step:tpose";
+    case WorkflowStep::postures: return "step:postures";
+    case WorkflowStep::labels: return "step:labels";
+    case WorkflowStep::trajectories: return "step:trajectories";
+    case WorkflowStep::findMotion: return "step:find";
+  }
+  return "";
+}
+
+const Message* latestMessage(const AppState& s, const std::string& topic) {
+  for (auto it = s.messages.rbegin(); it != s.messages.rend(); ++it)
+    if (it->topic == topic) return &*it;
+  return nullptr;
+}
+
+std::string jointDisplayName(SketchJoint j) {
+  std::string n = sketchJointName(j);
+  if (n.rfind("l_", 0) == 0) n = "left " + n.substr(2);
+  else if (n.rfind("r_", 0) == 0) n = "right " + n.substr(2);
+  return n;
+}
+
+std::string missingForSearch(const SketchDocument& d) {
+  std::string out;
+  const std::pair<const char*, const Figure*> figs[] = {
+      {"The T-pose", &d.tpose}, {"The initial posture", &d.initial}, {"The closing posture", &d.closing}};
+  for (auto [name, f] : figs) {
+    std::string list;
+    int n = 0;
+    for (int j = 0; j < kRequiredSketchJoints; ++j)
+      if (!f->joints[j]) list += std::string(n++ ? ", " : "") + jointDisplayName(SketchJoint(j));
+    if (n == 0) continue;
+    if (n == kRequiredSketchJoints) list = "all its joints";
+    out += std::string(out.empty() ? "" : "\n") + name + " still needs: " + list +
+           " (click on the figure to place them, or Suggest missing joints in step 3)";
+  }
+  for (size_t i = 0; i < d.trajectories.size(); ++i)
+    if (d.trajectories[i].points.size() < 2)
+      out += std::string(out.empty() ? "" : "\n") + "Trajectory line " + std::to_string(i + 1) +
+             " is a single dot: draw it again as a line";
+  return out;
+}
+
 static void edit(AppState& s, const std::string& label) {
+  // What Find motion said was missing is shown live in step 5 now; its old word goes.
+  std::erase_if(s.messages, [](const Message& m) {
+    return m.topic == stepTopic(WorkflowStep::findMotion) && m.tier == Message::warning;
+  });
   s.history.record(label, s.doc);
   ++s.docRevision;
   s.dirty = true;
@@ -109,8 +163,11 @@ void endStroke(AppState& s) {
     double d = distanceToJoint(s.doc.initial, start, &j);
     edit(s, "Draw trajectory");
     s.doc.trajectories.push_back({j, std::move(stroke.points), ""});
-    if (d > 60) postMessage(s, Message::warning, std::string("Trajectory bound to ") + sketchJointName(j) +
-                                                     " (nearest joint, but far from its start: drag its start to rebind)");
+    if (d > 60)
+      postMessage(s, Message::warning,
+                  "Line " + std::to_string(s.doc.trajectories.size()) + " follows the " + jointDisplayName(j) +
+                      ", the nearest joint, though it starts far from it: drag its start onto the joint it should follow",
+                  stepTopic(WorkflowStep::trajectories));
     return;
   }
   edit(s, "Draw stroke");
@@ -149,6 +206,7 @@ void eraseAt(AppState& s, Vec2 c, double radius) {
 }
 
 void setJoint(AppState& s, Layer layer, SketchJoint j, Vec2 c, const std::string& label) {
+  clearMessages(s, stepTopic(WorkflowStep::labels));  // e.g. "Suggestions need the T-pose joints"
   edit(s, label + " " + sketchJointName(j));
   layerFigure(s.doc, layer).set(j, c);
 }
@@ -167,9 +225,11 @@ void acceptJointSuggestions(AppState& s, Layer layer) {
   for (int j = 0; j < kSketchJointCount; ++j) any |= sug.joints[j] && !f.joints[j];
   if (!any) {
     postMessage(s, Message::warning, templ.joints[0] ? "Nothing to suggest: draw the posture first"
-                                                     : "Suggestions need the T-pose joints: label or generate the T-pose first");
+                                                     : "Suggestions need the T-pose joints: label or generate the T-pose first",
+                stepTopic(WorkflowStep::labels));
     return;
   }
+  clearMessages(s, stepTopic(WorkflowStep::labels));
   edit(s, "Suggest joints");
   for (int j = 0; j < kSketchJointCount; ++j)
     if (sug.joints[j] && !f.joints[j]) f.joints[j] = sug.joints[j];
@@ -189,7 +249,8 @@ void rebindTrajectory(AppState& s, int t, SketchJoint j) {
 
 bool generateTPoseFromLibrary(AppState& s) {
   if (s.clips.empty() || !s.roles) {
-    postMessage(s, Message::warning, "No library skeleton loaded: import a BVH folder first (see the 3D view)");
+    postMessage(s, Message::warning, "No library skeleton loaded: import a BVH folder first (see the 3D view)",
+                stepTopic(WorkflowStep::tpose));
     return false;
   }
   auto lengths = restBoneLengths(*s.clips.front().skeleton, *s.roles);
@@ -225,6 +286,8 @@ void redo(AppState& s) {
 void setLayer(AppState& s, Layer l) { s.layer = l; }
 void setTool(AppState& s, Tool t) { s.tool = t; }
 void setStep(AppState& s, WorkflowStep step) {
+  if (step != s.step)  // a step's messages are about that step
+    for (int i = 0; i < 5; ++i) clearMessages(s, stepTopic(WorkflowStep(i)));
   s.step = step;
   switch (step) {
     case WorkflowStep::tpose: s.layer = Layer::tpose, s.tool = Tool::pen; break;
@@ -246,6 +309,74 @@ void nextLabelJoint(AppState& s) {
 }
 
 // ---------------------------------------------------------------- files
+namespace {
+std::uint64_t contentHash(const AppState& s) {
+  std::uint64_t h = std::hash<std::string>{}(serializeSketch(s.doc));
+  return h ^ (motionToSaveIdentity(s) * 1099511628211ull);
+}
+}  // namespace
+
+void markDocumentSaved(AppState& s) {
+  s.savedContentHash = contentHash(s);
+  s.savedContentKnown = true;
+  s.unsavedCheckedRevision = ~0ull;
+}
+
+bool hasUnsavedChanges(AppState& s) {
+  const std::uint64_t motion = motionToSaveIdentity(s);
+  if (s.unsavedCheckedRevision == s.docRevision && s.unsavedCheckedMotion == motion) return s.unsavedCached;
+  if (!s.savedContentKnown) {  // a new sketch never saved: compared with an empty one
+    AppState empty;
+    s.savedContentHash = contentHash(empty);
+    s.savedContentKnown = true;
+  }
+  s.unsavedCached = contentHash(s) != s.savedContentHash;
+  s.unsavedCheckedRevision = s.docRevision;
+  s.unsavedCheckedMotion = motion;
+  return s.unsavedCached;
+}
+
+void replaceDocument(AppState& s, std::string what, std::function<void(AppState&)> run) {
+  if (s.pendingReplace) return;  // one question at a time
+  if (!hasUnsavedChanges(s)) {
+    run(s);
+    return;
+  }
+  std::fprintf(stderr, "motionsketch: unsaved changes: asking before %s\n", what.c_str());
+  s.pendingReplace = PendingReplace{std::move(what), std::move(run), false};
+}
+
+void resolvePendingReplace(AppState& s, UnsavedChoice c) {
+  if (!s.pendingReplace) return;
+  if (c == UnsavedChoice::cancel) {
+    s.pendingReplace.reset();
+    s.quitRequested = false;
+    return;
+  }
+  if (c == UnsavedChoice::save) {
+    const bool noFile = s.documentPath.empty() && s.savePath.empty();
+    if (noFile) {  // the Save-as dialog; the action runs once it saved (saveDocument)
+      s.pendingReplace->awaitingSave = true;
+      s.showSavePrompt = true;
+      return;
+    }
+    if (!saveDocument(s, "")) return;  // the error is shown; the question stays
+  }
+  auto run = std::move(s.pendingReplace->run);
+  s.pendingReplace.reset();
+  run(s);
+}
+
+void requestNew(AppState& s) { replaceDocument(s, "starting a new sketch", [](AppState& a) { newDocument(a); }); }
+void requestOpen(AppState& s, const std::string& path) {
+  replaceDocument(s, "opening " + std::filesystem::path(path).filename().string(),
+                  [path](AppState& a) { openDocument(a, path); });
+}
+void requestQuit(AppState& s) {
+  s.quitRequested = true;
+  replaceDocument(s, "quitting", [](AppState& a) { a.quitConfirmed = true; });
+}
+
 void newDocument(AppState& s) {
   dropAppliedMotion(s);  // the refined motion belongs to the old sketch
   s.savedMotion.reset();
@@ -255,6 +386,9 @@ void newDocument(AppState& s) {
   s.documentPath.clear();
   s.dirty = false;
   s.documentError.reset();
+  s.results.clear(), s.resultThumbnails.clear(), s.chosenResult = -1;  // found for the old sketch
+  setStep(s, WorkflowStep::tpose);  // a new sketch starts at step 1, on the T-pose layer
+  markDocumentSaved(s);
 }
 
 bool openDocument(AppState& s, const std::string& path) {
@@ -272,6 +406,7 @@ bool openDocument(AppState& s, const std::string& path) {
   s.dirty = false;
   s.documentError.reset();
   s.canvas.canvasSize = {s.doc.canvasWidth, s.doc.canvasHeight};
+  s.pendingReplace.reset();
   const auto bounds = drawingBounds(s.doc);
   if (bounds && (bounds->first.x < 0 || bounds->first.y < 0 || bounds->second.x > s.doc.canvasWidth ||
                  bounds->second.y > s.doc.canvasHeight)) {
@@ -281,6 +416,7 @@ bool openDocument(AppState& s, const std::string& path) {
     postMessage(s, Message::info, "Opened " + path);
   }
   takeSavedMotionOf(s, s.doc, path);  // (after "Opened": a message about it stays on the status line)
+  markDocumentSaved(s);
   return true;
 }
 
@@ -333,7 +469,13 @@ bool saveDocument(AppState& s, const std::string& path) {
     std::filesystem::remove(s.recoveryPath + ".origin", ec);
   }
   s.autosavedSinceEdit = true;
+  markDocumentSaved(s);
   postMessage(s, Message::info, "Saved " + target);
+  if (s.pendingReplace && s.pendingReplace->awaitingSave) {  // Save chosen at the unsaved-changes prompt
+    auto run = std::move(s.pendingReplace->run);
+    s.pendingReplace.reset();
+    run(s);
+  }
   return true;
 }
 
@@ -491,12 +633,12 @@ bool readyToRetrieve(AppState& s) {
     postMessage(s, Message::info, "Retrieval is not available in this build yet");
     return false;
   }
-  auto problems = validateSketch(s.doc);
-  if (!problems.empty()) {
-    postMessage(s, Message::warning, "Cannot search yet: " + problems.front().str() +
-                                         (problems.size() > 1 ? " (and " + std::to_string(problems.size() - 1) + " more)" : ""));
+  const std::string missing = missingForSearch(s.doc);
+  if (!missing.empty()) {
+    postMessage(s, Message::warning, missing, stepTopic(WorkflowStep::findMotion));
     return false;
   }
+  clearMessages(s, stepTopic(WorkflowStep::findMotion));
   return true;
 }
 
@@ -526,7 +668,7 @@ void startRetrieval(AppState& s) {
 void cancelRetrieval(AppState& s) {
   if (!s.retrievalJob || s.retrievalJob->cancelled) return;
   s.retrievalJob->cancelled = true;
-  postMessage(s, Message::info, "Search cancelled");
+  postMessage(s, Message::info, "Search cancelled", stepTopic(WorkflowStep::findMotion));
 }
 
 void pollRetrieval(AppState& s) {
@@ -539,7 +681,7 @@ void pollRetrieval(AppState& s) {
 namespace {
 void installResults(AppState& s, Expected<std::vector<RetrievalResult>> r) {
   if (!r) {
-    postMessage(s, Message::error, "Retrieval failed: " + r.error().str());
+    postMessage(s, Message::error, "Finding motion failed: " + r.error().str(), stepTopic(WorkflowStep::findMotion));
     return;
   }
   s.results = std::move(*r);
@@ -553,7 +695,10 @@ void installResults(AppState& s, Expected<std::vector<RetrievalResult>> r) {
                                                            res.startFrame, res.endFrame, res.camera)
                                      : ResultThumbnail{});
   if (!s.results.empty()) chooseResult(s, 0);
-  postMessage(s, Message::info, std::to_string(s.results.size()) + " motions found");
+  postMessage(s, Message::info,
+              s.results.empty() ? "No motion in the library matches: try other postures or lines"
+                                : std::to_string(s.results.size()) + " motions found: pick one, then Apply",
+              stepTopic(WorkflowStep::findMotion));
 }
 }  // namespace
 

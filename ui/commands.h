@@ -10,7 +10,17 @@
 
 namespace ms::ui {
 
-void postMessage(AppState& s, Message::Tier tier, std::string text);
+// topic: what the message is about (Message::topic); "" = the status line only.
+void postMessage(AppState& s, Message::Tier tier, std::string text, std::string topic = "");
+void clearMessages(AppState& s, const std::string& topic);  // the condition was fixed, or the step changed
+const char* stepTopic(WorkflowStep step);                    // a step's messages show in that step
+const Message* latestMessage(const AppState& s, const std::string& topic);  // null when none
+// A joint as the user reads it: "left elbow" for l_elbow (the character's left).
+std::string jointDisplayName(SketchJoint j);
+// What a sketch still needs before Find motion, in the user's words (one
+// line per figure: "The T-pose still needs: root, neck, ... (click on the
+// figure to place them)"); "" when it is complete.
+std::string missingForSearch(const SketchDocument& d);
 
 // --- document edits (all undoable)
 void beginStroke(AppState& s, Vec2 canvas, double time, double pressure, double tiltX, double tiltY);
@@ -34,7 +44,25 @@ void setStep(AppState& s, WorkflowStep step);
 void nextLabelJoint(AppState& s);  // advances labelJoint to the next missing joint of the layer
 
 // --- files
-void newDocument(AppState& s);
+// Whether the document differs from the saved file (its content, not an
+// edit count: undoing back to the saved state is no unsaved change).
+bool hasUnsavedChanges(AppState& s);
+// Runs `run` (an action that replaces the document: New, Open, Quit) now
+// when nothing is unsaved, else keeps it in s.pendingReplace for the
+// user's answer (the prompt of drawPrompts, or resolvePendingReplace).
+// `what` names it for the prompt ("opening x.msketch.json").
+void replaceDocument(AppState& s, std::string what, std::function<void(AppState&)> run);
+void markDocumentSaved(AppState& s);  // the document as it is now is the saved file's content
+enum class UnsavedChoice { save, discard, cancel };
+// Save: saves (to the sketch's file, else --save-path, else the Save-as
+// dialog, the action running once it saved), then runs the action;
+// Discard runs it; Cancel drops it, the document untouched.
+void resolvePendingReplace(AppState& s, UnsavedChoice c);
+// The File menu's New / Open (after choosing the file) / Quit, through replaceDocument.
+void requestNew(AppState& s);
+void requestOpen(AppState& s, const std::string& path);
+void requestQuit(AppState& s);
+void newDocument(AppState& s);  // at once, unsaved changes or not; back to step 1 (the T-pose)
 bool openDocument(AppState& s, const std::string& path);  // errors go to documentError, never a crash
 // View > Fit drawing: the view shows every figure joint, stroke and line (the
 // canvas when there are none); until the canvas panel has a size it is done

@@ -45,7 +45,7 @@ bool pathPrompt(const char* id, const char* what, AppState& s, bool* open) {
 void drawMenuBar(AppState& s) {
   if (!ImGui::BeginMainMenuBar()) return;
   if (ImGui::BeginMenu("File")) {
-    if (ImGui::MenuItem("New", "Ctrl+N")) newDocument(s);
+    if (ImGui::MenuItem("New", "Ctrl+N")) requestNew(s);
     if (ImGui::MenuItem("Open...", "Ctrl+O")) s.showOpenPrompt = true, s.pathInput = s.documentPath;
     if (ImGui::MenuItem("Save", "Ctrl+S")) saveDocument(s, "");
     if (ImGui::MenuItem("Save As...", "Ctrl+Shift+S")) s.showSavePrompt = true, s.pathInput = s.documentPath;
@@ -55,7 +55,7 @@ void drawMenuBar(AppState& s) {
     if (ImGui::MenuItem("Export refined motion (BVH / glTF)...", nullptr, false, motionApplied(s)))
       s.showExportPrompt = true, s.pathInput = "refined.bvh";
     ImGui::Separator();
-    if (ImGui::MenuItem("Quit", "Ctrl+Q")) s.quitRequested = true;
+    if (ImGui::MenuItem("Quit", "Ctrl+Q")) requestQuit(s);
     ImGui::EndMenu();
   }
   if (ImGui::BeginMenu("Edit")) {
@@ -72,7 +72,7 @@ void drawMenuBar(AppState& s) {
     if (ImGui::MenuItem("Rotate canvas 15 deg")) s.canvas.rotationDegrees += 15;
     ImGui::EndMenu();
   }
-  std::string title = (s.documentPath.empty() ? std::string("untitled sketch") : s.documentPath) + (s.dirty ? "  *" : "");
+  std::string title = (s.documentPath.empty() ? std::string("untitled sketch") : s.documentPath) + (hasUnsavedChanges(s) ? "  *" : "");
   float w = ImGui::CalcTextSize(title.c_str()).x;
   ImGui::SameLine(std::max(ImGui::GetWindowWidth() - w - 20, 300.0f));
   ImGui::TextDisabled("%s", title.c_str());
@@ -119,12 +119,17 @@ void handleShortcuts(AppState& s) {
       if (k.key == kKeyEscape) discardRecovery(s);
       continue;
     }
+    if (s.pendingReplace && !s.pendingReplace->awaitingSave && !k.ctrl) {  // the unsaved-changes prompt
+      if (k.key == kKeyEnter) resolvePendingReplace(s, UnsavedChoice::save);
+      if (k.key == kKeyEscape) resolvePendingReplace(s, UnsavedChoice::cancel);
+      continue;
+    }
     if (k.ctrl) {
       if (k.key == 'S' && k.shift) s.showSavePrompt = true, s.pathInput = s.documentPath;
       else if (k.key == 'S') saveDocument(s, "");
       if (k.key == 'O') s.showOpenPrompt = true, s.pathInput = s.documentPath;
-      if (k.key == 'N') newDocument(s);
-      if (k.key == 'Q') s.quitRequested = true;
+      if (k.key == 'N') requestNew(s);
+      if (k.key == 'Q') requestQuit(s);
       if (k.key == 'Z') k.shift ? redo(s) : undo(s);
       if (k.key == 'Y') redo(s);
       continue;
@@ -149,22 +154,33 @@ void drawPrompts(AppState& s) {
     if (!s.recoveryOffer) ImGui::CloseCurrentPopup();
     ImGui::EndPopup();
   }
-  if (s.quitRequested && !s.dirty) s.quitConfirmed = true;
-  if (s.quitRequested && s.dirty && !s.quitConfirmed) ImGui::OpenPopup("Unsaved changes");
+  // The window's close button asks like Ctrl+Q.
+  if (s.quitRequested && !s.quitConfirmed && !s.pendingReplace) requestQuit(s);
+  // Saved meanwhile (Ctrl+S at the prompt): the question no longer applies.
+  if (s.pendingReplace && !s.pendingReplace->awaitingSave && !hasUnsavedChanges(s))
+    resolvePendingReplace(s, UnsavedChoice::discard);
+  // Save chosen without a file, and the Save-as dialog closed without saving: nothing happens.
+  if (s.pendingReplace && s.pendingReplace->awaitingSave && !s.showSavePrompt && !s.browser.open && !s.browser.shown)
+    resolvePendingReplace(s, UnsavedChoice::cancel);
+  if (s.pendingReplace && !s.pendingReplace->awaitingSave) ImGui::OpenPopup("Unsaved changes");
   if (ImGui::BeginPopupModal("Unsaved changes", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
-    ImGui::Text("The sketch has changes that are not saved.");
-    if (ImGui::Button("Save and quit", ImVec2(140, 0))) {
-      if (saveDocument(s, "")) s.quitConfirmed = true;
+    if (!s.pendingReplace || s.pendingReplace->awaitingSave) {
       ImGui::CloseCurrentPopup();
+    } else {
+      ImGui::Text("The sketch has changes that are not saved.");
+      ImGui::Text("Save them before %s?", s.pendingReplace->what.c_str());
+      ImGui::Spacing();
+      if (ImGui::Button("Save (Enter)", ImVec2(130, 0))) resolvePendingReplace(s, UnsavedChoice::save);
+      ImGui::SameLine();
+      if (ImGui::Button("Discard changes", ImVec2(150, 0))) resolvePendingReplace(s, UnsavedChoice::discard);
+      ImGui::SameLine();
+      if (ImGui::Button("Cancel (Esc)", ImVec2(120, 0))) resolvePendingReplace(s, UnsavedChoice::cancel);
+      if (!s.pendingReplace || s.pendingReplace->awaitingSave) ImGui::CloseCurrentPopup();
     }
-    ImGui::SameLine();
-    if (ImGui::Button("Quit without saving", ImVec2(170, 0))) s.quitConfirmed = true, ImGui::CloseCurrentPopup();
-    ImGui::SameLine();
-    if (ImGui::Button("Cancel", ImVec2(100, 0))) s.quitRequested = false, ImGui::CloseCurrentPopup();
     ImGui::EndPopup();
   }
   if (s.showOpenPrompt || s.showSavePrompt) openFileBrowser(s, s.showSavePrompt), s.showOpenPrompt = s.showSavePrompt = false;
-  if (auto path = drawFileBrowser(s)) s.browser.saving ? (void)saveDocument(s, *path) : (void)openDocument(s, *path);
+  if (auto path = drawFileBrowser(s)) s.browser.saving ? (void)saveDocument(s, *path) : requestOpen(s, *path);
   if (pathPrompt("Export",
                  "Export to (.png = the canvas, .exr = the 3D view with Z and joint ids, .bvh / .gltf / .glb = the "
                  "refined motion):",

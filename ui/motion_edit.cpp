@@ -291,6 +291,19 @@ std::shared_ptr<const SavedMotion> motionToSave(const AppState& s) {
   return s.savedMotion;
 }
 
+std::uint64_t motionToSaveIdentity(const AppState& s) {
+  if (s.motionEditor && s.motionEditor->hasShown) {
+    const MotionEditor& e = *s.motionEditor;
+    std::uint64_t h = 1469598103934665603ull;
+    for (double v : {double(e.clipIndex), double(e.startFrame), double(e.endFrame), double(e.mirrored), e.shownLowPassHz,
+                     double(refinementKey(e.session.current.sketch))})
+      mix(h, v);
+    return h | 1;
+  }
+  if (!s.savedMotion) return 0;
+  return std::uint64_t(reinterpret_cast<std::uintptr_t>(s.savedMotion.get())) | 1;
+}
+
 SketchDocument documentToSave(const AppState& s) {
   SketchDocument d = s.doc;
   d.extras = extrasWithSavedMotion(d.extras, motionToSave(s).get());
@@ -310,7 +323,11 @@ void takeSavedMotionOf(AppState& s, SketchDocument& doc, const std::string& file
 }
 
 void updateMotionEdit(AppState& s) {
-  if (s.savedMotion && !s.savedMotionTried && !s.clips.empty() && s.roles) showSavedMotion(s);
+  if (s.savedMotion && !s.savedMotionTried && !s.clips.empty() && s.roles) {
+    const bool wasSaved = !hasUnsavedChanges(s);
+    showSavedMotion(s);  // the motion read with the sketch, shown: still the saved file's content
+    if (wasSaved) markDocumentSaved(s);
+  }
   std::erase_if(s.retiredEditors, [](const auto& e) { return e->job->done.load(std::memory_order_acquire); });
   if (!s.motionEditor) return;
   MotionEditor& e = *s.motionEditor;

@@ -49,6 +49,11 @@ void finishMotionEdit(AppState& s);
 // shown refined motion, else the one read with the sketch and not restored
 // (AppState::savedMotion); null when there is none.
 std::shared_ptr<const SavedMotion> motionToSave(const AppState& s);
+// What identifies the motion saving would write (0 = none): the shown
+// refined motion's clip, range, cleanup and the sketch it was refined for,
+// or the one read with the sketch and not restored. For telling unsaved
+// changes without serializing the motion.
+std::uint64_t motionToSaveIdentity(const AppState& s);
 // The sketch document as saving writes it: s.doc with its "motion".
 SketchDocument documentToSave(const AppState& s);
 // Takes the saved motion out of a document just read (it is not part of the
