@@ -148,9 +148,10 @@ class LayerCache {
   virtual void* get(std::uint64_t key, Vec2 origin, Vec2 size, const std::function<void(void* drawList)>& fill) = 0;
 };
 
-// The Open / Save-as dialog (ui/file_dialog.cpp).
+// The Open / Save-as / Export dialog (ui/file_dialog.cpp).
 struct FileBrowser {
   bool open = false, shown = false, saving = false;
+  bool exporting = false;  // Export: lists *.png, *.exr, *.bvh, *.gltf, *.glb; the name's ending picks the format
   std::string folder, name;  // the folder listed, the file name typed or picked
   std::string listedFolder, listError;
   std::vector<std::string> dirs, files;  // sorted; files are *.msketch.json
@@ -281,9 +282,8 @@ struct AppState {
   std::vector<Message> messages;  // newest last; the status bar shows the last
   bool quitRequested = false;     // window close asked; may prompt
   bool quitConfirmed = false;
-  bool showSavePrompt = false, showOpenPrompt = false, showExportPrompt = false;
-  std::string pathInput;          // text of the export prompt
-  FileBrowser browser;            // Open / Save-as
+  bool showSavePrompt = false, showOpenPrompt = false;
+  FileBrowser browser;            // Open / Save-as / Export
   std::string pendingScreenshot;  // whole-window PNG, written by app/ after the frame
   std::string pendingCanvasPng;   // canvas-only PNG (File > Export canvas), written by app/ after the frame
   std::string lastExport;

@@ -7,9 +7,11 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <vector>
 
 #include "sketch/ink.h"
 #include "ui/commands.h"
+#include "ui/elide.h"
 #include "ui/motion_edit.h"
 #include "ui/panels.h"
 
@@ -67,8 +69,20 @@ void drawFigure(ImDrawList* dl, const AppState& s, Layer layer, float alpha) {
   const Figure& f = layerFigure(s.doc, layer);
   LayerColor c = layerColor(layer);
   for (const auto& st : f.strokes) drawInk(dl, s.canvas, st.points, rgba(c, alpha), s.inkWidth);
-  // Joints: a ring per labelled joint; names only on the active layer.
+  // Joints: a ring per labelled joint; names only on the active layer, each
+  // put where it overlaps no name placed before it and no joint ring.
   bool active = layer == s.layer;
+  std::vector<ImVec4> taken;  // x0, y0, x1, y1 of names and rings
+  for (int j = 0; j < kSketchJointCount; ++j)
+    if (f.joints[j]) {
+      ImVec2 q = iv(s.canvas.toScreen(*f.joints[j]));
+      taken.push_back(ImVec4(q.x - 5, q.y - 5, q.x + 5, q.y + 5));
+    }
+  auto overlaps = [&](ImVec4 r) {
+    for (const ImVec4& t : taken)
+      if (r.x < t.z && t.x < r.z && r.y < t.w && t.y < r.w) return true;
+    return false;
+  };
   for (int j = 0; j < kSketchJointCount; ++j) {
     if (!f.joints[j]) continue;
     Vec2 p = *f.joints[j];
@@ -78,13 +92,26 @@ void drawFigure(ImDrawList* dl, const AppState& s, Layer layer, float alpha) {
     dl->AddCircleFilled(q, r, IM_COL32(255, 255, 255, int(230 * alpha)));
     dl->AddCircle(q, r, rgba(c, alpha), 16, 2.0f);
     if (active && s.step == WorkflowStep::labels) {
-      // Name on the side away from the body's centre line, so left and right names do not collide.
+      // Name on the side away from the body's centre line first, so left and right names do not collide.
       const char* name = sketchJointName(j);
       float fs = ImGui::GetFontSize() * 0.8f;
       float w = ImGui::GetFont()->CalcTextSizeA(fs, 1e9f, 0, name).x;
       bool right = !f.has(SketchJoint::root) || p.x >= f.at(SketchJoint::root).x;
       if (j <= int(SketchJoint::head)) right = true;
-      ImVec2 at(right ? q.x + 8 : q.x - 8 - w, q.y - fs * 0.5f);
+      const float out = right ? 1.f : -1.f;
+      const ImVec2 tries[] = {{right ? q.x + 8 : q.x - 8 - w, q.y - fs * 0.5f},
+                              {right ? q.x + 8 : q.x - 8 - w, q.y - fs * 1.4f},
+                              {right ? q.x + 8 : q.x - 8 - w, q.y + fs * 0.4f},
+                              {q.x + out * 22 + (right ? 0 : -w), q.y - fs * 0.5f},
+                              {right ? q.x - 8 - w : q.x + 8, q.y - fs * 0.5f}};
+      ImVec2 at = tries[0];
+      for (const ImVec2& t : tries)
+        if (!overlaps(ImVec4(t.x, t.y, t.x + w, t.y + fs))) {
+          at = t;
+          break;
+        }
+      taken.push_back(ImVec4(at.x, at.y, at.x + w, at.y + fs));
+      dl->AddRectFilled(ImVec2(at.x - 1, at.y), ImVec2(at.x + w + 1, at.y + fs), IM_COL32(250, 248, 242, 170), 2);
       dl->AddText(ImGui::GetFont(), fs, at, IM_COL32(60, 64, 80, 230), name);
     }
   }
@@ -254,14 +281,13 @@ void drawCanvas(AppState& s) {
   ImVec2 bp(origin.x + 10, origin.y + 10), ts = ImGui::CalcTextSize(badge);
   dl->AddRectFilled(bp, ImVec2(bp.x + ts.x + 20, bp.y + ts.y + 10), IM_COL32(lc.r, lc.g, lc.b, 235), 5);
   dl->AddText(ImVec2(bp.x + 10, bp.y + 5), IM_COL32(255, 255, 255, 255), badge);
-  if (s.documentError) {
-    ImVec2 es = ImGui::CalcTextSize(s.documentError->c_str(), nullptr, false, size.x - 80);
-    ImVec2 ep(origin.x + 30, origin.y + size.y * 0.5f - es.y * 0.5f - 20);
-    dl->AddRectFilled(ep, ImVec2(ep.x + size.x - 60, ep.y + es.y + 44), IM_COL32(120, 28, 28, 240), 6);
-    dl->AddText(ImGui::GetFont(), ImGui::GetFontSize(), ImVec2(ep.x + 12, ep.y + 10), IM_COL32(255, 255, 255, 255),
-                s.documentError->c_str(), nullptr, size.x - 84);
-    dl->AddText(ImVec2(ep.x + 12, ep.y + es.y + 20), IM_COL32(255, 220, 220, 255),
-                "The canvas holds a new, empty sketch. File > Open to try another file.");
+  if (s.documentError) {  // one line right of the badge; the whole error and its Dismiss are in the left panel
+    const std::string line = s.documentError->substr(0, s.documentError->find(":\n")) + "  (see the left panel)";
+    const std::string shown = elideToWidth(line, size.x - ts.x - 70,
+                                           [](const std::string& t) { return ImGui::CalcTextSize(t.c_str()).x; });
+    ImVec2 ep(bp.x + ts.x + 30, bp.y), es = ImGui::CalcTextSize(shown.c_str());
+    dl->AddRectFilled(ep, ImVec2(ep.x + es.x + 20, ep.y + es.y + 10), IM_COL32(150, 36, 36, 235), 5);
+    dl->AddText(ImVec2(ep.x + 10, ep.y + 5), IM_COL32(255, 255, 255, 255), shown.c_str());
   }
   dl->PopClipRect();
 }

@@ -254,6 +254,20 @@ bool generateTPoseFromLibrary(AppState& s) {
     return false;
   }
   auto lengths = restBoneLengths(*s.clips.front().skeleton, *s.roles);
+  // A symmetric figure: the skeleton's left and right bones can differ (the
+  // shoulders were 53 and 26 px apart from the neck in a 420 px figure of
+  // the Bandai Namco skeleton, the rest pose's clavicles not alike), so each
+  // pair takes the mean of its two lengths.
+  const auto& bones = sketchBones();
+  for (size_t b = 0; b < bones.size() && b < lengths.size(); ++b) {
+    const std::string child = sketchJointName(bones[b].second);
+    if (child.rfind("l_", 0) != 0) continue;
+    for (size_t m = 0; m < bones.size() && m < lengths.size(); ++m)
+      if (sketchJointName(bones[m].second) == "r_" + child.substr(2)) {
+        const double a = lengths[b], c = lengths[m];
+        lengths[b] = lengths[m] = a > 0 && c > 0 ? 0.5 * (a + c) : std::max(a, c);
+      }
+  }
   double scale = tposeScaleForHeight(lengths, s.tposeHeightPixels);
   // Root placed so the figure stands centred in the left third of the canvas.
   Figure probe = tposeFigure(lengths, {0, 0}, scale);

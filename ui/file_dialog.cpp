@@ -4,6 +4,7 @@
 #include <imgui.h>
 
 #include <algorithm>
+#include <cctype>
 #include <filesystem>
 
 #include "ui/panels.h"
@@ -18,6 +19,12 @@ bool isSketchFile(const fs::path& p) {
   return n.size() > 13 && n.compare(n.size() - 13, 13, ".msketch.json") == 0;
 }
 
+bool isExportFile(const fs::path& p) {
+  std::string e = p.extension().string();
+  for (char& c : e) c = char(std::tolower(static_cast<unsigned char>(c)));
+  return e == ".png" || e == ".exr" || e == ".bvh" || e == ".gltf" || e == ".glb";
+}
+
 void list(FileBrowser& b) {
   b.dirs.clear();
   b.files.clear();
@@ -29,7 +36,7 @@ void list(FileBrowser& b) {
     if (name.empty() || name[0] == '.') continue;
     std::error_code e2;
     if (it->is_directory(e2)) b.dirs.push_back(name);
-    else if (isSketchFile(it->path())) b.files.push_back(name);
+    else if (b.exporting ? isExportFile(it->path()) : isSketchFile(it->path())) b.files.push_back(name);
   }
   if (ec) b.listError = "Cannot list " + b.folder + ": " + ec.message();
   std::sort(b.dirs.begin(), b.dirs.end());
@@ -41,6 +48,7 @@ void list(FileBrowser& b) {
 void openFileBrowser(AppState& s, bool saving) {
   FileBrowser& b = s.browser;
   b.saving = saving;
+  b.exporting = false;
   fs::path start = s.documentPath.empty() ? fs::path() : fs::path(s.documentPath);
   std::error_code ec;
   b.folder = start.has_parent_path() ? fs::absolute(start.parent_path(), ec).string() : fs::current_path(ec).string();
@@ -49,9 +57,15 @@ void openFileBrowser(AppState& s, bool saving) {
   b.open = true;
 }
 
+void openExportBrowser(AppState& s, const std::string& defaultName) {
+  openFileBrowser(s, true);
+  s.browser.exporting = true;
+  s.browser.name = defaultName;
+}
+
 std::optional<std::string> drawFileBrowser(AppState& s) {
   FileBrowser& b = s.browser;
-  const char* id = b.saving ? "Save sketch as" : "Open sketch";
+  const char* id = b.exporting ? "Export" : b.saving ? "Save sketch as" : "Open sketch";
   if (b.open) ImGui::OpenPopup(id), b.open = false, b.shown = true;
   std::optional<std::string> chosen;
   ImGui::SetNextWindowSize(ImVec2(620, 440), ImGuiCond_Appearing);
@@ -66,7 +80,7 @@ std::optional<std::string> drawFileBrowser(AppState& s) {
   }
   ImGui::SameLine();
   ImGui::TextUnformatted(b.folder.c_str());
-  float listH = ImGui::GetContentRegionAvail().y - ImGui::GetFrameHeightWithSpacing() * 2 - 8;
+  float listH = ImGui::GetContentRegionAvail().y - ImGui::GetFrameHeightWithSpacing() * (b.exporting ? 3 : 2) - 8;
   ImGui::BeginChild("##files", ImVec2(0, std::max(80.0f, listH)), true);
   if (!b.listError.empty()) ImGui::TextColored(ImVec4(1, 0.5f, 0.45f, 1), "%s", b.listError.c_str());
   std::string enter;
@@ -78,8 +92,11 @@ std::optional<std::string> drawFileBrowser(AppState& s) {
       if (ImGui::IsMouseDoubleClicked(0)) chosen = (fs::path(b.folder) / f).string();
     }
   }
-  if (b.dirs.empty() && b.files.empty() && b.listError.empty()) ImGui::TextDisabled("(no folders or *.msketch.json files here)");
+  if (b.dirs.empty() && b.files.empty() && b.listError.empty())
+    ImGui::TextDisabled(b.exporting ? "(no folders or exported files here)" : "(no folders or *.msketch.json files here)");
   ImGui::EndChild();
+  if (b.exporting)
+    ImGui::TextDisabled(".png: the canvas   .exr: the 3D view (Z, joint ids)   .bvh / .gltf / .glb: the refined motion");
   if (!enter.empty()) b.folder = (fs::path(b.folder) / enter).string();
   char buf[512];
   std::snprintf(buf, sizeof buf, "%s", b.name.c_str());
@@ -88,12 +105,13 @@ std::optional<std::string> drawFileBrowser(AppState& s) {
   bool accept = ImGui::InputText("##name", buf, sizeof buf, ImGuiInputTextFlags_EnterReturnsTrue);
   b.name = buf;
   ImGui::SameLine();
-  accept |= ImGui::Button(b.saving ? "Save" : "Open", ImVec2(100, 0));
+  accept |= ImGui::Button(b.exporting ? "Export" : b.saving ? "Save" : "Open", ImVec2(100, 0));
   ImGui::SameLine();
   bool cancel = ImGui::Button("Cancel", ImVec2(100, 0)) || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape));
   if (accept && !b.name.empty()) {
     fs::path p(b.name);
-    if (b.saving && !isSketchFile(p) && p.extension().empty()) p += ".msketch.json";
+    if (b.exporting && p.extension().empty()) p += ".png";
+    else if (b.saving && !b.exporting && !isSketchFile(p) && p.extension().empty()) p += ".msketch.json";
     chosen = p.is_absolute() ? p.string() : (fs::path(b.folder) / p).string();
   }
   if (chosen || cancel) ImGui::CloseCurrentPopup(), b.shown = false;

@@ -13,6 +13,7 @@
 #include "motion/file_io.h"
 #include "puppet/puppet_skeleton.h"
 #include "ui/commands.h"
+#include "ui/flow_layout.h"
 
 namespace ms::ui {
 
@@ -161,7 +162,9 @@ namespace {
 
 void drawFingerSliders(GloveTabState& g) {
   static const char* names[5] = {"Thumb", "Index", "Third", "Ring", "Little"};
+  ImGui::PushTextWrapPos(0);
   ImGui::TextDisabled("Fingers: base and tip joint, degrees of bend");
+  ImGui::PopTextWrapPos();
   float w = (ImGui::GetContentRegionAvail().x - 60) * 0.5f;
   for (int f = 0; f < 5; ++f) {
     for (int k = 0; k < 2; ++k) {
@@ -247,18 +250,18 @@ void drawGloveTab(AppState& s) {
   ImGui::TextWrapped("Your hand drives the whole figure. No glove here? The sliders below are a virtual glove.");
   int mode = int(g.options.mode);
   bool changed = ImGui::RadioButton("Puppet", &mode, 0);
-  ImGui::SameLine();
+  flow(checkboxWidth("Marionette"));
   changed |= ImGui::RadioButton("Marionette", &mode, 1);
-  ImGui::SameLine();
+  flow(checkboxWidth("Walk"));
   changed |= ImGui::RadioButton("Walk", &mode, 2);
   int limbs = int(g.options.limbs);
   if (mode != 0) {
     changed |= ImGui::RadioButton("Physics (Bullet)", &limbs, 0);
-    ImGui::SameLine();
+    flow(checkboxWidth("Kinematic (paper)"));
     changed |= ImGui::RadioButton("Kinematic (paper)", &limbs, 1);
   } else {
     ImGui::RadioButton("Table: limbs", &g.glove.state.table, 0);
-    ImGui::SameLine();
+    flow(checkboxWidth("Table: spread"));
     ImGui::RadioButton("Table: spread", &g.glove.state.table, 1);
   }
   if (changed) gloveSetMode(s, puppet::Mode(mode), puppet::LimbModel(limbs));

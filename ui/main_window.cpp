@@ -21,39 +21,20 @@ void place(float x, float y, float w, float h) {
   ImGui::SetNextWindowSize(ImVec2(std::max(w, 10.f), std::max(h, 10.f)));
 }
 
-bool pathPrompt(const char* id, const char* what, AppState& s, bool* open) {
-  bool done = false;
-  if (*open) ImGui::OpenPopup(id);
-  if (ImGui::BeginPopupModal(id, nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
-    ImGui::TextUnformatted(what);
-    char buf[1024];
-    std::snprintf(buf, sizeof buf, "%s", s.pathInput.c_str());
-    ImGui::SetNextItemWidth(520);
-    if (ImGui::IsWindowAppearing()) ImGui::SetKeyboardFocusHere();
-    bool enter = ImGui::InputText("##path", buf, sizeof buf, ImGuiInputTextFlags_EnterReturnsTrue);
-    s.pathInput = buf;
-    if (ImGui::Button("OK", ImVec2(100, 0)) || enter) done = true, *open = false, ImGui::CloseCurrentPopup();
-    ImGui::SameLine();
-    if (ImGui::Button("Cancel", ImVec2(100, 0)) || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape)))
-      *open = false, ImGui::CloseCurrentPopup();
-    ImGui::EndPopup();
-  }
-  return done && !s.pathInput.empty();
-}
 }  // namespace
 
 void drawMenuBar(AppState& s) {
   if (!ImGui::BeginMainMenuBar()) return;
   if (ImGui::BeginMenu("File")) {
     if (ImGui::MenuItem("New", "Ctrl+N")) requestNew(s);
-    if (ImGui::MenuItem("Open...", "Ctrl+O")) s.showOpenPrompt = true, s.pathInput = s.documentPath;
+    if (ImGui::MenuItem("Open...", "Ctrl+O")) s.showOpenPrompt = true;
     if (ImGui::MenuItem("Save", "Ctrl+S")) saveDocument(s, "");
-    if (ImGui::MenuItem("Save As...", "Ctrl+Shift+S")) s.showSavePrompt = true, s.pathInput = s.documentPath;
+    if (ImGui::MenuItem("Save As...", "Ctrl+Shift+S")) s.showSavePrompt = true;
     ImGui::Separator();
-    if (ImGui::MenuItem("Export canvas PNG...")) s.showExportPrompt = true, s.pathInput = "canvas.png";
-    if (ImGui::MenuItem("Export 3D view EXR...")) s.showExportPrompt = true, s.pathInput = "view.exr";
+    if (ImGui::MenuItem("Export canvas PNG...")) openExportBrowser(s, "canvas.png");
+    if (ImGui::MenuItem("Export 3D view EXR...")) openExportBrowser(s, "view.exr");
     if (ImGui::MenuItem("Export refined motion (BVH / glTF)...", nullptr, false, motionApplied(s)))
-      s.showExportPrompt = true, s.pathInput = "refined.bvh";
+      openExportBrowser(s, "refined.bvh");
     ImGui::Separator();
     if (ImGui::MenuItem("Quit", "Ctrl+Q")) requestQuit(s);
     ImGui::EndMenu();
@@ -125,9 +106,9 @@ void handleShortcuts(AppState& s) {
       continue;
     }
     if (k.ctrl) {
-      if (k.key == 'S' && k.shift) s.showSavePrompt = true, s.pathInput = s.documentPath;
+      if (k.key == 'S' && k.shift) s.showSavePrompt = true;
       else if (k.key == 'S') saveDocument(s, "");
-      if (k.key == 'O') s.showOpenPrompt = true, s.pathInput = s.documentPath;
+      if (k.key == 'O') s.showOpenPrompt = true;
       if (k.key == 'N') requestNew(s);
       if (k.key == 'Q') requestQuit(s);
       if (k.key == 'Z') k.shift ? redo(s) : undo(s);
@@ -180,15 +161,18 @@ void drawPrompts(AppState& s) {
     ImGui::EndPopup();
   }
   if (s.showOpenPrompt || s.showSavePrompt) openFileBrowser(s, s.showSavePrompt), s.showOpenPrompt = s.showSavePrompt = false;
-  if (auto path = drawFileBrowser(s)) s.browser.saving ? (void)saveDocument(s, *path) : requestOpen(s, *path);
-  if (pathPrompt("Export",
-                 "Export to (.png = the canvas, .exr = the 3D view with Z and joint ids, .bvh / .gltf / .glb = the "
-                 "refined motion):",
-                 s, &s.showExportPrompt)) {
-    const std::string& p = s.pathInput;
-    if (p.size() > 4 && p.substr(p.size() - 4) == ".exr") exportViewportExr(s, p, 960, 720);
-    else if ((p.size() > 4 && p.substr(p.size() - 4) == ".bvh") || isGltfPath(p)) exportMotion(s, p);
-    else s.pendingCanvasPng = p;
+  if (auto path = drawFileBrowser(s)) {
+    const std::string& p = *path;
+    auto endsWith = [&](const char* e) { return p.size() > 4 && p.substr(p.size() - 4) == e; };
+    if (s.browser.exporting) {
+      if (endsWith(".exr")) exportViewportExr(s, p, 960, 720);
+      else if (endsWith(".bvh") || isGltfPath(p)) exportMotion(s, p);
+      else s.pendingCanvasPng = p;
+    } else if (s.browser.saving) {
+      saveDocument(s, p);
+    } else {
+      requestOpen(s, p);
+    }
   }
 }
 
@@ -227,7 +211,8 @@ void drawMainWindow(AppState& s, Layout& layout) {
   float top = ImGui::GetFrameHeight();
   float statusH = ImGui::GetFrameHeightWithSpacing() + 6;
   float W = io.DisplaySize.x, H = io.DisplaySize.y - top - statusH;
-  float left = std::clamp(layout.leftWidth * layout.uiScale, 200.0f, W * 0.45f);
+  // A narrow window (1024 px) gives the canvas and 3D view their share first.
+  float left = std::clamp(layout.leftWidth * layout.uiScale, 200.0f, std::max(W * (W < 1400 ? 0.3f : 0.45f), 200.0f));
   float rest = W - left;
   float right = std::clamp(rest * layout.rightFraction, 200.0f, rest * 0.6f);
   float centre = rest - right;

@@ -57,6 +57,7 @@ struct MotionEditor {
   int framesWhileRefining = 0;         // UI frames drawn while the job ran
   double longestFrameGapMs = 0;        // longest time between two of them
   std::chrono::steady_clock::time_point lastFrame;
+  std::chrono::steady_clock::time_point jobStarted;  // of the running job
 
   ~MotionEditor() {
     if (worker.joinable()) worker.join();
@@ -89,6 +90,7 @@ void startJob(MotionEditor& e, const SketchDocument& doc, std::uint64_t key) {
   e.framesWhileRefining = 0;
   e.longestFrameGapMs = 0;
   e.lastFrame = std::chrono::steady_clock::now();
+  e.jobStarted = e.lastFrame;
   // An edit of the shown motion (refine/redraw.h, refineEdit): the lines keep
   // their timing where the document changed nothing of them, and the motion
   // stays where no line was re-timed. Not after the options changed: the
@@ -415,6 +417,8 @@ MotionEditInfo motionEditInfo(const AppState& s) {
   const MotionEditor& e = *s.motionEditor;
   info.applied = true;
   info.refining = e.job != nullptr;
+  if (e.job)
+    info.refiningSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - e.jobStarted).count();
   info.refinements = e.refinements;
   info.lastRefineMs = e.lastRefineMs;
   if (e.hasShown) {

@@ -69,6 +69,7 @@ bool exportMotion(AppState& s, const std::string& path);
 struct MotionEditInfo {
   bool applied = false, refining = false;
   bool shown = false;            // a refined motion is shown (refined, or opened with the sketch)
+  double refiningSeconds = 0;    // how long the running refinement has run
   int refinements = 0;           // completed refinements since applying
   double lastRefineMs = 0;       // wall time of the last one
   double initialErrorPx = 0, closingErrorPx = 0, trajectoryErrorPx = 0;

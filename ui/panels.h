@@ -37,6 +37,8 @@ bool exportViewportExr(AppState& s, const std::string& path, int width, int heig
 // Open / Save-as dialog: openFileBrowser shows it; drawFileBrowser (every
 // frame) returns the chosen path once.
 void openFileBrowser(AppState& s, bool saving);
+// Export: the same browser, the name field holding `defaultName` (its ending picks the format).
+void openExportBrowser(AppState& s, const std::string& defaultName);
 std::optional<std::string> drawFileBrowser(AppState& s);
 
 // Find-motion result thumbnails (ui/result_thumbnails.cpp).

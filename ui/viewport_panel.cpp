@@ -4,9 +4,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <string>
 
 #include "ui/commands.h"
+#include "ui/elide.h"
+#include "ui/flow_layout.h"
 #include "ui/image_export.h"
 #include "ui/motion_edit.h"
 #include "ui/panels.h"
@@ -28,42 +31,45 @@ bool exportViewportExr(AppState& s, const std::string& path, int width, int heig
 }
 
 void drawViewport(AppState& s) {
-  // Toolbar.
+  // Toolbar: the camera buttons, the exports, the clip, the display options.
   if (ImGui::Button("Front")) s.camera.fixedRotation.reset(), s.camera.orthographic = false, s.camera.yawDegrees = 0, s.camera.pitchDegrees = 5;
-  ImGui::SameLine();
+  flow(buttonWidth("Side"));
   if (ImGui::Button("Side")) s.camera.fixedRotation.reset(), s.camera.orthographic = false, s.camera.yawDegrees = 90, s.camera.pitchDegrees = 5;
-  ImGui::SameLine();
+  flow(buttonWidth("Sketch camera"));
   ImGui::BeginDisabled(!s.sketchCamera);
   if (ImGui::Button("Sketch camera")) viewFromSketchCamera(s);
   ImGui::EndDisabled();
   if (!s.sketchCamera && ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled))
     ImGui::SetTooltip("Available once a retrieval result gives the sketch's recovered camera");
-  ImGui::SameLine();
-  if (ImGui::Button("EXR...")) {
-    s.showExportPrompt = true;
-    s.pathInput = "view.exr";
-  }
+  flow(buttonWidth("EXR..."));
+  if (ImGui::Button("EXR...")) openExportBrowser(s, "view.exr");
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("Export the 3D view as OpenEXR (RGBA, Z, joint ids)");
   if (motionApplied(s)) {
-    ImGui::SameLine();
-    if (ImGui::Button("BVH...")) s.showExportPrompt = true, s.pathInput = "refined.bvh";
+    flow(buttonWidth("BVH..."));
+    if (ImGui::Button("BVH...")) openExportBrowser(s, "refined.bvh");
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("Export the refined motion as BVH");
   }
-  // Second row: the clip, then the display options.
-  float options = ImGui::CalcTextSize("Onion Ribbons Follow").x + 3 * (ImGui::GetFrameHeight() + 14);
+  // The clip, then the display options, wrapping when the panel is narrow.
   if (!s.clips.empty()) {
-    ImGui::SetNextItemWidth(std::max(80.0f, ImGui::GetContentRegionAvail().x - options));
+    const float options = checkboxWidth("Onion") + checkboxWidth("Ribbons") + checkboxWidth("Follow") +
+                          3 * ImGui::GetStyle().ItemSpacing.x;
+    const float avail = ImGui::GetContentRegionAvail().x;
+    const bool oneLine = avail - options >= 140;
+    ImGui::SetNextItemWidth(oneLine ? avail - options : avail);
     const char* cur = s.previewClip >= 0 ? s.clips[s.previewClip].name.c_str() : "(none)";
     if (ImGui::BeginCombo("##clip", cur)) {
       for (int i = 0; i < int(s.clips.size()); ++i)
         if (ImGui::Selectable(s.clips[i].name.c_str(), i == s.previewClip)) showClip(s, i);
       ImGui::EndCombo();
     }
-    ImGui::SameLine();
+    if (ImGui::IsItemHovered() && s.previewClip >= 0) ImGui::SetTooltip("%s", cur);
+    if (oneLine) ImGui::SameLine();
   }
   ImGui::Checkbox("Onion", &s.onionSkin);
-  ImGui::SameLine();
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("Faint poses at the start, thirds and end of the shown range");
+  flow(checkboxWidth("Ribbons"));
   ImGui::Checkbox("Ribbons", &s.showRibbons);
-  ImGui::SameLine();
+  flow(checkboxWidth("Follow"));
   ImGui::Checkbox("Follow", &s.followRoot);
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("Keep the body centred: the orbit follows its root");
 
@@ -95,7 +101,11 @@ void drawViewport(AppState& s) {
     char label[256];
     std::snprintf(label, sizeof label, "%s: %s%s", what, s.clips[s.previewClip].name.c_str(),
                   s.previewMirrored ? " (mirrored)" : "");
-    dl->AddText(ImVec2(origin.x + 10, origin.y + 8), IM_COL32(220, 225, 235, 230), label);
+    const float room = size.x - 20 - (motionRefining(s) ? ImGui::CalcTextSize("refining...").x + 30 : 0);
+    const std::string shown = elideToWidth(label, room, [](const std::string& t) { return ImGui::CalcTextSize(t.c_str()).x; });
+    dl->AddText(ImVec2(origin.x + 10, origin.y + 8), IM_COL32(220, 225, 235, 230), shown.c_str());
+    if (shown != label && ImGui::IsMouseHoveringRect(origin, ImVec2(origin.x + size.x, origin.y + 30)))
+      ImGui::SetTooltip("%s", label);
   }
   if (motionRefining(s)) {
     const char* t = "refining...";
@@ -104,8 +114,10 @@ void drawViewport(AppState& s) {
     dl->AddRectFilled(ImVec2(p.x - 6, p.y - 3), ImVec2(p.x + ts.x + 6, p.y + ts.y + 3), IM_COL32(200, 140, 40, 230), 4);
     dl->AddText(p, IM_COL32(255, 255, 255, 255), t);
   }
-  dl->AddText(ImVec2(origin.x + 10, origin.y + size.y - 22), IM_COL32(150, 155, 170, 200),
-              "drag: orbit   middle drag: pan   wheel: zoom");
+  const char* hint = "drag: orbit   middle drag: pan   wheel: zoom";
+  if (ImGui::CalcTextSize(hint).x > size.x - 20) hint = "drag: orbit  middle: pan  wheel: zoom";
+  if (ImGui::CalcTextSize(hint).x <= size.x - 20)
+    dl->AddText(ImVec2(origin.x + 10, origin.y + size.y - 22), IM_COL32(150, 155, 170, 200), hint);
   dl->PopClipRect();
 }
 
@@ -119,7 +131,15 @@ void drawTimeline(AppState& s) {
   ImGui::Checkbox("Loop", &s.loop);
   ImGui::SameLine();
   int f = s.frame;
-  ImGui::SetNextItemWidth(-110);
+  char counter[64];
+  std::snprintf(counter, sizeof counter, "frame %d / %d", s.frame, s.rangeEnd);
+  // The slider leaves room for the counter at its widest (the last frame's number).
+  char widest[64];
+  std::snprintf(widest, sizeof widest, "frame %d / %d", s.rangeEnd, s.rangeEnd);
+  const float counterW = ImGui::CalcTextSize(widest).x + ImGui::GetStyle().ItemSpacing.x + 4;
+  // Narrow: the counter goes to the next line with the times, the slider takes the row.
+  const bool counterBeside = ImGui::GetContentRegionAvail().x - counterW >= 120;
+  ImGui::SetNextItemWidth(counterBeside ? ImGui::GetContentRegionAvail().x - counterW : -1);
   if (ImGui::SliderInt("##frame", &f, s.rangeStart, s.rangeEnd)) setFrame(s, f);
   // The frames the last edit changed: a band along the slider's foot (the
   // rest of the motion is the one shown before the edit).
@@ -140,11 +160,22 @@ void drawTimeline(AppState& s) {
     if (hovered) ImGui::SetTooltip("The last edit changed frames %s; the rest is the motion shown before it",
                                    ranges.c_str());
   }
-  ImGui::SameLine();
+  if (counterBeside) ImGui::SameLine();
   const Clip& c = s.clips[s.previewClip];
-  ImGui::Text("frame %d / %d", s.frame, s.rangeEnd);
-  ImGui::TextDisabled("%.2f s of %.2f s at %.0f fps", (s.frame - s.rangeStart) * c.frameTime,
-                      (s.rangeEnd - s.rangeStart + 1) * c.frameTime, c.fps());
+  auto measure = [](const std::string& t) { return ImGui::CalcTextSize(t.c_str()).x; };
+  auto elidedText = [&](const std::string& full, bool disabled) {  // cut to the room left, whole on hover
+    const std::string shown = elideToWidth(full, ImGui::GetContentRegionAvail().x, measure);
+    disabled ? ImGui::TextDisabled("%s", shown.c_str()) : ImGui::TextUnformatted(shown.c_str());
+    if (shown != full && ImGui::IsItemHovered()) ImGui::SetTooltip("%s", full.c_str());
+  };
+  if (!counterBeside) {  // counter and times on one line
+    std::snprintf(counter + std::strlen(counter), sizeof counter - std::strlen(counter), "   ");
+  }
+  if (counterBeside) elidedText(counter, false);
+  char times[128];
+  std::snprintf(times, sizeof times, "%.2f s of %.2f s at %.0f fps", (s.frame - s.rangeStart) * c.frameTime,
+                (s.rangeEnd - s.rangeStart + 1) * c.frameTime, c.fps());
+  elidedText(counterBeside ? std::string(times) : std::string(counter) + times, !counterBeside ? false : true);
 }
 
 }  // namespace ms::ui

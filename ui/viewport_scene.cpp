@@ -37,13 +37,25 @@ Scene buildViewportScene(const AppState& s, bool withJointIds) {
   int bodyRoot = s.roles ? (*s.roles)[SketchJoint::root] : -1;
   if (bodyRoot > 0) parents[bodyRoot] = -1;
   if (s.onionSkin && s.rangeEnd > s.rangeStart) {
+    // Ghosts at the figure's scale: in perspective a pose nearer the camera
+    // (a walk coming closer) would look larger than the figure, so each is
+    // scaled about its root by its depth over the figure's.
+    const int root = bodyRoot >= 0 ? bodyRoot : 0;
+    const double figureDepth = s.camera.project(poseAt(s, s.frame)[root], 1000, 1000).depth;
     const int ghosts = 3;
     for (int g = 0; g <= ghosts; ++g) {
       int f = s.rangeStart + (s.rangeEnd - s.rangeStart) * g / ghosts;
       if (std::abs(f - s.frame) < 3) continue;
       float t = float(g) / ghosts;
       Rgba col{0.45f + 0.4f * t, 0.55f, 0.95f - 0.5f * t, 0.30f};
-      addSkeleton(scene, poseAt(s, f), parents, col, col, 1.6, false);
+      std::vector<Vec3> pose = poseAt(s, f);
+      const double depth = s.camera.project(pose[root], 1000, 1000).depth;
+      if (!s.camera.orthographic && figureDepth > 1 && depth > 1) {
+        const double k = std::clamp(depth / figureDepth, 0.25, 4.0);
+        const Vec3 r = pose[root];
+        for (Vec3& p : pose) p = r + (p - r) * k;
+      }
+      addSkeleton(scene, pose, parents, col, col, 1.6, false);
     }
   }
   if (s.showRibbons && s.roles) {

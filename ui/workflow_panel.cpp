@@ -1,9 +1,14 @@
 // The Sketch tab: the guided five-step workflow, showing where the user is.
 #include <imgui.h>
 
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
 #include <string>
 
 #include "ui/commands.h"
+#include "ui/elide.h"
+#include "ui/flow_layout.h"
 #include "ui/motion_edit.h"
 #include "ui/panels.h"
 
@@ -47,19 +52,18 @@ void layerButtons(AppState& s, std::initializer_list<Layer> layers) {
   for (Layer l : layers) {
     LayerColor c = layerColor(l);
     bool on = s.layer == l;
+    if (l != *layers.begin()) flow(buttonWidth(layerName(l)));
     ImGui::PushStyleColor(ImGuiCol_Button, on ? ImVec4(c.r / 255.f, c.g / 255.f, c.b / 255.f, 1) : ImVec4(0.25f, 0.27f, 0.31f, 1));
     if (ImGui::Button(layerName(l))) setLayer(s, l);
     ImGui::PopStyleColor();
-    ImGui::SameLine();
   }
-  ImGui::NewLine();
 }
 
 void toolButtons(AppState& s) {
   const char* names[] = {"Pen (P)", "Eraser (E)", "Label (L)"};
   for (int t = 0; t < 3; ++t) {
+    if (t > 0) flow(checkboxWidth(names[t]));
     if (ImGui::RadioButton(names[t], s.tool == Tool(t))) setTool(s, Tool(t));
-    if (t < 2) ImGui::SameLine();
   }
 }
 
@@ -97,22 +101,53 @@ void captureCleanupCheckbox(AppState& s) {
                       "frame-to-frame shake (joints move 0.2 cm RMS). Off: the capture exactly as recorded.");
 }
 
+// A progress line with its elapsed time: a bar against the last run's
+// time when known (capped short of full: the estimate may be low), else a
+// moving one.
+void progressLine(const char* what, double seconds, double expectedSeconds) {
+  const float f = expectedSeconds > 0 ? float(std::min(0.95, seconds / expectedSeconds))
+                                      : float(std::fmod(seconds * 0.35, 1.0));
+  char overlay[96];
+  std::snprintf(overlay, sizeof overlay, "%s %.1f s", what, seconds);
+  ImGui::ProgressBar(f, ImVec2(std::max(80.0f, ImGui::GetContentRegionAvail().x - 90), 0), overlay);
+}
+
 // Apply the chosen result (refine it to the sketch), then edit by redrawing.
+// The buttons that replace Apply once it ran sit on the next line, so the
+// pointer left on Apply is not over one of them.
 void findMotionApplyControls(AppState& s) {
   MotionEditInfo info = motionEditInfo(s);
   if (s.chosenResult >= 0 && !info.applied) {
     ImGui::SameLine();
     if (ImGui::Button("Apply (refine to sketch)")) applyChosenResult(s);
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("Refine the chosen motion so it follows your figures and lines");
+  } else if (info.applied) {
+    ImGui::SameLine();
+    ImGui::TextDisabled(info.refining && !info.shown ? "applying..." : "applied");
   }
   if (!info.applied) {
     if (s.chosenResult >= 0) captureCleanupCheckbox(s);
     return;
   }
-  ImGui::SameLine();
+  if (info.refining) {
+    const double expected = info.refinements > 0 ? info.lastRefineMs / 1000.0 : 0;
+    progressLine(info.shown ? "Refining the edit..." : "Refining the motion to your sketch...", info.refiningSeconds,
+                 expected);
+    if (!info.shown) {  // the first refinement: Cancel goes back to the unrefined result
+      ImGui::SameLine();
+      if (ImGui::Button("Cancel##apply")) {
+        dropAppliedMotion(s);
+        postMessage(s, Message::info, "Apply cancelled: the 3D view shows the motion as found",
+                    stepTopic(WorkflowStep::findMotion));
+        return;
+      }
+    }
+  }
   if (ImGui::Button("Unapply")) {
     dropAppliedMotion(s);
     return;
   }
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("Back to the motion as found in the library");
   ImGui::SameLine();
   ImGui::BeginDisabled(info.refining);
   if (ImGui::Button("Refine afresh")) refineAfresh(s);
@@ -123,7 +158,6 @@ void findMotionApplyControls(AppState& s) {
                       "their seams add up, and this smooths them out.");
   captureCleanupCheckbox(s);
   if (info.refining) {
-    ImGui::TextColored(ImVec4(1, 0.8f, 0.4f, 1), "refining...");
   } else if (info.refinements > 0) {
     ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(0.45f, 0.85f, 0.55f, 1));
     ImGui::TextWrapped("Refined (%.0f ms): end poses %.1f / %.1f px, lines %.1f px from the sketch", info.lastRefineMs,
@@ -143,38 +177,78 @@ void findMotionApplyControls(AppState& s) {
   for (const auto& t : targets) {
     LayerColor c = layerColor(t.layer);
     bool on = s.layer == t.layer;
+    if (t.layer != Layer::trajectories) flow(buttonWidth(t.name));
     ImGui::PushStyleColor(ImGuiCol_Button, on ? ImVec4(c.r / 255.f, c.g / 255.f, c.b / 255.f, 1) : ImVec4(0.25f, 0.27f, 0.31f, 1));
     if (ImGui::Button(t.name)) setLayer(s, t.layer), setTool(s, t.layer == Layer::trajectories ? Tool::pen : Tool::label);
     ImGui::PopStyleColor();
-    ImGui::SameLine();
   }
-  ImGui::NewLine();
-  if (ImGui::Button("Export motion...")) s.showExportPrompt = true, s.pathInput = "refined.bvh";
+  if (ImGui::Button("Export motion...")) openExportBrowser(s, "refined.bvh");
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("BVH on the source skeleton; a path ending in .gltf or .glb writes glTF 2.0");
 }
 
-// Ranked results, each with a thumbnail of its first, middle and last pose.
+// Ranked results, each with a thumbnail of its first, middle and last pose;
+// names and scores that do not fit are cut, whole on hover.
 void resultList(AppState& s) {
   const float h = 46;
+  auto measure = [](const std::string& t) { return ImGui::CalcTextSize(t.c_str()).x; };
   for (int r = 0; r < int(s.results.size()); ++r) {
     const auto& res = s.results[r];
     ImGui::PushID(r);
     std::string name = res.clipIndex >= 0 && res.clipIndex < int(s.clips.size()) ? s.clips[res.clipIndex].name : "?";
     if (name.rfind("dataset-1_", 0) == 0) name = name.substr(10);
-    char line[256];
-    std::snprintf(line, sizeof line, "%d. %s\n%sframes %d-%d  score %.3f", r + 1, name.c_str(),
-                  res.mirrored ? "mirrored, " : "", res.startFrame, res.endFrame, res.score);
+    char detail[160];
+    std::snprintf(detail, sizeof detail, "%sframes %d-%d  score %.3f", res.mirrored ? "mirrored, " : "", res.startFrame,
+                  res.endFrame, res.score);
+    const std::string first = std::to_string(r + 1) + ". " + name;
     ImVec2 p = ImGui::GetCursorScreenPos();
     if (ImGui::Selectable("##result", s.chosenResult == r, 0, ImVec2(0, h))) chooseResult(s, r);
+    const bool hovered = ImGui::IsItemHovered();
+    const float textX = p.x + 3 * (h - 4) + 10;
+    const float room = ImGui::GetWindowPos().x + ImGui::GetWindowContentRegionMax().x - textX - 4;
+    const std::string a = elideToWidth(first, room, measure), b = elideToWidth(detail, room, measure);
     if (r < int(s.resultThumbnails.size()))
       drawResultThumbnail(ImGui::GetWindowDrawList(), s.resultThumbnails[r], {p.x + 2, p.y + 2}, {3 * (h - 4), h - 4});
-    ImGui::GetWindowDrawList()->AddText(ImVec2(p.x + 3 * (h - 4) + 10, p.y + 4), ImGui::GetColorU32(ImGuiCol_Text), line);
+    ImDrawList* dl = ImGui::GetWindowDrawList();
+    dl->AddText(ImVec2(textX, p.y + 4), ImGui::GetColorU32(ImGuiCol_Text), a.c_str());
+    dl->AddText(ImVec2(textX, p.y + 4 + ImGui::GetTextLineHeight()), ImGui::GetColorU32(ImGuiCol_Text), b.c_str());
+    if (hovered && (a != first || b != detail)) ImGui::SetTooltip("%s\n%s", first.c_str(), detail);
     ImGui::PopID();
   }
+}
+
+// The latest message about a step, under it, with a button that dismisses it.
+void stepMessage(AppState& s, WorkflowStep st) {
+  const Message* m = latestMessage(s, stepTopic(st));
+  if (!m) return;
+  ImVec4 col = m->tier == Message::error     ? ImVec4(1, 0.5f, 0.45f, 1)
+               : m->tier == Message::warning ? ImVec4(1, 0.8f, 0.45f, 1)
+                                             : ImVec4(0.6f, 0.85f, 1, 1);
+  ImGui::PushStyleColor(ImGuiCol_Text, col);
+  ImGui::PushTextWrapPos(ImGui::GetContentRegionMax().x - 28);
+  ImGui::TextUnformatted(m->text.c_str());
+  ImGui::PopTextWrapPos();
+  ImGui::PopStyleColor();
+  ImGui::SameLine(ImGui::GetContentRegionMax().x - 22);
+  if (ImGui::SmallButton("x##stepmsg")) clearMessages(s, stepTopic(st));
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("Dismiss");
+}
+
+// Why the last open failed, at the top of the panel (not over the ink), until dismissed.
+void documentErrorBox(AppState& s) {
+  if (!s.documentError) return;
+  ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1, 0.55f, 0.5f, 1));
+  ImGui::PushTextWrapPos(0);
+  ImGui::TextUnformatted(s.documentError->c_str());
+  ImGui::PopStyleColor();
+  ImGui::TextUnformatted("The canvas holds a new, empty sketch. File > Open to try another file.");
+  ImGui::PopTextWrapPos();
+  if (ImGui::Button("Dismiss##openerror")) s.documentError.reset();
+  ImGui::Separator();
 }
 }  // namespace
 
 void drawWorkflow(AppState& s) {
+  documentErrorBox(s);
   int current = int(s.step);
   for (int i = 0; i < 5; ++i) {
     WorkflowStep st = WorkflowStep(i);
@@ -257,10 +331,16 @@ void drawWorkflow(AppState& s) {
             startRetrieval(s);
           }
           findMotionApplyControls(s);
+          if (const std::string missing = missingForSearch(s.doc); !missing.empty()) {
+            ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1, 0.8f, 0.45f, 1));
+            ImGui::TextWrapped("%s", missing.c_str());
+            ImGui::PopStyleColor();
+          }
           resultList(s);
         }
         break;
     }
+    stepMessage(s, st);
     ImGui::Unindent(8);
     ImGui::Spacing();
   }

@@ -128,3 +128,21 @@ TEST(UiUnsaved, SaveAtThePromptSavesThenReplaces) {
   EXPECT_FALSE(v.quitRequested);
   EXPECT_FALSE(v.quitConfirmed);
 }
+
+#include "ui/elide.h"
+
+// Labels that do not fit are cut with "..." at a character boundary.
+TEST(UiElide, CutsToTheRoomAtACharacterBoundary) {
+  auto sevenPx = [](const std::string& t) {  // 7 px per UTF-8 character
+    float n = 0;
+    for (unsigned char c : t) n += (c & 0xC0) != 0x80 ? 7.f : 0.f;
+    return n;
+  };
+  EXPECT_EQ(elideToWidth("walk_normal_001", 200, sevenPx), "walk_normal_001");
+  const std::string cut = elideToWidth("walk_normal_001", 70, sevenPx);
+  EXPECT_EQ(cut, "walk_no...");
+  EXPECT_LE(sevenPx(cut), 70);
+  const std::string accents = elideToWidth("d\xc3\xa9j\xc3\xa0 vu, again", 50, sevenPx);  // "déjà vu, again"
+  EXPECT_EQ(accents, "d\xc3\xa9j\xc3\xa0...");
+  EXPECT_EQ(elideToWidth("abc", 5, sevenPx), "...") << "no room: only the dots";
+}
