@@ -6,7 +6,7 @@ PACKAGES=(
   build-essential cmake ninja-build ccache pkg-config git
   libsqlite3-dev nlohmann-json3-dev libcli11-dev libgtest-dev libgmock-dev
   libglfw3-dev libglm-dev libimgui-dev libstb-dev libxi-dev libx11-dev libgl-dev libgl1-mesa-dri
-  libceres-dev libeigen3-dev libopencv-dev libtinygltf-dev
+  libceres-dev libeigen3-dev libopencv-dev libopencv-contrib-dev libtinygltf-dev
   libhidapi-dev libusb-1.0-0-dev libopenexr-dev libbullet-dev
   liblink-grammar-dev wordnet-dev
   clang libclang-rt-14-dev

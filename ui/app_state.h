@@ -4,6 +4,7 @@
 // Canvas pixels have y down; the 3D view is Y up in file units (cm).
 #pragma once
 
+#include <array>
 #include <atomic>
 #include <cstdint>
 #include <deque>
@@ -218,6 +219,9 @@ struct AppState {
   bool penDown = false;            // mouse button / pen tip currently held on the canvas
   bool eraseRecorded = false;      // this eraser drag already has its undo step
   SketchJoint labelJoint = SketchJoint::root;  // the joint the label tool places next
+  // Joints Suggest placed as guesses to check, per figure (tpose, initial,
+  // closing); cleared when the user places or drags the joint.
+  std::array<std::array<bool, kSketchJointCount>, 3> uncertainJoints{};
   std::optional<SketchJoint> draggingJoint;
   std::optional<int> draggingTrajectory;
   bool canvasHovered = false;

@@ -12,6 +12,7 @@
 #include "motion/forward_kinematics.h"
 #include "motion/mirror.h"
 #include "sketch/joint_suggestion.h"
+#include "sketch/stroke_labelling.h"
 #include "sketch/tpose_figure.h"
 #include "ui/joint_snap.h"
 #include "ui/motion_edit.h"
@@ -207,6 +208,7 @@ void eraseAt(AppState& s, Vec2 c, double radius) {
 
 void setJoint(AppState& s, Layer layer, SketchJoint j, Vec2 c, const std::string& label) {
   clearMessages(s, stepTopic(WorkflowStep::labels));  // e.g. "Suggestions need the T-pose joints"
+  if (layer != Layer::trajectories) s.uncertainJoints[int(layer)][int(j)] = false;  // the user's own place
   edit(s, label + " " + sketchJointName(j));
   layerFigure(s.doc, layer).set(j, c);
 }
@@ -218,21 +220,62 @@ void clearJoint(AppState& s, Layer layer, SketchJoint j) {
 }
 
 void acceptJointSuggestions(AppState& s, Layer layer) {
+  if (layer == Layer::trajectories) return;
   Figure& f = layerFigure(s.doc, layer);
   const Figure& templ = s.doc.tpose;
-  JointSuggestion sug = suggestJointsSnapped(templ, f);  // ends, corners and crossings
+  const bool templLabelled = layer != Layer::tpose && templ.joints[0].has_value();
+  // From the strokes' thinned ink (sketch/stroke_labelling.h), the T-pose's
+  // proportions when it is labelled; else the T-pose fitted to the drawing.
+  const StrokeLabelling read = labelStrokes(f, templLabelled ? &templ : nullptr);
+  JointSuggestion sug;
+  std::array<bool, kSketchJointCount> unsure{};
+  if (read.ok) {
+    sug.joints = read.joints;
+    unsure = read.uncertain;
+    // The raster's half-pixel rounding undone: onto a stroke crossing, end or corner within 4 px.
+    std::vector<Vec2> exact = strokeCrossings(f);
+    for (const Vec2& p : strokeFeaturePoints(f)) exact.push_back(p);
+    for (auto& j : sug.joints) {
+      if (!j) continue;
+      const Vec2 at = *j;
+      double best = 4.0;
+      for (const Vec2& p : exact)
+        if (length(p - at) < best) best = length(p - at), j = p;
+    }
+  } else if (templLabelled) {
+    sug = suggestJointsSnapped(templ, f);  // ends, corners and crossings
+    unsure.fill(true);
+  }
   bool any = false;
   for (int j = 0; j < kSketchJointCount; ++j) any |= sug.joints[j] && !f.joints[j];
+  const char* topic = stepTopic(WorkflowStep::labels);
   if (!any) {
-    postMessage(s, Message::warning, templ.joints[0] ? "Nothing to suggest: draw the posture first"
-                                                     : "Suggestions need the T-pose joints: label or generate the T-pose first",
-                stepTopic(WorkflowStep::labels));
+    postMessage(s, Message::warning,
+                f.strokes.empty() ? "Nothing to suggest: draw the figure first"
+                : !read.ok        ? read.why
+                                  : "Every joint is placed already: drag any that are off",
+                topic);
     return;
   }
-  clearMessages(s, stepTopic(WorkflowStep::labels));
   edit(s, "Suggest joints");
+  auto& flags = s.uncertainJoints[int(layer)];
+  std::string check;
+  int placed = 0;
   for (int j = 0; j < kSketchJointCount; ++j)
-    if (sug.joints[j] && !f.joints[j]) f.joints[j] = sug.joints[j];
+    if (sug.joints[j] && !f.joints[j]) {
+      f.joints[j] = sug.joints[j];
+      flags[j] = unsure[j];
+      ++placed;
+      if (unsure[j]) check += std::string(check.empty() ? "" : ", ") + jointDisplayName(SketchJoint(j));
+    }
+  if (!check.empty())
+    postMessage(s, Message::warning,
+                "Placed " + std::to_string(placed) + " joints. Not sure of: " + check +
+                    " (marked ?): drag them where they belong" + (read.ok ? "" : " (" + read.why + ")"),
+                topic);
+  else
+    postMessage(s, Message::info,
+                "Placed " + std::to_string(placed) + " joints from your strokes: drag any that are off", topic);
 }
 
 void clearLayer(AppState& s, Layer layer) {
@@ -401,6 +444,7 @@ void newDocument(AppState& s) {
   s.dirty = false;
   s.documentError.reset();
   s.results.clear(), s.resultThumbnails.clear(), s.chosenResult = -1;  // found for the old sketch
+  s.uncertainJoints = {};
   setStep(s, WorkflowStep::tpose);  // a new sketch starts at step 1, on the T-pose layer
   markDocumentSaved(s);
 }
@@ -421,6 +465,7 @@ bool openDocument(AppState& s, const std::string& path) {
   s.documentError.reset();
   s.canvas.canvasSize = {s.doc.canvasWidth, s.doc.canvasHeight};
   s.pendingReplace.reset();
+  s.uncertainJoints = {};
   const auto bounds = drawingBounds(s.doc);
   if (bounds && (bounds->first.x < 0 || bounds->first.y < 0 || bounds->second.x > s.doc.canvasWidth ||
                  bounds->second.y > s.doc.canvasHeight)) {

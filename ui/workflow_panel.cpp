@@ -67,29 +67,63 @@ void toolButtons(AppState& s) {
   }
 }
 
+// A small front-view figure saying which side is the character's left:
+// l_* joints are the character's left, on your right as it faces you.
+void leftRightFigure() {
+  ImDrawList* dl = ImGui::GetWindowDrawList();
+  const ImVec2 p = ImGui::GetCursorScreenPos();
+  const float h = 54, cx = p.x + 28, top = p.y + 4;
+  const ImU32 ink = IM_COL32(200, 205, 215, 255), left = IM_COL32(90, 200, 255, 255), right = IM_COL32(255, 160, 90, 255);
+  dl->AddCircle(ImVec2(cx, top + 6), 5, ink, 12, 1.5f);
+  dl->AddLine(ImVec2(cx, top + 11), ImVec2(cx, top + 32), ink, 1.5f);
+  dl->AddLine(ImVec2(cx, top + 17), ImVec2(cx + 16, top + 17), left, 2.5f);   // the character's left arm
+  dl->AddLine(ImVec2(cx, top + 17), ImVec2(cx - 16, top + 17), right, 2.5f);  // its right arm
+  dl->AddLine(ImVec2(cx, top + 32), ImVec2(cx + 8, top + 48), left, 2.5f);
+  dl->AddLine(ImVec2(cx, top + 32), ImVec2(cx - 8, top + 48), right, 2.5f);
+  ImGui::Dummy(ImVec2(60, h));
+  ImGui::SameLine();
+  ImGui::BeginGroup();
+  ImGui::TextColored(ImVec4(0.35f, 0.78f, 1, 1), "l_ = the character's left:");
+  ImGui::TextColored(ImVec4(0.35f, 0.78f, 1, 1), "on your right as it faces you");
+  ImGui::TextColored(ImVec4(1, 0.63f, 0.35f, 1), "r_ = its right, on your left");
+  ImGui::EndGroup();
+}
+
 void jointChecklist(AppState& s) {
   const Figure& f = layerFigure(s.doc, s.layer);
+  const auto& unsure = s.uncertainJoints[std::min(int(s.layer), 2)];
   ImGui::TextDisabled("Click a joint to place it next; drag placed joints to move.");
+  int doubtful = 0;
   if (ImGui::BeginTable("joints", 3, ImGuiTableFlags_SizingStretchSame)) {
     for (int j = 0; j < kSketchJointCount; ++j) {
       ImGui::TableNextColumn();
       bool has = f.joints[j].has_value();
+      const bool guess = has && unsure[j];
+      doubtful += guess && j < kRequiredSketchJoints;
       bool next = s.tool == Tool::label && s.labelJoint == SketchJoint(j);
-      ImVec4 col = has ? ImVec4(0.45f, 0.85f, 0.55f, 1) : isOptional(SketchJoint(j)) ? ImVec4(0.6f, 0.6f, 0.65f, 1) : ImVec4(1, 0.45f, 0.4f, 1);
+      ImVec4 col = guess ? ImVec4(1, 0.82f, 0.35f, 1)
+                   : has ? ImVec4(0.45f, 0.85f, 0.55f, 1)
+                   : isOptional(SketchJoint(j)) ? ImVec4(0.6f, 0.6f, 0.65f, 1) : ImVec4(1, 0.45f, 0.4f, 1);
       ImGui::PushStyleColor(ImGuiCol_Text, col);
-      std::string label = std::string(next ? "> " : "") + sketchJointName(j);
+      std::string label = std::string(next ? "> " : "") + sketchJointName(j) + (guess ? " ?" : "");
       if (ImGui::Selectable(label.c_str(), next)) {
         s.labelJoint = SketchJoint(j);
         setTool(s, Tool::label);
       }
       ImGui::PopStyleColor();
+      if (ImGui::IsItemHovered())
+        ImGui::SetTooltip("%s%s", jointDisplayName(SketchJoint(j)).c_str(), guess ? ": a guess, check it" : "");
     }
     ImGui::EndTable();
   }
   int missing = kRequiredSketchJoints - jointCount(f, true);
   if (missing > 0) ImGui::TextColored(ImVec4(1, 0.55f, 0.45f, 1), "%d required joint%s missing on %s", missing,
                                        missing == 1 ? "" : "s", layerName(s.layer));
+  else if (doubtful > 0)
+    ImGui::TextColored(ImVec4(1, 0.82f, 0.35f, 1), "All placed on %s; %d marked ? are guesses: check them", layerName(s.layer),
+                       doubtful);
   else ImGui::TextColored(ImVec4(0.45f, 0.85f, 0.55f, 1), "All required joints placed on %s", layerName(s.layer));
+  leftRightFigure();
 }
 
 // Whether the applied result is refined after the capture's cleanup low-pass.
@@ -287,7 +321,7 @@ void drawWorkflow(AppState& s) {
         }
         break;
       case WorkflowStep::labels:
-        ImGui::TextWrapped("Place the joints on each figure. Suggest fits the T-pose proportions to your strokes; then confirm or drag.");
+        ImGui::TextWrapped("Place the joints on each figure. Suggest reads them from your strokes (the T-pose too); then confirm or drag.");
         layerButtons(s, {Layer::tpose, Layer::initial, Layer::closing});
         if (ImGui::Button("Suggest missing joints")) acceptJointSuggestions(s, s.layer);
         ImGui::SameLine();

@@ -1,0 +1,362 @@
+#include "sketch/stroke_labelling.h"
+
+#include <algorithm>
+#include <cmath>
+#include <deque>
+#include <unordered_set>
+
+#include <opencv2/imgproc.hpp>
+#include <opencv2/ximgproc.hpp>
+
+namespace ms {
+
+namespace {
+using J = SketchJoint;
+constexpr int kSide = 200;  // raster pixels along the figure's longer side
+
+// A standard stick figure (the generated T-pose's proportions), root at 0.
+Figure standardFigure() {
+  Figure f;
+  auto set = [&](J j, double x, double y) { f.set(j, {x, y}); };
+  set(J::root, 0, 0), set(J::spine, 0, -70), set(J::neck, 0, -140), set(J::head, 0, -185);
+  for (double s : {1.0, -1.0}) {
+    const bool l = s > 0;
+    set(l ? J::l_shoulder : J::r_shoulder, 38 * s, -125), set(l ? J::l_elbow : J::r_elbow, 108 * s, -125);
+    set(l ? J::l_wrist : J::r_wrist, 173 * s, -125), set(l ? J::l_hip : J::r_hip, 22 * s, 12);
+    set(l ? J::l_knee : J::r_knee, 22 * s, 107), set(l ? J::l_ankle : J::r_ankle, 22 * s, 197);
+  }
+  return f;
+}
+
+bool labelled(const Figure& f) {
+  for (int j = 0; j < kRequiredSketchJoints; ++j)
+    if (!f.joints[j]) return false;
+  return true;
+}
+
+struct Raster {
+  cv::Mat ink;  // CV_8U, 255 = ink
+  Vec2 origin;
+  double scale = 1;  // raster pixels per canvas pixel
+  Vec2 toCanvas(cv::Point p) const { return origin + Vec2{(p.x + 0.5) / scale, (p.y + 0.5) / scale}; }
+  cv::Point toPixel(Vec2 c) const { return {int(std::lround((c.x - origin.x) * scale)), int(std::lround((c.y - origin.y) * scale))}; }
+};
+
+// The strokes drawn thick into a raster, strokes that nearly touch joined
+// (a closing), and pieces left apart bridged to the rest at their nearest points.
+Raster rasterize(const Figure& f) {
+  Vec2 lo{1e300, 1e300}, hi{-1e300, -1e300};
+  for (const Stroke& s : f.strokes)
+    for (const InkPoint& p : s.points) lo = {std::min(lo.x, p.x), std::min(lo.y, p.y)}, hi = {std::max(hi.x, p.x), std::max(hi.y, p.y)};
+  Raster r;
+  const double side = std::max({hi.x - lo.x, hi.y - lo.y, 1.0});
+  r.scale = kSide / side;
+  const int margin = 12;
+  r.origin = lo - Vec2{margin / r.scale, margin / r.scale};
+  r.ink = cv::Mat::zeros(int((hi.y - lo.y) * r.scale) + 2 * margin, int((hi.x - lo.x) * r.scale) + 2 * margin, CV_8U);
+  const int thick = 3;
+  for (const Stroke& s : f.strokes) {
+    std::vector<cv::Point> pts;
+    for (const InkPoint& p : s.points) pts.push_back(r.toPixel({p.x, p.y}));
+    if (pts.size() == 1) cv::circle(r.ink, pts[0], thick / 2, 255, cv::FILLED);
+    else cv::polylines(r.ink, pts, false, 255, thick, cv::LINE_8);
+  }
+  cv::morphologyEx(r.ink, r.ink, cv::MORPH_CLOSE, cv::getStructuringElement(cv::MORPH_ELLIPSE, {3, 3}));
+  std::vector<std::vector<cv::Point>> parts;
+  cv::findContours(r.ink.clone(), parts, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_NONE);
+  if (parts.size() > 1) {
+    std::sort(parts.begin(), parts.end(), [](const auto& a, const auto& b) { return cv::contourArea(a) > cv::contourArea(b); });
+    std::vector<cv::Point> joined = parts[0];
+    for (size_t k = 1; k < parts.size(); ++k) {
+      double best = 1e300;
+      cv::Point a, b;
+      for (const cv::Point& p : parts[k])
+        for (size_t i = 0; i < joined.size(); i += 2) {
+          const double d = std::hypot(p.x - joined[i].x, p.y - joined[i].y);
+          if (d < best) best = d, a = p, b = joined[i];
+        }
+      cv::line(r.ink, a, b, 255, thick);
+      joined.insert(joined.end(), parts[k].begin(), parts[k].end());
+    }
+  }
+  return r;
+}
+
+struct InkSkeleton {
+  cv::Mat on;  // CV_8U, 1 = skeleton pixel
+  int neighbours(cv::Point p) const {
+    int n = 0;
+    for (int dy = -1; dy <= 1; ++dy)
+      for (int dx = -1; dx <= 1; ++dx)
+        if ((dx || dy) && at(p + cv::Point(dx, dy))) ++n;
+    return n;
+  }
+  // 0 -> 1 changes around the 8 neighbours: 1 at a line's end (however the
+  // thinning left its last pixels), 3 or more at a junction.
+  int crossings(cv::Point p) const {
+    static const int dx[8] = {1, 1, 0, -1, -1, -1, 0, 1}, dy[8] = {0, 1, 1, 1, 0, -1, -1, -1};
+    int n = 0;
+    for (int i = 0; i < 8; ++i) n += !at(p + cv::Point(dx[i], dy[i])) && at(p + cv::Point(dx[(i + 1) % 8], dy[(i + 1) % 8]));
+    return n;
+  }
+  bool at(cv::Point p) const { return p.x >= 0 && p.y >= 0 && p.x < on.cols && p.y < on.rows && on.at<uchar>(p) != 0; }
+};
+
+// Short branches the thinning leaves at thick places are cut (ends within
+// `spur` pixels of a junction), twice.
+void pruneSpurs(InkSkeleton& s, int spur) {
+  for (int round = 0; round < 2; ++round) {
+    std::vector<cv::Point> ends;
+    for (int y = 0; y < s.on.rows; ++y)
+      for (int x = 0; x < s.on.cols; ++x)
+        if (s.on.at<uchar>(y, x) && s.crossings({x, y}) == 1) ends.push_back({x, y});
+    for (cv::Point e : ends) {
+      std::vector<cv::Point> path{e};
+      cv::Point prev(-1, -1), cur = e;
+      bool junction = false;
+      while (int(path.size()) <= spur) {
+        cv::Point next(-1, -1);
+        int n = 0;
+        for (int dy = -1; dy <= 1; ++dy)
+          for (int dx = -1; dx <= 1; ++dx) {
+            cv::Point q = cur + cv::Point(dx, dy);
+            if ((dx || dy) && s.at(q) && q != prev && std::find(path.begin(), path.end(), q) == path.end()) next = q, ++n;
+          }
+        if (n != 1) {
+          junction = n > 1;
+          break;
+        }
+        if (s.neighbours(next) > 2) {
+          junction = true;
+          break;
+        }
+        prev = cur, cur = next;
+        path.push_back(cur);
+      }
+      if (junction && int(path.size()) <= spur)
+        for (cv::Point p : path) s.on.at<uchar>(p) = 0;
+    }
+  }
+}
+
+double polyLength(const std::vector<Vec2>& p) {
+  double l = 0;
+  for (size_t i = 1; i < p.size(); ++i) l += length(p[i] - p[i - 1]);
+  return l;
+}
+Vec2 along(const std::vector<Vec2>& p, double d) {  // the point `d` along the polyline from its start
+  if (p.empty()) return {};
+  for (size_t i = 1; i < p.size(); ++i) {
+    const double l = length(p[i] - p[i - 1]);
+    if (d <= l && l > 0) return p[i - 1] + (p[i] - p[i - 1]) * (d / l);
+    d -= l;
+  }
+  return p.back();
+}
+}  // namespace
+
+StrokeLabelling labelStrokes(const Figure& drawing, const Figure* template_) {
+  StrokeLabelling out;
+  if (drawing.strokes.empty()) {
+    out.why = "Draw the figure first";
+    return out;
+  }
+  const Figure templ = template_ && labelled(*template_) ? *template_ : standardFigure();
+  // Where the template's spine is: at the arms' height (the arms start at the
+  // spine, as where an arm stroke crosses the body), else between root and neck.
+  bool spineAtChest = false;
+  if (template_ && template_->has(J::spine) && template_->has(J::root)) {
+    const Figure& t = *template_;
+    const std::optional<Vec2> arm = t.has(J::l_shoulder) ? t.joints[int(J::l_shoulder)] : t.joints[int(J::l_wrist)];
+    const std::optional<Vec2> top = t.has(J::neck) ? t.joints[int(J::neck)] : t.joints[int(J::head)];
+    if (arm && top)
+      spineAtChest = std::abs(t.at(J::spine).y - arm->y) < 0.15 * std::abs(t.at(J::root).y - top->y);
+  }
+  Raster r = rasterize(drawing);
+
+  // The head: a hole in the ink at its top (a drawn circle).
+  int topY = r.ink.rows;
+  for (int y = 0; y < r.ink.rows && topY == r.ink.rows; ++y)
+    if (cv::countNonZero(r.ink.row(y)) > 0) topY = y;
+  std::vector<std::vector<cv::Point>> contours;
+  std::vector<cv::Vec4i> hierarchy;
+  cv::findContours(r.ink.clone(), contours, hierarchy, cv::RETR_CCOMP, cv::CHAIN_APPROX_SIMPLE);
+  std::optional<Vec2> headCentre;
+  double headRadius = 0;
+  for (size_t i = 0; i < contours.size(); ++i) {
+    if (hierarchy[i][3] < 0) continue;  // an outer contour, not a hole
+    const double area = cv::contourArea(contours[i]);
+    const cv::Rect box = cv::boundingRect(contours[i]);
+    if (area < 12 || box.y - topY > 0.12 * kSide) continue;
+    const cv::Moments m = cv::moments(contours[i]);
+    if (!headCentre || area > headRadius * headRadius * M_PI) {
+      headCentre = r.toCanvas({int(m.m10 / m.m00), int(m.m01 / m.m00)});
+      headRadius = std::sqrt(area / M_PI);
+    }
+  }
+  out.headCircle = headCentre.has_value();
+  const double headRadiusCanvas = headRadius / r.scale;
+
+  InkSkeleton sk;
+  cv::ximgproc::thinning(r.ink, sk.on, cv::ximgproc::THINNING_ZHANGSUEN);
+  sk.on = sk.on / 255;
+  pruneSpurs(sk, 8);
+
+  // Geodesic paths from the topmost skeleton pixel (the head's top).
+  cv::Point source(-1, -1);
+  for (int y = 0; y < sk.on.rows && source.x < 0; ++y)
+    for (int x = 0; x < sk.on.cols; ++x)
+      if (sk.on.at<uchar>(y, x)) {
+        source = {x, y};
+        break;
+      }
+  if (source.x < 0) {
+    out.why = "The strokes are too small to read";
+    return out;
+  }
+  cv::Mat parent(sk.on.size(), CV_32S, cv::Scalar(-1)), dist(sk.on.size(), CV_32S, cv::Scalar(-1));
+  std::deque<cv::Point> queue{source};
+  dist.at<int>(source) = 0;
+  std::vector<cv::Point> ends;
+  while (!queue.empty()) {
+    cv::Point p = queue.front();
+    queue.pop_front();
+    if (sk.crossings(p) == 1 && p != source) ends.push_back(p);
+    for (int dy = -1; dy <= 1; ++dy)
+      for (int dx = -1; dx <= 1; ++dx) {
+        cv::Point q = p + cv::Point(dx, dy);
+        if ((dx || dy) && sk.at(q) && dist.at<int>(q) < 0) {
+          dist.at<int>(q) = dist.at<int>(p) + 1;
+          parent.at<int>(q) = p.y * sk.on.cols + p.x;
+          queue.push_back(q);
+        }
+      }
+  }
+  int junctions = 0;
+  for (int y = 0; y < sk.on.rows; ++y)
+    for (int x = 0; x < sk.on.cols; ++x) junctions += sk.on.at<uchar>(y, x) && sk.crossings({x, y}) > 2;
+  out.junctions = junctions;
+  // Ends at the head (a head drawn as a stroke, hair) are not limbs.
+  std::erase_if(ends, [&](cv::Point e) {
+    const Vec2 c = r.toCanvas(e);
+    if (headCentre) return length(c - *headCentre) < 1.25 * headRadiusCanvas;
+    return dist.at<int>(e) < 0.06 * kSide;
+  });
+  out.ends = int(ends.size());
+  if (ends.size() < 4) {
+    out.why = "Could not find both hands and both feet in the strokes (" + std::to_string(ends.size()) +
+              " line ends): draw arms and legs as lines that end";
+    return out;
+  }
+  auto chain = [&](cv::Point e) {  // canvas points from e up to the source
+    std::vector<cv::Point> px{e};
+    while (px.back() != source) {
+      const int id = parent.at<int>(px.back());
+      px.push_back({id % sk.on.cols, id / sk.on.cols});
+    }
+    return px;
+  };
+  // Ankles: the two lowest ends; wrists: of the others, the two farthest along the ink from the head.
+  std::sort(ends.begin(), ends.end(), [](cv::Point a, cv::Point b) { return a.y > b.y; });
+  std::vector<cv::Point> feet{ends[0], ends[1]}, rest(ends.begin() + 2, ends.end());
+  std::sort(rest.begin(), rest.end(), [&](cv::Point a, cv::Point b) { return dist.at<int>(a) > dist.at<int>(b); });
+  std::vector<cv::Point> hands{rest[0], rest[1]};
+  const bool extraEnds = ends.size() > 4;
+  // The character's left is the canvas right (front view).
+  if (feet[0].x < feet[1].x) std::swap(feet[0], feet[1]);
+  if (hands[0].x < hands[1].x) std::swap(hands[0], hands[1]);
+
+  auto meet = [&](cv::Point a, cv::Point b, std::vector<cv::Point>* fromA) {  // where a's path joins b's
+    const auto cb = chain(b);
+    std::unordered_set<int> inB;
+    for (cv::Point p : cb) inB.insert(p.y * sk.on.cols + p.x);
+    fromA->clear();
+    for (cv::Point p : chain(a)) {
+      fromA->push_back(p);
+      if (inB.count(p.y * sk.on.cols + p.x)) return p;
+    }
+    return source;
+  };
+  auto canvasPoly = [&](std::vector<cv::Point> px, bool reverse) {
+    if (reverse) std::reverse(px.begin(), px.end());
+    std::vector<Vec2> v;
+    for (cv::Point p : px) v.push_back(r.toCanvas(p));
+    return v;
+  };
+  std::vector<cv::Point> legL, armL, tmp;
+  const cv::Point rootPx = meet(feet[0], feet[1], &legL);
+  const cv::Point chestPx = meet(hands[0], hands[1], &armL);
+  // The torso: from the root up to the head's top.
+  std::vector<cv::Point> up = chain(rootPx);
+  const std::vector<Vec2> torso = canvasPoly(up, false);
+  const double torsoLength = polyLength(torso);
+
+  // Neck: where the torso enters the head circle, else at the template's share of the torso (to the head's top).
+  auto tl = [&](J a, J b) { return length(templ.at(a) - templ.at(b)); };
+  const double templNeck = tl(J::root, J::spine) + tl(J::spine, J::neck);
+  double neckAt = torsoLength * templNeck / std::max(1e-9, templNeck + 2 * tl(J::neck, J::head));
+  if (headCentre) {
+    for (double d = 0; d < torsoLength; d += 0.5 / r.scale)
+      if (length(along(torso, d) - *headCentre) <= headRadiusCanvas * 1.1) {
+        neckAt = d;
+        break;
+      }
+  }
+  // Template lengths, scaled by the root-to-neck lengths.
+  const double k = neckAt / std::max(templNeck, 1e-9);
+  const Vec2 root = r.toCanvas(rootPx);
+  out.joints[int(J::root)] = root;
+  const Vec2 neck = along(torso, neckAt);
+  out.joints[int(J::neck)] = neck;
+  out.joints[int(J::head)] = headCentre ? *headCentre : along(torso, neckAt + tl(J::neck, J::head) * k);
+  out.joints[int(J::spine)] = along(torso, neckAt * tl(J::root, J::spine) / std::max(1e-9, tl(J::root, J::spine) + tl(J::spine, J::neck)));
+  if (!headCentre) out.uncertain[int(J::head)] = out.uncertain[int(J::neck)] = true;
+
+  struct Limb { cv::Point end; J base, mid, tip; J templBase; };
+  const Limb limbs[] = {{hands[0], J::l_shoulder, J::l_elbow, J::l_wrist, J::spine},
+                        {hands[1], J::r_shoulder, J::r_elbow, J::r_wrist, J::spine},
+                        {feet[0], J::l_hip, J::l_knee, J::l_ankle, J::root},
+                        {feet[1], J::r_hip, J::r_knee, J::r_ankle, J::root}};
+  const bool chestOk = r.toCanvas(chestPx).y < root.y;
+  for (const Limb& l : limbs) {
+    const bool arm = l.templBase == J::spine;
+    std::vector<cv::Point> px;
+    meet(l.end, arm ? (l.end == hands[0] ? hands[1] : hands[0]) : (l.end == feet[0] ? feet[1] : feet[0]), &px);
+    const std::vector<Vec2> path = canvasPoly(px, true);  // from the junction out to the end
+    const double total = polyLength(path);
+    // Shoulder / hip: the template's limb length (upper + lower) back from the end, short of the junction.
+    const double limbOut = (tl(l.base, l.mid) + tl(l.mid, l.tip)) * k;
+    const double b = std::clamp(total - limbOut, 0.1 * total, 0.6 * total);
+    const Vec2 tip = path.back();
+    const double ratio = tl(l.base, l.mid) / std::max(1e-9, tl(l.base, l.mid) + tl(l.mid, l.tip));
+    Vec2 base = along(path, b), mid = along(path, b + ratio * (total - b));
+    // The path's corners (a bent elbow; a shoulder where the stroke turns
+    // from the chest) take the joints near their proportional places.
+    std::vector<cv::Point2f> pf, simple;
+    for (const Vec2& q : path) pf.push_back(cv::Point2f(float(q.x), float(q.y)));
+    cv::approxPolyDP(pf, simple, 0.05 * total, false);
+    std::vector<Vec2> corners;
+    for (size_t i = 1; i + 1 < simple.size(); ++i) corners.push_back({simple[i].x, simple[i].y});
+    if (corners.size() >= 2) {  // the last two turns before the end
+      base = corners[corners.size() - 2], mid = corners.back();
+    } else if (corners.size() == 1) {  // one turn: the joint whose place it is nearer
+      (length(corners[0] - mid) <= length(corners[0] - base) ? mid : base) = corners[0];
+    }
+    out.joints[int(l.base)] = base, out.joints[int(l.mid)] = mid, out.joints[int(l.tip)] = tip;
+    if (arm && (!chestOk || extraEnds)) out.uncertain[int(l.base)] = out.uncertain[int(l.mid)] = out.uncertain[int(l.tip)] = true;
+  }
+  // Sides that could be either way round (crossed or overlapping limbs).
+  const double close = 0.05 * torsoLength;
+  if (std::abs(out.joints[int(J::l_wrist)]->x - out.joints[int(J::r_wrist)]->x) < close)
+    out.uncertain[int(J::l_wrist)] = out.uncertain[int(J::r_wrist)] = out.uncertain[int(J::l_elbow)] =
+        out.uncertain[int(J::r_elbow)] = true;
+  if (std::abs(out.joints[int(J::l_ankle)]->x - out.joints[int(J::r_ankle)]->x) < close)
+    out.uncertain[int(J::l_ankle)] = out.uncertain[int(J::r_ankle)] = out.uncertain[int(J::l_knee)] =
+        out.uncertain[int(J::r_knee)] = true;
+  if (!chestOk) out.uncertain[int(J::spine)] = true;
+  else if (spineAtChest) out.joints[int(J::spine)] = r.toCanvas(chestPx);
+  out.ok = true;
+  return out;
+}
+
+}  // namespace ms

@@ -1,0 +1,35 @@
+// Joints proposed from the strokes of a stick figure: the ink is drawn into
+// a raster, thinned to a one-pixel skeleton (OpenCV, Zhang-Suen), and the
+// skeleton's ends and junctions are matched to the stick-figure topology:
+// the head (a drawn circle's hole, else the topmost ink), the two lowest
+// ends (ankles), the two other far ends (wrists); where the legs' paths to
+// the head meet is the root, where the arms' paths meet the chest. Shoulders
+// and hips lie along the limbs at the proportions of a template figure (the
+// T-pose's, or a standard one), elbows and knees at a limb's bend, else at
+// the template's ratio along it. Front view: the character's left (l_*) is
+// the canvas right. Canvas pixels, y down.
+#pragma once
+
+#include <array>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "sketch/document.h"
+
+namespace ms {
+
+struct StrokeLabelling {
+  std::array<std::optional<Vec2>, kSketchJointCount> joints;  // the 16 required ones when ok
+  std::array<bool, kSketchJointCount> uncertain{};             // a guess the user should check
+  bool ok = false;        // the strokes read as a stick figure
+  std::string why;        // when not ok: what was missing, in the user's words
+  int ends = 0, junctions = 0;  // of the thinned ink (for tests and messages)
+  bool headCircle = false;      // the head was a drawn closed loop
+};
+
+// template_: a labelled figure whose proportions to use (the T-pose); null
+// or unlabelled: standard stick-figure proportions.
+StrokeLabelling labelStrokes(const Figure& drawing, const Figure* template_);
+
+}  // namespace ms

@@ -1,0 +1,196 @@
+// Joints proposed from a stick figure's strokes (sketch/stroke_labelling.h),
+// measured on drawings in several styles made from labelled figures: the
+// share of joints placed within 10 canvas pixels of where they were drawn.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <random>
+
+#include "sketch/document.h"
+#include "sketch/stroke_labelling.h"
+
+using namespace ms;
+using J = SketchJoint;
+
+namespace {
+Stroke line(std::vector<Vec2> pts) {
+  Stroke s;
+  double t = 0;
+  for (Vec2 p : pts) s.points.push_back({p.x, p.y, t += 0.01, 1});
+  return s;
+}
+Stroke circle(Vec2 c, double r, double turns = 1.0) {
+  std::vector<Vec2> p;
+  for (int i = 0; i <= int(40 * turns); ++i) {
+    const double a = -M_PI / 2 + 2 * M_PI * i / 40.0;
+    p.push_back(c + Vec2{r * std::cos(a), r * std::sin(a)});
+  }
+  return line(p);
+}
+// Densified (a pen's samples every ~3 px), with jitter, gaps and overshoot as a hurried hand draws.
+Stroke hand(Stroke s, std::mt19937& rng, double jitter, double overshoot) {
+  std::vector<Vec2> dense;
+  for (size_t i = 1; i < s.points.size(); ++i) {
+    Vec2 a{s.points[i - 1].x, s.points[i - 1].y}, b{s.points[i].x, s.points[i].y};
+    const int n = std::max(1, int(length(b - a) / 3));
+    for (int k = 0; k < n; ++k) dense.push_back(a + (b - a) * (double(k) / n));
+  }
+  dense.push_back({s.points.back().x, s.points.back().y});
+  if (dense.size() >= 2 && overshoot != 0) {
+    Vec2 d = dense.back() - dense[dense.size() - 2];
+    if (length(d) > 0) dense.push_back(dense.back() + d * (overshoot / length(d)));
+    Vec2 e = dense.front() - dense[1];
+    if (length(e) > 0) dense.insert(dense.begin(), dense.front() + e * (overshoot / length(e)));
+  }
+  std::normal_distribution<double> n(0, jitter);
+  std::vector<Vec2> out;
+  Vec2 drift{0, 0};
+  for (Vec2 p : dense) drift = drift * 0.8 + Vec2{n(rng), n(rng)} * 0.45, out.push_back(p + drift);
+  return line(out);
+}
+
+Figure drawn(const Figure& truth, int style, std::mt19937& rng) {
+  Figure f;
+  auto at = [&](J j) { return truth.at(j); };
+  const double headR = length(at(J::head) - at(J::neck));
+  std::vector<Stroke> s;
+  if (style == 0) {  // one stroke per bone, a round head
+    for (auto [a, b] : sketchBones())
+      if (!isOptional(b) && b != J::head) s.push_back(line({at(a), at(b)}));
+    s.push_back(circle(at(J::head), headR));
+  } else {  // a body line, one stroke across both arms, one down both legs
+    s.push_back(line({at(J::neck), at(J::spine), at(J::root)}));
+    s.push_back(line({at(J::r_wrist), at(J::r_elbow), at(J::r_shoulder), at(J::l_shoulder), at(J::l_elbow), at(J::l_wrist)}));
+    s.push_back(line({at(J::l_ankle), at(J::l_knee), at(J::l_hip), at(J::root), at(J::r_hip), at(J::r_knee), at(J::r_ankle)}));
+    s.push_back(circle(at(J::head), headR, style == 3 ? 1.25 : 1.0));
+  }
+  const double jitter = style >= 2 ? 1.2 : 0, overshoot = style >= 2 ? 5 : 0;
+  for (Stroke& st : s) f.strokes.push_back(style >= 2 ? hand(st, rng, jitter, overshoot) : hand(st, rng, 0, 0));
+  return f;
+}
+
+// Labelled figures: a T-pose, arms hanging, arms raised, a stride, a crouch-like bend.
+std::vector<Figure> truths() {
+  std::vector<Figure> out;
+  auto base = [](double cx, double s) {
+    Figure f;
+    auto set = [&](J j, double x, double y) { f.set(j, {cx + s * x, 500 + s * y}); };
+    set(J::root, 0, 0), set(J::spine, 0, -70), set(J::neck, 0, -140), set(J::head, 0, -185);
+    for (double d : {1.0, -1.0}) {
+      const bool l = d > 0;
+      set(l ? J::l_shoulder : J::r_shoulder, 38 * d, -125), set(l ? J::l_elbow : J::r_elbow, 108 * d, -125);
+      set(l ? J::l_wrist : J::r_wrist, 173 * d, -125), set(l ? J::l_hip : J::r_hip, 22 * d, 12);
+      set(l ? J::l_knee : J::r_knee, 22 * d, 107), set(l ? J::l_ankle : J::r_ankle, 22 * d, 197);
+    }
+    return f;
+  };
+  out.push_back(base(300, 1.0));
+  out.push_back(base(600, 1.6));
+  Figure hang = base(300, 1.2);  // arms hanging, elbows bent a little outwards
+  auto put = [&](Figure& f, J j, Vec2 rel) { f.set(j, f.at(J::root) + rel * 1.2); };
+  put(hang, J::l_elbow, {60, -70}), put(hang, J::l_wrist, {68, 0}), put(hang, J::r_elbow, {-60, -70}), put(hang, J::r_wrist, {-68, 0});
+  out.push_back(hang);
+  Figure up = base(400, 1.0);  // one arm raised, one bent on the hip
+  put(up, J::l_elbow, {85 / 1.2, -150 / 1.2}), put(up, J::l_wrist, {120 / 1.2, -215 / 1.2});
+  put(up, J::r_elbow, {-100 / 1.2, -90 / 1.2}), put(up, J::r_wrist, {-150 / 1.2, -40 / 1.2});
+  out.push_back(up);
+  Figure stride = base(350, 1.1);  // legs apart, knees bent
+  put(stride, J::l_knee, {70, 80}), put(stride, J::l_ankle, {110, 160}), put(stride, J::r_knee, {-40, 90}),
+      put(stride, J::r_ankle, {-95, 150});
+  out.push_back(stride);
+  return out;
+}
+
+struct Score {
+  int within = 0, total = 0, uncertainFlagged = 0, wrongFlagged = 0, wrong = 0;
+};
+Score score(const Figure& truth, const StrokeLabelling& l) {
+  Score s;
+  for (int j = 0; j < kRequiredSketchJoints; ++j) {
+    ++s.total;
+    const bool ok = l.joints[j] && length(*l.joints[j] - *truth.joints[j]) <= 10;
+    s.within += ok;
+    s.wrong += !ok;
+    s.uncertainFlagged += l.uncertain[j];
+    s.wrongFlagged += !ok && l.uncertain[j];
+  }
+  return s;
+}
+}  // namespace
+
+TEST(StrokeLabelling, ProposesEveryJointOfAStickFigureInSeveralStyles) {
+  std::mt19937 rng(7);
+  const char* styles[] = {"one stroke per bone", "body, arms, legs strokes", "hurried (jitter, overshoot)",
+                          "hurried, head looped 1.25 times"};
+  int within = 0, total = 0, figuresAtMost2 = 0, figures = 0;
+  for (int style = 0; style < 4; ++style) {
+    Score st;
+    int two = 0;
+    const auto ts = truths();
+    for (size_t t = 0; t < ts.size(); ++t) {
+      const Figure d = drawn(ts[t], style, rng);
+      const StrokeLabelling l = labelStrokes(d, t == 0 ? nullptr : &ts[0]);
+      if (!l.ok) std::printf("  %s fig %zu: not read: %s\n", styles[style], t, l.why.c_str());
+      const Score s = score(ts[t], l);
+      st.within += s.within, st.total += s.total;
+      two += s.wrong <= 2;
+      for (int j = 0; j < kRequiredSketchJoints; ++j)
+        if (l.joints[j] && length(*l.joints[j] - *ts[t].joints[j]) > 10)
+          std::printf("  %s fig %zu: %s off by %.0f px%s (%.0f,%.0f vs %.0f,%.0f)\n", styles[style], t, sketchJointName(j),
+                      length(*l.joints[j] - *ts[t].joints[j]), l.uncertain[j] ? " (flagged)" : "", l.joints[j]->x,
+                      l.joints[j]->y, ts[t].joints[j]->x, ts[t].joints[j]->y);
+    }
+    std::printf("style %-34s %3d / %3d joints within 10 px (%.0f%%); %d of %zu figures with at most 2 to correct\n",
+                styles[style], st.within, st.total, 100.0 * st.within / st.total, two, ts.size());
+    within += st.within, total += st.total, figuresAtMost2 += two, figures += int(ts.size());
+  }
+  std::printf("all: %d / %d joints within 10 px (%.1f%%); %d of %d figures with at most 2 to correct\n", within, total,
+              100.0 * within / total, figuresAtMost2, figures);
+  EXPECT_GE(double(within) / total, 0.80);
+}
+
+TEST(StrokeLabelling, SaysWhatIsMissingInsteadOfGuessing) {
+  Figure blob;
+  blob.strokes.push_back(circle({300, 300}, 40));
+  const StrokeLabelling l = labelStrokes(blob, nullptr);
+  EXPECT_FALSE(l.ok);
+  EXPECT_NE(l.why.find("hands and both feet"), std::string::npos) << l.why;
+  EXPECT_FALSE(labelStrokes(Figure{}, nullptr).ok);
+}
+
+// The left of the character is the canvas right in a front view.
+TEST(StrokeLabelling, TheCharactersLeftIsTheCanvasRight) {
+  std::mt19937 rng(1);
+  const Figure truth = truths()[0];
+  const StrokeLabelling l = labelStrokes(drawn(truth, 1, rng), nullptr);
+  ASSERT_TRUE(l.ok) << l.why;
+  EXPECT_GT(l.joints[int(J::l_wrist)]->x, l.joints[int(J::r_wrist)]->x);
+  EXPECT_GT(l.joints[int(J::l_ankle)]->x, l.joints[int(J::r_ankle)]->x);
+  EXPECT_TRUE(l.headCircle);
+}
+
+// The wave sketch's own figures: strokes and joints drawn and labelled by a
+// person (one stroke per bone, a round head).
+TEST(StrokeLabelling, ThePersonLabelledWaveSketch) {
+  auto d = loadSketch(std::string(MS_UI_TEST_DATA) + "/wave.msketch.json");
+  ASSERT_TRUE(d) << d.error().str();
+  int within = 0, total = 0;
+  const Figure* figures[] = {&d->tpose, &d->initial, &d->closing};
+  for (int i = 0; i < 3; ++i) {
+    const Figure* f = figures[i];
+    Figure strokesOnly;
+    strokesOnly.strokes = f->strokes;
+    const StrokeLabelling l = labelStrokes(strokesOnly, f == &d->tpose ? nullptr : &d->tpose);
+    if (!l.ok) std::printf("  wave figure %d not read: %s\n", i, l.why.c_str());
+    const Score s = score(*f, l);
+    for (int j = 0; j < kRequiredSketchJoints; ++j)
+      if (l.joints[j] && length(*l.joints[j] - *f->joints[j]) > 10)
+        std::printf("  wave: %s off by %.0f px\n", sketchJointName(j), length(*l.joints[j] - *f->joints[j]));
+    within += s.within, total += s.total;
+  }
+  std::printf("wave sketch: %d / %d joints within 10 px of the person's labels\n", within, total);
+  // Measured 25 of 48: the person put the head 14 px off the circle's centre, and
+  // the closing figure's raised hand touches its head (one line end fewer).
+  EXPECT_GE(within, total / 2);
+}

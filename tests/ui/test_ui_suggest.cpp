@@ -1,0 +1,81 @@
+// "Suggest missing joints" on the T-pose (from the strokes alone) and on a
+// posture; its word shows in step 3 and goes when the step changes.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "ui/commands.h"
+
+using namespace ms;
+using namespace ms::ui;
+
+namespace {
+void stroke(AppState& s, std::vector<Vec2> pts) {
+  beginStroke(s, pts[0], 0, 1, 0, 0);
+  for (size_t i = 1; i < pts.size(); ++i) {
+    const Vec2 a = pts[i - 1], b = pts[i];
+    for (int k = 1; k <= 12; ++k) extendStroke(s, a + (b - a) * (k / 12.0), 0.01 * double(i * 12 + k), 1, 0, 0);
+  }
+  endStroke(s);
+}
+void stickFigure(AppState& s, double cx) {  // a round head, a body line, arms across, legs down
+  std::vector<Vec2> head;
+  for (int i = 0; i <= 40; ++i) head.push_back({cx + 40 * std::sin(i * M_PI / 20), 280 - 40 * std::cos(i * M_PI / 20)});
+  stroke(s, head);
+  stroke(s, {{cx, 320}, {cx, 500}});
+  stroke(s, {{cx - 170, 340}, {cx + 170, 340}});
+  stroke(s, {{cx - 40, 700}, {cx - 25, 520}, {cx, 500}, {cx + 25, 520}, {cx + 40, 700}});
+}
+}  // namespace
+
+TEST(UiSuggest, TheTPoseIsLabelledFromItsStrokes) {
+  AppState s;
+  s.smoothing = 0;
+  setStep(s, WorkflowStep::tpose);
+  stickFigure(s, 300);
+  setStep(s, WorkflowStep::labels);
+  setLayer(s, Layer::tpose);
+  acceptJointSuggestions(s, Layer::tpose);
+  for (int j = 0; j < kRequiredSketchJoints; ++j) EXPECT_TRUE(s.doc.tpose.joints[j]) << sketchJointName(j);
+  const Message* m = latestMessage(s, stepTopic(WorkflowStep::labels));
+  ASSERT_TRUE(m);
+  EXPECT_NE(m->text.find("Placed 16 joints"), std::string::npos) << m->text;
+  EXPECT_EQ(m->text.find("T-pose joints"), std::string::npos) << "no longer refused on the T-pose";
+  // Where a person would put them: hands at the arm line's ends, feet at the legs' ends, the root where they meet.
+  EXPECT_NEAR(s.doc.tpose.at(SketchJoint::l_wrist).x, 470, 6);
+  EXPECT_NEAR(s.doc.tpose.at(SketchJoint::r_wrist).x, 130, 6);
+  EXPECT_NEAR(s.doc.tpose.at(SketchJoint::l_ankle).y, 700, 6);
+  EXPECT_GT(s.doc.tpose.at(SketchJoint::l_ankle).x, s.doc.tpose.at(SketchJoint::r_ankle).x) << "the character's left on the right";
+  EXPECT_NEAR(s.doc.tpose.at(SketchJoint::root).y, 500, 8);
+  EXPECT_NEAR(s.doc.tpose.at(SketchJoint::head).y, 280, 8);
+  // The posture from the T-pose's proportions; arms hanging on their strokes, not level in mid-air.
+  setLayer(s, Layer::initial);
+  stickFigure(s, 800);
+  s.doc.initial.strokes.erase(s.doc.initial.strokes.begin() + 2);  // the arm line, replaced by two hanging arms
+  stroke(s, {{800, 340}, {760, 420}, {750, 500}});
+  stroke(s, {{800, 340}, {840, 420}, {850, 500}});
+  acceptJointSuggestions(s, Layer::initial);
+  ASSERT_TRUE(s.doc.initial.has(SketchJoint::l_wrist));
+  EXPECT_NEAR(s.doc.initial.at(SketchJoint::l_wrist).y, 500, 6) << "the wrist at the hanging arm's end";
+  EXPECT_NEAR(s.doc.initial.at(SketchJoint::l_elbow).x, 840, 8) << "the elbow at the arm's bend";
+  EXPECT_NEAR(s.doc.initial.at(SketchJoint::l_elbow).y, 420, 8);
+  // The step's word goes with the step.
+  setStep(s, WorkflowStep::trajectories);
+  EXPECT_FALSE(latestMessage(s, stepTopic(WorkflowStep::labels)));
+}
+
+TEST(UiSuggest, AFigureThatDoesNotReadSaysWhyAndGuessesAreMarked) {
+  AppState s;
+  setStep(s, WorkflowStep::labels);
+  setLayer(s, Layer::tpose);
+  stroke(s, {{100, 100}, {300, 100}});  // one line: no figure
+  acceptJointSuggestions(s, Layer::tpose);
+  const Message* m = latestMessage(s, stepTopic(WorkflowStep::labels));
+  ASSERT_TRUE(m);
+  EXPECT_NE(m->text.find("hands and both feet"), std::string::npos) << m->text;
+  // A guess placed by hand is no longer a guess.
+  s.uncertainJoints[0][int(SketchJoint::head)] = true;
+  setJoint(s, Layer::tpose, SketchJoint::head, {200, 50});
+  EXPECT_FALSE(s.uncertainJoints[0][int(SketchJoint::head)]);
+  EXPECT_FALSE(latestMessage(s, stepTopic(WorkflowStep::labels))) << "placing a joint answers the message";
+}
