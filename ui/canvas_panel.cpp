@@ -257,9 +257,11 @@ void drawCanvas(AppState& s) {
     const char* hint = s.layer == Layer::tpose ? "Draw the T-pose here with the pen, or generate it from the library (left panel)"
                        : s.layer == Layer::trajectories ? "Draw a line starting at a joint of the initial posture"
                                                         : "Draw the posture here with the pen";
-    ImVec2 ts = ImGui::CalcTextSize(hint);
+    const float wrap = std::min(ImGui::CalcTextSize(hint).x, size.x - 40);  // wrapped in a narrow panel
+    ImVec2 ts = ImGui::CalcTextSize(hint, nullptr, false, wrap);
     Vec2 c = s.canvas.toScreen(s.canvas.canvasSize * 0.5);
-    dl->AddText(ImVec2(float(c.x) - ts.x * 0.5f, float(c.y) - ts.y * 0.5f), IM_COL32(150, 150, 160, 255), hint);
+    dl->AddText(ImGui::GetFont(), ImGui::GetFontSize(), ImVec2(float(c.x) - ts.x * 0.5f, float(c.y) - ts.y * 0.5f),
+                IM_COL32(150, 150, 160, 255), hint, nullptr, wrap);
   }
   if (s.liveStroke) {
     LayerColor lc = layerColor(s.layer);

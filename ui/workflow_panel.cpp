@@ -92,7 +92,9 @@ void leftRightFigure() {
 void jointChecklist(AppState& s) {
   const Figure& f = layerFigure(s.doc, s.layer);
   const auto& unsure = s.uncertainJoints[std::min(int(s.layer), 2)];
+  ImGui::PushTextWrapPos(0);
   ImGui::TextDisabled("Click a joint to place it next; drag placed joints to move.");
+  ImGui::PopTextWrapPos();
   int doubtful = 0;
   if (ImGui::BeginTable("joints", 3, ImGuiTableFlags_SizingStretchSame)) {
     for (int j = 0; j < kSketchJointCount; ++j) {
@@ -324,7 +326,8 @@ void drawWorkflow(AppState& s) {
         ImGui::TextWrapped("Place the joints on each figure. Suggest reads them from your strokes (the T-pose too); then confirm or drag.");
         layerButtons(s, {Layer::tpose, Layer::initial, Layer::closing});
         if (ImGui::Button("Suggest missing joints")) acceptJointSuggestions(s, s.layer);
-        ImGui::SameLine();
+        if (ImGui::IsItemHovered()) ImGui::SetTooltip("Read the joints from your strokes; guesses are marked ?");
+        flow(buttonWidth("Remove selected"));
         if (ImGui::Button("Remove selected")) clearJoint(s, s.layer, s.labelJoint);
         jointChecklist(s);
         break;

@@ -1,0 +1,76 @@
+#!/usr/bin/env bash
+# End-to-end, a new user's walk at 1024x600: a stick figure drawn with the
+# mouse on the T-pose layer, step 3, "Suggest missing joints" labels all 16
+# joints from the strokes (the character's left on the screen's right);
+# Save As confirms on a quick Enter tap; Export goes through the folder
+# browser. Screenshots in OUT_DIR for a person to look at.
+# Usage: gui_newuser.sh MOTIONSKETCH [OUT_DIR]
+APP=$1 OUTDIR=${2:-}
+source "$(dirname "$0")/gui_lib.sh"
+start_xvfb
+private_workdir
+SAVED=$WORK/figure.msketch.json
+LOG=$WORK/app.log
+"$APP" --db "$WORK/empty.sqlite" --save-path "$SAVED" --recovery-file "$WORK/recovery.msketch.json" \
+  --width 1024 --height 600 >>"$LOG" 2>&1 &
+APP_PID=$!
+wait_window
+import -window root "$OUTDIR/newuser_1024x600.png" 2>/dev/null
+
+drag() {  # "x,y" points of one stroke (screen pixels)
+  local first=1 p
+  for p in "$@"; do
+    if [ $first = 1 ]; then xdotool mousemove --sync ${p%,*} ${p#*,}; sleep 0.15; xdotool mousedown 1; sleep 0.08; first=0
+    else xdotool mousemove ${p%,*} ${p#*,}; sleep 0.02; fi
+  done
+  sleep 0.1; xdotool mouseup 1; sleep 0.3
+}
+# The canvas's paper lies at x 321..751, y 159..429 in this window: a figure in its middle.
+drag $(python3 -c "import math; print(' '.join('%d,%d' % (536 + 16 * math.sin(i * math.pi / 12), 184 + 16 * (1 - math.cos(i * math.pi / 12))) for i in range(26)))")
+drag $(python3 -c "print(' '.join('536,%d' % y for y in range(216, 276, 4)))")
+drag $(python3 -c "print(' '.join('%d,230' % x for x in range(470, 604, 6)))")
+drag 514,345 519,330 524,315 529,300 533,285 536,275 539,285 543,300 548,315 553,330 558,345
+# Step 3, then Suggest (positions of the 1024x600 layout with step 1 open).
+xdotool mousemove --sync 165 342; sleep 0.2; xdotool click 1; sleep 0.6
+xdotool mousemove --sync 98 284; sleep 0.2; xdotool click 1; sleep 0.6
+xdotool mousemove 1000 590; sleep 0.3
+import -window root "$OUTDIR/newuser_suggested.png" 2>/dev/null
+grep -q "Placed 16 joints" "$LOG" || fail "Suggest did not place the 16 joints of the T-pose: $(grep -i 'joint\|hands' "$LOG" | tail -2)"
+xdotool key ctrl+s; sleep 1
+python3 - "$SAVED" <<'PY' || fail "the suggested T-pose joints are not where the figure's parts are"
+import json, sys
+j = json.load(open(sys.argv[1]))["tpose"]["joints"]
+need = ["root", "spine", "neck", "head", "l_shoulder", "l_elbow", "l_wrist", "r_shoulder", "r_elbow", "r_wrist",
+        "l_hip", "l_knee", "l_ankle", "r_hip", "r_knee", "r_ankle"]
+missing = [n for n in need if n not in j]
+assert not missing, missing
+x = lambda n: j[n][0]
+y = lambda n: j[n][1]
+print("head y %.0f  wrists x %.0f / %.0f  ankles y %.0f / %.0f  root y %.0f" % (y("head"), x("l_wrist"), x("r_wrist"), y("l_ankle"), y("r_ankle"), y("root")))
+assert x("l_wrist") > x("root") > x("r_wrist"), "the character's left hand on the screen's right"
+assert x("l_ankle") > x("r_ankle")
+assert y("head") < y("neck") < y("spine") < y("root") < y("l_knee") < y("l_ankle"), "head to feet, top to bottom"
+assert abs(y("l_wrist") - y("r_wrist")) < 0.05 * (y("l_ankle") - y("head")), "T-pose hands level"
+PY
+echo "suggest on the T-pose: ok"
+
+# Save As: the name typed, a quick tap of Enter confirms.
+xdotool key ctrl+shift+s; sleep 0.8
+xdotool key ctrl+a; xdotool type --delay 40 "$WORK/again"; sleep 0.2
+xdotool key Return; sleep 1
+[ -f "$WORK/again.msketch.json" ] || fail "Save As did not confirm on Enter"
+echo "save as on Enter: ok"
+
+# Export: File > Export canvas PNG... opens the folder browser.
+xdotool mousemove --sync 24 12; xdotool click 1; sleep 0.5
+xdotool mousemove --sync 80 131; xdotool click 1; sleep 0.8
+import -window root "$OUTDIR/newuser_export.png" 2>/dev/null
+xdotool key ctrl+a; xdotool type --delay 40 "$WORK/canvas.png"; sleep 0.2
+xdotool key Return; sleep 1.2
+[ -f "$WORK/canvas.png" ] || fail "Export through the browser wrote no canvas.png"
+echo "export through the browser: ok"
+xdotool key ctrl+q; sleep 0.5
+for _ in $(seq 1 50); do kill -0 $APP_PID 2>/dev/null || break; sleep 0.1; done
+kill -0 $APP_PID 2>/dev/null && fail "the program did not quit (everything was saved)"
+APP_PID=
+echo "PASS"
