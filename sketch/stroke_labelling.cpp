@@ -39,7 +39,9 @@ struct Raster {
   Vec2 origin;
   double scale = 1;  // raster pixels per canvas pixel
   Vec2 toCanvas(cv::Point p) const { return origin + Vec2{(p.x + 0.5) / scale, (p.y + 0.5) / scale}; }
-  cv::Point toPixel(Vec2 c) const { return {int(std::lround((c.x - origin.x) * scale)), int(std::lround((c.y - origin.y) * scale))}; }
+  cv::Point toPixel(Vec2 c) const {
+    return {int(std::lround((c.x - origin.x) * scale)), int(std::lround((c.y - origin.y) * scale))};
+  }
 };
 
 // The strokes drawn thick into a raster, strokes that nearly touch joined
@@ -47,7 +49,8 @@ struct Raster {
 Raster rasterize(const Figure& f) {
   Vec2 lo{1e300, 1e300}, hi{-1e300, -1e300};
   for (const Stroke& s : f.strokes)
-    for (const InkPoint& p : s.points) lo = {std::min(lo.x, p.x), std::min(lo.y, p.y)}, hi = {std::max(hi.x, p.x), std::max(hi.y, p.y)};
+    for (const InkPoint& p : s.points)
+      lo = {std::min(lo.x, p.x), std::min(lo.y, p.y)}, hi = {std::max(hi.x, p.x), std::max(hi.y, p.y)};
   Raster r;
   const double side = std::max({hi.x - lo.x, hi.y - lo.y, 1.0});
   r.scale = kSide / side;
@@ -58,14 +61,17 @@ Raster rasterize(const Figure& f) {
   for (const Stroke& s : f.strokes) {
     std::vector<cv::Point> pts;
     for (const InkPoint& p : s.points) pts.push_back(r.toPixel({p.x, p.y}));
-    if (pts.size() == 1) cv::circle(r.ink, pts[0], thick / 2, 255, cv::FILLED);
-    else cv::polylines(r.ink, pts, false, 255, thick, cv::LINE_8);
+    if (pts.size() == 1)
+      cv::circle(r.ink, pts[0], thick / 2, 255, cv::FILLED);
+    else
+      cv::polylines(r.ink, pts, false, 255, thick, cv::LINE_8);
   }
   cv::morphologyEx(r.ink, r.ink, cv::MORPH_CLOSE, cv::getStructuringElement(cv::MORPH_ELLIPSE, {3, 3}));
   std::vector<std::vector<cv::Point>> parts;
   cv::findContours(r.ink.clone(), parts, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_NONE);
   if (parts.size() > 1) {
-    std::sort(parts.begin(), parts.end(), [](const auto& a, const auto& b) { return cv::contourArea(a) > cv::contourArea(b); });
+    std::sort(parts.begin(), parts.end(),
+              [](const auto& a, const auto& b) { return cv::contourArea(a) > cv::contourArea(b); });
     std::vector<cv::Point> joined = parts[0];
     for (size_t k = 1; k < parts.size(); ++k) {
       double best = 1e300;
@@ -96,7 +102,8 @@ struct InkSkeleton {
   int crossings(cv::Point p) const {
     static const int dx[8] = {1, 1, 0, -1, -1, -1, 0, 1}, dy[8] = {0, 1, 1, 1, 0, -1, -1, -1};
     int n = 0;
-    for (int i = 0; i < 8; ++i) n += !at(p + cv::Point(dx[i], dy[i])) && at(p + cv::Point(dx[(i + 1) % 8], dy[(i + 1) % 8]));
+    for (int i = 0; i < 8; ++i)
+      n += !at(p + cv::Point(dx[i], dy[i])) && at(p + cv::Point(dx[(i + 1) % 8], dy[(i + 1) % 8]));
     return n;
   }
   bool at(cv::Point p) const { return p.x >= 0 && p.y >= 0 && p.x < on.cols && p.y < on.rows && on.at<uchar>(p) != 0; }
@@ -120,7 +127,8 @@ void pruneSpurs(InkSkeleton& s, int spur) {
         for (int dy = -1; dy <= 1; ++dy)
           for (int dx = -1; dx <= 1; ++dx) {
             cv::Point q = cur + cv::Point(dx, dy);
-            if ((dx || dy) && s.at(q) && q != prev && std::find(path.begin(), path.end(), q) == path.end()) next = q, ++n;
+            if ((dx || dy) && s.at(q) && q != prev && std::find(path.begin(), path.end(), q) == path.end())
+              next = q, ++n;
           }
         if (n != 1) {
           junction = n > 1;
@@ -169,8 +177,7 @@ StrokeLabelling labelStrokes(const Figure& drawing, const Figure* template_) {
     const Figure& t = *template_;
     const std::optional<Vec2> arm = t.has(J::l_shoulder) ? t.joints[int(J::l_shoulder)] : t.joints[int(J::l_wrist)];
     const std::optional<Vec2> top = t.has(J::neck) ? t.joints[int(J::neck)] : t.joints[int(J::head)];
-    if (arm && top)
-      spineAtChest = std::abs(t.at(J::spine).y - arm->y) < 0.15 * std::abs(t.at(J::root).y - top->y);
+    if (arm && top) spineAtChest = std::abs(t.at(J::spine).y - arm->y) < 0.15 * std::abs(t.at(J::root).y - top->y);
   }
   Raster r = rasterize(drawing);
 
@@ -309,10 +316,15 @@ StrokeLabelling labelStrokes(const Figure& drawing, const Figure* template_) {
   const Vec2 neck = along(torso, neckAt);
   out.joints[int(J::neck)] = neck;
   out.joints[int(J::head)] = headCentre ? *headCentre : along(torso, neckAt + tl(J::neck, J::head) * k);
-  out.joints[int(J::spine)] = along(torso, neckAt * tl(J::root, J::spine) / std::max(1e-9, tl(J::root, J::spine) + tl(J::spine, J::neck)));
+  out.joints[int(J::spine)] =
+      along(torso, neckAt * tl(J::root, J::spine) / std::max(1e-9, tl(J::root, J::spine) + tl(J::spine, J::neck)));
   if (!headCentre) out.uncertain[int(J::head)] = out.uncertain[int(J::neck)] = true;
 
-  struct Limb { cv::Point end; J base, mid, tip; J templBase; };
+  struct Limb {
+    cv::Point end;
+    J base, mid, tip;
+    J templBase;
+  };
   const Limb limbs[] = {{hands[0], J::l_shoulder, J::l_elbow, J::l_wrist, J::spine},
                         {hands[1], J::r_shoulder, J::r_elbow, J::r_wrist, J::spine},
                         {feet[0], J::l_hip, J::l_knee, J::l_ankle, J::root},
@@ -343,7 +355,8 @@ StrokeLabelling labelStrokes(const Figure& drawing, const Figure* template_) {
       (length(corners[0] - mid) <= length(corners[0] - base) ? mid : base) = corners[0];
     }
     out.joints[int(l.base)] = base, out.joints[int(l.mid)] = mid, out.joints[int(l.tip)] = tip;
-    if (arm && (!chestOk || extraEnds)) out.uncertain[int(l.base)] = out.uncertain[int(l.mid)] = out.uncertain[int(l.tip)] = true;
+    if (arm && (!chestOk || extraEnds))
+      out.uncertain[int(l.base)] = out.uncertain[int(l.mid)] = out.uncertain[int(l.tip)] = true;
   }
   // Sides that could be either way round (crossed or overlapping limbs).
   const double close = 0.05 * torsoLength;
@@ -353,8 +366,10 @@ StrokeLabelling labelStrokes(const Figure& drawing, const Figure* template_) {
   if (std::abs(out.joints[int(J::l_ankle)]->x - out.joints[int(J::r_ankle)]->x) < close)
     out.uncertain[int(J::l_ankle)] = out.uncertain[int(J::r_ankle)] = out.uncertain[int(J::l_knee)] =
         out.uncertain[int(J::r_knee)] = true;
-  if (!chestOk) out.uncertain[int(J::spine)] = true;
-  else if (spineAtChest) out.joints[int(J::spine)] = r.toCanvas(chestPx);
+  if (!chestOk)
+    out.uncertain[int(J::spine)] = true;
+  else if (spineAtChest)
+    out.joints[int(J::spine)] = r.toCanvas(chestPx);
   out.ok = true;
   return out;
 }

@@ -21,11 +21,11 @@ namespace ms {
 
 struct StrokeLabelling {
   std::array<std::optional<Vec2>, kSketchJointCount> joints;  // the 16 required ones when ok
-  std::array<bool, kSketchJointCount> uncertain{};             // a guess the user should check
-  bool ok = false;        // the strokes read as a stick figure
-  std::string why;        // when not ok: what was missing, in the user's words
-  int ends = 0, junctions = 0;  // of the thinned ink (for tests and messages)
-  bool headCircle = false;      // the head was a drawn closed loop
+  std::array<bool, kSketchJointCount> uncertain{};            // a guess the user should check
+  bool ok = false;                                            // the strokes read as a stick figure
+  std::string why;                                            // when not ok: what was missing, in the user's words
+  int ends = 0, junctions = 0;                                // of the thinned ink (for tests and messages)
+  bool headCircle = false;                                    // the head was a drawn closed loop
 };
 
 // template_: a labelled figure whose proportions to use (the T-pose); null

@@ -260,6 +260,11 @@ struct AppState {
   std::vector<RetrievalResult> results;
   int chosenResult = -1;
   std::vector<ResultThumbnail> resultThumbnails;  // one per result, filled by runRetrieval
+  // Results as you draw: once every figure is labelled, each finished edit
+  // (pen-up, joint dropped) searches again (ui/commands.h searchAsYouDraw).
+  bool resultsAsYouDraw = true;
+  std::uint64_t editCount = 0;         // undoable edits made (not opening a file)
+  std::uint64_t searchedAtEdit = 0;    // editCount the last search as you draw ran for
 
   // --- applied (refined) motion, edited by redrawing (ui/motion_edit.h)
   std::shared_ptr<MotionEditor> motionEditor;  // null until a result is applied

@@ -108,6 +108,7 @@ static void edit(AppState& s, const std::string& label) {
   });
   s.history.record(label, s.doc);
   ++s.docRevision;
+  ++s.editCount;
   s.dirty = true;
   s.autosavedSinceEdit = false;
 }
@@ -325,7 +326,7 @@ bool generateTPoseFromLibrary(AppState& s) {
 void undo(AppState& s) {
   std::string label = s.history.undoLabel();
   if (s.history.undo(s.doc)) {
-    ++s.docRevision;
+    ++s.docRevision, ++s.editCount;
     s.dirty = true, s.autosavedSinceEdit = false;
     postMessage(s, Message::info, "Undid " + label);
   }
@@ -333,7 +334,7 @@ void undo(AppState& s) {
 void redo(AppState& s) {
   std::string label = s.history.redoLabel();
   if (s.history.redo(s.doc)) {
-    ++s.docRevision;
+    ++s.docRevision, ++s.editCount;
     s.dirty = true, s.autosavedSinceEdit = false;
     postMessage(s, Message::info, "Redid " + label);
   }
@@ -722,6 +723,14 @@ void startRetrieval(AppState& s) {
     j->done.store(true, std::memory_order_release);
   });
   s.retrievalJob = std::move(job);
+}
+
+void searchAsYouDraw(AppState& s) {
+  if (!s.resultsAsYouDraw || !s.retrieve || s.editCount == s.searchedAtEdit) return;
+  if (s.penDown || s.draggingJoint || s.retrievalJob || motionApplied(s) || s.tab != SideTab::sketch) return;
+  if (!missingForSearch(s.doc).empty()) return;  // (and no "still needs" word: Find motion says it when pressed)
+  s.searchedAtEdit = s.editCount;
+  startRetrieval(s);
 }
 
 void cancelRetrieval(AppState& s) {

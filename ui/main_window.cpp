@@ -205,6 +205,7 @@ float splitter(const char* id, float x, float y, float h) {
 
 void drawMainWindow(AppState& s, Layout& layout) {
   updateMotionEdit(s);
+  searchAsYouDraw(s);
   handleShortcuts(s);
   drawMenuBar(s);
   ImGuiIO& io = ImGui::GetIO();

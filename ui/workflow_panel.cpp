@@ -368,6 +368,12 @@ void drawWorkflow(AppState& s) {
             startRetrieval(s);
           }
           findMotionApplyControls(s);
+          if (!motionApplied(s)) {
+            ImGui::Checkbox("Results as you draw", &s.resultsAsYouDraw);
+            if (ImGui::IsItemHovered())
+              ImGui::SetTooltip("Once every figure is labelled, search again after each stroke or joint drag;\n"
+                                "the best segment shows in the 3D view. Apply stays yours to press.");
+          }
           if (const std::string missing = missingForSearch(s.doc); !missing.empty()) {
             ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1, 0.8f, 0.45f, 1));
             ImGui::TextWrapped("%s", missing.c_str());

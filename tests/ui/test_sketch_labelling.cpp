@@ -61,8 +61,10 @@ Figure drawn(const Figure& truth, int style, std::mt19937& rng) {
     s.push_back(circle(at(J::head), headR));
   } else {  // a body line, one stroke across both arms, one down both legs
     s.push_back(line({at(J::neck), at(J::spine), at(J::root)}));
-    s.push_back(line({at(J::r_wrist), at(J::r_elbow), at(J::r_shoulder), at(J::l_shoulder), at(J::l_elbow), at(J::l_wrist)}));
-    s.push_back(line({at(J::l_ankle), at(J::l_knee), at(J::l_hip), at(J::root), at(J::r_hip), at(J::r_knee), at(J::r_ankle)}));
+    s.push_back(
+        line({at(J::r_wrist), at(J::r_elbow), at(J::r_shoulder), at(J::l_shoulder), at(J::l_elbow), at(J::l_wrist)}));
+    s.push_back(
+        line({at(J::l_ankle), at(J::l_knee), at(J::l_hip), at(J::root), at(J::r_hip), at(J::r_knee), at(J::r_ankle)}));
     s.push_back(circle(at(J::head), headR, style == 3 ? 1.25 : 1.0));
   }
   const double jitter = style >= 2 ? 1.2 : 0, overshoot = style >= 2 ? 5 : 0;
@@ -89,7 +91,8 @@ std::vector<Figure> truths() {
   out.push_back(base(600, 1.6));
   Figure hang = base(300, 1.2);  // arms hanging, elbows bent a little outwards
   auto put = [&](Figure& f, J j, Vec2 rel) { f.set(j, f.at(J::root) + rel * 1.2); };
-  put(hang, J::l_elbow, {60, -70}), put(hang, J::l_wrist, {68, 0}), put(hang, J::r_elbow, {-60, -70}), put(hang, J::r_wrist, {-68, 0});
+  put(hang, J::l_elbow, {60, -70}), put(hang, J::l_wrist, {68, 0}), put(hang, J::r_elbow, {-60, -70}),
+      put(hang, J::r_wrist, {-68, 0});
   out.push_back(hang);
   Figure up = base(400, 1.0);  // one arm raised, one bent on the hip
   put(up, J::l_elbow, {85 / 1.2, -150 / 1.2}), put(up, J::l_wrist, {120 / 1.2, -215 / 1.2});
@@ -137,9 +140,9 @@ TEST(StrokeLabelling, ProposesEveryJointOfAStickFigureInSeveralStyles) {
       two += s.wrong <= 2;
       for (int j = 0; j < kRequiredSketchJoints; ++j)
         if (l.joints[j] && length(*l.joints[j] - *ts[t].joints[j]) > 10)
-          std::printf("  %s fig %zu: %s off by %.0f px%s (%.0f,%.0f vs %.0f,%.0f)\n", styles[style], t, sketchJointName(j),
-                      length(*l.joints[j] - *ts[t].joints[j]), l.uncertain[j] ? " (flagged)" : "", l.joints[j]->x,
-                      l.joints[j]->y, ts[t].joints[j]->x, ts[t].joints[j]->y);
+          std::printf("  %s fig %zu: %s off by %.0f px%s (%.0f,%.0f vs %.0f,%.0f)\n", styles[style], t,
+                      sketchJointName(j), length(*l.joints[j] - *ts[t].joints[j]), l.uncertain[j] ? " (flagged)" : "",
+                      l.joints[j]->x, l.joints[j]->y, ts[t].joints[j]->x, ts[t].joints[j]->y);
     }
     std::printf("style %-34s %3d / %3d joints within 10 px (%.0f%%); %d of %zu figures with at most 2 to correct\n",
                 styles[style], st.within, st.total, 100.0 * st.within / st.total, two, ts.size());

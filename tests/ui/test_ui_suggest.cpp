@@ -45,7 +45,8 @@ TEST(UiSuggest, TheTPoseIsLabelledFromItsStrokes) {
   EXPECT_NEAR(s.doc.tpose.at(SketchJoint::l_wrist).x, 470, 6);
   EXPECT_NEAR(s.doc.tpose.at(SketchJoint::r_wrist).x, 130, 6);
   EXPECT_NEAR(s.doc.tpose.at(SketchJoint::l_ankle).y, 700, 6);
-  EXPECT_GT(s.doc.tpose.at(SketchJoint::l_ankle).x, s.doc.tpose.at(SketchJoint::r_ankle).x) << "the character's left on the right";
+  EXPECT_GT(s.doc.tpose.at(SketchJoint::l_ankle).x, s.doc.tpose.at(SketchJoint::r_ankle).x)
+      << "the character's left on the right";
   EXPECT_NEAR(s.doc.tpose.at(SketchJoint::root).y, 500, 8);
   EXPECT_NEAR(s.doc.tpose.at(SketchJoint::head).y, 280, 8);
   // The posture from the T-pose's proportions; arms hanging on their strokes, not level in mid-air.
@@ -78,4 +79,48 @@ TEST(UiSuggest, AFigureThatDoesNotReadSaysWhyAndGuessesAreMarked) {
   setJoint(s, Layer::tpose, SketchJoint::head, {200, 50});
   EXPECT_FALSE(s.uncertainJoints[0][int(SketchJoint::head)]);
   EXPECT_FALSE(latestMessage(s, stepTopic(WorkflowStep::labels))) << "placing a joint answers the message";
+}
+
+#include <atomic>
+#include <thread>
+
+// Results as you draw: a finished edit of a complete sketch searches again
+// on the worker; opening a file, an incomplete sketch or a held pen do not.
+TEST(UiSuggest, ResultsRefreshAfterEachEditOnceTheSketchIsComplete) {
+  AppState s;
+  std::atomic<int> calls{0};
+  s.retrieve = [&calls](const SketchDocument&) -> Expected<std::vector<RetrievalResult>> {
+    ++calls;
+    RetrievalResult r;
+    r.score = 2.5;
+    return std::vector<RetrievalResult>{r};
+  };
+  auto settle = [&] {
+    searchAsYouDraw(s);
+    while (s.retrievalJob) pollRetrieval(s), std::this_thread::yield();
+  };
+  ASSERT_TRUE(openDocument(s, std::string(MS_UI_TEST_DATA) + "/wave.msketch.json"));
+  settle();
+  EXPECT_EQ(calls.load(), 0) << "opening is not an edit";
+  setLayer(s, Layer::trajectories);
+  stroke(s, {s.doc.initial.at(SketchJoint::head), s.doc.initial.at(SketchJoint::head) + Vec2{80, -40}});
+  s.penDown = true;
+  searchAsYouDraw(s);
+  EXPECT_FALSE(s.retrievalJob) << "not while the pen is down";
+  s.penDown = false;
+  settle();
+  EXPECT_EQ(calls.load(), 1);
+  ASSERT_EQ(s.results.size(), 1u);
+  settle();
+  EXPECT_EQ(calls.load(), 1) << "once per edit";
+  setJoint(s, Layer::initial, SketchJoint::l_wrist, s.doc.initial.at(SketchJoint::l_wrist) + Vec2{5, 5}, "Move joint");
+  settle();
+  EXPECT_EQ(calls.load(), 2) << "a joint dropped elsewhere searches again";
+  clearJoint(s, Layer::closing, SketchJoint::head);
+  settle();
+  EXPECT_EQ(calls.load(), 2) << "an incomplete sketch is not searched";
+  s.resultsAsYouDraw = false;
+  undo(s);
+  settle();
+  EXPECT_EQ(calls.load(), 2) << "off: only Find motion searches";
 }
