@@ -4,6 +4,7 @@
 // Canvas pixels have y down; the 3D view is Y up in file units (cm).
 #pragma once
 
+#include <array>
 #include <atomic>
 #include <cstdint>
 #include <deque>
@@ -148,17 +149,33 @@ class LayerCache {
   virtual void* get(std::uint64_t key, Vec2 origin, Vec2 size, const std::function<void(void* drawList)>& fill) = 0;
 };
 
-// The Open / Save-as dialog (ui/file_dialog.cpp).
+// The Open / Save-as / Export dialog (ui/file_dialog.cpp).
 struct FileBrowser {
   bool open = false, shown = false, saving = false;
+  bool exporting = false;  // Export: lists *.png, *.exr, *.bvh, *.gltf, *.glb; the name's ending picks the format
   std::string folder, name;  // the folder listed, the file name typed or picked
   std::string listedFolder, listError;
   std::vector<std::string> dirs, files;  // sorted; files are *.msketch.json
 };
 
+struct AppState;
+
 struct Message {
   enum Tier { info, warning, error } tier = info;
   std::string text;
+  // What the message is about, so it goes when that changes: "" = the
+  // status line only; a step's topic (messageTopic) shows it in that step
+  // of the Sketch tab, and changing step or fixing the condition clears it.
+  std::string topic;
+};
+
+// An action that replaces the document (New, Open, Quit) waiting for the
+// user's answer because the sketch has unsaved changes (ui/commands.h
+// replaceDocument): Save / Discard / Cancel.
+struct PendingReplace {
+  std::string what;  // e.g. "opening wave.msketch.json", for the prompt
+  std::function<void(AppState&)> run;
+  bool awaitingSave = false;  // Save chosen with no file yet: runs once the Save-as dialog saved
 };
 
 struct AppState {
@@ -168,7 +185,15 @@ struct AppState {
   std::uint64_t docRevision = 0;  // bumped by every change of doc (edits, undo, open)
   std::string documentPath;  // "" = never saved
   std::string savePath;      // default target of Save when documentPath is empty (--save-path)
-  bool dirty = false;
+  bool dirty = false;  // changed since the last autosave / save (drives autosave; "unsaved" is hasUnsavedChanges)
+  // The saved file's content: a hash of the sketch as serialized and of the
+  // motion saved with it, at the last open, save or New (a new sketch: an
+  // empty one). Unsaved = the document differs from it (undo back = saved).
+  std::uint64_t savedContentHash = 0;
+  bool savedContentKnown = false;
+  std::uint64_t unsavedCheckedRevision = ~0ull, unsavedCheckedMotion = 0;  // cache of hasUnsavedChanges
+  bool unsavedCached = false;
+  std::optional<PendingReplace> pendingReplace;  // waiting for Save / Discard / Cancel
   std::optional<std::string> documentError;  // why the last open failed (shown in the window)
 
   // --- recovery
@@ -194,6 +219,9 @@ struct AppState {
   bool penDown = false;            // mouse button / pen tip currently held on the canvas
   bool eraseRecorded = false;      // this eraser drag already has its undo step
   SketchJoint labelJoint = SketchJoint::root;  // the joint the label tool places next
+  // Joints Suggest placed as guesses to check, per figure (tpose, initial,
+  // closing); cleared when the user places or drags the joint.
+  std::array<std::array<bool, kSketchJointCount>, 3> uncertainJoints{};
   std::optional<SketchJoint> draggingJoint;
   std::optional<int> draggingTrajectory;
   bool canvasHovered = false;
@@ -232,6 +260,11 @@ struct AppState {
   std::vector<RetrievalResult> results;
   int chosenResult = -1;
   std::vector<ResultThumbnail> resultThumbnails;  // one per result, filled by runRetrieval
+  // Results as you draw: once every figure is labelled, each finished edit
+  // (pen-up, joint dropped) searches again (ui/commands.h searchAsYouDraw).
+  bool resultsAsYouDraw = true;
+  std::uint64_t editCount = 0;         // undoable edits made (not opening a file)
+  std::uint64_t searchedAtEdit = 0;    // editCount the last search as you draw ran for
 
   // --- applied (refined) motion, edited by redrawing (ui/motion_edit.h)
   std::shared_ptr<MotionEditor> motionEditor;  // null until a result is applied
@@ -258,9 +291,8 @@ struct AppState {
   std::vector<Message> messages;  // newest last; the status bar shows the last
   bool quitRequested = false;     // window close asked; may prompt
   bool quitConfirmed = false;
-  bool showSavePrompt = false, showOpenPrompt = false, showExportPrompt = false;
-  std::string pathInput;          // text of the export prompt
-  FileBrowser browser;            // Open / Save-as
+  bool showSavePrompt = false, showOpenPrompt = false;
+  FileBrowser browser;            // Open / Save-as / Export
   std::string pendingScreenshot;  // whole-window PNG, written by app/ after the frame
   std::string pendingCanvasPng;   // canvas-only PNG (File > Export canvas), written by app/ after the frame
   std::string lastExport;

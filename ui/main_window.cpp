@@ -21,41 +21,22 @@ void place(float x, float y, float w, float h) {
   ImGui::SetNextWindowSize(ImVec2(std::max(w, 10.f), std::max(h, 10.f)));
 }
 
-bool pathPrompt(const char* id, const char* what, AppState& s, bool* open) {
-  bool done = false;
-  if (*open) ImGui::OpenPopup(id);
-  if (ImGui::BeginPopupModal(id, nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
-    ImGui::TextUnformatted(what);
-    char buf[1024];
-    std::snprintf(buf, sizeof buf, "%s", s.pathInput.c_str());
-    ImGui::SetNextItemWidth(520);
-    if (ImGui::IsWindowAppearing()) ImGui::SetKeyboardFocusHere();
-    bool enter = ImGui::InputText("##path", buf, sizeof buf, ImGuiInputTextFlags_EnterReturnsTrue);
-    s.pathInput = buf;
-    if (ImGui::Button("OK", ImVec2(100, 0)) || enter) done = true, *open = false, ImGui::CloseCurrentPopup();
-    ImGui::SameLine();
-    if (ImGui::Button("Cancel", ImVec2(100, 0)) || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape)))
-      *open = false, ImGui::CloseCurrentPopup();
-    ImGui::EndPopup();
-  }
-  return done && !s.pathInput.empty();
-}
 }  // namespace
 
 void drawMenuBar(AppState& s) {
   if (!ImGui::BeginMainMenuBar()) return;
   if (ImGui::BeginMenu("File")) {
-    if (ImGui::MenuItem("New", "Ctrl+N")) newDocument(s);
-    if (ImGui::MenuItem("Open...", "Ctrl+O")) s.showOpenPrompt = true, s.pathInput = s.documentPath;
+    if (ImGui::MenuItem("New", "Ctrl+N")) requestNew(s);
+    if (ImGui::MenuItem("Open...", "Ctrl+O")) s.showOpenPrompt = true;
     if (ImGui::MenuItem("Save", "Ctrl+S")) saveDocument(s, "");
-    if (ImGui::MenuItem("Save As...", "Ctrl+Shift+S")) s.showSavePrompt = true, s.pathInput = s.documentPath;
+    if (ImGui::MenuItem("Save As...", "Ctrl+Shift+S")) s.showSavePrompt = true;
     ImGui::Separator();
-    if (ImGui::MenuItem("Export canvas PNG...")) s.showExportPrompt = true, s.pathInput = "canvas.png";
-    if (ImGui::MenuItem("Export 3D view EXR...")) s.showExportPrompt = true, s.pathInput = "view.exr";
+    if (ImGui::MenuItem("Export canvas PNG...")) openExportBrowser(s, "canvas.png");
+    if (ImGui::MenuItem("Export 3D view EXR...")) openExportBrowser(s, "view.exr");
     if (ImGui::MenuItem("Export refined motion (BVH / glTF)...", nullptr, false, motionApplied(s)))
-      s.showExportPrompt = true, s.pathInput = "refined.bvh";
+      openExportBrowser(s, "refined.bvh");
     ImGui::Separator();
-    if (ImGui::MenuItem("Quit", "Ctrl+Q")) s.quitRequested = true;
+    if (ImGui::MenuItem("Quit", "Ctrl+Q")) requestQuit(s);
     ImGui::EndMenu();
   }
   if (ImGui::BeginMenu("Edit")) {
@@ -72,7 +53,7 @@ void drawMenuBar(AppState& s) {
     if (ImGui::MenuItem("Rotate canvas 15 deg")) s.canvas.rotationDegrees += 15;
     ImGui::EndMenu();
   }
-  std::string title = (s.documentPath.empty() ? std::string("untitled sketch") : s.documentPath) + (s.dirty ? "  *" : "");
+  std::string title = (s.documentPath.empty() ? std::string("untitled sketch") : s.documentPath) + (hasUnsavedChanges(s) ? "  *" : "");
   float w = ImGui::CalcTextSize(title.c_str()).x;
   ImGui::SameLine(std::max(ImGui::GetWindowWidth() - w - 20, 300.0f));
   ImGui::TextDisabled("%s", title.c_str());
@@ -119,12 +100,17 @@ void handleShortcuts(AppState& s) {
       if (k.key == kKeyEscape) discardRecovery(s);
       continue;
     }
+    if (s.pendingReplace && !s.pendingReplace->awaitingSave && !k.ctrl) {  // the unsaved-changes prompt
+      if (k.key == kKeyEnter) resolvePendingReplace(s, UnsavedChoice::save);
+      if (k.key == kKeyEscape) resolvePendingReplace(s, UnsavedChoice::cancel);
+      continue;
+    }
     if (k.ctrl) {
-      if (k.key == 'S' && k.shift) s.showSavePrompt = true, s.pathInput = s.documentPath;
+      if (k.key == 'S' && k.shift) s.showSavePrompt = true;
       else if (k.key == 'S') saveDocument(s, "");
-      if (k.key == 'O') s.showOpenPrompt = true, s.pathInput = s.documentPath;
-      if (k.key == 'N') newDocument(s);
-      if (k.key == 'Q') s.quitRequested = true;
+      if (k.key == 'O') s.showOpenPrompt = true;
+      if (k.key == 'N') requestNew(s);
+      if (k.key == 'Q') requestQuit(s);
       if (k.key == 'Z') k.shift ? redo(s) : undo(s);
       if (k.key == 'Y') redo(s);
       continue;
@@ -149,30 +135,44 @@ void drawPrompts(AppState& s) {
     if (!s.recoveryOffer) ImGui::CloseCurrentPopup();
     ImGui::EndPopup();
   }
-  if (s.quitRequested && !s.dirty) s.quitConfirmed = true;
-  if (s.quitRequested && s.dirty && !s.quitConfirmed) ImGui::OpenPopup("Unsaved changes");
+  // The window's close button asks like Ctrl+Q.
+  if (s.quitRequested && !s.quitConfirmed && !s.pendingReplace) requestQuit(s);
+  // Saved meanwhile (Ctrl+S at the prompt): the question no longer applies.
+  if (s.pendingReplace && !s.pendingReplace->awaitingSave && !hasUnsavedChanges(s))
+    resolvePendingReplace(s, UnsavedChoice::discard);
+  // Save chosen without a file, and the Save-as dialog closed without saving: nothing happens.
+  if (s.pendingReplace && s.pendingReplace->awaitingSave && !s.showSavePrompt && !s.browser.open && !s.browser.shown)
+    resolvePendingReplace(s, UnsavedChoice::cancel);
+  if (s.pendingReplace && !s.pendingReplace->awaitingSave) ImGui::OpenPopup("Unsaved changes");
   if (ImGui::BeginPopupModal("Unsaved changes", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
-    ImGui::Text("The sketch has changes that are not saved.");
-    if (ImGui::Button("Save and quit", ImVec2(140, 0))) {
-      if (saveDocument(s, "")) s.quitConfirmed = true;
+    if (!s.pendingReplace || s.pendingReplace->awaitingSave) {
       ImGui::CloseCurrentPopup();
+    } else {
+      ImGui::Text("The sketch has changes that are not saved.");
+      ImGui::Text("Save them before %s?", s.pendingReplace->what.c_str());
+      ImGui::Spacing();
+      if (ImGui::Button("Save (Enter)", ImVec2(130, 0))) resolvePendingReplace(s, UnsavedChoice::save);
+      ImGui::SameLine();
+      if (ImGui::Button("Discard changes", ImVec2(150, 0))) resolvePendingReplace(s, UnsavedChoice::discard);
+      ImGui::SameLine();
+      if (ImGui::Button("Cancel (Esc)", ImVec2(120, 0))) resolvePendingReplace(s, UnsavedChoice::cancel);
+      if (!s.pendingReplace || s.pendingReplace->awaitingSave) ImGui::CloseCurrentPopup();
     }
-    ImGui::SameLine();
-    if (ImGui::Button("Quit without saving", ImVec2(170, 0))) s.quitConfirmed = true, ImGui::CloseCurrentPopup();
-    ImGui::SameLine();
-    if (ImGui::Button("Cancel", ImVec2(100, 0))) s.quitRequested = false, ImGui::CloseCurrentPopup();
     ImGui::EndPopup();
   }
   if (s.showOpenPrompt || s.showSavePrompt) openFileBrowser(s, s.showSavePrompt), s.showOpenPrompt = s.showSavePrompt = false;
-  if (auto path = drawFileBrowser(s)) s.browser.saving ? (void)saveDocument(s, *path) : (void)openDocument(s, *path);
-  if (pathPrompt("Export",
-                 "Export to (.png = the canvas, .exr = the 3D view with Z and joint ids, .bvh / .gltf / .glb = the "
-                 "refined motion):",
-                 s, &s.showExportPrompt)) {
-    const std::string& p = s.pathInput;
-    if (p.size() > 4 && p.substr(p.size() - 4) == ".exr") exportViewportExr(s, p, 960, 720);
-    else if ((p.size() > 4 && p.substr(p.size() - 4) == ".bvh") || isGltfPath(p)) exportMotion(s, p);
-    else s.pendingCanvasPng = p;
+  if (auto path = drawFileBrowser(s)) {
+    const std::string& p = *path;
+    auto endsWith = [&](const char* e) { return p.size() > 4 && p.substr(p.size() - 4) == e; };
+    if (s.browser.exporting) {
+      if (endsWith(".exr")) exportViewportExr(s, p, 960, 720);
+      else if (endsWith(".bvh") || isGltfPath(p)) exportMotion(s, p);
+      else s.pendingCanvasPng = p;
+    } else if (s.browser.saving) {
+      saveDocument(s, p);
+    } else {
+      requestOpen(s, p);
+    }
   }
 }
 
@@ -205,13 +205,15 @@ float splitter(const char* id, float x, float y, float h) {
 
 void drawMainWindow(AppState& s, Layout& layout) {
   updateMotionEdit(s);
+  searchAsYouDraw(s);
   handleShortcuts(s);
   drawMenuBar(s);
   ImGuiIO& io = ImGui::GetIO();
   float top = ImGui::GetFrameHeight();
   float statusH = ImGui::GetFrameHeightWithSpacing() + 6;
   float W = io.DisplaySize.x, H = io.DisplaySize.y - top - statusH;
-  float left = std::clamp(layout.leftWidth * layout.uiScale, 200.0f, W * 0.45f);
+  // A narrow window (1024 px) gives the canvas and 3D view their share first.
+  float left = std::clamp(layout.leftWidth * layout.uiScale, 200.0f, std::max(W * (W < 1400 ? 0.3f : 0.45f), 200.0f));
   float rest = W - left;
   float right = std::clamp(rest * layout.rightFraction, 200.0f, rest * 0.6f);
   float centre = rest - right;

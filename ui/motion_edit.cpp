@@ -57,6 +57,7 @@ struct MotionEditor {
   int framesWhileRefining = 0;         // UI frames drawn while the job ran
   double longestFrameGapMs = 0;        // longest time between two of them
   std::chrono::steady_clock::time_point lastFrame;
+  std::chrono::steady_clock::time_point jobStarted;  // of the running job
 
   ~MotionEditor() {
     if (worker.joinable()) worker.join();
@@ -89,6 +90,7 @@ void startJob(MotionEditor& e, const SketchDocument& doc, std::uint64_t key) {
   e.framesWhileRefining = 0;
   e.longestFrameGapMs = 0;
   e.lastFrame = std::chrono::steady_clock::now();
+  e.jobStarted = e.lastFrame;
   // An edit of the shown motion (refine/redraw.h, refineEdit): the lines keep
   // their timing where the document changed nothing of them, and the motion
   // stays where no line was re-timed. Not after the options changed: the
@@ -293,6 +295,19 @@ std::shared_ptr<const SavedMotion> motionToSave(const AppState& s) {
   return s.savedMotion;
 }
 
+std::uint64_t motionToSaveIdentity(const AppState& s) {
+  if (s.motionEditor && s.motionEditor->hasShown) {
+    const MotionEditor& e = *s.motionEditor;
+    std::uint64_t h = 1469598103934665603ull;
+    for (double v : {double(e.clipIndex), double(e.startFrame), double(e.endFrame), double(e.mirrored), e.shownLowPassHz,
+                     double(refinementKey(e.session.current.sketch))})
+      mix(h, v);
+    return h | 1;
+  }
+  if (!s.savedMotion) return 0;
+  return std::uint64_t(reinterpret_cast<std::uintptr_t>(s.savedMotion.get())) | 1;
+}
+
 SketchDocument documentToSave(const AppState& s) {
   SketchDocument d = s.doc;
   d.extras = extrasWithSavedMotion(d.extras, motionToSave(s).get());
@@ -312,7 +327,11 @@ void takeSavedMotionOf(AppState& s, SketchDocument& doc, const std::string& file
 }
 
 void updateMotionEdit(AppState& s) {
-  if (s.savedMotion && !s.savedMotionTried && !s.clips.empty() && s.roles) showSavedMotion(s);
+  if (s.savedMotion && !s.savedMotionTried && !s.clips.empty() && s.roles) {
+    const bool wasSaved = !hasUnsavedChanges(s);
+    showSavedMotion(s);  // the motion read with the sketch, shown: still the saved file's content
+    if (wasSaved) markDocumentSaved(s);
+  }
   std::erase_if(s.retiredEditors, [](const auto& e) { return e->job->done.load(std::memory_order_acquire); });
   if (!s.motionEditor) return;
   MotionEditor& e = *s.motionEditor;
@@ -400,6 +419,8 @@ MotionEditInfo motionEditInfo(const AppState& s) {
   const MotionEditor& e = *s.motionEditor;
   info.applied = true;
   info.refining = e.job != nullptr;
+  if (e.job)
+    info.refiningSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - e.jobStarted).count();
   info.refinements = e.refinements;
   info.lastRefineMs = e.lastRefineMs;
   if (e.hasShown) {

@@ -49,6 +49,11 @@ void finishMotionEdit(AppState& s);
 // shown refined motion, else the one read with the sketch and not restored
 // (AppState::savedMotion); null when there is none.
 std::shared_ptr<const SavedMotion> motionToSave(const AppState& s);
+// What identifies the motion saving would write (0 = none): the shown
+// refined motion's clip, range, cleanup and the sketch it was refined for,
+// or the one read with the sketch and not restored. For telling unsaved
+// changes without serializing the motion.
+std::uint64_t motionToSaveIdentity(const AppState& s);
 // The sketch document as saving writes it: s.doc with its "motion".
 SketchDocument documentToSave(const AppState& s);
 // Takes the saved motion out of a document just read (it is not part of the
@@ -64,6 +69,7 @@ bool exportMotion(AppState& s, const std::string& path);
 struct MotionEditInfo {
   bool applied = false, refining = false;
   bool shown = false;            // a refined motion is shown (refined, or opened with the sketch)
+  double refiningSeconds = 0;    // how long the running refinement has run
   int refinements = 0;           // completed refinements since applying
   double lastRefineMs = 0;       // wall time of the last one
   double initialErrorPx = 0, closingErrorPx = 0, trajectoryErrorPx = 0;
