@@ -34,9 +34,9 @@ double msSince(Clock::time_point t) { return std::chrono::duration<double, std::
 // ---------------------------------------------------------------- 1. sketch
 
 struct SketchSide {
-  double scale = 1;  // canvas pixels per file unit
+  double scale = 1;           // canvas pixels per file unit
   double canvasWidth = 1600;  // pixels
-  double figureHeight = 1;  // T-pose bounding-box height, pixels
+  double figureHeight = 1;    // T-pose bounding-box height, pixels
   PostureWeights weights;
   double trajectoryThreshold = 0.7;
   std::array<PelvisRecovery, 2> recovery;  // initial, closing
@@ -46,13 +46,14 @@ struct SketchSide {
   // The 16 joints relative to their centroid, view coordinates divided by the scale (file units).
   std::array<std::array<float, kPostureJoints>, 2> relX, relY;
   std::array<Vec2, 2> centroidCanvas;
-  Vec2 resultAnchor;  // canvas: the initial figure's joint centroid as drawn (results' cameras put the start frame's there)
+  Vec2 resultAnchor;  // canvas: the initial figure's joint centroid as drawn (results' cameras put the start frame's
+                      // there)
   // The 15 posture bones (child - parent), view coordinates divided by the scale (file units).
   std::array<std::array<Vec2, kPostureBones>, 2> bone;
   // The coarse joints (posture_kernel.h) about their own centroid, file units.
   std::array<std::array<float, kCoarseJointCount>, 2> coarseX, coarseY;
   struct Line {
-    int joint = 0;  // posture joint 0..15 (toes follow their ankle)
+    int joint = 0;             // posture joint 0..15 (toes follow their ankle)
     std::vector<Vec2> points;  // canvas pixels, median-filtered
   };
   std::vector<Line> lines;
@@ -71,17 +72,20 @@ std::optional<Error> checkCanvas(const SketchDocument& d, const std::string& fil
                   d.canvasHeight);
     return std::string(buf);
   };
-  const std::pair<const char*, const Figure*> figs[] = {{"tpose", &d.tpose}, {"initial", &d.initial}, {"closing", &d.closing}};
+  const std::pair<const char*, const Figure*> figs[] = {
+      {"tpose", &d.tpose}, {"initial", &d.initial}, {"closing", &d.closing}};
   for (auto [name, fig] : figs)
     for (int j = 0; j < kSketchJointCount; ++j)
       if (fig->joints[j] && farOutsideCanvas(d, fig->joints[j]->x, fig->joints[j]->y))
-        return Error{file, 0, std::string(name) + ".joints." + sketchJointName(j), where(fig->joints[j]->x, fig->joints[j]->y)};
+        return Error{file, 0, std::string(name) + ".joints." + sketchJointName(j),
+                     where(fig->joints[j]->x, fig->joints[j]->y)};
   for (size_t i = 0; i < d.trajectories.size(); ++i)
     for (size_t k = 0; k < d.trajectories[i].points.size(); ++k) {
       const InkPoint& p = d.trajectories[i].points[k];
       if (farOutsideCanvas(d, p.x, p.y))
-        return Error{file, 0, "trajectories[" + std::to_string(i) + "].points[" + std::to_string(k) + "] (" +
-                                  sketchJointName(d.trajectories[i].joint) + ")",
+        return Error{file, 0,
+                     "trajectories[" + std::to_string(i) + "].points[" + std::to_string(k) + "] (" +
+                         sketchJointName(d.trajectories[i].joint) + ")",
                      where(p.x, p.y)};
     }
   return std::nullopt;
@@ -103,7 +107,8 @@ Expected<SketchSide> prepareSketch(const SketchDocument& d, const std::array<dou
   s.scale = *scale;
   s.canvasWidth = d.canvasWidth;
   double minY = 1e300, maxY = -1e300;
-  for (int j = 0; j < kPostureJoints; ++j) minY = std::min(minY, d.tpose.at(SketchJoint(j)).y), maxY = std::max(maxY, d.tpose.at(SketchJoint(j)).y);
+  for (int j = 0; j < kPostureJoints; ++j)
+    minY = std::min(minY, d.tpose.at(SketchJoint(j)).y), maxY = std::max(maxY, d.tpose.at(SketchJoint(j)).y);
   s.figureHeight = std::max(1.0, maxY - minY);
   const auto& sw = d.settings.postureWeights;
   s.weights = o.weights ? *o.weights : PostureWeights{sw[0], sw[1], sw[2]};
@@ -112,17 +117,21 @@ Expected<SketchSide> prepareSketch(const SketchDocument& d, const std::array<dou
   auto tposeView = figureView(d.tpose);
   std::array<double, 15> tposeLengths;
   const auto& bones = sketchBones();
-  for (int b = 0; b < 15; ++b) tposeLengths[b] = length(tposeView[int(bones[b].second)] - tposeView[int(bones[b].first)]);
+  for (int b = 0; b < 15; ++b)
+    tposeLengths[b] = length(tposeView[int(bones[b].second)] - tposeView[int(bones[b].first)]);
   for (int k = 0; k < 2; ++k) {
     const Figure& f = figureOf(d, k);
     auto rec = recoverFigureNormals(f, tpl, pivot);
     if (!rec) {
       Error e = rec.error();
-      e.file = file, e.field = std::string(figureName(k)) + ".joints." + (pivot == PelvisPivot::root ? "root" : "spine");
+      e.file = file,
+      e.field = std::string(figureName(k)) + ".joints." + (pivot == PelvisPivot::root ? "root" : "spine");
       return e;
     }
-    if (rec->clamped) notes.push_back(std::string(figureName(k)) + ": pelvis foreshortened past the T-pose; depth clamped to 0");
-    if (rec->edgeOn) notes.push_back(std::string(figureName(k)) + ": pelvis plane seen edge-on; the two normals nearly agree");
+    if (rec->clamped)
+      notes.push_back(std::string(figureName(k)) + ": pelvis foreshortened past the T-pose; depth clamped to 0");
+    if (rec->edgeOn)
+      notes.push_back(std::string(figureName(k)) + ": pelvis plane seen edge-on; the two normals nearly agree");
     s.recovery[k] = *rec;
     auto view = figureView(f);
     s.features[k] = postureFeatures(view, tposeLengths);
@@ -146,7 +155,9 @@ Expected<SketchSide> prepareSketch(const SketchDocument& d, const std::array<dou
   for (const Trajectory& t : d.trajectories) {
     SketchSide::Line line;
     int j = int(t.joint);
-    line.joint = j == int(SketchJoint::l_toe) ? int(SketchJoint::l_ankle) : j == int(SketchJoint::r_toe) ? int(SketchJoint::r_ankle) : j;
+    line.joint = j == int(SketchJoint::l_toe)   ? int(SketchJoint::l_ankle)
+                 : j == int(SketchJoint::r_toe) ? int(SketchJoint::r_ankle)
+                                                : j;
     std::vector<Vec2> raw;
     for (const InkPoint& p : t.points) raw.push_back({p.x, p.y});
     line.points = medianFilter(raw, o.medianWindow);
@@ -209,7 +220,8 @@ double clipScale(const SketchSide& s, const StoredClip& c, const std::array<doub
 
 // Canvas path of a posture joint over store frames [g0, g1] under a camera,
 // every `step` frames (and the last one).
-std::vector<Vec2> projectedPath(const PostureStore& st, int joint, int g0, int g1, const SketchCamera& cam, int step = 1) {
+std::vector<Vec2> projectedPath(const PostureStore& st, int joint, int g0, int g1, const SketchCamera& cam,
+                                int step = 1) {
   std::vector<Vec2> out;
   out.reserve((g1 - g0) / step + 2);
   for (int g = g0; g <= g1; g += step) out.push_back(cam.project(st.worldJoint(g, joint)));
@@ -230,7 +242,8 @@ double trimmedMean(std::array<double, N>& v, int trim) {
 
 // Mean distance (pixels) between the sketched joints and the projected ones,
 // both about their centroids, as a percentage of the T-pose figure's height.
-double centroidOffset(const std::array<Vec2, kPostureJoints>& p, double scale, const SketchSide& s, int fig, int trim = 0) {
+double centroidOffset(const std::array<Vec2, kPostureJoints>& p, double scale, const SketchSide& s, int fig,
+                      int trim = 0) {
   Vec2 mean{0, 0};
   for (const Vec2& q : p) mean = mean + q * (1.0 / kPostureJoints);
   std::array<double, kPostureJoints> d;
@@ -392,7 +405,8 @@ std::vector<RetrievalResult> retrievePaper(const PostureStore& st, const std::ar
     const int k = which[0][cd.gi];
     Vec3 n = s.recovery[0].normals[k];
     Quat worldToView = conjugate(alignmentRotation(n, normalOf(st, cd.gi)));
-    SketchCamera cam = anchoredCamera(worldToView, clipScale(s, clip, meanBones), st.rootPosition(cd.gi), s.rootCanvas[0]);
+    SketchCamera cam =
+        anchoredCamera(worldToView, clipScale(s, clip, meanBones), st.rootPosition(cd.gi), s.rootCanvas[0]);
     double sim = 1;
     bool ok = true;
     for (size_t l = 0; l < s.lines.size() && ok; ++l) {
@@ -427,254 +441,293 @@ struct Scored {
   std::optional<SketchCamera> fitCamera;  // the re-ranking's camera (step 6), when fitted
 };
 
-std::vector<RetrievalResult> retrieveImproved(const PostureStore& st, const std::array<double, 15>& meanBones,
-                                              const std::vector<const SketchSide*>& sides, const RetrievalOptions& o,
-                                              RetrievalStats& stats) {
-  auto t0 = Clock::now();
-  const int N = st.frames;
-  // Side m = 0: the drawing; m = 1 (when given): its mirror image
-  // (mirror_sketch.h), whose matches are the mirrored clips' matches. Both
-  // sides' candidates compete for the same budgets below, so after the
-  // coarse pass a mirrored search costs little more than one side.
-  const int M = int(sides.size());
-  // Pass A: both figures against every frame under a set of view yaws
-  // relative to the body (every 30 degrees, plus the yaws of the two
-  // recovered pelvis normals), one canonical -> view matrix per yaw for the
-  // whole library; per frame the minimum over the yaws and its yaw.
-  std::array<std::vector<double>, 2> yawSet;
-  const int yaws = o.coarseYaws > 0 ? o.coarseYaws : (N <= 200000 ? 12 : 8);
-  const double elevation0 = o.elevationDegrees * std::numbers::pi / 180;
-  std::array<std::vector<ViewRows>, 2> views;
-  std::array<std::array<std::vector<float>, 2>, 2> dist;  // [side][figure][frame]
-  std::array<std::vector<std::uint8_t>, 2> bestYaw;
-  for (int m = 0; m < M; ++m) {
-    for (int k = 0; k < yaws; ++k) yawSet[m].push_back(k * 2 * std::numbers::pi / yaws);
-    for (int k = 0; k < 2; ++k) yawSet[m].push_back(-normalAngles(sides[m]->recovery[0].normals[k]).beta);
-    for (double y : yawSet[m]) views[m].push_back(viewRows(rotationX(elevation0) * rotationY(y)));
-    bestYaw[m].assign(N, 0);
-    for (int fig = 0; fig < 2; ++fig) dist[m][fig].assign(N, std::numeric_limits<float>::infinity());
-  }
-  // Coarse distances of one figure over store frames [b, e) of one clip,
-  // every `stride`-th frame (the others stay +inf, so local minima fall on
-  // sampled frames).
-  const int stride = o.coarseStride > 0 ? o.coarseStride : (N <= 200000 ? 1 : 2);
-  auto coarse = [&](int m, int fig, int b, int e) {
-    const int n = (e - b + stride - 1) / stride;
-    std::vector<float> best(n);
-    std::vector<std::uint8_t> which(n);
-    coarseDistanceRun(st, b, e, stride, views[m], sides[m]->coarseX[fig], sides[m]->coarseY[fig], best.data(),
-                      which.data());
-    for (int k = 0; k < n; ++k) {
-      dist[m][fig][b + k * stride] = best[k];
-      if (fig == 0) bestYaw[m][b + k * stride] = which[k];
-    }
-  };
-  parallelClips(int(st.clips.size()) * M, o.threads, [&](int cm) {
-    const StoredClip& clip = st.clips[cm / M];
-    coarse(cm % M, 0, clip.firstFrame, clip.firstFrame + clip.frameCount);
-  });
-  long long compared = (long long)M * (N / stride);
+// One query of the default method over the store, in its passes. Side m = 0:
+// the drawing; m = 1 (when given): its mirror image (mirror_sketch.h), whose
+// matches are the mirrored clips' matches. Both sides' candidates compete
+// for the same budgets, so after the coarse pass a mirrored search costs
+// little more than one side.
+class ImprovedSearch {
+ public:
+  ImprovedSearch(const PostureStore& st, const std::array<double, 15>& meanBones,
+                 const std::vector<const SketchSide*>& sides, const RetrievalOptions& o, RetrievalStats& stats)
+      : st_(st),
+        meanBones_(meanBones),
+        sides_(sides),
+        o_(o),
+        stats_(stats),
+        N_(st.frames),
+        M_(int(sides.size())),
+        stride_(o.coarseStride > 0 ? o.coarseStride : (st.frames <= 200000 ? 1 : 2)),
+        radius_(std::max(stride_, o.clusterGapFrames)) {}
 
-  // Pass B: per-clip local minima of the initial distance, the best
-  // `initialCandidates` kept (their refinement and the closing figure's
-  // coarse pass follow in pass C).
-  auto t1 = Clock::now();
-  const int radius = std::max(stride, o.clusterGapFrames);
+  std::vector<RetrievalResult> run() {
+    auto t0 = Clock::now();
+    coarseInitialPass();
+    auto t1 = Clock::now();
+    chooseInitialCandidates();
+    prepareLines();
+    refineInitialViews();
+    pairClosingCandidates();
+    stats_.postureMs = msSince(t0);
+    scoreClosing();
+    scoreTrajectories();
+    std::sort(pairs_.begin(), pairs_.end(), [](const Scored& a, const Scored& b) { return a.score < b.score; });
+    const auto tFit = Clock::now();
+    fitCameras();
+    stats_.rerankMs = msSince(tFit);
+    stats_.segmentMs = msSince(t1);
+    auto t2 = Clock::now();
+    std::vector<RetrievalResult> out = results();
+    stats_.trajectoryMs = msSince(t2);
+    return out;
+  }
+
+ private:
   struct Initial {
     float d;
     int g, m;  // store frame, side
   };
-  std::vector<Initial> initial;
-  for (int m = 0; m < M; ++m)
-    for (const StoredClip& clip : st.clips)
-      for (int g : localMinima(dist[m][0], clip.firstFrame, clip.firstFrame + clip.frameCount, radius))
-        initial.push_back({dist[m][0][g], g, m});
-  stats.initialHits = int(initial.size());
-  if (int(initial.size()) > o.initialCandidates) {
-    std::nth_element(initial.begin(), initial.begin() + o.initialCandidates, initial.end(),
-                     [](const Initial& a, const Initial& b) { return a.d < b.d; });
-    initial.resize(o.initialCandidates);
-  }
-  std::sort(initial.begin(), initial.end(),
-            [](const Initial& a, const Initial& b) { return a.m != b.m ? a.m < b.m : a.g < b.g; });
 
-  // Pass C: one camera per segment. Yaw (around the best yaw of pass A)
-  // and elevation are refined; the start and end frames are both scored
-  // under the same camera.
-  std::vector<std::pair<double, double>> refine;  // (yaw offset, elevation), radians
-  const double deg = std::numbers::pi / 180;
-  for (double dy = -o.yawRefineDegrees; dy <= o.yawRefineDegrees + 1e-9; dy += 10)
-    for (double e : o.elevationRefineDegrees) refine.push_back({dy * deg, e * deg});
-  std::array<std::vector<std::vector<Vec2>>, 2> drawn;
-  std::array<std::vector<std::vector<TurningAngle>>, 2> drawnAngles;
-  for (int m = 0; m < M; ++m)
-    for (const auto& line : sides[m]->lines) {
-      drawn[m].push_back(resampleByArcLength(line.points, o.trajectorySamples));
-      drawnAngles[m].push_back(turningAngles(drawn[m].back()));
+  // Pass A: the initial figure against every frame under a set of view yaws
+  // relative to the body (every 30 degrees, plus the yaws of the two
+  // recovered pelvis normals), one canonical -> view matrix per yaw for the
+  // whole library; per frame the minimum over the yaws and its yaw.
+  void coarseInitialPass() {
+    const int yaws = o_.coarseYaws > 0 ? o_.coarseYaws : (N_ <= 200000 ? 12 : 8);
+    const double elevation0 = o_.elevationDegrees * std::numbers::pi / 180;
+    for (int m = 0; m < M_; ++m) {
+      for (int k = 0; k < yaws; ++k) yawSet_[m].push_back(k * 2 * std::numbers::pi / yaws);
+      for (int k = 0; k < 2; ++k) yawSet_[m].push_back(-normalAngles(sides_[m]->recovery[0].normals[k]).beta);
+      for (double y : yawSet_[m]) views_[m].push_back(viewRows(rotationX(elevation0) * rotationY(y)));
+      bestYaw_[m].assign(N_, 0);
+      for (int fig = 0; fig < 2; ++fig) dist_[m][fig].assign(N_, std::numeric_limits<float>::infinity());
     }
-  // Per initial candidate: Dist of the initial figure under every refined
-  // view, the best few kept; then each of its segments scores the closing
-  // figure under those views and keeps the view with the lowest sum.
-  std::vector<std::vector<std::pair<double, Quat>>> views0(initial.size());
-  // The refined view rotations (elevation, yaw offset) and the coarse yaws,
-  // once per query (no sin / cos per candidate).
-  std::vector<Quat> refineRotations;
-  std::array<std::vector<Quat>, 2> yawRotations;
-  for (auto [dy, e] : refine) refineRotations.push_back(rotationX(e) * rotationY(dy));
-  for (int m = 0; m < M; ++m)
-    for (double y : yawSet[m]) yawRotations[m].push_back(rotationY(y));
-  std::vector<double> initialDistance(initial.size(), std::numeric_limits<double>::infinity());
-  parallelClips(int(initial.size()), o.threads, [&](int ii) {
-    const int gi = initial[ii].g, m = initial[ii].m;
-    const SketchSide& s = *sides[m];
-    const StoredClip& clip = st.clips[st.clipOfFrame(gi)];
-    std::array<double, 15> len;
-    for (int b = 0; b < 15; ++b) len[b] = clip.boneLengths[b];
-    const Quat yaw0 = yawRotations[m][bestYaw[m][gi]];
-    auto& v = views0[ii];
-    const double scale = clipScale(s, clip, meanBones);
-    // The shape terms for every refined view first (cheap); the paper's
-    // Dist (atan2 per bone) only for the best `viewsWithDistance` of them.
-    struct View {
-      double d;
-      Quat canonicalToView;
-      std::array<Vec2, kPostureJoints> proj;
+    parallelClips(int(st_.clips.size()) * M_, o_.threads, [&](int cm) {
+      const StoredClip& clip = st_.clips[cm / M_];
+      coarse(cm % M_, 0, clip.firstFrame, clip.firstFrame + clip.frameCount);
+    });
+    compared_ = (long long)M_ * (N_ / stride_);
+  }
+  // Coarse distances of one figure over store frames [b, e) of one clip,
+  // every stride-th frame (the others stay +inf, so local minima fall on
+  // sampled frames).
+  void coarse(int m, int fig, int b, int e) {
+    const int n = (e - b + stride_ - 1) / stride_;
+    std::vector<float> best(n);
+    std::vector<std::uint8_t> which(n);
+    coarseDistanceRun(st_, b, e, stride_, views_[m], sides_[m]->coarseX[fig], sides_[m]->coarseY[fig], best.data(),
+                      which.data());
+    for (int k = 0; k < n; ++k) {
+      dist_[m][fig][b + k * stride_] = best[k];
+      if (fig == 0) bestYaw_[m][b + k * stride_] = which[k];
+    }
+  }
+
+  // Pass B: per-clip local minima of the initial distance, the best
+  // initialCandidates kept (their refinement and the closing figure's coarse
+  // pass follow).
+  void chooseInitialCandidates() {
+    for (int m = 0; m < M_; ++m)
+      for (const StoredClip& clip : st_.clips)
+        for (int g : localMinima(dist_[m][0], clip.firstFrame, clip.firstFrame + clip.frameCount, radius_))
+          initial_.push_back({dist_[m][0][g], g, m});
+    stats_.initialHits = int(initial_.size());
+    if (int(initial_.size()) > o_.initialCandidates) {
+      std::nth_element(initial_.begin(), initial_.begin() + o_.initialCandidates, initial_.end(),
+                       [](const Initial& a, const Initial& b) { return a.d < b.d; });
+      initial_.resize(o_.initialCandidates);
+    }
+    std::sort(initial_.begin(), initial_.end(),
+              [](const Initial& a, const Initial& b) { return a.m != b.m ? a.m < b.m : a.g < b.g; });
+  }
+
+  void prepareLines() {
+    for (int m = 0; m < M_; ++m)
+      for (const auto& line : sides_[m]->lines) {
+        drawn_[m].push_back(resampleByArcLength(line.points, o_.trajectorySamples));
+        drawnAngles_[m].push_back(turningAngles(drawn_[m].back()));
+      }
+  }
+
+  // Pass C, first half: one camera per segment. Yaw (around the best yaw of
+  // pass A) and elevation are refined; per initial candidate, Dist of the
+  // initial figure under every refined view, the best few kept
+  // (viewsPerCandidate).
+  void refineInitialViews() {
+    std::vector<Quat> refineRotations;  // (elevation, yaw offset), once per query
+    const double deg = std::numbers::pi / 180;
+    for (double dy = -o_.yawRefineDegrees; dy <= o_.yawRefineDegrees + 1e-9; dy += 10)
+      for (double e : o_.elevationRefineDegrees) refineRotations.push_back(rotationX(e * deg) * rotationY(dy * deg));
+    std::array<std::vector<Quat>, 2> yawRotations;
+    for (int m = 0; m < M_; ++m)
+      for (double y : yawSet_[m]) yawRotations[m].push_back(rotationY(y));
+    views0_.assign(initial_.size(), {});
+    initialDistance_.assign(initial_.size(), std::numeric_limits<double>::infinity());
+    parallelClips(int(initial_.size()), o_.threads, [&](int ii) {
+      const int gi = initial_[ii].g, m = initial_[ii].m;
+      const SketchSide& s = *sides_[m];
+      const StoredClip& clip = st_.clips[st_.clipOfFrame(gi)];
+      std::array<double, 15> len;
+      for (int b = 0; b < 15; ++b) len[b] = clip.boneLengths[b];
+      const Quat yaw0 = yawRotations[m][bestYaw_[m][gi]];
+      auto& v = views0_[ii];
+      const double scale = clipScale(s, clip, meanBones_);
+      // The shape terms for every refined view first (cheap); the paper's
+      // Dist (atan2 per bone) only for the best viewsWithDistance of them.
+      struct View {
+        double d;
+        Quat canonicalToView;
+        std::array<Vec2, kPostureJoints> proj;
+      };
+      std::vector<View> byShape;
+      byShape.reserve(refineRotations.size());
+      for (const Quat& r : refineRotations) {
+        const Quat canonicalToView = r * yaw0;
+        auto proj = projectCanonicalFrame(st_, gi, canonicalToView);
+        byShape.push_back({shapeDistance(proj, scale, s, 0, o_), canonicalToView, proj});
+      }
+      std::sort(byShape.begin(), byShape.end(), [](const View& a, const View& b) { return a.d < b.d; });
+      byShape.resize(std::min(byShape.size(), size_t(o_.viewsWithDistance)));
+      for (const View& w : byShape) {
+        double d = w.d;
+        if (o_.paperDistanceWeight != 0)
+          d += o_.paperDistanceWeight * postureDistanceFast(w.proj, len, s.features[0], s.weights);
+        v.push_back({d, w.canonicalToView});
+      }
+      std::sort(v.begin(), v.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+      if (v.size() > size_t(o_.viewsPerCandidate)) v.resize(size_t(o_.viewsPerCandidate));
+      if (!v.empty()) initialDistance_[ii] = v.front().first;
+    });
+  }
+
+  int windowBegin(int gi) const {
+    const StoredClip& clip = st_.clips[st_.clipOfFrame(gi)];
+    return gi + std::max(1, int(std::lround(o_.minDurationSeconds / clip.frameTime)));
+  }
+  int windowEnd(int gi) const {
+    const StoredClip& clip = st_.clips[st_.clipOfFrame(gi)];
+    return std::min(clip.firstFrame + clip.frameCount,
+                    gi + 1 + int(std::lround(o_.maxDurationSeconds / clip.frameTime)));
+  }
+
+  // Only the best pairedCandidates initial candidates by their refined
+  // distance have their closing frames scored (the closing half of a segment
+  // cannot make up for a far worse start). The closing figure's coarse pass
+  // runs only over the frames that can close their segments (the union of
+  // their windows); for each candidate the best local minima of the closing
+  // distance after it become segments.
+  void pairClosingCandidates() {
+    double cut = std::numeric_limits<double>::infinity();
+    if (o_.pairedCandidates > 0 && int(initial_.size()) > o_.pairedCandidates) {
+      std::vector<double> sorted = initialDistance_;
+      std::nth_element(sorted.begin(), sorted.begin() + (o_.pairedCandidates - 1), sorted.end());
+      cut = sorted[o_.pairedCandidates - 1];
+    }
+    for (int ii = 0; ii < int(initial_.size()); ++ii)
+      if (initialDistance_[ii] <= cut && int(paired_.size()) < std::max(o_.pairedCandidates, 1) * 2)
+        paired_.push_back(ii);
+    struct Window {
+      int b, e, m;  // merged [b, e), inside one clip, of side m
     };
-    std::vector<View> byShape;
-    byShape.reserve(refineRotations.size());
-    for (const Quat& r : refineRotations) {
-      const Quat canonicalToView = r * yaw0;
-      auto proj = projectCanonicalFrame(st, gi, canonicalToView);
-      byShape.push_back({shapeDistance(proj, scale, s, 0, o), canonicalToView, proj});
+    std::vector<Window> windows;
+    for (int ii : paired_) {
+      const int gi = initial_[ii].g, m = initial_[ii].m;
+      int b = windowBegin(gi), e = windowEnd(gi);
+      if (b >= e) continue;
+      if (!windows.empty() && windows.back().m == m && b <= windows.back().e &&
+          st_.clipOfFrame(b) == st_.clipOfFrame(windows.back().b))
+        windows.back().e = std::max(windows.back().e, e);
+      else
+        windows.push_back({b, e, m});
     }
-    std::sort(byShape.begin(), byShape.end(), [](const View& a, const View& b) { return a.d < b.d; });
-    byShape.resize(std::min(byShape.size(), size_t(o.viewsWithDistance)));
-    for (const View& w : byShape) {
-      double d = w.d;
-      if (o.paperDistanceWeight != 0) d += o.paperDistanceWeight * postureDistanceFast(w.proj, len, s.features[0], s.weights);
-      v.push_back({d, w.canonicalToView});
-    }
-    std::sort(v.begin(), v.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
-    if (v.size() > size_t(o.viewsPerCandidate)) v.resize(size_t(o.viewsPerCandidate));
-    if (!v.empty()) initialDistance[ii] = v.front().first;
-  });
-  // Only the best `pairedCandidates` initial candidates by their refined
-  // distance have their closing frames scored (the closing half of a
-  // segment cannot make up for a far worse start).
-  double cut = std::numeric_limits<double>::infinity();
-  if (o.pairedCandidates > 0 && int(initial.size()) > o.pairedCandidates) {
-    std::vector<double> sorted = initialDistance;
-    std::nth_element(sorted.begin(), sorted.begin() + (o.pairedCandidates - 1), sorted.end());
-    cut = sorted[o.pairedCandidates - 1];
-  }
-  std::vector<int> paired;
-  for (int ii = 0; ii < int(initial.size()); ++ii)
-    if (initialDistance[ii] <= cut && int(paired.size()) < std::max(o.pairedCandidates, 1) * 2) paired.push_back(ii);
-  // The closing figure is compared only over the frames that can close the
-  // paired candidates' segments (the union of their windows); for each the
-  // best local minima of the closing distance after it.
-  auto windowBegin = [&](int gi) {
-    const StoredClip& clip = st.clips[st.clipOfFrame(gi)];
-    return gi + std::max(1, int(std::lround(o.minDurationSeconds / clip.frameTime)));
-  };
-  auto windowEnd = [&](int gi) {
-    const StoredClip& clip = st.clips[st.clipOfFrame(gi)];
-    return std::min(clip.firstFrame + clip.frameCount, gi + 1 + int(std::lround(o.maxDurationSeconds / clip.frameTime)));
-  };
-  struct Window {
-    int b, e, m;  // merged [b, e), inside one clip, of side m
-  };
-  std::vector<Window> windows;
-  for (int ii : paired) {
-    const int gi = initial[ii].g, m = initial[ii].m;
-    int b = windowBegin(gi), e = windowEnd(gi);
-    if (b >= e) continue;
-    if (!windows.empty() && windows.back().m == m && b <= windows.back().e &&
-        st.clipOfFrame(b) == st.clipOfFrame(windows.back().b))
-      windows.back().e = std::max(windows.back().e, e);
-    else
-      windows.push_back({b, e, m});
-  }
-  parallelClips(int(windows.size()), o.threads, [&](int w) { coarse(windows[w].m, 1, windows[w].b, windows[w].e); });
-  for (const Window& w : windows) compared += (w.e - w.b) / stride;
-  stats.framesCompared = compared * (long long)views[0].size();
-  stats.postureMs = msSince(t0);
-  std::vector<Scored> pairs;
-  std::vector<int> firstPair(initial.size() + 1, 0);
-  for (int ii = 0, k = 0; ii < int(initial.size()); ++ii) {
-    firstPair[ii] = int(pairs.size());
-    while (k < int(paired.size()) && paired[k] < ii) ++k;
-    if (k >= int(paired.size()) || paired[k] != ii) continue;
-    const int gi = initial[ii].g, m = initial[ii].m;
-    const int c = st.clipOfFrame(gi);
-    const std::vector<float>& closing = dist[m][1];
-    auto mins = localMinima(closing, windowBegin(gi), windowEnd(gi), radius);
-    std::sort(mins.begin(), mins.end(), [&](int a, int b) { return closing[a] < closing[b]; });
-    if (int(mins.size()) > o.closingCandidates) mins.resize(o.closingCandidates);
-    stats.closingHits += int(mins.size());
-    for (int gc : mins) {
-      Scored p;
-      p.clip = c, p.gi = gi, p.gc = gc, p.side = m;
-      pairs.push_back(p);
-    }
-  }
-  firstPair[initial.size()] = int(pairs.size());
-  stats.candidateSegments = int(pairs.size());
-  for (Scored& p : pairs) p.di = p.dc = std::numeric_limits<double>::infinity();
-  parallelClips(int(paired.size()), o.threads, [&](int k) {
-    const int ii = paired[k];
-    const SketchSide& s = *sides[initial[ii].m];
-    const StoredClip& clip = st.clips[st.clipOfFrame(initial[ii].g)];
-    std::array<double, 15> len;
-    for (int b = 0; b < 15; ++b) len[b] = clip.boneLengths[b];
-    const double scale = clipScale(s, clip, meanBones);
-    const Quat toCanonical = conjugate(st.fromCanonical(initial[ii].g));
-    for (int pi = firstPair[ii]; pi < firstPair[ii + 1]; ++pi) {
-      Scored& p = pairs[pi];
-      // The closing frame in the initial frame's canonical coordinates.
-      const Quat closingToInitial = toCanonical * st.fromCanonical(p.gc);
-      double best = std::numeric_limits<double>::infinity();
-      for (const auto& [di, canonicalToView] : views0[ii]) {
-        auto proj = projectCanonicalFrame(st, p.gc, canonicalToView * closingToInitial);
-        double dc = shapeDistance(proj, scale, s, 1, o);
-        if (o.paperDistanceWeight != 0)
-          dc += o.paperDistanceWeight * postureDistanceFast(proj, len, s.features[1], s.weights);
-        if (di + dc < best) best = di + dc, p.di = di, p.dc = dc, p.worldToView = canonicalToView * toCanonical;
+    parallelClips(int(windows.size()), o_.threads, [&](int w) { coarse(windows[w].m, 1, windows[w].b, windows[w].e); });
+    for (const Window& w : windows) compared_ += (w.e - w.b) / stride_;
+    stats_.framesCompared = compared_ * (long long)views_[0].size();
+    firstPair_.assign(initial_.size() + 1, 0);
+    for (int ii = 0, k = 0; ii < int(initial_.size()); ++ii) {
+      firstPair_[ii] = int(pairs_.size());
+      while (k < int(paired_.size()) && paired_[k] < ii) ++k;
+      if (k >= int(paired_.size()) || paired_[k] != ii) continue;
+      const int gi = initial_[ii].g, m = initial_[ii].m;
+      const std::vector<float>& closing = dist_[m][1];
+      auto mins = localMinima(closing, windowBegin(gi), windowEnd(gi), radius_);
+      std::sort(mins.begin(), mins.end(), [&](int a, int b) { return closing[a] < closing[b]; });
+      if (int(mins.size()) > o_.closingCandidates) mins.resize(o_.closingCandidates);
+      stats_.closingHits += int(mins.size());
+      for (int gc : mins) {
+        Scored p;
+        p.clip = st_.clipOfFrame(gi), p.gi = gi, p.gc = gc, p.side = m;
+        pairs_.push_back(p);
       }
     }
-  });
+    firstPair_[initial_.size()] = int(pairs_.size());
+    stats_.candidateSegments = int(pairs_.size());
+  }
+
+  // Pass C, second half: each segment scores its closing figure under its
+  // initial candidate's kept views and keeps the view with the lowest sum.
+  void scoreClosing() {
+    for (Scored& p : pairs_) p.di = p.dc = std::numeric_limits<double>::infinity();
+    parallelClips(int(paired_.size()), o_.threads, [&](int k) {
+      const int ii = paired_[k];
+      const SketchSide& s = *sides_[initial_[ii].m];
+      const StoredClip& clip = st_.clips[st_.clipOfFrame(initial_[ii].g)];
+      std::array<double, 15> len;
+      for (int b = 0; b < 15; ++b) len[b] = clip.boneLengths[b];
+      const double scale = clipScale(s, clip, meanBones_);
+      const Quat toCanonical = conjugate(st_.fromCanonical(initial_[ii].g));
+      for (int pi = firstPair_[ii]; pi < firstPair_[ii + 1]; ++pi) {
+        Scored& p = pairs_[pi];
+        // The closing frame in the initial frame's canonical coordinates.
+        const Quat closingToInitial = toCanonical * st_.fromCanonical(p.gc);
+        double best = std::numeric_limits<double>::infinity();
+        for (const auto& [di, canonicalToView] : views0_[ii]) {
+          auto proj = projectCanonicalFrame(st_, p.gc, canonicalToView * closingToInitial);
+          double dc = shapeDistance(proj, scale, s, 1, o_);
+          if (o_.paperDistanceWeight != 0)
+            dc += o_.paperDistanceWeight * postureDistanceFast(proj, len, s.features[1], s.weights);
+          if (di + dc < best) best = di + dc, p.di = di, p.dc = dc, p.worldToView = canonicalToView * toCanonical;
+        }
+      }
+    });
+  }
+
   // Trajectories only for the best segments by posture (the rest cannot
   // overtake them: the trajectory terms are small beside a posture gap).
-  std::sort(pairs.begin(), pairs.end(), [](const Scored& a, const Scored& b) { return a.di + a.dc < b.di + b.dc; });
-  const int withTrajectories = std::min(int(pairs.size()), std::max(o.top, o.trajectoryCandidates));
-  for (int pi = withTrajectories; pi < int(pairs.size()); ++pi)
-    pairs[pi].sim = 0, pairs[pi].offset = 1, pairs[pi].score = std::numeric_limits<double>::infinity();
-  parallelClips(withTrajectories, o.threads, [&](int pi) {
-    Scored& p = pairs[pi];
-    const SketchSide& s = *sides[p.side];
-    const auto& drawnLines = drawn[p.side];
-    const StoredClip& clip = st.clips[p.clip];
-    p.normal = rotate(p.worldToView, st.pelvisNormal(p.gi));
-    SketchCamera cam = centroidCamera(st, p.gi, p.worldToView, clipScale(s, clip, meanBones), s);
+  void scoreTrajectories() {
+    std::sort(pairs_.begin(), pairs_.end(), [](const Scored& a, const Scored& b) { return a.di + a.dc < b.di + b.dc; });
+    const int withTrajectories = std::min(int(pairs_.size()), std::max(o_.top, o_.trajectoryCandidates));
+    for (int pi = withTrajectories; pi < int(pairs_.size()); ++pi)
+      pairs_[pi].sim = 0, pairs_[pi].offset = 1, pairs_[pi].score = std::numeric_limits<double>::infinity();
+    parallelClips(withTrajectories, o_.threads, [&](int pi) { scoreTrajectory(pairs_[pi]); });
+  }
+  void scoreTrajectory(Scored& p) const {
+    const SketchSide& s = *sides_[p.side];
+    const auto& drawnLines = drawn_[p.side];
+    const StoredClip& clip = st_.clips[p.clip];
+    p.normal = rotate(p.worldToView, st_.pelvisNormal(p.gi));
+    SketchCamera cam = centroidCamera(st_, p.gi, p.worldToView, clipScale(s, clip, meanBones_), s);
     p.sim = 1, p.offset = 0;
     for (size_t l = 0; l < s.lines.size(); ++l) {
       // Every second frame is plenty before resampling to trajectorySamples points.
-      auto path = resampleByArcLength(projectedPath(st, s.lines[l].joint, p.gi, p.gc, cam, 2), o.trajectorySamples);
-      p.sim = std::min(p.sim, turningAngleSimilarity(turningAngles(path), drawnAngles[p.side][l], o.turningEpsilon));
+      auto path = resampleByArcLength(projectedPath(st_, s.lines[l].joint, p.gi, p.gc, cam, 2), o_.trajectorySamples);
+      p.sim = std::min(p.sim, turningAngleSimilarity(turningAngles(path), drawnAngles_[p.side][l], o_.turningEpsilon));
       // The drawn line is free of the figures' bone-length errors: with
       // alignTrajectories it is compared after the best translation (its
       // mean offset), so the noisy figure anchor does not blur its shape.
       Vec2 shift{0, 0};
-      if (o.alignTrajectories)
-        for (size_t q = 0; q < path.size(); ++q) shift = shift + (drawnLines[l][q] - path[q]) * (1.0 / double(path.size()));
+      if (o_.alignTrajectories)
+        for (size_t q = 0; q < path.size(); ++q)
+          shift = shift + (drawnLines[l][q] - path[q]) * (1.0 / double(path.size()));
       double off = 0;
       for (size_t q = 0; q < path.size(); ++q) off += length(path[q] + shift - drawnLines[l][q]);
       p.offset += off / double(path.size()) / s.figureHeight / double(s.lines.size());
-      p.prior += lineSpeedCost(pathLength(drawnLines[l]), pathLength(path), o.speedFloor * s.figureHeight, o.speedWeight);
-      p.prior += travelOverrunCost(pathLength(drawnLines[l]), pathLength(path), o.speedFloor * s.figureHeight,
-                                   o.travelMargin, o.lineOverrunWeight);
+      p.prior +=
+          lineSpeedCost(pathLength(drawnLines[l]), pathLength(path), o_.speedFloor * s.figureHeight, o_.speedWeight);
+      p.prior += travelOverrunCost(pathLength(drawnLines[l]), pathLength(path), o_.speedFloor * s.figureHeight,
+                                   o_.travelMargin, o_.lineOverrunWeight);
     }
-    if (o.unlinedTravelWeight != 0 && !s.lines.empty()) {
+    if (o_.unlinedTravelWeight != 0 && !s.lines.empty()) {
       double shortest = std::numeric_limits<double>::infinity();
       for (const auto& line : drawnLines) shortest = std::min(shortest, pathLength(line));
       for (SketchJoint j : {SketchJoint::root, SketchJoint::l_wrist, SketchJoint::r_wrist, SketchJoint::l_ankle,
@@ -682,118 +735,135 @@ std::vector<RetrievalResult> retrieveImproved(const PostureStore& st, const std:
         bool lined = false;
         for (const auto& line : s.lines) lined |= line.joint == int(j);
         if (lined) continue;
-        const double travel = pathLength(projectedPath(st, int(j), p.gi, p.gc, cam, 2));
-        p.prior += travelOverrunCost(shortest, travel, o.speedFloor * s.figureHeight, o.travelMargin,
-                                     o.unlinedTravelWeight);
+        const double travel = pathLength(projectedPath(st_, int(j), p.gi, p.gc, cam, 2));
+        p.prior += travelOverrunCost(shortest, travel, o_.speedFloor * s.figureHeight, o_.travelMargin,
+                                     o_.unlinedTravelWeight);
       }
     }
-    p.prior += durationPriorCost((p.gc - p.gi) * clip.frameTime, o.durationPriorWeight, o.durationPriorSeconds);
-    if (p.side == 1) p.prior += o.mirroredCost;
-    p.score = p.di + p.dc + o.trajectoryWeight * (1 - p.sim) + o.positionWeight * p.offset + p.prior;
-  });
-  std::sort(pairs.begin(), pairs.end(), [](const Scored& a, const Scored& b) { return a.score < b.score; });
-  // Re-ranking: the best `fitCandidates` segments get one camera fitted to
-  // both figures and the lines (segment_fit.h); their score gains
-  // fitWeight * the fit's cost, and they rank before the others.
+    p.prior += durationPriorCost((p.gc - p.gi) * clip.frameTime, o_.durationPriorWeight, o_.durationPriorSeconds);
+    if (p.side == 1) p.prior += o_.mirroredCost;
+    p.score = p.di + p.dc + o_.trajectoryWeight * (1 - p.sim) + o_.positionWeight * p.offset + p.prior;
+  }
+
   // Near-copies of a better segment (same clip, both ends within
-  // `fitDistinctFrames`) are passed over, so the fits cover more segments.
-  if (o.fitDistinctFrames > 0 && o.fitCandidates > 0) {
-    std::vector<char> chosen(pairs.size(), 0);
+  // fitDistinctFrames) are passed over, so the fits cover more segments.
+  void distinctFirst() {
+    std::vector<char> chosen(pairs_.size(), 0);
     std::vector<const Scored*> picked;
-    for (size_t i = 0; i < pairs.size() && int(picked.size()) < o.fitCandidates; ++i) {
-      const Scored& p = pairs[i];
+    for (size_t i = 0; i < pairs_.size() && int(picked.size()) < o_.fitCandidates; ++i) {
+      const Scored& p = pairs_[i];
       if (!std::isfinite(p.score)) break;
       bool near = false;
       for (const Scored* q : picked)
-        if (q->clip == p.clip && q->side == p.side && std::abs(q->gi - p.gi) <= o.fitDistinctFrames && std::abs(q->gc - p.gc) <= o.fitDistinctFrames)
+        if (q->clip == p.clip && q->side == p.side && std::abs(q->gi - p.gi) <= o_.fitDistinctFrames &&
+            std::abs(q->gc - p.gc) <= o_.fitDistinctFrames)
           near = true;
       if (!near) chosen[i] = 1, picked.push_back(&p);
     }
     std::vector<Scored> ordered;
-    ordered.reserve(pairs.size());
-    for (size_t i = 0; i < pairs.size(); ++i) if (chosen[i]) ordered.push_back(pairs[i]);
-    for (size_t i = 0; i < pairs.size(); ++i) if (!chosen[i]) ordered.push_back(pairs[i]);
-    pairs.swap(ordered);
+    ordered.reserve(pairs_.size());
+    for (size_t i = 0; i < pairs_.size(); ++i)
+      if (chosen[i]) ordered.push_back(pairs_[i]);
+    for (size_t i = 0; i < pairs_.size(); ++i)
+      if (!chosen[i]) ordered.push_back(pairs_[i]);
+    pairs_.swap(ordered);
   }
-  const int fitted = std::min(int(pairs.size()), std::max(0, o.fitCandidates));
-  const auto tFit = Clock::now();
-  if (fitted > 0 && o.fitWeight != 0) {
-    std::array<SegmentSketch, 2> sketches;
-    for (int m = 0; m < M; ++m) {
-      SegmentSketch& sk = sketches[m];
-      sk.figure = sides[m]->canvasJoints;
-      // Each line as `fitLinePoints` points (evenly by index, ends kept),
-      // weighted as that many: the pen's sampling rate does not weigh a line.
-      for (const auto& line : sides[m]->lines) {
-        const int n = int(line.points.size()), k = std::max(2, o.fitLinePoints);
-        std::vector<Vec2> pts;
-        if (n <= k) pts = line.points;
-        else
-          for (int i = 0; i < k; ++i) pts.push_back(line.points[size_t(std::lround(double(i) * (n - 1) / (k - 1)))]);
-        sk.lineWeights.push_back(pts.empty() ? 1.0 : double(k) / double(pts.size()));
-        sk.lines.push_back(std::move(pts));
-      }
+
+  // Each side's figure and lines as the camera fit reads them: each line as
+  // fitLinePoints points (evenly by index, ends kept), weighted as that many,
+  // so the pen's sampling rate does not weigh a line.
+  SegmentSketch fitSketch(int m) const {
+    SegmentSketch sk;
+    sk.figure = sides_[m]->canvasJoints;
+    for (const auto& line : sides_[m]->lines) {
+      const int n = int(line.points.size()), k = std::max(2, o_.fitLinePoints);
+      std::vector<Vec2> pts;
+      if (n <= k)
+        pts = line.points;
+      else
+        for (int i = 0; i < k; ++i) pts.push_back(line.points[size_t(std::lround(double(i) * (n - 1) / (k - 1)))]);
+      sk.lineWeights.push_back(pts.empty() ? 1.0 : double(k) / double(pts.size()));
+      sk.lines.push_back(std::move(pts));
     }
+    return sk;
+  }
+
+  // Re-ranking: the best fitCandidates segments get one camera fitted to
+  // both figures and the lines (segment_fit.h); their score gains
+  // fitWeight * the fit's cost, and they rank before the others.
+  void fitCameras() {
+    if (o_.fitDistinctFrames > 0 && o_.fitCandidates > 0) distinctFirst();
+    const int fitted = std::min(int(pairs_.size()), std::max(0, o_.fitCandidates));
+    if (fitted <= 0 || o_.fitWeight == 0) return;
+    std::array<SegmentSketch, 2> sketches;
+    for (int m = 0; m < M_; ++m) sketches[m] = fitSketch(m);
     SegmentFitOptions fo;
-    fo.jointSigmaPx = o.fitJointSigmaPx, fo.lineSigmaPx = o.fitLineSigmaPx, fo.lineWeight = o.fitLineWeight;
-    fo.scaleSigma = o.fitScaleSigma, fo.iterations = o.fitIterations;
-    parallelClips(fitted, o.threads, [&](int pi) {
-      Scored& p = pairs[pi];
+    fo.jointSigmaPx = o_.fitJointSigmaPx, fo.lineSigmaPx = o_.fitLineSigmaPx, fo.lineWeight = o_.fitLineWeight;
+    fo.scaleSigma = o_.fitScaleSigma, fo.iterations = o_.fitIterations;
+    parallelClips(fitted, o_.threads, [&](int pi) {
+      Scored& p = pairs_[pi];
       if (!std::isfinite(p.score)) return;
-      const SketchSide& s = *sides[p.side];
+      const SketchSide& s = *sides_[p.side];
       SegmentPoses poses;
       for (int j = 0; j < kPostureJoints; ++j)
-        poses.figure[0][j] = st.worldJoint(p.gi, j), poses.figure[1][j] = st.worldJoint(p.gc, j);
-      const int step = std::max(1, (p.gc - p.gi + o.fitPathPoints - 2) / std::max(1, o.fitPathPoints - 1));
+        poses.figure[0][j] = st_.worldJoint(p.gi, j), poses.figure[1][j] = st_.worldJoint(p.gc, j);
+      const int step = std::max(1, (p.gc - p.gi + o_.fitPathPoints - 2) / std::max(1, o_.fitPathPoints - 1));
       for (const auto& line : s.lines) {
         std::vector<Vec3> path;
-        for (int g = p.gi; g <= p.gc; g += step) path.push_back(st.worldJoint(g, line.joint));
-        if ((p.gc - p.gi) % step) path.push_back(st.worldJoint(p.gc, line.joint));
+        for (int g = p.gi; g <= p.gc; g += step) path.push_back(st_.worldJoint(g, line.joint));
+        if ((p.gc - p.gi) % step) path.push_back(st_.worldJoint(p.gc, line.joint));
         poses.paths.push_back(std::move(path));
       }
-      const StoredClip& clip = st.clips[p.clip];
-      SketchCamera start = centroidCamera(st, p.gi, p.worldToView, clipScale(s, clip, meanBones), s);
+      const StoredClip& clip = st_.clips[p.clip];
+      SketchCamera start = centroidCamera(st_, p.gi, p.worldToView, clipScale(s, clip, meanBones_), s);
       SegmentFit fit = fitSegmentCamera(sketches[p.side], poses, start, fo);
       p.fitCost = fit.cost;
-      p.score += o.fitWeight * fit.cost;
+      p.score += o_.fitWeight * fit.cost;
       p.fitCamera = fit.camera;
     });
-    std::stable_sort(pairs.begin(), pairs.begin() + fitted, [](const Scored& a, const Scored& b) { return a.score < b.score; });
+    std::stable_sort(pairs_.begin(), pairs_.begin() + fitted,
+                     [](const Scored& a, const Scored& b) { return a.score < b.score; });
     // The segments left unfitted keep their order after the fitted ones and
     // scores that stay in order: theirs plus the largest fitted cost.
     double worst = 0;
-    for (int pi = 0; pi < fitted; ++pi) worst = std::max(worst, o.fitWeight * pairs[pi].fitCost);
-    for (int pi = fitted; pi < int(pairs.size()); ++pi) pairs[pi].score += worst;
+    for (int pi = 0; pi < fitted; ++pi) worst = std::max(worst, o_.fitWeight * pairs_[pi].fitCost);
+    for (int pi = fitted; pi < int(pairs_.size()); ++pi) pairs_[pi].score += worst;
   }
-  stats.rerankMs = msSince(tFit);
-  stats.segmentMs = msSince(t1);
 
-  auto t2 = Clock::now();
-  std::vector<RetrievalResult> out;
-  std::vector<const Scored*> kept;
-  for (const Scored& p : pairs) {
-    if (int(out.size()) >= o.top || !std::isfinite(p.score)) break;
-    const SketchSide& s = *sides[p.side];
-    if (o.filterTrajectories && !s.lines.empty() && p.sim < s.trajectoryThreshold) continue;
-    // A segment overlapping a better one of the same clip by half the
-    // shorter is a duplicate; a clip's mirror image showing the same segment
-    // is one too, unless it fits about as well (within mirrorDuplicateMargin).
-    bool dup = false;
-    for (const Scored* q : kept)
-      if (q->clip == p.clip) {
-        int ov = std::min(q->gc, p.gc) - std::max(q->gi, p.gi) + 1;
-        if (2 * ov < std::min(q->gc - q->gi, p.gc - p.gi) + 1) continue;
-        if (q->side == p.side || p.score > q->score + o.mirrorDuplicateMargin) dup = true;
-      }
-    if (dup) continue;
-    kept.push_back(&p);
-    const StoredClip& clip = st.clips[p.clip];
+  // The best top segments, without duplicates: a segment overlapping a
+  // better one of the same clip by half the shorter is one; a clip's mirror
+  // image showing the same segment is one too, unless it fits about as well
+  // (within mirrorDuplicateMargin).
+  std::vector<RetrievalResult> results() const {
+    std::vector<RetrievalResult> out;
+    std::vector<const Scored*> kept;
+    for (const Scored& p : pairs_) {
+      if (int(out.size()) >= o_.top || !std::isfinite(p.score)) break;
+      const SketchSide& s = *sides_[p.side];
+      if (o_.filterTrajectories && !s.lines.empty() && p.sim < s.trajectoryThreshold) continue;
+      bool dup = false;
+      for (const Scored* q : kept)
+        if (q->clip == p.clip) {
+          int ov = std::min(q->gc, p.gc) - std::max(q->gi, p.gi) + 1;
+          if (2 * ov < std::min(q->gc - q->gi, p.gc - p.gi) + 1) continue;
+          if (q->side == p.side || p.score > q->score + o_.mirrorDuplicateMargin) dup = true;
+        }
+      if (dup) continue;
+      kept.push_back(&p);
+      out.push_back(resultOf(p));
+    }
+    return out;
+  }
+  RetrievalResult resultOf(const Scored& p) const {
+    const SketchSide& s = *sides_[p.side];
+    const StoredClip& clip = st_.clips[p.clip];
     RetrievalResult r;
     r.clip = clip.name, r.startFrame = p.gi - clip.firstFrame, r.endFrame = p.gc - clip.firstFrame;
     r.score = p.score, r.initialDistance = p.di, r.closingDistance = p.dc, r.trajectorySimilarity = p.sim;
     r.pelvisNormal = p.normal;
-    r.camera = o.resultCameraFromFit && p.fitCamera ? *p.fitCamera
-                                                    : centroidCamera(st, p.gi, p.worldToView, clipScale(s, clip, meanBones), s, true);
+    r.camera = o_.resultCameraFromFit && p.fitCamera
+                   ? *p.fitCamera
+                   : centroidCamera(st_, p.gi, p.worldToView, clipScale(s, clip, meanBones_), s, true);
     if (p.side == 1) {
       // Found for the drawing's mirror image on the clip: the drawing's
       // camera for the mirrored clip (mirror_sketch.h).
@@ -801,10 +871,33 @@ std::vector<RetrievalResult> retrieveImproved(const PostureStore& st, const std:
       r.camera = mirrorCamera(r.camera, s.canvasWidth);
       r.pelvisNormal.x = -r.pelvisNormal.x;
     }
-    out.push_back(std::move(r));
+    return r;
   }
-  stats.trajectoryMs = msSince(t2);
-  return out;
+
+  const PostureStore& st_;
+  const std::array<double, 15>& meanBones_;
+  const std::vector<const SketchSide*>& sides_;
+  const RetrievalOptions& o_;
+  RetrievalStats& stats_;
+  const int N_, M_, stride_, radius_;
+  std::array<std::vector<double>, 2> yawSet_;
+  std::array<std::vector<ViewRows>, 2> views_;
+  std::array<std::array<std::vector<float>, 2>, 2> dist_;  // [side][figure][frame]
+  std::array<std::vector<std::uint8_t>, 2> bestYaw_;
+  long long compared_ = 0;
+  std::vector<Initial> initial_;
+  std::array<std::vector<std::vector<Vec2>>, 2> drawn_;
+  std::array<std::vector<std::vector<TurningAngle>>, 2> drawnAngles_;
+  std::vector<std::vector<std::pair<double, Quat>>> views0_;
+  std::vector<double> initialDistance_;
+  std::vector<int> paired_, firstPair_;
+  std::vector<Scored> pairs_;
+};
+
+std::vector<RetrievalResult> retrieveImproved(const PostureStore& st, const std::array<double, 15>& meanBones,
+                                              const std::vector<const SketchSide*>& sides, const RetrievalOptions& o,
+                                              RetrievalStats& stats) {
+  return ImprovedSearch(st, meanBones, sides, o, stats).run();
 }
 
 // Mean of a figure's 16 posture joints, canvas pixels.
@@ -835,21 +928,25 @@ SketchRetriever SketchRetriever::fromStore(PostureStore store) {
   return r;
 }
 
-Expected<std::vector<RetrievalResult>> SketchRetriever::retrieve(const SketchDocument& sketch, const RetrievalOptions& o,
-                                                                  RetrievalStats* statsOut, const std::string& file) const {
+Expected<std::vector<RetrievalResult>> SketchRetriever::retrieve(const SketchDocument& sketch,
+                                                                 const RetrievalOptions& o, RetrievalStats* statsOut,
+                                                                 const std::string& file) const {
   auto t0 = Clock::now();
   RetrievalStats stats;
   if (auto e = checkSketchForRetrieval(sketch, file)) return *e;
   // Default method: the drawing read in the library's proportions
   // (drawn_proportions.h); results' cameras still anchor on the figure as drawn.
   const bool read = o.method == RetrievalMethod::improved && o.libraryProportions;
-  const SketchDocument readSketch = read ? inLibraryProportions(sketch, meanBoneLengths_, o.proportionTolerance, o.fitJointSigmaPx) : SketchDocument{};
+  const SketchDocument readSketch =
+      read ? inLibraryProportions(sketch, meanBoneLengths_, o.proportionTolerance, o.fitJointSigmaPx)
+           : SketchDocument{};
   const SketchDocument& used = read ? readSketch : sketch;
   auto side = prepareSketch(used, meanBoneLengths_, o, store_.pivot, file, stats.notes);
   if (!side) return side.error();
   side->resultAnchor = drawnCentroid(sketch.initial);
   if (store_.frames == 0) return Error{file, 0, "", "the library holds no clips with the canonical joints"};
-  for (int k = 0; k < 2; ++k) stats.initialNormals[k] = side->recovery[0].normals[k], stats.closingNormals[k] = side->recovery[1].normals[k];
+  for (int k = 0; k < 2; ++k)
+    stats.initialNormals[k] = side->recovery[0].normals[k], stats.closingNormals[k] = side->recovery[1].normals[k];
   RetrievalOptions opt = o;
   opt.top = std::max(1, o.top);
   // The mirrored clips: the drawing's mirror image searched on the clips
