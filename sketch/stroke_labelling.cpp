@@ -161,119 +161,81 @@ Vec2 along(const std::vector<Vec2>& p, double d) {  // the point `d` along the p
   }
   return p.back();
 }
-}  // namespace
-
-StrokeLabelling labelStrokes(const Figure& drawing, const Figure* template_) {
-  StrokeLabelling out;
-  if (drawing.strokes.empty()) {
-    out.why = "Draw the figure first";
-    return out;
-  }
-  const Figure templ = template_ && labelled(*template_) ? *template_ : standardFigure();
-  // Where the template's spine is: at the arms' height (the arms start at the
-  // spine, as where an arm stroke crosses the body), else between root and neck.
-  bool spineAtChest = false;
-  if (template_ && template_->has(J::spine) && template_->has(J::root)) {
-    const Figure& t = *template_;
-    const std::optional<Vec2> arm = t.has(J::l_shoulder) ? t.joints[int(J::l_shoulder)] : t.joints[int(J::l_wrist)];
-    const std::optional<Vec2> top = t.has(J::neck) ? t.joints[int(J::neck)] : t.joints[int(J::head)];
-    if (arm && top) spineAtChest = std::abs(t.at(J::spine).y - arm->y) < 0.15 * std::abs(t.at(J::root).y - top->y);
-  }
-  Raster r = rasterize(drawing);
-
-  // The head: a hole in the ink at its top (a drawn circle).
+// The head: a hole in the ink at its top (a drawn circle); its centre and
+// radius in canvas units.
+struct Head {
+  std::optional<Vec2> centre;
+  double radius = 0;
+};
+Head findHead(const Raster& r) {
   int topY = r.ink.rows;
   for (int y = 0; y < r.ink.rows && topY == r.ink.rows; ++y)
     if (cv::countNonZero(r.ink.row(y)) > 0) topY = y;
   std::vector<std::vector<cv::Point>> contours;
   std::vector<cv::Vec4i> hierarchy;
   cv::findContours(r.ink.clone(), contours, hierarchy, cv::RETR_CCOMP, cv::CHAIN_APPROX_SIMPLE);
-  std::optional<Vec2> headCentre;
-  double headRadius = 0;
+  Head h;
+  double radiusPx = 0;
   for (size_t i = 0; i < contours.size(); ++i) {
     if (hierarchy[i][3] < 0) continue;  // an outer contour, not a hole
     const double area = cv::contourArea(contours[i]);
     const cv::Rect box = cv::boundingRect(contours[i]);
     if (area < 12 || box.y - topY > 0.12 * kSide) continue;
     const cv::Moments m = cv::moments(contours[i]);
-    if (!headCentre || area > headRadius * headRadius * M_PI) {
-      headCentre = r.toCanvas({int(m.m10 / m.m00), int(m.m01 / m.m00)});
-      headRadius = std::sqrt(area / M_PI);
+    if (!h.centre || area > radiusPx * radiusPx * M_PI) {
+      h.centre = r.toCanvas({int(m.m10 / m.m00), int(m.m01 / m.m00)});
+      radiusPx = std::sqrt(area / M_PI);
     }
   }
-  out.headCircle = headCentre.has_value();
-  const double headRadiusCanvas = headRadius / r.scale;
+  h.radius = radiusPx / r.scale;
+  return h;
+}
 
-  InkSkeleton sk;
-  cv::ximgproc::thinning(r.ink, sk.on, cv::ximgproc::THINNING_ZHANGSUEN);
-  sk.on = sk.on / 255;
-  pruneSpurs(sk, 8);
-
-  // Geodesic paths from the topmost skeleton pixel (the head's top).
-  cv::Point source(-1, -1);
-  for (int y = 0; y < sk.on.rows && source.x < 0; ++y)
-    for (int x = 0; x < sk.on.cols; ++x)
-      if (sk.on.at<uchar>(y, x)) {
-        source = {x, y};
-        break;
-      }
-  if (source.x < 0) {
-    out.why = "The strokes are too small to read";
-    return out;
-  }
-  cv::Mat parent(sk.on.size(), CV_32S, cv::Scalar(-1)), dist(sk.on.size(), CV_32S, cv::Scalar(-1));
-  std::deque<cv::Point> queue{source};
-  dist.at<int>(source) = 0;
+// Geodesic paths over the thinned ink from its topmost pixel (the head's
+// top): per pixel its distance and parent, and the line ends reached.
+struct InkPaths {
+  const InkSkeleton& sk;
+  cv::Point source{-1, -1};
+  cv::Mat parent, dist;
   std::vector<cv::Point> ends;
-  while (!queue.empty()) {
-    cv::Point p = queue.front();
-    queue.pop_front();
-    if (sk.crossings(p) == 1 && p != source) ends.push_back(p);
-    for (int dy = -1; dy <= 1; ++dy)
-      for (int dx = -1; dx <= 1; ++dx) {
-        cv::Point q = p + cv::Point(dx, dy);
-        if ((dx || dy) && sk.at(q) && dist.at<int>(q) < 0) {
-          dist.at<int>(q) = dist.at<int>(p) + 1;
-          parent.at<int>(q) = p.y * sk.on.cols + p.x;
-          queue.push_back(q);
+
+  explicit InkPaths(const InkSkeleton& s) : sk(s) {
+    for (int y = 0; y < sk.on.rows && source.x < 0; ++y)
+      for (int x = 0; x < sk.on.cols; ++x)
+        if (sk.on.at<uchar>(y, x)) {
+          source = {x, y};
+          break;
         }
-      }
+    if (source.x < 0) return;
+    parent = cv::Mat(sk.on.size(), CV_32S, cv::Scalar(-1)), dist = cv::Mat(sk.on.size(), CV_32S, cv::Scalar(-1));
+    std::deque<cv::Point> queue{source};
+    dist.at<int>(source) = 0;
+    while (!queue.empty()) {
+      cv::Point p = queue.front();
+      queue.pop_front();
+      if (sk.crossings(p) == 1 && p != source) ends.push_back(p);
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dx = -1; dx <= 1; ++dx) {
+          cv::Point q = p + cv::Point(dx, dy);
+          if ((dx || dy) && sk.at(q) && dist.at<int>(q) < 0) {
+            dist.at<int>(q) = dist.at<int>(p) + 1;
+            parent.at<int>(q) = p.y * sk.on.cols + p.x;
+            queue.push_back(q);
+          }
+        }
+    }
   }
-  int junctions = 0;
-  for (int y = 0; y < sk.on.rows; ++y)
-    for (int x = 0; x < sk.on.cols; ++x) junctions += sk.on.at<uchar>(y, x) && sk.crossings({x, y}) > 2;
-  out.junctions = junctions;
-  // Ends at the head (a head drawn as a stroke, hair) are not limbs.
-  std::erase_if(ends, [&](cv::Point e) {
-    const Vec2 c = r.toCanvas(e);
-    if (headCentre) return length(c - *headCentre) < 1.25 * headRadiusCanvas;
-    return dist.at<int>(e) < 0.06 * kSide;
-  });
-  out.ends = int(ends.size());
-  if (ends.size() < 4) {
-    out.why = "Could not find both hands and both feet in the strokes (" + std::to_string(ends.size()) +
-              " line ends): draw arms and legs as lines that end";
-    return out;
-  }
-  auto chain = [&](cv::Point e) {  // canvas points from e up to the source
+  // The pixels from e up to the source.
+  std::vector<cv::Point> chain(cv::Point e) const {
     std::vector<cv::Point> px{e};
     while (px.back() != source) {
       const int id = parent.at<int>(px.back());
       px.push_back({id % sk.on.cols, id / sk.on.cols});
     }
     return px;
-  };
-  // Ankles: the two lowest ends; wrists: of the others, the two farthest along the ink from the head.
-  std::sort(ends.begin(), ends.end(), [](cv::Point a, cv::Point b) { return a.y > b.y; });
-  std::vector<cv::Point> feet{ends[0], ends[1]}, rest(ends.begin() + 2, ends.end());
-  std::sort(rest.begin(), rest.end(), [&](cv::Point a, cv::Point b) { return dist.at<int>(a) > dist.at<int>(b); });
-  std::vector<cv::Point> hands{rest[0], rest[1]};
-  const bool extraEnds = ends.size() > 4;
-  // The character's left is the canvas right (front view).
-  if (feet[0].x < feet[1].x) std::swap(feet[0], feet[1]);
-  if (hands[0].x < hands[1].x) std::swap(hands[0], hands[1]);
-
-  auto meet = [&](cv::Point a, cv::Point b, std::vector<cv::Point>* fromA) {  // where a's path joins b's
+  }
+  // Where a's path joins b's; fromA: a's path up to there.
+  cv::Point meet(cv::Point a, cv::Point b, std::vector<cv::Point>* fromA) const {
     const auto cb = chain(b);
     std::unordered_set<int> inB;
     for (cv::Point p : cb) inB.insert(p.y * sk.on.cols + p.x);
@@ -283,28 +245,125 @@ StrokeLabelling labelStrokes(const Figure& drawing, const Figure* template_) {
       if (inB.count(p.y * sk.on.cols + p.x)) return p;
     }
     return source;
-  };
-  auto canvasPoly = [&](std::vector<cv::Point> px, bool reverse) {
-    if (reverse) std::reverse(px.begin(), px.end());
-    std::vector<Vec2> v;
-    for (cv::Point p : px) v.push_back(r.toCanvas(p));
-    return v;
-  };
-  std::vector<cv::Point> legL, armL, tmp;
-  const cv::Point rootPx = meet(feet[0], feet[1], &legL);
-  const cv::Point chestPx = meet(hands[0], hands[1], &armL);
+  }
+};
+
+int junctionCount(const InkSkeleton& sk) {
+  int junctions = 0;
+  for (int y = 0; y < sk.on.rows; ++y)
+    for (int x = 0; x < sk.on.cols; ++x) junctions += sk.on.at<uchar>(y, x) && sk.crossings({x, y}) > 2;
+  return junctions;
+}
+
+std::vector<Vec2> canvasPoly(const Raster& r, std::vector<cv::Point> px, bool reverse) {
+  if (reverse) std::reverse(px.begin(), px.end());
+  std::vector<Vec2> v;
+  for (cv::Point p : px) v.push_back(r.toCanvas(p));
+  return v;
+}
+
+// Where the template's spine is: at the arms' height (the arms start at the
+// spine, as where an arm stroke crosses the body), else between root and neck.
+bool spineAtChest(const Figure* t) {
+  if (!t || !t->has(J::spine) || !t->has(J::root)) return false;
+  const std::optional<Vec2> arm = t->has(J::l_shoulder) ? t->joints[int(J::l_shoulder)] : t->joints[int(J::l_wrist)];
+  const std::optional<Vec2> top = t->has(J::neck) ? t->joints[int(J::neck)] : t->joints[int(J::head)];
+  return arm && top && std::abs(t->at(J::spine).y - arm->y) < 0.15 * std::abs(t->at(J::root).y - top->y);
+}
+
+// One limb from the junction out to its end: the tip at the end, the base
+// (shoulder, hip) the template's limb length back from it, short of the
+// junction, and the middle joint at the template's ratio; the path's
+// corners (a bent elbow; a shoulder where the stroke turns from the chest)
+// take the joints near their proportional places.
+void placeLimb(const std::vector<Vec2>& path, J base, J mid, J tip, double limbOut, double ratio,
+               StrokeLabelling& out) {
+  const double total = polyLength(path);
+  const double b = std::clamp(total - limbOut, 0.1 * total, 0.6 * total);
+  Vec2 basePt = along(path, b), midPt = along(path, b + ratio * (total - b));
+  std::vector<cv::Point2f> pf, simple;
+  for (const Vec2& q : path) pf.push_back(cv::Point2f(float(q.x), float(q.y)));
+  cv::approxPolyDP(pf, simple, 0.05 * total, false);
+  std::vector<Vec2> corners;
+  for (size_t i = 1; i + 1 < simple.size(); ++i) corners.push_back({simple[i].x, simple[i].y});
+  if (corners.size() >= 2) {  // the last two turns before the end
+    basePt = corners[corners.size() - 2], midPt = corners.back();
+  } else if (corners.size() == 1) {  // one turn: the joint whose place it is nearer
+    (length(corners[0] - midPt) <= length(corners[0] - basePt) ? midPt : basePt) = corners[0];
+  }
+  out.joints[int(base)] = basePt, out.joints[int(mid)] = midPt, out.joints[int(tip)] = path.back();
+}
+
+// Sides that could be either way round (crossed or overlapping limbs).
+void flagAmbiguousSides(StrokeLabelling& out, double torsoLength) {
+  const double close = 0.05 * torsoLength;
+  if (std::abs(out.joints[int(J::l_wrist)]->x - out.joints[int(J::r_wrist)]->x) < close)
+    out.uncertain[int(J::l_wrist)] = out.uncertain[int(J::r_wrist)] = out.uncertain[int(J::l_elbow)] =
+        out.uncertain[int(J::r_elbow)] = true;
+  if (std::abs(out.joints[int(J::l_ankle)]->x - out.joints[int(J::r_ankle)]->x) < close)
+    out.uncertain[int(J::l_ankle)] = out.uncertain[int(J::r_ankle)] = out.uncertain[int(J::l_knee)] =
+        out.uncertain[int(J::r_knee)] = true;
+}
+
+}  // namespace
+
+StrokeLabelling labelStrokes(const Figure& drawing, const Figure* template_) {
+  StrokeLabelling out;
+  if (drawing.strokes.empty()) {
+    out.why = "Draw the figure first";
+    return out;
+  }
+  const Figure templ = template_ && labelled(*template_) ? *template_ : standardFigure();
+  Raster r = rasterize(drawing);
+  const Head head = findHead(r);
+  out.headCircle = head.centre.has_value();
+  InkSkeleton sk;
+  cv::ximgproc::thinning(r.ink, sk.on, cv::ximgproc::THINNING_ZHANGSUEN);
+  sk.on = sk.on / 255;
+  pruneSpurs(sk, 8);
+  InkPaths paths(sk);
+  if (paths.source.x < 0) {
+    out.why = "The strokes are too small to read";
+    return out;
+  }
+  out.junctions = junctionCount(sk);
+  std::vector<cv::Point> ends = paths.ends;
+  // Ends at the head (a head drawn as a stroke, hair) are not limbs.
+  std::erase_if(ends, [&](cv::Point e) {
+    const Vec2 c = r.toCanvas(e);
+    if (head.centre) return length(c - *head.centre) < 1.25 * head.radius;
+    return paths.dist.at<int>(e) < 0.06 * kSide;
+  });
+  out.ends = int(ends.size());
+  if (ends.size() < 4) {
+    out.why = "Could not find both hands and both feet in the strokes (" + std::to_string(ends.size()) +
+              " line ends): draw arms and legs as lines that end";
+    return out;
+  }
+  // Ankles: the two lowest ends; wrists: of the others, the two farthest along the ink from the head.
+  std::sort(ends.begin(), ends.end(), [](cv::Point a, cv::Point b) { return a.y > b.y; });
+  std::vector<cv::Point> feet{ends[0], ends[1]}, rest(ends.begin() + 2, ends.end());
+  std::sort(rest.begin(), rest.end(),
+            [&](cv::Point a, cv::Point b) { return paths.dist.at<int>(a) > paths.dist.at<int>(b); });
+  std::vector<cv::Point> hands{rest[0], rest[1]};
+  const bool extraEnds = ends.size() > 4;
+  // The character's left is the canvas right (front view).
+  if (feet[0].x < feet[1].x) std::swap(feet[0], feet[1]);
+  if (hands[0].x < hands[1].x) std::swap(hands[0], hands[1]);
+  std::vector<cv::Point> legL, armL;
+  const cv::Point rootPx = paths.meet(feet[0], feet[1], &legL);
+  const cv::Point chestPx = paths.meet(hands[0], hands[1], &armL);
   // The torso: from the root up to the head's top.
-  std::vector<cv::Point> up = chain(rootPx);
-  const std::vector<Vec2> torso = canvasPoly(up, false);
+  const std::vector<Vec2> torso = canvasPoly(r, paths.chain(rootPx), false);
   const double torsoLength = polyLength(torso);
 
   // Neck: where the torso enters the head circle, else at the template's share of the torso (to the head's top).
   auto tl = [&](J a, J b) { return length(templ.at(a) - templ.at(b)); };
   const double templNeck = tl(J::root, J::spine) + tl(J::spine, J::neck);
   double neckAt = torsoLength * templNeck / std::max(1e-9, templNeck + 2 * tl(J::neck, J::head));
-  if (headCentre) {
+  if (head.centre) {
     for (double d = 0; d < torsoLength; d += 0.5 / r.scale)
-      if (length(along(torso, d) - *headCentre) <= headRadiusCanvas * 1.1) {
+      if (length(along(torso, d) - *head.centre) <= head.radius * 1.1) {
         neckAt = d;
         break;
       }
@@ -313,62 +372,34 @@ StrokeLabelling labelStrokes(const Figure& drawing, const Figure* template_) {
   const double k = neckAt / std::max(templNeck, 1e-9);
   const Vec2 root = r.toCanvas(rootPx);
   out.joints[int(J::root)] = root;
-  const Vec2 neck = along(torso, neckAt);
-  out.joints[int(J::neck)] = neck;
-  out.joints[int(J::head)] = headCentre ? *headCentre : along(torso, neckAt + tl(J::neck, J::head) * k);
+  out.joints[int(J::neck)] = along(torso, neckAt);
+  out.joints[int(J::head)] = head.centre ? *head.centre : along(torso, neckAt + tl(J::neck, J::head) * k);
   out.joints[int(J::spine)] =
       along(torso, neckAt * tl(J::root, J::spine) / std::max(1e-9, tl(J::root, J::spine) + tl(J::spine, J::neck)));
-  if (!headCentre) out.uncertain[int(J::head)] = out.uncertain[int(J::neck)] = true;
+  if (!head.centre) out.uncertain[int(J::head)] = out.uncertain[int(J::neck)] = true;
 
   struct Limb {
-    cv::Point end;
+    cv::Point end, other;
     J base, mid, tip;
-    J templBase;
+    bool arm;
   };
-  const Limb limbs[] = {{hands[0], J::l_shoulder, J::l_elbow, J::l_wrist, J::spine},
-                        {hands[1], J::r_shoulder, J::r_elbow, J::r_wrist, J::spine},
-                        {feet[0], J::l_hip, J::l_knee, J::l_ankle, J::root},
-                        {feet[1], J::r_hip, J::r_knee, J::r_ankle, J::root}};
+  const Limb limbs[] = {{hands[0], hands[1], J::l_shoulder, J::l_elbow, J::l_wrist, true},
+                        {hands[1], hands[0], J::r_shoulder, J::r_elbow, J::r_wrist, true},
+                        {feet[0], feet[1], J::l_hip, J::l_knee, J::l_ankle, false},
+                        {feet[1], feet[0], J::r_hip, J::r_knee, J::r_ankle, false}};
   const bool chestOk = r.toCanvas(chestPx).y < root.y;
   for (const Limb& l : limbs) {
-    const bool arm = l.templBase == J::spine;
     std::vector<cv::Point> px;
-    meet(l.end, arm ? (l.end == hands[0] ? hands[1] : hands[0]) : (l.end == feet[0] ? feet[1] : feet[0]), &px);
-    const std::vector<Vec2> path = canvasPoly(px, true);  // from the junction out to the end
-    const double total = polyLength(path);
-    // Shoulder / hip: the template's limb length (upper + lower) back from the end, short of the junction.
-    const double limbOut = (tl(l.base, l.mid) + tl(l.mid, l.tip)) * k;
-    const double b = std::clamp(total - limbOut, 0.1 * total, 0.6 * total);
-    const Vec2 tip = path.back();
+    paths.meet(l.end, l.other, &px);
     const double ratio = tl(l.base, l.mid) / std::max(1e-9, tl(l.base, l.mid) + tl(l.mid, l.tip));
-    Vec2 base = along(path, b), mid = along(path, b + ratio * (total - b));
-    // The path's corners (a bent elbow; a shoulder where the stroke turns
-    // from the chest) take the joints near their proportional places.
-    std::vector<cv::Point2f> pf, simple;
-    for (const Vec2& q : path) pf.push_back(cv::Point2f(float(q.x), float(q.y)));
-    cv::approxPolyDP(pf, simple, 0.05 * total, false);
-    std::vector<Vec2> corners;
-    for (size_t i = 1; i + 1 < simple.size(); ++i) corners.push_back({simple[i].x, simple[i].y});
-    if (corners.size() >= 2) {  // the last two turns before the end
-      base = corners[corners.size() - 2], mid = corners.back();
-    } else if (corners.size() == 1) {  // one turn: the joint whose place it is nearer
-      (length(corners[0] - mid) <= length(corners[0] - base) ? mid : base) = corners[0];
-    }
-    out.joints[int(l.base)] = base, out.joints[int(l.mid)] = mid, out.joints[int(l.tip)] = tip;
-    if (arm && (!chestOk || extraEnds))
+    placeLimb(canvasPoly(r, px, true), l.base, l.mid, l.tip, (tl(l.base, l.mid) + tl(l.mid, l.tip)) * k, ratio, out);
+    if (l.arm && (!chestOk || extraEnds))
       out.uncertain[int(l.base)] = out.uncertain[int(l.mid)] = out.uncertain[int(l.tip)] = true;
   }
-  // Sides that could be either way round (crossed or overlapping limbs).
-  const double close = 0.05 * torsoLength;
-  if (std::abs(out.joints[int(J::l_wrist)]->x - out.joints[int(J::r_wrist)]->x) < close)
-    out.uncertain[int(J::l_wrist)] = out.uncertain[int(J::r_wrist)] = out.uncertain[int(J::l_elbow)] =
-        out.uncertain[int(J::r_elbow)] = true;
-  if (std::abs(out.joints[int(J::l_ankle)]->x - out.joints[int(J::r_ankle)]->x) < close)
-    out.uncertain[int(J::l_ankle)] = out.uncertain[int(J::r_ankle)] = out.uncertain[int(J::l_knee)] =
-        out.uncertain[int(J::r_knee)] = true;
+  flagAmbiguousSides(out, torsoLength);
   if (!chestOk)
     out.uncertain[int(J::spine)] = true;
-  else if (spineAtChest)
+  else if (spineAtChest(template_))
     out.joints[int(J::spine)] = r.toCanvas(chestPx);
   out.ok = true;
   return out;
