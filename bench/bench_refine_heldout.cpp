@@ -186,7 +186,6 @@ int main(int argc, char** argv) {
   RefineOptions def;  // the default method; the flags below change its knobs (diagnostics)
   double lineNoisePx = 0;  // --line-noise PX: a hand's wobble on every drawn line (testsupport/pen_wobble.h)
   unsigned lineNoiseSeed = 1;
-  bool fitCamera = RetrievalOptions{}.resultCameraFromFit;  // --fit-camera 0|1: retrieval's result camera
   double figureJitterPx = 0, boneError = 0;  // --figure-jitter PX, --bone-error FRACTION: a hand's noise on the figures
   double minDuration = RetrievalOptions{}.minDurationSeconds;  // --min-duration S: retrieval's shortest segment
   RetrievalOptions retrievalKnobs;  // --duration-prior W, --duration-prior-seconds S, --speed-weight W, --speed-floor F
@@ -219,8 +218,7 @@ int main(int argc, char** argv) {
       ++i;
       movingLines = !std::strcmp(argv[i], "moving");
       anyLines = !std::strcmp(argv[i], "any");
-    } else if (!std::strcmp(argv[i], "--fit-camera")) fitCamera = std::atoi(argv[++i]) != 0;
-    else if (!std::strcmp(argv[i], "--line-noise")) lineNoisePx = std::atof(argv[++i]);
+    } else if (!std::strcmp(argv[i], "--line-noise")) lineNoisePx = std::atof(argv[++i]);
     else if (!std::strcmp(argv[i], "--line-noise-seed")) lineNoiseSeed = unsigned(std::atol(argv[++i]));
     else if (!std::strcmp(argv[i], "--figure-jitter")) figureJitterPx = std::atof(argv[++i]);
     else if (!std::strcmp(argv[i], "--bone-error")) boneError = std::atof(argv[++i]);
@@ -333,7 +331,6 @@ int main(int argc, char** argv) {
     SketchRetriever retriever = SketchRetriever::build(others);
     RetrievalOptions ro = retrievalKnobs;
     ro.top = 1;
-    ro.resultCameraFromFit = fitCamera;
     ro.minDurationSeconds = minDuration;
     auto res = retriever.retrieve(doc, ro);
     nlohmann::json cj = {{"sketch_from", b.name}, {"frames", {start, start + len}}, {"yaw_deg", yaw},

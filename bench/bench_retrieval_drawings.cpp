@@ -26,7 +26,7 @@
 //        [--library-proportions 0|1] [--unlined-travel-weight W] [--line-overrun-weight W] [--travel-margin R]
 //        [--centroid-weight W] [--bone-vector-weight W] [--paper-distance-weight W] [--fit-weight W]
 //        [--fit-joint-sigma PX] [--fit-candidates N] [--fit-line-weight W] [--fit-scale-sigma S]
-//        [--trajectory-candidates N] [--align-trajectories 0|1] [--position-weight W] [--trajectory-weight W]
+//        [--trajectory-candidates N] [--position-weight W] [--trajectory-weight W]
 //        [--mirrored-cost C] [--initial-candidates N] [--paired-candidates N]
 #include <algorithm>
 #include <cstdio>
@@ -135,7 +135,7 @@ int main(int argc, char** argv) {
           "paper,previous,previous_unmirrored,default] [--top N]\n  knobs of the default variant: --library-proportions 0|1 "
           "--unlined-travel-weight W --line-overrun-weight W --travel-margin R --centroid-weight W "
           "--bone-vector-weight W --paper-distance-weight W --fit-weight W --fit-joint-sigma PX --fit-candidates N "
-          "--fit-line-weight W --fit-scale-sigma S --trajectory-candidates N --align-trajectories 0|1 "
+          "--fit-line-weight W --fit-scale-sigma S --trajectory-candidates N "
           "--position-weight W --trajectory-weight W --mirrored-cost C --initial-candidates N --paired-candidates N\n"
           "  MS_EVAL_VERBOSE=1 lists the misses on stderr. Prints one JSON object.\n");
       return 0;
@@ -156,8 +156,6 @@ int main(int argc, char** argv) {
       now.fitWeight = std::stod(next());
     else if (a == "--fit-joint-sigma")
       now.fitJointSigmaPx = std::stod(next());
-    else if (a == "--align-trajectories")
-      now.alignTrajectories = std::stoi(next()) != 0;
     else if (a == "--position-weight")
       now.positionWeight = std::stod(next());
     else if (a == "--trajectory-weight")

@@ -71,7 +71,6 @@ int main(int argc, char** argv) {
     else if (a == "--closing-candidates" && i + 1 < argc) base.closingCandidates = std::atoi(argv[++i]);
     else if (a == "--default-only") defaultOnly = true;
     else if (a == "--bone-vector-weight" && i + 1 < argc) base.boneVectorWeight = std::atof(argv[++i]);
-    else if (a == "--bone-direction-weight" && i + 1 < argc) base.boneDirectionWeight = std::atof(argv[++i]);
     else if (a == "--mirrored-cost" && i + 1 < argc) base.mirroredCost = std::atof(argv[++i]);
     else if (a == "--library-proportions" && i + 1 < argc) base.libraryProportions = std::atoi(argv[++i]) != 0;
     else if (a == "--unlined-travel-weight" && i + 1 < argc) base.unlinedTravelWeight = std::atof(argv[++i]);
@@ -79,7 +78,6 @@ int main(int argc, char** argv) {
     else if (a == "--travel-margin" && i + 1 < argc) base.travelMargin = std::atof(argv[++i]);
     else if (a == "--proportion-tolerance" && i + 1 < argc) base.proportionTolerance = std::atof(argv[++i]);
     else if (a == "--mirrored" && i + 1 < argc) base.includeMirrored = std::atoi(argv[++i]) != 0;
-    else if (a == "--align-trajectories" && i + 1 < argc) base.alignTrajectories = std::atoi(argv[++i]) != 0;
     else if (a == "--trajectory-samples" && i + 1 < argc) base.trajectorySamples = std::atoi(argv[++i]);
     else if (a == "--refine-elevations" && i + 1 < argc) {
       base.elevationRefineDegrees.clear();
@@ -91,7 +89,6 @@ int main(int argc, char** argv) {
       }
     } else if (a == "--coarse-elevation" && i + 1 < argc) base.elevationDegrees = std::atof(argv[++i]);
     else if (a == "--paired-candidates" && i + 1 < argc) base.pairedCandidates = std::atoi(argv[++i]);
-    else if (a == "--trim-worst" && i + 1 < argc) base.trimWorst = std::atoi(argv[++i]);
     else if (a == "--views-per-candidate" && i + 1 < argc) base.viewsPerCandidate = std::atoi(argv[++i]);
     else if (a == "--views-with-distance" && i + 1 < argc) base.viewsWithDistance = std::atoi(argv[++i]);
     else if (a == "--trajectory-candidates" && i + 1 < argc) base.trajectoryCandidates = std::atoi(argv[++i]);
@@ -106,7 +103,6 @@ int main(int argc, char** argv) {
     else if (a == "--fit-scale-sigma" && i + 1 < argc) base.fitScaleSigma = std::atof(argv[++i]);
     else if (a == "--fit-iterations" && i + 1 < argc) base.fitIterations = std::atoi(argv[++i]);
     else if (a == "--fit-path-points" && i + 1 < argc) base.fitPathPoints = std::atoi(argv[++i]);
-    else if (a == "--fit-distinct-frames" && i + 1 < argc) base.fitDistinctFrames = std::atoi(argv[++i]);
     else if (a == "--duration-prior" && i + 1 < argc) base.durationPriorWeight = std::atof(argv[++i]);
     else if (a == "--duration-prior-seconds" && i + 1 < argc) base.durationPriorSeconds = std::atof(argv[++i]);
     else if (a == "--speed-weight" && i + 1 < argc) base.speedWeight = std::atof(argv[++i]);

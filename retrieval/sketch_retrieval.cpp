@@ -229,56 +229,41 @@ std::vector<Vec2> projectedPath(const PostureStore& st, int joint, int g0, int g
   return out;
 }
 
-// Mean of the n values without the `trim` largest (a badly drawn joint or
-// bone does not dominate). Reorders the values.
 template <size_t N>
-double trimmedMean(std::array<double, N>& v, int trim) {
-  const int keep = std::max(1, int(N) - std::max(0, trim));
-  if (keep < int(N)) std::nth_element(v.begin(), v.begin() + keep, v.end());
+double mean(const std::array<double, N>& v) {
   double sum = 0;
-  for (int i = 0; i < keep; ++i) sum += v[i];
-  return sum / keep;
+  for (double x : v) sum += x;
+  return sum / double(N);
 }
 
 // Mean distance (pixels) between the sketched joints and the projected ones,
 // both about their centroids, as a percentage of the T-pose figure's height.
-double centroidOffset(const std::array<Vec2, kPostureJoints>& p, double scale, const SketchSide& s, int fig,
-                      int trim = 0) {
-  Vec2 mean{0, 0};
-  for (const Vec2& q : p) mean = mean + q * (1.0 / kPostureJoints);
+double centroidOffset(const std::array<Vec2, kPostureJoints>& p, double scale, const SketchSide& s, int fig) {
+  Vec2 c{0, 0};
+  for (const Vec2& q : p) c = c + q * (1.0 / kPostureJoints);
   std::array<double, kPostureJoints> d;
   for (int j = 0; j < kPostureJoints; ++j)
-    d[j] = length(Vec2{(p[j].x - mean.x) - s.relX[fig][j], (p[j].y - mean.y) - s.relY[fig][j]});
-  return 100.0 * scale * trimmedMean(d, trim) / s.figureHeight;
+    d[j] = length(Vec2{(p[j].x - c.x) - s.relX[fig][j], (p[j].y - c.y) - s.relY[fig][j]});
+  return 100.0 * scale * mean(d) / s.figureHeight;
 }
 
-// The bone terms (RetrievalOptions::boneVectorWeight, boneDirectionWeight),
-// percent of the T-pose figure's height, each a trimmed mean over the bones.
-double boneTerms(const std::array<Vec2, kPostureJoints>& p, double scale, const SketchSide& s, int fig,
-                 const RetrievalOptions& o) {
-  if (o.boneVectorWeight == 0 && o.boneDirectionWeight == 0) return 0;
+// The bone term (RetrievalOptions::boneVectorWeight): the mean bone vector
+// difference, percent of the T-pose figure's height.
+double boneTerm(const std::array<Vec2, kPostureJoints>& p, double scale, const SketchSide& s, int fig,
+                const RetrievalOptions& o) {
+  if (o.boneVectorWeight == 0) return 0;
   const auto& bones = sketchBones();
-  std::array<double, kPostureBones> vec{}, dir{};
-  for (int b = 0; b < kPostureBones; ++b) {
-    const Vec2 pb = p[int(bones[b].second)] - p[int(bones[b].first)];
-    const Vec2 sb = s.bone[fig][b];
-    vec[b] = length(pb - sb);
-    if (o.boneDirectionWeight == 0) continue;
-    const double lp = length(pb), ls = length(sb);
-    dir[b] = lp > 1e-9 && ls > 1e-9 ? length(pb * (1 / lp) - sb * (1 / ls)) * std::min(lp, ls) : 0;
-  }
-  const double k = 100.0 * scale / s.figureHeight;
-  double out = 0;
-  if (o.boneVectorWeight != 0) out += o.boneVectorWeight * k * trimmedMean(vec, o.trimWorst);
-  if (o.boneDirectionWeight != 0) out += o.boneDirectionWeight * k * trimmedMean(dir, o.trimWorst);
-  return out;
+  std::array<double, kPostureBones> vec{};
+  for (int b = 0; b < kPostureBones; ++b)
+    vec[b] = length(p[int(bones[b].second)] - p[int(bones[b].first)] - s.bone[fig][b]);
+  return o.boneVectorWeight * (100.0 * scale / s.figureHeight) * mean(vec);
 }
 
 // The position part of the default method's figure distance (without the paper's Dist).
 double shapeDistance(const std::array<Vec2, kPostureJoints>& p, double scale, const SketchSide& s, int fig,
                      const RetrievalOptions& o) {
-  double d = boneTerms(p, scale, s, fig, o);
-  if (o.centroidWeight != 0) d += o.centroidWeight * centroidOffset(p, scale, s, fig, o.trimWorst);
+  double d = boneTerm(p, scale, s, fig, o);
+  if (o.centroidWeight != 0) d += o.centroidWeight * centroidOffset(p, scale, s, fig);
   return d;
 }
 
@@ -438,7 +423,6 @@ struct Scored {
   double prior = 0;  // the over-short segment costs (segment_prior.h)
   Vec3 normal;
   Quat worldToView;
-  std::optional<SketchCamera> fitCamera;  // the re-ranking's camera (step 6), when fitted
 };
 
 // One query of the default method over the store, in its passes. Side m = 0:
@@ -712,15 +696,8 @@ class ImprovedSearch {
       // Every second frame is plenty before resampling to trajectorySamples points.
       auto path = resampleByArcLength(projectedPath(st_, s.lines[l].joint, p.gi, p.gc, cam, 2), o_.trajectorySamples);
       p.sim = std::min(p.sim, turningAngleSimilarity(turningAngles(path), drawnAngles_[p.side][l], o_.turningEpsilon));
-      // The drawn line is free of the figures' bone-length errors: with
-      // alignTrajectories it is compared after the best translation (its
-      // mean offset), so the noisy figure anchor does not blur its shape.
-      Vec2 shift{0, 0};
-      if (o_.alignTrajectories)
-        for (size_t q = 0; q < path.size(); ++q)
-          shift = shift + (drawnLines[l][q] - path[q]) * (1.0 / double(path.size()));
       double off = 0;
-      for (size_t q = 0; q < path.size(); ++q) off += length(path[q] + shift - drawnLines[l][q]);
+      for (size_t q = 0; q < path.size(); ++q) off += length(path[q] - drawnLines[l][q]);
       p.offset += off / double(path.size()) / s.figureHeight / double(s.lines.size());
       p.prior +=
           lineSpeedCost(pathLength(drawnLines[l]), pathLength(path), o_.speedFloor * s.figureHeight, o_.speedWeight);
@@ -743,30 +720,6 @@ class ImprovedSearch {
     p.prior += durationPriorCost((p.gc - p.gi) * clip.frameTime, o_.durationPriorWeight, o_.durationPriorSeconds);
     if (p.side == 1) p.prior += o_.mirroredCost;
     p.score = p.di + p.dc + o_.trajectoryWeight * (1 - p.sim) + o_.positionWeight * p.offset + p.prior;
-  }
-
-  // Near-copies of a better segment (same clip, both ends within
-  // fitDistinctFrames) are passed over, so the fits cover more segments.
-  void distinctFirst() {
-    std::vector<char> chosen(pairs_.size(), 0);
-    std::vector<const Scored*> picked;
-    for (size_t i = 0; i < pairs_.size() && int(picked.size()) < o_.fitCandidates; ++i) {
-      const Scored& p = pairs_[i];
-      if (!std::isfinite(p.score)) break;
-      bool near = false;
-      for (const Scored* q : picked)
-        if (q->clip == p.clip && q->side == p.side && std::abs(q->gi - p.gi) <= o_.fitDistinctFrames &&
-            std::abs(q->gc - p.gc) <= o_.fitDistinctFrames)
-          near = true;
-      if (!near) chosen[i] = 1, picked.push_back(&p);
-    }
-    std::vector<Scored> ordered;
-    ordered.reserve(pairs_.size());
-    for (size_t i = 0; i < pairs_.size(); ++i)
-      if (chosen[i]) ordered.push_back(pairs_[i]);
-    for (size_t i = 0; i < pairs_.size(); ++i)
-      if (!chosen[i]) ordered.push_back(pairs_[i]);
-    pairs_.swap(ordered);
   }
 
   // Each side's figure and lines as the camera fit reads them: each line as
@@ -792,7 +745,6 @@ class ImprovedSearch {
   // both figures and the lines (segment_fit.h); their score gains
   // fitWeight * the fit's cost, and they rank before the others.
   void fitCameras() {
-    if (o_.fitDistinctFrames > 0 && o_.fitCandidates > 0) distinctFirst();
     const int fitted = std::min(int(pairs_.size()), std::max(0, o_.fitCandidates));
     if (fitted <= 0 || o_.fitWeight == 0) return;
     std::array<SegmentSketch, 2> sketches;
@@ -819,7 +771,6 @@ class ImprovedSearch {
       SegmentFit fit = fitSegmentCamera(sketches[p.side], poses, start, fo);
       p.fitCost = fit.cost;
       p.score += o_.fitWeight * fit.cost;
-      p.fitCamera = fit.camera;
     });
     std::stable_sort(pairs_.begin(), pairs_.begin() + fitted,
                      [](const Scored& a, const Scored& b) { return a.score < b.score; });
@@ -839,8 +790,6 @@ class ImprovedSearch {
     std::vector<const Scored*> kept;
     for (const Scored& p : pairs_) {
       if (int(out.size()) >= o_.top || !std::isfinite(p.score)) break;
-      const SketchSide& s = *sides_[p.side];
-      if (o_.filterTrajectories && !s.lines.empty() && p.sim < s.trajectoryThreshold) continue;
       bool dup = false;
       for (const Scored* q : kept)
         if (q->clip == p.clip) {
@@ -861,9 +810,7 @@ class ImprovedSearch {
     r.clip = clip.name, r.startFrame = p.gi - clip.firstFrame, r.endFrame = p.gc - clip.firstFrame;
     r.score = p.score, r.initialDistance = p.di, r.closingDistance = p.dc, r.trajectorySimilarity = p.sim;
     r.pelvisNormal = p.normal;
-    r.camera = o_.resultCameraFromFit && p.fitCamera
-                   ? *p.fitCamera
-                   : centroidCamera(st_, p.gi, p.worldToView, clipScale(s, clip, meanBones_), s, true);
+    r.camera = centroidCamera(st_, p.gi, p.worldToView, clipScale(s, clip, meanBones_), s, true);
     if (p.side == 1) {
       // Found for the drawing's mirror image on the clip: the drawing's
       // camera for the mirrored clip (mirror_sketch.h).

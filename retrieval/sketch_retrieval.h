@@ -125,12 +125,6 @@ struct RetrievalOptions {
   double unlinedTravelWeight = 40;
   double lineOverrunWeight = 40;
   double travelMargin = 1.5;
-  // A re-ranked result's camera is the one fitted to the whole drawing
-  // (step 6 in docs/retrieval.md) instead of the centroid-anchored one. Off:
-  // on 70 held-out refine cases (bench_refine_heldout --fit-camera 1, seeds
-  // 202 and 303) it gave more lines within 5 px (87% against 83%) but more
-  // jitter, and fewer cases within every refine bar (36% against 41%).
-  bool resultCameraFromFit = false;
   int initialCandidates = 400;   // per-clip local minima of the coarse initial distance kept
   int closingCandidates = 8;     // local minima of the closing distance per initial candidate
   int pairedCandidates = 300;  // initial candidates (best by refined distance) whose closing frames are scored; 0 = all
@@ -148,16 +142,10 @@ struct RetrievalOptions {
   int trajectoryCandidates = 150;  // segments (best by posture) whose trajectories are compared
   double trajectoryWeight = 10;  // on (1 - similarity)
   double positionWeight = 15;    // on mean trajectory offset / figure height
-  bool filterTrajectories = false;  // also drop segments below the trajectory threshold
-  // Bone terms of the initial / closing distance (percent of the T-pose
-  // figure's height, mean over the 15 posture bones, like the centroid term):
-  //   vector:    |sketched bone / scale - projected bone|
-  //   direction: |unit sketched - unit projected| * min(both lengths)
-  //              (blind to drawn bone lengths, which are off by up to 15%)
+  // The bone term of the initial / closing distance (percent of the T-pose
+  // figure's height, mean over the 15 posture bones, like the centroid
+  // term): |sketched bone / scale - projected bone|.
   double boneVectorWeight = 1;
-  double boneDirectionWeight = 0;
-  bool alignTrajectories = false;  // position term after the best translation of the projected path
-  int trimWorst = 0;  // the worst this many joints / bones left out of each term (a badly drawn limb)
   // Re-ranking (segment_fit.h): the best `fitCandidates` segments by the
   // score above get one camera fitted jointly to both figures and the lines;
   // score += fitWeight * the fit's cost (a negative log-likelihood).
@@ -168,7 +156,6 @@ struct RetrievalOptions {
   double fitLineWeight = 1;      // on the lines' part of the fit's cost
   double fitScaleSigma = 0.05;   // relative error of the T-pose's scale
   int fitIterations = 6;
-  int fitDistinctFrames = 0;     // segments whose both ends lie this close to a better one's are not fitted; 0 = fit all
   int fitLinePoints = 40;        // drawn points per line in the fit (more are thinned; each line weighs as this many)
   int fitPathPoints = 48;        // frames of a segment's path the lines are warped onto (evenly spaced, at most about this many)
 };
