@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 #include <thread>
+#include <tuple>
 
 #include "motion/clip_ops.h"
 #include "motion/forward_kinematics.h"
@@ -186,6 +187,77 @@ Expected<RefineMethod> refineMethodFromName(const std::string& name) {
                "unknown refine method '" + name + "' (expected continuity, continuity-frames or paper-perframe)"};
 }
 
+std::optional<Error> validateRefineOptions(const RefineOptions& o) {
+  auto bad = [](const std::string& field, const std::string& what) {
+    return std::optional<Error>(Error{"", 0, "options." + field, what});
+  };
+  auto check = [&](double v, const char* field, double low, bool strict) -> std::optional<Error> {
+    if (!std::isfinite(v) || (strict ? !(v > low) : !(v >= low)))
+      return bad(field, std::string("must be a finite number ") + (strict ? "> " : ">= ") + std::to_string(low) +
+                            ", got " + std::to_string(v));
+    return std::nullopt;
+  };
+  const PostureOptions& p = o.posture;
+  const TrajectoryWeights& w = o.weights;
+  const std::tuple<double, const char*, double, bool> ranges[] = {
+      {o.sourceLowPassHz, "sourceLowPassHz", 0, false},
+      {o.jointLimitDegrees, "jointLimitDegrees", 0, true},
+      {o.drawnFootStationaryCm, "drawnFootStationaryCm", 0, false},
+      {o.drawnFootNoiseFactor, "drawnFootNoiseFactor", 0, false},
+      {o.drawnFootFloorCm, "drawnFootFloorCm", 0, false},
+      {o.endPlantGapCm, "endPlantGapCm", 0, false},
+      {o.splineSpacingFrames, "splineSpacingFrames", 0, true},
+      {o.splineAdaptiveKnots, "splineAdaptiveKnots", 0, false},
+      {o.splineLineTolerancePx, "splineLineTolerancePx", 0, false},
+      {o.splineTolerance, "splineTolerance", 0, false},
+      {o.contacts.heightAboveLowest, "contacts.heightAboveLowest", 0, false},
+      {o.contacts.maxSpeed, "contacts.maxSpeed", 0, false},
+      {o.lineTiming.sourcePace, "lineTiming.sourcePace", 0, false},
+      {o.lineTiming.holdSpeed, "lineTiming.holdSpeed", 0, false},
+      {w.trajectory, "weights.trajectory", 0, false},
+      {w.posture, "weights.posture", 0, false},
+      {w.depth, "weights.depth", 0, false},
+      {w.velocity, "weights.velocity", 0, false},
+      {w.translationVelocityScale, "weights.translationVelocityScale", 0, false},
+      {w.rootShift, "weights.rootShift", 0, false},
+      {w.torsoPostureScale, "weights.torsoPostureScale", 0, false},
+      {w.torsoVelocityScale, "weights.torsoVelocityScale", 0, false},
+      {w.footPlant, "weights.footPlant", 0, false},
+      {w.footPlantSpline, "weights.footPlantSpline", 0, false},
+      {w.plantPriorHorizontal, "weights.plantPriorHorizontal", 0, false},
+      {w.plantPriorVertical, "weights.plantPriorVertical", 0, false},
+      {p.drawnDirection, "posture.drawnDirection", 0, false},
+      {p.drawnForeshortening, "posture.drawnForeshortening", 0, false},
+      {p.drawnFootHold, "posture.drawnFootHold", 0, false},
+      {p.belowFloor, "posture.belowFloor", 0, false},
+      {p.bodyHeight, "posture.bodyHeight", 0, false},
+      {p.angleProximal, "posture.angleProximal", 0, false},
+      {p.angleDistal, "posture.angleDistal", 0, false},
+      {p.ratio, "posture.ratio", 0, false},
+      {p.joint, "posture.joint", 0, false},
+      {p.prior, "posture.prior", 0, false},
+      {p.rootShift, "posture.rootShift", 0, false},
+      {p.adaptiveLimitAbovePx, "posture.adaptiveLimitAbovePx", 0, false},
+      {p.adaptiveLimitStepDegrees, "posture.adaptiveLimitStepDegrees", 0, false},
+      {p.adaptiveLimitMaxDegrees, "posture.adaptiveLimitMaxDegrees", 0, false},
+      {p.hingeSide, "posture.hingeSide", 0, false},
+      {p.hingeMinBendDegrees, "posture.hingeMinBendDegrees", 0, false},
+      {p.functionTolerance, "posture.functionTolerance", 0, false},
+      {p.footHeight, "posture.footHeight", 0, false}};
+  for (const auto& [v, field, low, strict] : ranges)
+    if (auto e = check(v, field, low, strict)) return e;
+  const std::pair<int, const char*> counts[] = {{o.maxIterations, "maxIterations"},
+                                                {o.splineLineRounds, "splineLineRounds"},
+                                                {o.splineMaxIterations, "splineMaxIterations"},
+                                                {o.lineTiming.maxIterations, "lineTiming.maxIterations"},
+                                                {p.adaptiveLimitRounds, "posture.adaptiveLimitRounds"},
+                                                {p.maxIterations, "posture.maxIterations"}};
+  for (auto [v, field] : counts)
+    if (v < 0) return bad(field, "must be >= 0, got " + std::to_string(v));
+  if (o.threads < 1) return bad("threads", "must be >= 1, got " + std::to_string(o.threads));
+  return std::nullopt;
+}
+
 RefineMetrics measureRefinement(const Clip& source, const Clip& refined, const JointRoles& roles,
                                 const SketchDocument& sketch, const SketchCamera& camera,
                                 const FootContactOptions& contactOptions) {
@@ -350,6 +422,7 @@ Expected<RefineResult> refineSegment(const Clip& source, const JointRoles& roles
     return Error{"", 0, "segment", "needs at least 3 frames, has " + std::to_string(source.frameCount)};
   if (!roles.has(SketchJoint::root)) return Error{"", 0, "roles.root", "the root joint is not mapped"};
   if (!(givenCamera.scale > 0)) return Error{"", 0, "camera.scale", "must be > 0"};
+  if (auto e = validateRefineOptions(options)) return *e;
   auto t0 = Clock::now();
   // Every method refines the cleaned-up capture (RefineOptions::sourceLowPassHz).
   // What the capture as given decides stays the capture's: the feet's

@@ -85,6 +85,7 @@
 // elbow bent 90 degrees can straighten to a drawn straight arm; joints not pressed keep the box.
 #pragma once
 
+#include <optional>
 #include <string>
 
 #include "motion/clip.h"
@@ -206,6 +207,10 @@ struct RefineOptions {
 };
 
 // Quality of a refined segment against its sketch.
+// An error naming the first field of `options` out of its range
+// ("options.splineSpacingFrames: must be ... > 0"); refineSegment returns it.
+std::optional<Error> validateRefineOptions(const RefineOptions& options);
+
 struct RefineMetrics {
   double initialErrorPx = 0;     // RMS, projected frame 0 joints vs initial figure
   double closingErrorPx = 0;     // RMS, projected last frame joints vs closing figure

@@ -875,11 +875,72 @@ SketchRetriever SketchRetriever::fromStore(PostureStore store) {
   return r;
 }
 
+std::optional<Error> validateRetrievalOptions(const RetrievalOptions& o) {
+  auto bad = [](const std::string& field, const std::string& what) {
+    return std::optional<Error>(Error{"", 0, "options." + field, what});
+  };
+  auto nonNegative = [&](double v, const char* field) -> std::optional<Error> {
+    if (!std::isfinite(v) || v < 0) return bad(field, "must be a finite number >= 0, got " + std::to_string(v));
+    return std::nullopt;
+  };
+  if (o.top < 1) return bad("top", "must be >= 1, got " + std::to_string(o.top));
+  if (o.threads < 1) return bad("threads", "must be >= 1, got " + std::to_string(o.threads));
+  if (!(o.maxDurationSeconds > 0) || !std::isfinite(o.maxDurationSeconds))
+    return bad("maxDurationSeconds", "must be > 0");
+  if (!(o.minDurationSeconds >= 0) || o.minDurationSeconds >= o.maxDurationSeconds)
+    return bad("minDurationSeconds", "must be >= 0 and below maxDurationSeconds");
+  if (o.medianWindow < 1) return bad("medianWindow", "must be >= 1");
+  if (o.trajectorySamples < 3) return bad("trajectorySamples", "must be >= 3");
+  if (o.initialCandidates < 1) return bad("initialCandidates", "must be >= 1");
+  if (o.closingCandidates < 1) return bad("closingCandidates", "must be >= 1");
+  if (o.pairedCandidates < 0) return bad("pairedCandidates", "must be >= 0 (0: all)");
+  if (o.viewsPerCandidate < 1) return bad("viewsPerCandidate", "must be >= 1");
+  if (o.viewsWithDistance < 1) return bad("viewsWithDistance", "must be >= 1");
+  if (o.coarseYaws < 0 || o.coarseYaws > 253) return bad("coarseYaws", "must be 0 (automatic) .. 253");
+  if (o.coarseStride < 0) return bad("coarseStride", "must be >= 0 (0: automatic)");
+  if (o.elevationRefineDegrees.empty()) return bad("elevationRefineDegrees", "needs at least one elevation");
+  if (o.fitCandidates < 0) return bad("fitCandidates", "must be >= 0 (0: no re-ranking)");
+  if (o.fitIterations < 0) return bad("fitIterations", "must be >= 0");
+  if (o.fitLinePoints < 2) return bad("fitLinePoints", "must be >= 2");
+  if (o.fitPathPoints < 2) return bad("fitPathPoints", "must be >= 2");
+  if (!(o.fitJointSigmaPx > 0) || !(o.fitLineSigmaPx > 0) || !(o.fitScaleSigma > 0))
+    return bad(!(o.fitJointSigmaPx > 0)  ? "fitJointSigmaPx"
+               : !(o.fitLineSigmaPx > 0) ? "fitLineSigmaPx"
+                                         : "fitScaleSigma",
+               "must be > 0");
+  const std::pair<double, const char*> weights[] = {{o.postureThreshold, "postureThreshold"},
+                                                    {o.turningEpsilon, "turningEpsilon"},
+                                                    {o.mirrorDuplicateMargin, "mirrorDuplicateMargin"},
+                                                    {o.mirroredCost, "mirroredCost"},
+                                                    {o.proportionTolerance, "proportionTolerance"},
+                                                    {o.durationPriorWeight, "durationPriorWeight"},
+                                                    {o.durationPriorSeconds, "durationPriorSeconds"},
+                                                    {o.speedWeight, "speedWeight"},
+                                                    {o.speedFloor, "speedFloor"},
+                                                    {o.unlinedTravelWeight, "unlinedTravelWeight"},
+                                                    {o.lineOverrunWeight, "lineOverrunWeight"},
+                                                    {o.travelMargin, "travelMargin"},
+                                                    {o.paperDistanceWeight, "paperDistanceWeight"},
+                                                    {o.centroidWeight, "centroidWeight"},
+                                                    {o.trajectoryWeight, "trajectoryWeight"},
+                                                    {o.positionWeight, "positionWeight"},
+                                                    {o.boneVectorWeight, "boneVectorWeight"},
+                                                    {o.fitWeight, "fitWeight"},
+                                                    {o.fitLineWeight, "fitLineWeight"},
+                                                    {o.yawRefineDegrees, "yawRefineDegrees"}};
+  for (auto [v, field] : weights)
+    if (auto e = nonNegative(v, field)) return e;
+  if (o.trajectoryThreshold && !(*o.trajectoryThreshold >= 0 && *o.trajectoryThreshold <= 1))
+    return bad("trajectoryThreshold", "must be in [0, 1]");
+  return std::nullopt;
+}
+
 Expected<std::vector<RetrievalResult>> SketchRetriever::retrieve(const SketchDocument& sketch,
                                                                  const RetrievalOptions& o, RetrievalStats* statsOut,
                                                                  const std::string& file) const {
   auto t0 = Clock::now();
   RetrievalStats stats;
+  if (auto e = validateRetrievalOptions(o)) return *e;
   if (auto e = checkSketchForRetrieval(sketch, file)) return *e;
   // Default method: the drawing read in the library's proportions
   // (drawn_proportions.h); results' cameras still anchor on the figure as drawn.

@@ -160,6 +160,10 @@ struct RetrievalOptions {
   int fitPathPoints = 48;        // frames of a segment's path the lines are warped onto (evenly spaced, at most about this many)
 };
 
+// An error naming the first field of `options` out of its range
+// ("options.top: must be >= 1, got 0"); SketchRetriever::retrieve returns it.
+std::optional<Error> validateRetrievalOptions(const RetrievalOptions& options);
+
 struct RetrievalResult {
   std::string clip;
   int startFrame = 0, endFrame = 0;  // clip frames, 0-based, inclusive

@@ -5,6 +5,8 @@
 // meet drawn lengths.
 #include <gtest/gtest.h>
 
+#include <limits>
+
 #include "../test_util.h"
 #include "bench/artist_sketch.h"
 #include "motion/bvh.h"
@@ -135,3 +137,25 @@ TEST(FigureReading, AnExactProjectionIsStillMetToThePixel) {
   EXPECT_LT(r->metrics.closingErrorPx, 3.0);
   EXPECT_TRUE(r->metrics.initialAgreement.unmet.empty());
 }
+
+namespace ms {
+namespace {
+TEST(RefineOptionsValidation, ABadFieldIsNamedAndTheDefaultsPass) {
+  EXPECT_FALSE(validateRefineOptions(RefineOptions{}).has_value());
+  RefineOptions o;
+  o.splineSpacingFrames = 0;
+  auto e = validateRefineOptions(o);
+  ASSERT_TRUE(e.has_value());
+  EXPECT_EQ(e->field, "options.splineSpacingFrames");
+  o = {};
+  o.posture.prior = -1;
+  e = validateRefineOptions(o);
+  ASSERT_TRUE(e.has_value());
+  EXPECT_EQ(e->field, "options.posture.prior");
+  o = {};
+  o.weights.velocity = std::numeric_limits<double>::quiet_NaN();
+  ASSERT_TRUE(validateRefineOptions(o).has_value());
+  EXPECT_EQ(validateRefineOptions(o)->field, "options.weights.velocity");
+}
+}  // namespace
+}  // namespace ms

@@ -10,6 +10,7 @@
 
 #include "motion/joint_roles.h"
 #include "retrieval/drawn_proportions.h"
+#include "retrieval/sketch_retrieval.h"
 
 using namespace ms;
 
@@ -148,3 +149,24 @@ TEST(DrawnProportions, LibraryProportionsAndSmallDeviationsAreLeftAsDrawn) {
   EXPECT_NEAR(drawnProportions(narrow.tpose, kLengths, 0.1, 8).boneFactor[9], 1, 1e-9);
   EXPECT_GT(drawnProportions(narrow.tpose, kLengths, 0.1, 0).boneFactor[9], 1.1);
 }
+
+namespace ms {
+namespace {
+TEST(RetrievalOptionsValidation, ABadFieldIsNamedAndTheDefaultsPass) {
+  EXPECT_FALSE(validateRetrievalOptions(RetrievalOptions{}).has_value());
+  RetrievalOptions o;
+  o.top = 0;
+  auto e = validateRetrievalOptions(o);
+  ASSERT_TRUE(e.has_value());
+  EXPECT_EQ(e->field, "options.top");
+  o = {};
+  o.fitJointSigmaPx = 0;
+  ASSERT_TRUE(validateRetrievalOptions(o).has_value());
+  EXPECT_EQ(validateRetrievalOptions(o)->field, "options.fitJointSigmaPx");
+  o = {};
+  o.positionWeight = -2;
+  ASSERT_TRUE(validateRetrievalOptions(o).has_value());
+  EXPECT_EQ(validateRetrievalOptions(o)->field, "options.positionWeight");
+}
+}  // namespace
+}  // namespace ms
