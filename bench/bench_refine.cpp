@@ -29,6 +29,7 @@
 #include "refine/fit_camera.h"
 #include "refine/metrics.h"
 #include "bench/refine_knobs.h"
+#include "refine/detail/band_kernels.h"
 #include "refine/line_timing.h"
 #include "refine/refine.h"
 #include "testsupport/pen_wobble.h"
@@ -83,6 +84,8 @@ int main(int argc, char** argv) {
     else if (!std::strcmp(argv[i], "--tpose-scale")) cameraFit.scaleFromTPose = std::atoi(argv[++i]) != 0;
     else if (!std::strcmp(argv[i], "--tpose-scale-tolerance")) cameraFit.tposeScaleTolerance = std::atof(argv[++i]);
     else if (!std::strcmp(argv[i], "--frames-method")) framesMethod = std::atoi(argv[++i]) != 0;
+    else if (!std::strcmp(argv[i], "--band-kernels") && !std::strcmp(argv[++i], "baseline"))
+      refine_detail::useBandKernels(refine_detail::baselineBandKernels());
   }
   const std::string dir = std::string(MS_SHARED_DIR) + "/data/bandai-namco-1/data/";
   const std::vector<Case> cases = {

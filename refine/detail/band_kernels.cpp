@@ -1,7 +1,6 @@
 #include "refine/detail/band_kernels.h"
 
-#include <cstdlib>
-#include <cstring>
+#include <atomic>
 
 #define MS_BAND_KERNELS_NAMESPACE baseline
 #define MS_BAND_KERNELS_NAME "baseline"
@@ -24,13 +23,15 @@ const BandKernels* avx2BandKernels() {
   return nullptr;
 }
 
-const BandKernels& bandKernels() {
-  static const BandKernels& chosen = []() -> const BandKernels& {
-    const char* forced = std::getenv("MS_BAND_KERNELS");
-    const BandKernels* fast = avx2BandKernels();
-    return fast && !(forced && !std::strcmp(forced, "baseline")) ? *fast : baselineBandKernels();
-  }();
-  return chosen;
+namespace {
+std::atomic<const BandKernels*>& activeKernels() {
+  static std::atomic<const BandKernels*> active{avx2BandKernels() ? avx2BandKernels() : &baselineBandKernels()};
+  return active;
 }
+}  // namespace
+
+const BandKernels& bandKernels() { return *activeKernels().load(std::memory_order_relaxed); }
+
+void useBandKernels(const BandKernels& kernels) { activeKernels().store(&kernels, std::memory_order_relaxed); }
 
 }  // namespace ms::refine_detail

@@ -37,8 +37,10 @@ const BandKernels& baselineBandKernels();
 // The AVX2 + FMA build; nullptr when it was not built or this processor
 // lacks AVX2 or FMA.
 const BandKernels* avx2BandKernels();
-// avx2BandKernels() where there is one, else the baseline. The environment
-// variable MS_BAND_KERNELS=baseline forces the baseline (for measurements).
+// The build the solves use: avx2BandKernels() where there is one, else the
+// baseline, unless useBandKernels chose another.
 const BandKernels& bandKernels();
+// The build the solves use from now on (benchmarks measure the baseline so).
+void useBandKernels(const BandKernels& kernels);
 
 }  // namespace ms::refine_detail

@@ -117,8 +117,7 @@ TEST(BandKernels, ANonPositiveDefiniteBandIsReported) {
 
 TEST(BandKernels, TheChosenBuildIsTheFastestThisProcessorRuns) {
   const BandKernels* avx2 = avx2BandKernels();
-  const bool forcedBaseline = std::getenv("MS_BAND_KERNELS") && std::string(std::getenv("MS_BAND_KERNELS")) == "baseline";
-  EXPECT_EQ(&bandKernels(), avx2 && !forcedBaseline ? avx2 : &baselineBandKernels());
+  EXPECT_EQ(&bandKernels(), avx2 ? avx2 : &baselineBandKernels());
   // Both builds give the same factor to rounding.
   if (!avx2) GTEST_SKIP() << "this processor has no AVX2 + FMA (or the build has no AVX2 kernels)";
   BandCase a = randomBand(21, 45, 3, 9), b = a;
