@@ -101,7 +101,9 @@ TEST_P(Store, ImportIsIncrementalReadsBackAndDropsStaleData) {
     ASSERT_TRUE(other.ok());
     EXPECT_EQ((*other)->getData(rec->id, "test", 1).value_or(""), std::string("a\0bc", 4));
   }
-  if (pg()) EXPECT_EQ(*ms::test::psql("SELECT count(*) FROM clip_data WHERE kind = 'test'", dbName_), "1");
+  if (pg()) {
+    EXPECT_EQ(*ms::test::psql("SELECT count(*) FROM clip_data WHERE kind = 'test'", dbName_), "1");
+  }
   { std::ofstream(in / (std::string(kClips[1]) + ".bvh"), std::ios::app) << "\n"; }
   auto changed = (*lib)->import({in.string()});
   EXPECT_EQ(changed.imported, 1);
