@@ -903,11 +903,9 @@ std::optional<Error> validateRetrievalOptions(const RetrievalOptions& o) {
   if (o.fitIterations < 0) return bad("fitIterations", "must be >= 0");
   if (o.fitLinePoints < 2) return bad("fitLinePoints", "must be >= 2");
   if (o.fitPathPoints < 2) return bad("fitPathPoints", "must be >= 2");
-  if (!(o.fitJointSigmaPx > 0) || !(o.fitLineSigmaPx > 0) || !(o.fitScaleSigma > 0))
-    return bad(!(o.fitJointSigmaPx > 0)  ? "fitJointSigmaPx"
-               : !(o.fitLineSigmaPx > 0) ? "fitLineSigmaPx"
-                                         : "fitScaleSigma",
-               "must be > 0");
+  for (auto [v, field] : {std::pair{o.fitJointSigmaPx, "fitJointSigmaPx"},
+                          std::pair{o.fitLineSigmaPx, "fitLineSigmaPx"}, std::pair{o.fitScaleSigma, "fitScaleSigma"}})
+    if (!(v > 0)) return bad(field, "must be > 0");
   const std::pair<double, const char*> weights[] = {{o.postureThreshold, "postureThreshold"},
                                                     {o.turningEpsilon, "turningEpsilon"},
                                                     {o.mirrorDuplicateMargin, "mirrorDuplicateMargin"},
