@@ -164,19 +164,39 @@ class Scheduler {
     return sched_.entries.back();
   }
 
+  // An entry of `who` doing `verb` from time t for query q, standing where
+  // and facing the way the character is now.
+  TimetableEntry entryFor(const std::string& who, const std::string& verb, double t, int q, bool automatic) {
+    const CharacterState& s = chars_[who];
+    TimetableEntry e;
+    e.character = who;
+    e.verb = verb;
+    e.start = t;
+    e.automatic = automatic;
+    e.forQuery = q;
+    e.from = e.to = s.position;
+    e.facingFromDeg = e.facingToDeg = s.facingDeg;
+    return e;
+  }
+
+  // The entry plays candidate c's library motion; returns its database frame.
+  const MotionFrame& playMotion(TimetableEntry& e, const Candidate& c) {
+    const MotionFrame& f = db_.frames[c.frame];
+    e.clip = f.clip;
+    e.clipStart = f.clipStart;
+    e.motionFrame = c.frame;
+    e.score = c.score;
+    e.via = c.via;
+    return f;
+  }
+
   double turn(const std::string& who, double toDeg, double t, int q) {
     CharacterState& s = chars_[who];
     double d = wrapDeg(toDeg - s.facingDeg);
     if (std::fabs(d) < o_.turnThresholdDeg) return t;
-    TimetableEntry e;
-    e.character = who;
-    e.verb = "turn";
-    e.start = t;
+    TimetableEntry e = entryFor(who, "turn", t, q, true);
     e.end = t + 0.25 + 0.6 * std::fabs(d) / 180.0;
-    e.automatic = e.procedural = true;
-    e.forQuery = q;
-    e.from = e.to = s.position;
-    e.facingFromDeg = s.facingDeg;
+    e.procedural = true;
     e.facingToDeg = s.facingDeg + d;
     s.facingDeg = wrapDeg(s.facingDeg + d);
     return add(e).end;
@@ -203,24 +223,13 @@ class Scheduler {
     if (dist < 1e-3) return t;
     SearchResult keep;
     const Candidate* c = given ? given : locomotion(who, "walk", adverbs, keep);
-    TimetableEntry e;
-    e.character = who;
-    e.verb = verb;
-    e.automatic = automatic;
-    e.forQuery = q;
-    e.start = t;
+    TimetableEntry e = entryFor(who, verb, t, q, automatic);
     e.loop = true;
-    e.from = s.position;
     e.to = flat(dest);
     e.facingFromDeg = e.facingToDeg = yawTowards(s.position, dest);
     double speed = 1.2;
     if (c) {
-      const MotionFrame& f = db_.frames[c->frame];
-      e.clip = f.clip;
-      e.clipStart = f.clipStart;
-      e.motionFrame = c->frame;
-      e.score = c->score;
-      e.via = c->via;
+      const MotionFrame& f = playMotion(e, *c);
       if (f.duration > 0 && std::fabs(f.travelForward) > 0.1) speed = std::fabs(f.travelForward) / f.duration;
     } else {
       e.procedural = true;  // no walk in the library: the root is moved on a standing pose
@@ -248,25 +257,13 @@ class Scheduler {
 
   double reachFor(const std::string& who, const std::string& verb, const std::string& object, Vec3 point, double t,
                   int q, bool automatic, const Candidate* c) {
-    TimetableEntry e;
-    e.character = who;
-    e.verb = verb;
-    e.start = t;
-    e.automatic = automatic;
-    e.forQuery = q;
+    TimetableEntry e = entryFor(who, verb, t, q, automatic);
     e.object = object;
     e.reachPoint = point;
-    e.from = e.to = chars_[who].position;
-    e.facingFromDeg = e.facingToDeg = chars_[who].facingDeg;
     e.contactType = words::isReleasing(verb) ? "release" : "hold";
     e.endEffector = "r_wrist";
     if (c) {
-      const MotionFrame& f = db_.frames[c->frame];
-      e.clip = f.clip;
-      e.clipStart = f.clipStart;
-      e.motionFrame = c->frame;
-      e.score = c->score;
-      e.via = c->via;
+      const MotionFrame& f = playMotion(e, *c);
       e.end = t + f.duration;
       if (f.contact) e.contactTime = f.contact->time, e.contactType = f.contact->type;
     } else {
@@ -286,19 +283,9 @@ class Scheduler {
     sq.agentType = scene_.character(who)->type;
     sq.posture = s.posture;
     auto r = searchMotion(db_, sq, lex_);
-    TimetableEntry e;
-    e.character = who;
-    e.verb = verb;
-    e.start = t;
-    e.automatic = true;
-    e.forQuery = q;
-    e.from = e.to = s.position;
-    e.facingFromDeg = e.facingToDeg = s.facingDeg;
+    TimetableEntry e = entryFor(who, verb, t, q, true);
     if (!r.ranked.empty()) {
-      const MotionFrame& f = db_.frames[r.ranked[0].frame];
-      e.clip = f.clip;
-      e.clipStart = f.clipStart;
-      e.motionFrame = r.ranked[0].frame;
+      const MotionFrame& f = playMotion(e, r.ranked[0]);
       e.end = t + f.duration;
     } else {
       e.procedural = true;
@@ -483,22 +470,12 @@ class Scheduler {
       end = reachFor(q.agent, q.verb, object, point, start, id, false, nullptr);
       contactAt_[id] = start + 0.5 * o_.reachDuration;
     } else {
-      TimetableEntry e;
-      e.character = q.agent;
-      e.verb = q.verb;
-      e.clip = f->clip;
-      e.clipStart = f->clipStart;
-      e.motionFrame = c->frame;
-      e.score = c->score;
-      e.via = c->via;
-      e.start = start;
+      TimetableEntry e = entryFor(q.agent, q.verb, start, id, false);
+      playMotion(e, *c);
       e.end = start + f->duration;
-      e.forQuery = id;
-      e.from = s.position;
       double h = s.facingDeg * kDeg;
       Vec3 fwd{std::sin(h), 0, std::cos(h)}, left{std::cos(h), 0, -std::sin(h)};
       e.to = s.position + fwd * f->travelForward + left * f->travelLeft;
-      e.facingFromDeg = s.facingDeg;
       e.facingToDeg = s.facingDeg + f->turnDeg;
       if (f->contact) {
         e.contactType = f->contact->type;
@@ -550,21 +527,10 @@ class Scheduler {
     if (r.ranked.empty()) return;
     double t = std::max(end, chars_[q.target].freeAt);
     t = turn(q.target, yawTowards(chars_[q.target].position, chars_[q.agent].position), t, id);
-    const MotionFrame& g = db_.frames[r.ranked[0].frame];
-    TimetableEntry e;
-    e.character = q.target;
-    e.verb = f.cooperativeDefault;
-    e.clip = g.clip;
-    e.clipStart = g.clipStart;
-    e.motionFrame = r.ranked[0].frame;
-    e.score = r.ranked[0].score;
+    TimetableEntry e = entryFor(q.target, f.cooperativeDefault, t, id, true);
+    const MotionFrame& g = playMotion(e, r.ranked[0]);
     e.via = "cooperative";
-    e.start = t;
     e.end = t + g.duration;
-    e.automatic = true;
-    e.forQuery = id;
-    e.from = e.to = chars_[q.target].position;
-    e.facingFromDeg = e.facingToDeg = chars_[q.target].facingDeg;
     chars_[q.target].freeAt = add(e).end;
   }
 

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <nlohmann/json.hpp>
 
+#include "puppet/profile_json.h"
+
 namespace ms::puppet {
 
 namespace {
@@ -99,21 +101,12 @@ void calibrateGlove(GloveProfile& p, const std::vector<double>& flatHand, const 
 
 Expected<GloveProfile> parseGloveProfile(std::string_view text, const std::string& file) {
   using nlohmann::json;
-  json j = json::parse(text, nullptr, false);
+  Expected<json> opened = openProfileJson(text, file, "motionsketch.glove_profile");
+  if (!opened) return opened.error();
+  json j = std::move(*opened);
   auto bad = [&](const std::string& field, const std::string& msg) { return Error{file, 0, field, msg}; };
-  if (j.is_discarded() || !j.is_object()) return bad("", "expected a JSON object");
-  if (j.value("format", std::string()) != "motionsketch.glove_profile")
-    return bad("format", "expected \"motionsketch.glove_profile\"");
-  if (!j.contains("version") || !j["version"].is_number_integer() || j["version"].get<int>() != 1)
-    return bad("version", "expected 1");
   GloveProfile p;
-  auto integer = [&](const char* k, int lo, int hi, int& out) -> std::optional<Error> {
-    if (!j.contains(k)) return std::nullopt;
-    if (!j[k].is_number_integer() || j[k].get<long long>() < lo || j[k].get<long long>() > hi)
-      return bad(k, "expected an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
-    out = j[k].get<int>();
-    return std::nullopt;
-  };
+  auto integer = [&](const char* k, int lo, int hi, int& out) { return readProfileInteger(j, k, lo, hi, out, file); };
   if (j.contains("name") && j["name"].is_string()) p.name = j["name"].get<std::string>();
   for (auto e : {integer("vendor_id", 0, 0xffff, p.vendorId), integer("product_id", 0, 0xffff, p.productId),
                  integer("report_id", -1, 255, p.reportId), integer("report_size", 0, 4096, p.reportSize)})

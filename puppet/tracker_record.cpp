@@ -5,6 +5,8 @@
 #include <cstring>
 #include <nlohmann/json.hpp>
 
+#include "puppet/profile_json.h"
+
 namespace ms::puppet {
 
 namespace {
@@ -163,13 +165,10 @@ std::vector<std::uint8_t> encodeTrackerRecord(const TrackerProfile& p, int stati
 
 Expected<TrackerProfile> parseTrackerProfile(std::string_view text, const std::string& file) {
   using nlohmann::json;
-  json j = json::parse(text, nullptr, false);
+  Expected<json> opened = openProfileJson(text, file, "motionsketch.tracker_profile");
+  if (!opened) return opened.error();
+  json j = std::move(*opened);
   auto bad = [&](const std::string& field, const std::string& msg) { return Error{file, 0, field, msg}; };
-  if (j.is_discarded() || !j.is_object()) return bad("", "expected a JSON object");
-  if (j.value("format", std::string()) != "motionsketch.tracker_profile")
-    return bad("format", "expected \"motionsketch.tracker_profile\"");
-  if (!j.contains("version") || !j["version"].is_number_integer() || j["version"].get<int>() != 1)
-    return bad("version", "expected 1");
   TrackerProfile p;
   if (j.contains("name") && j["name"].is_string()) p.name = j["name"].get<std::string>();
   if (j.contains("tags")) {
@@ -180,13 +179,7 @@ Expected<TrackerProfile> parseTrackerProfile(std::string_view text, const std::s
       p.tags.push_back(t.get<std::string>());
     }
   }
-  auto integer = [&](const char* k, int lo, int hi, int& out) -> std::optional<Error> {
-    if (!j.contains(k)) return std::nullopt;
-    if (!j[k].is_number_integer() || j[k].get<long long>() < lo || j[k].get<long long>() > hi)
-      return bad(k, "expected an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
-    out = j[k].get<int>();
-    return std::nullopt;
-  };
+  auto integer = [&](const char* k, int lo, int hi, int& out) { return readProfileInteger(j, k, lo, hi, out, file); };
   for (auto e : {integer("vendor_id", 0, 0xffff, p.vendorId), integer("product_id", 0, 0xffff, p.productId),
                  integer("station", 0, 255, p.station), integer("position_offset", -1, 4096, p.positionOffset),
                  integer("euler_offset", -1, 4096, p.eulerOffset), integer("max_payload", 1, 65535, p.maxPayload)})

@@ -176,12 +176,9 @@ struct DrawnBoneResidual {
   double directionWeight = 0, foreshorteningWeight = 0;
   template <typename T>
   bool operator()(T const* const* p, T* r) const {
-    std::array<T, 3 * kMaxChainLinks> P;
-    chainPositions(chain, p, P.data());
-    T a[2], b[2];
-    camera.project(&P[3 * parentLink], a);
-    camera.project(&P[3 * (chain.links.size() - 1)], b);
-    const T ux = b[0] - a[0], uy = b[1] - a[1];
+    T u[2];
+    projectedBone(chain, parentLink, camera, p, u);
+    const T ux = u[0], uy = u[1];
     const T cr = ux * T(dir[1]) - uy * T(dir[0]), dt = ux * T(dir[0]) + uy * T(dir[1]);
     r[0] = T(directionWeight) * deadZone(atan2(cr, dt), angleTolerance);
     const T len = sqrt(ux * ux + uy * uy + T(1e-9));

@@ -95,6 +95,18 @@ struct ProjectedJointResidual {
   }
 };
 
+// The projected bone u = Pi(child) - Pi(parent), canvas px, of a chain that
+// ends at the child joint and passes its parent at parentLink.
+template <typename T>
+void projectedBone(const Chain& chain, int parentLink, const CameraParams& camera, T const* const* p, T u[2]) {
+  std::array<T, 3 * kMaxChainLinks> P;
+  chainPositions(chain, p, P.data());
+  T a[2], b[2];
+  camera.project(&P[3 * parentLink], a);
+  camera.project(&P[3 * (chain.links.size() - 1)], b);
+  u[0] = b[0] - a[0], u[1] = b[1] - a[1];
+}
+
 // Delta_posture, bone angle terms w1|theta - theta'| and w2|alpha - alpha'|:
 // theta is the canvas angle of the projected bone u = Pi(child) - Pi(parent)
 // and theta' that of the sketched bone v; their difference is
@@ -108,12 +120,9 @@ struct BoneAngleResidual {
   double weight;
   template <typename T>
   bool operator()(T const* const* p, T* r) const {
-    std::array<T, 3 * kMaxChainLinks> P;
-    chainPositions(chain, p, P.data());
-    T a[2], b[2];
-    camera.project(&P[3 * parentLink], a);
-    camera.project(&P[3 * (chain.links.size() - 1)], b);
-    T ux = b[0] - a[0], uy = b[1] - a[1];
+    T u[2];
+    projectedBone(chain, parentLink, camera, p, u);
+    const T ux = u[0], uy = u[1];
     T cr = ux * T(sketchDir[1]) - uy * T(sketchDir[0]);
     T dt = ux * T(sketchDir[0]) + uy * T(sketchDir[1]);
     r[0] = T(weight) * atan2(cr, dt);
