@@ -427,15 +427,26 @@ void addFootHolds(ceres::Problem& problem, FrameDeltas& d, const PostureFrame& p
   }
 }
 
+// The Proportions reading's prior on joint j's rotation change: a turn of
+// theta at j turns every stick-figure bone below it by theta, so the pose
+// changes by sqrt(n) theta over its n bones (at least 1).
+double drawnPriorWeight(const PostureFrame& pf, int j, const PostureOptions& o) {
+  int n = 0;
+  for (auto [a, b] : sketchBones())
+    if (pf.roles.has(b) && pf.roles[b] != j && isDescendantOrSelf(pf.s, pf.roles[b], j)) ++n;
+  return o.drawnPrior * std::sqrt(double(std::max(n, 1)));
+}
+
 // Priors and joint limits: a box of `limit` per axis around the source
 // rotation; and elbows and knees keep the side they bend to
 // (HingeSideResidual).
 void addPriorsAndLimits(ceres::Problem& problem, FrameDeltas& d, const PostureFrame& pf,
-                        const std::vector<char>& active, const PostureOptions& o, double limit) {
+                        const std::vector<char>& active, const PostureOptions& o, double limit, bool byProportions) {
   problem.AddResidualBlock(DeltaPriorResidual::Create(o.rootShift), nullptr, d.translation());
   for (int j = 0; j < pf.s.jointCount(); ++j) {
     if (!active[j]) continue;
-    problem.AddResidualBlock(DeltaPriorResidual::Create(o.prior), nullptr, d.rotation(j));
+    problem.AddResidualBlock(DeltaPriorResidual::Create(byProportions ? drawnPriorWeight(pf, j, o) : o.prior), nullptr,
+                             d.rotation(j));
     for (int k = 0; k < 3; ++k) {
       problem.SetParameterLowerBound(d.rotation(j), k, -limit);
       problem.SetParameterUpperBound(d.rotation(j), k, limit);
@@ -561,7 +572,7 @@ PostureReport adjustPosture(Clip& clip, int frame, const JointRoles& roles, cons
     return report;
   }
   const double limit = o.jointLimitDegrees * M_PI / 180.0;
-  addPriorsAndLimits(problem, d, pf, active, o, limit);
+  addPriorsAndLimits(problem, d, pf, active, o, limit, byProportions);
 
   // The adjusted frame alone, as the solve has it now (reads only `frame`:
   // the other end may be adjusted on another thread).

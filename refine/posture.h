@@ -50,6 +50,8 @@ struct PostureOptions {
   double drawnForeshortening = 20.0;
   double drawnFootHold = 5.0;
   double belowFloor = 10.0;
+  double drawnPrior = 2.0;  // Proportions: per radian of a joint's rotation change and per square root of the
+                            // stick-figure bones it turns (a turn of the whole body costs more than a wrist's)
   double bodyHeight = 2.0;  // Proportions: per cm of the body's height change (the root's drawn place is met
                             // across the view and in depth; the feet decide the height)
   double angleProximal = 20.0;  // w1, per radian (upper arm, thigh; torso, neck)

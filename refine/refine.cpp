@@ -236,6 +236,7 @@ std::optional<Error> validateRefineOptions(const RefineOptions& o) {
       {p.ratio, "posture.ratio", 0, false},
       {p.joint, "posture.joint", 0, false},
       {p.prior, "posture.prior", 0, false},
+      {p.drawnPrior, "posture.drawnPrior", 0, false},
       {p.rootShift, "posture.rootShift", 0, false},
       {p.adaptiveLimitAbovePx, "posture.adaptiveLimitAbovePx", 0, false},
       {p.adaptiveLimitStepDegrees, "posture.adaptiveLimitStepDegrees", 0, false},
