@@ -27,6 +27,7 @@
 #include "motion/text_limits.h"
 #include "ui/commands.h"
 #include "ui/image_export.h"
+#include "ui/keys_tab.h"
 #include "ui/motion_edit.h"
 #include "ui/panels.h"
 #include "ui/script_tab.h"
@@ -43,6 +44,7 @@ struct GuiOptions {
   std::string dumpMotion;               // --dump-motion: write every refined motion shown as BVH here
   int applyResult = -1;                 // --apply-result K: Find motion, choose result K and apply it at start-up
   bool printCanvasView = false;
+  bool printKeyView = false;  // --print-key-view: the Keys tab's draggable joints on screen (tests)
   int quitAfterFrames = 0, benchFrames = 0, width = 1600, height = 900;
   double autosaveSeconds = 1;
   bool noRecovery = false;
@@ -176,7 +178,7 @@ std::optional<int> parseGuiOptions(int argc, char** argv, GuiOptions& o, bool& s
   cli.add_option("--recovery-file", o.recoveryFile,
                  "autosave file (default: ~/.local/state/motionsketch/recovery.msketch.json)");
   cli.add_option("--autosave-seconds", o.autosaveSeconds, "seconds between autosaves of unsaved changes");
-  cli.add_option("--tab", o.tab, "side tab to show: sketch, glove, script, search");
+  cli.add_option("--tab", o.tab, "side tab to show: sketch, glove, script, search, keys");
   cli.add_option("--key-poses", o.keyPoses,
                  "CLIP:F1,F2,...: exact key-pose match of these frames at start-up (Search tab); "
                  "'sketch': of the opened sketch's initial and closing figures (best Find-motion result)");
@@ -190,6 +192,8 @@ std::optional<int> parseGuiOptions(int argc, char** argv, GuiOptions& o, bool& s
   cli.add_option("--dump-motion", o.dumpMotion, "write the refined motion as BVH to this file each time it changes");
   cli.add_flag("--print-canvas-view", o.printCanvasView,
                "print the canvas-to-window mapping after the first frames (tests)");
+  cli.add_flag("--print-key-view", o.printKeyView,
+               "print the Keys tab's draggable joints' window pixels whenever they change (tests)");
   cli.add_option("--settings-file", o.settingsFile,
                  "window size and layout file (default: ~/.config/motionsketch/gui.json)");
   cli.add_option("--width", o.width, "initial window width");
@@ -352,6 +356,9 @@ void startState(ui::AppState& state, const GuiOptions& o, const PenInput* pen) {
     state.tab = ui::SideTab::script;
   else if (o.tab == "search")
     state.tab = ui::SideTab::search;
+  else if (o.tab == "keys")
+    state.tab = ui::SideTab::keys;
+  if (o.printKeyView) ui::keysTabState(state).printView = true;
   if (pen)
     ui::postMessage(state, ui::Message::info,
                     "Pen input: " + std::to_string(pen->devices().size()) + " tablet device(s) found");
@@ -457,7 +464,7 @@ int runGui(int argc, char** argv) {
   double last = glfwGetTime();
   while (!glfwWindowShouldClose(window)) {
     double cpu0 = threadCpuSeconds(), wall0 = glfwGetTime();
-    bool busy = state.playing || state.penDown || ui::motionRefining(state) || state.retrievalJob ||
+    bool busy = state.playing || (state.keysTab && state.keysTab->playing) || (state.keysTab && state.keysTab->dragJoint >= 0) || state.penDown || ui::motionRefining(state) || state.retrievalJob ||
                 o.quitAfterFrames > 0 || o.benchFrames > 0 || ctx.keys.pending() > 0;
     if (busy)
       glfwPollEvents();

@@ -33,13 +33,14 @@ struct SavedMotion;  // sketch/saved_motion.h
 namespace ms::ui {
 
 struct ScriptTabState;  // ui/script_tab.h
+struct KeysTabState;    // ui/keys_tab.h
 
 enum class Layer { tpose, initial, closing, trajectories };
 constexpr int kLayerCount = 4;
 const char* layerName(Layer l);
 
 enum class Tool { pen, eraser, label };
-enum class SideTab { sketch, glove, script, search };
+enum class SideTab { sketch, glove, script, search, keys };
 enum class WorkflowStep { tpose = 0, postures = 1, labels = 2, trajectories = 3, findMotion = 4 };
 
 // One pen/mouse sample as it arrived (every motion event, not once a frame).
@@ -283,6 +284,7 @@ struct AppState {
   KeyPoseSearchFunction keyPoseSearch;
   SearchTabState search;
   std::shared_ptr<ScriptTabState> scriptTab;  // the Script tab (ui/script_tab.h), made on first use
+  std::shared_ptr<KeysTabState> keysTab;      // the Keys tab (ui/keys_tab.h), made on first use
 
   // --- glove puppeteering (Glove tab)
   GloveTabState glove;

@@ -1,6 +1,7 @@
 // Commands, in sections: messages; strokes and joints; selection; files and
 // recovery; library and playback; retrieval.
 #include "ui/commands.h"
+#include "ui/keys_tab.h"
 #include "ui/script_tab.h"
 
 #include <algorithm>
@@ -650,6 +651,7 @@ void showClip(AppState& s, int clipIndex, int startFrame, int endFrame, bool mir
 }
 
 void advancePlayback(AppState& s, double dt) {
+  keysAdvance(s, dt);
   if (!s.playing || s.previewClip < 0) return;
   const Clip& c = s.clips[s.previewClip];
   s.playTime += dt;
@@ -674,6 +676,13 @@ void setFrame(AppState& s, int frame) {
 }
 
 void followRoot(AppState& s) {
+  if (s.followRoot && s.tab == SideTab::keys && keysOpen(s)) {  // the Keys tab's motion
+    const KeysTabState& t = *s.keysTab;
+    if (t.bodyRoot < 0) return;
+    const float* p = &t.positions[(size_t(t.frame) * t.motion.jointCount() + t.bodyRoot) * 3];
+    s.camera.target.x = p[0], s.camera.target.z = p[2];
+    return;
+  }
   if (!s.followRoot || s.previewClip < 0 || !s.roles || (*s.roles)[SketchJoint::root] < 0) return;
   if (s.tab == SideTab::script && s.scriptTab && !s.scriptTab->animation.empty()) return;  // it follows its own
   int J = s.clips[s.previewClip].jointCount(), root = (*s.roles)[SketchJoint::root];

@@ -7,6 +7,7 @@
 
 #include "motion/gltf_write.h"
 #include "ui/commands.h"
+#include "ui/keys_tab.h"
 #include "ui/motion_edit.h"
 #include "ui/panels.h"
 
@@ -41,8 +42,16 @@ void drawMenuBar(AppState& s) {
   }
   if (ImGui::BeginMenu("Edit")) {
     std::string u = "Undo " + s.history.undoLabel(), r = "Redo " + s.history.redoLabel();
-    if (ImGui::MenuItem(u.c_str(), "Ctrl+Z", false, s.history.canUndo())) undo(s);
-    if (ImGui::MenuItem(r.c_str(), "Ctrl+Shift+Z", false, s.history.canRedo())) redo(s);
+    if (s.tab == SideTab::keys && s.keysTab) {  // the Keys tab's own edits
+      const KeysTabState& k = *s.keysTab;
+      u = "Undo " + (k.undoStack.empty() ? std::string() : k.undoStack.back().label);
+      r = "Redo " + (k.redoStack.empty() ? std::string() : k.redoStack.back().label);
+      if (ImGui::MenuItem(u.c_str(), "Ctrl+Z", false, !k.undoStack.empty())) keysUndo(s);
+      if (ImGui::MenuItem(r.c_str(), "Ctrl+Shift+Z", false, !k.redoStack.empty())) keysRedo(s);
+    } else {
+      if (ImGui::MenuItem(u.c_str(), "Ctrl+Z", false, s.history.canUndo())) undo(s);
+      if (ImGui::MenuItem(r.c_str(), "Ctrl+Shift+Z", false, s.history.canRedo())) redo(s);
+    }
     ImGui::Separator();
     if (ImGui::MenuItem("Clear active layer")) clearLayer(s, s.layer);
     ImGui::EndMenu();
@@ -111,14 +120,18 @@ void handleShortcuts(AppState& s) {
       if (k.key == 'O') s.showOpenPrompt = true;
       if (k.key == 'N') requestNew(s);
       if (k.key == 'Q') requestQuit(s);
-      if (k.key == 'Z') k.shift ? redo(s) : undo(s);
-      if (k.key == 'Y') redo(s);
+      const bool keys = s.tab == SideTab::keys && s.keysTab;  // the Keys tab undoes its own edits
+      if (k.key == 'Z') k.shift ? (keys ? keysRedo(s) : redo(s)) : (keys ? keysUndo(s) : undo(s));
+      if (k.key == 'Y') keys ? keysRedo(s) : redo(s);
       continue;
     }
     if (k.key == 'P') setTool(s, Tool::pen);
     if (k.key == 'E') setTool(s, Tool::eraser);
     if (k.key == 'L') setTool(s, Tool::label);
-    if (k.key == ' ') s.playing = !s.playing;
+    if (k.key == ' ') {
+      if (s.tab == SideTab::keys && keysOpen(s)) keysTogglePlay(s);
+      else s.playing = !s.playing;
+    }
   }
 }
 
@@ -166,6 +179,7 @@ void drawPrompts(AppState& s) {
     auto endsWith = [&](const char* e) { return p.size() > 4 && p.substr(p.size() - 4) == e; };
     if (s.browser.exporting) {
       if (endsWith(".exr")) exportViewportExr(s, p, 960, 720);
+      else if ((endsWith(".bvh") || isGltfPath(p)) && s.tab == SideTab::keys && keysOpen(s)) keysExport(s, p);
       else if (endsWith(".bvh") || isGltfPath(p)) exportMotion(s, p);
       else s.pendingCanvasPng = p;
     } else if (s.browser.saving) {
@@ -227,7 +241,7 @@ void drawMainWindow(AppState& s, Layout& layout) {
   ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, ImVec2(0, 0));
   if (ImGui::Begin("Canvas", nullptr, kPanelFlags | ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoScrollbar |
                                           ImGuiWindowFlags_NoScrollWithMouse))
-    drawCanvas(s);
+    s.tab == SideTab::keys ? drawKeyView(s) : drawCanvas(s);
   ImGui::End();
   ImGui::PopStyleVar();
 
@@ -237,7 +251,7 @@ void drawMainWindow(AppState& s, Layout& layout) {
   ImGui::End();
 
   place(left + centre, top + H - timelineH, right, timelineH);
-  if (ImGui::Begin("Timeline", nullptr, kPanelFlags | ImGuiWindowFlags_NoScrollbar)) drawTimeline(s);
+  if (ImGui::Begin("Timeline", nullptr, kPanelFlags | ImGuiWindowFlags_NoScrollbar)) s.tab == SideTab::keys && keysOpen(s) ? drawKeysTimeline(s) : drawTimeline(s);
   ImGui::End();
 
   place(0, top + H, W, statusH);

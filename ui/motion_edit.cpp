@@ -413,6 +413,14 @@ bool exportMotion(AppState& s, const std::string& path) {
   return true;
 }
 
+std::optional<Clip> shownRefinedMotion(const AppState& s) {
+  if (!s.motionEditor || !s.motionEditor->hasShown) return std::nullopt;
+  const MotionEditor& e = *s.motionEditor;
+  Clip out = e.session.current.result.clip;
+  out.name = s.clips[e.clipIndex].name + "_refined";
+  return out;
+}
+
 MotionEditInfo motionEditInfo(const AppState& s) {
   MotionEditInfo info;
   if (!s.motionEditor) return info;

@@ -13,6 +13,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -64,6 +65,8 @@ void takeSavedMotionOf(AppState& s, SketchDocument& doc, const std::string& file
 // Writes the shown refined motion on the source skeleton (atomic): glTF 2.0
 // when the path ends in .gltf or .glb (motion/gltf_write.h), else BVH.
 bool exportMotion(AppState& s, const std::string& path);
+// The shown refined motion (named <clip>_refined), or nullopt when none is shown.
+std::optional<Clip> shownRefinedMotion(const AppState& s);
 
 // What the panels show about the applied motion.
 struct MotionEditInfo {

@@ -1,5 +1,5 @@
 // Side tabs: Sketch (the workflow), Glove (ui/glove_tab.cpp), Script
-// (ui/script_tab.cpp) and Search (below).
+// (ui/script_tab.cpp), Search (below) and Keys (ui/keys_panel.cpp).
 #include <imgui.h>
 
 #include <algorithm>
@@ -7,6 +7,7 @@
 
 #include "ui/commands.h"
 #include "ui/glove_tab.h"
+#include "ui/keys_tab.h"
 #include "ui/panels.h"
 #include "ui/script_tab.h"
 
@@ -140,7 +141,7 @@ void drawSideTabs(AppState& s) {
   struct TabDef {
     SideTab tab;
     const char* name;
-  } tabs[] = {{SideTab::sketch, "Sketch"}, {SideTab::glove, "Glove"}, {SideTab::script, "Script"}, {SideTab::search, "Search"}};
+  } tabs[] = {{SideTab::sketch, "Sketch"}, {SideTab::glove, "Glove"}, {SideTab::script, "Script"}, {SideTab::search, "Search"}, {SideTab::keys, "Keys"}};
   for (const auto& t : tabs) {
     ImGuiTabItemFlags flags = 0;
     if (s.tab == t.tab && ImGui::GetFrameCount() < 3) flags |= ImGuiTabItemFlags_SetSelected;
@@ -154,6 +155,7 @@ void drawSideTabs(AppState& s) {
       case SideTab::glove: drawGloveTab(s); break;
       case SideTab::script: drawScriptTab(s); break;
       case SideTab::search: drawSearchTab(s); break;
+      case SideTab::keys: drawKeysTab(s); break;
     }
     ImGui::EndChild();
     ImGui::EndTabItem();

@@ -71,6 +71,13 @@ ProjectedPoint ViewCamera::project(Vec3 world, double width, double height) cons
   return p;
 }
 
+Vec3 ViewCamera::unproject(double x, double y, double depth, double width, double height) const {
+  const double f = 0.5 * height / std::tan(0.5 * fovYDegrees * kDeg);
+  const double k = orthographic ? distance / f : depth / f;  // world units per pixel
+  const Vec3 v{(x - 0.5 * width) * k, -(y - 0.5 * height) * k, distance - depth};
+  return target + ms::rotate(conjugate(rotation()), v);
+}
+
 double ViewCamera::pixelRadius(double worldRadius, double depth, double height) const {
   double f = 0.5 * height / std::tan(0.5 * fovYDegrees * kDeg);
   return orthographic ? f * worldRadius / distance : f * worldRadius / std::max(depth, 1e-3);

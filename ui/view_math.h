@@ -48,6 +48,9 @@ struct ViewCamera {
 
   Quat rotation() const;  // world -> view; the view looks along -Z, Y up
   ProjectedPoint project(Vec3 world, double width, double height) const;
+  // The world point at viewport pixel (x, y) and `depth` in front of the
+  // camera (as project gives it): project(unproject(x, y, d)) = (x, y, d).
+  Vec3 unproject(double x, double y, double depth, double width, double height) const;
   // Screen radius in pixels of a world radius at the given depth.
   double pixelRadius(double worldRadius, double depth, double height) const;
   // Orbit / pan / zoom by mouse deltas in pixels.

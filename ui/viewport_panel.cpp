@@ -11,6 +11,7 @@
 #include "ui/elide.h"
 #include "ui/flow_layout.h"
 #include "ui/image_export.h"
+#include "ui/keys_tab.h"
 #include "ui/motion_edit.h"
 #include "ui/panels.h"
 #include "ui/scene_draw_list.h"
@@ -96,6 +97,10 @@ void drawViewport(AppState& s) {
                 size.x - 28);
   } else if (s.tab == SideTab::glove && !s.glove.livePositions.empty()) {
     dl->AddText(ImVec2(origin.x + 10, origin.y + 8), IM_COL32(220, 225, 235, 230), "Glove puppet (live)");
+  } else if (s.tab == SideTab::keys && keysOpen(s)) {
+    const std::string label = "Through the keys: " + s.keysTab->sourceName + (s.keysTab->edited ? " (edited)" : "");
+    const std::string shown = elideToWidth(label, size.x - 20, [](const std::string& t) { return ImGui::CalcTextSize(t.c_str()).x; });
+    dl->AddText(ImVec2(origin.x + 10, origin.y + 8), IM_COL32(220, 225, 235, 230), shown.c_str());
   } else if (s.previewClip >= 0) {
     const char* what = motionApplied(s) ? "Refined motion" : s.chosenResult >= 0 ? "Retrieved motion" : "Library preview";
     char label[256];

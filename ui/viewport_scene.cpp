@@ -3,6 +3,7 @@
 // lines, and the skeleton of the current frame.
 #include <algorithm>
 
+#include "ui/keys_tab.h"
 #include "ui/panels.h"
 #include "ui/script_tab.h"
 
@@ -27,7 +28,8 @@ Scene buildViewportScene(const AppState& s, bool withJointIds) {
                 2.6, withJointIds);
     return scene;
   }
-  if (addScriptFigures(s, scene)) return scene;  // the Script tab's characters instead of a clip
+  if (addScriptFigures(s, scene)) return scene;
+  if (addKeysFigures(s, scene)) return scene;  // the Keys tab's motion through its keys  // the Script tab's characters instead of a clip
   if (s.previewClip < 0 || s.previewClip >= int(s.clips.size())) return scene;
   const Clip& c = s.clips[s.previewClip];
   std::vector<int> parents;
