@@ -29,7 +29,7 @@ void drawOpen(AppState& s, KeysTabState& t) {
   std::snprintf(buf, sizeof buf, "%s", t.pickFilter.c_str());
   ImGui::SetNextItemWidth(-1);
   if (ImGui::InputTextWithHint("##keysfilter", "filter library clips (e.g. walk)", buf, sizeof buf)) t.pickFilter = buf;
-  const float rows = keysOpen(s) ? 4.5f : 8.5f;
+  const float rows = keysOpen(s) ? 3.5f : 8.5f;
   if (ImGui::BeginListBox("##keysclips", ImVec2(-1, ImGui::GetTextLineHeightWithSpacing() * rows))) {
     for (int i = 0; i < int(s.clips.size()); ++i) {
       const std::string& name = s.clips[size_t(i)].name;
@@ -47,13 +47,13 @@ void drawOpen(AppState& s, KeysTabState& t) {
   if (ImGui::Button("Open the 3D view's motion", ImVec2(-1, 0))) keysOpenShown(s);
   ImGui::EndDisabled();
   if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled))
-    ImGui::SetTooltip("What the Sketch or Search tab shows in the 3D view: a refined motion, a retrieval result, "
-                      "a search hit or a library preview");
+    ImGui::SetTooltip(
+        "What the Sketch or Search tab shows in the 3D view: a refined motion, a retrieval result, "
+        "a search hit or a library preview");
 }
 
 void drawKeyButtons(AppState& s, KeysTabState& t) {
   const int K = t.track.keyCount(), f = t.track.frames[size_t(t.selected)];
-  ImGui::Text("Key %d of %d, frame %d", t.selected + 1, K, f);
   ImGui::BeginDisabled(t.selected <= 0);
   if (ImGui::ArrowButton("##prevkey", ImGuiDir_Left)) keysSelect(s, t.selected - 1);
   ImGui::EndDisabled();
@@ -61,8 +61,9 @@ void drawKeyButtons(AppState& s, KeysTabState& t) {
   ImGui::BeginDisabled(t.selected >= K - 1);
   if (ImGui::ArrowButton("##nextkey", ImGuiDir_Right)) keysSelect(s, t.selected + 1);
   ImGui::EndDisabled();
+  if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled)) ImGui::SetTooltip("Previous / next key");
   ImGui::SameLine();
-  ImGui::TextDisabled("previous / next key");
+  ImGui::Text("Key %d of %d, frame %d", t.selected + 1, K, f);
 
   char add[48];
   std::snprintf(add, sizeof add, "Add key at frame %d", t.frame);
@@ -113,13 +114,15 @@ void drawKeysTab(AppState& s) {
   ImGui::TextColored(ImVec4(0.95f, 0.8f, 0.45f, 1), "Key poses");
   ImGui::Separator();
   if (s.clips.empty()) {
-    ImGui::TextWrapped("A motion as its key poses, edited by dragging joints. The library is empty: import a BVH "
-                       "folder first.");
+    ImGui::TextWrapped(
+        "A motion as its key poses, edited by dragging joints. The library is empty: import a BVH "
+        "folder first.");
     return;
   }
   if (!keysOpen(s))
-    ImGui::TextWrapped("A motion as its key poses: the fewest frames that give back every joint within the "
-                       "tolerance. Drag a key's wrists, ankles or hips; the motion follows.");
+    ImGui::TextWrapped(
+        "A motion as its key poses: the fewest frames that give back every joint within the "
+        "tolerance. Drag a key's wrists, ankles or hips; the motion follows.");
   drawOpen(s, t);
   if (!keysOpen(s)) return;
   ImGui::Separator();

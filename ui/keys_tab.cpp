@@ -146,7 +146,8 @@ bool keysOpenShown(AppState& s) {
     return false;
   }
   const Clip& c = s.clips[size_t(s.previewClip)];
-  const int first = std::clamp(s.rangeStart, 0, c.frameCount - 1), last = std::clamp(s.rangeEnd, first, c.frameCount - 1);
+  const int first = std::clamp(s.rangeStart, 0, c.frameCount - 1),
+            last = std::clamp(s.rangeEnd, first, c.frameCount - 1);
   Clip part = first == 0 && last == c.frameCount - 1 ? c : subClip(c, first, last);
   std::string name = c.name;
   if (part.frameCount != c.frameCount) name += "_f" + std::to_string(first) + "-" + std::to_string(last);
@@ -185,8 +186,8 @@ void keysSelect(AppState& s, int key) {
   centreCamera(t);
   if (changed)
     postMessage(s, Message::info,
-                "Keys: key " + std::to_string(key + 1) + " of " + std::to_string(t.track.keyCount()) + " selected (frame " +
-                    std::to_string(t.track.frames[size_t(key)]) + ")");
+                "Keys: key " + std::to_string(key + 1) + " of " + std::to_string(t.track.keyCount()) +
+                    " selected (frame " + std::to_string(t.track.frames[size_t(key)]) + ")");
 }
 
 void keysSetFrame(AppState& s, int frame) {
@@ -217,8 +218,7 @@ void keysEndDrag(AppState& s) {
   KeysTabState& t = *s.keysTab;
   char buf[256];
   std::snprintf(buf, sizeof buf, "dragged the %s of key %d (frame %d); motion rebuilt in %.2f ms",
-                jointName(t, t.dragJoint).c_str(), t.selected + 1, t.track.frames[size_t(t.selected)],
-                t.lastRebuildMs);
+                jointName(t, t.dragJoint).c_str(), t.selected + 1, t.track.frames[size_t(t.selected)], t.lastRebuildMs);
   t.status = buf;
   postMessage(s, Message::info, std::string("Keys: ") + buf);
   t.dragJoint = -1;

@@ -32,21 +32,21 @@ struct KeysTabState {
   Clip source;             // the motion as opened
   std::optional<JointRoles> roles;
   std::optional<FootRig> rig;
-  int bodyRoot = -1;                   // the joint carrying the body (dragged to move it)
-  std::vector<std::uint8_t> planted;   // source frames x 2 (detectPlantedFeet)
-  double maxError = 2.0;               // cm, extraction tolerance
-  double extractionError = 0;          // cm, the largest joint error of the extracted keys
+  int bodyRoot = -1;                  // the joint carrying the body (dragged to move it)
+  std::vector<std::uint8_t> planted;  // source frames x 2 (detectPlantedFeet)
+  double maxError = 2.0;              // cm, extraction tolerance
+  double extractionError = 0;         // cm, the largest joint error of the extracted keys
   KeyInterpolationOptions interpolation;
 
   // --- the keys and the motion through them
   KeyPoseTrack track;
-  Clip motion;                                // buildKeyPoseClip(track)
-  std::vector<float> positions;               // motion's frames x joints x 3
-  std::vector<std::vector<Vec3>> keyPoses;    // per key, #joints world positions
-  std::vector<int> parents;                   // bones to draw (the body root has none above it)
-  int selected = -1;                          // selected key
-  bool edited = false;                        // the keys differ from the extraction
-  double lastRebuildMs = 0;                   // wall time of the last rebuild after an edit
+  Clip motion;                              // buildKeyPoseClip(track)
+  std::vector<float> positions;             // motion's frames x joints x 3
+  std::vector<std::vector<Vec3>> keyPoses;  // per key, #joints world positions
+  std::vector<int> parents;                 // bones to draw (the body root has none above it)
+  int selected = -1;                        // selected key
+  bool edited = false;                      // the keys differ from the extraction
+  double lastRebuildMs = 0;                 // wall time of the last rebuild after an edit
 
   // --- undo: snapshots of the track, like the sketch's EditHistory
   struct Snapshot {
@@ -58,10 +58,10 @@ struct KeysTabState {
 
   // --- the key view (centre panel)
   ViewCamera camera;
-  int dragJoint = -1;       // joint being dragged in the selected key
-  int hoverJoint = -1;      // draggable joint under the mouse
-  Vec3 grabOffset;          // the dragged joint minus the pointer's point (file units)
-  double grabDepth = 0;     // the dragged joint's depth in the view at the press
+  int dragJoint = -1;          // joint being dragged in the selected key
+  int hoverJoint = -1;         // draggable joint under the mouse
+  Vec3 grabOffset;             // the dragged joint minus the pointer's point (file units)
+  double grabDepth = 0;        // the dragged joint's depth in the view at the press
   bool showNeighbours = true;  // the keys before and after the selected one, faint
   bool hideOthers = false;     // the other keys hidden (the paper's ContainerBox)
   int timelineDragKey = -1;    // key being dragged along the timeline
@@ -72,10 +72,10 @@ struct KeysTabState {
   double time = 0;  // seconds into the motion
   int frame = 0;
 
-  std::string saveName;  // Save to library: the new clip's name
-  std::string status;    // the last outcome, shown in the panel
-  std::string pickFilter;  // the clip picker's filter text
-  bool printView = false;  // --print-key-view: print the draggable joints' screen places (tests)
+  std::string saveName;        // Save to library: the new clip's name
+  std::string status;          // the last outcome, shown in the panel
+  std::string pickFilter;      // the clip picker's filter text
+  bool printView = false;      // --print-key-view: print the draggable joints' screen places (tests)
   std::string printedViewKey;  // what was printed last (printed again when it changes)
 };
 
@@ -94,14 +94,14 @@ void keysSetFrame(AppState& s, int frame);
 void keysBeginDrag(AppState& s, int joint);
 void keysDragTo(AppState& s, Vec3 target);
 void keysEndDrag(AppState& s);
-bool keysAddKey(AppState& s);            // at the current frame
-bool keysRemoveKey(AppState& s);         // the selected key
+bool keysAddKey(AppState& s);              // at the current frame
+bool keysRemoveKey(AppState& s);           // the selected key
 bool keysMoveKey(AppState& s, int frame);  // the selected key to this frame
 void keysUndo(AppState& s);
 void keysRedo(AppState& s);
 bool keysSaveToLibrary(AppState& s);  // as a new clip named saveName (BVH beside the library, imported)
 bool keysExport(AppState& s, const std::string& path);  // BVH, or glTF for .gltf/.glb
-void keysAdvance(AppState& s, double dt);  // playback
+void keysAdvance(AppState& s, double dt);               // playback
 void keysTogglePlay(AppState& s);
 
 // --- drawing

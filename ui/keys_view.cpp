@@ -100,7 +100,9 @@ void drawStrip(AppState& s, KeysTabState& t, float height) {
     const float lw = ImGui::CalcTextSize(label).x;
     dl->AddText(ImVec2(a.x + (thumbW - lw) * 0.5f, b.y - labelH - 1), IM_COL32(200, 205, 215, 255), label);
     dl->PopClipRect();
-    const ImU32 border = sel ? IM_COL32(242, 158, 64, 255) : hovered ? IM_COL32(140, 160, 200, 255) : IM_COL32(70, 74, 84, 255);
+    const ImU32 border = sel       ? IM_COL32(242, 158, 64, 255)
+                         : hovered ? IM_COL32(140, 160, 200, 255)
+                                   : IM_COL32(70, 74, 84, 255);
     dl->AddRect(a, b, border, 3, 0, sel ? 2.5f : 1.0f);
     if (hovered) ImGui::SetTooltip("Key %d of %d, frame %d", k + 1, t.track.keyCount(), t.track.frames[size_t(k)]);
   }
@@ -152,14 +154,17 @@ void keyViewInput(AppState& s, KeysTabState& t, ImVec2 origin, ImVec2 size, cons
   }
   if (t.dragJoint >= 0) {
     if (io.MouseDelta.x != 0 || io.MouseDelta.y != 0) {
-      const Vec3 at = t.camera.unproject(io.MousePos.x - origin.x, io.MousePos.y - origin.y, t.grabDepth, size.x, size.y);
+      const Vec3 at =
+          t.camera.unproject(io.MousePos.x - origin.x, io.MousePos.y - origin.y, t.grabDepth, size.x, size.y);
       keysDragTo(s, at + t.grabOffset);
     }
     if (!ImGui::IsMouseDown(ImGuiMouseButton_Left)) keysEndDrag(s);
     return;
   }
-  if (ImGui::IsItemActive() && ImGui::IsMouseDragging(ImGuiMouseButton_Left, 0)) t.camera.orbit(io.MouseDelta.x, io.MouseDelta.y);
-  if (ImGui::IsItemActive() && ImGui::IsMouseDragging(ImGuiMouseButton_Right, 0)) t.camera.orbit(io.MouseDelta.x, io.MouseDelta.y);
+  if (ImGui::IsItemActive() && ImGui::IsMouseDragging(ImGuiMouseButton_Left, 0))
+    t.camera.orbit(io.MouseDelta.x, io.MouseDelta.y);
+  if (ImGui::IsItemActive() && ImGui::IsMouseDragging(ImGuiMouseButton_Right, 0))
+    t.camera.orbit(io.MouseDelta.x, io.MouseDelta.y);
   if (ImGui::IsItemActive() && ImGui::IsMouseDragging(ImGuiMouseButton_Middle, 0))
     t.camera.panBy(io.MouseDelta.x, io.MouseDelta.y, size.y);
   if (hovered && io.MouseWheel != 0) t.camera.zoomBy(io.MouseWheel);
@@ -187,8 +192,9 @@ void drawKeyView(AppState& s) {
   ImGui::SetCursorPos(ImVec2(10, 8));
   if (!keysOpen(s)) {
     ImGui::PushTextWrapPos(ImGui::GetContentRegionAvail().x - 10);
-    ImGui::TextDisabled("Key poses: open a motion in the Keys tab (left). Its key poses show here side by side "
-                        "and along its path; drag a key's wrists, ankles or hips to edit it.");
+    ImGui::TextDisabled(
+        "Key poses: open a motion in the Keys tab (left). Its key poses show here side by side "
+        "and along its path; drag a key's wrists, ankles or hips to edit it.");
     ImGui::PopTextWrapPos();
     return;
   }
@@ -216,8 +222,9 @@ void drawKeyView(AppState& s) {
   const ImVec2 origin = ImGui::GetCursorScreenPos();
   const ImVec2 size = ImGui::GetContentRegionAvail();
   if (size.x < 40 || size.y < 40) return;
-  ImGui::InvisibleButton("keyview", size, ImGuiButtonFlags_MouseButtonLeft | ImGuiButtonFlags_MouseButtonMiddle |
-                                              ImGuiButtonFlags_MouseButtonRight);
+  ImGui::InvisibleButton(
+      "keyview", size,
+      ImGuiButtonFlags_MouseButtonLeft | ImGuiButtonFlags_MouseButtonMiddle | ImGuiButtonFlags_MouseButtonRight);
   const std::vector<Handle> hs = handles(t, t.camera, origin, size);
   keyViewInput(s, t, origin, size, hs);
   ImDrawList* dl = ImGui::GetWindowDrawList();
@@ -258,8 +265,8 @@ void drawKeysTimeline(AppState& s) {
   char counter[96];
   std::snprintf(counter, sizeof counter, "frame %d / %d   %d keys", t.frame, t.motion.frameCount - 1,
                 t.track.keyCount());
-  const std::string shown =
-      elideToWidth(counter, ImGui::GetContentRegionAvail().x, [](const std::string& x) { return ImGui::CalcTextSize(x.c_str()).x; });
+  const std::string shown = elideToWidth(counter, ImGui::GetContentRegionAvail().x,
+                                         [](const std::string& x) { return ImGui::CalcTextSize(x.c_str()).x; });
   ImGui::TextUnformatted(shown.c_str());
 
   // The bar: frames left to right, a diamond per key, the play head.
@@ -301,7 +308,9 @@ void drawKeysTimeline(AppState& s) {
   for (int k = 0; k < t.track.keyCount(); ++k) {
     const float x = xOf(t.track.frames[size_t(k)]);
     const float r = k == t.selected ? 6.0f : 4.5f;
-    const ImU32 c = k == t.selected ? IM_COL32(242, 158, 64, 255) : k == hot ? IM_COL32(200, 215, 240, 255) : IM_COL32(140, 165, 215, 255);
+    const ImU32 c = k == t.selected ? IM_COL32(242, 158, 64, 255)
+                    : k == hot      ? IM_COL32(200, 215, 240, 255)
+                                    : IM_COL32(140, 165, 215, 255);
     dl->AddQuadFilled(ImVec2(x, mid - r), ImVec2(x + r, mid), ImVec2(x, mid + r), ImVec2(x - r, mid), c);
   }
   const float px = xOf(t.frame);

@@ -137,7 +137,12 @@ static void drawSearchTab(AppState& s) {
 }
 
 void drawSideTabs(AppState& s) {
-  if (!ImGui::BeginTabBar("sidetabs")) return;
+  // Five tabs in a narrow panel (1024 px window): tighter tab padding, so no name is cut.
+  const bool narrow = ImGui::GetContentRegionAvail().x < 340 * ImGui::GetIO().FontGlobalScale;
+  if (narrow) ImGui::PushStyleVar(ImGuiStyleVar_FramePadding, ImVec2(4, ImGui::GetStyle().FramePadding.y));
+  const bool open = ImGui::BeginTabBar("sidetabs");
+  if (narrow) ImGui::PopStyleVar();
+  if (!open) return;
   struct TabDef {
     SideTab tab;
     const char* name;

@@ -51,7 +51,7 @@ void drawViewport(AppState& s) {
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("Export the refined motion as BVH");
   }
   // The clip, then the display options, wrapping when the panel is narrow.
-  if (!s.clips.empty()) {
+  if (!s.clips.empty() && !(s.tab == SideTab::keys && keysOpen(s))) {  // (the Keys tab shows its own motion)
     const float options = checkboxWidth("Onion") + checkboxWidth("Ribbons") + checkboxWidth("Follow") +
                           3 * ImGui::GetStyle().ItemSpacing.x;
     const float avail = ImGui::GetContentRegionAvail().x;
