@@ -1,0 +1,153 @@
+// The Keys tab's commands (ui/keys_tab.h), headless: open a library walk as
+// key poses, drag a hand, undo and redo, add, remove and move keys, save the
+// result into the library and export it.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "../test_util.h"
+#include "motion/bvh.h"
+#include "motion/forward_kinematics.h"
+#include "motion/key_edit.h"
+#include "ui/commands.h"
+#include "ui/keys_tab.h"
+
+using namespace ms;
+using namespace ms::ui;
+
+namespace {
+struct Opened {
+  std::filesystem::path dir;
+  AppState s;
+};
+void openWalk(Opened& o, const std::string& name) {
+  o.dir = ms::test::tempDir(name);
+  const std::string db = (o.dir / "lib.sqlite").string();
+  {
+    auto lib = Library::open(db);
+    ASSERT_TRUE(lib.ok());
+    (*lib)->import({ms::test::sharedDataDir() + "/dataset-1_walk_normal_001.bvh"});
+  }
+  openLibrary(o.s, db);
+  ASSERT_EQ(o.s.clips.size(), 1u);
+  o.s.tab = SideTab::keys;
+  ASSERT_TRUE(keysOpenClip(o.s, 0));
+}
+Vec3 shownJoint(const KeysTabState& t, int frame, int joint) {
+  const float* p = &t.positions[(size_t(frame) * t.motion.jointCount() + joint) * 3];
+  return {p[0], p[1], p[2]};
+}
+}  // namespace
+
+TEST(UiKeys, NothingOpenOrOutOfRangeChangesNothing) {
+  AppState s;
+  EXPECT_FALSE(keysOpen(s));
+  EXPECT_FALSE(keysOpenClip(s, 0));  // no library
+  EXPECT_FALSE(keysAddKey(s));
+  EXPECT_FALSE(keysRemoveKey(s));
+  EXPECT_FALSE(keysSaveToLibrary(s));
+  keysUndo(s);
+  keysDragTo(s, {});
+  Clip tooShort;
+  EXPECT_FALSE(keysOpenMotion(s, tooShort, "empty"));
+  EXPECT_FALSE(keysOpen(s));
+}
+
+TEST(UiKeys, OpenDragUndoRedo) {
+  MS_REQUIRE_SHARED_DATA();
+  Opened o;
+  openWalk(o, "ui-keys-drag");
+  KeysTabState& t = *o.s.keysTab;
+  ASSERT_TRUE(t.roles && t.rig);
+  EXPECT_LE(t.track.keyCount() * 4, t.source.frameCount);  // a walk at 2 cm: at most a quarter of its frames
+  EXPECT_LE(t.extractionError, 2.0);
+  EXPECT_EQ(t.positions.size(), size_t(t.motion.frameCount) * t.motion.jointCount() * 3);
+  keysSelect(o.s, 3);
+  EXPECT_EQ(t.frame, t.track.frames[3]);
+  const int wrist = (*t.roles)[SketchJoint::r_wrist], frame = t.track.frames[3];
+  const Vec3 before = shownJoint(t, frame, wrist);
+  keysBeginDrag(o.s, (*t.roles)[SketchJoint::head]);  // not draggable: no drag, no undo step
+  EXPECT_EQ(t.dragJoint, -1);
+  EXPECT_TRUE(t.undoStack.empty());
+  keysBeginDrag(o.s, wrist);
+  for (int i = 1; i <= 5; ++i) keysDragTo(o.s, before + Vec3{0, 3.0 * i, 0});
+  keysEndDrag(o.s);
+  ASSERT_EQ(t.undoStack.size(), 1u);  // the whole drag is one step
+  EXPECT_EQ(t.undoStack.back().label, "Drag right wrist");
+  EXPECT_LT(length(shownJoint(t, frame, wrist) - (before + Vec3{0, 15, 0})), 0.1);
+  EXPECT_LT(length(t.keyPoses[3][size_t(wrist)] - (before + Vec3{0, 15, 0})), 0.1);
+  EXPECT_TRUE(t.edited);
+  keysUndo(o.s);
+  EXPECT_LT(length(shownJoint(t, frame, wrist) - before), 1e-4);
+  keysRedo(o.s);
+  EXPECT_LT(length(shownJoint(t, frame, wrist) - (before + Vec3{0, 15, 0})), 0.1);
+}
+
+TEST(UiKeys, AddRemoveMoveAreUndoable) {
+  MS_REQUIRE_SHARED_DATA();
+  Opened o;
+  openWalk(o, "ui-keys-edit");
+  KeysTabState& t = *o.s.keysTab;
+  const std::vector<int> frames = t.track.frames;
+  // A frame that is no key.
+  int free = -1;
+  for (int f = 1; f < t.motion.frameCount && free < 0; ++f)
+    if (keyAtFrame(t.track, f) < 0) free = f;
+  ASSERT_GE(free, 0);
+  keysSetFrame(o.s, free);
+  ASSERT_TRUE(keysAddKey(o.s));
+  EXPECT_EQ(t.track.keyCount(), int(frames.size()) + 1);
+  EXPECT_EQ(t.track.frames[size_t(t.selected)], free);
+  EXPECT_EQ(int(t.keyPoses.size()), t.track.keyCount());
+  EXPECT_FALSE(keysAddKey(o.s));  // a key there already
+  ASSERT_TRUE(keysRemoveKey(o.s));
+  EXPECT_EQ(t.track.frames, frames);
+  keysSelect(o.s, 0);
+  EXPECT_FALSE(keysRemoveKey(o.s));  // the first key stays
+  // Move key 2 one frame later when there is room.
+  int k = 1;
+  while (k + 1 < t.track.keyCount() && t.track.frames[size_t(k + 1)] - t.track.frames[size_t(k)] < 3) ++k;
+  keysSelect(o.s, k);
+  ASSERT_TRUE(keysMoveKey(o.s, frames[size_t(k)] + 1));
+  EXPECT_EQ(t.track.frames[size_t(k)], frames[size_t(k)] + 1);
+  EXPECT_FALSE(keysMoveKey(o.s, frames[size_t(k - 1)]));  // onto its neighbour
+  ASSERT_EQ(t.undoStack.size(), 3u);                      // add, remove, move
+  keysUndo(o.s);
+  EXPECT_EQ(t.track.frames, frames);
+  keysUndo(o.s);
+  keysUndo(o.s);
+  EXPECT_EQ(t.track.frames, frames);
+  EXPECT_TRUE(t.undoStack.empty());
+  EXPECT_EQ(t.redoStack.size(), 3u);
+}
+
+TEST(UiKeys, SavedClipIsInTheLibraryAndExportReadsBack) {
+  MS_REQUIRE_SHARED_DATA();
+  Opened o;
+  openWalk(o, "ui-keys-save");
+  KeysTabState& t = *o.s.keysTab;
+  const int wrist = (*t.roles)[SketchJoint::l_wrist];
+  keysSelect(o.s, 2);
+  keysBeginDrag(o.s, wrist);
+  keysDragTo(o.s, t.keyPoses[2][size_t(wrist)] + Vec3{0, 20, 0});
+  keysEndDrag(o.s);
+  t.saveName = "dataset-1_walk_normal_001";  // taken
+  EXPECT_FALSE(keysSaveToLibrary(o.s));
+  EXPECT_EQ(o.s.clips.size(), 1u);
+  t.saveName = "walk raised";
+  ASSERT_TRUE(keysSaveToLibrary(o.s)) << t.status;
+  ASSERT_EQ(o.s.clips.size(), 2u);
+  EXPECT_EQ(o.s.clips[1].name, "walk_raised");
+  EXPECT_TRUE(o.s.library->findClip("walk_raised"));
+  EXPECT_EQ(o.s.library->info().skeletons, 1);  // saved on the walk's own hierarchy
+  const Clip& saved = o.s.clips[1];
+  ASSERT_EQ(saved.frameCount, t.source.frameCount);
+  const int f = t.track.frames[2];
+  EXPECT_GT(length(framePositions(saved, f)[size_t(wrist)] - framePositions(t.source, f)[size_t(wrist)]), 15.0);
+  const std::string bvh = (o.dir / "out.bvh").string();
+  ASSERT_TRUE(keysExport(o.s, bvh));
+  auto back = loadBvhClip(bvh);
+  ASSERT_TRUE(back.ok());
+  EXPECT_EQ(back->frameCount, t.motion.frameCount);
+  EXPECT_LT(length(framePositions(*back, f)[size_t(wrist)] - framePositions(t.motion, f)[size_t(wrist)]), 0.01);
+}
