@@ -106,6 +106,50 @@ void drawSave(AppState& s, KeysTabState& t) {
   flow(buttonWidth("Export BVH / glTF..."));
   if (ImGui::Button("Export BVH / glTF...")) openExportBrowser(s, (t.saveName.empty() ? "keys" : t.saveName) + ".bvh");
 }
+// Parts with their ids, a sequence of ids, the joined motion opened here.
+void drawSequence(AppState& s, KeysTabState& t) {
+  if (!ImGui::CollapsingHeader("Sequence of parts")) return;
+  ImGui::PushTextWrapPos(0);
+  ImGui::TextDisabled("Parts joined by a list of their ids, e.g. walk, jump, jump, walk = 0,1,1,0, with a "
+                      "cross-fade at each seam; each part starts where the last one ended.");
+  ImGui::PopTextWrapPos();
+  for (int i = 0; i < int(t.parts.size()); ++i) {
+    ImGui::PushID(i);
+    if (ImGui::SmallButton("x")) {
+      keysRemovePart(s, i);
+      ImGui::PopID();
+      break;
+    }
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("Remove this part (the ids after it shift down)");
+    ImGui::SameLine();
+    ImGui::Text("%d  %s", i, t.parts[size_t(i)].name.c_str());
+    ImGui::PopID();
+  }
+  const char* cur = t.partPick >= 0 && t.partPick < int(s.clips.size()) ? s.clips[size_t(t.partPick)].name.c_str()
+                                                                        : "(library clip)";
+  ImGui::SetNextItemWidth(std::max(60.0f, ImGui::GetContentRegionAvail().x - buttonWidth("Add") - 8));
+  if (ImGui::BeginCombo("##partpick", cur)) {
+    for (int i = 0; i < int(s.clips.size()); ++i)
+      if (ImGui::Selectable(s.clips[size_t(i)].name.c_str(), i == t.partPick)) t.partPick = i;
+    ImGui::EndCombo();
+  }
+  ImGui::SameLine();
+  ImGui::BeginDisabled(t.partPick < 0);
+  if (ImGui::Button("Add")) keysAddPart(s, t.partPick);
+  ImGui::EndDisabled();
+  ImGui::BeginDisabled(!keysOpen(s));
+  if (ImGui::Button("Add the open motion as a part")) keysAddPart(s, -1);
+  ImGui::EndDisabled();
+  char buf[256];
+  std::snprintf(buf, sizeof buf, "%s", t.sequenceText.c_str());
+  ImGui::SetNextItemWidth(std::max(60.0f, ImGui::GetContentRegionAvail().x * 0.5f));
+  if (ImGui::InputTextWithHint("ids##seq", "0,1,1,0", buf, sizeof buf)) t.sequenceText = buf;
+  ImGui::SetNextItemWidth(std::max(60.0f, ImGui::GetContentRegionAvail().x * 0.5f));
+  ImGui::SliderInt("blend##seq", &t.blendFrames, 0, 30, "%d frames");
+  ImGui::BeginDisabled(t.parts.empty());
+  if (ImGui::Button("Join and open", ImVec2(-1, 0))) keysBuildSequence(s);
+  ImGui::EndDisabled();
+}
 }  // namespace
 
 void drawKeysTab(AppState& s) {
@@ -124,7 +168,10 @@ void drawKeysTab(AppState& s) {
         "A motion as its key poses: the fewest frames that give back every joint within the "
         "tolerance. Drag a key's wrists, ankles or hips; the motion follows.");
   drawOpen(s, t);
-  if (!keysOpen(s)) return;
+  if (!keysOpen(s)) {
+    drawSequence(s, t);
+    return;
+  }
   ImGui::Separator();
   ImGui::PushTextWrapPos(0);
   ImGui::Text("%s", t.sourceName.c_str());
@@ -141,6 +188,8 @@ void drawKeysTab(AppState& s) {
   drawKeyButtons(s, t);
   ImGui::Separator();
   drawSave(s, t);
+  ImGui::Separator();
+  drawSequence(s, t);
   if (!t.status.empty()) {
     ImGui::Spacing();
     ImGui::PushTextWrapPos(0);

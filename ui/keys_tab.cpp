@@ -7,11 +7,14 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
+#include <optional>
 
 #include "motion/bvh.h"
 #include "motion/bvh_layout.h"
 #include "motion/clip_ops.h"
+#include "motion/concat.h"
 #include "motion/forward_kinematics.h"
 #include "motion/gltf_write.h"
 #include "motion/key_edit.h"
@@ -123,6 +126,7 @@ bool keysOpenMotion(AppState& s, const Clip& motion, const std::string& name) {
   t.frame = t.track.frames[size_t(t.selected)];
   t.time = t.frame * t.motion.frameTime;
   centreCamera(t);
+  t.seams.clear();
   t.saveName = name + "_keys";
   for (char& c : t.saveName)
     if (c == ' ' || c == '/' || c == '\\' || c == '(' || c == ')') c = '_';
@@ -381,6 +385,89 @@ bool keysExport(AppState& s, const std::string& path) {
   s.lastExport = path;
   t.status = "exported to " + path;
   postMessage(s, Message::info, "Keys: exported the key-pose motion to " + path);
+  return true;
+}
+
+// ---- the sequence editor ---------------------------------------------------------
+
+bool keysAddPart(AppState& s, int clipIndex) {
+  KeysTabState& t = keysTabState(s);
+  if (clipIndex >= 0 && clipIndex < int(s.clips.size())) {
+    t.parts.push_back({s.clips[size_t(clipIndex)].name, s.clips[size_t(clipIndex)]});
+  } else if (clipIndex < 0 && keysOpen(s)) {
+    Clip c = t.motion;
+    c.name = t.sourceName + (t.edited ? " (edited)" : "");
+    t.parts.push_back({c.name, std::move(c)});
+  } else {
+    return false;
+  }
+  t.status = "part " + std::to_string(t.parts.size() - 1) + ": " + t.parts.back().name;
+  return true;
+}
+
+void keysRemovePart(AppState& s, int part) {
+  KeysTabState& t = keysTabState(s);
+  if (part >= 0 && part < int(t.parts.size())) t.parts.erase(t.parts.begin() + part);
+}
+
+namespace {
+// "0,1,1,0" -> ids into `parts` entries; an error names the bad item.
+std::optional<std::string> parseSequence(const std::string& text, int partCount, std::vector<int>& ids) {
+  ids.clear();
+  size_t p = 0;
+  while (p <= text.size()) {
+    size_t q = text.find(',', p);
+    if (q == std::string::npos) q = text.size();
+    std::string item = text.substr(p, q - p);
+    item.erase(0, item.find_first_not_of(' '));
+    item.erase(item.find_last_not_of(' ') + 1);
+    char* end = nullptr;
+    const long id = std::strtol(item.c_str(), &end, 10);
+    if (item.empty() || !end || *end != 0)
+      return "sequence item " + std::to_string(ids.size() + 1) + " '" + item + "' is not a part id (e.g. 0,1,1,0)";
+    if (id < 0 || id >= partCount)
+      return "sequence item " + std::to_string(ids.size() + 1) + ": no part " + std::to_string(id) + " (ids 0.." +
+             std::to_string(partCount - 1) + ")";
+    ids.push_back(int(id));
+    p = q + 1;
+  }
+  return std::nullopt;
+}
+}  // namespace
+
+bool keysBuildSequence(AppState& s) {
+  KeysTabState& t = keysTabState(s);
+  std::vector<int> ids;
+  if (t.parts.empty()) {
+    t.status = "add parts first";
+    return false;
+  }
+  if (auto err = parseSequence(t.sequenceText, int(t.parts.size()), ids)) {
+    t.status = *err;
+    postMessage(s, Message::warning, "Keys: " + t.status);
+    return false;
+  }
+  std::vector<Clip> clips;
+  std::string name = "sequence";
+  for (int id : ids) clips.push_back(t.parts[size_t(id)].clip), name += "_" + std::to_string(id);
+  ConcatOptions o;
+  o.blendFrames = std::max(0, t.blendFrames);
+  std::optional<JointRoles> roles;
+  if (auto r = mapJointRoles(*clips.front().skeleton)) roles = *r;
+  auto joined = concatenateParts(clips, o, roles ? &*roles : nullptr);
+  if (!joined) {
+    t.status = joined.error().str();
+    postMessage(s, Message::warning, "Keys: " + t.status);
+    return false;
+  }
+  joined->clip.name = name;
+  if (!keysOpenMotion(s, joined->clip, name)) return false;
+  t.seams = joined->seams;
+  std::string seams;
+  for (int f : t.seams) seams += (seams.empty() ? "" : ", ") + std::to_string(f);
+  t.status = "sequence of " + std::to_string(ids.size()) + " parts, " + std::to_string(joined->clip.frameCount) +
+             " frames, seams at " + (seams.empty() ? "none" : seams) + "; " + t.status;
+  postMessage(s, Message::info, "Keys: " + t.status);
   return true;
 }
 

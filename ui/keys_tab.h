@@ -72,6 +72,19 @@ struct KeysTabState {
   double time = 0;  // seconds into the motion
   int frame = 0;
 
+  // --- the sequence editor: parts with ids (their place in the table), an
+  // id sequence, joined by concatenateParts (motion/concat.h) into a motion
+  // opened here, its seams marked on the timeline
+  struct Part {
+    std::string name;
+    Clip clip;
+  };
+  std::vector<Part> parts;
+  std::string sequenceText = "0,1,0";  // ids, comma separated
+  int blendFrames = 10;
+  std::vector<int> seams;  // of the open motion when it is a sequence: first frame of each cross-fade
+  int partPick = -1;       // library clip chosen to add as a part
+
   std::string saveName;        // Save to library: the new clip's name
   std::string status;          // the last outcome, shown in the panel
   std::string pickFilter;      // the clip picker's filter text
@@ -101,6 +114,11 @@ void keysUndo(AppState& s);
 void keysRedo(AppState& s);
 bool keysSaveToLibrary(AppState& s);  // as a new clip named saveName (BVH beside the library, imported)
 bool keysExport(AppState& s, const std::string& path);  // BVH, or glTF for .gltf/.glb
+bool keysAddPart(AppState& s, int clipIndex);  // a library clip, -1: the open motion (as edited)
+void keysRemovePart(AppState& s, int part);
+// Joins the parts in sequenceText's order with blendFrames cross-fades and
+// opens the result; false (with the reason in status) for a bad sequence.
+bool keysBuildSequence(AppState& s);
 void keysAdvance(AppState& s, double dt);               // playback
 void keysTogglePlay(AppState& s);
 

@@ -305,6 +305,10 @@ void drawKeysTimeline(AppState& s) {
       t.timelineDragKey = -1;
     }
   }
+  for (int f : t.seams) {  // a sequence's seams: where each cross-fade begins
+    const float x = xOf(f);
+    dl->AddRectFilled(ImVec2(x, a.y), ImVec2(x + 2, a.y + h), IM_COL32(230, 80, 80, 230));
+  }
   for (int k = 0; k < t.track.keyCount(); ++k) {
     const float x = xOf(t.track.frames[size_t(k)]);
     const float r = k == t.selected ? 6.0f : 4.5f;

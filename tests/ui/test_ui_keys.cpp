@@ -151,3 +151,34 @@ TEST(UiKeys, SavedClipIsInTheLibraryAndExportReadsBack) {
   EXPECT_EQ(back->frameCount, t.motion.frameCount);
   EXPECT_LT(length(framePositions(*back, f)[size_t(wrist)] - framePositions(t.motion, f)[size_t(wrist)]), 0.01);
 }
+
+TEST(UiKeys, SequenceOfPartsOpensWithItsSeams) {
+  MS_REQUIRE_SHARED_DATA();
+  Opened o;
+  openWalk(o, "ui-keys-seq");
+  KeysTabState& t = *o.s.keysTab;
+  const int walkFrames = t.motion.frameCount;
+  EXPECT_FALSE(keysBuildSequence(o.s));  // no parts yet
+  ASSERT_TRUE(keysAddPart(o.s, 0));      // 0: the library walk
+  ASSERT_TRUE(keysAddPart(o.s, -1));     // 1: the open motion
+  EXPECT_FALSE(keysAddPart(o.s, 5));     // no such clip
+  t.sequenceText = "0,2";
+  EXPECT_FALSE(keysBuildSequence(o.s));  // no part 2
+  EXPECT_NE(t.status.find("no part 2"), std::string::npos) << t.status;
+  t.sequenceText = "0,x";
+  EXPECT_FALSE(keysBuildSequence(o.s));
+  EXPECT_NE(t.status.find("'x'"), std::string::npos) << t.status;
+  t.sequenceText = "0, 1, 0";
+  t.blendFrames = 10;
+  ASSERT_TRUE(keysBuildSequence(o.s)) << t.status;
+  EXPECT_EQ(t.sourceName, "sequence_0_1_0");
+  EXPECT_EQ(t.motion.frameCount, 3 * walkFrames - 2 * 10);
+  ASSERT_EQ(t.seams.size(), 2u);
+  EXPECT_LT(t.seams[0], t.seams[1]);
+  EXPECT_GT(t.track.keyCount(), 2);
+  // The second walk carries on from where the first ended: the root is far along, not back at the start.
+  const int root = (*t.roles)[SketchJoint::root];
+  const float* first = &t.positions[size_t(root) * 3];
+  const float* last = &t.positions[(size_t(t.motion.frameCount - 1) * t.motion.jointCount() + root) * 3];
+  EXPECT_GT(std::hypot(last[0] - first[0], last[2] - first[2]), 300.0);
+}
