@@ -305,10 +305,6 @@ void drawKeysTimeline(AppState& s) {
       t.timelineDragKey = -1;
     }
   }
-  for (int f : t.seams) {  // a sequence's seams: where each cross-fade begins
-    const float x = xOf(f);
-    dl->AddRectFilled(ImVec2(x, a.y), ImVec2(x + 2, a.y + h), IM_COL32(230, 80, 80, 230));
-  }
   for (int k = 0; k < t.track.keyCount(); ++k) {
     const float x = xOf(t.track.frames[size_t(k)]);
     const float r = k == t.selected ? 6.0f : 4.5f;
@@ -316,6 +312,10 @@ void drawKeysTimeline(AppState& s) {
                     : k == hot      ? IM_COL32(200, 215, 240, 255)
                                     : IM_COL32(140, 165, 215, 255);
     dl->AddQuadFilled(ImVec2(x, mid - r), ImVec2(x + r, mid), ImVec2(x, mid + r), ImVec2(x - r, mid), c);
+  }
+  for (int f : t.seams) {  // a sequence's seams (where each cross-fade begins), over the diamonds
+    const float x = xOf(f);
+    dl->AddRectFilled(ImVec2(x - 1.5f, a.y), ImVec2(x + 1.5f, a.y + h), IM_COL32(235, 70, 70, 255));
   }
   const float px = xOf(t.frame);
   dl->AddLine(ImVec2(px, a.y), ImVec2(px, a.y + h), IM_COL32(255, 255, 255, 220), 2);
