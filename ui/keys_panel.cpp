@@ -110,8 +110,9 @@ void drawSave(AppState& s, KeysTabState& t) {
 void drawSequence(AppState& s, KeysTabState& t) {
   if (!ImGui::CollapsingHeader("Sequence of parts")) return;
   ImGui::PushTextWrapPos(0);
-  ImGui::TextDisabled("Parts joined by a list of their ids, e.g. walk, jump, jump, walk = 0,1,1,0, with a "
-                      "cross-fade at each seam; each part starts where the last one ended.");
+  ImGui::TextDisabled(
+      "Parts joined by a list of their ids, e.g. walk, jump, jump, walk = 0,1,1,0, with a "
+      "cross-fade at each seam; each part starts where the last one ended.");
   ImGui::PopTextWrapPos();
   for (int i = 0; i < int(t.parts.size()); ++i) {
     ImGui::PushID(i);
@@ -125,8 +126,8 @@ void drawSequence(AppState& s, KeysTabState& t) {
     ImGui::Text("%d  %s", i, t.parts[size_t(i)].name.c_str());
     ImGui::PopID();
   }
-  const char* cur = t.partPick >= 0 && t.partPick < int(s.clips.size()) ? s.clips[size_t(t.partPick)].name.c_str()
-                                                                        : "(library clip)";
+  const char* cur =
+      t.partPick >= 0 && t.partPick < int(s.clips.size()) ? s.clips[size_t(t.partPick)].name.c_str() : "(library clip)";
   ImGui::SetNextItemWidth(std::max(60.0f, ImGui::GetContentRegionAvail().x - buttonWidth("Add") - 8));
   if (ImGui::BeginCombo("##partpick", cur)) {
     for (int i = 0; i < int(s.clips.size()); ++i)

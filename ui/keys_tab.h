@@ -114,12 +114,12 @@ void keysUndo(AppState& s);
 void keysRedo(AppState& s);
 bool keysSaveToLibrary(AppState& s);  // as a new clip named saveName (BVH beside the library, imported)
 bool keysExport(AppState& s, const std::string& path);  // BVH, or glTF for .gltf/.glb
-bool keysAddPart(AppState& s, int clipIndex);  // a library clip, -1: the open motion (as edited)
+bool keysAddPart(AppState& s, int clipIndex);           // a library clip, -1: the open motion (as edited)
 void keysRemovePart(AppState& s, int part);
 // Joins the parts in sequenceText's order with blendFrames cross-fades and
 // opens the result; false (with the reason in status) for a bad sequence.
 bool keysBuildSequence(AppState& s);
-void keysAdvance(AppState& s, double dt);               // playback
+void keysAdvance(AppState& s, double dt);  // playback
 void keysTogglePlay(AppState& s);
 
 // --- drawing

@@ -100,6 +100,28 @@ TEST(ViewCamera, TargetAtCentreUpIsUpAndNearerIsLarger) {
   EXPECT_GT(c.pixelRadius(5, 100, 600), c.pixelRadius(5, 400, 600));
 }
 
+TEST(ViewCamera, UnprojectInvertsProjectAndKeepsTheDepth) {
+  // What the key view's drags rely on: the point under the pointer at a
+  // joint's depth projects back to the pointer, at that depth.
+  ViewCamera c;
+  c.target = {30, 90, -50};
+  for (bool ortho : {false, true})
+    for (double yaw : {0.0, 35.0, 200.0})
+      for (double pitch : {-20.0, 12.0, 60.0}) {
+        c.orthographic = ortho, c.yawDegrees = yaw, c.pitchDegrees = pitch;
+        for (Vec3 w : {Vec3{30, 90, -50}, Vec3{80, 150, 10}, Vec3{-40, 0, -120}}) {
+          const ProjectedPoint p = c.project(w, 800, 600);
+          ASSERT_TRUE(p.visible);
+          const Vec3 back = c.unproject(p.x, p.y, p.depth, 800, 600);
+          EXPECT_LT(length(back - w), 1e-9);
+          const ProjectedPoint moved = c.project(c.unproject(p.x + 40, p.y - 25, p.depth, 800, 600), 800, 600);
+          EXPECT_NEAR(moved.x, p.x + 40, 1e-9);
+          EXPECT_NEAR(moved.y, p.y - 25, 1e-9);
+          EXPECT_NEAR(moved.depth, p.depth, 1e-9);
+        }
+      }
+}
+
 TEST(RasterRenderer, DepthAndJointIdChannelsAndExrRoundTrip) {
   Scene scene;
   addGroundGrid(scene, 50, 200);
