@@ -439,6 +439,11 @@ void requestQuit(AppState& s) {
 void newDocument(AppState& s) {
   dropAppliedMotion(s);  // the refined motion belongs to the old sketch
   s.savedMotion.reset();
+  if (s.keysTab) {  // the Keys tab's work belonged to the old sketch
+    const bool printView = s.keysTab->printView;
+    s.keysTab.reset();
+    if (printView) keysTabState(s).printView = true;
+  }
   s.doc = SketchDocument{};
   ++s.docRevision;
   s.history.clear();
@@ -477,6 +482,7 @@ bool openDocument(AppState& s, const std::string& path) {
     postMessage(s, Message::info, "Opened " + path);
   }
   takeSavedMotionOf(s, s.doc, path);  // (after "Opened": a message about it stays on the status line)
+  takeSavedKeysOf(s, s.doc, path);
   markDocumentSaved(s);
   return true;
 }
@@ -584,6 +590,7 @@ void acceptRecovery(AppState& s) {
   s.canvas.canvasSize = {s.doc.canvasWidth, s.doc.canvasHeight};
   postMessage(s, Message::info, "Recovered the autosaved sketch (save it to keep it)");
   takeSavedMotionOf(s, s.doc, s.recoveryPath);
+  takeSavedKeysOf(s, s.doc, s.recoveryPath);
 }
 
 void discardRecovery(AppState& s) {

@@ -64,11 +64,20 @@ void rebuildAroundSelected(KeysTabState& t) {
   t.lastRebuildMs = msSince(t0);
 }
 
-void record(KeysTabState& t, const std::string& label) {
+// Every change of the keys: unsaved, and due for autosave when it is saved with the sketch.
+void touch(AppState& s, KeysTabState& t) {
+  ++t.revision;
+  if (t.libraryClip.empty()) return;
+  s.dirty = true;
+  s.autosavedSinceEdit = false;
+}
+
+void record(AppState& s, KeysTabState& t, const std::string& label) {
   t.undoStack.push_back({label, t.track, t.selected});
   if (t.undoStack.size() > 200) t.undoStack.erase(t.undoStack.begin());
   t.redoStack.clear();
   t.edited = true;
+  touch(s, t);
 }
 
 std::string jointName(const KeysTabState& t, int joint) {
@@ -97,6 +106,9 @@ bool keysOpenMotion(AppState& s, const Clip& motion, const std::string& name) {
   const auto t0 = Clock::now();
   t.sourceName = name;
   t.source = motion;
+  t.libraryClip.clear();  // (keysOpenClip sets it)
+  t.pending.reset();      // another motion replaces the keys read with the sketch
+  ++t.revision;
   t.roles.reset();
   t.rig.reset();
   t.bodyRoot = -1;
@@ -140,7 +152,9 @@ bool keysOpenMotion(AppState& s, const Clip& motion, const std::string& name) {
 
 bool keysOpenClip(AppState& s, int clipIndex) {
   if (clipIndex < 0 || clipIndex >= int(s.clips.size())) return false;
-  return keysOpenMotion(s, s.clips[size_t(clipIndex)], s.clips[size_t(clipIndex)].name);
+  if (!keysOpenMotion(s, s.clips[size_t(clipIndex)], s.clips[size_t(clipIndex)].name)) return false;
+  s.keysTab->libraryClip = s.clips[size_t(clipIndex)].name;
+  return true;
 }
 
 bool keysOpenShown(AppState& s) {
@@ -162,7 +176,7 @@ bool keysOpenShown(AppState& s) {
 void keysExtract(AppState& s) {
   if (!keysOpen(s)) return;
   KeysTabState& t = *s.keysTab;
-  record(t, "Extract key poses");
+  record(s, t, "Extract key poses");
   KeyExtractionOptions o;
   o.maxError = t.maxError;
   o.interpolation = t.interpolation;
@@ -205,7 +219,7 @@ void keysBeginDrag(AppState& s, int joint) {
   if (!keysOpen(s)) return;
   KeysTabState& t = *s.keysTab;
   if (t.selected < 0 || !isDraggableJoint(rigOf(t), t.bodyRoot, joint)) return;
-  record(t, "Drag " + jointName(t, joint));
+  record(s, t, "Drag " + jointName(t, joint));
   t.dragJoint = joint;
   t.playing = false;
 }
@@ -215,6 +229,7 @@ void keysDragTo(AppState& s, Vec3 target) {
   KeysTabState& t = *s.keysTab;
   if (!dragKeyJoint(t.track, t.selected, t.dragJoint, target, rigOf(t), t.bodyRoot)) return;
   rebuildAroundSelected(t);
+  touch(s, t);
 }
 
 void keysEndDrag(AppState& s) {
@@ -238,7 +253,7 @@ bool keysAddKey(AppState& s) {
   KeyPoseTrack added = t.track;
   const int k = insertKey(added, t.motion, t.frame, t.planted, rigOf(t));
   if (k < 0) return false;
-  record(t, "Add key");
+  record(s, t, "Add key");
   t.track = std::move(added);
   t.selected = k;
   rebuildAll(t);
@@ -254,7 +269,7 @@ bool keysRemoveKey(AppState& s) {
     t.status = "the first and the last key stay";
     return false;
   }
-  record(t, "Remove key");
+  record(s, t, "Remove key");
   const int frame = t.track.frames[size_t(t.selected)];
   removeKey(t.track, t.selected);
   t.selected -= 1;
@@ -274,7 +289,7 @@ bool keysMoveKey(AppState& s, int frame) {
     return false;
   }
   // Steps of one timeline drag (or of repeated buttons) are one undo step.
-  if (t.timelineDragKey < 0 || !t.moveRecorded) record(t, "Move key");
+  if (t.timelineDragKey < 0 || !t.moveRecorded) record(s, t, "Move key");
   t.moveRecorded = true;
   t.track = std::move(moved);
   rebuildAll(t);
@@ -293,6 +308,7 @@ void keysUndo(AppState& s) {
   t.selected = snap.selected;
   t.dragJoint = -1;
   rebuildAll(t);
+  touch(s, t);
   t.status = "undid " + snap.label;
   postMessage(s, Message::info, "Keys: " + t.status);
 }
@@ -306,6 +322,7 @@ void keysRedo(AppState& s) {
   t.track = std::move(snap.track);
   t.selected = snap.selected;
   rebuildAll(t);
+  touch(s, t);
   t.status = "redid " + snap.label;
   postMessage(s, Message::info, "Keys: " + t.status);
 }
@@ -495,6 +512,69 @@ void keysAdvance(AppState& s, double dt) {
     }
   }
   t.frame = std::clamp(int(t.time / t.motion.frameTime), 0, t.motion.frameCount - 1);
+}
+
+// ---- saved with the sketch ----------------------------------------------------------
+
+std::optional<SavedKeys> keysToSave(const AppState& s) {
+  if (!s.keysTab) return std::nullopt;
+  const KeysTabState& t = *s.keysTab;
+  if (t.pending) return t.pending;
+  if (!keysOpen(s) || !t.edited || t.libraryClip.empty()) return std::nullopt;
+  SavedKeys k;
+  k.clip = t.libraryClip;
+  k.joints = t.track.jointCount();
+  k.maxError = t.maxError;
+  k.selected = std::max(0, t.selected);
+  k.frames = t.track.frames;
+  k.rotations = t.track.rotations;
+  k.translations = t.track.translations;
+  return k;
+}
+
+std::uint64_t keysSaveIdentity(const AppState& s) {
+  if (!s.keysTab) return 0;
+  const KeysTabState& t = *s.keysTab;
+  if (t.pending) return 0x51ed27e9ull | 1;
+  if (!keysOpen(s) || !t.edited || t.libraryClip.empty()) return 0;
+  return ((t.revision + 1) * 0x9e3779b97f4a7c15ull) | 1;
+}
+
+void takeSavedKeysOf(AppState& s, SketchDocument& doc, const std::string& fileName) {
+  const bool printView = s.keysTab && s.keysTab->printView;
+  s.keysTab.reset();  // the Keys tab's work belonged to the sketch replaced
+  auto k = takeSavedKeys(doc.extras, fileName);
+  if (!k) return;
+  if (!*k) {
+    postMessage(s, Message::warning, "Ignoring the key poses saved with the sketch: " + k->error().str());
+    return;
+  }
+  KeysTabState& t = keysTabState(s);
+  t.printView = printView;
+  int clip = -1;
+  for (int i = 0; i < int(s.clips.size()); ++i)
+    if (s.clips[size_t(i)].name == (*k)->clip) clip = i;
+  const Clip* c = clip >= 0 ? &s.clips[size_t(clip)] : nullptr;
+  if (!c || c->jointCount() != (*k)->joints || (*k)->frames.back() >= c->frameCount) {
+    t.pending = **k;
+    postMessage(s, Message::warning, "The key poses saved with the sketch are of '" + (*k)->clip +
+                                         "', which this library does not have (or not with that skeleton); "
+                                         "they are kept in the sketch");
+    return;
+  }
+  t.maxError = (*k)->maxError;
+  if (!keysOpenClip(s, clip)) return;
+  t.track = keyPoseTrack(t.source, (*k)->frames, t.planted, t.interpolation.tangents, rigOf(t));
+  t.track.rotations = (*k)->rotations;
+  t.track.translations = (*k)->translations;
+  t.selected = (*k)->selected;
+  t.edited = true;
+  rebuildAll(t);
+  t.frame = t.track.frames[size_t(t.selected)];
+  t.time = t.frame * t.motion.frameTime;
+  centreCamera(t);
+  t.status = "the key poses saved with the sketch: " + std::to_string(t.track.keyCount()) + " keys of " + t.sourceName;
+  postMessage(s, Message::info, "Keys: " + t.status);
 }
 
 // ---- the figures in the 3D view ---------------------------------------------------

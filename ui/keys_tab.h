@@ -19,6 +19,8 @@
 #include "motion/foot_plant.h"
 #include "motion/joint_roles.h"
 #include "motion/key_poses.h"
+#include "sketch/document.h"
+#include "sketch/saved_keys.h"
 #include "ui/view_math.h"
 
 namespace ms::ui {
@@ -29,6 +31,9 @@ struct Scene;
 struct KeysTabState {
   // --- the motion opened
   std::string sourceName;  // what was opened, for the panel and the default save name
+  std::string libraryClip;  // the library clip opened whole ("" otherwise): edits of it are saved with the sketch
+  std::uint64_t revision = 0;  // bumped by every edit (unsaved changes, autosave)
+  std::optional<SavedKeys> pending;  // read with the sketch but not restored (no such clip): written back on save
   Clip source;             // the motion as opened
   std::optional<JointRoles> roles;
   std::optional<FootRig> rig;
@@ -121,6 +126,14 @@ void keysRemovePart(AppState& s, int part);
 bool keysBuildSequence(AppState& s);
 void keysAdvance(AppState& s, double dt);  // playback
 void keysTogglePlay(AppState& s);
+
+// --- saved with the sketch (sketch/saved_keys.h)
+// The edited keys of a library clip (or the ones read and not restored); nullopt when none.
+std::optional<SavedKeys> keysToSave(const AppState& s);
+std::uint64_t keysSaveIdentity(const AppState& s);  // what keysToSave would write changes it (0 = none)
+// After a sketch was read: takes its "keys" out of doc.extras and opens them
+// in the Keys tab (a malformed or unknown one is reported, the sketch still opens).
+void takeSavedKeysOf(AppState& s, SketchDocument& doc, const std::string& fileName);
 
 // --- drawing
 void drawKeysTab(AppState& s);       // left panel

@@ -2,6 +2,7 @@
 // ui/motion_edit.h). One refinement runs at a time; when the document moves
 // on while it runs, the next one starts for the newest state once it lands.
 #include "ui/motion_edit.h"
+#include "ui/keys_tab.h"
 
 #include "motion/bvh_layout.h"
 
@@ -295,7 +296,8 @@ std::shared_ptr<const SavedMotion> motionToSave(const AppState& s) {
   return s.savedMotion;
 }
 
-std::uint64_t motionToSaveIdentity(const AppState& s) {
+namespace {
+std::uint64_t refinedMotionIdentity(const AppState& s) {
   if (s.motionEditor && s.motionEditor->hasShown) {
     const MotionEditor& e = *s.motionEditor;
     std::uint64_t h = 1469598103934665603ull;
@@ -307,10 +309,18 @@ std::uint64_t motionToSaveIdentity(const AppState& s) {
   if (!s.savedMotion) return 0;
   return std::uint64_t(reinterpret_cast<std::uintptr_t>(s.savedMotion.get())) | 1;
 }
+}  // namespace
+
+std::uint64_t motionToSaveIdentity(const AppState& s) {
+  // With the Keys tab's edits saved beside the motion (ui/keys_tab.h).
+  return refinedMotionIdentity(s) ^ keysSaveIdentity(s);
+}
 
 SketchDocument documentToSave(const AppState& s) {
   SketchDocument d = s.doc;
   d.extras = extrasWithSavedMotion(d.extras, motionToSave(s).get());
+  const std::optional<SavedKeys> keys = keysToSave(s);
+  d.extras = extrasWithSavedKeys(d.extras, keys ? &*keys : nullptr);
   return d;
 }
 

@@ -1,11 +1,12 @@
-// libFuzzer target: the sketch document parser, and the motion saved with a
-// sketch (sketch/saved_motion.h) in its extras; accepted documents and
+// libFuzzer target: the sketch document parser, and the motion and the key
+// poses saved with a sketch (sketch/saved_motion.h, saved_keys.h) in its extras; accepted documents and
 // motions must serialize and parse back to the same text.
 #include <cstdint>
 #include <cstdlib>
 #include <string>
 
 #include "sketch/document.h"
+#include "sketch/saved_keys.h"
 #include "sketch/saved_motion.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
@@ -26,6 +27,14 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     std::string again = saved;
     auto reread = ms::takeSavedMotion(again);
     if (!reread || !reread->ok() || ms::extrasWithSavedMotion(again, &**reread) != saved) std::abort();
+  }
+  auto keys = ms::takeSavedKeys(d->extras, "fuzz.msketch.json");
+  if (keys && !keys->ok() && keys->error().message.empty()) std::abort();
+  if (keys && keys->ok()) {
+    const std::string saved = ms::extrasWithSavedKeys(d->extras, &**keys);
+    std::string again = saved;
+    auto reread = ms::takeSavedKeys(again);
+    if (!reread || !reread->ok() || ms::extrasWithSavedKeys(again, &**reread) != saved) std::abort();
   }
   return 0;
 }

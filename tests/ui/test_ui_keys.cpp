@@ -182,3 +182,42 @@ TEST(UiKeys, SequenceOfPartsOpensWithItsSeams) {
   const float* last = &t.positions[(size_t(t.motion.frameCount - 1) * t.motion.jointCount() + root) * 3];
   EXPECT_GT(std::hypot(last[0] - first[0], last[2] - first[2]), 300.0);
 }
+
+TEST(UiKeys, EditedKeysAreSavedWithTheSketchAndOpenAgain) {
+  MS_REQUIRE_SHARED_DATA();
+  Opened o;
+  openWalk(o, "ui-keys-doc");
+  KeysTabState& t = *o.s.keysTab;
+  EXPECT_FALSE(hasUnsavedChanges(o.s));  // opened, not edited: nothing to save
+  const int wrist = (*t.roles)[SketchJoint::l_wrist];
+  keysSelect(o.s, 5);
+  keysBeginDrag(o.s, wrist);
+  keysDragTo(o.s, t.keyPoses[5][size_t(wrist)] + Vec3{5, 18, 0});
+  keysEndDrag(o.s);
+  keysSetFrame(o.s, t.track.frames[7] + 1);
+  ASSERT_TRUE(keysAddKey(o.s));
+  EXPECT_TRUE(hasUnsavedChanges(o.s));
+  EXPECT_TRUE(o.s.dirty);
+  const std::string path = (o.dir / "keys.msketch.json").string();
+  ASSERT_TRUE(saveDocument(o.s, path));
+  EXPECT_FALSE(hasUnsavedChanges(o.s));
+
+  AppState again;
+  openLibrary(again, (o.dir / "lib.sqlite").string());
+  ASSERT_TRUE(openDocument(again, path));
+  ASSERT_TRUE(keysOpen(again));
+  const KeysTabState& r = *again.keysTab;
+  EXPECT_EQ(r.track.frames, t.track.frames);
+  EXPECT_EQ(r.selected, t.selected);
+  EXPECT_TRUE(r.edited);
+  ASSERT_EQ(r.motion.frameCount, t.motion.frameCount);
+  const int f = t.track.frames[5];
+  EXPECT_LT(length(framePositions(r.motion, f)[size_t(wrist)] - framePositions(t.motion, f)[size_t(wrist)]), 1e-6);
+  EXPECT_FALSE(hasUnsavedChanges(again));
+  EXPECT_TRUE(again.doc.extras.find("\"keys\"") == std::string::npos);  // taken out of the sketch's extras
+  keysRemoveKey(again);
+  EXPECT_TRUE(hasUnsavedChanges(again));
+  // A new sketch leaves the keys behind.
+  newDocument(again);
+  EXPECT_FALSE(keysOpen(again));
+}
