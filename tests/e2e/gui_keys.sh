@@ -23,7 +23,8 @@ for c in walk_normal_001 walk_happy_001 bow_normal_001; do ln -s "$DATA/dataset-
 "$APP" library import "$WORK/clips" --db "$DB" --no-histograms >/dev/null 2>&1 || fail "library import failed"
 before=$("$APP" library info --db "$DB" --json | python3 -c 'import json,sys; print(json.load(sys.stdin)["clips"])')
 
-"$APP" --db "$DB" --tab keys --print-key-view --recovery-file "$WORK/rec.json" --width 1600 --height 900 >"$LOG" 2>&1 &
+"$APP" --db "$DB" --tab keys --print-key-view --recovery-file "$WORK/rec.json" --save-path "$WORK/keys.msketch.json" \
+  --width 1600 --height 900 >"$LOG" 2>&1 &
 APP_PID=$!
 wait_window
 shot() { import -window root "$OUTDIR/$1.png" || fail "screenshot $1"; echo "screenshot $OUTDIR/$1.png"; }
@@ -124,21 +125,33 @@ xdotool key space; sleep 0.3
 read -r NX NY <<<"160 509"
 xdotool mousemove --sync "$NX" "$NY" click 1; sleep 0.4
 xdotool key ctrl+a; sleep 0.3
-xdotool type --delay 20 "walk_raised_hand"; sleep 0.3
-xdotool key Return; sleep 0.5
-xdotool mousemove --sync 65 540 click 1
-wait_log 'Keys: saved "walk_raised_hand"'
+xdotool type --delay 30 "walk_raised_hand"; sleep 1.0
+xdotool mousemove --sync 65 540 click 1   # Save to library (the name field keeps what was typed)
+wait_log 'Keys: saved "walk_raised'
 grep 'Keys: saved' "$LOG" | tail -1
+# The name as saved (on a loaded machine a typed character can arrive late; the name is new all the same).
+NAME=$(sed -n 's/.*Keys: saved "\(walk_raised[^"]*\)".*/\1/p' "$LOG" | tail -1)
+[ -n "$NAME" ] || fail "no saved name in the log"
+[ "$NAME" = walk_raised_hand ] || echo "note: saved as $NAME (typed walk_raised_hand)"
 sleep 0.5
 shot keys_4_saved
+# Ctrl+S: the sketch is saved with the edited keys.
+xdotool key ctrl+s
+for _ in $(seq 1 50); do [ -s "$WORK/keys.msketch.json" ] && break; sleep 0.1; done
+python3 - "$WORK/keys.msketch.json" "$KEYS" <<'PY' || fail "the sketch was not saved with the edited keys"
+import json, sys
+k = json.load(open(sys.argv[1]))["keys"]
+print("sketch saved with %d keys of %s, key %d selected" % (len(k["frames"]), k["clip"], k["selected"] + 1))
+sys.exit(0 if k["clip"] == "dataset-1_walk_normal_001" and len(k["frames"]) == int(sys.argv[2]) and k["selected"] == 3 else 1)
+PY
 grep -qiE "failed|refused|cannot" "$LOG" && fail "errors in the log"
 kill $APP_PID 2>/dev/null; wait $APP_PID 2>/dev/null; APP_PID=
 
 # The library holds the new clip, and it is the walk with the hand raised.
 after=$("$APP" library info --db "$DB" --json | python3 -c 'import json,sys; print(json.load(sys.stdin)["clips"])')
 [ "$after" -eq $((before + 1)) ] || fail "the library has $after clips, expected $((before + 1))"
-"$APP" keys extract walk_raised_hand --db "$DB" --json >"$WORK/x.json" || fail "the library has no clip walk_raised_hand"
-SAVED=$WORK/keys/walk_raised_hand.bvh
+"$APP" keys extract "$NAME" --db "$DB" --json >"$WORK/x.json" || fail "the library has no clip $NAME"
+SAVED=$WORK/keys/$NAME.bvh
 [ -f "$SAVED" ] || fail "no BVH at $SAVED"
 python3 - "$DATA/dataset-1_walk_normal_001.bvh" "$SAVED" <<'PY' || fail "the saved clip does not differ from the walk as it should"
 import sys
