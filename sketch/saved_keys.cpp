@@ -24,7 +24,8 @@ double number(const Json& v, const std::string& field) {
 int integer(const Json& v, const std::string& field, long long lo, long long hi) {
   if (!v.is_number_integer()) throw ParseError{field, "expected an integer"};
   const auto x = v.get<long long>();
-  if (x < lo || x > hi) throw ParseError{field, "expected an integer in " + std::to_string(lo) + ".." + std::to_string(hi)};
+  if (x < lo || x > hi)
+    throw ParseError{field, "expected an integer in " + std::to_string(lo) + ".." + std::to_string(hi)};
   return int(x);
 }
 const Json& array(const Json& v, const std::string& field, size_t size) {
@@ -39,7 +40,8 @@ SavedKeys readSavedKeys(const Json& j) {
   if (!j.is_object()) throw ParseError{f, "expected an object"};
   SavedKeys k;
   const Json& clip = member(j, "clip", f);
-  if (!clip.is_string() || clip.get_ref<const std::string&>().empty()) throw ParseError{f + ".clip", "expected a clip name"};
+  if (!clip.is_string() || clip.get_ref<const std::string&>().empty())
+    throw ParseError{f + ".clip", "expected a clip name"};
   k.clip = clip.get<std::string>();
   k.joints = integer(member(j, "joints", f), f + ".joints", 1, 100000);
   k.maxError = number(member(j, "max_error", f), f + ".max_error");

@@ -22,13 +22,13 @@
 namespace ms {
 
 struct SavedKeys {
-  std::string clip;       // library clip name
+  std::string clip;  // library clip name
   int joints = 0;
-  double maxError = 2;    // cm, the extraction tolerance
-  int selected = 0;       // selected key
-  std::vector<int> frames;          // key frames, strictly increasing, >= 0
-  std::vector<Quat> rotations;      // keys x joints, local
-  std::vector<Vec3> translations;   // keys x joints, local (file units)
+  double maxError = 2;             // cm, the extraction tolerance
+  int selected = 0;                // selected key
+  std::vector<int> frames;         // key frames, strictly increasing, >= 0
+  std::vector<Quat> rotations;     // keys x joints, local
+  std::vector<Vec3> translations;  // keys x joints, local (file units)
 };
 
 // A sketch document's extras (JSON text of its unknown keys) with "keys" set

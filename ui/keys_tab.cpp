@@ -557,9 +557,10 @@ void takeSavedKeysOf(AppState& s, SketchDocument& doc, const std::string& fileNa
   const Clip* c = clip >= 0 ? &s.clips[size_t(clip)] : nullptr;
   if (!c || c->jointCount() != (*k)->joints || (*k)->frames.back() >= c->frameCount) {
     t.pending = **k;
-    postMessage(s, Message::warning, "The key poses saved with the sketch are of '" + (*k)->clip +
-                                         "', which this library does not have (or not with that skeleton); "
-                                         "they are kept in the sketch");
+    postMessage(s, Message::warning,
+                "The key poses saved with the sketch are of '" + (*k)->clip +
+                    "', which this library does not have (or not with that skeleton); "
+                    "they are kept in the sketch");
     return;
   }
   t.maxError = (*k)->maxError;

@@ -30,11 +30,11 @@ struct Scene;
 
 struct KeysTabState {
   // --- the motion opened
-  std::string sourceName;  // what was opened, for the panel and the default save name
-  std::string libraryClip;  // the library clip opened whole ("" otherwise): edits of it are saved with the sketch
+  std::string sourceName;      // what was opened, for the panel and the default save name
+  std::string libraryClip;     // the library clip opened whole ("" otherwise): edits of it are saved with the sketch
   std::uint64_t revision = 0;  // bumped by every edit (unsaved changes, autosave)
   std::optional<SavedKeys> pending;  // read with the sketch but not restored (no such clip): written back on save
-  Clip source;             // the motion as opened
+  Clip source;                       // the motion as opened
   std::optional<JointRoles> roles;
   std::optional<FootRig> rig;
   int bodyRoot = -1;                  // the joint carrying the body (dragged to move it)
