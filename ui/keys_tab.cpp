@@ -228,8 +228,8 @@ void keysDragTo(AppState& s, Vec3 target) {
   if (!keysOpen(s) || s.keysTab->dragJoint < 0) return;
   KeysTabState& t = *s.keysTab;
   if (!dragKeyJoint(t.track, t.selected, t.dragJoint, target, rigOf(t), t.bodyRoot)) return;
-  rebuildAroundSelected(t);
-  touch(s, t);
+  rebuildAroundSelected(
+      t);  // (touched at the drag's start and end, not per move: the unsaved check serializes the sketch)
 }
 
 void keysEndDrag(AppState& s) {
@@ -241,6 +241,7 @@ void keysEndDrag(AppState& s) {
   t.status = buf;
   postMessage(s, Message::info, std::string("Keys: ") + buf);
   t.dragJoint = -1;
+  touch(s, t);
 }
 
 bool keysAddKey(AppState& s) {
