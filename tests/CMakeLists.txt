@@ -15,7 +15,7 @@ endfunction()
 
 ms_add_test(test_motion
   SOURCES motion/test_math.cpp motion/test_bvh.cpp motion/test_clip_ops.cpp motion/test_joint_roles.cpp
-          motion/test_library.cpp motion/test_gltf_write.cpp motion/test_mirror.cpp motion/test_key_poses.cpp
+          motion/test_library.cpp motion/test_gltf_write.cpp motion/test_mirror.cpp motion/test_key_poses.cpp motion/test_key_edit.cpp
           motion/test_library_reliability.cpp motion/test_file_io.cpp motion/test_bvh_limits_layout.cpp
   LIBS ms_motion nlohmann_json::nlohmann_json TinyGLTF::TinyGLTF SQLite::SQLite3 LABELS unit)
 # The library stores, the same cases on an SQLite file and on a PostgreSQL
@@ -32,7 +32,7 @@ target_compile_definitions(test_library_stores PRIVATE MS_SHARED_DIR="${MS_SHARE
 gtest_discover_tests(test_library_stores DISCOVERY_MODE PRE_TEST PROPERTIES LABELS unit TIMEOUT 300
                      FIXTURES_REQUIRED pg_cluster ENVIRONMENT "MS_PG_DIR=${MS_PG_DIR}")
 
-ms_add_test(test_sketch SOURCES sketch/test_document.cpp sketch/test_saved_motion.cpp sketch/test_document_limits.cpp LIBS ms_sketch nlohmann_json::nlohmann_json LABELS unit)
+ms_add_test(test_sketch SOURCES sketch/test_document.cpp sketch/test_saved_motion.cpp sketch/test_saved_keys.cpp sketch/test_document_limits.cpp LIBS ms_sketch nlohmann_json::nlohmann_json LABELS unit)
 
 foreach(sub recon retrieval refine puppet nl ui)
   if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${sub}/CMakeLists.txt")

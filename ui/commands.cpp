@@ -1,6 +1,7 @@
 // Commands, in sections: messages; strokes and joints; selection; files and
 // recovery; library and playback; retrieval.
 #include "ui/commands.h"
+#include "ui/keys_tab.h"
 #include "ui/script_tab.h"
 
 #include <algorithm>
@@ -438,6 +439,11 @@ void requestQuit(AppState& s) {
 void newDocument(AppState& s) {
   dropAppliedMotion(s);  // the refined motion belongs to the old sketch
   s.savedMotion.reset();
+  if (s.keysTab) {  // the Keys tab's work belonged to the old sketch
+    const bool printView = s.keysTab->printView;
+    s.keysTab.reset();
+    if (printView) keysTabState(s).printView = true;
+  }
   s.doc = SketchDocument{};
   ++s.docRevision;
   s.history.clear();
@@ -476,6 +482,7 @@ bool openDocument(AppState& s, const std::string& path) {
     postMessage(s, Message::info, "Opened " + path);
   }
   takeSavedMotionOf(s, s.doc, path);  // (after "Opened": a message about it stays on the status line)
+  takeSavedKeysOf(s, s.doc, path);
   markDocumentSaved(s);
   return true;
 }
@@ -583,6 +590,7 @@ void acceptRecovery(AppState& s) {
   s.canvas.canvasSize = {s.doc.canvasWidth, s.doc.canvasHeight};
   postMessage(s, Message::info, "Recovered the autosaved sketch (save it to keep it)");
   takeSavedMotionOf(s, s.doc, s.recoveryPath);
+  takeSavedKeysOf(s, s.doc, s.recoveryPath);
 }
 
 void discardRecovery(AppState& s) {
@@ -650,6 +658,7 @@ void showClip(AppState& s, int clipIndex, int startFrame, int endFrame, bool mir
 }
 
 void advancePlayback(AppState& s, double dt) {
+  keysAdvance(s, dt);
   if (!s.playing || s.previewClip < 0) return;
   const Clip& c = s.clips[s.previewClip];
   s.playTime += dt;
@@ -674,6 +683,13 @@ void setFrame(AppState& s, int frame) {
 }
 
 void followRoot(AppState& s) {
+  if (s.followRoot && s.tab == SideTab::keys && keysOpen(s)) {  // the Keys tab's motion
+    const KeysTabState& t = *s.keysTab;
+    if (t.bodyRoot < 0) return;
+    const float* p = &t.positions[(size_t(t.frame) * t.motion.jointCount() + t.bodyRoot) * 3];
+    s.camera.target.x = p[0], s.camera.target.z = p[2];
+    return;
+  }
   if (!s.followRoot || s.previewClip < 0 || !s.roles || (*s.roles)[SketchJoint::root] < 0) return;
   if (s.tab == SideTab::script && s.scriptTab && !s.scriptTab->animation.empty()) return;  // it follows its own
   int J = s.clips[s.previewClip].jointCount(), root = (*s.roles)[SketchJoint::root];

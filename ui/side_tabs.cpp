@@ -1,5 +1,5 @@
 // Side tabs: Sketch (the workflow), Glove (ui/glove_tab.cpp), Script
-// (ui/script_tab.cpp) and Search (below).
+// (ui/script_tab.cpp), Search (below) and Keys (ui/keys_panel.cpp).
 #include <imgui.h>
 
 #include <algorithm>
@@ -7,6 +7,7 @@
 
 #include "ui/commands.h"
 #include "ui/glove_tab.h"
+#include "ui/keys_tab.h"
 #include "ui/panels.h"
 #include "ui/script_tab.h"
 
@@ -136,11 +137,16 @@ static void drawSearchTab(AppState& s) {
 }
 
 void drawSideTabs(AppState& s) {
-  if (!ImGui::BeginTabBar("sidetabs")) return;
+  // Five tabs in a narrow panel (1024 px window): tighter tab padding, so no name is cut.
+  const bool narrow = ImGui::GetContentRegionAvail().x < 340 * ImGui::GetIO().FontGlobalScale;
+  if (narrow) ImGui::PushStyleVar(ImGuiStyleVar_FramePadding, ImVec2(4, ImGui::GetStyle().FramePadding.y));
+  const bool open = ImGui::BeginTabBar("sidetabs");
+  if (narrow) ImGui::PopStyleVar();
+  if (!open) return;
   struct TabDef {
     SideTab tab;
     const char* name;
-  } tabs[] = {{SideTab::sketch, "Sketch"}, {SideTab::glove, "Glove"}, {SideTab::script, "Script"}, {SideTab::search, "Search"}};
+  } tabs[] = {{SideTab::sketch, "Sketch"}, {SideTab::glove, "Glove"}, {SideTab::script, "Script"}, {SideTab::search, "Search"}, {SideTab::keys, "Keys"}};
   for (const auto& t : tabs) {
     ImGuiTabItemFlags flags = 0;
     if (s.tab == t.tab && ImGui::GetFrameCount() < 3) flags |= ImGuiTabItemFlags_SetSelected;
@@ -154,6 +160,7 @@ void drawSideTabs(AppState& s) {
       case SideTab::glove: drawGloveTab(s); break;
       case SideTab::script: drawScriptTab(s); break;
       case SideTab::search: drawSearchTab(s); break;
+      case SideTab::keys: drawKeysTab(s); break;
     }
     ImGui::EndChild();
     ImGui::EndTabItem();
