@@ -458,7 +458,7 @@ int runGui(int argc, char** argv) {
   while (!glfwWindowShouldClose(window)) {
     double cpu0 = threadCpuSeconds(), wall0 = glfwGetTime();
     bool busy = state.playing || state.penDown || ui::motionRefining(state) || state.retrievalJob ||
-                o.quitAfterFrames > 0 || o.benchFrames > 0 || ctx.keys.pending() > 0;
+                state.search.job || o.quitAfterFrames > 0 || o.benchFrames > 0 || ctx.keys.pending() > 0;
     if (busy)
       glfwPollEvents();
     else
@@ -467,6 +467,7 @@ int runGui(int argc, char** argv) {
     state.now = glfwGetTime();
     ui::advancePlayback(state, state.now - last);
     ui::pollRetrieval(state);
+    ui::pollSearchJob(state);
     last = state.now;
     deliverKeys(window, ctx);
     ImGui_ImplOpenGL3_NewFrame();

@@ -1,97 +1,144 @@
 // Wires histogram search (retrieval/histogram_search.h) into the Search tab.
 // One index per (division, method), built on first use from the open
 // library (reading the histograms stored at import, computing any missing).
+//
+// Searches run on a worker thread (ui/commands.h startSearchJob): what a
+// search reads from the AppState (the query clip, the library's location,
+// the clip count) is copied when it is prepared on the UI thread; the worker
+// reads the library through its own connection, so the UI thread's
+// connection (the Glove tab saving a take, the Script tab) is never shared
+// across threads. The indexes and that connection are guarded by one mutex;
+// the UI thread only try-locks it (clipHistograms), it never waits.
 #include "app/gui_search.h"
 
 #include <map>
 #include <memory>
+#include <mutex>
 
 #include "motion/bvh.h"
 #include "motion/clip_ops.h"
+#include "motion/library.h"
 #include "retrieval/histogram_search.h"
 
 namespace ms::app {
 
+namespace {
+struct SearchCache {
+  std::mutex mutex;
+  std::string location;              // of the library the indexes were built from
+  size_t clipCount = 0;              // its clip count then (a saved take adds one: rebuilt)
+  std::unique_ptr<Library> library;  // the worker's own connection
+  std::map<std::pair<int, bool>, std::unique_ptr<HistogramIndex>> indexes;
+};
+
+// Holds cache.mutex. Reports the build's clips done on `progress`.
+Expected<const HistogramIndex*> indexFor(SearchCache& cache, const std::string& location, size_t clipCount,
+                                         int division, bool paper, ui::JobProgress& progress) {
+  if (cache.location != location || cache.clipCount != clipCount || !cache.library) {
+    cache.indexes.clear();
+    cache.library.reset();
+    auto lib = Library::open(location, LibraryMode::readWrite);
+    if (!lib) return lib.error();
+    cache.library = std::move(*lib);
+    cache.location = location;
+    cache.clipCount = clipCount;
+  }
+  auto key = std::make_pair(division, paper);
+  auto it = cache.indexes.find(key);
+  if (it == cache.indexes.end()) {
+    HistogramSearchOptions o;
+    o.division = division;
+    o.method = paper ? HistogramMethod::paper : HistogramMethod::improved;
+    o.progress = [&progress](int done, int total) { progress.set(done, total); };
+    auto built = HistogramIndex::build(*cache.library, o);
+    if (!built) return built.error();
+    it = cache.indexes.emplace(key, std::make_unique<HistogramIndex>(std::move(*built))).first;
+  }
+  progress.set(1, 1);
+  return it->second.get();
+}
+
+std::vector<float> occurrenceOf(const HistogramIndex& index, const std::string& clip) {
+  auto d = index.histograms(clip);
+  return d ? d->occurrence : std::vector<float>{};
+}
+}  // namespace
+
 void wireHistogramSearch(ui::AppState& s) {
-  struct Cache {
-    std::map<std::pair<int, bool>, std::unique_ptr<HistogramIndex>> indexes;
-    const Library* builtFor = nullptr;
-  };
-  auto cache = std::make_shared<Cache>();
-  auto indexFor = [&s, cache](int division, bool paper) -> Expected<const HistogramIndex*> {
+  auto cache = std::make_shared<SearchCache>();
+  s.histogramSearch = [&s, cache](const ui::HistogramQuery& q) -> Expected<ui::HistogramSearchTask> {
     if (!s.library) return Error{"", 0, "", "no library is open"};
-    if (cache->builtFor != s.library.get()) {
-      cache->indexes.clear();
-      cache->builtFor = s.library.get();
-    }
-    auto key = std::make_pair(division, paper);
-    auto it = cache->indexes.find(key);
-    if (it == cache->indexes.end()) {
-      HistogramSearchOptions o;
-      o.division = division;
-      o.method = paper ? HistogramMethod::paper : HistogramMethod::improved;
-      auto built = HistogramIndex::build(*s.library, o);
-      if (!built) return built.error();
-      it = cache->indexes.emplace(key, std::make_unique<HistogramIndex>(std::move(*built))).first;
-    }
-    return it->second.get();
-  };
-  auto clipIndexOf = [&s](const std::string& name) {
-    for (size_t i = 0; i < s.clips.size(); ++i)
-      if (s.clips[i].name == name) return int(i);
-    return -1;
-  };
-  s.histogramSearch = [&s, indexFor, clipIndexOf](const ui::HistogramQuery& q) -> Expected<ui::HistogramSearchAnswer> {
-    auto index = indexFor(q.division, q.paperMethod);
-    if (!index) return index.error();
-    Clip query;
-    Expected<std::vector<HistogramHit>> hits = Error{};
-    if (!q.takePath.empty()) {
-      // A take outside the library (errors name the file and line).
-      auto take = loadBvhClip(q.takePath);
-      if (!take) return take.error();
-      query = std::move(*take);
-      hits = (*index)->queryByClip(query, 50);
-    } else {
+    std::shared_ptr<const Clip> part;  // the sketch result's frames of a library clip
+    std::string name;                  // or the library clip searched by name
+    if (q.takePath.empty()) {
       if (q.clipIndex < 0 || q.clipIndex >= int(s.clips.size())) return Error{"", 0, "query", "no query clip"};
       const Clip& clip = s.clips[q.clipIndex];
-      query = q.resultStart ? subClip(clip, *q.resultStart, q.resultEnd.value_or(clip.frameCount - 1)) : clip;
-      // A whole library clip is searched by name, so it is left out of its own results.
-      hits = q.resultStart ? (*index)->queryByClip(query, 50) : (*index)->queryByName(clip.name, 50);
+      if (q.resultStart)
+        part = std::make_shared<Clip>(subClip(clip, *q.resultStart, q.resultEnd.value_or(clip.frameCount - 1)));
+      else
+        name = clip.name;
     }
-    if (!hits) return hits.error();
-    ui::HistogramSearchAnswer a;
-    for (const auto& h : *hits) {
-      int ci = clipIndexOf(h.clip);
-      if (ci >= 0) a.hits.push_back({ci, h.dissimilarity});
-    }
-    HistogramSearchOptions o = (*index)->options();
-    if (auto d = computeClipHistograms(query, o)) a.queryHistograms = d->occurrence;
-    return a;
+    return ui::HistogramSearchTask([cache, q, part, name, location = s.libraryPath, clipCount = s.clips.size()](
+                                       ui::JobProgress& progress) -> Expected<ui::HistogramSearchAnswer> {
+      std::lock_guard<std::mutex> lock(cache->mutex);
+      auto index = indexFor(*cache, location, clipCount, q.division, q.paperMethod, progress);
+      if (!index) return index.error();
+      Expected<std::vector<HistogramHit>> hits = Error{};
+      std::vector<float> queryHistograms;
+      if (!q.takePath.empty() || part) {
+        Clip take;
+        if (!part) {  // a take outside the library (errors name the file and line)
+          auto loaded = loadBvhClip(q.takePath);
+          if (!loaded) return loaded.error();
+          take = std::move(*loaded);
+        }
+        const Clip& query = part ? *part : take;
+        hits = (*index)->queryByClip(query, 50);
+        if (auto d = computeClipHistograms(query, (*index)->options())) queryHistograms = d->occurrence;
+      } else {
+        // A whole library clip is searched by name, so it is left out of its own results.
+        hits = (*index)->queryByName(name, 50);
+        queryHistograms = occurrenceOf(**index, name);
+      }
+      if (!hits) return hits.error();
+      ui::HistogramSearchAnswer a;
+      for (const auto& h : *hits) a.hits.push_back({-1, h.dissimilarity, h.clip, (*index)->data(h.index).occurrence});
+      a.queryHistograms = std::move(queryHistograms);
+      return a;
+    });
   };
-  s.keyPoseSearch = [&s, indexFor, clipIndexOf](const std::vector<ui::KeyPoseRef>& refs,
-                                                 int division) -> Expected<std::vector<ui::KeyPoseHit>> {
-    auto index = indexFor(division, false);
-    if (!index) return index.error();
-    std::vector<KeyPoseSymbols> poses;
+  s.keyPoseSearch = [&s, cache](const std::vector<ui::KeyPoseRef>& refs,
+                                int division) -> Expected<ui::KeyPoseSearchTask> {
+    if (!s.library) return Error{"", 0, "", "no library is open"};
+    std::vector<std::pair<std::shared_ptr<const Clip>, int>> poses;  // clip and frame per key pose
     for (const auto& r : refs) {
       if (r.clipIndex < 0 || r.clipIndex >= int(s.clips.size())) return Error{"", 0, "key pose", "no such clip"};
-      auto sym = keyPoseSymbols(s.clips[r.clipIndex], division, {r.frame});
-      if (!sym) return sym.error();
-      poses.insert(poses.end(), sym->begin(), sym->end());
+      poses.emplace_back(std::make_shared<Clip>(s.clips[r.clipIndex]), r.frame);
     }
-    std::vector<ui::KeyPoseHit> out;
-    for (const auto& m : (*index)->matchKeyPoses(poses)) {
-      int ci = clipIndexOf(m.clip);
-      if (ci >= 0) out.push_back({ci, m.frames});
-    }
-    return out;
+    return ui::KeyPoseSearchTask([cache, poses, division, location = s.libraryPath, clipCount = s.clips.size()](
+                                     ui::JobProgress& progress) -> Expected<std::vector<ui::KeyPoseHit>> {
+      std::vector<KeyPoseSymbols> symbols;
+      for (const auto& [clip, frame] : poses) {
+        auto sym = keyPoseSymbols(*clip, division, {frame});
+        if (!sym) return sym.error();
+        symbols.insert(symbols.end(), sym->begin(), sym->end());
+      }
+      std::lock_guard<std::mutex> lock(cache->mutex);
+      auto index = indexFor(*cache, location, clipCount, division, false, progress);
+      if (!index) return index.error();
+      std::vector<ui::KeyPoseHit> out;
+      for (const auto& m : (*index)->matchKeyPoses(symbols)) out.push_back({-1, m.frames, m.clip});
+      return out;
+    });
   };
-  s.clipHistograms = [&s, indexFor](int clipIndex, int division) -> std::vector<float> {
-    auto index = indexFor(division, false);
-    if (!index || clipIndex < 0 || clipIndex >= int(s.clips.size())) return {};
-    auto d = (*index)->histograms(s.clips[clipIndex].name);
-    return d ? d->occurrence : std::vector<float>{};
+  s.clipHistograms = [&s, cache](int clipIndex, int division) -> std::vector<float> {
+    std::unique_lock<std::mutex> lock(cache->mutex, std::try_to_lock);
+    if (!lock.owns_lock() || clipIndex < 0 || clipIndex >= int(s.clips.size())) return {};
+    for (bool paper : {false, true}) {
+      auto it = cache->indexes.find({division, paper});
+      if (it != cache->indexes.end()) return occurrenceOf(*it->second, s.clips[clipIndex].name);
+    }
+    return {};
   };
 }
 

@@ -32,6 +32,7 @@ struct SavedMotion;  // sketch/saved_motion.h
 
 namespace ms::ui {
 
+struct AppState;
 struct ScriptTabState;  // ui/script_tab.h
 
 enum class Layer { tpose, initial, closing, trajectories };
@@ -91,10 +92,23 @@ struct RetrievalJob {
   }
 };
 
+// How far a worker job has got: written by the worker, read by the UI
+// thread. Units are the job's own (clips indexed); total 0 = not known yet.
+struct JobProgress {
+  std::atomic<long long> done{0}, total{0};
+  void set(long long d, long long t) {
+    total.store(t, std::memory_order_relaxed);
+    done.store(d, std::memory_order_relaxed);
+  }
+  double fraction() const;  // done / total clamped to 0..1; -1 while total is unknown
+};
+
 // Histogram search (Search tab): ranked library clips for a query.
 struct HistogramSearchHit {
-  int clipIndex = -1;        // index into AppState::clips
+  int clipIndex = -1;        // index into AppState::clips (resolved from `clip` when the answer lands)
   double dissimilarity = 0;  // lower = more alike
+  std::string clip;          // the clip's name
+  std::vector<float> histograms;  // its occurrence histograms (4 x division), empty when not known
 };
 struct HistogramQuery {
   int clipIndex = -1;                  // a library clip, or
@@ -107,8 +121,11 @@ struct HistogramSearchAnswer {
   std::vector<HistogramSearchHit> hits;
   std::vector<float> queryHistograms;  // 4 x division (l_wrist, r_wrist, l_ankle, r_ankle), eq. 4.1
 };
+// A search prepared on the UI thread (what it reads from AppState copied in),
+// run on a worker thread: it may report progress, it must not touch AppState.
+using HistogramSearchTask = std::function<Expected<HistogramSearchAnswer>(JobProgress&)>;
 // Set by app/ (app/gui_search.cpp); empty when no search library is linked.
-using HistogramSearchFunction = std::function<Expected<HistogramSearchAnswer>(const HistogramQuery&)>;
+using HistogramSearchFunction = std::function<Expected<HistogramSearchTask>(const HistogramQuery&)>;
 // Exact key-pose match: key poses are frames of library clips; the answer
 // lists clips whose symbol sequence holds them in order, with the frames.
 struct KeyPoseRef {
@@ -116,12 +133,43 @@ struct KeyPoseRef {
   int frame = 0;
 };
 struct KeyPoseHit {
-  int clipIndex = -1;
+  int clipIndex = -1;       // index into AppState::clips (resolved from `clip` when the answer lands)
   std::vector<int> frames;  // matched frame per key pose, increasing
+  std::string clip;         // the clip's name
 };
-using KeyPoseSearchFunction = std::function<Expected<std::vector<KeyPoseHit>>(const std::vector<KeyPoseRef>&, int division)>;
-// The four occurrence histograms of a library clip (4 x division).
+using KeyPoseSearchTask = std::function<Expected<std::vector<KeyPoseHit>>(JobProgress&)>;
+using KeyPoseSearchFunction = std::function<Expected<KeyPoseSearchTask>(const std::vector<KeyPoseRef>&, int division)>;
+// The four occurrence histograms of a library clip (4 x division), from an
+// index already built; empty when none is (or a search holds it): never blocks.
 using ClipHistogramFunction = std::function<std::vector<float>(int clipIndex, int division)>;
+
+// A Search-tab search on a worker thread (ui/commands.h startSearchJob).
+// The worker runs `work`, which leaves the function that installs its answer;
+// pollSearchJob runs that on the UI thread, so results land whole, at a frame
+// boundary. A newer search of the same kind supersedes this one: its answer
+// is dropped, and the newer one waits in SearchTabState::pending (it reuses
+// the index this one is building).
+enum class SearchKind { histogram, keyPose };
+using SearchFinish = std::function<void(AppState&)>;
+using SearchWork = std::function<SearchFinish(JobProgress&)>;
+struct SearchJob {
+  SearchKind kind = SearchKind::histogram;
+  std::string what;  // e.g. "dataset-1_walk_normal_001", for the panel
+  std::thread worker;
+  std::atomic<bool> done{false};
+  JobProgress progress;
+  bool superseded = false;  // a newer query of its kind, or Cancel: the answer is dropped
+  double startedAt = 0;     // AppState::now when started
+  SearchFinish finish;      // written by the worker before `done`
+  ~SearchJob() {
+    if (worker.joinable()) worker.join();
+  }
+};
+struct PendingSearch {
+  SearchKind kind = SearchKind::histogram;
+  std::string what;
+  SearchWork work;
+};
 
 struct SearchTabState {
   HistogramQuery query;
@@ -135,6 +183,8 @@ struct SearchTabState {
   std::vector<KeyPoseRef> keyPoses;  // picked from the 3D view's clip and frame
   std::vector<KeyPoseHit> keyPoseHits;
   bool keyPoseSearched = false;
+  std::unique_ptr<SearchJob> job;     // the running search, if any
+  std::vector<PendingSearch> pending;  // waiting for it, at most one per kind (the newest)
 };
 
 // An offscreen cache for a panel's static drawing (the canvas's committed
@@ -202,6 +252,7 @@ struct AppState {
   bool autosaveAtPenUp = false;    // a stroke ended: autosave now, not at the next interval
   double lastAutosaveTime = 0;     // glfwGetTime clock
   bool autosavedSinceEdit = true;
+  size_t liveStrokeAutosavedPoints = 0;  // points of liveStroke in the last autosave (a crash mid-stroke keeps them)
   std::optional<SketchDocument> recoveryOffer;  // found at start-up, awaiting the user's choice
   std::string recoveryOfferInfo;
 

@@ -117,6 +117,7 @@ static void edit(AppState& s, const std::string& label) {
 void beginStroke(AppState& s, Vec2 c, double time, double pressure, double tiltX, double tiltY) {
   s.liveStroke = Stroke{};
   s.liveStrokeStart = time;
+  s.liveStrokeAutosavedPoints = 0;
   s.smoother.strength = s.smoothing;
   s.smoother.begin();
   s.liveStroke->points.push_back(s.smoother.add({c.x, c.y, 0, pressure, tiltX, tiltY}));
@@ -539,20 +540,50 @@ bool saveDocument(AppState& s, const std::string& path) {
   return true;
 }
 
+SketchDocument documentWithLiveStroke(const AppState& s) {
+  SketchDocument d = documentToSave(s);
+  if (!s.liveStroke || s.liveStroke->points.empty()) return d;
+  const std::vector<InkPoint>& pts = s.liveStroke->points;
+  if (s.layer != Layer::trajectories) {
+    layerFigure(d, s.layer).strokes.push_back(*s.liveStroke);
+    return d;
+  }
+  if (motionApplied(s)) {  // as endStroke: an overdraw or redraw of a line
+    double snap = 30.0 / std::max(1e-6, s.canvas.scale());
+    TrajectoryStrokeEdit e = classifyTrajectoryStroke(d, pts, snap);
+    if (e.kind != TrajectoryStrokeEdit::newLine) {
+      d.trajectories[e.trajectory].points = std::move(e.points);
+      return d;
+    }
+  }
+  SketchJoint j = SketchJoint::root;
+  distanceToJoint(d.initial, {pts.front().x, pts.front().y}, &j);
+  d.trajectories.push_back({j, pts, ""});
+  return d;
+}
+
 bool autosaveIfDue(AppState& s) {
-  if (s.recoveryPath.empty() || !s.dirty || s.autosavedSinceEdit || s.recoveryOffer) return false;
+  if (s.recoveryPath.empty() || s.recoveryOffer) return false;
+  const bool editDue = s.dirty && !s.autosavedSinceEdit;
+  // Ink of a stroke still being drawn, grown since the last autosave.
+  const size_t livePoints = s.liveStroke ? s.liveStroke->points.size() : 0;
+  const bool liveDue = livePoints != s.liveStrokeAutosavedPoints;  // grew, or was dropped without an edit
+  if (!editDue && !liveDue) return false;
   const bool penUp = s.autosaveAtPenUp && !s.penDown;
   if (!penUp && s.now - s.lastAutosaveTime < s.autosaveSeconds) return false;
   s.autosaveAtPenUp = false;
   s.lastAutosaveTime = s.now;
   std::error_code ec;
   std::filesystem::create_directories(std::filesystem::path(s.recoveryPath).parent_path(), ec);
-  if (auto err = writeFileAtomic(s.recoveryPath, serializeSketch(documentToSave(s)))) {
+  if (auto err = writeFileAtomic(s.recoveryPath, serializeSketch(documentWithLiveStroke(s)))) {
     postMessage(s, Message::warning, "Autosave failed: " + err->str());
     return false;
   }
   writeFileAtomic(s.recoveryPath + ".origin", s.documentPath);
-  s.autosavedSinceEdit = true;
+  s.liveStrokeAutosavedPoints = livePoints;
+  // A live stroke alone keeps the document's own state: it is not an edit
+  // (yet); pen-up makes it one, autosaved at once.
+  if (editDue) s.autosavedSinceEdit = true;
   return true;
 }
 
@@ -777,110 +808,6 @@ void chooseResult(AppState& s, int index) {
   const auto& r = s.results[index];
   showClip(s, r.clipIndex, r.startFrame, r.endFrame, r.mirrored);
   s.sketchCamera = r.camera;
-}
-
-// --- histogram search ------------------------------------------------------
-
-void runHistogramSearch(AppState& s) {
-  if (!s.histogramSearch) {
-    postMessage(s, Message::warning, "Histogram search is not available in this build");
-    return;
-  }
-  HistogramQuery q = s.search.query;
-  q.takePath.clear();
-  if (s.search.queryFromTake) {
-    if (s.search.takePath.empty()) {
-      postMessage(s, Message::warning, "Type the path of a take (a BVH file) first");
-      return;
-    }
-    q.takePath = s.search.takePath;
-    q.resultStart.reset();
-    q.resultEnd.reset();
-  } else if (s.search.queryFromResult) {
-    if (s.chosenResult < 0 || s.chosenResult >= int(s.results.size())) {
-      postMessage(s, Message::warning, "Choose a sketch result first (Sketch tab, step 5)");
-      return;
-    }
-    const auto& r = s.results[s.chosenResult];
-    q.clipIndex = r.clipIndex;
-    q.resultStart = r.startFrame;
-    q.resultEnd = r.endFrame;
-  } else {
-    q.resultStart.reset();
-    q.resultEnd.reset();
-  }
-  if (q.takePath.empty() && (q.clipIndex < 0 || q.clipIndex >= int(s.clips.size()))) {
-    postMessage(s, Message::warning, "Pick a query clip first");
-    return;
-  }
-  auto answer = s.histogramSearch(q);
-  if (!answer) {
-    postMessage(s, Message::error, "Search: " + answer.error().str());
-    return;
-  }
-  s.search.hits = std::move(answer->hits);
-  s.search.queryHistograms = std::move(answer->queryHistograms);
-  s.search.selected = -1;
-  s.search.selectedHistograms.clear();
-  s.search.queryLabel = q.takePath.empty() ? s.clips[q.clipIndex].name : "take " + q.takePath;
-  if (q.resultStart)
-    s.search.queryLabel += " frames " + std::to_string(*q.resultStart) + "-" + std::to_string(*q.resultEnd);
-  postMessage(s, Message::info, "Search: " + std::to_string(s.search.hits.size()) + " clips ranked for " + s.search.queryLabel);
-}
-
-void selectSearchHit(AppState& s, int index) {
-  if (index < 0 || index >= int(s.search.hits.size())) return;
-  s.search.selected = index;
-  int clip = s.search.hits[index].clipIndex;
-  showClip(s, clip);
-  if (s.clipHistograms) s.search.selectedHistograms = s.clipHistograms(clip, s.search.query.division);
-}
-
-void searchFromSelectedHit(AppState& s) {
-  if (s.search.selected < 0 || s.search.selected >= int(s.search.hits.size())) return;
-  s.search.query.clipIndex = s.search.hits[s.search.selected].clipIndex;
-  s.search.queryFromResult = false;
-  s.search.queryFromTake = false;
-  runHistogramSearch(s);
-}
-
-void addKeyPoseFromView(AppState& s) {
-  if (s.previewClip < 0 || s.previewClip >= int(s.clips.size())) {
-    postMessage(s, Message::warning, "Show a clip in the 3D view first, then pick its frame as a key pose");
-    return;
-  }
-  s.search.keyPoses.push_back({s.previewClip, s.frame});
-  s.search.keyPoseSearched = false;
-}
-
-void keyPosesFromSketch(AppState& s) {
-  if (s.chosenResult < 0 || s.chosenResult >= int(s.results.size())) {
-    postMessage(s, Message::warning, "Choose a Find-motion result first (Sketch tab, step 5): its first and last "
-                                     "frames are the 3D postures of the initial and closing figures");
-    return;
-  }
-  const RetrievalResult& r = s.results[s.chosenResult];
-  clearKeyPoses(s);
-  s.search.keyPoses = {{r.clipIndex, r.startFrame}, {r.clipIndex, r.endFrame}};
-}
-
-void clearKeyPoses(AppState& s) {
-  s.search.keyPoses.clear();
-  s.search.keyPoseHits.clear();
-  s.search.keyPoseSearched = false;
-}
-
-void runKeyPoseSearch(AppState& s) {
-  if (!s.keyPoseSearch || s.search.keyPoses.empty()) return;
-  auto hits = s.keyPoseSearch(s.search.keyPoses, s.search.query.division);
-  if (!hits) {
-    postMessage(s, Message::error, "Key-pose search: " + hits.error().str());
-    return;
-  }
-  s.search.keyPoseHits = std::move(*hits);
-  s.search.keyPoseSearched = true;
-  postMessage(s, Message::info, "Key-pose search: " + std::to_string(s.search.keyPoseHits.size()) +
-                                    " clips hold the " + std::to_string(s.search.keyPoses.size()) + " key poses in order");
 }
 
 }  // namespace ms::ui

@@ -74,7 +74,14 @@ void fitDrawing(AppState& s);
 // outside the canvas (farOutsideCanvas); nullopt when it has none.
 std::optional<std::pair<Vec2, Vec2>> drawingBounds(const SketchDocument& d);
 bool saveDocument(AppState& s, const std::string& path);  // "" = documentPath, else savePath
-bool autosaveIfDue(AppState& s);                          // writes recoveryPath when dirty and due
+// Writes recoveryPath when due: an edit not autosaved yet, or a stroke still
+// being drawn that grew since the last autosave (every autosaveSeconds; a
+// finished stroke at once, at pen-up).
+bool autosaveIfDue(AppState& s);
+// What the recovery file holds: the document as saved, plus the stroke being
+// drawn, placed as pen-up would place it (its layer's strokes, a new
+// trajectory line, or an overdraw of one when a motion is applied).
+SketchDocument documentWithLiveStroke(const AppState& s);
 void checkRecovery(AppState& s);                          // at start-up: offer the recovery file
 void acceptRecovery(AppState& s);
 void discardRecovery(AppState& s);
@@ -97,16 +104,28 @@ void searchAsYouDraw(AppState& s);
 void cancelRetrieval(AppState& s);       // drops the running search's answer
 bool retrievalRunning(const AppState& s);
 void chooseResult(AppState& s, int index);
-// Search tab: runs the query in s.search.query (or the chosen sketch result);
-// results and histograms land in s.search; errors go to the status bar.
+// Search tab: runs the query in s.search.query (or the chosen sketch result,
+// or the take); results and histograms land in s.search; errors go to the
+// status bar. run*: now (start-up flags, tests); start*: on a worker thread
+// (the buttons), the window keeps drawing, the answer lands in pollSearchJob.
 void runHistogramSearch(AppState& s);
-void selectSearchHit(AppState& s, int index);  // shows it in the 3D view, loads its histograms
-void searchFromSelectedHit(AppState& s);       // the selected hit becomes the query
+void startHistogramSearch(AppState& s);
+void selectSearchHit(AppState& s, int index);  // shows it in the 3D view, shows its histograms
+void searchFromSelectedHit(AppState& s);       // the selected hit becomes the query (on a worker)
 void addKeyPoseFromView(AppState& s);          // the 3D view's clip and frame become a key pose
 // The chosen sketch result's first and last frames (the 3D postures of the
 // initial and closing figures) become the key poses.
 void keyPosesFromSketch(AppState& s);
 void clearKeyPoses(AppState& s);
 void runKeyPoseSearch(AppState& s);
+void startKeyPoseSearch(AppState& s);
+// The Search tab's worker job (SearchJob): starts `work` now, or, while a
+// search runs, marks a running one of the same kind superseded (its answer
+// is dropped) and queues `work` (replacing a queued one of that kind) to
+// start when the running one ends.
+void startSearchJob(AppState& s, SearchKind kind, std::string what, SearchWork work);
+void pollSearchJob(AppState& s);      // each frame: installs a finished search's answer, starts the next
+void cancelSearchJob(AppState& s);    // drops the running search's answer and any queued search
+bool searchJobRunning(const AppState& s);  // a search whose answer will land runs or waits
 
 }  // namespace ms::ui

@@ -154,7 +154,7 @@ void gloveSearchWithTake(AppState& s) {
   s.search.queryFromResult = false;
   s.search.takePath = g.savedTakePath;
   g.openSearchTab = true;
-  runHistogramSearch(s);
+  startHistogramSearch(s);
 }
 
 // ---------------------------------------------------------------- widgets

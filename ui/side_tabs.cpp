@@ -46,7 +46,7 @@ static void drawKeyPoseSearch(AppState& s) {
     ImGui::SetTooltip("The initial and closing figures, as the 3D postures of the chosen Find-motion result");
   ImGui::EndDisabled();
   ImGui::BeginDisabled(t.keyPoses.empty());
-  if (ImGui::Button("Match")) runKeyPoseSearch(s);
+  if (ImGui::Button("Match")) startKeyPoseSearch(s);
   ImGui::SameLine();
   if (ImGui::Button("Clear")) clearKeyPoses(s);
   ImGui::EndDisabled();
@@ -66,6 +66,23 @@ static void drawKeyPoseSearch(AppState& s) {
     ImGui::PopID();
   }
   ImGui::EndChild();
+}
+
+// The running search: what, how far (the index build's clips), Cancel.
+static void drawSearchProgress(AppState& s) {
+  const SearchJob* job = s.search.job.get();
+  if (!searchJobRunning(s) || !job) return;
+  const double f = job->progress.fraction();
+  char overlay[64];
+  if (f >= 0)
+    std::snprintf(overlay, sizeof overlay, "%.0f%% (%lld of %lld clips)", 100 * f, job->progress.done.load(),
+                  job->progress.total.load());
+  else
+    std::snprintf(overlay, sizeof overlay, "%.1f s", s.now - job->startedAt);
+  ImGui::TextDisabled("Searching: %s%s", job->superseded ? "(a newer query waits) " : "", job->what.c_str());
+  ImGui::ProgressBar(f >= 0 ? float(f) : 0.0f, ImVec2(-70, 0), overlay);
+  ImGui::SameLine();
+  if (ImGui::Button("Cancel##search")) cancelSearchJob(s);
 }
 
 static void drawSearchTab(AppState& s) {
@@ -109,7 +126,8 @@ static void drawSearchTab(AppState& s) {
   ImGui::SameLine();
   ImGui::RadioButton("8 octants", &t.query.division, 8);
   ImGui::Checkbox("Paper's method (eq. 4.2)", &t.query.paperMethod);
-  if (ImGui::Button("Search", ImVec2(-1, 0))) runHistogramSearch(s);
+  if (ImGui::Button("Search", ImVec2(-1, 0))) startHistogramSearch(s);
+  drawSearchProgress(s);
   drawKeyPoseSearch(s);
   if (t.hits.empty()) return;
 
