@@ -1,5 +1,7 @@
 #include "nl/scene.h"
 
+#include "motion/text_limits.h"
+
 #include <algorithm>
 #include <cctype>
 #include <cmath>
@@ -97,11 +99,14 @@ const SceneObject* Scene::object(const std::string& name) const {
 }
 
 Expected<Scene> parseScene(const std::string& text, const std::string& fileName) {
+  if (auto deep = checkJsonDepth(text, fileName)) return *deep;
   json doc;
   try {
     doc = json::parse(text);
   } catch (const json::parse_error& e) {
     return Error{fileName, lineOfByte(text, e.byte ? e.byte - 1 : 0), "", std::string("not JSON: ") + e.what()};
+  } catch (const json::exception& e) {  // out_of_range: a number too large for any type ("1e670491")
+    return Error{fileName, 0, "", std::string("not JSON: ") + e.what()};
   }
   Reader r{fileName, std::nullopt};
   auto bad = [&]() -> Expected<Scene> { return *r.error; };

@@ -97,6 +97,39 @@ echo "$OUT" | grep -q '^strokes 2$' || fail "the stroke drawn before quitting wa
 [ -f "$WORK/recovery.msketch.json" ] && fail "a clean quit left the recovery file behind"
 echo "quit prompt: ok"
 
+# A crash mid-stroke: the stroke being drawn is autosaved every second while
+# the pen is down (--autosave-seconds 1). Kill -9 with the button still held,
+# 1.3 s after the last move of a 3 s stroke, restart: the whole stroke is back.
+LIVE_ARGS=(--db "$WORK/empty.sqlite" --save-path "$WORK/live.msketch.json"
+           --recovery-file "$WORK/live-recovery.msketch.json" --autosave-seconds 1 --width 1600 --height 900)
+"$APP" "${LIVE_ARGS[@]}" >>"$LOG" 2>&1 &
+APP_PID=$!
+wait_window
+xdotool mousemove --sync 450 300; sleep 0.2
+xdotool mousedown 1; sleep 0.1
+for i in $(seq 1 120); do xdotool mousemove $((450 + i * 5)) $((300 + i)); sleep 0.025; done
+sleep 1.3
+import -window root "$WORK/live_before_kill.png" 2>/dev/null && [ -n "${SHOTS:-}" ] && cp "$WORK/live_before_kill.png" "$SHOTS/"
+kill -9 $APP_PID; wait $APP_PID 2>/dev/null; APP_PID=
+xdotool mouseup 1
+[ -f "$WORK/live-recovery.msketch.json" ] || fail "no recovery file written while the pen was down"
+"$APP" "${LIVE_ARGS[@]}" >>"$LOG" 2>&1 &
+APP_PID=$!
+wait_window
+grep -q "Recovery file found: $WORK/live-recovery.msketch.json" "$LOG" || fail "no recovery offered after a crash mid-stroke"
+xdotool mousemove 800 450; xdotool key Return; sleep 0.8
+import -window root "$WORK/live_recovered.png" 2>/dev/null && [ -n "${SHOTS:-}" ] && cp "$WORK/live_recovered.png" "$SHOTS/"
+xdotool key ctrl+s; sleep 1
+OUT=$(check_doc "$WORK/live.msketch.json") || fail "the document recovered mid-stroke is malformed: $OUT"
+echo "$OUT"
+echo "$OUT" | grep -q '^strokes 1$' || fail "the stroke drawn when the program was killed was not recovered: $OUT"
+read -r _ N DX DY T DIRW DIR <<<"$(echo "$OUT" | grep '^stroke ')"
+[ "$N" -ge 100 ] || fail "the recovered stroke has only $N of about 121 points"
+python3 -c "import sys; sys.exit(0 if float('$DX') > 1000 else 1)" ||
+  fail "the recovered stroke spans $DX canvas px: the end of the 600 screen-pixel drag was lost"
+kill $APP_PID 2>/dev/null; wait $APP_PID 2>/dev/null; APP_PID=
+echo "crash mid-stroke: ok"
+
 # Layout and dialogs: drag the splitter between canvas and 3D view 100 px to
 # the left (the 3D view widens), Save As through the folder browser by typing
 # a name, and quit: the layout file keeps the wider 3D view.

@@ -2,6 +2,10 @@
 // every malformed one is refused naming the field.
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <string>
+
+#include "motion/file_io.h"
 #include "nl/scene.h"
 #include "nl_test_scene.h"
 
@@ -55,6 +59,32 @@ TEST(NlScene, InvalidInputs) {
   auto s = parseScene("{\n \"format\": \"motionsketch.scene\",\n \"version\": 1,\n oops\n}", "f.json");
   ASSERT_FALSE(s.ok());
   EXPECT_EQ(s.error().line, 4) << s.error().str();
+}
+
+// A number too large for any type threw nlohmann's out_of_range past the
+// parse_error handler (found by fuzz_scene); deep nesting is refused before parsing.
+TEST(NlScene, HugeNumbersAndDeepNestingAreErrorsNamingTheFile) {
+  auto huge = parseScene(R"({"format": "motionsketch.scene", "version": 1, "characters": [{"name": 5e670491}]})",
+                         "huge.scene.json");
+  ASSERT_FALSE(huge.ok());
+  EXPECT_EQ(huge.error().file, "huge.scene.json");
+  EXPECT_NE(huge.error().message.find("not JSON"), std::string::npos) << huge.error().str();
+  auto deep = parseScene(std::string(100000, '[') + std::string(100000, ']'), "deep.scene.json");
+  ASSERT_FALSE(deep.ok());
+  EXPECT_EQ(deep.error().file, "deep.scene.json");
+  EXPECT_NE(deep.error().message.find("deeper"), std::string::npos) << deep.error().str();
+  int n = 0;
+  for (const auto& e : std::filesystem::directory_iterator(MS_FUZZ_REGRESSIONS)) {
+    const std::string name = e.path().filename().string();
+    if (name.size() < 11 || name.substr(name.size() - 11) != ".scene.json") continue;
+    auto text = ms::readWholeFile(e.path().string());
+    ASSERT_TRUE(text.ok()) << name;
+    auto s = parseScene(*text, name);
+    ASSERT_FALSE(s.ok()) << name;
+    EXPECT_EQ(s.error().file, name);
+    ++n;
+  }
+  EXPECT_GE(n, 1) << "the fuzz regressions of fuzz_scene";
 }
 
 TEST(NlScene, ReadsCharactersAndObjects) {
