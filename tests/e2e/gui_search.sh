@@ -1,0 +1,45 @@
+#!/usr/bin/env bash
+# End-to-end: the Search tab's Search button runs on a worker. The library's
+# stored histograms are deleted first, so the search must compute them (the
+# index build, 174 clips): the tab shows a progress bar while the window keeps
+# drawing, then the ranked clips. Screenshots in OUT_DIR.
+# Usage: gui_search.sh MOTIONSKETCH SHARED_DIR [OUT_DIR]
+APP=$1 SHARED=$2 OUTDIR=${3:-}
+source "$(dirname "$0")/gui_lib.sh"
+need import
+need sqlite3
+start_xvfb
+private_workdir
+[ -n "$OUTDIR" ] || OUTDIR=$WORK/shots
+mkdir -p "$OUTDIR"
+LOG=$WORK/app.log
+DB=$WORK/library.sqlite
+[ -d "$SHARED/data/bandai-namco-1/data" ] || { echo "SKIP: shared motion data absent"; exit 77; }
+"$APP" library import "$SHARED/data/bandai-namco-1/data" --db "$DB" >/dev/null 2>&1 || fail "library import failed"
+sqlite3 "$DB" "DELETE FROM clip_data WHERE kind LIKE 'histogram%'" || fail "could not drop the stored histograms"
+
+"$APP" --db "$DB" --recovery-file "$WORK/rec.json" --width 1600 --height 900 --tab search >"$LOG" 2>&1 &
+APP_PID=$!
+wait_window
+shot() { import -window root "$OUTDIR/$1.png" 2>/dev/null || fail "screenshot $1"; }
+click() { xdotool mousemove "$1" "$2" click 1; sleep 0.4; }
+click 164 163          # the query clip's combo
+click 164 190          # its first clip
+sleep 1
+click 164 256          # Search
+shot search_running
+for _ in $(seq 1 300); do grep -q "Search: [0-9]* clips ranked" "$LOG" && break; sleep 0.1; done
+sleep 0.5
+shot search_done
+kill $APP_PID 2>/dev/null; wait $APP_PID 2>/dev/null; APP_PID=
+grep -q "Search: 50 clips ranked for dataset-1_" "$LOG" || fail "the Search button ranked no clips: $(cat "$LOG")"
+stored=$(sqlite3 "$DB" "SELECT count(*) FROM clip_data WHERE kind = 'histogram32-default'")
+[ "$stored" -ge 170 ] || fail "the search stored histograms of $stored clips, expected every clip's"
+# The left panel below the Search button (y 330..700): empty but for the
+# progress line while the search runs, the ranked list and histograms after.
+read -r _ _ STD_RUN COL_RUN <<<"$(python3 "$(dirname "$0")/png_stats.py" "$OUTDIR/search_running.png" 0 330 330 700)"
+read -r _ _ STD_DONE COL_DONE <<<"$(python3 "$(dirname "$0")/png_stats.py" "$OUTDIR/search_done.png" 0 330 330 700)"
+echo "left panel while searching: stddev $STD_RUN, $COL_RUN colours; with the results: stddev $STD_DONE, $COL_DONE colours"
+[ "$COL_DONE" -gt $((COL_RUN + 20)) ] || fail "the results did not appear in the Search tab"
+echo "screenshots in $OUTDIR"
+echo "PASS"
