@@ -16,16 +16,23 @@ void wireRetrieval(ui::AppState& s) {
     size_t clipCount = 0;
   };
   auto cache = std::make_shared<Cache>();
-  s.retrieve = [&s, cache](const SketchDocument& doc) -> Expected<std::vector<ui::RetrievalResult>> {
+  s.retrieve = [&s, cache](const SketchDocument& doc,
+                           ui::JobProgress& progress) -> Expected<std::vector<ui::RetrievalResult>> {
     if (s.clips.empty())
       return Error{"", 0, "", "the library is empty: import a folder of BVH files (motionsketch library import DIR)"};
     if (!cache->retriever || cache->builtFrom != s.clips.data() || cache->clipCount != s.clips.size()) {
-      cache->retriever = std::make_unique<SketchRetriever>(SketchRetriever::build(s.clips));
+      RetrieverBuildOptions build;  // the first search: the per-frame store's clips, as progress
+      build.progressDone = &progress.done;
+      build.progressTotal = &progress.total;
+      cache->retriever = std::make_unique<SketchRetriever>(SketchRetriever::build(s.clips, build));
       cache->builtFrom = s.clips.data();
       cache->clipCount = s.clips.size();
     }
     RetrievalOptions opt;
     opt.top = 10;
+    progress.set(0, 0);  // then the posture pass over every frame
+    opt.progressDone = &progress.done;
+    opt.progressTotal = &progress.total;
     auto ranked = cache->retriever->retrieve(doc, opt);
     if (!ranked) return ranked.error();
     std::vector<ui::RetrievalResult> out;

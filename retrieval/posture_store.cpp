@@ -97,6 +97,7 @@ PostureStore buildPostureStore(std::span<const Clip> clips, const PostureStoreOp
     frames += c.frameCount;
   }
   s.frames = frames;
+  if (options.progressTotal) options.progressTotal->fetch_add(frames, std::memory_order_relaxed);
   s.canonical.assign(45, std::vector<std::int16_t>(size_t(frames) + kStorePadding));
   s.root.assign(size_t(frames) * 3, 0.f);
   s.alpha.assign(size_t(frames), 0.f);
@@ -139,6 +140,7 @@ PostureStore buildPostureStore(std::span<const Clip> clips, const PostureStoreOp
       sc.boneLengths[b] = float(lengthSum[b] / cw.clip->frameCount);
       sc.inverseBoneLengths[b] = sc.boneLengths[b] > 0 ? 1.f / sc.boneLengths[b] : 0.f;
     }
+    if (options.progressDone) options.progressDone->fetch_add(cw.clip->frameCount, std::memory_order_relaxed);
   };
   const int threads = std::max(1, options.threads);
   std::vector<std::thread> pool;

@@ -15,6 +15,7 @@
 #pragma once
 
 #include <array>
+#include <atomic>
 #include <cstdint>
 #include <span>
 #include <string>
@@ -72,6 +73,10 @@ struct PostureStore {
 struct PostureStoreOptions {
   PelvisPivot pivot = PelvisPivot::spine;
   int threads = 2;
+  // Progress, when set (any thread may read them while it builds): *total
+  // gets the frames of the clips to store, *done each clip's frames once stored.
+  std::atomic<long long>* progressDone = nullptr;
+  std::atomic<long long>* progressTotal = nullptr;
 };
 
 // Appends `part` (same quantum and pivot) after the frames of `into`.

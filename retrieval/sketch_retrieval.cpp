@@ -331,8 +331,16 @@ std::vector<RetrievalResult> retrievePaper(const PostureStore& st, const std::ar
   std::array<std::vector<float>, 2> dist;
   std::array<std::vector<std::uint8_t>, 2> which;
   for (int fig = 0; fig < 2; ++fig) dist[fig].assign(N, 0.f), which[fig].assign(N, 0);
+  if (o.progressTotal) o.progressTotal->fetch_add(N, std::memory_order_relaxed);
   parallelClips(int(st.clips.size()), o.threads, [&](int c) {
     const StoredClip& clip = st.clips[c];
+    struct Counted {  // the clip's frames, once compared
+      std::atomic<long long>* done;
+      long long frames;
+      ~Counted() {
+        if (done) done->fetch_add(frames, std::memory_order_relaxed);
+      }
+    } counted{o.progressDone, clip.frameCount};
     std::array<double, 15> len;
     for (int b = 0; b < 15; ++b) len[b] = clip.boneLengths[b];
     for (int g = clip.firstFrame; g < clip.firstFrame + clip.frameCount; ++g) {
@@ -486,9 +494,11 @@ class ImprovedSearch {
       bestYaw_[m].assign(N_, 0);
       for (int fig = 0; fig < 2; ++fig) dist_[m][fig].assign(N_, std::numeric_limits<float>::infinity());
     }
+    if (o_.progressTotal) o_.progressTotal->fetch_add((long long)M_ * N_, std::memory_order_relaxed);
     parallelClips(int(st_.clips.size()) * M_, o_.threads, [&](int cm) {
       const StoredClip& clip = st_.clips[cm / M_];
       coarse(cm % M_, 0, clip.firstFrame, clip.firstFrame + clip.frameCount);
+      if (o_.progressDone) o_.progressDone->fetch_add(clip.frameCount, std::memory_order_relaxed);
     });
     compared_ = (long long)M_ * (N_ / stride_);
   }
@@ -859,7 +869,8 @@ Vec2 drawnCentroid(const Figure& f) {
 // ---------------------------------------------------------------- 5. retriever
 
 SketchRetriever SketchRetriever::build(std::span<const Clip> clips, const RetrieverBuildOptions& options) {
-  return fromStore(buildPostureStore(clips, {options.pivot, options.threads}));
+  return fromStore(
+      buildPostureStore(clips, {options.pivot, options.threads, options.progressDone, options.progressTotal}));
 }
 
 SketchRetriever SketchRetriever::fromStore(PostureStore store) {

@@ -54,6 +54,7 @@
 //             before the rest.
 #pragma once
 
+#include <atomic>
 #include <optional>
 #include <span>
 #include <string>
@@ -83,6 +84,12 @@ struct RetrievalOptions {
   double maxDurationSeconds = 10;              // initial to closing frame
   int clusterGapFrames = 3;                    // paper: hits this close form one cluster
   int threads = 2;
+  // Progress of the posture pass over every frame (the part that grows with
+  // the library), when set: *total gets frames x sketches searched (2 with
+  // the mirrored drawing), *done each clip's frames once compared. The
+  // candidates' scoring and fits after it are not counted.
+  std::atomic<long long>* progressDone = nullptr;
+  std::atomic<long long>* progressTotal = nullptr;
   // Mirrored clips (motion/mirror.h) searched too, both methods: the
   // drawing's mirror image matched against the clips (mirror_sketch.h);
   // their results have `mirrored` set. Default method: both halves' candidates share
@@ -197,6 +204,8 @@ struct RetrievalStats {
 struct RetrieverBuildOptions {
   PelvisPivot pivot = PelvisPivot::spine;
   int threads = 2;
+  std::atomic<long long>* progressDone = nullptr;   // as PostureStoreOptions
+  std::atomic<long long>* progressTotal = nullptr;
 };
 
 class SketchRetriever {

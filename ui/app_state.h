@@ -76,22 +76,6 @@ struct ResultThumbnail {
   std::vector<int> parents;              // bone to draw per joint (-1 none)
 };
 struct MotionEditor;  // ui/motion_edit.cpp
-// Set by app/ when a retrieval library is linked; empty until then.
-using RetrieveFunction = std::function<Expected<std::vector<RetrievalResult>>(const SketchDocument&)>;
-
-// A Find-motion search on a worker thread (ui/commands.h startRetrieval):
-// the window keeps drawing; Cancel drops its answer.
-struct RetrievalJob {
-  std::thread worker;
-  std::atomic<bool> done{false};
-  bool cancelled = false;
-  double startedAt = 0;  // AppState::now when started
-  std::optional<Expected<std::vector<RetrievalResult>>> answer;  // written by the worker before `done`
-  ~RetrievalJob() {
-    if (worker.joinable()) worker.join();
-  }
-};
-
 // How far a worker job has got: written by the worker, read by the UI
 // thread. Units are the job's own (clips indexed); total 0 = not known yet.
 struct JobProgress {
@@ -101,6 +85,24 @@ struct JobProgress {
     done.store(d, std::memory_order_relaxed);
   }
   double fraction() const;  // done / total clamped to 0..1; -1 while total is unknown
+};
+
+// Set by app/ when a retrieval library is linked; empty until then.
+// It runs on a worker thread (startRetrieval) and may report progress there.
+using RetrieveFunction = std::function<Expected<std::vector<RetrievalResult>>(const SketchDocument&, JobProgress&)>;
+
+// A Find-motion search on a worker thread (ui/commands.h startRetrieval):
+// the window keeps drawing; Cancel drops its answer.
+struct RetrievalJob {
+  std::thread worker;
+  std::atomic<bool> done{false};
+  bool cancelled = false;
+  double startedAt = 0;  // AppState::now when started
+  JobProgress progress;  // written by the worker
+  std::optional<Expected<std::vector<RetrievalResult>>> answer;  // written by the worker before `done`
+  ~RetrievalJob() {
+    if (worker.joinable()) worker.join();
+  }
 };
 
 // Histogram search (Search tab): ranked library clips for a query.

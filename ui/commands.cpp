@@ -738,7 +738,8 @@ void installResults(AppState& s, Expected<std::vector<RetrievalResult>> r);
 }  // namespace
 
 void runRetrieval(AppState& s) {
-  if (readyToRetrieve(s)) installResults(s, s.retrieve(s.doc));
+  JobProgress progress;
+  if (readyToRetrieve(s)) installResults(s, s.retrieve(s.doc, progress));
 }
 
 bool retrievalRunning(const AppState& s) { return s.retrievalJob && !s.retrievalJob->cancelled; }
@@ -751,7 +752,7 @@ void startRetrieval(AppState& s) {
   RetrievalJob* j = job.get();
   RetrieveFunction retrieve = s.retrieve;
   job->worker = std::thread([j, retrieve, doc = s.doc] {
-    j->answer = retrieve(doc);
+    j->answer = retrieve(doc, j->progress);
     j->done.store(true, std::memory_order_release);
   });
   s.retrievalJob = std::move(job);

@@ -359,7 +359,11 @@ void drawWorkflow(AppState& s) {
           if (motionApplied(s)) findMotionApplyControls(s);  // a motion opened with the sketch
         } else {
           if (retrievalRunning(s)) {
-            ImGui::Text("Searching the library... %.1f s", s.now - s.retrievalJob->startedAt);
+            const double f = s.retrievalJob->progress.fraction();
+            if (f >= 0)
+              ImGui::Text("Searching the library... %.0f%% (%.1f s)", 100 * f, s.now - s.retrievalJob->startedAt);
+            else
+              ImGui::Text("Searching the library... %.1f s", s.now - s.retrievalJob->startedAt);
             ImGui::SameLine();
             if (ImGui::Button("Cancel")) cancelRetrieval(s);
           } else if (s.retrievalJob) {

@@ -227,7 +227,7 @@ TEST(UiCommands, FindMotionRunsOffTheUiThreadAndCanBeCancelled) {
   AppState s;
   ASSERT_TRUE(openDocument(s, std::string(MS_UI_TEST_DATA) + "/wave.msketch.json"));
   std::atomic<int> calls{0};
-  s.retrieve = [&calls](const SketchDocument&) -> Expected<std::vector<RetrievalResult>> {
+  s.retrieve = [&calls](const SketchDocument&, JobProgress&) -> Expected<std::vector<RetrievalResult>> {
     ++calls;
     RetrievalResult r;
     r.clipIndex = -1;  // no library clip: results shown without a preview

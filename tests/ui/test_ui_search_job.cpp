@@ -10,6 +10,7 @@
 #include <thread>
 
 #include "../test_util.h"
+#include "app/gui_retrieval.h"
 #include "app/gui_search.h"
 #include "motion/library.h"
 #include "ui/commands.h"
@@ -237,4 +238,41 @@ TEST(LiveStrokeRecovery, ALineBeingDrawnIsRecoveredAsALineOfTheNearestJoint) {
   auto back = loadSketch(s.recoveryPath);
   ASSERT_TRUE(back.ok());
   EXPECT_TRUE(back->trajectories.empty());
+}
+
+// Find motion's progress (RetrievalJob::progress): the first search counts
+// the per-frame store's frames, then the posture pass over every frame of
+// the clips and of their mirror images; done reaches total.
+TEST(SearchJob, FindMotionReportsTheFramesOfItsPosturePass) {
+  MS_REQUIRE_SHARED_DATA();
+  auto dir = ms::test::tempDir("ui-retrieval-progress");
+  std::string db = (dir / "lib.sqlite").string();
+  {
+    auto lib = Library::open(db);
+    ASSERT_TRUE(lib.ok());
+    (*lib)->import({ms::test::sharedDataDir() + "/dataset-1_walk_normal_001.bvh",
+                    ms::test::sharedDataDir() + "/dataset-1_bow_active_001.bvh"});
+  }
+  AppState s;
+  openLibrary(s, db);
+  ASSERT_EQ(s.clips.size(), 2u);
+  ms::app::wireRetrieval(s);
+  ASSERT_TRUE(openDocument(s, std::string(MS_UI_TEST_DATA) + "/wave.msketch.json"));
+  long long frames = 0;
+  for (const Clip& c : s.clips) frames += c.frameCount;
+  for (int search = 0; search < 2; ++search) {  // with the store built, then with it cached
+    JobProgress p;
+    auto r = s.retrieve(s.doc, p);
+    ASSERT_TRUE(r.ok()) << r.error().str();
+    EXPECT_EQ(p.total.load(), 2 * frames) << "every frame, of the clips and of their mirror images";
+    EXPECT_EQ(p.done.load(), p.total.load());
+    EXPECT_DOUBLE_EQ(p.fraction(), 1.0);
+  }
+  // On the worker: the job carries the same progress while it runs.
+  startRetrieval(s);
+  ASSERT_TRUE(s.retrievalJob);
+  while (!s.retrievalJob->done.load()) std::this_thread::yield();
+  EXPECT_EQ(s.retrievalJob->progress.done.load(), 2 * frames);
+  pollRetrieval(s);
+  EXPECT_FALSE(s.results.empty());
 }

@@ -89,7 +89,7 @@ TEST(UiSuggest, AFigureThatDoesNotReadSaysWhyAndGuessesAreMarked) {
 TEST(UiSuggest, ResultsRefreshAfterEachEditOnceTheSketchIsComplete) {
   AppState s;
   std::atomic<int> calls{0};
-  s.retrieve = [&calls](const SketchDocument&) -> Expected<std::vector<RetrievalResult>> {
+  s.retrieve = [&calls](const SketchDocument&, JobProgress&) -> Expected<std::vector<RetrievalResult>> {
     ++calls;
     RetrievalResult r;
     r.score = 2.5;
