@@ -54,7 +54,6 @@ Expected<const HistogramIndex*> indexFor(SearchCache& cache, const std::string& 
     if (!built) return built.error();
     it = cache.indexes.emplace(key, std::make_unique<HistogramIndex>(std::move(*built))).first;
   }
-  progress.set(1, 1);
   return it->second.get();
 }
 

@@ -79,7 +79,11 @@ static void drawSearchProgress(AppState& s) {
                   job->progress.total.load());
   else
     std::snprintf(overlay, sizeof overlay, "%.1f s", s.now - job->startedAt);
-  ImGui::TextDisabled("Searching: %s%s", job->superseded ? "(a newer query waits) " : "", job->what.c_str());
+  const PendingSearch* next = s.search.pending.empty() ? nullptr : &s.search.pending.back();
+  if (job->superseded && next)
+    ImGui::TextDisabled("Searching: %s (after the index this search builds)", next->what.c_str());
+  else
+    ImGui::TextDisabled("Searching: %s", job->what.c_str());
   ImGui::ProgressBar(f >= 0 ? float(f) : 0.0f, ImVec2(-70, 0), overlay);
   ImGui::SameLine();
   if (ImGui::Button("Cancel##search")) cancelSearchJob(s);
