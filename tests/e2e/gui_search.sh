@@ -23,11 +23,16 @@ APP_PID=$!
 wait_window
 shot() { import -window root "$OUTDIR/$1.png" 2>/dev/null || fail "screenshot $1"; }
 click() { xdotool mousemove "$1" "$2" click 1; sleep 0.4; }
-click 164 163          # the query clip's combo
-click 164 190          # its first clip
-sleep 1
-click 164 256          # Search
-shot search_running
+# Under load a click can land before the combo's list is drawn: pick the
+# clip again (up to 3 times) while the program says no clip is picked.
+for try in 1 2 3; do
+  click 164 163; sleep 1   # the query clip's combo
+  click 164 190; sleep 1   # its first clip
+  click 164 256            # Search
+  shot search_running
+  sleep 0.5
+  [ "$(grep -c 'Pick a query clip first' "$LOG")" -lt "$try" ] && break
+done
 for _ in $(seq 1 300); do grep -q "Search: [0-9]* clips ranked" "$LOG" && break; sleep 0.1; done
 sleep 0.5
 shot search_done
