@@ -457,8 +457,8 @@ int runGui(int argc, char** argv) {
   double last = glfwGetTime();
   while (!glfwWindowShouldClose(window)) {
     double cpu0 = threadCpuSeconds(), wall0 = glfwGetTime();
-    bool busy = state.playing || state.penDown || ui::motionRefining(state) || state.retrievalJob ||
-                state.search.job || o.quitAfterFrames > 0 || o.benchFrames > 0 || ctx.keys.pending() > 0;
+    bool busy = state.playing || state.penDown || ui::motionRefining(state) || state.retrievalJob || state.search.job ||
+                o.quitAfterFrames > 0 || o.benchFrames > 0 || ctx.keys.pending() > 0;
     if (busy)
       glfwPollEvents();
     else

@@ -185,7 +185,7 @@ struct SearchTabState {
   std::vector<KeyPoseRef> keyPoses;  // picked from the 3D view's clip and frame
   std::vector<KeyPoseHit> keyPoseHits;
   bool keyPoseSearched = false;
-  std::unique_ptr<SearchJob> job;     // the running search, if any
+  std::unique_ptr<SearchJob> job;      // the running search, if any
   std::vector<PendingSearch> pending;  // waiting for it, at most one per kind (the newest)
 };
 

@@ -124,8 +124,8 @@ void startKeyPoseSearch(AppState& s);
 // is dropped) and queues `work` (replacing a queued one of that kind) to
 // start when the running one ends.
 void startSearchJob(AppState& s, SearchKind kind, std::string what, SearchWork work);
-void pollSearchJob(AppState& s);      // each frame: installs a finished search's answer, starts the next
-void cancelSearchJob(AppState& s);    // drops the running search's answer and any queued search
+void pollSearchJob(AppState& s);           // each frame: installs a finished search's answer, starts the next
+void cancelSearchJob(AppState& s);         // drops the running search's answer and any queued search
 bool searchJobRunning(const AppState& s);  // a search whose answer will land runs or waits
 
 }  // namespace ms::ui
