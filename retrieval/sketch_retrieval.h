@@ -204,7 +204,7 @@ struct RetrievalStats {
 struct RetrieverBuildOptions {
   PelvisPivot pivot = PelvisPivot::spine;
   int threads = 2;
-  std::atomic<long long>* progressDone = nullptr;   // as PostureStoreOptions
+  std::atomic<long long>* progressDone = nullptr;  // as PostureStoreOptions
   std::atomic<long long>* progressTotal = nullptr;
 };
 
