@@ -464,7 +464,9 @@ int runGui(int argc, char** argv) {
   double last = glfwGetTime();
   while (!glfwWindowShouldClose(window)) {
     double cpu0 = threadCpuSeconds(), wall0 = glfwGetTime();
-    bool busy = state.playing || (state.keysTab && state.keysTab->playing) || (state.keysTab && state.keysTab->dragJoint >= 0) || state.penDown || ui::motionRefining(state) || state.retrievalJob ||
+    bool busy = state.playing || (state.keysTab && state.keysTab->playing) ||
+                (state.keysTab && state.keysTab->dragJoint >= 0) || state.penDown || ui::motionRefining(state) ||
+                state.retrievalJob || state.search.job ||
                 o.quitAfterFrames > 0 || o.benchFrames > 0 || ctx.keys.pending() > 0;
     if (busy)
       glfwPollEvents();
@@ -474,6 +476,7 @@ int runGui(int argc, char** argv) {
     state.now = glfwGetTime();
     ui::advancePlayback(state, state.now - last);
     ui::pollRetrieval(state);
+    ui::pollSearchJob(state);
     last = state.now;
     deliverKeys(window, ctx);
     ImGui_ImplOpenGL3_NewFrame();
