@@ -2,11 +2,16 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <deque>
 #include <unordered_set>
 
 #include <opencv2/imgproc.hpp>
 #include <opencv2/ximgproc.hpp>
+
+#include "sketch/limb_fit.h"
+#include "sketch/stroke_head.h"
 
 namespace ms {
 
@@ -199,7 +204,9 @@ struct InkPaths {
   cv::Mat parent, dist;
   std::vector<cv::Point> ends;
 
-  explicit InkPaths(const InkSkeleton& s) : sk(s) {
+  // from: the source pixel; none: the topmost.
+  explicit InkPaths(const InkSkeleton& s, std::optional<cv::Point> from = std::nullopt) : sk(s) {
+    if (from) source = *from;
     for (int y = 0; y < sk.on.rows && source.x < 0; ++y)
       for (int x = 0; x < sk.on.cols; ++x)
         if (sk.on.at<uchar>(y, x)) {
@@ -271,29 +278,6 @@ bool spineAtChest(const Figure* t) {
   return arm && top && std::abs(t->at(J::spine).y - arm->y) < 0.15 * std::abs(t->at(J::root).y - top->y);
 }
 
-// One limb from the junction out to its end: the tip at the end, the base
-// (shoulder, hip) the template's limb length back from it, short of the
-// junction, and the middle joint at the template's ratio; the path's
-// corners (a bent elbow; a shoulder where the stroke turns from the chest)
-// take the joints near their proportional places.
-void placeLimb(const std::vector<Vec2>& path, J base, J mid, J tip, double limbOut, double ratio,
-               StrokeLabelling& out) {
-  const double total = polyLength(path);
-  const double b = std::clamp(total - limbOut, 0.1 * total, 0.6 * total);
-  Vec2 basePt = along(path, b), midPt = along(path, b + ratio * (total - b));
-  std::vector<cv::Point2f> pf, simple;
-  for (const Vec2& q : path) pf.push_back(cv::Point2f(float(q.x), float(q.y)));
-  cv::approxPolyDP(pf, simple, 0.05 * total, false);
-  std::vector<Vec2> corners;
-  for (size_t i = 1; i + 1 < simple.size(); ++i) corners.push_back({simple[i].x, simple[i].y});
-  if (corners.size() >= 2) {  // the last two turns before the end
-    basePt = corners[corners.size() - 2], midPt = corners.back();
-  } else if (corners.size() == 1) {  // one turn: the joint whose place it is nearer
-    (length(corners[0] - midPt) <= length(corners[0] - basePt) ? midPt : basePt) = corners[0];
-  }
-  out.joints[int(base)] = basePt, out.joints[int(mid)] = midPt, out.joints[int(tip)] = path.back();
-}
-
 // Sides that could be either way round (crossed or overlapping limbs).
 void flagAmbiguousSides(StrokeLabelling& out, double torsoLength) {
   const double close = 0.05 * torsoLength;
@@ -303,6 +287,42 @@ void flagAmbiguousSides(StrokeLabelling& out, double torsoLength) {
   if (std::abs(out.joints[int(J::l_ankle)]->x - out.joints[int(J::r_ankle)]->x) < close)
     out.uncertain[int(J::l_ankle)] = out.uncertain[int(J::r_ankle)] = out.uncertain[int(J::l_knee)] =
         out.uncertain[int(J::r_knee)] = true;
+}
+
+
+// The ink's points every pixel or so, and the strokes' end points, leaving out the head's stroke.
+struct InkPoints {
+  std::vector<Vec2> dense, ends;
+};
+InkPoints inkPoints(const Figure& f, int headStroke) {
+  InkPoints ink;
+  for (size_t k = 0; k < f.strokes.size(); ++k) {
+    const auto& pts = f.strokes[k].points;
+    if (int(k) == headStroke || pts.empty()) continue;
+    ink.ends.push_back({pts.front().x, pts.front().y}), ink.ends.push_back({pts.back().x, pts.back().y});
+    ink.dense.push_back({pts[0].x, pts[0].y});
+    for (size_t i = 1; i < pts.size(); ++i) {
+      const Vec2 a{pts[i - 1].x, pts[i - 1].y}, b{pts[i].x, pts[i].y};
+      const int n = std::max(1, int(std::ceil(length(b - a))));
+      for (int j = 1; j <= n; ++j) ink.dense.push_back(a + (b - a) * (double(j) / n));
+    }
+  }
+  return ink;
+}
+Vec2 nearestInk(const InkPoints& ink, Vec2 p, double within) {
+  Vec2 best = p;
+  double d = within * within;
+  for (const Vec2& q : ink.dense)
+    if (const double e = dot(q - p, q - p); e < d) d = e, best = q;
+  return best;
+}
+double arcOfNearest(const std::vector<Vec2>& poly, Vec2 p) {  // arc length of the polyline vertex nearest p
+  double arc = 0, bestArc = 0, best = 1e300;
+  for (size_t i = 0; i < poly.size(); ++i) {
+    if (i) arc += length(poly[i] - poly[i - 1]);
+    if (const double d = length(poly[i] - p); d < best) best = d, bestArc = arc;
+  }
+  return bestArc;
 }
 
 }  // namespace
@@ -315,13 +335,31 @@ StrokeLabelling labelStrokes(const Figure& drawing, const Figure* template_) {
   }
   const Figure templ = template_ && labelled(*template_) ? *template_ : standardFigure();
   Raster r = rasterize(drawing);
-  const Head head = findHead(r);
-  out.headCircle = head.centre.has_value();
+  // The head: a loop or a dot among the strokes, else a hole in the ink at its top.
+  Head head;
+  const std::optional<DrawnHead> drawnHead = headFromStrokes(drawing);
+  if (drawnHead)
+    head.centre = drawnHead->centre, head.radius = drawnHead->radius;
+  else
+    head = findHead(r);
+  const bool dotHead = drawnHead && drawnHead->dot;
+  out.headCircle = head.centre.has_value() && !dotHead;
+  const InkPoints ink = inkPoints(drawing, drawnHead ? drawnHead->stroke : -1);
   InkSkeleton sk;
   cv::ximgproc::thinning(r.ink, sk.on, cv::ximgproc::THINNING_ZHANGSUEN);
   sk.on = sk.on / 255;
   pruneSpurs(sk, 8);
-  InkPaths paths(sk);
+  // Paths from the head (its top, where a head was found), else from the topmost ink: a hand raised
+  // above the head must not be taken for it.
+  std::optional<cv::Point> headTop;
+  if (head.centre) {
+    const cv::Point want = r.toPixel(*head.centre - Vec2{0, head.radius});
+    double best = 1e300;
+    for (int y = 0; y < sk.on.rows; ++y)
+      for (int x = 0; x < sk.on.cols; ++x)
+        if (sk.on.at<uchar>(y, x) && std::hypot(x - want.x, y - want.y) < best) best = std::hypot(x - want.x, y - want.y), headTop = cv::Point(x, y);
+  }
+  InkPaths paths(sk, headTop);
   if (paths.source.x < 0) {
     out.why = "The strokes are too small to read";
     return out;
@@ -331,10 +369,19 @@ StrokeLabelling labelStrokes(const Figure& drawing, const Figure* template_) {
   // Ends at the head (a head drawn as a stroke, hair) are not limbs.
   std::erase_if(ends, [&](cv::Point e) {
     const Vec2 c = r.toCanvas(e);
-    if (head.centre) return length(c - *head.centre) < 1.25 * head.radius;
+    if (head.centre) return length(c - *head.centre) < std::max(1.25 * head.radius, head.radius + 4 / r.scale);
     return paths.dist.at<int>(e) < 0.06 * kSide;
   });
   out.ends = int(ends.size());
+  if (const char* pgm = std::getenv("MS_LABEL_PGM")) {
+    static int count = 0;
+    if (FILE* fp = std::fopen((std::string(pgm) + std::to_string(count++) + ".pgm").c_str(), "wb")) {
+      std::fprintf(fp, "P5 %d %d 255\n", r.ink.cols, r.ink.rows);
+      for (int y = 0; y < r.ink.rows; ++y)
+        for (int x = 0; x < r.ink.cols; ++x) std::fputc(sk.on.at<uchar>(y, x) ? 255 : r.ink.at<uchar>(y, x) ? 90 : 0, fp);
+      std::fclose(fp);
+    }
+  }
   if (ends.size() < 4) {
     out.why = "Could not find both hands and both feet in the strokes (" + std::to_string(ends.size()) +
               " line ends): draw arms and legs as lines that end";
@@ -352,55 +399,106 @@ StrokeLabelling labelStrokes(const Figure& drawing, const Figure* template_) {
   if (hands[0].x < hands[1].x) std::swap(hands[0], hands[1]);
   std::vector<cv::Point> legL, armL;
   const cv::Point rootPx = paths.meet(feet[0], feet[1], &legL);
-  const cv::Point chestPx = paths.meet(hands[0], hands[1], &armL);
+  // The arms' paths towards the root (not the head's top: an arm touching a big head goes round it).
+  const InkPaths fromRoot(sk, rootPx);
+  const cv::Point chestPx = fromRoot.meet(hands[0], hands[1], &armL);
+  if (std::getenv("MS_LABEL_DEBUG")) {
+    std::fprintf(stderr, "label: head %s (%.0f,%.0f) r=%.1f dot=%d; ends:", drawnHead ? "strokes" : "raster",
+                 head.centre ? head.centre->x : -1, head.centre ? head.centre->y : -1, head.radius, int(dotHead));
+    for (cv::Point e : ends) std::fprintf(stderr, " (%.0f,%.0f)", r.toCanvas(e).x, r.toCanvas(e).y);
+    std::fprintf(stderr, "; root (%.0f,%.0f) chest (%.0f,%.0f) source (%.0f,%.0f)\n", r.toCanvas(rootPx).x,
+                 r.toCanvas(rootPx).y, r.toCanvas(chestPx).x, r.toCanvas(chestPx).y, r.toCanvas(paths.source).x,
+                 r.toCanvas(paths.source).y);
+  }
+  const double snap = 2.5 / r.scale;  // raster pixels back onto the pen's own line
+  auto onInk = [&](std::vector<Vec2> poly) {
+    for (Vec2& p : poly) p = nearestInk(ink, p, snap);
+    return poly;
+  };
   // The torso: from the root up to the head's top.
-  const std::vector<Vec2> torso = canvasPoly(r, paths.chain(rootPx), false);
+  const std::vector<Vec2> torso = onInk(canvasPoly(r, paths.chain(rootPx), false));
   const double torsoLength = polyLength(torso);
 
-  // Neck: where the torso enters the head circle, else at the template's share of the torso (to the head's top).
+  // Neck: where the torso enters the head circle, the ink nearest a dot, else at the template's share of the torso.
   auto tl = [&](J a, J b) { return length(templ.at(a) - templ.at(b)); };
   const double templNeck = tl(J::root, J::spine) + tl(J::spine, J::neck);
   double neckAt = torsoLength * templNeck / std::max(1e-9, templNeck + 2 * tl(J::neck, J::head));
-  if (head.centre) {
-    for (double d = 0; d < torsoLength; d += 0.5 / r.scale)
-      if (length(along(torso, d) - *head.centre) <= head.radius * 1.1) {
+  if (dotHead) {
+    neckAt = arcOfNearest(torso, nearestInk(ink, *head.centre, 1e9));
+  } else if (head.centre) {
+    for (double d = 0; d < torsoLength; d += 0.5)
+      if (length(along(torso, d) - *head.centre) <= head.radius + 1.0) {
         neckAt = d;
         break;
       }
   }
+  // A stroke end on the torso below the head (the head's bone drawn as a stroke of its own) is the neck.
+  const double spineShare = tl(J::root, J::spine) / std::max(1e-9, tl(J::root, J::spine) + tl(J::spine, J::neck));
+  auto torsoEnds = [&] {
+    std::vector<double> at;
+    for (const Vec2& e : ink.ends) {
+      const double a = arcOfNearest(torso, e);
+      if (length(along(torso, a) - e) < 4) at.push_back(a);
+    }
+    return at;
+  }();
+  if (head.centre && !dotHead) {
+    double best = -1;
+    for (double a : torsoEnds)
+      if (a > (spineShare + 0.15) * neckAt && a < neckAt - 0.08 * torsoLength && a > 0.7 * neckAt) best = std::max(best, a);
+    if (best > 0) neckAt = best;
+  }
   // Template lengths, scaled by the root-to-neck lengths.
   const double k = neckAt / std::max(templNeck, 1e-9);
-  const Vec2 root = r.toCanvas(rootPx);
+  const Vec2 root = nearestInk(ink, r.toCanvas(rootPx), snap);
   out.joints[int(J::root)] = root;
   out.joints[int(J::neck)] = along(torso, neckAt);
   out.joints[int(J::head)] = head.centre ? *head.centre : along(torso, neckAt + tl(J::neck, J::head) * k);
-  out.joints[int(J::spine)] =
-      along(torso, neckAt * tl(J::root, J::spine) / std::max(1e-9, tl(J::root, J::spine) + tl(J::spine, J::neck)));
+  double spineAt = neckAt * spineShare, nearest = 0.15 * neckAt;
+  for (double a : torsoEnds)  // strokes meeting there (a body drawn as two strokes, limbs from the chest)
+    if (std::abs(a - neckAt * spineShare) < nearest) nearest = std::abs(a - neckAt * spineShare), spineAt = a;
+  out.joints[int(J::spine)] = along(torso, spineAt);
   if (!head.centre) out.uncertain[int(J::head)] = out.uncertain[int(J::neck)] = true;
 
   struct Limb {
     cv::Point end, other;
-    J base, mid, tip;
+    J base, mid, tip, pairBase;
     bool arm;
   };
-  const Limb limbs[] = {{hands[0], hands[1], J::l_shoulder, J::l_elbow, J::l_wrist, true},
-                        {hands[1], hands[0], J::r_shoulder, J::r_elbow, J::r_wrist, true},
-                        {feet[0], feet[1], J::l_hip, J::l_knee, J::l_ankle, false},
-                        {feet[1], feet[0], J::r_hip, J::r_knee, J::r_ankle, false}};
+  const Limb limbs[] = {{hands[0], hands[1], J::l_shoulder, J::l_elbow, J::l_wrist, J::r_shoulder, true},
+                        {hands[1], hands[0], J::r_shoulder, J::r_elbow, J::r_wrist, J::l_shoulder, true},
+                        {feet[0], feet[1], J::l_hip, J::l_knee, J::l_ankle, J::r_hip, false},
+                        {feet[1], feet[0], J::r_hip, J::r_knee, J::r_ankle, J::l_hip, false}};
   const bool chestOk = r.toCanvas(chestPx).y < root.y;
   for (const Limb& l : limbs) {
     std::vector<cv::Point> px;
-    paths.meet(l.end, l.other, &px);
-    const double ratio = tl(l.base, l.mid) / std::max(1e-9, tl(l.base, l.mid) + tl(l.mid, l.tip));
-    placeLimb(canvasPoly(r, px, true), l.base, l.mid, l.tip, (tl(l.base, l.mid) + tl(l.mid, l.tip)) * k, ratio, out);
+    (l.arm ? fromRoot : paths).meet(l.end, l.other, &px);
+    std::vector<Vec2> path = onInk(canvasPoly(r, px, true));
+    // Thinning eats into a line's end (most on diagonals): the tip is the pen's own stroke end near it.
+    double nearestEnd = 14 / r.scale;
+    std::optional<Vec2> penEnd;
+    for (const Vec2& e : ink.ends)
+      if (length(e - path.back()) < nearestEnd) nearestEnd = length(e - path.back()), penEnd = e;
+    if (penEnd) path.push_back(*penEnd);
+    // The base's place: the template's junction-to-base length (the junction being the shoulders' or the
+    // hips' midpoint), scaled by the torso, and its share of the whole limb, averaged.
+    const Vec2 junction = (templ.at(l.base) + templ.at(l.pairBase)) * 0.5;
+    const double d0 = length(templ.at(l.base) - junction), d1 = tl(l.base, l.mid), d2 = tl(l.mid, l.tip);
+    const double total = polyLength(path);
+    LimbPrior prior;
+    prior.baseAt = 0.5 * (d0 * k + total * d0 / std::max(1e-9, d0 + d1 + d2));
+    prior.midRatio = d1 / std::max(1e-9, d1 + d2);
+    const LimbJoints fit = fitLimb(path, prior, ink.ends, 7 / r.scale);
+    out.joints[int(l.base)] = fit.base, out.joints[int(l.mid)] = fit.mid, out.joints[int(l.tip)] = path.back();
     if (l.arm && (!chestOk || extraEnds))
       out.uncertain[int(l.base)] = out.uncertain[int(l.mid)] = out.uncertain[int(l.tip)] = true;
+    if (!fit.baseFromInk) out.uncertain[int(l.base)] = true;
   }
   flagAmbiguousSides(out, torsoLength);
   if (!chestOk)
     out.uncertain[int(J::spine)] = true;
   else if (spineAtChest(template_))
-    out.joints[int(J::spine)] = r.toCanvas(chestPx);
+    out.joints[int(J::spine)] = nearestInk(ink, r.toCanvas(chestPx), snap);
   out.ok = true;
   return out;
 }

@@ -197,3 +197,118 @@ TEST(StrokeLabelling, ThePersonLabelledWaveSketch) {
   // the closing figure's raised hand touches its head (one line end fewer).
   EXPECT_GE(within, total / 2);
 }
+
+// Held out (not used while choosing the method's constants): other
+// proportions (long legs and a short torso, wide shoulders and long arms, a
+// small figure with narrow hips), other poses (arms down, arms up in a V, a
+// kick, a reach), other seeds and four other styles: limbs drawn from the
+// hand or foot inward, a dot for a head with one stroke across the arms and
+// a caret for the legs, a hurried hand with an open head circle, and a body
+// drawn upwards with limbs drawn outwards from the chest and the root.
+namespace {
+struct Proportions {
+  double torso, shoulder, upperArm, forearm, hip, thigh, shin, head;
+};
+Figure poseOf(const Proportions& p, Vec2 root, int pose) {
+  Figure f;
+  f.set(J::root, root);
+  f.set(J::spine, root + Vec2{0, -p.torso / 2});
+  f.set(J::neck, root + Vec2{0, -p.torso});
+  f.set(J::head, root + Vec2{0, -p.torso - p.head});
+  auto dir = [](double deg) { return Vec2{std::cos(deg * M_PI / 180), std::sin(deg * M_PI / 180)}; };
+  // Arm and leg directions (degrees, y down, for the character's left; the right mirrors them).
+  double upper = 0, fore = 0, thigh = 90, shin = 90, thighR = 90, shinR = 90;
+  if (pose == 1) upper = 80, fore = 88;                  // arms hanging
+  if (pose == 2) upper = -45, fore = -60;                // arms up in a V
+  if (pose == 3) thigh = 60, shin = 100, thighR = 85;    // a kick with the left leg, knee bent
+  if (pose == 4) upper = 30, fore = 10, thighR = 80;     // reaching out and down, the right foot out
+  for (int side : {1, -1}) {
+    const bool l = side > 0;
+    auto m = [&](Vec2 v) { return Vec2{v.x * side, v.y}; };
+    const Vec2 sh = root + Vec2{side * p.shoulder, -p.torso * 0.9};
+    const Vec2 el = sh + m(dir(upper)) * p.upperArm, wr = el + m(dir(fore)) * p.forearm;
+    const Vec2 hip = root + Vec2{side * p.hip, p.hip * 0.4};
+    const Vec2 kn = hip + m(dir(l ? thigh : thighR)) * p.thigh, an = kn + m(dir(l ? shin : shinR)) * p.shin;
+    f.set(l ? J::l_shoulder : J::r_shoulder, sh), f.set(l ? J::l_elbow : J::r_elbow, el);
+    f.set(l ? J::l_wrist : J::r_wrist, wr), f.set(l ? J::l_hip : J::r_hip, hip);
+    f.set(l ? J::l_knee : J::r_knee, kn), f.set(l ? J::l_ankle : J::r_ankle, an);
+  }
+  return f;
+}
+Figure drawnHeldOut(const Figure& t, int style, std::mt19937& rng) {
+  auto at = [&](J j) { return t.at(j); };
+  const double headR = length(at(J::head) - at(J::neck));
+  std::vector<Stroke> s;
+  if (style == 0) {  // from the hand and the foot inward
+    s.push_back(line({at(J::neck), at(J::spine), at(J::root)}));
+    s.push_back(line({at(J::l_wrist), at(J::l_elbow), at(J::l_shoulder), at(J::spine)}));
+    s.push_back(line({at(J::r_wrist), at(J::r_elbow), at(J::r_shoulder), at(J::spine)}));
+    s.push_back(line({at(J::l_ankle), at(J::l_knee), at(J::l_hip), at(J::root)}));
+    s.push_back(line({at(J::r_ankle), at(J::r_knee), at(J::r_hip), at(J::root)}));
+    s.push_back(circle(at(J::head), headR));
+  } else if (style == 1) {  // a dot for a head, one stroke across the arms, a caret for the legs
+    s.push_back(line({at(J::neck), at(J::root)}));
+    s.push_back(
+        line({at(J::r_wrist), at(J::r_elbow), at(J::r_shoulder), at(J::l_shoulder), at(J::l_elbow), at(J::l_wrist)}));
+    s.push_back(
+        line({at(J::r_ankle), at(J::r_knee), at(J::r_hip), at(J::root), at(J::l_hip), at(J::l_knee), at(J::l_ankle)}));
+    s.push_back(circle(at(J::head), 2.5));
+  } else if (style == 2) {  // hurried: an open head circle, a stroke per limb from the body out
+    s.push_back(line({at(J::neck), at(J::spine), at(J::root)}));
+    for (bool l : {true, false}) {
+      s.push_back(line({at(l ? J::l_shoulder : J::r_shoulder), at(l ? J::l_elbow : J::r_elbow),
+                        at(l ? J::l_wrist : J::r_wrist)}));
+      s.push_back(line({at(J::spine), at(l ? J::l_shoulder : J::r_shoulder)}));
+      s.push_back(line({at(J::root), at(l ? J::l_hip : J::r_hip), at(l ? J::l_knee : J::r_knee),
+                        at(l ? J::l_ankle : J::r_ankle)}));
+    }
+    s.push_back(circle(at(J::head), headR, 0.85));
+  } else {  // the body drawn upwards, limbs outwards, the head looped 1.1 times
+    s.push_back(line({at(J::root), at(J::spine), at(J::neck)}));
+    for (bool l : {true, false}) {
+      s.push_back(line({at(J::spine), at(l ? J::l_shoulder : J::r_shoulder), at(l ? J::l_elbow : J::r_elbow),
+                        at(l ? J::l_wrist : J::r_wrist)}));
+      s.push_back(line({at(J::root), at(l ? J::l_hip : J::r_hip), at(l ? J::l_knee : J::r_knee),
+                        at(l ? J::l_ankle : J::r_ankle)}));
+    }
+    s.push_back(circle(at(J::head), headR, 1.1));
+  }
+  Figure f;
+  const bool hurried = style == 2;
+  for (Stroke& st : s) f.strokes.push_back(hand(st, rng, hurried ? 1.2 : 0.5, hurried ? 5 : 2));
+  return f;
+}
+}  // namespace
+
+TEST(StrokeLabelling, HeldOutProportionsPosesAndStyles) {
+  const Proportions builds[] = {{105, 30, 70, 65, 18, 120, 115, 38},   // long legs, a short torso
+                                {150, 55, 90, 85, 24, 95, 90, 40},     // wide shoulders, long arms
+                                {95, 24, 48, 44, 12, 62, 60, 28}};     // small, narrow hips
+  const char* styles[] = {"limbs from the hand and foot inward", "dot head, arms across, caret legs",
+                          "hurried, open head circle", "body upwards, limbs outwards"};
+  std::mt19937 rng(2024);
+  int within = 0, total = 0, atMost2 = 0, figures = 0;
+  for (int style = 0; style < 4; ++style) {
+    int sw = 0, st = 0, s2 = 0, sf = 0;
+    for (int b = 0; b < 3; ++b) {
+      const Figure tpose = poseOf(builds[b], {300.0 + 50 * b, 500}, 0);
+      for (int pose = 0; pose < 5; ++pose) {
+        const Figure truth = poseOf(builds[b], {300.0 + 50 * b + 400 * (pose > 0), 500}, pose);
+        const StrokeLabelling l = labelStrokes(drawnHeldOut(truth, style, rng), pose == 0 ? nullptr : &tpose);
+        if (!l.ok) std::printf("  %s build %d pose %d: not read: %s\n", styles[style], b, pose, l.why.c_str());
+        const Score s = score(truth, l);
+        for (int j = 0; j < kRequiredSketchJoints; ++j)
+          if (l.joints[j] && length(*l.joints[j] - *truth.joints[j]) > 10)
+            std::printf("  %s build %d pose %d: %s off by %.0f px%s\n", styles[style], b, pose, sketchJointName(j),
+                        length(*l.joints[j] - *truth.joints[j]), l.uncertain[j] ? " (flagged)" : "");
+        sw += s.within, st += s.total, s2 += s.wrong <= 2, ++sf;
+      }
+    }
+    std::printf("held out: %-38s %3d / %3d joints within 10 px (%.0f%%); %d of %d figures with at most 2 to correct\n",
+                styles[style], sw, st, 100.0 * sw / st, s2, sf);
+    within += sw, total += st, atMost2 += s2, figures += sf;
+  }
+  std::printf("held out all: %d / %d joints within 10 px (%.1f%%); %d of %d figures with at most 2 to correct\n",
+              within, total, 100.0 * within / total, atMost2, figures);
+  EXPECT_GE(double(within) / total, 0.80);
+}

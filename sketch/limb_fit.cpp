@@ -1,0 +1,126 @@
+#include "sketch/limb_fit.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <cstdio>
+#include <cstdlib>
+
+namespace ms {
+
+namespace {
+std::vector<Vec2> resample(const std::vector<Vec2>& path, double step) {
+  std::vector<Vec2> out{path.front()};
+  double carry = 0;
+  for (size_t i = 1; i < path.size(); ++i) {
+    const Vec2 a = path[i - 1], b = path[i];
+    const double l = length(b - a);
+    double d = step - carry;
+    while (d <= l) out.push_back(a + (b - a) * (d / l)), d += step;
+    carry = l - (d - step);
+  }
+  if (length(out.back() - path.back()) > 0.25 * step) out.push_back(path.back());
+  return out;
+}
+double pointToSegment2(Vec2 p, Vec2 a, Vec2 b) {
+  const Vec2 ab = b - a;
+  const double l2 = dot(ab, ab);
+  const double t = l2 > 0 ? std::clamp(dot(p - a, ab) / l2, 0.0, 1.0) : 0.0;
+  const Vec2 d = p - (a + ab * t);
+  return dot(d, d);
+}
+}  // namespace
+
+LimbJoints fitLimb(const std::vector<Vec2>& path, const LimbPrior& prior, const std::vector<Vec2>& strokeEnds,
+                   double junctionSkip, double noise) {
+  double total = 0;
+  for (size_t i = 1; i < path.size(); ++i) total += length(path[i] - path[i - 1]);
+  const double step = std::max(total / 100.0, 0.5);
+  std::vector<Vec2> s = resample(path, step);
+  {  // The hand's wobble smoothed out (a window of about 3% of the limb), corners kept.
+    const std::vector<Vec2> raw = s;
+    const int w = 1 + int(s.size()) / 50;
+    for (int k = 1; k + 1 < int(s.size()); ++k) {
+      Vec2 sum{0, 0};
+      int c = 0;
+      for (int q = std::max(0, k - w); q <= std::min(int(s.size()) - 1, k + w); ++q) sum = sum + raw[q], ++c;
+      s[k] = sum * (1.0 / c);
+    }
+  }
+  const int n = int(s.size());
+  LimbJoints out;
+  if (n < 6) {
+    out.base = s[std::min(n - 1, 1)], out.mid = s[std::min(n - 1, n / 2)];
+    return out;
+  }
+  const int skip = int(std::ceil(junctionSkip / step));  // the thinning bends the ink at the junction
+  // err[a][b]: the squared distances of samples a..b to the chord a-b, times the step (px^3).
+  std::vector<double> err(size_t(n) * n, 0.0);
+  for (int a = 0; a < n; ++a)
+    for (int b = a + 2; b < n; ++b) {
+      double e = 0;
+      for (int k = a + 1; k < b; ++k) e += pointToSegment2(s[k], s[a], s[b]);
+      err[size_t(a) * n + b] = e * step;
+    }
+  // A stroke end on the path, away from both ends, pulls a joint to it.
+  std::vector<double> cue(n, 0.0);
+  for (const Vec2& e : strokeEnds) {
+    int nearest = -1;
+    double best = 16;  // within 4 px of the path
+    for (int k = 0; k < n; ++k)
+      if (double d = dot(s[k] - e, s[k] - e); d < best) best = d, nearest = k;
+    if (nearest < 0 || nearest < 0.06 * n || nearest > 0.94 * n) continue;
+    for (int k = 0; k < n; ++k) {
+      const double d = length(s[k] - e);
+      cue[k] = std::max(cue[k], std::exp(-(d / 3) * (d / 3)));
+    }
+  }
+  const double fitScale = 1.0 / (noise * noise * 10.0);
+  const double sigmaBase = std::max(0.08 * total, 4.0), sigmaRatio = 0.12;
+  const int gap = std::max(2, n / 10);
+  auto inkEnergy = [&](int i, int j) {
+    return (err[size_t(std::min(skip, i)) * n + i] + err[size_t(i) * n + j] + err[size_t(j) * n + n - 1]) * fitScale - 2 * cue[i] - 2 * cue[j];
+  };
+  auto priorEnergy = [&](int i, int j) {
+    const double sb = i * step, ratio = (j - i) / double(n - 1 - i);
+    const double zb = (sb - prior.baseAt) / sigmaBase, zr = (ratio - prior.midRatio) / sigmaRatio;
+    return zb * zb + zr * zr;
+  };
+  double best = std::numeric_limits<double>::max();
+  int bi = 1, bj = n / 2;
+  for (int i = 1; i + 2 * gap < n; ++i)
+    for (int j = i + gap; j + gap < n; ++j)
+      if (const double e = inkEnergy(i, j) + priorEnergy(i, j); e < best) best = e, bi = i, bj = j;
+  // The ink decides a joint when moving it a tenth of the limb away costs more than the prior can explain.
+  auto pinned = [&](bool base) {
+    double worst = std::numeric_limits<double>::max();
+    const int at = base ? bi : bj;
+    for (int k = 1; k < n - 1; ++k) {
+      if (std::abs(k - at) < n / 10) continue;
+      const int i = base ? k : bi, j = base ? bj : k;
+      if (j - i < 2) continue;
+      worst = std::min(worst, inkEnergy(i, j) - inkEnergy(bi, bj));
+    }
+    return worst > 1.0;
+  };
+  out.base = s[bi], out.mid = s[bj];
+  if (std::getenv("MS_LIMB_DEBUG"))
+    std::fprintf(stderr, "limb L=%.0f n=%d from (%.0f,%.0f) to (%.0f,%.0f) baseAt=%.0f ratio=%.2f -> base %.0f mid %.0f E=%.2f ink=%.2f\n", total, n,
+                 s[0].x, s[0].y, s[n - 1].x, s[n - 1].y, prior.baseAt, prior.midRatio, bi * step, bj * step, best,
+                 inkEnergy(bi, bj));
+  if (const char* dbg = std::getenv("MS_LIMB_DEBUG2")) {
+    double a = 0, b = 0;
+    std::sscanf(dbg, "%lf,%lf", &a, &b);
+    const int i = int(a / step), j = int(b / step);
+    std::fprintf(stderr, "  at %d,%d: ink %.2f (fit %.2f cue %.2f %.2f) prior %.2f\n", i, j, inkEnergy(i, j),
+                 (err[size_t(std::min(skip, i)) * n + i] + err[size_t(i) * n + j] + err[size_t(j) * n + n - 1]) * fitScale, cue[i], cue[j],
+                 priorEnergy(i, j));
+    for (int q = 0; q < n; q += 3) std::fprintf(stderr, "(%.0f,%.0f)", s[q].x, s[q].y);
+    std::fprintf(stderr, "\n");
+    std::fprintf(stderr, "  best: fit %.2f cue %.2f %.2f\n", (err[size_t(std::min(skip, bi)) * n + bi] + err[size_t(bi) * n + bj] + err[size_t(bj) * n + n - 1]) * fitScale, cue[bi], cue[bj]);
+  }
+  out.baseFromInk = pinned(true), out.midFromInk = pinned(false);
+  return out;
+}
+
+}  // namespace ms

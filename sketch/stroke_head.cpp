@@ -1,0 +1,89 @@
+#include "sketch/stroke_head.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace ms {
+
+namespace {
+struct Box {
+  Vec2 lo{1e300, 1e300}, hi{-1e300, -1e300};
+  void add(Vec2 p) { lo = {std::min(lo.x, p.x), std::min(lo.y, p.y)}, hi = {std::max(hi.x, p.x), std::max(hi.y, p.y)}; }
+  double diagonal() const { return length(hi - lo); }
+};
+
+// Summed absolute turning along the stroke, radians (steps under 1 px merged).
+double turning(const Stroke& s) {
+  std::vector<Vec2> p;
+  for (const InkPoint& q : s.points)
+    if (p.empty() || length(Vec2{q.x, q.y} - p.back()) >= 1.0) p.push_back({q.x, q.y});
+  double sum = 0;
+  for (size_t i = 2; i < p.size(); ++i) {
+    const Vec2 a = p[i - 1] - p[i - 2], b = p[i] - p[i - 1];
+    sum += std::abs(std::atan2(a.x * b.y - a.y * b.x, dot(a, b)));
+  }
+  return sum;
+}
+
+// Kasa's algebraic circle fit: x^2 + y^2 + D x + E y + F = 0 in least squares.
+bool fitCircle(const Stroke& s, Vec2& centre, double& radius) {
+  double sx = 0, sy = 0, sxx = 0, syy = 0, sxy = 0, sz = 0, sxz = 0, syz = 0;
+  const double n = double(s.points.size());
+  for (const InkPoint& q : s.points) {
+    const double z = q.x * q.x + q.y * q.y;
+    sx += q.x, sy += q.y, sxx += q.x * q.x, syy += q.y * q.y, sxy += q.x * q.y, sz += z, sxz += q.x * z, syz += q.y * z;
+  }
+  // Normal equations of [x y 1] [D E F]^T = -z.
+  const double a[3][3] = {{sxx, sxy, sx}, {sxy, syy, sy}, {sx, sy, n}};
+  const double b[3] = {-sxz, -syz, -sz};
+  const double det = a[0][0] * (a[1][1] * a[2][2] - a[1][2] * a[2][1]) -
+                     a[0][1] * (a[1][0] * a[2][2] - a[1][2] * a[2][0]) + a[0][2] * (a[1][0] * a[2][1] - a[1][1] * a[2][0]);
+  if (std::abs(det) < 1e-12) return false;
+  auto solve = [&](int col) {
+    double m[3][3];
+    for (int r = 0; r < 3; ++r)
+      for (int c = 0; c < 3; ++c) m[r][c] = c == col ? b[r] : a[r][c];
+    return (m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1]) - m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0]) +
+            m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0])) /
+           det;
+  };
+  const double D = solve(0), E = solve(1), F = solve(2);
+  centre = {-D / 2, -E / 2};
+  const double r2 = centre.x * centre.x + centre.y * centre.y - F;
+  if (r2 <= 0) return false;
+  radius = std::sqrt(r2);
+  return true;
+}
+}  // namespace
+
+std::optional<DrawnHead> headFromStrokes(const Figure& figure) {
+  Box all;
+  for (const Stroke& s : figure.strokes)
+    for (const InkPoint& q : s.points) all.add({q.x, q.y});
+  const double height = all.hi.y - all.lo.y;
+  if (figure.strokes.size() < 2 || height <= 0) return std::nullopt;
+  std::optional<DrawnHead> best;
+  for (size_t i = 0; i < figure.strokes.size(); ++i) {
+    const Stroke& s = figure.strokes[i];
+    if (s.points.empty()) continue;
+    Box b;
+    for (const InkPoint& q : s.points) b.add({q.x, q.y});
+    if (b.lo.y - all.lo.y > 0.4 * height) continue;  // not in the upper part (hands may be raised above it)
+    DrawnHead h;
+    h.stroke = int(i);
+    if (b.diagonal() < std::max(0.05 * height, 4.0)) {
+      h.dot = true, h.centre = (b.lo + b.hi) * 0.5, h.radius = std::max(1.0, b.diagonal() / 2);
+    } else {
+      const double extent = std::max(b.hi.x - b.lo.x, b.hi.y - b.lo.y);
+      const Vec2 first{s.points.front().x, s.points.front().y}, last{s.points.back().x, s.points.back().y};
+      const double turn = turning(s);
+      const bool loop = turn > 1.8 * M_PI || (turn > 1.4 * M_PI && length(first - last) < 0.4 * extent);
+      if (!loop || extent > 0.4 * height || !fitCircle(s, h.centre, h.radius)) continue;
+      if (h.radius > extent) continue;  // not round
+    }
+    if (!best || h.centre.y < best->centre.y) best = h;
+  }
+  return best;
+}
+
+}  // namespace ms

@@ -1,0 +1,22 @@
+// The head of a stick figure found among its strokes: a loop (a circle,
+// drawn closed, open or overlapping itself) or a dot (a tap or a tiny
+// scribble), near the top of the figure. Canvas pixels, y down.
+#pragma once
+
+#include <optional>
+#include <vector>
+
+#include "sketch/document.h"
+
+namespace ms {
+
+struct DrawnHead {
+  Vec2 centre;
+  double radius = 0;  // px: the circle's (least-squares fit), or the dot's half extent
+  bool dot = false;
+  int stroke = -1;  // index into Figure::strokes
+};
+
+std::optional<DrawnHead> headFromStrokes(const Figure& figure);
+
+}  // namespace ms
