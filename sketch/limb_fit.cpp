@@ -3,8 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <cstdio>
-#include <cstdlib>
 
 namespace ms {
 
@@ -79,7 +77,8 @@ LimbJoints fitLimb(const std::vector<Vec2>& path, const LimbPrior& prior, const 
   const double sigmaBase = std::max(0.08 * total, 4.0), sigmaRatio = 0.12;
   const int gap = std::max(2, n / 10);
   auto inkEnergy = [&](int i, int j) {
-    return (err[size_t(std::min(skip, i)) * n + i] + err[size_t(i) * n + j] + err[size_t(j) * n + n - 1]) * fitScale - 2 * cue[i] - 2 * cue[j];
+    return (err[size_t(std::min(skip, i)) * n + i] + err[size_t(i) * n + j] + err[size_t(j) * n + n - 1]) * fitScale -
+           2 * cue[i] - 2 * cue[j];
   };
   auto priorEnergy = [&](int i, int j) {
     const double sb = i * step, ratio = (j - i) / double(n - 1 - i);
@@ -104,21 +103,6 @@ LimbJoints fitLimb(const std::vector<Vec2>& path, const LimbPrior& prior, const 
     return worst > 1.0;
   };
   out.base = s[bi], out.mid = s[bj];
-  if (std::getenv("MS_LIMB_DEBUG"))
-    std::fprintf(stderr, "limb L=%.0f n=%d from (%.0f,%.0f) to (%.0f,%.0f) baseAt=%.0f ratio=%.2f -> base %.0f mid %.0f E=%.2f ink=%.2f\n", total, n,
-                 s[0].x, s[0].y, s[n - 1].x, s[n - 1].y, prior.baseAt, prior.midRatio, bi * step, bj * step, best,
-                 inkEnergy(bi, bj));
-  if (const char* dbg = std::getenv("MS_LIMB_DEBUG2")) {
-    double a = 0, b = 0;
-    std::sscanf(dbg, "%lf,%lf", &a, &b);
-    const int i = int(a / step), j = int(b / step);
-    std::fprintf(stderr, "  at %d,%d: ink %.2f (fit %.2f cue %.2f %.2f) prior %.2f\n", i, j, inkEnergy(i, j),
-                 (err[size_t(std::min(skip, i)) * n + i] + err[size_t(i) * n + j] + err[size_t(j) * n + n - 1]) * fitScale, cue[i], cue[j],
-                 priorEnergy(i, j));
-    for (int q = 0; q < n; q += 3) std::fprintf(stderr, "(%.0f,%.0f)", s[q].x, s[q].y);
-    std::fprintf(stderr, "\n");
-    std::fprintf(stderr, "  best: fit %.2f cue %.2f %.2f\n", (err[size_t(std::min(skip, bi)) * n + bi] + err[size_t(bi) * n + bj] + err[size_t(bj) * n + n - 1]) * fitScale, cue[bi], cue[bj]);
-  }
   out.baseFromInk = pinned(true), out.midFromInk = pinned(false);
   return out;
 }

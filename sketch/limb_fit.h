@@ -13,8 +13,8 @@
 namespace ms {
 
 struct LimbPrior {
-  double baseAt = 0;     // expected arc length from the junction to the base, px (> 0)
-  double midRatio = 0.5; // expected (mid - base) / (tip - base) along the path, 0..1
+  double baseAt = 0;      // expected arc length from the junction to the base, px (> 0)
+  double midRatio = 0.5;  // expected (mid - base) / (tip - base) along the path, 0..1
 };
 
 struct LimbJoints {
@@ -28,6 +28,6 @@ struct LimbJoints {
 // the fit ignores (where thinning bends the lines meeting at the junction).
 // noise: the ink's wobble, px (> 0).
 LimbJoints fitLimb(const std::vector<Vec2>& path, const LimbPrior& prior, const std::vector<Vec2>& strokeEnds,
-                   double junctionSkip, double noise = 2.0);
+                   double junctionSkip, double noise = 4.0);
 
 }  // namespace ms

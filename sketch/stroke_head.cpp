@@ -37,7 +37,8 @@ bool fitCircle(const Stroke& s, Vec2& centre, double& radius) {
   const double a[3][3] = {{sxx, sxy, sx}, {sxy, syy, sy}, {sx, sy, n}};
   const double b[3] = {-sxz, -syz, -sz};
   const double det = a[0][0] * (a[1][1] * a[2][2] - a[1][2] * a[2][1]) -
-                     a[0][1] * (a[1][0] * a[2][2] - a[1][2] * a[2][0]) + a[0][2] * (a[1][0] * a[2][1] - a[1][1] * a[2][0]);
+                     a[0][1] * (a[1][0] * a[2][2] - a[1][2] * a[2][0]) +
+                     a[0][2] * (a[1][0] * a[2][1] - a[1][1] * a[2][0]);
   if (std::abs(det) < 1e-12) return false;
   auto solve = [&](int col) {
     double m[3][3];

@@ -2,8 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 #include <deque>
 #include <unordered_set>
 
@@ -289,7 +287,6 @@ void flagAmbiguousSides(StrokeLabelling& out, double torsoLength) {
         out.uncertain[int(J::r_knee)] = true;
 }
 
-
 // The ink's points every pixel or so, and the strokes' end points, leaving out the head's stroke.
 struct InkPoints {
   std::vector<Vec2> dense, ends;
@@ -357,7 +354,8 @@ StrokeLabelling labelStrokes(const Figure& drawing, const Figure* template_) {
     double best = 1e300;
     for (int y = 0; y < sk.on.rows; ++y)
       for (int x = 0; x < sk.on.cols; ++x)
-        if (sk.on.at<uchar>(y, x) && std::hypot(x - want.x, y - want.y) < best) best = std::hypot(x - want.x, y - want.y), headTop = cv::Point(x, y);
+        if (sk.on.at<uchar>(y, x) && std::hypot(x - want.x, y - want.y) < best)
+          best = std::hypot(x - want.x, y - want.y), headTop = cv::Point(x, y);
   }
   InkPaths paths(sk, headTop);
   if (paths.source.x < 0) {
@@ -373,15 +371,6 @@ StrokeLabelling labelStrokes(const Figure& drawing, const Figure* template_) {
     return paths.dist.at<int>(e) < 0.06 * kSide;
   });
   out.ends = int(ends.size());
-  if (const char* pgm = std::getenv("MS_LABEL_PGM")) {
-    static int count = 0;
-    if (FILE* fp = std::fopen((std::string(pgm) + std::to_string(count++) + ".pgm").c_str(), "wb")) {
-      std::fprintf(fp, "P5 %d %d 255\n", r.ink.cols, r.ink.rows);
-      for (int y = 0; y < r.ink.rows; ++y)
-        for (int x = 0; x < r.ink.cols; ++x) std::fputc(sk.on.at<uchar>(y, x) ? 255 : r.ink.at<uchar>(y, x) ? 90 : 0, fp);
-      std::fclose(fp);
-    }
-  }
   if (ends.size() < 4) {
     out.why = "Could not find both hands and both feet in the strokes (" + std::to_string(ends.size()) +
               " line ends): draw arms and legs as lines that end";
@@ -402,14 +391,6 @@ StrokeLabelling labelStrokes(const Figure& drawing, const Figure* template_) {
   // The arms' paths towards the root (not the head's top: an arm touching a big head goes round it).
   const InkPaths fromRoot(sk, rootPx);
   const cv::Point chestPx = fromRoot.meet(hands[0], hands[1], &armL);
-  if (std::getenv("MS_LABEL_DEBUG")) {
-    std::fprintf(stderr, "label: head %s (%.0f,%.0f) r=%.1f dot=%d; ends:", drawnHead ? "strokes" : "raster",
-                 head.centre ? head.centre->x : -1, head.centre ? head.centre->y : -1, head.radius, int(dotHead));
-    for (cv::Point e : ends) std::fprintf(stderr, " (%.0f,%.0f)", r.toCanvas(e).x, r.toCanvas(e).y);
-    std::fprintf(stderr, "; root (%.0f,%.0f) chest (%.0f,%.0f) source (%.0f,%.0f)\n", r.toCanvas(rootPx).x,
-                 r.toCanvas(rootPx).y, r.toCanvas(chestPx).x, r.toCanvas(chestPx).y, r.toCanvas(paths.source).x,
-                 r.toCanvas(paths.source).y);
-  }
   const double snap = 2.5 / r.scale;  // raster pixels back onto the pen's own line
   auto onInk = [&](std::vector<Vec2> poly) {
     for (Vec2& p : poly) p = nearestInk(ink, p, snap);
@@ -445,7 +426,8 @@ StrokeLabelling labelStrokes(const Figure& drawing, const Figure* template_) {
   if (head.centre && !dotHead) {
     double best = -1;
     for (double a : torsoEnds)
-      if (a > (spineShare + 0.15) * neckAt && a < neckAt - 0.08 * torsoLength && a > 0.7 * neckAt) best = std::max(best, a);
+      if (a > (spineShare + 0.15) * neckAt && a < neckAt - 0.08 * torsoLength && a > 0.7 * neckAt)
+        best = std::max(best, a);
     if (best > 0) neckAt = best;
   }
   // Template lengths, scaled by the root-to-neck lengths.

@@ -150,7 +150,9 @@ TEST(StrokeLabelling, ProposesEveryJointOfAStickFigureInSeveralStyles) {
   }
   std::printf("all: %d / %d joints within 10 px (%.1f%%); %d of %d figures with at most 2 to correct\n", within, total,
               100.0 * within / total, figuresAtMost2, figures);
-  EXPECT_GE(double(within) / total, 0.80);
+  // Measured 309 / 320 (96.6%), 19 of 20 figures with at most 2 to correct.
+  EXPECT_GE(double(within) / total, 0.92);
+  EXPECT_GE(figuresAtMost2, 18);
 }
 
 TEST(StrokeLabelling, SaysWhatIsMissingInsteadOfGuessing) {
@@ -193,9 +195,8 @@ TEST(StrokeLabelling, ThePersonLabelledWaveSketch) {
     within += s.within, total += s.total;
   }
   std::printf("wave sketch: %d / %d joints within 10 px of the person's labels\n", within, total);
-  // Measured 25 of 48: the person put the head 14 px off the circle's centre, and
-  // the closing figure's raised hand touches its head (one line end fewer).
-  EXPECT_GE(within, total / 2);
+  // Measured 44 of 48: the person put the head at the bottom of its circle, 14 px off its centre.
+  EXPECT_GE(within, 40);
 }
 
 // Held out (not used while choosing the method's constants): other
@@ -218,10 +219,10 @@ Figure poseOf(const Proportions& p, Vec2 root, int pose) {
   auto dir = [](double deg) { return Vec2{std::cos(deg * M_PI / 180), std::sin(deg * M_PI / 180)}; };
   // Arm and leg directions (degrees, y down, for the character's left; the right mirrors them).
   double upper = 0, fore = 0, thigh = 90, shin = 90, thighR = 90, shinR = 90;
-  if (pose == 1) upper = 80, fore = 88;                  // arms hanging
-  if (pose == 2) upper = -45, fore = -60;                // arms up in a V
-  if (pose == 3) thigh = 60, shin = 100, thighR = 85;    // a kick with the left leg, knee bent
-  if (pose == 4) upper = 30, fore = 10, thighR = 80;     // reaching out and down, the right foot out
+  if (pose == 1) upper = 80, fore = 88;                // arms hanging
+  if (pose == 2) upper = -45, fore = -60;              // arms up in a V
+  if (pose == 3) thigh = 60, shin = 100, thighR = 85;  // a kick with the left leg, knee bent
+  if (pose == 4) upper = 30, fore = 10, thighR = 80;   // reaching out and down, the right foot out
   for (int side : {1, -1}) {
     const bool l = side > 0;
     auto m = [&](Vec2 v) { return Vec2{v.x * side, v.y}; };
@@ -256,11 +257,11 @@ Figure drawnHeldOut(const Figure& t, int style, std::mt19937& rng) {
   } else if (style == 2) {  // hurried: an open head circle, a stroke per limb from the body out
     s.push_back(line({at(J::neck), at(J::spine), at(J::root)}));
     for (bool l : {true, false}) {
-      s.push_back(line({at(l ? J::l_shoulder : J::r_shoulder), at(l ? J::l_elbow : J::r_elbow),
-                        at(l ? J::l_wrist : J::r_wrist)}));
+      s.push_back(line(
+          {at(l ? J::l_shoulder : J::r_shoulder), at(l ? J::l_elbow : J::r_elbow), at(l ? J::l_wrist : J::r_wrist)}));
       s.push_back(line({at(J::spine), at(l ? J::l_shoulder : J::r_shoulder)}));
-      s.push_back(line({at(J::root), at(l ? J::l_hip : J::r_hip), at(l ? J::l_knee : J::r_knee),
-                        at(l ? J::l_ankle : J::r_ankle)}));
+      s.push_back(line(
+          {at(J::root), at(l ? J::l_hip : J::r_hip), at(l ? J::l_knee : J::r_knee), at(l ? J::l_ankle : J::r_ankle)}));
     }
     s.push_back(circle(at(J::head), headR, 0.85));
   } else {  // the body drawn upwards, limbs outwards, the head looped 1.1 times
@@ -268,8 +269,8 @@ Figure drawnHeldOut(const Figure& t, int style, std::mt19937& rng) {
     for (bool l : {true, false}) {
       s.push_back(line({at(J::spine), at(l ? J::l_shoulder : J::r_shoulder), at(l ? J::l_elbow : J::r_elbow),
                         at(l ? J::l_wrist : J::r_wrist)}));
-      s.push_back(line({at(J::root), at(l ? J::l_hip : J::r_hip), at(l ? J::l_knee : J::r_knee),
-                        at(l ? J::l_ankle : J::r_ankle)}));
+      s.push_back(line(
+          {at(J::root), at(l ? J::l_hip : J::r_hip), at(l ? J::l_knee : J::r_knee), at(l ? J::l_ankle : J::r_ankle)}));
     }
     s.push_back(circle(at(J::head), headR, 1.1));
   }
@@ -281,9 +282,9 @@ Figure drawnHeldOut(const Figure& t, int style, std::mt19937& rng) {
 }  // namespace
 
 TEST(StrokeLabelling, HeldOutProportionsPosesAndStyles) {
-  const Proportions builds[] = {{105, 30, 70, 65, 18, 120, 115, 38},   // long legs, a short torso
-                                {150, 55, 90, 85, 24, 95, 90, 40},     // wide shoulders, long arms
-                                {95, 24, 48, 44, 12, 62, 60, 28}};     // small, narrow hips
+  const Proportions builds[] = {{105, 30, 70, 65, 18, 120, 115, 38},  // long legs, a short torso
+                                {150, 55, 90, 85, 24, 95, 90, 40},    // wide shoulders, long arms
+                                {95, 24, 48, 44, 12, 62, 60, 28}};    // small, narrow hips
   const char* styles[] = {"limbs from the hand and foot inward", "dot head, arms across, caret legs",
                           "hurried, open head circle", "body upwards, limbs outwards"};
   std::mt19937 rng(2024);
@@ -310,5 +311,7 @@ TEST(StrokeLabelling, HeldOutProportionsPosesAndStyles) {
   }
   std::printf("held out all: %d / %d joints within 10 px (%.1f%%); %d of %d figures with at most 2 to correct\n",
               within, total, 100.0 * within / total, atMost2, figures);
-  EXPECT_GE(double(within) / total, 0.80);
+  // Measured 930 / 960 (96.9%), 57 of 60 figures with at most 2 to correct.
+  EXPECT_GE(double(within) / total, 0.92);
+  EXPECT_GE(atMost2, 55);
 }
