@@ -407,8 +407,12 @@ void measureResult(RefineResult& r, const Clip& source, const JointRoles& roles,
 }
 }  // namespace
 
+bool isRefineCancelled(const Error& e) { return e.field == "cancel"; }
+
 Expected<RefineResult> refineSegment(const Clip& source, const JointRoles& roles, const SketchDocument& sketch,
                                      const SketchCamera& givenCamera, const RefineOptions& options) {
+  const auto cancelled = [&] { return options.cancelRequested && options.cancelRequested(); };
+  const Error cancelledError{"", 0, "cancel", "the refinement was cancelled"};
   // The lines' timings are asked for several times in one refinement.
   LineTimingMemo ownMemo;
   RefineOptions o = options;
@@ -423,6 +427,7 @@ Expected<RefineResult> refineSegment(const Clip& source, const JointRoles& roles
   if (!roles.has(SketchJoint::root)) return Error{"", 0, "roles.root", "the root joint is not mapped"};
   if (!(givenCamera.scale > 0)) return Error{"", 0, "camera.scale", "must be > 0"};
   if (auto e = validateRefineOptions(options)) return *e;
+  if (cancelled()) return cancelledError;
   auto t0 = Clock::now();
   // Every method refines the cleaned-up capture (RefineOptions::sourceLowPassHz).
   // What the capture as given decides stays the capture's: the feet's
@@ -445,6 +450,7 @@ Expected<RefineResult> refineSegment(const Clip& source, const JointRoles& roles
   r.reading = drawn.reading;
   const FootContacts sourceContacts = detectFootContacts(source, roles, o.contacts);
   EndPostures e = adjustEndPostures(source, segment, roles, sketch, drawn, sourceContacts, targets, o);
+  if (cancelled()) return cancelledError;
   r.initialPosture = e.initial, r.closingPosture = e.closing;
   r.iterations += e.initial.iterations + e.closing.iterations;
   // Read in the drawing's proportions, the lines are followed relative to
@@ -460,7 +466,9 @@ Expected<RefineResult> refineSegment(const Clip& source, const JointRoles& roles
   const int last = segment.frameCount - 1;
   r.clip = blendToEndPoses(segment, keyPoseAt(e.ends, 0), keyPoseAt(e.ends, last), o.blendSpace, &roles);
   auto t2 = Clock::now();
+  if (cancelled()) return cancelledError;
   solveLines(r, source, roles, targets, sourceContacts, camera, o);
+  if (cancelled()) return cancelledError;  // (the spline solve stops early when asked)
   r.iterations += r.trajectorySolve.iterations;
   if (byProportions && o.plantFeet) liftAboveFloor(r.clip, e.drawing.floorHeight, 0.5, roles[SketchJoint::root]);
   auto t3 = Clock::now();

@@ -85,6 +85,8 @@
 // elbow bent 90 degrees can straighten to a drawn straight arm; joints not pressed keep the box.
 #pragma once
 
+#include <functional>
+
 #include <optional>
 #include <string>
 
@@ -204,7 +206,16 @@ struct RefineOptions {
   // along the line in an earlier refinement (refine/line_timing.h LineTime;
   // empty or a wrong length: timed afresh). The solve and the metrics use it.
   LineTimes keptLineTimes;
+  // Cooperative cancel: asked (on the refining thread) between the stages and
+  // between the spline solve's iterations; once it answers true the
+  // refinement stops and refineSegment returns the Error of
+  // isRefineCancelled. Empty: never cancelled. Must be cheap and thread-safe
+  // (e.g. reads a std::atomic<bool>).
+  std::function<bool()> cancelRequested;
 };
+
+// The Error a cancelled refinement returns (field "cancel").
+bool isRefineCancelled(const Error& e);
 
 // Quality of a refined segment against its sketch.
 // An error naming the first field of `options` out of its range

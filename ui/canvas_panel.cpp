@@ -83,6 +83,15 @@ void drawFigure(ImDrawList* dl, const AppState& s, Layer layer, float alpha) {
       if (r.x < t.z && t.x < r.z && r.y < t.w && t.y < r.w) return true;
     return false;
   };
+  if (active && s.step == WorkflowStep::labels) {
+    // The sides as read: the character's left limbs blue, its right orange (the step's small figure's colours).
+    for (auto [a, b] : sketchBones()) {
+      const char side = sketchJointName(int(b))[0];
+      if (!f.has(a) || !f.has(b) || sketchJointName(int(b))[1] != '_') continue;
+      const ImU32 col = side == 'l' ? IM_COL32(90, 200, 255, 200) : IM_COL32(255, 160, 90, 200);
+      dl->AddLine(iv(s.canvas.toScreen(f.at(a))), iv(s.canvas.toScreen(f.at(b))), col, 4.0f);
+    }
+  }
   for (int j = 0; j < kSketchJointCount; ++j) {
     if (!f.joints[j]) continue;
     Vec2 p = *f.joints[j];

@@ -12,6 +12,7 @@
 #include "motion/forward_kinematics.h"
 #include "motion/mirror.h"
 #include "sketch/joint_suggestion.h"
+#include "sketch/facing.h"
 #include "sketch/stroke_labelling.h"
 #include "sketch/tpose_figure.h"
 #include "ui/joint_snap.h"
@@ -218,6 +219,24 @@ void clearJoint(AppState& s, Layer layer, SketchJoint j) {
   if (!layerFigure(s.doc, layer).has(j)) return;
   edit(s, std::string("Remove joint ") + sketchJointName(j));
   layerFigure(s.doc, layer).joints[int(j)].reset();
+}
+
+void flipFigureSides(AppState& s, Layer layer) {
+  if (layer == Layer::trajectories) return;
+  Figure& f = layerFigure(s.doc, layer);
+  if (figureFacing(f) == Facing::unknown) {
+    postMessage(s, Message::warning, "Label the figure first (Suggest missing joints): then its facing can be flipped",
+                stepTopic(WorkflowStep::labels));
+    return;
+  }
+  edit(s, "Flip left and right");
+  flipSides(f);
+  auto& flags = s.uncertainJoints[int(layer)];
+  for (int j = 0; j < kSketchJointCount; ++j)
+    if (const int m = int(mirrorJoint(SketchJoint(j))); m > j) std::swap(flags[j], flags[m]);
+  postMessage(s, Message::info,
+              std::string("Flipped: the figure faces ") + facingWords(figureFacing(f)) + " (Ctrl+Z undoes it)",
+              stepTopic(WorkflowStep::labels));
 }
 
 void acceptJointSuggestions(AppState& s, Layer layer) {

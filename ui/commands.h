@@ -31,6 +31,9 @@ void eraseAt(AppState& s, Vec2 canvas, double radiusCanvas);  // removes strokes
 void setJoint(AppState& s, Layer layer, SketchJoint j, Vec2 canvas, const std::string& label = "Place joint");
 void clearJoint(AppState& s, Layer layer, SketchJoint j);
 void acceptJointSuggestions(AppState& s, Layer layer);  // fills the missing joints from suggestJoints
+// Swaps the figure's left and right labels (sketch/facing.h flipSides): the
+// figure then faces the other way. Undoable; a figure without labels is left.
+void flipFigureSides(AppState& s, Layer layer);
 void clearLayer(AppState& s, Layer layer);
 void rebindTrajectory(AppState& s, int trajectory, SketchJoint j);
 bool generateTPoseFromLibrary(AppState& s);  // needs a loaded library skeleton

@@ -36,6 +36,7 @@ struct RefineJob {
   Expected<RefineResult> result = Error{"", 0, "", "not run"};
   double wallMs = 0;
   std::atomic<bool> done{false};
+  std::atomic<bool> cancel{false};  // set by the GUI thread: the refinement stops at its next check
 };
 }  // namespace
 
@@ -103,6 +104,7 @@ void startJob(MotionEditor& e, const SketchDocument& doc, std::uint64_t key) {
                           options = e.session.options, edit = e.session.edit, previous = std::move(previous),
                           memo = e.session.timingMemo]() mutable {
     options.lineTiming.memo = memo.get();  // the lines' timings, remembered across edits
+    options.cancelRequested = [job = job.get()] { return job->cancel.load(std::memory_order_relaxed); };
     auto t0 = std::chrono::steady_clock::now();
     job->result = refineEdit(source, roles, camera, options, previous ? &*previous : nullptr, job->doc, edit);
     job->wallMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
@@ -220,7 +222,11 @@ void dropAppliedMotion(AppState& s) {
   if (!s.motionEditor) return;
   // A running worker finishes on its own copies; joining it here would block,
   // so the editor is kept aside until its job is done.
-  if (s.motionEditor->job) s.retiredEditors.push_back(std::move(s.motionEditor));
+  // Its answer would be dropped: the refinement is asked to stop (RefineOptions::cancelRequested).
+  if (s.motionEditor->job) {
+    s.motionEditor->job->cancel.store(true, std::memory_order_relaxed);
+    s.retiredEditors.push_back(std::move(s.motionEditor));
+  }
   s.motionEditor.reset();
   if (s.previewEdited && s.previewClip >= 0) {
     int clip = s.previewClip, a = s.rangeStart, b = s.rangeEnd;

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <string>
 
+#include "sketch/facing.h"
 #include "ui/commands.h"
 #include "ui/elide.h"
 #include "ui/flow_layout.h"
@@ -87,6 +88,19 @@ void leftRightFigure() {
   ImGui::TextColored(ImVec4(0.35f, 0.78f, 1, 1), "on your right as it faces you");
   ImGui::TextColored(ImVec4(1, 0.63f, 0.35f, 1), "r_ = its right, on your left");
   ImGui::EndGroup();
+}
+
+// Which way the program reads the figure (its l_ joints on your right: towards you), and the one-click flip.
+void facingLine(AppState& s) {
+  if (s.layer == Layer::trajectories) return;
+  const Facing facing = figureFacing(layerFigure(s.doc, s.layer));
+  ImGui::AlignTextToFramePadding();
+  ImGui::Text("Facing: %s", facingWords(facing));
+  if (facing == Facing::unknown) return;
+  ImGui::SameLine();
+  if (ImGui::Button("Flip##facing")) flipFigureSides(s, s.layer);
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip("Swap the figure's left and right labels (blue = its left, orange = its right)");
 }
 
 void jointChecklist(AppState& s) {
@@ -173,7 +187,7 @@ void findMotionApplyControls(AppState& s) {
       ImGui::SameLine();
       if (ImGui::Button("Cancel##apply")) {
         dropAppliedMotion(s);
-        postMessage(s, Message::info, "Apply cancelled: the 3D view shows the motion as found",
+        postMessage(s, Message::info, "Apply cancelled: the refinement stopped; the 3D view shows the motion as found",
                     stepTopic(WorkflowStep::findMotion));
         return;
       }
@@ -329,6 +343,7 @@ void drawWorkflow(AppState& s) {
         if (ImGui::IsItemHovered()) ImGui::SetTooltip("Read the joints from your strokes; guesses are marked ?");
         flow(buttonWidth("Remove selected"));
         if (ImGui::Button("Remove selected")) clearJoint(s, s.layer, s.labelJoint);
+        facingLine(s);
         jointChecklist(s);
         break;
       case WorkflowStep::trajectories:

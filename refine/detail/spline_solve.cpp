@@ -641,11 +641,13 @@ bool shortenStep(SplineProblem& p, const Eigen::VectorXd& x, double cost, const 
 
 // Levenberg-Marquardt on the normal equations from x (p.H and p.g evaluated
 // at x, cost the cost there), on until converged or out of iterations;
-// Nielsen's damping update on the gain ratio.
-void levenbergMarquardt(SplineProblem& p, StepSolver& solver, Eigen::VectorXd& x, double& cost, const RefineOptions& o,
+// Nielsen's damping update on the gain ratio. True when stopped by
+// RefineOptions::cancelRequested.
+bool levenbergMarquardt(SplineProblem& p, StepSolver& solver, Eigen::VectorXd& x, double& cost, const RefineOptions& o,
                         TrajectorySolveReport& report) {
   double lambda = 1e-4, nu = 2;
   for (int it = 0; it < o.splineMaxIterations; ++it) {
+    if (o.cancelRequested && o.cancelRequested()) return true;  // refineSegment reports it
     ++report.iterations;
     bool accepted = false;
     for (int attempt = 0; attempt < 8 && !accepted; ++attempt) {
@@ -675,7 +677,7 @@ void levenbergMarquardt(SplineProblem& p, StepSolver& solver, Eigen::VectorXd& x
         lambda = std::max(lambda, 1e-9);
         nu = 2;
         accepted = true;
-        if (decrease < o.splineTolerance) return;  // converged
+        if (decrease < o.splineTolerance) return false;  // converged
         auto te = Clock::now();
         cost = p.evaluate(x, true);
         report.evaluateMs += msSince(te);
@@ -684,8 +686,9 @@ void levenbergMarquardt(SplineProblem& p, StepSolver& solver, Eigen::VectorXd& x
         nu *= 2;
       }
     }
-    if (!accepted) return;
+    if (!accepted) return false;
   }
+  return false;
 }
 
 }  // namespace
@@ -702,7 +705,7 @@ TrajectorySolveReport solveContinuitySpline(Clip& clip, const Clip& timing, cons
   auto t0 = Clock::now();
   double cost = p.evaluate(x, true);
   report.evaluateMs += msSince(t0);
-  levenbergMarquardt(p, solver, x, cost, o, report);
+  const bool cancelled = levenbergMarquardt(p, solver, x, cost, o, report);
   // A line the solve left farther than splineLineTolerancePx (RMS over the
   // frames between the ends) from the drawing gets twice the weight and the
   // solve goes on from where it stopped, up to splineLineRounds times: the
@@ -711,10 +714,11 @@ TrajectorySolveReport solveContinuitySpline(Clip& clip, const Clip& timing, cons
   // farther than the source's), the artist's line wins over smoothness. Not
   // over a planted foot: the plant terms and priors are raised alike, so a
   // line never gains on a plant it contradicts (the foot policy decided that).
-  for (int round = 0; round < o.splineLineRounds && o.splineLineTolerancePx > 0 && !targets.empty(); ++round) {
+  for (int round = 0; !cancelled && round < o.splineLineRounds && o.splineLineTolerancePx > 0 && !targets.empty();
+       ++round) {
     if (!p.raiseUnmetLines(x, o.splineLineTolerancePx)) break;
     cost = p.evaluate(x, true);
-    levenbergMarquardt(p, solver, x, cost, o, report);
+    if (levenbergMarquardt(p, solver, x, cost, o, report)) break;
   }
   report.unknowns = p.unknowns();
   report.plants = p.plants();
