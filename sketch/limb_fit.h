@@ -28,6 +28,6 @@ struct LimbJoints {
 // the fit ignores (where thinning bends the lines meeting at the junction).
 // noise: the ink's wobble, px (> 0).
 LimbJoints fitLimb(const std::vector<Vec2>& path, const LimbPrior& prior, const std::vector<Vec2>& strokeEnds,
-                   double junctionSkip, double noise = 4.0);
+                   double junctionSkip, double noise = 3.0);
 
 }  // namespace ms

@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <cstdio>
 #include <cmath>
 #include <cstring>
 #include <map>
@@ -338,7 +339,12 @@ void updateMotionEdit(AppState& s) {
     showSavedMotion(s);  // the motion read with the sketch, shown: still the saved file's content
     if (wasSaved) markDocumentSaved(s);
   }
-  std::erase_if(s.retiredEditors, [](const auto& e) { return e->job->done.load(std::memory_order_acquire); });
+  std::erase_if(s.retiredEditors, [](const auto& e) {
+    if (!e->job->done.load(std::memory_order_acquire)) return false;
+    if (!e->job->result && isRefineCancelled(e->job->result.error()))  // (a log line: the user was told at Cancel)
+      std::fprintf(stderr, "motionsketch: refinement stopped on cancel after %.0f ms\n", e->job->wallMs);
+    return true;
+  });
   if (!s.motionEditor) return;
   MotionEditor& e = *s.motionEditor;
   if (e.job && !e.job->done.load(std::memory_order_acquire)) {

@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # End-to-end, a new user's walk at 1024x600: a stick figure drawn with the
 # mouse on the T-pose layer, step 3, "Suggest missing joints" labels all 16
-# joints from the strokes (the character's left on the screen's right);
+# joints from the strokes (the character's left on the screen's right),
+# at most two of them off the drawing's visible places; Flip turns the
+# figure's facing round and Ctrl+Z brings it back;
 # Save As confirms on a quick Enter tap; Export goes through the folder
 # browser. Screenshots in OUT_DIR for a person to look at.
 # Usage: gui_newuser.sh MOTIONSKETCH [OUT_DIR]
@@ -53,6 +55,35 @@ assert y("head") < y("neck") < y("spine") < y("root") < y("l_knee") < y("l_ankle
 assert abs(y("l_wrist") - y("r_wrist")) < 0.05 * (y("l_ankle") - y("head")), "T-pose hands level"
 PY
 echo "suggest on the T-pose: ok"
+# At most two corrections: the joints with a place a person can see on this drawing (the head circle's centre,
+# where the body meets it, the body's lower end, the line ends, the legs' middles), each within 10 canvas px of
+# it. Canvas = (screen - paper origin) x 1600 / 430 in this window. Shoulders, elbows and hips on straight lines
+# have no drawn place and are only checked for order above.
+python3 - "$SAVED" <<'PY' || fail "more than two joints to correct on the drawn T-pose"
+import json, sys
+j = json.load(open(sys.argv[1]))["tpose"]["joints"]
+k = 1600 / 430
+meant = {"head": (536, 200), "neck": (536, 216), "root": (536, 275), "l_wrist": (602, 230), "r_wrist": (470, 230),
+         "l_ankle": (558, 345), "r_ankle": (514, 345), "l_knee": (547, 310), "r_knee": (525, 310)}
+off = {n: ((j[n][0] - (x - 321) * k) ** 2 + (j[n][1] - (y - 159) * k) ** 2) ** 0.5 for n, (x, y) in meant.items()}
+wrong = [n for n, d in off.items() if d > 10]
+print("offsets (canvas px): " + ", ".join("%s %.0f" % (n, d) for n, d in off.items()) + "; to correct: %s" % wrong)
+assert len(wrong) <= 2, wrong
+PY
+echo "at most two corrections: ok"
+
+# Facing: the program says it reads the figure facing you; Flip swaps left and right (undoable).
+import -window root "$OUTDIR/newuser_facing.png" 2>/dev/null
+xdotool mousemove --sync 176 346; sleep 0.2; xdotool click 1; sleep 0.6
+xdotool mousemove 1000 590; sleep 0.3
+import -window root "$OUTDIR/newuser_flipped.png" 2>/dev/null
+grep -q "Flipped: the figure faces away from you" "$LOG" || fail "Flip did not turn the figure away"
+xdotool key ctrl+s; sleep 1
+sides() { python3 -c "import json,sys; j=json.load(open(sys.argv[1]))['tpose']['joints']; print('front' if j['l_wrist'][0] > j['r_wrist'][0] and j['l_ankle'][0] > j['r_ankle'][0] else 'back')" "$SAVED"; }
+[ "$(sides)" = back ] || fail "after Flip the character's left is still on the screen's right"
+xdotool key ctrl+z; sleep 0.6; xdotool key ctrl+s; sleep 1
+[ "$(sides)" = front ] || fail "Ctrl+Z did not undo the flip"
+echo "facing flip and undo: ok"
 
 # Save As: the name typed, a quick tap of Enter confirms.
 xdotool key ctrl+shift+s; sleep 0.8

@@ -150,7 +150,7 @@ TEST(StrokeLabelling, ProposesEveryJointOfAStickFigureInSeveralStyles) {
   }
   std::printf("all: %d / %d joints within 10 px (%.1f%%); %d of %d figures with at most 2 to correct\n", within, total,
               100.0 * within / total, figuresAtMost2, figures);
-  // Measured 309 / 320 (96.6%), 19 of 20 figures with at most 2 to correct.
+  // Measured 307 / 320 (95.9%), 19 of 20 figures with at most 2 to correct.
   EXPECT_GE(double(within) / total, 0.92);
   EXPECT_GE(figuresAtMost2, 18);
 }
@@ -311,7 +311,7 @@ TEST(StrokeLabelling, HeldOutProportionsPosesAndStyles) {
   }
   std::printf("held out all: %d / %d joints within 10 px (%.1f%%); %d of %d figures with at most 2 to correct\n",
               within, total, 100.0 * within / total, atMost2, figures);
-  // Measured 930 / 960 (96.9%), 57 of 60 figures with at most 2 to correct.
+  // Measured 930 / 960 (96.9%), 56 of 60 figures with at most 2 to correct.
   EXPECT_GE(double(within) / total, 0.92);
   EXPECT_GE(atMost2, 55);
 }

@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "sketch/facing.h"
 #include "ui/commands.h"
 
 using namespace ms;
@@ -123,4 +124,30 @@ TEST(UiSuggest, ResultsRefreshAfterEachEditOnceTheSketchIsComplete) {
   undo(s);
   settle();
   EXPECT_EQ(calls.load(), 2) << "off: only Find motion searches";
+}
+
+// Step 3 says which way the labelled figure faces; Flip turns it round, undoably, its "?" marks following the joints.
+TEST(UiSuggest, FlipSwapsTheSidesAndUndoBringsThemBack) {
+  AppState s;
+  s.smoothing = 0;
+  setStep(s, WorkflowStep::tpose);
+  stickFigure(s, 300);
+  setStep(s, WorkflowStep::labels);
+  setLayer(s, Layer::tpose);
+  flipFigureSides(s, Layer::tpose);  // nothing labelled yet: a word, no edit
+  EXPECT_FALSE(s.doc.tpose.has(SketchJoint::root));
+  ASSERT_TRUE(latestMessage(s, stepTopic(WorkflowStep::labels)));
+  EXPECT_NE(latestMessage(s, stepTopic(WorkflowStep::labels))->text.find("Label the figure first"), std::string::npos);
+  acceptJointSuggestions(s, Layer::tpose);
+  ASSERT_EQ(figureFacing(s.doc.tpose), Facing::towardViewer);
+  const Figure before = s.doc.tpose;
+  const auto flagsBefore = s.uncertainJoints[int(Layer::tpose)];
+  flipFigureSides(s, Layer::tpose);
+  EXPECT_EQ(figureFacing(s.doc.tpose), Facing::awayFromViewer);
+  EXPECT_EQ(s.doc.tpose.at(SketchJoint::l_wrist).x, before.at(SketchJoint::r_wrist).x);
+  EXPECT_EQ(s.uncertainJoints[int(Layer::tpose)][int(SketchJoint::l_hip)], flagsBefore[int(SketchJoint::r_hip)]);
+  EXPECT_NE(latestMessage(s, stepTopic(WorkflowStep::labels))->text.find("away from you"), std::string::npos);
+  undo(s);
+  EXPECT_EQ(figureFacing(s.doc.tpose), Facing::towardViewer);
+  EXPECT_EQ(s.doc.tpose.at(SketchJoint::l_wrist).x, before.at(SketchJoint::l_wrist).x);
 }
