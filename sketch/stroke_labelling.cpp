@@ -432,7 +432,21 @@ StrokeLabelling labelStrokes(const Figure& drawing, const Figure* template_) {
   }
   // Template lengths, scaled by the root-to-neck lengths.
   const double k = neckAt / std::max(templNeck, 1e-9);
-  const Vec2 root = nearestInk(ink, r.toCanvas(rootPx), snap);
+  // Junctions: the thinning moves a Y's centre into its stem; the strokes' own end there is the joint.
+  auto penEndNear = [&](Vec2 p, double within) {
+    for (const Vec2& e : ink.ends)
+      if (length(e - p) < within) within = length(e - p), p = e;
+    return p;
+  };
+  const Vec2 root = penEndNear(r.toCanvas(rootPx), 8 / r.scale);
+  // An X (arms across the body) thins to two Ys; the crossing lies between the junctions found from above and below.
+  Vec2 chest = r.toCanvas(chestPx);
+  {
+    std::vector<cv::Point> unused;
+    const cv::Point fromAbove = paths.meet(hands[0], hands[1], &unused);
+    if (std::hypot(fromAbove.x - chestPx.x, fromAbove.y - chestPx.y) < 8) chest = (chest + r.toCanvas(fromAbove)) * 0.5;
+    chest = penEndNear(chest, 4 / r.scale);
+  }
   out.joints[int(J::root)] = root;
   out.joints[int(J::neck)] = along(torso, neckAt);
   out.joints[int(J::head)] = head.centre ? *head.centre : along(torso, neckAt + tl(J::neck, J::head) * k);
@@ -451,7 +465,7 @@ StrokeLabelling labelStrokes(const Figure& drawing, const Figure* template_) {
                         {hands[1], hands[0], J::r_shoulder, J::r_elbow, J::r_wrist, J::l_shoulder, true},
                         {feet[0], feet[1], J::l_hip, J::l_knee, J::l_ankle, J::r_hip, false},
                         {feet[1], feet[0], J::r_hip, J::r_knee, J::r_ankle, J::l_hip, false}};
-  const bool chestOk = r.toCanvas(chestPx).y < root.y;
+  const bool chestOk = chest.y < root.y;
   for (const Limb& l : limbs) {
     std::vector<cv::Point> px;
     (l.arm ? fromRoot : paths).meet(l.end, l.other, &px);
@@ -480,7 +494,7 @@ StrokeLabelling labelStrokes(const Figure& drawing, const Figure* template_) {
   if (!chestOk)
     out.uncertain[int(J::spine)] = true;
   else if (spineAtChest(template_))
-    out.joints[int(J::spine)] = nearestInk(ink, r.toCanvas(chestPx), snap);
+    out.joints[int(J::spine)] = chest;
   out.ok = true;
   return out;
 }
