@@ -289,20 +289,36 @@ void flagAmbiguousSides(StrokeLabelling& out, double torsoLength) {
 
 // The ink's points every pixel or so, and the strokes' end points, leaving out the head's stroke.
 struct InkPoints {
-  std::vector<Vec2> dense, ends;
+  std::vector<Vec2> dense, ends, corners;  // corners: where a stroke turns by more than 60 degrees
 };
+// A stroke's sharp turns: over 6 px either side, the direction turns by more than 60 degrees (the sharpest
+// sample of each run).
+void addCorners(const std::vector<Vec2>& dense, std::vector<Vec2>& corners) {
+  const int k = 6, n = int(dense.size());
+  double bestTurn = 0;
+  int best = -1;
+  for (int i = k; i + k < n; ++i) {
+    const Vec2 a = dense[i] - dense[i - k], b = dense[i + k] - dense[i];
+    const double turn = std::abs(std::atan2(a.x * b.y - a.y * b.x, dot(a, b)));
+    if (turn > M_PI / 3 && turn > bestTurn) bestTurn = turn, best = i;
+    if (turn <= M_PI / 3 && best >= 0) corners.push_back(dense[best]), best = -1, bestTurn = 0;
+  }
+  if (best >= 0) corners.push_back(dense[best]);
+}
 InkPoints inkPoints(const Figure& f, int headStroke) {
   InkPoints ink;
   for (size_t k = 0; k < f.strokes.size(); ++k) {
     const auto& pts = f.strokes[k].points;
     if (int(k) == headStroke || pts.empty()) continue;
     ink.ends.push_back({pts.front().x, pts.front().y}), ink.ends.push_back({pts.back().x, pts.back().y});
-    ink.dense.push_back({pts[0].x, pts[0].y});
+    std::vector<Vec2> dense{{pts[0].x, pts[0].y}};
     for (size_t i = 1; i < pts.size(); ++i) {
       const Vec2 a{pts[i - 1].x, pts[i - 1].y}, b{pts[i].x, pts[i].y};
       const int n = std::max(1, int(std::ceil(length(b - a))));
-      for (int j = 1; j <= n; ++j) ink.dense.push_back(a + (b - a) * (double(j) / n));
+      for (int j = 1; j <= n; ++j) dense.push_back(a + (b - a) * (double(j) / n));
     }
+    addCorners(dense, ink.corners);
+    ink.dense.insert(ink.dense.end(), dense.begin(), dense.end());
   }
   return ink;
 }
@@ -433,12 +449,15 @@ StrokeLabelling labelStrokes(const Figure& drawing, const Figure* template_) {
   // Template lengths, scaled by the root-to-neck lengths.
   const double k = neckAt / std::max(templNeck, 1e-9);
   // Junctions: the thinning moves a Y's centre into its stem; the strokes' own end there is the joint.
-  auto penEndNear = [&](Vec2 p, double within) {
-    for (const Vec2& e : ink.ends)
-      if (length(e - p) < within) within = length(e - p), p = e;
+  auto penEndNear = [&](Vec2 p, double within, bool corners = false) {
+    const Vec2 from = p;
+    for (const auto* set : {&ink.ends, corners ? &ink.corners : &ink.ends})
+      for (const Vec2& e : *set)
+        if (length(e - from) < within) within = length(e - from), p = e;
     return p;
   };
-  const Vec2 root = penEndNear(r.toCanvas(rootPx), 8 / r.scale);
+  // (Legs drawn as one caret: its apex, above where the thinned legs part.)
+  const Vec2 root = penEndNear(r.toCanvas(rootPx), 8 / r.scale, true);
   // An X (arms across the body) thins to two Ys; the crossing lies between the junctions found from above and below.
   Vec2 chest = r.toCanvas(chestPx);
   {

@@ -55,19 +55,37 @@ assert y("head") < y("neck") < y("spine") < y("root") < y("l_knee") < y("l_ankle
 assert abs(y("l_wrist") - y("r_wrist")) < 0.05 * (y("l_ankle") - y("head")), "T-pose hands level"
 PY
 echo "suggest on the T-pose: ok"
-# At most two corrections: the joints with a place a person can see on this drawing (the head circle's centre,
-# where the body meets it, the body's lower end, the line ends, the legs' middles), each within 10 canvas px of
-# it. Canvas = (screen - paper origin) x 1600 / 430 in this window. Shoulders, elbows and hips on straight lines
-# have no drawn place and are only checked for order above.
+# At most two corrections: the joints with a place a person can see on this ink as saved (the head circle's
+# centre, the body line's top, where the body meets the legs, the lines' ends, the legs' middles), each within
+# 10 canvas px of it. Shoulders, elbows and hips on straight lines have no drawn place: only their order is
+# checked above.
 python3 - "$SAVED" <<'PY' || fail "more than two joints to correct on the drawn T-pose"
 import json, sys
-j = json.load(open(sys.argv[1]))["tpose"]["joints"]
-k = 1600 / 430
-meant = {"head": (536, 200), "neck": (536, 216), "root": (536, 275), "l_wrist": (602, 230), "r_wrist": (470, 230),
-         "l_ankle": (558, 345), "r_ankle": (514, 345), "l_knee": (547, 310), "r_knee": (525, 310)}
-off = {n: ((j[n][0] - (x - 321) * k) ** 2 + (j[n][1] - (y - 159) * k) ** 2) ** 0.5 for n, (x, y) in meant.items()}
-wrong = [n for n, d in off.items() if d > 10]
-print("offsets (canvas px): " + ", ".join("%s %.0f" % (n, d) for n, d in off.items()) + "; to correct: %s" % wrong)
+t = json.load(open(sys.argv[1]))["tpose"]
+j, st = t["joints"], [[p[:2] for p in s["points"]] for s in t["strokes"]]
+head, body, arms, legs = st  # in the order drawn
+mean = lambda ps: (sum(p[0] for p in ps) / len(ps), sum(p[1] for p in ps) / len(ps))
+apex = min(range(len(legs)), key=lambda i: legs[i][1])
+def half(ps):  # the point halfway along the polyline
+    seg = [((ps[i + 1][0] - ps[i][0]) ** 2 + (ps[i + 1][1] - ps[i][1]) ** 2) ** 0.5 for i in range(len(ps) - 1)]
+    left = sum(seg) / 2
+    for i, l in enumerate(seg):
+        if left <= l:
+            u = left / l if l else 0
+            return (ps[i][0] + u * (ps[i + 1][0] - ps[i][0]), ps[i][1] + u * (ps[i + 1][1] - ps[i][1]))
+        left -= l
+    return ps[-1]
+meant = {"head": [mean(head)], "neck": [min(body, key=lambda p: p[1])],
+         "root": [max(body, key=lambda p: p[1]), legs[apex]],  # the body's end or the legs' apex: either is fine
+         "l_wrist": [max(arms)], "r_wrist": [min(arms)], "l_ankle": [max(legs[0], legs[-1])],
+         "r_ankle": [min(legs[0], legs[-1])]}
+left, right = (legs[apex:], legs[:apex + 1]) if legs[-1][0] > legs[0][0] else (legs[:apex + 1], legs[apex:])
+meant["l_knee"], meant["r_knee"] = [half(left)], [half(right)]
+d = lambda a, b: ((a[0] - b[0]) ** 2 + (a[1] - b[1]) ** 2) ** 0.5
+off = {n: min(d(j[n], m) for m in ms) for n, ms in meant.items()}
+wrong = [n for n, v in off.items() if v > 10]
+print("body end %s, legs' apex %s, root at %s" % (max(body, key=lambda p: p[1]), legs[apex], j["root"]))
+print("offsets (canvas px): " + ", ".join("%s %.0f" % (n, v) for n, v in off.items()) + "; to correct: %s" % wrong)
 assert len(wrong) <= 2, wrong
 PY
 echo "at most two corrections: ok"
