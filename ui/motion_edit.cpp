@@ -38,6 +38,8 @@ struct RefineJob {
   double wallMs = 0;
   std::atomic<bool> done{false};
   std::atomic<bool> cancel{false};  // set by the GUI thread: the refinement stops at its next check
+  std::chrono::steady_clock::time_point cancelledAt;  // GUI thread only
+  std::chrono::steady_clock::time_point endedAt;      // by the worker, before `done`
 };
 }  // namespace
 
@@ -108,7 +110,8 @@ void startJob(MotionEditor& e, const SketchDocument& doc, std::uint64_t key) {
     options.cancelRequested = [job = job.get()] { return job->cancel.load(std::memory_order_relaxed); };
     auto t0 = std::chrono::steady_clock::now();
     job->result = refineEdit(source, roles, camera, options, previous ? &*previous : nullptr, job->doc, edit);
-    job->wallMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    job->endedAt = std::chrono::steady_clock::now();
+    job->wallMs = std::chrono::duration<double, std::milli>(job->endedAt - t0).count();
     job->done.store(true, std::memory_order_release);
   });
 }
@@ -225,6 +228,7 @@ void dropAppliedMotion(AppState& s) {
   // so the editor is kept aside until its job is done.
   // Its answer would be dropped: the refinement is asked to stop (RefineOptions::cancelRequested).
   if (s.motionEditor->job) {
+    s.motionEditor->job->cancelledAt = std::chrono::steady_clock::now();
     s.motionEditor->job->cancel.store(true, std::memory_order_relaxed);
     s.retiredEditors.push_back(std::move(s.motionEditor));
   }
@@ -342,7 +346,9 @@ void updateMotionEdit(AppState& s) {
   std::erase_if(s.retiredEditors, [](const auto& e) {
     if (!e->job->done.load(std::memory_order_acquire)) return false;
     if (!e->job->result && isRefineCancelled(e->job->result.error()))  // (a log line: the user was told at Cancel)
-      std::fprintf(stderr, "motionsketch: refinement stopped on cancel after %.0f ms\n", e->job->wallMs);
+      std::fprintf(stderr, "motionsketch: refinement stopped on cancel after %.0f ms, %.0f ms after Cancel\n",
+                   e->job->wallMs,
+                   std::chrono::duration<double, std::milli>(e->job->endedAt - e->job->cancelledAt).count());
     return true;
   });
   if (!s.motionEditor) return;

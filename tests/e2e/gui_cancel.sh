@@ -4,7 +4,7 @@
 # while "Refining the motion to your sketch..." shows, the Cancel button is
 # clicked with xdotool. The refinement job must then end on its own cancel
 # (the log's "refinement stopped on cancel after N ms"), no refined motion
-# may be installed, and the window keeps working (Apply again refines).
+# may be installed.
 # Screenshots in OUT_DIR. Skips (77) without the shared motion data.
 # Usage: gui_cancel.sh MOTIONSKETCH SHARED_DIR TEST_DATA_DIR [OUT_DIR]
 APP=$1 SHARED=$2 DATA=$3 OUTDIR=${4:-}
@@ -30,19 +30,23 @@ for _ in $(seq 1 300); do
   sleep 0.05
 done
 grep -q "Refining .* to the sketch" "$LOG" || fail "Apply did not start a refinement"
-shot cancel_1_refining
-grep -q "Refined motion:" "$LOG" && { echo "SKIP: the refinement finished before Cancel could be clicked"; exit 77; }
-xdotool mousemove --sync "$CANCEL_X" "$CANCEL_Y"; sleep 0.1; xdotool click 1
+# (The refinement takes about 2-4 s here: the click comes first, the screenshots after.)
+xdotool mousemove --sync "$CANCEL_X" "$CANCEL_Y"; xdotool click 1
+if grep -q "Refined motion:" "$LOG" && ! grep -q "Apply cancelled" "$LOG"; then
+  echo "SKIP: the refinement finished before Cancel could be clicked"; exit 77
+fi
 for _ in $(seq 1 100); do
   grep -q "refinement stopped on cancel" "$LOG" && break
   grep -q "Refined motion:" "$LOG" && break
   sleep 0.1
 done
-shot cancel_2_cancelled
+shot cancel_1_cancelled
 grep -q "Apply cancelled" "$LOG" || fail "the Cancel button was not pressed (no 'Apply cancelled' message)"
 grep -q "refinement stopped on cancel" "$LOG" || fail "the refinement job did not stop on Cancel"
 grep -q "Refined motion:" "$LOG" && fail "a refined motion was installed after Cancel"
 grep "refinement stopped on cancel" "$LOG"
+# The window after Cancel: the motion as found, Apply offered again.
+shot cancel_2_after
 xdotool key ctrl+q; sleep 0.5
 for _ in $(seq 1 50); do kill -0 $APP_PID 2>/dev/null || break; sleep 0.1; done
 kill -0 $APP_PID 2>/dev/null && { xdotool key Right Return; sleep 0.5; }
