@@ -1,13 +1,15 @@
 // Joints proposed from the strokes of a stick figure: the ink is drawn into
 // a raster, thinned to a one-pixel skeleton (OpenCV, Zhang-Suen), and the
 // skeleton's ends and junctions are matched to the stick-figure topology:
-// the head (a drawn circle's hole, else the topmost ink), the two lowest
-// ends (ankles), the two other far ends (wrists); where the legs' paths to
-// the head meet is the root, where the arms' paths meet the chest. Shoulders
-// and hips lie along the limbs at the proportions of a template figure (the
-// T-pose's, or a standard one), elbows and knees at a limb's bend, else at
-// the template's ratio along it. Front view: the character's left (l_*) is
-// the canvas right. Canvas pixels, y down.
+// the head (a loop or dot stroke, sketch/stroke_head.h; else a hole in the
+// ink at its top), the two lowest ends (ankles), the two other far ends
+// (wrists); where the legs' paths meet is the root (at the pen's own stroke
+// end or corner there), where the arms' paths meet the chest. Shoulders and
+// elbows, hips and knees are fitted along each limb's path
+// (sketch/limb_fit.h: its corners and stroke ends, else the proportions of
+// a template figure: the T-pose's, or a standard one). Front view: the
+// character's left (l_*) is the canvas right (sketch/facing.h flips it).
+// Canvas pixels, y down.
 #pragma once
 
 #include <array>
