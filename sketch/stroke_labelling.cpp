@@ -338,6 +338,89 @@ double arcOfNearest(const std::vector<Vec2>& poly, Vec2 p) {  // arc length of t
   return bestArc;
 }
 
+// The thinned ink's pixel nearest the head's top; none without a head.
+std::optional<cv::Point> headTopPixel(const InkSkeleton& sk, const Raster& r, const Head& head) {
+  std::optional<cv::Point> top;
+  if (!head.centre) return top;
+  const cv::Point want = r.toPixel(*head.centre - Vec2{0, head.radius});
+  double best = 1e300;
+  for (int y = 0; y < sk.on.rows; ++y)
+    for (int x = 0; x < sk.on.cols; ++x)
+      if (sk.on.at<uchar>(y, x) && std::hypot(x - want.x, y - want.y) < best)
+        best = std::hypot(x - want.x, y - want.y), top = cv::Point(x, y);
+  return top;
+}
+
+double templateLength(const Figure& t, J a, J b) { return length(t.at(a) - t.at(b)); }
+
+// Neck and spine along the torso (arc lengths from the root, px): the neck where the torso enters the head
+// circle, at the ink nearest a dot, else at the template's share of the torso; moved to a stroke end on the
+// torso below the head (the head's bone drawn as a stroke of its own). The spine at the template's share of
+// the neck's, or at a stroke end near it (a body drawn as two strokes, limbs drawn from the chest).
+struct TorsoRead {
+  double neckAt = 0, spineAt = 0;
+};
+TorsoRead readTorso(const std::vector<Vec2>& torso, const Head& head, bool dotHead, const InkPoints& ink,
+                    const Figure& templ) {
+  auto tl = [&](J a, J b) { return templateLength(templ, a, b); };
+  const double torsoLength = polyLength(torso);
+  const double templNeck = tl(J::root, J::spine) + tl(J::spine, J::neck);
+  TorsoRead t;
+  t.neckAt = torsoLength * templNeck / std::max(1e-9, templNeck + 2 * tl(J::neck, J::head));
+  if (dotHead) {
+    t.neckAt = arcOfNearest(torso, nearestInk(ink, *head.centre, 1e9));
+  } else if (head.centre) {
+    for (double d = 0; d < torsoLength; d += 0.5)
+      if (length(along(torso, d) - *head.centre) <= head.radius + 1.0) {
+        t.neckAt = d;
+        break;
+      }
+  }
+  const double spineShare = tl(J::root, J::spine) / std::max(1e-9, templNeck);
+  std::vector<double> torsoEnds;
+  for (const Vec2& e : ink.ends) {
+    const double a = arcOfNearest(torso, e);
+    if (length(along(torso, a) - e) < 4) torsoEnds.push_back(a);
+  }
+  if (head.centre && !dotHead) {
+    double best = -1;
+    for (double a : torsoEnds)
+      if (a > (spineShare + 0.15) * t.neckAt && a < t.neckAt - 0.08 * torsoLength && a > 0.7 * t.neckAt)
+        best = std::max(best, a);
+    if (best > 0) t.neckAt = best;
+  }
+  t.spineAt = t.neckAt * spineShare;
+  double nearest = 0.15 * t.neckAt;
+  for (double a : torsoEnds)
+    if (std::abs(a - t.neckAt * spineShare) < nearest) nearest = std::abs(a - t.neckAt * spineShare), t.spineAt = a;
+  return t;
+}
+
+// One limb's joints on its path (junction first). The tip is the pen's own stroke end near the path's end
+// (thinning eats into a line's end, most on diagonals). The base's expected place: the template's
+// junction-to-base length (the junction being the shoulders' or the hips' midpoint) scaled by k, and its
+// share of the whole limb, averaged.
+struct LimbRead {
+  LimbJoints inner;
+  Vec2 tip;
+};
+LimbRead readLimb(std::vector<Vec2> path, const Figure& templ, J base, J pairBase, J mid, J tip, double k,
+                  const InkPoints& ink, double rasterScale) {
+  double nearestEnd = 14 / rasterScale;
+  std::optional<Vec2> penEnd;
+  for (const Vec2& e : ink.ends)
+    if (length(e - path.back()) < nearestEnd) nearestEnd = length(e - path.back()), penEnd = e;
+  if (penEnd) path.push_back(*penEnd);
+  const Vec2 junction = (templ.at(base) + templ.at(pairBase)) * 0.5;
+  const double d0 = length(templ.at(base) - junction), d1 = templateLength(templ, base, mid),
+               d2 = templateLength(templ, mid, tip);
+  const double total = polyLength(path);
+  LimbPrior prior;
+  prior.baseAt = 0.5 * (d0 * k + total * d0 / std::max(1e-9, d0 + d1 + d2));
+  prior.midRatio = d1 / std::max(1e-9, d1 + d2);
+  return {fitLimb(path, prior, ink.ends, 7 / rasterScale), path.back()};
+}
+
 }  // namespace
 
 StrokeLabelling labelStrokes(const Figure& drawing, const Figure* template_) {
@@ -364,16 +447,7 @@ StrokeLabelling labelStrokes(const Figure& drawing, const Figure* template_) {
   pruneSpurs(sk, 8);
   // Paths from the head (its top, where a head was found), else from the topmost ink: a hand raised
   // above the head must not be taken for it.
-  std::optional<cv::Point> headTop;
-  if (head.centre) {
-    const cv::Point want = r.toPixel(*head.centre - Vec2{0, head.radius});
-    double best = 1e300;
-    for (int y = 0; y < sk.on.rows; ++y)
-      for (int x = 0; x < sk.on.cols; ++x)
-        if (sk.on.at<uchar>(y, x) && std::hypot(x - want.x, y - want.y) < best)
-          best = std::hypot(x - want.x, y - want.y), headTop = cv::Point(x, y);
-  }
-  InkPaths paths(sk, headTop);
+  InkPaths paths(sk, headTopPixel(sk, r, head));
   if (paths.source.x < 0) {
     out.why = "The strokes are too small to read";
     return out;
@@ -416,36 +490,9 @@ StrokeLabelling labelStrokes(const Figure& drawing, const Figure* template_) {
   const std::vector<Vec2> torso = onInk(canvasPoly(r, paths.chain(rootPx), false));
   const double torsoLength = polyLength(torso);
 
-  // Neck: where the torso enters the head circle, the ink nearest a dot, else at the template's share of the torso.
-  auto tl = [&](J a, J b) { return length(templ.at(a) - templ.at(b)); };
-  const double templNeck = tl(J::root, J::spine) + tl(J::spine, J::neck);
-  double neckAt = torsoLength * templNeck / std::max(1e-9, templNeck + 2 * tl(J::neck, J::head));
-  if (dotHead) {
-    neckAt = arcOfNearest(torso, nearestInk(ink, *head.centre, 1e9));
-  } else if (head.centre) {
-    for (double d = 0; d < torsoLength; d += 0.5)
-      if (length(along(torso, d) - *head.centre) <= head.radius + 1.0) {
-        neckAt = d;
-        break;
-      }
-  }
-  // A stroke end on the torso below the head (the head's bone drawn as a stroke of its own) is the neck.
-  const double spineShare = tl(J::root, J::spine) / std::max(1e-9, tl(J::root, J::spine) + tl(J::spine, J::neck));
-  auto torsoEnds = [&] {
-    std::vector<double> at;
-    for (const Vec2& e : ink.ends) {
-      const double a = arcOfNearest(torso, e);
-      if (length(along(torso, a) - e) < 4) at.push_back(a);
-    }
-    return at;
-  }();
-  if (head.centre && !dotHead) {
-    double best = -1;
-    for (double a : torsoEnds)
-      if (a > (spineShare + 0.15) * neckAt && a < neckAt - 0.08 * torsoLength && a > 0.7 * neckAt)
-        best = std::max(best, a);
-    if (best > 0) neckAt = best;
-  }
+  auto tl = [&](J a, J b) { return templateLength(templ, a, b); };
+  const TorsoRead torsoRead = readTorso(torso, head, dotHead, ink, templ);
+  const double neckAt = torsoRead.neckAt, templNeck = tl(J::root, J::spine) + tl(J::spine, J::neck);
   // Template lengths, scaled by the root-to-neck lengths.
   const double k = neckAt / std::max(templNeck, 1e-9);
   // Junctions: the thinning moves a Y's centre into its stem; the strokes' own end there is the joint.
@@ -469,10 +516,7 @@ StrokeLabelling labelStrokes(const Figure& drawing, const Figure* template_) {
   out.joints[int(J::root)] = root;
   out.joints[int(J::neck)] = along(torso, neckAt);
   out.joints[int(J::head)] = head.centre ? *head.centre : along(torso, neckAt + tl(J::neck, J::head) * k);
-  double spineAt = neckAt * spineShare, nearest = 0.15 * neckAt;
-  for (double a : torsoEnds)  // strokes meeting there (a body drawn as two strokes, limbs from the chest)
-    if (std::abs(a - neckAt * spineShare) < nearest) nearest = std::abs(a - neckAt * spineShare), spineAt = a;
-  out.joints[int(J::spine)] = along(torso, spineAt);
+  out.joints[int(J::spine)] = along(torso, torsoRead.spineAt);
   if (!head.centre) out.uncertain[int(J::head)] = out.uncertain[int(J::neck)] = true;
 
   struct Limb {
@@ -488,23 +532,10 @@ StrokeLabelling labelStrokes(const Figure& drawing, const Figure* template_) {
   for (const Limb& l : limbs) {
     std::vector<cv::Point> px;
     (l.arm ? fromRoot : paths).meet(l.end, l.other, &px);
-    std::vector<Vec2> path = onInk(canvasPoly(r, px, true));
-    // Thinning eats into a line's end (most on diagonals): the tip is the pen's own stroke end near it.
-    double nearestEnd = 14 / r.scale;
-    std::optional<Vec2> penEnd;
-    for (const Vec2& e : ink.ends)
-      if (length(e - path.back()) < nearestEnd) nearestEnd = length(e - path.back()), penEnd = e;
-    if (penEnd) path.push_back(*penEnd);
-    // The base's place: the template's junction-to-base length (the junction being the shoulders' or the
-    // hips' midpoint), scaled by the torso, and its share of the whole limb, averaged.
-    const Vec2 junction = (templ.at(l.base) + templ.at(l.pairBase)) * 0.5;
-    const double d0 = length(templ.at(l.base) - junction), d1 = tl(l.base, l.mid), d2 = tl(l.mid, l.tip);
-    const double total = polyLength(path);
-    LimbPrior prior;
-    prior.baseAt = 0.5 * (d0 * k + total * d0 / std::max(1e-9, d0 + d1 + d2));
-    prior.midRatio = d1 / std::max(1e-9, d1 + d2);
-    const LimbJoints fit = fitLimb(path, prior, ink.ends, 7 / r.scale);
-    out.joints[int(l.base)] = fit.base, out.joints[int(l.mid)] = fit.mid, out.joints[int(l.tip)] = path.back();
+    const LimbRead read =
+        readLimb(onInk(canvasPoly(r, px, true)), templ, l.base, l.pairBase, l.mid, l.tip, k, ink, r.scale);
+    const LimbJoints& fit = read.inner;
+    out.joints[int(l.base)] = fit.base, out.joints[int(l.mid)] = fit.mid, out.joints[int(l.tip)] = read.tip;
     if (l.arm && (!chestOk || extraEnds))
       out.uncertain[int(l.base)] = out.uncertain[int(l.mid)] = out.uncertain[int(l.tip)] = true;
     if (!fit.baseFromInk) out.uncertain[int(l.base)] = true;
