@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <cstdio>
 #include <cmath>
 #include <cstring>
 #include <map>
@@ -37,6 +38,9 @@ struct RefineJob {
   Expected<RefineResult> result = Error{"", 0, "", "not run"};
   double wallMs = 0;
   std::atomic<bool> done{false};
+  std::atomic<bool> cancel{false};  // set by the GUI thread: the refinement stops at its next check
+  std::chrono::steady_clock::time_point cancelledAt;  // GUI thread only
+  std::chrono::steady_clock::time_point endedAt;      // by the worker, before `done`
 };
 }  // namespace
 
@@ -104,9 +108,11 @@ void startJob(MotionEditor& e, const SketchDocument& doc, std::uint64_t key) {
                           options = e.session.options, edit = e.session.edit, previous = std::move(previous),
                           memo = e.session.timingMemo]() mutable {
     options.lineTiming.memo = memo.get();  // the lines' timings, remembered across edits
+    options.cancelRequested = [job = job.get()] { return job->cancel.load(std::memory_order_relaxed); };
     auto t0 = std::chrono::steady_clock::now();
     job->result = refineEdit(source, roles, camera, options, previous ? &*previous : nullptr, job->doc, edit);
-    job->wallMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    job->endedAt = std::chrono::steady_clock::now();
+    job->wallMs = std::chrono::duration<double, std::milli>(job->endedAt - t0).count();
     job->done.store(true, std::memory_order_release);
   });
 }
@@ -221,7 +227,12 @@ void dropAppliedMotion(AppState& s) {
   if (!s.motionEditor) return;
   // A running worker finishes on its own copies; joining it here would block,
   // so the editor is kept aside until its job is done.
-  if (s.motionEditor->job) s.retiredEditors.push_back(std::move(s.motionEditor));
+  // Its answer would be dropped: the refinement is asked to stop (RefineOptions::cancelRequested).
+  if (s.motionEditor->job) {
+    s.motionEditor->job->cancelledAt = std::chrono::steady_clock::now();
+    s.motionEditor->job->cancel.store(true, std::memory_order_relaxed);
+    s.retiredEditors.push_back(std::move(s.motionEditor));
+  }
   s.motionEditor.reset();
   if (s.previewEdited && s.previewClip >= 0) {
     int clip = s.previewClip, a = s.rangeStart, b = s.rangeEnd;
@@ -342,7 +353,14 @@ void updateMotionEdit(AppState& s) {
     showSavedMotion(s);  // the motion read with the sketch, shown: still the saved file's content
     if (wasSaved) markDocumentSaved(s);
   }
-  std::erase_if(s.retiredEditors, [](const auto& e) { return e->job->done.load(std::memory_order_acquire); });
+  std::erase_if(s.retiredEditors, [](const auto& e) {
+    if (!e->job->done.load(std::memory_order_acquire)) return false;
+    if (!e->job->result && isRefineCancelled(e->job->result.error()))  // (a log line: the user was told at Cancel)
+      std::fprintf(stderr, "motionsketch: refinement stopped on cancel after %.0f ms, %.0f ms after Cancel\n",
+                   e->job->wallMs,
+                   std::chrono::duration<double, std::milli>(e->job->endedAt - e->job->cancelledAt).count());
+    return true;
+  });
   if (!s.motionEditor) return;
   MotionEditor& e = *s.motionEditor;
   if (e.job && !e.job->done.load(std::memory_order_acquire)) {
