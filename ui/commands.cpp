@@ -667,6 +667,7 @@ void openLibrary(AppState& s, const std::string& location) {
     postMessage(s, Message::error, *s.libraryMessage);
     return;
   }
+  finishRetrievalBeforeClipsChange(s);
   s.library = std::move(*lib);
   s.clips = s.library->loadAllClips();
   if (s.clips.empty()) {
@@ -810,8 +811,14 @@ void cancelRetrieval(AppState& s) {
 void pollRetrieval(AppState& s) {
   if (!s.retrievalJob || !s.retrievalJob->done.load(std::memory_order_acquire)) return;
   std::unique_ptr<RetrievalJob> job = std::move(s.retrievalJob);
-  job->worker.join();
+  if (job->worker.joinable()) job->worker.join();
   if (!job->cancelled) installResults(s, std::move(*job->answer));
+}
+
+void finishRetrievalBeforeClipsChange(AppState& s) {
+  if (!s.retrievalJob) return;
+  if (s.retrievalJob->worker.joinable()) s.retrievalJob->worker.join();
+  pollRetrieval(s);
 }
 
 namespace {

@@ -100,6 +100,9 @@ void followRoot(AppState& s);  // with s.followRoot: the orbit centre moves with
 void runRetrieval(AppState& s);          // searches now (start-up flags, tests)
 void startRetrieval(AppState& s);        // searches on a worker thread (the Find motion button)
 void pollRetrieval(AppState& s);         // each frame: shows a finished search's results
+// Before AppState::clips changes: the running search (its worker reads the
+// clips) is waited for and its results shown, indexed by the clips it read.
+void finishRetrievalBeforeClipsChange(AppState& s);
 // Each frame: with s.resultsAsYouDraw, searches again after an edit once the
 // sketch is complete (not while the pen is down, a search runs, or a motion
 // is applied); the best result shows in the 3D view when it lands.

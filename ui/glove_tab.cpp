@@ -135,6 +135,7 @@ bool gloveSaveTake(AppState& s) {
     if (!r.failed.empty()) {
       postMessage(s, Message::error, "Saved " + path + " but the library refused it: " + r.failed[0].error);
     } else {
+      finishRetrievalBeforeClipsChange(s);
       s.clips = s.library->loadAllClips();
       if (!s.roles && !s.clips.empty())
         if (auto roles = mapJointRoles(*s.clips.front().skeleton)) s.roles = *roles;

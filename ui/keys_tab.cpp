@@ -384,7 +384,10 @@ bool keysSaveToLibrary(AppState& s) {
     return false;
   }
   // Appended, so the indices of the clips shown elsewhere stay.
-  if (auto c = s.library->loadClip(name)) s.clips.push_back(std::move(*c));
+  if (auto c = s.library->loadClip(name)) {
+    finishRetrievalBeforeClipsChange(s);
+    s.clips.push_back(std::move(*c));
+  }
   t.status = "saved \"" + name + "\" (" + std::to_string(t.motion.frameCount) + " frames, " +
              std::to_string(t.track.keyCount()) + " keys) into the library";
   postMessage(s, Message::info, "Keys: " + t.status + ": " + path);

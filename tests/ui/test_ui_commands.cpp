@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <chrono>
 #include <filesystem>
 #include <thread>
 
@@ -250,4 +251,36 @@ TEST(UiCommands, FindMotionRunsOffTheUiThreadAndCanBeCancelled) {
   while (s.retrievalJob) pollRetrieval(s), std::this_thread::yield();
   EXPECT_EQ(calls.load(), 2);
   EXPECT_TRUE(s.results.empty());
+}
+
+// The search's worker reads AppState::clips: whatever changes them (a saved
+// take or key-edited motion, another library) waits for it first, and its
+// results land indexed by the clips it read.
+TEST(UiCommands, TheClipsChangeOnlyAfterTheRunningSearchEnds) {
+  AppState s;
+  ASSERT_TRUE(openDocument(s, std::string(MS_UI_TEST_DATA) + "/wave.msketch.json"));
+  s.clips.resize(3);
+  s.clips[2].name = "third";
+  std::atomic<bool> release{false};
+  s.retrieve = [&s, &release](const SketchDocument&, JobProgress&) -> Expected<std::vector<RetrievalResult>> {
+    while (!release.load()) std::this_thread::yield();
+    RetrievalResult r;
+    r.clipIndex = -1;  // no preview (these clips are empty); the score says where "third" was
+    for (size_t i = 0; i < s.clips.size(); ++i)
+      if (s.clips[i].name == "third") r.score = double(i);
+    return std::vector<RetrievalResult>{r};
+  };
+  startRetrieval(s);
+  ASSERT_TRUE(s.retrievalJob);
+  std::thread releaser([&release] {
+    std::this_thread::sleep_for(std::chrono::milliseconds(30));
+    release.store(true);
+  });
+  finishRetrievalBeforeClipsChange(s);
+  releaser.join();
+  EXPECT_FALSE(s.retrievalJob);
+  ASSERT_EQ(s.results.size(), 1u);
+  EXPECT_EQ(s.results[0].score, 2.0);
+  finishRetrievalBeforeClipsChange(s);  // nothing running: nothing happens
+  EXPECT_EQ(s.results.size(), 1u);
 }
