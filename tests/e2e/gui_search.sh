@@ -28,6 +28,7 @@ click() { xdotool mousemove "$1" "$2" click 1; sleep 0.4; }
 for try in 1 2 3; do
   click 164 163; sleep 1   # the query clip's combo
   click 164 190; sleep 1   # its first clip
+  shot before_search
   click 164 256            # Search
   shot search_running
   sleep 0.5
@@ -40,11 +41,12 @@ kill $APP_PID 2>/dev/null; wait $APP_PID 2>/dev/null; APP_PID=
 grep -q "Search: 50 clips ranked for dataset-1_" "$LOG" || fail "the Search button ranked no clips: $(cat "$LOG")"
 stored=$(sqlite3 "$DB" "SELECT count(*) FROM clip_data WHERE kind = 'histogram32-default'")
 [ "$stored" -ge 170 ] || fail "the search stored histograms of $stored clips, expected every clip's"
-# The left panel below the Search button (y 330..700): empty but for the
-# progress line while the search runs, the ranked list and histograms after.
-read -r _ _ STD_RUN COL_RUN <<<"$(python3 "$(dirname "$0")/png_stats.py" "$OUTDIR/search_running.png" 0 330 330 700)"
+# The left panel below the Search button (y 330..700): empty before Search
+# is pressed (a fast search may already be done at the search_running shot),
+# the ranked list and histograms after.
+read -r _ _ STD_RUN COL_RUN <<<"$(python3 "$(dirname "$0")/png_stats.py" "$OUTDIR/before_search.png" 0 330 330 700)"
 read -r _ _ STD_DONE COL_DONE <<<"$(python3 "$(dirname "$0")/png_stats.py" "$OUTDIR/search_done.png" 0 330 330 700)"
-echo "left panel while searching: stddev $STD_RUN, $COL_RUN colours; with the results: stddev $STD_DONE, $COL_DONE colours"
+echo "left panel before the search: stddev $STD_RUN, $COL_RUN colours; with the results: stddev $STD_DONE, $COL_DONE colours"
 [ "$COL_DONE" -gt $((COL_RUN + 20)) ] || fail "the results did not appear in the Search tab"
 echo "screenshots in $OUTDIR"
 echo "PASS"
