@@ -423,6 +423,30 @@ LimbRead readLimb(std::vector<Vec2> path, const Figure& templ, J base, J pairBas
 
 }  // namespace
 
+namespace {
+// Junctions: the thinning moves a Y's centre into its stem; the strokes' own
+// end there (or a corner, when asked) within `within` px is the joint.
+Vec2 penEndNear(const InkPoints& ink, Vec2 p, double within, bool corners = false) {
+  const Vec2 from = p;
+  for (const auto* set : {&ink.ends, corners ? &ink.corners : &ink.ends})
+    for (const Vec2& e : *set)
+      if (length(e - from) < within) within = length(e - from), p = e;
+  return p;
+}
+
+// The chest: where the hands' paths from the root meet (chestPx). An X (arms
+// across the body) thins to two Ys; the crossing lies between the junctions
+// found from above and below.
+Vec2 chestJoint(const Raster& r, const InkPoints& ink, const InkPaths& paths, const std::vector<cv::Point>& hands,
+                cv::Point chestPx) {
+  Vec2 chest = r.toCanvas(chestPx);
+  std::vector<cv::Point> unused;
+  const cv::Point fromAbove = paths.meet(hands[0], hands[1], &unused);
+  if (std::hypot(fromAbove.x - chestPx.x, fromAbove.y - chestPx.y) < 8) chest = (chest + r.toCanvas(fromAbove)) * 0.5;
+  return penEndNear(ink, chest, 4 / r.scale);
+}
+}  // namespace
+
 StrokeLabelling labelStrokes(const Figure& drawing, const Figure* template_) {
   StrokeLabelling out;
   if (drawing.strokes.empty()) {
@@ -495,24 +519,9 @@ StrokeLabelling labelStrokes(const Figure& drawing, const Figure* template_) {
   const double neckAt = torsoRead.neckAt, templNeck = tl(J::root, J::spine) + tl(J::spine, J::neck);
   // Template lengths, scaled by the root-to-neck lengths.
   const double k = neckAt / std::max(templNeck, 1e-9);
-  // Junctions: the thinning moves a Y's centre into its stem; the strokes' own end there is the joint.
-  auto penEndNear = [&](Vec2 p, double within, bool corners = false) {
-    const Vec2 from = p;
-    for (const auto* set : {&ink.ends, corners ? &ink.corners : &ink.ends})
-      for (const Vec2& e : *set)
-        if (length(e - from) < within) within = length(e - from), p = e;
-    return p;
-  };
   // (Legs drawn as one caret: its apex, above where the thinned legs part.)
-  const Vec2 root = penEndNear(r.toCanvas(rootPx), 8 / r.scale, true);
-  // An X (arms across the body) thins to two Ys; the crossing lies between the junctions found from above and below.
-  Vec2 chest = r.toCanvas(chestPx);
-  {
-    std::vector<cv::Point> unused;
-    const cv::Point fromAbove = paths.meet(hands[0], hands[1], &unused);
-    if (std::hypot(fromAbove.x - chestPx.x, fromAbove.y - chestPx.y) < 8) chest = (chest + r.toCanvas(fromAbove)) * 0.5;
-    chest = penEndNear(chest, 4 / r.scale);
-  }
+  const Vec2 root = penEndNear(ink, r.toCanvas(rootPx), 8 / r.scale, true);
+  const Vec2 chest = chestJoint(r, ink, paths, hands, chestPx);
   out.joints[int(J::root)] = root;
   out.joints[int(J::neck)] = along(torso, neckAt);
   out.joints[int(J::head)] = head.centre ? *head.centre : along(torso, neckAt + tl(J::neck, J::head) * k);
