@@ -3,37 +3,12 @@
 #include <cmath>
 #include <nlohmann/json.hpp>
 
+#include "sketch/json_fields.h"
+
 namespace ms {
 
 namespace {
-using Json = nlohmann::json;
-
-struct ParseError {
-  std::string field, message;
-};
-
-const Json& member(const Json& o, const char* key, const std::string& field) {
-  auto it = o.find(key);
-  if (it == o.end()) throw ParseError{field + "." + key, "missing"};
-  return *it;
-}
-double number(const Json& v, const std::string& field) {
-  if (!v.is_number() || !std::isfinite(v.get<double>())) throw ParseError{field, "expected a finite number"};
-  return v.get<double>();
-}
-int integer(const Json& v, const std::string& field, long long lo, long long hi) {
-  if (!v.is_number_integer()) throw ParseError{field, "expected an integer"};
-  const auto x = v.get<long long>();
-  if (x < lo || x > hi)
-    throw ParseError{field, "expected an integer in " + std::to_string(lo) + ".." + std::to_string(hi)};
-  return int(x);
-}
-const Json& array(const Json& v, const std::string& field, size_t size) {
-  if (!v.is_array()) throw ParseError{field, "expected an array"};
-  if (size != size_t(-1) && v.size() != size)
-    throw ParseError{field, "expected " + std::to_string(size) + " values, found " + std::to_string(v.size())};
-  return v;
-}
+using namespace sketch_json;
 
 SavedKeys readSavedKeys(const Json& j) {
   const std::string f = "keys";
@@ -98,17 +73,7 @@ std::string extrasWithSavedKeys(const std::string& extras, const SavedKeys* k) {
 }
 
 std::optional<Expected<SavedKeys>> takeSavedKeys(std::string& extras, const std::string& fileName) {
-  if (extras.empty()) return std::nullopt;
-  Json e = Json::parse(extras, nullptr, false);
-  if (!e.is_object() || !e.contains("keys")) return std::nullopt;
-  Json j = std::move(e["keys"]);
-  e.erase("keys");
-  extras = e.empty() ? std::string() : e.dump();
-  try {
-    return Expected<SavedKeys>(readSavedKeys(j));
-  } catch (const ParseError& p) {
-    return Expected<SavedKeys>(Error{fileName, 0, p.field, p.message});
-  }
+  return sketch_json::takeBlock<SavedKeys>(extras, "keys", fileName, readSavedKeys);
 }
 
 }  // namespace ms

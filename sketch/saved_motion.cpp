@@ -4,15 +4,14 @@
 #include <cstdio>
 #include <nlohmann/json.hpp>
 
+#include "sketch/json_fields.h"
+
 namespace ms {
 
 namespace {
 
-using Json = nlohmann::json;
+using namespace sketch_json;
 
-struct ParseError {
-  std::string field, message;
-};
 
 std::string hex(std::uint64_t v) {
   char buf[17];
@@ -26,24 +25,6 @@ Json cameraJson(const SavedCamera& c) {
           {"offset", {c.offset.x, c.offset.y}}};
 }
 
-const Json& member(const Json& o, const char* key, const std::string& field) {
-  auto it = o.find(key);
-  if (it == o.end()) throw ParseError{field + "." + key, "missing"};
-  return *it;
-}
-
-double number(const Json& v, const std::string& field) {
-  if (!v.is_number() || !std::isfinite(v.get<double>())) throw ParseError{field, "expected a finite number"};
-  return v.get<double>();
-}
-
-int integer(const Json& v, const std::string& field, int lo, int hi) {
-  if (!v.is_number_integer()) throw ParseError{field, "expected an integer"};
-  const auto x = v.get<long long>();
-  if (x < lo || x > hi) throw ParseError{field, "expected an integer in " + std::to_string(lo) + ".." + std::to_string(hi)};
-  return int(x);
-}
-
 std::uint64_t hexNumber(const Json& v, const std::string& field) {
   if (!v.is_string()) throw ParseError{field, "expected a hexadecimal string"};
   const std::string& s = v.get_ref<const std::string&>();
@@ -55,13 +36,6 @@ std::uint64_t hexNumber(const Json& v, const std::string& field) {
     x = x * 16 + std::uint64_t(d);
   }
   return x;
-}
-
-const Json& array(const Json& v, const std::string& field, size_t size) {
-  if (!v.is_array()) throw ParseError{field, "expected an array"};
-  if (size != size_t(-1) && v.size() != size)
-    throw ParseError{field, "expected " + std::to_string(size) + " values, found " + std::to_string(v.size())};
-  return v;
 }
 
 // A unit quaternion as written (within rounding), else an error.
@@ -193,17 +167,7 @@ std::string extrasWithSavedMotion(const std::string& extras, const SavedMotion* 
 }
 
 std::optional<Expected<SavedMotion>> takeSavedMotion(std::string& extras, const std::string& fileName) {
-  if (extras.empty()) return std::nullopt;
-  Json e = Json::parse(extras, nullptr, false);
-  if (!e.is_object() || !e.contains("motion")) return std::nullopt;
-  Json j = std::move(e["motion"]);
-  e.erase("motion");
-  extras = e.empty() ? std::string() : e.dump();
-  try {
-    return Expected<SavedMotion>(readSavedMotion(j));
-  } catch (const ParseError& p) {
-    return Expected<SavedMotion>(Error{fileName, 0, p.field, p.message});
-  }
+  return sketch_json::takeBlock<SavedMotion>(extras, "motion", fileName, readSavedMotion);
 }
 
 }  // namespace ms
