@@ -18,10 +18,10 @@
 // joints (both lengths short) cost nothing; p(r) ~ r^-w for r > 1:
 //   cost = w * max(0, ln r)   (a line drawn shorter than the path is free).
 //
-// Travel (which joints move): an artist draws lines on the joints that move
-// most. A joint among the root, wrists and ankles that has no line but whose
-// projected path is much longer than the shortest drawn line speaks against
-// the segment: with r = (path + floor) / (shortest drawn + floor),
+// Travel (which joints move): an artist draws lines on the joints that move.
+// A joint among the root, wrists and ankles that has no line but whose
+// projected path is much longer than the longest drawn line speaks against
+// the segment: with r = (path + floor) / (longest drawn + floor),
 //   cost = w * max(0, ln r - ln margin).
 // The same for a drawn line whose joint's path is much longer than it
 // (the reverse of the speed cost): w * max(0, ln((path + F) / (drawn + F)) - ln margin).
@@ -36,7 +36,7 @@ double durationPriorCost(double seconds, double weight, double priorSeconds);
 // (canvas pixels); floorPx > 0.
 double lineSpeedCost(double drawnPx, double pathPx, double floorPx, double weight);
 
-// referencePx: the shortest drawn line (unlined joint) or the line itself;
+// referencePx: the longest drawn line (unlined joint) or the line itself;
 // pathPx: the joint's projected path; margin >= 1 (a ratio).
 double travelOverrunCost(double referencePx, double pathPx, double floorPx, double margin, double weight);
 

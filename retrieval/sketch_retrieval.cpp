@@ -715,15 +715,15 @@ class ImprovedSearch {
                                    o_.travelMargin, o_.lineOverrunWeight);
     }
     if (o_.unlinedTravelWeight != 0 && !s.lines.empty()) {
-      double shortest = std::numeric_limits<double>::infinity();
-      for (const auto& line : drawnLines) shortest = std::min(shortest, pathLength(line));
+      double longest = 0;
+      for (const auto& line : drawnLines) longest = std::max(longest, pathLength(line));
       for (SketchJoint j : {SketchJoint::root, SketchJoint::l_wrist, SketchJoint::r_wrist, SketchJoint::l_ankle,
                             SketchJoint::r_ankle}) {
         bool lined = false;
         for (const auto& line : s.lines) lined |= line.joint == int(j);
         if (lined) continue;
         const double travel = pathLength(projectedPath(st_, int(j), p.gi, p.gc, cam, 2));
-        p.prior += travelOverrunCost(shortest, travel, o_.speedFloor * s.figureHeight, o_.travelMargin,
+        p.prior += travelOverrunCost(longest, travel, o_.speedFloor * s.figureHeight, o_.travelMargin,
                                      o_.unlinedTravelWeight);
       }
     }

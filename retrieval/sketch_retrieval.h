@@ -39,7 +39,7 @@
 //                 + speedWeight * sum over lines of max(0, ln((drawn + F) / (path + F)))
 //               + the travel costs (segment_prior.h, which joints move):
 //                 unlinedTravelWeight * per unlined root / wrist / ankle
-//                 max(0, ln((path + F) / (shortest line + F)) - ln travelMargin)
+//                 max(0, ln((path + F) / (longest line + F)) - ln travelMargin)
 //                 + lineOverrunWeight * per line max(0, ln((path + F) / (drawn + F)) - ln travelMargin)
 //               (D the segment's duration; drawn / path the line's and its
 //               joint's projected path's lengths, F = speedFloor * figure
@@ -127,7 +127,7 @@ struct RetrievalOptions {
   double speedWeight = 5;
   double speedFloor = 0.05;
   // Which joints move (segment_prior.h, travel): an unlined root, wrist or
-  // ankle travelling more than travelMargin times the shortest drawn line,
+  // ankle travelling more than travelMargin times the longest drawn line,
   // and a drawn line's joint travelling more than that times the line; nats. 0 = off.
   double unlinedTravelWeight = 40;
   double lineOverrunWeight = 40;
