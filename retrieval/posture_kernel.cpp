@@ -5,19 +5,8 @@
 #include <cstring>
 #include <numbers>
 
-#include "motion/joint_roles.h"
 
 namespace ms {
-
-PostureTarget postureTarget(const PostureFeatures& s, const PostureWeights& w) {
-  PostureTarget t;
-  for (int i = 0; i < 15; ++i) {
-    t.angle[i] = float(s.angle[i]), t.ratio[i] = float(s.ratio[i]);
-    t.relX[i] = float(s.relative[i].x), t.relY[i] = float(s.relative[i].y);
-  }
-  t.w1 = float(w.boneAngle), t.w2 = float(w.lengthRatio), t.w3 = float(w.position);
-  return t;
-}
 
 ViewRows viewRows(Quat q) {
   Mat3 m = toMatrix(q);
@@ -64,59 +53,6 @@ typedef float v4 __attribute__((vector_size(16)));
 constexpr int kBlock = 64;
 constexpr int kLanes = 8;
 
-struct BoneIndex {
-  int parent[15], child[15];
-  BoneIndex() {
-    const auto& b = sketchBones();
-    for (int i = 0; i < 15; ++i) parent[i] = int(b[i].first), child[i] = int(b[i].second);
-  }
-};
-const BoneIndex& boneIndex() {
-  static const BoneIndex b;
-  return b;
-}
-
-__attribute__((target_clones("avx2", "default"))) void runBlock(const std::int16_t* const* rows, int count,
-                                                                 float quantum, const float* invLen,
-                                                                 const ViewRows& view, const PostureTarget& t,
-                                                                 const BoneIndex& bones, float* out) {
-  const v8 ax = splat(view.x[0] * quantum), bx = splat(view.x[1] * quantum), cx = splat(view.x[2] * quantum);
-  const v8 ay = splat(view.y[0] * quantum), by = splat(view.y[1] * quantum), cy = splat(view.y[2] * quantum);
-  const v8 w1 = splat(t.w1), w2 = splat(t.w2), w3 = splat(t.w3), pi = splat(kPi), twoPi = splat(2 * kPi);
-  for (int base = 0; base < count; base += kLanes) {
-    v8 px[kPostureJoints], py[kPostureJoints];
-    px[0] = py[0] = splat(0.f);
-    v8 minX = px[0], maxX = px[0], minY = px[0], maxY = px[0];
-    for (int j = 1; j < kPostureJoints; ++j) {
-      v8s X, Y, Z;  // rows are padded (kStorePadding): 8 values are always readable
-      std::memcpy(&X, rows[(j - 1) * 3] + base, sizeof X);
-      std::memcpy(&Y, rows[(j - 1) * 3 + 1] + base, sizeof Y);
-      std::memcpy(&Z, rows[(j - 1) * 3 + 2] + base, sizeof Z);
-      v8 x = __builtin_convertvector(X, v8), y = __builtin_convertvector(Y, v8), z = __builtin_convertvector(Z, v8);
-      v8 u = ax * x + bx * y + cx * z, v = ay * x + by * y + cy * z;
-      px[j] = u, py[j] = v;
-      minX = vmin(minX, u), maxX = vmax(maxX, u), minY = vmin(minY, v), maxY = vmax(maxY, v);
-    }
-    v8 acc = splat(0.f);
-    for (int b = 0; b < 15; ++b) {
-      const int p = bones.parent[b], c = bones.child[b];
-      v8 dx = px[c] - px[p], dy = py[c] - py[p];
-      v8 d = vabs(vatan2(dx, dy) - t.angle[b]);
-      d = vmin(d, twoPi - d);
-      v8 ratio = vsqrt(dx * dx + dy * dy) * invLen[b];
-      acc += w1 * d + w2 * vabs(ratio - t.ratio[b]);
-    }
-    v8 w = maxX - minX, h = maxY - minY, big = vmax(vmax(w, h), splat(1e-12f));
-    v8 iw = splat(1.f) / vmax(w, splat(0.1f) * big), ih = splat(1.f) / vmax(h, splat(0.1f) * big);
-    for (int j = 1; j < kPostureJoints; ++j) {
-      v8 ex = px[j] * iw - t.relX[j - 1], ey = py[j] * ih - t.relY[j - 1];
-      acc += w3 * vsqrt(ex * ex + ey * ey);
-    }
-    (void)pi;
-    const int n = std::min(kLanes, count - base);
-    for (int k = 0; k < n; ++k) out[base + k] = acc[k];
-  }
-}
 // One block of up to kBlock sampled frames, already gathered into `q`
 // (27 rows: x, y, z of the 9 non-root coarse joints), under every view:
 // per frame the minimum distance and the view giving it.
@@ -186,16 +122,5 @@ void coarseDistanceRun(const PostureStore& store, int begin, int end, int stride
 }
 
 float fastAtan2(float y, float x) { return atan2Inline(y, x); }
-
-void postureDistanceRun(const PostureStore& store, int begin, int end, const std::array<float, 15>& invLen,
-                        const ViewRows& view, const PostureTarget& target, float* out) {
-  const BoneIndex& bones = boneIndex();
-  const std::int16_t* rows[45];  // block starts; runBlock reads 8 frames at a time
-  for (int f = begin; f < end; f += kBlock) {
-    const int count = std::min(kBlock, end - f);
-    for (int r = 0; r < 45; ++r) rows[r] = store.canonical[r].data() + f;
-    runBlock(rows, count, store.quantum, invLen.data(), view, target, bones, out + (f - begin));
-  }
-}
 
 }  // namespace ms

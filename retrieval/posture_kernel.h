@@ -1,6 +1,6 @@
-// The projected-posture distance of posture_distance.h evaluated for a run
-// of store frames at once, in float, over the structure-of-arrays store
-// (the default method's inner loop; compiled for AVX2 where the CPU has it).
+// The default method's coarse prefilter over a run of store frames at once,
+// in float, over the structure-of-arrays store (compiled for AVX2 where the
+// CPU has it), and the float atan2 that posture_distance.h uses.
 #pragma once
 
 #include <array>
@@ -8,28 +8,15 @@
 #include <span>
 
 #include "motion/math.h"
-#include "retrieval/posture_distance.h"
 #include "retrieval/posture_store.h"
 
 namespace ms {
-
-// The sketched figure's features, flattened for the kernel.
-struct PostureTarget {
-  std::array<float, 15> angle{}, ratio{}, relX{}, relY{};
-  float w1 = 1, w2 = 1, w3 = 1;
-};
-PostureTarget postureTarget(const PostureFeatures& sketch, const PostureWeights& w);
 
 // First two rows of a canonical -> view rotation (the view's x and y).
 struct ViewRows {
   std::array<float, 3> x{}, y{};
 };
 ViewRows viewRows(Quat canonicalToView);
-
-// out[k] = Dist(projection of frame begin + k, sketch) for k < end - begin,
-// frames of one clip (its inverse bone lengths).
-void postureDistanceRun(const PostureStore& store, int begin, int end, const std::array<float, 15>& inverseBoneLengths,
-                        const ViewRows& view, const PostureTarget& target, float* out);
 
 // The joints of the coarse prefilter: root, head, elbows, wrists, knees,
 // ankles (the ones that tell postures apart; the torso joints add little).

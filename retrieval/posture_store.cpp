@@ -136,10 +136,7 @@ PostureStore buildPostureStore(std::span<const Clip> clips, const PostureStoreOp
       }
       for (int b = 0; b < 15; ++b) lengthSum[b] += length(p[int(bones[b].second)] - p[int(bones[b].first)]);
     }
-    for (int b = 0; b < 15; ++b) {
-      sc.boneLengths[b] = float(lengthSum[b] / cw.clip->frameCount);
-      sc.inverseBoneLengths[b] = sc.boneLengths[b] > 0 ? 1.f / sc.boneLengths[b] : 0.f;
-    }
+    for (int b = 0; b < 15; ++b) sc.boneLengths[b] = float(lengthSum[b] / cw.clip->frameCount);
     if (options.progressDone) options.progressDone->fetch_add(cw.clip->frameCount, std::memory_order_relaxed);
   };
   const int threads = std::max(1, options.threads);

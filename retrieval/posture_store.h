@@ -34,7 +34,6 @@ struct StoredClip {
   int frameCount = 0;
   double frameTime = 1.0 / 30;              // seconds
   std::array<float, 15> boneLengths{};       // 3D posture bone lengths, file units (mean over the clip)
-  std::array<float, 15> inverseBoneLengths{};
 };
 
 // Zero frames after the last one, so SIMD blocks may read past the end.

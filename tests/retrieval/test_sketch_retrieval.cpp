@@ -6,7 +6,6 @@
 
 #include "motion/forward_kinematics.h"
 #include "recon/sketch_view.h"
-#include "retrieval/posture_kernel.h"
 #include "retrieval/sketch_retrieval.h"
 #include "testsupport/synthetic_sketch.h"
 #include "tests/retrieval/shared_library.h"
@@ -105,33 +104,6 @@ TEST(SketchRetrieval, StoreIsCompact) {
   int g = st.clips[3].firstFrame + 17;
   for (int j = 0; j < kPostureJoints; ++j)
     EXPECT_LT(length(st.worldJoint(g, j) - p[test::sharedLibrary().roles.joint[j]]), 0.02) << j;
-}
-
-// The SIMD kernel computes the same Dist as the scalar reference.
-TEST(SketchRetrieval, KernelMatchesScalarDistance) {
-  MS_REQUIRE_SHARED_DATA();
-  const test::SharedLibrary& sh = test::sharedLibrary();
-  const PostureStore& st = sh.retriever().store();
-  std::mt19937 rng(3);
-  SketchDocument d = cleanSketch(sh, 5, 0, 40, 70, 2);
-  std::array<Vec2, kPostureJoints> fig;
-  for (int j = 0; j < kPostureJoints; ++j) fig[j] = canvasToView(d.initial.at(SketchJoint(j)));
-  std::array<double, 15> ref;
-  for (int b = 0; b < 15; ++b) ref[b] = 40;
-  PostureFeatures sk = postureFeatures(fig, ref);
-  PostureWeights w{1, 0.5, 2};
-  Quat view = rotationX(0.2) * rotationY(1.1);
-  const StoredClip& clip = st.clips[7];
-  std::vector<float> out(clip.frameCount);
-  postureDistanceRun(st, clip.firstFrame, clip.firstFrame + clip.frameCount, clip.inverseBoneLengths, viewRows(view),
-                     postureTarget(sk, w), out.data());
-  std::array<double, 15> len;
-  for (int b = 0; b < 15; ++b) len[b] = clip.boneLengths[b];
-  for (int k = 0; k < clip.frameCount; ++k) {
-    int g = clip.firstFrame + k;
-    double ref = postureDistance(postureFeatures(projectStoreFrame(st, g, view * conjugate(st.fromCanonical(g))), len), sk, w);
-    EXPECT_NEAR(out[k], ref, 1e-3 * std::max(1.0, ref)) << k;
-  }
 }
 
 // Noise-free sketches of library segments: the default method ranks the
