@@ -148,11 +148,13 @@ bool sameJoints(const Figure& a, const Figure& b) {
 
 Expected<RefineResult> refineEdit(const Clip& source, const JointRoles& roles, const SketchCamera& camera,
                                   const RefineOptions& options, const EditState* previous,
-                                  const SketchDocument& edited, const EditOptions& edit) {
-  if (!previous || !edit.keepLineTiming) return refineSegment(source, roles, edited, camera, options);
-  RefineOptions o = options;
-  o.keptLineTimes = carryLineTimes(previous->sketch, previous->result.lineTimes, edited, edit.timingEaseFrames);
-  auto r = refineSegment(source, roles, edited, camera, o);
+                                  const SketchDocument& edited, const EditOptions& edit,
+                                  const std::function<bool()>& cancelRequested) {
+  RefineCall call;
+  call.cancelRequested = cancelRequested;
+  if (!previous || !edit.keepLineTiming) return refineSegment(source, roles, edited, camera, options, call);
+  call.keptLineTimes = carryLineTimes(previous->sketch, previous->result.lineTimes, edited, edit.timingEaseFrames);
+  auto r = refineSegment(source, roles, edited, camera, options, call);
   const Clip& was = previous->result.clip;
   // The motion is kept only where the edit could leave it: the same lines
   // (one may have changed) and the same end figures (a moved joint changes
@@ -166,7 +168,7 @@ Expected<RefineResult> refineEdit(const Clip& source, const JointRoles& roles, c
   const int n = r->clip.frameCount;
   std::vector<double> take(n, 0.0);
   for (size_t i = 0; i < edited.trajectories.size(); ++i) {
-    const std::vector<double>* kept = i < o.keptLineTimes.size() ? &o.keptLineTimes[i].arc : nullptr;
+    const std::vector<double>* kept = i < call.keptLineTimes.size() ? &call.keptLineTimes[i].arc : nullptr;
     for (int f = 0; f < n; ++f)
       if (!kept || int(kept->size()) != n || !std::isfinite((*kept)[f])) take[f] = 1.0;
   }
@@ -242,7 +244,7 @@ Expected<RefineResult> refineEdit(const Clip& source, const JointRoles& roles, c
   }
   for (int f = 0; f < n; ++f) blendFrame(blended, f, w[f]);
   r->clip = std::move(blended);
-  r->metrics = measureRefinement(source, r->clip, roles, edited, r->camera, o);
+  r->metrics = measureRefinement(source, r->clip, roles, edited, r->camera, options, call.keptLineTimes);
   r->editWeights = std::move(w);
   return r;
 }

@@ -80,10 +80,12 @@ struct EditOptions {
 // shown before it, refined from the same source, camera and options (null:
 // a first refinement, refineSegment as it is). The result's metrics are the
 // cross-faded motion's; when the motion was kept, RefineResult::editWeights
-// says per frame how much of it changed.
+// says per frame how much of it changed. `cancelRequested`: as
+// RefineCall's.
 Expected<RefineResult> refineEdit(const Clip& source, const JointRoles& roles, const SketchCamera& camera,
                                   const RefineOptions& options, const EditState* previous,
-                                  const SketchDocument& edited, const EditOptions& edit = {});
+                                  const SketchDocument& edited, const EditOptions& edit = {},
+                                  const std::function<bool()>& cancelRequested = {});
 
 struct EditSession {
   Clip source;  // the retrieved segment, never modified

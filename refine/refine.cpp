@@ -269,15 +269,15 @@ RefineMetrics measureRefinement(const Clip& source, const Clip& refined, const J
 
 RefineMetrics measureRefinement(const Clip& source, const Clip& refined, const JointRoles& roles,
                                 const SketchDocument& sketch, const SketchCamera& camera,
-                                const RefineOptions& options) {
+                                const RefineOptions& options, const LineTimes& keptLineTimes) {
   const FootContactOptions& contactOptions = options.contacts;
   RefineMetrics m;
   m.initialErrorPx = figureErrorPx(refined, 0, roles, sketch.initial, camera);
   m.closingErrorPx = figureErrorPx(refined, refined.frameCount - 1, roles, sketch.closing, camera);
   m.trajectoryErrorPx =
-      trajectoryErrorPx(refined, source, roles, sketch, camera, options.lineTiming, options.keptLineTimes);
+      trajectoryErrorPx(refined, source, roles, sketch, camera, options.lineTiming, keptLineTimes);
   m.trajectoryArcFractionErrorPx =
-      trajectoryErrorPx(refined, source, roles, sketch, camera, {LineTiming::ArcFraction}, options.keptLineTimes);
+      trajectoryErrorPx(refined, source, roles, sketch, camera, {LineTiming::ArcFraction}, keptLineTimes);
   m.trajectoryNearestErrorPx = trajectoryNearestErrorPx(refined, roles, sketch, camera);
   m.jitter = jitter(refined);
   m.sourceJitter = jitter(source);
@@ -290,7 +290,7 @@ RefineMetrics measureRefinement(const Clip& source, const Clip& refined, const J
     std::vector<refine_detail::TrajectoryTarget> targets;
     for (size_t i = 0; i < sketch.trajectories.size(); ++i)
       if (const Trajectory& t = sketch.trajectories[i]; roles.has(t.joint) && t.points.size() >= 2)
-        targets.push_back(lineTarget(sketch, i, source, roles, camera, options.keptLineTimes));
+        targets.push_back(lineTarget(sketch, i, source, roles, camera, keptLineTimes));
     auto matched = refine_detail::matchTargets(source, roles, targets, camera, options.lineTiming);
     kept = refine_detail::resolveFootIntent(contacts, source, roles, targets, matched, camera, options).contacts;
   }
@@ -309,7 +309,7 @@ struct DrawnLines {
   std::vector<bool> backward;
 };
 Expected<DrawnLines> drawnLines(const SketchDocument& sketch, const Clip& source, const JointRoles& roles,
-                                const SketchCamera& camera, const RefineOptions& o) {
+                                const SketchCamera& camera, const LineTimes& kept) {
   DrawnLines lines;
   const Skeleton& s = *source.skeleton;
   for (size_t i = 0; i < sketch.trajectories.size(); ++i) {
@@ -322,7 +322,7 @@ Expected<DrawnLines> drawnLines(const SketchDocument& sketch, const Clip& source
       return Error{"", 0, field + ".joint", "joint is not below the root joint"};
     if (t.points.size() < 2) return Error{"", 0, field + ".points", "needs at least 2 points"};
     bool backward = false;
-    lines.targets.push_back(lineTarget(sketch, i, source, roles, camera, o.keptLineTimes, &backward));
+    lines.targets.push_back(lineTarget(sketch, i, source, roles, camera, kept, &backward));
     lines.backward.push_back(backward);
   }
   return lines;
@@ -380,7 +380,7 @@ EndPostures adjustEndPostures(const Clip& source, const Clip& segment, const Joi
 // The trajectory solve of options.method on r.clip (the blended motion).
 void solveLines(RefineResult& r, const Clip& source, const JointRoles& roles,
                 const std::vector<refine_detail::TrajectoryTarget>& targets, const FootContacts& sourceContacts,
-                const SketchCamera& camera, const RefineOptions& o) {
+                const SketchCamera& camera, const RefineOptions& o, const std::function<bool()>& cancelRequested) {
   if (targets.empty() && !o.plantFeet) return;
   if (o.method == RefineMethod::PaperPerFrame) {
     r.trajectorySolve.iterations = refine_detail::solvePerFrame(r.clip, source, roles, targets, camera, o);
@@ -388,18 +388,20 @@ void solveLines(RefineResult& r, const Clip& source, const JointRoles& roles,
     r.trajectorySolve.iterations =
         refine_detail::solveContinuity(r.clip, source, roles, targets, sourceContacts, camera, o);
   } else {
-    r.trajectorySolve = refine_detail::solveContinuitySpline(r.clip, source, roles, targets, sourceContacts, camera, o);
+    r.trajectorySolve = refine_detail::solveContinuitySpline(r.clip, source, roles, targets, sourceContacts, camera, o,
+                                                             cancelRequested);
   }
 }
 
 // r.metrics, with the lines as read (`read`, or the sketch's own) and the
 // figures' agreement.
 void measureResult(RefineResult& r, const Clip& source, const JointRoles& roles, const SketchDocument& sketch,
-                   const SketchDocument& read, const DrawingImprecision& imprecision, const RefineOptions& o) {
-  r.metrics = measureRefinement(source, r.clip, roles, sketch, r.camera, o);
+                   const SketchDocument& read, const DrawingImprecision& imprecision, const RefineOptions& o,
+                   const LineTimes& kept) {
+  r.metrics = measureRefinement(source, r.clip, roles, sketch, r.camera, o, kept);
   if (!read.trajectories.empty())
     r.metrics.readTrajectoryErrorPx =
-        trajectoryErrorPx(r.clip, source, roles, read, r.camera, o.lineTiming, o.keptLineTimes);
+        trajectoryErrorPx(r.clip, source, roles, read, r.camera, o.lineTiming, kept);
   else
     r.metrics.readTrajectoryErrorPx = r.metrics.trajectoryErrorPx;
   r.metrics.initialAgreement = figureAgreement(r.clip, 0, roles, sketch.initial, sketch.tpose, r.camera, imprecision);
@@ -411,8 +413,9 @@ void measureResult(RefineResult& r, const Clip& source, const JointRoles& roles,
 bool isRefineCancelled(const Error& e) { return e.field == "cancel"; }
 
 Expected<RefineResult> refineSegment(const Clip& source, const JointRoles& roles, const SketchDocument& sketch,
-                                     const SketchCamera& givenCamera, const RefineOptions& options) {
-  const auto cancelled = [&] { return options.cancelRequested && options.cancelRequested(); };
+                                     const SketchCamera& givenCamera, const RefineOptions& options,
+                                     const RefineCall& call) {
+  const auto cancelled = [&] { return call.cancelRequested && call.cancelRequested(); };
   const Error cancelledError{"", 0, "cancel", "the refinement was cancelled"};
   // The lines' timings are asked for several times in one refinement.
   LineTimingMemo ownMemo;
@@ -442,7 +445,7 @@ Expected<RefineResult> refineSegment(const Clip& source, const JointRoles& roles
   const DrawingRead drawn = readDrawing(source, roles, sketch, givenCamera, o);
   const bool byProportions = drawn.reading == FigureReading::Proportions;
   const SketchCamera& camera = drawn.camera;
-  auto lines = drawnLines(sketch, source, roles, camera, o);
+  auto lines = drawnLines(sketch, source, roles, camera, call.keptLineTimes);
   if (!lines) return lines.error();
   std::vector<refine_detail::TrajectoryTarget>& targets = lines->targets;
 
@@ -461,20 +464,20 @@ Expected<RefineResult> refineSegment(const Clip& source, const JointRoles& roles
     read = linesReadOnTheBody(sketch, e.ends, roles, camera, lines->backward);
     targets.clear();
     for (size_t i = 0; i < read.trajectories.size(); ++i)
-      targets.push_back(lineTarget(read, i, source, roles, camera, o.keptLineTimes));
+      targets.push_back(lineTarget(read, i, source, roles, camera, call.keptLineTimes));
   }
   auto t1 = Clock::now();
   const int last = segment.frameCount - 1;
   r.clip = blendToEndPoses(segment, keyPoseAt(e.ends, 0), keyPoseAt(e.ends, last), o.blendSpace, &roles);
   auto t2 = Clock::now();
   if (cancelled()) return cancelledError;
-  solveLines(r, source, roles, targets, sourceContacts, camera, o);
+  solveLines(r, source, roles, targets, sourceContacts, camera, o, call.cancelRequested);
   if (cancelled()) return cancelledError;  // (the spline solve stops early when asked)
   r.iterations += r.trajectorySolve.iterations;
   if (byProportions && o.plantFeet) liftAboveFloor(r.clip, e.drawing.floorHeight, 0.5, roles[SketchJoint::root]);
   auto t3 = Clock::now();
   r.timing = {ms(t0, t3), ms(t0, t1), ms(t1, t2), ms(t2, t3)};
-  measureResult(r, source, roles, sketch, read, e.drawing.imprecision, o);
+  measureResult(r, source, roles, sketch, read, e.drawing.imprecision, o, call.keptLineTimes);
   // Where each frame was along each line (what an edit keeps; remembered
   // from the solve's own timing, line_timing.cpp).
   for (size_t i = 0; i < targets.size(); ++i)

@@ -24,49 +24,17 @@
 //          per-frame positional IK the paper shows flickering (its Figure 8 B),
 //          kept as the baseline.
 //
-// Foot policy (Continuity and ContinuityFrames, `plantFeet`): a foot joint
-// (ankle, toe) planted in the source (refine/foot_contact.h) is held still
-// for each contact run: its world position over the run's frames equals one
-// plant position. With `movablePlants` (default) that plant position is one
-// free 3D unknown per run, pulled loosely toward the source's plant across
-// the floor (weights.plantPriorHorizontal) and firmly in height
-// (weights.plantPriorVertical): a drawn ankle or toe line that contradicts
-// the planted foot moves where the foot stands, never makes it slide. A run
-// that includes frame 0 or n-1 keeps that end frame's position (the end
-// poses are fixed by posture adjustment); one that includes both moves
-// smoothly from the first's position to the last's (detail/trajectory_solve.h,
-// runPlantAt). A run over the whole segment whose
-// two adjusted end poses put the foot more than `endPlantGapCm` apart (the
-// end figures ask the foot to be elsewhere at the end, e.g. a sketch that
-// ends a lunge away) cannot be one plant: it is split into a plant at each
-// end with the middle third released, where the foot steps
-// (detail/foot_intent.h, releaseContradictedPlants). With
-// `movablePlants = false` every plant is pinned to the source's position
-// (the plant wins over the line).
-//
-// Intent of a foot with a drawn line (`drawnFeetOverridePlants`, default;
-// refine/detail/foot_intent.h): a foot has a line when a trajectory is drawn
-// on its ankle or toe. Each of its source contact runs stays a plant only
-// where that line is itself still over the run, up to the pen's own wobble
-// (`drawnFootStillness`): with FootStillnessRule::LineNoise (default) the
-// line's pen noise sigma (px, detail/line_noise.h: how far its points stray
-// from a local straight fit) is measured once, and over the run the matched
-// drawn points less the source's projected path of that joint (what the line
-// asks beyond the source's own small roll and slide in contact) have a
-// travel (the displacement of their straight-line fit in time, first to last
-// frame) and a spread (farthest point from their mean) that must
-// both stay within drawnFootFloorCm (times the camera's px per cm) +
-// drawnFootNoiseFactor x sigma: a clean line that drifts steadily, even by a
-// centimetre, drops the plant; a hand's wobble of a few px in place keeps it.
-// FootStillnessRule::ConstantCm is the previous rule: every matched point
-// within `drawnFootStationaryCm` of the run's mean. Under both, a line on the
-// foot's other joint (ankle line, toe run) gets half the ankle-to-toe length
-// of slack, as the foot may pivot on a planted toe. Where the artist drew the
-// foot moving, the run is dropped and the foot follows the line (the edit,
-// not skating). During a
-// kept run, the line on that joint is matched to one target, its drawn
-// points' mean over the run, so the plant meets one drawn point instead of a
-// drifting one. Feet without a line keep all their plants. Metrics:
+// Foot policy (Continuity and ContinuityFrames, `plantFeet`; how and why in
+// docs/refine.md): a foot joint (ankle, toe) planted in the source
+// (refine/foot_contact.h) is held still over each contact run at one plant
+// position, a free 3D unknown per run with `movablePlants` (pulled toward the
+// source's plant by weights.plantPriorHorizontal / plantPriorVertical), else
+// the source's. A run touching frame 0 or n-1 keeps that end frame's
+// position; a whole-segment run whose adjusted end poses put the foot more
+// than `endPlantGapCm` apart is split, its middle third released
+// (detail/foot_intent.h). With `drawnFeetOverridePlants`, a foot with a line
+// on its ankle or toe keeps a run only where that line is still over it
+// (`drawnFootStillness`); elsewhere the foot follows the line. Metrics:
 // footSkateCm counts every source contact, keptPlantSkateCm only the kept ones.
 //
 // Units: canvas pixels (x right, y down) in 2D, the clip's file units (cm for
@@ -74,15 +42,11 @@
 // the root translation change: bone lengths are those of the source.
 //
 // Joint limits: every rotation may move, per axis of its local rotation
-// vector, at most `jointLimitDegrees` away from the source pose in the end
-// posture adjustment and at most that again away from the blended motion in
-// trajectory refinement (box bounds in posture adjustment and the per-frame
-// baseline; a penalty beyond the limit plus a final clamp in the all-frames
-// solve, where bounds would cost a projected line search per step). The source pose is a captured
-// human pose, so the edit stays in a cone around one that is feasible. In the end posture
-// adjustment only, an axis the figure presses on its bound while the figure is still unreached
-// gets more room, up to PostureOptions::adaptiveLimitMaxDegrees (refine/posture.h): a source
-// elbow bent 90 degrees can straighten to a drawn straight arm; joints not pressed keep the box.
+// vector, at most `jointLimitDegrees` from the source pose in the end posture
+// adjustment and at most that again from the blended motion in trajectory
+// refinement (box bounds; a penalty plus a final clamp in the all-frames
+// solve). Posture adjustment may widen an axis the figure presses on, up to
+// PostureOptions::adaptiveLimitMaxDegrees (refine/posture.h).
 #pragma once
 
 #include <functional>
@@ -133,26 +97,13 @@ struct RefineOptions {
   RefineMethod method = RefineMethod::Continuity;
   PostureOptions posture;
   // How the end changes are blended through the segment (refine/blend.h),
-  // every method. Character (default) against Local (the previous blend),
-  // bench_refine_heldout --cases 80, seeds 202/303/404 (240 cases): the end
-  // changes blended alone raise the source's jitter by 2.5% against 14.8% on
-  // average (--joint-jitter 1); refined, jitter 1.15x against 1.22x the
-  // source's (mean), lines 1.85 against 2.04 px, foot skate 0.13 against
-  // 0.16 cm (source 0.11); within all four bars of issue 5, 0.68 against 0.65
-  // of cases (seeds 505/606/707: 0.72 against 0.68; with hand noise, 0.69
-  // against 0.57).
+  // every method; Local is the previous blend (docs/refine.md compares them).
   BlendSpace blendSpace = BlendSpace::Character;
   // The retrieved segment is cleaned up by a low-pass filter before every
   // method (motion/clip_ops.h, lowPassClip: a Gaussian falling to 1/sqrt(2)
-  // at this frequency), Hz; 0 = the capture as it is (the paper). 6 Hz is
-  // in the range captured marker data is cleaned up at; over the 174 library
-  // clips it moves the joints 0.18 cm RMS and lowers their jitter to 0.67 of
-  // the capture's. bench_refine_heldout --cases 80, 240 cases per set, 6 Hz
-  // against 0: within all four bars of issue 5, 0.81 against 0.69 (seeds
-  // 202/303/404), 0.83 against 0.72 (505/606/707), 0.80 against 0.69 (hand
-  // noise); jitter 0.81x against 1.13x the source's (mean). Foot contacts,
-  // the lines' timing and the metrics are the capture's as given
-  // (refineSegment).
+  // at this frequency), Hz; 0 = the capture as it is (the paper). Foot
+  // contacts, the lines' timing and the metrics are the capture's as given
+  // (docs/refine.md, "cleanup").
   double sourceLowPassHz = 6.0;
   TrajectoryWeights weights;
   double jointLimitDegrees = 60;  // per-axis bound of a rotation delta (see above)
@@ -169,10 +120,7 @@ struct RefineOptions {
   double drawnFootStationaryCm = 4.0;   // ConstantCm: every matched point within this (cm at the sketch's
                                         // scale) of the run's mean (the previous rule)
   double drawnFootNoiseFactor = 4.0;    // LineNoise: the run's drawn travel and spread within
-  double drawnFootFloorCm = 1.0;        // floor (cm at the sketch's scale) + factor x the line's pen noise (px).
-                                        // Measured on the tests' kick (feet drawn where the source's stand,
-                                        // 10 wobble seeds): a 0.5 cm floor drops plants on 9/10 seeds of a
-                                        // 3 px wobble, 0.75 cm on 6/10; 1 cm on none (1 of 10 at 8 px)
+  double drawnFootFloorCm = 1.0;        // floor (cm at the sketch's scale) + factor x the line's pen noise (px)
   double endPlantGapCm = 2.0;  // a plant over the whole segment whose adjusted end poses put the foot
                                // farther apart than this (cm) is split, its middle third released
                                // (detail/foot_intent.h, releaseContradictedPlants); <= 0 never splits
@@ -184,12 +132,10 @@ struct RefineOptions {
                                      // the density is 1 + this * the residual speed over its mean)
   double splineLineTolerancePx = 5;  // Continuity: a line left farther than this (RMS, px) from the drawing
   int splineLineRounds = 2;          // gets twice the weight and the solve goes on, at most this many rounds
-                                     // (0 = the weights as set; detail/spline_solve.cpp). 4 px instead of 5
-                                     // raised lines already within 5 px and their jitter (walk 2.06 -> 2.15x)
+                                     // (0 = the weights as set; detail/spline_solve.cpp)
   LineTimingOptions lineTiming;   // every method: which drawn point each frame is pulled to (refine/line_timing.h)
   int splineMaxIterations = 25;   // Continuity: Levenberg-Marquardt iterations (most cases stop earlier, by tolerance)
   double splineTolerance = 5e-3;  // Continuity: stop when a step lowers the cost by less than this fraction
-                                  // (2e-3 before splineStepLength; with it, 5e-3 kept the held-out shares)
   bool splineStepLength = true;  // Continuity: shorten a step that overshoots to the least of the cost's
                                  // parabola along it (false = full steps, the previous solve)
   bool splineReferenceSolver = false;  // Continuity: the previous linear algebra and autodiff Jacobians
@@ -202,6 +148,10 @@ struct RefineOptions {
   // figure. The camera used is RefineResult::camera. Only for
   // FigureReading::Positions: read in proportions, the scale is the T-pose's.
   bool growCameraToReach = true;
+};
+
+// What one refinement is handed besides its settings.
+struct RefineCall {
   // Editing (refine/redraw.h): per sketch trajectory, where each frame was
   // along the line in an earlier refinement (refine/line_timing.h LineTime;
   // empty or a wrong length: timed afresh). The solve and the metrics use it.
@@ -287,17 +237,19 @@ struct RefineResult {
 // Trajectory lines are taken to span the whole segment (first point near
 // frame 0's joint); see refine/trajectory.h for the correspondence.
 Expected<RefineResult> refineSegment(const Clip& segment, const JointRoles& roles, const SketchDocument& sketch,
-                                     const SketchCamera& camera, const RefineOptions& options = {});
+                                     const SketchCamera& camera, const RefineOptions& options = {},
+                                     const RefineCall& call = {});
 
 // The metrics of any motion against a sketch (refined is compared with source
 // for jitter, skating and bone lengths).
 RefineMetrics measureRefinement(const Clip& source, const Clip& refined, const JointRoles& roles,
                                 const SketchDocument& sketch, const SketchCamera& camera,
                                 const FootContactOptions& contacts = {});
-// The same with the contact options and foot policy of `options` (as
-// refineSegment measures its result).
+// The same with the contact options and foot policy of `options` and the
+// lines' kept timing (RefineCall::keptLineTimes), as refineSegment measures
+// its result.
 RefineMetrics measureRefinement(const Clip& source, const Clip& refined, const JointRoles& roles,
                                 const SketchDocument& sketch, const SketchCamera& camera,
-                                const RefineOptions& options);
+                                const RefineOptions& options, const LineTimes& keptLineTimes = {});
 
 }  // namespace ms

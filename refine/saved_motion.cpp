@@ -72,9 +72,9 @@ Expected<RefineResult> restoreSavedMotion(const SavedMotion& m, const Clip& sour
     for (size_t k = 0; k < pj.size(); ++k) r.clip.translation(f, pj[k]) = m.positions[f * pj.size() + k];
   r.camera = sketchCameraOf(m.refinedCamera);
   for (const SavedLineTime& t : m.lineTimes) r.lineTimes.push_back({t.arc, t.fromLast});
-  RefineOptions o = options;
-  o.keptLineTimes = r.lineTimes;  // measured along the timing it was shown with
-  r.metrics = measureRefinement(source, r.clip, roles, m.refinedFor ? *m.refinedFor : sketch, r.camera, o);
+  // Measured along the timing it was shown with.
+  r.metrics = measureRefinement(source, r.clip, roles, m.refinedFor ? *m.refinedFor : sketch, r.camera, options,
+                                r.lineTimes);
   return r;
 }
 

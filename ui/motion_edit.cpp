@@ -108,9 +108,10 @@ void startJob(MotionEditor& e, const SketchDocument& doc, std::uint64_t key) {
                           options = e.session.options, edit = e.session.edit, previous = std::move(previous),
                           memo = e.session.timingMemo]() mutable {
     options.lineTiming.memo = memo.get();  // the lines' timings, remembered across edits
-    options.cancelRequested = [job = job.get()] { return job->cancel.load(std::memory_order_relaxed); };
+    const auto cancelled = [job = job.get()] { return job->cancel.load(std::memory_order_relaxed); };
     auto t0 = std::chrono::steady_clock::now();
-    job->result = refineEdit(source, roles, camera, options, previous ? &*previous : nullptr, job->doc, edit);
+    job->result =
+        refineEdit(source, roles, camera, options, previous ? &*previous : nullptr, job->doc, edit, cancelled);
     job->endedAt = std::chrono::steady_clock::now();
     job->wallMs = std::chrono::duration<double, std::milli>(job->endedAt - t0).count();
     job->done.store(true, std::memory_order_release);
@@ -227,7 +228,7 @@ void dropAppliedMotion(AppState& s) {
   if (!s.motionEditor) return;
   // A running worker finishes on its own copies; joining it here would block,
   // so the editor is kept aside until its job is done.
-  // Its answer would be dropped: the refinement is asked to stop (RefineOptions::cancelRequested).
+  // Its answer would be dropped: the refinement is asked to stop (RefineCall::cancelRequested).
   if (s.motionEditor->job) {
     s.motionEditor->job->cancelledAt = std::chrono::steady_clock::now();
     s.motionEditor->job->cancel.store(true, std::memory_order_relaxed);

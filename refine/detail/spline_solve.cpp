@@ -642,12 +642,12 @@ bool shortenStep(SplineProblem& p, const Eigen::VectorXd& x, double cost, const 
 // Levenberg-Marquardt on the normal equations from x (p.H and p.g evaluated
 // at x, cost the cost there), on until converged or out of iterations;
 // Nielsen's damping update on the gain ratio. True when stopped by
-// RefineOptions::cancelRequested.
+// `cancelRequested` (RefineCall).
 bool levenbergMarquardt(SplineProblem& p, StepSolver& solver, Eigen::VectorXd& x, double& cost, const RefineOptions& o,
-                        TrajectorySolveReport& report) {
+                        const std::function<bool()>& cancelRequested, TrajectorySolveReport& report) {
   double lambda = 1e-4, nu = 2;
   for (int it = 0; it < o.splineMaxIterations; ++it) {
-    if (o.cancelRequested && o.cancelRequested()) return true;  // refineSegment reports it
+    if (cancelRequested && cancelRequested()) return true;  // refineSegment reports it
     ++report.iterations;
     bool accepted = false;
     for (int attempt = 0; attempt < 8 && !accepted; ++attempt) {
@@ -695,7 +695,8 @@ bool levenbergMarquardt(SplineProblem& p, StepSolver& solver, Eigen::VectorXd& x
 
 TrajectorySolveReport solveContinuitySpline(Clip& clip, const Clip& timing, const JointRoles& roles,
                                             const std::vector<TrajectoryTarget>& targets, const FootContacts& contacts,
-                                            const SketchCamera& camera, const RefineOptions& o) {
+                                            const SketchCamera& camera, const RefineOptions& o,
+                                            const std::function<bool()>& cancelRequested) {
   TrajectorySolveReport report;
   if (clip.frameCount < 3) return report;
   const auto tStart = Clock::now();
@@ -705,7 +706,7 @@ TrajectorySolveReport solveContinuitySpline(Clip& clip, const Clip& timing, cons
   auto t0 = Clock::now();
   double cost = p.evaluate(x, true);
   report.evaluateMs += msSince(t0);
-  const bool cancelled = levenbergMarquardt(p, solver, x, cost, o, report);
+  const bool cancelled = levenbergMarquardt(p, solver, x, cost, o, cancelRequested, report);
   // A line the solve left farther than splineLineTolerancePx (RMS over the
   // frames between the ends) from the drawing gets twice the weight and the
   // solve goes on from where it stopped, up to splineLineRounds times: the
@@ -718,7 +719,7 @@ TrajectorySolveReport solveContinuitySpline(Clip& clip, const Clip& timing, cons
        ++round) {
     if (!p.raiseUnmetLines(x, o.splineLineTolerancePx)) break;
     cost = p.evaluate(x, true);
-    if (levenbergMarquardt(p, solver, x, cost, o, report)) break;
+    if (levenbergMarquardt(p, solver, x, cost, o, cancelRequested, report)) break;
   }
   report.unknowns = p.unknowns();
   report.plants = p.plants();

@@ -52,9 +52,12 @@ int solveContinuity(Clip& clip, const Clip& timing, const JointRoles& roles,
 // options.splineSpacingFrames frames; trajectory, depth and plant residuals
 // at every frame (detail/spline_solve.cpp). Frames 0 and n-1 stay as they
 // are.
+// `cancelRequested` (RefineCall): asked before each iteration; the solve
+// stops where it is once it answers true.
 TrajectorySolveReport solveContinuitySpline(Clip& clip, const Clip& timing, const JointRoles& roles,
-                                        const std::vector<TrajectoryTarget>& targets, const FootContacts& contacts,
-                                        const SketchCamera& camera, const RefineOptions& options);
+                                            const std::vector<TrajectoryTarget>& targets, const FootContacts& contacts,
+                                            const SketchCamera& camera, const RefineOptions& options,
+                                            const std::function<bool()>& cancelRequested = {});
 
 // The paper's baseline: direct positional IK of each frame on its own.
 int solvePerFrame(Clip& clip, const Clip& timing, const JointRoles& roles,

@@ -491,9 +491,9 @@ TEST(Refine, AnEditFadesWhereTheTwoMotionsReachTheLineAlike) {
       // On the fade's frames, the wrist as faded against between the two
       // motions' wrists (the shown one before, the new refinement).
       const EditState& before = s->undoStack.back();
-      RefineOptions o;
-      o.keptLineTimes = carryLineTimes(before.sketch, before.result.lineTimes, s->current.sketch);
-      auto fresh = refineSegment(c.source, c.roles, s->current.sketch, c.camera, o);
+      RefineCall call;
+      call.keptLineTimes = carryLineTimes(before.sketch, before.result.lineTimes, s->current.sketch);
+      auto fresh = refineSegment(c.source, c.roles, s->current.sketch, c.camera, {}, call);
       ASSERT_TRUE(fresh.ok());
       const std::vector<double>& w = s->current.result.editWeights;
       ASSERT_EQ(int(w.size()), c.source.frameCount);

@@ -1,4 +1,4 @@
-// Cooperative cancel of a refinement (RefineOptions::cancelRequested): once
+// Cooperative cancel of a refinement (RefineCall::cancelRequested): once
 // asked to stop, refineSegment stops at its next check and returns the
 // cancelled Error, without a result.
 #include <gtest/gtest.h>
@@ -23,9 +23,9 @@ TEST(RefineCancel, ACancelAfterTheFirstIterationStopsAtTheNextCheckWithoutAResul
   const test::RefineCase c = waveCase();
   // Uncancelled, the refinement asks many times (once per stage and per spline iteration) and succeeds.
   std::atomic<int> asked{0};
-  RefineOptions counting;
+  RefineCall counting;
   counting.cancelRequested = [&] { return ++asked, false; };
-  auto whole = refineSegment(c.source, c.roles, c.sketch, c.camera, counting);
+  auto whole = refineSegment(c.source, c.roles, c.sketch, c.camera, {}, counting);
   ASSERT_TRUE(whole.ok()) << whole.error().str();
   const int askedWhole = asked.load();
   ASSERT_GT(whole->trajectorySolve.iterations, 1);
@@ -33,9 +33,9 @@ TEST(RefineCancel, ACancelAfterTheFirstIterationStopsAtTheNextCheckWithoutAResul
   // Asked 1: before the work, 2: after the end postures, 3: before the lines' solve, 4: its first
   // iteration; the fifth question comes after that iteration and is answered "cancel".
   asked = 0;
-  RefineOptions cancelling;
+  RefineCall cancelling;
   cancelling.cancelRequested = [&] { return ++asked >= 5; };
-  auto r = refineSegment(c.source, c.roles, c.sketch, c.camera, cancelling);
+  auto r = refineSegment(c.source, c.roles, c.sketch, c.camera, {}, cancelling);
   ASSERT_FALSE(r.ok());
   EXPECT_TRUE(isRefineCancelled(r.error())) << r.error().str();
   EXPECT_EQ(r.error().field, "cancel");
@@ -49,15 +49,16 @@ TEST(RefineCancel, CancelledBeforeItStartsDoesNoWork) {
   const test::RefineCase c = waveCase();
   std::atomic<bool> stop{true};
   int asked = 0;
-  RefineOptions o;
-  o.cancelRequested = [&] { return ++asked, stop.load(); };
-  auto r = refineSegment(c.source, c.roles, c.sketch, c.camera, o);
+  RefineCall call;
+  call.cancelRequested = [&] { return ++asked, stop.load(); };
+  auto r = refineSegment(c.source, c.roles, c.sketch, c.camera, {}, call);
   ASSERT_FALSE(r.ok());
   EXPECT_TRUE(isRefineCancelled(r.error()));
   EXPECT_EQ(asked, 1);
   // An invalid option is still reported as such, not as a cancel.
+  RefineOptions o;
   o.splineSpacingFrames = 0;
-  auto bad = refineSegment(c.source, c.roles, c.sketch, c.camera, o);
+  auto bad = refineSegment(c.source, c.roles, c.sketch, c.camera, o, call);
   ASSERT_FALSE(bad.ok());
   EXPECT_FALSE(isRefineCancelled(bad.error())) << bad.error().str();
 }
