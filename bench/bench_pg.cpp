@@ -125,7 +125,7 @@ int main(int argc, char** argv) {
                         {"data", data},
                         {"server", printableLocation(uri)},
                         {"repeat", repeat}};
-  for (const std::string& store : {"sqlite", "postgresql"}) {
+  for (const std::string store : {"sqlite", "postgresql"}) {
     const std::string location = store == "sqlite" ? file : uri;
     std::vector<double> importMs, histogramMs;
     ImportReport rep;

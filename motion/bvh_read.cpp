@@ -245,8 +245,9 @@ class Parser {
     out.frameCount = int(fc);
     const int C = out.skeleton->channelCount();
     if (double(C) * fc > double(kMaxBvhValues))
-      return err(framesLine, std::to_string(out.frameCount) + " frames of " + std::to_string(C) + " channels exceed the "
-                             "limit of " + std::to_string(kMaxBvhValues) + " values per clip (docs/limits.md)");
+      return err(framesLine, std::to_string(out.frameCount) + " frames of " + std::to_string(C) +
+                                 " channels exceed the limit of " + std::to_string(kMaxBvhValues) +
+                                 " values per clip (docs/limits.md)");
     if (headerOnly_) return out;
 
     // Frame lines start after the Frame Time line.

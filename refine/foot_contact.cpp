@@ -13,7 +13,9 @@ FootContacts detectFootContacts(const Clip& clip, const JointRoles& roles, const
     if (roles.has(s)) c.joints.push_back(roles[s]);
   const int n = clip.frameCount, J = clip.jointCount();
   std::vector<float> P = clipPositions(clip);
-  auto at = [&](int f, int j) { return Vec3{P[(size_t(f) * J + j) * 3], P[(size_t(f) * J + j) * 3 + 1], P[(size_t(f) * J + j) * 3 + 2]}; };
+  auto at = [&](int f, int j) {
+    return Vec3{P[(size_t(f) * J + j) * 3], P[(size_t(f) * J + j) * 3 + 1], P[(size_t(f) * J + j) * 3 + 2]};
+  };
   double maxStep = o.maxSpeed * clip.frameTime;
   for (int j : c.joints) {
     double lowest = std::numeric_limits<double>::infinity();

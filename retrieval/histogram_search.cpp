@@ -235,7 +235,8 @@ Expected<HistogramIndex> HistogramIndex::build(Library& library, const Histogram
       }
       d = std::move(*c);
       rows.push_back({r.id, symbolsKind(o.division), kHistogramDataVersion, encodeSymbols(d)});
-      if (storeImproved) rows.push_back({r.id, improvedKind(o.division), kImprovedDataVersion, encodeFloats(d.descriptor)});
+      if (storeImproved)
+        rows.push_back({r.id, improvedKind(o.division), kImprovedDataVersion, encodeFloats(d.descriptor)});
       ++ix.computed_;
     }
     ix.add(r.name, std::move(d));

@@ -11,7 +11,8 @@ Expected<std::vector<KeyPoseSymbols>> keyPoseSymbols(const Clip& poses, int divi
   if (division != 8 && division != 32) return Error{"", 0, "division", "must be 8 or 32"};
   for (int f : frames)
     if (f < 0 || f >= poses.frameCount)
-      return Error{poses.name, 0, "frames", "frame " + std::to_string(f) + " is outside 0.." + std::to_string(poses.frameCount - 1)};
+      return Error{poses.name, 0, "frames",
+                   "frame " + std::to_string(f) + " is outside 0.." + std::to_string(poses.frameCount - 1)};
   auto m = bodyLocalMotion(poses);
   if (!m) return m.error();
   std::vector<int> use = frames;
@@ -23,7 +24,8 @@ Expected<std::vector<KeyPoseSymbols>> keyPoseSymbols(const Clip& poses, int divi
   return out;
 }
 
-std::vector<int> matchKeyPoseSequence(const std::uint8_t* symbols, int frames, const std::vector<KeyPoseSymbols>& poses) {
+std::vector<int> matchKeyPoseSequence(const std::uint8_t* symbols, int frames,
+                                      const std::vector<KeyPoseSymbols>& poses) {
   std::vector<int> at;
   if (poses.empty()) return at;
   std::vector<std::uint32_t> want(poses.size());

@@ -28,9 +28,11 @@ struct KeyPoseMatch {
 // every frame), division 8 or 32, with the division points of the clip like
 // any library clip (its first frame's standing pose). Taking key poses as
 // frames of a whole clip gives exactly that clip's stored symbols.
-Expected<std::vector<KeyPoseSymbols>> keyPoseSymbols(const Clip& poses, int division, const std::vector<int>& frames = {});
+Expected<std::vector<KeyPoseSymbols>> keyPoseSymbols(const Clip& poses, int division,
+                                                     const std::vector<int>& frames = {});
 
 // Earliest in-order match of `poses` in a symbol sequence (frames x 4); empty if none.
-std::vector<int> matchKeyPoseSequence(const std::uint8_t* symbols, int frames, const std::vector<KeyPoseSymbols>& poses);
+std::vector<int> matchKeyPoseSequence(const std::uint8_t* symbols, int frames,
+                                      const std::vector<KeyPoseSymbols>& poses);
 
 }  // namespace ms

@@ -42,7 +42,9 @@ typedef float v4 __attribute__((vector_size(16)));
   v8 mn = vmin(ax, ay), mx = vmax(ax, ay);
   v8 a = mn / (mx + splat(1e-30f));
   v8 s = a * a;
-  v8 r = ((((splat(-0.0134804700f) * s + 0.0574773140f) * s - 0.1212390710f) * s + 0.1956359250f) * s - 0.3329946540f) * s * a + a;
+  const v8 poly = (((splat(-0.0134804700f) * s + 0.0574773140f) * s - 0.1212390710f) * s + 0.1956359250f) * s -
+                  0.3329946540f;
+  v8 r = poly * s * a + a;
   r = ay > ax ? splat(0.5f * kPi) - r : r;
   r = x < splat(0.f) ? splat(kPi) - r : r;
   return (v8)((v8i)r | ((v8i)y & (int)0x80000000));
@@ -68,7 +70,8 @@ __attribute__((target_clones("avx2", "default"))) void runCoarseBlock(const std:
       std::memcpy(&X, q[(i - 1) * 3] + base, sizeof X);
       std::memcpy(&Y, q[(i - 1) * 3 + 1] + base, sizeof Y);
       std::memcpy(&Z, q[(i - 1) * 3 + 2] + base, sizeof Z);
-      x[i] = __builtin_convertvector(X, v8), y[i] = __builtin_convertvector(Y, v8), z[i] = __builtin_convertvector(Z, v8);
+      x[i] = __builtin_convertvector(X, v8), y[i] = __builtin_convertvector(Y, v8),
+      z[i] = __builtin_convertvector(Z, v8);
     }
     v8 best = splat(3.4e38f), bestView = splat(0.f);
     for (int w = 0; w < nViews; ++w) {
@@ -116,8 +119,8 @@ void coarseDistanceRun(const PostureStore& store, int begin, int end, int stride
           for (int k = count; k < kBlock; ++k) dst[k] = 0;
         }
       }
-    runCoarseBlock(q, count, store.quantum, views.data(), int(views.size()), targetX.data(), targetY.data(), outMin + k0,
-                   outView + k0);
+    runCoarseBlock(q, count, store.quantum, views.data(), int(views.size()), targetX.data(), targetY.data(),
+                   outMin + k0, outView + k0);
   }
 }
 

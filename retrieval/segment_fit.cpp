@@ -230,7 +230,8 @@ void freeze(const Problem& P, const double* x, Frozen& F, bool rewarp) {
 
 // Solves the kParams x kParams system A d = b (A symmetric positive definite
 // after damping) by Gaussian elimination with partial pivoting.
-bool solve(std::array<std::array<double, kParams>, kParams> A, std::array<double, kParams> b, std::array<double, kParams>& d) {
+bool solve(std::array<std::array<double, kParams>, kParams> A, std::array<double, kParams> b,
+           std::array<double, kParams>& d) {
   for (int c = 0; c < kParams; ++c) {
     int piv = c;
     for (int r = c + 1; r < kParams; ++r)

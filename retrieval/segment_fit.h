@@ -77,6 +77,7 @@ SegmentFit fitSegmentCamera(const SegmentSketch& sketch, const SegmentPoses& pos
 // m - 1 minimising sum |q_i - p_a(i)|^2 (n == 1: the nearest of the two
 // ends is not asked for; a[0] = 0). Returns the assignment; `cost` gets the
 // sum of squared distances.
-std::vector<int> monotoneAssignment(const std::vector<Vec2>& drawn, const std::vector<Vec2>& path, double* cost = nullptr);
+std::vector<int> monotoneAssignment(const std::vector<Vec2>& drawn, const std::vector<Vec2>& path,
+                                    double* cost = nullptr);
 
 }  // namespace ms

@@ -164,7 +164,8 @@ struct RetrievalOptions {
   double fitScaleSigma = 0.05;   // relative error of the T-pose's scale
   int fitIterations = 6;
   int fitLinePoints = 40;        // drawn points per line in the fit (more are thinned; each line weighs as this many)
-  int fitPathPoints = 48;        // frames of a segment's path the lines are warped onto (evenly spaced, at most about this many)
+  int fitPathPoints =
+      48;  // frames of a segment's path the lines are warped onto (evenly spaced, at most about this many)
 };
 
 // An error naming the first field of `options` out of its range

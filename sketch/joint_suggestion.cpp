@@ -36,7 +36,9 @@ JointSuggestion suggestJoints(const Figure& template_, const Figure& drawing, do
       minX = std::min(minX, p.x), maxX = std::max(maxX, p.x), minY = std::min(minY, p.y), maxY = std::max(maxY, p.y);
   double tMinX = 1e300, tMinY = 1e300, tMaxX = -1e300, tMaxY = -1e300;
   for (const auto& j : template_.joints)
-    if (j) tMinX = std::min(tMinX, j->x), tMaxX = std::max(tMaxX, j->x), tMinY = std::min(tMinY, j->y), tMaxY = std::max(tMaxY, j->y);
+    if (j)
+      tMinX = std::min(tMinX, j->x), tMaxX = std::max(tMaxX, j->x), tMinY = std::min(tMinY, j->y),
+      tMaxY = std::max(tMaxY, j->y);
   if (minX > maxX || tMinX > tMaxX) return out;
   double scale = (tMaxY - tMinY) > 0 ? (maxY - minY) / (tMaxY - tMinY) : 1.0;
   Vec2 tCentre{(tMinX + tMaxX) / 2, (tMinY + tMaxY) / 2}, dCentre{(minX + maxX) / 2, (minY + maxY) / 2};

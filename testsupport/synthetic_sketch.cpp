@@ -88,11 +88,12 @@ Figure frontalTPose(const Clip& clip, const JointRoles& roles, int frame, double
 }
 
 Expected<SyntheticSketch> syntheticSketchWithCamera(const Clip& clip, const JointRoles& roles, int start, int end,
-                                                    double yawDegrees, double elevationDegrees, const SketchNoise& noise,
-                                                    std::uint32_t seed) {
+                                                    double yawDegrees, double elevationDegrees,
+                                                    const SketchNoise& noise, std::uint32_t seed) {
   if (!clip.skeleton || start < 0 || end <= start || end >= clip.frameCount)
-    return Error{"", 0, "segment", "frames " + std::to_string(start) + ".." + std::to_string(end) + " not inside clip '" +
-                                       clip.name + "' of " + std::to_string(clip.frameCount) + " frames"};
+    return Error{"", 0, "segment",
+                 "frames " + std::to_string(start) + ".." + std::to_string(end) + " not inside clip '" + clip.name +
+                     "' of " + std::to_string(clip.frameCount) + " frames"};
   std::mt19937 rng(seed);
   SyntheticSketch out;
   SketchDocument& doc = out.doc;

@@ -103,7 +103,8 @@ bool BlockBandCholesky::factor(const BlockBandMatrix& m, double lambda, double e
   for (int c0 = 0; c0 < extra_;) {
     int c1 = c0 + 1;
     while (c1 < extra_ && first[c1] == first[c0]) ++c1;
-    if (first[c0] < shape_.blocks) kernels.solve(factor_.data(), shape_, Y.col(c0).data(), c1 - c0, nc, first[c0], false);
+    if (first[c0] < shape_.blocks)
+      kernels.solve(factor_.data(), shape_, Y.col(c0).data(), c1 - c0, nc, first[c0], false);
     c0 = c1;
   }
   kernels.subtractGram(Y.data(), nc, extra_, S.data());  // S = C - (L^-1 B)^T (L^-1 B), lower triangle

@@ -246,7 +246,8 @@ struct MovablePlantResidual {
   static constexpr int kResiduals = 3;
   Chain chain;
   double weight;
-  double offset[3];  // where the foot should be relative to the plant at this frame (detail/trajectory_solve.h, runPlantAt)
+  double offset[3];  // where the foot should be relative to the plant at this frame (detail/trajectory_solve.h,
+                     // runPlantAt)
   template <typename T>
   bool operator()(T const* const* p, T* r) const {
     std::array<T, 3 * kMaxChainLinks> P;

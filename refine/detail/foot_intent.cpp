@@ -46,7 +46,8 @@ RunMotion drawnRunMotion(const std::vector<Vec2>& points, int first, int last) {
 bool runStill(const RunMotion& motion, double noisePx, double slackPx, double pxPerCm, const RefineOptions& o) {
   if (o.drawnFootStillness == FootStillnessRule::ConstantCm)
     return motion.spread - slackPx <= o.drawnFootStationaryCm * pxPerCm;
-  return std::max(motion.travel, motion.spread) - slackPx <= o.drawnFootFloorCm * pxPerCm + o.drawnFootNoiseFactor * noisePx;
+  return std::max(motion.travel, motion.spread) - slackPx <=
+         o.drawnFootFloorCm * pxPerCm + o.drawnFootNoiseFactor * noisePx;
 }
 
 FootIntent resolveFootIntent(const FootContacts& source, const Clip& sourceClip, const JointRoles& roles,
@@ -101,7 +102,8 @@ FootIntent resolveFootIntent(const FootContacts& source, const Clip& sourceClip,
         const RunMotion motion = drawnRunMotion(constant ? drawn[t] : relative[t], f, g);
         const double slack = targets[t].joint == joint ? 0.0 : 0.5 * footLength * camera.scale;
         const bool still = runStill(motion, noise[t], slack, camera.scale, options);
-        out.judgements.push_back({joint, f, g, targets[t].joint, !constant, motion.travel, motion.spread, slack, noise[t], still});
+        out.judgements.push_back(
+            {joint, f, g, targets[t].joint, !constant, motion.travel, motion.spread, slack, noise[t], still});
         keep = keep && still;
       }
       if (keep) {
