@@ -18,6 +18,7 @@
 //     --foot-noise-factor X (noise)   the foot stillness rule
 //   --posture-iterations N, --posture-fused 0|1, --posture-tolerance T, --foot-height W,
 //   --adaptive-limit DEG (0 = the fixed box), --hinge-side W (0 = free)   the end posture solve
+//   --reference-solver 0|1  the spline solve's previous linear algebra (autodiff, sparse LDLT), to time the fast path
 #pragma once
 
 #include <cstdlib>
@@ -75,6 +76,7 @@ inline bool parseRefineKnob(char** argv, int& i, RefineOptions& o) {
   else if (is("--foot-height")) o.posture.footHeight = real();
   else if (is("--adaptive-limit")) o.posture.adaptiveLimitMaxDegrees = real();
   else if (is("--hinge-side")) o.posture.hingeSide = real();
+  else if (is("--reference-solver")) o.splineReferenceSolver = integer() != 0;
   else return false;
   return true;
 }

@@ -138,8 +138,9 @@ struct RefineOptions {
   double splineTolerance = 5e-3;  // Continuity: stop when a step lowers the cost by less than this fraction
   bool splineStepLength = true;  // Continuity: shorten a step that overshoots to the least of the cost's
                                  // parabola along it (false = full steps, the previous solve)
-  bool splineReferenceSolver = false;  // Continuity: the previous linear algebra and autodiff Jacobians
-                                       // (same objective and steps, slower; detail/spline_solve.cpp), for tests
+  bool splineReferenceSolver = false;  // Continuity: the previous linear algebra and autodiff Jacobians (same
+                                       // objective and steps, slower; detail/spline_solve.cpp): the tests check
+                                       // the fast path against it, bench_refine --reference-solver 1 times it
   int threads = 2;  // >= 2: Ceres threads; the closing posture on a second thread while the initial
                     // posture and the lines' timing run (1: all on the calling thread)
   // Grow the camera's scale where a drawn end-figure bone is longer than the
