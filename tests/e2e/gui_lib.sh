@@ -59,3 +59,47 @@ wait_window() {
 png_stats() {
   python3 "$(dirname "${BASH_SOURCE[0]}")/png_stats.py" "$@"
 }
+
+# The Bandai Namco clips of the shared data ($SHARED) imported into $DB
+# (library.sqlite in $WORK; extra arguments go to `library import`); skips
+# (77) when the folder is absent. Needs private_workdir first.
+import_shared_library() {
+  [ -d "$SHARED/data/bandai-namco-1/data" ] || { echo "SKIP: shared motion data absent"; exit 77; }
+  DB=$WORK/library.sqlite
+  "$APP" library import "$SHARED/data/bandai-namco-1/data" --db "$DB" "$@" >/dev/null 2>&1 || fail "library import failed"
+}
+
+# A screenshot of the whole screen as $OUTDIR/NAME.png.
+shot() { import -window root "$OUTDIR/$1.png" 2>/dev/null || fail "screenshot $1"; echo "screenshot $OUTDIR/$1.png"; }
+
+# Waits until $LOG has a line matching PATTERN (grep -E), at most SECONDS
+# (default 30); returns 1 on timeout, fails when the program exited.
+wait_log() {
+  local n=$(( ${2:-30} * 20 ))
+  for _ in $(seq 1 $n); do
+    grep -qE "$1" "$LOG" && return 0
+    kill -0 $APP_PID 2>/dev/null || fail "the program exited while waiting for '$1'"
+    sleep 0.05
+  done
+  return 1
+}
+
+# One pen stroke with the mouse: press at (x0, y0), STEPS moves of (dx, dy)
+# screen pixels 20 ms apart, release.
+draw_stroke() {
+  local x=$1 y=$2
+  xdotool mousemove --sync $x $y; sleep 0.2
+  xdotool mousedown 1; sleep 0.1
+  for i in $(seq 1 $5); do xdotool mousemove $((x + i * $3)) $((y + i * $4)); sleep 0.02; done
+  sleep 0.1; xdotool mouseup 1; sleep 0.3
+}
+
+# Ctrl+Q, answering "Discard" when the program asks about unsaved changes;
+# returns 1 when it still runs after that (cleanup kills it).
+quit_app() {
+  xdotool key ctrl+q
+  for _ in $(seq 1 20); do kill -0 $APP_PID 2>/dev/null || { APP_PID=; return 0; }; sleep 0.1; done
+  xdotool key Right Return
+  for _ in $(seq 1 50); do kill -0 $APP_PID 2>/dev/null || { APP_PID=; return 0; }; sleep 0.1; done
+  return 1
+}
