@@ -30,6 +30,7 @@
 #include "ui/keys_tab.h"
 #include "ui/motion_edit.h"
 #include "ui/panels.h"
+#include "ui/recovery_writer.h"
 #include "ui/script_tab.h"
 
 namespace ms::app {
@@ -350,6 +351,7 @@ void startState(ui::AppState& state, const GuiOptions& o, const PenInput* pen) {
   state.savePath = o.savePath;
   state.recoveryPath = o.recoveryFile.empty() ? stateDir() + "/recovery.msketch.json" : o.recoveryFile;
   state.autosaveSeconds = o.autosaveSeconds;
+  state.recoveryWriter = std::make_shared<ui::RecoveryWriter>();  // autosaves written off the UI thread
   if (o.tab == "glove")
     state.tab = ui::SideTab::glove;
   else if (o.tab == "script")
@@ -513,13 +515,10 @@ int runGui(int argc, char** argv) {
 
   // A clean exit needs no recovery file (unsaved changes were declined at the prompt).
   if (o.quitAfterFrames == 0 && o.benchFrames == 0) {
-    if (state.quitConfirmed) {
-      std::error_code ec;
-      std::filesystem::remove(state.recoveryPath, ec);
-      std::filesystem::remove(state.recoveryPath + ".origin", ec);
-    }
+    if (state.quitConfirmed) ui::removeRecoveryFiles(state);
     saveWindowSettings(settingsPath, window, layout, state);
   }
+  if (state.recoveryWriter) state.recoveryWriter->wait();  // a quit without confirming keeps the last autosave
   ImGui_ImplOpenGL3_Shutdown();
   ImGui_ImplGlfw_Shutdown();
   ImGui::DestroyContext();

@@ -77,6 +77,7 @@ struct ResultThumbnail {
   std::vector<int> parents;              // bone to draw per joint (-1 none)
 };
 struct MotionEditor;  // ui/motion_edit.cpp
+class RecoveryWriter;  // ui/recovery_writer.h
 // How far a worker job has got: written by the worker, read by the UI
 // thread. Units are the job's own (clips indexed); total 0 = not known yet.
 struct JobProgress {
@@ -256,6 +257,8 @@ struct AppState {
   double lastAutosaveTime = 0;     // glfwGetTime clock
   bool autosavedSinceEdit = true;
   size_t liveStrokeAutosavedPoints = 0;  // points of liveStroke in the last autosave (a crash mid-stroke keeps them)
+  // Writes the recovery file on a worker (set by app/); null: autosaveIfDue writes it at once (tests).
+  std::shared_ptr<RecoveryWriter> recoveryWriter;
   std::optional<SketchDocument> recoveryOffer;  // found at start-up, awaiting the user's choice
   std::string recoveryOfferInfo;
 

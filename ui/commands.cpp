@@ -19,6 +19,7 @@
 #include "ui/joint_snap.h"
 #include "ui/motion_edit.h"
 #include "ui/panels.h"
+#include "ui/recovery_writer.h"
 
 namespace ms::ui {
 
@@ -550,11 +551,7 @@ bool saveDocument(AppState& s, const std::string& path) {
   }
   s.documentPath = target;
   s.dirty = false;
-  if (!s.recoveryPath.empty()) {
-    std::error_code ec;
-    std::filesystem::remove(s.recoveryPath, ec);
-    std::filesystem::remove(s.recoveryPath + ".origin", ec);
-  }
+  removeRecoveryFiles(s);
   s.autosavedSinceEdit = true;
   markDocumentSaved(s);
   postMessage(s, Message::info, "Saved " + target);
@@ -566,8 +563,9 @@ bool saveDocument(AppState& s, const std::string& path) {
   return true;
 }
 
-SketchDocument documentWithLiveStroke(const AppState& s) {
-  SketchDocument d = documentToSave(s);
+namespace {
+// `d` (s.doc, or it as saved) with the stroke being drawn placed as pen-up would place it.
+SketchDocument withLiveStroke(const AppState& s, SketchDocument d) {
   if (!s.liveStroke || s.liveStroke->points.empty()) return d;
   const std::vector<InkPoint>& pts = s.liveStroke->points;
   if (s.layer != Layer::trajectories) {
@@ -587,9 +585,24 @@ SketchDocument documentWithLiveStroke(const AppState& s) {
   d.trajectories.push_back({j, pts, ""});
   return d;
 }
+}  // namespace
+
+SketchDocument documentWithLiveStroke(const AppState& s) { return withLiveStroke(s, documentToSave(s)); }
+
+RecoverySnapshot recoverySnapshot(const AppState& s) { return {withLiveStroke(s, s.doc), blocksToSave(s)}; }
+
+std::string renderRecovery(const RecoverySnapshot& snap) {
+  return serializeSketch(withSavedBlocks(snap.document, snap.blocks));
+}
 
 bool autosaveIfDue(AppState& s) {
   if (s.recoveryPath.empty() || s.recoveryOffer) return false;
+  if (s.recoveryWriter)
+    if (auto err = s.recoveryWriter->takeError()) {  // a write on the worker failed: say so, and try again when due
+      postMessage(s, Message::warning, "Autosave failed: " + err->str());
+      if (s.dirty) s.autosavedSinceEdit = false;
+      s.liveStrokeAutosavedPoints = ~size_t(0);
+    }
   const bool editDue = s.dirty && !s.autosavedSinceEdit;
   // Ink of a stroke still being drawn, grown since the last autosave.
   const size_t livePoints = s.liveStroke ? s.liveStroke->points.size() : 0;
@@ -599,18 +612,32 @@ bool autosaveIfDue(AppState& s) {
   if (!penUp && s.now - s.lastAutosaveTime < s.autosaveSeconds) return false;
   s.autosaveAtPenUp = false;
   s.lastAutosaveTime = s.now;
-  std::error_code ec;
-  std::filesystem::create_directories(std::filesystem::path(s.recoveryPath).parent_path(), ec);
-  if (auto err = writeFileAtomic(s.recoveryPath, serializeSketch(documentWithLiveStroke(s)))) {
-    postMessage(s, Message::warning, "Autosave failed: " + err->str());
-    return false;
+  if (s.recoveryWriter) {
+    // The snapshot is taken here; JSON, the write and its fsync happen on the worker.
+    s.recoveryWriter->write(s.recoveryPath, [snap = recoverySnapshot(s)] { return renderRecovery(snap); },
+                            s.documentPath);
+  } else {
+    std::error_code ec;
+    std::filesystem::create_directories(std::filesystem::path(s.recoveryPath).parent_path(), ec);
+    if (auto err = writeFileAtomic(s.recoveryPath, renderRecovery(recoverySnapshot(s)))) {
+      postMessage(s, Message::warning, "Autosave failed: " + err->str());
+      return false;
+    }
+    writeFileAtomic(s.recoveryPath + ".origin", s.documentPath);
   }
-  writeFileAtomic(s.recoveryPath + ".origin", s.documentPath);
   s.liveStrokeAutosavedPoints = livePoints;
   // A live stroke alone keeps the document's own state: it is not an edit
   // (yet); pen-up makes it one, autosaved at once.
   if (editDue) s.autosavedSinceEdit = true;
   return true;
+}
+
+void removeRecoveryFiles(AppState& s) {
+  if (s.recoveryWriter) s.recoveryWriter->cancelAndWait();  // no late write may bring them back
+  if (s.recoveryPath.empty()) return;
+  std::error_code ec;
+  std::filesystem::remove(s.recoveryPath, ec);
+  std::filesystem::remove(s.recoveryPath + ".origin", ec);
 }
 
 void checkRecovery(AppState& s) {
@@ -645,9 +672,7 @@ void acceptRecovery(AppState& s) {
 
 void discardRecovery(AppState& s) {
   s.recoveryOffer.reset();
-  std::error_code ec;
-  std::filesystem::remove(s.recoveryPath, ec);
-  std::filesystem::remove(s.recoveryPath + ".origin", ec);
+  removeRecoveryFiles(s);
   postMessage(s, Message::info, "Discarded the recovery file");
 }
 

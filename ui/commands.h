@@ -7,6 +7,7 @@
 #include <utility>
 
 #include "ui/app_state.h"
+#include "ui/motion_edit.h"
 
 namespace ms::ui {
 
@@ -79,12 +80,25 @@ std::optional<std::pair<Vec2, Vec2>> drawingBounds(const SketchDocument& d);
 bool saveDocument(AppState& s, const std::string& path);  // "" = documentPath, else savePath
 // Writes recoveryPath when due: an edit not autosaved yet, or a stroke still
 // being drawn that grew since the last autosave (every autosaveSeconds; a
-// finished stroke at once, at pen-up).
+// finished stroke at once, at pen-up). With s.recoveryWriter the write is
+// handed to its worker (true = handed over; a failure shows at a later call).
 bool autosaveIfDue(AppState& s);
 // What the recovery file holds: the document as saved, plus the stroke being
 // drawn, placed as pen-up would place it (its layer's strokes, a new
 // trajectory line, or an overdraw of one when a motion is applied).
 SketchDocument documentWithLiveStroke(const AppState& s);
+// What the autosave takes on the UI thread (copies: the document with the
+// live stroke, the motion and keys as objects) and what its worker makes of
+// it: renderRecovery(recoverySnapshot(s)) == serializeSketch(documentWithLiveStroke(s)).
+struct RecoverySnapshot {
+  SketchDocument document;
+  SavedBlocks blocks;
+};
+RecoverySnapshot recoverySnapshot(const AppState& s);
+std::string renderRecovery(const RecoverySnapshot& snapshot);
+// Removes the recovery file and its ".origin" (after a write in flight ends,
+// dropping a queued one): saving, discarding the offer, a clean quit.
+void removeRecoveryFiles(AppState& s);
 void checkRecovery(AppState& s);                          // at start-up: offer the recovery file
 void acceptRecovery(AppState& s);
 void discardRecovery(AppState& s);

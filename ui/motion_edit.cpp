@@ -327,13 +327,15 @@ std::uint64_t motionToSaveIdentity(const AppState& s) {
   return refinedMotionIdentity(s) ^ keysSaveIdentity(s);
 }
 
-SketchDocument documentToSave(const AppState& s) {
-  SketchDocument d = s.doc;
-  d.extras = extrasWithSavedMotion(d.extras, motionToSave(s).get());
-  const std::optional<SavedKeys> keys = keysToSave(s);
-  d.extras = extrasWithSavedKeys(d.extras, keys ? &*keys : nullptr);
+SavedBlocks blocksToSave(const AppState& s) { return {motionToSave(s), keysToSave(s)}; }
+
+SketchDocument withSavedBlocks(SketchDocument d, const SavedBlocks& b) {
+  d.extras = extrasWithSavedMotion(d.extras, b.motion.get());
+  d.extras = extrasWithSavedKeys(d.extras, b.keys ? &*b.keys : nullptr);
   return d;
 }
+
+SketchDocument documentToSave(const AppState& s) { return withSavedBlocks(s.doc, blocksToSave(s)); }
 
 void takeSavedMotionOf(AppState& s, SketchDocument& doc, const std::string& fileName) {
   s.savedMotion.reset();

@@ -19,6 +19,8 @@
 #include <vector>
 
 #include "sketch/document.h"
+#include "sketch/saved_keys.h"
+#include "sketch/saved_motion.h"
 #include "ui/app_state.h"
 
 namespace ms::ui {
@@ -57,6 +59,15 @@ std::shared_ptr<const SavedMotion> motionToSave(const AppState& s);
 std::uint64_t motionToSaveIdentity(const AppState& s);
 // The sketch document as saving writes it: s.doc with its "motion".
 SketchDocument documentToSave(const AppState& s);
+// What documentToSave adds to s.doc's extras: the motion and the Keys tab's
+// edits, as objects (cheap to take on the UI thread; withSavedBlocks turns
+// them into JSON, which the autosave does on its worker).
+struct SavedBlocks {
+  std::shared_ptr<const SavedMotion> motion;
+  std::optional<SavedKeys> keys;
+};
+SavedBlocks blocksToSave(const AppState& s);
+SketchDocument withSavedBlocks(SketchDocument d, const SavedBlocks& blocks);
 // Takes the saved motion out of a document just read (it is not part of the
 // sketch the user edits) into AppState::savedMotion, to be restored by
 // updateMotionEdit once the library has its clip; a malformed one is
