@@ -9,11 +9,18 @@
 // connection (the Glove tab saving a take, the Script tab) is never shared
 // across threads. The indexes and that connection are guarded by one mutex;
 // the UI thread only try-locks it (clipHistograms), it never waits.
+//
+// A search no longer wanted (ui::JobProgress::cancel: a newer query, Cancel)
+// stops at its next check: each clip of an index build, and before the
+// query. An index build goes on, though, while a newer prepared search needs
+// that same index (a claim, below): its work is not thrown away.
 #include "app/gui_search.h"
 
 #include <map>
 #include <memory>
 #include <mutex>
+#include <optional>
+#include <vector>
 
 #include "motion/bvh.h"
 #include "motion/clip_ops.h"
@@ -23,17 +30,44 @@
 namespace ms::app {
 
 namespace {
+using IndexKey = std::pair<int, bool>;  // division, paper method
+using Claim = std::shared_ptr<const int>;
+
 struct SearchCache {
   std::mutex mutex;
   std::string location;              // of the library the indexes were built from
   size_t clipCount = 0;              // its clip count then (a saved take adds one: rebuilt)
   std::unique_ptr<Library> library;  // the worker's own connection
-  std::map<std::pair<int, bool>, std::unique_ptr<HistogramIndex>> indexes;
+  std::map<IndexKey, std::unique_ptr<HistogramIndex>> indexes;
+
+  // The index each prepared, not yet finished search needs: a claim lives
+  // as long as its task (a dropped query's claim expires with it).
+  std::mutex claimsMutex;
+  std::vector<std::pair<IndexKey, std::weak_ptr<const int>>> claims;
+  Claim claim(IndexKey key) {
+    std::lock_guard<std::mutex> lock(claimsMutex);
+    std::erase_if(claims, [](const auto& c) { return c.second.expired(); });
+    auto c = std::make_shared<const int>(0);
+    claims.emplace_back(key, c);
+    return c;
+  }
+  bool claimedByAnother(IndexKey key, const Claim& mine) {
+    std::lock_guard<std::mutex> lock(claimsMutex);
+    for (const auto& [k, w] : claims)
+      if (k == key)
+        if (auto c = w.lock(); c && c != mine) return true;
+    return false;
+  }
 };
 
-// Holds cache.mutex. Reports the build's clips done on `progress`.
-Expected<const HistogramIndex*> indexFor(SearchCache& cache, const std::string& location, size_t clipCount,
-                                         int division, bool paper, ui::JobProgress& progress) {
+struct Cancelled {};  // thrown out of an index build's progress callback
+Error cancelledError() { return Error{"", 0, "", "search cancelled"}; }
+
+// Holds cache.mutex. Reports the build's clips done on `progress`; a build
+// stops (nullopt) on progress.cancel unless another search claims its index.
+std::optional<Expected<const HistogramIndex*>> indexFor(SearchCache& cache, const std::string& location,
+                                                        size_t clipCount, int division, bool paper,
+                                                        ui::JobProgress& progress, const Claim& claim) {
   if (cache.location != location || cache.clipCount != clipCount || !cache.library) {
     cache.indexes.clear();
     cache.library.reset();
@@ -43,18 +77,26 @@ Expected<const HistogramIndex*> indexFor(SearchCache& cache, const std::string& 
     cache.location = location;
     cache.clipCount = clipCount;
   }
-  auto key = std::make_pair(division, paper);
+  const IndexKey key{division, paper};
   auto it = cache.indexes.find(key);
   if (it == cache.indexes.end()) {
     HistogramSearchOptions o;
     o.division = division;
     o.method = paper ? HistogramMethod::paper : HistogramMethod::improved;
-    o.progress = [&progress](int done, int total) { progress.set(done, total); };
-    auto built = HistogramIndex::build(*cache.library, o);
-    if (!built) return built.error();
-    it = cache.indexes.emplace(key, std::make_unique<HistogramIndex>(std::move(*built))).first;
+    o.progress = [&](int done, int total) {
+      progress.set(done, total);
+      if (progress.cancelled() && !cache.claimedByAnother(key, claim)) throw Cancelled{};
+    };
+    std::optional<Expected<HistogramIndex>> built;
+    try {
+      built = HistogramIndex::build(*cache.library, o);  // (nothing is stored before its last clip)
+    } catch (const Cancelled&) {
+      return std::nullopt;
+    }
+    if (!*built) return Expected<const HistogramIndex*>(built->error());
+    it = cache.indexes.emplace(key, std::make_unique<HistogramIndex>(std::move(**built))).first;
   }
-  return it->second.get();
+  return Expected<const HistogramIndex*>(it->second.get());
 }
 
 std::vector<float> occurrenceOf(const HistogramIndex& index, const std::string& clip) {
@@ -77,10 +119,13 @@ void wireHistogramSearch(ui::AppState& s) {
       else
         name = clip.name;
     }
-    return ui::HistogramSearchTask([cache, q, part, name, location = s.libraryPath, clipCount = s.clips.size()](
+    return ui::HistogramSearchTask([cache, q, part, name, location = s.libraryPath, clipCount = s.clips.size(),
+                                    claim = cache->claim({q.division, q.paperMethod})](
                                        ui::JobProgress& progress) -> Expected<ui::HistogramSearchAnswer> {
       std::lock_guard<std::mutex> lock(cache->mutex);
-      auto index = indexFor(*cache, location, clipCount, q.division, q.paperMethod, progress);
+      auto found = indexFor(*cache, location, clipCount, q.division, q.paperMethod, progress, claim);
+      if (!found || progress.cancelled()) return cancelledError();
+      auto& index = *found;
       if (!index) return index.error();
       Expected<std::vector<HistogramHit>> hits = Error{};
       std::vector<float> queryHistograms;
@@ -114,16 +159,20 @@ void wireHistogramSearch(ui::AppState& s) {
       if (r.clipIndex < 0 || r.clipIndex >= int(s.clips.size())) return Error{"", 0, "key pose", "no such clip"};
       poses.emplace_back(std::make_shared<Clip>(s.clips[r.clipIndex]), r.frame);
     }
-    return ui::KeyPoseSearchTask([cache, poses, division, location = s.libraryPath, clipCount = s.clips.size()](
+    return ui::KeyPoseSearchTask([cache, poses, division, location = s.libraryPath, clipCount = s.clips.size(),
+                                  claim = cache->claim({division, false})](
                                      ui::JobProgress& progress) -> Expected<std::vector<ui::KeyPoseHit>> {
       std::vector<KeyPoseSymbols> symbols;
       for (const auto& [clip, frame] : poses) {
+        if (progress.cancelled()) return cancelledError();
         auto sym = keyPoseSymbols(*clip, division, {frame});
         if (!sym) return sym.error();
         symbols.insert(symbols.end(), sym->begin(), sym->end());
       }
       std::lock_guard<std::mutex> lock(cache->mutex);
-      auto index = indexFor(*cache, location, clipCount, division, false, progress);
+      auto found = indexFor(*cache, location, clipCount, division, false, progress, claim);
+      if (!found || progress.cancelled()) return cancelledError();
+      auto& index = *found;
       if (!index) return index.error();
       std::vector<ui::KeyPoseHit> out;
       for (const auto& m : (*index)->matchKeyPoses(symbols)) out.push_back({-1, m.frames, m.clip});

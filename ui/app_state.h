@@ -82,6 +82,10 @@ class RecoveryWriter;  // ui/recovery_writer.h
 // thread. Units are the job's own (clips indexed); total 0 = not known yet.
 struct JobProgress {
   std::atomic<long long> done{0}, total{0};
+  // Set by the UI thread when the answer is no longer wanted (a newer query,
+  // Cancel): the job may stop at its next check (its answer is dropped anyway).
+  std::atomic<bool> cancel{false};
+  bool cancelled() const { return cancel.load(std::memory_order_relaxed); }
   void set(long long d, long long t) {
     total.store(t, std::memory_order_relaxed);
     done.store(d, std::memory_order_relaxed);
@@ -151,8 +155,9 @@ using ClipHistogramFunction = std::function<std::vector<float>(int clipIndex, in
 // The worker runs `work`, which leaves the function that installs its answer;
 // pollSearchJob runs that on the UI thread, so results land whole, at a frame
 // boundary. A newer search of the same kind supersedes this one: its answer
-// is dropped, and the newer one waits in SearchTabState::pending (it reuses
-// the index this one is building).
+// is dropped, its progress.cancel is set (the search stops at its next check,
+// app/gui_search.cpp: unless the newer one needs the index it is building,
+// which it then finishes), and the newer one waits in SearchTabState::pending.
 enum class SearchKind { histogram, keyPose };
 using SearchFinish = std::function<void(AppState&)>;
 using SearchWork = std::function<SearchFinish(JobProgress&)>;

@@ -141,8 +141,8 @@ void runKeyPoseSearch(AppState& s);
 void startKeyPoseSearch(AppState& s);
 // The Search tab's worker job (SearchJob): starts `work` now, or, while a
 // search runs, marks a running one of the same kind superseded (its answer
-// is dropped) and queues `work` (replacing a queued one of that kind) to
-// start when the running one ends.
+// is dropped; its progress.cancel asks it to stop) and queues `work`
+// (replacing a queued one of that kind) to start when the running one ends.
 void startSearchJob(AppState& s, SearchKind kind, std::string what, SearchWork work);
 void pollSearchJob(AppState& s);           // each frame: installs a finished search's answer, starts the next
 void cancelSearchJob(AppState& s);         // drops the running search's answer and any queued search

@@ -1,7 +1,8 @@
 // Search-tab commands: histogram search and exact key-pose match, each run
 // now (start-up flags, tests) or on a worker thread (the buttons), and the
 // worker job that runs them (one at a time; a newer query of a kind
-// supersedes the older one, whose answer is dropped).
+// supersedes the older one, whose answer is dropped and which is asked to
+// stop through its JobProgress::cancel).
 #include <algorithm>
 #include <utility>
 
@@ -43,13 +44,16 @@ void startSearchJob(AppState& s, SearchKind kind, std::string what, SearchWork w
     launch(s, std::move(p));
     return;
   }
-  if (s.search.job->kind == kind) s.search.job->superseded = true;
   auto same = std::find_if(s.search.pending.begin(), s.search.pending.end(),
                            [kind](const PendingSearch& q) { return q.kind == kind; });
   if (same != s.search.pending.end())
-    *same = std::move(p);
+    *same = std::move(p);  // (the replaced query is dropped: it never ran)
   else
     s.search.pending.push_back(std::move(p));
+  if (s.search.job->kind == kind) {
+    s.search.job->superseded = true;
+    s.search.job->progress.cancel.store(true, std::memory_order_relaxed);  // stop: its answer is not wanted
+  }
 }
 
 void pollSearchJob(AppState& s) {
@@ -68,6 +72,7 @@ void cancelSearchJob(AppState& s) {
   s.search.pending.clear();
   if (!s.search.job || s.search.job->superseded) return;
   s.search.job->superseded = true;
+  s.search.job->progress.cancel.store(true, std::memory_order_relaxed);
   postMessage(s, Message::info, "Search cancelled");
 }
 

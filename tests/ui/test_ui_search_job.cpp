@@ -168,6 +168,104 @@ TEST(SearchJob, ARealLibrarySearchRunsOnTheWorkerWithItsOwnConnection) {
   EXPECT_EQ(s.search.selectedHistograms.size(), 4u * 32);
 }
 
+// A newer query stops the older one at its next check (JobProgress::cancel):
+// the newer one starts while the older one's gate is still shut.
+TEST(SearchJob, ANewerQueryStopsTheOlderOneItDoesNotRunToItsEnd) {
+  AppState s = withClips(4);
+  std::atomic<int> started{0}, stoppedOnCancel{0};
+  std::atomic<bool> release{false};
+  s.histogramSearch = [&](const HistogramQuery& q) -> Expected<HistogramSearchTask> {
+    std::string clip = s.clips[q.clipIndex].name;
+    return HistogramSearchTask([&, clip](JobProgress& p) -> Expected<HistogramSearchAnswer> {
+      ++started;
+      for (int done = 0; !release.load(); done = (done + 1) % 100) {  // the search loop: checks cancel per clip
+        p.set(done, 100);
+        if (p.cancelled()) {
+          ++stoppedOnCancel;
+          return Error{"", 0, "", "search cancelled"};
+        }
+        std::this_thread::yield();
+      }
+      HistogramSearchAnswer a;
+      a.hits.push_back({-1, 0.5, clip, {}});
+      return a;
+    });
+  };
+  s.search.query.clipIndex = 0;
+  startHistogramSearch(s);
+  waitUntil(s, [&] { return started.load() == 1; });
+  s.search.query.clipIndex = 1;
+  startHistogramSearch(s);
+  EXPECT_TRUE(s.search.job->progress.cancelled()) << "the superseded search is asked to stop";
+  waitUntil(s, [&] { return started.load() == 2; });
+  EXPECT_EQ(started.load(), 2) << "the newer query started without the older one running to its end";
+  EXPECT_EQ(stoppedOnCancel.load(), 1);
+  ASSERT_TRUE(s.search.job);
+  EXPECT_FALSE(s.search.job->progress.cancelled()) << "the newer one runs on";
+  release = true;
+  waitUntil(s, [&] { return !s.search.job; });
+  ASSERT_EQ(s.search.hits.size(), 1u);
+  EXPECT_EQ(s.search.hits[0].clip, "clip1");
+  // Cancel stops the running one too.
+  release = false;
+  startHistogramSearch(s);
+  waitUntil(s, [&] { return started.load() == 3; });
+  cancelSearchJob(s);
+  waitUntil(s, [&] { return !s.search.job; });
+  EXPECT_FALSE(s.search.job) << "Cancel stopped the search without its gate opening";
+  EXPECT_EQ(stoppedOnCancel.load(), 2);
+}
+
+// The real search (app/gui_search.cpp): an index build stops on cancel at
+// its next clip, unless a newer prepared search needs that same index: then
+// it finishes it (the newer one reuses it) and only the older answer is dropped.
+TEST(SearchJob, ARealIndexBuildStopsOnCancelUnlessANewerSearchNeedsItsIndex) {
+  MS_REQUIRE_SHARED_DATA();
+  auto dir = ms::test::tempDir("ui-search-cancel");
+  std::string db = (dir / "lib.sqlite").string();
+  {
+    auto lib = Library::open(db);
+    ASSERT_TRUE(lib.ok());
+    (*lib)->import({ms::test::sharedDataDir() + "/dataset-1_walk_normal_001.bvh",
+                    ms::test::sharedDataDir() + "/dataset-1_walk_active_001.bvh",
+                    ms::test::sharedDataDir() + "/dataset-1_bow_active_001.bvh"});  // no histograms stored yet
+  }
+  AppState s;
+  openLibrary(s, db);
+  ASSERT_EQ(s.clips.size(), 3u);
+  ms::app::wireHistogramSearch(s);
+  HistogramQuery q;
+  q.clipIndex = 0;
+  {  // Cancelled, nobody else wants the index: it stops after its first clip.
+    auto task = s.histogramSearch(q);
+    ASSERT_TRUE(task.ok());
+    JobProgress p;
+    p.cancel = true;
+    auto answer = (*task)(p);
+    ASSERT_FALSE(answer.ok());
+    EXPECT_NE(answer.error().str().find("cancelled"), std::string::npos) << answer.error().str();
+    EXPECT_EQ(p.done.load(), 1) << "the build stopped at its first clip";
+    EXPECT_EQ(p.total.load(), 3);
+    EXPECT_TRUE(s.clipHistograms(0, 32).empty()) << "no index was kept";
+  }
+  {  // Cancelled while a newer search of the same index waits: the build finishes for it.
+    auto older = s.histogramSearch(q);
+    q.clipIndex = 1;
+    auto newer = s.histogramSearch(q);
+    ASSERT_TRUE(older.ok() && newer.ok());
+    JobProgress p;
+    p.cancel = true;
+    EXPECT_FALSE((*older)(p).ok()) << "the older answer is not given";
+    EXPECT_EQ(p.done.load(), 3) << "the index was built whole";
+    EXPECT_EQ(s.clipHistograms(0, 32).size(), 4u * 32) << "and kept";
+    JobProgress p2;
+    auto answer = (*newer)(p2);
+    ASSERT_TRUE(answer.ok()) << answer.error().str();
+    EXPECT_EQ(answer->hits.size(), 2u);
+    EXPECT_EQ(p2.total.load(), 0) << "the newer search built nothing: the index was there";
+  }
+}
+
 TEST(LiveStrokeRecovery, AStrokeBeingDrawnIsInTheRecoveryFileAndComesBack) {
   auto dir = ms::test::tempDir("ui-live-stroke");
   AppState s;
