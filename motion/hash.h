@@ -1,8 +1,9 @@
-// FNV-1a, 64 bit: content hashes for incremental import (not cryptographic).
+// FNV-1a, 64 bit: content hashes for incremental import and in-memory keys (not cryptographic).
 #pragma once
 
 #include <cstddef>
 #include <cstdint>
+#include <cstring>
 
 namespace ms {
 
@@ -14,6 +15,24 @@ class Fnv1a {
       h_ ^= p[i];
       h_ *= 0x100000001b3ull;
     }
+  }
+  std::uint64_t value() const { return h_; }
+
+ private:
+  std::uint64_t h_ = 0xcbf29ce484222325ull;
+};
+
+// FNV-1a's offset basis and prime over 64-bit words instead of bytes (one
+// multiply per value): the program's in-memory keys (the canvas cache, a
+// sketch's refinement key). Sketch files store the refinement key
+// (saved motion "sketch_key"), so this scheme must not change.
+class Fnv1aWords {
+ public:
+  void add(std::uint64_t word) { h_ = (h_ ^ word) * 0x100000001b3ull; }
+  void add(double v) {  // its bits (0.0 and -0.0 differ)
+    std::uint64_t b;
+    std::memcpy(&b, &v, sizeof b);
+    add(b);
   }
   std::uint64_t value() const { return h_; }
 

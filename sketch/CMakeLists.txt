@@ -2,3 +2,5 @@ add_library(ms_sketch STATIC document.cpp ink.cpp edit_history.cpp tpose_figure.
 find_package(OpenCV REQUIRED COMPONENTS core imgproc ximgproc)
 target_link_libraries(ms_sketch PUBLIC ms_motion PRIVATE nlohmann_json::nlohmann_json ${OpenCV_LIBS})
 target_include_directories(ms_sketch SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
+# Pen-stroke geometry the label tool and the redraw edit use (moved from ui/, issue 24).
+target_sources(ms_sketch PRIVATE joint_snap.cpp stroke_edit.cpp)

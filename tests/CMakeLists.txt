@@ -34,6 +34,12 @@ gtest_discover_tests(test_library_stores DISCOVERY_MODE PRE_TEST PROPERTIES LABE
 
 ms_add_test(test_sketch SOURCES sketch/test_document.cpp sketch/test_saved_motion.cpp sketch/test_saved_keys.cpp sketch/test_document_limits.cpp LIBS ms_sketch nlohmann_json::nlohmann_json LABELS unit)
 
+# The pen's side of sketch/: ink, undo, T-pose, labelling, facing, joint snapping, strokes over lines
+# (test_sketch_*.cpp; their sketch files are the GUI tests' ones, tests/ui/data).
+file(GLOB MS_SKETCH_INK_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/sketch/test_sketch_*.cpp)
+ms_add_test(test_sketch_ink SOURCES ${MS_SKETCH_INK_TESTS} LIBS ms_sketch ms_motion LABELS unit)
+target_compile_definitions(test_sketch_ink PRIVATE MS_UI_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/ui/data")
+
 foreach(sub recon retrieval refine puppet nl ui)
   if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${sub}/CMakeLists.txt")
     add_subdirectory(${sub})

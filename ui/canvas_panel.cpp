@@ -6,9 +6,9 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
-#include <cstring>
 #include <vector>
 
+#include "motion/hash.h"
 #include "sketch/ink.h"
 #include "ui/commands.h"
 #include "ui/elide.h"
@@ -161,17 +161,12 @@ void drawCommittedInk(ImDrawList* dl, const AppState& s, ImVec2 origin, ImVec2 s
 }
 
 std::uint64_t inkCacheKey(const AppState& s) {
-  std::uint64_t h = 1469598103934665603ull;
-  auto mix = [&](double v) {
-    std::uint64_t b;
-    std::memcpy(&b, &v, sizeof b);
-    h = (h ^ b) * 1099511628211ull;
-  };
+  Fnv1aWords h;
   for (double v : {double(s.docRevision), double(s.layer), double(s.step), double(s.tool), s.canvas.pan.x, s.canvas.pan.y,
                    s.canvas.zoom, s.canvas.rotationDegrees, s.canvas.panelOrigin.x, s.canvas.panelOrigin.y,
                    s.canvas.panelSize.x, s.canvas.panelSize.y, s.inkWidth, s.draggingJoint ? double(*s.draggingJoint) : -1.0})
-    mix(v);
-  return h;
+    h.add(v);
+  return h.value();
 }
 
 void handleInput(AppState& s, bool hovered) {

@@ -11,12 +11,13 @@
 
 #include "motion/file_io.h"
 #include "motion/forward_kinematics.h"
+#include "motion/hash.h"
 #include "motion/mirror.h"
 #include "sketch/joint_suggestion.h"
 #include "sketch/facing.h"
+#include "sketch/joint_snap.h"
 #include "sketch/stroke_labelling.h"
 #include "sketch/tpose_figure.h"
-#include "ui/joint_snap.h"
 #include "ui/motion_edit.h"
 #include "ui/panels.h"
 #include "ui/recovery_writer.h"
@@ -391,8 +392,10 @@ void nextLabelJoint(AppState& s) {
 // ---------------------------------------------------------------- files
 namespace {
 std::uint64_t contentHash(const AppState& s) {
-  std::uint64_t h = std::hash<std::string>{}(serializeSketch(s.doc));
-  return h ^ (motionToSaveIdentity(s) * 1099511628211ull);
+  Fnv1aWords h;  // (in memory only: compared within a session)
+  h.add(std::uint64_t(std::hash<std::string>{}(serializeSketch(s.doc))));
+  h.add(motionToSaveIdentity(s));
+  return h.value();
 }
 }  // namespace
 

@@ -11,7 +11,6 @@
 #include <chrono>
 #include <cstdio>
 #include <cmath>
-#include <cstring>
 #include <map>
 #include <memory>
 #include <optional>
@@ -21,10 +20,12 @@
 #include "motion/clip_ops.h"
 #include "motion/forward_kinematics.h"
 #include "motion/gltf_write.h"
+#include "motion/hash.h"
 #include "motion/mirror.h"
 #include "refine/redraw.h"
 #include "refine/saved_motion.h"
 #include "sketch/ink.h"
+#include "sketch/stroke_edit.h"
 #include "ui/commands.h"
 
 namespace ms::ui {
@@ -70,15 +71,10 @@ struct MotionEditor {
 };
 
 namespace {
-void mix(std::uint64_t& h, double v) {
-  std::uint64_t b;
-  std::memcpy(&b, &v, sizeof b);
-  h = (h ^ b) * 1099511628211ull;
-}
-void mixFigureJoints(std::uint64_t& h, const Figure& f) {
+void mixFigureJoints(Fnv1aWords& h, const Figure& f) {
   for (const auto& j : f.joints) {
-    if (j) mix(h, j->x), mix(h, j->y);
-    else mix(h, -1e300);
+    if (j) h.add(j->x), h.add(j->y);
+    else h.add(-1e300);
   }
 }
 
@@ -144,16 +140,16 @@ void install(AppState& s, MotionEditor& e, std::uint64_t key, const std::shared_
 }  // namespace
 
 std::uint64_t refinementKey(const SketchDocument& doc) {
-  std::uint64_t h = 1469598103934665603ull;
+  Fnv1aWords h;  // (saved with the motion: motion/hash.h keeps the scheme)
   mixFigureJoints(h, doc.initial);
   mixFigureJoints(h, doc.closing);
-  mix(h, double(doc.trajectories.size()));
+  h.add(double(doc.trajectories.size()));
   for (const auto& t : doc.trajectories) {
-    mix(h, double(int(t.joint)));
-    mix(h, double(t.points.size()));
-    for (const auto& p : t.points) mix(h, p.x), mix(h, p.y);
+    h.add(double(int(t.joint)));
+    h.add(double(t.points.size()));
+    for (const auto& p : t.points) h.add(p.x), h.add(p.y);
   }
-  return h;
+  return h.value();
 }
 
 bool motionApplied(const AppState& s) { return s.motionEditor != nullptr; }
@@ -311,11 +307,11 @@ namespace {
 std::uint64_t refinedMotionIdentity(const AppState& s) {
   if (s.motionEditor && s.motionEditor->hasShown) {
     const MotionEditor& e = *s.motionEditor;
-    std::uint64_t h = 1469598103934665603ull;
+    Fnv1aWords h;
     for (double v : {double(e.clipIndex), double(e.startFrame), double(e.endFrame), double(e.mirrored), e.shownLowPassHz,
                      double(refinementKey(e.session.current.sketch))})
-      mix(h, v);
-    return h | 1;
+      h.add(v);
+    return h.value() | 1;
   }
   if (!s.savedMotion) return 0;
   return std::uint64_t(reinterpret_cast<std::uintptr_t>(s.savedMotion.get())) | 1;
@@ -479,38 +475,16 @@ MotionEditInfo motionEditInfo(const AppState& s) {
 
 TrajectoryStrokeEdit classifyTrajectoryStroke(const SketchDocument& doc, const std::vector<InkPoint>& stroke,
                                               double snap) {
+  static_assert(int(TrajectoryStrokeEdit::overdraw) == int(LineStrokeTarget::overdraw) &&
+                int(TrajectoryStrokeEdit::redraw) == int(LineStrokeTarget::redraw));
+  const LineStrokeTarget target = classifyLineStroke(doc.trajectories, stroke, snap);
   TrajectoryStrokeEdit out;
-  if (stroke.size() < 2) return out;
-  // Nearest line vertex to p (overdrawLine's own test) and its distance.
-  auto nearest = [](const std::vector<InkPoint>& line, const InkPoint& p) {
-    size_t best = 0;
-    double bestD = 1e300;
-    for (size_t i = 0; i < line.size(); ++i)
-      if (double d = std::hypot(line[i].x - p.x, line[i].y - p.y); d < bestD) bestD = d, best = i;
-    return std::pair{best, bestD};
-  };
-  double bestOver = 1e300, bestRedraw = 1e300;
-  int over = -1, redrawIdx = -1;
-  for (int t = 0; t < int(doc.trajectories.size()); ++t) {
-    const auto& line = doc.trajectories[t].points;
-    if (line.size() < 2) continue;
-    auto [ia, da] = nearest(line, stroke.front());
-    auto [ib, db] = nearest(line, stroke.back());
-    // Both ends on the line, at different places along it: overdraw.
-    if (da <= snap && db <= snap && ia != ib && da + db < bestOver) bestOver = da + db, over = t;
-    // Starts at the line's start and leaves it: a new version of the line.
-    double ds = std::hypot(line.front().x - stroke.front().x, line.front().y - stroke.front().y);
-    if (ds <= snap && db > snap && ds < bestRedraw) bestRedraw = ds, redrawIdx = t;
-  }
-  if (over >= 0) {
-    out.kind = TrajectoryStrokeEdit::overdraw;
-    out.trajectory = over;
-    out.points = overdrawLine(doc.trajectories[over].points, stroke, snap);
-  } else if (redrawIdx >= 0) {
-    out.kind = TrajectoryStrokeEdit::redraw;
-    out.trajectory = redrawIdx;
+  out.kind = TrajectoryStrokeEdit::Kind(target.kind);
+  out.trajectory = target.line;
+  if (target.kind == LineStrokeTarget::overdraw)
+    out.points = overdrawLine(doc.trajectories[target.line].points, stroke, snap);
+  else if (target.kind == LineStrokeTarget::redraw)
     out.points = stroke;
-  }
   return out;
 }
 

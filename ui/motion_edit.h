@@ -103,12 +103,11 @@ MotionEditInfo motionEditInfo(const AppState& s);
 std::uint64_t refinementKey(const SketchDocument& doc);
 
 // Pen-up on the trajectory layer while a motion is applied: how the stroke
-// changes the document. A stroke whose both ends lie within snapCanvas of a
-// line overdraws it (refine/redraw.h overdrawLine); one that starts within
-// snapCanvas of a line's first point and ends away from it redraws that
-// line whole; anything else is a new line (index -1).
+// changes the document. Which line it overdraws or redraws, if any, is
+// sketch/stroke_edit.h classifyLineStroke's; an overdrawn line's new points
+// come from refine/redraw.h overdrawLine, a redrawn line's are the stroke's.
 struct TrajectoryStrokeEdit {
-  enum Kind { newLine, overdraw, redraw } kind = newLine;
+  enum Kind { newLine, overdraw, redraw } kind = newLine;  // as LineStrokeTarget::Kind
   int trajectory = -1;
   std::vector<InkPoint> points;  // the line's new points (overdraw / redraw)
 };

@@ -1,9 +1,7 @@
-# Tests of the drawing application: sketch ink/undo/T-pose units, the UI
-# state and commands headless, the software renderer and EXR export, the pen
-# valuator decoding, and end-to-end tests of the real window under Xvfb.
-file(GLOB MS_SKETCH_INK_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_sketch_*.cpp)
-ms_add_test(test_sketch_ink SOURCES ${MS_SKETCH_INK_TESTS} LIBS ms_sketch ms_motion LABELS unit)
-target_compile_definitions(test_sketch_ink PRIVATE MS_UI_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+# Tests of the drawing application: the UI state and commands headless, the
+# software renderer and EXR export, the pen valuator decoding, and end-to-end
+# tests of the real window under Xvfb. (The sketch units it draws with, ink,
+# undo, T-pose, labelling, are tests/sketch/test_sketch_*.cpp.)
 
 if(TARGET ms_gui)
   file(GLOB MS_UI_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_ui_*.cpp)

@@ -10,6 +10,7 @@
 #include <thread>
 
 #include "../bump_stroke.h"
+#include "../sketch_strokes.h"
 #include "../test_util.h"
 #include "motion/bvh.h"
 #include "motion/clip_ops.h"
@@ -28,17 +29,7 @@ using namespace ms;
 using namespace ms::ui;
 
 namespace {
-std::vector<InkPoint> polyline(std::initializer_list<Vec2> corners, int perSegment) {
-  std::vector<InkPoint> out;
-  std::vector<Vec2> c(corners);
-  for (size_t k = 0; k + 1 < c.size(); ++k)
-    for (int i = 0; i < perSegment; ++i) {
-      Vec2 p = c[k] + (c[k + 1] - c[k]) * (double(i) / perSegment);
-      out.push_back({p.x, p.y, 0.01 * out.size(), 1, 0, 0});
-    }
-  out.push_back({c.back().x, c.back().y, 0.01 * out.size(), 1, 0, 0});
-  return out;
-}
+using ms::test::polyline;
 
 void drawStroke(AppState& s, const std::vector<InkPoint>& pts) {
   beginStroke(s, {pts[0].x, pts[0].y}, 0, 1, 0, 0);

@@ -1,10 +1,10 @@
-#include "ui/joint_snap.h"
+#include "sketch/joint_snap.h"
 
 #include <algorithm>
 #include <cmath>
 #include <tuple>
 
-namespace ms::ui {
+namespace ms {
 
 namespace {
 // Proper intersection of segments ab and cd (not at shared end points).
@@ -74,4 +74,4 @@ JointSuggestion suggestJointsSnapped(const Figure& template_, const Figure& draw
   return out;
 }
 
-}  // namespace ms::ui
+}  // namespace ms
