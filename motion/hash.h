@@ -22,10 +22,11 @@ class Fnv1a {
   std::uint64_t h_ = 0xcbf29ce484222325ull;
 };
 
-// FNV-1a's offset basis and prime over 64-bit words instead of bytes (one
-// multiply per value): the program's in-memory keys (the canvas cache, a
-// sketch's refinement key). Sketch files store the refinement key
-// (saved motion "sketch_key"), so this scheme must not change.
+// FNV-1a's step over 64-bit words instead of bytes (one multiply per value):
+// the program's keys (the canvas cache, a sketch's refinement key). Sketch
+// files store the refinement key (saved motion "sketch_key"), so neither the
+// scheme nor its start may change: the start is 1469598103934665603, FNV's
+// offset basis short of its last digit, as these keys have always begun.
 class Fnv1aWords {
  public:
   void add(std::uint64_t word) { h_ = (h_ ^ word) * 0x100000001b3ull; }
@@ -37,7 +38,7 @@ class Fnv1aWords {
   std::uint64_t value() const { return h_; }
 
  private:
-  std::uint64_t h_ = 0xcbf29ce484222325ull;
+  std::uint64_t h_ = 1469598103934665603ull;
 };
 
 }  // namespace ms

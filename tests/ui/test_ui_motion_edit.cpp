@@ -6,6 +6,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstring>
 #include <nlohmann/json.hpp>
 #include <thread>
 
@@ -616,4 +617,34 @@ TEST(UiMotionEdit, AMirroredResultIsRefinedSavedAndShownMirrored) {
   ASSERT_TRUE(motionApplied(t)) << (t.messages.empty() ? "" : t.messages.back().text);
   EXPECT_TRUE(t.previewMirrored);
   EXPECT_EQ(shownRange(t), shown);
+}
+
+// Sketch files store the refinement key of the sketch their motion was
+// refined for (saved motion "sketch_key"): the key must stay the one earlier
+// builds wrote, FNV's step over the values' bits from 1469598103934665603
+// (motion/hash.h Fnv1aWords), or a reopened sketch would refine again.
+TEST(UiMotionEdit, TheRefinementKeyIsTheOneSavedSketchesHold) {
+  auto doc = loadSketch(std::string(MS_UI_TEST_DATA) + "/wave.msketch.json");
+  ASSERT_TRUE(doc.ok());
+  std::uint64_t h = 1469598103934665603ull;
+  auto mix = [&h](double v) {
+    std::uint64_t b;
+    std::memcpy(&b, &v, sizeof b);
+    h = (h ^ b) * 1099511628211ull;
+  };
+  for (const Figure* f : {&doc->initial, &doc->closing})
+    for (const auto& j : f->joints) {
+      if (j) mix(j->x), mix(j->y);
+      else mix(-1e300);
+    }
+  mix(double(doc->trajectories.size()));
+  for (const auto& t : doc->trajectories) {
+    mix(double(int(t.joint)));
+    mix(double(t.points.size()));
+    for (const auto& p : t.points) mix(p.x), mix(p.y);
+  }
+  EXPECT_EQ(refinementKey(*doc), h);
+  SketchDocument moved = *doc;
+  moved.trajectories[0].points[3].x += 0.5;
+  EXPECT_NE(refinementKey(moved), h) << "a moved line point is another sketch";
 }
