@@ -17,7 +17,7 @@ void wireRetrieval(ui::AppState& s) {
   };
   auto cache = std::make_shared<Cache>();
   s.retrieve = [&s, cache](const SketchDocument& doc,
-                           ui::JobProgress& progress) -> Expected<std::vector<ui::RetrievalResult>> {
+                           ui::JobProgress& progress) -> Expected<std::vector<ui::ResultRow>> {
     if (s.clips.empty())
       return Error{"", 0, "", "the library is empty: import a folder of BVH files (motionsketch library import DIR)"};
     if (!cache->retriever || cache->builtFrom != s.clips.data() || cache->clipCount != s.clips.size()) {
@@ -35,9 +35,9 @@ void wireRetrieval(ui::AppState& s) {
     opt.progressTotal = &progress.total;
     auto ranked = cache->retriever->retrieve(doc, opt);
     if (!ranked) return ranked.error();
-    std::vector<ui::RetrievalResult> out;
+    std::vector<ui::ResultRow> out;
     for (const RetrievalResult& r : *ranked) {
-      ui::RetrievalResult u;
+      ui::ResultRow u;
       for (size_t i = 0; i < s.clips.size(); ++i)
         if (s.clips[i].name == r.clip) u.clipIndex = int(i);
       if (u.clipIndex < 0) continue;

@@ -61,8 +61,10 @@ struct KeyPress {
 };
 constexpr int kKeyEnter = 13, kKeyEscape = 27;
 
-// A ranked retrieval result (filled by the retrieval library when wired).
-struct RetrievalResult {
+// A row of the Find-motion result list: a ranked retrieval result as the
+// window keeps it (retrieval/sketch_retrieval.h RetrievalResult, its clip
+// resolved to an index into AppState::clips; filled by app/gui_retrieval.cpp).
+struct ResultRow {
   int clipIndex = -1;  // index into AppState::clips
   int startFrame = 0, endFrame = 0;
   double score = 0;  // lower = better
@@ -95,7 +97,7 @@ struct JobProgress {
 
 // Set by app/ when a retrieval library is linked; empty until then.
 // It runs on a worker thread (startRetrieval) and may report progress there.
-using RetrieveFunction = std::function<Expected<std::vector<RetrievalResult>>(const SketchDocument&, JobProgress&)>;
+using RetrieveFunction = std::function<Expected<std::vector<ResultRow>>(const SketchDocument&, JobProgress&)>;
 
 // A Find-motion search on a worker thread (ui/commands.h startRetrieval):
 // the window keeps drawing; Cancel drops its answer.
@@ -105,7 +107,7 @@ struct RetrievalJob {
   bool cancelled = false;
   double startedAt = 0;  // AppState::now when started
   JobProgress progress;  // written by the worker
-  std::optional<Expected<std::vector<RetrievalResult>>> answer;  // written by the worker before `done`
+  std::optional<Expected<std::vector<ResultRow>>> answer;  // written by the worker before `done`
   ~RetrievalJob() {
     if (worker.joinable()) worker.join();
   }
@@ -319,7 +321,7 @@ struct AppState {
   // --- retrieval
   RetrieveFunction retrieve;
   std::unique_ptr<RetrievalJob> retrievalJob;  // the running search, if any
-  std::vector<RetrievalResult> results;
+  std::vector<ResultRow> results;
   int chosenResult = -1;
   std::vector<ResultThumbnail> resultThumbnails;  // one per result, filled by runRetrieval
   // Results as you draw: once every figure is labelled, each finished edit

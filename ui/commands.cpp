@@ -798,7 +798,7 @@ bool readyToRetrieve(AppState& s) {
   return true;
 }
 
-void installResults(AppState& s, Expected<std::vector<RetrievalResult>> r);
+void installResults(AppState& s, Expected<std::vector<ResultRow>> r);
 }  // namespace
 
 void runRetrieval(AppState& s) {
@@ -850,7 +850,7 @@ void finishRetrievalBeforeClipsChange(AppState& s) {
 }
 
 namespace {
-void installResults(AppState& s, Expected<std::vector<RetrievalResult>> r) {
+void installResults(AppState& s, Expected<std::vector<ResultRow>> r) {
   if (!r) {
     postMessage(s, Message::error, "Finding motion failed: " + r.error().str(), stepTopic(WorkflowStep::findMotion));
     return;

@@ -160,7 +160,7 @@ bool applyChosenResult(AppState& s) {
     postMessage(s, Message::warning, "Choose a Find-motion result first");
     return false;
   }
-  const RetrievalResult& r = s.results[s.chosenResult];
+  const ResultRow& r = s.results[s.chosenResult];
   if (!r.camera || !s.roles || r.clipIndex < 0 || r.clipIndex >= int(s.clips.size())) {
     postMessage(s, Message::warning, "This result cannot be refined (no recovered camera or joint roles)");
     return false;

@@ -206,7 +206,7 @@ void keyPosesFromSketch(AppState& s) {
                 "frames are the 3D postures of the initial and closing figures");
     return;
   }
-  const RetrievalResult& r = s.results[s.chosenResult];
+  const ResultRow& r = s.results[s.chosenResult];
   clearKeyPoses(s);
   s.search.keyPoses = {{r.clipIndex, r.startFrame}, {r.clipIndex, r.endFrame}};
 }

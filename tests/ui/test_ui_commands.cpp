@@ -228,12 +228,12 @@ TEST(UiCommands, FindMotionRunsOffTheUiThreadAndCanBeCancelled) {
   AppState s;
   ASSERT_TRUE(openDocument(s, std::string(MS_UI_TEST_DATA) + "/wave.msketch.json"));
   std::atomic<int> calls{0};
-  s.retrieve = [&calls](const SketchDocument&, JobProgress&) -> Expected<std::vector<RetrievalResult>> {
+  s.retrieve = [&calls](const SketchDocument&, JobProgress&) -> Expected<std::vector<ResultRow>> {
     ++calls;
-    RetrievalResult r;
+    ResultRow r;
     r.clipIndex = -1;  // no library clip: results shown without a preview
     r.score = 1.5;
-    return std::vector<RetrievalResult>{r};
+    return std::vector<ResultRow>{r};
   };
   startRetrieval(s);
   ASSERT_TRUE(s.retrievalJob);
@@ -262,13 +262,13 @@ TEST(UiCommands, TheClipsChangeOnlyAfterTheRunningSearchEnds) {
   s.clips.resize(3);
   s.clips[2].name = "third";
   std::atomic<bool> release{false};
-  s.retrieve = [&s, &release](const SketchDocument&, JobProgress&) -> Expected<std::vector<RetrievalResult>> {
+  s.retrieve = [&s, &release](const SketchDocument&, JobProgress&) -> Expected<std::vector<ResultRow>> {
     while (!release.load()) std::this_thread::yield();
-    RetrievalResult r;
+    ResultRow r;
     r.clipIndex = -1;  // no preview (these clips are empty); the score says where "third" was
     for (size_t i = 0; i < s.clips.size(); ++i)
       if (s.clips[i].name == "third") r.score = double(i);
-    return std::vector<RetrievalResult>{r};
+    return std::vector<ResultRow>{r};
   };
   startRetrieval(s);
   ASSERT_TRUE(s.retrievalJob);

@@ -82,7 +82,7 @@ bool applyWristSketch(AppState& s, int a, int b, double yaw, double height, Appl
   out.cam = cameraForClip(out.segment, 0, yaw, 5, height);
   s.doc = sketchFromClip(out.segment, *s.roles, out.cam, {SketchJoint::r_wrist});
   s.smoothing = 0;
-  s.results = {RetrievalResult{0, a, b, 0.0, out.cam}};
+  s.results = {ResultRow{0, a, b, 0.0, out.cam}};
   chooseResult(s, 0);
   return applyChosenResult(s) && waitForRefinement(s);
 }
@@ -157,7 +157,7 @@ TEST(UiMotionEdit, ApplyOverdrawUndoRedoAndExport) {
   s.canvas.canvasSize = {s.doc.canvasWidth, s.doc.canvasHeight};
   s.canvas.panelSize = s.canvas.canvasSize * (1 / 0.94);  // 1 screen pixel per canvas pixel
   s.smoothing = 0;
-  s.results = {RetrievalResult{0, a, b, 0.0, cam}};
+  s.results = {ResultRow{0, a, b, 0.0, cam}};
   chooseResult(s, 0);
   ASSERT_TRUE(applyChosenResult(s));
   EXPECT_TRUE(motionApplied(s));
@@ -284,7 +284,7 @@ TEST(UiMotionEdit, TheCaptureCleanupTogglesAndTheMotionIsRefinedAgain) {
   alignClipTo(drawn, segment, *s.roles);
   SketchCamera cam = cameraForClip(segment, 0, 60, 5, 700);
   s.doc = sketchFromClip(drawn, *s.roles, cam, {SketchJoint::r_wrist});
-  s.results = {RetrievalResult{walk, a, b, 0.0, cam}};
+  s.results = {ResultRow{walk, a, b, 0.0, cam}};
   chooseResult(s, 0);
   ASSERT_TRUE(s.cleanupCapture) << "on by default, as RefineOptions";
   ASSERT_TRUE(applyChosenResult(s));
@@ -597,7 +597,7 @@ TEST(UiMotionEdit, AMirroredResultIsRefinedSavedAndShownMirrored) {
   const SketchCamera cam = cameraForClip(mirrored, 0, 25, 5, 700);
   s.doc = sketchFromClip(mirrored, *s.roles, cam, {SketchJoint::l_wrist});
   s.smoothing = 0;
-  RetrievalResult r{0, a, b, 0.0, cam};
+  ResultRow r{0, a, b, 0.0, cam};
   r.mirrored = true;
   s.results = {r};
   chooseResult(s, 0);

@@ -90,11 +90,11 @@ TEST(UiSuggest, AFigureThatDoesNotReadSaysWhyAndGuessesAreMarked) {
 TEST(UiSuggest, ResultsRefreshAfterEachEditOnceTheSketchIsComplete) {
   AppState s;
   std::atomic<int> calls{0};
-  s.retrieve = [&calls](const SketchDocument&, JobProgress&) -> Expected<std::vector<RetrievalResult>> {
+  s.retrieve = [&calls](const SketchDocument&, JobProgress&) -> Expected<std::vector<ResultRow>> {
     ++calls;
-    RetrievalResult r;
+    ResultRow r;
     r.score = 2.5;
-    return std::vector<RetrievalResult>{r};
+    return std::vector<ResultRow>{r};
   };
   auto settle = [&] {
     searchAsYouDraw(s);
