@@ -9,17 +9,11 @@
 #include "../test_util.h"
 #include "motion/file_io.h"
 #include "ui/commands.h"
+#include "ui_fixtures.h"
 
 using namespace ms;
 using namespace ms::ui;
-
-namespace {
-void drawLine(AppState& s, Vec2 a, Vec2 b, int n) {
-  beginStroke(s, a, 0, 1, 0, 0);
-  for (int i = 1; i <= n; ++i) extendStroke(s, a + (b - a) * (double(i) / n), i * 0.01, 0.5, 0, 0);
-  endStroke(s);
-}
-}  // namespace
+using ms::test::drawLine;
 
 TEST(UiCommands, BadFilesGiveAnErrorAndKeepTheAppWorking) {
   AppState s;
@@ -185,16 +179,8 @@ TEST(UiCommands, EmptyLibrarySaysHowToImport) {
 
 TEST(UiCommands, LibraryPlaybackAndGeneratedTPose) {
   MS_REQUIRE_SHARED_DATA();
-  auto dir = ms::test::tempDir("ui-lib");
-  std::string db = (dir / "lib.sqlite").string();
-  {
-    auto lib = Library::open(db);
-    ASSERT_TRUE(lib.ok());
-    (*lib)->import({ms::test::sharedDataDir() + "/dataset-1_bow_active_001.bvh",
-                    ms::test::sharedDataDir() + "/dataset-1_walk-back_active_001.bvh"});
-  }
   AppState s;
-  openLibrary(s, db);
+  ms::test::openSharedClipLibrary(s, "ui-lib", {"dataset-1_bow_active_001", "dataset-1_walk-back_active_001"});
   ASSERT_EQ(s.clips.size(), 2u);
   ASSERT_TRUE(s.roles);
   EXPECT_EQ(s.previewClip, 0);

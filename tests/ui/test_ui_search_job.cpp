@@ -1,7 +1,6 @@
 // The Search tab's worker job (ui/commands.h startSearchJob): searches run
 // off the UI thread with a progress fraction, a newer query supersedes an
-// older one, and answers land whole on the UI thread; and the live stroke in
-// the recovery file.
+// older one (which stops), and answers land whole on the UI thread.
 #include <gtest/gtest.h>
 
 #include <atomic>
@@ -14,9 +13,11 @@
 #include "app/gui_search.h"
 #include "motion/library.h"
 #include "ui/commands.h"
+#include "ui_fixtures.h"
 
 using namespace ms;
 using namespace ms::ui;
+using ms::test::withClips;
 
 namespace {
 // A fake histogram search: each task reports progress 1 of 4, then waits
@@ -41,16 +42,6 @@ void wireGatedSearch(AppState& s, std::shared_ptr<GatedSearch> g) {
       return a;
     });
   };
-}
-
-AppState withClips(int n) {
-  AppState s;
-  for (int i = 0; i < n; ++i) {
-    Clip c;
-    c.name = "clip" + std::to_string(i);
-    s.clips.push_back(c);
-  }
-  return s;
 }
 
 void waitUntil(AppState& s, const std::function<bool()>& f) {
@@ -131,17 +122,9 @@ TEST(SearchJob, AKeyPoseMatchDoesNotSupersedeAHistogramSearch) {
 
 TEST(SearchJob, ARealLibrarySearchRunsOnTheWorkerWithItsOwnConnection) {
   MS_REQUIRE_SHARED_DATA();
-  auto dir = ms::test::tempDir("ui-search-job");
-  std::string db = (dir / "lib.sqlite").string();
-  {
-    auto lib = Library::open(db);
-    ASSERT_TRUE(lib.ok());
-    (*lib)->import({ms::test::sharedDataDir() + "/dataset-1_walk_normal_001.bvh",
-                    ms::test::sharedDataDir() + "/dataset-1_walk_active_001.bvh",
-                    ms::test::sharedDataDir() + "/dataset-1_bow_active_001.bvh"});
-  }
   AppState s;
-  openLibrary(s, db);
+  ms::test::openSharedClipLibrary(s, "ui-search-job",
+                                  {"dataset-1_walk_normal_001", "dataset-1_walk_active_001", "dataset-1_bow_active_001"});
   ASSERT_EQ(s.clips.size(), 3u);
   ms::app::wireHistogramSearch(s);
   int walk = -1;
@@ -221,17 +204,9 @@ TEST(SearchJob, ANewerQueryStopsTheOlderOneItDoesNotRunToItsEnd) {
 // it finishes it (the newer one reuses it) and only the older answer is dropped.
 TEST(SearchJob, ARealIndexBuildStopsOnCancelUnlessANewerSearchNeedsItsIndex) {
   MS_REQUIRE_SHARED_DATA();
-  auto dir = ms::test::tempDir("ui-search-cancel");
-  std::string db = (dir / "lib.sqlite").string();
-  {
-    auto lib = Library::open(db);
-    ASSERT_TRUE(lib.ok());
-    (*lib)->import({ms::test::sharedDataDir() + "/dataset-1_walk_normal_001.bvh",
-                    ms::test::sharedDataDir() + "/dataset-1_walk_active_001.bvh",
-                    ms::test::sharedDataDir() + "/dataset-1_bow_active_001.bvh"});  // no histograms stored yet
-  }
-  AppState s;
-  openLibrary(s, db);
+  AppState s;  // (no histograms stored yet: the index build computes them)
+  ms::test::openSharedClipLibrary(s, "ui-search-cancel",
+                                  {"dataset-1_walk_normal_001", "dataset-1_walk_active_001", "dataset-1_bow_active_001"});
   ASSERT_EQ(s.clips.size(), 3u);
   ms::app::wireHistogramSearch(s);
   HistogramQuery q;
@@ -266,93 +241,13 @@ TEST(SearchJob, ARealIndexBuildStopsOnCancelUnlessANewerSearchNeedsItsIndex) {
   }
 }
 
-TEST(LiveStrokeRecovery, AStrokeBeingDrawnIsInTheRecoveryFileAndComesBack) {
-  auto dir = ms::test::tempDir("ui-live-stroke");
-  AppState s;
-  s.recoveryPath = (dir / "recovery.msketch.json").string();
-  s.autosaveSeconds = 1;
-  s.now = 10;
-  s.lastAutosaveTime = 9.5;
-  s.penDown = true;
-  beginStroke(s, {100, 100}, 0, 0.8, 0, 0);
-  for (int i = 1; i <= 40; ++i) extendStroke(s, {100.0 + 5 * i, 100.0 + 2 * i}, 0.01 * i, 0.8, 0, 0);
-  EXPECT_FALSE(autosaveIfDue(s)) << "not before the interval";
-  s.now = 10.6;
-  ASSERT_TRUE(autosaveIfDue(s)) << "the stroke being drawn is autosaved at the interval";
-  EXPECT_FALSE(std::filesystem::exists(s.recoveryPath + ".tmp"));
-  s.now = 12;
-  EXPECT_FALSE(autosaveIfDue(s)) << "it did not grow";
-  const size_t atFirstSave = s.liveStroke->points.size();
-  for (int i = 41; i <= 60; ++i) extendStroke(s, {100.0 + 5 * i, 100.0 + 2 * i}, 0.01 * i, 0.8, 0, 0);
-  ASSERT_TRUE(autosaveIfDue(s));
-  EXPECT_FALSE(s.dirty) << "a live stroke alone is no edit";
-  // The crash: a new session finds the stroke, point for point.
-  AppState t;
-  t.recoveryPath = s.recoveryPath;
-  checkRecovery(t);
-  ASSERT_TRUE(t.recoveryOffer);
-  acceptRecovery(t);
-  ASSERT_EQ(t.doc.initial.strokes.size(), 1u);
-  const auto& got = t.doc.initial.strokes[0].points;
-  const auto& drawn = s.liveStroke->points;
-  ASSERT_EQ(got.size(), drawn.size());
-  EXPECT_GT(got.size(), atFirstSave);
-  for (size_t i = 0; i < got.size(); ++i) {
-    EXPECT_NEAR(got[i].x, drawn[i].x, 1e-3);
-    EXPECT_NEAR(got[i].y, drawn[i].y, 1e-3);
-    EXPECT_NEAR(got[i].t, drawn[i].t, 1e-3);
-  }
-  // Pen-up commits it (one stroke, saved at once); no duplicate in the file.
-  s.penDown = false;
-  endStroke(s);
-  ASSERT_TRUE(autosaveIfDue(s));
-  AppState u;
-  u.recoveryPath = s.recoveryPath;
-  checkRecovery(u);
-  ASSERT_TRUE(u.recoveryOffer);
-  EXPECT_EQ(u.recoveryOffer->initial.strokes.size(), 1u);
-}
-
-TEST(LiveStrokeRecovery, ALineBeingDrawnIsRecoveredAsALineOfTheNearestJoint) {
-  AppState s;
-  s.doc.initial.joints[int(SketchJoint::root)] = Vec2{300, 300};
-  s.doc.initial.joints[int(SketchJoint::r_wrist)] = Vec2{100, 200};
-  s.layer = Layer::trajectories;
-  beginStroke(s, {105, 195}, 0, 1, 0, 0);
-  for (int i = 1; i <= 10; ++i) extendStroke(s, {105.0 + 10 * i, 195.0}, 0.02 * i, 1, 0, 0);
-  SketchDocument d = documentWithLiveStroke(s);
-  ASSERT_EQ(d.trajectories.size(), 1u);
-  EXPECT_EQ(d.trajectories[0].joint, SketchJoint::r_wrist);
-  EXPECT_EQ(d.trajectories[0].points.size(), s.liveStroke->points.size());
-  EXPECT_TRUE(s.doc.trajectories.empty()) << "the document itself is unchanged";
-  // A stroke dropped without an edit leaves the recovery file too.
-  auto dir = ms::test::tempDir("ui-live-dropped");
-  s.recoveryPath = (dir / "recovery.msketch.json").string();
-  s.now = 5;
-  ASSERT_TRUE(autosaveIfDue(s));
-  s.liveStroke.reset();
-  s.now = 7;
-  ASSERT_TRUE(autosaveIfDue(s));
-  auto back = loadSketch(s.recoveryPath);
-  ASSERT_TRUE(back.ok());
-  EXPECT_TRUE(back->trajectories.empty());
-}
-
 // Find motion's progress (RetrievalJob::progress): the first search counts
 // the per-frame store's frames, then the posture pass over every frame of
 // the clips and of their mirror images; done reaches total.
 TEST(SearchJob, FindMotionReportsTheFramesOfItsPosturePass) {
   MS_REQUIRE_SHARED_DATA();
-  auto dir = ms::test::tempDir("ui-retrieval-progress");
-  std::string db = (dir / "lib.sqlite").string();
-  {
-    auto lib = Library::open(db);
-    ASSERT_TRUE(lib.ok());
-    (*lib)->import({ms::test::sharedDataDir() + "/dataset-1_walk_normal_001.bvh",
-                    ms::test::sharedDataDir() + "/dataset-1_bow_active_001.bvh"});
-  }
   AppState s;
-  openLibrary(s, db);
+  ms::test::openSharedClipLibrary(s, "ui-retrieval-progress", {"dataset-1_walk_normal_001", "dataset-1_bow_active_001"});
   ASSERT_EQ(s.clips.size(), 2u);
   ms::app::wireRetrieval(s);
   ASSERT_TRUE(openDocument(s, std::string(MS_UI_TEST_DATA) + "/wave.msketch.json"));

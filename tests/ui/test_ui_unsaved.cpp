@@ -6,16 +6,13 @@
 
 #include "../test_util.h"
 #include "ui/commands.h"
+#include "ui_fixtures.h"
 
 using namespace ms;
 using namespace ms::ui;
+using ms::test::drawLine;
 
 namespace {
-void drawLine(AppState& s, Vec2 a, Vec2 b, int n) {
-  beginStroke(s, a, 0, 1, 0, 0);
-  for (int i = 1; i <= n; ++i) extendStroke(s, a + (b - a) * (double(i) / n), i * 0.01, 0.5, 0, 0);
-  endStroke(s);
-}
 const std::string kWave = std::string(MS_UI_TEST_DATA) + "/wave.msketch.json";
 }  // namespace
 

@@ -1,6 +1,7 @@
-// The autosave's worker (ui/recovery_writer.h): one write in flight, the
-// newest snapshot replacing a queued one, cancel before removing the files,
-// errors reported on the UI thread; and autosaveIfDue through it.
+// The recovery file: the autosave's worker (ui/recovery_writer.h: one write
+// in flight, the newest snapshot replacing a queued one, cancel before
+// removing the files, errors reported on the UI thread), autosaveIfDue
+// through it, and the stroke being drawn in the file.
 #include <gtest/gtest.h>
 
 #include <atomic>
@@ -158,4 +159,76 @@ TEST(RecoveryWriter, AutosaveWritesOnTheWorkerWhatTheSynchronousAutosaveWrites) 
   ASSERT_GT(s.messages.size(), before);
   EXPECT_NE(s.messages[before].text.find("Autosave failed"), std::string::npos) << s.messages[before].text;
   s.recoveryWriter->wait();
+}
+
+TEST(LiveStrokeRecovery, AStrokeBeingDrawnIsInTheRecoveryFileAndComesBack) {
+  auto dir = ms::test::tempDir("ui-live-stroke");
+  AppState s;
+  s.recoveryPath = (dir / "recovery.msketch.json").string();
+  s.autosaveSeconds = 1;
+  s.now = 10;
+  s.lastAutosaveTime = 9.5;
+  s.penDown = true;
+  beginStroke(s, {100, 100}, 0, 0.8, 0, 0);
+  for (int i = 1; i <= 40; ++i) extendStroke(s, {100.0 + 5 * i, 100.0 + 2 * i}, 0.01 * i, 0.8, 0, 0);
+  EXPECT_FALSE(autosaveIfDue(s)) << "not before the interval";
+  s.now = 10.6;
+  ASSERT_TRUE(autosaveIfDue(s)) << "the stroke being drawn is autosaved at the interval";
+  EXPECT_FALSE(std::filesystem::exists(s.recoveryPath + ".tmp"));
+  s.now = 12;
+  EXPECT_FALSE(autosaveIfDue(s)) << "it did not grow";
+  const size_t atFirstSave = s.liveStroke->points.size();
+  for (int i = 41; i <= 60; ++i) extendStroke(s, {100.0 + 5 * i, 100.0 + 2 * i}, 0.01 * i, 0.8, 0, 0);
+  ASSERT_TRUE(autosaveIfDue(s));
+  EXPECT_FALSE(s.dirty) << "a live stroke alone is no edit";
+  // The crash: a new session finds the stroke, point for point.
+  AppState t;
+  t.recoveryPath = s.recoveryPath;
+  checkRecovery(t);
+  ASSERT_TRUE(t.recoveryOffer);
+  acceptRecovery(t);
+  ASSERT_EQ(t.doc.initial.strokes.size(), 1u);
+  const auto& got = t.doc.initial.strokes[0].points;
+  const auto& drawn = s.liveStroke->points;
+  ASSERT_EQ(got.size(), drawn.size());
+  EXPECT_GT(got.size(), atFirstSave);
+  for (size_t i = 0; i < got.size(); ++i) {
+    EXPECT_NEAR(got[i].x, drawn[i].x, 1e-3);
+    EXPECT_NEAR(got[i].y, drawn[i].y, 1e-3);
+    EXPECT_NEAR(got[i].t, drawn[i].t, 1e-3);
+  }
+  // Pen-up commits it (one stroke, saved at once); no duplicate in the file.
+  s.penDown = false;
+  endStroke(s);
+  ASSERT_TRUE(autosaveIfDue(s));
+  AppState u;
+  u.recoveryPath = s.recoveryPath;
+  checkRecovery(u);
+  ASSERT_TRUE(u.recoveryOffer);
+  EXPECT_EQ(u.recoveryOffer->initial.strokes.size(), 1u);
+}
+
+TEST(LiveStrokeRecovery, ALineBeingDrawnIsRecoveredAsALineOfTheNearestJoint) {
+  AppState s;
+  s.doc.initial.joints[int(SketchJoint::root)] = Vec2{300, 300};
+  s.doc.initial.joints[int(SketchJoint::r_wrist)] = Vec2{100, 200};
+  s.layer = Layer::trajectories;
+  beginStroke(s, {105, 195}, 0, 1, 0, 0);
+  for (int i = 1; i <= 10; ++i) extendStroke(s, {105.0 + 10 * i, 195.0}, 0.02 * i, 1, 0, 0);
+  SketchDocument d = documentWithLiveStroke(s);
+  ASSERT_EQ(d.trajectories.size(), 1u);
+  EXPECT_EQ(d.trajectories[0].joint, SketchJoint::r_wrist);
+  EXPECT_EQ(d.trajectories[0].points.size(), s.liveStroke->points.size());
+  EXPECT_TRUE(s.doc.trajectories.empty()) << "the document itself is unchanged";
+  // A stroke dropped without an edit leaves the recovery file too.
+  auto dir = ms::test::tempDir("ui-live-dropped");
+  s.recoveryPath = (dir / "recovery.msketch.json").string();
+  s.now = 5;
+  ASSERT_TRUE(autosaveIfDue(s));
+  s.liveStroke.reset();
+  s.now = 7;
+  ASSERT_TRUE(autosaveIfDue(s));
+  auto back = loadSketch(s.recoveryPath);
+  ASSERT_TRUE(back.ok());
+  EXPECT_TRUE(back->trajectories.empty());
 }

@@ -1,0 +1,52 @@
+// Shared set-ups of the UI tests: a library of shared clips opened in the
+// window's state, named empty clips, a drawn straight stroke.
+#pragma once
+
+#include <gtest/gtest.h>
+
+#include <string>
+#include <vector>
+
+#include "../test_util.h"
+#include "motion/library.h"
+#include "ui/commands.h"
+
+namespace ms::test {
+
+// Imports the shared data's clips (file stems, e.g. "dataset-1_walk_normal_001")
+// into a library file in a fresh temp folder `name` and opens it in `s`
+// (ui::openLibrary; nothing stored but the clips: no search data).
+// Returns the library's path. Call after MS_REQUIRE_SHARED_DATA().
+inline std::string openSharedClipLibrary(ui::AppState& s, const std::string& name, const std::vector<std::string>& clips) {
+  const std::string db = (tempDir(name) / "lib.sqlite").string();
+  {
+    auto lib = Library::open(db);
+    EXPECT_TRUE(lib.ok()) << db;
+    if (!lib.ok()) return db;
+    std::vector<std::string> paths;
+    for (const auto& c : clips) paths.push_back(sharedDataDir() + "/" + c + ".bvh");
+    (*lib)->import(paths);
+  }
+  ui::openLibrary(s, db);
+  return db;
+}
+
+// A window state whose library has n clips named clip0, clip1, ... (no frames).
+inline ui::AppState withClips(int n) {
+  ui::AppState s;
+  for (int i = 0; i < n; ++i) {
+    Clip c;
+    c.name = "clip" + std::to_string(i);
+    s.clips.push_back(c);
+  }
+  return s;
+}
+
+// A straight pen stroke from a to b in n steps, 10 ms apart, on the current layer.
+inline void drawLine(ui::AppState& s, Vec2 a, Vec2 b, int n) {
+  ui::beginStroke(s, a, 0, 1, 0, 0);
+  for (int i = 1; i <= n; ++i) ui::extendStroke(s, a + (b - a) * (double(i) / n), i * 0.01, 0.5, 0, 0);
+  ui::endStroke(s);
+}
+
+}  // namespace ms::test
