@@ -19,16 +19,6 @@ start_app() {
   wait_window
 }
 
-draw_stroke() {  # x0 y0 dx dy steps (screen pixels)
-  local x=$1 y=$2
-  xdotool mousemove --sync $x $y; sleep 0.2
-  xdotool mousedown 1; sleep 0.1
-  for i in $(seq 1 $5); do
-    xdotool mousemove $((x + i * $3)) $((y + i * $4)); sleep 0.02
-  done
-  sleep 0.1; xdotool mouseup 1; sleep 0.3
-}
-
 # Prints the stroke summary of a saved sketch; fails on malformed points.
 check_doc() {
   python3 - "$1" <<'PY'

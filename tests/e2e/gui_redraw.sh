@@ -13,16 +13,14 @@
 APP=$1 SHARED=$2 DATA=$3 OUTDIR=${4:-}
 source "$(dirname "$0")/gui_lib.sh"
 need import
-[ -d "$SHARED/data/bandai-namco-1/data" ] || { echo "SKIP: shared motion data absent"; exit 77; }
 start_xvfb
 private_workdir
 LOG=$WORK/app.log
-DB=$WORK/library.sqlite
+import_shared_library
 MOTION=$WORK/motion.bvh
 SKETCH=$WORK/wave.msketch.json  # a copy: Ctrl+S below saves over it
 cp "$DATA/wave.msketch.json" "$SKETCH"
 cp "$SKETCH" "$WORK/original.msketch.json"
-"$APP" library import "$SHARED/data/bandai-namco-1/data" --db "$DB" >/dev/null 2>&1 || fail "library import failed"
 
 "$APP" --db "$DB" --open "$SKETCH" --apply-result 0 --dump-motion "$MOTION" --print-canvas-view \
   --recovery-file "$WORK/rec.json" --width 1600 --height 900 >"$LOG" 2>&1 &
@@ -38,7 +36,6 @@ wait_writes() {  # until the log has N motion writes (60 s)
   done
   fail "no refined motion #$1 within 60 s"
 }
-shot() { import -window root "$OUTDIR/$1.png" || fail "screenshot $1"; echo "screenshot $OUTDIR/$1.png"; }
 
 wait_writes 1
 grep -q "Refined motion:" "$LOG" || fail "no refinement reported"

@@ -6,18 +6,14 @@
 # Usage: gui_script.sh MOTIONSKETCH SHARED_DIR [OUT_DIR]
 APP=$1 SHARED=$2 OUTDIR=${3:-}
 source "$(dirname "$0")/gui_lib.sh"
-[ -d "$SHARED/data/bandai-namco-1/data" ] || { echo "SKIP: shared motion data absent"; exit 77; }
 start_xvfb
 private_workdir
 LOG=$WORK/app.log
-DB=$WORK/library.sqlite
-"$APP" library import "$SHARED/data/bandai-namco-1/data" --db "$DB" --no-histograms >/dev/null 2>&1 ||
-  fail "library import failed"
+import_shared_library --no-histograms
 
 "$APP" --db "$DB" --tab script --recovery-file "$WORK/rec.json" --width 1600 --height 900 >"$LOG" 2>&1 &
 APP_PID=$!
 wait_window
-shot() { import -window root "$OUTDIR/$1.png" || fail "screenshot $1"; echo "screenshot $OUTDIR/$1.png"; }
 shot script_0_open
 
 # The script box (left panel, under the tab's words): select all, type anew.

@@ -10,18 +10,13 @@ need import
 need sqlite3
 start_xvfb
 private_workdir
-[ -n "$OUTDIR" ] || OUTDIR=$WORK/shots
-mkdir -p "$OUTDIR"
 LOG=$WORK/app.log
-DB=$WORK/library.sqlite
-[ -d "$SHARED/data/bandai-namco-1/data" ] || { echo "SKIP: shared motion data absent"; exit 77; }
-"$APP" library import "$SHARED/data/bandai-namco-1/data" --db "$DB" >/dev/null 2>&1 || fail "library import failed"
+import_shared_library
 sqlite3 "$DB" "DELETE FROM clip_data WHERE kind LIKE 'histogram%'" || fail "could not drop the stored histograms"
 
 "$APP" --db "$DB" --recovery-file "$WORK/rec.json" --width 1600 --height 900 --tab search >"$LOG" 2>&1 &
 APP_PID=$!
 wait_window
-shot() { import -window root "$OUTDIR/$1.png" 2>/dev/null || fail "screenshot $1"; }
 click() { xdotool mousemove "$1" "$2" click 1; sleep 0.4; }
 # Under load a click can land before the combo's list is drawn: pick the
 # clip again (up to 3 times) while the program says no clip is picked.

@@ -15,13 +15,6 @@ start_app() {
   APP_PID=$!
   wait_window
 }
-draw_stroke() {  # x0 y0 dx dy steps (screen pixels)
-  local x=$1 y=$2
-  xdotool mousemove --sync $x $y; sleep 0.2
-  xdotool mousedown 1; sleep 0.1
-  for i in $(seq 1 $5); do xdotool mousemove $((x + i * $3)) $((y + i * $4)); sleep 0.02; done
-  sleep 0.1; xdotool mouseup 1; sleep 0.3
-}
 strokes() { python3 -c "import json,sys; d=json.load(open(sys.argv[1])); print(sum(len(d.get(f,{}).get('strokes',[])) for f in ('tpose','initial','closing')))" "$1"; }
 asked() { grep -c "unsaved changes: asking before $1" "$LOG"; }
 

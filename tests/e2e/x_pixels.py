@@ -59,18 +59,20 @@ def load_xtest():
     xtst = ctypes.cdll.LoadLibrary(ctypes.util.find_library("Xtst") or "libXtst.so.6")
     xtst.XTestFakeMotionEvent.argtypes = [ctypes.c_void_p, ctypes.c_int, ctypes.c_int, ctypes.c_int, ctypes.c_ulong]
     xtst.XTestFakeButtonEvent.argtypes = [ctypes.c_void_p, ctypes.c_uint, ctypes.c_int, ctypes.c_ulong]
-    x11.XFlush.argtypes = [ctypes.c_void_p]
+    x11.XSync.argtypes = [ctypes.c_void_p, ctypes.c_int]
 
 
 def click(x, y):
+    # XSync, not XFlush: each event is processed by the server before the
+    # next (and before this process exits), so a release is never lost.
     xtst.XTestFakeMotionEvent(display, -1, x, y, 0)
-    x11.XFlush(display)
+    x11.XSync(display, 0)
     time.sleep(0.02)  # (a frame sees the pointer over the button before the press, as with a hand)
     xtst.XTestFakeButtonEvent(display, 1, 1, 0)
-    x11.XFlush(display)
+    x11.XSync(display, 0)
     time.sleep(0.02)
     xtst.XTestFakeButtonEvent(display, 1, 0, 0)
-    x11.XFlush(display)
+    x11.XSync(display, 0)
 
 
 def main():
