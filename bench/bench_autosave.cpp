@@ -6,13 +6,13 @@
 // (ui/recovery_writer.h: only the snapshot on the calling thread). Prints
 // one JSON object; milliseconds, medians over --repeat runs.
 // Usage: bench_autosave [--repeat N] [--frames F]
+#include <unistd.h>
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <string>
-#include <unistd.h>
 
 #include "motion/bvh.h"
 #include "ui/commands.h"
@@ -48,10 +48,13 @@ int main(int argc, char** argv) {
   int repeat = 30, frames = 199;
   for (int i = 1; i + 1 < argc; ++i) {
     const std::string a = argv[i];
-    if (a == "--repeat") repeat = std::max(1, std::atoi(argv[++i]));
-    else if (a == "--frames") frames = std::max(2, std::atoi(argv[++i]));
+    if (a == "--repeat")
+      repeat = std::max(1, std::atoi(argv[++i]));
+    else if (a == "--frames")
+      frames = std::max(2, std::atoi(argv[++i]));
   }
-  const std::string clipPath = std::string(MS_SHARED_DIR) + "/data/bandai-namco-1/data/dataset-1_walk-back_childish_001.bvh";
+  const std::string clipPath =
+      std::string(MS_SHARED_DIR) + "/data/bandai-namco-1/data/dataset-1_walk-back_childish_001.bvh";
   auto clip = loadBvhClip(clipPath);
   if (!clip) {
     std::fprintf(stderr, "bench_autosave: %s\n", clip.error().str().c_str());
@@ -86,13 +89,11 @@ int main(int argc, char** argv) {
   }
   s.recoveryWriter.reset();
   std::filesystem::remove_all(dir);
-  nlohmann::json out = {{"frames", s.savedMotion->frameCount()},
-                        {"joints", s.savedMotion->joints},
-                        {"recovery_file_kb", double(bytes) / 1024},
-                        {"repeat", repeat},
-                        {"ui_thread_ms_written_at_once", median(sync)},
-                        {"ui_thread_ms_handed_to_worker", median(handOver)},
-                        {"worker_ms_render_write_fsync", median(worker)}};
+  nlohmann::json out = {
+      {"frames", s.savedMotion->frameCount()},         {"joints", s.savedMotion->joints},
+      {"recovery_file_kb", double(bytes) / 1024},      {"repeat", repeat},
+      {"ui_thread_ms_written_at_once", median(sync)},  {"ui_thread_ms_handed_to_worker", median(handOver)},
+      {"worker_ms_render_write_fsync", median(worker)}};
   std::printf("%s\n", out.dump(2).c_str());
   return 0;
 }

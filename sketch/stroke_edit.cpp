@@ -33,8 +33,10 @@ LineStrokeTarget classifyLineStroke(const std::vector<Trajectory>& lines, const 
     double ds = std::hypot(line.front().x - stroke.front().x, line.front().y - stroke.front().y);
     if (ds <= snap && db > snap && ds < bestRedraw) bestRedraw = ds, redrawIdx = t;
   }
-  if (over >= 0) out = {LineStrokeTarget::overdraw, over};
-  else if (redrawIdx >= 0) out = {LineStrokeTarget::redraw, redrawIdx};
+  if (over >= 0)
+    out = {LineStrokeTarget::overdraw, over};
+  else if (redrawIdx >= 0)
+    out = {LineStrokeTarget::redraw, redrawIdx};
   return out;
 }
 

@@ -73,8 +73,10 @@ void RecoveryWriter::run() {
     lock.lock();
     running_ = false;
     stats_.lastMs = ms;
-    if (err) error_ = std::move(err);
-    else ++stats_.written;
+    if (err)
+      error_ = std::move(err);
+    else
+      ++stats_.written;
     changed_.notify_all();
   }
 }

@@ -46,17 +46,32 @@ TEST(RecoveryWriter, OneWriteInFlightAndTheNewestSnapshotReplacesAQueuedOne) {
   std::atomic<int> rendered{0};
   const auto worker = std::this_thread::get_id();
   std::atomic<bool> offThread{false};
-  w.write(path.string(), [&, r = gate.render("first")] {
-    offThread = std::this_thread::get_id() != worker;
-    ++rendered;
-    return r();
-  }, "origin-1");
+  w.write(
+      path.string(),
+      [&, r = gate.render("first")] {
+        offThread = std::this_thread::get_id() != worker;
+        ++rendered;
+        return r();
+      },
+      "origin-1");
   gate.waitEntered();
   EXPECT_TRUE(offThread.load()) << "rendered on the worker";
   EXPECT_FALSE(w.idle());
   // Two more while the first is in flight: the second waits, the third replaces it.
-  w.write(path.string(), [&] { ++rendered; return std::string("second"); }, "origin-2");
-  w.write(path.string(), [&] { ++rendered; return std::string("third"); }, "origin-3");
+  w.write(
+      path.string(),
+      [&] {
+        ++rendered;
+        return std::string("second");
+      },
+      "origin-2");
+  w.write(
+      path.string(),
+      [&] {
+        ++rendered;
+        return std::string("third");
+      },
+      "origin-3");
   EXPECT_EQ(rendered.load(), 1) << "nothing starts while a write is in flight";
   EXPECT_EQ(fileText(path), "<absent>");
   gate.release = true;
@@ -80,7 +95,13 @@ TEST(RecoveryWriter, CancelDropsTheQueuedWriteAndWaitsForTheRunningOne) {
   w.write(path, gate.render("running"), "");
   gate.waitEntered();
   std::atomic<bool> queuedRendered{false};
-  w.write(path, [&] { queuedRendered = true; return std::string("queued"); }, "");
+  w.write(
+      path,
+      [&] {
+        queuedRendered = true;
+        return std::string("queued");
+      },
+      "");
   std::atomic<bool> returned{false};
   std::thread canceller([&] {
     w.cancelAndWait();
@@ -103,7 +124,8 @@ TEST(RecoveryWriter, AFailedWriteIsReportedOnceAndTheDestructorWritesWhatIsQueue
   const auto dir = ms::test::tempDir("recovery-writer-fail");
   {
     RecoveryWriter w;
-    w.write("/dev/null/no/rec.json", [] { return std::string("x"); }, "");
+    w.write(
+        "/dev/null/no/rec.json", [] { return std::string("x"); }, "");
     w.wait();
     auto err = w.takeError();
     ASSERT_TRUE(err);

@@ -17,7 +17,8 @@ namespace ms::test {
 // into a library file in a fresh temp folder `name` and opens it in `s`
 // (ui::openLibrary; nothing stored but the clips: no search data).
 // Returns the library's path. Call after MS_REQUIRE_SHARED_DATA().
-inline std::string openSharedClipLibrary(ui::AppState& s, const std::string& name, const std::vector<std::string>& clips) {
+inline std::string openSharedClipLibrary(ui::AppState& s, const std::string& name,
+                                         const std::vector<std::string>& clips) {
   const std::string db = (tempDir(name) / "lib.sqlite").string();
   {
     auto lib = Library::open(db);
