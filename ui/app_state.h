@@ -61,8 +61,10 @@ struct KeyPress {
 };
 constexpr int kKeyEnter = 13, kKeyEscape = 27;
 
-// A ranked retrieval result (filled by the retrieval library when wired).
-struct RetrievalResult {
+// A row of the Find-motion result list: a ranked retrieval result as the
+// window keeps it (retrieval/sketch_retrieval.h RetrievalResult, its clip
+// resolved to an index into AppState::clips; filled by app/gui_retrieval.cpp).
+struct ResultRow {
   int clipIndex = -1;  // index into AppState::clips
   int startFrame = 0, endFrame = 0;
   double score = 0;  // lower = better
@@ -77,10 +79,15 @@ struct ResultThumbnail {
   std::vector<int> parents;              // bone to draw per joint (-1 none)
 };
 struct MotionEditor;  // ui/motion_edit.cpp
+class RecoveryWriter;  // ui/recovery_writer.h
 // How far a worker job has got: written by the worker, read by the UI
 // thread. Units are the job's own (clips indexed); total 0 = not known yet.
 struct JobProgress {
   std::atomic<long long> done{0}, total{0};
+  // Set by the UI thread when the answer is no longer wanted (a newer query,
+  // Cancel): the job may stop at its next check (its answer is dropped anyway).
+  std::atomic<bool> cancel{false};
+  bool cancelled() const { return cancel.load(std::memory_order_relaxed); }
   void set(long long d, long long t) {
     total.store(t, std::memory_order_relaxed);
     done.store(d, std::memory_order_relaxed);
@@ -90,7 +97,7 @@ struct JobProgress {
 
 // Set by app/ when a retrieval library is linked; empty until then.
 // It runs on a worker thread (startRetrieval) and may report progress there.
-using RetrieveFunction = std::function<Expected<std::vector<RetrievalResult>>(const SketchDocument&, JobProgress&)>;
+using RetrieveFunction = std::function<Expected<std::vector<ResultRow>>(const SketchDocument&, JobProgress&)>;
 
 // A Find-motion search on a worker thread (ui/commands.h startRetrieval):
 // the window keeps drawing; Cancel drops its answer.
@@ -100,7 +107,7 @@ struct RetrievalJob {
   bool cancelled = false;
   double startedAt = 0;  // AppState::now when started
   JobProgress progress;  // written by the worker
-  std::optional<Expected<std::vector<RetrievalResult>>> answer;  // written by the worker before `done`
+  std::optional<Expected<std::vector<ResultRow>>> answer;  // written by the worker before `done`
   ~RetrievalJob() {
     if (worker.joinable()) worker.join();
   }
@@ -150,8 +157,9 @@ using ClipHistogramFunction = std::function<std::vector<float>(int clipIndex, in
 // The worker runs `work`, which leaves the function that installs its answer;
 // pollSearchJob runs that on the UI thread, so results land whole, at a frame
 // boundary. A newer search of the same kind supersedes this one: its answer
-// is dropped, and the newer one waits in SearchTabState::pending (it reuses
-// the index this one is building).
+// is dropped, its progress.cancel is set (the search stops at its next check,
+// app/gui_search.cpp: unless the newer one needs the index it is building,
+// which it then finishes), and the newer one waits in SearchTabState::pending.
 enum class SearchKind { histogram, keyPose };
 using SearchFinish = std::function<void(AppState&)>;
 using SearchWork = std::function<SearchFinish(JobProgress&)>;
@@ -256,6 +264,8 @@ struct AppState {
   double lastAutosaveTime = 0;     // glfwGetTime clock
   bool autosavedSinceEdit = true;
   size_t liveStrokeAutosavedPoints = 0;  // points of liveStroke in the last autosave (a crash mid-stroke keeps them)
+  // Writes the recovery file on a worker (set by app/); null: autosaveIfDue writes it at once (tests).
+  std::shared_ptr<RecoveryWriter> recoveryWriter;
   std::optional<SketchDocument> recoveryOffer;  // found at start-up, awaiting the user's choice
   std::string recoveryOfferInfo;
 
@@ -311,7 +321,7 @@ struct AppState {
   // --- retrieval
   RetrieveFunction retrieve;
   std::unique_ptr<RetrievalJob> retrievalJob;  // the running search, if any
-  std::vector<RetrievalResult> results;
+  std::vector<ResultRow> results;
   int chosenResult = -1;
   std::vector<ResultThumbnail> resultThumbnails;  // one per result, filled by runRetrieval
   // Results as you draw: once every figure is labelled, each finished edit

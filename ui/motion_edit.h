@@ -19,6 +19,8 @@
 #include <vector>
 
 #include "sketch/document.h"
+#include "sketch/saved_keys.h"
+#include "sketch/saved_motion.h"
 #include "ui/app_state.h"
 
 namespace ms::ui {
@@ -57,6 +59,15 @@ std::shared_ptr<const SavedMotion> motionToSave(const AppState& s);
 std::uint64_t motionToSaveIdentity(const AppState& s);
 // The sketch document as saving writes it: s.doc with its "motion".
 SketchDocument documentToSave(const AppState& s);
+// What documentToSave adds to s.doc's extras: the motion and the Keys tab's
+// edits, as objects (cheap to take on the UI thread; withSavedBlocks turns
+// them into JSON, which the autosave does on its worker).
+struct SavedBlocks {
+  std::shared_ptr<const SavedMotion> motion;
+  std::optional<SavedKeys> keys;
+};
+SavedBlocks blocksToSave(const AppState& s);
+SketchDocument withSavedBlocks(SketchDocument d, const SavedBlocks& blocks);
 // Takes the saved motion out of a document just read (it is not part of the
 // sketch the user edits) into AppState::savedMotion, to be restored by
 // updateMotionEdit once the library has its clip; a malformed one is
@@ -92,12 +103,11 @@ MotionEditInfo motionEditInfo(const AppState& s);
 std::uint64_t refinementKey(const SketchDocument& doc);
 
 // Pen-up on the trajectory layer while a motion is applied: how the stroke
-// changes the document. A stroke whose both ends lie within snapCanvas of a
-// line overdraws it (refine/redraw.h overdrawLine); one that starts within
-// snapCanvas of a line's first point and ends away from it redraws that
-// line whole; anything else is a new line (index -1).
+// changes the document. Which line it overdraws or redraws, if any, is
+// sketch/stroke_edit.h classifyLineStroke's; an overdrawn line's new points
+// come from refine/redraw.h overdrawLine, a redrawn line's are the stroke's.
 struct TrajectoryStrokeEdit {
-  enum Kind { newLine, overdraw, redraw } kind = newLine;
+  enum Kind { newLine, overdraw, redraw } kind = newLine;  // as LineStrokeTarget::Kind
   int trajectory = -1;
   std::vector<InkPoint> points;  // the line's new points (overdraw / redraw)
 };

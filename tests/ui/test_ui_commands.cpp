@@ -9,17 +9,11 @@
 #include "../test_util.h"
 #include "motion/file_io.h"
 #include "ui/commands.h"
+#include "ui_fixtures.h"
 
 using namespace ms;
 using namespace ms::ui;
-
-namespace {
-void drawLine(AppState& s, Vec2 a, Vec2 b, int n) {
-  beginStroke(s, a, 0, 1, 0, 0);
-  for (int i = 1; i <= n; ++i) extendStroke(s, a + (b - a) * (double(i) / n), i * 0.01, 0.5, 0, 0);
-  endStroke(s);
-}
-}  // namespace
+using ms::test::drawLine;
 
 TEST(UiCommands, BadFilesGiveAnErrorAndKeepTheAppWorking) {
   AppState s;
@@ -185,16 +179,8 @@ TEST(UiCommands, EmptyLibrarySaysHowToImport) {
 
 TEST(UiCommands, LibraryPlaybackAndGeneratedTPose) {
   MS_REQUIRE_SHARED_DATA();
-  auto dir = ms::test::tempDir("ui-lib");
-  std::string db = (dir / "lib.sqlite").string();
-  {
-    auto lib = Library::open(db);
-    ASSERT_TRUE(lib.ok());
-    (*lib)->import({ms::test::sharedDataDir() + "/dataset-1_bow_active_001.bvh",
-                    ms::test::sharedDataDir() + "/dataset-1_walk-back_active_001.bvh"});
-  }
   AppState s;
-  openLibrary(s, db);
+  ms::test::openSharedClipLibrary(s, "ui-lib", {"dataset-1_bow_active_001", "dataset-1_walk-back_active_001"});
   ASSERT_EQ(s.clips.size(), 2u);
   ASSERT_TRUE(s.roles);
   EXPECT_EQ(s.previewClip, 0);
@@ -228,12 +214,12 @@ TEST(UiCommands, FindMotionRunsOffTheUiThreadAndCanBeCancelled) {
   AppState s;
   ASSERT_TRUE(openDocument(s, std::string(MS_UI_TEST_DATA) + "/wave.msketch.json"));
   std::atomic<int> calls{0};
-  s.retrieve = [&calls](const SketchDocument&, JobProgress&) -> Expected<std::vector<RetrievalResult>> {
+  s.retrieve = [&calls](const SketchDocument&, JobProgress&) -> Expected<std::vector<ResultRow>> {
     ++calls;
-    RetrievalResult r;
+    ResultRow r;
     r.clipIndex = -1;  // no library clip: results shown without a preview
     r.score = 1.5;
-    return std::vector<RetrievalResult>{r};
+    return std::vector<ResultRow>{r};
   };
   startRetrieval(s);
   ASSERT_TRUE(s.retrievalJob);
@@ -262,13 +248,13 @@ TEST(UiCommands, TheClipsChangeOnlyAfterTheRunningSearchEnds) {
   s.clips.resize(3);
   s.clips[2].name = "third";
   std::atomic<bool> release{false};
-  s.retrieve = [&s, &release](const SketchDocument&, JobProgress&) -> Expected<std::vector<RetrievalResult>> {
+  s.retrieve = [&s, &release](const SketchDocument&, JobProgress&) -> Expected<std::vector<ResultRow>> {
     while (!release.load()) std::this_thread::yield();
-    RetrievalResult r;
+    ResultRow r;
     r.clipIndex = -1;  // no preview (these clips are empty); the score says where "third" was
     for (size_t i = 0; i < s.clips.size(); ++i)
       if (s.clips[i].name == "third") r.score = double(i);
-    return std::vector<RetrievalResult>{r};
+    return std::vector<ResultRow>{r};
   };
   startRetrieval(s);
   ASSERT_TRUE(s.retrievalJob);

@@ -6,10 +6,12 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstring>
 #include <nlohmann/json.hpp>
 #include <thread>
 
 #include "../bump_stroke.h"
+#include "../sketch_strokes.h"
 #include "../test_util.h"
 #include "motion/bvh.h"
 #include "motion/clip_ops.h"
@@ -28,17 +30,7 @@ using namespace ms;
 using namespace ms::ui;
 
 namespace {
-std::vector<InkPoint> polyline(std::initializer_list<Vec2> corners, int perSegment) {
-  std::vector<InkPoint> out;
-  std::vector<Vec2> c(corners);
-  for (size_t k = 0; k + 1 < c.size(); ++k)
-    for (int i = 0; i < perSegment; ++i) {
-      Vec2 p = c[k] + (c[k + 1] - c[k]) * (double(i) / perSegment);
-      out.push_back({p.x, p.y, 0.01 * out.size(), 1, 0, 0});
-    }
-  out.push_back({c.back().x, c.back().y, 0.01 * out.size(), 1, 0, 0});
-  return out;
-}
+using ms::test::polyline;
 
 void drawStroke(AppState& s, const std::vector<InkPoint>& pts) {
   beginStroke(s, {pts[0].x, pts[0].y}, 0, 1, 0, 0);
@@ -90,7 +82,7 @@ bool applyWristSketch(AppState& s, int a, int b, double yaw, double height, Appl
   out.cam = cameraForClip(out.segment, 0, yaw, 5, height);
   s.doc = sketchFromClip(out.segment, *s.roles, out.cam, {SketchJoint::r_wrist});
   s.smoothing = 0;
-  s.results = {RetrievalResult{0, a, b, 0.0, out.cam}};
+  s.results = {ResultRow{0, a, b, 0.0, out.cam}};
   chooseResult(s, 0);
   return applyChosenResult(s) && waitForRefinement(s);
 }
@@ -165,7 +157,7 @@ TEST(UiMotionEdit, ApplyOverdrawUndoRedoAndExport) {
   s.canvas.canvasSize = {s.doc.canvasWidth, s.doc.canvasHeight};
   s.canvas.panelSize = s.canvas.canvasSize * (1 / 0.94);  // 1 screen pixel per canvas pixel
   s.smoothing = 0;
-  s.results = {RetrievalResult{0, a, b, 0.0, cam}};
+  s.results = {ResultRow{0, a, b, 0.0, cam}};
   chooseResult(s, 0);
   ASSERT_TRUE(applyChosenResult(s));
   EXPECT_TRUE(motionApplied(s));
@@ -292,7 +284,7 @@ TEST(UiMotionEdit, TheCaptureCleanupTogglesAndTheMotionIsRefinedAgain) {
   alignClipTo(drawn, segment, *s.roles);
   SketchCamera cam = cameraForClip(segment, 0, 60, 5, 700);
   s.doc = sketchFromClip(drawn, *s.roles, cam, {SketchJoint::r_wrist});
-  s.results = {RetrievalResult{walk, a, b, 0.0, cam}};
+  s.results = {ResultRow{walk, a, b, 0.0, cam}};
   chooseResult(s, 0);
   ASSERT_TRUE(s.cleanupCapture) << "on by default, as RefineOptions";
   ASSERT_TRUE(applyChosenResult(s));
@@ -605,7 +597,7 @@ TEST(UiMotionEdit, AMirroredResultIsRefinedSavedAndShownMirrored) {
   const SketchCamera cam = cameraForClip(mirrored, 0, 25, 5, 700);
   s.doc = sketchFromClip(mirrored, *s.roles, cam, {SketchJoint::l_wrist});
   s.smoothing = 0;
-  RetrievalResult r{0, a, b, 0.0, cam};
+  ResultRow r{0, a, b, 0.0, cam};
   r.mirrored = true;
   s.results = {r};
   chooseResult(s, 0);
@@ -625,4 +617,34 @@ TEST(UiMotionEdit, AMirroredResultIsRefinedSavedAndShownMirrored) {
   ASSERT_TRUE(motionApplied(t)) << (t.messages.empty() ? "" : t.messages.back().text);
   EXPECT_TRUE(t.previewMirrored);
   EXPECT_EQ(shownRange(t), shown);
+}
+
+// Sketch files store the refinement key of the sketch their motion was
+// refined for (saved motion "sketch_key"): the key must stay the one earlier
+// builds wrote, FNV's step over the values' bits from 1469598103934665603
+// (motion/hash.h Fnv1aWords), or a reopened sketch would refine again.
+TEST(UiMotionEdit, TheRefinementKeyIsTheOneSavedSketchesHold) {
+  auto doc = loadSketch(std::string(MS_UI_TEST_DATA) + "/wave.msketch.json");
+  ASSERT_TRUE(doc.ok());
+  std::uint64_t h = 1469598103934665603ull;
+  auto mix = [&h](double v) {
+    std::uint64_t b;
+    std::memcpy(&b, &v, sizeof b);
+    h = (h ^ b) * 1099511628211ull;
+  };
+  for (const Figure* f : {&doc->initial, &doc->closing})
+    for (const auto& j : f->joints) {
+      if (j) mix(j->x), mix(j->y);
+      else mix(-1e300);
+    }
+  mix(double(doc->trajectories.size()));
+  for (const auto& t : doc->trajectories) {
+    mix(double(int(t.joint)));
+    mix(double(t.points.size()));
+    for (const auto& p : t.points) mix(p.x), mix(p.y);
+  }
+  EXPECT_EQ(refinementKey(*doc), h);
+  SketchDocument moved = *doc;
+  moved.trajectories[0].points[3].x += 0.5;
+  EXPECT_NE(refinementKey(moved), h) << "a moved line point is another sketch";
 }
