@@ -90,10 +90,17 @@ Rigging rigging(const Skeleton& s) {
   return r;
 }
 
+KeyTangents tangentsNamed(const std::string& name) {
+  return name == "captured-sides" ? KeyTangents::capturedSides : KeyTangents::fitted;
+}
+constexpr const char* kTangentsHelp =
+    "fitted (default: each segment's end tangents fitted to the capture between its keys) or captured-sides "
+    "(the capture's own velocities either side of each key); keys build must be given the same as keys extract";
+
 // --- keys extract ---------------------------------------------------------
 
 struct KeysArgs {
-  std::string clip, db, keys, out, method = "auto";
+  std::string clip, db, keys, out, method = "auto", tangents = "fitted";
   double maxError = 2.0;
   bool json = false, noFeet = false;
 };
@@ -111,8 +118,10 @@ int runExtract(const KeysArgs& a) {
              : a.method == "bottom-up" ? KeyExtractionMethod::bottomUp
              : a.method == "fewest"    ? KeyExtractionMethod::fewest
              : a.method == "auto"      ? KeyExtractionMethod::automatic
+             : a.method == "shortest-path" ? KeyExtractionMethod::shortestPath
                                        : KeyExtractionMethod::greedyPrune;
   o.interpolation.holdPlantedFeet = !a.noFeet;
+  o.interpolation.tangents = tangentsNamed(a.tangents);
   std::vector<std::uint8_t> planted;
   if (rig.rig && !a.noFeet) planted = detectPlantedFeet(*clip, *rig.rig);
   KeyExtraction x = extractKeyPoses(*clip, rig.rig ? &*rig.rig : nullptr, planted, o);
@@ -121,7 +130,8 @@ int runExtract(const KeysArgs& a) {
     std::cout
         << nlohmann::json{{"clip", clip->name},         {"frames", clip->frameCount}, {"keys", x.keys},
                           {"key_count", x.keys.size()}, {"max_error_cm", x.maxError}, {"worst_frame", x.worstFrame},
-                          {"tolerance_cm", a.maxError}, {"method", a.method},         {"timing_ms", {{"extract", ms}}}}
+                          {"tolerance_cm", a.maxError}, {"method", a.method},         {"tangents", a.tangents},
+                          {"timing_ms", {{"extract", ms}}}}
                .dump()
         << "\n";
   } else {
@@ -156,9 +166,10 @@ int runBuild(const KeysArgs& a) {
   Rigging rig = rigging(*clip->skeleton);
   std::vector<std::uint8_t> planted;
   if (rig.rig && !a.noFeet) planted = detectPlantedFeet(*clip, *rig.rig);
-  KeyPoseTrack track = keyPoseTrack(*clip, *keys, planted);
   KeyInterpolationOptions o;
   o.holdPlantedFeet = !a.noFeet;
+  o.tangents = tangentsNamed(a.tangents);
+  KeyPoseTrack track = keyPoseTrack(*clip, *keys, planted, o.tangents, rig.rig ? &*rig.rig : nullptr);
   Clip built = buildKeyPoseClip(track, rig.rig ? &*rig.rig : nullptr, o);
   built.name = std::filesystem::path(a.out).stem().string();
   const double ms = msSince(t0);
@@ -253,9 +264,11 @@ void addKeysCommands(CLI::App& app, Registry& reg) {
   ex->add_option("--db", ka->db, "Library file (default $MOTIONSKETCH_DB or the user data folder)");
   ex->add_option("--max-error", ka->maxError, "Largest joint distance allowed at any frame, cm (default 2)");
   ex->add_option("--method", ka->method,
-                 "auto (default: fewest up to 500 frames, else greedy-prune), greedy-prune, greedy (no pruning "
-                 "pass), bottom-up (merging), fewest (both, the fewer keys kept)")
-      ->check(CLI::IsMember({"auto", "greedy-prune", "greedy", "bottom-up", "fewest"}));
+                 "auto (default: shortest-path up to 300 frames, fewest up to 500, else greedy-prune), "
+                 "shortest-path (dynamic programme, the fewest keys), greedy-prune, greedy (no pruning pass), "
+                 "bottom-up (merging), fewest (greedy-prune and bottom-up, the fewer keys kept)")
+      ->check(CLI::IsMember({"auto", "shortest-path", "greedy-prune", "greedy", "bottom-up", "fewest"}));
+  ex->add_option("--tangents", ka->tangents, kTangentsHelp)->check(CLI::IsMember({"fitted", "captured-sides"}));
   ex->add_flag("--no-feet", ka->noFeet, "Do not hold planted feet between keys");
   ex->add_flag("--json", ka->json, "Print one JSON object on stdout");
   reg.add(ex, [ka] { return runExtract(*ka); });
@@ -266,6 +279,7 @@ void addKeysCommands(CLI::App& app, Registry& reg) {
   bu->add_option("--keys", kb->keys, "Key frames, increasing, 0-based: F1,F2,...")->required();
   bu->add_option("--db", kb->db, "Library file (default $MOTIONSKETCH_DB or the user data folder)");
   bu->add_option("--out", kb->out, "Output file: .bvh, or .gltf / .glb for glTF 2.0")->required();
+  bu->add_option("--tangents", kb->tangents, kTangentsHelp)->check(CLI::IsMember({"fitted", "captured-sides"}));
   bu->add_flag("--no-feet", kb->noFeet, "Do not hold planted feet between keys");
   bu->add_flag("--json", kb->json, "Print one JSON object on stdout");
   reg.add(bu, [kb] { return runBuild(*kb); });

@@ -3,7 +3,8 @@
 // (rebuildAroundKey) and building it whole, and the share of frames kept
 // over every clip of the library at 2 cm. Prints one JSON object.
 // Data: ../shared/data/bandai-namco-1 (Bandai Namco, 30 fps, cm).
-// Usage: bench_keys [--repeat N] [--max-error CM] [--method auto|fewest|greedy-prune|bottom-up|greedy]
+// Usage: bench_keys [--repeat N] [--max-error CM] [--method auto|fewest|greedy-prune|bottom-up|greedy|shortest-path]
+//        [--tangents fitted|captured-sides] [--per-clip]
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -16,6 +17,7 @@
 #include "motion/bvh.h"
 #include "motion/clip_ops.h"
 #include "motion/concat.h"
+#include "motion/forward_kinematics.h"
 #include "motion/key_extract.h"
 
 using namespace ms;
@@ -35,7 +37,11 @@ int main(int argc, char** argv) {
   int repeat = 7;
   double tol = 2.0;
   KeyExtractionMethod method = KeyExtractionMethod::automatic;
-  std::string methodName = "auto";
+  std::string methodName = "auto", tangentsName = "fitted";
+  KeyTangents tangents = KeyTangents::fitted;
+  bool perClip = false;
+  for (int i = 1; i < argc; ++i)
+    if (std::string(argv[i]) == "--per-clip") perClip = true;
   for (int i = 1; i + 1 < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--repeat") repeat = std::max(1, std::atoi(argv[++i]));
@@ -46,8 +52,13 @@ int main(int argc, char** argv) {
                : m == "bottom-up" ? KeyExtractionMethod::bottomUp
                : m == "fewest"    ? KeyExtractionMethod::fewest
                : m == "auto"      ? KeyExtractionMethod::automatic
+               : m == "shortest-path" ? KeyExtractionMethod::shortestPath
                                   : KeyExtractionMethod::greedyPrune;
       methodName = m;
+    }
+    if (a == "--tangents") {
+      tangentsName = argv[++i];
+      tangents = tangentsName == "captured-sides" ? KeyTangents::capturedSides : KeyTangents::fitted;
     }
   }
   const std::string dir = std::string(MS_SHARED_DIR) + "/data/bandai-namco-1/data/";
@@ -70,6 +81,7 @@ int main(int argc, char** argv) {
   KeyExtractionOptions o;
   o.maxError = tol;
   o.method = method;
+  o.interpolation.tangents = tangents;
   std::vector<double> wall, cpu;
   KeyExtraction x;
   for (int r = 0; r < repeat; ++r) {
@@ -85,18 +97,18 @@ int main(int argc, char** argv) {
   Clip three = subClip(thousand, 0, 299);
   const auto planted300 = detectPlantedFeet(three, *rig);
   KeyExtraction x300 = extractKeyPoses(three, &*rig, planted300, o);
-  KeyPoseTrack track = keyPoseTrack(three, x300.keys, planted300, KeyTangents::capturedSides, &*rig);
-  Clip built = buildKeyPoseClip(track, &*rig);
+  KeyPoseTrack track = keyPoseTrack(three, x300.keys, planted300, tangents, &*rig);
+  Clip built = buildKeyPoseClip(track, &*rig, o.interpolation);
   std::vector<double> rebuild, whole;
   const int wrist = (*roles)[SketchJoint::r_elbow];
   for (int r = 0; r < repeat * 10; ++r) {
     const int key = 1 + r % std::max(1, track.keyCount() - 2);
     track.keyRotations(key)[wrist] = normalized(axisAngle({0, 0, 1}, 0.01) * track.keyRotations(key)[wrist]);
     auto t0 = Clock::now();
-    rebuildAroundKey(track, key, &*rig, {}, built);
+    rebuildAroundKey(track, key, &*rig, o.interpolation, built);
     rebuild.push_back(msSince(t0));
     t0 = Clock::now();
-    Clip again = buildKeyPoseClip(track, &*rig);
+    Clip again = buildKeyPoseClip(track, &*rig, o.interpolation);
     whole.push_back(msSince(t0));
   }
 
@@ -104,16 +116,34 @@ int main(int argc, char** argv) {
   nlohmann::json classes = nlohmann::json::object();
   std::map<std::string, std::vector<double>> shares;
   double worstError = 0;
+  nlohmann::json clipRows = nlohmann::json::array();
   for (const auto& e : fs::directory_iterator(dir)) {
     if (e.path().extension() != ".bvh") continue;
     auto c = loadBvhClip(e.path().string());
     if (!c) continue;
     const auto planted = detectPlantedFeet(*c, *rig);
     KeyExtraction k = extractKeyPoses(*c, &*rig, planted, o);
-    Clip b = buildKeyPoseClip(keyPoseTrack(*c, k.keys, planted, KeyTangents::capturedSides, &*rig), &*rig);
-    worstError = std::max(worstError, maxJointDistance(*c, b));
+    Clip b = buildKeyPoseClip(keyPoseTrack(*c, k.keys, planted, tangents, &*rig), &*rig, o.interpolation);
+    int at = 0;
+    const double built = maxJointDistance(*c, b, &at);
+    worstError = std::max(worstError, built);
     std::string name = c->name.substr(c->name.find('_') + 1);
     name = name.substr(0, name.find('_'));
+    if (perClip) {
+      // The joint of the largest error at that frame.
+      const auto pc = framePositions(*c, at), pb = framePositions(b, at);
+      int worstJoint = 0;
+      for (int j = 1; j < int(pc.size()); ++j)
+        if (length(pc[j] - pb[j]) > length(pc[worstJoint] - pb[worstJoint])) worstJoint = j;
+      clipRows.push_back({{"clip", c->name},
+                          {"class", name},
+                          {"frames", c->frameCount},
+                          {"keys", k.keys.size()},
+                          {"share", double(k.keys.size()) / c->frameCount},
+                          {"built_error_cm", built},
+                          {"worst_frame", at},
+                          {"worst_joint", c->skeleton->joints[worstJoint].name}});
+    }
     shares[name].push_back(double(k.keys.size()) / c->frameCount);
   }
   for (auto& [name, v] : shares) {
@@ -126,6 +156,7 @@ int main(int argc, char** argv) {
                         {"data", "bandai-namco-1"},
                         {"max_error_cm", tol},
                         {"method", methodName},
+                        {"tangents", tangentsName},
                         {"extract_1000_frames",
                          {{"frames", thousand.frameCount},
                           {"keys", x.keys.size()},
@@ -138,6 +169,7 @@ int main(int argc, char** argv) {
                           {"rebuild_around_key_ms_median", median(rebuild)},
                           {"build_whole_ms_median", median(whole)}}},
                         {"library", {{"largest_rebuilt_error_cm", worstError}, {"classes", classes}}}};
+  if (perClip) out["clips"] = clipRows;
   std::cout << out.dump(2) << "\n";
   return 0;
 }

@@ -7,6 +7,7 @@
 #include <queue>
 
 #include "motion/forward_kinematics.h"
+#include "motion/key_fit.h"
 
 namespace ms {
 
@@ -25,6 +26,10 @@ struct Extractor {
   std::vector<Vec3> T, P;
   std::vector<Quat> R, W;
   std::vector<Vec3> rotT, traT, limbT, rotIn, traIn;  // the clip's own tangents (KeyTangents::captured)
+  bool fitted = false;  // KeyTangents::fitted: each pair's tangents fitted (rotT.. are the fit's priors)
+  std::vector<Vec3> fitRotOut, fitTraOut, fitRotIn, fitTraIn;  // #joints each: the pair being priced
+  int logsFrom = -1;                                            // the fit's logs relative to this frame
+  std::vector<Vec3> logs;
 
   KeyRef ref(int f) const {
     const bool tangents = !rotT.empty();
@@ -41,6 +46,11 @@ struct Extractor {
 
   // Errors of the frames of segment s of `keys` into err (indexed by frame).
   void segmentErrors(const std::vector<KeyRef>& keys, int s, std::vector<double>& err) {
+    if (fitted) {  // the segment depends on its two keys only
+      err[keys[s].frame] = err[keys[s + 1].frame] = 0;
+      pairError(keys[s].frame, keys[s + 1].frame, std::numeric_limits<double>::infinity(), &err);
+      return;
+    }
     const int f0 = keys[s].frame, f1 = keys[s + 1].frame, frames = f1 - f0 + 1;
     if (T.size() < size_t(frames) * J) {
       T.resize(size_t(frames) * J);
@@ -62,7 +72,21 @@ struct Extractor {
   // Largest error of the frames strictly between a and b with only those two
   // as keys (captured tangents: nothing else matters); stops above `stop`.
   double pairError(int a, int b, double stop, std::vector<double>* err = nullptr) {
-    const KeyRef pair[2] = {ref(a), ref(b)};
+    KeyRef pair[2] = {ref(a), ref(b)};
+    if (fitted) {
+      const size_t ja = size_t(a) * J, jb = size_t(b) * J;
+      if (logsFrom != a) {
+        logs.clear();
+        logsFrom = a;
+      }
+      segmentLogs(clip, a, b, logs);
+      fitSegmentTangentsFromLogs(clip, a, b, logs.data(), &rotT[ja], &traT[ja], &rotIn[jb], &traIn[jb],
+                                 fitRotOut.data(), fitTraOut.data(), fitRotIn.data(), fitTraIn.data());
+      pair[0].rotationTangents = fitRotOut.data();
+      pair[0].translationTangents = fitTraOut.data();
+      pair[1].rotationInTangents = fitRotIn.data();
+      pair[1].translationInTangents = fitTraIn.data();
+    }
     const int frames = b - a + 1;
     if (T.size() < size_t(frames) * J) {
       T.resize(size_t(frames) * J);
@@ -127,14 +151,54 @@ std::vector<int> bottomUp(Extractor& x, int n, double tol) {
   return keys;
 }
 
+// Shortest path (fewest keys): with tangents that depend on a segment's own
+// two keys (captured, fitted), whether frames a..b can be one segment is a
+// property of the pair, so the fewest keys are the shortest path from frame
+// 0 to the last over the pairs within tolerance: a dynamic programme over
+// frames (Perez & Vidal, "Optimum polygonal approximation of digitized
+// curves", Pattern Recognition Letters 1994). Exact but for the search's
+// reach: from each frame, later frames are tried until kMisses pairs in a
+// row are out of tolerance (the error mostly grows with the gap). Ties go to
+// the smaller largest error.
+constexpr int kMisses = 3;
+std::vector<int> shortestPath(Extractor& x, int n, double tol) {
+  const int inf = std::numeric_limits<int>::max();
+  std::vector<int> count(n, inf), from(n, -1);
+  std::vector<double> worst(n, 0.0);
+  count[0] = 0;
+  for (int a = 0; a + 1 < n; ++a) {
+    for (int b = a + 1, misses = 0; b < n && misses < kMisses; ++b) {
+      const double e = b == a + 1 ? 0.0 : x.pairError(a, b, tol);
+      if (e > tol) {
+        ++misses;
+        continue;
+      }
+      misses = 0;
+      const int c = count[a] + 1;
+      const double w = std::max(worst[a], e);
+      if (c < count[b] || (c == count[b] && w < worst[b])) {
+        count[b] = c;
+        from[b] = a;
+        worst[b] = w;
+      }
+    }
+  }
+  std::vector<int> keys;
+  for (int f = n - 1; f >= 0; f = from[f]) keys.push_back(f);
+  std::reverse(keys.begin(), keys.end());
+  return keys;
+}
+
 }  // namespace
 
 KeyExtraction extractKeyPoses(const Clip& clip, const FootRig* rig, const std::vector<std::uint8_t>& planted,
                               const KeyExtractionOptions& o) {
   if (o.method == KeyExtractionMethod::automatic) {
     KeyExtractionOptions chosen = o;
-    chosen.method =
-        clip.frameCount <= kFewestMaxFrames ? KeyExtractionMethod::fewest : KeyExtractionMethod::greedyPrune;
+    const bool pairwise = tangentReach(o.interpolation, true) == 0;
+    chosen.method = pairwise && clip.frameCount <= kShortestPathMaxFrames ? KeyExtractionMethod::shortestPath
+                    : clip.frameCount <= kFewestMaxFrames                ? KeyExtractionMethod::fewest
+                                                                         : KeyExtractionMethod::greedyPrune;
     return extractKeyPoses(clip, rig, planted, chosen);
   }
   if (o.method == KeyExtractionMethod::fewest) {
@@ -153,8 +217,13 @@ KeyExtraction extractKeyPoses(const Clip& clip, const FootRig* rig, const std::v
     out.keys = {0};
     return out;
   }
-  Extractor x{clip, rig, planted, o.interpolation, clip.jointCount(), {}, {}, {}, {}, {}, {}, {}, {}, {}, {}};
-  if (o.interpolation.tangents == KeyTangents::capturedSides) {
+  Extractor x{clip, rig, planted, o.interpolation, clip.jointCount(), {}, {}, {}, {}, {}, {}, {}, {}, {}, {}, false, {}, {}, {}, {}, -1, {}};
+  if (o.interpolation.tangents == KeyTangents::capturedSides || o.interpolation.tangents == KeyTangents::fitted) {
+    x.fitted = o.interpolation.tangents == KeyTangents::fitted;
+    x.fitRotOut.resize(x.J);
+    x.fitTraOut.resize(x.J);
+    x.fitRotIn.resize(x.J);
+    x.fitTraIn.resize(x.J);
     clipSideTangents(clip, x.rotT, x.traT, x.rotIn, x.traIn);
     if (rig && o.interpolation.limbPaths) x.limbT = clipLimbTangents(clip, *rig, o.tangentHalfWindow);
   } else if (o.interpolation.tangents == KeyTangents::captured) {
@@ -167,8 +236,9 @@ KeyExtraction extractKeyPoses(const Clip& clip, const FootRig* rig, const std::v
   for (int f = 0; f < n; ++f)
     poseWorldPositions(*clip.skeleton, &clip.translation(f, 0), &clip.rotation(f, 0), &x.source[size_t(f) * x.J]);
 
-  if (o.method == KeyExtractionMethod::bottomUp && !x.rotT.empty()) {
-    out.keys = bottomUp(x, n, o.maxError);
+  const bool pairwise = (o.method == KeyExtractionMethod::bottomUp || o.method == KeyExtractionMethod::shortestPath);
+  if (pairwise && !x.rotT.empty()) {
+    out.keys = o.method == KeyExtractionMethod::bottomUp ? bottomUp(x, n, o.maxError) : shortestPath(x, n, o.maxError);
     std::vector<double> err(n, 0.0);
     for (size_t i = 0; i + 1 < out.keys.size(); ++i)
       x.pairError(out.keys[i], out.keys[i + 1], std::numeric_limits<double>::infinity(), &err);
@@ -197,10 +267,16 @@ KeyExtraction extractKeyPoses(const Clip& clip, const FootRig* rig, const std::v
   // Keys are tried from the one whose neighbourhood errs least.
   if (o.method == KeyExtractionMethod::greedyPrune && keys.size() > 2) {
     std::vector<double> trial = err;
+    // With pairwise segments (wide 0) a key's trial depends on its two neighbours only: not
+    // repeated while they stay.
+    std::vector<std::pair<int, int>> triedWith(size_t(n), {-1, -1});
     bool removed = true;
     while (removed) {
       removed = false;
       for (int k = 1; k + 1 < int(keys.size()); ++k) {
+        const std::pair<int, int> around{keys[k - 1].frame, keys[k + 1].frame};
+        if (wide == 0 && triedWith[size_t(keys[k].frame)] == around) continue;
+        triedWith[size_t(keys[k].frame)] = around;
         std::vector<KeyRef> without = keys;
         without.erase(without.begin() + k);
         // Removing key k changes segments k-1-wide..k-1+wide of the shorter list.

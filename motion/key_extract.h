@@ -1,25 +1,25 @@
 // Key-pose extraction (paper 000, section 2.4, MotionToKeyBox): the fewest
 // frames whose interpolation (motion/key_poses.h, the same curves and held
 // feet that buildKeyPoseClip makes) puts every joint of every frame within a
-// tolerance of the clip's own world position.
+// tolerance of the clip's own world position. The paper names no method; it
+// cites Lim & Thalmann's key postures by curve simplification (its ref. [18]).
 //
-// Method (KeyExtractionMethod::greedyPrune, default): top-down greedy
-// insertion at the worst frame, the refinement step of curve simplification
-// used for key postures by Lim & Thalmann ("Key-posture extraction out of
-// human motion data", IEEE EMBS 2001; the paper's ref. [18]), run with the
-// real interpolation instead of straight chords, then a bottom-up pass that
-// drops every key whose removal keeps all frames within tolerance. Greedy
-// insertion alone puts keys where the worst error is, not where the fewest
-// keys go; the pruning pass takes out those later keys made redundant.
-// (An exact dynamic programme over frames does not apply: a Catmull-Rom
-// segment's error depends on the keys beyond its ends, not on its ends
-// alone.) KeyExtractionMethod::greedy skips the pruning pass.
-// KeyExtractionMethod::bottomUp merges instead (Keogh et al., "An online
-// algorithm for segmenting time series", ICDM 2001): every frame a key,
-// then the cheapest removal while it stays within tolerance. Neither wins on
-// every clip; fewest runs both and keeps the smaller key set (twice the
-// time). automatic (default): fewest up to kFewestMaxFrames frames, where
-// both together stay well within 50 ms, else greedyPrune.
+// Methods (KeyExtractionMethod):
+// - shortestPath: with tangents that depend on a segment's own two keys
+//   (KeyTangents::fitted, the default, or captured*), the fewest keys are a
+//   shortest path over frames, pairs within tolerance the edges (dynamic
+//   programme; Perez & Vidal, Pattern Recognition Letters 1994).
+// - greedyPrune: top-down greedy insertion at the worst frame (Lim &
+//   Thalmann, "Key-posture extraction out of human motion data", IEEE EMBS
+//   2001), run with the real interpolation instead of chords, then a pass
+//   that drops every key whose removal keeps all frames within tolerance.
+//   greedy skips that pass.
+// - bottomUp: merging (Keogh et al., "An online algorithm for segmenting time
+//   series", ICDM 2001): every frame a key, then the cheapest removal while
+//   within tolerance. fewest: greedyPrune and bottomUp, the smaller set kept.
+// - automatic (default): shortestPath up to kShortestPathMaxFrames frames
+//   (its cost grows with frames x reach^2), fewest up to kFewestMaxFrames,
+//   else greedyPrune, so a 1,000-frame clip stays within 50 ms.
 #pragma once
 
 #include <cstdint>
@@ -30,9 +30,10 @@
 
 namespace ms {
 
+constexpr int kShortestPathMaxFrames = 300;
 constexpr int kFewestMaxFrames = 500;
 
-enum class KeyExtractionMethod { greedy, greedyPrune, bottomUp, fewest, automatic };
+enum class KeyExtractionMethod { greedy, greedyPrune, bottomUp, fewest, automatic, shortestPath };
 
 struct KeyExtractionOptions {
   double maxError = 2.0;  // cm (file units): largest joint distance allowed at any frame

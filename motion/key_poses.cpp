@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "motion/forward_kinematics.h"
+#include "motion/key_fit.h"
 
 namespace ms {
 
@@ -13,23 +14,38 @@ namespace {
 
 // --- quaternion log / exp (rotation vectors, radians) -----------------------
 
+// Below 30 degrees (|v|^2 < 1/4; exp: theta^2 < 1/4) by their series, which
+// stay within 3e-5 relative of the exact functions there at a fraction of
+// the cost (extraction evaluates them per joint per frame many times).
 Vec3 logQuat(Quat q) {
   if (q.w < 0) q = Quat{-q.w, -q.x, -q.y, -q.z};
   const Vec3 v{q.x, q.y, q.z};
-  const double s = length(v);
-  if (s < 1e-12) return v * 2.0;
+  const double s2 = dot(v, v);
+  if (s2 < 0.25)  // 2 asin(s) / s
+    return v * (2.0 * (1 + s2 * (1.0 / 6 + s2 * (3.0 / 40 + s2 * (15.0 / 336 + s2 * (105.0 / 3456))))));
+  const double s = std::sqrt(s2);
   return v * (2.0 * std::atan2(s, q.w) / s);
 }
 
 Quat expVec(Vec3 v) {
-  const double th = length(v);
-  if (th < 1e-12) return normalized(Quat{1, v.x * 0.5, v.y * 0.5, v.z * 0.5});
+  const double t2 = dot(v, v);
+  if (t2 < 0.25) {  // cos(t/2), sin(t/2)/t by their series in t^2
+    const double x = t2 * 0.25;
+    const double c = 1 - x * (1.0 / 2 - x * (1.0 / 24 - x * (1.0 / 720 - x * (1.0 / 40320))));
+    const double s = 0.5 * (1 - x * (1.0 / 6 - x * (1.0 / 120 - x * (1.0 / 5040 - x * (1.0 / 362880)))));
+    return normalized(Quat{c, v.x * s, v.y * s, v.z * s});
+  }
+  const double th = std::sqrt(t2);
   const double s = std::sin(th * 0.5) / th;
   return Quat{std::cos(th * 0.5), v.x * s, v.y * s, v.z * s};
 }
 
-// Rotation from a to b in a's frame, as a rotation vector.
-Vec3 relativeLog(Quat a, Quat b) { return logQuat(conjugate(a) * b); }
+}  // namespace
+
+Vec3 detail::relativeLog(Quat a, Quat b) { return logQuat(conjugate(a) * b); }
+
+namespace {
+using detail::relativeLog;
 
 // --- tangents: non-uniform Catmull-Rom (Bessel) -----------------------------
 
@@ -156,7 +172,7 @@ void interpolateSegment(const Skeleton& sk, std::span<const KeyRef> keys, int s,
   const int frames = b.frame - a.frame + 1;
   // Neighbourhoods of keys a and b for their tangents.
   const int wide = tangentReach(o);
-  const bool captured = o.tangents == KeyTangents::captured || o.tangents == KeyTangents::capturedSides;
+  const bool captured = carriesTangents(o.tangents);
   auto window = [&](int i, int* idx, double* x) {
     const int lo = std::max(0, i - wide), hi = std::min(K - 1, i + wide);
     int m = 0;
@@ -319,9 +335,9 @@ KeyPoseTrack keyPoseTrack(const Clip& clip, std::span<const int> frames, std::sp
     t.planted.push_back(have ? planted[size_t(f) * 2] : 0);
     t.planted.push_back(have ? planted[size_t(f) * 2 + 1] : 0);
   }
-  if (tangents == KeyTangents::captured || tangents == KeyTangents::capturedSides) {
+  if (carriesTangents(tangents)) {
     std::vector<Vec3> rot, tra, rotIn, traIn;
-    if (tangents == KeyTangents::capturedSides)
+    if (tangents != KeyTangents::captured)
       clipSideTangents(clip, rot, tra, rotIn, traIn);
     else
       clipTangents(clip, rot, tra, tangentHalfWindow);
@@ -334,6 +350,15 @@ KeyPoseTrack keyPoseTrack(const Clip& clip, std::span<const int> frames, std::sp
       if (!rotIn.empty()) {
         take(t.rotationInTangents, rotIn, f);
         take(t.translationInTangents, traIn, f);
+      }
+    }
+    if (tangents == KeyTangents::fitted) {
+      // Each segment's pair fitted to the capture between its keys; the ends keep the capture's.
+      for (size_t k = 0; k + 1 < frames.size(); ++k) {
+        const size_t a = size_t(frames[k]) * J, b = size_t(frames[k + 1]) * J;
+        fitSegmentTangents(clip, frames[k], frames[k + 1], &rot[a], &tra[a], &rotIn[b], &traIn[b],
+                           &t.rotationTangents[k * J], &t.translationTangents[k * J],
+                           &t.rotationInTangents[(k + 1) * J], &t.translationInTangents[(k + 1) * J]);
       }
     }
     if (rig) {

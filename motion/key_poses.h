@@ -60,10 +60,17 @@ struct KeyPoseTrack {
 // one-sided differences (frames f-2..f and f..f+2), so a segment reads the
 // capture only within itself; the velocity at a key changes as much as the
 // capture's own does over those frames (a heel strike stays sharp).
-enum class KeyTangents { catmullRom, fivePoint, captured, capturedSides };
+// fitted (default): each key carries two tangents like capturedSides, but
+// each segment's pair (a's out, b's in) is the least-squares fit of the
+// segment's curve to the capture between the two keys (motion/key_fit.h),
+// so a segment's shape depends on its own two keys only.
+enum class KeyTangents { catmullRom, fivePoint, captured, capturedSides, fitted };
+inline bool carriesTangents(KeyTangents t) {
+  return t == KeyTangents::captured || t == KeyTangents::capturedSides || t == KeyTangents::fitted;
+}
 
 struct KeyInterpolationOptions {
-  KeyTangents tangents = KeyTangents::capturedSides;
+  KeyTangents tangents = KeyTangents::fitted;
   bool holdPlantedFeet = true;
   double plantRadius = 4.0;  // cm: a foot planted at both keys, this close horizontally, is held
   // Ankles and wrists follow their own curves in world space (two-bone IK)
@@ -79,7 +86,7 @@ struct KeyInterpolationOptions {
 // The tangents are fitted over 2 * tangentHalfWindow + 1 frames (clipTangents).
 constexpr int kTangentHalfWindow = 1;
 KeyPoseTrack keyPoseTrack(const Clip& clip, std::span<const int> frames, std::span<const std::uint8_t> planted = {},
-                          KeyTangents tangents = KeyTangents::capturedSides, const FootRig* rig = nullptr,
+                          KeyTangents tangents = KeyTangents::fitted, const FootRig* rig = nullptr,
                           int tangentHalfWindow = kTangentHalfWindow);
 
 // The clip's velocity at every frame (frames x joints each), as
@@ -108,12 +115,13 @@ void rebuildAroundKey(const KeyPoseTrack& track, int key, const FootRig* rig, co
 // How many keys each side a key's tangent reads (captured tangents: none,
 // where every key has its own).
 inline int tangentReach(const KeyInterpolationOptions& o, bool everyKeyHasTangents = false) {
-  const bool captured = o.tangents == KeyTangents::captured || o.tangents == KeyTangents::capturedSides;
-  if (captured && everyKeyHasTangents) return 0;
+  if (carriesTangents(o.tangents) && everyKeyHasTangents) return 0;
   return o.tangents == KeyTangents::catmullRom ? 1 : 2;
 }
 
 namespace detail {
+// Rotation from a to b in a's frame, as a rotation vector (radians).
+Vec3 relativeLog(Quat a, Quat b);
 // One key as the interpolation reads it.
 struct KeyRef {
   int frame = 0;

@@ -118,14 +118,21 @@ TEST(KeyPoses, TheRootPathIsSmoothThroughKeys) {
   // no larger than the capture's own change of step at that frame, plus a bit.
   Rigged r = rigged("dataset-1_walk_normal_001");
   const int root = motionRootJoint(r.clip, &r.roles);
+  // capturedSides: the capture's own velocities each side (within 0.5 cm/frame^2); fitted: each
+  // side's tangent fitted to its segment, so the velocity may change at a key by what the fits
+  // differ, within 1 cm/frame^2 of the capture's change on this walk.
   std::vector<int> keys = {0, 12, 24, 36, 48, 60, 72, r.clip.frameCount - 1};
-  Clip b = buildKeyPoseClip(keyPoseTrack(r.clip, keys, r.planted), &r.rig);
-  for (size_t i = 1; i + 1 < keys.size(); ++i) {
-    const int f = keys[i];
-    auto accel = [&](const Clip& c) {
-      return length(worldAt(c, f + 1, root) - worldAt(c, f, root) * 2.0 + worldAt(c, f - 1, root));
-    };
-    EXPECT_LT(accel(b), accel(r.clip) + 0.5) << "key " << f;
+  for (auto [tangents, slack] : {std::pair{KeyTangents::capturedSides, 0.5}, std::pair{KeyTangents::fitted, 1.0}}) {
+    KeyInterpolationOptions o;
+    o.tangents = tangents;
+    Clip b = buildKeyPoseClip(keyPoseTrack(r.clip, keys, r.planted, tangents), &r.rig, o);
+    for (size_t i = 1; i + 1 < keys.size(); ++i) {
+      const int f = keys[i];
+      auto accel = [&](const Clip& c) {
+        return length(worldAt(c, f + 1, root) - worldAt(c, f, root) * 2.0 + worldAt(c, f - 1, root));
+      };
+      EXPECT_LT(accel(b), accel(r.clip) + slack) << "key " << f << " tangents " << int(tangents);
+    }
   }
 }
 
@@ -144,7 +151,7 @@ TEST(KeyPoses, ExtractedKeysReproduceEveryJointWithinTheTolerance) {
       EXPECT_TRUE(std::is_sorted(x.keys.begin(), x.keys.end()));
       EXPECT_LE(x.maxError, tol);
       // The motion keys build makes from those keys (the same interpolation).
-      Clip b = buildKeyPoseClip(keyPoseTrack(r.clip, x.keys, r.planted, KeyTangents::capturedSides, &r.rig), &r.rig);
+      Clip b = buildKeyPoseClip(keyPoseTrack(r.clip, x.keys, r.planted, KeyTangents::fitted, &r.rig), &r.rig);
       const double err = maxJointDistance(b, r.clip);
       EXPECT_LE(err, tol + 1e-9) << name << " tolerance " << tol;
       EXPECT_NEAR(err, x.maxError, 1e-9);
@@ -153,13 +160,43 @@ TEST(KeyPoses, ExtractedKeysReproduceEveryJointWithinTheTolerance) {
       EXPECT_LE(x.keys.size(), extractKeyPoses(r.clip, &r.rig, r.planted, o).keys.size());
       o.method = KeyExtractionMethod::bottomUp;
       KeyExtraction bu = extractKeyPoses(r.clip, &r.rig, r.planted, o);
-      Clip bb = buildKeyPoseClip(keyPoseTrack(r.clip, bu.keys, r.planted, KeyTangents::capturedSides, &r.rig), &r.rig);
+      Clip bb = buildKeyPoseClip(keyPoseTrack(r.clip, bu.keys, r.planted, KeyTangents::fitted, &r.rig), &r.rig);
       EXPECT_LE(maxJointDistance(bb, r.clip), tol + 1e-9);
       EXPECT_EQ(bu.keys.front(), 0);
       EXPECT_EQ(bu.keys.back(), r.clip.frameCount - 1);
       o.method = KeyExtractionMethod::fewest;
-      EXPECT_EQ(extractKeyPoses(r.clip, &r.rig, r.planted, o).keys.size(), std::min(x.keys.size(), bu.keys.size()));
+      const size_t fewest = extractKeyPoses(r.clip, &r.rig, r.planted, o).keys.size();
+      EXPECT_EQ(fewest, std::min(x.keys.size(), bu.keys.size()));
+      // The shortest path holds the tolerance with no more keys than either search.
+      o.method = KeyExtractionMethod::shortestPath;
+      KeyExtraction sp = extractKeyPoses(r.clip, &r.rig, r.planted, o);
+      Clip bs = buildKeyPoseClip(keyPoseTrack(r.clip, sp.keys, r.planted, KeyTangents::fitted, &r.rig), &r.rig);
+      EXPECT_LE(maxJointDistance(bs, r.clip), tol + 1e-9) << name;
+      EXPECT_NEAR(maxJointDistance(bs, r.clip), sp.maxError, 1e-9) << name;
+      EXPECT_LE(sp.keys.size(), fewest) << name << " tolerance " << tol;
+      EXPECT_EQ(sp.keys.front(), 0);
+      EXPECT_EQ(sp.keys.back(), r.clip.frameCount - 1);
     }
+  }
+}
+
+TEST(KeyPoses, FittedTangentsFollowTheCaptureCloserThanItsOwnVelocities) {
+  MS_REQUIRE_SHARED_DATA();
+  // The same keys (every 8th frame): each segment's tangents fitted to the frames between its keys
+  // leave a smaller largest joint error than the capture's one-sided velocities at the keys.
+  for (const char* name : kClips) {
+    Rigged r = rigged(name);
+    std::vector<int> keys;
+    for (int f = 0; f < r.clip.frameCount - 1; f += 8) keys.push_back(f);
+    keys.push_back(r.clip.frameCount - 1);
+    double err[2];
+    int i = 0;
+    for (KeyTangents t : {KeyTangents::capturedSides, KeyTangents::fitted}) {
+      KeyInterpolationOptions o;
+      o.tangents = t;
+      err[i++] = maxJointDistance(buildKeyPoseClip(keyPoseTrack(r.clip, keys, r.planted, t, &r.rig), &r.rig, o), r.clip);
+    }
+    EXPECT_LT(err[1], err[0]) << name;
   }
 }
 
