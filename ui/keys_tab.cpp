@@ -96,6 +96,23 @@ void centreCamera(KeysTabState& t) {
 
 // ---- opening a motion -----------------------------------------------------
 
+// The library clip whose skeleton `motion` is on (the same one, or one alike joint by joint), or "".
+static std::string skeletonClipOf(const AppState& s, const Clip& motion) {
+  for (const Clip& c : s.clips)
+    if (c.skeleton == motion.skeleton) return c.name;
+  for (const Clip& c : s.clips) {
+    if (!c.skeleton || c.jointCount() != motion.jointCount()) continue;
+    bool same = true;
+    for (int j = 0; j < c.jointCount() && same; ++j) {
+      const Joint &a = c.skeleton->joints[size_t(j)], &b = motion.skeleton->joints[size_t(j)];
+      same = a.name == b.name && a.parent == b.parent && a.channels.size() == b.channels.size() &&
+             length(a.offset - b.offset) < 1e-9;
+    }
+    if (same) return c.name;
+  }
+  return "";
+}
+
 bool keysOpenMotion(AppState& s, const Clip& motion, const std::string& name) {
   KeysTabState& t = keysTabState(s);
   if (motion.frameCount < 2 || !motion.skeleton) {
@@ -106,7 +123,11 @@ bool keysOpenMotion(AppState& s, const Clip& motion, const std::string& name) {
   const auto t0 = Clock::now();
   t.sourceName = name;
   t.source = motion;
-  t.libraryClip.clear();  // (keysOpenClip sets it)
+  // A motion of its own on a library clip's skeleton (keysOpenClip / keysOpenShown say otherwise).
+  t.libraryClip = skeletonClipOf(s, motion);
+  t.sourceFirst = t.sourceLast = -1;
+  t.sourceMirrored = false;
+  t.sourceCarried = true;
   t.pending.reset();      // another motion replaces the keys read with the sketch
   ++t.revision;
   t.roles.reset();
@@ -154,6 +175,7 @@ bool keysOpenClip(AppState& s, int clipIndex) {
   if (clipIndex < 0 || clipIndex >= int(s.clips.size())) return false;
   if (!keysOpenMotion(s, s.clips[size_t(clipIndex)], s.clips[size_t(clipIndex)].name)) return false;
   s.keysTab->libraryClip = s.clips[size_t(clipIndex)].name;
+  s.keysTab->sourceCarried = false;
   return true;
 }
 
@@ -170,7 +192,13 @@ bool keysOpenShown(AppState& s) {
   std::string name = c.name;
   if (part.frameCount != c.frameCount) name += "_f" + std::to_string(first) + "-" + std::to_string(last);
   if (s.previewMirrored) part = mirrorClip(part), name += "_mirrored";
-  return keysOpenMotion(s, part, name);
+  if (!keysOpenMotion(s, part, name)) return false;
+  KeysTabState& t = *s.keysTab;
+  t.libraryClip = c.name;
+  t.sourceCarried = false;
+  if (part.frameCount != c.frameCount) t.sourceFirst = first, t.sourceLast = last;
+  t.sourceMirrored = s.previewMirrored;
+  return true;
 }
 
 void keysExtract(AppState& s) {
@@ -533,6 +561,27 @@ std::optional<SavedKeys> keysToSave(const AppState& s) {
   k.frames = t.track.frames;
   k.rotations = t.track.rotations;
   k.translations = t.track.translations;
+  k.name = t.sourceName;
+  k.tangents = t.interpolation.tangents == KeyTangents::capturedSides ? "captured-sides" : "fitted";
+  k.planted = t.track.planted;
+  // Each key's tangents as they are (an inserted key's came from the motion shown, not the source).
+  const size_t n = t.track.frames.size() * size_t(k.joints);
+  if (t.track.rotationTangents.size() == n && t.track.rotationInTangents.size() == n &&
+      t.track.translationTangents.size() == n && t.track.translationInTangents.size() == n) {
+    k.rotationOut = t.track.rotationTangents;
+    k.rotationIn = t.track.rotationInTangents;
+    k.translationOut = t.track.translationTangents;
+    k.translationIn = t.track.translationInTangents;
+  }
+  if (t.sourceCarried) {
+    k.sourceFrameTime = t.source.frameTime;
+    k.sourceRotations = t.source.rotations;
+    k.sourceTranslations = t.source.translations;
+  } else {
+    k.rangeFirst = t.sourceFirst;
+    k.rangeLast = t.sourceLast;
+    k.mirrored = t.sourceMirrored;
+  }
   return k;
 }
 
@@ -544,6 +593,43 @@ std::uint64_t keysSaveIdentity(const AppState& s) {
   return ((t.revision + 1) * 0x9e3779b97f4a7c15ull) | 1;
 }
 
+namespace {
+// The motion the saved keys were made from, or nullopt (with the reason) when this library cannot give it.
+std::optional<Clip> savedSource(const AppState& s, const SavedKeys& k, std::string& why) {
+  const Clip* c = nullptr;
+  for (const Clip& l : s.clips)
+    if (l.name == k.clip) c = &l;
+  if (!c || c->jointCount() != k.joints) {
+    why = "which this library does not have (or not with that skeleton)";
+    return std::nullopt;
+  }
+  Clip src;
+  if (k.carriesSource()) {
+    src.skeleton = c->skeleton;
+    src.name = k.name.empty() ? c->name : k.name;
+    src.frameTime = k.sourceFrameTime;
+    src.frameCount = k.sourceFrames();
+    src.rotations = k.sourceRotations;
+    src.translations = k.sourceTranslations;
+  } else if (k.rangeFirst >= 0) {
+    if (k.rangeLast >= c->frameCount) {
+      why = "whose frames " + std::to_string(k.rangeFirst) + ".." + std::to_string(k.rangeLast) +
+            " this library's clip does not have";
+      return std::nullopt;
+    }
+    src = subClip(*c, k.rangeFirst, k.rangeLast);
+  } else {
+    src = *c;
+  }
+  if (k.mirrored) src = mirrorClip(src);
+  if (k.frames.back() >= src.frameCount) {
+    why = "whose key frames go beyond its " + std::to_string(src.frameCount) + " frames";
+    return std::nullopt;
+  }
+  return src;
+}
+}  // namespace
+
 void takeSavedKeysOf(AppState& s, SketchDocument& doc, const std::string& fileName) {
   const bool printView = s.keysTab && s.keysTab->printView;
   s.keysTab.reset();  // the Keys tab's work belonged to the sketch replaced
@@ -553,26 +639,37 @@ void takeSavedKeysOf(AppState& s, SketchDocument& doc, const std::string& fileNa
     postMessage(s, Message::warning, "Ignoring the key poses saved with the sketch: " + k->error().str());
     return;
   }
+  const SavedKeys& saved = **k;
   KeysTabState& t = keysTabState(s);
   t.printView = printView;
-  int clip = -1;
-  for (int i = 0; i < int(s.clips.size()); ++i)
-    if (s.clips[size_t(i)].name == (*k)->clip) clip = i;
-  const Clip* c = clip >= 0 ? &s.clips[size_t(clip)] : nullptr;
-  if (!c || c->jointCount() != (*k)->joints || (*k)->frames.back() >= c->frameCount) {
-    t.pending = **k;
+  std::string why;
+  const std::optional<Clip> source = savedSource(s, saved, why);
+  if (!source) {
+    t.pending = saved;
     postMessage(s, Message::warning,
-                "The key poses saved with the sketch are of '" + (*k)->clip +
-                    "', which this library does not have (or not with that skeleton); "
-                    "they are kept in the sketch");
+                "The key poses saved with the sketch are of '" + saved.clip + "', " + why + "; they are kept in the sketch");
     return;
   }
-  t.maxError = (*k)->maxError;
-  if (!keysOpenClip(s, clip)) return;
-  t.track = keyPoseTrack(t.source, (*k)->frames, t.planted, t.interpolation.tangents, rigOf(t));
-  t.track.rotations = (*k)->rotations;
-  t.track.translations = (*k)->translations;
-  t.selected = (*k)->selected;
+  t.maxError = saved.maxError;
+  t.interpolation.tangents = saved.tangents == "fitted" ? KeyTangents::fitted : KeyTangents::capturedSides;
+  const std::string name = saved.name.empty() ? source->name : saved.name;
+  if (!keysOpenMotion(s, *source, name)) return;
+  t.libraryClip = saved.clip;
+  t.sourceCarried = saved.carriesSource();
+  t.sourceFirst = saved.rangeFirst;
+  t.sourceLast = saved.rangeLast;
+  t.sourceMirrored = saved.mirrored;
+  t.track = keyPoseTrack(t.source, saved.frames, t.planted, t.interpolation.tangents, rigOf(t));
+  t.track.rotations = saved.rotations;
+  t.track.translations = saved.translations;
+  if (saved.planted.size() == t.track.planted.size()) t.track.planted = saved.planted;
+  if (saved.hasTangents()) {  // exactly what was left (else: from the source, as version 1 did)
+    t.track.rotationTangents = saved.rotationOut;
+    t.track.rotationInTangents = saved.rotationIn;
+    t.track.translationTangents = saved.translationOut;
+    t.track.translationInTangents = saved.translationIn;
+  }
+  t.selected = saved.selected;
   t.edited = true;
   rebuildAll(t);
   t.frame = t.track.frames[size_t(t.selected)];

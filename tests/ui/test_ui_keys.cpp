@@ -221,3 +221,103 @@ TEST(UiKeys, EditedKeysAreSavedWithTheSketchAndOpenAgain) {
   newDocument(again);
   EXPECT_FALSE(keysOpen(again));
 }
+
+namespace {
+// Every joint of every frame of two motions, largest distance.
+double largestDistance(const Clip& a, const Clip& b) {
+  double m = 0;
+  for (int f = 0; f < std::min(a.frameCount, b.frameCount); ++f) {
+    const auto pa = framePositions(a, f), pb = framePositions(b, f);
+    for (size_t j = 0; j < pa.size(); ++j) m = std::max(m, length(pa[j] - pb[j]));
+  }
+  return m;
+}
+// A wrist dragged in key 3 and a key added (its tangents from the motion shown, not the source).
+void editKeys(AppState& s) {
+  KeysTabState& t = *s.keysTab;
+  const int wrist = (*t.roles)[SketchJoint::r_wrist];
+  keysSelect(s, 3);
+  keysBeginDrag(s, wrist);
+  keysDragTo(s, t.keyPoses[3][size_t(wrist)] + Vec3{4, 12, 0});
+  keysEndDrag(s);
+  int free = t.track.frames[5] + 1;
+  while (keyAtFrame(t.track, free) >= 0) ++free;
+  keysSetFrame(s, free);
+  ASSERT_TRUE(keysAddKey(s));
+}
+// The reopened Keys tab is exactly the one left.
+void expectSameKeys(const KeysTabState& r, const KeysTabState& t) {
+  EXPECT_EQ(r.sourceName, t.sourceName);
+  EXPECT_EQ(r.track.frames, t.track.frames);
+  EXPECT_EQ(r.selected, t.selected);
+  EXPECT_EQ(r.source.frameCount, t.source.frameCount);
+  EXPECT_LT(largestDistance(r.source, t.source), 1e-9);
+  ASSERT_EQ(r.motion.frameCount, t.motion.frameCount);
+  EXPECT_EQ(largestDistance(r.motion, t.motion), 0.0);  // tangents saved too: not rebuilt from the source
+  EXPECT_TRUE(r.edited);
+}
+}  // namespace
+
+TEST(UiKeys, KeysOfAMirroredRangeAreSavedWithTheSketchAndRecovered) {
+  MS_REQUIRE_SHARED_DATA();
+  Opened o;
+  openWalk(o, "ui-keys-range");
+  // What the 3D view shows: frames 20..150 of the walk, mirrored (a retrieval result's way).
+  showClip(o.s, 0, 20, 150, true);
+  ASSERT_TRUE(keysOpenShown(o.s));
+  KeysTabState& t = *o.s.keysTab;
+  EXPECT_EQ(t.source.frameCount, 131);
+  EXPECT_EQ(t.libraryClip, "dataset-1_walk_normal_001");
+  EXPECT_FALSE(t.sourceCarried);
+  EXPECT_TRUE(t.sourceMirrored);
+  editKeys(o.s);
+  ASSERT_TRUE(keysToSave(o.s));
+  EXPECT_EQ(keysToSave(o.s)->rangeFirst, 20);
+  EXPECT_TRUE(keysToSave(o.s)->hasTangents());
+  EXPECT_FALSE(keysToSave(o.s)->carriesSource());  // a reference to the clip, not the frames
+  // Autosave, then a new session recovers it.
+  o.s.recoveryPath = (o.dir / "recovery.msketch.json").string();
+  o.s.now = 10;
+  ASSERT_TRUE(autosaveIfDue(o.s));
+  AppState again;
+  openLibrary(again, (o.dir / "lib.sqlite").string());
+  again.recoveryPath = o.s.recoveryPath;
+  checkRecovery(again);
+  ASSERT_TRUE(again.recoveryOffer);
+  acceptRecovery(again);
+  ASSERT_TRUE(keysOpen(again));
+  expectSameKeys(*again.keysTab, t);
+  EXPECT_TRUE(again.keysTab->sourceMirrored);
+  EXPECT_EQ(again.keysTab->sourceFirst, 20);
+  EXPECT_EQ(again.keysTab->sourceLast, 150);
+}
+
+TEST(UiKeys, KeysOfAMotionOfItsOwnCarryThatMotionIntoTheSketch) {
+  MS_REQUIRE_SHARED_DATA();
+  Opened o;
+  openWalk(o, "ui-keys-carried");
+  // A sequence (walk, walk) is no library clip: its frames go into the sketch with the keys.
+  ASSERT_TRUE(keysAddPart(o.s, 0));
+  ASSERT_TRUE(keysAddPart(o.s, 0));
+  o.s.keysTab->sequenceText = "0,1";
+  ASSERT_TRUE(keysBuildSequence(o.s)) << o.s.keysTab->status;
+  KeysTabState& t = *o.s.keysTab;
+  EXPECT_TRUE(t.sourceCarried);
+  EXPECT_EQ(t.libraryClip, "dataset-1_walk_normal_001");  // whose skeleton it is on
+  editKeys(o.s);
+  const std::string path = (o.dir / "carried.msketch.json").string();
+  ASSERT_TRUE(saveDocument(o.s, path));
+  AppState again;
+  openLibrary(again, (o.dir / "lib.sqlite").string());
+  ASSERT_TRUE(openDocument(again, path));
+  ASSERT_TRUE(keysOpen(again));
+  expectSameKeys(*again.keysTab, t);
+  EXPECT_TRUE(again.keysTab->sourceCarried);
+  EXPECT_FALSE(hasUnsavedChanges(again));
+  // Another library without that skeleton keeps the keys in the sketch, unopened, and writes them back.
+  AppState other;
+  ASSERT_TRUE(openDocument(other, path));
+  EXPECT_FALSE(keysOpen(other));
+  ASSERT_TRUE(keysToSave(other));
+  EXPECT_EQ(keysToSave(other)->sourceFrames(), t.source.frameCount);
+}
