@@ -264,7 +264,7 @@ void addKeysCommands(CLI::App& app, Registry& reg) {
   ex->add_option("--db", ka->db, "Library file (default $MOTIONSKETCH_DB or the user data folder)");
   ex->add_option("--max-error", ka->maxError, "Largest joint distance allowed at any frame, cm (default 2)");
   ex->add_option("--method", ka->method,
-                 "auto (default: shortest-path up to 300 frames, fewest up to 500, else greedy-prune), "
+                 "auto (default: greedy-prune, then shortest-path where it is affordable, the fewer kept), "
                  "shortest-path (dynamic programme, the fewest keys), greedy-prune, greedy (no pruning pass), "
                  "bottom-up (merging), fewest (greedy-prune and bottom-up, the fewer keys kept)")
       ->check(CLI::IsMember({"auto", "shortest-path", "greedy-prune", "greedy", "bottom-up", "fewest"}));

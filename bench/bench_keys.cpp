@@ -93,6 +93,16 @@ int main(int argc, char** argv) {
     cpu.push_back(cpuMs() - c0);
   }
 
+  // One 195-frame walk (the library's walk_normal_001), as the Keys tab opens it.
+  std::vector<double> walkCpu;
+  KeyExtraction xw;
+  for (int r = 0; r < repeat; ++r) {
+    const double c0 = cpuMs();
+    const auto planted = detectPlantedFeet(walks[0], *rig);
+    xw = extractKeyPoses(walks[0], &*rig, planted, o);
+    walkCpu.push_back(cpuMs() - c0);
+  }
+
   // 300 frames: one key edited, rebuilt around it; and the whole build.
   Clip three = subClip(thousand, 0, 299);
   const auto planted300 = detectPlantedFeet(three, *rig);
@@ -164,6 +174,8 @@ int main(int argc, char** argv) {
                           {"wall_ms_median", median(wall)},
                           {"cpu_ms_median", median(cpu)},
                           {"wall_ms_min", *std::min_element(wall.begin(), wall.end())}}},
+                        {"extract_walk",
+                         {{"frames", walks[0].frameCount}, {"keys", xw.keys.size()}, {"cpu_ms_median", median(walkCpu)}}},
                         {"edit_300_frames",
                          {{"keys", track.keyCount()},
                           {"rebuild_around_key_ms_median", median(rebuild)},

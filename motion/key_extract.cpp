@@ -161,13 +161,13 @@ std::vector<int> bottomUp(Extractor& x, int n, double tol) {
 // row are out of tolerance (the error mostly grows with the gap). Ties go to
 // the smaller largest error.
 constexpr int kMisses = 3;
-std::vector<int> shortestPath(Extractor& x, int n, double tol) {
+std::vector<int> shortestPath(Extractor& x, int n, double tol, int maxReach) {
   const int inf = std::numeric_limits<int>::max();
   std::vector<int> count(n, inf), from(n, -1);
   std::vector<double> worst(n, 0.0);
   count[0] = 0;
   for (int a = 0; a + 1 < n; ++a) {
-    for (int b = a + 1, misses = 0; b < n && misses < kMisses; ++b) {
+    for (int b = a + 1, misses = 0; b < n && misses < kMisses && b - a <= maxReach; ++b) {
       const double e = b == a + 1 ? 0.0 : x.pairError(a, b, tol);
       if (e > tol) {
         ++misses;
@@ -194,12 +194,20 @@ std::vector<int> shortestPath(Extractor& x, int n, double tol) {
 KeyExtraction extractKeyPoses(const Clip& clip, const FootRig* rig, const std::vector<std::uint8_t>& planted,
                               const KeyExtractionOptions& o) {
   if (o.method == KeyExtractionMethod::automatic) {
+    // Greedy insertion and pruning; then, where its cost stays within budget, the shortest path.
     KeyExtractionOptions chosen = o;
-    const bool pairwise = tangentReach(o.interpolation, true) == 0;
-    chosen.method = pairwise && clip.frameCount <= kShortestPathMaxFrames ? KeyExtractionMethod::shortestPath
-                    : clip.frameCount <= kFewestMaxFrames                ? KeyExtractionMethod::fewest
-                                                                         : KeyExtractionMethod::greedyPrune;
-    return extractKeyPoses(clip, rig, planted, chosen);
+    chosen.method = KeyExtractionMethod::greedyPrune;
+    KeyExtraction greedy = extractKeyPoses(clip, rig, planted, chosen);
+    const int n = clip.frameCount;
+    if (tangentReach(o.interpolation, true) != 0 || greedy.keys.size() < 2 || n < 3) return greedy;
+    // The search from each frame tries about (mean gap + kMisses) pairs of about half that length.
+    const double gap = double(n - 1) / double(greedy.keys.size() - 1) + kMisses;
+    const int reach = int(std::sqrt(4.0 * kShortestPathBudget / n));  // n reach^2 / 2 <= 2 x budget
+    if (gap > reach) return greedy;
+    chosen.method = KeyExtractionMethod::shortestPath;
+    chosen.maxReach = reach;
+    KeyExtraction path = extractKeyPoses(clip, rig, planted, chosen);
+    return path.keys.size() <= greedy.keys.size() ? path : greedy;
   }
   if (o.method == KeyExtractionMethod::fewest) {
     KeyExtractionOptions each = o;
@@ -238,7 +246,8 @@ KeyExtraction extractKeyPoses(const Clip& clip, const FootRig* rig, const std::v
 
   const bool pairwise = (o.method == KeyExtractionMethod::bottomUp || o.method == KeyExtractionMethod::shortestPath);
   if (pairwise && !x.rotT.empty()) {
-    out.keys = o.method == KeyExtractionMethod::bottomUp ? bottomUp(x, n, o.maxError) : shortestPath(x, n, o.maxError);
+    out.keys = o.method == KeyExtractionMethod::bottomUp ? bottomUp(x, n, o.maxError)
+                                                         : shortestPath(x, n, o.maxError, o.maxReach > 0 ? o.maxReach : n);
     std::vector<double> err(n, 0.0);
     for (size_t i = 0; i + 1 < out.keys.size(); ++i)
       x.pairError(out.keys[i], out.keys[i + 1], std::numeric_limits<double>::infinity(), &err);

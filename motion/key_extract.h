@@ -17,9 +17,11 @@
 // - bottomUp: merging (Keogh et al., "An online algorithm for segmenting time
 //   series", ICDM 2001): every frame a key, then the cheapest removal while
 //   within tolerance. fewest: greedyPrune and bottomUp, the smaller set kept.
-// - automatic (default): shortestPath up to kShortestPathMaxFrames frames
-//   (its cost grows with frames x reach^2), fewest up to kFewestMaxFrames,
-//   else greedyPrune, so a 1,000-frame clip stays within 50 ms.
+// - automatic (default): greedyPrune, then shortestPath where its cost (about
+//   frames x (mean gap + 3)^2 / 2 segment frames evaluated, from greedy's
+//   keys) is within kShortestPathBudget, its reach capped so that it stays
+//   within twice that; the fewer keys kept. A 1,000-frame walk, or a still
+//   gesture whose keys lie far apart, is left to greedyPrune.
 #pragma once
 
 #include <cstdint>
@@ -30,8 +32,7 @@
 
 namespace ms {
 
-constexpr int kShortestPathMaxFrames = 300;
-constexpr int kFewestMaxFrames = 500;
+constexpr double kShortestPathBudget = 10000;  // frames evaluated (a few microseconds each)
 
 enum class KeyExtractionMethod { greedy, greedyPrune, bottomUp, fewest, automatic, shortestPath };
 
@@ -40,6 +41,7 @@ struct KeyExtractionOptions {
   KeyExtractionMethod method = KeyExtractionMethod::automatic;
   KeyInterpolationOptions interpolation;
   int tangentHalfWindow = kTangentHalfWindow;  // as keyPoseTrack's (captured tangents)
+  int maxReach = 0;  // shortestPath: longest segment tried (frames); 0 = any
 };
 
 struct KeyExtraction {

@@ -6,7 +6,6 @@
 
 namespace ms {
 
-
 void segmentLogs(const Clip& c, int a, int b, std::vector<Vec3>& logs) {
   const int J = c.jointCount();
   for (int f = a + 1 + int(logs.size() / size_t(std::max(1, J))); f <= b; ++f)
@@ -21,9 +20,9 @@ void fitSegmentTangents(const Clip& c, int a, int b, const Vec3* pRotOut, const 
                              ridge);
 }
 
-void fitSegmentTangentsFromLogs(const Clip& c, int a, int b, const Vec3* logs, const Vec3* pRotOut,
-                                const Vec3* pTraOut, const Vec3* pRotIn, const Vec3* pTraIn, Vec3* rotOut,
-                                Vec3* traOut, Vec3* rotIn, Vec3* traIn, double ridge) {
+void fitSegmentTangentsFromLogs(const Clip& c, int a, int b, const Vec3* logs, const Vec3* pRotOut, const Vec3* pTraOut,
+                                const Vec3* pRotIn, const Vec3* pTraIn, Vec3* rotOut, Vec3* traOut, Vec3* rotIn,
+                                Vec3* traIn, double ridge) {
   const int J = c.jointCount();
   const double dt = b - a;
   // Normal equations of min sum_i |e_i - A h10(u_i) - B h11(u_i)|^2 + l (|A - A0|^2 + |B - B0|^2),

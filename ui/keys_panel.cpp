@@ -23,12 +23,17 @@ bool containsNoCase(const std::string& text, const std::string& part) {
   return it != text.end();
 }
 
-void drawOpen(AppState& s, KeysTabState& t) {
-  ImGui::TextDisabled("Open a motion");
+// A section's grey heading over a full-width text field editing `value`.
+void headedTextField(const char* heading, const char* id, const char* hint, std::string& value) {
+  ImGui::TextDisabled("%s", heading);
   char buf[256];
-  std::snprintf(buf, sizeof buf, "%s", t.pickFilter.c_str());
+  std::snprintf(buf, sizeof buf, "%s", value.c_str());
   ImGui::SetNextItemWidth(-1);
-  if (ImGui::InputTextWithHint("##keysfilter", "filter library clips (e.g. walk)", buf, sizeof buf)) t.pickFilter = buf;
+  if (ImGui::InputTextWithHint(id, hint, buf, sizeof buf)) value = buf;
+}
+
+void drawOpen(AppState& s, KeysTabState& t) {
+  headedTextField("Open a motion", "##keysfilter", "filter library clips (e.g. walk)", t.pickFilter);
   const float rows = keysOpen(s) ? 3.5f : 8.5f;
   if (ImGui::BeginListBox("##keysclips", ImVec2(-1, ImGui::GetTextLineHeightWithSpacing() * rows))) {
     for (int i = 0; i < int(s.clips.size()); ++i) {
@@ -96,11 +101,7 @@ void drawKeyButtons(AppState& s, KeysTabState& t) {
 }
 
 void drawSave(AppState& s, KeysTabState& t) {
-  ImGui::TextDisabled("Save the motion through the keys");
-  char buf[256];
-  std::snprintf(buf, sizeof buf, "%s", t.saveName.c_str());
-  ImGui::SetNextItemWidth(-1);
-  if (ImGui::InputTextWithHint("##keysname", "new clip name", buf, sizeof buf)) t.saveName = buf;
+  headedTextField("Save the motion through the keys", "##keysname", "new clip name", t.saveName);
   if (ImGui::Button("Save to library")) keysSaveToLibrary(s);
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("A new clip of this name (BVH beside the library, imported)");
   flow(buttonWidth("Export BVH / glTF..."));
