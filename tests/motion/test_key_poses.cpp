@@ -296,6 +296,37 @@ TEST(Concat, ABAHasTheContractsFramesNoRootJumpAndCarriesOn) {
   EXPECT_NEAR(std::remainder(headingYaw(c, s2, a.roles) - headingYaw(c, s2 - 1, a.roles), 2 * M_PI), 0.0, 0.1);
 }
 
+TEST(Concat, ABAOfSeveralKindsCarriesOnWhereBEnded) {
+  MS_REQUIRE_SHARED_DATA();
+  // The checks on clips of other kinds: the contract's frame count, no root step longer
+  // than the sources' own + 1 cm, and the second A going as far, from where B ended.
+  const std::pair<const char*, const char*> pairs[] = {{"dataset-1_run_angry_001", "dataset-1_byebye_happy_001"},
+                                                       {"dataset-1_dash_old_001", "dataset-1_walk-back_sad_001"},
+                                                       {"dataset-1_walk-left_proud_001", "dataset-1_guide_tired_001"},
+                                                       {"dataset-1_kick_normal_001", "dataset-1_punch_normal_001"}};
+  for (auto [an, bn] : pairs) {
+    Rigged a = rigged(an);
+    Clip b = realClip(bn);
+    const int root = motionRootJoint(a.clip, &a.roles);
+    std::vector<Clip> parts = {a.clip, b, a.clip};
+    ConcatOptions o;
+    o.blendFrames = 10;
+    auto r = concatenateParts(parts, o, &a.roles);
+    ASSERT_TRUE(r.ok()) << an << " " << bn;
+    const Clip& c = r->clip;
+    EXPECT_EQ(c.frameCount, 2 * a.clip.frameCount + b.frameCount - 2 * 10) << an;
+    const double ownStep = std::max(largestRootStep(a.clip, root), largestRootStep(b, root));
+    EXPECT_LE(largestRootStep(c, root), ownStep + 1.0) << an << " " << bn;
+    const int s2 = r->seams[1];
+    const Vec3 start2 = worldAt(c, s2, root);
+    // B's last frames (before the fade) lead to where the second A starts: the step there is an own step.
+    EXPECT_LE(horizontal(start2 - worldAt(c, s2 - 1, root)), ownStep + 1.0) << an;
+    const double walked = horizontal(worldAt(a.clip, a.clip.frameCount - 1, root) - worldAt(a.clip, 0, root));
+    const double walkedAgain = horizontal(worldAt(c, c.frameCount - 1, root) - start2);
+    EXPECT_NEAR(walkedAgain, walked, 0.1 * walked + 5.0) << an << " " << bn;
+  }
+}
+
 TEST(Concat, OtherFrameRatesAreResampledAndTheFramesStillAddUp) {
   MS_REQUIRE_SHARED_DATA();
   Rigged a = rigged("dataset-1_walk_normal_001");
