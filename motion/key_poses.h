@@ -2,10 +2,11 @@
 // 000, section 2.3, InterpolationBox). Interpolation, per joint:
 //   rotations: a cubic Hermite curve in the tangent space of the segment's
 //     first key, q(u) = q_a exp(h(u)), h(0) = 0, h(1) = log(q_a^-1 q_b), end
-//     tangents the keys' angular velocities (KeyTangents: the capture's own
-//     on each side of the key by default, or from the neighbouring keys by
-//     the non-uniform Catmull-Rom rule), so the curve passes every key
-//     without stopping there;
+//     tangents the keys' angular velocities (KeyTangents: by default each
+//     segment's pair least-squares fitted to the capture between its keys,
+//     motion/key_fit.h, Plass & Stone 1983; or the capture's own on each
+//     side of the key; or from the neighbouring keys by the non-uniform
+//     Catmull-Rom rule), so the curve passes every key without stopping;
 //   translations (the root's path): the same cubic Hermite on the vectors.
 // Keys keep their frame numbers (timing). A foot planted at both keys of a
 // segment, within `plantRadius` of the same spot, is held there through the

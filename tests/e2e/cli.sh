@@ -109,6 +109,13 @@ keys=$(printf '%s' "$kx" | python3 -c 'import json,sys; print(",".join(map(str, 
 kb=$($exe keys build "$data/$bow.bvh" --keys "$keys" --out "$tmp/bow_keys.bvh" --json)
 expect "keys build from a BVH path: same frames, within 2.5 cm" "$kb" 'j["frames"], j["max_error_cm"] <= 2.5' '138 True'
 expect "keys build wrote a BVH of 138 frames" "$($exe bvh check "$tmp/bow_keys.bvh" --json)" 'j["files"][0]["frames"]' 138
+kxs=$($exe keys extract $bow --db "$tmp/lib.sqlite" --tangents captured-sides --json)
+keys=$(printf '%s' "$kxs" | python3 -c 'import json,sys; print(",".join(map(str, json.load(sys.stdin)["keys"])))')
+kbs=$($exe keys build "$data/$bow.bvh" --keys "$keys" --tangents captured-sides --out "$tmp/bow_keys.bvh" --json)
+expect "keys extract/build with the first version's tangents: within the tolerance" "$kbs" 'j["max_error_cm"] <= 2' True
+$exe keys extract $bow --db "$tmp/lib.sqlite" --tangents linear >/dev/null 2>"$tmp/err"
+rc=$?
+check "keys extract with unknown tangents exits 2 naming --tangents" "[ $rc -eq 2 ] && grep -q -- --tangents $tmp/err"
 cc=$($exe concat $walk $bow --sequence 0,1,0 --blend 10 --db "$tmp/lib.sqlite" --out "$tmp/aba.bvh" --json)
 expect "concat A B A: frames summed less 10 per seam, two seams" "$cc" 'j["frames"], j["seams"]' '508 [185, 313]'
 $exe concat "$data/$walk.bvh" "$tmp/good.bvh" --out "$tmp/x.bvh" 2>"$tmp/err"
