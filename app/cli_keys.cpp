@@ -114,12 +114,12 @@ int runExtract(const KeysArgs& a) {
   Rigging rig = rigging(*clip->skeleton);
   KeyExtractionOptions o;
   o.maxError = a.maxError;
-  o.method = a.method == "greedy"      ? KeyExtractionMethod::greedy
-             : a.method == "bottom-up" ? KeyExtractionMethod::bottomUp
-             : a.method == "fewest"    ? KeyExtractionMethod::fewest
-             : a.method == "auto"      ? KeyExtractionMethod::automatic
+  o.method = a.method == "greedy"          ? KeyExtractionMethod::greedy
+             : a.method == "bottom-up"     ? KeyExtractionMethod::bottomUp
+             : a.method == "fewest"        ? KeyExtractionMethod::fewest
+             : a.method == "auto"          ? KeyExtractionMethod::automatic
              : a.method == "shortest-path" ? KeyExtractionMethod::shortestPath
-                                       : KeyExtractionMethod::greedyPrune;
+                                           : KeyExtractionMethod::greedyPrune;
   o.interpolation.holdPlantedFeet = !a.noFeet;
   o.interpolation.tangents = tangentsNamed(a.tangents);
   std::vector<std::uint8_t> planted;
@@ -127,13 +127,18 @@ int runExtract(const KeysArgs& a) {
   KeyExtraction x = extractKeyPoses(*clip, rig.rig ? &*rig.rig : nullptr, planted, o);
   const double ms = msSince(t0);
   if (a.json) {
-    std::cout
-        << nlohmann::json{{"clip", clip->name},         {"frames", clip->frameCount}, {"keys", x.keys},
-                          {"key_count", x.keys.size()}, {"max_error_cm", x.maxError}, {"worst_frame", x.worstFrame},
-                          {"tolerance_cm", a.maxError}, {"method", a.method},         {"tangents", a.tangents},
-                          {"timing_ms", {{"extract", ms}}}}
-               .dump()
-        << "\n";
+    std::cout << nlohmann::json{{"clip", clip->name},
+                                {"frames", clip->frameCount},
+                                {"keys", x.keys},
+                                {"key_count", x.keys.size()},
+                                {"max_error_cm", x.maxError},
+                                {"worst_frame", x.worstFrame},
+                                {"tolerance_cm", a.maxError},
+                                {"method", a.method},
+                                {"tangents", a.tangents},
+                                {"timing_ms", {{"extract", ms}}}}
+                     .dump()
+              << "\n";
   } else {
     std::printf("%s: %zu keys of %d frames (largest joint error %.2f cm at frame %d, tolerance %.2f)\n",
                 clip->name.c_str(), x.keys.size(), clip->frameCount, x.maxError, x.worstFrame, a.maxError);

@@ -48,12 +48,12 @@ int main(int argc, char** argv) {
     if (a == "--max-error") tol = std::atof(argv[++i]);
     if (a == "--method") {
       const std::string m = argv[++i];
-      method = m == "greedy"      ? KeyExtractionMethod::greedy
-               : m == "bottom-up" ? KeyExtractionMethod::bottomUp
-               : m == "fewest"    ? KeyExtractionMethod::fewest
-               : m == "auto"      ? KeyExtractionMethod::automatic
+      method = m == "greedy"          ? KeyExtractionMethod::greedy
+               : m == "bottom-up"     ? KeyExtractionMethod::bottomUp
+               : m == "fewest"        ? KeyExtractionMethod::fewest
+               : m == "auto"          ? KeyExtractionMethod::automatic
                : m == "shortest-path" ? KeyExtractionMethod::shortestPath
-                                  : KeyExtractionMethod::greedyPrune;
+                                      : KeyExtractionMethod::greedyPrune;
       methodName = m;
     }
     if (a == "--tangents") {
@@ -162,25 +162,25 @@ int main(int argc, char** argv) {
     classes[name] = {
         {"clips", v.size()}, {"median_share", v[v.size() / 2]}, {"max_share", v.back()}, {"over_a_quarter", over}};
   }
-  nlohmann::json out = {{"machine", "shared 2-core host (other builds running); medians of the runs"},
-                        {"data", "bandai-namco-1"},
-                        {"max_error_cm", tol},
-                        {"method", methodName},
-                        {"tangents", tangentsName},
-                        {"extract_1000_frames",
-                         {{"frames", thousand.frameCount},
-                          {"keys", x.keys.size()},
-                          {"max_error_cm", x.maxError},
-                          {"wall_ms_median", median(wall)},
-                          {"cpu_ms_median", median(cpu)},
-                          {"wall_ms_min", *std::min_element(wall.begin(), wall.end())}}},
-                        {"extract_walk",
-                         {{"frames", walks[0].frameCount}, {"keys", xw.keys.size()}, {"cpu_ms_median", median(walkCpu)}}},
-                        {"edit_300_frames",
-                         {{"keys", track.keyCount()},
-                          {"rebuild_around_key_ms_median", median(rebuild)},
-                          {"build_whole_ms_median", median(whole)}}},
-                        {"library", {{"largest_rebuilt_error_cm", worstError}, {"classes", classes}}}};
+  nlohmann::json out = {
+      {"machine", "shared 2-core host (other builds running); medians of the runs"},
+      {"data", "bandai-namco-1"},
+      {"max_error_cm", tol},
+      {"method", methodName},
+      {"tangents", tangentsName},
+      {"extract_1000_frames",
+       {{"frames", thousand.frameCount},
+        {"keys", x.keys.size()},
+        {"max_error_cm", x.maxError},
+        {"wall_ms_median", median(wall)},
+        {"cpu_ms_median", median(cpu)},
+        {"wall_ms_min", *std::min_element(wall.begin(), wall.end())}}},
+      {"extract_walk", {{"frames", walks[0].frameCount}, {"keys", xw.keys.size()}, {"cpu_ms_median", median(walkCpu)}}},
+      {"edit_300_frames",
+       {{"keys", track.keyCount()},
+        {"rebuild_around_key_ms_median", median(rebuild)},
+        {"build_whole_ms_median", median(whole)}}},
+      {"library", {{"largest_rebuilt_error_cm", worstError}, {"classes", classes}}}};
   if (perClip) out["clips"] = clipRows;
   std::cout << out.dump(2) << "\n";
   return 0;

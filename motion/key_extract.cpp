@@ -28,7 +28,7 @@ struct Extractor {
   std::vector<Vec3> rotT, traT, limbT, rotIn, traIn;  // the clip's own tangents (KeyTangents::captured)
   bool fitted = false;  // KeyTangents::fitted: each pair's tangents fitted (rotT.. are the fit's priors)
   std::vector<Vec3> fitRotOut, fitTraOut, fitRotIn, fitTraIn;  // #joints each: the pair being priced
-  int logsFrom = -1;                                            // the fit's logs relative to this frame
+  int logsFrom = -1;                                           // the fit's logs relative to this frame
   std::vector<Vec3> logs;
 
   KeyRef ref(int f) const {
@@ -225,7 +225,9 @@ KeyExtraction extractKeyPoses(const Clip& clip, const FootRig* rig, const std::v
     out.keys = {0};
     return out;
   }
-  Extractor x{clip, rig, planted, o.interpolation, clip.jointCount(), {}, {}, {}, {}, {}, {}, {}, {}, {}, {}, false, {}, {}, {}, {}, -1, {}};
+  Extractor x{
+      clip, rig, planted, o.interpolation, clip.jointCount(), {}, {}, {}, {}, {}, {}, {}, {}, {}, {}, false, {}, {}, {},
+      {},   -1,  {}};
   if (o.interpolation.tangents == KeyTangents::capturedSides || o.interpolation.tangents == KeyTangents::fitted) {
     x.fitted = o.interpolation.tangents == KeyTangents::fitted;
     x.fitRotOut.resize(x.J);
@@ -246,8 +248,9 @@ KeyExtraction extractKeyPoses(const Clip& clip, const FootRig* rig, const std::v
 
   const bool pairwise = (o.method == KeyExtractionMethod::bottomUp || o.method == KeyExtractionMethod::shortestPath);
   if (pairwise && !x.rotT.empty()) {
-    out.keys = o.method == KeyExtractionMethod::bottomUp ? bottomUp(x, n, o.maxError)
-                                                         : shortestPath(x, n, o.maxError, o.maxReach > 0 ? o.maxReach : n);
+    out.keys = o.method == KeyExtractionMethod::bottomUp
+                   ? bottomUp(x, n, o.maxError)
+                   : shortestPath(x, n, o.maxError, o.maxReach > 0 ? o.maxReach : n);
     std::vector<double> err(n, 0.0);
     for (size_t i = 0; i + 1 < out.keys.size(); ++i)
       x.pairError(out.keys[i], out.keys[i + 1], std::numeric_limits<double>::infinity(), &err);

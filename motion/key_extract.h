@@ -41,7 +41,7 @@ struct KeyExtractionOptions {
   KeyExtractionMethod method = KeyExtractionMethod::automatic;
   KeyInterpolationOptions interpolation;
   int tangentHalfWindow = kTangentHalfWindow;  // as keyPoseTrack's (captured tangents)
-  int maxReach = 0;  // shortestPath: longest segment tried (frames); 0 = any
+  int maxReach = 0;                            // shortestPath: longest segment tried (frames); 0 = any
 };
 
 struct KeyExtraction {

@@ -128,7 +128,7 @@ bool keysOpenMotion(AppState& s, const Clip& motion, const std::string& name) {
   t.sourceFirst = t.sourceLast = -1;
   t.sourceMirrored = false;
   t.sourceCarried = true;
-  t.pending.reset();      // another motion replaces the keys read with the sketch
+  t.pending.reset();  // another motion replaces the keys read with the sketch
   ++t.revision;
   t.roles.reset();
   t.rig.reset();
@@ -646,8 +646,9 @@ void takeSavedKeysOf(AppState& s, SketchDocument& doc, const std::string& fileNa
   const std::optional<Clip> source = savedSource(s, saved, why);
   if (!source) {
     t.pending = saved;
-    postMessage(s, Message::warning,
-                "The key poses saved with the sketch are of '" + saved.clip + "', " + why + "; they are kept in the sketch");
+    postMessage(
+        s, Message::warning,
+        "The key poses saved with the sketch are of '" + saved.clip + "', " + why + "; they are kept in the sketch");
     return;
   }
   t.maxError = saved.maxError;

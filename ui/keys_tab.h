@@ -30,7 +30,7 @@ struct Scene;
 
 struct KeysTabState {
   // --- the motion opened
-  std::string sourceName;      // what was opened, for the panel and the default save name
+  std::string sourceName;  // what was opened, for the panel and the default save name
   // Where the source comes from, so its edited keys are saved with the sketch (sketch/saved_keys.h):
   // the library clip `libraryClip` whole, its frames sourceFirst..sourceLast (mirrored or not), or,
   // with sourceCarried, a motion of its own (a refined motion, a sequence) on that clip's skeleton,
@@ -39,7 +39,7 @@ struct KeysTabState {
   int sourceFirst = -1, sourceLast = -1;  // -1: the whole clip
   bool sourceMirrored = false;
   bool sourceCarried = true;
-  std::uint64_t revision = 0;  // bumped by every edit (unsaved changes, autosave)
+  std::uint64_t revision = 0;        // bumped by every edit (unsaved changes, autosave)
   std::optional<SavedKeys> pending;  // read with the sketch but not restored (no such clip): written back on save
   Clip source;                       // the motion as opened
   std::optional<JointRoles> roles;

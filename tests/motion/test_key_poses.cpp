@@ -194,7 +194,8 @@ TEST(KeyPoses, FittedTangentsFollowTheCaptureCloserThanItsOwnVelocities) {
     for (KeyTangents t : {KeyTangents::capturedSides, KeyTangents::fitted}) {
       KeyInterpolationOptions o;
       o.tangents = t;
-      err[i++] = maxJointDistance(buildKeyPoseClip(keyPoseTrack(r.clip, keys, r.planted, t, &r.rig), &r.rig, o), r.clip);
+      err[i++] =
+          maxJointDistance(buildKeyPoseClip(keyPoseTrack(r.clip, keys, r.planted, t, &r.rig), &r.rig, o), r.clip);
     }
     EXPECT_LT(err[1], err[0]) << name;
   }

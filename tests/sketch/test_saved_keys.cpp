@@ -39,8 +39,7 @@ TEST(SavedKeys, MalformedOnesNameTheField) {
        "keys.poses[0].translations"},
   };
   // Version 1's fields and then the optional ones (sources, tangents, planted flags).
-  const std::string base =
-      R"({"keys": {"clip": "a", "joints": 1, "max_error": 2, "selected": 0, "frames": [0, 1], )";
+  const std::string base = R"({"keys": {"clip": "a", "joints": 1, "max_error": 2, "selected": 0, "frames": [0, 1], )";
   const std::string pose = R"({"rotations": [1, 0, 0, 0], "translations": [0, 0, 0])";
   const std::string tangents =
       R"(, "rotation_out": [0, 0, 0], "rotation_in": [0, 0, 0], "translation_out": [0, 0, 0], "translation_in": [0, 0, 0])";
@@ -55,14 +54,16 @@ TEST(SavedKeys, MalformedOnesNameTheField) {
       {two + R"(, "source": {"frames": []}}})", "keys.source.frame_time"},
       {two + R"(, "source": {"frame_time": 0, "frames": []}}})", "keys.source.frame_time"},
       {two + R"(, "source": {"frame_time": 0.03, "frames": [1]}}})", "keys.source.frames"},
-      {two + R"(, "source": {"frame_time": 0.03, "frames": [)" + pose + "}, " + pose + R"(, "rotations": [0, 0, 0, 0]}]}}})",
+      {two + R"(, "source": {"frame_time": 0.03, "frames": [)" + pose + "}, " + pose +
+           R"(, "rotations": [0, 0, 0, 0]}]}}})",
        "keys.source.frames[1].rotations"},
       {two + R"(, "mirrored": true, "source": {"frame_time": 0.03, "frames": []}}})", "keys.source"},
       {R"("poses": [)" + pose + R"(, "planted": [0, 2]}, )" + pose + "}]}}", "keys.poses[0].planted"},
       {R"("poses": [)" + pose + R"(, "planted": [0, 1]}, )" + pose + "}]}}", "keys.poses[1].planted"},
       {R"("poses": [)" + pose + tangents + "}, " + pose + "}]}}", "keys.poses[1].rotation_out"},
       {R"("poses": [)" + pose + R"(, "rotation_out": [0, 0, 0]}, )" + pose + "}]}}", "keys.poses[0].rotation_in"},
-      {R"("poses": [)" + pose + tangents + "}, " + pose + R"(, "rotation_out": [0, 0, 0], "rotation_in": [0, 0, 0], "translation_out": [0, 0], "translation_in": [0, 0, 0]}]}})",
+      {R"("poses": [)" + pose + tangents + "}, " + pose +
+           R"(, "rotation_out": [0, 0, 0], "rotation_in": [0, 0, 0], "translation_out": [0, 0], "translation_in": [0, 0, 0]}]}})",
        "keys.poses[1].translation_out"},
   };
   for (const auto& [tail, field] : extra) {
