@@ -178,6 +178,7 @@ void drawKeysTab(AppState& s) {
   ImGui::PushTextWrapPos(0);
   ImGui::Text("%s", t.sourceName.c_str());
   ImGui::TextDisabled("%d keys of %d frames%s", t.track.keyCount(), t.motion.frameCount, t.edited ? ", edited" : "");
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", keysSourceDescription(t).c_str());
   ImGui::PopTextWrapPos();
   float tol = float(t.maxError);
   ImGui::SetNextItemWidth(std::max(80.0f, ImGui::GetContentRegionAvail().x - buttonWidth("Extract") - 8));

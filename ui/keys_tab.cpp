@@ -593,6 +593,20 @@ std::uint64_t keysSaveIdentity(const AppState& s) {
   return ((t.revision + 1) * 0x9e3779b97f4a7c15ull) | 1;
 }
 
+std::string keysSourceDescription(const KeysTabState& t) {
+  if (t.libraryClip.empty()) return "Edits are not saved with the sketch: no library clip has this skeleton";
+  std::string what;
+  if (t.sourceCarried)
+    what = "with the motion itself (on the skeleton of " + t.libraryClip + ")";
+  else if (t.sourceFirst >= 0)
+    what = "as keys of frames " + std::to_string(t.sourceFirst) + "-" + std::to_string(t.sourceLast) + " of " +
+           t.libraryClip;
+  else
+    what = "as keys of the library clip " + t.libraryClip;
+  if (t.sourceMirrored) what += ", mirrored";
+  return "Edits are saved with the sketch (and autosaved) " + what;
+}
+
 namespace {
 // The motion the saved keys were made from, or nullopt (with the reason) when this library cannot give it.
 std::optional<Clip> savedSource(const AppState& s, const SavedKeys& k, std::string& why) {

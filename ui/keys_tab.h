@@ -137,7 +137,9 @@ void keysTogglePlay(AppState& s);
 // --- saved with the sketch (sketch/saved_keys.h)
 // The edited keys of a library clip (or the ones read and not restored); nullopt when none.
 std::optional<SavedKeys> keysToSave(const AppState& s);
-std::uint64_t keysSaveIdentity(const AppState& s);  // what keysToSave would write changes it (0 = none)
+std::uint64_t keysSaveIdentity(const AppState& s);
+// How the open motion's edited keys are kept with the sketch, in words (the panel's tooltip).
+std::string keysSourceDescription(const KeysTabState& t);  // what keysToSave would write changes it (0 = none)
 // After a sketch was read: takes its "keys" out of doc.extras and opens them
 // in the Keys tab (a malformed or unknown one is reported, the sketch still opens).
 void takeSavedKeysOf(AppState& s, SketchDocument& doc, const std::string& fileName);

@@ -270,6 +270,9 @@ TEST(UiKeys, KeysOfAMirroredRangeAreSavedWithTheSketchAndRecovered) {
   EXPECT_EQ(t.libraryClip, "dataset-1_walk_normal_001");
   EXPECT_FALSE(t.sourceCarried);
   EXPECT_TRUE(t.sourceMirrored);
+  EXPECT_EQ(keysSourceDescription(t),
+            "Edits are saved with the sketch (and autosaved) as keys of frames 20-150 of dataset-1_walk_normal_001, "
+            "mirrored");
   editKeys(o.s);
   ASSERT_TRUE(keysToSave(o.s));
   EXPECT_EQ(keysToSave(o.s)->rangeFirst, 20);
@@ -304,6 +307,7 @@ TEST(UiKeys, KeysOfAMotionOfItsOwnCarryThatMotionIntoTheSketch) {
   KeysTabState& t = *o.s.keysTab;
   EXPECT_TRUE(t.sourceCarried);
   EXPECT_EQ(t.libraryClip, "dataset-1_walk_normal_001");  // whose skeleton it is on
+  EXPECT_NE(keysSourceDescription(t).find("with the motion itself"), std::string::npos);
   editKeys(o.s);
   const std::string path = (o.dir / "carried.msketch.json").string();
   ASSERT_TRUE(saveDocument(o.s, path));
