@@ -30,9 +30,16 @@ struct Scene;
 
 struct KeysTabState {
   // --- the motion opened
-  std::string sourceName;      // what was opened, for the panel and the default save name
-  std::string libraryClip;     // the library clip opened whole ("" otherwise): edits of it are saved with the sketch
-  std::uint64_t revision = 0;  // bumped by every edit (unsaved changes, autosave)
+  std::string sourceName;  // what was opened, for the panel and the default save name
+  // Where the source comes from, so its edited keys are saved with the sketch (sketch/saved_keys.h):
+  // the library clip `libraryClip` whole, its frames sourceFirst..sourceLast (mirrored or not), or,
+  // with sourceCarried, a motion of its own (a refined motion, a sequence) on that clip's skeleton,
+  // written into the sketch. "" = no library clip has its skeleton: not saved with the sketch.
+  std::string libraryClip;
+  int sourceFirst = -1, sourceLast = -1;  // -1: the whole clip
+  bool sourceMirrored = false;
+  bool sourceCarried = true;
+  std::uint64_t revision = 0;        // bumped by every edit (unsaved changes, autosave)
   std::optional<SavedKeys> pending;  // read with the sketch but not restored (no such clip): written back on save
   Clip source;                       // the motion as opened
   std::optional<JointRoles> roles;
@@ -130,7 +137,9 @@ void keysTogglePlay(AppState& s);
 // --- saved with the sketch (sketch/saved_keys.h)
 // The edited keys of a library clip (or the ones read and not restored); nullopt when none.
 std::optional<SavedKeys> keysToSave(const AppState& s);
-std::uint64_t keysSaveIdentity(const AppState& s);  // what keysToSave would write changes it (0 = none)
+std::uint64_t keysSaveIdentity(const AppState& s);
+// How the open motion's edited keys are kept with the sketch, in words (the panel's tooltip).
+std::string keysSourceDescription(const KeysTabState& t);  // what keysToSave would write changes it (0 = none)
 // After a sketch was read: takes its "keys" out of doc.extras and opens them
 // in the Keys tab (a malformed or unknown one is reported, the sketch still opens).
 void takeSavedKeysOf(AppState& s, SketchDocument& doc, const std::string& fileName);

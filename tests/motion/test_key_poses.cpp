@@ -118,14 +118,21 @@ TEST(KeyPoses, TheRootPathIsSmoothThroughKeys) {
   // no larger than the capture's own change of step at that frame, plus a bit.
   Rigged r = rigged("dataset-1_walk_normal_001");
   const int root = motionRootJoint(r.clip, &r.roles);
+  // capturedSides: the capture's own velocities each side (within 0.5 cm/frame^2); fitted: each
+  // side's tangent fitted to its segment, so the velocity may change at a key by what the fits
+  // differ, within 1 cm/frame^2 of the capture's change on this walk.
   std::vector<int> keys = {0, 12, 24, 36, 48, 60, 72, r.clip.frameCount - 1};
-  Clip b = buildKeyPoseClip(keyPoseTrack(r.clip, keys, r.planted), &r.rig);
-  for (size_t i = 1; i + 1 < keys.size(); ++i) {
-    const int f = keys[i];
-    auto accel = [&](const Clip& c) {
-      return length(worldAt(c, f + 1, root) - worldAt(c, f, root) * 2.0 + worldAt(c, f - 1, root));
-    };
-    EXPECT_LT(accel(b), accel(r.clip) + 0.5) << "key " << f;
+  for (auto [tangents, slack] : {std::pair{KeyTangents::capturedSides, 0.5}, std::pair{KeyTangents::fitted, 1.0}}) {
+    KeyInterpolationOptions o;
+    o.tangents = tangents;
+    Clip b = buildKeyPoseClip(keyPoseTrack(r.clip, keys, r.planted, tangents), &r.rig, o);
+    for (size_t i = 1; i + 1 < keys.size(); ++i) {
+      const int f = keys[i];
+      auto accel = [&](const Clip& c) {
+        return length(worldAt(c, f + 1, root) - worldAt(c, f, root) * 2.0 + worldAt(c, f - 1, root));
+      };
+      EXPECT_LT(accel(b), accel(r.clip) + slack) << "key " << f << " tangents " << int(tangents);
+    }
   }
 }
 
@@ -144,7 +151,7 @@ TEST(KeyPoses, ExtractedKeysReproduceEveryJointWithinTheTolerance) {
       EXPECT_TRUE(std::is_sorted(x.keys.begin(), x.keys.end()));
       EXPECT_LE(x.maxError, tol);
       // The motion keys build makes from those keys (the same interpolation).
-      Clip b = buildKeyPoseClip(keyPoseTrack(r.clip, x.keys, r.planted, KeyTangents::capturedSides, &r.rig), &r.rig);
+      Clip b = buildKeyPoseClip(keyPoseTrack(r.clip, x.keys, r.planted, KeyTangents::fitted, &r.rig), &r.rig);
       const double err = maxJointDistance(b, r.clip);
       EXPECT_LE(err, tol + 1e-9) << name << " tolerance " << tol;
       EXPECT_NEAR(err, x.maxError, 1e-9);
@@ -153,13 +160,46 @@ TEST(KeyPoses, ExtractedKeysReproduceEveryJointWithinTheTolerance) {
       EXPECT_LE(x.keys.size(), extractKeyPoses(r.clip, &r.rig, r.planted, o).keys.size());
       o.method = KeyExtractionMethod::bottomUp;
       KeyExtraction bu = extractKeyPoses(r.clip, &r.rig, r.planted, o);
-      Clip bb = buildKeyPoseClip(keyPoseTrack(r.clip, bu.keys, r.planted, KeyTangents::capturedSides, &r.rig), &r.rig);
+      Clip bb = buildKeyPoseClip(keyPoseTrack(r.clip, bu.keys, r.planted, KeyTangents::fitted, &r.rig), &r.rig);
       EXPECT_LE(maxJointDistance(bb, r.clip), tol + 1e-9);
       EXPECT_EQ(bu.keys.front(), 0);
       EXPECT_EQ(bu.keys.back(), r.clip.frameCount - 1);
       o.method = KeyExtractionMethod::fewest;
-      EXPECT_EQ(extractKeyPoses(r.clip, &r.rig, r.planted, o).keys.size(), std::min(x.keys.size(), bu.keys.size()));
+      const size_t fewest = extractKeyPoses(r.clip, &r.rig, r.planted, o).keys.size();
+      EXPECT_EQ(fewest, std::min(x.keys.size(), bu.keys.size()));
+      // The shortest path holds the tolerance with no more keys than either search (at 4 cm its
+      // reach on the bow makes it slow: 1 and 2 cm only).
+      if (tol > 2) continue;
+      o.method = KeyExtractionMethod::shortestPath;
+      KeyExtraction sp = extractKeyPoses(r.clip, &r.rig, r.planted, o);
+      Clip bs = buildKeyPoseClip(keyPoseTrack(r.clip, sp.keys, r.planted, KeyTangents::fitted, &r.rig), &r.rig);
+      EXPECT_LE(maxJointDistance(bs, r.clip), tol + 1e-9) << name;
+      EXPECT_NEAR(maxJointDistance(bs, r.clip), sp.maxError, 1e-9) << name;
+      EXPECT_LE(sp.keys.size(), fewest) << name << " tolerance " << tol;
+      EXPECT_EQ(sp.keys.front(), 0);
+      EXPECT_EQ(sp.keys.back(), r.clip.frameCount - 1);
     }
+  }
+}
+
+TEST(KeyPoses, FittedTangentsFollowTheCaptureCloserThanItsOwnVelocities) {
+  MS_REQUIRE_SHARED_DATA();
+  // The same keys (every 8th frame): each segment's tangents fitted to the frames between its keys
+  // leave a smaller largest joint error than the capture's one-sided velocities at the keys.
+  for (const char* name : kClips) {
+    Rigged r = rigged(name);
+    std::vector<int> keys;
+    for (int f = 0; f < r.clip.frameCount - 1; f += 8) keys.push_back(f);
+    keys.push_back(r.clip.frameCount - 1);
+    double err[2];
+    int i = 0;
+    for (KeyTangents t : {KeyTangents::capturedSides, KeyTangents::fitted}) {
+      KeyInterpolationOptions o;
+      o.tangents = t;
+      err[i++] =
+          maxJointDistance(buildKeyPoseClip(keyPoseTrack(r.clip, keys, r.planted, t, &r.rig), &r.rig, o), r.clip);
+    }
+    EXPECT_LT(err[1], err[0]) << name;
   }
 }
 
@@ -257,6 +297,37 @@ TEST(Concat, ABAHasTheContractsFramesNoRootJumpAndCarriesOn) {
   EXPECT_NEAR(walkedAgain, walked, 0.1 * walked + 5.0);
   // Facing: the second walk starts facing the way the bow ended.
   EXPECT_NEAR(std::remainder(headingYaw(c, s2, a.roles) - headingYaw(c, s2 - 1, a.roles), 2 * M_PI), 0.0, 0.1);
+}
+
+TEST(Concat, ABAOfSeveralKindsCarriesOnWhereBEnded) {
+  MS_REQUIRE_SHARED_DATA();
+  // The checks on clips of other kinds: the contract's frame count, no root step longer
+  // than the sources' own + 1 cm, and the second A going as far, from where B ended.
+  const std::pair<const char*, const char*> pairs[] = {{"dataset-1_run_angry_001", "dataset-1_byebye_happy_001"},
+                                                       {"dataset-1_dash_old_001", "dataset-1_walk-back_sad_001"},
+                                                       {"dataset-1_walk-left_proud_001", "dataset-1_guide_tired_001"},
+                                                       {"dataset-1_kick_normal_001", "dataset-1_punch_normal_001"}};
+  for (auto [an, bn] : pairs) {
+    Rigged a = rigged(an);
+    Clip b = realClip(bn);
+    const int root = motionRootJoint(a.clip, &a.roles);
+    std::vector<Clip> parts = {a.clip, b, a.clip};
+    ConcatOptions o;
+    o.blendFrames = 10;
+    auto r = concatenateParts(parts, o, &a.roles);
+    ASSERT_TRUE(r.ok()) << an << " " << bn;
+    const Clip& c = r->clip;
+    EXPECT_EQ(c.frameCount, 2 * a.clip.frameCount + b.frameCount - 2 * 10) << an;
+    const double ownStep = std::max(largestRootStep(a.clip, root), largestRootStep(b, root));
+    EXPECT_LE(largestRootStep(c, root), ownStep + 1.0) << an << " " << bn;
+    const int s2 = r->seams[1];
+    const Vec3 start2 = worldAt(c, s2, root);
+    // B's last frames (before the fade) lead to where the second A starts: the step there is an own step.
+    EXPECT_LE(horizontal(start2 - worldAt(c, s2 - 1, root)), ownStep + 1.0) << an;
+    const double walked = horizontal(worldAt(a.clip, a.clip.frameCount - 1, root) - worldAt(a.clip, 0, root));
+    const double walkedAgain = horizontal(worldAt(c, c.frameCount - 1, root) - start2);
+    EXPECT_NEAR(walkedAgain, walked, 0.1 * walked + 5.0) << an << " " << bn;
+  }
 }
 
 TEST(Concat, OtherFrameRatesAreResampledAndTheFramesStillAddUp) {
