@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "puppet/marionette_bullet.h"
+#include "puppet/puppet_pose.h"
 
 namespace ms::puppet {
 
@@ -41,6 +42,7 @@ Quat eulerZXYApplied(Vec3 d) {
 PuppetEngine::PuppetEngine(BodyModel model, MappingSet mapping, EngineOptions options)
     : model_(std::move(model)), mapping_(std::move(mapping)), options_(options) {
   if (mapping_.tables.empty()) mapping_ = defaultMapping();
+  rows_ = puppetRowsOfJoints(model_, mapping_.joints);
   pose_ = standingPose(model_, {0, model_.standingHipsHeight, 0});
   posePositions(model_, pose_, pos_);
 }
@@ -54,7 +56,8 @@ void PuppetEngine::setOptions(const EngineOptions& o) {
 void PuppetEngine::setMapping(MappingSet m) {
   if (m.tables.empty()) return;
   mapping_ = std::move(m);
-  table_ = fromTable_ = 0;
+  rows_ = puppetRowsOfJoints(model_, mapping_.joints);
+  table_ = fromTable_ = std::min(table_, int(mapping_.tables.size()) - 1);
   fade_ = 1;
 }
 void PuppetEngine::reset() {
@@ -98,25 +101,8 @@ PuppetAngles PuppetEngine::puppetAngles(const PuppetInput& in, double dt) {
 }
 
 void PuppetEngine::puppetMode(const PuppetInput& in, Quat r, Vec3 hips, double dt) {
-  PuppetAngles a = puppetAngles(in, dt);
-  const Skeleton& s = *model_.skeleton;
-  std::vector<int> row(s.jointCount(), -1);
-  for (int i = 0; i < kPuppetJoints; ++i) {
-    int j = s.find(mapping_.joints[i]);
-    if (j >= 0) row[j] = i;
-  }
-  pose_.hips = hips;
-  pose_.world.assign(s.jointCount(), Quat{});
-  for (int j = 0; j < s.jointCount(); ++j) {
-    if (j == model_.j.root) continue;
-    int p = s.joints[j].parent;
-    Quat base = (j == model_.j.hips || p < 0 || p == model_.j.root) ? r : pose_.world[p];
-    if (row[j] >= 0) {
-      int i = row[j] * 3;
-      base = base * eulerZXYApplied({a[i], a[i + 1], a[i + 2]});
-    }
-    pose_.world[j] = normalized(base);
-  }
+  lastAngles_ = puppetAngles(in, dt);
+  applyPuppetAngles(model_, rows_, lastAngles_, r, hips, pose_);
 }
 
 void PuppetEngine::hangingArms(const PuppetInput& in) {

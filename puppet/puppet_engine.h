@@ -72,6 +72,9 @@ class PuppetEngine {
   void setMapping(MappingSet m);
   // Puppet-mode angles eq. 3.2 gives now (the cross-fade applied), degrees.
   PuppetAngles puppetAngles(const PuppetInput& in, double dt);
+  // The puppet-mode angles of the last update (zeros before the first), degrees.
+  const PuppetAngles& lastPuppetAngles() const { return lastAngles_; }
+  int table() const { return table_; }  // the mapping table in use (the one being faded to)
   void reset();  // forgets the walk's feet, the physics state and any fade
 
  private:
@@ -89,6 +92,8 @@ class PuppetEngine {
   Pose pose_;
   std::vector<Vec3> pos_;
   EngineStats stats_;
+  std::vector<int> rows_;  // puppet joint of each skeleton joint (-1 none)
+  PuppetAngles lastAngles_{};
   // table cross-fade
   int table_ = 0, fromTable_ = 0;
   double fade_ = 1;
