@@ -102,7 +102,7 @@ class ThreadedDevice : public DeviceBackend {
 struct HidDeviceInfo {
   std::string path;
   int vendorId = 0, productId = 0;
-  std::string product, manufacturer;
+  std::string product, manufacturer, serial;
 };
 std::vector<HidDeviceInfo> enumerateHid(int vendorId = 0, int productId = 0);
 // By path when given, else the first device with vendorId/productId (productId 0 = any).
@@ -116,5 +116,11 @@ struct UsbTrackerConfig {
   std::vector<std::string> setupCommands = {"F1\r", "U1\r", "C\r"};
 };
 std::unique_ptr<Transport> makeUsbTransport(const UsbTrackerConfig& config);
+struct UsbDeviceInfo {
+  int vendorId = 0, productId = 0, bus = 0, address = 0;
+  std::string serial;  // empty when it cannot be read without opening the device
+};
+// The USB devices of a vendor (0 = any) libusb sees; empty when libusb cannot start.
+std::vector<UsbDeviceInfo> enumerateUsbTrackers(int vendorId);
 
 }  // namespace ms::puppet

@@ -56,7 +56,7 @@ std::vector<HidDeviceInfo> enumerateHid(int vendorId, int productId) {
   hid_device_info* list = hid_enumerate(std::uint16_t(vendorId), std::uint16_t(productId));
   for (hid_device_info* d = list; d; d = d->next)
     out.push_back({d->path ? d->path : "", d->vendor_id, d->product_id, narrow(d->product_string),
-                   narrow(d->manufacturer_string)});
+                   narrow(d->manufacturer_string), narrow(d->serial_number)});
   hid_free_enumeration(list);
   return out;
 }

@@ -65,6 +65,23 @@ class UsbTransport : public Transport {
 };
 }  // namespace
 
+std::vector<UsbDeviceInfo> enumerateUsbTrackers(int vendorId) {
+  std::vector<UsbDeviceInfo> out;
+  libusb_context* ctx = nullptr;
+  if (libusb_init(&ctx) != 0) return out;
+  libusb_device** list = nullptr;
+  ssize_t n = libusb_get_device_list(ctx, &list);
+  for (ssize_t i = 0; i < n; ++i) {
+    libusb_device_descriptor d{};
+    if (libusb_get_device_descriptor(list[i], &d) != 0) continue;
+    if (vendorId && d.idVendor != vendorId) continue;
+    out.push_back({d.idVendor, d.idProduct, libusb_get_bus_number(list[i]), libusb_get_device_address(list[i]), ""});
+  }
+  if (list) libusb_free_device_list(list, 1);
+  libusb_exit(ctx);
+  return out;
+}
+
 std::unique_ptr<Transport> makeUsbTransport(const UsbTrackerConfig& config) {
   return std::make_unique<UsbTransport>(config);
 }

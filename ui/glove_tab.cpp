@@ -1,6 +1,8 @@
-// The Glove tab: the virtual glove's sliders drive the puppet solver live
-// (puppet/puppet_engine.h); the 3D view shows the figure while the tab is
-// open. Index: commands (no ImGui) first, then the widgets.
+// The Glove tab: the virtual glove's sliders or a device drive the puppet
+// solver live (puppet/puppet_engine.h); the 3D view shows the figure while
+// the tab is open. Pages: Perform (here), Tables and Learn
+// (glove_tab_tables.cpp), Device (glove_tab_device.cpp). Index: commands
+// (no ImGui) first, then the widgets.
 #include "ui/glove_tab.h"
 
 #include <imgui.h>
@@ -41,6 +43,7 @@ void ensureEngine(AppState& s) {
   for (const auto& j : g.model->skeleton->joints) g.parents.push_back(j.parent);
   g.parents[g.model->j.hips] = -1;  // joint_Root sits on the Hips: no bone
   g.glove.state.trackerPosCm = {0, 110, 0};
+  gloveLoadCalibration(s);
 }
 }  // namespace
 
@@ -48,17 +51,38 @@ void gloveUpdate(AppState& s, double now) {
   ensureEngine(s);
   GloveTabState& g = s.glove;
   if (!g.engine) return;
+  if (g.tables.revision() != g.pushedRevision) {  // an edit, a learnt or loaded table
+    g.engine->setMapping(g.tables.mapping());
+    g.pushedRevision = g.tables.revision();
+    g.glove.state.table = std::clamp(g.glove.state.table, 0, g.tables.tableCount() - 1);
+  }
+  if (g.device.poll(now, g.glove.state)) {
+    g.status = g.device.message();
+    postMessage(s, g.device.status().connected ? Message::info : Message::warning, g.status);
+  }
+  puppet::PuppetInput in = g.glove.state;
+  if (g.device.isVirtual() && g.calibration) in.fingersDeg = puppet::calibratedAngles(*g.calibration, in.fingersDeg);
+  if (g.gestureSwitch && g.options.mode == puppet::Mode::puppet && g.page != GlovePage::learn &&
+      g.gesture.update(now, in.fingersDeg)) {
+    gloveNextTable(s);
+    in.table = g.glove.state.table;
+  }
+  g.input = in;
   double dt = g.lastUpdate < 0 ? 1.0 / 60 : std::clamp(now - g.lastUpdate, 1.0 / 240, 0.1);
   g.lastUpdate = now;
-  g.engine->update(g.glove.state, dt);
+  g.engine->update(in, dt);
   g.livePositions = g.engine->positions();
   if (g.recording && g.take) {
     g.recordClock += dt;
     while (g.recordClock >= g.nextRecordFrame) {
-      g.take->add(g.engine->pose(), g.nextRecordFrame, g.glove.state);
+      g.take->add(g.engine->pose(), g.nextRecordFrame, in);
       g.nextRecordFrame += 1 / kTakeFps;
     }
   }
+  if (g.page == GlovePage::learn)
+    gloveUpdateTarget(s);
+  else
+    g.targetPositions.clear();
   Vec3 hips = g.livePositions[g.model->j.hips];
   if (s.followRoot) s.camera.target.x = hips.x, s.camera.target.z = hips.z;
 }
@@ -159,9 +183,7 @@ void gloveSearchWithTake(AppState& s) {
 }
 
 // ---------------------------------------------------------------- widgets
-namespace {
-
-void drawFingerSliders(GloveTabState& g) {
+void drawGloveFingerSliders(GloveTabState& g) {
   static const char* names[5] = {"Thumb", "Index", "Third", "Ring", "Little"};
   ImGui::PushTextWrapPos(0);
   ImGui::TextDisabled("Fingers: base and tip joint, degrees of bend");
@@ -182,6 +204,8 @@ void drawFingerSliders(GloveTabState& g) {
   ImGui::SameLine();
   if (ImGui::Button("Fist")) g.glove.state.fingersDeg.fill(90);
 }
+
+namespace {
 
 void drawTrackerSliders(AppState& s) {
   GloveTabState& g = s.glove;
@@ -240,15 +264,8 @@ void drawTakeControls(AppState& s) {
   }
 }
 
-}  // namespace
-
-void drawGloveTab(AppState& s) {
-  gloveUpdate(s, s.now);
+void drawPerformPage(AppState& s) {
   GloveTabState& g = s.glove;
-  ImGui::Spacing();
-  ImGui::TextColored(ImVec4(0.95f, 0.8f, 0.45f, 1), "Glove puppeteering");
-  ImGui::Separator();
-  ImGui::TextWrapped("Your hand drives the whole figure. No glove here? The sliders below are a virtual glove.");
   int mode = int(g.options.mode);
   bool changed = ImGui::RadioButton("Puppet", &mode, 0);
   flow(checkboxWidth("Marionette"));
@@ -261,13 +278,18 @@ void drawGloveTab(AppState& s) {
     flow(checkboxWidth("Kinematic (paper)"));
     changed |= ImGui::RadioButton("Kinematic (paper)", &limbs, 1);
   } else {
-    ImGui::RadioButton("Table: limbs", &g.glove.state.table, 0);
-    flow(checkboxWidth("Table: spread"));
-    ImGui::RadioButton("Table: spread", &g.glove.state.table, 1);
+    for (int t = 0; t < g.tables.tableCount(); ++t) {
+      std::string label = "Table: " + g.tables.table(t).name;
+      if (t > 0) flow(checkboxWidth(label.c_str()));
+      ImGui::PushID(t);
+      ImGui::RadioButton(label.c_str(), &g.glove.state.table, t);
+      ImGui::PopID();
+    }
   }
   if (changed) gloveSetMode(s, puppet::Mode(mode), puppet::LimbModel(limbs));
   ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
-  ImGui::TextWrapped("%s", mode == 0   ? "Each finger bends joints by the mapping table (eq. 3.1)."
+  ImGui::TextWrapped("%s", mode == 0   ? "Each finger bends joints by the mapping table (eq. 3.1). T or a held "
+                                         "thumbs-up switches the table."
                            : mode == 1 ? "Index lifts the left hand, third finger the right; thumb and little "
                                          "finger lift the knees. Lower the tracker to stand or squat."
                                        : "Push the tracker forward to walk; the turn rate turns the way.");
@@ -275,13 +297,49 @@ void drawGloveTab(AppState& s) {
   ImGui::Separator();
   drawTakeControls(s);
   ImGui::Separator();
-  drawFingerSliders(g);
+  drawGloveFingerSliders(g);
   ImGui::Spacing();
   drawTrackerSliders(s);
   if (g.engine) {
     const auto& st = g.engine->stats();
-    ImGui::TextDisabled("Feet on the floor: %d, hands: %d%s", st.feetOnFloor, st.handsOnFloor,
-                        g.options.mode == puppet::Mode::walk ? "" : "");
+    ImGui::TextDisabled("Feet on the floor: %d, hands: %d", st.feetOnFloor, st.handsOnFloor);
+  }
+}
+
+}  // namespace
+
+void drawGloveTab(AppState& s) {
+  gloveUpdate(s, s.now);
+  GloveTabState& g = s.glove;
+  ImGui::Spacing();
+  ImGui::TextColored(ImVec4(0.95f, 0.8f, 0.45f, 1), "Glove puppeteering");
+  ImGui::SameLine();
+  ImGui::TextDisabled("%s", g.device.current().label.c_str());
+  ImGui::Separator();
+  // T: the next table (GLFW key codes: ImGui 1.86 indexes keys by them).
+  if (!ImGui::GetIO().WantTextInput && ImGui::IsKeyPressed('T', false) && g.options.mode == puppet::Mode::puppet)
+    gloveNextTable(s);
+  if (ImGui::BeginTabBar("glove_pages")) {
+    struct Page {
+      GlovePage page;
+      const char* label;
+      void (*draw)(AppState&);
+    } pages[] = {{GlovePage::perform, "Perform", drawPerformPage},
+                 {GlovePage::tables, "Tables", drawGloveTablesPage},
+                 {GlovePage::learn, "Learn", drawGloveLearnPage},
+                 {GlovePage::device, "Device", drawGloveDevicePage}};
+    for (const Page& p : pages) {
+      if (!ImGui::BeginTabItem(p.label)) continue;
+      if (g.page != p.page && (p.page == GlovePage::tables || p.page == GlovePage::learn) &&
+          g.options.mode != puppet::Mode::puppet) {
+        gloveSetMode(s, puppet::Mode::puppet, g.options.limbs);  // the tables drive puppet mode
+        g.status = "Puppet mode: the mapping tables drive the figure";
+      }
+      g.page = p.page;
+      p.draw(s);
+      ImGui::EndTabItem();
+    }
+    ImGui::EndTabBar();
   }
   if (!g.status.empty()) ImGui::TextWrapped("%s", g.status.c_str());
 }

@@ -1,6 +1,8 @@
 // The Glove tab (paper section 3): puppet, marionette and walking motion from
-// a data glove and a 6-DOF tracker, here the virtual glove; takes recorded,
-// trimmed, named, saved into the library and searched with.
+// a data glove and a 6-DOF tracker, or the virtual glove; takes recorded,
+// trimmed, named, saved into the library and searched with; mapping tables
+// edited and learnt from demonstrated pairs (ui/glove_tab_tables.cpp); the
+// device picked and calibrated (ui/glove_tab_device.cpp).
 #pragma once
 
 #include "ui/app_state.h"
@@ -9,7 +11,7 @@ namespace ms::ui {
 
 void drawGloveTab(AppState& s);
 // Commands (no ImGui): a test drives the tab's logic through these.
-void gloveUpdate(AppState& s, double now);  // one solver update from the virtual glove
+void gloveUpdate(AppState& s, double now);  // poll the device, one solver update
 void gloveSetMode(AppState& s, puppet::Mode mode, puppet::LimbModel limbs);
 void gloveCalibrateNeutral(AppState& s);  // the tracker's current place and angles become neutral
 void gloveStartRecording(AppState& s);
@@ -17,5 +19,26 @@ void gloveStopRecording(AppState& s);
 // Writes the take (trimmed) as BVH beside the library, imports it; true on success.
 bool gloveSaveTake(AppState& s);
 void gloveSearchWithTake(AppState& s);  // opens the Search tab with the saved take as the query
+
+// Tables and learning (ui/glove_tab_tables.cpp).
+void gloveNextTable(AppState& s);     // the next mapping table (cross-faded), wrapping
+void gloveUpdateTarget(AppState& s);  // the learning target's angles and positions from its source
+bool gloveAddPair(AppState& s);       // the hand held now + the target shown
+bool gloveLearnTable(AppState& s);    // learnTable on the pairs, into the current table (undoable)
+bool gloveSaveTables(AppState& s);
+bool gloveLoadTables(AppState& s);
+
+// Device and calibration (ui/glove_tab_device.cpp).
+void gloveRefreshDevices(AppState& s);
+void gloveLoadCalibration(AppState& s);  // the open device's saved calibration, if any
+bool gloveOpenDevice(AppState& s, const puppet::DeviceChoice& c);
+void gloveCaptureFlat(AppState& s);  // "flat hand": remembers the sensors
+bool gloveCaptureFist(AppState& s);  // "fist": the range, saved for this device
+
+// Widgets shared by the pages.
+void drawGloveFingerSliders(GloveTabState& g);
+void drawGloveTablesPage(AppState& s);
+void drawGloveLearnPage(AppState& s);
+void drawGloveDevicePage(AppState& s);
 
 }  // namespace ms::ui

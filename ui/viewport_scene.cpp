@@ -26,6 +26,9 @@ Scene buildViewportScene(const AppState& s, bool withJointIds) {
   if (s.tab == SideTab::glove && !s.glove.livePositions.empty()) {  // the puppet, live
     addSkeleton(scene, s.glove.livePositions, s.glove.parents, {0.86f, 0.82f, 0.74f, 1}, {0.45f, 0.85f, 0.55f, 1},
                 2.6, withJointIds);
+    if (!s.glove.targetPositions.empty())  // the Learn page's target pose, beside it
+      addSkeleton(scene, s.glove.targetPositions, s.glove.parents, {0.45f, 0.6f, 0.95f, 0.8f},
+                  {0.45f, 0.6f, 0.95f, 0.8f}, 2.0, false);
     return scene;
   }
   if (addScriptFigures(s, scene)) return scene;
