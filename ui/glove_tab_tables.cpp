@@ -251,6 +251,12 @@ void drawGloveLearnPage(AppState& s) {
   ImGui::Text("%d pairs", g.pairs.size());
   ImGui::SameLine();
   if (ImGui::Button("Clear pairs")) g.pairs.clear(), g.fitReport.clear();
+  ImGui::SetNextItemWidth(-90);
+  ImGui::DragFloat("Prior weight", &g.lambda, 1, 0, 1e6, "%.0f", ImGuiSliderFlags_Logarithmic);
+  if (ImGui::Button("Learn table")) gloveLearnTable(s);
+  ImGui::SameLine();
+  ImGui::TextDisabled("into \"%s\" (Undo on Tables)", g.tables.table(currentTable(g)).name.c_str());
+  if (!g.fitReport.empty()) ImGui::TextWrapped("Fit: %s", g.fitReport.c_str());
   for (int i = 0; i < g.pairs.size(); ++i) {
     ImGui::PushID(i);
     if (ImGui::SmallButton("x")) {
@@ -262,12 +268,6 @@ void drawGloveLearnPage(AppState& s) {
     ImGui::TextDisabled("%d. %s", i + 1, g.pairs.label(i).c_str());
     ImGui::PopID();
   }
-  ImGui::SetNextItemWidth(-90);
-  ImGui::DragFloat("Prior weight", &g.lambda, 1, 0, 1e6, "%.0f", ImGuiSliderFlags_Logarithmic);
-  if (ImGui::Button("Learn table")) gloveLearnTable(s);
-  ImGui::SameLine();
-  ImGui::TextDisabled("into \"%s\" (Undo on Tables)", g.tables.table(currentTable(g)).name.c_str());
-  if (!g.fitReport.empty()) ImGui::TextWrapped("Fit: %s", g.fitReport.c_str());
 }
 
 }  // namespace ms::ui
