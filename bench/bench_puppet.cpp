@@ -2,15 +2,22 @@
 // map, step the solver (Bullet or kinematic), IK, ground contact -- timed
 // per mode over a synthetic 120 Hz session (the tracker bobbing between 150
 // and 30 cm, pitching, fingers curling). Prints JSON: median, p99 and worst
-// milliseconds per update. Built-in Bandai Namco skeleton; one thread.
+// milliseconds per update, wall clock and this thread's CPU time (the CPU
+// time leaves out preemption by other processes, which dominates the wall
+// clock's worst case on a loaded machine), how many updates were preempted
+// (wall - CPU > 0.5 ms), and heap allocations per update (after the first
+// 100). Built-in Bandai Namco skeleton; one thread.
 //   build/release/bench/bench_puppet [--updates N]
 #include <algorithm>
+#include <cstdlib>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <ctime>
+#include <new>
 #include <thread>
 
 #include "motion/forward_kinematics.h"
@@ -19,10 +26,31 @@
 #include "puppet/replay.h"
 #include "puppet/session.h"
 
+// Heap allocations on this (the only) thread, counted while `g_counting`; volatile so that the
+// stores around the timed region are not merged away.
+static volatile long long g_allocs = 0;
+static volatile bool g_counting = false;
+void* operator new(std::size_t n) {
+  if (g_counting) g_allocs = g_allocs + 1;
+  if (void* p = std::malloc(n ? n : 1)) return p;
+  throw std::bad_alloc();
+}
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+#pragma GCC diagnostic pop
+
 using namespace ms;
 using namespace ms::puppet;
 
 namespace {
+
+double threadCpuMs() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return ts.tv_sec * 1e3 + ts.tv_nsec * 1e-6;
+}
 
 std::vector<std::uint8_t> gloveReport(double curl) {
   std::vector<std::uint8_t> r(64, 0);
@@ -42,8 +70,10 @@ nlohmann::json runMode(Mode mode, LimbModel limbs, int updates, const BodyModel&
   InputDecoder decoder(fiveDtUltra14Profile(), tp);
   PuppetInput in;
   const double dt = 1.0 / 120;
-  std::vector<double> ms;
+  std::vector<double> ms, cpu;
   ms.reserve(updates);
+  cpu.reserve(updates);
+  long long preempted = 0;
   for (int i = 0; i < updates; ++i) {
     double t = i * dt;
     ReplayEvent e;
@@ -53,13 +83,21 @@ nlohmann::json runMode(Mode mode, LimbModel limbs, int updates, const BodyModel&
     toDeviceAxes(tp, {0, 90 + 60 * std::sin(t * 0.9), mode == Mode::walk ? 10.0 : 0.0}, {30 * std::sin(t * 0.7), 0, 0},
                  p, eul);
     e.usb = encodeTrackerRecord(tp, 1, p, eul);
+    if (i == 100) g_allocs = 0;
+    g_counting = i >= 100;
+    double cpu0 = threadCpuMs();
     auto start = std::chrono::steady_clock::now();
     decoder.apply(e, in);
     engine.update(in, dt);
     ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+    cpu.push_back(threadCpuMs() - cpu0);
+    g_counting = false;
+    if (ms.back() - cpu.back() > 0.5) ++preempted;
   }
-  std::vector<double> sorted = ms;
+  g_counting = false;
+  std::vector<double> sorted = ms, cpuSorted = cpu;
   std::sort(sorted.begin(), sorted.end());
+  std::sort(cpuSorted.begin(), cpuSorted.end());
   return {{"mode", modeName(mode)},
           {"limbs", mode == Mode::puppet         ? "none"
                     : limbs == LimbModel::bullet ? "bullet"
@@ -68,7 +106,12 @@ nlohmann::json runMode(Mode mode, LimbModel limbs, int updates, const BodyModel&
           {"median_ms", sorted[sorted.size() / 2]},
           {"p99_ms", sorted[size_t(sorted.size() * 0.99)]},
           {"worst_ms", sorted.back()},
-          {"worst_after_first_ms", *std::max_element(ms.begin() + 1, ms.end())}};
+          {"worst_after_first_ms", *std::max_element(ms.begin() + 1, ms.end())},
+          {"cpu_median_ms", cpuSorted[cpuSorted.size() / 2]},
+          {"cpu_p99_ms", cpuSorted[size_t(cpuSorted.size() * 0.99)]},
+          {"cpu_worst_after_first_ms", *std::max_element(cpu.begin() + 1, cpu.end())},
+          {"preempted_updates", preempted},
+          {"allocations_per_update", updates > 100 ? double(g_allocs) / (updates - 100) : 0.0}};
 }
 
 // The two marionette limb models side by side on the checks' situations, by FK of the take.

@@ -45,16 +45,22 @@ GloveProfile fiveDtProfileForProduct(int productId) {
 }
 
 std::optional<std::vector<double>> parseGloveReport(const GloveProfile& p, std::span<const std::uint8_t> report) {
+  std::vector<double> v;
+  if (!parseGloveReportInto(p, report, v)) return std::nullopt;
+  return v;
+}
+
+bool parseGloveReportInto(const GloveProfile& p, std::span<const std::uint8_t> report, std::vector<double>& v) {
   if (p.reportId >= 0) {
-    if (report.empty() || report[0] != std::uint8_t(p.reportId)) return std::nullopt;
+    if (report.empty() || report[0] != std::uint8_t(p.reportId)) return false;
     report = report.subspan(1);
   }
-  if (p.reportSize > 0 && report.size() != size_t(p.reportSize)) return std::nullopt;
-  std::vector<double> v(p.sensors.size());
+  if (p.reportSize > 0 && report.size() != size_t(p.reportSize)) return false;
+  v.resize(p.sensors.size());
   for (size_t i = 0; i < p.sensors.size(); ++i) {
     const SensorField& f = p.sensors[i];
-    if (f.offset < 0 || (f.width != 1 && f.width != 2 && f.width != 4)) return std::nullopt;
-    if (size_t(f.offset) + size_t(f.width) > report.size()) return std::nullopt;
+    if (f.offset < 0 || (f.width != 1 && f.width != 2 && f.width != 4)) return false;
+    if (size_t(f.offset) + size_t(f.width) > report.size()) return false;
     std::uint32_t u = 0;
     for (int b = 0; b < f.width; ++b) {
       std::uint32_t byte = report[f.offset + (f.bigEndian ? b : f.width - 1 - b)];
@@ -71,7 +77,7 @@ std::optional<std::vector<double>> parseGloveReport(const GloveProfile& p, std::
     }
     v[i] = x * f.scale;
   }
-  return v;
+  return true;
 }
 
 GloveAngles gloveAngles(const GloveProfile& p, const std::vector<double>& sensors) {

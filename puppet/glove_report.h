@@ -57,6 +57,9 @@ std::string gloveProfileToJson(const GloveProfile& p);
 // Sensor values (scaled) of one report; nullopt when it is too short, of the
 // wrong size or id. Never reads outside `report`.
 std::optional<std::vector<double>> parseGloveReport(const GloveProfile& p, std::span<const std::uint8_t> report);
+// The same into `out` (resized to the sensor count; no allocation once it has the room); false as nullopt above
+// (out then holds no meaningful values).
+bool parseGloveReportInto(const GloveProfile& p, std::span<const std::uint8_t> report, std::vector<double>& out);
 // The ten glove angles (degrees) from sensor values, through the calibration.
 GloveAngles gloveAngles(const GloveProfile& p, const std::vector<double>& sensors);
 

@@ -36,7 +36,6 @@ void LiveInput::open(std::unique_ptr<DeviceBackend> backend, DeviceChoice c) {
   GloveProfile gp = choice_.kind == DeviceChoice::Kind::hidGlove ? fiveDtProfileForProduct(choice_.productId)
                                                                   : fiveDtUltra14Profile();
   decoder_ = std::make_unique<InputDecoder>(gp, TrackerProfile{});
-  sensors_.clear();
   connected_ = true;
   events_ = 0;
   message_ = "Listening to " + choice_.label;
@@ -73,7 +72,6 @@ void LiveInput::close() {
   backend_.reset();
   choice_ = DeviceChoice{};
   decoder_ = std::make_unique<InputDecoder>(fiveDtUltra14Profile(), TrackerProfile{});
-  sensors_.clear();
   connected_ = true;
   message_ = "Virtual glove: the sliders drive the figure";
 }
@@ -83,8 +81,6 @@ bool LiveInput::poll(double now, PuppetInput& in) {
   buf_.clear();
   backend_->poll(now, buf_);
   for (const ReplayEvent& e : buf_) {
-    if (e.hid)
-      if (auto v = parseGloveReport(decoder_->glove(), *e.hid)) sensors_ = std::move(*v);
     decoder_->apply(e, in);
     ++events_;
   }

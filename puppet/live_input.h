@@ -55,7 +55,7 @@ class LiveInput {
   const std::string& message() const { return message_; }
   long long events() const { return events_; }
   // Sensor values (scaled) of the last glove report, for flat / fist calibration; empty before one.
-  const std::vector<double>& lastSensors() const { return sensors_; }
+  const std::vector<double>& lastSensors() const { return decoder_->lastSensors(); }
   // Applies a saved or new calibration to the glove profile (sizes must match the sensors).
   bool setGloveCalibration(const SensorCalibration& c);
   const InputDecoder& decoder() const { return *decoder_; }
@@ -65,7 +65,6 @@ class LiveInput {
   std::unique_ptr<DeviceBackend> backend_;
   std::unique_ptr<InputDecoder> decoder_;
   std::vector<ReplayEvent> buf_;
-  std::vector<double> sensors_;
   bool connected_ = true;
   std::string message_;
   long long events_ = 0;

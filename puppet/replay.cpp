@@ -140,10 +140,10 @@ void InputDecoder::apply(const ReplayEvent& e, PuppetInput& in) {
   if (e.trackerEuler) in.trackerEulerDeg = *e.trackerEuler;
   if (e.table >= 0) in.table = e.table;
   if (e.hid) {
-    auto v = parseGloveReport(glove_, *e.hid);
-    if (v) {
+    if (parseGloveReportInto(glove_, *e.hid, scratch_)) {
       ++stats_.gloveReports;
-      in.fingersDeg = gloveAngles(glove_, *v);
+      sensors_.swap(scratch_);
+      in.fingersDeg = gloveAngles(glove_, sensors_);
     } else {
       ++stats_.gloveReportsSkipped;
     }

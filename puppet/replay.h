@@ -57,12 +57,15 @@ class InputDecoder {
   DecodeStats stats() const;
   const GloveProfile& glove() const { return glove_; }
   GloveProfile& glove() { return glove_; }
+  // Sensor values (scaled) of the last good glove report; empty before one.
+  const std::vector<double>& lastSensors() const { return sensors_; }
 
  private:
   GloveProfile glove_;
   TrackerStreamParser tracker_;
   DecodeStats stats_;
   std::vector<TrackerRecord> records_;
+  std::vector<double> sensors_, scratch_;  // the last good report's sensors; the one being parsed
 };
 
 }  // namespace ms::puppet
