@@ -8,8 +8,10 @@
 #include <imgui.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <optional>
 
 #include "motion/bvh.h"
 #include "motion/file_io.h"
@@ -84,7 +86,46 @@ void gloveUpdate(AppState& s, double now) {
   else
     g.targetPositions.clear();
   Vec3 hips = g.livePositions[g.model->j.hips];
-  if (s.followRoot) s.camera.target.x = hips.x, s.camera.target.z = hips.z;
+  if (s.followRoot && !g.dragging) s.camera.target.x = hips.x, s.camera.target.z = hips.z;
+}
+
+bool gloveBeginTrackerDrag(AppState& s, double x, double y, double w, double h) {
+  GloveTabState& g = s.glove;
+  if (!g.model || g.livePositions.empty()) return false;
+  // The joint nearest the press, within 30 px, gives the plane's depth (any part of the figure grabs it).
+  double best = 30;
+  std::optional<ProjectedPoint> grab;
+  for (const Vec3& q : g.livePositions) {
+    ProjectedPoint p = s.camera.project(q, w, h);
+    if (p.visible && std::hypot(p.x - x, p.y - y) <= best) best = std::hypot(p.x - x, p.y - y), grab = p;
+  }
+  if (!grab) return false;
+  g.dragging = true;
+  g.dragDepth = grab->depth;
+  g.dragGrab = s.camera.unproject(x, y, grab->depth, w, h);
+  g.dragFrom = g.glove.state.trackerPosCm;
+  g.status = "Dragging the tracker";
+  return true;
+}
+
+void gloveDragTracker(AppState& s, double x, double y, double w, double h) {
+  GloveTabState& g = s.glove;
+  if (!g.dragging) return;
+  Vec3 d = s.camera.unproject(x, y, g.dragDepth, w, h) - g.dragGrab;
+  Vec3 t = g.dragFrom + d;
+  t.x = std::clamp(t.x, -150.0, 150.0), t.y = std::clamp(t.y, 0.0, 200.0), t.z = std::clamp(t.z, -150.0, 150.0);
+  g.glove.state.trackerPosCm = t;  // the sliders' range
+}
+
+void gloveEndTrackerDrag(AppState& s) {
+  GloveTabState& g = s.glove;
+  if (!g.dragging) return;
+  g.dragging = false;
+  char buf[96];
+  const Vec3& t = g.glove.state.trackerPosCm;
+  std::snprintf(buf, sizeof buf, "Tracker dragged to %.0f, %.0f, %.0f cm", t.x, t.y, t.z);
+  g.status = buf;
+  postMessage(s, Message::info, buf);
 }
 
 void gloveSetMode(AppState& s, puppet::Mode mode, puppet::LimbModel limbs) {

@@ -20,6 +20,14 @@ void gloveStopRecording(AppState& s);
 bool gloveSaveTake(AppState& s);
 void gloveSearchWithTake(AppState& s);  // opens the Search tab with the saved take as the query
 
+// The tracker dragged in the 3D view (viewport pixels x, y of a w x h view): a press within 30 px of a
+// joint of the figure grabs it; the tracker then moves with the pointer on the plane through that joint
+// facing the camera (the camera stops following the body while dragging). Begin returns false when the
+// press is not on the figure (the view then orbits as usual).
+bool gloveBeginTrackerDrag(AppState& s, double x, double y, double w, double h);
+void gloveDragTracker(AppState& s, double x, double y, double w, double h);
+void gloveEndTrackerDrag(AppState& s);
+
 // Tables and learning (ui/glove_tab_tables.cpp).
 void gloveNextTable(AppState& s);     // the next mapping table (cross-faded), wrapping
 void gloveUpdateTarget(AppState& s);  // the learning target's angles and positions from its source

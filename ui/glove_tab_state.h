@@ -74,6 +74,8 @@ struct GloveTabState {
 
   // The tracker dragged in the 3D view (position on a plane through the waist facing the camera).
   bool dragging = false;
+  double dragDepth = 0;      // the plane's depth in front of the camera
+  Vec3 dragGrab, dragFrom;   // the grabbed point (world, cm) and the tracker position then
 };
 
 }  // namespace ms::ui

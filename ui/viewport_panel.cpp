@@ -10,6 +10,7 @@
 #include "ui/commands.h"
 #include "ui/elide.h"
 #include "ui/flow_layout.h"
+#include "ui/glove_tab.h"
 #include "ui/image_export.h"
 #include "ui/keys_tab.h"
 #include "ui/motion_edit.h"
@@ -79,7 +80,13 @@ void drawViewport(AppState& s) {
   if (size.x < 20 || size.y < 20) return;
   ImGui::InvisibleButton("viewport", size, ImGuiButtonFlags_MouseButtonLeft | ImGuiButtonFlags_MouseButtonMiddle);
   ImGuiIO& io = ImGui::GetIO();
-  if (ImGui::IsItemActive() && ImGui::IsMouseDragging(ImGuiMouseButton_Left, 0)) s.camera.orbit(io.MouseDelta.x, io.MouseDelta.y);
+  const double mx = io.MousePos.x - origin.x, my = io.MousePos.y - origin.y;  // the Glove tab's tracker drag:
+  if (s.tab == SideTab::glove && ImGui::IsItemActivated() && ImGui::IsMouseDown(ImGuiMouseButton_Left))
+    gloveBeginTrackerDrag(s, mx, my, size.x, size.y);
+  if (s.glove.dragging && !ImGui::IsItemActive()) gloveEndTrackerDrag(s);
+  if (s.glove.dragging)
+    gloveDragTracker(s, mx, my, size.x, size.y);
+  else if (ImGui::IsItemActive() && ImGui::IsMouseDragging(ImGuiMouseButton_Left, 0)) s.camera.orbit(io.MouseDelta.x, io.MouseDelta.y);
   if (ImGui::IsItemActive() && ImGui::IsMouseDragging(ImGuiMouseButton_Middle, 0)) s.camera.panBy(io.MouseDelta.x, io.MouseDelta.y, size.y);
   if (ImGui::IsItemHovered() && io.MouseWheel != 0) s.camera.zoomBy(io.MouseWheel);
   followRoot(s);
@@ -97,7 +104,8 @@ void drawViewport(AppState& s) {
                 size.x - 28);
   } else if (s.tab == SideTab::glove && !s.glove.livePositions.empty()) {
     dl->AddText(ImVec2(origin.x + 10, origin.y + 8), IM_COL32(220, 225, 235, 230), 
-                s.glove.targetPositions.empty() ? "Glove puppet (live)" : "Glove puppet (live), target pose in blue");
+                s.glove.targetPositions.empty() ? "Glove puppet (live): drag it to move the tracker"
+                                                 : "Glove puppet (live), target pose in blue");
   } else if (s.tab == SideTab::keys && keysOpen(s)) {
     const std::string label = "Through the keys: " + s.keysTab->sourceName + (s.keysTab->edited ? " (edited)" : "");
     const std::string shown = elideToWidth(label, size.x - 20, [](const std::string& t) { return ImGui::CalcTextSize(t.c_str()).x; });

@@ -6,7 +6,8 @@
 # back; on the Learn page three pairs (hand pose + library frame) are added
 # and a table learnt (the fit report shown); then a take is recorded while
 # the tracker is lowered, stopped, saved into the library (a valid BVH, one
-# clip more) and used as the Search tab's query (clips ranked for it).
+# clip more) and used as the Search tab's query (clips ranked for it). The
+# figure dragged down in the 3D view lowers the tracker.
 # Screenshots in OUT_DIR.
 # Usage: gui_glove.sh MOTIONSKETCH SHARED_DIR [OUT_DIR]
 APP=$1 SHARED=$2 OUTDIR=${3:-}
@@ -31,7 +32,7 @@ click() { xdotool mousemove "$1" "$2"; sleep 0.15; xdotool click 1; sleep 0.35; 
 # Ctrl+click on an ImGui slider types its value.
 set_slider() {
   xdotool mousemove "$1" "$2" keydown ctrl click 1 keyup ctrl; sleep 0.3
-  xdotool key ctrl+a; xdotool type -- "$3"; xdotool key Return; sleep 0.4
+  xdotool key ctrl+a; xdotool type -- "$3"; sleep 0.3; xdotool key Return; sleep 0.4
 }
 # A digest of the 3D view's figure area (x 1160..1580, y 150..760) of a screenshot.
 view_crop() { convert "$1" -crop 420x610+1160+150 +repage rgb:- | md5sum | cut -d' ' -f1; }
@@ -89,6 +90,17 @@ grep -q "Learnt table \"limbs\": 3 pairs: RMS [0-9.]* deg, max [0-9.]* deg" "$LO
 # Perform page, marionette: record while lowering the tracker, save, search.
 click 43 111
 click 105 142           # Marionette
+click 53 526            # Open hand
+sleep 0.6
+# The figure dragged down in the 3D view (a press on it grabs the tracker; the plane faces the camera).
+xdotool mousemove 1359 357; sleep 0.2; xdotool mousedown 1; sleep 0.2
+for i in 1 2 3 4 5 6; do xdotool mousemove 1359 $((357 + 15 * i)); sleep 0.1; done
+xdotool mouseup 1; sleep 0.4
+shot glove_dragged
+dragged=$(grep -o "Tracker dragged to [-0-9]*, [0-9]*, [-0-9]* cm" "$LOG" | tail -1)
+[ -n "$dragged" ] || fail "dragging the figure did not move the tracker"
+y=$(echo "$dragged" | sed 's/.*to [-0-9]*, \([0-9]*\),.*/\1/')
+[ "$y" -lt 100 ] || fail "dragging the figure down left the tracker at $y cm (from 110): $dragged"
 click 40 313            # Record
 sleep 1.5
 set_slider 119 615 45   # lower the tracker to 45 cm: the figure squats

@@ -1,10 +1,11 @@
-// libFuzzer target: puppet mapping-table files (and the glove / tracker profile files); an accepted file writes out
-// and reads back to the same tables, and its tables apply to any hand.
+// libFuzzer target: puppet mapping-table files (and the glove / tracker profile files and the per-device glove
+// calibration file); an accepted file writes out and reads back to the same tables, and its tables apply to any hand.
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
 #include <string>
 
+#include "puppet/calibration_store.h"
 #include "puppet/glove_report.h"
 #include "puppet/mapping_table.h"
 #include "puppet/tracker_record.h"
@@ -18,6 +19,14 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     if (!back.ok()) std::abort();
   }
   (void)parseTrackerProfile(text, "fuzz.tracker-profile.json");
+  if (auto c = parseCalibrationStore(text, "fuzz.glove_calibration.json"); c.ok()) {
+    auto back = parseCalibrationStore(calibrationStoreToJson(*c), "rt.json");
+    if (!back.ok() || back->size() != c->size()) std::abort();
+    for (const auto& [key, cal] : *c)
+      if (cal.flat.size() != cal.fist.size()) std::abort();
+  } else if (c.error().message.empty()) {
+    std::abort();
+  }
   auto m = parseMapping(text, "fuzz.mapping.json");
   if (!m.ok()) {
     if (m.error().message.empty()) std::abort();
