@@ -12,6 +12,17 @@ namespace ms::puppet {
 namespace {
 constexpr double kCm = 0.01;  // metres per centimetre
 constexpr double kSubStep = 1.0 / 240;
+struct JointLimits {
+  double axisForwardDeg;   // the cone's axis: straight down turned this far forward
+  double sagittalSpanDeg;  // swing about the side axis either way from the axis (forward / back)
+  double lateralSpanDeg;   // swing sideways either way
+  double twistSpanDeg;     // twist about the limb
+};
+// Shoulders: the axis forward and a little down, so the arm reaches from 30 degrees behind the body to
+// overhead (the strings lift the hands above the shoulders) and 85 degrees out to the side.
+constexpr JointLimits kShoulderLimits{80, 110, 85, 80};
+// Hips: the thigh from 45 degrees behind straight down to 115 forward (a knee pulled up), 40 sideways.
+constexpr JointLimits kHipLimits{35, 80, 40, 30};
 const Vec3 kUp{0, 1, 0};
 
 btVector3 bt(Vec3 v) { return btVector3(btScalar(v.x * kCm), btScalar(v.y * kCm), btScalar(v.z * kCm)); }
@@ -110,8 +121,7 @@ struct BulletLimbs::Impl {
         b->setActivationState(DISABLE_DEACTIVATION);
       }
       btVector3 h1(0, btScalar(L.l1 * kCm / 2), 0), h2(0, btScalar(L.l2 * kCm / 2), 0);
-      btVector3 pivotTorso = tt.inverse() * bt(pos[L.a]);
-      constraints.push_back(std::make_unique<btPoint2PointConstraint>(*torso, *L.upper, pivotTorso, -h1));
+      constraints.push_back(shoulderOrHip(L, tt, pose, pos, h1));
       // Hinge about the body's side axis (the frames' Z), angle 0 as built, a few degrees of bend
       // kept: elbows bend forward, knees point forward (the shin swings back).
       btVector3 z(btScalar(side.x), btScalar(side.y), btScalar(side.z));
@@ -129,6 +139,34 @@ struct BulletLimbs::Impl {
       constraints.push_back(std::move(hinge));
     }
     for (auto& c : constraints) world.addConstraint(c.get(), true);
+  }
+
+  // A cone-twist joint at the shoulder / hip (was a free ball joint): the cone about a rest axis in
+  // the torso's frame (body axes: X left, Y up, Z forward), swing spans in the sagittal plane (about
+  // the side axis) and sideways, and a twist span; see kShoulderLimits / kHipLimits.
+  std::unique_ptr<btTypedConstraint> shoulderOrHip(const Limb& L, const btTransform& tt, const Pose& pose,
+                                                   const std::vector<Vec3>& pos, const btVector3& h1) {
+    const JointLimits& lim = L.arm ? kShoulderLimits : kHipLimits;
+    const double a = lim.axisForwardDeg * M_PI / 180;
+    // Torso frame: X' = the cone's axis (down, turned forward), Z' = the body's side axis.
+    btVector3 axis(0, btScalar(-std::cos(a)), btScalar(std::sin(a))), zA(1, 0, 0);
+    btVector3 yA = zA.cross(axis);
+    btMatrix3x3 basisA(axis.x(), yA.x(), zA.x(), axis.y(), yA.y(), zA.y(), axis.z(), yA.z(), zA.z());
+    btTransform inA(basisA, tt.inverse() * bt(pos[L.a]));
+    // Limb frame: X' = the limb itself (the capsule's +Y, toward the elbow / knee), Z' = the body's
+    // side axis as the limb is built, so the swing measured is the limb's from the cone's axis.
+    btVector3 xB(0, 1, 0);
+    Vec3 sideW = rotate(pose.world[m.j.hips], {1, 0, 0});
+    btVector3 zB = L.upper->getWorldTransform().getBasis().transpose() * btVector3(btScalar(sideW.x), btScalar(sideW.y),
+                                                                                   btScalar(sideW.z));
+    zB = (zB - xB * zB.dot(xB)).normalized();
+    btVector3 yB = zB.cross(xB);
+    btMatrix3x3 basisB(xB.x(), yB.x(), zB.x(), xB.y(), yB.y(), zB.y(), xB.z(), yB.z(), zB.z());
+    btTransform inB(basisB, -h1);
+    auto c = std::make_unique<btConeTwistConstraint>(*torso, *L.upper, inA, inB);
+    c->setLimit(btScalar(lim.sagittalSpanDeg * M_PI / 180), btScalar(lim.lateralSpanDeg * M_PI / 180),
+                btScalar(lim.twistSpanDeg * M_PI / 180), 0.9f, 0.3f, 1.0f);
+    return c;
   }
 
   void clear() {
