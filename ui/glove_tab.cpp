@@ -8,6 +8,7 @@
 #include <imgui.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -70,6 +71,7 @@ void gloveUpdate(AppState& s, double now) {
     in.table = g.glove.state.table;
   }
   g.input = in;
+  glovePollSave(s, false);
   double dt = g.lastUpdate < 0 ? 1.0 / 60 : std::clamp(now - g.lastUpdate, 1.0 / 240, 0.1);
   g.lastUpdate = now;
   g.engine->update(in, dt);
@@ -173,8 +175,75 @@ void gloveStopRecording(AppState& s) {
   g.status = buf;
 }
 
+namespace {
+// The worker's half of a save: no AppState here, only what it was given.
+GloveTabState::SaveResult saveTakeWork(Clip clip, std::string path, std::string libraryPath, bool import) {
+  GloveTabState::SaveResult r;
+  r.path = path, r.name = clip.name, r.frames = clip.frameCount;
+  if (auto err = saveBvhFile(clip, path)) {
+    r.error = err->str();
+    return r;
+  }
+  if (!import) return r;
+  auto lib = Library::open(libraryPath);
+  if (!lib) {
+    r.warning = "Saved " + path + " but the library did not open: " + lib.error().str();
+    return r;
+  }
+  ImportReport rep = (*lib)->import({path});
+  if (!rep.failed.empty()) {
+    r.warning = "Saved " + path + " but the library refused it: " + rep.failed[0].error;
+    return r;
+  }
+  r.imported = true;
+  r.clips = (*lib)->loadAllClips();
+  return r;
+}
+
+// The UI thread's half: the clips swapped in, the messages posted.
+void finishTakeSave(AppState& s) {
+  GloveTabState& g = s.glove;
+  GloveTabState::SaveResult r = g.saving.get();
+  if (!r.error.empty()) {
+    g.status = r.error;
+    postMessage(s, Message::error, r.error);
+    g.searchAfterSave = false;
+    return;
+  }
+  g.savedTakePath = r.path;
+  if (!r.warning.empty()) postMessage(s, Message::error, r.warning);
+  if (r.imported) {
+    finishRetrievalBeforeClipsChange(s);
+    s.clips = std::move(r.clips);
+    if (!s.roles && !s.clips.empty())
+      if (auto roles = mapJointRoles(*s.clips.front().skeleton)) s.roles = *roles;
+  }
+  char buf[256];
+  std::snprintf(buf, sizeof buf, "Saved the take \"%s\" (%d frames) into the library", r.name.c_str(), r.frames);
+  g.status = buf;
+  postMessage(s, Message::info, buf + std::string(": ") + r.path);
+  if (g.searchAfterSave) {
+    g.searchAfterSave = false;
+    gloveSearchWithTake(s);
+  }
+}
+}  // namespace
+
+bool gloveTakeSaving(const AppState& s) { return s.glove.saving.valid(); }
+
+void glovePollSave(AppState& s, bool wait) {
+  GloveTabState& g = s.glove;
+  if (!g.saving.valid()) return;
+  if (!wait && g.saving.wait_for(std::chrono::seconds(0)) != std::future_status::ready) return;
+  finishTakeSave(s);
+}
+
 bool gloveSaveTake(AppState& s) {
   GloveTabState& g = s.glove;
+  if (g.saving.valid()) {
+    g.status = "Still saving the last take";
+    return false;
+  }
   if (!g.take || g.take->frames() == 0) {
     postMessage(s, Message::warning, "Record a take first");
     return false;
@@ -190,32 +259,20 @@ bool gloveSaveTake(AppState& s) {
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
   std::string path = (dir / (name + ".bvh")).string();
-  if (auto err = saveBvhFile(clip, path)) {
-    postMessage(s, Message::error, err->str());
-    return false;
-  }
-  g.savedTakePath = path;
-  if (s.library) {
-    ImportReport r = s.library->import({path});
-    if (!r.failed.empty()) {
-      postMessage(s, Message::error, "Saved " + path + " but the library refused it: " + r.failed[0].error);
-    } else {
-      finishRetrievalBeforeClipsChange(s);
-      s.clips = s.library->loadAllClips();
-      if (!s.roles && !s.clips.empty())
-        if (auto roles = mapJointRoles(*s.clips.front().skeleton)) s.roles = *roles;
-    }
-  }
-  char buf[256];
-  std::snprintf(buf, sizeof buf, "Saved the take \"%s\" (%d frames) into the library", name.c_str(), clip.frameCount);
-  g.status = buf;
-  postMessage(s, Message::info, buf + std::string(": ") + path);
+  g.savedTakePath.clear();
+  g.saving = std::async(std::launch::async, saveTakeWork, std::move(clip), path, s.libraryPath,
+                        s.library != nullptr && !s.libraryPath.empty());
+  g.status = "Saving the take \"" + name + "\"...";
   return true;
 }
 
 void gloveSearchWithTake(AppState& s) {
   GloveTabState& g = s.glove;
-  if (g.savedTakePath.empty() && !gloveSaveTake(s)) return;
+  if (g.saving.valid() || g.savedTakePath.empty()) {  // search once the save is done
+    if (!g.saving.valid() && !gloveSaveTake(s)) return;
+    g.searchAfterSave = true;
+    return;
+  }
   s.search.queryFromTake = true;
   s.search.queryFromResult = false;
   s.search.takePath = g.savedTakePath;

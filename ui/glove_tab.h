@@ -16,9 +16,14 @@ void gloveSetMode(AppState& s, puppet::Mode mode, puppet::LimbModel limbs);
 void gloveCalibrateNeutral(AppState& s);  // the tracker's current place and angles become neutral
 void gloveStartRecording(AppState& s);
 void gloveStopRecording(AppState& s);
-// Writes the take (trimmed) as BVH beside the library, imports it; true on success.
+// Starts writing the take (trimmed) as BVH beside the library and importing it, on a worker; true
+// when started. glovePollSave (called by gloveUpdate) swaps the reloaded clips in when it is done
+// (after finishRetrievalBeforeClipsChange); wait = true blocks until then.
 bool gloveSaveTake(AppState& s);
-void gloveSearchWithTake(AppState& s);  // opens the Search tab with the saved take as the query
+bool gloveTakeSaving(const AppState& s);
+void glovePollSave(AppState& s, bool wait);
+// Opens the Search tab with the saved take as the query (after the save, if one is running).
+void gloveSearchWithTake(AppState& s);
 
 // The tracker dragged in the 3D view (viewport pixels x, y of a w x h view): a press within 30 px of a
 // joint of the figure grabs it; the tracker then moves with the pointer on the plane through that joint

@@ -7,6 +7,7 @@
 #pragma once
 
 #include <cstdint>
+#include <future>
 #include <memory>
 #include <optional>
 #include <string>
@@ -44,6 +45,16 @@ struct GloveTabState {
   std::vector<int> parents;
   std::string status;          // what happened last (device, take), shown in the tab
   bool openSearchTab = false;  // the tab bar selects the Search tab on the next frame
+  // Saving a take runs on a worker (BVH written, imported on its own library connection, clips
+  // reloaded); the UI thread swaps the clips in when it is done.
+  struct SaveResult {
+    std::string path, name, error, warning;
+    int frames = 0;
+    bool imported = false;
+    std::vector<Clip> clips;
+  };
+  std::future<SaveResult> saving;
+  bool searchAfterSave = false;  // "Search with this take" pressed before the save finished
 
   // Tables (puppet mode): the editor's set is pushed into the engine when its revision changes.
   puppet::TableEditor tables;
