@@ -32,8 +32,7 @@ std::string calibrationStoreToJson(const CalibrationStore& s);
 // A missing file is an empty store.
 Expected<CalibrationStore> readCalibrationStore(const std::string& path);
 // Reads the file (if any), sets `key`, writes it back atomically (folders created).
-std::optional<Error> saveDeviceCalibration(const std::string& path, const std::string& key,
-                                           const SensorCalibration& c);
+std::optional<Error> saveDeviceCalibration(const std::string& path, const std::string& key, const SensorCalibration& c);
 // The saved calibration of `key`, if the file has one (a bad file reads as none; error set).
 std::optional<SensorCalibration> loadDeviceCalibration(const std::string& path, const std::string& key,
                                                        std::string* error = nullptr);

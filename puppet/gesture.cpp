@@ -45,8 +45,6 @@ bool GestureDetector::update(double t, const GloveAngles& h) {
   return false;
 }
 
-void GestureDetector::reset() {
-  armed_ = true, holding_ = false, since_ = 0;
-}
+void GestureDetector::reset() { armed_ = true, holding_ = false, since_ = 0; }
 
 }  // namespace ms::puppet

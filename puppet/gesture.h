@@ -16,8 +16,8 @@ struct HandShape {
   // (curled), <= openDeg (open), or either (don't care).
   enum class Finger { curled, open, any };
   std::array<Finger, kGloveAngles> want{};
-  double curledDeg = 70, openDeg = 30;     // inside the shape
-  double releaseMarginDeg = 20;            // leaving it needs this much beyond the threshold
+  double curledDeg = 70, openDeg = 30;  // inside the shape
+  double releaseMarginDeg = 20;         // leaving it needs this much beyond the threshold
   double holdSeconds = 0.4;
 };
 // The default: every finger fully curled except the thumb, which is open (a "thumbs up").

@@ -34,7 +34,7 @@ void LiveInput::open(std::unique_ptr<DeviceBackend> backend, DeviceChoice c) {
   backend_ = std::move(backend);
   choice_ = std::move(c);
   GloveProfile gp = choice_.kind == DeviceChoice::Kind::hidGlove ? fiveDtProfileForProduct(choice_.productId)
-                                                                  : fiveDtUltra14Profile();
+                                                                 : fiveDtUltra14Profile();
   decoder_ = std::make_unique<InputDecoder>(gp, TrackerProfile{});
   connected_ = true;
   events_ = 0;
@@ -119,8 +119,7 @@ std::vector<DeviceChoice> listDevices() {
     DeviceChoice c;
     c.kind = DeviceChoice::Kind::usbTracker;
     char buf[96];
-    std::snprintf(buf, sizeof buf, "Tracker %04x:%04x (bus %d, address %d)", d.vendorId, d.productId, d.bus,
-                  d.address);
+    std::snprintf(buf, sizeof buf, "Tracker %04x:%04x (bus %d, address %d)", d.vendorId, d.productId, d.bus, d.address);
     c.label = buf, c.vendorId = d.vendorId, c.productId = d.productId, c.serial = d.serial;
     out.push_back(std::move(c));
   }

@@ -19,8 +19,8 @@ std::vector<int> puppetRowsOfJoints(const BodyModel& m, const std::vector<std::s
 
 // The pose eq. 3.2's angles give: `r` the tracker's rotation, `hips` the Hips' world position (cm).
 // `out.world` is resized once and reused (no allocation after the first call).
-void applyPuppetAngles(const BodyModel& m, const std::vector<int>& rowOfJoint, const PuppetAngles& a, Quat r,
-                       Vec3 hips, Pose& out);
+void applyPuppetAngles(const BodyModel& m, const std::vector<int>& rowOfJoint, const PuppetAngles& a, Quat r, Vec3 hips,
+                       Pose& out);
 
 // The puppet angles that reproduce one frame of a clip on this body (the inverse of
 // applyPuppetAngles with r = identity), its heading removed (the figure faces +Z).

@@ -34,7 +34,7 @@ class TableEditor {
   int duplicateTable(int table);
   // Names must be non-empty and unique; an Error says why not.
   std::optional<Error> renameTable(int table, const std::string& name);
-  std::optional<Error> deleteTable(int table);  // refuses the last one
+  std::optional<Error> deleteTable(int table);          // refuses the last one
   bool replaceTable(int table, const MappingTable& t);  // keeps the old name
   void replaceAll(MappingSet m);                        // e.g. a loaded file (undoable)
 

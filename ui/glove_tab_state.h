@@ -29,9 +29,9 @@ enum class GlovePage { perform, tables, learn, device };
 struct GloveTabState {
   std::shared_ptr<puppet::BodyModel> model;  // built on first use (the library's skeleton, else built in)
   std::unique_ptr<puppet::PuppetEngine> engine;
-  puppet::EngineOptions options;               // mode, limbs, calibration
-  puppet::VirtualGlove glove;                  // the sliders' state (a device writes into it too)
-  puppet::PuppetInput input;                   // what the solver got last (calibrated fingers)
+  puppet::EngineOptions options;  // mode, limbs, calibration
+  puppet::VirtualGlove glove;     // the sliders' state (a device writes into it too)
+  puppet::PuppetInput input;      // what the solver got last (calibrated fingers)
   GlovePage page = GlovePage::perform;
   std::unique_ptr<puppet::TakeRecorder> take;  // frames at 30 fps while recording
   bool recording = false;
@@ -85,8 +85,8 @@ struct GloveTabState {
 
   // The tracker dragged in the 3D view (position on a plane through the waist facing the camera).
   bool dragging = false;
-  double dragDepth = 0;      // the plane's depth in front of the camera
-  Vec3 dragGrab, dragFrom;   // the grabbed point (world, cm) and the tracker position then
+  double dragDepth = 0;     // the plane's depth in front of the camera
+  Vec3 dragGrab, dragFrom;  // the grabbed point (world, cm) and the tracker position then
 };
 
 }  // namespace ms::ui

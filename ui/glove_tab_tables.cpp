@@ -15,9 +15,8 @@
 namespace ms::ui {
 
 namespace {
-const char* kFingerNames[puppet::kGloveAngles] = {"Thumb base", "Thumb tip", "Index base", "Index tip",
-                                                  "Third base", "Third tip", "Ring base",  "Ring tip",
-                                                  "Little base", "Little tip"};
+const char* kFingerNames[puppet::kGloveAngles] = {"Thumb base", "Thumb tip", "Index base", "Index tip",   "Third base",
+                                                  "Third tip",  "Ring base", "Ring tip",   "Little base", "Little tip"};
 int currentTable(const GloveTabState& g) { return std::clamp(g.glove.state.table, 0, g.tables.tableCount() - 1); }
 }  // namespace
 
@@ -60,12 +59,13 @@ bool gloveAddPair(AppState& s) {
   GloveTabState& g = s.glove;
   gloveUpdateTarget(s);
   if (!g.target) {
-    g.status = g.targetSource == 0 ? "No target: the library has no clips" : "No target: freeze the figure's pose first";
+    g.status =
+        g.targetSource == 0 ? "No target: the library has no clips" : "No target: freeze the figure's pose first";
     return false;
   }
-  std::string label = g.targetSource == 0 ? s.clips[size_t(g.targetClip)].name + " frame " +
-                                                std::to_string(g.targetFrame)
-                                          : "frozen pose";
+  std::string label = g.targetSource == 0
+                          ? s.clips[size_t(g.targetClip)].name + " frame " + std::to_string(g.targetFrame)
+                          : "frozen pose";
   g.pairs.add(g.input.fingersDeg, *g.target, label);
   char buf[128];
   std::snprintf(buf, sizeof buf, "Pair %d added (%s)", g.pairs.size(), label.c_str());
@@ -193,7 +193,8 @@ void drawRowEditor(AppState& s) {
   if (ImGui::DragFloat("Initial deg", &b, 0.5f, -180, 180, "%.1f")) g.tables.setCoefficient(t, row, 10, b);
   float lim[2] = {float(g.tables.table(t).minDeg), float(g.tables.table(t).maxDeg)};
   ImGui::SetNextItemWidth(-90);
-  if (ImGui::DragFloat2("Limits deg", lim, 0.5f, -180, 180, "%.0f")) g.tables.setLimits(t, lim[0], std::max(lim[0], lim[1]));
+  if (ImGui::DragFloat2("Limits deg", lim, 0.5f, -180, 180, "%.0f"))
+    g.tables.setLimits(t, lim[0], std::max(lim[0], lim[1]));
 }
 
 }  // namespace

@@ -26,8 +26,8 @@ namespace fs = std::filesystem;
 struct TempDir {
   fs::path p;
   TempDir() {
-    p = fs::temp_directory_path() / ("ms_puppet_editor_" + std::to_string(::getpid()) + "_" +
-                                     std::to_string(std::random_device{}()));
+    p = fs::temp_directory_path() /
+        ("ms_puppet_editor_" + std::to_string(::getpid()) + "_" + std::to_string(std::random_device{}()));
     fs::create_directories(p);
   }
   ~TempDir() {
@@ -262,7 +262,8 @@ TEST(PuppetCalibration, SavedPerDeviceInTheConfigFolder) {
   EXPECT_EQ(loadDeviceCalibration(path, glove)->fist[0], 2);
   EXPECT_TRUE(loadDeviceCalibration(path, "virtual"));
   // A bad file is reported with its name and field, and not overwritten.
-  std::ofstream(path) << R"({"format":"motionsketch.glove_calibration","version":1,"devices":{"x":{"flat":[1],"fist":["a"]}}})";
+  std::ofstream(path)
+      << R"({"format":"motionsketch.glove_calibration","version":1,"devices":{"x":{"flat":[1],"fist":["a"]}}})";
   std::string err;
   EXPECT_FALSE(loadDeviceCalibration(path, "x", &err));
   EXPECT_NE(err.find(path), std::string::npos) << err;
@@ -270,9 +271,10 @@ TEST(PuppetCalibration, SavedPerDeviceInTheConfigFolder) {
   auto refused = saveDeviceCalibration(path, "virtual", v);
   ASSERT_TRUE(refused);
   EXPECT_NE(readWholeFile(path)->find("\"a\""), std::string::npos);
-  for (const char* text : {"", "[]", R"({"format":"x","version":1})", R"({"format":"motionsketch.glove_calibration"})",
-                           R"({"format":"motionsketch.glove_calibration","version":1,"devices":{"k":{"flat":[1]}}})",
-                           R"({"format":"motionsketch.glove_calibration","version":1,"devices":{"k":{"flat":[1],"fist":[]}}})"})
+  for (const char* text :
+       {"", "[]", R"({"format":"x","version":1})", R"({"format":"motionsketch.glove_calibration"})",
+        R"({"format":"motionsketch.glove_calibration","version":1,"devices":{"k":{"flat":[1]}}})",
+        R"({"format":"motionsketch.glove_calibration","version":1,"devices":{"k":{"flat":[1],"fist":[]}}})"})
     EXPECT_FALSE(parseCalibrationStore(text, "c.json")) << text;
 }
 

@@ -25,7 +25,8 @@ namespace {
 std::vector<std::uint8_t> report(double allSensors) {
   std::vector<std::uint8_t> r(64, 0);
   auto v = std::int16_t(allSensors * 4096);
-  for (int i = 0; i < 16; ++i) r[size_t(2 * i)] = std::uint8_t(std::uint16_t(v) >> 8), r[size_t(2 * i + 1)] = std::uint8_t(v);
+  for (int i = 0; i < 16; ++i)
+    r[size_t(2 * i)] = std::uint8_t(std::uint16_t(v) >> 8), r[size_t(2 * i + 1)] = std::uint8_t(v);
   return r;
 }
 
@@ -120,7 +121,7 @@ TEST(PuppetLiveInput, AGloveDrivesTheFingersAndAnUnplugIsToldWhileTheTakeGoesOn)
   EXPECT_FALSE(li.status().connected);
   EXPECT_NE(li.message().find("Fake 5DT unplugged"), std::string::npos) << li.message();
   EXPECT_NE(li.message().find("take keeps"), std::string::npos) << li.message();
-  EXPECT_FALSE(li.poll(0, in));  // told once
+  EXPECT_FALSE(li.poll(0, in));          // told once
   for (int i = 0; i < 5; ++i) record();  // recording goes on, holding the last hand
   EXPECT_EQ(take.frames(), 15);
   EXPECT_NEAR(in.fingersDeg[0], 45, 0.1);
@@ -150,7 +151,8 @@ TEST(PuppetLiveInput, AReplayOpensOrNamesItsBadLine) {
   auto dir = std::filesystem::temp_directory_path() / ("ms_live_input_" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
   std::string good = (dir / "good.glove.jsonl").string(), bad = (dir / "bad.glove.jsonl").string();
-  std::ofstream(good) << "{\"t\": 0, \"fingers\": [10,10,80,80,0,0,0,0,0,0]}\n{\"t\": 0.1, \"tracker\": {\"pos\": [0, 120, 5]}}\n";
+  std::ofstream(good)
+      << "{\"t\": 0, \"fingers\": [10,10,80,80,0,0,0,0,0,0]}\n{\"t\": 0.1, \"tracker\": {\"pos\": [0, 120, 5]}}\n";
   std::ofstream(bad) << "{\"t\": 0}\n{\"t\": \"x\"}\n";
   LiveInput li;
   DeviceChoice c;
