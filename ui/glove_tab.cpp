@@ -414,9 +414,6 @@ void drawGloveTab(AppState& s) {
   ImGui::SameLine();
   ImGui::TextDisabled("%s", g.device.current().label.c_str());
   ImGui::Separator();
-  // T: the next table (GLFW key codes: ImGui 1.86 indexes keys by them).
-  if (!ImGui::GetIO().WantTextInput && ImGui::IsKeyPressed('T', false) && g.options.mode == puppet::Mode::puppet)
-    gloveNextTable(s);
   if (ImGui::BeginTabBar("glove_pages")) {
     struct Page {
       GlovePage page;

@@ -24,6 +24,7 @@ void gloveNextTable(AppState& s) {
   GloveTabState& g = s.glove;
   g.glove.state.table = (currentTable(g) + 1) % g.tables.tableCount();
   g.status = "Table: " + g.tables.table(g.glove.state.table).name;
+  postMessage(s, Message::info, g.status);
 }
 
 void gloveUpdateTarget(AppState& s) {

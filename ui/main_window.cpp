@@ -7,6 +7,7 @@
 
 #include "motion/gltf_write.h"
 #include "ui/commands.h"
+#include "ui/glove_tab.h"
 #include "ui/keys_tab.h"
 #include "ui/motion_edit.h"
 #include "ui/panels.h"
@@ -128,6 +129,7 @@ void handleShortcuts(AppState& s) {
     if (k.key == 'P') setTool(s, Tool::pen);
     if (k.key == 'E') setTool(s, Tool::eraser);
     if (k.key == 'L') setTool(s, Tool::label);
+    if (k.key == 'T' && s.tab == SideTab::glove && s.glove.options.mode == puppet::Mode::puppet) gloveNextTable(s);
     if (k.key == ' ') {
       if (s.tab == SideTab::keys && keysOpen(s)) keysTogglePlay(s);
       else s.playing = !s.playing;

@@ -89,6 +89,8 @@ grep -q "Learnt table \"limbs\": 3 pairs: RMS [0-9.]* deg, max [0-9.]* deg" "$LO
 
 # Perform page, marionette: record while lowering the tracker, save, search.
 click 43 111
+xdotool mousemove 700 700; sleep 0.2; xdotool key t; sleep 0.4   # T: the next table (puppet mode)
+grep -q "Table: spread" "$LOG" || fail "the T key did not switch to the next table"
 click 105 142           # Marionette
 click 53 526            # Open hand
 sleep 0.6
