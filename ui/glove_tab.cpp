@@ -1,13 +1,18 @@
-// The Glove tab: the virtual glove's sliders drive the puppet solver live
-// (puppet/puppet_engine.h); the 3D view shows the figure while the tab is
-// open. Index: commands (no ImGui) first, then the widgets.
+// The Glove tab: the virtual glove's sliders or a device drive the puppet
+// solver live (puppet/puppet_engine.h); the 3D view shows the figure while
+// the tab is open. Pages: Perform (here), Tables and Learn
+// (glove_tab_tables.cpp), Device (glove_tab_device.cpp). Index: commands
+// (no ImGui) first, then the widgets.
 #include "ui/glove_tab.h"
 
 #include <imgui.h>
 
 #include <algorithm>
+#include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <optional>
 
 #include "motion/bvh.h"
 #include "motion/file_io.h"
@@ -41,6 +46,7 @@ void ensureEngine(AppState& s) {
   for (const auto& j : g.model->skeleton->joints) g.parents.push_back(j.parent);
   g.parents[g.model->j.hips] = -1;  // joint_Root sits on the Hips: no bone
   g.glove.state.trackerPosCm = {0, 110, 0};
+  gloveLoadCalibration(s);
 }
 }  // namespace
 
@@ -48,19 +54,80 @@ void gloveUpdate(AppState& s, double now) {
   ensureEngine(s);
   GloveTabState& g = s.glove;
   if (!g.engine) return;
+  if (g.tables.revision() != g.pushedRevision) {  // an edit, a learnt or loaded table
+    g.engine->setMapping(g.tables.mapping());
+    g.pushedRevision = g.tables.revision();
+    g.glove.state.table = std::clamp(g.glove.state.table, 0, g.tables.tableCount() - 1);
+  }
+  if (g.device.poll(now, g.glove.state)) {
+    g.status = g.device.message();
+    postMessage(s, g.device.status().connected ? Message::info : Message::warning, g.status);
+  }
+  puppet::PuppetInput in = g.glove.state;
+  if (g.device.isVirtual() && g.calibration) in.fingersDeg = puppet::calibratedAngles(*g.calibration, in.fingersDeg);
+  if (g.gestureSwitch && g.options.mode == puppet::Mode::puppet && g.page != GlovePage::learn &&
+      g.gesture.update(now, in.fingersDeg)) {
+    gloveNextTable(s);
+    in.table = g.glove.state.table;
+  }
+  g.input = in;
+  glovePollSave(s, false);
   double dt = g.lastUpdate < 0 ? 1.0 / 60 : std::clamp(now - g.lastUpdate, 1.0 / 240, 0.1);
   g.lastUpdate = now;
-  g.engine->update(g.glove.state, dt);
+  g.engine->update(in, dt);
   g.livePositions = g.engine->positions();
   if (g.recording && g.take) {
     g.recordClock += dt;
     while (g.recordClock >= g.nextRecordFrame) {
-      g.take->add(g.engine->pose(), g.nextRecordFrame, g.glove.state);
+      g.take->add(g.engine->pose(), g.nextRecordFrame, in);
       g.nextRecordFrame += 1 / kTakeFps;
     }
   }
+  if (g.page == GlovePage::learn)
+    gloveUpdateTarget(s);
+  else
+    g.targetPositions.clear();
   Vec3 hips = g.livePositions[g.model->j.hips];
-  if (s.followRoot) s.camera.target.x = hips.x, s.camera.target.z = hips.z;
+  if (s.followRoot && !g.dragging) s.camera.target.x = hips.x, s.camera.target.z = hips.z;
+}
+
+bool gloveBeginTrackerDrag(AppState& s, double x, double y, double w, double h) {
+  GloveTabState& g = s.glove;
+  if (!g.model || g.livePositions.empty()) return false;
+  // The joint nearest the press, within 30 px, gives the plane's depth (any part of the figure grabs it).
+  double best = 30;
+  std::optional<ProjectedPoint> grab;
+  for (const Vec3& q : g.livePositions) {
+    ProjectedPoint p = s.camera.project(q, w, h);
+    if (p.visible && std::hypot(p.x - x, p.y - y) <= best) best = std::hypot(p.x - x, p.y - y), grab = p;
+  }
+  if (!grab) return false;
+  g.dragging = true;
+  g.dragDepth = grab->depth;
+  g.dragGrab = s.camera.unproject(x, y, grab->depth, w, h);
+  g.dragFrom = g.glove.state.trackerPosCm;
+  g.status = "Dragging the tracker";
+  return true;
+}
+
+void gloveDragTracker(AppState& s, double x, double y, double w, double h) {
+  GloveTabState& g = s.glove;
+  if (!g.dragging) return;
+  Vec3 d = s.camera.unproject(x, y, g.dragDepth, w, h) - g.dragGrab;
+  Vec3 t = g.dragFrom + d;
+  t.x = std::clamp(t.x, -150.0, 150.0), t.y = std::clamp(t.y, 0.0, 200.0), t.z = std::clamp(t.z, -150.0, 150.0);
+  g.glove.state.trackerPosCm = t;  // the sliders' range
+}
+
+void gloveEndTrackerDrag(AppState& s) {
+  GloveTabState& g = s.glove;
+  if (!g.dragging) return;
+  g.dragging = false;
+  char buf[96];
+  const Vec3& t = g.glove.state.trackerPosCm;
+  std::snprintf(buf, sizeof buf, "Tracker dragged to %.0f, %.0f, %.0f cm", t.x, t.y, t.z);
+  g.status = buf;
+  postMessage(s, Message::info, buf);
 }
 
 void gloveSetMode(AppState& s, puppet::Mode mode, puppet::LimbModel limbs) {
@@ -108,8 +175,75 @@ void gloveStopRecording(AppState& s) {
   g.status = buf;
 }
 
+namespace {
+// The worker's half of a save: no AppState here, only what it was given.
+GloveTabState::SaveResult saveTakeWork(Clip clip, std::string path, std::string libraryPath, bool import) {
+  GloveTabState::SaveResult r;
+  r.path = path, r.name = clip.name, r.frames = clip.frameCount;
+  if (auto err = saveBvhFile(clip, path)) {
+    r.error = err->str();
+    return r;
+  }
+  if (!import) return r;
+  auto lib = Library::open(libraryPath);
+  if (!lib) {
+    r.warning = "Saved " + path + " but the library did not open: " + lib.error().str();
+    return r;
+  }
+  ImportReport rep = (*lib)->import({path});
+  if (!rep.failed.empty()) {
+    r.warning = "Saved " + path + " but the library refused it: " + rep.failed[0].error;
+    return r;
+  }
+  r.imported = true;
+  r.clips = (*lib)->loadAllClips();
+  return r;
+}
+
+// The UI thread's half: the clips swapped in, the messages posted.
+void finishTakeSave(AppState& s) {
+  GloveTabState& g = s.glove;
+  GloveTabState::SaveResult r = g.saving.get();
+  if (!r.error.empty()) {
+    g.status = r.error;
+    postMessage(s, Message::error, r.error);
+    g.searchAfterSave = false;
+    return;
+  }
+  g.savedTakePath = r.path;
+  if (!r.warning.empty()) postMessage(s, Message::error, r.warning);
+  if (r.imported) {
+    finishRetrievalBeforeClipsChange(s);
+    s.clips = std::move(r.clips);
+    if (!s.roles && !s.clips.empty())
+      if (auto roles = mapJointRoles(*s.clips.front().skeleton)) s.roles = *roles;
+  }
+  char buf[256];
+  std::snprintf(buf, sizeof buf, "Saved the take \"%s\" (%d frames) into the library", r.name.c_str(), r.frames);
+  g.status = buf;
+  postMessage(s, Message::info, buf + std::string(": ") + r.path);
+  if (g.searchAfterSave) {
+    g.searchAfterSave = false;
+    gloveSearchWithTake(s);
+  }
+}
+}  // namespace
+
+bool gloveTakeSaving(const AppState& s) { return s.glove.saving.valid(); }
+
+void glovePollSave(AppState& s, bool wait) {
+  GloveTabState& g = s.glove;
+  if (!g.saving.valid()) return;
+  if (!wait && g.saving.wait_for(std::chrono::seconds(0)) != std::future_status::ready) return;
+  finishTakeSave(s);
+}
+
 bool gloveSaveTake(AppState& s) {
   GloveTabState& g = s.glove;
+  if (g.saving.valid()) {
+    g.status = "Still saving the last take";
+    return false;
+  }
   if (!g.take || g.take->frames() == 0) {
     postMessage(s, Message::warning, "Record a take first");
     return false;
@@ -125,32 +259,20 @@ bool gloveSaveTake(AppState& s) {
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
   std::string path = (dir / (name + ".bvh")).string();
-  if (auto err = saveBvhFile(clip, path)) {
-    postMessage(s, Message::error, err->str());
-    return false;
-  }
-  g.savedTakePath = path;
-  if (s.library) {
-    ImportReport r = s.library->import({path});
-    if (!r.failed.empty()) {
-      postMessage(s, Message::error, "Saved " + path + " but the library refused it: " + r.failed[0].error);
-    } else {
-      finishRetrievalBeforeClipsChange(s);
-      s.clips = s.library->loadAllClips();
-      if (!s.roles && !s.clips.empty())
-        if (auto roles = mapJointRoles(*s.clips.front().skeleton)) s.roles = *roles;
-    }
-  }
-  char buf[256];
-  std::snprintf(buf, sizeof buf, "Saved the take \"%s\" (%d frames) into the library", name.c_str(), clip.frameCount);
-  g.status = buf;
-  postMessage(s, Message::info, buf + std::string(": ") + path);
+  g.savedTakePath.clear();
+  g.saving = std::async(std::launch::async, saveTakeWork, std::move(clip), path, s.libraryPath,
+                        s.library != nullptr && !s.libraryPath.empty());
+  g.status = "Saving the take \"" + name + "\"...";
   return true;
 }
 
 void gloveSearchWithTake(AppState& s) {
   GloveTabState& g = s.glove;
-  if (g.savedTakePath.empty() && !gloveSaveTake(s)) return;
+  if (g.saving.valid() || g.savedTakePath.empty()) {  // search once the save is done
+    if (!g.saving.valid() && !gloveSaveTake(s)) return;
+    g.searchAfterSave = true;
+    return;
+  }
   s.search.queryFromTake = true;
   s.search.queryFromResult = false;
   s.search.takePath = g.savedTakePath;
@@ -159,9 +281,7 @@ void gloveSearchWithTake(AppState& s) {
 }
 
 // ---------------------------------------------------------------- widgets
-namespace {
-
-void drawFingerSliders(GloveTabState& g) {
+void drawGloveFingerSliders(GloveTabState& g) {
   static const char* names[5] = {"Thumb", "Index", "Third", "Ring", "Little"};
   ImGui::PushTextWrapPos(0);
   ImGui::TextDisabled("Fingers: base and tip joint, degrees of bend");
@@ -182,6 +302,8 @@ void drawFingerSliders(GloveTabState& g) {
   ImGui::SameLine();
   if (ImGui::Button("Fist")) g.glove.state.fingersDeg.fill(90);
 }
+
+namespace {
 
 void drawTrackerSliders(AppState& s) {
   GloveTabState& g = s.glove;
@@ -240,15 +362,8 @@ void drawTakeControls(AppState& s) {
   }
 }
 
-}  // namespace
-
-void drawGloveTab(AppState& s) {
-  gloveUpdate(s, s.now);
+void drawPerformPage(AppState& s) {
   GloveTabState& g = s.glove;
-  ImGui::Spacing();
-  ImGui::TextColored(ImVec4(0.95f, 0.8f, 0.45f, 1), "Glove puppeteering");
-  ImGui::Separator();
-  ImGui::TextWrapped("Your hand drives the whole figure. No glove here? The sliders below are a virtual glove.");
   int mode = int(g.options.mode);
   bool changed = ImGui::RadioButton("Puppet", &mode, 0);
   flow(checkboxWidth("Marionette"));
@@ -261,13 +376,18 @@ void drawGloveTab(AppState& s) {
     flow(checkboxWidth("Kinematic (paper)"));
     changed |= ImGui::RadioButton("Kinematic (paper)", &limbs, 1);
   } else {
-    ImGui::RadioButton("Table: limbs", &g.glove.state.table, 0);
-    flow(checkboxWidth("Table: spread"));
-    ImGui::RadioButton("Table: spread", &g.glove.state.table, 1);
+    for (int t = 0; t < g.tables.tableCount(); ++t) {
+      std::string label = "Table: " + g.tables.table(t).name;
+      if (t > 0) flow(checkboxWidth(label.c_str()));
+      ImGui::PushID(t);
+      ImGui::RadioButton(label.c_str(), &g.glove.state.table, t);
+      ImGui::PopID();
+    }
   }
   if (changed) gloveSetMode(s, puppet::Mode(mode), puppet::LimbModel(limbs));
   ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
-  ImGui::TextWrapped("%s", mode == 0   ? "Each finger bends joints by the mapping table (eq. 3.1)."
+  ImGui::TextWrapped("%s", mode == 0   ? "Each finger bends joints by the mapping table (eq. 3.1). T or a held "
+                                         "thumbs-up switches the table."
                            : mode == 1 ? "Index lifts the left hand, third finger the right; thumb and little "
                                          "finger lift the knees. Lower the tracker to stand or squat."
                                        : "Push the tracker forward to walk; the turn rate turns the way.");
@@ -275,13 +395,46 @@ void drawGloveTab(AppState& s) {
   ImGui::Separator();
   drawTakeControls(s);
   ImGui::Separator();
-  drawFingerSliders(g);
+  drawGloveFingerSliders(g);
   ImGui::Spacing();
   drawTrackerSliders(s);
   if (g.engine) {
     const auto& st = g.engine->stats();
-    ImGui::TextDisabled("Feet on the floor: %d, hands: %d%s", st.feetOnFloor, st.handsOnFloor,
-                        g.options.mode == puppet::Mode::walk ? "" : "");
+    ImGui::TextDisabled("Feet on the floor: %d, hands: %d", st.feetOnFloor, st.handsOnFloor);
+  }
+}
+
+}  // namespace
+
+void drawGloveTab(AppState& s) {
+  gloveUpdate(s, s.now);
+  GloveTabState& g = s.glove;
+  ImGui::Spacing();
+  ImGui::TextColored(ImVec4(0.95f, 0.8f, 0.45f, 1), "Glove puppeteering");
+  ImGui::SameLine();
+  ImGui::TextDisabled("%s", g.device.current().label.c_str());
+  ImGui::Separator();
+  if (ImGui::BeginTabBar("glove_pages")) {
+    struct Page {
+      GlovePage page;
+      const char* label;
+      void (*draw)(AppState&);
+    } pages[] = {{GlovePage::perform, "Perform", drawPerformPage},
+                 {GlovePage::tables, "Tables", drawGloveTablesPage},
+                 {GlovePage::learn, "Learn", drawGloveLearnPage},
+                 {GlovePage::device, "Device", drawGloveDevicePage}};
+    for (const Page& p : pages) {
+      if (!ImGui::BeginTabItem(p.label)) continue;
+      if (g.page != p.page && (p.page == GlovePage::tables || p.page == GlovePage::learn) &&
+          g.options.mode != puppet::Mode::puppet) {
+        gloveSetMode(s, puppet::Mode::puppet, g.options.limbs);  // the tables drive puppet mode
+        g.status = "Puppet mode: the mapping tables drive the figure";
+      }
+      g.page = p.page;
+      p.draw(s);
+      ImGui::EndTabItem();
+    }
+    ImGui::EndTabBar();
   }
   if (!g.status.empty()) ImGui::TextWrapped("%s", g.status.c_str());
 }
