@@ -29,6 +29,8 @@ GloveAngles calibratedAngles(const SensorCalibration& c, const GloveAngles& raw,
 
 LiveInput::LiveInput() : decoder_(std::make_unique<InputDecoder>(fiveDtUltra14Profile(), TrackerProfile{})) {}
 LiveInput::~LiveInput() = default;
+LiveInput::LiveInput(LiveInput&&) noexcept = default;
+LiveInput& LiveInput::operator=(LiveInput&&) noexcept = default;
 
 void LiveInput::open(std::unique_ptr<DeviceBackend> backend, DeviceChoice c) {
   backend_ = std::move(backend);

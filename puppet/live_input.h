@@ -39,6 +39,8 @@ class LiveInput {
  public:
   LiveInput();
   ~LiveInput();
+  LiveInput(LiveInput&&) noexcept;
+  LiveInput& operator=(LiveInput&&) noexcept;
   // Opens a choice (the virtual glove closes any device). A replay is read whole first: a bad file
   // is an Error naming file and line, and the old device stays.
   std::optional<Error> open(const DeviceChoice& c, double now);
