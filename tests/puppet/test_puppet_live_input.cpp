@@ -147,6 +147,45 @@ TEST(PuppetLiveInput, AGloveDrivesTheFingersAndAnUnplugIsToldWhileTheTakeGoesOn)
   EXPECT_EQ(li.current().key(), "virtual");
 }
 
+// A glove streaming at 240 Hz while the tab polls at about 60 Hz: every
+// report is applied, none dropped (counted), and the take records its frames
+// meanwhile with the newest hand.
+TEST(PuppetLiveInput, EveryReportOfA240HzStreamIsAppliedWhileTheTabPollsSlower) {
+  auto model = makeBodyModel(builtinBandaiSkeleton());
+  ASSERT_TRUE(model);
+  PuppetEngine engine(*model, defaultMapping(), EngineOptions{});
+  TakeRecorder take(*model, 1.0 / 30);
+  FakeGlove glove;
+  LiveInput li;
+  DeviceChoice c;
+  c.kind = DeviceChoice::Kind::hidGlove;
+  c.label = "Fake 5DT";
+  li.open(std::make_unique<ThreadedDevice>("fake", ThreadedDevice::Kind::hid, std::make_unique<FakeHid>(&glove), 64),
+          c);
+  const int reports = 480;  // two seconds at 240 Hz
+  std::thread stream([&] {
+    for (int k = 1; k <= reports; ++k) {
+      glove.push(report(double(k % 100) / 100));
+      std::this_thread::sleep_for(std::chrono::microseconds(4167));
+    }
+  });
+  PuppetInput in;
+  double t = 0;
+  for (int i = 0; i < 1000 && li.events() < reports; ++i) {
+    li.poll(t, in);
+    engine.update(in, 1.0 / 30);
+    take.add(engine.pose(), t, in);
+    t += 1.0 / 30;
+    std::this_thread::sleep_for(std::chrono::milliseconds(16));
+  }
+  stream.join();
+  li.poll(t, in);
+  EXPECT_EQ(li.events(), reports);
+  EXPECT_NEAR(in.fingersDeg[0], 90.0 * (reports % 100) / 100, 0.1);  // the last report's hand
+  EXPECT_GT(take.frames(), 0);
+  EXPECT_TRUE(li.status().connected);
+}
+
 TEST(PuppetLiveInput, AReplayOpensOrNamesItsBadLine) {
   auto dir = std::filesystem::temp_directory_path() / ("ms_live_input_" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
