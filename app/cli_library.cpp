@@ -98,7 +98,9 @@ void addLibraryCommands(CLI::App& app, Registry& reg) {
       return kBadInput;
     }
     if (args->json)
-      std::cout << nlohmann::json{{"db", (*lib)->path()}, {"clips", i.clips}, {"schema_version", (*lib)->schemaVersion()}}
+      std::cout << nlohmann::json{{"db", (*lib)->path()},
+                                  {"clips", i.clips},
+                                  {"schema_version", (*lib)->schemaVersion()}}
                        .dump()
                 << "\n";
     else

@@ -51,7 +51,8 @@ Expected<ChosenSegment> retrieveResult(const Library& lib, const SketchDocument&
                                        const std::string& sketchPath) {
   if (k < 0) return Error{sketchPath, 0, "--result", "must be 0 or more"};
   std::vector<Clip> clips = lib.loadAllClips();
-  if (clips.empty()) return Error{lib.path(), 0, "", "the library is empty; import BVH files with `motionsketch library import DIR`"};
+  if (clips.empty())
+    return Error{lib.path(), 0, "", "the library is empty; import BVH files with `motionsketch library import DIR`"};
   RetrieverBuildOptions build;
   build.threads = threads;
   SketchRetriever retriever = SketchRetriever::build(clips, build);
@@ -154,7 +155,8 @@ int runRefine(const RefineArgs& a) {
   // On the source clip's own hierarchy (its OFFSETs and End Sites), not the library skeleton's.
   auto own = (*lib)->clipSkeleton(chosen->clip);
   if (own) r->clip = withOwnHierarchy(r->clip, *own);
-  if (auto e = isGltfPath(a.out) ? saveGltfFile(r->clip, a.out) : saveBvhFileAs(r->clip, a.out, *layout)) return fail(*e);
+  if (auto e = isGltfPath(a.out) ? saveGltfFile(r->clip, a.out) : saveBvhFileAs(r->clip, a.out, *layout))
+    return fail(*e);
 
   const RefineMetrics& m = r->metrics;
   auto agreement = [](const FigureAgreement& f) {
@@ -163,24 +165,42 @@ int runRefine(const RefineArgs& a) {
   };
   if (a.json) {
     nlohmann::json j = {
-        {"clip", chosen->clip}, {"start_frame", chosen->start}, {"end_frame", chosen->end},
-        {"mirrored", chosen->mirrored}, {"out", a.out}, {"bvh_layout", a.bvhLayout},
-        {"method", refineMethodName(*method)}, {"line_timing", lineTimingName(opt.lineTiming.mode)},
-        {"blend", blendSpaceName(opt.blendSpace)}, {"low_pass_hz", opt.sourceLowPassHz},
-        {"metrics", {{"initial_error_px", m.initialErrorPx}, {"closing_error_px", m.closingErrorPx},
-                     {"trajectory_error_px", m.trajectoryErrorPx},
-                     {"trajectory_arc_fraction_error_px", m.trajectoryArcFractionErrorPx},
-                     {"trajectory_nearest_error_px", m.trajectoryNearestErrorPx}, {"jitter", m.jitter},
-                     {"source_jitter", m.sourceJitter}, {"foot_skate_cm", m.footSkateCm},
-                     {"source_foot_skate_cm", m.sourceFootSkateCm},
-                     {"max_bone_length_change", m.maxBoneLengthChange},
-                     {"read_trajectory_error_px", m.readTrajectoryErrorPx}}},
-        {"figures", {{"reading", figureReadingName(r->reading)}, {"asked", figureReadingName(*reading)}, {"initial", agreement(m.initialAgreement)},
-                     {"closing", agreement(m.closingAgreement)}}},
-        {"camera", {{"scale", r->camera.scale}, {"given_scale", chosen->camera.scale},
-                    {"fit_rms_px", chosen->cameraFitPx < 0 ? nlohmann::json() : nlohmann::json(chosen->cameraFitPx)}}},
-        {"timing_ms", {{"total", r->timing.totalMs}, {"posture", r->timing.postureMs},
-                       {"blend", r->timing.blendMs}, {"trajectory", r->timing.trajectoryMs}}}};
+        {"clip", chosen->clip},
+        {"start_frame", chosen->start},
+        {"end_frame", chosen->end},
+        {"mirrored", chosen->mirrored},
+        {"out", a.out},
+        {"bvh_layout", a.bvhLayout},
+        {"method", refineMethodName(*method)},
+        {"line_timing", lineTimingName(opt.lineTiming.mode)},
+        {"blend", blendSpaceName(opt.blendSpace)},
+        {"low_pass_hz", opt.sourceLowPassHz},
+        {"metrics",
+         {{"initial_error_px", m.initialErrorPx},
+          {"closing_error_px", m.closingErrorPx},
+          {"trajectory_error_px", m.trajectoryErrorPx},
+          {"trajectory_arc_fraction_error_px", m.trajectoryArcFractionErrorPx},
+          {"trajectory_nearest_error_px", m.trajectoryNearestErrorPx},
+          {"jitter", m.jitter},
+          {"source_jitter", m.sourceJitter},
+          {"foot_skate_cm", m.footSkateCm},
+          {"source_foot_skate_cm", m.sourceFootSkateCm},
+          {"max_bone_length_change", m.maxBoneLengthChange},
+          {"read_trajectory_error_px", m.readTrajectoryErrorPx}}},
+        {"figures",
+         {{"reading", figureReadingName(r->reading)},
+          {"asked", figureReadingName(*reading)},
+          {"initial", agreement(m.initialAgreement)},
+          {"closing", agreement(m.closingAgreement)}}},
+        {"camera",
+         {{"scale", r->camera.scale},
+          {"given_scale", chosen->camera.scale},
+          {"fit_rms_px", chosen->cameraFitPx < 0 ? nlohmann::json() : nlohmann::json(chosen->cameraFitPx)}}},
+        {"timing_ms",
+         {{"total", r->timing.totalMs},
+          {"posture", r->timing.postureMs},
+          {"blend", r->timing.blendMs},
+          {"trajectory", r->timing.trajectoryMs}}}};
     std::cout << j.dump() << "\n";
   } else {
     std::printf("%s%s frames %d..%d refined (%s) -> %s\n  initial %.2f px, closing %.2f px, trajectories %.2f px, "
@@ -205,7 +225,8 @@ void addRefineCommands(CLI::App& app, Registry& reg) {
   cmd->add_option("--clip", args->clip, "Refine this library clip's segment instead of a retrieval result");
   cmd->add_option("--start", args->start, "First frame of the --clip segment (0-based)");
   cmd->add_option("--end", args->end, "Last frame of the --clip segment (inclusive)");
-  cmd->add_option("--method", args->method, "continuity (default: smooth spline displacement), continuity-frames (every frame's joints free) or "
+  cmd->add_option("--method", args->method,
+                  "continuity (default: smooth spline displacement), continuity-frames (every frame's joints free) or "
                   "paper-perframe (the paper's per-frame IK)");
   cmd->add_option("--line-timing", args->lineTiming,
                   "minimum-jerk (default: each frame's point on a drawn line by the least jerk) or arc-fraction "

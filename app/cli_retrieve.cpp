@@ -49,7 +49,8 @@ int runRetrieve(const RetrieveArgs& a) {
     return kBadInput;
   }
   if (clips.empty()) {
-    std::fprintf(stderr, "motionsketch: %s: the library is empty (motionsketch library import DIR)\n", (*lib)->path().c_str());
+    std::fprintf(stderr, "motionsketch: %s: the library is empty (motionsketch library import DIR)\n",
+                 (*lib)->path().c_str());
     return kNothing;
   }
   auto t1 = Clock::now();
@@ -126,15 +127,18 @@ void addRetrieveCommands(CLI::App& app, Registry& reg) {
   cmd->add_option("--pelvis-pivot", args->pivot, "Pelvis plane through the hips and: spine (default) or root (paper)")
       ->check(CLI::IsMember({"spine", "root"}));
   cmd->add_option("--threshold", args->threshold, "Paper method: posture distance threshold of a hit");
-  cmd->add_option("--trajectory-threshold", args->trajectoryThreshold, "Trajectory similarity to accept (default: the sketch's, 0.7)");
+  cmd->add_option("--trajectory-threshold", args->trajectoryThreshold,
+                  "Trajectory similarity to accept (default: the sketch's, 0.7)");
   cmd->add_option("--threads", args->threads, "Search threads")->check(CLI::PositiveNumber);
-  cmd->add_option("--rerank", args->rerank, "Default method: best segments re-ranked by a camera fit to the whole sketch (0 = off)")
+  cmd->add_option("--rerank", args->rerank,
+                  "Default method: best segments re-ranked by a camera fit to the whole sketch (0 = off)")
       ->check(CLI::NonNegativeNumber);
   cmd->add_option("--duration-prior", args->durationPrior,
                   "Default method: cost (nats) of a segment shorter than 1 s, per ln(1 s / duration) (0 = off)")
       ->check(CLI::Range(0.0, 100.0));
-  cmd->add_option("--speed-weight", args->speedWeight,
-                  "Default method: cost (nats) of lines drawn longer than the segment's paths, per ln of the ratio (0 = off)")
+  cmd->add_option(
+         "--speed-weight", args->speedWeight,
+         "Default method: cost (nats) of lines drawn longer than the segment's paths, per ln of the ratio (0 = off)")
       ->check(CLI::Range(0.0, 100.0));
   cmd->add_flag("--no-mirrored", args->noMirrored, "Search the library's clips only, not their mirror images");
   cmd->add_flag("--json", args->json, "Print one JSON object on stdout");

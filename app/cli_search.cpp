@@ -45,19 +45,26 @@ struct PaperClassRow {
 // Table 4.1 (32 divisions) and Table 4.2 (8 divisions), per class.
 std::vector<PaperClassRow> paperTable(int division) {
   if (division == 32)
-    return {{"walk", {0.905229, 0.996732, 1.000000}, 18},          {"jump", {0.393939, 0.621212, 0.666667}, 12},
-            {"tumble", {0.400000, 0.555556, 0.800000}, 10},        {"rise", {0.523810, 0.666667, 1.000000}, 7},
-            {"sit down a chair", {0.533333, 0.633333, 0.833333}, 6}, {"kick by right leg", {0.416667, 0.666667, 0.250000}, 4},
+    return {{"walk", {0.905229, 0.996732, 1.000000}, 18},
+            {"jump", {0.393939, 0.621212, 0.666667}, 12},
+            {"tumble", {0.400000, 0.555556, 0.800000}, 10},
+            {"rise", {0.523810, 0.666667, 1.000000}, 7},
+            {"sit down a chair", {0.533333, 0.633333, 0.833333}, 6},
+            {"kick by right leg", {0.416667, 0.666667, 0.250000}, 4},
             {"throw by right hand", {0.250000, 0.333333, 0.250000}, 4}};
-  return {{"walk", {0.937908, 1.000000, 1.000000}, 18},          {"jump", {0.295455, 0.575758, 0.500000}, 12},
-          {"tumble", {0.377778, 0.688889, 0.700000}, 10},        {"rise", {0.380952, 0.547619, 0.428571}, 7},
-          {"sit down a chair", {0.666667, 0.666667, 0.833333}, 6}, {"kick by right leg", {0.250000, 0.333333, 0.250000}, 4},
+  return {{"walk", {0.937908, 1.000000, 1.000000}, 18},
+          {"jump", {0.295455, 0.575758, 0.500000}, 12},
+          {"tumble", {0.377778, 0.688889, 0.700000}, 10},
+          {"rise", {0.380952, 0.547619, 0.428571}, 7},
+          {"sit down a chair", {0.666667, 0.666667, 0.833333}, 6},
+          {"kick by right leg", {0.250000, 0.333333, 0.250000}, 4},
           {"throw by right hand", {0.166667, 0.250000, 0.000000}, 4}};
 }
 
 void addCommonOptions(CLI::App* c, SearchArgs& a) {
   c->add_option("--db", a.db, "Library file (default $MOTIONSKETCH_DB or the user data folder)");
-  c->add_option("--division", a.division, "Spatial quantisation: 8 octants or 32 subspaces")->check(CLI::IsMember({8, 32}));
+  c->add_option("--division", a.division, "Spatial quantisation: 8 octants or 32 subspaces")
+      ->check(CLI::IsMember({8, 32}));
   c->add_option("--method", a.method, "paper (section 4 as published) or default (improved)")
       ->check(CLI::IsMember({"paper", "default"}));
   c->add_flag("--mirror", a.mirror, "Default method: also compare the query mirrored left/right (best of both)");
@@ -83,7 +90,8 @@ Expected<HistogramIndex> openIndex(const SearchArgs& a, std::unique_ptr<Library>
   buildMs = msSince(t0);
   if (auto f = lib->failure()) return *f;  // a server library that went away mid-read
   if (ix)
-    for (const auto& e : ix->skipped()) std::fprintf(stderr, "motionsketch: left out of the search: %s\n", e.str().c_str());
+    for (const auto& e : ix->skipped())
+      std::fprintf(stderr, "motionsketch: left out of the search: %s\n", e.str().c_str());
   return ix;
 }
 
@@ -168,17 +176,23 @@ int runEval(const SearchArgs& a) {
                           {"nearest_neighbor", s.nearestNeighbor}, {"count", s.count}};
   };
   if (a.json) {
-    nlohmann::json j = {{"method", a.method}, {"division", a.division}, {"mirror", a.mirror},
-                        {"classes", nlohmann::json::object()},
-                        {"all", scores(ev.all)}, {"excluded_classes", ev.excludedClasses},
-                        {"excluded_reason", "a class with a single clip cannot be queried; left out of the averages"},
-                        {"unlabelled_clips", nlohmann::json::array()},
-                        {"paper_all_classes",
-                         {{"first_tier", paper.first}, {"second_tier", paper.second}, {"nearest_neighbor", paper.nearest},
-                          {"count", 61},
-                          {"source", a.division == 32 ? "Table 4.1" : "Table 4.2"},
-                          {"note", "the paper's own database (61 primitive motions cut from RIKIYA, 7 classes), not this library"}}},
-                        {"timing_ms", {{"index", buildMs}, {"eval", evalMs}}}};
+    nlohmann::json j = {
+        {"method", a.method},
+        {"division", a.division},
+        {"mirror", a.mirror},
+        {"classes", nlohmann::json::object()},
+        {"all", scores(ev.all)},
+        {"excluded_classes", ev.excludedClasses},
+        {"excluded_reason", "a class with a single clip cannot be queried; left out of the averages"},
+        {"unlabelled_clips", nlohmann::json::array()},
+        {"paper_all_classes",
+         {{"first_tier", paper.first},
+          {"second_tier", paper.second},
+          {"nearest_neighbor", paper.nearest},
+          {"count", 61},
+          {"source", a.division == 32 ? "Table 4.1" : "Table 4.2"},
+          {"note", "the paper's own database (61 primitive motions cut from RIKIYA, 7 classes), not this library"}}},
+        {"timing_ms", {{"index", buildMs}, {"eval", evalMs}}}};
     for (const auto& [name, s] : ev.classes) j["classes"][name] = scores(s);
     for (const auto& p : paperTable(a.division))
       j["paper_all_classes"]["classes"][p.name] = {{"first_tier", p.row.first}, {"second_tier", p.row.second},
@@ -189,7 +203,8 @@ int runEval(const SearchArgs& a) {
     std::printf("%s method, %d divisions, %d clips\n", a.method.c_str(), a.division, ix->size());
     std::printf("%-22s %10s %10s %10s %6s\n", "class", "1st tier", "2nd tier", "nearest", "count");
     for (const auto& [name, s] : ev.classes)
-      std::printf("%-22s %10.4f %10.4f %10.4f %6d\n", name.c_str(), s.firstTier, s.secondTier, s.nearestNeighbor, s.count);
+      std::printf("%-22s %10.4f %10.4f %10.4f %6d\n", name.c_str(), s.firstTier, s.secondTier, s.nearestNeighbor,
+                  s.count);
     std::printf("%-22s %10.4f %10.4f %10.4f %6d\n", "all", ev.all.firstTier, ev.all.secondTier, ev.all.nearestNeighbor,
                 ev.all.count);
     std::printf("\nThe paper's %s (its own database: 61 motions cut from RIKIYA, 7 classes; not this library):\n",
@@ -198,7 +213,8 @@ int runEval(const SearchArgs& a) {
       std::printf("%-22s %10.4f %10.4f %10.4f %6d\n", p.name, p.row.first, p.row.second, p.row.nearest, p.count);
     std::printf("%-22s %10.4f %10.4f %10.4f %6d\n", "all motion classes", paper.first, paper.second, paper.nearest, 61);
     for (const auto& c : ev.excludedClasses) std::printf("left out (single clip): %s\n", c.c_str());
-    if (!ev.unlabelled.empty()) std::printf("%zu clips not matched by the class regex (targets only)\n", ev.unlabelled.size());
+    if (!ev.unlabelled.empty())
+      std::printf("%zu clips not matched by the class regex (targets only)\n", ev.unlabelled.size());
   }
   return ev.all.count > 0 ? kOk : kNothing;
 }
@@ -221,8 +237,9 @@ int runKeyPose(const SearchArgs& a) {
         if (used != tok.size() || f < 0 || f >= clip->frameCount) throw std::out_of_range("frame");
         frames.push_back(f);
       } catch (const std::exception&) {
-        return fail(Error{"", 0, "--frames",
-                          "'" + tok + "' is not a frame of " + a.poses + " (0.." + std::to_string(clip->frameCount - 1) + ")"});
+        return fail(
+            Error{"", 0, "--frames",
+                  "'" + tok + "' is not a frame of " + a.poses + " (0.." + std::to_string(clip->frameCount - 1) + ")"});
       }
     }
   }
@@ -232,7 +249,9 @@ int runKeyPose(const SearchArgs& a) {
   auto matches = ix->matchKeyPoses(*sym);
   double matchMs = msSince(t0);
   if (a.json) {
-    nlohmann::json j = {{"poses", nlohmann::json::array()}, {"division", a.division}, {"matches", nlohmann::json::array()},
+    nlohmann::json j = {{"poses", nlohmann::json::array()},
+                        {"division", a.division},
+                        {"matches", nlohmann::json::array()},
                         {"timing_ms", {{"index", buildMs}, {"match", matchMs}}}};
     for (const auto& s : *sym) j["poses"].push_back({s[0], s[1], s[2], s[3]});
     for (const auto& m : matches) j["matches"].push_back({{"clip", m.clip}, {"frames", m.frames}});

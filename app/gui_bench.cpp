@@ -26,7 +26,8 @@ void fillBenchSketch(ui::AppState& s) {
     figs[k % 3]->strokes.push_back(std::move(st));
   }
   for (int f = 0; f < 3; ++f)
-    for (int j = 0; j < kSketchJointCount; ++j) figs[f]->set(SketchJoint(j), {250.0 + 500 * f + 10 * j, 300.0 + 25 * j});
+    for (int j = 0; j < kSketchJointCount; ++j)
+      figs[f]->set(SketchJoint(j), {250.0 + 500 * f + 10 * j, 300.0 + 25 * j});
   for (SketchJoint j : {SketchJoint::l_wrist, SketchJoint::r_ankle}) {
     Trajectory t{j, {}, ""};
     Vec2 p = s.doc.initial.at(j);
@@ -59,8 +60,9 @@ void printBenchJson(const ui::AppState& s, std::vector<double> cpu, std::vector<
                    {"median_cpu_ms_per_frame", 1000 * median(cpu)},
                    {"p95_cpu_ms_per_frame", 1000 * p95(cpu)},
                    {"median_wall_ms_per_frame", 1000 * median(wall)},
-                   {"cpu_time_is", "UI thread CPU time (CLOCK_THREAD_CPUTIME_ID) from event poll to glFinish after swap; "
-                                   "llvmpipe rasteriser threads not included"},
+                   {"cpu_time_is",
+                    "UI thread CPU time (CLOCK_THREAD_CPUTIME_ID) from event poll to glFinish after swap; "
+                    "llvmpipe rasteriser threads not included"},
                    {"gl_renderer", renderer ? renderer : "?"},
                    {"hardware_threads", std::thread::hardware_concurrency()},
                    {"ink_layer_redraws", inkLayerRedraws},

@@ -10,6 +10,7 @@
 namespace ms::app {
 
 void fillBenchSketch(ui::AppState& s);  // 10,000 ink points, joints on every figure, two trajectories
-void printBenchJson(const ui::AppState& s, std::vector<double> cpuSeconds, std::vector<double> wallSeconds, int inkLayerRedraws);
+void printBenchJson(const ui::AppState& s, std::vector<double> cpuSeconds, std::vector<double> wallSeconds,
+                    int inkLayerRedraws);
 
 }  // namespace ms::app

@@ -37,7 +37,8 @@ void* GlLayerCache::get(std::uint64_t key, Vec2 origin, Vec2 size, const std::fu
   ImDrawList list(ImGui::GetDrawListSharedData());
   list._ResetForNewFrame();
   list.PushTextureID(io.Fonts->TexID);
-  list.PushClipRect(ImVec2(float(origin.x), float(origin.y)), ImVec2(float(origin.x + size.x), float(origin.y + size.y)));
+  list.PushClipRect(ImVec2(float(origin.x), float(origin.y)),
+                    ImVec2(float(origin.x + size.x), float(origin.y + size.y)));
   fill(&list);
   ImDrawList* lists[1] = {&list};
   ImDrawData data;

@@ -38,7 +38,8 @@ std::unique_ptr<PenInput> PenInput::open() {
   if (!dpy) return nullptr;
   int event, error, opcode;
   int major = 2, minor = 1;
-  if (!XQueryExtension(dpy, "XInputExtension", &opcode, &event, &error) || XIQueryVersion(dpy, &major, &minor) != Success) {
+  if (!XQueryExtension(dpy, "XInputExtension", &opcode, &event, &error) ||
+      XIQueryVersion(dpy, &major, &minor) != Success) {
     XCloseDisplay(dpy);
     return nullptr;
   }
@@ -92,7 +93,8 @@ void PenInput::poll() {
   while (XPending(dpy)) {
     XEvent ev;
     XNextEvent(dpy, &ev);
-    if (ev.xcookie.type != GenericEvent || ev.xcookie.extension != opcode_ || !XGetEventData(dpy, &ev.xcookie)) continue;
+    if (ev.xcookie.type != GenericEvent || ev.xcookie.extension != opcode_ || !XGetEventData(dpy, &ev.xcookie))
+      continue;
     if (ev.xcookie.evtype == XI_HierarchyChanged) findDevices();
     if (ev.xcookie.evtype == XI_RawMotion) {
       auto* raw = static_cast<XIRawEvent*>(ev.xcookie.data);

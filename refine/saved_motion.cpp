@@ -58,7 +58,8 @@ Expected<RefineResult> restoreSavedMotion(const SavedMotion& m, const Clip& sour
                      std::to_string(source.frameCount)};
   if (m.rotations.size() != size_t(m.frameCount()) * m.joints ||
       m.positions.size() != size_t(m.frameCount()) * m.positionJoints.size())
-    return Error{"", 0, "motion.frames", "expected one rotation per joint and one position per position joint per frame"};
+    return Error{"", 0, "motion.frames",
+                 "expected one rotation per joint and one position per position joint per frame"};
   std::vector<int> pj;
   for (const std::string& name : m.positionJoints) {
     int j = s.find(name);

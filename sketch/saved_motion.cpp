@@ -31,7 +31,10 @@ std::uint64_t hexNumber(const Json& v, const std::string& field) {
   if (s.empty() || s.size() > 16) throw ParseError{field, "expected 1 to 16 hexadecimal digits"};
   std::uint64_t x = 0;
   for (char c : s) {
-    int d = c >= '0' && c <= '9' ? c - '0' : c >= 'a' && c <= 'f' ? c - 'a' + 10 : c >= 'A' && c <= 'F' ? c - 'A' + 10 : -1;
+    int d = c >= '0' && c <= '9'   ? c - '0'
+            : c >= 'a' && c <= 'f' ? c - 'a' + 10
+            : c >= 'A' && c <= 'F' ? c - 'A' + 10
+                                   : -1;
     if (d < 0) throw ParseError{field, "expected hexadecimal digits"};
     x = x * 16 + std::uint64_t(d);
   }
@@ -62,7 +65,8 @@ SavedMotion readSavedMotion(const Json& j) {
   if (!j.is_object()) throw ParseError{f, "expected an object"};
   SavedMotion m;
   const Json& clip = member(j, "clip", f);
-  if (!clip.is_string() || clip.get_ref<const std::string&>().empty()) throw ParseError{f + ".clip", "expected a clip name"};
+  if (!clip.is_string() || clip.get_ref<const std::string&>().empty())
+    throw ParseError{f + ".clip", "expected a clip name"};
   m.clip = clip.get<std::string>();
   m.startFrame = integer(member(j, "start_frame", f), f + ".start_frame", 0, 1 << 30);
   m.endFrame = integer(member(j, "end_frame", f), f + ".end_frame", 0, 1 << 30);
@@ -81,7 +85,8 @@ SavedMotion readSavedMotion(const Json& j) {
   const Json& pj = array(member(j, "position_joints", f), f + ".position_joints", size_t(-1));
   if (pj.size() > size_t(m.joints)) throw ParseError{f + ".position_joints", "more than the joints"};
   for (size_t k = 0; k < pj.size(); ++k) {
-    if (!pj[k].is_string()) throw ParseError{f + ".position_joints[" + std::to_string(k) + "]", "expected a joint name"};
+    if (!pj[k].is_string())
+      throw ParseError{f + ".position_joints[" + std::to_string(k) + "]", "expected a joint name"};
     m.positionJoints.push_back(pj[k].get<std::string>());
   }
   const int n = m.frameCount();
@@ -115,7 +120,8 @@ SavedMotion readSavedMotion(const Json& j) {
   }
   if (auto it = j.find("refined_for"); it != j.end()) {
     auto d = parseSketch(it->dump(), "");
-    if (!d) throw ParseError{f + ".refined_for" + (d.error().field.empty() ? "" : "." + d.error().field), d.error().message};
+    if (!d)
+      throw ParseError{f + ".refined_for" + (d.error().field.empty() ? "" : "." + d.error().field), d.error().message};
     m.refinedFor = std::move(*d);
   }
   return m;

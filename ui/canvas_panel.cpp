@@ -35,7 +35,8 @@ void drawInk(ImDrawList* dl, const CanvasView& v, const std::vector<InkPoint>& p
   if (pts.empty()) return;
   double scale = v.scale();
   if (pts.size() == 1) {
-    dl->AddCircleFilled(iv(v.toScreen({pts[0].x, pts[0].y})), float(0.5 * inkWidth(pts[0].pressure, baseWidth) * scale), col);
+    dl->AddCircleFilled(iv(v.toScreen({pts[0].x, pts[0].y})), float(0.5 * inkWidth(pts[0].pressure, baseWidth) * scale),
+                        col);
     return;
   }
   Vec2 prev = v.toScreen({pts[0].x, pts[0].y});
@@ -128,14 +129,17 @@ void drawFigure(ImDrawList* dl, const AppState& s, Layer layer, float alpha) {
 
 void drawPaper(ImDrawList* dl, const CanvasView& v) {
   Vec2 w = v.canvasSize;
-  ImVec2 c[4] = {iv(v.toScreen({0, 0})), iv(v.toScreen({w.x, 0})), iv(v.toScreen({w.x, w.y})), iv(v.toScreen({0, w.y}))};
+  ImVec2 c[4] = {iv(v.toScreen({0, 0})), iv(v.toScreen({w.x, 0})), iv(v.toScreen({w.x, w.y})),
+                 iv(v.toScreen({0, w.y}))};
   ImVec2 sh(4, 5);
   dl->AddQuadFilled(ImVec2(c[0].x + sh.x, c[0].y + sh.y), ImVec2(c[1].x + sh.x, c[1].y + sh.y),
                     ImVec2(c[2].x + sh.x, c[2].y + sh.y), ImVec2(c[3].x + sh.x, c[3].y + sh.y), IM_COL32(0, 0, 0, 70));
   dl->AddQuadFilled(c[0], c[1], c[2], c[3], IM_COL32(250, 248, 242, 255));
   // Light 100 px grid helps keep proportions.
-  for (double x = 100; x < w.x; x += 100) dl->AddLine(iv(v.toScreen({x, 0})), iv(v.toScreen({x, w.y})), IM_COL32(200, 205, 215, 90));
-  for (double y = 100; y < w.y; y += 100) dl->AddLine(iv(v.toScreen({0, y})), iv(v.toScreen({w.x, y})), IM_COL32(200, 205, 215, 90));
+  for (double x = 100; x < w.x; x += 100)
+    dl->AddLine(iv(v.toScreen({x, 0})), iv(v.toScreen({x, w.y})), IM_COL32(200, 205, 215, 90));
+  for (double y = 100; y < w.y; y += 100)
+    dl->AddLine(iv(v.toScreen({0, y})), iv(v.toScreen({w.x, y})), IM_COL32(200, 205, 215, 90));
 }
 
 // Everything on the canvas that changes only with the document or the view:
@@ -162,9 +166,10 @@ void drawCommittedInk(ImDrawList* dl, const AppState& s, ImVec2 origin, ImVec2 s
 
 std::uint64_t inkCacheKey(const AppState& s) {
   Fnv1aWords h;
-  for (double v : {double(s.docRevision), double(s.layer), double(s.step), double(s.tool), s.canvas.pan.x, s.canvas.pan.y,
-                   s.canvas.zoom, s.canvas.rotationDegrees, s.canvas.panelOrigin.x, s.canvas.panelOrigin.y,
-                   s.canvas.panelSize.x, s.canvas.panelSize.y, s.inkWidth, s.draggingJoint ? double(*s.draggingJoint) : -1.0})
+  for (double v :
+       {double(s.docRevision), double(s.layer), double(s.step), double(s.tool), s.canvas.pan.x, s.canvas.pan.y,
+        s.canvas.zoom, s.canvas.rotationDegrees, s.canvas.panelOrigin.x, s.canvas.panelOrigin.y, s.canvas.panelSize.x,
+        s.canvas.panelSize.y, s.inkWidth, s.draggingJoint ? double(*s.draggingJoint) : -1.0})
     h.add(v);
   return h.value();
 }
@@ -175,7 +180,8 @@ void handleInput(AppState& s, bool hovered) {
   Vec2 mouse{io.MousePos.x, io.MousePos.y};
   // View: wheel zooms about the cursor, middle drag pans, right drag rotates.
   if (hovered && io.MouseWheel != 0) v.zoomAbout(mouse, std::pow(1.15, io.MouseWheel));
-  if (hovered && ImGui::IsMouseDragging(ImGuiMouseButton_Middle, 0)) v.pan = v.pan + Vec2{io.MouseDelta.x, io.MouseDelta.y};
+  if (hovered && ImGui::IsMouseDragging(ImGuiMouseButton_Middle, 0))
+    v.pan = v.pan + Vec2{io.MouseDelta.x, io.MouseDelta.y};
   if (hovered && ImGui::IsMouseDragging(ImGuiMouseButton_Right, 0)) v.rotationDegrees += io.MouseDelta.x * 0.3;
 
   double pickRadius = 10.0 / v.scale();  // 10 screen pixels, in canvas pixels
@@ -256,9 +262,11 @@ void drawCanvas(AppState& s) {
     drawCommittedInk(dl, s, origin, size);
   }
   bool layerEmpty = s.layer == Layer::trajectories ? s.doc.trajectories.empty()
-                                                   : layerFigure(s.doc, s.layer).strokes.empty() && !layerFigure(s.doc, s.layer).has(SketchJoint::root);
+                                                   : layerFigure(s.doc, s.layer).strokes.empty() &&
+                                                         !layerFigure(s.doc, s.layer).has(SketchJoint::root);
   if (layerEmpty && !s.liveStroke && !s.documentError) {
-    const char* hint = s.layer == Layer::tpose ? "Draw the T-pose here with the pen, or generate it from the library (left panel)"
+    const char* hint = s.layer == Layer::tpose
+                           ? "Draw the T-pose here with the pen, or generate it from the library (left panel)"
                        : s.layer == Layer::trajectories ? "Draw a line starting at a joint of the initial posture"
                                                         : "Draw the posture here with the pen";
     const float wrap = std::min(ImGui::CalcTextSize(hint).x, size.x - 40);  // wrapped in a narrow panel
@@ -277,7 +285,8 @@ void drawCanvas(AppState& s) {
   if (!s.penQueue.empty()) s.pointerSeen = true;
   hovered = hovered && s.pointerSeen;
   if (hovered && s.tool == Tool::label && s.layer != Layer::trajectories && !s.draggingJoint)
-    dl->AddText(ImVec2(io.MousePos.x + 12, io.MousePos.y + 10), IM_COL32(20, 20, 30, 255), sketchJointName(s.labelJoint));
+    dl->AddText(ImVec2(io.MousePos.x + 12, io.MousePos.y + 10), IM_COL32(20, 20, 30, 255),
+                sketchJointName(s.labelJoint));
   if (hovered && s.tool == Tool::eraser) dl->AddCircle(io.MousePos, 8, IM_COL32(200, 40, 40, 220), 20, 1.5f);
   // Layer badge, top-left of the canvas area.
   LayerColor lc = layerColor(s.layer);

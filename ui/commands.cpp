@@ -171,10 +171,11 @@ void endStroke(AppState& s) {
     edit(s, "Draw trajectory");
     s.doc.trajectories.push_back({j, std::move(stroke.points), ""});
     if (d > 60)
-      postMessage(s, Message::warning,
-                  "Line " + std::to_string(s.doc.trajectories.size()) + " follows the " + jointDisplayName(j) +
-                      ", the nearest joint, though it starts far from it: drag its start onto the joint it should follow",
-                  stepTopic(WorkflowStep::trajectories));
+      postMessage(
+          s, Message::warning,
+          "Line " + std::to_string(s.doc.trajectories.size()) + " follows the " + jointDisplayName(j) +
+              ", the nearest joint, though it starts far from it: drag its start onto the joint it should follow",
+          stepTopic(WorkflowStep::trajectories));
     return;
   }
   edit(s, "Draw stroke");
@@ -373,7 +374,11 @@ void setStep(AppState& s, WorkflowStep step) {
   switch (step) {
     case WorkflowStep::tpose: s.layer = Layer::tpose, s.tool = Tool::pen; break;
     case WorkflowStep::postures: if (s.layer != Layer::closing) s.layer = Layer::initial; s.tool = Tool::pen; break;
-    case WorkflowStep::labels: if (s.layer == Layer::trajectories) s.layer = Layer::initial; s.tool = Tool::label; nextLabelJoint(s); break;
+    case WorkflowStep::labels:
+      if (s.layer == Layer::trajectories) s.layer = Layer::initial;
+      s.tool = Tool::label;
+      nextLabelJoint(s);
+      break;
     case WorkflowStep::trajectories: s.layer = Layer::trajectories, s.tool = Tool::pen; break;
     case WorkflowStep::findMotion: break;
   }
@@ -501,7 +506,9 @@ bool openDocument(AppState& s, const std::string& path) {
   if (bounds && (bounds->first.x < 0 || bounds->first.y < 0 || bounds->second.x > s.doc.canvasWidth ||
                  bounds->second.y > s.doc.canvasHeight)) {
     fitDrawing(s);
-    postMessage(s, Message::info, "Opened " + path + ": the drawing reaches beyond the canvas, so the view shows all of it (View > Fit canvas returns)");
+    postMessage(s, Message::info,
+                "Opened " + path +
+                    ": the drawing reaches beyond the canvas, so the view shows all of it (View > Fit canvas returns)");
   } else {
     postMessage(s, Message::info, "Opened " + path);
   }

@@ -87,16 +87,19 @@ std::optional<std::string> drawFileBrowser(AppState& s) {
   for (const auto& d : b.dirs)
     if (ImGui::Selectable((d + "/").c_str(), false, ImGuiSelectableFlags_DontClosePopups)) enter = d;
   for (const auto& f : b.files) {
-    if (ImGui::Selectable(f.c_str(), b.name == f, ImGuiSelectableFlags_DontClosePopups | ImGuiSelectableFlags_AllowDoubleClick)) {
+    if (ImGui::Selectable(f.c_str(), b.name == f,
+                          ImGuiSelectableFlags_DontClosePopups | ImGuiSelectableFlags_AllowDoubleClick)) {
       b.name = f;
       if (ImGui::IsMouseDoubleClicked(0)) chosen = (fs::path(b.folder) / f).string();
     }
   }
   if (b.dirs.empty() && b.files.empty() && b.listError.empty())
-    ImGui::TextDisabled(b.exporting ? "(no folders or exported files here)" : "(no folders or *.msketch.json files here)");
+    ImGui::TextDisabled(b.exporting ? "(no folders or exported files here)"
+                                    : "(no folders or *.msketch.json files here)");
   ImGui::EndChild();
   if (b.exporting)
-    ImGui::TextDisabled(".png: the canvas   .exr: the 3D view (Z, joint ids)   .bvh / .gltf / .glb: the refined motion");
+    ImGui::TextDisabled(
+        ".png: the canvas   .exr: the 3D view (Z, joint ids)   .bvh / .gltf / .glb: the refined motion");
   if (!enter.empty()) b.folder = (fs::path(b.folder) / enter).string();
   char buf[512];
   std::snprintf(buf, sizeof buf, "%s", b.name.c_str());

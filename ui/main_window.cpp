@@ -15,8 +15,9 @@
 namespace ms::ui {
 
 namespace {
-constexpr ImGuiWindowFlags kPanelFlags = ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse |
-                                         ImGuiWindowFlags_NoBringToFrontOnFocus | ImGuiWindowFlags_NoSavedSettings;
+constexpr ImGuiWindowFlags kPanelFlags = ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize |
+                                         ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoBringToFrontOnFocus |
+                                         ImGuiWindowFlags_NoSavedSettings;
 
 void place(float x, float y, float w, float h) {
   ImGui::SetNextWindowPos(ImVec2(x, y));
@@ -63,7 +64,8 @@ void drawMenuBar(AppState& s) {
     if (ImGui::MenuItem("Rotate canvas 15 deg")) s.canvas.rotationDegrees += 15;
     ImGui::EndMenu();
   }
-  std::string title = (s.documentPath.empty() ? std::string("untitled sketch") : s.documentPath) + (hasUnsavedChanges(s) ? "  *" : "");
+  std::string title =
+      (s.documentPath.empty() ? std::string("untitled sketch") : s.documentPath) + (hasUnsavedChanges(s) ? "  *" : "");
   float w = ImGui::CalcTextSize(title.c_str()).x;
   ImGui::SameLine(std::max(ImGui::GetWindowWidth() - w - 20, 300.0f));
   ImGui::TextDisabled("%s", title.c_str());
@@ -74,8 +76,9 @@ void drawStatusBar(AppState& s) {
   const float countsX = std::max(ImGui::GetWindowWidth() - 430, 200.0f);
   if (!s.messages.empty()) {
     const Message& m = s.messages.back();
-    ImVec4 col = m.tier == Message::error ? ImVec4(1, 0.45f, 0.4f, 1) : m.tier == Message::warning ? ImVec4(1, 0.8f, 0.4f, 1)
-                                                                                                    : ImVec4(0.75f, 0.8f, 0.88f, 1);
+    ImVec4 col = m.tier == Message::error     ? ImVec4(1, 0.45f, 0.4f, 1)
+                 : m.tier == Message::warning ? ImVec4(1, 0.8f, 0.4f, 1)
+                                              : ImVec4(0.75f, 0.8f, 0.88f, 1);
     std::string first = m.text.substr(0, m.text.find('\n'));  // one line; the full text is in the log
     // Cut to the room left of the counts (the whole line on hover).
     const float room = countsX - ImGui::GetCursorPosX() - 12;
@@ -175,7 +178,8 @@ void drawPrompts(AppState& s) {
     }
     ImGui::EndPopup();
   }
-  if (s.showOpenPrompt || s.showSavePrompt) openFileBrowser(s, s.showSavePrompt), s.showOpenPrompt = s.showSavePrompt = false;
+  if (s.showOpenPrompt || s.showSavePrompt)
+    openFileBrowser(s, s.showSavePrompt), s.showOpenPrompt = s.showSavePrompt = false;
   if (auto path = drawFileBrowser(s)) {
     const std::string& p = *path;
     auto endsWith = [&](const char* e) { return p.size() > 4 && p.substr(p.size() - 4) == e; };
@@ -210,7 +214,9 @@ float splitter(const char* id, float x, float y, float h) {
     bool active = ImGui::IsItemActive(), hovered = ImGui::IsItemHovered();
     if (active || hovered) ImGui::SetMouseCursor(ImGuiMouseCursor_ResizeEW);
     if (active) dx = ImGui::GetIO().MouseDelta.x;
-    ImU32 col = active ? IM_COL32(120, 160, 230, 255) : hovered ? IM_COL32(100, 110, 130, 255) : IM_COL32(70, 74, 84, 255);
+    ImU32 col = active    ? IM_COL32(120, 160, 230, 255)
+                : hovered ? IM_COL32(100, 110, 130, 255)
+                          : IM_COL32(70, 74, 84, 255);
     ImGui::GetWindowDrawList()->AddRectFilled(ImVec2(x - 1.5f, y), ImVec2(x + 1.5f, y + h), col);
   }
   ImGui::End();
@@ -253,11 +259,13 @@ void drawMainWindow(AppState& s, Layout& layout) {
   ImGui::End();
 
   place(left + centre, top + H - timelineH, right, timelineH);
-  if (ImGui::Begin("Timeline", nullptr, kPanelFlags | ImGuiWindowFlags_NoScrollbar)) s.tab == SideTab::keys && keysOpen(s) ? drawKeysTimeline(s) : drawTimeline(s);
+  if (ImGui::Begin("Timeline", nullptr, kPanelFlags | ImGuiWindowFlags_NoScrollbar))
+    s.tab == SideTab::keys&& keysOpen(s) ? drawKeysTimeline(s) : drawTimeline(s);
   ImGui::End();
 
   place(0, top + H, W, statusH);
-  if (ImGui::Begin("Status", nullptr, kPanelFlags | ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoScrollbar)) drawStatusBar(s);
+  if (ImGui::Begin("Status", nullptr, kPanelFlags | ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoScrollbar))
+    drawStatusBar(s);
   ImGui::End();
 
   // Splitters: left panel | canvas | 3D view; the layout is saved with the window size.

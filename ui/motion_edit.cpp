@@ -134,7 +134,8 @@ void install(AppState& s, MotionEditor& e, std::uint64_t key, const std::shared_
     out.name = c.name + "_refined";
     if (s.library)
       if (auto own = s.library->clipSkeleton(c.name)) out = withOwnHierarchy(out, *own);
-    if (auto err = saveBvhFile(out, s.dumpMotionPath)) postMessage(s, Message::error, "Motion dump failed: " + err->str());
+    if (auto err = saveBvhFile(out, s.dumpMotionPath))
+      postMessage(s, Message::error, "Motion dump failed: " + err->str());
     else postMessage(s, Message::info, "Motion written to " + s.dumpMotionPath);
   }
 }
@@ -309,8 +310,8 @@ std::uint64_t refinedMotionIdentity(const AppState& s) {
   if (s.motionEditor && s.motionEditor->hasShown) {
     const MotionEditor& e = *s.motionEditor;
     Fnv1aWords h;
-    for (double v : {double(e.clipIndex), double(e.startFrame), double(e.endFrame), double(e.mirrored), e.shownLowPassHz,
-                     double(refinementKey(e.session.current.sketch))})
+    for (double v : {double(e.clipIndex), double(e.startFrame), double(e.endFrame), double(e.mirrored),
+                     e.shownLowPassHz, double(refinementKey(e.session.current.sketch))})
       h.add(v);
     return h.value() | 1;
   }
@@ -364,7 +365,8 @@ void updateMotionEdit(AppState& s) {
   MotionEditor& e = *s.motionEditor;
   if (e.job && !e.job->done.load(std::memory_order_acquire)) {
     auto now = std::chrono::steady_clock::now();
-    e.longestFrameGapMs = std::max(e.longestFrameGapMs, std::chrono::duration<double, std::milli>(now - e.lastFrame).count());
+    e.longestFrameGapMs =
+        std::max(e.longestFrameGapMs, std::chrono::duration<double, std::milli>(now - e.lastFrame).count());
     e.lastFrame = now;
     ++e.framesWhileRefining;
   }
@@ -461,7 +463,8 @@ MotionEditInfo motionEditInfo(const AppState& s) {
   if (e.hasShown) {
     info.shown = true;
     const RefineMetrics& m = e.session.current.result.metrics;
-    info.initialErrorPx = m.initialErrorPx, info.closingErrorPx = m.closingErrorPx, info.trajectoryErrorPx = m.trajectoryErrorPx;
+    info.initialErrorPx = m.initialErrorPx, info.closingErrorPx = m.closingErrorPx,
+    info.trajectoryErrorPx = m.trajectoryErrorPx;
     const std::vector<double>& w = e.session.current.result.editWeights;
     for (int f = 0; f < int(w.size()); ++f) {
       if (w[f] <= 0) continue;

@@ -12,8 +12,10 @@ void addGroundGrid(Scene& scene, double spacing, double halfExtent, Vec3 around)
   double x0 = (cx - n) * spacing, x1 = (cx + n) * spacing, z0 = (cz - n) * spacing, z1 = (cz + n) * spacing;
   for (int i = -n; i <= n; ++i) {
     double x = (cx + i) * spacing, z = (cz + i) * spacing;
-    scene.primitives.push_back({ScenePrimitive::Line, {x, 0, z0}, {x, 0, z1}, 0, {0.75f, 0.78f, 0.85f, alpha(cx + i)}, -1});
-    scene.primitives.push_back({ScenePrimitive::Line, {x0, 0, z}, {x1, 0, z}, 0, {0.75f, 0.78f, 0.85f, alpha(cz + i)}, -1});
+    scene.primitives.push_back(
+        {ScenePrimitive::Line, {x, 0, z0}, {x, 0, z1}, 0, {0.75f, 0.78f, 0.85f, alpha(cx + i)}, -1});
+    scene.primitives.push_back(
+        {ScenePrimitive::Line, {x0, 0, z}, {x1, 0, z}, 0, {0.75f, 0.78f, 0.85f, alpha(cz + i)}, -1});
   }
 }
 

@@ -56,14 +56,16 @@ void DrawListSceneRenderer::render(const Scene& scene, const ViewCamera& cam, in
                    ImVec2(b.x - nx * rb, b.y - ny * rb), ImVec2(a.x - nx * ra, a.y - ny * ra)};
     list->AddQuadFilled(q[0], q[1], q[2], q[3], color(p.color, 0.5f));
     float k = 0.45f;
-    ImVec2 h[4] = {ImVec2(a.x + nx * ra * (0.9f - 2 * facing * k), a.y + ny * ra * (0.9f - 2 * facing * k)),
-                   ImVec2(b.x + nx * rb * (0.9f - 2 * facing * k), b.y + ny * rb * (0.9f - 2 * facing * k)),
-                   ImVec2(b.x - nx * rb * (0.9f - 2 * (1 - facing) * k), b.y - ny * rb * (0.9f - 2 * (1 - facing) * k)),
-                   ImVec2(a.x - nx * ra * (0.9f - 2 * (1 - facing) * k), a.y - ny * ra * (0.9f - 2 * (1 - facing) * k))};
+    ImVec2 h[4] = {
+        ImVec2(a.x + nx * ra * (0.9f - 2 * facing * k), a.y + ny * ra * (0.9f - 2 * facing * k)),
+        ImVec2(b.x + nx * rb * (0.9f - 2 * facing * k), b.y + ny * rb * (0.9f - 2 * facing * k)),
+        ImVec2(b.x - nx * rb * (0.9f - 2 * (1 - facing) * k), b.y - ny * rb * (0.9f - 2 * (1 - facing) * k)),
+        ImVec2(a.x - nx * ra * (0.9f - 2 * (1 - facing) * k), a.y - ny * ra * (0.9f - 2 * (1 - facing) * k))};
     list->AddQuadFilled(h[0], h[1], h[2], h[3], color(p.color, 0.9f));
-    list->AddLine(ImVec2((a.x + b.x) * 0.5f - dx * 0.3f + nx * ra * 0.2f, (a.y + b.y) * 0.5f - dy * 0.3f + ny * ra * 0.2f),
-                  ImVec2((a.x + b.x) * 0.5f + dx * 0.3f + nx * rb * 0.2f, (a.y + b.y) * 0.5f + dy * 0.3f + ny * rb * 0.2f),
-                  color(p.color, 1.2f), std::max(1.0f, rb * 0.35f));
+    list->AddLine(
+        ImVec2((a.x + b.x) * 0.5f - dx * 0.3f + nx * ra * 0.2f, (a.y + b.y) * 0.5f - dy * 0.3f + ny * ra * 0.2f),
+        ImVec2((a.x + b.x) * 0.5f + dx * 0.3f + nx * rb * 0.2f, (a.y + b.y) * 0.5f + dy * 0.3f + ny * rb * 0.2f),
+        color(p.color, 1.2f), std::max(1.0f, rb * 0.35f));
   }
 }
 

@@ -46,13 +46,16 @@ void RasterSceneRenderer::render(const Scene& scene, const ViewCamera& cam, int 
       ProjectedPoint a = cam.project(prim.a, width, height);
       ProjectedPoint b = prim.kind == ScenePrimitive::Ball ? a : cam.project(prim.b, width, height);
       if (!a.visible || !b.visible) continue;
-      double ra = prim.kind == ScenePrimitive::Line && prim.radius <= 0 ? 0.6 : cam.pixelRadius(prim.radius, a.depth, height);
+      double ra =
+          prim.kind == ScenePrimitive::Line && prim.radius <= 0 ? 0.6 : cam.pixelRadius(prim.radius, a.depth, height);
       double rb = prim.kind == ScenePrimitive::Bone ? 0.6 * cam.pixelRadius(prim.radius, b.depth, height)
                   : prim.kind == ScenePrimitive::Line && prim.radius <= 0 ? 0.6
                   : cam.pixelRadius(prim.radius, b.depth, height);
       double r = std::max(ra, rb);
-      int x0 = std::max(0, int(std::floor(std::min(a.x, b.x) - r))), x1 = std::min(width - 1, int(std::ceil(std::max(a.x, b.x) + r)));
-      int y0 = std::max(0, int(std::floor(std::min(a.y, b.y) - r))), y1 = std::min(height - 1, int(std::ceil(std::max(a.y, b.y) + r)));
+      int x0 = std::max(0, int(std::floor(std::min(a.x, b.x) - r))),
+          x1 = std::min(width - 1, int(std::ceil(std::max(a.x, b.x) + r)));
+      int y0 = std::max(0, int(std::floor(std::min(a.y, b.y) - r))),
+          y1 = std::min(height - 1, int(std::ceil(std::max(a.y, b.y) + r)));
       double dx = b.x - a.x, dy = b.y - a.y, l2 = dx * dx + dy * dy;
       for (int y = y0; y <= y1; ++y)
         for (int x = x0; x <= x1; ++x) {

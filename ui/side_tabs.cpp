@@ -95,9 +95,10 @@ static void drawSearchTab(AppState& s) {
   ImGui::TextColored(ImVec4(0.95f, 0.8f, 0.45f, 1), "Histogram search");
   ImGui::Separator();
   if (!s.histogramSearch || s.clips.empty()) {
-    ImGui::TextWrapped("Find library motions by example: wrist and ankle positions are quantised into occurrence "
-                       "histograms and compared. %s",
-                       s.clips.empty() ? "The library is empty: import a BVH folder first." : "Not available in this build.");
+    ImGui::TextWrapped(
+        "Find library motions by example: wrist and ankle positions are quantised into occurrence "
+        "histograms and compared. %s",
+        s.clips.empty() ? "The library is empty: import a BVH folder first." : "Not available in this build.");
     return;
   }
   SearchTabState& t = s.search;
@@ -168,7 +169,11 @@ void drawSideTabs(AppState& s) {
   struct TabDef {
     SideTab tab;
     const char* name;
-  } tabs[] = {{SideTab::sketch, "Sketch"}, {SideTab::glove, "Glove"}, {SideTab::script, "Script"}, {SideTab::search, "Search"}, {SideTab::keys, "Keys"}};
+  } tabs[] = {{SideTab::sketch, "Sketch"},
+              {SideTab::glove, "Glove"},
+              {SideTab::script, "Script"},
+              {SideTab::search, "Search"},
+              {SideTab::keys, "Keys"}};
   for (const auto& t : tabs) {
     ImGuiTabItemFlags flags = 0;
     if (s.tab == t.tab && ImGui::GetFrameCount() < 3) flags |= ImGuiTabItemFlags_SetSelected;

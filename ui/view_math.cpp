@@ -38,7 +38,8 @@ bool CanvasView::showCanvasRect(Vec2 lo, Vec2 hi) {
   const Vec2 size = hi - lo;
   if (panelSize.x <= 0 || panelSize.y <= 0 || !(size.x > 0 || size.y > 0)) return false;
   rotationDegrees = 0;
-  const double wanted = 0.94 * std::min(size.x > 0 ? panelSize.x / size.x : 1e300, size.y > 0 ? panelSize.y / size.y : 1e300);
+  const double wanted =
+      0.94 * std::min(size.x > 0 ? panelSize.x / size.x : 1e300, size.y > 0 ? panelSize.y / size.y : 1e300);
   zoom = std::clamp(wanted / fitScale(), 0.05, 40.0);
   pan = ((lo + hi) * 0.5 - canvasSize * 0.5) * -scale();
   return true;

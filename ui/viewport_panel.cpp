@@ -34,9 +34,11 @@ bool exportViewportExr(AppState& s, const std::string& path, int width, int heig
 
 void drawViewport(AppState& s) {
   // Toolbar: the camera buttons, the exports, the clip, the display options.
-  if (ImGui::Button("Front")) s.camera.fixedRotation.reset(), s.camera.orthographic = false, s.camera.yawDegrees = 0, s.camera.pitchDegrees = 5;
+  if (ImGui::Button("Front"))
+    s.camera.fixedRotation.reset(), s.camera.orthographic = false, s.camera.yawDegrees = 0, s.camera.pitchDegrees = 5;
   flow(buttonWidth("Side"));
-  if (ImGui::Button("Side")) s.camera.fixedRotation.reset(), s.camera.orthographic = false, s.camera.yawDegrees = 90, s.camera.pitchDegrees = 5;
+  if (ImGui::Button("Side"))
+    s.camera.fixedRotation.reset(), s.camera.orthographic = false, s.camera.yawDegrees = 90, s.camera.pitchDegrees = 5;
   flow(buttonWidth("Sketch camera"));
   ImGui::BeginDisabled(!s.sketchCamera);
   if (ImGui::Button("Sketch camera")) viewFromSketchCamera(s);
@@ -86,8 +88,10 @@ void drawViewport(AppState& s) {
   if (s.glove.dragging && !ImGui::IsItemActive()) gloveEndTrackerDrag(s);
   if (s.glove.dragging)
     gloveDragTracker(s, mx, my, size.x, size.y);
-  else if (ImGui::IsItemActive() && ImGui::IsMouseDragging(ImGuiMouseButton_Left, 0)) s.camera.orbit(io.MouseDelta.x, io.MouseDelta.y);
-  if (ImGui::IsItemActive() && ImGui::IsMouseDragging(ImGuiMouseButton_Middle, 0)) s.camera.panBy(io.MouseDelta.x, io.MouseDelta.y, size.y);
+  else if (ImGui::IsItemActive() && ImGui::IsMouseDragging(ImGuiMouseButton_Left, 0))
+    s.camera.orbit(io.MouseDelta.x, io.MouseDelta.y);
+  if (ImGui::IsItemActive() && ImGui::IsMouseDragging(ImGuiMouseButton_Middle, 0))
+    s.camera.panBy(io.MouseDelta.x, io.MouseDelta.y, size.y);
   if (ImGui::IsItemHovered() && io.MouseWheel != 0) s.camera.zoomBy(io.MouseWheel);
   followRoot(s);
   ImDrawList* dl = ImGui::GetWindowDrawList();
@@ -100,23 +104,27 @@ void drawViewport(AppState& s) {
   r.render(buildViewportScene(s, false), s.camera, int(size.x), int(size.y));
   if (s.libraryMessage) {
     ImVec2 p(origin.x + 14, origin.y + 14);
-    dl->AddText(ImGui::GetFont(), ImGui::GetFontSize(), p, IM_COL32(255, 210, 120, 255), s.libraryMessage->c_str(), nullptr,
-                size.x - 28);
+    dl->AddText(ImGui::GetFont(), ImGui::GetFontSize(), p, IM_COL32(255, 210, 120, 255), s.libraryMessage->c_str(),
+                nullptr, size.x - 28);
   } else if (s.tab == SideTab::glove && !s.glove.livePositions.empty()) {
     dl->AddText(ImVec2(origin.x + 10, origin.y + 8), IM_COL32(220, 225, 235, 230), 
                 s.glove.targetPositions.empty() ? "Glove puppet (live): drag it to move the tracker"
                                                  : "Glove puppet (live), target pose in blue");
   } else if (s.tab == SideTab::keys && keysOpen(s)) {
     const std::string label = "Through the keys: " + s.keysTab->sourceName + (s.keysTab->edited ? " (edited)" : "");
-    const std::string shown = elideToWidth(label, size.x - 20, [](const std::string& t) { return ImGui::CalcTextSize(t.c_str()).x; });
+    const std::string shown =
+        elideToWidth(label, size.x - 20, [](const std::string& t) { return ImGui::CalcTextSize(t.c_str()).x; });
     dl->AddText(ImVec2(origin.x + 10, origin.y + 8), IM_COL32(220, 225, 235, 230), shown.c_str());
   } else if (s.previewClip >= 0) {
-    const char* what = motionApplied(s) ? "Refined motion" : s.chosenResult >= 0 ? "Retrieved motion" : "Library preview";
+    const char* what = motionApplied(s)      ? "Refined motion"
+                       : s.chosenResult >= 0 ? "Retrieved motion"
+                                             : "Library preview";
     char label[256];
     std::snprintf(label, sizeof label, "%s: %s%s", what, s.clips[s.previewClip].name.c_str(),
                   s.previewMirrored ? " (mirrored)" : "");
     const float room = size.x - 20 - (motionRefining(s) ? ImGui::CalcTextSize("refining...").x + 30 : 0);
-    const std::string shown = elideToWidth(label, room, [](const std::string& t) { return ImGui::CalcTextSize(t.c_str()).x; });
+    const std::string shown =
+        elideToWidth(label, room, [](const std::string& t) { return ImGui::CalcTextSize(t.c_str()).x; });
     dl->AddText(ImVec2(origin.x + 10, origin.y + 8), IM_COL32(220, 225, 235, 230), shown.c_str());
     if (shown != label && ImGui::IsMouseHoveringRect(origin, ImVec2(origin.x + size.x, origin.y + 30)))
       ImGui::SetTooltip("%s", label);

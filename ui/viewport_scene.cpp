@@ -32,7 +32,8 @@ Scene buildViewportScene(const AppState& s, bool withJointIds) {
     return scene;
   }
   if (addScriptFigures(s, scene)) return scene;
-  if (addKeysFigures(s, scene)) return scene;  // the Keys tab's motion through its keys  // the Script tab's characters instead of a clip
+  if (addKeysFigures(s, scene))
+    return scene;  // the Keys tab's motion through its keys  // the Script tab's characters instead of a clip
   if (s.previewClip < 0 || s.previewClip >= int(s.clips.size())) return scene;
   const Clip& c = s.clips[s.previewClip];
   std::vector<int> parents;
@@ -73,7 +74,8 @@ Scene buildViewportScene(const AppState& s, bool withJointIds) {
       addRibbon(scene, path, {lc.r / 255.f, lc.g / 255.f, lc.b / 255.f, 0.9f}, 1.5);
     }
   }
-  addSkeleton(scene, poseAt(s, s.frame), parents, {0.86f, 0.82f, 0.74f, 1}, {0.95f, 0.62f, 0.25f, 1}, 2.6, withJointIds);
+  addSkeleton(scene, poseAt(s, s.frame), parents, {0.86f, 0.82f, 0.74f, 1}, {0.95f, 0.62f, 0.25f, 1}, 2.6,
+              withJointIds);
   return scene;
 }
 

@@ -23,10 +23,12 @@ int jointCount(const Figure& f, bool requiredOnly) {
 }
 bool stepDone(const AppState& s, WorkflowStep st) {
   switch (st) {
-    case WorkflowStep::tpose: return jointCount(s.doc.tpose, true) == kRequiredSketchJoints || !s.doc.tpose.strokes.empty();
+    case WorkflowStep::tpose:
+      return jointCount(s.doc.tpose, true) == kRequiredSketchJoints || !s.doc.tpose.strokes.empty();
     case WorkflowStep::postures: return !s.doc.initial.strokes.empty() && !s.doc.closing.strokes.empty();
     case WorkflowStep::labels:
-      return jointCount(s.doc.tpose, true) == kRequiredSketchJoints && jointCount(s.doc.initial, true) == kRequiredSketchJoints &&
+      return jointCount(s.doc.tpose, true) == kRequiredSketchJoints &&
+             jointCount(s.doc.initial, true) == kRequiredSketchJoints &&
              jointCount(s.doc.closing, true) == kRequiredSketchJoints;
     case WorkflowStep::trajectories: return !s.doc.trajectories.empty();
     case WorkflowStep::findMotion: return s.chosenResult >= 0 || motionApplied(s);
@@ -54,7 +56,8 @@ void layerButtons(AppState& s, std::initializer_list<Layer> layers) {
     LayerColor c = layerColor(l);
     bool on = s.layer == l;
     if (l != *layers.begin()) flow(buttonWidth(layerName(l)));
-    ImGui::PushStyleColor(ImGuiCol_Button, on ? ImVec4(c.r / 255.f, c.g / 255.f, c.b / 255.f, 1) : ImVec4(0.25f, 0.27f, 0.31f, 1));
+    ImGui::PushStyleColor(ImGuiCol_Button,
+                          on ? ImVec4(c.r / 255.f, c.g / 255.f, c.b / 255.f, 1) : ImVec4(0.25f, 0.27f, 0.31f, 1));
     if (ImGui::Button(layerName(l))) setLayer(s, l);
     ImGui::PopStyleColor();
   }
@@ -74,7 +77,8 @@ void leftRightFigure() {
   ImDrawList* dl = ImGui::GetWindowDrawList();
   const ImVec2 p = ImGui::GetCursorScreenPos();
   const float h = 54, cx = p.x + 28, top = p.y + 4;
-  const ImU32 ink = IM_COL32(200, 205, 215, 255), left = IM_COL32(90, 200, 255, 255), right = IM_COL32(255, 160, 90, 255);
+  const ImU32 ink = IM_COL32(200, 205, 215, 255), left = IM_COL32(90, 200, 255, 255),
+              right = IM_COL32(255, 160, 90, 255);
   dl->AddCircle(ImVec2(cx, top + 6), 5, ink, 12, 1.5f);
   dl->AddLine(ImVec2(cx, top + 11), ImVec2(cx, top + 32), ink, 1.5f);
   dl->AddLine(ImVec2(cx, top + 17), ImVec2(cx + 16, top + 17), left, 2.5f);   // the character's left arm
@@ -136,8 +140,8 @@ void jointChecklist(AppState& s) {
   if (missing > 0) ImGui::TextColored(ImVec4(1, 0.55f, 0.45f, 1), "%d required joint%s missing on %s", missing,
                                        missing == 1 ? "" : "s", layerName(s.layer));
   else if (doubtful > 0)
-    ImGui::TextColored(ImVec4(1, 0.82f, 0.35f, 1), "All placed on %s; %d marked ? are guesses: check them", layerName(s.layer),
-                       doubtful);
+    ImGui::TextColored(ImVec4(1, 0.82f, 0.35f, 1), "All placed on %s; %d marked ? are guesses: check them",
+                       layerName(s.layer), doubtful);
   else ImGui::TextColored(ImVec4(0.45f, 0.85f, 0.55f, 1), "All required joints placed on %s", layerName(s.layer));
   leftRightFigure();
 }
@@ -219,8 +223,9 @@ void findMotionApplyControls(AppState& s) {
                        info.initialErrorPx, info.closingErrorPx, info.trajectoryErrorPx);
     ImGui::PopStyleColor();
   }
-  ImGui::TextWrapped("Edit by redrawing: on the trajectory layer, draw over part of a line to replace it, or from a "
-                     "line's start to redraw it; on a posture, drag its joints. Ctrl+Z undoes the stroke and its motion.");
+  ImGui::TextWrapped(
+      "Edit by redrawing: on the trajectory layer, draw over part of a line to replace it, or from a "
+      "line's start to redraw it; on a posture, drag its joints. Ctrl+Z undoes the stroke and its motion.");
   // What the pen edits: the lines (pen) or a posture's joints (label tool, drag).
   const struct { Layer layer; const char* name; } targets[] = {
       {Layer::trajectories, "Lines"}, {Layer::initial, "Initial joints"}, {Layer::closing, "Closing joints"}};
@@ -228,12 +233,15 @@ void findMotionApplyControls(AppState& s) {
     LayerColor c = layerColor(t.layer);
     bool on = s.layer == t.layer;
     if (t.layer != Layer::trajectories) flow(buttonWidth(t.name));
-    ImGui::PushStyleColor(ImGuiCol_Button, on ? ImVec4(c.r / 255.f, c.g / 255.f, c.b / 255.f, 1) : ImVec4(0.25f, 0.27f, 0.31f, 1));
-    if (ImGui::Button(t.name)) setLayer(s, t.layer), setTool(s, t.layer == Layer::trajectories ? Tool::pen : Tool::label);
+    ImGui::PushStyleColor(ImGuiCol_Button,
+                          on ? ImVec4(c.r / 255.f, c.g / 255.f, c.b / 255.f, 1) : ImVec4(0.25f, 0.27f, 0.31f, 1));
+    if (ImGui::Button(t.name))
+      setLayer(s, t.layer), setTool(s, t.layer == Layer::trajectories ? Tool::pen : Tool::label);
     ImGui::PopStyleColor();
   }
   if (ImGui::Button("Export motion...")) openExportBrowser(s, "refined.bvh");
-  if (ImGui::IsItemHovered()) ImGui::SetTooltip("BVH on the source skeleton; a path ending in .gltf or .glb writes glTF 2.0");
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip("BVH on the source skeleton; a path ending in .gltf or .glb writes glTF 2.0");
 }
 
 // Ranked results, each with a thumbnail of its first, middle and last pose;
@@ -310,7 +318,8 @@ void drawWorkflow(AppState& s) {
     ImGui::Indent(8);
     switch (st) {
       case WorkflowStep::tpose:
-        ImGui::TextWrapped("Draw the character standing in a T-pose, facing you, or generate it from the library skeleton.");
+        ImGui::TextWrapped(
+            "Draw the character standing in a T-pose, facing you, or generate it from the library skeleton.");
         layerButtons(s, {Layer::tpose});
         toolButtons(s);
         {
@@ -324,10 +333,12 @@ void drawWorkflow(AppState& s) {
         if (s.clips.empty()) ImGui::TextDisabled("(needs a motion library; see the 3D view)");
         break;
       case WorkflowStep::postures:
-        ImGui::TextWrapped("Draw the first and the last posture of the motion freehand. The T-pose stays faint as a reference.");
+        ImGui::TextWrapped(
+            "Draw the first and the last posture of the motion freehand. The T-pose stays faint as a reference.");
         layerButtons(s, {Layer::initial, Layer::closing});
         toolButtons(s);
-        ImGui::Text("Strokes: initial %d, closing %d", int(s.doc.initial.strokes.size()), int(s.doc.closing.strokes.size()));
+        ImGui::Text("Strokes: initial %d, closing %d", int(s.doc.initial.strokes.size()),
+                    int(s.doc.closing.strokes.size()));
         ImGui::SetNextItemWidth(140);
         {
           float sm = float(s.smoothing), w = float(s.inkWidth);
@@ -337,7 +348,9 @@ void drawWorkflow(AppState& s) {
         }
         break;
       case WorkflowStep::labels:
-        ImGui::TextWrapped("Place the joints on each figure. Suggest reads them from your strokes (the T-pose too); then confirm or drag.");
+        ImGui::TextWrapped(
+            "Place the joints on each figure. Suggest reads them from your strokes (the T-pose too); then confirm or "
+            "drag.");
         layerButtons(s, {Layer::tpose, Layer::initial, Layer::closing});
         if (ImGui::Button("Suggest missing joints")) acceptJointSuggestions(s, s.layer);
         if (ImGui::IsItemHovered()) ImGui::SetTooltip("Read the joints from your strokes; guesses are marked ?");
@@ -347,7 +360,9 @@ void drawWorkflow(AppState& s) {
         jointChecklist(s);
         break;
       case WorkflowStep::trajectories:
-        ImGui::TextWrapped("Draw a line from a joint of the initial posture along its path. It binds to the joint it starts at; drag its start to rebind.");
+        ImGui::TextWrapped(
+            "Draw a line from a joint of the initial posture along its path. It binds to the joint it starts at; drag "
+            "its start to rebind.");
         layerButtons(s, {Layer::trajectories});
         for (int t = 0; t < int(s.doc.trajectories.size()); ++t) {
           ImGui::PushID(t);
@@ -355,7 +370,8 @@ void drawWorkflow(AppState& s) {
           ImGui::SetNextItemWidth(110);
           if (ImGui::BeginCombo("##joint", sketchJointName(tr.joint))) {
             for (int j = 0; j < kSketchJointCount; ++j)
-              if (ImGui::Selectable(sketchJointName(j), tr.joint == SketchJoint(j))) rebindTrajectory(s, t, SketchJoint(j));
+              if (ImGui::Selectable(sketchJointName(j), tr.joint == SketchJoint(j)))
+                rebindTrajectory(s, t, SketchJoint(j));
             ImGui::EndCombo();
           }
           ImGui::SameLine();
