@@ -47,13 +47,24 @@ struct Case {
 
 nlohmann::json metricsJson(const RefineResult& r) {
   const RefineMetrics& m = r.metrics;
-  return {{"initial_error_px", m.initialErrorPx}, {"closing_error_px", m.closingErrorPx},
-          {"trajectory_error_px", m.trajectoryErrorPx}, {"trajectory_arc_fraction_px", m.trajectoryArcFractionErrorPx}, {"trajectory_nearest_px", m.trajectoryNearestErrorPx}, {"jitter", m.jitter}, {"source_jitter", m.sourceJitter},
-          {"foot_skate_cm", m.footSkateCm}, {"source_foot_skate_cm", m.sourceFootSkateCm},
-          {"kept_plant_skate_cm", m.keptPlantSkateCm}, {"source_kept_plant_skate_cm", m.sourceKeptPlantSkateCm},
-          {"max_bone_length_change_cm", m.maxBoneLengthChange}, {"iterations", r.iterations},
-          {"timing_ms", {{"total", r.timing.totalMs}, {"posture", r.timing.postureMs},
-                         {"blend", r.timing.blendMs}, {"trajectory", r.timing.trajectoryMs}}}};
+  return {{"initial_error_px", m.initialErrorPx},
+          {"closing_error_px", m.closingErrorPx},
+          {"trajectory_error_px", m.trajectoryErrorPx},
+          {"trajectory_arc_fraction_px", m.trajectoryArcFractionErrorPx},
+          {"trajectory_nearest_px", m.trajectoryNearestErrorPx},
+          {"jitter", m.jitter},
+          {"source_jitter", m.sourceJitter},
+          {"foot_skate_cm", m.footSkateCm},
+          {"source_foot_skate_cm", m.sourceFootSkateCm},
+          {"kept_plant_skate_cm", m.keptPlantSkateCm},
+          {"source_kept_plant_skate_cm", m.sourceKeptPlantSkateCm},
+          {"max_bone_length_change_cm", m.maxBoneLengthChange},
+          {"iterations", r.iterations},
+          {"timing_ms",
+           {{"total", r.timing.totalMs},
+            {"posture", r.timing.postureMs},
+            {"blend", r.timing.blendMs},
+            {"trajectory", r.timing.trajectoryMs}}}};
 }
 
 double median(std::vector<double> v) {
@@ -89,10 +100,18 @@ int main(int argc, char** argv) {
   }
   const std::string dir = std::string(MS_SHARED_DIR) + "/data/bandai-namco-1/data/";
   const std::vector<Case> cases = {
-      {"dataset-1_punch_normal_001", "dataset-1_punch_normal_002", {SketchJoint::r_wrist, SketchJoint::l_wrist}, 30, 10},
+      {"dataset-1_punch_normal_001",
+       "dataset-1_punch_normal_002",
+       {SketchJoint::r_wrist, SketchJoint::l_wrist},
+       30,
+       10},
       {"dataset-1_walk_normal_001", "dataset-1_walk_happy_001", {SketchJoint::r_wrist, SketchJoint::l_ankle}, 60, 5},
       {"dataset-1_bye_normal_001", "dataset-1_bye_happy_001", {SketchJoint::r_wrist, SketchJoint::l_wrist}, -20, 0},
-      {"dataset-1_slash_normal_001", "dataset-1_slash_normal_002", {SketchJoint::r_wrist, SketchJoint::r_ankle}, 45, 15},
+      {"dataset-1_slash_normal_001",
+       "dataset-1_slash_normal_002",
+       {SketchJoint::r_wrist, SketchJoint::r_ankle},
+       45,
+       15},
       {"dataset-1_kick_normal_001", "", {SketchJoint::r_ankle, SketchJoint::r_wrist}, 80, 10},
   };
   // --extra-cases 1: other clip pairs, lines and views, reported apart
@@ -101,33 +120,46 @@ int main(int argc, char** argv) {
       {"dataset-1_guide_normal_001", "dataset-1_guide_happy_001", {SketchJoint::r_wrist, SketchJoint::l_wrist}, 10, 5},
       {"dataset-1_run_normal_001", "dataset-1_run_active_001", {SketchJoint::l_wrist, SketchJoint::r_ankle}, 70, 5},
       {"dataset-1_bow_normal_001", "dataset-1_bow_proud_001", {SketchJoint::head, SketchJoint::r_wrist}, -40, 10},
-      {"dataset-1_walk-left_normal_001", "dataset-1_walk-left_sad_001", {SketchJoint::l_wrist, SketchJoint::r_ankle}, 30, 5},
+      {"dataset-1_walk-left_normal_001",
+       "dataset-1_walk-left_sad_001",
+       {SketchJoint::l_wrist, SketchJoint::r_ankle},
+       30,
+       5},
       {"dataset-1_byebye_normal_001", "dataset-1_byebye_angry_001", {SketchJoint::r_wrist, SketchJoint::l_wrist}, 0, 0},
       {"dataset-1_dash_normal_001", "dataset-1_dash_tired_001", {SketchJoint::r_wrist, SketchJoint::l_ankle}, 90, 10},
   };
-  nlohmann::json out = {{"benchmark", "refine"},
-                        {"machine", {{"hardware_threads", std::thread::hardware_concurrency()}}},
-                        {"data", "bandai-namco-1"}, {"segment_frames", 60}, {"figure_height_px", 1000},
-                        {"ceres_threads", threads}, {"repeats", repeats},
-                        {"spline_spacing_frames", defaults.splineSpacingFrames},
-                        {"spline_adaptive_knots", defaults.splineAdaptiveKnots},
-                        {"spline_max_iterations", defaults.splineMaxIterations},
-                        {"frames_max_iterations", defaults.maxIterations}, {"plant_feet", defaults.plantFeet},
-                        {"movable_plants", defaults.movablePlants},
-                        {"drawn_feet_override_plants", defaults.drawnFeetOverridePlants},
-                        {"drawn_foot_stationary_cm", defaults.drawnFootStationaryCm}, {"velocity_weight", defaults.weights.velocity},
-                        {"free_torso_for_arm_lines", defaults.freeTorsoForArmLines},
-                        {"free_torso_for_torso_lines", defaults.freeTorsoForTorsoLines},
-                        {"source_low_pass_hz", defaults.sourceLowPassHz},
-                        {"torso_posture_scale", defaults.weights.torsoPostureScale},
-                        {"posture_fused_chains", defaults.posture.fusedChains},
-                        {"posture_function_tolerance", defaults.posture.functionTolerance},
-                        {"end_plant_gap_cm", defaults.endPlantGapCm}, {"posture_foot_height", defaults.posture.footHeight},
-                        {"foot_stillness_rule", defaults.drawnFootStillness == FootStillnessRule::ConstantCm ? "constant" : "noise"},
-                        {"foot_noise_factor", defaults.drawnFootNoiseFactor}, {"foot_floor_cm", defaults.drawnFootFloorCm},
-                        {"line_noise_px", lineNoisePx}, {"line_noise_seed", lineNoiseSeed},
-                        {"posture_adaptive_limit_max_deg", defaults.posture.adaptiveLimitMaxDegrees},
-                        {"cases", nlohmann::json::array()}};
+  nlohmann::json out = {
+      {"benchmark", "refine"},
+      {"machine", {{"hardware_threads", std::thread::hardware_concurrency()}}},
+      {"data", "bandai-namco-1"},
+      {"segment_frames", 60},
+      {"figure_height_px", 1000},
+      {"ceres_threads", threads},
+      {"repeats", repeats},
+      {"spline_spacing_frames", defaults.splineSpacingFrames},
+      {"spline_adaptive_knots", defaults.splineAdaptiveKnots},
+      {"spline_max_iterations", defaults.splineMaxIterations},
+      {"frames_max_iterations", defaults.maxIterations},
+      {"plant_feet", defaults.plantFeet},
+      {"movable_plants", defaults.movablePlants},
+      {"drawn_feet_override_plants", defaults.drawnFeetOverridePlants},
+      {"drawn_foot_stationary_cm", defaults.drawnFootStationaryCm},
+      {"velocity_weight", defaults.weights.velocity},
+      {"free_torso_for_arm_lines", defaults.freeTorsoForArmLines},
+      {"free_torso_for_torso_lines", defaults.freeTorsoForTorsoLines},
+      {"source_low_pass_hz", defaults.sourceLowPassHz},
+      {"torso_posture_scale", defaults.weights.torsoPostureScale},
+      {"posture_fused_chains", defaults.posture.fusedChains},
+      {"posture_function_tolerance", defaults.posture.functionTolerance},
+      {"end_plant_gap_cm", defaults.endPlantGapCm},
+      {"posture_foot_height", defaults.posture.footHeight},
+      {"foot_stillness_rule", defaults.drawnFootStillness == FootStillnessRule::ConstantCm ? "constant" : "noise"},
+      {"foot_noise_factor", defaults.drawnFootNoiseFactor},
+      {"foot_floor_cm", defaults.drawnFootFloorCm},
+      {"line_noise_px", lineNoisePx},
+      {"line_noise_seed", lineNoiseSeed},
+      {"posture_adaptive_limit_max_deg", defaults.posture.adaptiveLimitMaxDegrees},
+      {"cases", nlohmann::json::array()}};
   std::vector<double> allTimes, allCpu, extraTimes, extraCpu, allMin, extraMin;
   std::vector<Case> allCases = cases;
   if (extraCases) allCases.insert(allCases.end(), extra.begin(), extra.end());
@@ -219,7 +251,8 @@ int main(int argc, char** argv) {
       RefineOptions eo = opt;
       eo.plantFeet = false;
       auto ends = refineSegment(segA, *roles, endsOnly, cam, eo);
-      if (ends) cj["ends_and_blend_only_jitter_vs_source"] = ends->metrics.jitter / std::max(ends->metrics.sourceJitter, 1e-12);
+      if (ends)
+        cj["ends_and_blend_only_jitter_vs_source"] = ends->metrics.jitter / std::max(ends->metrics.sourceJitter, 1e-12);
     }
     // The clip the sketch was drawn from: a line copied from a livelier
     // motion carries its higher jitter to whatever follows it.
@@ -254,24 +287,33 @@ int main(int argc, char** argv) {
     cj["jitter_ratio_baseline_over_continuity_frames"] = ratio(paper->metrics.jitter, frames->metrics.jitter);
     cj["jitter_ratio_continuity_frames_over_source"] = ratio(frames->metrics.jitter, sm.sourceJitter);
     // One line per case for reports: ms, trajectory px, end px, jitter ratios.
-    cj["summary"] = {
-        {"continuity", {{"ms", median(tSpline)}, {"cpu_ms", median(cpuSpline)}, {"trajectory_px", sm.trajectoryErrorPx},
-                        {"end_px", std::max(sm.initialErrorPx, sm.closingErrorPx)},
-                        {"jitter_vs_source", ratio(sm.jitter, sm.sourceJitter)},
-                        {"baseline_jitter_over_this", ratio(paper->metrics.jitter, sm.jitter)},
-                        {"foot_skate_cm", sm.footSkateCm}, {"kept_plant_skate_cm", sm.keptPlantSkateCm},
-                        {"source_kept_plant_skate_cm", sm.sourceKeptPlantSkateCm}}},
-        {"continuity_frames", {{"ms", median(tFrames)}, {"cpu_ms", median(cpuFrames)}, {"trajectory_px", frames->metrics.trajectoryErrorPx},
-                               {"end_px", std::max(frames->metrics.initialErrorPx, frames->metrics.closingErrorPx)},
-                               {"jitter_vs_source", ratio(frames->metrics.jitter, sm.sourceJitter)},
-                               {"baseline_jitter_over_this", ratio(paper->metrics.jitter, frames->metrics.jitter)},
-                               {"foot_skate_cm", frames->metrics.footSkateCm},
-                               {"kept_plant_skate_cm", frames->metrics.keptPlantSkateCm}}},
-        {"paper_perframe", {{"ms", median(tPaper)}, {"cpu_ms", median(cpuPaper)}, {"trajectory_px", paper->metrics.trajectoryErrorPx},
-                            {"end_px", std::max(paper->metrics.initialErrorPx, paper->metrics.closingErrorPx)},
-                            {"jitter_vs_source", ratio(paper->metrics.jitter, sm.sourceJitter)},
-                            {"foot_skate_cm", paper->metrics.footSkateCm},
-                            {"kept_plant_skate_cm", paper->metrics.keptPlantSkateCm}}}};
+    cj["summary"] = {{"continuity",
+                      {{"ms", median(tSpline)},
+                       {"cpu_ms", median(cpuSpline)},
+                       {"trajectory_px", sm.trajectoryErrorPx},
+                       {"end_px", std::max(sm.initialErrorPx, sm.closingErrorPx)},
+                       {"jitter_vs_source", ratio(sm.jitter, sm.sourceJitter)},
+                       {"baseline_jitter_over_this", ratio(paper->metrics.jitter, sm.jitter)},
+                       {"foot_skate_cm", sm.footSkateCm},
+                       {"kept_plant_skate_cm", sm.keptPlantSkateCm},
+                       {"source_kept_plant_skate_cm", sm.sourceKeptPlantSkateCm}}},
+                     {"continuity_frames",
+                      {{"ms", median(tFrames)},
+                       {"cpu_ms", median(cpuFrames)},
+                       {"trajectory_px", frames->metrics.trajectoryErrorPx},
+                       {"end_px", std::max(frames->metrics.initialErrorPx, frames->metrics.closingErrorPx)},
+                       {"jitter_vs_source", ratio(frames->metrics.jitter, sm.sourceJitter)},
+                       {"baseline_jitter_over_this", ratio(paper->metrics.jitter, frames->metrics.jitter)},
+                       {"foot_skate_cm", frames->metrics.footSkateCm},
+                       {"kept_plant_skate_cm", frames->metrics.keptPlantSkateCm}}},
+                     {"paper_perframe",
+                      {{"ms", median(tPaper)},
+                       {"cpu_ms", median(cpuPaper)},
+                       {"trajectory_px", paper->metrics.trajectoryErrorPx},
+                       {"end_px", std::max(paper->metrics.initialErrorPx, paper->metrics.closingErrorPx)},
+                       {"jitter_vs_source", ratio(paper->metrics.jitter, sm.sourceJitter)},
+                       {"foot_skate_cm", paper->metrics.footSkateCm},
+                       {"kept_plant_skate_cm", paper->metrics.keptPlantSkateCm}}}};
     // Trajectory error of the default per line (which line limits a case).
     for (const Trajectory& t : doc.trajectories) {
       SketchDocument one = doc;

@@ -15,9 +15,9 @@
 // --lines moving puts the two lines on the limb ends that travel farthest instead of two at random, --lines any on
 // two distinct canonical joints at random (any of the 18: root, head, elbows, knees, toes too);
 // --min-duration S retrieval's shortest segment; --duration-prior W, --duration-prior-seconds S, --speed-weight W,
-// --speed-floor F retrieval's over-short segment costs (RetrievalOptions); --joint-jitter 1 adds, per case, the four joints whose
-// jitter the edit raised most, [name, result, source, baseline]; --redraw 1 adds, per case, an overdraw of the
-// middle of the first line (a bump of 4% of the figure's height between its arc fractions 0.35 and 0.65,
+// --speed-floor F retrieval's over-short segment costs (RetrievalOptions); --joint-jitter 1 adds, per case, the four
+// joints whose jitter the edit raised most, [name, result, source, baseline]; --redraw 1 adds, per case, an overdraw of
+// the middle of the first line (a bump of 4% of the figure's height between its arc fractions 0.35 and 0.65,
 // refine/redraw.h) and how much of the motion it changed inside and outside the frames timed on that part, with
 // --keep-timing 0 (re-time the whole line), --keep-motion 0 (re-refine every frame), --fade F,
 // --fade-tolerance PX (EditOptions))
@@ -204,7 +204,8 @@ int main(int argc, char** argv) {
     else if (!std::strcmp(argv[i], "--dump-dir")) dumpDir = argv[++i];
     else if (!std::strcmp(argv[i], "--min-duration")) minDuration = std::atof(argv[++i]);
     else if (!std::strcmp(argv[i], "--duration-prior")) retrievalKnobs.durationPriorWeight = std::atof(argv[++i]);
-    else if (!std::strcmp(argv[i], "--duration-prior-seconds")) retrievalKnobs.durationPriorSeconds = std::atof(argv[++i]);
+    else if (!std::strcmp(argv[i], "--duration-prior-seconds"))
+      retrievalKnobs.durationPriorSeconds = std::atof(argv[++i]);
     else if (!std::strcmp(argv[i], "--speed-weight")) retrievalKnobs.speedWeight = std::atof(argv[++i]);
     else if (!std::strcmp(argv[i], "--speed-floor")) retrievalKnobs.speedFloor = std::atof(argv[++i]);
     else if (!std::strcmp(argv[i], "--joint-jitter")) jointBreakdown = std::atoi(argv[++i]) != 0;
@@ -248,16 +249,26 @@ int main(int argc, char** argv) {
   const SketchJoint ends[] = {SketchJoint::l_wrist, SketchJoint::r_wrist, SketchJoint::l_ankle, SketchJoint::r_ankle};
 
   std::mt19937 rng(seed);
-  nlohmann::json out = {{"benchmark", "refine_heldout"}, {"seed", seed}, {"figure_height_px", 1000},
-                        {"foot_stillness_rule", def.drawnFootStillness == FootStillnessRule::ConstantCm ? "constant" : "noise"},
-                        {"foot_stationary_cm", def.drawnFootStationaryCm}, {"foot_noise_factor", def.drawnFootNoiseFactor},
-                        {"foot_floor_cm", def.drawnFootFloorCm}, {"duration_prior", retrievalKnobs.durationPriorWeight},
-                        {"duration_prior_seconds", retrievalKnobs.durationPriorSeconds}, {"speed_weight", retrievalKnobs.speedWeight},
-                        {"speed_floor", retrievalKnobs.speedFloor}, {"line_noise_px", lineNoisePx}, {"line_noise_seed", lineNoiseSeed},
-                        {"source_low_pass_hz", def.sourceLowPassHz},
-                        {"free_torso_for_torso_lines", def.freeTorsoForTorsoLines},
-                        {"lines", anyLines ? "any" : movingLines ? "moving" : "limb ends"},
-                        {"cases", nlohmann::json::array()}};
+  nlohmann::json out = {
+      {"benchmark", "refine_heldout"},
+      {"seed", seed},
+      {"figure_height_px", 1000},
+      {"foot_stillness_rule", def.drawnFootStillness == FootStillnessRule::ConstantCm ? "constant" : "noise"},
+      {"foot_stationary_cm", def.drawnFootStationaryCm},
+      {"foot_noise_factor", def.drawnFootNoiseFactor},
+      {"foot_floor_cm", def.drawnFootFloorCm},
+      {"duration_prior", retrievalKnobs.durationPriorWeight},
+      {"duration_prior_seconds", retrievalKnobs.durationPriorSeconds},
+      {"speed_weight", retrievalKnobs.speedWeight},
+      {"speed_floor", retrievalKnobs.speedFloor},
+      {"line_noise_px", lineNoisePx},
+      {"line_noise_seed", lineNoiseSeed},
+      {"source_low_pass_hz", def.sourceLowPassHz},
+      {"free_torso_for_torso_lines", def.freeTorsoForTorsoLines},
+      {"lines", anyLines      ? "any"
+                : movingLines ? "moving"
+                              : "limb ends"},
+      {"cases", nlohmann::json::array()}};
   struct Tally {
     int n = 0, end = 0, traj = 0, jitterSource = 0, jitterBaseline = 0, all = 0;
     std::vector<double> ms, trajPx, endPx, jitterRatio;
@@ -276,7 +287,8 @@ int main(int argc, char** argv) {
     }
     double yaw = std::uniform_real_distribution<double>(0, 360)(rng);
     double elev = std::uniform_real_distribution<double>(0, 15)(rng);
-    int l0 = std::uniform_int_distribution<int>(0, 3)(rng), l1 = (l0 + std::uniform_int_distribution<int>(1, 3)(rng)) % 4;
+    int l0 = std::uniform_int_distribution<int>(0, 3)(rng),
+        l1 = (l0 + std::uniform_int_distribution<int>(1, 3)(rng)) % 4;
     std::vector<SketchJoint> lines = {ends[l0], ends[l1]};
     SketchCamera drawCam = cameraForClip(segB, 0, yaw, elev, 1000.0);
     if (anyLines) {
@@ -321,7 +333,8 @@ int main(int argc, char** argv) {
     if (!dumpDir.empty()) {
       char name[64];
       std::snprintf(name, sizeof name, "/case_%02d.msketch.json", q);
-      if (auto e = saveSketch(doc, dumpDir + name)) std::fprintf(stderr, "bench_refine_heldout: %s\n", e->str().c_str());
+      if (auto e = saveSketch(doc, dumpDir + name))
+        std::fprintf(stderr, "bench_refine_heldout: %s\n", e->str().c_str());
     }
     // A library without B (retrieval's candidate pruning would otherwise
     // spend its places on B's frames).
@@ -364,13 +377,18 @@ int main(int argc, char** argv) {
     const RefineMetrics unedited = measureRefinement(segA, segA, *roles, doc, chosen->camera, def);
     cj["unedited"] = {{"end_px", std::max(unedited.initialErrorPx, unedited.closingErrorPx)},
                       {"trajectory_px", unedited.trajectoryErrorPx}};
-    cj["continuity"] = {{"ms", r->timing.totalMs}, {"end_px", endPx}, {"trajectory_px", m.trajectoryErrorPx},
+    cj["continuity"] = {{"ms", r->timing.totalMs},
+                        {"end_px", endPx},
+                        {"trajectory_px", m.trajectoryErrorPx},
                         {"trajectory_arc_fraction_px", m.trajectoryArcFractionErrorPx},
                         {"trajectory_nearest_px", m.trajectoryNearestErrorPx},
-                        {"jitter_vs_source", jitterRatio}, {"baseline_jitter_over_this", baselineRatio},
-                        {"foot_skate_cm", m.footSkateCm}, {"source_foot_skate_cm", m.sourceFootSkateCm},
+                        {"jitter_vs_source", jitterRatio},
+                        {"baseline_jitter_over_this", baselineRatio},
+                        {"foot_skate_cm", m.footSkateCm},
+                        {"source_foot_skate_cm", m.sourceFootSkateCm},
                         {"max_bone_length_change_cm", m.maxBoneLengthChange},
-                        {"kept_plant_skate_cm", m.keptPlantSkateCm}, {"source_kept_plant_skate_cm", m.sourceKeptPlantSkateCm},
+                        {"kept_plant_skate_cm", m.keptPlantSkateCm},
+                        {"source_kept_plant_skate_cm", m.sourceKeptPlantSkateCm},
                         {"posture_ms", r->timing.postureMs}};
     // Diagnostics of the pair: the drawn clip's own jitter over the refined
     // source's (what following the drawing faithfully would bring), and per
@@ -391,7 +409,8 @@ int main(int argc, char** argv) {
       if (auto b = refineSegment(segA, *roles, ends, chosen->camera, blendOnly))
         cj["ends_and_blend_jitter_vs_source"] = b->metrics.jitter / std::max(m.sourceJitter, 1e-12);
       // The four joints whose jitter the edit raised most: result, source, baseline.
-      const std::vector<double> jr = ms::jointJitter(r->clip), js = ms::jointJitter(segA), jp = ms::jointJitter(p->clip);
+      const std::vector<double> jr = ms::jointJitter(r->clip), js = ms::jointJitter(segA),
+                                jp = ms::jointJitter(p->clip);
       std::vector<int> order(jr.size());
       for (size_t j = 0; j < order.size(); ++j) order[j] = int(j);
       std::sort(order.begin(), order.end(), [&](int x, int y) { return jr[x] - js[x] > jr[y] - js[y]; });

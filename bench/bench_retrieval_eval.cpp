@@ -43,7 +43,9 @@ bool hit(const RetrievalResult& r, const std::string& clip, int s, int e) {
   return 2 * ov >= e - s + 1;
 }
 
-double angleDeg(Vec3 a, Vec3 b) { return std::acos(std::clamp(dot(normalized(a), normalized(b)), -1.0, 1.0)) * 180 / std::numbers::pi; }
+double angleDeg(Vec3 a, Vec3 b) {
+  return std::acos(std::clamp(dot(normalized(a), normalized(b)), -1.0, 1.0)) * 180 / std::numbers::pi;
+}
 
 }  // namespace
 
@@ -60,7 +62,8 @@ int main(int argc, char** argv) {
     if (a == "--data" && i + 1 < argc) data = argv[++i];
     else if (a == "--queries" && i + 1 < argc) queries = std::atoi(argv[++i]);
     else if (a == "--seed" && i + 1 < argc) seed = unsigned(std::atoi(argv[++i]));
-    else if (a == "--pivot" && i + 1 < argc) pivot = std::string(argv[++i]) == "root" ? PelvisPivot::root : PelvisPivot::spine;
+    else if (a == "--pivot" && i + 1 < argc)
+      pivot = std::string(argv[++i]) == "root" ? PelvisPivot::root : PelvisPivot::spine;
     else if (a == "--weights" && i + 1 < argc) {
       PostureWeights w;
       std::sscanf(argv[++i], "%lf,%lf,%lf", &w.boneAngle, &w.lengthRatio, &w.position);
@@ -111,7 +114,9 @@ int main(int argc, char** argv) {
       levels.clear();
       for (char c : std::string(argv[++i])) if (c >= '0' && c <= '3') levels.push_back(c - '0');
     } else {
-      std::fprintf(stderr, "usage: bench_retrieval_eval [--data DIR] [--queries N] [--seed S] [--pivot spine|root] [--levels 0123]\n");
+      std::fprintf(
+          stderr,
+          "usage: bench_retrieval_eval [--data DIR] [--queries N] [--seed S] [--pivot spine|root] [--levels 0123]\n");
       return 2;
     }
   }
@@ -130,8 +135,10 @@ int main(int argc, char** argv) {
   out["data"] = {{"clips", clips.size()}, {"frames", retriever.store().frames}, {"dir", data}};
   out["pelvis_pivot"] = pelvisPivotName(pivot);
   out["queries_per_level"] = queries;
-  out["over_short"] = {{"duration_prior", base.durationPriorWeight}, {"duration_prior_seconds", base.durationPriorSeconds},
-                       {"speed_weight", base.speedWeight}, {"speed_floor", base.speedFloor}};
+  out["over_short"] = {{"duration_prior", base.durationPriorWeight},
+                       {"duration_prior_seconds", base.durationPriorSeconds},
+                       {"speed_weight", base.speedWeight},
+                       {"speed_floor", base.speedFloor}};
   std::mt19937 rng(seed);
   for (int li : levels) {
     const Level& L = kLevels[li];
@@ -162,7 +169,8 @@ int main(int argc, char** argv) {
           continue;
         }
         Tally& t = tally[m];
-        t.n++, t.ms += st.totalMs, t.pms += st.postureMs, t.sms += st.segmentMs, t.tms += st.trajectoryMs, t.rms += st.rerankMs;
+        t.n++, t.ms += st.totalMs, t.pms += st.postureMs, t.sms += st.segmentMs, t.tms += st.trajectoryMs,
+            t.rms += st.rerankMs;
         if (res->empty()) t.empty++;
         for (size_t k = 0; k < res->size(); ++k)
           if (hit((*res)[k], clip.name, start, end)) {
@@ -174,9 +182,9 @@ int main(int argc, char** argv) {
           std::fprintf(stderr, "\nmiss: %s %d-%d yaw %.0f elev %.0f\n", clip.name.c_str(), start, end, yaw, elev);
           for (size_t k = 0; k < res->size() && k < 5; ++k) {
             const auto& r = (*res)[k];
-            std::fprintf(stderr, "  %zu %s %d-%d score %.2f di %.2f dc %.2f sim %.2f%s\n", k, r.clip.c_str(), r.startFrame,
-                         r.endFrame, r.score, r.initialDistance, r.closingDistance, r.trajectorySimilarity,
-                         hit(r, clip.name, start, end) ? "  <== true" : "");
+            std::fprintf(stderr, "  %zu %s %d-%d score %.2f di %.2f dc %.2f sim %.2f%s\n", k, r.clip.c_str(),
+                         r.startFrame, r.endFrame, r.score, r.initialDistance, r.closingDistance,
+                         r.trajectorySimilarity, hit(r, clip.name, start, end) ? "  <== true" : "");
           }
         }
         if (m == 1) {
@@ -202,7 +210,11 @@ int main(int argc, char** argv) {
                                           {"hit_at_5", t.n ? double(t.h5) / t.n : 0},
                                           {"no_result", t.empty},
                                           {"queries", t.n},
-                                          {"mean_ms", t.n ? t.ms / t.n : 0}, {"mean_posture_ms", t.n ? t.pms / t.n : 0}, {"mean_segment_ms", t.n ? t.sms / t.n : 0}, {"mean_trajectory_ms", t.n ? t.tms / t.n : 0}, {"mean_rerank_ms", t.n ? t.rms / t.n : 0}};
+                                          {"mean_ms", t.n ? t.ms / t.n : 0},
+                                          {"mean_posture_ms", t.n ? t.pms / t.n : 0},
+                                          {"mean_segment_ms", t.n ? t.sms / t.n : 0},
+                                          {"mean_trajectory_ms", t.n ? t.tms / t.n : 0},
+                                          {"mean_rerank_ms", t.n ? t.rms / t.n : 0}};
     }
     out["levels"][L.name] = lj;
   }

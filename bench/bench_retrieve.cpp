@@ -79,8 +79,8 @@ struct MethodRun {
   int hit5 = 0;
 };
 
-MethodRun runQueries(const SketchRetriever& r, const std::vector<Query>& qs, RetrievalMethod m, int threads, size_t limit,
-                     bool mirrored = true) {
+MethodRun runQueries(const SketchRetriever& r, const std::vector<Query>& qs, RetrievalMethod m, int threads,
+                     size_t limit, bool mirrored = true) {
   MethodRun out;
   for (size_t i = 0; i < qs.size() && i < limit; ++i) {
     RetrievalOptions o;
@@ -91,8 +91,9 @@ MethodRun runQueries(const SketchRetriever& r, const std::vector<Query>& qs, Ret
     out.totalMs.push_back(st.totalMs), out.postureMs.push_back(st.postureMs), out.segmentMs.push_back(st.segmentMs),
         out.trajectoryMs.push_back(st.trajectoryMs);
     for (const auto& x : *res)
-      if (x.clip == qs[i].clip && !x.mirrored && 2 * (std::min(x.endFrame, qs[i].end) - std::max(x.startFrame, qs[i].start) + 1) >=
-                                      qs[i].end - qs[i].start + 1) {
+      if (x.clip == qs[i].clip && !x.mirrored &&
+          2 * (std::min(x.endFrame, qs[i].end) - std::max(x.startFrame, qs[i].start) + 1) >=
+              qs[i].end - qs[i].start + 1) {
         ++out.hit5;
         break;
       }
@@ -124,7 +125,9 @@ int main(int argc, char** argv) {
     else if (a == "--paper-big-queries" && i + 1 < argc) paperBig = std::atoi(argv[++i]);
     else if (a == "--threads" && i + 1 < argc) threads = std::atoi(argv[++i]);
     else {
-      std::fprintf(stderr, "usage: bench_retrieve [--data DIR] [--queries N] [--big-frames N] [--paper-big-queries N] [--threads T]\n");
+      std::fprintf(
+          stderr,
+          "usage: bench_retrieve [--data DIR] [--queries N] [--big-frames N] [--paper-big-queries N] [--threads T]\n");
       return 2;
     }
   }
@@ -192,8 +195,10 @@ int main(int argc, char** argv) {
                           {"mirrored_at_build_build_ms", buildDoubled},
                           {"paper", summary(p)},
                           {"paper_over_default", median(p.totalMs) / std::max(1e-9, median(d.totalMs))}};
-  std::fprintf(stderr, "31,914 frames: default %.1f ms (without mirrored %.1f, mirrored at build %.1f), paper %.1f ms (median)\n",
-               median(d.totalMs), median(dn.totalMs), median(db.totalMs), median(p.totalMs));
+  std::fprintf(
+      stderr,
+      "31,914 frames: default %.1f ms (without mirrored %.1f, mirrored at build %.1f), paper %.1f ms (median)\n",
+      median(d.totalMs), median(dn.totalMs), median(db.totalMs), median(p.totalMs));
 
   // A million frames: the clips and their mirrors, time-warped (resampled by
   // a factor, then played at 30 fps again) until the count is reached.

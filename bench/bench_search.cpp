@@ -23,7 +23,9 @@ using namespace ms;
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
 
-static double msSince(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
+static double msSince(Clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+}
 
 // CPU time of this thread, ms (the machine is shared: wall time includes waiting).
 static double cpuMs() {
@@ -176,7 +178,8 @@ int main(int argc, char** argv) {
       HistogramSearchOptions o;
       o.division = div;
       o.method = method;
-      configs.push_back({std::string(method == HistogramMethod::paper ? "paper" : "default") + "_" + std::to_string(div), o});
+      configs.push_back(
+          {std::string(method == HistogramMethod::paper ? "paper" : "default") + "_" + std::to_string(div), o});
     }
   std::vector<HistogramIndex> indexes;
   for (auto& [n, o] : configs) indexes.emplace_back(o);

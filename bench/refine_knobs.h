@@ -66,7 +66,8 @@ inline bool parseRefineKnob(char** argv, int& i, RefineOptions& o) {
   else if (is("--foot-intent")) o.drawnFeetOverridePlants = integer() != 0;
   else if (is("--end-plant-gap")) o.endPlantGapCm = real();
   else if (is("--foot-rule"))
-    o.drawnFootStillness = !std::strcmp(argv[++i], "constant") ? FootStillnessRule::ConstantCm : FootStillnessRule::LineNoise;
+    o.drawnFootStillness =
+        !std::strcmp(argv[++i], "constant") ? FootStillnessRule::ConstantCm : FootStillnessRule::LineNoise;
   else if (is("--foot-stationary")) o.drawnFootStationaryCm = real();
   else if (is("--foot-floor")) o.drawnFootFloorCm = real();
   else if (is("--foot-noise-factor")) o.drawnFootNoiseFactor = real();

@@ -35,7 +35,8 @@ BandCase randomBand(int blocks, int blockSize, int bandwidth, unsigned seed) {
   for (int i = 0; i < blocks; ++i)
     for (int d = 0; d <= bandwidth && d <= i; ++d) {
       Eigen::MatrixXd m = Eigen::MatrixXd::NullaryExpr(blockSize, blockSize, [&] { return u(rng); });
-      if (d == 0) m = (m + m.transpose()).eval() * 0.5 + Eigen::MatrixXd::Identity(blockSize, blockSize) * (2.0 * bandwidth + 2);
+      if (d == 0)
+        m = (m + m.transpose()).eval() * 0.5 + Eigen::MatrixXd::Identity(blockSize, blockSize) * (2.0 * bandwidth + 2);
       c.dense.block(i * blockSize, (i - d) * blockSize, blockSize, blockSize) = m;
       c.dense.block((i - d) * blockSize, i * blockSize, blockSize, blockSize) = m.transpose();
       Eigen::Map<Eigen::MatrixXd> block(&c.band[(size_t(i) * W + d) * B], blockSize, blockSize);
@@ -97,9 +98,10 @@ TEST(BandKernels, FactorAndSolveLikeADenseLlt) {
       const Eigen::MatrixXd before = S;
       kernels->subtractGram(Y.data(), N, 5, S.data());
       const Eigen::MatrixXd want = before - Y.transpose() * Y;
-      EXPECT_LT((Eigen::MatrixXd(S.triangularView<Eigen::Lower>()) - Eigen::MatrixXd(want.triangularView<Eigen::Lower>()))
-                    .norm(),
-                1e-10 * want.norm());
+      EXPECT_LT(
+          (Eigen::MatrixXd(S.triangularView<Eigen::Lower>()) - Eigen::MatrixXd(want.triangularView<Eigen::Lower>()))
+              .norm(),
+          1e-10 * want.norm());
       EXPECT_EQ(Eigen::MatrixXd(S.triangularView<Eigen::StrictlyUpper>()),
                 Eigen::MatrixXd(before.triangularView<Eigen::StrictlyUpper>()));
     }
@@ -125,6 +127,7 @@ TEST(BandKernels, TheChosenBuildIsTheFastestThisProcessorRuns) {
   ASSERT_TRUE(avx2->factor(b.band.data(), b.shape));
   double worst = 0, scale = 0;
   for (size_t k = 0; k < a.band.size(); ++k)
-    if (a.band[k] < 1e299) worst = std::max(worst, std::abs(a.band[k] - b.band[k])), scale = std::max(scale, std::abs(a.band[k]));
+    if (a.band[k] < 1e299)
+      worst = std::max(worst, std::abs(a.band[k] - b.band[k])), scale = std::max(scale, std::abs(a.band[k]));
   EXPECT_LT(worst, 1e-12 * scale);
 }

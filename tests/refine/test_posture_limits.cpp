@@ -131,7 +131,8 @@ void expectClosingReached(const EndCase& c, double fixedBoxAtLeastPx) {
   // Elbows and knees neither fold onto themselves nor bend backwards.
   for (const auto& l : kLimbs) {
     EXPECT_LT(bendDegrees(adapted, last, c.roles, l[0], l[1], l[2]), 150) << sketchJointName(l[1]);
-    EXPECT_TRUE(bendsTheSameWay(c.source, adapted, last, c.roles, l[0], l[1], l[2])) << sketchJointName(l[1]) << " bends backwards";
+    EXPECT_TRUE(bendsTheSameWay(c.source, adapted, last, c.roles, l[0], l[1], l[2]))
+        << sketchJointName(l[1]) << " bends backwards";
   }
 }
 

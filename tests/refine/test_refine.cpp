@@ -476,8 +476,8 @@ TEST(Refine, AnEditFadesWhereTheTwoMotionsReachTheLineAlike) {
   // and a new refinement reach the wrist's line through different postures
   // (back and arm 30-70 degrees apart): faded joint by joint beside the
   // re-timed frames, the wrist leaves its line by tens of pixels.
-  Case c = makeCase("dataset-1_dash_active_001", "dataset-1_dash_happy_001", {SketchJoint::r_wrist, SketchJoint::l_ankle},
-                    30);
+  Case c = makeCase("dataset-1_dash_active_001", "dataset-1_dash_happy_001",
+                    {SketchJoint::r_wrist, SketchJoint::l_ankle}, 30);
   auto moved = startEditSession(c.source, c.roles, c.sketch, c.camera);
   auto beside = startEditSession(c.source, c.roles, c.sketch, c.camera);
   ASSERT_TRUE(moved.ok() && beside.ok());
@@ -485,8 +485,8 @@ TEST(Refine, AnEditFadesWhereTheTwoMotionsReachTheLineAlike) {
   double worstMoved = 0, worstBeside = 0, linesMoved = 0, linesBeside = 0;  // the largest over the edits
   for (int k = 0; k < 8; ++k) {
     for (EditSession* s : {&*moved, &*beside}) {
-      const std::vector<InkPoint> stroke = test::bumpStroke(s->current.sketch.trajectories[k % 2].points,
-                                                            0.2 + 0.07 * (k % 3), 0.5 + 0.1 * (k % 2), k % 2 ? -25 : 25);
+      const std::vector<InkPoint> stroke = test::bumpStroke(
+          s->current.sketch.trajectories[k % 2].points, 0.2 + 0.07 * (k % 3), 0.5 + 0.1 * (k % 2), k % 2 ? -25 : 25);
       ASSERT_FALSE(overdrawTrajectory(*s, k % 2, stroke).has_value());
       // On the fade's frames, the wrist as faded against between the two
       // motions' wrists (the shown one before, the new refinement).

@@ -19,13 +19,14 @@ TEST(SavedMotion, ARestoredEditGoesOnAsIfTheSketchHadStayedOpen) {
   auto session = startEditSession(c.source, c.roles, c.sketch, c.camera);
   ASSERT_TRUE(session.ok()) << session.error().str();
   // An overdraw of the wrist line's middle: an edit that keeps the motion elsewhere.
-  ASSERT_FALSE(overdrawTrajectory(*session, 0, ms::test::bumpStroke(session->current.sketch.trajectories[0].points, 0.3, 0.5, 25)));
+  ASSERT_FALSE(overdrawTrajectory(*session, 0,
+                                  ms::test::bumpStroke(session->current.sketch.trajectories[0].points, 0.3, 0.5, 25)));
   ASSERT_FALSE(session->current.result.editWeights.empty());
   const EditState& shown = session->current;
 
   // Saved into the sketch file and read back.
-  const SavedMotion saved = savedMotionOf("dataset-1_walk_normal_001", 20, 79, c.camera, session->options.sourceLowPassHz,
-                                          42, shown.result, nullptr, &c.source);
+  const SavedMotion saved = savedMotionOf("dataset-1_walk_normal_001", 20, 79, c.camera,
+                                          session->options.sourceLowPassHz, 42, shown.result, nullptr, &c.source);
   // Only the joints whose translation refinement moved carry positions.
   ASSERT_FALSE(saved.positionJoints.empty());
   EXPECT_LT(saved.positionJoints.size(), 3u) << saved.positionJoints[0];
@@ -51,12 +52,14 @@ TEST(SavedMotion, ARestoredEditGoesOnAsIfTheSketchHadStayedOpen) {
   EXPECT_EQ(restored->metrics.closingErrorPx, shown.result.metrics.closingErrorPx);
   EXPECT_EQ(restored->camera.scale, shown.result.camera.scale);
   ASSERT_EQ(restored->lineTimes.size(), shown.result.lineTimes.size());
-  for (size_t k = 0; k < restored->lineTimes.size(); ++k) EXPECT_EQ(restored->lineTimes[k].arc, shown.result.lineTimes[k].arc);
+  for (size_t k = 0; k < restored->lineTimes.size(); ++k)
+    EXPECT_EQ(restored->lineTimes[k].arc, shown.result.lineTimes[k].arc);
 
   // The next overdraw, from the restored state and from the one shown: the same motion.
   const EditState back{*opened, *restored};
   SketchDocument next = shown.sketch;
-  next.trajectories[0].points = overdrawLine(next.trajectories[0].points, ms::test::bumpStroke(next.trajectories[0].points, 0.6, 0.8, -20));
+  next.trajectories[0].points =
+      overdrawLine(next.trajectories[0].points, ms::test::bumpStroke(next.trajectories[0].points, 0.6, 0.8, -20));
   auto fromShown = refineEdit(c.source, c.roles, c.camera, session->options, &shown, next);
   auto fromBack = refineEdit(c.source, c.roles, c.camera, session->options, &back, next);
   ASSERT_TRUE(fromShown.ok() && fromBack.ok());

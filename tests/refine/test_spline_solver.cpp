@@ -173,7 +173,8 @@ TEST(SplineSolver, SameSolutionAsTheReferenceSolverOnRealClips) {
 TEST(SplineSolver, AdaptiveKnotsKeepTheSplineAndShortenSpansWhereTheDensityIsHigh) {
   const int n = 60;
   // Constant density: the uniform spline.
-  DisplacementSpline uniform = makeDisplacementSpline(n, 3), flat = makeDisplacementSpline(n, 3, std::vector<double>(n, 2.0));
+  DisplacementSpline uniform = makeDisplacementSpline(n, 3),
+                     flat = makeDisplacementSpline(n, 3, std::vector<double>(n, 2.0));
   ASSERT_EQ(uniform.controls, flat.controls);
   for (int f = 0; f < n; ++f) {
     EXPECT_EQ(uniform.firstControl[f], flat.firstControl[f]);

@@ -27,7 +27,8 @@ int clipIndex(const test::SharedLibrary& sh, const std::string& suffix) {
 
 // A clean sketch (no hand noise) of frames [start, end]: the two motion
 // lines of the joints that travel farthest, the figure centred, 2.5 px per cm.
-SketchDocument cleanSketch(const Clip& clip, const JointRoles& roles, int start, int end, double yaw, double elevation) {
+SketchDocument cleanSketch(const Clip& clip, const JointRoles& roles, int start, int end, double yaw,
+                           double elevation) {
   SketchNoise noise;
   noise.randomPlacement = false;
   noise.trajectories = 2;

@@ -49,7 +49,8 @@ TEST(PostureDistance, Properties) {
     EXPECT_GT(postureDistance(a, b, {}), 0);
     EXPECT_NEAR(postureDistance(a, b, {0, 0, 0}), 0, 1e-12);
     double full = postureDistance(a, b, {1, 1, 1});
-    double parts = postureDistance(a, b, {1, 0, 0}) + postureDistance(a, b, {0, 1, 0}) + postureDistance(a, b, {0, 0, 1});
+    double parts =
+        postureDistance(a, b, {1, 0, 0}) + postureDistance(a, b, {0, 1, 0}) + postureDistance(a, b, {0, 0, 1});
     EXPECT_NEAR(full, parts, 1e-9);
   }
 }

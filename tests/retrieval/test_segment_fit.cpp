@@ -111,7 +111,8 @@ TEST(SegmentFit, RecoversTheCameraOfAnExactDrawing) {
   EXPECT_NEAR(fit.camera.offset.y, truth.offset.y, 0.5);
   EXPECT_LT(angle(fit.camera.rotation * conjugate(truth.rotation)), 0.3 * d);
   for (int k = 0; k < 2; ++k)
-    for (int j = 0; j < kPostureJoints; ++j) EXPECT_LT(length(fit.camera.project(p.figure[k][j]) - s.figure[k][j]), 0.5);
+    for (int j = 0; j < kPostureJoints; ++j)
+      EXPECT_LT(length(fit.camera.project(p.figure[k][j]) - s.figure[k][j]), 0.5);
 }
 
 // Under drawing noise the fitted cost of the drawn segment is below that of
@@ -121,7 +122,8 @@ TEST(SegmentFit, PrefersTheDrawnSegmentUnderNoise) {
   const SegmentPoses right = poses(20);
   SegmentPoses shorter = right, otherLeg = right;
   for (Vec3& v : shorter.figure[1]) v = v - Vec3{30, 0, 0};
-  for (size_t f = 0; f < shorter.paths[0].size(); ++f) shorter.paths[0][f] = shorter.paths[0][f] - Vec3{30.0 * f / 40, 0, 0};
+  for (size_t f = 0; f < shorter.paths[0].size(); ++f)
+    shorter.paths[0][f] = shorter.paths[0][f] - Vec3{30.0 * f / 40, 0, 0};
   otherLeg.figure[1] = figure({60, 90, 0}, 30, 20);
   std::mt19937 rng(5);
   std::normal_distribution<double> n(0, 6);

@@ -80,9 +80,15 @@ TEST(SketchCli, RetrieveGoodAndBadSketches) {
     const char* field;
   };
   std::vector<Bad> bad = {
-      {"missing", [](SketchDocument& d) { d.closing.joints[int(SketchJoint::l_ankle)].reset(); }, "closing.joints.l_ankle"},
-      {"far", [](SketchDocument& d) { d.initial.set(SketchJoint::head, {50000, 20}); }, "initial.joints.head"},
-      {"zero", [](SketchDocument& d) { d.tpose.set(SketchJoint::l_knee, d.tpose.at(SketchJoint::l_hip)); }, "tpose.joints.l_knee"},
+      {"missing", [](SketchDocument& d) { d.closing.joints[int(SketchJoint::l_ankle)].reset(); },
+       "closing.joints.l_ankle"},
+      {"far",
+       [](SketchDocument& d) {
+         d.initial.set(SketchJoint::head, {50000, 20});
+       },
+       "initial.joints.head"},
+      {"zero", [](SketchDocument& d) { d.tpose.set(SketchJoint::l_knee, d.tpose.at(SketchJoint::l_hip)); },
+       "tpose.joints.l_knee"},
   };
   for (const Bad& b : bad) {
     SketchDocument d = *doc;

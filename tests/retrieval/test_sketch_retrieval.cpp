@@ -21,7 +21,8 @@ bool overlapsHalf(const RetrievalResult& r, const std::string& clip, int s, int 
   return 2 * ov >= e - s + 1;
 }
 
-SketchDocument cleanSketch(const test::SharedLibrary& sh, int clip, int start, int end, double yaw, std::uint32_t seed) {
+SketchDocument cleanSketch(const test::SharedLibrary& sh, int clip, int start, int end, double yaw,
+                           std::uint32_t seed) {
   SketchNoise noise;  // no noise
   auto doc = syntheticSketch(sh.clips[clip], sh.roles, start, end, yaw, 10, noise, seed);
   EXPECT_TRUE(doc.ok());
@@ -130,7 +131,8 @@ TEST(SketchRetrieval, FindsCleanSegments) {
       const RetrievalResult& r = def->front();
       auto p = framePositions(sh.clips[c], r.startFrame);
       double err = 0;
-      for (int j = 0; j < kPostureJoints; ++j) err += length(r.camera.project(p[sh.roles.joint[j]]) - d.initial.at(SketchJoint(j)));
+      for (int j = 0; j < kPostureJoints; ++j)
+        err += length(r.camera.project(p[sh.roles.joint[j]]) - d.initial.at(SketchJoint(j)));
       EXPECT_LT(err / kPostureJoints, 15.0) << "mean pixel error of the result camera";
       EXPECT_LE(r.score, (*def)[def->size() - 1].score);
     }

@@ -194,8 +194,9 @@ TEST(SavedMotion, AMalformedMotionIsAnErrorNamingItsField) {
             "motion.line_times[0].arc: expected 3 values (one per frame) or none");
   EXPECT_EQ(with("/line_times/1/from_last", 1), "motion.line_times[1].from_last: expected true or false");
   EXPECT_EQ(with("/mirrored", "yes"), "motion.mirrored: expected true or false");
-  EXPECT_EQ(with("/refined_for", nlohmann::json::object({{"format", "motionsketch.sketch"}, {"version", 99}})).substr(0, 26),
-            "motion.refined_for.version");
+  EXPECT_EQ(
+      with("/refined_for", nlohmann::json::object({{"format", "motionsketch.sketch"}, {"version", 99}})).substr(0, 26),
+      "motion.refined_for.version");
   // Counts claimed beyond what the file holds cost nothing: 5001 empty
   // frames of 100000 joints are an error at the first frame.
   {

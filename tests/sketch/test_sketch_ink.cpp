@@ -69,7 +69,8 @@ TEST(InkGeometry, WidthThinningDistanceAndHits) {
   auto thin = thinStroke(raw, 10);
   EXPECT_LT(thin.size(), raw.size() / 3);
   EXPECT_DOUBLE_EQ(thin.back().x, raw.back().x);
-  for (size_t i = 2; i + 1 < thin.size(); ++i) EXPECT_GE(std::hypot(thin[i].x - thin[i - 1].x, thin[i].y - thin[i - 1].y), 10);
+  for (size_t i = 2; i + 1 < thin.size(); ++i)
+    EXPECT_GE(std::hypot(thin[i].x - thin[i - 1].x, thin[i].y - thin[i - 1].y), 10);
   std::vector<InkPoint> sq = {{0, 0}, {10, 0}, {10, 10}};
   EXPECT_DOUBLE_EQ(strokeLength(sq), 20);
   EXPECT_NEAR(distanceToPolyline(sq, {5, 3}), 3, 1e-12);

@@ -79,6 +79,7 @@ TEST(JointSuggestion, FitsTheTPoseToADrawnPostureAndSnapsToStrokeEnds) {
     EXPECT_GE(snapped, 10);
     EXPECT_LT(err, errTemplate) << "snapping to stroke features must beat the fitted proportions alone";
     EXPECT_LT(err / kRequiredSketchJoints, 60.0);
-    std::printf("mean suggestion error %.1f px (fitted T-pose without snapping: %.1f px), %d snapped\n", err / 16, errTemplate / 16, snapped);
+    std::printf("mean suggestion error %.1f px (fitted T-pose without snapping: %.1f px), %d snapped\n", err / 16,
+                errTemplate / 16, snapped);
   }
 }

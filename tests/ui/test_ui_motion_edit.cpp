@@ -51,7 +51,8 @@ bool waitForRefinement(AppState& s, double seconds = 60) {
 
 std::vector<float> shownRange(const AppState& s) {
   int J = s.clips[s.previewClip].jointCount();
-  return {s.previewPositions.begin() + size_t(s.rangeStart) * J * 3, s.previewPositions.begin() + size_t(s.rangeEnd + 1) * J * 3};
+  return {s.previewPositions.begin() + size_t(s.rangeStart) * J * 3,
+          s.previewPositions.begin() + size_t(s.rangeEnd + 1) * J * 3};
 }
 // Opens a new library of the given shared clips (names without .bvh) in
 // `s`, in the test folder `name` (returned).
@@ -115,7 +116,8 @@ TEST(UiMotionEdit, StrokesOverALineOverdrawItFromItsStartRedrawItElseAreNew) {
   ASSERT_EQ(d.kind, TrajectoryStrokeEdit::redraw);
   EXPECT_EQ(d.points.size(), fresh.size());
   // Far from every line: a new line.
-  EXPECT_EQ(classifyTrajectoryStroke(doc, polyline({{800, 800}, {900, 700}}, 5), 20).kind, TrajectoryStrokeEdit::newLine);
+  EXPECT_EQ(classifyTrajectoryStroke(doc, polyline({{800, 800}, {900, 700}}, 5), 20).kind,
+            TrajectoryStrokeEdit::newLine);
   // Both ends at the same line point is no overdraw (and not from its start either).
   EXPECT_EQ(classifyTrajectoryStroke(doc, polyline({{300, 100}, {300, 300}, {301, 101}}, 5), 20).kind,
             TrajectoryStrokeEdit::newLine);

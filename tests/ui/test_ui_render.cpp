@@ -95,7 +95,8 @@ TEST(ViewCamera, TargetAtCentreUpIsUpAndNearerIsLarger) {
       EXPECT_NEAR(p.depth, c.distance, 1e-9);
       EXPECT_LT(c.project(c.target + Vec3{0, 10, 0}, 800, 600).y, 300);  // Y up is screen up
     }
-  ProjectedPoint behind = c.project(c.target + ms::rotate(conjugate(c.rotation()), Vec3{0, 0, 2 * c.distance}), 800, 600);
+  ProjectedPoint behind =
+      c.project(c.target + ms::rotate(conjugate(c.rotation()), Vec3{0, 0, 2 * c.distance}), 800, 600);
   EXPECT_FALSE(behind.visible);
   EXPECT_GT(c.pixelRadius(5, 100, 600), c.pixelRadius(5, 400, 600));
 }
@@ -148,7 +149,8 @@ TEST(RasterRenderer, DepthAndJointIdChannelsAndExrRoundTrip) {
   Imf::InputFile in(path.c_str());
   std::vector<std::string> names;
   for (auto it = in.header().channels().begin(); it != in.header().channels().end(); ++it) names.push_back(it.name());
-  for (const char* c : {"A", "B", "G", "R", "Z", "jointId"}) EXPECT_NE(std::find(names.begin(), names.end(), c), names.end()) << c;
+  for (const char* c : {"A", "B", "G", "R", "Z", "jointId"})
+    EXPECT_NE(std::find(names.begin(), names.end(), c), names.end()) << c;
   std::vector<float> ids(320 * 240);
   Imf::FrameBuffer fb;
   fb.insert("jointId", Imf::Slice(Imf::FLOAT, (char*)ids.data(), sizeof(float), sizeof(float) * 320));

@@ -123,8 +123,8 @@ TEST(SearchJob, AKeyPoseMatchDoesNotSupersedeAHistogramSearch) {
 TEST(SearchJob, ARealLibrarySearchRunsOnTheWorkerWithItsOwnConnection) {
   MS_REQUIRE_SHARED_DATA();
   AppState s;
-  ms::test::openSharedClipLibrary(s, "ui-search-job",
-                                  {"dataset-1_walk_normal_001", "dataset-1_walk_active_001", "dataset-1_bow_active_001"});
+  ms::test::openSharedClipLibrary(
+      s, "ui-search-job", {"dataset-1_walk_normal_001", "dataset-1_walk_active_001", "dataset-1_bow_active_001"});
   ASSERT_EQ(s.clips.size(), 3u);
   ms::app::wireHistogramSearch(s);
   int walk = -1;
@@ -205,8 +205,8 @@ TEST(SearchJob, ANewerQueryStopsTheOlderOneItDoesNotRunToItsEnd) {
 TEST(SearchJob, ARealIndexBuildStopsOnCancelUnlessANewerSearchNeedsItsIndex) {
   MS_REQUIRE_SHARED_DATA();
   AppState s;  // (no histograms stored yet: the index build computes them)
-  ms::test::openSharedClipLibrary(s, "ui-search-cancel",
-                                  {"dataset-1_walk_normal_001", "dataset-1_walk_active_001", "dataset-1_bow_active_001"});
+  ms::test::openSharedClipLibrary(
+      s, "ui-search-cancel", {"dataset-1_walk_normal_001", "dataset-1_walk_active_001", "dataset-1_bow_active_001"});
   ASSERT_EQ(s.clips.size(), 3u);
   ms::app::wireHistogramSearch(s);
   HistogramQuery q;
@@ -247,7 +247,8 @@ TEST(SearchJob, ARealIndexBuildStopsOnCancelUnlessANewerSearchNeedsItsIndex) {
 TEST(SearchJob, FindMotionReportsTheFramesOfItsPosturePass) {
   MS_REQUIRE_SHARED_DATA();
   AppState s;
-  ms::test::openSharedClipLibrary(s, "ui-retrieval-progress", {"dataset-1_walk_normal_001", "dataset-1_bow_active_001"});
+  ms::test::openSharedClipLibrary(s, "ui-retrieval-progress",
+                                  {"dataset-1_walk_normal_001", "dataset-1_bow_active_001"});
   ASSERT_EQ(s.clips.size(), 2u);
   ms::app::wireRetrieval(s);
   ASSERT_TRUE(openDocument(s, std::string(MS_UI_TEST_DATA) + "/wave.msketch.json"));
