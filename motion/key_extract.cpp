@@ -189,35 +189,117 @@ std::vector<int> shortestPath(Extractor& x, int n, double tol, int maxReach) {
   return keys;
 }
 
+// Greedy insertion and pruning; then, where its cost stays within budget, the shortest path.
+KeyExtraction automaticKeys(const Clip& clip, const FootRig* rig, const std::vector<std::uint8_t>& planted,
+                            const KeyExtractionOptions& o) {
+  KeyExtractionOptions chosen = o;
+  chosen.method = KeyExtractionMethod::greedyPrune;
+  KeyExtraction greedy = extractKeyPoses(clip, rig, planted, chosen);
+  const int n = clip.frameCount;
+  if (tangentReach(o.interpolation, true) != 0 || greedy.keys.size() < 2 || n < 3) return greedy;
+  // The search from each frame tries about (mean gap + kMisses) pairs of about half that length.
+  const double gap = double(n - 1) / double(greedy.keys.size() - 1) + kMisses;
+  const int reach = int(std::sqrt(4.0 * kShortestPathBudget / n));  // n reach^2 / 2 <= 2 x budget
+  if (gap > reach) return greedy;
+  chosen.method = KeyExtractionMethod::shortestPath;
+  chosen.maxReach = reach;
+  KeyExtraction path = extractKeyPoses(clip, rig, planted, chosen);
+  return path.keys.size() <= greedy.keys.size() ? path : greedy;
+}
+
+// The fewer keys of greedy-prune and bottom-up.
+KeyExtraction fewestKeys(const Clip& clip, const FootRig* rig, const std::vector<std::uint8_t>& planted,
+                         const KeyExtractionOptions& o) {
+  KeyExtractionOptions each = o;
+  each.method = KeyExtractionMethod::greedyPrune;
+  KeyExtraction top = extractKeyPoses(clip, rig, planted, each);
+  if (tangentReach(o.interpolation, true) != 0) return top;
+  each.method = KeyExtractionMethod::bottomUp;
+  KeyExtraction bottom = extractKeyPoses(clip, rig, planted, each);
+  return bottom.keys.size() < top.keys.size() ? bottom : top;
+}
+
+// The tangents the interpolation asks for and the source's world positions.
+void prepareExtractor(Extractor& x, const KeyExtractionOptions& o) {
+  const Clip& clip = x.clip;
+  const int n = clip.frameCount;
+  if (o.interpolation.tangents == KeyTangents::capturedSides || o.interpolation.tangents == KeyTangents::fitted) {
+    x.fitted = o.interpolation.tangents == KeyTangents::fitted;
+    x.fitRotOut.resize(x.J);
+    x.fitTraOut.resize(x.J);
+    x.fitRotIn.resize(x.J);
+    x.fitTraIn.resize(x.J);
+    clipSideTangents(clip, x.rotT, x.traT, x.rotIn, x.traIn);
+    if (x.rig && o.interpolation.limbPaths) x.limbT = clipLimbTangents(clip, *x.rig, o.tangentHalfWindow);
+  } else if (o.interpolation.tangents == KeyTangents::captured) {
+    clipTangents(clip, x.rotT, x.traT, o.tangentHalfWindow);
+    if (x.rig && o.interpolation.limbPaths) x.limbT = clipLimbTangents(clip, *x.rig, o.tangentHalfWindow);
+  }
+  x.source.resize(size_t(n) * x.J);
+  x.P.resize(x.J);
+  x.W.resize(x.J);
+  for (int f = 0; f < n; ++f)
+    poseWorldPositions(*clip.skeleton, &clip.translation(f, 0), &clip.rotation(f, 0), &x.source[size_t(f) * x.J]);
+}
+
+// Greedy insertion at the worst frame, from the two end keys. A new key k
+// changes the tangents of keys k-wide..k+wide, so segments k-1-wide..k+wide.
+// err: per frame, the error under the keys returned.
+std::vector<KeyRef> insertAtWorst(Extractor& x, int n, double maxError, int wide, std::vector<double>& err) {
+  std::vector<KeyRef> keys = {x.ref(0), x.ref(n - 1)};
+  err.assign(n, 0.0);
+  x.segmentsErrors(keys, 0, 0, err);
+  for (;;) {
+    const int worst = int(std::max_element(err.begin(), err.end()) - err.begin());
+    if (err[worst] <= maxError) break;
+    auto it = std::lower_bound(keys.begin(), keys.end(), worst, [](const KeyRef& k, int f) { return k.frame < f; });
+    if (it != keys.end() && it->frame == worst) break;  // a key already: cannot improve (not expected)
+    const int k = int(it - keys.begin());
+    keys.insert(keys.begin() + k, x.ref(worst));
+    x.segmentsErrors(keys, k - 1 - wide, k + wide, err);
+  }
+  return keys;
+}
+
+// Pruning: drop a key where the merged neighbourhood stays within tolerance.
+// Keys are tried from the one whose neighbourhood errs least. err follows keys.
+void pruneKeys(Extractor& x, int n, double maxError, int wide, std::vector<KeyRef>& keys, std::vector<double>& err) {
+  std::vector<double> trial = err;
+  // With pairwise segments (wide 0) a key's trial depends on its two neighbours only: not
+  // repeated while they stay.
+  std::vector<std::pair<int, int>> triedWith(size_t(n), {-1, -1});
+  bool removed = true;
+  while (removed) {
+    removed = false;
+    for (int k = 1; k + 1 < int(keys.size()); ++k) {
+      const std::pair<int, int> around{keys[k - 1].frame, keys[k + 1].frame};
+      if (wide == 0 && triedWith[size_t(keys[k].frame)] == around) continue;
+      triedWith[size_t(keys[k].frame)] = around;
+      std::vector<KeyRef> without = keys;
+      without.erase(without.begin() + k);
+      // Removing key k changes segments k-1-wide..k-1+wide of the shorter list.
+      const int s0 = std::max(0, k - 1 - wide), s1 = std::min(int(without.size()) - 2, k - 1 + wide);
+      const int f0 = without[s0].frame, f1 = without[s1 + 1].frame;
+      x.segmentsErrors(without, s0, s1, trial);
+      const bool ok = *std::max_element(trial.begin() + f0, trial.begin() + f1 + 1) <= maxError;
+      if (ok) {
+        std::copy(trial.begin() + f0, trial.begin() + f1 + 1, err.begin() + f0);
+        keys = std::move(without);
+        removed = true;
+        --k;
+      } else {
+        std::copy(err.begin() + f0, err.begin() + f1 + 1, trial.begin() + f0);
+      }
+    }
+  }
+}
+
 }  // namespace
 
 KeyExtraction extractKeyPoses(const Clip& clip, const FootRig* rig, const std::vector<std::uint8_t>& planted,
                               const KeyExtractionOptions& o) {
-  if (o.method == KeyExtractionMethod::automatic) {
-    // Greedy insertion and pruning; then, where its cost stays within budget, the shortest path.
-    KeyExtractionOptions chosen = o;
-    chosen.method = KeyExtractionMethod::greedyPrune;
-    KeyExtraction greedy = extractKeyPoses(clip, rig, planted, chosen);
-    const int n = clip.frameCount;
-    if (tangentReach(o.interpolation, true) != 0 || greedy.keys.size() < 2 || n < 3) return greedy;
-    // The search from each frame tries about (mean gap + kMisses) pairs of about half that length.
-    const double gap = double(n - 1) / double(greedy.keys.size() - 1) + kMisses;
-    const int reach = int(std::sqrt(4.0 * kShortestPathBudget / n));  // n reach^2 / 2 <= 2 x budget
-    if (gap > reach) return greedy;
-    chosen.method = KeyExtractionMethod::shortestPath;
-    chosen.maxReach = reach;
-    KeyExtraction path = extractKeyPoses(clip, rig, planted, chosen);
-    return path.keys.size() <= greedy.keys.size() ? path : greedy;
-  }
-  if (o.method == KeyExtractionMethod::fewest) {
-    KeyExtractionOptions each = o;
-    each.method = KeyExtractionMethod::greedyPrune;
-    KeyExtraction top = extractKeyPoses(clip, rig, planted, each);
-    if (tangentReach(o.interpolation, true) != 0) return top;
-    each.method = KeyExtractionMethod::bottomUp;
-    KeyExtraction bottom = extractKeyPoses(clip, rig, planted, each);
-    return bottom.keys.size() < top.keys.size() ? bottom : top;
-  }
+  if (o.method == KeyExtractionMethod::automatic) return automaticKeys(clip, rig, planted, o);
+  if (o.method == KeyExtractionMethod::fewest) return fewestKeys(clip, rig, planted, o);
   KeyExtraction out;
   const int n = clip.frameCount;
   if (n == 0) return out;
@@ -228,86 +310,22 @@ KeyExtraction extractKeyPoses(const Clip& clip, const FootRig* rig, const std::v
   Extractor x{
       clip, rig, planted, o.interpolation, clip.jointCount(), {}, {}, {}, {}, {}, {}, {}, {}, {}, {}, false, {}, {}, {},
       {},   -1,  {}};
-  if (o.interpolation.tangents == KeyTangents::capturedSides || o.interpolation.tangents == KeyTangents::fitted) {
-    x.fitted = o.interpolation.tangents == KeyTangents::fitted;
-    x.fitRotOut.resize(x.J);
-    x.fitTraOut.resize(x.J);
-    x.fitRotIn.resize(x.J);
-    x.fitTraIn.resize(x.J);
-    clipSideTangents(clip, x.rotT, x.traT, x.rotIn, x.traIn);
-    if (rig && o.interpolation.limbPaths) x.limbT = clipLimbTangents(clip, *rig, o.tangentHalfWindow);
-  } else if (o.interpolation.tangents == KeyTangents::captured) {
-    clipTangents(clip, x.rotT, x.traT, o.tangentHalfWindow);
-    if (rig && o.interpolation.limbPaths) x.limbT = clipLimbTangents(clip, *rig, o.tangentHalfWindow);
-  }
-  x.source.resize(size_t(n) * x.J);
-  x.P.resize(x.J);
-  x.W.resize(x.J);
-  for (int f = 0; f < n; ++f)
-    poseWorldPositions(*clip.skeleton, &clip.translation(f, 0), &clip.rotation(f, 0), &x.source[size_t(f) * x.J]);
+  prepareExtractor(x, o);
 
   const bool pairwise = (o.method == KeyExtractionMethod::bottomUp || o.method == KeyExtractionMethod::shortestPath);
+  std::vector<double> err(n, 0.0);
   if (pairwise && !x.rotT.empty()) {
     out.keys = o.method == KeyExtractionMethod::bottomUp
                    ? bottomUp(x, n, o.maxError)
                    : shortestPath(x, n, o.maxError, o.maxReach > 0 ? o.maxReach : n);
-    std::vector<double> err(n, 0.0);
     for (size_t i = 0; i + 1 < out.keys.size(); ++i)
       x.pairError(out.keys[i], out.keys[i + 1], std::numeric_limits<double>::infinity(), &err);
-    out.worstFrame = int(std::max_element(err.begin(), err.end()) - err.begin());
-    out.maxError = err[out.worstFrame];
-    return out;
+  } else {
+    const int wide = tangentReach(o.interpolation, !x.rotT.empty());
+    std::vector<KeyRef> keys = insertAtWorst(x, n, o.maxError, wide, err);
+    if (o.method == KeyExtractionMethod::greedyPrune && keys.size() > 2) pruneKeys(x, n, o.maxError, wide, keys, err);
+    for (const KeyRef& k : keys) out.keys.push_back(k.frame);
   }
-
-  // Greedy insertion at the worst frame. A new key k changes the tangents
-  // of keys k-wide..k+wide, so segments k-1-wide..k+wide.
-  const int wide = tangentReach(o.interpolation, !x.rotT.empty());
-  std::vector<KeyRef> keys = {x.ref(0), x.ref(n - 1)};
-  std::vector<double> err(n, 0.0);
-  x.segmentsErrors(keys, 0, 0, err);
-  for (;;) {
-    const int worst = int(std::max_element(err.begin(), err.end()) - err.begin());
-    if (err[worst] <= o.maxError) break;
-    auto it = std::lower_bound(keys.begin(), keys.end(), worst, [](const KeyRef& k, int f) { return k.frame < f; });
-    if (it != keys.end() && it->frame == worst) break;  // a key already: cannot improve (not expected)
-    const int k = int(it - keys.begin());
-    keys.insert(keys.begin() + k, x.ref(worst));
-    x.segmentsErrors(keys, k - 1 - wide, k + wide, err);
-  }
-
-  // Pruning: drop a key where the merged neighbourhood stays within tolerance.
-  // Keys are tried from the one whose neighbourhood errs least.
-  if (o.method == KeyExtractionMethod::greedyPrune && keys.size() > 2) {
-    std::vector<double> trial = err;
-    // With pairwise segments (wide 0) a key's trial depends on its two neighbours only: not
-    // repeated while they stay.
-    std::vector<std::pair<int, int>> triedWith(size_t(n), {-1, -1});
-    bool removed = true;
-    while (removed) {
-      removed = false;
-      for (int k = 1; k + 1 < int(keys.size()); ++k) {
-        const std::pair<int, int> around{keys[k - 1].frame, keys[k + 1].frame};
-        if (wide == 0 && triedWith[size_t(keys[k].frame)] == around) continue;
-        triedWith[size_t(keys[k].frame)] = around;
-        std::vector<KeyRef> without = keys;
-        without.erase(without.begin() + k);
-        // Removing key k changes segments k-1-wide..k-1+wide of the shorter list.
-        const int s0 = std::max(0, k - 1 - wide), s1 = std::min(int(without.size()) - 2, k - 1 + wide);
-        const int f0 = without[s0].frame, f1 = without[s1 + 1].frame;
-        x.segmentsErrors(without, s0, s1, trial);
-        const bool ok = *std::max_element(trial.begin() + f0, trial.begin() + f1 + 1) <= o.maxError;
-        if (ok) {
-          std::copy(trial.begin() + f0, trial.begin() + f1 + 1, err.begin() + f0);
-          keys = std::move(without);
-          removed = true;
-          --k;
-        } else {
-          std::copy(err.begin() + f0, err.begin() + f1 + 1, trial.begin() + f0);
-        }
-      }
-    }
-  }
-  for (const KeyRef& k : keys) out.keys.push_back(k.frame);
   out.worstFrame = int(std::max_element(err.begin(), err.end()) - err.begin());
   out.maxError = err[out.worstFrame];
   return out;
