@@ -73,6 +73,12 @@ class FakeHid : public Transport {
   FakeGlove* g_;
 };
 
+// Opens the fake glove as a threaded HID device under the choice c.
+void openFakeGlove(LiveInput& li, FakeGlove& glove, const DeviceChoice& c) {
+  li.open(std::make_unique<ThreadedDevice>("fake", ThreadedDevice::Kind::hid, std::make_unique<FakeHid>(&glove), 64),
+          c);
+}
+
 // Polls until `done` or 5 s; returns whether the connection changed on some poll.
 template <class F>
 bool pollUntil(LiveInput& li, PuppetInput& in, F done) {
@@ -98,8 +104,7 @@ TEST(PuppetLiveInput, AGloveDrivesTheFingersAndAnUnplugIsToldWhileTheTakeGoesOn)
   c.label = "Fake 5DT";
   c.vendorId = 0x5d70, c.productId = 0x0001, c.serial = "S1";
   EXPECT_EQ(c.key(), "5d70:0001:S1");
-  li.open(std::make_unique<ThreadedDevice>("fake", ThreadedDevice::Kind::hid, std::make_unique<FakeHid>(&glove), 64),
-          c);
+  openFakeGlove(li, glove, c);
   EXPECT_FALSE(li.isVirtual());
   PuppetInput in;
   double t = 0;
@@ -160,8 +165,7 @@ TEST(PuppetLiveInput, EveryReportOfA240HzStreamIsAppliedWhileTheTabPollsSlower) 
   DeviceChoice c;
   c.kind = DeviceChoice::Kind::hidGlove;
   c.label = "Fake 5DT";
-  li.open(std::make_unique<ThreadedDevice>("fake", ThreadedDevice::Kind::hid, std::make_unique<FakeHid>(&glove), 64),
-          c);
+  openFakeGlove(li, glove, c);
   const int reports = 480;  // two seconds at 240 Hz
   std::thread stream([&] {
     for (int k = 1; k <= reports; ++k) {
