@@ -14,6 +14,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "bench/bench_stats.h"
 #include "motion/bvh.h"
 #include "ui/commands.h"
 #include "ui/recovery_writer.h"
@@ -23,10 +24,7 @@ using Clock = std::chrono::steady_clock;
 
 namespace {
 double msSince(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return v.empty() ? 0 : v[v.size() / 2];
-}
+using bench::median;
 
 // A saved motion of `frames` frames with the rotations and root positions of a real clip.
 std::shared_ptr<const SavedMotion> motionOf(const Clip& c, int frames) {

@@ -22,6 +22,7 @@
 #include <sstream>
 #include <string>
 
+#include "bench/bench_stats.h"
 #include "bench/artist_sketch.h"
 #include "motion/bvh.h"
 #include "refine/refine.h"
@@ -31,10 +32,7 @@ using namespace ms;
 
 namespace {
 
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return v.empty() ? 0 : v[v.size() / 2];
-}
+using bench::median;
 double mean(const std::vector<double>& v) {
   double s = 0;
   for (double x : v) s += x;

@@ -14,6 +14,7 @@
 #include <map>
 #include <nlohmann/json.hpp>
 
+#include "bench/bench_stats.h"
 #include "motion/bvh.h"
 #include "motion/clip_ops.h"
 #include "motion/concat.h"
@@ -27,10 +28,7 @@ using Clock = std::chrono::steady_clock;
 namespace {
 double msSince(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
 double cpuMs() { return 1000.0 * double(std::clock()) / CLOCKS_PER_SEC; }
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return v.empty() ? 0 : v[v.size() / 2];
-}
+using bench::median;
 }  // namespace
 
 int main(int argc, char** argv) {

@@ -15,6 +15,7 @@
 #include <nlohmann/json.hpp>
 #include <thread>
 
+#include "bench/bench_stats.h"
 #include "motion/library.h"
 #include "retrieval/histogram_search.h"
 #include "retrieval/sketch_retrieval.h"
@@ -27,10 +28,7 @@ using Clock = std::chrono::steady_clock;
 namespace {
 double msSince(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
 
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return v.empty() ? 0 : v[v.size() / 2];
-}
+using bench::median;
 
 // Empties a server library: drops motionsketch's tables (the database itself stays).
 bool emptyServer(const std::string& uri) {

@@ -24,6 +24,7 @@
 #include <string>
 #include <thread>
 
+#include "bench/bench_stats.h"
 #include "motion/bvh.h"
 #include "motion/clip_ops.h"
 #include "refine/fit_camera.h"
@@ -67,10 +68,7 @@ nlohmann::json metricsJson(const RefineResult& r) {
             {"trajectory", r.timing.trajectoryMs}}}};
 }
 
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return v.empty() ? 0 : v[v.size() / 2];
-}
+using bench::median;
 
 }  // namespace
 

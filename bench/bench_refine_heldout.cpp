@@ -33,6 +33,7 @@
 #include <random>
 #include <string>
 
+#include "bench/bench_stats.h"
 #include "motion/bvh.h"
 #include "motion/clip_ops.h"
 #include "motion/forward_kinematics.h"
@@ -52,10 +53,7 @@ using namespace ms;
 
 namespace {
 
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return v.empty() ? 0 : v[v.size() / 2];
-}
+using bench::median;
 
 // Length of a polyline of points with .x and .y (canvas px).
 template <class Points>
