@@ -267,13 +267,16 @@ int main(int argc, char** argv) {
             std::fprintf(stderr, "\nmiss [%s %s] %s %d-%d%s%s yaw %.0f:", kinds[kind], v.c_str(), d.clip.c_str(),
                          d.startFrame, d.endFrame, d.mirrored ? " mirrored" : "", d.artist ? " artist" : "",
                          d.yawDegrees);
+            for (SketchJoint j : d.lines) std::fprintf(stderr, " [%s]", sketchJointName(j));
             int rank = -1;
             for (size_t r = 0; r < res->size() && rank < 0; ++r)
               if (issueAction(seenAction((*res)[r].clip, (*res)[r].mirrored)) == issueAction(truth)) rank = int(r);
             std::fprintf(stderr, " rank %d:", rank);
             for (size_t r = 0; r < res->size() && r < 5; ++r)
-              std::fprintf(stderr, " | %s%s %.1f", (*res)[r].clip.c_str() + 10, (*res)[r].mirrored ? " (m)" : "",
-                           (*res)[r].score);
+              std::fprintf(stderr, " | %s%s %d-%d %.1f (%.0f+%.0f sim %.2f)", (*res)[r].clip.c_str() + 10,
+                           (*res)[r].mirrored ? " (m)" : "", (*res)[r].startFrame, (*res)[r].endFrame,
+                           (*res)[r].score, (*res)[r].initialDistance, (*res)[r].closingDistance,
+                           (*res)[r].trajectorySimilarity);
           }
         }
       }
