@@ -18,9 +18,9 @@ namespace {
 
 struct RetrieveArgs {
   std::string sketch, db, method = "default", pivot = "spine";
-  int top = 10, threads = 2, rerank = RetrievalOptions{}.fitCandidates;
+  int top = 10, threads = 2, rerank = RetrievalOptions{}.fit.candidates;
   double threshold = 10;
-  double durationPrior = RetrievalOptions{}.durationPriorWeight, speedWeight = RetrievalOptions{}.speedWeight;
+  double durationPrior = RetrievalOptions{}.prior.durationWeight, speedWeight = RetrievalOptions{}.prior.speedWeight;
   std::optional<double> trajectoryThreshold;
   bool json = false, noMirrored = false;
 };
@@ -63,10 +63,10 @@ int runRetrieve(const RetrieveArgs& a) {
   RetrievalOptions o;
   o.method = a.method == "paper" ? RetrievalMethod::paper : RetrievalMethod::improved;
   o.top = a.top, o.threads = a.threads, o.postureThreshold = a.threshold;
-  o.fitCandidates = a.rerank;
+  o.fit.candidates = a.rerank;
   o.includeMirrored = !a.noMirrored;
   o.trajectoryThreshold = a.trajectoryThreshold;
-  o.durationPriorWeight = a.durationPrior, o.speedWeight = a.speedWeight;
+  o.prior.durationWeight = a.durationPrior, o.prior.speedWeight = a.speedWeight;
   RetrievalStats st;
   auto res = retriever.retrieve(*doc, o, &st, a.sketch);
   if (!res) {

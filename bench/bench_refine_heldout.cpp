@@ -201,11 +201,11 @@ int main(int argc, char** argv) {
     else if (!std::strcmp(argv[i], "--data")) data = argv[++i];
     else if (!std::strcmp(argv[i], "--dump-dir")) dumpDir = argv[++i];
     else if (!std::strcmp(argv[i], "--min-duration")) minDuration = std::atof(argv[++i]);
-    else if (!std::strcmp(argv[i], "--duration-prior")) retrievalKnobs.durationPriorWeight = std::atof(argv[++i]);
+    else if (!std::strcmp(argv[i], "--duration-prior")) retrievalKnobs.prior.durationWeight = std::atof(argv[++i]);
     else if (!std::strcmp(argv[i], "--duration-prior-seconds"))
-      retrievalKnobs.durationPriorSeconds = std::atof(argv[++i]);
-    else if (!std::strcmp(argv[i], "--speed-weight")) retrievalKnobs.speedWeight = std::atof(argv[++i]);
-    else if (!std::strcmp(argv[i], "--speed-floor")) retrievalKnobs.speedFloor = std::atof(argv[++i]);
+      retrievalKnobs.prior.durationSeconds = std::atof(argv[++i]);
+    else if (!std::strcmp(argv[i], "--speed-weight")) retrievalKnobs.prior.speedWeight = std::atof(argv[++i]);
+    else if (!std::strcmp(argv[i], "--speed-floor")) retrievalKnobs.prior.speedFloor = std::atof(argv[++i]);
     else if (!std::strcmp(argv[i], "--joint-jitter")) jointBreakdown = std::atoi(argv[++i]) != 0;
     else if (!std::strcmp(argv[i], "--redraw")) redraw = std::atoi(argv[++i]) != 0;
     else if (!std::strcmp(argv[i], "--keep-timing")) edit.keepLineTiming = std::atoi(argv[++i]) != 0;
@@ -255,10 +255,10 @@ int main(int argc, char** argv) {
       {"foot_stationary_cm", def.drawnFootStationaryCm},
       {"foot_noise_factor", def.drawnFootNoiseFactor},
       {"foot_floor_cm", def.drawnFootFloorCm},
-      {"duration_prior", retrievalKnobs.durationPriorWeight},
-      {"duration_prior_seconds", retrievalKnobs.durationPriorSeconds},
-      {"speed_weight", retrievalKnobs.speedWeight},
-      {"speed_floor", retrievalKnobs.speedFloor},
+      {"duration_prior", retrievalKnobs.prior.durationWeight},
+      {"duration_prior_seconds", retrievalKnobs.prior.durationSeconds},
+      {"speed_weight", retrievalKnobs.prior.speedWeight},
+      {"speed_floor", retrievalKnobs.prior.speedFloor},
       {"line_noise_px", lineNoisePx},
       {"line_noise_seed", lineNoiseSeed},
       {"source_low_pass_hz", def.sourceLowPassHz},

@@ -148,43 +148,43 @@ int main(int argc, char** argv) {
     } else if (a == "--clips")
       clipsPerSeed = std::stoi(next());
     else if (a == "--centroid-weight")
-      now.centroidWeight = std::stod(next());
+      now.terms.centroid = std::stod(next());
     else if (a == "--bone-vector-weight")
-      now.boneVectorWeight = std::stod(next());
+      now.terms.boneVector = std::stod(next());
     else if (a == "--paper-distance-weight")
-      now.paperDistanceWeight = std::stod(next());
+      now.terms.paperDistance = std::stod(next());
     else if (a == "--fit-weight")
-      now.fitWeight = std::stod(next());
+      now.fit.weight = std::stod(next());
     else if (a == "--fit-joint-sigma")
-      now.fitJointSigmaPx = std::stod(next());
+      now.fit.jointSigmaPx = std::stod(next());
     else if (a == "--position-weight")
-      now.positionWeight = std::stod(next());
+      now.terms.position = std::stod(next());
     else if (a == "--trajectory-weight")
-      now.trajectoryWeight = std::stod(next());
+      now.terms.trajectory = std::stod(next());
     else if (a == "--mirrored-cost")
-      now.mirroredCost = std::stod(next());
+      now.mirror.cost = std::stod(next());
     else if (a == "--initial-candidates")
-      now.initialCandidates = std::stoi(next());
+      now.budget.initialCandidates = std::stoi(next());
     else if (a == "--paired-candidates")
-      now.pairedCandidates = std::stoi(next());
+      now.budget.pairedCandidates = std::stoi(next());
     else if (a == "--library-proportions")
-      now.libraryProportions = std::stoi(next()) != 0;
+      now.proportions.library = std::stoi(next()) != 0;
     else if (a == "--unlined-travel-weight")
-      now.unlinedTravelWeight = std::stod(next());
+      now.prior.unlinedTravelWeight = std::stod(next());
     else if (a == "--line-overrun-weight")
-      now.lineOverrunWeight = std::stod(next());
+      now.prior.lineOverrunWeight = std::stod(next());
     else if (a == "--travel-margin")
-      now.travelMargin = std::stod(next());
+      now.prior.travelMargin = std::stod(next());
     else if (a == "--fit-candidates")
-      now.fitCandidates = std::stoi(next());
+      now.fit.candidates = std::stoi(next());
     else if (a == "--trajectory-candidates")
-      now.trajectoryCandidates = std::stoi(next());
+      now.budget.trajectoryCandidates = std::stoi(next());
     else if (a == "--fit-line-weight")
-      now.fitLineWeight = std::stod(next());
+      now.fit.lineWeight = std::stod(next());
     else if (a == "--fit-scale-sigma")
-      now.fitScaleSigma = std::stod(next());
+      now.fit.scaleSigma = std::stod(next());
     else if (a == "--proportion-tolerance")
-      now.proportionTolerance = std::stod(next());
+      now.proportions.tolerance = std::stod(next());
     else if (a == "--top")
       asked = std::stoi(next());
     else if (a == "--variants")
@@ -216,7 +216,7 @@ int main(int argc, char** argv) {
       // The default before the drawing was read in the library's proportions
       // and the travel costs (branch retr).
       o = RetrievalOptions{};
-      o.libraryProportions = false, o.unlinedTravelWeight = 0, o.lineOverrunWeight = 0;
+      o.proportions.library = false, o.prior.unlinedTravelWeight = 0, o.prior.lineOverrunWeight = 0;
       o.includeMirrored = v == "previous";
     }
     o.top = std::max(5, asked);
@@ -289,14 +289,14 @@ int main(int argc, char** argv) {
   out["data"] = {{"clips", clips.size()}, {"frames", all.store().frames}, {"eligible_clips", eligible.size()}};
   out["seeds"] = seeds;
   out["clips_per_seed"] = clipsPerSeed;
-  out["default_knobs"] = {{"library_proportions", now.libraryProportions},
-                          {"unlined_travel_weight", now.unlinedTravelWeight},
-                          {"line_overrun_weight", now.lineOverrunWeight},
-                          {"travel_margin", now.travelMargin},
-                          {"centroid_weight", now.centroidWeight},
-                          {"bone_vector_weight", now.boneVectorWeight},
-                          {"paper_distance_weight", now.paperDistanceWeight},
-                          {"fit_weight", now.fitWeight}};
+  out["default_knobs"] = {{"library_proportions", now.proportions.library},
+                          {"unlined_travel_weight", now.prior.unlinedTravelWeight},
+                          {"line_overrun_weight", now.prior.lineOverrunWeight},
+                          {"travel_margin", now.prior.travelMargin},
+                          {"centroid_weight", now.terms.centroid},
+                          {"bone_vector_weight", now.terms.boneVector},
+                          {"paper_distance_weight", now.terms.paperDistance},
+                          {"fit_weight", now.fit.weight}};
   for (auto& [kind, byVariant] : tally)
     for (auto& [v, t] : byVariant) out["results"][kind][v] = t.json();
   std::cout << out.dump(2) << "\n";

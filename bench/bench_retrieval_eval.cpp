@@ -68,48 +68,48 @@ int main(int argc, char** argv) {
       PostureWeights w;
       std::sscanf(argv[++i], "%lf,%lf,%lf", &w.boneAngle, &w.lengthRatio, &w.position);
       base.weights = w;
-    } else if (a == "--trajectory-weight" && i + 1 < argc) base.trajectoryWeight = std::atof(argv[++i]);
-    else if (a == "--position-weight" && i + 1 < argc) base.positionWeight = std::atof(argv[++i]);
-    else if (a == "--initial-candidates" && i + 1 < argc) base.initialCandidates = std::atoi(argv[++i]);
-    else if (a == "--closing-candidates" && i + 1 < argc) base.closingCandidates = std::atoi(argv[++i]);
+    } else if (a == "--trajectory-weight" && i + 1 < argc) base.terms.trajectory = std::atof(argv[++i]);
+    else if (a == "--position-weight" && i + 1 < argc) base.terms.position = std::atof(argv[++i]);
+    else if (a == "--initial-candidates" && i + 1 < argc) base.budget.initialCandidates = std::atoi(argv[++i]);
+    else if (a == "--closing-candidates" && i + 1 < argc) base.budget.closingCandidates = std::atoi(argv[++i]);
     else if (a == "--default-only") defaultOnly = true;
-    else if (a == "--bone-vector-weight" && i + 1 < argc) base.boneVectorWeight = std::atof(argv[++i]);
-    else if (a == "--mirrored-cost" && i + 1 < argc) base.mirroredCost = std::atof(argv[++i]);
-    else if (a == "--library-proportions" && i + 1 < argc) base.libraryProportions = std::atoi(argv[++i]) != 0;
-    else if (a == "--unlined-travel-weight" && i + 1 < argc) base.unlinedTravelWeight = std::atof(argv[++i]);
-    else if (a == "--line-overrun-weight" && i + 1 < argc) base.lineOverrunWeight = std::atof(argv[++i]);
-    else if (a == "--travel-margin" && i + 1 < argc) base.travelMargin = std::atof(argv[++i]);
-    else if (a == "--proportion-tolerance" && i + 1 < argc) base.proportionTolerance = std::atof(argv[++i]);
+    else if (a == "--bone-vector-weight" && i + 1 < argc) base.terms.boneVector = std::atof(argv[++i]);
+    else if (a == "--mirrored-cost" && i + 1 < argc) base.mirror.cost = std::atof(argv[++i]);
+    else if (a == "--library-proportions" && i + 1 < argc) base.proportions.library = std::atoi(argv[++i]) != 0;
+    else if (a == "--unlined-travel-weight" && i + 1 < argc) base.prior.unlinedTravelWeight = std::atof(argv[++i]);
+    else if (a == "--line-overrun-weight" && i + 1 < argc) base.prior.lineOverrunWeight = std::atof(argv[++i]);
+    else if (a == "--travel-margin" && i + 1 < argc) base.prior.travelMargin = std::atof(argv[++i]);
+    else if (a == "--proportion-tolerance" && i + 1 < argc) base.proportions.tolerance = std::atof(argv[++i]);
     else if (a == "--mirrored" && i + 1 < argc) base.includeMirrored = std::atoi(argv[++i]) != 0;
     else if (a == "--trajectory-samples" && i + 1 < argc) base.trajectorySamples = std::atoi(argv[++i]);
     else if (a == "--refine-elevations" && i + 1 < argc) {
-      base.elevationRefineDegrees.clear();
+      base.views.elevationRefineDegrees.clear();
       std::string list = argv[++i];
       for (size_t p = 0; p < list.size();) {
         size_t q = list.find(',', p);
-        base.elevationRefineDegrees.push_back(std::atof(list.substr(p, q - p).c_str()));
+        base.views.elevationRefineDegrees.push_back(std::atof(list.substr(p, q - p).c_str()));
         p = q == std::string::npos ? list.size() : q + 1;
       }
-    } else if (a == "--coarse-elevation" && i + 1 < argc) base.elevationDegrees = std::atof(argv[++i]);
-    else if (a == "--paired-candidates" && i + 1 < argc) base.pairedCandidates = std::atoi(argv[++i]);
-    else if (a == "--views-per-candidate" && i + 1 < argc) base.viewsPerCandidate = std::atoi(argv[++i]);
-    else if (a == "--views-with-distance" && i + 1 < argc) base.viewsWithDistance = std::atoi(argv[++i]);
-    else if (a == "--trajectory-candidates" && i + 1 < argc) base.trajectoryCandidates = std::atoi(argv[++i]);
-    else if (a == "--coarse-yaws" && i + 1 < argc) base.coarseYaws = std::atoi(argv[++i]);
-    else if (a == "--paper-distance-weight" && i + 1 < argc) base.paperDistanceWeight = std::atof(argv[++i]);
-    else if (a == "--centroid-weight" && i + 1 < argc) base.centroidWeight = std::atof(argv[++i]);
-    else if (a == "--fit-candidates" && i + 1 < argc) base.fitCandidates = std::atoi(argv[++i]);
-    else if (a == "--fit-weight" && i + 1 < argc) base.fitWeight = std::atof(argv[++i]);
-    else if (a == "--fit-joint-sigma" && i + 1 < argc) base.fitJointSigmaPx = std::atof(argv[++i]);
-    else if (a == "--fit-line-sigma" && i + 1 < argc) base.fitLineSigmaPx = std::atof(argv[++i]);
-    else if (a == "--fit-line-weight" && i + 1 < argc) base.fitLineWeight = std::atof(argv[++i]);
-    else if (a == "--fit-scale-sigma" && i + 1 < argc) base.fitScaleSigma = std::atof(argv[++i]);
-    else if (a == "--fit-iterations" && i + 1 < argc) base.fitIterations = std::atoi(argv[++i]);
-    else if (a == "--fit-path-points" && i + 1 < argc) base.fitPathPoints = std::atoi(argv[++i]);
-    else if (a == "--duration-prior" && i + 1 < argc) base.durationPriorWeight = std::atof(argv[++i]);
-    else if (a == "--duration-prior-seconds" && i + 1 < argc) base.durationPriorSeconds = std::atof(argv[++i]);
-    else if (a == "--speed-weight" && i + 1 < argc) base.speedWeight = std::atof(argv[++i]);
-    else if (a == "--speed-floor" && i + 1 < argc) base.speedFloor = std::atof(argv[++i]);
+    } else if (a == "--coarse-elevation" && i + 1 < argc) base.views.coarseElevationDegrees = std::atof(argv[++i]);
+    else if (a == "--paired-candidates" && i + 1 < argc) base.budget.pairedCandidates = std::atoi(argv[++i]);
+    else if (a == "--views-per-candidate" && i + 1 < argc) base.budget.viewsPerCandidate = std::atoi(argv[++i]);
+    else if (a == "--views-with-distance" && i + 1 < argc) base.budget.viewsWithDistance = std::atoi(argv[++i]);
+    else if (a == "--trajectory-candidates" && i + 1 < argc) base.budget.trajectoryCandidates = std::atoi(argv[++i]);
+    else if (a == "--coarse-yaws" && i + 1 < argc) base.budget.coarseYaws = std::atoi(argv[++i]);
+    else if (a == "--paper-distance-weight" && i + 1 < argc) base.terms.paperDistance = std::atof(argv[++i]);
+    else if (a == "--centroid-weight" && i + 1 < argc) base.terms.centroid = std::atof(argv[++i]);
+    else if (a == "--fit-candidates" && i + 1 < argc) base.fit.candidates = std::atoi(argv[++i]);
+    else if (a == "--fit-weight" && i + 1 < argc) base.fit.weight = std::atof(argv[++i]);
+    else if (a == "--fit-joint-sigma" && i + 1 < argc) base.fit.jointSigmaPx = std::atof(argv[++i]);
+    else if (a == "--fit-line-sigma" && i + 1 < argc) base.fit.lineSigmaPx = std::atof(argv[++i]);
+    else if (a == "--fit-line-weight" && i + 1 < argc) base.fit.lineWeight = std::atof(argv[++i]);
+    else if (a == "--fit-scale-sigma" && i + 1 < argc) base.fit.scaleSigma = std::atof(argv[++i]);
+    else if (a == "--fit-iterations" && i + 1 < argc) base.fit.iterations = std::atoi(argv[++i]);
+    else if (a == "--fit-path-points" && i + 1 < argc) base.fit.pathPoints = std::atoi(argv[++i]);
+    else if (a == "--duration-prior" && i + 1 < argc) base.prior.durationWeight = std::atof(argv[++i]);
+    else if (a == "--duration-prior-seconds" && i + 1 < argc) base.prior.durationSeconds = std::atof(argv[++i]);
+    else if (a == "--speed-weight" && i + 1 < argc) base.prior.speedWeight = std::atof(argv[++i]);
+    else if (a == "--speed-floor" && i + 1 < argc) base.prior.speedFloor = std::atof(argv[++i]);
     else if (a == "--levels" && i + 1 < argc) {
       levels.clear();
       for (char c : std::string(argv[++i])) if (c >= '0' && c <= '3') levels.push_back(c - '0');
@@ -135,10 +135,10 @@ int main(int argc, char** argv) {
   out["data"] = {{"clips", clips.size()}, {"frames", retriever.store().frames}, {"dir", data}};
   out["pelvis_pivot"] = pelvisPivotName(pivot);
   out["queries_per_level"] = queries;
-  out["over_short"] = {{"duration_prior", base.durationPriorWeight},
-                       {"duration_prior_seconds", base.durationPriorSeconds},
-                       {"speed_weight", base.speedWeight},
-                       {"speed_floor", base.speedFloor}};
+  out["over_short"] = {{"duration_prior", base.prior.durationWeight},
+                       {"duration_prior_seconds", base.prior.durationSeconds},
+                       {"speed_weight", base.prior.speedWeight},
+                       {"speed_floor", base.prior.speedFloor}};
   std::mt19937 rng(seed);
   for (int li : levels) {
     const Level& L = kLevels[li];

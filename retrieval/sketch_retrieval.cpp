@@ -251,19 +251,19 @@ double centroidOffset(const std::array<Vec2, kPostureJoints>& p, double scale, c
 // difference, percent of the T-pose figure's height.
 double boneTerm(const std::array<Vec2, kPostureJoints>& p, double scale, const SketchSide& s, int fig,
                 const RetrievalOptions& o) {
-  if (o.boneVectorWeight == 0) return 0;
+  if (o.terms.boneVector == 0) return 0;
   const auto& bones = sketchBones();
   std::array<double, kPostureBones> vec{};
   for (int b = 0; b < kPostureBones; ++b)
     vec[b] = length(p[int(bones[b].second)] - p[int(bones[b].first)] - s.bone[fig][b]);
-  return o.boneVectorWeight * (100.0 * scale / s.figureHeight) * mean(vec);
+  return o.terms.boneVector * (100.0 * scale / s.figureHeight) * mean(vec);
 }
 
 // The position part of the default method's figure distance (without the paper's Dist).
 double shapeDistance(const std::array<Vec2, kPostureJoints>& p, double scale, const SketchSide& s, int fig,
                      const RetrievalOptions& o) {
   double d = boneTerm(p, scale, s, fig, o);
-  if (o.centroidWeight != 0) d += o.centroidWeight * centroidOffset(p, scale, s, fig);
+  if (o.terms.centroid != 0) d += o.terms.centroid * centroidOffset(p, scale, s, fig);
   return d;
 }
 
@@ -449,7 +449,7 @@ class ImprovedSearch {
         stats_(stats),
         N_(st.frames),
         M_(int(sides.size())),
-        stride_(o.coarseStride > 0 ? o.coarseStride : (st.frames <= 200000 ? 1 : 2)),
+        stride_(o.budget.coarseStride > 0 ? o.budget.coarseStride : (st.frames <= 200000 ? 1 : 2)),
         radius_(std::max(stride_, o.clusterGapFrames)) {}
 
   std::vector<RetrievalResult> run() {
@@ -485,8 +485,8 @@ class ImprovedSearch {
   // recovered pelvis normals), one canonical -> view matrix per yaw for the
   // whole library; per frame the minimum over the yaws and its yaw.
   void coarseInitialPass() {
-    const int yaws = o_.coarseYaws > 0 ? o_.coarseYaws : (N_ <= 200000 ? 12 : 8);
-    const double elevation0 = o_.elevationDegrees * std::numbers::pi / 180;
+    const int yaws = o_.budget.coarseYaws > 0 ? o_.budget.coarseYaws : (N_ <= 200000 ? 12 : 8);
+    const double elevation0 = o_.views.coarseElevationDegrees * std::numbers::pi / 180;
     for (int m = 0; m < M_; ++m) {
       for (int k = 0; k < yaws; ++k) yawSet_[m].push_back(k * 2 * std::numbers::pi / yaws);
       for (int k = 0; k < 2; ++k) yawSet_[m].push_back(-normalAngles(sides_[m]->recovery[0].normals[k]).beta);
@@ -518,7 +518,7 @@ class ImprovedSearch {
   }
 
   // Pass B: per-clip local minima of the initial distance, the best
-  // initialCandidates kept (their refinement and the closing figure's coarse
+  // budget.initialCandidates kept (their refinement and the closing figure's coarse
   // pass follow).
   void chooseInitialCandidates() {
     for (int m = 0; m < M_; ++m)
@@ -526,10 +526,10 @@ class ImprovedSearch {
         for (int g : localMinima(dist_[m][0], clip.firstFrame, clip.firstFrame + clip.frameCount, radius_))
           initial_.push_back({dist_[m][0][g], g, m});
     stats_.initialHits = int(initial_.size());
-    if (int(initial_.size()) > o_.initialCandidates) {
-      std::nth_element(initial_.begin(), initial_.begin() + o_.initialCandidates, initial_.end(),
+    if (int(initial_.size()) > o_.budget.initialCandidates) {
+      std::nth_element(initial_.begin(), initial_.begin() + o_.budget.initialCandidates, initial_.end(),
                        [](const Initial& a, const Initial& b) { return a.d < b.d; });
-      initial_.resize(o_.initialCandidates);
+      initial_.resize(o_.budget.initialCandidates);
     }
     std::sort(initial_.begin(), initial_.end(),
               [](const Initial& a, const Initial& b) { return a.m != b.m ? a.m < b.m : a.g < b.g; });
@@ -546,12 +546,12 @@ class ImprovedSearch {
   // Pass C, first half: one camera per segment. Yaw (around the best yaw of
   // pass A) and elevation are refined; per initial candidate, Dist of the
   // initial figure under every refined view, the best few kept
-  // (viewsPerCandidate).
+  // (budget.viewsPerCandidate).
   void refineInitialViews() {
     std::vector<Quat> refineRotations;  // (elevation, yaw offset), once per query
     const double deg = std::numbers::pi / 180;
-    for (double dy = -o_.yawRefineDegrees; dy <= o_.yawRefineDegrees + 1e-9; dy += 10)
-      for (double e : o_.elevationRefineDegrees) refineRotations.push_back(rotationX(e * deg) * rotationY(dy * deg));
+    for (double dy = -o_.views.yawRefineDegrees; dy <= o_.views.yawRefineDegrees + 1e-9; dy += 10)
+      for (double e : o_.views.elevationRefineDegrees) refineRotations.push_back(rotationX(e * deg) * rotationY(dy * deg));
     std::array<std::vector<Quat>, 2> yawRotations;
     for (int m = 0; m < M_; ++m)
       for (double y : yawSet_[m]) yawRotations[m].push_back(rotationY(y));
@@ -581,15 +581,15 @@ class ImprovedSearch {
         byShape.push_back({shapeDistance(proj, scale, s, 0, o_), canonicalToView, proj});
       }
       std::sort(byShape.begin(), byShape.end(), [](const View& a, const View& b) { return a.d < b.d; });
-      byShape.resize(std::min(byShape.size(), size_t(o_.viewsWithDistance)));
+      byShape.resize(std::min(byShape.size(), size_t(o_.budget.viewsWithDistance)));
       for (const View& w : byShape) {
         double d = w.d;
-        if (o_.paperDistanceWeight != 0)
-          d += o_.paperDistanceWeight * postureDistanceFast(w.proj, len, s.features[0], s.weights);
+        if (o_.terms.paperDistance != 0)
+          d += o_.terms.paperDistance * postureDistanceFast(w.proj, len, s.features[0], s.weights);
         v.push_back({d, w.canonicalToView});
       }
       std::sort(v.begin(), v.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
-      if (v.size() > size_t(o_.viewsPerCandidate)) v.resize(size_t(o_.viewsPerCandidate));
+      if (v.size() > size_t(o_.budget.viewsPerCandidate)) v.resize(size_t(o_.budget.viewsPerCandidate));
       if (!v.empty()) initialDistance_[ii] = v.front().first;
     });
   }
@@ -604,7 +604,7 @@ class ImprovedSearch {
                     gi + 1 + int(std::lround(o_.maxDurationSeconds / clip.frameTime)));
   }
 
-  // Only the best pairedCandidates initial candidates by their refined
+  // Only the best budget.pairedCandidates initial candidates by their refined
   // distance have their closing frames scored (the closing half of a segment
   // cannot make up for a far worse start). The closing figure's coarse pass
   // runs only over the frames that can close their segments (the union of
@@ -612,13 +612,13 @@ class ImprovedSearch {
   // distance after it become segments.
   void pairClosingCandidates() {
     double cut = std::numeric_limits<double>::infinity();
-    if (o_.pairedCandidates > 0 && int(initial_.size()) > o_.pairedCandidates) {
+    if (o_.budget.pairedCandidates > 0 && int(initial_.size()) > o_.budget.pairedCandidates) {
       std::vector<double> sorted = initialDistance_;
-      std::nth_element(sorted.begin(), sorted.begin() + (o_.pairedCandidates - 1), sorted.end());
-      cut = sorted[o_.pairedCandidates - 1];
+      std::nth_element(sorted.begin(), sorted.begin() + (o_.budget.pairedCandidates - 1), sorted.end());
+      cut = sorted[o_.budget.pairedCandidates - 1];
     }
     for (int ii = 0; ii < int(initial_.size()); ++ii)
-      if (initialDistance_[ii] <= cut && int(paired_.size()) < std::max(o_.pairedCandidates, 1) * 2)
+      if (initialDistance_[ii] <= cut && int(paired_.size()) < std::max(o_.budget.pairedCandidates, 1) * 2)
         paired_.push_back(ii);
     struct Window {
       int b, e, m;  // merged [b, e), inside one clip, of side m
@@ -646,7 +646,7 @@ class ImprovedSearch {
       const std::vector<float>& closing = dist_[m][1];
       auto mins = localMinima(closing, windowBegin(gi), windowEnd(gi), radius_);
       std::sort(mins.begin(), mins.end(), [&](int a, int b) { return closing[a] < closing[b]; });
-      if (int(mins.size()) > o_.closingCandidates) mins.resize(o_.closingCandidates);
+      if (int(mins.size()) > o_.budget.closingCandidates) mins.resize(o_.budget.closingCandidates);
       stats_.closingHits += int(mins.size());
       for (int gc : mins) {
         Scored p;
@@ -678,8 +678,8 @@ class ImprovedSearch {
         for (const auto& [di, canonicalToView] : views0_[ii]) {
           auto proj = projectCanonicalFrame(st_, p.gc, canonicalToView * closingToInitial);
           double dc = shapeDistance(proj, scale, s, 1, o_);
-          if (o_.paperDistanceWeight != 0)
-            dc += o_.paperDistanceWeight * postureDistanceFast(proj, len, s.features[1], s.weights);
+          if (o_.terms.paperDistance != 0)
+            dc += o_.terms.paperDistance * postureDistanceFast(proj, len, s.features[1], s.weights);
           if (di + dc < best) best = di + dc, p.di = di, p.dc = dc, p.worldToView = canonicalToView * toCanonical;
         }
       }
@@ -690,7 +690,7 @@ class ImprovedSearch {
   // overtake them: the trajectory terms are small beside a posture gap).
   void scoreTrajectories() {
     std::sort(pairs_.begin(), pairs_.end(), [](const Scored& a, const Scored& b) { return a.di + a.dc < b.di + b.dc; });
-    const int withTrajectories = std::min(int(pairs_.size()), std::max(o_.top, o_.trajectoryCandidates));
+    const int withTrajectories = std::min(int(pairs_.size()), std::max(o_.top, o_.budget.trajectoryCandidates));
     for (int pi = withTrajectories; pi < int(pairs_.size()); ++pi)
       pairs_[pi].sim = 0, pairs_[pi].offset = 1, pairs_[pi].score = std::numeric_limits<double>::infinity();
     parallelClips(withTrajectories, o_.threads, [&](int pi) { scoreTrajectory(pairs_[pi]); });
@@ -710,11 +710,11 @@ class ImprovedSearch {
       for (size_t q = 0; q < path.size(); ++q) off += length(path[q] - drawnLines[l][q]);
       p.offset += off / double(path.size()) / s.figureHeight / double(s.lines.size());
       p.prior +=
-          lineSpeedCost(pathLength(drawnLines[l]), pathLength(path), o_.speedFloor * s.figureHeight, o_.speedWeight);
-      p.prior += travelOverrunCost(pathLength(drawnLines[l]), pathLength(path), o_.speedFloor * s.figureHeight,
-                                   o_.travelMargin, o_.lineOverrunWeight);
+          lineSpeedCost(pathLength(drawnLines[l]), pathLength(path), o_.prior.speedFloor * s.figureHeight, o_.prior.speedWeight);
+      p.prior += travelOverrunCost(pathLength(drawnLines[l]), pathLength(path), o_.prior.speedFloor * s.figureHeight,
+                                   o_.prior.travelMargin, o_.prior.lineOverrunWeight);
     }
-    if (o_.unlinedTravelWeight != 0 && !s.lines.empty()) {
+    if (o_.prior.unlinedTravelWeight != 0 && !s.lines.empty()) {
       double longest = 0;
       for (const auto& line : drawnLines) longest = std::max(longest, pathLength(line));
       for (SketchJoint j : {SketchJoint::root, SketchJoint::l_wrist, SketchJoint::r_wrist, SketchJoint::l_ankle,
@@ -723,23 +723,23 @@ class ImprovedSearch {
         for (const auto& line : s.lines) lined |= line.joint == int(j);
         if (lined) continue;
         const double travel = pathLength(projectedPath(st_, int(j), p.gi, p.gc, cam, 2));
-        p.prior += travelOverrunCost(longest, travel, o_.speedFloor * s.figureHeight, o_.travelMargin,
-                                     o_.unlinedTravelWeight);
+        p.prior += travelOverrunCost(longest, travel, o_.prior.speedFloor * s.figureHeight, o_.prior.travelMargin,
+                                     o_.prior.unlinedTravelWeight);
       }
     }
-    p.prior += durationPriorCost((p.gc - p.gi) * clip.frameTime, o_.durationPriorWeight, o_.durationPriorSeconds);
-    if (p.side == 1) p.prior += o_.mirroredCost;
-    p.score = p.di + p.dc + o_.trajectoryWeight * (1 - p.sim) + o_.positionWeight * p.offset + p.prior;
+    p.prior += durationPriorCost((p.gc - p.gi) * clip.frameTime, o_.prior.durationWeight, o_.prior.durationSeconds);
+    if (p.side == 1) p.prior += o_.mirror.cost;
+    p.score = p.di + p.dc + o_.terms.trajectory * (1 - p.sim) + o_.terms.position * p.offset + p.prior;
   }
 
   // Each side's figure and lines as the camera fit reads them: each line as
-  // fitLinePoints points (evenly by index, ends kept), weighted as that many,
+  // fit.linePoints points (evenly by index, ends kept), weighted as that many,
   // so the pen's sampling rate does not weigh a line.
   SegmentSketch fitSketch(int m) const {
     SegmentSketch sk;
     sk.figure = sides_[m]->canvasJoints;
     for (const auto& line : sides_[m]->lines) {
-      const int n = int(line.points.size()), k = std::max(2, o_.fitLinePoints);
+      const int n = int(line.points.size()), k = std::max(2, o_.fit.linePoints);
       std::vector<Vec2> pts;
       if (n <= k)
         pts = line.points;
@@ -751,17 +751,17 @@ class ImprovedSearch {
     return sk;
   }
 
-  // Re-ranking: the best fitCandidates segments get one camera fitted to
+  // Re-ranking: the best fit.candidates segments get one camera fitted to
   // both figures and the lines (segment_fit.h); their score gains
-  // fitWeight * the fit's cost, and they rank before the others.
+  // fit.weight * the fit's cost, and they rank before the others.
   void fitCameras() {
-    const int fitted = std::min(int(pairs_.size()), std::max(0, o_.fitCandidates));
-    if (fitted <= 0 || o_.fitWeight == 0) return;
+    const int fitted = std::min(int(pairs_.size()), std::max(0, o_.fit.candidates));
+    if (fitted <= 0 || o_.fit.weight == 0) return;
     std::array<SegmentSketch, 2> sketches;
     for (int m = 0; m < M_; ++m) sketches[m] = fitSketch(m);
     SegmentFitOptions fo;
-    fo.jointSigmaPx = o_.fitJointSigmaPx, fo.lineSigmaPx = o_.fitLineSigmaPx, fo.lineWeight = o_.fitLineWeight;
-    fo.scaleSigma = o_.fitScaleSigma, fo.iterations = o_.fitIterations;
+    fo.jointSigmaPx = o_.fit.jointSigmaPx, fo.lineSigmaPx = o_.fit.lineSigmaPx, fo.lineWeight = o_.fit.lineWeight;
+    fo.scaleSigma = o_.fit.scaleSigma, fo.iterations = o_.fit.iterations;
     parallelClips(fitted, o_.threads, [&](int pi) {
       Scored& p = pairs_[pi];
       if (!std::isfinite(p.score)) return;
@@ -769,7 +769,7 @@ class ImprovedSearch {
       SegmentPoses poses;
       for (int j = 0; j < kPostureJoints; ++j)
         poses.figure[0][j] = st_.worldJoint(p.gi, j), poses.figure[1][j] = st_.worldJoint(p.gc, j);
-      const int step = std::max(1, (p.gc - p.gi + o_.fitPathPoints - 2) / std::max(1, o_.fitPathPoints - 1));
+      const int step = std::max(1, (p.gc - p.gi + o_.fit.pathPoints - 2) / std::max(1, o_.fit.pathPoints - 1));
       for (const auto& line : s.lines) {
         std::vector<Vec3> path;
         for (int g = p.gi; g <= p.gc; g += step) path.push_back(st_.worldJoint(g, line.joint));
@@ -780,21 +780,21 @@ class ImprovedSearch {
       SketchCamera start = centroidCamera(st_, p.gi, p.worldToView, clipScale(s, clip, meanBones_), s);
       SegmentFit fit = fitSegmentCamera(sketches[p.side], poses, start, fo);
       p.fitCost = fit.cost;
-      p.score += o_.fitWeight * fit.cost;
+      p.score += o_.fit.weight * fit.cost;
     });
     std::stable_sort(pairs_.begin(), pairs_.begin() + fitted,
                      [](const Scored& a, const Scored& b) { return a.score < b.score; });
     // The segments left unfitted keep their order after the fitted ones and
     // scores that stay in order: theirs plus the largest fitted cost.
     double worst = 0;
-    for (int pi = 0; pi < fitted; ++pi) worst = std::max(worst, o_.fitWeight * pairs_[pi].fitCost);
+    for (int pi = 0; pi < fitted; ++pi) worst = std::max(worst, o_.fit.weight * pairs_[pi].fitCost);
     for (int pi = fitted; pi < int(pairs_.size()); ++pi) pairs_[pi].score += worst;
   }
 
   // The best top segments, without duplicates: a segment overlapping a
   // better one of the same clip by half the shorter is one; a clip's mirror
   // image showing the same segment is one too, unless it fits about as well
-  // (within mirrorDuplicateMargin).
+  // (within mirror.duplicateMargin).
   std::vector<RetrievalResult> results() const {
     std::vector<RetrievalResult> out;
     std::vector<const Scored*> kept;
@@ -805,7 +805,7 @@ class ImprovedSearch {
         if (q->clip == p.clip) {
           int ov = std::min(q->gc, p.gc) - std::max(q->gi, p.gi) + 1;
           if (2 * ov < std::min(q->gc - q->gi, p.gc - p.gi) + 1) continue;
-          if (q->side == p.side || p.score > q->score + o_.mirrorDuplicateMargin) dup = true;
+          if (q->side == p.side || p.score > q->score + o_.mirror.duplicateMargin) dup = true;
         }
       if (dup) continue;
       kept.push_back(&p);
@@ -902,41 +902,41 @@ std::optional<Error> validateRetrievalOptions(const RetrievalOptions& o) {
     return bad("minDurationSeconds", "must be >= 0 and below maxDurationSeconds");
   if (o.medianWindow < 1) return bad("medianWindow", "must be >= 1");
   if (o.trajectorySamples < 3) return bad("trajectorySamples", "must be >= 3");
-  if (o.initialCandidates < 1) return bad("initialCandidates", "must be >= 1");
-  if (o.closingCandidates < 1) return bad("closingCandidates", "must be >= 1");
-  if (o.pairedCandidates < 0) return bad("pairedCandidates", "must be >= 0 (0: all)");
-  if (o.viewsPerCandidate < 1) return bad("viewsPerCandidate", "must be >= 1");
-  if (o.viewsWithDistance < 1) return bad("viewsWithDistance", "must be >= 1");
-  if (o.coarseYaws < 0 || o.coarseYaws > 253) return bad("coarseYaws", "must be 0 (automatic) .. 253");
-  if (o.coarseStride < 0) return bad("coarseStride", "must be >= 0 (0: automatic)");
-  if (o.elevationRefineDegrees.empty()) return bad("elevationRefineDegrees", "needs at least one elevation");
-  if (o.fitCandidates < 0) return bad("fitCandidates", "must be >= 0 (0: no re-ranking)");
-  if (o.fitIterations < 0) return bad("fitIterations", "must be >= 0");
-  if (o.fitLinePoints < 2) return bad("fitLinePoints", "must be >= 2");
-  if (o.fitPathPoints < 2) return bad("fitPathPoints", "must be >= 2");
-  for (auto [v, field] : {std::pair{o.fitJointSigmaPx, "fitJointSigmaPx"},
-                          std::pair{o.fitLineSigmaPx, "fitLineSigmaPx"}, std::pair{o.fitScaleSigma, "fitScaleSigma"}})
+  if (o.budget.initialCandidates < 1) return bad("budget.initialCandidates", "must be >= 1");
+  if (o.budget.closingCandidates < 1) return bad("budget.closingCandidates", "must be >= 1");
+  if (o.budget.pairedCandidates < 0) return bad("budget.pairedCandidates", "must be >= 0 (0: all)");
+  if (o.budget.viewsPerCandidate < 1) return bad("budget.viewsPerCandidate", "must be >= 1");
+  if (o.budget.viewsWithDistance < 1) return bad("budget.viewsWithDistance", "must be >= 1");
+  if (o.budget.coarseYaws < 0 || o.budget.coarseYaws > 253) return bad("budget.coarseYaws", "must be 0 (automatic) .. 253");
+  if (o.budget.coarseStride < 0) return bad("budget.coarseStride", "must be >= 0 (0: automatic)");
+  if (o.views.elevationRefineDegrees.empty()) return bad("views.elevationRefineDegrees", "needs at least one elevation");
+  if (o.fit.candidates < 0) return bad("fit.candidates", "must be >= 0 (0: no re-ranking)");
+  if (o.fit.iterations < 0) return bad("fit.iterations", "must be >= 0");
+  if (o.fit.linePoints < 2) return bad("fit.linePoints", "must be >= 2");
+  if (o.fit.pathPoints < 2) return bad("fit.pathPoints", "must be >= 2");
+  for (auto [v, field] : {std::pair{o.fit.jointSigmaPx, "fit.jointSigmaPx"},
+                          std::pair{o.fit.lineSigmaPx, "fit.lineSigmaPx"}, std::pair{o.fit.scaleSigma, "fit.scaleSigma"}})
     if (!(v > 0)) return bad(field, "must be > 0");
   const std::pair<double, const char*> weights[] = {{o.postureThreshold, "postureThreshold"},
                                                     {o.turningEpsilon, "turningEpsilon"},
-                                                    {o.mirrorDuplicateMargin, "mirrorDuplicateMargin"},
-                                                    {o.mirroredCost, "mirroredCost"},
-                                                    {o.proportionTolerance, "proportionTolerance"},
-                                                    {o.durationPriorWeight, "durationPriorWeight"},
-                                                    {o.durationPriorSeconds, "durationPriorSeconds"},
-                                                    {o.speedWeight, "speedWeight"},
-                                                    {o.speedFloor, "speedFloor"},
-                                                    {o.unlinedTravelWeight, "unlinedTravelWeight"},
-                                                    {o.lineOverrunWeight, "lineOverrunWeight"},
-                                                    {o.travelMargin, "travelMargin"},
-                                                    {o.paperDistanceWeight, "paperDistanceWeight"},
-                                                    {o.centroidWeight, "centroidWeight"},
-                                                    {o.trajectoryWeight, "trajectoryWeight"},
-                                                    {o.positionWeight, "positionWeight"},
-                                                    {o.boneVectorWeight, "boneVectorWeight"},
-                                                    {o.fitWeight, "fitWeight"},
-                                                    {o.fitLineWeight, "fitLineWeight"},
-                                                    {o.yawRefineDegrees, "yawRefineDegrees"}};
+                                                    {o.mirror.duplicateMargin, "mirror.duplicateMargin"},
+                                                    {o.mirror.cost, "mirror.cost"},
+                                                    {o.proportions.tolerance, "proportions.tolerance"},
+                                                    {o.prior.durationWeight, "prior.durationWeight"},
+                                                    {o.prior.durationSeconds, "prior.durationSeconds"},
+                                                    {o.prior.speedWeight, "prior.speedWeight"},
+                                                    {o.prior.speedFloor, "prior.speedFloor"},
+                                                    {o.prior.unlinedTravelWeight, "prior.unlinedTravelWeight"},
+                                                    {o.prior.lineOverrunWeight, "prior.lineOverrunWeight"},
+                                                    {o.prior.travelMargin, "prior.travelMargin"},
+                                                    {o.terms.paperDistance, "terms.paperDistance"},
+                                                    {o.terms.centroid, "terms.centroid"},
+                                                    {o.terms.trajectory, "terms.trajectory"},
+                                                    {o.terms.position, "terms.position"},
+                                                    {o.terms.boneVector, "terms.boneVector"},
+                                                    {o.fit.weight, "fit.weight"},
+                                                    {o.fit.lineWeight, "fit.lineWeight"},
+                                                    {o.views.yawRefineDegrees, "views.yawRefineDegrees"}};
   for (auto [v, field] : weights)
     if (auto e = nonNegative(v, field)) return e;
   if (o.trajectoryThreshold && !(*o.trajectoryThreshold >= 0 && *o.trajectoryThreshold <= 1))
@@ -953,9 +953,9 @@ Expected<std::vector<RetrievalResult>> SketchRetriever::retrieve(const SketchDoc
   if (auto e = checkSketchForRetrieval(sketch, file)) return *e;
   // Default method: the drawing read in the library's proportions
   // (drawn_proportions.h); results' cameras still anchor on the figure as drawn.
-  const bool read = o.method == RetrievalMethod::improved && o.libraryProportions;
+  const bool read = o.method == RetrievalMethod::improved && o.proportions.library;
   const SketchDocument readSketch =
-      read ? inLibraryProportions(sketch, meanBoneLengths_, o.proportionTolerance, o.fitJointSigmaPx)
+      read ? inLibraryProportions(sketch, meanBoneLengths_, o.proportions.tolerance, o.fit.jointSigmaPx)
            : SketchDocument{};
   const SketchDocument& used = read ? readSketch : sketch;
   auto side = prepareSketch(used, meanBoneLengths_, o, store_.pivot, file, stats.notes);

@@ -21,36 +21,36 @@
 //             degrees, 45 above 200,000 frames, plus the recovered normals' yaws: robust to a badly
 //             drawn pelvis) with a joint-position distance about the
 //             figures' centroids; per-clip local minima of the initial
-//             figure (the best `initialCandidates`), the closing figure only
+//             figure (the best `budget.initialCandidates`), the closing figure only
 //             over the frames that can close their segments; views refined
 //             per candidate (yaw, elevation) and one camera per segment for
 //             both figures; trajectories resampled by arc length before TAD
 //             plus a position term. No absolute threshold: it ranks.
-//             Closing frames are scored only for the best `pairedCandidates`
+//             Closing frames are scored only for the best `budget.pairedCandidates`
 //             initial candidates by their refined distance.
-//             initial/closing distance = paperDistanceWeight * Dist
-//               + centroidWeight * mean joint offset about the centroid
-//               + boneVectorWeight * mean bone-vector offset (both % of
+//             initial/closing distance = terms.paperDistance * Dist
+//               + terms.centroid * mean joint offset about the centroid
+//               + terms.boneVector * mean bone-vector offset (both % of
 //               the T-pose figure's height);
-//             score = initial + closing + trajectoryWeight * (1 - similarity)
-//               + positionWeight * mean trajectory offset / figure height
+//             score = initial + closing + terms.trajectory * (1 - similarity)
+//               + terms.position * mean trajectory offset / figure height
 //               + the over-short costs (segment_prior.h, nats):
-//                 durationPriorWeight * max(0, ln(durationPriorSeconds / D))
-//                 + speedWeight * sum over lines of max(0, ln((drawn + F) / (path + F)))
+//                 prior.durationWeight * max(0, ln(prior.durationSeconds / D))
+//                 + prior.speedWeight * sum over lines of max(0, ln((drawn + F) / (path + F)))
 //               + the travel costs (segment_prior.h, which joints move):
-//                 unlinedTravelWeight * per unlined root / wrist / ankle
-//                 max(0, ln((path + F) / (longest line + F)) - ln travelMargin)
-//                 + lineOverrunWeight * per line max(0, ln((path + F) / (drawn + F)) - ln travelMargin)
+//                 prior.unlinedTravelWeight * per unlined root / wrist / ankle
+//                 max(0, ln((path + F) / (longest line + F)) - ln prior.travelMargin)
+//                 + prior.lineOverrunWeight * per line max(0, ln((path + F) / (drawn + F)) - ln prior.travelMargin)
 //               (D the segment's duration; drawn / path the line's and its
-//               joint's projected path's lengths, F = speedFloor * figure
+//               joint's projected path's lengths, F = prior.speedFloor * figure
 //               height: lines on still joints cost nothing). The over-short costs stop a 0.2 s
 //               segment between two alike frames answering a long sketch whose
 //               two figures look alike, without forbidding quick motions;
 //               0 = off.
-//             Re-ranking: the best `fitCandidates` segments by that score get
+//             Re-ranking: the best `fit.candidates` segments by that score get
 //             one camera (yaw, elevation, scale, offset) fitted to both
 //             figures and the lines at once (segment_fit.h); score +=
-//             fitWeight * the fit's negative log-likelihood, and they rank
+//             fit.weight * the fit's negative log-likelihood, and they rank
 //             before the rest.
 #pragma once
 
@@ -73,16 +73,113 @@ namespace ms {
 enum class RetrievalMethod { paper, improved };
 const char* retrievalMethodName(RetrievalMethod m);  // "paper" / "default"
 
+// The default method's groups of settings (RetrievalOptions below).
+struct MirrorSettings {
+  // A clip's mirror image showing the same segment as a better result of
+  // that clip (overlapping by half) is left out unless its score is within
+  // this of that result's (both fit).
+  double duplicateMargin = 1;
+  // Added to a mirrored segment's score (a drawing that fits a clip and a
+  // mirror image about as well is taken as the clip).
+  double cost = 5;
+};
+
+struct ProportionSettings {
+  // The drawing read in the library's proportions (drawn_proportions.h: each
+  // posture bone keeps its drawn direction and its foreshortening against
+  // the T-pose and gets the library's length; lines move with their joints).
+  bool library = true;
+  // A part drawn within this share of the library's length (plus its joints'
+  // jitter, fit.jointSigmaPx) is left as drawn (drawn_proportions.h).
+  double tolerance = 0.1;
+};
+
+// Soft preferences against over-short segments and for the joints that the
+// drawing shows moving (segment_prior.h), added to the score before the
+// re-ranking picks its segments (so they also decide which segments are
+// fitted); nats, like the fit's cost. A weight of 0 turns its term off.
+//   duration: durationWeight * max(0, ln(durationSeconds / D))
+//   speed:    prior.speedWeight * sum over lines of max(0, ln((drawn + F) / (path + F))),
+//             lengths of the resampled line and projected path, pixels,
+//             F = prior.speedFloor * the T-pose figure's height
+//   travel:   an unlined root, wrist or ankle travelling more than
+//             travelMargin times the longest drawn line (unlinedTravelWeight),
+//             and a drawn line's joint travelling more than that times the
+//             line (lineOverrunWeight)
+struct SegmentPriorSettings {
+  double durationWeight = 6;
+  double durationSeconds = 1.0;
+  double speedWeight = 5;
+  double speedFloor = 0.05;
+  double unlinedTravelWeight = 40;
+  double lineOverrunWeight = 40;
+  double travelMargin = 1.5;
+};
+
+// How many candidates each pass keeps (speed against recall).
+struct SearchBudget {
+  int initialCandidates = 400;     // per-clip local minima of the coarse initial distance kept
+  int closingCandidates = 8;       // local minima of the closing distance per initial candidate
+  int pairedCandidates = 300;      // initial candidates (best by refined distance) whose closing frames are
+                                   // scored; 0 = all
+  int viewsPerCandidate = 3;       // refined views of an initial candidate tried on its closing frames
+  int viewsWithDistance = 8;       // refined views (best by the centroid term) that also get the paper's Dist
+  int coarseYaws = 0;              // view yaws of the coarse pass (every 360 / n degrees) plus the 2 normals';
+                                   // 0 = 12 up to 200,000 frames, 8 above (speed)
+  int coarseStride = 0;            // frames between coarse samples; 0 = 1 up to 200,000 frames, 2 above
+  int trajectoryCandidates = 150;  // segments (best by posture) whose trajectories are compared
+};
+
+struct ViewSearch {
+  double coarseElevationDegrees = 10;                        // view elevation of the coarse yaw search (pass A)
+  double yawRefineDegrees = 20;                              // yaw refined around the coarse best (+-), step 10 degrees
+  std::vector<double> elevationRefineDegrees = {0, 10, 20};  // elevations tried in the refinement
+};
+
+// Weights of the score's terms (the header comment's formula).
+struct ScoreTerms {
+  double paperDistance = 0.6;  // on the paper's Dist in the initial / closing distance
+  double centroid = 1;         // on the mean joint offset about the centroid, % of figure height
+  // On the bone term of the initial / closing distance (percent of the
+  // T-pose figure's height, mean over the 15 posture bones, like the
+  // centroid term): |sketched bone / scale - projected bone|.
+  double boneVector = 1;
+  double trajectory = 10;  // on (1 - similarity)
+  double position = 15;    // on mean trajectory offset / figure height
+};
+
+// Re-ranking (segment_fit.h): the best `candidates` segments by the score
+// get one camera fitted jointly to both figures and the lines;
+// score += weight * the fit's cost (a negative log-likelihood).
+struct FitRerank {
+  int candidates = 30;  // 0 = off
+  double weight = 1;
+  double jointSigmaPx = 8;   // drawn joint jitter assumed by the fit
+  double lineSigmaPx = 10;   // drawn trajectory point jitter assumed by the fit
+  double lineWeight = 1;     // on the lines' part of the fit's cost
+  double scaleSigma = 0.05;  // relative error of the T-pose's scale
+  int iterations = 6;
+  int linePoints = 40;  // drawn points per line in the fit (more are thinned; each line weighs as this many)
+  int pathPoints = 48;  // frames of a segment's path the lines are warped onto (evenly spaced, about)
+};
+
 struct RetrievalOptions {
   RetrievalMethod method = RetrievalMethod::improved;
-  int top = 10;                                // results returned, >= 1
-  std::optional<PostureWeights> weights;       // w1, w2, w3; default: the sketch's settings
-  std::optional<double> trajectoryThreshold;   // accept similarity >= this; default: the sketch's (0.7)
-  double postureThreshold = 10;                // paper: a frame is a hit when Dist < this
-  double turningEpsilon = 0.5;                 // cost 0 when |dsin| + |dcos| < epsilon
-  int medianWindow = 5;                        // points, for the drawn trajectory
-  double maxDurationSeconds = 10;              // initial to closing frame
-  int clusterGapFrames = 3;                    // paper: hits this close form one cluster
+  int top = 10;                               // results returned, >= 1
+  std::optional<PostureWeights> weights;      // w1, w2, w3; default: the sketch's settings
+  std::optional<double> trajectoryThreshold;  // paper: accept similarity >= this; default: the sketch's (0.7)
+  double postureThreshold = 10;               // paper: a frame is a hit when Dist < this
+  double turningEpsilon = 0.5;                // cost 0 when |dsin| + |dcos| < epsilon
+  int medianWindow = 5;                       // points, for the drawn trajectory
+  int trajectorySamples = 24;                 // default: arc-length resampling before TAD
+  double maxDurationSeconds = 10;             // initial to closing frame
+  // Default: the shortest segment (initial to closing frame). A drawing of
+  // two postures and motion lines is a motion, not a still; without it a
+  // pair of nearly equal adjacent frames (0.03 s) could outrank the segment
+  // the lines draw, and refinement needs at least 3 frames. 0.2 s = 6
+  // frames at 30 fps.
+  double minDurationSeconds = 0.2;
+  int clusterGapFrames = 3;  // paper: hits this close form one cluster
   int threads = 2;
   // Progress of the posture pass over every frame (the part that grows with
   // the library), when set: *total gets frames x sketches searched (2 with
@@ -92,80 +189,17 @@ struct RetrievalOptions {
   std::atomic<long long>* progressTotal = nullptr;
   // Mirrored clips (motion/mirror.h) searched too, both methods: the
   // drawing's mirror image matched against the clips (mirror_sketch.h);
-  // their results have `mirrored` set. Default method: both halves' candidates share
-  // the candidate budgets below. Off: the library's clips only.
+  // their results have `mirrored` set. Default method: both halves'
+  // candidates share the candidate budgets. Off: the library's clips only.
   bool includeMirrored = true;
-  // Default method: a clip's mirror image showing the same segment as a
-  // better result of that clip (overlapping by half) is left out unless its
-  // score is within this of that result's (both fit).
-  double mirrorDuplicateMargin = 1;
-  // Default method: added to a mirrored segment's score (a drawing that fits
-  // a clip and a mirror image about as well is taken as the clip).
-  double mirroredCost = 5;
-  // improved method only
-  // The drawing read in the library's proportions (drawn_proportions.h: each
-  // posture bone keeps its drawn direction and its foreshortening against
-  // the T-pose and gets the library's length; lines move with their joints).
-  bool libraryProportions = true;
-  // A part drawn within this share of the library's length (plus its joints'
-  // jitter, fitJointSigmaPx) is left as drawn (drawn_proportions.h).
-  double proportionTolerance = 0.1;
-  // Shortest segment (initial to closing frame): a drawing of two postures
-  // and motion lines is a motion, not a still; without it a pair of nearly
-  // equal adjacent frames (0.03 s) could outrank the segment the lines draw,
-  // and refinement needs at least 3 frames. 0.2 s = 6 frames at 30 fps.
-  double minDurationSeconds = 0.2;
-  // Soft preferences against over-short segments (segment_prior.h), added to
-  // the score before the re-ranking picks its segments (so they also decide
-  // which segments are fitted); nats, like the fit's cost. 0 = off.
-  //   duration: durationPriorWeight * max(0, ln(durationPriorSeconds / D))
-  //   speed:    speedWeight * sum over lines of max(0, ln((drawn + F) / (path + F))),
-  //             lengths of the 24-point resampled line and projected path, pixels,
-  //             F = speedFloor * the T-pose figure's height
-  double durationPriorWeight = 6;
-  double durationPriorSeconds = 1.0;
-  double speedWeight = 5;
-  double speedFloor = 0.05;
-  // Which joints move (segment_prior.h, travel): an unlined root, wrist or
-  // ankle travelling more than travelMargin times the longest drawn line,
-  // and a drawn line's joint travelling more than that times the line; nats. 0 = off.
-  double unlinedTravelWeight = 40;
-  double lineOverrunWeight = 40;
-  double travelMargin = 1.5;
-  int initialCandidates = 400;   // per-clip local minima of the coarse initial distance kept
-  int closingCandidates = 8;     // local minima of the closing distance per initial candidate
-  int pairedCandidates = 300;  // initial candidates (best by refined distance) whose closing frames are scored; 0 = all
-  int viewsPerCandidate = 3;     // refined views of an initial candidate tried on its closing frames
-  int viewsWithDistance = 8;     // refined views (best by the centroid term) that also get the paper's Dist
-  int coarseYaws = 0;            // view yaws of the coarse pass (every 360 / n degrees) plus the 2 normals';
-                                 // 0 = 12 up to 200,000 frames, 8 above (speed)
-  int coarseStride = 0;          // frames between coarse samples; 0 = 1 up to 200,000 frames, 2 above
-  double elevationDegrees = 10;  // view elevation of the coarse yaw search (pass A)
-  double yawRefineDegrees = 20;  // yaw refined around the coarse best (+-), step 10 degrees
-  std::vector<double> elevationRefineDegrees = {0, 10, 20};  // elevations tried in the refinement
-  double paperDistanceWeight = 0.6;  // on the paper's Dist in the initial / closing distance
-  double centroidWeight = 1;       // on the mean joint offset about the centroid, % of figure height
-  int trajectorySamples = 24;    // arc-length resampling before TAD
-  int trajectoryCandidates = 150;  // segments (best by posture) whose trajectories are compared
-  double trajectoryWeight = 10;  // on (1 - similarity)
-  double positionWeight = 15;    // on mean trajectory offset / figure height
-  // The bone term of the initial / closing distance (percent of the T-pose
-  // figure's height, mean over the 15 posture bones, like the centroid
-  // term): |sketched bone / scale - projected bone|.
-  double boneVectorWeight = 1;
-  // Re-ranking (segment_fit.h): the best `fitCandidates` segments by the
-  // score above get one camera fitted jointly to both figures and the lines;
-  // score += fitWeight * the fit's cost (a negative log-likelihood).
-  int fitCandidates = 30;        // 0 = off
-  double fitWeight = 1;
-  double fitJointSigmaPx = 8;    // drawn joint jitter assumed by the fit
-  double fitLineSigmaPx = 10;    // drawn trajectory point jitter assumed by the fit
-  double fitLineWeight = 1;      // on the lines' part of the fit's cost
-  double fitScaleSigma = 0.05;   // relative error of the T-pose's scale
-  int fitIterations = 6;
-  int fitLinePoints = 40;        // drawn points per line in the fit (more are thinned; each line weighs as this many)
-  int fitPathPoints =
-      48;  // frames of a segment's path the lines are warped onto (evenly spaced, at most about this many)
+  // The default method's settings, grouped.
+  MirrorSettings mirror;
+  ProportionSettings proportions;
+  SegmentPriorSettings prior;
+  SearchBudget budget;
+  ViewSearch views;
+  ScoreTerms terms;
+  FitRerank fit;
 };
 
 // An error naming the first field of `options` out of its range

@@ -160,13 +160,13 @@ TEST(RetrievalOptionsValidation, ABadFieldIsNamedAndTheDefaultsPass) {
   ASSERT_TRUE(e.has_value());
   EXPECT_EQ(e->field, "options.top");
   o = {};
-  o.fitJointSigmaPx = 0;
+  o.fit.jointSigmaPx = 0;
   ASSERT_TRUE(validateRetrievalOptions(o).has_value());
-  EXPECT_EQ(validateRetrievalOptions(o)->field, "options.fitJointSigmaPx");
+  EXPECT_EQ(validateRetrievalOptions(o)->field, "options.fit.jointSigmaPx");
   o = {};
-  o.positionWeight = -2;
+  o.terms.position = -2;
   ASSERT_TRUE(validateRetrievalOptions(o).has_value());
-  EXPECT_EQ(validateRetrievalOptions(o)->field, "options.positionWeight");
+  EXPECT_EQ(validateRetrievalOptions(o)->field, "options.terms.position");
 }
 }  // namespace
 }  // namespace ms

@@ -40,7 +40,7 @@ SketchDocument cleanSketch(const Clip& clip, const JointRoles& roles, int start,
 RetrievalOptions costsOff() {
   RetrievalOptions o;
   o.top = 1;
-  o.durationPriorWeight = 0, o.speedWeight = 0;
+  o.prior.durationWeight = 0, o.prior.speedWeight = 0;
   return o;
 }
 

@@ -211,8 +211,8 @@ TEST(SketchRetrieval, CameraFitReRankingFindsMoreFirst) {
       o.top = 5;
       // The fit's own effect, on the score it was measured against (the
       // travel costs, which lift the score before the fit, off in both).
-      o.unlinedTravelWeight = 0, o.lineOverrunWeight = 0;
-      if (m == 0) o.fitCandidates = 0;
+      o.prior.unlinedTravelWeight = 0, o.prior.lineOverrunWeight = 0;
+      if (m == 0) o.fit.candidates = 0;
       auto res = sh.retriever().retrieve(*d, o);
       if (!res.ok()) {  // a noisy pelvis can have no plane (exit 2 in the CLI); both methods refuse it alike
         ++refused;
