@@ -272,6 +272,19 @@ int main(int argc, char** argv) {
             for (size_t r = 0; r < res->size() && rank < 0; ++r)
               if (issueAction(seenAction((*res)[r].clip, (*res)[r].mirrored)) == issueAction(truth)) rank = int(r);
             std::fprintf(stderr, " rank %d:", rank);
+            // The end poses' mean bone angle to the drawn performance's (degrees).
+            auto poseErr = [&](const RetrievalResult& r) {
+              const Clip* src = nullptr;
+              for (const Clip& c : clips)
+                if (c.name == r.clip) src = &c;
+              if (!src) return -1.0;
+              Clip seg = subClip(*src, r.startFrame, r.endFrame);
+              if (r.mirrored) seg = mirrorClip(seg);
+              return 0.5 * (bench::poseAngleDegrees(d.truth, 0, seg, 0, roles) +
+                            bench::poseAngleDegrees(d.truth, d.truth.frameCount - 1, seg, seg.frameCount - 1, roles));
+            };
+            if (!res->empty()) std::fprintf(stderr, " pose error first %.1f", poseErr(res->front()));
+            if (rank >= 0) std::fprintf(stderr, " same action %.1f", poseErr((*res)[size_t(rank)]));
             for (size_t r = 0; r < res->size() && r < 5; ++r)
               std::fprintf(stderr, " | %s%s %d-%d %.1f (%.0f+%.0f sim %.2f)", (*res)[r].clip.c_str() + 10,
                            (*res)[r].mirrored ? " (m)" : "", (*res)[r].startFrame, (*res)[r].endFrame,
