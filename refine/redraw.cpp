@@ -131,7 +131,9 @@ LineTimes carryLineTimes(const SketchDocument& before, const LineTimes& times, c
                          int easeFrames) {
   LineTimes out(after.trajectories.size());
   for (size_t i = 0; i < after.trajectories.size() && i < before.trajectories.size() && i < times.size(); ++i)
-    if (before.trajectories[i].joint == after.trajectories[i].joint)
+    // (A line whose timing was switched to or from the pen is timed afresh.)
+    if (before.trajectories[i].joint == after.trajectories[i].joint &&
+        before.trajectories[i].penTiming == after.trajectories[i].penTiming)
       out[i] = carryLineTime(before.trajectories[i].points, times[i], after.trajectories[i].points, easeFrames);
   return out;
 }

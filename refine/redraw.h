@@ -51,7 +51,7 @@ std::vector<InkPoint> overdrawLine(const std::vector<InkPoint>& line, const std:
 LineTime carryLineTime(const std::vector<InkPoint>& before, const LineTime& times,
                        const std::vector<InkPoint>& after, int easeFrames = 0);
 // Per trajectory of `after`: carried from `before`'s trajectory of the same
-// index and joint, else nothing kept.
+// index, joint and pen timing (Trajectory::penTiming), else nothing kept.
 LineTimes carryLineTimes(const SketchDocument& before, const LineTimes& times, const SketchDocument& after,
                          int easeFrames = 0);
 

@@ -156,6 +156,8 @@ struct RefineCall {
   // Editing (refine/redraw.h): per sketch trajectory, where each frame was
   // along the line in an earlier refinement (refine/line_timing.h LineTime;
   // empty or a wrong length: timed afresh). The solve and the metrics use it.
+  // A line timed from the pen (Trajectory::penTiming) has its other frames
+  // paced by the pen (refine/pen_timing.h).
   LineTimes keptLineTimes;
   // Cooperative cancel: asked (on the refining thread) between the stages and
   // between the spline solve's iterations; once it answers true the
@@ -247,8 +249,8 @@ RefineMetrics measureRefinement(const Clip& source, const Clip& refined, const J
                                 const SketchDocument& sketch, const SketchCamera& camera,
                                 const FootContactOptions& contacts = {});
 // The same with the contact options and foot policy of `options` and the
-// lines' kept timing (RefineCall::keptLineTimes), as refineSegment measures
-// its result.
+// lines' kept timing (RefineCall::keptLineTimes; pen-timed lines paced by
+// the pen), as refineSegment measures its result.
 RefineMetrics measureRefinement(const Clip& source, const Clip& refined, const JointRoles& roles,
                                 const SketchDocument& sketch, const SketchCamera& camera,
                                 const RefineOptions& options, const LineTimes& keptLineTimes = {});

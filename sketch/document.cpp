@@ -187,7 +187,13 @@ SketchDocument readDocument(const Json& j) {
       tr.joint = *sj;
       if (!t.contains("points")) throw ParseError{f + ".points", "missing"};
       readPoints(t["points"], f + ".points", tr.points, total);
-      tr.extras = extrasOf(t, {"joint", "points"});
+      if (t.contains("timing")) {
+        const Json& timing = t["timing"];
+        if (!timing.is_string() || (timing.get<std::string>() != "pen" && timing.get<std::string>() != "shape"))
+          throw ParseError{f + ".timing", "expected \"pen\" or \"shape\""};
+        tr.penTiming = timing.get<std::string>() == "pen";
+      }
+      tr.extras = extrasOf(t, {"joint", "points", "timing"});
       d.trajectories.push_back(std::move(tr));
     }
   }
@@ -260,6 +266,7 @@ std::string serializeSketch(const SketchDocument& d) {
   Json ts = Json::array();
   for (const auto& t : d.trajectories) {
     Json o = {{"joint", sketchJointName(t.joint)}, {"points", writePoints(t.points)}};
+    if (t.penTiming) o["timing"] = "pen";
     mergeExtras(o, t.extras);
     ts.push_back(std::move(o));
   }

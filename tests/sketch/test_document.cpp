@@ -105,3 +105,26 @@ TEST(SketchDocument, SaveIsAtomicAndLoads) {
   EXPECT_NE(missing.error().str().find("none.json"), std::string::npos);
   std::filesystem::remove_all(dir);
 }
+
+TEST(SketchDocument, ALinesPenTimingIsReadWrittenAndCheckedByName) {
+  std::string text = sample();
+  const std::string line = R"({"joint": "r_ankle", )";
+  text.replace(text.find(line), line.size(), R"({"joint": "r_ankle", "timing": "pen", )");
+  auto d = parseSketch(text, "a.json");
+  ASSERT_TRUE(d.ok()) << d.error().str();
+  EXPECT_TRUE(d->trajectories.at(0).penTiming);
+  auto out = nlohmann::json::parse(serializeSketch(*d));
+  EXPECT_EQ(out["trajectories"][0]["timing"], "pen");
+  EXPECT_EQ(out["trajectories"][0]["color"], "red");
+  // Shape timing is the default and is not written.
+  d->trajectories[0].penTiming = false;
+  EXPECT_FALSE(nlohmann::json::parse(serializeSketch(*d))["trajectories"][0].contains("timing"));
+  auto shape = parseSketch(std::string(text).replace(text.find("\"pen\""), 5, "\"shape\""), "a.json");
+  ASSERT_TRUE(shape.ok());
+  EXPECT_FALSE(shape->trajectories[0].penTiming);
+  for (const char* bad : {"\"pencil\"", "true", "1"}) {
+    auto e = parseSketch(std::string(text).replace(text.find("\"pen\""), 5, bad), "a.json");
+    ASSERT_FALSE(e.ok()) << bad;
+    EXPECT_EQ(e.error().field, "trajectories[0].timing") << bad;
+  }
+}
