@@ -74,7 +74,8 @@ LimbJoints fitLimb(const std::vector<Vec2>& path, const LimbPrior& prior, const 
     }
   }
   const double fitScale = 1.0 / (noise * noise * 10.0);
-  const double sigmaBase = std::max(0.08 * total, 4.0), sigmaRatio = 0.12;
+  // (A figure's thigh : shin and upper arm : forearm vary little: the ratio's spread is 0.06.)
+  const double sigmaBase = std::max(0.08 * total, 4.0), sigmaRatio = 0.06;
   const int gap = std::max(2, n / 10);
   auto inkEnergy = [&](int i, int j) {
     return (err[size_t(std::min(skip, i)) * n + i] + err[size_t(i) * n + j] + err[size_t(j) * n + n - 1]) * fitScale -
@@ -102,8 +103,13 @@ LimbJoints fitLimb(const std::vector<Vec2>& path, const LimbPrior& prior, const 
     }
     return worst > 1.0;
   };
-  out.base = s[bi], out.mid = s[bj];
   out.baseFromInk = pinned(true), out.midFromInk = pinned(false);
+  // Where the ink says nothing (a straight line, no stroke end), the wobble must not decide: the joint goes
+  // where the proportions put it (the base at its expected arc length, the mid at its ratio from there).
+  if (!out.baseFromInk) bi = std::clamp(int(std::lround(prior.baseAt / step)), 1, n - 3);
+  if (!out.midFromInk) bj = bi + int(std::lround(prior.midRatio * (n - 1 - bi)));
+  bj = std::clamp(bj, bi + 1, n - 2);
+  out.base = s[bi], out.mid = s[bj];
   return out;
 }
 

@@ -150,9 +150,9 @@ TEST(StrokeLabelling, ProposesEveryJointOfAStickFigureInSeveralStyles) {
   }
   std::printf("all: %d / %d joints within 10 px (%.1f%%); %d of %d figures with at most 2 to correct\n", within, total,
               100.0 * within / total, figuresAtMost2, figures);
-  // Measured 307 / 320 (95.9%), 19 of 20 figures with at most 2 to correct.
-  EXPECT_GE(double(within) / total, 0.92);
-  EXPECT_GE(figuresAtMost2, 18);
+  // Measured 311 / 320 (97.2%), 20 of 20 figures with at most 2 to correct.
+  EXPECT_GE(double(within) / total, 0.95);
+  EXPECT_GE(figuresAtMost2, 20);
 }
 
 TEST(StrokeLabelling, SaysWhatIsMissingInsteadOfGuessing) {
@@ -311,7 +311,112 @@ TEST(StrokeLabelling, HeldOutProportionsPosesAndStyles) {
   }
   std::printf("held out all: %d / %d joints within 10 px (%.1f%%); %d of %d figures with at most 2 to correct\n",
               within, total, 100.0 * within / total, atMost2, figures);
-  // Measured 930 / 960 (96.9%), 56 of 60 figures with at most 2 to correct.
-  EXPECT_GE(double(within) / total, 0.92);
-  EXPECT_GE(atMost2, 55);
+  // Measured 928 / 960 (96.7%), 59 of 60 figures with at most 2 to correct (56 before the straight-limb rule).
+  EXPECT_GE(double(within) / total, 0.95);
+  EXPECT_GE(atMost2, 58);
+}
+
+// A second held-out set, made after the straight-limb rule of sketch/limb_fit.cpp (joints the ink says
+// nothing about placed by the proportions) was chosen on the sets above: other builds (a big head and
+// short legs, tall and thin, stocky), other poses (a run, straight arms up, a wave, knees bent, arms
+// forward and down), a seed of its own and two more styles: bone by bone with the head drawn from its
+// bottom the other way round, and a hurried hand (more jitter) drawing each leg from the root and the arms
+// in one stroke.
+namespace {
+Figure poseOf2(const Proportions& p, Vec2 root, int pose) {
+  Figure f = poseOf(p, root, 0);
+  auto dir = [](double deg) { return Vec2{std::cos(deg * M_PI / 180), std::sin(deg * M_PI / 180)}; };
+  // Per side (left, right): upper arm, forearm, thigh, shin directions (degrees, y down, left side; right mirrors).
+  double a[2][4] = {{0, 0, 90, 90}, {0, 0, 90, 90}};
+  if (pose == 1)
+    a[0][0] = 60, a[0][1] = 20, a[1][0] = 110, a[1][1] = 150, a[0][2] = 70, a[0][3] = 115, a[1][2] = 100,
+    a[1][3] = 80;                                              // a run: arms swinging, the left knee forward
+  if (pose == 2) a[0][0] = a[1][0] = a[0][1] = a[1][1] = -80;  // straight arms up
+  if (pose == 3) a[0][0] = -20, a[0][1] = -85, a[1][0] = 85, a[1][1] = 90;  // a wave, the other arm down
+  if (pose == 4)
+    a[0][2] = a[1][2] = 55, a[0][3] = a[1][3] = 120, a[0][0] = a[1][0] = 50,
+    a[0][1] = a[1][1] = 40;  // knees bent, arms forward and down
+  for (int side : {1, -1}) {
+    const bool l = side > 0;
+    const double* d = a[l ? 0 : 1];
+    auto m = [&](Vec2 v) { return Vec2{v.x * side, v.y}; };
+    const Vec2 sh = f.at(l ? J::l_shoulder : J::r_shoulder), hip = f.at(l ? J::l_hip : J::r_hip);
+    const Vec2 el = sh + m(dir(d[0])) * p.upperArm, wr = el + m(dir(d[1])) * p.forearm;
+    const Vec2 kn = hip + m(dir(d[2])) * p.thigh, an = kn + m(dir(d[3])) * p.shin;
+    f.set(l ? J::l_elbow : J::r_elbow, el), f.set(l ? J::l_wrist : J::r_wrist, wr);
+    f.set(l ? J::l_knee : J::r_knee, kn), f.set(l ? J::l_ankle : J::r_ankle, an);
+  }
+  return f;
+}
+Stroke circleFromBottom(Vec2 c, double r) {  // clockwise on the screen, from the bottom
+  std::vector<Vec2> p;
+  for (int i = 0; i <= 40; ++i) {
+    const double a = M_PI / 2 - 2 * M_PI * i / 40.0;
+    p.push_back(c + Vec2{r * std::cos(a), r * std::sin(a)});
+  }
+  return line(p);
+}
+Figure drawnHeldOut2(const Figure& t, int style, std::mt19937& rng) {
+  if (style >= 2) return drawnHeldOut(t, style == 2 ? 0 : 3, rng);
+  auto at = [&](J j) { return t.at(j); };
+  const double headR = length(at(J::head) - at(J::neck));
+  std::vector<Stroke> s;
+  if (style == 0) {  // bone by bone, from the body outward, the head from its bottom
+    s.push_back(circleFromBottom(at(J::head), headR));
+    for (auto [a, b] : sketchBones())
+      if (!isOptional(b) && b != J::head) s.push_back(line({at(a), at(b)}));
+  } else {  // hurried: the arms in one stroke, each leg from the root
+    s.push_back(circle(at(J::head), headR));
+    s.push_back(line({at(J::neck), at(J::spine), at(J::root)}));
+    s.push_back(
+        line({at(J::l_wrist), at(J::l_elbow), at(J::l_shoulder), at(J::r_shoulder), at(J::r_elbow), at(J::r_wrist)}));
+    for (bool l : {true, false})
+      s.push_back(line(
+          {at(J::root), at(l ? J::l_hip : J::r_hip), at(l ? J::l_knee : J::r_knee), at(l ? J::l_ankle : J::r_ankle)}));
+  }
+  Figure f;
+  for (Stroke& st : s) f.strokes.push_back(hand(st, rng, style == 1 ? 1.5 : 0.7, style == 1 ? 4 : 1));
+  return f;
+}
+}  // namespace
+
+TEST(StrokeLabelling, SecondHeldOutSet) {
+  const Proportions builds[] = {{90, 26, 50, 46, 16, 60, 58, 45},     // a big head, short legs
+                                {140, 28, 80, 78, 15, 125, 120, 32},  // tall and thin
+                                {115, 45, 60, 55, 30, 80, 75, 36}};   // stocky
+  const char* styles[] = {"bone by bone, head from its bottom", "hurried, arms in one stroke, legs from root",
+                          "limbs from the hand and foot inward", "body upwards, limbs outwards"};
+  std::mt19937 rng(90210);
+  int within = 0, total = 0, atMost2 = 0, figures = 0, flaggedWrong = 0, wrongAll = 0;
+  for (int style = 0; style < 4; ++style) {
+    int sw = 0, st = 0, s2 = 0, sf = 0;
+    for (int b = 0; b < 3; ++b) {
+      const Figure tpose = poseOf2(builds[b], {320.0 + 40 * b, 520}, 0);
+      for (int pose = 0; pose < 5; ++pose) {
+        const Figure truth = poseOf2(builds[b], {320.0 + 40 * b + 380 * (pose > 0), 520}, pose);
+        const StrokeLabelling l = labelStrokes(drawnHeldOut2(truth, style, rng), pose == 0 ? nullptr : &tpose);
+        if (!l.ok) std::printf("  %s build %d pose %d: not read: %s\n", styles[style], b, pose, l.why.c_str());
+        const Score s = score(truth, l);
+        for (int j = 0; j < kRequiredSketchJoints; ++j)
+          if (l.joints[j] && length(*l.joints[j] - *truth.joints[j]) > 10)
+            std::printf("  %s build %d pose %d: %s off by %.0f px%s\n", styles[style], b, pose, sketchJointName(j),
+                        length(*l.joints[j] - *truth.joints[j]), l.uncertain[j] ? " (flagged)" : "");
+        sw += s.within, st += s.total, s2 += s.wrong <= 2, ++sf;
+        flaggedWrong += s.wrongFlagged, wrongAll += s.wrong;
+      }
+    }
+    std::printf(
+        "held out 2: %-44s %3d / %3d joints within 10 px (%.0f%%); %d of %d figures with at most 2 to correct\n",
+        styles[style], sw, st, 100.0 * sw / st, s2, sf);
+    within += sw, total += st, atMost2 += s2, figures += sf;
+  }
+  std::printf(
+      "held out 2 all: %d / %d joints within 10 px (%.1f%%); %d of %d figures with at most 2 to correct; "
+      "%d of the %d misses flagged\n",
+      within, total, 100.0 * within / total, atMost2, figures, flaggedWrong, wrongAll);
+  // Measured 753 / 960 (78.4%), 43 of 60 (740 and 41 before the straight-limb rule). Nine figures are not
+  // read: hands raised beside a big head touch it and lose their line ends. The run's right arm swings
+  // across the body (flagged).
+  EXPECT_GE(double(within) / total, 0.76);
+  EXPECT_GE(atMost2, 42);
 }
