@@ -74,8 +74,7 @@ LimbJoints fitLimb(const std::vector<Vec2>& path, const LimbPrior& prior, const 
     }
   }
   const double fitScale = 1.0 / (noise * noise * 10.0);
-  // (A figure's thigh : shin and upper arm : forearm vary little: the ratio's spread is 0.06.)
-  const double sigmaBase = std::max(0.08 * total, 4.0), sigmaRatio = 0.06;
+  const double sigmaBase = std::max(0.08 * total, 4.0), sigmaRatio = 0.12;
   const int gap = std::max(2, n / 10);
   auto inkEnergy = [&](int i, int j) {
     return (err[size_t(std::min(skip, i)) * n + i] + err[size_t(i) * n + j] + err[size_t(j) * n + n - 1]) * fitScale -
@@ -104,10 +103,18 @@ LimbJoints fitLimb(const std::vector<Vec2>& path, const LimbPrior& prior, const 
     return worst > 1.0;
   };
   out.baseFromInk = pinned(true), out.midFromInk = pinned(false);
-  // Where the ink says nothing (a straight line, no stroke end), the wobble must not decide: the joint goes
-  // where the proportions put it (the base at its expected arc length, the mid at its ratio from there).
-  if (!out.baseFromInk) bi = std::clamp(int(std::lround(prior.baseAt / step)), 1, n - 3);
-  if (!out.midFromInk) bj = bi + int(std::lround(prior.midRatio * (n - 1 - bi)));
+  // Where the ink says nothing (the line turns by under 10 degrees there and no stroke end pins it), the
+  // wobble must not decide: the joint goes where the proportions put it (the base at its expected arc
+  // length, the mid at its ratio from there).
+  auto turn = [](Vec2 a, Vec2 b, Vec2 c) {
+    const Vec2 u = b - a, v = c - b;
+    return std::abs(std::atan2(u.x * v.y - u.y * v.x, dot(u, v)));
+  };
+  const double straight = 10 * M_PI / 180;
+  const bool baseStraight = turn(s[std::min(skip, bi - 1)], s[bi], s[bj]) < straight;
+  const bool midStraight = turn(s[bi], s[bj], s[n - 1]) < straight;
+  if (!out.baseFromInk && baseStraight) bi = std::clamp(int(std::lround(prior.baseAt / step)), 1, n - 3);
+  if (!out.midFromInk && midStraight) bj = bi + int(std::lround(prior.midRatio * (n - 1 - bi)));
   bj = std::clamp(bj, bi + 1, n - 2);
   out.base = s[bi], out.mid = s[bj];
   return out;

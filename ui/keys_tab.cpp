@@ -17,6 +17,7 @@
 #include "motion/concat.h"
 #include "motion/forward_kinematics.h"
 #include "motion/gltf_write.h"
+#include "motion/hash.h"
 #include "motion/key_edit.h"
 #include "motion/key_extract.h"
 #include "motion/mirror.h"
@@ -73,7 +74,7 @@ void touch(AppState& s, KeysTabState& t) {
 }
 
 void record(AppState& s, KeysTabState& t, const std::string& label) {
-  t.undoStack.push_back({label, t.track, t.selected});
+  t.undoStack.push_back({label, t.track, t.selected, t.edited});
   if (t.undoStack.size() > 200) t.undoStack.erase(t.undoStack.begin());
   t.redoStack.clear();
   t.edited = true;
@@ -332,9 +333,10 @@ void keysUndo(AppState& s) {
   KeysTabState& t = *s.keysTab;
   KeysTabState::Snapshot snap = std::move(t.undoStack.back());
   t.undoStack.pop_back();
-  t.redoStack.push_back({snap.label, t.track, t.selected});
+  t.redoStack.push_back({snap.label, t.track, t.selected, t.edited});
   t.track = std::move(snap.track);
   t.selected = snap.selected;
+  t.edited = snap.edited;
   t.dragJoint = -1;
   rebuildAll(t);
   touch(s, t);
@@ -347,9 +349,10 @@ void keysRedo(AppState& s) {
   KeysTabState& t = *s.keysTab;
   KeysTabState::Snapshot snap = std::move(t.redoStack.back());
   t.redoStack.pop_back();
-  t.undoStack.push_back({snap.label, t.track, t.selected});
+  t.undoStack.push_back({snap.label, t.track, t.selected, t.edited});
   t.track = std::move(snap.track);
   t.selected = snap.selected;
+  t.edited = snap.edited;
   rebuildAll(t);
   touch(s, t);
   t.status = "redid " + snap.label;
@@ -590,7 +593,22 @@ std::uint64_t keysSaveIdentity(const AppState& s) {
   const KeysTabState& t = *s.keysTab;
   if (t.pending) return 0x51ed27e9ull | 1;
   if (!keysOpen(s) || !t.edited || t.libraryClip.empty()) return 0;
-  return ((t.revision + 1) * 0x9e3779b97f4a7c15ull) | 1;
+  // The content that would be written (not an edit count: undoing back to the saved keys is saved), hashed
+  // once per change. The selected key is left out: selecting is no edit.
+  Fnv1aWords state;
+  state.add(t.revision);
+  state.add(std::uint64_t(std::hash<std::string>{}(t.libraryClip)));
+  state.add(std::uint64_t(t.sourceFirst + 1) << 32 | std::uint64_t(t.sourceLast + 1));
+  state.add(std::uint64_t(t.sourceCarried) << 1 | std::uint64_t(t.sourceMirrored));
+  state.add(std::uint64_t(t.interpolation.tangents == KeyTangents::fitted));
+  state.add(t.maxError);
+  if (t.hashedState == (state.value() | 1)) return t.savedContentHash;
+  std::optional<SavedKeys> k = keysToSave(s);
+  if (!k) return 0;
+  k->selected = 0;
+  t.hashedState = state.value() | 1;
+  t.savedContentHash = std::uint64_t(std::hash<std::string>{}(extrasWithSavedKeys("", &*k))) | 1;
+  return t.savedContentHash;
 }
 
 std::string keysSourceDescription(const KeysTabState& t) {

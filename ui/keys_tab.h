@@ -40,6 +40,8 @@ struct KeysTabState {
   bool sourceMirrored = false;
   bool sourceCarried = true;
   std::uint64_t revision = 0;        // bumped by every edit (unsaved changes, autosave)
+  // keysSaveIdentity's cache: the hash of what keysToSave would write, for the state `hashedState`.
+  mutable std::uint64_t hashedState = 0, savedContentHash = 0;
   std::optional<SavedKeys> pending;  // read with the sketch but not restored (no such clip): written back on save
   Clip source;                       // the motion as opened
   std::optional<JointRoles> roles;
@@ -65,6 +67,7 @@ struct KeysTabState {
     std::string label;
     KeyPoseTrack track;
     int selected = -1;
+    bool edited = false;  // the keys differed from the extraction then (undo brings "nothing to save" back)
   };
   std::vector<Snapshot> undoStack, redoStack;
 

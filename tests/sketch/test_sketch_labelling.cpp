@@ -311,7 +311,7 @@ TEST(StrokeLabelling, HeldOutProportionsPosesAndStyles) {
   }
   std::printf("held out all: %d / %d joints within 10 px (%.1f%%); %d of %d figures with at most 2 to correct\n",
               within, total, 100.0 * within / total, atMost2, figures);
-  // Measured 928 / 960 (96.7%), 59 of 60 figures with at most 2 to correct (56 before the straight-limb rule).
+  // Measured 927 / 960 (96.6%), 58 of 60 figures with at most 2 to correct (56 before the straight-limb rule).
   EXPECT_GE(double(within) / total, 0.95);
   EXPECT_GE(atMost2, 58);
 }
@@ -414,7 +414,7 @@ TEST(StrokeLabelling, SecondHeldOutSet) {
       "held out 2 all: %d / %d joints within 10 px (%.1f%%); %d of %d figures with at most 2 to correct; "
       "%d of the %d misses flagged\n",
       within, total, 100.0 * within / total, atMost2, figures, flaggedWrong, wrongAll);
-  // Measured 753 / 960 (78.4%), 43 of 60 (740 and 41 before the straight-limb rule). Nine figures are not
+  // Measured 747 / 960 (77.8%), 43 of 60 (740 and 41 before the straight-limb rule). Nine figures are not
   // read: hands raised beside a big head touch it and lose their line ends. The run's right arm swings
   // across the body (flagged).
   EXPECT_GE(double(within) / total, 0.76);

@@ -222,6 +222,56 @@ TEST(UiKeys, EditedKeysAreSavedWithTheSketchAndOpenAgain) {
   EXPECT_FALSE(keysOpen(again));
 }
 
+// "Unsaved" is the keys' content against the saved file's, not an edit count, as for the strokes.
+TEST(UiKeys, UndoingAKeyEditBackToTheSavedFileIsNotUnsaved) {
+  MS_REQUIRE_SHARED_DATA();
+  Opened o;
+  openWalk(o, "ui-keys-unsaved");
+  KeysTabState& t = *o.s.keysTab;
+  ASSERT_FALSE(hasUnsavedChanges(o.s));
+  const int wrist = (*t.roles)[SketchJoint::r_wrist];
+  keysSelect(o.s, 3);
+  keysBeginDrag(o.s, wrist);
+  keysDragTo(o.s, t.keyPoses[3][size_t(wrist)] + Vec3{0, 12, 0});
+  keysEndDrag(o.s);
+  EXPECT_TRUE(hasUnsavedChanges(o.s));
+  keysUndo(o.s);
+  EXPECT_FALSE(t.edited) << "back to the extraction";
+  EXPECT_FALSE(hasUnsavedChanges(o.s)) << "the drag undone: the (empty) sketch's content again";
+  keysRedo(o.s);
+  EXPECT_TRUE(hasUnsavedChanges(o.s));
+
+  const std::string path = (o.dir / "keys.msketch.json").string();
+  ASSERT_TRUE(saveDocument(o.s, path));
+  ASSERT_FALSE(hasUnsavedChanges(o.s));
+  int free = t.track.frames[5] + 1;
+  while (keyAtFrame(t.track, free) >= 0) ++free;
+  keysSetFrame(o.s, free);
+  ASSERT_TRUE(keysAddKey(o.s));
+  EXPECT_TRUE(hasUnsavedChanges(o.s));
+  keysUndo(o.s);
+  EXPECT_FALSE(hasUnsavedChanges(o.s)) << "the added key undone: the saved keys again";
+  keysSelect(o.s, 1);
+  EXPECT_FALSE(hasUnsavedChanges(o.s)) << "selecting a key is no edit";
+  keysUndo(o.s);
+  EXPECT_TRUE(hasUnsavedChanges(o.s)) << "undo past the save differs from the file";
+  keysRedo(o.s);
+  EXPECT_FALSE(hasUnsavedChanges(o.s));
+
+  // Reopened from the file: an edit and its undo leave it saved too.
+  AppState again;
+  openLibrary(again, (o.dir / "lib.sqlite").string());
+  ASSERT_TRUE(openDocument(again, path));
+  ASSERT_TRUE(keysOpen(again));
+  ASSERT_FALSE(hasUnsavedChanges(again));
+  keysSelect(again, 2);
+  ASSERT_TRUE(keysRemoveKey(again));
+  EXPECT_TRUE(hasUnsavedChanges(again));
+  keysUndo(again);
+  EXPECT_TRUE(again.keysTab->edited) << "the file's keys are edited ones";
+  EXPECT_FALSE(hasUnsavedChanges(again));
+}
+
 namespace {
 // Every joint of every frame of two motions, largest distance.
 double largestDistance(const Clip& a, const Clip& b) {
