@@ -71,7 +71,7 @@ void drawFigure(ImDrawList* dl, const AppState& s, Layer layer, float alpha) {
   LayerColor c = layerColor(layer);
   for (const auto& st : f.strokes) drawInk(dl, s.canvas, st.points, rgba(c, alpha), s.inkWidth);
   // Joints: a ring per labelled joint; names only on the active layer, each
-  // put where it overlaps no name placed before it and no joint ring.
+  // put where it overlaps the names placed before it and the joint rings least.
   bool active = layer == s.layer;
   std::vector<ImVec4> taken;  // x0, y0, x1, y1 of names and rings
   for (int j = 0; j < kSketchJointCount; ++j)
@@ -79,11 +79,6 @@ void drawFigure(ImDrawList* dl, const AppState& s, Layer layer, float alpha) {
       ImVec2 q = iv(s.canvas.toScreen(*f.joints[j]));
       taken.push_back(ImVec4(q.x - 5, q.y - 5, q.x + 5, q.y + 5));
     }
-  auto overlaps = [&](ImVec4 r) {
-    for (const ImVec4& t : taken)
-      if (r.x < t.z && t.x < r.z && r.y < t.w && t.y < r.w) return true;
-    return false;
-  };
   if (active && s.step == WorkflowStep::labels) {
     // The sides as read: the character's left limbs blue, its right orange (the step's small figure's colours).
     for (auto [a, b] : sketchBones()) {
@@ -108,18 +103,27 @@ void drawFigure(ImDrawList* dl, const AppState& s, Layer layer, float alpha) {
       float w = ImGui::GetFont()->CalcTextSizeA(fs, 1e9f, 0, name).x;
       bool right = !f.has(SketchJoint::root) || p.x >= f.at(SketchJoint::root).x;
       if (j <= int(SketchJoint::head)) right = true;
-      const float out = right ? 1.f : -1.f;
-      const ImVec2 tries[] = {{right ? q.x + 8 : q.x - 8 - w, q.y - fs * 0.5f},
-                              {right ? q.x + 8 : q.x - 8 - w, q.y - fs * 1.4f},
-                              {right ? q.x + 8 : q.x - 8 - w, q.y + fs * 0.4f},
-                              {q.x + out * 22 + (right ? 0 : -w), q.y - fs * 0.5f},
+      const float out = right ? 1.f : -1.f, side = right ? q.x + 8 : q.x - 8 - w, cx = q.x - w * 0.5f;
+      // Beside the ring, then above and below it in rows (joints along one arm line are closer than a
+      // name is long), then further out to the side.
+      const ImVec2 tries[] = {{side, q.y - fs * 0.5f}, {side, q.y - fs * 1.4f}, {side, q.y + fs * 0.4f},
+                              {cx, q.y - 7 - fs},      {cx, q.y + 7},           {cx, q.y - 8 - 2 * fs},
+                              {cx, q.y + 8 + fs},      {q.x + out * 22 + (right ? 0 : -w), q.y - fs * 0.5f},
                               {right ? q.x - 8 - w : q.x + 8, q.y - fs * 0.5f}};
+      // Inside the canvas's window (a name is not cut at its edge), overlapping as little as it can.
+      const ImVec2 lo = dl->GetClipRectMin(), hi = dl->GetClipRectMax();
+      auto cost = [&](ImVec2 t) {
+        const ImVec4 r(t.x, t.y, t.x + w, t.y + fs);
+        float c = (r.x < lo.x || r.z > hi.x || r.y < lo.y || r.w > hi.y) ? 1e6f : 0.0f;
+        for (const ImVec4& o : taken)
+          c += std::max(0.0f, std::min(r.z, o.z) - std::max(r.x, o.x)) *
+               std::max(0.0f, std::min(r.w, o.w) - std::max(r.y, o.y));
+        return c;
+      };
       ImVec2 at = tries[0];
+      float best = cost(at);
       for (const ImVec2& t : tries)
-        if (!overlaps(ImVec4(t.x, t.y, t.x + w, t.y + fs))) {
-          at = t;
-          break;
-        }
+        if (const float c = cost(t); c < best) best = c, at = t;
       taken.push_back(ImVec4(at.x, at.y, at.x + w, at.y + fs));
       dl->AddRectFilled(ImVec2(at.x - 1, at.y), ImVec2(at.x + w + 1, at.y + fs), IM_COL32(250, 248, 242, 170), 2);
       dl->AddText(ImGui::GetFont(), fs, at, IM_COL32(60, 64, 80, 230), name);

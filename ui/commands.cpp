@@ -5,6 +5,7 @@
 #include "ui/script_tab.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -293,14 +294,18 @@ void acceptJointSuggestions(AppState& s, Layer layer) {
       ++placed;
       if (unsure[j]) check += std::string(check.empty() ? "" : ", ") + jointDisplayName(SketchJoint(j));
     }
+  std::string where = layerName(layer);  // "the initial posture", "the T-pose"
+  if (layer != Layer::tpose) where[0] = char(std::tolower(where[0]));
   if (!check.empty())
     postMessage(s, Message::warning,
-                "Placed " + std::to_string(placed) + " joints. Not sure of: " + check +
+                "Placed " + std::to_string(placed) + " joints on the " + where + ". Not sure of: " + check +
                     " (marked ?): drag them where they belong" + (read.ok ? "" : " (" + read.why + ")"),
                 topic);
   else
     postMessage(s, Message::info,
-                "Placed " + std::to_string(placed) + " joints from your strokes: drag any that are off", topic);
+                "Placed " + std::to_string(placed) + " joints on the " + where +
+                    " from your strokes: drag any that are off",
+                topic);
 }
 
 void clearLayer(AppState& s, Layer layer) {
@@ -483,6 +488,9 @@ void newDocument(AppState& s) {
   s.uncertainJoints = {};
   setStep(s, WorkflowStep::tpose);  // a new sketch starts at step 1, on the T-pose layer
   markDocumentSaved(s);
+  // The old sketch's words go with it (a Keys tab "undid ..." must not stay on the status line).
+  s.messages.clear();
+  postMessage(s, Message::info, "New sketch: draw the T-pose (step 1)");
 }
 
 bool openDocument(AppState& s, const std::string& path) {

@@ -137,12 +137,14 @@ void jointChecklist(AppState& s) {
     ImGui::EndTable();
   }
   int missing = kRequiredSketchJoints - jointCount(f, true);
+  ImGui::PushTextWrapPos(0);  // (the panel is narrow at 1024 px: the line wraps rather than runs off)
   if (missing > 0) ImGui::TextColored(ImVec4(1, 0.55f, 0.45f, 1), "%d required joint%s missing on %s", missing,
                                        missing == 1 ? "" : "s", layerName(s.layer));
   else if (doubtful > 0)
     ImGui::TextColored(ImVec4(1, 0.82f, 0.35f, 1), "All placed on %s; %d marked ? are guesses: check them",
                        layerName(s.layer), doubtful);
   else ImGui::TextColored(ImVec4(0.45f, 0.85f, 0.55f, 1), "All required joints placed on %s", layerName(s.layer));
+  ImGui::PopTextWrapPos();
   leftRightFigure();
 }
 
