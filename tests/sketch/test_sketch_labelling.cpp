@@ -126,7 +126,7 @@ TEST(StrokeLabelling, ProposesEveryJointOfAStickFigureInSeveralStyles) {
   std::mt19937 rng(7);
   const char* styles[] = {"one stroke per bone", "body, arms, legs strokes", "hurried (jitter, overshoot)",
                           "hurried, head looped 1.25 times"};
-  int within = 0, total = 0, figuresAtMost2 = 0, figures = 0;
+  int within = 0, total = 0, figuresAtMost2 = 0, figures = 0, flagged = 0, flaggedRight = 0;
   for (int style = 0; style < 4; ++style) {
     Score st;
     int two = 0;
@@ -138,6 +138,7 @@ TEST(StrokeLabelling, ProposesEveryJointOfAStickFigureInSeveralStyles) {
       const Score s = score(ts[t], l);
       st.within += s.within, st.total += s.total;
       two += s.wrong <= 2;
+      flagged += s.uncertainFlagged, flaggedRight += s.uncertainFlagged - s.wrongFlagged;
       for (int j = 0; j < kRequiredSketchJoints; ++j)
         if (l.joints[j] && length(*l.joints[j] - *ts[t].joints[j]) > 10)
           std::printf("  %s fig %zu: %s off by %.0f px%s (%.0f,%.0f vs %.0f,%.0f)\n", styles[style], t,
@@ -150,6 +151,7 @@ TEST(StrokeLabelling, ProposesEveryJointOfAStickFigureInSeveralStyles) {
   }
   std::printf("all: %d / %d joints within 10 px (%.1f%%); %d of %d figures with at most 2 to correct\n", within, total,
               100.0 * within / total, figuresAtMost2, figures);
+  std::printf("flagged uncertain: %d joints, %d of them within 10 px all the same\n", flagged, flaggedRight);
   // Measured 311 / 320 (97.2%), 20 of 20 figures with at most 2 to correct.
   EXPECT_GE(double(within) / total, 0.95);
   EXPECT_GE(figuresAtMost2, 20);
@@ -288,7 +290,7 @@ TEST(StrokeLabelling, HeldOutProportionsPosesAndStyles) {
   const char* styles[] = {"limbs from the hand and foot inward", "dot head, arms across, caret legs",
                           "hurried, open head circle", "body upwards, limbs outwards"};
   std::mt19937 rng(2024);
-  int within = 0, total = 0, atMost2 = 0, figures = 0;
+  int within = 0, total = 0, atMost2 = 0, figures = 0, flaggedWrong = 0, wrongAll = 0, flagged = 0;
   for (int style = 0; style < 4; ++style) {
     int sw = 0, st = 0, s2 = 0, sf = 0;
     for (int b = 0; b < 3; ++b) {
@@ -303,6 +305,7 @@ TEST(StrokeLabelling, HeldOutProportionsPosesAndStyles) {
             std::printf("  %s build %d pose %d: %s off by %.0f px%s\n", styles[style], b, pose, sketchJointName(j),
                         length(*l.joints[j] - *truth.joints[j]), l.uncertain[j] ? " (flagged)" : "");
         sw += s.within, st += s.total, s2 += s.wrong <= 2, ++sf;
+        flaggedWrong += s.wrongFlagged, wrongAll += s.wrong, flagged += s.uncertainFlagged;
       }
     }
     std::printf("held out: %-38s %3d / %3d joints within 10 px (%.0f%%); %d of %d figures with at most 2 to correct\n",
@@ -311,6 +314,7 @@ TEST(StrokeLabelling, HeldOutProportionsPosesAndStyles) {
   }
   std::printf("held out all: %d / %d joints within 10 px (%.1f%%); %d of %d figures with at most 2 to correct\n",
               within, total, 100.0 * within / total, atMost2, figures);
+  std::printf("held out flagged uncertain: %d joints; %d of the %d misses flagged\n", flagged, flaggedWrong, wrongAll);
   // Measured 927 / 960 (96.6%), 58 of 60 figures with at most 2 to correct (56 before the straight-limb rule).
   EXPECT_GE(double(within) / total, 0.95);
   EXPECT_GE(atMost2, 58);
