@@ -6,7 +6,8 @@
 # undoes and redoes the drag with Ctrl+Z / Ctrl+Shift+Z, plays the changed
 # walk (the 3D view moves), saves it under a new name, and checks with the
 # command line that the library holds the new clip and that it differs from
-# the walk it came from. Screenshots in OUT_DIR.
+# the walk it came from. After saving the sketch, undo and redo of the drag
+# leave it saved (Quit does not ask). Screenshots in OUT_DIR.
 # Usage: gui_keys.sh MOTIONSKETCH SHARED_DIR [OUT_DIR]
 APP=$1 SHARED=$2 OUTDIR=${3:-}
 source "$(dirname "$0")/gui_lib.sh"
@@ -145,7 +146,26 @@ print("sketch saved with %d keys of %s, key %d selected" % (len(k["frames"]), k[
 sys.exit(0 if k["clip"] == "dataset-1_walk_normal_001" and len(k["frames"]) == int(sys.argv[2]) and k["selected"] == 3 else 1)
 PY
 grep -qiE "failed|refused|cannot" "$LOG" && fail "errors in the log"
-kill $APP_PID 2>/dev/null; wait $APP_PID 2>/dev/null; APP_PID=
+# "Unsaved" is the keys' content: the drag undone differs from the file, redone it is the file again, and
+# Quit then does not ask.
+key_and_wait() {  # KEY LOG_LINE: press, wait for one more such line
+  local n
+  n=$(grep -c "$2" "$LOG")
+  xdotool key "$1"
+  for _ in $(seq 1 50); do [ "$(grep -c "$2" "$LOG")" -gt "$n" ] && return 0; sleep 0.1; done
+  fail "no '$2' after $1"
+}
+key_and_wait ctrl+z "Keys: undid Drag left wrist"
+key_and_wait ctrl+shift+z "Keys: redid Drag left wrist"
+sleep 0.3
+xdotool key ctrl+q
+for _ in $(seq 1 50); do kill -0 $APP_PID 2>/dev/null || break; sleep 0.1; done
+if kill -0 $APP_PID 2>/dev/null; then
+  shot keys_5_quit_asked
+  fail "Quit asked about unsaved changes though undo and redo brought back the saved keys"
+fi
+wait $APP_PID 2>/dev/null; APP_PID=
+echo "undo and redo back to the saved keys: Quit does not ask"
 
 # The library holds the new clip, and it is the walk with the hand raised.
 after=$("$APP" library info --db "$DB" --json | python3 -c 'import json,sys; print(json.load(sys.stdin)["clips"])')
