@@ -18,4 +18,10 @@ inline float checkboxWidth(const char* label) {  // also a radio button's
   return ImGui::GetFrameHeight() + ImGui::GetStyle().ItemInnerSpacing.x + ImGui::CalcTextSize(label, nullptr, true).x;
 }
 
+// A field `itemWidth` wide with its label after it (the part before "##").
+inline float fieldWidth(float itemWidth, const char* label) {
+  const float text = ImGui::CalcTextSize(label, nullptr, true).x;
+  return itemWidth + (text > 0 ? ImGui::GetStyle().ItemInnerSpacing.x + text : 0);
+}
+
 }  // namespace ms::ui

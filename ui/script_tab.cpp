@@ -12,6 +12,7 @@
 #include "motion/forward_kinematics.h"
 #include "nl/motion_store.h"
 #include "ui/commands.h"
+#include "ui/flow_layout.h"
 #include "ui/panels.h"
 #include "ui/scene.h"
 
@@ -159,19 +160,20 @@ void drawSceneList(ScriptTabState& t) {
     std::snprintf(name, sizeof name, "%s", c.name.c_str());
     ImGui::SetNextItemWidth(80);
     if (ImGui::InputText("##name", name, sizeof name)) c.name = name;
-    ImGui::SameLine();
+    // (Each field on the same line while it fits the panel, else on the next.)
+    flow(fieldWidth(110, "x z##p"));
     float pos[2] = {float(c.position.x), float(c.position.z)};
     ImGui::SetNextItemWidth(110);
     if (ImGui::DragFloat2("x z##p", pos, 0.05f)) c.position.x = pos[0], c.position.z = pos[1];
-    ImGui::SameLine();
+    flow(fieldWidth(55, "deg"));
     float facing = float(c.facingDeg);
     ImGui::SetNextItemWidth(55);
     if (ImGui::DragFloat("deg", &facing, 1.0f, -180, 180)) c.facingDeg = facing;
-    ImGui::SameLine();
+    flow(100);
     int p = int(c.posture);
-    ImGui::SetNextItemWidth(80);
+    ImGui::SetNextItemWidth(100);
     if (ImGui::Combo("##posture", &p, postures, 3)) c.posture = nl::Posture(p);
-    ImGui::SameLine();
+    flow(buttonWidth("x"));
     if (ImGui::SmallButton("x")) removeChar = int(i);
     ImGui::PopID();
   }
@@ -188,15 +190,15 @@ void drawSceneList(ScriptTabState& t) {
     std::snprintf(name, sizeof name, "%s", o.name.c_str());
     ImGui::SetNextItemWidth(80);
     if (ImGui::InputText("##oname", name, sizeof name)) o.name = name;
-    ImGui::SameLine();
+    flow(fieldWidth(150, "xyz##op"));
     float pos[3] = {float(o.position.x), float(o.position.y), float(o.position.z)};
     ImGui::SetNextItemWidth(150);
     if (ImGui::DragFloat3("xyz##op", pos, 0.05f)) o.position = {pos[0], pos[1], pos[2]};
-    ImGui::SameLine();
+    flow(fieldWidth(45, "m"));
     float size = float(o.size);
     ImGui::SetNextItemWidth(45);
     if (ImGui::DragFloat("m", &size, 0.01f, 0.01f, 10)) o.size = size;
-    ImGui::SameLine();
+    flow(buttonWidth("x"));
     if (ImGui::SmallButton("x")) removeObj = int(i);
     ImGui::PopID();
   }

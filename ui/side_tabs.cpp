@@ -6,6 +6,7 @@
 #include <cstdio>
 
 #include "ui/commands.h"
+#include "ui/flow_layout.h"
 #include "ui/glove_tab.h"
 #include "ui/keys_tab.h"
 #include "ui/panels.h"
@@ -105,9 +106,9 @@ static void drawSearchTab(AppState& s) {
   ImGui::TextDisabled("Query");
   if (ImGui::RadioButton("Library clip", !t.queryFromResult && !t.queryFromTake))
     t.queryFromResult = false, t.queryFromTake = false;
-  ImGui::SameLine();
+  flow(checkboxWidth("Sketch result"));  // (the row wraps in a narrow panel)
   if (ImGui::RadioButton("Sketch result", t.queryFromResult)) t.queryFromResult = true, t.queryFromTake = false;
-  ImGui::SameLine();
+  flow(checkboxWidth("Take"));
   if (ImGui::RadioButton("Take", t.queryFromTake)) t.queryFromTake = true, t.queryFromResult = false;
   if (t.queryFromTake) {
     char buf[1024];
