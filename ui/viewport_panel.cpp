@@ -107,9 +107,12 @@ void drawViewport(AppState& s) {
     dl->AddText(ImGui::GetFont(), ImGui::GetFontSize(), p, IM_COL32(255, 210, 120, 255), s.libraryMessage->c_str(),
                 nullptr, size.x - 28);
   } else if (s.tab == SideTab::glove && !s.glove.livePositions.empty()) {
-    dl->AddText(ImVec2(origin.x + 10, origin.y + 8), IM_COL32(220, 225, 235, 230), 
+    // (Wrapped: an instruction, in a narrow view at 1024 px.)
+    dl->AddText(ImGui::GetFont(), ImGui::GetFontSize(), ImVec2(origin.x + 10, origin.y + 8),
+                IM_COL32(220, 225, 235, 230),
                 s.glove.targetPositions.empty() ? "Glove puppet (live): drag it to move the tracker"
-                                                 : "Glove puppet (live), target pose in blue");
+                                                : "Glove puppet (live), target pose in blue",
+                nullptr, size.x - 20);
   } else if (s.tab == SideTab::keys && keysOpen(s)) {
     const std::string label = "Through the keys: " + s.keysTab->sourceName + (s.keysTab->edited ? " (edited)" : "");
     const std::string shown =
