@@ -44,11 +44,11 @@ struct Figure {
 struct Trajectory {
   SketchJoint joint = SketchJoint::root;
   std::vector<InkPoint> points;
+  std::string extras;
   // Timing from the pen: the motion follows the line at the pace the hand
   // drew it (points' `t`), instead of a pace from the line's shape and the
   // source motion (refine/line_timing.h). JSON `"timing": "pen"`.
   bool penTiming = false;
-  std::string extras;
 };
 
 struct SketchSettings {

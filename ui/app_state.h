@@ -271,6 +271,7 @@ struct AppState {
 
   // --- canvas
   Layer layer = Layer::initial;
+  bool penTimingForNewLines = false;  // new trajectory lines take their pace from the pen (Trajectory::penTiming)
   Tool tool = Tool::pen;
   CanvasView canvas;
   bool fitDrawingPending = false;  // fitDrawing before the panel had a size: the canvas panel does it

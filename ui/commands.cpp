@@ -171,6 +171,7 @@ void endStroke(AppState& s) {
     double d = distanceToJoint(s.doc.initial, start, &j);
     edit(s, "Draw trajectory");
     s.doc.trajectories.push_back({j, std::move(stroke.points), ""});
+    s.doc.trajectories.back().penTiming = s.penTimingForNewLines;
     if (d > 60)
       postMessage(
           s, Message::warning,
@@ -318,6 +319,12 @@ void rebindTrajectory(AppState& s, int t, SketchJoint j) {
   if (t < 0 || t >= int(s.doc.trajectories.size()) || s.doc.trajectories[t].joint == j) return;
   edit(s, std::string("Rebind trajectory to ") + sketchJointName(j));
   s.doc.trajectories[t].joint = j;
+}
+
+void setTrajectoryPenTiming(AppState& s, int t, bool on) {
+  if (t < 0 || t >= int(s.doc.trajectories.size()) || s.doc.trajectories[t].penTiming == on) return;
+  edit(s, on ? "Time line from the pen" : "Time line from its shape");
+  s.doc.trajectories[t].penTiming = on;
 }
 
 bool generateTPoseFromLibrary(AppState& s) {
@@ -601,6 +608,7 @@ SketchDocument withLiveStroke(const AppState& s, SketchDocument d) {
   SketchJoint j = SketchJoint::root;
   distanceToJoint(d.initial, {pts.front().x, pts.front().y}, &j);
   d.trajectories.push_back({j, pts, ""});
+  d.trajectories.back().penTiming = s.penTimingForNewLines;
   return d;
 }
 }  // namespace

@@ -37,6 +37,7 @@ void acceptJointSuggestions(AppState& s, Layer layer);  // fills the missing joi
 void flipFigureSides(AppState& s, Layer layer);
 void clearLayer(AppState& s, Layer layer);
 void rebindTrajectory(AppState& s, int trajectory, SketchJoint j);
+void setTrajectoryPenTiming(AppState& s, int trajectory, bool on);  // undoable (Trajectory::penTiming)
 bool generateTPoseFromLibrary(AppState& s);  // needs a loaded library skeleton
 void undo(AppState& s);
 void redo(AppState& s);

@@ -24,4 +24,14 @@ inline float fieldWidth(float itemWidth, const char* label) {
   return itemWidth + (text > 0 ? ImGui::GetStyle().ItemInnerSpacing.x + text : 0);
 }
 
+// A tooltip whose text wraps at about 28 characters' width (a long one
+// stays on the screen of a small window).
+inline void wrappedTooltip(const char* text) {
+  ImGui::BeginTooltip();
+  ImGui::PushTextWrapPos(ImGui::GetFontSize() * 28);
+  ImGui::TextUnformatted(text);
+  ImGui::PopTextWrapPos();
+  ImGui::EndTooltip();
+}
+
 }  // namespace ms::ui

@@ -150,6 +150,10 @@ std::uint64_t refinementKey(const SketchDocument& doc) {
     h.add(double(int(t.joint)));
     h.add(double(t.points.size()));
     for (const auto& p : t.points) h.add(p.x), h.add(p.y);
+    if (t.penTiming) {  // (lines timed by their shape keep the keys saved before pen timing existed)
+      h.add(-1.0);
+      for (const auto& p : t.points) h.add(p.t);
+    }
   }
   return h.value();
 }

@@ -35,6 +35,9 @@ bool stepDone(const AppState& s, WorkflowStep st) {
   }
   return false;
 }
+const char* kPenPaceTip =
+    "Timing from the pen: the motion follows the line at the pace you drew it, slow where you drew slowly. Off: "
+    "the pace comes from the line's shape and the retrieved motion.";
 const char* kStepTitles[] = {"1  T-pose", "2  Initial and closing postures", "3  Label joints", "4  Trajectory lines",
                              "5  Find motion"};
 
@@ -378,9 +381,15 @@ void drawWorkflow(AppState& s) {
           }
           ImGui::SameLine();
           ImGui::Text("line %d, %d points", t + 1, int(tr.points.size()));
+          flow(checkboxWidth("pen pace"));
+          bool pen = tr.penTiming;
+          if (ImGui::Checkbox("pen pace", &pen)) setTrajectoryPenTiming(s, t, pen);
+          if (ImGui::IsItemHovered()) wrappedTooltip(kPenPaceTip);
           ImGui::PopID();
         }
         if (s.doc.trajectories.empty()) ImGui::TextDisabled("No trajectory lines yet.");
+        ImGui::Checkbox("New lines take the pen's pace", &s.penTimingForNewLines);
+        if (ImGui::IsItemHovered()) wrappedTooltip(kPenPaceTip);
         break;
       case WorkflowStep::findMotion:
         if (!s.retrieve) {

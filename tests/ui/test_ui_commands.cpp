@@ -118,6 +118,28 @@ TEST(UiCommands, TrajectoriesBindToTheNearestInitialJointAndRebind) {
   EXPECT_EQ(s.doc.trajectories[0].joint, SketchJoint::l_wrist);
 }
 
+TEST(UiCommands, LinesDrawnWithThePensPaceOnAreTimedFromThePenAndTheSwitchIsUndoable) {
+  AppState s;
+  setJoint(s, Layer::initial, SketchJoint::l_wrist, {400, 300});
+  setLayer(s, Layer::trajectories);
+  drawLine(s, {405, 296}, {600, 200}, 10);
+  s.penTimingForNewLines = true;
+  drawLine(s, {405, 296}, {500, 400}, 10);
+  ASSERT_EQ(s.doc.trajectories.size(), 2u);
+  EXPECT_FALSE(s.doc.trajectories[0].penTiming);
+  EXPECT_TRUE(s.doc.trajectories[1].penTiming);
+  setTrajectoryPenTiming(s, 0, true);
+  EXPECT_TRUE(s.doc.trajectories[0].penTiming);
+  EXPECT_EQ(s.history.undoLabel(), "Time line from the pen");
+  undo(s);
+  EXPECT_FALSE(s.doc.trajectories[0].penTiming);
+  // The document written says so, and "unsaved" sees the switch.
+  auto back = parseSketch(serializeSketch(s.doc), "x.json");
+  ASSERT_TRUE(back.ok());
+  EXPECT_FALSE(back->trajectories[0].penTiming);
+  EXPECT_TRUE(back->trajectories[1].penTiming);
+}
+
 TEST(UiCommands, SaveAutosaveAndRecovery) {
   auto dir = ms::test::tempDir("ui-recovery");
   AppState s;
