@@ -17,7 +17,8 @@ ms_add_test(test_motion
   SOURCES motion/test_math.cpp motion/test_bvh.cpp motion/test_clip_ops.cpp motion/test_joint_roles.cpp
           motion/test_library.cpp motion/test_gltf_write.cpp motion/test_mirror.cpp motion/test_key_poses.cpp motion/test_key_edit.cpp
           motion/test_library_reliability.cpp motion/test_file_io.cpp motion/test_bvh_limits_layout.cpp
-  LIBS ms_motion nlohmann_json::nlohmann_json TinyGLTF::TinyGLTF SQLite::SQLite3 LABELS unit)
+          motion/test_fixtures.cpp
+  LIBS ms_motion ms_fixtures nlohmann_json::nlohmann_json TinyGLTF::TinyGLTF SQLite::SQLite3 LABELS unit)
 # The library stores, the same cases on an SQLite file and on a PostgreSQL
 # server: a throwaway cluster (tests/e2e/pg_cluster.sh) started by a fixture;
 # without a server installed the server cases skip with the reason.
