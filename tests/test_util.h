@@ -4,12 +4,20 @@
 #include <gtest/gtest.h>
 
 #include <unistd.h>
+
+#include <cstdlib>
 #include <filesystem>
 #include <string>
 
 namespace ms::test {
 
-inline std::string sharedDataDir() { return std::string(MS_SHARED_DIR) + "/data/bandai-namco-1/data"; }
+// The shared folder is MS_SHARED_DIR from the build, or the MS_SHARED_DIR
+// environment variable when set (MS_SHARED_DIR=/tmp/empty runs what needs no shared data).
+inline std::string sharedDir() {
+  const char* env = std::getenv("MS_SHARED_DIR");
+  return env && *env ? std::string(env) : std::string(MS_SHARED_DIR);
+}
+inline std::string sharedDataDir() { return sharedDir() + "/data/bandai-namco-1/data"; }
 inline bool haveSharedData() { return std::filesystem::is_directory(sharedDataDir()); }
 
 #define MS_REQUIRE_SHARED_DATA()                                                    \

@@ -4,11 +4,14 @@
 #include "motion/bvh.h"
 #include "motion/clip_ops.h"
 #include "motion/forward_kinematics.h"
+#include "testsupport/fixture_clips.h"
 
 using namespace ms;
 
 namespace {
+// A fixture clip of our own ("walk", testsupport/fixture_clips.h) or a shared one ("dataset-1_...").
 Clip realClip(const std::string& name) {
+  if (name.rfind("dataset-1_", 0) != 0) return fixture::loaded(name);
   auto c = loadBvhClip(ms::test::sharedDataDir() + "/" + name + ".bvh");
   EXPECT_TRUE(c.ok());
   return c.ok() ? *c : Clip{};
@@ -22,8 +25,7 @@ double maxPoseDistance(const Clip& a, int fa, const Clip& b, int fb) {
 }  // namespace
 
 TEST(ClipOps, ResampleKeepsDurationAndPoses) {
-  MS_REQUIRE_SHARED_DATA();
-  Clip c = realClip("dataset-1_walk_normal_001");
+  Clip c = realClip("walk");
   Clip r = resample(c, 60);
   EXPECT_EQ(r.frameCount, (c.frameCount - 1) * 2 + 1);
   EXPECT_NEAR(r.frameTime, 1.0 / 60, 1e-12);
@@ -35,9 +37,8 @@ TEST(ClipOps, ResampleKeepsDurationAndPoses) {
 }
 
 TEST(ClipOps, ConcatenateCrossFadesAndContinuesRoot) {
-  MS_REQUIRE_SHARED_DATA();
-  Clip a = realClip("dataset-1_walk_normal_001");
-  Clip b = realClip("dataset-1_run_normal_001");
+  Clip a = realClip("walk");
+  Clip b = realClip("run");
   auto roles = mapJointRoles(*a.skeleton);
   ASSERT_TRUE(roles.ok());
   const int n = 10;
@@ -64,8 +65,7 @@ TEST(ClipOps, ConcatenateCrossFadesAndContinuesRoot) {
 }
 
 TEST(ClipOps, KeyPoseExtractionAndInterpolationReconstruct) {
-  MS_REQUIRE_SHARED_DATA();
-  Clip c = realClip("dataset-1_kick_normal_001");
+  Clip c = realClip("kick");
   auto keys = extractKeyFrames(c, 4.0);
   ASSERT_GE(keys.size(), 2u);
   EXPECT_EQ(keys.front(), 0);
@@ -85,8 +85,7 @@ TEST(ClipOps, KeyPoseExtractionAndInterpolationReconstruct) {
 }
 
 TEST(ClipOps, SubClipAndTransform) {
-  MS_REQUIRE_SHARED_DATA();
-  Clip c = realClip("dataset-1_bow_normal_001");
+  Clip c = realClip("bow");
   Clip s = subClip(c, 10, 19);
   EXPECT_EQ(s.frameCount, 10);
   EXPECT_LT(maxPoseDistance(c, 10, s, 0), 1e-12);

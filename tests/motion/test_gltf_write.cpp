@@ -11,6 +11,7 @@
 #include "motion/clip_ops.h"
 #include "motion/forward_kinematics.h"
 #include "motion/gltf_write.h"
+#include "testsupport/fixture_clips.h"
 
 using namespace ms;
 
@@ -86,8 +87,7 @@ void checkRoundTrip(const Clip& clip, const std::string& path) {
 }  // namespace
 
 TEST(GltfWrite, TextAndBinaryReadBackWithTheClipsHierarchyKeysAndPositions) {
-  MS_REQUIRE_SHARED_DATA();
-  auto clip = loadBvhClip(ms::test::sharedDataDir() + "/dataset-1_walk_normal_001.bvh");
+  auto clip = loadBvhClip(fixture::fixturePath("walk"));
   ASSERT_TRUE(clip.ok()) << clip.error().str();
   Clip seg = subClip(*clip, 40, 99);
   auto dir = ms::test::tempDir("gltf");

@@ -5,6 +5,7 @@
 #include "../test_util.h"
 #include "motion/bvh.h"
 #include "motion/joint_roles.h"
+#include "testsupport/fixture_clips.h"
 
 using namespace ms;
 
@@ -79,8 +80,7 @@ TEST(JointRoles, OverrideFile) {
 }
 
 TEST(JointRoles, BandaiNamcoSkeleton) {
-  MS_REQUIRE_SHARED_DATA();
-  auto d = readBvhFile(ms::test::sharedDataDir() + "/dataset-1_walk_normal_001.bvh");
+  auto d = readBvhFile(fixture::fixturePath("walk"));  // the Bandai Namco joint names
   ASSERT_TRUE(d.ok());
   auto r = mapJointRoles(*d->skeleton);
   ASSERT_TRUE(r.ok()) << r.error().str();

@@ -1,4 +1,4 @@
-// Edits of key poses (motion/key_edit.h) on a real walk: dragging a wrist,
+// Edits of key poses (motion/key_edit.h) on a walk (testsupport/fixture_clips.h): dragging a wrist,
 // an ankle and the root of one key, adding, removing and moving keys, and
 // the motion rebuilt after each.
 #include <gtest/gtest.h>
@@ -8,6 +8,7 @@
 #include "motion/forward_kinematics.h"
 #include "motion/key_edit.h"
 #include "motion/key_extract.h"
+#include "testsupport/fixture_clips.h"
 
 using namespace ms;
 
@@ -23,7 +24,7 @@ struct Walk {
 
 Walk walk() {
   Walk w;
-  auto c = loadBvhClip(ms::test::sharedDataDir() + "/dataset-1_walk_normal_001.bvh");
+  auto c = loadBvhClip(fixture::fixturePath("walk"));
   EXPECT_TRUE(c.ok());
   w.clip = *c;
   w.roles = *mapJointRoles(*w.clip.skeleton);
@@ -46,7 +47,6 @@ double largestDifference(const Clip& a, const Clip& b, int firstFrame, int lastF
 }  // namespace
 
 TEST(KeyEdit, InvalidEditsChangeNothing) {
-  MS_REQUIRE_SHARED_DATA();
   Walk w = walk();
   const KeyPoseTrack before = w.track;
   const int K = w.track.keyCount(), root = w.roles[SketchJoint::root], head = w.roles[SketchJoint::head];
@@ -71,7 +71,6 @@ TEST(KeyEdit, InvalidEditsChangeNothing) {
 }
 
 TEST(KeyEdit, DraggedWristReachesItsTargetAndOnlyNearbyFramesChange) {
-  MS_REQUIRE_SHARED_DATA();
   Walk w = walk();
   const int wrist = w.roles[SketchJoint::l_wrist], root = w.roles[SketchJoint::root];
   const int key = w.track.keyCount() / 2, frame = w.track.frames[key];
@@ -103,7 +102,6 @@ TEST(KeyEdit, DraggedWristReachesItsTargetAndOnlyNearbyFramesChange) {
 }
 
 TEST(KeyEdit, DraggedRootMovesTheWholeBody) {
-  MS_REQUIRE_SHARED_DATA();
   Walk w = walk();
   const int root = w.roles[SketchJoint::root];
   const std::vector<Vec3> before = keyWorldPositions(w.track, 2);
@@ -115,7 +113,6 @@ TEST(KeyEdit, DraggedRootMovesTheWholeBody) {
 }
 
 TEST(KeyEdit, AnAnkleOutOfReachStopsAtFullStretch) {
-  MS_REQUIRE_SHARED_DATA();
   Walk w = walk();
   const int ankle = w.roles[SketchJoint::r_ankle], root = w.roles[SketchJoint::root];
   const std::vector<Vec3> before = keyWorldPositions(w.track, 1);
@@ -127,7 +124,6 @@ TEST(KeyEdit, AnAnkleOutOfReachStopsAtFullStretch) {
 }
 
 TEST(KeyEdit, AddedKeyKeepsTheMotionRemovedKeyIsTheBuildWithoutIt) {
-  MS_REQUIRE_SHARED_DATA();
   Walk w = walk();
   // A frame in the middle of the longest segment.
   int seg = 0;
@@ -144,7 +140,8 @@ TEST(KeyEdit, AddedKeyKeepsTheMotionRemovedKeyIsTheBuildWithoutIt) {
   EXPECT_EQ(added.planted.size(), size_t(added.keyCount()) * 2);
   const Clip withKey = buildKeyPoseClip(added, &w.rig);
   const double change = largestDifference(withKey, w.built, 0, w.clip.frameCount - 1);
-  EXPECT_LT(change, 1.5) << "adding a key at the motion's own pose moved a joint by " << change << " cm";
+  // Within the extraction's tolerance (2 cm; 1.3 cm on the captured walk this test used before).
+  EXPECT_LT(change, 2.0) << "adding a key at the motion's own pose moved a joint by " << change << " cm";
   EXPECT_LT(largestDifference(withKey, w.built, frame, frame), 1e-6);
   // Removing it again gives back the track before, and its motion exactly.
   ASSERT_TRUE(removeKey(added, k));
@@ -153,7 +150,6 @@ TEST(KeyEdit, AddedKeyKeepsTheMotionRemovedKeyIsTheBuildWithoutIt) {
 }
 
 TEST(KeyEdit, MovedKeyHoldsItsPoseAtItsNewFrame) {
-  MS_REQUIRE_SHARED_DATA();
   Walk w = walk();
   int key = -1;
   for (int k = 1; k + 1 < w.track.keyCount() && key < 0; ++k)

@@ -1,5 +1,6 @@
 // Key poses: interpolation through keys, extraction, concatenation
-// (motion/key_poses.h, motion/key_extract.h, motion/concat.h) on real clips.
+// (motion/key_poses.h, motion/key_extract.h, motion/concat.h) on our fixture
+// clips (testsupport/fixture_clips.h) and, where a bar is about captured motion, real ones.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -10,11 +11,14 @@
 #include "motion/concat.h"
 #include "motion/forward_kinematics.h"
 #include "motion/key_extract.h"
+#include "testsupport/fixture_clips.h"
 
 using namespace ms;
 
 namespace {
+// A fixture clip of our own ("walk", testsupport/fixture_clips.h) or a shared one ("dataset-1_...").
 Clip realClip(const std::string& name) {
+  if (name.rfind("dataset-1_", 0) != 0) return fixture::loaded(name);
   auto c = loadBvhClip(ms::test::sharedDataDir() + "/" + name + ".bvh");
   EXPECT_TRUE(c.ok()) << name;
   return c.ok() ? *c : Clip{};
@@ -48,8 +52,9 @@ double largestRootStep(const Clip& c, int root) {
   return m;
 }
 
-const char* kClips[] = {"dataset-1_walk_normal_001", "dataset-1_bow_normal_001", "dataset-1_byebye_normal_001",
-                        "dataset-1_run_normal_001"};
+const char* kClips[] = {"walk", "bow", "wave", "run"};
+const char* kRealClips[] = {"dataset-1_walk_normal_001", "dataset-1_bow_normal_001", "dataset-1_byebye_normal_001",
+                            "dataset-1_run_normal_001"};
 }  // namespace
 
 TEST(KeyPoses, InvalidAndDegenerateInputs) {
@@ -58,8 +63,7 @@ TEST(KeyPoses, InvalidAndDegenerateInputs) {
   EXPECT_TRUE(extractKeyPoses(empty, nullptr, {}).keys.empty());
   auto none = concatenateParts(std::span<const Clip>{}, {}, nullptr);
   EXPECT_FALSE(none.ok());
-  MS_REQUIRE_SHARED_DATA();
-  Clip walk = realClip("dataset-1_walk_normal_001");
+  Clip walk = realClip("walk");
   Clip one = subClip(walk, 5, 5);
   EXPECT_EQ(extractKeyPoses(one, nullptr, {}).keys, std::vector<int>{0});
   // A negative or over-long cross-fade and another skeleton are refused, named.
@@ -88,7 +92,6 @@ TEST(KeyPoses, InvalidAndDegenerateInputs) {
 }
 
 TEST(KeyPoses, TheMotionPassesEveryKeyAndEveryFrameAsKeyIsTheClip) {
-  MS_REQUIRE_SHARED_DATA();
   for (const char* name : kClips) {
     Rigged r = rigged(name);
     std::vector<int> keys;
@@ -113,7 +116,7 @@ TEST(KeyPoses, TheMotionPassesEveryKeyAndEveryFrameAsKeyIsTheClip) {
 }
 
 TEST(KeyPoses, TheRootPathIsSmoothThroughKeys) {
-  MS_REQUIRE_SHARED_DATA();
+  MS_REQUIRE_SHARED_DATA();  // the slack is measured on a captured walk
   // At a key the root's velocity does not jump: the change of step there is
   // no larger than the capture's own change of step at that frame, plus a bit.
   Rigged r = rigged("dataset-1_walk_normal_001");
@@ -137,7 +140,6 @@ TEST(KeyPoses, TheRootPathIsSmoothThroughKeys) {
 }
 
 TEST(KeyPoses, ExtractedKeysReproduceEveryJointWithinTheTolerance) {
-  MS_REQUIRE_SHARED_DATA();
   for (const char* name : kClips) {
     Rigged r = rigged(name);
     for (double tol : {1.0, 2.0, 4.0}) {
@@ -183,10 +185,10 @@ TEST(KeyPoses, ExtractedKeysReproduceEveryJointWithinTheTolerance) {
 }
 
 TEST(KeyPoses, FittedTangentsFollowTheCaptureCloserThanItsOwnVelocities) {
-  MS_REQUIRE_SHARED_DATA();
   // The same keys (every 8th frame): each segment's tangents fitted to the frames between its keys
   // leave a smaller largest joint error than the capture's one-sided velocities at the keys.
-  for (const char* name : kClips) {
+  MS_REQUIRE_SHARED_DATA();  // about captured motion
+  for (const char* name : kRealClips) {
     Rigged r = rigged(name);
     std::vector<int> keys;
     for (int f = 0; f < r.clip.frameCount - 1; f += 8) keys.push_back(f);
@@ -220,8 +222,7 @@ TEST(KeyPoses, FewerKeysForLooserTolerancesAndAQuarterOfAWalkAt2cm) {
 }
 
 TEST(KeyPoses, AFootPlantedAtTwoKeysStaysPlantedBetweenThem) {
-  MS_REQUIRE_SHARED_DATA();
-  Rigged r = rigged("dataset-1_walk_normal_001");
+  Rigged r = rigged("walk");
   const int n = r.clip.frameCount;
   int tested = 0;
   for (int side = 0; side < 2; ++side) {
@@ -252,9 +253,8 @@ TEST(KeyPoses, AFootPlantedAtTwoKeysStaysPlantedBetweenThem) {
 }
 
 TEST(KeyPoses, RebuildingAroundAnEditedKeyEqualsBuildingAfresh) {
-  MS_REQUIRE_SHARED_DATA();
-  Rigged r = rigged("dataset-1_walk_normal_001");
-  std::vector<int> keys = {0, 10, 20, 30, 45, 60, 80, 100, 130, r.clip.frameCount - 1};
+  Rigged r = rigged("walk");
+  std::vector<int> keys = {0, 10, 20, 30, 45, 60, 80, 95, 108, r.clip.frameCount - 1};
   for (KeyTangents t :
        {KeyTangents::catmullRom, KeyTangents::fivePoint, KeyTangents::captured, KeyTangents::capturedSides}) {
     KeyInterpolationOptions o;
@@ -271,9 +271,8 @@ TEST(KeyPoses, RebuildingAroundAnEditedKeyEqualsBuildingAfresh) {
 }
 
 TEST(Concat, ABAHasTheContractsFramesNoRootJumpAndCarriesOn) {
-  MS_REQUIRE_SHARED_DATA();
-  Rigged a = rigged("dataset-1_walk_normal_001");
-  Clip b = realClip("dataset-1_bow_normal_001");
+  Rigged a = rigged("walk");
+  Clip b = realClip("bow");
   const int root = motionRootJoint(a.clip, &a.roles);
   std::vector<Clip> parts = {a.clip, b, a.clip};
   ConcatOptions o;
@@ -331,9 +330,8 @@ TEST(Concat, ABAOfSeveralKindsCarriesOnWhereBEnded) {
 }
 
 TEST(Concat, OtherFrameRatesAreResampledAndTheFramesStillAddUp) {
-  MS_REQUIRE_SHARED_DATA();
-  Rigged a = rigged("dataset-1_walk_normal_001");
-  Clip b60 = resample(realClip("dataset-1_guide_normal_001"), 60);
+  Rigged a = rigged("walk");
+  Clip b60 = resample(realClip("wave"), 60);
   std::vector<Clip> parts = {a.clip, b60};
   auto r = concatenateParts(parts, {}, &a.roles);
   ASSERT_TRUE(r.ok());
@@ -343,9 +341,8 @@ TEST(Concat, OtherFrameRatesAreResampledAndTheFramesStillAddUp) {
 }
 
 TEST(Concat, PlantedFeetDoNotSlideAcrossASeam) {
-  MS_REQUIRE_SHARED_DATA();
-  Rigged a = rigged("dataset-1_walk_normal_001");
-  Clip b = realClip("dataset-1_walk_happy_001");
+  Rigged a = rigged("walk");
+  Clip b = realClip("run");
   std::vector<Clip> parts = {a.clip, b};
   double skate[2] = {0, 0};
   for (int hold = 0; hold < 2; ++hold) {

@@ -7,17 +7,17 @@
 #include "motion/bvh.h"
 #include "motion/forward_kinematics.h"
 #include "motion/library.h"
+#include "testsupport/fixture_clips.h"
 
 using namespace ms;
 namespace fs = std::filesystem;
 
 TEST(Library, ImportIsIncrementalAndReportsFailures) {
-  MS_REQUIRE_SHARED_DATA();
   auto dir = ms::test::tempDir("lib");
   fs::create_directories(dir / "in" / "sub");
-  const char* names[] = {"dataset-1_walk_normal_001", "dataset-1_bow_normal_001", "dataset-1_kick_normal_001"};
+  const char* names[] = {"walk", "bow", "kick"};
   for (int i = 0; i < 3; ++i)
-    fs::copy_file(ms::test::sharedDataDir() + "/" + names[i] + ".bvh",
+    fs::copy_file(fixture::fixturePath(names[i]),
                   dir / "in" / (i == 2 ? "sub" : "") / (std::string(names[i]) + ".bvh"));
   { std::ofstream(dir / "in" / "broken.bvh") << "HIERARCHY\nROOT x\n{\nOFFSET 0 0\n"; }
   auto lib = Library::open((dir / "lib.sqlite").string());
@@ -35,8 +35,8 @@ TEST(Library, ImportIsIncrementalAndReportsFailures) {
   EXPECT_EQ(info.skeletons, 1);
 
   // Stored motion decodes to the same poses as the file.
-  auto fromFile = loadBvhClip(ms::test::sharedDataDir() + "/dataset-1_kick_normal_001.bvh");
-  auto fromLib = (*lib)->loadClip("dataset-1_kick_normal_001");
+  auto fromFile = loadBvhClip(fixture::fixturePath("kick"));
+  auto fromLib = (*lib)->loadClip("kick");
   ASSERT_TRUE(fromLib.ok());
   EXPECT_EQ(fromLib->frameCount, fromFile->frameCount);
   auto a = clipPositions(*fromFile), b = clipPositions(*fromLib);
@@ -47,16 +47,16 @@ TEST(Library, ImportIsIncrementalAndReportsFailures) {
   EXPECT_EQ(all[0].skeleton.get(), all[1].skeleton.get());
 
   // A changed file is re-imported and its secondary data dropped.
-  auto rec = (*lib)->findClip("dataset-1_bow_normal_001");
+  auto rec = (*lib)->findClip("bow");
   ASSERT_TRUE(rec);
   (*lib)->putData(rec->id, "test", 1, "abc");
   EXPECT_EQ((*lib)->getData(rec->id, "test", 1).value_or(""), "abc");
   EXPECT_FALSE((*lib)->getData(rec->id, "test", 2));
-  { std::ofstream(dir / "in" / "dataset-1_bow_normal_001.bvh", std::ios::app) << "\n"; }
+  { std::ofstream(dir / "in" / "bow.bvh", std::ios::app) << "\n"; }
   auto changed = (*lib)->import({(dir / "in").string()});
   EXPECT_EQ(changed.imported, 1);
   EXPECT_EQ(changed.skipped, 2);
-  auto rec2 = (*lib)->findClip("dataset-1_bow_normal_001");
+  auto rec2 = (*lib)->findClip("bow");
   EXPECT_FALSE((*lib)->getData(rec2->id, "test", 1));
   fs::remove_all(dir);
 }

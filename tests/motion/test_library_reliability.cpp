@@ -15,15 +15,30 @@
 #include "motion/file_io.h"
 #include "motion/forward_kinematics.h"
 #include "motion/library.h"
+#include "testsupport/fixture_clips.h"
 
 using namespace ms;
 namespace fs = std::filesystem;
 
 namespace {
-const char* kBowActive = "dataset-1_bow_active_001";  // End Sites at 0 0 0
-const char* kBowNormal = "dataset-1_bow_normal_001";  // End Sites 10 / 5 cm: same motion space
+const char* kBowActive = "bow-ends-0";  // the fixture bow with End Sites at 0 0 0 and another Hips OFFSET
+const char* kBowNormal = "bow";         // the fixture bow (End Sites 6 to 16 cm): the same motion space
 
-std::string shared(const std::string& stem) { return ms::test::sharedDataDir() + "/" + stem + ".bvh"; }
+// The file of a fixture clip (testsupport/fixture_clips.h) or of kBowActive, made from the bow.
+std::string shared(const std::string& stem) {
+  static const std::string dir = [] {
+    const fs::path d = ms::test::tempDir("reliability-clips");
+    for (const auto& n : fixture::names()) fs::copy_file(fixture::fixturePath(n), d / (n + ".bvh"));
+    Clip bow = fixture::clip("bow");
+    auto s = std::make_shared<Skeleton>(*bow.skeleton);
+    for (Joint& j : s->joints) j.endSite = {0, 0, 0};
+    s->joints[0].offset = {0, 90, 3};  // replaced by the position channels: not part of the motion space
+    bow.skeleton = s;
+    EXPECT_FALSE(saveBvhFile(bow, (d / (std::string(kBowActive) + ".bvh")).string()));
+    return d.string();
+  }();
+  return dir + "/" + stem + ".bvh";
+}
 
 std::string bytesOf(const fs::path& p) {
   auto t = readWholeFile(p.string());
@@ -54,12 +69,11 @@ void expectSameHierarchy(const Skeleton& a, const Skeleton& b) {
 }  // namespace
 
 TEST(LibraryReliability, AClipOfAnotherFileWithTheSameNameIsRefusedUnlessReplaceIsAsked) {
-  MS_REQUIRE_SHARED_DATA();
   auto dir = ms::test::tempDir("lib-clash");
   fs::create_directories(dir / "a");
   fs::create_directories(dir / "b");
   fs::copy_file(shared(kBowActive), dir / "a" / "c.bvh");
-  fs::copy_file(shared("dataset-1_walk_normal_001"), dir / "b" / "c.bvh");
+  fs::copy_file(shared("walk"), dir / "b" / "c.bvh");
   auto lib = Library::open((dir / "lib.sqlite").string());
   ASSERT_TRUE(lib.ok()) << lib.error().str();
   ASSERT_EQ((*lib)->import({(dir / "a").string()}).imported, 1);
@@ -139,7 +153,6 @@ TEST(LibraryReliability, ATableLackingAColumnIsAnErrorNamingIt) {
 }
 
 TEST(LibraryReliability, AReadOnlyOpenChangesNothingAndReadsWhileAnotherWrites) {
-  MS_REQUIRE_SHARED_DATA();
   auto dir = ms::test::tempDir("lib-readonly");
   const fs::path db = dir / "lib.sqlite";
   {
@@ -173,7 +186,6 @@ TEST(LibraryReliability, AReadOnlyOpenChangesNothingAndReadsWhileAnotherWrites) 
 }
 
 TEST(LibraryReliability, ASchemaOneLibraryIsReadAndMigrated) {
-  MS_REQUIRE_SHARED_DATA();
   auto dir = ms::test::tempDir("lib-migrate");
   const fs::path db = dir / "lib.sqlite";
   {
@@ -211,7 +223,6 @@ TEST(LibraryReliability, ASchemaOneLibraryIsReadAndMigrated) {
 }
 
 TEST(LibraryReliability, EachClipKeepsItsOwnHierarchyThroughImportExportAndReimport) {
-  MS_REQUIRE_SHARED_DATA();
   auto dir = ms::test::tempDir("lib-roundtrip");
   auto lib = Library::open((dir / "lib.sqlite").string());
   ASSERT_TRUE(lib.ok());
@@ -274,10 +285,9 @@ TEST(LibraryReliability, StoredBlobsThatDoNotFitAreRefused) {
 }
 
 TEST(LibraryReliability, TwoImportsAtOnceStoreEachClipOnceAndCountHonestly) {
-  MS_REQUIRE_SHARED_DATA();
   auto dir = ms::test::tempDir("lib-concurrent");
   fs::create_directories(dir / "in");
-  for (const char* n : {kBowActive, kBowNormal, "dataset-1_walk_normal_001", "dataset-1_kick_normal_001"})
+  for (const char* n : {kBowActive, kBowNormal, "walk", "kick"})
     fs::copy_file(shared(n), dir / "in" / (std::string(n) + ".bvh"));
   const std::string db = (dir / "lib.sqlite").string();
   { ASSERT_TRUE(Library::open(db).ok()); }

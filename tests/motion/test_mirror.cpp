@@ -4,6 +4,7 @@
 #include "motion/bvh.h"
 #include "motion/forward_kinematics.h"
 #include "motion/mirror.h"
+#include "testsupport/fixture_clips.h"
 
 using namespace ms;
 
@@ -62,9 +63,8 @@ TEST(Mirror, EveryJointLandsOnItsPartnersReflection) {
   }
 }
 
-TEST(Mirror, ARealRightHandedWaveBecomesALeftHandedOne) {
-  MS_REQUIRE_SHARED_DATA();
-  auto c = loadBvhClip(ms::test::sharedDataDir() + "/dataset-1_bye_normal_001.bvh");
+TEST(Mirror, ARightHandedWaveBecomesALeftHandedOne) {
+  auto c = loadBvhClip(fixture::fixturePath("wave"));
   ASSERT_TRUE(c.ok()) << c.error().str();
   const Skeleton& s = *c->skeleton;
   const std::vector<int> p = mirrorPartners(s);
