@@ -89,6 +89,8 @@ Expected<HistogramIndex> openIndex(const SearchArgs& a, std::unique_ptr<Library>
   auto ix = HistogramIndex::build(*lib, o);
   buildMs = msSince(t0);
   if (auto f = lib->failure()) return *f;  // a server library that went away mid-read
+  if (const auto& f = lib->dataWriteFailure())  // the search goes on; the next one computes them again
+    std::fprintf(stderr, "motionsketch: warning: %s\n", f->str().c_str());
   if (ix)
     for (const auto& e : ix->skipped())
       std::fprintf(stderr, "motionsketch: left out of the search: %s\n", e.str().c_str());

@@ -16,6 +16,7 @@
 // that same index (a claim, below): its work is not thrown away.
 #include "app/gui_search.h"
 
+#include <cstdio>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -94,6 +95,8 @@ std::optional<Expected<const HistogramIndex*>> indexFor(SearchCache& cache, cons
       return std::nullopt;
     }
     if (!*built) return Expected<const HistogramIndex*>(built->error());
+    if (const auto& f = cache.library->dataWriteFailure())  // the search goes on; the next one computes them again
+      std::fprintf(stderr, "motionsketch: warning: %s\n", f->str().c_str());
     it = cache.indexes.emplace(key, std::make_unique<HistogramIndex>(std::move(**built))).first;
   }
   return Expected<const HistogramIndex*>(it->second.get());

@@ -130,7 +130,12 @@ class Library {
   virtual void putData(std::int64_t clipId, const std::string& kind, int version, const std::string& bytes) = 0;
   virtual std::optional<std::string> getData(std::int64_t clipId, const std::string& kind, int version) const = 0;
   // Many rows in one transaction (one disk sync instead of one per row).
-  virtual void putDataMany(const std::vector<ClipDataRow>& rows) = 0;
+  // An error naming the library and what failed when the rows could not be
+  // stored (none is; a read-only library stores nothing and reports nothing).
+  virtual std::optional<Error> putDataMany(const std::vector<ClipDataRow>& rows) = 0;
+  // The error of the last putDataMany, kept for callers that do not see its
+  // result (a search index built through the library); nullopt after one that stored its rows.
+  const std::optional<Error>& dataWriteFailure() const { return dataWriteFailure_; }
 
   // The last error of a store that can lose its connection (the server
   // store after open), else nullopt. Reads that failed returned empty.
@@ -153,6 +158,7 @@ class Library {
   virtual std::string readOnlyReason() const { return "the library file is read-only: nothing imported"; }
 
   std::string path_;
+  std::optional<Error> dataWriteFailure_;
   int version_ = 0;
   bool readOnly_ = false;
 };

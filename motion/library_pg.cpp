@@ -203,7 +203,7 @@ class PgLibrary final : public Library {
   void putData(std::int64_t clipId, const std::string& kind, int version, const std::string& bytes) override {
     putDataMany({{clipId, kind, version, bytes}});
   }
-  void putDataMany(const std::vector<ClipDataRow>& rows) override;
+  std::optional<Error> putDataMany(const std::vector<ClipDataRow>& rows) override;
   std::optional<Error> failure() const override { return failure_; }
 
  protected:
@@ -307,16 +307,18 @@ std::optional<std::string> PgLibrary::storeClip(const ParsedFile& r, bool replac
 
 // --- secondary data --------------------------------------------------------
 
-void PgLibrary::putDataMany(const std::vector<ClipDataRow>& rows) {
-  if (rows.empty()) return;
+std::optional<Error> PgLibrary::putDataMany(const std::vector<ClipDataRow>& rows) {
+  if (rows.empty()) return std::nullopt;
   if (readOnly_) {
     // A reader keeps what it computed in its local copy only (the server's version is unchanged).
-    if (copy()) copy()->putDataMany(rows);
-    return;
+    dataWriteFailure_ = copy() ? copy()->putDataMany(rows) : std::nullopt;
+    return dataWriteFailure_;
   }
   auto fail = [&] {
     failure_ = c_->error("cannot store secondary data");
     c_->exec("ROLLBACK");
+    dataWriteFailure_ = failure_;
+    return failure_;
   };
   auto version = c_->exec("BEGIN") ? c_->value(
                                          "UPDATE library_state SET content_version = content_version + 1 "
@@ -336,6 +338,8 @@ void PgLibrary::putDataMany(const std::vector<ClipDataRow>& rows) {
   if (!c_->exec("COMMIT")) return fail();
   // The local copy follows when nobody else wrote since it was pulled.
   cache_.applied(std::atoll(version->c_str()), rows);
+  dataWriteFailure_.reset();
+  return std::nullopt;
 }
 
 }  // namespace

@@ -262,7 +262,10 @@ void LocalCopy::applied(long long version, const std::vector<ClipDataRow>& rows)
     stale_ = true;
     return;
   }
-  lib_->putDataMany(rows);
+  if (lib_->putDataMany(rows)) {  // the copy lacks them: read it again from the server next time
+    stale_ = true;
+    return;
+  }
   if (setMeta(lib_->handle(), "pg_content_version", std::to_string(version)))
     version_ = version;
   else

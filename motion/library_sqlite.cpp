@@ -267,18 +267,29 @@ void SqliteLibrary::putData(std::int64_t clipId, const std::string& kind, int ve
   s.run();
 }
 
-void SqliteLibrary::putDataMany(const std::vector<ClipDataRow>& rows) {
-  if (rows.empty() || readOnly_) return;
-  if (sqlite3_exec(db_, "BEGIN IMMEDIATE", nullptr, nullptr, nullptr) != SQLITE_OK) return;
+std::optional<Error> SqliteLibrary::putDataMany(const std::vector<ClipDataRow>& rows) {
+  if (rows.empty() || readOnly_) return std::nullopt;
+  auto fail = [&](const std::string& what) {
+    Error e{path_, 0, "clip_data",
+            "cannot store " + std::to_string(rows.size()) + " rows of search data: " + what + " (" +
+                sqlite3_errmsg(db_) + ")"};
+    exec(db_, "ROLLBACK");
+    dataWriteFailure_ = e;
+    return std::optional<Error>(e);
+  };
+  if (sqlite3_exec(db_, "BEGIN IMMEDIATE", nullptr, nullptr, nullptr) != SQLITE_OK)
+    return fail("cannot start writing");
   {
     Stmt s(db_, "INSERT OR REPLACE INTO clip_data(clip_id, kind, version, data) VALUES(?,?,?,?)");
     for (const auto& r : rows) {
       s.reset();
       s.bind(1, r.clipId).bind(2, r.kind).bind(3, std::int64_t(r.version)).bindBlob(4, r.bytes.data(), r.bytes.size());
-      s.run();
+      if (s.run() != SQLITE_DONE) return fail("cannot write the row of clip " + std::to_string(r.clipId) + " " + r.kind);
     }
   }
-  if (sqlite3_exec(db_, "COMMIT", nullptr, nullptr, nullptr) != SQLITE_OK) exec(db_, "ROLLBACK");
+  if (sqlite3_exec(db_, "COMMIT", nullptr, nullptr, nullptr) != SQLITE_OK) return fail("cannot commit");
+  dataWriteFailure_.reset();
+  return std::nullopt;
 }
 
 std::optional<std::string> SqliteLibrary::getData(std::int64_t clipId, const std::string& kind, int version) const {

@@ -26,7 +26,7 @@ class SqliteLibrary final : public Library {
   std::map<std::int64_t, std::shared_ptr<const Skeleton>> skeletons() const override;
   void putData(std::int64_t clipId, const std::string& kind, int version, const std::string& bytes) override;
   std::optional<std::string> getData(std::int64_t clipId, const std::string& kind, int version) const override;
-  void putDataMany(const std::vector<ClipDataRow>& rows) override;
+  std::optional<Error> putDataMany(const std::vector<ClipDataRow>& rows) override;
 
   sqlite3* handle() const { return db_; }
 

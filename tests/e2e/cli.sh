@@ -35,12 +35,11 @@ printf '%s\n' "${good/Frames: 2/Frames: -2}" > "$tmp/negative.bvh"
 printf '%s\n' "${good/1 1 1 1 1 1/1 1 nan 1 1 1}" > "$tmp/nan.bvh"
 head -c 100 "$tmp/good.bvh" > "$tmp/cut.bvh"
 check "good file passes" "$exe bvh check $tmp/good.bvh >/dev/null 2>&1"
+# (How fast a bad file is refused is measured by bench/bench_bvh_check.sh, not here.)
 for f in truncated short channel nonnumeric negative nan cut; do
-  start=$(date +%s%N)
   $exe bvh check "$tmp/$f.bvh" >/dev/null 2>"$tmp/err"
   rc=$?
-  took=$(( ($(date +%s%N) - start) / 1000000 ))
-  check "$f.bvh exits 2 naming file and line ($(head -c 120 "$tmp/err"))" "[ $rc -eq 2 ] && grep -q \"$tmp/$f.bvh:[0-9]\" $tmp/err && [ $took -lt 1000 ]"
+  check "$f.bvh exits 2 naming file and line ($(head -c 120 "$tmp/err"))" "[ $rc -eq 2 ] && grep -q \"$tmp/$f.bvh:[0-9]\" $tmp/err"
 done
 
 # Reliability of inputs and outputs (issue 21) that need no shared data.

@@ -15,6 +15,7 @@
 #include "motion/file_io.h"
 #include "motion/forward_kinematics.h"
 #include "motion/library.h"
+#include "motion/library_sqlite.h"
 #include "testsupport/fixture_clips.h"
 
 using namespace ms;
@@ -301,5 +302,37 @@ TEST(LibraryReliability, TwoImportsAtOnceStoreEachClipOnceAndCountHonestly) {
   EXPECT_EQ(a.imported + a.skipped, 4);
   EXPECT_EQ(b.imported + b.skipped, 4);
   EXPECT_EQ((*Library::open(db, LibraryMode::readOnly))->info().clips, 4);
+  fs::remove_all(dir);
+}
+
+TEST(LibraryReliability, SearchDataThatCannotBeStoredIsAnErrorNamingTheLibrary) {
+  auto dir = ms::test::tempDir("lib-datalock");
+  const fs::path db = dir / "lib.sqlite";
+  auto lib = Library::open(db.string());
+  ASSERT_TRUE(lib.ok()) << lib.error().str();
+  ASSERT_EQ((*lib)->import({shared("walk")}).imported, 1);
+  const std::int64_t id = (*lib)->findClip("walk")->id;
+  auto* file = dynamic_cast<SqliteLibrary*>(lib->get());
+  ASSERT_NE(file, nullptr);
+  sqlite3_busy_timeout(file->handle(), 50);  // ms, not the 30 s a writer waits for another
+  // Another connection holds the write lock: nothing is stored, and the error says where and why.
+  sqlite3* w = nullptr;
+  ASSERT_EQ(sqlite3_open(db.string().c_str(), &w), SQLITE_OK);
+  ASSERT_EQ(sqlite3_exec(w, "BEGIN IMMEDIATE", nullptr, nullptr, nullptr), SQLITE_OK);
+  const std::vector<ClipDataRow> rows = {{id, "test", 1, "abc"}, {id, "other", 1, "def"}};
+  auto e = (*lib)->putDataMany(rows);
+  ASSERT_TRUE(e);
+  EXPECT_EQ(e->file, db.string());
+  EXPECT_NE(e->message.find("cannot start writing"), std::string::npos) << e->str();
+  EXPECT_NE(e->message.find("locked"), std::string::npos) << e->str();
+  ASSERT_TRUE((*lib)->dataWriteFailure());
+  EXPECT_EQ((*lib)->dataWriteFailure()->str(), e->str());
+  EXPECT_FALSE((*lib)->getData(id, "test", 1));
+  sqlite3_exec(w, "ROLLBACK", nullptr, nullptr, nullptr);
+  sqlite3_close(w);
+  // Once the lock is gone the same rows are stored and the failure is cleared.
+  EXPECT_FALSE((*lib)->putDataMany(rows));
+  EXPECT_FALSE((*lib)->dataWriteFailure());
+  EXPECT_EQ((*lib)->getData(id, "other", 1).value_or(""), "def");
   fs::remove_all(dir);
 }
