@@ -9,7 +9,9 @@ namespace ms::puppet {
 
 namespace {
 constexpr size_t kUndoDepth = 200;
-}
+constexpr int kMaxTables = 64;  // the file format's limit
+Error noTable(int t) { return Error{"", 0, "table", "no table " + std::to_string(t)}; }
+}  // namespace
 
 TableEditor::TableEditor(MappingSet m) : m_(std::move(m)) {
   if (m_.tables.empty()) m_ = defaultMapping();
@@ -25,7 +27,7 @@ void TableEditor::push(int cellKey) {
 }
 
 bool TableEditor::setCoefficient(int t, int row, int col, double v) {
-  if (t < 0 || t >= tableCount() || row < 0 || row >= kPiRows || col < 0 || col >= kPiCols || !std::isfinite(v))
+  if (!hasTable(t) || row < 0 || row >= kPiRows || col < 0 || col >= kPiCols || !std::isfinite(v))
     return false;
   if (m_.tables[size_t(t)].pi[size_t(row)][size_t(col)] == v) return true;
   push((t * kPiRows + row) * kPiCols + col);
@@ -34,7 +36,7 @@ bool TableEditor::setCoefficient(int t, int row, int col, double v) {
 }
 
 bool TableEditor::setLimits(int t, double lo, double hi) {
-  if (t < 0 || t >= tableCount() || !std::isfinite(lo) || !std::isfinite(hi) || lo > hi) return false;
+  if (!hasTable(t) || !std::isfinite(lo) || !std::isfinite(hi) || lo > hi) return false;
   push(-2 - t);  // a limits drag merges too (keys below -1)
   m_.tables[size_t(t)].minDeg = lo, m_.tables[size_t(t)].maxDeg = hi;
   return true;
@@ -51,7 +53,7 @@ std::string TableEditor::uniqueName(const std::string& base) const {
 }
 
 int TableEditor::newTable(const std::string& name) {
-  if (tableCount() >= 64) return -1;  // the file format's limit
+  if (tableCount() >= kMaxTables) return -1;
   push(-1);
   MappingTable t;
   t.name = uniqueName(name);
@@ -60,7 +62,7 @@ int TableEditor::newTable(const std::string& name) {
 }
 
 int TableEditor::duplicateTable(int t) {
-  if (t < 0 || t >= tableCount() || tableCount() >= 64) return -1;
+  if (!hasTable(t) || tableCount() >= kMaxTables) return -1;
   push(-1);
   MappingTable c = m_.tables[size_t(t)];
   c.name = uniqueName(c.name + " copy");
@@ -69,7 +71,7 @@ int TableEditor::duplicateTable(int t) {
 }
 
 std::optional<Error> TableEditor::renameTable(int t, const std::string& name) {
-  if (t < 0 || t >= tableCount()) return Error{"", 0, "table", "no table " + std::to_string(t)};
+  if (!hasTable(t)) return noTable(t);
   if (name.empty()) return Error{"", 0, "name", "a table needs a name"};
   for (int i = 0; i < tableCount(); ++i)
     if (i != t && m_.tables[size_t(i)].name == name) return Error{"", 0, "name", "\"" + name + "\" is taken"};
@@ -80,7 +82,7 @@ std::optional<Error> TableEditor::renameTable(int t, const std::string& name) {
 }
 
 std::optional<Error> TableEditor::deleteTable(int t) {
-  if (t < 0 || t >= tableCount()) return Error{"", 0, "table", "no table " + std::to_string(t)};
+  if (!hasTable(t)) return noTable(t);
   if (tableCount() == 1) return Error{"", 0, "table", "the last table cannot be deleted"};
   push(-1);
   m_.tables.erase(m_.tables.begin() + t);
@@ -88,7 +90,7 @@ std::optional<Error> TableEditor::deleteTable(int t) {
 }
 
 bool TableEditor::replaceTable(int t, const MappingTable& table) {
-  if (t < 0 || t >= tableCount()) return false;
+  if (!hasTable(t)) return false;
   push(-1);
   std::string name = m_.tables[size_t(t)].name;
   m_.tables[size_t(t)] = table;
@@ -102,23 +104,17 @@ void TableEditor::replaceAll(MappingSet m) {
   m_ = std::move(m);
 }
 
-bool TableEditor::undo() {
-  if (undo_.empty()) return false;
-  redo_.push_back(std::move(m_));
-  m_ = std::move(undo_.back());
-  undo_.pop_back();
+bool TableEditor::step(std::vector<MappingSet>& from, std::vector<MappingSet>& to) {
+  if (from.empty()) return false;
+  to.push_back(std::move(m_));
+  m_ = std::move(from.back());
+  from.pop_back();
   lastKey_ = -1, ++revision_;
   return true;
 }
 
-bool TableEditor::redo() {
-  if (redo_.empty()) return false;
-  undo_.push_back(std::move(m_));
-  m_ = std::move(redo_.back());
-  redo_.pop_back();
-  lastKey_ = -1, ++revision_;
-  return true;
-}
+bool TableEditor::undo() { return step(undo_, redo_); }
+bool TableEditor::redo() { return step(redo_, undo_); }
 
 std::optional<Error> TableEditor::save(const std::string& path) const {
   return writeFileAtomic(path, mappingToJson(m_));

@@ -51,6 +51,9 @@ class TableEditor {
 
  private:
   void push(int cellKey);  // snapshot before an edit; cellKey >= 0 merges with the same key
+  bool hasTable(int t) const { return t >= 0 && t < tableCount(); }
+  // Undo and redo: the current set goes onto `to`, the last of `from` becomes current.
+  bool step(std::vector<MappingSet>& from, std::vector<MappingSet>& to);
   MappingSet m_;
   std::vector<MappingSet> undo_, redo_;
   int lastKey_ = -1;

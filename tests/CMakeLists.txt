@@ -28,7 +28,7 @@ set_tests_properties(pg_cluster_start PROPERTIES FIXTURES_SETUP pg_cluster LABEL
 add_test(NAME pg_cluster_stop COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/e2e/pg_cluster.sh stop ${MS_PG_DIR})
 set_tests_properties(pg_cluster_stop PROPERTIES FIXTURES_CLEANUP pg_cluster LABELS "pg" TIMEOUT 120)
 add_executable(test_library_stores motion/test_library_stores.cpp)
-target_link_libraries(test_library_stores PRIVATE ms_motion GTest::gtest GTest::gtest_main)
+target_link_libraries(test_library_stores PRIVATE ms_motion ms_fixtures GTest::gtest GTest::gtest_main)
 target_compile_definitions(test_library_stores PRIVATE MS_SHARED_DIR="${MS_SHARED_DIR}")
 gtest_discover_tests(test_library_stores DISCOVERY_MODE PRE_TEST PROPERTIES LABELS unit TIMEOUT 300
                      FIXTURES_REQUIRED pg_cluster ENVIRONMENT "MS_PG_DIR=${MS_PG_DIR}")
@@ -38,7 +38,7 @@ ms_add_test(test_sketch SOURCES sketch/test_document.cpp sketch/test_saved_motio
 # The pen's side of sketch/: ink, undo, T-pose, labelling, facing, joint snapping, strokes over lines
 # (test_sketch_*.cpp; their sketch files are the GUI tests' ones, tests/ui/data).
 file(GLOB MS_SKETCH_INK_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/sketch/test_sketch_*.cpp)
-ms_add_test(test_sketch_ink SOURCES ${MS_SKETCH_INK_TESTS} LIBS ms_sketch ms_motion LABELS unit)
+ms_add_test(test_sketch_ink SOURCES ${MS_SKETCH_INK_TESTS} LIBS ms_sketch ms_motion ms_fixtures LABELS unit)
 target_compile_definitions(test_sketch_ink PRIVATE MS_UI_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/ui/data")
 
 foreach(sub recon retrieval refine puppet nl ui)

@@ -11,6 +11,7 @@
 #include "motion/bvh.h"
 #include "motion/forward_kinematics.h"
 #include "motion/library.h"
+#include "testsupport/fixture_clips.h"
 #include "tests/motion/pg_test_server.h"
 
 using namespace ms;
@@ -18,10 +19,10 @@ namespace fs = std::filesystem;
 
 namespace {
 
-const char* kClips[] = {"dataset-1_walk_normal_001", "dataset-1_bow_normal_001", "dataset-1_kick_normal_001",
-                        "dataset-1_bow_active_001"};
+// Our fixture clips (testsupport/fixture_clips.h); [3] has another frame count than [0].
+const char* kClips[] = {"walk", "bow", "kick", "wave"};
 
-std::string shared(const std::string& n) { return ms::test::sharedDataDir() + "/" + n + ".bvh"; }
+std::string shared(const std::string& n) { return fixture::fixturePath(n); }
 
 class Store : public ::testing::TestWithParam<std::string> {
  protected:
@@ -57,7 +58,6 @@ class Store : public ::testing::TestWithParam<std::string> {
 }  // namespace
 
 TEST_P(Store, ImportIsIncrementalReadsBackAndDropsStaleData) {
-  MS_REQUIRE_SHARED_DATA();
   fs::path in = input({kClips[0], kClips[1], kClips[2]});
   { std::ofstream(in / "broken.bvh") << "HIERARCHY\nROOT x\n{\nOFFSET 0 0\n"; }
   auto lib = Library::open(location_);
@@ -121,7 +121,6 @@ TEST_P(Store, ImportIsIncrementalReadsBackAndDropsStaleData) {
 }
 
 TEST_P(Store, AClipOfAnotherFileWithTheSameNameIsRefusedUnlessReplaceIsAsked) {
-  MS_REQUIRE_SHARED_DATA();
   fs::create_directories(dir_ / "a");
   fs::create_directories(dir_ / "b");
   fs::copy_file(shared(kClips[3]), dir_ / "a" / "c.bvh");
@@ -145,7 +144,6 @@ TEST_P(Store, AClipOfAnotherFileWithTheSameNameIsRefusedUnlessReplaceIsAsked) {
 }
 
 TEST_P(Store, TwoImportsAtOnceStoreEachClipOnceAndCountHonestly) {
-  MS_REQUIRE_SHARED_DATA();
   fs::path in = input({kClips[0], kClips[1], kClips[2], kClips[3]});
   { ASSERT_TRUE(Library::open(location_).ok()); }
   ImportReport a, b;
@@ -169,7 +167,6 @@ TEST_P(Store, TwoImportsAtOnceStoreEachClipOnceAndCountHonestly) {
 }
 
 TEST_P(Store, OnlyCreateMakesALibraryAndAReadOnlyOpenCannotImport) {
-  MS_REQUIRE_SHARED_DATA();
   for (LibraryMode m : {LibraryMode::readOnly, LibraryMode::readWrite}) {
     auto l = Library::open(location_, m);
     ASSERT_FALSE(l.ok());
@@ -193,7 +190,6 @@ INSTANTIATE_TEST_SUITE_P(Both, Store, ::testing::Values("sqlite", "postgresql"),
 using ServerStore = Store;
 
 TEST_P(ServerStore, AReaderRoleCannotImportAndNoPasswordIsEverShown) {
-  MS_REQUIRE_SHARED_DATA();
   fs::path in = input({kClips[0], kClips[1]});
   {
     auto lib = Library::open(location_);
@@ -238,7 +234,6 @@ TEST_P(ServerStore, AReaderRoleCannotImportAndNoPasswordIsEverShown) {
 }
 
 TEST_P(ServerStore, TheLocalCopyIsPulledOnlyWhenTheLibraryChanged) {
-  MS_REQUIRE_SHARED_DATA();
   fs::path in = input({kClips[0], kClips[1]});
   {
     auto lib = Library::open(location_);
@@ -308,7 +303,6 @@ TEST_P(ServerStore, NewerForeignAndUnreachableServersAreClearErrors) {
 }
 
 TEST_P(ServerStore, AServerThatGoesAwayMidSessionStopsTheImportWithAClearError) {
-  MS_REQUIRE_SHARED_DATA();
   auto lib = Library::open(location_);
   ASSERT_TRUE(lib.ok()) << lib.error().str();
   ASSERT_EQ((*lib)->import({input({kClips[0]}).string()}).imported, 1);

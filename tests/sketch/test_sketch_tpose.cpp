@@ -7,6 +7,7 @@
 #include "motion/joint_roles.h"
 #include "sketch/joint_suggestion.h"
 #include "sketch/tpose_figure.h"
+#include "testsupport/fixture_clips.h"
 
 using namespace ms;
 
@@ -22,9 +23,8 @@ TEST(TPoseFigure, EmptyAndZeroLengthsLeaveJointsOut) {
   EXPECT_TRUE(f.has(SketchJoint::l_wrist));
 }
 
-TEST(TPoseFigure, FromTheBandaiSkeletonKeepsBoneLengthsAndTheCanonicalLayout) {
-  MS_REQUIRE_SHARED_DATA();
-  auto clip = loadBvhClip(ms::test::sharedDataDir() + "/dataset-1_bow_active_001.bvh");
+TEST(TPoseFigure, FromABandaiNamedSkeletonKeepsBoneLengthsAndTheCanonicalLayout) {
+  auto clip = loadBvhClip(fixture::fixturePath("bow"));  // our own (testsupport/fixture_clips.h)
   ASSERT_TRUE(clip.ok()) << clip.error().str();
   auto roles = mapJointRoles(*clip->skeleton);
   ASSERT_TRUE(roles.ok()) << roles.error().str();
