@@ -277,14 +277,14 @@ std::optional<Error> SqliteLibrary::putDataMany(const std::vector<ClipDataRow>& 
     dataWriteFailure_ = e;
     return std::optional<Error>(e);
   };
-  if (sqlite3_exec(db_, "BEGIN IMMEDIATE", nullptr, nullptr, nullptr) != SQLITE_OK)
-    return fail("cannot start writing");
+  if (sqlite3_exec(db_, "BEGIN IMMEDIATE", nullptr, nullptr, nullptr) != SQLITE_OK) return fail("cannot start writing");
   {
     Stmt s(db_, "INSERT OR REPLACE INTO clip_data(clip_id, kind, version, data) VALUES(?,?,?,?)");
     for (const auto& r : rows) {
       s.reset();
       s.bind(1, r.clipId).bind(2, r.kind).bind(3, std::int64_t(r.version)).bindBlob(4, r.bytes.data(), r.bytes.size());
-      if (s.run() != SQLITE_DONE) return fail("cannot write the row of clip " + std::to_string(r.clipId) + " " + r.kind);
+      if (s.run() != SQLITE_DONE)
+        return fail("cannot write the row of clip " + std::to_string(r.clipId) + " " + r.kind);
     }
   }
   if (sqlite3_exec(db_, "COMMIT", nullptr, nullptr, nullptr) != SQLITE_OK) return fail("cannot commit");

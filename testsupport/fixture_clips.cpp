@@ -20,17 +20,33 @@ namespace ms::fixture {
 namespace {
 
 enum J : int {
-  Hips, Spine, Chest, Neck, Head,
-  ShoulderL, UpperArmL, LowerArmL, HandL,
-  ShoulderR, UpperArmR, LowerArmR, HandR,
-  UpperLegL, LowerLegL, FootL, ToesL,
-  UpperLegR, LowerLegR, FootR, ToesR,
+  Hips,
+  Spine,
+  Chest,
+  Neck,
+  Head,
+  ShoulderL,
+  UpperArmL,
+  LowerArmL,
+  HandL,
+  ShoulderR,
+  UpperArmR,
+  LowerArmR,
+  HandR,
+  UpperLegL,
+  LowerLegL,
+  FootL,
+  ToesL,
+  UpperLegR,
+  LowerLegR,
+  FootR,
+  ToesR,
   kJoints
 };
 
 constexpr double kFps = 30;
-constexpr double kHipsHeight = 95;   // cm, rest pose
-constexpr double kAnkleHeight = 7;   // cm, rest pose: the ankle over a flat foot on the floor
+constexpr double kHipsHeight = 95;  // cm, rest pose
+constexpr double kAnkleHeight = 7;  // cm, rest pose: the ankle over a flat foot on the floor
 constexpr double kPi = std::numbers::pi;
 
 std::shared_ptr<const Skeleton> skeleton() {

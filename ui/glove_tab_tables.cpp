@@ -18,13 +18,25 @@ namespace {
 const char* kFingerNames[puppet::kGloveAngles] = {"Thumb base", "Thumb tip", "Index base", "Index tip",   "Third base",
                                                   "Third tip",  "Ring base", "Ring tip",   "Little base", "Little tip"};
 int currentTable(const GloveTabState& g) { return std::clamp(g.glove.state.table, 0, g.tables.tableCount() - 1); }
+// The tab's status line, also posted as a message; returns `ok`.
+bool tell(AppState& s, Message::Tier tier, std::string text, bool ok = true) {
+  s.glove.status = std::move(text);
+  postMessage(s, tier, s.glove.status);
+  return ok;
+}
+// After a tables file was saved or loaded: the error, else "Saved N tables to F" (`done`, `where`).
+bool tellTablesFile(AppState& s, const std::optional<Error>& err, const char* done, const char* where) {
+  const GloveTabState& g = s.glove;
+  if (err) return tell(s, Message::error, err->str(), false);
+  return tell(s, Message::info,
+              std::string(done) + " " + std::to_string(g.tables.tableCount()) + " tables " + where + " " + g.tablePath);
+}
 }  // namespace
 
 void gloveNextTable(AppState& s) {
   GloveTabState& g = s.glove;
   g.glove.state.table = (currentTable(g) + 1) % g.tables.tableCount();
-  g.status = "Table: " + g.tables.table(g.glove.state.table).name;
-  postMessage(s, Message::info, g.status);
+  tell(s, Message::info, "Table: " + g.tables.table(g.glove.state.table).name);
 }
 
 void gloveUpdateTarget(AppState& s) {
@@ -68,51 +80,23 @@ bool gloveAddPair(AppState& s) {
                           ? s.clips[size_t(g.targetClip)].name + " frame " + std::to_string(g.targetFrame)
                           : "frozen pose";
   g.pairs.add(g.input.fingersDeg, *g.target, label);
-  char buf[128];
-  std::snprintf(buf, sizeof buf, "Pair %d added (%s)", g.pairs.size(), label.c_str());
-  g.status = buf;
-  postMessage(s, Message::info, buf);
-  return true;
+  return tell(s, Message::info, "Pair " + std::to_string(g.pairs.size()) + " added (" + label + ")");
 }
 
 bool gloveLearnTable(AppState& s) {
   GloveTabState& g = s.glove;
   int t = currentTable(g);
   auto l = g.pairs.learn(g.tables.table(t), g.lambda);
-  if (!l) {
-    g.status = l.error().message;
-    postMessage(s, Message::warning, g.status);
-    return false;
-  }
+  if (!l) return tell(s, Message::warning, l.error().message, false);
   g.tables.replaceTable(t, l->table);
   g.fitReport = puppet::fitReportText(l->report, g.tables.mapping().joints);
-  g.status = "Learnt table \"" + g.tables.table(t).name + "\": " + g.fitReport;
-  postMessage(s, Message::info, g.status);
-  return true;
+  return tell(s, Message::info, "Learnt table \"" + g.tables.table(t).name + "\": " + g.fitReport);
 }
 
-bool gloveSaveTables(AppState& s) {
-  GloveTabState& g = s.glove;
-  if (auto err = g.tables.save(g.tablePath)) {
-    g.status = err->str();
-    postMessage(s, Message::error, g.status);
-    return false;
-  }
-  g.status = "Saved " + std::to_string(g.tables.tableCount()) + " tables to " + g.tablePath;
-  postMessage(s, Message::info, g.status);
-  return true;
-}
+bool gloveSaveTables(AppState& s) { return tellTablesFile(s, s.glove.tables.save(s.glove.tablePath), "Saved", "to"); }
 
 bool gloveLoadTables(AppState& s) {
-  GloveTabState& g = s.glove;
-  if (auto err = g.tables.load(g.tablePath)) {
-    g.status = err->str();
-    postMessage(s, Message::error, g.status);
-    return false;
-  }
-  g.status = "Loaded " + std::to_string(g.tables.tableCount()) + " tables from " + g.tablePath;
-  postMessage(s, Message::info, g.status);
-  return true;
+  return tellTablesFile(s, s.glove.tables.load(s.glove.tablePath), "Loaded", "from");
 }
 
 // ---------------------------------------------------------------- widgets
@@ -125,18 +109,26 @@ void inputString(const char* label, std::string& v, float width) {
   if (ImGui::InputText(label, buf, sizeof buf)) v = buf;
 }
 
+// A combo of `count` names; picking one sets `current`.
+template <typename NameOf>
+void nameCombo(const char* label, int& current, int count, NameOf nameOf) {
+  ImGui::SetNextItemWidth(-90);
+  if (!ImGui::BeginCombo(label, nameOf(current).c_str())) return;
+  for (int i = 0; i < count; ++i) {
+    ImGui::PushID(i);
+    if (ImGui::Selectable(nameOf(i).c_str(), i == current)) current = i;
+    ImGui::PopID();
+  }
+  ImGui::EndCombo();
+}
+
 void drawTableList(AppState& s) {
   GloveTabState& g = s.glove;
-  int t = currentTable(g);
-  ImGui::SetNextItemWidth(-90);
-  if (ImGui::BeginCombo("Table", g.tables.table(t).name.c_str())) {
-    for (int i = 0; i < g.tables.tableCount(); ++i) {
-      ImGui::PushID(i);
-      if (ImGui::Selectable(g.tables.table(i).name.c_str(), i == t)) g.glove.state.table = i;
-      ImGui::PopID();
-    }
-    ImGui::EndCombo();
-  }
+  const int t = currentTable(g);
+  int picked = t;
+  nameCombo("Table", picked, g.tables.tableCount(),
+            [&](int i) -> const std::string& { return g.tables.table(i).name; });
+  if (picked != t) g.glove.state.table = picked;
   if (ImGui::Button("New")) g.glove.state.table = g.tables.newTable("table");
   ImGui::SameLine();
   if (ImGui::Button("Duplicate")) g.glove.state.table = g.tables.duplicateTable(t);
@@ -170,12 +162,7 @@ void drawRowEditor(AppState& s) {
   GloveTabState& g = s.glove;
   int t = currentTable(g);
   const auto& names = g.tables.mapping().joints;
-  ImGui::SetNextItemWidth(-90);
-  if (ImGui::BeginCombo("Joint", names[size_t(g.editJoint)].c_str())) {
-    for (int j = 0; j < puppet::kPuppetJoints; ++j)
-      if (ImGui::Selectable(names[size_t(j)].c_str(), j == g.editJoint)) g.editJoint = j;
-    ImGui::EndCombo();
-  }
+  nameCombo("Joint", g.editJoint, puppet::kPuppetJoints, [&](int j) -> const std::string& { return names[size_t(j)]; });
   ImGui::RadioButton("x (pitch)", &g.editAxis, 0);
   ImGui::SameLine();
   ImGui::RadioButton("y (turn)", &g.editAxis, 1);
@@ -232,15 +219,8 @@ void drawGloveLearnPage(AppState& s) {
       ImGui::TextDisabled("The library has no clips");
     } else {
       g.targetClip = std::clamp(g.targetClip, 0, int(s.clips.size()) - 1);
-      ImGui::SetNextItemWidth(-90);
-      if (ImGui::BeginCombo("Clip", s.clips[size_t(g.targetClip)].name.c_str())) {
-        for (int i = 0; i < int(s.clips.size()); ++i) {
-          ImGui::PushID(i);
-          if (ImGui::Selectable(s.clips[size_t(i)].name.c_str(), i == g.targetClip)) g.targetClip = i;
-          ImGui::PopID();
-        }
-        ImGui::EndCombo();
-      }
+      nameCombo("Clip", g.targetClip, int(s.clips.size()),
+                [&](int i) -> const std::string& { return s.clips[size_t(i)].name; });
       ImGui::SetNextItemWidth(-90);
       ImGui::SliderInt("Frame", &g.targetFrame, 0, std::max(0, s.clips[size_t(g.targetClip)].frameCount - 1));
     }

@@ -13,6 +13,7 @@
 #include "refine/metrics.h"
 #include "refine/refine.h"
 #include "sketch/figure_reading.h"
+#include "testsupport/fixture_clips.h"
 
 using namespace ms;
 
@@ -56,8 +57,7 @@ TEST(FigureReading, ADrawnBoneIsItsDirectionAndForeshorteningAgainstTheTPose) {
 }
 
 TEST(FigureReading, ATPoseTellsHowPreciselyItWasDrawn) {
-  MS_REQUIRE_SHARED_DATA();
-  const Clip c = load("dataset-1_walk_normal_001");
+  const Clip c = fixture::loaded("walk");  // our own (testsupport/fixture_clips.h)
   const JointRoles roles = *mapJointRoles(*c.skeleton);
   const Figure exact = frontalTPose(c, roles, 0, 2.5, {800, 500});
   const DrawingImprecision e = estimateImprecision(exact);

@@ -9,19 +9,19 @@
 #include "retrieval/histogram_features.h"
 #include "retrieval/histogram_quantise.h"
 #include "../test_util.h"
+#include "testsupport/fixture_clips.h"
 
 using namespace ms;
 
 namespace {
 Clip loadWalk() {
-  auto c = loadBvhClip(ms::test::sharedDataDir() + "/dataset-1_walk_normal_001.bvh");
+  auto c = loadBvhClip(fixture::fixturePath("walk"));  // our own walk (testsupport/fixture_clips.h)
   EXPECT_TRUE(c.ok()) << (c ? "" : c.error().str());
   return *c;
 }
 }  // namespace
 
 TEST(HistogramFeatures, CentreOfMassOfTheStandingPoseIsNearThePelvis) {
-  MS_REQUIRE_SHARED_DATA();
   Clip walk = loadWalk();
   auto roles = mapJointRoles(*walk.skeleton);
   ASSERT_TRUE(roles.ok());
@@ -58,7 +58,6 @@ TEST(HistogramFeatures, CentreOfMassOfTheStandingPoseIsNearThePelvis) {
 }
 
 TEST(HistogramFeatures, BodyLocalFrameIgnoresFacingAndPlacement) {
-  MS_REQUIRE_SHARED_DATA();
   Clip walk = loadWalk();
   auto a = bodyLocalMotion(walk);
   ASSERT_TRUE(a.ok());
@@ -76,7 +75,6 @@ TEST(HistogramFeatures, BodyLocalFrameIgnoresFacingAndPlacement) {
 }
 
 TEST(HistogramFeatures, WalkMovesForwardWithAnklesBelowAndWristsBeside) {
-  MS_REQUIRE_SHARED_DATA();
   auto m = bodyLocalMotion(loadWalk());
   ASSERT_TRUE(m.ok());
   double forward = 0, lwx = 0, rwx = 0, ankleY = 0;
@@ -94,7 +92,6 @@ TEST(HistogramFeatures, WalkMovesForwardWithAnklesBelowAndWristsBeside) {
 }
 
 TEST(HistogramFeatures, MirroringTwiceGivesTheMotionBack) {
-  MS_REQUIRE_SHARED_DATA();
   auto m = bodyLocalMotion(loadWalk());
   ASSERT_TRUE(m.ok());
   auto once = mirrored(*m), twice = mirrored(once);

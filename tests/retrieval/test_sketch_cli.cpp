@@ -12,6 +12,7 @@
 #include "motion/library.h"
 #include "motion/mirror.h"
 #include "testsupport/synthetic_sketch.h"
+#include "testsupport/fixture_clips.h"
 #include "tests/test_util.h"
 
 using namespace ms;
@@ -40,17 +41,16 @@ CliRun run(const std::string& args, const std::filesystem::path& dir) {
 }  // namespace
 
 TEST(SketchCli, RetrieveGoodAndBadSketches) {
-  MS_REQUIRE_SHARED_DATA();
   if (!std::filesystem::exists(exe())) GTEST_SKIP() << "no executable at " << exe();
   auto dir = test::tempDir("sketch-cli");
   const std::string db = (dir / "lib.sqlite").string();
   {
     auto lib = Library::open(db);
     ASSERT_TRUE(lib.ok());
-    (*lib)->import({test::sharedDataDir()});
+    (*lib)->import({fixture::dir()});  // our five fixture clips (testsupport/fixture_clips.h)
   }
   auto lib = Library::open(db);
-  auto clip = (*lib)->loadClip("dataset-1_walk_normal_001");
+  auto clip = (*lib)->loadClip("walk");
   ASSERT_TRUE(clip.ok());
   auto roles = mapJointRoles(*clip->skeleton);
   SketchNoise noise;
@@ -64,7 +64,7 @@ TEST(SketchCli, RetrieveGoodAndBadSketches) {
   ASSERT_EQ(ok.status, 0) << ok.err;
   auto j = nlohmann::json::parse(ok.out);
   ASSERT_FALSE(j["results"].empty());
-  EXPECT_EQ(j["results"][0]["clip"], "dataset-1_walk_normal_001");
+  EXPECT_EQ(j["results"][0]["clip"], "walk");
   EXPECT_EQ(j["results"][0]["mirrored"], false);
   for (const char* k : {"start_frame", "end_frame", "mirrored", "score", "initial_distance", "closing_distance",
                         "trajectory_similarity", "pelvis_normal"})
@@ -109,17 +109,16 @@ TEST(SketchCli, RetrieveGoodAndBadSketches) {
 // result, and `refine` refines and writes that mirror image (its JSON says
 // mirrored; the BVH is on the clip's skeleton).
 TEST(SketchCli, RetrieveAndRefineSayMirrored) {
-  MS_REQUIRE_SHARED_DATA();
   if (!std::filesystem::exists(exe())) GTEST_SKIP() << "no executable at " << exe();
   auto dir = test::tempDir("sketch-cli-mirrored");
   const std::string db = (dir / "lib.sqlite").string();
   {
     auto lib = Library::open(db);
     ASSERT_TRUE(lib.ok());
-    (*lib)->import({test::sharedDataDir()});
+    (*lib)->import({fixture::dir()});  // our five fixture clips (testsupport/fixture_clips.h)
   }
   auto lib = Library::open(db);
-  auto clip = (*lib)->loadClip("dataset-1_byebye_normal_001");
+  auto clip = (*lib)->loadClip("wave");
   ASSERT_TRUE(clip.ok());
   auto roles = mapJointRoles(*clip->skeleton);
   SketchNoise noise;

@@ -119,10 +119,8 @@ TEST(UiCommands, TrajectoriesBindToTheNearestInitialJointAndRebind) {
 }
 
 TEST(UiCommands, SaveAutosaveAndRecovery) {
-  auto dir = ms::test::tempDir("ui-recovery");
-  AppState s;
-  s.recoveryPath = (dir / "recovery.msketch.json").string();
-  s.autosaveSeconds = 2;
+  AppState s = ms::test::withRecoveryFile("ui-recovery", 2);
+  const auto dir = ms::test::recoveryFolder(s);
   s.now = 0.5;
   s.lastAutosaveTime = 0.4;
   drawLine(s, {10, 10}, {50, 60}, 8);
@@ -137,9 +135,7 @@ TEST(UiCommands, SaveAutosaveAndRecovery) {
   EXPECT_TRUE(autosaveIfDue(s));
   EXPECT_FALSE(autosaveIfDue(s)) << "nothing new to save";
   // A new session finds it.
-  AppState t;
-  t.recoveryPath = s.recoveryPath;
-  checkRecovery(t);
+  AppState t = ms::test::newSessionOn(s);
   ASSERT_TRUE(t.recoveryOffer);
   acceptRecovery(t);
   ASSERT_EQ(t.doc.initial.strokes.size(), 1u);
@@ -158,9 +154,7 @@ TEST(UiCommands, SaveAutosaveAndRecovery) {
   EXPECT_TRUE(u.showSavePrompt);
   // An unreadable recovery file is ignored with a warning.
   writeFileAtomic(s.recoveryPath, "{not json");
-  AppState v;
-  v.recoveryPath = s.recoveryPath;
-  checkRecovery(v);
+  AppState v = ms::test::newSessionOn(s);
   EXPECT_FALSE(v.recoveryOffer);
   ASSERT_FALSE(v.messages.empty());
   EXPECT_EQ(v.messages.back().tier, Message::warning);

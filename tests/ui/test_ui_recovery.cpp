@@ -12,6 +12,7 @@
 #include "motion/file_io.h"
 #include "ui/commands.h"
 #include "ui/recovery_writer.h"
+#include "ui_fixtures.h"
 
 using namespace ms;
 using namespace ms::ui;
@@ -141,12 +142,9 @@ TEST(RecoveryWriter, AFailedWriteIsReportedOnceAndTheDestructorWritesWhatIsQueue
 // synchronous autosave writes (stroke being drawn included); a save right
 // after an autosave leaves no recovery file; a failure is told on the UI thread.
 TEST(RecoveryWriter, AutosaveWritesOnTheWorkerWhatTheSynchronousAutosaveWrites) {
-  const auto dir = ms::test::tempDir("recovery-writer-autosave");
-  AppState s;
-  s.recoveryPath = (dir / "recovery.msketch.json").string();
-  s.documentPath = (dir / "mine.msketch.json").string();
+  AppState s = ms::test::withRecoveryFile("recovery-writer-autosave", 1);
+  s.documentPath = (ms::test::recoveryFolder(s) / "mine.msketch.json").string();
   s.recoveryWriter = std::make_shared<RecoveryWriter>();
-  s.autosaveSeconds = 1;
   s.now = 5;
   s.penDown = true;
   beginStroke(s, {10, 10}, 0, 1, 0, 0);
@@ -184,10 +182,7 @@ TEST(RecoveryWriter, AutosaveWritesOnTheWorkerWhatTheSynchronousAutosaveWrites) 
 }
 
 TEST(LiveStrokeRecovery, AStrokeBeingDrawnIsInTheRecoveryFileAndComesBack) {
-  auto dir = ms::test::tempDir("ui-live-stroke");
-  AppState s;
-  s.recoveryPath = (dir / "recovery.msketch.json").string();
-  s.autosaveSeconds = 1;
+  AppState s = ms::test::withRecoveryFile("ui-live-stroke", 1);
   s.now = 10;
   s.lastAutosaveTime = 9.5;
   s.penDown = true;
@@ -204,9 +199,7 @@ TEST(LiveStrokeRecovery, AStrokeBeingDrawnIsInTheRecoveryFileAndComesBack) {
   ASSERT_TRUE(autosaveIfDue(s));
   EXPECT_FALSE(s.dirty) << "a live stroke alone is no edit";
   // The crash: a new session finds the stroke, point for point.
-  AppState t;
-  t.recoveryPath = s.recoveryPath;
-  checkRecovery(t);
+  AppState t = ms::test::newSessionOn(s);
   ASSERT_TRUE(t.recoveryOffer);
   acceptRecovery(t);
   ASSERT_EQ(t.doc.initial.strokes.size(), 1u);
@@ -223,9 +216,7 @@ TEST(LiveStrokeRecovery, AStrokeBeingDrawnIsInTheRecoveryFileAndComesBack) {
   s.penDown = false;
   endStroke(s);
   ASSERT_TRUE(autosaveIfDue(s));
-  AppState u;
-  u.recoveryPath = s.recoveryPath;
-  checkRecovery(u);
+  AppState u = ms::test::newSessionOn(s);
   ASSERT_TRUE(u.recoveryOffer);
   EXPECT_EQ(u.recoveryOffer->initial.strokes.size(), 1u);
 }

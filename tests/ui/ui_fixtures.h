@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -41,6 +42,26 @@ inline ui::AppState withClips(int n) {
     s.clips.push_back(c);
   }
   return s;
+}
+
+// A window state autosaving every `autosaveSeconds` to recovery.msketch.json
+// in a fresh temp folder `name` (the folder: recoveryFolder(s)).
+inline ui::AppState withRecoveryFile(const std::string& name, double autosaveSeconds) {
+  ui::AppState s;
+  s.recoveryPath = (tempDir(name) / "recovery.msketch.json").string();
+  s.autosaveSeconds = autosaveSeconds;
+  return s;
+}
+inline std::filesystem::path recoveryFolder(const ui::AppState& s) {
+  return std::filesystem::path(s.recoveryPath).parent_path();
+}
+// A new session on `crashed`'s recovery file, after its check (recoveryOffer
+// is what it found; acceptRecovery takes it).
+inline ui::AppState newSessionOn(const ui::AppState& crashed) {
+  ui::AppState t;
+  t.recoveryPath = crashed.recoveryPath;
+  ui::checkRecovery(t);
+  return t;
 }
 
 // A straight pen stroke from a to b in n steps, 10 ms apart, on the current layer.
