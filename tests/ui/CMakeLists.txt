@@ -5,7 +5,7 @@
 
 if(TARGET ms_gui)
   file(GLOB MS_UI_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_ui_*.cpp)
-  ms_add_test(test_ui SOURCES ${MS_UI_TESTS} LIBS ms_gui ms_testsupport LABELS unit)
+  ms_add_test(test_ui SOURCES ${MS_UI_TESTS} LIBS ms_gui ms_testsupport ms_fixtures LABELS unit)
   target_compile_definitions(test_ui PRIVATE MS_UI_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 
   add_test(NAME gui_draw_e2e COMMAND bash ${PROJECT_SOURCE_DIR}/tests/e2e/gui_draw.sh $<TARGET_FILE:motionsketch>)

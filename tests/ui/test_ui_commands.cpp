@@ -172,9 +172,8 @@ TEST(UiCommands, EmptyLibrarySaysHowToImport) {
 }
 
 TEST(UiCommands, LibraryPlaybackAndGeneratedTPose) {
-  MS_REQUIRE_SHARED_DATA();
   AppState s;
-  ms::test::openSharedClipLibrary(s, "ui-lib", {"dataset-1_bow_active_001", "dataset-1_walk-back_active_001"});
+  ms::test::openFixtureClipLibrary(s, "ui-lib", {"bow", "walk"});
   ASSERT_EQ(s.clips.size(), 2u);
   ASSERT_TRUE(s.roles);
   EXPECT_EQ(s.previewClip, 0);

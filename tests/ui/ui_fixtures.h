@@ -1,5 +1,5 @@
-// Shared set-ups of the UI tests: a library of shared clips opened in the
-// window's state, named empty clips, a drawn straight stroke.
+// Shared set-ups of the UI tests: a library of shared or fixture clips opened in the
+// window's state, a recovery file, named empty clips, a drawn straight stroke.
 #pragma once
 
 #include <gtest/gtest.h>
@@ -10,27 +10,39 @@
 
 #include "../test_util.h"
 #include "motion/library.h"
+#include "testsupport/fixture_clips.h"
 #include "ui/commands.h"
 
 namespace ms::test {
 
-// Imports the shared data's clips (file stems, e.g. "dataset-1_walk_normal_001")
-// into a library file in a fresh temp folder `name` and opens it in `s`
-// (ui::openLibrary; nothing stored but the clips: no search data).
-// Returns the library's path. Call after MS_REQUIRE_SHARED_DATA().
-inline std::string openSharedClipLibrary(ui::AppState& s, const std::string& name,
-                                         const std::vector<std::string>& clips) {
+// Imports BVH files into a library file in a fresh temp folder `name` and
+// opens it in `s` (ui::openLibrary; nothing stored but the clips: no search
+// data). Returns the library's path.
+inline std::string openClipLibrary(ui::AppState& s, const std::string& name, const std::vector<std::string>& paths) {
   const std::string db = (tempDir(name) / "lib.sqlite").string();
   {
     auto lib = Library::open(db);
     EXPECT_TRUE(lib.ok()) << db;
     if (!lib.ok()) return db;
-    std::vector<std::string> paths;
-    for (const auto& c : clips) paths.push_back(sharedDataDir() + "/" + c + ".bvh");
     (*lib)->import(paths);
   }
   ui::openLibrary(s, db);
   return db;
+}
+// The shared data's clips (file stems, e.g. "dataset-1_walk_normal_001").
+// Call after MS_REQUIRE_SHARED_DATA().
+inline std::string openSharedClipLibrary(ui::AppState& s, const std::string& name,
+                                         const std::vector<std::string>& clips) {
+  std::vector<std::string> paths;
+  for (const auto& c : clips) paths.push_back(sharedDataDir() + "/" + c + ".bvh");
+  return openClipLibrary(s, name, paths);
+}
+// Our fixture clips (testsupport/fixture_clips.h: "walk", "bow", ...).
+inline std::string openFixtureClipLibrary(ui::AppState& s, const std::string& name,
+                                          const std::vector<std::string>& clips) {
+  std::vector<std::string> paths;
+  for (const auto& c : clips) paths.push_back(fixture::fixturePath(c));
+  return openClipLibrary(s, name, paths);
 }
 
 // A window state whose library has n clips named clip0, clip1, ... (no frames).
