@@ -17,7 +17,8 @@ ms_add_test(test_motion
   SOURCES motion/test_math.cpp motion/test_bvh.cpp motion/test_clip_ops.cpp motion/test_joint_roles.cpp
           motion/test_library.cpp motion/test_gltf_write.cpp motion/test_mirror.cpp motion/test_key_poses.cpp motion/test_key_edit.cpp
           motion/test_library_reliability.cpp motion/test_file_io.cpp motion/test_bvh_limits_layout.cpp
-  LIBS ms_motion nlohmann_json::nlohmann_json TinyGLTF::TinyGLTF SQLite::SQLite3 LABELS unit)
+          motion/test_fixtures.cpp
+  LIBS ms_motion ms_fixtures nlohmann_json::nlohmann_json TinyGLTF::TinyGLTF SQLite::SQLite3 LABELS unit)
 # The library stores, the same cases on an SQLite file and on a PostgreSQL
 # server: a throwaway cluster (tests/e2e/pg_cluster.sh) started by a fixture;
 # without a server installed the server cases skip with the reason.
@@ -27,7 +28,7 @@ set_tests_properties(pg_cluster_start PROPERTIES FIXTURES_SETUP pg_cluster LABEL
 add_test(NAME pg_cluster_stop COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/e2e/pg_cluster.sh stop ${MS_PG_DIR})
 set_tests_properties(pg_cluster_stop PROPERTIES FIXTURES_CLEANUP pg_cluster LABELS "pg" TIMEOUT 120)
 add_executable(test_library_stores motion/test_library_stores.cpp)
-target_link_libraries(test_library_stores PRIVATE ms_motion GTest::gtest GTest::gtest_main)
+target_link_libraries(test_library_stores PRIVATE ms_motion ms_fixtures GTest::gtest GTest::gtest_main)
 target_compile_definitions(test_library_stores PRIVATE MS_SHARED_DIR="${MS_SHARED_DIR}")
 gtest_discover_tests(test_library_stores DISCOVERY_MODE PRE_TEST PROPERTIES LABELS unit TIMEOUT 300
                      FIXTURES_REQUIRED pg_cluster ENVIRONMENT "MS_PG_DIR=${MS_PG_DIR}")
@@ -37,7 +38,7 @@ ms_add_test(test_sketch SOURCES sketch/test_document.cpp sketch/test_saved_motio
 # The pen's side of sketch/: ink, undo, T-pose, labelling, facing, joint snapping, strokes over lines
 # (test_sketch_*.cpp; their sketch files are the GUI tests' ones, tests/ui/data).
 file(GLOB MS_SKETCH_INK_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/sketch/test_sketch_*.cpp)
-ms_add_test(test_sketch_ink SOURCES ${MS_SKETCH_INK_TESTS} LIBS ms_sketch ms_motion LABELS unit)
+ms_add_test(test_sketch_ink SOURCES ${MS_SKETCH_INK_TESTS} LIBS ms_sketch ms_motion ms_fixtures LABELS unit)
 target_compile_definitions(test_sketch_ink PRIVATE MS_UI_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/ui/data")
 
 foreach(sub recon retrieval refine puppet nl ui)

@@ -15,15 +15,31 @@
 #include "motion/file_io.h"
 #include "motion/forward_kinematics.h"
 #include "motion/library.h"
+#include "motion/library_sqlite.h"
+#include "testsupport/fixture_clips.h"
 
 using namespace ms;
 namespace fs = std::filesystem;
 
 namespace {
-const char* kBowActive = "dataset-1_bow_active_001";  // End Sites at 0 0 0
-const char* kBowNormal = "dataset-1_bow_normal_001";  // End Sites 10 / 5 cm: same motion space
+const char* kBowActive = "bow-ends-0";  // the fixture bow with End Sites at 0 0 0 and another Hips OFFSET
+const char* kBowNormal = "bow";         // the fixture bow (End Sites 6 to 16 cm): the same motion space
 
-std::string shared(const std::string& stem) { return ms::test::sharedDataDir() + "/" + stem + ".bvh"; }
+// The file of a fixture clip (testsupport/fixture_clips.h) or of kBowActive, made from the bow.
+std::string shared(const std::string& stem) {
+  static const std::string dir = [] {
+    const fs::path d = ms::test::tempDir("reliability-clips");
+    for (const auto& n : fixture::names()) fs::copy_file(fixture::fixturePath(n), d / (n + ".bvh"));
+    Clip bow = fixture::clip("bow");
+    auto s = std::make_shared<Skeleton>(*bow.skeleton);
+    for (Joint& j : s->joints) j.endSite = {0, 0, 0};
+    s->joints[0].offset = {0, 90, 3};  // replaced by the position channels: not part of the motion space
+    bow.skeleton = s;
+    EXPECT_FALSE(saveBvhFile(bow, (d / (std::string(kBowActive) + ".bvh")).string()));
+    return d.string();
+  }();
+  return dir + "/" + stem + ".bvh";
+}
 
 std::string bytesOf(const fs::path& p) {
   auto t = readWholeFile(p.string());
@@ -54,12 +70,11 @@ void expectSameHierarchy(const Skeleton& a, const Skeleton& b) {
 }  // namespace
 
 TEST(LibraryReliability, AClipOfAnotherFileWithTheSameNameIsRefusedUnlessReplaceIsAsked) {
-  MS_REQUIRE_SHARED_DATA();
   auto dir = ms::test::tempDir("lib-clash");
   fs::create_directories(dir / "a");
   fs::create_directories(dir / "b");
   fs::copy_file(shared(kBowActive), dir / "a" / "c.bvh");
-  fs::copy_file(shared("dataset-1_walk_normal_001"), dir / "b" / "c.bvh");
+  fs::copy_file(shared("walk"), dir / "b" / "c.bvh");
   auto lib = Library::open((dir / "lib.sqlite").string());
   ASSERT_TRUE(lib.ok()) << lib.error().str();
   ASSERT_EQ((*lib)->import({(dir / "a").string()}).imported, 1);
@@ -139,7 +154,6 @@ TEST(LibraryReliability, ATableLackingAColumnIsAnErrorNamingIt) {
 }
 
 TEST(LibraryReliability, AReadOnlyOpenChangesNothingAndReadsWhileAnotherWrites) {
-  MS_REQUIRE_SHARED_DATA();
   auto dir = ms::test::tempDir("lib-readonly");
   const fs::path db = dir / "lib.sqlite";
   {
@@ -173,7 +187,6 @@ TEST(LibraryReliability, AReadOnlyOpenChangesNothingAndReadsWhileAnotherWrites) 
 }
 
 TEST(LibraryReliability, ASchemaOneLibraryIsReadAndMigrated) {
-  MS_REQUIRE_SHARED_DATA();
   auto dir = ms::test::tempDir("lib-migrate");
   const fs::path db = dir / "lib.sqlite";
   {
@@ -211,7 +224,6 @@ TEST(LibraryReliability, ASchemaOneLibraryIsReadAndMigrated) {
 }
 
 TEST(LibraryReliability, EachClipKeepsItsOwnHierarchyThroughImportExportAndReimport) {
-  MS_REQUIRE_SHARED_DATA();
   auto dir = ms::test::tempDir("lib-roundtrip");
   auto lib = Library::open((dir / "lib.sqlite").string());
   ASSERT_TRUE(lib.ok());
@@ -274,10 +286,9 @@ TEST(LibraryReliability, StoredBlobsThatDoNotFitAreRefused) {
 }
 
 TEST(LibraryReliability, TwoImportsAtOnceStoreEachClipOnceAndCountHonestly) {
-  MS_REQUIRE_SHARED_DATA();
   auto dir = ms::test::tempDir("lib-concurrent");
   fs::create_directories(dir / "in");
-  for (const char* n : {kBowActive, kBowNormal, "dataset-1_walk_normal_001", "dataset-1_kick_normal_001"})
+  for (const char* n : {kBowActive, kBowNormal, "walk", "kick"})
     fs::copy_file(shared(n), dir / "in" / (std::string(n) + ".bvh"));
   const std::string db = (dir / "lib.sqlite").string();
   { ASSERT_TRUE(Library::open(db).ok()); }
@@ -291,5 +302,37 @@ TEST(LibraryReliability, TwoImportsAtOnceStoreEachClipOnceAndCountHonestly) {
   EXPECT_EQ(a.imported + a.skipped, 4);
   EXPECT_EQ(b.imported + b.skipped, 4);
   EXPECT_EQ((*Library::open(db, LibraryMode::readOnly))->info().clips, 4);
+  fs::remove_all(dir);
+}
+
+TEST(LibraryReliability, SearchDataThatCannotBeStoredIsAnErrorNamingTheLibrary) {
+  auto dir = ms::test::tempDir("lib-datalock");
+  const fs::path db = dir / "lib.sqlite";
+  auto lib = Library::open(db.string());
+  ASSERT_TRUE(lib.ok()) << lib.error().str();
+  ASSERT_EQ((*lib)->import({shared("walk")}).imported, 1);
+  const std::int64_t id = (*lib)->findClip("walk")->id;
+  auto* file = dynamic_cast<SqliteLibrary*>(lib->get());
+  ASSERT_NE(file, nullptr);
+  sqlite3_busy_timeout(file->handle(), 50);  // ms, not the 30 s a writer waits for another
+  // Another connection holds the write lock: nothing is stored, and the error says where and why.
+  sqlite3* w = nullptr;
+  ASSERT_EQ(sqlite3_open(db.string().c_str(), &w), SQLITE_OK);
+  ASSERT_EQ(sqlite3_exec(w, "BEGIN IMMEDIATE", nullptr, nullptr, nullptr), SQLITE_OK);
+  const std::vector<ClipDataRow> rows = {{id, "test", 1, "abc"}, {id, "other", 1, "def"}};
+  auto e = (*lib)->putDataMany(rows);
+  ASSERT_TRUE(e);
+  EXPECT_EQ(e->file, db.string());
+  EXPECT_NE(e->message.find("cannot start writing"), std::string::npos) << e->str();
+  EXPECT_NE(e->message.find("locked"), std::string::npos) << e->str();
+  ASSERT_TRUE((*lib)->dataWriteFailure());
+  EXPECT_EQ((*lib)->dataWriteFailure()->str(), e->str());
+  EXPECT_FALSE((*lib)->getData(id, "test", 1));
+  sqlite3_exec(w, "ROLLBACK", nullptr, nullptr, nullptr);
+  sqlite3_close(w);
+  // Once the lock is gone the same rows are stored and the failure is cleared.
+  EXPECT_FALSE((*lib)->putDataMany(rows));
+  EXPECT_FALSE((*lib)->dataWriteFailure());
+  EXPECT_EQ((*lib)->getData(id, "other", 1).value_or(""), "def");
   fs::remove_all(dir);
 }

@@ -1,35 +1,48 @@
-// Shared set-ups of the UI tests: a library of shared clips opened in the
-// window's state, named empty clips, a drawn straight stroke.
+// Shared set-ups of the UI tests: a library of shared or fixture clips opened in the
+// window's state, a recovery file, named empty clips, a drawn straight stroke.
 #pragma once
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <string>
 #include <vector>
 
 #include "../test_util.h"
 #include "motion/library.h"
+#include "testsupport/fixture_clips.h"
 #include "ui/commands.h"
 
 namespace ms::test {
 
-// Imports the shared data's clips (file stems, e.g. "dataset-1_walk_normal_001")
-// into a library file in a fresh temp folder `name` and opens it in `s`
-// (ui::openLibrary; nothing stored but the clips: no search data).
-// Returns the library's path. Call after MS_REQUIRE_SHARED_DATA().
-inline std::string openSharedClipLibrary(ui::AppState& s, const std::string& name,
-                                         const std::vector<std::string>& clips) {
+// Imports BVH files into a library file in a fresh temp folder `name` and
+// opens it in `s` (ui::openLibrary; nothing stored but the clips: no search
+// data). Returns the library's path.
+inline std::string openClipLibrary(ui::AppState& s, const std::string& name, const std::vector<std::string>& paths) {
   const std::string db = (tempDir(name) / "lib.sqlite").string();
   {
     auto lib = Library::open(db);
     EXPECT_TRUE(lib.ok()) << db;
     if (!lib.ok()) return db;
-    std::vector<std::string> paths;
-    for (const auto& c : clips) paths.push_back(sharedDataDir() + "/" + c + ".bvh");
     (*lib)->import(paths);
   }
   ui::openLibrary(s, db);
   return db;
+}
+// The shared data's clips (file stems, e.g. "dataset-1_walk_normal_001").
+// Call after MS_REQUIRE_SHARED_DATA().
+inline std::string openSharedClipLibrary(ui::AppState& s, const std::string& name,
+                                         const std::vector<std::string>& clips) {
+  std::vector<std::string> paths;
+  for (const auto& c : clips) paths.push_back(sharedDataDir() + "/" + c + ".bvh");
+  return openClipLibrary(s, name, paths);
+}
+// Our fixture clips (testsupport/fixture_clips.h: "walk", "bow", ...).
+inline std::string openFixtureClipLibrary(ui::AppState& s, const std::string& name,
+                                          const std::vector<std::string>& clips) {
+  std::vector<std::string> paths;
+  for (const auto& c : clips) paths.push_back(fixture::fixturePath(c));
+  return openClipLibrary(s, name, paths);
 }
 
 // A window state whose library has n clips named clip0, clip1, ... (no frames).
@@ -41,6 +54,26 @@ inline ui::AppState withClips(int n) {
     s.clips.push_back(c);
   }
   return s;
+}
+
+// A window state autosaving every `autosaveSeconds` to recovery.msketch.json
+// in a fresh temp folder `name` (the folder: recoveryFolder(s)).
+inline ui::AppState withRecoveryFile(const std::string& name, double autosaveSeconds) {
+  ui::AppState s;
+  s.recoveryPath = (tempDir(name) / "recovery.msketch.json").string();
+  s.autosaveSeconds = autosaveSeconds;
+  return s;
+}
+inline std::filesystem::path recoveryFolder(const ui::AppState& s) {
+  return std::filesystem::path(s.recoveryPath).parent_path();
+}
+// A new session on `crashed`'s recovery file, after its check (recoveryOffer
+// is what it found; acceptRecovery takes it).
+inline ui::AppState newSessionOn(const ui::AppState& crashed) {
+  ui::AppState t;
+  t.recoveryPath = crashed.recoveryPath;
+  ui::checkRecovery(t);
+  return t;
 }
 
 // A straight pen stroke from a to b in n steps, 10 ms apart, on the current layer.
