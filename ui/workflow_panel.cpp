@@ -280,6 +280,34 @@ void resultList(AppState& s) {
 }
 
 // The latest message about a step, under it, with a button that dismisses it.
+// Step 4: the lines, each with its joint and its timing.
+void trajectoryLines(AppState& s) {
+  ImGui::TextWrapped(
+      "Draw a line from a joint of the initial posture along its path. It binds to the joint it starts at; drag "
+      "its start to rebind.");
+  layerButtons(s, {Layer::trajectories});
+  for (int t = 0; t < int(s.doc.trajectories.size()); ++t) {
+    ImGui::PushID(t);
+    auto& tr = s.doc.trajectories[t];
+    ImGui::SetNextItemWidth(110);
+    if (ImGui::BeginCombo("##joint", sketchJointName(tr.joint))) {
+      for (int j = 0; j < kSketchJointCount; ++j)
+        if (ImGui::Selectable(sketchJointName(j), tr.joint == SketchJoint(j))) rebindTrajectory(s, t, SketchJoint(j));
+      ImGui::EndCombo();
+    }
+    ImGui::SameLine();
+    ImGui::Text("line %d, %d points", t + 1, int(tr.points.size()));
+    flow(checkboxWidth("pen pace"));
+    bool pen = tr.penTiming;
+    if (ImGui::Checkbox("pen pace", &pen)) setTrajectoryPenTiming(s, t, pen);
+    if (ImGui::IsItemHovered()) wrappedTooltip(kPenPaceTip);
+    ImGui::PopID();
+  }
+  if (s.doc.trajectories.empty()) ImGui::TextDisabled("No trajectory lines yet.");
+  ImGui::Checkbox("New lines take the pen's pace", &s.penTimingForNewLines);
+  if (ImGui::IsItemHovered()) wrappedTooltip(kPenPaceTip);
+}
+
 void stepMessage(AppState& s, WorkflowStep st) {
   const Message* m = latestMessage(s, stepTopic(st));
   if (!m) return;
@@ -365,31 +393,7 @@ void drawWorkflow(AppState& s) {
         jointChecklist(s);
         break;
       case WorkflowStep::trajectories:
-        ImGui::TextWrapped(
-            "Draw a line from a joint of the initial posture along its path. It binds to the joint it starts at; drag "
-            "its start to rebind.");
-        layerButtons(s, {Layer::trajectories});
-        for (int t = 0; t < int(s.doc.trajectories.size()); ++t) {
-          ImGui::PushID(t);
-          auto& tr = s.doc.trajectories[t];
-          ImGui::SetNextItemWidth(110);
-          if (ImGui::BeginCombo("##joint", sketchJointName(tr.joint))) {
-            for (int j = 0; j < kSketchJointCount; ++j)
-              if (ImGui::Selectable(sketchJointName(j), tr.joint == SketchJoint(j)))
-                rebindTrajectory(s, t, SketchJoint(j));
-            ImGui::EndCombo();
-          }
-          ImGui::SameLine();
-          ImGui::Text("line %d, %d points", t + 1, int(tr.points.size()));
-          flow(checkboxWidth("pen pace"));
-          bool pen = tr.penTiming;
-          if (ImGui::Checkbox("pen pace", &pen)) setTrajectoryPenTiming(s, t, pen);
-          if (ImGui::IsItemHovered()) wrappedTooltip(kPenPaceTip);
-          ImGui::PopID();
-        }
-        if (s.doc.trajectories.empty()) ImGui::TextDisabled("No trajectory lines yet.");
-        ImGui::Checkbox("New lines take the pen's pace", &s.penTimingForNewLines);
-        if (ImGui::IsItemHovered()) wrappedTooltip(kPenPaceTip);
+        trajectoryLines(s);
         break;
       case WorkflowStep::findMotion:
         if (!s.retrieve) {
