@@ -551,7 +551,8 @@ class ImprovedSearch {
     std::vector<Quat> refineRotations;  // (elevation, yaw offset), once per query
     const double deg = std::numbers::pi / 180;
     for (double dy = -o_.views.yawRefineDegrees; dy <= o_.views.yawRefineDegrees + 1e-9; dy += 10)
-      for (double e : o_.views.elevationRefineDegrees) refineRotations.push_back(rotationX(e * deg) * rotationY(dy * deg));
+      for (double e : o_.views.elevationRefineDegrees)
+        refineRotations.push_back(rotationX(e * deg) * rotationY(dy * deg));
     std::array<std::vector<Quat>, 2> yawRotations;
     for (int m = 0; m < M_; ++m)
       for (double y : yawSet_[m]) yawRotations[m].push_back(rotationY(y));
@@ -709,8 +710,8 @@ class ImprovedSearch {
       double off = 0;
       for (size_t q = 0; q < path.size(); ++q) off += length(path[q] - drawnLines[l][q]);
       p.offset += off / double(path.size()) / s.figureHeight / double(s.lines.size());
-      p.prior +=
-          lineSpeedCost(pathLength(drawnLines[l]), pathLength(path), o_.prior.speedFloor * s.figureHeight, o_.prior.speedWeight);
+      p.prior += lineSpeedCost(pathLength(drawnLines[l]), pathLength(path), o_.prior.speedFloor * s.figureHeight,
+                               o_.prior.speedWeight);
       p.prior += travelOverrunCost(pathLength(drawnLines[l]), pathLength(path), o_.prior.speedFloor * s.figureHeight,
                                    o_.prior.travelMargin, o_.prior.lineOverrunWeight);
     }
@@ -907,15 +908,18 @@ std::optional<Error> validateRetrievalOptions(const RetrievalOptions& o) {
   if (o.budget.pairedCandidates < 0) return bad("budget.pairedCandidates", "must be >= 0 (0: all)");
   if (o.budget.viewsPerCandidate < 1) return bad("budget.viewsPerCandidate", "must be >= 1");
   if (o.budget.viewsWithDistance < 1) return bad("budget.viewsWithDistance", "must be >= 1");
-  if (o.budget.coarseYaws < 0 || o.budget.coarseYaws > 253) return bad("budget.coarseYaws", "must be 0 (automatic) .. 253");
+  if (o.budget.coarseYaws < 0 || o.budget.coarseYaws > 253)
+    return bad("budget.coarseYaws", "must be 0 (automatic) .. 253");
   if (o.budget.coarseStride < 0) return bad("budget.coarseStride", "must be >= 0 (0: automatic)");
-  if (o.views.elevationRefineDegrees.empty()) return bad("views.elevationRefineDegrees", "needs at least one elevation");
+  if (o.views.elevationRefineDegrees.empty())
+    return bad("views.elevationRefineDegrees", "needs at least one elevation");
   if (o.fit.candidates < 0) return bad("fit.candidates", "must be >= 0 (0: no re-ranking)");
   if (o.fit.iterations < 0) return bad("fit.iterations", "must be >= 0");
   if (o.fit.linePoints < 2) return bad("fit.linePoints", "must be >= 2");
   if (o.fit.pathPoints < 2) return bad("fit.pathPoints", "must be >= 2");
-  for (auto [v, field] : {std::pair{o.fit.jointSigmaPx, "fit.jointSigmaPx"},
-                          std::pair{o.fit.lineSigmaPx, "fit.lineSigmaPx"}, std::pair{o.fit.scaleSigma, "fit.scaleSigma"}})
+  for (auto [v, field] :
+       {std::pair{o.fit.jointSigmaPx, "fit.jointSigmaPx"}, std::pair{o.fit.lineSigmaPx, "fit.lineSigmaPx"},
+        std::pair{o.fit.scaleSigma, "fit.scaleSigma"}})
     if (!(v > 0)) return bad(field, "must be > 0");
   const std::pair<double, const char*> weights[] = {{o.postureThreshold, "postureThreshold"},
                                                     {o.turningEpsilon, "turningEpsilon"},

@@ -145,26 +145,37 @@ TEST(UiMotionEdit, OneUndoStepPerEraserDrag) {
   EXPECT_EQ(s.doc.initial.strokes.size(), 2u);
 }
 
-TEST(UiMotionEdit, ApplyOverdrawUndoRedoAndExport) {
-  MS_REQUIRE_SHARED_DATA();
-  AppState s;
-  const auto dir = openClips(s, "ui-motion-edit", {"dataset-1_bye_normal_001"});
-  ASSERT_EQ(s.clips.size(), 1u);
-  ASSERT_TRUE(s.roles);
-  // The sketch a perfect artist would draw of frames 20..79, with the left wrist's line.
-  const int a = 20, b = 79;
-  Clip segment = subClip(s.clips[0], a, b);
-  SketchCamera cam = cameraForClip(segment, 0, 25, 5, 700);
-  s.doc = sketchFromClip(segment, *s.roles, cam, {SketchJoint::l_wrist});
+namespace {
+// Frames 20..79 of bye_normal_001 as a perfect artist would draw them (the
+// left wrist's line, 700 px figure, yaw 25), applied and refined once.
+struct AppliedBye {
+  std::filesystem::path dir;
+  int a = 20, b = 79;
+  SketchCamera cam;
+  int J = 0;
+};
+bool applyByeSketch(AppState& s, const std::string& folder, AppliedBye& out) {
+  out.dir = openClips(s, folder, {"dataset-1_bye_normal_001"});
+  if (s.clips.size() != 1 || !s.roles) return false;
+  Clip segment = subClip(s.clips[0], out.a, out.b);
+  out.cam = cameraForClip(segment, 0, 25, 5, 700);
+  out.J = s.clips[0].jointCount();
+  s.doc = sketchFromClip(segment, *s.roles, out.cam, {SketchJoint::l_wrist});
   s.canvas.canvasSize = {s.doc.canvasWidth, s.doc.canvasHeight};
   s.canvas.panelSize = s.canvas.canvasSize * (1 / 0.94);  // 1 screen pixel per canvas pixel
   s.smoothing = 0;
-  s.results = {ResultRow{0, a, b, 0.0, cam}};
+  s.results = {ResultRow{0, out.a, out.b, 0.0, out.cam}};
   chooseResult(s, 0);
-  ASSERT_TRUE(applyChosenResult(s));
-  EXPECT_TRUE(motionApplied(s));
+  return applyChosenResult(s) && waitForRefinement(s);
+}
+}  // namespace
+
+TEST(UiMotionEdit, AnOverdrawRefinesTheMotionAndUndoRedoSwapItBackAtOnce) {
+  MS_REQUIRE_SHARED_DATA();
+  AppState s;
+  AppliedBye w;
+  ASSERT_TRUE(applyByeSketch(s, "ui-motion-edit-overdraw", w));
   EXPECT_EQ(s.layer, Layer::trajectories);
-  ASSERT_TRUE(waitForRefinement(s));
   ASSERT_EQ(motionEditInfo(s).refinements, 1);
   EXPECT_LT(motionEditInfo(s).trajectoryErrorPx, 10);
   std::vector<float> before = shownRange(s);
@@ -188,8 +199,8 @@ TEST(UiMotionEdit, ApplyOverdrawUndoRedoAndExport) {
   std::vector<float> after = shownRange(s);
   ASSERT_EQ(after.size(), before.size());
   // The wrist rose in the middle of the motion (y up, cm).
-  int J = s.clips[0].jointCount(), wrist = (*s.roles)[SketchJoint::l_wrist], mid = (b - a) / 2;
-  double rise = after[(size_t(mid) * J + wrist) * 3 + 1] - before[(size_t(mid) * J + wrist) * 3 + 1];
+  int wrist = (*s.roles)[SketchJoint::l_wrist], mid = (w.b - w.a) / 2;
+  double rise = after[(size_t(mid) * w.J + wrist) * 3 + 1] - before[(size_t(mid) * w.J + wrist) * 3 + 1];
   EXPECT_GT(rise, 5) << "the refined wrist follows the raised line";
 
   // Undo: the previous line and, at once, its motion.
@@ -203,37 +214,47 @@ TEST(UiMotionEdit, ApplyOverdrawUndoRedoAndExport) {
   EXPECT_FALSE(motionRefining(s));
   EXPECT_EQ(refinementKey(s.doc), editedKey);
   EXPECT_EQ(shownRange(s), after);
+}
 
-  // Dragging a joint of the closing figure re-refines: the last frame follows.
+TEST(UiMotionEdit, DraggingAClosingJointRefinesAndTheLastFrameFollows) {
+  MS_REQUIRE_SHARED_DATA();
+  AppState s;
+  AppliedBye w;
+  ASSERT_TRUE(applyByeSketch(s, "ui-motion-edit-drag", w));
+  std::vector<float> applied = shownRange(s);
   Vec2 hand = s.doc.closing.at(SketchJoint::r_wrist);
   setJoint(s, Layer::closing, SketchJoint::r_wrist, hand + Vec2{0, -60}, "Move joint");
   ASSERT_TRUE(waitForRefinement(s));
-  EXPECT_EQ(motionEditInfo(s).refinements, 3);
+  EXPECT_EQ(motionEditInfo(s).refinements, 2);
   std::vector<float> dragged = shownRange(s);
-  int rw = (*s.roles)[SketchJoint::r_wrist], last = b - a;
-  EXPECT_GT(dragged[(size_t(last) * J + rw) * 3 + 1] - after[(size_t(last) * J + rw) * 3 + 1], 3)
+  int rw = (*s.roles)[SketchJoint::r_wrist], last = w.b - w.a;
+  EXPECT_GT(dragged[(size_t(last) * w.J + rw) * 3 + 1] - applied[(size_t(last) * w.J + rw) * 3 + 1], 3)
       << "the right wrist of the last frame rose with the dragged joint";
   undo(s);
   updateMotionEdit(s);
-  EXPECT_EQ(shownRange(s), after);
-
+  EXPECT_EQ(shownRange(s), applied);
   // Follow: the orbit centre keeps the body root.
   s.followRoot = true;
-  setFrame(s, a + 30);
+  setFrame(s, w.a + 30);
   followRoot(s);
   int root = (*s.roles)[SketchJoint::root];
-  EXPECT_FLOAT_EQ(float(s.camera.target.x), s.previewPositions[(size_t(a + 30) * J + root) * 3]);
-  EXPECT_FLOAT_EQ(float(s.camera.target.z), s.previewPositions[(size_t(a + 30) * J + root) * 3 + 2]);
+  EXPECT_FLOAT_EQ(float(s.camera.target.x), s.previewPositions[(size_t(w.a + 30) * w.J + root) * 3]);
+  EXPECT_FLOAT_EQ(float(s.camera.target.z), s.previewPositions[(size_t(w.a + 30) * w.J + root) * 3 + 2]);
+}
 
-  // Export writes the shown motion on the source skeleton.
-  std::string out = (dir / "refined.bvh").string();
+TEST(UiMotionEdit, ExportWritesTheShownMotionAsBvhAndGltf) {
+  MS_REQUIRE_SHARED_DATA();
+  AppState s;
+  AppliedBye w;
+  ASSERT_TRUE(applyByeSketch(s, "ui-motion-edit-export", w));
+  std::string out = (w.dir / "refined.bvh").string();
   ASSERT_TRUE(exportMotion(s, out));
   auto back = loadBvhClip(out);
   ASSERT_TRUE(back.ok()) << back.error().str();
-  EXPECT_EQ(back->frameCount, b - a + 1);
-  EXPECT_EQ(back->jointCount(), J);
+  EXPECT_EQ(back->frameCount, w.b - w.a + 1);
+  EXPECT_EQ(back->jointCount(), w.J);
   // A .glb path writes binary glTF of the same motion, a .gltf path text glTF.
-  const std::string glb = (dir / "refined.glb").string(), gltf = (dir / "refined.gltf").string();
+  const std::string glb = (w.dir / "refined.glb").string(), gltf = (w.dir / "refined.gltf").string();
   ASSERT_TRUE(exportMotion(s, glb));
   ASSERT_TRUE(exportMotion(s, gltf));
   auto glbBytes = readWholeFile(glb), gltfText = readWholeFile(gltf);
@@ -241,11 +262,19 @@ TEST(UiMotionEdit, ApplyOverdrawUndoRedoAndExport) {
   EXPECT_EQ(glbBytes->substr(0, 4), "glTF");
   const auto g = nlohmann::json::parse(*gltfText);
   ASSERT_EQ(g["animations"].size(), 1u);
-  EXPECT_EQ(g["nodes"].size(), size_t(J));
+  EXPECT_EQ(g["nodes"].size(), size_t(w.J));
   const int timeAccessor = g["animations"][0]["samplers"][0]["input"];
-  EXPECT_EQ(g["accessors"][timeAccessor]["count"], b - a + 1) << "one key per frame of the motion shown";
+  EXPECT_EQ(g["accessors"][timeAccessor]["count"], w.b - w.a + 1) << "one key per frame of the motion shown";
+}
 
-  // Thumbnails: three poses inside their cells.
+TEST(UiMotionEdit, ResultThumbnailsHoldThreePosesInTheirCells) {
+  MS_REQUIRE_SHARED_DATA();
+  AppState s;
+  openClips(s, "ui-motion-edit-thumbs", {"dataset-1_bye_normal_001"});
+  ASSERT_EQ(s.clips.size(), 1u);
+  ASSERT_TRUE(s.roles);
+  const int a = 20, b = 79, J = s.clips[0].jointCount();
+  SketchCamera cam = cameraForClip(subClip(s.clips[0], a, b), 0, 25, 5, 700);
   ResultThumbnail t = makeResultThumbnail(s.clips[0], &*s.roles, a, b, cam);
   ASSERT_EQ(t.poses.size(), 3u);
   for (size_t k = 0; k < 3; ++k)
@@ -256,12 +285,17 @@ TEST(UiMotionEdit, ApplyOverdrawUndoRedoAndExport) {
         EXPECT_GE(t.poses[k][j].y, 0.0);
         EXPECT_LE(t.poses[k][j].y, 1.0);
       }
+}
 
-  // Showing another clip range leaves the refined motion, and so does a new sketch.
+TEST(UiMotionEdit, AnotherClipRangeOrANewSketchLeavesTheRefinedMotion) {
+  MS_REQUIRE_SHARED_DATA();
+  AppState s;
+  AppliedBye w;
+  ASSERT_TRUE(applyByeSketch(s, "ui-motion-edit-leave", w));
   showClip(s, 0, 0, 10);
   EXPECT_FALSE(motionApplied(s));
   EXPECT_FALSE(s.previewEdited);
-  showClip(s, 0, a, b);
+  showClip(s, 0, w.a, w.b);
   ASSERT_TRUE(applyChosenResult(s));
   newDocument(s);  // while refining: the job finishes aside, nothing waits for it
   EXPECT_FALSE(motionApplied(s));
