@@ -242,6 +242,31 @@ TEST(UiMotionEdit, DraggingAClosingJointRefinesAndTheLastFrameFollows) {
   EXPECT_FLOAT_EQ(float(s.camera.target.z), s.previewPositions[(size_t(w.a + 30) * w.J + root) * 3 + 2]);
 }
 
+TEST(UiMotionEdit, SwitchingALineToThePensPaceRefinesItAgainAndUndoBringsBackTheMotion) {
+  MS_REQUIRE_SHARED_DATA();
+  AppState s;
+  AppliedBye w;
+  ASSERT_TRUE(applyByeSketch(s, "ui-motion-edit-pen", w));
+  std::vector<float> applied = shownRange(s);
+  // The line's points as the pen gave them, but drawn at half speed over its first half.
+  auto& pts = s.doc.trajectories[0].points;
+  const double half = pts[pts.size() / 2].t;
+  for (InkPoint& p : pts) p.t = p.t < half ? 2 * p.t : p.t + half;
+  const std::uint64_t shapeKey = refinementKey(s.doc);
+  setTrajectoryPenTiming(s, 0, true);
+  EXPECT_NE(refinementKey(s.doc), shapeKey);
+  updateMotionEdit(s);
+  EXPECT_TRUE(motionRefining(s)) << "the line is timed again";
+  ASSERT_TRUE(waitForRefinement(s));
+  EXPECT_EQ(motionEditInfo(s).refinements, 2);
+  EXPECT_NE(shownRange(s), applied);
+  undo(s);
+  updateMotionEdit(s);
+  EXPECT_FALSE(s.doc.trajectories[0].penTiming);
+  EXPECT_FALSE(motionRefining(s)) << "the motion timed by the line's shape is kept, not refined again";
+  EXPECT_EQ(shownRange(s), applied);
+}
+
 TEST(UiMotionEdit, ExportWritesTheShownMotionAsBvhAndGltf) {
   MS_REQUIRE_SHARED_DATA();
   AppState s;
