@@ -5,6 +5,7 @@
 
 #include "motion/forward_kinematics.h"
 #include "refine/detail/frame_deltas.h"
+#include "refine/pen_timing.h"
 #include "refine/trajectory.h"
 #include "sketch/ink.h"
 
@@ -76,10 +77,13 @@ std::vector<Vec2> projectedPath(const Clip& clip, int joint, const SketchCamera&
 
 std::vector<double> keptArcsAlongOrientedLine(const LineTimes& kept, size_t index, const SketchDocument& sketch,
                                               const std::vector<Vec2>& timingPath) {
-  if (index >= kept.size() || index >= sketch.trajectories.size() || kept[index].arc.size() != timingPath.size())
-    return {};
+  if (index >= sketch.trajectories.size()) return {};
   const Trajectory& t = sketch.trajectories[index];
-  return measuredFrom(kept[index], sketchLineRunsBackward(t, sketch, timingPath), strokeLength(t.points)).arc;
+  const bool backward = sketchLineRunsBackward(t, sketch, timingPath);
+  LineTime time = index < kept.size() && kept[index].arc.size() == timingPath.size() ? kept[index] : LineTime{};
+  if (t.penTiming) time = penPacedLineTime(t, int(timingPath.size()), backward, time);
+  if (time.arc.size() != timingPath.size()) return {};
+  return measuredFrom(time, backward, strokeLength(t.points)).arc;
 }
 
 double trajectoryErrorPx(const Clip& clip, const Clip& timing, const JointRoles& roles,

@@ -57,6 +57,8 @@ double trajectoryErrorPx(const Clip& clip, const Clip& timing, const JointRoles&
 // Trajectory `index`'s kept timing as arc lengths along its line oriented
 // by orientedSketchLine against `timingPath` (its joint's projected source
 // path); empty when none is kept for it or it has not one value per frame.
+// A line timed from the pen gets its other frames paced by the pen
+// (refine/pen_timing.h).
 std::vector<double> keptArcsAlongOrientedLine(const LineTimes& kept, size_t index, const SketchDocument& sketch,
                                               const std::vector<Vec2>& timingPath);
 // The same without a time correspondence: RMS over trajectories and frames

@@ -5,9 +5,6 @@
 #include <limits>
 #include <vector>
 
-#include "refine/metrics.h"
-#include "refine/trajectory.h"
-#include "sketch/ink.h"
 
 namespace ms {
 
@@ -69,22 +66,6 @@ LineTime penPacedLineTime(const Trajectory& t, int frames, bool runsBackward, co
     f = g;
   }
   return {arc, false};
-}
-
-LineTimes withPenTiming(const SketchDocument& sketch, const Clip& source, const JointRoles& roles,
-                        const SketchCamera& camera, const LineTimes& kept) {
-  bool any = false;
-  for (const Trajectory& t : sketch.trajectories) any |= t.penTiming;
-  if (!any) return kept;
-  LineTimes out = kept;
-  out.resize(std::max(out.size(), sketch.trajectories.size()));
-  for (size_t i = 0; i < sketch.trajectories.size(); ++i) {
-    const Trajectory& t = sketch.trajectories[i];
-    if (!t.penTiming || !roles.has(t.joint) || t.points.size() < 2) continue;
-    const std::vector<Vec2> path = projectedPath(source, roles[t.joint], camera);
-    out[i] = penPacedLineTime(t, source.frameCount, sketchLineRunsBackward(t, sketch, path), out[i]);
-  }
-  return out;
 }
 
 }  // namespace ms

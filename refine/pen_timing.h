@@ -12,9 +12,6 @@
 // them. Units: px, seconds, frames.
 #pragma once
 
-#include "motion/clip.h"
-#include "motion/joint_roles.h"
-#include "recon/camera.h"
 #include "refine/line_timing.h"
 #include "sketch/document.h"
 
@@ -27,11 +24,5 @@ inline constexpr double kMaxPenStepSeconds = 0.25;
 // point (sketchLineRunsBackward). `kept`: empty, or one arc per frame (NaN:
 // timed anew). A line without pen time (every step 0) returns `kept` as it is.
 LineTime penPacedLineTime(const Trajectory& t, int frames, bool runsBackward, const LineTime& kept = {});
-
-// `kept` with every pen-timed line of `sketch` paced by its pen over the
-// frames of `source` (oriented under `camera` as the solve orients it); the
-// other lines as `kept` has them.
-LineTimes withPenTiming(const SketchDocument& sketch, const Clip& source, const JointRoles& roles,
-                        const SketchCamera& camera, const LineTimes& kept);
 
 }  // namespace ms

@@ -15,7 +15,6 @@
 #include "refine/detail/trajectory_solve.h"
 #include "refine/fit_camera.h"
 #include "refine/metrics.h"
-#include "refine/pen_timing.h"
 #include "refine/trajectory.h"
 
 namespace ms {
@@ -270,9 +269,8 @@ RefineMetrics measureRefinement(const Clip& source, const Clip& refined, const J
 
 RefineMetrics measureRefinement(const Clip& source, const Clip& refined, const JointRoles& roles,
                                 const SketchDocument& sketch, const SketchCamera& camera,
-                                const RefineOptions& options, const LineTimes& keptLineTimesAsGiven) {
+                                const RefineOptions& options, const LineTimes& keptLineTimes) {
   const FootContactOptions& contactOptions = options.contacts;
-  const LineTimes keptLineTimes = withPenTiming(sketch, source, roles, camera, keptLineTimesAsGiven);
   RefineMetrics m;
   m.initialErrorPx = figureErrorPx(refined, 0, roles, sketch.initial, camera);
   m.closingErrorPx = figureErrorPx(refined, refined.frameCount - 1, roles, sketch.closing, camera);
@@ -447,9 +445,7 @@ Expected<RefineResult> refineSegment(const Clip& source, const JointRoles& roles
   const DrawingRead drawn = readDrawing(source, roles, sketch, givenCamera, o);
   const bool byProportions = drawn.reading == FigureReading::Proportions;
   const SketchCamera& camera = drawn.camera;
-  // Lines timed from the pen take their pace as kept timing (refine/pen_timing.h).
-  const LineTimes keptTimes = withPenTiming(sketch, source, roles, camera, call.keptLineTimes);
-  auto lines = drawnLines(sketch, source, roles, camera, keptTimes);
+  auto lines = drawnLines(sketch, source, roles, camera, call.keptLineTimes);
   if (!lines) return lines.error();
   std::vector<refine_detail::TrajectoryTarget>& targets = lines->targets;
 
@@ -468,7 +464,7 @@ Expected<RefineResult> refineSegment(const Clip& source, const JointRoles& roles
     read = linesReadOnTheBody(sketch, e.ends, roles, camera, lines->backward);
     targets.clear();
     for (size_t i = 0; i < read.trajectories.size(); ++i)
-      targets.push_back(lineTarget(read, i, source, roles, camera, keptTimes));
+      targets.push_back(lineTarget(read, i, source, roles, camera, call.keptLineTimes));
   }
   auto t1 = Clock::now();
   const int last = segment.frameCount - 1;
@@ -481,7 +477,7 @@ Expected<RefineResult> refineSegment(const Clip& source, const JointRoles& roles
   if (byProportions && o.plantFeet) liftAboveFloor(r.clip, e.drawing.floorHeight, 0.5, roles[SketchJoint::root]);
   auto t3 = Clock::now();
   r.timing = {ms(t0, t3), ms(t0, t1), ms(t1, t2), ms(t2, t3)};
-  measureResult(r, source, roles, sketch, read, e.drawing.imprecision, o, keptTimes);
+  measureResult(r, source, roles, sketch, read, e.drawing.imprecision, o, call.keptLineTimes);
   // Where each frame was along each line (what an edit keeps; remembered
   // from the solve's own timing, line_timing.cpp).
   for (size_t i = 0; i < targets.size(); ++i)
