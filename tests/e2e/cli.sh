@@ -10,33 +10,12 @@ trap 'rm -rf "$tmp"' EXIT
 fail=0
 check() { if eval "$2"; then echo "ok: $1"; else echo "FAIL: $1"; fail=1; fi; }
 
-# Broken BVH files, written here: each must exit 2 with "file:line:" on stderr, within a second.
-good='HIERARCHY
-ROOT Hips
-{
-  OFFSET 0 0 0
-  CHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation
-  End Site
-  {
-    OFFSET 0 10 0
-  }
-}
-MOTION
-Frames: 2
-Frame Time: 0.0333
-0 0 0 0 0 0
-1 1 1 1 1 1'
-printf '%s\n' "$good" > "$tmp/good.bvh"
-printf '%s\n' "${good/Frames: 2/Frames: 5}" > "$tmp/truncated.bvh"
-printf '%s\n' "${good/1 1 1 1 1 1/1 1 1}" > "$tmp/short.bvh"
-printf '%s\n' "${good/Zrotation/Qrotation}" > "$tmp/channel.bvh"
-printf '%s\n' "${good/1 1 1 1 1 1/1 x 1 1 1 1}" > "$tmp/nonnumeric.bvh"
-printf '%s\n' "${good/Frames: 2/Frames: -2}" > "$tmp/negative.bvh"
-printf '%s\n' "${good/1 1 1 1 1 1/1 1 nan 1 1 1}" > "$tmp/nan.bvh"
-head -c 100 "$tmp/good.bvh" > "$tmp/cut.bvh"
+# Broken BVH files (bad_bvh_files.sh): each must exit 2 with "file:line:" on stderr.
+source "$(dirname "$0")/bad_bvh_files.sh"
+write_bvh_cases "$tmp"
 check "good file passes" "$exe bvh check $tmp/good.bvh >/dev/null 2>&1"
 # (How fast a bad file is refused is measured by bench/bench_bvh_check.sh, not here.)
-for f in truncated short channel nonnumeric negative nan cut; do
+for f in $BVH_CASES; do
   $exe bvh check "$tmp/$f.bvh" >/dev/null 2>"$tmp/err"
   rc=$?
   check "$f.bvh exits 2 naming file and line ($(head -c 120 "$tmp/err"))" "[ $rc -eq 2 ] && grep -q \"$tmp/$f.bvh:[0-9]\" $tmp/err"
