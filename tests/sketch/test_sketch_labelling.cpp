@@ -281,6 +281,48 @@ Figure drawnHeldOut(const Figure& t, int style, std::mt19937& rng) {
   for (Stroke& st : s) f.strokes.push_back(hand(st, rng, hurried ? 1.2 : 0.5, hurried ? 5 : 2));
   return f;
 }
+
+// One held-out set: each of the four styles draws the three builds in five
+// poses (pose 0 the T-pose, labelled alone; the others with that T-pose),
+// build b at origin + (dx * b, 0), the postures `shift` px to its right.
+// Prints each joint off by over 10 px, a line per style and the totals.
+struct HeldOutTally {
+  int within = 0, total = 0, atMost2 = 0, figures = 0, flagged = 0, wrongFlagged = 0, wrong = 0;
+};
+using PoseOf = Figure (*)(const Proportions&, Vec2, int);
+using DrawnAs = Figure (*)(const Figure&, int, std::mt19937&);
+HeldOutTally labelHeldOutSet(const char* set, const Proportions (&builds)[3], const char* const (&styles)[4],
+                             unsigned seed, PoseOf poseOf, DrawnAs drawn, Vec2 origin, double dx, double shift) {
+  std::mt19937 rng(seed);
+  HeldOutTally all;
+  for (int style = 0; style < 4; ++style) {
+    HeldOutTally t;
+    for (int b = 0; b < 3; ++b) {
+      const Figure tpose = poseOf(builds[b], {origin.x + dx * b, origin.y}, 0);
+      for (int pose = 0; pose < 5; ++pose) {
+        const Figure truth = poseOf(builds[b], {origin.x + dx * b + shift * (pose > 0), origin.y}, pose);
+        const StrokeLabelling l = labelStrokes(drawn(truth, style, rng), pose == 0 ? nullptr : &tpose);
+        if (!l.ok) std::printf("  %s build %d pose %d: not read: %s\n", styles[style], b, pose, l.why.c_str());
+        const Score s = score(truth, l);
+        for (int j = 0; j < kRequiredSketchJoints; ++j)
+          if (l.joints[j] && length(*l.joints[j] - *truth.joints[j]) > 10)
+            std::printf("  %s build %d pose %d: %s off by %.0f px%s\n", styles[style], b, pose, sketchJointName(j),
+                        length(*l.joints[j] - *truth.joints[j]), l.uncertain[j] ? " (flagged)" : "");
+        t.within += s.within, t.total += s.total, t.atMost2 += s.wrong <= 2, ++t.figures;
+        t.flagged += s.uncertainFlagged, t.wrongFlagged += s.wrongFlagged, t.wrong += s.wrong;
+      }
+    }
+    std::printf("%s: %-44s %3d / %3d joints within 10 px (%.0f%%); %d of %d figures with at most 2 to correct\n",
+                set, styles[style], t.within, t.total, 100.0 * t.within / t.total, t.atMost2, t.figures);
+    all.within += t.within, all.total += t.total, all.atMost2 += t.atMost2, all.figures += t.figures;
+    all.flagged += t.flagged, all.wrongFlagged += t.wrongFlagged, all.wrong += t.wrong;
+  }
+  std::printf("%s all: %d / %d joints within 10 px (%.1f%%); %d of %d figures with at most 2 to correct\n", set,
+              all.within, all.total, 100.0 * all.within / all.total, all.atMost2, all.figures);
+  std::printf("%s flagged uncertain: %d joints; %d of the %d misses flagged\n", set, all.flagged, all.wrongFlagged,
+              all.wrong);
+  return all;
+}
 }  // namespace
 
 TEST(StrokeLabelling, HeldOutProportionsPosesAndStyles) {
@@ -289,35 +331,11 @@ TEST(StrokeLabelling, HeldOutProportionsPosesAndStyles) {
                                 {95, 24, 48, 44, 12, 62, 60, 28}};    // small, narrow hips
   const char* styles[] = {"limbs from the hand and foot inward", "dot head, arms across, caret legs",
                           "hurried, open head circle", "body upwards, limbs outwards"};
-  std::mt19937 rng(2024);
-  int within = 0, total = 0, atMost2 = 0, figures = 0, flaggedWrong = 0, wrongAll = 0, flagged = 0;
-  for (int style = 0; style < 4; ++style) {
-    int sw = 0, st = 0, s2 = 0, sf = 0;
-    for (int b = 0; b < 3; ++b) {
-      const Figure tpose = poseOf(builds[b], {300.0 + 50 * b, 500}, 0);
-      for (int pose = 0; pose < 5; ++pose) {
-        const Figure truth = poseOf(builds[b], {300.0 + 50 * b + 400 * (pose > 0), 500}, pose);
-        const StrokeLabelling l = labelStrokes(drawnHeldOut(truth, style, rng), pose == 0 ? nullptr : &tpose);
-        if (!l.ok) std::printf("  %s build %d pose %d: not read: %s\n", styles[style], b, pose, l.why.c_str());
-        const Score s = score(truth, l);
-        for (int j = 0; j < kRequiredSketchJoints; ++j)
-          if (l.joints[j] && length(*l.joints[j] - *truth.joints[j]) > 10)
-            std::printf("  %s build %d pose %d: %s off by %.0f px%s\n", styles[style], b, pose, sketchJointName(j),
-                        length(*l.joints[j] - *truth.joints[j]), l.uncertain[j] ? " (flagged)" : "");
-        sw += s.within, st += s.total, s2 += s.wrong <= 2, ++sf;
-        flaggedWrong += s.wrongFlagged, wrongAll += s.wrong, flagged += s.uncertainFlagged;
-      }
-    }
-    std::printf("held out: %-38s %3d / %3d joints within 10 px (%.0f%%); %d of %d figures with at most 2 to correct\n",
-                styles[style], sw, st, 100.0 * sw / st, s2, sf);
-    within += sw, total += st, atMost2 += s2, figures += sf;
-  }
-  std::printf("held out all: %d / %d joints within 10 px (%.1f%%); %d of %d figures with at most 2 to correct\n",
-              within, total, 100.0 * within / total, atMost2, figures);
-  std::printf("held out flagged uncertain: %d joints; %d of the %d misses flagged\n", flagged, flaggedWrong, wrongAll);
+  const HeldOutTally t =
+      labelHeldOutSet("held out", builds, styles, 2024, poseOf, drawnHeldOut, {300, 500}, 50, 400);
   // Measured 927 / 960 (96.6%), 58 of 60 figures with at most 2 to correct (56 before the straight-limb rule).
-  EXPECT_GE(double(within) / total, 0.95);
-  EXPECT_GE(atMost2, 58);
+  EXPECT_GE(double(t.within) / t.total, 0.95);
+  EXPECT_GE(t.atMost2, 58);
 }
 
 // A second held-out set, made after the straight-limb rule of sketch/limb_fit.cpp (joints the ink says
@@ -390,37 +408,11 @@ TEST(StrokeLabelling, SecondHeldOutSet) {
                                 {115, 45, 60, 55, 30, 80, 75, 36}};   // stocky
   const char* styles[] = {"bone by bone, head from its bottom", "hurried, arms in one stroke, legs from root",
                           "limbs from the hand and foot inward", "body upwards, limbs outwards"};
-  std::mt19937 rng(90210);
-  int within = 0, total = 0, atMost2 = 0, figures = 0, flaggedWrong = 0, wrongAll = 0;
-  for (int style = 0; style < 4; ++style) {
-    int sw = 0, st = 0, s2 = 0, sf = 0;
-    for (int b = 0; b < 3; ++b) {
-      const Figure tpose = poseOf2(builds[b], {320.0 + 40 * b, 520}, 0);
-      for (int pose = 0; pose < 5; ++pose) {
-        const Figure truth = poseOf2(builds[b], {320.0 + 40 * b + 380 * (pose > 0), 520}, pose);
-        const StrokeLabelling l = labelStrokes(drawnHeldOut2(truth, style, rng), pose == 0 ? nullptr : &tpose);
-        if (!l.ok) std::printf("  %s build %d pose %d: not read: %s\n", styles[style], b, pose, l.why.c_str());
-        const Score s = score(truth, l);
-        for (int j = 0; j < kRequiredSketchJoints; ++j)
-          if (l.joints[j] && length(*l.joints[j] - *truth.joints[j]) > 10)
-            std::printf("  %s build %d pose %d: %s off by %.0f px%s\n", styles[style], b, pose, sketchJointName(j),
-                        length(*l.joints[j] - *truth.joints[j]), l.uncertain[j] ? " (flagged)" : "");
-        sw += s.within, st += s.total, s2 += s.wrong <= 2, ++sf;
-        flaggedWrong += s.wrongFlagged, wrongAll += s.wrong;
-      }
-    }
-    std::printf(
-        "held out 2: %-44s %3d / %3d joints within 10 px (%.0f%%); %d of %d figures with at most 2 to correct\n",
-        styles[style], sw, st, 100.0 * sw / st, s2, sf);
-    within += sw, total += st, atMost2 += s2, figures += sf;
-  }
-  std::printf(
-      "held out 2 all: %d / %d joints within 10 px (%.1f%%); %d of %d figures with at most 2 to correct; "
-      "%d of the %d misses flagged\n",
-      within, total, 100.0 * within / total, atMost2, figures, flaggedWrong, wrongAll);
+  const HeldOutTally t =
+      labelHeldOutSet("held out 2", builds, styles, 90210, poseOf2, drawnHeldOut2, {320, 520}, 40, 380);
   // Measured 747 / 960 (77.8%), 43 of 60 (740 and 41 before the straight-limb rule). Nine figures are not
   // read: hands raised beside a big head touch it and lose their line ends. The run's right arm swings
   // across the body (flagged).
-  EXPECT_GE(double(within) / total, 0.76);
-  EXPECT_GE(atMost2, 42);
+  EXPECT_GE(double(t.within) / t.total, 0.76);
+  EXPECT_GE(t.atMost2, 42);
 }
