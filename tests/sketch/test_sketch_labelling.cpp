@@ -312,8 +312,8 @@ HeldOutTally labelHeldOutSet(const char* set, const Proportions (&builds)[3], co
         t.flagged += s.uncertainFlagged, t.wrongFlagged += s.wrongFlagged, t.wrong += s.wrong;
       }
     }
-    std::printf("%s: %-44s %3d / %3d joints within 10 px (%.0f%%); %d of %d figures with at most 2 to correct\n",
-                set, styles[style], t.within, t.total, 100.0 * t.within / t.total, t.atMost2, t.figures);
+    std::printf("%s: %-44s %3d / %3d joints within 10 px (%.0f%%); %d of %d figures with at most 2 to correct\n", set,
+                styles[style], t.within, t.total, 100.0 * t.within / t.total, t.atMost2, t.figures);
     all.within += t.within, all.total += t.total, all.atMost2 += t.atMost2, all.figures += t.figures;
     all.flagged += t.flagged, all.wrongFlagged += t.wrongFlagged, all.wrong += t.wrong;
   }
@@ -331,8 +331,7 @@ TEST(StrokeLabelling, HeldOutProportionsPosesAndStyles) {
                                 {95, 24, 48, 44, 12, 62, 60, 28}};    // small, narrow hips
   const char* styles[] = {"limbs from the hand and foot inward", "dot head, arms across, caret legs",
                           "hurried, open head circle", "body upwards, limbs outwards"};
-  const HeldOutTally t =
-      labelHeldOutSet("held out", builds, styles, 2024, poseOf, drawnHeldOut, {300, 500}, 50, 400);
+  const HeldOutTally t = labelHeldOutSet("held out", builds, styles, 2024, poseOf, drawnHeldOut, {300, 500}, 50, 400);
   // Measured 927 / 960 (96.6%), 58 of 60 figures with at most 2 to correct (56 before the straight-limb rule).
   EXPECT_GE(double(t.within) / t.total, 0.95);
   EXPECT_GE(t.atMost2, 58);
