@@ -71,17 +71,19 @@ std::filesystem::path openClips(AppState& s, const std::string& name, const std:
   return dir;
 }
 
-// Frames a..b of the first clip, drawn as a perfect artist would (the right
-// wrist's line) through a camera turned by `yaw` with a `height` px figure,
-// chosen as a Find-motion result and applied; true once refined.
+// Frames a..b of the first clip, drawn as a perfect artist would (the line
+// of `wrist`, by default the right) through a camera turned by `yaw` with a
+// `height` px figure, chosen as a Find-motion result and applied; true once
+// refined.
 struct AppliedWave {
   Clip segment;
   SketchCamera cam;
 };
-bool applyWristSketch(AppState& s, int a, int b, double yaw, double height, AppliedWave& out) {
+bool applyWristSketch(AppState& s, int a, int b, double yaw, double height, AppliedWave& out,
+                      SketchJoint wrist = SketchJoint::r_wrist) {
   out.segment = subClip(s.clips[0], a, b);
   out.cam = cameraForClip(out.segment, 0, yaw, 5, height);
-  s.doc = sketchFromClip(out.segment, *s.roles, out.cam, {SketchJoint::r_wrist});
+  s.doc = sketchFromClip(out.segment, *s.roles, out.cam, {wrist});
   s.smoothing = 0;
   s.results = {ResultRow{0, a, b, 0.0, out.cam}};
   chooseResult(s, 0);
@@ -151,22 +153,17 @@ namespace {
 struct AppliedBye {
   std::filesystem::path dir;
   int a = 20, b = 79;
-  SketchCamera cam;
   int J = 0;
+  AppliedWave wave;
 };
 bool applyByeSketch(AppState& s, const std::string& folder, AppliedBye& out) {
   out.dir = openClips(s, folder, {"dataset-1_bye_normal_001"});
   if (s.clips.size() != 1 || !s.roles) return false;
-  Clip segment = subClip(s.clips[0], out.a, out.b);
-  out.cam = cameraForClip(segment, 0, 25, 5, 700);
   out.J = s.clips[0].jointCount();
-  s.doc = sketchFromClip(segment, *s.roles, out.cam, {SketchJoint::l_wrist});
+  if (!applyWristSketch(s, out.a, out.b, 25, 700, out.wave, SketchJoint::l_wrist)) return false;
   s.canvas.canvasSize = {s.doc.canvasWidth, s.doc.canvasHeight};
   s.canvas.panelSize = s.canvas.canvasSize * (1 / 0.94);  // 1 screen pixel per canvas pixel
-  s.smoothing = 0;
-  s.results = {ResultRow{0, out.a, out.b, 0.0, out.cam}};
-  chooseResult(s, 0);
-  return applyChosenResult(s) && waitForRefinement(s);
+  return true;
 }
 }  // namespace
 
