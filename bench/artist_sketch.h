@@ -171,6 +171,15 @@ inline std::string actionClass(const std::string& clipName) {
   return c;
 }
 
+// Style of a Bandai Namco clip name ("dataset-1_walk-left_happy_001" ->
+// "happy"): the performance's manner, shared by one performer's clips.
+inline std::string styleOf(const std::string& clipName) {
+  const size_t a = clipName.find('_'), b = a == std::string::npos ? a : clipName.find('_', a + 1);
+  if (b == std::string::npos) return "";
+  const size_t c = clipName.find('_', b + 1);
+  return clipName.substr(b + 1, c == std::string::npos ? c : c - b - 1);
+}
+
 // Mean angle (degrees) between the 15 posture bones of two poses, each in
 // its own body's heading frame (turned about Y so the hips face +Z): how far
 // apart the poses are, whatever the view and place.

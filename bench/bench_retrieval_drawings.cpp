@@ -112,6 +112,7 @@ int main(int argc, char** argv) {
   std::string data = std::string(MS_SHARED_DIR) + "/data/bandai-namco-1/data";
   std::vector<unsigned> seeds = {1, 2, 3};
   int clipsPerSeed = 24;
+  std::string holdOut = "clip";  // clip: the drawn clip left out; style: every clip of its style (another performer)
   RetrievalOptions now;  // today's default, knobs from the command line
   std::vector<std::string> variants = {"paper", "previous", "previous_unmirrored", "default"};
   bool verbose = std::getenv("MS_EVAL_VERBOSE") != nullptr;
@@ -147,6 +148,8 @@ int main(int argc, char** argv) {
       for (const auto& s : list(next())) seeds.push_back(unsigned(std::stoul(s)));
     } else if (a == "--clips")
       clipsPerSeed = std::stoi(next());
+    else if (a == "--hold-out")
+      holdOut = next();
     else if (a == "--centroid-weight")
       now.terms.centroid = std::stod(next());
     else if (a == "--bone-vector-weight")
@@ -233,7 +236,13 @@ int main(int argc, char** argv) {
       for (int c = 0; c < int(all.store().clips.size()); ++c)
         if (all.store().clips[c].name == b.name) si = c;
       if (si < 0) continue;
-      const SketchRetriever others = SketchRetriever::fromStore(storeWithout(all.store(), si));
+      PostureStore kept = storeWithout(all.store(), si);
+      if (holdOut == "style") {
+        const std::string style = bench::styleOf(b.name);
+        for (int c = int(kept.clips.size()) - 1; c >= 0; --c)
+          if (bench::styleOf(kept.clips[c].name) == style) kept = storeWithout(kept, c);
+      }
+      const SketchRetriever others = SketchRetriever::fromStore(std::move(kept));
       for (int kind = 0; kind < 3; ++kind) {
         bench::DrawingOptions dopt;
         dopt.artistShare = kind == 0 ? 1 : kind == 1 ? 0 : 0.75;
