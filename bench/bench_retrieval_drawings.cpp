@@ -22,7 +22,10 @@
 //   default           today's default (knobs from the command line)
 // Clips whose action no other clip performs (dance-short, kick, respond) are
 // not drawn: there is nothing of the same action to find. Prints one JSON object.
+// --hold-out style leaves out, besides the drawn clip, every clip of its
+// style (its performer's manner): a performer the library does not hold.
 // Usage: bench_retrieval_drawings [--data DIR] [--seeds 1,2,3] [--clips N] [--variants paper,previous,...]
+//        [--hold-out clip|style]
 //        [--library-proportions 0|1] [--unlined-travel-weight W] [--line-overrun-weight W] [--travel-margin R]
 //        [--centroid-weight W] [--bone-vector-weight W] [--paper-distance-weight W] [--fit-weight W]
 //        [--fit-joint-sigma PX] [--fit-candidates N] [--fit-line-weight W] [--fit-scale-sigma S]
@@ -133,7 +136,7 @@ int main(int argc, char** argv) {
     if (a == "--help" || a == "-h") {
       std::printf(
           "usage: bench_retrieval_drawings [--data DIR] [--seeds 1,2,3] [--clips N] [--variants "
-          "paper,previous,previous_unmirrored,default] [--top N]\n  knobs of the default variant: "
+          "paper,previous,previous_unmirrored,default] [--top N] [--hold-out clip|style]\n  knobs of the default variant: "
           "--library-proportions 0|1 "
           "--unlined-travel-weight W --line-overrun-weight W --travel-margin R --centroid-weight W "
           "--bone-vector-weight W --paper-distance-weight W --fit-weight W --fit-joint-sigma PX --fit-candidates N "
@@ -148,8 +151,13 @@ int main(int argc, char** argv) {
       for (const auto& s : list(next())) seeds.push_back(unsigned(std::stoul(s)));
     } else if (a == "--clips")
       clipsPerSeed = std::stoi(next());
-    else if (a == "--hold-out")
+    else if (a == "--hold-out") {
       holdOut = next();
+      if (holdOut != "clip" && holdOut != "style") {
+        std::fprintf(stderr, "bench_retrieval_drawings: --hold-out takes clip or style, got '%s'\n", holdOut.c_str());
+        return 2;
+      }
+    }
     else if (a == "--centroid-weight")
       now.terms.centroid = std::stod(next());
     else if (a == "--bone-vector-weight")
