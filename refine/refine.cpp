@@ -298,6 +298,10 @@ RefineMetrics measureRefinement(const Clip& source, const Clip& refined, const J
   m.keptPlantSkateCm = footSkate(refined, kept);
   m.sourceKeptPlantSkateCm = footSkate(source, kept);
   m.maxBoneLengthChange = maxBoneLengthChange(source, refined, roles[SketchJoint::root]);
+  const DrawingImprecision imprecision = drawingImprecision(sketch.tpose, source, roles);
+  m.initialAgreement = figureAgreement(refined, 0, roles, sketch.initial, sketch.tpose, camera, imprecision);
+  m.closingAgreement =
+      figureAgreement(refined, refined.frameCount - 1, roles, sketch.closing, sketch.tpose, camera, imprecision);
   return m;
 }
 
@@ -393,20 +397,15 @@ void solveLines(RefineResult& r, const Clip& source, const JointRoles& roles,
   }
 }
 
-// r.metrics, with the lines as read (`read`, or the sketch's own) and the
-// figures' agreement.
+// r.metrics, with the lines as read (`read`, or the sketch's own).
 void measureResult(RefineResult& r, const Clip& source, const JointRoles& roles, const SketchDocument& sketch,
-                   const SketchDocument& read, const DrawingImprecision& imprecision, const RefineOptions& o,
-                   const LineTimes& kept) {
+                   const SketchDocument& read, const RefineOptions& o, const LineTimes& kept) {
   r.metrics = measureRefinement(source, r.clip, roles, sketch, r.camera, o, kept);
   if (!read.trajectories.empty())
     r.metrics.readTrajectoryErrorPx =
         trajectoryErrorPx(r.clip, source, roles, read, r.camera, o.lineTiming, kept);
   else
     r.metrics.readTrajectoryErrorPx = r.metrics.trajectoryErrorPx;
-  r.metrics.initialAgreement = figureAgreement(r.clip, 0, roles, sketch.initial, sketch.tpose, r.camera, imprecision);
-  r.metrics.closingAgreement =
-      figureAgreement(r.clip, r.clip.frameCount - 1, roles, sketch.closing, sketch.tpose, r.camera, imprecision);
 }
 }  // namespace
 
@@ -477,7 +476,7 @@ Expected<RefineResult> refineSegment(const Clip& source, const JointRoles& roles
   if (byProportions && o.plantFeet) liftAboveFloor(r.clip, e.drawing.floorHeight, 0.5, roles[SketchJoint::root]);
   auto t3 = Clock::now();
   r.timing = {ms(t0, t3), ms(t0, t1), ms(t1, t2), ms(t2, t3)};
-  measureResult(r, source, roles, sketch, read, e.drawing.imprecision, o, call.keptLineTimes);
+  measureResult(r, source, roles, sketch, read, o, call.keptLineTimes);
   // Where each frame was along each line (what an edit keeps; remembered
   // from the solve's own timing, line_timing.cpp).
   for (size_t i = 0; i < targets.size(); ++i)

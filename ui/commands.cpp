@@ -8,6 +8,7 @@
 #include <cctype>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 
 #include "motion/file_io.h"
@@ -83,6 +84,17 @@ std::string jointDisplayName(SketchJoint j) {
   if (n.rfind("l_", 0) == 0) n = "left " + n.substr(2);
   else if (n.rfind("r_", 0) == 0) n = "right " + n.substr(2);
   return n;
+}
+
+std::string boneDisplayName(const std::string& bone) {
+  const size_t dash = bone.find('-');
+  if (dash == std::string::npos) return bone;
+  const auto a = sketchJointFromName(bone.substr(0, dash)), b = sketchJointFromName(bone.substr(dash + 1));
+  if (!a || !b) return bone;
+  std::string first = jointDisplayName(*a), second = jointDisplayName(*b);
+  for (const char* side : {"left ", "right "})
+    if (first.rfind(side, 0) == 0 && second.rfind(side, 0) == 0) second = second.substr(std::strlen(side));
+  return first + "-" + second;
 }
 
 std::string missingForSearch(const SketchDocument& d) {

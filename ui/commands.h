@@ -18,6 +18,9 @@ const char* stepTopic(WorkflowStep step);                    // a step's message
 const Message* latestMessage(const AppState& s, const std::string& topic);  // null when none
 // A joint as the user reads it: "left elbow" for l_elbow (the character's left).
 std::string jointDisplayName(SketchJoint j);
+// A bone named by its joints in the user's words: "l_knee-l_ankle" -> "left knee-ankle"
+// (a name it cannot read is returned as it is).
+std::string boneDisplayName(const std::string& bone);
 // What a sketch still needs before Find motion, in the user's words (one
 // line per figure: "The T-pose still needs: root, neck, ... (click on the
 // figure to place them)"); "" when it is complete.

@@ -10,6 +10,7 @@
 #include <atomic>
 #include <chrono>
 #include <cstdio>
+#include <cstring>
 #include <cmath>
 #include <map>
 #include <memory>
@@ -387,14 +388,11 @@ void updateMotionEdit(AppState& s) {
       if (job->key == refinementKey(s.doc)) {
         install(s, e, job->key, r);
         s.dirty = true, s.autosavedSinceEdit = false;  // saving writes the motion with the sketch
-        char line[300];
-        std::snprintf(line, sizeof line,
-                      "Refined motion: end poses %.1f / %.1f px, trajectories %.1f px (%.0f ms on the worker; "
-                      "%d frames drawn meanwhile, longest gap %.0f ms)",
-                      r->metrics.initialErrorPx, r->metrics.closingErrorPx, r->metrics.trajectoryErrorPx, job->wallMs,
-                      e.framesWhileRefining, e.longestFrameGapMs);
-        std::string text = line;
         const MotionEditInfo info = motionEditInfo(s);
+        char line[160];
+        std::snprintf(line, sizeof line, " (%.0f ms on the worker; %d frames drawn meanwhile, longest gap %.0f ms)",
+                      job->wallMs, e.framesWhileRefining, e.longestFrameGapMs);
+        std::string text = "Refined motion: " + refinementSummary(info) + line;
         if (!info.editedFrames.empty()) {
           text += "; the edit changed frames";
           for (size_t k = 0; k < info.editedFrames.size(); ++k)
@@ -454,6 +452,22 @@ std::optional<Clip> shownRefinedMotion(const AppState& s) {
   return out;
 }
 
+std::string refinementSummary(const MotionEditInfo& info) {
+  char line[200];
+  if (info.initialBones > 0 && info.closingBones > 0)
+    std::snprintf(line, sizeof line, "bones %.1f\u00b0 / %.1f\u00b0 from the figures, lines %.1f px",
+                  info.initialAngleDegrees, info.closingAngleDegrees, info.trajectoryErrorPx);
+  else
+    std::snprintf(line, sizeof line, "end poses %.1f / %.1f px, lines %.1f px from the sketch", info.initialErrorPx,
+                  info.closingErrorPx, info.trajectoryErrorPx);
+  std::string text = line;
+  if (!info.unmetBones.empty()) {
+    text += "; not met: ";
+    for (size_t k = 0; k < info.unmetBones.size(); ++k) text += (k ? ", " : "") + info.unmetBones[k];
+  }
+  return text;
+}
+
 MotionEditInfo motionEditInfo(const AppState& s) {
   MotionEditInfo info;
   if (!s.motionEditor) return info;
@@ -469,6 +483,11 @@ MotionEditInfo motionEditInfo(const AppState& s) {
     const RefineMetrics& m = e.session.current.result.metrics;
     info.initialErrorPx = m.initialErrorPx, info.closingErrorPx = m.closingErrorPx,
     info.trajectoryErrorPx = m.trajectoryErrorPx;
+    info.initialBones = m.initialAgreement.bones, info.closingBones = m.closingAgreement.bones;
+    info.initialAngleDegrees = m.initialAgreement.meanAngleDegrees;
+    info.closingAngleDegrees = m.closingAgreement.meanAngleDegrees;
+    for (const auto& [a, figure] : {std::pair{&m.initialAgreement, "initial"}, {&m.closingAgreement, "closing"}})
+      for (const std::string& bone : a->unmet) info.unmetBones.push_back(boneDisplayName(bone) + " on the " + figure + " posture");
     const std::vector<double>& w = e.session.current.result.editWeights;
     for (int f = 0; f < int(w.size()); ++f) {
       if (w[f] <= 0) continue;

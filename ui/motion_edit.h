@@ -87,6 +87,13 @@ struct MotionEditInfo {
   int refinements = 0;           // completed refinements since applying
   double lastRefineMs = 0;       // wall time of the last one
   double initialErrorPx = 0, closingErrorPx = 0, trajectoryErrorPx = 0;
+  // Each end figure read in the drawing's proportions (refine/metrics.h
+  // FigureAgreement): bones compared (0: not compared), their mean angle to
+  // the drawn bones in degrees, and the bones left unmet in the user's words
+  // ("left knee-ankle on the closing posture").
+  int initialBones = 0, closingBones = 0;
+  double initialAngleDegrees = 0, closingAngleDegrees = 0;
+  std::vector<std::string> unmetBones;
   std::string clipName;
   int startFrame = 0;  // the refined segment's first frame in the clip
   // The shown motion's frames (0 = the segment's first) the last edit
@@ -97,6 +104,12 @@ struct MotionEditInfo {
   std::vector<std::pair<int, int>> editedFrames;
 };
 MotionEditInfo motionEditInfo(const AppState& s);
+
+// How the shown motion agrees with the drawing, for the user: the bones'
+// angle to each figure and the lines' distance ("bones 3.1° / 4.2° from the
+// figures, lines 4.0 px"), then what was left unmet; the end poses in
+// pixels where no figure was compared.
+std::string refinementSummary(const MotionEditInfo& info);
 
 // The parts of a sketch refinement reads (figure joints, trajectory lines
 // with their joints and points), hashed: equal keys give equal motions.

@@ -163,6 +163,17 @@ void captureCleanupCheckbox(AppState& s) {
 // A progress line with its elapsed time: a bar against the last run's
 // time when known (capped short of full: the estimate may be low), else a
 // moving one.
+// On hover over the refinement's summary: what its numbers mean, and the end poses in pixels.
+void refinementTooltip(const MotionEditInfo& info) {
+  if (!ImGui::IsItemHovered()) return;
+  ImGui::SetTooltip(
+      "The bones' angle is the mean angle between each drawn bone and the motion's, on each figure.\n"
+      "Your figure's proportions are yours: the joints need not meet it (end poses %.1f / %.1f px away).\n"
+      "A bone is not met when its direction or its foreshortening stays beyond what the drawing's\n"
+      "own imprecision allows.",
+      info.initialErrorPx, info.closingErrorPx);
+}
+
 void progressLine(const char* what, double seconds, double expectedSeconds) {
   const float f = expectedSeconds > 0 ? float(std::min(0.95, seconds / expectedSeconds))
                                       : float(std::fmod(seconds * 0.35, 1.0));
@@ -219,14 +230,14 @@ void findMotionApplyControls(AppState& s) {
   if (info.refining) {
   } else if (info.refinements > 0) {
     ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(0.45f, 0.85f, 0.55f, 1));
-    ImGui::TextWrapped("Refined (%.0f ms): end poses %.1f / %.1f px, lines %.1f px from the sketch", info.lastRefineMs,
-                       info.initialErrorPx, info.closingErrorPx, info.trajectoryErrorPx);
+    ImGui::TextWrapped("Refined (%.0f ms): %s", info.lastRefineMs, refinementSummary(info).c_str());
     ImGui::PopStyleColor();
+    refinementTooltip(info);
   } else if (info.shown) {
     ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(0.45f, 0.85f, 0.55f, 1));
-    ImGui::TextWrapped("Saved with the sketch: end poses %.1f / %.1f px, lines %.1f px from the sketch",
-                       info.initialErrorPx, info.closingErrorPx, info.trajectoryErrorPx);
+    ImGui::TextWrapped("Saved with the sketch: %s", refinementSummary(info).c_str());
     ImGui::PopStyleColor();
+    refinementTooltip(info);
   }
   ImGui::TextWrapped(
       "Edit by redrawing: on the trajectory layer, draw over part of a line to replace it, or from a "

@@ -9,11 +9,32 @@
 #include "../test_util.h"
 #include "motion/file_io.h"
 #include "ui/commands.h"
+#include "ui/motion_edit.h"
 #include "ui_fixtures.h"
 
 using namespace ms;
 using namespace ms::ui;
 using ms::test::drawLine;
+
+TEST(UiCommands, TheRefinementIsReportedInTheUsersWords) {
+  EXPECT_EQ(boneDisplayName("l_knee-l_ankle"), "left knee-ankle");
+  EXPECT_EQ(boneDisplayName("spine-r_shoulder"), "spine-right shoulder");
+  EXPECT_EQ(boneDisplayName("neck-head"), "neck-head");
+  EXPECT_EQ(boneDisplayName("tail-l_ankle"), "tail-l_ankle") << "a name it cannot read stays as it is";
+  MotionEditInfo info;
+  info.initialErrorPx = 45.5, info.closingErrorPx = 46.9, info.trajectoryErrorPx = 4.04;
+  info.initialBones = 15, info.closingBones = 15;
+  info.initialAngleDegrees = 3.14, info.closingAngleDegrees = 4.26;
+  // Figures in the artist's proportions: the bones' angles, not the joints' pixels.
+  EXPECT_EQ(refinementSummary(info), "bones 3.1\u00b0 / 4.3\u00b0 from the figures, lines 4.0 px");
+  info.unmetBones = {"left knee-ankle on the closing posture", "spine-neck on the initial posture"};
+  EXPECT_EQ(refinementSummary(info),
+            "bones 3.1\u00b0 / 4.3\u00b0 from the figures, lines 4.0 px; not met: left knee-ankle on the closing "
+            "posture, spine-neck on the initial posture");
+  info.unmetBones.clear();
+  info.closingBones = 0;  // not compared: the end poses in pixels
+  EXPECT_EQ(refinementSummary(info), "end poses 45.5 / 46.9 px, lines 4.0 px from the sketch");
+}
 
 TEST(UiCommands, BadFilesGiveAnErrorAndKeepTheAppWorking) {
   AppState s;

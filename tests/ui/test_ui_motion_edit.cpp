@@ -511,6 +511,14 @@ TEST(UiMotionEdit, TheMotionIsSavedWithTheSketchAndShownWhenItIsOpenedAgain) {
   const MotionEditInfo was = motionEditInfo(s), back = motionEditInfo(t);
   EXPECT_NEAR(back.trajectoryErrorPx, was.trajectoryErrorPx, 1e-9);
   EXPECT_NEAR(back.closingErrorPx, was.closingErrorPx, 1e-9);
+  // The figures' agreement too: the panel says it the same way after opening.
+  ASSERT_GE(was.initialBones, 14);
+  EXPECT_EQ(back.initialBones, was.initialBones);
+  EXPECT_EQ(back.closingBones, was.closingBones);
+  EXPECT_NEAR(back.closingAngleDegrees, was.closingAngleDegrees, 1e-9);
+  EXPECT_EQ(back.unmetBones, was.unmetBones);
+  EXPECT_EQ(refinementSummary(back), refinementSummary(was));
+  EXPECT_NE(refinementSummary(was).find("from the figures"), std::string::npos) << refinementSummary(was);
   EXPECT_EQ(back.clipName, "dataset-1_bye_normal_001");
   // Editing goes on as if the sketch had stayed open: the same overdraw of
   // another part gives the same motion in both sessions (the lines' timing
