@@ -460,12 +460,31 @@ std::string refinementSummary(const MotionEditInfo& info) {
   else
     std::snprintf(line, sizeof line, "end poses %.1f / %.1f px, lines %.1f px from the sketch", info.initialErrorPx,
                   info.closingErrorPx, info.trajectoryErrorPx);
-  std::string text = line;
-  if (!info.unmetBones.empty()) {
-    text += "; not met: ";
-    for (size_t k = 0; k < info.unmetBones.size(); ++k) text += (k ? ", " : "") + info.unmetBones[k];
+  std::string text = line, unmet;
+  auto join = [](const std::vector<std::string>& names) {
+    std::string out;
+    for (size_t k = 0; k < names.size(); ++k) out += (k ? ", " : "") + names[k];
+    return out;
+  };
+  for (auto [names, figure] : {std::pair{&info.initialUnmet, "initial"}, {&info.closingUnmet, "closing"}}) {
+    if (names->empty()) continue;
+    unmet += unmet.empty() ? "; not met: " : ", ";
+    unmet += names->size() <= 2 ? join(*names) + " on the " + figure + " posture"
+                                : std::to_string(names->size()) + " bones of the " + figure + " posture";
   }
-  return text;
+  return text + unmet;
+}
+
+std::string unmetBonesList(const MotionEditInfo& info) {
+  std::string out;
+  for (auto [names, figure] : {std::pair{&info.initialUnmet, "Initial"}, {&info.closingUnmet, "Closing"}}) {
+    if (names->empty()) continue;
+    if (!out.empty()) out += '\n';
+    out += figure;
+    out += " posture, not met: ";
+    for (size_t k = 0; k < names->size(); ++k) out += (k ? ", " : "") + (*names)[k];
+  }
+  return out;
 }
 
 MotionEditInfo motionEditInfo(const AppState& s) {
@@ -486,8 +505,8 @@ MotionEditInfo motionEditInfo(const AppState& s) {
     info.initialBones = m.initialAgreement.bones, info.closingBones = m.closingAgreement.bones;
     info.initialAngleDegrees = m.initialAgreement.meanAngleDegrees;
     info.closingAngleDegrees = m.closingAgreement.meanAngleDegrees;
-    for (const auto& [a, figure] : {std::pair{&m.initialAgreement, "initial"}, {&m.closingAgreement, "closing"}})
-      for (const std::string& bone : a->unmet) info.unmetBones.push_back(boneDisplayName(bone) + " on the " + figure + " posture");
+    for (const std::string& bone : m.initialAgreement.unmet) info.initialUnmet.push_back(boneDisplayName(bone));
+    for (const std::string& bone : m.closingAgreement.unmet) info.closingUnmet.push_back(boneDisplayName(bone));
     const std::vector<double>& w = e.session.current.result.editWeights;
     for (int f = 0; f < int(w.size()); ++f) {
       if (w[f] <= 0) continue;

@@ -90,10 +90,10 @@ struct MotionEditInfo {
   // Each end figure read in the drawing's proportions (refine/metrics.h
   // FigureAgreement): bones compared (0: not compared), their mean angle to
   // the drawn bones in degrees, and the bones left unmet in the user's words
-  // ("left knee-ankle on the closing posture").
+  // ("left knee-ankle").
   int initialBones = 0, closingBones = 0;
   double initialAngleDegrees = 0, closingAngleDegrees = 0;
-  std::vector<std::string> unmetBones;
+  std::vector<std::string> initialUnmet, closingUnmet;
   std::string clipName;
   int startFrame = 0;  // the refined segment's first frame in the clip
   // The shown motion's frames (0 = the segment's first) the last edit
@@ -107,9 +107,12 @@ MotionEditInfo motionEditInfo(const AppState& s);
 
 // How the shown motion agrees with the drawing, for the user: the bones'
 // angle to each figure and the lines' distance ("bones 3.1° / 4.2° from the
-// figures, lines 4.0 px"), then what was left unmet; the end poses in
-// pixels where no figure was compared.
+// figures, lines 4.0 px"), then what was left unmet (named up to two bones a
+// figure, else counted: "not met: left knee-ankle on the initial posture, 5
+// bones of the closing"); the end poses in pixels where no figure was
+// compared. unmetBonesList names them all, a line per figure ("" if none).
 std::string refinementSummary(const MotionEditInfo& info);
+std::string unmetBonesList(const MotionEditInfo& info);
 
 // The parts of a sketch refinement reads (figure joints, trajectory lines
 // with their joints and points), hashed: equal keys give equal motions.

@@ -163,15 +163,22 @@ void captureCleanupCheckbox(AppState& s) {
 // A progress line with its elapsed time: a bar against the last run's
 // time when known (capped short of full: the estimate may be low), else a
 // moving one.
+// Green when every drawn bone is met, amber when some are left unmet.
+ImVec4 summaryColor(const MotionEditInfo& info) {
+  return info.initialUnmet.empty() && info.closingUnmet.empty() ? ImVec4(0.45f, 0.85f, 0.55f, 1)
+                                                                 : ImVec4(0.95f, 0.75f, 0.35f, 1);
+}
+
 // On hover over the refinement's summary: what its numbers mean, and the end poses in pixels.
 void refinementTooltip(const MotionEditInfo& info) {
   if (!ImGui::IsItemHovered()) return;
+  const std::string unmet = unmetBonesList(info);
   ImGui::SetTooltip(
       "The bones' angle is the mean angle between each drawn bone and the motion's, on each figure.\n"
       "Your figure's proportions are yours: the joints need not meet it (end poses %.1f / %.1f px away).\n"
       "A bone is not met when its direction or its foreshortening stays beyond what the drawing's\n"
-      "own imprecision allows.",
-      info.initialErrorPx, info.closingErrorPx);
+      "own imprecision allows.%s%s",
+      info.initialErrorPx, info.closingErrorPx, unmet.empty() ? "" : "\n\n", unmet.c_str());
 }
 
 void progressLine(const char* what, double seconds, double expectedSeconds) {
@@ -229,12 +236,12 @@ void findMotionApplyControls(AppState& s) {
   captureCleanupCheckbox(s);
   if (info.refining) {
   } else if (info.refinements > 0) {
-    ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(0.45f, 0.85f, 0.55f, 1));
+    ImGui::PushStyleColor(ImGuiCol_Text, summaryColor(info));
     ImGui::TextWrapped("Refined (%.0f ms): %s", info.lastRefineMs, refinementSummary(info).c_str());
     ImGui::PopStyleColor();
     refinementTooltip(info);
   } else if (info.shown) {
-    ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(0.45f, 0.85f, 0.55f, 1));
+    ImGui::PushStyleColor(ImGuiCol_Text, summaryColor(info));
     ImGui::TextWrapped("Saved with the sketch: %s", refinementSummary(info).c_str());
     ImGui::PopStyleColor();
     refinementTooltip(info);

@@ -27,11 +27,20 @@ TEST(UiCommands, TheRefinementIsReportedInTheUsersWords) {
   info.initialAngleDegrees = 3.14, info.closingAngleDegrees = 4.26;
   // Figures in the artist's proportions: the bones' angles, not the joints' pixels.
   EXPECT_EQ(refinementSummary(info), "bones 3.1\u00b0 / 4.3\u00b0 from the figures, lines 4.0 px");
-  info.unmetBones = {"left knee-ankle on the closing posture", "spine-neck on the initial posture"};
+  EXPECT_EQ(unmetBonesList(info), "");
+  info.closingUnmet = {"left knee-ankle"};
   EXPECT_EQ(refinementSummary(info),
             "bones 3.1\u00b0 / 4.3\u00b0 from the figures, lines 4.0 px; not met: left knee-ankle on the closing "
-            "posture, spine-neck on the initial posture");
-  info.unmetBones.clear();
+            "posture");
+  // Three or more bones of a figure are counted; the list names them all.
+  info.initialUnmet = {"root-spine", "spine-left shoulder", "right hip-knee"};
+  EXPECT_EQ(refinementSummary(info),
+            "bones 3.1\u00b0 / 4.3\u00b0 from the figures, lines 4.0 px; not met: 3 bones of the initial posture, "
+            "left knee-ankle on the closing posture");
+  EXPECT_EQ(unmetBonesList(info),
+            "Initial posture, not met: root-spine, spine-left shoulder, right hip-knee\n"
+            "Closing posture, not met: left knee-ankle");
+  info.initialUnmet.clear(), info.closingUnmet.clear();
   info.closingBones = 0;  // not compared: the end poses in pixels
   EXPECT_EQ(refinementSummary(info), "end poses 45.5 / 46.9 px, lines 4.0 px from the sketch");
 }

@@ -516,7 +516,8 @@ TEST(UiMotionEdit, TheMotionIsSavedWithTheSketchAndShownWhenItIsOpenedAgain) {
   EXPECT_EQ(back.initialBones, was.initialBones);
   EXPECT_EQ(back.closingBones, was.closingBones);
   EXPECT_NEAR(back.closingAngleDegrees, was.closingAngleDegrees, 1e-9);
-  EXPECT_EQ(back.unmetBones, was.unmetBones);
+  EXPECT_EQ(back.initialUnmet, was.initialUnmet);
+  EXPECT_EQ(back.closingUnmet, was.closingUnmet);
   EXPECT_EQ(refinementSummary(back), refinementSummary(was));
   EXPECT_NE(refinementSummary(was).find("from the figures"), std::string::npos) << refinementSummary(was);
   EXPECT_EQ(back.clipName, "dataset-1_bye_normal_001");
