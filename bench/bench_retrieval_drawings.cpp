@@ -23,9 +23,11 @@
 // Clips whose action no other clip performs (dance-short, kick, respond) are
 // not drawn: there is nothing of the same action to find. Prints one JSON object.
 // --hold-out style leaves out, besides the drawn clip, every clip of its
-// style (its performer's manner): a performer the library does not hold.
+// style (its performer's manner): a performer the library does not hold;
+// --hold-out none keeps the drawn clip (what the scoring makes of a drawing
+// whose own performance it holds).
 // Usage: bench_retrieval_drawings [--data DIR] [--seeds 1,2,3] [--clips N] [--variants paper,previous,...]
-//        [--hold-out clip|style]
+//        [--hold-out clip|style|none]
 //        [--library-proportions 0|1] [--unlined-travel-weight W] [--line-overrun-weight W] [--travel-margin R]
 //        [--centroid-weight W] [--bone-vector-weight W] [--paper-distance-weight W] [--fit-weight W]
 //        [--fit-joint-sigma PX] [--fit-candidates N] [--fit-line-weight W] [--fit-scale-sigma S]
@@ -136,7 +138,7 @@ int main(int argc, char** argv) {
     if (a == "--help" || a == "-h") {
       std::printf(
           "usage: bench_retrieval_drawings [--data DIR] [--seeds 1,2,3] [--clips N] [--variants "
-          "paper,previous,previous_unmirrored,default] [--top N] [--hold-out clip|style]\n  knobs of the default variant: "
+          "paper,previous,previous_unmirrored,default] [--top N] [--hold-out clip|style|none]\n  knobs of the default variant: "
           "--library-proportions 0|1 "
           "--unlined-travel-weight W --line-overrun-weight W --travel-margin R --centroid-weight W "
           "--bone-vector-weight W --paper-distance-weight W --fit-weight W --fit-joint-sigma PX --fit-candidates N "
@@ -153,8 +155,9 @@ int main(int argc, char** argv) {
       clipsPerSeed = std::stoi(next());
     else if (a == "--hold-out") {
       holdOut = next();
-      if (holdOut != "clip" && holdOut != "style") {
-        std::fprintf(stderr, "bench_retrieval_drawings: --hold-out takes clip or style, got '%s'\n", holdOut.c_str());
+      if (holdOut != "clip" && holdOut != "style" && holdOut != "none") {
+        std::fprintf(stderr, "bench_retrieval_drawings: --hold-out takes clip, style or none, got '%s'\n",
+                     holdOut.c_str());
         return 2;
       }
     }
@@ -244,7 +247,7 @@ int main(int argc, char** argv) {
       for (int c = 0; c < int(all.store().clips.size()); ++c)
         if (all.store().clips[c].name == b.name) si = c;
       if (si < 0) continue;
-      PostureStore kept = storeWithout(all.store(), si);
+      PostureStore kept = holdOut == "none" ? all.store() : storeWithout(all.store(), si);
       if (holdOut == "style") {
         const std::string style = bench::styleOf(b.name);
         for (int c = int(kept.clips.size()) - 1; c >= 0; --c)
