@@ -4,6 +4,7 @@
 #include <imgui.h>
 
 #include <algorithm>
+#include <cstdlib>
 #include <cctype>
 #include <filesystem>
 
@@ -51,7 +52,13 @@ void openFileBrowser(AppState& s, bool saving) {
   b.exporting = false;
   fs::path start = s.documentPath.empty() ? fs::path() : fs::path(s.documentPath);
   std::error_code ec;
-  b.folder = start.has_parent_path() ? fs::absolute(start.parent_path(), ec).string() : fs::current_path(ec).string();
+  // The sketch's own folder; for an untitled sketch the folder last browsed
+  // this session, else the user's home (not wherever the program was
+  // started from, such as the source checkout scripts/run.sh starts in).
+  const char* home = std::getenv("HOME");
+  if (start.has_parent_path()) b.folder = fs::absolute(start.parent_path(), ec).string();
+  else if (b.folder.empty() || !fs::is_directory(b.folder, ec))
+    b.folder = home && *home && fs::is_directory(home, ec) ? std::string(home) : fs::current_path(ec).string();
   b.name = start.has_filename() ? start.filename().string() : saving ? "sketch.msketch.json" : "";
   b.listedFolder.clear();
   b.open = true;

@@ -4,17 +4,43 @@
 #include <atomic>
 #include <chrono>
 #include <filesystem>
+#include <unistd.h>
+#include <cstdlib>
 #include <thread>
 
 #include "../test_util.h"
 #include "motion/file_io.h"
 #include "ui/commands.h"
 #include "ui/motion_edit.h"
+#include "ui/panels.h"
 #include "ui_fixtures.h"
 
 using namespace ms;
 using namespace ms::ui;
 using ms::test::drawLine;
+
+TEST(UiCommands, SaveAsStartsInTheSketchsFolderElseTheLastBrowsedElseHome) {
+  const auto home = std::filesystem::temp_directory_path() / ("ms-browse-home-" + std::to_string(::getpid()));
+  const auto other = home / "sketches";
+  std::filesystem::create_directories(other);
+  const char* was = std::getenv("HOME");
+  const std::string saved = was ? was : "";
+  ::setenv("HOME", home.c_str(), 1);
+  AppState s;
+  openFileBrowser(s, true);
+  EXPECT_EQ(std::filesystem::path(s.browser.folder), home) << "an untitled sketch: not the folder the program started in";
+  EXPECT_EQ(s.browser.name, "sketch.msketch.json");
+  s.browser.folder = other.string();  // the user browsed there
+  openFileBrowser(s, true);
+  EXPECT_EQ(std::filesystem::path(s.browser.folder), other) << "the folder last browsed";
+  s.documentPath = (home / "walk.msketch.json").string();
+  openFileBrowser(s, true);
+  EXPECT_EQ(std::filesystem::path(s.browser.folder), home) << "a saved sketch: its own folder";
+  EXPECT_EQ(s.browser.name, "walk.msketch.json");
+  if (was) ::setenv("HOME", saved.c_str(), 1);
+  else ::unsetenv("HOME");
+  std::filesystem::remove_all(home);
+}
 
 TEST(UiCommands, TheRefinementIsReportedInTheUsersWords) {
   EXPECT_EQ(boneDisplayName("l_knee-l_ankle"), "left knee-ankle");
