@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cstdlib>
+#include <cstring>
 #include <cctype>
 #include <filesystem>
 
@@ -62,6 +63,17 @@ void openFileBrowser(AppState& s, bool saving) {
   b.name = start.has_filename() ? start.filename().string() : saving ? "sketch.msketch.json" : "";
   b.listedFolder.clear();
   b.open = true;
+}
+
+std::string exportName(const AppState& s, const std::string& what, const std::string& extension) {
+  std::string stem = fs::path(s.documentPath).filename().string();
+  for (const char* ending : {".msketch.json", ".json"})
+    if (stem.size() > std::strlen(ending) && stem.ends_with(ending)) {
+      stem.resize(stem.size() - std::strlen(ending));
+      break;
+    }
+  if (stem.empty()) return what + extension;
+  return what.empty() ? stem + extension : stem + "_" + what + extension;
 }
 
 void openExportBrowser(AppState& s, const std::string& defaultName) {

@@ -34,10 +34,10 @@ void drawMenuBar(AppState& s) {
     if (ImGui::MenuItem("Save", "Ctrl+S")) saveDocument(s, "");
     if (ImGui::MenuItem("Save As...", "Ctrl+Shift+S")) s.showSavePrompt = true;
     ImGui::Separator();
-    if (ImGui::MenuItem("Export canvas PNG...")) openExportBrowser(s, "canvas.png");
-    if (ImGui::MenuItem("Export 3D view EXR...")) openExportBrowser(s, "view.exr");
+    if (ImGui::MenuItem("Export canvas PNG...")) openExportBrowser(s, exportName(s, "canvas", ".png"));
+    if (ImGui::MenuItem("Export 3D view EXR...")) openExportBrowser(s, exportName(s, "view", ".exr"));
     if (ImGui::MenuItem("Export refined motion (BVH / glTF)...", nullptr, false, motionApplied(s)))
-      openExportBrowser(s, "refined.bvh");
+      openExportBrowser(s, motionExportName(s));
     ImGui::Separator();
     if (ImGui::MenuItem("Quit", "Ctrl+Q")) requestQuit(s);
     ImGui::EndMenu();

@@ -37,6 +37,13 @@ bool exportViewportExr(AppState& s, const std::string& path, int width, int heig
 // Open / Save-as dialog: openFileBrowser shows it; drawFileBrowser (every
 // frame) returns the chosen path once.
 void openFileBrowser(AppState& s, bool saving);
+// The name an export is offered under: the sketch's own name and what is
+// exported ("walk.bvh", "walk_canvas.png" for what "canvas"), or `what`
+// alone for an untitled sketch ("canvas.png"; the motion: "refined.bvh").
+std::string exportName(const AppState& s, const std::string& what, const std::string& extension);
+inline std::string motionExportName(const AppState& s) {
+  return s.documentPath.empty() ? "refined.bvh" : exportName(s, "", ".bvh");
+}
 // Export: the same browser, the name field holding `defaultName` (its ending picks the format).
 void openExportBrowser(AppState& s, const std::string& defaultName);
 std::optional<std::string> drawFileBrowser(AppState& s);

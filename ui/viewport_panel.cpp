@@ -46,11 +46,11 @@ void drawViewport(AppState& s) {
   if (!s.sketchCamera && ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled))
     ImGui::SetTooltip("Available once a retrieval result gives the sketch's recovered camera");
   flow(buttonWidth("EXR..."));
-  if (ImGui::Button("EXR...")) openExportBrowser(s, "view.exr");
+  if (ImGui::Button("EXR...")) openExportBrowser(s, exportName(s, "view", ".exr"));
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("Export the 3D view as OpenEXR (RGBA, Z, joint ids)");
   if (motionApplied(s)) {
     flow(buttonWidth("BVH..."));
-    if (ImGui::Button("BVH...")) openExportBrowser(s, "refined.bvh");
+    if (ImGui::Button("BVH...")) openExportBrowser(s, motionExportName(s));
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("Export the refined motion as BVH");
   }
   // The clip, then the display options, wrapping when the panel is narrow.

@@ -262,7 +262,7 @@ void findMotionApplyControls(AppState& s) {
       setLayer(s, t.layer), setTool(s, t.layer == Layer::trajectories ? Tool::pen : Tool::label);
     ImGui::PopStyleColor();
   }
-  if (ImGui::Button("Export motion...")) openExportBrowser(s, "refined.bvh");
+  if (ImGui::Button("Export motion...")) openExportBrowser(s, motionExportName(s));
   if (ImGui::IsItemHovered())
     ImGui::SetTooltip("BVH on the source skeleton; a path ending in .gltf or .glb writes glTF 2.0");
 }

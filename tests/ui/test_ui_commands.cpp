@@ -19,7 +19,7 @@ using namespace ms;
 using namespace ms::ui;
 using ms::test::drawLine;
 
-TEST(UiCommands, SaveAsStartsInTheSketchsFolderElseTheLastBrowsedElseHome) {
+TEST(UiCommands, SaveAsStartsInTheSketchsFolderElseTheLastBrowsedElseHomeAndExportsTakeItsName) {
   const auto home = std::filesystem::temp_directory_path() / ("ms-browse-home-" + std::to_string(::getpid()));
   const auto other = home / "sketches";
   std::filesystem::create_directories(other);
@@ -37,6 +37,12 @@ TEST(UiCommands, SaveAsStartsInTheSketchsFolderElseTheLastBrowsedElseHome) {
   openFileBrowser(s, true);
   EXPECT_EQ(std::filesystem::path(s.browser.folder), home) << "a saved sketch: its own folder";
   EXPECT_EQ(s.browser.name, "walk.msketch.json");
+  // Exports are offered under the sketch's name.
+  EXPECT_EQ(motionExportName(s), "walk.bvh");
+  EXPECT_EQ(exportName(s, "canvas", ".png"), "walk_canvas.png");
+  s.documentPath.clear();
+  EXPECT_EQ(motionExportName(s), "refined.bvh");
+  EXPECT_EQ(exportName(s, "view", ".exr"), "view.exr");
   if (was) ::setenv("HOME", saved.c_str(), 1);
   else ::unsetenv("HOME");
   std::filesystem::remove_all(home);
