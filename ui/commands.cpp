@@ -804,6 +804,14 @@ void followRoot(AppState& s) {
     s.camera.target.x = p[0], s.camera.target.z = p[2];
     return;
   }
+  if (s.followRoot && s.tab == SideTab::glove && !s.glove.livePositions.empty()) {  // the live puppet
+    if (s.glove.dragging) return;  // the drag moves the puppet under the pointer, in the view it started in
+    double x = 0, z = 0;
+    for (const Vec3& p : s.glove.livePositions) x += p.x, z += p.z;
+    s.camera.target.x = float(x / double(s.glove.livePositions.size()));
+    s.camera.target.z = float(z / double(s.glove.livePositions.size()));
+    return;
+  }
   if (!s.followRoot || s.previewClip < 0 || !s.roles || (*s.roles)[SketchJoint::root] < 0) return;
   if (s.tab == SideTab::script && s.scriptTab && !s.scriptTab->animation.empty()) return;  // it follows its own
   int J = s.clips[s.previewClip].jointCount(), root = (*s.roles)[SketchJoint::root];
