@@ -48,6 +48,24 @@ TEST(UiCommands, SaveAsStartsInTheSketchsFolderElseTheLastBrowsedElseHomeAndExpo
   std::filesystem::remove_all(home);
 }
 
+TEST(UiCommands, FollowKeepsTheGlovePuppetCentredButNotWhileItIsDragged) {
+  AppState s;
+  s.tab = SideTab::glove;
+  s.followRoot = true;
+  s.glove.livePositions = {{100, 90, -40}, {110, 50, -40}, {90, 10, -46}};
+  followRoot(s);
+  EXPECT_NEAR(s.camera.target.x, 100, 1e-4);
+  EXPECT_NEAR(s.camera.target.z, -42, 1e-4);
+  s.glove.dragging = true;
+  s.glove.livePositions = {{300, 90, 0}};
+  followRoot(s);
+  EXPECT_NEAR(s.camera.target.x, 100, 1e-4) << "the drag moves the puppet in the view it started in";
+  s.glove.dragging = false;
+  s.followRoot = false;
+  followRoot(s);
+  EXPECT_NEAR(s.camera.target.x, 100, 1e-4) << "Follow off";
+}
+
 TEST(UiCommands, TheRefinementIsReportedInTheUsersWords) {
   EXPECT_EQ(boneDisplayName("l_knee-l_ankle"), "left knee-ankle");
   EXPECT_EQ(boneDisplayName("spine-r_shoulder"), "spine-right shoulder");
