@@ -108,7 +108,9 @@ namespace {
 void drawSentences(ScriptTabState& t) {
   if (!t.result) return;
   const auto& u = t.result->understanding;
-  ImGui::TextDisabled("Sentences (green: understood and made into motion; amber: partly; red: none)");
+  ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
+  ImGui::TextWrapped("Sentences (green: understood and made into motion; amber: partly; red: none)");
+  ImGui::PopStyleColor();
   for (size_t i = 0; i < u.sentences.size(); ++i) {
     const auto& sp = u.sentences[i];
     int made = 0, missing = 0;
@@ -120,7 +122,9 @@ void drawSentences(ScriptTabState& t) {
                  : made > 0               ? ImVec4(0.95f, 0.75f, 0.3f, 1)
                                           : ImVec4(0.95f, 0.4f, 0.35f, 1);
     ImGui::PushID(int(i));
-    ImGui::TextColored(col, "%s", sp.text.c_str());
+    ImGui::PushStyleColor(ImGuiCol_Text, col);
+    ImGui::TextWrapped("%s", sp.text.c_str());  // (wrapped: a long sentence in a narrow panel)
+    ImGui::PopStyleColor();
     ImVec2 a = ImGui::GetItemRectMin(), b = ImGui::GetItemRectMax();
     ImGui::GetWindowDrawList()->AddLine(ImVec2(a.x, b.y), b, ImGui::GetColorU32(col), 1.5f);
     if (ImGui::IsItemHovered()) {

@@ -15,6 +15,7 @@
 #include "ui/keys_tab.h"
 #include "ui/motion_edit.h"
 #include "ui/panels.h"
+#include "ui/script_tab.h"
 #include "ui/scene_draw_list.h"
 #include "ui/scene_raster.h"
 
@@ -113,6 +114,13 @@ void drawViewport(AppState& s) {
                 s.glove.targetPositions.empty() ? "Glove puppet (live): drag it to move the tracker"
                                                 : "Glove puppet (live), target pose in blue",
                 nullptr, size.x - 20);
+  } else if (s.tab == SideTab::script && s.scriptTab && !s.scriptTab->animation.empty()) {
+    std::string label = "Script:";
+    for (size_t c = 0; c < s.scriptTab->animation.size(); ++c)
+      label += (c ? ", " : " ") + s.scriptTab->animation[c].character;
+    const std::string shown =
+        elideToWidth(label, size.x - 20, [](const std::string& t) { return ImGui::CalcTextSize(t.c_str()).x; });
+    dl->AddText(ImVec2(origin.x + 10, origin.y + 8), IM_COL32(220, 225, 235, 230), shown.c_str());
   } else if (s.tab == SideTab::keys && keysOpen(s)) {
     const std::string label = "Through the keys: " + s.keysTab->sourceName + (s.keysTab->edited ? " (edited)" : "");
     const std::string shown =
