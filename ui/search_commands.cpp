@@ -7,6 +7,7 @@
 #include <utility>
 
 #include "ui/commands.h"
+#include "ui/motion_edit.h"
 
 namespace ms::ui {
 
@@ -99,14 +100,20 @@ std::optional<HistogramQuery> histogramQuery(AppState& s) {
     q.resultStart.reset();
     q.resultEnd.reset();
   } else if (s.search.queryFromResult) {
-    if (s.chosenResult < 0 || s.chosenResult >= int(s.results.size())) {
+    if (s.chosenResult >= 0 && s.chosenResult < int(s.results.size())) {
+      const auto& r = s.results[s.chosenResult];
+      q.clipIndex = r.clipIndex;
+      q.resultStart = r.startFrame;
+      q.resultEnd = r.endFrame;
+    } else if (motionApplied(s) && s.previewClip >= 0 && s.previewClip < int(s.clips.size())) {
+      // A sketch opened with its motion: the segment that motion was refined from.
+      q.clipIndex = s.previewClip;
+      q.resultStart = s.rangeStart;
+      q.resultEnd = s.rangeEnd;
+    } else {
       postMessage(s, Message::warning, "Choose a sketch result first (Sketch tab, step 5)");
       return std::nullopt;
     }
-    const auto& r = s.results[s.chosenResult];
-    q.clipIndex = r.clipIndex;
-    q.resultStart = r.startFrame;
-    q.resultEnd = r.endFrame;
   } else {
     q.resultStart.reset();
     q.resultEnd.reset();

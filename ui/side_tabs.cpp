@@ -9,6 +9,7 @@
 #include "ui/flow_layout.h"
 #include "ui/glove_tab.h"
 #include "ui/keys_tab.h"
+#include "ui/motion_edit.h"
 #include "ui/panels.h"
 #include "ui/script_tab.h"
 
@@ -126,8 +127,15 @@ static void drawSearchTab(AppState& s) {
         if (ImGui::Selectable(s.clips[i].name.c_str(), i == t.query.clipIndex)) t.query.clipIndex = i;
       ImGui::EndCombo();
     }
+  } else if (s.chosenResult < 0 && !(motionApplied(s) && s.previewClip >= 0 && s.previewClip < int(s.clips.size()))) {
+    ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
+    ImGui::TextWrapped("No sketch result chosen yet (Sketch tab, step 5).");
+    ImGui::PopStyleColor();
   } else if (s.chosenResult < 0) {
-    ImGui::TextDisabled("No sketch result chosen yet (Sketch tab, step 5).");
+    ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
+    ImGui::TextWrapped("The sketch's motion: %s frames %d-%d", s.clips[size_t(s.previewClip)].name.c_str(),
+                       s.rangeStart, s.rangeEnd);
+    ImGui::PopStyleColor();
   }
   ImGui::RadioButton("32 subspaces", &t.query.division, 32);
   ImGui::SameLine();

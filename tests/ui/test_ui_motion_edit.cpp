@@ -521,6 +521,20 @@ TEST(UiMotionEdit, TheMotionIsSavedWithTheSketchAndShownWhenItIsOpenedAgain) {
   EXPECT_EQ(refinementSummary(back), refinementSummary(was));
   EXPECT_NE(refinementSummary(was).find("from the figures"), std::string::npos) << refinementSummary(was);
   EXPECT_EQ(back.clipName, "dataset-1_bye_normal_001");
+  // The Search tab's "Sketch result" query is the opened sketch's motion (no result chosen in this session).
+  ASSERT_LT(t.chosenResult, 0);
+  std::optional<HistogramQuery> asked;
+  t.histogramSearch = [&asked](const HistogramQuery& q) -> Expected<HistogramSearchTask> {
+    asked = q;
+    return Error{"", 0, "test", "recorded"};
+  };
+  t.search.queryFromResult = true;
+  startHistogramSearch(t);
+  ASSERT_TRUE(asked) << (t.messages.empty() ? "" : t.messages.back().text);
+  EXPECT_EQ(t.clips[size_t(asked->clipIndex)].name, "dataset-1_bye_normal_001");
+  EXPECT_EQ(asked->resultStart, std::optional<int>(a));
+  EXPECT_EQ(asked->resultEnd, std::optional<int>(b));
+  t.histogramSearch = nullptr;
   // Editing goes on as if the sketch had stayed open: the same overdraw of
   // another part gives the same motion in both sessions (the lines' timing
   // and the kept motion came back too).
