@@ -6,6 +6,7 @@
 #include <cstdio>
 
 #include "ui/commands.h"
+#include "ui/elide.h"
 #include "ui/flow_layout.h"
 #include "ui/glove_tab.h"
 #include "ui/keys_tab.h"
@@ -147,13 +148,22 @@ static void drawSearchTab(AppState& s) {
   if (t.hits.empty()) return;
 
   ImGui::Spacing();
-  ImGui::TextDisabled("Results for %s", t.queryLabel.c_str());
+  ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
+  ImGui::TextWrapped("Results for %s", t.queryLabel.c_str());
+  ImGui::PopStyleColor();
   ImGui::BeginChild("hits", ImVec2(0, 150), true);
+  // Names that do not fit are cut with "...", whole on hover.
+  auto measure = [](const std::string& text) { return ImGui::CalcTextSize(text.c_str()).x; };
+  const float room = ImGui::GetContentRegionAvail().x - ImGui::GetStyle().ItemSpacing.x;
   for (int i = 0; i < int(t.hits.size()); ++i) {
     const auto& h = t.hits[i];
     char line[256];
     std::snprintf(line, sizeof line, "%2d. %.3f  %s", i + 1, h.dissimilarity, s.clips[h.clipIndex].name.c_str());
-    if (ImGui::Selectable(line, t.selected == i)) selectSearchHit(s, i);
+    const std::string shown = elideToWidth(line, room, measure);
+    ImGui::PushID(i);
+    if (ImGui::Selectable(shown.c_str(), t.selected == i)) selectSearchHit(s, i);
+    if (shown != line && ImGui::IsItemHovered()) ImGui::SetTooltip("%s", line);
+    ImGui::PopID();
   }
   ImGui::EndChild();
   if (t.selected >= 0 && ImGui::Button("Search from this result", ImVec2(-1, 0))) searchFromSelectedHit(s);
