@@ -81,6 +81,13 @@ std::optional<DrawnHead> headFromStrokes(const Figure& figure) {
       const bool loop = turn > 1.8 * M_PI || (turn > 1.4 * M_PI && length(first - last) < 0.4 * extent);
       if (!loop || extent > 0.4 * height || !fitCircle(s, h.centre, h.radius)) continue;
       if (h.radius > extent) continue;  // not round
+      double misfit = 0;                // RMS distance from the circle: a jittery bent limb turns a lot too
+      for (const InkPoint& q : s.points) misfit += std::pow(length(Vec2{q.x, q.y} - h.centre) - h.radius, 2);
+      if (std::sqrt(misfit / double(s.points.size())) > 0.2 * h.radius) continue;
+      bool around[12] = {};  // and it goes round its centre: 270 degrees of 30-degree sectors or more
+      for (const InkPoint& q : s.points)
+        around[int(std::floor((std::atan2(q.y - h.centre.y, q.x - h.centre.x) + M_PI) / (M_PI / 6))) % 12] = true;
+      if (std::count(std::begin(around), std::end(around), true) < 9) continue;
     }
     if (!best || h.centre.y < best->centre.y) best = h;
   }

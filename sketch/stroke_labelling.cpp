@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <deque>
 #include <unordered_set>
 
@@ -9,6 +11,7 @@
 #include <opencv2/ximgproc.hpp>
 
 #include "sketch/limb_fit.h"
+#include "sketch/stroke_contacts.h"
 #include "sketch/stroke_head.h"
 
 namespace ms {
@@ -47,9 +50,11 @@ struct Raster {
   }
 };
 
-// The strokes drawn thick into a raster, strokes that nearly touch joined
-// (a closing), and pieces left apart bridged to the rest at their nearest points.
-Raster rasterize(const Figure& f) {
+// The strokes drawn thick into a raster (all but `leaveOut`, the head's loop: a hand touching or crossing
+// the head keeps its line end; ends touching another stroke pulled back clear of it, sketch/stroke_contacts.h,
+// so that they stay line ends: a piece so cut off is bridged back below), strokes that nearly touch joined (a closing), and pieces left apart bridged
+// to the rest at their nearest points.
+Raster rasterize(const Figure& f, int leaveOut) {
   Vec2 lo{1e300, 1e300}, hi{-1e300, -1e300};
   for (const Stroke& s : f.strokes)
     for (const InkPoint& p : s.points)
@@ -61,9 +66,12 @@ Raster rasterize(const Figure& f) {
   r.origin = lo - Vec2{margin / r.scale, margin / r.scale};
   r.ink = cv::Mat::zeros(int((hi.y - lo.y) * r.scale) + 2 * margin, int((hi.x - lo.x) * r.scale) + 2 * margin, CV_8U);
   const int thick = 3;
-  for (const Stroke& s : f.strokes) {
+  // Raster pixels: touching is the ink's width and the closing's, clear is two pixels more.
+  const ContactTolerances tol{4 / r.scale, 6 / r.scale, 6 / r.scale, 12 / r.scale};
+  for (const std::vector<Vec2>& s : strokesWithFreedEnds(f, leaveOut, tol)) {
+    if (s.empty()) continue;
     std::vector<cv::Point> pts;
-    for (const InkPoint& p : s.points) pts.push_back(r.toPixel({p.x, p.y}));
+    for (const Vec2& p : s) pts.push_back(r.toPixel(p));
     if (pts.size() == 1)
       cv::circle(r.ink, pts[0], thick / 2, 255, cv::FILLED);
     else
@@ -72,6 +80,7 @@ Raster rasterize(const Figure& f) {
   cv::morphologyEx(r.ink, r.ink, cv::MORPH_CLOSE, cv::getStructuringElement(cv::MORPH_ELLIPSE, {3, 3}));
   std::vector<std::vector<cv::Point>> parts;
   cv::findContours(r.ink.clone(), parts, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_NONE);
+  if (parts.empty()) return r;
   if (parts.size() > 1) {
     std::sort(parts.begin(), parts.end(),
               [](const auto& a, const auto& b) { return cv::contourArea(a) > cv::contourArea(b); });
@@ -338,16 +347,15 @@ double arcOfNearest(const std::vector<Vec2>& poly, Vec2 p) {  // arc length of t
   return bestArc;
 }
 
-// The thinned ink's pixel nearest the head's top; none without a head.
-std::optional<cv::Point> headTopPixel(const InkSkeleton& sk, const Raster& r, const Head& head) {
+// The thinned ink's pixel nearest `want` (canvas); none without ink.
+std::optional<cv::Point> nearestSkeletonPixel(const InkSkeleton& sk, const Raster& r, Vec2 want) {
   std::optional<cv::Point> top;
-  if (!head.centre) return top;
-  const cv::Point want = r.toPixel(*head.centre - Vec2{0, head.radius});
+  const cv::Point w = r.toPixel(want);
   double best = 1e300;
   for (int y = 0; y < sk.on.rows; ++y)
     for (int x = 0; x < sk.on.cols; ++x)
-      if (sk.on.at<uchar>(y, x) && std::hypot(x - want.x, y - want.y) < best)
-        best = std::hypot(x - want.x, y - want.y), top = cv::Point(x, y);
+      if (sk.on.at<uchar>(y, x) && std::hypot(x - w.x, y - w.y) < best)
+        best = std::hypot(x - w.x, y - w.y), top = cv::Point(x, y);
   return top;
 }
 
@@ -454,10 +462,13 @@ StrokeLabelling labelStrokes(const Figure& drawing, const Figure* template_) {
     return out;
   }
   const Figure templ = template_ && labelled(*template_) ? *template_ : standardFigure();
-  Raster r = rasterize(drawing);
-  // The head: a loop or a dot among the strokes, else a hole in the ink at its top.
+  // The head: a loop or a dot among the strokes, else a hole in the ink at its top. A drawn loop is left
+  // out of the raster (the body's ink is read alone, from the neck: a hand touching or crossing the head
+  // keeps its line end and its own path back to the body).
   Head head;
   const std::optional<DrawnHead> drawnHead = headFromStrokes(drawing);
+  const bool loopHead = drawnHead && !drawnHead->dot;
+  Raster r = rasterize(drawing, loopHead ? drawnHead->stroke : -1);
   if (drawnHead)
     head.centre = drawnHead->centre, head.radius = drawnHead->radius;
   else
@@ -469,19 +480,30 @@ StrokeLabelling labelStrokes(const Figure& drawing, const Figure* template_) {
   cv::ximgproc::thinning(r.ink, sk.on, cv::ximgproc::THINNING_ZHANGSUEN);
   sk.on = sk.on / 255;
   pruneSpurs(sk, 8);
-  // Paths from the head (its top, where a head was found), else from the topmost ink: a hand raised
-  // above the head must not be taken for it.
-  InkPaths paths(sk, headTopPixel(sk, r, head));
+  // Paths from the head (its top, where a head was found; the ink nearest the loop's bottom when the loop
+  // is left out), else from the topmost ink: a hand raised above the head must not be taken for it.
+  InkPaths paths(sk, head.centre ? nearestSkeletonPixel(sk, r, *head.centre + Vec2{0, loopHead ? 1.0 : -1.0} *
+                                                                                   head.radius)
+                                 : std::nullopt);
   if (paths.source.x < 0) {
     out.why = "The strokes are too small to read";
     return out;
   }
   out.junctions = junctionCount(sk);
   std::vector<cv::Point> ends = paths.ends;
-  // Ends at the head (a head drawn as a stroke, hair) are not limbs.
+  if (std::getenv("MS_LABEL_DEBUG")) {
+    std::fprintf(stderr, "head %.0f,%.0f r%.0f source %.0f,%.0f loop %d; ends:", head.centre ? head.centre->x : 0, head.centre ? head.centre->y : 0, head.radius, r.toCanvas(paths.source).x, r.toCanvas(paths.source).y, loopHead);
+    for (cv::Point e : ends) std::fprintf(stderr, " (%.0f,%.0f d%d)", r.toCanvas(e).x, r.toCanvas(e).y, paths.dist.at<int>(e));
+    std::fprintf(stderr, "\n");
+  }
+  // Ends at the head (a head drawn as a stroke, hair) are not limbs; with the loop left out, only those
+  // near the neck are (a hand at the head comes a long way round, through the arm).
   std::erase_if(ends, [&](cv::Point e) {
     const Vec2 c = r.toCanvas(e);
-    if (head.centre) return length(c - *head.centre) < std::max(1.25 * head.radius, head.radius + 4 / r.scale);
+    const bool atHead =
+        head.centre && length(c - *head.centre) < std::max(1.25 * head.radius, head.radius + 4 / r.scale);
+    if (loopHead) return paths.dist.at<int>(e) < 0.06 * kSide || (atHead && paths.dist.at<int>(e) < 2 * head.radius * r.scale);
+    if (head.centre) return atHead;
     return paths.dist.at<int>(e) < 0.06 * kSide;
   });
   out.ends = int(ends.size());
@@ -511,7 +533,8 @@ StrokeLabelling labelStrokes(const Figure& drawing, const Figure* template_) {
     return poly;
   };
   // The torso: from the root up to the head's top.
-  const std::vector<Vec2> torso = onInk(canvasPoly(r, paths.chain(rootPx), false));
+  std::vector<Vec2> torso = onInk(canvasPoly(r, paths.chain(rootPx), false));
+  if (loopHead) torso.push_back(*head.centre);  // on up into the loop left out of the raster
   const double torsoLength = polyLength(torso);
 
   auto tl = [&](J a, J b) { return templateLength(templ, a, b); };

@@ -1,0 +1,27 @@
+// Stroke ends that touch or cross another stroke (a hand on the thigh, a foot
+// on the other leg, an arm stroke ending on the body) pulled back until they
+// are clear of it, so that a raster of the ink keeps their line ends. An end
+// that meets another stroke's end is a joint drawn bone by bone and stays.
+// Canvas pixels, y down.
+#pragma once
+
+#include <vector>
+
+#include "sketch/document.h"
+
+namespace ms {
+
+struct ContactTolerances {
+  double touch = 8;   // px: an end's last `reach` px this close to another stroke touch it
+  double gap = 11;    // px: how far clear of every other stroke the pulled-back end is
+  double joint = 12;  // px: another stroke's end this close to the end makes it a joint (left alone)
+  double reach = 24;  // px: how far back from the end a touch or a crossing is looked for
+};
+
+// Every stroke's points (densified to steps of at most 1 px), its touching
+// ends pulled back; an end is never pulled back by more than 30% of its
+// stroke. Stroke `leaveOut` (-1: none) is neither changed nor touched; it
+// comes back empty.
+std::vector<std::vector<Vec2>> strokesWithFreedEnds(const Figure& f, int leaveOut, const ContactTolerances& tol);
+
+}  // namespace ms
