@@ -64,6 +64,7 @@ std::optional<DrawnHead> headFromStrokes(const Figure& figure) {
   const double height = all.hi.y - all.lo.y;
   if (figure.strokes.size() < 2 || height <= 0) return std::nullopt;
   std::optional<DrawnHead> best;
+  double bestMisfit = 0;
   for (size_t i = 0; i < figure.strokes.size(); ++i) {
     const Stroke& s = figure.strokes[i];
     if (s.points.empty()) continue;
@@ -72,6 +73,7 @@ std::optional<DrawnHead> headFromStrokes(const Figure& figure) {
     if (b.lo.y - all.lo.y > 0.4 * height) continue;  // not in the upper part (hands may be raised above it)
     DrawnHead h;
     h.stroke = int(i);
+    double misfit = 0.05;  // a dot's, relative to its size
     if (b.diagonal() < std::max(0.05 * height, 4.0)) {
       h.dot = true, h.centre = (b.lo + b.hi) * 0.5, h.radius = std::max(1.0, b.diagonal() / 2);
     } else {
@@ -81,15 +83,18 @@ std::optional<DrawnHead> headFromStrokes(const Figure& figure) {
       const bool loop = turn > 1.8 * M_PI || (turn > 1.4 * M_PI && length(first - last) < 0.4 * extent);
       if (!loop || extent > 0.4 * height || !fitCircle(s, h.centre, h.radius)) continue;
       if (h.radius > extent) continue;  // not round
-      double misfit = 0;                // RMS distance from the circle: a jittery bent limb turns a lot too
+      misfit = 0;  // RMS distance from the circle over the radius: a jittery bent limb turns a lot too
       for (const InkPoint& q : s.points) misfit += std::pow(length(Vec2{q.x, q.y} - h.centre) - h.radius, 2);
-      if (std::sqrt(misfit / double(s.points.size())) > 0.2 * h.radius) continue;
+      misfit = std::sqrt(misfit / double(s.points.size())) / h.radius;
+      if (misfit > 0.2) continue;
       bool around[12] = {};  // and it goes round its centre: 270 degrees of 30-degree sectors or more
       for (const InkPoint& q : s.points)
         around[int(std::floor((std::atan2(q.y - h.centre.y, q.x - h.centre.x) + M_PI) / (M_PI / 6))) % 12] = true;
       if (std::count(std::begin(around), std::end(around), true) < 9) continue;
     }
-    if (!best || h.centre.y < best->centre.y) best = h;
+    // The roundest (a bent arm drawn in one stroke can pass for a loop too), the topmost of equally round ones.
+    if (!best || misfit < bestMisfit - 0.02 || (misfit < bestMisfit + 0.02 && h.centre.y < best->centre.y))
+      best = h, bestMisfit = misfit;
   }
   return best;
 }
