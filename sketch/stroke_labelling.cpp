@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <deque>
+#include <queue>
 #include <unordered_set>
 
 #include <opencv2/imgproc.hpp>
@@ -453,6 +454,72 @@ Vec2 chestJoint(const Raster& r, const InkPoints& ink, const InkPaths& paths, co
   if (std::hypot(fromAbove.x - chestPx.x, fromAbove.y - chestPx.y) < 8) chest = (chest + r.toCanvas(fromAbove)) * 0.5;
   return penEndNear(ink, chest, 4 / r.scale);
 }
+
+// The cheapest path over the thinned ink from `from` to `to` (pixels from `to` back to `from`), where a step
+// onto a pixel of `avoid` costs `weight` times its length: an arm crosses the body but does not run along it.
+std::vector<cv::Point> pathAvoiding(const InkSkeleton& sk, cv::Point from, cv::Point to, const cv::Mat& avoid,
+                                    double weight) {
+  cv::Mat cost(sk.on.size(), CV_64F, cv::Scalar(1e300));
+  cv::Mat parent(sk.on.size(), CV_32S, cv::Scalar(-1));
+  using Item = std::pair<double, int>;
+  std::priority_queue<Item, std::vector<Item>, std::greater<Item>> queue;
+  cost.at<double>(from) = 0;
+  queue.push({0, from.y * sk.on.cols + from.x});
+  while (!queue.empty()) {
+    const auto [c, id] = queue.top();
+    queue.pop();
+    const cv::Point p(id % sk.on.cols, id / sk.on.cols);
+    if (c > cost.at<double>(p)) continue;
+    if (p == to) break;
+    for (int dy = -1; dy <= 1; ++dy)
+      for (int dx = -1; dx <= 1; ++dx) {
+        const cv::Point q = p + cv::Point(dx, dy);
+        if (!(dx || dy) || !sk.at(q)) continue;
+        const double step = (dx && dy ? M_SQRT2 : 1.0) * (avoid.at<uchar>(q) ? weight : 1.0);
+        if (c + step < cost.at<double>(q))
+          cost.at<double>(q) = c + step, parent.at<int>(q) = id, queue.push({c + step, q.y * sk.on.cols + q.x});
+      }
+  }
+  std::vector<cv::Point> px{to};
+  if (parent.at<int>(to) < 0 && to != from) return {};
+  while (px.back() != from) {
+    const int id = parent.at<int>(px.back());
+    px.push_back({id % sk.on.cols, id / sk.on.cols});
+  }
+  return px;
+}
+
+// An arm crossing the body (swung back across it, or folded over it) reaches the torso below the chest:
+// its path from the root leaves the torso lower than the other arm's. Then the chest is where the higher
+// one leaves, and each arm's path is the one from there that does not run along the torso.
+struct ArmPaths {
+  cv::Point chest;
+  std::vector<cv::Point> path[2];  // hand to chest, per hand; empty: the paths from the root meeting
+};
+ArmPaths armsAcrossTheBody(const InkSkeleton& sk, const InkPaths& fromRoot, const std::vector<cv::Point>& torsoPx,
+                           const std::vector<cv::Point>& hands, cv::Point chestPx) {
+  ArmPaths out{chestPx, {}};
+  cv::Mat torso = cv::Mat::zeros(sk.on.size(), CV_8U);
+  for (cv::Point p : torsoPx) torso.at<uchar>(p) = 1;
+  cv::Point leave[2];
+  for (int h = 0; h < 2; ++h) {
+    leave[h] = fromRoot.source;
+    for (cv::Point p : fromRoot.chain(hands[h]))
+      if (torso.at<uchar>(p)) {
+        leave[h] = p;
+        break;
+      }
+  }
+  const int d0 = fromRoot.dist.at<int>(leave[0]), d1 = fromRoot.dist.at<int>(leave[1]);
+  if (std::abs(d0 - d1) < 0.15 * double(torsoPx.size())) return out;
+  out.chest = d0 > d1 ? leave[0] : leave[1];
+  cv::circle(torso, out.chest, 4, 0, cv::FILLED);
+  for (int h = 0; h < 2; ++h) {
+    out.path[h] = pathAvoiding(sk, out.chest, hands[h], torso, 25);
+    if (out.path[h].empty()) return {chestPx, {}};
+  }
+  return out;
+}
 }  // namespace
 
 StrokeLabelling labelStrokes(const Figure& drawing, const Figure* template_) {
@@ -526,14 +593,16 @@ StrokeLabelling labelStrokes(const Figure& drawing, const Figure* template_) {
   const cv::Point rootPx = paths.meet(feet[0], feet[1], &legL);
   // The arms' paths towards the root (not the head's top: an arm touching a big head goes round it).
   const InkPaths fromRoot(sk, rootPx);
-  const cv::Point chestPx = fromRoot.meet(hands[0], hands[1], &armL);
+  const std::vector<cv::Point> torsoPx = paths.chain(rootPx);
+  const ArmPaths arms = armsAcrossTheBody(sk, fromRoot, torsoPx, hands, fromRoot.meet(hands[0], hands[1], &armL));
+  const cv::Point chestPx = arms.chest;
   const double snap = 2.5 / r.scale;  // raster pixels back onto the pen's own line
   auto onInk = [&](std::vector<Vec2> poly) {
     for (Vec2& p : poly) p = nearestInk(ink, p, snap);
     return poly;
   };
   // The torso: from the root up to the head's top.
-  std::vector<Vec2> torso = onInk(canvasPoly(r, paths.chain(rootPx), false));
+  std::vector<Vec2> torso = onInk(canvasPoly(r, torsoPx, false));
   if (loopHead) torso.push_back(*head.centre);  // on up into the loop left out of the raster
   const double torsoLength = polyLength(torso);
 
@@ -563,7 +632,10 @@ StrokeLabelling labelStrokes(const Figure& drawing, const Figure* template_) {
   const bool chestOk = chest.y < root.y;
   for (const Limb& l : limbs) {
     std::vector<cv::Point> px;
-    (l.arm ? fromRoot : paths).meet(l.end, l.other, &px);
+    if (l.arm && !arms.path[0].empty())
+      px = arms.path[l.end == hands[0] ? 0 : 1];
+    else
+      (l.arm ? fromRoot : paths).meet(l.end, l.other, &px);
     const LimbRead read =
         readLimb(onInk(canvasPoly(r, px, true)), templ, l.base, l.pairBase, l.mid, l.tip, k, ink, r.scale);
     const LimbJoints& fit = read.inner;
