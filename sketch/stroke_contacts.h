@@ -20,8 +20,10 @@ struct ContactTolerances {
 
 // Every stroke's points (densified to steps of at most 1 px), its touching
 // ends pulled back; an end is never pulled back by more than 30% of its
-// stroke. Stroke `leaveOut` (-1: none) is neither changed nor touched; it
-// comes back empty.
+// stroke, and only where the strokes stay as connected without that contact
+// (an arm stroke ending on the body is its attachment). Stroke `leaveOut`
+// (-1: none; the head's loop) is neither changed nor touched, and an end at
+// it (the neck) stays; it comes back empty.
 std::vector<std::vector<Vec2>> strokesWithFreedEnds(const Figure& f, int leaveOut, const ContactTolerances& tol);
 
 }  // namespace ms
