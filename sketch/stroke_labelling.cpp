@@ -427,7 +427,24 @@ LimbRead readLimb(std::vector<Vec2> path, const Figure& templ, J base, J pairBas
   LimbPrior prior;
   prior.baseAt = 0.5 * (d0 * k + total * d0 / std::max(1e-9, d0 + d1 + d2));
   prior.midRatio = d1 / std::max(1e-9, d1 + d2);
-  return {fitLimb(path, prior, ink.ends, 7 / rasterScale), path.back()};
+  LimbJoints fit = fitLimb(path, prior, ink.ends, 7 / rasterScale);
+  // The pen's own sharp corners on the path are joints: a fitted base or mid within a tenth of the limb of
+  // one moves onto it (the fit's smoothing rounds a corner, and a leg drawn from the root turns at the hip
+  // inside the stretch where the thinning bends the lines meeting at the root).
+  const double baseArc = arcOfNearest(path, fit.base), midArc = arcOfNearest(path, fit.mid);
+  double baseBest = 0.1 * total, midBest = 0.1 * total;
+  std::optional<Vec2> baseCorner, midCorner;
+  for (const Vec2& c : ink.corners) {
+    const double a = arcOfNearest(path, c);
+    if (length(along(path, a) - c) > 4 || a < 0.06 * total || a > 0.94 * total) continue;
+    if (std::abs(a - baseArc) < baseBest) baseBest = std::abs(a - baseArc), baseCorner = c;
+    if (std::abs(a - midArc) < midBest) midBest = std::abs(a - midArc), midCorner = c;
+  }
+  if (baseCorner && midCorner && length(*baseCorner - *midCorner) < 1e-9)  // one corner: the nearer joint's
+    (baseBest <= midBest ? midCorner : baseCorner).reset();
+  if (baseCorner) fit.base = *baseCorner, fit.baseFromInk = true;
+  if (midCorner) fit.mid = *midCorner, fit.midFromInk = true;
+  return {fit, path.back()};
 }
 
 }  // namespace
@@ -639,6 +656,18 @@ StrokeLabelling labelStrokes(const Figure& drawing, const Figure* template_) {
     const LimbRead read =
         readLimb(onInk(canvasPoly(r, px, true)), templ, l.base, l.pairBase, l.mid, l.tip, k, ink, r.scale);
     const LimbJoints& fit = read.inner;
+    if (std::getenv("MS_LABEL_DEBUG")) {
+      const auto poly = onInk(canvasPoly(r, px, true));
+      std::fprintf(stderr, "  %s: path %.0f,%.0f -> %.0f,%.0f; base %.0f,%.0f%s mid %.0f,%.0f%s; root %.0f,%.0f\n",
+                   sketchJointName(int(l.base)), poly.front().x, poly.front().y, poly.back().x, poly.back().y,
+                   fit.base.x, fit.base.y, fit.baseFromInk ? " ink" : "", fit.mid.x, fit.mid.y, fit.midFromInk ? " ink" : "", root.x, root.y);
+      if (std::getenv("MS_LABEL_DEBUG")[0] == '2') {
+        for (size_t i = 0; i < poly.size() && i < 30; ++i) std::fprintf(stderr, " %.0f,%.0f", poly[i].x, poly[i].y);
+        std::fprintf(stderr, "\n corners:");
+        for (Vec2 c : ink.corners) std::fprintf(stderr, " %.0f,%.0f", c.x, c.y);
+        std::fprintf(stderr, "\n");
+      }
+    }
     out.joints[int(l.base)] = fit.base, out.joints[int(l.mid)] = fit.mid, out.joints[int(l.tip)] = read.tip;
     if (l.arm && (!chestOk || extraEnds))
       out.uncertain[int(l.base)] = out.uncertain[int(l.mid)] = out.uncertain[int(l.tip)] = true;
