@@ -427,16 +427,33 @@ LimbRead readLimb(std::vector<Vec2> path, const Figure& templ, J base, J pairBas
   LimbPrior prior;
   prior.baseAt = 0.5 * (d0 * k + total * d0 / std::max(1e-9, d0 + d1 + d2));
   prior.midRatio = d1 / std::max(1e-9, d1 + d2);
-  LimbJoints fit = fitLimb(path, prior, ink.ends, 7 / rasterScale);
-  // The pen's own sharp corners on the path are joints: a fitted base or mid within a tenth of the limb of
-  // one moves onto it (the fit's smoothing rounds a corner, and a leg drawn from the root turns at the hip
-  // inside the stretch where the thinning bends the lines meeting at the root).
+  // Where two strokes' ends meet (a joint drawn bone by bone), the joint is between them: a hurried hand
+  // overshoots each line a little, past the other.
+  std::vector<Vec2> met, joints;  // joints: where ends meet
+  for (const Vec2& e : ink.ends) {
+    Vec2 sum{0, 0};
+    int count = 0;
+    for (const Vec2& f : ink.ends)
+      if (length(f - e) < 12) sum = sum + f, ++count;
+    met.push_back(sum * (1.0 / count));
+    if (count > 1) joints.push_back(met.back());
+  }
+  LimbJoints fit = fitLimb(path, prior, met, 7 / rasterScale);
+  // The pen's own sharp corners on the path, and the places where stroke ends meet beside it (the thinned
+  // ink cuts a sharp turn short), are joints: a fitted base or mid within a tenth of the limb of one moves
+  // onto it (the fit's smoothing rounds a corner, and a leg drawn from the root turns at the hip inside the
+  // stretch where the thinning bends the lines meeting at the root).
   const double baseArc = arcOfNearest(path, fit.base), midArc = arcOfNearest(path, fit.mid);
   double baseBest = 0.1 * total, midBest = 0.1 * total;
   std::optional<Vec2> baseCorner, midCorner;
-  for (const Vec2& c : ink.corners) {
+  std::vector<std::pair<Vec2, double>> pinned;  // the place and how near the path it must be, px
+  for (const Vec2& c : ink.corners) pinned.push_back({c, 4.0});
+  for (const Vec2& c : joints) pinned.push_back({c, 16.0});
+  for (const auto& [c, near] : pinned) {
     const double a = arcOfNearest(path, c);
-    if (length(along(path, a) - c) > 4 || a < 0.06 * total || a > 0.94 * total) continue;
+    if (std::getenv("MS_LABEL_DEBUG") && std::getenv("MS_LABEL_DEBUG")[0] == '3')
+      std::fprintf(stderr, "   pin %.0f,%.0f off path %.1f arc %.0f of %.0f (base %.0f mid %.0f)\n", c.x, c.y, length(along(path, a) - c), a, total, baseArc, midArc);
+    if (length(along(path, a) - c) > near || a < 0.06 * total || a > 0.94 * total) continue;
     if (std::abs(a - baseArc) < baseBest) baseBest = std::abs(a - baseArc), baseCorner = c;
     if (std::abs(a - midArc) < midBest) midBest = std::abs(a - midArc), midCorner = c;
   }
