@@ -3,8 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <cstdio>
-#include <cstdlib>
 
 namespace ms {
 
@@ -105,11 +103,6 @@ LimbJoints fitLimb(const std::vector<Vec2>& path, const LimbPrior& prior, const 
     return worst > 1.0;
   };
   out.baseFromInk = pinned(true), out.midFromInk = pinned(false);
-  if (std::getenv("MS_LABEL_DEBUG") && std::getenv("MS_LABEL_DEBUG")[0] == '2') {
-    std::fprintf(stderr, "   fit n %d step %.1f skip %d bi %d bj %d baseAt %.1f E %.2f+%.2f\n", n, step, skip, bi, bj, prior.baseAt, inkEnergy(bi, bj), priorEnergy(bi, bj));
-    for (int i = 1; i < 20; ++i) std::fprintf(stderr, " [%d %.2f %.2f c%.2f]", i, inkEnergy(i, bj), priorEnergy(i, bj), cue[i]);
-    std::fprintf(stderr, "\n");
-  }
   // Where the ink says nothing (the line turns by under 10 degrees there and no stroke end pins it), the
   // wobble must not decide: the joint goes where the proportions put it (the base at its expected arc
   // length, the mid at its ratio from there).

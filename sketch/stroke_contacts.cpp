@@ -3,8 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <cstdio>
-#include <cstdlib>
 
 #include "sketch/ink.h"
 
@@ -126,8 +124,6 @@ std::vector<std::vector<Vec2>> strokesWithFreedEnds(const Figure& f, int leaveOu
     if (c.count + other >= m - 1) continue;
     mine = c.count;
     if (components() > before) mine = 0;
-    if (std::getenv("MS_LABEL_DEBUG"))
-      std::fprintf(stderr, "stroke %d end %d: cut %d %s\n", c.stroke, c.end, c.count, mine ? "made" : "kept");
   }
   for (int k = 0; k < n; ++k) {
     if (k == leaveOut) continue;

@@ -2,8 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 #include <deque>
 #include <queue>
 #include <unordered_set>
@@ -451,8 +449,6 @@ LimbRead readLimb(std::vector<Vec2> path, const Figure& templ, J base, J pairBas
   for (const Vec2& c : joints) pinned.push_back({c, 16.0});
   for (const auto& [c, near] : pinned) {
     const double a = arcOfNearest(path, c);
-    if (std::getenv("MS_LABEL_DEBUG") && std::getenv("MS_LABEL_DEBUG")[0] == '3')
-      std::fprintf(stderr, "   pin %.0f,%.0f off path %.1f arc %.0f of %.0f (base %.0f mid %.0f)\n", c.x, c.y, length(along(path, a) - c), a, total, baseArc, midArc);
     if (length(along(path, a) - c) > near || a < 0.06 * total || a > 0.94 * total) continue;
     if (std::abs(a - baseArc) < baseBest) baseBest = std::abs(a - baseArc), baseCorner = c;
     if (std::abs(a - midArc) < midBest) midBest = std::abs(a - midArc), midCorner = c;
@@ -592,11 +588,6 @@ StrokeLabelling labelStrokes(const Figure& drawing, const Figure* template_) {
   }
   out.junctions = junctionCount(sk);
   std::vector<cv::Point> ends = paths.ends;
-  if (std::getenv("MS_LABEL_DEBUG")) {
-    std::fprintf(stderr, "head %.0f,%.0f r%.0f source %.0f,%.0f loop %d; ends:", head.centre ? head.centre->x : 0, head.centre ? head.centre->y : 0, head.radius, r.toCanvas(paths.source).x, r.toCanvas(paths.source).y, loopHead);
-    for (cv::Point e : ends) std::fprintf(stderr, " (%.0f,%.0f d%d)", r.toCanvas(e).x, r.toCanvas(e).y, paths.dist.at<int>(e));
-    std::fprintf(stderr, "\n");
-  }
   // Ends at the head (a head drawn as a stroke, hair) are not limbs; with the loop left out, only those
   // near the neck are (a hand at the head comes a long way round, through the arm).
   std::erase_if(ends, [&](cv::Point e) {
@@ -673,18 +664,6 @@ StrokeLabelling labelStrokes(const Figure& drawing, const Figure* template_) {
     const LimbRead read =
         readLimb(onInk(canvasPoly(r, px, true)), templ, l.base, l.pairBase, l.mid, l.tip, k, ink, r.scale);
     const LimbJoints& fit = read.inner;
-    if (std::getenv("MS_LABEL_DEBUG")) {
-      const auto poly = onInk(canvasPoly(r, px, true));
-      std::fprintf(stderr, "  %s: path %.0f,%.0f -> %.0f,%.0f; base %.0f,%.0f%s mid %.0f,%.0f%s; root %.0f,%.0f\n",
-                   sketchJointName(int(l.base)), poly.front().x, poly.front().y, poly.back().x, poly.back().y,
-                   fit.base.x, fit.base.y, fit.baseFromInk ? " ink" : "", fit.mid.x, fit.mid.y, fit.midFromInk ? " ink" : "", root.x, root.y);
-      if (std::getenv("MS_LABEL_DEBUG")[0] == '2') {
-        for (size_t i = 0; i < poly.size() && i < 30; ++i) std::fprintf(stderr, " %.0f,%.0f", poly[i].x, poly[i].y);
-        std::fprintf(stderr, "\n corners:");
-        for (Vec2 c : ink.corners) std::fprintf(stderr, " %.0f,%.0f", c.x, c.y);
-        std::fprintf(stderr, "\n");
-      }
-    }
     out.joints[int(l.base)] = fit.base, out.joints[int(l.mid)] = fit.mid, out.joints[int(l.tip)] = read.tip;
     if (l.arm && (!chestOk || extraEnds))
       out.uncertain[int(l.base)] = out.uncertain[int(l.mid)] = out.uncertain[int(l.tip)] = true;
