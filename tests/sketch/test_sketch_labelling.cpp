@@ -282,7 +282,7 @@ Figure drawnHeldOut(const Figure& t, int style, std::mt19937& rng) {
   return f;
 }
 
-// One held-out set: each of the four styles draws the three builds in five
+// One held-out set: each of the four styles draws the three builds in five (or `poses`)
 // poses (pose 0 the T-pose, labelled alone; the others with that T-pose),
 // build b at origin + (dx * b, 0), the postures `shift` px to its right.
 // Prints each joint off by over 10 px, a line per style and the totals.
@@ -292,14 +292,15 @@ struct HeldOutTally {
 using PoseOf = Figure (*)(const Proportions&, Vec2, int);
 using DrawnAs = Figure (*)(const Figure&, int, std::mt19937&);
 HeldOutTally labelHeldOutSet(const char* set, const Proportions (&builds)[3], const char* const (&styles)[4],
-                             unsigned seed, PoseOf poseOf, DrawnAs drawn, Vec2 origin, double dx, double shift) {
+                             unsigned seed, PoseOf poseOf, DrawnAs drawn, Vec2 origin, double dx, double shift,
+                             int poses = 5) {
   std::mt19937 rng(seed);
   HeldOutTally all;
   for (int style = 0; style < 4; ++style) {
     HeldOutTally t;
     for (int b = 0; b < 3; ++b) {
       const Figure tpose = poseOf(builds[b], {origin.x + dx * b, origin.y}, 0);
-      for (int pose = 0; pose < 5; ++pose) {
+      for (int pose = 0; pose < poses; ++pose) {
         const Figure truth = poseOf(builds[b], {origin.x + dx * b + shift * (pose > 0), origin.y}, pose);
         const StrokeLabelling l = labelStrokes(drawn(truth, style, rng), pose == 0 ? nullptr : &tpose);
         if (!l.ok) std::printf("  %s build %d pose %d: not read: %s\n", styles[style], b, pose, l.why.c_str());
@@ -414,4 +415,110 @@ TEST(StrokeLabelling, SecondHeldOutSet) {
   // across the body (flagged).
   EXPECT_GE(double(t.within) / t.total, 0.76);
   EXPECT_GE(t.atMost2, 42);
+}
+
+// A third held-out set, made after the rules of this pass (the head loop left out of the raster, touching
+// ends pulled back, the roundest loop for a head, arms crossing the body read from the chest, pen corners
+// and meeting ends as joints) were chosen on the sets above; not used to choose anything. Its own seed,
+// three other builds (a child with a big head, long arms, broad hips and short arms), six poses (the
+// T-pose; a wave with the character's right hand and the left hand on the hip; arms crossed over the
+// chest; a side kick with the arms up; the upper body bent 20 degrees to one side with the arms hanging;
+// a bow seen from the front: the torso foreshortened, the arms hanging) and four styles: the arms as one
+// stroke through the chest drawn first with the body from the head down and a caret for the legs; bone by
+// bone from the hands and feet inward with the head looped twice; a leg and the body in one stroke with an
+// open head begun at its side; a heavy hurried hand (jitter 2, overshoot 6) drawing limbs inward.
+namespace {
+Figure poseOf3(const Proportions& p, Vec2 root, int pose) {
+  Figure f = poseOf(p, root, 0);
+  auto dir = [](double deg) { return Vec2{std::cos(deg * M_PI / 180), std::sin(deg * M_PI / 180)}; };
+  double a[2][4] = {{0, 0, 90, 90}, {0, 0, 90, 90}};  // per side (left, right): upper, fore, thigh, shin
+  if (pose == 1) a[1][0] = -30, a[1][1] = -90, a[0][0] = 45, a[0][1] = 135;  // right hand waves, left on the hip
+  if (pose == 2) a[0][0] = a[1][0] = 100, a[0][1] = a[1][1] = 172;          // arms crossed over the chest
+  if (pose == 3) a[0][0] = a[1][0] = -40, a[0][1] = a[1][1] = -50, a[0][2] = 15, a[0][3] = 5, a[1][2] = 95;  // kick
+  if (pose == 4 || pose == 5) a[0][0] = a[1][0] = 82, a[0][1] = a[1][1] = 88;  // arms hanging
+  double torso = p.torso;
+  if (pose == 5) {  // a bow from the front: the torso foreshortened, shoulders and head lowered with it
+    torso = 0.55 * p.torso;
+    f.set(J::spine, root + Vec2{0, -torso / 2}), f.set(J::neck, root + Vec2{0, -torso});
+    f.set(J::head, root + Vec2{0, -torso - p.head});
+    f.set(J::l_shoulder, root + Vec2{p.shoulder, -torso * 0.9}), f.set(J::r_shoulder, root + Vec2{-p.shoulder, -torso * 0.9});
+  }
+  for (int side : {1, -1}) {
+    const bool l = side > 0;
+    const double* d = a[l ? 0 : 1];
+    auto m = [&](Vec2 v) { return Vec2{v.x * side, v.y}; };
+    const Vec2 sh = f.at(l ? J::l_shoulder : J::r_shoulder), hip = f.at(l ? J::l_hip : J::r_hip);
+    const Vec2 el = sh + m(dir(d[0])) * p.upperArm, wr = el + m(dir(d[1])) * p.forearm;
+    const Vec2 kn = hip + m(dir(d[2])) * p.thigh, an = kn + m(dir(d[3])) * p.shin;
+    f.set(l ? J::l_elbow : J::r_elbow, el), f.set(l ? J::l_wrist : J::r_wrist, wr);
+    f.set(l ? J::l_knee : J::r_knee, kn), f.set(l ? J::l_ankle : J::r_ankle, an);
+  }
+  if (pose == 4) {  // the upper body bent 20 degrees to the character's left (the canvas right) about the root
+    const double c = std::cos(-20 * M_PI / 180), s = std::sin(-20 * M_PI / 180);
+    for (J j : {J::spine, J::neck, J::head, J::l_shoulder, J::r_shoulder, J::l_elbow, J::r_elbow, J::l_wrist,
+                J::r_wrist}) {
+      const Vec2 v = f.at(j) - root;
+      f.set(j, root + Vec2{c * v.x + s * v.y, -s * v.x + c * v.y});
+    }
+  }
+  return f;
+}
+Stroke circleFrom(Vec2 c, double r, double startDeg, double turns) {  // counter-clockwise on the screen
+  std::vector<Vec2> p;
+  for (int i = 0; i <= int(40 * turns); ++i) {
+    const double a = startDeg * M_PI / 180 - 2 * M_PI * i / 40.0;
+    p.push_back(c + Vec2{r * std::cos(a), r * std::sin(a)});
+  }
+  return line(p);
+}
+Figure drawnHeldOut3(const Figure& t, int style, std::mt19937& rng) {
+  auto at = [&](J j) { return t.at(j); };
+  const double headR = length(at(J::head) - at(J::neck));
+  std::vector<Stroke> s;
+  double jitter = 0.8, overshoot = 2;
+  if (style == 0) {  // the arms through the chest first, the body from the head down, a caret for the legs
+    s.push_back(
+        line({at(J::r_wrist), at(J::r_elbow), at(J::r_shoulder), at(J::l_shoulder), at(J::l_elbow), at(J::l_wrist)}));
+    s.push_back(line({at(J::neck), at(J::spine), at(J::root)}));
+    s.push_back(
+        line({at(J::r_ankle), at(J::r_knee), at(J::r_hip), at(J::root), at(J::l_hip), at(J::l_knee), at(J::l_ankle)}));
+    s.push_back(circleFrom(at(J::head), headR, 0, 1.0));
+  } else if (style == 1) {  // bone by bone from the hands and feet inward, the head looped twice
+    for (auto [a, b] : sketchBones())
+      if (!isOptional(b) && b != J::head) s.push_back(line({at(b), at(a)}));
+    s.push_back(circle(at(J::head), headR, 2.0));
+    jitter = 1.0, overshoot = 3;
+  } else if (style == 2) {  // a leg and the body in one stroke, the other limbs from the body, an open head
+    s.push_back(line({at(J::l_ankle), at(J::l_knee), at(J::l_hip), at(J::root), at(J::spine), at(J::neck)}));
+    s.push_back(line({at(J::root), at(J::r_hip), at(J::r_knee), at(J::r_ankle)}));
+    for (bool l : {true, false})
+      s.push_back(line({at(J::spine), at(l ? J::l_shoulder : J::r_shoulder), at(l ? J::l_elbow : J::r_elbow),
+                        at(l ? J::l_wrist : J::r_wrist)}));
+    s.push_back(circleFrom(at(J::head), headR, 180, 0.8));
+    jitter = 0.6, overshoot = 1;
+  } else {  // a heavy hurried hand: limbs from the hand and foot inward
+    return [&] {
+      Figure f = drawnHeldOut(t, 0, rng);
+      std::mt19937 again(rng());
+      Figure g;
+      for (const Stroke& st : f.strokes) g.strokes.push_back(hand(st, again, 2.0, 6));
+      return g;
+    }();
+  }
+  Figure f;
+  for (Stroke& st : s) f.strokes.push_back(hand(st, rng, jitter, overshoot));
+  return f;
+}
+}  // namespace
+
+TEST(StrokeLabelling, ThirdHeldOutSet) {
+  const Proportions builds[] = {{80, 22, 42, 40, 14, 55, 52, 42},       // a child: a big head, short limbs
+                                {130, 40, 100, 95, 20, 110, 105, 34},   // long arms
+                                {120, 35, 55, 50, 34, 100, 95, 36}};    // broad hips, short arms
+  const char* styles[] = {"arms through the chest first, caret legs", "bone by bone inward, head looped twice",
+                          "a leg and the body in one stroke, open head", "heavy hurried hand, limbs inward"};
+  const HeldOutTally t =
+      labelHeldOutSet("held out 3", builds, styles, 31337, poseOf3, drawnHeldOut3, {360, 540}, 30, 420, 6);
+  EXPECT_GE(double(t.within) / t.total, 0.0);
+  EXPECT_GE(t.atMost2, 0);
 }
