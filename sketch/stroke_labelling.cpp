@@ -298,11 +298,12 @@ void flagAmbiguousSides(StrokeLabelling& out, double torsoLength) {
 // The ink's points every pixel or so, and the strokes' end points, leaving out the head's stroke.
 struct InkPoints {
   std::vector<Vec2> dense, ends, corners;  // corners: where a stroke turns by more than 60 degrees
+  std::vector<Vec2> inward;                // per end: the stroke's point 12 px in from it (or its other end)
 };
-// A stroke's sharp turns: over 6 px either side, the direction turns by more than 60 degrees (the sharpest
+// A stroke's sharp turns: over `k` px either side, the direction turns by more than 60 degrees (the sharpest
 // sample of each run).
-void addCorners(const std::vector<Vec2>& dense, std::vector<Vec2>& corners) {
-  const int k = 6, n = int(dense.size());
+void addCorners(const std::vector<Vec2>& dense, int k, std::vector<Vec2>& corners) {
+  const int n = int(dense.size());
   double bestTurn = 0;
   int best = -1;
   for (int i = k; i + k < n; ++i) {
@@ -315,6 +316,12 @@ void addCorners(const std::vector<Vec2>& dense, std::vector<Vec2>& corners) {
 }
 InkPoints inkPoints(const Figure& f, int headStroke) {
   InkPoints ink;
+  // Corners are looked for over 2% of the figure's height either side (6 px at least): a smoothed pen
+  // rounds a corner over more pixels on a figure drawn larger.
+  double top = 1e300, bottom = -1e300;
+  for (const Stroke& s : f.strokes)
+    for (const InkPoint& p : s.points) top = std::min(top, p.y), bottom = std::max(bottom, p.y);
+  const int cornerSpan = std::max(6, int(std::lround(0.02 * (bottom - top))));
   for (size_t k = 0; k < f.strokes.size(); ++k) {
     const auto& pts = f.strokes[k].points;
     if (int(k) == headStroke || pts.empty()) continue;
@@ -325,7 +332,9 @@ InkPoints inkPoints(const Figure& f, int headStroke) {
       const int n = std::max(1, int(std::ceil(length(b - a))));
       for (int j = 1; j <= n; ++j) dense.push_back(a + (b - a) * (double(j) / n));
     }
-    addCorners(dense, ink.corners);
+    addCorners(dense, cornerSpan, ink.corners);
+    const size_t in = std::min<size_t>(12, dense.size() - 1);
+    ink.inward.push_back(dense[in]), ink.inward.push_back(dense[dense.size() - 1 - in]);
     ink.dense.insert(ink.dense.end(), dense.begin(), dense.end());
   }
   return ink;
@@ -384,14 +393,17 @@ TorsoRead readTorso(const std::vector<Vec2>& torso, const Head& head, bool dotHe
       }
   }
   const double spineShare = tl(J::root, J::spine) / std::max(1e-9, templNeck);
-  std::vector<double> torsoEnds;
-  for (const Vec2& e : ink.ends) {
-    const double a = arcOfNearest(torso, e);
-    if (length(along(torso, a) - e) < 4) torsoEnds.push_back(a);
+  std::vector<double> torsoEnds, bodyEnds;  // bodyEnds: of strokes that run on along the torso
+  for (size_t i = 0; i < ink.ends.size(); ++i) {
+    const double a = arcOfNearest(torso, ink.ends[i]);
+    if (length(along(torso, a) - ink.ends[i]) >= 4) continue;
+    torsoEnds.push_back(a);
+    if (length(along(torso, arcOfNearest(torso, ink.inward[i])) - ink.inward[i]) < 4) bodyEnds.push_back(a);
   }
+  // (An arm drawn out from the body below the neck ends on the torso too, and leaves it.)
   if (head.centre && !dotHead) {
     double best = -1;
-    for (double a : torsoEnds)
+    for (double a : bodyEnds)
       if (a > (spineShare + 0.15) * t.neckAt && a < t.neckAt - 0.08 * torsoLength && a > 0.7 * t.neckAt)
         best = std::max(best, a);
     if (best > 0) t.neckAt = best;
@@ -444,9 +456,10 @@ LimbRead readLimb(std::vector<Vec2> path, const Figure& templ, J base, J pairBas
   const double baseArc = arcOfNearest(path, fit.base), midArc = arcOfNearest(path, fit.mid);
   double baseBest = 0.1 * total, midBest = 0.1 * total;
   std::optional<Vec2> baseCorner, midCorner;
-  std::vector<std::pair<Vec2, double>> pinned;  // the place and how near the path it must be, px
-  for (const Vec2& c : ink.corners) pinned.push_back({c, 4.0});
-  for (const Vec2& c : joints) pinned.push_back({c, 16.0});
+  // The place and how near the path it must be, px (raster pixels: the thinning cuts a sharp turn by a few).
+  std::vector<std::pair<Vec2, double>> pinned;
+  for (const Vec2& c : ink.corners) pinned.push_back({c, std::max(4.0, 5 / rasterScale)});
+  for (const Vec2& c : joints) pinned.push_back({c, 8 / rasterScale});
   for (const auto& [c, near] : pinned) {
     const double a = arcOfNearest(path, c);
     if (length(along(path, a) - c) > near || a < 0.06 * total || a > 0.94 * total) continue;

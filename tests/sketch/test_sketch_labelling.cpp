@@ -201,6 +201,46 @@ TEST(StrokeLabelling, ThePersonLabelledWaveSketch) {
   EXPECT_GE(within, 40);
 }
 
+// A figure drawn with the mouse under Xvfb (tests/e2e/gui_label.sh, after this pass's rules were chosen): a
+// stroke per limb from the body out, the left hand raised onto the head's ring, the right arm bent back across
+// the body, each leg from the root. Its joints as drawn: the head circle's centre, the body's ends, the arm
+// and leg strokes' ends and their corners (the point farthest from the stroke's chord).
+TEST(StrokeLabelling, AMouseDrawnFigureWithAHandOnTheHeadAndAnArmAcrossTheBody) {
+  auto d = loadSketch(std::string(MS_UI_TEST_DATA) + "/mouse_hand_on_head.msketch.json");
+  ASSERT_TRUE(d) << d.error().str();
+  ASSERT_EQ(d->tpose.strokes.size(), 6u);
+  std::vector<std::vector<Vec2>> st;
+  for (const Stroke& s : d->tpose.strokes) {
+    st.emplace_back();
+    for (const InkPoint& p : s.points) st.back().push_back({p.x, p.y});
+  }
+  auto corner = [](const std::vector<Vec2>& p) {
+    const Vec2 a = p.front(), b = p.back();
+    Vec2 best = a;
+    double far = -1;
+    for (const Vec2& q : p)
+      if (const double e = std::abs((b.x - a.x) * (a.y - q.y) - (a.x - q.x) * (b.y - a.y)); e > far) far = e, best = q;
+    return best;
+  };
+  Vec2 centre{0, 0};
+  for (const Vec2& q : st[0]) centre = centre + q * (1.0 / double(st[0].size()));
+  const std::pair<J, Vec2> drawnAt[] = {
+      {J::head, centre},           {J::neck, st[1].front()},      {J::root, st[1].back()},
+      {J::l_elbow, corner(st[2])}, {J::l_wrist, st[2].back()},    {J::r_elbow, corner(st[3])},
+      {J::r_wrist, st[3].back()},  {J::l_knee, corner(st[4])},    {J::l_ankle, st[4].back()},
+      {J::r_knee, corner(st[5])},  {J::r_ankle, st[5].back()}};
+  const StrokeLabelling l = labelStrokes(d->tpose, nullptr);
+  ASSERT_TRUE(l.ok) << l.why;
+  int wrong = 0;
+  for (const auto& [j, at] : drawnAt) {
+    const double off = length(*l.joints[int(j)] - at);
+    std::printf("  mouse-drawn figure: %s %.0f px off (%.0f,%.0f, drawn %.0f,%.0f)\n", sketchJointName(int(j)), off,
+                l.joints[int(j)]->x, l.joints[int(j)]->y, at.x, at.y);
+    wrong += off > 10;
+  }
+  EXPECT_LE(wrong, 2);
+}
+
 // Held out (not used while choosing the method's constants): other
 // proportions (long legs and a short torso, wide shoulders and long arms, a
 // small figure with narrow hips), other poses (arms down, arms up in a V, a
