@@ -470,6 +470,20 @@ LimbRead readLimb(std::vector<Vec2> path, const Figure& templ, J base, J pairBas
     (baseBest <= midBest ? midCorner : baseCorner).reset();
   if (baseCorner) fit.base = *baseCorner, fit.baseFromInk = true;
   if (midCorner) fit.mid = *midCorner, fit.midFromInk = true;
+  // A mid moved onto its corner leaves a base the fit had bent towards that corner (it rounds it with both):
+  // where the path from the junction to the mid is straight, the base goes at its expected arc length.
+  if (midCorner && !baseCorner) {
+    // (From past the junction's bend to short of the corner, which the thinned ink cuts.)
+    const double skip = 7 / rasterScale, to = arcOfNearest(path, fit.mid) - 8 / rasterScale;
+    const Vec2 a = along(path, skip), b = along(path, to);
+    double off = 0;
+    for (double d = skip; d < to; d += 1) {
+      const Vec2 p = along(path, d), ab = b - a;
+      off = std::max(off, std::abs(ab.x * (a.y - p.y) - (a.x - p.x) * ab.y) / std::max(1e-9, length(ab)));
+    }
+    if (to > skip && off < 0.04 * (to - skip))
+      fit.base = along(path, std::min(prior.baseAt, 0.8 * to)), fit.baseFromInk = false;
+  }
   return {fit, path.back()};
 }
 

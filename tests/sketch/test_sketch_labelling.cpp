@@ -239,6 +239,12 @@ TEST(StrokeLabelling, AMouseDrawnFigureWithAHandOnTheHeadAndAnArmAcrossTheBody) 
     wrong += off > 10;
   }
   EXPECT_LE(wrong, 2);
+  // The shoulders have no drawn place (each arm starts at the body), but they are not at the elbow: over 40% of
+  // the way from the elbow back to the arm's start (before this test, the right one was 25 px from its elbow).
+  for (auto [sh, arm] : {std::pair{J::l_shoulder, 2}, std::pair{J::r_shoulder, 3}}) {
+    const Vec2 start = st[size_t(arm)].front(), elbow = corner(st[size_t(arm)]);
+    EXPECT_GT(length(*l.joints[int(sh)] - elbow), 0.4 * length(start - elbow)) << sketchJointName(int(sh));
+  }
 }
 
 // Held out (not used while choosing the method's constants): other
