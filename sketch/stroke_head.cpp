@@ -78,9 +78,9 @@ std::optional<DrawnHead> headFromStrokes(const Figure& figure) {
       h.dot = true, h.centre = (b.lo + b.hi) * 0.5, h.radius = std::max(1.0, b.diagonal() / 2);
     } else {
       const double extent = std::max(b.hi.x - b.lo.x, b.hi.y - b.lo.y);
-      const Vec2 first{s.points.front().x, s.points.front().y}, last{s.points.back().x, s.points.back().y};
       const double turn = turning(s);
-      const bool loop = turn > 1.8 * M_PI || (turn > 1.4 * M_PI && length(first - last) < 0.4 * extent);
+      // Turning 0.7 times round or more (an open circle too: it must also fit a circle and go round it, below).
+      const bool loop = turn > 1.4 * M_PI;
       if (!loop || extent > 0.4 * height || !fitCircle(s, h.centre, h.radius)) continue;
       if (h.radius > extent) continue;  // not round
       misfit = 0;  // RMS distance from the circle over the radius: a jittery bent limb turns a lot too
