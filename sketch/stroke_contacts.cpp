@@ -37,7 +37,8 @@ bool near(const std::vector<Vec2>& a, const std::vector<Vec2>& b, double tol) {
 }
 }  // namespace
 
-std::vector<std::vector<Vec2>> strokesWithFreedEnds(const Figure& f, int leaveOut, const ContactTolerances& tol) {
+std::vector<std::vector<Vec2>> strokesWithFreedEnds(const Figure& f, int leaveOut, const ContactTolerances& tol,
+                                                    std::vector<FreedEnd>* freed) {
   const int n = int(f.strokes.size());
   std::vector<std::vector<Vec2>> out(static_cast<size_t>(n));
   for (int k = 0; k < n; ++k)
@@ -83,7 +84,7 @@ std::vector<std::vector<Vec2>> strokesWithFreedEnds(const Figure& f, int leaveOu
       if (touched < 0) continue;
       int clear = touched;
       while (clear < m && others(k, at(clear)) < tol.gap) ++clear;
-      if (clear <= 0.3 * m) cuts.push_back({k, end, clear, length(at(0) - centre)});
+      if (clear <= 0.5 * m) cuts.push_back({k, end, clear, length(at(0) - centre)});
     }
   }
   std::sort(cuts.begin(), cuts.end(), [](const Cut& a, const Cut& b) { return a.fromCentre > b.fromCentre; });
@@ -124,6 +125,10 @@ std::vector<std::vector<Vec2>> strokesWithFreedEnds(const Figure& f, int leaveOu
     if (c.count + other >= m - 1) continue;
     mine = c.count;
     if (components() > before) mine = 0;
+    const auto& pts = out[size_t(c.stroke)];
+    if (mine && freed)
+      freed->push_back(c.end == 0 ? FreedEnd{pts[size_t(mine)], pts.front()}
+                                  : FreedEnd{pts[pts.size() - 1 - size_t(mine)], pts.back()});
   }
   for (int k = 0; k < n; ++k) {
     if (k == leaveOut) continue;

@@ -18,12 +18,19 @@ struct ContactTolerances {
   double reach = 24;  // px: how far back from the end a touch or a crossing is looked for
 };
 
-// Every stroke's points (densified to steps of at most 1 px), its touching
-// ends pulled back; an end is never pulled back by more than 30% of its
-// stroke, and only where the strokes stay as connected without that contact
+struct FreedEnd {
+  Vec2 cut;  // where the stroke now ends
+  Vec2 pen;  // where the pen ended it
+};
+
+// Every stroke's points (densified to steps of at most 1 px where pulled
+// back, else the pen's own), its touching ends pulled back; an end is never
+// pulled back by more than half its stroke, and only where the strokes stay as connected without that contact
 // (an arm stroke ending on the body is its attachment). Stroke `leaveOut`
 // (-1: none; the head's loop) is neither changed nor touched, and an end at
 // it (the neck) stays; it comes back empty.
-std::vector<std::vector<Vec2>> strokesWithFreedEnds(const Figure& f, int leaveOut, const ContactTolerances& tol);
+// freed (optional): the ends pulled back.
+std::vector<std::vector<Vec2>> strokesWithFreedEnds(const Figure& f, int leaveOut, const ContactTolerances& tol,
+                                                    std::vector<FreedEnd>* freed = nullptr);
 
 }  // namespace ms

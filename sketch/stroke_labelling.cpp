@@ -41,6 +41,7 @@ bool labelled(const Figure& f) {
 
 struct Raster {
   cv::Mat ink;  // CV_8U, 255 = ink
+  std::vector<FreedEnd> freed;  // stroke ends pulled back off the strokes they touched (canvas)
   Vec2 origin;
   double scale = 1;  // raster pixels per canvas pixel
   Vec2 toCanvas(cv::Point p) const { return origin + Vec2{(p.x + 0.5) / scale, (p.y + 0.5) / scale}; }
@@ -67,7 +68,7 @@ Raster rasterize(const Figure& f, int leaveOut) {
   const int thick = 3;
   // Raster pixels: touching is the ink's width and the closing's, clear is two pixels more.
   const ContactTolerances tol{4 / r.scale, 6 / r.scale, 6 / r.scale, 12 / r.scale};
-  for (const std::vector<Vec2>& s : strokesWithFreedEnds(f, leaveOut, tol)) {
+  for (const std::vector<Vec2>& s : strokesWithFreedEnds(f, leaveOut, tol, &r.freed)) {
     if (s.empty()) continue;
     std::vector<cv::Point> pts;
     for (const Vec2& p : s) pts.push_back(r.toPixel(p));
@@ -424,11 +425,14 @@ struct LimbRead {
   Vec2 tip;
 };
 LimbRead readLimb(std::vector<Vec2> path, const Figure& templ, J base, J pairBase, J mid, J tip, double k,
-                  const InkPoints& ink, double rasterScale) {
+                  const InkPoints& ink, const Raster& r) {
+  const double rasterScale = r.scale;
   double nearestEnd = 14 / rasterScale;
   std::optional<Vec2> penEnd;
   for (const Vec2& e : ink.ends)
     if (length(e - path.back()) < nearestEnd) nearestEnd = length(e - path.back()), penEnd = e;
+  for (const FreedEnd& e : r.freed)  // a hand or foot pulled back off the stroke it touched ends where the pen did
+    if (length(e.cut - path.back()) < nearestEnd) nearestEnd = length(e.cut - path.back()), penEnd = e.pen;
   if (penEnd) path.push_back(*penEnd);
   const Vec2 junction = (templ.at(base) + templ.at(pairBase)) * 0.5;
   const double d0 = length(templ.at(base) - junction), d1 = templateLength(templ, base, mid),
@@ -615,6 +619,11 @@ StrokeLabelling labelStrokes(const Figure& drawing, const Figure* template_) {
   }
   out.junctions = junctionCount(sk);
   std::vector<cv::Point> ends = paths.ends;
+  if (getenv("DBG")) {
+    fprintf(stderr, "head %.0f,%.0f r%.0f source %.0f,%.0f; ends:", head.centre ? head.centre->x : 0, head.centre ? head.centre->y : 0, head.radius, r.toCanvas(paths.source).x, r.toCanvas(paths.source).y);
+    for (cv::Point e : ends) fprintf(stderr, " (%.0f,%.0f d%d)", r.toCanvas(e).x, r.toCanvas(e).y, paths.dist.at<int>(e));
+    fprintf(stderr, "\n");
+  }
   // Ends at the head (a head drawn as a stroke, hair) are not limbs; with the loop left out, only those
   // near the neck are (a hand at the head comes a long way round, through the arm).
   std::erase_if(ends, [&](cv::Point e) {
@@ -689,7 +698,7 @@ StrokeLabelling labelStrokes(const Figure& drawing, const Figure* template_) {
     else
       (l.arm ? fromRoot : paths).meet(l.end, l.other, &px);
     const LimbRead read =
-        readLimb(onInk(canvasPoly(r, px, true)), templ, l.base, l.pairBase, l.mid, l.tip, k, ink, r.scale);
+        readLimb(onInk(canvasPoly(r, px, true)), templ, l.base, l.pairBase, l.mid, l.tip, k, ink, r);
     const LimbJoints& fit = read.inner;
     out.joints[int(l.base)] = fit.base, out.joints[int(l.mid)] = fit.mid, out.joints[int(l.tip)] = read.tip;
     if (l.arm && (!chestOk || extraEnds))

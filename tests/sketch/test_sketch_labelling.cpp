@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <random>
 
 #include "sketch/document.h"
@@ -348,7 +349,16 @@ HeldOutTally labelHeldOutSet(const char* set, const Proportions (&builds)[3], co
       const Figure tpose = poseOf(builds[b], {origin.x + dx * b, origin.y}, 0);
       for (int pose = 0; pose < poses; ++pose) {
         const Figure truth = poseOf(builds[b], {origin.x + dx * b + shift * (pose > 0), origin.y}, pose);
-        const StrokeLabelling l = labelStrokes(drawn(truth, style, rng), pose == 0 ? nullptr : &tpose);
+        const Figure figure = drawn(truth, style, rng);
+        const StrokeLabelling l = labelStrokes(figure, pose == 0 ? nullptr : &tpose);
+        if (const char* dump = std::getenv("MS_DUMP_DIR")) {  // the drawings, for a person to look at
+          SketchDocument doc;
+          doc.tpose = figure;
+          for (int j = 0; j < kRequiredSketchJoints; ++j)
+            if (l.joints[j]) doc.tpose.joints[j] = l.joints[j];
+          saveSketch(doc, std::string(dump) + "/" + set + "_s" + std::to_string(style) + "_b" + std::to_string(b) +
+                              "_p" + std::to_string(pose) + ".msketch.json");
+        }
         if (!l.ok) std::printf("  %s build %d pose %d: not read: %s\n", styles[style], b, pose, l.why.c_str());
         const Score s = score(truth, l);
         for (int j = 0; j < kRequiredSketchJoints; ++j)
