@@ -95,6 +95,13 @@ std::vector<std::vector<Vec2>> strokesWithFreedEnds(const Figure& f, int leaveOu
     const auto& p = out[size_t(k)];
     return std::vector<Vec2>(p.begin() + front[size_t(k)], p.end() - back[size_t(k)]);
   };
+  auto endsMeet = [&](int a, int b) {  // a joint drawn bone by bone connects too
+    const auto &p = f.strokes[size_t(a)].points, &q = f.strokes[size_t(b)].points;
+    for (const InkPoint* u : {&p.front(), &p.back()})
+      for (const InkPoint* v : {&q.front(), &q.back()})
+        if (std::hypot(u->x - v->x, u->y - v->y) < tol.joint) return true;
+    return false;
+  };
   auto components = [&]() {
     std::vector<std::vector<Vec2>> pieces(static_cast<size_t>(n));
     for (int k = 0; k < n; ++k)
@@ -110,7 +117,7 @@ std::vector<std::vector<Vec2>> strokesWithFreedEnds(const Figure& f, int leaveOu
         stack.pop_back();
         for (int b = 0; b < n; ++b)
           if (label[size_t(b)] < 0 && b != leaveOut && !pieces[size_t(b)].empty() &&
-              near(pieces[size_t(a)], pieces[size_t(b)], tol.touch))
+              (near(pieces[size_t(a)], pieces[size_t(b)], tol.touch) || endsMeet(a, b)))
             label[size_t(b)] = c, stack.push_back(b);
       }
       ++c;

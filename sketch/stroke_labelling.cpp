@@ -66,8 +66,9 @@ Raster rasterize(const Figure& f, int leaveOut) {
   r.origin = lo - Vec2{margin / r.scale, margin / r.scale};
   r.ink = cv::Mat::zeros(int((hi.y - lo.y) * r.scale) + 2 * margin, int((hi.x - lo.x) * r.scale) + 2 * margin, CV_8U);
   const int thick = 3;
-  // Raster pixels: touching is the ink's width and the closing's, clear is two pixels more.
-  const ContactTolerances tol{4 / r.scale, 6 / r.scale, 6 / r.scale, 12 / r.scale};
+  // Raster pixels: touching is the ink's width and the closing's; clear, four pixels more (rounding to pixels and
+  // a line meeting another at a small angle merge them sooner).
+  const ContactTolerances tol{4 / r.scale, 8 / r.scale, 6 / r.scale, 12 / r.scale};
   for (const std::vector<Vec2>& s : strokesWithFreedEnds(f, leaveOut, tol, &r.freed)) {
     if (s.empty()) continue;
     std::vector<cv::Point> pts;
@@ -619,11 +620,6 @@ StrokeLabelling labelStrokes(const Figure& drawing, const Figure* template_) {
   }
   out.junctions = junctionCount(sk);
   std::vector<cv::Point> ends = paths.ends;
-  if (getenv("DBG")) {
-    fprintf(stderr, "head %.0f,%.0f r%.0f source %.0f,%.0f; ends:", head.centre ? head.centre->x : 0, head.centre ? head.centre->y : 0, head.radius, r.toCanvas(paths.source).x, r.toCanvas(paths.source).y);
-    for (cv::Point e : ends) fprintf(stderr, " (%.0f,%.0f d%d)", r.toCanvas(e).x, r.toCanvas(e).y, paths.dist.at<int>(e));
-    fprintf(stderr, "\n");
-  }
   // Ends at the head (a head drawn as a stroke, hair) are not limbs; with the loop left out, only those
   // near the neck are (a hand at the head comes a long way round, through the arm).
   std::erase_if(ends, [&](cv::Point e) {
