@@ -53,7 +53,8 @@ std::vector<std::vector<Vec2>> strokesWithFreedEnds(const Figure& f, int leaveOu
     for (int b = 0; b < n; ++b) {
       const auto& p = f.strokes[size_t(b)].points;
       if (b == k || b == leaveOut || p.empty()) continue;
-      if (length(Vec2{p.front().x, p.front().y} - e) < tol.joint || length(Vec2{p.back().x, p.back().y} - e) < tol.joint)
+      if (length(Vec2{p.front().x, p.front().y} - e) < tol.joint ||
+          length(Vec2{p.back().x, p.back().y} - e) < tol.joint)
         return true;
     }
     return false;

@@ -40,7 +40,7 @@ bool labelled(const Figure& f) {
 }
 
 struct Raster {
-  cv::Mat ink;  // CV_8U, 255 = ink
+  cv::Mat ink;                  // CV_8U, 255 = ink
   std::vector<FreedEnd> freed;  // stroke ends pulled back off the strokes they touched (canvas)
   Vec2 origin;
   double scale = 1;  // raster pixels per canvas pixel
@@ -52,8 +52,8 @@ struct Raster {
 
 // The strokes drawn thick into a raster (all but `leaveOut`, the head's loop: a hand touching or crossing
 // the head keeps its line end; ends touching another stroke pulled back clear of it, sketch/stroke_contacts.h,
-// so that they stay line ends: a piece so cut off is bridged back below), strokes that nearly touch joined (a closing), and pieces left apart bridged
-// to the rest at their nearest points.
+// so that they stay line ends: a piece so cut off is bridged back below), strokes that nearly touch joined (a closing),
+// and pieces left apart bridged to the rest at their nearest points.
 Raster rasterize(const Figure& f, int leaveOut) {
   Vec2 lo{1e300, 1e300}, hi{-1e300, -1e300};
   for (const Stroke& s : f.strokes)
@@ -611,9 +611,9 @@ StrokeLabelling labelStrokes(const Figure& drawing, const Figure* template_) {
   pruneSpurs(sk, 8);
   // Paths from the head (its top, where a head was found; the ink nearest the loop's bottom when the loop
   // is left out), else from the topmost ink: a hand raised above the head must not be taken for it.
-  InkPaths paths(sk, head.centre ? nearestSkeletonPixel(sk, r, *head.centre + Vec2{0, loopHead ? 1.0 : -1.0} *
-                                                                                   head.radius)
-                                 : std::nullopt);
+  InkPaths paths(sk, head.centre
+                         ? nearestSkeletonPixel(sk, r, *head.centre + Vec2{0, loopHead ? 1.0 : -1.0} * head.radius)
+                         : std::nullopt);
   if (paths.source.x < 0) {
     out.why = "The strokes are too small to read";
     return out;
@@ -626,7 +626,8 @@ StrokeLabelling labelStrokes(const Figure& drawing, const Figure* template_) {
     const Vec2 c = r.toCanvas(e);
     const bool atHead =
         head.centre && length(c - *head.centre) < std::max(1.25 * head.radius, head.radius + 4 / r.scale);
-    if (loopHead) return paths.dist.at<int>(e) < 0.06 * kSide || (atHead && paths.dist.at<int>(e) < 2 * head.radius * r.scale);
+    if (loopHead)
+      return paths.dist.at<int>(e) < 0.06 * kSide || (atHead && paths.dist.at<int>(e) < 2 * head.radius * r.scale);
     if (head.centre) return atHead;
     return paths.dist.at<int>(e) < 0.06 * kSide;
   });
@@ -693,8 +694,7 @@ StrokeLabelling labelStrokes(const Figure& drawing, const Figure* template_) {
       px = arms.path[l.end == hands[0] ? 0 : 1];
     else
       (l.arm ? fromRoot : paths).meet(l.end, l.other, &px);
-    const LimbRead read =
-        readLimb(onInk(canvasPoly(r, px, true)), templ, l.base, l.pairBase, l.mid, l.tip, k, ink, r);
+    const LimbRead read = readLimb(onInk(canvasPoly(r, px, true)), templ, l.base, l.pairBase, l.mid, l.tip, k, ink, r);
     const LimbJoints& fit = read.inner;
     out.joints[int(l.base)] = fit.base, out.joints[int(l.mid)] = fit.mid, out.joints[int(l.tip)] = read.tip;
     if (l.arm && (!chestOk || extraEnds))

@@ -153,8 +153,8 @@ TEST(StrokeLabelling, ProposesEveryJointOfAStickFigureInSeveralStyles) {
   std::printf("all: %d / %d joints within 10 px (%.1f%%); %d of %d figures with at most 2 to correct\n", within, total,
               100.0 * within / total, figuresAtMost2, figures);
   std::printf("flagged uncertain: %d joints, %d of them within 10 px all the same\n", flagged, flaggedRight);
-  // Measured 311 / 320 (97.2%), 20 of 20 figures with at most 2 to correct.
-  EXPECT_GE(double(within) / total, 0.95);
+  // Measured 319 / 320 (99.7%), 20 of 20 figures with at most 2 to correct (311 and 20 before the label25 pass).
+  EXPECT_GE(double(within) / total, 0.97);
   EXPECT_GE(figuresAtMost2, 20);
 }
 
@@ -198,8 +198,8 @@ TEST(StrokeLabelling, ThePersonLabelledWaveSketch) {
     within += s.within, total += s.total;
   }
   std::printf("wave sketch: %d / %d joints within 10 px of the person's labels\n", within, total);
-  // Measured 44 of 48: the person put the head at the bottom of its circle, 14 px off its centre.
-  EXPECT_GE(within, 40);
+  // Measured 45 of 48: the person put the head at the bottom of its circle, 14 px off its centre.
+  EXPECT_GE(within, 44);
 }
 
 // A figure drawn with the mouse under Xvfb (tests/e2e/gui_label.sh, after this pass's rules were chosen): a
@@ -226,10 +226,9 @@ TEST(StrokeLabelling, AMouseDrawnFigureWithAHandOnTheHeadAndAnArmAcrossTheBody) 
   Vec2 centre{0, 0};
   for (const Vec2& q : st[0]) centre = centre + q * (1.0 / double(st[0].size()));
   const std::pair<J, Vec2> drawnAt[] = {
-      {J::head, centre},           {J::neck, st[1].front()},      {J::root, st[1].back()},
-      {J::l_elbow, corner(st[2])}, {J::l_wrist, st[2].back()},    {J::r_elbow, corner(st[3])},
-      {J::r_wrist, st[3].back()},  {J::l_knee, corner(st[4])},    {J::l_ankle, st[4].back()},
-      {J::r_knee, corner(st[5])},  {J::r_ankle, st[5].back()}};
+      {J::head, centre},          {J::neck, st[1].front()},    {J::root, st[1].back()},    {J::l_elbow, corner(st[2])},
+      {J::l_wrist, st[2].back()}, {J::r_elbow, corner(st[3])}, {J::r_wrist, st[3].back()}, {J::l_knee, corner(st[4])},
+      {J::l_ankle, st[4].back()}, {J::r_knee, corner(st[5])},  {J::r_ankle, st[5].back()}};
   const StrokeLabelling l = labelStrokes(d->tpose, nullptr);
   ASSERT_TRUE(l.ok) << l.why;
   int wrong = 0;
@@ -389,9 +388,11 @@ TEST(StrokeLabelling, HeldOutProportionsPosesAndStyles) {
   const char* styles[] = {"limbs from the hand and foot inward", "dot head, arms across, caret legs",
                           "hurried, open head circle", "body upwards, limbs outwards"};
   const HeldOutTally t = labelHeldOutSet("held out", builds, styles, 2024, poseOf, drawnHeldOut, {300, 500}, 50, 400);
-  // Measured 927 / 960 (96.6%), 58 of 60 figures with at most 2 to correct (56 before the straight-limb rule).
-  EXPECT_GE(double(t.within) / t.total, 0.95);
-  EXPECT_GE(t.atMost2, 58);
+  // Measured 939 / 960 (97.8%), 60 of 60 figures with at most 2 to correct (927 and 58 before the label25 pass:
+  // pen corners and meeting stroke ends as joints placed the hip of a leg drawn from the root and the shoulders
+  // of hurried limbs; 56 before the straight-limb rule).
+  EXPECT_GE(double(t.within) / t.total, 0.97);
+  EXPECT_GE(t.atMost2, 60);
 }
 
 // A second held-out set, made after the straight-limb rule of sketch/limb_fit.cpp (joints the ink says
@@ -466,16 +467,16 @@ TEST(StrokeLabelling, SecondHeldOutSet) {
                           "limbs from the hand and foot inward", "body upwards, limbs outwards"};
   const HeldOutTally t =
       labelHeldOutSet("held out 2", builds, styles, 90210, poseOf2, drawnHeldOut2, {320, 520}, 40, 380);
-  // Measured 747 / 960 (77.8%), 43 of 60 (740 and 41 before the straight-limb rule). Nine figures are not
-  // read: hands raised beside a big head touch it and lose their line ends. The run's right arm swings
-  // across the body (flagged).
-  EXPECT_GE(double(t.within) / t.total, 0.76);
-  EXPECT_GE(t.atMost2, 42);
+  // Measured 932 / 960 (97.1%), 60 of 60 (747 and 43 before the label25 pass, when nine figures were not read:
+  // hands raised beside a big head touched it and lost their line ends, and the run's right arm swinging
+  // across the body was read the wrong way round; 740 and 41 before the straight-limb rule).
+  EXPECT_GE(double(t.within) / t.total, 0.96);
+  EXPECT_GE(t.atMost2, 60);
 }
 
 // A third held-out set, made after the rules of this pass (the head loop left out of the raster, touching
 // ends pulled back, the roundest loop for a head, arms crossing the body read from the chest, pen corners
-// and meeting ends as joints) were chosen on the sets above; not used to choose anything. Its own seed,
+// and meeting ends as joints) were chosen on the sets above (three rules came after it: see the test). Its own seed,
 // three other builds (a child with a big head, long arms, broad hips and short arms), six poses (the
 // T-pose; a wave with the character's right hand and the left hand on the hip; arms crossed over the
 // chest; a side kick with the arms up; the upper body bent 20 degrees to one side with the arms hanging;
@@ -489,7 +490,7 @@ Figure poseOf3(const Proportions& p, Vec2 root, int pose) {
   auto dir = [](double deg) { return Vec2{std::cos(deg * M_PI / 180), std::sin(deg * M_PI / 180)}; };
   double a[2][4] = {{0, 0, 90, 90}, {0, 0, 90, 90}};  // per side (left, right): upper, fore, thigh, shin
   if (pose == 1) a[1][0] = -30, a[1][1] = -90, a[0][0] = 45, a[0][1] = 135;  // right hand waves, left on the hip
-  if (pose == 2) a[0][0] = a[1][0] = 100, a[0][1] = a[1][1] = 172;          // arms crossed over the chest
+  if (pose == 2) a[0][0] = a[1][0] = 100, a[0][1] = a[1][1] = 172;           // arms crossed over the chest
   if (pose == 3) a[0][0] = a[1][0] = -40, a[0][1] = a[1][1] = -50, a[0][2] = 15, a[0][3] = 5, a[1][2] = 95;  // kick
   if (pose == 4 || pose == 5) a[0][0] = a[1][0] = 82, a[0][1] = a[1][1] = 88;  // arms hanging
   double torso = p.torso;
@@ -497,7 +498,8 @@ Figure poseOf3(const Proportions& p, Vec2 root, int pose) {
     torso = 0.55 * p.torso;
     f.set(J::spine, root + Vec2{0, -torso / 2}), f.set(J::neck, root + Vec2{0, -torso});
     f.set(J::head, root + Vec2{0, -torso - p.head});
-    f.set(J::l_shoulder, root + Vec2{p.shoulder, -torso * 0.9}), f.set(J::r_shoulder, root + Vec2{-p.shoulder, -torso * 0.9});
+    f.set(J::l_shoulder, root + Vec2{p.shoulder, -torso * 0.9}),
+        f.set(J::r_shoulder, root + Vec2{-p.shoulder, -torso * 0.9});
   }
   for (int side : {1, -1}) {
     const bool l = side > 0;
@@ -511,8 +513,8 @@ Figure poseOf3(const Proportions& p, Vec2 root, int pose) {
   }
   if (pose == 4) {  // the upper body bent 20 degrees to the character's left (the canvas right) about the root
     const double c = std::cos(-20 * M_PI / 180), s = std::sin(-20 * M_PI / 180);
-    for (J j : {J::spine, J::neck, J::head, J::l_shoulder, J::r_shoulder, J::l_elbow, J::r_elbow, J::l_wrist,
-                J::r_wrist}) {
+    for (J j :
+         {J::spine, J::neck, J::head, J::l_shoulder, J::r_shoulder, J::l_elbow, J::r_elbow, J::l_wrist, J::r_wrist}) {
       const Vec2 v = f.at(j) - root;
       f.set(j, root + Vec2{c * v.x + s * v.y, -s * v.x + c * v.y});
     }
@@ -568,13 +570,20 @@ Figure drawnHeldOut3(const Figure& t, int style, std::mt19937& rng) {
 }  // namespace
 
 TEST(StrokeLabelling, ThirdHeldOutSet) {
-  const Proportions builds[] = {{80, 22, 42, 40, 14, 55, 52, 42},       // a child: a big head, short limbs
-                                {130, 40, 100, 95, 20, 110, 105, 34},   // long arms
-                                {120, 35, 55, 50, 34, 100, 95, 36}};    // broad hips, short arms
+  const Proportions builds[] = {{80, 22, 42, 40, 14, 55, 52, 42},      // a child: a big head, short limbs
+                                {130, 40, 100, 95, 20, 110, 105, 34},  // long arms
+                                {120, 35, 55, 50, 34, 100, 95, 36}};   // broad hips, short arms
   const char* styles[] = {"arms through the chest first, caret legs", "bone by bone inward, head looped twice",
                           "a leg and the body in one stroke, open head", "heavy hurried hand, limbs inward"};
   const HeldOutTally t =
       labelHeldOutSet("held out 3", builds, styles, 31337, poseOf3, drawnHeldOut3, {360, 540}, 30, 420, 6);
-  EXPECT_GE(double(t.within) / t.total, 0.0);
-  EXPECT_GE(t.atMost2, 0);
+  // Measured at first sight, with the rules it was made after: 826 / 1152 (71.7%), 41 of 72 (745 and 36 with
+  // the labelling before this pass). Then, looking at its misses, three more general rules (an open head
+  // with a wide gap is a loop; an end may be pulled back by up to half its stroke, the tip back where the pen
+  // ended it, clear of other strokes by 8 raster px; a joint drawn bone by bone connects strokes for the cut
+  // check): 924 / 1152 (80.2%), 48 of 72 -- so this set is no longer held out. Left: forearms crossed over
+  // the chest (12 figures: they cross each other on the torso, and the paths take the shorter way), and
+  // hands hanging alongside the thighs or the body closer than the raster separates (9 figures not read).
+  EXPECT_GE(double(t.within) / t.total, 0.79);
+  EXPECT_GE(t.atMost2, 48);
 }
