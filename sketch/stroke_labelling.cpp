@@ -552,8 +552,9 @@ std::vector<cv::Point> pathAvoiding(const InkSkeleton& sk, cv::Point from, cv::P
 }
 
 // An arm crossing the body (swung back across it, or folded over it) reaches the torso below the chest:
-// its path from the root leaves the torso lower than the other arm's. Then the chest is where the higher
-// one leaves, and each arm's path is the one from there that does not run along the torso.
+// its path from the root leaves the torso lower than the other arm's (or both do, lower than where the
+// shoulders branch off). Then the chest is where the higher one leaves (or that branch), and each arm's
+// path is the one from there that does not run along the torso.
 struct ArmPaths {
   cv::Point chest;
   std::vector<cv::Point> path[2];  // hand to chest, per hand; empty: the paths from the root meeting
@@ -573,8 +574,15 @@ ArmPaths armsAcrossTheBody(const InkSkeleton& sk, const InkPaths& fromRoot, cons
       }
   }
   const int d0 = fromRoot.dist.at<int>(leave[0]), d1 = fromRoot.dist.at<int>(leave[1]);
-  if (std::abs(d0 - d1) < 0.15 * double(torsoPx.size())) return out;
-  out.chest = d0 > d1 ? leave[0] : leave[1];
+  // Both arms folded over the body leave it at the same height, below where the shoulders' ink branches
+  // off it: the highest branch on the torso under the neck's tenth of it is then the chest.
+  const double margin = 0.15 * double(torsoPx.size());
+  std::optional<cv::Point> branch;
+  for (size_t i = torsoPx.size() - 1 - torsoPx.size() / 10; i > 0 && !branch; --i)
+    if (sk.crossings(torsoPx[i]) > 2) branch = torsoPx[i];
+  const bool folded = branch && fromRoot.dist.at<int>(*branch) > std::max(d0, d1) + margin;
+  if (std::abs(d0 - d1) < margin && !folded) return out;
+  out.chest = folded ? *branch : d0 > d1 ? leave[0] : leave[1];
   cv::circle(torso, out.chest, 4, 0, cv::FILLED);
   for (int h = 0; h < 2; ++h) {
     out.path[h] = pathAvoiding(sk, out.chest, hands[h], torso, 25);
