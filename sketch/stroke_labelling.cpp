@@ -3,12 +3,14 @@
 #include <algorithm>
 #include <cmath>
 #include <deque>
+#include <queue>
 #include <unordered_set>
 
 #include <opencv2/imgproc.hpp>
 #include <opencv2/ximgproc.hpp>
 
 #include "sketch/limb_fit.h"
+#include "sketch/stroke_contacts.h"
 #include "sketch/stroke_head.h"
 
 namespace ms {
@@ -38,7 +40,8 @@ bool labelled(const Figure& f) {
 }
 
 struct Raster {
-  cv::Mat ink;  // CV_8U, 255 = ink
+  cv::Mat ink;                  // CV_8U, 255 = ink
+  std::vector<FreedEnd> freed;  // stroke ends pulled back off the strokes they touched (canvas)
   Vec2 origin;
   double scale = 1;  // raster pixels per canvas pixel
   Vec2 toCanvas(cv::Point p) const { return origin + Vec2{(p.x + 0.5) / scale, (p.y + 0.5) / scale}; }
@@ -47,9 +50,11 @@ struct Raster {
   }
 };
 
-// The strokes drawn thick into a raster, strokes that nearly touch joined
-// (a closing), and pieces left apart bridged to the rest at their nearest points.
-Raster rasterize(const Figure& f) {
+// The strokes drawn thick into a raster (all but `leaveOut`, the head's loop: a hand touching or crossing
+// the head keeps its line end; ends touching another stroke pulled back clear of it, sketch/stroke_contacts.h,
+// so that they stay line ends: a piece so cut off is bridged back below), strokes that nearly touch joined (a closing),
+// and pieces left apart bridged to the rest at their nearest points.
+Raster rasterize(const Figure& f, int leaveOut) {
   Vec2 lo{1e300, 1e300}, hi{-1e300, -1e300};
   for (const Stroke& s : f.strokes)
     for (const InkPoint& p : s.points)
@@ -61,9 +66,13 @@ Raster rasterize(const Figure& f) {
   r.origin = lo - Vec2{margin / r.scale, margin / r.scale};
   r.ink = cv::Mat::zeros(int((hi.y - lo.y) * r.scale) + 2 * margin, int((hi.x - lo.x) * r.scale) + 2 * margin, CV_8U);
   const int thick = 3;
-  for (const Stroke& s : f.strokes) {
+  // Raster pixels: touching is the ink's width and the closing's; clear, four pixels more (rounding to pixels and
+  // a line meeting another at a small angle merge them sooner).
+  const ContactTolerances tol{4 / r.scale, 8 / r.scale, 6 / r.scale, 12 / r.scale};
+  for (const std::vector<Vec2>& s : strokesWithFreedEnds(f, leaveOut, tol, &r.freed)) {
+    if (s.empty()) continue;
     std::vector<cv::Point> pts;
-    for (const InkPoint& p : s.points) pts.push_back(r.toPixel({p.x, p.y}));
+    for (const Vec2& p : s) pts.push_back(r.toPixel(p));
     if (pts.size() == 1)
       cv::circle(r.ink, pts[0], thick / 2, 255, cv::FILLED);
     else
@@ -72,6 +81,7 @@ Raster rasterize(const Figure& f) {
   cv::morphologyEx(r.ink, r.ink, cv::MORPH_CLOSE, cv::getStructuringElement(cv::MORPH_ELLIPSE, {3, 3}));
   std::vector<std::vector<cv::Point>> parts;
   cv::findContours(r.ink.clone(), parts, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_NONE);
+  if (parts.empty()) return r;
   if (parts.size() > 1) {
     std::sort(parts.begin(), parts.end(),
               [](const auto& a, const auto& b) { return cv::contourArea(a) > cv::contourArea(b); });
@@ -290,11 +300,12 @@ void flagAmbiguousSides(StrokeLabelling& out, double torsoLength) {
 // The ink's points every pixel or so, and the strokes' end points, leaving out the head's stroke.
 struct InkPoints {
   std::vector<Vec2> dense, ends, corners;  // corners: where a stroke turns by more than 60 degrees
+  std::vector<Vec2> inward;                // per end: the stroke's point 12 px in from it (or its other end)
 };
-// A stroke's sharp turns: over 6 px either side, the direction turns by more than 60 degrees (the sharpest
+// A stroke's sharp turns: over `k` px either side, the direction turns by more than 60 degrees (the sharpest
 // sample of each run).
-void addCorners(const std::vector<Vec2>& dense, std::vector<Vec2>& corners) {
-  const int k = 6, n = int(dense.size());
+void addCorners(const std::vector<Vec2>& dense, int k, std::vector<Vec2>& corners) {
+  const int n = int(dense.size());
   double bestTurn = 0;
   int best = -1;
   for (int i = k; i + k < n; ++i) {
@@ -307,6 +318,12 @@ void addCorners(const std::vector<Vec2>& dense, std::vector<Vec2>& corners) {
 }
 InkPoints inkPoints(const Figure& f, int headStroke) {
   InkPoints ink;
+  // Corners are looked for over 2% of the figure's height either side (6 px at least): a smoothed pen
+  // rounds a corner over more pixels on a figure drawn larger.
+  double top = 1e300, bottom = -1e300;
+  for (const Stroke& s : f.strokes)
+    for (const InkPoint& p : s.points) top = std::min(top, p.y), bottom = std::max(bottom, p.y);
+  const int cornerSpan = std::max(6, int(std::lround(0.02 * (bottom - top))));
   for (size_t k = 0; k < f.strokes.size(); ++k) {
     const auto& pts = f.strokes[k].points;
     if (int(k) == headStroke || pts.empty()) continue;
@@ -317,7 +334,9 @@ InkPoints inkPoints(const Figure& f, int headStroke) {
       const int n = std::max(1, int(std::ceil(length(b - a))));
       for (int j = 1; j <= n; ++j) dense.push_back(a + (b - a) * (double(j) / n));
     }
-    addCorners(dense, ink.corners);
+    addCorners(dense, cornerSpan, ink.corners);
+    const size_t in = std::min<size_t>(12, dense.size() - 1);
+    ink.inward.push_back(dense[in]), ink.inward.push_back(dense[dense.size() - 1 - in]);
     ink.dense.insert(ink.dense.end(), dense.begin(), dense.end());
   }
   return ink;
@@ -338,16 +357,15 @@ double arcOfNearest(const std::vector<Vec2>& poly, Vec2 p) {  // arc length of t
   return bestArc;
 }
 
-// The thinned ink's pixel nearest the head's top; none without a head.
-std::optional<cv::Point> headTopPixel(const InkSkeleton& sk, const Raster& r, const Head& head) {
+// The thinned ink's pixel nearest `want` (canvas); none without ink.
+std::optional<cv::Point> nearestSkeletonPixel(const InkSkeleton& sk, const Raster& r, Vec2 want) {
   std::optional<cv::Point> top;
-  if (!head.centre) return top;
-  const cv::Point want = r.toPixel(*head.centre - Vec2{0, head.radius});
+  const cv::Point w = r.toPixel(want);
   double best = 1e300;
   for (int y = 0; y < sk.on.rows; ++y)
     for (int x = 0; x < sk.on.cols; ++x)
-      if (sk.on.at<uchar>(y, x) && std::hypot(x - want.x, y - want.y) < best)
-        best = std::hypot(x - want.x, y - want.y), top = cv::Point(x, y);
+      if (sk.on.at<uchar>(y, x) && std::hypot(x - w.x, y - w.y) < best)
+        best = std::hypot(x - w.x, y - w.y), top = cv::Point(x, y);
   return top;
 }
 
@@ -377,14 +395,17 @@ TorsoRead readTorso(const std::vector<Vec2>& torso, const Head& head, bool dotHe
       }
   }
   const double spineShare = tl(J::root, J::spine) / std::max(1e-9, templNeck);
-  std::vector<double> torsoEnds;
-  for (const Vec2& e : ink.ends) {
-    const double a = arcOfNearest(torso, e);
-    if (length(along(torso, a) - e) < 4) torsoEnds.push_back(a);
+  std::vector<double> torsoEnds, bodyEnds;  // bodyEnds: of strokes that run on along the torso
+  for (size_t i = 0; i < ink.ends.size(); ++i) {
+    const double a = arcOfNearest(torso, ink.ends[i]);
+    if (length(along(torso, a) - ink.ends[i]) >= 4) continue;
+    torsoEnds.push_back(a);
+    if (length(along(torso, arcOfNearest(torso, ink.inward[i])) - ink.inward[i]) < 4) bodyEnds.push_back(a);
   }
+  // (An arm drawn out from the body below the neck ends on the torso too, and leaves it.)
   if (head.centre && !dotHead) {
     double best = -1;
-    for (double a : torsoEnds)
+    for (double a : bodyEnds)
       if (a > (spineShare + 0.15) * t.neckAt && a < t.neckAt - 0.08 * torsoLength && a > 0.7 * t.neckAt)
         best = std::max(best, a);
     if (best > 0) t.neckAt = best;
@@ -405,11 +426,14 @@ struct LimbRead {
   Vec2 tip;
 };
 LimbRead readLimb(std::vector<Vec2> path, const Figure& templ, J base, J pairBase, J mid, J tip, double k,
-                  const InkPoints& ink, double rasterScale) {
+                  const InkPoints& ink, const Raster& r) {
+  const double rasterScale = r.scale;
   double nearestEnd = 14 / rasterScale;
   std::optional<Vec2> penEnd;
   for (const Vec2& e : ink.ends)
     if (length(e - path.back()) < nearestEnd) nearestEnd = length(e - path.back()), penEnd = e;
+  for (const FreedEnd& e : r.freed)  // a hand or foot pulled back off the stroke it touched ends where the pen did
+    if (length(e.cut - path.back()) < nearestEnd) nearestEnd = length(e.cut - path.back()), penEnd = e.pen;
   if (penEnd) path.push_back(*penEnd);
   const Vec2 junction = (templ.at(base) + templ.at(pairBase)) * 0.5;
   const double d0 = length(templ.at(base) - junction), d1 = templateLength(templ, base, mid),
@@ -418,7 +442,54 @@ LimbRead readLimb(std::vector<Vec2> path, const Figure& templ, J base, J pairBas
   LimbPrior prior;
   prior.baseAt = 0.5 * (d0 * k + total * d0 / std::max(1e-9, d0 + d1 + d2));
   prior.midRatio = d1 / std::max(1e-9, d1 + d2);
-  return {fitLimb(path, prior, ink.ends, 7 / rasterScale), path.back()};
+  // Where two strokes' ends meet (a joint drawn bone by bone), the joint is between them: a hurried hand
+  // overshoots each line a little, past the other.
+  std::vector<Vec2> met, joints;  // joints: where ends meet
+  for (const Vec2& e : ink.ends) {
+    Vec2 sum{0, 0};
+    int count = 0;
+    for (const Vec2& f : ink.ends)
+      if (length(f - e) < 12) sum = sum + f, ++count;
+    met.push_back(sum * (1.0 / count));
+    if (count > 1) joints.push_back(met.back());
+  }
+  LimbJoints fit = fitLimb(path, prior, met, 7 / rasterScale);
+  // The pen's own sharp corners on the path, and the places where stroke ends meet beside it (the thinned
+  // ink cuts a sharp turn short), are joints: a fitted base or mid within a tenth of the limb of one moves
+  // onto it (the fit's smoothing rounds a corner, and a leg drawn from the root turns at the hip inside the
+  // stretch where the thinning bends the lines meeting at the root).
+  const double baseArc = arcOfNearest(path, fit.base), midArc = arcOfNearest(path, fit.mid);
+  double baseBest = 0.1 * total, midBest = 0.1 * total;
+  std::optional<Vec2> baseCorner, midCorner;
+  // The place and how near the path it must be, px (raster pixels: the thinning cuts a sharp turn by a few).
+  std::vector<std::pair<Vec2, double>> pinned;
+  for (const Vec2& c : ink.corners) pinned.push_back({c, std::max(4.0, 5 / rasterScale)});
+  for (const Vec2& c : joints) pinned.push_back({c, 8 / rasterScale});
+  for (const auto& [c, near] : pinned) {
+    const double a = arcOfNearest(path, c);
+    if (length(along(path, a) - c) > near || a < 0.06 * total || a > 0.94 * total) continue;
+    if (std::abs(a - baseArc) < baseBest) baseBest = std::abs(a - baseArc), baseCorner = c;
+    if (std::abs(a - midArc) < midBest) midBest = std::abs(a - midArc), midCorner = c;
+  }
+  if (baseCorner && midCorner && length(*baseCorner - *midCorner) < 1e-9)  // one corner: the nearer joint's
+    (baseBest <= midBest ? midCorner : baseCorner).reset();
+  if (baseCorner) fit.base = *baseCorner, fit.baseFromInk = true;
+  if (midCorner) fit.mid = *midCorner, fit.midFromInk = true;
+  // A mid moved onto its corner leaves a base the fit had bent towards that corner (it rounds it with both):
+  // where the path from the junction to the mid is straight, the base goes at its expected arc length.
+  if (midCorner && !baseCorner) {
+    // (From past the junction's bend to short of the corner, which the thinned ink cuts.)
+    const double skip = 7 / rasterScale, to = arcOfNearest(path, fit.mid) - 8 / rasterScale;
+    const Vec2 a = along(path, skip), b = along(path, to);
+    double off = 0;
+    for (double d = skip; d < to; d += 1) {
+      const Vec2 p = along(path, d), ab = b - a;
+      off = std::max(off, std::abs(ab.x * (a.y - p.y) - (a.x - p.x) * ab.y) / std::max(1e-9, length(ab)));
+    }
+    if (to > skip && off < 0.04 * (to - skip))
+      fit.base = along(path, std::min(prior.baseAt, 0.8 * to)), fit.baseFromInk = false;
+  }
+  return {fit, path.back()};
 }
 
 }  // namespace
@@ -445,6 +516,80 @@ Vec2 chestJoint(const Raster& r, const InkPoints& ink, const InkPaths& paths, co
   if (std::hypot(fromAbove.x - chestPx.x, fromAbove.y - chestPx.y) < 8) chest = (chest + r.toCanvas(fromAbove)) * 0.5;
   return penEndNear(ink, chest, 4 / r.scale);
 }
+
+// The cheapest path over the thinned ink from `from` to `to` (pixels from `to` back to `from`), where a step
+// onto a pixel of `avoid` costs `weight` times its length: an arm crosses the body but does not run along it.
+std::vector<cv::Point> pathAvoiding(const InkSkeleton& sk, cv::Point from, cv::Point to, const cv::Mat& avoid,
+                                    double weight) {
+  cv::Mat cost(sk.on.size(), CV_64F, cv::Scalar(1e300));
+  cv::Mat parent(sk.on.size(), CV_32S, cv::Scalar(-1));
+  using Item = std::pair<double, int>;
+  std::priority_queue<Item, std::vector<Item>, std::greater<Item>> queue;
+  cost.at<double>(from) = 0;
+  queue.push({0, from.y * sk.on.cols + from.x});
+  while (!queue.empty()) {
+    const auto [c, id] = queue.top();
+    queue.pop();
+    const cv::Point p(id % sk.on.cols, id / sk.on.cols);
+    if (c > cost.at<double>(p)) continue;
+    if (p == to) break;
+    for (int dy = -1; dy <= 1; ++dy)
+      for (int dx = -1; dx <= 1; ++dx) {
+        const cv::Point q = p + cv::Point(dx, dy);
+        if (!(dx || dy) || !sk.at(q)) continue;
+        const double step = (dx && dy ? M_SQRT2 : 1.0) * (avoid.at<uchar>(q) ? weight : 1.0);
+        if (c + step < cost.at<double>(q))
+          cost.at<double>(q) = c + step, parent.at<int>(q) = id, queue.push({c + step, q.y * sk.on.cols + q.x});
+      }
+  }
+  std::vector<cv::Point> px{to};
+  if (parent.at<int>(to) < 0 && to != from) return {};
+  while (px.back() != from) {
+    const int id = parent.at<int>(px.back());
+    px.push_back({id % sk.on.cols, id / sk.on.cols});
+  }
+  return px;
+}
+
+// An arm crossing the body (swung back across it, or folded over it) reaches the torso below the chest:
+// its path from the root leaves the torso lower than the other arm's (or both do, lower than where the
+// shoulders branch off). Then the chest is where the higher one leaves (or that branch), and each arm's
+// path is the one from there that does not run along the torso.
+struct ArmPaths {
+  cv::Point chest;
+  std::vector<cv::Point> path[2];  // hand to chest, per hand; empty: the paths from the root meeting
+};
+ArmPaths armsAcrossTheBody(const InkSkeleton& sk, const InkPaths& fromRoot, const std::vector<cv::Point>& torsoPx,
+                           const std::vector<cv::Point>& hands, cv::Point chestPx) {
+  ArmPaths out{chestPx, {}};
+  cv::Mat torso = cv::Mat::zeros(sk.on.size(), CV_8U);
+  for (cv::Point p : torsoPx) torso.at<uchar>(p) = 1;
+  cv::Point leave[2];
+  for (int h = 0; h < 2; ++h) {
+    leave[h] = fromRoot.source;
+    for (cv::Point p : fromRoot.chain(hands[h]))
+      if (torso.at<uchar>(p)) {
+        leave[h] = p;
+        break;
+      }
+  }
+  const int d0 = fromRoot.dist.at<int>(leave[0]), d1 = fromRoot.dist.at<int>(leave[1]);
+  // Both arms folded over the body leave it at the same height, below where the shoulders' ink branches
+  // off it: the highest branch on the torso under the neck's tenth of it is then the chest.
+  const double margin = 0.15 * double(torsoPx.size());
+  std::optional<cv::Point> branch;
+  for (size_t i = torsoPx.size() - 1 - torsoPx.size() / 10; i > 0 && !branch; --i)
+    if (sk.crossings(torsoPx[i]) > 2) branch = torsoPx[i];
+  const bool folded = branch && fromRoot.dist.at<int>(*branch) > std::max(d0, d1) + margin;
+  if (std::abs(d0 - d1) < margin && !folded) return out;
+  out.chest = folded ? *branch : d0 > d1 ? leave[0] : leave[1];
+  cv::circle(torso, out.chest, 4, 0, cv::FILLED);
+  for (int h = 0; h < 2; ++h) {
+    out.path[h] = pathAvoiding(sk, out.chest, hands[h], torso, 25);
+    if (out.path[h].empty()) return {chestPx, {}};
+  }
+  return out;
+}
 }  // namespace
 
 StrokeLabelling labelStrokes(const Figure& drawing, const Figure* template_) {
@@ -454,10 +599,13 @@ StrokeLabelling labelStrokes(const Figure& drawing, const Figure* template_) {
     return out;
   }
   const Figure templ = template_ && labelled(*template_) ? *template_ : standardFigure();
-  Raster r = rasterize(drawing);
-  // The head: a loop or a dot among the strokes, else a hole in the ink at its top.
+  // The head: a loop or a dot among the strokes, else a hole in the ink at its top. A drawn loop is left
+  // out of the raster (the body's ink is read alone, from the neck: a hand touching or crossing the head
+  // keeps its line end and its own path back to the body).
   Head head;
   const std::optional<DrawnHead> drawnHead = headFromStrokes(drawing);
+  const bool loopHead = drawnHead && !drawnHead->dot;
+  Raster r = rasterize(drawing, loopHead ? drawnHead->stroke : -1);
   if (drawnHead)
     head.centre = drawnHead->centre, head.radius = drawnHead->radius;
   else
@@ -469,19 +617,26 @@ StrokeLabelling labelStrokes(const Figure& drawing, const Figure* template_) {
   cv::ximgproc::thinning(r.ink, sk.on, cv::ximgproc::THINNING_ZHANGSUEN);
   sk.on = sk.on / 255;
   pruneSpurs(sk, 8);
-  // Paths from the head (its top, where a head was found), else from the topmost ink: a hand raised
-  // above the head must not be taken for it.
-  InkPaths paths(sk, headTopPixel(sk, r, head));
+  // Paths from the head (its top, where a head was found; the ink nearest the loop's bottom when the loop
+  // is left out), else from the topmost ink: a hand raised above the head must not be taken for it.
+  InkPaths paths(sk, head.centre
+                         ? nearestSkeletonPixel(sk, r, *head.centre + Vec2{0, loopHead ? 1.0 : -1.0} * head.radius)
+                         : std::nullopt);
   if (paths.source.x < 0) {
     out.why = "The strokes are too small to read";
     return out;
   }
   out.junctions = junctionCount(sk);
   std::vector<cv::Point> ends = paths.ends;
-  // Ends at the head (a head drawn as a stroke, hair) are not limbs.
+  // Ends at the head (a head drawn as a stroke, hair) are not limbs; with the loop left out, only those
+  // near the neck are (a hand at the head comes a long way round, through the arm).
   std::erase_if(ends, [&](cv::Point e) {
     const Vec2 c = r.toCanvas(e);
-    if (head.centre) return length(c - *head.centre) < std::max(1.25 * head.radius, head.radius + 4 / r.scale);
+    const bool atHead =
+        head.centre && length(c - *head.centre) < std::max(1.25 * head.radius, head.radius + 4 / r.scale);
+    if (loopHead)
+      return paths.dist.at<int>(e) < 0.06 * kSide || (atHead && paths.dist.at<int>(e) < 2 * head.radius * r.scale);
+    if (head.centre) return atHead;
     return paths.dist.at<int>(e) < 0.06 * kSide;
   });
   out.ends = int(ends.size());
@@ -504,14 +659,17 @@ StrokeLabelling labelStrokes(const Figure& drawing, const Figure* template_) {
   const cv::Point rootPx = paths.meet(feet[0], feet[1], &legL);
   // The arms' paths towards the root (not the head's top: an arm touching a big head goes round it).
   const InkPaths fromRoot(sk, rootPx);
-  const cv::Point chestPx = fromRoot.meet(hands[0], hands[1], &armL);
+  const std::vector<cv::Point> torsoPx = paths.chain(rootPx);
+  const ArmPaths arms = armsAcrossTheBody(sk, fromRoot, torsoPx, hands, fromRoot.meet(hands[0], hands[1], &armL));
+  const cv::Point chestPx = arms.chest;
   const double snap = 2.5 / r.scale;  // raster pixels back onto the pen's own line
   auto onInk = [&](std::vector<Vec2> poly) {
     for (Vec2& p : poly) p = nearestInk(ink, p, snap);
     return poly;
   };
   // The torso: from the root up to the head's top.
-  const std::vector<Vec2> torso = onInk(canvasPoly(r, paths.chain(rootPx), false));
+  std::vector<Vec2> torso = onInk(canvasPoly(r, torsoPx, false));
+  if (loopHead) torso.push_back(*head.centre);  // on up into the loop left out of the raster
   const double torsoLength = polyLength(torso);
 
   auto tl = [&](J a, J b) { return templateLength(templ, a, b); };
@@ -540,9 +698,11 @@ StrokeLabelling labelStrokes(const Figure& drawing, const Figure* template_) {
   const bool chestOk = chest.y < root.y;
   for (const Limb& l : limbs) {
     std::vector<cv::Point> px;
-    (l.arm ? fromRoot : paths).meet(l.end, l.other, &px);
-    const LimbRead read =
-        readLimb(onInk(canvasPoly(r, px, true)), templ, l.base, l.pairBase, l.mid, l.tip, k, ink, r.scale);
+    if (l.arm && !arms.path[0].empty())
+      px = arms.path[l.end == hands[0] ? 0 : 1];
+    else
+      (l.arm ? fromRoot : paths).meet(l.end, l.other, &px);
+    const LimbRead read = readLimb(onInk(canvasPoly(r, px, true)), templ, l.base, l.pairBase, l.mid, l.tip, k, ink, r);
     const LimbJoints& fit = read.inner;
     out.joints[int(l.base)] = fit.base, out.joints[int(l.mid)] = fit.mid, out.joints[int(l.tip)] = read.tip;
     if (l.arm && (!chestOk || extraEnds))
