@@ -28,8 +28,17 @@ double segmentDistance(Vec2 p, Vec2 a, Vec2 b) {
   const double t = l2 > 0 ? std::clamp(dot(p - a, ab) / l2, 0.0, 1.0) : 0.0;
   return length(p - (a + ab * t));
 }
-// Whether two densified polylines come within tol of each other.
+// Whether two densified polylines come within tol of each other (their boxes first).
 bool near(const std::vector<Vec2>& a, const std::vector<Vec2>& b, double tol) {
+  auto box = [](const std::vector<Vec2>& v) {
+    Vec2 lo{1e300, 1e300}, hi{-1e300, -1e300};
+    for (const Vec2& p : v)
+      lo = {std::min(lo.x, p.x), std::min(lo.y, p.y)}, hi = {std::max(hi.x, p.x), std::max(hi.y, p.y)};
+    return std::pair{lo, hi};
+  };
+  const auto [alo, ahi] = box(a);
+  const auto [blo, bhi] = box(b);
+  if (alo.x > bhi.x + tol || blo.x > ahi.x + tol || alo.y > bhi.y + tol || blo.y > ahi.y + tol) return false;
   for (const Vec2& p : a)
     for (size_t i = 0; i < b.size(); ++i)
       if (segmentDistance(p, b[i], b[i + 1 < b.size() ? i + 1 : i]) < tol) return true;
