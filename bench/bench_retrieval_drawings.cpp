@@ -138,7 +138,8 @@ int main(int argc, char** argv) {
     if (a == "--help" || a == "-h") {
       std::printf(
           "usage: bench_retrieval_drawings [--data DIR] [--seeds 1,2,3] [--clips N] [--variants "
-          "paper,previous,previous_unmirrored,default] [--top N] [--hold-out clip|style|none]\n  knobs of the default variant: "
+          "paper,previous,previous_unmirrored,default] [--top N] [--hold-out clip|style|none]\n"
+          "  knobs of the default variant: "
           "--library-proportions 0|1 "
           "--unlined-travel-weight W --line-overrun-weight W --travel-margin R --centroid-weight W "
           "--bone-vector-weight W --paper-distance-weight W --fit-weight W --fit-joint-sigma PX --fit-candidates N "
