@@ -504,6 +504,7 @@ void newDocument(AppState& s) {
   s.dirty = false;
   s.documentError.reset();
   s.results.clear(), s.resultThumbnails.clear(), s.chosenResult = -1;  // found for the old sketch
+  s.sketchCamera.reset();
   s.uncertainJoints = {};
   setStep(s, WorkflowStep::tpose);  // a new sketch starts at step 1, on the T-pose layer
   markDocumentSaved(s);
@@ -529,6 +530,8 @@ bool openDocument(AppState& s, const std::string& path) {
   s.canvas.canvasSize = {s.doc.canvasWidth, s.doc.canvasHeight};
   s.pendingReplace.reset();
   s.uncertainJoints = {};
+  s.results.clear(), s.resultThumbnails.clear(), s.chosenResult = -1;  // found for the sketch before
+  s.sketchCamera.reset();
   const auto bounds = drawingBounds(s.doc);
   if (bounds && (bounds->first.x < 0 || bounds->first.y < 0 || bounds->second.x > s.doc.canvasWidth ||
                  bounds->second.y > s.doc.canvasHeight)) {

@@ -280,6 +280,7 @@ void showSavedMotion(AppState& s) {
   dropAppliedMotion(s);
   s.cleanupCapture = m.lowPassHz > 0;
   showClip(s, ci, m.startFrame, m.endFrame, m.mirrored);  // (before the editor: showing another range drops one)
+  s.sketchCamera = e->session.camera;  // the 3D view's "Sketch camera", as after choosing the result
   s.motionEditor = e;
   auto shown = std::make_shared<const RefineResult>(std::move(*r));
   e->byKey[m.sketchKey] = shown;

@@ -66,6 +66,20 @@ TEST(UiCommands, FollowKeepsTheGlovePuppetCentredButNotWhileItIsDragged) {
   EXPECT_NEAR(s.camera.target.x, 100, 1e-4) << "Follow off";
 }
 
+TEST(UiCommands, OpeningOrStartingASketchDropsTheResultsFoundForTheOneBefore) {
+  for (const bool opening : {true, false}) {
+    AppState s;
+    s.results.push_back(ResultRow{});
+    s.chosenResult = 0;
+    s.sketchCamera = SketchCamera{};
+    if (opening) ASSERT_TRUE(openDocument(s, std::string(MS_UI_TEST_DATA) + "/wave.msketch.json"));
+    else newDocument(s);
+    EXPECT_TRUE(s.results.empty()) << (opening ? "open" : "new");
+    EXPECT_EQ(s.chosenResult, -1);
+    EXPECT_FALSE(s.sketchCamera) << "the 3D view's Sketch camera was the other sketch's";
+  }
+}
+
 TEST(UiCommands, TheRefinementIsReportedInTheUsersWords) {
   EXPECT_EQ(boneDisplayName("l_knee-l_ankle"), "left knee-ankle");
   EXPECT_EQ(boneDisplayName("spine-r_shoulder"), "spine-right shoulder");

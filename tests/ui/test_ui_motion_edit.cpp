@@ -521,6 +521,8 @@ TEST(UiMotionEdit, TheMotionIsSavedWithTheSketchAndShownWhenItIsOpenedAgain) {
   EXPECT_EQ(refinementSummary(back), refinementSummary(was));
   EXPECT_NE(refinementSummary(was).find("from the figures"), std::string::npos) << refinementSummary(was);
   EXPECT_EQ(back.clipName, "dataset-1_bye_normal_001");
+  ASSERT_TRUE(t.sketchCamera) << "the 3D view can look through the camera the motion was found with";
+  EXPECT_NEAR(t.sketchCamera->scale, s.sketchCamera->scale, 1e-9);
   // The Search tab's "Sketch result" query is the opened sketch's motion (no result chosen in this session).
   ASSERT_LT(t.chosenResult, 0);
   std::optional<HistogramQuery> asked;
