@@ -155,6 +155,18 @@ void drawViewport(AppState& s) {
 }
 
 void drawTimeline(AppState& s) {
+  if (s.tab == SideTab::script && s.scriptTab && !s.scriptTab->animation.empty()) {
+    // The script's animation plays here, not the Sketch tab's motion.
+    ScriptTabState& t = *s.scriptTab;
+    if (ImGui::Button(t.playing ? "Pause" : "Play", ImVec2(60, 0))) t.playing = !t.playing;
+    ImGui::SameLine();
+    const float end = float(t.animation.front().clip.duration());
+    float now = float(t.time);
+    ImGui::SetNextItemWidth(-1);
+    if (ImGui::SliderFloat("##scripttime", &now, 0.0f, end, "%.2f s")) t.time = now;
+    ImGui::TextDisabled("script: %.2f s of %.2f s", t.time, double(end));
+    return;
+  }
   if (s.previewClip < 0) {
     ImGui::TextDisabled("Timeline: no motion loaded");
     return;

@@ -160,9 +160,6 @@ void captureCleanupCheckbox(AppState& s) {
                       "frame-to-frame shake (joints move 0.2 cm RMS). Off: the capture exactly as recorded.");
 }
 
-// A progress line with its elapsed time: a bar against the last run's
-// time when known (capped short of full: the estimate may be low), else a
-// moving one.
 // Green when every drawn bone is met, amber when some are left unmet.
 ImVec4 summaryColor(const MotionEditInfo& info) {
   return info.initialUnmet.empty() && info.closingUnmet.empty() ? ImVec4(0.45f, 0.85f, 0.55f, 1)
@@ -171,7 +168,7 @@ ImVec4 summaryColor(const MotionEditInfo& info) {
 
 // On hover over the refinement's summary: what its numbers mean, and the end poses in pixels.
 void refinementTooltip(const MotionEditInfo& info) {
-  if (!ImGui::IsItemHovered()) return;
+  if (!ImGui::IsItemHovered() || info.initialBones == 0 || info.closingBones == 0) return;
   const std::string unmet = unmetBonesList(info);
   ImGui::SetTooltip(
       "The bones' angle is the mean angle between each drawn bone and the motion's, on each figure.\n"
@@ -181,6 +178,9 @@ void refinementTooltip(const MotionEditInfo& info) {
       info.initialErrorPx, info.closingErrorPx, unmet.empty() ? "" : "\n\n", unmet.c_str());
 }
 
+// A progress line with its elapsed time: a bar against the last run's
+// time when known (capped short of full: the estimate may be low), else a
+// moving one.
 void progressLine(const char* what, double seconds, double expectedSeconds) {
   const float f = expectedSeconds > 0 ? float(std::min(0.95, seconds / expectedSeconds))
                                       : float(std::fmod(seconds * 0.35, 1.0));
