@@ -588,3 +588,126 @@ TEST(StrokeLabelling, ThirdHeldOutSet) {
   EXPECT_GE(double(t.within) / t.total, 0.80);
   EXPECT_GE(t.atMost2, 48);
 }
+
+// A fourth held-out set, made before the label25b pass changed any rule (its numbers "at first sight" are the
+// labelling of 378a6a1). Its own seed, three other builds (shoulders hardly wider than the hips; tall with
+// narrow shoulders; short and stout), six poses a person draws most (the T-pose; arms hanging close beside
+// the body; hands on the hips; forearms crossed over the chest; a bow with the arms hanging; a walk with the
+// arms swinging) and four styles: a sketchy artist's several short overlapping strokes per limb; a stroke
+// per limb from the body out with the legs from the root; arms from the neck with the body and legs as one
+// stroke; each bone traced twice, a little apart.
+namespace {
+Figure poseOf4(const Proportions& p, Vec2 root, int pose) {
+  Figure f = poseOf(p, root, 0);
+  auto dir = [](double deg) { return Vec2{std::cos(deg * M_PI / 180), std::sin(deg * M_PI / 180)}; };
+  double a[2][4] = {{0, 0, 90, 90}, {0, 0, 90, 90}};  // per side (left, right): upper, fore, thigh, shin
+  if (pose == 1) a[0][0] = a[1][0] = 87, a[0][1] = a[1][1] = 91;             // arms hanging close to the body
+  if (pose == 2) a[0][0] = a[1][0] = 55, a[0][1] = a[1][1] = 135;            // hands on the hips
+  if (pose == 3) a[0][0] = a[1][0] = 95, a[0][1] = a[1][1] = 168;            // forearms crossed over the chest
+  if (pose == 4) a[0][0] = a[1][0] = 86, a[0][1] = a[1][1] = 92;             // a bow, the arms hanging
+  if (pose == 5)                                                             // a walk, the arms swinging
+    a[0][0] = 70, a[0][1] = 55, a[1][0] = 100, a[1][1] = 115, a[0][2] = 80, a[0][3] = 95, a[1][2] = 97,
+    a[1][3] = 88;
+  if (pose == 4) {  // the torso foreshortened, shoulders and head lowered with it
+    const double torso = 0.6 * p.torso;
+    f.set(J::spine, root + Vec2{0, -torso / 2}), f.set(J::neck, root + Vec2{0, -torso});
+    f.set(J::head, root + Vec2{0, -torso - p.head});
+    f.set(J::l_shoulder, root + Vec2{p.shoulder, -torso * 0.9}),
+        f.set(J::r_shoulder, root + Vec2{-p.shoulder, -torso * 0.9});
+  }
+  for (int side : {1, -1}) {
+    const bool l = side > 0;
+    const double* d = a[l ? 0 : 1];
+    auto m = [&](Vec2 v) { return Vec2{v.x * side, v.y}; };
+    const Vec2 sh = f.at(l ? J::l_shoulder : J::r_shoulder), hip = f.at(l ? J::l_hip : J::r_hip);
+    const Vec2 el = sh + m(dir(d[0])) * p.upperArm, wr = el + m(dir(d[1])) * p.forearm;
+    const Vec2 kn = hip + m(dir(d[2])) * p.thigh, an = kn + m(dir(d[3])) * p.shin;
+    f.set(l ? J::l_elbow : J::r_elbow, el), f.set(l ? J::l_wrist : J::r_wrist, wr);
+    f.set(l ? J::l_knee : J::r_knee, kn), f.set(l ? J::l_ankle : J::r_ankle, an);
+  }
+  return f;
+}
+// A sketchy artist's line: pieces of 20-40 px along the polyline, each running 4-8 px past the next's start,
+// a little off the line and each in either direction.
+std::vector<Stroke> sketchy(const std::vector<Vec2>& pts, std::mt19937& rng) {
+  std::vector<Vec2> dense{pts[0]};
+  for (size_t i = 1; i < pts.size(); ++i) {
+    const int n = std::max(1, int(length(pts[i] - pts[i - 1])));
+    for (int k = 1; k <= n; ++k) dense.push_back(pts[i - 1] + (pts[i] - pts[i - 1]) * (double(k) / n));
+  }
+  std::uniform_real_distribution<double> piece(20, 40), over(4, 8), flip(0, 1);
+  std::normal_distribution<double> off(0, 1.0);
+  std::vector<Stroke> out;
+  for (size_t from = 0; from + 1 < dense.size();) {
+    const size_t to = std::min(dense.size() - 1, from + size_t(piece(rng)));
+    const size_t a = from > 0 ? from - std::min(from, size_t(over(rng))) : 0;
+    const Vec2 shift{off(rng), off(rng)};
+    std::vector<Vec2> p;
+    for (size_t i = a; i <= to; i += 2) p.push_back(dense[i] + shift);
+    if (p.size() < 2) p.push_back(dense[to] + shift);
+    if (flip(rng) < 0.5) std::reverse(p.begin(), p.end());
+    out.push_back(line(p));
+    from = to;
+  }
+  return out;
+}
+Figure drawnHeldOut4(const Figure& t, int style, std::mt19937& rng) {
+  auto at = [&](J j) { return t.at(j); };
+  const double headR = length(at(J::head) - at(J::neck));
+  std::vector<Stroke> s;
+  double jitter = 0.6, overshoot = 1;
+  if (style == 0) {  // sketchy: several short overlapping strokes per limb, the head in two overlapping arcs
+    for (const std::vector<Vec2>& limb : std::vector<std::vector<Vec2>>{
+             {at(J::neck), at(J::spine), at(J::root)},
+             {at(J::spine), at(J::l_shoulder), at(J::l_elbow), at(J::l_wrist)},
+             {at(J::spine), at(J::r_shoulder), at(J::r_elbow), at(J::r_wrist)},
+             {at(J::root), at(J::l_hip), at(J::l_knee), at(J::l_ankle)},
+             {at(J::root), at(J::r_hip), at(J::r_knee), at(J::r_ankle)}})
+      for (Stroke& st : sketchy(limb, rng)) s.push_back(st);
+    s.push_back(circleFrom(at(J::head), headR, 90, 0.6)), s.push_back(circleFrom(at(J::head), headR, -110, 0.6));
+    jitter = 0.4, overshoot = 0;
+  } else if (style == 1) {  // a stroke per limb from the body out, each leg from the root
+    s.push_back(circle(at(J::head), headR));
+    s.push_back(line({at(J::neck), at(J::spine), at(J::root)}));
+    for (bool l : {true, false}) {
+      s.push_back(line({at(J::spine), at(l ? J::l_shoulder : J::r_shoulder), at(l ? J::l_elbow : J::r_elbow),
+                        at(l ? J::l_wrist : J::r_wrist)}));
+      s.push_back(line(
+          {at(J::root), at(l ? J::l_hip : J::r_hip), at(l ? J::l_knee : J::r_knee), at(l ? J::l_ankle : J::r_ankle)}));
+    }
+  } else if (style == 2) {  // the arms from the neck, the body and both legs in one stroke
+    s.push_back(circleFrom(at(J::head), headR, 90, 1.05));
+    s.push_back(line({at(J::l_ankle), at(J::l_knee), at(J::l_hip), at(J::root), at(J::spine), at(J::neck),
+                      at(J::spine), at(J::root), at(J::r_hip), at(J::r_knee), at(J::r_ankle)}));
+    for (bool l : {true, false})
+      s.push_back(line({at(J::neck), at(l ? J::l_shoulder : J::r_shoulder), at(l ? J::l_elbow : J::r_elbow),
+                        at(l ? J::l_wrist : J::r_wrist)}));
+    jitter = 1.0, overshoot = 3;
+  } else {  // each bone traced twice, the second a little apart
+    std::normal_distribution<double> off(0, 1.5);
+    for (auto [a, b] : sketchBones())
+      if (!isOptional(b) && b != J::head) {
+        s.push_back(line({at(a), at(b)}));
+        const Vec2 d{off(rng), off(rng)};
+        s.push_back(line({at(b) + d, at(a) + d}));
+      }
+    s.push_back(circle(at(J::head), headR, 1.15));
+  }
+  Figure f;
+  for (Stroke& st : s) f.strokes.push_back(hand(st, rng, jitter, overshoot));
+  return f;
+}
+}  // namespace
+
+TEST(StrokeLabelling, FourthHeldOutSet) {
+  const Proportions builds[] = {{115, 26, 62, 58, 20, 95, 90, 34},    // shoulders hardly wider than the hips
+                                {140, 30, 80, 75, 22, 120, 115, 30},  // tall, narrow shoulders
+                                {85, 32, 48, 44, 26, 62, 58, 36}};    // short and stout
+  const char* styles[] = {"sketchy: short overlapping strokes", "a stroke per limb, legs from the root",
+                          "arms from the neck, body and legs one stroke", "each bone traced twice"};
+  const HeldOutTally t =
+      labelHeldOutSet("held out 4", builds, styles, 4242, poseOf4, drawnHeldOut4, {340, 520}, 35, 400, 6);
+  // Measured at first sight, with the labelling of 378a6a1: 549 / 1152 (47.7%), 23 of 72, 30 figures not read.
+  EXPECT_GE(double(t.within) / t.total, 0.47);
+  EXPECT_GE(t.atMost2, 23);
+}
