@@ -44,6 +44,8 @@ struct Raster {
   std::vector<FreedEnd> freed;  // stroke ends pulled back off the strokes they touched (canvas)
   Vec2 origin;
   double scale = 1;  // raster pixels per canvas pixel
+  double fine = 1;   // raster pixels per pixel of the standard raster (kSide along the longer side)
+  double unit = 1;   // canvas pixels per pixel of the standard raster: tolerances are in those
   Vec2 toCanvas(cv::Point p) const { return origin + Vec2{(p.x + 0.5) / scale, (p.y + 0.5) / scale}; }
   cv::Point toPixel(Vec2 c) const {
     return {int(std::lround((c.x - origin.x) * scale)), int(std::lround((c.y - origin.y) * scale))};
@@ -54,21 +56,22 @@ struct Raster {
 // the head keeps its line end; ends touching another stroke pulled back clear of it, sketch/stroke_contacts.h,
 // so that they stay line ends: a piece so cut off is bridged back below), strokes that nearly touch joined (a closing),
 // and pieces left apart bridged to the rest at their nearest points.
-Raster rasterize(const Figure& f, int leaveOut) {
+Raster rasterize(const Figure& f, int leaveOut, double fine) {
   Vec2 lo{1e300, 1e300}, hi{-1e300, -1e300};
   for (const Stroke& s : f.strokes)
     for (const InkPoint& p : s.points)
       lo = {std::min(lo.x, p.x), std::min(lo.y, p.y)}, hi = {std::max(hi.x, p.x), std::max(hi.y, p.y)};
   Raster r;
   const double side = std::max({hi.x - lo.x, hi.y - lo.y, 1.0});
-  r.scale = kSide / side;
+  r.fine = fine, r.scale = fine * kSide / side, r.unit = side / kSide;
   const int margin = 12;
   r.origin = lo - Vec2{margin / r.scale, margin / r.scale};
   r.ink = cv::Mat::zeros(int((hi.y - lo.y) * r.scale) + 2 * margin, int((hi.x - lo.x) * r.scale) + 2 * margin, CV_8U);
   const int thick = 3;
   // Raster pixels: touching is the ink's width and the closing's; clear, four pixels more (rounding to pixels and
   // a line meeting another at a small angle merge them sooner).
-  const ContactTolerances tol{4 / r.scale, 8 / r.scale, 6 / r.scale, 12 / r.scale};
+  // (Touching and clear are the raster's: a finer one keeps strokes apart that run closer.)
+  const ContactTolerances tol{4 / r.scale, 8 / r.scale, 6 * r.unit, 12 * r.unit};
   for (const std::vector<Vec2>& s : strokesWithFreedEnds(f, leaveOut, tol, &r.freed)) {
     if (s.empty()) continue;
     std::vector<cv::Point> pts;
@@ -193,7 +196,7 @@ Head findHead(const Raster& r) {
     if (hierarchy[i][3] < 0) continue;  // an outer contour, not a hole
     const double area = cv::contourArea(contours[i]);
     const cv::Rect box = cv::boundingRect(contours[i]);
-    if (area < 12 || box.y - topY > 0.12 * kSide) continue;
+    if (area < 12 || box.y - topY > 0.12 * kSide * r.fine) continue;
     const cv::Moments m = cv::moments(contours[i]);
     if (!h.centre || area > radiusPx * radiusPx * M_PI) {
       h.centre = r.toCanvas({int(m.m10 / m.m00), int(m.m01 / m.m00)});
@@ -427,7 +430,7 @@ struct LimbRead {
 };
 LimbRead readLimb(std::vector<Vec2> path, const Figure& templ, J base, J pairBase, J mid, J tip, double k,
                   const InkPoints& ink, const Raster& r) {
-  const double rasterScale = r.scale;
+  const double rasterScale = 1 / r.unit;
   double nearestEnd = 14 / rasterScale;
   std::optional<Vec2> penEnd;
   for (const Vec2& e : ink.ends)
@@ -513,8 +516,8 @@ Vec2 chestJoint(const Raster& r, const InkPoints& ink, const InkPaths& paths, co
   Vec2 chest = r.toCanvas(chestPx);
   std::vector<cv::Point> unused;
   const cv::Point fromAbove = paths.meet(hands[0], hands[1], &unused);
-  if (std::hypot(fromAbove.x - chestPx.x, fromAbove.y - chestPx.y) < 8) chest = (chest + r.toCanvas(fromAbove)) * 0.5;
-  return penEndNear(ink, chest, 4 / r.scale);
+  if (std::hypot(fromAbove.x - chestPx.x, fromAbove.y - chestPx.y) < 8 * r.fine) chest = (chest + r.toCanvas(fromAbove)) * 0.5;
+  return penEndNear(ink, chest, 4 * r.unit);
 }
 
 // The cheapest path over the thinned ink from `from` to `to` (pixels from `to` back to `from`), where a step
@@ -560,7 +563,7 @@ struct ArmPaths {
   std::vector<cv::Point> path[2];  // hand to chest, per hand; empty: the paths from the root meeting
 };
 ArmPaths armsAcrossTheBody(const InkSkeleton& sk, const InkPaths& fromRoot, const std::vector<cv::Point>& torsoPx,
-                           const std::vector<cv::Point>& hands, cv::Point chestPx) {
+                           const std::vector<cv::Point>& hands, cv::Point chestPx, double fine) {
   ArmPaths out{chestPx, {}};
   cv::Mat torso = cv::Mat::zeros(sk.on.size(), CV_8U);
   for (cv::Point p : torsoPx) torso.at<uchar>(p) = 1;
@@ -583,7 +586,7 @@ ArmPaths armsAcrossTheBody(const InkSkeleton& sk, const InkPaths& fromRoot, cons
   const bool folded = branch && fromRoot.dist.at<int>(*branch) > std::max(d0, d1) + margin;
   if (std::abs(d0 - d1) < margin && !folded) return out;
   out.chest = folded ? *branch : d0 > d1 ? leave[0] : leave[1];
-  cv::circle(torso, out.chest, 4, 0, cv::FILLED);
+  cv::circle(torso, out.chest, int(std::lround(4 * fine)), 0, cv::FILLED);
   for (int h = 0; h < 2; ++h) {
     out.path[h] = pathAvoiding(sk, out.chest, hands[h], torso, 25);
     if (out.path[h].empty()) return {chestPx, {}};
@@ -592,7 +595,8 @@ ArmPaths armsAcrossTheBody(const InkSkeleton& sk, const InkPaths& fromRoot, cons
 }
 }  // namespace
 
-StrokeLabelling labelStrokes(const Figure& drawing, const Figure* template_) {
+// The labelling on a raster `fine` times the standard one's resolution (the ink as thick in raster pixels).
+static StrokeLabelling labelStrokesAt(const Figure& drawing, const Figure* template_, double fine) {
   StrokeLabelling out;
   if (drawing.strokes.empty()) {
     out.why = "Draw the figure first";
@@ -605,7 +609,7 @@ StrokeLabelling labelStrokes(const Figure& drawing, const Figure* template_) {
   Head head;
   const std::optional<DrawnHead> drawnHead = headFromStrokes(drawing);
   const bool loopHead = drawnHead && !drawnHead->dot;
-  Raster r = rasterize(drawing, loopHead ? drawnHead->stroke : -1);
+  Raster r = rasterize(drawing, loopHead ? drawnHead->stroke : -1, fine);
   if (drawnHead)
     head.centre = drawnHead->centre, head.radius = drawnHead->radius;
   else
@@ -616,7 +620,7 @@ StrokeLabelling labelStrokes(const Figure& drawing, const Figure* template_) {
   InkSkeleton sk;
   cv::ximgproc::thinning(r.ink, sk.on, cv::ximgproc::THINNING_ZHANGSUEN);
   sk.on = sk.on / 255;
-  pruneSpurs(sk, 8);
+  pruneSpurs(sk, int(std::lround(8 * r.fine)));
   // Paths from the head (its top, where a head was found; the ink nearest the loop's bottom when the loop
   // is left out), else from the topmost ink: a hand raised above the head must not be taken for it.
   InkPaths paths(sk, head.centre
@@ -633,11 +637,11 @@ StrokeLabelling labelStrokes(const Figure& drawing, const Figure* template_) {
   std::erase_if(ends, [&](cv::Point e) {
     const Vec2 c = r.toCanvas(e);
     const bool atHead =
-        head.centre && length(c - *head.centre) < std::max(1.25 * head.radius, head.radius + 4 / r.scale);
+        head.centre && length(c - *head.centre) < std::max(1.25 * head.radius, head.radius + 4 * r.unit);
     if (loopHead)
-      return paths.dist.at<int>(e) < 0.06 * kSide || (atHead && paths.dist.at<int>(e) < 2 * head.radius * r.scale);
+      return paths.dist.at<int>(e) < 0.06 * kSide * r.fine || (atHead && paths.dist.at<int>(e) < 2 * head.radius * r.scale);
     if (head.centre) return atHead;
-    return paths.dist.at<int>(e) < 0.06 * kSide;
+    return paths.dist.at<int>(e) < 0.06 * kSide * r.fine;
   });
   out.ends = int(ends.size());
   if (ends.size() < 4) {
@@ -660,9 +664,9 @@ StrokeLabelling labelStrokes(const Figure& drawing, const Figure* template_) {
   // The arms' paths towards the root (not the head's top: an arm touching a big head goes round it).
   const InkPaths fromRoot(sk, rootPx);
   const std::vector<cv::Point> torsoPx = paths.chain(rootPx);
-  const ArmPaths arms = armsAcrossTheBody(sk, fromRoot, torsoPx, hands, fromRoot.meet(hands[0], hands[1], &armL));
+  const ArmPaths arms = armsAcrossTheBody(sk, fromRoot, torsoPx, hands, fromRoot.meet(hands[0], hands[1], &armL), r.fine);
   const cv::Point chestPx = arms.chest;
-  const double snap = 2.5 / r.scale;  // raster pixels back onto the pen's own line
+  const double snap = 2.5 * r.unit;  // raster pixels back onto the pen's own line
   auto onInk = [&](std::vector<Vec2> poly) {
     for (Vec2& p : poly) p = nearestInk(ink, p, snap);
     return poly;
@@ -678,7 +682,7 @@ StrokeLabelling labelStrokes(const Figure& drawing, const Figure* template_) {
   // Template lengths, scaled by the root-to-neck lengths.
   const double k = neckAt / std::max(templNeck, 1e-9);
   // (Legs drawn as one caret: its apex, above where the thinned legs part.)
-  const Vec2 root = penEndNear(ink, r.toCanvas(rootPx), 8 / r.scale, true);
+  const Vec2 root = penEndNear(ink, r.toCanvas(rootPx), 8 * r.unit, true);
   const Vec2 chest = chestJoint(r, ink, paths, hands, chestPx);
   out.joints[int(J::root)] = root;
   out.joints[int(J::neck)] = along(torso, neckAt);
@@ -715,6 +719,15 @@ StrokeLabelling labelStrokes(const Figure& drawing, const Figure* template_) {
   else if (spineAtChest(template_))
     out.joints[int(J::spine)] = chest;
   out.ok = true;
+  return out;
+}
+
+StrokeLabelling labelStrokes(const Figure& drawing, const Figure* template_) {
+  StrokeLabelling out = labelStrokesAt(drawing, template_, 1);
+  // Strokes running closer than the raster keeps apart (a hand hanging beside the thigh) merge and lose line
+  // ends: read again on a finer raster, where the same ink is thinner than the gap.
+  if (!out.ok && !drawing.strokes.empty())
+    if (StrokeLabelling fine = labelStrokesAt(drawing, template_, 2); fine.ok) out = fine;
   return out;
 }
 
