@@ -726,8 +726,9 @@ StrokeLabelling labelStrokes(const Figure& drawing, const Figure* template_) {
   StrokeLabelling out = labelStrokesAt(drawing, template_, 1);
   // Strokes running closer than the raster keeps apart (a hand hanging beside the thigh) merge and lose line
   // ends: read again on a finer raster, where the same ink is thinner than the gap.
-  if (!out.ok && !drawing.strokes.empty())
-    if (StrokeLabelling fine = labelStrokesAt(drawing, template_, 2); fine.ok) out = fine;
+  for (double fine : {2.0, 3.0})
+    if (!out.ok && !drawing.strokes.empty())
+      if (StrokeLabelling finer = labelStrokesAt(drawing, template_, fine); finer.ok) out = finer;
   return out;
 }
 
