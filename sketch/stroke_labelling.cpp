@@ -725,9 +725,11 @@ static StrokeLabelling labelStrokesAt(const Figure& drawing, const Figure* templ
 StrokeLabelling labelStrokes(const Figure& drawing, const Figure* template_) {
   StrokeLabelling out = labelStrokesAt(drawing, template_, 1);
   // Strokes running closer than the raster keeps apart (a hand hanging beside the thigh) merge and lose line
-  // ends: read again on a finer raster, where the same ink is thinner than the gap.
+  // ends: read again on a finer raster, where the same ink is thinner than the gap. (Only when some line
+  // ends were found: ink without two of them, a scribble, is no figure at any resolution.)
+  const bool someEnds = out.ends >= 2;
   for (double fine : {2.0, 3.0})
-    if (!out.ok && !drawing.strokes.empty())
+    if (!out.ok && someEnds)
       if (StrokeLabelling finer = labelStrokesAt(drawing, template_, fine); finer.ok) out = finer;
   return out;
 }
