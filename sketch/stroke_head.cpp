@@ -55,6 +55,27 @@ bool fitCircle(const Stroke& s, Vec2& centre, double& radius) {
   radius = std::sqrt(r2);
   return true;
 }
+
+// A loop of the figure's upper part: its circle and its misfit (RMS distance from the circle over the
+// radius), when the points turn `turn` radians or more than 0.7 times round, fit a circle and go round it.
+std::optional<std::pair<DrawnHead, double>> loopOf(const Stroke& s, double turn, double height) {
+  Box b;
+  for (const InkPoint& q : s.points) b.add({q.x, q.y});
+  DrawnHead h;
+  const double extent = std::max(b.hi.x - b.lo.x, b.hi.y - b.lo.y);
+  // Turning 0.7 times round or more (an open circle too: it must also fit a circle and go round it, below).
+  if (turn <= 1.4 * M_PI || extent > 0.4 * height || !fitCircle(s, h.centre, h.radius)) return std::nullopt;
+  if (h.radius > extent) return std::nullopt;  // not round
+  double misfit = 0;  // a jittery bent limb turns a lot too
+  for (const InkPoint& q : s.points) misfit += std::pow(length(Vec2{q.x, q.y} - h.centre) - h.radius, 2);
+  misfit = std::sqrt(misfit / double(s.points.size())) / h.radius;
+  if (misfit > 0.2) return std::nullopt;
+  bool around[12] = {};  // and it goes round its centre: 270 degrees of 30-degree sectors or more
+  for (const InkPoint& q : s.points)
+    around[int(std::floor((std::atan2(q.y - h.centre.y, q.x - h.centre.x) + M_PI) / (M_PI / 6))) % 12] = true;
+  if (std::count(std::begin(around), std::end(around), true) < 9) return std::nullopt;
+  return std::pair{h, misfit};
+}
 }  // namespace
 
 std::optional<DrawnHead> headFromStrokes(const Figure& figure) {
@@ -65,37 +86,46 @@ std::optional<DrawnHead> headFromStrokes(const Figure& figure) {
   if (figure.strokes.size() < 2 || height <= 0) return std::nullopt;
   std::optional<DrawnHead> best;
   double bestMisfit = 0;
+  auto consider = [&](const DrawnHead& h, double misfit) {
+    // The roundest (a bent arm drawn in one stroke can pass for a loop too), the topmost of equally round ones.
+    if (!best || misfit < bestMisfit - 0.02 || (misfit < bestMisfit + 0.02 && h.centre.y < best->centre.y))
+      best = h, bestMisfit = misfit;
+  };
+  std::vector<size_t> arcs;  // curved strokes in the upper part: a head drawn in pieces
+  std::vector<double> turns(figure.strokes.size(), 0);
   for (size_t i = 0; i < figure.strokes.size(); ++i) {
     const Stroke& s = figure.strokes[i];
     if (s.points.empty()) continue;
     Box b;
     for (const InkPoint& q : s.points) b.add({q.x, q.y});
     if (b.lo.y - all.lo.y > 0.4 * height) continue;  // not in the upper part (hands may be raised above it)
-    DrawnHead h;
-    h.stroke = int(i);
-    double misfit = 0.05;  // a dot's, relative to its size
     if (b.diagonal() < std::max(0.05 * height, 4.0)) {
+      DrawnHead h;
+      h.stroke = int(i), h.strokes = {int(i)};
       h.dot = true, h.centre = (b.lo + b.hi) * 0.5, h.radius = std::max(1.0, b.diagonal() / 2);
-    } else {
-      const double extent = std::max(b.hi.x - b.lo.x, b.hi.y - b.lo.y);
-      const double turn = turning(s);
-      // Turning 0.7 times round or more (an open circle too: it must also fit a circle and go round it, below).
-      const bool loop = turn > 1.4 * M_PI;
-      if (!loop || extent > 0.4 * height || !fitCircle(s, h.centre, h.radius)) continue;
-      if (h.radius > extent) continue;  // not round
-      misfit = 0;  // RMS distance from the circle over the radius: a jittery bent limb turns a lot too
-      for (const InkPoint& q : s.points) misfit += std::pow(length(Vec2{q.x, q.y} - h.centre) - h.radius, 2);
-      misfit = std::sqrt(misfit / double(s.points.size())) / h.radius;
-      if (misfit > 0.2) continue;
-      bool around[12] = {};  // and it goes round its centre: 270 degrees of 30-degree sectors or more
-      for (const InkPoint& q : s.points)
-        around[int(std::floor((std::atan2(q.y - h.centre.y, q.x - h.centre.x) + M_PI) / (M_PI / 6))) % 12] = true;
-      if (std::count(std::begin(around), std::end(around), true) < 9) continue;
+      consider(h, 0.05);  // a dot's misfit, relative to its size
+      continue;
     }
-    // The roundest (a bent arm drawn in one stroke can pass for a loop too), the topmost of equally round ones.
-    if (!best || misfit < bestMisfit - 0.02 || (misfit < bestMisfit + 0.02 && h.centre.y < best->centre.y))
-      best = h, bestMisfit = misfit;
+    turns[i] = turning(s);
+    if (auto loop = loopOf(s, turns[i], height)) {
+      loop->first.stroke = int(i), loop->first.strokes = {int(i)};
+      consider(loop->first, loop->second);
+    } else if (turns[i] > 0.5 * M_PI) {
+      arcs.push_back(i);
+    }
   }
+  // No loop in one stroke: two arcs that go round together (a sketchy hand draws a head in pieces).
+  if (!best || best->dot)
+    for (size_t a = 0; a < arcs.size(); ++a)
+      for (size_t b = a + 1; b < arcs.size(); ++b) {
+        Stroke both = figure.strokes[arcs[a]];
+        const auto& more = figure.strokes[arcs[b]].points;
+        both.points.insert(both.points.end(), more.begin(), more.end());
+        auto loop = loopOf(both, turns[arcs[a]] + turns[arcs[b]], height);
+        if (!loop) continue;
+        loop->first.stroke = int(arcs[a]), loop->first.strokes = {int(arcs[a]), int(arcs[b])};
+        consider(loop->first, loop->second);
+      }
   return best;
 }
 

@@ -14,9 +14,11 @@ struct DrawnHead {
   Vec2 centre;
   double radius = 0;  // px: the circle's (least-squares fit), or the dot's half extent
   bool dot = false;
-  int stroke = -1;  // index into Figure::strokes
+  int stroke = -1;           // index into Figure::strokes (the first of `strokes`)
+  std::vector<int> strokes;  // every stroke the head is drawn in (a sketchy head: two arcs)
 };
 
+// The roundest loop (of one stroke, else of two curved strokes together), else a dot.
 std::optional<DrawnHead> headFromStrokes(const Figure& figure);
 
 }  // namespace ms

@@ -596,8 +596,21 @@ ArmPaths armsAcrossTheBody(const InkSkeleton& sk, const InkPaths& fromRoot, cons
 }  // namespace
 
 // The labelling on a raster `fine` times the standard one's resolution (the ink as thick in raster pixels).
-static StrokeLabelling labelStrokesAt(const Figure& drawing, const Figure* template_, double fine) {
+static StrokeLabelling labelStrokesAt(const Figure& drawn, const Figure* template_, double fine) {
   StrokeLabelling out;
+  // A head drawn in pieces is read as one loop: its later pieces are joined onto its first.
+  std::optional<DrawnHead> drawnHead = headFromStrokes(drawn);
+  Figure joined;
+  if (drawnHead && drawnHead->strokes.size() > 1) {
+    joined = drawn;
+    for (size_t i = drawnHead->strokes.size(); i-- > 1;) {
+      const auto& more = joined.strokes[size_t(drawnHead->strokes[i])].points;
+      auto& first = joined.strokes[size_t(drawnHead->stroke)].points;
+      first.insert(first.end(), more.begin(), more.end());
+      joined.strokes.erase(joined.strokes.begin() + drawnHead->strokes[i]);
+    }
+  }
+  const Figure& drawing = drawnHead && drawnHead->strokes.size() > 1 ? joined : drawn;
   if (drawing.strokes.empty()) {
     out.why = "Draw the figure first";
     return out;
@@ -607,7 +620,6 @@ static StrokeLabelling labelStrokesAt(const Figure& drawing, const Figure* templ
   // out of the raster (the body's ink is read alone, from the neck: a hand touching or crossing the head
   // keeps its line end and its own path back to the body).
   Head head;
-  const std::optional<DrawnHead> drawnHead = headFromStrokes(drawing);
   const bool loopHead = drawnHead && !drawnHead->dot;
   Raster r = rasterize(drawing, loopHead ? drawnHead->stroke : -1, fine);
   if (drawnHead)
