@@ -9,6 +9,7 @@
 #include <opencv2/imgproc.hpp>
 #include <opencv2/ximgproc.hpp>
 
+#include "sketch/ink.h"
 #include "sketch/limb_fit.h"
 #include "sketch/stroke_contacts.h"
 #include "sketch/stroke_head.h"
@@ -304,6 +305,9 @@ void flagAmbiguousSides(StrokeLabelling& out, double torsoLength) {
 struct InkPoints {
   std::vector<Vec2> dense, ends, corners;  // corners: where a stroke turns by more than 60 degrees
   std::vector<Vec2> inward;                // per end: the stroke's point 12 px in from it (or its other end)
+  // Per end: another stroke runs on through it (its own line clear of that stroke's ends: a sketchy hand's
+  // short strokes overlapping along one line). Such an end is no joint and no end of a body stroke.
+  std::vector<bool> covered;
 };
 // A stroke's sharp turns: over `k` px either side, the direction turns by more than 60 degrees (the sharpest
 // sample of each run).
@@ -341,6 +345,29 @@ InkPoints inkPoints(const Figure& f, int headStroke) {
     const size_t in = std::min<size_t>(12, dense.size() - 1);
     ink.inward.push_back(dense[in]), ink.inward.push_back(dense[dense.size() - 1 - in]);
     ink.dense.insert(ink.dense.end(), dense.begin(), dense.end());
+  }
+  // Covered ends: within 3 px of another stroke's line, 8 px or more from both of that stroke's ends, and
+  // running along it (within 25 degrees; an end overshooting across another line is a joint still).
+  std::vector<size_t> strokeOf;
+  for (size_t k = 0; k < f.strokes.size(); ++k)
+    if (int(k) != headStroke && !f.strokes[k].points.empty()) strokeOf.push_back(k), strokeOf.push_back(k);
+  for (size_t i = 0; i < ink.ends.size(); ++i) {
+    bool covered = false;
+    const Vec2 e = ink.ends[i], in = e - ink.inward[i];
+    for (size_t k = 0; k < f.strokes.size() && !covered; ++k) {
+      const auto& pts = f.strokes[k].points;
+      if (int(k) == headStroke || k == strokeOf[i] || pts.size() < 2) continue;
+      const Vec2 a{pts.front().x, pts.front().y}, b{pts.back().x, pts.back().y};
+      if (length(e - a) < 3 || length(e - b) < 3 || distanceToPolyline(pts, e) >= 3) continue;
+      double best = 1e300;
+      Vec2 dir{0, 0};
+      for (size_t j = 1; j < pts.size(); ++j) {
+        const Vec2 p{pts[j - 1].x, pts[j - 1].y}, q{pts[j].x, pts[j].y};
+        if (const double d = length((p + q) * 0.5 - e); d < best && length(q - p) > 0) best = d, dir = q - p;
+      }
+      covered = std::abs(in.x * dir.y - in.y * dir.x) < std::sin(25 * M_PI / 180) * length(in) * length(dir);
+    }
+    ink.covered.push_back(covered);
   }
   return ink;
 }
@@ -402,8 +429,10 @@ TorsoRead readTorso(const std::vector<Vec2>& torso, const Head& head, bool dotHe
   for (size_t i = 0; i < ink.ends.size(); ++i) {
     const double a = arcOfNearest(torso, ink.ends[i]);
     if (length(along(torso, a) - ink.ends[i]) >= 4) continue;
+    const bool runsOn = length(along(torso, arcOfNearest(torso, ink.inward[i])) - ink.inward[i]) < 4;
+    if (runsOn && ink.covered[i]) continue;  // one of a sketchy body line's overlapping strokes
     torsoEnds.push_back(a);
-    if (length(along(torso, arcOfNearest(torso, ink.inward[i])) - ink.inward[i]) < 4) bodyEnds.push_back(a);
+    if (runsOn) bodyEnds.push_back(a);
   }
   // (An arm drawn out from the body below the neck ends on the torso too, and leaves it.)
   if (head.centre && !dotHead) {
