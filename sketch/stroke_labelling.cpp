@@ -624,6 +624,77 @@ ArmPaths armsAcrossTheBody(const InkSkeleton& sk, const InkPaths& fromRoot, cons
 }
 }  // namespace
 
+namespace {
+// An arm followed along the pen's own strokes from its hand (the stroke ending nearest `hand`, within
+// `within` px), on through strokes whose end meets the one reached (within `joint` px: bones drawn one by
+// one), for at most `cap` px: a stroke is continuous where it crosses another, which the thinned ink is not
+// (forearms crossed over the chest). Canvas px, from the hand inward; empty when no stroke ends there.
+std::vector<Vec2> strokeWalk(const Figure& f, int headStroke, Vec2 hand, double within, double joint, double cap) {
+  auto endOf = [&](size_t k, bool back) {
+    const InkPoint& q = back ? f.strokes[k].points.back() : f.strokes[k].points.front();
+    return Vec2{q.x, q.y};
+  };
+  std::vector<bool> used(f.strokes.size(), false);
+  auto nearestEnd = [&](Vec2 p, double tol, size_t* k, bool* back) {
+    bool found = false;
+    for (size_t i = 0; i < f.strokes.size(); ++i)
+      if (int(i) != headStroke && !used[i] && f.strokes[i].points.size() >= 2)
+        for (bool b : {false, true})
+          if (const double d = length(endOf(i, b) - p); d < tol) tol = d, *k = i, *back = b, found = true;
+    return found;
+  };
+  std::vector<Vec2> out;
+  size_t k = 0;
+  bool back = false;
+  double walked = 0;
+  if (!nearestEnd(hand, within, &k, &back)) return out;
+  while (walked < cap) {
+    used[k] = true;
+    const auto& pts = f.strokes[k].points;
+    for (size_t i = 0; i < pts.size() && walked < cap; ++i) {
+      const InkPoint& q = back ? pts[pts.size() - 1 - i] : pts[i];
+      const Vec2 v{q.x, q.y};
+      if (!out.empty()) walked += length(v - out.back());
+      out.push_back(v);
+    }
+    if (walked >= cap || !nearestEnd(out.back(), joint, &k, &back)) break;
+  }
+  return out;
+}
+// Arms crossed over the body: each hand's arm followed along its strokes (strokeWalk) up to its point nearest
+// the chest; an arm whose upper part (the fifth of that walk nearest the chest) lies on the other side of the
+// chest from its hand is crossed. When both are, and each on the other's side, the sides swap and each
+// arm's path is its walk (chest first); else the thinned ink's paths stand.
+struct ArmWalks {
+  bool crossed = false;
+  std::vector<Vec2> path[2];  // per hand (hands[0], hands[1]): chest to hand
+};
+ArmWalks crossedArms(const Figure& f, int headStroke, const Raster& r, const std::vector<cv::Point>& hands, Vec2 chest,
+                     const Figure& templ, double k) {
+  ArmWalks out;
+  const double arm = (length(templ.at(J::l_shoulder) - templ.at(J::r_shoulder)) / 2 +
+                      length(templ.at(J::l_shoulder) - templ.at(J::l_elbow)) +
+                      length(templ.at(J::l_elbow) - templ.at(J::l_wrist))) * k;
+  int side[2] = {0, 0};
+  for (int h = 0; h < 2; ++h) {
+    std::vector<Vec2> w = strokeWalk(f, headStroke, r.toCanvas(hands[h]), 14 * r.unit, 12 * r.unit, 1.5 * arm);
+    if (w.size() < 3) return {};
+    size_t nearest = 0;
+    for (size_t i = 0; i < w.size(); ++i)
+      if (length(w[i] - chest) < length(w[nearest] - chest)) nearest = i;
+    w.resize(nearest + 1);
+    std::reverse(w.begin(), w.end());
+    if (polyLength(w) < 0.5 * arm) return {};
+    const Vec2 upper = along(w, 0.2 * polyLength(w));
+    side[h] = upper.x > chest.x ? 1 : -1;
+    out.path[h] = w;
+  }
+  // hands[0] is the canvas right one: crossed, its arm starts on the canvas left and the other's on the right.
+  out.crossed = side[0] < 0 && side[1] > 0;
+  return out;
+}
+}  // namespace
+
 // The labelling on a raster `fine` times the standard one's resolution (the ink as thick in raster pixels).
 static StrokeLabelling labelStrokesAt(const Figure& drawn, const Figure* template_, double fine) {
   StrokeLabelling out;
@@ -741,13 +812,16 @@ static StrokeLabelling labelStrokesAt(const Figure& drawn, const Figure* templat
                         {feet[0], feet[1], J::l_hip, J::l_knee, J::l_ankle, J::r_hip, false},
                         {feet[1], feet[0], J::r_hip, J::r_knee, J::r_ankle, J::l_hip, false}};
   const bool chestOk = chest.y < root.y;
+  const ArmWalks walks = crossedArms(drawing, loopHead ? drawnHead->stroke : -1, r, hands, chest, templ, k);
   for (const Limb& l : limbs) {
     std::vector<cv::Point> px;
     if (l.arm && !arms.path[0].empty())
       px = arms.path[l.end == hands[0] ? 0 : 1];
     else
       (l.arm ? fromRoot : paths).meet(l.end, l.other, &px);
-    const LimbRead read = readLimb(onInk(canvasPoly(r, px, true)), templ, l.base, l.pairBase, l.mid, l.tip, k, ink, r);
+    std::vector<Vec2> poly = onInk(canvasPoly(r, px, true));
+    if (l.arm && walks.crossed) poly = walks.path[l.end == hands[0] ? 1 : 0];  // (hands[0] is the canvas right)
+    const LimbRead read = readLimb(poly, templ, l.base, l.pairBase, l.mid, l.tip, k, ink, r);
     const LimbJoints& fit = read.inner;
     out.joints[int(l.base)] = fit.base, out.joints[int(l.mid)] = fit.mid, out.joints[int(l.tip)] = read.tip;
     if (l.arm && (!chestOk || extraEnds))
