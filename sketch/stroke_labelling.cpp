@@ -672,16 +672,19 @@ struct ArmWalks {
 ArmWalks crossedArms(const Figure& f, int headStroke, const Raster& r, const std::vector<cv::Point>& hands, Vec2 chest,
                      const Figure& templ, double k) {
   ArmWalks out;
-  const double arm = (length(templ.at(J::l_shoulder) - templ.at(J::r_shoulder)) / 2 +
-                      length(templ.at(J::l_shoulder) - templ.at(J::l_elbow)) +
-                      length(templ.at(J::l_elbow) - templ.at(J::l_wrist))) * k;
+  const double limb = (length(templ.at(J::l_shoulder) - templ.at(J::l_elbow)) +
+                       length(templ.at(J::l_elbow) - templ.at(J::l_wrist))) * k;
+  const double arm = length(templ.at(J::l_shoulder) - templ.at(J::r_shoulder)) / 2 * k + limb;
   int side[2] = {0, 0};
   for (int h = 0; h < 2; ++h) {
     std::vector<Vec2> w = strokeWalk(f, headStroke, r.toCanvas(hands[h]), 14 * r.unit, 12 * r.unit, 1.5 * arm);
     if (w.size() < 3) return {};
-    size_t nearest = 0;
-    for (size_t i = 0; i < w.size(); ++i)
-      if (length(w[i] - chest) < length(w[nearest] - chest)) nearest = i;
+    // (Past the forearm: a crossed one passes the chest on its way.)
+    size_t nearest = w.size() - 1;
+    double walked = 0;
+    for (size_t i = 1; i < w.size(); ++i)
+      if ((walked += length(w[i] - w[i - 1])) > 0.7 * limb && length(w[i] - chest) < length(w[nearest] - chest))
+        nearest = i;
     w.resize(nearest + 1);
     std::reverse(w.begin(), w.end());
     if (polyLength(w) < 0.5 * arm) return {};
