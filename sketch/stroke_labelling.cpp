@@ -635,21 +635,27 @@ std::vector<Vec2> strokeWalk(const Figure& f, int headStroke, Vec2 hand, double 
     return Vec2{q.x, q.y};
   };
   std::vector<bool> used(f.strokes.size(), false);
-  auto nearestEnd = [&](Vec2 p, double tol, size_t* k, bool* back) {
+  // from: where the stroke just walked began (none at the hand): a stroke back there retraces it.
+  auto nearestEnd = [&](Vec2 p, double tol, size_t* k, bool* back, std::optional<Vec2> from) {
     bool found = false;
     for (size_t i = 0; i < f.strokes.size(); ++i)
       if (int(i) != headStroke && !used[i] && f.strokes[i].points.size() >= 2)
         for (bool b : {false, true})
-          if (const double d = length(endOf(i, b) - p); d < tol) tol = d, *k = i, *back = b, found = true;
+          if (const double d = length(endOf(i, b) - p); d < tol) {
+            const Vec2 far = endOf(i, !b);
+            if (from && length(far - *from) < 0.5 * length(far - endOf(i, b))) continue;
+            tol = d, *k = i, *back = b, found = true;
+          }
     return found;
   };
   std::vector<Vec2> out;
   size_t k = 0;
   bool back = false;
   double walked = 0;
-  if (!nearestEnd(hand, within, &k, &back)) return out;
+  if (!nearestEnd(hand, within, &k, &back, std::nullopt)) return out;
   while (walked < cap) {
     used[k] = true;
+    const Vec2 start = endOf(k, back);
     const auto& pts = f.strokes[k].points;
     for (size_t i = 0; i < pts.size() && walked < cap; ++i) {
       const InkPoint& q = back ? pts[pts.size() - 1 - i] : pts[i];
@@ -657,7 +663,7 @@ std::vector<Vec2> strokeWalk(const Figure& f, int headStroke, Vec2 hand, double 
       if (!out.empty()) walked += length(v - out.back());
       out.push_back(v);
     }
-    if (walked >= cap || !nearestEnd(out.back(), joint, &k, &back)) break;
+    if (walked >= cap || !nearestEnd(out.back(), joint, &k, &back, start)) break;
   }
   return out;
 }
@@ -670,7 +676,7 @@ struct ArmWalks {
   std::vector<Vec2> path[2];  // per hand (hands[0], hands[1]): chest to hand
 };
 ArmWalks crossedArms(const Figure& f, int headStroke, const Raster& r, const std::vector<cv::Point>& hands, Vec2 chest,
-                     const Figure& templ, double k) {
+                     const std::vector<Vec2>& torso, const Figure& templ, double k) {
   ArmWalks out;
   const double limb = (length(templ.at(J::l_shoulder) - templ.at(J::l_elbow)) +
                        length(templ.at(J::l_elbow) - templ.at(J::l_wrist))) * k;
@@ -679,17 +685,21 @@ ArmWalks crossedArms(const Figure& f, int headStroke, const Raster& r, const std
   for (int h = 0; h < 2; ++h) {
     std::vector<Vec2> w = strokeWalk(f, headStroke, r.toCanvas(hands[h]), 14 * r.unit, 12 * r.unit, 1.5 * arm);
     if (w.size() < 3) return {};
-    // (Past the forearm: a crossed one passes the chest on its way.)
-    size_t nearest = w.size() - 1;
+    // The arm's start: where the walk first reaches the torso past the forearm (a crossed forearm crosses
+    // it on the way), else its point nearest the chest.
+    size_t cut = w.size() - 1, nearest = w.size() - 1;
     double walked = 0;
-    for (size_t i = 1; i < w.size(); ++i)
-      if ((walked += length(w[i] - w[i - 1])) > 0.7 * limb && length(w[i] - chest) < length(w[nearest] - chest))
-        nearest = i;
-    w.resize(nearest + 1);
+    bool reached = false;
+    for (size_t i = 1; i < w.size() && !reached; ++i) {
+      if ((walked += length(w[i] - w[i - 1])) <= 0.7 * limb) continue;
+      if (length(w[i] - chest) < length(w[nearest] - chest)) nearest = i;
+      if (length(along(torso, arcOfNearest(torso, w[i])) - w[i]) < 3 * r.unit) cut = i, reached = true;
+    }
+    w.resize((reached ? cut : nearest) + 1);
     std::reverse(w.begin(), w.end());
     if (polyLength(w) < 0.5 * arm) return {};
     const Vec2 upper = along(w, 0.2 * polyLength(w));
-    side[h] = upper.x > chest.x ? 1 : -1;
+    side[h] = upper.x > w.front().x ? 1 : -1;
     out.path[h] = w;
   }
   // hands[0] is the canvas right one: crossed, its arm starts on the canvas left and the other's on the right.
@@ -815,7 +825,7 @@ static StrokeLabelling labelStrokesAt(const Figure& drawn, const Figure* templat
                         {feet[0], feet[1], J::l_hip, J::l_knee, J::l_ankle, J::r_hip, false},
                         {feet[1], feet[0], J::r_hip, J::r_knee, J::r_ankle, J::l_hip, false}};
   const bool chestOk = chest.y < root.y;
-  const ArmWalks walks = crossedArms(drawing, loopHead ? drawnHead->stroke : -1, r, hands, chest, templ, k);
+  const ArmWalks walks = crossedArms(drawing, loopHead ? drawnHead->stroke : -1, r, hands, chest, torso, templ, k);
   for (const Limb& l : limbs) {
     std::vector<cv::Point> px;
     if (l.arm && !arms.path[0].empty())
