@@ -43,9 +43,9 @@ Figure figure(int goes, double handX, std::mt19937& rng) {
   const Vec2 root{400, 500}, neck{400, 370}, head{400, 335};
   std::vector<std::vector<Vec2>> limbs = {{neck, root}, {root, {380, 600}, {380, 690}}, {root, {420, 600}, {420, 690}}};
   for (double s : {-1.0, 1.0})
-    limbs.push_back(handX > 0 ? std::vector<Vec2>{{400, 385}, {400 + s * 24, 390}, {400 + s * handX, 470},
-                                                  {400 + s * handX, 550}}
-                              : std::vector<Vec2>{{400, 385}, {400 + s * 80, 385}, {400 + s * 160, 385}});
+    limbs.push_back(
+        handX > 0 ? std::vector<Vec2>{{400, 385}, {400 + s * 24, 390}, {400 + s * handX, 470}, {400 + s * handX, 550}}
+                  : std::vector<Vec2>{{400, 385}, {400 + s * 80, 385}, {400 + s * 160, 385}});
   Figure f;
   f.strokes.push_back(line(ring(head, 35), rng, 0));
   for (int g = 0; g < goes; ++g)

@@ -66,7 +66,7 @@ std::optional<std::pair<DrawnHead, double>> loopOf(const Stroke& s, double turn,
   // Turning 0.7 times round or more (an open circle too: it must also fit a circle and go round it, below).
   if (turn <= 1.4 * M_PI || extent > 0.4 * height || !fitCircle(s, h.centre, h.radius)) return std::nullopt;
   if (h.radius > extent) return std::nullopt;  // not round
-  double misfit = 0;  // a jittery bent limb turns a lot too
+  double misfit = 0;                           // a jittery bent limb turns a lot too
   for (const InkPoint& q : s.points) misfit += std::pow(length(Vec2{q.x, q.y} - h.centre) - h.radius, 2);
   misfit = std::sqrt(misfit / double(s.points.size())) / h.radius;
   if (misfit > 0.2) return std::nullopt;

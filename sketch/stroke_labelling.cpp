@@ -545,7 +545,8 @@ Vec2 chestJoint(const Raster& r, const InkPoints& ink, const InkPaths& paths, co
   Vec2 chest = r.toCanvas(chestPx);
   std::vector<cv::Point> unused;
   const cv::Point fromAbove = paths.meet(hands[0], hands[1], &unused);
-  if (std::hypot(fromAbove.x - chestPx.x, fromAbove.y - chestPx.y) < 8 * r.fine) chest = (chest + r.toCanvas(fromAbove)) * 0.5;
+  if (std::hypot(fromAbove.x - chestPx.x, fromAbove.y - chestPx.y) < 8 * r.fine)
+    chest = (chest + r.toCanvas(fromAbove)) * 0.5;
   return penEndNear(ink, chest, 4 * r.unit);
 }
 
@@ -678,8 +679,9 @@ struct ArmWalks {
 ArmWalks crossedArms(const Figure& f, int headStroke, const Raster& r, const std::vector<cv::Point>& hands, Vec2 chest,
                      const std::vector<Vec2>& torso, const Figure& templ, double k) {
   ArmWalks out;
-  const double limb = (length(templ.at(J::l_shoulder) - templ.at(J::l_elbow)) +
-                       length(templ.at(J::l_elbow) - templ.at(J::l_wrist))) * k;
+  const double limb =
+      (length(templ.at(J::l_shoulder) - templ.at(J::l_elbow)) + length(templ.at(J::l_elbow) - templ.at(J::l_wrist))) *
+      k;
   const double arm = length(templ.at(J::l_shoulder) - templ.at(J::r_shoulder)) / 2 * k + limb;
   int side[2] = {0, 0};
   for (int h = 0; h < 2; ++h) {
@@ -764,7 +766,8 @@ static StrokeLabelling labelStrokesAt(const Figure& drawn, const Figure* templat
     const bool atHead =
         head.centre && length(c - *head.centre) < std::max(1.25 * head.radius, head.radius + 4 * r.unit);
     if (loopHead)
-      return paths.dist.at<int>(e) < 0.06 * kSide * r.fine || (atHead && paths.dist.at<int>(e) < 2 * head.radius * r.scale);
+      return paths.dist.at<int>(e) < 0.06 * kSide * r.fine ||
+             (atHead && paths.dist.at<int>(e) < 2 * head.radius * r.scale);
     if (head.centre) return atHead;
     return paths.dist.at<int>(e) < 0.06 * kSide * r.fine;
   });
@@ -789,7 +792,8 @@ static StrokeLabelling labelStrokesAt(const Figure& drawn, const Figure* templat
   // The arms' paths towards the root (not the head's top: an arm touching a big head goes round it).
   const InkPaths fromRoot(sk, rootPx);
   const std::vector<cv::Point> torsoPx = paths.chain(rootPx);
-  const ArmPaths arms = armsAcrossTheBody(sk, fromRoot, torsoPx, hands, fromRoot.meet(hands[0], hands[1], &armL), r.fine);
+  const ArmPaths arms =
+      armsAcrossTheBody(sk, fromRoot, torsoPx, hands, fromRoot.meet(hands[0], hands[1], &armL), r.fine);
   const cv::Point chestPx = arms.chest;
   const double snap = 2.5 * r.unit;  // raster pixels back onto the pen's own line
   auto onInk = [&](std::vector<Vec2> poly) {

@@ -603,14 +603,13 @@ namespace {
 Figure poseOf4(const Proportions& p, Vec2 root, int pose) {
   Figure f = poseOf(p, root, 0);
   auto dir = [](double deg) { return Vec2{std::cos(deg * M_PI / 180), std::sin(deg * M_PI / 180)}; };
-  double a[2][4] = {{0, 0, 90, 90}, {0, 0, 90, 90}};  // per side (left, right): upper, fore, thigh, shin
-  if (pose == 1) a[0][0] = a[1][0] = 87, a[0][1] = a[1][1] = 91;             // arms hanging close to the body
-  if (pose == 2) a[0][0] = a[1][0] = 55, a[0][1] = a[1][1] = 135;            // hands on the hips
-  if (pose == 3) a[0][0] = a[1][0] = 95, a[0][1] = a[1][1] = 168;            // forearms crossed over the chest
-  if (pose == 4) a[0][0] = a[1][0] = 86, a[0][1] = a[1][1] = 92;             // a bow, the arms hanging
-  if (pose == 5)                                                             // a walk, the arms swinging
-    a[0][0] = 70, a[0][1] = 55, a[1][0] = 100, a[1][1] = 115, a[0][2] = 80, a[0][3] = 95, a[1][2] = 97,
-    a[1][3] = 88;
+  double a[2][4] = {{0, 0, 90, 90}, {0, 0, 90, 90}};               // per side (left, right): upper, fore, thigh, shin
+  if (pose == 1) a[0][0] = a[1][0] = 87, a[0][1] = a[1][1] = 91;   // arms hanging close to the body
+  if (pose == 2) a[0][0] = a[1][0] = 55, a[0][1] = a[1][1] = 135;  // hands on the hips
+  if (pose == 3) a[0][0] = a[1][0] = 95, a[0][1] = a[1][1] = 168;  // forearms crossed over the chest
+  if (pose == 4) a[0][0] = a[1][0] = 86, a[0][1] = a[1][1] = 92;   // a bow, the arms hanging
+  if (pose == 5)                                                   // a walk, the arms swinging
+    a[0][0] = 70, a[0][1] = 55, a[1][0] = 100, a[1][1] = 115, a[0][2] = 80, a[0][3] = 95, a[1][2] = 97, a[1][3] = 88;
   if (pose == 4) {  // the torso foreshortened, shoulders and head lowered with it
     const double torso = 0.6 * p.torso;
     f.set(J::spine, root + Vec2{0, -torso / 2}), f.set(J::neck, root + Vec2{0, -torso});
@@ -660,12 +659,12 @@ Figure drawnHeldOut4(const Figure& t, int style, std::mt19937& rng) {
   std::vector<Stroke> s;
   double jitter = 0.6, overshoot = 1;
   if (style == 0) {  // sketchy: several short overlapping strokes per limb, the head in two overlapping arcs
-    for (const std::vector<Vec2>& limb : std::vector<std::vector<Vec2>>{
-             {at(J::neck), at(J::spine), at(J::root)},
-             {at(J::spine), at(J::l_shoulder), at(J::l_elbow), at(J::l_wrist)},
-             {at(J::spine), at(J::r_shoulder), at(J::r_elbow), at(J::r_wrist)},
-             {at(J::root), at(J::l_hip), at(J::l_knee), at(J::l_ankle)},
-             {at(J::root), at(J::r_hip), at(J::r_knee), at(J::r_ankle)}})
+    for (const std::vector<Vec2>& limb :
+         std::vector<std::vector<Vec2>>{{at(J::neck), at(J::spine), at(J::root)},
+                                        {at(J::spine), at(J::l_shoulder), at(J::l_elbow), at(J::l_wrist)},
+                                        {at(J::spine), at(J::r_shoulder), at(J::r_elbow), at(J::r_wrist)},
+                                        {at(J::root), at(J::l_hip), at(J::l_knee), at(J::l_ankle)},
+                                        {at(J::root), at(J::r_hip), at(J::r_knee), at(J::r_ankle)}})
       for (Stroke& st : sketchy(limb, rng)) s.push_back(st);
     s.push_back(circleFrom(at(J::head), headR, 90, 0.6)), s.push_back(circleFrom(at(J::head), headR, -110, 0.6));
     jitter = 0.4, overshoot = 0;
@@ -680,8 +679,8 @@ Figure drawnHeldOut4(const Figure& t, int style, std::mt19937& rng) {
     }
   } else if (style == 2) {  // the arms from the neck, the body and both legs in one stroke
     s.push_back(circleFrom(at(J::head), headR, 90, 1.05));
-    s.push_back(line({at(J::l_ankle), at(J::l_knee), at(J::l_hip), at(J::root), at(J::spine), at(J::neck),
-                      at(J::spine), at(J::root), at(J::r_hip), at(J::r_knee), at(J::r_ankle)}));
+    s.push_back(line({at(J::l_ankle), at(J::l_knee), at(J::l_hip), at(J::root), at(J::spine), at(J::neck), at(J::spine),
+                      at(J::root), at(J::r_hip), at(J::r_knee), at(J::r_ankle)}));
     for (bool l : {true, false})
       s.push_back(line({at(J::neck), at(l ? J::l_shoulder : J::r_shoulder), at(l ? J::l_elbow : J::r_elbow),
                         at(l ? J::l_wrist : J::r_wrist)}));
