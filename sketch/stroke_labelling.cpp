@@ -771,6 +771,16 @@ static StrokeLabelling labelStrokesAt(const Figure& drawn, const Figure* templat
     if (head.centre) return atHead;
     return paths.dist.at<int>(e) < 0.06 * kSide * r.fine;
   });
+  // A line end of the thinned ink with no stroke ending near it is the thinning's (a spur at a sharp
+  // corner, where a hand lost in ink it runs beside leaves the arm's corner as its last end).
+  std::erase_if(ends, [&](cv::Point e) {
+    const Vec2 c = r.toCanvas(e);
+    for (const Vec2& p : ink.ends)
+      if (length(p - c) < 14 * r.unit) return false;
+    for (const FreedEnd& f : r.freed)
+      if (length(f.cut - c) < 14 * r.unit) return false;
+    return true;
+  });
   out.ends = int(ends.size());
   if (ends.size() < 4) {
     out.why = "Could not find both hands and both feet in the strokes (" + std::to_string(ends.size()) +
