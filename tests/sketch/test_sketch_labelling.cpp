@@ -585,10 +585,10 @@ TEST(StrokeLabelling, ThirdHeldOutSet) {
   // this set is no longer held out. Left: forearms crossed over the chest (12 figures: they cross each other
   // on the torso, and the paths take the other arm's shoulder), and hands hanging alongside the thighs or the
   // body closer than the raster separates them (9 figures not read).
-  // label25b (rules chosen with the fourth set below made first, this set seen again): 1094 / 1152 (95.0%), 63 of
+  // label25b (rules chosen with the fourth set below made first, this set seen again): 1098 / 1152 (95.3%), 63 of
   // 72 -- a figure not read is read again on a finer raster (the 9 unread figures); crossed arms are followed
   // along their own pen strokes and swap sides where each starts across the chest from its hand.
-  EXPECT_GE(double(t.within) / t.total, 0.94);
+  EXPECT_GE(double(t.within) / t.total, 0.95);
   EXPECT_GE(t.atMost2, 63);
 }
 
@@ -711,7 +711,7 @@ TEST(StrokeLabelling, FourthHeldOutSet) {
       labelHeldOutSet("held out 4", builds, styles, 4242, poseOf4, drawnHeldOut4, {340, 520}, 35, 400, 6);
   // Measured at first sight, with the labelling of 378a6a1: 549 / 1152 (47.7%), 23 of 72, 30 figures not read.
   // After the label25b rules, chosen while looking at this set's misses (so it is no longer held out):
-  // 1046 / 1152 (90.8%), 58 of 72, every figure read. Left: a hand resting on the other thigh in the walk,
+  // 1047 / 1152 (90.9%), 58 of 72, every figure read. Left: a hand resting on the other thigh in the walk,
   // crossed forearms traced twice or drawn in short strokes, and the sketchy style's many small offsets.
   EXPECT_GE(double(t.within) / t.total, 0.90);
   EXPECT_GE(t.atMost2, 58);
