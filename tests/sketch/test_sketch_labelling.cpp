@@ -711,7 +711,7 @@ TEST(StrokeLabelling, FourthHeldOutSet) {
       labelHeldOutSet("held out 4", builds, styles, 4242, poseOf4, drawnHeldOut4, {340, 520}, 35, 400, 6);
   // Measured at first sight, with the labelling of 378a6a1: 549 / 1152 (47.7%), 23 of 72, 30 figures not read.
   // After the label25b rules, chosen while looking at this set's misses (so it is no longer held out):
-  // 1047 / 1152 (90.9%), 58 of 72, every figure read. Left: a hand resting on the other thigh in the walk,
+  // 1047 / 1152 (90.9%), 58 of 72, 71 of 72 read. Left: a hand resting on the other thigh in the walk,
   // crossed forearms traced twice or drawn in short strokes, and the sketchy style's many small offsets.
   EXPECT_GE(double(t.within) / t.total, 0.90);
   EXPECT_GE(t.atMost2, 58);
