@@ -1,5 +1,5 @@
-// Labelling a figure from its strokes (sketch/stroke_labelling.h), the Suggest click's cost: a figure of 65
-// long overlapping strokes (each limb gone over 11 times) read on the standard raster; arms hanging close
+// Labelling a figure from its strokes (sketch/stroke_labelling.h), the Suggest click's cost: a figure of 66
+// long overlapping strokes (each limb gone over 13 times) read on the standard raster; arms hanging close
 // beside the legs (read on a finer raster after the standard one loses their ends); and a scribble never read
 // (the standard and both finer rasters tried). Prints one JSON object: median ms over --repeat runs.
 // Usage: bench_labelling [--repeat N]
