@@ -1,7 +1,7 @@
 // Labelling a figure from its strokes (sketch/stroke_labelling.h), the Suggest click's cost: a figure of 66
 // long overlapping strokes (each limb gone over 13 times) read on the standard raster; arms hanging close
-// beside the legs (read on a finer raster after the standard one loses their ends); and a scribble never read
-// (the standard and both finer rasters tried). Prints one JSON object: median ms over --repeat runs.
+// beside the legs (read on a finer raster after the standard one loses their ends); and a scribble of rings,
+// never read (no line ends: no finer raster is tried). Prints one JSON object: median ms over --repeat runs.
 // Usage: bench_labelling [--repeat N]
 #include <algorithm>
 #include <chrono>
@@ -69,6 +69,9 @@ int main(int argc, char** argv) {
   for (int i = 1; i < argc; ++i) {
     if (!std::strcmp(argv[i], "--repeat") && i + 1 < argc) {
       repeat = std::max(1, std::atoi(argv[++i]));
+    } else if (!std::strcmp(argv[i], "--help")) {
+      std::printf("usage: bench_labelling [--repeat N]\n");
+      return 0;
     } else {
       std::fprintf(stderr, "usage: bench_labelling [--repeat N]\n");
       return 2;
