@@ -9,6 +9,7 @@
 #include <opencv2/imgproc.hpp>
 #include <opencv2/ximgproc.hpp>
 
+#include "sketch/ink.h"
 #include "sketch/limb_fit.h"
 #include "sketch/stroke_contacts.h"
 #include "sketch/stroke_head.h"
@@ -44,6 +45,8 @@ struct Raster {
   std::vector<FreedEnd> freed;  // stroke ends pulled back off the strokes they touched (canvas)
   Vec2 origin;
   double scale = 1;  // raster pixels per canvas pixel
+  double fine = 1;   // raster pixels per pixel of the standard raster (kSide along the longer side)
+  double unit = 1;   // canvas pixels per pixel of the standard raster: tolerances are in those
   Vec2 toCanvas(cv::Point p) const { return origin + Vec2{(p.x + 0.5) / scale, (p.y + 0.5) / scale}; }
   cv::Point toPixel(Vec2 c) const {
     return {int(std::lround((c.x - origin.x) * scale)), int(std::lround((c.y - origin.y) * scale))};
@@ -54,21 +57,22 @@ struct Raster {
 // the head keeps its line end; ends touching another stroke pulled back clear of it, sketch/stroke_contacts.h,
 // so that they stay line ends: a piece so cut off is bridged back below), strokes that nearly touch joined (a closing),
 // and pieces left apart bridged to the rest at their nearest points.
-Raster rasterize(const Figure& f, int leaveOut) {
+Raster rasterize(const Figure& f, int leaveOut, double fine) {
   Vec2 lo{1e300, 1e300}, hi{-1e300, -1e300};
   for (const Stroke& s : f.strokes)
     for (const InkPoint& p : s.points)
       lo = {std::min(lo.x, p.x), std::min(lo.y, p.y)}, hi = {std::max(hi.x, p.x), std::max(hi.y, p.y)};
   Raster r;
   const double side = std::max({hi.x - lo.x, hi.y - lo.y, 1.0});
-  r.scale = kSide / side;
+  r.fine = fine, r.scale = fine * kSide / side, r.unit = side / kSide;
   const int margin = 12;
   r.origin = lo - Vec2{margin / r.scale, margin / r.scale};
   r.ink = cv::Mat::zeros(int((hi.y - lo.y) * r.scale) + 2 * margin, int((hi.x - lo.x) * r.scale) + 2 * margin, CV_8U);
   const int thick = 3;
   // Raster pixels: touching is the ink's width and the closing's; clear, four pixels more (rounding to pixels and
   // a line meeting another at a small angle merge them sooner).
-  const ContactTolerances tol{4 / r.scale, 8 / r.scale, 6 / r.scale, 12 / r.scale};
+  // (Touching and clear are the raster's: a finer one keeps strokes apart that run closer.)
+  const ContactTolerances tol{4 / r.scale, 8 / r.scale, 6 * r.unit, 12 * r.unit};
   for (const std::vector<Vec2>& s : strokesWithFreedEnds(f, leaveOut, tol, &r.freed)) {
     if (s.empty()) continue;
     std::vector<cv::Point> pts;
@@ -193,7 +197,7 @@ Head findHead(const Raster& r) {
     if (hierarchy[i][3] < 0) continue;  // an outer contour, not a hole
     const double area = cv::contourArea(contours[i]);
     const cv::Rect box = cv::boundingRect(contours[i]);
-    if (area < 12 || box.y - topY > 0.12 * kSide) continue;
+    if (area < 12 || box.y - topY > 0.12 * kSide * r.fine) continue;
     const cv::Moments m = cv::moments(contours[i]);
     if (!h.centre || area > radiusPx * radiusPx * M_PI) {
       h.centre = r.toCanvas({int(m.m10 / m.m00), int(m.m01 / m.m00)});
@@ -301,6 +305,9 @@ void flagAmbiguousSides(StrokeLabelling& out, double torsoLength) {
 struct InkPoints {
   std::vector<Vec2> dense, ends, corners;  // corners: where a stroke turns by more than 60 degrees
   std::vector<Vec2> inward;                // per end: the stroke's point 12 px in from it (or its other end)
+  // Per end: another stroke runs on through it (its own line clear of that stroke's ends: a sketchy hand's
+  // short strokes overlapping along one line). Such an end is no joint and no end of a body stroke.
+  std::vector<bool> covered;
 };
 // A stroke's sharp turns: over `k` px either side, the direction turns by more than 60 degrees (the sharpest
 // sample of each run).
@@ -338,6 +345,29 @@ InkPoints inkPoints(const Figure& f, int headStroke) {
     const size_t in = std::min<size_t>(12, dense.size() - 1);
     ink.inward.push_back(dense[in]), ink.inward.push_back(dense[dense.size() - 1 - in]);
     ink.dense.insert(ink.dense.end(), dense.begin(), dense.end());
+  }
+  // Covered ends: within 3 px of another stroke's line, 8 px or more from both of that stroke's ends, and
+  // running along it (within 25 degrees; an end overshooting across another line is a joint still).
+  std::vector<size_t> strokeOf;
+  for (size_t k = 0; k < f.strokes.size(); ++k)
+    if (int(k) != headStroke && !f.strokes[k].points.empty()) strokeOf.push_back(k), strokeOf.push_back(k);
+  for (size_t i = 0; i < ink.ends.size(); ++i) {
+    bool covered = false;
+    const Vec2 e = ink.ends[i], in = e - ink.inward[i];
+    for (size_t k = 0; k < f.strokes.size() && !covered; ++k) {
+      const auto& pts = f.strokes[k].points;
+      if (int(k) == headStroke || k == strokeOf[i] || pts.size() < 2) continue;
+      const Vec2 a{pts.front().x, pts.front().y}, b{pts.back().x, pts.back().y};
+      if (length(e - a) < 3 || length(e - b) < 3 || distanceToPolyline(pts, e) >= 3) continue;
+      double best = 1e300;
+      Vec2 dir{0, 0};
+      for (size_t j = 1; j < pts.size(); ++j) {
+        const Vec2 p{pts[j - 1].x, pts[j - 1].y}, q{pts[j].x, pts[j].y};
+        if (const double d = length((p + q) * 0.5 - e); d < best && length(q - p) > 0) best = d, dir = q - p;
+      }
+      covered = std::abs(in.x * dir.y - in.y * dir.x) < std::sin(25 * M_PI / 180) * length(in) * length(dir);
+    }
+    ink.covered.push_back(covered);
   }
   return ink;
 }
@@ -399,8 +429,10 @@ TorsoRead readTorso(const std::vector<Vec2>& torso, const Head& head, bool dotHe
   for (size_t i = 0; i < ink.ends.size(); ++i) {
     const double a = arcOfNearest(torso, ink.ends[i]);
     if (length(along(torso, a) - ink.ends[i]) >= 4) continue;
+    const bool runsOn = length(along(torso, arcOfNearest(torso, ink.inward[i])) - ink.inward[i]) < 4;
+    if (runsOn && ink.covered[i]) continue;  // one of a sketchy body line's overlapping strokes
     torsoEnds.push_back(a);
-    if (length(along(torso, arcOfNearest(torso, ink.inward[i])) - ink.inward[i]) < 4) bodyEnds.push_back(a);
+    if (runsOn) bodyEnds.push_back(a);
   }
   // (An arm drawn out from the body below the neck ends on the torso too, and leaves it.)
   if (head.centre && !dotHead) {
@@ -427,7 +459,7 @@ struct LimbRead {
 };
 LimbRead readLimb(std::vector<Vec2> path, const Figure& templ, J base, J pairBase, J mid, J tip, double k,
                   const InkPoints& ink, const Raster& r) {
-  const double rasterScale = r.scale;
+  const double rasterScale = 1 / r.unit;
   double nearestEnd = 14 / rasterScale;
   std::optional<Vec2> penEnd;
   for (const Vec2& e : ink.ends)
@@ -513,8 +545,9 @@ Vec2 chestJoint(const Raster& r, const InkPoints& ink, const InkPaths& paths, co
   Vec2 chest = r.toCanvas(chestPx);
   std::vector<cv::Point> unused;
   const cv::Point fromAbove = paths.meet(hands[0], hands[1], &unused);
-  if (std::hypot(fromAbove.x - chestPx.x, fromAbove.y - chestPx.y) < 8) chest = (chest + r.toCanvas(fromAbove)) * 0.5;
-  return penEndNear(ink, chest, 4 / r.scale);
+  if (std::hypot(fromAbove.x - chestPx.x, fromAbove.y - chestPx.y) < 8 * r.fine)
+    chest = (chest + r.toCanvas(fromAbove)) * 0.5;
+  return penEndNear(ink, chest, 4 * r.unit);
 }
 
 // The cheapest path over the thinned ink from `from` to `to` (pixels from `to` back to `from`), where a step
@@ -560,7 +593,7 @@ struct ArmPaths {
   std::vector<cv::Point> path[2];  // hand to chest, per hand; empty: the paths from the root meeting
 };
 ArmPaths armsAcrossTheBody(const InkSkeleton& sk, const InkPaths& fromRoot, const std::vector<cv::Point>& torsoPx,
-                           const std::vector<cv::Point>& hands, cv::Point chestPx) {
+                           const std::vector<cv::Point>& hands, cv::Point chestPx, double fine) {
   ArmPaths out{chestPx, {}};
   cv::Mat torso = cv::Mat::zeros(sk.on.size(), CV_8U);
   for (cv::Point p : torsoPx) torso.at<uchar>(p) = 1;
@@ -583,7 +616,7 @@ ArmPaths armsAcrossTheBody(const InkSkeleton& sk, const InkPaths& fromRoot, cons
   const bool folded = branch && fromRoot.dist.at<int>(*branch) > std::max(d0, d1) + margin;
   if (std::abs(d0 - d1) < margin && !folded) return out;
   out.chest = folded ? *branch : d0 > d1 ? leave[0] : leave[1];
-  cv::circle(torso, out.chest, 4, 0, cv::FILLED);
+  cv::circle(torso, out.chest, int(std::lround(4 * fine)), 0, cv::FILLED);
   for (int h = 0; h < 2; ++h) {
     out.path[h] = pathAvoiding(sk, out.chest, hands[h], torso, 25);
     if (out.path[h].empty()) return {chestPx, {}};
@@ -592,8 +625,107 @@ ArmPaths armsAcrossTheBody(const InkSkeleton& sk, const InkPaths& fromRoot, cons
 }
 }  // namespace
 
-StrokeLabelling labelStrokes(const Figure& drawing, const Figure* template_) {
+namespace {
+// An arm followed along the pen's own strokes from its hand (the stroke ending nearest `hand`, within
+// `within` px), on through strokes whose end meets the one reached (within `joint` px: bones drawn one by
+// one), for at most `cap` px: a stroke is continuous where it crosses another, which the thinned ink is not
+// (forearms crossed over the chest). Canvas px, from the hand inward; empty when no stroke ends there.
+std::vector<Vec2> strokeWalk(const Figure& f, int headStroke, Vec2 hand, double within, double joint, double cap) {
+  auto endOf = [&](size_t k, bool back) {
+    const InkPoint& q = back ? f.strokes[k].points.back() : f.strokes[k].points.front();
+    return Vec2{q.x, q.y};
+  };
+  std::vector<bool> used(f.strokes.size(), false);
+  // from: where the stroke just walked began (none at the hand): a stroke back there retraces it.
+  auto nearestEnd = [&](Vec2 p, double tol, size_t* k, bool* back, std::optional<Vec2> from) {
+    bool found = false;
+    for (size_t i = 0; i < f.strokes.size(); ++i)
+      if (int(i) != headStroke && !used[i] && f.strokes[i].points.size() >= 2)
+        for (bool b : {false, true})
+          if (const double d = length(endOf(i, b) - p); d < tol) {
+            const Vec2 far = endOf(i, !b);
+            if (from && length(far - *from) < 0.5 * length(far - endOf(i, b))) continue;
+            tol = d, *k = i, *back = b, found = true;
+          }
+    return found;
+  };
+  std::vector<Vec2> out;
+  size_t k = 0;
+  bool back = false;
+  double walked = 0;
+  if (!nearestEnd(hand, within, &k, &back, std::nullopt)) return out;
+  while (walked < cap) {
+    used[k] = true;
+    const Vec2 start = endOf(k, back);
+    const auto& pts = f.strokes[k].points;
+    for (size_t i = 0; i < pts.size() && walked < cap; ++i) {
+      const InkPoint& q = back ? pts[pts.size() - 1 - i] : pts[i];
+      const Vec2 v{q.x, q.y};
+      if (!out.empty()) walked += length(v - out.back());
+      out.push_back(v);
+    }
+    if (walked >= cap || !nearestEnd(out.back(), joint, &k, &back, start)) break;
+  }
+  return out;
+}
+// Arms crossed over the body: each hand's arm followed along its strokes (strokeWalk) up to its point nearest
+// the chest; an arm whose upper part (the fifth of that walk nearest the chest) lies on the other side of the
+// chest from its hand is crossed. When both are, and each on the other's side, the sides swap and each
+// arm's path is its walk (chest first); else the thinned ink's paths stand.
+struct ArmWalks {
+  bool crossed = false;
+  std::vector<Vec2> path[2];  // per hand (hands[0], hands[1]): chest to hand
+};
+ArmWalks crossedArms(const Figure& f, int headStroke, const Raster& r, const std::vector<cv::Point>& hands, Vec2 chest,
+                     const std::vector<Vec2>& torso, const Figure& templ, double k) {
+  ArmWalks out;
+  const double limb =
+      (length(templ.at(J::l_shoulder) - templ.at(J::l_elbow)) + length(templ.at(J::l_elbow) - templ.at(J::l_wrist))) *
+      k;
+  const double arm = length(templ.at(J::l_shoulder) - templ.at(J::r_shoulder)) / 2 * k + limb;
+  int side[2] = {0, 0};
+  for (int h = 0; h < 2; ++h) {
+    std::vector<Vec2> w = strokeWalk(f, headStroke, r.toCanvas(hands[h]), 14 * r.unit, 12 * r.unit, 1.5 * arm);
+    if (w.size() < 3) return {};
+    // The arm's start: where the walk first reaches the torso past the forearm (a crossed forearm crosses
+    // it on the way), else its point nearest the chest.
+    size_t cut = w.size() - 1, nearest = w.size() - 1;
+    double walked = 0;
+    bool reached = false;
+    for (size_t i = 1; i < w.size() && !reached; ++i) {
+      if ((walked += length(w[i] - w[i - 1])) <= 0.7 * limb) continue;
+      if (length(w[i] - chest) < length(w[nearest] - chest)) nearest = i;
+      if (length(along(torso, arcOfNearest(torso, w[i])) - w[i]) < 3 * r.unit) cut = i, reached = true;
+    }
+    w.resize((reached ? cut : nearest) + 1);
+    std::reverse(w.begin(), w.end());
+    if (polyLength(w) < 0.5 * arm) return {};
+    const Vec2 upper = along(w, 0.2 * polyLength(w));
+    side[h] = upper.x > w.front().x ? 1 : -1;
+    out.path[h] = w;
+  }
+  // hands[0] is the canvas right one: crossed, its arm starts on the canvas left and the other's on the right.
+  out.crossed = side[0] < 0 && side[1] > 0;
+  return out;
+}
+}  // namespace
+
+// The labelling on a raster `fine` times the standard one's resolution (the ink as thick in raster pixels).
+static StrokeLabelling labelStrokesAt(const Figure& drawn, const Figure* template_, double fine) {
   StrokeLabelling out;
+  // A head drawn in pieces is read as one loop: its later pieces are joined onto its first.
+  std::optional<DrawnHead> drawnHead = headFromStrokes(drawn);
+  Figure joined;
+  if (drawnHead && drawnHead->strokes.size() > 1) {
+    joined = drawn;
+    for (size_t i = drawnHead->strokes.size(); i-- > 1;) {
+      const auto& more = joined.strokes[size_t(drawnHead->strokes[i])].points;
+      auto& first = joined.strokes[size_t(drawnHead->stroke)].points;
+      first.insert(first.end(), more.begin(), more.end());
+      joined.strokes.erase(joined.strokes.begin() + drawnHead->strokes[i]);
+    }
+  }
+  const Figure& drawing = drawnHead && drawnHead->strokes.size() > 1 ? joined : drawn;
   if (drawing.strokes.empty()) {
     out.why = "Draw the figure first";
     return out;
@@ -603,9 +735,8 @@ StrokeLabelling labelStrokes(const Figure& drawing, const Figure* template_) {
   // out of the raster (the body's ink is read alone, from the neck: a hand touching or crossing the head
   // keeps its line end and its own path back to the body).
   Head head;
-  const std::optional<DrawnHead> drawnHead = headFromStrokes(drawing);
   const bool loopHead = drawnHead && !drawnHead->dot;
-  Raster r = rasterize(drawing, loopHead ? drawnHead->stroke : -1);
+  Raster r = rasterize(drawing, loopHead ? drawnHead->stroke : -1, fine);
   if (drawnHead)
     head.centre = drawnHead->centre, head.radius = drawnHead->radius;
   else
@@ -616,7 +747,7 @@ StrokeLabelling labelStrokes(const Figure& drawing, const Figure* template_) {
   InkSkeleton sk;
   cv::ximgproc::thinning(r.ink, sk.on, cv::ximgproc::THINNING_ZHANGSUEN);
   sk.on = sk.on / 255;
-  pruneSpurs(sk, 8);
+  pruneSpurs(sk, int(std::lround(8 * r.fine)));
   // Paths from the head (its top, where a head was found; the ink nearest the loop's bottom when the loop
   // is left out), else from the topmost ink: a hand raised above the head must not be taken for it.
   InkPaths paths(sk, head.centre
@@ -633,11 +764,22 @@ StrokeLabelling labelStrokes(const Figure& drawing, const Figure* template_) {
   std::erase_if(ends, [&](cv::Point e) {
     const Vec2 c = r.toCanvas(e);
     const bool atHead =
-        head.centre && length(c - *head.centre) < std::max(1.25 * head.radius, head.radius + 4 / r.scale);
+        head.centre && length(c - *head.centre) < std::max(1.25 * head.radius, head.radius + 4 * r.unit);
     if (loopHead)
-      return paths.dist.at<int>(e) < 0.06 * kSide || (atHead && paths.dist.at<int>(e) < 2 * head.radius * r.scale);
+      return paths.dist.at<int>(e) < 0.06 * kSide * r.fine ||
+             (atHead && paths.dist.at<int>(e) < 2 * head.radius * r.scale);
     if (head.centre) return atHead;
-    return paths.dist.at<int>(e) < 0.06 * kSide;
+    return paths.dist.at<int>(e) < 0.06 * kSide * r.fine;
+  });
+  // A line end of the thinned ink with no stroke ending near it is the thinning's (a spur at a sharp
+  // corner, where a hand lost in ink it runs beside leaves the arm's corner as its last end).
+  std::erase_if(ends, [&](cv::Point e) {
+    const Vec2 c = r.toCanvas(e);
+    for (const Vec2& p : ink.ends)
+      if (length(p - c) < 14 * r.unit) return false;
+    for (const FreedEnd& f : r.freed)
+      if (length(f.cut - c) < 14 * r.unit) return false;
+    return true;
   });
   out.ends = int(ends.size());
   if (ends.size() < 4) {
@@ -660,9 +802,10 @@ StrokeLabelling labelStrokes(const Figure& drawing, const Figure* template_) {
   // The arms' paths towards the root (not the head's top: an arm touching a big head goes round it).
   const InkPaths fromRoot(sk, rootPx);
   const std::vector<cv::Point> torsoPx = paths.chain(rootPx);
-  const ArmPaths arms = armsAcrossTheBody(sk, fromRoot, torsoPx, hands, fromRoot.meet(hands[0], hands[1], &armL));
+  const ArmPaths arms =
+      armsAcrossTheBody(sk, fromRoot, torsoPx, hands, fromRoot.meet(hands[0], hands[1], &armL), r.fine);
   const cv::Point chestPx = arms.chest;
-  const double snap = 2.5 / r.scale;  // raster pixels back onto the pen's own line
+  const double snap = 2.5 * r.unit;  // raster pixels back onto the pen's own line
   auto onInk = [&](std::vector<Vec2> poly) {
     for (Vec2& p : poly) p = nearestInk(ink, p, snap);
     return poly;
@@ -678,7 +821,7 @@ StrokeLabelling labelStrokes(const Figure& drawing, const Figure* template_) {
   // Template lengths, scaled by the root-to-neck lengths.
   const double k = neckAt / std::max(templNeck, 1e-9);
   // (Legs drawn as one caret: its apex, above where the thinned legs part.)
-  const Vec2 root = penEndNear(ink, r.toCanvas(rootPx), 8 / r.scale, true);
+  const Vec2 root = penEndNear(ink, r.toCanvas(rootPx), 8 * r.unit, true);
   const Vec2 chest = chestJoint(r, ink, paths, hands, chestPx);
   out.joints[int(J::root)] = root;
   out.joints[int(J::neck)] = along(torso, neckAt);
@@ -696,13 +839,16 @@ StrokeLabelling labelStrokes(const Figure& drawing, const Figure* template_) {
                         {feet[0], feet[1], J::l_hip, J::l_knee, J::l_ankle, J::r_hip, false},
                         {feet[1], feet[0], J::r_hip, J::r_knee, J::r_ankle, J::l_hip, false}};
   const bool chestOk = chest.y < root.y;
+  const ArmWalks walks = crossedArms(drawing, loopHead ? drawnHead->stroke : -1, r, hands, chest, torso, templ, k);
   for (const Limb& l : limbs) {
     std::vector<cv::Point> px;
     if (l.arm && !arms.path[0].empty())
       px = arms.path[l.end == hands[0] ? 0 : 1];
     else
       (l.arm ? fromRoot : paths).meet(l.end, l.other, &px);
-    const LimbRead read = readLimb(onInk(canvasPoly(r, px, true)), templ, l.base, l.pairBase, l.mid, l.tip, k, ink, r);
+    std::vector<Vec2> poly = onInk(canvasPoly(r, px, true));
+    if (l.arm && walks.crossed) poly = walks.path[l.end == hands[0] ? 1 : 0];  // (hands[0] is the canvas right)
+    const LimbRead read = readLimb(poly, templ, l.base, l.pairBase, l.mid, l.tip, k, ink, r);
     const LimbJoints& fit = read.inner;
     out.joints[int(l.base)] = fit.base, out.joints[int(l.mid)] = fit.mid, out.joints[int(l.tip)] = read.tip;
     if (l.arm && (!chestOk || extraEnds))
@@ -715,6 +861,18 @@ StrokeLabelling labelStrokes(const Figure& drawing, const Figure* template_) {
   else if (spineAtChest(template_))
     out.joints[int(J::spine)] = chest;
   out.ok = true;
+  return out;
+}
+
+StrokeLabelling labelStrokes(const Figure& drawing, const Figure* template_) {
+  StrokeLabelling out = labelStrokesAt(drawing, template_, 1);
+  // Strokes running closer than the raster keeps apart (a hand hanging beside the thigh) merge and lose line
+  // ends: read again on a finer raster, where the same ink is thinner than the gap. (Only when some line
+  // ends were found: ink without two of them, a scribble, is no figure at any resolution.)
+  const bool someEnds = out.ends >= 2;
+  for (double fine : {2.0, 3.0})
+    if (!out.ok && someEnds)
+      if (StrokeLabelling finer = labelStrokesAt(drawing, template_, fine); finer.ok) out = finer;
   return out;
 }
 
