@@ -10,6 +10,7 @@
 
 #include "puppet/puppet_pose.h"
 #include "ui/commands.h"
+#include "ui/flow_layout.h"
 #include "ui/glove_tab.h"
 
 namespace ms::ui {
@@ -129,21 +130,22 @@ void drawTableList(AppState& s) {
   nameCombo("Table", picked, g.tables.tableCount(),
             [&](int i) -> const std::string& { return g.tables.table(i).name; });
   if (picked != t) g.glove.state.table = picked;
+  // (The row wraps in a narrow panel: at 1024 px Redo went under the scroll bar.)
   if (ImGui::Button("New")) g.glove.state.table = g.tables.newTable("table");
-  ImGui::SameLine();
+  flow(buttonWidth("Duplicate"));
   if (ImGui::Button("Duplicate")) g.glove.state.table = g.tables.duplicateTable(t);
-  ImGui::SameLine();
+  flow(buttonWidth("Delete"));
   if (ImGui::Button("Delete")) {
     if (auto err = g.tables.deleteTable(t))
       g.status = err->message;
     else
       g.glove.state.table = std::min(t, g.tables.tableCount() - 1);
   }
-  ImGui::SameLine();
+  flow(buttonWidth("Undo"));
   ImGui::BeginDisabled(!g.tables.canUndo());
   if (ImGui::Button("Undo")) g.tables.undo();
   ImGui::EndDisabled();
-  ImGui::SameLine();
+  flow(buttonWidth("Redo"));
   ImGui::BeginDisabled(!g.tables.canRedo());
   if (ImGui::Button("Redo")) g.tables.redo();
   ImGui::EndDisabled();
