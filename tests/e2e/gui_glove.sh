@@ -45,17 +45,18 @@ shot glove_index_curled
   fail "curling the index finger did not move the figure in the 3D view"
 
 # Tables page (puppet mode): UpperArm_L x, its initial value to 100 degrees (the curled index's -180 + 100).
+# (The table buttons take two rows in the 330 px panel: Redo wraps.)
 click 111 111
 sleep 0.5
 shot glove_tables
-set_slider 112 670 100
+set_slider 112 701 100
 sleep 0.4
 shot glove_table_edited
 [ "$(view_crop "$OUTDIR/glove_tables.png")" != "$(view_crop "$OUTDIR/glove_table_edited.png")" ] ||
   fail "editing the table's initial value did not move the figure"
 TABLES=$WORK/tables.mapping.json
-set_slider 112 738 "$TABLES"   # the file field (Ctrl+click types into it too)
-click 89 769            # Save
+set_slider 112 769 "$TABLES"   # the file field (Ctrl+click types into it too)
+click 89 800            # Save
 [ -f "$TABLES" ] || fail "the tables were not saved to $TABLES"
 python3 - "$TABLES" <<'PY' || fail "the saved tables do not hold the edit"
 import json, sys
