@@ -708,6 +708,60 @@ ArmWalks crossedArms(const Figure& f, int headStroke, const Raster& r, const std
   out.crossed = side[0] < 0 && side[1] > 0;
   return out;
 }
+// The figure with its head's later pieces joined onto its first stroke (a head drawn as two arcs).
+Figure withHeadJoined(const Figure& drawn, const DrawnHead& head) {
+  Figure joined = drawn;
+  for (size_t i = head.strokes.size(); i-- > 1;) {
+    const auto& more = joined.strokes[size_t(head.strokes[i])].points;
+    auto& first = joined.strokes[size_t(head.stroke)].points;
+    first.insert(first.end(), more.begin(), more.end());
+    joined.strokes.erase(joined.strokes.begin() + head.strokes[i]);
+  }
+  return joined;
+}
+
+// The thinned ink's line ends that can be hands and feet.
+std::vector<cv::Point> limbEnds(const InkPaths& paths, const Raster& r, const Head& head, bool loopHead,
+                                const InkPoints& ink) {
+  std::vector<cv::Point> ends = paths.ends;
+  // Ends at the head (a head drawn as a stroke, hair) are not limbs; with the loop left out, only those
+  // near the neck are (a hand at the head comes a long way round, through the arm).
+  std::erase_if(ends, [&](cv::Point e) {
+    const Vec2 c = r.toCanvas(e);
+    const bool atHead =
+        head.centre && length(c - *head.centre) < std::max(1.25 * head.radius, head.radius + 4 * r.unit);
+    if (loopHead)
+      return paths.dist.at<int>(e) < 0.06 * kSide * r.fine ||
+             (atHead && paths.dist.at<int>(e) < 2 * head.radius * r.scale);
+    if (head.centre) return atHead;
+    return paths.dist.at<int>(e) < 0.06 * kSide * r.fine;
+  });
+  // A line end of the thinned ink with no stroke ending near it is the thinning's (a spur at a sharp
+  // corner, where a hand lost in ink it runs beside leaves the arm's corner as its last end).
+  std::erase_if(ends, [&](cv::Point e) {
+    const Vec2 c = r.toCanvas(e);
+    for (const Vec2& p : ink.ends)
+      if (length(p - c) < 14 * r.unit) return false;
+    for (const FreedEnd& f : r.freed)
+      if (length(f.cut - c) < 14 * r.unit) return false;
+    return true;
+  });
+  return ends;
+}
+
+// Of at least 4 line ends: the ankles, the two lowest; the wrists, of the others the two farthest along the
+// ink from the head. Each pair with the character's left (the canvas right, front view) first.
+std::pair<std::vector<cv::Point>, std::vector<cv::Point>> feetAndHands(std::vector<cv::Point> ends,
+                                                                        const InkPaths& paths) {
+  std::sort(ends.begin(), ends.end(), [](cv::Point a, cv::Point b) { return a.y > b.y; });
+  std::vector<cv::Point> feet{ends[0], ends[1]}, rest(ends.begin() + 2, ends.end());
+  std::sort(rest.begin(), rest.end(),
+            [&](cv::Point a, cv::Point b) { return paths.dist.at<int>(a) > paths.dist.at<int>(b); });
+  std::vector<cv::Point> hands{rest[0], rest[1]};
+  if (feet[0].x < feet[1].x) std::swap(feet[0], feet[1]);
+  if (hands[0].x < hands[1].x) std::swap(hands[0], hands[1]);
+  return {feet, hands};
+}
 }  // namespace
 
 // The labelling on a raster `fine` times the standard one's resolution (the ink as thick in raster pixels).
@@ -715,17 +769,9 @@ static StrokeLabelling labelStrokesAt(const Figure& drawn, const Figure* templat
   StrokeLabelling out;
   // A head drawn in pieces is read as one loop: its later pieces are joined onto its first.
   std::optional<DrawnHead> drawnHead = headFromStrokes(drawn);
-  Figure joined;
-  if (drawnHead && drawnHead->strokes.size() > 1) {
-    joined = drawn;
-    for (size_t i = drawnHead->strokes.size(); i-- > 1;) {
-      const auto& more = joined.strokes[size_t(drawnHead->strokes[i])].points;
-      auto& first = joined.strokes[size_t(drawnHead->stroke)].points;
-      first.insert(first.end(), more.begin(), more.end());
-      joined.strokes.erase(joined.strokes.begin() + drawnHead->strokes[i]);
-    }
-  }
-  const Figure& drawing = drawnHead && drawnHead->strokes.size() > 1 ? joined : drawn;
+  std::optional<Figure> joined;
+  if (drawnHead && drawnHead->strokes.size() > 1) joined = withHeadJoined(drawn, *drawnHead);
+  const Figure& drawing = joined ? *joined : drawn;
   if (drawing.strokes.empty()) {
     out.why = "Draw the figure first";
     return out;
@@ -758,45 +804,16 @@ static StrokeLabelling labelStrokesAt(const Figure& drawn, const Figure* templat
     return out;
   }
   out.junctions = junctionCount(sk);
-  std::vector<cv::Point> ends = paths.ends;
-  // Ends at the head (a head drawn as a stroke, hair) are not limbs; with the loop left out, only those
-  // near the neck are (a hand at the head comes a long way round, through the arm).
-  std::erase_if(ends, [&](cv::Point e) {
-    const Vec2 c = r.toCanvas(e);
-    const bool atHead =
-        head.centre && length(c - *head.centre) < std::max(1.25 * head.radius, head.radius + 4 * r.unit);
-    if (loopHead)
-      return paths.dist.at<int>(e) < 0.06 * kSide * r.fine ||
-             (atHead && paths.dist.at<int>(e) < 2 * head.radius * r.scale);
-    if (head.centre) return atHead;
-    return paths.dist.at<int>(e) < 0.06 * kSide * r.fine;
-  });
-  // A line end of the thinned ink with no stroke ending near it is the thinning's (a spur at a sharp
-  // corner, where a hand lost in ink it runs beside leaves the arm's corner as its last end).
-  std::erase_if(ends, [&](cv::Point e) {
-    const Vec2 c = r.toCanvas(e);
-    for (const Vec2& p : ink.ends)
-      if (length(p - c) < 14 * r.unit) return false;
-    for (const FreedEnd& f : r.freed)
-      if (length(f.cut - c) < 14 * r.unit) return false;
-    return true;
-  });
+  const std::vector<cv::Point> ends = limbEnds(paths, r, head, loopHead, ink);
   out.ends = int(ends.size());
   if (ends.size() < 4) {
     out.why = "Could not find both hands and both feet in the strokes (" + std::to_string(ends.size()) +
               " line ends): draw arms and legs as lines that end";
     return out;
   }
-  // Ankles: the two lowest ends; wrists: of the others, the two farthest along the ink from the head.
-  std::sort(ends.begin(), ends.end(), [](cv::Point a, cv::Point b) { return a.y > b.y; });
-  std::vector<cv::Point> feet{ends[0], ends[1]}, rest(ends.begin() + 2, ends.end());
-  std::sort(rest.begin(), rest.end(),
-            [&](cv::Point a, cv::Point b) { return paths.dist.at<int>(a) > paths.dist.at<int>(b); });
-  std::vector<cv::Point> hands{rest[0], rest[1]};
+  const auto feetHands = feetAndHands(ends, paths);
+  const std::vector<cv::Point>&feet = feetHands.first, &hands = feetHands.second;
   const bool extraEnds = ends.size() > 4;
-  // The character's left is the canvas right (front view).
-  if (feet[0].x < feet[1].x) std::swap(feet[0], feet[1]);
-  if (hands[0].x < hands[1].x) std::swap(hands[0], hands[1]);
   std::vector<cv::Point> legL, armL;
   const cv::Point rootPx = paths.meet(feet[0], feet[1], &legL);
   // The arms' paths towards the root (not the head's top: an arm touching a big head goes round it).
