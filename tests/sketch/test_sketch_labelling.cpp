@@ -284,6 +284,30 @@ Figure poseOf(const Proportions& p, Vec2 root, int pose) {
   }
   return f;
 }
+// The elbows, wrists, knees and ankles from the shoulders and hips at directions a[side][upper arm, forearm,
+// thigh, shin] (degrees, y down, for the character's left; the right mirrors them; side 0 left, 1 right).
+void bendLimbs(Figure& f, const Proportions& p, const double (&a)[2][4]) {
+  auto dir = [](double deg) { return Vec2{std::cos(deg * M_PI / 180), std::sin(deg * M_PI / 180)}; };
+  for (int side : {1, -1}) {
+    const bool l = side > 0;
+    const double* d = a[l ? 0 : 1];
+    auto m = [&](Vec2 v) { return Vec2{v.x * side, v.y}; };
+    const Vec2 sh = f.at(l ? J::l_shoulder : J::r_shoulder), hip = f.at(l ? J::l_hip : J::r_hip);
+    const Vec2 el = sh + m(dir(d[0])) * p.upperArm, wr = el + m(dir(d[1])) * p.forearm;
+    const Vec2 kn = hip + m(dir(d[2])) * p.thigh, an = kn + m(dir(d[3])) * p.shin;
+    f.set(l ? J::l_elbow : J::r_elbow, el), f.set(l ? J::l_wrist : J::r_wrist, wr);
+    f.set(l ? J::l_knee : J::r_knee, kn), f.set(l ? J::l_ankle : J::r_ankle, an);
+  }
+}
+// The torso foreshortened to `share` of its length (a bow seen from the front): spine, neck, head and
+// shoulders lowered with it.
+void lowerTorso(Figure& f, const Proportions& p, Vec2 root, double share) {
+  const double torso = share * p.torso;
+  f.set(J::spine, root + Vec2{0, -torso / 2}), f.set(J::neck, root + Vec2{0, -torso});
+  f.set(J::head, root + Vec2{0, -torso - p.head});
+  f.set(J::l_shoulder, root + Vec2{p.shoulder, -torso * 0.9}),
+      f.set(J::r_shoulder, root + Vec2{-p.shoulder, -torso * 0.9});
+}
 Figure drawnHeldOut(const Figure& t, int style, std::mt19937& rng) {
   auto at = [&](J j) { return t.at(j); };
   const double headR = length(at(J::head) - at(J::neck));
@@ -404,7 +428,6 @@ TEST(StrokeLabelling, HeldOutProportionsPosesAndStyles) {
 namespace {
 Figure poseOf2(const Proportions& p, Vec2 root, int pose) {
   Figure f = poseOf(p, root, 0);
-  auto dir = [](double deg) { return Vec2{std::cos(deg * M_PI / 180), std::sin(deg * M_PI / 180)}; };
   // Per side (left, right): upper arm, forearm, thigh, shin directions (degrees, y down, left side; right mirrors).
   double a[2][4] = {{0, 0, 90, 90}, {0, 0, 90, 90}};
   if (pose == 1)
@@ -415,16 +438,7 @@ Figure poseOf2(const Proportions& p, Vec2 root, int pose) {
   if (pose == 4)
     a[0][2] = a[1][2] = 55, a[0][3] = a[1][3] = 120, a[0][0] = a[1][0] = 50,
     a[0][1] = a[1][1] = 40;  // knees bent, arms forward and down
-  for (int side : {1, -1}) {
-    const bool l = side > 0;
-    const double* d = a[l ? 0 : 1];
-    auto m = [&](Vec2 v) { return Vec2{v.x * side, v.y}; };
-    const Vec2 sh = f.at(l ? J::l_shoulder : J::r_shoulder), hip = f.at(l ? J::l_hip : J::r_hip);
-    const Vec2 el = sh + m(dir(d[0])) * p.upperArm, wr = el + m(dir(d[1])) * p.forearm;
-    const Vec2 kn = hip + m(dir(d[2])) * p.thigh, an = kn + m(dir(d[3])) * p.shin;
-    f.set(l ? J::l_elbow : J::r_elbow, el), f.set(l ? J::l_wrist : J::r_wrist, wr);
-    f.set(l ? J::l_knee : J::r_knee, kn), f.set(l ? J::l_ankle : J::r_ankle, an);
-  }
+  bendLimbs(f, p, a);
   return f;
 }
 Stroke circleFromBottom(Vec2 c, double r) {  // clockwise on the screen, from the bottom
@@ -487,30 +501,13 @@ TEST(StrokeLabelling, SecondHeldOutSet) {
 namespace {
 Figure poseOf3(const Proportions& p, Vec2 root, int pose) {
   Figure f = poseOf(p, root, 0);
-  auto dir = [](double deg) { return Vec2{std::cos(deg * M_PI / 180), std::sin(deg * M_PI / 180)}; };
   double a[2][4] = {{0, 0, 90, 90}, {0, 0, 90, 90}};  // per side (left, right): upper, fore, thigh, shin
   if (pose == 1) a[1][0] = -30, a[1][1] = -90, a[0][0] = 45, a[0][1] = 135;  // right hand waves, left on the hip
   if (pose == 2) a[0][0] = a[1][0] = 100, a[0][1] = a[1][1] = 172;           // arms crossed over the chest
   if (pose == 3) a[0][0] = a[1][0] = -40, a[0][1] = a[1][1] = -50, a[0][2] = 15, a[0][3] = 5, a[1][2] = 95;  // kick
   if (pose == 4 || pose == 5) a[0][0] = a[1][0] = 82, a[0][1] = a[1][1] = 88;  // arms hanging
-  double torso = p.torso;
-  if (pose == 5) {  // a bow from the front: the torso foreshortened, shoulders and head lowered with it
-    torso = 0.55 * p.torso;
-    f.set(J::spine, root + Vec2{0, -torso / 2}), f.set(J::neck, root + Vec2{0, -torso});
-    f.set(J::head, root + Vec2{0, -torso - p.head});
-    f.set(J::l_shoulder, root + Vec2{p.shoulder, -torso * 0.9}),
-        f.set(J::r_shoulder, root + Vec2{-p.shoulder, -torso * 0.9});
-  }
-  for (int side : {1, -1}) {
-    const bool l = side > 0;
-    const double* d = a[l ? 0 : 1];
-    auto m = [&](Vec2 v) { return Vec2{v.x * side, v.y}; };
-    const Vec2 sh = f.at(l ? J::l_shoulder : J::r_shoulder), hip = f.at(l ? J::l_hip : J::r_hip);
-    const Vec2 el = sh + m(dir(d[0])) * p.upperArm, wr = el + m(dir(d[1])) * p.forearm;
-    const Vec2 kn = hip + m(dir(d[2])) * p.thigh, an = kn + m(dir(d[3])) * p.shin;
-    f.set(l ? J::l_elbow : J::r_elbow, el), f.set(l ? J::l_wrist : J::r_wrist, wr);
-    f.set(l ? J::l_knee : J::r_knee, kn), f.set(l ? J::l_ankle : J::r_ankle, an);
-  }
+  if (pose == 5) lowerTorso(f, p, root, 0.55);  // a bow from the front
+  bendLimbs(f, p, a);
   if (pose == 4) {  // the upper body bent 20 degrees to the character's left (the canvas right) about the root
     const double c = std::cos(-20 * M_PI / 180), s = std::sin(-20 * M_PI / 180);
     for (J j :
@@ -602,7 +599,6 @@ TEST(StrokeLabelling, ThirdHeldOutSet) {
 namespace {
 Figure poseOf4(const Proportions& p, Vec2 root, int pose) {
   Figure f = poseOf(p, root, 0);
-  auto dir = [](double deg) { return Vec2{std::cos(deg * M_PI / 180), std::sin(deg * M_PI / 180)}; };
   double a[2][4] = {{0, 0, 90, 90}, {0, 0, 90, 90}};               // per side (left, right): upper, fore, thigh, shin
   if (pose == 1) a[0][0] = a[1][0] = 87, a[0][1] = a[1][1] = 91;   // arms hanging close to the body
   if (pose == 2) a[0][0] = a[1][0] = 55, a[0][1] = a[1][1] = 135;  // hands on the hips
@@ -611,22 +607,9 @@ Figure poseOf4(const Proportions& p, Vec2 root, int pose) {
   if (pose == 5)                                                   // a walk, the arms swinging
     a[0][0] = 70, a[0][1] = 55, a[1][0] = 100, a[1][1] = 115, a[0][2] = 80, a[0][3] = 95, a[1][2] = 97, a[1][3] = 88;
   if (pose == 4) {  // the torso foreshortened, shoulders and head lowered with it
-    const double torso = 0.6 * p.torso;
-    f.set(J::spine, root + Vec2{0, -torso / 2}), f.set(J::neck, root + Vec2{0, -torso});
-    f.set(J::head, root + Vec2{0, -torso - p.head});
-    f.set(J::l_shoulder, root + Vec2{p.shoulder, -torso * 0.9}),
-        f.set(J::r_shoulder, root + Vec2{-p.shoulder, -torso * 0.9});
+    lowerTorso(f, p, root, 0.6);
   }
-  for (int side : {1, -1}) {
-    const bool l = side > 0;
-    const double* d = a[l ? 0 : 1];
-    auto m = [&](Vec2 v) { return Vec2{v.x * side, v.y}; };
-    const Vec2 sh = f.at(l ? J::l_shoulder : J::r_shoulder), hip = f.at(l ? J::l_hip : J::r_hip);
-    const Vec2 el = sh + m(dir(d[0])) * p.upperArm, wr = el + m(dir(d[1])) * p.forearm;
-    const Vec2 kn = hip + m(dir(d[2])) * p.thigh, an = kn + m(dir(d[3])) * p.shin;
-    f.set(l ? J::l_elbow : J::r_elbow, el), f.set(l ? J::l_wrist : J::r_wrist, wr);
-    f.set(l ? J::l_knee : J::r_knee, kn), f.set(l ? J::l_ankle : J::r_ankle, an);
-  }
+  bendLimbs(f, p, a);
   return f;
 }
 // A sketchy artist's line: pieces of 20-40 px along the polyline, each running 4-8 px past the next's start,
