@@ -11,21 +11,8 @@ APP=$1 OUTDIR=${2:-}
 source "$(dirname "$0")/gui_lib.sh"
 start_xvfb
 private_workdir
-SAVED=$WORK/figure.msketch.json
-LOG=$WORK/app.log
-"$APP" --db "$WORK/empty.sqlite" --save-path "$SAVED" --recovery-file "$WORK/recovery.msketch.json" \
-  --width 1024 --height 600 >>"$LOG" 2>&1 &
-APP_PID=$!
-wait_window
+start_blank_1024x600
 
-drag() {  # "x,y" points of one stroke (screen pixels)
-  local first=1 p
-  for p in "$@"; do
-    if [ $first = 1 ]; then xdotool mousemove --sync ${p%,*} ${p#*,}; sleep 0.15; xdotool mousedown 1; sleep 0.08; first=0
-    else xdotool mousemove ${p%,*} ${p#*,}; sleep 0.02; fi
-  done
-  sleep 0.1; xdotool mouseup 1; sleep 0.3
-}
 seg() {  # points every 4 px along the polyline through the given "x,y" corners
   python3 -c "
 import sys, math

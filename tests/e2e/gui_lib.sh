@@ -94,6 +94,27 @@ draw_stroke() {
   sleep 0.1; xdotool mouseup 1; sleep 0.3
 }
 
+# One pen stroke through "x,y" points (screen pixels): press at the first, move through the rest, release.
+drag() {
+  local first=1 p
+  for p in "$@"; do
+    if [ $first = 1 ]; then xdotool mousemove --sync ${p%,*} ${p#*,}; sleep 0.15; xdotool mousedown 1; sleep 0.08; first=0
+    else xdotool mousemove ${p%,*} ${p#*,}; sleep 0.02; fi
+  done
+  sleep 0.1; xdotool mouseup 1; sleep 0.3
+}
+
+# The program ($APP) on an empty library in a 1024x600 window, saving to $SAVED
+# ($WORK/figure.msketch.json), its output in $LOG; returns once its window is up.
+start_blank_1024x600() {
+  SAVED=$WORK/figure.msketch.json
+  LOG=$WORK/app.log
+  "$APP" --db "$WORK/empty.sqlite" --save-path "$SAVED" --recovery-file "$WORK/recovery.msketch.json" \
+    --width 1024 --height 600 >>"$LOG" 2>&1 &
+  APP_PID=$!
+  wait_window
+}
+
 # Ctrl+Q, answering "Discard" when the program asks about unsaved changes;
 # returns 1 when it still runs after that (cleanup kills it).
 quit_app() {

@@ -11,22 +11,9 @@ APP=$1 OUTDIR=${2:-}
 source "$(dirname "$0")/gui_lib.sh"
 start_xvfb
 private_workdir
-SAVED=$WORK/figure.msketch.json
-LOG=$WORK/app.log
-"$APP" --db "$WORK/empty.sqlite" --save-path "$SAVED" --recovery-file "$WORK/recovery.msketch.json" \
-  --width 1024 --height 600 >>"$LOG" 2>&1 &
-APP_PID=$!
-wait_window
+start_blank_1024x600
 import -window root "$OUTDIR/newuser_1024x600.png" 2>/dev/null
 
-drag() {  # "x,y" points of one stroke (screen pixels)
-  local first=1 p
-  for p in "$@"; do
-    if [ $first = 1 ]; then xdotool mousemove --sync ${p%,*} ${p#*,}; sleep 0.15; xdotool mousedown 1; sleep 0.08; first=0
-    else xdotool mousemove ${p%,*} ${p#*,}; sleep 0.02; fi
-  done
-  sleep 0.1; xdotool mouseup 1; sleep 0.3
-}
 # The canvas's paper lies at x 321..751, y 159..429 in this window: a figure in its middle.
 drag $(python3 -c "import math; print(' '.join('%d,%d' % (536 + 16 * math.sin(i * math.pi / 12), 184 + 16 * (1 - math.cos(i * math.pi / 12))) for i in range(26)))")
 drag $(python3 -c "print(' '.join('536,%d' % y for y in range(216, 276, 4)))")
