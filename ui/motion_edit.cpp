@@ -453,6 +453,14 @@ std::optional<Clip> shownRefinedMotion(const AppState& s) {
   return out;
 }
 
+namespace {
+std::string commaJoined(const std::vector<std::string>& names) {
+  std::string out;
+  for (size_t k = 0; k < names.size(); ++k) out += (k ? ", " : "") + names[k];
+  return out;
+}
+}  // namespace
+
 std::string refinementSummary(const MotionEditInfo& info) {
   char line[200];
   if (info.initialBones > 0 && info.closingBones > 0)
@@ -462,15 +470,10 @@ std::string refinementSummary(const MotionEditInfo& info) {
     std::snprintf(line, sizeof line, "end poses %.1f / %.1f px, lines %.1f px from the sketch", info.initialErrorPx,
                   info.closingErrorPx, info.trajectoryErrorPx);
   std::string text = line, unmet;
-  auto join = [](const std::vector<std::string>& names) {
-    std::string out;
-    for (size_t k = 0; k < names.size(); ++k) out += (k ? ", " : "") + names[k];
-    return out;
-  };
   for (auto [names, figure] : {std::pair{&info.initialUnmet, "initial"}, {&info.closingUnmet, "closing"}}) {
     if (names->empty()) continue;
     unmet += unmet.empty() ? "; not met: " : ", ";
-    unmet += names->size() <= 2 ? join(*names) + " on the " + figure + " posture"
+    unmet += names->size() <= 2 ? commaJoined(*names) + " on the " + figure + " posture"
                                 : std::to_string(names->size()) + " bones of the " + figure + " posture";
   }
   return text + unmet;
@@ -483,7 +486,7 @@ std::string unmetBonesList(const MotionEditInfo& info) {
     if (!out.empty()) out += '\n';
     out += figure;
     out += " posture, not met: ";
-    for (size_t k = 0; k < names->size(); ++k) out += (k ? ", " : "") + (*names)[k];
+    out += commaJoined(*names);
   }
   return out;
 }
