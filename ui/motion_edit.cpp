@@ -161,6 +161,9 @@ std::uint64_t refinementKey(const SketchDocument& doc) {
 
 bool motionApplied(const AppState& s) { return s.motionEditor != nullptr; }
 bool motionRefining(const AppState& s) { return s.motionEditor && s.motionEditor->job; }
+bool appliedMotionShown(const AppState& s) {
+  return motionApplied(s) && s.previewClip >= 0 && s.previewClip < int(s.clips.size());
+}
 
 bool applyChosenResult(AppState& s) {
   if (s.chosenResult < 0 || s.chosenResult >= int(s.results.size())) {

@@ -35,6 +35,8 @@ void refineAfresh(AppState& s);
 // Stops editing: the 3D view goes back to the unrefined library clip.
 void dropAppliedMotion(AppState& s);
 bool motionApplied(const AppState& s);
+// A motion is applied and the 3D view shows its clip (s.previewClip, frames s.rangeStart..s.rangeEnd).
+bool appliedMotionShown(const AppState& s);
 // Turns the capture's cleanup low-pass (AppState::cleanupCapture) on or off;
 // an applied motion is refined again under the new setting (the motions
 // refined under the old one are forgotten, and a refinement still running

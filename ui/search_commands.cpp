@@ -105,7 +105,7 @@ std::optional<HistogramQuery> histogramQuery(AppState& s) {
       q.clipIndex = r.clipIndex;
       q.resultStart = r.startFrame;
       q.resultEnd = r.endFrame;
-    } else if (motionApplied(s) && s.previewClip >= 0 && s.previewClip < int(s.clips.size())) {
+    } else if (appliedMotionShown(s)) {
       // A sketch opened with its motion: the segment that motion was refined from.
       q.clipIndex = s.previewClip;
       q.resultStart = s.rangeStart;

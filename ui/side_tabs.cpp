@@ -128,7 +128,7 @@ static void drawSearchTab(AppState& s) {
         if (ImGui::Selectable(s.clips[i].name.c_str(), i == t.query.clipIndex)) t.query.clipIndex = i;
       ImGui::EndCombo();
     }
-  } else if (s.chosenResult < 0 && !(motionApplied(s) && s.previewClip >= 0 && s.previewClip < int(s.clips.size()))) {
+  } else if (s.chosenResult < 0 && !appliedMotionShown(s)) {
     ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
     ImGui::TextWrapped("No sketch result chosen yet (Sketch tab, step 5).");
     ImGui::PopStyleColor();
