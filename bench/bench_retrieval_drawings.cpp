@@ -25,7 +25,10 @@
 // --hold-out style leaves out, besides the drawn clip, every clip of its
 // style (its performer's manner): a performer the library does not hold;
 // --hold-out none keeps the drawn clip (what the scoring makes of a drawing
-// whose own performance it holds).
+// whose own performance it holds). "by_action" gives the same counts per
+// drawn action (the issue's reading). MS_EVAL_DUMP=FILE writes one JSON line
+// per drawing and variant: the drawing (clip, frames, yaw, lined joints, how
+// far its pose moves) and every result asked for (--top), for analysis.
 // Usage: bench_retrieval_drawings [--data DIR] [--seeds 1,2,3] [--clips N] [--variants paper,previous,...]
 //        [--hold-out clip|style|none]
 //        [--library-proportions 0|1] [--unlined-travel-weight W] [--line-overrun-weight W] [--travel-margin R]
@@ -121,6 +124,7 @@ int main(int argc, char** argv) {
   RetrievalOptions now;  // today's default, knobs from the command line
   std::vector<std::string> variants = {"paper", "previous", "previous_unmirrored", "default"};
   bool verbose = std::getenv("MS_EVAL_VERBOSE") != nullptr;
+  std::FILE* dump = std::getenv("MS_EVAL_DUMP") ? std::fopen(std::getenv("MS_EVAL_DUMP"), "w") : nullptr;
   int asked = 5;  // results asked for (the counts use the first 5; more only show in the misses' ranks)
   auto list = [](const std::string& s) {
     std::vector<std::string> out;
@@ -238,7 +242,8 @@ int main(int argc, char** argv) {
     return o;
   };
   const char* kinds[] = {"artist", "exact", "mirrored"};
-  std::map<std::string, std::map<std::string, Tally>> tally;  // [kind][variant]
+  std::map<std::string, std::map<std::string, Tally>> tally;     // [kind][variant]
+  std::map<std::string, std::map<std::string, Tally>> byAction;  // [variant][the drawn action]
   for (unsigned seed : seeds) {
     std::mt19937 rng(seed);
     for (int k = 0; k < clipsPerSeed; ++k) {
@@ -268,7 +273,23 @@ int main(int argc, char** argv) {
             std::fprintf(stderr, "query failed: %s\n", res.error().str().c_str());
             continue;
           }
-          for (Tally* t : {&tally[kinds[kind]][v], &tally["all"][v]}) {
+          if (dump) {
+            nlohmann::json row = {{"kind", kinds[kind]}, {"variant", v}, {"truth", issueAction(truth)},
+                                  {"clip", d.clip}, {"yaw", d.yawDegrees}, {"seed", seed},
+                                  {"start", d.startFrame}, {"end", d.endFrame}};
+            double act = 0;
+            for (int f = 0; f < d.truth.frameCount; f += 3)
+              act = std::max(act, bench::poseAngleDegrees(d.truth, 0, d.truth, f, roles));
+            row["activity"] = act;
+            for (SketchJoint j : d.lines) row["lines"].push_back(sketchJointName(j));
+            row["end_delta"] = bench::poseAngleDegrees(d.truth, 0, d.truth, d.truth.frameCount - 1, roles);
+            for (const RetrievalResult& r : *res)
+              row["results"].push_back({{"clip", r.clip}, {"action", issueAction(seenAction(r.clip, r.mirrored))},
+                                        {"score", r.score}, {"start", r.startFrame}, {"end", r.endFrame},
+                                        {"mirrored", r.mirrored}});
+            std::fprintf(dump, "%s\n", row.dump().c_str());
+          }
+          for (Tally* t : {&tally[kinds[kind]][v], &tally["all"][v], &byAction[v][issueAction(truth)]}) {
             t->n++, t->ms += st.totalMs;
             bool found = false, foundLabel = false, foundWalk = false;
             for (size_t r = 0; r < res->size() && r < 5; ++r) {
@@ -333,6 +354,8 @@ int main(int argc, char** argv) {
                           {"fit_weight", now.fit.weight}};
   for (auto& [kind, byVariant] : tally)
     for (auto& [v, t] : byVariant) out["results"][kind][v] = t.json();
+  for (auto& [v, byTruth] : byAction)
+    for (auto& [action, t] : byTruth) out["by_action"][v][action] = t.json();
   std::cout << out.dump(2) << "\n";
   return 0;
 }
