@@ -258,23 +258,29 @@ void flipFigureSides(AppState& s, Layer layer) {
               stepTopic(WorkflowStep::labels));
 }
 
-void acceptJointSuggestions(AppState& s, Layer layer) {
-  if (layer == Layer::trajectories) return;
-  Figure& f = layerFigure(s.doc, layer);
-  const Figure& templ = s.doc.tpose;
-  const bool templLabelled = layer != Layer::tpose && templ.joints[0].has_value();
-  // From the strokes' thinned ink (sketch/stroke_labelling.h), the T-pose's
-  // proportions when it is labelled; else the T-pose fitted to the drawing.
-  const StrokeLabelling read = labelStrokes(f, templLabelled ? &templ : nullptr);
+namespace {
+// The joints Suggest would place on a figure, read from its strokes
+// (sketch/stroke_labelling.h) with the T-pose's proportions when it is
+// labelled, else the T-pose fitted to the drawing; `why` when it does not read.
+struct FigureSuggestion {
   JointSuggestion sug;
   std::array<bool, kSketchJointCount> unsure{};
+  std::string why;
+  bool any = false;  // a joint the figure does not have yet
+};
+FigureSuggestion readSuggestion(const SketchDocument& d, Layer layer) {
+  const Figure& f = layerFigure(d, layer);
+  const Figure& templ = d.tpose;
+  const bool templLabelled = layer != Layer::tpose && templ.joints[0].has_value();
+  const StrokeLabelling read = labelStrokes(f, templLabelled ? &templ : nullptr);
+  FigureSuggestion out;
   if (read.ok) {
-    sug.joints = read.joints;
-    unsure = read.uncertain;
+    out.sug.joints = read.joints;
+    out.unsure = read.uncertain;
     // The raster's half-pixel rounding undone: onto a stroke crossing, end or corner within 4 px.
     std::vector<Vec2> exact = strokeCrossings(f);
     for (const Vec2& p : strokeFeaturePoints(f)) exact.push_back(p);
-    for (auto& j : sug.joints) {
+    for (auto& j : out.sug.joints) {
       if (!j) continue;
       const Vec2 at = *j;
       double best = 4.0;
@@ -282,43 +288,104 @@ void acceptJointSuggestions(AppState& s, Layer layer) {
         if (length(p - at) < best) best = length(p - at), j = p;
     }
   } else if (templLabelled) {
-    sug = suggestJointsSnapped(templ, f);  // ends, corners and crossings
-    unsure.fill(true);
+    out.sug = suggestJointsSnapped(templ, f);  // ends, corners and crossings
+    out.unsure.fill(true);
   }
-  bool any = false;
-  for (int j = 0; j < kSketchJointCount; ++j) any |= sug.joints[j] && !f.joints[j];
+  if (!read.ok) out.why = read.why;
+  for (int j = 0; j < kSketchJointCount; ++j) out.any |= out.sug.joints[j] && !f.joints[j];
+  return out;
+}
+// Places the suggested joints the figure does not have; returns how many,
+// the guesses' names in `check`.
+int placeSuggestion(AppState& s, Layer layer, const FigureSuggestion& fs, std::string& check) {
+  Figure& f = layerFigure(s.doc, layer);
+  auto& flags = s.uncertainJoints[int(layer)];
+  int placed = 0;
+  for (int j = 0; j < kSketchJointCount; ++j)
+    if (fs.sug.joints[j] && !f.joints[j]) {
+      f.joints[j] = fs.sug.joints[j];
+      flags[j] = fs.unsure[j];
+      ++placed;
+      if (fs.unsure[j]) check += std::string(check.empty() ? "" : ", ") + jointDisplayName(SketchJoint(j));
+    }
+  return placed;
+}
+std::string figureWords(Layer layer) {  // "the T-pose", "the initial posture"
+  std::string where = layerName(layer);
+  if (layer != Layer::tpose) where[0] = char(std::tolower(where[0]));
+  return "the " + where;
+}
+}  // namespace
+
+void acceptJointSuggestions(AppState& s, Layer layer) {
+  if (layer == Layer::trajectories) return;
+  const FigureSuggestion fs = readSuggestion(s.doc, layer);
   const char* topic = stepTopic(WorkflowStep::labels);
-  if (!any) {
+  if (!fs.any) {
     postMessage(s, Message::warning,
-                f.strokes.empty() ? "Nothing to suggest: draw the figure first"
-                : !read.ok        ? read.why
-                                  : "Every joint is placed already: drag any that are off",
+                layerFigure(s.doc, layer).strokes.empty() ? "Nothing to suggest: draw the figure first"
+                : !fs.why.empty()                         ? fs.why
+                                                          : "Every joint is placed already: drag any that are off",
                 topic);
     return;
   }
   edit(s, "Suggest joints");
-  auto& flags = s.uncertainJoints[int(layer)];
   std::string check;
-  int placed = 0;
-  for (int j = 0; j < kSketchJointCount; ++j)
-    if (sug.joints[j] && !f.joints[j]) {
-      f.joints[j] = sug.joints[j];
-      flags[j] = unsure[j];
-      ++placed;
-      if (unsure[j]) check += std::string(check.empty() ? "" : ", ") + jointDisplayName(SketchJoint(j));
-    }
-  std::string where = layerName(layer);  // "the initial posture", "the T-pose"
-  if (layer != Layer::tpose) where[0] = char(std::tolower(where[0]));
+  const int placed = placeSuggestion(s, layer, fs, check);
+  const std::string where = figureWords(layer);
   if (!check.empty())
     postMessage(s, Message::warning,
-                "Placed " + std::to_string(placed) + " joints on the " + where + ". Not sure of: " + check +
-                    " (marked ?): drag them where they belong" + (read.ok ? "" : " (" + read.why + ")"),
+                "Placed " + std::to_string(placed) + " joints on " + where + ". Not sure of: " + check +
+                    " (marked ?): drag them where they belong" + (fs.why.empty() ? "" : " (" + fs.why + ")"),
                 topic);
   else
     postMessage(s, Message::info,
-                "Placed " + std::to_string(placed) + " joints on the " + where +
-                    " from your strokes: drag any that are off",
+                "Placed " + std::to_string(placed) + " joints on " + where + " from your strokes: drag any that are off",
                 topic);
+}
+
+void suggestJointsOnEveryFigure(AppState& s) {
+  std::vector<Layer> todo;
+  for (Layer l : {Layer::tpose, Layer::initial, Layer::closing}) {
+    const Figure& f = layerFigure(s.doc, l);
+    bool missing = false;
+    for (int j = 0; j < kRequiredSketchJoints; ++j) missing |= !f.joints[j];
+    if (!f.strokes.empty() && missing) todo.push_back(l);
+  }
+  // One figure to read (or none): what Suggest says of that figure alone.
+  if (todo.size() <= 1) return acceptJointSuggestions(s, todo.empty() ? s.layer : todo[0]);
+  // Read on a copy, the T-pose first, so the postures are read with its proportions; then placed in one undo step.
+  SketchDocument d = s.doc;
+  std::vector<std::pair<Layer, FigureSuggestion>> read;
+  std::string placedWords, checkWords, notRead;
+  for (Layer l : todo) {
+    FigureSuggestion fs = readSuggestion(d, l);
+    if (!fs.any) {
+      if (!fs.why.empty()) notRead += (notRead.empty() ? "" : "; ") + figureWords(l) + ": " + fs.why;
+      continue;
+    }
+    Figure& f = layerFigure(d, l);
+    for (int j = 0; j < kSketchJointCount; ++j)
+      if (fs.sug.joints[j] && !f.joints[j]) f.joints[j] = fs.sug.joints[j];
+    read.emplace_back(l, std::move(fs));
+  }
+  if (!read.empty()) edit(s, "Suggest joints");
+  for (const auto& [l, fs] : read) {
+    std::string check;
+    const int placed = placeSuggestion(s, l, fs, check);
+    placedWords += (placedWords.empty() ? "" : ", ") + std::to_string(placed) + " on " + figureWords(l);
+    if (!check.empty()) checkWords += (checkWords.empty() ? "" : "; ") + figureWords(l) + ": " + check;
+  }
+  const char* topic = stepTopic(WorkflowStep::labels);
+  if (placedWords.empty()) {
+    postMessage(s, Message::warning, "Nothing placed. " + notRead, topic);
+    return;
+  }
+  std::string text = "Placed joints from your strokes: " + placedWords + ".";
+  if (!checkWords.empty()) text += " Not sure of (marked ?): " + checkWords + ". Drag them where they belong.";
+  else text += " Drag any that are off.";
+  if (!notRead.empty()) text += " Not read: " + notRead + ".";
+  postMessage(s, checkWords.empty() && notRead.empty() ? Message::info : Message::warning, text, topic);
 }
 
 void clearLayer(AppState& s, Layer layer) {

@@ -34,7 +34,11 @@ void beginErase(AppState& s);  // at the start of an eraser drag: the drag is on
 void eraseAt(AppState& s, Vec2 canvas, double radiusCanvas);  // removes strokes under the eraser
 void setJoint(AppState& s, Layer layer, SketchJoint j, Vec2 canvas, const std::string& label = "Place joint");
 void clearJoint(AppState& s, Layer layer, SketchJoint j);
-void acceptJointSuggestions(AppState& s, Layer layer);  // fills the missing joints from suggestJoints
+void acceptJointSuggestions(AppState& s, Layer layer);  // fills one figure's missing joints from its strokes
+// Suggest in step 3: every drawn figure with a required joint missing, the
+// T-pose first (the postures are then read with its proportions), in one
+// undo step; one message saying what was placed and which are guesses.
+void suggestJointsOnEveryFigure(AppState& s);
 // Swaps the figure's left and right labels (sketch/facing.h flipSides): the
 // figure then faces the other way. Undoable; a figure without labels is left.
 void flipFigureSides(AppState& s, Layer layer);

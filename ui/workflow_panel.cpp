@@ -400,11 +400,12 @@ void drawWorkflow(AppState& s) {
         break;
       case WorkflowStep::labels:
         ImGui::TextWrapped(
-            "Place the joints on each figure. Suggest reads them from your strokes (the T-pose too); then confirm or "
-            "drag.");
+            "Place the joints on each figure. Suggest reads them all from your strokes, the T-pose first; then "
+            "confirm or drag.");
         layerButtons(s, {Layer::tpose, Layer::initial, Layer::closing});
-        if (ImGui::Button("Suggest missing joints")) acceptJointSuggestions(s, s.layer);
-        if (ImGui::IsItemHovered()) ImGui::SetTooltip("Read the joints from your strokes; guesses are marked ?");
+        if (ImGui::Button("Suggest missing joints")) suggestJointsOnEveryFigure(s);
+        if (ImGui::IsItemHovered())
+          ImGui::SetTooltip("Read the missing joints of every figure from your strokes; guesses are marked ?");
         flow(buttonWidth("Remove selected"));
         if (ImGui::Button("Remove selected")) clearJoint(s, s.layer, s.labelJoint);
         facingLine(s);

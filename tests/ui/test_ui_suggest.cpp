@@ -66,6 +66,42 @@ TEST(UiSuggest, TheTPoseIsLabelledFromItsStrokes) {
   EXPECT_FALSE(latestMessage(s, stepTopic(WorkflowStep::labels)));
 }
 
+// One press of Suggest in step 3 labels every drawn figure, the T-pose first, whichever figure is on show,
+// and one Ctrl+Z takes all of it back.
+TEST(UiSuggest, OnePressLabelsEveryFigureAndOneUndoTakesItBack) {
+  AppState s;
+  s.smoothing = 0;
+  setStep(s, WorkflowStep::tpose);
+  stickFigure(s, 300);
+  for (auto [layer, cx] : {std::pair{Layer::initial, 800.0}, std::pair{Layer::closing, 1250.0}}) {
+    setLayer(s, layer);
+    stickFigure(s, cx);
+    layerFigure(s.doc, layer).strokes.erase(layerFigure(s.doc, layer).strokes.begin() + 2);  // arms hanging instead
+    stroke(s, {{cx, 340}, {cx - 40, 420}, {cx - 50, 500}});
+    stroke(s, {{cx, 340}, {cx + 40, 420}, {cx + 50, 500}});
+  }
+  setStep(s, WorkflowStep::labels);
+  setLayer(s, Layer::closing);  // the user looks at the closing posture and presses Suggest
+  const size_t undoBefore = s.history.undoStack.size();
+  suggestJointsOnEveryFigure(s);
+  for (Layer l : {Layer::tpose, Layer::initial, Layer::closing})
+    for (int j = 0; j < kRequiredSketchJoints; ++j)
+      EXPECT_TRUE(layerFigure(s.doc, l).joints[j]) << layerName(l) << " " << sketchJointName(j);
+  EXPECT_EQ(s.history.undoStack.size(), undoBefore + 1) << "one undo step";
+  EXPECT_NEAR(s.doc.tpose.at(SketchJoint::l_wrist).x, 470, 6) << "the T-pose's hand at its arm line's end";
+  EXPECT_NEAR(s.doc.initial.at(SketchJoint::l_wrist).y, 500, 6) << "a posture's hand at its hanging arm's end";
+  EXPECT_NEAR(s.doc.closing.at(SketchJoint::r_wrist).x, 1200, 6);
+  const Message* m = latestMessage(s, stepTopic(WorkflowStep::labels));
+  ASSERT_TRUE(m);
+  for (const char* what : {"16 on the T-pose", "16 on the initial posture", "16 on the closing posture"})
+    EXPECT_NE(m->text.find(what), std::string::npos) << m->text;
+  suggestJointsOnEveryFigure(s);  // all placed: a word, no edit
+  EXPECT_EQ(s.history.undoStack.size(), undoBefore + 1);
+  undo(s);
+  for (Layer l : {Layer::tpose, Layer::initial, Layer::closing})
+    EXPECT_FALSE(layerFigure(s.doc, l).has(SketchJoint::root)) << layerName(l);
+}
+
 TEST(UiSuggest, AFigureThatDoesNotReadSaysWhyAndGuessesAreMarked) {
   AppState s;
   setStep(s, WorkflowStep::labels);
