@@ -699,3 +699,144 @@ TEST(StrokeLabelling, FourthHeldOutSet) {
   EXPECT_GE(double(t.within) / t.total, 0.90);
   EXPECT_GE(t.atMost2, 58);
 }
+
+// A fifth held-out set, made before the label26 pass changed any rule (its numbers "at first sight" are the
+// labelling of adfbda3). Its own seed, three other builds (a long torso on short legs; long forearms and
+// broad hips; a compact figure with a big head), six poses the sets above do not have (hands up with the
+// elbows bent, "surrender"; one knee raised; a jump with the arms up and the knees bent; sitting-like bent
+// legs with the hands on the knees; a punch, one arm straight out to the side, the other fist at the chest;
+// a cheer, one arm straight up and the other hand at the waist) and four styles a person drawing with a
+// mouse or a stylus uses: bone by bone in slightly wobbly straight strokes with small gaps at the joints;
+// limbs from the hand and foot inward, overshooting the body, the body drawn last (upwards); a shoulder
+// line and a hip line with the limbs hanging from their ends and the head a small open arc; the head and
+// body in one stroke (the loop drawn first, on down to the root) with rounded elbows and knees.
+namespace {
+Figure poseOf5(const Proportions& p, Vec2 root, int pose) {
+  Figure f = poseOf(p, root, 0);
+  double a[2][4] = {{0, 0, 90, 90}, {0, 0, 90, 90}};  // per side (left, right): upper, fore, thigh, shin
+  if (pose == 1) a[0][0] = a[1][0] = 8, a[0][1] = a[1][1] = -95;  // surrender
+  if (pose == 2) a[0][0] = a[1][0] = 70, a[0][1] = a[1][1] = 60, a[0][2] = 25, a[0][3] = 100;  // a knee raised
+  if (pose == 3)  // a jump: arms up, knees bent, feet tucked in
+    a[0][0] = a[1][0] = -60, a[0][1] = a[1][1] = -75, a[0][2] = a[1][2] = 55, a[0][3] = a[1][3] = 125;
+  if (pose == 4)  // sitting-like: the thighs out, the shins down, the hands on the knees
+    a[0][0] = a[1][0] = 62, a[0][1] = a[1][1] = 78, a[0][2] = a[1][2] = 22, a[0][3] = a[1][3] = 92;
+  if (pose == 5)  // a punch with the character's right arm, the left fist at the chest, legs in a stance
+    a[1][0] = -5, a[1][1] = -3, a[0][0] = 75, a[0][1] = -150, a[0][2] = 72, a[0][3] = 92, a[1][2] = 78, a[1][3] = 95;
+  if (pose == 6)  // a cheer: the left arm straight up, the right hand at the waist, the legs apart
+    a[0][0] = -84, a[0][1] = -88, a[1][0] = 62, a[1][1] = 125, a[0][2] = a[1][2] = 76, a[0][3] = a[1][3] = 82;
+  bendLimbs(f, p, a);
+  return f;
+}
+// A mouse's line through `pts`: samples every ~3 px, a slow sideways wobble (amplitude `wobble` px over
+// about 50 px) and a little noise; each end moved inward by `gap` px (negative: an overshoot).
+Stroke mouseLine(std::vector<Vec2> pts, std::mt19937& rng, double wobble, double gap) {
+  if (gap != 0 && pts.size() >= 2) {
+    for (int end = 0; end < 2; ++end) {
+      Vec2& e = end ? pts.back() : pts.front();
+      const Vec2 n = end ? pts[pts.size() - 2] : pts[1];
+      if (const double l = length(n - e); l > std::abs(gap) * 2) e = e + (n - e) * (gap / l);
+    }
+  }
+  std::uniform_real_distribution<double> phase(0, 2 * M_PI);
+  std::normal_distribution<double> noise(0, 0.3);
+  const double ph = phase(rng), period = 45 + 10 * std::sin(ph);
+  std::vector<Vec2> out;
+  double arc = 0;
+  for (size_t i = 1; i < pts.size(); ++i) {
+    const Vec2 a = pts[i - 1], b = pts[i], d = b - a;
+    const double l = length(d);
+    if (l <= 0) continue;
+    const Vec2 normal{-d.y / l, d.x / l};
+    const int n = std::max(1, int(l / 3));
+    for (int k = 0; k < n + (i + 1 == pts.size()); ++k) {
+      const double t = double(k) / n, s = arc + t * l;
+      const double w = wobble * std::sin(2 * M_PI * s / period + ph);
+      out.push_back(a + d * t + normal * w + Vec2{noise(rng), noise(rng)});
+    }
+    arc += l;
+  }
+  return line(out);
+}
+// The polyline with each inner corner rounded: cut `r` px either side of it, joined through a point halfway
+// between the cut's chord and the corner (a mouse drawing an elbow in one movement).
+std::vector<Vec2> rounded(const std::vector<Vec2>& pts, double r) {
+  std::vector<Vec2> out{pts.front()};
+  for (size_t i = 1; i + 1 < pts.size(); ++i) {
+    const Vec2 c = pts[i], u = pts[i - 1] - c, v = pts[i + 1] - c;
+    const double cu = std::min(r, 0.4 * length(u)), cv = std::min(r, 0.4 * length(v));
+    const Vec2 a = c + u * (cu / length(u)), b = c + v * (cv / length(v));
+    out.push_back(a), out.push_back(((a + b) * 0.5 + c) * 0.5), out.push_back(b);
+  }
+  out.push_back(pts.back());
+  return out;
+}
+Figure drawnHeldOut5(const Figure& t, int style, std::mt19937& rng) {
+  auto at = [&](J j) { return t.at(j); };
+  const double headR = length(at(J::head) - at(J::neck));
+  std::uniform_real_distribution<double> gap(2, 5), over(3, 7);
+  Figure f;
+  auto add = [&](std::vector<Vec2> pts, double wobble, double g) { f.strokes.push_back(mouseLine(pts, rng, wobble, g)); };
+  auto arc = [&](Vec2 c, double r, double fromDeg, double toDeg) {  // clockwise on the screen (y down)
+    std::vector<Vec2> p;
+    const int n = std::max(8, int(std::abs(toDeg - fromDeg) / 9));
+    for (int i = 0; i <= n; ++i) {
+      const double a = (fromDeg + (toDeg - fromDeg) * i / n) * M_PI / 180;
+      p.push_back(c + Vec2{r * std::cos(a), r * std::sin(a)});
+    }
+    return p;
+  };
+  if (style == 0) {  // bone by bone, wobbly straight strokes, small gaps at the joints
+    add(arc(at(J::head), headR, 90, 450), 0.8, 0);
+    for (auto [a, b] : sketchBones())
+      if (!isOptional(b) && b != J::head) add({at(a), at(b)}, 1.2, gap(rng));
+  } else if (style == 1) {  // limbs from the extremity inward, past the body; the body last, upwards
+    add(arc(at(J::head), headR, -90, 270), 0.6, 0);
+    for (bool l : {true, false}) {
+      add({at(l ? J::l_wrist : J::r_wrist), at(l ? J::l_elbow : J::r_elbow), at(l ? J::l_shoulder : J::r_shoulder),
+           at(J::spine) + Vec2{0, -0.35 * length(at(J::neck) - at(J::spine))}},
+          0.8, -over(rng));
+      add({at(l ? J::l_ankle : J::r_ankle), at(l ? J::l_knee : J::r_knee), at(l ? J::l_hip : J::r_hip), at(J::root)},
+          0.8, -over(rng));
+    }
+    add({at(J::root), at(J::spine), at(J::neck)}, 0.8, 0);
+  } else if (style == 2) {  // a shoulder line and a hip line, limbs hanging from their ends, a small open head
+    add(arc(at(J::head), 0.8 * headR, 140, 400), 0.4, 0);
+    add({at(J::neck), at(J::spine), at(J::root)}, 0.7, 0);
+    add({at(J::r_shoulder), at(J::l_shoulder)}, 0.5, 0);
+    add({at(J::r_hip), at(J::l_hip)}, 0.5, 0);
+    for (bool l : {true, false}) {
+      add({at(l ? J::l_shoulder : J::r_shoulder), at(l ? J::l_elbow : J::r_elbow), at(l ? J::l_wrist : J::r_wrist)},
+          0.7, 0);
+      add({at(l ? J::l_hip : J::r_hip), at(l ? J::l_knee : J::r_knee), at(l ? J::l_ankle : J::r_ankle)}, 0.7, 0);
+    }
+  } else {  // the head and the body in one stroke, the arms in one, each leg from the root; rounded corners
+    std::vector<Vec2> body = arc(at(J::head), headR, 90, 450);
+    body.push_back(at(J::spine)), body.push_back(at(J::root));
+    add(body, 0.6, 0);
+    add(rounded({at(J::l_wrist), at(J::l_elbow), at(J::l_shoulder), at(J::r_shoulder), at(J::r_elbow),
+                 at(J::r_wrist)},
+                8),
+        0.7, 0);
+    for (bool l : {true, false})
+      add(rounded({at(J::root), at(l ? J::l_hip : J::r_hip), at(l ? J::l_knee : J::r_knee),
+                   at(l ? J::l_ankle : J::r_ankle)},
+                  8),
+          0.7, 0);
+  }
+  return f;
+}
+}  // namespace
+
+TEST(StrokeLabelling, FifthHeldOutSet) {
+  const Proportions builds[] = {{135, 32, 60, 56, 18, 72, 68, 32},   // a long torso on short legs
+                                {110, 30, 55, 75, 30, 100, 96, 34},  // long forearms, broad hips
+                                {88, 28, 50, 46, 20, 70, 66, 44}};   // compact, a big head
+  const char* styles[] = {"mouse: wobbly bones, gaps at the joints", "limbs inward past the body, body last",
+                          "shoulder and hip lines, small open head", "head and body one stroke, rounded corners"};
+  const HeldOutTally t =
+      labelHeldOutSet("held out 5", builds, styles, 26026, poseOf5, drawnHeldOut5, {360, 520}, 45, 430, 7);
+  // Measured at first sight, with the labelling of adfbda3: 1148 / 1344 (85.4%), 63 of 84 figures with at most 2
+  // to correct, 80 of 84 read (the punch's fist at the chest and the cheer's hand at the waist lose a line end).
+  EXPECT_GE(double(t.within) / t.total, 0.85);
+  EXPECT_GE(t.atMost2, 63);
+}
