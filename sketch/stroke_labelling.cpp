@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <deque>
 #include <queue>
 #include <unordered_set>
@@ -11,6 +13,7 @@
 
 #include "sketch/ink.h"
 #include "sketch/limb_fit.h"
+#include "sketch/reading_score.h"
 #include "sketch/stroke_contacts.h"
 #include "sketch/stroke_head.h"
 
@@ -485,6 +488,17 @@ LimbRead readLimb(std::vector<Vec2> path, const Figure& templ, J base, J pairBas
     met.push_back(sum * (1.0 / count));
     if (count > 1) joints.push_back(met.back());
   }
+  // More places where ends meet along the limb than it has inner joints: a sketchy hand's short strokes
+  // overlapping along its lines, which say nothing of where the joints are.
+  {
+    std::vector<Vec2> inner;
+    for (const Vec2& c : joints) {
+      const double a = arcOfNearest(path, c);
+      if (length(along(path, a) - c) > 8 / rasterScale || a < 0.06 * total || a > 0.94 * total) continue;
+      if (std::none_of(inner.begin(), inner.end(), [&](Vec2 q) { return length(q - c) < 12; })) inner.push_back(c);
+    }
+    if (inner.size() > 2) met.clear(), joints.clear();
+  }
   LimbJoints fit = fitLimb(path, prior, met, 7 / rasterScale);
   // The pen's own sharp corners on the path, and the places where stroke ends meet beside it (the thinned
   // ink cuts a sharp turn short), are joints: a fitted base or mid within a tenth of the limb of one moves
@@ -764,6 +778,122 @@ std::pair<std::vector<cv::Point>, std::vector<cv::Point>> feetAndHands(std::vect
 }
 }  // namespace
 
+namespace {
+// What an arm reading needs of the figure read so far.
+struct ArmContext {
+  const Figure& drawing;
+  int headStroke;
+  const Raster& r;
+  const InkSkeleton& sk;
+  const InkPaths &paths, &fromRoot;
+  const std::vector<cv::Point>& torsoPx;
+  const std::vector<Vec2>& torso;
+  const InkPoints& ink;
+  const Figure& templ;
+  double k;  // template lengths to canvas px
+  Vec2 root;
+  bool extraEnds;
+};
+struct ArmsRead {
+  std::array<std::optional<Vec2>, kSketchJointCount> joints;  // the arms' six
+  std::array<bool, kSketchJointCount> uncertain{};
+  Vec2 chest;
+  bool chestOk = false;
+  bool walked = false;   // the arms could be followed along their pen strokes (a crossed reading exists)
+  bool crossed = false;  // the reading took each arm across the chest
+};
+// The arms read with `hands` (canvas right first) as the wrists. crossed: -1, as crossedArms says; 0 or 1,
+// each arm across the chest or not (when the strokes could be followed).
+ArmsRead readArms(const ArmContext& c, const std::vector<cv::Point>& hands, int crossed) {
+  const Raster& r = c.r;
+  std::vector<cv::Point> armL;
+  const ArmPaths arms =
+      armsAcrossTheBody(c.sk, c.fromRoot, c.torsoPx, hands, c.fromRoot.meet(hands[0], hands[1], &armL), r.fine);
+  ArmsRead out;
+  out.chest = chestJoint(r, c.ink, c.paths, hands, arms.chest);
+  out.chestOk = out.chest.y < c.root.y;
+  const ArmWalks walks = crossedArms(c.drawing, c.headStroke, r, hands, out.chest, c.torso, c.templ, c.k);
+  out.walked = !walks.path[0].empty() && !walks.path[1].empty();
+  out.crossed = crossed < 0 ? walks.crossed : out.walked && crossed > 0;
+  const double snap = 2.5 * r.unit;
+  for (int h = 0; h < 2; ++h) {
+    const bool left = h == 0;  // hands[0], the canvas right one, is the character's left
+    std::vector<cv::Point> px;
+    if (!arms.path[0].empty())
+      px = arms.path[h];
+    else
+      c.fromRoot.meet(hands[h], hands[1 - h], &px);
+    std::vector<Vec2> poly = canvasPoly(r, px, true);
+    for (Vec2& p : poly) p = nearestInk(c.ink, p, snap);
+    if (out.crossed) poly = walks.path[1 - h];
+    const J base = left ? J::l_shoulder : J::r_shoulder, mid = left ? J::l_elbow : J::r_elbow,
+            tip = left ? J::l_wrist : J::r_wrist;
+    const LimbRead read = readLimb(poly, c.templ, base, left ? J::r_shoulder : J::l_shoulder, mid, tip, c.k, c.ink, r);
+    out.joints[int(base)] = read.inner.base, out.joints[int(mid)] = read.inner.mid, out.joints[int(tip)] = read.tip;
+    if (!out.chestOk || c.extraEnds) out.uncertain[int(base)] = out.uncertain[int(mid)] = out.uncertain[int(tip)] = true;
+    if (!read.inner.baseFromInk) out.uncertain[int(base)] = true;
+  }
+  return out;
+}
+// The figure's bones in raster px: the torso, the legs and head of `body`, the arms from `arms`' chest.
+std::vector<Bone> readingBones(const Raster& r, const StrokeLabelling& body, const ArmsRead& arms) {
+  std::vector<Bone> bones;
+  auto px = [&](Vec2 c) { return cv::Point2d((c.x - r.origin.x) * r.scale - 0.5, (c.y - r.origin.y) * r.scale - 0.5); };
+  auto at = [&](J j) { return px(j <= J::r_wrist && j >= J::l_shoulder ? *arms.joints[int(j)] : *body.joints[int(j)]); };
+  for (auto [a, b] : {std::pair{J::root, J::spine}, {J::spine, J::neck}, {J::neck, J::head}, {J::root, J::l_hip},
+                      {J::l_hip, J::l_knee}, {J::l_knee, J::l_ankle}, {J::root, J::r_hip}, {J::r_hip, J::r_knee},
+                      {J::r_knee, J::r_ankle}, {J::l_shoulder, J::l_elbow}, {J::l_elbow, J::l_wrist},
+                      {J::r_shoulder, J::r_elbow}, {J::r_elbow, J::r_wrist}})
+    bones.push_back({at(a), at(b)});
+  bones.push_back({px(arms.chest), at(J::l_shoulder)}), bones.push_back({px(arms.chest), at(J::r_shoulder)});
+  return bones;
+}
+// Of the readings of the arms (the two line ends farthest from the head as the hands, else another pair of
+// the ends that are not feet; each arm as the thinned ink runs or followed across the chest along its pen
+// strokes), the one that explains the ink best (sketch/reading_score.h): the first unless another leaves
+// clearly less of the ink unexplained.
+ArmsRead bestArms(const ArmContext& c, const StrokeLabelling& body, const std::vector<cv::Point>& ends,
+                  const std::vector<cv::Point>& feet, const std::vector<cv::Point>& hands) {
+  const ArmsRead rules = readArms(c, hands, -1);
+  ArmsRead best = rules;
+  if (std::getenv("MS_NOSCORE")) return rules;  // DEBUG
+  const InkEvidence evidence = inkEvidence(c.sk.on, c.r.ink, 6 * c.r.fine);
+  const double first = scoreReading(evidence, readingBones(c.r, body, best)).total();
+  double bestScore = first;
+  std::vector<cv::Point> rest;
+  for (cv::Point e : ends)
+    if (e != feet[0] && e != feet[1]) rest.push_back(e);
+  std::sort(rest.begin(), rest.end(),
+            [&](cv::Point a, cv::Point b) { return c.paths.dist.at<int>(a) > c.paths.dist.at<int>(b); });
+  rest.resize(std::min<size_t>(rest.size(), 5));
+  if (std::getenv("MS_DEBUG"))  // DEBUG
+    for (cv::Point e : ends) std::printf("  end %.0f,%.0f\n", c.r.toCanvas(e).x, c.r.toCanvas(e).y);
+  auto consider = [&](const ArmsRead& a) {
+    // (Front view: the character's left shoulder is on the canvas right, crossed arms or not.)
+    if (a.joints[int(J::l_shoulder)]->x < a.joints[int(J::r_shoulder)]->x) return;
+    const double s = scoreReading(evidence, readingBones(c.r, body, a)).total();
+    if (std::getenv("MS_DEBUG"))  // DEBUG
+      std::printf("  cand lw %.0f,%.0f rw %.0f,%.0f ls %.0f,%.0f crossed %d: %.1f (first %.1f)\n",
+                  a.joints[int(J::l_wrist)]->x, a.joints[int(J::l_wrist)]->y, a.joints[int(J::r_wrist)]->x,
+                  a.joints[int(J::r_wrist)]->y, a.joints[int(J::l_shoulder)]->x, a.joints[int(J::l_shoulder)]->y,
+                  a.crossed, s, first);
+    if (s < bestScore) bestScore = s, best = a;
+  };
+  if (best.walked) consider(readArms(c, hands, best.crossed ? 0 : 1));
+  for (size_t i = 0; i < rest.size(); ++i)
+    for (size_t j = i + 1; j < rest.size(); ++j) {
+      std::vector<cv::Point> h{rest[i], rest[j]};
+      if (h[0].x < h[1].x) std::swap(h[0], h[1]);
+      if (h == hands) continue;
+      const ArmsRead a = readArms(c, h, -1);
+      consider(a);
+      if (a.walked) consider(readArms(c, h, a.crossed ? 0 : 1));
+    }
+  // (Another reading must do clearly better: the first is the rules', right on most figures.)
+  return bestScore > first - std::max(0.03 * first, 3 * c.r.fine) ? rules : best;
+}
+}  // namespace
+
 // The labelling on a raster `fine` times the standard one's resolution (the ink as thick in raster pixels).
 static StrokeLabelling labelStrokesAt(const Figure& drawn, const Figure* template_, double fine) {
   StrokeLabelling out;
@@ -814,14 +944,11 @@ static StrokeLabelling labelStrokesAt(const Figure& drawn, const Figure* templat
   const auto feetHands = feetAndHands(ends, paths);
   const std::vector<cv::Point>&feet = feetHands.first, &hands = feetHands.second;
   const bool extraEnds = ends.size() > 4;
-  std::vector<cv::Point> legL, armL;
+  std::vector<cv::Point> legL;
   const cv::Point rootPx = paths.meet(feet[0], feet[1], &legL);
   // The arms' paths towards the root (not the head's top: an arm touching a big head goes round it).
   const InkPaths fromRoot(sk, rootPx);
   const std::vector<cv::Point> torsoPx = paths.chain(rootPx);
-  const ArmPaths arms =
-      armsAcrossTheBody(sk, fromRoot, torsoPx, hands, fromRoot.meet(hands[0], hands[1], &armL), r.fine);
-  const cv::Point chestPx = arms.chest;
   const double snap = 2.5 * r.unit;  // raster pixels back onto the pen's own line
   auto onInk = [&](std::vector<Vec2> poly) {
     for (Vec2& p : poly) p = nearestInk(ink, p, snap);
@@ -839,44 +966,32 @@ static StrokeLabelling labelStrokesAt(const Figure& drawn, const Figure* templat
   const double k = neckAt / std::max(templNeck, 1e-9);
   // (Legs drawn as one caret: its apex, above where the thinned legs part.)
   const Vec2 root = penEndNear(ink, r.toCanvas(rootPx), 8 * r.unit, true);
-  const Vec2 chest = chestJoint(r, ink, paths, hands, chestPx);
   out.joints[int(J::root)] = root;
   out.joints[int(J::neck)] = along(torso, neckAt);
   out.joints[int(J::head)] = head.centre ? *head.centre : along(torso, neckAt + tl(J::neck, J::head) * k);
   out.joints[int(J::spine)] = along(torso, torsoRead.spineAt);
   if (!head.centre) out.uncertain[int(J::head)] = out.uncertain[int(J::neck)] = true;
-
-  struct Limb {
-    cv::Point end, other;
-    J base, mid, tip, pairBase;
-    bool arm;
-  };
-  const Limb limbs[] = {{hands[0], hands[1], J::l_shoulder, J::l_elbow, J::l_wrist, J::r_shoulder, true},
-                        {hands[1], hands[0], J::r_shoulder, J::r_elbow, J::r_wrist, J::l_shoulder, true},
-                        {feet[0], feet[1], J::l_hip, J::l_knee, J::l_ankle, J::r_hip, false},
-                        {feet[1], feet[0], J::r_hip, J::r_knee, J::r_ankle, J::l_hip, false}};
-  const bool chestOk = chest.y < root.y;
-  const ArmWalks walks = crossedArms(drawing, loopHead ? drawnHead->stroke : -1, r, hands, chest, torso, templ, k);
-  for (const Limb& l : limbs) {
+  for (bool left : {true, false}) {
     std::vector<cv::Point> px;
-    if (l.arm && !arms.path[0].empty())
-      px = arms.path[l.end == hands[0] ? 0 : 1];
-    else
-      (l.arm ? fromRoot : paths).meet(l.end, l.other, &px);
-    std::vector<Vec2> poly = onInk(canvasPoly(r, px, true));
-    if (l.arm && walks.crossed) poly = walks.path[l.end == hands[0] ? 1 : 0];  // (hands[0] is the canvas right)
-    const LimbRead read = readLimb(poly, templ, l.base, l.pairBase, l.mid, l.tip, k, ink, r);
-    const LimbJoints& fit = read.inner;
-    out.joints[int(l.base)] = fit.base, out.joints[int(l.mid)] = fit.mid, out.joints[int(l.tip)] = read.tip;
-    if (l.arm && (!chestOk || extraEnds))
-      out.uncertain[int(l.base)] = out.uncertain[int(l.mid)] = out.uncertain[int(l.tip)] = true;
-    if (!fit.baseFromInk) out.uncertain[int(l.base)] = true;
+    paths.meet(feet[left ? 0 : 1], feet[left ? 1 : 0], &px);
+    const LimbRead read = readLimb(onInk(canvasPoly(r, px, true)), templ, left ? J::l_hip : J::r_hip,
+                                   left ? J::r_hip : J::l_hip, left ? J::l_knee : J::r_knee,
+                                   left ? J::l_ankle : J::r_ankle, k, ink, r);
+    out.joints[int(left ? J::l_hip : J::r_hip)] = read.inner.base;
+    out.joints[int(left ? J::l_knee : J::r_knee)] = read.inner.mid;
+    out.joints[int(left ? J::l_ankle : J::r_ankle)] = read.tip;
+    if (!read.inner.baseFromInk) out.uncertain[int(left ? J::l_hip : J::r_hip)] = true;
   }
+  const ArmContext context{drawing, loopHead ? drawnHead->stroke : -1, r, sk, paths, fromRoot, torsoPx, torso, ink,
+                           templ, k, root, extraEnds};
+  const ArmsRead arms = bestArms(context, out, ends, feet, hands);
+  for (J j : {J::l_shoulder, J::l_elbow, J::l_wrist, J::r_shoulder, J::r_elbow, J::r_wrist})
+    out.joints[int(j)] = arms.joints[int(j)], out.uncertain[int(j)] = arms.uncertain[int(j)];
   flagAmbiguousSides(out, torsoLength);
-  if (!chestOk)
+  if (!arms.chestOk)
     out.uncertain[int(J::spine)] = true;
   else if (spineAtChest(template_))
-    out.joints[int(J::spine)] = chest;
+    out.joints[int(J::spine)] = arms.chest;
   out.ok = true;
   return out;
 }

@@ -379,6 +379,7 @@ HeldOutTally labelHeldOutSet(const char* set, const Proportions (&builds)[3], co
           doc.tpose = figure;
           for (int j = 0; j < kRequiredSketchJoints; ++j)
             if (l.joints[j]) doc.tpose.joints[j] = l.joints[j];
+          doc.initial.joints = truth.joints;  // where they were drawn
           saveSketch(doc, std::string(dump) + "/" + set + "_s" + std::to_string(style) + "_b" + std::to_string(b) +
                               "_p" + std::to_string(pose) + ".msketch.json");
         }
