@@ -1,7 +1,7 @@
 // How well one reading of a stick figure (its bones as segments) explains the
-// figure's ink: the thinned ink no bone passes near, and the bones' length
+// figure's ink: the ink no bone passes near, and the bones' length
 // away from the ink, each counted softly (a pixel `tol` or more away counts
-// one, nearer ones less). A reading that takes a shoulder's corner for a hand
+// one, one within `near` nothing, linearly between). A reading that takes a shoulder's corner for a hand
 // leaves the forearm uncovered; one that bends a crossed arm at the crossing
 // puts its bones beside the ink. Raster pixels (of the labelling's raster).
 #pragma once
@@ -14,16 +14,17 @@
 namespace ms {
 
 struct InkEvidence {
-  std::vector<cv::Point> skeleton;  // the thinned ink's pixels
+  std::vector<cv::Point> ink;       // the ink's pixels
   cv::Mat inkDistance;              // CV_32F: per pixel, the distance to the nearest ink pixel
+  double near = 2;                  // raster px: this near counts nothing
   double tol = 6;                   // raster px: this far or farther counts fully
 };
 
-// skeleton: CV_8U, non-zero on the thinned ink; ink: CV_8U, non-zero on the ink.
-InkEvidence inkEvidence(const cv::Mat& skeleton, const cv::Mat& ink, double tol);
+// ink: CV_8U, non-zero on the ink (lines about 3 px wide).
+InkEvidence inkEvidence(const cv::Mat& ink, double near, double tol);
 
 struct ReadingScore {
-  double uncovered = 0;  // thinned-ink pixels away from every bone (soft count)
+  double uncovered = 0;  // ink away from every bone, raster px along the line (soft)
   double offInk = 0;     // bone length away from the ink, raster px (soft)
   double total() const { return uncovered + offInk; }
 };

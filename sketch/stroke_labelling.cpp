@@ -840,7 +840,7 @@ std::vector<Bone> readingBones(const Raster& r, const StrokeLabelling& body, con
   std::vector<Bone> bones;
   auto px = [&](Vec2 c) { return cv::Point2d((c.x - r.origin.x) * r.scale - 0.5, (c.y - r.origin.y) * r.scale - 0.5); };
   auto at = [&](J j) { return px(j <= J::r_wrist && j >= J::l_shoulder ? *arms.joints[int(j)] : *body.joints[int(j)]); };
-  for (auto [a, b] : {std::pair{J::root, J::spine}, {J::spine, J::neck}, {J::neck, J::head}, {J::root, J::l_hip},
+  for (auto [a, b] : {std::pair{J::root, J::spine}, {J::spine, J::neck}, {J::root, J::l_hip},
                       {J::l_hip, J::l_knee}, {J::l_knee, J::l_ankle}, {J::root, J::r_hip}, {J::r_hip, J::r_knee},
                       {J::r_knee, J::r_ankle}, {J::l_shoulder, J::l_elbow}, {J::l_elbow, J::l_wrist},
                       {J::r_shoulder, J::r_elbow}, {J::r_elbow, J::r_wrist}})
@@ -857,8 +857,21 @@ ArmsRead bestArms(const ArmContext& c, const StrokeLabelling& body, const std::v
   const ArmsRead rules = readArms(c, hands, -1);
   ArmsRead best = rules;
   if (std::getenv("MS_NOSCORE")) return rules;  // DEBUG
-  const InkEvidence evidence = inkEvidence(c.sk.on, c.r.ink, 6 * c.r.fine);
+  // The pen's own ink, every stroke whole (the labelling's raster pulls touching ends back), the head's loop
+  // left out as there.
+  cv::Mat whole = cv::Mat::zeros(c.r.ink.size(), CV_8U);
+  for (size_t i = 0; i < c.drawing.strokes.size(); ++i) {
+    if (int(i) == c.headStroke) continue;
+    std::vector<cv::Point> pts;
+    for (const InkPoint& q : c.drawing.strokes[i].points) pts.push_back(c.r.toPixel({q.x, q.y}));
+    if (!pts.empty()) cv::polylines(whole, pts, false, 255, 3, cv::LINE_8);
+  }
+  const InkEvidence evidence = inkEvidence(whole, 2 * c.r.fine, 6 * c.r.fine);
   const double first = scoreReading(evidence, readingBones(c.r, body, best)).total();
+  if (std::getenv("MS_DEBUG")) {  // DEBUG
+    const ReadingScore f = scoreReading(evidence, readingBones(c.r, body, best));
+    std::printf("  first: uncovered %.1f off %.1f chest %.0f,%.0f\n", f.uncovered, f.offInk, best.chest.x, best.chest.y);
+  }
   double bestScore = first;
   std::vector<cv::Point> rest;
   for (cv::Point e : ends)
@@ -872,6 +885,10 @@ ArmsRead bestArms(const ArmContext& c, const StrokeLabelling& body, const std::v
     // (Front view: the character's left shoulder is on the canvas right, crossed arms or not.)
     if (a.joints[int(J::l_shoulder)]->x < a.joints[int(J::r_shoulder)]->x) return;
     const double s = scoreReading(evidence, readingBones(c.r, body, a)).total();
+    if (std::getenv("MS_DEBUG")) {  // DEBUG
+      const ReadingScore f = scoreReading(evidence, readingBones(c.r, body, a));
+      std::printf("  cand: uncovered %.1f off %.1f chest %.0f,%.0f\n", f.uncovered, f.offInk, a.chest.x, a.chest.y);
+    }
     if (std::getenv("MS_DEBUG"))  // DEBUG
       std::printf("  cand lw %.0f,%.0f rw %.0f,%.0f ls %.0f,%.0f crossed %d: %.1f (first %.1f)\n",
                   a.joints[int(J::l_wrist)]->x, a.joints[int(J::l_wrist)]->y, a.joints[int(J::r_wrist)]->x,
