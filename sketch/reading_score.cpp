@@ -25,24 +25,27 @@ ReadingScore scoreReading(const InkEvidence& ink, const std::vector<Bone>& bones
   if (d.empty()) return s;
   // Nothing within `near` (a hand's wobble about a straight bone), one from `tol` on.
   auto soft = [&](double x) { return std::clamp((x - ink.near) / std::max(1e-9, ink.tol - ink.near), 0.0, 1.0); };
-  cv::Mat off(d.size(), CV_8U, cv::Scalar(255));  // 0 on the bones
-  auto clampPx = [&](cv::Point2d p) {
-    return cv::Point(std::clamp(int(std::lround(p.x)), 0, d.cols - 1), std::clamp(int(std::lround(p.y)), 0, d.rows - 1));
-  };
+  std::vector<cv::Point2d> from, along;  // per bone: its start and its direction times its length
   for (const auto& [a, b] : bones) {
-    cv::line(off, clampPx(a), clampPx(b), 0, 1, cv::LINE_8);
+    from.push_back(a), along.push_back(b - a);
     const double len = std::hypot(b.x - a.x, b.y - a.y);
-    const double before = s.offInk;
     const int n = std::max(1, int(std::ceil(len)));
     for (int i = 0; i <= n; ++i) {
-      const cv::Point q = clampPx(a + (b - a) * (double(i) / n));
+      const cv::Point2d p = a + (b - a) * (double(i) / n);
+      const cv::Point q(std::clamp(int(std::lround(p.x)), 0, d.cols - 1), std::clamp(int(std::lround(p.y)), 0, d.rows - 1));
       s.offInk += soft(d.at<float>(q)) * (len / (n + 1));
     }
-    if (std::getenv("MS_DEBUG2")) std::printf("    bone %.0f,%.0f-%.0f,%.0f off %.1f\n", a.x, a.y, b.x, b.y, s.offInk - before);
   }
-  cv::Mat toBones;
-  cv::distanceTransform(off, toBones, cv::DIST_L2, 3);
-  for (const cv::Point& p : ink.ink) s.uncovered += soft(toBones.at<float>(p)) / 3;  // (lines 3 px wide)
+  for (const cv::Point& p : ink.ink) {
+    double nearest = 1e300;
+    for (size_t i = 0; i < from.size() && nearest > ink.near * ink.near; ++i) {
+      const cv::Point2d v = cv::Point2d(p) - from[i], ab = along[i];
+      const double l2 = ab.dot(ab), t = l2 > 0 ? std::clamp(v.dot(ab) / l2, 0.0, 1.0) : 0.0;
+      const cv::Point2d e = v - ab * t;
+      nearest = std::min(nearest, e.dot(e));
+    }
+    s.uncovered += soft(std::sqrt(nearest)) / 3;  // (lines 3 px wide)
+  }
   return s;
 }
 
