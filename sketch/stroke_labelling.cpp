@@ -867,7 +867,16 @@ ArmsRead bestArms(const ArmContext& c, const StrokeLabelling& body, const std::v
     if (!pts.empty()) cv::polylines(whole, pts, false, 255, 3, cv::LINE_8);
   }
   const InkEvidence evidence = inkEvidence(whole, 2 * c.r.fine, 6 * c.r.fine);
-  const double first = scoreReading(evidence, readingBones(c.r, body, best)).total();
+  // The arms' bones against the template's lengths (half the difference, raster px): the ink alone cannot
+  // tell a hand from a sharp shoulder, or a crossing from an elbow.
+  auto lengthsOff = [&](const ArmsRead& a) {
+    double off = 0;
+    for (auto [x, y] : {std::pair{J::l_shoulder, J::l_elbow}, {J::l_elbow, J::l_wrist}, {J::r_shoulder, J::r_elbow},
+                        {J::r_elbow, J::r_wrist}})
+      off += std::abs(length(*a.joints[int(x)] - *a.joints[int(y)]) - templateLength(c.templ, x, y) * c.k);
+    return 0.5 * off * c.r.scale;
+  };
+  const double first = scoreReading(evidence, readingBones(c.r, body, best)).total() + lengthsOff(best);
   if (std::getenv("MS_DEBUG")) {  // DEBUG
     const ReadingScore f = scoreReading(evidence, readingBones(c.r, body, best));
     std::printf("  first: uncovered %.1f off %.1f chest %.0f,%.0f\n", f.uncovered, f.offInk, best.chest.x, best.chest.y);
@@ -884,15 +893,17 @@ ArmsRead bestArms(const ArmContext& c, const StrokeLabelling& body, const std::v
   auto consider = [&](const ArmsRead& a) {
     // (Front view: the character's left shoulder is on the canvas right, crossed arms or not.)
     if (a.joints[int(J::l_shoulder)]->x < a.joints[int(J::r_shoulder)]->x) return;
-    const double s = scoreReading(evidence, readingBones(c.r, body, a)).total();
+    const double s = scoreReading(evidence, readingBones(c.r, body, a)).total() + lengthsOff(a);
     if (std::getenv("MS_DEBUG")) {  // DEBUG
       const ReadingScore f = scoreReading(evidence, readingBones(c.r, body, a));
       std::printf("  cand: uncovered %.1f off %.1f chest %.0f,%.0f\n", f.uncovered, f.offInk, a.chest.x, a.chest.y);
     }
     if (std::getenv("MS_DEBUG"))  // DEBUG
-      std::printf("  cand lw %.0f,%.0f rw %.0f,%.0f ls %.0f,%.0f crossed %d: %.1f (first %.1f)\n",
+      std::printf("  cand lw %.0f,%.0f rw %.0f,%.0f ls %.0f,%.0f rs %.0f,%.0f re %.0f,%.0f crossed %d: %.1f (first %.1f)\n",
                   a.joints[int(J::l_wrist)]->x, a.joints[int(J::l_wrist)]->y, a.joints[int(J::r_wrist)]->x,
                   a.joints[int(J::r_wrist)]->y, a.joints[int(J::l_shoulder)]->x, a.joints[int(J::l_shoulder)]->y,
+                  a.joints[int(J::r_shoulder)]->x, a.joints[int(J::r_shoulder)]->y,
+                  a.joints[int(J::r_elbow)]->x, a.joints[int(J::r_elbow)]->y,
                   a.crossed, s, first);
     if (s < bestScore) bestScore = s, best = a;
   };
@@ -902,6 +913,38 @@ ArmsRead bestArms(const ArmContext& c, const StrokeLabelling& body, const std::v
       std::vector<cv::Point> h{rest[i], rest[j]};
       if (h[0].x < h[1].x) std::swap(h[0], h[1]);
       if (h == hands) continue;
+      const ArmsRead a = readArms(c, h, -1);
+      consider(a);
+      if (a.walked) consider(readArms(c, h, a.crossed ? 0 : 1));
+    }
+  // Hands the thinned ink lost (one resting on the other thigh merges into it): the pen's stroke ends away
+  // from every line end of the thinned ink, the four farthest along the ink from the head, each in place of
+  // either hand.
+  std::vector<cv::Point> skeleton, hidden;
+  cv::findNonZero(c.sk.on, skeleton);
+  for (size_t i = 0; i < c.ink.ends.size() && !skeleton.empty(); ++i) {
+    const Vec2 e = c.ink.ends[i];
+    if (c.ink.covered[i] || std::any_of(ends.begin(), ends.end(), [&](cv::Point q) {
+          return length(c.r.toCanvas(q) - e) < 14 * c.r.unit;
+        }))
+      continue;
+    const cv::Point w = c.r.toPixel(e);
+    const cv::Point px = *std::min_element(skeleton.begin(), skeleton.end(), [&](cv::Point a, cv::Point b) {
+      return std::hypot(a.x - w.x, a.y - w.y) < std::hypot(b.x - w.x, b.y - w.y);
+    });
+    if (c.paths.dist.at<int>(px) < 0 || std::hypot(px.x - w.x, px.y - w.y) > 4 * c.r.fine) continue;
+    if (std::none_of(hidden.begin(), hidden.end(),
+                     [&](cv::Point q) { return std::hypot(q.x - px.x, q.y - px.y) < 6 * c.r.fine; }))
+      hidden.push_back(px);
+  }
+  std::sort(hidden.begin(), hidden.end(),
+            [&](cv::Point a, cv::Point b) { return c.paths.dist.at<int>(a) > c.paths.dist.at<int>(b); });
+  hidden.resize(std::min<size_t>(hidden.size(), 4));
+  for (cv::Point e : hidden)
+    for (int replaced = 0; replaced < 2; ++replaced) {
+      std::vector<cv::Point> h = hands;
+      h[size_t(replaced)] = e;
+      if (h[0].x < h[1].x) std::swap(h[0], h[1]);
       const ArmsRead a = readArms(c, h, -1);
       consider(a);
       if (a.walked) consider(readArms(c, h, a.crossed ? 0 : 1));
