@@ -876,7 +876,10 @@ ArmsRead bestArms(const ArmContext& c, const StrokeLabelling& body, const std::v
       off += std::abs(length(*a.joints[int(x)] - *a.joints[int(y)]) - templateLength(c.templ, x, y) * c.k);
     return 0.5 * off * c.r.scale;
   };
-  const double first = scoreReading(evidence, readingBones(c.r, body, best)).total() + lengthsOff(best);
+  const ReadingScore rulesInk = scoreReading(evidence, readingBones(c.r, body, best));
+  const double first = rulesInk.total() + lengthsOff(best);
+  // (Ink all explained: nothing to look for. The ink's length, raster px: its pixels over its width, 3.)
+  if (rulesInk.total() < std::max(3 * c.r.fine, 0.01 * double(evidence.ink.size()) / 3)) return rules;
   if (std::getenv("MS_DEBUG")) {  // DEBUG
     const ReadingScore f = scoreReading(evidence, readingBones(c.r, body, best));
     std::printf("  first: uncovered %.1f off %.1f chest %.0f,%.0f\n", f.uncovered, f.offInk, best.chest.x, best.chest.y);
