@@ -19,7 +19,10 @@ InkEvidence inkEvidence(const cv::Mat& ink, double near, double tol) {
   return e;
 }
 
-ReadingScore scoreReading(const InkEvidence& ink, const std::vector<Bone>& bones) {
+ReadingScore scoreReading(const InkEvidence& ink, const std::vector<Bone>& bones, const Window* window) {
+  auto inside = [&](cv::Point2d p) {
+    return !window || std::hypot(p.x - window->centre.x, p.y - window->centre.y) <= window->radius;
+  };
   ReadingScore s;
   const cv::Mat& d = ink.inkDistance;
   if (d.empty()) return s;
@@ -32,11 +35,13 @@ ReadingScore scoreReading(const InkEvidence& ink, const std::vector<Bone>& bones
     const int n = std::max(1, int(std::ceil(len)));
     for (int i = 0; i <= n; ++i) {
       const cv::Point2d p = a + (b - a) * (double(i) / n);
+      if (!inside(p)) continue;
       const cv::Point q(std::clamp(int(std::lround(p.x)), 0, d.cols - 1), std::clamp(int(std::lround(p.y)), 0, d.rows - 1));
       s.offInk += soft(d.at<float>(q)) * (len / (n + 1));
     }
   }
   for (const cv::Point& p : ink.ink) {
+    if (!inside(p)) continue;
     double nearest = 1e300;
     for (size_t i = 0; i < from.size() && nearest > ink.near * ink.near; ++i) {
       const cv::Point2d v = cv::Point2d(p) - from[i], ab = along[i];

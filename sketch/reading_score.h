@@ -30,6 +30,11 @@ struct ReadingScore {
 };
 
 using Bone = std::pair<cv::Point2d, cv::Point2d>;  // raster px (sub-pixel)
-ReadingScore scoreReading(const InkEvidence& ink, const std::vector<Bone>& bones);
+// window (optional): only the ink and the bones' stretches within `radius` of `centre` count.
+struct Window {
+  cv::Point2d centre;
+  double radius = 0;
+};
+ReadingScore scoreReading(const InkEvidence& ink, const std::vector<Bone>& bones, const Window* window = nullptr);
 
 }  // namespace ms

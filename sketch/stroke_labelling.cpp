@@ -848,25 +848,76 @@ std::vector<Bone> readingBones(const Raster& r, const StrokeLabelling& body, con
   bones.push_back({px(arms.chest), at(J::l_shoulder)}), bones.push_back({px(arms.chest), at(J::r_shoulder)});
   return bones;
 }
+// The pen's own ink, every stroke whole (the labelling's raster pulls touching ends back), the head's loop
+// left out as there.
+InkEvidence wholeInk(const Figure& drawing, int headStroke, const Raster& r) {
+  cv::Mat whole = cv::Mat::zeros(r.ink.size(), CV_8U);
+  for (size_t i = 0; i < drawing.strokes.size(); ++i) {
+    if (int(i) == headStroke) continue;
+    std::vector<cv::Point> pts;
+    for (const InkPoint& q : drawing.strokes[i].points) pts.push_back(r.toPixel({q.x, q.y}));
+    if (!pts.empty()) cv::polylines(whole, pts, false, 255, 3, cv::LINE_8);
+  }
+  return inkEvidence(whole, 2 * r.fine, 6 * r.fine);
+}
+// Shoulders, elbows, hips and knees moved onto the pen's sharp corners or meeting stroke ends near them,
+// where the bones then explain the ink near the joint clearly better (sketch/reading_score.h, within a
+// window about the joint) at lengths no farther from the template's: the limb fit smooths a corner that a
+// shoulder drawn as a sharp V, or a hurried elbow, makes.
+void jointsOntoCorners(StrokeLabelling& out, Vec2 chest, const InkEvidence& evidence, const InkPoints& ink,
+                       const Raster& r, const Figure& templ, double k) {
+  std::vector<Vec2> places = ink.corners;
+  for (size_t i = 0; i < ink.ends.size(); ++i)
+    for (size_t j = i + 1; j < ink.ends.size(); ++j)
+      if (!ink.covered[i] && !ink.covered[j] && length(ink.ends[i] - ink.ends[j]) < 12)
+        places.push_back((ink.ends[i] + ink.ends[j]) * 0.5);
+  auto px = [&](Vec2 c) { return cv::Point2d((c.x - r.origin.x) * r.scale - 0.5, (c.y - r.origin.y) * r.scale - 0.5); };
+  struct Inner {
+    J joint, tip;
+    std::optional<J> from;  // none: the chest
+  };
+  const Inner inner[] = {{J::l_shoulder, J::l_elbow, {}},       {J::l_elbow, J::l_wrist, J::l_shoulder},
+                         {J::r_shoulder, J::r_elbow, {}},       {J::r_elbow, J::r_wrist, J::r_shoulder},
+                         {J::l_hip, J::l_knee, J::root},        {J::l_knee, J::l_ankle, J::l_hip},
+                         {J::r_hip, J::r_knee, J::root},        {J::r_knee, J::r_ankle, J::r_hip}};
+  for (const Inner& in : inner) {
+    const Vec2 at = *out.joints[int(in.joint)], next = *out.joints[int(in.tip)];
+    const Vec2 prev = in.from ? *out.joints[int(*in.from)] : chest;
+    const double reach = 0.25 * std::min(length(at - prev), length(next - at));
+    const double templPrev =
+        in.from ? templateLength(templ, *in.from, in.joint)
+                : length(templ.at(in.joint) - (templ.at(J::l_shoulder) + templ.at(J::r_shoulder)) * 0.5);
+    const double templNext = templateLength(templ, in.joint, in.tip);
+    auto cost = [&](Vec2 x, const Window& w) {
+      ArmsRead arms;
+      StrokeLabelling moved = out;
+      moved.joints[int(in.joint)] = x;
+      for (int j = int(J::l_shoulder); j <= int(J::r_wrist); ++j) arms.joints[j] = moved.joints[j];
+      arms.chest = chest;
+      const double lengths = std::abs(length(x - prev) - templPrev * k) + std::abs(length(next - x) - templNext * k);
+      return scoreReading(evidence, readingBones(r, moved, arms), &w).total() + 0.5 * lengths * r.scale;
+    };
+    const Window window{px(at), (reach + 6 * r.unit) * r.scale};
+    const double now = cost(at, window);
+    double best = now - 2 * r.fine;
+    std::optional<Vec2> to;
+    for (const Vec2& p : places)
+      if (length(p - at) < reach && length(p - at) > 1e-9)
+        if (const double c = cost(p, window); c < best) best = c, to = p;
+    if (to) out.joints[int(in.joint)] = *to;
+  }
+}
 // Of the readings of the arms (the two line ends farthest from the head as the hands, else another pair of
 // the ends that are not feet; each arm as the thinned ink runs or followed across the chest along its pen
 // strokes), the one that explains the ink best (sketch/reading_score.h): the first unless another leaves
 // clearly less of the ink unexplained.
-ArmsRead bestArms(const ArmContext& c, const StrokeLabelling& body, const std::vector<cv::Point>& ends,
-                  const std::vector<cv::Point>& feet, const std::vector<cv::Point>& hands) {
+ArmsRead bestArms(const ArmContext& c, const InkEvidence& evidence, const StrokeLabelling& body,
+                  const std::vector<cv::Point>& ends, const std::vector<cv::Point>& feet,
+                  const std::vector<cv::Point>& hands) {
   const ArmsRead rules = readArms(c, hands, -1);
   ArmsRead best = rules;
   if (std::getenv("MS_NOSCORE")) return rules;  // DEBUG
-  // The pen's own ink, every stroke whole (the labelling's raster pulls touching ends back), the head's loop
-  // left out as there.
-  cv::Mat whole = cv::Mat::zeros(c.r.ink.size(), CV_8U);
-  for (size_t i = 0; i < c.drawing.strokes.size(); ++i) {
-    if (int(i) == c.headStroke) continue;
-    std::vector<cv::Point> pts;
-    for (const InkPoint& q : c.drawing.strokes[i].points) pts.push_back(c.r.toPixel({q.x, q.y}));
-    if (!pts.empty()) cv::polylines(whole, pts, false, 255, 3, cv::LINE_8);
-  }
-  const InkEvidence evidence = inkEvidence(whole, 2 * c.r.fine, 6 * c.r.fine);
+
   // The arms' bones against the template's lengths (half the difference, raster px): the ink alone cannot
   // tell a hand from a sharp shoulder, or a crossing from an elbow.
   auto lengthsOff = [&](const ArmsRead& a) {
@@ -1047,9 +1098,11 @@ static StrokeLabelling labelStrokesAt(const Figure& drawn, const Figure* templat
   }
   const ArmContext context{drawing, loopHead ? drawnHead->stroke : -1, r, sk, paths, fromRoot, torsoPx, torso, ink,
                            templ, k, root, extraEnds};
-  const ArmsRead arms = bestArms(context, out, ends, feet, hands);
+  const InkEvidence evidence = wholeInk(drawing, context.headStroke, r);
+  const ArmsRead arms = bestArms(context, evidence, out, ends, feet, hands);
   for (J j : {J::l_shoulder, J::l_elbow, J::l_wrist, J::r_shoulder, J::r_elbow, J::r_wrist})
     out.joints[int(j)] = arms.joints[int(j)], out.uncertain[int(j)] = arms.uncertain[int(j)];
+  if (!std::getenv("MS_NOCORNERS")) jointsOntoCorners(out, arms.chest, evidence, ink, r, templ, k);  // DEBUG env
   flagAmbiguousSides(out, torsoLength);
   if (!arms.chestOk)
     out.uncertain[int(J::spine)] = true;
