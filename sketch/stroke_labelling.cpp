@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <deque>
 #include <queue>
+#include <unordered_map>
 #include <unordered_set>
 
 #include <opencv2/imgproc.hpp>
@@ -804,7 +805,40 @@ struct ArmsRead {
 };
 // The arms read with `hands` (canvas right first) as the wrists. crossed: -1, as crossedArms says; 0 or 1,
 // each arm across the chest or not (when the strokes could be followed).
-ArmsRead readArms(const ArmContext& c, const std::vector<cv::Point>& hands, int crossed) {
+// The arm's pixel path (hand first) with a detour out to each line end in `spurs` that branches off it in
+// its half nearest the chest and is shorter than a third of it, and back: a shoulder drawn as a sharp V
+// thins to a short branch at its tip, which the path from the chest to the hand cuts across.
+// tip: the detour's far end, the first taken (the shoulder).
+std::vector<cv::Point> withSpurs(const InkPaths& fromRoot, std::vector<cv::Point> px, const std::vector<cv::Point>& spurs,
+                                 std::optional<cv::Point>* tip) {
+  for (cv::Point u : spurs) {
+    std::unordered_map<int, size_t> at;
+    for (size_t i = 0; i < px.size(); ++i) at[px[i].y * fromRoot.sk.on.cols + px[i].x] = i;
+    std::vector<cv::Point> branch;
+    size_t join = 0;
+    bool joined = false;
+    for (cv::Point p : fromRoot.chain(u)) {
+      if (auto it = at.find(p.y * fromRoot.sk.on.cols + p.x); it != at.end()) {
+        join = it->second, joined = true;
+        break;
+      }
+      branch.push_back(p);
+    }
+    if (!joined || branch.empty() || join < px.size() / 2 || 3 * branch.size() > px.size()) continue;
+    std::vector<cv::Point> detour(px.begin(), px.begin() + std::ptrdiff_t(join) + 1);
+    detour.insert(detour.end(), branch.rbegin(), branch.rend());
+    detour.insert(detour.end(), branch.begin(), branch.end());
+    detour.insert(detour.end(), px.begin() + std::ptrdiff_t(join), px.end());
+    px = detour;
+    if (!*tip) *tip = u;
+  }
+  return px;
+}
+// The arms read with `hands` (canvas right first) as the wrists. crossed: -1, as crossedArms says; 0 or 1,
+// each arm across the chest or not (when the strokes could be followed). spurs: line ends that are not
+// hands or feet, to be taken into the arms' paths (withSpurs).
+ArmsRead readArms(const ArmContext& c, const std::vector<cv::Point>& hands, int crossed,
+                  const std::vector<cv::Point>& spurs = {}) {
   const Raster& r = c.r;
   std::vector<cv::Point> armL;
   const ArmPaths arms =
@@ -823,13 +857,15 @@ ArmsRead readArms(const ArmContext& c, const std::vector<cv::Point>& hands, int 
       px = arms.path[h];
     else
       c.fromRoot.meet(hands[h], hands[1 - h], &px);
-    std::vector<Vec2> poly = canvasPoly(r, px, true);
+    std::optional<cv::Point> shoulderTip;
+    std::vector<Vec2> poly = canvasPoly(r, spurs.empty() ? px : withSpurs(c.fromRoot, px, spurs, &shoulderTip), true);
     for (Vec2& p : poly) p = nearestInk(c.ink, p, snap);
     if (out.crossed) poly = walks.path[1 - h];
     const J base = left ? J::l_shoulder : J::r_shoulder, mid = left ? J::l_elbow : J::r_elbow,
             tip = left ? J::l_wrist : J::r_wrist;
     const LimbRead read = readLimb(poly, c.templ, base, left ? J::r_shoulder : J::l_shoulder, mid, tip, c.k, c.ink, r);
     out.joints[int(base)] = read.inner.base, out.joints[int(mid)] = read.inner.mid, out.joints[int(tip)] = read.tip;
+    if (shoulderTip && !out.crossed) out.joints[int(base)] = penEndNear(c.ink, r.toCanvas(*shoulderTip), 8 * r.unit);
     if (!out.chestOk || c.extraEnds) out.uncertain[int(base)] = out.uncertain[int(mid)] = out.uncertain[int(tip)] = true;
     if (!read.inner.baseFromInk) out.uncertain[int(base)] = true;
   }
@@ -944,6 +980,12 @@ ArmsRead bestArms(const ArmContext& c, const InkEvidence& evidence, const Stroke
   rest.resize(std::min<size_t>(rest.size(), 5));
   if (std::getenv("MS_DEBUG"))  // DEBUG
     for (cv::Point e : ends) std::printf("  end %.0f,%.0f\n", c.r.toCanvas(e).x, c.r.toCanvas(e).y);
+  auto unused = [&](const std::vector<cv::Point>& h) {
+    std::vector<cv::Point> u;
+    for (cv::Point e : ends)
+      if (std::find(h.begin(), h.end(), e) == h.end() && e != feet[0] && e != feet[1]) u.push_back(e);
+    return u;
+  };
   auto consider = [&](const ArmsRead& a) {
     // (Front view: the character's left shoulder is on the canvas right, crossed arms or not.)
     if (a.joints[int(J::l_shoulder)]->x < a.joints[int(J::r_shoulder)]->x) return;
@@ -962,6 +1004,10 @@ ArmsRead bestArms(const ArmContext& c, const InkEvidence& evidence, const Stroke
     if (s < bestScore) bestScore = s, best = a;
   };
   if (best.walked) consider(readArms(c, hands, best.crossed ? 0 : 1));
+  auto withSpurVariant = [&](const std::vector<cv::Point>& h) {
+    if (const auto u = unused(h); !u.empty()) consider(readArms(c, h, 0, u));
+  };
+  withSpurVariant(hands);
   for (size_t i = 0; i < rest.size(); ++i)
     for (size_t j = i + 1; j < rest.size(); ++j) {
       std::vector<cv::Point> h{rest[i], rest[j]};
@@ -970,6 +1016,7 @@ ArmsRead bestArms(const ArmContext& c, const InkEvidence& evidence, const Stroke
       const ArmsRead a = readArms(c, h, -1);
       consider(a);
       if (a.walked) consider(readArms(c, h, a.crossed ? 0 : 1));
+      withSpurVariant(h);
     }
   // Hands the thinned ink lost (one resting on the other thigh merges into it): the pen's stroke ends away
   // from every line end of the thinned ink, the four farthest along the ink from the head, each in place of
@@ -1002,6 +1049,7 @@ ArmsRead bestArms(const ArmContext& c, const InkEvidence& evidence, const Stroke
       const ArmsRead a = readArms(c, h, -1);
       consider(a);
       if (a.walked) consider(readArms(c, h, a.crossed ? 0 : 1));
+      withSpurVariant(h);
     }
   // (Another reading must do clearly better: the first is the rules', right on most figures.)
   return bestScore > first - std::max(0.03 * first, 3 * c.r.fine) ? rules : best;
