@@ -2,8 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 
 #include <opencv2/imgproc.hpp>
 
@@ -36,7 +34,8 @@ ReadingScore scoreReading(const InkEvidence& ink, const std::vector<Bone>& bones
     for (int i = 0; i <= n; ++i) {
       const cv::Point2d p = a + (b - a) * (double(i) / n);
       if (!inside(p)) continue;
-      const cv::Point q(std::clamp(int(std::lround(p.x)), 0, d.cols - 1), std::clamp(int(std::lround(p.y)), 0, d.rows - 1));
+      const cv::Point q(std::clamp(int(std::lround(p.x)), 0, d.cols - 1),
+                        std::clamp(int(std::lround(p.y)), 0, d.rows - 1));
       s.offInk += soft(d.at<float>(q)) * (len / (n + 1));
     }
   }

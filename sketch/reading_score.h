@@ -14,10 +14,10 @@
 namespace ms {
 
 struct InkEvidence {
-  std::vector<cv::Point> ink;       // the ink's pixels
-  cv::Mat inkDistance;              // CV_32F: per pixel, the distance to the nearest ink pixel
-  double near = 2;                  // raster px: this near counts nothing
-  double tol = 6;                   // raster px: this far or farther counts fully
+  std::vector<cv::Point> ink;  // the ink's pixels
+  cv::Mat inkDistance;         // CV_32F: per pixel, the distance to the nearest ink pixel
+  double near = 2;             // raster px: this near counts nothing
+  double tol = 6;              // raster px: this far or farther counts fully
 };
 
 // ink: CV_8U, non-zero on the ink (lines about 3 px wide).

@@ -2,8 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 #include <deque>
 #include <queue>
 #include <unordered_map>
@@ -809,8 +807,8 @@ struct ArmsRead {
 // its half nearest the chest and is shorter than a third of it, and back: a shoulder drawn as a sharp V
 // thins to a short branch at its tip, which the path from the chest to the hand cuts across.
 // tip: the detour's far end, the first taken (the shoulder).
-std::vector<cv::Point> withSpurs(const InkPaths& fromRoot, std::vector<cv::Point> px, const std::vector<cv::Point>& spurs,
-                                 std::optional<cv::Point>* tip) {
+std::vector<cv::Point> withSpurs(const InkPaths& fromRoot, std::vector<cv::Point> px,
+                                 const std::vector<cv::Point>& spurs, std::optional<cv::Point>* tip) {
   for (cv::Point u : spurs) {
     std::unordered_map<int, size_t> at;
     for (size_t i = 0; i < px.size(); ++i) at[px[i].y * fromRoot.sk.on.cols + px[i].x] = i;
@@ -866,7 +864,8 @@ ArmsRead readArms(const ArmContext& c, const std::vector<cv::Point>& hands, int 
     const LimbRead read = readLimb(poly, c.templ, base, left ? J::r_shoulder : J::l_shoulder, mid, tip, c.k, c.ink, r);
     out.joints[int(base)] = read.inner.base, out.joints[int(mid)] = read.inner.mid, out.joints[int(tip)] = read.tip;
     if (shoulderTip && !out.crossed) out.joints[int(base)] = penEndNear(c.ink, r.toCanvas(*shoulderTip), 8 * r.unit);
-    if (!out.chestOk || c.extraEnds) out.uncertain[int(base)] = out.uncertain[int(mid)] = out.uncertain[int(tip)] = true;
+    if (!out.chestOk || c.extraEnds)
+      out.uncertain[int(base)] = out.uncertain[int(mid)] = out.uncertain[int(tip)] = true;
     if (!read.inner.baseFromInk) out.uncertain[int(base)] = true;
   }
   return out;
@@ -875,11 +874,21 @@ ArmsRead readArms(const ArmContext& c, const std::vector<cv::Point>& hands, int 
 std::vector<Bone> readingBones(const Raster& r, const StrokeLabelling& body, const ArmsRead& arms) {
   std::vector<Bone> bones;
   auto px = [&](Vec2 c) { return cv::Point2d((c.x - r.origin.x) * r.scale - 0.5, (c.y - r.origin.y) * r.scale - 0.5); };
-  auto at = [&](J j) { return px(j <= J::r_wrist && j >= J::l_shoulder ? *arms.joints[int(j)] : *body.joints[int(j)]); };
-  for (auto [a, b] : {std::pair{J::root, J::spine}, {J::spine, J::neck}, {J::root, J::l_hip},
-                      {J::l_hip, J::l_knee}, {J::l_knee, J::l_ankle}, {J::root, J::r_hip}, {J::r_hip, J::r_knee},
-                      {J::r_knee, J::r_ankle}, {J::l_shoulder, J::l_elbow}, {J::l_elbow, J::l_wrist},
-                      {J::r_shoulder, J::r_elbow}, {J::r_elbow, J::r_wrist}})
+  auto at = [&](J j) {
+    return px(j <= J::r_wrist && j >= J::l_shoulder ? *arms.joints[int(j)] : *body.joints[int(j)]);
+  };
+  for (auto [a, b] : {std::pair{J::root, J::spine},
+                      {J::spine, J::neck},
+                      {J::root, J::l_hip},
+                      {J::l_hip, J::l_knee},
+                      {J::l_knee, J::l_ankle},
+                      {J::root, J::r_hip},
+                      {J::r_hip, J::r_knee},
+                      {J::r_knee, J::r_ankle},
+                      {J::l_shoulder, J::l_elbow},
+                      {J::l_elbow, J::l_wrist},
+                      {J::r_shoulder, J::r_elbow},
+                      {J::r_elbow, J::r_wrist}})
     bones.push_back({at(a), at(b)});
   bones.push_back({px(arms.chest), at(J::l_shoulder)}), bones.push_back({px(arms.chest), at(J::r_shoulder)});
   return bones;
@@ -912,10 +921,10 @@ void jointsOntoCorners(StrokeLabelling& out, Vec2 chest, const InkEvidence& evid
     J joint, tip;
     std::optional<J> from;  // none: the chest
   };
-  const Inner inner[] = {{J::l_shoulder, J::l_elbow, {}},       {J::l_elbow, J::l_wrist, J::l_shoulder},
-                         {J::r_shoulder, J::r_elbow, {}},       {J::r_elbow, J::r_wrist, J::r_shoulder},
-                         {J::l_hip, J::l_knee, J::root},        {J::l_knee, J::l_ankle, J::l_hip},
-                         {J::r_hip, J::r_knee, J::root},        {J::r_knee, J::r_ankle, J::r_hip}};
+  const Inner inner[] = {{J::l_shoulder, J::l_elbow, {}}, {J::l_elbow, J::l_wrist, J::l_shoulder},
+                         {J::r_shoulder, J::r_elbow, {}}, {J::r_elbow, J::r_wrist, J::r_shoulder},
+                         {J::l_hip, J::l_knee, J::root},  {J::l_knee, J::l_ankle, J::l_hip},
+                         {J::r_hip, J::r_knee, J::root},  {J::r_knee, J::r_ankle, J::r_hip}};
   for (const Inner& in : inner) {
     const Vec2 at = *out.joints[int(in.joint)], next = *out.joints[int(in.tip)];
     const Vec2 prev = in.from ? *out.joints[int(*in.from)] : chest;
@@ -943,91 +952,36 @@ void jointsOntoCorners(StrokeLabelling& out, Vec2 chest, const InkEvidence& evid
     if (to) out.joints[int(in.joint)] = *to;
   }
 }
-// Of the readings of the arms (the two line ends farthest from the head as the hands, else another pair of
-// the ends that are not feet; each arm as the thinned ink runs or followed across the chest along its pen
-// strokes), the one that explains the ink best (sketch/reading_score.h): the first unless another leaves
-// clearly less of the ink unexplained.
-ArmsRead bestArms(const ArmContext& c, const InkEvidence& evidence, const StrokeLabelling& body,
-                  const std::vector<cv::Point>& ends, const std::vector<cv::Point>& feet,
-                  const std::vector<cv::Point>& hands) {
-  const ArmsRead rules = readArms(c, hands, -1);
-  ArmsRead best = rules;
-  if (std::getenv("MS_NOSCORE")) return rules;  // DEBUG
-
-  // The arms' bones against the template's lengths (half the difference, raster px): the ink alone cannot
-  // tell a hand from a sharp shoulder, or a crossing from an elbow.
-  auto lengthsOff = [&](const ArmsRead& a) {
-    double off = 0;
-    for (auto [x, y] : {std::pair{J::l_shoulder, J::l_elbow}, {J::l_elbow, J::l_wrist}, {J::r_shoulder, J::r_elbow},
-                        {J::r_elbow, J::r_wrist}})
-      off += std::abs(length(*a.joints[int(x)] - *a.joints[int(y)]) - templateLength(c.templ, x, y) * c.k);
-    return 0.5 * off * c.r.scale;
+// The pairs of hands to read besides the rules' (each canvas right first): two other line ends that are not
+// feet, of the five farthest along the ink from the head; and either hand replaced by a hand the thinned ink
+// lost (one resting on the other thigh merges into it): a pen stroke end away from every line end of the
+// thinned ink, of the four farthest along the ink.
+std::vector<std::vector<cv::Point>> otherHands(const ArmContext& c, const std::vector<cv::Point>& ends,
+                                               const std::vector<cv::Point>& feet,
+                                               const std::vector<cv::Point>& hands) {
+  auto farthestFirst = [&](std::vector<cv::Point>& v, size_t keep) {
+    std::sort(v.begin(), v.end(),
+              [&](cv::Point a, cv::Point b) { return c.paths.dist.at<int>(a) > c.paths.dist.at<int>(b); });
+    v.resize(std::min(v.size(), keep));
   };
-  const ReadingScore rulesInk = scoreReading(evidence, readingBones(c.r, body, best));
-  const double first = rulesInk.total() + lengthsOff(best);
-  // (Ink all explained: nothing to look for. The ink's length, raster px: its pixels over its width, 3.)
-  if (rulesInk.total() < std::max(3 * c.r.fine, 0.01 * double(evidence.ink.size()) / 3)) return rules;
-  if (std::getenv("MS_DEBUG")) {  // DEBUG
-    const ReadingScore f = scoreReading(evidence, readingBones(c.r, body, best));
-    std::printf("  first: uncovered %.1f off %.1f chest %.0f,%.0f\n", f.uncovered, f.offInk, best.chest.x, best.chest.y);
-  }
-  double bestScore = first;
+  std::vector<std::vector<cv::Point>> pairs;
+  auto add = [&](cv::Point a, cv::Point b) {
+    std::vector<cv::Point> h{a, b};
+    if (h[0].x < h[1].x) std::swap(h[0], h[1]);
+    if (h != hands) pairs.push_back(h);
+  };
   std::vector<cv::Point> rest;
   for (cv::Point e : ends)
     if (e != feet[0] && e != feet[1]) rest.push_back(e);
-  std::sort(rest.begin(), rest.end(),
-            [&](cv::Point a, cv::Point b) { return c.paths.dist.at<int>(a) > c.paths.dist.at<int>(b); });
-  rest.resize(std::min<size_t>(rest.size(), 5));
-  if (std::getenv("MS_DEBUG"))  // DEBUG
-    for (cv::Point e : ends) std::printf("  end %.0f,%.0f\n", c.r.toCanvas(e).x, c.r.toCanvas(e).y);
-  auto unused = [&](const std::vector<cv::Point>& h) {
-    std::vector<cv::Point> u;
-    for (cv::Point e : ends)
-      if (std::find(h.begin(), h.end(), e) == h.end() && e != feet[0] && e != feet[1]) u.push_back(e);
-    return u;
-  };
-  auto consider = [&](const ArmsRead& a) {
-    // (Front view: the character's left shoulder is on the canvas right, crossed arms or not.)
-    if (a.joints[int(J::l_shoulder)]->x < a.joints[int(J::r_shoulder)]->x) return;
-    const double s = scoreReading(evidence, readingBones(c.r, body, a)).total() + lengthsOff(a);
-    if (std::getenv("MS_DEBUG")) {  // DEBUG
-      const ReadingScore f = scoreReading(evidence, readingBones(c.r, body, a));
-      std::printf("  cand: uncovered %.1f off %.1f chest %.0f,%.0f\n", f.uncovered, f.offInk, a.chest.x, a.chest.y);
-    }
-    if (std::getenv("MS_DEBUG"))  // DEBUG
-      std::printf("  cand lw %.0f,%.0f rw %.0f,%.0f ls %.0f,%.0f rs %.0f,%.0f re %.0f,%.0f crossed %d: %.1f (first %.1f)\n",
-                  a.joints[int(J::l_wrist)]->x, a.joints[int(J::l_wrist)]->y, a.joints[int(J::r_wrist)]->x,
-                  a.joints[int(J::r_wrist)]->y, a.joints[int(J::l_shoulder)]->x, a.joints[int(J::l_shoulder)]->y,
-                  a.joints[int(J::r_shoulder)]->x, a.joints[int(J::r_shoulder)]->y,
-                  a.joints[int(J::r_elbow)]->x, a.joints[int(J::r_elbow)]->y,
-                  a.crossed, s, first);
-    if (s < bestScore) bestScore = s, best = a;
-  };
-  if (best.walked) consider(readArms(c, hands, best.crossed ? 0 : 1));
-  auto withSpurVariant = [&](const std::vector<cv::Point>& h) {
-    if (const auto u = unused(h); !u.empty()) consider(readArms(c, h, 0, u));
-  };
-  withSpurVariant(hands);
+  farthestFirst(rest, 5);
   for (size_t i = 0; i < rest.size(); ++i)
-    for (size_t j = i + 1; j < rest.size(); ++j) {
-      std::vector<cv::Point> h{rest[i], rest[j]};
-      if (h[0].x < h[1].x) std::swap(h[0], h[1]);
-      if (h == hands) continue;
-      const ArmsRead a = readArms(c, h, -1);
-      consider(a);
-      if (a.walked) consider(readArms(c, h, a.crossed ? 0 : 1));
-      withSpurVariant(h);
-    }
-  // Hands the thinned ink lost (one resting on the other thigh merges into it): the pen's stroke ends away
-  // from every line end of the thinned ink, the four farthest along the ink from the head, each in place of
-  // either hand.
+    for (size_t j = i + 1; j < rest.size(); ++j) add(rest[i], rest[j]);
   std::vector<cv::Point> skeleton, hidden;
   cv::findNonZero(c.sk.on, skeleton);
   for (size_t i = 0; i < c.ink.ends.size() && !skeleton.empty(); ++i) {
     const Vec2 e = c.ink.ends[i];
-    if (c.ink.covered[i] || std::any_of(ends.begin(), ends.end(), [&](cv::Point q) {
-          return length(c.r.toCanvas(q) - e) < 14 * c.r.unit;
-        }))
+    if (c.ink.covered[i] ||
+        std::any_of(ends.begin(), ends.end(), [&](cv::Point q) { return length(c.r.toCanvas(q) - e) < 14 * c.r.unit; }))
       continue;
     const cv::Point w = c.r.toPixel(e);
     const cv::Point px = *std::min_element(skeleton.begin(), skeleton.end(), [&](cv::Point a, cv::Point b) {
@@ -1038,20 +992,54 @@ ArmsRead bestArms(const ArmContext& c, const InkEvidence& evidence, const Stroke
                      [&](cv::Point q) { return std::hypot(q.x - px.x, q.y - px.y) < 6 * c.r.fine; }))
       hidden.push_back(px);
   }
-  std::sort(hidden.begin(), hidden.end(),
-            [&](cv::Point a, cv::Point b) { return c.paths.dist.at<int>(a) > c.paths.dist.at<int>(b); });
-  hidden.resize(std::min<size_t>(hidden.size(), 4));
-  for (cv::Point e : hidden)
-    for (int replaced = 0; replaced < 2; ++replaced) {
-      std::vector<cv::Point> h = hands;
-      h[size_t(replaced)] = e;
-      if (h[0].x < h[1].x) std::swap(h[0], h[1]);
-      const ArmsRead a = readArms(c, h, -1);
-      consider(a);
-      if (a.walked) consider(readArms(c, h, a.crossed ? 0 : 1));
-      withSpurVariant(h);
-    }
-  // (Another reading must do clearly better: the first is the rules', right on most figures.)
+  farthestFirst(hidden, 4);
+  for (cv::Point e : hidden) add(e, hands[1]), add(hands[0], e);
+  return pairs;
+}
+// Of the readings of the arms (the rules' hands or another pair, otherHands; each arm as the thinned ink runs,
+// followed across the chest along its pen strokes, or out to a sharp shoulder's tip, withSpurs), the one that
+// explains the ink best (sketch/reading_score.h) at bone lengths nearest the template's: the rules' unless
+// another does clearly better. Only where the rules' reading leaves ink unexplained.
+ArmsRead bestArms(const ArmContext& c, const InkEvidence& evidence, const StrokeLabelling& body,
+                  const std::vector<cv::Point>& ends, const std::vector<cv::Point>& feet,
+                  const std::vector<cv::Point>& hands) {
+  const ArmsRead rules = readArms(c, hands, -1);
+  // The arms' bones against the template's lengths (half the difference, raster px): the ink alone cannot
+  // tell a hand from a sharp shoulder, or a crossing from an elbow.
+  auto lengthsOff = [&](const ArmsRead& a) {
+    double off = 0;
+    for (auto [x, y] : {std::pair{J::l_shoulder, J::l_elbow},
+                        {J::l_elbow, J::l_wrist},
+                        {J::r_shoulder, J::r_elbow},
+                        {J::r_elbow, J::r_wrist}})
+      off += std::abs(length(*a.joints[int(x)] - *a.joints[int(y)]) - templateLength(c.templ, x, y) * c.k);
+    return 0.5 * off * c.r.scale;
+  };
+  const ReadingScore rulesInk = scoreReading(evidence, readingBones(c.r, body, rules));
+  // (The ink's length, raster px: its pixels over its width, 3.)
+  if (rulesInk.total() < std::max(3 * c.r.fine, 0.01 * double(evidence.ink.size()) / 3)) return rules;
+  const double first = rulesInk.total() + lengthsOff(rules);
+  ArmsRead best = rules;
+  double bestScore = first;
+  auto consider = [&](const ArmsRead& a) {
+    // (Front view: the character's left shoulder is on the canvas right, crossed arms or not.)
+    if (a.joints[int(J::l_shoulder)]->x < a.joints[int(J::r_shoulder)]->x) return;
+    const double s = scoreReading(evidence, readingBones(c.r, body, a)).total() + lengthsOff(a);
+    if (s < bestScore) bestScore = s, best = a;
+  };
+  auto variants = [&](const ArmsRead& a, const std::vector<cv::Point>& h) {
+    if (a.walked) consider(readArms(c, h, a.crossed ? 0 : 1));
+    std::vector<cv::Point> unused;  // line ends that are neither these hands nor feet
+    for (cv::Point e : ends)
+      if (std::find(h.begin(), h.end(), e) == h.end() && e != feet[0] && e != feet[1]) unused.push_back(e);
+    if (!unused.empty()) consider(readArms(c, h, 0, unused));
+  };
+  variants(rules, hands);
+  for (const std::vector<cv::Point>& h : otherHands(c, ends, feet, hands)) {
+    const ArmsRead a = readArms(c, h, -1);
+    consider(a);
+    variants(a, h);
+  }
   return bestScore > first - std::max(0.03 * first, 3 * c.r.fine) ? rules : best;
 }
 }  // namespace
@@ -1136,21 +1124,22 @@ static StrokeLabelling labelStrokesAt(const Figure& drawn, const Figure* templat
   for (bool left : {true, false}) {
     std::vector<cv::Point> px;
     paths.meet(feet[left ? 0 : 1], feet[left ? 1 : 0], &px);
-    const LimbRead read = readLimb(onInk(canvasPoly(r, px, true)), templ, left ? J::l_hip : J::r_hip,
-                                   left ? J::r_hip : J::l_hip, left ? J::l_knee : J::r_knee,
-                                   left ? J::l_ankle : J::r_ankle, k, ink, r);
+    const LimbRead read =
+        readLimb(onInk(canvasPoly(r, px, true)), templ, left ? J::l_hip : J::r_hip, left ? J::r_hip : J::l_hip,
+                 left ? J::l_knee : J::r_knee, left ? J::l_ankle : J::r_ankle, k, ink, r);
     out.joints[int(left ? J::l_hip : J::r_hip)] = read.inner.base;
     out.joints[int(left ? J::l_knee : J::r_knee)] = read.inner.mid;
     out.joints[int(left ? J::l_ankle : J::r_ankle)] = read.tip;
     if (!read.inner.baseFromInk) out.uncertain[int(left ? J::l_hip : J::r_hip)] = true;
   }
-  const ArmContext context{drawing, loopHead ? drawnHead->stroke : -1, r, sk, paths, fromRoot, torsoPx, torso, ink,
-                           templ, k, root, extraEnds};
+  const ArmContext context{
+      drawing,  loopHead ? drawnHead->stroke : -1, r, sk, paths, fromRoot, torsoPx, torso, ink, templ, k, root,
+      extraEnds};
   const InkEvidence evidence = wholeInk(drawing, context.headStroke, r);
   const ArmsRead arms = bestArms(context, evidence, out, ends, feet, hands);
   for (J j : {J::l_shoulder, J::l_elbow, J::l_wrist, J::r_shoulder, J::r_elbow, J::r_wrist})
     out.joints[int(j)] = arms.joints[int(j)], out.uncertain[int(j)] = arms.uncertain[int(j)];
-  if (!std::getenv("MS_NOCORNERS")) jointsOntoCorners(out, arms.chest, evidence, ink, r, templ, k);  // DEBUG env
+  jointsOntoCorners(out, arms.chest, evidence, ink, r, templ, k);
   flagAmbiguousSides(out, torsoLength);
   if (!arms.chestOk)
     out.uncertain[int(J::spine)] = true;

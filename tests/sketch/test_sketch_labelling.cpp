@@ -714,7 +714,7 @@ TEST(StrokeLabelling, FourthHeldOutSet) {
 namespace {
 Figure poseOf5(const Proportions& p, Vec2 root, int pose) {
   Figure f = poseOf(p, root, 0);
-  double a[2][4] = {{0, 0, 90, 90}, {0, 0, 90, 90}};  // per side (left, right): upper, fore, thigh, shin
+  double a[2][4] = {{0, 0, 90, 90}, {0, 0, 90, 90}};              // per side (left, right): upper, fore, thigh, shin
   if (pose == 1) a[0][0] = a[1][0] = 8, a[0][1] = a[1][1] = -95;  // surrender
   if (pose == 2) a[0][0] = a[1][0] = 70, a[0][1] = a[1][1] = 60, a[0][2] = 25, a[0][3] = 100;  // a knee raised
   if (pose == 3)  // a jump: arms up, knees bent, feet tucked in
@@ -776,7 +776,9 @@ Figure drawnHeldOut5(const Figure& t, int style, std::mt19937& rng) {
   const double headR = length(at(J::head) - at(J::neck));
   std::uniform_real_distribution<double> gap(2, 5), over(3, 7);
   Figure f;
-  auto add = [&](std::vector<Vec2> pts, double wobble, double g) { f.strokes.push_back(mouseLine(pts, rng, wobble, g)); };
+  auto add = [&](std::vector<Vec2> pts, double wobble, double g) {
+    f.strokes.push_back(mouseLine(pts, rng, wobble, g));
+  };
   auto arc = [&](Vec2 c, double r, double fromDeg, double toDeg) {  // clockwise on the screen (y down)
     std::vector<Vec2> p;
     const int n = std::max(8, int(std::abs(toDeg - fromDeg) / 9));
@@ -814,8 +816,7 @@ Figure drawnHeldOut5(const Figure& t, int style, std::mt19937& rng) {
     std::vector<Vec2> body = arc(at(J::head), headR, 90, 450);
     body.push_back(at(J::spine)), body.push_back(at(J::root));
     add(body, 0.6, 0);
-    add(rounded({at(J::l_wrist), at(J::l_elbow), at(J::l_shoulder), at(J::r_shoulder), at(J::r_elbow),
-                 at(J::r_wrist)},
+    add(rounded({at(J::l_wrist), at(J::l_elbow), at(J::l_shoulder), at(J::r_shoulder), at(J::r_elbow), at(J::r_wrist)},
                 8),
         0.7, 0);
     for (bool l : {true, false})
