@@ -842,3 +842,116 @@ TEST(StrokeLabelling, FifthHeldOutSet) {
   EXPECT_GE(double(t.within) / t.total, 0.85);
   EXPECT_GE(t.atMost2, 63);
 }
+
+// A sixth held-out set, made after the label26 rules were final and measured once, as it came out: the true
+// held-out figure of that pass. Its own seed, three other builds (broad shoulders with short arms and a
+// small head; lanky and narrow; a toddler, a tiny body and a big head), six other poses (hands on the head;
+// one arm up and one down on a diagonal, "disco"; a lunge; an arm arched over the head, the other hanging;
+// a skip, one knee high and the arms swinging; the hands clasped low in front) and four other styles: bone
+// by bone outward with a stylus's hook at each stroke's end; the body, the head and both legs in one stroke
+// that goes back down the body, the arms in one; each limb in two or three pieces with small gaps between
+// them and the head in two halves; a scrawl with soft elbows and knees, the body drawn upwards on into the
+// head.
+namespace {
+Figure poseOf6(const Proportions& p, Vec2 root, int pose) {
+  Figure f = poseOf(p, root, 0);
+  double a[2][4] = {{0, 0, 90, 90}, {0, 0, 90, 90}};  // per side (left, right): upper, fore, thigh, shin
+  if (pose == 1) a[0][0] = a[1][0] = -35, a[0][1] = a[1][1] = -155;  // hands on the head
+  if (pose == 2) a[0][0] = a[0][1] = -40, a[1][0] = a[1][1] = 40;    // disco
+  if (pose == 3)                                                     // a lunge, the arms forward and down
+    a[0][2] = 40, a[0][3] = 92, a[1][2] = a[1][3] = 62, a[0][0] = a[1][0] = 55, a[0][1] = a[1][1] = 62;
+  if (pose == 4) a[0][0] = -75, a[0][1] = -150, a[1][0] = 84, a[1][1] = 89;  // an arm arched over the head
+  if (pose == 5)  // a skip: the left knee high, the arms swinging
+    a[0][2] = 10, a[0][3] = 95, a[1][2] = 98, a[1][3] = 108, a[0][0] = 60, a[0][1] = 95, a[1][0] = -20, a[1][1] = -60;
+  if (pose == 6) a[0][0] = a[1][0] = 80, a[0][1] = a[1][1] = 125;  // the hands clasped low in front
+  bendLimbs(f, p, a);
+  return f;
+}
+// A stylus's hook: the stroke's last `len` px turned by `deg` degrees.
+std::vector<Vec2> hooked(std::vector<Vec2> pts, double len, double deg) {
+  const Vec2 d = pts.back() - pts[pts.size() - 2];
+  const double l = length(d), c = std::cos(deg * M_PI / 180), s = std::sin(deg * M_PI / 180);
+  if (l > 0) pts.push_back(pts.back() + Vec2{c * d.x - s * d.y, s * d.x + c * d.y} * (len / l));
+  return pts;
+}
+Figure drawnHeldOut6(const Figure& t, int style, std::mt19937& rng) {
+  auto at = [&](J j) { return t.at(j); };
+  const double headR = length(at(J::head) - at(J::neck));
+  std::uniform_real_distribution<double> hookDeg(-120, 120), hookLen(3, 6), gapAt(0.35, 0.65), gapLen(1, 3);
+  Figure f;
+  auto add = [&](std::vector<Vec2> pts, double wobble) { f.strokes.push_back(mouseLine(pts, rng, wobble, 0)); };
+  auto arc = [&](Vec2 c, double r, double fromDeg, double toDeg) {
+    std::vector<Vec2> p;
+    const int n = std::max(8, int(std::abs(toDeg - fromDeg) / 9));
+    for (int i = 0; i <= n; ++i) {
+      const double a = (fromDeg + (toDeg - fromDeg) * i / n) * M_PI / 180;
+      p.push_back(c + Vec2{r * std::cos(a), r * std::sin(a)});
+    }
+    return p;
+  };
+  auto limb = [&](bool l, bool arm) {  // body to extremity
+    return arm ? std::vector<Vec2>{at(l ? J::l_shoulder : J::r_shoulder), at(l ? J::l_elbow : J::r_elbow),
+                                   at(l ? J::l_wrist : J::r_wrist)}
+               : std::vector<Vec2>{at(J::root), at(l ? J::l_hip : J::r_hip), at(l ? J::l_knee : J::r_knee),
+                                   at(l ? J::l_ankle : J::r_ankle)};
+  };
+  if (style == 0) {  // bone by bone outward, a hook at each stroke's end
+    add(arc(at(J::head), headR, -90, 275), 0.4);
+    for (auto [a, b] : sketchBones())
+      if (!isOptional(b) && b != J::head) add(hooked({at(a), at(b)}, hookLen(rng), hookDeg(rng)), 0.5);
+  } else if (style == 1) {  // body, head and legs in one stroke, back down the body; the arms in one
+    std::vector<Vec2> one{at(J::l_ankle), at(J::l_knee), at(J::l_hip), at(J::root), at(J::spine), at(J::neck)};
+    for (const Vec2& q : arc(at(J::head), headR, 90, 450)) one.push_back(q);
+    const Vec2 back{1.5, 0};
+    for (J j : {J::neck, J::spine, J::root}) one.push_back(at(j) + back);
+    for (J j : {J::r_hip, J::r_knee, J::r_ankle}) one.push_back(at(j));
+    add(one, 0.6);
+    add({at(J::l_wrist), at(J::l_elbow), at(J::l_shoulder), at(J::r_shoulder), at(J::r_elbow), at(J::r_wrist)}, 0.6);
+  } else if (style == 2) {  // each limb in pieces with small gaps, the head in two halves
+    add(arc(at(J::head), headR, -90, 90), 0.3), add(arc(at(J::head), headR, 95, 268), 0.3);
+    std::vector<std::vector<Vec2>> lines{{at(J::neck), at(J::spine), at(J::root)},
+                                         {at(J::spine), at(J::l_shoulder)},
+                                         {at(J::spine), at(J::r_shoulder)}};
+    for (bool l : {true, false})
+      for (bool arm : {true, false}) lines.push_back(limb(l, arm));
+    for (const std::vector<Vec2>& pts : lines) {
+      std::vector<Vec2> dense{pts[0]};
+      for (size_t i = 1; i < pts.size(); ++i)
+        for (int k = 1, n = std::max(1, int(length(pts[i] - pts[i - 1]))); k <= n; ++k)
+          dense.push_back(pts[i - 1] + (pts[i] - pts[i - 1]) * (double(k) / n));
+      const size_t cut = size_t(gapAt(rng) * double(dense.size())), gap = size_t(std::lround(gapLen(rng)));
+      if (dense.size() > 40 && cut + gap + 2 < dense.size()) {
+        add(std::vector<Vec2>(dense.begin(), dense.begin() + std::ptrdiff_t(cut)), 0.5);
+        add(std::vector<Vec2>(dense.begin() + std::ptrdiff_t(cut + gap), dense.end()), 0.5);
+      } else {
+        add(dense, 0.5);
+      }
+    }
+  } else {  // a scrawl: soft elbows and knees, the body upwards on into the head
+    add(arc(at(J::head), headR, 180, 540), 1.0);
+    add({at(J::root), at(J::spine), at(J::neck) + (at(J::head) - at(J::neck)) * 0.3}, 1.5);
+    for (bool l : {true, false}) {
+      std::vector<Vec2> arm = limb(l, true);
+      arm.insert(arm.begin(), at(J::spine) + (at(J::neck) - at(J::spine)) * 0.6);
+      add(rounded(arm, 14), 1.8);
+      add(rounded(limb(l, false), 14), 1.8);
+    }
+  }
+  return f;
+}
+}  // namespace
+
+TEST(StrokeLabelling, SixthHeldOutSet) {
+  const Proportions builds[] = {{100, 38, 52, 48, 26, 85, 80, 30},    // broad shoulders, short arms, a small head
+                                {125, 24, 72, 70, 14, 110, 108, 36},  // lanky and narrow
+                                {70, 20, 38, 36, 16, 48, 46, 40}};    // a toddler: a tiny body, a big head
+  const char* styles[] = {"bone by bone outward, stylus hooks", "body, head, legs one stroke; arms one",
+                          "limbs in pieces with gaps, head in halves", "scrawl: soft corners, body into head"};
+  const HeldOutTally t =
+      labelHeldOutSet("held out 6", builds, styles, 61616, poseOf6, drawnHeldOut6, {380, 560}, 40, 420, 7);
+  // Measured once, with the label26 rules: 1148 / 1344 (85.4%), 71 of 84 figures with at most 2 to correct, 76 of
+  // 84 read (the clasped hands and hands on the head lose their line ends; the one-stroke body's retraced
+  // torso and head in the stroke read worst).
+  EXPECT_GE(double(t.within) / t.total, 0.85);
+  EXPECT_GE(t.atMost2, 71);
+}
