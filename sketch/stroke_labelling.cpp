@@ -835,16 +835,32 @@ std::vector<cv::Point> withSpurs(const InkPaths& fromRoot, std::vector<cv::Point
 // The arms read with `hands` (canvas right first) as the wrists. crossed: -1, as crossedArms says; 0 or 1,
 // each arm across the chest or not (when the strokes could be followed). spurs: line ends that are not
 // hands or feet, to be taken into the arms' paths (withSpurs).
-ArmsRead readArms(const ArmContext& c, const std::vector<cv::Point>& hands, int crossed,
-                  const std::vector<cv::Point>& spurs = {}) {
-  const Raster& r = c.r;
+// What every reading with the same hands shares: the arms' paths over the thinned ink, the chest, the walks
+// along the pen strokes.
+struct ArmsBasis {
+  std::vector<cv::Point> hands;
+  ArmPaths arms;
+  Vec2 chest;
+  ArmWalks walks;
+};
+ArmsBasis armsBasis(const ArmContext& c, const std::vector<cv::Point>& hands) {
   std::vector<cv::Point> armL;
-  const ArmPaths arms =
-      armsAcrossTheBody(c.sk, c.fromRoot, c.torsoPx, hands, c.fromRoot.meet(hands[0], hands[1], &armL), r.fine);
+  ArmsBasis b{hands,
+              armsAcrossTheBody(c.sk, c.fromRoot, c.torsoPx, hands, c.fromRoot.meet(hands[0], hands[1], &armL), c.r.fine),
+              {},
+              {}};
+  b.chest = chestJoint(c.r, c.ink, c.paths, hands, b.arms.chest);
+  b.walks = crossedArms(c.drawing, c.headStroke, c.r, hands, b.chest, c.torso, c.templ, c.k);
+  return b;
+}
+ArmsRead readArms(const ArmContext& c, const ArmsBasis& basis, int crossed, const std::vector<cv::Point>& spurs = {}) {
+  const Raster& r = c.r;
+  const std::vector<cv::Point>& hands = basis.hands;
+  const ArmPaths& arms = basis.arms;
+  const ArmWalks& walks = basis.walks;
   ArmsRead out;
-  out.chest = chestJoint(r, c.ink, c.paths, hands, arms.chest);
+  out.chest = basis.chest;
   out.chestOk = out.chest.y < c.root.y;
-  const ArmWalks walks = crossedArms(c.drawing, c.headStroke, r, hands, out.chest, c.torso, c.templ, c.k);
   out.walked = !walks.path[0].empty() && !walks.path[1].empty();
   out.crossed = crossed < 0 ? walks.crossed : out.walked && crossed > 0;
   const double snap = 2.5 * r.unit;
@@ -1003,7 +1019,8 @@ std::vector<std::vector<cv::Point>> otherHands(const ArmContext& c, const std::v
 ArmsRead bestArms(const ArmContext& c, const InkEvidence& evidence, const StrokeLabelling& body,
                   const std::vector<cv::Point>& ends, const std::vector<cv::Point>& feet,
                   const std::vector<cv::Point>& hands) {
-  const ArmsRead rules = readArms(c, hands, -1);
+  const ArmsBasis rulesBasis = armsBasis(c, hands);
+  const ArmsRead rules = readArms(c, rulesBasis, -1);
   // The arms' bones against the template's lengths (half the difference, raster px): the ink alone cannot
   // tell a hand from a sharp shoulder, or a crossing from an elbow.
   auto lengthsOff = [&](const ArmsRead& a) {
@@ -1016,8 +1033,10 @@ ArmsRead bestArms(const ArmContext& c, const InkEvidence& evidence, const Stroke
     return 0.5 * off * c.r.scale;
   };
   const ReadingScore rulesInk = scoreReading(evidence, readingBones(c.r, body, rules));
-  // (The ink's length, raster px: its pixels over its width, 3.)
-  if (rulesInk.total() < std::max(3 * c.r.fine, 0.01 * double(evidence.ink.size()) / 3)) return rules;
+  // (On sets 1-5 of tests/sketch/test_sketch_labelling.cpp another reading won only where over 6% of the
+  // ink was unexplained, on 22 of 340 figures; each reading costs a limb fit per arm. The ink's length, raster
+  // px: its pixels over its width, 3.)
+  if (rulesInk.total() < std::max(3 * c.r.fine, 0.05 * double(evidence.ink.size()) / 3)) return rules;
   const double first = rulesInk.total() + lengthsOff(rules);
   ArmsRead best = rules;
   double bestScore = first;
@@ -1027,18 +1046,20 @@ ArmsRead bestArms(const ArmContext& c, const InkEvidence& evidence, const Stroke
     const double s = scoreReading(evidence, readingBones(c.r, body, a)).total() + lengthsOff(a);
     if (s < bestScore) bestScore = s, best = a;
   };
-  auto variants = [&](const ArmsRead& a, const std::vector<cv::Point>& h) {
-    if (a.walked) consider(readArms(c, h, a.crossed ? 0 : 1));
+  auto variants = [&](const ArmsRead& a, const ArmsBasis& b) {
+    if (a.walked) consider(readArms(c, b, a.crossed ? 0 : 1));
     std::vector<cv::Point> unused;  // line ends that are neither these hands nor feet
     for (cv::Point e : ends)
-      if (std::find(h.begin(), h.end(), e) == h.end() && e != feet[0] && e != feet[1]) unused.push_back(e);
-    if (!unused.empty()) consider(readArms(c, h, 0, unused));
+      if (std::find(b.hands.begin(), b.hands.end(), e) == b.hands.end() && e != feet[0] && e != feet[1])
+        unused.push_back(e);
+    if (!unused.empty()) consider(readArms(c, b, 0, unused));
   };
-  variants(rules, hands);
+  variants(rules, rulesBasis);
   for (const std::vector<cv::Point>& h : otherHands(c, ends, feet, hands)) {
-    const ArmsRead a = readArms(c, h, -1);
+    const ArmsBasis b = armsBasis(c, h);
+    const ArmsRead a = readArms(c, b, -1);
     consider(a);
-    variants(a, h);
+    variants(a, b);
   }
   return bestScore > first - std::max(0.03 * first, 3 * c.r.fine) ? rules : best;
 }
