@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <deque>
+#include <map>
 #include <queue>
 #include <unordered_map>
 #include <unordered_set>
@@ -792,6 +793,8 @@ struct ArmContext {
   double k;  // template lengths to canvas px
   Vec2 root;
   bool extraEnds;
+  // Arms already fitted, by their path (the readings of other hands share most arms' paths).
+  std::map<std::pair<int, std::vector<std::pair<double, double>>>, LimbRead>* fitted = nullptr;
 };
 struct ArmsRead {
   std::array<std::optional<Vec2>, kSketchJointCount> joints;  // the arms' six
@@ -877,7 +880,14 @@ ArmsRead readArms(const ArmContext& c, const ArmsBasis& basis, int crossed, cons
     if (out.crossed) poly = walks.path[1 - h];
     const J base = left ? J::l_shoulder : J::r_shoulder, mid = left ? J::l_elbow : J::r_elbow,
             tip = left ? J::l_wrist : J::r_wrist;
-    const LimbRead read = readLimb(poly, c.templ, base, left ? J::r_shoulder : J::l_shoulder, mid, tip, c.k, c.ink, r);
+    std::pair<int, std::vector<std::pair<double, double>>> key{h, {}};
+    for (const Vec2& p : poly) key.second.push_back({p.x, p.y});
+    auto known = c.fitted ? c.fitted->find(key) : decltype(c.fitted->end()){};
+    const LimbRead read =
+        c.fitted && known != c.fitted->end()
+            ? known->second
+            : readLimb(poly, c.templ, base, left ? J::r_shoulder : J::l_shoulder, mid, tip, c.k, c.ink, r);
+    if (c.fitted) c.fitted->emplace(key, read);
     out.joints[int(base)] = read.inner.base, out.joints[int(mid)] = read.inner.mid, out.joints[int(tip)] = read.tip;
     if (shoulderTip && !out.crossed) out.joints[int(base)] = penEndNear(c.ink, r.toCanvas(*shoulderTip), 8 * r.unit);
     if (!out.chestOk || c.extraEnds)
@@ -1153,9 +1163,14 @@ static StrokeLabelling labelStrokesAt(const Figure& drawn, const Figure* templat
     out.joints[int(left ? J::l_ankle : J::r_ankle)] = read.tip;
     if (!read.inner.baseFromInk) out.uncertain[int(left ? J::l_hip : J::r_hip)] = true;
   }
-  const ArmContext context{
-      drawing,  loopHead ? drawnHead->stroke : -1, r, sk, paths, fromRoot, torsoPx, torso, ink, templ, k, root,
-      extraEnds};
+  std::map<std::pair<int, std::vector<std::pair<double, double>>>, LimbRead> fitted;
+  const ArmContext context{drawing,   loopHead ? drawnHead->stroke : -1,
+                           r,         sk,
+                           paths,     fromRoot,
+                           torsoPx,   torso,
+                           ink,       templ,
+                           k,         root,
+                           extraEnds, &fitted};
   const InkEvidence evidence = wholeInk(drawing, context.headStroke, r);
   const ArmsRead arms = bestArms(context, evidence, out, ends, feet, hands);
   for (J j : {J::l_shoulder, J::l_elbow, J::l_wrist, J::r_shoulder, J::r_elbow, J::r_wrist})
