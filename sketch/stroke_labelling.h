@@ -7,7 +7,11 @@
 // end or corner there), where the arms' paths meet the chest. Shoulders and
 // elbows, hips and knees are fitted along each limb's path
 // (sketch/limb_fit.h: its corners and stroke ends, else the proportions of
-// a template figure: the T-pose's, or a standard one). Front view: the
+// a template figure: the T-pose's, or a standard one). Where that reading
+// leaves ink unexplained, other readings of the arms (other hands, crossed
+// or not, a shoulder at a sharp V's tip) are scored against the ink
+// (sketch/reading_score.h) and a clearly better one taken; a last pass moves
+// the inner joints onto pen corners near them. Front view: the
 // character's left (l_*) is the canvas right (sketch/facing.h flips it).
 // Canvas pixels, y down.
 #pragma once

@@ -586,8 +586,9 @@ TEST(StrokeLabelling, ThirdHeldOutSet) {
   // label25b (rules chosen with the fourth set below made first, this set seen again): 1098 / 1152 (95.3%), 63 of
   // 72 -- a figure not read is read again on a finer raster (the 9 unread figures); crossed arms are followed
   // along their own pen strokes and swap sides where each starts across the chest from its hand.
-  EXPECT_GE(double(t.within) / t.total, 0.95);
-  EXPECT_GE(t.atMost2, 63);
+  // label26 (readings scored against the ink, sketch/reading_score.h): 1106 / 1152 (96.0%), 64 of 72.
+  EXPECT_GE(double(t.within) / t.total, 0.955);
+  EXPECT_GE(t.atMost2, 64);
 }
 
 // A fourth held-out set, made before the label25b pass changed any rule (its numbers "at first sight" are the
@@ -697,8 +698,10 @@ TEST(StrokeLabelling, FourthHeldOutSet) {
   // After the label25b rules, chosen while looking at this set's misses (so it is no longer held out):
   // 1047 / 1152 (90.9%), 58 of 72, 71 of 72 read. Left: a hand resting on the other thigh in the walk,
   // crossed forearms traced twice or drawn in short strokes, and the sketchy style's many small offsets.
-  EXPECT_GE(double(t.within) / t.total, 0.90);
-  EXPECT_GE(t.atMost2, 58);
+  // label26 (readings scored against the ink, sketch/reading_score.h; a shoulder drawn as a sharp V, a hand
+  // lost on the thigh; sketchy pieces meeting along a limb are no joints): 1097 / 1152 (95.2%), 66 of 72.
+  EXPECT_GE(double(t.within) / t.total, 0.95);
+  EXPECT_GE(t.atMost2, 66);
 }
 
 // A fifth held-out set, made before the label26 pass changed any rule (its numbers "at first sight" are the
@@ -839,7 +842,9 @@ TEST(StrokeLabelling, FifthHeldOutSet) {
       labelHeldOutSet("held out 5", builds, styles, 26026, poseOf5, drawnHeldOut5, {360, 520}, 45, 430, 7);
   // Measured at first sight, with the labelling of adfbda3: 1148 / 1344 (85.4%), 63 of 84 figures with at most 2
   // to correct, 80 of 84 read (the punch's fist at the chest and the cheer's hand at the waist lose a line end).
-  EXPECT_GE(double(t.within) / t.total, 0.85);
+  // label26, its rules chosen on the sets above (none of this set's figures drawn or debugged; a dozen of its
+  // miss lines seen in passing in the printed lists): 1153 / 1344 (85.8%), 63 of 84.
+  EXPECT_GE(double(t.within) / t.total, 0.855);
   EXPECT_GE(t.atMost2, 63);
 }
 
