@@ -981,7 +981,7 @@ void jointsOntoCorners(StrokeLabelling& out, Vec2 chest, const InkEvidence& evid
 // The pairs of hands to read besides the rules' (each canvas right first): two other line ends that are not
 // feet, of the five farthest along the ink from the head; and either hand replaced by a hand the thinned ink
 // lost (one resting on the other thigh merges into it): a pen stroke end away from every line end of the
-// thinned ink, of the four farthest along the ink.
+// thinned ink and from the ink's top, of the four farthest along the ink.
 std::vector<std::vector<cv::Point>> otherHands(const ArmContext& c, const std::vector<cv::Point>& ends,
                                                const std::vector<cv::Point>& feet,
                                                const std::vector<cv::Point>& hands) {
@@ -1013,7 +1013,9 @@ std::vector<std::vector<cv::Point>> otherHands(const ArmContext& c, const std::v
     const cv::Point px = *std::min_element(skeleton.begin(), skeleton.end(), [&](cv::Point a, cv::Point b) {
       return std::hypot(a.x - w.x, a.y - w.y) < std::hypot(b.x - w.x, b.y - w.y);
     });
-    if (c.paths.dist.at<int>(px) < 0 || std::hypot(px.x - w.x, px.y - w.y) > 4 * c.r.fine) continue;
+    // (Not the ink's top, where the paths start: a head drawn as a line, with no loop, ends there.)
+    if (c.paths.dist.at<int>(px) < 0.06 * kSide * c.r.fine || std::hypot(px.x - w.x, px.y - w.y) > 4 * c.r.fine)
+      continue;
     if (std::none_of(hidden.begin(), hidden.end(),
                      [&](cv::Point q) { return std::hypot(q.x - px.x, q.y - px.y) < 6 * c.r.fine; }))
       hidden.push_back(px);
