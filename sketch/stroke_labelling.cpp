@@ -3,7 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <deque>
+#include <map>
 #include <queue>
+#include <unordered_map>
 #include <unordered_set>
 
 #include <opencv2/imgproc.hpp>
@@ -11,6 +13,7 @@
 
 #include "sketch/ink.h"
 #include "sketch/limb_fit.h"
+#include "sketch/reading_score.h"
 #include "sketch/stroke_contacts.h"
 #include "sketch/stroke_head.h"
 
@@ -485,6 +488,17 @@ LimbRead readLimb(std::vector<Vec2> path, const Figure& templ, J base, J pairBas
     met.push_back(sum * (1.0 / count));
     if (count > 1) joints.push_back(met.back());
   }
+  // More places where ends meet along the limb than it has inner joints: a sketchy hand's short strokes
+  // overlapping along its lines, which say nothing of where the joints are.
+  {
+    std::vector<Vec2> inner;
+    for (const Vec2& c : joints) {
+      const double a = arcOfNearest(path, c);
+      if (length(along(path, a) - c) > 8 / rasterScale || a < 0.06 * total || a > 0.94 * total) continue;
+      if (std::none_of(inner.begin(), inner.end(), [&](Vec2 q) { return length(q - c) < 12; })) inner.push_back(c);
+    }
+    if (inner.size() > 2) met.clear(), joints.clear();
+  }
   LimbJoints fit = fitLimb(path, prior, met, 7 / rasterScale);
   // The pen's own sharp corners on the path, and the places where stroke ends meet beside it (the thinned
   // ink cuts a sharp turn short), are joints: a fitted base or mid within a tenth of the limb of one moves
@@ -764,6 +778,305 @@ std::pair<std::vector<cv::Point>, std::vector<cv::Point>> feetAndHands(std::vect
 }
 }  // namespace
 
+namespace {
+// What an arm reading needs of the figure read so far.
+struct ArmContext {
+  const Figure& drawing;
+  int headStroke;
+  const Raster& r;
+  const InkSkeleton& sk;
+  const InkPaths &paths, &fromRoot;
+  const std::vector<cv::Point>& torsoPx;
+  const std::vector<Vec2>& torso;
+  const InkPoints& ink;
+  const Figure& templ;
+  double k;  // template lengths to canvas px
+  Vec2 root;
+  bool extraEnds;
+  // Arms already fitted, by their path (the readings of other hands share most arms' paths).
+  std::map<std::pair<int, std::vector<std::pair<double, double>>>, LimbRead>* fitted = nullptr;
+};
+struct ArmsRead {
+  std::array<std::optional<Vec2>, kSketchJointCount> joints;  // the arms' six
+  std::array<bool, kSketchJointCount> uncertain{};
+  Vec2 chest;
+  bool chestOk = false;
+  bool walked = false;   // the arms could be followed along their pen strokes (a crossed reading exists)
+  bool crossed = false;  // the reading took each arm across the chest
+};
+// The arms read with `hands` (canvas right first) as the wrists. crossed: -1, as crossedArms says; 0 or 1,
+// each arm across the chest or not (when the strokes could be followed).
+// The arm's pixel path (hand first) with a detour out to each line end in `spurs` that branches off it in
+// its half nearest the chest and is shorter than a third of it, and back: a shoulder drawn as a sharp V
+// thins to a short branch at its tip, which the path from the chest to the hand cuts across.
+// tip: the detour's far end, the first taken (the shoulder).
+std::vector<cv::Point> withSpurs(const InkPaths& fromRoot, std::vector<cv::Point> px,
+                                 const std::vector<cv::Point>& spurs, std::optional<cv::Point>* tip) {
+  for (cv::Point u : spurs) {
+    std::unordered_map<int, size_t> at;
+    for (size_t i = 0; i < px.size(); ++i) at[px[i].y * fromRoot.sk.on.cols + px[i].x] = i;
+    std::vector<cv::Point> branch;
+    size_t join = 0;
+    bool joined = false;
+    for (cv::Point p : fromRoot.chain(u)) {
+      if (auto it = at.find(p.y * fromRoot.sk.on.cols + p.x); it != at.end()) {
+        join = it->second, joined = true;
+        break;
+      }
+      branch.push_back(p);
+    }
+    if (!joined || branch.empty() || join < px.size() / 2 || 3 * branch.size() > px.size()) continue;
+    std::vector<cv::Point> detour(px.begin(), px.begin() + std::ptrdiff_t(join) + 1);
+    detour.insert(detour.end(), branch.rbegin(), branch.rend());
+    detour.insert(detour.end(), branch.begin(), branch.end());
+    detour.insert(detour.end(), px.begin() + std::ptrdiff_t(join), px.end());
+    px = detour;
+    if (!*tip) *tip = u;
+  }
+  return px;
+}
+// The arms read with `hands` (canvas right first) as the wrists. crossed: -1, as crossedArms says; 0 or 1,
+// each arm across the chest or not (when the strokes could be followed). spurs: line ends that are not
+// hands or feet, to be taken into the arms' paths (withSpurs).
+// What every reading with the same hands shares: the arms' paths over the thinned ink, the chest, the walks
+// along the pen strokes.
+struct ArmsBasis {
+  std::vector<cv::Point> hands;
+  ArmPaths arms;
+  Vec2 chest;
+  ArmWalks walks;
+};
+ArmsBasis armsBasis(const ArmContext& c, const std::vector<cv::Point>& hands) {
+  std::vector<cv::Point> armL;
+  ArmsBasis b{hands,
+              armsAcrossTheBody(c.sk, c.fromRoot, c.torsoPx, hands, c.fromRoot.meet(hands[0], hands[1], &armL), c.r.fine),
+              {},
+              {}};
+  b.chest = chestJoint(c.r, c.ink, c.paths, hands, b.arms.chest);
+  b.walks = crossedArms(c.drawing, c.headStroke, c.r, hands, b.chest, c.torso, c.templ, c.k);
+  return b;
+}
+ArmsRead readArms(const ArmContext& c, const ArmsBasis& basis, int crossed, const std::vector<cv::Point>& spurs = {}) {
+  const Raster& r = c.r;
+  const std::vector<cv::Point>& hands = basis.hands;
+  const ArmPaths& arms = basis.arms;
+  const ArmWalks& walks = basis.walks;
+  ArmsRead out;
+  out.chest = basis.chest;
+  out.chestOk = out.chest.y < c.root.y;
+  out.walked = !walks.path[0].empty() && !walks.path[1].empty();
+  out.crossed = crossed < 0 ? walks.crossed : out.walked && crossed > 0;
+  const double snap = 2.5 * r.unit;
+  for (int h = 0; h < 2; ++h) {
+    const bool left = h == 0;  // hands[0], the canvas right one, is the character's left
+    std::vector<cv::Point> px;
+    if (!arms.path[0].empty())
+      px = arms.path[h];
+    else
+      c.fromRoot.meet(hands[h], hands[1 - h], &px);
+    std::optional<cv::Point> shoulderTip;
+    std::vector<Vec2> poly = canvasPoly(r, spurs.empty() ? px : withSpurs(c.fromRoot, px, spurs, &shoulderTip), true);
+    for (Vec2& p : poly) p = nearestInk(c.ink, p, snap);
+    if (out.crossed) poly = walks.path[1 - h];
+    const J base = left ? J::l_shoulder : J::r_shoulder, mid = left ? J::l_elbow : J::r_elbow,
+            tip = left ? J::l_wrist : J::r_wrist;
+    std::pair<int, std::vector<std::pair<double, double>>> key{h, {}};
+    for (const Vec2& p : poly) key.second.push_back({p.x, p.y});
+    auto known = c.fitted ? c.fitted->find(key) : decltype(c.fitted->end()){};
+    const LimbRead read =
+        c.fitted && known != c.fitted->end()
+            ? known->second
+            : readLimb(poly, c.templ, base, left ? J::r_shoulder : J::l_shoulder, mid, tip, c.k, c.ink, r);
+    if (c.fitted) c.fitted->emplace(key, read);
+    out.joints[int(base)] = read.inner.base, out.joints[int(mid)] = read.inner.mid, out.joints[int(tip)] = read.tip;
+    if (shoulderTip && !out.crossed) out.joints[int(base)] = penEndNear(c.ink, r.toCanvas(*shoulderTip), 8 * r.unit);
+    if (!out.chestOk || c.extraEnds)
+      out.uncertain[int(base)] = out.uncertain[int(mid)] = out.uncertain[int(tip)] = true;
+    if (!read.inner.baseFromInk) out.uncertain[int(base)] = true;
+  }
+  return out;
+}
+// The figure's bones in raster px: the torso, the legs and head of `body`, the arms from `arms`' chest.
+std::vector<Bone> readingBones(const Raster& r, const StrokeLabelling& body, const ArmsRead& arms) {
+  std::vector<Bone> bones;
+  auto px = [&](Vec2 c) { return cv::Point2d((c.x - r.origin.x) * r.scale - 0.5, (c.y - r.origin.y) * r.scale - 0.5); };
+  auto at = [&](J j) {
+    return px(j <= J::r_wrist && j >= J::l_shoulder ? *arms.joints[int(j)] : *body.joints[int(j)]);
+  };
+  for (auto [a, b] : {std::pair{J::root, J::spine},
+                      {J::spine, J::neck},
+                      {J::root, J::l_hip},
+                      {J::l_hip, J::l_knee},
+                      {J::l_knee, J::l_ankle},
+                      {J::root, J::r_hip},
+                      {J::r_hip, J::r_knee},
+                      {J::r_knee, J::r_ankle},
+                      {J::l_shoulder, J::l_elbow},
+                      {J::l_elbow, J::l_wrist},
+                      {J::r_shoulder, J::r_elbow},
+                      {J::r_elbow, J::r_wrist}})
+    bones.push_back({at(a), at(b)});
+  bones.push_back({px(arms.chest), at(J::l_shoulder)}), bones.push_back({px(arms.chest), at(J::r_shoulder)});
+  return bones;
+}
+// The pen's own ink, every stroke whole (the labelling's raster pulls touching ends back), the head's loop
+// left out as there.
+InkEvidence wholeInk(const Figure& drawing, int headStroke, const Raster& r) {
+  cv::Mat whole = cv::Mat::zeros(r.ink.size(), CV_8U);
+  for (size_t i = 0; i < drawing.strokes.size(); ++i) {
+    if (int(i) == headStroke) continue;
+    std::vector<cv::Point> pts;
+    for (const InkPoint& q : drawing.strokes[i].points) pts.push_back(r.toPixel({q.x, q.y}));
+    if (!pts.empty()) cv::polylines(whole, pts, false, 255, 3, cv::LINE_8);
+  }
+  return inkEvidence(whole, 2 * r.fine, 6 * r.fine);
+}
+// Shoulders, elbows, hips and knees moved onto the pen's sharp corners or meeting stroke ends near them,
+// where the bones then explain the ink near the joint clearly better (sketch/reading_score.h, within a
+// window about the joint) at lengths no farther from the template's: the limb fit smooths a corner that a
+// shoulder drawn as a sharp V, or a hurried elbow, makes.
+void jointsOntoCorners(StrokeLabelling& out, Vec2 chest, const InkEvidence& evidence, const InkPoints& ink,
+                       const Raster& r, const Figure& templ, double k) {
+  std::vector<Vec2> places = ink.corners;
+  for (size_t i = 0; i < ink.ends.size(); ++i)
+    for (size_t j = i + 1; j < ink.ends.size(); ++j)
+      if (!ink.covered[i] && !ink.covered[j] && length(ink.ends[i] - ink.ends[j]) < 12)
+        places.push_back((ink.ends[i] + ink.ends[j]) * 0.5);
+  auto px = [&](Vec2 c) { return cv::Point2d((c.x - r.origin.x) * r.scale - 0.5, (c.y - r.origin.y) * r.scale - 0.5); };
+  struct Inner {
+    J joint, tip;
+    std::optional<J> from;  // none: the chest
+  };
+  const Inner inner[] = {{J::l_shoulder, J::l_elbow, {}}, {J::l_elbow, J::l_wrist, J::l_shoulder},
+                         {J::r_shoulder, J::r_elbow, {}}, {J::r_elbow, J::r_wrist, J::r_shoulder},
+                         {J::l_hip, J::l_knee, J::root},  {J::l_knee, J::l_ankle, J::l_hip},
+                         {J::r_hip, J::r_knee, J::root},  {J::r_knee, J::r_ankle, J::r_hip}};
+  for (const Inner& in : inner) {
+    const Vec2 at = *out.joints[int(in.joint)], next = *out.joints[int(in.tip)];
+    const Vec2 prev = in.from ? *out.joints[int(*in.from)] : chest;
+    const double reach = 0.25 * std::min(length(at - prev), length(next - at));
+    const double templPrev =
+        in.from ? templateLength(templ, *in.from, in.joint)
+                : length(templ.at(in.joint) - (templ.at(J::l_shoulder) + templ.at(J::r_shoulder)) * 0.5);
+    const double templNext = templateLength(templ, in.joint, in.tip);
+    auto cost = [&](Vec2 x, const Window& w) {
+      ArmsRead arms;
+      StrokeLabelling moved = out;
+      moved.joints[int(in.joint)] = x;
+      for (int j = int(J::l_shoulder); j <= int(J::r_wrist); ++j) arms.joints[j] = moved.joints[j];
+      arms.chest = chest;
+      const double lengths = std::abs(length(x - prev) - templPrev * k) + std::abs(length(next - x) - templNext * k);
+      return scoreReading(evidence, readingBones(r, moved, arms), &w).total() + 0.5 * lengths * r.scale;
+    };
+    const Window window{px(at), (reach + 6 * r.unit) * r.scale};
+    const double now = cost(at, window);
+    double best = now - 2 * r.fine;
+    std::optional<Vec2> to;
+    for (const Vec2& p : places)
+      if (length(p - at) < reach && length(p - at) > 1e-9)
+        if (const double c = cost(p, window); c < best) best = c, to = p;
+    if (to) out.joints[int(in.joint)] = *to;
+  }
+}
+// The pairs of hands to read besides the rules' (each canvas right first): two other line ends that are not
+// feet, of the five farthest along the ink from the head; and either hand replaced by a hand the thinned ink
+// lost (one resting on the other thigh merges into it): a pen stroke end away from every line end of the
+// thinned ink and from the ink's top, of the four farthest along the ink.
+std::vector<std::vector<cv::Point>> otherHands(const ArmContext& c, const std::vector<cv::Point>& ends,
+                                               const std::vector<cv::Point>& feet,
+                                               const std::vector<cv::Point>& hands) {
+  auto farthestFirst = [&](std::vector<cv::Point>& v, size_t keep) {
+    std::sort(v.begin(), v.end(),
+              [&](cv::Point a, cv::Point b) { return c.paths.dist.at<int>(a) > c.paths.dist.at<int>(b); });
+    v.resize(std::min(v.size(), keep));
+  };
+  std::vector<std::vector<cv::Point>> pairs;
+  auto add = [&](cv::Point a, cv::Point b) {
+    std::vector<cv::Point> h{a, b};
+    if (h[0].x < h[1].x) std::swap(h[0], h[1]);
+    if (h != hands) pairs.push_back(h);
+  };
+  std::vector<cv::Point> rest;
+  for (cv::Point e : ends)
+    if (e != feet[0] && e != feet[1]) rest.push_back(e);
+  farthestFirst(rest, 5);
+  for (size_t i = 0; i < rest.size(); ++i)
+    for (size_t j = i + 1; j < rest.size(); ++j) add(rest[i], rest[j]);
+  std::vector<cv::Point> skeleton, hidden;
+  cv::findNonZero(c.sk.on, skeleton);
+  for (size_t i = 0; i < c.ink.ends.size() && !skeleton.empty(); ++i) {
+    const Vec2 e = c.ink.ends[i];
+    if (c.ink.covered[i] ||
+        std::any_of(ends.begin(), ends.end(), [&](cv::Point q) { return length(c.r.toCanvas(q) - e) < 14 * c.r.unit; }))
+      continue;
+    const cv::Point w = c.r.toPixel(e);
+    const cv::Point px = *std::min_element(skeleton.begin(), skeleton.end(), [&](cv::Point a, cv::Point b) {
+      return std::hypot(a.x - w.x, a.y - w.y) < std::hypot(b.x - w.x, b.y - w.y);
+    });
+    // (Not the ink's top, where the paths start: a head drawn as a line, with no loop, ends there.)
+    if (c.paths.dist.at<int>(px) < 0.06 * kSide * c.r.fine || std::hypot(px.x - w.x, px.y - w.y) > 4 * c.r.fine)
+      continue;
+    if (std::none_of(hidden.begin(), hidden.end(),
+                     [&](cv::Point q) { return std::hypot(q.x - px.x, q.y - px.y) < 6 * c.r.fine; }))
+      hidden.push_back(px);
+  }
+  farthestFirst(hidden, 4);
+  for (cv::Point e : hidden) add(e, hands[1]), add(hands[0], e);
+  return pairs;
+}
+// Of the readings of the arms (the rules' hands or another pair, otherHands; each arm as the thinned ink runs,
+// followed across the chest along its pen strokes, or out to a sharp shoulder's tip, withSpurs), the one that
+// explains the ink best (sketch/reading_score.h) at bone lengths nearest the template's: the rules' unless
+// another does clearly better. Only where the rules' reading leaves ink unexplained.
+ArmsRead bestArms(const ArmContext& c, const InkEvidence& evidence, const StrokeLabelling& body,
+                  const std::vector<cv::Point>& ends, const std::vector<cv::Point>& feet,
+                  const std::vector<cv::Point>& hands) {
+  const ArmsBasis rulesBasis = armsBasis(c, hands);
+  const ArmsRead rules = readArms(c, rulesBasis, -1);
+  // The arms' bones against the template's lengths (half the difference, raster px): the ink alone cannot
+  // tell a hand from a sharp shoulder, or a crossing from an elbow.
+  auto lengthsOff = [&](const ArmsRead& a) {
+    double off = 0;
+    for (auto [x, y] : {std::pair{J::l_shoulder, J::l_elbow},
+                        {J::l_elbow, J::l_wrist},
+                        {J::r_shoulder, J::r_elbow},
+                        {J::r_elbow, J::r_wrist}})
+      off += std::abs(length(*a.joints[int(x)] - *a.joints[int(y)]) - templateLength(c.templ, x, y) * c.k);
+    return 0.5 * off * c.r.scale;
+  };
+  const ReadingScore rulesInk = scoreReading(evidence, readingBones(c.r, body, rules));
+  // (On sets 1-5 of tests/sketch/test_sketch_labelling.cpp another reading won only where over 6% of the
+  // ink was unexplained, on 22 of 340 figures; each reading costs a limb fit per arm. The ink's length, raster
+  // px: its pixels over its width, 3.)
+  if (rulesInk.total() < std::max(3 * c.r.fine, 0.05 * double(evidence.ink.size()) / 3)) return rules;
+  const double first = rulesInk.total() + lengthsOff(rules);
+  ArmsRead best = rules;
+  double bestScore = first;
+  auto consider = [&](const ArmsRead& a) {
+    // (Front view: the character's left shoulder is on the canvas right, crossed arms or not.)
+    if (a.joints[int(J::l_shoulder)]->x < a.joints[int(J::r_shoulder)]->x) return;
+    const double s = scoreReading(evidence, readingBones(c.r, body, a)).total() + lengthsOff(a);
+    if (s < bestScore) bestScore = s, best = a;
+  };
+  auto variants = [&](const ArmsRead& a, const ArmsBasis& b) {
+    if (a.walked) consider(readArms(c, b, a.crossed ? 0 : 1));
+    std::vector<cv::Point> unused;  // line ends that are neither these hands nor feet
+    for (cv::Point e : ends)
+      if (std::find(b.hands.begin(), b.hands.end(), e) == b.hands.end() && e != feet[0] && e != feet[1])
+        unused.push_back(e);
+    if (!unused.empty()) consider(readArms(c, b, 0, unused));
+  };
+  variants(rules, rulesBasis);
+  for (const std::vector<cv::Point>& h : otherHands(c, ends, feet, hands)) {
+    const ArmsBasis b = armsBasis(c, h);
+    const ArmsRead a = readArms(c, b, -1);
+    consider(a);
+    variants(a, b);
+  }
+  return bestScore > first - std::max(0.03 * first, 3 * c.r.fine) ? rules : best;
+}
+}  // namespace
+
 // The labelling on a raster `fine` times the standard one's resolution (the ink as thick in raster pixels).
 static StrokeLabelling labelStrokesAt(const Figure& drawn, const Figure* template_, double fine) {
   StrokeLabelling out;
@@ -814,14 +1127,11 @@ static StrokeLabelling labelStrokesAt(const Figure& drawn, const Figure* templat
   const auto feetHands = feetAndHands(ends, paths);
   const std::vector<cv::Point>&feet = feetHands.first, &hands = feetHands.second;
   const bool extraEnds = ends.size() > 4;
-  std::vector<cv::Point> legL, armL;
+  std::vector<cv::Point> legL;
   const cv::Point rootPx = paths.meet(feet[0], feet[1], &legL);
   // The arms' paths towards the root (not the head's top: an arm touching a big head goes round it).
   const InkPaths fromRoot(sk, rootPx);
   const std::vector<cv::Point> torsoPx = paths.chain(rootPx);
-  const ArmPaths arms =
-      armsAcrossTheBody(sk, fromRoot, torsoPx, hands, fromRoot.meet(hands[0], hands[1], &armL), r.fine);
-  const cv::Point chestPx = arms.chest;
   const double snap = 2.5 * r.unit;  // raster pixels back onto the pen's own line
   auto onInk = [&](std::vector<Vec2> poly) {
     for (Vec2& p : poly) p = nearestInk(ink, p, snap);
@@ -839,44 +1149,40 @@ static StrokeLabelling labelStrokesAt(const Figure& drawn, const Figure* templat
   const double k = neckAt / std::max(templNeck, 1e-9);
   // (Legs drawn as one caret: its apex, above where the thinned legs part.)
   const Vec2 root = penEndNear(ink, r.toCanvas(rootPx), 8 * r.unit, true);
-  const Vec2 chest = chestJoint(r, ink, paths, hands, chestPx);
   out.joints[int(J::root)] = root;
   out.joints[int(J::neck)] = along(torso, neckAt);
   out.joints[int(J::head)] = head.centre ? *head.centre : along(torso, neckAt + tl(J::neck, J::head) * k);
   out.joints[int(J::spine)] = along(torso, torsoRead.spineAt);
   if (!head.centre) out.uncertain[int(J::head)] = out.uncertain[int(J::neck)] = true;
-
-  struct Limb {
-    cv::Point end, other;
-    J base, mid, tip, pairBase;
-    bool arm;
-  };
-  const Limb limbs[] = {{hands[0], hands[1], J::l_shoulder, J::l_elbow, J::l_wrist, J::r_shoulder, true},
-                        {hands[1], hands[0], J::r_shoulder, J::r_elbow, J::r_wrist, J::l_shoulder, true},
-                        {feet[0], feet[1], J::l_hip, J::l_knee, J::l_ankle, J::r_hip, false},
-                        {feet[1], feet[0], J::r_hip, J::r_knee, J::r_ankle, J::l_hip, false}};
-  const bool chestOk = chest.y < root.y;
-  const ArmWalks walks = crossedArms(drawing, loopHead ? drawnHead->stroke : -1, r, hands, chest, torso, templ, k);
-  for (const Limb& l : limbs) {
+  for (bool left : {true, false}) {
     std::vector<cv::Point> px;
-    if (l.arm && !arms.path[0].empty())
-      px = arms.path[l.end == hands[0] ? 0 : 1];
-    else
-      (l.arm ? fromRoot : paths).meet(l.end, l.other, &px);
-    std::vector<Vec2> poly = onInk(canvasPoly(r, px, true));
-    if (l.arm && walks.crossed) poly = walks.path[l.end == hands[0] ? 1 : 0];  // (hands[0] is the canvas right)
-    const LimbRead read = readLimb(poly, templ, l.base, l.pairBase, l.mid, l.tip, k, ink, r);
-    const LimbJoints& fit = read.inner;
-    out.joints[int(l.base)] = fit.base, out.joints[int(l.mid)] = fit.mid, out.joints[int(l.tip)] = read.tip;
-    if (l.arm && (!chestOk || extraEnds))
-      out.uncertain[int(l.base)] = out.uncertain[int(l.mid)] = out.uncertain[int(l.tip)] = true;
-    if (!fit.baseFromInk) out.uncertain[int(l.base)] = true;
+    paths.meet(feet[left ? 0 : 1], feet[left ? 1 : 0], &px);
+    const LimbRead read =
+        readLimb(onInk(canvasPoly(r, px, true)), templ, left ? J::l_hip : J::r_hip, left ? J::r_hip : J::l_hip,
+                 left ? J::l_knee : J::r_knee, left ? J::l_ankle : J::r_ankle, k, ink, r);
+    out.joints[int(left ? J::l_hip : J::r_hip)] = read.inner.base;
+    out.joints[int(left ? J::l_knee : J::r_knee)] = read.inner.mid;
+    out.joints[int(left ? J::l_ankle : J::r_ankle)] = read.tip;
+    if (!read.inner.baseFromInk) out.uncertain[int(left ? J::l_hip : J::r_hip)] = true;
   }
+  std::map<std::pair<int, std::vector<std::pair<double, double>>>, LimbRead> fitted;
+  const ArmContext context{drawing,   loopHead ? drawnHead->stroke : -1,
+                           r,         sk,
+                           paths,     fromRoot,
+                           torsoPx,   torso,
+                           ink,       templ,
+                           k,         root,
+                           extraEnds, &fitted};
+  const InkEvidence evidence = wholeInk(drawing, context.headStroke, r);
+  const ArmsRead arms = bestArms(context, evidence, out, ends, feet, hands);
+  for (J j : {J::l_shoulder, J::l_elbow, J::l_wrist, J::r_shoulder, J::r_elbow, J::r_wrist})
+    out.joints[int(j)] = arms.joints[int(j)], out.uncertain[int(j)] = arms.uncertain[int(j)];
+  jointsOntoCorners(out, arms.chest, evidence, ink, r, templ, k);
   flagAmbiguousSides(out, torsoLength);
-  if (!chestOk)
+  if (!arms.chestOk)
     out.uncertain[int(J::spine)] = true;
   else if (spineAtChest(template_))
-    out.joints[int(J::spine)] = chest;
+    out.joints[int(J::spine)] = arms.chest;
   out.ok = true;
   return out;
 }
