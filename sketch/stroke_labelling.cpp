@@ -804,8 +804,6 @@ struct ArmsRead {
   bool walked = false;   // the arms could be followed along their pen strokes (a crossed reading exists)
   bool crossed = false;  // the reading took each arm across the chest
 };
-// The arms read with `hands` (canvas right first) as the wrists. crossed: -1, as crossedArms says; 0 or 1,
-// each arm across the chest or not (when the strokes could be followed).
 // The arm's pixel path (hand first) with a detour out to each line end in `spurs` that branches off it in
 // its half nearest the chest and is shorter than a third of it, and back: a shoulder drawn as a sharp V
 // thins to a short branch at its tip, which the path from the chest to the hand cuts across.
@@ -835,9 +833,6 @@ std::vector<cv::Point> withSpurs(const InkPaths& fromRoot, std::vector<cv::Point
   }
   return px;
 }
-// The arms read with `hands` (canvas right first) as the wrists. crossed: -1, as crossedArms says; 0 or 1,
-// each arm across the chest or not (when the strokes could be followed). spurs: line ends that are not
-// hands or feet, to be taken into the arms' paths (withSpurs).
 // What every reading with the same hands shares: the arms' paths over the thinned ink, the chest, the walks
 // along the pen strokes.
 struct ArmsBasis {
@@ -849,13 +844,17 @@ struct ArmsBasis {
 ArmsBasis armsBasis(const ArmContext& c, const std::vector<cv::Point>& hands) {
   std::vector<cv::Point> armL;
   ArmsBasis b{hands,
-              armsAcrossTheBody(c.sk, c.fromRoot, c.torsoPx, hands, c.fromRoot.meet(hands[0], hands[1], &armL), c.r.fine),
+              armsAcrossTheBody(c.sk, c.fromRoot, c.torsoPx, hands, c.fromRoot.meet(hands[0], hands[1], &armL),
+                                c.r.fine),
               {},
               {}};
   b.chest = chestJoint(c.r, c.ink, c.paths, hands, b.arms.chest);
   b.walks = crossedArms(c.drawing, c.headStroke, c.r, hands, b.chest, c.torso, c.templ, c.k);
   return b;
 }
+// The arms read with the basis's hands (canvas right first) as the wrists. crossed: -1, as crossedArms says;
+// 0 or 1, each arm across the chest or not (when the strokes could be followed). spurs: line ends that are
+// not hands or feet, to be taken into the arms' paths (withSpurs).
 ArmsRead readArms(const ArmContext& c, const ArmsBasis& basis, int crossed, const std::vector<cv::Point>& spurs = {}) {
   const Raster& r = c.r;
   const std::vector<cv::Point>& hands = basis.hands;

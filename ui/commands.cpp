@@ -340,7 +340,8 @@ void acceptJointSuggestions(AppState& s, Layer layer) {
                 topic);
   else
     postMessage(s, Message::info,
-                "Placed " + std::to_string(placed) + " joints on " + where + " from your strokes: drag any that are off",
+                "Placed " + std::to_string(placed) + " joints on " + where +
+                    " from your strokes: drag any that are off",
                 topic);
 }
 
