@@ -243,10 +243,17 @@ void saveWindowSettings(const std::string& settingsPath, GLFWwindow* window, con
 }
 
 // An OpenGL 3.3 core window (null, with a message, when there is none).
-GLFWwindow* openWindow(int width, int height, bool vsync) {
+// fitScreen: no larger than the primary monitor's work area (a size asked
+// for on the command line is kept as asked).
+GLFWwindow* openWindow(int width, int height, bool vsync, bool fitScreen) {
   if (!glfwInit()) {
     std::fprintf(stderr, "motionsketch: cannot open a window (no display? set DISPLAY or use xvfb-run)\n");
     return nullptr;
+  }
+  if (GLFWmonitor* monitor = fitScreen ? glfwGetPrimaryMonitor() : nullptr) {
+    int x = 0, y = 0, w = 0, h = 0;
+    glfwGetMonitorWorkarea(monitor, &x, &y, &w, &h);
+    if (w > 0 && h > 0) width = std::min(width, w), height = std::min(height, h);
   }
   glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
   glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
@@ -430,7 +437,7 @@ int runGui(int argc, char** argv) {
   bool followRootSetting = true;
   int winW = o.width, winH = o.height;
   readWindowSettings(settingsPath, o, sizeGiven, layout, winW, winH, followRootSetting);
-  GLFWwindow* window = openWindow(winW, winH, o.benchFrames == 0);
+  GLFWwindow* window = openWindow(winW, winH, o.benchFrames == 0, !sizeGiven);
   if (!window) return 2;
   float xs = 1, ys = 1;
   glfwGetWindowContentScale(window, &xs, &ys);

@@ -113,7 +113,8 @@ LimbJoints fitLimb(const std::vector<Vec2>& path, const LimbPrior& prior, const 
   const double straight = 10 * M_PI / 180;
   const bool baseStraight = turn(s[std::min(skip, bi - 1)], s[bi], s[bj]) < straight;
   const bool midStraight = turn(s[bi], s[bj], s[n - 1]) < straight;
-  if (!out.baseFromInk && baseStraight) bi = std::clamp(int(std::lround(prior.baseAt / step)), 1, n - 3);
+  const double straightAt = prior.straightBaseAt >= 0 ? prior.straightBaseAt : prior.baseAt;
+  if (!out.baseFromInk && baseStraight) bi = std::clamp(int(std::lround(straightAt / step)), 1, n - 3);
   if (!out.midFromInk && midStraight) bj = bi + int(std::lround(prior.midRatio * (n - 1 - bi)));
   bj = std::clamp(bj, bi + 1, n - 2);
   out.base = s[bi], out.mid = s[bj];

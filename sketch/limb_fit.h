@@ -15,6 +15,10 @@ namespace ms {
 struct LimbPrior {
   double baseAt = 0;      // expected arc length from the junction to the base, px (> 0)
   double midRatio = 0.5;  // expected (mid - base) / (tip - base) along the path, 0..1
+  // Where the ink says nothing of the base (a straight line from the junction), its arc length; < 0: baseAt.
+  // (A hanging arm drawn from one point on the body: its shoulder bone crosses the body, so it is not on the
+  // line down the arm.)
+  double straightBaseAt = -1;
 };
 
 struct LimbJoints {

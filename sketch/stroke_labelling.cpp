@@ -460,8 +460,12 @@ struct LimbRead {
   LimbJoints inner;
   Vec2 tip;
 };
+// across (arms): the unit direction across the body at the chest (perpendicular to the torso), or none. A
+// shoulder bone runs across the body, within a shrug of it, or is seen end on: an arm whose line leaves the
+// chest steeply downwards (a hanging arm drawn from one point on the body) has its shoulder where it leaves,
+// when the ink marks no other place.
 LimbRead readLimb(std::vector<Vec2> path, const Figure& templ, J base, J pairBase, J mid, J tip, double k,
-                  const InkPoints& ink, const Raster& r) {
+                  const InkPoints& ink, const Raster& r, std::optional<Vec2> across = {}) {
   const double rasterScale = 1 / r.unit;
   double nearestEnd = 14 / rasterScale;
   std::optional<Vec2> penEnd;
@@ -477,6 +481,28 @@ LimbRead readLimb(std::vector<Vec2> path, const Figure& templ, J base, J pairBas
   LimbPrior prior;
   prior.baseAt = 0.5 * (d0 * k + total * d0 / std::max(1e-9, d0 + d1 + d2));
   prior.midRatio = d1 / std::max(1e-9, d1 + d2);
+  if (across && total > 4 * 7 / rasterScale) {  // (not a stub of a path)
+    // The line's direction from past the junction's bend out to where the base would be, where the line runs
+    // on straight past there (no bend to mark the base).
+    const double skip = std::min(7 / rasterScale, 0.2 * total), out = std::max(prior.baseAt, 2 * skip);
+    const double to = std::min(total, 2.5 * out);
+    const Vec2 a = along(path, skip), b = along(path, std::min(total, out)), e = along(path, to);
+    double bend = 0;
+    for (double d = skip; d < to; d += 1) {
+      const Vec2 p = along(path, d), ae = e - a;
+      bend = std::max(bend, std::abs(ae.x * (a.y - p.y) - (a.x - p.x) * ae.y) / std::max(1e-9, length(ae)));
+    }
+    if (length(b - a) > 1e-9 && bend < 0.05 * (to - skip)) {
+      const Vec2 u = (b - a) * (1 / length(b - a)), down{across->y, -across->x};  // down the body
+      const double c = std::abs(dot(u, *across));  // the cosine of its angle to across the body
+      const double lo = std::cos(60 * M_PI / 180), hi = std::cos(40 * M_PI / 180);
+      // Over 40 degrees from across the body and heading down it (raised, a shoulder may shrug up along the
+      // arm), the base moves in towards the junction, all the way from 60 degrees on; a line within 15 degrees
+      // of the torso runs along the body, not off it, and is left as it is.
+      if (c > std::sin(15 * M_PI / 180) && dot(u, down) > 0)
+        prior.straightBaseAt = prior.baseAt * std::clamp((c - lo) / (hi - lo), 0.0, 1.0);
+    }
+  }
   // Where two strokes' ends meet (a joint drawn bone by bone), the joint is between them: a hurried hand
   // overshoots each line a little, past the other.
   std::vector<Vec2> met, joints;  // joints: where ends meet
@@ -533,7 +559,8 @@ LimbRead readLimb(std::vector<Vec2> path, const Figure& templ, J base, J pairBas
       off = std::max(off, std::abs(ab.x * (a.y - p.y) - (a.x - p.x) * ab.y) / std::max(1e-9, length(ab)));
     }
     if (to > skip && off < 0.04 * (to - skip))
-      fit.base = along(path, std::min(prior.baseAt, 0.8 * to)), fit.baseFromInk = false;
+      fit.base = along(path, std::min(prior.straightBaseAt >= 0 ? prior.straightBaseAt : prior.baseAt, 0.8 * to)),
+      fit.baseFromInk = false;
   }
   return {fit, path.back()};
 }
@@ -852,6 +879,40 @@ ArmsBasis armsBasis(const ArmContext& c, const std::vector<cv::Point>& hands) {
   b.walks = crossedArms(c.drawing, c.headStroke, c.r, hands, b.chest, c.torso, c.templ, c.k);
   return b;
 }
+// Arms drawn from one point on the body line in a steep caret: the thinned ink merges each arm with the body
+// below that point, so the arm's path (junction first) starts lower, where they part. Where the arm's own pen
+// stroke has a sharp corner on the torso just above the path's start, the arm leaves the body there: the
+// path's stretch along the body is replaced by that corner. Returns the corner (none: the path stands).
+std::optional<Vec2> armLeavesAbove(const ArmContext& c, std::vector<Vec2>& poly, Vec2 chest) {
+  const Vec2 t = c.root - chest;
+  if (poly.size() < 2 || length(t) < 1e-9 || chest.y >= c.root.y) return std::nullopt;
+  const Vec2 up = t * (-1 / length(t)), from = poly.front();
+  auto offTorso = [&](Vec2 p) { return length(along(c.torso, arcOfNearest(c.torso, p)) - p); };
+  auto offStroke = [](const Stroke& st, Vec2 p) {
+    double d = 1e300;
+    for (const InkPoint& q : st.points) d = std::min(d, length(Vec2{q.x, q.y} - p));
+    return d;
+  };
+  const Vec2 middle = along(poly, 0.5 * polyLength(poly));
+  const Stroke* own = nullptr;  // the arm's pen stroke: the one nearest the path's middle
+  for (const Stroke& st : c.drawing.strokes)
+    if (!own || offStroke(st, middle) < offStroke(*own, middle)) own = &st;
+  if (!own) return std::nullopt;
+  std::optional<Vec2> best;
+  double nearest = 0.2 * polyLength(c.torso);
+  for (const Vec2& corner : c.ink.corners) {
+    const double d = length(corner - from);
+    if (d >= nearest || d < 1e-9 || dot(corner - from, up) < 0.7 * d) continue;  // above, up the body
+    if (offTorso(corner) > 4 * c.r.unit || offStroke(*own, corner) > 3) continue;  // on the body, the arm's own
+    nearest = d, best = corner;
+  }
+  if (!best) return std::nullopt;
+  size_t keep = 0;  // the path's stretch merged with the body line
+  while (keep + 2 < poly.size() && offTorso(poly[keep]) < 4 * c.r.unit) ++keep;
+  poly.erase(poly.begin(), poly.begin() + std::ptrdiff_t(keep));
+  poly.insert(poly.begin(), *best);
+  return best;
+}
 // The arms read with the basis's hands (canvas right first) as the wrists. crossed: -1, as crossedArms says;
 // 0 or 1, each arm across the chest or not (when the strokes could be followed). spurs: line ends that are
 // not hands or feet, to be taken into the arms' paths (withSpurs).
@@ -866,6 +927,7 @@ ArmsRead readArms(const ArmContext& c, const ArmsBasis& basis, int crossed, cons
   out.walked = !walks.path[0].empty() && !walks.path[1].empty();
   out.crossed = crossed < 0 ? walks.crossed : out.walked && crossed > 0;
   const double snap = 2.5 * r.unit;
+  std::optional<Vec2> leaves;  // where an arm leaves the body above its path's start (armLeavesAbove)
   for (int h = 0; h < 2; ++h) {
     const bool left = h == 0;  // hands[0], the canvas right one, is the character's left
     std::vector<cv::Point> px;
@@ -877,15 +939,20 @@ ArmsRead readArms(const ArmContext& c, const ArmsBasis& basis, int crossed, cons
     std::vector<Vec2> poly = canvasPoly(r, spurs.empty() ? px : withSpurs(c.fromRoot, px, spurs, &shoulderTip), true);
     for (Vec2& p : poly) p = nearestInk(c.ink, p, snap);
     if (out.crossed) poly = walks.path[1 - h];
+    else if (const std::optional<Vec2> at = armLeavesAbove(c, poly, out.chest)) leaves = at;
     const J base = left ? J::l_shoulder : J::r_shoulder, mid = left ? J::l_elbow : J::r_elbow,
             tip = left ? J::l_wrist : J::r_wrist;
-    std::pair<int, std::vector<std::pair<double, double>>> key{h, {}};
+    // Across the body at the chest (the torso from the chest to the root, turned a quarter).
+    std::optional<Vec2> across;
+    if (const Vec2 t = c.root - out.chest; out.chestOk && !out.crossed && length(t) > 1e-9)
+      across = Vec2{-t.y, t.x} * (1 / length(t));
+    std::pair<int, std::vector<std::pair<double, double>>> key{h, {{out.chest.x, out.chest.y}}};
     for (const Vec2& p : poly) key.second.push_back({p.x, p.y});
     auto known = c.fitted ? c.fitted->find(key) : decltype(c.fitted->end()){};
     const LimbRead read =
         c.fitted && known != c.fitted->end()
             ? known->second
-            : readLimb(poly, c.templ, base, left ? J::r_shoulder : J::l_shoulder, mid, tip, c.k, c.ink, r);
+            : readLimb(poly, c.templ, base, left ? J::r_shoulder : J::l_shoulder, mid, tip, c.k, c.ink, r, across);
     if (c.fitted) c.fitted->emplace(key, read);
     out.joints[int(base)] = read.inner.base, out.joints[int(mid)] = read.inner.mid, out.joints[int(tip)] = read.tip;
     if (shoulderTip && !out.crossed) out.joints[int(base)] = penEndNear(c.ink, r.toCanvas(*shoulderTip), 8 * r.unit);
@@ -893,6 +960,7 @@ ArmsRead readArms(const ArmContext& c, const ArmsBasis& basis, int crossed, cons
       out.uncertain[int(base)] = out.uncertain[int(mid)] = out.uncertain[int(tip)] = true;
     if (!read.inner.baseFromInk) out.uncertain[int(base)] = true;
   }
+  if (leaves) out.chest = *leaves;
   return out;
 }
 // The figure's bones in raster px: the torso, the legs and head of `body`, the arms from `arms`' chest.

@@ -244,6 +244,31 @@ void handleInput(AppState& s, bool hovered) {
 }
 }  // namespace
 
+namespace {
+// Where an empty layer's hint goes (its top-left, screen pixels): the paper's
+// centre, unless ink of the other layers lies there; then below the ink,
+// above it, or at the panel's foot, so the hint never covers a stroke.
+ImVec2 hintPlace(const AppState& s, Vec2 textSize, ImVec2 origin, ImVec2 size) {
+  const Vec2 centre = s.canvas.toScreen(s.canvas.canvasSize * 0.5);
+  Vec2 lo{1e30, 1e30}, hi{-1e30, -1e30};
+  auto take = [&](const std::vector<InkPoint>& pts) {
+    for (const InkPoint& p : pts) {
+      const Vec2 q = s.canvas.toScreen({p.x, p.y});
+      lo = {std::min(lo.x, q.x), std::min(lo.y, q.y)}, hi = {std::max(hi.x, q.x), std::max(hi.y, q.y)};
+    }
+  };
+  for (Layer l : {Layer::tpose, Layer::initial, Layer::closing})
+    for (const Stroke& st : layerFigure(s.doc, l).strokes) take(st.points);
+  for (const Trajectory& t : s.doc.trajectories) take(t.points);
+  const double pad = 12, x = centre.x - textSize.x * 0.5;
+  auto clear = [&](double y) { return y + textSize.y + pad < lo.y || y - pad > hi.y || lo.x > hi.x; };
+  const double panelTop = origin.y + 40, panelFoot = origin.y + size.y - textSize.y - 10;  // (below the badge)
+  for (double y : {centre.y - textSize.y * 0.5, hi.y + pad + 1, lo.y - pad - textSize.y - 1})
+    if (clear(y) && y >= panelTop && y <= panelFoot) return ImVec2(float(x), float(y));
+  return ImVec2(float(x), float(panelFoot));
+}
+}  // namespace
+
 void drawCanvas(AppState& s) {
   ImVec2 origin = ImGui::GetCursorScreenPos();
   ImVec2 size = ImGui::GetContentRegionAvail();
@@ -274,10 +299,9 @@ void drawCanvas(AppState& s) {
                        : s.layer == Layer::trajectories ? "Draw a line starting at a joint of the initial posture"
                                                         : "Draw the posture here with the pen";
     const float wrap = std::min(ImGui::CalcTextSize(hint).x, size.x - 40);  // wrapped in a narrow panel
-    ImVec2 ts = ImGui::CalcTextSize(hint, nullptr, false, wrap);
-    Vec2 c = s.canvas.toScreen(s.canvas.canvasSize * 0.5);
-    dl->AddText(ImGui::GetFont(), ImGui::GetFontSize(), ImVec2(float(c.x) - ts.x * 0.5f, float(c.y) - ts.y * 0.5f),
-                IM_COL32(150, 150, 160, 255), hint, nullptr, wrap);
+    const ImVec2 ts = ImGui::CalcTextSize(hint, nullptr, false, wrap);
+    const ImVec2 at = hintPlace(s, Vec2{ts.x, ts.y}, origin, size);
+    dl->AddText(ImGui::GetFont(), ImGui::GetFontSize(), at, IM_COL32(150, 150, 160, 255), hint, nullptr, wrap);
   }
   if (s.liveStroke) {
     LayerColor lc = layerColor(s.layer);

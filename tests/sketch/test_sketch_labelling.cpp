@@ -247,6 +247,63 @@ TEST(StrokeLabelling, AMouseDrawnFigureWithAHandOnTheHeadAndAnArmAcrossTheBody) 
   }
 }
 
+// A walker drawn with the mouse as a person draws one (session 18's walk-through): a T-pose with one line
+// across, then two postures whose arms are one caret each from a point on the body line a little below the
+// neck, hanging forward and back, legs a caret from the root. Read with the T-pose's labels, as Suggest does:
+// the shoulders are where the arms leave the body (the caret's apex: a hanging arm's shoulder bone points
+// across the body, so it cannot run down the arm), the elbows halfway down each straight arm.
+TEST(StrokeLabelling, AMouseDrawnWalkerWithCaretArms) {
+  auto d = loadSketch(std::string(MS_UI_TEST_DATA) + "/mouse_walker_caret_arms.msketch.json");
+  ASSERT_TRUE(d) << d.error().str();
+  const StrokeLabelling t = labelStrokes(d->tpose, nullptr);
+  ASSERT_TRUE(t.ok) << t.why;
+  Figure tpose = d->tpose;
+  for (int j = 0; j < kSketchJointCount; ++j) tpose.joints[j] = t.joints[j];
+  for (const Figure* f : {&d->initial, &d->closing}) {
+    ASSERT_EQ(f->strokes.size(), 4u);  // head, body, arms, legs
+    auto pts = [&](int k) {
+      std::vector<Vec2> out;
+      for (const InkPoint& p : f->strokes[size_t(k)].points) out.push_back({p.x, p.y});
+      return out;
+    };
+    const std::vector<Vec2> head = pts(0), body = pts(1), arms = pts(2), legs = pts(3);
+    auto top = [](const std::vector<Vec2>& p) {
+      return *std::min_element(p.begin(), p.end(), [](Vec2 a, Vec2 b) { return a.y < b.y; });
+    };
+    Vec2 centre{0, 0};
+    for (const Vec2& q : head) centre = centre + q * (1.0 / double(head.size()));
+    const Vec2 apex = top(arms), hip = top(legs);
+    auto leftOf = [](Vec2 a, Vec2 b) { return a.x < b.x ? a : b; };
+    auto rightOf = [](Vec2 a, Vec2 b) { return a.x < b.x ? b : a; };
+    // (Front view: the character's left on the canvas right.)
+    const Vec2 lHand = rightOf(arms.front(), arms.back()), rHand = leftOf(arms.front(), arms.back());
+    const Vec2 lFoot = rightOf(legs.front(), legs.back()), rFoot = leftOf(legs.front(), legs.back());
+    const std::pair<J, Vec2> drawnAt[] = {{J::head, centre},
+                                          {J::neck, top(body)},
+                                          {J::root, hip},
+                                          {J::l_shoulder, apex},
+                                          {J::r_shoulder, apex},
+                                          {J::l_elbow, (apex + lHand) * 0.5},
+                                          {J::r_elbow, (apex + rHand) * 0.5},
+                                          {J::l_wrist, lHand},
+                                          {J::r_wrist, rHand},
+                                          {J::l_knee, (hip + lFoot) * 0.5},
+                                          {J::r_knee, (hip + rFoot) * 0.5},
+                                          {J::l_ankle, lFoot},
+                                          {J::r_ankle, rFoot}};
+    const StrokeLabelling l = labelStrokes(*f, &tpose);
+    ASSERT_TRUE(l.ok) << l.why;
+    int wrong = 0;
+    for (const auto& [j, at] : drawnAt) {
+      const double off = length(*l.joints[int(j)] - at);
+      std::printf("  caret-armed walker: %s %.0f px off (%.0f,%.0f, drawn %.0f,%.0f)\n", sketchJointName(int(j)), off,
+                  l.joints[int(j)]->x, l.joints[int(j)]->y, at.x, at.y);
+      wrong += off > 10;
+    }
+    EXPECT_LE(wrong, 2);
+  }
+}
+
 // Held out (not used while choosing the method's constants): other
 // proportions (long legs and a short torso, wide shoulders and long arms, a
 // small figure with narrow hips), other poses (arms down, arms up in a V, a
