@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 
 #include "motion/forward_kinematics.h"
 #include "nl/motion_store.h"
@@ -277,6 +278,35 @@ void drawGantt(ScriptTabState& t) {
   }
   ImGui::TextDisabled("orange: from the text; blue, outlined: automatic; hatched: procedural");
 }
+// The script box wraps its own lines (ImGui's text box does not): where a line
+// is full, the space there becomes a line break, so the text keeps its length
+// and the cursor its place; a line break typed or left from before is a space
+// again first (a script's sentences end with their full stops). A word longer
+// than the line stays whole.
+void wrapScriptLines(char* buf, int len, float width) {
+  for (int i = 0; i < len; ++i)
+    if (buf[i] == '\n') buf[i] = ' ';
+  ImFont* font = ImGui::GetFont();
+  const float scale = ImGui::GetFontSize() / font->FontSize;
+  const char* end = buf + len;
+  for (char* p = buf; p < end;) {
+    char* q = const_cast<char*>(font->CalcWordWrapPositionA(scale, p, end, width));
+    if (q >= end) break;
+    while (q < end && *q != ' ' && q > p) --q;  // back to the space the line breaks at
+    if (q <= p || *q != ' ') {                    // one word fills the line: on past it
+      q = p;
+      while (q < end && *q != ' ') ++q;
+      if (q >= end) break;
+    }
+    *q = '\n';
+    p = q + 1;
+  }
+}
+int rewrapOnEdit(ImGuiInputTextCallbackData* data) {
+  wrapScriptLines(data->Buf, data->BufTextLen, *static_cast<const float*>(data->UserData));
+  data->BufDirty = true;
+  return 0;
+}
 }  // namespace
 
 void drawScriptTab(AppState& s) {
@@ -310,7 +340,14 @@ void drawScriptTab(AppState& s) {
       "library, scheduled, and joined into one animation per character.");
   char buf[8192];
   std::snprintf(buf, sizeof buf, "%s", t.text.c_str());
-  if (ImGui::InputTextMultiline("##script", buf, sizeof buf, ImVec2(-1, 110))) t.text = buf;
+  const ImGuiStyle& st = ImGui::GetStyle();
+  float wrap = ImGui::GetContentRegionAvail().x - 2 * st.FramePadding.x - st.ScrollbarSize;
+  wrapScriptLines(buf, int(std::strlen(buf)), wrap);  // (while the box is not being typed in, it shows this)
+  if (ImGui::InputTextMultiline("##script", buf, sizeof buf, ImVec2(-1, 110), ImGuiInputTextFlags_CallbackEdit,
+                                rewrapOnEdit, &wrap)) {
+    t.text = buf;
+    std::replace(t.text.begin(), t.text.end(), '\n', ' ');
+  }
   if (ImGui::Button("Make animation")) runScriptCommand(s);
   ImGui::SameLine();
   ImGui::BeginDisabled(t.animation.empty());
