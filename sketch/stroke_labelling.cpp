@@ -879,39 +879,70 @@ ArmsBasis armsBasis(const ArmContext& c, const std::vector<cv::Point>& hands) {
   b.walks = crossedArms(c.drawing, c.headStroke, c.r, hands, b.chest, c.torso, c.templ, c.k);
   return b;
 }
-// Arms drawn from one point on the body line in a steep caret: the thinned ink merges each arm with the body
-// below that point, so the arm's path (junction first) starts lower, where they part. Where the arm's own pen
-// stroke has a sharp corner on the torso just above the path's start, the arm leaves the body there: the
-// path's stretch along the body is replaced by that corner. Returns the corner (none: the path stands).
-std::optional<Vec2> armLeavesAbove(const ArmContext& c, std::vector<Vec2>& poly, Vec2 chest) {
+// An arm drawn as its own pen stroke from the hand to the body line (alone, or with the other arm in one
+// stroke through the body): where it leaves the body steeply (a caret, a hanging arm), the thinned ink
+// merges it with the body line, so the arm's path over the thinned ink (junction first) starts where they
+// part, or runs down the body first. The pen stroke followed from the hand until it first meets the body's
+// stroke is the arm as drawn; where that meeting lies near the path's start, it replaces the path. Returns
+// where it meets the body (none: the path stands).
+std::optional<Vec2> armFromItsStroke(const ArmContext& c, std::vector<Vec2>& poly, Vec2 chest) {
   const Vec2 t = c.root - chest;
   if (poly.size() < 2 || length(t) < 1e-9 || chest.y >= c.root.y) return std::nullopt;
-  const Vec2 up = t * (-1 / length(t)), from = poly.front();
-  auto offTorso = [&](Vec2 p) { return length(along(c.torso, arcOfNearest(c.torso, p)) - p); };
+  const Vec2 down = t * (1 / length(t)), from = poly.front(), hand = poly.back();
   auto offStroke = [](const Stroke& st, Vec2 p) {
     double d = 1e300;
-    for (const InkPoint& q : st.points) d = std::min(d, length(Vec2{q.x, q.y} - p));
+    for (size_t i = 0; i < st.points.size(); ++i) {
+      const Vec2 a{st.points[i].x, st.points[i].y};
+      if (i == 0) {
+        d = std::min(d, length(p - a));
+        continue;
+      }
+      const Vec2 b{st.points[i - 1].x, st.points[i - 1].y}, ab = a - b;
+      const double u = std::clamp(dot(p - b, ab) / std::max(1e-9, dot(ab, ab)), 0.0, 1.0);
+      d = std::min(d, length(p - (b + ab * u)));
+    }
     return d;
   };
-  const Vec2 middle = along(poly, 0.5 * polyLength(poly));
-  const Stroke* own = nullptr;  // the arm's pen stroke: the one nearest the path's middle
-  for (const Stroke& st : c.drawing.strokes)
-    if (!own || offStroke(st, middle) < offStroke(*own, middle)) own = &st;
-  if (!own) return std::nullopt;
-  std::optional<Vec2> best;
-  double nearest = 0.2 * polyLength(c.torso);
-  for (const Vec2& corner : c.ink.corners) {
-    const double d = length(corner - from);
-    if (d >= nearest || d < 1e-9 || dot(corner - from, up) < 0.7 * d) continue;  // above, up the body
-    if (offTorso(corner) > 4 * c.r.unit || offStroke(*own, corner) > 3) continue;  // on the body, the arm's own
-    nearest = d, best = corner;
+  const Stroke* own = nullptr;   // the arm's pen stroke: the one with an end at the hand
+  const Stroke* body = nullptr;  // the body's: the one nearest the torso's middle
+  const Vec2 torsoMiddle = along(c.torso, 0.5 * polyLength(c.torso));
+  // (The thinned ink ends short of the pen's end, most on a short diagonal arm.)
+  double ownEnd = std::max({8 * c.r.unit, 0.5 * polyLength(poly), 0.12 * polyLength(c.torso)});
+  for (const Stroke& st : c.drawing.strokes) {
+    if (st.points.size() < 2) continue;
+    const Vec2 a{st.points.front().x, st.points.front().y}, b{st.points.back().x, st.points.back().y};
+    if (const double e = std::min(length(a - hand), length(b - hand)); e < ownEnd) ownEnd = e, own = &st;
+    if (!body || offStroke(st, torsoMiddle) < offStroke(*body, torsoMiddle)) body = &st;
   }
-  if (!best) return std::nullopt;
-  size_t keep = 0;  // the path's stretch merged with the body line
-  while (keep + 2 < poly.size() && offTorso(poly[keep]) < 4 * c.r.unit) ++keep;
-  poly.erase(poly.begin(), poly.begin() + std::ptrdiff_t(keep));
-  poly.insert(poly.begin(), *best);
-  return best;
+  // (The arm's stroke runs along its path: not another limb's stroke ending near the hand.)
+  if (!own || !body || own == body || offStroke(*own, along(poly, 0.5 * polyLength(poly))) > 4 * c.r.unit)
+    return std::nullopt;
+  std::vector<Vec2> pen;  // the stroke from its end at the hand
+  for (const InkPoint& q : own->points) pen.push_back({q.x, q.y});
+  if (length(pen.back() - hand) < length(pen.front() - hand)) std::reverse(pen.begin(), pen.end());
+  size_t meets = pen.size();
+  for (size_t i = 0; i < pen.size() && meets == pen.size(); ++i)
+    if (offStroke(*body, pen[i]) < 3) meets = i;
+  if (meets == pen.size() || meets < 2) return std::nullopt;
+  // Where it first meets the body is where it leaves it when it ends there, or runs on from there as the other
+  // arm; not where it only crosses the body on its way in to the chest (a forearm across the body).
+  double rest = 0;
+  for (size_t i = meets + 1; i < pen.size(); ++i) rest += length(pen[i] - pen[i - 1]);
+  if (rest > 0.15 * polyLength(poly) && offStroke(*body, pen.back()) < 6 * c.r.unit) return std::nullopt;
+  const Vec2 at = pen[meets];
+  // Near the path's start, and the arm leaving steeply down the body from there.
+  Vec2 out{0, 0};
+  for (size_t k = meets; k-- > 0;)
+    if (length(pen[k] - at) >= 0.25 * polyLength(poly) || k == 0) {
+      out = pen[k] - at;
+      break;
+    }
+  if (length(at - from) > 0.2 * polyLength(c.torso) || length(out) < 1e-9 || dot(out, down) < 0.5 * length(out))
+    return std::nullopt;
+  std::vector<Vec2> arm(pen.begin(), pen.begin() + std::ptrdiff_t(meets) + 1);
+  std::reverse(arm.begin(), arm.end());
+  poly = arm;
+  return at;
 }
 // The arms read with the basis's hands (canvas right first) as the wrists. crossed: -1, as crossedArms says;
 // 0 or 1, each arm across the chest or not (when the strokes could be followed). spurs: line ends that are
@@ -927,7 +958,7 @@ ArmsRead readArms(const ArmContext& c, const ArmsBasis& basis, int crossed, cons
   out.walked = !walks.path[0].empty() && !walks.path[1].empty();
   out.crossed = crossed < 0 ? walks.crossed : out.walked && crossed > 0;
   const double snap = 2.5 * r.unit;
-  std::optional<Vec2> leaves;  // where an arm leaves the body above its path's start (armLeavesAbove)
+  std::optional<Vec2> leaves;  // where an arm drawn as its own stroke leaves the body (armFromItsStroke)
   for (int h = 0; h < 2; ++h) {
     const bool left = h == 0;  // hands[0], the canvas right one, is the character's left
     std::vector<cv::Point> px;
@@ -939,7 +970,7 @@ ArmsRead readArms(const ArmContext& c, const ArmsBasis& basis, int crossed, cons
     std::vector<Vec2> poly = canvasPoly(r, spurs.empty() ? px : withSpurs(c.fromRoot, px, spurs, &shoulderTip), true);
     for (Vec2& p : poly) p = nearestInk(c.ink, p, snap);
     if (out.crossed) poly = walks.path[1 - h];
-    else if (const std::optional<Vec2> at = armLeavesAbove(c, poly, out.chest)) leaves = at;
+    else if (const std::optional<Vec2> at = armFromItsStroke(c, poly, out.chest)) leaves = at;
     const J base = left ? J::l_shoulder : J::r_shoulder, mid = left ? J::l_elbow : J::r_elbow,
             tip = left ? J::l_wrist : J::r_wrist;
     // Across the body at the chest (the torso from the chest to the root, turned a quarter).

@@ -247,61 +247,98 @@ TEST(StrokeLabelling, AMouseDrawnFigureWithAHandOnTheHeadAndAnArmAcrossTheBody) 
   }
 }
 
-// A walker drawn with the mouse as a person draws one (session 18's walk-through): a T-pose with one line
-// across, then two postures whose arms are one caret each from a point on the body line a little below the
-// neck, hanging forward and back, legs a caret from the root. Read with the T-pose's labels, as Suggest does:
-// the shoulders are where the arms leave the body (the caret's apex: a hanging arm's shoulder bone points
-// across the body, so it cannot run down the arm), the elbows halfway down each straight arm.
-TEST(StrokeLabelling, AMouseDrawnWalkerWithCaretArms) {
-  auto d = loadSketch(std::string(MS_UI_TEST_DATA) + "/mouse_walker_caret_arms.msketch.json");
-  ASSERT_TRUE(d) << d.error().str();
+// Figures drawn with the mouse as a person draws them (session 18's walk-throughs): a T-pose with one line
+// across, then postures whose arms are one stroke each from the character's right hand through a point on the
+// body line a little below the neck to its left hand, legs a caret from the root. Read with the T-pose's
+// labels, as Suggest does, each joint with a drawn place is checked: the head's centre, the body's top, the
+// legs' apex, the line ends; the knees halfway down the straight legs; for each arm, where it leaves the
+// body line is its shoulder and its middle its elbow when it hangs straight from there (a hanging arm's
+// shoulder bone points across the body, so it cannot run down the arm), else its sharpest bend the elbow.
+// Returns the joints to correct per posture.
+std::vector<int> mouseDrawnPostures(const std::string& file, const char* name) {
+  auto d = loadSketch(std::string(MS_UI_TEST_DATA) + "/" + file);
+  EXPECT_TRUE(d) << d.error().str();
+  if (!d) return {};
   const StrokeLabelling t = labelStrokes(d->tpose, nullptr);
-  ASSERT_TRUE(t.ok) << t.why;
+  EXPECT_TRUE(t.ok) << t.why;
   Figure tpose = d->tpose;
   for (int j = 0; j < kSketchJointCount; ++j) tpose.joints[j] = t.joints[j];
+  std::vector<int> out;
   for (const Figure* f : {&d->initial, &d->closing}) {
-    ASSERT_EQ(f->strokes.size(), 4u);  // head, body, arms, legs
+    EXPECT_EQ(f->strokes.size(), 4u);  // head, body, arms, legs
+    if (f->strokes.size() != 4) return out;
     auto pts = [&](int k) {
-      std::vector<Vec2> out;
-      for (const InkPoint& p : f->strokes[size_t(k)].points) out.push_back({p.x, p.y});
-      return out;
+      std::vector<Vec2> p;
+      for (const InkPoint& q : f->strokes[size_t(k)].points) p.push_back({q.x, q.y});
+      return p;
     };
     const std::vector<Vec2> head = pts(0), body = pts(1), arms = pts(2), legs = pts(3);
     auto top = [](const std::vector<Vec2>& p) {
       return *std::min_element(p.begin(), p.end(), [](Vec2 a, Vec2 b) { return a.y < b.y; });
     };
+    auto offBody = [&](Vec2 p) {  // distance to the body stroke's polyline
+      double best = 1e300;
+      for (size_t i = 1; i < body.size(); ++i) {
+        const Vec2 a = body[i - 1], ab = body[i] - a;
+        const double u = std::clamp(dot(p - a, ab) / std::max(1e-9, dot(ab, ab)), 0.0, 1.0);
+        best = std::min(best, length(p - (a + ab * u)));
+      }
+      return best;
+    };
     Vec2 centre{0, 0};
     for (const Vec2& q : head) centre = centre + q * (1.0 / double(head.size()));
-    const Vec2 apex = top(arms), hip = top(legs);
-    auto leftOf = [](Vec2 a, Vec2 b) { return a.x < b.x ? a : b; };
-    auto rightOf = [](Vec2 a, Vec2 b) { return a.x < b.x ? b : a; };
-    // (Front view: the character's left on the canvas right.)
-    const Vec2 lHand = rightOf(arms.front(), arms.back()), rHand = leftOf(arms.front(), arms.back());
-    const Vec2 lFoot = rightOf(legs.front(), legs.back()), rFoot = leftOf(legs.front(), legs.back());
-    const std::pair<J, Vec2> drawnAt[] = {{J::head, centre},
-                                          {J::neck, top(body)},
-                                          {J::root, hip},
-                                          {J::l_shoulder, apex},
-                                          {J::r_shoulder, apex},
-                                          {J::l_elbow, (apex + lHand) * 0.5},
-                                          {J::r_elbow, (apex + rHand) * 0.5},
-                                          {J::l_wrist, lHand},
-                                          {J::r_wrist, rHand},
-                                          {J::l_knee, (hip + lFoot) * 0.5},
-                                          {J::r_knee, (hip + rFoot) * 0.5},
-                                          {J::l_ankle, lFoot},
-                                          {J::r_ankle, rFoot}};
+    const Vec2 hip = top(legs);
+    size_t meet = 0;  // where the arms' stroke meets the body line
+    for (size_t i = 0; i < arms.size(); ++i)
+      if (offBody(arms[i]) < offBody(arms[meet])) meet = i;
+    std::vector<std::pair<J, Vec2>> drawnAt = {{J::head, centre}, {J::neck, top(body)}, {J::root, hip}};
+    // (Front view: the character's left on the canvas right; the stroke runs from the right hand.)
+    for (bool left : {false, true}) {
+      std::vector<Vec2> arm(left ? arms.begin() + std::ptrdiff_t(meet) : arms.begin(),
+                            left ? arms.end() : arms.begin() + std::ptrdiff_t(meet) + 1);
+      if (!left) std::reverse(arm.begin(), arm.end());  // from the body out
+      const Vec2 a = arm.front(), b = arm.back();
+      size_t bend = 0;
+      double far = 0;
+      for (size_t i = 0; i < arm.size(); ++i)
+        if (const double e = std::abs((b.x - a.x) * (a.y - arm[i].y) - (a.x - arm[i].x) * (b.y - a.y)) /
+                             std::max(1e-9, length(b - a));
+            e > far)
+          far = e, bend = i;
+      const bool straight = far < 0.05 * length(b - a);
+      drawnAt.push_back({left ? J::l_wrist : J::r_wrist, b});
+      drawnAt.push_back({left ? J::l_elbow : J::r_elbow, straight ? (a + b) * 0.5 : arm[bend]});
+      if (straight) drawnAt.push_back({left ? J::l_shoulder : J::r_shoulder, a});
+    }
+    for (bool left : {false, true}) {
+      const Vec2 foot = (legs.front().x < legs.back().x) == left ? legs.back() : legs.front();
+      drawnAt.push_back({left ? J::l_ankle : J::r_ankle, foot});
+      drawnAt.push_back({left ? J::l_knee : J::r_knee, (hip + foot) * 0.5});
+    }
     const StrokeLabelling l = labelStrokes(*f, &tpose);
-    ASSERT_TRUE(l.ok) << l.why;
+    EXPECT_TRUE(l.ok) << l.why;
     int wrong = 0;
     for (const auto& [j, at] : drawnAt) {
+      if (!l.joints[int(j)]) continue;
       const double off = length(*l.joints[int(j)] - at);
-      std::printf("  caret-armed walker: %s %.0f px off (%.0f,%.0f, drawn %.0f,%.0f)\n", sketchJointName(int(j)), off,
+      std::printf("  %s: %s %.0f px off (%.0f,%.0f, drawn %.0f,%.0f)\n", name, sketchJointName(int(j)), off,
                   l.joints[int(j)]->x, l.joints[int(j)]->y, at.x, at.y);
       wrong += off > 10;
     }
-    EXPECT_LE(wrong, 2);
+    out.push_back(wrong);
   }
+  return out;
+}
+
+// A walker: both postures' arms a caret hanging forward and back.
+TEST(StrokeLabelling, AMouseDrawnWalkerWithCaretArms) {
+  for (int wrong : mouseDrawnPostures("mouse_walker_caret_arms.msketch.json", "caret-armed walker"))
+    EXPECT_LE(wrong, 2);
+}
+// A wave: both arms hanging, then the right one raised with its elbow bent, the left still hanging.
+TEST(StrokeLabelling, AMouseDrawnWaveWithAHangingArm) {
+  for (int wrong : mouseDrawnPostures("mouse_wave_hanging_arm.msketch.json", "wave, an arm hanging"))
+    EXPECT_LE(wrong, 2);
 }
 
 // Held out (not used while choosing the method's constants): other
