@@ -85,7 +85,7 @@ std::vector<std::vector<Vec2>> strokesWithFreedEnds(const Figure& f, int leaveOu
     const int m = int(pts.size());  // about 1 px apart: index ~ arc length
     for (int end = 0; end < 2; ++end) {
       auto at = [&](int i) { return end == 0 ? pts[size_t(i)] : pts[size_t(m - 1 - i)]; };
-      if (nearOtherEnd(k, at(0))) continue;
+      if (!tol.freeMeetingEnds && nearOtherEnd(k, at(0))) continue;
       // An end at the stroke left out (the head's loop: the neck) is where it belongs.
       if (leaveOut >= 0 && distanceToPolyline(f.strokes[size_t(leaveOut)].points, at(0)) < tol.joint) continue;
       int touched = -1;

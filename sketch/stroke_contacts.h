@@ -16,6 +16,9 @@ struct ContactTolerances {
   double gap = 11;    // px: how far clear of every other stroke the pulled-back end is
   double joint = 12;  // px: another stroke's end this close to the end makes it a joint (left alone)
   double reach = 24;  // px: how far back from the end a touch or a crossing is looked for
+  // Ends that meet another stroke's end are pulled back too (hands clasped, a fist resting on the chest where
+  // other strokes end), still only where the strokes stay as connected without that contact.
+  bool freeMeetingEnds = false;
 };
 
 struct FreedEnd {

@@ -60,7 +60,8 @@ struct Raster {
 // the head keeps its line end; ends touching another stroke pulled back clear of it, sketch/stroke_contacts.h,
 // so that they stay line ends: a piece so cut off is bridged back below), strokes that nearly touch joined (a closing),
 // and pieces left apart bridged to the rest at their nearest points.
-Raster rasterize(const Figure& f, int leaveOut, double fine) {
+// relaxed: ends meeting other strokes' ends are pulled back too (ContactTolerances::freeMeetingEnds).
+Raster rasterize(const Figure& f, int leaveOut, double fine, bool relaxed) {
   Vec2 lo{1e300, 1e300}, hi{-1e300, -1e300};
   for (const Stroke& s : f.strokes)
     for (const InkPoint& p : s.points)
@@ -75,7 +76,7 @@ Raster rasterize(const Figure& f, int leaveOut, double fine) {
   // Raster pixels: touching is the ink's width and the closing's; clear, four pixels more (rounding to pixels and
   // a line meeting another at a small angle merge them sooner).
   // (Touching and clear are the raster's: a finer one keeps strokes apart that run closer.)
-  const ContactTolerances tol{4 / r.scale, 8 / r.scale, 6 * r.unit, 12 * r.unit};
+  const ContactTolerances tol{4 / r.scale, 8 / r.scale, 6 * r.unit, 12 * r.unit, relaxed};
   for (const std::vector<Vec2>& s : strokesWithFreedEnds(f, leaveOut, tol, &r.freed)) {
     if (s.empty()) continue;
     std::vector<cv::Point> pts;
@@ -735,8 +736,10 @@ Figure withHeadJoined(const Figure& drawn, const DrawnHead& head) {
 }
 
 // The thinned ink's line ends that can be hands and feet.
+// relaxed: a head that is a hole in the ink keeps the ends in it that come a long way round too (hands on a
+// head drawn in one stroke with the body).
 std::vector<cv::Point> limbEnds(const InkPaths& paths, const Raster& r, const Head& head, bool loopHead,
-                                const InkPoints& ink) {
+                                const InkPoints& ink, bool relaxed) {
   std::vector<cv::Point> ends = paths.ends;
   // Ends at the head (a head drawn as a stroke, hair) are not limbs; with the loop left out, only those
   // near the neck are (a hand at the head comes a long way round, through the arm).
@@ -744,7 +747,7 @@ std::vector<cv::Point> limbEnds(const InkPaths& paths, const Raster& r, const He
     const Vec2 c = r.toCanvas(e);
     const bool atHead =
         head.centre && length(c - *head.centre) < std::max(1.25 * head.radius, head.radius + 4 * r.unit);
-    if (loopHead)
+    if (loopHead || (relaxed && head.centre))
       return paths.dist.at<int>(e) < 0.06 * kSide * r.fine ||
              (atHead && paths.dist.at<int>(e) < 2 * head.radius * r.scale);
     if (head.centre) return atHead;
@@ -1077,7 +1080,9 @@ ArmsRead bestArms(const ArmContext& c, const InkEvidence& evidence, const Stroke
 }  // namespace
 
 // The labelling on a raster `fine` times the standard one's resolution (the ink as thick in raster pixels).
-static StrokeLabelling labelStrokesAt(const Figure& drawn, const Figure* template_, double fine) {
+// relaxed: the second reading of a figure that did not read (see labelStrokes): ends meeting other strokes'
+// ends pulled back clear of them, hands in a head drawn with the body kept; its hands are marked uncertain.
+static StrokeLabelling labelStrokesAt(const Figure& drawn, const Figure* template_, double fine, bool relaxed) {
   StrokeLabelling out;
   // A head drawn in pieces is read as one loop: its later pieces are joined onto its first.
   std::optional<DrawnHead> drawnHead = headFromStrokes(drawn);
@@ -1094,7 +1099,7 @@ static StrokeLabelling labelStrokesAt(const Figure& drawn, const Figure* templat
   // keeps its line end and its own path back to the body).
   Head head;
   const bool loopHead = drawnHead && !drawnHead->dot;
-  Raster r = rasterize(drawing, loopHead ? drawnHead->stroke : -1, fine);
+  Raster r = rasterize(drawing, loopHead ? drawnHead->stroke : -1, fine, relaxed);
   if (drawnHead)
     head.centre = drawnHead->centre, head.radius = drawnHead->radius;
   else
@@ -1116,7 +1121,7 @@ static StrokeLabelling labelStrokesAt(const Figure& drawn, const Figure* templat
     return out;
   }
   out.junctions = junctionCount(sk);
-  const std::vector<cv::Point> ends = limbEnds(paths, r, head, loopHead, ink);
+  const std::vector<cv::Point> ends = limbEnds(paths, r, head, loopHead, ink, relaxed);
   out.ends = int(ends.size());
   if (ends.size() < 4) {
     out.why = "Could not find both hands and both feet in the strokes (" + std::to_string(ends.size()) +
@@ -1182,19 +1187,26 @@ static StrokeLabelling labelStrokesAt(const Figure& drawn, const Figure* templat
     out.uncertain[int(J::spine)] = true;
   else if (spineAtChest(template_))
     out.joints[int(J::spine)] = arms.chest;
+  if (relaxed)
+    for (J j : {J::l_wrist, J::r_wrist, J::l_elbow, J::r_elbow}) out.uncertain[int(j)] = true;
   out.ok = true;
   return out;
 }
 
 StrokeLabelling labelStrokes(const Figure& drawing, const Figure* template_) {
-  StrokeLabelling out = labelStrokesAt(drawing, template_, 1);
+  StrokeLabelling out = labelStrokesAt(drawing, template_, 1, false);
   // Strokes running closer than the raster keeps apart (a hand hanging beside the thigh) merge and lose line
   // ends: read again on a finer raster, where the same ink is thinner than the gap. (Only when some line
   // ends were found: ink without two of them, a scribble, is no figure at any resolution.)
   const bool someEnds = out.ends >= 2;
   for (double fine : {2.0, 3.0})
     if (!out.ok && someEnds)
-      if (StrokeLabelling finer = labelStrokesAt(drawing, template_, fine); finer.ok) out = finer;
+      if (StrokeLabelling finer = labelStrokesAt(drawing, template_, fine, false); finer.ok) out = finer;
+  // Hands that meet other strokes' ends (clasped, a fist on the chest) or lie in a head drawn with the body
+  // lose their line ends: read again with those ends freed (labelStrokesAt's relaxed).
+  for (double fine : {1.0, 2.0})
+    if (!out.ok && someEnds)
+      if (StrokeLabelling freed = labelStrokesAt(drawing, template_, fine, true); freed.ok) out = freed;
   return out;
 }
 
