@@ -88,12 +88,23 @@ std::vector<std::vector<Vec2>> strokesWithFreedEnds(const Figure& f, int leaveOu
       if (!tol.freeMeetingEnds && nearOtherEnd(k, at(0))) continue;
       // An end at the stroke left out (the head's loop: the neck) is where it belongs.
       if (leaveOut >= 0 && distanceToPolyline(f.strokes[size_t(leaveOut)].points, at(0)) < tol.joint) continue;
+      // (Freeing meeting ends, the stroke's own far half counts too: arms drawn in one stroke, hands clasped.)
+      auto away = [&](Vec2 p) {
+        double d = others(k, p);
+        if (tol.freeMeetingEnds) {
+          const auto& own = f.strokes[size_t(k)].points;
+          const size_t half = own.size() / 2;
+          for (size_t i = end == 0 ? half : 0; i + 1 < (end == 0 ? own.size() : half + 1); ++i)
+            d = std::min(d, segmentDistance(p, {own[i].x, own[i].y}, {own[i + 1].x, own[i + 1].y}));
+        }
+        return d;
+      };
       int touched = -1;
       for (int i = 0; i < std::min(m, int(tol.reach) + 1); ++i)
-        if (others(k, at(i)) < tol.touch) touched = i;
+        if (away(at(i)) < tol.touch) touched = i;
       if (touched < 0) continue;
       int clear = touched;
-      while (clear < m && others(k, at(clear)) < tol.gap) ++clear;
+      while (clear < m && away(at(clear)) < tol.gap) ++clear;
       if (clear <= 0.5 * m) cuts.push_back({k, end, clear, length(at(0) - centre)});
     }
   }

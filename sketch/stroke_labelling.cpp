@@ -1080,12 +1080,22 @@ ArmsRead bestArms(const ArmContext& c, const InkEvidence& evidence, const Stroke
 }  // namespace
 
 // The labelling on a raster `fine` times the standard one's resolution (the ink as thick in raster pixels).
-// relaxed: the second reading of a figure that did not read (see labelStrokes): ends meeting other strokes'
-// ends pulled back clear of them, hands in a head drawn with the body kept; its hands are marked uncertain.
-static StrokeLabelling labelStrokesAt(const Figure& drawn, const Figure* template_, double fine, bool relaxed) {
+// relaxed: a later reading of a figure that did not read (see labelStrokes). 1: ends meeting other strokes'
+// ends pulled back clear of them, hands in a head drawn with the body kept; 2: also no drawn loop taken for
+// the head where other ink rises above it (arms drawn in one stroke, the hands together, make a loop, and the
+// head is then drawn with the body). Its hands and elbows are marked uncertain.
+static StrokeLabelling labelStrokesAt(const Figure& drawn, const Figure* template_, double fine, int relaxed) {
   StrokeLabelling out;
   // A head drawn in pieces is read as one loop: its later pieces are joined onto its first.
   std::optional<DrawnHead> drawnHead = headFromStrokes(drawn);
+  if (relaxed >= 2 && drawnHead && !drawnHead->dot)
+    for (size_t i = 0; i < drawn.strokes.size() && drawnHead; ++i)
+      if (std::find(drawnHead->strokes.begin(), drawnHead->strokes.end(), int(i)) == drawnHead->strokes.end())
+        for (const InkPoint& q : drawn.strokes[i].points)
+          if (q.y < drawnHead->centre.y - 2 * drawnHead->radius) {
+            drawnHead.reset();
+            break;
+          }
   std::optional<Figure> joined;
   if (drawnHead && drawnHead->strokes.size() > 1) joined = withHeadJoined(drawn, *drawnHead);
   const Figure& drawing = joined ? *joined : drawn;
@@ -1099,7 +1109,7 @@ static StrokeLabelling labelStrokesAt(const Figure& drawn, const Figure* templat
   // keeps its line end and its own path back to the body).
   Head head;
   const bool loopHead = drawnHead && !drawnHead->dot;
-  Raster r = rasterize(drawing, loopHead ? drawnHead->stroke : -1, fine, relaxed);
+  Raster r = rasterize(drawing, loopHead ? drawnHead->stroke : -1, fine, relaxed > 0);
   if (drawnHead)
     head.centre = drawnHead->centre, head.radius = drawnHead->radius;
   else
@@ -1121,7 +1131,7 @@ static StrokeLabelling labelStrokesAt(const Figure& drawn, const Figure* templat
     return out;
   }
   out.junctions = junctionCount(sk);
-  const std::vector<cv::Point> ends = limbEnds(paths, r, head, loopHead, ink, relaxed);
+  const std::vector<cv::Point> ends = limbEnds(paths, r, head, loopHead, ink, relaxed > 0);
   out.ends = int(ends.size());
   if (ends.size() < 4) {
     out.why = "Could not find both hands and both feet in the strokes (" + std::to_string(ends.size()) +
@@ -1194,19 +1204,20 @@ static StrokeLabelling labelStrokesAt(const Figure& drawn, const Figure* templat
 }
 
 StrokeLabelling labelStrokes(const Figure& drawing, const Figure* template_) {
-  StrokeLabelling out = labelStrokesAt(drawing, template_, 1, false);
+  StrokeLabelling out = labelStrokesAt(drawing, template_, 1, 0);
   // Strokes running closer than the raster keeps apart (a hand hanging beside the thigh) merge and lose line
   // ends: read again on a finer raster, where the same ink is thinner than the gap. (Only when some line
   // ends were found: ink without two of them, a scribble, is no figure at any resolution.)
   const bool someEnds = out.ends >= 2;
   for (double fine : {2.0, 3.0})
     if (!out.ok && someEnds)
-      if (StrokeLabelling finer = labelStrokesAt(drawing, template_, fine, false); finer.ok) out = finer;
+      if (StrokeLabelling finer = labelStrokesAt(drawing, template_, fine, 0); finer.ok) out = finer;
   // Hands that meet other strokes' ends (clasped, a fist on the chest) or lie in a head drawn with the body
   // lose their line ends: read again with those ends freed (labelStrokesAt's relaxed).
-  for (double fine : {1.0, 2.0})
-    if (!out.ok && someEnds)
-      if (StrokeLabelling freed = labelStrokesAt(drawing, template_, fine, true); freed.ok) out = freed;
+  for (int relaxed : {1, 2})
+    for (double fine : {1.0, 2.0})
+      if (!out.ok && someEnds)
+        if (StrokeLabelling freed = labelStrokesAt(drawing, template_, fine, relaxed); freed.ok) out = freed;
   return out;
 }
 
