@@ -766,6 +766,32 @@ std::vector<cv::Point> limbEnds(const InkPaths& paths, const Raster& r, const He
   return ends;
 }
 
+// Pen stroke ends the thinned ink lost (a hand resting on the body merges into it), as line ends at the
+// thinned ink's pixel nearest them: those away from every line end found and from the ink's top, the
+// farthest along the ink first, until there are 4.
+void addLostEnds(std::vector<cv::Point>& ends, const InkPaths& paths, const Raster& r, const InkPoints& ink) {
+  std::vector<cv::Point> skeleton, lost;
+  cv::findNonZero(paths.sk.on, skeleton);
+  if (skeleton.empty()) return;
+  for (size_t i = 0; i < ink.ends.size(); ++i) {
+    const Vec2 e = ink.ends[i];
+    if (ink.covered[i] ||
+        std::any_of(ends.begin(), ends.end(), [&](cv::Point q) { return length(r.toCanvas(q) - e) < 14 * r.unit; }))
+      continue;
+    const cv::Point w = r.toPixel(e);
+    const cv::Point px = *std::min_element(skeleton.begin(), skeleton.end(), [&](cv::Point a, cv::Point b) {
+      return std::hypot(a.x - w.x, a.y - w.y) < std::hypot(b.x - w.x, b.y - w.y);
+    });
+    if (paths.dist.at<int>(px) < 0.06 * kSide * r.fine || std::hypot(px.x - w.x, px.y - w.y) > 6 * r.fine) continue;
+    if (std::none_of(lost.begin(), lost.end(),
+                     [&](cv::Point q) { return std::hypot(q.x - px.x, q.y - px.y) < 6 * r.fine; }))
+      lost.push_back(px);
+  }
+  std::sort(lost.begin(), lost.end(),
+            [&](cv::Point a, cv::Point b) { return paths.dist.at<int>(a) > paths.dist.at<int>(b); });
+  for (size_t i = 0; i < lost.size() && ends.size() < 4; ++i) ends.push_back(lost[i]);
+}
+
 // Of at least 4 line ends: the ankles, the two lowest; the wrists, of the others the two farthest along the
 // ink from the head. Each pair with the character's left (the canvas right, front view) first.
 std::pair<std::vector<cv::Point>, std::vector<cv::Point>> feetAndHands(std::vector<cv::Point> ends,
@@ -1083,7 +1109,8 @@ ArmsRead bestArms(const ArmContext& c, const InkEvidence& evidence, const Stroke
 // relaxed: a later reading of a figure that did not read (see labelStrokes). 1: ends meeting other strokes'
 // ends pulled back clear of them, hands in a head drawn with the body kept; 2: also no drawn loop taken for
 // the head where other ink rises above it (arms drawn in one stroke, the hands together, make a loop, and the
-// head is then drawn with the body). Its hands and elbows are marked uncertain.
+// head is then drawn with the body); 3: also pen stroke ends the thinned ink lost taken as line ends
+// (addLostEnds). Its hands and elbows are marked uncertain.
 static StrokeLabelling labelStrokesAt(const Figure& drawn, const Figure* template_, double fine, int relaxed) {
   StrokeLabelling out;
   // A head drawn in pieces is read as one loop: its later pieces are joined onto its first.
@@ -1131,7 +1158,8 @@ static StrokeLabelling labelStrokesAt(const Figure& drawn, const Figure* templat
     return out;
   }
   out.junctions = junctionCount(sk);
-  const std::vector<cv::Point> ends = limbEnds(paths, r, head, loopHead, ink, relaxed > 0);
+  std::vector<cv::Point> ends = limbEnds(paths, r, head, loopHead, ink, relaxed > 0);
+  if (relaxed >= 3 && ends.size() < 4) addLostEnds(ends, paths, r, ink);
   out.ends = int(ends.size());
   if (ends.size() < 4) {
     out.why = "Could not find both hands and both feet in the strokes (" + std::to_string(ends.size()) +
@@ -1214,7 +1242,7 @@ StrokeLabelling labelStrokes(const Figure& drawing, const Figure* template_) {
       if (StrokeLabelling finer = labelStrokesAt(drawing, template_, fine, 0); finer.ok) out = finer;
   // Hands that meet other strokes' ends (clasped, a fist on the chest) or lie in a head drawn with the body
   // lose their line ends: read again with those ends freed (labelStrokesAt's relaxed).
-  for (int relaxed : {1, 2})
+  for (int relaxed : {1, 2, 3})
     for (double fine : {1.0, 2.0})
       if (!out.ok && someEnds)
         if (StrokeLabelling freed = labelStrokesAt(drawing, template_, fine, relaxed); freed.ok) out = freed;
