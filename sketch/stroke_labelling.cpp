@@ -1243,9 +1243,8 @@ StrokeLabelling labelStrokes(const Figure& drawing, const Figure* template_) {
   // Hands that meet other strokes' ends (clasped, a fist on the chest) or lie in a head drawn with the body
   // lose their line ends: read again with those ends freed (labelStrokesAt's relaxed).
   for (int relaxed : {1, 2, 3})
-    for (double fine : {1.0, 2.0})
-      if (!out.ok && someEnds)
-        if (StrokeLabelling freed = labelStrokesAt(drawing, template_, fine, relaxed); freed.ok) out = freed;
+    if (!out.ok && someEnds)
+      if (StrokeLabelling freed = labelStrokesAt(drawing, template_, 1, relaxed); freed.ok) out = freed;
   return out;
 }
 

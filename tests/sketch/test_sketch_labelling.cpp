@@ -3,6 +3,7 @@
 // share of joints placed within 10 canvas pixels of where they were drawn.
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -357,7 +358,8 @@ Figure drawnHeldOut(const Figure& t, int style, std::mt19937& rng) {
 // build b at origin + (dx * b, 0), the postures `shift` px to its right.
 // Prints each joint off by over 10 px, a line per style and the totals.
 struct HeldOutTally {
-  int within = 0, total = 0, atMost2 = 0, figures = 0, flagged = 0, wrongFlagged = 0, wrong = 0;
+  int within = 0, total = 0, atMost2 = 0, figures = 0, flagged = 0, wrongFlagged = 0, wrong = 0, read = 0;
+  double msSum = 0, msWorst = 0;  // the labelling's time per figure (printed only: speed goals live in bench/)
 };
 using PoseOf = Figure (*)(const Proportions&, Vec2, int);
 using DrawnAs = Figure (*)(const Figure&, int, std::mt19937&);
@@ -373,7 +375,10 @@ HeldOutTally labelHeldOutSet(const char* set, const Proportions (&builds)[3], co
       for (int pose = 0; pose < poses; ++pose) {
         const Figure truth = poseOf(builds[b], {origin.x + dx * b + shift * (pose > 0), origin.y}, pose);
         const Figure figure = drawn(truth, style, rng);
+        const auto t0 = std::chrono::steady_clock::now();
         const StrokeLabelling l = labelStrokes(figure, pose == 0 ? nullptr : &tpose);
+        const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+        all.msSum += ms, all.msWorst = std::max(all.msWorst, ms), all.read += l.ok;
         if (const char* dump = std::getenv("MS_DUMP_DIR")) {  // the drawings, for a person to look at
           SketchDocument doc;
           doc.tpose = figure;
@@ -402,6 +407,8 @@ HeldOutTally labelHeldOutSet(const char* set, const Proportions (&builds)[3], co
               all.within, all.total, 100.0 * all.within / all.total, all.atMost2, all.figures);
   std::printf("%s flagged uncertain: %d joints; %d of the %d misses flagged\n", set, all.flagged, all.wrongFlagged,
               all.wrong);
+  std::printf("%s read: %d of %d figures; %.1f ms a figure on average, %.1f ms at most\n", set, all.read, all.figures,
+              all.msSum / std::max(1, all.figures), all.msWorst);
   return all;
 }
 }  // namespace
