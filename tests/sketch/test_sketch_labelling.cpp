@@ -967,3 +967,113 @@ TEST(StrokeLabelling, SixthHeldOutSet) {
   EXPECT_GE(double(t.within) / t.total, 0.85);
   EXPECT_GE(t.atMost2, 71);
 }
+
+// A seventh held-out set, made after the label27 rules were final (the freed readings of figures that did not
+// read) and measured once, as it came out. Its own seed, three other builds (tall with a small head and long
+// legs; chunky, wide shoulders and hips; a thin child with a big head), six other poses (the T-pose; a hand on
+// the chin, the other hanging; a shrug, elbows down and forearms out; a deep squat, knees wide, the hands
+// hanging between them; a side kick with both fists up in a guard; the forearms crossed above the head; the
+// legs crossed, the arms out low) and four other styles: a spiral scribble for a head with the arms from the
+// neck and the legs from the root; each bone traced there and back in one stroke; a box of four strokes for
+// a head with each bone overshooting its joints; limbs from the extremity inward stopping short of the body,
+// a tall oval head, the body drawn down from it.
+namespace {
+Figure poseOf7(const Proportions& p, Vec2 root, int pose) {
+  Figure f = poseOf(p, root, 0);
+  double a[2][4] = {{0, 0, 90, 90}, {0, 0, 90, 90}};  // per side (left, right): upper, fore, thigh, shin
+  if (pose == 1) a[0][0] = 75, a[0][1] = -125, a[1][0] = 84, a[1][1] = 90;  // a hand on the chin
+  if (pose == 2) a[0][0] = a[1][0] = 78, a[0][1] = a[1][1] = -15;            // a shrug
+  if (pose == 3)  // a deep squat: the knees wide, the hands hanging between them
+    a[0][2] = a[1][2] = 12, a[0][3] = a[1][3] = 100, a[0][0] = a[1][0] = 85, a[0][1] = a[1][1] = 95;
+  if (pose == 4)  // a side kick with the left leg, both fists up in a guard
+    a[0][2] = -5, a[0][3] = 0, a[1][2] = 95, a[1][3] = 92, a[0][0] = a[1][0] = 60, a[0][1] = a[1][1] = -115;
+  if (pose == 5) a[0][0] = a[1][0] = -55, a[0][1] = a[1][1] = -160;  // the forearms crossed above the head
+  if (pose == 6)  // the legs crossed, the arms out low
+    a[0][2] = 102, a[0][3] = 104, a[1][2] = 86, a[1][3] = 88, a[0][0] = a[1][0] = 35, a[0][1] = a[1][1] = 40;
+  bendLimbs(f, p, a);
+  return f;
+}
+Figure drawnHeldOut7(const Figure& t, int style, std::mt19937& rng) {
+  auto at = [&](J j) { return t.at(j); };
+  const double headR = length(at(J::head) - at(J::neck));
+  std::uniform_real_distribution<double> over(3, 8), shortBy(4, 8), side(-1, 1);
+  Figure f;
+  auto add = [&](std::vector<Vec2> pts, double wobble, double gap) {
+    f.strokes.push_back(mouseLine(pts, rng, wobble, gap));
+  };
+  auto limb = [&](bool l, bool arm) {  // body to extremity
+    return arm ? std::vector<Vec2>{at(l ? J::l_shoulder : J::r_shoulder), at(l ? J::l_elbow : J::r_elbow),
+                                   at(l ? J::l_wrist : J::r_wrist)}
+               : std::vector<Vec2>{at(l ? J::l_hip : J::r_hip), at(l ? J::l_knee : J::r_knee),
+                                   at(l ? J::l_ankle : J::r_ankle)};
+  };
+  if (style == 0) {  // a spiral scribble head, the arms from the neck, the legs from the root
+    std::vector<Vec2> spiral;
+    for (int i = 0; i <= 80; ++i) {
+      const double a = 2 * M_PI * i / 40.0, r = headR * (1 - 0.3 * i / 80.0);
+      spiral.push_back(at(J::head) + Vec2{r * std::cos(a), r * std::sin(a)});
+    }
+    add(spiral, 0.4, 0);
+    add({at(J::neck), at(J::spine), at(J::root)}, 0.8, 0);
+    for (bool l : {true, false}) {
+      std::vector<Vec2> arm = limb(l, true), leg = limb(l, false);
+      arm.insert(arm.begin(), at(J::neck) + (at(J::spine) - at(J::neck)) * 0.1);
+      leg.insert(leg.begin(), at(J::root));
+      add(arm, 0.9, 0), add(leg, 0.9, 0);
+    }
+  } else if (style == 1) {  // each bone traced there and back in one stroke
+    f.strokes.push_back(circle(at(J::head), headR));
+    for (auto [a, b] : sketchBones()) {
+      if (isOptional(b) || b == J::head) continue;
+      const Vec2 d = at(b) - at(a);
+      const Vec2 n = length(d) > 0 ? Vec2{-d.y, d.x} * (1.5 / length(d)) : Vec2{0, 0};
+      add({at(a), at(b), at(b) + n, at(a) + n}, 0.5, 0);
+    }
+  } else if (style == 2) {  // a box head of four strokes, each bone overshooting its joints
+    const Vec2 c = at(J::head);
+    const double h = 0.9 * headR;
+    const Vec2 corner[4] = {c + Vec2{-h, -h}, c + Vec2{h, -h}, c + Vec2{h, h}, c + Vec2{-h, h}};
+    for (int i = 0; i < 4; ++i) add({corner[i], corner[(i + 1) % 4]}, 0.3, -over(rng) * 0.5);
+    for (auto [a, b] : sketchBones())
+      if (!isOptional(b) && b != J::head) add({at(a), at(b)}, 0.7, -over(rng));
+  } else {  // limbs from the extremity inward stopping short of the body, a tall oval head, the body down from it
+    std::vector<Vec2> oval;
+    for (int i = 0; i <= 40; ++i) {
+      const double a = M_PI / 2 + 2 * M_PI * i / 40.0;
+      oval.push_back(at(J::head) + Vec2{0.8 * headR * std::cos(a), 1.1 * headR * std::sin(a)});
+    }
+    add(oval, 0.5, 0);
+    add({at(J::head) + Vec2{0, 1.1 * headR}, at(J::spine), at(J::root)}, 0.8, 0);
+    for (bool l : {true, false}) {
+      std::vector<Vec2> arm = limb(l, true), leg = limb(l, false);
+      arm.insert(arm.begin(), at(J::spine) + (at(J::neck) - at(J::spine)) * 0.8 + Vec2{side(rng), 0});
+      leg.insert(leg.begin(), at(J::root));
+      std::reverse(arm.begin(), arm.end()), std::reverse(leg.begin(), leg.end());
+      const double g = shortBy(rng);
+      add(arm, 0.9, 0), add(leg, 0.9, 0);
+      for (size_t s = f.strokes.size() - 2; s < f.strokes.size(); ++s) {  // each stopped g px short of the body
+        auto& pts = f.strokes[s].points;
+        const Vec2 end{pts.back().x, pts.back().y};
+        while (pts.size() > 2 && length(Vec2{pts.back().x, pts.back().y} - end) < g) pts.pop_back();
+      }
+    }
+  }
+  return f;
+}
+}  // namespace
+
+TEST(StrokeLabelling, SeventhHeldOutSet) {
+  const Proportions builds[] = {{120, 30, 62, 60, 20, 115, 110, 24},  // tall, a small head, long legs
+                                {95, 42, 50, 46, 30, 70, 66, 36},     // chunky: wide shoulders and hips
+                                {80, 22, 42, 40, 14, 62, 60, 34}};    // a thin child with a big head
+  const char* styles[] = {"spiral head, arms from the neck", "each bone traced there and back",
+                          "box head, bones overshooting joints", "inward, short of the body, oval head"};
+  const HeldOutTally t =
+      labelHeldOutSet("held out 7", builds, styles, 70707, poseOf7, drawnHeldOut7, {400, 540}, 40, 420, 7);
+  // Measured once, with the label27 rules: 849 / 1344 (63.2%), 36 of 84 figures with at most 2 to correct, 74 of 84
+  // read. Worst by far: each bone traced there and back (64 / 336, 0 of 21: a hand's line end has no pen stroke
+  // end at it, the stroke ending back where it began, so the thinned ink's ends are all taken for the thinning's),
+  // then the box head with overshooting bones (4 of 21).
+  EXPECT_GE(double(t.within) / t.total, 0.63);
+  EXPECT_GE(t.atMost2, 36);
+}
