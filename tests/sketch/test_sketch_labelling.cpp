@@ -707,8 +707,10 @@ TEST(StrokeLabelling, FourthHeldOutSet) {
   // crossed forearms traced twice or drawn in short strokes, and the sketchy style's many small offsets.
   // label26 (readings scored against the ink, sketch/reading_score.h; a shoulder drawn as a sharp V, a hand
   // lost on the thigh; sketchy pieces meeting along a limb are no joints): 1097 / 1152 (95.2%), 66 of 72.
-  EXPECT_GE(double(t.within) / t.total, 0.95);
+  // label27 (figures that do not read read again with their hands freed): 1109 / 1152, 66 of 72, all 72 read.
+  EXPECT_GE(double(t.within) / t.total, 0.96);
   EXPECT_GE(t.atMost2, 66);
+  EXPECT_EQ(t.read, 72);
 }
 
 // A fifth held-out set, made before the label26 pass changed any rule (its numbers "at first sight" are the
@@ -851,8 +853,11 @@ TEST(StrokeLabelling, FifthHeldOutSet) {
   // to correct, 80 of 84 read (the punch's fist at the chest and the cheer's hand at the waist lose a line end).
   // label26, its rules chosen on the sets above (none of this set's figures drawn or debugged; a dozen of its
   // miss lines seen in passing in the printed lists): 1153 / 1344 (85.8%), 63 of 84.
-  EXPECT_GE(double(t.within) / t.total, 0.855);
-  EXPECT_GE(t.atMost2, 63);
+  // label27 (figures that do not read read again with their hands freed): 1188 / 1344 (88.4%), 64 of 84, all 84
+  // read.
+  EXPECT_GE(double(t.within) / t.total, 0.88);
+  EXPECT_GE(t.atMost2, 64);
+  EXPECT_EQ(t.read, 84);
 }
 
 // A sixth held-out set, made after the label26 rules were final and measured once, as it came out: the true
@@ -964,8 +969,11 @@ TEST(StrokeLabelling, SixthHeldOutSet) {
   // Measured once, with the label26 rules: 1148 / 1344 (85.4%), 71 of 84 figures with at most 2 to correct, 76 of
   // 84 read (the clasped hands and hands on the head lose their line ends; the one-stroke body's retraced
   // torso and head in the stroke read worst).
-  EXPECT_GE(double(t.within) / t.total, 0.85);
-  EXPECT_GE(t.atMost2, 71);
+  // label27, its rules chosen while looking at this set's unread figures (so it is no longer held out): 1221 / 1344
+  // (90.8%), 74 of 84, all 84 read.
+  EXPECT_GE(double(t.within) / t.total, 0.905);
+  EXPECT_GE(t.atMost2, 74);
+  EXPECT_EQ(t.read, 84);
 }
 
 // A seventh held-out set, made after the label27 rules were final (the freed readings of figures that did not
@@ -1074,6 +1082,8 @@ TEST(StrokeLabelling, SeventhHeldOutSet) {
   // read. Worst by far: each bone traced there and back (64 / 336, 0 of 21: a hand's line end has no pen stroke
   // end at it, the stroke ending back where it began, so the thinned ink's ends are all taken for the thinning's),
   // then the box head with overshooting bones (4 of 21).
+  // (Main's labelling before label27 on this set: 753 / 1344, 34 of 84, 63 read.)
   EXPECT_GE(double(t.within) / t.total, 0.63);
   EXPECT_GE(t.atMost2, 36);
+  EXPECT_GE(t.read, 74);
 }
