@@ -327,8 +327,24 @@ void addCorners(const std::vector<Vec2>& dense, int k, std::vector<Vec2>& corner
   }
   if (best >= 0) corners.push_back(dense[best]);
 }
+// Where a stroke turns back along itself (by over 150 degrees over `k` px either side, its two sides within
+// 5 px of each other 10 px from the turn): a bone traced there and back in one stroke ends there.
+void addHairpins(const std::vector<Vec2>& dense, int k, std::vector<size_t>& at) {
+  const int n = int(dense.size()), side = std::max(k, 10);
+  double bestTurn = 0;
+  int best = -1;
+  for (int i = side; i + side < n; ++i) {
+    const Vec2 a = dense[i] - dense[i - k], b = dense[i + k] - dense[i];
+    const double turn = std::abs(std::atan2(a.x * b.y - a.y * b.x, dot(a, b)));
+    const bool back = turn > 5 * M_PI / 6 && length(dense[i - side] - dense[i + side]) < 5;
+    if (back && turn > bestTurn) bestTurn = turn, best = i;
+    if (!back && best >= 0) at.push_back(size_t(best)), best = -1, bestTurn = 0;
+  }
+  if (best >= 0) at.push_back(size_t(best));
+}
 InkPoints inkPoints(const Figure& f, int headStroke) {
   InkPoints ink;
+  std::vector<size_t> strokeOf;  // per end
   // Corners are looked for over 2% of the figure's height either side (6 px at least): a smoothed pen
   // rounds a corner over more pixels on a figure drawn larger.
   double top = 1e300, bottom = -1e300;
@@ -348,13 +364,15 @@ InkPoints inkPoints(const Figure& f, int headStroke) {
     addCorners(dense, cornerSpan, ink.corners);
     const size_t in = std::min<size_t>(12, dense.size() - 1);
     ink.inward.push_back(dense[in]), ink.inward.push_back(dense[dense.size() - 1 - in]);
+    strokeOf.push_back(k), strokeOf.push_back(k);
+    std::vector<size_t> hairpins;
+    addHairpins(dense, cornerSpan, hairpins);
+    for (size_t h : hairpins)
+      ink.ends.push_back(dense[h]), ink.inward.push_back(dense[h - std::min<size_t>(12, h)]), strokeOf.push_back(k);
     ink.dense.insert(ink.dense.end(), dense.begin(), dense.end());
   }
   // Covered ends: within 3 px of another stroke's line, 8 px or more from both of that stroke's ends, and
   // running along it (within 25 degrees; an end overshooting across another line is a joint still).
-  std::vector<size_t> strokeOf;
-  for (size_t k = 0; k < f.strokes.size(); ++k)
-    if (int(k) != headStroke && !f.strokes[k].points.empty()) strokeOf.push_back(k), strokeOf.push_back(k);
   for (size_t i = 0; i < ink.ends.size(); ++i) {
     bool covered = false;
     const Vec2 e = ink.ends[i], in = e - ink.inward[i];
