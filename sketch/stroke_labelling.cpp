@@ -327,16 +327,20 @@ void addCorners(const std::vector<Vec2>& dense, int k, std::vector<Vec2>& corner
   }
   if (best >= 0) corners.push_back(dense[best]);
 }
-// Where a stroke turns back along itself (by over 150 degrees over `k` px either side, its two sides within
-// 5 px of each other 10 px from the turn): a bone traced there and back in one stroke ends there.
+// Where a stroke that ends back where it began (within 8 px) turns back along itself (by over 150 degrees over
+// `k` px either side, in the middle 40% of the stroke, its two sides within 5 px of each other all the way):
+// a bone traced there and back in one stroke ends there. (An arm folded at the elbow turns back too, but its
+// sides part towards the shoulder and the hand.)
 void addHairpins(const std::vector<Vec2>& dense, int k, std::vector<size_t>& at) {
   const int n = int(dense.size()), side = std::max(k, 10);
+  if (n < 2 * side + 1 || length(dense.front() - dense.back()) >= 8) return;
   double bestTurn = 0;
   int best = -1;
   for (int i = side; i + side < n; ++i) {
     const Vec2 a = dense[i] - dense[i - k], b = dense[i + k] - dense[i];
     const double turn = std::abs(std::atan2(a.x * b.y - a.y * b.x, dot(a, b)));
-    const bool back = turn > 5 * M_PI / 6 && length(dense[i - side] - dense[i + side]) < 5;
+    bool back = turn > 5 * M_PI / 6 && i > 0.3 * n && i < 0.7 * n;
+    for (int d = side; back && d <= std::min(i, n - 1 - i); d += 3) back = length(dense[i - d] - dense[i + d]) < 5;
     if (back && turn > bestTurn) bestTurn = turn, best = i;
     if (!back && best >= 0) at.push_back(size_t(best)), best = -1, bestTurn = 0;
   }
