@@ -52,13 +52,42 @@ LimbJoints fitLimb(const std::vector<Vec2>& path, const LimbPrior& prior, const 
     return out;
   }
   const int skip = int(std::ceil(junctionSkip / step));  // the thinning bends the ink at the junction
-  // err[a][b]: the squared distances of samples a..b to the chord a-b, times the step (px^3).
+  // err[a][b]: the squared distances of samples a..b to the chord a-b, times the step (px^3). Each from prefix
+  // sums of the samples' coordinates, their squares and products (the distance to the chord's line), plus
+  // what samples past the chord's ends add (a path that turns back on itself).
+  std::vector<double> sx(n + 1, 0), sy(n + 1, 0), sxx(n + 1, 0), syy(n + 1, 0), sxy(n + 1, 0);
+  for (int k = 0; k < n; ++k)
+    sx[k + 1] = sx[k] + s[k].x, sy[k + 1] = sy[k] + s[k].y, sxx[k + 1] = sxx[k] + s[k].x * s[k].x,
+           syy[k + 1] = syy[k] + s[k].y * s[k].y, sxy[k + 1] = sxy[k] + s[k].x * s[k].y;
   std::vector<double> err(size_t(n) * n, 0.0);
   for (int a = 0; a < n; ++a)
     for (int b = a + 2; b < n; ++b) {
-      double e = 0;
-      for (int k = a + 1; k < b; ++k) e += pointToSegment2(s[k], s[a], s[b]);
-      err[size_t(a) * n + b] = e * step;
+      const Vec2 d = s[b] - s[a];
+      const double l2 = dot(d, d);
+      if (l2 < 1e-9) {
+        double e = 0;
+        for (int k = a + 1; k < b; ++k) e += pointToSegment2(s[k], s[a], s[b]);
+        err[size_t(a) * n + b] = e * step;
+        continue;
+      }
+      // Sum over k in (a, b) of cross(d, s[k] - s[a])^2 / l2, with u = x - ax, v = y - ay.
+      const int m = b - a - 1, lo = a + 1, hi = b;
+      const double ax = s[a].x, ay = s[a].y;
+      const double suu = sxx[hi] - sxx[lo] - 2 * ax * (sx[hi] - sx[lo]) + m * ax * ax;
+      const double svv = syy[hi] - syy[lo] - 2 * ay * (sy[hi] - sy[lo]) + m * ay * ay;
+      const double suv = sxy[hi] - sxy[lo] - ax * (sy[hi] - sy[lo]) - ay * (sx[hi] - sx[lo]) + m * ax * ay;
+      const double e = d.x * d.x * svv + d.y * d.y * suu - 2 * d.x * d.y * suv;
+      double past = 0;
+      // A sample projecting past an end of the chord (at t < 0 or t > l2 along it) is farther from the segment
+      // than from its line by (t - clamp(t, 0, l2))^2 / l2 squared px.
+      for (int k = lo; k < hi; ++k) {
+        const double t = (s[k].x - ax) * d.x + (s[k].y - ay) * d.y;
+        if (t < 0)
+          past += t * t;
+        else if (t > l2)
+          past += (t - l2) * (t - l2);
+      }
+      err[size_t(a) * n + b] = std::max(0.0, (e + past) / l2) * step;
     }
   // A stroke end on the path, away from both ends, pulls a joint to it.
   std::vector<double> cue(n, 0.0);

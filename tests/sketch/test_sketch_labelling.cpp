@@ -360,6 +360,7 @@ Figure drawnHeldOut(const Figure& t, int style, std::mt19937& rng) {
 struct HeldOutTally {
   int within = 0, total = 0, atMost2 = 0, figures = 0, flagged = 0, wrongFlagged = 0, wrong = 0, read = 0;
   double msSum = 0, msWorst = 0;  // the labelling's time per figure (printed only: speed goals live in bench/)
+  std::string slowest;
 };
 using PoseOf = Figure (*)(const Proportions&, Vec2, int);
 using DrawnAs = Figure (*)(const Figure&, int, std::mt19937&);
@@ -378,6 +379,8 @@ HeldOutTally labelHeldOutSet(const char* set, const Proportions (&builds)[3], co
         const auto t0 = std::chrono::steady_clock::now();
         const StrokeLabelling l = labelStrokes(figure, pose == 0 ? nullptr : &tpose);
         const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+        if (ms > all.msWorst)
+          all.slowest = std::string(styles[style]) + " build " + std::to_string(b) + " pose " + std::to_string(pose);
         all.msSum += ms, all.msWorst = std::max(all.msWorst, ms), all.read += l.ok;
         if (const char* dump = std::getenv("MS_DUMP_DIR")) {  // the drawings, for a person to look at
           SketchDocument doc;
@@ -407,8 +410,8 @@ HeldOutTally labelHeldOutSet(const char* set, const Proportions (&builds)[3], co
               all.within, all.total, 100.0 * all.within / all.total, all.atMost2, all.figures);
   std::printf("%s flagged uncertain: %d joints; %d of the %d misses flagged\n", set, all.flagged, all.wrongFlagged,
               all.wrong);
-  std::printf("%s read: %d of %d figures; %.1f ms a figure on average, %.1f ms at most\n", set, all.read, all.figures,
-              all.msSum / std::max(1, all.figures), all.msWorst);
+  std::printf("%s read: %d of %d figures; %.1f ms a figure on average, %.1f ms at most (%s)\n", set, all.read,
+              all.figures, all.msSum / std::max(1, all.figures), all.msWorst, all.slowest.c_str());
   return all;
 }
 }  // namespace
