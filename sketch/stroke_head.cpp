@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "sketch/ink.h"
+
 namespace ms {
 
 namespace {
@@ -123,6 +125,15 @@ std::optional<DrawnHead> headFromStrokes(const Figure& figure) {
         both.points.insert(both.points.end(), more.begin(), more.end());
         auto loop = loopOf(both, turns[arcs[a]] + turns[arcs[b]], height);
         if (!loop) continue;
+        // (Going round together, each arc's ends lie on the other, within half the circle's radius: two
+        // wobbly bones in a V go round nothing.)
+        const auto& p = figure.strokes[arcs[a]].points;
+        auto onOther = [&](const std::vector<InkPoint>& from, const std::vector<InkPoint>& to) {
+          for (const InkPoint* e : {&from.front(), &from.back()})
+            if (distanceToPolyline(to, {e->x, e->y}) >= 0.5 * loop->first.radius) return false;
+          return true;
+        };
+        if (!onOther(p, more) || !onOther(more, p)) continue;
         loop->first.stroke = int(arcs[a]), loop->first.strokes = {int(arcs[a]), int(arcs[b])};
         consider(loop->first, loop->second);
       }
