@@ -59,14 +59,14 @@ bool fitCircle(const Stroke& s, Vec2& centre, double& radius) {
 }
 
 // A loop of the figure's upper part: its circle and its misfit (RMS distance from the circle over the
-// radius), when the points turn `turn` radians or more than 0.7 times round, fit a circle and go round it.
+// radius), when the points turn `turn` radians or more than 0.65 times round, fit a circle and go round it.
 std::optional<std::pair<DrawnHead, double>> loopOf(const Stroke& s, double turn, double height) {
   Box b;
   for (const InkPoint& q : s.points) b.add({q.x, q.y});
   DrawnHead h;
   const double extent = std::max(b.hi.x - b.lo.x, b.hi.y - b.lo.y);
-  // Turning 0.7 times round or more (an open circle too: it must also fit a circle and go round it, below).
-  if (turn <= 1.4 * M_PI || extent > 0.4 * height || !fitCircle(s, h.centre, h.radius)) return std::nullopt;
+  // Turning 0.65 times round or more (an open circle too: it must also fit a circle and go round it, below).
+  if (turn <= 1.3 * M_PI || extent > 0.4 * height || !fitCircle(s, h.centre, h.radius)) return std::nullopt;
   if (h.radius > extent) return std::nullopt;  // not round
   double misfit = 0;                           // a jittery bent limb turns a lot too
   for (const InkPoint& q : s.points) misfit += std::pow(length(Vec2{q.x, q.y} - h.centre) - h.radius, 2);
