@@ -187,6 +187,7 @@ Vec2 along(const std::vector<Vec2>& p, double d) {  // the point `d` along the p
 struct Head {
   std::optional<Vec2> centre;
   double radius = 0;
+  double line = 0;  // how much farther out the loop's line runs (a hole's: half the ink's width), canvas px
 };
 Head findHead(const Raster& r) {
   int topY = r.ink.rows;
@@ -208,7 +209,7 @@ Head findHead(const Raster& r) {
       radiusPx = std::sqrt(area / M_PI);
     }
   }
-  h.radius = radiusPx / r.scale;
+  h.radius = radiusPx / r.scale, h.line = 1.5 / r.scale;  // (a hole: its ring is the thinned loop)
   return h;
 }
 
@@ -444,11 +445,18 @@ TorsoRead readTorso(const std::vector<Vec2>& torso, const Head& head, bool dotHe
   if (dotHead) {
     t.neckAt = arcOfNearest(torso, nearestInk(ink, *head.centre, 1e9));
   } else if (head.centre) {
-    for (double d = 0; d < torsoLength; d += 0.5)
-      if (length(along(torso, d) - *head.centre) <= head.radius + 1.0) {
+    // A hole's ring (the thinned loop the torso goes on round) is where the torso stops nearing the hole's
+    // centre, within 1.3 times its radius: a hand or arm inside the loop splits the hole and moves its centre.
+    const double w = std::max(2.0, 0.3 * head.radius);
+    for (double d = 0; d < torsoLength; d += 0.5) {
+      const double from = length(along(torso, d) - *head.centre);
+      const bool ring = head.line > 0 && from < 1.3 * head.radius + head.line &&
+                        length(along(torso, d + w) - *head.centre) > from - 0.3 * w;
+      if (from <= head.radius + head.line + 1.0 || ring) {
         t.neckAt = d;
         break;
       }
+    }
   }
   const double spineShare = tl(J::root, J::spine) / std::max(1e-9, templNeck);
   std::vector<double> torsoEnds, bodyEnds;  // bodyEnds: of strokes that run on along the torso
