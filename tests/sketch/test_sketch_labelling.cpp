@@ -1090,3 +1090,117 @@ TEST(StrokeLabelling, SeventhHeldOutSet) {
   EXPECT_GE(t.atMost2, 36);
   EXPECT_GE(t.read, 74);
 }
+
+// An eighth held-out set, made after the last label27 rule (set 7 was measured once before the hairpin, two-arc
+// head, open-head and hole-ring rules, which were chosen while looking at sets 5-7) and measured once, as it came
+// out: the true held-out figure of label27. Its own seed, three other builds (very short arms; narrow shoulders
+// on broad hips; a figure drawn large), six other poses (the T-pose; a salute, the other arm hanging; a star
+// jump; a fencer's stance, one arm out and the other curled up, the front knee bent; a tree pose, one foot at the
+// other knee and the hands together above the head; robot arms, the upper arms out and the forearms hanging; the
+// hands on the heart) and four other styles: little circles for hands and short strokes for feet; a shaky hand's
+// tremor, bone by bone outward, the head scribbled two and a half times round; the whole body in one stroke that
+// goes back over itself, the head apart; a body drawn as a rounded outline through the neck, shoulders and hips,
+// the limbs from its edge.
+namespace {
+Figure poseOf8(const Proportions& p, Vec2 root, int pose) {
+  Figure f = poseOf(p, root, 0);
+  double a[2][4] = {{0, 0, 90, 90}, {0, 0, 90, 90}};  // per side (left, right): upper, fore, thigh, shin
+  if (pose == 1) a[1][0] = -20, a[1][1] = -150, a[0][0] = 85, a[0][1] = 88;  // a salute with the right hand
+  if (pose == 2)                                                             // a star jump
+    a[0][0] = a[1][0] = a[0][1] = a[1][1] = -30, a[0][2] = a[1][2] = a[0][3] = a[1][3] = 62;
+  if (pose == 3)  // a fencer: the left arm out, the right curled up, the left knee bent
+    a[0][0] = a[0][1] = -3, a[1][0] = -50, a[1][1] = -130, a[0][2] = 35, a[0][3] = 88, a[1][2] = a[1][3] = 112;
+  if (pose == 4)  // a tree pose: the left foot at the right knee, the hands together above the head
+    a[0][2] = 55, a[0][3] = 172, a[0][0] = a[1][0] = -60, a[0][1] = a[1][1] = -118;
+  if (pose == 5) a[0][0] = a[1][0] = 0, a[0][1] = a[1][1] = 90;       // robot arms
+  if (pose == 6) a[0][0] = a[1][0] = 72, a[0][1] = a[1][1] = -158;  // the hands on the heart
+  bendLimbs(f, p, a);
+  return f;
+}
+Figure drawnHeldOut8(const Figure& t, int style, std::mt19937& rng) {
+  auto at = [&](J j) { return t.at(j); };
+  const double headR = length(at(J::head) - at(J::neck));
+  Figure f;
+  auto add = [&](std::vector<Vec2> pts, double wobble) { f.strokes.push_back(mouseLine(pts, rng, wobble, 0)); };
+  auto ring = [&](Vec2 c, double r, double turns, double from) {
+    std::vector<Vec2> p;
+    for (int i = 0, n = std::max(10, int(36 * turns)); i <= n; ++i) {
+      const double a = from + 2 * M_PI * turns * i / n;
+      p.push_back(c + Vec2{r * std::cos(a), r * std::sin(a)});
+    }
+    return p;
+  };
+  auto limb = [&](bool l, bool arm) {  // body to extremity
+    return arm ? std::vector<Vec2>{at(l ? J::l_shoulder : J::r_shoulder), at(l ? J::l_elbow : J::r_elbow),
+                                   at(l ? J::l_wrist : J::r_wrist)}
+               : std::vector<Vec2>{at(J::root), at(l ? J::l_hip : J::r_hip), at(l ? J::l_knee : J::r_knee),
+                                   at(l ? J::l_ankle : J::r_ankle)};
+  };
+  if (style == 0) {  // little circles for hands, short strokes for feet, a stroke per limb from the body
+    add(ring(at(J::head), headR, 1.0, -M_PI / 2), 0.4);
+    add({at(J::neck), at(J::spine), at(J::root)}, 0.6);
+    for (bool l : {true, false}) {
+      std::vector<Vec2> arm = limb(l, true);
+      arm.insert(arm.begin(), at(J::spine) + (at(J::neck) - at(J::spine)) * 0.8);
+      add(arm, 0.7), add(limb(l, false), 0.7);
+      const Vec2 w = at(l ? J::l_wrist : J::r_wrist), e = at(l ? J::l_elbow : J::r_elbow);
+      const Vec2 out = length(w - e) > 0 ? (w - e) * (1 / length(w - e)) : Vec2{0, 1};
+      add(ring(w + out * 4, 4, 1.0, 0), 0.2);
+      const Vec2 an = at(l ? J::l_ankle : J::r_ankle);
+      add({an, an + Vec2{l ? 12.0 : -12.0, 1}}, 0.3);
+    }
+  } else if (style == 1) {  // a shaky hand's tremor, bone by bone outward, the head scribbled 2.5 times round
+    std::normal_distribution<double> tremor(0, 1.0);
+    auto shaky = [&](std::vector<Vec2> pts) {
+      Stroke s = mouseLine(pts, rng, 0.3, 0);
+      for (size_t i = 0; i < s.points.size(); i += 2) s.points[i].x += tremor(rng), s.points[i].y += tremor(rng);
+      f.strokes.push_back(s);
+    };
+    shaky(ring(at(J::head), headR, 2.5, M_PI / 2));
+    for (auto [a, b] : sketchBones())
+      if (!isOptional(b) && b != J::head) shaky({at(a), at(b)});
+  } else if (style == 2) {  // the body in one stroke that goes back over itself, the head apart
+    add(ring(at(J::head), headR, 1.0, M_PI / 2), 0.4);
+    const Vec2 back{1.5, 1.0};
+    std::vector<Vec2> one;
+    for (J j : {J::l_ankle, J::l_knee, J::l_hip, J::root, J::r_hip, J::r_knee, J::r_ankle}) one.push_back(at(j));
+    for (J j : {J::r_knee, J::r_hip, J::root, J::spine}) one.push_back(at(j) + back);
+    for (J j : {J::r_shoulder, J::r_elbow, J::r_wrist}) one.push_back(at(j));
+    for (J j : {J::r_elbow, J::r_shoulder, J::spine}) one.push_back(at(j) + back);
+    one.push_back(at(J::neck));
+    one.push_back(at(J::spine) - back);
+    for (J j : {J::l_shoulder, J::l_elbow, J::l_wrist}) one.push_back(at(j));
+    add(one, 0.5);
+  } else {  // the body a rounded outline through the neck, shoulders and hips; the limbs from its edge
+    add(ring(at(J::head), headR, 1.0, -M_PI / 2), 0.4);
+    add(rounded({at(J::neck), at(J::l_shoulder), at(J::l_hip), at(J::root) + Vec2{0, 0.5 * length(at(J::l_hip) -
+                 at(J::root))}, at(J::r_hip), at(J::r_shoulder), at(J::neck)}, 10),
+        0.5);
+    for (bool l : {true, false}) {
+      std::vector<Vec2> leg = limb(l, false);
+      leg.erase(leg.begin());
+      add(limb(l, true), 0.7), add(leg, 0.7);
+    }
+  }
+  return f;
+}
+}  // namespace
+
+TEST(StrokeLabelling, EighthHeldOutSet) {
+  const Proportions builds[] = {{110, 26, 40, 36, 18, 90, 88, 30},     // very short arms
+                                {100, 20, 58, 54, 32, 84, 80, 32},     // narrow shoulders on broad hips
+                                {170, 50, 95, 90, 30, 150, 145, 50}};  // drawn large
+  const char* styles[] = {"circles for hands, strokes for feet", "shaky tremor, head scribbled 2.5 turns",
+                          "body in one stroke back over itself", "outlined body, limbs from its edge"};
+  const HeldOutTally t =
+      labelHeldOutSet("held out 8", builds, styles, 80808, poseOf8, drawnHeldOut8, {420, 560}, 60, 460, 7);
+  // Measured once, with the final label27 rules: 788 / 1344 (58.6%), 32 of 84 figures with at most 2 to correct, 63
+  // of 84 read. (A first run had two mistakes in the drawing, fixed before this one with no rule changed: the
+  // one-stroke body drew a line from the right shoulder to the neck, and the outlined body did not reach the
+  // shoulders and hips: 755 / 1344, 32 of 84.) No one-stroke body that goes back over itself reads (its hand and
+  // foot are hairpins of a stroke that does not end where it began: 0 of 21); the outlined body reads with its
+  // hips and knees off (0 of 21: root and spine lie inside the outline, where no ink is).
+  EXPECT_GE(double(t.within) / t.total, 0.585);
+  EXPECT_GE(t.atMost2, 32);
+  EXPECT_GE(t.read, 63);
+}
