@@ -99,7 +99,7 @@ Raster rasterize(const Figure& f, int leaveOut, double fine, bool relaxed) {
       cv::Point a, b;
       for (const cv::Point& p : parts[k])
         for (size_t i = 0; i < joined.size(); i += 2) {
-          const double d = std::hypot(p.x - joined[i].x, p.y - joined[i].y);
+          const double d = double((p - joined[i]).dot(p - joined[i]));
           if (d < best) best = d, a = p, b = joined[i];
         }
       cv::line(r.ink, a, b, 255, thick);
@@ -421,8 +421,8 @@ std::optional<cv::Point> nearestSkeletonPixel(const InkSkeleton& sk, const Raste
   double best = 1e300;
   for (int y = 0; y < sk.on.rows; ++y)
     for (int x = 0; x < sk.on.cols; ++x)
-      if (sk.on.at<uchar>(y, x) && std::hypot(x - w.x, y - w.y) < best)
-        best = std::hypot(x - w.x, y - w.y), top = cv::Point(x, y);
+      if (const double d = double(x - w.x) * (x - w.x) + double(y - w.y) * (y - w.y); sk.on.at<uchar>(y, x) && d < best)
+        best = d, top = cv::Point(x, y);
   return top;
 }
 
@@ -837,7 +837,7 @@ void addLostEnds(std::vector<cv::Point>& ends, const InkPaths& paths, const Rast
       continue;
     const cv::Point w = r.toPixel(e);
     const cv::Point px = *std::min_element(skeleton.begin(), skeleton.end(), [&](cv::Point a, cv::Point b) {
-      return std::hypot(a.x - w.x, a.y - w.y) < std::hypot(b.x - w.x, b.y - w.y);
+      return (a - w).dot(a - w) < (b - w).dot(b - w);
     });
     if (paths.dist.at<int>(px) < 0.06 * kSide * r.fine || std::hypot(px.x - w.x, px.y - w.y) > 6 * r.fine) continue;
     if (std::none_of(lost.begin(), lost.end(),
@@ -1137,7 +1137,7 @@ std::vector<std::vector<cv::Point>> otherHands(const ArmContext& c, const std::v
       continue;
     const cv::Point w = c.r.toPixel(e);
     const cv::Point px = *std::min_element(skeleton.begin(), skeleton.end(), [&](cv::Point a, cv::Point b) {
-      return std::hypot(a.x - w.x, a.y - w.y) < std::hypot(b.x - w.x, b.y - w.y);
+      return (a - w).dot(a - w) < (b - w).dot(b - w);
     });
     // (Not the ink's top, where the paths start: a head drawn as a line, with no loop, ends there.)
     if (c.paths.dist.at<int>(px) < 0.06 * kSide * c.r.fine || std::hypot(px.x - w.x, px.y - w.y) > 4 * c.r.fine)
