@@ -313,6 +313,11 @@ struct InkPoints {
   // Per end: another stroke runs on through it (its own line clear of that stroke's ends: a sketchy hand's
   // short strokes overlapping along one line). Such an end is no joint and no end of a body stroke.
   std::vector<bool> covered;
+  // `dense` by cells of kCell px (their indices in order): nearestInk looks only in the cells around a point.
+  static constexpr double kCell = 8;
+  Vec2 cellOrigin;
+  int cellCols = 0, cellRows = 0;
+  std::vector<std::vector<int>> cells;
 };
 // A stroke's sharp turns: over `k` px either side, the direction turns by more than 60 degrees (the sharpest
 // sample of each run).
@@ -396,13 +401,43 @@ InkPoints inkPoints(const Figure& f, int headStroke) {
     }
     ink.covered.push_back(covered);
   }
+  if (!ink.dense.empty()) {
+    Vec2 lo = ink.dense[0], hi = ink.dense[0];
+    for (const Vec2& q : ink.dense)
+      lo = {std::min(lo.x, q.x), std::min(lo.y, q.y)}, hi = {std::max(hi.x, q.x), std::max(hi.y, q.y)};
+    ink.cellOrigin = lo;
+    ink.cellCols = int((hi.x - lo.x) / InkPoints::kCell) + 1, ink.cellRows = int((hi.y - lo.y) / InkPoints::kCell) + 1;
+    ink.cells.resize(size_t(ink.cellCols) * size_t(ink.cellRows));
+    for (size_t i = 0; i < ink.dense.size(); ++i) {
+      const Vec2 q = ink.dense[i] - lo;
+      ink.cells[size_t(int(q.y / InkPoints::kCell)) * size_t(ink.cellCols) + size_t(int(q.x / InkPoints::kCell))]
+          .push_back(int(i));
+    }
+  }
   return ink;
 }
+// The ink's point nearest p within `within` px (the first of equally near ones), else p.
 Vec2 nearestInk(const InkPoints& ink, Vec2 p, double within) {
   Vec2 best = p;
   double d = within * within;
-  for (const Vec2& q : ink.dense)
-    if (const double e = dot(q - p, q - p); e < d) d = e, best = q;
+  if (within > 4 * InkPoints::kCell || ink.cells.empty()) {
+    for (const Vec2& q : ink.dense)
+      if (const double e = dot(q - p, q - p); e < d) d = e, best = q;
+    return best;
+  }
+  const Vec2 a = p - ink.cellOrigin;
+  const int x0 = std::max(0, int(std::floor((a.x - within) / InkPoints::kCell))),
+            x1 = std::min(ink.cellCols - 1, int(std::floor((a.x + within) / InkPoints::kCell))),
+            y0 = std::max(0, int(std::floor((a.y - within) / InkPoints::kCell))),
+            y1 = std::min(ink.cellRows - 1, int(std::floor((a.y + within) / InkPoints::kCell)));
+  int bestIndex = -1;
+  for (int y = y0; y <= y1; ++y)
+    for (int x = x0; x <= x1; ++x)
+      for (int i : ink.cells[size_t(y) * size_t(ink.cellCols) + size_t(x)]) {
+        const Vec2 q = ink.dense[size_t(i)];
+        if (const double e = dot(q - p, q - p); e < d || (e == d && bestIndex >= 0 && i < bestIndex))
+          d = e, best = q, bestIndex = i;
+      }
   return best;
 }
 double arcOfNearest(const std::vector<Vec2>& poly, Vec2 p) {  // arc length of the polyline vertex nearest p
