@@ -11,7 +11,10 @@
 // leaves ink unexplained, other readings of the arms (other hands, crossed
 // or not, a shoulder at a sharp V's tip) are scored against the ink
 // (sketch/reading_score.h) and a clearly better one taken; a last pass moves
-// the inner joints onto pen corners near them. Front view: the
+// the inner joints onto pen corners near them. A figure that does not read
+// is read again on finer rasters, then with its hands freed (ends meeting
+// other strokes' ends pulled back, pen stroke ends the thinned ink lost
+// taken as line ends), its hands then marked uncertain. Front view: the
 // character's left (l_*) is the canvas right (sketch/facing.h flips it).
 // Canvas pixels, y down.
 #pragma once
