@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "sketch/ink.h"
+
 namespace ms {
 
 namespace {
@@ -57,14 +59,14 @@ bool fitCircle(const Stroke& s, Vec2& centre, double& radius) {
 }
 
 // A loop of the figure's upper part: its circle and its misfit (RMS distance from the circle over the
-// radius), when the points turn `turn` radians or more than 0.7 times round, fit a circle and go round it.
+// radius), when the points turn `turn` radians or more than 0.65 times round, fit a circle and go round it.
 std::optional<std::pair<DrawnHead, double>> loopOf(const Stroke& s, double turn, double height) {
   Box b;
   for (const InkPoint& q : s.points) b.add({q.x, q.y});
   DrawnHead h;
   const double extent = std::max(b.hi.x - b.lo.x, b.hi.y - b.lo.y);
-  // Turning 0.7 times round or more (an open circle too: it must also fit a circle and go round it, below).
-  if (turn <= 1.4 * M_PI || extent > 0.4 * height || !fitCircle(s, h.centre, h.radius)) return std::nullopt;
+  // Turning 0.65 times round or more (an open circle too: it must also fit a circle and go round it, below).
+  if (turn <= 1.3 * M_PI || extent > 0.4 * height || !fitCircle(s, h.centre, h.radius)) return std::nullopt;
   if (h.radius > extent) return std::nullopt;  // not round
   double misfit = 0;                           // a jittery bent limb turns a lot too
   for (const InkPoint& q : s.points) misfit += std::pow(length(Vec2{q.x, q.y} - h.centre) - h.radius, 2);
@@ -123,6 +125,15 @@ std::optional<DrawnHead> headFromStrokes(const Figure& figure) {
         both.points.insert(both.points.end(), more.begin(), more.end());
         auto loop = loopOf(both, turns[arcs[a]] + turns[arcs[b]], height);
         if (!loop) continue;
+        // (Going round together, each arc's ends lie on the other, within half the circle's radius: two
+        // wobbly bones in a V go round nothing.)
+        const auto& p = figure.strokes[arcs[a]].points;
+        auto onOther = [&](const std::vector<InkPoint>& from, const std::vector<InkPoint>& to) {
+          for (const InkPoint* e : {&from.front(), &from.back()})
+            if (distanceToPolyline(to, {e->x, e->y}) >= 0.5 * loop->first.radius) return false;
+          return true;
+        };
+        if (!onOther(p, more) || !onOther(more, p)) continue;
         loop->first.stroke = int(arcs[a]), loop->first.strokes = {int(arcs[a]), int(arcs[b])};
         consider(loop->first, loop->second);
       }

@@ -60,7 +60,8 @@ struct Raster {
 // the head keeps its line end; ends touching another stroke pulled back clear of it, sketch/stroke_contacts.h,
 // so that they stay line ends: a piece so cut off is bridged back below), strokes that nearly touch joined (a closing),
 // and pieces left apart bridged to the rest at their nearest points.
-Raster rasterize(const Figure& f, int leaveOut, double fine) {
+// relaxed: ends meeting other strokes' ends are pulled back too (ContactTolerances::freeMeetingEnds).
+Raster rasterize(const Figure& f, int leaveOut, double fine, bool relaxed) {
   Vec2 lo{1e300, 1e300}, hi{-1e300, -1e300};
   for (const Stroke& s : f.strokes)
     for (const InkPoint& p : s.points)
@@ -75,7 +76,7 @@ Raster rasterize(const Figure& f, int leaveOut, double fine) {
   // Raster pixels: touching is the ink's width and the closing's; clear, four pixels more (rounding to pixels and
   // a line meeting another at a small angle merge them sooner).
   // (Touching and clear are the raster's: a finer one keeps strokes apart that run closer.)
-  const ContactTolerances tol{4 / r.scale, 8 / r.scale, 6 * r.unit, 12 * r.unit};
+  const ContactTolerances tol{4 / r.scale, 8 / r.scale, 6 * r.unit, 12 * r.unit, relaxed};
   for (const std::vector<Vec2>& s : strokesWithFreedEnds(f, leaveOut, tol, &r.freed)) {
     if (s.empty()) continue;
     std::vector<cv::Point> pts;
@@ -98,7 +99,7 @@ Raster rasterize(const Figure& f, int leaveOut, double fine) {
       cv::Point a, b;
       for (const cv::Point& p : parts[k])
         for (size_t i = 0; i < joined.size(); i += 2) {
-          const double d = std::hypot(p.x - joined[i].x, p.y - joined[i].y);
+          const double d = double((p - joined[i]).dot(p - joined[i]));
           if (d < best) best = d, a = p, b = joined[i];
         }
       cv::line(r.ink, a, b, 255, thick);
@@ -186,6 +187,7 @@ Vec2 along(const std::vector<Vec2>& p, double d) {  // the point `d` along the p
 struct Head {
   std::optional<Vec2> centre;
   double radius = 0;
+  double line = 0;  // how much farther out the loop's line runs (a hole's: half the ink's width), canvas px
 };
 Head findHead(const Raster& r) {
   int topY = r.ink.rows;
@@ -207,7 +209,7 @@ Head findHead(const Raster& r) {
       radiusPx = std::sqrt(area / M_PI);
     }
   }
-  h.radius = radiusPx / r.scale;
+  h.radius = radiusPx / r.scale, h.line = 1.5 / r.scale;  // (a hole: its ring is the thinned loop)
   return h;
 }
 
@@ -311,6 +313,11 @@ struct InkPoints {
   // Per end: another stroke runs on through it (its own line clear of that stroke's ends: a sketchy hand's
   // short strokes overlapping along one line). Such an end is no joint and no end of a body stroke.
   std::vector<bool> covered;
+  // `dense` by cells of kCell px (their indices in order): nearestInk looks only in the cells around a point.
+  static constexpr double kCell = 8;
+  Vec2 cellOrigin;
+  int cellCols = 0, cellRows = 0;
+  std::vector<std::vector<int>> cells;
 };
 // A stroke's sharp turns: over `k` px either side, the direction turns by more than 60 degrees (the sharpest
 // sample of each run).
@@ -326,8 +333,28 @@ void addCorners(const std::vector<Vec2>& dense, int k, std::vector<Vec2>& corner
   }
   if (best >= 0) corners.push_back(dense[best]);
 }
+// Where a stroke that ends back where it began (within 8 px) turns back along itself (by over 150 degrees over
+// `k` px either side, in the middle 40% of the stroke, its two sides within 5 px of each other all the way):
+// a bone traced there and back in one stroke ends there. (An arm folded at the elbow turns back too, but its
+// sides part towards the shoulder and the hand.)
+void addHairpins(const std::vector<Vec2>& dense, int k, std::vector<size_t>& at) {
+  const int n = int(dense.size()), side = std::max(k, 10);
+  if (n < 2 * side + 1 || length(dense.front() - dense.back()) >= 8) return;
+  double bestTurn = 0;
+  int best = -1;
+  for (int i = side; i + side < n; ++i) {
+    const Vec2 a = dense[i] - dense[i - k], b = dense[i + k] - dense[i];
+    const double turn = std::abs(std::atan2(a.x * b.y - a.y * b.x, dot(a, b)));
+    bool back = turn > 5 * M_PI / 6 && i > 0.3 * n && i < 0.7 * n;
+    for (int d = side; back && d <= std::min(i, n - 1 - i); d += 3) back = length(dense[i - d] - dense[i + d]) < 5;
+    if (back && turn > bestTurn) bestTurn = turn, best = i;
+    if (!back && best >= 0) at.push_back(size_t(best)), best = -1, bestTurn = 0;
+  }
+  if (best >= 0) at.push_back(size_t(best));
+}
 InkPoints inkPoints(const Figure& f, int headStroke) {
   InkPoints ink;
+  std::vector<size_t> strokeOf;  // per end
   // Corners are looked for over 2% of the figure's height either side (6 px at least): a smoothed pen
   // rounds a corner over more pixels on a figure drawn larger.
   double top = 1e300, bottom = -1e300;
@@ -347,13 +374,15 @@ InkPoints inkPoints(const Figure& f, int headStroke) {
     addCorners(dense, cornerSpan, ink.corners);
     const size_t in = std::min<size_t>(12, dense.size() - 1);
     ink.inward.push_back(dense[in]), ink.inward.push_back(dense[dense.size() - 1 - in]);
+    strokeOf.push_back(k), strokeOf.push_back(k);
+    std::vector<size_t> hairpins;
+    addHairpins(dense, cornerSpan, hairpins);
+    for (size_t h : hairpins)
+      ink.ends.push_back(dense[h]), ink.inward.push_back(dense[h - std::min<size_t>(12, h)]), strokeOf.push_back(k);
     ink.dense.insert(ink.dense.end(), dense.begin(), dense.end());
   }
   // Covered ends: within 3 px of another stroke's line, 8 px or more from both of that stroke's ends, and
   // running along it (within 25 degrees; an end overshooting across another line is a joint still).
-  std::vector<size_t> strokeOf;
-  for (size_t k = 0; k < f.strokes.size(); ++k)
-    if (int(k) != headStroke && !f.strokes[k].points.empty()) strokeOf.push_back(k), strokeOf.push_back(k);
   for (size_t i = 0; i < ink.ends.size(); ++i) {
     bool covered = false;
     const Vec2 e = ink.ends[i], in = e - ink.inward[i];
@@ -372,13 +401,43 @@ InkPoints inkPoints(const Figure& f, int headStroke) {
     }
     ink.covered.push_back(covered);
   }
+  if (!ink.dense.empty()) {
+    Vec2 lo = ink.dense[0], hi = ink.dense[0];
+    for (const Vec2& q : ink.dense)
+      lo = {std::min(lo.x, q.x), std::min(lo.y, q.y)}, hi = {std::max(hi.x, q.x), std::max(hi.y, q.y)};
+    ink.cellOrigin = lo;
+    ink.cellCols = int((hi.x - lo.x) / InkPoints::kCell) + 1, ink.cellRows = int((hi.y - lo.y) / InkPoints::kCell) + 1;
+    ink.cells.resize(size_t(ink.cellCols) * size_t(ink.cellRows));
+    for (size_t i = 0; i < ink.dense.size(); ++i) {
+      const Vec2 q = ink.dense[i] - lo;
+      ink.cells[size_t(int(q.y / InkPoints::kCell)) * size_t(ink.cellCols) + size_t(int(q.x / InkPoints::kCell))]
+          .push_back(int(i));
+    }
+  }
   return ink;
 }
+// The ink's point nearest p within `within` px (the first of equally near ones), else p.
 Vec2 nearestInk(const InkPoints& ink, Vec2 p, double within) {
   Vec2 best = p;
   double d = within * within;
-  for (const Vec2& q : ink.dense)
-    if (const double e = dot(q - p, q - p); e < d) d = e, best = q;
+  if (within > 4 * InkPoints::kCell || ink.cells.empty()) {
+    for (const Vec2& q : ink.dense)
+      if (const double e = dot(q - p, q - p); e < d) d = e, best = q;
+    return best;
+  }
+  const Vec2 a = p - ink.cellOrigin;
+  const int x0 = std::max(0, int(std::floor((a.x - within) / InkPoints::kCell))),
+            x1 = std::min(ink.cellCols - 1, int(std::floor((a.x + within) / InkPoints::kCell))),
+            y0 = std::max(0, int(std::floor((a.y - within) / InkPoints::kCell))),
+            y1 = std::min(ink.cellRows - 1, int(std::floor((a.y + within) / InkPoints::kCell)));
+  int bestIndex = -1;
+  for (int y = y0; y <= y1; ++y)
+    for (int x = x0; x <= x1; ++x)
+      for (int i : ink.cells[size_t(y) * size_t(ink.cellCols) + size_t(x)]) {
+        const Vec2 q = ink.dense[size_t(i)];
+        if (const double e = dot(q - p, q - p); e < d || (e == d && bestIndex >= 0 && i < bestIndex))
+          d = e, best = q, bestIndex = i;
+      }
   return best;
 }
 double arcOfNearest(const std::vector<Vec2>& poly, Vec2 p) {  // arc length of the polyline vertex nearest p
@@ -397,8 +456,8 @@ std::optional<cv::Point> nearestSkeletonPixel(const InkSkeleton& sk, const Raste
   double best = 1e300;
   for (int y = 0; y < sk.on.rows; ++y)
     for (int x = 0; x < sk.on.cols; ++x)
-      if (sk.on.at<uchar>(y, x) && std::hypot(x - w.x, y - w.y) < best)
-        best = std::hypot(x - w.x, y - w.y), top = cv::Point(x, y);
+      if (const double d = double(x - w.x) * (x - w.x) + double(y - w.y) * (y - w.y); sk.on.at<uchar>(y, x) && d < best)
+        best = d, top = cv::Point(x, y);
   return top;
 }
 
@@ -421,11 +480,18 @@ TorsoRead readTorso(const std::vector<Vec2>& torso, const Head& head, bool dotHe
   if (dotHead) {
     t.neckAt = arcOfNearest(torso, nearestInk(ink, *head.centre, 1e9));
   } else if (head.centre) {
-    for (double d = 0; d < torsoLength; d += 0.5)
-      if (length(along(torso, d) - *head.centre) <= head.radius + 1.0) {
+    // A hole's ring (the thinned loop the torso goes on round) is where the torso stops nearing the hole's
+    // centre, within 1.3 times its radius: a hand or arm inside the loop splits the hole and moves its centre.
+    const double w = std::max(2.0, 0.3 * head.radius);
+    for (double d = 0; d < torsoLength; d += 0.5) {
+      const double from = length(along(torso, d) - *head.centre);
+      const bool ring = head.line > 0 && from < 1.3 * head.radius + head.line &&
+                        length(along(torso, d + w) - *head.centre) > from - 0.3 * w;
+      if (from <= head.radius + head.line + 1.0 || ring) {
         t.neckAt = d;
         break;
       }
+    }
   }
   const double spineShare = tl(J::root, J::spine) / std::max(1e-9, templNeck);
   std::vector<double> torsoEnds, bodyEnds;  // bodyEnds: of strokes that run on along the torso
@@ -762,8 +828,10 @@ Figure withHeadJoined(const Figure& drawn, const DrawnHead& head) {
 }
 
 // The thinned ink's line ends that can be hands and feet.
+// relaxed: a head that is a hole in the ink keeps the ends in it that come a long way round too (hands on a
+// head drawn in one stroke with the body).
 std::vector<cv::Point> limbEnds(const InkPaths& paths, const Raster& r, const Head& head, bool loopHead,
-                                const InkPoints& ink) {
+                                const InkPoints& ink, bool relaxed) {
   std::vector<cv::Point> ends = paths.ends;
   // Ends at the head (a head drawn as a stroke, hair) are not limbs; with the loop left out, only those
   // near the neck are (a hand at the head comes a long way round, through the arm).
@@ -771,7 +839,7 @@ std::vector<cv::Point> limbEnds(const InkPaths& paths, const Raster& r, const He
     const Vec2 c = r.toCanvas(e);
     const bool atHead =
         head.centre && length(c - *head.centre) < std::max(1.25 * head.radius, head.radius + 4 * r.unit);
-    if (loopHead)
+    if (loopHead || (relaxed && head.centre))
       return paths.dist.at<int>(e) < 0.06 * kSide * r.fine ||
              (atHead && paths.dist.at<int>(e) < 2 * head.radius * r.scale);
     if (head.centre) return atHead;
@@ -788,6 +856,32 @@ std::vector<cv::Point> limbEnds(const InkPaths& paths, const Raster& r, const He
     return true;
   });
   return ends;
+}
+
+// Pen stroke ends the thinned ink lost (a hand resting on the body merges into it), as line ends at the
+// thinned ink's pixel nearest them: those away from every line end found and from the ink's top, the
+// farthest along the ink first, until there are 4.
+void addLostEnds(std::vector<cv::Point>& ends, const InkPaths& paths, const Raster& r, const InkPoints& ink) {
+  std::vector<cv::Point> skeleton, lost;
+  cv::findNonZero(paths.sk.on, skeleton);
+  if (skeleton.empty()) return;
+  for (size_t i = 0; i < ink.ends.size(); ++i) {
+    const Vec2 e = ink.ends[i];
+    if (ink.covered[i] ||
+        std::any_of(ends.begin(), ends.end(), [&](cv::Point q) { return length(r.toCanvas(q) - e) < 14 * r.unit; }))
+      continue;
+    const cv::Point w = r.toPixel(e);
+    const cv::Point px = *std::min_element(skeleton.begin(), skeleton.end(), [&](cv::Point a, cv::Point b) {
+      return (a - w).dot(a - w) < (b - w).dot(b - w);
+    });
+    if (paths.dist.at<int>(px) < 0.06 * kSide * r.fine || std::hypot(px.x - w.x, px.y - w.y) > 6 * r.fine) continue;
+    if (std::none_of(lost.begin(), lost.end(),
+                     [&](cv::Point q) { return std::hypot(q.x - px.x, q.y - px.y) < 6 * r.fine; }))
+      lost.push_back(px);
+  }
+  std::sort(lost.begin(), lost.end(),
+            [&](cv::Point a, cv::Point b) { return paths.dist.at<int>(a) > paths.dist.at<int>(b); });
+  for (size_t i = 0; i < lost.size() && ends.size() < 4; ++i) ends.push_back(lost[i]);
 }
 
 // Of at least 4 line ends: the ankles, the two lowest; the wrists, of the others the two farthest along the
@@ -1109,7 +1203,7 @@ std::vector<std::vector<cv::Point>> otherHands(const ArmContext& c, const std::v
       continue;
     const cv::Point w = c.r.toPixel(e);
     const cv::Point px = *std::min_element(skeleton.begin(), skeleton.end(), [&](cv::Point a, cv::Point b) {
-      return std::hypot(a.x - w.x, a.y - w.y) < std::hypot(b.x - w.x, b.y - w.y);
+      return (a - w).dot(a - w) < (b - w).dot(b - w);
     });
     // (Not the ink's top, where the paths start: a head drawn as a line, with no loop, ends there.)
     if (c.paths.dist.at<int>(px) < 0.06 * kSide * c.r.fine || std::hypot(px.x - w.x, px.y - w.y) > 4 * c.r.fine)
@@ -1176,10 +1270,23 @@ ArmsRead bestArms(const ArmContext& c, const InkEvidence& evidence, const Stroke
 }  // namespace
 
 // The labelling on a raster `fine` times the standard one's resolution (the ink as thick in raster pixels).
-static StrokeLabelling labelStrokesAt(const Figure& drawn, const Figure* template_, double fine) {
+// relaxed: a later reading of a figure that did not read (see labelStrokes). 1: ends meeting other strokes'
+// ends pulled back clear of them, hands in a head drawn with the body kept; 2: also no drawn loop taken for
+// the head where other ink rises above it (arms drawn in one stroke, the hands together, make a loop, and the
+// head is then drawn with the body); 3: also pen stroke ends the thinned ink lost taken as line ends
+// (addLostEnds). Its hands and elbows are marked uncertain.
+static StrokeLabelling labelStrokesAt(const Figure& drawn, const Figure* template_, double fine, int relaxed) {
   StrokeLabelling out;
   // A head drawn in pieces is read as one loop: its later pieces are joined onto its first.
   std::optional<DrawnHead> drawnHead = headFromStrokes(drawn);
+  if (relaxed >= 2 && drawnHead && !drawnHead->dot)
+    for (size_t i = 0; i < drawn.strokes.size() && drawnHead; ++i)
+      if (std::find(drawnHead->strokes.begin(), drawnHead->strokes.end(), int(i)) == drawnHead->strokes.end())
+        for (const InkPoint& q : drawn.strokes[i].points)
+          if (q.y < drawnHead->centre.y - 2 * drawnHead->radius) {
+            drawnHead.reset();
+            break;
+          }
   std::optional<Figure> joined;
   if (drawnHead && drawnHead->strokes.size() > 1) joined = withHeadJoined(drawn, *drawnHead);
   const Figure& drawing = joined ? *joined : drawn;
@@ -1193,7 +1300,7 @@ static StrokeLabelling labelStrokesAt(const Figure& drawn, const Figure* templat
   // keeps its line end and its own path back to the body).
   Head head;
   const bool loopHead = drawnHead && !drawnHead->dot;
-  Raster r = rasterize(drawing, loopHead ? drawnHead->stroke : -1, fine);
+  Raster r = rasterize(drawing, loopHead ? drawnHead->stroke : -1, fine, relaxed > 0);
   if (drawnHead)
     head.centre = drawnHead->centre, head.radius = drawnHead->radius;
   else
@@ -1215,7 +1322,8 @@ static StrokeLabelling labelStrokesAt(const Figure& drawn, const Figure* templat
     return out;
   }
   out.junctions = junctionCount(sk);
-  const std::vector<cv::Point> ends = limbEnds(paths, r, head, loopHead, ink);
+  std::vector<cv::Point> ends = limbEnds(paths, r, head, loopHead, ink, relaxed > 0);
+  if (relaxed >= 3 && ends.size() < 4) addLostEnds(ends, paths, r, ink);
   out.ends = int(ends.size());
   if (ends.size() < 4) {
     out.why = "Could not find both hands and both feet in the strokes (" + std::to_string(ends.size()) +
@@ -1281,19 +1389,26 @@ static StrokeLabelling labelStrokesAt(const Figure& drawn, const Figure* templat
     out.uncertain[int(J::spine)] = true;
   else if (spineAtChest(template_))
     out.joints[int(J::spine)] = arms.chest;
+  if (relaxed)
+    for (J j : {J::l_wrist, J::r_wrist, J::l_elbow, J::r_elbow}) out.uncertain[int(j)] = true;
   out.ok = true;
   return out;
 }
 
 StrokeLabelling labelStrokes(const Figure& drawing, const Figure* template_) {
-  StrokeLabelling out = labelStrokesAt(drawing, template_, 1);
+  StrokeLabelling out = labelStrokesAt(drawing, template_, 1, 0);
   // Strokes running closer than the raster keeps apart (a hand hanging beside the thigh) merge and lose line
   // ends: read again on a finer raster, where the same ink is thinner than the gap. (Only when some line
   // ends were found: ink without two of them, a scribble, is no figure at any resolution.)
   const bool someEnds = out.ends >= 2;
   for (double fine : {2.0, 3.0})
     if (!out.ok && someEnds)
-      if (StrokeLabelling finer = labelStrokesAt(drawing, template_, fine); finer.ok) out = finer;
+      if (StrokeLabelling finer = labelStrokesAt(drawing, template_, fine, 0); finer.ok) out = finer;
+  // Hands that meet other strokes' ends (clasped, a fist on the chest) or lie in a head drawn with the body
+  // lose their line ends: read again with those ends freed (labelStrokesAt's relaxed).
+  for (int relaxed : {1, 2, 3})
+    if (!out.ok && someEnds)
+      if (StrokeLabelling freed = labelStrokesAt(drawing, template_, 1, relaxed); freed.ok) out = freed;
   return out;
 }
 

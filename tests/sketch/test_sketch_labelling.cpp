@@ -3,6 +3,7 @@
 // share of joints placed within 10 canvas pixels of where they were drawn.
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -451,7 +452,9 @@ Figure drawnHeldOut(const Figure& t, int style, std::mt19937& rng) {
 // build b at origin + (dx * b, 0), the postures `shift` px to its right.
 // Prints each joint off by over 10 px, a line per style and the totals.
 struct HeldOutTally {
-  int within = 0, total = 0, atMost2 = 0, figures = 0, flagged = 0, wrongFlagged = 0, wrong = 0;
+  int within = 0, total = 0, atMost2 = 0, figures = 0, flagged = 0, wrongFlagged = 0, wrong = 0, read = 0;
+  double msSum = 0, msWorst = 0;  // the labelling's time per figure (printed only: speed goals live in bench/)
+  std::string slowest;
 };
 using PoseOf = Figure (*)(const Proportions&, Vec2, int);
 using DrawnAs = Figure (*)(const Figure&, int, std::mt19937&);
@@ -467,7 +470,12 @@ HeldOutTally labelHeldOutSet(const char* set, const Proportions (&builds)[3], co
       for (int pose = 0; pose < poses; ++pose) {
         const Figure truth = poseOf(builds[b], {origin.x + dx * b + shift * (pose > 0), origin.y}, pose);
         const Figure figure = drawn(truth, style, rng);
+        const auto t0 = std::chrono::steady_clock::now();
         const StrokeLabelling l = labelStrokes(figure, pose == 0 ? nullptr : &tpose);
+        const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+        if (ms > all.msWorst)
+          all.slowest = std::string(styles[style]) + " build " + std::to_string(b) + " pose " + std::to_string(pose);
+        all.msSum += ms, all.msWorst = std::max(all.msWorst, ms), all.read += l.ok;
         if (const char* dump = std::getenv("MS_DUMP_DIR")) {  // the drawings, for a person to look at
           SketchDocument doc;
           doc.tpose = figure;
@@ -496,6 +504,8 @@ HeldOutTally labelHeldOutSet(const char* set, const Proportions (&builds)[3], co
               all.within, all.total, 100.0 * all.within / all.total, all.atMost2, all.figures);
   std::printf("%s flagged uncertain: %d joints; %d of the %d misses flagged\n", set, all.flagged, all.wrongFlagged,
               all.wrong);
+  std::printf("%s read: %d of %d figures; %.1f ms a figure on average, %.1f ms at most (%s)\n", set, all.read,
+              all.figures, all.msSum / std::max(1, all.figures), all.msWorst, all.slowest.c_str());
   return all;
 }
 }  // namespace
@@ -794,8 +804,10 @@ TEST(StrokeLabelling, FourthHeldOutSet) {
   // crossed forearms traced twice or drawn in short strokes, and the sketchy style's many small offsets.
   // label26 (readings scored against the ink, sketch/reading_score.h; a shoulder drawn as a sharp V, a hand
   // lost on the thigh; sketchy pieces meeting along a limb are no joints): 1097 / 1152 (95.2%), 66 of 72.
-  EXPECT_GE(double(t.within) / t.total, 0.95);
+  // label27 (figures that do not read read again with their hands freed): 1109 / 1152, 66 of 72, all 72 read.
+  EXPECT_GE(double(t.within) / t.total, 0.96);
   EXPECT_GE(t.atMost2, 66);
+  EXPECT_EQ(t.read, 72);
 }
 
 // A fifth held-out set, made before the label26 pass changed any rule (its numbers "at first sight" are the
@@ -938,8 +950,12 @@ TEST(StrokeLabelling, FifthHeldOutSet) {
   // to correct, 80 of 84 read (the punch's fist at the chest and the cheer's hand at the waist lose a line end).
   // label26, its rules chosen on the sets above (none of this set's figures drawn or debugged; a dozen of its
   // miss lines seen in passing in the printed lists): 1153 / 1344 (85.8%), 63 of 84.
-  EXPECT_GE(double(t.within) / t.total, 0.855);
-  EXPECT_GE(t.atMost2, 63);
+  // label27 (figures that do not read read again with their hands freed; an open head of 0.65 turns; no V of two
+  // bones taken for a head; a hole's neck at its ring), chosen while looking at this set's misses: 1226 / 1344
+  // (91.2%), 68 of 84, all 84 read.
+  EXPECT_GE(double(t.within) / t.total, 0.91);
+  EXPECT_GE(t.atMost2, 68);
+  EXPECT_EQ(t.read, 84);
 }
 
 // A sixth held-out set, made after the label26 rules were final and measured once, as it came out: the true
@@ -1051,6 +1067,237 @@ TEST(StrokeLabelling, SixthHeldOutSet) {
   // Measured once, with the label26 rules: 1148 / 1344 (85.4%), 71 of 84 figures with at most 2 to correct, 76 of
   // 84 read (the clasped hands and hands on the head lose their line ends; the one-stroke body's retraced
   // torso and head in the stroke read worst).
-  EXPECT_GE(double(t.within) / t.total, 0.85);
-  EXPECT_GE(t.atMost2, 71);
+  // label27, its rules chosen while looking at this set's unread figures (so it is no longer held out): 1247 / 1344
+  // (92.8%), 74 of 84, all 84 read.
+  EXPECT_GE(double(t.within) / t.total, 0.925);
+  EXPECT_GE(t.atMost2, 74);
+  EXPECT_EQ(t.read, 84);
+}
+
+// A seventh held-out set, made after label27's first rules (the freed readings of figures that did not read) and
+// measured once with them, as it came out. Its own seed, three other builds (tall with a small head and long
+// legs; chunky, wide shoulders and hips; a thin child with a big head), six other poses (the T-pose; a hand on
+// the chin, the other hanging; a shrug, elbows down and forearms out; a deep squat, knees wide, the hands
+// hanging between them; a side kick with both fists up in a guard; the forearms crossed above the head; the
+// legs crossed, the arms out low) and four other styles: a spiral scribble for a head with the arms from the
+// neck and the legs from the root; each bone traced there and back in one stroke; a box of four strokes for
+// a head with each bone overshooting its joints; limbs from the extremity inward stopping short of the body,
+// a tall oval head, the body drawn down from it.
+namespace {
+Figure poseOf7(const Proportions& p, Vec2 root, int pose) {
+  Figure f = poseOf(p, root, 0);
+  double a[2][4] = {{0, 0, 90, 90}, {0, 0, 90, 90}};  // per side (left, right): upper, fore, thigh, shin
+  if (pose == 1) a[0][0] = 75, a[0][1] = -125, a[1][0] = 84, a[1][1] = 90;  // a hand on the chin
+  if (pose == 2) a[0][0] = a[1][0] = 78, a[0][1] = a[1][1] = -15;            // a shrug
+  if (pose == 3)  // a deep squat: the knees wide, the hands hanging between them
+    a[0][2] = a[1][2] = 12, a[0][3] = a[1][3] = 100, a[0][0] = a[1][0] = 85, a[0][1] = a[1][1] = 95;
+  if (pose == 4)  // a side kick with the left leg, both fists up in a guard
+    a[0][2] = -5, a[0][3] = 0, a[1][2] = 95, a[1][3] = 92, a[0][0] = a[1][0] = 60, a[0][1] = a[1][1] = -115;
+  if (pose == 5) a[0][0] = a[1][0] = -55, a[0][1] = a[1][1] = -160;  // the forearms crossed above the head
+  if (pose == 6)  // the legs crossed, the arms out low
+    a[0][2] = 102, a[0][3] = 104, a[1][2] = 86, a[1][3] = 88, a[0][0] = a[1][0] = 35, a[0][1] = a[1][1] = 40;
+  bendLimbs(f, p, a);
+  return f;
+}
+Figure drawnHeldOut7(const Figure& t, int style, std::mt19937& rng) {
+  auto at = [&](J j) { return t.at(j); };
+  const double headR = length(at(J::head) - at(J::neck));
+  std::uniform_real_distribution<double> over(3, 8), shortBy(4, 8), side(-1, 1);
+  Figure f;
+  auto add = [&](std::vector<Vec2> pts, double wobble, double gap) {
+    f.strokes.push_back(mouseLine(pts, rng, wobble, gap));
+  };
+  auto limb = [&](bool l, bool arm) {  // body to extremity
+    return arm ? std::vector<Vec2>{at(l ? J::l_shoulder : J::r_shoulder), at(l ? J::l_elbow : J::r_elbow),
+                                   at(l ? J::l_wrist : J::r_wrist)}
+               : std::vector<Vec2>{at(l ? J::l_hip : J::r_hip), at(l ? J::l_knee : J::r_knee),
+                                   at(l ? J::l_ankle : J::r_ankle)};
+  };
+  if (style == 0) {  // a spiral scribble head, the arms from the neck, the legs from the root
+    std::vector<Vec2> spiral;
+    for (int i = 0; i <= 80; ++i) {
+      const double a = 2 * M_PI * i / 40.0, r = headR * (1 - 0.3 * i / 80.0);
+      spiral.push_back(at(J::head) + Vec2{r * std::cos(a), r * std::sin(a)});
+    }
+    add(spiral, 0.4, 0);
+    add({at(J::neck), at(J::spine), at(J::root)}, 0.8, 0);
+    for (bool l : {true, false}) {
+      std::vector<Vec2> arm = limb(l, true), leg = limb(l, false);
+      arm.insert(arm.begin(), at(J::neck) + (at(J::spine) - at(J::neck)) * 0.1);
+      leg.insert(leg.begin(), at(J::root));
+      add(arm, 0.9, 0), add(leg, 0.9, 0);
+    }
+  } else if (style == 1) {  // each bone traced there and back in one stroke
+    f.strokes.push_back(circle(at(J::head), headR));
+    for (auto [a, b] : sketchBones()) {
+      if (isOptional(b) || b == J::head) continue;
+      const Vec2 d = at(b) - at(a);
+      const Vec2 n = length(d) > 0 ? Vec2{-d.y, d.x} * (1.5 / length(d)) : Vec2{0, 0};
+      add({at(a), at(b), at(b) + n, at(a) + n}, 0.5, 0);
+    }
+  } else if (style == 2) {  // a box head of four strokes, each bone overshooting its joints
+    const Vec2 c = at(J::head);
+    const double h = 0.9 * headR;
+    const Vec2 corner[4] = {c + Vec2{-h, -h}, c + Vec2{h, -h}, c + Vec2{h, h}, c + Vec2{-h, h}};
+    for (int i = 0; i < 4; ++i) add({corner[i], corner[(i + 1) % 4]}, 0.3, -over(rng) * 0.5);
+    for (auto [a, b] : sketchBones())
+      if (!isOptional(b) && b != J::head) add({at(a), at(b)}, 0.7, -over(rng));
+  } else {  // limbs from the extremity inward stopping short of the body, a tall oval head, the body down from it
+    std::vector<Vec2> oval;
+    for (int i = 0; i <= 40; ++i) {
+      const double a = M_PI / 2 + 2 * M_PI * i / 40.0;
+      oval.push_back(at(J::head) + Vec2{0.8 * headR * std::cos(a), 1.1 * headR * std::sin(a)});
+    }
+    add(oval, 0.5, 0);
+    add({at(J::head) + Vec2{0, 1.1 * headR}, at(J::spine), at(J::root)}, 0.8, 0);
+    for (bool l : {true, false}) {
+      std::vector<Vec2> arm = limb(l, true), leg = limb(l, false);
+      arm.insert(arm.begin(), at(J::spine) + (at(J::neck) - at(J::spine)) * 0.8 + Vec2{side(rng), 0});
+      leg.insert(leg.begin(), at(J::root));
+      std::reverse(arm.begin(), arm.end()), std::reverse(leg.begin(), leg.end());
+      const double g = shortBy(rng);
+      add(arm, 0.9, 0), add(leg, 0.9, 0);
+      for (size_t s = f.strokes.size() - 2; s < f.strokes.size(); ++s) {  // each stopped g px short of the body
+        auto& pts = f.strokes[s].points;
+        const Vec2 end{pts.back().x, pts.back().y};
+        while (pts.size() > 2 && length(Vec2{pts.back().x, pts.back().y} - end) < g) pts.pop_back();
+      }
+    }
+  }
+  return f;
+}
+}  // namespace
+
+TEST(StrokeLabelling, SeventhHeldOutSet) {
+  const Proportions builds[] = {{120, 30, 62, 60, 20, 115, 110, 24},  // tall, a small head, long legs
+                                {95, 42, 50, 46, 30, 70, 66, 36},     // chunky: wide shoulders and hips
+                                {80, 22, 42, 40, 14, 62, 60, 34}};    // a thin child with a big head
+  const char* styles[] = {"spiral head, arms from the neck", "each bone traced there and back",
+                          "box head, bones overshooting joints", "inward, short of the body, oval head"};
+  const HeldOutTally t =
+      labelHeldOutSet("held out 7", builds, styles, 70707, poseOf7, drawnHeldOut7, {400, 540}, 40, 420, 7);
+  // Measured once, with the label27 rules: 849 / 1344 (63.2%), 36 of 84 figures with at most 2 to correct, 74 of 84
+  // read. Worst by far: each bone traced there and back (64 / 336, 0 of 21: a hand's line end has no pen stroke
+  // end at it, the stroke ending back where it began, so the thinned ink's ends are all taken for the thinning's),
+  // then the box head with overshooting bones (4 of 21).
+  // (Main's labelling before label27 on this set: 753 / 1344, 34 of 84, 63 read.) The later label27 rules were
+  // chosen while looking at this set's misses (so it is no longer held out): 1062 / 1344 (79.0%), 44 of 84, 83 read.
+  EXPECT_GE(double(t.within) / t.total, 0.79);
+  EXPECT_GE(t.atMost2, 44);
+  EXPECT_GE(t.read, 83);
+}
+
+// An eighth held-out set, made after the last label27 rule (set 7 was measured once before the hairpin, two-arc
+// head, open-head and hole-ring rules, which were chosen while looking at sets 5-7) and measured once, as it came
+// out: the true held-out figure of label27. Its own seed, three other builds (very short arms; narrow shoulders
+// on broad hips; a figure drawn large), six other poses (the T-pose; a salute, the other arm hanging; a star
+// jump; a fencer's stance, one arm out and the other curled up, the front knee bent; a tree pose, one foot at the
+// other knee and the hands together above the head; robot arms, the upper arms out and the forearms hanging; the
+// hands on the heart) and four other styles: little circles for hands and short strokes for feet; a shaky hand's
+// tremor, bone by bone outward, the head scribbled two and a half times round; the whole body in one stroke that
+// goes back over itself, the head apart; a body drawn as a rounded outline through the neck, shoulders and hips,
+// the limbs from its edge.
+namespace {
+Figure poseOf8(const Proportions& p, Vec2 root, int pose) {
+  Figure f = poseOf(p, root, 0);
+  double a[2][4] = {{0, 0, 90, 90}, {0, 0, 90, 90}};  // per side (left, right): upper, fore, thigh, shin
+  if (pose == 1) a[1][0] = -20, a[1][1] = -150, a[0][0] = 85, a[0][1] = 88;  // a salute with the right hand
+  if (pose == 2)                                                             // a star jump
+    a[0][0] = a[1][0] = a[0][1] = a[1][1] = -30, a[0][2] = a[1][2] = a[0][3] = a[1][3] = 62;
+  if (pose == 3)  // a fencer: the left arm out, the right curled up, the left knee bent
+    a[0][0] = a[0][1] = -3, a[1][0] = -50, a[1][1] = -130, a[0][2] = 35, a[0][3] = 88, a[1][2] = a[1][3] = 112;
+  if (pose == 4)  // a tree pose: the left foot at the right knee, the hands together above the head
+    a[0][2] = 55, a[0][3] = 172, a[0][0] = a[1][0] = -60, a[0][1] = a[1][1] = -118;
+  if (pose == 5) a[0][0] = a[1][0] = 0, a[0][1] = a[1][1] = 90;       // robot arms
+  if (pose == 6) a[0][0] = a[1][0] = 72, a[0][1] = a[1][1] = -158;  // the hands on the heart
+  bendLimbs(f, p, a);
+  return f;
+}
+Figure drawnHeldOut8(const Figure& t, int style, std::mt19937& rng) {
+  auto at = [&](J j) { return t.at(j); };
+  const double headR = length(at(J::head) - at(J::neck));
+  Figure f;
+  auto add = [&](std::vector<Vec2> pts, double wobble) { f.strokes.push_back(mouseLine(pts, rng, wobble, 0)); };
+  auto ring = [&](Vec2 c, double r, double turns, double from) {
+    std::vector<Vec2> p;
+    for (int i = 0, n = std::max(10, int(36 * turns)); i <= n; ++i) {
+      const double a = from + 2 * M_PI * turns * i / n;
+      p.push_back(c + Vec2{r * std::cos(a), r * std::sin(a)});
+    }
+    return p;
+  };
+  auto limb = [&](bool l, bool arm) {  // body to extremity
+    return arm ? std::vector<Vec2>{at(l ? J::l_shoulder : J::r_shoulder), at(l ? J::l_elbow : J::r_elbow),
+                                   at(l ? J::l_wrist : J::r_wrist)}
+               : std::vector<Vec2>{at(J::root), at(l ? J::l_hip : J::r_hip), at(l ? J::l_knee : J::r_knee),
+                                   at(l ? J::l_ankle : J::r_ankle)};
+  };
+  if (style == 0) {  // little circles for hands, short strokes for feet, a stroke per limb from the body
+    add(ring(at(J::head), headR, 1.0, -M_PI / 2), 0.4);
+    add({at(J::neck), at(J::spine), at(J::root)}, 0.6);
+    for (bool l : {true, false}) {
+      std::vector<Vec2> arm = limb(l, true);
+      arm.insert(arm.begin(), at(J::spine) + (at(J::neck) - at(J::spine)) * 0.8);
+      add(arm, 0.7), add(limb(l, false), 0.7);
+      const Vec2 w = at(l ? J::l_wrist : J::r_wrist), e = at(l ? J::l_elbow : J::r_elbow);
+      const Vec2 out = length(w - e) > 0 ? (w - e) * (1 / length(w - e)) : Vec2{0, 1};
+      add(ring(w + out * 4, 4, 1.0, 0), 0.2);
+      const Vec2 an = at(l ? J::l_ankle : J::r_ankle);
+      add({an, an + Vec2{l ? 12.0 : -12.0, 1}}, 0.3);
+    }
+  } else if (style == 1) {  // a shaky hand's tremor, bone by bone outward, the head scribbled 2.5 times round
+    std::normal_distribution<double> tremor(0, 1.0);
+    auto shaky = [&](std::vector<Vec2> pts) {
+      Stroke s = mouseLine(pts, rng, 0.3, 0);
+      for (size_t i = 0; i < s.points.size(); i += 2) s.points[i].x += tremor(rng), s.points[i].y += tremor(rng);
+      f.strokes.push_back(s);
+    };
+    shaky(ring(at(J::head), headR, 2.5, M_PI / 2));
+    for (auto [a, b] : sketchBones())
+      if (!isOptional(b) && b != J::head) shaky({at(a), at(b)});
+  } else if (style == 2) {  // the body in one stroke that goes back over itself, the head apart
+    add(ring(at(J::head), headR, 1.0, M_PI / 2), 0.4);
+    const Vec2 back{1.5, 1.0};
+    std::vector<Vec2> one;
+    for (J j : {J::l_ankle, J::l_knee, J::l_hip, J::root, J::r_hip, J::r_knee, J::r_ankle}) one.push_back(at(j));
+    for (J j : {J::r_knee, J::r_hip, J::root, J::spine}) one.push_back(at(j) + back);
+    for (J j : {J::r_shoulder, J::r_elbow, J::r_wrist}) one.push_back(at(j));
+    for (J j : {J::r_elbow, J::r_shoulder, J::spine}) one.push_back(at(j) + back);
+    one.push_back(at(J::neck));
+    one.push_back(at(J::spine) - back);
+    for (J j : {J::l_shoulder, J::l_elbow, J::l_wrist}) one.push_back(at(j));
+    add(one, 0.5);
+  } else {  // the body a rounded outline through the neck, shoulders and hips; the limbs from its edge
+    add(ring(at(J::head), headR, 1.0, -M_PI / 2), 0.4);
+    add(rounded({at(J::neck), at(J::l_shoulder), at(J::l_hip), at(J::root) + Vec2{0, 0.5 * length(at(J::l_hip) -
+                 at(J::root))}, at(J::r_hip), at(J::r_shoulder), at(J::neck)}, 10),
+        0.5);
+    for (bool l : {true, false}) {
+      std::vector<Vec2> leg = limb(l, false);
+      leg.erase(leg.begin());
+      add(limb(l, true), 0.7), add(leg, 0.7);
+    }
+  }
+  return f;
+}
+}  // namespace
+
+TEST(StrokeLabelling, EighthHeldOutSet) {
+  const Proportions builds[] = {{110, 26, 40, 36, 18, 90, 88, 30},     // very short arms
+                                {100, 20, 58, 54, 32, 84, 80, 32},     // narrow shoulders on broad hips
+                                {170, 50, 95, 90, 30, 150, 145, 50}};  // drawn large
+  const char* styles[] = {"circles for hands, strokes for feet", "shaky tremor, head scribbled 2.5 turns",
+                          "body in one stroke back over itself", "outlined body, limbs from its edge"};
+  const HeldOutTally t =
+      labelHeldOutSet("held out 8", builds, styles, 80808, poseOf8, drawnHeldOut8, {420, 560}, 60, 460, 7);
+  // (Main's labelling before label27 on this set: 694 / 1344, 30 of 84, 53 read.)
+  // Measured once, with the final label27 rules: 788 / 1344 (58.6%), 32 of 84 figures with at most 2 to correct, 63
+  // of 84 read. (A first run had two mistakes in the drawing, fixed before this one with no rule changed: the
+  // one-stroke body drew a line from the right shoulder to the neck, and the outlined body did not reach the
+  // shoulders and hips: 755 / 1344, 32 of 84.) No one-stroke body that goes back over itself reads (its hand and
+  // foot are hairpins of a stroke that does not end where it began: 0 of 21); the outlined body reads with its
+  // hips and knees off (0 of 21: root and spine lie inside the outline, where no ink is).
+  EXPECT_GE(double(t.within) / t.total, 0.585);
+  EXPECT_GE(t.atMost2, 32);
+  EXPECT_GE(t.read, 63);
 }
