@@ -44,6 +44,15 @@ bool near(const std::vector<Vec2>& a, const std::vector<Vec2>& b, double tol) {
       if (segmentDistance(p, b[i], b[i + 1 < b.size() ? i + 1 : i]) < tol) return true;
   return false;
 }
+// The distance from p to the half of the stroke away from its end `end` (0: the front).
+double farHalfDistance(const Stroke& stroke, int end, Vec2 p) {
+  const auto& own = stroke.points;
+  const size_t half = own.size() / 2;
+  double d = std::numeric_limits<double>::infinity();
+  for (size_t i = end == 0 ? half : 0; i + 1 < (end == 0 ? own.size() : half + 1); ++i)
+    d = std::min(d, segmentDistance(p, {own[i].x, own[i].y}, {own[i + 1].x, own[i + 1].y}));
+  return d;
+}
 }  // namespace
 
 std::vector<std::vector<Vec2>> strokesWithFreedEnds(const Figure& f, int leaveOut, const ContactTolerances& tol,
@@ -90,14 +99,8 @@ std::vector<std::vector<Vec2>> strokesWithFreedEnds(const Figure& f, int leaveOu
       if (leaveOut >= 0 && distanceToPolyline(f.strokes[size_t(leaveOut)].points, at(0)) < tol.joint) continue;
       // (Freeing meeting ends, the stroke's own far half counts too: arms drawn in one stroke, hands clasped.)
       auto away = [&](Vec2 p) {
-        double d = others(k, p);
-        if (tol.freeMeetingEnds) {
-          const auto& own = f.strokes[size_t(k)].points;
-          const size_t half = own.size() / 2;
-          for (size_t i = end == 0 ? half : 0; i + 1 < (end == 0 ? own.size() : half + 1); ++i)
-            d = std::min(d, segmentDistance(p, {own[i].x, own[i].y}, {own[i + 1].x, own[i + 1].y}));
-        }
-        return d;
+        const double d = others(k, p);
+        return tol.freeMeetingEnds ? std::min(d, farHalfDistance(f.strokes[size_t(k)], end, p)) : d;
       };
       int touched = -1;
       for (int i = 0; i < std::min(m, int(tol.reach) + 1); ++i)
