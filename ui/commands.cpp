@@ -379,7 +379,10 @@ void suggestJointsOnEveryFigure(AppState& s) {
   }
   const char* topic = stepTopic(WorkflowStep::labels);
   if (placedWords.empty()) {
-    postMessage(s, Message::warning, "Nothing placed. " + notRead, topic);
+    postMessage(s, Message::warning,
+                notRead.empty() ? "Every joint your strokes show is placed already: drag any that are off"
+                                : "Nothing placed. Not read: " + notRead,
+                topic);
     return;
   }
   std::string text = "Placed joints from your strokes: " + placedWords + ".";
