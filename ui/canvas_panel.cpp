@@ -297,7 +297,10 @@ void drawCanvas(AppState& s) {
     const char* hint = s.layer == Layer::tpose
                            ? "Draw the T-pose here with the pen, or generate it from the library (left panel)"
                        : s.layer == Layer::trajectories ? "Draw a line starting at a joint of the initial posture"
-                                                        : "Draw the posture here with the pen";
+                       : s.layer == Layer::closing
+                           ? "Draw the last posture where the character ends up: over the first for a motion in "
+                             "place (a wave, a bow), further along for a walk"
+                           : "Draw the posture here with the pen";
     const float wrap = std::min(ImGui::CalcTextSize(hint).x, size.x - 40);  // wrapped in a narrow panel
     const ImVec2 ts = ImGui::CalcTextSize(hint, nullptr, false, wrap);
     const ImVec2 at = hintPlace(s, Vec2{ts.x, ts.y}, origin, size);
