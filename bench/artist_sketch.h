@@ -92,6 +92,11 @@ struct DrawingOptions {
   double boneError = 0.08;    // each drawn bone's length off by up to this fraction
   double lineWobblePx = 2;    // a hand's low-frequency wobble on the lines (testsupport/pen_wobble.h)
   int minFrames = 40, maxFrames = 90;
+  // A motion in place (the root's canvas travel under this share of the figure's height) drawn with its
+  // closing figure beside the first instead of over it, this share of the height to the right, its lines
+  // moved along with it from none at their start to all at their end; 0: where the motion puts it.
+  double besideInPlace = 0;
+  double inPlaceTravel = 0.3;
 };
 
 struct Drawing {
@@ -103,6 +108,7 @@ struct Drawing {
   ArtistStyle style;
   double yawDegrees = 0, elevationDegrees = 0;
   std::vector<SketchJoint> lines;
+  bool beside = false;  // its closing figure drawn beside the first (DrawingOptions::besideInPlace)
 };
 
 inline double polylineLength(const std::vector<Vec2>& p) {
@@ -152,6 +158,21 @@ inline Drawing drawPerformance(const Clip& b, const JointRoles& roles, std::mt19
     for (size_t i = 0; i < tr.points.size(); ++i) {
       const double t = double(i) / double(tr.points.size() - 1);
       tr.points[i].x += d0.x * (1 - t) + d1.x * t, tr.points[i].y += d0.y * (1 - t) + d1.y * t;
+    }
+  }
+  if (o.besideInPlace > 0) {
+    const double height = 1000.0;  // (cameraForClip's figure height)
+    const Vec2 travel = clean.closing.at(SketchJoint::root) - clean.initial.at(SketchJoint::root);
+    if (length(travel) < o.inPlaceTravel * height) {
+      const Vec2 by{o.besideInPlace * height, 0};
+      for (auto& j : d.doc.closing.joints)
+        if (j) *j = *j + by;
+      for (Trajectory& tr : d.doc.trajectories)
+        for (size_t i = 0; i < tr.points.size(); ++i) {
+          const double t = tr.points.size() > 1 ? double(i) / double(tr.points.size() - 1) : 1.0;
+          tr.points[i].x += by.x * t;
+        }
+      d.beside = true;
     }
   }
   addPenWobble(d.doc, o.lineWobblePx, unsigned(rng()));

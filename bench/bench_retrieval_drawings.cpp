@@ -29,8 +29,11 @@
 // drawn action (the reading). MS_EVAL_DUMP=FILE writes one JSON line
 // per drawing and variant: the drawing (clip, frames, yaw, lined joints, how
 // far its pose moves) and every result asked for (--top), for analysis.
+// --beside H: a motion in place (its root travelling under 0.3 figure
+// heights on the canvas) is drawn with the closing figure H figure heights
+// to the right of the first, as people lay two poses out side by side.
 // Usage: bench_retrieval_drawings [--data DIR] [--seeds 1,2,3] [--clips N] [--variants paper,previous,...]
-//        [--hold-out clip|style|none]
+//        [--hold-out clip|style|none] [--beside H]
 //        [--library-proportions 0|1] [--unlined-travel-weight W] [--line-overrun-weight W] [--travel-margin R]
 //        [--centroid-weight W] [--bone-vector-weight W] [--paper-distance-weight W] [--fit-weight W]
 //        [--fit-joint-sigma PX] [--fit-candidates N] [--fit-line-weight W] [--fit-scale-sigma S]
@@ -120,6 +123,7 @@ int main(int argc, char** argv) {
   std::string data = std::string(MS_SHARED_DIR) + "/data/bandai-namco-1/data";
   std::vector<unsigned> seeds = {1, 2, 3};
   int clipsPerSeed = 24;
+  double beside = 0;              // motions in place drawn with the closing figure this far beside the first
   std::string holdOut = "clip";  // clip: the drawn clip left out; style: every clip of its style (another performer)
   RetrievalOptions now;  // today's default, knobs from the command line
   std::vector<std::string> variants = {"paper", "previous", "previous_unmirrored", "default"};
@@ -158,6 +162,8 @@ int main(int argc, char** argv) {
       for (const auto& s : list(next())) seeds.push_back(unsigned(std::stoul(s)));
     } else if (a == "--clips")
       clipsPerSeed = std::stoi(next());
+    else if (a == "--beside")
+      beside = std::stod(next());
     else if (a == "--hold-out") {
       holdOut = next();
       if (holdOut != "clip" && holdOut != "style" && holdOut != "none") {
@@ -264,6 +270,7 @@ int main(int argc, char** argv) {
         bench::DrawingOptions dopt;
         dopt.artistShare = kind == 0 ? 1 : kind == 1 ? 0 : 0.75;
         dopt.mirrorShare = kind == 2 ? 1 : 0;
+        dopt.besideInPlace = beside;
         const bench::Drawing d = bench::drawPerformance(b, roles, rng, dopt);
         const std::string truth = seenAction(d.clip, d.mirrored);
         for (const std::string& v : variants) {
