@@ -983,20 +983,6 @@ std::optional<Vec2> armFromItsStroke(const ArmContext& c, std::vector<Vec2>& pol
   const Vec2 t = c.root - chest;
   if (poly.size() < 2 || length(t) < 1e-9 || chest.y >= c.root.y) return std::nullopt;
   const Vec2 down = t * (1 / length(t)), from = poly.front(), hand = poly.back();
-  auto offStroke = [](const Stroke& st, Vec2 p) {
-    double d = 1e300;
-    for (size_t i = 0; i < st.points.size(); ++i) {
-      const Vec2 a{st.points[i].x, st.points[i].y};
-      if (i == 0) {
-        d = std::min(d, length(p - a));
-        continue;
-      }
-      const Vec2 b{st.points[i - 1].x, st.points[i - 1].y}, ab = a - b;
-      const double u = std::clamp(dot(p - b, ab) / std::max(1e-9, dot(ab, ab)), 0.0, 1.0);
-      d = std::min(d, length(p - (b + ab * u)));
-    }
-    return d;
-  };
   const Stroke* own = nullptr;   // the arm's pen stroke: the one with an end at the hand
   const Stroke* body = nullptr;  // the body's: the one nearest the torso's middle
   const Vec2 torsoMiddle = along(c.torso, 0.5 * polyLength(c.torso));
@@ -1006,23 +992,24 @@ std::optional<Vec2> armFromItsStroke(const ArmContext& c, std::vector<Vec2>& pol
     if (st.points.size() < 2) continue;
     const Vec2 a{st.points.front().x, st.points.front().y}, b{st.points.back().x, st.points.back().y};
     if (const double e = std::min(length(a - hand), length(b - hand)); e < ownEnd) ownEnd = e, own = &st;
-    if (!body || offStroke(st, torsoMiddle) < offStroke(*body, torsoMiddle)) body = &st;
+    if (!body || distanceToPolyline(st.points, torsoMiddle) < distanceToPolyline(body->points, torsoMiddle)) body = &st;
   }
   // (The arm's stroke runs along its path: not another limb's stroke ending near the hand.)
-  if (!own || !body || own == body || offStroke(*own, along(poly, 0.5 * polyLength(poly))) > 4 * c.r.unit)
+  if (!own || !body || own == body ||
+      distanceToPolyline(own->points, along(poly, 0.5 * polyLength(poly))) > 4 * c.r.unit)
     return std::nullopt;
   std::vector<Vec2> pen;  // the stroke from its end at the hand
   for (const InkPoint& q : own->points) pen.push_back({q.x, q.y});
   if (length(pen.back() - hand) < length(pen.front() - hand)) std::reverse(pen.begin(), pen.end());
   size_t meets = pen.size();
   for (size_t i = 0; i < pen.size() && meets == pen.size(); ++i)
-    if (offStroke(*body, pen[i]) < 3) meets = i;
+    if (distanceToPolyline(body->points, pen[i]) < 3) meets = i;
   if (meets == pen.size() || meets < 2) return std::nullopt;
   // Where it first meets the body is where it leaves it when it ends there, or runs on from there as the other
   // arm; not where it only crosses the body on its way in to the chest (a forearm across the body).
-  double rest = 0;
-  for (size_t i = meets + 1; i < pen.size(); ++i) rest += length(pen[i] - pen[i - 1]);
-  if (rest > 0.15 * polyLength(poly) && offStroke(*body, pen.back()) < 6 * c.r.unit) return std::nullopt;
+  const double rest = polyLength(std::vector<Vec2>(pen.begin() + std::ptrdiff_t(meets), pen.end()));
+  if (rest > 0.15 * polyLength(poly) && distanceToPolyline(body->points, pen.back()) < 6 * c.r.unit)
+    return std::nullopt;
   const Vec2 at = pen[meets];
   // Near the path's start, and the arm leaving steeply down the body from there.
   Vec2 out{0, 0};

@@ -10,6 +10,7 @@
 #include <random>
 
 #include "sketch/document.h"
+#include "sketch/ink.h"
 #include "sketch/stroke_labelling.h"
 
 using namespace ms;
@@ -277,15 +278,7 @@ std::vector<int> mouseDrawnPostures(const std::string& file, const char* name) {
     auto top = [](const std::vector<Vec2>& p) {
       return *std::min_element(p.begin(), p.end(), [](Vec2 a, Vec2 b) { return a.y < b.y; });
     };
-    auto offBody = [&](Vec2 p) {  // distance to the body stroke's polyline
-      double best = 1e300;
-      for (size_t i = 1; i < body.size(); ++i) {
-        const Vec2 a = body[i - 1], ab = body[i] - a;
-        const double u = std::clamp(dot(p - a, ab) / std::max(1e-9, dot(ab, ab)), 0.0, 1.0);
-        best = std::min(best, length(p - (a + ab * u)));
-      }
-      return best;
-    };
+    auto offBody = [&](Vec2 p) { return distanceToPolyline(f->strokes[1].points, p); };  // (the body stroke)
     Vec2 centre{0, 0};
     for (const Vec2& q : head) centre = centre + q * (1.0 / double(head.size()));
     const Vec2 hip = top(legs);
