@@ -13,18 +13,8 @@ start_xvfb
 private_workdir
 start_blank_1024x600
 
-seg() {  # points every 4 px along the polyline through the given "x,y" corners
-  python3 -c "
-import sys, math
-c = [tuple(map(float, a.split(','))) for a in sys.argv[1:]]
-out = [c[0]]
-for (x0, y0), (x1, y1) in zip(c, c[1:]):
-    n = max(1, int(math.hypot(x1 - x0, y1 - y0) / 4))
-    out += [(x0 + (x1 - x0) * k / n, y0 + (y1 - y0) * k / n) for k in range(1, n + 1)]
-print(' '.join('%d,%d' % p for p in out))" "$@"
-}
 # The canvas's paper lies at x 321..751, y 159..429 in this window: the head a circle of radius 18.
-drag $(python3 -c "import math; print(' '.join('%d,%d' % (536 + 18 * math.sin(i * math.pi / 12), 182 + 18 * (1 - math.cos(i * math.pi / 12))) for i in range(26)))")
+drag $(ring 536 182 18)
 drag $(seg 536,218 536,300)                   # the body, neck to root
 drag $(seg 536,236 572,222 556,204)           # the left arm (screen right) raised, the hand on the head's ring
 drag $(seg 536,236 506,262 562,276)           # the right arm bent back across the body

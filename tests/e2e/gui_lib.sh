@@ -94,6 +94,23 @@ draw_stroke() {
   sleep 0.1; xdotool mouseup 1; sleep 0.3
 }
 
+# "x,y" points every 4 px along the polyline through the given "x,y" corners (for drag).
+seg() {
+  python3 -c "
+import sys, math
+c = [tuple(map(float, a.split(','))) for a in sys.argv[1:]]
+out = [c[0]]
+for (x0, y0), (x1, y1) in zip(c, c[1:]):
+    n = max(1, int(math.hypot(x1 - x0, y1 - y0) / 4))
+    out += [(x0 + (x1 - x0) * k / n, y0 + (y1 - y0) * k / n) for k in range(1, n + 1)]
+print(' '.join('%d,%d' % p for p in out))" "$@"
+}
+
+# "x,y" points round a head: a circle of radius R drawn clockwise from its top (X, Y) (for drag).
+ring() {
+  python3 -c "import math; print(' '.join('%d,%d' % ($1 + $3 * math.sin(i * math.pi / 12), $2 + $3 * (1 - math.cos(i * math.pi / 12))) for i in range(26)))"
+}
+
 # One pen stroke through "x,y" points (screen pixels): press at the first, move through the rest, release.
 drag() {
   local first=1 p

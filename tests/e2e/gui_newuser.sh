@@ -15,7 +15,7 @@ start_blank_1024x600
 import -window root "$OUTDIR/newuser_1024x600.png" 2>/dev/null
 
 # The canvas's paper lies at x 321..751, y 159..429 in this window: a figure in its middle.
-drag $(python3 -c "import math; print(' '.join('%d,%d' % (536 + 16 * math.sin(i * math.pi / 12), 184 + 16 * (1 - math.cos(i * math.pi / 12))) for i in range(26)))")
+drag $(ring 536 184 16)
 drag $(python3 -c "print(' '.join('536,%d' % y for y in range(216, 276, 4)))")
 drag $(python3 -c "print(' '.join('%d,230' % x for x in range(470, 604, 6)))")
 drag 514,345 519,330 524,315 529,300 533,285 536,275 539,285 543,300 548,315 553,330 558,345

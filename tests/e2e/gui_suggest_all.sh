@@ -12,31 +12,18 @@ start_xvfb
 private_workdir
 start_blank_1024x600
 
-circle() {  # a head: a circle of radius $3 about ($1, $2), from its top
-  python3 -c "import math; print(' '.join('%d,%d' % ($1 + $3 * math.sin(i * math.pi / 12), $2 - $3 * math.cos(i * math.pi / 12)) for i in range(26)))"
-}
-line() {  # points every 4 px along the polyline through the given "x,y" corners
-  python3 -c "
-import sys, math
-c = [tuple(map(float, a.split(','))) for a in sys.argv[1:]]
-out = [c[0]]
-for (x0, y0), (x1, y1) in zip(c, c[1:]):
-    n = max(1, int(math.hypot(x1 - x0, y1 - y0) / 4))
-    out += [(x0 + (x1 - x0) * k / n, y0 + (y1 - y0) * k / n) for k in range(1, n + 1)]
-print(' '.join('%d,%d' % p for p in out))" "$@"
-}
 # The canvas's paper lies at x 321..751, y 159..429 in this window. The T-pose (step 1 is open):
-drag $(circle 536 190 20)
-drag $(line 536,212 536,290)
-drag $(line 450,232 536,230 622,233)
-drag $(line 515,345 536,290 557,345)
+drag $(ring 536 170 20)
+drag $(seg 536,212 536,290)
+drag $(seg 450,232 536,230 622,233)
+drag $(seg 515,345 536,290 557,345)
 # Step 2 (its header under step 1's panel, which on an empty library has one line more), the initial posture
 # on the left of the paper.
 xdotool mousemove --sync 170 311; sleep 0.2; xdotool click 1; sleep 0.6
-drag $(circle 420 192 19)
-drag $(line 420,213 422,290)
-drag $(line 405,262 414,246 421,230 430,247 440,262)
-drag $(line 398,345 409,318 422,290 433,318 447,343)
+drag $(ring 420 173 19)
+drag $(seg 420,213 422,290)
+drag $(seg 405,262 414,246 421,230 430,247 440,262)
+drag $(seg 398,345 409,318 422,290 433,318 447,343)
 # Step 3 (under step 2's panel); the initial posture is on show. One press of Suggest.
 xdotool mousemove --sync 170 342; sleep 0.2; xdotool click 1; sleep 0.6
 xdotool mousemove --sync 98 284; sleep 0.2; xdotool click 1; sleep 0.8
