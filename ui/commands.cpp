@@ -295,16 +295,15 @@ FigureSuggestion readSuggestion(const SketchDocument& d, Layer layer) {
   for (int j = 0; j < kSketchJointCount; ++j) out.any |= out.sug.joints[j] && !f.joints[j];
   return out;
 }
-// Places the suggested joints the figure does not have; returns how many,
-// the guesses' names in `check`.
-int placeSuggestion(AppState& s, Layer layer, const FigureSuggestion& fs, std::string& check) {
-  Figure& f = layerFigure(s.doc, layer);
-  auto& flags = s.uncertainJoints[int(layer)];
+// Places the suggested joints the figure does not have, their guess marks
+// into `flags` when given; returns how many, the guesses' names in `check`.
+int placeSuggestion(Figure& f, std::array<bool, kSketchJointCount>* flags, const FigureSuggestion& fs,
+                    std::string& check) {
   int placed = 0;
   for (int j = 0; j < kSketchJointCount; ++j)
     if (fs.sug.joints[j] && !f.joints[j]) {
       f.joints[j] = fs.sug.joints[j];
-      flags[j] = fs.unsure[j];
+      if (flags) (*flags)[j] = fs.unsure[j];
       ++placed;
       if (fs.unsure[j]) check += std::string(check.empty() ? "" : ", ") + jointDisplayName(SketchJoint(j));
     }
@@ -331,7 +330,7 @@ void acceptJointSuggestions(AppState& s, Layer layer) {
   }
   edit(s, "Suggest joints");
   std::string check;
-  const int placed = placeSuggestion(s, layer, fs, check);
+  const int placed = placeSuggestion(layerFigure(s.doc, layer), &s.uncertainJoints[int(layer)], fs, check);
   const std::string where = figureWords(layer);
   if (!check.empty())
     postMessage(s, Message::warning,
@@ -365,15 +364,14 @@ void suggestJointsOnEveryFigure(AppState& s) {
       if (!fs.why.empty()) notRead += (notRead.empty() ? "" : "; ") + figureWords(l) + ": " + fs.why;
       continue;
     }
-    Figure& f = layerFigure(d, l);
-    for (int j = 0; j < kSketchJointCount; ++j)
-      if (fs.sug.joints[j] && !f.joints[j]) f.joints[j] = fs.sug.joints[j];
+    std::string unused;
+    placeSuggestion(layerFigure(d, l), nullptr, fs, unused);
     read.emplace_back(l, std::move(fs));
   }
   if (!read.empty()) edit(s, "Suggest joints");
   for (const auto& [l, fs] : read) {
     std::string check;
-    const int placed = placeSuggestion(s, l, fs, check);
+    const int placed = placeSuggestion(layerFigure(s.doc, l), &s.uncertainJoints[int(l)], fs, check);
     placedWords += (placedWords.empty() ? "" : ", ") + std::to_string(placed) + " on " + figureWords(l);
     if (!check.empty()) checkWords += (checkWords.empty() ? "" : "; ") + figureWords(l) + ": " + check;
   }
