@@ -140,10 +140,16 @@ inline Drawing drawPerformance(const Clip& b, const JointRoles& roles, std::mt19
   d.yawDegrees = u(0, 360), d.elevationDegrees = u(0, 15);
   const SketchCamera cam = cameraForClip(seg, 0, d.yawDegrees, d.elevationDegrees, 1000.0);
   const Clip drawn = d.artist ? withArtistProportions(seg, roles, d.style) : seg;
+  // A motion in place drawn beside (o.besideInPlace) has no root line: a line from the first figure's root
+  // to the closing one beside it would say the body travels there.
+  const std::vector<Vec2> rootPath = projectedPath(drawn, roles[SketchJoint::root], cam);
+  const bool besideIt = o.besideInPlace > 0 && rootPath.size() > 1 &&
+                        length(rootPath.back() - rootPath.front()) < o.inPlaceTravel * 1000.0;
   std::vector<std::pair<double, SketchJoint>> travel;
   for (SketchJoint j :
        {SketchJoint::root, SketchJoint::l_wrist, SketchJoint::r_wrist, SketchJoint::l_ankle, SketchJoint::r_ankle})
-    travel.push_back({-polylineLength(projectedPath(drawn, roles[j], cam)), j});
+    if (!besideIt || j != SketchJoint::root)
+      travel.push_back({-polylineLength(projectedPath(drawn, roles[j], cam)), j});
   std::sort(travel.begin(), travel.end());
   d.lines = {travel[0].second, travel[1].second};
   d.doc = sketchFromClip(drawn, roles, cam, d.lines);
@@ -160,10 +166,9 @@ inline Drawing drawPerformance(const Clip& b, const JointRoles& roles, std::mt19
       tr.points[i].x += d0.x * (1 - t) + d1.x * t, tr.points[i].y += d0.y * (1 - t) + d1.y * t;
     }
   }
-  if (o.besideInPlace > 0) {
+  if (besideIt) {
     const double height = 1000.0;  // (cameraForClip's figure height)
-    const Vec2 travel = clean.closing.at(SketchJoint::root) - clean.initial.at(SketchJoint::root);
-    if (length(travel) < o.inPlaceTravel * height) {
+    {
       const Vec2 by{o.besideInPlace * height, 0};
       for (auto& j : d.doc.closing.joints)
         if (j) *j = *j + by;

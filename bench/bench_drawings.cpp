@@ -10,7 +10,11 @@
 // body's heading frame, degrees), the feet against the floor the source
 // stands on, and the 2D agreement.
 // Usage: bench_drawings [--cases N] [--seed S] [--data DIR] [--artist-share F] [--mirror-share F]
-//                       [--readings proportions,positions,paper]   -> JSON on stdout
+//                       [--readings proportions,positions,paper] [--beside H]   -> JSON on stdout
+// --beside H: motions in place drawn with the closing figure H figure heights beside the first
+// (artist_sketch.h DrawingOptions::besideInPlace). Besides the 3D pose and the floor, each case reports
+// the root's added travel: the horizontal distance between the refined motion's root displacement (first
+// to last frame) and the source segment's, cm (a closing figure drawn beside read as travel slides the body).
 #include <algorithm>
 #include <cstdio>
 #include <cstring>
@@ -42,7 +46,17 @@ double mean(const std::vector<double>& v) {
 struct Tally {
   int n = 0, floorOk = 0, poseOk = 0, lowOk = 0, belowOk = 0;
   std::vector<double> pose, poseRetrieved, lift, below, endPx, linePx, readLinePx, angle, ms, jitterRatio;
+  std::vector<double> addedTravel;
 };
+
+// The horizontal distance between two clips' root displacements from first to last frame.
+double addedTravelCm(const Clip& refined, const Clip& source, int root) {
+  auto move = [&](const Clip& c) {
+    const Vec3 d = framePositions(c, c.frameCount - 1)[size_t(root)] - framePositions(c, 0)[size_t(root)];
+    return Vec2{d.x, d.z};
+  };
+  return length(move(refined) - move(source));
+}
 
 }  // namespace
 
@@ -63,6 +77,8 @@ int main(int argc, char** argv) {
       drawing.artistShare = std::atof(argv[++i]);
     else if (!std::strcmp(argv[i], "--mirror-share"))
       drawing.mirrorShare = std::atof(argv[++i]);
+    else if (!std::strcmp(argv[i], "--beside"))
+      drawing.besideInPlace = std::atof(argv[++i]);
     else if (!std::strcmp(argv[i], "--readings")) {
       readings.clear();
       std::stringstream ss(argv[++i]);
@@ -100,6 +116,7 @@ int main(int argc, char** argv) {
                         {"figure_jitter_px", drawing.figureJitterPx},
                         {"bone_error", drawing.boneError},
                         {"line_wobble_px", drawing.lineWobblePx},
+                        {"beside", drawing.besideInPlace},
                         {"cases", nlohmann::json::array()}};
   std::map<std::string, Tally> tally;
   int retrieved = 0, top1 = 0, top5 = 0;
@@ -117,6 +134,7 @@ int main(int argc, char** argv) {
                          {"frames", {d.startFrame, d.endFrame}},
                          {"mirrored", d.mirrored},
                          {"artist", d.artist},
+                         {"beside", d.beside},
                          {"yaw_deg", d.yawDegrees},
                          {"elevation_deg", d.elevationDegrees},
                          {"lines", {sketchJointName(d.lines[0]), sketchJointName(d.lines[1])}}};
@@ -175,6 +193,8 @@ int main(int argc, char** argv) {
       t.linePx.push_back(m.trajectoryErrorPx), t.readLinePx.push_back(m.readTrajectoryErrorPx);
       t.angle.push_back(angle), t.ms.push_back(r->timing.totalMs);
       t.jitterRatio.push_back(m.jitter / std::max(m.sourceJitter, 1e-12));
+      const double added = addedTravelCm(r->clip, segA, (*roles)[SketchJoint::root]);
+      t.addedTravel.push_back(added);
       cj[name] = {{"pose_error_deg", pose},
                   {"lowest_joint_lift_cm", lift},
                   {"below_floor_cm", below},
@@ -184,6 +204,7 @@ int main(int argc, char** argv) {
                   {"bone_angle_deg", angle},
                   {"unmet_bones", m.initialAgreement.unmet.size() + m.closingAgreement.unmet.size()},
                   {"jitter_vs_source", m.jitter / std::max(m.sourceJitter, 1e-12)},
+                  {"added_travel_cm", added},
                   {"ms", r->timing.totalMs}};
     }
     out["cases"].push_back(cj);
@@ -208,6 +229,8 @@ int main(int argc, char** argv) {
                      {"median_read_trajectory_px", median(t.readLinePx)},
                      {"mean_bone_angle_deg", mean(t.angle)},
                      {"median_jitter_vs_source", median(t.jitterRatio)},
+                     {"median_added_travel_cm", median(t.addedTravel)},
+                     {"mean_added_travel_cm", mean(t.addedTravel)},
                      {"median_ms", median(t.ms)}};
   }
   out["summary"] = summary;

@@ -152,7 +152,8 @@ int main(int argc, char** argv) {
           "--unlined-travel-weight W --line-overrun-weight W --travel-margin R --centroid-weight W "
           "--bone-vector-weight W --paper-distance-weight W --fit-weight W --fit-joint-sigma PX --fit-candidates N "
           "--fit-line-weight W --fit-scale-sigma S --trajectory-candidates N "
-          "--position-weight W --trajectory-weight W --mirrored-cost C --initial-candidates N --paired-candidates N\n"
+          "--position-weight W --trajectory-weight W --mirrored-cost C --initial-candidates N --paired-candidates N "
+          "--layout 0|1 --layout-cost C [--beside H]\n"
           "  MS_EVAL_VERBOSE=1 lists the misses on stderr. Prints one JSON object.\n");
       return 0;
     } else if (a == "--data")
@@ -208,6 +209,10 @@ int main(int argc, char** argv) {
       now.fit.lineWeight = std::stod(next());
     else if (a == "--fit-scale-sigma")
       now.fit.scaleSigma = std::stod(next());
+    else if (a == "--layout")
+      now.layout.enabled = std::stoi(next()) != 0;
+    else if (a == "--layout-cost")
+      now.layout.cost = std::stod(next());
     else if (a == "--proportion-tolerance")
       now.proportions.tolerance = std::stod(next());
     else if (a == "--top")

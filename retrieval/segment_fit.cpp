@@ -82,6 +82,12 @@ struct Frozen {
 
 using Row = std::array<double, kParams>;
 
+// The shares of each line point's layout shift (SegmentSketch::towardClosing), 0 where none.
+double towardClosingShare(const SegmentSketch& s, size_t line, size_t i) {
+  if (!s.closingLaidOut || line >= s.towardClosing.size() || i >= s.towardClosing[line].size()) return 0;
+  return s.towardClosing[line][i];
+}
+
 // A projected point and its derivatives by the 5 parameters at the current
 // camera: yaw about world +Y (before the view), elevation about view +X
 // (after), log scale, offset x, offset y.
@@ -114,12 +120,13 @@ void residuals(const Problem& P, const Frozen& F, const double* x, std::vector<d
   const auto& bones = sketchBones();
   const double sj = P.o.jointSigmaPx, sp = std::sqrt(2.0) * sj;
   double bone = 0, root = 0, line = 0;
+  ProjectedPoint closingRoot{};
   auto push = [&](double v, const Row& row) {
     r.push_back(v);
     if (J) J->push_back(row);
   };
   for (int k = 0; k < 2; ++k) {
-    std::array<ProjectedPoint, kPostureJoints> proj;
+    std::array<ProjectedPoint, kPostureJoints> proj{};
     for (int j = 0; j < kPostureJoints; ++j)
       if (J) proj[j] = projectWithDerivatives(cam, P.poses.figure[k][j]);
       else proj[j].p = cam.project(P.poses.figure[k][j]);
@@ -142,12 +149,16 @@ void residuals(const Problem& P, const Frozen& F, const double* x, std::vector<d
       push(ra, ja), push(rp, jp);
       bone += 0.5 * (ra * ra + rp * rp);
     }
+    if (k == 1) closingRoot = proj[0];
+    if (k == 1 && P.sketch.closingLaidOut) continue;  // placed by the page's layout
     const Vec2 d = P.sketch.figure[k][0] - proj[0].p;
     Row jx{}, jy{};
     for (int q = 0; q < kParams && J; ++q) jx[q] = -proj[0].d[q].x / sj, jy[q] = -proj[0].d[q].y / sj;
     push(d.x / sj, jx), push(d.y / sj, jy);
     root += 0.5 * dot(d, d) / (sj * sj);
   }
+  // The lines' layout shift: drawn minus projected closing root (0 unless laid out).
+  const Vec2 shift = P.sketch.figure[1][0] - closingRoot.p;
   std::vector<Vec2> path;
   for (size_t l = 0; l < P.sketch.lines.size(); ++l) {
     const auto& q = P.sketch.lines[l];
@@ -157,11 +168,15 @@ void residuals(const Problem& P, const Frozen& F, const double* x, std::vector<d
     for (const Vec3& w : P.poses.paths[l]) path.push_back(cam.project(w));
     const int m = int(path.size());
     for (size_t i = 0; i < q.size(); ++i) {
+      // The point as read: less its share of the layout shift, which moves
+      // with the camera (d qi / dx = u dP / dx, P the projected closing root).
+      const double u = towardClosingShare(P.sketch, l, i);
+      const Vec2 qi = q[i] - shift * u;
       // The nearest point of the projected path on the two pieces around the
       // warped frame (the ends stay on the path's ends): no jump between frames.
       const int a = F.warp[l][i];
       const Vec2 pa = path[size_t(a)];
-      Vec2 d = q[i] - pa;
+      Vec2 d = qi - pa;
       int other = a;
       double tBest = 0;
       if (i > 0 && i + 1 < q.size())
@@ -170,8 +185,8 @@ void residuals(const Problem& P, const Frozen& F, const double* x, std::vector<d
           const Vec2 e = path[size_t(b)] - pa;
           const double ee = dot(e, e);
           if (ee <= 1e-12) continue;
-          const double t = std::clamp(dot(q[i] - pa, e) / ee, 0.0, 1.0);
-          const Vec2 dd = q[i] - (pa + e * t);
+          const double t = std::clamp(dot(qi - pa, e) / ee, 0.0, 1.0);
+          const Vec2 dd = qi - (pa + e * t);
           if (dot(dd, dd) < dot(d, d)) d = dd, other = b, tBest = t;
         }
       Row jx{}, jy{};
@@ -179,14 +194,14 @@ void residuals(const Problem& P, const Frozen& F, const double* x, std::vector<d
         // d = q - (pa + e t), t = <q - pa, e> / <e, e> while inside (0, 1).
         const ProjectedPoint da = projectWithDerivatives(cam, P.poses.paths[l][size_t(a)]);
         const ProjectedPoint db = other == a ? da : projectWithDerivatives(cam, P.poses.paths[l][size_t(other)]);
-        const Vec2 e = path[size_t(other)] - pa, w = q[i] - pa;
+        const Vec2 e = path[size_t(other)] - pa, w = qi - pa;
         const double ee = dot(e, e);
         const bool inside = other != a && tBest > 0 && tBest < 1 && ee > 1e-12;
         for (int c = 0; c < kParams; ++c) {
-          const Vec2 de = db.d[c] - da.d[c];
-          const double dt = inside ? (-dot(da.d[c], e) + dot(w, de) - 2 * tBest * dot(e, de)) / ee : 0.0;
+          const Vec2 de = db.d[c] - da.d[c], dq = closingRoot.d[c] * u;
+          const double dt = inside ? (dot(dq - da.d[c], e) + dot(w, de) - 2 * tBest * dot(e, de)) / ee : 0.0;
           const Vec2 dp = da.d[c] + de * tBest + e * dt;
-          jx[c] = -dp.x * lw, jy[c] = -dp.y * lw;
+          jx[c] = (dq.x - dp.x) * lw, jy[c] = (dq.y - dp.y) * lw;
         }
       }
       push(d.x * lw, jx), push(d.y * lw, jy);
@@ -220,11 +235,14 @@ void freeze(const Problem& P, const double* x, Frozen& F, bool rewarp) {
     }
   if (!rewarp) return;
   F.warp.resize(P.sketch.lines.size());
-  std::vector<Vec2> proj;
+  const Vec2 shift = P.sketch.figure[1][0] - cam.project(P.poses.figure[1][0]);
+  std::vector<Vec2> proj, drawn;
   for (size_t l = 0; l < P.sketch.lines.size(); ++l) {
     proj.clear();
     for (const Vec3& w : P.poses.paths[l]) proj.push_back(cam.project(w));
-    F.warp[l] = monotoneAssignment(P.sketch.lines[l], proj);
+    drawn = P.sketch.lines[l];
+    for (size_t i = 0; i < drawn.size(); ++i) drawn[i] = drawn[i] - shift * towardClosingShare(P.sketch, l, i);
+    F.warp[l] = monotoneAssignment(drawn, proj);
   }
 }
 

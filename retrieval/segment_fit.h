@@ -23,6 +23,8 @@
 //          sigma_line), the warp solved by dynamic programming at the
 //          start and after the first steps;
 //   scale  log(scale / s0) against the T-pose's scale (sigma_scale).
+// A closing figure laid out beside the first (SegmentSketch::closingLaidOut)
+// has no root residual, and the lines are read moved back with it.
 // Residuals of a figure are in pixels, so the fit is blind to where on the
 // canvas the figure lies; the scale follows both figures and the lines
 // instead of the noisy T-pose alone.
@@ -42,6 +44,11 @@ struct SegmentSketch {
   std::array<std::array<Vec2, kPostureJoints>, 2> figure;  // initial, closing: 16 posture joints
   std::vector<std::vector<Vec2>> lines;                    // drawn trajectory points, in drawing order
   std::vector<double> lineWeights;                         // per line, on its part of the cost (empty: 1 each)
+  // The closing figure read as laid out beside the first (sketch/layout_reading.h): its placement is free (no
+  // root residual), and each line point is read less the closing figure's layout offset (drawn minus projected
+  // closing root) times its towardClosing share (per line, per point: 0 at the initial figure, 1 at the closing).
+  bool closingLaidOut = false;
+  std::vector<std::vector<double>> towardClosing;
 };
 
 // The candidate segment, world coordinates (file units).

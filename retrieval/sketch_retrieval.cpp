@@ -55,8 +55,13 @@ struct SketchSide {
   struct Line {
     int joint = 0;             // posture joint 0..15 (toes follow their ankle)
     std::vector<Vec2> points;  // canvas pixels, median-filtered
+    bool backward = false;     // drawn from the closing figure back to the initial one (sketch/layout_reading.h)
   };
   std::vector<Line> lines;
+  // No root line: the closing figure may be laid out beside the first (LayoutReading); the T-pose figure's
+  // height that reading measures by (sketch/layout_reading.h tposeFigureHeight).
+  bool layoutPossible = false;
+  double layoutHeight = 0;
 };
 
 const Figure& figureOf(const SketchDocument& d, int k) { return k == 0 ? d.initial : d.closing; }
@@ -161,8 +166,12 @@ Expected<SketchSide> prepareSketch(const SketchDocument& d, const std::array<dou
     std::vector<Vec2> raw;
     for (const InkPoint& p : t.points) raw.push_back({p.x, p.y});
     line.points = medianFilter(raw, o.medianWindow);
+    const std::vector<double> toward = towardClosing(d, line.points, SketchJoint(line.joint));
+    line.backward = toward.size() > 1 && toward.front() > 0.5;
     s.lines.push_back(std::move(line));
   }
+  s.layoutPossible = placementMayBeLayout(d);
+  s.layoutHeight = tposeFigureHeight(d.tpose);
   return s;
 }
 
@@ -429,6 +438,8 @@ struct Scored {
   int side = 0;  // 0: the drawing, 1: its mirror image (a mirrored clip)
   double di = 0, dc = 0, sim = 1, offset = 0, score = 0, fitCost = 0;
   double prior = 0;  // the over-short segment costs (segment_prior.h)
+  bool laidOut = false;  // scored with the closing figure laid out beside the first (LayoutReading)
+  Vec2 layout{0, 0};     // its offset under the candidate's camera, canvas pixels
   Vec3 normal;
   Quat worldToView;
 };
@@ -696,17 +707,41 @@ class ImprovedSearch {
       pairs_[pi].sim = 0, pairs_[pi].offset = 1, pairs_[pi].score = std::numeric_limits<double>::infinity();
     parallelClips(withTrajectories, o_.threads, [&](int pi) { scoreTrajectory(pairs_[pi]); });
   }
+  // A side's resampled lines moved back by a layout offset, by their share of arc toward the closing figure.
+  std::vector<std::vector<Vec2>> laidOutLines(int side, Vec2 offset) const {
+    std::vector<std::vector<Vec2>> lines = drawn_[side];
+    for (size_t l = 0; l < lines.size(); ++l)
+      for (size_t q = 0, n = lines[l].size(); q < n; ++q) {
+        const double u = n > 1 ? double(q) / double(n - 1) : 0.0;
+        lines[l][q] = lines[l][q] - offset * (sides_[side]->lines[l].backward ? 1 - u : u);
+      }
+    return lines;
+  }
   void scoreTrajectory(Scored& p) const {
     const SketchSide& s = *sides_[p.side];
-    const auto& drawnLines = drawn_[p.side];
     const StoredClip& clip = st_.clips[p.clip];
     p.normal = rotate(p.worldToView, st_.pelvisNormal(p.gi));
     SketchCamera cam = centroidCamera(st_, p.gi, p.worldToView, clipScale(s, clip, meanBones_), s);
+    // A candidate in place with the closing figure away from where it ends: read as laid out (LayoutReading).
+    std::optional<Vec2> layout;
+    if (o_.layout.enabled && s.layoutPossible)
+      layout = layoutOffset(s.rootCanvas[1] - s.rootCanvas[0],
+                            cam.project(st_.worldJoint(p.gc, 0)) - cam.project(st_.worldJoint(p.gi, 0)),
+                            s.layoutHeight, o_.layout.shares);
+    p.laidOut = layout.has_value(), p.layout = layout.value_or(Vec2{0, 0});
+    std::vector<std::vector<Vec2>> moved;
+    std::vector<std::vector<TurningAngle>> movedAngles;
+    if (layout) {
+      moved = laidOutLines(p.side, *layout);
+      for (const auto& line : moved) movedAngles.push_back(turningAngles(line));
+    }
+    const auto& drawnLines = layout ? moved : drawn_[p.side];
+    const auto& drawnAngles = layout ? movedAngles : drawnAngles_[p.side];
     p.sim = 1, p.offset = 0;
     for (size_t l = 0; l < s.lines.size(); ++l) {
       // Every second frame is plenty before resampling to trajectorySamples points.
       auto path = resampleByArcLength(projectedPath(st_, s.lines[l].joint, p.gi, p.gc, cam, 2), o_.trajectorySamples);
-      p.sim = std::min(p.sim, turningAngleSimilarity(turningAngles(path), drawnAngles_[p.side][l], o_.turningEpsilon));
+      p.sim = std::min(p.sim, turningAngleSimilarity(turningAngles(path), drawnAngles[l], o_.turningEpsilon));
       double off = 0;
       for (size_t q = 0; q < path.size(); ++q) off += length(path[q] - drawnLines[l][q]);
       p.offset += off / double(path.size()) / s.figureHeight / double(s.lines.size());
@@ -730,15 +765,17 @@ class ImprovedSearch {
     }
     p.prior += durationPriorCost((p.gc - p.gi) * clip.frameTime, o_.prior.durationWeight, o_.prior.durationSeconds);
     if (p.side == 1) p.prior += o_.mirror.cost;
+    if (p.laidOut) p.prior += o_.layout.cost;
     p.score = p.di + p.dc + o_.terms.trajectory * (1 - p.sim) + o_.terms.position * p.offset + p.prior;
   }
 
   // Each side's figure and lines as the camera fit reads them: each line as
   // fit.linePoints points (evenly by index, ends kept), weighted as that many,
   // so the pen's sampling rate does not weigh a line.
-  SegmentSketch fitSketch(int m) const {
+  SegmentSketch fitSketch(int m, bool laidOut) const {
     SegmentSketch sk;
     sk.figure = sides_[m]->canvasJoints;
+    sk.closingLaidOut = laidOut;
     for (const auto& line : sides_[m]->lines) {
       const int n = int(line.points.size()), k = std::max(2, o_.fit.linePoints);
       std::vector<Vec2> pts;
@@ -747,6 +784,11 @@ class ImprovedSearch {
       else
         for (int i = 0; i < k; ++i) pts.push_back(line.points[size_t(std::lround(double(i) * (n - 1) / (k - 1)))]);
       sk.lineWeights.push_back(pts.empty() ? 1.0 : double(k) / double(pts.size()));
+      std::vector<double> toward(pts.size(), 0.0);
+      double run = 0;
+      for (size_t i = 1; i < pts.size(); ++i) toward[i] = run += length(pts[i] - pts[i - 1]);
+      for (double& u : toward) u = run > 0 ? (line.backward ? 1 - u / run : u / run) : 0.0;
+      sk.towardClosing.push_back(std::move(toward));
       sk.lines.push_back(std::move(pts));
     }
     return sk;
@@ -756,10 +798,10 @@ class ImprovedSearch {
   // both figures and the lines (segment_fit.h); their score gains
   // fit.weight * the fit's cost, and they rank before the others.
   void fitCameras() {
-    const int fitted = std::min(int(pairs_.size()), std::max(0, o_.fit.candidates));
-    if (fitted <= 0 || o_.fit.weight == 0) return;
-    std::array<SegmentSketch, 2> sketches;
-    for (int m = 0; m < M_; ++m) sketches[m] = fitSketch(m);
+    if (o_.fit.candidates <= 0 || o_.fit.weight == 0) return;
+    const int fitted = std::min(int(pairs_.size()), o_.fit.candidates);
+    std::array<std::array<SegmentSketch, 2>, 2> sketches;  // [side][laid out]
+    for (int m = 0; m < M_; ++m) sketches[m] = {fitSketch(m, false), fitSketch(m, true)};
     SegmentFitOptions fo;
     fo.jointSigmaPx = o_.fit.jointSigmaPx, fo.lineSigmaPx = o_.fit.lineSigmaPx, fo.lineWeight = o_.fit.lineWeight;
     fo.scaleSigma = o_.fit.scaleSigma, fo.iterations = o_.fit.iterations;
@@ -779,7 +821,7 @@ class ImprovedSearch {
       }
       const StoredClip& clip = st_.clips[p.clip];
       SketchCamera start = centroidCamera(st_, p.gi, p.worldToView, clipScale(s, clip, meanBones_), s);
-      SegmentFit fit = fitSegmentCamera(sketches[p.side], poses, start, fo);
+      SegmentFit fit = fitSegmentCamera(sketches[p.side][p.laidOut], poses, start, fo);
       p.fitCost = fit.cost;
       p.score += o_.fit.weight * fit.cost;
     });
@@ -822,6 +864,8 @@ class ImprovedSearch {
     r.score = p.score, r.initialDistance = p.di, r.closingDistance = p.dc, r.trajectorySimilarity = p.sim;
     r.pelvisNormal = p.normal;
     r.camera = centroidCamera(st_, p.gi, p.worldToView, clipScale(s, clip, meanBones_), s, true);
+    if (p.laidOut) r.laidOutBy = s.rootCanvas[1] - r.camera.project(st_.worldJoint(p.gc, 0));
+    if (p.laidOut && p.side == 1) r.laidOutBy->x = -r.laidOutBy->x;
     if (p.side == 1) {
       // Found for the drawing's mirror image on the clip: the drawing's
       // camera for the mirrored clip (mirror_sketch.h).
@@ -940,7 +984,10 @@ std::optional<Error> validateRetrievalOptions(const RetrievalOptions& o) {
                                                     {o.terms.boneVector, "terms.boneVector"},
                                                     {o.fit.weight, "fit.weight"},
                                                     {o.fit.lineWeight, "fit.lineWeight"},
-                                                    {o.views.yawRefineDegrees, "views.yawRefineDegrees"}};
+                                                    {o.views.yawRefineDegrees, "views.yawRefineDegrees"},
+                                                    {o.layout.cost, "layout.cost"},
+                                                    {o.layout.shares.inPlaceShare, "layout.shares.inPlaceShare"},
+                                                    {o.layout.shares.besideShare, "layout.shares.besideShare"}};
   for (auto [v, field] : weights)
     if (auto e = nonNegative(v, field)) return e;
   if (o.trajectoryThreshold && !(*o.trajectoryThreshold >= 0 && *o.trajectoryThreshold <= 1))

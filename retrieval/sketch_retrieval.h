@@ -67,6 +67,7 @@
 #include "retrieval/posture_distance.h"
 #include "retrieval/posture_store.h"
 #include "sketch/document.h"
+#include "sketch/layout_reading.h"
 
 namespace ms {
 
@@ -163,6 +164,17 @@ struct FitRerank {
   int pathPoints = 48;  // frames of a segment's path the lines are warped onto (evenly spaced, about)
 };
 
+// A closing figure laid out beside the first (sketch/layout_reading.h): for a
+// drawing without a root line, a candidate that stays in place while the
+// closing figure lies away from where it ends is scored with the closing
+// figure and the lines moved back by that offset, its placement free in the
+// fit, at `cost` nats (the drawing said less about where it ends).
+struct LayoutReading {
+  bool enabled = true;  // off: the figures' placement is always the root's travel (bench side by side)
+  double cost = 25;
+  LayoutSettings shares;
+};
+
 struct RetrievalOptions {
   RetrievalMethod method = RetrievalMethod::improved;
   int top = 10;                               // results returned, >= 1
@@ -200,6 +212,7 @@ struct RetrievalOptions {
   ViewSearch views;
   ScoreTerms terms;
   FitRerank fit;
+  LayoutReading layout;
 };
 
 // An error naming the first field of `options` out of its range
@@ -225,6 +238,9 @@ struct RetrievalResult {
   // The match is the clip's mirror image (motion/mirror.h: the other hand);
   // `clip` names the library clip it mirrors.
   bool mirrored = false;
+  // Scored with its closing figure laid out beside the first (LayoutReading): the canvas offset of the drawn
+  // closing figure from where this segment ends under `camera`; refinement reads it the same way.
+  std::optional<Vec2> laidOutBy;
 };
 
 struct RetrievalStats {

@@ -4,3 +4,4 @@ target_link_libraries(ms_sketch PUBLIC ms_motion PRIVATE nlohmann_json::nlohmann
 target_include_directories(ms_sketch SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
 # Pen-stroke geometry the label tool and the redraw edit use (moved from ui/, issue 24).
 target_sources(ms_sketch PRIVATE joint_snap.cpp stroke_edit.cpp)
+target_sources(ms_sketch PRIVATE layout_reading.cpp)  # the closing figure drawn beside the first (issue 22)
