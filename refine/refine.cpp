@@ -16,7 +16,6 @@
 #include "refine/fit_camera.h"
 #include "refine/metrics.h"
 #include "refine/trajectory.h"
-#include "sketch/layout_reading.h"
 
 namespace ms {
 
@@ -268,10 +267,9 @@ RefineMetrics measureRefinement(const Clip& source, const Clip& refined, const J
   return measureRefinement(source, refined, roles, sketch, camera, o);
 }
 
-namespace {
-RefineMetrics measureAsRead(const Clip& source, const Clip& refined, const JointRoles& roles,
-                            const SketchDocument& sketch, const SketchCamera& camera, const RefineOptions& options,
-                            const LineTimes& keptLineTimes) {
+RefineMetrics measureRefinement(const Clip& source, const Clip& refined, const JointRoles& roles,
+                                const SketchDocument& sketch, const SketchCamera& camera,
+                                const RefineOptions& options, const LineTimes& keptLineTimes) {
   const FootContactOptions& contactOptions = options.contacts;
   RefineMetrics m;
   m.initialErrorPx = figureErrorPx(refined, 0, roles, sketch.initial, camera);
@@ -305,26 +303,6 @@ RefineMetrics measureAsRead(const Clip& source, const Clip& refined, const Joint
   m.closingAgreement =
       figureAgreement(refined, refined.frameCount - 1, roles, sketch.closing, sketch.tpose, camera, imprecision);
   return m;
-}
-
-// The closing figure's offset that is the page's layout, not the root's travel
-// (sketch/layout_reading.h), for `source` seen through `camera`.
-std::optional<Vec2> layoutOffsetFor(const Clip& source, const JointRoles& roles, const SketchDocument& sketch,
-                                    const SketchCamera& camera) {
-  if (!placementMayBeLayout(sketch) || !roles.has(SketchJoint::root) || source.frameCount < 1) return std::nullopt;
-  const int root = roles[SketchJoint::root];
-  const Vec2 travel = camera.project(framePositions(source, source.frameCount - 1)[size_t(root)]) -
-                      camera.project(framePositions(source, 0)[size_t(root)]);
-  return layoutOffset(sketch, travel);
-}
-}  // namespace
-
-RefineMetrics measureRefinement(const Clip& source, const Clip& refined, const JointRoles& roles,
-                                const SketchDocument& sketch, const SketchCamera& camera,
-                                const RefineOptions& options, const LineTimes& keptLineTimes) {
-  if (auto offset = layoutOffsetFor(source, roles, sketch, camera))
-    return measureAsRead(source, refined, roles, laidOutReading(sketch, *offset), camera, options, keptLineTimes);
-  return measureAsRead(source, refined, roles, sketch, camera, options, keptLineTimes);
 }
 
 namespace {
@@ -422,7 +400,7 @@ void solveLines(RefineResult& r, const Clip& source, const JointRoles& roles,
 // r.metrics, with the lines as read (`read`, or the sketch's own).
 void measureResult(RefineResult& r, const Clip& source, const JointRoles& roles, const SketchDocument& sketch,
                    const SketchDocument& read, const RefineOptions& o, const LineTimes& kept) {
-  r.metrics = measureAsRead(source, r.clip, roles, sketch, r.camera, o, kept);
+  r.metrics = measureRefinement(source, r.clip, roles, sketch, r.camera, o, kept);
   if (!read.trajectories.empty())
     r.metrics.readTrajectoryErrorPx =
         trajectoryErrorPx(r.clip, source, roles, read, r.camera, o.lineTiming, kept);
@@ -433,11 +411,9 @@ void measureResult(RefineResult& r, const Clip& source, const JointRoles& roles,
 
 bool isRefineCancelled(const Error& e) { return e.field == "cancel"; }
 
-namespace {
-// refineSegment on the sketch as it is read (laid out or not).
-Expected<RefineResult> refineAsRead(const Clip& source, const JointRoles& roles, const SketchDocument& sketch,
-                                    const SketchCamera& givenCamera, const RefineOptions& options,
-                                    const RefineCall& call) {
+Expected<RefineResult> refineSegment(const Clip& source, const JointRoles& roles, const SketchDocument& sketch,
+                                     const SketchCamera& givenCamera, const RefineOptions& options,
+                                     const RefineCall& call) {
   const auto cancelled = [&] { return call.cancelRequested && call.cancelRequested(); };
   const Error cancelledError{"", 0, "cancel", "the refinement was cancelled"};
   // The lines' timings are asked for several times in one refinement.
@@ -507,19 +483,6 @@ Expected<RefineResult> refineAsRead(const Clip& source, const JointRoles& roles,
     r.lineTimes.push_back(
         {timeDrawnLineArcs(source, roles, targets[i].joint, camera, targets[i].drawn, o.lineTiming, targets[i].kept),
          lines->backward[i]});
-  return r;
-}
-
-}  // namespace
-
-Expected<RefineResult> refineSegment(const Clip& source, const JointRoles& roles, const SketchDocument& sketch,
-                                     const SketchCamera& camera, const RefineOptions& options,
-                                     const RefineCall& call) {
-  if (!(camera.scale > 0)) return Error{"", 0, "camera.scale", "must be > 0"};
-  const std::optional<Vec2> offset = layoutOffsetFor(source, roles, sketch, camera);
-  if (!offset) return refineAsRead(source, roles, sketch, camera, options, call);
-  auto r = refineAsRead(source, roles, laidOutReading(sketch, *offset), camera, options, call);
-  if (r) r->laidOutBy = *offset;
   return r;
 }
 

@@ -231,9 +231,6 @@ struct RefineResult {
   LineTimes lineTimes;  // per sketch trajectory: where each frame was matched along it (what an edit keeps)
   std::vector<double> editWeights;  // refineEdit keeping the motion (refine/redraw.h): per frame, how much of
                                     // the new refinement it took (0: the previous motion); empty otherwise
-  // The closing figure read as laid out beside the first (sketch/layout_reading.h): the canvas offset it and
-  // the lines were moved back by before refining and measuring; nullopt when read as placed.
-  std::optional<Vec2> laidOutBy;
 };
 
 // Refines `segment` (e.g. subClip of a library clip) to the sketch seen
@@ -242,10 +239,6 @@ struct RefineResult {
 // with fewer than 2 points is an error naming "trajectories[i]".
 // Trajectory lines are taken to span the whole segment (first point near
 // frame 0's joint); see refine/trajectory.h for the correspondence.
-// Without a root line, a closing figure drawn well away from where a motion
-// in place ends is read as laid out beside the first (sketch/layout_reading.h):
-// refinement and its metrics work on laidOutReading(sketch, laidOutBy), so
-// the body is not slid toward it; measureRefinement reads it the same way.
 Expected<RefineResult> refineSegment(const Clip& segment, const JointRoles& roles, const SketchDocument& sketch,
                                      const SketchCamera& camera, const RefineOptions& options = {},
                                      const RefineCall& call = {});

@@ -170,7 +170,7 @@ Expected<SketchSide> prepareSketch(const SketchDocument& d, const std::array<dou
     line.backward = toward.size() > 1 && toward.front() > 0.5;
     s.lines.push_back(std::move(line));
   }
-  s.layoutPossible = placementMayBeLayout(d);
+  s.layoutPossible = placementMayBeLayout(d, o.layout.shares);
   s.layoutHeight = tposeFigureHeight(d.tpose);
   return s;
 }

@@ -5,9 +5,16 @@
 
 namespace ms {
 
-bool placementMayBeLayout(const SketchDocument& d) {
-  for (const Trajectory& t : d.trajectories)
-    if (t.joint == SketchJoint::root && !t.points.empty()) return false;
+bool placementMayBeLayout(const SketchDocument& d, const LayoutSettings& s) {
+  const double h = tposeFigureHeight(d.tpose);
+  for (const Trajectory& t : d.trajectories) {
+    if (t.points.empty()) continue;
+    if (t.joint == SketchJoint::root) return false;
+    const bool foot = t.joint == SketchJoint::l_ankle || t.joint == SketchJoint::r_ankle ||
+                      t.joint == SketchJoint::l_toe || t.joint == SketchJoint::r_toe;
+    const Vec2 span{t.points.back().x - t.points.front().x, t.points.back().y - t.points.front().y};
+    if (foot && length(span) > s.besideShare * h) return false;
+  }
   return true;
 }
 
@@ -19,7 +26,7 @@ double tposeFigureHeight(const Figure& tpose) {
 }
 
 std::optional<Vec2> layoutOffset(const SketchDocument& d, Vec2 motionTravel, const LayoutSettings& s) {
-  if (!placementMayBeLayout(d) || !d.initial.has(SketchJoint::root) || !d.closing.has(SketchJoint::root))
+  if (!placementMayBeLayout(d, s) || !d.initial.has(SketchJoint::root) || !d.closing.has(SketchJoint::root))
     return std::nullopt;
   return layoutOffset(d.closing.at(SketchJoint::root) - d.initial.at(SketchJoint::root), motionTravel,
                       tposeFigureHeight(d.tpose), s);

@@ -27,17 +27,19 @@ struct LayoutSettings {
   double besideShare = 0.25;  // the closing figure this far (same share) from where the motion puts it
 };
 
-// Whether the figures' placement may be a layout: the drawing has no root line.
-bool placementMayBeLayout(const SketchDocument& d);
+// Whether the figures' placement may be a layout: the drawing has no root line, and no foot line whose ends lie
+// more than `besideShare` of the T-pose figure's height apart (a foot drawn going the distance takes the body
+// there: feet stay near the body).
+bool placementMayBeLayout(const SketchDocument& d, const LayoutSettings& s = {});
 
 // The height of the T-pose figure's joints on the canvas (pixels; 0 when it has none).
 double tposeFigureHeight(const Figure& tpose);
 
 // The closing figure's offset that is layout, not travel, for a motion whose
 // root moves by `motionTravel` on the canvas between the two figures' frames;
-// nullopt when the drawing is read as placed (a root line, a travelling
-// motion, a closing figure near where the motion puts it, or root joints
-// missing).
+// nullopt when the drawing is read as placed (a root line or a foot line
+// going the distance, a travelling motion, a closing figure near where the
+// motion puts it, or root joints missing).
 std::optional<Vec2> layoutOffset(const SketchDocument& d, Vec2 motionTravel, const LayoutSettings& s = {});
 // The same from the figures' drawn root travel (closing minus initial) and the T-pose figure's height, for a
 // drawing with no root line.
