@@ -41,6 +41,7 @@ struct ChosenSegment {
   int start = 0, end = 0;  // inclusive frames of the library clip
   Clip segment;  // mirrorClip of the library segment when `mirrored`
   bool mirrored = false;
+  bool closingLaidOut = false;  // retrieval found it with the closing figure drawn beside the first
   SketchCamera camera;
   double cameraFitPx = -1;  // RMS of the fitted camera; -1 when retrieval gave the camera
 };
@@ -78,6 +79,7 @@ Expected<ChosenSegment> retrieveResult(const Library& lib, const SketchDocument&
   c.mirrored = r.mirrored;
   if (r.mirrored) c.segment = mirrorClip(c.segment);
   c.camera = r.camera;
+  c.closingLaidOut = r.laidOutBy.has_value();
   return c;
 }
 
@@ -145,6 +147,7 @@ int runRefine(const RefineArgs& a) {
   opt.sourceLowPassHz = a.lowPassHz;
   opt.posture.reading = *reading;
   opt.lineTiming.mode = a.lineTiming == "arc-fraction" ? LineTiming::ArcFraction : LineTiming::MinimumJerk;
+  opt.closingLaidOut = chosen->closingLaidOut;
   auto r = refineSegment(chosen->segment, *roles, *doc, chosen->camera, opt);
   if (!r) {
     Error e = r.error();
@@ -169,6 +172,7 @@ int runRefine(const RefineArgs& a) {
         {"start_frame", chosen->start},
         {"end_frame", chosen->end},
         {"mirrored", chosen->mirrored},
+        {"closing_laid_out", r->laidOutBy.has_value()},
         {"out", a.out},
         {"bvh_layout", a.bvhLayout},
         {"method", refineMethodName(*method)},

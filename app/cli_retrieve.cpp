@@ -90,6 +90,7 @@ int runRetrieve(const RetrieveArgs& a) {
                               {"closing_distance", r.closingDistance},
                               {"trajectory_similarity", r.trajectorySimilarity},
                               {"mirrored", r.mirrored},
+                              {"closing_laid_out", r.laidOutBy.has_value()},
                               {"pelvis_normal", {r.pelvisNormal.x, r.pelvisNormal.y, r.pelvisNormal.z}},
                               {"camera",
                                {{"rotation", {c.rotation.w, c.rotation.x, c.rotation.y, c.rotation.z}},

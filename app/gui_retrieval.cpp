@@ -46,6 +46,7 @@ void wireRetrieval(ui::AppState& s) {
       u.score = r.score;
       u.camera = r.camera;
       u.mirrored = r.mirrored;
+      u.closingLaidOut = r.laidOutBy.has_value();
       out.push_back(u);
     }
     return out;

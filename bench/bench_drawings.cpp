@@ -153,8 +153,10 @@ int main(int argc, char** argv) {
     for (const RetrievalResult& r : *res) inTop5 = inTop5 || bench::actionClass(r.clip) == want;
     top5 += inTop5;
     const RetrievalResult& chosen = res->front();
-    cj["retrieved"] = {
-        {"clip", chosen.clip}, {"frames", {chosen.startFrame, chosen.endFrame}}, {"mirrored", chosen.mirrored}};
+    cj["retrieved"] = {{"clip", chosen.clip},
+                       {"frames", {chosen.startFrame, chosen.endFrame}},
+                       {"mirrored", chosen.mirrored},
+                       {"closing_laid_out", chosen.laidOutBy.has_value()}};
     const Clip* a = nullptr;
     for (const auto& c : clips)
       if (c.name == chosen.clip) a = &c;
@@ -172,6 +174,7 @@ int main(int argc, char** argv) {
         o.posture.reading = FigureReading::Positions;
       else if (name == "paper")
         o.posture.reading = FigureReading::Paper;
+      o.closingLaidOut = chosen.laidOutBy.has_value();  // as the program refines the result it found
       auto r = refineSegment(segA, *roles, d.doc, chosen.camera, o);
       if (!r) {
         cj[name] = {{"error", r.error().str()}};

@@ -359,6 +359,7 @@ int main(int argc, char** argv) {
     if (chosen->mirrored) segA = mirrorClip(segA);  // the result is the segment's mirror image
     cj["refined"] = {{"clip", chosen->clip}, {"frames", {chosen->startFrame, chosen->endFrame}},
                      {"mirrored", chosen->mirrored}};
+    def.closingLaidOut = chosen->laidOutBy.has_value();  // as the program refines the result it found
     auto r = refineSegment(segA, *roles, doc, chosen->camera, def);
     RefineOptions base = def;
     base.method = RefineMethod::PaperPerFrame;

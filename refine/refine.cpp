@@ -16,6 +16,7 @@
 #include "refine/fit_camera.h"
 #include "refine/metrics.h"
 #include "refine/trajectory.h"
+#include "sketch/layout_reading.h"
 
 namespace ms {
 
@@ -267,9 +268,10 @@ RefineMetrics measureRefinement(const Clip& source, const Clip& refined, const J
   return measureRefinement(source, refined, roles, sketch, camera, o);
 }
 
-RefineMetrics measureRefinement(const Clip& source, const Clip& refined, const JointRoles& roles,
-                                const SketchDocument& sketch, const SketchCamera& camera,
-                                const RefineOptions& options, const LineTimes& keptLineTimes) {
+namespace {
+RefineMetrics measureAsRead(const Clip& source, const Clip& refined, const JointRoles& roles,
+                            const SketchDocument& sketch, const SketchCamera& camera, const RefineOptions& options,
+                            const LineTimes& keptLineTimes) {
   const FootContactOptions& contactOptions = options.contacts;
   RefineMetrics m;
   m.initialErrorPx = figureErrorPx(refined, 0, roles, sketch.initial, camera);
@@ -303,6 +305,28 @@ RefineMetrics measureRefinement(const Clip& source, const Clip& refined, const J
   m.closingAgreement =
       figureAgreement(refined, refined.frameCount - 1, roles, sketch.closing, sketch.tpose, camera, imprecision);
   return m;
+}
+
+}  // namespace
+
+// The drawn root's travel less `source`'s seen through `camera`.
+std::optional<Vec2> closingLayoutOffset(const Clip& source, const JointRoles& roles, const SketchDocument& sketch,
+                                        const SketchCamera& camera, const RefineOptions& options) {
+  if (!options.closingLaidOut || !roles.has(SketchJoint::root) || source.frameCount < 1 ||
+      !sketch.initial.has(SketchJoint::root) || !sketch.closing.has(SketchJoint::root))
+    return std::nullopt;
+  const int root = roles[SketchJoint::root];
+  const Vec2 travel = camera.project(framePositions(source, source.frameCount - 1)[size_t(root)]) -
+                      camera.project(framePositions(source, 0)[size_t(root)]);
+  return sketch.closing.at(SketchJoint::root) - sketch.initial.at(SketchJoint::root) - travel;
+}
+
+RefineMetrics measureRefinement(const Clip& source, const Clip& refined, const JointRoles& roles,
+                                const SketchDocument& sketch, const SketchCamera& camera,
+                                const RefineOptions& options, const LineTimes& keptLineTimes) {
+  if (auto offset = closingLayoutOffset(source, roles, sketch, camera, options))
+    return measureAsRead(source, refined, roles, laidOutReading(sketch, *offset), camera, options, keptLineTimes);
+  return measureAsRead(source, refined, roles, sketch, camera, options, keptLineTimes);
 }
 
 namespace {
@@ -400,7 +424,7 @@ void solveLines(RefineResult& r, const Clip& source, const JointRoles& roles,
 // r.metrics, with the lines as read (`read`, or the sketch's own).
 void measureResult(RefineResult& r, const Clip& source, const JointRoles& roles, const SketchDocument& sketch,
                    const SketchDocument& read, const RefineOptions& o, const LineTimes& kept) {
-  r.metrics = measureRefinement(source, r.clip, roles, sketch, r.camera, o, kept);
+  r.metrics = measureAsRead(source, r.clip, roles, sketch, r.camera, o, kept);
   if (!read.trajectories.empty())
     r.metrics.readTrajectoryErrorPx =
         trajectoryErrorPx(r.clip, source, roles, read, r.camera, o.lineTiming, kept);
@@ -411,9 +435,11 @@ void measureResult(RefineResult& r, const Clip& source, const JointRoles& roles,
 
 bool isRefineCancelled(const Error& e) { return e.field == "cancel"; }
 
-Expected<RefineResult> refineSegment(const Clip& source, const JointRoles& roles, const SketchDocument& sketch,
-                                     const SketchCamera& givenCamera, const RefineOptions& options,
-                                     const RefineCall& call) {
+namespace {
+// refineSegment on the sketch as it is read (laid out or not).
+Expected<RefineResult> refineAsRead(const Clip& source, const JointRoles& roles, const SketchDocument& sketch,
+                                    const SketchCamera& givenCamera, const RefineOptions& options,
+                                    const RefineCall& call) {
   const auto cancelled = [&] { return call.cancelRequested && call.cancelRequested(); };
   const Error cancelledError{"", 0, "cancel", "the refinement was cancelled"};
   // The lines' timings are asked for several times in one refinement.
@@ -483,6 +509,19 @@ Expected<RefineResult> refineSegment(const Clip& source, const JointRoles& roles
     r.lineTimes.push_back(
         {timeDrawnLineArcs(source, roles, targets[i].joint, camera, targets[i].drawn, o.lineTiming, targets[i].kept),
          lines->backward[i]});
+  return r;
+}
+
+}  // namespace
+
+Expected<RefineResult> refineSegment(const Clip& source, const JointRoles& roles, const SketchDocument& sketch,
+                                     const SketchCamera& camera, const RefineOptions& options,
+                                     const RefineCall& call) {
+  if (!(camera.scale > 0)) return Error{"", 0, "camera.scale", "must be > 0"};
+  const std::optional<Vec2> offset = closingLayoutOffset(source, roles, sketch, camera, options);
+  if (!offset) return refineAsRead(source, roles, sketch, camera, options, call);
+  auto r = refineAsRead(source, roles, laidOutReading(sketch, *offset), camera, options, call);
+  if (r) r->laidOutBy = *offset;
   return r;
 }
 

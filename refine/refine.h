@@ -149,6 +149,9 @@ struct RefineOptions {
   // figure. The camera used is RefineResult::camera. Only for
   // FigureReading::Positions: read in proportions, the scale is the T-pose's.
   bool growCameraToReach = true;
+  // The closing figure is drawn beside the first, not where the motion ends (the retrieval result it refines
+  // was found so: RetrievalResult::laidOutBy; saved with the motion as `closing_laid_out`). See refineSegment.
+  bool closingLaidOut = false;
 };
 
 // What one refinement is handed besides its settings.
@@ -231,6 +234,9 @@ struct RefineResult {
   LineTimes lineTimes;  // per sketch trajectory: where each frame was matched along it (what an edit keeps)
   std::vector<double> editWeights;  // refineEdit keeping the motion (refine/redraw.h): per frame, how much of
                                     // the new refinement it took (0: the previous motion); empty otherwise
+  // With RefineOptions::closingLaidOut: the canvas offset the closing figure and the lines were moved back by
+  // before refining and measuring (sketch/layout_reading.h); nullopt when read as placed.
+  std::optional<Vec2> laidOutBy;
 };
 
 // Refines `segment` (e.g. subClip of a library clip) to the sketch seen
@@ -239,9 +245,20 @@ struct RefineResult {
 // with fewer than 2 points is an error naming "trajectories[i]".
 // Trajectory lines are taken to span the whole segment (first point near
 // frame 0's joint); see refine/trajectory.h for the correspondence.
+// With options.closingLaidOut (a retrieval result found laid out,
+// RetrievalResult::laidOutBy) the closing figure is read as drawn beside the
+// first (sketch/layout_reading.h): refinement and its metrics work on
+// laidOutReading(sketch, laidOutBy), laidOutBy the drawn root's travel less
+// the segment's, so the body is not slid toward it; measureRefinement with
+// those options reads it the same way.
 Expected<RefineResult> refineSegment(const Clip& segment, const JointRoles& roles, const SketchDocument& sketch,
                                      const SketchCamera& camera, const RefineOptions& options = {},
                                      const RefineCall& call = {});
+
+// With options.closingLaidOut, the offset refineSegment moves the closing
+// figure back by (RefineResult::laidOutBy); nullopt otherwise.
+std::optional<Vec2> closingLayoutOffset(const Clip& source, const JointRoles& roles, const SketchDocument& sketch,
+                                        const SketchCamera& camera, const RefineOptions& options);
 
 // The metrics of any motion against a sketch (refined is compared with source
 // for jitter, skating and bone lengths).

@@ -20,6 +20,7 @@ SavedMotion savedMotionOf(const std::string& clipName, int startFrame, int endFr
   m.startFrame = startFrame;
   m.endFrame = endFrame;
   m.mirrored = mirrored;
+  m.closingLaidOut = r.laidOutBy.has_value();
   const Skeleton& s = *r.clip.skeleton;
   m.skeletonHash = s.hash();
   m.joints = s.jointCount();
@@ -73,9 +74,12 @@ Expected<RefineResult> restoreSavedMotion(const SavedMotion& m, const Clip& sour
     for (size_t k = 0; k < pj.size(); ++k) r.clip.translation(f, pj[k]) = m.positions[f * pj.size() + k];
   r.camera = sketchCameraOf(m.refinedCamera);
   for (const SavedLineTime& t : m.lineTimes) r.lineTimes.push_back({t.arc, t.fromLast});
-  // Measured along the timing it was shown with.
-  r.metrics = measureRefinement(source, r.clip, roles, m.refinedFor ? *m.refinedFor : sketch, r.camera, options,
-                                r.lineTimes);
+  // Measured along the timing it was shown with, the closing figure read as it was refined.
+  RefineOptions read = options;
+  read.closingLaidOut = m.closingLaidOut;
+  const SketchDocument& refinedFor = m.refinedFor ? *m.refinedFor : sketch;
+  r.metrics = measureRefinement(source, r.clip, roles, refinedFor, r.camera, read, r.lineTimes);
+  r.laidOutBy = closingLayoutOffset(source, roles, refinedFor, r.camera, read);
   return r;
 }
 

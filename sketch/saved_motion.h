@@ -12,6 +12,8 @@
 //   "motion": {"clip": "dataset-1_walk_old_001", "start_frame": 10, "end_frame": 70,
 //              "mirrored": true,  (optional, false when absent: the segment's mirror image,
 //                                  motion/mirror.h, was refined)
+//              "closing_laid_out": true,  (optional, false when absent: the closing figure was read
+//                                          as drawn beside the first, sketch/layout_reading.h)
 //              "skeleton_hash": "9f2c...", "joints": 24, "low_pass_hz": 6,
 //              "sketch_key": "4be1...",  (the sketch state it was refined for)
 //              "camera": {"rotation": [w, x, y, z], "scale": s, "offset": [x, y]},
@@ -52,6 +54,7 @@ struct SavedMotion {
   std::string clip;                  // library clip name (BVH file stem)
   int startFrame = 0, endFrame = 0;  // the refined segment of it, inclusive
   bool mirrored = false;             // refined from mirrorClip of that segment (motion/mirror.h)
+  bool closingLaidOut = false;       // refined with the closing figure read as beside the first (RefineOptions)
   std::uint64_t skeletonHash = 0;    // Skeleton::hash() of the clip's skeleton
   int joints = 0;
   double lowPassHz = 0;              // RefineOptions::sourceLowPassHz it was refined under

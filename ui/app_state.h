@@ -70,6 +70,7 @@ struct ResultRow {
   double score = 0;  // lower = better
   std::optional<SketchCamera> camera;  // for a mirrored result: of the mirrored segment
   bool mirrored = false;  // the clip's mirror image (motion/mirror.h, the other hand)
+  bool closingLaidOut = false;  // found with the closing figure drawn beside the first (RetrievalResult::laidOutBy)
 };
 // A result's stick figure at its first, middle and last frame, projected
 // through its camera (or from the front) and scaled into a unit box

@@ -193,6 +193,7 @@ bool applyChosenResult(AppState& s) {
   e->session.roles = *s.roles;
   e->session.camera = *r.camera;
   e->session.options.sourceLowPassHz = cleanupHz(s.cleanupCapture);
+  e->session.options.closingLaidOut = r.closingLaidOut;  // read as retrieval found it (refine/refine.h)
   s.motionEditor = e;
   showClip(s, r.clipIndex, r.startFrame, r.endFrame, r.mirrored);
   // Ready to edit: the pen on the trajectory layer overdraws lines.
@@ -278,6 +279,7 @@ void showSavedMotion(AppState& s) {
   e->session.roles = *s.roles;
   e->session.camera = sketchCameraOf(m.camera);
   e->session.options.sourceLowPassHz = m.lowPassHz;
+  e->session.options.closingLaidOut = m.closingLaidOut;
   auto r = ms::restoreSavedMotion(m, e->session.source, e->session.roles, s.doc, e->session.options);
   if (!r) return fail(r.error().str());
   dropAppliedMotion(s);
@@ -479,7 +481,7 @@ std::string refinementSummary(const MotionEditInfo& info) {
     unmet += names->size() <= 2 ? commaJoined(*names) + " on the " + figure + " posture"
                                 : std::to_string(names->size()) + " bones of the " + figure + " posture";
   }
-  return text + unmet;
+  return text + unmet + (info.closingLaidOut ? "; closing figure read as beside the first, in place" : "");
 }
 
 std::string unmetBonesList(const MotionEditInfo& info) {
@@ -514,6 +516,7 @@ MotionEditInfo motionEditInfo(const AppState& s) {
     info.closingAngleDegrees = m.closingAgreement.meanAngleDegrees;
     for (const std::string& bone : m.initialAgreement.unmet) info.initialUnmet.push_back(boneDisplayName(bone));
     for (const std::string& bone : m.closingAgreement.unmet) info.closingUnmet.push_back(boneDisplayName(bone));
+    info.closingLaidOut = e.session.current.result.laidOutBy.has_value();
     const std::vector<double>& w = e.session.current.result.editWeights;
     for (int f = 0; f < int(w.size()); ++f) {
       if (w[f] <= 0) continue;

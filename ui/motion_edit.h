@@ -96,6 +96,8 @@ struct MotionEditInfo {
   int initialBones = 0, closingBones = 0;
   double initialAngleDegrees = 0, closingAngleDegrees = 0;
   std::vector<std::string> initialUnmet, closingUnmet;
+  // The closing figure was read as drawn beside the first, the motion in place (RefineResult::laidOutBy).
+  bool closingLaidOut = false;
   std::string clipName;
   int startFrame = 0;  // the refined segment's first frame in the clip
   // The shown motion's frames (0 = the segment's first) the last edit

@@ -12,7 +12,9 @@
 #include "motion/bvh.h"
 #include "refine/metrics.h"
 #include "refine/refine.h"
+#include "refine/saved_motion.h"
 #include "sketch/figure_reading.h"
+#include "sketch/layout_reading.h"
 #include "testsupport/fixture_clips.h"
 
 using namespace ms;
@@ -159,3 +161,51 @@ TEST(RefineOptionsValidation, ABadFieldIsNamedAndTheDefaultsPass) {
 }
 }  // namespace
 }  // namespace ms
+
+// A bow drawn as people often draw a motion in place: the closing figure
+// beside the first, not over it, no root line. Read as the page's layout
+// (RefineOptions::closingLaidOut, what retrieval found: sketch/layout_reading.h),
+// the body bows where it stands; read as placed, it slides toward the figure.
+TEST(FigureReading, AClosingFigureLaidOutBesideAMotionInPlaceDoesNotSlideTheBody) {
+  MS_REQUIRE_SHARED_DATA();
+  const Clip bow = load("dataset-1_bow_normal_001");
+  const JointRoles roles = *mapJointRoles(*bow.skeleton);
+  const Clip truth = subClip(bow, 20, 100);
+  const SketchCamera camera = cameraForClip(truth, 0, 60, 8, 1000.0);
+  SketchDocument sketch = sketchFromClip(truth, roles, camera, {SketchJoint::l_wrist, SketchJoint::r_wrist});
+  const double h = tposeFigureHeight(sketch.tpose);
+  const Vec2 beside{0.6 * h, 0};
+  for (auto& j : sketch.closing.joints)
+    if (j) *j = *j + beside;
+  for (Trajectory& t : sketch.trajectories)
+    for (size_t i = 0; i < t.points.size(); ++i) t.points[i].x += beside.x * double(i) / double(t.points.size() - 1);
+  const int root = roles[SketchJoint::root], last = truth.frameCount - 1;
+  auto travel = [&](const Clip& c) {
+    const Vec3 d = framePositions(c, c.frameCount - 1)[size_t(root)] - framePositions(c, 0)[size_t(root)];
+    return Vec2{d.x, d.z};
+  };
+  RefineOptions laidOut, placed;
+  laidOut.closingLaidOut = true;
+  auto r = refineSegment(truth, roles, sketch, camera, laidOut);
+  auto slid = refineSegment(truth, roles, sketch, camera, placed);
+  ASSERT_TRUE(r.ok() && slid.ok());
+  ASSERT_TRUE(r->laidOutBy.has_value());
+  EXPECT_FALSE(slid->laidOutBy.has_value());
+  EXPECT_NEAR(r->laidOutBy->x, beside.x, 0.05 * h);
+  // The figures' distance, read as travel, is 0.6 of the body's height (about a metre).
+  EXPECT_LT(length(travel(r->clip) - travel(truth)), 5.0) << "cm of root travel added";
+  EXPECT_GT(length(travel(slid->clip) - travel(truth)), 30.0) << "read as placed, the body goes to the figure";
+  EXPECT_LT(r->metrics.closingAgreement.meanAngleDegrees, 3.0) << "the closing figure is met where it stands";
+  EXPECT_LT(r->metrics.closingErrorPx, 0.05 * h);
+  EXPECT_LT(bench::poseAngleDegrees(r->clip, last, truth, last, roles), 3.0);
+  // measureRefinement with the same options reads the drawing the same way,
+  // and so does the motion saved with the sketch, restored under any options.
+  const RefineMetrics m = measureRefinement(truth, r->clip, roles, sketch, r->camera, laidOut);
+  EXPECT_NEAR(m.closingErrorPx, r->metrics.closingErrorPx, 1e-6);
+  const SavedMotion saved = savedMotionOf("dataset-1_bow_normal_001", 20, 100, camera, 0, 7, *r, nullptr, &truth);
+  EXPECT_TRUE(saved.closingLaidOut);
+  auto restored = restoreSavedMotion(saved, truth, roles, sketch, placed);
+  ASSERT_TRUE(restored.ok()) << restored.error().str();
+  EXPECT_TRUE(restored->laidOutBy.has_value());
+  EXPECT_NEAR(restored->metrics.closingErrorPx, r->metrics.closingErrorPx, 1e-6);
+}

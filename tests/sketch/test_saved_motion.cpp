@@ -70,6 +70,7 @@ void expectSame(const SavedMotion& a, const SavedMotion& b) {
   }
   EXPECT_EQ(a.refinedFor.has_value(), b.refinedFor.has_value());
   EXPECT_EQ(a.mirrored, b.mirrored);
+  EXPECT_EQ(a.closingLaidOut, b.closingLaidOut);
 }
 
 SketchDocument someSketch() {
@@ -138,6 +139,20 @@ TEST(SavedMotion, MirroredIsKeptAndAbsentMeansNot) {
   expectSame(m, **back);
 }
 
+// So is a motion refined with its closing figure read as drawn beside the
+// first (sketch/layout_reading.h): written only when true.
+TEST(SavedMotion, AClosingFigureLaidOutIsKeptAndAbsentMeansNot) {
+  SavedMotion m = smallMotion();
+  EXPECT_FALSE(nlohmann::json::parse(extrasWithSavedMotion("", &m))["motion"].contains("closing_laid_out"));
+  m.closingLaidOut = true;
+  std::string extras = extrasWithSavedMotion("", &m);
+  EXPECT_EQ(nlohmann::json::parse(extras)["motion"]["closing_laid_out"], true);
+  auto back = takeSavedMotion(extras);
+  ASSERT_TRUE(back && back->ok());
+  EXPECT_TRUE((*back)->closingLaidOut);
+  expectSame(m, **back);
+}
+
 TEST(SavedMotion, TheSketchAnEditWasRefinedForTravelsWithIt) {
   SavedMotion m = smallMotion();
   SketchDocument before = someSketch();
@@ -194,6 +209,7 @@ TEST(SavedMotion, AMalformedMotionIsAnErrorNamingItsField) {
             "motion.line_times[0].arc: expected 3 values (one per frame) or none");
   EXPECT_EQ(with("/line_times/1/from_last", 1), "motion.line_times[1].from_last: expected true or false");
   EXPECT_EQ(with("/mirrored", "yes"), "motion.mirrored: expected true or false");
+  EXPECT_EQ(with("/closing_laid_out", 1), "motion.closing_laid_out: expected true or false");
   EXPECT_EQ(
       with("/refined_for", nlohmann::json::object({{"format", "motionsketch.sketch"}, {"version", 99}})).substr(0, 26),
       "motion.refined_for.version");

@@ -105,6 +105,11 @@ TEST(UiCommands, TheRefinementIsReportedInTheUsersWords) {
             "Initial posture, not met: root-spine, spine-left shoulder, right hip-knee\n"
             "Closing posture, not met: left knee-ankle");
   info.initialUnmet.clear(), info.closingUnmet.clear();
+  // A closing figure drawn beside the first, read as the page's layout (sketch/layout_reading.h), is said.
+  info.closingLaidOut = true;
+  EXPECT_EQ(refinementSummary(info), "bones 3.1\u00b0 / 4.3\u00b0 from the figures, lines 4.0 px; closing figure read "
+                                     "as beside the first, in place");
+  info.closingLaidOut = false;
   info.closingBones = 0;  // not compared: the end poses in pixels
   EXPECT_EQ(refinementSummary(info), "end poses 45.5 / 46.9 px, lines 4.0 px from the sketch");
 }

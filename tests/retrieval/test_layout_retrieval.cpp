@@ -1,0 +1,73 @@
+// A closing figure laid out beside the first (sketch/layout_reading.h,
+// RetrievalOptions::layout): on the real Bandai Namco clips (skips without
+// the shared data), a bow drawn with its closing figure beside the first and
+// no root line is found as a bow, laid out; drawn over the first, or a walk
+// drawn where it goes, is read as placed.
+#include <gtest/gtest.h>
+
+#include "motion/clip_ops.h"
+#include "retrieval/sketch_retrieval.h"
+#include "sketch/layout_reading.h"
+#include "testsupport/refine_sketch.h"
+#include "tests/retrieval/shared_library.h"
+#include "tests/test_util.h"
+
+using namespace ms;
+
+namespace {
+const Clip& clipNamed(const test::SharedLibrary& sh, const std::string& name) {
+  for (const Clip& c : sh.clips)
+    if (c.name == name) return c;
+  ADD_FAILURE() << "no clip " << name;
+  return sh.clips.front();
+}
+std::string actionOf(const std::string& clip) {
+  const size_t a = clip.find('_'), b = clip.find('_', a + 1);
+  return clip.substr(a + 1, b - a - 1);
+}
+// Frames [start, end] of `name` drawn exactly from yaw 60 with lines on both wrists, the closing figure and
+// the lines moved `beside` figure heights to the right (0: where the motion puts them).
+SketchDocument drawn(const test::SharedLibrary& sh, const std::string& name, int start, int end, double beside) {
+  const Clip seg = subClip(clipNamed(sh, name), start, end);
+  const SketchCamera camera = cameraForClip(seg, 0, 60, 8, 1000.0);
+  SketchDocument d = sketchFromClip(seg, sh.roles, camera, {SketchJoint::l_wrist, SketchJoint::r_wrist});
+  const double by = beside * tposeFigureHeight(d.tpose);
+  for (auto& j : d.closing.joints)
+    if (j) j->x += by;
+  for (Trajectory& t : d.trajectories)
+    for (size_t i = 0; i < t.points.size(); ++i) t.points[i].x += by * double(i) / double(t.points.size() - 1);
+  return d;
+}
+}  // namespace
+
+TEST(LayoutRetrieval, ABowDrawnBesideIsFoundAsABowLaidOut) {
+  MS_REQUIRE_SHARED_DATA();
+  const auto& sh = test::sharedLibrary();
+  RetrievalOptions o;
+  o.top = 5;
+  auto over = sh.retriever().retrieve(drawn(sh, "dataset-1_bow_normal_001", 20, 100, 0), o);
+  auto beside = sh.retriever().retrieve(drawn(sh, "dataset-1_bow_normal_001", 20, 100, 0.6), o);
+  RetrievalOptions placed = o;
+  placed.layout.enabled = false;
+  auto asTravel = sh.retriever().retrieve(drawn(sh, "dataset-1_bow_normal_001", 20, 100, 0.6), placed);
+  ASSERT_TRUE(over.ok() && beside.ok() && asTravel.ok());
+  ASSERT_FALSE(over->empty() || beside->empty() || asTravel->empty());
+  EXPECT_EQ(actionOf(over->front().clip), "bow");
+  EXPECT_FALSE(over->front().laidOutBy.has_value()) << "drawn over the first: placed";
+  EXPECT_EQ(actionOf(beside->front().clip), "bow") << beside->front().clip;
+  ASSERT_TRUE(beside->front().laidOutBy.has_value());
+  EXPECT_NEAR(beside->front().laidOutBy->x, 0.6 * 1000.0, 100.0);
+  EXPECT_NE(actionOf(asTravel->front().clip), "bow") << "read as travel, the bow is not what the figures show";
+}
+
+TEST(LayoutRetrieval, AWalkDrawnWhereItGoesIsPlaced) {
+  MS_REQUIRE_SHARED_DATA();
+  const auto& sh = test::sharedLibrary();
+  RetrievalOptions o;
+  o.top = 5;
+  auto walk = sh.retriever().retrieve(drawn(sh, "dataset-1_walk_normal_001", 40, 100, 0), o);
+  ASSERT_TRUE(walk.ok());
+  ASSERT_FALSE(walk->empty());
+  EXPECT_EQ(actionOf(walk->front().clip), "walk");
+  EXPECT_FALSE(walk->front().laidOutBy.has_value());
+}
