@@ -1294,3 +1294,123 @@ TEST(StrokeLabelling, EighthHeldOutSet) {
   EXPECT_GE(t.atMost2, 32);
   EXPECT_GE(t.read, 63);
 }
+
+// A ninth held-out set, made at the start of the label28 pass, before any of its rules, and measured once, as it
+// came out: the true held-out figure of the labelling it was made with. Its own seed, three other builds (a figure
+// drawn small, about 75 px tall; a heavy one with broad hips; a tall one with a big head), six other poses (a
+// sprint with strong bends at the elbows and knees; an archer, one arm straight out and the other drawn back to
+// the chest; a climb, one arm straight up and the other bent down, a knee raised; the "chicken", elbows up and the
+// forearms hanging in; a wave high with one arm and the other pointing down and out, a step to the side; a frog
+// jump, the knees up and wide, the arms forward and down) and four other styles: a head filled in with a zigzag
+// scribble, the arms in one stroke and a caret for the legs; a rectangle for a torso, the limbs from its corners;
+// a triangle for a torso (a dress) from the neck, the legs from its hem and the arms from its sides; sketchy
+// doubled lines, each limb drawn twice the same way a few px apart with their ends staggered.
+namespace {
+Figure poseOf9(const Proportions& p, Vec2 root, int pose) {
+  Figure f = poseOf(p, root, 0);
+  double a[2][4] = {{0, 0, 90, 90}, {0, 0, 90, 90}};  // per side (left, right): upper, fore, thigh, shin
+  if (pose == 1)  // a sprint: the left knee up, the right foot kicked in behind, the elbows bent hard
+    a[0][0] = 60, a[0][1] = -40, a[1][0] = 100, a[1][1] = 30, a[0][2] = 20, a[0][3] = 110, a[1][2] = 100,
+    a[1][3] = 160;
+  if (pose == 2) a[0][0] = a[0][1] = 0, a[1][0] = 10, a[1][1] = 160;  // an archer: the right hand drawn back
+  if (pose == 3)  // a climb: the left arm straight up, the right bent down, the left knee raised
+    a[0][0] = -85, a[0][1] = -88, a[1][0] = 60, a[1][1] = -60, a[0][2] = 30, a[0][3] = 95;
+  if (pose == 4) a[0][0] = a[1][0] = -30, a[0][1] = a[1][1] = 120;  // the chicken: elbows up, forearms in
+  if (pose == 5)  // a wave high with the left arm, the right pointing down and out, the right foot out
+    a[0][0] = -60, a[0][1] = -100, a[1][0] = a[1][1] = 45, a[1][2] = 70, a[1][3] = 80;
+  if (pose == 6)  // a frog jump: the knees up and wide, the arms forward and down
+    a[0][2] = a[1][2] = -5, a[0][3] = a[1][3] = 100, a[0][0] = a[1][0] = 70, a[0][1] = a[1][1] = 60;
+  bendLimbs(f, p, a);
+  return f;
+}
+Figure drawnHeldOut9(const Figure& t, int style, std::mt19937& rng) {
+  auto at = [&](J j) { return t.at(j); };
+  const double headR = length(at(J::head) - at(J::neck));
+  Figure f;
+  auto add = [&](std::vector<Vec2> pts, double wobble) { f.strokes.push_back(mouseLine(pts, rng, wobble, 0)); };
+  auto ring = [&](Vec2 c, double r, double turns, double from) {
+    std::vector<Vec2> p;
+    for (int i = 0, n = std::max(10, int(36 * turns)); i <= n; ++i) {
+      const double a = from + 2 * M_PI * turns * i / n;
+      p.push_back(c + Vec2{r * std::cos(a), r * std::sin(a)});
+    }
+    return p;
+  };
+  auto limb = [&](bool l, bool arm) {  // body to extremity
+    return arm ? std::vector<Vec2>{at(l ? J::l_shoulder : J::r_shoulder), at(l ? J::l_elbow : J::r_elbow),
+                                   at(l ? J::l_wrist : J::r_wrist)}
+               : std::vector<Vec2>{at(l ? J::l_hip : J::r_hip), at(l ? J::l_knee : J::r_knee),
+                                   at(l ? J::l_ankle : J::r_ankle)};
+  };
+  const double wobble = headR < 12 ? 0.3 : 0.6;  // (a small figure is drawn with a steadier hand)
+  if (style == 0) {  // a head filled in with a zigzag, the arms in one stroke, a caret for the legs
+    std::vector<Vec2> zig;
+    for (int i = 0; i <= 8; ++i) {
+      const double y = -0.9 + 1.8 * i / 8, w = std::sqrt(std::max(0.0, 1 - y * y)) * 0.95;
+      zig.push_back(at(J::head) + Vec2{(i % 2 ? w : -w) * headR, y * headR});
+    }
+    add(zig, 0.2);
+    add({at(J::neck), at(J::spine), at(J::root)}, wobble);
+    add({at(J::r_wrist), at(J::r_elbow), at(J::r_shoulder), at(J::l_shoulder), at(J::l_elbow), at(J::l_wrist)},
+        wobble);
+    add({at(J::r_ankle), at(J::r_knee), at(J::r_hip), at(J::root), at(J::l_hip), at(J::l_knee), at(J::l_ankle)},
+        wobble);
+  } else if (style == 1) {  // a rectangle torso from the shoulders to the hips, the limbs from its corners
+    add(ring(at(J::head), headR, 1.0, -M_PI / 2), 0.3);
+    add({(at(J::l_shoulder) + at(J::r_shoulder)) * 0.5, at(J::neck)}, 0.2);
+    add({at(J::r_shoulder), at(J::l_shoulder), at(J::l_hip), at(J::r_hip), at(J::r_shoulder)}, wobble);
+    for (bool l : {true, false}) add(limb(l, true), wobble), add(limb(l, false), wobble);
+  } else if (style == 2) {  // a triangle (a dress) from the neck, the legs from its hem, the arms from its sides
+    add(ring(at(J::head), headR, 1.0, M_PI / 2), 0.3);
+    const double hem = 1.8 * length(at(J::l_hip) - at(J::r_hip)) / 2, y = at(J::l_hip).y;
+    const Vec2 mid{at(J::root).x, y};
+    add({at(J::neck), mid + Vec2{hem, 0}, mid - Vec2{hem, 0}, at(J::neck)}, wobble);
+    for (bool l : {true, false}) {
+      std::vector<Vec2> arm = limb(l, true);
+      const Vec2 sh = arm.front(), n = at(J::neck);
+      const double share = (sh.y - n.y) / std::max(1e-9, y - n.y);  // the dress's side at the shoulder's height
+      arm.insert(arm.begin(), n + (mid + Vec2{l ? hem : -hem, 0} - n) * share);
+      add(arm, wobble), add(limb(l, false), wobble);
+    }
+  } else {  // sketchy doubled lines: each limb twice the same way, a few px apart, the ends staggered
+    std::uniform_real_distribution<double> apart(2, 3.5), angle(0, 2 * M_PI), stagger(-3, 5);
+    std::vector<std::vector<Vec2>> lines{{at(J::neck), at(J::spine), at(J::root)}};
+    for (bool l : {true, false}) {
+      std::vector<Vec2> arm = limb(l, true), leg = limb(l, false);
+      arm.insert(arm.begin(), at(J::spine) + (at(J::neck) - at(J::spine)) * 0.8);
+      leg.insert(leg.begin(), at(J::root));
+      lines.push_back(arm), lines.push_back(leg);
+    }
+    for (int k = 0; k < 2; ++k) add(ring(at(J::head) + Vec2{k * 1.5, k * 1.0}, headR, 1.0, -M_PI / 2 + k), 0.3);
+    for (const std::vector<Vec2>& pts : lines)
+      for (int k = 0; k < 2; ++k) {
+        std::vector<Vec2> p = pts;
+        const double a = angle(rng), d = k ? apart(rng) : 0;
+        for (Vec2& q : p) q = q + Vec2{std::cos(a), std::sin(a)} * d;
+        for (int end = 0; end < 2; ++end) {  // each end run on or stopped short by a few px
+          Vec2& e = end ? p.back() : p.front();
+          const Vec2 n = end ? p[p.size() - 2] : p[1];
+          if (const double l = length(n - e); l > 12) e = e - (n - e) * (stagger(rng) / l);
+        }
+        add(p, wobble);
+      }
+  }
+  return f;
+}
+}  // namespace
+
+TEST(StrokeLabelling, NinthHeldOutSet) {
+  const Proportions builds[] = {{26, 8, 14, 13, 6, 17, 16, 9},         // drawn small, about 75 px tall
+                                {105, 34, 55, 52, 34, 85, 80, 32},     // heavy, broad hips
+                                {150, 36, 82, 78, 22, 130, 125, 48}};  // tall, a big head
+  const char* styles[] = {"zigzag-filled head, arms across, caret", "rectangle torso, limbs from its corners",
+                          "triangle dress, legs from its hem", "sketchy doubled lines, staggered ends"};
+  const HeldOutTally t =
+      labelHeldOutSet("held out 9", builds, styles, 90909, poseOf9, drawnHeldOut9, {380, 540}, 45, 440, 7);
+  // Measured once, as it came out, with the label27 rules (main at 048bde7, before any label28 rule): 917 / 1344
+  // (68.2%), 17 of 84 figures with at most 2 to correct, 84 of 84 read. Worst: the triangle dress (0 of 21), the
+  // rectangle torso (1 of 21) and the zigzag-filled head (2 of 21); the doubled lines 14 of 21.
+  EXPECT_GE(double(t.within) / t.total, 0.68);
+  EXPECT_GE(t.atMost2, 17);
+  EXPECT_EQ(t.read, 84);
+}
