@@ -333,20 +333,35 @@ void addCorners(const std::vector<Vec2>& dense, int k, std::vector<Vec2>& corner
   }
   if (best >= 0) corners.push_back(dense[best]);
 }
-// Where a stroke that ends back where it began (within 8 px) turns back along itself (by over 150 degrees over
-// `k` px either side, in the middle 40% of the stroke, its two sides within 5 px of each other all the way):
-// a bone traced there and back in one stroke ends there. (An arm folded at the elbow turns back too, but its
-// sides part towards the shoulder and the hand.)
-void addHairpins(const std::vector<Vec2>& dense, int k, std::vector<size_t>& at) {
+// Where a stroke turns back along itself (by over 150 degrees over `k` px either side) and its two passes then run
+// within 5 px of each other for `run` px or more: a bone retraced in the same stroke (a whole body in one stroke
+// that goes back over each limb) ends there, whatever else the stroke does; or a bone traced there and back when
+// the passes run together to the stroke's ends and it ends back where it began (within 8 px). Not where the
+// stroke then ends beside its other pass (within 8 px of it, about as far from the turn): a limb folded back
+// along itself (a fist brought back to the shoulder), whose end is the stroke's. (An arm bent hard at the elbow turns back too, but its sides part
+// towards the shoulder and the hand.)
+void addHairpins(const std::vector<Vec2>& dense, int k, double run, std::vector<size_t>& at) {
   const int n = int(dense.size()), side = std::max(k, 10);
-  if (n < 2 * side + 1 || length(dense.front() - dense.back()) >= 8) return;
+  if (n < 2 * side + 1) return;
+  const bool closed = length(dense.front() - dense.back()) < 8;
   double bestTurn = 0;
   int best = -1;
   for (int i = side; i + side < n; ++i) {
     const Vec2 a = dense[i] - dense[i - k], b = dense[i + k] - dense[i];
     const double turn = std::abs(std::atan2(a.x * b.y - a.y * b.x, dot(a, b)));
-    bool back = turn > 5 * M_PI / 6 && i > 0.3 * n && i < 0.7 * n;
-    for (int d = side; back && d <= std::min(i, n - 1 - i); d += 3) back = length(dense[i - d] - dense[i + d]) < 5;
+    bool back = turn > 5 * M_PI / 6;
+    if (back) {
+      const int most = std::min(i, n - 1 - i);
+      int together = 0;  // px the passes run within 5 px of each other
+      for (int d = 3; d <= most && length(dense[i - d] - dense[i + d]) < 5; d += 3) together = d;
+      back = (closed && together + 8 >= most) || together >= std::max(double(side), run);
+      if (back && !closed) {  // the shorter side's end beside the other pass as far from the turn: a fold
+        const int dir = i <= n - 1 - i ? 1 : -1;
+        const Vec2 end = dense[size_t(i - dir * most)];
+        for (int d = int(0.7 * most); d <= int(1.3 * most) && back; d += 2)
+          back = i + dir * d < 0 || i + dir * d >= n || length(dense[size_t(i + dir * d)] - end) >= 8;
+      }
+    }
     if (back && turn > bestTurn) bestTurn = turn, best = i;
     if (!back && best >= 0) at.push_back(size_t(best)), best = -1, bestTurn = 0;
   }
@@ -376,7 +391,7 @@ InkPoints inkPoints(const Figure& f, int headStroke) {
     ink.inward.push_back(dense[in]), ink.inward.push_back(dense[dense.size() - 1 - in]);
     strokeOf.push_back(k), strokeOf.push_back(k);
     std::vector<size_t> hairpins;
-    addHairpins(dense, cornerSpan, hairpins);
+    addHairpins(dense, cornerSpan, std::min(30.0, 0.08 * (bottom - top)), hairpins);
     for (size_t h : hairpins)
       ink.ends.push_back(dense[h]), ink.inward.push_back(dense[h - std::min<size_t>(12, h)]), strokeOf.push_back(k);
     ink.dense.insert(ink.dense.end(), dense.begin(), dense.end());
