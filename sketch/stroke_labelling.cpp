@@ -13,6 +13,7 @@
 
 #include "sketch/ink.h"
 #include "sketch/limb_fit.h"
+#include "sketch/outlined_torso.h"
 #include "sketch/reading_score.h"
 #include "sketch/stroke_contacts.h"
 #include "sketch/stroke_head.h"
@@ -1291,12 +1292,19 @@ static StrokeLabelling labelStrokesAt(const Figure& drawn, const Figure* templat
           }
   std::optional<Figure> joined;
   if (drawnHead && drawnHead->strokes.size() > 1) joined = withHeadJoined(drawn, *drawnHead);
-  const Figure& drawing = joined ? *joined : drawn;
+  const Figure templ = template_ && labelled(*template_) ? *template_ : standardFigure();
+  // A torso drawn as an outline is read as the lines a stick figure has there (sketch/outlined_torso.h).
+  std::optional<Figure> outlined;
+  if (drawnHead && !drawnHead->dot) {
+    DrawnHead one = *drawnHead;
+    one.strokes = {one.stroke};  // (its pieces joined into its first stroke)
+    outlined = withOutlinedTorsoAsLines(joined ? *joined : drawn, one, templ);
+  }
+  const Figure& drawing = outlined ? *outlined : joined ? *joined : drawn;
   if (drawing.strokes.empty()) {
     out.why = "Draw the figure first";
     return out;
   }
-  const Figure templ = template_ && labelled(*template_) ? *template_ : standardFigure();
   // The head: a loop or a dot among the strokes, else a hole in the ink at its top. A drawn loop is left
   // out of the raster (the body's ink is read alone, from the neck: a hand touching or crossing the head
   // keeps its line end and its own path back to the body).
