@@ -339,8 +339,8 @@ void addCorners(const std::vector<Vec2>& dense, int k, std::vector<Vec2>& corner
 // that goes back over each limb) ends there, whatever else the stroke does; or a bone traced there and back when
 // the passes run together to the stroke's ends and it ends back where it began (within 8 px). Not where the
 // stroke then ends beside its other pass (within 8 px of it, about as far from the turn): a limb folded back
-// along itself (a fist brought back to the shoulder), whose end is the stroke's. (An arm bent hard at the elbow turns back too, but its sides part
-// towards the shoulder and the hand.)
+// along itself (a fist brought back to the shoulder), whose end is the stroke's. (An arm bent hard at the elbow
+// turns back too, but its sides part towards the shoulder and the hand.)
 void addHairpins(const std::vector<Vec2>& dense, int k, double run, std::vector<size_t>& at) {
   const int n = int(dense.size()), side = std::max(k, 10);
   if (n < 2 * side + 1) return;
@@ -843,6 +843,73 @@ Figure withHeadJoined(const Figure& drawn, const DrawnHead& head) {
   return joined;
 }
 
+// The figure without the marks drawn at a limb's end: a little circle for a hand, a short stroke for a foot. A
+// mark is a stroke of at most 6% of the figure's height across (8 px at least) that touches (within 3 px) the end
+// of a stroke three times its size or more, and either loops (a round closed stroke) or leaves that
+// end at 45 degrees or more to the line (not a sketchy line's last short piece, which runs on along it) with its
+// far half clear of other strokes; not the head. The limb then ends where the pen ended it, not at the mark's far side.
+// None: no mark.
+std::optional<Figure> withoutEndMarks(const Figure& f) {
+  double top = 1e300, bottom = -1e300;
+  for (const Stroke& s : f.strokes)
+    for (const InkPoint& p : s.points) top = std::min(top, p.y), bottom = std::max(bottom, p.y);
+  const double most = std::max(8.0, 0.06 * (bottom - top));
+  std::vector<bool> mark(f.strokes.size(), false);
+  const std::optional<DrawnHead> head = headFromStrokes(f);  // (a small head is no mark)
+  for (size_t i = 0; i < f.strokes.size(); ++i) {
+    const auto& m = f.strokes[i].points;
+    if (m.empty() || (head && std::find(head->strokes.begin(), head->strokes.end(), int(i)) != head->strokes.end()))
+      continue;
+    Vec2 lo{1e300, 1e300}, hi{-1e300, -1e300};
+    for (const InkPoint& p : m)
+      lo = {std::min(lo.x, p.x), std::min(lo.y, p.y)}, hi = {std::max(hi.x, p.x), std::max(hi.y, p.y)};
+    const double size = length(hi - lo);
+    if (size > most || size < 2) continue;
+    // A loop: turning 1.5 times round a half or more, its ends within half its size of each other, round (not a
+    // short bone traced there and back).
+    double turn = 0;
+    for (size_t k = 2; k < m.size(); ++k) {
+      const Vec2 a{m[k - 1].x - m[k - 2].x, m[k - 1].y - m[k - 2].y}, b{m[k].x - m[k - 1].x, m[k].y - m[k - 1].y};
+      turn += std::abs(std::atan2(a.x * b.y - a.y * b.x, dot(a, b)));
+    }
+    double area = 0;  // shoelace
+    for (size_t k = 0; k < m.size(); ++k) area += m[k].x * m[(k + 1) % m.size()].y - m[(k + 1) % m.size()].x * m[k].y;
+    const bool loop = turn > 1.5 * M_PI && std::abs(area) / 2 > 0.4 * (hi.x - lo.x) * (hi.y - lo.y) &&
+                      length(Vec2{m.front().x - m.back().x, m.front().y - m.back().y}) < 0.5 * size;
+    Vec2 end;  // the line's end it touches
+    for (size_t j = 0; j < f.strokes.size() && !mark[i]; ++j) {
+      const auto& l = f.strokes[j].points;
+      if (j == i || l.size() < 2 || strokeLength(l) < 3 * size) continue;
+      for (bool back : {false, true}) {
+        const Vec2 e = back ? Vec2{l.back().x, l.back().y} : Vec2{l.front().x, l.front().y};
+        if (distanceToPolyline(m, e) > 3) continue;
+        Vec2 in = e;  // the line's point 12 px in from its end
+        for (size_t k = 0; k < l.size() && length(in - e) < 12; ++k)
+          in = back ? Vec2{l[l.size() - 1 - k].x, l[l.size() - 1 - k].y} : Vec2{l[k].x, l[k].y};
+        Vec2 far = e;  // the mark's point farthest from the end
+        for (const InkPoint& p : m)
+          if (length(Vec2{p.x, p.y} - e) > length(far - e)) far = {p.x, p.y};
+        const Vec2 along = e - in, off = far - e;
+        const bool atAngle =
+            length(along) > 0 && length(off) > 0 && dot(along, off) < std::cos(M_PI / 4) * length(along) * length(off);
+        if (loop || atAngle) mark[i] = true, end = e;
+      }
+      // (A short stroke's far half clear of every other stroke, by 6 px: a short bone drawn on its own meets
+      // others at both ends.)
+      for (size_t k = 0; k < f.strokes.size() && mark[i] && !loop; ++k)
+        for (size_t q = 0; q < m.size() && k != i && mark[i]; ++q)
+          if (const Vec2 p{m[q].x, m[q].y}; length(p - end) > 0.5 * size)
+            mark[i] = distanceToPolyline(f.strokes[k].points, p) >= 6;
+    }
+  }
+  if (std::none_of(mark.begin(), mark.end(), [](bool b) { return b; })) return std::nullopt;
+  Figure out = f;
+  out.strokes.clear();
+  for (size_t i = 0; i < f.strokes.size(); ++i)
+    if (!mark[i]) out.strokes.push_back(f.strokes[i]);
+  return out;
+}
+
 // The thinned ink's line ends that can be hands and feet.
 // relaxed: a head that is a hole in the ink keeps the ends in it that come a long way round too (hands on a
 // head drawn in one stroke with the body).
@@ -1278,8 +1345,10 @@ ArmsRead bestArms(const ArmContext& c, const InkEvidence& evidence, const Stroke
 // the head where other ink rises above it (arms drawn in one stroke, the hands together, make a loop, and the
 // head is then drawn with the body); 3: also pen stroke ends the thinned ink lost taken as line ends
 // (addLostEnds). Its hands and elbows are marked uncertain.
-static StrokeLabelling labelStrokesAt(const Figure& drawn, const Figure* template_, double fine, int relaxed) {
+static StrokeLabelling labelStrokesAt(const Figure& pen, const Figure* template_, double fine, int relaxed) {
   StrokeLabelling out;
+  const std::optional<Figure> unmarked = withoutEndMarks(pen);  // a hand's circle, a foot's short stroke
+  const Figure& drawn = unmarked ? *unmarked : pen;
   // A head drawn in pieces is read as one loop: its later pieces are joined onto its first.
   std::optional<DrawnHead> drawnHead = headFromStrokes(drawn);
   if (relaxed >= 2 && drawnHead && !drawnHead->dot)
