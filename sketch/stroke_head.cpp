@@ -78,6 +78,18 @@ std::optional<std::pair<DrawnHead, double>> loopOf(const Stroke& s, double turn,
   if (std::count(std::begin(around), std::end(around), true) < 9) return std::nullopt;
   return std::pair{h, misfit};
 }
+// A head filled in with a scribble (a zigzag or a hatching): a stroke that turns back and forth twice round or
+// more, no wider than 0.4 of the figure's height, about as wide as tall, whose length fills its box (over four
+// times its width: a drawn circle's is about three). Its circle is the box's.
+std::optional<DrawnHead> filledIn(const Stroke& s, const Box& b, double turn, double height) {
+  const double w = b.hi.x - b.lo.x, h = b.hi.y - b.lo.y;
+  if (turn < 4 * M_PI || std::max(w, h) > 0.4 * height || std::min(w, h) < 0.6 * std::max(w, h) ||
+      strokeLength(s.points) < 4 * std::max(w, h))
+    return std::nullopt;
+  DrawnHead head;
+  head.centre = (b.lo + b.hi) * 0.5, head.radius = (w + h) / 4;
+  return head;
+}
 }  // namespace
 
 std::optional<DrawnHead> headFromStrokes(const Figure& figure) {
@@ -112,6 +124,9 @@ std::optional<DrawnHead> headFromStrokes(const Figure& figure) {
     if (auto loop = loopOf(s, turns[i], height)) {
       loop->first.stroke = int(i), loop->first.strokes = {int(i)};
       consider(loop->first, loop->second);
+    } else if (auto filled = filledIn(s, b, turns[i], height)) {
+      filled->stroke = int(i), filled->strokes = {int(i)};
+      consider(*filled, 0.15);  // (less round than a drawn circle)
     } else if (turns[i] > 0.5 * M_PI) {
       arcs.push_back(i);
     }

@@ -1,6 +1,6 @@
 // The head of a stick figure found among its strokes: a loop (a circle,
-// drawn closed, open or overlapping itself) or a dot (a tap or a tiny
-// scribble), near the top of the figure. Canvas pixels, y down.
+// drawn closed, open or overlapping itself, or filled in with a scribble) or a
+// dot (a tap or a tiny scribble), near the top of the figure. Canvas pixels, y down.
 #pragma once
 
 #include <optional>
@@ -18,7 +18,8 @@ struct DrawnHead {
   std::vector<int> strokes;  // every stroke the head is drawn in (a sketchy head: two arcs)
 };
 
-// The roundest loop (of one stroke, else of two curved strokes together), else a dot.
+// The roundest loop (of one stroke, else of two curved strokes together; a head filled in with a scribble counts
+// as a loop a little less round than a circle), else a dot.
 std::optional<DrawnHead> headFromStrokes(const Figure& figure);
 
 }  // namespace ms
