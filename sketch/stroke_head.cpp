@@ -152,6 +152,22 @@ std::optional<DrawnHead> headFromStrokes(const Figure& figure) {
         loop->first.stroke = int(arcs[a]), loop->first.strokes = {int(arcs[a]), int(arcs[b])};
         consider(loop->first, loop->second);
       }
+  // The head drawn over again (a second loop, or an arc, along the first): every point of a stroke within a
+  // quarter of the radius of its circle, a quarter of the way round it or more.
+  if (best && !best->dot)
+    for (size_t i = 0; i < figure.strokes.size(); ++i) {
+      const auto& p = figure.strokes[i].points;
+      if (p.size() < 3 || std::find(best->strokes.begin(), best->strokes.end(), int(i)) != best->strokes.end())
+        continue;
+      bool on = true, around[12] = {};
+      for (size_t k = 0; k < p.size() && on; ++k) {
+        const Vec2 d = Vec2{p[k].x, p[k].y} - best->centre;
+        on = std::abs(length(d) - best->radius) < 0.25 * best->radius;
+        around[int(std::floor((std::atan2(d.y, d.x) + M_PI) / (M_PI / 6))) % 12] = true;
+      }
+      if (on && std::count(std::begin(around), std::end(around), true) >= 3) best->strokes.push_back(int(i));
+    }
+  if (best) std::sort(best->strokes.begin(), best->strokes.end()), best->stroke = best->strokes.front();
   return best;
 }
 

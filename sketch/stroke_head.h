@@ -15,11 +15,11 @@ struct DrawnHead {
   double radius = 0;  // px: the circle's (least-squares fit), or the dot's half extent
   bool dot = false;
   int stroke = -1;           // index into Figure::strokes (the first of `strokes`)
-  std::vector<int> strokes;  // every stroke the head is drawn in (a sketchy head: two arcs)
+  std::vector<int> strokes;  // every stroke the head is drawn in, in order (two arcs; a loop drawn over again)
 };
 
 // The roundest loop (of one stroke, else of two curved strokes together; a head filled in with a scribble counts
-// as a loop a little less round than a circle), else a dot.
+// as a loop a little less round than a circle), else a dot; with the strokes that go over its circle again.
 std::optional<DrawnHead> headFromStrokes(const Figure& figure);
 
 }  // namespace ms
