@@ -1290,9 +1290,15 @@ TEST(StrokeLabelling, EighthHeldOutSet) {
   // shoulders and hips: 755 / 1344, 32 of 84.) No one-stroke body that goes back over itself reads (its hand and
   // foot are hairpins of a stroke that does not end where it began: 0 of 21); the outlined body reads with its
   // hips and knees off (0 of 21: root and spine lie inside the outline, where no ink is).
-  EXPECT_GE(double(t.within) / t.total, 0.585);
-  EXPECT_GE(t.atMost2, 32);
-  EXPECT_GE(t.read, 63);
+  // label28, its rules chosen while looking at this set's misses (so it is no longer held out): 1226 / 1344 (91.2%),
+  // 72 of 84, 83 read. A stroke that turns back and runs back along itself ends there, closed or not (the one-stroke
+  // body: 0 -> 16 of 21); an outlined torso is read as its midline with lines out to where the limbs leave it
+  // (sketch/outlined_torso.h: 0 -> 20 of 21); a hand's little circle and a foot's short stroke at a limb's end are
+  // marks, not the limb (14 -> 18 of 21). Left: the tree pose (arms round the head, a foot on the other knee) and
+  // the hands on the heart touching the body line.
+  EXPECT_GE(double(t.within) / t.total, 0.91);
+  EXPECT_GE(t.atMost2, 72);
+  EXPECT_GE(t.read, 83);
 }
 
 // A ninth held-out set, made at the start of the label28 pass, before any of its rules, and measured once, as it
@@ -1410,7 +1416,13 @@ TEST(StrokeLabelling, NinthHeldOutSet) {
   // Measured once, as it came out, with the label27 rules (main at 048bde7, before any label28 rule): 917 / 1344
   // (68.2%), 17 of 84 figures with at most 2 to correct, 84 of 84 read. Worst: the triangle dress (0 of 21), the
   // rectangle torso (1 of 21) and the zigzag-filled head (2 of 21); the doubled lines 14 of 21.
-  EXPECT_GE(double(t.within) / t.total, 0.68);
-  EXPECT_GE(t.atMost2, 17);
+  // label28's outlined-torso rule (sketch/outlined_torso.h), written for set 8's rounded outline before this set's
+  // figures were looked at: 1161 / 1344 (86.4%), 57 of 84 (the rectangle 20 of 21, the triangle 19). Then, looking
+  // at this set's misses (so it is no longer held out): a head filled in with a scribble is a head, strokes that go
+  // over the head's circle again are part of it, and the standard raster's ink is 2.5 canvas px wide at least (a
+  // small figure's doubled lines are one line): 1259 / 1344 (93.7%), 73 of 84. Left: the frog jump's hands beside
+  // the thighs (in every style), the doubled lines of the sprint and of the small archer.
+  EXPECT_GE(double(t.within) / t.total, 0.935);
+  EXPECT_GE(t.atMost2, 73);
   EXPECT_EQ(t.read, 84);
 }
