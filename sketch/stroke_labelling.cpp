@@ -73,9 +73,7 @@ Raster rasterize(const Figure& f, int leaveOut, double fine, bool relaxed) {
   const int margin = 12;
   r.origin = lo - Vec2{margin / r.scale, margin / r.scale};
   r.ink = cv::Mat::zeros(int((hi.y - lo.y) * r.scale) + 2 * margin, int((hi.x - lo.x) * r.scale) + 2 * margin, CV_8U);
-  // (At least 2.5 canvas px on the standard raster: a small figure's lines drawn twice a few px apart are one line.
-  // A finer raster, tried when that one does not read, keeps its ink as many raster px wide.)
-  const int thick = std::max(3, int(std::lround(2.5 * r.scale / fine)));
+  const int thick = 3;
   // Raster pixels: touching is the ink's width and the closing's; clear, four pixels more (rounding to pixels and
   // a line meeting another at a small angle merge them sooner).
   // (Touching and clear are the raster's: a finer one keeps strokes apart that run closer.)
@@ -1341,8 +1339,7 @@ ArmsRead bestArms(const ArmContext& c, const InkEvidence& evidence, const Stroke
 }
 }  // namespace
 
-// The labelling on a raster `fine` times the standard one's resolution (the ink as thick in raster pixels, 2.5
-// canvas px at least on the standard raster).
+// The labelling on a raster `fine` times the standard one's resolution (the ink as thick in raster pixels).
 // relaxed: a later reading of a figure that did not read (see labelStrokes). 1: ends meeting other strokes'
 // ends pulled back clear of them, hands in a head drawn with the body kept; 2: also no drawn loop taken for
 // the head where other ink rises above it (arms drawn in one stroke, the hands together, make a loop, and the
