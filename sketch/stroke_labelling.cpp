@@ -910,6 +910,44 @@ std::optional<Figure> withoutEndMarks(const Figure& f) {
   return out;
 }
 
+// The figure without the strokes that only draw a line again (a sketchy artist's doubled lines, a bone traced
+// twice): a stroke every point of which lies within 4 px of one other stroke as long or longer. The raster merges
+// such lines where the figure is drawn large, not where it is small, and their staggered ends are no joints. None:
+// no such stroke.
+std::optional<Figure> withoutDoubledLines(const Figure& f) {
+  std::vector<bool> again(f.strokes.size(), false);
+  std::vector<std::pair<Vec2, Vec2>> box;  // per stroke: its points' bounds
+  for (const Stroke& s : f.strokes) {
+    Vec2 lo{1e300, 1e300}, hi{-1e300, -1e300};
+    for (const InkPoint& p : s.points)
+      lo = {std::min(lo.x, p.x), std::min(lo.y, p.y)}, hi = {std::max(hi.x, p.x), std::max(hi.y, p.y)};
+    box.push_back({lo, hi});
+  }
+  const std::optional<DrawnHead> head = headFromStrokes(f);  // (a dot for a head beside the neck stays)
+  for (size_t i = 0; i < f.strokes.size(); ++i) {
+    const auto& b = f.strokes[i].points;
+    if (b.size() < 4 || (head && std::find(head->strokes.begin(), head->strokes.end(), int(i)) != head->strokes.end()))
+      continue;
+    const double len = strokeLength(b);
+    for (size_t j = 0; j < f.strokes.size() && !again[i]; ++j) {
+      const auto& a = f.strokes[j].points;
+      const auto [lo, hi] = box[j];
+      if (j == i || again[j] || a.size() < 4 || strokeLength(a) < len || box[i].first.x < lo.x - 4 ||
+          box[i].first.y < lo.y - 4 || box[i].second.x > hi.x + 4 || box[i].second.y > hi.y + 4)
+        continue;
+      bool all = true;
+      for (size_t k = 0; k < b.size() && all; ++k) all = distanceToPolyline(a, {b[k].x, b[k].y}) < 4;
+      again[i] = all;
+    }
+  }
+  if (std::none_of(again.begin(), again.end(), [](bool b) { return b; })) return std::nullopt;
+  Figure out = f;
+  out.strokes.clear();
+  for (size_t i = 0; i < f.strokes.size(); ++i)
+    if (!again[i]) out.strokes.push_back(f.strokes[i]);
+  return out;
+}
+
 // The thinned ink's line ends that can be hands and feet.
 // relaxed: a head that is a hole in the ink keeps the ends in it that come a long way round too (hands on a
 // head drawn in one stroke with the body).
@@ -1347,8 +1385,9 @@ ArmsRead bestArms(const ArmContext& c, const InkEvidence& evidence, const Stroke
 // (addLostEnds). Its hands and elbows are marked uncertain.
 static StrokeLabelling labelStrokesAt(const Figure& pen, const Figure* template_, double fine, int relaxed) {
   StrokeLabelling out;
-  const std::optional<Figure> unmarked = withoutEndMarks(pen);  // a hand's circle, a foot's short stroke
-  const Figure& drawn = unmarked ? *unmarked : pen;
+  const std::optional<Figure> single = withoutDoubledLines(pen);
+  const std::optional<Figure> unmarked = withoutEndMarks(single ? *single : pen);  // a hand's circle, a foot's stroke
+  const Figure& drawn = unmarked ? *unmarked : single ? *single : pen;
   // A head drawn in pieces is read as one loop: its later pieces are joined onto its first.
   std::optional<DrawnHead> drawnHead = headFromStrokes(drawn);
   if (relaxed >= 2 && drawnHead && !drawnHead->dot)
