@@ -21,7 +21,7 @@ std::optional<Outline> findOutline(const Figure& f, const DrawnHead& head) {
   std::optional<Outline> best;
   for (size_t i = 0; i < f.strokes.size(); ++i) {
     const auto& p = f.strokes[i].points;
-    if (p.size() < 8 || std::find(head.strokes.begin(), head.strokes.end(), int(i)) != head.strokes.end()) continue;
+    if (p.size() < 4 || std::find(head.strokes.begin(), head.strokes.end(), int(i)) != head.strokes.end()) continue;
     Vec2 lo{1e300, 1e300}, hi{-1e300, -1e300};
     double area = 0;  // shoelace, closed from the last point back to the first
     for (size_t k = 0; k < p.size(); ++k) {
@@ -36,8 +36,11 @@ std::optional<Outline> findOutline(const Figure& f, const DrawnHead& head) {
         std::abs(area) / 2 < 0.5 * M_PI * head.radius * head.radius || lo.y < head.centre.y)
       continue;
     Outline o{int(i), lo.y, h, front};
-    for (const InkPoint& q : p)
-      if (length(Vec2{q.x, q.y} - head.centre) < length(o.nearHead - head.centre)) o.nearHead = {q.x, q.y};
+    for (size_t k = 1; k < p.size(); ++k) {  // (on its segments: a box's top edge may be one)
+      const Vec2 a{p[k - 1].x, p[k - 1].y}, ab = Vec2{p[k].x, p[k].y} - a;
+      const double t = dot(ab, ab) > 0 ? std::clamp(dot(head.centre - a, ab) / dot(ab, ab), 0.0, 1.0) : 0;
+      if (length(a + ab * t - head.centre) < length(o.nearHead - head.centre)) o.nearHead = a + ab * t;
+    }
     if (length(o.nearHead - head.centre) > head.radius + std::max(10.0, 0.25 * h)) continue;
     if (!best || h > best->height) best = o;
   }

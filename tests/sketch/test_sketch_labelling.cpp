@@ -8,9 +8,12 @@
 #include <cstdio>
 #include <cstdlib>
 #include <random>
+#include <tuple>
 
 #include "sketch/document.h"
 #include "sketch/ink.h"
+#include "sketch/outlined_torso.h"
+#include "sketch/stroke_head.h"
 #include "sketch/stroke_labelling.h"
 
 using namespace ms;
@@ -158,6 +161,40 @@ TEST(StrokeLabelling, ProposesEveryJointOfAStickFigureInSeveralStyles) {
   // Measured 319 / 320 (99.7%), 20 of 20 figures with at most 2 to correct (311 and 20 before the label25 pass).
   EXPECT_GE(double(within) / total, 0.97);
   EXPECT_GE(figuresAtMost2, 20);
+}
+
+// A torso drawn as a box (sketch/outlined_torso.h) is read as its midline down to the root, with lines out to the
+// corners where the limbs leave it; a stick figure has no outline to replace.
+TEST(StrokeLabelling, AnOutlinedTorsoIsReadAsItsMidline) {
+  const Figure truth = truths()[0];  // root (300, 500), hips 22 px either side and 12 below, shoulders 38 and 125 up
+  auto at = [&](J j) { return truth.at(j); };
+  Figure f;
+  f.strokes.push_back(circle(at(J::head), length(at(J::head) - at(J::neck))));
+  f.strokes.push_back(line({(at(J::l_shoulder) + at(J::r_shoulder)) * 0.5, at(J::neck)}));
+  f.strokes.push_back(line({at(J::r_shoulder), at(J::l_shoulder), at(J::l_hip), at(J::r_hip), at(J::r_shoulder)}));
+  for (auto [a, b, c] : {std::tuple{J::l_shoulder, J::l_elbow, J::l_wrist},
+                         {J::r_shoulder, J::r_elbow, J::r_wrist},
+                         {J::l_hip, J::l_knee, J::l_ankle},
+                         {J::r_hip, J::r_knee, J::r_ankle}})
+    f.strokes.push_back(line({at(a), at(b), at(c)}));
+  const std::optional<DrawnHead> head = headFromStrokes(f);
+  ASSERT_TRUE(head);
+  const std::optional<Figure> lines = withOutlinedTorsoAsLines(f, *head, truth);
+  ASSERT_TRUE(lines);
+  const auto& mid = lines->strokes[2].points;  // the outline's stroke is now the midline, top to root
+  EXPECT_NEAR(mid.front().x, 300, 1);
+  EXPECT_NEAR(mid.front().y, at(J::l_shoulder).y, 1);
+  EXPECT_NEAR(mid.back().x, 300, 1);
+  EXPECT_NEAR(mid.back().y, 500, 1);  // the hips' drop above where the legs leave, as in the template
+  EXPECT_EQ(lines->strokes.size(), f.strokes.size() + 4);  // out to both shoulders and both hips
+  const StrokeLabelling l = labelStrokes(f, nullptr);
+  ASSERT_TRUE(l.ok) << l.why;
+  const Score sc = score(truth, l);
+  EXPECT_GE(sc.within, 14) << "root " << l.joints[int(J::root)]->x << "," << l.joints[int(J::root)]->y;
+  Figure stick;
+  stick.strokes = {f.strokes[0], line({at(J::neck), at(J::root)})};
+  for (size_t k = 3; k < f.strokes.size(); ++k) stick.strokes.push_back(f.strokes[k]);
+  EXPECT_FALSE(withOutlinedTorsoAsLines(stick, *headFromStrokes(stick), truth));
 }
 
 TEST(StrokeLabelling, SaysWhatIsMissingInsteadOfGuessing) {
