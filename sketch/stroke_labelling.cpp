@@ -845,9 +845,9 @@ Figure withHeadJoined(const Figure& drawn, const DrawnHead& head) {
 
 // The figure without the marks drawn at a limb's end: a little circle for a hand, a short stroke for a foot. A
 // mark is a stroke of at most 6% of the figure's height across (8 px at least) that touches (within 3 px) the end
-// of a stroke three times its size or more, and either loops (a round closed stroke) or leaves that
-// end at 45 degrees or more to the line (not a sketchy line's last short piece, which runs on along it) with its
-// far half clear of other strokes; not the head. The limb then ends where the pen ended it, not at the mark's far side.
+// of a stroke three times its size or more, and either loops (a round closed stroke) or leaves that end at 45
+// degrees or more to the line (not a sketchy line's last short piece, which runs on along it) with its far half
+// clear of other strokes; not the head. The limb then ends where the pen ended it, not at the mark's far side.
 // None: no mark.
 std::optional<Figure> withoutEndMarks(const Figure& f) {
   double top = 1e300, bottom = -1e300;
@@ -1375,6 +1375,36 @@ ArmsRead bestArms(const ArmContext& c, const InkEvidence& evidence, const Stroke
   }
   return bestScore > first - std::max(0.03 * first, 3 * c.r.fine) ? rules : best;
 }
+// The drawing as the labelling reads it, and its head: strokes that only draw a line again and marks at a limb's
+// end left out, a head drawn in pieces joined into its first stroke (relaxed >= 2: no drawn loop taken for the
+// head where other ink rises above it), a torso drawn as an outline read as a stick figure's lines there
+// (sketch/outlined_torso.h).
+struct ReadDrawing {
+  Figure drawing;
+  std::optional<DrawnHead> head;  // its `stroke` indexes `drawing`
+};
+ReadDrawing readDrawing(const Figure& pen, const Figure& templ, int relaxed) {
+  const std::optional<Figure> single = withoutDoubledLines(pen);
+  const std::optional<Figure> unmarked = withoutEndMarks(single ? *single : pen);  // a hand's circle, a foot's stroke
+  ReadDrawing out{unmarked ? *unmarked : single ? *single : pen, std::nullopt};
+  out.head = headFromStrokes(out.drawing);
+  std::optional<DrawnHead>& head = out.head;
+  if (relaxed >= 2 && head && !head->dot)
+    for (size_t i = 0; i < out.drawing.strokes.size() && head; ++i)
+      if (std::find(head->strokes.begin(), head->strokes.end(), int(i)) == head->strokes.end())
+        for (const InkPoint& q : out.drawing.strokes[i].points)
+          if (q.y < head->centre.y - 2 * head->radius) {
+            head.reset();
+            break;
+          }
+  if (head && head->strokes.size() > 1) out.drawing = withHeadJoined(out.drawing, *head);
+  if (head && !head->dot) {
+    DrawnHead one = *head;
+    one.strokes = {one.stroke};  // (its pieces joined into its first stroke)
+    if (std::optional<Figure> lines = withOutlinedTorsoAsLines(out.drawing, one, templ)) out.drawing = *lines;
+  }
+  return out;
+}
 }  // namespace
 
 // The labelling on a raster `fine` times the standard one's resolution (the ink as thick in raster pixels).
@@ -1385,30 +1415,10 @@ ArmsRead bestArms(const ArmContext& c, const InkEvidence& evidence, const Stroke
 // (addLostEnds). Its hands and elbows are marked uncertain.
 static StrokeLabelling labelStrokesAt(const Figure& pen, const Figure* template_, double fine, int relaxed) {
   StrokeLabelling out;
-  const std::optional<Figure> single = withoutDoubledLines(pen);
-  const std::optional<Figure> unmarked = withoutEndMarks(single ? *single : pen);  // a hand's circle, a foot's stroke
-  const Figure& drawn = unmarked ? *unmarked : single ? *single : pen;
-  // A head drawn in pieces is read as one loop: its later pieces are joined onto its first.
-  std::optional<DrawnHead> drawnHead = headFromStrokes(drawn);
-  if (relaxed >= 2 && drawnHead && !drawnHead->dot)
-    for (size_t i = 0; i < drawn.strokes.size() && drawnHead; ++i)
-      if (std::find(drawnHead->strokes.begin(), drawnHead->strokes.end(), int(i)) == drawnHead->strokes.end())
-        for (const InkPoint& q : drawn.strokes[i].points)
-          if (q.y < drawnHead->centre.y - 2 * drawnHead->radius) {
-            drawnHead.reset();
-            break;
-          }
-  std::optional<Figure> joined;
-  if (drawnHead && drawnHead->strokes.size() > 1) joined = withHeadJoined(drawn, *drawnHead);
   const Figure templ = template_ && labelled(*template_) ? *template_ : standardFigure();
-  // A torso drawn as an outline is read as the lines a stick figure has there (sketch/outlined_torso.h).
-  std::optional<Figure> outlined;
-  if (drawnHead && !drawnHead->dot) {
-    DrawnHead one = *drawnHead;
-    one.strokes = {one.stroke};  // (its pieces joined into its first stroke)
-    outlined = withOutlinedTorsoAsLines(joined ? *joined : drawn, one, templ);
-  }
-  const Figure& drawing = outlined ? *outlined : joined ? *joined : drawn;
+  const ReadDrawing read = readDrawing(pen, templ, relaxed);
+  const Figure& drawing = read.drawing;
+  const std::optional<DrawnHead>& drawnHead = read.head;
   if (drawing.strokes.empty()) {
     out.why = "Draw the figure first";
     return out;
