@@ -1,4 +1,7 @@
-// Joints proposed from the strokes of a stick figure: the ink is drawn into
+// Joints proposed from the strokes of a stick figure: strokes that only draw
+// a line again and marks at a limb's end (a hand's little circle, a foot's
+// short stroke) are left out, a torso drawn as an outline is read as a stick
+// torso (sketch/outlined_torso.h), the ink is drawn into
 // a raster, thinned to a one-pixel skeleton (OpenCV, Zhang-Suen), and the
 // skeleton's ends and junctions are matched to the stick-figure topology:
 // the head (a loop or dot stroke, sketch/stroke_head.h; else a hole in the
