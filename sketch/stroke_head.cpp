@@ -90,6 +90,49 @@ std::optional<DrawnHead> filledIn(const Stroke& s, const Box& b, double turn, do
   head.centre = (b.lo + b.hi) * 0.5, head.radius = (w + h) / 4;
   return head;
 }
+// Heads drawn as a closed chain of 3 to 5 strokes of the upper part (a box of four lines): each stroke's end
+// within 8 px of the next one's, the last back at the first's start, the whole no wider than 0.3 of the figure's
+// height and a loop (loopOf). Each with its misfit.
+std::vector<std::pair<DrawnHead, double>> chainedLoops(const Figure& f, const std::vector<size_t>& pieces,
+                                                       double height) {
+  std::vector<std::pair<DrawnHead, double>> out;
+  auto at = [&](size_t i, bool back) {
+    const InkPoint& q = back ? f.strokes[i].points.back() : f.strokes[i].points.front();
+    return Vec2{q.x, q.y};
+  };
+  for (size_t start : pieces) {
+    Stroke chain = f.strokes[start];
+    std::vector<int> used{int(start)};
+    while (used.size() < 5) {
+      const Vec2 end{chain.points.back().x, chain.points.back().y};
+      double nearest = 8;
+      std::optional<std::pair<size_t, bool>> next;  // the stroke, and whether it is taken from its back
+      for (size_t i : pieces)
+        for (bool back : {false, true})
+          if (std::find(used.begin(), used.end(), int(i)) == used.end() && length(at(i, back) - end) < nearest)
+            nearest = length(at(i, back) - end), next = {i, back};
+      if (!next) break;
+      std::vector<InkPoint> more = f.strokes[next->first].points;
+      if (next->second) std::reverse(more.begin(), more.end());
+      chain.points.insert(chain.points.end(), more.begin(), more.end());
+      used.push_back(int(next->first));
+      const Vec2 first{chain.points.front().x, chain.points.front().y}, last{more.back().x, more.back().y};
+      if (used.size() < 3 || length(last - first) >= 8) continue;
+      Box b;
+      for (const InkPoint& q : chain.points) b.add({q.x, q.y});
+      if (std::max(b.hi.x - b.lo.x, b.hi.y - b.lo.y) > 0.3 * height ||
+          *std::min_element(used.begin(), used.end()) != int(start))  // (each chain once, from its first stroke)
+        break;
+      if (auto loop = loopOf(chain, turning(chain), height)) {
+        std::sort(used.begin(), used.end());
+        loop->first.stroke = used.front(), loop->first.strokes = used;
+        out.push_back(*loop);
+      }
+      break;
+    }
+  }
+  return out;
+}
 }  // namespace
 
 std::optional<DrawnHead> headFromStrokes(const Figure& figure) {
@@ -105,7 +148,8 @@ std::optional<DrawnHead> headFromStrokes(const Figure& figure) {
     if (!best || misfit < bestMisfit - 0.02 || (misfit < bestMisfit + 0.02 && h.centre.y < best->centre.y))
       best = h, bestMisfit = misfit;
   };
-  std::vector<size_t> arcs;  // curved strokes in the upper part: a head drawn in pieces
+  std::vector<size_t> arcs;    // curved strokes in the upper part: a head drawn in pieces
+  std::vector<size_t> pieces;  // every stroke of the upper part that is no loop or dot
   std::vector<double> turns(figure.strokes.size(), 0);
   for (size_t i = 0; i < figure.strokes.size(); ++i) {
     const Stroke& s = figure.strokes[i];
@@ -127,8 +171,9 @@ std::optional<DrawnHead> headFromStrokes(const Figure& figure) {
     } else if (auto filled = filledIn(s, b, turns[i], height)) {
       filled->stroke = int(i), filled->strokes = {int(i)};
       consider(*filled, 0.15);  // (less round than a drawn circle)
-    } else if (turns[i] > 0.5 * M_PI) {
-      arcs.push_back(i);
+    } else {
+      if (turns[i] > 0.5 * M_PI) arcs.push_back(i);
+      pieces.push_back(i);
     }
   }
   // No loop in one stroke: two arcs that go round together (a sketchy hand draws a head in pieces).
@@ -152,6 +197,8 @@ std::optional<DrawnHead> headFromStrokes(const Figure& figure) {
         loop->first.stroke = int(arcs[a]), loop->first.strokes = {int(arcs[a]), int(arcs[b])};
         consider(loop->first, loop->second);
       }
+  if (!best || best->dot)  // a box of strokes (counted a little less round than it is)
+    for (const auto& [h, misfit] : chainedLoops(figure, pieces, height)) consider(h, misfit + 0.05);
   // The head drawn over again (a second loop, or an arc, along the first): every point of a stroke within a
   // quarter of the radius of its circle, a quarter of the way round it or more.
   if (best && !best->dot)
