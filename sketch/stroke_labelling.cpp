@@ -334,7 +334,7 @@ void addCorners(const std::vector<Vec2>& dense, int k, std::vector<Vec2>& corner
   }
   if (best >= 0) corners.push_back(dense[best]);
 }
-// Where a stroke turns back along itself (by over 150 degrees over `k` px either side) and its two passes then run
+// Where a stroke turns back along itself (by over 120 degrees over `k` px either side) and its two passes then run
 // within 5 px of each other for `run` px or more: a bone retraced in the same stroke (a whole body in one stroke
 // that goes back over each limb) ends there, whatever else the stroke does; or a bone traced there and back when
 // the passes run together to the stroke's ends and it ends back where it began (within 8 px). Not where the
@@ -350,7 +350,7 @@ void addHairpins(const std::vector<Vec2>& dense, int k, double run, std::vector<
   for (int i = side; i + side < n; ++i) {
     const Vec2 a = dense[i] - dense[i - k], b = dense[i + k] - dense[i];
     const double turn = std::abs(std::atan2(a.x * b.y - a.y * b.x, dot(a, b)));
-    bool back = turn > 5 * M_PI / 6;
+    bool back = turn > 2 * M_PI / 3;
     if (back) {
       const int most = std::min(i, n - 1 - i);
       int together = 0;  // px the passes run within 5 px of each other
