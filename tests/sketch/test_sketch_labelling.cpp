@@ -1464,8 +1464,9 @@ TEST(StrokeLabelling, NinthHeldOutSet) {
   // go over the head's circle again are part of it: 1270 / 1344 (94.5%), 75 of 84. (Ink at least 2.5 canvas px wide,
   // so that the small figure's doubled lines were one line, was tried and dropped: 73 of 84.) Left then: the doubled
   // lines (16 of 21: the small figure's run 3 px apart, 8% of its height, and read as two), the frog jump's hands
-  // beside the thighs. Then a stroke that only draws a line again (every point within 4 px of a stroke as long or longer) is
-  // left out: 1293 / 1344 (96.2%), 78 of 84 (the doubled lines 19 of 21).
+  // beside the thighs. Then a stroke that only draws a line again (every point within 4 px of a stroke as long or
+  // longer) is left out: 1293 / 1344 (96.2%), 78 of 84 (the doubled lines 19 of 21). Left: the frog jump's hands
+  // beside the thighs (3 figures), the chicken's and the archer's arms on a box or a dress (3).
   EXPECT_GE(double(t.within) / t.total, 0.96);
   EXPECT_GE(t.atMost2, 78);
   EXPECT_EQ(t.read, 84);
