@@ -13,6 +13,7 @@
 
 #include "sketch/ink.h"
 #include "sketch/limb_fit.h"
+#include "sketch/outlined_torso.h"
 #include "sketch/reading_score.h"
 #include "sketch/stroke_contacts.h"
 #include "sketch/stroke_head.h"
@@ -333,20 +334,35 @@ void addCorners(const std::vector<Vec2>& dense, int k, std::vector<Vec2>& corner
   }
   if (best >= 0) corners.push_back(dense[best]);
 }
-// Where a stroke that ends back where it began (within 8 px) turns back along itself (by over 150 degrees over
-// `k` px either side, in the middle 40% of the stroke, its two sides within 5 px of each other all the way):
-// a bone traced there and back in one stroke ends there. (An arm folded at the elbow turns back too, but its
-// sides part towards the shoulder and the hand.)
-void addHairpins(const std::vector<Vec2>& dense, int k, std::vector<size_t>& at) {
+// Where a stroke turns back along itself (by over 120 degrees over `k` px either side) and its two passes then run
+// within 5 px of each other for `run` px or more: a bone retraced in the same stroke (a whole body in one stroke
+// that goes back over each limb) ends there, whatever else the stroke does; or a bone traced there and back when
+// the passes run together to the stroke's ends and it ends back where it began (within 8 px). Not where the
+// stroke then ends beside its other pass (within 8 px of it, about as far from the turn): a limb folded back
+// along itself (a fist brought back to the shoulder), whose end is the stroke's. (An arm bent hard at the elbow
+// turns back too, but its sides part towards the shoulder and the hand.)
+void addHairpins(const std::vector<Vec2>& dense, int k, double run, std::vector<size_t>& at) {
   const int n = int(dense.size()), side = std::max(k, 10);
-  if (n < 2 * side + 1 || length(dense.front() - dense.back()) >= 8) return;
+  if (n < 2 * side + 1) return;
+  const bool closed = length(dense.front() - dense.back()) < 8;
   double bestTurn = 0;
   int best = -1;
   for (int i = side; i + side < n; ++i) {
     const Vec2 a = dense[i] - dense[i - k], b = dense[i + k] - dense[i];
     const double turn = std::abs(std::atan2(a.x * b.y - a.y * b.x, dot(a, b)));
-    bool back = turn > 5 * M_PI / 6 && i > 0.3 * n && i < 0.7 * n;
-    for (int d = side; back && d <= std::min(i, n - 1 - i); d += 3) back = length(dense[i - d] - dense[i + d]) < 5;
+    bool back = turn > 2 * M_PI / 3;
+    if (back) {
+      const int most = std::min(i, n - 1 - i);
+      int together = 0;  // px the passes run within 5 px of each other
+      for (int d = 3; d <= most && length(dense[i - d] - dense[i + d]) < 5; d += 3) together = d;
+      back = (closed && together + 8 >= most) || together >= std::max(double(side), run);
+      if (back && !closed) {  // the shorter side's end beside the other pass as far from the turn: a fold
+        const int dir = i <= n - 1 - i ? 1 : -1;
+        const Vec2 end = dense[size_t(i - dir * most)];
+        for (int d = int(0.7 * most); d <= int(1.3 * most) && back; d += 2)
+          back = i + dir * d < 0 || i + dir * d >= n || length(dense[size_t(i + dir * d)] - end) >= 8;
+      }
+    }
     if (back && turn > bestTurn) bestTurn = turn, best = i;
     if (!back && best >= 0) at.push_back(size_t(best)), best = -1, bestTurn = 0;
   }
@@ -376,7 +392,7 @@ InkPoints inkPoints(const Figure& f, int headStroke) {
     ink.inward.push_back(dense[in]), ink.inward.push_back(dense[dense.size() - 1 - in]);
     strokeOf.push_back(k), strokeOf.push_back(k);
     std::vector<size_t> hairpins;
-    addHairpins(dense, cornerSpan, hairpins);
+    addHairpins(dense, cornerSpan, std::min(30.0, 0.08 * (bottom - top)), hairpins);
     for (size_t h : hairpins)
       ink.ends.push_back(dense[h]), ink.inward.push_back(dense[h - std::min<size_t>(12, h)]), strokeOf.push_back(k);
     ink.dense.insert(ink.dense.end(), dense.begin(), dense.end());
@@ -827,6 +843,111 @@ Figure withHeadJoined(const Figure& drawn, const DrawnHead& head) {
   return joined;
 }
 
+// The figure without the marks drawn at a limb's end: a little circle for a hand, a short stroke for a foot. A
+// mark is a stroke of at most 6% of the figure's height across (8 px at least) that touches (within 3 px) the end
+// of a stroke three times its size or more, and either loops (a round closed stroke) or leaves that end at 45
+// degrees or more to the line (not a sketchy line's last short piece, which runs on along it) with its far half
+// clear of other strokes; not the head. The limb then ends where the pen ended it, not at the mark's far side.
+// None: no mark.
+std::optional<Figure> withoutEndMarks(const Figure& f) {
+  double top = 1e300, bottom = -1e300;
+  for (const Stroke& s : f.strokes)
+    for (const InkPoint& p : s.points) top = std::min(top, p.y), bottom = std::max(bottom, p.y);
+  const double most = std::max(8.0, 0.06 * (bottom - top));
+  std::vector<bool> mark(f.strokes.size(), false);
+  const std::optional<DrawnHead> head = headFromStrokes(f);  // (a small head is no mark)
+  for (size_t i = 0; i < f.strokes.size(); ++i) {
+    const auto& m = f.strokes[i].points;
+    if (m.empty() || (head && std::find(head->strokes.begin(), head->strokes.end(), int(i)) != head->strokes.end()))
+      continue;
+    Vec2 lo{1e300, 1e300}, hi{-1e300, -1e300};
+    for (const InkPoint& p : m)
+      lo = {std::min(lo.x, p.x), std::min(lo.y, p.y)}, hi = {std::max(hi.x, p.x), std::max(hi.y, p.y)};
+    const double size = length(hi - lo);
+    if (size > most || size < 2) continue;
+    // A loop: turning 1.5 times round a half or more, its ends within half its size of each other, round (not a
+    // short bone traced there and back).
+    double turn = 0;
+    for (size_t k = 2; k < m.size(); ++k) {
+      const Vec2 a{m[k - 1].x - m[k - 2].x, m[k - 1].y - m[k - 2].y}, b{m[k].x - m[k - 1].x, m[k].y - m[k - 1].y};
+      turn += std::abs(std::atan2(a.x * b.y - a.y * b.x, dot(a, b)));
+    }
+    double area = 0;  // shoelace
+    for (size_t k = 0; k < m.size(); ++k) area += m[k].x * m[(k + 1) % m.size()].y - m[(k + 1) % m.size()].x * m[k].y;
+    const bool loop = turn > 1.5 * M_PI && std::abs(area) / 2 > 0.4 * (hi.x - lo.x) * (hi.y - lo.y) &&
+                      length(Vec2{m.front().x - m.back().x, m.front().y - m.back().y}) < 0.5 * size;
+    Vec2 end;  // the line's end it touches
+    for (size_t j = 0; j < f.strokes.size() && !mark[i]; ++j) {
+      const auto& l = f.strokes[j].points;
+      if (j == i || l.size() < 2 || strokeLength(l) < 3 * size) continue;
+      for (bool back : {false, true}) {
+        const Vec2 e = back ? Vec2{l.back().x, l.back().y} : Vec2{l.front().x, l.front().y};
+        if (distanceToPolyline(m, e) > 3) continue;
+        Vec2 in = e;  // the line's point 12 px in from its end
+        for (size_t k = 0; k < l.size() && length(in - e) < 12; ++k)
+          in = back ? Vec2{l[l.size() - 1 - k].x, l[l.size() - 1 - k].y} : Vec2{l[k].x, l[k].y};
+        Vec2 far = e;  // the mark's point farthest from the end
+        for (const InkPoint& p : m)
+          if (length(Vec2{p.x, p.y} - e) > length(far - e)) far = {p.x, p.y};
+        const Vec2 along = e - in, off = far - e;
+        const bool atAngle =
+            length(along) > 0 && length(off) > 0 && dot(along, off) < std::cos(M_PI / 4) * length(along) * length(off);
+        if (loop || atAngle) mark[i] = true, end = e;
+      }
+      // (A short stroke's far half clear of every other stroke, by 6 px: a short bone drawn on its own meets
+      // others at both ends.)
+      for (size_t k = 0; k < f.strokes.size() && mark[i] && !loop; ++k)
+        for (size_t q = 0; q < m.size() && k != i && mark[i]; ++q)
+          if (const Vec2 p{m[q].x, m[q].y}; length(p - end) > 0.5 * size)
+            mark[i] = distanceToPolyline(f.strokes[k].points, p) >= 6;
+    }
+  }
+  if (std::none_of(mark.begin(), mark.end(), [](bool b) { return b; })) return std::nullopt;
+  Figure out = f;
+  out.strokes.clear();
+  for (size_t i = 0; i < f.strokes.size(); ++i)
+    if (!mark[i]) out.strokes.push_back(f.strokes[i]);
+  return out;
+}
+
+// The figure without the strokes that only draw a line again (a sketchy artist's doubled lines, a bone traced
+// twice): a stroke every point of which lies within 4 px of one other stroke as long or longer. The raster merges
+// such lines where the figure is drawn large, not where it is small, and their staggered ends are no joints. None:
+// no such stroke.
+std::optional<Figure> withoutDoubledLines(const Figure& f) {
+  std::vector<bool> again(f.strokes.size(), false);
+  std::vector<std::pair<Vec2, Vec2>> box;  // per stroke: its points' bounds
+  for (const Stroke& s : f.strokes) {
+    Vec2 lo{1e300, 1e300}, hi{-1e300, -1e300};
+    for (const InkPoint& p : s.points)
+      lo = {std::min(lo.x, p.x), std::min(lo.y, p.y)}, hi = {std::max(hi.x, p.x), std::max(hi.y, p.y)};
+    box.push_back({lo, hi});
+  }
+  const std::optional<DrawnHead> head = headFromStrokes(f);  // (a dot for a head beside the neck stays)
+  for (size_t i = 0; i < f.strokes.size(); ++i) {
+    const auto& b = f.strokes[i].points;
+    if (b.size() < 4 || (head && std::find(head->strokes.begin(), head->strokes.end(), int(i)) != head->strokes.end()))
+      continue;
+    const double len = strokeLength(b);
+    for (size_t j = 0; j < f.strokes.size() && !again[i]; ++j) {
+      const auto& a = f.strokes[j].points;
+      const auto [lo, hi] = box[j];
+      if (j == i || again[j] || a.size() < 4 || strokeLength(a) < len || box[i].first.x < lo.x - 4 ||
+          box[i].first.y < lo.y - 4 || box[i].second.x > hi.x + 4 || box[i].second.y > hi.y + 4)
+        continue;
+      bool all = true;
+      for (size_t k = 0; k < b.size() && all; ++k) all = distanceToPolyline(a, {b[k].x, b[k].y}) < 4;
+      again[i] = all;
+    }
+  }
+  if (std::none_of(again.begin(), again.end(), [](bool b) { return b; })) return std::nullopt;
+  Figure out = f;
+  out.strokes.clear();
+  for (size_t i = 0; i < f.strokes.size(); ++i)
+    if (!again[i]) out.strokes.push_back(f.strokes[i]);
+  return out;
+}
+
 // The thinned ink's line ends that can be hands and feet.
 // relaxed: a head that is a hole in the ink keeps the ends in it that come a long way round too (hands on a
 // head drawn in one stroke with the body).
@@ -1254,6 +1375,36 @@ ArmsRead bestArms(const ArmContext& c, const InkEvidence& evidence, const Stroke
   }
   return bestScore > first - std::max(0.03 * first, 3 * c.r.fine) ? rules : best;
 }
+// The drawing as the labelling reads it, and its head: strokes that only draw a line again and marks at a limb's
+// end left out, a head drawn in pieces joined into its first stroke (relaxed >= 2: no drawn loop taken for the
+// head where other ink rises above it), a torso drawn as an outline read as a stick figure's lines there
+// (sketch/outlined_torso.h).
+struct ReadDrawing {
+  Figure drawing;
+  std::optional<DrawnHead> head;  // its `stroke` indexes `drawing`
+};
+ReadDrawing readDrawing(const Figure& pen, const Figure& templ, int relaxed) {
+  const std::optional<Figure> single = withoutDoubledLines(pen);
+  const std::optional<Figure> unmarked = withoutEndMarks(single ? *single : pen);  // a hand's circle, a foot's stroke
+  ReadDrawing out{unmarked ? *unmarked : single ? *single : pen, std::nullopt};
+  out.head = headFromStrokes(out.drawing);
+  std::optional<DrawnHead>& head = out.head;
+  if (relaxed >= 2 && head && !head->dot)
+    for (size_t i = 0; i < out.drawing.strokes.size() && head; ++i)
+      if (std::find(head->strokes.begin(), head->strokes.end(), int(i)) == head->strokes.end())
+        for (const InkPoint& q : out.drawing.strokes[i].points)
+          if (q.y < head->centre.y - 2 * head->radius) {
+            head.reset();
+            break;
+          }
+  if (head && head->strokes.size() > 1) out.drawing = withHeadJoined(out.drawing, *head);
+  if (head && !head->dot) {
+    DrawnHead one = *head;
+    one.strokes = {one.stroke};  // (its pieces joined into its first stroke)
+    if (std::optional<Figure> lines = withOutlinedTorsoAsLines(out.drawing, one, templ)) out.drawing = *lines;
+  }
+  return out;
+}
 }  // namespace
 
 // The labelling on a raster `fine` times the standard one's resolution (the ink as thick in raster pixels).
@@ -1262,26 +1413,16 @@ ArmsRead bestArms(const ArmContext& c, const InkEvidence& evidence, const Stroke
 // the head where other ink rises above it (arms drawn in one stroke, the hands together, make a loop, and the
 // head is then drawn with the body); 3: also pen stroke ends the thinned ink lost taken as line ends
 // (addLostEnds). Its hands and elbows are marked uncertain.
-static StrokeLabelling labelStrokesAt(const Figure& drawn, const Figure* template_, double fine, int relaxed) {
+static StrokeLabelling labelStrokesAt(const Figure& pen, const Figure* template_, double fine, int relaxed) {
   StrokeLabelling out;
-  // A head drawn in pieces is read as one loop: its later pieces are joined onto its first.
-  std::optional<DrawnHead> drawnHead = headFromStrokes(drawn);
-  if (relaxed >= 2 && drawnHead && !drawnHead->dot)
-    for (size_t i = 0; i < drawn.strokes.size() && drawnHead; ++i)
-      if (std::find(drawnHead->strokes.begin(), drawnHead->strokes.end(), int(i)) == drawnHead->strokes.end())
-        for (const InkPoint& q : drawn.strokes[i].points)
-          if (q.y < drawnHead->centre.y - 2 * drawnHead->radius) {
-            drawnHead.reset();
-            break;
-          }
-  std::optional<Figure> joined;
-  if (drawnHead && drawnHead->strokes.size() > 1) joined = withHeadJoined(drawn, *drawnHead);
-  const Figure& drawing = joined ? *joined : drawn;
+  const Figure templ = template_ && labelled(*template_) ? *template_ : standardFigure();
+  const ReadDrawing read = readDrawing(pen, templ, relaxed);
+  const Figure& drawing = read.drawing;
+  const std::optional<DrawnHead>& drawnHead = read.head;
   if (drawing.strokes.empty()) {
     out.why = "Draw the figure first";
     return out;
   }
-  const Figure templ = template_ && labelled(*template_) ? *template_ : standardFigure();
   // The head: a loop or a dot among the strokes, else a hole in the ink at its top. A drawn loop is left
   // out of the raster (the body's ink is read alone, from the neck: a hand touching or crossing the head
   // keeps its line end and its own path back to the body).

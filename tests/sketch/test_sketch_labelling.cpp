@@ -8,9 +8,12 @@
 #include <cstdio>
 #include <cstdlib>
 #include <random>
+#include <tuple>
 
 #include "sketch/document.h"
 #include "sketch/ink.h"
+#include "sketch/outlined_torso.h"
+#include "sketch/stroke_head.h"
 #include "sketch/stroke_labelling.h"
 
 using namespace ms;
@@ -158,6 +161,40 @@ TEST(StrokeLabelling, ProposesEveryJointOfAStickFigureInSeveralStyles) {
   // Measured 319 / 320 (99.7%), 20 of 20 figures with at most 2 to correct (311 and 20 before the label25 pass).
   EXPECT_GE(double(within) / total, 0.97);
   EXPECT_GE(figuresAtMost2, 20);
+}
+
+// A torso drawn as a box (sketch/outlined_torso.h) is read as its midline down to the root, with lines out to the
+// corners where the limbs leave it; a stick figure has no outline to replace.
+TEST(StrokeLabelling, AnOutlinedTorsoIsReadAsItsMidline) {
+  const Figure truth = truths()[0];  // root (300, 500), hips 22 px either side and 12 below, shoulders 38 and 125 up
+  auto at = [&](J j) { return truth.at(j); };
+  Figure f;
+  f.strokes.push_back(circle(at(J::head), length(at(J::head) - at(J::neck))));
+  f.strokes.push_back(line({(at(J::l_shoulder) + at(J::r_shoulder)) * 0.5, at(J::neck)}));
+  f.strokes.push_back(line({at(J::r_shoulder), at(J::l_shoulder), at(J::l_hip), at(J::r_hip), at(J::r_shoulder)}));
+  for (auto [a, b, c] : {std::tuple{J::l_shoulder, J::l_elbow, J::l_wrist},
+                         {J::r_shoulder, J::r_elbow, J::r_wrist},
+                         {J::l_hip, J::l_knee, J::l_ankle},
+                         {J::r_hip, J::r_knee, J::r_ankle}})
+    f.strokes.push_back(line({at(a), at(b), at(c)}));
+  const std::optional<DrawnHead> head = headFromStrokes(f);
+  ASSERT_TRUE(head);
+  const std::optional<Figure> lines = withOutlinedTorsoAsLines(f, *head, truth);
+  ASSERT_TRUE(lines);
+  const auto& mid = lines->strokes[2].points;  // the outline's stroke is now the midline, top to root
+  EXPECT_NEAR(mid.front().x, 300, 1);
+  EXPECT_NEAR(mid.front().y, at(J::l_shoulder).y, 1);
+  EXPECT_NEAR(mid.back().x, 300, 1);
+  EXPECT_NEAR(mid.back().y, 500, 1);  // the hips' drop above where the legs leave, as in the template
+  EXPECT_EQ(lines->strokes.size(), f.strokes.size() + 4);  // out to both shoulders and both hips
+  const StrokeLabelling l = labelStrokes(f, nullptr);
+  ASSERT_TRUE(l.ok) << l.why;
+  const Score sc = score(truth, l);
+  EXPECT_GE(sc.within, 14) << "root " << l.joints[int(J::root)]->x << "," << l.joints[int(J::root)]->y;
+  Figure stick;
+  stick.strokes = {f.strokes[0], line({at(J::neck), at(J::root)})};
+  for (size_t k = 3; k < f.strokes.size(); ++k) stick.strokes.push_back(f.strokes[k]);
+  EXPECT_FALSE(withOutlinedTorsoAsLines(stick, *headFromStrokes(stick), truth));
 }
 
 TEST(StrokeLabelling, SaysWhatIsMissingInsteadOfGuessing) {
@@ -798,8 +835,9 @@ TEST(StrokeLabelling, FourthHeldOutSet) {
   // label26 (readings scored against the ink, sketch/reading_score.h; a shoulder drawn as a sharp V, a hand
   // lost on the thigh; sketchy pieces meeting along a limb are no joints): 1097 / 1152 (95.2%), 66 of 72.
   // label27 (figures that do not read read again with their hands freed): 1109 / 1152, 66 of 72, all 72 read.
-  EXPECT_GE(double(t.within) / t.total, 0.96);
-  EXPECT_GE(t.atMost2, 66);
+  // label28 (a stroke that only draws a line again is left out): 1118 / 1152 (97.0%), 68 of 72.
+  EXPECT_GE(double(t.within) / t.total, 0.965);
+  EXPECT_GE(t.atMost2, 68);
   EXPECT_EQ(t.read, 72);
 }
 
@@ -1175,8 +1213,11 @@ TEST(StrokeLabelling, SeventhHeldOutSet) {
   // then the box head with overshooting bones (4 of 21).
   // (Main's labelling before label27 on this set: 753 / 1344, 34 of 84, 63 read.) The later label27 rules were
   // chosen while looking at this set's misses (so it is no longer held out): 1062 / 1344 (79.0%), 44 of 84, 83 read.
-  EXPECT_GE(double(t.within) / t.total, 0.79);
-  EXPECT_GE(t.atMost2, 44);
+  // label28 (a head drawn as a closed chain of a few strokes is a loop head; a stroke turning back by 120 degrees, not
+  // 150, where its passes then run together: a U-turn a few px wide; both chosen while looking at this set's misses):
+  // 1108 / 1344 (82.4%), 52 of 84 (the box head 4 -> 10 of 21, the bones traced there and back 8 -> 10).
+  EXPECT_GE(double(t.within) / t.total, 0.82);
+  EXPECT_GE(t.atMost2, 52);
   EXPECT_GE(t.read, 83);
 }
 
@@ -1290,7 +1331,143 @@ TEST(StrokeLabelling, EighthHeldOutSet) {
   // shoulders and hips: 755 / 1344, 32 of 84.) No one-stroke body that goes back over itself reads (its hand and
   // foot are hairpins of a stroke that does not end where it began: 0 of 21); the outlined body reads with its
   // hips and knees off (0 of 21: root and spine lie inside the outline, where no ink is).
-  EXPECT_GE(double(t.within) / t.total, 0.585);
-  EXPECT_GE(t.atMost2, 32);
-  EXPECT_GE(t.read, 63);
+  // label28, its rules chosen while looking at this set's misses (so it is no longer held out): 1226 / 1344 (91.2%),
+  // 72 of 84, 83 read. A stroke that turns back and runs back along itself ends there, closed or not (the one-stroke
+  // body: 0 -> 16 of 21); an outlined torso is read as its midline with lines out to where the limbs leave it
+  // (sketch/outlined_torso.h: 0 -> 20 of 21); a hand's little circle and a foot's short stroke at a limb's end are
+  // marks, not the limb (14 -> 18 of 21). Left: the tree pose (arms round the head, a foot on the other knee) and
+  // the hands on the heart touching the body line. Then label28's doubled-line rule (chosen on set 9): 1241 / 1344
+  // (92.3%), 74 of 84 (the hands' circles 20 of 21).
+  EXPECT_GE(double(t.within) / t.total, 0.92);
+  EXPECT_GE(t.atMost2, 74);
+  EXPECT_GE(t.read, 83);
+}
+
+// A ninth held-out set, made at the start of the label28 pass, before any of its rules, and measured once, as it
+// came out: the true held-out figure of the labelling it was made with. Its own seed, three other builds (a figure
+// drawn small, about 75 px tall; a heavy one with broad hips; a tall one with a big head), six other poses (a
+// sprint with strong bends at the elbows and knees; an archer, one arm straight out and the other drawn back to
+// the chest; a climb, one arm straight up and the other bent down, a knee raised; the "chicken", elbows up and the
+// forearms hanging in; a wave high with one arm and the other pointing down and out, a step to the side; a frog
+// jump, the knees up and wide, the arms forward and down) and four other styles: a head filled in with a zigzag
+// scribble, the arms in one stroke and a caret for the legs; a rectangle for a torso, the limbs from its corners;
+// a triangle for a torso (a dress) from the neck, the legs from its hem and the arms from its sides; sketchy
+// doubled lines, each limb drawn twice the same way a few px apart with their ends staggered.
+namespace {
+Figure poseOf9(const Proportions& p, Vec2 root, int pose) {
+  Figure f = poseOf(p, root, 0);
+  double a[2][4] = {{0, 0, 90, 90}, {0, 0, 90, 90}};  // per side (left, right): upper, fore, thigh, shin
+  if (pose == 1)  // a sprint: the left knee up, the right foot kicked in behind, the elbows bent hard
+    a[0][0] = 60, a[0][1] = -40, a[1][0] = 100, a[1][1] = 30, a[0][2] = 20, a[0][3] = 110, a[1][2] = 100,
+    a[1][3] = 160;
+  if (pose == 2) a[0][0] = a[0][1] = 0, a[1][0] = 10, a[1][1] = 160;  // an archer: the right hand drawn back
+  if (pose == 3)  // a climb: the left arm straight up, the right bent down, the left knee raised
+    a[0][0] = -85, a[0][1] = -88, a[1][0] = 60, a[1][1] = -60, a[0][2] = 30, a[0][3] = 95;
+  if (pose == 4) a[0][0] = a[1][0] = -30, a[0][1] = a[1][1] = 120;  // the chicken: elbows up, forearms in
+  if (pose == 5)  // a wave high with the left arm, the right pointing down and out, the right foot out
+    a[0][0] = -60, a[0][1] = -100, a[1][0] = a[1][1] = 45, a[1][2] = 70, a[1][3] = 80;
+  if (pose == 6)  // a frog jump: the knees up and wide, the arms forward and down
+    a[0][2] = a[1][2] = -5, a[0][3] = a[1][3] = 100, a[0][0] = a[1][0] = 70, a[0][1] = a[1][1] = 60;
+  bendLimbs(f, p, a);
+  return f;
+}
+Figure drawnHeldOut9(const Figure& t, int style, std::mt19937& rng) {
+  auto at = [&](J j) { return t.at(j); };
+  const double headR = length(at(J::head) - at(J::neck));
+  Figure f;
+  auto add = [&](std::vector<Vec2> pts, double wobble) { f.strokes.push_back(mouseLine(pts, rng, wobble, 0)); };
+  auto ring = [&](Vec2 c, double r, double turns, double from) {
+    std::vector<Vec2> p;
+    for (int i = 0, n = std::max(10, int(36 * turns)); i <= n; ++i) {
+      const double a = from + 2 * M_PI * turns * i / n;
+      p.push_back(c + Vec2{r * std::cos(a), r * std::sin(a)});
+    }
+    return p;
+  };
+  auto limb = [&](bool l, bool arm) {  // body to extremity
+    return arm ? std::vector<Vec2>{at(l ? J::l_shoulder : J::r_shoulder), at(l ? J::l_elbow : J::r_elbow),
+                                   at(l ? J::l_wrist : J::r_wrist)}
+               : std::vector<Vec2>{at(l ? J::l_hip : J::r_hip), at(l ? J::l_knee : J::r_knee),
+                                   at(l ? J::l_ankle : J::r_ankle)};
+  };
+  const double wobble = headR < 12 ? 0.3 : 0.6;  // (a small figure is drawn with a steadier hand)
+  if (style == 0) {  // a head filled in with a zigzag, the arms in one stroke, a caret for the legs
+    std::vector<Vec2> zig;
+    for (int i = 0; i <= 8; ++i) {
+      const double y = -0.9 + 1.8 * i / 8, w = std::sqrt(std::max(0.0, 1 - y * y)) * 0.95;
+      zig.push_back(at(J::head) + Vec2{(i % 2 ? w : -w) * headR, y * headR});
+    }
+    add(zig, 0.2);
+    add({at(J::neck), at(J::spine), at(J::root)}, wobble);
+    add({at(J::r_wrist), at(J::r_elbow), at(J::r_shoulder), at(J::l_shoulder), at(J::l_elbow), at(J::l_wrist)},
+        wobble);
+    add({at(J::r_ankle), at(J::r_knee), at(J::r_hip), at(J::root), at(J::l_hip), at(J::l_knee), at(J::l_ankle)},
+        wobble);
+  } else if (style == 1) {  // a rectangle torso from the shoulders to the hips, the limbs from its corners
+    add(ring(at(J::head), headR, 1.0, -M_PI / 2), 0.3);
+    add({(at(J::l_shoulder) + at(J::r_shoulder)) * 0.5, at(J::neck)}, 0.2);
+    add({at(J::r_shoulder), at(J::l_shoulder), at(J::l_hip), at(J::r_hip), at(J::r_shoulder)}, wobble);
+    for (bool l : {true, false}) add(limb(l, true), wobble), add(limb(l, false), wobble);
+  } else if (style == 2) {  // a triangle (a dress) from the neck, the legs from its hem, the arms from its sides
+    add(ring(at(J::head), headR, 1.0, M_PI / 2), 0.3);
+    const double hem = 1.8 * length(at(J::l_hip) - at(J::r_hip)) / 2, y = at(J::l_hip).y;
+    const Vec2 mid{at(J::root).x, y};
+    add({at(J::neck), mid + Vec2{hem, 0}, mid - Vec2{hem, 0}, at(J::neck)}, wobble);
+    for (bool l : {true, false}) {
+      std::vector<Vec2> arm = limb(l, true);
+      const Vec2 sh = arm.front(), n = at(J::neck);
+      const double share = (sh.y - n.y) / std::max(1e-9, y - n.y);  // the dress's side at the shoulder's height
+      arm.insert(arm.begin(), n + (mid + Vec2{l ? hem : -hem, 0} - n) * share);
+      add(arm, wobble), add(limb(l, false), wobble);
+    }
+  } else {  // sketchy doubled lines: each limb twice the same way, a few px apart, the ends staggered
+    std::uniform_real_distribution<double> apart(2, 3.5), angle(0, 2 * M_PI), stagger(-3, 5);
+    std::vector<std::vector<Vec2>> lines{{at(J::neck), at(J::spine), at(J::root)}};
+    for (bool l : {true, false}) {
+      std::vector<Vec2> arm = limb(l, true), leg = limb(l, false);
+      arm.insert(arm.begin(), at(J::spine) + (at(J::neck) - at(J::spine)) * 0.8);
+      leg.insert(leg.begin(), at(J::root));
+      lines.push_back(arm), lines.push_back(leg);
+    }
+    for (int k = 0; k < 2; ++k) add(ring(at(J::head) + Vec2{k * 1.5, k * 1.0}, headR, 1.0, -M_PI / 2 + k), 0.3);
+    for (const std::vector<Vec2>& pts : lines)
+      for (int k = 0; k < 2; ++k) {
+        std::vector<Vec2> p = pts;
+        const double a = angle(rng), d = k ? apart(rng) : 0;
+        for (Vec2& q : p) q = q + Vec2{std::cos(a), std::sin(a)} * d;
+        for (int end = 0; end < 2; ++end) {  // each end run on or stopped short by a few px
+          Vec2& e = end ? p.back() : p.front();
+          const Vec2 n = end ? p[p.size() - 2] : p[1];
+          if (const double l = length(n - e); l > 12) e = e - (n - e) * (stagger(rng) / l);
+        }
+        add(p, wobble);
+      }
+  }
+  return f;
+}
+}  // namespace
+
+TEST(StrokeLabelling, NinthHeldOutSet) {
+  const Proportions builds[] = {{26, 8, 14, 13, 6, 17, 16, 9},         // drawn small, about 75 px tall
+                                {105, 34, 55, 52, 34, 85, 80, 32},     // heavy, broad hips
+                                {150, 36, 82, 78, 22, 130, 125, 48}};  // tall, a big head
+  const char* styles[] = {"zigzag-filled head, arms across, caret", "rectangle torso, limbs from its corners",
+                          "triangle dress, legs from its hem", "sketchy doubled lines, staggered ends"};
+  const HeldOutTally t =
+      labelHeldOutSet("held out 9", builds, styles, 90909, poseOf9, drawnHeldOut9, {380, 540}, 45, 440, 7);
+  // Measured once, as it came out, with the label27 rules (main at 048bde7, before any label28 rule): 917 / 1344
+  // (68.2%), 17 of 84 figures with at most 2 to correct, 84 of 84 read. Worst: the triangle dress (0 of 21), the
+  // rectangle torso (1 of 21) and the zigzag-filled head (2 of 21); the doubled lines 14 of 21.
+  // label28's outlined-torso rule (sketch/outlined_torso.h), written for set 8's rounded outline before this set's
+  // figures were looked at: 1161 / 1344 (86.4%), 57 of 84 (the rectangle 20 of 21, the triangle 19). Then, looking
+  // at this set's misses (so it is no longer held out): a head filled in with a scribble is a head, and strokes that
+  // go over the head's circle again are part of it: 1270 / 1344 (94.5%), 75 of 84. (Ink at least 2.5 canvas px wide,
+  // so that the small figure's doubled lines were one line, was tried and dropped: 73 of 84.) Left then: the doubled
+  // lines (16 of 21: the small figure's run 3 px apart, 8% of its height, and read as two), the frog jump's hands
+  // beside the thighs. Then a stroke that only draws a line again (every point within 4 px of a stroke as long or
+  // longer) is left out: 1293 / 1344 (96.2%), 78 of 84 (the doubled lines 19 of 21). Left: the frog jump's hands
+  // beside the thighs (3 figures), the chicken's and the archer's arms on a box or a dress (3).
+  EXPECT_GE(double(t.within) / t.total, 0.96);
+  EXPECT_GE(t.atMost2, 78);
+  EXPECT_EQ(t.read, 84);
 }
