@@ -10,7 +10,7 @@
 // body's heading frame, degrees), the feet against the floor the source
 // stands on, and the 2D agreement.
 // Usage: bench_drawings [--cases N] [--seed S] [--data DIR] [--artist-share F] [--mirror-share F]
-//                       [--readings proportions,positions,paper] [--beside H]   -> JSON on stdout
+//                       [--readings proportions,positions,paper] [--beside H] [--layout 0|1]   -> JSON on stdout
 // --beside H: motions in place drawn with the closing figure H figure heights beside the first
 // (artist_sketch.h DrawingOptions::besideInPlace). Besides the 3D pose and the floor, each case reports
 // the root's added travel: the horizontal distance between the refined motion's root displacement (first
@@ -65,6 +65,7 @@ int main(int argc, char** argv) {
   unsigned seed = 1;
   std::string data = std::string(MS_SHARED_DIR) + "/data/bandai-namco-1/data";
   bench::DrawingOptions drawing;
+  bool layout = true;  // RetrievalOptions::layout (off: the figures' placement is always travel)
   std::vector<std::string> readings = {"proportions", "positions", "paper"};
   for (int i = 1; i + 1 < argc; ++i) {
     if (!std::strcmp(argv[i], "--cases"))
@@ -79,6 +80,8 @@ int main(int argc, char** argv) {
       drawing.mirrorShare = std::atof(argv[++i]);
     else if (!std::strcmp(argv[i], "--beside"))
       drawing.besideInPlace = std::atof(argv[++i]);
+    else if (!std::strcmp(argv[i], "--layout"))
+      layout = std::atoi(argv[++i]) != 0;
     else if (!std::strcmp(argv[i], "--readings")) {
       readings.clear();
       std::stringstream ss(argv[++i]);
@@ -129,6 +132,7 @@ int main(int argc, char** argv) {
     SketchRetriever retriever = SketchRetriever::build(others);
     RetrievalOptions ro;
     ro.top = 5;
+    ro.layout.enabled = layout;
     auto res = retriever.retrieve(d.doc, ro);
     nlohmann::json cj = {{"sketch_from", b.name},
                          {"frames", {d.startFrame, d.endFrame}},
