@@ -109,9 +109,9 @@ int runRetrieve(const RetrieveArgs& a) {
                 st.totalMs, retriever.store().frames);
     for (size_t i = 0; i < res->size(); ++i) {
       const auto& r = (*res)[i];
-      std::printf("%2zu  %-40s frames %4d-%4d  score %7.3f  initial %6.3f  closing %6.3f  trajectory %.2f%s\n", i,
+      std::printf("%2zu  %-40s frames %4d-%4d  score %7.3f  initial %6.3f  closing %6.3f  trajectory %.2f%s%s\n", i,
                   r.clip.c_str(), r.startFrame, r.endFrame, r.score, r.initialDistance, r.closingDistance,
-                  r.trajectorySimilarity, r.mirrored ? "  mirrored" : "");
+                  r.trajectorySimilarity, r.mirrored ? "  mirrored" : "", r.laidOutBy ? "  closing beside" : "");
     }
   }
   return res->empty() ? kNothing : kOk;

@@ -97,6 +97,7 @@ struct DrawingOptions {
   // moved along with it from none at their start to all at their end; 0: where the motion puts it.
   double besideInPlace = 0;
   double inPlaceTravel = 0.3;
+  int lines = 2;  // motion lines drawn, on the joints that travel farthest (0: the two postures alone)
 };
 
 struct Drawing {
@@ -151,7 +152,8 @@ inline Drawing drawPerformance(const Clip& b, const JointRoles& roles, std::mt19
     if (!besideIt || j != SketchJoint::root)
       travel.push_back({-polylineLength(projectedPath(drawn, roles[j], cam)), j});
   std::sort(travel.begin(), travel.end());
-  d.lines = {travel[0].second, travel[1].second};
+  d.lines.clear();
+  for (int k = 0; k < std::min<int>(o.lines, int(travel.size())); ++k) d.lines.push_back(travel[size_t(k)].second);
   d.doc = sketchFromClip(drawn, roles, cam, d.lines);
   const SketchDocument clean = d.doc;
   for (Figure* f : {&d.doc.tpose, &d.doc.initial, &d.doc.closing})

@@ -141,7 +141,8 @@ int main(int argc, char** argv) {
                          {"beside", d.beside},
                          {"yaw_deg", d.yawDegrees},
                          {"elevation_deg", d.elevationDegrees},
-                         {"lines", {sketchJointName(d.lines[0]), sketchJointName(d.lines[1])}}};
+                         {"lines", nlohmann::json::array()}};
+    for (SketchJoint j : d.lines) cj["lines"].push_back(sketchJointName(j));
     if (d.artist)
       cj["style"] = {{"legs", d.style.legs}, {"arms", d.style.arms}, {"torso", d.style.torso},
                      {"head", d.style.head}, {"hips", d.style.hips}, {"shoulders", d.style.shoulders}};

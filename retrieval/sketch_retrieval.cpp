@@ -765,7 +765,7 @@ class ImprovedSearch {
     }
     p.prior += durationPriorCost((p.gc - p.gi) * clip.frameTime, o_.prior.durationWeight, o_.prior.durationSeconds);
     if (p.side == 1) p.prior += o_.mirror.cost;
-    if (p.laidOut) p.prior += o_.layout.cost;
+    if (p.laidOut) p.prior += s.lines.empty() ? o_.layout.costWithoutLines : o_.layout.cost;
     p.score = p.di + p.dc + o_.terms.trajectory * (1 - p.sim) + o_.terms.position * p.offset + p.prior;
   }
 
@@ -799,7 +799,18 @@ class ImprovedSearch {
   // fit.weight * the fit's cost, and they rank before the others.
   void fitCameras() {
     if (o_.fit.candidates <= 0 || o_.fit.weight == 0) return;
-    const int fitted = std::min(int(pairs_.size()), o_.fit.candidates);
+    int fitted = std::min(int(pairs_.size()), o_.fit.candidates);
+    // A drawing without lines has no term for the root's travel before the fit, so the two readings cannot
+    // be ranked there: the best layout.candidates read as laid out are fitted too.
+    if (o_.layout.enabled && sides_[0]->lines.empty()) {
+      std::vector<Scored> extra, rest;
+      for (int pi = fitted; pi < int(pairs_.size()); ++pi)
+        (pairs_[pi].laidOut && int(extra.size()) < o_.layout.candidates ? extra : rest).push_back(pairs_[pi]);
+      pairs_.resize(size_t(fitted));
+      pairs_.insert(pairs_.end(), extra.begin(), extra.end());
+      pairs_.insert(pairs_.end(), rest.begin(), rest.end());
+      fitted += int(extra.size());
+    }
     std::array<std::array<SegmentSketch, 2>, 2> sketches;  // [side][laid out]
     for (int m = 0; m < M_; ++m) sketches[m] = {fitSketch(m, false), fitSketch(m, true)};
     SegmentFitOptions fo;
@@ -958,6 +969,7 @@ std::optional<Error> validateRetrievalOptions(const RetrievalOptions& o) {
   if (o.views.elevationRefineDegrees.empty())
     return bad("views.elevationRefineDegrees", "needs at least one elevation");
   if (o.fit.candidates < 0) return bad("fit.candidates", "must be >= 0 (0: no re-ranking)");
+  if (o.layout.candidates < 0) return bad("layout.candidates", "must be >= 0");
   if (o.fit.iterations < 0) return bad("fit.iterations", "must be >= 0");
   if (o.fit.linePoints < 2) return bad("fit.linePoints", "must be >= 2");
   if (o.fit.pathPoints < 2) return bad("fit.pathPoints", "must be >= 2");
@@ -986,6 +998,7 @@ std::optional<Error> validateRetrievalOptions(const RetrievalOptions& o) {
                                                     {o.fit.lineWeight, "fit.lineWeight"},
                                                     {o.views.yawRefineDegrees, "views.yawRefineDegrees"},
                                                     {o.layout.cost, "layout.cost"},
+                                                    {o.layout.costWithoutLines, "layout.costWithoutLines"},
                                                     {o.layout.shares.inPlaceShare, "layout.shares.inPlaceShare"},
                                                     {o.layout.shares.besideShare, "layout.shares.besideShare"}};
   for (auto [v, field] : weights)

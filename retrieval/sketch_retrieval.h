@@ -168,10 +168,15 @@ struct FitRerank {
 // drawing without a root line, a candidate that stays in place while the
 // closing figure lies away from where it ends is scored with the closing
 // figure and the lines moved back by that offset, its placement free in the
-// fit, at `cost` nats (the drawing said less about where it ends).
+// fit, at `cost` nats added before the fit (the drawing said less about
+// where it ends). A drawing without lines has no term for the root's travel
+// before the fit, so the best `candidates` read as laid out are fitted too,
+// at `costWithoutLines`: only the two postures tell the readings apart.
 struct LayoutReading {
   bool enabled = true;  // off: the figures' placement is always the root's travel (bench side by side)
   double cost = 25;
+  double costWithoutLines = 120;
+  int candidates = 10;
   LayoutSettings shares;
 };
 

@@ -278,8 +278,8 @@ void resultList(AppState& s) {
     std::string name = res.clipIndex >= 0 && res.clipIndex < int(s.clips.size()) ? s.clips[res.clipIndex].name : "?";
     if (name.rfind("dataset-1_", 0) == 0) name = name.substr(10);
     char detail[160];
-    std::snprintf(detail, sizeof detail, "%sframes %d-%d  score %.3f", res.mirrored ? "mirrored, " : "", res.startFrame,
-                  res.endFrame, res.score);
+    std::snprintf(detail, sizeof detail, "%s%sframes %d-%d  score %.3f", res.mirrored ? "mirrored, " : "",
+                  res.closingLaidOut ? "in place, " : "", res.startFrame, res.endFrame, res.score);
     const std::string first = std::to_string(r + 1) + ". " + name;
     ImVec2 p = ImGui::GetCursorScreenPos();
     if (ImGui::Selectable("##result", s.chosenResult == r, 0, ImVec2(0, h))) chooseResult(s, r);

@@ -27,10 +27,13 @@ std::string actionOf(const std::string& clip) {
 }
 // Frames [start, end] of `name` drawn exactly from yaw 60 with lines on both wrists, the closing figure and
 // the lines moved `beside` figure heights to the right (0: where the motion puts them).
-SketchDocument drawn(const test::SharedLibrary& sh, const std::string& name, int start, int end, double beside) {
+SketchDocument drawn(const test::SharedLibrary& sh, const std::string& name, int start, int end, double beside,
+                     bool lines = true) {
   const Clip seg = subClip(clipNamed(sh, name), start, end);
   const SketchCamera camera = cameraForClip(seg, 0, 60, 8, 1000.0);
-  SketchDocument d = sketchFromClip(seg, sh.roles, camera, {SketchJoint::l_wrist, SketchJoint::r_wrist});
+  std::vector<SketchJoint> lined;
+  if (lines) lined = {SketchJoint::l_wrist, SketchJoint::r_wrist};
+  SketchDocument d = sketchFromClip(seg, sh.roles, camera, lined);
   const double by = beside * tposeFigureHeight(d.tpose);
   for (auto& j : d.closing.joints)
     if (j) j->x += by;
@@ -70,4 +73,26 @@ TEST(LayoutRetrieval, AWalkDrawnWhereItGoesIsPlaced) {
   ASSERT_FALSE(walk->empty());
   EXPECT_EQ(actionOf(walk->front().clip), "walk");
   EXPECT_FALSE(walk->front().laidOutBy.has_value());
+}
+
+// Without lines only the two postures tell a motion in place drawn beside from
+// a travel: the readings laid out are fitted too (LayoutReading::candidates),
+// and a bow drawn so has bows among its results, read in place.
+TEST(LayoutRetrieval, WithoutLinesABowDrawnBesideHasBowsLaidOutAmongItsResults) {
+  MS_REQUIRE_SHARED_DATA();
+  const auto& sh = test::sharedLibrary();
+  RetrievalOptions o;
+  o.top = 5;
+  const SketchDocument d = drawn(sh, "dataset-1_bow_normal_001", 20, 100, 0.6, false);
+  ASSERT_TRUE(d.trajectories.empty());
+  auto res = sh.retriever().retrieve(d, o);
+  ASSERT_TRUE(res.ok());
+  int laidOutBows = 0;
+  for (const RetrievalResult& r : *res) laidOutBows += actionOf(r.clip) == "bow" && r.laidOutBy.has_value();
+  EXPECT_GE(laidOutBows, 1);
+  RetrievalOptions placed = o;
+  placed.layout.enabled = false;
+  auto asTravel = sh.retriever().retrieve(d, placed);
+  ASSERT_TRUE(asTravel.ok());
+  for (const RetrievalResult& r : *asTravel) EXPECT_FALSE(r.laidOutBy.has_value());
 }
