@@ -322,8 +322,8 @@ std::optional<Vec2> closingLayoutOffset(const Clip& source, const JointRoles& ro
 }
 
 RefineMetrics measureRefinement(const Clip& source, const Clip& refined, const JointRoles& roles,
-                                const SketchDocument& sketch, const SketchCamera& camera,
-                                const RefineOptions& options, const LineTimes& keptLineTimes) {
+                                const SketchDocument& sketch, const SketchCamera& camera, const RefineOptions& options,
+                                const LineTimes& keptLineTimes) {
   if (auto offset = closingLayoutOffset(source, roles, sketch, camera, options))
     return measureAsRead(source, refined, roles, laidOutReading(sketch, *offset), camera, options, keptLineTimes);
   return measureAsRead(source, refined, roles, sketch, camera, options, keptLineTimes);
@@ -515,8 +515,7 @@ Expected<RefineResult> refineAsRead(const Clip& source, const JointRoles& roles,
 }  // namespace
 
 Expected<RefineResult> refineSegment(const Clip& source, const JointRoles& roles, const SketchDocument& sketch,
-                                     const SketchCamera& camera, const RefineOptions& options,
-                                     const RefineCall& call) {
+                                     const SketchCamera& camera, const RefineOptions& options, const RefineCall& call) {
   if (!(camera.scale > 0)) return Error{"", 0, "camera.scale", "must be > 0"};
   const std::optional<Vec2> offset = closingLayoutOffset(source, roles, sketch, camera, options);
   if (!offset) return refineAsRead(source, roles, sketch, camera, options, call);

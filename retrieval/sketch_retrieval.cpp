@@ -726,8 +726,8 @@ class ImprovedSearch {
     std::optional<Vec2> layout;
     if (o_.layout.enabled && s.layoutPossible)
       layout = layoutOffset(s.rootCanvas[1] - s.rootCanvas[0],
-                            cam.project(st_.worldJoint(p.gc, 0)) - cam.project(st_.worldJoint(p.gi, 0)),
-                            s.layoutHeight, o_.layout.shares);
+                            cam.project(st_.worldJoint(p.gc, 0)) - cam.project(st_.worldJoint(p.gi, 0)), s.layoutHeight,
+                            o_.layout.shares);
     p.laidOut = layout.has_value(), p.layout = layout.value_or(Vec2{0, 0});
     std::vector<std::vector<Vec2>> moved;
     std::vector<std::vector<TurningAngle>> movedAngles;

@@ -8,9 +8,9 @@
 #include "motion/clip_ops.h"
 #include "retrieval/sketch_retrieval.h"
 #include "sketch/layout_reading.h"
-#include "testsupport/refine_sketch.h"
 #include "tests/retrieval/shared_library.h"
 #include "tests/test_util.h"
+#include "testsupport/refine_sketch.h"
 
 using namespace ms;
 

@@ -36,8 +36,8 @@ std::vector<Vec2> pointsOf(const Trajectory& t) {
 SketchDocument besideDrawing(double gap) {
   SketchDocument d;
   d.tpose = standing(100), d.initial = standing(400), d.closing = standing(400 + gap);
-  d.trajectories.push_back(line(SketchJoint::l_wrist, d.initial.at(SketchJoint::l_wrist),
-                                d.closing.at(SketchJoint::l_wrist)));
+  d.trajectories.push_back(
+      line(SketchJoint::l_wrist, d.initial.at(SketchJoint::l_wrist), d.closing.at(SketchJoint::l_wrist)));
   return d;
 }
 }  // namespace
@@ -56,14 +56,14 @@ TEST(LayoutReading, AClosingFigureBesideAMotionInPlaceIsLayout) {
   EXPECT_FALSE(layoutOffset(besideDrawing(40), {0, 0}).has_value());
   // A root line says the body goes to the closing figure.
   SketchDocument lined = d;
-  lined.trajectories.push_back(line(SketchJoint::root, d.initial.at(SketchJoint::root),
-                                    d.closing.at(SketchJoint::root)));
+  lined.trajectories.push_back(
+      line(SketchJoint::root, d.initial.at(SketchJoint::root), d.closing.at(SketchJoint::root)));
   EXPECT_FALSE(placementMayBeLayout(lined));
   EXPECT_FALSE(layoutOffset(lined, {10, 0}).has_value());
   // So does a foot line going the distance (feet stay near the body); a short one does not.
   SketchDocument stepping = d;
-  stepping.trajectories.push_back(line(SketchJoint::r_ankle, d.initial.at(SketchJoint::r_ankle),
-                                       d.closing.at(SketchJoint::r_ankle)));
+  stepping.trajectories.push_back(
+      line(SketchJoint::r_ankle, d.initial.at(SketchJoint::r_ankle), d.closing.at(SketchJoint::r_ankle)));
   EXPECT_FALSE(layoutOffset(stepping, {10, 0}).has_value());
   SketchDocument shuffling = d;
   const Vec2 a = d.initial.at(SketchJoint::r_ankle);
