@@ -382,6 +382,7 @@ TEST(StrokeLabelling, AMouseDrawnWaveWithAHangingArm) {
 namespace {
 struct Proportions {
   double torso, shoulder, upperArm, forearm, hip, thigh, shin, head;
+  double lean = 0;  // degrees the whole figure is turned about its root (set 10's slanted build; others 0)
 };
 Figure poseOf(const Proportions& p, Vec2 root, int pose) {
   Figure f;
@@ -1469,5 +1470,124 @@ TEST(StrokeLabelling, NinthHeldOutSet) {
   // beside the thighs (3 figures), the chicken's and the archer's arms on a box or a dress (3).
   EXPECT_GE(double(t.within) / t.total, 0.96);
   EXPECT_GE(t.atMost2, 78);
+  EXPECT_EQ(t.read, 84);
+}
+
+// A tenth held-out set, made at the start of the label29 pass, before any of its rules, and measured once, as it
+// came out: the true held-out figure of the labelling it was made with (main at 980c6a5). Its own seed, three
+// other builds (a child's proportions with a big head; tall and thin; a figure drawn at a slant, leaning 15
+// degrees), six other poses (sitting on a chair seen from the side, the knees bent 90 degrees; kneeling on one
+// knee; a throw, one arm back and up; the hands on the hips; a high kick; half lying, leaning back on one arm) and
+// four other styles: the arms drawn as tubes (two parallel lines each), the rest a stick; a head drawn as an oval
+// much taller than wide that does not touch the neck; every bone its own short stroke with gaps of 3-6 px at the
+// joints; quick bone-by-bone lines that overshoot each joint by 5-10 px.
+namespace {
+Figure poseOf10(const Proportions& p, Vec2 root, int pose) {
+  Figure f = poseOf(p, root, 0);
+  double a[2][4] = {{0, 0, 90, 90}, {0, 0, 90, 90}};  // per side (left, right): upper, fore, thigh, shin
+  if (pose == 1)  // sitting on a chair seen from the side: the thighs to the canvas left, the shins down
+    a[0][0] = 100, a[0][1] = 150, a[1][0] = 70, a[1][1] = 20, a[0][2] = 183, a[0][3] = 90, a[1][2] = 12, a[1][3] = 95;
+  if (pose == 2)  // kneeling on the right knee, the left foot forward, a hand on the raised knee
+    a[0][2] = -5, a[0][3] = 90, a[1][2] = 95, a[1][3] = 0, a[0][0] = 60, a[0][1] = 30, a[1][0] = a[1][1] = 82;
+  if (pose == 3)  // a throw: the right arm back and up, the left forward, a stride
+    a[1][0] = -30, a[1][1] = -90, a[0][0] = 10, a[0][1] = 20, a[0][2] = 60, a[0][3] = 100, a[1][2] = 75, a[1][3] = 95;
+  if (pose == 4) a[0][0] = a[1][0] = 45, a[0][1] = a[1][1] = 135;  // the hands on the hips
+  if (pose == 5)  // a high kick with the left leg, the arms out for balance
+    a[0][2] = -20, a[0][3] = -30, a[0][0] = -60, a[0][1] = -70, a[1][0] = 20, a[1][1] = 10;
+  if (pose == 6) a[0][2] = 175, a[0][3] = 180, a[1][2] = 8, a[1][3] = 0;  // half lying: the legs out to the left
+  bendLimbs(f, p, a);
+  auto turn = [](Vec2 v, double deg) {
+    const double c = std::cos(deg * M_PI / 180), s = std::sin(deg * M_PI / 180);
+    return Vec2{c * v.x - s * v.y, s * v.x + c * v.y};
+  };
+  if (pose == 6) {  // the upper body leant back 55 degrees, the left arm down to the ground, the right on the lap
+    for (J j : {J::spine, J::neck, J::head, J::l_shoulder, J::r_shoulder}) f.set(j, root + turn(f.at(j) - root, 55));
+    auto unit = [](Vec2 v) { return v * (1 / length(v)); };
+    f.set(J::l_elbow, f.at(J::l_shoulder) + unit({0.2, 1}) * p.upperArm);
+    f.set(J::l_wrist, f.at(J::l_elbow) + unit({0.3, 1}) * p.forearm);
+    f.set(J::r_elbow, f.at(J::r_shoulder) + unit({-0.5, 0.87}) * p.upperArm);
+    f.set(J::r_wrist, f.at(J::r_elbow) + unit({-0.94, 0.34}) * p.forearm);
+  }
+  if (p.lean != 0)
+    for (int j = 0; j < kRequiredSketchJoints; ++j)
+      if (f.joints[j]) f.joints[j] = root + turn(*f.joints[j] - root, p.lean);
+  return f;
+}
+Figure drawnHeldOut10(const Figure& t, int style, std::mt19937& rng) {
+  auto at = [&](J j) { return t.at(j); };
+  const double headR = length(at(J::head) - at(J::neck));
+  Figure f;
+  auto add = [&](std::vector<Vec2> pts, double wobble, double gap) {
+    f.strokes.push_back(mouseLine(pts, rng, wobble, gap));
+  };
+  auto oval = [&](Vec2 c, double rx, double ry, double fromDeg) {  // clockwise on the screen
+    std::vector<Vec2> p;
+    for (int i = 0; i <= 36; ++i) {
+      const double a = (fromDeg + 10.0 * i) * M_PI / 180;
+      p.push_back(c + Vec2{rx * std::cos(a), ry * std::sin(a)});
+    }
+    return p;
+  };
+  auto limb = [&](bool l, bool arm) {  // body to extremity
+    return arm ? std::vector<Vec2>{at(l ? J::l_shoulder : J::r_shoulder), at(l ? J::l_elbow : J::r_elbow),
+                                   at(l ? J::l_wrist : J::r_wrist)}
+               : std::vector<Vec2>{at(J::root), at(l ? J::l_hip : J::r_hip), at(l ? J::l_knee : J::r_knee),
+                                   at(l ? J::l_ankle : J::r_ankle)};
+  };
+  if (style == 0) {  // the arms as tubes: two lines each side of the bone, the hand end open; the rest a stick
+    add(oval(at(J::head), headR, headR, -90), 0.4, 0);
+    add({at(J::neck), at(J::spine), at(J::root)}, 0.6, 0);
+    const double half = std::clamp(0.08 * length(at(J::l_elbow) - at(J::l_shoulder)), 3.0, 6.0);
+    for (bool l : {true, false}) {
+      const std::vector<Vec2> arm = limb(l, true);
+      for (double side : {1.0, -1.0}) {
+        std::vector<Vec2> edge;
+        for (size_t i = 0; i < arm.size(); ++i) {  // offset along the mean of the neighbouring bones' normals
+          Vec2 n{0, 0};
+          for (size_t k : {i, i + 1})
+            if (k >= 1 && k < arm.size()) {
+              const Vec2 d = arm[k] - arm[k - 1];
+              n = n + Vec2{-d.y, d.x} * (1 / std::max(1e-9, length(d)));
+            }
+          edge.push_back(arm[i] + n * (side * half / std::max(1e-9, length(n))));
+        }
+        add(edge, 0.5, 0);
+      }
+      add(limb(l, false), 0.6, 0);
+    }
+  } else if (style == 1) {  // a tall oval head clear of the neck; a stroke per limb from the body out
+    const double ry = std::max(4.0, headR - 4), rx = 0.6 * ry;
+    add(oval(at(J::head), rx, ry, 90), 0.3, 0);
+    add({at(J::neck), at(J::spine), at(J::root)}, 0.6, 0);
+    for (bool l : {true, false}) {
+      std::vector<Vec2> arm = limb(l, true);
+      arm.insert(arm.begin(), at(J::spine) + (at(J::neck) - at(J::spine)) * 0.85);
+      add(arm, 0.6, 0), add(limb(l, false), 0.6, 0);
+    }
+  } else {  // bone by bone: gaps of 3-6 px at the joints (style 2), or quick lines 5-10 px past them (style 3)
+    std::uniform_real_distribution<double> gap(1.5, 3), over(5, 10);
+    add(oval(at(J::head), headR, headR, style == 2 ? 90 : -90), style == 2 ? 0.4 : 0.8, 0);
+    for (auto [a, b] : sketchBones())
+      if (!isOptional(b) && b != J::head)
+        f.strokes.push_back(style == 2 ? mouseLine({at(a), at(b)}, rng, 0.5, gap(rng))
+                                       : mouseLine({at(a), at(b)}, rng, 0.9, -over(rng)));
+  }
+  return f;
+}
+}  // namespace
+
+TEST(StrokeLabelling, TenthHeldOutSet) {
+  const Proportions builds[] = {{70, 20, 35, 32, 14, 45, 42, 36},        // a child: a big head, short limbs
+                                {160, 22, 85, 80, 12, 150, 145, 30},     // tall and thin
+                                {115, 30, 60, 56, 20, 95, 90, 32, 15}};  // drawn at a slant, leaning 15 degrees
+  const char* styles[] = {"arms as tubes, the rest a stick", "tall oval head clear of the neck",
+                          "bone by bone, gaps of 3-6 px", "quick lines overshooting 5-10 px"};
+  const HeldOutTally t =
+      labelHeldOutSet("held out 10", builds, styles, 101010, poseOf10, drawnHeldOut10, {400, 560}, 50, 450, 7);
+  // Measured once, as it came out, with the label28 rules (main at 980c6a5, before any label29 rule): 979 / 1344
+  // (72.8%), 49 of 84 figures with at most 2 to correct, 84 of 84 read. Per style: the arm tubes 9 of 21, the tall
+  // oval head 13, the gaps at the joints 14, the overshooting lines 13.
+  EXPECT_GE(double(t.within) / t.total, 0.72);
+  EXPECT_GE(t.atMost2, 49);
   EXPECT_EQ(t.read, 84);
 }
