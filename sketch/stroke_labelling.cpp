@@ -1006,14 +1006,38 @@ void addLostEnds(std::vector<cv::Point>& ends, const InkPaths& paths, const Rast
 }
 
 // Of at least 4 line ends: the ankles, the two lowest; the wrists, of the others the two farthest along the
-// ink from the head. Each pair with the character's left (the canvas right, front view) first.
+// ink from the head. Each pair with the character's left (the canvas right, front view) first. Where the legs'
+// paths would then meet no lower along the ink from the head than the arms' do (a foot kicked up above a
+// hand, legs out sideways with an arm down to the ground: a hand taken for a foot puts the root at the chest),
+// the lowest pair of ends whose paths meet clearly below the others' is the feet.
 std::pair<std::vector<cv::Point>, std::vector<cv::Point>> feetAndHands(std::vector<cv::Point> ends,
                                                                         const InkPaths& paths) {
   std::sort(ends.begin(), ends.end(), [](cv::Point a, cv::Point b) { return a.y > b.y; });
-  std::vector<cv::Point> feet{ends[0], ends[1]}, rest(ends.begin() + 2, ends.end());
-  std::sort(rest.begin(), rest.end(),
-            [&](cv::Point a, cv::Point b) { return paths.dist.at<int>(a) > paths.dist.at<int>(b); });
-  std::vector<cv::Point> hands{rest[0], rest[1]};
+  auto handsOf = [&](const std::vector<cv::Point>& feet) {
+    std::vector<cv::Point> rest;
+    for (cv::Point e : ends)
+      if (e != feet[0] && e != feet[1]) rest.push_back(e);
+    std::stable_sort(rest.begin(), rest.end(),
+                     [&](cv::Point a, cv::Point b) { return paths.dist.at<int>(a) > paths.dist.at<int>(b); });
+    return std::vector<cv::Point>{rest[0], rest[1]};
+  };
+  // How much farther from the head the feet's paths meet than the hands' do (raster px).
+  auto below = [&](const std::vector<cv::Point>& feet, const std::vector<cv::Point>& hands, int& feetMeet) {
+    std::vector<cv::Point> unused;
+    feetMeet = paths.dist.at<int>(paths.meet(feet[0], feet[1], &unused));
+    return feetMeet - paths.dist.at<int>(paths.meet(hands[0], hands[1], &unused));
+  };
+  std::vector<cv::Point> feet{ends[0], ends[1]}, hands = handsOf(feet);
+  int meet = 0;
+  if (const int d = below(feet, hands, meet); meet > 0 && std::abs(d) <= 0.2 * meet) {
+    double lowest = -1e9;
+    for (size_t a = 0; a < ends.size(); ++a)
+      for (size_t b = a + 1; b < ends.size(); ++b) {
+        const std::vector<cv::Point> f{ends[a], ends[b]}, h = handsOf(f);
+        if (int m = 0; below(f, h, m) > 0.3 * m && m > 1.5 * meet && ends[a].y + ends[b].y > lowest)
+          lowest = ends[a].y + ends[b].y, feet = f, hands = h;
+      }
+  }
   if (feet[0].x < feet[1].x) std::swap(feet[0], feet[1]);
   if (hands[0].x < hands[1].x) std::swap(hands[0], hands[1]);
   return {feet, hands};
@@ -1462,10 +1486,16 @@ static StrokeLabelling labelStrokesAt(const Figure& pen, const Figure* template_
   const std::vector<cv::Point>&feet = feetHands.first, &hands = feetHands.second;
   const bool extraEnds = ends.size() > 4;
   std::vector<cv::Point> legL;
-  const cv::Point rootPx = paths.meet(feet[0], feet[1], &legL);
+  const cv::Point meetPx = paths.meet(feet[0], feet[1], &legL);
+  const std::vector<cv::Point> meetChain = paths.chain(meetPx);
+  const InkEvidence evidence = wholeInk(drawing, loopHead ? drawnHead->stroke : -1, r);
+  // The figure read with its root `at` pixels up the torso's path from where the legs' paths meet (0: there),
+  // the legs running up to it along that path; and how well it explains the ink at the template's lengths.
+  auto readWithRootAt = [&](size_t at, StrokeLabelling out, double* score) {
+  const cv::Point rootPx = meetChain[at];
+  const std::vector<cv::Point> torsoPx(meetChain.begin() + long(at), meetChain.end());
   // The arms' paths towards the root (not the head's top: an arm touching a big head goes round it).
   const InkPaths fromRoot(sk, rootPx);
-  const std::vector<cv::Point> torsoPx = paths.chain(rootPx);
   const double snap = 2.5 * r.unit;  // raster pixels back onto the pen's own line
   auto onInk = [&](std::vector<Vec2> poly) {
     for (Vec2& p : poly) p = nearestInk(ink, p, snap);
@@ -1491,6 +1521,7 @@ static StrokeLabelling labelStrokesAt(const Figure& pen, const Figure* template_
   for (bool left : {true, false}) {
     std::vector<cv::Point> px;
     paths.meet(feet[left ? 0 : 1], feet[left ? 1 : 0], &px);
+    px.insert(px.end(), meetChain.begin() + 1, meetChain.begin() + long(at) + 1);
     const LimbRead read =
         readLimb(onInk(canvasPoly(r, px, true)), templ, left ? J::l_hip : J::r_hip, left ? J::r_hip : J::l_hip,
                  left ? J::l_knee : J::r_knee, left ? J::l_ankle : J::r_ankle, k, ink, r);
@@ -1507,7 +1538,6 @@ static StrokeLabelling labelStrokesAt(const Figure& pen, const Figure* template_
                            ink,       templ,
                            k,         root,
                            extraEnds, &fitted};
-  const InkEvidence evidence = wholeInk(drawing, context.headStroke, r);
   const ArmsRead arms = bestArms(context, evidence, out, ends, feet, hands);
   for (J j : {J::l_shoulder, J::l_elbow, J::l_wrist, J::r_shoulder, J::r_elbow, J::r_wrist})
     out.joints[int(j)] = arms.joints[int(j)], out.uncertain[int(j)] = arms.uncertain[int(j)];
@@ -1519,8 +1549,40 @@ static StrokeLabelling labelStrokesAt(const Figure& pen, const Figure* template_
     out.joints[int(J::spine)] = arms.chest;
   if (relaxed)
     for (J j : {J::l_wrist, J::r_wrist, J::l_elbow, J::r_elbow}) out.uncertain[int(j)] = true;
+  if (score) {
+    double off = 0;  // the bones' lengths against the template's (half the difference), raster px
+    for (auto [x, y] : sketchBones())
+      if (!isOptional(y) && y != J::head && out.joints[int(x)] && out.joints[int(y)])
+        off += std::abs(length(*out.joints[int(x)] - *out.joints[int(y)]) - tl(x, y) * k);
+    *score = scoreReading(evidence, readingBones(r, out, arms)).total() + 0.5 * off * r.scale;
+  }
   out.ok = true;
   return out;
+  };
+  double bestScore = 0;
+  StrokeLabelling best = readWithRootAt(0, out, &bestScore);
+  // Legs whose ink touches below the root (one foot at the other knee, thighs drawn over each other) meet there:
+  // the places up the torso's path where a pen stroke ends (the body line's end, a leg drawn from the root) are
+  // read as the root too, below the torso's upper half, and taken where they explain the ink clearly better.
+  // (Only where the reading leaves ink unexplained, as for the arms (bestArms); not within 12 raster px of the
+  // root read, where its pen end or corner is (the caret's apex above where the thinned legs part).)
+  if (bestScore < std::max(3 * r.fine, 0.05 * double(evidence.ink.size()) / 3)) return best;
+  const double upTo = 0.5 * double(meetChain.size());
+  const Vec2 rulesRoot = *best.joints[int(J::root)];
+  Vec2 last = rulesRoot;
+  int tried = 0;
+  for (size_t i = 1; i < meetChain.size() && double(i) < upTo && tried < 3; ++i) {
+    const Vec2 c = r.toCanvas(meetChain[i]);
+    if (length(c - last) < 6 * r.unit || length(c - rulesRoot) < 12 * r.unit) continue;
+    bool end = false;
+    for (size_t e = 0; e < ink.ends.size() && !end; ++e) end = !ink.covered[e] && length(ink.ends[e] - c) < 2 * r.unit;
+    if (!end) continue;
+    last = c, ++tried;
+    double score = 0;
+    const StrokeLabelling read = readWithRootAt(i, out, &score);
+    if (score < bestScore - std::max(0.03 * bestScore, 3 * r.fine)) bestScore = score, best = read;
+  }
+  return best;
 }
 
 StrokeLabelling labelStrokes(const Figure& drawing, const Figure* template_) {
