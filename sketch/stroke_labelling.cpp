@@ -1437,6 +1437,131 @@ ReadDrawing readDrawing(const Figure& pen, const Figure& templ, int relaxed) {
 // the head where other ink rises above it (arms drawn in one stroke, the hands together, make a loop, and the
 // head is then drawn with the body); 3: also pen stroke ends the thinned ink lost taken as line ends
 // (addLostEnds). Its hands and elbows are marked uncertain.
+// What every reading of one drawing shares: the drawing as read, its raster, thinned ink, paths from the head, pen
+// points, ink evidence, head and line ends.
+struct FigureInk {
+  const Figure& drawing;
+  const Figure* template_;  // as given to labelStrokes
+  const Figure& templ;      // the one used (the standard figure without a labelled template)
+  int relaxed;
+  const Raster& r;
+  const InkSkeleton& sk;
+  const InkPaths& paths;
+  const InkPoints& ink;
+  const InkEvidence& evidence;
+  const Head& head;
+  bool loopHead, dotHead;
+  int headStroke;  // the head's loop left out of the raster, else -1
+  const std::vector<cv::Point>& ends;
+};
+
+// The figure read with these feet and hands (each canvas right first), its root `at` pixels up the torso's path
+// from where the legs' paths meet (0: there), the legs running up to it along that path. score (optional): how
+// well it explains the ink (sketch/reading_score.h) at the template's lengths, raster px.
+StrokeLabelling readFigure(const FigureInk& f, const std::vector<cv::Point>& feet, const std::vector<cv::Point>& hands,
+                           size_t at, StrokeLabelling out, double* score) {
+  const Raster& r = f.r;
+  const InkPoints& ink = f.ink;
+  const Head& head = f.head;
+  const Figure& templ = f.templ;
+  std::vector<cv::Point> unused;
+  const std::vector<cv::Point> meetChain = f.paths.chain(f.paths.meet(feet[0], feet[1], &unused));
+  at = std::min(at, meetChain.size() - 1);
+  const cv::Point rootPx = meetChain[at];
+  const std::vector<cv::Point> torsoPx(meetChain.begin() + long(at), meetChain.end());
+  // The arms' paths towards the root (not the head's top: an arm touching a big head goes round it).
+  const InkPaths fromRoot(f.sk, rootPx);
+  const double snap = 2.5 * r.unit;  // raster pixels back onto the pen's own line
+  auto onInk = [&](std::vector<Vec2> poly) {
+    for (Vec2& p : poly) p = nearestInk(ink, p, snap);
+    return poly;
+  };
+  // The torso: from the root up to the head's top.
+  std::vector<Vec2> torso = onInk(canvasPoly(r, torsoPx, false));
+  if (f.loopHead) torso.push_back(*head.centre);  // on up into the loop left out of the raster
+  const double torsoLength = polyLength(torso);
+
+  auto tl = [&](J a, J b) { return templateLength(templ, a, b); };
+  const TorsoRead torsoRead = readTorso(torso, head, f.dotHead, ink, templ);
+  const double neckAt = torsoRead.neckAt, templNeck = tl(J::root, J::spine) + tl(J::spine, J::neck);
+  // Template lengths, scaled by the root-to-neck lengths.
+  const double k = neckAt / std::max(templNeck, 1e-9);
+  // (Legs drawn as one caret: its apex, above where the thinned legs part.)
+  const Vec2 root = penEndNear(ink, r.toCanvas(rootPx), 8 * r.unit, true);
+  out.joints[int(J::root)] = root;
+  out.joints[int(J::neck)] = along(torso, neckAt);
+  out.joints[int(J::head)] = head.centre ? *head.centre : along(torso, neckAt + tl(J::neck, J::head) * k);
+  out.joints[int(J::spine)] = along(torso, torsoRead.spineAt);
+  if (!head.centre) out.uncertain[int(J::head)] = out.uncertain[int(J::neck)] = true;
+  for (bool left : {true, false}) {
+    std::vector<cv::Point> px;
+    f.paths.meet(feet[left ? 0 : 1], feet[left ? 1 : 0], &px);
+    px.insert(px.end(), meetChain.begin() + 1, meetChain.begin() + long(at) + 1);
+    const LimbRead read =
+        readLimb(onInk(canvasPoly(r, px, true)), templ, left ? J::l_hip : J::r_hip, left ? J::r_hip : J::l_hip,
+                 left ? J::l_knee : J::r_knee, left ? J::l_ankle : J::r_ankle, k, ink, r);
+    out.joints[int(left ? J::l_hip : J::r_hip)] = read.inner.base;
+    out.joints[int(left ? J::l_knee : J::r_knee)] = read.inner.mid;
+    out.joints[int(left ? J::l_ankle : J::r_ankle)] = read.tip;
+    if (!read.inner.baseFromInk) out.uncertain[int(left ? J::l_hip : J::r_hip)] = true;
+  }
+  std::map<std::pair<int, std::vector<std::pair<double, double>>>, LimbRead> fitted;
+  const ArmContext context{f.drawing, f.headStroke, r,     f.sk, f.paths, fromRoot,           torsoPx,
+                           torso,     ink,          templ, k,    root,    f.ends.size() > 4, &fitted};
+  const ArmsRead arms = bestArms(context, f.evidence, out, f.ends, feet, hands);
+  for (J j : {J::l_shoulder, J::l_elbow, J::l_wrist, J::r_shoulder, J::r_elbow, J::r_wrist})
+    out.joints[int(j)] = arms.joints[int(j)], out.uncertain[int(j)] = arms.uncertain[int(j)];
+  jointsOntoCorners(out, arms.chest, f.evidence, ink, r, templ, k);
+  flagAmbiguousSides(out, torsoLength);
+  if (!arms.chestOk)
+    out.uncertain[int(J::spine)] = true;
+  else if (spineAtChest(f.template_))
+    out.joints[int(J::spine)] = arms.chest;
+  if (f.relaxed)
+    for (J j : {J::l_wrist, J::r_wrist, J::l_elbow, J::r_elbow}) out.uncertain[int(j)] = true;
+  if (score) {
+    double off = 0;  // the bones' lengths against the template's (half the difference), raster px
+    for (auto [x, y] : sketchBones())
+      if (!isOptional(y) && y != J::head && out.joints[int(x)] && out.joints[int(y)])
+        off += std::abs(length(*out.joints[int(x)] - *out.joints[int(y)]) - tl(x, y) * k);
+    *score = scoreReading(f.evidence, readingBones(r, out, arms)).total() + 0.5 * off * r.scale;
+  }
+  out.ok = true;
+  return out;
+}
+
+// The figure read with the rules' feet and hands, and where that leaves ink unexplained (as for the arms, bestArms)
+// other readings, taken where they explain the ink clearly better at the template's lengths. Legs whose ink touches
+// below the root (one foot at the other knee, thighs drawn over each other) meet there: the places up the torso's
+// path where a pen stroke ends (the body line's end, a leg drawn from the root), below its upper half and not
+// within 12 raster px of the root read (where its pen end or corner is: a caret's apex above where the thinned
+// legs part), are read as the root too.
+StrokeLabelling readBest(const FigureInk& f, const std::vector<cv::Point>& feet, const std::vector<cv::Point>& hands,
+                         const StrokeLabelling& out) {
+  const Raster& r = f.r;
+  double bestScore = 0;
+  StrokeLabelling best = readFigure(f, feet, hands, 0, out, &bestScore);
+  if (bestScore < std::max(3 * r.fine, 0.05 * double(f.evidence.ink.size()) / 3)) return best;
+  auto consider = [&](const std::vector<cv::Point>& ft, const std::vector<cv::Point>& hs, size_t at) {
+    double score = 0;
+    const StrokeLabelling read = readFigure(f, ft, hs, at, out, &score);
+    if (score < bestScore - std::max(0.03 * bestScore, 3 * r.fine)) bestScore = score, best = read;
+  };
+  std::vector<cv::Point> unused;
+  const std::vector<cv::Point> meetChain = f.paths.chain(f.paths.meet(feet[0], feet[1], &unused));
+  const Vec2 rulesRoot = *best.joints[int(J::root)];
+  Vec2 last = rulesRoot;
+  for (size_t i = 1, tried = 0; i < meetChain.size() && double(i) < 0.5 * double(meetChain.size()) && tried < 3; ++i) {
+    const Vec2 c = r.toCanvas(meetChain[i]);
+    if (length(c - last) < 6 * r.unit || length(c - rulesRoot) < 12 * r.unit) continue;
+    bool end = false;
+    for (size_t e = 0; e < f.ink.ends.size() && !end; ++e)
+      end = !f.ink.covered[e] && length(f.ink.ends[e] - c) < 2 * r.unit;
+    if (end) last = c, ++tried, consider(feet, hands, i);
+  }
+  return best;
+}
+
 static StrokeLabelling labelStrokesAt(const Figure& pen, const Figure* template_, double fine, int relaxed) {
   StrokeLabelling out;
   const Figure templ = template_ && labelled(*template_) ? *template_ : standardFigure();
@@ -1483,106 +1608,10 @@ static StrokeLabelling labelStrokesAt(const Figure& pen, const Figure* template_
     return out;
   }
   const auto feetHands = feetAndHands(ends, paths);
-  const std::vector<cv::Point>&feet = feetHands.first, &hands = feetHands.second;
-  const bool extraEnds = ends.size() > 4;
-  std::vector<cv::Point> legL;
-  const cv::Point meetPx = paths.meet(feet[0], feet[1], &legL);
-  const std::vector<cv::Point> meetChain = paths.chain(meetPx);
   const InkEvidence evidence = wholeInk(drawing, loopHead ? drawnHead->stroke : -1, r);
-  // The figure read with its root `at` pixels up the torso's path from where the legs' paths meet (0: there),
-  // the legs running up to it along that path; and how well it explains the ink at the template's lengths.
-  auto readWithRootAt = [&](size_t at, StrokeLabelling out, double* score) {
-  const cv::Point rootPx = meetChain[at];
-  const std::vector<cv::Point> torsoPx(meetChain.begin() + long(at), meetChain.end());
-  // The arms' paths towards the root (not the head's top: an arm touching a big head goes round it).
-  const InkPaths fromRoot(sk, rootPx);
-  const double snap = 2.5 * r.unit;  // raster pixels back onto the pen's own line
-  auto onInk = [&](std::vector<Vec2> poly) {
-    for (Vec2& p : poly) p = nearestInk(ink, p, snap);
-    return poly;
-  };
-  // The torso: from the root up to the head's top.
-  std::vector<Vec2> torso = onInk(canvasPoly(r, torsoPx, false));
-  if (loopHead) torso.push_back(*head.centre);  // on up into the loop left out of the raster
-  const double torsoLength = polyLength(torso);
-
-  auto tl = [&](J a, J b) { return templateLength(templ, a, b); };
-  const TorsoRead torsoRead = readTorso(torso, head, dotHead, ink, templ);
-  const double neckAt = torsoRead.neckAt, templNeck = tl(J::root, J::spine) + tl(J::spine, J::neck);
-  // Template lengths, scaled by the root-to-neck lengths.
-  const double k = neckAt / std::max(templNeck, 1e-9);
-  // (Legs drawn as one caret: its apex, above where the thinned legs part.)
-  const Vec2 root = penEndNear(ink, r.toCanvas(rootPx), 8 * r.unit, true);
-  out.joints[int(J::root)] = root;
-  out.joints[int(J::neck)] = along(torso, neckAt);
-  out.joints[int(J::head)] = head.centre ? *head.centre : along(torso, neckAt + tl(J::neck, J::head) * k);
-  out.joints[int(J::spine)] = along(torso, torsoRead.spineAt);
-  if (!head.centre) out.uncertain[int(J::head)] = out.uncertain[int(J::neck)] = true;
-  for (bool left : {true, false}) {
-    std::vector<cv::Point> px;
-    paths.meet(feet[left ? 0 : 1], feet[left ? 1 : 0], &px);
-    px.insert(px.end(), meetChain.begin() + 1, meetChain.begin() + long(at) + 1);
-    const LimbRead read =
-        readLimb(onInk(canvasPoly(r, px, true)), templ, left ? J::l_hip : J::r_hip, left ? J::r_hip : J::l_hip,
-                 left ? J::l_knee : J::r_knee, left ? J::l_ankle : J::r_ankle, k, ink, r);
-    out.joints[int(left ? J::l_hip : J::r_hip)] = read.inner.base;
-    out.joints[int(left ? J::l_knee : J::r_knee)] = read.inner.mid;
-    out.joints[int(left ? J::l_ankle : J::r_ankle)] = read.tip;
-    if (!read.inner.baseFromInk) out.uncertain[int(left ? J::l_hip : J::r_hip)] = true;
-  }
-  std::map<std::pair<int, std::vector<std::pair<double, double>>>, LimbRead> fitted;
-  const ArmContext context{drawing,   loopHead ? drawnHead->stroke : -1,
-                           r,         sk,
-                           paths,     fromRoot,
-                           torsoPx,   torso,
-                           ink,       templ,
-                           k,         root,
-                           extraEnds, &fitted};
-  const ArmsRead arms = bestArms(context, evidence, out, ends, feet, hands);
-  for (J j : {J::l_shoulder, J::l_elbow, J::l_wrist, J::r_shoulder, J::r_elbow, J::r_wrist})
-    out.joints[int(j)] = arms.joints[int(j)], out.uncertain[int(j)] = arms.uncertain[int(j)];
-  jointsOntoCorners(out, arms.chest, evidence, ink, r, templ, k);
-  flagAmbiguousSides(out, torsoLength);
-  if (!arms.chestOk)
-    out.uncertain[int(J::spine)] = true;
-  else if (spineAtChest(template_))
-    out.joints[int(J::spine)] = arms.chest;
-  if (relaxed)
-    for (J j : {J::l_wrist, J::r_wrist, J::l_elbow, J::r_elbow}) out.uncertain[int(j)] = true;
-  if (score) {
-    double off = 0;  // the bones' lengths against the template's (half the difference), raster px
-    for (auto [x, y] : sketchBones())
-      if (!isOptional(y) && y != J::head && out.joints[int(x)] && out.joints[int(y)])
-        off += std::abs(length(*out.joints[int(x)] - *out.joints[int(y)]) - tl(x, y) * k);
-    *score = scoreReading(evidence, readingBones(r, out, arms)).total() + 0.5 * off * r.scale;
-  }
-  out.ok = true;
-  return out;
-  };
-  double bestScore = 0;
-  StrokeLabelling best = readWithRootAt(0, out, &bestScore);
-  // Legs whose ink touches below the root (one foot at the other knee, thighs drawn over each other) meet there:
-  // the places up the torso's path where a pen stroke ends (the body line's end, a leg drawn from the root) are
-  // read as the root too, below the torso's upper half, and taken where they explain the ink clearly better.
-  // (Only where the reading leaves ink unexplained, as for the arms (bestArms); not within 12 raster px of the
-  // root read, where its pen end or corner is (the caret's apex above where the thinned legs part).)
-  if (bestScore < std::max(3 * r.fine, 0.05 * double(evidence.ink.size()) / 3)) return best;
-  const double upTo = 0.5 * double(meetChain.size());
-  const Vec2 rulesRoot = *best.joints[int(J::root)];
-  Vec2 last = rulesRoot;
-  int tried = 0;
-  for (size_t i = 1; i < meetChain.size() && double(i) < upTo && tried < 3; ++i) {
-    const Vec2 c = r.toCanvas(meetChain[i]);
-    if (length(c - last) < 6 * r.unit || length(c - rulesRoot) < 12 * r.unit) continue;
-    bool end = false;
-    for (size_t e = 0; e < ink.ends.size() && !end; ++e) end = !ink.covered[e] && length(ink.ends[e] - c) < 2 * r.unit;
-    if (!end) continue;
-    last = c, ++tried;
-    double score = 0;
-    const StrokeLabelling read = readWithRootAt(i, out, &score);
-    if (score < bestScore - std::max(0.03 * bestScore, 3 * r.fine)) bestScore = score, best = read;
-  }
-  return best;
+  const FigureInk figure{drawing, template_, templ,   relaxed, r,        sk,   paths,
+                         ink,     evidence,  head,    loopHead, dotHead, loopHead ? drawnHead->stroke : -1, ends};
+  return readBest(figure, feetHands.first, feetHands.second, out);
 }
 
 StrokeLabelling labelStrokes(const Figure& drawing, const Figure* template_) {
