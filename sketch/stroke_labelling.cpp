@@ -1541,7 +1541,8 @@ StrokeLabelling readBest(const FigureInk& f, const std::vector<cv::Point>& feet,
   const Raster& r = f.r;
   double bestScore = 0;
   StrokeLabelling best = readFigure(f, feet, hands, 0, out, &bestScore);
-  if (bestScore < std::max(3 * r.fine, 0.05 * double(f.evidence.ink.size()) / 3)) return best;
+  // (Not on the finer rasters a figure that did not read is read again on: each reading costs more there.)
+  if (r.fine > 1 || bestScore < std::max(3 * r.fine, 0.05 * double(f.evidence.ink.size()) / 3)) return best;
   auto consider = [&](const std::vector<cv::Point>& ft, const std::vector<cv::Point>& hs, size_t at) {
     double score = 0;
     const StrokeLabelling read = readFigure(f, ft, hs, at, out, &score);
@@ -1559,6 +1560,31 @@ StrokeLabelling readBest(const FigureInk& f, const std::vector<cv::Point>& feet,
       end = !f.ink.covered[e] && length(f.ink.ends[e] - c) < 2 * r.unit;
     if (end) last = c, ++tried, consider(feet, hands, i);
   }
+  // Feet taken as two of the four lowest line ends other than the rules' (a figure lying or leaning on an arm has
+  // a hand lower than a foot), the hands the two of the others farthest along the ink from the head; where the
+  // reading leaves much ink unexplained (a sixth of it).
+  if (bestScore < 0.15 * double(f.evidence.ink.size()) / 3) return best;
+  std::vector<cv::Point> low = f.ends;
+  std::sort(low.begin(), low.end(), [](cv::Point a, cv::Point b) { return a.y > b.y; });
+  low.resize(std::min<size_t>(low.size(), 4));
+  for (size_t a = 0; a < low.size(); ++a)
+    for (size_t b = a + 1; b < low.size(); ++b) {
+      std::vector<cv::Point> ft{low[a], low[b]}, hs;
+      if (ft[0].x < ft[1].x) std::swap(ft[0], ft[1]);
+      if (ft == feet) continue;
+      for (cv::Point e : f.ends)
+        if (e != ft[0] && e != ft[1]) hs.push_back(e);
+      std::stable_sort(hs.begin(), hs.end(),
+                       [&](cv::Point p, cv::Point q) { return f.paths.dist.at<int>(p) > f.paths.dist.at<int>(q); });
+      hs.resize(2);
+      if (hs[0].x < hs[1].x) std::swap(hs[0], hs[1]);
+      // (Only where the feet's paths meet clearly farther from the head than the hands' do, and the feet are
+      // lower than the hands on the whole.)
+      const int feetMeet = f.paths.dist.at<int>(f.paths.meet(ft[0], ft[1], &unused));
+      if (feetMeet - f.paths.dist.at<int>(f.paths.meet(hs[0], hs[1], &unused)) > 0.3 * feetMeet &&
+          ft[0].y + ft[1].y >= hs[0].y + hs[1].y)
+        consider(ft, hs, 0);
+    }
   return best;
 }
 
