@@ -1399,6 +1399,72 @@ ArmsRead bestArms(const ArmContext& c, const InkEvidence& evidence, const Stroke
   }
   return bestScore > first - std::max(0.03 * first, 3 * c.r.fine) ? rules : best;
 }
+// The figure with each limb drawn as a tube (two lines side by side, a few px apart, along their whole length: an
+// arm's outline open at both ends) as the one line between them. Two strokes of about the same length (within a
+// third, and 15% of the figure's height or more: not a sketchy hand's short strokes), neither the head's, every
+// point of each within `width` px of the other (5% of the figure's height, 16 px at most) but clear of it by 2 px
+// (not an arm folded at the elbow, its two bones meeting there) and 3 px from it on average (nearer is a line
+// drawn again, withoutDoubledLines), become their midline. None: no tube.
+std::optional<Figure> withTubesAsLines(const Figure& f) {
+  double top = 1e300, bottom = -1e300;
+  for (const Stroke& s : f.strokes)
+    for (const InkPoint& p : s.points) top = std::min(top, p.y), bottom = std::max(bottom, p.y);
+  const double width = std::min(16.0, 0.05 * (bottom - top));
+  if (width < 5) return std::nullopt;
+  const std::optional<DrawnHead> head = headFromStrokes(f);
+  auto isHead = [&](size_t i) {
+    return head && std::find(head->strokes.begin(), head->strokes.end(), int(i)) != head->strokes.end();
+  };
+  std::vector<int> partner(f.strokes.size(), -1);
+  auto alongside = [&](const std::vector<InkPoint>& a, const std::vector<InkPoint>& b, double& sum) {
+    for (const InkPoint& p : a) {
+      const double d = distanceToPolyline(b, {p.x, p.y});
+      if (d > width || d < 2) return false;
+      sum += d;
+    }
+    return true;
+  };
+  for (size_t i = 0; i < f.strokes.size(); ++i) {
+    const auto& a = f.strokes[i].points;
+    if (a.size() < 4 || isHead(i) || partner[i] >= 0) continue;
+    for (size_t j = i + 1; j < f.strokes.size() && partner[i] < 0; ++j) {
+      const auto& b = f.strokes[j].points;
+      if (b.size() < 4 || isHead(j) || partner[j] >= 0) continue;
+      const double la = strokeLength(a), lb = strokeLength(b);
+      if (la > 1.33 * lb || lb > 1.33 * la || std::min(la, lb) < 0.15 * (bottom - top)) continue;
+      double sum = 0;
+      if (alongside(a, b, sum) && alongside(b, a, sum) && sum / double(a.size() + b.size()) >= 3)
+        partner[i] = int(j), partner[j] = int(i);
+    }
+  }
+  if (std::all_of(partner.begin(), partner.end(), [](int p) { return p < 0; })) return std::nullopt;
+  Figure out = f;
+  out.strokes.clear();
+  for (size_t i = 0; i < f.strokes.size(); ++i) {
+    if (partner[i] < 0) {
+      out.strokes.push_back(f.strokes[i]);
+      continue;
+    }
+    if (partner[i] < int(i)) continue;
+    const auto& b = f.strokes[size_t(partner[i])].points;
+    Stroke mid = f.strokes[i];
+    for (InkPoint& p : mid.points) {  // halfway to the other line's nearest point
+      double best = 1e300;
+      Vec2 near{p.x, p.y};
+      for (size_t k = 1; k < b.size(); ++k) {
+        const Vec2 u{b[k - 1].x, b[k - 1].y}, v{b[k].x, b[k].y}, d = v - u;
+        const double l2 = d.x * d.x + d.y * d.y;
+        const double t = l2 > 0 ? std::clamp(((p.x - u.x) * d.x + (p.y - u.y) * d.y) / l2, 0.0, 1.0) : 0;
+        const Vec2 q = u + d * t;
+        if (const double e = length(q - Vec2{p.x, p.y}); e < best) best = e, near = q;
+      }
+      p.x = (p.x + near.x) / 2, p.y = (p.y + near.y) / 2;
+    }
+    out.strokes.push_back(mid);
+  }
+  return out;
+}
+
 // The drawing as the labelling reads it, and its head: strokes that only draw a line again and marks at a limb's
 // end left out, a head drawn in pieces joined into its first stroke (relaxed >= 2: no drawn loop taken for the
 // head where other ink rises above it), a torso drawn as an outline read as a stick figure's lines there
@@ -1409,8 +1475,10 @@ struct ReadDrawing {
 };
 ReadDrawing readDrawing(const Figure& pen, const Figure& templ, int relaxed) {
   const std::optional<Figure> single = withoutDoubledLines(pen);
-  const std::optional<Figure> unmarked = withoutEndMarks(single ? *single : pen);  // a hand's circle, a foot's stroke
-  ReadDrawing out{unmarked ? *unmarked : single ? *single : pen, std::nullopt};
+  const std::optional<Figure> lines = withTubesAsLines(single ? *single : pen);
+  const Figure& drawn = lines ? *lines : single ? *single : pen;
+  const std::optional<Figure> unmarked = withoutEndMarks(drawn);  // a hand's circle, a foot's stroke
+  ReadDrawing out{unmarked ? *unmarked : drawn, std::nullopt};
   out.head = headFromStrokes(out.drawing);
   std::optional<DrawnHead>& head = out.head;
   if (relaxed >= 2 && head && !head->dot)
@@ -1431,12 +1499,6 @@ ReadDrawing readDrawing(const Figure& pen, const Figure& templ, int relaxed) {
 }
 }  // namespace
 
-// The labelling on a raster `fine` times the standard one's resolution (the ink as thick in raster pixels).
-// relaxed: a later reading of a figure that did not read (see labelStrokes). 1: ends meeting other strokes'
-// ends pulled back clear of them, hands in a head drawn with the body kept; 2: also no drawn loop taken for
-// the head where other ink rises above it (arms drawn in one stroke, the hands together, make a loop, and the
-// head is then drawn with the body); 3: also pen stroke ends the thinned ink lost taken as line ends
-// (addLostEnds). Its hands and elbows are marked uncertain.
 // What every reading of one drawing shares: the drawing as read, its raster, thinned ink, paths from the head, pen
 // points, ink evidence, head and line ends.
 struct FigureInk {
@@ -1588,6 +1650,12 @@ StrokeLabelling readBest(const FigureInk& f, const std::vector<cv::Point>& feet,
   return best;
 }
 
+// The labelling on a raster `fine` times the standard one's resolution (the ink as thick in raster pixels).
+// relaxed: a later reading of a figure that did not read (see labelStrokes). 1: ends meeting other strokes'
+// ends pulled back clear of them, hands in a head drawn with the body kept; 2: also no drawn loop taken for
+// the head where other ink rises above it (arms drawn in one stroke, the hands together, make a loop, and the
+// head is then drawn with the body); 3: also pen stroke ends the thinned ink lost taken as line ends
+// (addLostEnds). Its hands and elbows are marked uncertain.
 static StrokeLabelling labelStrokesAt(const Figure& pen, const Figure* template_, double fine, int relaxed) {
   StrokeLabelling out;
   const Figure templ = template_ && labelled(*template_) ? *template_ : standardFigure();
