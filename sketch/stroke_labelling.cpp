@@ -1568,7 +1568,7 @@ StrokeLabelling readFigure(const FigureInk& f, const std::vector<cv::Point>& fee
     if (!read.inner.baseFromInk) out.uncertain[int(left ? J::l_hip : J::r_hip)] = true;
   }
   std::map<std::pair<int, std::vector<std::pair<double, double>>>, LimbRead> fitted;
-  const ArmContext context{f.drawing, f.headStroke, r,     f.sk, f.paths, fromRoot,           torsoPx,
+  const ArmContext context{f.drawing, f.headStroke, r,     f.sk, f.paths, fromRoot,          torsoPx,
                            torso,     ink,          templ, k,    root,    f.ends.size() > 4, &fitted};
   const ArmsRead arms = bestArms(context, f.evidence, out, f.ends, feet, hands);
   for (J j : {J::l_shoulder, J::l_elbow, J::l_wrist, J::r_shoulder, J::r_elbow, J::r_wrist})
@@ -1703,8 +1703,20 @@ static StrokeLabelling labelStrokesAt(const Figure& pen, const Figure* template_
   }
   const auto feetHands = feetAndHands(ends, paths);
   const InkEvidence evidence = wholeInk(drawing, loopHead ? drawnHead->stroke : -1, r);
-  const FigureInk figure{drawing, template_, templ,   relaxed, r,        sk,   paths,
-                         ink,     evidence,  head,    loopHead, dotHead, loopHead ? drawnHead->stroke : -1, ends};
+  const FigureInk figure{drawing,
+                         template_,
+                         templ,
+                         relaxed,
+                         r,
+                         sk,
+                         paths,
+                         ink,
+                         evidence,
+                         head,
+                         loopHead,
+                         dotHead,
+                         loopHead ? drawnHead->stroke : -1,
+                         ends};
   return readBest(figure, feetHands.first, feetHands.second, out);
 }
 

@@ -1100,8 +1100,10 @@ TEST(StrokeLabelling, SixthHeldOutSet) {
   // 84 read (the clasped hands and hands on the head lose their line ends; the one-stroke body's retraced
   // torso and head in the stroke read worst).
   // label27, its rules chosen while looking at this set's unread figures (so it is no longer held out): 1247 / 1344
-  // (92.8%), 74 of 84, all 84 read.
-  EXPECT_GE(double(t.within) / t.total, 0.925);
+  // (92.8%), 74 of 84, all 84 read. label29 (the root also tried at pen ends up the torso, other feet tried where
+  // much ink is unexplained, limbs drawn as tubes read as their midline; chosen while looking at set 10): 1258 / 1344
+  // (93.6%), 74 of 84 (bar raised).
+  EXPECT_GE(double(t.within) / t.total, 0.935);
   EXPECT_GE(t.atMost2, 74);
   EXPECT_EQ(t.read, 84);
 }
@@ -1216,8 +1218,9 @@ TEST(StrokeLabelling, SeventhHeldOutSet) {
   // chosen while looking at this set's misses (so it is no longer held out): 1062 / 1344 (79.0%), 44 of 84, 83 read.
   // label28 (a head drawn as a closed chain of a few strokes is a loop head; a stroke turning back by 120 degrees, not
   // 150, where its passes then run together: a U-turn a few px wide; both chosen while looking at this set's misses):
-  // 1108 / 1344 (82.4%), 52 of 84 (the box head 4 -> 10 of 21, the bones traced there and back 8 -> 10).
-  EXPECT_GE(double(t.within) / t.total, 0.82);
+  // 1108 / 1344 (82.4%), 52 of 84 (the box head 4 -> 10 of 21, the bones traced there and back 8 -> 10). label29's
+  // rules (chosen on set 10): 1118 / 1344 (83.2%), 52 of 84 (bar raised).
+  EXPECT_GE(double(t.within) / t.total, 0.83);
   EXPECT_GE(t.atMost2, 52);
   EXPECT_GE(t.read, 83);
 }
@@ -1338,9 +1341,11 @@ TEST(StrokeLabelling, EighthHeldOutSet) {
   // (sketch/outlined_torso.h: 0 -> 20 of 21); a hand's little circle and a foot's short stroke at a limb's end are
   // marks, not the limb (14 -> 18 of 21). Left: the tree pose (arms round the head, a foot on the other knee) and
   // the hands on the heart touching the body line. Then label28's doubled-line rule (chosen on set 9): 1241 / 1344
-  // (92.3%), 74 of 84 (the hands' circles 20 of 21).
-  EXPECT_GE(double(t.within) / t.total, 0.92);
-  EXPECT_GE(t.atMost2, 74);
+  // (92.3%), 74 of 84 (the hands' circles 20 of 21). label29's rules (chosen on set 10; the root also tried at pen
+  // ends up the torso's path was meant for this set's tree pose too): 1254 / 1344 (93.3%), 75 of 84 (bars raised;
+  // the tree pose 4 -> 3 figures missed).
+  EXPECT_GE(double(t.within) / t.total, 0.93);
+  EXPECT_GE(t.atMost2, 75);
   EXPECT_GE(t.read, 83);
 }
 
@@ -1586,8 +1591,16 @@ TEST(StrokeLabelling, TenthHeldOutSet) {
       labelHeldOutSet("held out 10", builds, styles, 101010, poseOf10, drawnHeldOut10, {400, 560}, 50, 450, 7);
   // Measured once, as it came out, with the label28 rules (main at 980c6a5, before any label29 rule): 979 / 1344
   // (72.8%), 49 of 84 figures with at most 2 to correct, 84 of 84 read. Per style: the arm tubes 9 of 21, the tall
-  // oval head 13, the gaps at the joints 14, the overshooting lines 13.
-  EXPECT_GE(double(t.within) / t.total, 0.72);
-  EXPECT_GE(t.atMost2, 49);
+  // oval head 13, the gaps at the joints 14, the overshooting lines 13. Worst: half lying (0 of 12 figures with at
+  // most 2 to correct), sitting (0 of 12: the thighs drawn over each other meet below the root), the high kick on
+  // the tall build (a hand lower than the kicked foot taken for a foot).
+  // label29, its rules chosen while looking at this set's misses (so it is no longer held out): 1073 / 1344 (79.8%),
+  // 59 of 84. The feet also read as two other low line ends where the legs' paths would meet no lower than the
+  // arms' or much ink is unexplained (the high kick 0 -> 4 of 4 on the tall build); the root also tried at pen
+  // stroke ends up the torso's path from where the legs meet (sitting 0 -> 4 of 12); a limb drawn as a tube read as
+  // its midline (the tubes 9 -> 12 of 21). Left: half lying (0 of 12), sitting (8 missed: the thighs cross the
+  // other leg's shin, a loop in the ink), kneeling with the tubes.
+  EXPECT_GE(double(t.within) / t.total, 0.79);
+  EXPECT_GE(t.atMost2, 59);
   EXPECT_EQ(t.read, 84);
 }
