@@ -1519,9 +1519,10 @@ struct FigureInk {
 
 // The figure read with these feet and hands (each canvas right first), its root `at` pixels up the torso's path
 // from where the legs' paths meet (0: there), the legs running up to it along that path. score (optional): how
-// well it explains the ink (sketch/reading_score.h) at the template's lengths, raster px.
+// well it explains the ink (sketch/reading_score.h) at the template's lengths, raster px. quick: the arms as the
+// rules read them, no other reading of them tried (bestArms).
 StrokeLabelling readFigure(const FigureInk& f, const std::vector<cv::Point>& feet, const std::vector<cv::Point>& hands,
-                           size_t at, StrokeLabelling out, double* score) {
+                           size_t at, StrokeLabelling out, double* score, bool quick = false) {
   const Raster& r = f.r;
   const InkPoints& ink = f.ink;
   const Head& head = f.head;
@@ -1570,7 +1571,8 @@ StrokeLabelling readFigure(const FigureInk& f, const std::vector<cv::Point>& fee
   std::map<std::pair<int, std::vector<std::pair<double, double>>>, LimbRead> fitted;
   const ArmContext context{f.drawing, f.headStroke, r,     f.sk, f.paths, fromRoot,          torsoPx,
                            torso,     ink,          templ, k,    root,    f.ends.size() > 4, &fitted};
-  const ArmsRead arms = bestArms(context, f.evidence, out, f.ends, feet, hands);
+  const ArmsRead arms = quick ? readArms(context, armsBasis(context, hands), -1)
+                              : bestArms(context, f.evidence, out, f.ends, feet, hands);
   for (J j : {J::l_shoulder, J::l_elbow, J::l_wrist, J::r_shoulder, J::r_elbow, J::r_wrist})
     out.joints[int(j)] = arms.joints[int(j)], out.uncertain[int(j)] = arms.uncertain[int(j)];
   jointsOntoCorners(out, arms.chest, f.evidence, ink, r, templ, k);
@@ -1605,10 +1607,16 @@ StrokeLabelling readBest(const FigureInk& f, const std::vector<cv::Point>& feet,
   StrokeLabelling best = readFigure(f, feet, hands, 0, out, &bestScore);
   // (Not on the finer rasters a figure that did not read is read again on: each reading costs more there.)
   if (r.fine > 1 || bestScore < std::max(3 * r.fine, 0.05 * double(f.evidence.ink.size()) / 3)) return best;
+  // (Each other reading scored with the rules' arms, quick; the best of them then read in full.)
+  struct Other {
+    std::vector<cv::Point> feet, hands;
+    size_t at = 0;
+    double score = 1e300;
+  } other;
   auto consider = [&](const std::vector<cv::Point>& ft, const std::vector<cv::Point>& hs, size_t at) {
     double score = 0;
-    const StrokeLabelling read = readFigure(f, ft, hs, at, out, &score);
-    if (score < bestScore - std::max(0.03 * bestScore, 3 * r.fine)) bestScore = score, best = read;
+    readFigure(f, ft, hs, at, out, &score, true);
+    if (score < other.score) other = {ft, hs, at, score};
   };
   std::vector<cv::Point> unused;
   const std::vector<cv::Point> meetChain = f.paths.chain(f.paths.meet(feet[0], feet[1], &unused));
@@ -1625,10 +1633,9 @@ StrokeLabelling readBest(const FigureInk& f, const std::vector<cv::Point>& feet,
   // Feet taken as two of the four lowest line ends other than the rules' (a figure lying or leaning on an arm has
   // a hand lower than a foot), the hands the two of the others farthest along the ink from the head; where the
   // reading leaves much ink unexplained (a sixth of it).
-  if (bestScore < 0.15 * double(f.evidence.ink.size()) / 3) return best;
   std::vector<cv::Point> low = f.ends;
   std::sort(low.begin(), low.end(), [](cv::Point a, cv::Point b) { return a.y > b.y; });
-  low.resize(std::min<size_t>(low.size(), 4));
+  low.resize(bestScore < 0.15 * double(f.evidence.ink.size()) / 3 ? 0 : std::min<size_t>(low.size(), 4));
   for (size_t a = 0; a < low.size(); ++a)
     for (size_t b = a + 1; b < low.size(); ++b) {
       std::vector<cv::Point> ft{low[a], low[b]}, hs;
@@ -1647,6 +1654,11 @@ StrokeLabelling readBest(const FigureInk& f, const std::vector<cv::Point>& feet,
           ft[0].y + ft[1].y >= hs[0].y + hs[1].y)
         consider(ft, hs, 0);
     }
+  if (other.score < bestScore - std::max(0.03 * bestScore, 3 * r.fine)) {
+    double score = 0;
+    const StrokeLabelling read = readFigure(f, other.feet, other.hands, other.at, out, &score);
+    if (score < bestScore - std::max(0.03 * bestScore, 3 * r.fine)) return read;
+  }
   return best;
 }
 

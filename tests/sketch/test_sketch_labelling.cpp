@@ -1594,7 +1594,7 @@ TEST(StrokeLabelling, TenthHeldOutSet) {
   // oval head 13, the gaps at the joints 14, the overshooting lines 13. Worst: half lying (0 of 12 figures with at
   // most 2 to correct), sitting (0 of 12: the thighs drawn over each other meet below the root), the high kick on
   // the tall build (a hand lower than the kicked foot taken for a foot).
-  // label29, its rules chosen while looking at this set's misses (so it is no longer held out): 1073 / 1344 (79.8%),
+  // label29, its rules chosen while looking at this set's misses (so it is no longer held out): 1069 / 1344 (79.5%),
   // 59 of 84. The feet also read as two other low line ends where the legs' paths would meet no lower than the
   // arms' or much ink is unexplained (the high kick 0 -> 4 of 4 on the tall build); the root also tried at pen
   // stroke ends up the torso's path from where the legs meet (sitting 0 -> 4 of 12); a limb drawn as a tube read as
