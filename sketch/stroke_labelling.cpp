@@ -1411,32 +1411,38 @@ std::optional<Figure> withTubesAsLines(const Figure& f) {
     for (const InkPoint& p : s.points) top = std::min(top, p.y), bottom = std::max(bottom, p.y);
   const double width = std::min(16.0, 0.05 * (bottom - top));
   if (width < 5) return std::nullopt;
-  const std::optional<DrawnHead> head = headFromStrokes(f);
-  auto isHead = [&](size_t i) {
-    return head && std::find(head->strokes.begin(), head->strokes.end(), int(i)) != head->strokes.end();
-  };
   std::vector<int> partner(f.strokes.size(), -1);
-  auto alongside = [&](const std::vector<InkPoint>& a, const std::vector<InkPoint>& b, double& sum) {
-    for (const InkPoint& p : a) {
-      const double d = distanceToPolyline(b, {p.x, p.y});
+  auto alongside = [&](const std::vector<InkPoint>& a, const std::vector<InkPoint>& b, double& mean) {
+    double sum = 0;
+    int n = 0;
+    for (size_t k = 0; k < a.size(); k += 3, ++n) {  // (every third point: a pen's samples are ~3 px apart)
+      const double d = distanceToPolyline(b, {a[k].x, a[k].y});
       if (d > width || d < 2) return false;
       sum += d;
     }
+    mean = sum / std::max(1, n);
     return true;
   };
   for (size_t i = 0; i < f.strokes.size(); ++i) {
     const auto& a = f.strokes[i].points;
-    if (a.size() < 4 || isHead(i) || partner[i] >= 0) continue;
+    if (a.size() < 4 || partner[i] >= 0) continue;
     for (size_t j = i + 1; j < f.strokes.size() && partner[i] < 0; ++j) {
       const auto& b = f.strokes[j].points;
-      if (b.size() < 4 || isHead(j) || partner[j] >= 0) continue;
+      if (b.size() < 4 || partner[j] >= 0) continue;
       const double la = strokeLength(a), lb = strokeLength(b);
       if (la > 1.33 * lb || lb > 1.33 * la || std::min(la, lb) < 0.15 * (bottom - top)) continue;
-      double sum = 0;
-      if (alongside(a, b, sum) && alongside(b, a, sum) && sum / double(a.size() + b.size()) >= 3)
-        partner[i] = int(j), partner[j] = int(i);
+      auto d = [](const InkPoint& p, const InkPoint& q) { return std::hypot(p.x - q.x, p.y - q.y); };
+      if (std::max(d(a.front(), b.front()), d(a.back(), b.back())) > width &&
+          std::max(d(a.front(), b.back()), d(a.back(), b.front())) > width)
+        continue;  // (a tube's ends side by side, either way round)
+      double ab = 0, ba = 0;
+      if (alongside(a, b, ab) && alongside(b, a, ba) && ab + ba >= 6) partner[i] = int(j), partner[j] = int(i);
     }
   }
+  if (std::all_of(partner.begin(), partner.end(), [](int p) { return p < 0; })) return std::nullopt;
+  if (const std::optional<DrawnHead> head = headFromStrokes(f))  // (looked for only once a tube is found)
+    for (int h : head->strokes)
+      if (partner[size_t(h)] >= 0) partner[size_t(partner[size_t(h)])] = -1, partner[size_t(h)] = -1;
   if (std::all_of(partner.begin(), partner.end(), [](int p) { return p < 0; })) return std::nullopt;
   Figure out = f;
   out.strokes.clear();
