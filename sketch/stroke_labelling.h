@@ -1,6 +1,7 @@
 // Joints proposed from the strokes of a stick figure: strokes that only draw
 // a line again and marks at a limb's end (a hand's little circle, a foot's
-// short stroke) are left out, a torso drawn as an outline is read as a stick
+// short stroke) are left out, a limb drawn as a tube (two lines side by side)
+// is read as its midline, a torso drawn as an outline is read as a stick
 // torso (sketch/outlined_torso.h), the ink is drawn into
 // a raster, thinned to a one-pixel skeleton (OpenCV, Zhang-Suen), and the
 // skeleton's ends and junctions are matched to the stick-figure topology:
@@ -14,7 +15,9 @@
 // leaves ink unexplained, other readings of the arms (other hands, crossed
 // or not, a shoulder at a sharp V's tip) are scored against the ink
 // (sketch/reading_score.h) and a clearly better one taken; a last pass moves
-// the inner joints onto pen corners near them. A figure that does not read
+// the inner joints onto pen corners near them. Where the whole reading leaves
+// ink unexplained, the root is tried at pen stroke ends up the torso's path
+// and other low line ends as the feet, a clearly better reading taken. A figure that does not read
 // is read again on finer rasters, then with its hands freed (ends meeting
 // other strokes' ends pulled back, pen stroke ends the thinned ink lost
 // taken as line ends), its hands then marked uncertain. Front view: the
