@@ -1006,14 +1006,38 @@ void addLostEnds(std::vector<cv::Point>& ends, const InkPaths& paths, const Rast
 }
 
 // Of at least 4 line ends: the ankles, the two lowest; the wrists, of the others the two farthest along the
-// ink from the head. Each pair with the character's left (the canvas right, front view) first.
+// ink from the head. Each pair with the character's left (the canvas right, front view) first. Where the legs'
+// paths would then meet no lower along the ink from the head than the arms' do (a foot kicked up above a
+// hand, legs out sideways with an arm down to the ground: a hand taken for a foot puts the root at the chest),
+// the lowest pair of ends whose paths meet clearly below the others' is the feet.
 std::pair<std::vector<cv::Point>, std::vector<cv::Point>> feetAndHands(std::vector<cv::Point> ends,
                                                                         const InkPaths& paths) {
   std::sort(ends.begin(), ends.end(), [](cv::Point a, cv::Point b) { return a.y > b.y; });
-  std::vector<cv::Point> feet{ends[0], ends[1]}, rest(ends.begin() + 2, ends.end());
-  std::sort(rest.begin(), rest.end(),
-            [&](cv::Point a, cv::Point b) { return paths.dist.at<int>(a) > paths.dist.at<int>(b); });
-  std::vector<cv::Point> hands{rest[0], rest[1]};
+  auto handsOf = [&](const std::vector<cv::Point>& feet) {
+    std::vector<cv::Point> rest;
+    for (cv::Point e : ends)
+      if (e != feet[0] && e != feet[1]) rest.push_back(e);
+    std::stable_sort(rest.begin(), rest.end(),
+                     [&](cv::Point a, cv::Point b) { return paths.dist.at<int>(a) > paths.dist.at<int>(b); });
+    return std::vector<cv::Point>{rest[0], rest[1]};
+  };
+  // How much farther from the head the feet's paths meet than the hands' do (raster px).
+  auto below = [&](const std::vector<cv::Point>& feet, const std::vector<cv::Point>& hands, int& feetMeet) {
+    std::vector<cv::Point> unused;
+    feetMeet = paths.dist.at<int>(paths.meet(feet[0], feet[1], &unused));
+    return feetMeet - paths.dist.at<int>(paths.meet(hands[0], hands[1], &unused));
+  };
+  std::vector<cv::Point> feet{ends[0], ends[1]}, hands = handsOf(feet);
+  int meet = 0;
+  if (const int d = below(feet, hands, meet); meet > 0 && std::abs(d) <= 0.2 * meet) {
+    double lowest = -1e9;
+    for (size_t a = 0; a < ends.size(); ++a)
+      for (size_t b = a + 1; b < ends.size(); ++b) {
+        const std::vector<cv::Point> f{ends[a], ends[b]}, h = handsOf(f);
+        if (int m = 0; below(f, h, m) > 0.3 * m && m > 1.5 * meet && ends[a].y + ends[b].y > lowest)
+          lowest = ends[a].y + ends[b].y, feet = f, hands = h;
+      }
+  }
   if (feet[0].x < feet[1].x) std::swap(feet[0], feet[1]);
   if (hands[0].x < hands[1].x) std::swap(hands[0], hands[1]);
   return {feet, hands};
@@ -1375,6 +1399,78 @@ ArmsRead bestArms(const ArmContext& c, const InkEvidence& evidence, const Stroke
   }
   return bestScore > first - std::max(0.03 * first, 3 * c.r.fine) ? rules : best;
 }
+// The figure with each limb drawn as a tube (two lines side by side, a few px apart, along their whole length: an
+// arm's outline open at both ends) as the one line between them. Two strokes of about the same length (within a
+// third, and 15% of the figure's height or more: not a sketchy hand's short strokes), neither the head's, every
+// point of each within `width` px of the other (5% of the figure's height, 16 px at most) but clear of it by 2 px
+// (not an arm folded at the elbow, its two bones meeting there) and 3 px from it on average (nearer is a line
+// drawn again, withoutDoubledLines), become their midline. None: no tube.
+std::optional<Figure> withTubesAsLines(const Figure& f) {
+  double top = 1e300, bottom = -1e300;
+  for (const Stroke& s : f.strokes)
+    for (const InkPoint& p : s.points) top = std::min(top, p.y), bottom = std::max(bottom, p.y);
+  const double width = std::min(16.0, 0.05 * (bottom - top));
+  if (width < 5) return std::nullopt;
+  std::vector<int> partner(f.strokes.size(), -1);
+  auto alongside = [&](const std::vector<InkPoint>& a, const std::vector<InkPoint>& b, double& mean) {
+    double sum = 0;
+    int n = 0;
+    for (size_t k = 0; k < a.size(); k += 3, ++n) {  // (every third point: a pen's samples are ~3 px apart)
+      const double d = distanceToPolyline(b, {a[k].x, a[k].y});
+      if (d > width || d < 2) return false;
+      sum += d;
+    }
+    mean = sum / std::max(1, n);
+    return true;
+  };
+  for (size_t i = 0; i < f.strokes.size(); ++i) {
+    const auto& a = f.strokes[i].points;
+    if (a.size() < 4 || partner[i] >= 0) continue;
+    for (size_t j = i + 1; j < f.strokes.size() && partner[i] < 0; ++j) {
+      const auto& b = f.strokes[j].points;
+      if (b.size() < 4 || partner[j] >= 0) continue;
+      const double la = strokeLength(a), lb = strokeLength(b);
+      if (la > 1.33 * lb || lb > 1.33 * la || std::min(la, lb) < 0.15 * (bottom - top)) continue;
+      auto d = [](const InkPoint& p, const InkPoint& q) { return std::hypot(p.x - q.x, p.y - q.y); };
+      if (std::max(d(a.front(), b.front()), d(a.back(), b.back())) > width &&
+          std::max(d(a.front(), b.back()), d(a.back(), b.front())) > width)
+        continue;  // (a tube's ends side by side, either way round)
+      double ab = 0, ba = 0;
+      if (alongside(a, b, ab) && alongside(b, a, ba) && ab + ba >= 6) partner[i] = int(j), partner[j] = int(i);
+    }
+  }
+  if (std::all_of(partner.begin(), partner.end(), [](int p) { return p < 0; })) return std::nullopt;
+  if (const std::optional<DrawnHead> head = headFromStrokes(f))  // (looked for only once a tube is found)
+    for (int h : head->strokes)
+      if (partner[size_t(h)] >= 0) partner[size_t(partner[size_t(h)])] = -1, partner[size_t(h)] = -1;
+  if (std::all_of(partner.begin(), partner.end(), [](int p) { return p < 0; })) return std::nullopt;
+  Figure out = f;
+  out.strokes.clear();
+  for (size_t i = 0; i < f.strokes.size(); ++i) {
+    if (partner[i] < 0) {
+      out.strokes.push_back(f.strokes[i]);
+      continue;
+    }
+    if (partner[i] < int(i)) continue;
+    const auto& b = f.strokes[size_t(partner[i])].points;
+    Stroke mid = f.strokes[i];
+    for (InkPoint& p : mid.points) {  // halfway to the other line's nearest point
+      double best = 1e300;
+      Vec2 near{p.x, p.y};
+      for (size_t k = 1; k < b.size(); ++k) {
+        const Vec2 u{b[k - 1].x, b[k - 1].y}, v{b[k].x, b[k].y}, d = v - u;
+        const double l2 = d.x * d.x + d.y * d.y;
+        const double t = l2 > 0 ? std::clamp(((p.x - u.x) * d.x + (p.y - u.y) * d.y) / l2, 0.0, 1.0) : 0;
+        const Vec2 q = u + d * t;
+        if (const double e = length(q - Vec2{p.x, p.y}); e < best) best = e, near = q;
+      }
+      p.x = (p.x + near.x) / 2, p.y = (p.y + near.y) / 2;
+    }
+    out.strokes.push_back(mid);
+  }
+  return out;
+}
+
 // The drawing as the labelling reads it, and its head: strokes that only draw a line again and marks at a limb's
 // end left out, a head drawn in pieces joined into its first stroke (relaxed >= 2: no drawn loop taken for the
 // head where other ink rises above it), a torso drawn as an outline read as a stick figure's lines there
@@ -1385,8 +1481,10 @@ struct ReadDrawing {
 };
 ReadDrawing readDrawing(const Figure& pen, const Figure& templ, int relaxed) {
   const std::optional<Figure> single = withoutDoubledLines(pen);
-  const std::optional<Figure> unmarked = withoutEndMarks(single ? *single : pen);  // a hand's circle, a foot's stroke
-  ReadDrawing out{unmarked ? *unmarked : single ? *single : pen, std::nullopt};
+  const std::optional<Figure> lines = withTubesAsLines(single ? *single : pen);
+  const Figure& drawn = lines ? *lines : single ? *single : pen;
+  const std::optional<Figure> unmarked = withoutEndMarks(drawn);  // a hand's circle, a foot's stroke
+  ReadDrawing out{unmarked ? *unmarked : drawn, std::nullopt};
   out.head = headFromStrokes(out.drawing);
   std::optional<DrawnHead>& head = out.head;
   if (relaxed >= 2 && head && !head->dot)
@@ -1406,6 +1504,169 @@ ReadDrawing readDrawing(const Figure& pen, const Figure& templ, int relaxed) {
   return out;
 }
 }  // namespace
+
+// What every reading of one drawing shares: the drawing as read, its raster, thinned ink, paths from the head, pen
+// points, ink evidence, head and line ends.
+struct FigureInk {
+  const Figure& drawing;
+  const Figure* template_;  // as given to labelStrokes
+  const Figure& templ;      // the one used (the standard figure without a labelled template)
+  int relaxed;
+  const Raster& r;
+  const InkSkeleton& sk;
+  const InkPaths& paths;
+  const InkPoints& ink;
+  const InkEvidence& evidence;
+  const Head& head;
+  bool loopHead, dotHead;
+  int headStroke;  // the head's loop left out of the raster, else -1
+  const std::vector<cv::Point>& ends;
+};
+
+// The figure read with these feet and hands (each canvas right first), its root `at` pixels up the torso's path
+// from where the legs' paths meet (0: there), the legs running up to it along that path. score (optional): how
+// well it explains the ink (sketch/reading_score.h) at the template's lengths, raster px. quick: the arms as the
+// rules read them, no other reading of them tried (bestArms).
+StrokeLabelling readFigure(const FigureInk& f, const std::vector<cv::Point>& feet, const std::vector<cv::Point>& hands,
+                           size_t at, StrokeLabelling out, double* score, bool quick = false) {
+  const Raster& r = f.r;
+  const InkPoints& ink = f.ink;
+  const Head& head = f.head;
+  const Figure& templ = f.templ;
+  std::vector<cv::Point> unused;
+  const std::vector<cv::Point> meetChain = f.paths.chain(f.paths.meet(feet[0], feet[1], &unused));
+  at = std::min(at, meetChain.size() - 1);
+  const cv::Point rootPx = meetChain[at];
+  const std::vector<cv::Point> torsoPx(meetChain.begin() + long(at), meetChain.end());
+  // The arms' paths towards the root (not the head's top: an arm touching a big head goes round it).
+  const InkPaths fromRoot(f.sk, rootPx);
+  const double snap = 2.5 * r.unit;  // raster pixels back onto the pen's own line
+  auto onInk = [&](std::vector<Vec2> poly) {
+    for (Vec2& p : poly) p = nearestInk(ink, p, snap);
+    return poly;
+  };
+  // The torso: from the root up to the head's top.
+  std::vector<Vec2> torso = onInk(canvasPoly(r, torsoPx, false));
+  if (f.loopHead) torso.push_back(*head.centre);  // on up into the loop left out of the raster
+  const double torsoLength = polyLength(torso);
+
+  auto tl = [&](J a, J b) { return templateLength(templ, a, b); };
+  const TorsoRead torsoRead = readTorso(torso, head, f.dotHead, ink, templ);
+  const double neckAt = torsoRead.neckAt, templNeck = tl(J::root, J::spine) + tl(J::spine, J::neck);
+  // Template lengths, scaled by the root-to-neck lengths.
+  const double k = neckAt / std::max(templNeck, 1e-9);
+  // (Legs drawn as one caret: its apex, above where the thinned legs part.)
+  const Vec2 root = penEndNear(ink, r.toCanvas(rootPx), 8 * r.unit, true);
+  out.joints[int(J::root)] = root;
+  out.joints[int(J::neck)] = along(torso, neckAt);
+  out.joints[int(J::head)] = head.centre ? *head.centre : along(torso, neckAt + tl(J::neck, J::head) * k);
+  out.joints[int(J::spine)] = along(torso, torsoRead.spineAt);
+  if (!head.centre) out.uncertain[int(J::head)] = out.uncertain[int(J::neck)] = true;
+  for (bool left : {true, false}) {
+    std::vector<cv::Point> px;
+    f.paths.meet(feet[left ? 0 : 1], feet[left ? 1 : 0], &px);
+    px.insert(px.end(), meetChain.begin() + 1, meetChain.begin() + long(at) + 1);
+    const LimbRead read =
+        readLimb(onInk(canvasPoly(r, px, true)), templ, left ? J::l_hip : J::r_hip, left ? J::r_hip : J::l_hip,
+                 left ? J::l_knee : J::r_knee, left ? J::l_ankle : J::r_ankle, k, ink, r);
+    out.joints[int(left ? J::l_hip : J::r_hip)] = read.inner.base;
+    out.joints[int(left ? J::l_knee : J::r_knee)] = read.inner.mid;
+    out.joints[int(left ? J::l_ankle : J::r_ankle)] = read.tip;
+    if (!read.inner.baseFromInk) out.uncertain[int(left ? J::l_hip : J::r_hip)] = true;
+  }
+  std::map<std::pair<int, std::vector<std::pair<double, double>>>, LimbRead> fitted;
+  const ArmContext context{f.drawing, f.headStroke, r,     f.sk, f.paths, fromRoot,          torsoPx,
+                           torso,     ink,          templ, k,    root,    f.ends.size() > 4, &fitted};
+  const ArmsRead arms = quick ? readArms(context, armsBasis(context, hands), -1)
+                              : bestArms(context, f.evidence, out, f.ends, feet, hands);
+  for (J j : {J::l_shoulder, J::l_elbow, J::l_wrist, J::r_shoulder, J::r_elbow, J::r_wrist})
+    out.joints[int(j)] = arms.joints[int(j)], out.uncertain[int(j)] = arms.uncertain[int(j)];
+  jointsOntoCorners(out, arms.chest, f.evidence, ink, r, templ, k);
+  flagAmbiguousSides(out, torsoLength);
+  if (!arms.chestOk)
+    out.uncertain[int(J::spine)] = true;
+  else if (spineAtChest(f.template_))
+    out.joints[int(J::spine)] = arms.chest;
+  if (f.relaxed)
+    for (J j : {J::l_wrist, J::r_wrist, J::l_elbow, J::r_elbow}) out.uncertain[int(j)] = true;
+  if (score) {
+    double off = 0;  // the bones' lengths against the template's (half the difference), raster px
+    for (auto [x, y] : sketchBones())
+      if (!isOptional(y) && y != J::head && out.joints[int(x)] && out.joints[int(y)])
+        off += std::abs(length(*out.joints[int(x)] - *out.joints[int(y)]) - tl(x, y) * k);
+    *score = scoreReading(f.evidence, readingBones(r, out, arms)).total() + 0.5 * off * r.scale;
+  }
+  out.ok = true;
+  return out;
+}
+
+// The figure read with the rules' feet and hands, and where that leaves ink unexplained (as for the arms, bestArms)
+// other readings, taken where they explain the ink clearly better at the template's lengths. Legs whose ink touches
+// below the root (one foot at the other knee, thighs drawn over each other) meet there: the places up the torso's
+// path where a pen stroke ends (the body line's end, a leg drawn from the root), below its upper half and not
+// within 12 raster px of the root read (where its pen end or corner is: a caret's apex above where the thinned
+// legs part), are read as the root too.
+StrokeLabelling readBest(const FigureInk& f, const std::vector<cv::Point>& feet, const std::vector<cv::Point>& hands,
+                         const StrokeLabelling& out) {
+  const Raster& r = f.r;
+  double bestScore = 0;
+  StrokeLabelling best = readFigure(f, feet, hands, 0, out, &bestScore);
+  // (Not on the finer rasters a figure that did not read is read again on: each reading costs more there.)
+  if (r.fine > 1 || bestScore < std::max(3 * r.fine, 0.05 * double(f.evidence.ink.size()) / 3)) return best;
+  // (Each other reading scored with the rules' arms, quick; the best of them then read in full.)
+  struct Other {
+    std::vector<cv::Point> feet, hands;
+    size_t at = 0;
+    double score = 1e300;
+  } other;
+  auto consider = [&](const std::vector<cv::Point>& ft, const std::vector<cv::Point>& hs, size_t at) {
+    double score = 0;
+    readFigure(f, ft, hs, at, out, &score, true);
+    if (score < other.score) other = {ft, hs, at, score};
+  };
+  std::vector<cv::Point> unused;
+  const std::vector<cv::Point> meetChain = f.paths.chain(f.paths.meet(feet[0], feet[1], &unused));
+  const Vec2 rulesRoot = *best.joints[int(J::root)];
+  Vec2 last = rulesRoot;
+  for (size_t i = 1, tried = 0; i < meetChain.size() && double(i) < 0.5 * double(meetChain.size()) && tried < 3; ++i) {
+    const Vec2 c = r.toCanvas(meetChain[i]);
+    if (length(c - last) < 6 * r.unit || length(c - rulesRoot) < 12 * r.unit) continue;
+    bool end = false;
+    for (size_t e = 0; e < f.ink.ends.size() && !end; ++e)
+      end = !f.ink.covered[e] && length(f.ink.ends[e] - c) < 2 * r.unit;
+    if (end) last = c, ++tried, consider(feet, hands, i);
+  }
+  // Feet taken as two of the four lowest line ends other than the rules' (a figure lying or leaning on an arm has
+  // a hand lower than a foot), the hands the two of the others farthest along the ink from the head; where the
+  // reading leaves much ink unexplained (a sixth of it).
+  std::vector<cv::Point> low = f.ends;
+  std::sort(low.begin(), low.end(), [](cv::Point a, cv::Point b) { return a.y > b.y; });
+  low.resize(bestScore < 0.15 * double(f.evidence.ink.size()) / 3 ? 0 : std::min<size_t>(low.size(), 4));
+  for (size_t a = 0; a < low.size(); ++a)
+    for (size_t b = a + 1; b < low.size(); ++b) {
+      std::vector<cv::Point> ft{low[a], low[b]}, hs;
+      if (ft[0].x < ft[1].x) std::swap(ft[0], ft[1]);
+      if (ft == feet) continue;
+      for (cv::Point e : f.ends)
+        if (e != ft[0] && e != ft[1]) hs.push_back(e);
+      std::stable_sort(hs.begin(), hs.end(),
+                       [&](cv::Point p, cv::Point q) { return f.paths.dist.at<int>(p) > f.paths.dist.at<int>(q); });
+      hs.resize(2);
+      if (hs[0].x < hs[1].x) std::swap(hs[0], hs[1]);
+      // (Only where the feet's paths meet clearly farther from the head than the hands' do, and the feet are
+      // lower than the hands on the whole.)
+      const int feetMeet = f.paths.dist.at<int>(f.paths.meet(ft[0], ft[1], &unused));
+      if (feetMeet - f.paths.dist.at<int>(f.paths.meet(hs[0], hs[1], &unused)) > 0.3 * feetMeet &&
+          ft[0].y + ft[1].y >= hs[0].y + hs[1].y)
+        consider(ft, hs, 0);
+    }
+  if (other.score < bestScore - std::max(0.03 * bestScore, 3 * r.fine)) {
+    double score = 0;
+    const StrokeLabelling read = readFigure(f, other.feet, other.hands, other.at, out, &score);
+    if (score < bestScore - std::max(0.03 * bestScore, 3 * r.fine)) return read;
+  }
+  return best;
+}
 
 // The labelling on a raster `fine` times the standard one's resolution (the ink as thick in raster pixels).
 // relaxed: a later reading of a figure that did not read (see labelStrokes). 1: ends meeting other strokes'
@@ -1459,68 +1720,22 @@ static StrokeLabelling labelStrokesAt(const Figure& pen, const Figure* template_
     return out;
   }
   const auto feetHands = feetAndHands(ends, paths);
-  const std::vector<cv::Point>&feet = feetHands.first, &hands = feetHands.second;
-  const bool extraEnds = ends.size() > 4;
-  std::vector<cv::Point> legL;
-  const cv::Point rootPx = paths.meet(feet[0], feet[1], &legL);
-  // The arms' paths towards the root (not the head's top: an arm touching a big head goes round it).
-  const InkPaths fromRoot(sk, rootPx);
-  const std::vector<cv::Point> torsoPx = paths.chain(rootPx);
-  const double snap = 2.5 * r.unit;  // raster pixels back onto the pen's own line
-  auto onInk = [&](std::vector<Vec2> poly) {
-    for (Vec2& p : poly) p = nearestInk(ink, p, snap);
-    return poly;
-  };
-  // The torso: from the root up to the head's top.
-  std::vector<Vec2> torso = onInk(canvasPoly(r, torsoPx, false));
-  if (loopHead) torso.push_back(*head.centre);  // on up into the loop left out of the raster
-  const double torsoLength = polyLength(torso);
-
-  auto tl = [&](J a, J b) { return templateLength(templ, a, b); };
-  const TorsoRead torsoRead = readTorso(torso, head, dotHead, ink, templ);
-  const double neckAt = torsoRead.neckAt, templNeck = tl(J::root, J::spine) + tl(J::spine, J::neck);
-  // Template lengths, scaled by the root-to-neck lengths.
-  const double k = neckAt / std::max(templNeck, 1e-9);
-  // (Legs drawn as one caret: its apex, above where the thinned legs part.)
-  const Vec2 root = penEndNear(ink, r.toCanvas(rootPx), 8 * r.unit, true);
-  out.joints[int(J::root)] = root;
-  out.joints[int(J::neck)] = along(torso, neckAt);
-  out.joints[int(J::head)] = head.centre ? *head.centre : along(torso, neckAt + tl(J::neck, J::head) * k);
-  out.joints[int(J::spine)] = along(torso, torsoRead.spineAt);
-  if (!head.centre) out.uncertain[int(J::head)] = out.uncertain[int(J::neck)] = true;
-  for (bool left : {true, false}) {
-    std::vector<cv::Point> px;
-    paths.meet(feet[left ? 0 : 1], feet[left ? 1 : 0], &px);
-    const LimbRead read =
-        readLimb(onInk(canvasPoly(r, px, true)), templ, left ? J::l_hip : J::r_hip, left ? J::r_hip : J::l_hip,
-                 left ? J::l_knee : J::r_knee, left ? J::l_ankle : J::r_ankle, k, ink, r);
-    out.joints[int(left ? J::l_hip : J::r_hip)] = read.inner.base;
-    out.joints[int(left ? J::l_knee : J::r_knee)] = read.inner.mid;
-    out.joints[int(left ? J::l_ankle : J::r_ankle)] = read.tip;
-    if (!read.inner.baseFromInk) out.uncertain[int(left ? J::l_hip : J::r_hip)] = true;
-  }
-  std::map<std::pair<int, std::vector<std::pair<double, double>>>, LimbRead> fitted;
-  const ArmContext context{drawing,   loopHead ? drawnHead->stroke : -1,
-                           r,         sk,
-                           paths,     fromRoot,
-                           torsoPx,   torso,
-                           ink,       templ,
-                           k,         root,
-                           extraEnds, &fitted};
-  const InkEvidence evidence = wholeInk(drawing, context.headStroke, r);
-  const ArmsRead arms = bestArms(context, evidence, out, ends, feet, hands);
-  for (J j : {J::l_shoulder, J::l_elbow, J::l_wrist, J::r_shoulder, J::r_elbow, J::r_wrist})
-    out.joints[int(j)] = arms.joints[int(j)], out.uncertain[int(j)] = arms.uncertain[int(j)];
-  jointsOntoCorners(out, arms.chest, evidence, ink, r, templ, k);
-  flagAmbiguousSides(out, torsoLength);
-  if (!arms.chestOk)
-    out.uncertain[int(J::spine)] = true;
-  else if (spineAtChest(template_))
-    out.joints[int(J::spine)] = arms.chest;
-  if (relaxed)
-    for (J j : {J::l_wrist, J::r_wrist, J::l_elbow, J::r_elbow}) out.uncertain[int(j)] = true;
-  out.ok = true;
-  return out;
+  const InkEvidence evidence = wholeInk(drawing, loopHead ? drawnHead->stroke : -1, r);
+  const FigureInk figure{drawing,
+                         template_,
+                         templ,
+                         relaxed,
+                         r,
+                         sk,
+                         paths,
+                         ink,
+                         evidence,
+                         head,
+                         loopHead,
+                         dotHead,
+                         loopHead ? drawnHead->stroke : -1,
+                         ends};
+  return readBest(figure, feetHands.first, feetHands.second, out);
 }
 
 StrokeLabelling labelStrokes(const Figure& drawing, const Figure* template_) {
