@@ -244,7 +244,7 @@ struct RetrievalResult {
   // `clip` names the library clip it mirrors.
   bool mirrored = false;
   // Scored with its closing figure laid out beside the first (LayoutReading): the canvas offset of the drawn
-  // closing figure from where this segment ends under `camera`; refinement reads it the same way.
+  // closing figure from where this segment ends under `camera`. Refine it with RefineOptions::closingLaidOut.
   std::optional<Vec2> laidOutBy;
 };
 

@@ -11,11 +11,14 @@
 // that offset and every line with it, by the share of its arc drawn so far
 // (a line drawn from the first figure to the closing one was drawn toward
 // the closing figure's place). Retrieval scores candidates in place under
-// this reading; refinement refines against it, so the body is not slid
+// this reading, against the reading as placed (retrieval/sketch_retrieval.h
+// LayoutReading); a result found so is refined against it
+// (refine/refine.h RefineOptions::closingLaidOut), so the body is not slid
 // across the floor to reach a figure drawn beside it.
 #pragma once
 
 #include <optional>
+#include <vector>
 
 #include "motion/math.h"
 #include "sketch/document.h"
@@ -42,7 +45,7 @@ double tposeFigureHeight(const Figure& tpose);
 // motion puts it, or root joints missing).
 std::optional<Vec2> layoutOffset(const SketchDocument& d, Vec2 motionTravel, const LayoutSettings& s = {});
 // The same from the figures' drawn root travel (closing minus initial) and the T-pose figure's height, for a
-// drawing with no root line.
+// drawing whose placement may be a layout (placementMayBeLayout).
 std::optional<Vec2> layoutOffset(Vec2 drawnTravel, Vec2 motionTravel, double figureHeight,
                                  const LayoutSettings& s = {});
 
