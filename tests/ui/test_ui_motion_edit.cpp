@@ -21,6 +21,7 @@
 #include "refine/redraw.h"
 #include "refine/refine.h"
 #include "refine/saved_motion.h"
+#include "sketch/layout_reading.h"
 #include "testsupport/refine_sketch.h"
 #include "ui/commands.h"
 #include "ui/motion_edit.h"
@@ -700,6 +701,65 @@ TEST(UiMotionEdit, AMirroredResultIsRefinedSavedAndShownMirrored) {
   ASSERT_TRUE(motionApplied(t)) << (t.messages.empty() ? "" : t.messages.back().text);
   EXPECT_TRUE(t.previewMirrored);
   EXPECT_EQ(shownRange(t), shown);
+}
+
+// A wave drawn with its closing figure beside the first and found so
+// (ResultRow::closingLaidOut, retrieval's layout reading): refined in place,
+// said so, kept through an edit, saved and shown the same way when opened.
+TEST(UiMotionEdit, AResultFoundWithTheClosingFigureBesideIsRefinedInPlaceAndSavedSo) {
+  MS_REQUIRE_SHARED_DATA();
+  AppState s;
+  const auto dir = openClips(s, "ui-motion-beside", {"dataset-1_bye_normal_001"});
+  ASSERT_EQ(s.clips.size(), 1u);
+  ASSERT_TRUE(s.roles);
+  const int a = 20, b = 79;
+  const Clip segment = subClip(s.clips[0], a, b);
+  const SketchCamera cam = cameraForClip(segment, 0, 25, 5, 700);
+  s.doc = sketchFromClip(segment, *s.roles, cam, {SketchJoint::r_wrist});
+  const double by = 0.6 * tposeFigureHeight(s.doc.tpose);
+  for (auto& j : s.doc.closing.joints)
+    if (j) j->x += by;
+  for (Trajectory& t : s.doc.trajectories)
+    for (size_t i = 0; i < t.points.size(); ++i) t.points[i].x += by * double(i) / double(t.points.size() - 1);
+  s.smoothing = 0;
+  ResultRow r{0, a, b, 0.0, cam};
+  r.closingLaidOut = true;
+  s.results = {r};
+  chooseResult(s, 0);
+  ASSERT_TRUE(applyChosenResult(s) && waitForRefinement(s));
+  MotionEditInfo info = motionEditInfo(s);
+  EXPECT_TRUE(info.closingLaidOut);
+  EXPECT_LT(info.closingErrorPx, 3.0) << "the wave ends where it began, its closing figure met there";
+  const std::optional<Clip> refined = shownRefinedMotion(s);
+  ASSERT_TRUE(refined);
+  const int root = (*s.roles)[SketchJoint::root];
+  auto travel = [&](const Clip& c) {
+    const Vec3 d = framePositions(c, c.frameCount - 1)[size_t(root)] - framePositions(c, 0)[size_t(root)];
+    return Vec2{d.x, d.z};
+  };
+  EXPECT_LT(length(travel(*refined) - travel(segment)), 5.0) << "cm: the body is not slid toward the figure";
+  EXPECT_NE(refinementSummary(info).find("closing figure read as beside the first"), std::string::npos);
+  // An edit (the closing hand moved up) is refined the same way.
+  setJoint(s, Layer::closing, SketchJoint::r_wrist, s.doc.closing.at(SketchJoint::r_wrist) + Vec2{0, -15},
+           "Move joint");
+  ASSERT_TRUE(waitForRefinement(s));
+  info = motionEditInfo(s);
+  EXPECT_TRUE(info.closingLaidOut);
+  EXPECT_LT(info.closingErrorPx, 6.0);
+  const std::vector<float> shown = shownRange(s);
+  const std::string path = (dir / "beside.msketch.json").string();
+  ASSERT_TRUE(saveDocument(s, path));
+  AppState t;
+  t.smoothing = 0;
+  openLibrary(t, (dir / "lib.sqlite").string());
+  ASSERT_TRUE(openDocument(t, path));
+  updateMotionEdit(t);
+  ASSERT_TRUE(motionApplied(t)) << (t.messages.empty() ? "" : t.messages.back().text);
+  EXPECT_EQ(shownRange(t), shown);
+  const MotionEditInfo back = motionEditInfo(t);
+  EXPECT_TRUE(back.closingLaidOut);
+  EXPECT_NEAR(back.closingErrorPx, info.closingErrorPx, 1e-9) << "measured against the figure as it was read";
+  EXPECT_EQ(refinementSummary(back), refinementSummary(info));
 }
 
 // Sketch files store the refinement key of the sketch their motion was
