@@ -96,6 +96,7 @@ struct DrawingOptions {
   // closing figure beside the first instead of over it, this share of the height to the right, its lines
   // moved along with it from none at their start to all at their end; 0: where the motion puts it.
   double besideInPlace = 0;
+  bool besideLinesFollow = true;  // its lines drawn on to the closing figure beside (false: about the first figure)
   double inPlaceTravel = 0.3;
   int lines = 2;  // motion lines drawn, on the joints that travel farthest (0: the two postures alone)
 };
@@ -175,7 +176,7 @@ inline Drawing drawPerformance(const Clip& b, const JointRoles& roles, std::mt19
       for (auto& j : d.doc.closing.joints)
         if (j) *j = *j + by;
       for (Trajectory& tr : d.doc.trajectories)
-        for (size_t i = 0; i < tr.points.size(); ++i) {
+        for (size_t i = 0; i < tr.points.size() && o.besideLinesFollow; ++i) {
           const double t = tr.points.size() > 1 ? double(i) / double(tr.points.size() - 1) : 1.0;
           tr.points[i].x += by.x * t;
         }

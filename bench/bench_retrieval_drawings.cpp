@@ -123,6 +123,7 @@ int main(int argc, char** argv) {
   std::string data = std::string(MS_SHARED_DIR) + "/data/bandai-namco-1/data";
   std::vector<unsigned> seeds = {1, 2, 3};
   int clipsPerSeed = 24;
+  bool besideLinesFollow = true;  // --beside-lines-stay: the lines drawn about the first figure
   int lines = 2;                  // motion lines per drawing (artist_sketch.h DrawingOptions::lines)
   double beside = 0;              // motions in place drawn with the closing figure this far beside the first
   std::string holdOut = "clip";  // clip: the drawn clip left out; style: every clip of its style (another performer)
@@ -154,7 +155,7 @@ int main(int argc, char** argv) {
           "--bone-vector-weight W --paper-distance-weight W --fit-weight W --fit-joint-sigma PX --fit-candidates N "
           "--fit-line-weight W --fit-scale-sigma S --trajectory-candidates N "
           "--position-weight W --trajectory-weight W --mirrored-cost C --initial-candidates N --paired-candidates N "
-          "--layout 0|1 --layout-cost C --layout-cost-without-lines C [--beside H] [--lines N]\n"
+          "--layout 0|1 --layout-cost C --layout-cost-without-lines C [--beside H [--beside-lines-stay]] [--lines N]\n"
           "  MS_EVAL_VERBOSE=1 lists the misses on stderr. Prints one JSON object.\n");
       return 0;
     } else if (a == "--data")
@@ -168,6 +169,8 @@ int main(int argc, char** argv) {
       beside = std::stod(next());
     else if (a == "--lines")
       lines = std::stoi(next());
+    else if (a == "--beside-lines-stay")
+      besideLinesFollow = false;
     else if (a == "--hold-out") {
       holdOut = next();
       if (holdOut != "clip" && holdOut != "style" && holdOut != "none") {
@@ -282,6 +285,7 @@ int main(int argc, char** argv) {
         dopt.mirrorShare = kind == 2 ? 1 : 0;
         dopt.besideInPlace = beside;
         dopt.lines = lines;
+        dopt.besideLinesFollow = besideLinesFollow;
         const bench::Drawing d = bench::drawPerformance(b, roles, rng, dopt);
         const std::string truth = seenAction(d.clip, d.mirrored);
         for (const std::string& v : variants) {

@@ -440,6 +440,7 @@ struct Scored {
   double prior = 0;  // the over-short segment costs (segment_prior.h)
   bool laidOut = false;  // scored with the closing figure laid out beside the first (LayoutReading)
   Vec2 layout{0, 0};     // its offset under the candidate's camera, canvas pixels
+  std::vector<double> lineShares;  // laid out: per line, the share of the offset its end carries
   Vec3 normal;
   Quat worldToView;
 };
@@ -707,14 +708,21 @@ class ImprovedSearch {
       pairs_[pi].sim = 0, pairs_[pi].offset = 1, pairs_[pi].score = std::numeric_limits<double>::infinity();
     parallelClips(withTrajectories, o_.threads, [&](int pi) { scoreTrajectory(pairs_[pi]); });
   }
-  // A side's resampled lines moved back by a layout offset, by their share of arc toward the closing figure.
-  std::vector<std::vector<Vec2>> laidOutLines(int side, Vec2 offset) const {
+  // A side's resampled lines moved back by a layout offset, by their share of arc toward the closing figure
+  // times the share of the offset their end there carries (sketch/layout_reading.h lineShiftShare, into `shares`).
+  std::vector<std::vector<Vec2>> laidOutLines(int side, Vec2 offset, std::vector<double>& shares) const {
+    const SketchSide& s = *sides_[side];
     std::vector<std::vector<Vec2>> lines = drawn_[side];
-    for (size_t l = 0; l < lines.size(); ++l)
+    shares.assign(lines.size(), 1.0);
+    for (size_t l = 0; l < lines.size(); ++l) {
+      if (lines[l].empty()) continue;
+      const bool back = s.lines[l].backward;
+      shares[l] = lineShiftShare(back ? lines[l].front() : lines[l].back(), s.canvasJoints[1][s.lines[l].joint], offset);
       for (size_t q = 0, n = lines[l].size(); q < n; ++q) {
         const double u = n > 1 ? double(q) / double(n - 1) : 0.0;
-        lines[l][q] = lines[l][q] - offset * (sides_[side]->lines[l].backward ? 1 - u : u);
+        lines[l][q] = lines[l][q] - offset * ((back ? 1 - u : u) * shares[l]);
       }
+    }
     return lines;
   }
   void scoreTrajectory(Scored& p) const {
@@ -732,7 +740,7 @@ class ImprovedSearch {
     std::vector<std::vector<Vec2>> moved;
     std::vector<std::vector<TurningAngle>> movedAngles;
     if (layout) {
-      moved = laidOutLines(p.side, *layout);
+      moved = laidOutLines(p.side, *layout, p.lineShares);
       for (const auto& line : moved) movedAngles.push_back(turningAngles(line));
     }
     const auto& drawnLines = layout ? moved : drawn_[p.side];
@@ -832,7 +840,13 @@ class ImprovedSearch {
       }
       const StoredClip& clip = st_.clips[p.clip];
       SketchCamera start = centroidCamera(st_, p.gi, p.worldToView, clipScale(s, clip, meanBones_), s);
-      SegmentFit fit = fitSegmentCamera(sketches[p.side][p.laidOut], poses, start, fo);
+      SegmentSketch laidOut;
+      if (p.laidOut) {  // each line's layout shift scaled by the share its end carries
+        laidOut = sketches[p.side][1];
+        for (size_t l = 0; l < laidOut.towardClosing.size() && l < p.lineShares.size(); ++l)
+          for (double& u : laidOut.towardClosing[l]) u *= p.lineShares[l];
+      }
+      SegmentFit fit = fitSegmentCamera(p.laidOut ? laidOut : sketches[p.side][0], poses, start, fo);
       p.fitCost = fit.cost;
       p.score += o_.fit.weight * fit.cost;
     });

@@ -55,6 +55,12 @@ std::vector<double> towardClosing(const SketchDocument& d, const std::vector<Vec
   return u;
 }
 
+double lineShiftShare(Vec2 lineEnd, Vec2 closingJoint, Vec2 offset) {
+  const double oo = dot(offset, offset);
+  if (!(oo > 0)) return 0;
+  return std::clamp(dot(lineEnd - (closingJoint - offset), offset) / oo, 0.0, 1.0);
+}
+
 SketchDocument laidOutReading(const SketchDocument& d, Vec2 offset) {
   SketchDocument out = d;
   for (auto& j : out.closing.joints)
@@ -63,8 +69,12 @@ SketchDocument laidOutReading(const SketchDocument& d, Vec2 offset) {
     Trajectory& t = out.trajectories[k];
     std::vector<Vec2> line;
     for (const InkPoint& p : t.points) line.push_back({p.x, p.y});
+    if (line.empty()) continue;
     const std::vector<double> u = towardClosing(d, line, t.joint);
-    for (size_t i = 0; i < t.points.size(); ++i) t.points[i].x -= offset.x * u[i], t.points[i].y -= offset.y * u[i];
+    const Vec2 end = u.back() >= u.front() ? line.back() : line.front();
+    const double share = d.closing.has(t.joint) ? lineShiftShare(end, d.closing.at(t.joint), offset) : 1.0;
+    for (size_t i = 0; i < t.points.size(); ++i)
+      t.points[i].x -= offset.x * u[i] * share, t.points[i].y -= offset.y * u[i] * share;
   }
   return out;
 }

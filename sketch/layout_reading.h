@@ -51,8 +51,14 @@ std::optional<Vec2> layoutOffset(Vec2 drawnTravel, Vec2 motionTravel, double fig
 
 // The drawing with its closing figure moved by -offset and each line by
 // -offset times its arc fraction toward the closing figure (a line drawn
-// from the closing figure back to the first, by the arc left to draw).
+// from the closing figure back to the first, by the arc left to draw) times
+// the share of the offset its end there carries (lineShiftShare).
 SketchDocument laidOutReading(const SketchDocument& d, Vec2 offset);
+
+// How much of a layout offset a line's end toward the closing figure carries, 0..1: 1 where it ends at the
+// closing figure's joint as drawn (the line drawn on to the figure beside), 0 where it ends where that joint is
+// read (the line drawn about the first figure), between by its projection on the offset.
+double lineShiftShare(Vec2 lineEnd, Vec2 closingJoint, Vec2 offset);
 
 // The arc fraction toward the closing figure at each point of a line on
 // `joint` (0 at the initial figure's end): the line's own direction, or its

@@ -90,6 +90,15 @@ TEST(LayoutReading, TheClosingFigureAndTheLinesMoveBack) {
   const auto u = towardClosing(back, pointsOf(back.trajectories[0]), SketchJoint::l_wrist);
   EXPECT_NEAR(u.front(), 1, 1e-9);
   EXPECT_NEAR(u.back(), 0, 1e-9);
+  // A line drawn about the first figure (ending at its wrist, not at the closing figure's) stays where it is;
+  // one ending halfway carries half the offset.
+  SketchDocument about = d;
+  const Vec2 w = d.initial.at(SketchJoint::l_wrist);
+  about.trajectories[0] = line(SketchJoint::l_wrist, w, w + Vec2{0, -40});
+  const SketchDocument ra = laidOutReading(about, {120, 0});
+  EXPECT_NEAR(ra.trajectories[0].points.back().x, w.x, 1e-9);
+  EXPECT_NEAR(ra.trajectories[0].points.back().y, w.y - 40, 1e-9);
+  EXPECT_NEAR(lineShiftShare(w + Vec2{60, 0}, d.closing.at(SketchJoint::l_wrist), {120, 0}), 0.5, 1e-9);
   const SketchDocument rb = laidOutReading(back, {120, 0});
   EXPECT_NEAR(rb.trajectories[0].points.front().x, d.initial.at(SketchJoint::l_wrist).x, 1e-9);
   EXPECT_NEAR(rb.trajectories[0].points.back().x, back.trajectories[0].points.back().x, 1e-9);
