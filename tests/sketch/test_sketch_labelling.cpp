@@ -1604,3 +1604,107 @@ TEST(StrokeLabelling, TenthHeldOutSet) {
   EXPECT_GE(t.atMost2, 59);
   EXPECT_EQ(t.read, 84);
 }
+
+// An eleventh held-out set, made at the start of the label30 pass, before any of its rules, and measured once, as
+// it came out. Not exotic styles but the most common way people draw a stick figure: a circle head, one stroke for
+// the body, each arm and leg a stroke from the body (or the arms one stroke across the chest, the legs a caret),
+// with an ordinary mouse's wobble. Its own seed; three builds (an average adult, short legs, long arms); six
+// everyday poses (walking mid-stride seen from the side; running with bent arms; waving, one hand above the head;
+// pointing forward; jumping with the arms up; bending forward to pick something up).
+namespace {
+Figure poseOf11(const Proportions& p, Vec2 root, int pose) {
+  Figure f = poseOf(p, root, 0);
+  double a[2][4] = {{0, 0, 90, 90}, {0, 0, 90, 90}};  // per side (left, right): upper, fore, thigh, shin
+  if (pose == 1) {  // walking to the canvas right seen from the side: shoulders and hips narrowed
+    for (J j : {J::l_shoulder, J::r_shoulder, J::l_hip, J::r_hip}) {
+      const Vec2 v = f.at(j) - root;
+      f.set(j, root + Vec2{0.35 * v.x, v.y});
+    }
+    a[0][0] = 105, a[0][1] = 100, a[1][0] = 110, a[1][1] = 150;  // the left arm back, the right forward, bent
+    a[0][2] = 68, a[0][3] = 85, a[1][2] = 68, a[1][3] = 55;      // the left leg forward, the right back
+  }
+  if (pose == 2)  // running, the elbows bent at right angles, the left knee up
+    a[0][0] = 70, a[0][1] = -20, a[1][0] = 115, a[1][1] = 200, a[0][2] = 40, a[0][3] = 105, a[1][2] = 100, a[1][3] = 60;
+  if (pose == 3) a[1][0] = -60, a[1][1] = -100, a[0][0] = 80, a[0][1] = 88;  // waving, the right hand above the head
+  if (pose == 4) a[0][0] = -5, a[0][1] = -5, a[1][0] = 85, a[1][1] = 90;     // pointing forward with the left arm
+  if (pose == 5)                                                             // jumping, the arms up, the knees bent
+    a[0][0] = a[1][0] = -60, a[0][1] = a[1][1] = -75, a[0][2] = a[1][2] = 60, a[0][3] = a[1][3] = 120;
+  if (pose == 6) a[0][2] = 85, a[1][2] = 85;  // bending forward: the legs a little apart
+  bendLimbs(f, p, a);
+  if (pose == 6) {  // the upper body bent 65 degrees to the canvas right, the arms hanging to the ground
+    auto turn = [](Vec2 v, double deg) {
+      const double c = std::cos(deg * M_PI / 180), s = std::sin(deg * M_PI / 180);
+      return Vec2{c * v.x - s * v.y, s * v.x + c * v.y};
+    };
+    for (J j : {J::spine, J::neck, J::head, J::l_shoulder, J::r_shoulder}) f.set(j, root + turn(f.at(j) - root, 65));
+    for (bool l : {true, false}) {
+      const Vec2 sh = f.at(l ? J::l_shoulder : J::r_shoulder), el = sh + Vec2{l ? 0.1 : -0.1, 1} * p.upperArm;
+      f.set(l ? J::l_elbow : J::r_elbow, el), f.set(l ? J::l_wrist : J::r_wrist, el + Vec2{0, 1} * p.forearm);
+    }
+  }
+  return f;
+}
+Figure drawnHeldOut11(const Figure& t, int style, std::mt19937& rng) {
+  auto at = [&](J j) { return t.at(j); };
+  const double headR = length(at(J::head) - at(J::neck));
+  const double wobble = style == 3 ? 1.0 : 0.6;
+  Figure f;
+  auto add = [&](std::vector<Vec2> pts) { f.strokes.push_back(mouseLine(pts, rng, wobble, 0)); };
+  auto head = [&](double fromDeg, double turns) {  // clockwise on the screen
+    std::vector<Vec2> p;
+    for (int i = 0; i <= int(36 * turns); ++i) {
+      const double a = (fromDeg + 10.0 * i) * M_PI / 180;
+      p.push_back(at(J::head) + Vec2{headR * std::cos(a), headR * std::sin(a)});
+    }
+    add(p);
+  };
+  const Vec2 chest = at(J::spine) + (at(J::neck) - at(J::spine)) * 0.8;  // where an arm leaves the body line
+  auto limb = [&](bool l, bool arm) {  // body to extremity, the elbow or knee rounded as a mouse draws it
+    return rounded(arm ? std::vector<Vec2>{chest, at(l ? J::l_shoulder : J::r_shoulder),
+                                           at(l ? J::l_elbow : J::r_elbow), at(l ? J::l_wrist : J::r_wrist)}
+                       : std::vector<Vec2>{at(J::root), at(l ? J::l_hip : J::r_hip), at(l ? J::l_knee : J::r_knee),
+                                           at(l ? J::l_ankle : J::r_ankle)},
+                   3);
+  };
+  auto reversed = [](std::vector<Vec2> v) { return std::vector<Vec2>(v.rbegin(), v.rend()); };
+  if (style == 0 || style == 2) {  // a stroke per limb from the body out (0), or from the hand and foot in (2)
+    head(-90, style == 2 ? 1.05 : 1.0);
+    if (style == 0)
+      add({at(J::neck), at(J::spine), at(J::root)});
+    else
+      add({at(J::root), at(J::spine), at(J::neck)});
+    for (bool l : {true, false})
+      for (bool arm : {true, false}) add(style == 0 ? limb(l, arm) : reversed(limb(l, arm)));
+  } else {  // the arms one stroke across the chest; the legs a caret (1) or a stroke each from the root (3)
+    head(90, style == 3 ? 0.92 : 1.0);
+    add({at(J::neck), at(J::spine), at(J::root)});
+    add(rounded(
+        {at(J::r_wrist), at(J::r_elbow), at(J::r_shoulder), chest, at(J::l_shoulder), at(J::l_elbow), at(J::l_wrist)},
+        3));
+    if (style == 1)
+      add(rounded(
+          {at(J::r_ankle), at(J::r_knee), at(J::r_hip), at(J::root), at(J::l_hip), at(J::l_knee), at(J::l_ankle)}, 3));
+    else
+      for (bool l : {true, false}) add(limb(l, false));
+  }
+  return f;
+}
+}  // namespace
+
+TEST(StrokeLabelling, EleventhHeldOutSet) {
+  const Proportions builds[] = {{110, 28, 55, 50, 16, 80, 76, 26},   // an average adult
+                                {110, 28, 55, 50, 16, 50, 46, 28},   // short legs
+                                {110, 28, 80, 75, 16, 80, 76, 26}};  // long arms
+  const char* styles[] = {"a stroke per limb, body out", "arms across the chest, caret legs",
+                          "a stroke per limb, hand and foot in", "arms across, shaky, legs from the root"};
+  const HeldOutTally t =
+      labelHeldOutSet("held out 11", builds, styles, 111111, poseOf11, drawnHeldOut11, {400, 560}, 50, 430, 7);
+  // Measured once, as it came out, with the label29 rules (main at a1739c9, before any label30 rule): 1210 / 1344
+  // (90.0%), 59 of 84 figures with at most 2 to correct, 84 of 84 read: the honest held-out figure. Per style: 15,
+  // 15, 15 and 14 of 21. Per pose (of 12): the T-pose, waving, pointing and jumping 12; running 10; bending forward
+  // 1 (the neck, spine and shoulders of the bent torso); walking seen from the side 0 (the narrow shoulders: the
+  // shoulders, elbows and wrists misplaced).
+  EXPECT_GE(double(t.within) / t.total, 0.90);
+  EXPECT_GE(t.atMost2, 59);
+  EXPECT_EQ(t.read, 84);
+}
