@@ -476,6 +476,22 @@ std::optional<cv::Point> nearestSkeletonPixel(const InkSkeleton& sk, const Raste
         best = d, top = cv::Point(x, y);
   return top;
 }
+// Where the body leaves a loop head: the skeleton pixel nearest the loop's bottom, with 0.75 times its distance
+// out from the loop added (a torso bent forward reaches the loop from its side, the ink under the loop then an
+// arm's, further out from it).
+std::optional<cv::Point> loopNeckPixel(const InkSkeleton& sk, const Raster& r, Vec2 centre, double radius) {
+  const Vec2 bottom = centre + Vec2{0, radius};
+  std::optional<cv::Point> best;
+  double bestD = 1e300;
+  for (int y = 0; y < sk.on.rows; ++y)
+    for (int x = 0; x < sk.on.cols; ++x) {
+      if (!sk.on.at<uchar>(y, x)) continue;
+      const Vec2 c = r.toCanvas({x, y});
+      if (const double d = length(c - bottom) + 0.75 * std::max(0.0, length(c - centre) - radius); d < bestD)
+        bestD = d, best = cv::Point(x, y);
+    }
+  return best;
+}
 
 double templateLength(const Figure& t, J a, J b) { return length(t.at(a) - t.at(b)); }
 
@@ -1701,11 +1717,11 @@ static StrokeLabelling labelStrokesAt(const Figure& pen, const Figure* template_
   cv::ximgproc::thinning(r.ink, sk.on, cv::ximgproc::THINNING_ZHANGSUEN);
   sk.on = sk.on / 255;
   pruneSpurs(sk, int(std::lround(8 * r.fine)));
-  // Paths from the head (its top, where a head was found; the ink nearest the loop's bottom when the loop
-  // is left out), else from the topmost ink: a hand raised above the head must not be taken for it.
-  InkPaths paths(sk, head.centre
-                         ? nearestSkeletonPixel(sk, r, *head.centre + Vec2{0, loopHead ? 1.0 : -1.0} * head.radius)
-                         : std::nullopt);
+  // Paths from the head (its top, where a head was found; where the body leaves the loop when the loop is
+  // left out: loopNeckPixel), else from the topmost ink: a hand raised above the head must not be taken for it.
+  InkPaths paths(sk, !head.centre ? std::nullopt
+                     : loopHead   ? loopNeckPixel(sk, r, *head.centre, head.radius)
+                                  : nearestSkeletonPixel(sk, r, *head.centre - Vec2{0, head.radius}));
   if (paths.source.x < 0) {
     out.why = "The strokes are too small to read";
     return out;

@@ -721,9 +721,11 @@ TEST(StrokeLabelling, ThirdHeldOutSet) {
   // label25b (rules chosen with the fourth set below made first, this set seen again): 1098 / 1152 (95.3%), 63 of
   // 72 -- a figure not read is read again on a finer raster (the 9 unread figures); crossed arms are followed
   // along their own pen strokes and swap sides where each starts across the chest from its hand.
-  // label26 (readings scored against the ink, sketch/reading_score.h): 1106 / 1152 (96.0%), 64 of 72.
-  EXPECT_GE(double(t.within) / t.total, 0.955);
-  EXPECT_GE(t.atMost2, 64);
+  // label26 (readings scored against the ink, sketch/reading_score.h): 1106 / 1152 (96.0%), 64 of 72. label29:
+  // 1110 / 1152, 65 of 72. label30 (where the body leaves a loop head, chosen on set 11): 1114 / 1152 (96.7%), 66 of
+  // 72 (bar raised: a leg and the body in one stroke, reaching out and down, no longer starts its paths on an arm).
+  EXPECT_GE(double(t.within) / t.total, 0.96);
+  EXPECT_GE(t.atMost2, 66);
 }
 
 // A fourth held-out set, made before the label25b pass changed any rule (its numbers "at first sight" are the
@@ -1343,7 +1345,7 @@ TEST(StrokeLabelling, EighthHeldOutSet) {
   // the hands on the heart touching the body line. Then label28's doubled-line rule (chosen on set 9): 1241 / 1344
   // (92.3%), 74 of 84 (the hands' circles 20 of 21). label29's rules (chosen on set 10; the root also tried at pen
   // ends up the torso's path was meant for this set's tree pose too): 1254 / 1344 (93.3%), 75 of 84 (bars raised;
-  // the tree pose 4 -> 3 figures missed).
+  // the tree pose 4 -> 3 figures missed). label30 (chosen on set 11): 1252 / 1344 (93.2%), 75 of 84.
   EXPECT_GE(double(t.within) / t.total, 0.93);
   EXPECT_GE(t.atMost2, 75);
   EXPECT_GE(t.read, 83);
@@ -1704,7 +1706,13 @@ TEST(StrokeLabelling, EleventhHeldOutSet) {
   // 15, 15 and 14 of 21. Per pose (of 12): the T-pose, waving, pointing and jumping 12; running 10; bending forward
   // 1 (the neck, spine and shoulders of the bent torso); walking seen from the side 0 (the narrow shoulders: the
   // shoulders, elbows and wrists misplaced).
-  EXPECT_GE(double(t.within) / t.total, 0.90);
-  EXPECT_GE(t.atMost2, 59);
+  // label30, its rule chosen while looking at this set's misses (so it is no longer held out): the paths from a loop
+  // head start where the body leaves the loop, not at the ink nearest its bottom (on a torso bent forward that was
+  // the near arm's shoulder): 1231 / 1344 (91.6%), 66 of 84 (bending forward 1 -> 8 of 12; bars raised). Left:
+  // walking seen from the side (0 of 12: the arms, from one point on the body line, cross just below it; the
+  // crossing is read as the shoulders and the arms swap sides), bending forward (4 figures: a shoulder 11-15 px
+  // off), running (2).
+  EXPECT_GE(double(t.within) / t.total, 0.915);
+  EXPECT_GE(t.atMost2, 66);
   EXPECT_EQ(t.read, 84);
 }
