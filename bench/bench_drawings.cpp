@@ -10,7 +10,7 @@
 // body's heading frame, degrees), the feet against the floor the source
 // stands on, and the 2D agreement.
 // Usage: bench_drawings [--cases N] [--seed S] [--data DIR] [--artist-share F] [--mirror-share F]
-//                       [--readings proportions,positions,paper] [--beside H] [--layout 0|1]   -> JSON on stdout
+//                       [--readings proportions,positions,paper] [--beside H [--beside-lines-stay]] [--layout 0|1]   -> JSON on stdout
 // --beside H: motions in place drawn with the closing figure H figure heights beside the first
 // (artist_sketch.h DrawingOptions::besideInPlace). Besides the 3D pose and the floor, each case reports
 // the root's added travel: the horizontal distance between the refined motion's root displacement (first
@@ -80,6 +80,8 @@ int main(int argc, char** argv) {
       drawing.mirrorShare = std::atof(argv[++i]);
     else if (!std::strcmp(argv[i], "--beside"))
       drawing.besideInPlace = std::atof(argv[++i]);
+    else if (!std::strcmp(argv[i], "--beside-lines-stay"))
+      drawing.besideLinesFollow = false;
     else if (!std::strcmp(argv[i], "--layout"))
       layout = std::atoi(argv[++i]) != 0;
     else if (!std::strcmp(argv[i], "--readings")) {
