@@ -769,7 +769,8 @@ namespace {
 // `within` px), on through strokes whose end meets the one reached (within `joint` px: bones drawn one by
 // one), for at most `cap` px: a stroke is continuous where it crosses another, which the thinned ink is not
 // (forearms crossed over the chest). Canvas px, from the hand inward; empty when no stroke ends there.
-std::vector<Vec2> strokeWalk(const Figure& f, int headStroke, Vec2 hand, double within, double joint, double cap) {
+std::vector<Vec2> strokeWalk(const Figure& f, int headStroke, Vec2 hand, double within, double joint, double cap,
+                             std::vector<size_t>* strokeEnds = nullptr) {
   auto endOf = [&](size_t k, bool back) {
     const InkPoint& q = back ? f.strokes[k].points.back() : f.strokes[k].points.front();
     return Vec2{q.x, q.y};
@@ -803,9 +804,26 @@ std::vector<Vec2> strokeWalk(const Figure& f, int headStroke, Vec2 hand, double 
       if (!out.empty()) walked += length(v - out.back());
       out.push_back(v);
     }
+    if (strokeEnds) strokeEnds->push_back(out.size() - 1);
     if (walked >= cap || !nearestEnd(out.back(), joint, &k, &back, start)) break;
   }
   return out;
+}
+// Where an arm walked from its hand (strokeWalk) starts, given where it first reached the torso (`cut`): an
+// upper arm hanging close along the body (a figure seen from the side, its shoulders a few px off the body
+// line) reaches it at a crossing below the shoulder and runs on beside it up to the chest. The walk's highest
+// point along the torso within `near` px of it, on the same pen stroke and at most `reach` px on from `cut`.
+size_t armStartAlongTheBody(const std::vector<Vec2>& w, const std::vector<size_t>& strokeEnds, size_t cut,
+                            const std::vector<Vec2>& torso, double near, double reach) {
+  const auto ownEnd = std::lower_bound(strokeEnds.begin(), strokeEnds.end(), cut);
+  const size_t last = ownEnd == strokeEnds.end() ? w.size() - 1 : *ownEnd;
+  size_t best = cut;
+  double bestArc = arcOfNearest(torso, w[cut]), walked = 0;
+  for (size_t i = cut + 1; i <= last && (walked += length(w[i] - w[i - 1])) <= reach; ++i) {
+    const double arc = arcOfNearest(torso, w[i]);
+    if (arc > bestArc && length(along(torso, arc) - w[i]) < near) best = i, bestArc = arc;
+  }
+  return best;
 }
 // Arms crossed over the body: each hand's arm followed along its strokes (strokeWalk) up to its point nearest
 // the chest; an arm whose upper part (the fifth of that walk nearest the chest) lies on the other side of the
@@ -824,7 +842,9 @@ ArmWalks crossedArms(const Figure& f, int headStroke, const Raster& r, const std
   const double arm = length(templ.at(J::l_shoulder) - templ.at(J::r_shoulder)) / 2 * k + limb;
   int side[2] = {0, 0};
   for (int h = 0; h < 2; ++h) {
-    std::vector<Vec2> w = strokeWalk(f, headStroke, r.toCanvas(hands[h]), 14 * r.unit, 12 * r.unit, 1.5 * arm);
+    std::vector<size_t> strokeEnds;
+    std::vector<Vec2> w =
+        strokeWalk(f, headStroke, r.toCanvas(hands[h]), 14 * r.unit, 12 * r.unit, 1.5 * arm, &strokeEnds);
     if (w.size() < 3) return {};
     // The arm's start: where the walk first reaches the torso past the forearm (a crossed forearm crosses
     // it on the way), else its point nearest the chest.
@@ -836,6 +856,7 @@ ArmWalks crossedArms(const Figure& f, int headStroke, const Raster& r, const std
       if (length(w[i] - chest) < length(w[nearest] - chest)) nearest = i;
       if (length(along(torso, arcOfNearest(torso, w[i])) - w[i]) < 3 * r.unit) cut = i, reached = true;
     }
+    if (reached) cut = armStartAlongTheBody(w, strokeEnds, cut, torso, 3 * r.unit, 0.5 * limb);
     w.resize((reached ? cut : nearest) + 1);
     std::reverse(w.begin(), w.end());
     if (polyLength(w) < 0.5 * arm) return {};
