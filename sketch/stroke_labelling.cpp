@@ -558,12 +558,27 @@ struct LimbRead {
   LimbJoints inner;
   Vec2 tip;
 };
+// baseAt: the base's arc length along the path where the pen marks it (penCornerArc), else the template's.
 // across (arms): the unit direction across the body at the chest (perpendicular to the torso), or none. A
 // shoulder bone runs across the body, within a shrug of it, or is seen end on: an arm whose line leaves the
 // chest steeply downwards (a hanging arm drawn from one point on the body) has its shoulder where it leaves,
 // when the ink marks no other place.
+// The arc length along `pen` (the pen's own points) of its sharpest turn between `from` and `to` px, where it
+// turns by `deg` degrees or more over 5 px either side; none: no such turn.
+std::optional<double> penCornerArc(const std::vector<Vec2>& pen, double from, double to, double deg) {
+  const double s = 5;
+  std::optional<double> at;
+  double best = std::cos(deg * M_PI / 180);
+  for (double d = std::max(from, s); d <= std::min(to, polyLength(pen) - s); d += 1) {
+    const Vec2 p = along(pen, d), a = p - along(pen, d - s), b = along(pen, d + s) - p;
+    if (length(a) < 1e-9 || length(b) < 1e-9) continue;
+    if (const double c = dot(a, b) / (length(a) * length(b)); c < best) best = c, at = d;
+  }
+  return at;
+}
 LimbRead readLimb(std::vector<Vec2> path, const Figure& templ, J base, J pairBase, J mid, J tip, double k,
-                  const InkPoints& ink, const Raster& r, std::optional<Vec2> across = {}) {
+                  const InkPoints& ink, const Raster& r, std::optional<Vec2> across = {},
+                  std::optional<double> baseAt = {}) {
   const double rasterScale = 1 / r.unit;
   double nearestEnd = 14 / rasterScale;
   std::optional<Vec2> penEnd;
@@ -579,6 +594,7 @@ LimbRead readLimb(std::vector<Vec2> path, const Figure& templ, J base, J pairBas
   LimbPrior prior;
   prior.baseAt = 0.5 * (d0 * k + total * d0 / std::max(1e-9, d0 + d1 + d2));
   prior.midRatio = d1 / std::max(1e-9, d1 + d2);
+  if (baseAt) prior.baseAt = *baseAt;
   if (across && total > 4 * 7 / rasterScale) {  // (not a stub of a path)
     // The line's direction from past the junction's bend out to where the base would be, where the line runs
     // on straight past there (no bend to mark the base).
@@ -1232,10 +1248,17 @@ ArmsRead readArms(const ArmContext& c, const ArmsBasis& basis, int crossed, cons
     std::optional<cv::Point> shoulderTip;
     std::vector<Vec2> poly = canvasPoly(r, spurs.empty() ? px : withSpurs(c.fromRoot, px, spurs, &shoulderTip), true);
     for (Vec2& p : poly) p = nearestInk(c.ink, p, snap);
-    if (out.crossed) poly = walks.path[1 - h];
-    else if (const std::optional<Vec2> at = armFromItsStroke(c, poly, out.chest)) leaves = at;
     const J base = left ? J::l_shoulder : J::r_shoulder, mid = left ? J::l_elbow : J::r_elbow,
             tip = left ? J::l_wrist : J::r_wrist;
+    // (Walked along the pen, the arm's shoulder is the pen's own turn near the chest, however near: the thinned
+    // ink merges a shoulder a few px off the body line with it.)
+    std::optional<double> shoulderAt;
+    if (out.crossed) {
+      poly = walks.path[1 - h];
+      const Vec2 junction = (c.templ.at(J::l_shoulder) + c.templ.at(J::r_shoulder)) * 0.5;
+      shoulderAt = penCornerArc(poly, 3 * r.unit, 1.2 * c.k * length(c.templ.at(base) - junction), 45);
+    } else if (const std::optional<Vec2> at = armFromItsStroke(c, poly, out.chest))
+      leaves = at;
     // Across the body at the chest (the torso from the chest to the root, turned a quarter).
     std::optional<Vec2> across;
     if (const Vec2 t = c.root - out.chest; out.chestOk && !out.crossed && length(t) > 1e-9)
@@ -1246,7 +1269,8 @@ ArmsRead readArms(const ArmContext& c, const ArmsBasis& basis, int crossed, cons
     const LimbRead read =
         c.fitted && known != c.fitted->end()
             ? known->second
-            : readLimb(poly, c.templ, base, left ? J::r_shoulder : J::l_shoulder, mid, tip, c.k, c.ink, r, across);
+            : readLimb(poly, c.templ, base, left ? J::r_shoulder : J::l_shoulder, mid, tip, c.k, c.ink, r, across,
+                       shoulderAt);
     if (c.fitted) c.fitted->emplace(key, read);
     out.joints[int(base)] = read.inner.base, out.joints[int(mid)] = read.inner.mid, out.joints[int(tip)] = read.tip;
     if (shoulderTip && !out.crossed) out.joints[int(base)] = penEndNear(c.ink, r.toCanvas(*shoulderTip), 8 * r.unit);
