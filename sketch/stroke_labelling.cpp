@@ -828,17 +828,23 @@ std::vector<Vec2> strokeWalk(const Figure& f, int headStroke, Vec2 hand, double 
 // Where an arm walked from its hand (strokeWalk) starts, given where it first reached the torso (`cut`): an
 // upper arm hanging close along the body (a figure seen from the side, its shoulders a few px off the body
 // line) reaches it at a crossing below the shoulder and runs on beside it up to the chest. The walk's highest
-// point along the torso within `near` px of it, on the same pen stroke and at most `reach` px on from `cut`.
+// point along the torso within `near` px of it (of those within `near` px as high, the nearest the torso), on
+// the same pen stroke and at most `reach` px on from `cut`.
 size_t armStartAlongTheBody(const std::vector<Vec2>& w, const std::vector<size_t>& strokeEnds, size_t cut,
                             const std::vector<Vec2>& torso, double near, double reach) {
   const auto ownEnd = std::lower_bound(strokeEnds.begin(), strokeEnds.end(), cut);
   const size_t last = ownEnd == strokeEnds.end() ? w.size() - 1 : *ownEnd;
+  std::vector<std::pair<size_t, double>> beside{{cut, arcOfNearest(torso, w[cut])}};  // (index, arc on the torso)
+  double top = beside[0].second, walked = 0;
+  for (size_t i = cut + 1; i <= last && (walked += length(w[i] - w[i - 1])) <= reach; ++i)
+    if (const double arc = arcOfNearest(torso, w[i]); length(along(torso, arc) - w[i]) < near)
+      beside.push_back({i, arc}), top = std::max(top, arc);
+  // (Of the points about as high, the one on the body line: a stroke across the chest runs level from one
+  // shoulder to the other.)
   size_t best = cut;
-  double bestArc = arcOfNearest(torso, w[cut]), walked = 0;
-  for (size_t i = cut + 1; i <= last && (walked += length(w[i] - w[i - 1])) <= reach; ++i) {
-    const double arc = arcOfNearest(torso, w[i]);
-    if (arc > bestArc && length(along(torso, arc) - w[i]) < near) best = i, bestArc = arc;
-  }
+  double off = 1e300;
+  for (auto [i, arc] : beside)
+    if (const double d = length(along(torso, arc) - w[i]); arc > top - near && d < off) off = d, best = i;
   return best;
 }
 // Arms crossed over the body: each hand's arm followed along its strokes (strokeWalk) up to its point nearest
