@@ -864,9 +864,16 @@ ArmWalks crossedArms(const Figure& f, int headStroke, const Raster& r, const std
   const double arm = length(templ.at(J::l_shoulder) - templ.at(J::r_shoulder)) / 2 * k + limb;
   int side[2] = {0, 0};
   for (int h = 0; h < 2; ++h) {
+    // (From where the pen ended the hand: one resting on another stroke, a hanging hand on a thigh, is pulled
+    // back off it in the raster, by a good part of the forearm: the walk would start at another stroke's end.)
+    const Vec2 lineEnd = r.toCanvas(hands[h]);
+    Vec2 hand = lineEnd;
+    double freedWithin = 4 * r.unit;
+    for (const FreedEnd& e : r.freed)
+      if (length(e.cut - lineEnd) < freedWithin && length(e.pen - e.cut) > 0.25 * limb)
+        freedWithin = length(e.cut - lineEnd), hand = e.pen;
     std::vector<size_t> strokeEnds;
-    std::vector<Vec2> w =
-        strokeWalk(f, headStroke, r.toCanvas(hands[h]), 14 * r.unit, 12 * r.unit, 1.5 * arm, &strokeEnds);
+    std::vector<Vec2> w = strokeWalk(f, headStroke, hand, 14 * r.unit, 12 * r.unit, 1.5 * arm, &strokeEnds);
     if (w.size() < 3) return {};
     // The arm's start: where the walk first reaches the torso past the forearm (a crossed forearm crosses
     // it on the way), else its point nearest the chest.
