@@ -868,7 +868,11 @@ ArmWalks crossedArms(const Figure& f, int headStroke, const Raster& r, const std
     // back off it in the raster, by a good part of the forearm: the walk would start at another stroke's end.)
     const Vec2 lineEnd = r.toCanvas(hands[h]);
     Vec2 hand = lineEnd;
-    double freedWithin = 4 * r.unit;
+    double freedWithin = 14 * r.unit;  // (nearer than any stroke's own end, as readLimb takes the hand)
+    for (size_t i = 0; i < f.strokes.size(); ++i)
+      if (int(i) != headStroke && !f.strokes[i].points.empty())
+        for (const InkPoint& q : {f.strokes[i].points.front(), f.strokes[i].points.back()})
+          freedWithin = std::min(freedWithin, length(Vec2{q.x, q.y} - lineEnd));
     for (const FreedEnd& e : r.freed)
       if (length(e.cut - lineEnd) < freedWithin && length(e.pen - e.cut) > 0.25 * limb)
         freedWithin = length(e.cut - lineEnd), hand = e.pen;
