@@ -558,12 +558,27 @@ struct LimbRead {
   LimbJoints inner;
   Vec2 tip;
 };
+// baseAt: the base's arc length along the path where the pen marks it (penCornerArc), else the template's.
 // across (arms): the unit direction across the body at the chest (perpendicular to the torso), or none. A
 // shoulder bone runs across the body, within a shrug of it, or is seen end on: an arm whose line leaves the
 // chest steeply downwards (a hanging arm drawn from one point on the body) has its shoulder where it leaves,
 // when the ink marks no other place.
+// The arc length along `pen` (the pen's own points) of its sharpest turn between `from` and `to` px, where it
+// turns by `deg` degrees or more over 5 px either side; none: no such turn.
+std::optional<double> penCornerArc(const std::vector<Vec2>& pen, double from, double to, double deg) {
+  const double s = 5;
+  std::optional<double> at;
+  double best = std::cos(deg * M_PI / 180);
+  for (double d = std::max(from, s); d <= std::min(to, polyLength(pen) - s); d += 1) {
+    const Vec2 p = along(pen, d), a = p - along(pen, d - s), b = along(pen, d + s) - p;
+    if (length(a) < 1e-9 || length(b) < 1e-9) continue;
+    if (const double c = dot(a, b) / (length(a) * length(b)); c < best) best = c, at = d;
+  }
+  return at;
+}
 LimbRead readLimb(std::vector<Vec2> path, const Figure& templ, J base, J pairBase, J mid, J tip, double k,
-                  const InkPoints& ink, const Raster& r, std::optional<Vec2> across = {}) {
+                  const InkPoints& ink, const Raster& r, std::optional<Vec2> across = {},
+                  std::optional<double> baseAt = {}) {
   const double rasterScale = 1 / r.unit;
   double nearestEnd = 14 / rasterScale;
   std::optional<Vec2> penEnd;
@@ -579,6 +594,7 @@ LimbRead readLimb(std::vector<Vec2> path, const Figure& templ, J base, J pairBas
   LimbPrior prior;
   prior.baseAt = 0.5 * (d0 * k + total * d0 / std::max(1e-9, d0 + d1 + d2));
   prior.midRatio = d1 / std::max(1e-9, d1 + d2);
+  if (baseAt) prior.baseAt = *baseAt;
   if (across && total > 4 * 7 / rasterScale) {  // (not a stub of a path)
     // The line's direction from past the junction's bend out to where the base would be, where the line runs
     // on straight past there (no bend to mark the base).
@@ -769,7 +785,8 @@ namespace {
 // `within` px), on through strokes whose end meets the one reached (within `joint` px: bones drawn one by
 // one), for at most `cap` px: a stroke is continuous where it crosses another, which the thinned ink is not
 // (forearms crossed over the chest). Canvas px, from the hand inward; empty when no stroke ends there.
-std::vector<Vec2> strokeWalk(const Figure& f, int headStroke, Vec2 hand, double within, double joint, double cap) {
+std::vector<Vec2> strokeWalk(const Figure& f, int headStroke, Vec2 hand, double within, double joint, double cap,
+                             std::vector<size_t>* strokeEnds = nullptr) {
   auto endOf = [&](size_t k, bool back) {
     const InkPoint& q = back ? f.strokes[k].points.back() : f.strokes[k].points.front();
     return Vec2{q.x, q.y};
@@ -803,9 +820,32 @@ std::vector<Vec2> strokeWalk(const Figure& f, int headStroke, Vec2 hand, double 
       if (!out.empty()) walked += length(v - out.back());
       out.push_back(v);
     }
+    if (strokeEnds) strokeEnds->push_back(out.size() - 1);
     if (walked >= cap || !nearestEnd(out.back(), joint, &k, &back, start)) break;
   }
   return out;
+}
+// Where an arm walked from its hand (strokeWalk) starts, given where it first reached the torso (`cut`): an
+// upper arm hanging close along the body (a figure seen from the side, its shoulders a few px off the body
+// line) reaches it at a crossing below the shoulder and runs on beside it up to the chest. The walk's highest
+// point along the torso within `near` px of it (of those within `near` px as high, the nearest the torso), on
+// the same pen stroke and at most `reach` px on from `cut`.
+size_t armStartAlongTheBody(const std::vector<Vec2>& w, const std::vector<size_t>& strokeEnds, size_t cut,
+                            const std::vector<Vec2>& torso, double near, double reach) {
+  const auto ownEnd = std::lower_bound(strokeEnds.begin(), strokeEnds.end(), cut);
+  const size_t last = ownEnd == strokeEnds.end() ? w.size() - 1 : *ownEnd;
+  std::vector<std::pair<size_t, double>> beside{{cut, arcOfNearest(torso, w[cut])}};  // (index, arc on the torso)
+  double top = beside[0].second, walked = 0;
+  for (size_t i = cut + 1; i <= last && (walked += length(w[i] - w[i - 1])) <= reach; ++i)
+    if (const double arc = arcOfNearest(torso, w[i]); length(along(torso, arc) - w[i]) < near)
+      beside.push_back({i, arc}), top = std::max(top, arc);
+  // (Of the points about as high, the one on the body line: a stroke across the chest runs level from one
+  // shoulder to the other.)
+  size_t best = cut;
+  double off = 1e300;
+  for (auto [i, arc] : beside)
+    if (const double d = length(along(torso, arc) - w[i]); arc > top - near && d < off) off = d, best = i;
+  return best;
 }
 // Arms crossed over the body: each hand's arm followed along its strokes (strokeWalk) up to its point nearest
 // the chest; an arm whose upper part (the fifth of that walk nearest the chest) lies on the other side of the
@@ -824,7 +864,20 @@ ArmWalks crossedArms(const Figure& f, int headStroke, const Raster& r, const std
   const double arm = length(templ.at(J::l_shoulder) - templ.at(J::r_shoulder)) / 2 * k + limb;
   int side[2] = {0, 0};
   for (int h = 0; h < 2; ++h) {
-    std::vector<Vec2> w = strokeWalk(f, headStroke, r.toCanvas(hands[h]), 14 * r.unit, 12 * r.unit, 1.5 * arm);
+    // (From where the pen ended the hand: one resting on another stroke, a hanging hand on a thigh, is pulled
+    // back off it in the raster, by a good part of the forearm: the walk would start at another stroke's end.)
+    const Vec2 lineEnd = r.toCanvas(hands[h]);
+    Vec2 hand = lineEnd;
+    double freedWithin = 14 * r.unit;  // (nearer than any stroke's own end, as readLimb takes the hand)
+    for (size_t i = 0; i < f.strokes.size(); ++i)
+      if (int(i) != headStroke && !f.strokes[i].points.empty())
+        for (const InkPoint& q : {f.strokes[i].points.front(), f.strokes[i].points.back()})
+          freedWithin = std::min(freedWithin, length(Vec2{q.x, q.y} - lineEnd));
+    for (const FreedEnd& e : r.freed)
+      if (length(e.cut - lineEnd) < freedWithin && length(e.pen - e.cut) > 0.25 * limb)
+        freedWithin = length(e.cut - lineEnd), hand = e.pen;
+    std::vector<size_t> strokeEnds;
+    std::vector<Vec2> w = strokeWalk(f, headStroke, hand, 14 * r.unit, 12 * r.unit, 1.5 * arm, &strokeEnds);
     if (w.size() < 3) return {};
     // The arm's start: where the walk first reaches the torso past the forearm (a crossed forearm crosses
     // it on the way), else its point nearest the chest.
@@ -836,6 +889,7 @@ ArmWalks crossedArms(const Figure& f, int headStroke, const Raster& r, const std
       if (length(w[i] - chest) < length(w[nearest] - chest)) nearest = i;
       if (length(along(torso, arcOfNearest(torso, w[i])) - w[i]) < 3 * r.unit) cut = i, reached = true;
     }
+    if (reached) cut = armStartAlongTheBody(w, strokeEnds, cut, torso, 3 * r.unit, 0.5 * limb);
     w.resize((reached ? cut : nearest) + 1);
     std::reverse(w.begin(), w.end());
     if (polyLength(w) < 0.5 * arm) return {};
@@ -1211,10 +1265,17 @@ ArmsRead readArms(const ArmContext& c, const ArmsBasis& basis, int crossed, cons
     std::optional<cv::Point> shoulderTip;
     std::vector<Vec2> poly = canvasPoly(r, spurs.empty() ? px : withSpurs(c.fromRoot, px, spurs, &shoulderTip), true);
     for (Vec2& p : poly) p = nearestInk(c.ink, p, snap);
-    if (out.crossed) poly = walks.path[1 - h];
-    else if (const std::optional<Vec2> at = armFromItsStroke(c, poly, out.chest)) leaves = at;
     const J base = left ? J::l_shoulder : J::r_shoulder, mid = left ? J::l_elbow : J::r_elbow,
             tip = left ? J::l_wrist : J::r_wrist;
+    // (Walked along the pen, the arm's shoulder is the pen's own turn near the chest, however near: the thinned
+    // ink merges a shoulder a few px off the body line with it.)
+    std::optional<double> shoulderAt;
+    if (out.crossed) {
+      poly = walks.path[1 - h];
+      const Vec2 junction = (c.templ.at(J::l_shoulder) + c.templ.at(J::r_shoulder)) * 0.5;
+      shoulderAt = penCornerArc(poly, 3 * r.unit, 1.2 * c.k * length(c.templ.at(base) - junction), 45);
+    } else if (const std::optional<Vec2> at = armFromItsStroke(c, poly, out.chest))
+      leaves = at;
     // Across the body at the chest (the torso from the chest to the root, turned a quarter).
     std::optional<Vec2> across;
     if (const Vec2 t = c.root - out.chest; out.chestOk && !out.crossed && length(t) > 1e-9)
@@ -1225,7 +1286,8 @@ ArmsRead readArms(const ArmContext& c, const ArmsBasis& basis, int crossed, cons
     const LimbRead read =
         c.fitted && known != c.fitted->end()
             ? known->second
-            : readLimb(poly, c.templ, base, left ? J::r_shoulder : J::l_shoulder, mid, tip, c.k, c.ink, r, across);
+            : readLimb(poly, c.templ, base, left ? J::r_shoulder : J::l_shoulder, mid, tip, c.k, c.ink, r, across,
+                       shoulderAt);
     if (c.fitted) c.fitted->emplace(key, read);
     out.joints[int(base)] = read.inner.base, out.joints[int(mid)] = read.inner.mid, out.joints[int(tip)] = read.tip;
     if (shoulderTip && !out.crossed) out.joints[int(base)] = penEndNear(c.ink, r.toCanvas(*shoulderTip), 8 * r.unit);
