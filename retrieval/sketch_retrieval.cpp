@@ -717,7 +717,8 @@ class ImprovedSearch {
     for (size_t l = 0; l < lines.size(); ++l) {
       if (lines[l].empty()) continue;
       const bool back = s.lines[l].backward;
-      shares[l] = lineShiftShare(back ? lines[l].front() : lines[l].back(), s.canvasJoints[1][s.lines[l].joint], offset);
+      shares[l] =
+          lineShiftShare(back ? lines[l].front() : lines[l].back(), s.canvasJoints[1][s.lines[l].joint], offset);
       for (size_t q = 0, n = lines[l].size(); q < n; ++q) {
         const double u = n > 1 ? double(q) / double(n - 1) : 0.0;
         lines[l][q] = lines[l][q] - offset * ((back ? 1 - u : u) * shares[l]);
