@@ -171,17 +171,8 @@ inline Drawing drawPerformance(const Clip& b, const JointRoles& roles, std::mt19
   }
   if (besideIt) {
     const double height = 1000.0;  // (cameraForClip's figure height)
-    {
-      const Vec2 by{o.besideInPlace * height, 0};
-      for (auto& j : d.doc.closing.joints)
-        if (j) *j = *j + by;
-      for (Trajectory& tr : d.doc.trajectories)
-        for (size_t i = 0; i < tr.points.size() && o.besideLinesFollow; ++i) {
-          const double t = tr.points.size() > 1 ? double(i) / double(tr.points.size() - 1) : 1.0;
-          tr.points[i].x += by.x * t;
-        }
-      d.beside = true;
-    }
+    moveClosingFigure(d.doc, {o.besideInPlace * height, 0}, o.besideLinesFollow);
+    d.beside = true;
   }
   addPenWobble(d.doc, o.lineWobblePx, unsigned(rng()));
   return d;

@@ -51,11 +51,7 @@ struct Tally {
 
 // The horizontal distance between two clips' root displacements from first to last frame.
 double addedTravelCm(const Clip& refined, const Clip& source, int root) {
-  auto move = [&](const Clip& c) {
-    const Vec3 d = framePositions(c, c.frameCount - 1)[size_t(root)] - framePositions(c, 0)[size_t(root)];
-    return Vec2{d.x, d.z};
-  };
-  return length(move(refined) - move(source));
+  return length(rootTravel(refined, root) - rootTravel(source, root));
 }
 
 }  // namespace

@@ -88,4 +88,21 @@ Clip perturbJoints(const Clip& clip, const JointRoles& roles, const std::vector<
   return out;
 }
 
+void moveClosingFigure(SketchDocument& sketch, Vec2 by, bool linesFollow) {
+  for (auto& j : sketch.closing.joints)
+    if (j) *j = *j + by;
+  if (!linesFollow) return;
+  for (Trajectory& t : sketch.trajectories)
+    for (size_t i = 0; i < t.points.size(); ++i) {
+      const double share = t.points.size() > 1 ? double(i) / double(t.points.size() - 1) : 1.0;
+      t.points[i].x += by.x * share, t.points[i].y += by.y * share;
+    }
+}
+
+Vec2 rootTravel(const Clip& clip, int rootJoint) {
+  const Vec3 d =
+      framePositions(clip, clip.frameCount - 1)[size_t(rootJoint)] - framePositions(clip, 0)[size_t(rootJoint)];
+  return Vec2{d.x, d.z};
+}
+
 }  // namespace ms

@@ -37,4 +37,14 @@ void alignClipTo(Clip& clip, const Clip& reference, const JointRoles& roles);
 Clip perturbJoints(const Clip& clip, const JointRoles& roles, const std::vector<SketchJoint>& joints,
                    double amplitudeDegrees);
 
+// The closing figure of `sketch` moved `by` canvas px, as when it is drawn
+// beside the first instead of where the motion ends. With linesFollow each
+// trajectory point moves by its share of the way along its line (the line is
+// drawn on to the moved figure); otherwise the lines stay.
+void moveClosingFigure(SketchDocument& sketch, Vec2 by, bool linesFollow = true);
+
+// The root's horizontal travel over `clip` (file units, world X and Z): its
+// position at the last frame less its position at the first.
+Vec2 rootTravel(const Clip& clip, int rootJoint);
+
 }  // namespace ms

@@ -175,15 +175,9 @@ TEST(FigureReading, AClosingFigureLaidOutBesideAMotionInPlaceDoesNotSlideTheBody
   SketchDocument sketch = sketchFromClip(truth, roles, camera, {SketchJoint::l_wrist, SketchJoint::r_wrist});
   const double h = tposeFigureHeight(sketch.tpose);
   const Vec2 beside{0.6 * h, 0};
-  for (auto& j : sketch.closing.joints)
-    if (j) *j = *j + beside;
-  for (Trajectory& t : sketch.trajectories)
-    for (size_t i = 0; i < t.points.size(); ++i) t.points[i].x += beside.x * double(i) / double(t.points.size() - 1);
+  moveClosingFigure(sketch, beside);
   const int root = roles[SketchJoint::root], last = truth.frameCount - 1;
-  auto travel = [&](const Clip& c) {
-    const Vec3 d = framePositions(c, c.frameCount - 1)[size_t(root)] - framePositions(c, 0)[size_t(root)];
-    return Vec2{d.x, d.z};
-  };
+  auto travel = [&](const Clip& c) { return rootTravel(c, root); };
   RefineOptions laidOut, placed;
   laidOut.closingLaidOut = true;
   auto r = refineSegment(truth, roles, sketch, camera, laidOut);

@@ -5,6 +5,7 @@
 // drawn where it goes, is read as placed.
 #include <gtest/gtest.h>
 
+#include "bench/artist_sketch.h"
 #include "motion/clip_ops.h"
 #include "retrieval/sketch_retrieval.h"
 #include "sketch/layout_reading.h"
@@ -21,10 +22,6 @@ const Clip& clipNamed(const test::SharedLibrary& sh, const std::string& name) {
   ADD_FAILURE() << "no clip " << name;
   return sh.clips.front();
 }
-std::string actionOf(const std::string& clip) {
-  const size_t a = clip.find('_'), b = clip.find('_', a + 1);
-  return clip.substr(a + 1, b - a - 1);
-}
 // Frames [start, end] of `name` drawn exactly from yaw 60 with lines on both wrists, the closing figure and
 // the lines moved `beside` figure heights to the right (0: where the motion puts them).
 SketchDocument drawn(const test::SharedLibrary& sh, const std::string& name, int start, int end, double beside,
@@ -34,11 +31,7 @@ SketchDocument drawn(const test::SharedLibrary& sh, const std::string& name, int
   std::vector<SketchJoint> lined;
   if (lines) lined = {SketchJoint::l_wrist, SketchJoint::r_wrist};
   SketchDocument d = sketchFromClip(seg, sh.roles, camera, lined);
-  const double by = beside * tposeFigureHeight(d.tpose);
-  for (auto& j : d.closing.joints)
-    if (j) j->x += by;
-  for (Trajectory& t : d.trajectories)
-    for (size_t i = 0; i < t.points.size(); ++i) t.points[i].x += by * double(i) / double(t.points.size() - 1);
+  moveClosingFigure(d, {beside * tposeFigureHeight(d.tpose), 0});
   return d;
 }
 }  // namespace
@@ -55,12 +48,13 @@ TEST(LayoutRetrieval, ABowDrawnBesideIsFoundAsABowLaidOut) {
   auto asTravel = sh.retriever().retrieve(drawn(sh, "dataset-1_bow_normal_001", 20, 100, 0.6), placed);
   ASSERT_TRUE(over.ok() && beside.ok() && asTravel.ok());
   ASSERT_FALSE(over->empty() || beside->empty() || asTravel->empty());
-  EXPECT_EQ(actionOf(over->front().clip), "bow");
+  EXPECT_EQ(bench::actionClass(over->front().clip), "bow");
   EXPECT_FALSE(over->front().laidOutBy.has_value()) << "drawn over the first: placed";
-  EXPECT_EQ(actionOf(beside->front().clip), "bow") << beside->front().clip;
+  EXPECT_EQ(bench::actionClass(beside->front().clip), "bow") << beside->front().clip;
   ASSERT_TRUE(beside->front().laidOutBy.has_value());
   EXPECT_NEAR(beside->front().laidOutBy->x, 0.6 * 1000.0, 100.0);
-  EXPECT_NE(actionOf(asTravel->front().clip), "bow") << "read as travel, the bow is not what the figures show";
+  EXPECT_NE(bench::actionClass(asTravel->front().clip), "bow")
+      << "read as travel, the bow is not what the figures show";
 }
 
 TEST(LayoutRetrieval, AWalkDrawnWhereItGoesIsPlaced) {
@@ -71,7 +65,7 @@ TEST(LayoutRetrieval, AWalkDrawnWhereItGoesIsPlaced) {
   auto walk = sh.retriever().retrieve(drawn(sh, "dataset-1_walk_normal_001", 40, 100, 0), o);
   ASSERT_TRUE(walk.ok());
   ASSERT_FALSE(walk->empty());
-  EXPECT_EQ(actionOf(walk->front().clip), "walk");
+  EXPECT_EQ(bench::actionClass(walk->front().clip), "walk");
   EXPECT_FALSE(walk->front().laidOutBy.has_value());
 }
 
@@ -88,7 +82,7 @@ TEST(LayoutRetrieval, WithoutLinesABowDrawnBesideHasBowsLaidOutAmongItsResults) 
   auto res = sh.retriever().retrieve(d, o);
   ASSERT_TRUE(res.ok());
   int laidOutBows = 0;
-  for (const RetrievalResult& r : *res) laidOutBows += actionOf(r.clip) == "bow" && r.laidOutBy.has_value();
+  for (const RetrievalResult& r : *res) laidOutBows += bench::actionClass(r.clip) == "bow" && r.laidOutBy.has_value();
   EXPECT_GE(laidOutBows, 1);
   RetrievalOptions placed = o;
   placed.layout.enabled = false;

@@ -716,11 +716,7 @@ TEST(UiMotionEdit, AResultFoundWithTheClosingFigureBesideIsRefinedInPlaceAndSave
   const Clip segment = subClip(s.clips[0], a, b);
   const SketchCamera cam = cameraForClip(segment, 0, 25, 5, 700);
   s.doc = sketchFromClip(segment, *s.roles, cam, {SketchJoint::r_wrist});
-  const double by = 0.6 * tposeFigureHeight(s.doc.tpose);
-  for (auto& j : s.doc.closing.joints)
-    if (j) j->x += by;
-  for (Trajectory& t : s.doc.trajectories)
-    for (size_t i = 0; i < t.points.size(); ++i) t.points[i].x += by * double(i) / double(t.points.size() - 1);
+  moveClosingFigure(s.doc, {0.6 * tposeFigureHeight(s.doc.tpose), 0});
   s.smoothing = 0;
   ResultRow r{0, a, b, 0.0, cam};
   r.closingLaidOut = true;
@@ -733,10 +729,7 @@ TEST(UiMotionEdit, AResultFoundWithTheClosingFigureBesideIsRefinedInPlaceAndSave
   const std::optional<Clip> refined = shownRefinedMotion(s);
   ASSERT_TRUE(refined);
   const int root = (*s.roles)[SketchJoint::root];
-  auto travel = [&](const Clip& c) {
-    const Vec3 d = framePositions(c, c.frameCount - 1)[size_t(root)] - framePositions(c, 0)[size_t(root)];
-    return Vec2{d.x, d.z};
-  };
+  auto travel = [&](const Clip& c) { return rootTravel(c, root); };
   EXPECT_LT(length(travel(*refined) - travel(segment)), 5.0) << "cm: the body is not slid toward the figure";
   EXPECT_NE(refinementSummary(info).find("closing figure read as beside the first"), std::string::npos);
   // An edit (the closing hand moved up) is refined the same way.
