@@ -72,6 +72,19 @@ std::filesystem::path openClips(AppState& s, const std::string& name, const std:
   return dir;
 }
 
+// Saves `s` as `name` in `dir` and opens that file in `t` on the same library,
+// unsmoothed as the tests refine; true once `t` shows the motion it saved.
+bool savedAndReopened(AppState& s, AppState& t, const std::filesystem::path& dir, const std::string& name) {
+  const std::string path = (dir / name).string();
+  if (!saveDocument(s, path)) return false;
+  t.smoothing = 0;
+  openLibrary(t, (dir / "lib.sqlite").string());
+  if (!openDocument(t, path)) return false;
+  updateMotionEdit(t);
+  EXPECT_TRUE(motionApplied(t)) << (t.messages.empty() ? "" : t.messages.back().text);
+  return motionApplied(t);
+}
+
 // Frames a..b of the first clip, drawn as a perfect artist would (the line
 // of `wrist`, by default the right) through a camera turned by `yaw` with a
 // `height` px figure, chosen as a Find-motion result and applied; true once
@@ -691,14 +704,8 @@ TEST(UiMotionEdit, AMirroredResultIsRefinedSavedAndShownMirrored) {
   EXPECT_LT(info.initialErrorPx, 3.0) << "the mirrored segment under its camera is the drawing";
   EXPECT_LT(info.closingErrorPx, 3.0);
   const std::vector<float> shown = shownRange(s);
-  const std::string path = (dir / "mirrored.msketch.json").string();
-  ASSERT_TRUE(saveDocument(s, path));
   AppState t;
-  t.smoothing = 0;
-  openLibrary(t, (dir / "lib.sqlite").string());
-  ASSERT_TRUE(openDocument(t, path));
-  updateMotionEdit(t);
-  ASSERT_TRUE(motionApplied(t)) << (t.messages.empty() ? "" : t.messages.back().text);
+  ASSERT_TRUE(savedAndReopened(s, t, dir, "mirrored.msketch.json"));
   EXPECT_TRUE(t.previewMirrored);
   EXPECT_EQ(shownRange(t), shown);
 }
@@ -740,14 +747,8 @@ TEST(UiMotionEdit, AResultFoundWithTheClosingFigureBesideIsRefinedInPlaceAndSave
   EXPECT_TRUE(info.closingLaidOut);
   EXPECT_LT(info.closingErrorPx, 6.0);
   const std::vector<float> shown = shownRange(s);
-  const std::string path = (dir / "beside.msketch.json").string();
-  ASSERT_TRUE(saveDocument(s, path));
   AppState t;
-  t.smoothing = 0;
-  openLibrary(t, (dir / "lib.sqlite").string());
-  ASSERT_TRUE(openDocument(t, path));
-  updateMotionEdit(t);
-  ASSERT_TRUE(motionApplied(t)) << (t.messages.empty() ? "" : t.messages.back().text);
+  ASSERT_TRUE(savedAndReopened(s, t, dir, "beside.msketch.json"));
   EXPECT_EQ(shownRange(t), shown);
   const MotionEditInfo back = motionEditInfo(t);
   EXPECT_TRUE(back.closingLaidOut);
