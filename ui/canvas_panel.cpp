@@ -227,11 +227,8 @@ void handleInput(AppState& s, bool hovered) {
       Vec2 c = v.toCanvas(mouse);
       if (s.draggingJoint) setJoint(s, s.layer, *s.draggingJoint, c, "Move joint");
       if (s.draggingTrajectory) {
-        SketchJoint best = SketchJoint::root;
         double bestD = 1e300;
-        for (int j = 0; j < kSketchJointCount; ++j)
-          if (s.doc.initial.joints[j] && length(*s.doc.initial.joints[j] - c) < bestD)
-            bestD = length(*s.doc.initial.joints[j] - c), best = SketchJoint(j);
+        const SketchJoint best = lineJointAt(s.doc.initial, c, 6.0 / v.scale(), &bestD);
         if (bestD < 1e300) rebindTrajectory(s, *s.draggingTrajectory, best);
       }
       s.draggingJoint.reset();
@@ -263,6 +260,13 @@ ImVec2 hintPlace(const AppState& s, Vec2 textSize, ImVec2 origin, ImVec2 size) {
   const double pad = 12, x = centre.x - textSize.x * 0.5;
   auto clear = [&](double y) { return y + textSize.y + pad < lo.y || y - pad > hi.y || lo.x > hi.x; };
   const double panelTop = origin.y + 40, panelFoot = origin.y + size.y - textSize.y - 10;  // (below the badge)
+  // On the page where it is in view, else beside it, never across its edge.
+  const double pageTop = s.canvas.toScreen({0, 0}).y, pageBottom = s.canvas.toScreen(s.canvas.canvasSize).y;
+  for (double y : {centre.y - textSize.y * 0.5, hi.y + pad + 1, lo.y - pad - textSize.y - 1})
+    if (clear(y) && y >= std::max(panelTop, pageTop + 6) && y <= std::min(panelFoot, pageBottom - textSize.y - 6))
+      return ImVec2(float(x), float(y));
+  for (double y : {pageBottom + 6, pageTop - textSize.y - 6})
+    if (y >= panelTop && y <= panelFoot) return ImVec2(float(x), float(y));
   for (double y : {centre.y - textSize.y * 0.5, hi.y + pad + 1, lo.y - pad - textSize.y - 1})
     if (clear(y) && y >= panelTop && y <= panelFoot) return ImVec2(float(x), float(y));
   return ImVec2(float(x), float(panelFoot));

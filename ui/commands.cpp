@@ -148,15 +148,40 @@ void extendStroke(AppState& s, Vec2 c, double time, double pressure, double tilt
   pts.push_back(s.smoother.add(raw));
 }
 
-static double distanceToJoint(const Figure& f, Vec2 p, SketchJoint* nearest) {
-  double best = 1e300;
-  for (int j = 0; j < kSketchJointCount; ++j)
-    if (f.joints[j]) {
-      double d = length(*f.joints[j] - p);
-      if (d < best) best = d, *nearest = SketchJoint(j);
-    }
-  return best;
+// How often a line is meant for a joint, where two lie about as near its start: the root (drawn on the hips,
+// where the labels put the hips too), the hands, the feet, the head, then the rest.
+static int lineJointRank(SketchJoint j) {
+  switch (j) {
+    case SketchJoint::root:
+      return 0;
+    case SketchJoint::l_wrist:
+    case SketchJoint::r_wrist:
+      return 1;
+    case SketchJoint::l_ankle:
+    case SketchJoint::r_ankle:
+      return 2;
+    case SketchJoint::head:
+      return 3;
+    default:
+      return 4;
+  }
 }
+
+SketchJoint lineJointAt(const Figure& f, Vec2 p, double tie, double* distance) {
+  double best = 1e300;
+  for (const auto& j : f.joints)
+    if (j) best = std::min(best, length(*j - p));
+  SketchJoint chosen = SketchJoint::root;
+  int rank = 1 << 30;
+  for (int j = 0; j < kSketchJointCount; ++j)
+    if (f.joints[j] && length(*f.joints[j] - p) <= best + tie && lineJointRank(SketchJoint(j)) < rank)
+      chosen = SketchJoint(j), rank = lineJointRank(chosen);
+  if (distance) *distance = best;
+  return chosen;
+}
+
+// Joints closer together than this many screen pixels are a tie for a line's start (lineJointAt).
+static double lineJointTie(const AppState& s) { return 6.0 / std::max(1e-6, s.canvas.scale()); }
 
 void endStroke(AppState& s) {
   if (!s.liveStroke) return;
@@ -178,9 +203,9 @@ void endStroke(AppState& s) {
   }
   if (s.layer == Layer::trajectories) {
     // A trajectory binds to the initial-posture joint nearest its start.
-    SketchJoint j = SketchJoint::root;
-    Vec2 start{stroke.points.front().x, stroke.points.front().y};
-    double d = distanceToJoint(s.doc.initial, start, &j);
+    double d = 0;
+    const SketchJoint j =
+        lineJointAt(s.doc.initial, {stroke.points.front().x, stroke.points.front().y}, lineJointTie(s), &d);
     edit(s, "Draw trajectory");
     s.doc.trajectories.push_back({j, std::move(stroke.points), ""});
     s.doc.trajectories.back().penTiming = s.penTimingForNewLines;
@@ -689,8 +714,7 @@ SketchDocument withLiveStroke(const AppState& s, SketchDocument d) {
       return d;
     }
   }
-  SketchJoint j = SketchJoint::root;
-  distanceToJoint(d.initial, {pts.front().x, pts.front().y}, &j);
+  const SketchJoint j = lineJointAt(d.initial, {pts.front().x, pts.front().y}, lineJointTie(s));
   d.trajectories.push_back({j, pts, ""});
   d.trajectories.back().penTiming = s.penTimingForNewLines;
   return d;

@@ -44,6 +44,10 @@ void suggestJointsOnEveryFigure(AppState& s);
 void flipFigureSides(AppState& s, Layer layer);
 void clearLayer(AppState& s, Layer layer);
 void rebindTrajectory(AppState& s, int trajectory, SketchJoint j);
+// The joint of `f` a line starting at `p` is drawn for: the nearest, or of joints within `tie` canvas px of the
+// nearest the one lines are most often drawn for (the root before a hip on it, then hands, feet, the head);
+// `distance` gets the nearest's distance. The root when `f` has no joint.
+SketchJoint lineJointAt(const Figure& f, Vec2 p, double tie, double* distance = nullptr);
 void setTrajectoryPenTiming(AppState& s, int trajectory, bool on);  // undoable (Trajectory::penTiming)
 bool generateTPoseFromLibrary(AppState& s);  // needs a loaded library skeleton
 void undo(AppState& s);

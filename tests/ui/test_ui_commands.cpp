@@ -217,6 +217,22 @@ TEST(UiCommands, TrajectoriesBindToTheNearestInitialJointAndRebind) {
   EXPECT_EQ(s.doc.trajectories[0].joint, SketchJoint::l_wrist);
 }
 
+// A figure labelled from the side has its hips on the root: a line drawn from there is the root's, though
+// it starts nearer a hip. Where the joints are apart, the nearest still wins.
+TEST(UiCommands, ALineFromHipsLabelledOnTheRootIsTheRootsLine) {
+  AppState s;
+  setJoint(s, Layer::initial, SketchJoint::root, {500, 500});
+  setJoint(s, Layer::initial, SketchJoint::r_hip, {502, 501});
+  setJoint(s, Layer::initial, SketchJoint::l_hip, {540, 500});
+  setLayer(s, Layer::trajectories);
+  drawLine(s, {503, 501}, {700, 500}, 10);
+  drawLine(s, {541, 501}, {700, 560}, 10);
+  ASSERT_EQ(s.doc.trajectories.size(), 2u);
+  EXPECT_EQ(s.doc.trajectories[0].joint, SketchJoint::root);
+  EXPECT_EQ(s.doc.trajectories[1].joint, SketchJoint::l_hip);
+  EXPECT_EQ(lineJointAt(s.doc.initial, {503, 501}, 0), SketchJoint::r_hip) << "no tie: the nearest";
+}
+
 TEST(UiCommands, LinesDrawnWithThePensPaceOnAreTimedFromThePenAndTheSwitchIsUndoable) {
   AppState s;
   setJoint(s, Layer::initial, SketchJoint::l_wrist, {400, 300});
