@@ -100,6 +100,64 @@ PostureStore storeWithout(const PostureStore& s, int k) {
   return out;
 }
 
+
+// What a segment does, for the dump's analysis (body height h: the head over the lowest ankle at its first
+// frame): duration, root ground speed in h/s, the share of frames with both feet off the floor by 0.03 h,
+// knee and elbow flexion (degrees, mean of both sides at both ends), the trunk's lean from vertical, and
+// per wrist the reversals of its sideways and up-down motion about the chest in the hips' heading frame
+// (extrema with 0.02 h hysteresis): a wave's hand goes to and fro, a guide's sweeps once.
+nlohmann::json motionTraits(const Clip& c, const JointRoles& roles) {
+  auto at = [&](const std::vector<Vec3>& P, SketchJoint j) { return P[size_t(roles[j])]; };
+  std::vector<std::vector<Vec3>> F;
+  for (int f = 0; f < c.frameCount; ++f) F.push_back(framePositions(c, f));
+  const double h = at(F[0], SketchJoint::head).y -
+                   std::min(at(F[0], SketchJoint::l_ankle).y, at(F[0], SketchJoint::r_ankle).y);
+  double floorY = 1e300;
+  for (const auto& P : F) floorY = std::min({floorY, at(P, SketchJoint::l_ankle).y, at(P, SketchJoint::r_ankle).y});
+  int flight = 0;
+  for (const auto& P : F)
+    flight += std::min(at(P, SketchJoint::l_ankle).y, at(P, SketchJoint::r_ankle).y) > floorY + 0.03 * h;
+  auto angle = [](Vec3 a, Vec3 b) { return std::acos(std::clamp(dot(normalized(a), normalized(b)), -1.0, 1.0)) * 180 / M_PI; };
+  double knee = 0, elbow = 0, lean = 0;
+  for (const auto* P : {&F.front(), &F.back()}) {
+    knee += angle(at(*P, SketchJoint::l_knee) - at(*P, SketchJoint::l_hip), at(*P, SketchJoint::l_ankle) - at(*P, SketchJoint::l_knee)) / 4;
+    knee += angle(at(*P, SketchJoint::r_knee) - at(*P, SketchJoint::r_hip), at(*P, SketchJoint::r_ankle) - at(*P, SketchJoint::r_knee)) / 4;
+    elbow += angle(at(*P, SketchJoint::l_elbow) - at(*P, SketchJoint::l_shoulder), at(*P, SketchJoint::l_wrist) - at(*P, SketchJoint::l_elbow)) / 4;
+    elbow += angle(at(*P, SketchJoint::r_elbow) - at(*P, SketchJoint::r_shoulder), at(*P, SketchJoint::r_wrist) - at(*P, SketchJoint::r_elbow)) / 4;
+    lean += angle(at(*P, SketchJoint::neck) - at(*P, SketchJoint::root), Vec3{0, 1, 0}) / 2;
+  }
+  nlohmann::json rev;
+  for (SketchJoint w : {SketchJoint::l_wrist, SketchJoint::r_wrist}) {
+    int n[2] = {0, 0};
+    for (int axis = 0; axis < 2; ++axis) {
+      double lo = 1e300, hi = -1e300;
+      int dir = 0;
+      for (const auto& P : F) {
+        const Vec3 lat = at(P, SketchJoint::l_hip) - at(P, SketchJoint::r_hip);
+        const Vec3 side = normalized(Vec3{lat.x, 0, lat.z});
+        const Vec3 d = at(P, w) - at(P, SketchJoint::spine);
+        const double v = axis == 0 ? dot(d, side) : d.y;
+        hi = std::max(hi, v), lo = std::min(lo, v);
+        if (dir >= 0 && v < hi - 0.02 * h) n[axis] += dir > 0, dir = -1, lo = v;
+        else if (dir <= 0 && v > lo + 0.02 * h) n[axis] += dir < 0, dir = 1, hi = v;
+      }
+    }
+    rev.push_back({n[0], n[1]});
+  }
+  double up = -1e300, upEnds = -1e300;  // the higher wrist over its shoulder, in h
+  for (size_t f = 0; f < F.size(); ++f)
+    for (auto [w, sh] : {std::pair{SketchJoint::l_wrist, SketchJoint::l_shoulder},
+                         std::pair{SketchJoint::r_wrist, SketchJoint::r_shoulder}}) {
+      const double v = (at(F[f], w).y - at(F[f], sh).y) / h;
+      up = std::max(up, v);
+      if (f == 0 || f + 1 == F.size()) upEnds = std::max(upEnds, v);
+    }
+  const Vec3 r0 = at(F.front(), SketchJoint::root), r1 = at(F.back(), SketchJoint::root);
+  return {{"seconds", c.duration()}, {"speed", std::hypot(r1.x - r0.x, r1.z - r0.z) / h / c.duration()},
+          {"flight", double(flight) / c.frameCount}, {"knee", knee}, {"elbow", elbow}, {"lean", lean},
+          {"wrist_reversals", rev}, {"wrist_up", up}, {"wrist_up_ends", upEnds}};
+}
+
 struct Tally {
   int n = 0, first = 0, top5 = 0, firstLabel = 0, top5Label = 0, firstWalk = 0, top5Walk = 0, firstMirrored = 0;
   double ms = 0;
@@ -240,6 +298,13 @@ int main(int argc, char** argv) {
   (*lib)->import({data});
   std::vector<Clip> clips = (*lib)->loadAllClips();
   const JointRoles roles = *mapJointRoles(*clips[0].skeleton);
+  if (const char* only = std::getenv("MS_TRAITS_OF")) {  // analysis: a clip's traits per 1 s window
+    for (const Clip& c : clips)
+      if (c.name.find(only) != std::string::npos)
+        for (int f = 0; f + 30 <= c.frameCount; f += 30)
+          std::printf("%s %d %s\n", c.name.c_str(), f, motionTraits(subClip(c, f, f + 30), roles).dump().c_str());
+    return 0;
+  }
   const SketchRetriever all = SketchRetriever::build(clips);
   std::map<std::string, int> perAction;
   for (const Clip& c : clips) perAction[bench::actionClass(c.name)]++;
@@ -263,6 +328,7 @@ int main(int argc, char** argv) {
   const char* kinds[] = {"artist", "exact", "mirrored"};
   std::map<std::string, std::map<std::string, Tally>> tally;     // [kind][variant]
   std::map<std::string, std::map<std::string, Tally>> byAction;  // [variant][the drawn action]
+  std::map<std::string, std::map<std::string, Tally>> byVisibleAction;  // the same, drawable waves only
   for (unsigned seed : seeds) {
     std::mt19937 rng(seed);
     for (int k = 0; k < clipsPerSeed; ++k) {
@@ -288,6 +354,15 @@ int main(int argc, char** argv) {
         dopt.besideLinesFollow = besideLinesFollow;
         const bench::Drawing d = bench::drawPerformance(b, roles, rng, dopt);
         const std::string truth = seenAction(d.clip, d.mirrored);
+        // A wave whose wrists do not go to and fro (the hand waves beyond the wrist, the figure's last joint)
+        // cannot be drawn as one: not counted in by_visible_action.
+        bool visible = true;
+        if (issueAction(truth) == "wave") {
+          const nlohmann::json traits = motionTraits(d.truth, roles);
+          int most = 0;
+          for (const auto& w : traits["wrist_reversals"]) most = std::max({most, int(w[0]), int(w[1])});
+          visible = most >= 2;
+        }
         for (const std::string& v : variants) {
           RetrievalStats st;
           auto res = others.retrieve(d.doc, optionsOf(v), &st);
@@ -305,13 +380,20 @@ int main(int argc, char** argv) {
             row["activity"] = act;
             for (SketchJoint j : d.lines) row["lines"].push_back(sketchJointName(j));
             row["end_delta"] = bench::poseAngleDegrees(d.truth, 0, d.truth, d.truth.frameCount - 1, roles);
-            for (const RetrievalResult& r : *res)
+            row["traits"] = motionTraits(d.truth, roles);
+            for (const RetrievalResult& r : *res) {
               row["results"].push_back({{"clip", r.clip}, {"action", issueAction(seenAction(r.clip, r.mirrored))},
                                         {"score", r.score}, {"start", r.startFrame}, {"end", r.endFrame},
                                         {"mirrored", r.mirrored}});
+              if (row["results"].size() > 10) continue;
+              for (const Clip& c : clips)
+                if (c.name == r.clip) row["results"].back()["traits"] = motionTraits(subClip(c, r.startFrame, r.endFrame), roles);
+            }
             std::fprintf(dump, "%s\n", row.dump().c_str());
           }
-          for (Tally* t : {&tally[kinds[kind]][v], &tally["all"][v], &byAction[v][issueAction(truth)]}) {
+          std::vector<Tally*> tallies = {&tally[kinds[kind]][v], &tally["all"][v], &byAction[v][issueAction(truth)]};
+          if (visible) tallies.push_back(&byVisibleAction[v][issueAction(truth)]);
+          for (Tally* t : tallies) {
             t->n++, t->ms += st.totalMs;
             bool found = false, foundLabel = false, foundWalk = false;
             for (size_t r = 0; r < res->size() && r < 5; ++r) {
@@ -378,6 +460,8 @@ int main(int argc, char** argv) {
     for (auto& [v, t] : byVariant) out["results"][kind][v] = t.json();
   for (auto& [v, byTruth] : byAction)
     for (auto& [action, t] : byTruth) out["by_action"][v][action] = t.json();
+  for (auto& [v, byTruth] : byVisibleAction)
+    for (auto& [action, t] : byTruth) out["by_visible_action"][v][action] = t.json();
   std::cout << out.dump(2) << "\n";
   return 0;
 }
