@@ -28,7 +28,11 @@
 // whose own performance it holds). "by_action" gives the same counts per
 // drawn action (the reading). MS_EVAL_DUMP=FILE writes one JSON line
 // per drawing and variant: the drawing (clip, frames, yaw, lined joints, how
-// far its pose moves) and every result asked for (--top), for analysis.
+// far its pose moves, what the drawn segment does: motionTraits) and every result asked for (--top), the
+// first 10 with their traits, for analysis; MS_TRAITS_OF=NAME prints the traits of every 1 s window of
+// the clips whose name holds NAME, and exits. "by_visible_action" is "by_action" without the waves whose
+// wrists do not go to and fro (reverse under twice at 0.02 body heights): their hand waves beyond the
+// wrist, the stick figure's last joint, so no drawing shows them as a wave.
 // --beside H: a motion in place (its root travelling under 0.3 figure
 // heights on the canvas) is drawn with the closing figure H figure heights
 // to the right of the first, as people lay two poses out side by side.
@@ -100,7 +104,6 @@ PostureStore storeWithout(const PostureStore& s, int k) {
   return out;
 }
 
-
 // What a segment does, for the dump's analysis (body height h: the head over the lowest ankle at its first
 // frame): duration, root ground speed in h/s, the share of frames with both feet off the floor by 0.03 h,
 // knee and elbow flexion (degrees, mean of both sides at both ends), the trunk's lean from vertical, and
@@ -110,20 +113,25 @@ nlohmann::json motionTraits(const Clip& c, const JointRoles& roles) {
   auto at = [&](const std::vector<Vec3>& P, SketchJoint j) { return P[size_t(roles[j])]; };
   std::vector<std::vector<Vec3>> F;
   for (int f = 0; f < c.frameCount; ++f) F.push_back(framePositions(c, f));
-  const double h = at(F[0], SketchJoint::head).y -
-                   std::min(at(F[0], SketchJoint::l_ankle).y, at(F[0], SketchJoint::r_ankle).y);
+  const double h =
+      at(F[0], SketchJoint::head).y - std::min(at(F[0], SketchJoint::l_ankle).y, at(F[0], SketchJoint::r_ankle).y);
   double floorY = 1e300;
   for (const auto& P : F) floorY = std::min({floorY, at(P, SketchJoint::l_ankle).y, at(P, SketchJoint::r_ankle).y});
   int flight = 0;
   for (const auto& P : F)
     flight += std::min(at(P, SketchJoint::l_ankle).y, at(P, SketchJoint::r_ankle).y) > floorY + 0.03 * h;
-  auto angle = [](Vec3 a, Vec3 b) { return std::acos(std::clamp(dot(normalized(a), normalized(b)), -1.0, 1.0)) * 180 / M_PI; };
+  auto angle = [](Vec3 a, Vec3 b) {
+    return std::acos(std::clamp(dot(normalized(a), normalized(b)), -1.0, 1.0)) * 180 / M_PI;
+  };
   double knee = 0, elbow = 0, lean = 0;
   for (const auto* P : {&F.front(), &F.back()}) {
-    knee += angle(at(*P, SketchJoint::l_knee) - at(*P, SketchJoint::l_hip), at(*P, SketchJoint::l_ankle) - at(*P, SketchJoint::l_knee)) / 4;
-    knee += angle(at(*P, SketchJoint::r_knee) - at(*P, SketchJoint::r_hip), at(*P, SketchJoint::r_ankle) - at(*P, SketchJoint::r_knee)) / 4;
-    elbow += angle(at(*P, SketchJoint::l_elbow) - at(*P, SketchJoint::l_shoulder), at(*P, SketchJoint::l_wrist) - at(*P, SketchJoint::l_elbow)) / 4;
-    elbow += angle(at(*P, SketchJoint::r_elbow) - at(*P, SketchJoint::r_shoulder), at(*P, SketchJoint::r_wrist) - at(*P, SketchJoint::r_elbow)) / 4;
+    auto bend = [&](SketchJoint a, SketchJoint b, SketchJoint c) {
+      return angle(at(*P, b) - at(*P, a), at(*P, c) - at(*P, b)) / 4;
+    };
+    knee += bend(SketchJoint::l_hip, SketchJoint::l_knee, SketchJoint::l_ankle) +
+            bend(SketchJoint::r_hip, SketchJoint::r_knee, SketchJoint::r_ankle);
+    elbow += bend(SketchJoint::l_shoulder, SketchJoint::l_elbow, SketchJoint::l_wrist) +
+             bend(SketchJoint::r_shoulder, SketchJoint::r_elbow, SketchJoint::r_wrist);
     lean += angle(at(*P, SketchJoint::neck) - at(*P, SketchJoint::root), Vec3{0, 1, 0}) / 2;
   }
   nlohmann::json rev;
@@ -138,8 +146,10 @@ nlohmann::json motionTraits(const Clip& c, const JointRoles& roles) {
         const Vec3 d = at(P, w) - at(P, SketchJoint::spine);
         const double v = axis == 0 ? dot(d, side) : d.y;
         hi = std::max(hi, v), lo = std::min(lo, v);
-        if (dir >= 0 && v < hi - 0.02 * h) n[axis] += dir > 0, dir = -1, lo = v;
-        else if (dir <= 0 && v > lo + 0.02 * h) n[axis] += dir < 0, dir = 1, hi = v;
+        if (dir >= 0 && v < hi - 0.02 * h)
+          n[axis] += dir > 0, dir = -1, lo = v;
+        else if (dir <= 0 && v > lo + 0.02 * h)
+          n[axis] += dir < 0, dir = 1, hi = v;
       }
     }
     rev.push_back({n[0], n[1]});
@@ -153,9 +163,15 @@ nlohmann::json motionTraits(const Clip& c, const JointRoles& roles) {
       if (f == 0 || f + 1 == F.size()) upEnds = std::max(upEnds, v);
     }
   const Vec3 r0 = at(F.front(), SketchJoint::root), r1 = at(F.back(), SketchJoint::root);
-  return {{"seconds", c.duration()}, {"speed", std::hypot(r1.x - r0.x, r1.z - r0.z) / h / c.duration()},
-          {"flight", double(flight) / c.frameCount}, {"knee", knee}, {"elbow", elbow}, {"lean", lean},
-          {"wrist_reversals", rev}, {"wrist_up", up}, {"wrist_up_ends", upEnds}};
+  return {{"seconds", c.duration()},
+          {"speed", std::hypot(r1.x - r0.x, r1.z - r0.z) / h / c.duration()},
+          {"flight", double(flight) / c.frameCount},
+          {"knee", knee},
+          {"elbow", elbow},
+          {"lean", lean},
+          {"wrist_reversals", rev},
+          {"wrist_up", up},
+          {"wrist_up_ends", upEnds}};
 }
 
 struct Tally {
@@ -387,7 +403,8 @@ int main(int argc, char** argv) {
                                         {"mirrored", r.mirrored}});
               if (row["results"].size() > 10) continue;
               for (const Clip& c : clips)
-                if (c.name == r.clip) row["results"].back()["traits"] = motionTraits(subClip(c, r.startFrame, r.endFrame), roles);
+                if (c.name == r.clip)
+                  row["results"].back()["traits"] = motionTraits(subClip(c, r.startFrame, r.endFrame), roles);
             }
             std::fprintf(dump, "%s\n", row.dump().c_str());
           }

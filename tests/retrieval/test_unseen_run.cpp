@@ -18,9 +18,9 @@ using namespace ms;
 TEST(UnseenRetrieval, ADrawnRunOfAnUnseenPerformanceFindsARun) {
   MS_REQUIRE_SHARED_DATA();
   const test::SharedLibrary& sh = test::sharedLibrary();
-  const std::set<std::string> drawn = {"dataset-1_run_giant_001", "dataset-1_run_active_001",
+  const std::set<std::string> drawn = {"dataset-1_run_giant_001",   "dataset-1_run_active_001",
                                        "dataset-1_dash_normal_001", "dataset-1_run_masculinity_001",
-                                       "dataset-1_dash_tired_001", "dataset-1_run_proud_001"};
+                                       "dataset-1_dash_tired_001",  "dataset-1_run_proud_001"};
   std::vector<Clip> library, performances;
   for (const Clip& c : sh.clips) (drawn.count(c.name) ? performances : library).push_back(c);
   ASSERT_EQ(performances.size(), drawn.size());
