@@ -10,7 +10,10 @@
 // body's heading frame, degrees), the feet against the floor the source
 // stands on, and the 2D agreement.
 // Usage: bench_drawings [--cases N] [--seed S] [--data DIR] [--artist-share F] [--mirror-share F]
-//                       [--readings proportions,positions,paper] [--beside H [--beside-lines-stay]] [--layout 0|1]   -> JSON on stdout
+//                       [--readings proportions,positions,paper] [--beside H [--beside-lines-stay]] [--layout 0|1]
+//                       [--elevation-from-bones 0|1]   -> JSON on stdout
+// --elevation-from-bones 0: the proportions reading keeps retrieval's view elevation
+// (RefineOptions::elevationFromBones); each case reports view_turn_deg, how far the view was turned.
 // --beside H: motions in place drawn with the closing figure H figure heights beside the first
 // (artist_sketch.h DrawingOptions::besideInPlace). Besides the 3D pose and the floor, each case reports
 // the root's added travel: the horizontal distance between the refined motion's root displacement (first
@@ -62,6 +65,7 @@ int main(int argc, char** argv) {
   std::string data = std::string(MS_SHARED_DIR) + "/data/bandai-namco-1/data";
   bench::DrawingOptions drawing;
   bool layout = true;  // RetrievalOptions::layout (off: the figures' placement is always travel)
+  bool elevationFromBones = RefineOptions{}.elevationFromBones;
   std::vector<std::string> readings = {"proportions", "positions", "paper"};
   for (int i = 1; i + 1 < argc; ++i) {
     if (!std::strcmp(argv[i], "--cases"))
@@ -80,6 +84,8 @@ int main(int argc, char** argv) {
       drawing.besideLinesFollow = false;
     else if (!std::strcmp(argv[i], "--layout"))
       layout = std::atoi(argv[++i]) != 0;
+    else if (!std::strcmp(argv[i], "--elevation-from-bones"))
+      elevationFromBones = std::atoi(argv[++i]) != 0;
     else if (!std::strcmp(argv[i], "--readings")) {
       readings.clear();
       std::stringstream ss(argv[++i]);
@@ -118,6 +124,7 @@ int main(int argc, char** argv) {
                         {"bone_error", drawing.boneError},
                         {"line_wobble_px", drawing.lineWobblePx},
                         {"beside", drawing.besideInPlace},
+                        {"elevation_from_bones", elevationFromBones},
                         {"cases", nlohmann::json::array()}};
   std::map<std::string, Tally> tally;
   int retrieved = 0, top1 = 0, top5 = 0;
@@ -178,6 +185,7 @@ int main(int argc, char** argv) {
       else if (name == "paper")
         o.posture.reading = FigureReading::Paper;
       o.closingLaidOut = chosen.laidOutBy.has_value();  // as the program refines the result it found
+      o.elevationFromBones = elevationFromBones;
       auto r = refineSegment(segA, *roles, d.doc, chosen.camera, o);
       if (!r) {
         cj[name] = {{"error", r.error().str()}};
@@ -211,6 +219,7 @@ int main(int argc, char** argv) {
                   {"unmet_bones", m.initialAgreement.unmet.size() + m.closingAgreement.unmet.size()},
                   {"jitter_vs_source", m.jitter / std::max(m.sourceJitter, 1e-12)},
                   {"added_travel_cm", added},
+                  {"view_turn_deg", ms::angle(conjugate(chosen.camera.rotation) * r->camera.rotation) * 180 / M_PI},
                   {"ms", r->timing.totalMs}};
     }
     out["cases"].push_back(cj);

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "motion/forward_kinematics.h"
+#include "refine/metrics.h"
 
 namespace ms {
 
@@ -152,6 +153,68 @@ SketchCamera cameraReachingSketch(const Clip& segment, const JointRoles& roles, 
   c = c * (1.0 / n);
   grown.offset = grown.offset + (camera.project(c) - grown.project(c));
   return grown;
+}
+
+namespace {
+// One drawn bone of an end figure, its 3D bone fixed.
+struct ViewBone {
+  Vec3 bone;  // world
+  DrawnBone drawn;
+  BoneTolerance tol;
+};
+
+// The robust cost of the bones seen through `rotation`: per bone, the direction
+// error beyond its tolerance (weighted down for a bone drawn nearly end-on, as
+// in posture adjustment) and the foreshortening error beyond its, each under
+// s^2 log(1 + e^2 / s^2).
+double viewCost(const std::vector<ViewBone>& bones, const Quat& rotation) {
+  constexpr double s2 = 0.2 * 0.2;  // rad^2 (and foreshortening^2): beyond ~11 degrees a bone counts less and less
+  auto rho = [](double e) { return s2 * std::log1p(e * e / s2); };
+  double cost = 0;
+  for (const ViewBone& b : bones) {
+    const Vec3 v = rotate(rotation, b.bone);
+    const Vec2 u{v.x, -v.y};
+    const double lu = length(u), full = length(b.bone);
+    const Vec2 d = b.drawn.direction;
+    const double angle = lu > 1e-12 ? std::abs(std::atan2(u.x * d.y - u.y * d.x, u.x * d.x + u.y * d.y)) : 0.0;
+    const double weight = std::min(1.0, b.drawn.foreshortening / 0.3);
+    cost += rho(weight * std::max(0.0, angle - b.tol.angleRad));
+    cost += rho(std::max(0.0, std::abs(lu / full - std::min(b.drawn.foreshortening, 1.0)) - b.tol.foreshortening));
+  }
+  return cost;
+}
+}  // namespace
+
+SketchCamera elevationFromDrawnBones(const Clip& segment, const JointRoles& roles, const SketchDocument& sketch,
+                                     const SketchCamera& camera, const DrawingImprecision& imprecision,
+                                     double maxDegrees, double* turnDegrees) {
+  if (turnDegrees) *turnDegrees = 0;
+  if (segment.frameCount < 1 || !segment.skeleton || !(maxDegrees > 0)) return camera;
+  std::vector<ViewBone> bones;
+  const std::pair<int, const Figure*> ends[2] = {{0, &sketch.initial}, {segment.frameCount - 1, &sketch.closing}};
+  for (auto [frame, fig] : ends) {
+    const std::vector<Vec3> P = framePositions(segment, frame);
+    for (int k = 0; k < 15; ++k) {  // the stick figure's bones, as posture adjustment reads them
+      auto [a, b] = sketchBones()[k];
+      if (!roles.has(a) || !roles.has(b)) continue;
+      const std::optional<DrawnBone> drawn = readDrawnBone(*fig, sketch.tpose, a, b);
+      const Vec3 bone = P[roles[b]] - P[roles[a]];
+      if (!drawn || !(length(bone) > 1e-9)) continue;
+      bones.push_back({bone, *drawn, boneTolerance(*drawn, imprecision)});
+    }
+  }
+  if (bones.size() < 8) return camera;
+  const double step = 0.25;
+  double best = 0, bestCost = viewCost(bones, camera.rotation);
+  for (double t = step; t <= maxDegrees + 1e-9; t += step)
+    for (double turn : {-t, t}) {
+      const double c = viewCost(bones, axisAngle({1, 0, 0}, turn * M_PI / 180) * camera.rotation);
+      if (c < bestCost - 1e-12) best = turn, bestCost = c;
+    }
+  SketchCamera turned = camera;
+  turned.rotation = normalized(axisAngle({1, 0, 0}, best * M_PI / 180) * camera.rotation);
+  if (turnDegrees) *turnDegrees = best;
+  return turned;
 }
 
 }  // namespace ms

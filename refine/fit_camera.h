@@ -14,6 +14,7 @@
 #include "motion/joint_roles.h"
 #include "recon/camera.h"
 #include "sketch/document.h"
+#include "sketch/figure_reading.h"
 
 namespace ms {
 
@@ -66,5 +67,19 @@ Expected<CameraFit> fitSketchCamera(const Clip& segment, const JointRoles& roles
 // the canvas. A camera the sketch does not outgrow comes back unchanged.
 SketchCamera cameraReachingSketch(const Clip& segment, const JointRoles& roles, const SketchDocument& sketch,
                                   const SketchCamera& camera, double maxGrowth = 1.5);
+
+// The view's elevation as the drawing shows it (FigureReading::Proportions):
+// `camera` turned about its view X axis (no yaw, no roll) by the angle, within
+// +-maxDegrees on a 0.25 degree grid, under which the segment's first and last
+// frames best agree with the initial and closing figures' bones (their
+// direction and foreshortening against the T-pose, sketch/figure_reading.h),
+// each beyond its tolerance (refine/metrics.h boneTolerance) under a robust
+// loss (a bone the retrieved pose holds otherwise, a limb in another phase of
+// its swing, does not pull the view), ties going to the smallest turn. One
+// view for both figures: a tilt the two share is the view's, not the body's.
+// Offset and scale are kept. `turnDegrees` (when given): the turn applied.
+SketchCamera elevationFromDrawnBones(const Clip& segment, const JointRoles& roles, const SketchDocument& sketch,
+                                     const SketchCamera& camera, const DrawingImprecision& imprecision,
+                                     double maxDegrees = 20, double* turnDegrees = nullptr);
 
 }  // namespace ms

@@ -138,7 +138,11 @@ DrawingRead readDrawing(const Clip& source, const JointRoles& roles, const Sketc
   d.reading = o.posture.reading == FigureReading::Proportions && skeletonAgreement <= kProjectionAgreement
                   ? FigureReading::Positions
                   : o.posture.reading;
-  d.camera = d.reading == FigureReading::Proportions ? placedOnRoots(source, roles, sketch, givenCamera)
+  d.camera = d.reading == FigureReading::Proportions
+                 ? placedOnRoots(source, roles, sketch,
+                                 o.elevationFromBones ? elevationFromDrawnBones(source, roles, sketch, givenCamera,
+                                                                                d.imprecision)
+                                                      : givenCamera)
              : o.growCameraToReach                   ? cameraReachingSketch(source, roles, sketch, givenCamera)
                                                      : givenCamera;
   return d;
