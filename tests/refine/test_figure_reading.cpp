@@ -203,3 +203,42 @@ TEST(FigureReading, AClosingFigureLaidOutBesideAMotionInPlaceDoesNotSlideTheBody
   EXPECT_TRUE(restored->laidOutBy.has_value());
   EXPECT_NEAR(restored->metrics.closingErrorPx, r->metrics.closingErrorPx, 1e-6);
 }
+
+// Retrieval fits its camera to the drawn joints' positions, which the
+// artist's proportions move, and its view elevation came out 5-12 degrees
+// off on drawings of walks (bench/RESULTS.md, "the view's elevation from the
+// drawn bones"). The body seen from the wrong height does not look like the
+// drawing; posture adjustment tilted the pelvis and bent the knees to make
+// it look so. Read in proportions, the view takes the elevation the drawn
+// bones show, one for both figures, and the pose stays the one drawn.
+TEST(FigureReading, AViewElevationOffIsTheViewsNotTheBodys) {
+  MS_REQUIRE_SHARED_DATA();
+  const Clip walk = load("dataset-1_walk_masculinity_002");
+  const JointRoles roles = *mapJointRoles(*walk.skeleton);
+  const Clip truth = subClip(walk, 60, 119);
+  bench::ArtistStyle style;
+  style.legs = 1.44, style.torso = 1.2, style.head = 1.4, style.hips = 0.93, style.shoulders = 1.1;
+  const SketchCamera drawnFrom = cameraForClip(truth, 0, 300, 8, 1000.0);
+  SketchDocument sketch = sketchFromClip(bench::withArtistProportions(truth, roles, style), roles, drawnFrom,
+                                         {SketchJoint::l_ankle, SketchJoint::r_ankle});
+  std::mt19937 rng(7);
+  for (Figure* f : {&sketch.tpose, &sketch.initial, &sketch.closing}) addFigureNoise(*f, rng, 0.04, 2);
+  SketchCamera given = drawnFrom;  // as retrieval gives it: 10 degrees too low
+  given.rotation = normalized(axisAngle({1, 0, 0}, -10 * M_PI / 180) * drawnFrom.rotation);
+  const int last = truth.frameCount - 1;
+  double pose[2], turn[2];
+  for (int k = 0; k < 2; ++k) {
+    RefineOptions o;
+    o.elevationFromBones = k == 0;
+    auto r = refineSegment(truth, roles, sketch, given, o);
+    ASSERT_TRUE(r.ok()) << r.error().str();
+    ASSERT_EQ(r->reading, FigureReading::Proportions);
+    pose[k] = 0.5 * (bench::poseAngleDegrees(r->clip, 0, truth, 0, roles) +
+                     bench::poseAngleDegrees(r->clip, last, truth, last, roles));
+    turn[k] = angle(conjugate(given.rotation) * r->camera.rotation) * 180 / M_PI;
+  }
+  EXPECT_NEAR(turn[0], 10, 4) << "the view turned back toward the one drawn from";
+  EXPECT_EQ(turn[1], 0);
+  EXPECT_LT(pose[0], 3.0) << "the retrieved pose is the true one: it stays";
+  EXPECT_GT(pose[1], pose[0] + 3.0) << "under the view as given, the body was tilted to look like the drawing";
+}
