@@ -138,13 +138,14 @@ DrawingRead readDrawing(const Clip& source, const JointRoles& roles, const Sketc
   d.reading = o.posture.reading == FigureReading::Proportions && skeletonAgreement <= kProjectionAgreement
                   ? FigureReading::Positions
                   : o.posture.reading;
-  d.camera = d.reading == FigureReading::Proportions
-                 ? placedOnRoots(source, roles, sketch,
-                                 o.elevationFromBones ? elevationFromDrawnBones(source, roles, sketch, givenCamera,
-                                                                                d.imprecision)
-                                                      : givenCamera)
-             : o.growCameraToReach                   ? cameraReachingSketch(source, roles, sketch, givenCamera)
-                                                     : givenCamera;
+  if (d.reading == FigureReading::Proportions) {
+    // The view's elevation as the drawn bones show it (RefineOptions::elevationFromBones).
+    const SketchCamera view =
+        o.elevationFromBones ? elevationFromDrawnBones(source, roles, sketch, givenCamera, d.imprecision) : givenCamera;
+    d.camera = placedOnRoots(source, roles, sketch, view);
+  } else {
+    d.camera = o.growCameraToReach ? cameraReachingSketch(source, roles, sketch, givenCamera) : givenCamera;
+  }
   return d;
 }
 
