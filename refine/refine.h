@@ -152,9 +152,9 @@ struct RefineOptions {
   // Read in proportions, the view's elevation is the one the drawn bones show
   // (refine/fit_camera.h, elevationFromDrawnBones): retrieval fits its camera
   // to the joints' positions, which the artist's proportions move, and under
-  // an elevation off by 5-12 degrees posture adjustment tilted the pelvis and
-  // bent the knees to draw the body as seen from the wrong height
-  // (docs/refine.md). The camera used is RefineResult::camera.
+  // a wrong elevation posture adjustment tilts the pelvis and bends the knees
+  // to draw the body as seen from the wrong height (docs/refine.md). The
+  // camera used is RefineResult::camera.
   bool elevationFromBones = true;
   // The closing figure is drawn beside the first, not where the motion ends (the retrieval result it refines
   // was found so: RetrievalResult::laidOutBy; saved with the motion as `closing_laid_out`). See refineSegment.

@@ -130,6 +130,7 @@ void install(AppState& s, MotionEditor& e, std::uint64_t key, const std::shared_
   e.shownGeneration = e.generation;
   e.shownLowPassHz = e.session.options.sourceLowPassHz;
   e.session.current = {s.doc, *r};
+  s.sketchCamera = r->camera;  // "Sketch camera" looks as the motion was refined (the view the drawing shows)
   if (!s.dumpMotionPath.empty()) {
     Clip out = r->clip;
     out.name = c.name + "_refined";
