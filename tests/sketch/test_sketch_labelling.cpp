@@ -1723,3 +1723,176 @@ TEST(StrokeLabelling, EleventhHeldOutSet) {
   EXPECT_GE(t.atMost2, 78);
   EXPECT_EQ(t.read, 84);
 }
+
+// A twelfth held-out set, made at the start of the label32 pass, before any of its rules, and measured once, as it
+// came out. Its own seed, three other builds (an average adult with a long torso; a heroic build, broad shoulders
+// and a small head; a chibi, a big head on a tiny body), six other poses (arms akimbo in a wide stance; a crouch
+// seen from the side, the torso leant forward and the arms out in front; a side kick to shoulder height, the
+// body leaning away; a throw in a three-quarter view, the arm drawn back over the head; sitting on the floor seen
+// from the side, one leg out and one knee up, a hand on the floor behind; a three-quarter walk leaning forward)
+// and four other styles: the whole figure in one continuous stroke, the head included, each limb drawn out and
+// back 2 px beside itself; a filled dot for a head, the body drawn bottom-up and the limbs from the hand and
+// foot toward the body, stopping 2-5 px short of it; a small open arc for a head, a shaky line of uneven pressure,
+// the arms one stroke across the chest and a caret for the legs left 3-5 px below the body; bone by bone toward
+// the body, each stroke running 4-8 px past its joints, a wide tilted oval for a head, the pen skipping (a gap of
+// 2-3 px) inside some bones.
+namespace {
+Vec2 turned(Vec2 v, double deg) {
+  const double c = std::cos(deg * M_PI / 180), s = std::sin(deg * M_PI / 180);
+  return Vec2{c * v.x - s * v.y, s * v.x + c * v.y};
+}
+Figure poseOf12(const Proportions& p, Vec2 root, int pose) {
+  Figure f = poseOf(p, root, 0);
+  // A side or three-quarter view: the character's left shoulder and hip drawn `share` of their width from the root.
+  auto narrowed = [&](double shareL, double shareR) {
+    for (J j : {J::l_shoulder, J::l_hip, J::r_shoulder, J::r_hip}) {
+      const Vec2 v = f.at(j) - root;
+      const bool l = j == J::l_shoulder || j == J::l_hip;
+      f.set(j, root + Vec2{(l ? shareL : shareR) * v.x, v.y});
+    }
+  };
+  double a[2][4] = {{0, 0, 90, 90}, {0, 0, 90, 90}};  // per side (left, right): upper, fore, thigh, shin
+  double lean = 0, legsTurn = 0;  // degrees the upper body (and arms) and the whole figure turn about the root
+  if (pose == 1)                  // arms akimbo, the hands on the waist, the elbows out, the legs wide
+    a[0][0] = a[1][0] = 40, a[0][1] = a[1][1] = 140, a[0][2] = a[1][2] = 68, a[0][3] = a[1][3] = 80;
+  if (pose == 2) {  // a crouch seen from the side, facing the canvas right: knees forward, torso leant forward
+    narrowed(0.35, 0.35);
+    a[0][2] = 20, a[1][2] = 160, a[0][3] = 107, a[1][3] = 73, a[0][0] = 10, a[1][0] = 170, a[0][1] = 0, a[1][1] = 180,
+    lean = 35;
+  }
+  if (pose == 3)  // a side kick with the left leg to shoulder height, the body leaning away, the arms out
+    a[0][2] = -10, a[0][3] = -15, a[1][2] = 95, a[1][3] = 85, a[0][0] = 30, a[0][1] = 30, a[1][0] = -30, a[1][1] = -30,
+    lean = -20;
+  if (pose == 4) {  // a throw in a three-quarter view: the right arm back over the head, the left pointing, a stride
+    narrowed(0.5, 1.0);
+    a[1][0] = -40, a[1][1] = -110, a[0][0] = 15, a[0][1] = 5, a[0][2] = 60, a[0][3] = 95, a[1][2] = 80, a[1][3] = 100,
+    lean = -10;
+  }
+  if (pose == 5) {  // sitting on the floor seen from the side: the left leg out, the right knee up, a hand behind
+    narrowed(0.35, 0.35);
+    a[0][2] = 5, a[0][3] = 0, a[1][2] = -135, a[1][3] = 120, a[0][0] = 110, a[0][1] = 105, a[1][0] = 127,
+    a[1][1] = -167;
+  }
+  if (pose == 6) {  // a three-quarter walk leaning forward: the far shoulder and hip narrow, the arms swinging
+    narrowed(0.45, 1.0);
+    a[0][0] = 110, a[0][1] = 95, a[1][0] = 60, a[1][1] = 40, a[0][2] = 70, a[0][3] = 90, a[1][2] = 105, a[1][3] = 100,
+    legsTurn = 15;
+  }
+  bendLimbs(f, p, a);
+  for (J j : {J::spine, J::neck, J::head, J::l_shoulder, J::r_shoulder, J::l_elbow, J::r_elbow, J::l_wrist, J::r_wrist})
+    f.set(j, root + turned(f.at(j) - root, lean));
+  for (int j = 0; j < kRequiredSketchJoints; ++j)
+    if (f.joints[j]) f.joints[j] = root + turned(*f.joints[j] - root, legsTurn);
+  return f;
+}
+Figure drawnHeldOut12(const Figure& t, int style, std::mt19937& rng) {
+  auto at = [&](J j) { return t.at(j); };
+  const double headR = length(at(J::head) - at(J::neck));
+  Figure f;
+  auto add = [&](std::vector<Vec2> pts, double wobble, double gap) {
+    f.strokes.push_back(mouseLine(pts, rng, wobble, gap));
+  };
+  auto ring = [&](Vec2 c, double rx, double ry, double tiltDeg, double fromDeg, double sweepDeg) {
+    std::vector<Vec2> p;
+    for (int i = 0, n = std::max(8, int(std::abs(sweepDeg) / 10)); i <= n; ++i) {
+      const double a = (fromDeg + sweepDeg * i / n) * M_PI / 180;
+      p.push_back(c + turned({rx * std::cos(a), ry * std::sin(a)}, tiltDeg));
+    }
+    return p;
+  };
+  const Vec2 chest = at(J::spine) + (at(J::neck) - at(J::spine)) * 0.8;
+  auto limb = [&](bool l, bool arm) {  // body to extremity
+    return arm ? std::vector<Vec2>{chest, at(l ? J::l_shoulder : J::r_shoulder), at(l ? J::l_elbow : J::r_elbow),
+                                   at(l ? J::l_wrist : J::r_wrist)}
+               : std::vector<Vec2>{at(J::root), at(l ? J::l_hip : J::r_hip), at(l ? J::l_knee : J::r_knee),
+                                   at(l ? J::l_ankle : J::r_ankle)};
+  };
+  auto reversed = [](std::vector<Vec2> v) { return std::vector<Vec2>(v.rbegin(), v.rend()); };
+  if (style == 0) {  // one continuous stroke: the head from the neck round, the body, each limb out and back
+    std::vector<Vec2> p = ring(at(J::head), headR, headR, 0, 90, 360);
+    auto outAndBack = [&](std::vector<Vec2> out) {  // the way back 2 px beside the way out
+      const Vec2 d = out.back() - out.front();
+      const Vec2 side = Vec2{-d.y, d.x} * (2 / std::max(1e-9, length(d)));
+      for (size_t i = 1; i < out.size(); ++i) p.push_back(out[i]);
+      for (size_t i = out.size() - 1; i-- > 0;) p.push_back(out[i] + side * (i > 0 ? 1.0 : 0.5));
+    };
+    p.push_back(at(J::spine)), p.push_back(at(J::root));
+    outAndBack(limb(true, false)), outAndBack(limb(false, false));
+    p.push_back(at(J::spine) + Vec2{1.5, 0}), p.push_back(chest + Vec2{1.5, 0});
+    outAndBack(limb(true, true));
+    std::vector<Vec2> last = limb(false, true);
+    p.insert(p.end(), last.begin() + 1, last.end());
+    add(rounded(p, 3), 0.5, 0);
+  } else if (style == 1) {  // a filled dot head; the body bottom-up; limbs from the end in, short of the body
+    std::vector<Vec2> dot;
+    const double r = std::max(3.0, 0.7 * headR);
+    for (double a = 0, rr = 0.5; rr < r; a += 0.3, rr += 2.0 * 0.3 / (2 * M_PI))
+      dot.push_back(at(J::head) + Vec2{rr * std::cos(a), rr * std::sin(a)});
+    f.strokes.push_back(line(dot));
+    add({at(J::root), at(J::spine), at(J::neck)}, 0.6, 0);
+    std::uniform_real_distribution<double> gap(2, 5);
+    for (bool l : {true, false})
+      for (bool arm : {true, false}) {
+        std::vector<Vec2> p = reversed(limb(l, arm));
+        Vec2& e = p.back();
+        const Vec2 d = p[p.size() - 2] - e;
+        e = e + d * (gap(rng) / std::max(1e-9, length(d)));
+        add(p, 0.6, 0);
+      }
+  } else if (style == 2) {  // a small open arc head; shaky, uneven pressure; arms across; a caret below the body
+    add(ring(at(J::head), headR, headR, 0, 40, 280), 0.3, 0);
+    add({at(J::neck), at(J::spine), at(J::root)}, 1.0, 0);
+    add(rounded({at(J::r_wrist), at(J::r_elbow), at(J::r_shoulder), chest, at(J::l_shoulder), at(J::l_elbow),
+                 at(J::l_wrist)},
+                3),
+        1.0, 0);
+    std::uniform_real_distribution<double> below(3, 5);
+    const Vec2 drop{0, below(rng)};
+    add(rounded({at(J::r_ankle), at(J::r_knee), at(J::r_hip), at(J::root) + drop, at(J::l_hip), at(J::l_knee),
+                 at(J::l_ankle)},
+                3),
+        1.0, 0);
+    std::normal_distribution<double> tremor(0, 0.6);
+    std::uniform_real_distribution<double> pressure(0.25, 1.0);
+    for (size_t k = 1; k < f.strokes.size(); ++k)
+      for (InkPoint& q : f.strokes[k].points) q.x += tremor(rng), q.y += tremor(rng), q.pressure = pressure(rng);
+  } else {  // bone by bone toward the body, 4-8 px past the joints; a wide tilted oval head; the pen skipping
+    add(ring(at(J::head), 1.2 * headR, 0.9 * headR, 20, -90, 360), 0.3, 0);
+    std::uniform_real_distribution<double> over(4, 8), skip(0, 1);
+    for (auto [a, b] : sketchBones()) {
+      if (isOptional(b) || b == J::head) continue;
+      const Vec2 from = at(b), to = at(a), d = to - from;
+      const bool extremity = b == J::l_wrist || b == J::r_wrist || b == J::l_ankle || b == J::r_ankle;
+      const double l = length(d), o1 = extremity ? 0 : over(rng), o2 = over(rng);
+      const Vec2 u = d * (1 / std::max(1e-9, l)), s = from - u * o1, e = to + u * o2;
+      if (l > 30 && skip(rng) < 0.35) {  // a skip of 2-3 px a third of the way along
+        const Vec2 m = s + (e - s) * 0.35;
+        add({s, m - u * 1.2}, 0.7, 0), add({m + u * 1.2, e}, 0.7, 0);
+      } else {
+        add({s, e}, 0.7, 0);
+      }
+    }
+  }
+  return f;
+}
+}  // namespace
+
+TEST(StrokeLabelling, TwelfthHeldOutSet) {
+  const Proportions builds[] = {{125, 30, 58, 54, 18, 88, 84, 28},    // an average adult, a long torso
+                                {130, 48, 70, 66, 20, 105, 100, 24},  // heroic: broad shoulders, a small head
+                                {60, 18, 30, 28, 12, 38, 36, 34}};    // a chibi: a big head on a tiny body
+  const char* styles[] = {"one continuous stroke, limbs out and back", "filled dot head, limbs in, short of body",
+                          "open arc head, shaky, arms across, caret", "bone by bone inward, past joints, skips"};
+  const HeldOutTally t =
+      labelHeldOutSet("held out 12", builds, styles, 121212, poseOf12, drawnHeldOut12, {400, 560}, 50, 450, 7);
+  // Measured once, as it came out, with the label31 rules (main at 40d1523, before any label32 rule): 1007 / 1344
+  // (74.9%), 48 of 84 figures with at most 2 to correct, 83 of 84 read: the honest held-out figure. (The drawings
+  // were looked at once before that, to check them: the filled dot, 0.45 of the head's radius, floated 13-19 px
+  // above the neck and was made 0.7 of it; the labelling then was 1002 / 1344, 48 of 84, 84 read.) Per style: 10,
+  // 12, 14 and 12 of 21. Per pose (figures with at most 2 to correct, of 12): the T-pose 11, akimbo 11, the side
+  // kick 12, the three-quarter throw 12; the crouch seen from the side 1, sitting on the floor 0, the three-quarter
+  // walk leaning forward 2. Not read: the dot head's crouch on the average build (two line ends found).
+  EXPECT_GE(double(t.within) / t.total, 0.749);
+  EXPECT_GE(t.atMost2, 48);
+  EXPECT_GE(t.read, 83);
+}
