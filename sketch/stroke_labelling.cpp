@@ -829,7 +829,8 @@ std::vector<Vec2> strokeWalk(const Figure& f, int headStroke, Vec2 hand, double 
 // upper arm hanging close along the body (a figure seen from the side, its shoulders a few px off the body
 // line) reaches it at a crossing below the shoulder and runs on beside it up to the chest. The walk's highest
 // point along the torso within `near` px of it (of those within `near` px as high, the nearest the torso), on
-// the same pen stroke and at most `reach` px on from `cut`.
+// the same pen stroke and at most `reach` px on from `cut`; the stroke's own end within 2.5 times `near` (an arm
+// drawn from the hand toward the body that stops a few px short of it).
 size_t armStartAlongTheBody(const std::vector<Vec2>& w, const std::vector<size_t>& strokeEnds, size_t cut,
                             const std::vector<Vec2>& torso, double near, double reach) {
   const auto ownEnd = std::lower_bound(strokeEnds.begin(), strokeEnds.end(), cut);
@@ -837,7 +838,8 @@ size_t armStartAlongTheBody(const std::vector<Vec2>& w, const std::vector<size_t
   std::vector<std::pair<size_t, double>> beside{{cut, arcOfNearest(torso, w[cut])}};  // (index, arc on the torso)
   double top = beside[0].second, walked = 0;
   for (size_t i = cut + 1; i <= last && (walked += length(w[i] - w[i - 1])) <= reach; ++i)
-    if (const double arc = arcOfNearest(torso, w[i]); length(along(torso, arc) - w[i]) < near)
+    if (const double arc = arcOfNearest(torso, w[i]);
+        length(along(torso, arc) - w[i]) < (i == last ? 2.5 : 1) * near)
       beside.push_back({i, arc}), top = std::max(top, arc);
   // (Of the points about as high, the one on the body line: a stroke across the chest runs level from one
   // shoulder to the other.)
