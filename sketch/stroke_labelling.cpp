@@ -1685,12 +1685,15 @@ StrokeLabelling readFigure(const FigureInk& f, const std::vector<cv::Point>& fee
 // below the root (one foot at the other knee, thighs drawn over each other) meet there: the places up the torso's
 // path where a pen stroke ends (the body line's end, a leg drawn from the root), below its upper half and not
 // within 12 raster px of the root read (where its pen end or corner is: a caret's apex above where the thinned
-// legs part), are read as the root too.
+// legs part), are read as the root too. unexplained: the reading's score (the ink it leaves unexplained and its
+// lengths off the template's) over the ink's length. quickArms: the arms as the rules read them (readFigure's quick).
 StrokeLabelling readBest(const FigureInk& f, const std::vector<cv::Point>& feet, const std::vector<cv::Point>& hands,
-                         const StrokeLabelling& out) {
+                         const StrokeLabelling& out, double* unexplained, bool quickArms) {
   const Raster& r = f.r;
   double bestScore = 0;
-  StrokeLabelling best = readFigure(f, feet, hands, 0, out, &bestScore);
+  StrokeLabelling best = readFigure(f, feet, hands, 0, out, &bestScore, quickArms);
+  const double inkLength = std::max(1.0, double(f.evidence.ink.size()) / 3);
+  *unexplained = bestScore / inkLength;
   // (Not on the finer rasters a figure that did not read is read again on: each reading costs more there.)
   if (r.fine > 1 || bestScore < std::max(3 * r.fine, 0.05 * double(f.evidence.ink.size()) / 3)) return best;
   // (Each other reading scored with the rules' arms, quick; the best of them then read in full.)
@@ -1743,7 +1746,7 @@ StrokeLabelling readBest(const FigureInk& f, const std::vector<cv::Point>& feet,
   if (other.score < bestScore - std::max(0.03 * bestScore, 3 * r.fine)) {
     double score = 0;
     const StrokeLabelling read = readFigure(f, other.feet, other.hands, other.at, out, &score);
-    if (score < bestScore - std::max(0.03 * bestScore, 3 * r.fine)) return read;
+    if (score < bestScore - std::max(0.03 * bestScore, 3 * r.fine)) return *unexplained = score / inkLength, read;
   }
   return best;
 }
@@ -1753,8 +1756,9 @@ StrokeLabelling readBest(const FigureInk& f, const std::vector<cv::Point>& feet,
 // ends pulled back clear of them, hands in a head drawn with the body kept; 2: also no drawn loop taken for
 // the head where other ink rises above it (arms drawn in one stroke, the hands together, make a loop, and the
 // head is then drawn with the body); 3: also pen stroke ends the thinned ink lost taken as line ends
-// (addLostEnds). Its hands and elbows are marked uncertain.
-static StrokeLabelling labelStrokesAt(const Figure& pen, const Figure* template_, double fine, int relaxed) {
+// (addLostEnds). Its hands and elbows are marked uncertain. unexplained (when read) and quickArms: as readBest says.
+static StrokeLabelling labelStrokesAt(const Figure& pen, const Figure* template_, double fine, int relaxed,
+                                      double* unexplained = nullptr, bool quickArms = false) {
   StrokeLabelling out;
   const Figure templ = template_ && labelled(*template_) ? *template_ : standardFigure();
   const ReadDrawing read = readDrawing(pen, templ, relaxed);
@@ -1815,11 +1819,23 @@ static StrokeLabelling labelStrokesAt(const Figure& pen, const Figure* template_
                          dotHead,
                          loopHead ? drawnHead->stroke : -1,
                          ends};
-  return readBest(figure, feetHands.first, feetHands.second, out);
+  double share = 0;
+  StrokeLabelling best = readBest(figure, feetHands.first, feetHands.second, out, &share, quickArms);
+  if (unexplained) *unexplained = share;
+  return best;
 }
 
 StrokeLabelling labelStrokes(const Figure& drawing, const Figure* template_) {
-  StrokeLabelling out = labelStrokesAt(drawing, template_, 1, 0);
+  double unexplained = 0;
+  StrokeLabelling out = labelStrokesAt(drawing, template_, 1, 0, &unexplained);
+  // A reading that leaves a tenth of the ink unexplained is read again on a raster 1.5 times finer (whose thinned
+  // ink keeps lines apart that run close and corners sharper), and that one taken where it leaves clearly less so
+  // (under 70%). (There with the rules' arms only: each reading costs about twice as much.)
+  if (out.ok && unexplained > 0.1) {
+    double finerUnexplained = 0;
+    StrokeLabelling finer = labelStrokesAt(drawing, template_, 1.5, 0, &finerUnexplained, true);
+    if (finer.ok && finerUnexplained < 0.7 * unexplained) out = finer;
+  }
   // Strokes running closer than the raster keeps apart (a hand hanging beside the thigh) merge and lose line
   // ends: read again on a finer raster, where the same ink is thinner than the gap. (Only when some line
   // ends were found: ink without two of them, a scribble, is no figure at any resolution.)

@@ -17,8 +17,9 @@
 // (sketch/reading_score.h) and a clearly better one taken; a last pass moves
 // the inner joints onto pen corners near them. Where the whole reading leaves
 // ink unexplained, the root is tried at pen stroke ends up the torso's path
-// and other low line ends as the feet, a clearly better reading taken. A figure that does not read
-// is read again on finer rasters, then with its hands freed (ends meeting
+// and other low line ends as the feet, a clearly better reading taken. A figure whose reading leaves much ink
+// unexplained is read again on a finer raster, taken where that explains it clearly better. A figure that does not
+// read is read again on finer rasters, then with its hands freed (ends meeting
 // other strokes' ends pulled back, pen stroke ends the thinned ink lost
 // taken as line ends), its hands then marked uncertain. Front view: the
 // character's left (l_*) is the canvas right (sketch/facing.h flips it).

@@ -551,7 +551,9 @@ TEST(StrokeLabelling, HeldOutProportionsPosesAndStyles) {
   // Measured 939 / 960 (97.8%), 60 of 60 figures with at most 2 to correct (927 and 58 before the label25 pass:
   // pen corners and meeting stroke ends as joints placed the hip of a leg drawn from the root and the shoulders
   // of hurried limbs; 56 before the straight-limb rule).
-  EXPECT_GE(double(t.within) / t.total, 0.97);
+  // label32: a reading that leaves a tenth of its ink unexplained is read again on a raster 1.5 times finer and that
+  // reading taken where it leaves under 70% of it: 940 / 960 (97.9%), 60 of 60 (figures as before; bars raised).
+  EXPECT_GE(double(t.within) / t.total, 0.979);
   EXPECT_GE(t.atMost2, 60);
 }
 
@@ -620,7 +622,9 @@ TEST(StrokeLabelling, SecondHeldOutSet) {
   // Measured 932 / 960 (97.1%), 60 of 60 (747 and 43 before the label25 pass, when nine figures were not read:
   // hands raised beside a big head touched it and lost their line ends, and the run's right arm swinging
   // across the body was read the wrong way round; 740 and 41 before the straight-limb rule).
-  EXPECT_GE(double(t.within) / t.total, 0.96);
+  // label32: a reading that leaves a tenth of its ink unexplained is read again on a raster 1.5 times finer and that
+  // reading taken where it leaves under 70% of it: 935 / 960 (97.4%), 60 of 60 (figures as before; bars raised).
+  EXPECT_GE(double(t.within) / t.total, 0.973);
   EXPECT_GE(t.atMost2, 60);
 }
 
@@ -724,8 +728,10 @@ TEST(StrokeLabelling, ThirdHeldOutSet) {
   // label26 (readings scored against the ink, sketch/reading_score.h): 1106 / 1152 (96.0%), 64 of 72. label29:
   // 1110 / 1152, 65 of 72. label30 (where the body leaves a loop head, chosen on set 11): 1114 / 1152 (96.7%), 66 of
   // 72 (bar raised: a leg and the body in one stroke, reaching out and down, no longer starts its paths on an arm).
-  EXPECT_GE(double(t.within) / t.total, 0.96);
-  EXPECT_GE(t.atMost2, 66);
+  // label32: a reading that leaves a tenth of its ink unexplained is read again on a raster 1.5 times finer and that
+  // reading taken where it leaves under 70% of it: 1115 / 1152 (96.8%), 67 of 72 (66 before; bars raised).
+  EXPECT_GE(double(t.within) / t.total, 0.967);
+  EXPECT_GE(t.atMost2, 67);
 }
 
 // A fourth held-out set, made before the label25b pass changed any rule (its numbers "at first sight" are the
@@ -841,8 +847,10 @@ TEST(StrokeLabelling, FourthHeldOutSet) {
   // label28 (a stroke that only draws a line again is left out): 1118 / 1152 (97.0%), 68 of 72.
   // label31 (the arms' pen walk from where the pen ended a hand pulled back off the thigh it rests on, chosen on
   // set 11): 1123 / 1152 (97.5%), 69 of 72 (bars raised).
-  EXPECT_GE(double(t.within) / t.total, 0.97);
-  EXPECT_GE(t.atMost2, 69);
+  // label32: a reading that leaves a tenth of its ink unexplained is read again on a raster 1.5 times finer and that
+  // reading taken where it leaves under 70% of it: 1128 / 1152 (97.9%), 70 of 72 (69 before; bars raised).
+  EXPECT_GE(double(t.within) / t.total, 0.979);
+  EXPECT_GE(t.atMost2, 70);
   EXPECT_EQ(t.read, 72);
 }
 
@@ -989,8 +997,10 @@ TEST(StrokeLabelling, FifthHeldOutSet) {
   // label27 (figures that do not read read again with their hands freed; an open head of 0.65 turns; no V of two
   // bones taken for a head; a hole's neck at its ring), chosen while looking at this set's misses: 1226 / 1344
   // (91.2%), 68 of 84, all 84 read.
-  EXPECT_GE(double(t.within) / t.total, 0.91);
-  EXPECT_GE(t.atMost2, 68);
+  // label32: a reading that leaves a tenth of its ink unexplained is read again on a raster 1.5 times finer and that
+  // reading taken where it leaves under 70% of it: 1232 / 1344 (91.7%), 70 of 84 (68 before; bars raised).
+  EXPECT_GE(double(t.within) / t.total, 0.916);
+  EXPECT_GE(t.atMost2, 70);
   EXPECT_EQ(t.read, 84);
 }
 
@@ -1107,8 +1117,10 @@ TEST(StrokeLabelling, SixthHeldOutSet) {
   // (92.8%), 74 of 84, all 84 read. label29 (the root also tried at pen ends up the torso, other feet tried where
   // much ink is unexplained, limbs drawn as tubes read as their midline; chosen while looking at set 10): 1258 / 1344
   // (93.6%), 74 of 84 (bar raised).
-  EXPECT_GE(double(t.within) / t.total, 0.935);
-  EXPECT_GE(t.atMost2, 74);
+  // label32: a reading that leaves a tenth of its ink unexplained is read again on a raster 1.5 times finer and that
+  // reading taken where it leaves under 70% of it: 1261 / 1344 (93.8%), 76 of 84 (74 before; bars raised).
+  EXPECT_GE(double(t.within) / t.total, 0.938);
+  EXPECT_GE(t.atMost2, 76);
   EXPECT_EQ(t.read, 84);
 }
 
@@ -1224,7 +1236,9 @@ TEST(StrokeLabelling, SeventhHeldOutSet) {
   // 150, where its passes then run together: a U-turn a few px wide; both chosen while looking at this set's misses):
   // 1108 / 1344 (82.4%), 52 of 84 (the box head 4 -> 10 of 21, the bones traced there and back 8 -> 10). label29's
   // rules (chosen on set 10): 1118 / 1344 (83.2%), 52 of 84 (bar raised).
-  EXPECT_GE(double(t.within) / t.total, 0.83);
+  // label32: a reading that leaves a tenth of its ink unexplained is read again on a raster 1.5 times finer and that
+  // reading taken where it leaves under 70% of it: 1122 / 1344 (83.5%), 52 of 84 (figures as before; bars raised).
+  EXPECT_GE(double(t.within) / t.total, 0.834);
   EXPECT_GE(t.atMost2, 52);
   EXPECT_GE(t.read, 83);
 }
@@ -1348,7 +1362,9 @@ TEST(StrokeLabelling, EighthHeldOutSet) {
   // (92.3%), 74 of 84 (the hands' circles 20 of 21). label29's rules (chosen on set 10; the root also tried at pen
   // ends up the torso's path was meant for this set's tree pose too): 1254 / 1344 (93.3%), 75 of 84 (bars raised;
   // the tree pose 4 -> 3 figures missed). label30 (chosen on set 11): 1252 / 1344 (93.2%), 75 of 84.
-  EXPECT_GE(double(t.within) / t.total, 0.93);
+  // label32: a reading that leaves a tenth of its ink unexplained is read again on a raster 1.5 times finer and that
+  // reading taken where it leaves under 70% of it: 1257 / 1344 (93.5%), 75 of 84 (figures as before; bars raised).
+  EXPECT_GE(double(t.within) / t.total, 0.935);
   EXPECT_GE(t.atMost2, 75);
   EXPECT_GE(t.read, 83);
 }
@@ -1477,8 +1493,10 @@ TEST(StrokeLabelling, NinthHeldOutSet) {
   // beside the thighs. Then a stroke that only draws a line again (every point within 4 px of a stroke as long or
   // longer) is left out: 1293 / 1344 (96.2%), 78 of 84 (the doubled lines 19 of 21). Left: the frog jump's hands
   // beside the thighs (3 figures), the chicken's and the archer's arms on a box or a dress (3).
-  EXPECT_GE(double(t.within) / t.total, 0.96);
-  EXPECT_GE(t.atMost2, 78);
+  // label32: a reading that leaves a tenth of its ink unexplained is read again on a raster 1.5 times finer and that
+  // reading taken where it leaves under 70% of it: 1299 / 1344 (96.7%), 79 of 84 (78 before; bars raised).
+  EXPECT_GE(double(t.within) / t.total, 0.966);
+  EXPECT_GE(t.atMost2, 79);
   EXPECT_EQ(t.read, 84);
 }
 
@@ -1604,7 +1622,9 @@ TEST(StrokeLabelling, TenthHeldOutSet) {
   // stroke ends up the torso's path from where the legs meet (sitting 0 -> 4 of 12); a limb drawn as a tube read as
   // its midline (the tubes 9 -> 12 of 21). Left: half lying (0 of 12), sitting (8 missed: the thighs cross the
   // other leg's shin, a loop in the ink), kneeling with the tubes.
-  EXPECT_GE(double(t.within) / t.total, 0.79);
+  // label32: a reading that leaves a tenth of its ink unexplained is read again on a raster 1.5 times finer and that
+  // reading taken where it leaves under 70% of it: 1072 / 1344 (79.8%), 59 of 84 (figures as before; bars raised).
+  EXPECT_GE(double(t.within) / t.total, 0.797);
   EXPECT_GE(t.atMost2, 59);
   EXPECT_EQ(t.read, 84);
 }
@@ -1719,8 +1739,10 @@ TEST(StrokeLabelling, EleventhHeldOutSet) {
   // the pen's own turn near the chest is the shoulder; the walk starts where the pen ended a hand the raster pulled
   // back off the thigh it rests on (long arms): 1300 / 1344 (96.7%), 78 of 84 (walking seen from the side 0 -> 12
   // of 12; bars raised). Left: bending forward (4), running (2).
-  EXPECT_GE(double(t.within) / t.total, 0.965);
-  EXPECT_GE(t.atMost2, 78);
+  // label32: a reading that leaves a tenth of its ink unexplained is read again on a raster 1.5 times finer and that
+  // reading taken where it leaves under 70% of it: 1308 / 1344 (97.3%), 80 of 84 (78 before; bars raised).
+  EXPECT_GE(double(t.within) / t.total, 0.973);
+  EXPECT_GE(t.atMost2, 80);
   EXPECT_EQ(t.read, 84);
 }
 
@@ -1896,7 +1918,9 @@ TEST(StrokeLabelling, TwelfthHeldOutSet) {
   // the hand toward the body that stops short of it starts at its stroke's end when that is within 2.5 times the
   // usual 3 raster px of the body line (the arms crossed at the chest of a figure sitting seen from the side were
   // read uncrossed): 1013 / 1344 (75.4%), 49 of 84.
-  EXPECT_GE(double(t.within) / t.total, 0.753);
+  // label32: a reading that leaves a tenth of its ink unexplained is read again on a raster 1.5 times finer and that
+  // reading taken where it leaves under 70% of it: 1016 / 1344 (75.6%), 49 of 84 (figures as before; bars raised).
+  EXPECT_GE(double(t.within) / t.total, 0.755);
   EXPECT_GE(t.atMost2, 49);
   EXPECT_GE(t.read, 83);
 }
