@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <optional>
 #include <random>
 #include <tuple>
 
@@ -539,6 +540,32 @@ HeldOutTally labelHeldOutSet(const char* set, const Proportions (&builds)[3], co
               all.figures, all.msSum / std::max(1, all.figures), all.msWorst, all.slowest.c_str());
   return all;
 }
+// One held-out set's run (labelHeldOutSet's arguments besides the builds and styles) and the bars it must reach:
+// the share of joints within 10 px, the figures with at most 2 to correct and (where set) the figures read.
+struct HeldOutRun {
+  const char* name;
+  unsigned seed;
+  PoseOf poseOf;
+  DrawnAs drawn;
+  Vec2 origin;
+  double dx, shift;
+  int poses;
+};
+struct HeldOutBars {
+  double share;
+  int atMost2;
+  std::optional<int> read = std::nullopt;
+};
+void expectHeldOutSet(const HeldOutRun& run, const Proportions (&builds)[3], const char* const (&styles)[4],
+                      const HeldOutBars& bars) {
+  const HeldOutTally t = labelHeldOutSet(run.name, builds, styles, run.seed, run.poseOf, run.drawn, run.origin, run.dx,
+                                         run.shift, run.poses);
+  EXPECT_GE(double(t.within) / t.total, bars.share) << run.name;
+  EXPECT_GE(t.atMost2, bars.atMost2) << run.name;
+  if (bars.read) {
+    EXPECT_GE(t.read, *bars.read) << run.name;
+  }
+}
 }  // namespace
 
 TEST(StrokeLabelling, HeldOutProportionsPosesAndStyles) {
@@ -547,14 +574,12 @@ TEST(StrokeLabelling, HeldOutProportionsPosesAndStyles) {
                                 {95, 24, 48, 44, 12, 62, 60, 28}};    // small, narrow hips
   const char* styles[] = {"limbs from the hand and foot inward", "dot head, arms across, caret legs",
                           "hurried, open head circle", "body upwards, limbs outwards"};
-  const HeldOutTally t = labelHeldOutSet("held out", builds, styles, 2024, poseOf, drawnHeldOut, {300, 500}, 50, 400);
   // Measured 939 / 960 (97.8%), 60 of 60 figures with at most 2 to correct (927 and 58 before the label25 pass:
   // pen corners and meeting stroke ends as joints placed the hip of a leg drawn from the root and the shoulders
   // of hurried limbs; 56 before the straight-limb rule).
   // label32: a reading that leaves a tenth of its ink unexplained is read again on a raster 1.5 times finer and that
   // reading taken where it leaves under 70% of it: 940 / 960 (97.9%), 60 of 60 (figures as before; bars raised).
-  EXPECT_GE(double(t.within) / t.total, 0.979);
-  EXPECT_GE(t.atMost2, 60);
+  expectHeldOutSet({"held out", 2024, poseOf, drawnHeldOut, {300, 500}, 50, 400, 5}, builds, styles, {0.979, 60});
 }
 
 // A second held-out set, made after the straight-limb rule of sketch/limb_fit.cpp (joints the ink says
@@ -617,15 +642,12 @@ TEST(StrokeLabelling, SecondHeldOutSet) {
                                 {115, 45, 60, 55, 30, 80, 75, 36}};   // stocky
   const char* styles[] = {"bone by bone, head from its bottom", "hurried, arms in one stroke, legs from root",
                           "limbs from the hand and foot inward", "body upwards, limbs outwards"};
-  const HeldOutTally t =
-      labelHeldOutSet("held out 2", builds, styles, 90210, poseOf2, drawnHeldOut2, {320, 520}, 40, 380);
   // Measured 932 / 960 (97.1%), 60 of 60 (747 and 43 before the label25 pass, when nine figures were not read:
   // hands raised beside a big head touched it and lost their line ends, and the run's right arm swinging
   // across the body was read the wrong way round; 740 and 41 before the straight-limb rule).
   // label32: a reading that leaves a tenth of its ink unexplained is read again on a raster 1.5 times finer and that
   // reading taken where it leaves under 70% of it: 935 / 960 (97.4%), 60 of 60 (figures as before; bars raised).
-  EXPECT_GE(double(t.within) / t.total, 0.973);
-  EXPECT_GE(t.atMost2, 60);
+  expectHeldOutSet({"held out 2", 90210, poseOf2, drawnHeldOut2, {320, 520}, 40, 380, 5}, builds, styles, {0.973, 60});
 }
 
 // A third held-out set, made after the rules of this pass (the head loop left out of the raster, touching
@@ -712,8 +734,6 @@ TEST(StrokeLabelling, ThirdHeldOutSet) {
                                 {120, 35, 55, 50, 34, 100, 95, 36}};   // broad hips, short arms
   const char* styles[] = {"arms through the chest first, caret legs", "bone by bone inward, head looped twice",
                           "a leg and the body in one stroke, open head", "heavy hurried hand, limbs inward"};
-  const HeldOutTally t =
-      labelHeldOutSet("held out 3", builds, styles, 31337, poseOf3, drawnHeldOut3, {360, 540}, 30, 420, 6);
   // Measured at first sight, with the rules it was made after: 826 / 1152 (71.7%), 41 of 72 (745 and 36 with
   // the labelling before this pass). Then, looking at its misses, four more general rules (an open head with a
   // wide gap is a loop; an end may be pulled back by up to half its stroke, the tip back where the pen ended
@@ -730,8 +750,7 @@ TEST(StrokeLabelling, ThirdHeldOutSet) {
   // 72 (bar raised: a leg and the body in one stroke, reaching out and down, no longer starts its paths on an arm).
   // label32: a reading that leaves a tenth of its ink unexplained is read again on a raster 1.5 times finer and that
   // reading taken where it leaves under 70% of it: 1115 / 1152 (96.8%), 67 of 72 (66 before; bars raised).
-  EXPECT_GE(double(t.within) / t.total, 0.967);
-  EXPECT_GE(t.atMost2, 67);
+  expectHeldOutSet({"held out 3", 31337, poseOf3, drawnHeldOut3, {360, 540}, 30, 420, 6}, builds, styles, {0.967, 67});
 }
 
 // A fourth held-out set, made before the label25b pass changed any rule (its numbers "at first sight" are the
@@ -835,8 +854,6 @@ TEST(StrokeLabelling, FourthHeldOutSet) {
                                 {85, 32, 48, 44, 26, 62, 58, 36}};    // short and stout
   const char* styles[] = {"sketchy: short overlapping strokes", "a stroke per limb, legs from the root",
                           "arms from the neck, body and legs one stroke", "each bone traced twice"};
-  const HeldOutTally t =
-      labelHeldOutSet("held out 4", builds, styles, 4242, poseOf4, drawnHeldOut4, {340, 520}, 35, 400, 6);
   // Measured at first sight, with the labelling of 378a6a1: 549 / 1152 (47.7%), 23 of 72, 30 figures not read.
   // After the label25b rules, chosen while looking at this set's misses (so it is no longer held out):
   // 1047 / 1152 (90.9%), 58 of 72, 71 of 72 read. Left: a hand resting on the other thigh in the walk,
@@ -849,9 +866,8 @@ TEST(StrokeLabelling, FourthHeldOutSet) {
   // set 11): 1123 / 1152 (97.5%), 69 of 72 (bars raised).
   // label32: a reading that leaves a tenth of its ink unexplained is read again on a raster 1.5 times finer and that
   // reading taken where it leaves under 70% of it: 1128 / 1152 (97.9%), 70 of 72 (69 before; bars raised).
-  EXPECT_GE(double(t.within) / t.total, 0.979);
-  EXPECT_GE(t.atMost2, 70);
-  EXPECT_EQ(t.read, 72);
+  expectHeldOutSet({"held out 4", 4242, poseOf4, drawnHeldOut4, {340, 520}, 35, 400, 6}, builds, styles,
+                   {0.979, 70, 72});
 }
 
 // A fifth held-out set, made before the label26 pass changed any rule (its numbers "at first sight" are the
@@ -988,8 +1004,6 @@ TEST(StrokeLabelling, FifthHeldOutSet) {
                                 {88, 28, 50, 46, 20, 70, 66, 44}};   // compact, a big head
   const char* styles[] = {"mouse: wobbly bones, gaps at the joints", "limbs inward past the body, body last",
                           "shoulder and hip lines, small open head", "head and body one stroke, rounded corners"};
-  const HeldOutTally t =
-      labelHeldOutSet("held out 5", builds, styles, 26026, poseOf5, drawnHeldOut5, {360, 520}, 45, 430, 7);
   // Measured at first sight, with the labelling of adfbda3: 1148 / 1344 (85.4%), 63 of 84 figures with at most 2
   // to correct, 80 of 84 read (the punch's fist at the chest and the cheer's hand at the waist lose a line end).
   // label26, its rules chosen on the sets above (none of this set's figures drawn or debugged; a dozen of its
@@ -999,9 +1013,8 @@ TEST(StrokeLabelling, FifthHeldOutSet) {
   // (91.2%), 68 of 84, all 84 read.
   // label32: a reading that leaves a tenth of its ink unexplained is read again on a raster 1.5 times finer and that
   // reading taken where it leaves under 70% of it: 1232 / 1344 (91.7%), 70 of 84 (68 before; bars raised).
-  EXPECT_GE(double(t.within) / t.total, 0.916);
-  EXPECT_GE(t.atMost2, 70);
-  EXPECT_EQ(t.read, 84);
+  expectHeldOutSet({"held out 5", 26026, poseOf5, drawnHeldOut5, {360, 520}, 45, 430, 7}, builds, styles,
+                   {0.916, 70, 84});
 }
 
 // A sixth held-out set, made after the label26 rules were final and measured once, as it came out: the true
@@ -1108,8 +1121,6 @@ TEST(StrokeLabelling, SixthHeldOutSet) {
                                 {70, 20, 38, 36, 16, 48, 46, 40}};    // a toddler: a tiny body, a big head
   const char* styles[] = {"bone by bone outward, stylus hooks", "body, head, legs one stroke; arms one",
                           "limbs in pieces with gaps, head in halves", "scrawl: soft corners, body into head"};
-  const HeldOutTally t =
-      labelHeldOutSet("held out 6", builds, styles, 61616, poseOf6, drawnHeldOut6, {380, 560}, 40, 420, 7);
   // Measured once, with the label26 rules: 1148 / 1344 (85.4%), 71 of 84 figures with at most 2 to correct, 76 of
   // 84 read (the clasped hands and hands on the head lose their line ends; the one-stroke body's retraced
   // torso and head in the stroke read worst).
@@ -1119,9 +1130,8 @@ TEST(StrokeLabelling, SixthHeldOutSet) {
   // (93.6%), 74 of 84 (bar raised).
   // label32: a reading that leaves a tenth of its ink unexplained is read again on a raster 1.5 times finer and that
   // reading taken where it leaves under 70% of it: 1261 / 1344 (93.8%), 76 of 84 (74 before; bars raised).
-  EXPECT_GE(double(t.within) / t.total, 0.938);
-  EXPECT_GE(t.atMost2, 76);
-  EXPECT_EQ(t.read, 84);
+  expectHeldOutSet({"held out 6", 61616, poseOf6, drawnHeldOut6, {380, 560}, 40, 420, 7}, builds, styles,
+                   {0.938, 76, 84});
 }
 
 // A seventh held-out set, made after label27's first rules (the freed readings of figures that did not read) and
@@ -1224,8 +1234,6 @@ TEST(StrokeLabelling, SeventhHeldOutSet) {
                                 {80, 22, 42, 40, 14, 62, 60, 34}};    // a thin child with a big head
   const char* styles[] = {"spiral head, arms from the neck", "each bone traced there and back",
                           "box head, bones overshooting joints", "inward, short of the body, oval head"};
-  const HeldOutTally t =
-      labelHeldOutSet("held out 7", builds, styles, 70707, poseOf7, drawnHeldOut7, {400, 540}, 40, 420, 7);
   // Measured once, with the label27 rules: 849 / 1344 (63.2%), 36 of 84 figures with at most 2 to correct, 74 of 84
   // read. Worst by far: each bone traced there and back (64 / 336, 0 of 21: a hand's line end has no pen stroke
   // end at it, the stroke ending back where it began, so the thinned ink's ends are all taken for the thinning's),
@@ -1238,9 +1246,8 @@ TEST(StrokeLabelling, SeventhHeldOutSet) {
   // rules (chosen on set 10): 1118 / 1344 (83.2%), 52 of 84 (bar raised).
   // label32: a reading that leaves a tenth of its ink unexplained is read again on a raster 1.5 times finer and that
   // reading taken where it leaves under 70% of it: 1122 / 1344 (83.5%), 52 of 84 (figures as before; bars raised).
-  EXPECT_GE(double(t.within) / t.total, 0.834);
-  EXPECT_GE(t.atMost2, 52);
-  EXPECT_GE(t.read, 83);
+  expectHeldOutSet({"held out 7", 70707, poseOf7, drawnHeldOut7, {400, 540}, 40, 420, 7}, builds, styles,
+                   {0.834, 52, 83});
 }
 
 // An eighth held-out set, made after the last label27 rule (set 7 was measured once before the hairpin, two-arc
@@ -1344,8 +1351,6 @@ TEST(StrokeLabelling, EighthHeldOutSet) {
                                 {170, 50, 95, 90, 30, 150, 145, 50}};  // drawn large
   const char* styles[] = {"circles for hands, strokes for feet", "shaky tremor, head scribbled 2.5 turns",
                           "body in one stroke back over itself", "outlined body, limbs from its edge"};
-  const HeldOutTally t =
-      labelHeldOutSet("held out 8", builds, styles, 80808, poseOf8, drawnHeldOut8, {420, 560}, 60, 460, 7);
   // (Main's labelling before label27 on this set: 694 / 1344, 30 of 84, 53 read.)
   // Measured once, with the final label27 rules: 788 / 1344 (58.6%), 32 of 84 figures with at most 2 to correct, 63
   // of 84 read. (A first run had two mistakes in the drawing, fixed before this one with no rule changed: the
@@ -1364,9 +1369,8 @@ TEST(StrokeLabelling, EighthHeldOutSet) {
   // the tree pose 4 -> 3 figures missed). label30 (chosen on set 11): 1252 / 1344 (93.2%), 75 of 84.
   // label32: a reading that leaves a tenth of its ink unexplained is read again on a raster 1.5 times finer and that
   // reading taken where it leaves under 70% of it: 1257 / 1344 (93.5%), 75 of 84 (figures as before; bars raised).
-  EXPECT_GE(double(t.within) / t.total, 0.935);
-  EXPECT_GE(t.atMost2, 75);
-  EXPECT_GE(t.read, 83);
+  expectHeldOutSet({"held out 8", 80808, poseOf8, drawnHeldOut8, {420, 560}, 60, 460, 7}, builds, styles,
+                   {0.935, 75, 83});
 }
 
 // A ninth held-out set, made at the start of the label28 pass, before any of its rules, and measured once, as it
@@ -1479,8 +1483,6 @@ TEST(StrokeLabelling, NinthHeldOutSet) {
                                 {150, 36, 82, 78, 22, 130, 125, 48}};  // tall, a big head
   const char* styles[] = {"zigzag-filled head, arms across, caret", "rectangle torso, limbs from its corners",
                           "triangle dress, legs from its hem", "sketchy doubled lines, staggered ends"};
-  const HeldOutTally t =
-      labelHeldOutSet("held out 9", builds, styles, 90909, poseOf9, drawnHeldOut9, {380, 540}, 45, 440, 7);
   // Measured once, as it came out, with the label27 rules (main at 048bde7, before any label28 rule): 917 / 1344
   // (68.2%), 17 of 84 figures with at most 2 to correct, 84 of 84 read. Worst: the triangle dress (0 of 21), the
   // rectangle torso (1 of 21) and the zigzag-filled head (2 of 21); the doubled lines 14 of 21.
@@ -1495,9 +1497,8 @@ TEST(StrokeLabelling, NinthHeldOutSet) {
   // beside the thighs (3 figures), the chicken's and the archer's arms on a box or a dress (3).
   // label32: a reading that leaves a tenth of its ink unexplained is read again on a raster 1.5 times finer and that
   // reading taken where it leaves under 70% of it: 1299 / 1344 (96.7%), 79 of 84 (78 before; bars raised).
-  EXPECT_GE(double(t.within) / t.total, 0.966);
-  EXPECT_GE(t.atMost2, 79);
-  EXPECT_EQ(t.read, 84);
+  expectHeldOutSet({"held out 9", 90909, poseOf9, drawnHeldOut9, {380, 540}, 45, 440, 7}, builds, styles,
+                   {0.966, 79, 84});
 }
 
 // A tenth held-out set, made at the start of the label29 pass, before any of its rules, and measured once, as it
@@ -1609,8 +1610,6 @@ TEST(StrokeLabelling, TenthHeldOutSet) {
                                 {115, 30, 60, 56, 20, 95, 90, 32, 15}};  // drawn at a slant, leaning 15 degrees
   const char* styles[] = {"arms as tubes, the rest a stick", "tall oval head clear of the neck",
                           "bone by bone, gaps of 3-6 px", "quick lines overshooting 5-10 px"};
-  const HeldOutTally t =
-      labelHeldOutSet("held out 10", builds, styles, 101010, poseOf10, drawnHeldOut10, {400, 560}, 50, 450, 7);
   // Measured once, as it came out, with the label28 rules (main at 980c6a5, before any label29 rule): 979 / 1344
   // (72.8%), 49 of 84 figures with at most 2 to correct, 84 of 84 read. Per style: the arm tubes 9 of 21, the tall
   // oval head 13, the gaps at the joints 14, the overshooting lines 13. Worst: half lying (0 of 12 figures with at
@@ -1624,9 +1623,8 @@ TEST(StrokeLabelling, TenthHeldOutSet) {
   // other leg's shin, a loop in the ink), kneeling with the tubes.
   // label32: a reading that leaves a tenth of its ink unexplained is read again on a raster 1.5 times finer and that
   // reading taken where it leaves under 70% of it: 1072 / 1344 (79.8%), 59 of 84 (figures as before; bars raised).
-  EXPECT_GE(double(t.within) / t.total, 0.797);
-  EXPECT_GE(t.atMost2, 59);
-  EXPECT_EQ(t.read, 84);
+  expectHeldOutSet({"held out 10", 101010, poseOf10, drawnHeldOut10, {400, 560}, 50, 450, 7}, builds, styles,
+                   {0.797, 59, 84});
 }
 
 // An eleventh held-out set, made at the start of the label30 pass, before any of its rules, and measured once, as
@@ -1721,8 +1719,6 @@ TEST(StrokeLabelling, EleventhHeldOutSet) {
                                 {110, 28, 80, 75, 16, 80, 76, 26}};  // long arms
   const char* styles[] = {"a stroke per limb, body out", "arms across the chest, caret legs",
                           "a stroke per limb, hand and foot in", "arms across, shaky, legs from the root"};
-  const HeldOutTally t =
-      labelHeldOutSet("held out 11", builds, styles, 111111, poseOf11, drawnHeldOut11, {400, 560}, 50, 430, 7);
   // Measured once, as it came out, with the label29 rules (main at a1739c9, before any label30 rule): 1210 / 1344
   // (90.0%), 59 of 84 figures with at most 2 to correct, 84 of 84 read: the honest held-out figure. Per style: 15,
   // 15, 15 and 14 of 21. Per pose (of 12): the T-pose, waving, pointing and jumping 12; running 10; bending forward
@@ -1741,9 +1737,8 @@ TEST(StrokeLabelling, EleventhHeldOutSet) {
   // of 12; bars raised). Left: bending forward (4), running (2).
   // label32: a reading that leaves a tenth of its ink unexplained is read again on a raster 1.5 times finer and that
   // reading taken where it leaves under 70% of it: 1308 / 1344 (97.3%), 80 of 84 (78 before; bars raised).
-  EXPECT_GE(double(t.within) / t.total, 0.973);
-  EXPECT_GE(t.atMost2, 80);
-  EXPECT_EQ(t.read, 84);
+  expectHeldOutSet({"held out 11", 111111, poseOf11, drawnHeldOut11, {400, 560}, 50, 430, 7}, builds, styles,
+                   {0.973, 80, 84});
 }
 
 // A twelfth held-out set, made at the start of the label32 pass, before any of its rules, and measured once, as it
@@ -1905,8 +1900,6 @@ TEST(StrokeLabelling, TwelfthHeldOutSet) {
                                 {60, 18, 30, 28, 12, 38, 36, 34}};    // a chibi: a big head on a tiny body
   const char* styles[] = {"one continuous stroke, limbs out and back", "filled dot head, limbs in, short of body",
                           "open arc head, shaky, arms across, caret", "bone by bone inward, past joints, skips"};
-  const HeldOutTally t =
-      labelHeldOutSet("held out 12", builds, styles, 121212, poseOf12, drawnHeldOut12, {400, 560}, 50, 450, 7);
   // Measured once, as it came out, with the label31 rules (main at 40d1523, before any label32 rule): 1007 / 1344
   // (74.9%), 48 of 84 figures with at most 2 to correct, 83 of 84 read: the honest held-out figure. (The drawings
   // were looked at once before that, to check them: the filled dot, 0.45 of the head's radius, floated 13-19 px
@@ -1920,7 +1913,6 @@ TEST(StrokeLabelling, TwelfthHeldOutSet) {
   // read uncrossed): 1013 / 1344 (75.4%), 49 of 84.
   // label32: a reading that leaves a tenth of its ink unexplained is read again on a raster 1.5 times finer and that
   // reading taken where it leaves under 70% of it: 1016 / 1344 (75.6%), 49 of 84 (figures as before; bars raised).
-  EXPECT_GE(double(t.within) / t.total, 0.755);
-  EXPECT_GE(t.atMost2, 49);
-  EXPECT_GE(t.read, 83);
+  expectHeldOutSet({"held out 12", 121212, poseOf12, drawnHeldOut12, {400, 560}, 50, 450, 7}, builds, styles,
+                   {0.755, 49, 83});
 }
