@@ -1683,10 +1683,12 @@ StrokeLabelling readFigure(const FigureInk& f, const std::vector<cv::Point>& fee
 // The figure read with the rules' feet and hands, and where that leaves ink unexplained (as for the arms, bestArms)
 // other readings, taken where they explain the ink clearly better at the template's lengths. Legs whose ink touches
 // below the root (one foot at the other knee, thighs drawn over each other) meet there: the places up the torso's
-// path where a pen stroke ends (the body line's end, a leg drawn from the root), below its upper half and not
-// within 12 raster px of the root read (where its pen end or corner is: a caret's apex above where the thinned
-// legs part), are read as the root too. unexplained: the reading's score (the ink it leaves unexplained and its
-// lengths off the template's) over the ink's length. quickArms: the arms as the rules read them (readFigure's quick).
+// path where a pen stroke ends (the body line's end, a leg drawn from the root) or turns by over 60 degrees (the
+// body drawn on into a leg: a side view's thighs drawn over each other part only at the knees), below its upper
+// half and not within 12 raster px of the root read (where its pen end or corner is: a caret's apex above where
+// the thinned legs part), are read as the root too. unexplained: the reading's score (the ink it leaves
+// unexplained and its lengths off the template's) over the ink's length. quickArms: the arms as the rules read
+// them (readFigure's quick).
 StrokeLabelling readBest(const FigureInk& f, const std::vector<cv::Point>& feet, const std::vector<cv::Point>& hands,
                          const StrokeLabelling& out, double* unexplained, bool quickArms) {
   const Raster& r = f.r;
@@ -1717,6 +1719,8 @@ StrokeLabelling readBest(const FigureInk& f, const std::vector<cv::Point>& feet,
     bool end = false;
     for (size_t e = 0; e < f.ink.ends.size() && !end; ++e)
       end = !f.ink.covered[e] && length(f.ink.ends[e] - c) < 2 * r.unit;
+    for (size_t e = 0; e < f.ink.corners.size() && !end; ++e)  // (or turns sharply: a body drawn on into a leg)
+      end = length(f.ink.corners[e] - c) < 2 * r.unit;
     if (end) last = c, ++tried, consider(feet, hands, i);
   }
   // Feet taken as two of the four lowest line ends other than the rules' (a figure lying or leaning on an arm has

@@ -1369,8 +1369,10 @@ TEST(StrokeLabelling, EighthHeldOutSet) {
   // the tree pose 4 -> 3 figures missed). label30 (chosen on set 11): 1252 / 1344 (93.2%), 75 of 84.
   // label32: a reading that leaves a tenth of its ink unexplained is read again on a raster 1.5 times finer and that
   // reading taken where it leaves under 70% of it: 1257 / 1344 (93.5%), 75 of 84 (figures as before; bars raised).
+  // label32's third rule: the root also tried at the pen's sharp turns up the torso's path, not only at its stroke
+  // ends (the body drawn on into a leg in one stroke): 1262 / 1344 (93.9%), 75 of 84 (bars raised).
   expectHeldOutSet({"held out 8", 80808, poseOf8, drawnHeldOut8, {420, 560}, 60, 460, 7}, builds, styles,
-                   {0.935, 75, 83});
+                   {0.938, 75, 83});
 }
 
 // A ninth held-out set, made at the start of the label28 pass, before any of its rules, and measured once, as it
@@ -1913,6 +1915,8 @@ TEST(StrokeLabelling, TwelfthHeldOutSet) {
   // read uncrossed): 1013 / 1344 (75.4%), 49 of 84.
   // label32: a reading that leaves a tenth of its ink unexplained is read again on a raster 1.5 times finer and that
   // reading taken where it leaves under 70% of it: 1016 / 1344 (75.6%), 49 of 84 (figures as before; bars raised).
+  // label32's third rule: the root also tried at the pen's sharp turns up the torso's path, not only at its stroke
+  // ends (the body drawn on into a leg in one stroke): 1031 / 1344 (76.7%), 49 of 84 (bars raised).
   expectHeldOutSet({"held out 12", 121212, poseOf12, drawnHeldOut12, {400, 560}, 50, 450, 7}, builds, styles,
-                   {0.755, 49, 83});
+                   {0.767, 49, 83});
 }
