@@ -1907,7 +1907,7 @@ TEST(StrokeLabelling, TwelfthHeldOutSet) {
   // were looked at once before that, to check them: the filled dot, 0.45 of the head's radius, floated 13-19 px
   // above the neck and was made 0.7 of it; the labelling then was 1002 / 1344, 48 of 84, 84 read.) Per style: 10,
   // 12, 14 and 12 of 21. Per pose (figures with at most 2 to correct, of 12): the T-pose 11, akimbo 11, the side
-  // kick 12, the three-quarter throw 12; the crouch seen from the side 1, sitting on the floor 0, the three-quarter
+  // kick 12, the three-quarter throw 12; the crouch seen from the side 0, sitting on the floor 0, the three-quarter
   // walk leaning forward 2. Not read: the dot head's crouch on the average build (two line ends found).
   // label32, its rules chosen while looking at this set's misses (so it is no longer held out): an arm drawn from
   // the hand toward the body that stops short of it starts at its stroke's end when that is within 2.5 times the
