@@ -829,7 +829,8 @@ std::vector<Vec2> strokeWalk(const Figure& f, int headStroke, Vec2 hand, double 
 // upper arm hanging close along the body (a figure seen from the side, its shoulders a few px off the body
 // line) reaches it at a crossing below the shoulder and runs on beside it up to the chest. The walk's highest
 // point along the torso within `near` px of it (of those within `near` px as high, the nearest the torso), on
-// the same pen stroke and at most `reach` px on from `cut`.
+// the same pen stroke and at most `reach` px on from `cut`; the stroke's own end within 2.5 times `near` (an arm
+// drawn from the hand toward the body that stops a few px short of it).
 size_t armStartAlongTheBody(const std::vector<Vec2>& w, const std::vector<size_t>& strokeEnds, size_t cut,
                             const std::vector<Vec2>& torso, double near, double reach) {
   const auto ownEnd = std::lower_bound(strokeEnds.begin(), strokeEnds.end(), cut);
@@ -837,7 +838,8 @@ size_t armStartAlongTheBody(const std::vector<Vec2>& w, const std::vector<size_t
   std::vector<std::pair<size_t, double>> beside{{cut, arcOfNearest(torso, w[cut])}};  // (index, arc on the torso)
   double top = beside[0].second, walked = 0;
   for (size_t i = cut + 1; i <= last && (walked += length(w[i] - w[i - 1])) <= reach; ++i)
-    if (const double arc = arcOfNearest(torso, w[i]); length(along(torso, arc) - w[i]) < near)
+    if (const double arc = arcOfNearest(torso, w[i]);
+        length(along(torso, arc) - w[i]) < (i == last ? 2.5 : 1) * near)
       beside.push_back({i, arc}), top = std::max(top, arc);
   // (Of the points about as high, the one on the body line: a stroke across the chest runs level from one
   // shoulder to the other.)
@@ -1681,14 +1683,19 @@ StrokeLabelling readFigure(const FigureInk& f, const std::vector<cv::Point>& fee
 // The figure read with the rules' feet and hands, and where that leaves ink unexplained (as for the arms, bestArms)
 // other readings, taken where they explain the ink clearly better at the template's lengths. Legs whose ink touches
 // below the root (one foot at the other knee, thighs drawn over each other) meet there: the places up the torso's
-// path where a pen stroke ends (the body line's end, a leg drawn from the root), below its upper half and not
-// within 12 raster px of the root read (where its pen end or corner is: a caret's apex above where the thinned
-// legs part), are read as the root too.
+// path where a pen stroke ends (the body line's end, a leg drawn from the root) or turns by over 60 degrees (the
+// body drawn on into a leg: a side view's thighs drawn over each other part only at the knees), below its upper
+// half and not within 12 raster px of the root read (where its pen end or corner is: a caret's apex above where
+// the thinned legs part), are read as the root too. unexplained: the reading's score (the ink it leaves
+// unexplained and its lengths off the template's) over the ink's length. quickArms: the arms as the rules read
+// them (readFigure's quick).
 StrokeLabelling readBest(const FigureInk& f, const std::vector<cv::Point>& feet, const std::vector<cv::Point>& hands,
-                         const StrokeLabelling& out) {
+                         const StrokeLabelling& out, double* unexplained, bool quickArms) {
   const Raster& r = f.r;
   double bestScore = 0;
-  StrokeLabelling best = readFigure(f, feet, hands, 0, out, &bestScore);
+  StrokeLabelling best = readFigure(f, feet, hands, 0, out, &bestScore, quickArms);
+  const double inkLength = std::max(1.0, double(f.evidence.ink.size()) / 3);
+  *unexplained = bestScore / inkLength;
   // (Not on the finer rasters a figure that did not read is read again on: each reading costs more there.)
   if (r.fine > 1 || bestScore < std::max(3 * r.fine, 0.05 * double(f.evidence.ink.size()) / 3)) return best;
   // (Each other reading scored with the rules' arms, quick; the best of them then read in full.)
@@ -1712,6 +1719,8 @@ StrokeLabelling readBest(const FigureInk& f, const std::vector<cv::Point>& feet,
     bool end = false;
     for (size_t e = 0; e < f.ink.ends.size() && !end; ++e)
       end = !f.ink.covered[e] && length(f.ink.ends[e] - c) < 2 * r.unit;
+    for (size_t e = 0; e < f.ink.corners.size() && !end; ++e)  // (or turns sharply: a body drawn on into a leg)
+      end = length(f.ink.corners[e] - c) < 2 * r.unit;
     if (end) last = c, ++tried, consider(feet, hands, i);
   }
   // Feet taken as two of the four lowest line ends other than the rules' (a figure lying or leaning on an arm has
@@ -1741,7 +1750,7 @@ StrokeLabelling readBest(const FigureInk& f, const std::vector<cv::Point>& feet,
   if (other.score < bestScore - std::max(0.03 * bestScore, 3 * r.fine)) {
     double score = 0;
     const StrokeLabelling read = readFigure(f, other.feet, other.hands, other.at, out, &score);
-    if (score < bestScore - std::max(0.03 * bestScore, 3 * r.fine)) return read;
+    if (score < bestScore - std::max(0.03 * bestScore, 3 * r.fine)) return *unexplained = score / inkLength, read;
   }
   return best;
 }
@@ -1751,8 +1760,9 @@ StrokeLabelling readBest(const FigureInk& f, const std::vector<cv::Point>& feet,
 // ends pulled back clear of them, hands in a head drawn with the body kept; 2: also no drawn loop taken for
 // the head where other ink rises above it (arms drawn in one stroke, the hands together, make a loop, and the
 // head is then drawn with the body); 3: also pen stroke ends the thinned ink lost taken as line ends
-// (addLostEnds). Its hands and elbows are marked uncertain.
-static StrokeLabelling labelStrokesAt(const Figure& pen, const Figure* template_, double fine, int relaxed) {
+// (addLostEnds). Its hands and elbows are marked uncertain. unexplained (when read) and quickArms: as readBest says.
+static StrokeLabelling labelStrokesAt(const Figure& pen, const Figure* template_, double fine, int relaxed,
+                                      double* unexplained = nullptr, bool quickArms = false) {
   StrokeLabelling out;
   const Figure templ = template_ && labelled(*template_) ? *template_ : standardFigure();
   const ReadDrawing read = readDrawing(pen, templ, relaxed);
@@ -1813,11 +1823,23 @@ static StrokeLabelling labelStrokesAt(const Figure& pen, const Figure* template_
                          dotHead,
                          loopHead ? drawnHead->stroke : -1,
                          ends};
-  return readBest(figure, feetHands.first, feetHands.second, out);
+  double share = 0;
+  StrokeLabelling best = readBest(figure, feetHands.first, feetHands.second, out, &share, quickArms);
+  if (unexplained) *unexplained = share;
+  return best;
 }
 
 StrokeLabelling labelStrokes(const Figure& drawing, const Figure* template_) {
-  StrokeLabelling out = labelStrokesAt(drawing, template_, 1, 0);
+  double unexplained = 0;
+  StrokeLabelling out = labelStrokesAt(drawing, template_, 1, 0, &unexplained);
+  // A reading that leaves a tenth of the ink unexplained is read again on a raster 1.5 times finer (whose thinned
+  // ink keeps lines apart that run close and corners sharper), and that one taken where it leaves clearly less so
+  // (under 70%). (There with the rules' arms only: each reading costs about twice as much.)
+  if (out.ok && unexplained > 0.1) {
+    double finerUnexplained = 0;
+    StrokeLabelling finer = labelStrokesAt(drawing, template_, 1.5, 0, &finerUnexplained, true);
+    if (finer.ok && finerUnexplained < 0.7 * unexplained) out = finer;
+  }
   // Strokes running closer than the raster keeps apart (a hand hanging beside the thigh) merge and lose line
   // ends: read again on a finer raster, where the same ink is thinner than the gap. (Only when some line
   // ends were found: ink without two of them, a scribble, is no figure at any resolution.)

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <optional>
 #include <random>
 #include <tuple>
 
@@ -539,6 +540,32 @@ HeldOutTally labelHeldOutSet(const char* set, const Proportions (&builds)[3], co
               all.figures, all.msSum / std::max(1, all.figures), all.msWorst, all.slowest.c_str());
   return all;
 }
+// One held-out set's run (labelHeldOutSet's arguments besides the builds and styles) and the bars it must reach:
+// the share of joints within 10 px, the figures with at most 2 to correct and (where set) the figures read.
+struct HeldOutRun {
+  const char* name;
+  unsigned seed;
+  PoseOf poseOf;
+  DrawnAs drawn;
+  Vec2 origin;
+  double dx, shift;
+  int poses;
+};
+struct HeldOutBars {
+  double share;
+  int atMost2;
+  std::optional<int> read = std::nullopt;
+};
+void expectHeldOutSet(const HeldOutRun& run, const Proportions (&builds)[3], const char* const (&styles)[4],
+                      const HeldOutBars& bars) {
+  const HeldOutTally t = labelHeldOutSet(run.name, builds, styles, run.seed, run.poseOf, run.drawn, run.origin, run.dx,
+                                         run.shift, run.poses);
+  EXPECT_GE(double(t.within) / t.total, bars.share) << run.name;
+  EXPECT_GE(t.atMost2, bars.atMost2) << run.name;
+  if (bars.read) {
+    EXPECT_GE(t.read, *bars.read) << run.name;
+  }
+}
 }  // namespace
 
 TEST(StrokeLabelling, HeldOutProportionsPosesAndStyles) {
@@ -547,12 +574,12 @@ TEST(StrokeLabelling, HeldOutProportionsPosesAndStyles) {
                                 {95, 24, 48, 44, 12, 62, 60, 28}};    // small, narrow hips
   const char* styles[] = {"limbs from the hand and foot inward", "dot head, arms across, caret legs",
                           "hurried, open head circle", "body upwards, limbs outwards"};
-  const HeldOutTally t = labelHeldOutSet("held out", builds, styles, 2024, poseOf, drawnHeldOut, {300, 500}, 50, 400);
   // Measured 939 / 960 (97.8%), 60 of 60 figures with at most 2 to correct (927 and 58 before the label25 pass:
   // pen corners and meeting stroke ends as joints placed the hip of a leg drawn from the root and the shoulders
   // of hurried limbs; 56 before the straight-limb rule).
-  EXPECT_GE(double(t.within) / t.total, 0.97);
-  EXPECT_GE(t.atMost2, 60);
+  // label32: a reading that leaves a tenth of its ink unexplained is read again on a raster 1.5 times finer and that
+  // reading taken where it leaves under 70% of it: 940 / 960 (97.9%), 60 of 60 (figures as before; bars raised).
+  expectHeldOutSet({"held out", 2024, poseOf, drawnHeldOut, {300, 500}, 50, 400, 5}, builds, styles, {0.979, 60});
 }
 
 // A second held-out set, made after the straight-limb rule of sketch/limb_fit.cpp (joints the ink says
@@ -615,13 +642,12 @@ TEST(StrokeLabelling, SecondHeldOutSet) {
                                 {115, 45, 60, 55, 30, 80, 75, 36}};   // stocky
   const char* styles[] = {"bone by bone, head from its bottom", "hurried, arms in one stroke, legs from root",
                           "limbs from the hand and foot inward", "body upwards, limbs outwards"};
-  const HeldOutTally t =
-      labelHeldOutSet("held out 2", builds, styles, 90210, poseOf2, drawnHeldOut2, {320, 520}, 40, 380);
   // Measured 932 / 960 (97.1%), 60 of 60 (747 and 43 before the label25 pass, when nine figures were not read:
   // hands raised beside a big head touched it and lost their line ends, and the run's right arm swinging
   // across the body was read the wrong way round; 740 and 41 before the straight-limb rule).
-  EXPECT_GE(double(t.within) / t.total, 0.96);
-  EXPECT_GE(t.atMost2, 60);
+  // label32: a reading that leaves a tenth of its ink unexplained is read again on a raster 1.5 times finer and that
+  // reading taken where it leaves under 70% of it: 935 / 960 (97.4%), 60 of 60 (figures as before; bars raised).
+  expectHeldOutSet({"held out 2", 90210, poseOf2, drawnHeldOut2, {320, 520}, 40, 380, 5}, builds, styles, {0.973, 60});
 }
 
 // A third held-out set, made after the rules of this pass (the head loop left out of the raster, touching
@@ -708,8 +734,6 @@ TEST(StrokeLabelling, ThirdHeldOutSet) {
                                 {120, 35, 55, 50, 34, 100, 95, 36}};   // broad hips, short arms
   const char* styles[] = {"arms through the chest first, caret legs", "bone by bone inward, head looped twice",
                           "a leg and the body in one stroke, open head", "heavy hurried hand, limbs inward"};
-  const HeldOutTally t =
-      labelHeldOutSet("held out 3", builds, styles, 31337, poseOf3, drawnHeldOut3, {360, 540}, 30, 420, 6);
   // Measured at first sight, with the rules it was made after: 826 / 1152 (71.7%), 41 of 72 (745 and 36 with
   // the labelling before this pass). Then, looking at its misses, four more general rules (an open head with a
   // wide gap is a loop; an end may be pulled back by up to half its stroke, the tip back where the pen ended
@@ -724,8 +748,9 @@ TEST(StrokeLabelling, ThirdHeldOutSet) {
   // label26 (readings scored against the ink, sketch/reading_score.h): 1106 / 1152 (96.0%), 64 of 72. label29:
   // 1110 / 1152, 65 of 72. label30 (where the body leaves a loop head, chosen on set 11): 1114 / 1152 (96.7%), 66 of
   // 72 (bar raised: a leg and the body in one stroke, reaching out and down, no longer starts its paths on an arm).
-  EXPECT_GE(double(t.within) / t.total, 0.96);
-  EXPECT_GE(t.atMost2, 66);
+  // label32: a reading that leaves a tenth of its ink unexplained is read again on a raster 1.5 times finer and that
+  // reading taken where it leaves under 70% of it: 1115 / 1152 (96.8%), 67 of 72 (66 before; bars raised).
+  expectHeldOutSet({"held out 3", 31337, poseOf3, drawnHeldOut3, {360, 540}, 30, 420, 6}, builds, styles, {0.967, 67});
 }
 
 // A fourth held-out set, made before the label25b pass changed any rule (its numbers "at first sight" are the
@@ -829,8 +854,6 @@ TEST(StrokeLabelling, FourthHeldOutSet) {
                                 {85, 32, 48, 44, 26, 62, 58, 36}};    // short and stout
   const char* styles[] = {"sketchy: short overlapping strokes", "a stroke per limb, legs from the root",
                           "arms from the neck, body and legs one stroke", "each bone traced twice"};
-  const HeldOutTally t =
-      labelHeldOutSet("held out 4", builds, styles, 4242, poseOf4, drawnHeldOut4, {340, 520}, 35, 400, 6);
   // Measured at first sight, with the labelling of 378a6a1: 549 / 1152 (47.7%), 23 of 72, 30 figures not read.
   // After the label25b rules, chosen while looking at this set's misses (so it is no longer held out):
   // 1047 / 1152 (90.9%), 58 of 72, 71 of 72 read. Left: a hand resting on the other thigh in the walk,
@@ -841,9 +864,10 @@ TEST(StrokeLabelling, FourthHeldOutSet) {
   // label28 (a stroke that only draws a line again is left out): 1118 / 1152 (97.0%), 68 of 72.
   // label31 (the arms' pen walk from where the pen ended a hand pulled back off the thigh it rests on, chosen on
   // set 11): 1123 / 1152 (97.5%), 69 of 72 (bars raised).
-  EXPECT_GE(double(t.within) / t.total, 0.97);
-  EXPECT_GE(t.atMost2, 69);
-  EXPECT_EQ(t.read, 72);
+  // label32: a reading that leaves a tenth of its ink unexplained is read again on a raster 1.5 times finer and that
+  // reading taken where it leaves under 70% of it: 1128 / 1152 (97.9%), 70 of 72 (69 before; bars raised).
+  expectHeldOutSet({"held out 4", 4242, poseOf4, drawnHeldOut4, {340, 520}, 35, 400, 6}, builds, styles,
+                   {0.979, 70, 72});
 }
 
 // A fifth held-out set, made before the label26 pass changed any rule (its numbers "at first sight" are the
@@ -980,8 +1004,6 @@ TEST(StrokeLabelling, FifthHeldOutSet) {
                                 {88, 28, 50, 46, 20, 70, 66, 44}};   // compact, a big head
   const char* styles[] = {"mouse: wobbly bones, gaps at the joints", "limbs inward past the body, body last",
                           "shoulder and hip lines, small open head", "head and body one stroke, rounded corners"};
-  const HeldOutTally t =
-      labelHeldOutSet("held out 5", builds, styles, 26026, poseOf5, drawnHeldOut5, {360, 520}, 45, 430, 7);
   // Measured at first sight, with the labelling of adfbda3: 1148 / 1344 (85.4%), 63 of 84 figures with at most 2
   // to correct, 80 of 84 read (the punch's fist at the chest and the cheer's hand at the waist lose a line end).
   // label26, its rules chosen on the sets above (none of this set's figures drawn or debugged; a dozen of its
@@ -989,9 +1011,10 @@ TEST(StrokeLabelling, FifthHeldOutSet) {
   // label27 (figures that do not read read again with their hands freed; an open head of 0.65 turns; no V of two
   // bones taken for a head; a hole's neck at its ring), chosen while looking at this set's misses: 1226 / 1344
   // (91.2%), 68 of 84, all 84 read.
-  EXPECT_GE(double(t.within) / t.total, 0.91);
-  EXPECT_GE(t.atMost2, 68);
-  EXPECT_EQ(t.read, 84);
+  // label32: a reading that leaves a tenth of its ink unexplained is read again on a raster 1.5 times finer and that
+  // reading taken where it leaves under 70% of it: 1232 / 1344 (91.7%), 70 of 84 (68 before; bars raised).
+  expectHeldOutSet({"held out 5", 26026, poseOf5, drawnHeldOut5, {360, 520}, 45, 430, 7}, builds, styles,
+                   {0.916, 70, 84});
 }
 
 // A sixth held-out set, made after the label26 rules were final and measured once, as it came out: the true
@@ -1098,8 +1121,6 @@ TEST(StrokeLabelling, SixthHeldOutSet) {
                                 {70, 20, 38, 36, 16, 48, 46, 40}};    // a toddler: a tiny body, a big head
   const char* styles[] = {"bone by bone outward, stylus hooks", "body, head, legs one stroke; arms one",
                           "limbs in pieces with gaps, head in halves", "scrawl: soft corners, body into head"};
-  const HeldOutTally t =
-      labelHeldOutSet("held out 6", builds, styles, 61616, poseOf6, drawnHeldOut6, {380, 560}, 40, 420, 7);
   // Measured once, with the label26 rules: 1148 / 1344 (85.4%), 71 of 84 figures with at most 2 to correct, 76 of
   // 84 read (the clasped hands and hands on the head lose their line ends; the one-stroke body's retraced
   // torso and head in the stroke read worst).
@@ -1107,9 +1128,10 @@ TEST(StrokeLabelling, SixthHeldOutSet) {
   // (92.8%), 74 of 84, all 84 read. label29 (the root also tried at pen ends up the torso, other feet tried where
   // much ink is unexplained, limbs drawn as tubes read as their midline; chosen while looking at set 10): 1258 / 1344
   // (93.6%), 74 of 84 (bar raised).
-  EXPECT_GE(double(t.within) / t.total, 0.935);
-  EXPECT_GE(t.atMost2, 74);
-  EXPECT_EQ(t.read, 84);
+  // label32: a reading that leaves a tenth of its ink unexplained is read again on a raster 1.5 times finer and that
+  // reading taken where it leaves under 70% of it: 1261 / 1344 (93.8%), 76 of 84 (74 before; bars raised).
+  expectHeldOutSet({"held out 6", 61616, poseOf6, drawnHeldOut6, {380, 560}, 40, 420, 7}, builds, styles,
+                   {0.938, 76, 84});
 }
 
 // A seventh held-out set, made after label27's first rules (the freed readings of figures that did not read) and
@@ -1212,8 +1234,6 @@ TEST(StrokeLabelling, SeventhHeldOutSet) {
                                 {80, 22, 42, 40, 14, 62, 60, 34}};    // a thin child with a big head
   const char* styles[] = {"spiral head, arms from the neck", "each bone traced there and back",
                           "box head, bones overshooting joints", "inward, short of the body, oval head"};
-  const HeldOutTally t =
-      labelHeldOutSet("held out 7", builds, styles, 70707, poseOf7, drawnHeldOut7, {400, 540}, 40, 420, 7);
   // Measured once, with the label27 rules: 849 / 1344 (63.2%), 36 of 84 figures with at most 2 to correct, 74 of 84
   // read. Worst by far: each bone traced there and back (64 / 336, 0 of 21: a hand's line end has no pen stroke
   // end at it, the stroke ending back where it began, so the thinned ink's ends are all taken for the thinning's),
@@ -1224,9 +1244,10 @@ TEST(StrokeLabelling, SeventhHeldOutSet) {
   // 150, where its passes then run together: a U-turn a few px wide; both chosen while looking at this set's misses):
   // 1108 / 1344 (82.4%), 52 of 84 (the box head 4 -> 10 of 21, the bones traced there and back 8 -> 10). label29's
   // rules (chosen on set 10): 1118 / 1344 (83.2%), 52 of 84 (bar raised).
-  EXPECT_GE(double(t.within) / t.total, 0.83);
-  EXPECT_GE(t.atMost2, 52);
-  EXPECT_GE(t.read, 83);
+  // label32: a reading that leaves a tenth of its ink unexplained is read again on a raster 1.5 times finer and that
+  // reading taken where it leaves under 70% of it: 1122 / 1344 (83.5%), 52 of 84 (figures as before; bars raised).
+  expectHeldOutSet({"held out 7", 70707, poseOf7, drawnHeldOut7, {400, 540}, 40, 420, 7}, builds, styles,
+                   {0.834, 52, 83});
 }
 
 // An eighth held-out set, made after the last label27 rule (set 7 was measured once before the hairpin, two-arc
@@ -1330,8 +1351,6 @@ TEST(StrokeLabelling, EighthHeldOutSet) {
                                 {170, 50, 95, 90, 30, 150, 145, 50}};  // drawn large
   const char* styles[] = {"circles for hands, strokes for feet", "shaky tremor, head scribbled 2.5 turns",
                           "body in one stroke back over itself", "outlined body, limbs from its edge"};
-  const HeldOutTally t =
-      labelHeldOutSet("held out 8", builds, styles, 80808, poseOf8, drawnHeldOut8, {420, 560}, 60, 460, 7);
   // (Main's labelling before label27 on this set: 694 / 1344, 30 of 84, 53 read.)
   // Measured once, with the final label27 rules: 788 / 1344 (58.6%), 32 of 84 figures with at most 2 to correct, 63
   // of 84 read. (A first run had two mistakes in the drawing, fixed before this one with no rule changed: the
@@ -1348,9 +1367,12 @@ TEST(StrokeLabelling, EighthHeldOutSet) {
   // (92.3%), 74 of 84 (the hands' circles 20 of 21). label29's rules (chosen on set 10; the root also tried at pen
   // ends up the torso's path was meant for this set's tree pose too): 1254 / 1344 (93.3%), 75 of 84 (bars raised;
   // the tree pose 4 -> 3 figures missed). label30 (chosen on set 11): 1252 / 1344 (93.2%), 75 of 84.
-  EXPECT_GE(double(t.within) / t.total, 0.93);
-  EXPECT_GE(t.atMost2, 75);
-  EXPECT_GE(t.read, 83);
+  // label32: a reading that leaves a tenth of its ink unexplained is read again on a raster 1.5 times finer and that
+  // reading taken where it leaves under 70% of it: 1257 / 1344 (93.5%), 75 of 84 (figures as before; bars raised).
+  // label32's third rule: the root also tried at the pen's sharp turns up the torso's path, not only at its stroke
+  // ends (the body drawn on into a leg in one stroke): 1262 / 1344 (93.9%), 75 of 84 (bars raised).
+  expectHeldOutSet({"held out 8", 80808, poseOf8, drawnHeldOut8, {420, 560}, 60, 460, 7}, builds, styles,
+                   {0.938, 75, 83});
 }
 
 // A ninth held-out set, made at the start of the label28 pass, before any of its rules, and measured once, as it
@@ -1463,8 +1485,6 @@ TEST(StrokeLabelling, NinthHeldOutSet) {
                                 {150, 36, 82, 78, 22, 130, 125, 48}};  // tall, a big head
   const char* styles[] = {"zigzag-filled head, arms across, caret", "rectangle torso, limbs from its corners",
                           "triangle dress, legs from its hem", "sketchy doubled lines, staggered ends"};
-  const HeldOutTally t =
-      labelHeldOutSet("held out 9", builds, styles, 90909, poseOf9, drawnHeldOut9, {380, 540}, 45, 440, 7);
   // Measured once, as it came out, with the label27 rules (main at 048bde7, before any label28 rule): 917 / 1344
   // (68.2%), 17 of 84 figures with at most 2 to correct, 84 of 84 read. Worst: the triangle dress (0 of 21), the
   // rectangle torso (1 of 21) and the zigzag-filled head (2 of 21); the doubled lines 14 of 21.
@@ -1477,9 +1497,10 @@ TEST(StrokeLabelling, NinthHeldOutSet) {
   // beside the thighs. Then a stroke that only draws a line again (every point within 4 px of a stroke as long or
   // longer) is left out: 1293 / 1344 (96.2%), 78 of 84 (the doubled lines 19 of 21). Left: the frog jump's hands
   // beside the thighs (3 figures), the chicken's and the archer's arms on a box or a dress (3).
-  EXPECT_GE(double(t.within) / t.total, 0.96);
-  EXPECT_GE(t.atMost2, 78);
-  EXPECT_EQ(t.read, 84);
+  // label32: a reading that leaves a tenth of its ink unexplained is read again on a raster 1.5 times finer and that
+  // reading taken where it leaves under 70% of it: 1299 / 1344 (96.7%), 79 of 84 (78 before; bars raised).
+  expectHeldOutSet({"held out 9", 90909, poseOf9, drawnHeldOut9, {380, 540}, 45, 440, 7}, builds, styles,
+                   {0.966, 79, 84});
 }
 
 // A tenth held-out set, made at the start of the label29 pass, before any of its rules, and measured once, as it
@@ -1591,8 +1612,6 @@ TEST(StrokeLabelling, TenthHeldOutSet) {
                                 {115, 30, 60, 56, 20, 95, 90, 32, 15}};  // drawn at a slant, leaning 15 degrees
   const char* styles[] = {"arms as tubes, the rest a stick", "tall oval head clear of the neck",
                           "bone by bone, gaps of 3-6 px", "quick lines overshooting 5-10 px"};
-  const HeldOutTally t =
-      labelHeldOutSet("held out 10", builds, styles, 101010, poseOf10, drawnHeldOut10, {400, 560}, 50, 450, 7);
   // Measured once, as it came out, with the label28 rules (main at 980c6a5, before any label29 rule): 979 / 1344
   // (72.8%), 49 of 84 figures with at most 2 to correct, 84 of 84 read. Per style: the arm tubes 9 of 21, the tall
   // oval head 13, the gaps at the joints 14, the overshooting lines 13. Worst: half lying (0 of 12 figures with at
@@ -1604,9 +1623,10 @@ TEST(StrokeLabelling, TenthHeldOutSet) {
   // stroke ends up the torso's path from where the legs meet (sitting 0 -> 4 of 12); a limb drawn as a tube read as
   // its midline (the tubes 9 -> 12 of 21). Left: half lying (0 of 12), sitting (8 missed: the thighs cross the
   // other leg's shin, a loop in the ink), kneeling with the tubes.
-  EXPECT_GE(double(t.within) / t.total, 0.79);
-  EXPECT_GE(t.atMost2, 59);
-  EXPECT_EQ(t.read, 84);
+  // label32: a reading that leaves a tenth of its ink unexplained is read again on a raster 1.5 times finer and that
+  // reading taken where it leaves under 70% of it: 1072 / 1344 (79.8%), 59 of 84 (figures as before; bars raised).
+  expectHeldOutSet({"held out 10", 101010, poseOf10, drawnHeldOut10, {400, 560}, 50, 450, 7}, builds, styles,
+                   {0.797, 59, 84});
 }
 
 // An eleventh held-out set, made at the start of the label30 pass, before any of its rules, and measured once, as
@@ -1701,8 +1721,6 @@ TEST(StrokeLabelling, EleventhHeldOutSet) {
                                 {110, 28, 80, 75, 16, 80, 76, 26}};  // long arms
   const char* styles[] = {"a stroke per limb, body out", "arms across the chest, caret legs",
                           "a stroke per limb, hand and foot in", "arms across, shaky, legs from the root"};
-  const HeldOutTally t =
-      labelHeldOutSet("held out 11", builds, styles, 111111, poseOf11, drawnHeldOut11, {400, 560}, 50, 430, 7);
   // Measured once, as it came out, with the label29 rules (main at a1739c9, before any label30 rule): 1210 / 1344
   // (90.0%), 59 of 84 figures with at most 2 to correct, 84 of 84 read: the honest held-out figure. Per style: 15,
   // 15, 15 and 14 of 21. Per pose (of 12): the T-pose, waving, pointing and jumping 12; running 10; bending forward
@@ -1719,7 +1737,186 @@ TEST(StrokeLabelling, EleventhHeldOutSet) {
   // the pen's own turn near the chest is the shoulder; the walk starts where the pen ended a hand the raster pulled
   // back off the thigh it rests on (long arms): 1300 / 1344 (96.7%), 78 of 84 (walking seen from the side 0 -> 12
   // of 12; bars raised). Left: bending forward (4), running (2).
-  EXPECT_GE(double(t.within) / t.total, 0.965);
-  EXPECT_GE(t.atMost2, 78);
-  EXPECT_EQ(t.read, 84);
+  // label32: a reading that leaves a tenth of its ink unexplained is read again on a raster 1.5 times finer and that
+  // reading taken where it leaves under 70% of it: 1308 / 1344 (97.3%), 80 of 84 (78 before; bars raised).
+  expectHeldOutSet({"held out 11", 111111, poseOf11, drawnHeldOut11, {400, 560}, 50, 430, 7}, builds, styles,
+                   {0.973, 80, 84});
+}
+
+// A twelfth held-out set, made at the start of the label32 pass, before any of its rules, and measured once, as it
+// came out. Its own seed, three other builds (an average adult with a long torso; a heroic build, broad shoulders
+// and a small head; a chibi, a big head on a tiny body), six other poses (arms akimbo in a wide stance; a crouch
+// seen from the side, the torso leant forward and the arms out in front; a side kick to shoulder height, the
+// body leaning away; a throw in a three-quarter view, the arm drawn back over the head; sitting on the floor seen
+// from the side, one leg out and one knee up, a hand on the floor behind; a three-quarter walk leaning forward)
+// and four other styles: the whole figure in one continuous stroke, the head included, each limb drawn out and
+// back 2 px beside itself; a filled dot for a head, the body drawn bottom-up and the limbs from the hand and
+// foot toward the body, stopping 2-5 px short of it; a small open arc for a head, a shaky line of uneven pressure,
+// the arms one stroke across the chest and a caret for the legs left 3-5 px below the body; bone by bone toward
+// the body, each stroke running 4-8 px past its joints, a wide tilted oval for a head, the pen skipping (a gap of
+// 2-3 px) inside some bones.
+namespace {
+Vec2 turned(Vec2 v, double deg) {
+  const double c = std::cos(deg * M_PI / 180), s = std::sin(deg * M_PI / 180);
+  return Vec2{c * v.x - s * v.y, s * v.x + c * v.y};
+}
+Figure poseOf12(const Proportions& p, Vec2 root, int pose) {
+  Figure f = poseOf(p, root, 0);
+  // A side or three-quarter view: the character's left shoulder and hip drawn `share` of their width from the root.
+  auto narrowed = [&](double shareL, double shareR) {
+    for (J j : {J::l_shoulder, J::l_hip, J::r_shoulder, J::r_hip}) {
+      const Vec2 v = f.at(j) - root;
+      const bool l = j == J::l_shoulder || j == J::l_hip;
+      f.set(j, root + Vec2{(l ? shareL : shareR) * v.x, v.y});
+    }
+  };
+  double a[2][4] = {{0, 0, 90, 90}, {0, 0, 90, 90}};  // per side (left, right): upper, fore, thigh, shin
+  double lean = 0, legsTurn = 0;  // degrees the upper body (and arms) and the whole figure turn about the root
+  if (pose == 1)                  // arms akimbo, the hands on the waist, the elbows out, the legs wide
+    a[0][0] = a[1][0] = 40, a[0][1] = a[1][1] = 140, a[0][2] = a[1][2] = 68, a[0][3] = a[1][3] = 80;
+  if (pose == 2) {  // a crouch seen from the side, facing the canvas right: knees forward, torso leant forward
+    narrowed(0.35, 0.35);
+    a[0][2] = 20, a[1][2] = 160, a[0][3] = 107, a[1][3] = 73, a[0][0] = 10, a[1][0] = 170, a[0][1] = 0, a[1][1] = 180,
+    lean = 35;
+  }
+  if (pose == 3)  // a side kick with the left leg to shoulder height, the body leaning away, the arms out
+    a[0][2] = -10, a[0][3] = -15, a[1][2] = 95, a[1][3] = 85, a[0][0] = 30, a[0][1] = 30, a[1][0] = -30, a[1][1] = -30,
+    lean = -20;
+  if (pose == 4) {  // a throw in a three-quarter view: the right arm back over the head, the left pointing, a stride
+    narrowed(0.5, 1.0);
+    a[1][0] = -40, a[1][1] = -110, a[0][0] = 15, a[0][1] = 5, a[0][2] = 60, a[0][3] = 95, a[1][2] = 80, a[1][3] = 100,
+    lean = -10;
+  }
+  if (pose == 5) {  // sitting on the floor seen from the side: the left leg out, the right knee up, a hand behind
+    narrowed(0.35, 0.35);
+    a[0][2] = 5, a[0][3] = 0, a[1][2] = -135, a[1][3] = 120, a[0][0] = 110, a[0][1] = 105, a[1][0] = 127,
+    a[1][1] = -167;
+  }
+  if (pose == 6) {  // a three-quarter walk leaning forward: the far shoulder and hip narrow, the arms swinging
+    narrowed(0.45, 1.0);
+    a[0][0] = 110, a[0][1] = 95, a[1][0] = 60, a[1][1] = 40, a[0][2] = 70, a[0][3] = 90, a[1][2] = 105, a[1][3] = 100,
+    legsTurn = 15;
+  }
+  bendLimbs(f, p, a);
+  for (J j : {J::spine, J::neck, J::head, J::l_shoulder, J::r_shoulder, J::l_elbow, J::r_elbow, J::l_wrist, J::r_wrist})
+    f.set(j, root + turned(f.at(j) - root, lean));
+  for (int j = 0; j < kRequiredSketchJoints; ++j)
+    if (f.joints[j]) f.joints[j] = root + turned(*f.joints[j] - root, legsTurn);
+  return f;
+}
+Figure drawnHeldOut12(const Figure& t, int style, std::mt19937& rng) {
+  auto at = [&](J j) { return t.at(j); };
+  const double headR = length(at(J::head) - at(J::neck));
+  Figure f;
+  auto add = [&](std::vector<Vec2> pts, double wobble, double gap) {
+    f.strokes.push_back(mouseLine(pts, rng, wobble, gap));
+  };
+  auto ring = [&](Vec2 c, double rx, double ry, double tiltDeg, double fromDeg, double sweepDeg) {
+    std::vector<Vec2> p;
+    for (int i = 0, n = std::max(8, int(std::abs(sweepDeg) / 10)); i <= n; ++i) {
+      const double a = (fromDeg + sweepDeg * i / n) * M_PI / 180;
+      p.push_back(c + turned({rx * std::cos(a), ry * std::sin(a)}, tiltDeg));
+    }
+    return p;
+  };
+  const Vec2 chest = at(J::spine) + (at(J::neck) - at(J::spine)) * 0.8;
+  auto limb = [&](bool l, bool arm) {  // body to extremity
+    return arm ? std::vector<Vec2>{chest, at(l ? J::l_shoulder : J::r_shoulder), at(l ? J::l_elbow : J::r_elbow),
+                                   at(l ? J::l_wrist : J::r_wrist)}
+               : std::vector<Vec2>{at(J::root), at(l ? J::l_hip : J::r_hip), at(l ? J::l_knee : J::r_knee),
+                                   at(l ? J::l_ankle : J::r_ankle)};
+  };
+  auto reversed = [](std::vector<Vec2> v) { return std::vector<Vec2>(v.rbegin(), v.rend()); };
+  if (style == 0) {  // one continuous stroke: the head from the neck round, the body, each limb out and back
+    std::vector<Vec2> p = ring(at(J::head), headR, headR, 0, 90, 360);
+    auto outAndBack = [&](std::vector<Vec2> out) {  // the way back 2 px beside the way out
+      const Vec2 d = out.back() - out.front();
+      const Vec2 side = Vec2{-d.y, d.x} * (2 / std::max(1e-9, length(d)));
+      for (size_t i = 1; i < out.size(); ++i) p.push_back(out[i]);
+      for (size_t i = out.size() - 1; i-- > 0;) p.push_back(out[i] + side * (i > 0 ? 1.0 : 0.5));
+    };
+    p.push_back(at(J::spine)), p.push_back(at(J::root));
+    outAndBack(limb(true, false)), outAndBack(limb(false, false));
+    p.push_back(at(J::spine) + Vec2{1.5, 0}), p.push_back(chest + Vec2{1.5, 0});
+    outAndBack(limb(true, true));
+    std::vector<Vec2> last = limb(false, true);
+    p.insert(p.end(), last.begin() + 1, last.end());
+    add(rounded(p, 3), 0.5, 0);
+  } else if (style == 1) {  // a filled dot head; the body bottom-up; limbs from the end in, short of the body
+    std::vector<Vec2> dot;
+    const double r = std::max(3.0, 0.7 * headR);
+    for (double a = 0, rr = 0.5; rr < r; a += 0.3, rr += 2.0 * 0.3 / (2 * M_PI))
+      dot.push_back(at(J::head) + Vec2{rr * std::cos(a), rr * std::sin(a)});
+    f.strokes.push_back(line(dot));
+    add({at(J::root), at(J::spine), at(J::neck)}, 0.6, 0);
+    std::uniform_real_distribution<double> gap(2, 5);
+    for (bool l : {true, false})
+      for (bool arm : {true, false}) {
+        std::vector<Vec2> p = reversed(limb(l, arm));
+        Vec2& e = p.back();
+        const Vec2 d = p[p.size() - 2] - e;
+        e = e + d * (gap(rng) / std::max(1e-9, length(d)));
+        add(p, 0.6, 0);
+      }
+  } else if (style == 2) {  // a small open arc head; shaky, uneven pressure; arms across; a caret below the body
+    add(ring(at(J::head), headR, headR, 0, 40, 280), 0.3, 0);
+    add({at(J::neck), at(J::spine), at(J::root)}, 1.0, 0);
+    add(rounded({at(J::r_wrist), at(J::r_elbow), at(J::r_shoulder), chest, at(J::l_shoulder), at(J::l_elbow),
+                 at(J::l_wrist)},
+                3),
+        1.0, 0);
+    std::uniform_real_distribution<double> below(3, 5);
+    const Vec2 drop{0, below(rng)};
+    add(rounded({at(J::r_ankle), at(J::r_knee), at(J::r_hip), at(J::root) + drop, at(J::l_hip), at(J::l_knee),
+                 at(J::l_ankle)},
+                3),
+        1.0, 0);
+    std::normal_distribution<double> tremor(0, 0.6);
+    std::uniform_real_distribution<double> pressure(0.25, 1.0);
+    for (size_t k = 1; k < f.strokes.size(); ++k)
+      for (InkPoint& q : f.strokes[k].points) q.x += tremor(rng), q.y += tremor(rng), q.pressure = pressure(rng);
+  } else {  // bone by bone toward the body, 4-8 px past the joints; a wide tilted oval head; the pen skipping
+    add(ring(at(J::head), 1.2 * headR, 0.9 * headR, 20, -90, 360), 0.3, 0);
+    std::uniform_real_distribution<double> over(4, 8), skip(0, 1);
+    for (auto [a, b] : sketchBones()) {
+      if (isOptional(b) || b == J::head) continue;
+      const Vec2 from = at(b), to = at(a), d = to - from;
+      const bool extremity = b == J::l_wrist || b == J::r_wrist || b == J::l_ankle || b == J::r_ankle;
+      const double l = length(d), o1 = extremity ? 0 : over(rng), o2 = over(rng);
+      const Vec2 u = d * (1 / std::max(1e-9, l)), s = from - u * o1, e = to + u * o2;
+      if (l > 30 && skip(rng) < 0.35) {  // a skip of 2-3 px a third of the way along
+        const Vec2 m = s + (e - s) * 0.35;
+        add({s, m - u * 1.2}, 0.7, 0), add({m + u * 1.2, e}, 0.7, 0);
+      } else {
+        add({s, e}, 0.7, 0);
+      }
+    }
+  }
+  return f;
+}
+}  // namespace
+
+TEST(StrokeLabelling, TwelfthHeldOutSet) {
+  const Proportions builds[] = {{125, 30, 58, 54, 18, 88, 84, 28},    // an average adult, a long torso
+                                {130, 48, 70, 66, 20, 105, 100, 24},  // heroic: broad shoulders, a small head
+                                {60, 18, 30, 28, 12, 38, 36, 34}};    // a chibi: a big head on a tiny body
+  const char* styles[] = {"one continuous stroke, limbs out and back", "filled dot head, limbs in, short of body",
+                          "open arc head, shaky, arms across, caret", "bone by bone inward, past joints, skips"};
+  // Measured once, as it came out, with the label31 rules (main at 40d1523, before any label32 rule): 1007 / 1344
+  // (74.9%), 48 of 84 figures with at most 2 to correct, 83 of 84 read: the honest held-out figure. (The drawings
+  // were looked at once before that, to check them: the filled dot, 0.45 of the head's radius, floated 13-19 px
+  // above the neck and was made 0.7 of it; the labelling then was 1002 / 1344, 48 of 84, 84 read.) Per style: 10,
+  // 12, 14 and 12 of 21. Per pose (figures with at most 2 to correct, of 12): the T-pose 11, akimbo 11, the side
+  // kick 12, the three-quarter throw 12; the crouch seen from the side 0, sitting on the floor 0, the three-quarter
+  // walk leaning forward 2. Not read: the dot head's crouch on the average build (two line ends found).
+  // label32, its rules chosen while looking at this set's misses (so it is no longer held out): an arm drawn from
+  // the hand toward the body that stops short of it starts at its stroke's end when that is within 2.5 times the
+  // usual 3 raster px of the body line (the arms crossed at the chest of a figure sitting seen from the side were
+  // read uncrossed): 1013 / 1344 (75.4%), 49 of 84.
+  // label32: a reading that leaves a tenth of its ink unexplained is read again on a raster 1.5 times finer and that
+  // reading taken where it leaves under 70% of it: 1016 / 1344 (75.6%), 49 of 84 (figures as before; bars raised).
+  // label32's third rule: the root also tried at the pen's sharp turns up the torso's path, not only at its stroke
+  // ends (the body drawn on into a leg in one stroke): 1031 / 1344 (76.7%), 49 of 84 (bars raised).
+  expectHeldOutSet({"held out 12", 121212, poseOf12, drawnHeldOut12, {400, 560}, 50, 450, 7}, builds, styles,
+                   {0.767, 49, 83});
 }
