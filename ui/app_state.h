@@ -229,6 +229,9 @@ struct Message {
   // status line only; a step's topic (messageTopic) shows it in that step
   // of the Sketch tab, and changing step or fixing the condition clears it.
   std::string topic;
+  // AppState::docRevision when it was posted: a status-line message (no
+  // topic) is about the sketch as it was then, and goes once it changes.
+  std::uint64_t revision = 0;
 };
 
 // An action that replaces the document (New, Open, Quit) waiting for the

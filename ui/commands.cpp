@@ -54,7 +54,7 @@ int totalInkPoints(const SketchDocument& doc) {
 void postMessage(AppState& s, Message::Tier tier, std::string text, std::string topic) {
   std::fprintf(stderr, "motionsketch: %s\n", text.c_str());
   if (!topic.empty()) clearMessages(s, topic);  // the newest word on a topic replaces the older ones
-  s.messages.push_back({tier, std::move(text), std::move(topic)});
+  s.messages.push_back({tier, std::move(text), std::move(topic), s.docRevision});
   if (s.messages.size() > 50) s.messages.erase(s.messages.begin());
 }
 
@@ -77,6 +77,26 @@ const Message* latestMessage(const AppState& s, const std::string& topic) {
   for (auto it = s.messages.rbegin(); it != s.messages.rend(); ++it)
     if (it->topic == topic) return &*it;
   return nullptr;
+}
+
+const Message* statusLineMessage(const AppState& s) {
+  if (s.messages.empty()) return nullptr;
+  const Message& m = s.messages.back();
+  if (m.topic.empty() && m.revision != s.docRevision) return nullptr;
+  return &m;
+}
+
+void dismissDocumentError(AppState& s) {
+  s.documentError.reset();
+  clearMessages(s, kOpenErrorTopic);
+}
+
+std::string documentErrorNote(const AppState& s) {
+  if (totalInkPoints(s.doc) == 0)
+    return "The canvas holds a new, empty sketch. File > Open to try another file.";
+  return "The sketch you had is still open, unchanged" +
+         std::string(s.documentPath.empty() ? "" : " (" + s.documentPath + ")") +
+         ". File > Open to try another file.";
 }
 
 std::string jointDisplayName(SketchJoint j) {
@@ -214,7 +234,7 @@ void endStroke(AppState& s) {
           s, Message::warning,
           "Line " + std::to_string(s.doc.trajectories.size()) + " follows the " + jointDisplayName(j) +
               ", the nearest joint, though it starts far from it: drag its start onto the joint it should follow",
-          stepTopic(WorkflowStep::trajectories));
+          stepTopic(s.step));  // in the step the user is in (step 5 draws lines too), where they look
     return;
   }
   edit(s, "Draw stroke");
@@ -611,7 +631,7 @@ bool openDocument(AppState& s, const std::string& path) {
   auto d = loadSketch(path);
   if (!d) {
     s.documentError = "Could not open " + path + ":\n" + d.error().str();
-    postMessage(s, Message::error, *s.documentError);
+    postMessage(s, Message::error, *s.documentError, kOpenErrorTopic);
     return false;
   }
   dropAppliedMotion(s);
@@ -620,7 +640,7 @@ bool openDocument(AppState& s, const std::string& path) {
   s.history.clear();
   s.documentPath = path;
   s.dirty = false;
-  s.documentError.reset();
+  dismissDocumentError(s);
   s.canvas.canvasSize = {s.doc.canvasWidth, s.doc.canvasHeight};
   s.pendingReplace.reset();
   s.uncertainJoints = {};

@@ -16,6 +16,15 @@ void postMessage(AppState& s, Message::Tier tier, std::string text, std::string 
 void clearMessages(AppState& s, const std::string& topic);  // the condition was fixed, or the step changed
 const char* stepTopic(WorkflowStep step);                    // a step's messages show in that step
 const Message* latestMessage(const AppState& s, const std::string& topic);  // null when none
+// What the status line shows: the newest message, unless it has no topic and
+// the sketch changed since it was posted ("Saved x", "New sketch: ..." are
+// stale after the next stroke); null when nothing current is left to say.
+const Message* statusLineMessage(const AppState& s);
+// The topic of the failed-open message; Dismiss (and a later New or Open) clears it.
+inline constexpr const char* kOpenErrorTopic = "open-error";
+void dismissDocumentError(AppState& s);
+// What the failed-open box says about the canvas: a new empty sketch, or the one the user had, unchanged.
+std::string documentErrorNote(const AppState& s);
 // A joint as the user reads it: "left elbow" for l_elbow (the character's left).
 std::string jointDisplayName(SketchJoint j);
 // A bone named by its joints in the user's words: "l_knee-l_ankle" -> "left knee-ankle"

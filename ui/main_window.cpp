@@ -74,26 +74,32 @@ void drawMenuBar(AppState& s) {
 
 void drawStatusBar(AppState& s) {
   const float countsX = std::max(ImGui::GetWindowWidth() - 430, 200.0f);
-  if (!s.messages.empty()) {
-    const Message& m = s.messages.back();
-    ImVec4 col = m.tier == Message::error     ? ImVec4(1, 0.45f, 0.4f, 1)
-                 : m.tier == Message::warning ? ImVec4(1, 0.8f, 0.4f, 1)
-                                              : ImVec4(0.75f, 0.8f, 0.88f, 1);
-    std::string first = m.text.substr(0, m.text.find('\n'));  // one line; the full text is in the log
+  if (const Message* m = statusLineMessage(s)) {
+    ImVec4 col = m->tier == Message::error     ? ImVec4(1, 0.45f, 0.4f, 1)
+                 : m->tier == Message::warning ? ImVec4(1, 0.8f, 0.4f, 1)
+                                               : ImVec4(0.75f, 0.8f, 0.88f, 1);
+    std::string line = m->text;  // on one line; the whole text on hover when it is cut
+    std::replace(line.begin(), line.end(), '\n', ' ');
     // Cut to the room left of the counts (the whole line on hover).
     const float room = countsX - ImGui::GetCursorPosX() - 12;
-    std::string shown = first;
+    std::string shown = line;
     if (ImGui::CalcTextSize(shown.c_str()).x > room) {
-      size_t lo = 0, hi = first.size();  // the longest prefix that fits with "..."
+      size_t lo = 0, hi = line.size();  // the longest prefix that fits with "..."
       while (lo < hi) {
         const size_t mid = (lo + hi + 1) / 2;
-        if (ImGui::CalcTextSize((first.substr(0, mid) + "...").c_str()).x <= room) lo = mid;
+        if (ImGui::CalcTextSize((line.substr(0, mid) + "...").c_str()).x <= room) lo = mid;
         else hi = mid - 1;
       }
-      shown = first.substr(0, lo) + "...";
+      shown = line.substr(0, lo) + "...";
     }
     ImGui::TextColored(col, "%s", shown.c_str());
-    if (shown != first && ImGui::IsItemHovered()) ImGui::SetTooltip("%s", first.c_str());
+    if (shown != line && ImGui::IsItemHovered()) {
+      ImGui::BeginTooltip();
+      ImGui::PushTextWrapPos(ImGui::GetFontSize() * 40);
+      ImGui::TextUnformatted(m->text.c_str());
+      ImGui::PopTextWrapPos();
+      ImGui::EndTooltip();
+    }
   } else {
     ImGui::TextDisabled("Ready. Draw with the pen; wheel zooms, middle drag pans, right drag rotates the canvas.");
   }

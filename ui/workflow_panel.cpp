@@ -349,9 +349,9 @@ void documentErrorBox(AppState& s) {
   ImGui::PushTextWrapPos(0);
   ImGui::TextUnformatted(s.documentError->c_str());
   ImGui::PopStyleColor();
-  ImGui::TextUnformatted("The canvas holds a new, empty sketch. File > Open to try another file.");
+  ImGui::TextUnformatted(documentErrorNote(s).c_str());
   ImGui::PopTextWrapPos();
-  if (ImGui::Button("Dismiss##openerror")) s.documentError.reset();
+  if (ImGui::Button("Dismiss##openerror")) dismissDocumentError(s);
   ImGui::Separator();
 }
 }  // namespace

@@ -1,0 +1,96 @@
+// Feedback that does not go stale: the status line drops a message once the
+// sketch changed after it, a failed open says what the canvas really holds
+// and its Dismiss clears every trace of it, and a line drawn far from any joint
+// is warned about in the step the user is in.
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+#include "../test_util.h"
+#include "ui/commands.h"
+#include "ui_fixtures.h"
+
+using namespace ms;
+using namespace ms::ui;
+using ms::test::drawLine;
+
+namespace {
+const std::string kWave = std::string(MS_UI_TEST_DATA) + "/wave.msketch.json";
+const std::string kBroken = std::string(MS_UI_TEST_DATA) + "/broken.msketch.json";
+
+std::string statusText(const AppState& s) {
+  const Message* m = statusLineMessage(s);
+  return m ? m->text : "";
+}
+}  // namespace
+
+TEST(UiMessages, StatusLineMessageGoesOnceTheSketchChanges) {
+  AppState s;
+  newDocument(s);
+  EXPECT_NE(statusText(s).find("New sketch"), std::string::npos) << statusText(s);
+  drawLine(s, {100, 100}, {300, 150}, 20);
+  EXPECT_EQ(statusText(s).find("New sketch"), std::string::npos)
+      << "the T-pose has a stroke now: 'draw the T-pose' is stale, got: " << statusText(s);
+
+  const auto dir = ms::test::tempDir("ui-messages-saved");
+  const std::string path = (dir / "a.msketch.json").string();
+  ASSERT_TRUE(saveDocument(s, path));
+  EXPECT_NE(statusText(s).find("Saved"), std::string::npos) << statusText(s);
+  // A step's word, then a step change that clears it: the older "Saved" may
+  // come back only while it is still true.
+  setStep(s, WorkflowStep::labels);
+  postMessage(s, Message::warning, "about the labels", stepTopic(WorkflowStep::labels));
+  EXPECT_EQ(statusText(s), "about the labels");
+  setStep(s, WorkflowStep::postures);
+  EXPECT_NE(statusText(s).find("Saved"), std::string::npos) << "nothing changed since the save";
+  drawLine(s, {400, 400}, {500, 450}, 10);
+  EXPECT_EQ(statusText(s).find("Saved"), std::string::npos)
+      << "the sketch differs from the saved file now; got: " << statusText(s);
+  undo(s);
+  EXPECT_NE(statusText(s).find("Undid"), std::string::npos) << "undo says what it undid: " << statusText(s);
+}
+
+TEST(UiMessages, FailedOpenKeepsTheSketchSaysSoAndDismissClearsTheStatusLine) {
+  AppState s;
+  ASSERT_TRUE(openDocument(s, kWave));
+  const int ink = int(s.doc.tpose.strokes.size() + s.doc.initial.strokes.size());
+  ASSERT_GT(ink, 0);
+  EXPECT_FALSE(openDocument(s, kBroken));
+  ASSERT_TRUE(s.documentError.has_value());
+  EXPECT_EQ(int(s.doc.tpose.strokes.size() + s.doc.initial.strokes.size()), ink) << "the sketch is kept";
+  const std::string note = documentErrorNote(s);
+  EXPECT_EQ(note.find("new, empty sketch"), std::string::npos) << note;
+  EXPECT_NE(note.find("still open"), std::string::npos) << note;
+  const Message* m = statusLineMessage(s);
+  ASSERT_NE(m, nullptr);
+  EXPECT_EQ(m->tier, Message::error);
+  EXPECT_NE(m->text.find("broken.msketch.json"), std::string::npos);
+
+  dismissDocumentError(s);
+  EXPECT_FALSE(s.documentError.has_value());
+  m = statusLineMessage(s);
+  EXPECT_TRUE(m == nullptr || m->text.find("Could not open") == std::string::npos)
+      << "dismissed, yet the status line still says: " << m->text;
+
+  AppState fresh;  // a failed open on an empty window: there the canvas is a new, empty sketch
+  EXPECT_FALSE(openDocument(fresh, kBroken));
+  EXPECT_NE(documentErrorNote(fresh).find("new, empty sketch"), std::string::npos);
+  ASSERT_TRUE(openDocument(fresh, kWave));
+  EXPECT_EQ(latestMessage(fresh, kOpenErrorTopic), nullptr) << "a good open clears the old failure";
+}
+
+TEST(UiMessages, LineFarFromAnyJointIsWarnedInTheStepTheUserIsIn) {
+  AppState s;
+  ASSERT_TRUE(openDocument(s, kWave));
+  ASSERT_TRUE(s.doc.initial.joints[int(SketchJoint::root)].has_value());
+  setStep(s, WorkflowStep::findMotion);
+  setLayer(s, Layer::trajectories);  // step 5's "Lines" button
+  // Far outside the figure: the nearest joint is hundreds of pixels away.
+  const size_t before = s.doc.trajectories.size();
+  drawLine(s, {s.doc.canvasWidth - 20, s.doc.canvasHeight - 20}, {s.doc.canvasWidth - 120, s.doc.canvasHeight - 60},
+           12);
+  ASSERT_EQ(s.doc.trajectories.size(), before + 1);
+  const Message* m = latestMessage(s, stepTopic(WorkflowStep::findMotion));
+  ASSERT_NE(m, nullptr) << "the warning must show in step 5, where the line was drawn";
+  EXPECT_NE(m->text.find("far from it"), std::string::npos) << m->text;
+}
