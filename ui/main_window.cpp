@@ -7,6 +7,7 @@
 
 #include "motion/gltf_write.h"
 #include "ui/commands.h"
+#include "ui/elide.h"
 #include "ui/glove_tab.h"
 #include "ui/keys_tab.h"
 #include "ui/motion_edit.h"
@@ -74,34 +75,27 @@ void drawMenuBar(AppState& s) {
 
 void drawStatusBar(AppState& s) {
   const float countsX = std::max(ImGui::GetWindowWidth() - 430, 200.0f);
-  if (const Message* m = statusLineMessage(s)) {
+  const Message* m = statusLineMessage(s);
+  const std::string text =
+      m ? m->text : "Ready. Draw with the pen; wheel zooms, middle drag pans, right drag rotates the canvas.";
+  std::string line = text;  // on one line, cut to the room left of the counts; the whole text on hover
+  std::replace(line.begin(), line.end(), '\n', ' ');
+  const std::string shown = elideToWidth(line, countsX - ImGui::GetCursorPosX() - 12,
+                                         [](const std::string& t) { return ImGui::CalcTextSize(t.c_str()).x; });
+  if (m) {
     ImVec4 col = m->tier == Message::error     ? ImVec4(1, 0.45f, 0.4f, 1)
                  : m->tier == Message::warning ? ImVec4(1, 0.8f, 0.4f, 1)
                                                : ImVec4(0.75f, 0.8f, 0.88f, 1);
-    std::string line = m->text;  // on one line; the whole text on hover when it is cut
-    std::replace(line.begin(), line.end(), '\n', ' ');
-    // Cut to the room left of the counts (the whole line on hover).
-    const float room = countsX - ImGui::GetCursorPosX() - 12;
-    std::string shown = line;
-    if (ImGui::CalcTextSize(shown.c_str()).x > room) {
-      size_t lo = 0, hi = line.size();  // the longest prefix that fits with "..."
-      while (lo < hi) {
-        const size_t mid = (lo + hi + 1) / 2;
-        if (ImGui::CalcTextSize((line.substr(0, mid) + "...").c_str()).x <= room) lo = mid;
-        else hi = mid - 1;
-      }
-      shown = line.substr(0, lo) + "...";
-    }
     ImGui::TextColored(col, "%s", shown.c_str());
-    if (shown != line && ImGui::IsItemHovered()) {
-      ImGui::BeginTooltip();
-      ImGui::PushTextWrapPos(ImGui::GetFontSize() * 40);
-      ImGui::TextUnformatted(m->text.c_str());
-      ImGui::PopTextWrapPos();
-      ImGui::EndTooltip();
-    }
   } else {
-    ImGui::TextDisabled("Ready. Draw with the pen; wheel zooms, middle drag pans, right drag rotates the canvas.");
+    ImGui::TextDisabled("%s", shown.c_str());
+  }
+  if (shown != line && ImGui::IsItemHovered()) {
+    ImGui::BeginTooltip();
+    ImGui::PushTextWrapPos(ImGui::GetFontSize() * 40);
+    ImGui::TextUnformatted(text.c_str());
+    ImGui::PopTextWrapPos();
+    ImGui::EndTooltip();
   }
   ImGui::SameLine(countsX);
   ImGui::TextDisabled("%d ink points   %d trajectories   library: %d clips", totalInkPoints(s.doc),

@@ -10,6 +10,12 @@
 #     uses), from this process: no program start between seeing and clicking.
 #   x_pixels.py mean X0 Y0 X1 Y1
 #     prints the rectangle's mean R G B.
+#   x_pixels.py text X0 Y0 X1 Y1
+#     prints "RIGHT RED": the rightmost x of pixels unlike the rectangle's
+#     background (its commonest colour; X0 when none) and how many of them
+#     are red (an error's colour), every second pixel counted.
+#   x_pixels.py button-row X0 Y0 X1 Y1
+#     prints the first y whose row of the rectangle is button-coloured; exit 1 when none.
 import ctypes
 import ctypes.util
 import os
@@ -81,6 +87,21 @@ def main():
         px = pixels(x0, y0, x1, y1)
         print(*(round(sum(p[i] for p in px) / len(px)) for i in range(3)))
         return 0
+    if cmd == "text":
+        w = (x1 - x0 + 1) // 2
+        px = pixels(x0, y0, x1, y1)
+        bg = max(set(px), key=px.count)
+        ink = [i for i, p in enumerate(px) if sum(abs(a - b) for a, b in zip(p, bg)) > 60]
+        right = max((x0 + 2 * (i % w) for i in ink), default=x0)
+        print(right, sum(1 for i in ink if px[i][0] - px[i][2] > 80))
+        return 0
+    if cmd == "button-row":
+        for y in range(y0, y1):
+            row = pixels(x0, y, x1, y + 1)
+            if sum(map(is_button, row)) >= 0.9 * len(row):
+                print(y)
+                return 0
+        return 1
     target = None
     if cmd == "click-when-button":
         target = (int(sys.argv[6]), int(sys.argv[7]))

@@ -1,0 +1,60 @@
+#!/usr/bin/env bash
+# End-to-end at 1024x600, feedback that does not go stale: the status line's
+# "New sketch: draw the T-pose" goes with the first stroke, "Saved ..." goes
+# with the next edit and does not come back on a step change; a failed open
+# keeps the sketch, and its Dismiss clears the red word from the status line
+# and the canvas header too. Screenshots in OUT_DIR for a person to look at.
+# Usage: gui_messages.sh MOTIONSKETCH DATA_DIR [OUT_DIR]
+APP=$1 DATA=$2 OUTDIR=${3:-}
+source "$(dirname "$0")/gui_lib.sh"
+PIX="python3 $(dirname "$0")/x_pixels.py"
+start_xvfb
+private_workdir
+start_blank_1024x600
+# The status line's message: x 0..585 (the counts start right of it), y 571..591.
+status() { xdotool mousemove 1000 440; sleep 0.5; $PIX text 4 571 585 591; }
+right() { status | cut -d' ' -f1; }
+red() { status | cut -d' ' -f2; }
+
+xdotool key ctrl+n; sleep 0.6
+shot messages_new
+new=$(right)
+grep -q "New sketch: draw the T-pose" "$LOG" || fail "no 'New sketch' word after Ctrl+N"
+drag $(seg 450,220 520,300)
+shot messages_stroke
+[ "$(right)" != "$new" ] || fail "the status line still says 'New sketch: draw the T-pose' after a stroke"
+echo "new sketch word goes with the first stroke: ok"
+
+xdotool key ctrl+s; sleep 1
+[ -f "$SAVED" ] || fail "Ctrl+S did not save to $SAVED"
+saved=$(right)
+[ "$saved" != "$new" ] || fail "the status line did not change on save"
+drag $(seg 460,320 520,360)
+shot messages_edited
+[ "$(right)" != "$saved" ] || fail "'Saved ...' stays on the status line after an edit"
+xdotool mousemove --sync 170 290; sleep 0.2; xdotool click 1; sleep 0.6  # step 2
+shot messages_step2
+[ "$(right)" != "$saved" ] || fail "'Saved ...' came back on the status line on a step change (the sketch changed)"
+echo "saved word goes with the next edit: ok"
+
+# A failed open: the sketch stays (its strokes, its file), the error is red until dismissed.
+xdotool key ctrl+s; sleep 1
+xdotool key ctrl+o; sleep 0.8
+xdotool key ctrl+a; xdotool type --delay 30 "$DATA/broken.msketch.json"; sleep 0.2
+xdotool key Return; sleep 1
+shot messages_open_failed
+grep -q "Could not open" "$LOG" || fail "the broken file did not fail to open"
+[ "$(red)" -gt 10 ] || fail "no red error on the status line after a failed open"
+# Its Dismiss: the first button-coloured row at the left panel's edge, under the error text.
+y=$($PIX button-row 14 60 40 420) || fail "no Dismiss button in the left panel"
+xdotool mousemove --sync 40 $((y + 8)); sleep 0.2; xdotool click 1; sleep 0.6
+shot messages_dismissed
+[ "$(red)" -eq 0 ] || fail "the status line still shows the open error after Dismiss"
+read -r r g b < <($PIX mean 545 38 745 58)  # where the red error badge sat, right of the layer badge
+[ $((r - b)) -lt 30 ] || fail "the canvas header still shows the open error after Dismiss (mean $r $g $b)"
+echo "open error dismissed everywhere: ok"
+xdotool key ctrl+q; sleep 0.5
+for _ in $(seq 1 50); do kill -0 $APP_PID 2>/dev/null || break; sleep 0.1; done
+kill -0 $APP_PID 2>/dev/null && fail "the program did not quit (everything was saved)"
+APP_PID=
+echo "PASS"
