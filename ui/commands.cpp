@@ -613,6 +613,7 @@ void newDocument(AppState& s) {
   }
   s.doc = SketchDocument{};
   ++s.docRevision;
+  fitCanvas(s);  // the whole paper in view, not the last sketch's zoom or fitted drawing
   s.history.clear();
   s.documentPath.clear();
   s.dirty = false;
@@ -654,6 +655,7 @@ bool openDocument(AppState& s, const std::string& path) {
                 "Opened " + path +
                     ": the drawing reaches beyond the canvas, so the view shows all of it (View > Fit canvas returns)");
   } else {
+    fitCanvas(s);  // the whole paper, whatever the sketch before was zoomed to
     postMessage(s, Message::info, "Opened " + path);
   }
   takeSavedMotionOf(s, s.doc, path);  // (after "Opened": a message about it stays on the status line)
@@ -679,6 +681,12 @@ std::optional<std::pair<Vec2, Vec2>> drawingBounds(const SketchDocument& d) {
     for (const InkPoint& p : t.points) add(p.x, p.y);
   if (lo.x > hi.x) return std::nullopt;
   return std::pair{lo, hi};
+}
+
+void fitCanvas(AppState& s) {
+  s.canvas.canvasSize = {s.doc.canvasWidth, s.doc.canvasHeight};
+  s.canvas.pan = {}, s.canvas.zoom = 1, s.canvas.rotationDegrees = 0;
+  s.fitDrawingPending = false;
 }
 
 void fitDrawing(AppState& s) {

@@ -60,7 +60,7 @@ void drawMenuBar(AppState& s) {
     ImGui::EndMenu();
   }
   if (ImGui::BeginMenu("View")) {
-    if (ImGui::MenuItem("Fit canvas")) s.canvas.pan = {}, s.canvas.zoom = 1, s.canvas.rotationDegrees = 0;
+    if (ImGui::MenuItem("Fit canvas")) fitCanvas(s);
     if (ImGui::MenuItem("Fit drawing")) fitDrawing(s);
     if (ImGui::MenuItem("Rotate canvas 15 deg")) s.canvas.rotationDegrees += 15;
     ImGui::EndMenu();
