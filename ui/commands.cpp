@@ -655,7 +655,6 @@ bool openDocument(AppState& s, const std::string& path) {
                 "Opened " + path +
                     ": the drawing reaches beyond the canvas, so the view shows all of it (View > Fit canvas returns)");
   } else {
-    fitCanvas(s);  // the whole paper, whatever the sketch before was zoomed to
     postMessage(s, Message::info, "Opened " + path);
   }
   takeSavedMotionOf(s, s.doc, path);  // (after "Opened": a message about it stays on the status line)

@@ -89,8 +89,8 @@ void requestOpen(AppState& s, const std::string& path);
 void requestQuit(AppState& s);
 void newDocument(AppState& s);  // at once, unsaved changes or not; back to step 1 (the T-pose)
 bool openDocument(AppState& s, const std::string& path);  // errors go to documentError, never a crash
-// View > Fit canvas: the whole paper in view, unrotated; New does it, and Open
-// for a drawing inside the paper (not the last sketch's zoom or fitted view).
+// View > Fit canvas: the whole paper in view, unrotated; New does it (not the
+// last sketch's zoom or fitted view). Open keeps the view for a drawing inside the paper.
 void fitCanvas(AppState& s);
 // View > Fit drawing: the view shows every figure joint, stroke and line (the
 // canvas when there are none); until the canvas panel has a size it is done

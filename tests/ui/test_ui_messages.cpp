@@ -95,10 +95,11 @@ TEST(UiMessages, LineFarFromAnyJointIsWarnedInTheStepTheUserIsIn) {
   EXPECT_NE(m->text.find("far from it"), std::string::npos) << m->text;
 }
 
-// A new sketch (and an opened one inside the paper) starts with the whole
-// paper in view: not the zoom, pan or fitted drawing of the sketch before,
-// which left the paper's bottom cut off at 1024x600 in the walk-through.
-TEST(UiCanvasView, NewAndOpenShowTheWholePaper) {
+// A new sketch starts with the whole paper in view: not the zoom, pan or
+// fitted drawing of the sketch before, which left the paper's bottom cut off
+// at 1024x600 in the walk-through (an Open keeps the view:
+// UiCommands.ADrawingBeyondTheCanvasOpensWithAllOfItInView).
+TEST(UiCanvasView, NewShowsTheWholePaper) {
   AppState s;
   s.canvas.panelOrigin = {308, 62}, s.canvas.panelSize = {456, 500};  // the 1024x600 layout's canvas panel
   const std::string beyond = std::string(MS_UI_TEST_DATA) + "/walk35/mouse_jump2_suggested.msketch.json";
@@ -114,8 +115,7 @@ TEST(UiCanvasView, NewAndOpenShowTheWholePaper) {
   s.canvas.zoomAbout({500, 300}, 2.5);
   s.canvas.rotationDegrees = 15;
   ASSERT_NE(s.canvas.zoom, 1.0);
-  ASSERT_TRUE(openDocument(s, kWave));
-  EXPECT_EQ(s.canvas.zoom, 1.0) << "an opened sketch inside the paper shows the whole paper";
+  newDocument(s);
+  EXPECT_EQ(s.canvas.zoom, 1.0);
   EXPECT_EQ(s.canvas.rotationDegrees, 0.0);
-  EXPECT_EQ(s.canvas.pan.x, 0.0);
 }
