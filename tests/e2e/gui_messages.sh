@@ -3,7 +3,8 @@
 # "New sketch: draw the T-pose" goes with the first stroke, "Saved ..." goes
 # with the next edit and does not come back on a step change; a failed open
 # keeps the sketch, and its Dismiss clears the red word from the status line
-# and the canvas header too. Screenshots in OUT_DIR for a person to look at.
+# and the canvas header too; New after a view fitted to a drawing beyond the
+# paper shows the whole paper. Screenshots in OUT_DIR for a person to look at.
 # Usage: gui_messages.sh MOTIONSKETCH DATA_DIR [OUT_DIR]
 APP=$1 DATA=$2 OUTDIR=${3:-}
 source "$(dirname "$0")/gui_lib.sh"
@@ -53,6 +54,21 @@ shot messages_dismissed
 read -r r g b < <($PIX mean 545 38 745 58)  # where the red error badge sat, right of the layer badge
 [ $((r - b)) -lt 30 ] || fail "the canvas header still shows the open error after Dismiss (mean $r $g $b)"
 echo "open error dismissed everywhere: ok"
+
+# A sketch whose arms reach above the paper opens fitted to the drawing (the paper's
+# bottom then below the window's); a New after it shows the whole paper again.
+xdotool key ctrl+o; sleep 0.8
+xdotool key ctrl+a; xdotool type --delay 30 "$DATA/walk35/mouse_jump2_suggested.msketch.json"; sleep 0.2
+xdotool key Return; sleep 1.2
+grep -q "reaches beyond the canvas" "$LOG" || fail "the sketch beyond the paper did not open fitted"
+shot messages_fitted
+xdotool key ctrl+n; sleep 0.8
+shot messages_new_after_fit
+read -r r g b < <($PIX mean 330 445 740 550)  # under the paper of the 1024x600 layout: the panel's dark grey
+[ "$r" -lt 120 ] || fail "after New the paper still fills the panel below its place (mean $r $g $b): the old view"
+read -r r g b < <($PIX mean 330 170 740 420)
+[ "$r" -gt 200 ] || fail "after New no paper at its place (mean $r $g $b)"
+echo "new sketch shows the whole paper: ok"
 xdotool key ctrl+q; sleep 0.5
 for _ in $(seq 1 50); do kill -0 $APP_PID 2>/dev/null || break; sleep 0.1; done
 kill -0 $APP_PID 2>/dev/null && fail "the program did not quit (everything was saved)"
