@@ -631,7 +631,9 @@ void newDocument(AppState& s) {
 bool openDocument(AppState& s, const std::string& path) {
   auto d = loadSketch(path);
   if (!d) {
-    s.documentError = "Could not open " + path + ":\n" + d.error().str();
+    Error e = d.error();
+    e.file.clear();  // named once, in the first line
+    s.documentError = "Could not open " + path + ":\n" + e.str();
     postMessage(s, Message::error, *s.documentError, kOpenErrorTopic);
     return false;
   }

@@ -65,6 +65,7 @@ TEST(UiMessages, FailedOpenKeepsTheSketchSaysSoAndDismissClearsTheStatusLine) {
   ASSERT_NE(m, nullptr);
   EXPECT_EQ(m->tier, Message::error);
   EXPECT_NE(m->text.find("broken.msketch.json"), std::string::npos);
+  EXPECT_EQ(m->text.find(kBroken, m->text.find(kBroken) + 1), std::string::npos) << "the path once: " << m->text;
 
   dismissDocumentError(s);
   EXPECT_FALSE(s.documentError.has_value());
