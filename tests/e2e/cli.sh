@@ -10,6 +10,11 @@ trap 'rm -rf "$tmp"' EXIT
 fail=0
 check() { if eval "$2"; then echo "ok: $1"; else echo "FAIL: $1"; fail=1; fi; }
 
+# --help lists the subcommands and the window's flags (the README sends a reader there for --open, --tab, ...).
+$exe --help >"$tmp/help" 2>&1; rc=$?
+check "--help names the subcommands and the window's flags" \
+  "[ $rc -eq 0 ] && grep -q 'retrieve' $tmp/help && grep -q -- '--open' $tmp/help && grep -q -- '--tab' $tmp/help"
+
 # Broken BVH files (bad_bvh_files.sh): each must exit 2 with "file:line:" on stderr.
 source "$(dirname "$0")/bad_bvh_files.sh"
 write_bvh_cases "$tmp"
