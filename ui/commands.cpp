@@ -1036,7 +1036,8 @@ void installResults(AppState& s, Expected<std::vector<ResultRow>> r) {
   if (!s.results.empty()) chooseResult(s, 0);
   postMessage(s, Message::info,
               s.results.empty() ? "No motion in the library matches: try other postures or lines"
-                                : std::to_string(s.results.size()) + " motions found: pick one, then Apply",
+                                : std::to_string(s.results.size()) + " motions found: pick one" +
+                                      (s.step == WorkflowStep::findMotion ? "" : " in step 5") + ", then Apply",
               stepTopic(WorkflowStep::findMotion));
 }
 }  // namespace

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <thread>
 
 #include "../test_util.h"
 #include "ui/commands.h"
@@ -119,4 +120,25 @@ TEST(UiCanvasView, NewShowsTheWholePaper) {
   newDocument(s);
   EXPECT_EQ(s.canvas.zoom, 1.0);
   EXPECT_EQ(s.canvas.rotationDegrees, 0.0);
+}
+
+// Results found while drawing in step 3 or 4: the word says where the list is
+// (step 5), since the list is not on screen there.
+TEST(UiMessages, ResultsFoundOutsideStep5SayWhereTheListIs) {
+  AppState s;
+  ASSERT_TRUE(openDocument(s, kWave));
+  s.retrieve = [](const SketchDocument&, JobProgress&) -> Expected<std::vector<ResultRow>> {
+    ResultRow r;
+    r.clipIndex = -1;  // no library clip
+    return std::vector<ResultRow>{r, r};
+  };
+  for (WorkflowStep st : {WorkflowStep::labels, WorkflowStep::findMotion}) {
+    setStep(s, st);
+    startRetrieval(s);
+    while (s.retrievalJob) pollRetrieval(s), std::this_thread::yield();
+    const Message* m = statusLineMessage(s);
+    ASSERT_NE(m, nullptr);
+    EXPECT_NE(m->text.find("2 motions found"), std::string::npos) << m->text;
+    EXPECT_EQ(m->text.find("in step 5") != std::string::npos, st != WorkflowStep::findMotion) << m->text;
+  }
 }
