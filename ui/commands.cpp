@@ -92,11 +92,9 @@ void dismissDocumentError(AppState& s) {
 }
 
 std::string documentErrorNote(const AppState& s) {
-  if (totalInkPoints(s.doc) == 0)
-    return "The canvas holds a new, empty sketch. File > Open to try another file.";
+  if (totalInkPoints(s.doc) == 0) return "The canvas holds a new, empty sketch. File > Open to try another file.";
   return "The sketch you had is still open, unchanged" +
-         std::string(s.documentPath.empty() ? "" : " (" + s.documentPath + ")") +
-         ". File > Open to try another file.";
+         std::string(s.documentPath.empty() ? "" : " (" + s.documentPath + ")") + ". File > Open to try another file.";
 }
 
 std::string jointDisplayName(SketchJoint j) {
