@@ -54,7 +54,7 @@ int totalInkPoints(const SketchDocument& doc) {
 void postMessage(AppState& s, Message::Tier tier, std::string text, std::string topic) {
   std::fprintf(stderr, "motionsketch: %s\n", text.c_str());
   if (!topic.empty()) clearMessages(s, topic);  // the newest word on a topic replaces the older ones
-  s.messages.push_back({tier, std::move(text), std::move(topic)});
+  s.messages.push_back({tier, std::move(text), std::move(topic), s.docRevision});
   if (s.messages.size() > 50) s.messages.erase(s.messages.begin());
 }
 
@@ -77,6 +77,24 @@ const Message* latestMessage(const AppState& s, const std::string& topic) {
   for (auto it = s.messages.rbegin(); it != s.messages.rend(); ++it)
     if (it->topic == topic) return &*it;
   return nullptr;
+}
+
+const Message* statusLineMessage(const AppState& s) {
+  if (s.messages.empty()) return nullptr;
+  const Message& m = s.messages.back();
+  if (m.topic.empty() && m.revision != s.docRevision) return nullptr;
+  return &m;
+}
+
+void dismissDocumentError(AppState& s) {
+  s.documentError.reset();
+  clearMessages(s, kOpenErrorTopic);
+}
+
+std::string documentErrorNote(const AppState& s) {
+  if (totalInkPoints(s.doc) == 0) return "The canvas holds a new, empty sketch. File > Open to try another file.";
+  return "The sketch you had is still open, unchanged" +
+         std::string(s.documentPath.empty() ? "" : " (" + s.documentPath + ")") + ". File > Open to try another file.";
 }
 
 std::string jointDisplayName(SketchJoint j) {
@@ -214,7 +232,7 @@ void endStroke(AppState& s) {
           s, Message::warning,
           "Line " + std::to_string(s.doc.trajectories.size()) + " follows the " + jointDisplayName(j) +
               ", the nearest joint, though it starts far from it: drag its start onto the joint it should follow",
-          stepTopic(WorkflowStep::trajectories));
+          stepTopic(s.step));  // in the step the user is in (step 5 draws lines too), where they look
     return;
   }
   edit(s, "Draw stroke");
@@ -593,6 +611,7 @@ void newDocument(AppState& s) {
   }
   s.doc = SketchDocument{};
   ++s.docRevision;
+  fitCanvas(s);  // the whole paper in view, not the last sketch's zoom or fitted drawing
   s.history.clear();
   s.documentPath.clear();
   s.dirty = false;
@@ -610,8 +629,10 @@ void newDocument(AppState& s) {
 bool openDocument(AppState& s, const std::string& path) {
   auto d = loadSketch(path);
   if (!d) {
-    s.documentError = "Could not open " + path + ":\n" + d.error().str();
-    postMessage(s, Message::error, *s.documentError);
+    Error e = d.error();
+    e.file.clear();  // named once, in the first line
+    s.documentError = "Could not open " + path + ":\n" + e.str();
+    postMessage(s, Message::error, *s.documentError, kOpenErrorTopic);
     return false;
   }
   dropAppliedMotion(s);
@@ -620,7 +641,7 @@ bool openDocument(AppState& s, const std::string& path) {
   s.history.clear();
   s.documentPath = path;
   s.dirty = false;
-  s.documentError.reset();
+  dismissDocumentError(s);
   s.canvas.canvasSize = {s.doc.canvasWidth, s.doc.canvasHeight};
   s.pendingReplace.reset();
   s.uncertainJoints = {};
@@ -659,6 +680,12 @@ std::optional<std::pair<Vec2, Vec2>> drawingBounds(const SketchDocument& d) {
     for (const InkPoint& p : t.points) add(p.x, p.y);
   if (lo.x > hi.x) return std::nullopt;
   return std::pair{lo, hi};
+}
+
+void fitCanvas(AppState& s) {
+  s.canvas.canvasSize = {s.doc.canvasWidth, s.doc.canvasHeight};
+  s.canvas.pan = {}, s.canvas.zoom = 1, s.canvas.rotationDegrees = 0;
+  s.fitDrawingPending = false;
 }
 
 void fitDrawing(AppState& s) {
@@ -1007,7 +1034,8 @@ void installResults(AppState& s, Expected<std::vector<ResultRow>> r) {
   if (!s.results.empty()) chooseResult(s, 0);
   postMessage(s, Message::info,
               s.results.empty() ? "No motion in the library matches: try other postures or lines"
-                                : std::to_string(s.results.size()) + " motions found: pick one, then Apply",
+                                : std::to_string(s.results.size()) + " motions found: pick one" +
+                                      (s.step == WorkflowStep::findMotion ? "" : " in step 5") + ", then Apply",
               stepTopic(WorkflowStep::findMotion));
 }
 }  // namespace
