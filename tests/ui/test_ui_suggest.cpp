@@ -3,7 +3,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
+#include <nlohmann/json.hpp>
 
+#include "sketch/document.h"
 #include "sketch/facing.h"
 #include "ui/commands.h"
 
@@ -186,4 +189,44 @@ TEST(UiSuggest, FlipSwapsTheSidesAndUndoBringsThemBack) {
   undo(s);
   EXPECT_EQ(figureFacing(s.doc.tpose), Facing::towardViewer);
   EXPECT_EQ(s.doc.tpose.at(SketchJoint::l_wrist).x, before.at(SketchJoint::l_wrist).x);
+}
+
+// Three sketches mouse-drawn at 1024x600 by a person who had not seen the program (the walk35 walk-through,
+// tests/ui/data/walk35: a wave, a jump and a kick, each in its own style), their joints cleared and suggested
+// again with one press: each joint against where its drawer meant it. "To correct" is more than 37 canvas px
+// off, 10 screen px in the window's default view of the paper. Issue 25's bar is at most two per figure.
+TEST(UiSuggest, SketchesDrawnByANewUserAreLabelledNearlyAsMeant) {
+  int within = 0, joints = 0, figuresWithin = 0, figures = 0;
+  for (const char* name : {"wave1", "jump2", "kick3"}) {
+    const std::string dir = std::string(MS_UI_TEST_DATA) + "/walk35/mouse_";
+    auto doc = loadSketch(dir + name + "_suggested.msketch.json");
+    ASSERT_TRUE(doc.ok()) << doc.error().str();
+    std::ifstream in(dir + name + "_meant.json");
+    const nlohmann::json meant = nlohmann::json::parse(in)["meant"];
+    AppState s;
+    s.doc = *doc;
+    for (Layer l : {Layer::tpose, Layer::initial, Layer::closing})
+      for (auto& j : layerFigure(s.doc, l).joints) j.reset();
+    setStep(s, WorkflowStep::labels);
+    suggestJointsOnEveryFigure(s);
+    for (auto [l, key] : {std::pair{Layer::tpose, "tpose"}, std::pair{Layer::initial, "initial"},
+                          std::pair{Layer::closing, "closing"}}) {
+      int off = 0;
+      for (int j = 0; j < kRequiredSketchJoints; ++j) {
+        const nlohmann::json& m = meant[key][sketchJointName(j)];
+        const Figure& f = layerFigure(s.doc, l);
+        const bool near = f.joints[j] && length(*f.joints[j] - Vec2{m[0].get<double>(), m[1].get<double>()}) <= 37;
+        within += near, off += !near, ++joints;
+      }
+      figuresWithin += off <= 2, ++figures;
+      std::printf("%s %s: %d to correct\n", name, key, off);
+    }
+  }
+  EXPECT_EQ(joints, 144);
+  // Measured when the sketches came (main at 30d8862, label32's rules): 125 of 144 (wave1's T-pose elbow 37.4 px
+  // off), 6 of 9 figures within the bar; over it wave1's T-pose (shoulders and elbows out along the arm line),
+  // jump2's initial (caret arms: shoulders and elbows down the arms), kick3's initial (root and hips down the leg
+  // drawn with the body).
+  EXPECT_GE(within, 125);
+  EXPECT_GE(figuresWithin, 6);
 }
