@@ -227,6 +227,35 @@ TEST(UiMotionEdit, AnOverdrawRefinesTheMotionAndUndoRedoSwapItBackAtOnce) {
   EXPECT_EQ(shownRange(s), after);
 }
 
+// An edit undone, then saved and opened again: the motion and the numbers said of it are the ones of the
+// refinement before the edit, in the session and after the reopening.
+TEST(UiMotionEdit, AnEditUndoneIsSavedAndReopenedWithTheNumbersItHadBeforeTheEdit) {
+  MS_REQUIRE_SHARED_DATA();
+  AppState s;
+  AppliedBye w;
+  ASSERT_TRUE(applyByeSketch(s, "ui-motion-edit-undone", w));
+  const MotionEditInfo first = motionEditInfo(s);
+  const std::vector<float> before = shownRange(s);
+  std::vector<InkPoint> stroke;
+  const auto line = s.doc.trajectories[0].points;
+  const size_t i0 = line.size() / 4, i1 = 3 * line.size() / 4;
+  for (size_t i = i0; i <= i1; ++i)
+    stroke.push_back({line[i].x, line[i].y - 120 * std::sin(M_PI * double(i - i0) / double(i1 - i0)), 0, 1, 0, 0});
+  drawStroke(s, stroke);
+  ASSERT_TRUE(waitForRefinement(s));
+  EXPECT_GT(std::abs(motionEditInfo(s).trajectoryErrorPx - first.trajectoryErrorPx), 1e-6);
+  undo(s);
+  updateMotionEdit(s);
+  ASSERT_EQ(shownRange(s), before);
+  EXPECT_NEAR(motionEditInfo(s).trajectoryErrorPx, first.trajectoryErrorPx, 1e-9);
+  EXPECT_EQ(refinementSummary(motionEditInfo(s)), refinementSummary(first));
+  AppState t;
+  ASSERT_TRUE(savedAndReopened(s, t, w.dir, "undone.msketch.json"));
+  EXPECT_EQ(shownRange(t), before);
+  EXPECT_NEAR(motionEditInfo(t).trajectoryErrorPx, first.trajectoryErrorPx, 1e-6);
+  EXPECT_NEAR(motionEditInfo(t).closingErrorPx, first.closingErrorPx, 1e-6);
+}
+
 TEST(UiMotionEdit, DraggingAClosingJointRefinesAndTheLastFrameFollows) {
   MS_REQUIRE_SHARED_DATA();
   AppState s;
