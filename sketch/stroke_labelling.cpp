@@ -1181,6 +1181,18 @@ struct ArmsBasis {
 };
 ArmsBasis armsBasis(const ArmContext& c, const std::vector<cv::Point>& hands) {
   std::vector<cv::Point> armL;
+  if (hands[0] == hands[1]) {  // both arms on one drawn path (a side view): from the hand to where it joins the torso
+    std::unordered_set<int> onTorso;
+    for (cv::Point p : c.torsoPx) onTorso.insert(p.y * c.sk.on.cols + p.x);
+    std::vector<cv::Point> path;
+    for (cv::Point p : c.fromRoot.chain(hands[0])) {
+      path.push_back(p);
+      if (onTorso.count(p.y * c.sk.on.cols + p.x)) break;
+    }
+    ArmsBasis b{hands, {path.back(), {path, path}}, {}, {}};
+    b.chest = penEndNear(c.ink, c.r.toCanvas(path.back()), 4 * c.r.unit);
+    return b;
+  }
   ArmsBasis b{hands,
               armsAcrossTheBody(c.sk, c.fromRoot, c.torsoPx, hands, c.fromRoot.meet(hands[0], hands[1], &armL),
                                 c.r.fine),
@@ -1728,7 +1740,8 @@ StrokeLabelling readBest(const FigureInk& f, const std::vector<cv::Point>& feet,
   // reading leaves much ink unexplained (a sixth of it).
   std::vector<cv::Point> low = f.ends;
   std::sort(low.begin(), low.end(), [](cv::Point a, cv::Point b) { return a.y > b.y; });
-  low.resize(bestScore < 0.15 * double(f.evidence.ink.size()) / 3 ? 0 : std::min<size_t>(low.size(), 4));
+  const bool fewEnds = f.ends.size() < 4;  // (both arms on one path: no other hands to take)
+  low.resize(bestScore < 0.15 * double(f.evidence.ink.size()) / 3 || fewEnds ? 0 : std::min<size_t>(low.size(), 4));
   for (size_t a = 0; a < low.size(); ++a)
     for (size_t b = a + 1; b < low.size(); ++b) {
       std::vector<cv::Point> ft{low[a], low[b]}, hs;
@@ -1749,7 +1762,8 @@ StrokeLabelling readBest(const FigureInk& f, const std::vector<cv::Point>& feet,
     }
   if (other.score < bestScore - std::max(0.03 * bestScore, 3 * r.fine)) {
     double score = 0;
-    const StrokeLabelling read = readFigure(f, other.feet, other.hands, other.at, out, &score);
+    const StrokeLabelling read =
+        readFigure(f, other.feet, other.hands, other.at, out, &score, quickArms || hands[0] == hands[1]);
     if (score < bestScore - std::max(0.03 * bestScore, 3 * r.fine)) return *unexplained = score / inkLength, read;
   }
   return best;
@@ -1761,8 +1775,9 @@ StrokeLabelling readBest(const FigureInk& f, const std::vector<cv::Point>& feet,
 // the head where other ink rises above it (arms drawn in one stroke, the hands together, make a loop, and the
 // head is then drawn with the body); 3: also pen stroke ends the thinned ink lost taken as line ends
 // (addLostEnds). Its hands and elbows are marked uncertain. unexplained (when read) and quickArms: as readBest says.
+// shared: read only where there are 3 line ends, the two lowest the feet and both arms on the third's path.
 static StrokeLabelling labelStrokesAt(const Figure& pen, const Figure* template_, double fine, int relaxed,
-                                      double* unexplained = nullptr, bool quickArms = false) {
+                                      double* unexplained = nullptr, bool quickArms = false, bool shared = false) {
   StrokeLabelling out;
   const Figure templ = template_ && labelled(*template_) ? *template_ : standardFigure();
   const ReadDrawing read = readDrawing(pen, templ, relaxed);
@@ -1802,12 +1817,20 @@ static StrokeLabelling labelStrokesAt(const Figure& pen, const Figure* template_
   std::vector<cv::Point> ends = limbEnds(paths, r, head, loopHead, ink, relaxed > 0);
   if (relaxed >= 3 && ends.size() < 4) addLostEnds(ends, paths, r, ink);
   out.ends = int(ends.size());
-  if (ends.size() < 4) {
+  if (shared && ends.size() != 3) {
+    out.why = "No arms on one drawn path";
+    return out;
+  }
+  if (ends.size() < 4 && !shared) {
     out.why = "Could not find both hands and both feet in the strokes (" + std::to_string(ends.size()) +
               " line ends): draw arms and legs as lines that end";
     return out;
   }
-  const auto feetHands = feetAndHands(ends, paths);
+  std::vector<cv::Point> low = ends;  // (shared: the two lowest the feet, the third both hands)
+  std::sort(low.begin(), low.end(), [](cv::Point a, cv::Point b) { return a.y > b.y; });
+  if (shared && low[0].x < low[1].x) std::swap(low[0], low[1]);
+  const auto feetHands = shared ? std::pair{std::vector{low[0], low[1]}, std::vector{low[2], low[2]}}
+                                : feetAndHands(ends, paths);
   const InkEvidence evidence = wholeInk(drawing, loopHead ? drawnHead->stroke : -1, r);
   const FigureInk figure{drawing,
                          template_,
@@ -1832,13 +1855,14 @@ static StrokeLabelling labelStrokesAt(const Figure& pen, const Figure* template_
 StrokeLabelling labelStrokes(const Figure& drawing, const Figure* template_) {
   double unexplained = 0;
   StrokeLabelling out = labelStrokesAt(drawing, template_, 1, 0, &unexplained);
+  const int firstEnds = out.ends;
   // A reading that leaves a tenth of the ink unexplained is read again on a raster 1.5 times finer (whose thinned
   // ink keeps lines apart that run close and corners sharper), and that one taken where it leaves clearly less so
   // (under 70%). (There with the rules' arms only: each reading costs about twice as much.)
   if (out.ok && unexplained > 0.1) {
     double finerUnexplained = 0;
     StrokeLabelling finer = labelStrokesAt(drawing, template_, 1.5, 0, &finerUnexplained, true);
-    if (finer.ok && finerUnexplained < 0.7 * unexplained) out = finer;
+    if (finer.ok && finerUnexplained < 0.7 * unexplained) out = finer, unexplained = finerUnexplained;
   }
   // Strokes running closer than the raster keeps apart (a hand hanging beside the thigh) merge and lose line
   // ends: read again on a finer raster, where the same ink is thinner than the gap. (Only when some line
@@ -1846,12 +1870,19 @@ StrokeLabelling labelStrokes(const Figure& drawing, const Figure* template_) {
   const bool someEnds = out.ends >= 2;
   for (double fine : {2.0, 3.0})
     if (!out.ok && someEnds)
-      if (StrokeLabelling finer = labelStrokesAt(drawing, template_, fine, 0); finer.ok) out = finer;
+      if (StrokeLabelling finer = labelStrokesAt(drawing, template_, fine, 0, &unexplained); finer.ok) out = finer;
   // Hands that meet other strokes' ends (clasped, a fist on the chest) or lie in a head drawn with the body
   // lose their line ends: read again with those ends freed (labelStrokesAt's relaxed).
   for (int relaxed : {1, 2, 3})
     if (!out.ok && someEnds)
-      if (StrokeLabelling freed = labelStrokesAt(drawing, template_, 1, relaxed); freed.ok) out = freed;
+      if (StrokeLabelling freed = labelStrokesAt(drawing, template_, 1, relaxed, &unexplained); freed.ok) out = freed;
+  // Three line ends: a side view's arms drawn within a few px of each other merge in the thinned ink, both hands one
+  // line end. Read with both arms on that path too, and taken where it explains the ink clearly better.
+  if (firstEnds == 3) {
+    double sharedUnexplained = 0;
+    StrokeLabelling one = labelStrokesAt(drawing, template_, 1, 0, &sharedUnexplained, true, true);
+    if (one.ok && (!out.ok || sharedUnexplained < 0.9 * unexplained)) out = one;
+  }
   return out;
 }
 
