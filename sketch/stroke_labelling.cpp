@@ -1829,8 +1829,8 @@ static StrokeLabelling labelStrokesAt(const Figure& pen, const Figure* template_
   std::vector<cv::Point> low = ends;  // (shared: the two lowest the feet, the third both hands)
   std::sort(low.begin(), low.end(), [](cv::Point a, cv::Point b) { return a.y > b.y; });
   if (shared && low[0].x < low[1].x) std::swap(low[0], low[1]);
-  const auto feetHands = shared ? std::pair{std::vector{low[0], low[1]}, std::vector{low[2], low[2]}}
-                                : feetAndHands(ends, paths);
+  const auto feetHands =
+      shared ? std::pair{std::vector{low[0], low[1]}, std::vector{low[2], low[2]}} : feetAndHands(ends, paths);
   const InkEvidence evidence = wholeInk(drawing, loopHead ? drawnHead->stroke : -1, r);
   const FigureInk figure{drawing,
                          template_,
