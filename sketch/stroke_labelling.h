@@ -21,7 +21,9 @@
 // unexplained is read again on a finer raster, taken where that explains it clearly better. A figure that does not
 // read is read again on finer rasters, then with its hands freed (ends meeting
 // other strokes' ends pulled back, pen stroke ends the thinned ink lost
-// taken as line ends), its hands then marked uncertain. Front view: the
+// taken as line ends), its hands then marked uncertain. Ink with three line
+// ends is also read with both arms on one path (a side view's arms drawn over
+// each other), taken where that explains the ink clearly better. Front view: the
 // character's left (l_*) is the canvas right (sketch/facing.h flips it).
 // Canvas pixels, y down.
 #pragma once
