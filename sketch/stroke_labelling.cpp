@@ -1877,8 +1877,9 @@ StrokeLabelling labelStrokes(const Figure& drawing, const Figure* template_) {
     if (!out.ok && someEnds)
       if (StrokeLabelling freed = labelStrokesAt(drawing, template_, 1, relaxed, &unexplained); freed.ok) out = freed;
   // Three line ends: a side view's arms drawn within a few px of each other merge in the thinned ink, both hands one
-  // line end. Read with both arms on that path too, and taken where it explains the ink clearly better.
-  if (firstEnds == 3) {
+  // line end. Where no reading leaves under a fifth of the ink unexplained, read with both arms on that path too,
+  // and taken where it explains the ink clearly better.
+  if (firstEnds == 3 && (!out.ok || unexplained > 0.2)) {
     double sharedUnexplained = 0;
     StrokeLabelling one = labelStrokesAt(drawing, template_, 1, 0, &sharedUnexplained, true, true);
     if (one.ok && (!out.ok || sharedUnexplained < 0.9 * unexplained)) out = one;
