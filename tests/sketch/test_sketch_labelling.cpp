@@ -1014,8 +1014,8 @@ TEST(StrokeLabelling, FifthHeldOutSet) {
   // label32: a reading that leaves a tenth of its ink unexplained is read again on a raster 1.5 times finer and that
   // reading taken where it leaves under 70% of it: 1232 / 1344 (91.7%), 70 of 84 (68 before; bars raised).
   // label36: a figure with three line ends also read with both arms on the one path (a side view's arms drawn a few
-  // px apart merge in the thinned ink), taken where it leaves under 90% of the ink unexplained: 1240 / 1344 (92.3%),
-  // 70 of 84 (figures as before; bars raised).
+  // px apart merge in the thinned ink), where the reading leaves over a fifth of the ink unexplained, and taken where
+  // it leaves under 90% of that: 1240 / 1344 (92.3%), 70 of 84 (figures as before; bars raised).
   expectHeldOutSet({"held out 5", 26026, poseOf5, drawnHeldOut5, {360, 520}, 45, 430, 7}, builds, styles,
                    {0.922, 70, 84});
 }
@@ -1250,8 +1250,9 @@ TEST(StrokeLabelling, SeventhHeldOutSet) {
   // label32: a reading that leaves a tenth of its ink unexplained is read again on a raster 1.5 times finer and that
   // reading taken where it leaves under 70% of it: 1122 / 1344 (83.5%), 52 of 84 (figures as before; bars raised).
   // label36: a figure with three line ends also read with both arms on the one path (a side view's arms drawn a few
-  // px apart merge in the thinned ink), taken where it leaves under 90% of the ink unexplained: 1131 / 1344 (84.2%),
-  // 52 of 84, 84 read (83 before: the spiral head's arms from the neck) (figures as before; bars raised).
+  // px apart merge in the thinned ink), where the reading leaves over a fifth of the ink unexplained, and taken where
+  // it leaves under 90% of that: 1131 / 1344 (84.2%), 52 of 84, 84 read (83 before: the spiral head's arms from the
+  // neck) (figures as before; bars raised).
   expectHeldOutSet({"held out 7", 70707, poseOf7, drawnHeldOut7, {400, 540}, 40, 420, 7}, builds, styles,
                    {0.841, 52, 84});
 }
@@ -1924,8 +1925,8 @@ TEST(StrokeLabelling, TwelfthHeldOutSet) {
   // label32's third rule: the root also tried at the pen's sharp turns up the torso's path, not only at its stroke
   // ends (the body drawn on into a leg in one stroke): 1031 / 1344 (76.7%), 49 of 84 (bars raised).
   // label36: a figure with three line ends also read with both arms on the one path (a side view's arms drawn a few
-  // px apart merge in the thinned ink), taken where it leaves under 90% of the ink unexplained: 1043 / 1344 (77.6%),
-  // 49 of 84 (figures as before; bars raised).
+  // px apart merge in the thinned ink), where the reading leaves over a fifth of the ink unexplained, and taken where
+  // it leaves under 90% of that: 1043 / 1344 (77.6%), 49 of 84 (figures as before; bars raised).
   expectHeldOutSet({"held out 12", 121212, poseOf12, drawnHeldOut12, {400, 560}, 50, 450, 7}, builds, styles,
                    {0.776, 49, 83});
 }
