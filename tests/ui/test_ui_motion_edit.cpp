@@ -6,6 +6,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <nlohmann/json.hpp>
 #include <thread>
@@ -13,6 +14,7 @@
 #include "../bump_stroke.h"
 #include "../sketch_strokes.h"
 #include "../test_util.h"
+#include "bench/artist_sketch.h"
 #include "motion/bvh.h"
 #include "motion/clip_ops.h"
 #include "motion/file_io.h"
@@ -93,11 +95,13 @@ struct AppliedWave {
   Clip segment;
   SketchCamera cam;
 };
+// With `style`, drawn in those proportions (bench/artist_sketch.h), as people draw.
 bool applyWristSketch(AppState& s, int a, int b, double yaw, double height, AppliedWave& out,
-                      SketchJoint wrist = SketchJoint::r_wrist) {
+                      SketchJoint wrist = SketchJoint::r_wrist, const bench::ArtistStyle* style = nullptr) {
   out.segment = subClip(s.clips[0], a, b);
   out.cam = cameraForClip(out.segment, 0, yaw, 5, height);
-  s.doc = sketchFromClip(out.segment, *s.roles, out.cam, {wrist});
+  const Clip drawn = style ? bench::withArtistProportions(out.segment, *s.roles, *style) : out.segment;
+  s.doc = sketchFromClip(drawn, *s.roles, out.cam, {wrist});
   s.smoothing = 0;
   s.results = {ResultRow{0, a, b, 0.0, out.cam}};
   chooseResult(s, 0);
@@ -170,11 +174,12 @@ struct AppliedBye {
   int J = 0;
   AppliedWave wave;
 };
-bool applyByeSketch(AppState& s, const std::string& folder, AppliedBye& out) {
+bool applyByeSketch(AppState& s, const std::string& folder, AppliedBye& out,
+                    const bench::ArtistStyle* style = nullptr) {
   out.dir = openClips(s, folder, {"dataset-1_bye_normal_001"});
   if (s.clips.size() != 1 || !s.roles) return false;
   out.J = s.clips[0].jointCount();
-  if (!applyWristSketch(s, out.a, out.b, 25, 700, out.wave, SketchJoint::l_wrist)) return false;
+  if (!applyWristSketch(s, out.a, out.b, 25, 700, out.wave, SketchJoint::l_wrist, style)) return false;
   s.canvas.canvasSize = {s.doc.canvasWidth, s.doc.canvasHeight};
   s.canvas.panelSize = s.canvas.canvasSize * (1 / 0.94);  // 1 screen pixel per canvas pixel
   return true;
@@ -229,11 +234,13 @@ TEST(UiMotionEdit, AnOverdrawRefinesTheMotionAndUndoRedoSwapItBackAtOnce) {
 
 // An edit undone, then saved and opened again: the motion and the numbers said of it are the ones of the
 // refinement before the edit, in the session and after the reopening.
-TEST(UiMotionEdit, AnEditUndoneIsSavedAndReopenedWithTheNumbersItHadBeforeTheEdit) {
-  MS_REQUIRE_SHARED_DATA();
+// Applied, a line overdrawn, the edit undone, saved and opened again: the
+// same motion with the same numbers each time. Drawn as a projection of the
+// skeleton, or in an artist's own proportions (its lines read on the body).
+void editUndoneSavedAndReopened(const std::string& folder, const bench::ArtistStyle* style) {
   AppState s;
   AppliedBye w;
-  ASSERT_TRUE(applyByeSketch(s, "ui-motion-edit-undone", w));
+  ASSERT_TRUE(applyByeSketch(s, folder, w, style));
   const MotionEditInfo first = motionEditInfo(s);
   const std::vector<float> before = shownRange(s);
   std::vector<InkPoint> stroke;
@@ -254,6 +261,21 @@ TEST(UiMotionEdit, AnEditUndoneIsSavedAndReopenedWithTheNumbersItHadBeforeTheEdi
   EXPECT_EQ(shownRange(t), before);
   EXPECT_NEAR(motionEditInfo(t).trajectoryErrorPx, first.trajectoryErrorPx, 1e-6);
   EXPECT_NEAR(motionEditInfo(t).closingErrorPx, first.closingErrorPx, 1e-6);
+  EXPECT_EQ(refinementSummary(motionEditInfo(t)), refinementSummary(first));
+  std::printf("%s: before the edit %s; reopened %s\n", folder.c_str(), refinementSummary(first).c_str(),
+              refinementSummary(motionEditInfo(t)).c_str());
+}
+
+TEST(UiMotionEdit, AnEditUndoneIsSavedAndReopenedWithTheNumbersItHadBeforeTheEdit) {
+  MS_REQUIRE_SHARED_DATA();
+  editUndoneSavedAndReopened("ui-motion-edit-undone", nullptr);
+}
+
+TEST(UiMotionEdit, AnEditUndoneOnALooseDrawingIsReopenedWithTheNumbersItHadBeforeTheEdit) {
+  MS_REQUIRE_SHARED_DATA();
+  bench::ArtistStyle loose;  // short legs, a long torso and head, narrow shoulders: far from the library's
+  loose.legs = 0.65, loose.arms = 1.15, loose.torso = 1.3, loose.head = 1.4, loose.hips = 1.25, loose.shoulders = 0.75;
+  editUndoneSavedAndReopened("ui-motion-edit-undone-loose", &loose);
 }
 
 TEST(UiMotionEdit, DraggingAClosingJointRefinesAndTheLastFrameFollows) {
