@@ -31,6 +31,20 @@ std::vector<double> cumulativeArc(const std::vector<InkPoint>& line) {
 
 bool samePoint(const InkPoint& a, const InkPoint& b) { return a.x == b.x && a.y == b.y; }
 
+// `r`'s metrics measured along its own lines' timing (RefineResult::lineTimes),
+// as restoreSavedMotion measures the motion saved from it, so a sketch saved
+// and opened again says the same numbers. refineSegment measures along the
+// timing it was given (RefineCall::keptLineTimes; none: the drawn lines timed
+// afresh): the same timing where the lines are followed as drawn, but read on
+// the body (FigureReading::Proportions) the solve times the moved lines, and
+// the two differ.
+void measureAlongItsTiming(RefineResult& r, const Clip& source, const JointRoles& roles,
+                           const SketchDocument& sketch, const RefineOptions& options) {
+  const double read = r.metrics.readTrajectoryErrorPx;
+  r.metrics = measureRefinement(source, r.clip, roles, sketch, r.camera, options, r.lineTimes);
+  r.metrics.readTrajectoryErrorPx = read;
+}
+
 std::optional<Error> apply(EditSession& s, SketchDocument edited) {
   auto r = refineEdit(s.source, s.roles, s.camera, s.options, &s.current, edited, s.edit);
   if (!r) return r.error();
@@ -154,7 +168,11 @@ Expected<RefineResult> refineEdit(const Clip& source, const JointRoles& roles, c
                                   const std::function<bool()>& cancelRequested) {
   RefineCall call;
   call.cancelRequested = cancelRequested;
-  if (!previous || !edit.keepLineTiming) return refineSegment(source, roles, edited, camera, options, call);
+  auto measured = [&](Expected<RefineResult> r) {
+    if (r) measureAlongItsTiming(*r, source, roles, edited, options);
+    return r;
+  };
+  if (!previous || !edit.keepLineTiming) return measured(refineSegment(source, roles, edited, camera, options, call));
   call.keptLineTimes = carryLineTimes(previous->sketch, previous->result.lineTimes, edited, edit.timingEaseFrames);
   auto r = refineSegment(source, roles, edited, camera, options, call);
   const Clip& was = previous->result.clip;
@@ -164,7 +182,7 @@ Expected<RefineResult> refineEdit(const Clip& source, const JointRoles& roles, c
   if (!r || !edit.keepMotion || was.frameCount != r->clip.frameCount || was.skeleton != r->clip.skeleton ||
       edited.trajectories.size() != previous->sketch.trajectories.size() ||
       !sameJoints(previous->sketch.initial, edited.initial) || !sameJoints(previous->sketch.closing, edited.closing))
-    return r;
+    return measured(std::move(r));
   // How much of the new motion each frame takes: all of it where a line was
   // re-timed (or timed afresh), fading to none over fadeFrames beside.
   const int n = r->clip.frameCount;
@@ -246,7 +264,7 @@ Expected<RefineResult> refineEdit(const Clip& source, const JointRoles& roles, c
   }
   for (int f = 0; f < n; ++f) blendFrame(blended, f, w[f]);
   r->clip = std::move(blended);
-  r->metrics = measureRefinement(source, r->clip, roles, edited, r->camera, options, call.keptLineTimes);
+  measureAlongItsTiming(*r, source, roles, edited, options);
   r->editWeights = std::move(w);
   return r;
 }
@@ -257,6 +275,7 @@ Expected<EditSession> startEditSession(Clip source, const JointRoles& roles, con
   if (!s.options.lineTiming.memo) s.options.lineTiming.memo = s.timingMemo.get();
   auto r = refineSegment(s.source, roles, sketch, camera, s.options);
   if (!r) return r.error();
+  measureAlongItsTiming(*r, s.source, roles, sketch, s.options);
   s.current = {sketch, std::move(*r)};
   return s;
 }

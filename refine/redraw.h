@@ -79,9 +79,10 @@ struct EditOptions {
 // Refines `source` to the edited sketch as an edit of `previous`: the state
 // shown before it, refined from the same source, camera and options (null:
 // a first refinement, refineSegment as it is). The result's metrics are the
-// cross-faded motion's; when the motion was kept, RefineResult::editWeights
-// says per frame how much of it changed. `cancelRequested`: as
-// RefineCall's.
+// cross-faded motion's, measured along its lines' timing (lineTimes) as
+// restoreSavedMotion measures it (the session's too); when the motion was
+// kept, RefineResult::editWeights says per frame how much of it changed.
+// `cancelRequested`: as RefineCall's.
 Expected<RefineResult> refineEdit(const Clip& source, const JointRoles& roles, const SketchCamera& camera,
                                   const RefineOptions& options, const EditState* previous,
                                   const SketchDocument& edited, const EditOptions& edit = {},

@@ -95,13 +95,16 @@ struct AppliedWave {
   Clip segment;
   SketchCamera cam;
 };
-// With `style`, drawn in those proportions (bench/artist_sketch.h), as people draw.
+// With `style`, drawn in those proportions (bench/artist_sketch.h) by a loose hand, as people draw.
 bool applyWristSketch(AppState& s, int a, int b, double yaw, double height, AppliedWave& out,
                       SketchJoint wrist = SketchJoint::r_wrist, const bench::ArtistStyle* style = nullptr) {
   out.segment = subClip(s.clips[0], a, b);
   out.cam = cameraForClip(out.segment, 0, yaw, 5, height);
   const Clip drawn = style ? bench::withArtistProportions(out.segment, *s.roles, *style) : out.segment;
   s.doc = sketchFromClip(drawn, *s.roles, out.cam, {wrist});
+  std::mt19937 rng(35);  // a loose hand: every drawn bone up to 8% off, joints 4 px off
+  if (style)
+    for (Figure* f : {&s.doc.tpose, &s.doc.initial, &s.doc.closing}) addFigureNoise(*f, rng, 0.08, 4.0);
   s.smoothing = 0;
   s.results = {ResultRow{0, a, b, 0.0, out.cam}};
   chooseResult(s, 0);
@@ -250,7 +253,12 @@ void editUndoneSavedAndReopened(const std::string& folder, const bench::ArtistSt
     stroke.push_back({line[i].x, line[i].y - 120 * std::sin(M_PI * double(i - i0) / double(i1 - i0)), 0, 1, 0, 0});
   drawStroke(s, stroke);
   ASSERT_TRUE(waitForRefinement(s));
-  EXPECT_GT(std::abs(motionEditInfo(s).trajectoryErrorPx - first.trajectoryErrorPx), 1e-6);
+  const MotionEditInfo edited = motionEditInfo(s);
+  EXPECT_GT(std::abs(edited.trajectoryErrorPx - first.trajectoryErrorPx), 1e-6);
+  AppState u;  // the edited motion saved and opened again says its numbers too
+  ASSERT_TRUE(savedAndReopened(s, u, w.dir, "edited.msketch.json"));
+  EXPECT_NEAR(motionEditInfo(u).trajectoryErrorPx, edited.trajectoryErrorPx, 1e-6);
+  EXPECT_EQ(refinementSummary(motionEditInfo(u)), refinementSummary(edited));
   undo(s);
   updateMotionEdit(s);
   ASSERT_EQ(shownRange(s), before);
@@ -262,8 +270,9 @@ void editUndoneSavedAndReopened(const std::string& folder, const bench::ArtistSt
   EXPECT_NEAR(motionEditInfo(t).trajectoryErrorPx, first.trajectoryErrorPx, 1e-6);
   EXPECT_NEAR(motionEditInfo(t).closingErrorPx, first.closingErrorPx, 1e-6);
   EXPECT_EQ(refinementSummary(motionEditInfo(t)), refinementSummary(first));
-  std::printf("%s: before the edit %s; reopened %s\n", folder.c_str(), refinementSummary(first).c_str(),
-              refinementSummary(motionEditInfo(t)).c_str());
+  std::printf("%s: lines %.4f px before the edit, %.4f reopened undone; %.4f edited, %.4f reopened edited\n",
+              folder.c_str(), first.trajectoryErrorPx, motionEditInfo(t).trajectoryErrorPx, edited.trajectoryErrorPx,
+              motionEditInfo(u).trajectoryErrorPx);
 }
 
 TEST(UiMotionEdit, AnEditUndoneIsSavedAndReopenedWithTheNumbersItHadBeforeTheEdit) {
