@@ -3,6 +3,7 @@
 // next edit gives what it would have given before the sketch was closed.
 #include <cmath>
 
+#include "bench/artist_sketch.h"
 #include "motion/forward_kinematics.h"
 #include "refine/redraw.h"
 #include "refine/saved_motion.h"
@@ -11,6 +12,41 @@
 
 using namespace ms;
 using ms::test::makeRefineCase;
+
+namespace {
+// `r` saved with `sketch` (no refinedFor) and restored.
+Expected<RefineResult> savedAndRestored(const ms::test::RefineCase& c, const EditSession& session,
+                                        const EditState& state) {
+  const SavedMotion saved = savedMotionOf("x", 0, c.source.frameCount - 1, c.camera, session.options.sourceLowPassHz,
+                                          1, state.result, nullptr, &c.source);
+  return restoreSavedMotion(saved, c.source, c.roles, state.sketch, session.options);
+}
+}  // namespace
+
+// A drawing in an artist's proportions is read by them: its lines are moved
+// onto the body and timed there (refine.cpp linesReadOnTheBody). Restored,
+// each state says the numbers it said when refined, first and edited.
+TEST(SavedMotion, ALooseDrawingRestoredSaysTheNumbersItSaidWhenRefined) {
+  MS_REQUIRE_SHARED_DATA();
+  auto c = makeRefineCase("dataset-1_walk_normal_001", "dataset-1_walk_normal_001",
+                          {SketchJoint::r_wrist, SketchJoint::l_ankle}, 30);
+  bench::ArtistStyle loose;
+  loose.legs = 0.65, loose.arms = 1.15, loose.torso = 1.3, loose.head = 1.4, loose.hips = 1.25, loose.shoulders = 0.75;
+  c.sketch = sketchFromClip(bench::withArtistProportions(c.drawnFrom, c.roles, loose), c.roles, c.camera,
+                            {SketchJoint::r_wrist, SketchJoint::l_ankle});
+  auto session = startEditSession(c.source, c.roles, c.sketch, c.camera);
+  ASSERT_TRUE(session.ok()) << session.error().str();
+  ASSERT_EQ(session->current.result.reading, FigureReading::Proportions);
+  auto first = savedAndRestored(c, *session, session->current);
+  ASSERT_TRUE(first.ok()) << first.error().str();
+  EXPECT_EQ(first->metrics.trajectoryErrorPx, session->current.result.metrics.trajectoryErrorPx);
+  EXPECT_EQ(first->metrics.closingErrorPx, session->current.result.metrics.closingErrorPx);
+  ASSERT_FALSE(overdrawTrajectory(*session, 0,
+                                  ms::test::bumpStroke(session->current.sketch.trajectories[0].points, 0.3, 0.5, 25)));
+  auto edited = savedAndRestored(c, *session, session->current);
+  ASSERT_TRUE(edited.ok()) << edited.error().str();
+  EXPECT_EQ(edited->metrics.trajectoryErrorPx, session->current.result.metrics.trajectoryErrorPx);
+}
 
 TEST(SavedMotion, ARestoredEditGoesOnAsIfTheSketchHadStayedOpen) {
   MS_REQUIRE_SHARED_DATA();
