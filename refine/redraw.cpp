@@ -38,8 +38,8 @@ bool samePoint(const InkPoint& a, const InkPoint& b) { return a.x == b.x && a.y 
 // afresh): the same timing where the lines are followed as drawn, but read on
 // the body (FigureReading::Proportions) the solve times the moved lines, and
 // the two differ.
-void measureAlongItsTiming(RefineResult& r, const Clip& source, const JointRoles& roles,
-                           const SketchDocument& sketch, const RefineOptions& options) {
+void measureAlongItsTiming(RefineResult& r, const Clip& source, const JointRoles& roles, const SketchDocument& sketch,
+                           const RefineOptions& options) {
   const double read = r.metrics.readTrajectoryErrorPx;
   r.metrics = measureRefinement(source, r.clip, roles, sketch, r.camera, options, r.lineTimes);
   r.metrics.readTrajectoryErrorPx = read;

@@ -17,8 +17,8 @@ namespace {
 // `r` saved with `sketch` (no refinedFor) and restored.
 Expected<RefineResult> savedAndRestored(const ms::test::RefineCase& c, const EditSession& session,
                                         const EditState& state) {
-  const SavedMotion saved = savedMotionOf("x", 0, c.source.frameCount - 1, c.camera, session.options.sourceLowPassHz,
-                                          1, state.result, nullptr, &c.source);
+  const SavedMotion saved = savedMotionOf("x", 0, c.source.frameCount - 1, c.camera, session.options.sourceLowPassHz, 1,
+                                          state.result, nullptr, &c.source);
   return restoreSavedMotion(saved, c.source, c.roles, state.sketch, session.options);
 }
 }  // namespace
