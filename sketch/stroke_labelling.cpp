@@ -1615,6 +1615,58 @@ struct FigureInk {
   const std::vector<cv::Point>& ends;
 };
 
+// The pen's own line of a leg from the root to the foot: the stroke that ends at the foot (within 8 px of the
+// standard raster) and passes within 2.5 px of the root, from its point nearest the root on; none: no such stroke.
+std::optional<std::vector<Vec2>> penLeg(const FigureInk& f, Vec2 root, Vec2 foot) {
+  const double unit = f.r.unit;
+  for (size_t s = 0; s < f.drawing.strokes.size(); ++s) {
+    std::vector<Vec2> p;
+    for (const InkPoint& q : f.drawing.strokes[s].points) p.push_back({q.x, q.y});
+    if (int(s) == f.headStroke || p.size() < 2) continue;
+    if (length(p.front() - foot) < length(p.back() - foot)) std::reverse(p.begin(), p.end());
+    if (length(p.back() - foot) > 8 * unit) continue;
+    size_t from = 0;
+    for (size_t i = 1; i < p.size(); ++i)
+      if (length(p[i] - root) < length(p[from] - root)) from = i;
+    if (length(p[from] - root) > 2.5 * unit || polyLength(p) - arcOfNearest(p, p[from]) < 20 * unit) continue;
+    std::vector<Vec2> leg{root};
+    leg.insert(leg.end(), p.begin() + long(from) + 1, p.end());
+    return leg;
+  }
+  return std::nullopt;
+}
+
+// A leg drawn as its own stroke from a point on the body line (the body drawn on into the other leg in one
+// stroke): the two lines part at a narrow angle, and the thinned ink runs them together below where the pen
+// parted them. The index along meetChain (from where the legs' paths meet up the torso) of that stroke's start,
+// where its other end is at a foot, its start is on the chain's lower third, farther from where the paths meet
+// than the root snaps to a pen end, and the other foot's pen line also runs from there (penLeg); 0: none.
+size_t legStrokeStart(const FigureInk& f, const std::vector<cv::Point>& meetChain, const std::vector<cv::Point>& feet) {
+  const Raster& r = f.r;
+  size_t best = 0;
+  for (size_t s = 0; s < f.drawing.strokes.size(); ++s) {
+    const std::vector<InkPoint>& pts = f.drawing.strokes[s].points;
+    if (int(s) == f.headStroke || pts.size() < 2) continue;
+    for (bool fromFront : {true, false}) {
+      const InkPoint &a = fromFront ? pts.front() : pts.back(), &b = fromFront ? pts.back() : pts.front();
+      const Vec2 start{a.x, a.y}, end{b.x, b.y};
+      if (std::none_of(feet.begin(), feet.end(), [&](cv::Point p) { return length(r.toCanvas(p) - end) < 8 * r.unit; }))
+        continue;
+      // (Beyond where the root snaps to a pen end anyway: readFigure's penEndNear.)
+      if (length(r.toCanvas(meetChain[0]) - start) < 8 * r.unit) continue;
+      double nearest = 2.5 * r.unit;
+      size_t at = 0;
+      for (size_t i = 1; double(i) < meetChain.size() / 3.0; ++i)
+        if (const double d = length(r.toCanvas(meetChain[i]) - start); d < nearest) nearest = d, at = i;
+      // (And the other leg's pen line from there too: the body line drawn on into it, or a stroke of its own;
+      // not a leg drawn from the foot inward past the root, over the body line's end.)
+      const Vec2 other = r.toCanvas(feet[length(r.toCanvas(feet[0]) - end) < length(r.toCanvas(feet[1]) - end)]);
+      if (at && penLeg(f, start, other)) best = std::max(best, at);
+    }
+  }
+  return best;
+}
+
 // The figure read with these feet and hands (each canvas right first), its root `at` pixels up the torso's path
 // from where the legs' paths meet (0: there), the legs running up to it along that path. score (optional): how
 // well it explains the ink (sketch/reading_score.h) at the template's lengths, raster px. quick: the arms as the
@@ -1627,6 +1679,8 @@ StrokeLabelling readFigure(const FigureInk& f, const std::vector<cv::Point>& fee
   const Figure& templ = f.templ;
   std::vector<cv::Point> unused;
   const std::vector<cv::Point> meetChain = f.paths.chain(f.paths.meet(feet[0], feet[1], &unused));
+  const size_t legStroke = at == 0 ? legStrokeStart(f, meetChain, feet) : 0;
+  if (legStroke) at = legStroke;
   at = std::min(at, meetChain.size() - 1);
   const cv::Point rootPx = meetChain[at];
   const std::vector<cv::Point> torsoPx(meetChain.begin() + long(at), meetChain.end());
@@ -1657,10 +1711,18 @@ StrokeLabelling readFigure(const FigureInk& f, const std::vector<cv::Point>& fee
   for (bool left : {true, false}) {
     std::vector<cv::Point> px;
     f.paths.meet(feet[left ? 0 : 1], feet[left ? 1 : 0], &px);
-    px.insert(px.end(), meetChain.begin() + 1, meetChain.begin() + long(at) + 1);
-    const LimbRead read =
-        readLimb(onInk(canvasPoly(r, px, true)), templ, left ? J::l_hip : J::r_hip, left ? J::r_hip : J::l_hip,
-                 left ? J::l_knee : J::r_knee, left ? J::l_ankle : J::r_ankle, k, ink, r);
+    if (!legStroke) px.insert(px.end(), meetChain.begin() + 1, meetChain.begin() + long(at) + 1);
+    std::vector<Vec2> leg = onInk(canvasPoly(r, px, true));
+    // (A leg stroke drawn from the root: each leg along its pen line, not down the stem the thinning runs the
+    // two into, which bends where they part.)
+    if (legStroke) {
+      if (auto pen = penLeg(f, root, leg.back()))
+        leg = *pen;
+      else
+        leg.insert(leg.begin(), root);
+    }
+    const LimbRead read = readLimb(leg, templ, left ? J::l_hip : J::r_hip, left ? J::r_hip : J::l_hip,
+                                   left ? J::l_knee : J::r_knee, left ? J::l_ankle : J::r_ankle, k, ink, r);
     out.joints[int(left ? J::l_hip : J::r_hip)] = read.inner.base;
     out.joints[int(left ? J::l_knee : J::r_knee)] = read.inner.mid;
     out.joints[int(left ? J::l_ankle : J::r_ankle)] = read.tip;
