@@ -227,6 +227,8 @@ TEST(UiSuggest, SketchesDrawnByANewUserAreLabelledNearlyAsMeant) {
   // off), 6 of 9 figures within the bar; over it wave1's T-pose (shoulders and elbows out along the arm line),
   // jump2's initial (caret arms: shoulders and elbows down the arms), kick3's initial (root and hips down the leg
   // drawn with the body).
-  EXPECT_GE(within, 125);
-  EXPECT_GE(figuresWithin, 6);
+  // label37 (a leg drawn as its own stroke from the body line puts the root where it starts): 130 of 144, 7 of 9;
+  // kick3's three figures all within the bar, wave1's T-pose and jump2's initial still over it.
+  EXPECT_GE(within, 130);
+  EXPECT_GE(figuresWithin, 7);
 }
