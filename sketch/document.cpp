@@ -221,6 +221,14 @@ SketchDocument readDocument(const Json& j) {
 
 }  // namespace
 
+// nlohmann's message without its "[json.exception.parse_error.101] " prefix, which names the library's
+// exception, not the file's problem.
+static std::string jsonMessage(const Json::exception& e) {
+  const std::string w = e.what();
+  const size_t close = w.find("] ");
+  return w.rfind("[json.exception.", 0) == 0 && close != std::string::npos ? w.substr(close + 2) : w;
+}
+
 Expected<SketchDocument> parseSketch(const std::string& text, const std::string& fileName) {
   if (text.size() > size_t(kMaxSketchFileBytes))
     return Error{fileName, 0, "", "sketch file of " + std::to_string(text.size()) + " bytes, more than the limit of " +
@@ -234,16 +242,16 @@ Expected<SketchDocument> parseSketch(const std::string& text, const std::string&
     // Byte offset to a line number.
     size_t upto = std::min(size_t(e.byte), text.size());
     int line = 1 + int(std::count(text.begin(), text.begin() + long(upto), '\n'));
-    return Error{fileName, line, "", std::string("not valid JSON: ") + e.what()};
+    return Error{fileName, line, "", "not valid JSON: " + jsonMessage(e)};
   } catch (const Json::exception& e) {  // a number too large for a double (out_of_range 406): no byte offset
-    return Error{fileName, 0, "", std::string("not valid JSON: ") + e.what()};
+    return Error{fileName, 0, "", "not valid JSON: " + jsonMessage(e)};
   }
   try {
     return readDocument(j);
   } catch (const ParseError& e) {
     return Error{fileName, 0, e.field, e.message};
   } catch (const Json::exception& e) {
-    return Error{fileName, 0, "", e.what()};
+    return Error{fileName, 0, "", jsonMessage(e)};
   }
 }
 

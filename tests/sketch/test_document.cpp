@@ -53,6 +53,7 @@ TEST(SketchDocument, InvalidInputsNameTheField) {
     EXPECT_EQ(d.error().file, "bad.msketch.json");
     EXPECT_EQ(d.error().field, c.field) << c.text << " -> " << d.error().str();
     EXPECT_NE(d.error().str().find(c.message), std::string::npos) << d.error().str();
+    EXPECT_EQ(d.error().str().find("json.exception"), std::string::npos) << "in the user's words: " << d.error().str();
   }
 }
 
