@@ -29,10 +29,11 @@ Clip load(const std::string& name) {
 // A sketch of `truth` as an artist of `style` draws it (exact, no noise),
 // with lines on the root and the right ankle.
 SketchDocument artistSketch(const Clip& truth, const JointRoles& roles, const bench::ArtistStyle& style,
-                            SketchCamera& camera, double yaw) {
+                            SketchCamera& camera, double yaw,
+                            const std::vector<SketchJoint>& lines = {SketchJoint::root, SketchJoint::r_ankle}) {
   camera = cameraForClip(truth, 0, yaw, 8, 1000.0);
   const Clip drawn = bench::withArtistProportions(truth, roles, style);
-  return sketchFromClip(drawn, roles, camera, {SketchJoint::root, SketchJoint::r_ankle});
+  return sketchFromClip(drawn, roles, camera, lines);
 }
 
 double medianOf(std::vector<double> v) {
@@ -218,9 +219,9 @@ TEST(FigureReading, AViewElevationOffIsTheViewsNotTheBodys) {
   const Clip truth = subClip(walk, 60, 119);
   bench::ArtistStyle style;
   style.legs = 1.44, style.torso = 1.2, style.head = 1.4, style.hips = 0.93, style.shoulders = 1.1;
-  const SketchCamera drawnFrom = cameraForClip(truth, 0, 300, 8, 1000.0);
-  SketchDocument sketch = sketchFromClip(bench::withArtistProportions(truth, roles, style), roles, drawnFrom,
-                                         {SketchJoint::l_ankle, SketchJoint::r_ankle});
+  SketchCamera drawnFrom;
+  SketchDocument sketch =
+      artistSketch(truth, roles, style, drawnFrom, 300, {SketchJoint::l_ankle, SketchJoint::r_ankle});
   std::mt19937 rng(7);
   for (Figure* f : {&sketch.tpose, &sketch.initial, &sketch.closing}) addFigureNoise(*f, rng, 0.04, 2);
   SketchCamera given = drawnFrom;  // as retrieval gives it: 10 degrees too low

@@ -235,8 +235,6 @@ TEST(UiMotionEdit, AnOverdrawRefinesTheMotionAndUndoRedoSwapItBackAtOnce) {
   EXPECT_EQ(shownRange(s), after);
 }
 
-// An edit undone, then saved and opened again: the motion and the numbers said of it are the ones of the
-// refinement before the edit, in the session and after the reopening.
 // Applied, a line overdrawn, the edit undone, saved and opened again: the
 // same motion with the same numbers each time. Drawn as a projection of the
 // skeleton, or in an artist's own proportions (its lines read on the body).
@@ -246,12 +244,7 @@ void editUndoneSavedAndReopened(const std::string& folder, const bench::ArtistSt
   ASSERT_TRUE(applyByeSketch(s, folder, w, style));
   const MotionEditInfo first = motionEditInfo(s);
   const std::vector<float> before = shownRange(s);
-  std::vector<InkPoint> stroke;
-  const auto line = s.doc.trajectories[0].points;
-  const size_t i0 = line.size() / 4, i1 = 3 * line.size() / 4;
-  for (size_t i = i0; i <= i1; ++i)
-    stroke.push_back({line[i].x, line[i].y - 120 * std::sin(M_PI * double(i - i0) / double(i1 - i0)), 0, 1, 0, 0});
-  drawStroke(s, stroke);
+  drawStroke(s, ms::test::bumpStroke(s.doc.trajectories[0].points, 0.25, 0.75, 120));
   ASSERT_TRUE(waitForRefinement(s));
   const MotionEditInfo edited = motionEditInfo(s);
   EXPECT_GT(std::abs(edited.trajectoryErrorPx - first.trajectoryErrorPx), 1e-6);
