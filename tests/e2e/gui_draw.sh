@@ -139,10 +139,7 @@ xdotool keydown Return; sleep 0.15; xdotool keyup Return; sleep 1
 OUT=$(check_doc "$WORK/second.msketch.json") || fail "the saved-as document is malformed: $OUT"
 echo "$OUT" | grep -q '^strokes 2$' || fail "the saved-as document lost strokes: $OUT"
 echo "save as dialog: ok"
-xdotool key ctrl+q
-for _ in $(seq 1 50); do kill -0 $APP_PID 2>/dev/null || break; sleep 0.1; done
-kill -0 $APP_PID 2>/dev/null && fail "the program did not quit"
-wait $APP_PID; APP_PID=
+quit_without_asking || fail "the program did not quit"
 python3 - "$XDG_CONFIG_HOME/motionsketch/gui.json" <<'PY' || fail "the splitter drag was not kept in the layout file"
 import json, sys
 j = json.load(open(sys.argv[1]))

@@ -158,13 +158,10 @@ key_and_wait() {  # KEY LOG_LINE: press, wait for one more such line
 key_and_wait ctrl+z "Keys: undid Drag left wrist"
 key_and_wait ctrl+shift+z "Keys: redid Drag left wrist"
 sleep 0.3
-xdotool key ctrl+q
-for _ in $(seq 1 50); do kill -0 $APP_PID 2>/dev/null || break; sleep 0.1; done
-if kill -0 $APP_PID 2>/dev/null; then
+if ! quit_without_asking; then
   shot keys_5_quit_asked
   fail "Quit asked about unsaved changes though undo and redo brought back the saved keys"
 fi
-wait $APP_PID 2>/dev/null; APP_PID=
 echo "undo and redo back to the saved keys: Quit does not ask"
 
 # The library holds the new clip, and it is the walk with the hand raised.

@@ -84,6 +84,14 @@ wait_log() {
   return 1
 }
 
+# Ctrl+Q when nothing is unsaved: succeeds once the program has quit by itself within 5 s, fails (leaving it
+# running, for a screenshot) if it asked instead.
+quit_without_asking() {
+  xdotool key ctrl+q
+  for _ in $(seq 1 50); do kill -0 $APP_PID 2>/dev/null || { wait $APP_PID 2>/dev/null; APP_PID=; return 0; }; sleep 0.1; done
+  return 1
+}
+
 # One pen stroke with the mouse: press at (x0, y0), STEPS moves of (dx, dy)
 # screen pixels 20 ms apart, release.
 draw_stroke() {

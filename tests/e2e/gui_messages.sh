@@ -69,8 +69,5 @@ read -r r g b < <($PIX mean 330 445 740 550)  # under the paper of the 1024x600 
 read -r r g b < <($PIX mean 330 170 740 420)
 [ "$r" -gt 200 ] || fail "after New no paper at its place (mean $r $g $b)"
 echo "new sketch shows the whole paper: ok"
-xdotool key ctrl+q; sleep 0.5
-for _ in $(seq 1 50); do kill -0 $APP_PID 2>/dev/null || break; sleep 0.1; done
-kill -0 $APP_PID 2>/dev/null && fail "the program did not quit (everything was saved)"
-APP_PID=
+quit_without_asking || fail "the program did not quit (everything was saved)"
 echo "PASS"

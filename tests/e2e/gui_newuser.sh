@@ -105,8 +105,5 @@ xdotool key ctrl+a; xdotool type --delay 40 "$WORK/canvas.png"; sleep 0.2
 xdotool key Return; sleep 1.2
 [ -f "$WORK/canvas.png" ] || fail "Export through the browser wrote no canvas.png"
 echo "export through the browser: ok"
-xdotool key ctrl+q; sleep 0.5
-for _ in $(seq 1 50); do kill -0 $APP_PID 2>/dev/null || break; sleep 0.1; done
-kill -0 $APP_PID 2>/dev/null && fail "the program did not quit (everything was saved)"
-APP_PID=
+quit_without_asking || fail "the program did not quit (everything was saved)"
 echo "PASS"

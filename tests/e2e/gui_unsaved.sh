@@ -47,10 +47,7 @@ echo "open asks: ok"
 
 # Undo back to the saved (empty) sketch: Quit does not ask.
 xdotool key ctrl+z; sleep 0.4
-xdotool key ctrl+q
-for _ in $(seq 1 50); do kill -0 $APP_PID 2>/dev/null || break; sleep 0.1; done
-kill -0 $APP_PID 2>/dev/null && fail "Quit asked although undo went back to the saved sketch"
-wait $APP_PID; APP_PID=
+quit_without_asking || fail "Quit asked although undo went back to the saved sketch"
 [ "$(asked quitting)" = 0 ] || fail "Quit asked about changes that were undone"
 echo "quit after undo to the saved state: ok"
 echo "PASS"

@@ -58,19 +58,21 @@ std::vector<float> shownRange(const AppState& s) {
           s.previewPositions.begin() + size_t(s.rangeEnd + 1) * J * 3};
 }
 // Opens a new library of the given shared clips (names without .bvh) in
-// `s`, in the test folder `name` (returned).
+// `s`, in the test folder `name`. Returns the folder, or an empty path when
+// the library did not open with all of the clips and their joint roles.
 std::filesystem::path openClips(AppState& s, const std::string& name, const std::vector<std::string>& clips) {
   auto dir = ms::test::tempDir(name);
   std::string db = (dir / "lib.sqlite").string();
   {
     auto lib = Library::open(db);
     EXPECT_TRUE(lib.ok());
-    if (!lib.ok()) return dir;
+    if (!lib.ok()) return {};
     std::vector<std::string> paths;
     for (const auto& c : clips) paths.push_back(ms::test::sharedDataDir() + "/" + c + ".bvh");
     (*lib)->import(paths);
   }
   openLibrary(s, db);
+  if (s.clips.size() != clips.size() || !s.roles) return {};
   return dir;
 }
 
@@ -180,7 +182,7 @@ struct AppliedBye {
 bool applyByeSketch(AppState& s, const std::string& folder, AppliedBye& out,
                     const bench::ArtistStyle* style = nullptr) {
   out.dir = openClips(s, folder, {"dataset-1_bye_normal_001"});
-  if (s.clips.size() != 1 || !s.roles) return false;
+  if (out.dir.empty()) return false;
   out.J = s.clips[0].jointCount();
   if (!applyWristSketch(s, out.a, out.b, 25, 700, out.wave, SketchJoint::l_wrist, style)) return false;
   s.canvas.canvasSize = {s.doc.canvasWidth, s.doc.canvasHeight};
@@ -359,9 +361,7 @@ TEST(UiMotionEdit, ExportWritesTheShownMotionAsBvhAndGltf) {
 TEST(UiMotionEdit, ResultThumbnailsHoldThreePosesInTheirCells) {
   MS_REQUIRE_SHARED_DATA();
   AppState s;
-  openClips(s, "ui-motion-edit-thumbs", {"dataset-1_bye_normal_001"});
-  ASSERT_EQ(s.clips.size(), 1u);
-  ASSERT_TRUE(s.roles);
+  ASSERT_FALSE(openClips(s, "ui-motion-edit-thumbs", {"dataset-1_bye_normal_001"}).empty());
   const int a = 20, b = 79, J = s.clips[0].jointCount();
   SketchCamera cam = cameraForClip(subClip(s.clips[0], a, b), 0, 25, 5, 700);
   ResultThumbnail t = makeResultThumbnail(s.clips[0], &*s.roles, a, b, cam);
@@ -399,9 +399,7 @@ TEST(UiMotionEdit, AnotherClipRangeOrANewSketchLeavesTheRefinedMotion) {
 TEST(UiMotionEdit, TheCaptureCleanupTogglesAndTheMotionIsRefinedAgain) {
   MS_REQUIRE_SHARED_DATA();
   AppState s;
-  openClips(s, "ui-motion-cleanup", {"dataset-1_walk_normal_001", "dataset-1_walk_happy_001"});
-  ASSERT_EQ(s.clips.size(), 2u);
-  ASSERT_TRUE(s.roles);
+  ASSERT_FALSE(openClips(s, "ui-motion-cleanup", {"dataset-1_walk_normal_001", "dataset-1_walk_happy_001"}).empty());
   int walk = s.clips[0].name == "dataset-1_walk_normal_001" ? 0 : 1, other = 1 - walk;
   // A sketch of the other walk's wrist, applied to this walk's frames 30..89.
   const int a = 30, b = 89;
@@ -451,9 +449,7 @@ TEST(UiMotionEdit, TheCaptureCleanupTogglesAndTheMotionIsRefinedAgain) {
 TEST(UiMotionEdit, AnOverdrawKeepsTheMotionAwayFromIt) {
   MS_REQUIRE_SHARED_DATA();
   AppState s;
-  openClips(s, "ui-motion-keep", {"dataset-1_bye_normal_001"});
-  ASSERT_EQ(s.clips.size(), 1u);
-  ASSERT_TRUE(s.roles);
+  ASSERT_FALSE(openClips(s, "ui-motion-keep", {"dataset-1_bye_normal_001"}).empty());
   // The waving hand's line of frames 20..79 (66 px), its middle fifth
   // overdrawn with a bump of 10 px.
   const int a = 20, b = 79;
@@ -463,13 +459,8 @@ TEST(UiMotionEdit, AnOverdrawKeepsTheMotionAwayFromIt) {
   const SketchCamera& cam = w.cam;
   const std::vector<float> before = shownRange(s);
   const SketchDocument docBefore = s.doc;
-  const auto line = s.doc.trajectories[0].points;
-  ASSERT_GE(line.size(), 40u);
-  const size_t i0 = 2 * line.size() / 5, i1 = 3 * line.size() / 5;
-  std::vector<InkPoint> stroke;
-  for (size_t i = i0; i <= i1; ++i)
-    stroke.push_back({line[i].x, line[i].y - 10 * std::sin(M_PI * double(i - i0) / double(i1 - i0)), 0, 1, 0, 0});
-  drawStroke(s, stroke);
+  ASSERT_GE(s.doc.trajectories[0].points.size(), 40u);
+  drawStroke(s, ms::test::bumpStroke(s.doc.trajectories[0].points, 0.4, 0.6, 10));
   ASSERT_EQ(s.history.undoLabel(), "Overdraw trajectory");
   ASSERT_TRUE(waitForRefinement(s));
   const std::vector<float> after = shownRange(s);
@@ -546,8 +537,7 @@ TEST(UiMotionEdit, TheMotionIsSavedWithTheSketchAndShownWhenItIsOpenedAgain) {
   MS_REQUIRE_SHARED_DATA();
   AppState s;
   const auto dir = openClips(s, "ui-motion-save", {"dataset-1_bye_normal_001"});
-  ASSERT_EQ(s.clips.size(), 1u);
-  ASSERT_TRUE(s.roles);
+  ASSERT_FALSE(dir.empty());
   const int a = 20, b = 79;
   AppliedWave applied;
   ASSERT_TRUE(applyWristSketch(s, a, b, 25, 700, applied));
@@ -624,7 +614,7 @@ TEST(UiMotionEdit, TheMotionIsSavedWithTheSketchAndShownWhenItIsOpenedAgain) {
   // A library without the clip: the sketch opens without the motion, says
   // why, and saving it keeps the motion in the file.
   AppState u;
-  openClips(u, "ui-motion-save-other", {"dataset-1_bow_active_001"});
+  ASSERT_FALSE(openClips(u, "ui-motion-save-other", {"dataset-1_bow_active_001"}).empty());
   ASSERT_TRUE(openDocument(u, path));
   updateMotionEdit(u);
   EXPECT_FALSE(motionApplied(u));
@@ -670,8 +660,7 @@ TEST(UiMotionEdit, AutosaveKeepsTheEditedMotionForRecovery) {
   MS_REQUIRE_SHARED_DATA();
   AppState s;
   const auto dir = openClips(s, "ui-motion-recover", {"dataset-1_bye_normal_001"});
-  ASSERT_EQ(s.clips.size(), 1u);
-  ASSERT_TRUE(s.roles);
+  ASSERT_FALSE(dir.empty());
   s.recoveryPath = (dir / "recovery.msketch.json").string();
   s.autosaveSeconds = 1;
   AppliedWave applied;
@@ -740,8 +729,7 @@ TEST(UiMotionEdit, AMirroredResultIsRefinedSavedAndShownMirrored) {
   MS_REQUIRE_SHARED_DATA();
   AppState s;
   const auto dir = openClips(s, "ui-motion-mirrored", {"dataset-1_bye_normal_001"});
-  ASSERT_EQ(s.clips.size(), 1u);
-  ASSERT_TRUE(s.roles);
+  ASSERT_FALSE(dir.empty());
   const int a = 20, b = 79;
   const Clip mirrored = mirrorClip(subClip(s.clips[0], a, b));
   const SketchCamera cam = cameraForClip(mirrored, 0, 25, 5, 700);
@@ -770,8 +758,7 @@ TEST(UiMotionEdit, AResultFoundWithTheClosingFigureBesideIsRefinedInPlaceAndSave
   MS_REQUIRE_SHARED_DATA();
   AppState s;
   const auto dir = openClips(s, "ui-motion-beside", {"dataset-1_bye_normal_001"});
-  ASSERT_EQ(s.clips.size(), 1u);
-  ASSERT_TRUE(s.roles);
+  ASSERT_FALSE(dir.empty());
   const int a = 20, b = 79;
   const Clip segment = subClip(s.clips[0], a, b);
   const SketchCamera cam = cameraForClip(segment, 0, 25, 5, 700);
