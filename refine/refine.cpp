@@ -68,6 +68,37 @@ SketchDocument linesReadOnTheBody(const SketchDocument& sketch, const Clip& ends
   return read;
 }
 
+// `times` (per trajectory of `from`, arcs along its lines) as arcs along the
+// lines of `to`, whose trajectories hold as many points each: a frame stays
+// at the same place between the same two points (linesReadOnTheBody moves
+// points, never adds or drops them). A line whose point count differs is
+// timed afresh.
+LineTimes onLinesOf(const LineTimes& times, const SketchDocument& from, const SketchDocument& to) {
+  LineTimes out(times.size());
+  for (size_t i = 0; i < times.size() && i < from.trajectories.size() && i < to.trajectories.size(); ++i) {
+    const std::vector<InkPoint>&a = from.trajectories[i].points, &b = to.trajectories[i].points;
+    if (a.size() != b.size() || a.size() < 2) continue;
+    std::vector<double> sa(a.size(), 0.0), sb(b.size(), 0.0);
+    for (size_t k = 1; k < a.size(); ++k) {
+      sa[k] = sa[k - 1] + std::hypot(a[k].x - a[k - 1].x, a[k].y - a[k - 1].y);
+      sb[k] = sb[k - 1] + std::hypot(b[k].x - b[k - 1].x, b[k].y - b[k - 1].y);
+    }
+    const bool fromLast = times[i].fromLast;
+    out[i].fromLast = fromLast;
+    for (double s : times[i].arc) {
+      if (std::isfinite(s)) {
+        const double first = std::clamp(fromLast ? sa.back() - s : s, 0.0, sa.back());
+        const size_t k = std::min<size_t>(std::upper_bound(sa.begin(), sa.end(), first) - sa.begin(), sa.size() - 1);
+        const double seg = sa[k] - sa[k - 1], t = seg > 0 ? (first - sa[k - 1]) / seg : 1.0;
+        const double mapped = sb[k - 1] + t * (sb[k] - sb[k - 1]);
+        s = fromLast ? sb.back() - mapped : mapped;
+      }
+      out[i].arc.push_back(s);
+    }
+  }
+  return out;
+}
+
 // Read in the drawing's proportions, where the figures stand is their roots,
 // not their joints' centroid (which the artist's proportions move): the
 // camera's offset moves by the mean of the two ends' drawn root less the
@@ -426,13 +457,15 @@ void solveLines(RefineResult& r, const Clip& source, const JointRoles& roles,
   }
 }
 
-// r.metrics, with the lines as read (`read`, or the sketch's own).
+// r.metrics, with the lines as read (`read`, or the sketch's own; `kept` along
+// the sketch's lines, `keptOnRead` along read's).
 void measureResult(RefineResult& r, const Clip& source, const JointRoles& roles, const SketchDocument& sketch,
-                   const SketchDocument& read, const RefineOptions& o, const LineTimes& kept) {
+                   const SketchDocument& read, const RefineOptions& o, const LineTimes& kept,
+                   const LineTimes& keptOnRead) {
   r.metrics = measureAsRead(source, r.clip, roles, sketch, r.camera, o, kept);
   if (!read.trajectories.empty())
     r.metrics.readTrajectoryErrorPx =
-        trajectoryErrorPx(r.clip, source, roles, read, r.camera, o.lineTiming, kept);
+        trajectoryErrorPx(r.clip, source, roles, read, r.camera, o.lineTiming, keptOnRead);
   else
     r.metrics.readTrajectoryErrorPx = r.metrics.trajectoryErrorPx;
 }
@@ -488,13 +521,15 @@ Expected<RefineResult> refineAsRead(const Clip& source, const JointRoles& roles,
   r.initialPosture = e.initial, r.closingPosture = e.closing;
   r.iterations += e.initial.iterations + e.closing.iterations;
   // Read in the drawing's proportions, the lines are followed relative to
-  // the body (linesReadOnTheBody).
+  // the body (linesReadOnTheBody), their kept timing carried onto them.
   SketchDocument read;
+  LineTimes keptOnRead;
   if (byProportions && !targets.empty()) {
     read = linesReadOnTheBody(sketch, e.ends, roles, camera, lines->backward);
+    keptOnRead = onLinesOf(call.keptLineTimes, sketch, read);
     targets.clear();
     for (size_t i = 0; i < read.trajectories.size(); ++i)
-      targets.push_back(lineTarget(read, i, source, roles, camera, call.keptLineTimes));
+      targets.push_back(lineTarget(read, i, source, roles, camera, keptOnRead));
   }
   auto t1 = Clock::now();
   const int last = segment.frameCount - 1;
@@ -507,13 +542,14 @@ Expected<RefineResult> refineAsRead(const Clip& source, const JointRoles& roles,
   if (byProportions && o.plantFeet) liftAboveFloor(r.clip, e.drawing.floorHeight, 0.5, roles[SketchJoint::root]);
   auto t3 = Clock::now();
   r.timing = {ms(t0, t3), ms(t0, t1), ms(t1, t2), ms(t2, t3)};
-  measureResult(r, source, roles, sketch, read, o, call.keptLineTimes);
+  measureResult(r, source, roles, sketch, read, o, call.keptLineTimes, keptOnRead);
   // Where each frame was along each line (what an edit keeps; remembered
-  // from the solve's own timing, line_timing.cpp).
+  // from the solve's own timing, line_timing.cpp), along the lines as drawn.
   for (size_t i = 0; i < targets.size(); ++i)
     r.lineTimes.push_back(
         {timeDrawnLineArcs(source, roles, targets[i].joint, camera, targets[i].drawn, o.lineTiming, targets[i].kept),
          lines->backward[i]});
+  if (!read.trajectories.empty()) r.lineTimes = onLinesOf(r.lineTimes, read, sketch);
   return r;
 }
 

@@ -48,6 +48,36 @@ TEST(SavedMotion, ALooseDrawingRestoredSaysTheNumbersItSaidWhenRefined) {
   EXPECT_EQ(edited->metrics.trajectoryErrorPx, session->current.result.metrics.trajectoryErrorPx);
 }
 
+// Timed on the lines moved onto the body, a loose drawing's motion keeps its
+// line timing along the lines as drawn (what an edit carries and a save
+// keeps): each line's far end frame at the drawn line's own length.
+TEST(SavedMotion, ALooseDrawingsLineTimingIsAlongTheLinesAsDrawn) {
+  MS_REQUIRE_SHARED_DATA();
+  auto c = makeRefineCase("dataset-1_walk_normal_001", "dataset-1_walk_normal_001",
+                          {SketchJoint::r_wrist, SketchJoint::l_ankle}, 30);
+  bench::ArtistStyle loose;
+  loose.legs = 0.65, loose.arms = 1.15, loose.torso = 1.3, loose.head = 1.4, loose.hips = 1.25, loose.shoulders = 0.75;
+  c.sketch = sketchFromClip(bench::withArtistProportions(c.drawnFrom, c.roles, loose), c.roles, c.camera,
+                            {SketchJoint::r_wrist, SketchJoint::l_ankle});
+  auto r = refineSegment(c.source, c.roles, c.sketch, c.camera, RefineOptions{});
+  ASSERT_TRUE(r.ok()) << r.error().str();
+  ASSERT_EQ(r->reading, FigureReading::Proportions);
+  ASSERT_EQ(r->lineTimes.size(), c.sketch.trajectories.size());
+  for (size_t i = 0; i < r->lineTimes.size(); ++i) {
+    const std::vector<double>& arc = r->lineTimes[i].arc;
+    ASSERT_EQ(int(arc.size()), c.source.frameCount);
+    const double length = strokeLength(c.sketch.trajectories[i].points);
+    const bool fromLast = r->lineTimes[i].fromLast;
+    // Frame 0 at the line's end it starts from, the last frame at its other end, along the line as drawn.
+    EXPECT_NEAR(arc.front(), 0.0, 1e-6) << "line " << i;
+    EXPECT_NEAR(arc.back(), length, 1e-6) << "line " << i << (fromLast ? " (from its last point)" : "");
+    for (double s : arc) {
+      EXPECT_GE(s, -1e-9);
+      EXPECT_LE(s, length + 1e-9);
+    }
+  }
+}
+
 TEST(SavedMotion, ARestoredEditGoesOnAsIfTheSketchHadStayedOpen) {
   MS_REQUIRE_SHARED_DATA();
   auto c = makeRefineCase("dataset-1_walk_normal_001", "dataset-1_walk_happy_001",
