@@ -76,7 +76,8 @@ SketchDocument linesReadOnTheBody(const SketchDocument& sketch, const Clip& ends
 LineTimes onLinesOf(const LineTimes& times, const SketchDocument& from, const SketchDocument& to) {
   LineTimes out(times.size());
   for (size_t i = 0; i < times.size() && i < from.trajectories.size() && i < to.trajectories.size(); ++i) {
-    const std::vector<InkPoint>&a = from.trajectories[i].points, &b = to.trajectories[i].points;
+    const std::vector<InkPoint>& a = from.trajectories[i].points;
+    const std::vector<InkPoint>& b = to.trajectories[i].points;
     if (a.size() != b.size() || a.size() < 2) continue;
     std::vector<double> sa(a.size(), 0.0), sb(b.size(), 0.0);
     for (size_t k = 1; k < a.size(); ++k) {
