@@ -1930,3 +1930,149 @@ TEST(StrokeLabelling, TwelfthHeldOutSet) {
   expectHeldOutSet({"held out 12", 121212, poseOf12, drawnHeldOut12, {400, 560}, 50, 450, 7}, builds, styles,
                    {0.776, 49, 83});
 }
+
+// A thirteenth held-out set, made at the start of label40 before any of its rules: three other builds (a child
+// with a big head, a lanky teen with long arms, a stocky adult with short legs), seven poses as people draw them (the
+// T-pose; standing at rest seen from the side, the far arm and leg 3-6 px behind the near ones; sitting on a chair
+// seen from the side, the forearms on the thighs; pushing seen from the side, both arms level forward a few px
+// apart, a lunge; a three-quarter wave, the far shoulder narrow and its arm up; a star jump; a dance pose, a hand on
+// the hip and a knee raised to the side) and four other styles: an inverted triangle torso (one closed stroke from
+// the shoulders to a point at the root) with the limbs drawn from the hand and foot inward to its corners; the arms
+// in one stroke through the shoulders, arched over the neck like a coat hanger, the body hung 3 px below it and the
+// legs drawn from the foot in, running 4 px past the root; a stroke per bone from the body out, each starting 2-4
+// px clear of its joint and running 3-6 px past the next; each side of the body in one stroke from the hand to the
+// foot down the torso (the two 2 px apart there), a short neck line.
+namespace {
+Figure poseOf13(const Proportions& p, Vec2 root, int pose) {
+  Figure f = poseOf(p, root, 0);
+  // A side view: both shoulders and both hips `half` px either side of the body line (facing the canvas right, the
+  // far side, the character's right, on the canvas left); a three-quarter view narrows only the far (left) side.
+  auto narrowed = [&](double halfOrShare, bool side) {
+    for (J j : {J::l_shoulder, J::l_hip, J::r_shoulder, J::r_hip}) {
+      const Vec2 v = f.at(j) - root;
+      const bool l = j == J::l_shoulder || j == J::l_hip;
+      if (side) f.set(j, root + Vec2{(l ? 1 : -1) * halfOrShare, v.y});
+      if (!side && l) f.set(j, root + Vec2{halfOrShare * v.x, v.y});
+    }
+  };
+  // Per side (left, right): upper arm, forearm, thigh, shin directions (degrees, y down, for the left; the right
+  // mirrors them, so a right limb parallel to a left one at t degrees is at 180 - t).
+  double a[2][4] = {{0, 0, 90, 90}, {0, 0, 90, 90}};
+  double lean = 0;
+  if (pose == 1) {  // standing at rest seen from the side: arms hanging a little forward, legs together
+    narrowed(2, true);
+    a[0][0] = 84, a[0][1] = 80, a[1][0] = 180 - 88, a[1][1] = 180 - 84;
+    a[0][2] = 88, a[0][3] = 91, a[1][2] = 180 - 92, a[1][3] = 180 - 89;
+  }
+  if (pose == 2) {  // sitting on a chair seen from the side: thighs level forward, shins down, forearms on the thighs
+    narrowed(2, true);
+    a[0][0] = 75, a[0][1] = 5, a[1][0] = 180 - 79, a[1][1] = 180 - 2;
+    a[0][2] = 2, a[0][3] = 88, a[1][2] = 180 - 6, a[1][3] = 180 - 94;
+  }
+  if (pose == 3) {  // pushing seen from the side, leant forward: both arms level forward, a lunge
+    narrowed(2, true);
+    a[0][0] = -8, a[0][1] = -2, a[1][0] = 180 + 5, a[1][1] = 180 + 1;
+    a[0][2] = 45, a[0][3] = 95, a[1][2] = 180 - 118, a[1][3] = 180 - 125, lean = 20;
+  }
+  if (pose == 4) {  // a three-quarter wave: the far (left) shoulder and hip narrow, its arm up, the near arm hanging
+    narrowed(0.45, false);
+    a[0][0] = -50, a[0][1] = -100, a[1][0] = 85, a[1][1] = 95, a[0][2] = 85, a[0][3] = 92, a[1][2] = 98;
+  }
+  if (pose == 5)  // a star jump: arms up in a V, legs apart
+    a[0][0] = a[1][0] = -38, a[0][1] = a[1][1] = -48, a[0][2] = a[1][2] = 62, a[0][3] = a[1][3] = 68;
+  if (pose == 6)  // a dance: the left hand on the hip, the right arm up, the left knee raised to the side
+    a[0][0] = 45, a[0][1] = 145, a[1][0] = -70, a[1][1] = -95, a[0][2] = 5, a[0][3] = 105, a[1][2] = 92;
+  bendLimbs(f, p, a);
+  for (J j : {J::spine, J::neck, J::head, J::l_shoulder, J::r_shoulder, J::l_elbow, J::r_elbow, J::l_wrist, J::r_wrist})
+    f.set(j, root + turned(f.at(j) - root, lean));
+  return f;
+}
+Figure drawnHeldOut13(const Figure& t, int style, std::mt19937& rng) {
+  auto at = [&](J j) { return t.at(j); };
+  const double headR = length(at(J::head) - at(J::neck));
+  Figure f;
+  auto add = [&](std::vector<Vec2> pts, double wobble) { f.strokes.push_back(mouseLine(pts, rng, wobble, 0)); };
+  auto ring = [&](Vec2 c, double rx, double ry, double fromDeg, double sweepDeg) {
+    std::vector<Vec2> p;
+    for (int i = 0, n = std::max(8, int(std::abs(sweepDeg) / 10)); i <= n; ++i) {
+      const double a = (fromDeg + sweepDeg * i / n) * M_PI / 180;
+      p.push_back(c + Vec2{rx * std::cos(a), ry * std::sin(a)});
+    }
+    return p;
+  };
+  auto reversed = [](std::vector<Vec2> v) { return std::vector<Vec2>(v.rbegin(), v.rend()); };
+  auto limb = [&](bool l, bool arm) {  // the shoulder or hip out to the hand or foot
+    return arm ? std::vector<Vec2>{at(l ? J::l_shoulder : J::r_shoulder), at(l ? J::l_elbow : J::r_elbow),
+                                   at(l ? J::l_wrist : J::r_wrist)}
+               : std::vector<Vec2>{at(l ? J::l_hip : J::r_hip), at(l ? J::l_knee : J::r_knee),
+                                   at(l ? J::l_ankle : J::r_ankle)};
+  };
+  const Vec2 shoulders = (at(J::l_shoulder) + at(J::r_shoulder)) * 0.5;
+  if (style == 0) {  // an inverted triangle torso, the limbs from the hand and foot inward to its corners
+    add(ring(at(J::head), headR, headR, 90, 360), 0.3);
+    add({at(J::neck), shoulders}, 0.3);
+    // Its top edge through both shoulders, at least 0.15 of the torso either side of their middle (a side view).
+    const Vec2 across = at(J::l_shoulder) - at(J::r_shoulder);
+    const double half = std::max(0.5 * length(across), 0.15 * length(at(J::neck) - at(J::root)));
+    const Vec2 u = across * (1 / std::max(1e-9, length(across)));
+    add({shoulders - u * half, shoulders + u * half, at(J::root), shoulders - u * half}, 0.5);
+    for (bool l : {true, false}) {
+      add(reversed(limb(l, true)), 0.6);
+      std::vector<Vec2> leg = reversed(limb(l, false));
+      leg.push_back(at(J::root));
+      add(leg, 0.6);
+    }
+  } else if (style == 1) {  // arms in one stroke arched over the neck, the body hung below, legs from the foot in
+    add(ring(at(J::head), 0.9 * headR, 1.1 * headR, -90, 360), 0.3);
+    const Vec2 up = (at(J::neck) - at(J::root)) * (1 / std::max(1e-9, length(at(J::neck) - at(J::root))));
+    std::vector<Vec2> arms = reversed(limb(false, true));
+    arms.push_back(at(J::neck) + (shoulders - at(J::neck)) * 0.3 + up * 2);
+    for (Vec2 q : limb(true, true)) arms.push_back(q);
+    add(rounded(arms, 4), 0.6);
+    add({at(J::neck) - up * 3, at(J::spine), at(J::root)}, 0.5);
+    for (bool l : {true, false}) {
+      std::vector<Vec2> leg = reversed(limb(l, false));
+      const Vec2 in = at(J::root) - at(l ? J::l_hip : J::r_hip);
+      leg.push_back(at(J::root) + in * (4 / std::max(1e-9, length(in))));
+      add(leg, 0.6);
+    }
+  } else if (style == 2) {  // a stroke per bone from the body out, 2-4 px clear of its joint, 3-6 px past the next
+    add(ring(at(J::head), headR, headR, 90, 360), 0.3);
+    std::uniform_real_distribution<double> clear(2, 4), past(3, 6);
+    for (auto [a, b] : sketchBones()) {
+      if (isOptional(b) || b == J::head) continue;
+      const Vec2 from = at(a), to = at(b), d = to - from;
+      const Vec2 u = d * (1 / std::max(1e-9, length(d)));
+      const bool extremity = b == J::l_wrist || b == J::r_wrist || b == J::l_ankle || b == J::r_ankle;
+      add({from + u * clear(rng), to + u * (extremity ? 0 : past(rng))}, 0.6);
+    }
+  } else {  // each side in one stroke from the hand to the foot down the torso, a short neck line
+    add(ring(at(J::head), headR, headR, 90, 360), 0.3);
+    const Vec2 chest = at(J::spine) + (at(J::neck) - at(J::spine)) * 0.8;
+    add({at(J::neck), chest}, 0.3);
+    for (bool l : {true, false}) {
+      const Vec2 off{l ? 1.0 : -1.0, 0};
+      std::vector<Vec2> side = reversed(limb(l, true));
+      side.push_back(chest + off), side.push_back(at(J::spine) + off), side.push_back(at(J::root) + off);
+      for (Vec2 q : limb(l, false)) side.push_back(q);
+      add(rounded(side, 3), 0.6);
+    }
+  }
+  return f;
+}
+}  // namespace
+
+TEST(StrokeLabelling, ThirteenthHeldOutSet) {
+  const Proportions builds[] = {{76, 21, 37, 34, 14, 48, 46, 46},     // a child with a big head
+                                {135, 24, 90, 86, 14, 122, 118, 30},  // a lanky teen with long arms
+                                {118, 40, 60, 56, 28, 64, 60, 32}};   // a stocky adult with short legs
+  const char* styles[] = {"inverted triangle torso, limbs inward", "coat-hanger arms, body hung, legs in past root",
+                          "bone by bone out, clear of one joint, past next", "each side hand to foot in one stroke"};
+  // Measured once, as it came out, with the label37 rules (main at c97a183, before any label40 rule): 936 / 1344
+  // (69.6%), 42 of 84 figures with at most 2 to correct, 72 of 84 read: the honest held-out figure. (The drawings
+  // were looked at once before that, without the labelling, to check them.) Per style: 8, 12, 11 and 11 of 21. Per
+  // pose (of 12): the T-pose 10, standing seen from the side 0 (11 not read), sitting on a chair seen from the side 0
+  // (2 not read), pushing seen from the side 2, the three-quarter wave 8, the star jump 11, the dance 11.
+  expectHeldOutSet({"held out 13", 131313, poseOf13, drawnHeldOut13, {400, 560}, 50, 450, 7}, builds, styles,
+                   {0.696, 42, 72});
+}
