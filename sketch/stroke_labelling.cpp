@@ -1667,6 +1667,29 @@ size_t legStrokeStart(const FigureInk& f, const std::vector<cv::Point>& meetChai
   return best;
 }
 
+// Both feet one line end (a side view's legs drawn a few px apart merge in the thinned ink): the index up the path
+// from that end where the root is, nothing in the ink marking it, at the template's share of the leg in the leg and
+// torso together, the path counted up to where it nears the head (its whole length without a head found).
+size_t sharedLegsRootAt(const FigureInk& f, const std::vector<cv::Point>& chain) {
+  auto tl = [&](J a, J b) { return templateLength(f.templ, a, b); };
+  const double leg = 0.5 * tl(J::root, J::l_hip) + tl(J::l_hip, J::l_knee) + tl(J::l_knee, J::l_ankle);
+  const double torso = tl(J::root, J::spine) + tl(J::spine, J::neck);
+  std::vector<double> arc{0};
+  size_t top = chain.size() - 1;
+  for (size_t i = 1; i < chain.size(); ++i) {
+    const Vec2 c = f.r.toCanvas(chain[i]);
+    arc.push_back(arc.back() + length(c - f.r.toCanvas(chain[i - 1])));
+    if (f.head.centre && length(c - *f.head.centre) < 1.15 * f.head.radius + 2 * f.r.unit) {
+      top = i;
+      break;
+    }
+  }
+  const double want = arc[top] * leg / std::max(1e-9, leg + torso);
+  size_t at = 0;
+  while (at + 1 <= top && arc[at] < want) ++at;
+  return at;
+}
+
 // The figure read with these feet and hands (each canvas right first), its root `at` pixels up the torso's path
 // from where the legs' paths meet (0: there), the legs running up to it along that path. score (optional): how
 // well it explains the ink (sketch/reading_score.h) at the template's lengths, raster px. quick: the arms as the
@@ -1679,8 +1702,10 @@ StrokeLabelling readFigure(const FigureInk& f, const std::vector<cv::Point>& fee
   const Figure& templ = f.templ;
   std::vector<cv::Point> unused;
   const std::vector<cv::Point> meetChain = f.paths.chain(f.paths.meet(feet[0], feet[1], &unused));
-  const size_t legStroke = at == 0 ? legStrokeStart(f, meetChain, feet) : 0;
+  const bool sharedLegs = feet[0] == feet[1];
+  const size_t legStroke = at == 0 && !sharedLegs ? legStrokeStart(f, meetChain, feet) : 0;
   if (legStroke) at = legStroke;
+  if (sharedLegs && at == 0) at = sharedLegsRootAt(f, meetChain);
   at = std::min(at, meetChain.size() - 1);
   const cv::Point rootPx = meetChain[at];
   const std::vector<cv::Point> torsoPx(meetChain.begin() + long(at), meetChain.end());
@@ -1721,8 +1746,14 @@ StrokeLabelling readFigure(const FigureInk& f, const std::vector<cv::Point>& fee
       else
         leg.insert(leg.begin(), root);
     }
+    // (Both legs on one path, a side view: the hips hide each other at the template's drop below the root, its
+    // hips' width not seen.)
+    std::optional<double> hipAt;
+    if (const Vec2 down = templ.at(J::root) - templ.at(J::neck); sharedLegs && length(down) > 1e-9)
+      hipAt = std::max(0.0, k * dot((templ.at(J::l_hip) + templ.at(J::r_hip)) * 0.5 - templ.at(J::root), down) /
+                                length(down));
     const LimbRead read = readLimb(leg, templ, left ? J::l_hip : J::r_hip, left ? J::r_hip : J::l_hip,
-                                   left ? J::l_knee : J::r_knee, left ? J::l_ankle : J::r_ankle, k, ink, r);
+                                   left ? J::l_knee : J::r_knee, left ? J::l_ankle : J::r_ankle, k, ink, r, {}, hipAt);
     out.joints[int(left ? J::l_hip : J::r_hip)] = read.inner.base;
     out.joints[int(left ? J::l_knee : J::r_knee)] = read.inner.mid;
     out.joints[int(left ? J::l_ankle : J::r_ankle)] = read.tip;
@@ -1787,7 +1818,12 @@ StrokeLabelling readBest(const FigureInk& f, const std::vector<cv::Point>& feet,
   const std::vector<cv::Point> meetChain = f.paths.chain(f.paths.meet(feet[0], feet[1], &unused));
   const Vec2 rulesRoot = *best.joints[int(J::root)];
   Vec2 last = rulesRoot;
-  for (size_t i = 1, tried = 0; i < meetChain.size() && double(i) < 0.5 * double(meetChain.size()) && tried < 3; ++i) {
+  // (Both feet one line end: around where the template's proportions put the root, the chain then from the foot.)
+  const size_t sharedAt = feet[0] == feet[1] ? sharedLegsRootAt(f, meetChain) : 0;
+  const double from = sharedAt ? 0.6 * double(sharedAt) : 1, to = sharedAt ? 1.4 * double(sharedAt) : 0.5;
+  for (size_t i = size_t(from), tried = 0;
+       i < meetChain.size() && double(i) < (sharedAt ? to : to * double(meetChain.size())) && tried < 3; ++i) {
+    if (i == 0) continue;
     const Vec2 c = r.toCanvas(meetChain[i]);
     if (length(c - last) < 6 * r.unit || length(c - rulesRoot) < 12 * r.unit) continue;
     bool end = false;
@@ -1837,9 +1873,13 @@ StrokeLabelling readBest(const FigureInk& f, const std::vector<cv::Point>& feet,
 // the head where other ink rises above it (arms drawn in one stroke, the hands together, make a loop, and the
 // head is then drawn with the body); 3: also pen stroke ends the thinned ink lost taken as line ends
 // (addLostEnds). Its hands and elbows are marked uncertain. unexplained (when read) and quickArms: as readBest says.
-// shared: read only where there are 3 line ends, the two lowest the feet and both arms on the third's path.
+// shared: limbs drawn over each other, both on one path (a side view): kArmsShared, read only where there are 3 line
+// ends, the two lowest the feet and both arms on the third's path; kLegsShared, 3 line ends, the lowest both feet,
+// the two others the hands; kBothShared, 2 line ends, the lower both feet, the other both hands.
+enum Shared { kNoneShared, kArmsShared, kLegsShared, kBothShared };
 static StrokeLabelling labelStrokesAt(const Figure& pen, const Figure* template_, double fine, int relaxed,
-                                      double* unexplained = nullptr, bool quickArms = false, bool shared = false) {
+                                      double* unexplained = nullptr, bool quickArms = false,
+                                      Shared shared = kNoneShared) {
   StrokeLabelling out;
   const Figure templ = template_ && labelled(*template_) ? *template_ : standardFigure();
   const ReadDrawing read = readDrawing(pen, templ, relaxed);
@@ -1879,8 +1919,8 @@ static StrokeLabelling labelStrokesAt(const Figure& pen, const Figure* template_
   std::vector<cv::Point> ends = limbEnds(paths, r, head, loopHead, ink, relaxed > 0);
   if (relaxed >= 3 && ends.size() < 4) addLostEnds(ends, paths, r, ink);
   out.ends = int(ends.size());
-  if (shared && ends.size() != 3) {
-    out.why = "No arms on one drawn path";
+  if (shared && ends.size() != (shared == kBothShared ? 2u : 3u)) {
+    out.why = "No limbs on one drawn path";
     return out;
   }
   if (ends.size() < 4 && !shared) {
@@ -1888,11 +1928,14 @@ static StrokeLabelling labelStrokesAt(const Figure& pen, const Figure* template_
               " line ends): draw arms and legs as lines that end";
     return out;
   }
-  std::vector<cv::Point> low = ends;  // (shared: the two lowest the feet, the third both hands)
+  std::vector<cv::Point> low = ends;  // (shared: the feet the lowest, the hands the others)
   std::sort(low.begin(), low.end(), [](cv::Point a, cv::Point b) { return a.y > b.y; });
-  if (shared && low[0].x < low[1].x) std::swap(low[0], low[1]);
-  const auto feetHands =
-      shared ? std::pair{std::vector{low[0], low[1]}, std::vector{low[2], low[2]}} : feetAndHands(ends, paths);
+  if (shared == kArmsShared && low[0].x < low[1].x) std::swap(low[0], low[1]);
+  if (shared == kLegsShared && low[1].x < low[2].x) std::swap(low[1], low[2]);
+  const auto feetHands = shared == kArmsShared   ? std::pair{std::vector{low[0], low[1]}, std::vector{low[2], low[2]}}
+                         : shared == kLegsShared ? std::pair{std::vector{low[0], low[0]}, std::vector{low[1], low[2]}}
+                         : shared == kBothShared ? std::pair{std::vector{low[0], low[0]}, std::vector{low[1], low[1]}}
+                                                 : feetAndHands(ends, paths);
   const InkEvidence evidence = wholeInk(drawing, loopHead ? drawnHead->stroke : -1, r);
   const FigureInk figure{drawing,
                          template_,
@@ -1908,6 +1951,22 @@ static StrokeLabelling labelStrokesAt(const Figure& pen, const Figure* template_
                          dotHead,
                          loopHead ? drawnHead->stroke : -1,
                          ends};
+  // (Both feet one line end: each hand's path joins the body's above where the root is then, or it is a leg.)
+  if (shared == kLegsShared || shared == kBothShared) {
+    const std::vector<cv::Point> body = paths.chain(feetHands.first[0]);
+    const size_t rootAt = sharedLegsRootAt(figure, body);
+    std::unordered_map<int, size_t> onBody;
+    for (size_t i = 0; i < body.size(); ++i) onBody[body[i].y * sk.on.cols + body[i].x] = i;
+    for (cv::Point hand : feetHands.second)
+      for (cv::Point p : paths.chain(hand))
+        if (auto it = onBody.find(p.y * sk.on.cols + p.x); it != onBody.end()) {
+          if (it->second <= rootAt) {
+            out.why = "No legs on one drawn path";
+            return out;
+          }
+          break;
+        }
+  }
   double share = 0;
   StrokeLabelling best = readBest(figure, feetHands.first, feetHands.second, out, &share, quickArms);
   if (unexplained) *unexplained = share;
@@ -1943,8 +2002,16 @@ StrokeLabelling labelStrokes(const Figure& drawing, const Figure* template_) {
   // and taken where it explains the ink clearly better.
   if (firstEnds == 3 && (!out.ok || unexplained > 0.2)) {
     double sharedUnexplained = 0;
-    StrokeLabelling one = labelStrokesAt(drawing, template_, 1, 0, &sharedUnexplained, true, true);
-    if (one.ok && (!out.ok || sharedUnexplained < 0.9 * unexplained)) out = one;
+    StrokeLabelling one = labelStrokesAt(drawing, template_, 1, 0, &sharedUnexplained, true, kArmsShared);
+    if (one.ok && (!out.ok || sharedUnexplained < 0.9 * unexplained)) out = one, unexplained = sharedUnexplained;
+  }
+  // Likewise the legs drawn within a few px of each other, both feet one line end: with 3 line ends the lowest
+  // both feet, with 2 also both hands the other; taken where it leaves under 70% of what the reading before left.
+  if ((firstEnds == 3 || firstEnds == 2) && (!out.ok || unexplained > 0.2)) {
+    double sharedUnexplained = 0;
+    StrokeLabelling one = labelStrokesAt(drawing, template_, 1, 0, &sharedUnexplained, true,
+                                         firstEnds == 3 ? kLegsShared : kBothShared);
+    if (one.ok && (!out.ok || sharedUnexplained < 0.7 * unexplained)) out = one, unexplained = sharedUnexplained;
   }
   return out;
 }
