@@ -23,7 +23,8 @@
 // other strokes' ends pulled back, pen stroke ends the thinned ink lost
 // taken as line ends), its hands then marked uncertain. Ink with three line
 // ends is also read with both arms on one path (a side view's arms drawn over
-// each other), taken where that explains the ink clearly better. Front view: the
+// each other), taken where that explains the ink clearly better; ink with three or two line ends also with both
+// legs on one path (a side view's legs drawn over each other), the root at the template's share of it. Front view: the
 // character's left (l_*) is the canvas right (sketch/facing.h flips it).
 // Canvas pixels, y down.
 #pragma once
