@@ -1133,6 +1133,7 @@ struct ArmContext {
   bool extraEnds;
   // Arms already fitted, by their path (the readings of other hands share most arms' paths).
   std::map<std::pair<int, std::vector<std::pair<double, double>>>, LimbRead>* fitted = nullptr;
+  bool legsShared = false;  // both legs on one path (readFigure's feet one line end)
 };
 struct ArmsRead {
   std::array<std::optional<Vec2>, kSketchJointCount> joints;  // the arms' six
@@ -1254,6 +1255,22 @@ std::optional<Vec2> armFromItsStroke(const ArmContext& c, std::vector<Vec2>& pol
   poly = arm;
   return at;
 }
+// Both arms on one path and both legs on another, a figure seen from the side: the arms' path (junction first)
+// started up the torso from where it joins it to the template's shoulders' height (a hanging upper arm merges with
+// the body line in the thinned ink), where it joins below that.
+void sideViewArmUpTheBody(const ArmContext& c, std::vector<Vec2>& poly) {
+  const Figure& t = c.templ;
+  const Vec2 root = t.at(J::root), up = t.at(J::neck) - root;
+  const Vec2 shoulders = (t.at(J::l_shoulder) + t.at(J::r_shoulder)) * 0.5;
+  if (poly.size() < 2 || dot(up, up) < 1e-9) return;
+  const double neck = templateLength(t, J::root, J::spine) + templateLength(t, J::spine, J::neck);
+  const double shoulderArc = c.k * neck * dot(shoulders - root, up) / dot(up, up);
+  const double joinArc = arcOfNearest(c.torso, poly.front());
+  if (joinArc >= shoulderArc - 4 * c.r.unit || length(along(c.torso, joinArc) - poly.front()) > 4 * c.r.unit) return;
+  std::vector<Vec2> above;
+  for (double a = shoulderArc; a > joinArc; a -= 2) above.push_back(along(c.torso, a));
+  poly.insert(poly.begin(), above.begin(), above.end());
+}
 // The arms read with the basis's hands (canvas right first) as the wrists. crossed: -1, as crossedArms says;
 // 0 or 1, each arm across the chest or not (when the strokes could be followed). spurs: line ends that are
 // not hands or feet, to be taken into the arms' paths (withSpurs).
@@ -1284,6 +1301,8 @@ ArmsRead readArms(const ArmContext& c, const ArmsBasis& basis, int crossed, cons
     // (Walked along the pen, the arm's shoulder is the pen's own turn near the chest, however near: the thinned
     // ink merges a shoulder a few px off the body line with it.)
     std::optional<double> shoulderAt;
+    // (Seen from the side, the shoulders are on the body line, not the T-pose's shoulders' width out along the arms.)
+    if (hands[0] == hands[1] && c.legsShared) sideViewArmUpTheBody(c, poly), shoulderAt = 0.0;
     if (out.crossed) {
       poly = walks.path[1 - h];
       const Vec2 junction = (c.templ.at(J::l_shoulder) + c.templ.at(J::r_shoulder)) * 0.5;
@@ -1761,7 +1780,8 @@ StrokeLabelling readFigure(const FigureInk& f, const std::vector<cv::Point>& fee
   }
   std::map<std::pair<int, std::vector<std::pair<double, double>>>, LimbRead> fitted;
   const ArmContext context{f.drawing, f.headStroke, r,     f.sk, f.paths, fromRoot,          torsoPx,
-                           torso,     ink,          templ, k,    root,    f.ends.size() > 4, &fitted};
+                           torso,     ink,          templ, k,    root,    f.ends.size() > 4, &fitted,
+                           sharedLegs};
   const ArmsRead arms = quick ? readArms(context, armsBasis(context, hands), -1)
                               : bestArms(context, f.evidence, out, f.ends, feet, hands);
   for (J j : {J::l_shoulder, J::l_elbow, J::l_wrist, J::r_shoulder, J::r_elbow, J::r_wrist})
