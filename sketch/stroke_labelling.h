@@ -24,7 +24,8 @@
 // taken as line ends), its hands then marked uncertain. Ink with three line
 // ends is also read with both arms on one path (a side view's arms drawn over
 // each other), taken where that explains the ink clearly better; ink with three or two line ends also with both
-// legs on one path (a side view's legs drawn over each other), the root at the template's share of it. Front view: the
+// legs on one path (a side view's legs drawn over each other), the root at the template's share of it, and where
+// both pairs share (seen from the side) the shoulders on the body line. Front view: the
 // character's left (l_*) is the canvas right (sketch/facing.h flips it).
 // Canvas pixels, y down.
 #pragma once
