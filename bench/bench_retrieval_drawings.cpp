@@ -36,14 +36,19 @@
 // --beside H: a motion in place (its root travelling under 0.3 figure
 // heights on the canvas) is drawn with the closing figure H figure heights
 // to the right of the first, as people lay two poses out side by side.
+// --duration-guess F: each drawing carries a duration (SketchDocument::durationSeconds), the drawn segment's
+// true one times a factor drawn log-uniformly from [1/F, F] (F = 1: exact), as an animator's guess of how long
+// the motion takes; the factors come from their own generator (per seed), so the drawings are those without it.
+// --duration-weight W, --duration-tolerance R, --duration-window R: SegmentPriorSettings::target*.
 // Usage: bench_retrieval_drawings [--data DIR] [--seeds 1,2,3] [--clips N] [--variants paper,previous,...]
-//        [--hold-out clip|style|none] [--beside H]
+//        [--hold-out clip|style|none] [--beside H] [--duration-guess F]
 //        [--library-proportions 0|1] [--unlined-travel-weight W] [--line-overrun-weight W] [--travel-margin R]
 //        [--centroid-weight W] [--bone-vector-weight W] [--paper-distance-weight W] [--fit-weight W]
 //        [--fit-joint-sigma PX] [--fit-candidates N] [--fit-line-weight W] [--fit-scale-sigma S]
 //        [--trajectory-candidates N] [--position-weight W] [--trajectory-weight W]
 //        [--mirrored-cost C] [--initial-candidates N] [--paired-candidates N]
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -202,6 +207,7 @@ int main(int argc, char** argv) {
   double beside = 0;              // motions in place drawn with the closing figure this far beside the first
   std::string holdOut = "clip";  // clip: the drawn clip left out; style: every clip of its style (another performer)
   RetrievalOptions now;  // today's default, knobs from the command line
+  double durationGuess = 0;  // 0: drawings without a duration; else the guess's factor bound F >= 1
   std::vector<std::string> variants = {"paper", "previous", "previous_unmirrored", "default"};
   bool verbose = std::getenv("MS_EVAL_VERBOSE") != nullptr;
   std::FILE* dump = std::getenv("MS_EVAL_DUMP") ? std::fopen(std::getenv("MS_EVAL_DUMP"), "w") : nullptr;
@@ -230,6 +236,7 @@ int main(int argc, char** argv) {
           "--fit-line-weight W --fit-scale-sigma S --trajectory-candidates N "
           "--position-weight W --trajectory-weight W --mirrored-cost C --initial-candidates N --paired-candidates N "
           "--layout 0|1 --layout-cost C --layout-cost-without-lines C [--beside H [--beside-lines-stay]] [--lines N]\n"
+          "  [--duration-guess F [--duration-weight W --duration-tolerance R --duration-window R]]\n"
           "  MS_EVAL_VERBOSE=1 lists the misses on stderr. Prints one JSON object.\n");
       return 0;
     } else if (a == "--data")
@@ -243,6 +250,18 @@ int main(int argc, char** argv) {
       beside = std::stod(next());
     else if (a == "--lines")
       lines = std::stoi(next());
+    else if (a == "--duration-guess") {
+      durationGuess = std::stod(next());
+      if (!(durationGuess >= 1)) {
+        std::fprintf(stderr, "bench_retrieval_drawings: --duration-guess takes a factor >= 1\n");
+        return 2;
+      }
+    } else if (a == "--duration-weight")
+      now.prior.targetWeight = std::stod(next());
+    else if (a == "--duration-tolerance")
+      now.prior.targetTolerance = std::stod(next());
+    else if (a == "--duration-window")
+      now.prior.targetWindow = std::stod(next());
     else if (a == "--beside-lines-stay")
       besideLinesFollow = false;
     else if (a == "--hold-out") {
@@ -347,6 +366,7 @@ int main(int argc, char** argv) {
   std::map<std::string, std::map<std::string, Tally>> byVisibleAction;  // the same, drawable waves only
   for (unsigned seed : seeds) {
     std::mt19937 rng(seed);
+    std::mt19937 guessRng(seed * 2654435761u + 41);  // the duration guesses' own (the drawings stay as without)
     for (int k = 0; k < clipsPerSeed; ++k) {
       const int ci = eligible[std::uniform_int_distribution<size_t>(0, eligible.size() - 1)(rng)];
       const Clip& b = clips[ci];
@@ -368,7 +388,12 @@ int main(int argc, char** argv) {
         dopt.besideInPlace = beside;
         dopt.lines = lines;
         dopt.besideLinesFollow = besideLinesFollow;
-        const bench::Drawing d = bench::drawPerformance(b, roles, rng, dopt);
+        bench::Drawing d = bench::drawPerformance(b, roles, rng, dopt);
+        if (durationGuess > 0) {
+          const double lnF = std::log(durationGuess);
+          const double factor = std::exp(std::uniform_real_distribution<double>(-lnF, lnF)(guessRng));
+          d.doc.durationSeconds = (d.endFrame - d.startFrame) * b.frameTime * factor;
+        }
         const std::string truth = seenAction(d.clip, d.mirrored);
         // A wave whose wrists do not go to and fro (the hand waves beyond the wrist, the figure's last joint)
         // cannot be drawn as one: not counted in by_visible_action.
@@ -390,6 +415,7 @@ int main(int argc, char** argv) {
             nlohmann::json row = {{"kind", kinds[kind]}, {"variant", v}, {"truth", issueAction(truth)},
                                   {"clip", d.clip}, {"yaw", d.yawDegrees}, {"seed", seed},
                                   {"start", d.startFrame}, {"end", d.endFrame}};
+            if (d.doc.durationSeconds) row["duration"] = *d.doc.durationSeconds;
             double act = 0;
             for (int f = 0; f < d.truth.frameCount; f += 3)
               act = std::max(act, bench::poseAngleDegrees(d.truth, 0, d.truth, f, roles));
@@ -465,6 +491,11 @@ int main(int argc, char** argv) {
   out["data"] = {{"clips", clips.size()}, {"frames", all.store().frames}, {"eligible_clips", eligible.size()}};
   out["seeds"] = seeds;
   out["clips_per_seed"] = clipsPerSeed;
+  if (durationGuess > 0)
+    out["duration_guess"] = {{"factor", durationGuess},
+                             {"weight", now.prior.targetWeight},
+                             {"tolerance", now.prior.targetTolerance},
+                             {"window", now.prior.targetWindow}};
   out["default_knobs"] = {{"library_proportions", now.proportions.library},
                           {"unlined_travel_weight", now.prior.unlinedTravelWeight},
                           {"line_overrun_weight", now.prior.lineOverrunWeight},

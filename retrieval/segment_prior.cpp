@@ -23,4 +23,10 @@ double travelOverrunCost(double referencePx, double pathPx, double floorPx, doub
   return weight * std::max(0.0, std::log(r) - std::log(std::max(margin, 1.0)));
 }
 
+double targetDurationCost(double seconds, double targetSeconds, double tolerance, double weight) {
+  if (weight == 0 || !(targetSeconds > 0)) return 0;
+  const double r = std::abs(std::log(std::max(seconds, 1e-6) / targetSeconds));
+  return weight * std::max(0.0, r - std::log(std::max(tolerance, 1.0)));
+}
+
 }  // namespace ms

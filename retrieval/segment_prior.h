@@ -25,6 +25,11 @@
 //   cost = w * max(0, ln r - ln margin).
 // The same for a drawn line whose joint's path is much longer than it
 // (the reverse of the speed cost): w * max(0, ln((path + F) / (drawn + F)) - ln margin).
+//
+// Target duration (the animator says how long the motion takes, T): a
+// person's guess is good to some factor, so the log ratio costs nothing
+// within the tolerance and grows linearly beyond it:
+//   cost = w * max(0, |ln(D / T)| - ln tolerance).
 #pragma once
 
 namespace ms {
@@ -39,5 +44,8 @@ double lineSpeedCost(double drawnPx, double pathPx, double floorPx, double weigh
 // referencePx: the longest drawn line (unlined joint) or the line itself;
 // pathPx: the joint's projected path; margin >= 1 (a ratio).
 double travelOverrunCost(double referencePx, double pathPx, double floorPx, double margin, double weight);
+
+// seconds, targetSeconds > 0; tolerance >= 1 (a ratio).
+double targetDurationCost(double seconds, double targetSeconds, double tolerance, double weight);
 
 }  // namespace ms

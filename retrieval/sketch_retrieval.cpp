@@ -607,14 +607,24 @@ class ImprovedSearch {
     });
   }
 
+  // The closing frames a segment from gi may end on: minDurationSeconds to maxDurationSeconds after it, with a
+  // duration asked for only within its window (prior.targetWindow), so the right length is searched, not only
+  // re-ranked.
+  double shortestSeconds() const {
+    if (!o_.durationSeconds) return o_.minDurationSeconds;
+    return std::max(o_.minDurationSeconds, *o_.durationSeconds / o_.prior.targetWindow);
+  }
+  double longestSeconds() const {
+    if (!o_.durationSeconds) return o_.maxDurationSeconds;
+    return std::min(o_.maxDurationSeconds, *o_.durationSeconds * o_.prior.targetWindow);
+  }
   int windowBegin(int gi) const {
     const StoredClip& clip = st_.clips[st_.clipOfFrame(gi)];
-    return gi + std::max(1, int(std::lround(o_.minDurationSeconds / clip.frameTime)));
+    return gi + std::max(1, int(std::lround(shortestSeconds() / clip.frameTime)));
   }
   int windowEnd(int gi) const {
     const StoredClip& clip = st_.clips[st_.clipOfFrame(gi)];
-    return std::min(clip.firstFrame + clip.frameCount,
-                    gi + 1 + int(std::lround(o_.maxDurationSeconds / clip.frameTime)));
+    return std::min(clip.firstFrame + clip.frameCount, gi + 1 + int(std::lround(longestSeconds() / clip.frameTime)));
   }
 
   // Only the best budget.pairedCandidates initial candidates by their refined
@@ -772,7 +782,11 @@ class ImprovedSearch {
                                      o_.prior.unlinedTravelWeight);
       }
     }
-    p.prior += durationPriorCost((p.gc - p.gi) * clip.frameTime, o_.prior.durationWeight, o_.prior.durationSeconds);
+    const double seconds = (p.gc - p.gi) * clip.frameTime;
+    if (o_.durationSeconds)
+      p.prior += targetDurationCost(seconds, *o_.durationSeconds, o_.prior.targetTolerance, o_.prior.targetWeight);
+    else
+      p.prior += durationPriorCost(seconds, o_.prior.durationWeight, o_.prior.durationSeconds);
     if (p.side == 1) p.prior += o_.mirror.cost;
     if (p.laidOut) p.prior += s.lines.empty() ? o_.layout.costWithoutLines : o_.layout.cost;
     p.score = p.di + p.dc + o_.terms.trajectory * (1 - p.sim) + o_.terms.position * p.offset + p.prior;
@@ -999,6 +1013,7 @@ std::optional<Error> validateRetrievalOptions(const RetrievalOptions& o) {
                                                     {o.proportions.tolerance, "proportions.tolerance"},
                                                     {o.prior.durationWeight, "prior.durationWeight"},
                                                     {o.prior.durationSeconds, "prior.durationSeconds"},
+                                                    {o.prior.targetWeight, "prior.targetWeight"},
                                                     {o.prior.speedWeight, "prior.speedWeight"},
                                                     {o.prior.speedFloor, "prior.speedFloor"},
                                                     {o.prior.unlinedTravelWeight, "prior.unlinedTravelWeight"},
@@ -1018,6 +1033,12 @@ std::optional<Error> validateRetrievalOptions(const RetrievalOptions& o) {
                                                     {o.layout.shares.besideShare, "layout.shares.besideShare"}};
   for (auto [v, field] : weights)
     if (auto e = nonNegative(v, field)) return e;
+  if (!(o.prior.targetTolerance >= 1) || !std::isfinite(o.prior.targetTolerance))
+    return bad("prior.targetTolerance", "must be a ratio >= 1");
+  if (!(o.prior.targetWindow > 1) || !std::isfinite(o.prior.targetWindow))
+    return bad("prior.targetWindow", "must be a ratio > 1");
+  if (o.durationSeconds && !(*o.durationSeconds > 0 && std::isfinite(*o.durationSeconds)))
+    return bad("durationSeconds", "must be > 0 seconds");
   if (o.trajectoryThreshold && !(*o.trajectoryThreshold >= 0 && *o.trajectoryThreshold <= 1))
     return bad("trajectoryThreshold", "must be in [0, 1]");
   return std::nullopt;
@@ -1045,6 +1066,16 @@ Expected<std::vector<RetrievalResult>> SketchRetriever::retrieve(const SketchDoc
     stats.initialNormals[k] = side->recovery[0].normals[k], stats.closingNormals[k] = side->recovery[1].normals[k];
   RetrievalOptions opt = o;
   opt.top = std::max(1, o.top);
+  if (!opt.durationSeconds) opt.durationSeconds = sketch.durationSeconds;
+  // The window around a duration may lie beyond the longest segment searched: then no segment has it.
+  if (opt.durationSeconds && o.method == RetrievalMethod::improved &&
+      *opt.durationSeconds / opt.prior.targetWindow >= opt.maxDurationSeconds)
+  {
+    char what[160];
+    std::snprintf(what, sizeof what, "%g s is longer than any segment searched (up to %g s)", *opt.durationSeconds,
+                  opt.maxDurationSeconds);
+    return Error{file, 0, "duration", what};
+  }
   // The mirrored clips: the drawing's mirror image searched on the clips
   // (mirror_sketch.h). Its notes are the drawing's own, mirrored; not repeated.
   std::optional<SketchSide> mirrored;

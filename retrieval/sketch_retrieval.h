@@ -110,6 +110,15 @@ struct ProportionSettings {
 struct SegmentPriorSettings {
   double durationWeight = 6;
   double durationSeconds = 1.0;
+  // With a duration asked for (RetrievalOptions::durationSeconds or the
+  // sketch's): segment_prior.h targetDurationCost,
+  //   targetWeight * max(0, |ln(D / T)| - ln targetTolerance),
+  // in place of the over-short duration cost, and closing frames searched
+  // only between T / targetWindow and T * targetWindow after the initial
+  // frame (within minDurationSeconds .. maxDurationSeconds).
+  double targetWeight = 10;
+  double targetTolerance = 1.3;  // a ratio >= 1: a guess within this factor costs nothing
+  double targetWindow = 2.5;     // a ratio > 1
   double speedWeight = 5;
   double speedFloor = 0.05;
   double unlinedTravelWeight = 40;
@@ -190,6 +199,11 @@ struct RetrievalOptions {
   int medianWindow = 5;                       // points, for the drawn trajectory
   int trajectorySamples = 24;                 // default: arc-length resampling before TAD
   double maxDurationSeconds = 10;             // initial to closing frame
+  // How long the drawn motion takes (seconds, > 0), default method only:
+  // segments scored by how far their duration is from it and closing frames
+  // searched around it (SegmentPriorSettings::target*). Default: the
+  // sketch's "duration"; neither: any duration, as without one.
+  std::optional<double> durationSeconds;
   // Default: the shortest segment (initial to closing frame). A drawing of
   // two postures and motion lines is a motion, not a still; without it a
   // pair of nearly equal adjacent frames (0.03 s) could outrank the segment

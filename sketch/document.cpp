@@ -154,7 +154,8 @@ SketchDocument readDocument(const Json& j) {
                                     std::to_string(SketchDocument::kVersion) + ")"};
   SketchDocument d;
   size_t total = 0;  // points read so far
-  d.extras = extrasOf(j, {"format", "version", "canvas", "tpose", "initial", "closing", "trajectories", "settings"});
+  d.extras = extrasOf(j, {"format", "version", "canvas", "tpose", "initial", "closing", "trajectories", "settings",
+                          "duration"});
   if (j.contains("canvas")) {
     const Json& c = j["canvas"];
     if (!c.is_object()) throw ParseError{"canvas", "expected an object"};
@@ -196,6 +197,13 @@ SketchDocument readDocument(const Json& j) {
       tr.extras = extrasOf(t, {"joint", "points", "timing"});
       d.trajectories.push_back(std::move(tr));
     }
+  }
+  if (j.contains("duration") && !j["duration"].is_null()) {
+    const Json& v = j["duration"];
+    if (!finiteNumber(v) || v.get<double>() <= 0 || v.get<double>() > kMaxSketchDurationSeconds)
+      throw ParseError{"duration", "expected a number of seconds above 0 and at most " +
+                                       std::to_string(int(kMaxSketchDurationSeconds)) + " (or null: any)"};
+    d.durationSeconds = v.get<double>();
   }
   if (j.contains("settings")) {
     const Json& s = j["settings"];
@@ -282,6 +290,7 @@ std::string serializeSketch(const SketchDocument& d) {
   Json s = {{"posture_weights", d.settings.postureWeights}, {"trajectory_threshold", d.settings.trajectoryThreshold}};
   mergeExtras(s, d.settings.extras);
   j["settings"] = std::move(s);
+  if (d.durationSeconds) j["duration"] = *d.durationSeconds;
   mergeExtras(j, d.extras);
   return j.dump(1) + "\n";
 }

@@ -63,6 +63,9 @@ struct SketchDocument {
   Figure tpose, initial, closing;
   std::vector<Trajectory> trajectories;
   SketchSettings settings;
+  // How long the motion should take, initial to closing posture (seconds, > 0,
+  // at most kMaxSketchDurationSeconds); absent: any. JSON top-level "duration".
+  std::optional<double> durationSeconds;
   std::string extras;        // unknown top-level keys
   std::string canvasExtras;  // unknown keys of "canvas"
 };
@@ -74,6 +77,7 @@ inline constexpr int kMaxStrokePoints = 20000;                 // per stroke or 
 inline constexpr int kMaxSketchPoints = 200000;                // all strokes and lines together
 inline constexpr int kMaxTrajectories = 64;                    // motion lines
 inline constexpr int kMaxFigureStrokes = 2000;                 // strokes per figure
+inline constexpr double kMaxSketchDurationSeconds = 600;       // "duration": 10 minutes
 
 // Parses the JSON text of a sketch. Structural problems (not JSON, wrong
 // types, unknown joint in a trajectory, newer version) are errors naming
