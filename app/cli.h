@@ -3,10 +3,12 @@
 #pragma once
 
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "motion/library.h"
+#include "sketch/document.h"
 
 namespace CLI {
 class App;
@@ -47,5 +49,10 @@ std::string resolveDb(const std::string& flag);
 // On failure prints "motionsketch: <error>" and sets `status` (kBusy for a
 // locked library, else kBadInput).
 Expected<std::unique_ptr<Library>> openLibraryForCommand(const std::string& flag, LibraryMode mode, int& status);
+
+// `--duration S` of retrieve and refine: when given, it replaces the sketch's
+// "duration" (seconds, > 0, at most kMaxSketchDurationSeconds); an error
+// naming --duration otherwise.
+std::optional<Error> applyDurationOption(const std::optional<double>& seconds, SketchDocument& doc);
 
 }  // namespace ms::cli

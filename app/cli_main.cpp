@@ -19,6 +19,15 @@ CommandFamily::CommandFamily(const char* name, AddCommands add) { families().emp
 
 std::string resolveDb(const std::string& flag) { return flag.empty() ? defaultLibraryPath() : flag; }
 
+std::optional<Error> applyDurationOption(const std::optional<double>& seconds, SketchDocument& doc) {
+  if (!seconds) return std::nullopt;
+  if (!(*seconds > 0) || !(*seconds <= kMaxSketchDurationSeconds))
+    return Error{"", 0, "--duration",
+                 "expected seconds above 0 and at most " + std::to_string(int(kMaxSketchDurationSeconds))};
+  doc.durationSeconds = *seconds;
+  return std::nullopt;
+}
+
 Expected<std::unique_ptr<Library>> openLibraryForCommand(const std::string& flag, LibraryMode mode, int& status) {
   auto lib = Library::open(resolveDb(flag), mode);
   if (!lib) {

@@ -33,6 +33,7 @@ struct RefineArgs {
   std::string figures = "proportions";
   int result = 0, start = -1, end = -1, threads = RefineOptions{}.threads;
   double lowPassHz = RefineOptions{}.sourceLowPassHz;
+  std::optional<double> duration;  // seconds; overrides the sketch's "duration"
   bool json = false;
 };
 
@@ -111,6 +112,7 @@ int runRefine(const RefineArgs& a) {
   };
   auto doc = loadSketch(a.sketch);
   if (!doc) return fail(doc.error());
+  if (auto e = applyDurationOption(a.duration, *doc)) return fail(*e);
   auto method = refineMethodFromName(a.method);
   if (!method) return fail(method.error());
   auto blend = blendSpaceFromName(a.blend);
@@ -148,7 +150,10 @@ int runRefine(const RefineArgs& a) {
   opt.posture.reading = *reading;
   opt.lineTiming.mode = a.lineTiming == "arc-fraction" ? LineTiming::ArcFraction : LineTiming::MinimumJerk;
   opt.closingLaidOut = chosen->closingLaidOut;
-  auto r = refineSegment(chosen->segment, *roles, *doc, chosen->camera, opt);
+  // With a duration, the segment played over it before refinement where that is safe (refine.h retimeSegment).
+  const SegmentRetiming retiming = retimeSegment(chosen->segment, doc->durationSeconds);
+  if (!retiming.note.empty()) std::fprintf(stderr, "note: %s\n", retiming.note.c_str());
+  auto r = refineSegment(retiming.clip ? *retiming.clip : chosen->segment, *roles, *doc, chosen->camera, opt);
   if (!r) {
     Error e = r.error();
     e.file = a.sketch;
@@ -179,6 +184,12 @@ int runRefine(const RefineArgs& a) {
         {"line_timing", lineTimingName(opt.lineTiming.mode)},
         {"blend", blendSpaceName(opt.blendSpace)},
         {"low_pass_hz", opt.sourceLowPassHz},
+        {"duration",
+         {{"asked", doc->durationSeconds ? nlohmann::json(*doc->durationSeconds) : nlohmann::json()},
+          {"segment_seconds", retiming.fromSeconds},
+          {"seconds", retiming.toSeconds},
+          {"retimed", retiming.clip.has_value()},
+          {"note", retiming.note}}},
         {"metrics",
          {{"initial_error_px", m.initialErrorPx},
           {"closing_error_px", m.closingErrorPx},
@@ -226,6 +237,9 @@ void addRefineCommands(CLI::App& app, Registry& reg) {
   cmd->add_option("--bvh-layout", args->bvhLayout,
                   "source (default: the source clip's own hierarchy, channels and End Sites) or common (six channels "
                   "on the root, three rotations elsewhere, offsets as bone vectors: what every reader takes alike)");
+  cmd->add_option("--duration", args->duration,
+                  "How long the motion takes, seconds (default: the sketch's \"duration\"); retrieval looks for it "
+                  "and the segment is retimed to it when within 1.5x of its own");
   cmd->add_option("--clip", args->clip, "Refine this library clip's segment instead of a retrieval result");
   cmd->add_option("--start", args->start, "First frame of the --clip segment (0-based)");
   cmd->add_option("--end", args->end, "Last frame of the --clip segment (inclusive)");

@@ -1,5 +1,5 @@
 // `motionsketch retrieve SKETCH [--db F] [--top K] [--method paper|default]
-// [--duration-prior W] [--speed-weight W] [--json]`:
+// [--duration S] [--duration-prior W] [--speed-weight W] [--json]`:
 // sketch to ranked motion segments (docs/retrieval.md).
 #include <CLI/CLI.hpp>
 #include <chrono>
@@ -22,6 +22,7 @@ struct RetrieveArgs {
   double threshold = 10;
   double durationPrior = RetrievalOptions{}.prior.durationWeight, speedWeight = RetrievalOptions{}.prior.speedWeight;
   std::optional<double> trajectoryThreshold;
+  std::optional<double> duration;  // seconds; overrides the sketch's "duration"
   bool json = false, noMirrored = false;
 };
 
@@ -32,6 +33,10 @@ int runRetrieve(const RetrieveArgs& a) {
   auto doc = loadSketch(a.sketch);
   if (!doc) {
     std::fprintf(stderr, "motionsketch: %s\n", doc.error().str().c_str());
+    return kBadInput;
+  }
+  if (auto e = applyDurationOption(a.duration, *doc)) {
+    std::fprintf(stderr, "motionsketch: %s\n", e->str().c_str());
     return kBadInput;
   }
   if (auto e = checkSketchForRetrieval(*doc, a.sketch)) {
@@ -141,6 +146,8 @@ void addRetrieveCommands(CLI::App& app, Registry& reg) {
          "--speed-weight", args->speedWeight,
          "Default method: cost (nats) of lines drawn longer than the segment's paths, per ln of the ratio (0 = off)")
       ->check(CLI::Range(0.0, 100.0));
+  cmd->add_option("--duration", args->duration,
+                  "How long the motion takes, seconds (default: the sketch's \"duration\", else any)");
   cmd->add_flag("--no-mirrored", args->noMirrored, "Search the library's clips only, not their mirror images");
   cmd->add_flag("--json", args->json, "Print one JSON object on stdout");
   reg.add(cmd, [args] { return runRetrieve(*args); });

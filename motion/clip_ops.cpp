@@ -60,6 +60,15 @@ Clip resample(const Clip& clip, double fps) {
   return out;
 }
 
+Clip retime(const Clip& clip, double seconds) {
+  if (clip.frameCount < 2 || !(seconds > 0) || !(clip.frameTime > 0)) return clip;
+  const int n = std::max(2, int(std::lround(seconds / clip.frameTime)) + 1);
+  // resample() keeps the duration; at the rate that gives n frames, then played at the clip's own rate.
+  Clip out = resample(clip, (n - 1) / ((clip.frameCount - 1) * clip.frameTime));
+  out.frameTime = clip.frameTime;
+  return out;
+}
+
 Clip subClip(const Clip& clip, int first, int last) {
   Clip out = clip;
   first = std::clamp(first, 0, std::max(0, clip.frameCount - 1));

@@ -18,6 +18,10 @@ int motionRootJoint(const Clip& clip, const JointRoles* roles = nullptr);
 // Keeps the clip's duration: frames = round((n - 1) * fps / oldFps) + 1.
 Clip resample(const Clip& clip, double fps);
 
+// The same motion played over `seconds` (> 0) from its first frame to its last, at the clip's own frame rate:
+// frames = round(seconds / frameTime) + 1 (at least 2), sampled as resample() does.
+Clip retime(const Clip& clip, double seconds);
+
 // Frames [first, last] (inclusive, clamped) of a clip.
 Clip subClip(const Clip& clip, int first, int last);
 

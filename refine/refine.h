@@ -279,4 +279,15 @@ RefineMetrics measureRefinement(const Clip& source, const Clip& refined, const J
                                 const SketchDocument& sketch, const SketchCamera& camera,
                                 const RefineOptions& options, const LineTimes& keptLineTimes = {});
 
+// A sketch's duration (SketchDocument::durationSeconds) applied to a retrieved segment before refinement: the
+// segment is played faster or slower (motion/clip_ops.h retime) only while that keeps the motion what it was,
+// within `maxFactor` of its own duration (a walk slowed much further reads as slow motion, not a slower
+// walk); otherwise it keeps its timing and `note` says why. Within 2% nothing changes.
+struct SegmentRetiming {
+  std::optional<Clip> clip;  // the retimed segment, when retimed
+  double fromSeconds = 0, toSeconds = 0;
+  std::string note;  // when not retimed: why (empty without a duration)
+};
+SegmentRetiming retimeSegment(const Clip& segment, std::optional<double> seconds, double maxFactor = 1.5);
+
 }  // namespace ms

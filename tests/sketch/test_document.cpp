@@ -129,3 +129,37 @@ TEST(SketchDocument, ALinesPenTimingIsReadWrittenAndCheckedByName) {
     EXPECT_EQ(e.error().field, "trajectories[0].timing") << bad;
   }
 }
+
+TEST(SketchDocument, TheMotionsDurationIsOptionalReadWrittenAndCheckedByName) {
+  const std::string head = R"({"format": "motionsketch.sketch", "version": 1)";
+  auto none = parseSketch(head + "}", "d.msketch.json");
+  ASSERT_TRUE(none.ok()) << none.error().str();
+  EXPECT_FALSE(none->durationSeconds.has_value()) << "absent: any duration";
+  EXPECT_EQ(serializeSketch(*none).find("\"duration\""), std::string::npos) << "absent stays absent";
+  auto null = parseSketch(head + R"(, "duration": null})", "d.msketch.json");
+  ASSERT_TRUE(null.ok()) << null.error().str();
+  EXPECT_FALSE(null->durationSeconds.has_value()) << "null: any duration";
+
+  auto d = parseSketch(head + R"(, "duration": 1.6})", "d.msketch.json");
+  ASSERT_TRUE(d.ok()) << d.error().str();
+  ASSERT_TRUE(d->durationSeconds.has_value());
+  EXPECT_DOUBLE_EQ(*d->durationSeconds, 1.6);
+  EXPECT_TRUE(d->extras.empty()) << "a known key, not an unknown one kept aside: " << d->extras;
+  auto again = parseSketch(serializeSketch(*d), "d.msketch.json");
+  ASSERT_TRUE(again.ok()) << again.error().str();
+  ASSERT_TRUE(again->durationSeconds.has_value());
+  EXPECT_EQ(*again->durationSeconds, 1.6) << "written exactly";
+  EXPECT_EQ(serializeSketch(*again), serializeSketch(*d));
+  again->durationSeconds.reset();
+  auto cleared = parseSketch(serializeSketch(*again), "d.msketch.json");
+  ASSERT_TRUE(cleared.ok());
+  EXPECT_FALSE(cleared->durationSeconds.has_value());
+
+  for (const std::string bad : {"0", "-1.5", "\"1.6 s\"", "[1.6]", "true", "1e9", "601"}) {
+    auto e = parseSketch(head + R"(, "duration": )" + bad + "}", "d.msketch.json");
+    ASSERT_FALSE(e.ok()) << bad;
+    EXPECT_EQ(e.error().field, "duration") << bad << " -> " << e.error().str();
+    EXPECT_NE(e.error().str().find("seconds"), std::string::npos) << e.error().str();
+  }
+  EXPECT_TRUE(parseSketch(head + R"(, "duration": 600})", "d.msketch.json").ok()) << "the limit itself is allowed";
+}
