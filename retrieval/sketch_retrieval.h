@@ -116,9 +116,9 @@ struct SegmentPriorSettings {
   // in place of the over-short duration cost, and closing frames searched
   // only between T / targetWindow and T * targetWindow after the initial
   // frame (within minDurationSeconds .. maxDurationSeconds).
-  double targetWeight = 10;
-  double targetTolerance = 1.3;  // a ratio >= 1: a guess within this factor costs nothing
-  double targetWindow = 2.5;     // a ratio > 1
+  double targetWeight = 50;
+  double targetTolerance = 1.2;  // a ratio >= 1: a guess within this factor costs nothing (1.3: 4 nats)
+  double targetWindow = 2;       // a ratio > 1
   double speedWeight = 5;
   double speedFloor = 0.05;
   double unlinedTravelWeight = 40;

@@ -451,6 +451,15 @@ void setTrajectoryPenTiming(AppState& s, int t, bool on) {
   s.doc.trajectories[t].penTiming = on;
 }
 
+void setSketchDuration(AppState& s, std::optional<double> seconds) {
+  if (seconds && !(*seconds > 0 && *seconds <= kMaxSketchDurationSeconds)) return;
+  if (seconds == s.doc.durationSeconds) return;
+  char label[64];
+  if (seconds) std::snprintf(label, sizeof label, "Set duration %.2f s", *seconds);
+  edit(s, seconds ? label : "Duration: any");
+  s.doc.durationSeconds = seconds;
+}
+
 bool generateTPoseFromLibrary(AppState& s) {
   if (s.clips.empty() || !s.roles) {
     postMessage(s, Message::warning, "No library skeleton loaded: import a BVH folder first (see the 3D view)",

@@ -58,6 +58,9 @@ void rebindTrajectory(AppState& s, int trajectory, SketchJoint j);
 // `distance` gets the nearest's distance. The root when `f` has no joint.
 SketchJoint lineJointAt(const Figure& f, Vec2 p, double tie, double* distance = nullptr);
 void setTrajectoryPenTiming(AppState& s, int trajectory, bool on);  // undoable (Trajectory::penTiming)
+// How long the motion takes (SketchDocument::durationSeconds; nullopt: any), undoable; a value out of
+// (0, kMaxSketchDurationSeconds] or the same as now is ignored. Results refresh as after a stroke.
+void setSketchDuration(AppState& s, std::optional<double> seconds);
 bool generateTPoseFromLibrary(AppState& s);  // needs a loaded library skeleton
 void undo(AppState& s);
 void redo(AppState& s);

@@ -298,6 +298,25 @@ void resultList(AppState& s) {
 }
 
 // The latest message about a step, under it, with a button that dismisses it.
+// Step 4: how long the motion takes ("any" unless ticked); retrieval looks for segments of about that long.
+void durationControl(AppState& s) {
+  bool on = s.doc.durationSeconds.has_value();
+  if (ImGui::Checkbox("Duration", &on)) setSketchDuration(s, on ? std::optional<double>(2.0) : std::nullopt);
+  if (ImGui::IsItemHovered())
+    wrappedTooltip("How long the motion takes, initial to closing posture. Unticked: any. The search prefers "
+                   "motions of about that length (a run from a walk over the same ground). Apply keeps the chosen "
+                   "motion's own timing (the command line's refine plays it over the duration).");
+  ImGui::SameLine();
+  if (!on) {
+    ImGui::TextDisabled("any");
+    return;
+  }
+  float v = float(*s.doc.durationSeconds);
+  ImGui::SetNextItemWidth(120);
+  if (ImGui::InputFloat("s##duration", &v, 0.1f, 0.5f, "%.2f", ImGuiInputTextFlags_EnterReturnsTrue))
+    setSketchDuration(s, std::clamp(double(v), 0.1, kMaxSketchDurationSeconds));
+}
+
 // Step 4: the lines, each with its joint and its timing.
 void trajectoryLines(AppState& s) {
   ImGui::TextWrapped(
@@ -324,6 +343,7 @@ void trajectoryLines(AppState& s) {
   if (s.doc.trajectories.empty()) ImGui::TextDisabled("No trajectory lines yet.");
   ImGui::Checkbox("New lines take the pen's pace", &s.penTimingForNewLines);
   if (ImGui::IsItemHovered()) wrappedTooltip(kPenPaceTip);
+  durationControl(s);
 }
 
 void stepMessage(AppState& s, WorkflowStep st) {
