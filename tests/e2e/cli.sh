@@ -169,4 +169,29 @@ check "refine --out FIFO is refused and the FIFO stays" "[ $rc -eq 2 ] && [ -p $
 echo old > "$tmp/target.bvh"; ln -s target.bvh "$tmp/link.bvh"
 $exe refine "$sketch" --db "$tmp/lib.sqlite" $seg --out "$tmp/link.bvh" >/dev/null 2>&1
 check "refine --out a symlink writes its target and keeps the link" "[ -L $tmp/link.bvh ] && grep -q HIERARCHY $tmp/target.bvh"
+# The motion's duration (--duration on retrieve and refine, "duration" in the sketch; docs/retrieval.md).
+$exe retrieve "$sketch" --db "$tmp/lib.sqlite" --duration 0 >/dev/null 2>"$tmp/err"; rc=$?
+check "retrieve --duration 0 exits 2 naming --duration" "[ $rc -eq 2 ] && grep -q -- '--duration' $tmp/err"
+spans() {  # the results' durations in seconds (30 fps library), one line
+  python3 -c 'import json,sys; print(" ".join("%.2f" % ((r["end_frame"] - r["start_frame"]) / 30) for r in json.load(sys.stdin)["results"]))'
+}
+within() {  # within LO HI "durations": every one in [LO, HI] and at least one
+  python3 -c 'import sys; lo, hi, v = float(sys.argv[1]), float(sys.argv[2]), [float(x) for x in sys.argv[3].split()]; sys.exit(0 if v and all(lo - 0.04 <= x <= hi + 0.04 for x in v) else 1)' "$@"
+}
+d1=$($exe retrieve "$sketch" --db "$tmp/lib.sqlite" --duration 1.0 --json 2>/dev/null | spans)
+check "retrieve --duration 1.0: every result lasts 0.5-2 s ($d1)" "within 0.5 2 '$d1'"
+python3 -c 'import json,sys; d=json.load(open(sys.argv[1])); d["duration"]=1.0; json.dump(d, open(sys.argv[2], "w"))' "$sketch" "$tmp/timed.msketch.json"
+d2=$($exe retrieve "$tmp/timed.msketch.json" --db "$tmp/lib.sqlite" --json 2>/dev/null | spans)
+check "a sketch's \"duration\": 1.0 is searched for ($d2)" "within 0.5 2 '$d2'"
+d3=$($exe retrieve "$tmp/timed.msketch.json" --db "$tmp/lib.sqlite" --duration 4 --json 2>/dev/null | spans)
+check "  ... and --duration 4 overrides it ($d3)" "within 2 8 '$d3'"
+python3 -c 'import json,sys; d=json.load(open(sys.argv[1])); d["duration"]="fast"; json.dump(d, open(sys.argv[2], "w"))' "$sketch" "$tmp/badtime.msketch.json"
+$exe retrieve "$tmp/badtime.msketch.json" --db "$tmp/lib.sqlite" >/dev/null 2>"$tmp/err"; rc=$?
+check "a bad \"duration\" exits 2 naming the field" "[ $rc -eq 2 ] && grep -q 'badtime.msketch.json.*duration.*seconds' $tmp/err"
+rt=$($exe refine "$sketch" --db "$tmp/lib.sqlite" $seg --duration 2.0 --out "$tmp/slow.bvh" --json 2>/dev/null)
+expect "refine --duration 2.0 retimes the 1.67 s segment to 2 s" "$rt" 'j["duration"]["retimed"], round(j["duration"]["seconds"], 2)' 'True 2.0'
+check "  ... 61 frames written" "grep -q 'Frames: 61' $tmp/slow.bvh"
+rt=$($exe refine "$sketch" --db "$tmp/lib.sqlite" $seg --duration 5 --out "$tmp/kept.bvh" --json 2>"$tmp/err")
+expect "refine --duration 5 (3x) keeps the segment's timing and says so" "$rt" 'j["duration"]["retimed"], round(j["duration"]["seconds"], 2)' 'False 1.67'
+check "  ... on stderr, 51 frames written" "grep -q 'kept at 1.67 s' $tmp/err && grep -q 'Frames: 51' $tmp/kept.bvh"
 exit $fail
