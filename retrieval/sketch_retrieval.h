@@ -41,6 +41,10 @@
 //                 prior.unlinedTravelWeight * per unlined root / wrist / ankle
 //                 max(0, ln((path + F) / (longest line + F)) - ln prior.travelMargin)
 //                 + prior.lineOverrunWeight * per line max(0, ln((path + F) / (drawn + F)) - ln prior.travelMargin)
+//               (with a duration T asked for, RetrievalOptions::durationSeconds or
+//               the sketch's: prior.targetWeight * max(0, |ln(D / T)| - ln prior.targetTolerance)
+//               in place of the first, and closing frames searched only within a
+//               factor prior.targetWindow of T)
 //               (D the segment's duration; drawn / path the line's and its
 //               joint's projected path's lengths, F = prior.speedFloor * figure
 //               height: lines on still joints cost nothing). The over-short costs stop a 0.2 s
