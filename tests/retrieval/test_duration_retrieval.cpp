@@ -50,6 +50,8 @@ TEST(DurationRetrieval, ADrawnRunWithItsDurationIsFoundAsARunWhereWithoutItTheSa
     const std::string a = bench::actionClass(without->front().clip), b = bench::actionClass(with->front().clip);
     runsWithout += a == "run", runsWith += b == "run";
     walkToRun += without->front().clip == "dataset-1_walk_not-confident_001" && b == "run";
+    std::printf("%s %d-%d (%.2f s): first %s without its duration, %s with it\n", drawn.c_str(), d.startFrame,
+                d.endFrame, seconds, without->front().clip.c_str(), with->front().clip.c_str());
   }
   EXPECT_GE(walkToRun, 2) << "drawings answered by the performer's walk are found as runs with their duration";
   EXPECT_GE(runsWith, runsWithout + 2);
