@@ -1069,8 +1069,7 @@ Expected<std::vector<RetrievalResult>> SketchRetriever::retrieve(const SketchDoc
   if (!opt.durationSeconds) opt.durationSeconds = sketch.durationSeconds;
   // The window around a duration may lie beyond the longest segment searched: then no segment has it.
   if (opt.durationSeconds && o.method == RetrievalMethod::improved &&
-      *opt.durationSeconds / opt.prior.targetWindow >= opt.maxDurationSeconds)
-  {
+      *opt.durationSeconds / opt.prior.targetWindow >= opt.maxDurationSeconds) {
     char what[160];
     std::snprintf(what, sizeof what, "%g s is longer than any segment searched (up to %g s)", *opt.durationSeconds,
                   opt.maxDurationSeconds);

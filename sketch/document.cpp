@@ -154,8 +154,8 @@ SketchDocument readDocument(const Json& j) {
                                     std::to_string(SketchDocument::kVersion) + ")"};
   SketchDocument d;
   size_t total = 0;  // points read so far
-  d.extras = extrasOf(j, {"format", "version", "canvas", "tpose", "initial", "closing", "trajectories", "settings",
-                          "duration"});
+  d.extras = extrasOf(
+      j, {"format", "version", "canvas", "tpose", "initial", "closing", "trajectories", "settings", "duration"});
   if (j.contains("canvas")) {
     const Json& c = j["canvas"];
     if (!c.is_object()) throw ParseError{"canvas", "expected an object"};

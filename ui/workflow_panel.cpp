@@ -303,9 +303,10 @@ void durationControl(AppState& s) {
   bool on = s.doc.durationSeconds.has_value();
   if (ImGui::Checkbox("Duration", &on)) setSketchDuration(s, on ? std::optional<double>(2.0) : std::nullopt);
   if (ImGui::IsItemHovered())
-    wrappedTooltip("How long the motion takes, initial to closing posture. Unticked: any. The search prefers "
-                   "motions of about that length (a run from a walk over the same ground). Apply keeps the chosen "
-                   "motion's own timing (the command line's refine plays it over the duration).");
+    wrappedTooltip(
+        "How long the motion takes, initial to closing posture. Unticked: any. The search prefers "
+        "motions of about that length (a run from a walk over the same ground). Apply keeps the chosen "
+        "motion's own timing (the command line's refine plays it over the duration).");
   ImGui::SameLine();
   if (!on) {
     ImGui::TextDisabled("any");

@@ -44,8 +44,10 @@ TEST(DurationRetrieval, ADrawnRunWithItsDurationIsFoundAsARunWhereWithoutItTheSa
     ASSERT_FALSE(without->empty() || with->empty());
     for (const RetrievalResult& r : *with) {
       const double s = (r.endFrame - r.startFrame) * run->frameTime;
-      EXPECT_GE(s, seconds / o.prior.targetWindow - run->frameTime) << r.clip << " " << r.startFrame << "-" << r.endFrame;
-      EXPECT_LE(s, seconds * o.prior.targetWindow + run->frameTime) << r.clip << " " << r.startFrame << "-" << r.endFrame;
+      EXPECT_GE(s, seconds / o.prior.targetWindow - run->frameTime)
+          << r.clip << " " << r.startFrame << "-" << r.endFrame;
+      EXPECT_LE(s, seconds * o.prior.targetWindow + run->frameTime)
+          << r.clip << " " << r.startFrame << "-" << r.endFrame;
     }
     const std::string a = bench::actionClass(without->front().clip), b = bench::actionClass(with->front().clip);
     runsWithout += a == "run", runsWith += b == "run";

@@ -43,8 +43,8 @@ TEST(UiDuration, SettingTheDurationIsUndoableAndTheSearchAsYouDrawRunsWithIt) {
   ASSERT_TRUE(seen.has_value()) << "the search is given the duration";
   EXPECT_DOUBLE_EQ(*seen, 1.6);
 
-  const int editsNow = s.editCount;
-  setSketchDuration(s, 1.6);  // the same: no edit
+  const auto editsNow = s.editCount;
+  setSketchDuration(s, 1.6);   // the same: no edit
   setSketchDuration(s, -2.0);  // out of range: ignored
   setSketchDuration(s, 1e6);
   EXPECT_EQ(s.editCount, editsNow);
