@@ -185,6 +185,8 @@ d2=$($exe retrieve "$tmp/timed.msketch.json" --db "$tmp/lib.sqlite" --json 2>/de
 check "a sketch's \"duration\": 1.0 is searched for ($d2)" "within 0.5 2 '$d2'"
 d3=$($exe retrieve "$tmp/timed.msketch.json" --db "$tmp/lib.sqlite" --duration 4 --json 2>/dev/null | spans)
 check "  ... and --duration 4 overrides it ($d3)" "within 2 8 '$d3'"
+$exe retrieve "$sketch" --db "$tmp/lib.sqlite" --duration 30 >/dev/null 2>"$tmp/err"; rc=$?
+check "retrieve --duration 30 (beyond the 10 s searched) exits 2 naming duration" "[ $rc -eq 2 ] && grep -q 'duration: 30 s is longer than any segment searched' $tmp/err"
 python3 -c 'import json,sys; d=json.load(open(sys.argv[1])); d["duration"]="fast"; json.dump(d, open(sys.argv[2], "w"))' "$sketch" "$tmp/badtime.msketch.json"
 $exe retrieve "$tmp/badtime.msketch.json" --db "$tmp/lib.sqlite" >/dev/null 2>"$tmp/err"; rc=$?
 check "a bad \"duration\" exits 2 naming the field" "[ $rc -eq 2 ] && grep -q 'badtime.msketch.json.*duration.*seconds' $tmp/err"
