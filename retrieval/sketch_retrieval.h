@@ -41,6 +41,10 @@
 //                 prior.unlinedTravelWeight * per unlined root / wrist / ankle
 //                 max(0, ln((path + F) / (longest line + F)) - ln prior.travelMargin)
 //                 + prior.lineOverrunWeight * per line max(0, ln((path + F) / (drawn + F)) - ln prior.travelMargin)
+//               (with a duration T asked for, RetrievalOptions::durationSeconds or
+//               the sketch's: prior.targetWeight * max(0, |ln(D / T)| - ln prior.targetTolerance)
+//               in place of the first, and closing frames searched only within a
+//               factor prior.targetWindow of T)
 //               (D the segment's duration; drawn / path the line's and its
 //               joint's projected path's lengths, F = prior.speedFloor * figure
 //               height: lines on still joints cost nothing). The over-short costs stop a 0.2 s
@@ -110,6 +114,15 @@ struct ProportionSettings {
 struct SegmentPriorSettings {
   double durationWeight = 6;
   double durationSeconds = 1.0;
+  // With a duration asked for (RetrievalOptions::durationSeconds or the
+  // sketch's): segment_prior.h targetDurationCost,
+  //   targetWeight * max(0, |ln(D / T)| - ln targetTolerance),
+  // in place of the over-short duration cost, and closing frames searched
+  // only between T / targetWindow and T * targetWindow after the initial
+  // frame (within minDurationSeconds .. maxDurationSeconds).
+  double targetWeight = 50;
+  double targetTolerance = 1.2;  // a ratio >= 1: a guess within this factor costs nothing (1.3: 4 nats)
+  double targetWindow = 2;       // a ratio > 1
   double speedWeight = 5;
   double speedFloor = 0.05;
   double unlinedTravelWeight = 40;
@@ -190,6 +203,11 @@ struct RetrievalOptions {
   int medianWindow = 5;                       // points, for the drawn trajectory
   int trajectorySamples = 24;                 // default: arc-length resampling before TAD
   double maxDurationSeconds = 10;             // initial to closing frame
+  // How long the drawn motion takes (seconds, > 0), default method only:
+  // segments scored by how far their duration is from it and closing frames
+  // searched around it (SegmentPriorSettings::target*). Default: the
+  // sketch's "duration"; neither: any duration, as without one.
+  std::optional<double> durationSeconds;
   // Default: the shortest segment (initial to closing frame). A drawing of
   // two postures and motion lines is a motion, not a still; without it a
   // pair of nearly equal adjacent frames (0.03 s) could outrank the segment
