@@ -260,6 +260,8 @@ struct AppState {
   bool unsavedCached = false;
   std::optional<PendingReplace> pendingReplace;  // waiting for Save / Discard / Cancel
   std::optional<std::string> documentError;  // why the last open failed (shown in the window)
+  // A new open error not yet shown: the left panel scrolls to its top, where the error is, when it next draws.
+  bool revealDocumentError = false;
 
   // --- recovery
   std::string recoveryPath;        // autosave target

@@ -51,6 +51,15 @@ int totalInkPoints(const SketchDocument& doc) {
   return n;
 }
 
+std::string statusCounts(const AppState& s) {
+  auto counted = [](int n, const char* one, const char* many) {
+    return std::to_string(n) + " " + (n == 1 ? one : many);
+  };
+  return counted(totalInkPoints(s.doc), "ink point", "ink points") + "   " +
+         counted(int(s.doc.trajectories.size()), "line", "lines") +
+         "   library: " + counted(int(s.clips.size()), "clip", "clips");
+}
+
 void postMessage(AppState& s, Message::Tier tier, std::string text, std::string topic) {
   std::fprintf(stderr, "motionsketch: %s\n", text.c_str());
   if (!topic.empty()) clearMessages(s, topic);  // the newest word on a topic replaces the older ones
@@ -88,6 +97,7 @@ const Message* statusLineMessage(const AppState& s) {
 
 void dismissDocumentError(AppState& s) {
   s.documentError.reset();
+  s.revealDocumentError = false;
   clearMessages(s, kOpenErrorTopic);
 }
 
@@ -632,6 +642,7 @@ bool openDocument(AppState& s, const std::string& path) {
     Error e = d.error();
     e.file.clear();  // named once, in the first line
     s.documentError = "Could not open " + path + ":\n" + e.str();
+    s.revealDocumentError = true;
     postMessage(s, Message::error, *s.documentError, kOpenErrorTopic);
     return false;
   }

@@ -25,6 +25,8 @@ inline constexpr const char* kOpenErrorTopic = "open-error";
 void dismissDocumentError(AppState& s);
 // What the failed-open box says about the canvas: a new empty sketch, or the one the user had, unchanged.
 std::string documentErrorNote(const AppState& s);
+// The status line's counts, each noun agreeing with its number: "1 ink point   2 lines   library: 1 clip".
+std::string statusCounts(const AppState& s);
 // A joint as the user reads it: "left elbow" for l_elbow (the character's left).
 std::string jointDisplayName(SketchJoint j);
 // A bone named by its joints in the user's words: "l_knee-l_ankle" -> "left knee-ankle"

@@ -98,8 +98,7 @@ void drawStatusBar(AppState& s) {
     ImGui::EndTooltip();
   }
   ImGui::SameLine(countsX);
-  ImGui::TextDisabled("%d ink points   %d trajectories   library: %d clips", totalInkPoints(s.doc),
-                      int(s.doc.trajectories.size()), int(s.clips.size()));
+  ImGui::TextDisabled("%s", statusCounts(s).c_str());
 }
 
 void handleShortcuts(AppState& s) {

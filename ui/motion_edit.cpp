@@ -468,13 +468,14 @@ std::string commaJoined(const std::vector<std::string>& names) {
 }  // namespace
 
 std::string refinementSummary(const MotionEditInfo& info) {
-  char line[200];
+  char line[200], lines[48] = "";
+  if (info.lines > 0) std::snprintf(lines, sizeof lines, ", lines %.1f px", info.trajectoryErrorPx);
   if (info.initialBones > 0 && info.closingBones > 0)
-    std::snprintf(line, sizeof line, "bones %.1f\u00b0 / %.1f\u00b0 from the figures, lines %.1f px",
-                  info.initialAngleDegrees, info.closingAngleDegrees, info.trajectoryErrorPx);
+    std::snprintf(line, sizeof line, "bones %.1f\u00b0 / %.1f\u00b0 from the figures%s", info.initialAngleDegrees,
+                  info.closingAngleDegrees, lines);
   else
-    std::snprintf(line, sizeof line, "end poses %.1f / %.1f px, lines %.1f px from the sketch", info.initialErrorPx,
-                  info.closingErrorPx, info.trajectoryErrorPx);
+    std::snprintf(line, sizeof line, "end poses %.1f / %.1f px%s from the sketch", info.initialErrorPx,
+                  info.closingErrorPx, lines);
   std::string text = line, unmet;
   for (auto [names, figure] : {std::pair{&info.initialUnmet, "initial"}, {&info.closingUnmet, "closing"}}) {
     if (names->empty()) continue;
@@ -512,6 +513,7 @@ MotionEditInfo motionEditInfo(const AppState& s) {
     const RefineMetrics& m = e.session.current.result.metrics;
     info.initialErrorPx = m.initialErrorPx, info.closingErrorPx = m.closingErrorPx,
     info.trajectoryErrorPx = m.trajectoryErrorPx;
+    info.lines = int(s.doc.trajectories.size());
     info.initialBones = m.initialAgreement.bones, info.closingBones = m.closingAgreement.bones;
     info.initialAngleDegrees = m.initialAgreement.meanAngleDegrees;
     info.closingAngleDegrees = m.closingAgreement.meanAngleDegrees;

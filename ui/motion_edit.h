@@ -89,6 +89,7 @@ struct MotionEditInfo {
   int refinements = 0;           // completed refinements since applying
   double lastRefineMs = 0;       // wall time of the last one
   double initialErrorPx = 0, closingErrorPx = 0, trajectoryErrorPx = 0;
+  int lines = 0;  // the sketch's trajectory lines (none: the summary says nothing of lines)
   // Each end figure read in the drawing's proportions (refine/metrics.h
   // FigureAgreement): bones compared (0: not compared), their mean angle to
   // the drawn bones in degrees, and the bones left unmet in the user's words
@@ -111,7 +112,7 @@ MotionEditInfo motionEditInfo(const AppState& s);
 
 // How the shown motion agrees with the drawing, for the user: the bones'
 // angle to each figure and the lines' distance ("bones 3.1° / 4.2° from the
-// figures, lines 4.0 px"), then what was left unmet (named up to two bones a
+// figures, lines 4.0 px", the lines left out when there are none), then what was left unmet (named up to two bones a
 // figure, else counted: "not met: left knee-ankle on the initial posture, 5
 // bones of the closing"); the end poses in pixels where no figure was
 // compared. unmetBonesList names them all, a line per figure ("" if none).

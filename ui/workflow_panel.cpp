@@ -342,9 +342,11 @@ void stepMessage(AppState& s, WorkflowStep st) {
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("Dismiss");
 }
 
-// Why the last open failed, at the top of the panel (not over the ink), until dismissed.
+// Why the last open failed, at the top of the panel (not over the ink), until dismissed; a new one scrolls the
+// panel up to it (the panel may be scrolled down to step 5, where only the error's tail would show).
 void documentErrorBox(AppState& s) {
   if (!s.documentError) return;
+  if (s.revealDocumentError) ImGui::SetScrollY(0), s.revealDocumentError = false;
   ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1, 0.55f, 0.5f, 1));
   ImGui::PushTextWrapPos(0);
   ImGui::TextUnformatted(s.documentError->c_str());

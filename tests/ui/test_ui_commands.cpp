@@ -89,6 +89,7 @@ TEST(UiCommands, TheRefinementIsReportedInTheUsersWords) {
   info.initialErrorPx = 45.5, info.closingErrorPx = 46.9, info.trajectoryErrorPx = 4.04;
   info.initialBones = 15, info.closingBones = 15;
   info.initialAngleDegrees = 3.14, info.closingAngleDegrees = 4.26;
+  info.lines = 2;
   // Figures in the artist's proportions: the bones' angles, not the joints' pixels.
   EXPECT_EQ(refinementSummary(info), "bones 3.1\u00b0 / 4.3\u00b0 from the figures, lines 4.0 px");
   EXPECT_EQ(unmetBonesList(info), "");
@@ -112,6 +113,11 @@ TEST(UiCommands, TheRefinementIsReportedInTheUsersWords) {
   info.closingLaidOut = false;
   info.closingBones = 0;  // not compared: the end poses in pixels
   EXPECT_EQ(refinementSummary(info), "end poses 45.5 / 46.9 px, lines 4.0 px from the sketch");
+  // A sketch with no lines (a walk read from its two figures): nothing said of lines, not "lines 0.0 px".
+  info.lines = 0, info.trajectoryErrorPx = 0;
+  EXPECT_EQ(refinementSummary(info), "end poses 45.5 / 46.9 px from the sketch");
+  info.closingBones = 15;
+  EXPECT_EQ(refinementSummary(info), "bones 3.1\u00b0 / 4.3\u00b0 from the figures");
 }
 
 TEST(UiCommands, BadFilesGiveAnErrorAndKeepTheAppWorking) {
@@ -127,6 +133,34 @@ TEST(UiCommands, BadFilesGiveAnErrorAndKeepTheAppWorking) {
   EXPECT_TRUE(openDocument(s, std::string(MS_UI_TEST_DATA) + "/wave.msketch.json"));
   EXPECT_FALSE(s.documentError);
   EXPECT_FALSE(s.dirty);
+}
+
+// A failed open asks the left panel to show its error from the top (the panel may be scrolled down to step 5,
+// where only the error's tail was in view); Dismiss drops the request with the error.
+TEST(UiCommands, AFailedOpenAsksThePanelToShowItsErrorFromTheTop) {
+  AppState s;
+  EXPECT_FALSE(s.revealDocumentError);
+  EXPECT_FALSE(openDocument(s, std::string(MS_UI_TEST_DATA) + "/broken.msketch.json"));
+  EXPECT_TRUE(s.revealDocumentError);
+  s.revealDocumentError = false;  // the panel showed it
+  EXPECT_FALSE(openDocument(s, std::string(MS_UI_TEST_DATA) + "/broken.msketch.json"));
+  EXPECT_TRUE(s.revealDocumentError) << "the same error again is a new one to show";
+  dismissDocumentError(s);
+  EXPECT_FALSE(s.revealDocumentError);
+  EXPECT_FALSE(s.documentError);
+}
+
+// The status line's counts agree in number: "1 line", not "1 trajectories".
+TEST(UiCommands, TheStatusCountsAgreeWithTheirNumbers) {
+  AppState s;
+  EXPECT_EQ(statusCounts(s), "0 ink points   0 lines   library: 0 clips");
+  s.doc.initial.strokes.push_back({{{1, 2}}, ""});
+  s.doc.trajectories.emplace_back();
+  s.clips.emplace_back();
+  EXPECT_EQ(statusCounts(s), "1 ink point   1 line   library: 1 clip");
+  s.doc.initial.strokes.push_back({{{1, 2}, {3, 4}}, ""});
+  s.doc.trajectories.emplace_back();
+  EXPECT_EQ(statusCounts(s), "3 ink points   2 lines   library: 1 clip");
 }
 
 // A sketch whose closing figure and lines end far beyond the canvas opens

@@ -232,3 +232,58 @@ TEST(UiSuggest, SketchesDrawnByANewUserAreLabelledNearlyAsMeant) {
   EXPECT_GE(within, 130);
   EXPECT_GE(figuresWithin, 7);
 }
+
+namespace {
+// Suggest afresh on each figure of tests/ui/data/DIR/mouse_NAME_suggested.msketch.json (its joints cleared):
+// how many joints land within 37 canvas px (10 screen px at the 1024x600 window's default zoom) of
+// mouse_NAME_meant.json, and how many figures need at most two corrections. Prints the joints to correct.
+struct MeantCount {
+  int within = 0, joints = 0, figuresWithin = 0, figures = 0;
+};
+MeantCount labelledAsMeant(const std::string& dir, std::initializer_list<const char*> names) {
+  MeantCount c;
+  for (const char* name : names) {
+    const std::string base = std::string(MS_UI_TEST_DATA) + "/" + dir + "/mouse_" + name;
+    auto doc = loadSketch(base + "_suggested.msketch.json");
+    EXPECT_TRUE(doc.ok()) << doc.error().str();
+    if (!doc.ok()) continue;
+    std::ifstream in(base + "_meant.json");
+    const nlohmann::json meant = nlohmann::json::parse(in)["meant"];
+    AppState s;
+    s.doc = *doc;
+    for (Layer l : {Layer::tpose, Layer::initial, Layer::closing})
+      for (auto& j : layerFigure(s.doc, l).joints) j.reset();
+    setStep(s, WorkflowStep::labels);
+    suggestJointsOnEveryFigure(s);
+    for (auto [l, key] : {std::pair{Layer::tpose, "tpose"}, std::pair{Layer::initial, "initial"},
+                          std::pair{Layer::closing, "closing"}}) {
+      std::string off;
+      int offCount = 0;
+      for (int j = 0; j < kRequiredSketchJoints; ++j) {
+        const nlohmann::json& m = meant[key][sketchJointName(j)];
+        const Figure& f = layerFigure(s.doc, l);
+        const bool near = f.joints[j] && length(*f.joints[j] - Vec2{m[0].get<double>(), m[1].get<double>()}) <= 37;
+        c.within += near, ++c.joints;
+        if (!near) off += std::string(" ") + sketchJointName(j), ++offCount;
+      }
+      c.figuresWithin += offCount <= 2, ++c.figures;
+      std::printf("%s/%s %s: %d to correct:%s\n", dir.c_str(), name, key, offCount, off.c_str());
+    }
+  }
+  return c;
+}
+}  // namespace
+
+// walk39's two sketches drawn with the mouse in the 1024x600 window, in a style of their own (the notes in the
+// meant files): a front-view wave with the arms as one stroke through the shoulders, a side-view run with each
+// arm drawn from the hand inward and the legs as one stroke foot to foot.
+TEST(UiSuggest, SketchesDrawnInAnotherStyleAreLabelledNearlyAsMeant) {
+  const MeantCount c = labelledAsMeant("walk39", {"wave1", "run2"});
+  EXPECT_EQ(c.joints, 96);
+  // Measured when the sketches came (main at c97a183): 91 of 96 joints, 6 of 6 figures within the bar. The
+  // wave's three figures all as meant; the run's T-pose has its left knee 39 canvas px low along the leg, and
+  // its side-view postures put both shoulders 43-76 px below where the arms meet the body line (one down the body
+  // line, one down the back arm).
+  EXPECT_GE(c.within, 91);
+  EXPECT_GE(c.figuresWithin, 6);
+}
