@@ -517,6 +517,7 @@ void setStep(AppState& s, WorkflowStep step) {
   if (step != s.step)  // a step's messages are about that step
     for (int i = 0; i < 5; ++i) clearMessages(s, stepTopic(WorkflowStep(i)));
   s.step = step;
+  s.stepFolded = false;
   switch (step) {
     case WorkflowStep::tpose: s.layer = Layer::tpose, s.tool = Tool::pen; break;
     case WorkflowStep::postures: if (s.layer != Layer::closing) s.layer = Layer::initial; s.tool = Tool::pen; break;
@@ -528,6 +529,12 @@ void setStep(AppState& s, WorkflowStep step) {
     case WorkflowStep::trajectories: s.layer = Layer::trajectories, s.tool = Tool::pen; break;
     case WorkflowStep::findMotion: break;
   }
+}
+void clickStepHeader(AppState& s, WorkflowStep step) {
+  if (step == s.step)
+    s.stepFolded = !s.stepFolded;
+  else
+    setStep(s, step);
 }
 void nextLabelJoint(AppState& s) {
   const Figure& f = layerFigure(s.doc, s.layer);

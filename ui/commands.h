@@ -68,6 +68,10 @@ void redo(AppState& s);
 void setLayer(AppState& s, Layer l);
 void setTool(AppState& s, Tool t);
 void setStep(AppState& s, WorkflowStep step);
+// A click on a step's header in the left panel: another step's opens that step (setStep); the open step's own
+// folds it shut, or opens it again, so all five headers fit the panel (a 1024x600 window hides steps 4 and 5
+// under step 3's joint list). Any step change opens the step.
+void clickStepHeader(AppState& s, WorkflowStep step);
 void nextLabelJoint(AppState& s);  // advances labelJoint to the next missing joint of the layer
 
 // --- files

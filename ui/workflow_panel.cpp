@@ -364,10 +364,10 @@ void drawWorkflow(AppState& s) {
   for (int i = 0; i < 5; ++i) {
     WorkflowStep st = WorkflowStep(i);
     stepMarker(stepDone(s, st), i == current);
-    ImGui::SetNextItemOpen(i == current, ImGuiCond_Always);
+    ImGui::SetNextItemOpen(i == current && !s.stepFolded, ImGuiCond_Always);
     bool open = ImGui::CollapsingHeader(kStepTitles[i]);
-    if (ImGui::IsItemClicked() && i != current) setStep(s, st);
-    if (!open) continue;
+    if (ImGui::IsItemClicked()) clickStepHeader(s, st);
+    if (!open || (i == current && s.stepFolded)) continue;
     ImGui::Indent(8);
     switch (st) {
       case WorkflowStep::tpose:

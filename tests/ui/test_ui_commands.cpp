@@ -150,6 +150,27 @@ TEST(UiCommands, AFailedOpenAsksThePanelToShowItsErrorFromTheTop) {
   EXPECT_FALSE(s.documentError);
 }
 
+// The open step's header folds it shut (all five headers in view) and opens it again; another step's header, or
+// any step change, opens that step.
+TEST(UiCommands, TheOpenStepsHeaderFoldsItAndAnyStepChangeOpensTheStep) {
+  AppState s;
+  setStep(s, WorkflowStep::labels);
+  EXPECT_FALSE(s.stepFolded);
+  clickStepHeader(s, WorkflowStep::labels);
+  EXPECT_TRUE(s.stepFolded);
+  EXPECT_EQ(s.step, WorkflowStep::labels) << "folding is not a step change";
+  EXPECT_EQ(s.tool, Tool::label);
+  clickStepHeader(s, WorkflowStep::labels);
+  EXPECT_FALSE(s.stepFolded);
+  clickStepHeader(s, WorkflowStep::labels);
+  clickStepHeader(s, WorkflowStep::trajectories);
+  EXPECT_EQ(s.step, WorkflowStep::trajectories);
+  EXPECT_FALSE(s.stepFolded) << "the step clicked opens";
+  clickStepHeader(s, WorkflowStep::trajectories);
+  setStep(s, WorkflowStep::findMotion);  // as Apply's or a shortcut's step change
+  EXPECT_FALSE(s.stepFolded);
+}
+
 // The status line's counts agree in number: "1 line", not "1 trajectories".
 TEST(UiCommands, TheStatusCountsAgreeWithTheirNumbers) {
   AppState s;

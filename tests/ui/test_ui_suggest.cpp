@@ -274,16 +274,18 @@ MeantCount labelledAsMeant(const std::string& dir, std::initializer_list<const c
 }
 }  // namespace
 
-// walk39's two sketches drawn with the mouse in the 1024x600 window, in a style of their own (the notes in the
+// walk39's three sketches drawn with the mouse in the 1024x600 window, in styles of their own (the notes in the
 // meant files): a front-view wave with the arms as one stroke through the shoulders, a side-view run with each
-// arm drawn from the hand inward and the legs as one stroke foot to foot.
+// arm drawn from the hand inward and the legs as one stroke foot to foot, a front-view guard and punch with the
+// arms from the hand inward (the guard's as narrow V's).
 TEST(UiSuggest, SketchesDrawnInAnotherStyleAreLabelledNearlyAsMeant) {
-  const MeantCount c = labelledAsMeant("walk39", {"wave1", "run2"});
-  EXPECT_EQ(c.joints, 96);
-  // Measured when the sketches came (main at c97a183): 91 of 96 joints, 6 of 6 figures within the bar. The
+  const MeantCount c = labelledAsMeant("walk39", {"wave1", "run2", "punch3"});
+  EXPECT_EQ(c.joints, 144);
+  // Measured when the sketches came (main at c97a183): 136 of 144 joints, 9 of 9 figures within the bar. The
   // wave's three figures all as meant; the run's T-pose has its left knee 39 canvas px low along the leg, and
   // its side-view postures put both shoulders 43-76 px below where the arms meet the body line (one down the body
-  // line, one down the back arm).
-  EXPECT_GE(c.within, 91);
-  EXPECT_GE(c.figuresWithin, 6);
+  // line, one down the back arm); the guard's elbows sit 38-46 px above the V's tips (2 on the initial, 1 on the
+  // closing).
+  EXPECT_GE(c.within, 136);
+  EXPECT_GE(c.figuresWithin, 9);
 }

@@ -1,0 +1,34 @@
+#!/usr/bin/env bash
+# End-to-end at 1024x600, the five steps in view: with step 3 open its joint
+# list fills the left panel and steps 4 and 5 are below its bottom; a click
+# on step 3's own header folds it shut, and the headers of steps 4 and 5 are
+# then in view right under it; a click on step 4's header opens step 4.
+# Screenshots in OUT_DIR for a person to look at.
+# Usage: gui_fold.sh MOTIONSKETCH DATA_DIR [OUT_DIR]
+APP=$1 DATA=$2 OUTDIR=${3:-}
+source "$(dirname "$0")/gui_lib.sh"
+PIX="python3 $(dirname "$0")/x_pixels.py"
+start_xvfb
+private_workdir
+start_blank_1024x600
+# A step header is a button-coloured row across the panel (x 50..280); the headers are 31 px apart from y 67.
+header_at() { xdotool mousemove 1000 440; sleep 0.4; $PIX button-row 50 $(($1 - 9)) 280 $(($1 + 9)) >/dev/null; }
+
+xdotool key ctrl+o; sleep 0.8
+xdotool key ctrl+a; xdotool type --delay 20 "$DATA/walk39/mouse_run2_suggested.msketch.json"; sleep 0.2
+xdotool key Return; sleep 1.2
+grep -q "Opened .*mouse_run2_suggested" "$LOG" || fail "the run sketch did not open"
+xdotool mousemove --sync 165 342; sleep 0.2; xdotool click 1; sleep 0.6  # step 3's header (step 1 open)
+shot fold_step3_open
+header_at 171 && fail "step 4's header is in view under step 3 already: this check needs step 3's list below it"
+xdotool mousemove --sync 165 140; sleep 0.2; xdotool click 1; sleep 0.6  # step 3's own header
+shot fold_step3_folded
+header_at 171 || fail "after a click on step 3's header, no step 4 header under it (step 3 did not fold)"
+header_at 202 || fail "after a click on step 3's header, no step 5 header in view"
+echo "the open step folds on its header: ok"
+xdotool mousemove --sync 165 171; sleep 0.2; xdotool click 1; sleep 0.6  # step 4's header
+shot fold_step4
+header_at 202 && fail "step 4 did not open under its header (step 5's header right under it)"
+echo "another step's header opens it: ok"
+quit_app || fail "the program did not quit"
+echo "PASS"
