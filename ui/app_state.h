@@ -303,6 +303,7 @@ struct AppState {
   // --- workflow
   WorkflowStep step = WorkflowStep::tpose;
   bool stepFolded = false;         // the open step's header clicked shut: the five headers in view (commands.h)
+  double stepHeaderClickedAt = -1e9;  // AppState::now of the last click on a step's header (commands.h)
   double tposeHeightPixels = 420;  // canvas pixels, for "generate from library"
   SideTab tab = SideTab::sketch;
 

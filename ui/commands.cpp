@@ -535,7 +535,9 @@ void clickStepHeader(AppState& s, WorkflowStep step) {
     s.stepFolded = !s.stepFolded;
   else
     setStep(s, step);
+  s.stepHeaderClickedAt = s.now;
 }
+bool stepContentIgnoresClick(const AppState& s, bool clicked) { return clicked && s.now - s.stepHeaderClickedAt < 0.5; }
 void nextLabelJoint(AppState& s) {
   const Figure& f = layerFigure(s.doc, s.layer);
   for (int k = 0; k < kSketchJointCount; ++k) {

@@ -72,6 +72,10 @@ void setStep(AppState& s, WorkflowStep step);
 // folds it shut, or opens it again, so all five headers fit the panel (a 1024x600 window hides steps 4 and 5
 // under step 3's joint list). Any step change opens the step.
 void clickStepHeader(AppState& s, WorkflowStep step);
+// Whether a click now goes past the step's controls: one within half a second of a click on a step's header,
+// which moved the panel (the rest of a double-click, or a quick second click, would land on whatever control
+// came under the pointer, such as step 3's Flip).
+bool stepContentIgnoresClick(const AppState& s, bool clicked);
 void nextLabelJoint(AppState& s);  // advances labelJoint to the next missing joint of the layer
 
 // --- files

@@ -368,6 +368,10 @@ void drawWorkflow(AppState& s) {
     bool open = ImGui::CollapsingHeader(kStepTitles[i]);
     if (ImGui::IsItemClicked()) clickStepHeader(s, st);
     if (!open || (i == current && s.stepFolded)) continue;
+    // A click just after a header click (which moved the panel) presses nothing: disabled for that frame only,
+    // at full alpha, so nothing dims.
+    const bool ignoreClick = stepContentIgnoresClick(s, ImGui::IsMouseClicked(ImGuiMouseButton_Left));
+    if (ignoreClick) ImGui::PushStyleVar(ImGuiStyleVar_DisabledAlpha, 1.0f), ImGui::BeginDisabled();
     ImGui::Indent(8);
     switch (st) {
       case WorkflowStep::tpose:
@@ -456,6 +460,7 @@ void drawWorkflow(AppState& s) {
     }
     stepMessage(s, st);
     ImGui::Unindent(8);
+    if (ignoreClick) ImGui::EndDisabled(), ImGui::PopStyleVar();
     ImGui::Spacing();
   }
 }

@@ -2,7 +2,8 @@
 # End-to-end at 1024x600, the five steps in view: with step 3 open its joint
 # list fills the left panel and steps 4 and 5 are below its bottom; a click
 # on step 3's own header folds it shut, and the headers of steps 4 and 5 are
-# then in view right under it; a click on step 4's header opens step 4.
+# then in view right under it; a click on step 4's header opens step 4. A
+# double-click on a header presses nothing that came under the pointer.
 # Screenshots in OUT_DIR for a person to look at.
 # Usage: gui_fold.sh MOTIONSKETCH DATA_DIR [OUT_DIR]
 APP=$1 DATA=$2 OUTDIR=${3:-}
@@ -18,8 +19,12 @@ xdotool key ctrl+o; sleep 0.8
 xdotool key ctrl+a; xdotool type --delay 20 "$DATA/walk39/mouse_run2_suggested.msketch.json"; sleep 0.2
 xdotool key Return; sleep 1.2
 grep -q "Opened .*mouse_run2_suggested" "$LOG" || fail "the run sketch did not open"
-xdotool mousemove --sync 165 342; sleep 0.2; xdotool click 1; sleep 0.6  # step 3's header (step 1 open)
+# A double-click on step 3's header (step 1 open): the first opens step 3, which brings its Flip under the
+# pointer; the second must not press it.
+xdotool mousemove --sync 165 342; sleep 0.2; xdotool click --repeat 2 --delay 120 1; sleep 0.6
 shot fold_step3_open
+grep -q "Flipped" "$LOG" && fail "the second click of a double-click on step 3's header pressed Flip"
+echo "a double-click on a step's header presses nothing under it: ok"
 header_at 171 && fail "step 4's header is in view under step 3 already: this check needs step 3's list below it"
 xdotool mousemove --sync 165 140; sleep 0.2; xdotool click 1; sleep 0.6  # step 3's own header
 shot fold_step3_folded

@@ -171,6 +171,23 @@ TEST(UiCommands, TheOpenStepsHeaderFoldsItAndAnyStepChangeOpensTheStep) {
   EXPECT_FALSE(s.stepFolded);
 }
 
+// A click within half a second of a click on a step's header (the panel moved under the pointer: step 3's Flip
+// comes where step 3's header was) presses nothing in the step; later ones, and moves, do.
+TEST(UiCommands, AClickRightAfterAStepHeaderClickPressesNothingInTheStep) {
+  AppState s;
+  s.now = 10;
+  EXPECT_FALSE(stepContentIgnoresClick(s, true)) << "no header clicked yet";
+  clickStepHeader(s, WorkflowStep::labels);
+  s.now = 10.12;  // the second click of a double-click
+  EXPECT_TRUE(stepContentIgnoresClick(s, true));
+  EXPECT_FALSE(stepContentIgnoresClick(s, false)) << "only a click is let past, not hovering";
+  s.now = 10.6;
+  EXPECT_FALSE(stepContentIgnoresClick(s, true));
+  clickStepHeader(s, WorkflowStep::labels);  // folding (or unfolding) moves the panel too
+  s.now = 10.8;
+  EXPECT_TRUE(stepContentIgnoresClick(s, true));
+}
+
 // The status line's counts agree in number: "1 line", not "1 trajectories".
 TEST(UiCommands, TheStatusCountsAgreeWithTheirNumbers) {
   AppState s;
