@@ -262,9 +262,10 @@ MeantCount labelledAsMeant(const std::string& dir, std::initializer_list<const c
       for (int j = 0; j < kRequiredSketchJoints; ++j) {
         const nlohmann::json& m = meant[key][sketchJointName(j)];
         const Figure& f = layerFigure(s.doc, l);
-        const bool near = f.joints[j] && length(*f.joints[j] - Vec2{m[0].get<double>(), m[1].get<double>()}) <= 37;
+        const double d = f.joints[j] ? length(*f.joints[j] - Vec2{m[0].get<double>(), m[1].get<double>()}) : 1e9;
+        const bool near = d <= 37;
         c.within += near, ++c.joints;
-        if (!near) off += std::string(" ") + sketchJointName(j), ++offCount;
+        if (!near) off += std::string(" ") + sketchJointName(j) + " " + std::to_string(int(std::lround(d))), ++offCount;
       }
       c.figuresWithin += offCount <= 2, ++c.figures;
       std::printf("%s/%s %s: %d to correct:%s\n", dir.c_str(), name, key, offCount, off.c_str());
@@ -282,10 +283,11 @@ TEST(UiSuggest, SketchesDrawnInAnotherStyleAreLabelledNearlyAsMeant) {
   const MeantCount c = labelledAsMeant("walk39", {"wave1", "run2", "punch3"});
   EXPECT_EQ(c.joints, 144);
   // Measured when the sketches came (main at c97a183): 136 of 144 joints, 9 of 9 figures within the bar. The
-  // wave's three figures all as meant; the run's T-pose has its left knee 39 canvas px low along the leg, and
+  // wave's three figures all as meant; the run's T-pose has its left knee 40 canvas px low along the leg, and
   // its side-view postures put both shoulders 43-76 px below where the arms meet the body line (one down the body
   // line, one down the back arm); the guard's elbows sit 38-46 px above the V's tips (2 on the initial, 1 on the
-  // closing).
+  // closing). The same with label40's side-view reading merged (main at 73539a1): these arms are drawn one stroke
+  // each, not on one path.
   EXPECT_GE(c.within, 136);
   EXPECT_GE(c.figuresWithin, 9);
 }
