@@ -260,6 +260,8 @@ struct AppState {
   bool unsavedCached = false;
   std::optional<PendingReplace> pendingReplace;  // waiting for Save / Discard / Cancel
   std::optional<std::string> documentError;  // why the last open failed (shown in the window)
+  // A new open error not yet shown: the left panel scrolls to its top, where the error is, when it next draws.
+  bool revealDocumentError = false;
 
   // --- recovery
   std::string recoveryPath;        // autosave target
@@ -300,6 +302,8 @@ struct AppState {
 
   // --- workflow
   WorkflowStep step = WorkflowStep::tpose;
+  bool stepFolded = false;         // the open step's header clicked shut: the five headers in view (commands.h)
+  double stepHeaderClickedAt = -1e9;  // AppState::now of the last click on a step's header (commands.h)
   double tposeHeightPixels = 420;  // canvas pixels, for "generate from library"
   SideTab tab = SideTab::sketch;
 

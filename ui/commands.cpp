@@ -51,6 +51,15 @@ int totalInkPoints(const SketchDocument& doc) {
   return n;
 }
 
+std::string statusCounts(const AppState& s) {
+  auto counted = [](int n, const char* one, const char* many) {
+    return std::to_string(n) + " " + (n == 1 ? one : many);
+  };
+  return counted(totalInkPoints(s.doc), "ink point", "ink points") + "   " +
+         counted(int(s.doc.trajectories.size()), "line", "lines") +
+         "   library: " + counted(int(s.clips.size()), "clip", "clips");
+}
+
 void postMessage(AppState& s, Message::Tier tier, std::string text, std::string topic) {
   std::fprintf(stderr, "motionsketch: %s\n", text.c_str());
   if (!topic.empty()) clearMessages(s, topic);  // the newest word on a topic replaces the older ones
@@ -88,6 +97,7 @@ const Message* statusLineMessage(const AppState& s) {
 
 void dismissDocumentError(AppState& s) {
   s.documentError.reset();
+  s.revealDocumentError = false;
   clearMessages(s, kOpenErrorTopic);
 }
 
@@ -516,6 +526,7 @@ void setStep(AppState& s, WorkflowStep step) {
   if (step != s.step)  // a step's messages are about that step
     for (int i = 0; i < 5; ++i) clearMessages(s, stepTopic(WorkflowStep(i)));
   s.step = step;
+  s.stepFolded = false;
   switch (step) {
     case WorkflowStep::tpose: s.layer = Layer::tpose, s.tool = Tool::pen; break;
     case WorkflowStep::postures: if (s.layer != Layer::closing) s.layer = Layer::initial; s.tool = Tool::pen; break;
@@ -528,6 +539,14 @@ void setStep(AppState& s, WorkflowStep step) {
     case WorkflowStep::findMotion: break;
   }
 }
+void clickStepHeader(AppState& s, WorkflowStep step) {
+  if (step == s.step)
+    s.stepFolded = !s.stepFolded;
+  else
+    setStep(s, step);
+  s.stepHeaderClickedAt = s.now;
+}
+bool stepContentIgnoresClick(const AppState& s, bool clicked) { return clicked && s.now - s.stepHeaderClickedAt < 0.5; }
 void nextLabelJoint(AppState& s) {
   const Figure& f = layerFigure(s.doc, s.layer);
   for (int k = 0; k < kSketchJointCount; ++k) {
@@ -641,6 +660,7 @@ bool openDocument(AppState& s, const std::string& path) {
     Error e = d.error();
     e.file.clear();  // named once, in the first line
     s.documentError = "Could not open " + path + ":\n" + e.str();
+    s.revealDocumentError = true;
     postMessage(s, Message::error, *s.documentError, kOpenErrorTopic);
     return false;
   }

@@ -25,6 +25,8 @@ inline constexpr const char* kOpenErrorTopic = "open-error";
 void dismissDocumentError(AppState& s);
 // What the failed-open box says about the canvas: a new empty sketch, or the one the user had, unchanged.
 std::string documentErrorNote(const AppState& s);
+// The status line's counts, each noun agreeing with its number: "1 ink point   2 lines   library: 1 clip".
+std::string statusCounts(const AppState& s);
 // A joint as the user reads it: "left elbow" for l_elbow (the character's left).
 std::string jointDisplayName(SketchJoint j);
 // A bone named by its joints in the user's words: "l_knee-l_ankle" -> "left knee-ankle"
@@ -69,6 +71,14 @@ void redo(AppState& s);
 void setLayer(AppState& s, Layer l);
 void setTool(AppState& s, Tool t);
 void setStep(AppState& s, WorkflowStep step);
+// A click on a step's header in the left panel: another step's opens that step (setStep); the open step's own
+// folds it shut, or opens it again, so all five headers fit the panel (a 1024x600 window hides steps 4 and 5
+// under step 3's joint list). Any step change opens the step.
+void clickStepHeader(AppState& s, WorkflowStep step);
+// Whether a click now goes past the step's controls: one within half a second of a click on a step's header,
+// which moved the panel (the rest of a double-click, or a quick second click, would land on whatever control
+// came under the pointer, such as step 3's Flip).
+bool stepContentIgnoresClick(const AppState& s, bool clicked);
 void nextLabelJoint(AppState& s);  // advances labelJoint to the next missing joint of the layer
 
 // --- files

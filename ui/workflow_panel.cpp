@@ -363,9 +363,11 @@ void stepMessage(AppState& s, WorkflowStep st) {
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("Dismiss");
 }
 
-// Why the last open failed, at the top of the panel (not over the ink), until dismissed.
+// Why the last open failed, at the top of the panel (not over the ink), until dismissed; a new one scrolls the
+// panel up to it (the panel may be scrolled down to step 5, where only the error's tail would show).
 void documentErrorBox(AppState& s) {
   if (!s.documentError) return;
+  if (s.revealDocumentError) ImGui::SetScrollY(0), s.revealDocumentError = false;
   ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1, 0.55f, 0.5f, 1));
   ImGui::PushTextWrapPos(0);
   ImGui::TextUnformatted(s.documentError->c_str());
@@ -383,10 +385,14 @@ void drawWorkflow(AppState& s) {
   for (int i = 0; i < 5; ++i) {
     WorkflowStep st = WorkflowStep(i);
     stepMarker(stepDone(s, st), i == current);
-    ImGui::SetNextItemOpen(i == current, ImGuiCond_Always);
+    ImGui::SetNextItemOpen(i == current && !s.stepFolded, ImGuiCond_Always);
     bool open = ImGui::CollapsingHeader(kStepTitles[i]);
-    if (ImGui::IsItemClicked() && i != current) setStep(s, st);
-    if (!open) continue;
+    if (ImGui::IsItemClicked()) clickStepHeader(s, st);
+    if (!open || (i == current && s.stepFolded)) continue;
+    // A click just after a header click (which moved the panel) presses nothing: disabled for that frame only,
+    // at full alpha, so nothing dims.
+    const bool ignoreClick = stepContentIgnoresClick(s, ImGui::IsMouseClicked(ImGuiMouseButton_Left));
+    if (ignoreClick) ImGui::PushStyleVar(ImGuiStyleVar_DisabledAlpha, 1.0f), ImGui::BeginDisabled();
     ImGui::Indent(8);
     switch (st) {
       case WorkflowStep::tpose:
@@ -475,6 +481,7 @@ void drawWorkflow(AppState& s) {
     }
     stepMessage(s, st);
     ImGui::Unindent(8);
+    if (ignoreClick) ImGui::EndDisabled(), ImGui::PopStyleVar();
     ImGui::Spacing();
   }
 }

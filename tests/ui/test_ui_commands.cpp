@@ -89,6 +89,7 @@ TEST(UiCommands, TheRefinementIsReportedInTheUsersWords) {
   info.initialErrorPx = 45.5, info.closingErrorPx = 46.9, info.trajectoryErrorPx = 4.04;
   info.initialBones = 15, info.closingBones = 15;
   info.initialAngleDegrees = 3.14, info.closingAngleDegrees = 4.26;
+  info.lines = 2;
   // Figures in the artist's proportions: the bones' angles, not the joints' pixels.
   EXPECT_EQ(refinementSummary(info), "bones 3.1\u00b0 / 4.3\u00b0 from the figures, lines 4.0 px");
   EXPECT_EQ(unmetBonesList(info), "");
@@ -112,6 +113,11 @@ TEST(UiCommands, TheRefinementIsReportedInTheUsersWords) {
   info.closingLaidOut = false;
   info.closingBones = 0;  // not compared: the end poses in pixels
   EXPECT_EQ(refinementSummary(info), "end poses 45.5 / 46.9 px, lines 4.0 px from the sketch");
+  // A sketch with no lines (a walk read from its two figures): nothing said of lines, not "lines 0.0 px".
+  info.lines = 0, info.trajectoryErrorPx = 0;
+  EXPECT_EQ(refinementSummary(info), "end poses 45.5 / 46.9 px from the sketch");
+  info.closingBones = 15;
+  EXPECT_EQ(refinementSummary(info), "bones 3.1\u00b0 / 4.3\u00b0 from the figures");
 }
 
 TEST(UiCommands, BadFilesGiveAnErrorAndKeepTheAppWorking) {
@@ -127,6 +133,72 @@ TEST(UiCommands, BadFilesGiveAnErrorAndKeepTheAppWorking) {
   EXPECT_TRUE(openDocument(s, std::string(MS_UI_TEST_DATA) + "/wave.msketch.json"));
   EXPECT_FALSE(s.documentError);
   EXPECT_FALSE(s.dirty);
+}
+
+// A failed open asks the left panel to show its error from the top (the panel may be scrolled down to step 5,
+// where only the error's tail was in view); Dismiss drops the request with the error.
+TEST(UiCommands, AFailedOpenAsksThePanelToShowItsErrorFromTheTop) {
+  AppState s;
+  EXPECT_FALSE(s.revealDocumentError);
+  EXPECT_FALSE(openDocument(s, std::string(MS_UI_TEST_DATA) + "/broken.msketch.json"));
+  EXPECT_TRUE(s.revealDocumentError);
+  s.revealDocumentError = false;  // the panel showed it
+  EXPECT_FALSE(openDocument(s, std::string(MS_UI_TEST_DATA) + "/broken.msketch.json"));
+  EXPECT_TRUE(s.revealDocumentError) << "the same error again is a new one to show";
+  dismissDocumentError(s);
+  EXPECT_FALSE(s.revealDocumentError);
+  EXPECT_FALSE(s.documentError);
+}
+
+// The open step's header folds it shut (all five headers in view) and opens it again; another step's header, or
+// any step change, opens that step.
+TEST(UiCommands, TheOpenStepsHeaderFoldsItAndAnyStepChangeOpensTheStep) {
+  AppState s;
+  setStep(s, WorkflowStep::labels);
+  EXPECT_FALSE(s.stepFolded);
+  clickStepHeader(s, WorkflowStep::labels);
+  EXPECT_TRUE(s.stepFolded);
+  EXPECT_EQ(s.step, WorkflowStep::labels) << "folding is not a step change";
+  EXPECT_EQ(s.tool, Tool::label);
+  clickStepHeader(s, WorkflowStep::labels);
+  EXPECT_FALSE(s.stepFolded);
+  clickStepHeader(s, WorkflowStep::labels);
+  clickStepHeader(s, WorkflowStep::trajectories);
+  EXPECT_EQ(s.step, WorkflowStep::trajectories);
+  EXPECT_FALSE(s.stepFolded) << "the step clicked opens";
+  clickStepHeader(s, WorkflowStep::trajectories);
+  setStep(s, WorkflowStep::findMotion);  // as Apply's or a shortcut's step change
+  EXPECT_FALSE(s.stepFolded);
+}
+
+// A click within half a second of a click on a step's header (the panel moved under the pointer: step 3's Flip
+// comes where step 3's header was) presses nothing in the step; later ones, and moves, do.
+TEST(UiCommands, AClickRightAfterAStepHeaderClickPressesNothingInTheStep) {
+  AppState s;
+  s.now = 10;
+  EXPECT_FALSE(stepContentIgnoresClick(s, true)) << "no header clicked yet";
+  clickStepHeader(s, WorkflowStep::labels);
+  s.now = 10.12;  // the second click of a double-click
+  EXPECT_TRUE(stepContentIgnoresClick(s, true));
+  EXPECT_FALSE(stepContentIgnoresClick(s, false)) << "only a click is let past, not hovering";
+  s.now = 10.6;
+  EXPECT_FALSE(stepContentIgnoresClick(s, true));
+  clickStepHeader(s, WorkflowStep::labels);  // folding (or unfolding) moves the panel too
+  s.now = 10.8;
+  EXPECT_TRUE(stepContentIgnoresClick(s, true));
+}
+
+// The status line's counts agree in number: "1 line", not "1 trajectories".
+TEST(UiCommands, TheStatusCountsAgreeWithTheirNumbers) {
+  AppState s;
+  EXPECT_EQ(statusCounts(s), "0 ink points   0 lines   library: 0 clips");
+  s.doc.initial.strokes.push_back({{{1, 2}}, ""});
+  s.doc.trajectories.emplace_back();
+  s.clips.emplace_back();
+  EXPECT_EQ(statusCounts(s), "1 ink point   1 line   library: 1 clip");
+  s.doc.initial.strokes.push_back({{{1, 2}, {3, 4}}, ""});
+  s.doc.trajectories.emplace_back();
+  EXPECT_EQ(statusCounts(s), "3 ink points   2 lines   library: 1 clip");
 }
 
 // A sketch whose closing figure and lines end far beyond the canvas opens
