@@ -1271,6 +1271,35 @@ void sideViewArmUpTheBody(const ArmContext& c, std::vector<Vec2>& poly) {
   for (double a = shoulderArc; a > joinArc; a -= 2) above.push_back(along(c.torso, a));
   poly.insert(poly.begin(), above.begin(), above.end());
 }
+// Arms the thinned ink shows nothing of (a side view standing at rest: both arms hang along the body line and
+// merge with it, no hand a line end): both shoulders on the body line at the template's shoulders' height up the
+// torso, each arm hanging from there down the body line and on down `leg` (from the root) at the template's upper
+// arm and forearm lengths. Every joint of them a guess, marked uncertain.
+ArmsRead armsAlongTheBody(const ArmContext& c, const std::vector<Vec2>& leg) {
+  ArmsRead out;
+  const Figure& t = c.templ;
+  const Vec2 root = t.at(J::root), up = t.at(J::neck) - root;
+  const Vec2 shoulders = (t.at(J::l_shoulder) + t.at(J::r_shoulder)) * 0.5;
+  const double neck = templateLength(t, J::root, J::spine) + templateLength(t, J::spine, J::neck);
+  const double shoulderArc =
+      dot(up, up) < 1e-9 ? 0 : std::clamp(c.k * neck * dot(shoulders - root, up) / dot(up, up), 0.0, polyLength(c.torso));
+  std::vector<Vec2> down;  // from the shoulders down the body line and the leg
+  for (double a = shoulderArc; a > 0; a -= 2) down.push_back(along(c.torso, a));
+  down.push_back(c.root);
+  down.insert(down.end(), leg.begin(), leg.end());
+  out.chest = down.front();
+  out.chestOk = out.chest.y < c.root.y;
+  for (bool left : {true, false}) {
+    const J base = left ? J::l_shoulder : J::r_shoulder, mid = left ? J::l_elbow : J::r_elbow,
+            tip = left ? J::l_wrist : J::r_wrist;
+    const double upper = c.k * templateLength(t, base, mid), fore = c.k * templateLength(t, mid, tip);
+    out.joints[int(base)] = down.front();
+    out.joints[int(mid)] = along(down, upper);
+    out.joints[int(tip)] = along(down, upper + fore);
+    out.uncertain[int(base)] = out.uncertain[int(mid)] = out.uncertain[int(tip)] = true;
+  }
+  return out;
+}
 // The arms read with the basis's hands (canvas right first) as the wrists. crossed: -1, as crossedArms says;
 // 0 or 1, each arm across the chest or not (when the strokes could be followed). spurs: line ends that are
 // not hands or feet, to be taken into the arms' paths (withSpurs).
@@ -1752,6 +1781,7 @@ StrokeLabelling readFigure(const FigureInk& f, const std::vector<cv::Point>& fee
   out.joints[int(J::head)] = head.centre ? *head.centre : along(torso, neckAt + tl(J::neck, J::head) * k);
   out.joints[int(J::spine)] = along(torso, torsoRead.spineAt);
   if (!head.centre) out.uncertain[int(J::head)] = out.uncertain[int(J::neck)] = true;
+  std::vector<Vec2> firstLeg;  // (from the root down: the arms' way down where they hang along the body)
   for (bool left : {true, false}) {
     std::vector<cv::Point> px;
     f.paths.meet(feet[left ? 0 : 1], feet[left ? 1 : 0], &px);
@@ -1773,6 +1803,7 @@ StrokeLabelling readFigure(const FigureInk& f, const std::vector<cv::Point>& fee
                                 length(down));
     const LimbRead read = readLimb(leg, templ, left ? J::l_hip : J::r_hip, left ? J::r_hip : J::l_hip,
                                    left ? J::l_knee : J::r_knee, left ? J::l_ankle : J::r_ankle, k, ink, r, {}, hipAt);
+    if (left) firstLeg = leg;
     out.joints[int(left ? J::l_hip : J::r_hip)] = read.inner.base;
     out.joints[int(left ? J::l_knee : J::r_knee)] = read.inner.mid;
     out.joints[int(left ? J::l_ankle : J::r_ankle)] = read.tip;
@@ -1782,8 +1813,9 @@ StrokeLabelling readFigure(const FigureInk& f, const std::vector<cv::Point>& fee
   const ArmContext context{f.drawing, f.headStroke, r,     f.sk, f.paths, fromRoot,          torsoPx,
                            torso,     ink,          templ, k,    root,    f.ends.size() > 4, &fitted,
                            sharedLegs};
-  const ArmsRead arms = quick ? readArms(context, armsBasis(context, hands), -1)
-                              : bestArms(context, f.evidence, out, f.ends, feet, hands);
+  const ArmsRead arms = hands.empty() ? armsAlongTheBody(context, firstLeg)
+                       : quick        ? readArms(context, armsBasis(context, hands), -1)
+                                      : bestArms(context, f.evidence, out, f.ends, feet, hands);
   for (J j : {J::l_shoulder, J::l_elbow, J::l_wrist, J::r_shoulder, J::r_elbow, J::r_wrist})
     out.joints[int(j)] = arms.joints[int(j)], out.uncertain[int(j)] = arms.uncertain[int(j)];
   jointsOntoCorners(out, arms.chest, f.evidence, ink, r, templ, k);
@@ -1881,7 +1913,7 @@ StrokeLabelling readBest(const FigureInk& f, const std::vector<cv::Point>& feet,
   if (other.score < bestScore - std::max(0.03 * bestScore, 3 * r.fine)) {
     double score = 0;
     const StrokeLabelling read =
-        readFigure(f, other.feet, other.hands, other.at, out, &score, quickArms || hands[0] == hands[1]);
+        readFigure(f, other.feet, other.hands, other.at, out, &score, quickArms || hands.empty() || hands[0] == hands[1]);
     if (score < bestScore - std::max(0.03 * bestScore, 3 * r.fine)) return *unexplained = score / inkLength, read;
   }
   return best;
@@ -1895,8 +1927,10 @@ StrokeLabelling readBest(const FigureInk& f, const std::vector<cv::Point>& feet,
 // (addLostEnds). Its hands and elbows are marked uncertain. unexplained (when read) and quickArms: as readBest says.
 // shared: limbs drawn over each other, both on one path (a side view): kArmsShared, read only where there are 3 line
 // ends, the two lowest the feet and both arms on the third's path; kLegsShared, 3 line ends, the lowest both feet,
-// the two others the hands; kBothShared, 2 line ends, the lower both feet, the other both hands.
-enum Shared { kNoneShared, kArmsShared, kLegsShared, kBothShared };
+// the two others the hands; kBothShared, 2 line ends, the lower both feet, the other both hands; kArmsAlong, 1 or 2
+// line ends and a head found, the lowest both feet (with 2, each a foot), the arms hanging along the body line
+// (armsAlongTheBody).
+enum Shared { kNoneShared, kArmsShared, kLegsShared, kBothShared, kArmsAlong };
 static StrokeLabelling labelStrokesAt(const Figure& pen, const Figure* template_, double fine, int relaxed,
                                       double* unexplained = nullptr, bool quickArms = false,
                                       Shared shared = kNoneShared) {
@@ -1939,7 +1973,8 @@ static StrokeLabelling labelStrokesAt(const Figure& pen, const Figure* template_
   std::vector<cv::Point> ends = limbEnds(paths, r, head, loopHead, ink, relaxed > 0);
   if (relaxed >= 3 && ends.size() < 4) addLostEnds(ends, paths, r, ink);
   out.ends = int(ends.size());
-  if (shared && ends.size() != (shared == kBothShared ? 2u : 3u)) {
+  if (shared == kArmsAlong ? ends.empty() || ends.size() > 2 || !head.centre
+                           : shared && ends.size() != (shared == kBothShared ? 2u : 3u)) {
     out.why = "No limbs on one drawn path";
     return out;
   }
@@ -1952,9 +1987,11 @@ static StrokeLabelling labelStrokesAt(const Figure& pen, const Figure* template_
   std::sort(low.begin(), low.end(), [](cv::Point a, cv::Point b) { return a.y > b.y; });
   if (shared == kArmsShared && low[0].x < low[1].x) std::swap(low[0], low[1]);
   if (shared == kLegsShared && low[1].x < low[2].x) std::swap(low[1], low[2]);
+  if (shared == kArmsAlong && low.size() == 2 && low[0].x < low[1].x) std::swap(low[0], low[1]);
   const auto feetHands = shared == kArmsShared   ? std::pair{std::vector{low[0], low[1]}, std::vector{low[2], low[2]}}
                          : shared == kLegsShared ? std::pair{std::vector{low[0], low[0]}, std::vector{low[1], low[2]}}
                          : shared == kBothShared ? std::pair{std::vector{low[0], low[0]}, std::vector{low[1], low[1]}}
+                         : shared == kArmsAlong  ? std::pair{std::vector{low[0], low.back()}, std::vector<cv::Point>{}}
                                                  : feetAndHands(ends, paths);
   const InkEvidence evidence = wholeInk(drawing, loopHead ? drawnHead->stroke : -1, r);
   const FigureInk figure{drawing,
@@ -2033,6 +2070,12 @@ StrokeLabelling labelStrokes(const Figure& drawing, const Figure* template_) {
                                          firstEnds == 3 ? kLegsShared : kBothShared);
     if (one.ok && (!out.ok || sharedUnexplained < 0.7 * unexplained)) out = one, unexplained = sharedUnexplained;
   }
+  // A figure still not read whose ink thins to one or two line ends below a head (a side view standing at rest: the
+  // legs drawn over each other, the arms hanging along the body line): the lowest end both feet, or each a foot, and
+  // the arms along the body, guessed and marked uncertain, rather than nothing.
+  if (!out.ok && (firstEnds == 1 || firstEnds == 2))
+    if (StrokeLabelling along = labelStrokesAt(drawing, template_, 1, 0, &unexplained, true, kArmsAlong); along.ok)
+      out = along;
   return out;
 }
 
