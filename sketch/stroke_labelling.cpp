@@ -1289,6 +1289,26 @@ ArmsRead armsAlongTheBody(const ArmContext& c, const std::vector<Vec2>& leg) {
   down.insert(down.end(), leg.begin(), leg.end());
   out.chest = down.front();
   out.chestOk = out.chest.y < c.root.y;
+  // (A hand hanging a little forward or back ends its pen stroke there, off the body line: the pen ends within
+  // 0.3 of the arm's length of the hand's place down the body line and over 3 px off it, the two nearest; the
+  // canvas right one the left hand, as in a front view, one alone the hand on its side.)
+  const double arm = c.k * (templateLength(t, J::l_shoulder, J::l_elbow) + templateLength(t, J::l_elbow, J::l_wrist));
+  const Vec2 hand = along(down, arm);
+  std::vector<std::pair<double, Vec2>> near;
+  auto offTheBody = [&](Vec2 e) {  // (`down` runs in steps of a px or two)
+    return std::all_of(down.begin(), down.end(), [&](Vec2 q) { return length(q - e) > 3; });
+  };
+  for (const Vec2& e : c.ink.ends)
+    if (const double d = length(e - hand); d < 0.3 * arm && offTheBody(e)) near.push_back({d, e});
+  std::sort(near.begin(), near.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  std::array<std::optional<Vec2>, 2> ends;  // the left, the right hand's
+  if (near.size() >= 2) {
+    const bool swap = near[0].second.x < near[1].second.x;
+    ends = {near[swap].second, near[!swap].second};
+  } else if (near.size() == 1) {
+    const Vec2 toward = hand - down.front(), side = near[0].second - hand;
+    ends[toward.x * side.y - toward.y * side.x > 0 ? 1 : 0] = near[0].second;  // (y down: the canvas left, right)
+  }
   for (bool left : {true, false}) {
     const J base = left ? J::l_shoulder : J::r_shoulder, mid = left ? J::l_elbow : J::r_elbow,
             tip = left ? J::l_wrist : J::r_wrist;
@@ -1296,6 +1316,10 @@ ArmsRead armsAlongTheBody(const ArmContext& c, const std::vector<Vec2>& leg) {
     out.joints[int(base)] = down.front();
     out.joints[int(mid)] = along(down, upper);
     out.joints[int(tip)] = along(down, upper + fore);
+    if (const std::optional<Vec2> e = ends[left ? 0 : 1]) {  // (the elbow at its share of the straight arm)
+      out.joints[int(tip)] = *e;
+      out.joints[int(mid)] = down.front() + (*e - down.front()) * (upper / std::max(1e-9, upper + fore));
+    }
     out.uncertain[int(base)] = out.uncertain[int(mid)] = out.uncertain[int(tip)] = true;
   }
   return out;
