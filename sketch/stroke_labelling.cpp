@@ -1298,9 +1298,22 @@ ArmsRead armsAlongTheBody(const ArmContext& c, const std::vector<Vec2>& leg) {
   auto offTheBody = [&](Vec2 e) {  // (`down` runs in steps of a px or two)
     return std::all_of(down.begin(), down.end(), [&](Vec2 q) { return length(q - e) > 3; });
   };
-  for (const Vec2& e : c.ink.ends)
-    if (const double d = length(e - hand); d < 0.3 * arm && offTheBody(e)) near.push_back({d, e});
+  // (Its stroke running up from it as a hanging arm's: over a quarter of the arm's length, its point that far in
+  // within 45 degrees of straight up.)
+  for (int s = 0; s < int(c.drawing.strokes.size()); ++s) {
+    std::vector<Vec2> pen;
+    for (const InkPoint& q : c.drawing.strokes[size_t(s)].points) pen.push_back({q.x, q.y});
+    if (s == c.headStroke || pen.size() < 2 || polyLength(pen) < 0.25 * arm) continue;
+    for (bool front : {true, false}) {
+      if (!front) std::reverse(pen.begin(), pen.end());
+      const Vec2 e = pen.front(), in = along(pen, 0.25 * arm) - e;
+      if (const double d = length(e - hand); d < 0.3 * arm && offTheBody(e) && -in.y > 0.7 * length(in) &&
+          std::none_of(near.begin(), near.end(), [&](const auto& n) { return length(n.second - e) < 3; }))
+        near.push_back({d, e});
+    }
+  }
   std::sort(near.begin(), near.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  if (near.size() >= 2 && std::abs(near[0].second.y - near[1].second.y) > 0.12 * arm) near.resize(1);  // (level)
   std::array<std::optional<Vec2>, 2> ends;  // the left, the right hand's
   if (near.size() >= 2) {
     const bool swap = near[0].second.x < near[1].second.x;
@@ -1843,6 +1856,9 @@ StrokeLabelling readFigure(const FigureInk& f, const std::vector<cv::Point>& fee
   for (J j : {J::l_shoulder, J::l_elbow, J::l_wrist, J::r_shoulder, J::r_elbow, J::r_wrist})
     out.joints[int(j)] = arms.joints[int(j)], out.uncertain[int(j)] = arms.uncertain[int(j)];
   jointsOntoCorners(out, arms.chest, f.evidence, ink, r, templ, k);
+  if (hands.empty())  // (arms along the body: no corner of the body line's ink is theirs)
+    for (J j : {J::l_shoulder, J::l_elbow, J::l_wrist, J::r_shoulder, J::r_elbow, J::r_wrist})
+      out.joints[int(j)] = arms.joints[int(j)];
   flagAmbiguousSides(out, torsoLength);
   if (!arms.chestOk)
     out.uncertain[int(J::spine)] = true;
@@ -2011,7 +2027,15 @@ static StrokeLabelling labelStrokesAt(const Figure& pen, const Figure* template_
   std::sort(low.begin(), low.end(), [](cv::Point a, cv::Point b) { return a.y > b.y; });
   if (shared == kArmsShared && low[0].x < low[1].x) std::swap(low[0], low[1]);
   if (shared == kLegsShared && low[1].x < low[2].x) std::swap(low[1], low[2]);
-  if (shared == kArmsAlong && low.size() == 2 && low[0].x < low[1].x) std::swap(low[0], low[1]);
+  // (kArmsAlong with two ends: the other a foot where it is as low as the lowest within a tenth of the head's height
+  // above it, else a hand the pen ends find: armsAlongTheBody.)
+  if (shared == kArmsAlong && low.size() == 2) {
+    const double headY = (head.centre->y - r.origin.y) * r.scale;
+    if (low[1].y < low[0].y - 0.1 * (low[0].y - headY))
+      low.pop_back();
+    else if (low[0].x < low[1].x)
+      std::swap(low[0], low[1]);
+  }
   const auto feetHands = shared == kArmsShared   ? std::pair{std::vector{low[0], low[1]}, std::vector{low[2], low[2]}}
                          : shared == kLegsShared ? std::pair{std::vector{low[0], low[0]}, std::vector{low[1], low[2]}}
                          : shared == kBothShared ? std::pair{std::vector{low[0], low[0]}, std::vector{low[1], low[1]}}
