@@ -1973,7 +1973,7 @@ StrokeLabelling readBest(const FigureInk& f, const std::vector<cv::Point>& feet,
 enum Shared { kNoneShared, kArmsShared, kLegsShared, kBothShared, kArmsAlong };
 static StrokeLabelling labelStrokesAt(const Figure& pen, const Figure* template_, double fine, int relaxed,
                                       double* unexplained = nullptr, bool quickArms = false,
-                                      Shared shared = kNoneShared) {
+                                      Shared shared = kNoneShared, double* headsBelow = nullptr) {
   StrokeLabelling out;
   const Figure templ = template_ && labelled(*template_) ? *template_ : standardFigure();
   const ReadDrawing read = readDrawing(pen, templ, relaxed);
@@ -1993,6 +1993,12 @@ static StrokeLabelling labelStrokesAt(const Figure& pen, const Figure* template_
     head.centre = drawnHead->centre, head.radius = drawnHead->radius;
   else
     head = findHead(r);
+  if (headsBelow && head.centre && head.radius > 0) {  // (the ink's lowest point, in head radii below its centre)
+    double lowest = -1e300;
+    for (const Stroke& st : drawing.strokes)
+      for (const InkPoint& q : st.points) lowest = std::max(lowest, q.y);
+    *headsBelow = (lowest - head.centre->y) / head.radius;
+  }
   const bool dotHead = drawnHead && drawnHead->dot;
   out.headCircle = head.centre.has_value() && !dotHead;
   const InkPoints ink = inkPoints(drawing, drawnHead ? drawnHead->stroke : -1);
@@ -2079,8 +2085,8 @@ static StrokeLabelling labelStrokesAt(const Figure& pen, const Figure* template_
 }
 
 StrokeLabelling labelStrokes(const Figure& drawing, const Figure* template_) {
-  double unexplained = 0;
-  StrokeLabelling out = labelStrokesAt(drawing, template_, 1, 0, &unexplained);
+  double unexplained = 0, headsBelow = 0;
+  StrokeLabelling out = labelStrokesAt(drawing, template_, 1, 0, &unexplained, false, kNoneShared, &headsBelow);
   const int firstEnds = out.ends;
   // A reading that leaves a tenth of the ink unexplained is read again on a raster 1.5 times finer (whose thinned
   // ink keeps lines apart that run close and corners sharper), and that one taken where it leaves clearly less so
@@ -2120,8 +2126,9 @@ StrokeLabelling labelStrokes(const Figure& drawing, const Figure* template_) {
   }
   // A figure still not read whose ink thins to one or two line ends below a head (a side view standing at rest: the
   // legs drawn over each other, the arms hanging along the body line): the lowest end both feet, or each a foot, and
-  // the arms along the body, guessed and marked uncertain, rather than nothing.
-  if (!out.ok && (firstEnds == 1 || firstEnds == 2))
+  // the arms along the body, guessed and marked uncertain, rather than nothing; where the ink reaches over three
+  // head radii below the head's centre (not a scribble of rings).
+  if (!out.ok && (firstEnds == 1 || firstEnds == 2) && headsBelow > 3)
     if (StrokeLabelling along = labelStrokesAt(drawing, template_, 1, 0, &unexplained, true, kArmsAlong); along.ok)
       out = along;
   return out;
