@@ -1846,16 +1846,43 @@ StrokeLabelling readFigure(const FigureInk& f, const std::vector<cv::Point>& fee
     out.joints[int(left ? J::l_ankle : J::r_ankle)] = read.tip;
     if (!read.inner.baseFromInk) out.uncertain[int(left ? J::l_hip : J::r_hip)] = true;
   }
+  // (Without a labelled template, nothing in the ink marks the shoulders of arms held out level: a person reads
+  // their width against the arms' reach and the head, so the standard figure's shoulders are narrowed where both
+  // the hands reach less far from the body line and the drawn head is smaller than its own do for the torso, by
+  // the lesser of the two.)
+  Figure armsTempl = templ;
+  if (!(f.template_ && labelled(*f.template_)) && hands.size() == 2 && hands[0] != hands[1] && k > 1e-9) {
+    const Vec2 neck = *out.joints[int(J::neck)];
+    double reach = 0;
+    bool level = true;
+    for (cv::Point h : hands) {
+      const Vec2 c = r.toCanvas(h);
+      double d = 1e300;
+      for (const Vec2& q : torso) d = std::min(d, length(q - c));
+      reach += 0.5 * d, level = level && std::abs(c.y - neck.y) < 0.3 * torsoLength;
+    }
+    const double standard = 0.5 * (std::abs((templ.at(J::l_wrist) - templ.at(J::neck)).x) +
+                                   std::abs((templ.at(J::r_wrist) - templ.at(J::neck)).x));
+    const double headShare = head.centre ? head.radius / std::max(1e-9, k * tl(J::neck, J::head)) : 1;
+    if (const double share = std::max(headShare, reach / std::max(1e-9, k * standard)); level && share < 1)
+      for (bool left : {true, false}) {  // (the elbow kept at its share of the arm from the shoulder to the wrist)
+        const J sh = left ? J::l_shoulder : J::r_shoulder, el = left ? J::l_elbow : J::r_elbow,
+                wr = left ? J::l_wrist : J::r_wrist;
+        const Vec2 in{(1 - share) * (templ.at(sh) - templ.at(J::neck)).x, 0}, to = templ.at(sh) - in;
+        const double upper = tl(sh, el) / std::max(1e-9, tl(sh, el) + tl(el, wr));
+        armsTempl.set(sh, to), armsTempl.set(el, to + (templ.at(wr) - to) * upper);
+      }
+  }
   std::map<std::pair<int, std::vector<std::pair<double, double>>>, LimbRead> fitted;
-  const ArmContext context{f.drawing, f.headStroke, r,     f.sk, f.paths, fromRoot,          torsoPx,
-                           torso,     ink,          templ, k,    root,    f.ends.size() > 4, &fitted,
+  const ArmContext context{f.drawing, f.headStroke, r,         f.sk, f.paths, fromRoot,          torsoPx,
+                           torso,     ink,          armsTempl, k,    root,    f.ends.size() > 4, &fitted,
                            sharedLegs};
   const ArmsRead arms = hands.empty() ? armsAlongTheBody(context, firstLeg)
                        : quick        ? readArms(context, armsBasis(context, hands), -1)
                                       : bestArms(context, f.evidence, out, f.ends, feet, hands);
   for (J j : {J::l_shoulder, J::l_elbow, J::l_wrist, J::r_shoulder, J::r_elbow, J::r_wrist})
     out.joints[int(j)] = arms.joints[int(j)], out.uncertain[int(j)] = arms.uncertain[int(j)];
-  jointsOntoCorners(out, arms.chest, f.evidence, ink, r, templ, k);
+  jointsOntoCorners(out, arms.chest, f.evidence, ink, r, armsTempl, k);
   if (hands.empty())  // (arms along the body: no corner of the body line's ink is theirs)
     for (J j : {J::l_shoulder, J::l_elbow, J::l_wrist, J::r_shoulder, J::r_elbow, J::r_wrist})
       out.joints[int(j)] = arms.joints[int(j)];
@@ -1870,7 +1897,7 @@ StrokeLabelling readFigure(const FigureInk& f, const std::vector<cv::Point>& fee
     double off = 0;  // the bones' lengths against the template's (half the difference), raster px
     for (auto [x, y] : sketchBones())
       if (!isOptional(y) && y != J::head && out.joints[int(x)] && out.joints[int(y)])
-        off += std::abs(length(*out.joints[int(x)] - *out.joints[int(y)]) - tl(x, y) * k);
+        off += std::abs(length(*out.joints[int(x)] - *out.joints[int(y)]) - templateLength(armsTempl, x, y) * k);
     *score = scoreReading(f.evidence, readingBones(r, out, arms)).total() + 0.5 * off * r.scale;
   }
   out.ok = true;
