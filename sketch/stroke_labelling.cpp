@@ -1282,7 +1282,8 @@ ArmsRead armsAlongTheBody(const ArmContext& c, const std::vector<Vec2>& leg) {
   const Vec2 shoulders = (t.at(J::l_shoulder) + t.at(J::r_shoulder)) * 0.5;
   const double neck = templateLength(t, J::root, J::spine) + templateLength(t, J::spine, J::neck);
   const double shoulderArc =
-      dot(up, up) < 1e-9 ? 0 : std::clamp(c.k * neck * dot(shoulders - root, up) / dot(up, up), 0.0, polyLength(c.torso));
+      dot(up, up) < 1e-9 ? 0
+                         : std::clamp(c.k * neck * dot(shoulders - root, up) / dot(up, up), 0.0, polyLength(c.torso));
   std::vector<Vec2> down;  // from the shoulders down the body line and the leg
   for (double a = shoulderArc; a > 0; a -= 2) down.push_back(along(c.torso, a));
   down.push_back(c.root);
@@ -1307,7 +1308,8 @@ ArmsRead armsAlongTheBody(const ArmContext& c, const std::vector<Vec2>& leg) {
     for (bool front : {true, false}) {
       if (!front) std::reverse(pen.begin(), pen.end());
       const Vec2 e = pen.front(), in = along(pen, 0.25 * arm) - e;
-      if (const double d = length(e - hand); d < 0.3 * arm && offTheBody(e) && -in.y > 0.7 * length(in) &&
+      if (const double d = length(e - hand);
+          d < 0.3 * arm && offTheBody(e) && -in.y > 0.7 * length(in) &&
           std::none_of(near.begin(), near.end(), [&](const auto& n) { return length(n.second - e) < 3; }))
         near.push_back({d, e});
     }
@@ -1874,11 +1876,10 @@ StrokeLabelling readFigure(const FigureInk& f, const std::vector<cv::Point>& fee
       }
   }
   std::map<std::pair<int, std::vector<std::pair<double, double>>>, LimbRead> fitted;
-  const ArmContext context{f.drawing, f.headStroke, r,         f.sk, f.paths, fromRoot,          torsoPx,
-                           torso,     ink,          armsTempl, k,    root,    f.ends.size() > 4, &fitted,
-                           sharedLegs};
+  const ArmContext context{f.drawing, f.headStroke, r, f.sk, f.paths,           fromRoot, torsoPx,   torso,
+                           ink,       armsTempl,    k, root, f.ends.size() > 4, &fitted,  sharedLegs};
   const ArmsRead arms = hands.empty() ? armsAlongTheBody(context, firstLeg)
-                       : quick        ? readArms(context, armsBasis(context, hands), -1)
+                        : quick       ? readArms(context, armsBasis(context, hands), -1)
                                       : bestArms(context, f.evidence, out, f.ends, feet, hands);
   for (J j : {J::l_shoulder, J::l_elbow, J::l_wrist, J::r_shoulder, J::r_elbow, J::r_wrist})
     out.joints[int(j)] = arms.joints[int(j)], out.uncertain[int(j)] = arms.uncertain[int(j)];
@@ -1979,8 +1980,8 @@ StrokeLabelling readBest(const FigureInk& f, const std::vector<cv::Point>& feet,
     }
   if (other.score < bestScore - std::max(0.03 * bestScore, 3 * r.fine)) {
     double score = 0;
-    const StrokeLabelling read =
-        readFigure(f, other.feet, other.hands, other.at, out, &score, quickArms || hands.empty() || hands[0] == hands[1]);
+    const StrokeLabelling read = readFigure(f, other.feet, other.hands, other.at, out, &score,
+                                            quickArms || hands.empty() || hands[0] == hands[1]);
     if (score < bestScore - std::max(0.03 * bestScore, 3 * r.fine)) return *unexplained = score / inkLength, read;
   }
   return best;

@@ -25,7 +25,10 @@
 // ends is also read with both arms on one path (a side view's arms drawn over
 // each other), taken where that explains the ink clearly better; ink with three or two line ends also with both
 // legs on one path (a side view's legs drawn over each other), the root at the template's share of it, and where
-// both pairs share (seen from the side) the shoulders on the body line. Front view: the
+// both pairs share (seen from the side) the shoulders on the body line. A figure still not read whose ink thins to
+// one or two line ends well below a head (a side view standing at rest) is read with the lowest end both feet and the
+// arms hanging along the body line, their hands at pen ends beside it, all marked uncertain. A T-pose read without a
+// template has the standard shoulders narrowed where its reach and head are small for the torso. Front view: the
 // character's left (l_*) is the canvas right (sketch/facing.h flips it).
 // Canvas pixels, y down.
 #pragma once
