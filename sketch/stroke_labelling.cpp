@@ -1271,6 +1271,74 @@ void sideViewArmUpTheBody(const ArmContext& c, std::vector<Vec2>& poly) {
   for (double a = shoulderArc; a > joinArc; a -= 2) above.push_back(along(c.torso, a));
   poly.insert(poly.begin(), above.begin(), above.end());
 }
+// Arms the thinned ink shows nothing of (a side view standing at rest: both arms hang along the body line and
+// merge with it, no hand a line end): both shoulders on the body line at the template's shoulders' height up the
+// torso, each arm hanging from there down the body line and on down `leg` (from the root) at the template's upper
+// arm and forearm lengths. Every joint of them a guess, marked uncertain.
+ArmsRead armsAlongTheBody(const ArmContext& c, const std::vector<Vec2>& leg) {
+  ArmsRead out;
+  const Figure& t = c.templ;
+  const Vec2 root = t.at(J::root), up = t.at(J::neck) - root;
+  const Vec2 shoulders = (t.at(J::l_shoulder) + t.at(J::r_shoulder)) * 0.5;
+  const double neck = templateLength(t, J::root, J::spine) + templateLength(t, J::spine, J::neck);
+  const double shoulderArc =
+      dot(up, up) < 1e-9 ? 0
+                         : std::clamp(c.k * neck * dot(shoulders - root, up) / dot(up, up), 0.0, polyLength(c.torso));
+  std::vector<Vec2> down;  // from the shoulders down the body line and the leg
+  for (double a = shoulderArc; a > 0; a -= 2) down.push_back(along(c.torso, a));
+  down.push_back(c.root);
+  down.insert(down.end(), leg.begin(), leg.end());
+  out.chest = down.front();
+  out.chestOk = out.chest.y < c.root.y;
+  // (A hand hanging a little forward or back ends its pen stroke there, off the body line: the pen ends within
+  // 0.3 of the arm's length of the hand's place down the body line and over 3 px off it, the two nearest; the
+  // canvas right one the left hand, as in a front view, one alone the hand on its side.)
+  const double arm = c.k * (templateLength(t, J::l_shoulder, J::l_elbow) + templateLength(t, J::l_elbow, J::l_wrist));
+  const Vec2 hand = along(down, arm);
+  std::vector<std::pair<double, Vec2>> near;
+  auto offTheBody = [&](Vec2 e) {  // (`down` runs in steps of a px or two)
+    return std::all_of(down.begin(), down.end(), [&](Vec2 q) { return length(q - e) > 3; });
+  };
+  // (Its stroke running up from it as a hanging arm's: over a quarter of the arm's length, its point that far in
+  // within 45 degrees of straight up.)
+  for (int s = 0; s < int(c.drawing.strokes.size()); ++s) {
+    std::vector<Vec2> pen;
+    for (const InkPoint& q : c.drawing.strokes[size_t(s)].points) pen.push_back({q.x, q.y});
+    if (s == c.headStroke || pen.size() < 2 || polyLength(pen) < 0.25 * arm) continue;
+    for (bool front : {true, false}) {
+      if (!front) std::reverse(pen.begin(), pen.end());
+      const Vec2 e = pen.front(), in = along(pen, 0.25 * arm) - e;
+      if (const double d = length(e - hand);
+          d < 0.3 * arm && offTheBody(e) && -in.y > 0.7 * length(in) &&
+          std::none_of(near.begin(), near.end(), [&](const auto& n) { return length(n.second - e) < 3; }))
+        near.push_back({d, e});
+    }
+  }
+  std::sort(near.begin(), near.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  if (near.size() >= 2 && std::abs(near[0].second.y - near[1].second.y) > 0.12 * arm) near.resize(1);  // (level)
+  std::array<std::optional<Vec2>, 2> ends;  // the left, the right hand's
+  if (near.size() >= 2) {
+    const bool swap = near[0].second.x < near[1].second.x;
+    ends = {near[swap].second, near[!swap].second};
+  } else if (near.size() == 1) {
+    const Vec2 toward = hand - down.front(), side = near[0].second - hand;
+    ends[toward.x * side.y - toward.y * side.x > 0 ? 1 : 0] = near[0].second;  // (y down: the canvas left, right)
+  }
+  for (bool left : {true, false}) {
+    const J base = left ? J::l_shoulder : J::r_shoulder, mid = left ? J::l_elbow : J::r_elbow,
+            tip = left ? J::l_wrist : J::r_wrist;
+    const double upper = c.k * templateLength(t, base, mid), fore = c.k * templateLength(t, mid, tip);
+    out.joints[int(base)] = down.front();
+    out.joints[int(mid)] = along(down, upper);
+    out.joints[int(tip)] = along(down, upper + fore);
+    if (const std::optional<Vec2> e = ends[left ? 0 : 1]) {  // (the elbow at its share of the straight arm)
+      out.joints[int(tip)] = *e;
+      out.joints[int(mid)] = down.front() + (*e - down.front()) * (upper / std::max(1e-9, upper + fore));
+    }
+    out.uncertain[int(base)] = out.uncertain[int(mid)] = out.uncertain[int(tip)] = true;
+  }
+  return out;
+}
 // The arms read with the basis's hands (canvas right first) as the wrists. crossed: -1, as crossedArms says;
 // 0 or 1, each arm across the chest or not (when the strokes could be followed). spurs: line ends that are
 // not hands or feet, to be taken into the arms' paths (withSpurs).
@@ -1752,6 +1820,7 @@ StrokeLabelling readFigure(const FigureInk& f, const std::vector<cv::Point>& fee
   out.joints[int(J::head)] = head.centre ? *head.centre : along(torso, neckAt + tl(J::neck, J::head) * k);
   out.joints[int(J::spine)] = along(torso, torsoRead.spineAt);
   if (!head.centre) out.uncertain[int(J::head)] = out.uncertain[int(J::neck)] = true;
+  std::vector<Vec2> firstLeg;  // (from the root down: the arms' way down where they hang along the body)
   for (bool left : {true, false}) {
     std::vector<cv::Point> px;
     f.paths.meet(feet[left ? 0 : 1], feet[left ? 1 : 0], &px);
@@ -1773,20 +1842,51 @@ StrokeLabelling readFigure(const FigureInk& f, const std::vector<cv::Point>& fee
                                 length(down));
     const LimbRead read = readLimb(leg, templ, left ? J::l_hip : J::r_hip, left ? J::r_hip : J::l_hip,
                                    left ? J::l_knee : J::r_knee, left ? J::l_ankle : J::r_ankle, k, ink, r, {}, hipAt);
+    if (left) firstLeg = leg;
     out.joints[int(left ? J::l_hip : J::r_hip)] = read.inner.base;
     out.joints[int(left ? J::l_knee : J::r_knee)] = read.inner.mid;
     out.joints[int(left ? J::l_ankle : J::r_ankle)] = read.tip;
     if (!read.inner.baseFromInk) out.uncertain[int(left ? J::l_hip : J::r_hip)] = true;
   }
+  // (Without a labelled template, nothing in the ink marks the shoulders of arms held out level: a person reads
+  // their width against the arms' reach and the head, so the standard figure's shoulders are narrowed where both
+  // the hands reach less far from the body line and the drawn head is smaller than its own do for the torso, by
+  // the lesser of the two.)
+  Figure armsTempl = templ;
+  if (!(f.template_ && labelled(*f.template_)) && hands.size() == 2 && hands[0] != hands[1] && k > 1e-9) {
+    const Vec2 neck = *out.joints[int(J::neck)];
+    double reach = 0;
+    bool level = true;
+    for (cv::Point h : hands) {
+      const Vec2 c = r.toCanvas(h);
+      double d = 1e300;
+      for (const Vec2& q : torso) d = std::min(d, length(q - c));
+      reach += 0.5 * d, level = level && std::abs(c.y - neck.y) < 0.3 * torsoLength;
+    }
+    const double standard = 0.5 * (std::abs((templ.at(J::l_wrist) - templ.at(J::neck)).x) +
+                                   std::abs((templ.at(J::r_wrist) - templ.at(J::neck)).x));
+    const double headShare = head.centre ? head.radius / std::max(1e-9, k * tl(J::neck, J::head)) : 1;
+    if (const double share = std::max(headShare, reach / std::max(1e-9, k * standard)); level && share < 1)
+      for (bool left : {true, false}) {  // (the elbow kept at its share of the arm from the shoulder to the wrist)
+        const J sh = left ? J::l_shoulder : J::r_shoulder, el = left ? J::l_elbow : J::r_elbow,
+                wr = left ? J::l_wrist : J::r_wrist;
+        const Vec2 in{(1 - share) * (templ.at(sh) - templ.at(J::neck)).x, 0}, to = templ.at(sh) - in;
+        const double upper = tl(sh, el) / std::max(1e-9, tl(sh, el) + tl(el, wr));
+        armsTempl.set(sh, to), armsTempl.set(el, to + (templ.at(wr) - to) * upper);
+      }
+  }
   std::map<std::pair<int, std::vector<std::pair<double, double>>>, LimbRead> fitted;
-  const ArmContext context{f.drawing, f.headStroke, r,     f.sk, f.paths, fromRoot,          torsoPx,
-                           torso,     ink,          templ, k,    root,    f.ends.size() > 4, &fitted,
-                           sharedLegs};
-  const ArmsRead arms = quick ? readArms(context, armsBasis(context, hands), -1)
-                              : bestArms(context, f.evidence, out, f.ends, feet, hands);
+  const ArmContext context{f.drawing, f.headStroke, r, f.sk, f.paths,           fromRoot, torsoPx,   torso,
+                           ink,       armsTempl,    k, root, f.ends.size() > 4, &fitted,  sharedLegs};
+  const ArmsRead arms = hands.empty() ? armsAlongTheBody(context, firstLeg)
+                        : quick       ? readArms(context, armsBasis(context, hands), -1)
+                                      : bestArms(context, f.evidence, out, f.ends, feet, hands);
   for (J j : {J::l_shoulder, J::l_elbow, J::l_wrist, J::r_shoulder, J::r_elbow, J::r_wrist})
     out.joints[int(j)] = arms.joints[int(j)], out.uncertain[int(j)] = arms.uncertain[int(j)];
-  jointsOntoCorners(out, arms.chest, f.evidence, ink, r, templ, k);
+  jointsOntoCorners(out, arms.chest, f.evidence, ink, r, armsTempl, k);
+  if (hands.empty())  // (arms along the body: no corner of the body line's ink is theirs)
+    for (J j : {J::l_shoulder, J::l_elbow, J::l_wrist, J::r_shoulder, J::r_elbow, J::r_wrist})
+      out.joints[int(j)] = arms.joints[int(j)];
   flagAmbiguousSides(out, torsoLength);
   if (!arms.chestOk)
     out.uncertain[int(J::spine)] = true;
@@ -1798,7 +1898,7 @@ StrokeLabelling readFigure(const FigureInk& f, const std::vector<cv::Point>& fee
     double off = 0;  // the bones' lengths against the template's (half the difference), raster px
     for (auto [x, y] : sketchBones())
       if (!isOptional(y) && y != J::head && out.joints[int(x)] && out.joints[int(y)])
-        off += std::abs(length(*out.joints[int(x)] - *out.joints[int(y)]) - tl(x, y) * k);
+        off += std::abs(length(*out.joints[int(x)] - *out.joints[int(y)]) - templateLength(armsTempl, x, y) * k);
     *score = scoreReading(f.evidence, readingBones(r, out, arms)).total() + 0.5 * off * r.scale;
   }
   out.ok = true;
@@ -1880,8 +1980,8 @@ StrokeLabelling readBest(const FigureInk& f, const std::vector<cv::Point>& feet,
     }
   if (other.score < bestScore - std::max(0.03 * bestScore, 3 * r.fine)) {
     double score = 0;
-    const StrokeLabelling read =
-        readFigure(f, other.feet, other.hands, other.at, out, &score, quickArms || hands[0] == hands[1]);
+    const StrokeLabelling read = readFigure(f, other.feet, other.hands, other.at, out, &score,
+                                            quickArms || hands.empty() || hands[0] == hands[1]);
     if (score < bestScore - std::max(0.03 * bestScore, 3 * r.fine)) return *unexplained = score / inkLength, read;
   }
   return best;
@@ -1895,11 +1995,13 @@ StrokeLabelling readBest(const FigureInk& f, const std::vector<cv::Point>& feet,
 // (addLostEnds). Its hands and elbows are marked uncertain. unexplained (when read) and quickArms: as readBest says.
 // shared: limbs drawn over each other, both on one path (a side view): kArmsShared, read only where there are 3 line
 // ends, the two lowest the feet and both arms on the third's path; kLegsShared, 3 line ends, the lowest both feet,
-// the two others the hands; kBothShared, 2 line ends, the lower both feet, the other both hands.
-enum Shared { kNoneShared, kArmsShared, kLegsShared, kBothShared };
+// the two others the hands; kBothShared, 2 line ends, the lower both feet, the other both hands; kArmsAlong, 1 or 2
+// line ends and a head found, the lowest both feet (with 2, each a foot), the arms hanging along the body line
+// (armsAlongTheBody).
+enum Shared { kNoneShared, kArmsShared, kLegsShared, kBothShared, kArmsAlong };
 static StrokeLabelling labelStrokesAt(const Figure& pen, const Figure* template_, double fine, int relaxed,
                                       double* unexplained = nullptr, bool quickArms = false,
-                                      Shared shared = kNoneShared) {
+                                      Shared shared = kNoneShared, double* headsBelow = nullptr) {
   StrokeLabelling out;
   const Figure templ = template_ && labelled(*template_) ? *template_ : standardFigure();
   const ReadDrawing read = readDrawing(pen, templ, relaxed);
@@ -1919,6 +2021,12 @@ static StrokeLabelling labelStrokesAt(const Figure& pen, const Figure* template_
     head.centre = drawnHead->centre, head.radius = drawnHead->radius;
   else
     head = findHead(r);
+  if (headsBelow && head.centre && head.radius > 0) {  // (the ink's lowest point, in head radii below its centre)
+    double lowest = -1e300;
+    for (const Stroke& st : drawing.strokes)
+      for (const InkPoint& q : st.points) lowest = std::max(lowest, q.y);
+    *headsBelow = (lowest - head.centre->y) / head.radius;
+  }
   const bool dotHead = drawnHead && drawnHead->dot;
   out.headCircle = head.centre.has_value() && !dotHead;
   const InkPoints ink = inkPoints(drawing, drawnHead ? drawnHead->stroke : -1);
@@ -1939,7 +2047,8 @@ static StrokeLabelling labelStrokesAt(const Figure& pen, const Figure* template_
   std::vector<cv::Point> ends = limbEnds(paths, r, head, loopHead, ink, relaxed > 0);
   if (relaxed >= 3 && ends.size() < 4) addLostEnds(ends, paths, r, ink);
   out.ends = int(ends.size());
-  if (shared && ends.size() != (shared == kBothShared ? 2u : 3u)) {
+  if (shared == kArmsAlong ? ends.empty() || ends.size() > 2 || !head.centre
+                           : shared && ends.size() != (shared == kBothShared ? 2u : 3u)) {
     out.why = "No limbs on one drawn path";
     return out;
   }
@@ -1952,9 +2061,19 @@ static StrokeLabelling labelStrokesAt(const Figure& pen, const Figure* template_
   std::sort(low.begin(), low.end(), [](cv::Point a, cv::Point b) { return a.y > b.y; });
   if (shared == kArmsShared && low[0].x < low[1].x) std::swap(low[0], low[1]);
   if (shared == kLegsShared && low[1].x < low[2].x) std::swap(low[1], low[2]);
+  // (kArmsAlong with two ends: the other a foot where it is as low as the lowest within a tenth of the head's height
+  // above it, else a hand the pen ends find: armsAlongTheBody.)
+  if (shared == kArmsAlong && low.size() == 2) {
+    const double headY = (head.centre->y - r.origin.y) * r.scale;
+    if (low[1].y < low[0].y - 0.1 * (low[0].y - headY))
+      low.pop_back();
+    else if (low[0].x < low[1].x)
+      std::swap(low[0], low[1]);
+  }
   const auto feetHands = shared == kArmsShared   ? std::pair{std::vector{low[0], low[1]}, std::vector{low[2], low[2]}}
                          : shared == kLegsShared ? std::pair{std::vector{low[0], low[0]}, std::vector{low[1], low[2]}}
                          : shared == kBothShared ? std::pair{std::vector{low[0], low[0]}, std::vector{low[1], low[1]}}
+                         : shared == kArmsAlong  ? std::pair{std::vector{low[0], low.back()}, std::vector<cv::Point>{}}
                                                  : feetAndHands(ends, paths);
   const InkEvidence evidence = wholeInk(drawing, loopHead ? drawnHead->stroke : -1, r);
   const FigureInk figure{drawing,
@@ -1994,8 +2113,8 @@ static StrokeLabelling labelStrokesAt(const Figure& pen, const Figure* template_
 }
 
 StrokeLabelling labelStrokes(const Figure& drawing, const Figure* template_) {
-  double unexplained = 0;
-  StrokeLabelling out = labelStrokesAt(drawing, template_, 1, 0, &unexplained);
+  double unexplained = 0, headsBelow = 0;
+  StrokeLabelling out = labelStrokesAt(drawing, template_, 1, 0, &unexplained, false, kNoneShared, &headsBelow);
   const int firstEnds = out.ends;
   // A reading that leaves a tenth of the ink unexplained is read again on a raster 1.5 times finer (whose thinned
   // ink keeps lines apart that run close and corners sharper), and that one taken where it leaves clearly less so
@@ -2033,6 +2152,13 @@ StrokeLabelling labelStrokes(const Figure& drawing, const Figure* template_) {
                                          firstEnds == 3 ? kLegsShared : kBothShared);
     if (one.ok && (!out.ok || sharedUnexplained < 0.7 * unexplained)) out = one, unexplained = sharedUnexplained;
   }
+  // A figure still not read whose ink thins to one or two line ends below a head (a side view standing at rest: the
+  // legs drawn over each other, the arms hanging along the body line): the lowest end both feet, or each a foot, and
+  // the arms along the body, guessed and marked uncertain, rather than nothing; where the ink reaches over three
+  // head radii below the head's centre (not a scribble of rings).
+  if (!out.ok && (firstEnds == 1 || firstEnds == 2) && headsBelow > 3)
+    if (StrokeLabelling along = labelStrokesAt(drawing, template_, 1, 0, &unexplained, true, kArmsAlong); along.ok)
+      out = along;
   return out;
 }
 
