@@ -229,8 +229,10 @@ TEST(UiSuggest, SketchesDrawnByANewUserAreLabelledNearlyAsMeant) {
   // drawn with the body).
   // label37 (a leg drawn as its own stroke from the body line puts the root where it starts): 130 of 144, 7 of 9;
   // kick3's three figures all within the bar, wave1's T-pose and jump2's initial still over it.
-  EXPECT_GE(within, 130);
-  EXPECT_GE(figuresWithin, 7);
+  // label42 (a level-armed T-pose read without a template narrows the standard figure's shoulders where the hands'
+  // reach and the head are both small for the torso): 142 of 144, 9 of 9; jump2's T-pose 2 to correct.
+  EXPECT_GE(within, 142);
+  EXPECT_GE(figuresWithin, 9);
 }
 
 namespace {
