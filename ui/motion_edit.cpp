@@ -486,6 +486,13 @@ std::string refinementSummary(const MotionEditInfo& info) {
   return text + unmet + (info.closingLaidOut ? "; closing figure read as beside the first, in place" : "");
 }
 
+SummaryTone refinementTone(const MotionEditInfo& info) {
+  if (info.initialUnmet.empty() && info.closingUnmet.empty()) return SummaryTone::met;
+  if (info.initialBones == 0 || info.closingBones == 0) return SummaryTone::off;  // (compared by pixels)
+  return std::max(info.initialAngleDegrees, info.closingAngleDegrees) <= kCloseSummaryDegrees ? SummaryTone::close
+                                                                                              : SummaryTone::off;
+}
+
 std::string unmetBonesList(const MotionEditInfo& info) {
   std::string out;
   for (auto [names, figure] : {std::pair{&info.initialUnmet, "Initial"}, {&info.closingUnmet, "Closing"}}) {

@@ -118,6 +118,13 @@ MotionEditInfo motionEditInfo(const AppState& s);
 // compared. unmetBonesList names them all, a line per figure ("" if none).
 std::string refinementSummary(const MotionEditInfo& info);
 std::string unmetBonesList(const MotionEditInfo& info);
+// How the summary reads: met (every drawn bone met), close (some left unmet,
+// both figures' mean bone angle within kCloseSummaryDegrees: the pose looks
+// as drawn, a loose drawing's bones beyond their precision), off (a figure's
+// mean angle beyond it: the motion visibly differs from the drawing).
+enum class SummaryTone { met, close, off };
+constexpr double kCloseSummaryDegrees = 8;
+SummaryTone refinementTone(const MotionEditInfo& info);
 
 // The parts of a sketch refinement reads (figure joints, trajectory lines
 // with their joints and points), hashed: equal keys give equal motions.

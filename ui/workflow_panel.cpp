@@ -160,10 +160,18 @@ void captureCleanupCheckbox(AppState& s) {
                       "frame-to-frame shake (joints move 0.2 cm RMS). Off: the capture exactly as recorded.");
 }
 
-// Green when every drawn bone is met, amber when some are left unmet.
+// Green when every drawn bone is met, the usual text colour when some are left unmet but the pose looks as drawn,
+// amber when a figure's bones are off on average (refinementTone).
 ImVec4 summaryColor(const MotionEditInfo& info) {
-  return info.initialUnmet.empty() && info.closingUnmet.empty() ? ImVec4(0.45f, 0.85f, 0.55f, 1)
-                                                                 : ImVec4(0.95f, 0.75f, 0.35f, 1);
+  switch (refinementTone(info)) {
+    case SummaryTone::met:
+      return ImVec4(0.45f, 0.85f, 0.55f, 1);
+    case SummaryTone::close:
+      return ImGui::GetStyleColorVec4(ImGuiCol_Text);
+    case SummaryTone::off:
+      break;
+  }
+  return ImVec4(0.95f, 0.75f, 0.35f, 1);
 }
 
 // On hover over the refinement's summary: what its numbers mean, and the end poses in pixels.
@@ -174,8 +182,10 @@ void refinementTooltip(const MotionEditInfo& info) {
       "The bones' angle is the mean angle between each drawn bone and the motion's, on each figure.\n"
       "Your figure's proportions are yours: the joints need not meet it (end poses %.1f / %.1f px away).\n"
       "A bone is not met when its direction or its foreshortening stays beyond what the drawing's\n"
-      "own imprecision allows.%s%s",
-      info.initialErrorPx, info.closingErrorPx, unmet.empty() ? "" : "\n\n", unmet.c_str());
+      "own imprecision allows. Refinement turns a bone only as far as keeps the pose natural, so on a\n"
+      "loosely drawn figure some stay unmet; the line turns amber when a figure is more than %.0f\u00b0\n"
+      "off on average.%s%s",
+      info.initialErrorPx, info.closingErrorPx, kCloseSummaryDegrees, unmet.empty() ? "" : "\n\n", unmet.c_str());
 }
 
 // A progress line with its elapsed time: a bar against the last run's

@@ -105,7 +105,14 @@ TEST(UiCommands, TheRefinementIsReportedInTheUsersWords) {
   EXPECT_EQ(unmetBonesList(info),
             "Initial posture, not met: root-spine, spine-left shoulder, right hip-knee\n"
             "Closing posture, not met: left knee-ankle");
+  // Bones left unmet on figures a few degrees off on average read as close, not as a warning; a figure whose bones
+  // are off by more on average does warn.
+  EXPECT_EQ(refinementTone(info), SummaryTone::close);
+  info.closingAngleDegrees = kCloseSummaryDegrees + 0.5;
+  EXPECT_EQ(refinementTone(info), SummaryTone::off);
+  info.closingAngleDegrees = 4.26;
   info.initialUnmet.clear(), info.closingUnmet.clear();
+  EXPECT_EQ(refinementTone(info), SummaryTone::met);
   // A closing figure drawn beside the first, read as the page's layout (sketch/layout_reading.h), is said.
   info.closingLaidOut = true;
   EXPECT_EQ(refinementSummary(info), "bones 3.1\u00b0 / 4.3\u00b0 from the figures, lines 4.0 px; closing figure read "
