@@ -7,8 +7,12 @@
 #pragma once
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <functional>
 #include <memory>
+#include <nlohmann/json.hpp>
+#include <optional>
 #include <random>
 #include <string>
 #include <vector>
@@ -85,6 +89,113 @@ inline Clip withArtistProportions(const Clip& clip, const JointRoles& roles, con
   return out;
 }
 
+// Habits of a hand that draws stick figures (the new user's drawing, bench/RESULTS.md session 21), each
+// kept alike across one drawing, applied to the figures as drawn (canvas, y down) before the hand's noise:
+// - legSplayDegrees: each leg turned about its hip away from the body's middle on the canvas (an inverted
+//   V), in the T-pose and both postures alike;
+// - hangingArmLengthening: each arm (both bones) drawn 1 + h * (how far the arm points down: the
+//   shoulder-to-wrist direction's canvas y, 0 when level or raised) times its length, so a hanging arm is
+//   longer than the T-pose's level one;
+// - postureHipSpread: in the two postures the hips drawn this times as far from the root as the figure puts
+//   them (their legs moved along); the T-pose's as they are;
+// - shoulderSlopeDegrees: each neck-to-shoulder bone turned down on the canvas about the neck (its arm
+//   moved along), in all three figures.
+struct DrawingHabits {
+  double legSplayDegrees = 0, hangingArmLengthening = 0, postureHipSpread = 1, shoulderSlopeDegrees = 0;
+};
+
+// One hand's habits, as the new user's drawing has them: legs 12-30 degrees off vertical, hanging arms
+// 1.15-1.45x, the postures' hips 0.55-0.9 of their spread, shoulders 8-25 degrees down from level.
+inline DrawingHabits randomDrawingHabits(std::mt19937& rng) {
+  auto u = [&](double a, double b) { return std::uniform_real_distribution<double>(a, b)(rng); };
+  DrawingHabits h;
+  h.legSplayDegrees = u(12, 30), h.hangingArmLengthening = u(0.15, 0.45);
+  h.postureHipSpread = u(0.55, 0.9), h.shoulderSlopeDegrees = u(8, 25);
+  return h;
+}
+
+inline nlohmann::json habitsJson(const DrawingHabits& h) {
+  return {{"leg_splay_deg", h.legSplayDegrees},
+          {"hanging_arm_lengthening", h.hangingArmLengthening},
+          {"posture_hip_spread", h.postureHipSpread},
+          {"shoulder_slope_deg", h.shoulderSlopeDegrees}};
+}
+
+namespace detail {
+// Moves joint j and every joint below it in the stick figure by `by`.
+inline void moveSubtree(Figure& f, SketchJoint j, Vec2 by) {
+  if (f.has(j)) f.set(j, f.at(j) + by);
+  for (auto [p, c] : sketchBones())
+    if (p == j) moveSubtree(f, c, by);
+}
+// Turns joint j and every joint below it about `pivot` by `radians` (canvas: x right, y down).
+inline void turnSubtree(Figure& f, SketchJoint j, Vec2 pivot, double radians) {
+  if (f.has(j)) {
+    const Vec2 v = f.at(j) - pivot;
+    const double c = std::cos(radians), s = std::sin(radians);
+    f.set(j, pivot + Vec2{c * v.x - s * v.y, s * v.x + c * v.y});
+  }
+  for (auto [p, ch] : sketchBones())
+    if (p == j) turnSubtree(f, ch, pivot, radians);
+}
+}  // namespace detail
+
+// `h` applied to one figure as drawn; `posture`: the initial or closing figure (the hips' spread),
+// `tposeSide[k]` the T-pose's side (-1 left, +1 right on the canvas) of the left (k = 0) and right hip,
+// used where this figure's hip is within 2 px of its root.
+inline void applyDrawingHabits(Figure& f, const DrawingHabits& h, bool posture, const std::array<double, 2>& tposeSide) {
+  using detail::moveSubtree, detail::turnSubtree;
+  using J = SketchJoint;
+  if (!f.has(J::root)) return;
+  const Vec2 root = f.at(J::root);
+  if (posture && h.postureHipSpread != 1)
+    for (J hip : {J::l_hip, J::r_hip})
+      if (f.has(hip)) moveSubtree(f, hip, (f.at(hip) - root) * (h.postureHipSpread - 1));
+  const double splay = h.legSplayDegrees * M_PI / 180;
+  for (int k = 0; k < 2 && splay != 0; ++k) {
+    const J hip = k == 0 ? J::l_hip : J::r_hip, knee = k == 0 ? J::l_knee : J::r_knee;
+    if (!f.has(hip)) continue;
+    const double dx = f.at(hip).x - root.x;
+    const double side = std::abs(dx) > 2 ? (dx < 0 ? -1.0 : 1.0) : tposeSide[size_t(k)];
+    turnSubtree(f, knee, f.at(hip), side < 0 ? splay : -splay);  // +angle turns a downward bone to the left
+  }
+  const double slope = h.shoulderSlopeDegrees * M_PI / 180;
+  for (J sh : {J::l_shoulder, J::r_shoulder}) {
+    if (slope == 0 || !f.has(sh) || !f.has(J::neck)) continue;
+    const Vec2 v = f.at(sh) - f.at(J::neck);
+    if (length(v) < 1e-9) continue;
+    // Down on the canvas (+y): a bone pointing right turns by +angle, left by -angle; the more it points
+    // sideways, the more of the slope it gets (a bone seen end-on has none to show).
+    const double sideways = v.x / length(v);
+    turnSubtree(f, sh, f.at(J::neck), slope * sideways);
+  }
+  for (int k = 0; k < 2 && h.hangingArmLengthening != 0; ++k) {
+    const J sh = k == 0 ? J::l_shoulder : J::r_shoulder, el = k == 0 ? J::l_elbow : J::r_elbow,
+            wr = k == 0 ? J::l_wrist : J::r_wrist;
+    if (!f.has(sh) || !f.has(el) || !f.has(wr)) continue;
+    const Vec2 arm = f.at(wr) - f.at(sh);
+    const double down = length(arm) > 1e-9 ? std::max(0.0, arm.y / length(arm)) : 0.0;
+    const double grow = h.hangingArmLengthening * down;
+    const Vec2 upper = f.at(el) - f.at(sh), fore = f.at(wr) - f.at(el);
+    moveSubtree(f, el, upper * grow);
+    moveSubtree(f, wr, fore * grow);
+  }
+}
+
+// `h` applied to a drawing's three figures alike.
+inline void applyDrawingHabits(SketchDocument& doc, const DrawingHabits& h) {
+  using J = SketchJoint;
+  std::array<double, 2> side = {-1, 1};
+  const Figure& t = doc.tpose;
+  if (t.has(J::l_hip) && t.has(J::r_hip)) {
+    const double s = t.at(J::l_hip).x < t.at(J::r_hip).x ? -1.0 : 1.0;
+    side = {s, -s};
+  }
+  applyDrawingHabits(doc.tpose, h, false, side);
+  applyDrawingHabits(doc.initial, h, true, side);
+  applyDrawingHabits(doc.closing, h, true, side);
+}
+
 struct DrawingOptions {
   double artistShare = 0.75;  // share of drawings with the artist's own proportions (else the skeleton's)
   double mirrorShare = 0.5;   // share of performances drawn as their mirror image
@@ -99,6 +210,9 @@ struct DrawingOptions {
   bool besideLinesFollow = true;  // its lines drawn on to the closing figure beside (false: about the first figure)
   double inPlaceTravel = 0.3;
   int lines = 2;  // motion lines drawn, on the joints that travel farthest (0: the two postures alone)
+  // Drawing habits (DrawingHabits) on every drawing, drawn from a generator of their own seeded by the
+  // drawing (so the drawings, their views and noise are the same as without).
+  bool habits = false;
 };
 
 struct Drawing {
@@ -108,6 +222,7 @@ struct Drawing {
   int startFrame = 0, endFrame = 0;
   bool mirrored = false, artist = false;
   ArtistStyle style;
+  std::optional<DrawingHabits> habits;  // DrawingOptions::habits
   double yawDegrees = 0, elevationDegrees = 0;
   std::vector<SketchJoint> lines;
   bool beside = false;  // its closing figure drawn beside the first (DrawingOptions::besideInPlace)
@@ -157,6 +272,13 @@ inline Drawing drawPerformance(const Clip& b, const JointRoles& roles, std::mt19
   for (int k = 0; k < std::min<int>(o.lines, int(travel.size())); ++k) d.lines.push_back(travel[size_t(k)].second);
   d.doc = sketchFromClip(drawn, roles, cam, d.lines);
   const SketchDocument clean = d.doc;
+  if (o.habits) {
+    std::seed_seq seq{unsigned(d.startFrame), unsigned(d.endFrame), unsigned(std::hash<std::string>{}(b.name)),
+                      unsigned(d.yawDegrees * 1e6), unsigned(d.elevationDegrees * 1e6), unsigned(d.mirrored)};
+    std::mt19937 own(seq);
+    d.habits = randomDrawingHabits(own);
+    applyDrawingHabits(d.doc, *d.habits);  // the lines below are drawn on from the figures as drawn
+  }
   for (Figure* f : {&d.doc.tpose, &d.doc.initial, &d.doc.closing})
     addFigureNoise(*f, rng, o.boneError, o.figureJitterPx);
   // Each line is drawn on from the figures' joints as drawn.

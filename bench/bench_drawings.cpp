@@ -11,7 +11,10 @@
 // stands on, and the 2D agreement.
 // Usage: bench_drawings [--cases N] [--seed S] [--data DIR] [--artist-share F] [--mirror-share F]
 //                       [--readings proportions,positions,paper] [--beside H [--beside-lines-stay]] [--layout 0|1]
-//                       [--elevation-from-bones 0|1]   -> JSON on stdout
+//                       [--elevation-from-bones 0|1] [--habits 0|1] [--dump-dir D]   -> JSON on stdout
+// --habits 1: every drawing drawn with a hand's habits (artist_sketch.h DrawingHabits: legs splayed, hanging
+// arms longer, the postures' hips narrower, shoulders sloping), the same drawings otherwise; each case
+// reports its habit amounts. --dump-dir D: each case's sketch written to D/case_N.msketch.json.
 // --elevation-from-bones 0: the proportions reading keeps retrieval's view elevation
 // (RefineOptions::elevationFromBones); each case reports view_turn_deg, how far the view was turned.
 // --beside H: motions in place drawn with the closing figure H figure heights beside the first
@@ -64,6 +67,7 @@ int main(int argc, char** argv) {
   unsigned seed = 1;
   std::string data = std::string(MS_SHARED_DIR) + "/data/bandai-namco-1/data";
   bench::DrawingOptions drawing;
+  std::string dumpDir;  // --dump-dir D: each case's sketch written to D/case_N.msketch.json
   bool layout = true;  // RetrievalOptions::layout (off: the figures' placement is always travel)
   bool elevationFromBones = RefineOptions{}.elevationFromBones;
   std::vector<std::string> readings = {"proportions", "positions", "paper"};
@@ -82,6 +86,10 @@ int main(int argc, char** argv) {
       drawing.besideInPlace = std::atof(argv[++i]);
     else if (!std::strcmp(argv[i], "--beside-lines-stay"))
       drawing.besideLinesFollow = false;
+    else if (!std::strcmp(argv[i], "--dump-dir"))
+      dumpDir = argv[++i];
+    else if (!std::strcmp(argv[i], "--habits"))
+      drawing.habits = std::atoi(argv[++i]) != 0;
     else if (!std::strcmp(argv[i], "--layout"))
       layout = std::atoi(argv[++i]) != 0;
     else if (!std::strcmp(argv[i], "--elevation-from-bones"))
@@ -124,6 +132,7 @@ int main(int argc, char** argv) {
                         {"bone_error", drawing.boneError},
                         {"line_wobble_px", drawing.lineWobblePx},
                         {"beside", drawing.besideInPlace},
+                        {"habits", drawing.habits},
                         {"elevation_from_bones", elevationFromBones},
                         {"cases", nlohmann::json::array()}};
   std::map<std::string, Tally> tally;
@@ -151,6 +160,8 @@ int main(int argc, char** argv) {
     if (d.artist)
       cj["style"] = {{"legs", d.style.legs}, {"arms", d.style.arms}, {"torso", d.style.torso},
                      {"head", d.style.head}, {"hips", d.style.hips}, {"shoulders", d.style.shoulders}};
+    if (d.habits) cj["habits"] = bench::habitsJson(*d.habits);
+    if (!dumpDir.empty()) saveSketch(d.doc, dumpDir + "/case_" + std::to_string(q) + ".msketch.json");
     if (!res || res->empty()) {
       cj["error"] = res ? "no result" : res.error().str();
       out["cases"].push_back(cj);

@@ -41,7 +41,7 @@
 // the motion takes; the factors come from their own generator (per seed), so the drawings are those without it.
 // --duration-weight W, --duration-tolerance R, --duration-window R: SegmentPriorSettings::target*.
 // Usage: bench_retrieval_drawings [--data DIR] [--seeds 1,2,3] [--clips N] [--variants paper,previous,...]
-//        [--hold-out clip|style|none] [--beside H] [--duration-guess F]
+//        [--hold-out clip|style|none] [--beside H] [--duration-guess F] [--habits 0|1]
 //        [--library-proportions 0|1] [--unlined-travel-weight W] [--line-overrun-weight W] [--travel-margin R]
 //        [--centroid-weight W] [--bone-vector-weight W] [--paper-distance-weight W] [--fit-weight W]
 //        [--fit-joint-sigma PX] [--fit-candidates N] [--fit-line-weight W] [--fit-scale-sigma S]
@@ -203,6 +203,7 @@ int main(int argc, char** argv) {
   std::vector<unsigned> seeds = {1, 2, 3};
   int clipsPerSeed = 24;
   bool besideLinesFollow = true;  // --beside-lines-stay: the lines drawn about the first figure
+  bool habits = false;            // --habits 1: drawings with a hand's habits (artist_sketch.h DrawingHabits)
   int lines = 2;                  // motion lines per drawing (artist_sketch.h DrawingOptions::lines)
   double beside = 0;              // motions in place drawn with the closing figure this far beside the first
   std::string holdOut = "clip";  // clip: the drawn clip left out; style: every clip of its style (another performer)
@@ -236,6 +237,7 @@ int main(int argc, char** argv) {
           "--fit-line-weight W --fit-scale-sigma S --trajectory-candidates N "
           "--position-weight W --trajectory-weight W --mirrored-cost C --initial-candidates N --paired-candidates N "
           "--layout 0|1 --layout-cost C --layout-cost-without-lines C [--beside H [--beside-lines-stay]] [--lines N]\n"
+          "  [--habits 0|1]\n"
           "  [--duration-guess F [--duration-weight W --duration-tolerance R --duration-window R]]\n"
           "  MS_EVAL_VERBOSE=1 lists the misses on stderr. Prints one JSON object.\n");
       return 0;
@@ -248,6 +250,8 @@ int main(int argc, char** argv) {
       clipsPerSeed = std::stoi(next());
     else if (a == "--beside")
       beside = std::stod(next());
+    else if (a == "--habits")
+      habits = std::stoi(next()) != 0;
     else if (a == "--lines")
       lines = std::stoi(next());
     else if (a == "--duration-guess") {
@@ -387,6 +391,7 @@ int main(int argc, char** argv) {
         dopt.mirrorShare = kind == 2 ? 1 : 0;
         dopt.besideInPlace = beside;
         dopt.lines = lines;
+        dopt.habits = habits;
         dopt.besideLinesFollow = besideLinesFollow;
         bench::Drawing d = bench::drawPerformance(b, roles, rng, dopt);
         if (durationGuess > 0) {
@@ -415,6 +420,7 @@ int main(int argc, char** argv) {
             nlohmann::json row = {{"kind", kinds[kind]}, {"variant", v}, {"truth", issueAction(truth)},
                                   {"clip", d.clip}, {"yaw", d.yawDegrees}, {"seed", seed},
                                   {"start", d.startFrame}, {"end", d.endFrame}};
+            if (d.habits) row["habits"] = bench::habitsJson(*d.habits);
             if (d.doc.durationSeconds) row["duration"] = *d.doc.durationSeconds;
             double act = 0;
             for (int f = 0; f < d.truth.frameCount; f += 3)
@@ -491,6 +497,7 @@ int main(int argc, char** argv) {
   out["data"] = {{"clips", clips.size()}, {"frames", all.store().frames}, {"eligible_clips", eligible.size()}};
   out["seeds"] = seeds;
   out["clips_per_seed"] = clipsPerSeed;
+  out["habits"] = habits;
   if (durationGuess > 0)
     out["duration_guess"] = {{"factor", durationGuess},
                              {"weight", now.prior.targetWeight},
