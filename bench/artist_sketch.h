@@ -91,15 +91,15 @@ inline Clip withArtistProportions(const Clip& clip, const JointRoles& roles, con
 
 // Habits of a hand that draws stick figures (the new user's drawing, bench/RESULTS.md session 21), each
 // kept alike across one drawing, applied to the figures as drawn (canvas, y down) before the hand's noise:
-// - legSplayDegrees: each leg turned about its hip away from the body's middle on the canvas (an inverted
-//   V), in the T-pose and both postures alike;
+// - legSplayDegrees: each leg turned about its hip away from the other on the canvas (an inverted V), in the
+//   T-pose and both postures alike, as far as the figure shows its hips side by side (none in a side view);
 // - hangingArmLengthening: each arm (both bones) drawn 1 + h * (how far the arm points down: the
 //   shoulder-to-wrist direction's canvas y, 0 when level or raised) times its length, so a hanging arm is
 //   longer than the T-pose's level one;
 // - postureHipSpread: in the two postures the hips drawn this times as far from the root as the figure puts
 //   them (their legs moved along); the T-pose's as they are;
 // - shoulderSlopeDegrees: each neck-to-shoulder bone turned down on the canvas about the neck (its arm
-//   moved along), in all three figures.
+//   moved along, not turned), in all three figures.
 struct DrawingHabits {
   double legSplayDegrees = 0, hangingArmLengthening = 0, postureHipSpread = 1, shoulderSlopeDegrees = 0;
 };
@@ -141,22 +141,24 @@ inline void turnSubtree(Figure& f, SketchJoint j, Vec2 pivot, double radians) {
 }  // namespace detail
 
 // `h` applied to one figure as drawn; `posture`: the initial or closing figure (the hips' spread),
-// `tposeSide[k]` the T-pose's side (-1 left, +1 right on the canvas) of the left (k = 0) and right hip,
-// used where this figure's hip is within 2 px of its root.
-inline void applyDrawingHabits(Figure& f, const DrawingHabits& h, bool posture, const std::array<double, 2>& tposeSide) {
+// `tposeSide[k]` the T-pose's side (-1 left, +1 right on the canvas) of the left (k = 0) and right hip, used
+// where this figure's hips are within 2 px of each other; `tposeHipsPx` the T-pose's hips' canvas spread.
+inline void applyDrawingHabits(Figure& f, const DrawingHabits& h, bool posture, const std::array<double, 2>& tposeSide,
+                               double tposeHipsPx) {
   using detail::moveSubtree, detail::turnSubtree;
   using J = SketchJoint;
-  if (!f.has(J::root)) return;
+  if (!f.has(J::root) || !f.has(J::l_hip) || !f.has(J::r_hip)) return;
   const Vec2 root = f.at(J::root);
+  // The legs spread as far as the body's frontal plane shows them: fully where the hips are seen as wide as
+  // the (frontal) T-pose's, none in a side view.
+  const double hipsDx = f.at(J::l_hip).x - f.at(J::r_hip).x;
+  const double shown = tposeHipsPx > 1e-9 ? std::min(1.0, std::abs(hipsDx) / tposeHipsPx) : 1.0;
   if (posture && h.postureHipSpread != 1)
-    for (J hip : {J::l_hip, J::r_hip})
-      if (f.has(hip)) moveSubtree(f, hip, (f.at(hip) - root) * (h.postureHipSpread - 1));
-  const double splay = h.legSplayDegrees * M_PI / 180;
+    for (J hip : {J::l_hip, J::r_hip}) moveSubtree(f, hip, (f.at(hip) - root) * (h.postureHipSpread - 1));
+  const double splay = h.legSplayDegrees * M_PI / 180 * shown;
   for (int k = 0; k < 2 && splay != 0; ++k) {
     const J hip = k == 0 ? J::l_hip : J::r_hip, knee = k == 0 ? J::l_knee : J::r_knee;
-    if (!f.has(hip)) continue;
-    const double dx = f.at(hip).x - root.x;
-    const double side = std::abs(dx) > 2 ? (dx < 0 ? -1.0 : 1.0) : tposeSide[size_t(k)];
+    const double side = std::abs(hipsDx) > 2 ? ((k == 0) == (hipsDx < 0) ? -1.0 : 1.0) : tposeSide[size_t(k)];
     turnSubtree(f, knee, f.at(hip), side < 0 ? splay : -splay);  // +angle turns a downward bone to the left
   }
   const double slope = h.shoulderSlopeDegrees * M_PI / 180;
@@ -165,9 +167,10 @@ inline void applyDrawingHabits(Figure& f, const DrawingHabits& h, bool posture, 
     const Vec2 v = f.at(sh) - f.at(J::neck);
     if (length(v) < 1e-9) continue;
     // Down on the canvas (+y): a bone pointing right turns by +angle, left by -angle; the more it points
-    // sideways, the more of the slope it gets (a bone seen end-on has none to show).
-    const double sideways = v.x / length(v);
-    turnSubtree(f, sh, f.at(J::neck), slope * sideways);
+    // sideways, the more of the slope it gets (a bone seen end-on has none to show). The arm moves with the
+    // shoulder, its direction kept (a T-pose's arms still held out level).
+    const double a = slope * v.x / length(v), c = std::cos(a), sn = std::sin(a);
+    moveSubtree(f, sh, f.at(J::neck) + Vec2{c * v.x - sn * v.y, sn * v.x + c * v.y} - f.at(sh));
   }
   for (int k = 0; k < 2 && h.hangingArmLengthening != 0; ++k) {
     const J sh = k == 0 ? J::l_shoulder : J::r_shoulder, el = k == 0 ? J::l_elbow : J::r_elbow,
@@ -186,14 +189,15 @@ inline void applyDrawingHabits(Figure& f, const DrawingHabits& h, bool posture, 
 inline void applyDrawingHabits(SketchDocument& doc, const DrawingHabits& h) {
   using J = SketchJoint;
   std::array<double, 2> side = {-1, 1};
+  double hipsPx = 0;
   const Figure& t = doc.tpose;
   if (t.has(J::l_hip) && t.has(J::r_hip)) {
     const double s = t.at(J::l_hip).x < t.at(J::r_hip).x ? -1.0 : 1.0;
-    side = {s, -s};
+    side = {s, -s}, hipsPx = std::abs(t.at(J::l_hip).x - t.at(J::r_hip).x);
   }
-  applyDrawingHabits(doc.tpose, h, false, side);
-  applyDrawingHabits(doc.initial, h, true, side);
-  applyDrawingHabits(doc.closing, h, true, side);
+  applyDrawingHabits(doc.tpose, h, false, side, hipsPx);
+  applyDrawingHabits(doc.initial, h, true, side, hipsPx);
+  applyDrawingHabits(doc.closing, h, true, side, hipsPx);
 }
 
 struct DrawingOptions {
