@@ -228,6 +228,7 @@ int main(int argc, char** argv) {
                   {"read_trajectory_px", m.readTrajectoryErrorPx},
                   {"bone_angle_deg", angle},
                   {"unmet_bones", m.initialAgreement.unmet.size() + m.closingAgreement.unmet.size()},
+                  {"unmet", {{"initial", m.initialAgreement.unmet}, {"closing", m.closingAgreement.unmet}}},
                   {"jitter_vs_source", m.jitter / std::max(m.sourceJitter, 1e-12)},
                   {"added_travel_cm", added},
                   {"view_turn_deg", ms::angle(conjugate(chosen.camera.rotation) * r->camera.rotation) * 180 / M_PI},
