@@ -217,7 +217,18 @@ struct DrawingOptions {
   // Drawing habits (DrawingHabits) on every drawing, drawn from a generator of their own seeded by the
   // drawing (so the drawings, their views and noise are the same as without).
   bool habits = false;
+  // With habits: only this one of them ("legs", "arms", "hips", "shoulders"; "" = all), the others at none.
+  std::string habitOnly;
 };
+
+// A bench's --habits value: 0, 1 (all habits) or one habit's name (DrawingOptions::habitOnly); false when
+// it is none of these.
+inline bool parseHabitsFlag(const std::string& v, DrawingOptions& o) {
+  if (v != "0" && v != "1" && v != "legs" && v != "arms" && v != "hips" && v != "shoulders") return false;
+  o.habits = v != "0";
+  o.habitOnly = v == "0" || v == "1" ? "" : v;
+  return true;
+}
 
 struct Drawing {
   SketchDocument doc;
@@ -281,6 +292,13 @@ inline Drawing drawPerformance(const Clip& b, const JointRoles& roles, std::mt19
                       unsigned(d.yawDegrees * 1e6), unsigned(d.elevationDegrees * 1e6), unsigned(d.mirrored)};
     std::mt19937 own(seq);
     d.habits = randomDrawingHabits(own);
+    const std::string& only = o.habitOnly;
+    if (!only.empty()) {
+      if (only != "legs") d.habits->legSplayDegrees = 0;
+      if (only != "arms") d.habits->hangingArmLengthening = 0;
+      if (only != "hips") d.habits->postureHipSpread = 1;
+      if (only != "shoulders") d.habits->shoulderSlopeDegrees = 0;
+    }
     applyDrawingHabits(d.doc, *d.habits);  // the lines below are drawn on from the figures as drawn
   }
   for (Figure* f : {&d.doc.tpose, &d.doc.initial, &d.doc.closing})

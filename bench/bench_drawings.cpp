@@ -11,10 +11,11 @@
 // stands on, and the 2D agreement.
 // Usage: bench_drawings [--cases N] [--seed S] [--data DIR] [--artist-share F] [--mirror-share F]
 //                       [--readings proportions,positions,paper] [--beside H [--beside-lines-stay]] [--layout 0|1]
-//                       [--elevation-from-bones 0|1] [--habits 0|1] [--dump-dir D]   -> JSON on stdout
+//                       [--elevation-from-bones 0|1] [--habits 0|1|legs|...] [--dump-dir D]   -> JSON on stdout
 // --habits 1: every drawing drawn with a hand's habits (artist_sketch.h DrawingHabits: legs splayed, hanging
 // arms longer, the postures' hips narrower, shoulders sloping), the same drawings otherwise; each case
-// reports its habit amounts. --dump-dir D: each case's sketch written to D/case_N.msketch.json.
+// reports its habit amounts; --habits legs|arms|hips|shoulders: that habit alone.
+// --dump-dir D: each case's sketch written to D/case_N.msketch.json.
 // --elevation-from-bones 0: the proportions reading keeps retrieval's view elevation
 // (RefineOptions::elevationFromBones); each case reports view_turn_deg, how far the view was turned.
 // --beside H: motions in place drawn with the closing figure H figure heights beside the first
@@ -88,8 +89,12 @@ int main(int argc, char** argv) {
       drawing.besideLinesFollow = false;
     else if (!std::strcmp(argv[i], "--dump-dir"))
       dumpDir = argv[++i];
-    else if (!std::strcmp(argv[i], "--habits"))
-      drawing.habits = std::atoi(argv[++i]) != 0;
+    else if (!std::strcmp(argv[i], "--habits")) {
+      if (!bench::parseHabitsFlag(argv[++i], drawing)) {
+        std::fprintf(stderr, "bench_drawings: --habits takes 0, 1, legs, arms, hips or shoulders\n");
+        return 2;
+      }
+    }
     else if (!std::strcmp(argv[i], "--layout"))
       layout = std::atoi(argv[++i]) != 0;
     else if (!std::strcmp(argv[i], "--elevation-from-bones"))
@@ -132,7 +137,7 @@ int main(int argc, char** argv) {
                         {"bone_error", drawing.boneError},
                         {"line_wobble_px", drawing.lineWobblePx},
                         {"beside", drawing.besideInPlace},
-                        {"habits", drawing.habits},
+                        {"habits", drawing.habits ? (drawing.habitOnly.empty() ? "all" : drawing.habitOnly) : "none"},
                         {"elevation_from_bones", elevationFromBones},
                         {"cases", nlohmann::json::array()}};
   std::map<std::string, Tally> tally;

@@ -41,7 +41,7 @@
 // the motion takes; the factors come from their own generator (per seed), so the drawings are those without it.
 // --duration-weight W, --duration-tolerance R, --duration-window R: SegmentPriorSettings::target*.
 // Usage: bench_retrieval_drawings [--data DIR] [--seeds 1,2,3] [--clips N] [--variants paper,previous,...]
-//        [--hold-out clip|style|none] [--beside H] [--duration-guess F] [--habits 0|1]
+//        [--hold-out clip|style|none] [--beside H] [--duration-guess F] [--habits 0|1|legs|...]
 //        [--library-proportions 0|1] [--unlined-travel-weight W] [--line-overrun-weight W] [--travel-margin R]
 //        [--centroid-weight W] [--bone-vector-weight W] [--paper-distance-weight W] [--fit-weight W]
 //        [--fit-joint-sigma PX] [--fit-candidates N] [--fit-line-weight W] [--fit-scale-sigma S]
@@ -203,7 +203,7 @@ int main(int argc, char** argv) {
   std::vector<unsigned> seeds = {1, 2, 3};
   int clipsPerSeed = 24;
   bool besideLinesFollow = true;  // --beside-lines-stay: the lines drawn about the first figure
-  bool habits = false;            // --habits 1: drawings with a hand's habits (artist_sketch.h DrawingHabits)
+  bench::DrawingOptions habits;  // --habits 1|legs|...: drawings with a hand's habits (artist_sketch.h DrawingHabits)
   int lines = 2;                  // motion lines per drawing (artist_sketch.h DrawingOptions::lines)
   double beside = 0;              // motions in place drawn with the closing figure this far beside the first
   std::string holdOut = "clip";  // clip: the drawn clip left out; style: every clip of its style (another performer)
@@ -237,7 +237,7 @@ int main(int argc, char** argv) {
           "--fit-line-weight W --fit-scale-sigma S --trajectory-candidates N "
           "--position-weight W --trajectory-weight W --mirrored-cost C --initial-candidates N --paired-candidates N "
           "--layout 0|1 --layout-cost C --layout-cost-without-lines C [--beside H [--beside-lines-stay]] [--lines N]\n"
-          "  [--habits 0|1]\n"
+          "  [--habits 0|1|legs|arms|hips|shoulders]\n"
           "  [--duration-guess F [--duration-weight W --duration-tolerance R --duration-window R]]\n"
           "  MS_EVAL_VERBOSE=1 lists the misses on stderr. Prints one JSON object.\n");
       return 0;
@@ -250,8 +250,12 @@ int main(int argc, char** argv) {
       clipsPerSeed = std::stoi(next());
     else if (a == "--beside")
       beside = std::stod(next());
-    else if (a == "--habits")
-      habits = std::stoi(next()) != 0;
+    else if (a == "--habits") {
+      if (!bench::parseHabitsFlag(next(), habits)) {
+        std::fprintf(stderr, "bench_retrieval_drawings: --habits takes 0, 1, legs, arms, hips or shoulders\n");
+        return 2;
+      }
+    }
     else if (a == "--lines")
       lines = std::stoi(next());
     else if (a == "--duration-guess") {
@@ -391,7 +395,7 @@ int main(int argc, char** argv) {
         dopt.mirrorShare = kind == 2 ? 1 : 0;
         dopt.besideInPlace = beside;
         dopt.lines = lines;
-        dopt.habits = habits;
+        dopt.habits = habits.habits, dopt.habitOnly = habits.habitOnly;
         dopt.besideLinesFollow = besideLinesFollow;
         bench::Drawing d = bench::drawPerformance(b, roles, rng, dopt);
         if (durationGuess > 0) {
@@ -497,7 +501,7 @@ int main(int argc, char** argv) {
   out["data"] = {{"clips", clips.size()}, {"frames", all.store().frames}, {"eligible_clips", eligible.size()}};
   out["seeds"] = seeds;
   out["clips_per_seed"] = clipsPerSeed;
-  out["habits"] = habits;
+  out["habits"] = habits.habits ? (habits.habitOnly.empty() ? "all" : habits.habitOnly) : "none";
   if (durationGuess > 0)
     out["duration_guess"] = {{"factor", durationGuess},
                              {"weight", now.prior.targetWeight},
