@@ -344,6 +344,11 @@ inline std::string styleOf(const std::string& clipName) {
   return clipName.substr(b + 1, c == std::string::npos ? c : c - b - 1);
 }
 
+// Angle (degrees) between each of the 15 posture bones of two poses (sketchBones() order; a bone whose joints
+// are unmapped left out), each in its own body's heading frame (turned about Y so the hips face +Z).
+inline std::vector<double> poseBoneAnglesDegrees(const Clip& a, int fa, const Clip& b, int fb,
+                                                 const JointRoles& roles);
+
 // Mean angle (degrees) between the 15 posture bones of two poses, each in
 // its own body's heading frame (turned about Y so the hips face +Z): how far
 // apart the poses are, whatever the view and place.
@@ -368,6 +373,26 @@ inline double poseAngleDegrees(const Clip& a, int fa, const Clip& b, int fb, con
   for (size_t k = 0; k < x.size() && k < y.size(); ++k)
     sum += std::acos(std::clamp(dot(x[k], y[k]), -1.0, 1.0)) * 180 / M_PI;
   return x.empty() ? 0 : sum / double(x.size());
+}
+
+inline std::vector<double> poseBoneAnglesDegrees(const Clip& a, int fa, const Clip& b, int fb,
+                                                 const JointRoles& roles) {
+  std::vector<double> out;
+  const auto all = sketchBones();
+  // One bone at a time through poseAngleDegrees' own frame: the same angles it averages.
+  auto dir = [&](const Clip& c, int f, SketchJoint p, SketchJoint q) {
+    const std::vector<Vec3> P = framePositions(c, f);
+    const Vec3 lat = P[roles[SketchJoint::l_hip]] - P[roles[SketchJoint::r_hip]];
+    const double yaw = std::atan2(lat.z, lat.x), cy = std::cos(yaw), sy = std::sin(yaw);
+    const Vec3 v = P[roles[q]] - P[roles[p]];
+    return normalized(Vec3{cy * v.x + sy * v.z, v.y, -sy * v.x + cy * v.z});
+  };
+  for (int k = 0; k < 15; ++k) {
+    auto [p, q] = all[k];
+    if (!roles.has(p) || !roles.has(q)) continue;
+    out.push_back(std::acos(std::clamp(dot(dir(a, fa, p, q), dir(b, fb, p, q)), -1.0, 1.0)) * 180 / M_PI);
+  }
+  return out;
 }
 
 // Height of the lowest joint of each frame (file units, Y up).

@@ -225,7 +225,18 @@ int main(int argc, char** argv) {
       t.jitterRatio.push_back(m.jitter / std::max(m.sourceJitter, 1e-12));
       const double added = addedTravelCm(r->clip, segA, (*roles)[SketchJoint::root]);
       t.addedTravel.push_back(added);
+      // Per posture bone (sketchBones() order), the end poses' mean angle to the true poses: refined and retrieved.
+      nlohmann::json byBone = nlohmann::json::array();
+      {
+        const auto r0 = bench::poseBoneAnglesDegrees(r->clip, 0, d.truth, 0, *roles),
+                   r1 = bench::poseBoneAnglesDegrees(r->clip, lastA, d.truth, lastT, *roles),
+                   s0 = bench::poseBoneAnglesDegrees(segA, 0, d.truth, 0, *roles),
+                   s1 = bench::poseBoneAnglesDegrees(segA, lastA, d.truth, lastT, *roles);
+        for (size_t k = 0; k < r0.size() && k < r1.size() && k < s0.size() && k < s1.size(); ++k)
+          byBone.push_back({0.5 * (r0[k] + r1[k]), 0.5 * (s0[k] + s1[k])});
+      }
       cj[name] = {{"pose_error_deg", pose},
+                  {"pose_error_by_bone_deg", byBone},
                   {"lowest_joint_lift_cm", lift},
                   {"below_floor_cm", below},
                   {"end_px", std::max(m.initialErrorPx, m.closingErrorPx)},
