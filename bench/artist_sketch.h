@@ -11,7 +11,6 @@
 #include <cmath>
 #include <functional>
 #include <memory>
-#include <nlohmann/json.hpp>
 #include <optional>
 #include <random>
 #include <string>
@@ -112,13 +111,6 @@ inline DrawingHabits randomDrawingHabits(std::mt19937& rng) {
   h.legSplayDegrees = u(12, 30), h.hangingArmLengthening = u(0.15, 0.45);
   h.postureHipSpread = u(0.55, 0.9), h.shoulderSlopeDegrees = u(8, 25);
   return h;
-}
-
-inline nlohmann::json habitsJson(const DrawingHabits& h) {
-  return {{"leg_splay_deg", h.legSplayDegrees},
-          {"hanging_arm_lengthening", h.hangingArmLengthening},
-          {"posture_hip_spread", h.postureHipSpread},
-          {"shoulder_slope_deg", h.shoulderSlopeDegrees}};
 }
 
 namespace detail {

@@ -35,6 +35,7 @@
 
 #include "bench/bench_stats.h"
 #include "bench/artist_sketch.h"
+#include "bench/habits_json.h"
 #include "motion/bvh.h"
 #include "refine/refine.h"
 #include "retrieval/sketch_retrieval.h"

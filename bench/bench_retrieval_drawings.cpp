@@ -58,6 +58,7 @@
 #include <set>
 
 #include "bench/artist_sketch.h"
+#include "bench/habits_json.h"
 #include "motion/library.h"
 #include "refine/metrics.h"  // (before artist_sketch.h, which uses projectedPath)
 #include "retrieval/sketch_retrieval.h"
