@@ -11,7 +11,11 @@
 // stands on, and the 2D agreement.
 // Usage: bench_drawings [--cases N] [--seed S] [--data DIR] [--artist-share F] [--mirror-share F]
 //                       [--readings proportions,positions,paper] [--beside H [--beside-lines-stay]] [--layout 0|1]
-//                       [--elevation-from-bones 0|1]   -> JSON on stdout
+//                       [--elevation-from-bones 0|1] [--habits 0|1|legs|...] [--dump-dir D]   -> JSON on stdout
+// --habits 1: every drawing drawn with a hand's habits (artist_sketch.h DrawingHabits: legs splayed, hanging
+// arms longer, the postures' hips narrower, shoulders sloping), the same drawings otherwise; each case
+// reports its habit amounts; --habits legs|arms|hips|shoulders: that habit alone.
+// --dump-dir D: each case's sketch written to D/case_N.msketch.json.
 // --elevation-from-bones 0: the proportions reading keeps retrieval's view elevation
 // (RefineOptions::elevationFromBones); each case reports view_turn_deg, how far the view was turned.
 // --beside H: motions in place drawn with the closing figure H figure heights beside the first
@@ -31,6 +35,7 @@
 
 #include "bench/bench_stats.h"
 #include "bench/artist_sketch.h"
+#include "bench/habits_json.h"
 #include "motion/bvh.h"
 #include "refine/refine.h"
 #include "retrieval/sketch_retrieval.h"
@@ -64,6 +69,7 @@ int main(int argc, char** argv) {
   unsigned seed = 1;
   std::string data = std::string(MS_SHARED_DIR) + "/data/bandai-namco-1/data";
   bench::DrawingOptions drawing;
+  std::string dumpDir;  // --dump-dir D: each case's sketch written to D/case_N.msketch.json
   bool layout = true;  // RetrievalOptions::layout (off: the figures' placement is always travel)
   bool elevationFromBones = RefineOptions{}.elevationFromBones;
   std::vector<std::string> readings = {"proportions", "positions", "paper"};
@@ -82,6 +88,14 @@ int main(int argc, char** argv) {
       drawing.besideInPlace = std::atof(argv[++i]);
     else if (!std::strcmp(argv[i], "--beside-lines-stay"))
       drawing.besideLinesFollow = false;
+    else if (!std::strcmp(argv[i], "--dump-dir"))
+      dumpDir = argv[++i];
+    else if (!std::strcmp(argv[i], "--habits")) {
+      if (!bench::parseHabitsFlag(argv[++i], drawing)) {
+        std::fprintf(stderr, "bench_drawings: --habits takes 0, 1, legs, arms, hips or shoulders\n");
+        return 2;
+      }
+    }
     else if (!std::strcmp(argv[i], "--layout"))
       layout = std::atoi(argv[++i]) != 0;
     else if (!std::strcmp(argv[i], "--elevation-from-bones"))
@@ -124,6 +138,7 @@ int main(int argc, char** argv) {
                         {"bone_error", drawing.boneError},
                         {"line_wobble_px", drawing.lineWobblePx},
                         {"beside", drawing.besideInPlace},
+                        {"habits", drawing.habits ? (drawing.habitOnly.empty() ? "all" : drawing.habitOnly) : "none"},
                         {"elevation_from_bones", elevationFromBones},
                         {"cases", nlohmann::json::array()}};
   std::map<std::string, Tally> tally;
@@ -151,6 +166,8 @@ int main(int argc, char** argv) {
     if (d.artist)
       cj["style"] = {{"legs", d.style.legs}, {"arms", d.style.arms}, {"torso", d.style.torso},
                      {"head", d.style.head}, {"hips", d.style.hips}, {"shoulders", d.style.shoulders}};
+    if (d.habits) cj["habits"] = bench::habitsJson(*d.habits);
+    if (!dumpDir.empty()) saveSketch(d.doc, dumpDir + "/case_" + std::to_string(q) + ".msketch.json");
     if (!res || res->empty()) {
       cj["error"] = res ? "no result" : res.error().str();
       out["cases"].push_back(cj);
@@ -209,7 +226,18 @@ int main(int argc, char** argv) {
       t.jitterRatio.push_back(m.jitter / std::max(m.sourceJitter, 1e-12));
       const double added = addedTravelCm(r->clip, segA, (*roles)[SketchJoint::root]);
       t.addedTravel.push_back(added);
+      // Per posture bone (sketchBones() order), the end poses' mean angle to the true poses: refined and retrieved.
+      nlohmann::json byBone = nlohmann::json::array();
+      {
+        const auto r0 = bench::poseBoneAnglesDegrees(r->clip, 0, d.truth, 0, *roles),
+                   r1 = bench::poseBoneAnglesDegrees(r->clip, lastA, d.truth, lastT, *roles),
+                   s0 = bench::poseBoneAnglesDegrees(segA, 0, d.truth, 0, *roles),
+                   s1 = bench::poseBoneAnglesDegrees(segA, lastA, d.truth, lastT, *roles);
+        for (size_t k = 0; k < r0.size() && k < r1.size() && k < s0.size() && k < s1.size(); ++k)
+          byBone.push_back({0.5 * (r0[k] + r1[k]), 0.5 * (s0[k] + s1[k])});
+      }
       cj[name] = {{"pose_error_deg", pose},
+                  {"pose_error_by_bone_deg", byBone},
                   {"lowest_joint_lift_cm", lift},
                   {"below_floor_cm", below},
                   {"end_px", std::max(m.initialErrorPx, m.closingErrorPx)},
@@ -217,6 +245,7 @@ int main(int argc, char** argv) {
                   {"read_trajectory_px", m.readTrajectoryErrorPx},
                   {"bone_angle_deg", angle},
                   {"unmet_bones", m.initialAgreement.unmet.size() + m.closingAgreement.unmet.size()},
+                  {"unmet", {{"initial", m.initialAgreement.unmet}, {"closing", m.closingAgreement.unmet}}},
                   {"jitter_vs_source", m.jitter / std::max(m.sourceJitter, 1e-12)},
                   {"added_travel_cm", added},
                   {"view_turn_deg", ms::angle(conjugate(chosen.camera.rotation) * r->camera.rotation) * 180 / M_PI},
