@@ -232,6 +232,9 @@ struct Message {
   // AppState::docRevision when it was posted: a status-line message (no
   // topic) is about the sketch as it was then, and goes once it changes.
   std::uint64_t revision = 0;
+  // The side tab the message is about, when it is one tab's (the Sketch
+  // tab's refinement): the status line shows it only on that tab.
+  std::optional<SideTab> tab;
 };
 
 // An action that replaces the document (New, Open, Quit) waiting for the

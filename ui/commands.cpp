@@ -67,6 +67,11 @@ void postMessage(AppState& s, Message::Tier tier, std::string text, std::string 
   if (s.messages.size() > 50) s.messages.erase(s.messages.begin());
 }
 
+void postSketchTabMessage(AppState& s, Message::Tier tier, std::string text) {
+  postMessage(s, tier, std::move(text));
+  s.messages.back().tab = SideTab::sketch;
+}
+
 void clearMessages(AppState& s, const std::string& topic) {
   std::erase_if(s.messages, [&](const Message& m) { return m.topic == topic; });
 }
@@ -92,6 +97,7 @@ const Message* statusLineMessage(const AppState& s) {
   if (s.messages.empty()) return nullptr;
   const Message& m = s.messages.back();
   if (m.topic.empty() && m.revision != s.docRevision) return nullptr;
+  if (m.tab && *m.tab != s.tab) return nullptr;  // another tab's word (the Sketch tab's refinement)
   return &m;
 }
 

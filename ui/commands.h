@@ -13,12 +13,15 @@ namespace ms::ui {
 
 // topic: what the message is about (Message::topic); "" = the status line only.
 void postMessage(AppState& s, Message::Tier tier, std::string text, std::string topic = "");
+// The same for a message about the Sketch tab's applied motion (Message::tab): refining, refined, failed.
+void postSketchTabMessage(AppState& s, Message::Tier tier, std::string text);
 void clearMessages(AppState& s, const std::string& topic);  // the condition was fixed, or the step changed
 const char* stepTopic(WorkflowStep step);                    // a step's messages show in that step
 const Message* latestMessage(const AppState& s, const std::string& topic);  // null when none
 // What the status line shows: the newest message, unless it has no topic and
 // the sketch changed since it was posted ("Saved x", "New sketch: ..." are
-// stale after the next stroke); null when nothing current is left to say.
+// stale after the next stroke), or it is another side tab's (Message::tab);
+// null when nothing current is left to say.
 const Message* statusLineMessage(const AppState& s);
 // The topic of the failed-open message; Dismiss (and a later New or Open) clears it.
 inline constexpr const char* kOpenErrorTopic = "open-error";

@@ -77,7 +77,10 @@ void drawStatusBar(AppState& s) {
   const float countsX = std::max(ImGui::GetWindowWidth() - 430, 200.0f);
   const Message* m = statusLineMessage(s);
   const std::string text =
-      m ? m->text : "Ready. Draw with the pen; wheel zooms, middle drag pans, right drag rotates the canvas.";
+      m ? m->text
+      : s.tab == SideTab::sketch
+          ? "Ready. Draw with the pen; wheel zooms, middle drag pans, right drag rotates the canvas."
+          : "Ready.";
   std::string line = text;  // on one line, cut to the room left of the counts; the whole text on hover
   std::replace(line.begin(), line.end(), '\n', ' ');
   const std::string shown = elideToWidth(line, countsX - ImGui::GetCursorPosX() - 12,

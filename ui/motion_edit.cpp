@@ -201,8 +201,9 @@ bool applyChosenResult(AppState& s) {
   s.layer = Layer::trajectories;
   s.tool = Tool::pen;
   startJob(*e, s.doc, refinementKey(s.doc));
-  postMessage(s, Message::info, "Refining " + s.clips[r.clipIndex].name + (r.mirrored ? " (mirrored)" : "") +
-                                    " to the sketch...");
+  postSketchTabMessage(
+      s, Message::info,
+      "Refining " + s.clips[r.clipIndex].name + (r.mirrored ? " (mirrored)" : "") + " to the sketch...");
   return true;
 }
 
@@ -217,8 +218,9 @@ void setCaptureCleanup(AppState& s, bool on) {
   e.byKey.clear();  // undo / redo motions were refined under the old setting
   e.shownKey = 0;   // the shown motion stays until the new one lands
   e.failedKey = 0;
-  postMessage(s, Message::info, on ? "Refining again after the capture's 6 Hz cleanup..."
-                                   : "Refining again on the capture as it is...");
+  postSketchTabMessage(
+      s, Message::info,
+      on ? "Refining again after the capture's 6 Hz cleanup..." : "Refining again on the capture as it is...");
 }
 
 void refineAfresh(AppState& s) {
@@ -228,7 +230,7 @@ void refineAfresh(AppState& s) {
   e.shownKey = 0;  // (the shown motion stays until the new one lands)
   e.failedKey = 0;
   e.byKey.erase(refinementKey(s.doc));
-  postMessage(s, Message::info, "Refining the whole segment afresh, the lines timed anew...");
+  postSketchTabMessage(s, Message::info, "Refining the whole segment afresh, the lines timed anew...");
 }
 
 void dropAppliedMotion(AppState& s) {
@@ -407,11 +409,11 @@ void updateMotionEdit(AppState& s) {
                     std::to_string(info.startFrame + info.editedFrames[k].second);
           text += ", the rest kept";
         }
-        postMessage(s, Message::info, text);
+        postSketchTabMessage(s, Message::info, text);
       }
     } else {
       e.failedKey = job->key;
-      postMessage(s, Message::warning, "Refinement failed: " + job->result.error().str());
+      postSketchTabMessage(s, Message::warning, "Refinement failed: " + job->result.error().str());
     }
   }
   if (e.job || s.penDown || s.draggingJoint) return;

@@ -51,6 +51,25 @@ TEST(UiMessages, StatusLineMessageGoesOnceTheSketchChanges) {
   EXPECT_NE(statusText(s).find("Undid"), std::string::npos) << "undo says what it undid: " << statusText(s);
 }
 
+// The Sketch tab's refinement words ("Refined motion: bones ...") are about that tab: on the Glove, Script, Search
+// and Keys tabs the status line does not show them; a word of no tab shows on every tab.
+TEST(UiMessages, TheSketchTabsRefinementWordsStayOnTheSketchTab) {
+  AppState s;
+  postSketchTabMessage(s, Message::info, "Refined motion: bones 1.5\u00b0 / 1.5\u00b0 from the figures");
+  EXPECT_EQ(statusText(s).rfind("Refined motion", 0), 0u) << statusText(s);
+  for (SideTab other : {SideTab::glove, SideTab::script, SideTab::search, SideTab::keys}) {
+    s.tab = other;
+    EXPECT_EQ(statusText(s), "") << "another tab shows the Sketch tab's refinement";
+  }
+  s.tab = SideTab::sketch;
+  EXPECT_EQ(statusText(s).rfind("Refined motion", 0), 0u) << "back on the Sketch tab: " << statusText(s);
+  s.tab = SideTab::glove;
+  postMessage(s, Message::info, "Exported the refined motion to x.bvh");
+  EXPECT_EQ(statusText(s), "Exported the refined motion to x.bvh");
+  s.tab = SideTab::sketch;
+  EXPECT_EQ(statusText(s), "Exported the refined motion to x.bvh");
+}
+
 TEST(UiMessages, FailedOpenKeepsTheSketchSaysSoAndDismissClearsTheStatusLine) {
   AppState s;
   ASSERT_TRUE(openDocument(s, kWave));
