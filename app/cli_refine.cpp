@@ -105,6 +105,61 @@ Expected<ChosenSegment> explicitSegment(const Library& lib, const SketchDocument
   return c;
 }
 
+// refine --json's report of the refined motion `r` of `chosen` under `opt`; `asked`: the sketch's duration.
+nlohmann::json refineReport(const RefineArgs& a, const ChosenSegment& chosen, const RefineResult& r,
+                            const RefineOptions& opt, const SegmentRetiming& retiming, std::optional<double> asked) {
+  const RefineMetrics& m = r.metrics;
+  auto agreement = [](const FigureAgreement& f) {
+    return nlohmann::json{{"bones", f.bones},
+                          {"mean_bone_angle_deg", f.meanAngleDegrees},
+                          {"mean_foreshortening_error", f.meanForeshorteningError},
+                          {"unmet", f.unmet}};
+  };
+  return {{"clip", chosen.clip},
+          {"start_frame", chosen.start},
+          {"end_frame", chosen.end},
+          {"mirrored", chosen.mirrored},
+          {"closing_laid_out", r.laidOutBy.has_value()},
+          {"out", a.out},
+          {"bvh_layout", a.bvhLayout},
+          {"method", refineMethodName(opt.method)},
+          {"line_timing", lineTimingName(opt.lineTiming.mode)},
+          {"blend", blendSpaceName(opt.blendSpace)},
+          {"low_pass_hz", opt.sourceLowPassHz},
+          {"duration",
+           {{"asked", asked ? nlohmann::json(*asked) : nlohmann::json()},
+            {"segment_seconds", retiming.fromSeconds},
+            {"seconds", retiming.toSeconds},
+            {"retimed", retiming.clip.has_value()},
+            {"note", retiming.note}}},
+          {"metrics",
+           {{"initial_error_px", m.initialErrorPx},
+            {"closing_error_px", m.closingErrorPx},
+            {"trajectory_error_px", m.trajectoryErrorPx},
+            {"trajectory_arc_fraction_error_px", m.trajectoryArcFractionErrorPx},
+            {"trajectory_nearest_error_px", m.trajectoryNearestErrorPx},
+            {"jitter", m.jitter},
+            {"source_jitter", m.sourceJitter},
+            {"foot_skate_cm", m.footSkateCm},
+            {"source_foot_skate_cm", m.sourceFootSkateCm},
+            {"max_bone_length_change", m.maxBoneLengthChange},
+            {"read_trajectory_error_px", m.readTrajectoryErrorPx}}},
+          {"figures",
+           {{"reading", figureReadingName(r.reading)},
+            {"asked", figureReadingName(opt.posture.reading)},
+            {"initial", agreement(m.initialAgreement)},
+            {"closing", agreement(m.closingAgreement)}}},
+          {"camera",
+           {{"scale", r.camera.scale},
+            {"given_scale", chosen.camera.scale},
+            {"fit_rms_px", chosen.cameraFitPx < 0 ? nlohmann::json() : nlohmann::json(chosen.cameraFitPx)}}},
+          {"timing_ms",
+           {{"total", r.timing.totalMs},
+            {"posture", r.timing.postureMs},
+            {"blend", r.timing.blendMs},
+            {"trajectory", r.timing.trajectoryMs}}}};
+}
+
 int runRefine(const RefineArgs& a) {
   auto fail = [](const Error& e) {
     std::fprintf(stderr, "motionsketch refine: %s\n", e.str().c_str());
@@ -167,56 +222,8 @@ int runRefine(const RefineArgs& a) {
     return fail(*e);
 
   const RefineMetrics& m = r->metrics;
-  auto agreement = [](const FigureAgreement& f) {
-    return nlohmann::json{{"bones", f.bones}, {"mean_bone_angle_deg", f.meanAngleDegrees},
-                          {"mean_foreshortening_error", f.meanForeshorteningError}, {"unmet", f.unmet}};
-  };
   if (a.json) {
-    nlohmann::json j = {
-        {"clip", chosen->clip},
-        {"start_frame", chosen->start},
-        {"end_frame", chosen->end},
-        {"mirrored", chosen->mirrored},
-        {"closing_laid_out", r->laidOutBy.has_value()},
-        {"out", a.out},
-        {"bvh_layout", a.bvhLayout},
-        {"method", refineMethodName(*method)},
-        {"line_timing", lineTimingName(opt.lineTiming.mode)},
-        {"blend", blendSpaceName(opt.blendSpace)},
-        {"low_pass_hz", opt.sourceLowPassHz},
-        {"duration",
-         {{"asked", doc->durationSeconds ? nlohmann::json(*doc->durationSeconds) : nlohmann::json()},
-          {"segment_seconds", retiming.fromSeconds},
-          {"seconds", retiming.toSeconds},
-          {"retimed", retiming.clip.has_value()},
-          {"note", retiming.note}}},
-        {"metrics",
-         {{"initial_error_px", m.initialErrorPx},
-          {"closing_error_px", m.closingErrorPx},
-          {"trajectory_error_px", m.trajectoryErrorPx},
-          {"trajectory_arc_fraction_error_px", m.trajectoryArcFractionErrorPx},
-          {"trajectory_nearest_error_px", m.trajectoryNearestErrorPx},
-          {"jitter", m.jitter},
-          {"source_jitter", m.sourceJitter},
-          {"foot_skate_cm", m.footSkateCm},
-          {"source_foot_skate_cm", m.sourceFootSkateCm},
-          {"max_bone_length_change", m.maxBoneLengthChange},
-          {"read_trajectory_error_px", m.readTrajectoryErrorPx}}},
-        {"figures",
-         {{"reading", figureReadingName(r->reading)},
-          {"asked", figureReadingName(*reading)},
-          {"initial", agreement(m.initialAgreement)},
-          {"closing", agreement(m.closingAgreement)}}},
-        {"camera",
-         {{"scale", r->camera.scale},
-          {"given_scale", chosen->camera.scale},
-          {"fit_rms_px", chosen->cameraFitPx < 0 ? nlohmann::json() : nlohmann::json(chosen->cameraFitPx)}}},
-        {"timing_ms",
-         {{"total", r->timing.totalMs},
-          {"posture", r->timing.postureMs},
-          {"blend", r->timing.blendMs},
-          {"trajectory", r->timing.trajectoryMs}}}};
-    std::cout << j.dump() << "\n";
+    std::cout << refineReport(a, *chosen, *r, opt, retiming, doc->durationSeconds).dump() << "\n";
   } else {
     std::printf("%s%s frames %d..%d refined (%s) -> %s\n  initial %.2f px, closing %.2f px, trajectories %.2f px, "
                 "jitter %.3f (source %.3f)\n",

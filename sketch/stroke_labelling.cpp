@@ -1777,6 +1777,41 @@ size_t sharedLegsRootAt(const FigureInk& f, const std::vector<cv::Point>& chain)
   return at;
 }
 
+// The template the arms are read against. Without a labelled template, nothing in the ink marks the shoulders of
+// arms held out level: a person reads their width against the arms' reach and the head, so the standard figure's
+// shoulders are narrowed where both the hands reach less far from the body line and the drawn head is smaller than
+// its own do for the torso, by the lesser of the two (the elbow kept at its share of the arm). `torso`: the body
+// line read from the root up; `neck` its neck; k the template's scale.
+Figure armsTemplate(const FigureInk& f, const std::vector<cv::Point>& hands, const std::vector<Vec2>& torso, Vec2 neck,
+                    double k) {
+  const Figure& templ = f.templ;
+  Figure armsTempl = templ;
+  if (!(f.template_ && labelled(*f.template_)) && hands.size() == 2 && hands[0] != hands[1] && k > 1e-9) {
+    auto tl = [&](J a, J b) { return templateLength(templ, a, b); };
+    const double torsoLength = polyLength(torso);
+    double reach = 0;
+    bool level = true;
+    for (cv::Point h : hands) {
+      const Vec2 c = f.r.toCanvas(h);
+      double d = 1e300;
+      for (const Vec2& q : torso) d = std::min(d, length(q - c));
+      reach += 0.5 * d, level = level && std::abs(c.y - neck.y) < 0.3 * torsoLength;
+    }
+    const double standard = 0.5 * (std::abs((templ.at(J::l_wrist) - templ.at(J::neck)).x) +
+                                   std::abs((templ.at(J::r_wrist) - templ.at(J::neck)).x));
+    const double headShare = f.head.centre ? f.head.radius / std::max(1e-9, k * tl(J::neck, J::head)) : 1;
+    if (const double share = std::max(headShare, reach / std::max(1e-9, k * standard)); level && share < 1)
+      for (bool left : {true, false}) {  // (the elbow kept at its share of the arm from the shoulder to the wrist)
+        const J sh = left ? J::l_shoulder : J::r_shoulder, el = left ? J::l_elbow : J::r_elbow,
+                wr = left ? J::l_wrist : J::r_wrist;
+        const Vec2 in{(1 - share) * (templ.at(sh) - templ.at(J::neck)).x, 0}, to = templ.at(sh) - in;
+        const double upper = tl(sh, el) / std::max(1e-9, tl(sh, el) + tl(el, wr));
+        armsTempl.set(sh, to), armsTempl.set(el, to + (templ.at(wr) - to) * upper);
+      }
+  }
+  return armsTempl;
+}
+
 // The figure read with these feet and hands (each canvas right first), its root `at` pixels up the torso's path
 // from where the legs' paths meet (0: there), the legs running up to it along that path. score (optional): how
 // well it explains the ink (sketch/reading_score.h) at the template's lengths, raster px. quick: the arms as the
@@ -1848,33 +1883,7 @@ StrokeLabelling readFigure(const FigureInk& f, const std::vector<cv::Point>& fee
     out.joints[int(left ? J::l_ankle : J::r_ankle)] = read.tip;
     if (!read.inner.baseFromInk) out.uncertain[int(left ? J::l_hip : J::r_hip)] = true;
   }
-  // (Without a labelled template, nothing in the ink marks the shoulders of arms held out level: a person reads
-  // their width against the arms' reach and the head, so the standard figure's shoulders are narrowed where both
-  // the hands reach less far from the body line and the drawn head is smaller than its own do for the torso, by
-  // the lesser of the two.)
-  Figure armsTempl = templ;
-  if (!(f.template_ && labelled(*f.template_)) && hands.size() == 2 && hands[0] != hands[1] && k > 1e-9) {
-    const Vec2 neck = *out.joints[int(J::neck)];
-    double reach = 0;
-    bool level = true;
-    for (cv::Point h : hands) {
-      const Vec2 c = r.toCanvas(h);
-      double d = 1e300;
-      for (const Vec2& q : torso) d = std::min(d, length(q - c));
-      reach += 0.5 * d, level = level && std::abs(c.y - neck.y) < 0.3 * torsoLength;
-    }
-    const double standard = 0.5 * (std::abs((templ.at(J::l_wrist) - templ.at(J::neck)).x) +
-                                   std::abs((templ.at(J::r_wrist) - templ.at(J::neck)).x));
-    const double headShare = head.centre ? head.radius / std::max(1e-9, k * tl(J::neck, J::head)) : 1;
-    if (const double share = std::max(headShare, reach / std::max(1e-9, k * standard)); level && share < 1)
-      for (bool left : {true, false}) {  // (the elbow kept at its share of the arm from the shoulder to the wrist)
-        const J sh = left ? J::l_shoulder : J::r_shoulder, el = left ? J::l_elbow : J::r_elbow,
-                wr = left ? J::l_wrist : J::r_wrist;
-        const Vec2 in{(1 - share) * (templ.at(sh) - templ.at(J::neck)).x, 0}, to = templ.at(sh) - in;
-        const double upper = tl(sh, el) / std::max(1e-9, tl(sh, el) + tl(el, wr));
-        armsTempl.set(sh, to), armsTempl.set(el, to + (templ.at(wr) - to) * upper);
-      }
-  }
+  const Figure armsTempl = armsTemplate(f, hands, torso, *out.joints[int(J::neck)], k);
   std::map<std::pair<int, std::vector<std::pair<double, double>>>, LimbRead> fitted;
   const ArmContext context{f.drawing, f.headStroke, r, f.sk, f.paths,           fromRoot, torsoPx,   torso,
                            ink,       armsTempl,    k, root, f.ends.size() > 4, &fitted,  sharedLegs};
