@@ -21,6 +21,17 @@ Expected<RefineResult> savedAndRestored(const ms::test::RefineCase& c, const Edi
                                           state.result, nullptr, &c.source);
   return restoreSavedMotion(saved, c.source, c.roles, state.sketch, session.options);
 }
+// A walk's wrist and ankle lines drawn in an artist's proportions (legs short, torso, head and hips long): a
+// drawing read in its proportions.
+ms::test::RefineCase looseWalkCase() {
+  auto c = makeRefineCase("dataset-1_walk_normal_001", "dataset-1_walk_normal_001",
+                          {SketchJoint::r_wrist, SketchJoint::l_ankle}, 30);
+  bench::ArtistStyle loose;
+  loose.legs = 0.65, loose.arms = 1.15, loose.torso = 1.3, loose.head = 1.4, loose.hips = 1.25, loose.shoulders = 0.75;
+  c.sketch = sketchFromClip(bench::withArtistProportions(c.drawnFrom, c.roles, loose), c.roles, c.camera,
+                            {SketchJoint::r_wrist, SketchJoint::l_ankle});
+  return c;
+}
 }  // namespace
 
 // A drawing in an artist's proportions is read by them: its lines are moved
@@ -28,12 +39,7 @@ Expected<RefineResult> savedAndRestored(const ms::test::RefineCase& c, const Edi
 // each state says the numbers it said when refined, first and edited.
 TEST(SavedMotion, ALooseDrawingRestoredSaysTheNumbersItSaidWhenRefined) {
   MS_REQUIRE_SHARED_DATA();
-  auto c = makeRefineCase("dataset-1_walk_normal_001", "dataset-1_walk_normal_001",
-                          {SketchJoint::r_wrist, SketchJoint::l_ankle}, 30);
-  bench::ArtistStyle loose;
-  loose.legs = 0.65, loose.arms = 1.15, loose.torso = 1.3, loose.head = 1.4, loose.hips = 1.25, loose.shoulders = 0.75;
-  c.sketch = sketchFromClip(bench::withArtistProportions(c.drawnFrom, c.roles, loose), c.roles, c.camera,
-                            {SketchJoint::r_wrist, SketchJoint::l_ankle});
+  auto c = looseWalkCase();
   auto session = startEditSession(c.source, c.roles, c.sketch, c.camera);
   ASSERT_TRUE(session.ok()) << session.error().str();
   ASSERT_EQ(session->current.result.reading, FigureReading::Proportions);
@@ -53,12 +59,7 @@ TEST(SavedMotion, ALooseDrawingRestoredSaysTheNumbersItSaidWhenRefined) {
 // keeps): each line's far end frame at the drawn line's own length.
 TEST(SavedMotion, ALooseDrawingsLineTimingIsAlongTheLinesAsDrawn) {
   MS_REQUIRE_SHARED_DATA();
-  auto c = makeRefineCase("dataset-1_walk_normal_001", "dataset-1_walk_normal_001",
-                          {SketchJoint::r_wrist, SketchJoint::l_ankle}, 30);
-  bench::ArtistStyle loose;
-  loose.legs = 0.65, loose.arms = 1.15, loose.torso = 1.3, loose.head = 1.4, loose.hips = 1.25, loose.shoulders = 0.75;
-  c.sketch = sketchFromClip(bench::withArtistProportions(c.drawnFrom, c.roles, loose), c.roles, c.camera,
-                            {SketchJoint::r_wrist, SketchJoint::l_ankle});
+  auto c = looseWalkCase();
   auto r = refineSegment(c.source, c.roles, c.sketch, c.camera, RefineOptions{});
   ASSERT_TRUE(r.ok()) << r.error().str();
   ASSERT_EQ(r->reading, FigureReading::Proportions);

@@ -191,50 +191,6 @@ TEST(UiSuggest, FlipSwapsTheSidesAndUndoBringsThemBack) {
   EXPECT_EQ(s.doc.tpose.at(SketchJoint::l_wrist).x, before.at(SketchJoint::l_wrist).x);
 }
 
-// Three sketches mouse-drawn at 1024x600 by a person who had not seen the program (the walk35 walk-through,
-// tests/ui/data/walk35: a wave, a jump and a kick, each in its own style), their joints cleared and suggested
-// again with one press: each joint against where its drawer meant it. "To correct" is more than 37 canvas px
-// off, 10 screen px in the window's default view of the paper. Issue 25's bar is at most two per figure.
-TEST(UiSuggest, SketchesDrawnByANewUserAreLabelledNearlyAsMeant) {
-  int within = 0, joints = 0, figuresWithin = 0, figures = 0;
-  for (const char* name : {"wave1", "jump2", "kick3"}) {
-    const std::string dir = std::string(MS_UI_TEST_DATA) + "/walk35/mouse_";
-    auto doc = loadSketch(dir + name + "_suggested.msketch.json");
-    ASSERT_TRUE(doc.ok()) << doc.error().str();
-    std::ifstream in(dir + name + "_meant.json");
-    const nlohmann::json meant = nlohmann::json::parse(in)["meant"];
-    AppState s;
-    s.doc = *doc;
-    for (Layer l : {Layer::tpose, Layer::initial, Layer::closing})
-      for (auto& j : layerFigure(s.doc, l).joints) j.reset();
-    setStep(s, WorkflowStep::labels);
-    suggestJointsOnEveryFigure(s);
-    for (auto [l, key] : {std::pair{Layer::tpose, "tpose"}, std::pair{Layer::initial, "initial"},
-                          std::pair{Layer::closing, "closing"}}) {
-      int off = 0;
-      for (int j = 0; j < kRequiredSketchJoints; ++j) {
-        const nlohmann::json& m = meant[key][sketchJointName(j)];
-        const Figure& f = layerFigure(s.doc, l);
-        const bool near = f.joints[j] && length(*f.joints[j] - Vec2{m[0].get<double>(), m[1].get<double>()}) <= 37;
-        within += near, off += !near, ++joints;
-      }
-      figuresWithin += off <= 2, ++figures;
-      std::printf("%s %s: %d to correct\n", name, key, off);
-    }
-  }
-  EXPECT_EQ(joints, 144);
-  // Measured when the sketches came (main at 30d8862, label32's rules): 125 of 144 (wave1's T-pose elbow 37.4 px
-  // off), 6 of 9 figures within the bar; over it wave1's T-pose (shoulders and elbows out along the arm line),
-  // jump2's initial (caret arms: shoulders and elbows down the arms), kick3's initial (root and hips down the leg
-  // drawn with the body).
-  // label37 (a leg drawn as its own stroke from the body line puts the root where it starts): 130 of 144, 7 of 9;
-  // kick3's three figures all within the bar, wave1's T-pose and jump2's initial still over it.
-  // label42 (a level-armed T-pose read without a template narrows the standard figure's shoulders where the hands'
-  // reach and the head are both small for the torso): 142 of 144, 9 of 9; jump2's T-pose 2 to correct.
-  EXPECT_GE(within, 142);
-  EXPECT_GE(figuresWithin, 9);
-}
-
 namespace {
 // Suggest afresh on each figure of tests/ui/data/DIR/mouse_NAME_suggested.msketch.json (its joints cleared):
 // how many joints land within 37 canvas px (10 screen px at the 1024x600 window's default zoom) of
@@ -276,6 +232,25 @@ MeantCount labelledAsMeant(const std::string& dir, std::initializer_list<const c
   return c;
 }
 }  // namespace
+
+// Three sketches mouse-drawn at 1024x600 by a person who had not seen the program (the walk35 walk-through,
+// tests/ui/data/walk35: a wave, a jump and a kick, each in its own style), their joints cleared and suggested
+// again with one press: each joint against where its drawer meant it. "To correct" is more than 37 canvas px
+// off, 10 screen px in the window's default view of the paper. Issue 25's bar is at most two per figure.
+TEST(UiSuggest, SketchesDrawnByANewUserAreLabelledNearlyAsMeant) {
+  const MeantCount c = labelledAsMeant("walk35", {"wave1", "jump2", "kick3"});
+  EXPECT_EQ(c.joints, 144);
+  // Measured when the sketches came (main at 30d8862, label32's rules): 125 of 144 (wave1's T-pose elbow 37.4 px
+  // off), 6 of 9 figures within the bar; over it wave1's T-pose (shoulders and elbows out along the arm line),
+  // jump2's initial (caret arms: shoulders and elbows down the arms), kick3's initial (root and hips down the leg
+  // drawn with the body).
+  // label37 (a leg drawn as its own stroke from the body line puts the root where it starts): 130 of 144, 7 of 9;
+  // kick3's three figures all within the bar, wave1's T-pose and jump2's initial still over it.
+  // label42 (a level-armed T-pose read without a template narrows the standard figure's shoulders where the hands'
+  // reach and the head are both small for the torso): 142 of 144, 9 of 9; jump2's T-pose 2 to correct.
+  EXPECT_GE(c.within, 142);
+  EXPECT_GE(c.figuresWithin, 9);
+}
 
 // walk39's three sketches drawn with the mouse in the 1024x600 window, in styles of their own (the notes in the
 // meant files): a front-view wave with the arms as one stroke through the shoulders, a side-view run with each
