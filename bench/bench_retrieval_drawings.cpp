@@ -39,7 +39,8 @@
 // --duration-guess F: each drawing carries a duration (SketchDocument::durationSeconds), the drawn segment's
 // true one times a factor drawn log-uniformly from [1/F, F] (F = 1: exact), as an animator's guess of how long
 // the motion takes; the factors come from their own generator (per seed), so the drawings are those without it.
-// --duration-weight W, --duration-tolerance R, --duration-window R: SegmentPriorSettings::target*.
+// --duration-weight W, --duration-tolerance R, --duration-window R: SegmentPriorSettings::target*;
+// --ground-speed-weight W, --ground-speed-tolerance R, --ground-speed-floor H: SegmentPriorSettings::groundSpeed*.
 // Usage: bench_retrieval_drawings [--data DIR] [--seeds 1,2,3] [--clips N] [--variants paper,previous,...]
 //        [--hold-out clip|style|none] [--beside H] [--duration-guess F] [--habits 0|1|legs|...]
 //        [--library-proportions 0|1] [--unlined-travel-weight W] [--line-overrun-weight W] [--travel-margin R]
@@ -239,7 +240,8 @@ int main(int argc, char** argv) {
           "--position-weight W --trajectory-weight W --mirrored-cost C --initial-candidates N --paired-candidates N "
           "--layout 0|1 --layout-cost C --layout-cost-without-lines C [--beside H [--beside-lines-stay]] [--lines N]\n"
           "  [--habits 0|1|legs|arms|hips|shoulders]\n"
-          "  [--duration-guess F [--duration-weight W --duration-tolerance R --duration-window R]]\n"
+          "  [--duration-guess F [--duration-weight W --duration-tolerance R --duration-window R\n"
+          "   --ground-speed-weight W --ground-speed-tolerance R --ground-speed-floor H]]\n"
           "  MS_EVAL_VERBOSE=1 lists the misses on stderr. Prints one JSON object.\n");
       return 0;
     } else if (a == "--data")
@@ -271,6 +273,12 @@ int main(int argc, char** argv) {
       now.prior.targetTolerance = std::stod(next());
     else if (a == "--duration-window")
       now.prior.targetWindow = std::stod(next());
+    else if (a == "--ground-speed-weight")
+      now.prior.groundSpeedWeight = std::stod(next());
+    else if (a == "--ground-speed-tolerance")
+      now.prior.groundSpeedTolerance = std::stod(next());
+    else if (a == "--ground-speed-floor")
+      now.prior.groundSpeedFloor = std::stod(next());
     else if (a == "--beside-lines-stay")
       besideLinesFollow = false;
     else if (a == "--hold-out") {
@@ -434,10 +442,19 @@ int main(int argc, char** argv) {
             for (SketchJoint j : d.lines) row["lines"].push_back(sketchJointName(j));
             row["end_delta"] = bench::poseAngleDegrees(d.truth, 0, d.truth, d.truth.frameCount - 1, roles);
             row["traits"] = motionTraits(d.truth, roles);
+            row["drawn_travel_px"] = length(d.doc.closing.at(SketchJoint::root) - d.doc.initial.at(SketchJoint::root));
             for (const RetrievalResult& r : *res) {
               row["results"].push_back({{"clip", r.clip}, {"action", issueAction(seenAction(r.clip, r.mirrored))},
                                         {"score", r.score}, {"start", r.startFrame}, {"end", r.endFrame},
                                         {"mirrored", r.mirrored}});
+              for (const Clip& c : clips)
+                if (c.name == r.clip) {  // the segment's root travel on the canvas under the result's camera
+                  Vec3 a = framePositions(c, r.startFrame)[size_t(roles[SketchJoint::root])];
+                  Vec3 e = framePositions(c, r.endFrame)[size_t(roles[SketchJoint::root])];
+                  if (r.mirrored) a.x = -a.x, e.x = -e.x;
+                  row["results"].back()["travel_px"] = length(r.camera.project(e) - r.camera.project(a));
+                  row["results"].back()["seconds"] = (r.endFrame - r.startFrame) * c.frameTime;
+                }
               if (row["results"].size() > 10) continue;
               for (const Clip& c : clips)
                 if (c.name == r.clip)
@@ -507,7 +524,10 @@ int main(int argc, char** argv) {
     out["duration_guess"] = {{"factor", durationGuess},
                              {"weight", now.prior.targetWeight},
                              {"tolerance", now.prior.targetTolerance},
-                             {"window", now.prior.targetWindow}};
+                             {"window", now.prior.targetWindow},
+                             {"ground_speed_weight", now.prior.groundSpeedWeight},
+                             {"ground_speed_tolerance", now.prior.groundSpeedTolerance},
+                             {"ground_speed_floor", now.prior.groundSpeedFloor}};
   out["default_knobs"] = {{"library_proportions", now.proportions.library},
                           {"unlined_travel_weight", now.prior.unlinedTravelWeight},
                           {"line_overrun_weight", now.prior.lineOverrunWeight},
