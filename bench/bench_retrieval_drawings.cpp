@@ -39,8 +39,7 @@
 // --duration-guess F: each drawing carries a duration (SketchDocument::durationSeconds), the drawn segment's
 // true one times a factor drawn log-uniformly from [1/F, F] (F = 1: exact), as an animator's guess of how long
 // the motion takes; the factors come from their own generator (per seed), so the drawings are those without it.
-// --duration-weight W, --duration-tolerance R, --duration-window R: SegmentPriorSettings::target*;
-// --ground-speed-weight W, --ground-speed-tolerance R, --ground-speed-floor H: SegmentPriorSettings::groundSpeed*.
+// --duration-weight W, --duration-tolerance R, --duration-window R: SegmentPriorSettings::target*.
 // Usage: bench_retrieval_drawings [--data DIR] [--seeds 1,2,3] [--clips N] [--variants paper,previous,...]
 //        [--hold-out clip|style|none] [--beside H] [--duration-guess F] [--habits 0|1|legs|...]
 //        [--library-proportions 0|1] [--unlined-travel-weight W] [--line-overrun-weight W] [--travel-margin R]
@@ -240,8 +239,7 @@ int main(int argc, char** argv) {
           "--position-weight W --trajectory-weight W --mirrored-cost C --initial-candidates N --paired-candidates N "
           "--layout 0|1 --layout-cost C --layout-cost-without-lines C [--beside H [--beside-lines-stay]] [--lines N]\n"
           "  [--habits 0|1|legs|arms|hips|shoulders]\n"
-          "  [--duration-guess F [--duration-weight W --duration-tolerance R --duration-window R\n"
-          "   --ground-speed-weight W --ground-speed-tolerance R --ground-speed-floor H]]\n"
+          "  [--duration-guess F [--duration-weight W --duration-tolerance R --duration-window R]]\n"
           "  MS_EVAL_VERBOSE=1 lists the misses on stderr. Prints one JSON object.\n");
       return 0;
     } else if (a == "--data")
@@ -273,12 +271,6 @@ int main(int argc, char** argv) {
       now.prior.targetTolerance = std::stod(next());
     else if (a == "--duration-window")
       now.prior.targetWindow = std::stod(next());
-    else if (a == "--ground-speed-weight")
-      now.prior.groundSpeedWeight = std::stod(next());
-    else if (a == "--ground-speed-tolerance")
-      now.prior.groundSpeedTolerance = std::stod(next());
-    else if (a == "--ground-speed-floor")
-      now.prior.groundSpeedFloor = std::stod(next());
     else if (a == "--beside-lines-stay")
       besideLinesFollow = false;
     else if (a == "--hold-out") {
@@ -524,10 +516,7 @@ int main(int argc, char** argv) {
     out["duration_guess"] = {{"factor", durationGuess},
                              {"weight", now.prior.targetWeight},
                              {"tolerance", now.prior.targetTolerance},
-                             {"window", now.prior.targetWindow},
-                             {"ground_speed_weight", now.prior.groundSpeedWeight},
-                             {"ground_speed_tolerance", now.prior.groundSpeedTolerance},
-                             {"ground_speed_floor", now.prior.groundSpeedFloor}};
+                             {"window", now.prior.targetWindow}};
   out["default_knobs"] = {{"library_proportions", now.proportions.library},
                           {"unlined_travel_weight", now.prior.unlinedTravelWeight},
                           {"line_overrun_weight", now.prior.lineOverrunWeight},

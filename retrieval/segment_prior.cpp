@@ -29,13 +29,4 @@ double targetDurationCost(double seconds, double targetSeconds, double tolerance
   return weight * std::max(0.0, r - std::log(std::max(tolerance, 1.0)));
 }
 
-double groundSpeedCost(double drawnPx, double targetSeconds, double pathPx, double seconds, double floorPxPerSecond,
-                       double tolerance, double weight) {
-  if (weight == 0 || !(targetSeconds > 0)) return 0;
-  const double f = std::max(floorPxPerSecond, 1e-9);
-  const double drawn = std::max(std::max(drawnPx, 0.0) / targetSeconds, f);
-  const double path = std::max(std::max(pathPx, 0.0) / std::max(seconds, 1e-6), f);
-  return weight * std::max(0.0, std::abs(std::log(drawn / path)) - std::log(std::max(tolerance, 1.0)));
-}
-
 }  // namespace ms

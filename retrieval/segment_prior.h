@@ -30,14 +30,6 @@
 // person's guess is good to some factor, so the log ratio costs nothing
 // within the tolerance and grows linearly beyond it:
 //   cost = w * max(0, |ln(D / T)| - ln tolerance).
-//
-// Ground speed (with a target duration T): the drawn root travel over T
-// against the segment's root travel over its own duration D, both as the
-// canvas shows them (the segment's under its camera, at the T-pose's
-// scale), each speed floored (a motion in place has no speed to compare):
-//   cost = w * max(0, |ln(max(drawn / T, floor) / max(path / D, floor))| - ln tolerance).
-// A run and the same performer's walk over the same ground last about as
-// long; the walk covers less of it in that time.
 #pragma once
 
 namespace ms {
@@ -55,10 +47,5 @@ double travelOverrunCost(double referencePx, double pathPx, double floorPx, doub
 
 // seconds, targetSeconds > 0; tolerance >= 1 (a ratio).
 double targetDurationCost(double seconds, double targetSeconds, double tolerance, double weight);
-
-// drawnPx, pathPx: the drawn and the segment's projected root travel (canvas pixels); targetSeconds, seconds > 0;
-// floorPxPerSecond > 0; tolerance >= 1 (a ratio).
-double groundSpeedCost(double drawnPx, double targetSeconds, double pathPx, double seconds, double floorPxPerSecond,
-                       double tolerance, double weight);
 
 }  // namespace ms

@@ -783,11 +783,6 @@ class ImprovedSearch {
       }
     }
     const double seconds = (p.gc - p.gi) * clip.frameTime;
-    if (o_.durationSeconds && !p.laidOut)
-      p.prior += groundSpeedCost(length(s.rootCanvas[1] - s.rootCanvas[0]), *o_.durationSeconds,
-                                 length(cam.project(st_.worldJoint(p.gc, 0)) - cam.project(st_.worldJoint(p.gi, 0))),
-                                 seconds, o_.prior.groundSpeedFloor * s.figureHeight, o_.prior.groundSpeedTolerance,
-                                 o_.prior.groundSpeedWeight);
     if (o_.durationSeconds)
       p.prior += targetDurationCost(seconds, *o_.durationSeconds, o_.prior.targetTolerance, o_.prior.targetWeight);
     else
@@ -1019,8 +1014,6 @@ std::optional<Error> validateRetrievalOptions(const RetrievalOptions& o) {
                                                     {o.prior.durationWeight, "prior.durationWeight"},
                                                     {o.prior.durationSeconds, "prior.durationSeconds"},
                                                     {o.prior.targetWeight, "prior.targetWeight"},
-                                                    {o.prior.groundSpeedWeight, "prior.groundSpeedWeight"},
-                                                    {o.prior.groundSpeedFloor, "prior.groundSpeedFloor"},
                                                     {o.prior.speedWeight, "prior.speedWeight"},
                                                     {o.prior.speedFloor, "prior.speedFloor"},
                                                     {o.prior.unlinedTravelWeight, "prior.unlinedTravelWeight"},
@@ -1042,8 +1035,6 @@ std::optional<Error> validateRetrievalOptions(const RetrievalOptions& o) {
     if (auto e = nonNegative(v, field)) return e;
   if (!(o.prior.targetTolerance >= 1) || !std::isfinite(o.prior.targetTolerance))
     return bad("prior.targetTolerance", "must be a ratio >= 1");
-  if (!(o.prior.groundSpeedTolerance >= 1) || !std::isfinite(o.prior.groundSpeedTolerance))
-    return bad("prior.groundSpeedTolerance", "must be a ratio >= 1");
   if (!(o.prior.targetWindow > 1) || !std::isfinite(o.prior.targetWindow))
     return bad("prior.targetWindow", "must be a ratio > 1");
   if (o.durationSeconds && !(*o.durationSeconds > 0 && std::isfinite(*o.durationSeconds)))

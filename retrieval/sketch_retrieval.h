@@ -123,13 +123,6 @@ struct SegmentPriorSettings {
   double targetWeight = 50;
   double targetTolerance = 1.2;  // a ratio >= 1: a guess within this factor costs nothing (1.3: 4 nats)
   double targetWindow = 2;       // a ratio > 1
-  // With a duration asked for: segment_prior.h groundSpeedCost, the drawn root travel over T against the
-  // segment's projected root travel over its duration D (canvas pixels under the segment's camera), each
-  // speed floored at groundSpeedFloor T-pose figure heights per second; free within groundSpeedTolerance.
-  // Not for a closing figure read as laid out (its placement is not the travel).
-  double groundSpeedWeight = 0;
-  double groundSpeedTolerance = 1.25;  // a ratio >= 1
-  double groundSpeedFloor = 0.2;       // figure heights per second
   double speedWeight = 5;
   double speedFloor = 0.05;
   double unlinedTravelWeight = 40;
