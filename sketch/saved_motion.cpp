@@ -79,6 +79,8 @@ SavedMotion readSavedMotion(const Json& j) {
     if (!it->is_boolean()) throw ParseError{f + ".closing_laid_out", "expected true or false"};
     m.closingLaidOut = it->get<bool>();
   }
+  if (auto it = j.find("retimed_frames"); it != j.end())
+    m.retimedFrames = integer(*it, f + ".retimed_frames", 2, 1 << 30);
   m.skeletonHash = hexNumber(member(j, "skeleton_hash", f), f + ".skeleton_hash");
   m.joints = integer(member(j, "joints", f), f + ".joints", 1, 100000);
   m.lowPassHz = number(member(j, "low_pass_hz", f), f + ".low_pass_hz");
@@ -172,6 +174,7 @@ std::string extrasWithSavedMotion(const std::string& extras, const SavedMotion* 
                    {"line_times", std::move(lines)}};
     if (m->mirrored) e["motion"]["mirrored"] = true;  // absent: false (files before it)
     if (m->closingLaidOut) e["motion"]["closing_laid_out"] = true;  // absent: false
+    if (m->retimedFrames > 0) e["motion"]["retimed_frames"] = m->retimedFrames;  // absent: not retimed
     if (m->refinedFor) e["motion"]["refined_for"] = Json::parse(serializeSketch(*m->refinedFor));
   }
   return e.empty() ? std::string() : e.dump();

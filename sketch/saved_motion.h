@@ -14,6 +14,9 @@
 //                                  motion/mirror.h, was refined)
 //              "closing_laid_out": true,  (optional, false when absent: the closing figure was read
 //                                          as drawn beside the first, sketch/layout_reading.h)
+//              "retimed_frames": 73,  (optional, absent when not retimed: the segment was played over this
+//                                      many frames at its own frame rate, the sketch's duration, refine.h
+//                                      retimeSegment; frames and line_times hold that many)
 //              "skeleton_hash": "9f2c...", "joints": 24, "low_pass_hz": 6,
 //              "sketch_key": "4be1...",  (the sketch state it was refined for)
 //              "camera": {"rotation": [w, x, y, z], "scale": s, "offset": [x, y]},
@@ -55,6 +58,9 @@ struct SavedMotion {
   int startFrame = 0, endFrame = 0;  // the refined segment of it, inclusive
   bool mirrored = false;             // refined from mirrorClip of that segment (motion/mirror.h)
   bool closingLaidOut = false;       // refined with the closing figure read as beside the first (RefineOptions)
+  // The segment played over this many frames at its own rate before refinement (the sketch's duration,
+  // refine/refine.h retimeSegment); 0: not retimed, the segment's own endFrame - startFrame + 1.
+  int retimedFrames = 0;
   std::uint64_t skeletonHash = 0;    // Skeleton::hash() of the clip's skeleton
   int joints = 0;
   double lowPassHz = 0;              // RefineOptions::sourceLowPassHz it was refined under
@@ -68,7 +74,8 @@ struct SavedMotion {
   // The sketch it was refined for, when that is not the document it is saved
   // in (saved while an edit of it refined); sketchKey is that sketch's.
   std::optional<SketchDocument> refinedFor;
-  int frameCount() const { return endFrame - startFrame + 1; }
+  int segmentFrames() const { return endFrame - startFrame + 1; }  // of the library clip
+  int frameCount() const { return retimedFrames > 0 ? retimedFrames : segmentFrames(); }  // of the motion
 };
 
 // A sketch document's top-level extras (JSON text of its unknown keys, as

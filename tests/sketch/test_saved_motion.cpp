@@ -71,6 +71,7 @@ void expectSame(const SavedMotion& a, const SavedMotion& b) {
   EXPECT_EQ(a.refinedFor.has_value(), b.refinedFor.has_value());
   EXPECT_EQ(a.mirrored, b.mirrored);
   EXPECT_EQ(a.closingLaidOut, b.closingLaidOut);
+  EXPECT_EQ(a.retimedFrames, b.retimedFrames);
 }
 
 SketchDocument someSketch() {
@@ -151,6 +152,56 @@ TEST(SavedMotion, AClosingFigureLaidOutIsKeptAndAbsentMeansNot) {
   ASSERT_TRUE(back && back->ok());
   EXPECT_TRUE((*back)->closingLaidOut);
   expectSame(m, **back);
+}
+
+// A motion played over the sketch's duration (refine.h retimeSegment) has
+// its own frame count: written as retimed_frames, its frames and line
+// timings that many; absent (files before it, or not retimed), the
+// segment's. A bad count is an error naming the field.
+TEST(SavedMotion, AMotionRetimedToTheDurationKeepsItsFrameCountAndAbsentMeansTheSegments) {
+  SavedMotion m = smallMotion();  // frames 10..12
+  EXPECT_FALSE(nlohmann::json::parse(extrasWithSavedMotion("", &m))["motion"].contains("retimed_frames"));
+  EXPECT_EQ(m.frameCount(), 3);
+  m.retimedFrames = 5;  // played slower: two frames more
+  for (int f = 3; f < 5; ++f) {
+    m.rotations.push_back({std::cos(0.1 * f), std::sin(0.1 * f), 0, 0});
+    m.rotations.push_back({1, 0, 0, 0});
+    m.positions.push_back({f / 7.0, 93, 0});
+  }
+  m.lineTimes = {{false, {0, 1, 2.5, 30, 40}}, {true, {}}};
+  ASSERT_EQ(m.frameCount(), 5);
+  EXPECT_EQ(m.segmentFrames(), 3);
+  SketchDocument d = someSketch();
+  d.extras = extrasWithSavedMotion(d.extras, &m);
+  auto file = parseSketch(serializeSketch(d), "timed.msketch.json");
+  ASSERT_TRUE(file.ok()) << file.error().str();
+  EXPECT_EQ(nlohmann::json::parse(file->extras)["motion"]["retimed_frames"], 5);
+  EXPECT_EQ(nlohmann::json::parse(file->extras)["motion"]["frames"].size(), 5u);
+  auto back = takeSavedMotion(file->extras, "timed.msketch.json");
+  ASSERT_TRUE(back && back->ok()) << (back ? back->error().str() : "none");
+  expectSame(m, **back);
+  EXPECT_EQ((*back)->frameCount(), 5);
+
+  const nlohmann::json good = nlohmann::json::parse(extrasWithSavedMotion("", &m))["motion"];
+  auto with = [&](const char* key, const nlohmann::json& v) {
+    nlohmann::json j = good;
+    j[key] = v;
+    return errorOf(j.dump());
+  };
+  EXPECT_EQ(with("retimed_frames", 5), "ok");
+  EXPECT_EQ(with("retimed_frames", "5"), "motion.retimed_frames: expected an integer");
+  EXPECT_EQ(with("retimed_frames", 2.5), "motion.retimed_frames: expected an integer");
+  EXPECT_EQ(with("retimed_frames", 1), "motion.retimed_frames: expected an integer in 2..1073741824");
+  EXPECT_EQ(with("retimed_frames", 4), "motion.frames: expected 4 values, found 5")
+      << "the frames are as many as the motion's count";
+  {
+    nlohmann::json j = good;
+    j.erase("retimed_frames");  // the segment's 3 frames, not the 5 written
+    EXPECT_EQ(errorOf(j.dump()), "motion.frames: expected 3 values, found 5");
+  }
+  nlohmann::json shortArc = good;
+  shortArc["line_times"][0]["arc"] = nlohmann::json::array({0, 1, 2});
+  EXPECT_EQ(errorOf(shortArc.dump()), "motion.line_times[0].arc: expected 5 values (one per frame) or none");
 }
 
 TEST(SavedMotion, TheSketchAnEditWasRefinedForTravelsWithIt) {
