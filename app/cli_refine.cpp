@@ -208,7 +208,7 @@ int runRefine(const RefineArgs& a) {
   // With a duration, the segment played over it before refinement where that is safe (refine.h retimeSegment).
   const SegmentRetiming retiming = retimeSegment(chosen->segment, doc->durationSeconds);
   if (!retiming.note.empty()) std::fprintf(stderr, "note: %s\n", retiming.note.c_str());
-  auto r = refineSegment(retiming.clip ? *retiming.clip : chosen->segment, *roles, *doc, chosen->camera, opt);
+  auto r = refineSegment(retiming.segmentOr(chosen->segment), *roles, *doc, chosen->camera, opt);
   if (!r) {
     Error e = r.error();
     e.file = a.sketch;

@@ -574,14 +574,14 @@ SegmentRetiming retimeSegment(const Clip& segment, std::optional<double> seconds
   char text[200];
   const double ratio = *seconds / std::max(r.fromSeconds, 1e-9);
   if (segment.frameCount < 3 || !(*seconds > 0)) {
-    r.note = "the segment is too short to retime; kept as it is";
+    r.note = "the motion is too short to retime; kept as it is";
   } else if (std::abs(std::log(ratio)) <= std::log(1.02)) {
-    std::snprintf(text, sizeof text, "the segment lasts %.2f s, within 2%% of the %.2f s asked for; kept as it is",
+    std::snprintf(text, sizeof text, "the motion lasts %.2f s, within 2%% of the %.2f s asked for; kept as it is",
                   r.fromSeconds, *seconds);
     r.note = text;
   } else if (std::abs(std::log(ratio)) > std::log(std::max(maxFactor, 1.0))) {
     std::snprintf(text, sizeof text,
-                  "the segment lasts %.2f s; %.2f s would play it %.2fx %s, more than %.2gx changes the motion: "
+                  "the motion lasts %.2f s; %.2f s would play it %.2fx %s, and more than %.2gx changes the motion: "
                   "kept at %.2f s",
                   r.fromSeconds, *seconds, ratio > 1 ? ratio : 1 / ratio, ratio > 1 ? "slower" : "faster", maxFactor,
                   r.fromSeconds);

@@ -282,11 +282,13 @@ RefineMetrics measureRefinement(const Clip& source, const Clip& refined, const J
 // A sketch's duration (SketchDocument::durationSeconds) applied to a retrieved segment before refinement: the
 // segment is played faster or slower (motion/clip_ops.h retime) only while that keeps the motion what it was,
 // within `maxFactor` of its own duration (a walk slowed much further reads as slow motion, not a slower
-// walk); otherwise it keeps its timing and `note` says why. Within 2% nothing changes.
+// walk); otherwise it keeps its timing and `note` says why, in the user's words. Within 2% nothing changes.
+// `refine --duration` and the window's Apply both refine segmentOr(segment).
 struct SegmentRetiming {
   std::optional<Clip> clip;  // the retimed segment, when retimed
   double fromSeconds = 0, toSeconds = 0;
   std::string note;  // when not retimed: why (empty without a duration)
+  const Clip& segmentOr(const Clip& segment) const { return clip ? *clip : segment; }  // what is refined
 };
 SegmentRetiming retimeSegment(const Clip& segment, std::optional<double> seconds, double maxFactor = 1.5);
 

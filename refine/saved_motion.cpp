@@ -1,5 +1,7 @@
 #include "refine/saved_motion.h"
 
+#include "motion/clip_ops.h"
+
 namespace ms {
 
 namespace {
@@ -21,6 +23,7 @@ SavedMotion savedMotionOf(const std::string& clipName, int startFrame, int endFr
   m.endFrame = endFrame;
   m.mirrored = mirrored;
   m.closingLaidOut = r.laidOutBy.has_value();
+  if (r.clip.frameCount != m.segmentFrames()) m.retimedFrames = r.clip.frameCount;  // played over the duration
   const Skeleton& s = *r.clip.skeleton;
   m.skeletonHash = s.hash();
   m.joints = s.jointCount();
@@ -48,14 +51,25 @@ SavedMotion savedMotionOf(const std::string& clipName, int startFrame, int endFr
   return m;
 }
 
-Expected<RefineResult> restoreSavedMotion(const SavedMotion& m, const Clip& source, const JointRoles& roles,
+Clip savedMotionSegment(const SavedMotion& m, const Clip& segment) {
+  if (m.retimedFrames <= 0 || m.retimedFrames == segment.frameCount) return segment;
+  // retime() gives round(seconds / frameTime) + 1 frames: exactly m.retimedFrames, as at Apply (retimeSegment).
+  return retime(segment, (m.retimedFrames - 1) * segment.frameTime);
+}
+
+Expected<RefineResult> restoreSavedMotion(const SavedMotion& m, const Clip& segment, const JointRoles& roles,
                                           const SketchDocument& sketch, const RefineOptions& options) {
-  const Skeleton& s = *source.skeleton;
+  const Skeleton& s = *segment.skeleton;
   if (s.hash() != m.skeletonHash || s.jointCount() != m.joints)
     return Error{"", 0, "motion.skeleton_hash", "the saved motion is on another skeleton than clip '" + m.clip + "'"};
-  if (source.frameCount != m.frameCount())
+  if (segment.frameCount != m.segmentFrames())
     return Error{"", 0, "motion.end_frame",
-                 "the saved motion has " + std::to_string(m.frameCount()) + " frames, the segment " +
+                 "the saved motion's segment has " + std::to_string(m.segmentFrames()) + " frames, the clip's " +
+                     std::to_string(segment.frameCount)};
+  const Clip source = savedMotionSegment(m, segment);  // retimed first, as it was refined
+  if (source.frameCount != m.frameCount())
+    return Error{"", 0, "motion.retimed_frames",
+                 "the saved motion has " + std::to_string(m.frameCount()) + " frames, the segment retimed " +
                      std::to_string(source.frameCount)};
   if (m.rotations.size() != size_t(m.frameCount()) * m.joints ||
       m.positions.size() != size_t(m.frameCount()) * m.positionJoints.size())

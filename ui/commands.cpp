@@ -907,16 +907,18 @@ void showClip(AppState& s, int clipIndex, int startFrame, int endFrame, bool mir
   if (clipIndex < 0 || clipIndex >= int(s.clips.size())) return;
   const Clip& c = s.clips[clipIndex];
   if (c.frameCount <= 0) return;
-  // Another clip or range than the applied result's: back to library motion.
-  if (s.motionEditor && (clipIndex != s.previewClip || startFrame != s.rangeStart || endFrame != s.rangeEnd ||
-                         mirrored != s.previewMirrored))
-    dropAppliedMotion(s);
-  if (s.previewClip != clipIndex || s.previewEdited || s.previewMirrored != mirrored)
+  // Another clip or range than the applied result's: back to library motion. The applied one's keeps the
+  // refined motion shown (and its range, which a motion retimed to the duration makes longer or shorter).
+  const bool applied = appliedMotionIs(s, clipIndex, startFrame, endFrame, mirrored);
+  if (s.motionEditor && !applied) dropAppliedMotion(s);
+  const bool keepShown = applied && s.previewEdited && s.previewClip == clipIndex && s.previewMirrored == mirrored;
+  if (!keepShown && (s.previewClip != clipIndex || s.previewEdited || s.previewMirrored != mirrored))
     s.previewPositions = clipPositions(mirrored ? mirrorClip(c) : c), s.previewEdited = false;
   s.previewMirrored = mirrored;
   s.previewClip = clipIndex;
   s.rangeStart = std::clamp(startFrame, 0, c.frameCount - 1);
-  s.rangeEnd = endFrame < 0 ? c.frameCount - 1 : std::clamp(endFrame, s.rangeStart, c.frameCount - 1);
+  if (!keepShown)
+    s.rangeEnd = endFrame < 0 ? c.frameCount - 1 : std::clamp(endFrame, s.rangeStart, c.frameCount - 1);
   s.frame = s.rangeStart;
   s.playTime = 0;
   // Centre the orbit on the clip's average root position.

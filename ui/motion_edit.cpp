@@ -49,7 +49,12 @@ struct RefineJob {
 struct MotionEditor {
   int resultIndex = -1, clipIndex = -1, startFrame = 0, endFrame = 0;
   bool mirrored = false;  // the source is mirrorClip of the clip's segment (motion/mirror.h)
-  EditSession session;  // source segment, roles, camera, options; current = the shown motion
+  // The sketch's duration at Apply (refine/refine.h retimeSegment): the segment's own seconds and those it is
+  // played over (equal when not retimed), and why it was not retimed (empty when it was, or without a duration).
+  std::optional<double> durationAsked;
+  double segmentSeconds = 0, playedSeconds = 0;
+  std::string durationNote;
+  EditSession session;  // source segment (retimed to the duration), roles, camera, options; current = the shown motion
   std::map<std::uint64_t, std::shared_ptr<const RefineResult>> byKey;  // every motion refined so far
   std::uint64_t shownKey = 0, failedKey = 0;
   bool hasShown = false;
@@ -116,14 +121,27 @@ void startJob(MotionEditor& e, const SketchDocument& doc, std::uint64_t key) {
 }
 
 // Shows `r` in the 3D view: the refined frames replace the shown range of
-// the preview positions (same skeleton, same frame count).
+// the preview positions (same skeleton; a motion retimed to the sketch's
+// duration has more or fewer frames than the segment, and the range ends
+// where it ends).
 void install(AppState& s, MotionEditor& e, std::uint64_t key, const std::shared_ptr<const RefineResult>& r) {
   if (s.previewClip != e.clipIndex || s.previewPositions.empty()) return;  // (showing another clip drops the editor)
   const Clip& c = s.clips[e.clipIndex];
-  int J = c.jointCount();
+  const size_t F = size_t(c.jointCount()) * 3;  // floats per frame
   std::vector<float> refined = clipPositions(r->clip);
-  int frames = std::min(r->clip.frameCount, e.endFrame - e.startFrame + 1);
-  std::copy_n(refined.begin(), size_t(frames) * J * 3, s.previewPositions.begin() + size_t(e.startFrame) * J * 3);
+  // The frames shown for the segment now: its own, or the last motion installed's.
+  const long shown = long(e.endFrame - e.startFrame + 1) + long(s.previewPositions.size() / F) - c.frameCount;
+  const auto at = s.previewPositions.begin() + long(e.startFrame * F);
+  if (shown == r->clip.frameCount) {
+    std::copy(refined.begin(), refined.end(), at);
+  } else {
+    s.previewPositions.erase(at, at + shown * long(F));
+    s.previewPositions.insert(s.previewPositions.begin() + long(e.startFrame * F), refined.begin(), refined.end());
+  }
+  s.rangeStart = e.startFrame;
+  s.rangeEnd = e.startFrame + r->clip.frameCount - 1;
+  s.frame = std::clamp(s.frame, s.rangeStart, s.rangeEnd);
+  s.playTime = std::min(s.playTime, (s.rangeEnd - s.rangeStart) * c.frameTime);
   s.previewEdited = true;
   e.shownKey = key;
   e.hasShown = true;
@@ -166,6 +184,21 @@ bool appliedMotionShown(const AppState& s) {
   return motionApplied(s) && s.previewClip >= 0 && s.previewClip < int(s.clips.size());
 }
 
+bool appliedMotionIs(const AppState& s, int clipIndex, int startFrame, int endFrame, bool mirrored) {
+  if (!s.motionEditor) return false;
+  const MotionEditor& e = *s.motionEditor;
+  return e.clipIndex == clipIndex && e.startFrame == startFrame && e.endFrame == endFrame && e.mirrored == mirrored;
+}
+
+namespace {
+void noteRetiming(MotionEditor& e, const SegmentRetiming& r, std::optional<double> asked) {
+  e.durationAsked = asked;
+  e.segmentSeconds = r.fromSeconds;
+  e.playedSeconds = r.toSeconds;
+  e.durationNote = r.note;
+}
+}  // namespace
+
 bool applyChosenResult(AppState& s) {
   if (s.chosenResult < 0 || s.chosenResult >= int(s.results.size())) {
     postMessage(s, Message::warning, "Choose a Find-motion result first");
@@ -189,8 +222,12 @@ bool applyChosenResult(AppState& s) {
   e->endFrame = r.endFrame;
   // A mirrored result refines the mirrored segment (its camera is that one's).
   e->mirrored = r.mirrored;
-  e->session.source = subClip(s.clips[r.clipIndex], r.startFrame, r.endFrame);
-  if (r.mirrored) e->session.source = mirrorClip(e->session.source);
+  Clip segment = subClip(s.clips[r.clipIndex], r.startFrame, r.endFrame);
+  if (r.mirrored) segment = mirrorClip(segment);
+  // Played over the sketch's duration where that keeps the motion what it is, as `refine --duration` does.
+  const SegmentRetiming retiming = retimeSegment(segment, s.doc.durationSeconds);
+  e->session.source = retiming.segmentOr(segment);
+  noteRetiming(*e, retiming, s.doc.durationSeconds);
   e->session.roles = *s.roles;
   e->session.camera = *r.camera;
   e->session.options.sourceLowPassHz = cleanupHz(s.cleanupCapture);
@@ -201,9 +238,10 @@ bool applyChosenResult(AppState& s) {
   s.layer = Layer::trajectories;
   s.tool = Tool::pen;
   startJob(*e, s.doc, refinementKey(s.doc));
-  postSketchTabMessage(
-      s, Message::info,
-      "Refining " + s.clips[r.clipIndex].name + (r.mirrored ? " (mirrored)" : "") + " to the sketch...");
+  const std::string duration = durationSummary(motionEditInfo(s));
+  postSketchTabMessage(s, Message::info,
+                       "Refining " + s.clips[r.clipIndex].name + (r.mirrored ? " (mirrored)" : "") + " to the sketch" +
+                           (duration.empty() ? "" : "; " + lowerFirst(duration)) + "...");
   return true;
 }
 
@@ -235,6 +273,7 @@ void refineAfresh(AppState& s) {
 
 void dropAppliedMotion(AppState& s) {
   if (!s.motionEditor) return;
+  const int start = s.motionEditor->startFrame, end = s.motionEditor->endFrame;  // (the range a retimed motion hid)
   // A running worker finishes on its own copies; joining it here would block,
   // so the editor is kept aside until its job is done.
   // Its answer would be dropped: the refinement is asked to stop (RefineCall::cancelRequested).
@@ -245,15 +284,31 @@ void dropAppliedMotion(AppState& s) {
   }
   s.motionEditor.reset();
   if (s.previewEdited && s.previewClip >= 0) {
-    int clip = s.previewClip, a = s.rangeStart, b = s.rangeEnd;
+    const int clip = s.previewClip;
     const bool mirrored = s.previewMirrored;
     s.previewClip = -1;  // forces showClip to recompute the positions
-    showClip(s, clip, a, b, mirrored);
+    showClip(s, clip, start, end, mirrored);
   }
   s.previewEdited = false;
 }
 
 namespace {
+// What a restored motion says of the sketch's duration: played over it when
+// it was retimed (the duration assumed the one it was retimed for), else why
+// Apply would not have retimed it (retimeSegment's note), or that the
+// duration came after it.
+void restoredRetiming(MotionEditor& e, const SavedMotion& m, const Clip& segment, std::optional<double> asked) {
+  if (m.retimedFrames > 0) {
+    e.durationAsked = asked;
+    e.segmentSeconds = (segment.frameCount - 1) * segment.frameTime;
+    e.playedSeconds = (e.session.source.frameCount - 1) * segment.frameTime;
+    return;
+  }
+  SegmentRetiming r = retimeSegment(segment, asked);
+  noteRetiming(e, r, asked);
+  if (r.clip) e.durationAsked.reset(), e.playedSeconds = r.fromSeconds;  // applied before the duration was set
+}
+
 // The motion saved with the sketch, shown as if it had just been refined:
 // the same segment, camera and cleanup, and its lines' timing, so the next
 // edit keeps what it would have kept before the sketch was closed.
@@ -277,14 +332,16 @@ void showSavedMotion(AppState& s) {
   e->startFrame = m.startFrame;
   e->endFrame = m.endFrame;
   e->mirrored = m.mirrored;
-  e->session.source = subClip(s.clips[ci], m.startFrame, m.endFrame);
-  if (m.mirrored) e->session.source = mirrorClip(e->session.source);
+  Clip segment = subClip(s.clips[ci], m.startFrame, m.endFrame);
+  if (m.mirrored) segment = mirrorClip(segment);
+  e->session.source = savedMotionSegment(m, segment);  // played over the duration, as it was refined
   e->session.roles = *s.roles;
   e->session.camera = sketchCameraOf(m.camera);
   e->session.options.sourceLowPassHz = m.lowPassHz;
   e->session.options.closingLaidOut = m.closingLaidOut;
-  auto r = ms::restoreSavedMotion(m, e->session.source, e->session.roles, s.doc, e->session.options);
+  auto r = ms::restoreSavedMotion(m, segment, e->session.roles, s.doc, e->session.options);
   if (!r) return fail(r.error().str());
+  restoredRetiming(*e, m, segment, s.doc.durationSeconds);
   dropAppliedMotion(s);
   s.cleanupCapture = m.lowPassHz > 0;
   showClip(s, ci, m.startFrame, m.endFrame, m.mirrored);  // (before the editor: showing another range drops one)
@@ -402,6 +459,7 @@ void updateMotionEdit(AppState& s) {
         std::snprintf(line, sizeof line, " (%.0f ms on the worker; %d frames drawn meanwhile, longest gap %.0f ms)",
                       job->wallMs, e.framesWhileRefining, e.longestFrameGapMs);
         std::string text = "Refined motion: " + refinementSummary(info) + line;
+        if (const std::string d = durationSummary(info); !d.empty()) text += "; " + lowerFirst(d);
         if (!info.editedFrames.empty()) {
           text += "; the edit changed frames";
           for (size_t k = 0; k < info.editedFrames.size(); ++k)
@@ -488,6 +546,25 @@ std::string refinementSummary(const MotionEditInfo& info) {
   return text + unmet + (info.closingLaidOut ? "; closing figure read as beside the first, in place" : "");
 }
 
+std::string durationSummary(const MotionEditInfo& info) {
+  char text[160];
+  if (info.durationChanged)
+    return info.durationAsked ? "The duration changed after Apply: apply again to play the motion over it"
+                              : "The duration was set after Apply: apply again to play the motion over it";
+  if (!info.durationAsked) return "";
+  if (info.playedSeconds != info.segmentSeconds) {
+    std::snprintf(text, sizeof text, "Played over %.2f s for the duration (the motion's own %.2f s)",
+                  info.playedSeconds, info.segmentSeconds);
+    return text;
+  }
+  return info.durationNote.empty() ? "" : "Duration not applied: " + info.durationNote;
+}
+
+std::string lowerFirst(std::string text) {
+  if (!text.empty() && text[0] >= 'A' && text[0] <= 'Z') text[0] = char(text[0] - 'A' + 'a');
+  return text;
+}
+
 SummaryTone refinementTone(const MotionEditInfo& info) {
   if (info.initialUnmet.empty() && info.closingUnmet.empty()) return SummaryTone::met;
   if (info.initialBones == 0 || info.closingBones == 0) return SummaryTone::off;  // (compared by pixels)
@@ -538,6 +615,12 @@ MotionEditInfo motionEditInfo(const AppState& s) {
   }
   if (e.clipIndex >= 0 && e.clipIndex < int(s.clips.size())) info.clipName = s.clips[e.clipIndex].name;
   info.startFrame = e.startFrame;
+  info.endFrame = e.endFrame;
+  info.durationAsked = e.durationAsked;
+  info.durationChanged = s.doc.durationSeconds != e.durationAsked;
+  info.segmentSeconds = e.segmentSeconds;
+  info.playedSeconds = e.playedSeconds;
+  info.durationNote = e.durationNote;
   return info;
 }
 

@@ -26,7 +26,10 @@
 namespace ms::ui {
 
 // Refines the chosen result (s.chosenResult) to the sketch; the motion shows
-// when refinement lands. Needs a result with a camera and joint roles.
+// when refinement lands. Needs a result with a camera and joint roles. With
+// the sketch's duration, the segment is first played over it where that keeps
+// the motion what it is (refine/refine.h retimeSegment, as `refine
+// --duration`), and edits refine on from the retimed segment.
 bool applyChosenResult(AppState& s);
 // Refines the applied segment again as if first applied: every frame, the
 // lines timed anew, nothing kept of the shown motion (edits keep it where
@@ -35,7 +38,11 @@ void refineAfresh(AppState& s);
 // Stops editing: the 3D view goes back to the unrefined library clip.
 void dropAppliedMotion(AppState& s);
 bool motionApplied(const AppState& s);
-// A motion is applied and the 3D view shows its clip (s.previewClip, frames s.rangeStart..s.rangeEnd).
+// A motion is applied from frames startFrame..endFrame of clip `clipIndex` (mirrored or not): showing that
+// segment keeps it.
+bool appliedMotionIs(const AppState& s, int clipIndex, int startFrame, int endFrame, bool mirrored);
+// A motion is applied and the 3D view shows its clip (s.previewClip, frames s.rangeStart..s.rangeEnd: the
+// segment's, or as many as the motion has when it was played over the sketch's duration).
 bool appliedMotionShown(const AppState& s);
 // Turns the capture's cleanup low-pass (AppState::cleanupCapture) on or off;
 // an applied motion is refined again under the new setting (the motions
@@ -100,7 +107,13 @@ struct MotionEditInfo {
   // The closing figure was read as drawn beside the first, the motion in place (RefineResult::laidOutBy).
   bool closingLaidOut = false;
   std::string clipName;
-  int startFrame = 0;  // the refined segment's first frame in the clip
+  int startFrame = 0, endFrame = 0;  // the refined segment's first and last frame in the clip
+  // The sketch's duration at Apply (none: no duration) and whether the sketch's differs now; the segment's own
+  // seconds and those it plays over (equal when not retimed); why it was not retimed (refine.h SegmentRetiming).
+  std::optional<double> durationAsked;
+  bool durationChanged = false;
+  double segmentSeconds = 0, playedSeconds = 0;
+  std::string durationNote;
   // The shown motion's frames (0 = the segment's first) the last edit
   // changed, fully or in part (RefineResult::editWeights), as [first, last]
   // ranges; empty when the motion was refined without keeping any of the
@@ -118,6 +131,10 @@ MotionEditInfo motionEditInfo(const AppState& s);
 // compared. unmetBonesList names them all, a line per figure ("" if none).
 std::string refinementSummary(const MotionEditInfo& info);
 std::string unmetBonesList(const MotionEditInfo& info);
+// What became of the sketch's duration, for the user ("" without one): "Played over 2.40 s for the duration
+// (the motion's own 1.97 s)", "Duration not applied: " and why, or that it changed after Apply.
+std::string durationSummary(const MotionEditInfo& info);
+std::string lowerFirst(std::string text);  // "Played ..." -> "played ..." (after a semicolon)
 // How the summary reads: met (every drawn bone met), close (some left unmet,
 // both figures' mean bone angle within kCloseSummaryDegrees: the pose looks
 // as drawn, a loose drawing's bones beyond their precision), off (a figure's

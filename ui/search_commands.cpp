@@ -107,9 +107,10 @@ std::optional<HistogramQuery> histogramQuery(AppState& s) {
       q.resultEnd = r.endFrame;
     } else if (appliedMotionShown(s)) {
       // A sketch opened with its motion: the segment that motion was refined from.
+      const MotionEditInfo applied = motionEditInfo(s);  // (its range, not the retimed motion's frames)
       q.clipIndex = s.previewClip;
-      q.resultStart = s.rangeStart;
-      q.resultEnd = s.rangeEnd;
+      q.resultStart = applied.startFrame;
+      q.resultEnd = applied.endFrame;
     } else {
       postMessage(s, Message::warning, "Choose a sketch result first (Sketch tab, step 5)");
       return std::nullopt;

@@ -134,8 +134,9 @@ static void drawSearchTab(AppState& s) {
     ImGui::PopStyleColor();
   } else if (s.chosenResult < 0) {
     ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
+    const MotionEditInfo applied = motionEditInfo(s);  // (the segment, not the retimed motion's frames)
     ImGui::TextWrapped("The sketch's motion: %s frames %d-%d", s.clips[size_t(s.previewClip)].name.c_str(),
-                       s.rangeStart, s.rangeEnd);
+                       applied.startFrame, applied.endFrame);
     ImGui::PopStyleColor();
   }
   ImGui::RadioButton("32 subspaces", &t.query.division, 32);

@@ -256,6 +256,7 @@ void findMotionApplyControls(AppState& s) {
     ImGui::PopStyleColor();
     refinementTooltip(info);
   }
+  if (const std::string d = durationSummary(info); !d.empty()) ImGui::TextWrapped("%s", d.c_str());
   ImGui::TextWrapped(
       "Edit by redrawing: on the trajectory layer, draw over part of a line to replace it, or from a "
       "line's start to redraw it; on a posture, drag its joints. Ctrl+Z undoes the stroke and its motion.");
@@ -315,8 +316,8 @@ void durationControl(AppState& s) {
   if (ImGui::IsItemHovered())
     wrappedTooltip(
         "How long the motion takes, initial to closing posture. Unticked: any. The search prefers "
-        "motions of about that length (a run from a walk over the same ground). Apply keeps the chosen "
-        "motion's own timing (the command line's refine plays it over the duration).");
+        "motions of about that length (a run from a walk over the same ground), and Apply plays the chosen "
+        "motion over it where that is within 1.5x of its own length (further, it keeps its own and says why).");
   ImGui::SameLine();
   if (!on) {
     ImGui::TextDisabled("any");

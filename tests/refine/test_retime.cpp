@@ -4,7 +4,10 @@
 
 #include "motion/clip_ops.h"
 #include "motion/forward_kinematics.h"
+#include "motion/joint_roles.h"
 #include "refine/refine.h"
+#include "refine/saved_motion.h"
+#include "testsupport/refine_sketch.h"
 #include "testsupport/fixture_clips.h"
 
 using namespace ms;
@@ -53,4 +56,51 @@ TEST(Retime, ASegmentIsPlayedOverTheDurationAskedForWithItsEndPosesKept) {
   SegmentRetiming same = retimeSegment(walk, own * 1.01);
   EXPECT_FALSE(same.clip.has_value()) << "within 2%: kept";
   EXPECT_NE(same.note.find("within 2%"), std::string::npos) << same.note;
+}
+
+// Refined from the retimed segment, the motion saved with the sketch records its frame count
+// (SavedMotion::retimedFrames) and is restored from the library's segment, retimed again first: the same motion,
+// frame for frame, and the same numbers. A segment of another length is an error naming the field.
+TEST(Retime, AMotionRefinedRetimedIsSavedWithItsFrameCountAndRestoredFromTheLibrarySegment) {
+  const Clip walk = subClip(fixture::clip("walk"), 0, 30);  // 1 s at 30 fps
+  const JointRoles roles = *mapJointRoles(*walk.skeleton);
+  const SketchCamera cam = cameraForClip(walk, 0, 20, 5, 600);
+  const SketchDocument sketch = sketchFromClip(walk, roles, cam, {SketchJoint::r_wrist});
+  const SegmentRetiming retiming = retimeSegment(walk, 1.25);
+  ASSERT_TRUE(retiming.clip.has_value()) << retiming.note;
+  const Clip& played = retiming.segmentOr(walk);
+  ASSERT_EQ(played.frameCount, 38);
+  const RefineOptions options;
+  auto r = refineSegment(played, roles, sketch, cam, options);
+  ASSERT_TRUE(r.ok()) << r.error().str();
+  const SavedMotion m = savedMotionOf("walk", 0, 30, cam, options.sourceLowPassHz, 1, *r, nullptr, &played);
+  EXPECT_EQ(m.retimedFrames, 38);
+  EXPECT_EQ(m.frameCount(), 38);
+  EXPECT_EQ(m.segmentFrames(), 31);
+  const Clip again = savedMotionSegment(m, walk);
+  ASSERT_EQ(again.frameCount, 38);
+  EXPECT_EQ(again.rotations, played.rotations) << "retimed exactly as at Apply";
+  auto back = restoreSavedMotion(m, walk, roles, sketch, options);
+  ASSERT_TRUE(back.ok()) << back.error().str();
+  ASSERT_EQ(back->clip.frameCount, 38);
+  EXPECT_EQ(back->clip.rotations, r->clip.rotations);
+  EXPECT_LT(poseGap(back->clip, 37, r->clip, 37), 1e-9);
+  EXPECT_EQ(back->metrics.closingErrorPx, r->metrics.closingErrorPx);
+  EXPECT_EQ(back->metrics.trajectoryErrorPx, r->metrics.trajectoryErrorPx);
+  // Not retimed: saved without the count, restored from the segment as it is.
+  auto plain = refineSegment(walk, roles, sketch, cam, options);
+  ASSERT_TRUE(plain.ok());
+  const SavedMotion p = savedMotionOf("walk", 0, 30, cam, options.sourceLowPassHz, 1, *plain, nullptr, &walk);
+  EXPECT_EQ(p.retimedFrames, 0);
+  EXPECT_EQ(savedMotionSegment(p, walk).rotations, walk.rotations);
+  // The library's segment is not the one saved: an error naming end_frame; a count that is not the frames'
+  // (a file edited by hand) is an error too.
+  auto shorter = restoreSavedMotion(m, subClip(walk, 0, 29), roles, sketch, options);
+  ASSERT_FALSE(shorter.ok());
+  EXPECT_EQ(shorter.error().field, "motion.end_frame");
+  SavedMotion wrong = m;
+  wrong.retimedFrames = 40;
+  auto bad = restoreSavedMotion(wrong, walk, roles, sketch, options);
+  ASSERT_FALSE(bad.ok());
+  EXPECT_EQ(bad.error().field, "motion.frames");
 }

@@ -1,0 +1,225 @@
+// Apply with the sketch's duration (issue 22, refine/refine.h retimeSegment): the chosen segment is played over
+// the duration before refinement as `refine --duration` plays it, so the window shows the motion the command line
+// writes; edits, undo, saving, reopening and export keep the retimed motion; a duration beyond 1.5x of the
+// segment's own is not applied and the status line says why.
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <thread>
+
+#include "../bump_stroke.h"
+#include "../test_util.h"
+#include "motion/bvh.h"
+#include "motion/clip_ops.h"
+#include "motion/file_io.h"
+#include "motion/forward_kinematics.h"
+#include "refine/fit_camera.h"
+#include "refine/refine.h"
+#include "testsupport/refine_sketch.h"
+#include "ui/commands.h"
+#include "ui/motion_edit.h"
+#include "ui_fixtures.h"
+
+using namespace ms;
+using namespace ms::ui;
+
+namespace {
+const char* kClip = "dataset-1_bye_normal_001";
+constexpr int kA = 20, kB = 79;  // 60 frames at 30 fps: 1.97 s
+
+bool waitForRefinement(AppState& s, double seconds = 90) {
+  auto t0 = std::chrono::steady_clock::now();
+  do {
+    updateMotionEdit(s);
+    if (!motionRefining(s)) return true;
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  } while (std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() < seconds);
+  return false;
+}
+
+std::vector<float> shownRange(const AppState& s) {
+  const size_t F = size_t(s.clips[s.previewClip].jointCount()) * 3;
+  return {s.previewPositions.begin() + long(s.rangeStart * F), s.previewPositions.begin() + long((s.rangeEnd + 1) * F)};
+}
+
+// The largest distance between the two motions' joints over all frames, cm (infinite when the frames differ).
+double largestGap(const Clip& a, const Clip& b) {
+  if (a.frameCount != b.frameCount || a.jointCount() != b.jointCount()) return 1e300;
+  const std::vector<float> p = clipPositions(a), q = clipPositions(b);
+  double worst = 0;
+  for (size_t i = 0; i < p.size(); ++i) worst = std::max(worst, double(std::abs(p[i] - q[i])));
+  return worst;
+}
+
+std::string messagesText(const AppState& s) {
+  std::string all;
+  for (const Message& m : s.messages) all += m.text + "\n";
+  return all;
+}
+
+struct Applied {
+  std::string db;
+  Clip segment;
+  SketchCamera camera;
+};
+// The wave's frames kA..kB drawn through a camera, the duration set to `seconds`, chosen and applied with the
+// camera `refine --clip` fits to the drawing (refine/fit_camera.h), so the command line refines the same.
+bool applyWithDuration(AppState& s, const std::string& folder, double seconds, Applied& out) {
+  out.db = ms::test::openSharedClipLibrary(s, folder, {kClip});
+  if (s.clips.size() != 1 || !s.roles) return false;
+  out.segment = subClip(s.clips[0], kA, kB);
+  s.doc = sketchFromClip(out.segment, *s.roles, cameraForClip(out.segment, 0, 25, 5, 700), {SketchJoint::r_wrist});
+  s.doc.durationSeconds = seconds;
+  auto fit = fitSketchCamera(out.segment, *s.roles, s.doc);
+  EXPECT_TRUE(fit.ok()) << (fit.ok() ? "" : fit.error().str());
+  if (!fit.ok()) return false;
+  out.camera = fit->camera;
+  s.smoothing = 0;
+  s.results = {ResultRow{0, kA, kB, 0.0, out.camera}};
+  chooseResult(s, 0);
+  return applyChosenResult(s) && waitForRefinement(s) && shownRefinedMotion(s).has_value();
+}
+}  // namespace
+
+TEST(UiRetime, ApplyPlaysTheSegmentOverTheDurationAsRefineDurationDoesAndEditsSavingAndExportKeepIt) {
+  MS_REQUIRE_SHARED_DATA();
+  AppState s;
+  Applied w;
+  ASSERT_TRUE(applyWithDuration(s, "ui-retime-apply", 2.4, w)) << messagesText(s);
+  // What the command line refines (app/cli_refine.cpp): the segment retimed, then refined with its options.
+  const SegmentRetiming retiming = retimeSegment(w.segment, 2.4);
+  ASSERT_TRUE(retiming.clip.has_value()) << retiming.note;
+  auto cli = refineSegment(retiming.segmentOr(w.segment), *s.roles, s.doc, w.camera, RefineOptions{});
+  ASSERT_TRUE(cli.ok()) << cli.error().str();
+  const Clip shown = *shownRefinedMotion(s);
+  EXPECT_EQ(shown.frameCount, 73) << "2.4 s at 30 fps";
+  EXPECT_EQ(shown.frameCount, cli->clip.frameCount);
+  EXPECT_LT(largestGap(shown, cli->clip), 1e-3) << "cm: the window's motion is the command line's";
+  // The 3D view plays it: the range ends where the retimed motion does, every frame the refined one's.
+  EXPECT_EQ(s.rangeStart, kA);
+  EXPECT_EQ(s.rangeEnd, kA + 72);
+  EXPECT_EQ(s.previewPositions.size(), size_t(s.clips[0].frameCount + 13) * s.clips[0].jointCount() * 3);
+  const std::vector<float> first = shownRange(s), refined = clipPositions(shown);
+  EXPECT_EQ(first, refined);
+  const MotionEditInfo info = motionEditInfo(s);
+  EXPECT_EQ(durationSummary(info), "Played over 2.40 s for the duration (the motion's own 1.97 s)");
+  EXPECT_NE(s.messages.back().text.find("played over 2.40 s"), std::string::npos) << s.messages.back().text;
+  // Choosing the applied result again keeps the motion shown.
+  chooseResult(s, 0);
+  ASSERT_TRUE(motionApplied(s));
+  EXPECT_EQ(shownRange(s), first);
+
+  // An overdraw refines on from the retimed segment, undo brings the first motion back at once.
+  ASSERT_FALSE(s.doc.trajectories.empty());
+  {
+    const auto stroke = ms::test::bumpStroke(s.doc.trajectories[0].points, 0.4, 0.6, 10);
+    beginStroke(s, {stroke[0].x, stroke[0].y}, 0, 1, 0, 0);
+    for (size_t i = 1; i < stroke.size(); ++i) extendStroke(s, {stroke[i].x, stroke[i].y}, 0.01 * i, 1, 0, 0);
+    endStroke(s);
+  }
+  ASSERT_TRUE(waitForRefinement(s));
+  const Clip edited = *shownRefinedMotion(s);
+  EXPECT_EQ(edited.frameCount, 73) << "the edit keeps the retimed motion";
+  EXPECT_GT(largestGap(edited, shown), 0.2) << "cm: the overdraw changed it";
+  EXPECT_EQ(s.rangeEnd, kA + 72);
+  undo(s);
+  updateMotionEdit(s);
+  EXPECT_FALSE(motionRefining(s));
+  EXPECT_EQ(shownRange(s), first);
+  redo(s);
+  updateMotionEdit(s);
+  const std::vector<float> editedShown = shownRange(s);
+  EXPECT_EQ(editedShown, clipPositions(edited));
+
+  // Export writes the retimed motion.
+  const auto dir = std::filesystem::path(w.db).parent_path();
+  const std::string bvh = (dir / "window.bvh").string();
+  ASSERT_TRUE(exportMotion(s, bvh));
+  auto exported = loadBvhClip(bvh);
+  ASSERT_TRUE(exported.ok()) << exported.error().str();
+  EXPECT_EQ(exported->frameCount, 73);
+
+  // Saved and opened again in another session: the edited, retimed motion shows as it was, no refinement runs.
+  const std::string path = (dir / "timed.msketch.json").string();
+  ASSERT_TRUE(saveDocument(s, path));
+  AppState t;
+  t.smoothing = 0;
+  openLibrary(t, w.db);
+  ASSERT_TRUE(openDocument(t, path));
+  updateMotionEdit(t);
+  ASSERT_TRUE(motionApplied(t)) << messagesText(t);
+  EXPECT_FALSE(motionRefining(t));
+  EXPECT_EQ(t.rangeEnd, kA + 72);
+  EXPECT_EQ(shownRange(t), editedShown) << "bit for bit";
+  EXPECT_EQ(durationSummary(motionEditInfo(t)), durationSummary(info));
+  // ... and refining goes on from the retimed segment: afresh, it is the command line's motion of the edited sketch.
+  refineAfresh(t);
+  ASSERT_TRUE(waitForRefinement(t));
+  ASSERT_EQ(shownRefinedMotion(t)->frameCount, 73);
+  auto again = refineSegment(retiming.segmentOr(w.segment), *t.roles, t.doc, w.camera, RefineOptions{});
+  ASSERT_TRUE(again.ok());
+  EXPECT_LT(largestGap(*shownRefinedMotion(t), again->clip), 1e-3) << "cm";
+  // Unapply shows the library segment again, over its own frames.
+  dropAppliedMotion(t);
+  EXPECT_EQ(t.rangeStart, kA);
+  EXPECT_EQ(t.rangeEnd, kB);
+  EXPECT_EQ(t.previewPositions.size(), size_t(t.clips[0].frameCount) * t.clips[0].jointCount() * 3);
+}
+
+// The command line itself on the saved sketch: `refine --clip ... --duration` (the sketch's) writes the motion the
+// window shows after Apply.
+TEST(UiRetime, TheWindowsMotionIsTheOneRefineWritesFromTheSavedSketch) {
+  MS_REQUIRE_SHARED_DATA();
+  const std::string exe = std::string(MS_BINARY_DIR) + "/app/motionsketch";
+  if (!std::filesystem::exists(exe)) GTEST_SKIP() << "motionsketch not built at " << exe;
+  AppState s;
+  Applied w;
+  ASSERT_TRUE(applyWithDuration(s, "ui-retime-cli", 2.4, w)) << messagesText(s);
+  const auto dir = std::filesystem::path(w.db).parent_path();
+  const std::string sketch = (dir / "timed.msketch.json").string(), window = (dir / "window.bvh").string(),
+                    written = (dir / "cli.bvh").string();
+  ASSERT_TRUE(saveDocument(s, sketch));
+  ASSERT_TRUE(exportMotion(s, window));
+  const std::string cmd = exe + " refine '" + sketch + "' --db '" + w.db + "' --clip " + kClip + " --start " +
+                          std::to_string(kA) + " --end " + std::to_string(kB) + " --out '" + written +
+                          "' --json > /dev/null 2>&1";
+  ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
+  auto a = loadBvhClip(window), b = loadBvhClip(written);
+  ASSERT_TRUE(a.ok() && b.ok());
+  EXPECT_EQ(a->frameCount, 73);
+  EXPECT_EQ(b->frameCount, a->frameCount);
+  EXPECT_LT(largestGap(*a, *b), 1e-2) << "cm (BVH keeps 6 decimals)";
+}
+
+// Three times the segment's length would play it as slow motion: Apply keeps its timing and says why, in the
+// status line and the panel's summary.
+TEST(UiRetime, ADurationBeyondOneAndAHalfTimesIsNotAppliedAndTheStatusLineSaysWhy) {
+  MS_REQUIRE_SHARED_DATA();
+  AppState s;
+  Applied w;
+  ASSERT_TRUE(applyWithDuration(s, "ui-retime-kept", 6.0, w)) << messagesText(s);
+  EXPECT_EQ(shownRefinedMotion(s)->frameCount, kB - kA + 1) << "its own timing";
+  EXPECT_EQ(s.rangeEnd, kB);
+  const std::string said = durationSummary(motionEditInfo(s));
+  EXPECT_EQ(said.rfind("Duration not applied: the motion lasts 1.97 s", 0), 0u) << said;
+  EXPECT_NE(said.find("kept at 1.97 s"), std::string::npos) << said;
+  EXPECT_NE(messagesText(s).find("duration not applied: the motion lasts 1.97 s"), std::string::npos)
+      << messagesText(s);
+  auto cli = refineSegment(retimeSegment(w.segment, 6.0).segmentOr(w.segment), *s.roles, s.doc, w.camera,
+                           RefineOptions{});
+  ASSERT_TRUE(cli.ok());
+  EXPECT_LT(largestGap(*shownRefinedMotion(s), cli->clip), 1e-3) << "cm";
+  // A duration changed after Apply is not the motion's: the summary asks for Apply again.
+  setSketchDuration(s, 2.2);
+  EXPECT_EQ(durationSummary(motionEditInfo(s)), "The duration changed after Apply: apply again to play the motion over it");
+  // Saved without retiming: the file has no retimed_frames, as before it.
+  const std::string path = (std::filesystem::path(w.db).parent_path() / "kept.msketch.json").string();
+  setSketchDuration(s, 6.0);
+  ASSERT_TRUE(saveDocument(s, path));
+  auto text = readWholeFile(path);
+  ASSERT_TRUE(text.ok());
+  EXPECT_EQ(text->find("retimed_frames"), std::string::npos);
+}
