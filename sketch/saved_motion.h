@@ -74,7 +74,7 @@ struct SavedMotion {
   // The sketch it was refined for, when that is not the document it is saved
   // in (saved while an edit of it refined); sketchKey is that sketch's.
   std::optional<SketchDocument> refinedFor;
-  int segmentFrames() const { return endFrame - startFrame + 1; }  // of the library clip
+  int segmentFrames() const { return endFrame - startFrame + 1; }                         // of the library clip
   int frameCount() const { return retimedFrames > 0 ? retimedFrames : segmentFrames(); }  // of the motion
 };
 

@@ -917,8 +917,7 @@ void showClip(AppState& s, int clipIndex, int startFrame, int endFrame, bool mir
   s.previewMirrored = mirrored;
   s.previewClip = clipIndex;
   s.rangeStart = std::clamp(startFrame, 0, c.frameCount - 1);
-  if (!keepShown)
-    s.rangeEnd = endFrame < 0 ? c.frameCount - 1 : std::clamp(endFrame, s.rangeStart, c.frameCount - 1);
+  if (!keepShown) s.rangeEnd = endFrame < 0 ? c.frameCount - 1 : std::clamp(endFrame, s.rangeStart, c.frameCount - 1);
   s.frame = s.rangeStart;
   s.playTime = 0;
   // Centre the orbit on the clip's average root position.

@@ -7,8 +7,8 @@
 #include "motion/joint_roles.h"
 #include "refine/refine.h"
 #include "refine/saved_motion.h"
-#include "testsupport/refine_sketch.h"
 #include "testsupport/fixture_clips.h"
+#include "testsupport/refine_sketch.h"
 
 using namespace ms;
 

@@ -208,13 +208,14 @@ TEST(UiRetime, ADurationBeyondOneAndAHalfTimesIsNotAppliedAndTheStatusLineSaysWh
   EXPECT_NE(said.find("kept at 1.97 s"), std::string::npos) << said;
   EXPECT_NE(messagesText(s).find("duration not applied: the motion lasts 1.97 s"), std::string::npos)
       << messagesText(s);
-  auto cli = refineSegment(retimeSegment(w.segment, 6.0).segmentOr(w.segment), *s.roles, s.doc, w.camera,
-                           RefineOptions{});
+  auto cli =
+      refineSegment(retimeSegment(w.segment, 6.0).segmentOr(w.segment), *s.roles, s.doc, w.camera, RefineOptions{});
   ASSERT_TRUE(cli.ok());
   EXPECT_LT(largestGap(*shownRefinedMotion(s), cli->clip), 1e-3) << "cm";
   // A duration changed after Apply is not the motion's: the summary asks for Apply again.
   setSketchDuration(s, 2.2);
-  EXPECT_EQ(durationSummary(motionEditInfo(s)), "The duration changed after Apply: apply again to play the motion over it");
+  EXPECT_EQ(durationSummary(motionEditInfo(s)),
+            "The duration changed after Apply: apply again to play the motion over it");
   // Saved without retiming: the file has no retimed_frames, as before it.
   const std::string path = (std::filesystem::path(w.db).parent_path() / "kept.msketch.json").string();
   setSketchDuration(s, 6.0);
