@@ -54,6 +54,7 @@ struct MotionEditor {
   std::optional<double> durationAsked;
   double segmentSeconds = 0, playedSeconds = 0;
   std::string durationNote;
+  Clip segment;  // the library's segment (mirrored when `mirrored`), before retiming
   EditSession session;  // source segment (retimed to the duration), roles, camera, options; current = the shown motion
   std::map<std::uint64_t, std::shared_ptr<const RefineResult>> byKey;  // every motion refined so far
   std::uint64_t shownKey = 0, failedKey = 0;
@@ -197,6 +198,23 @@ void noteRetiming(MotionEditor& e, const SegmentRetiming& r, std::optional<doubl
   e.playedSeconds = r.toSeconds;
   e.durationNote = r.note;
 }
+
+// The applied segment played over the sketch's duration now, as Apply plays it. True when that changes the
+// frames refined from: the motions refined over the old ones are forgotten (undo / redo ones too) and the next
+// refinement starts afresh (the shown motion stays until it lands).
+bool retimeApplied(AppState& s, MotionEditor& e) {
+  const SegmentRetiming r = retimeSegment(e.segment, s.doc.durationSeconds);
+  noteRetiming(e, r, s.doc.durationSeconds);
+  const Clip& source = r.segmentOr(e.segment);
+  if (source.frameCount == e.session.source.frameCount) return false;  // (retime's frames follow from their count)
+  e.session.source = source;
+  ++e.generation;
+  e.byKey.clear();
+  e.shownKey = 0;
+  e.failedKey = 0;
+  e.afresh = true;
+  return true;
+}
 }  // namespace
 
 bool applyChosenResult(AppState& s) {
@@ -228,6 +246,7 @@ bool applyChosenResult(AppState& s) {
   const SegmentRetiming retiming = retimeSegment(segment, s.doc.durationSeconds);
   e->session.source = retiming.segmentOr(segment);
   noteRetiming(*e, retiming, s.doc.durationSeconds);
+  e->segment = std::move(segment);
   e->session.roles = *s.roles;
   e->session.camera = *r.camera;
   e->session.options.sourceLowPassHz = cleanupHz(s.cleanupCapture);
@@ -268,7 +287,11 @@ void refineAfresh(AppState& s) {
   e.shownKey = 0;  // (the shown motion stays until the new one lands)
   e.failedKey = 0;
   e.byKey.erase(refinementKey(s.doc));
-  postSketchTabMessage(s, Message::info, "Refining the whole segment afresh, the lines timed anew...");
+  retimeApplied(s, e);  // as first applied: over the sketch's duration
+  const std::string duration = durationSummary(motionEditInfo(s));
+  postSketchTabMessage(s, Message::info,
+                       "Refining the whole segment afresh, the lines timed anew" +
+                           (duration.empty() ? "" : "; " + lowerFirst(duration)) + "...");
 }
 
 void dropAppliedMotion(AppState& s) {
@@ -298,15 +321,21 @@ namespace {
 // Apply would not have retimed it (retimeSegment's note), or that the
 // duration came after it.
 void restoredRetiming(MotionEditor& e, const SavedMotion& m, const Clip& segment, std::optional<double> asked) {
+  e.durationAsked = asked;  // (the shown motion is the saved one: no refinement for a duration on opening)
   if (m.retimedFrames > 0) {
-    e.durationAsked = asked;
     e.segmentSeconds = (segment.frameCount - 1) * segment.frameTime;
     e.playedSeconds = (e.session.source.frameCount - 1) * segment.frameTime;
     return;
   }
   SegmentRetiming r = retimeSegment(segment, asked);
   noteRetiming(e, r, asked);
-  if (r.clip) e.durationAsked.reset(), e.playedSeconds = r.fromSeconds;  // applied before the duration was set
+  if (!r.clip) return;
+  // Saved at its own length where Apply now plays it over the duration (a file from before it).
+  char text[160];
+  std::snprintf(text, sizeof text, "the motion was saved at its own %.2f s; Refine afresh plays it over %.2f s",
+                r.fromSeconds, r.toSeconds);
+  e.playedSeconds = r.fromSeconds;
+  e.durationNote = text;
 }
 
 // The motion saved with the sketch, shown as if it had just been refined:
@@ -335,6 +364,7 @@ void showSavedMotion(AppState& s) {
   Clip segment = subClip(s.clips[ci], m.startFrame, m.endFrame);
   if (m.mirrored) segment = mirrorClip(segment);
   e->session.source = savedMotionSegment(m, segment);  // played over the duration, as it was refined
+  e->segment = segment;
   e->session.roles = *s.roles;
   e->session.camera = sketchCameraOf(m.camera);
   e->session.options.sourceLowPassHz = m.lowPassHz;
@@ -355,9 +385,11 @@ void showSavedMotion(AppState& s) {
   s.layer = Layer::trajectories;
   s.tool = Tool::pen;
   s.savedMotion.reset();
-  postMessage(s, Message::info, "Showing the motion saved with the sketch: " + m.clip +
-                                    (m.mirrored ? " (mirrored)" : "") + " frames " +
-                                    std::to_string(m.startFrame) + "-" + std::to_string(m.endFrame));
+  const std::string duration = durationSummary(motionEditInfo(s));
+  postMessage(s, Message::info,
+              "Showing the motion saved with the sketch: " + m.clip + (m.mirrored ? " (mirrored)" : "") + " frames " +
+                  std::to_string(m.startFrame) + "-" + std::to_string(m.endFrame) +
+                  (duration.empty() ? "" : "; " + lowerFirst(duration)));
 }
 }  // namespace
 
@@ -434,6 +466,11 @@ void updateMotionEdit(AppState& s) {
   });
   if (!s.motionEditor) return;
   MotionEditor& e = *s.motionEditor;
+  // The duration changed (step 4, or its undo): the motion is played over the new one, as Apply would.
+  if (s.doc.durationSeconds != e.durationAsked && retimeApplied(s, e)) {
+    postSketchTabMessage(s, Message::info,
+                         "Refining again for the duration; " + lowerFirst(durationSummary(motionEditInfo(s))) + "...");
+  }
   if (e.job && !e.job->done.load(std::memory_order_acquire)) {
     auto now = std::chrono::steady_clock::now();
     e.longestFrameGapMs =
@@ -548,9 +585,6 @@ std::string refinementSummary(const MotionEditInfo& info) {
 
 std::string durationSummary(const MotionEditInfo& info) {
   char text[160];
-  if (info.durationChanged)
-    return info.durationAsked ? "The duration changed after Apply: apply again to play the motion over it"
-                              : "The duration was set after Apply: apply again to play the motion over it";
   if (!info.durationAsked) return "";
   if (info.playedSeconds != info.segmentSeconds) {
     std::snprintf(text, sizeof text, "Played over %.2f s for the duration (the motion's own %.2f s)",
@@ -617,7 +651,6 @@ MotionEditInfo motionEditInfo(const AppState& s) {
   info.startFrame = e.startFrame;
   info.endFrame = e.endFrame;
   info.durationAsked = e.durationAsked;
-  info.durationChanged = s.doc.durationSeconds != e.durationAsked;
   info.segmentSeconds = e.segmentSeconds;
   info.playedSeconds = e.playedSeconds;
   info.durationNote = e.durationNote;

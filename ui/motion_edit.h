@@ -29,11 +29,15 @@ namespace ms::ui {
 // when refinement lands. Needs a result with a camera and joint roles. With
 // the sketch's duration, the segment is first played over it where that keeps
 // the motion what it is (refine/refine.h retimeSegment, as `refine
-// --duration`), and edits refine on from the retimed segment.
+// --duration`), and edits refine on from the retimed segment. Changing the
+// duration while a motion is applied (or undoing the change) plays the
+// segment over the new one and refines it again afresh, as Apply would (the
+// motions kept for undo under the old timing are forgotten).
 bool applyChosenResult(AppState& s);
-// Refines the applied segment again as if first applied: every frame, the
-// lines timed anew, nothing kept of the shown motion (edits keep it where
-// their stroke was not; after many edits their seams add up).
+// Refines the applied segment again as if first applied: over the sketch's
+// duration, every frame, the lines timed anew, nothing kept of the shown
+// motion (edits keep it where their stroke was not; after many edits their
+// seams add up).
 void refineAfresh(AppState& s);
 // Stops editing: the 3D view goes back to the unrefined library clip.
 void dropAppliedMotion(AppState& s);
@@ -108,10 +112,9 @@ struct MotionEditInfo {
   bool closingLaidOut = false;
   std::string clipName;
   int startFrame = 0, endFrame = 0;  // the refined segment's first and last frame in the clip
-  // The sketch's duration at Apply (none: no duration) and whether the sketch's differs now; the segment's own
-  // seconds and those it plays over (equal when not retimed); why it was not retimed (refine.h SegmentRetiming).
+  // The sketch's duration the motion was applied for (none: no duration); the segment's own seconds and those
+  // it plays over (equal when not retimed); why it was not retimed (refine.h SegmentRetiming).
   std::optional<double> durationAsked;
-  bool durationChanged = false;
   double segmentSeconds = 0, playedSeconds = 0;
   std::string durationNote;
   // The shown motion's frames (0 = the segment's first) the last edit
@@ -132,7 +135,7 @@ MotionEditInfo motionEditInfo(const AppState& s);
 std::string refinementSummary(const MotionEditInfo& info);
 std::string unmetBonesList(const MotionEditInfo& info);
 // What became of the sketch's duration, for the user ("" without one): "Played over 2.40 s for the duration
-// (the motion's own 1.97 s)", "Duration not applied: " and why, or that it changed after Apply.
+// (the motion's own 1.97 s)", or "Duration not applied: " and why.
 std::string durationSummary(const MotionEditInfo& info);
 std::string lowerFirst(std::string text);  // "Played ..." -> "played ..." (after a semicolon)
 // How the summary reads: met (every drawn bone met), close (some left unmet,

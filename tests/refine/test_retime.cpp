@@ -19,6 +19,13 @@ double poseGap(const Clip& a, int fa, const Clip& b, int fb) {
   for (size_t j = 0; j < p.size(); ++j) worst = std::max(worst, length(p[j] - q[j]));
   return worst;
 }
+// The same rotations, bit for bit.
+bool sameRotations(const std::vector<Quat>& a, const std::vector<Quat>& b) {
+  if (a.size() != b.size()) return false;
+  for (size_t i = 0; i < a.size(); ++i)
+    if (a[i].w != b[i].w || a[i].x != b[i].x || a[i].y != b[i].y || a[i].z != b[i].z) return false;
+  return true;
+}
 }  // namespace
 
 TEST(Retime, ASegmentIsPlayedOverTheDurationAskedForWithItsEndPosesKept) {
@@ -66,25 +73,25 @@ TEST(Retime, AMotionRefinedRetimedIsSavedWithItsFrameCountAndRestoredFromTheLibr
   const JointRoles roles = *mapJointRoles(*walk.skeleton);
   const SketchCamera cam = cameraForClip(walk, 0, 20, 5, 600);
   const SketchDocument sketch = sketchFromClip(walk, roles, cam, {SketchJoint::r_wrist});
-  const SegmentRetiming retiming = retimeSegment(walk, 1.25);
+  const SegmentRetiming retiming = retimeSegment(walk, 1.3);
   ASSERT_TRUE(retiming.clip.has_value()) << retiming.note;
   const Clip& played = retiming.segmentOr(walk);
-  ASSERT_EQ(played.frameCount, 38);
+  ASSERT_EQ(played.frameCount, 40);
   const RefineOptions options;
   auto r = refineSegment(played, roles, sketch, cam, options);
   ASSERT_TRUE(r.ok()) << r.error().str();
   const SavedMotion m = savedMotionOf("walk", 0, 30, cam, options.sourceLowPassHz, 1, *r, nullptr, &played);
-  EXPECT_EQ(m.retimedFrames, 38);
-  EXPECT_EQ(m.frameCount(), 38);
+  EXPECT_EQ(m.retimedFrames, 40);
+  EXPECT_EQ(m.frameCount(), 40);
   EXPECT_EQ(m.segmentFrames(), 31);
   const Clip again = savedMotionSegment(m, walk);
-  ASSERT_EQ(again.frameCount, 38);
-  EXPECT_EQ(again.rotations, played.rotations) << "retimed exactly as at Apply";
+  ASSERT_EQ(again.frameCount, 40);
+  EXPECT_TRUE(sameRotations(again.rotations, played.rotations)) << "retimed exactly as at Apply";
   auto back = restoreSavedMotion(m, walk, roles, sketch, options);
   ASSERT_TRUE(back.ok()) << back.error().str();
-  ASSERT_EQ(back->clip.frameCount, 38);
-  EXPECT_EQ(back->clip.rotations, r->clip.rotations);
-  EXPECT_LT(poseGap(back->clip, 37, r->clip, 37), 1e-9);
+  ASSERT_EQ(back->clip.frameCount, 40);
+  EXPECT_TRUE(sameRotations(back->clip.rotations, r->clip.rotations));
+  EXPECT_LT(poseGap(back->clip, 39, r->clip, 39), 1e-9);
   EXPECT_EQ(back->metrics.closingErrorPx, r->metrics.closingErrorPx);
   EXPECT_EQ(back->metrics.trajectoryErrorPx, r->metrics.trajectoryErrorPx);
   // Not retimed: saved without the count, restored from the segment as it is.
@@ -92,14 +99,14 @@ TEST(Retime, AMotionRefinedRetimedIsSavedWithItsFrameCountAndRestoredFromTheLibr
   ASSERT_TRUE(plain.ok());
   const SavedMotion p = savedMotionOf("walk", 0, 30, cam, options.sourceLowPassHz, 1, *plain, nullptr, &walk);
   EXPECT_EQ(p.retimedFrames, 0);
-  EXPECT_EQ(savedMotionSegment(p, walk).rotations, walk.rotations);
+  EXPECT_TRUE(sameRotations(savedMotionSegment(p, walk).rotations, walk.rotations));
   // The library's segment is not the one saved: an error naming end_frame; a count that is not the frames'
   // (a file edited by hand) is an error too.
   auto shorter = restoreSavedMotion(m, subClip(walk, 0, 29), roles, sketch, options);
   ASSERT_FALSE(shorter.ok());
   EXPECT_EQ(shorter.error().field, "motion.end_frame");
   SavedMotion wrong = m;
-  wrong.retimedFrames = 40;
+  wrong.retimedFrames = 42;
   auto bad = restoreSavedMotion(wrong, walk, roles, sketch, options);
   ASSERT_FALSE(bad.ok());
   EXPECT_EQ(bad.error().field, "motion.frames");

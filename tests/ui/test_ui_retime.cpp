@@ -155,6 +155,8 @@ TEST(UiRetime, ApplyPlaysTheSegmentOverTheDurationAsRefineDurationDoesAndEditsSa
   EXPECT_EQ(t.rangeEnd, kA + 72);
   EXPECT_EQ(shownRange(t), editedShown) << "bit for bit";
   EXPECT_EQ(durationSummary(motionEditInfo(t)), durationSummary(info));
+  EXPECT_NE(messagesText(t).find("frames 20-79; played over 2.40 s for the duration"), std::string::npos)
+      << messagesText(t);
   // ... and refining goes on from the retimed segment: afresh, it is the command line's motion of the edited sketch.
   refineAfresh(t);
   ASSERT_TRUE(waitForRefinement(t));
@@ -212,15 +214,53 @@ TEST(UiRetime, ADurationBeyondOneAndAHalfTimesIsNotAppliedAndTheStatusLineSaysWh
       refineSegment(retimeSegment(w.segment, 6.0).segmentOr(w.segment), *s.roles, s.doc, w.camera, RefineOptions{});
   ASSERT_TRUE(cli.ok());
   EXPECT_LT(largestGap(*shownRefinedMotion(s), cli->clip), 1e-3) << "cm";
-  // A duration changed after Apply is not the motion's: the summary asks for Apply again.
-  setSketchDuration(s, 2.2);
-  EXPECT_EQ(durationSummary(motionEditInfo(s)),
-            "The duration changed after Apply: apply again to play the motion over it");
   // Saved without retiming: the file has no retimed_frames, as before it.
-  const std::string path = (std::filesystem::path(w.db).parent_path() / "kept.msketch.json").string();
-  setSketchDuration(s, 6.0);
+  const auto dir = std::filesystem::path(w.db).parent_path();
+  const std::string path = (dir / "kept.msketch.json").string();
   ASSERT_TRUE(saveDocument(s, path));
   auto text = readWholeFile(path);
   ASSERT_TRUE(text.ok());
   EXPECT_EQ(text->find("retimed_frames"), std::string::npos);
+
+  // The duration changed while the motion is applied: it is played over the new one and refined again, as Apply
+  // would; undone, back over its own length.
+  const Clip kept = *shownRefinedMotion(s);
+  setSketchDuration(s, 2.2);
+  updateMotionEdit(s);
+  EXPECT_TRUE(motionRefining(s));
+  ASSERT_TRUE(waitForRefinement(s));
+  EXPECT_EQ(shownRefinedMotion(s)->frameCount, 67) << "2.2 s at 30 fps";
+  EXPECT_EQ(s.rangeEnd, kA + 66);
+  EXPECT_EQ(durationSummary(motionEditInfo(s)), "Played over 2.20 s for the duration (the motion's own 1.97 s)");
+  auto over = refineSegment(retimeSegment(w.segment, 2.2).segmentOr(w.segment), *s.roles, s.doc, w.camera,
+                            RefineOptions{});
+  ASSERT_TRUE(over.ok());
+  EXPECT_LT(largestGap(*shownRefinedMotion(s), over->clip), 1e-3) << "cm: what refine --duration 2.2 gives";
+  undo(s);
+  ASSERT_TRUE(waitForRefinement(s));
+  EXPECT_EQ(shownRefinedMotion(s)->frameCount, kB - kA + 1);
+  EXPECT_LT(largestGap(*shownRefinedMotion(s), kept), 1e-3) << "cm";
+  EXPECT_EQ(said, durationSummary(motionEditInfo(s)));
+
+  // A file whose motion kept its own length under a duration Apply now plays it over (saved before Apply
+  // retimed): opened as saved, the summary says so, and Refine afresh plays it over the duration.
+  auto doc = loadSketch(path);
+  ASSERT_TRUE(doc.ok());
+  const std::string old = (dir / "before.msketch.json").string();
+  doc->durationSeconds = 2.4;
+  ASSERT_FALSE(writeFileAtomic(old, serializeSketch(*doc)).has_value());
+  AppState t;
+  t.smoothing = 0;
+  openLibrary(t, w.db);
+  ASSERT_TRUE(openDocument(t, old));
+  updateMotionEdit(t);
+  ASSERT_TRUE(motionApplied(t)) << messagesText(t);
+  EXPECT_FALSE(motionRefining(t)) << "opened as saved";
+  EXPECT_EQ(shownRefinedMotion(t)->frameCount, kB - kA + 1);
+  EXPECT_EQ(durationSummary(motionEditInfo(t)),
+            "Duration not applied: the motion was saved at its own 1.97 s; Refine afresh plays it over 2.40 s");
+  refineAfresh(t);
+  ASSERT_TRUE(waitForRefinement(t));
+  EXPECT_EQ(shownRefinedMotion(t)->frameCount, 73);
+  EXPECT_EQ(durationSummary(motionEditInfo(t)), "Played over 2.40 s for the duration (the motion's own 1.97 s)");
 }
