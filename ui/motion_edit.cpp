@@ -54,7 +54,7 @@ struct MotionEditor {
   std::optional<double> durationAsked;
   double segmentSeconds = 0, playedSeconds = 0;
   std::string durationNote;
-  Clip segment;  // the library's segment (mirrored when `mirrored`), before retiming
+  Clip segment;         // the library's segment (mirrored when `mirrored`), before retiming
   EditSession session;  // source segment (retimed to the duration), roles, camera, options; current = the shown motion
   std::map<std::uint64_t, std::shared_ptr<const RefineResult>> byKey;  // every motion refined so far
   std::uint64_t shownKey = 0, failedKey = 0;

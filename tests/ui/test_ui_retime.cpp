@@ -232,8 +232,8 @@ TEST(UiRetime, ADurationBeyondOneAndAHalfTimesIsNotAppliedAndTheStatusLineSaysWh
   EXPECT_EQ(shownRefinedMotion(s)->frameCount, 67) << "2.2 s at 30 fps";
   EXPECT_EQ(s.rangeEnd, kA + 66);
   EXPECT_EQ(durationSummary(motionEditInfo(s)), "Played over 2.20 s for the duration (the motion's own 1.97 s)");
-  auto over = refineSegment(retimeSegment(w.segment, 2.2).segmentOr(w.segment), *s.roles, s.doc, w.camera,
-                            RefineOptions{});
+  auto over =
+      refineSegment(retimeSegment(w.segment, 2.2).segmentOr(w.segment), *s.roles, s.doc, w.camera, RefineOptions{});
   ASSERT_TRUE(over.ok());
   EXPECT_LT(largestGap(*shownRefinedMotion(s), over->clip), 1e-3) << "cm: what refine --duration 2.2 gives";
   undo(s);
