@@ -316,25 +316,24 @@ void dropAppliedMotion(AppState& s) {
 }
 
 namespace {
-// What a restored motion says of the sketch's duration: played over it when
-// it was retimed (the duration assumed the one it was retimed for), else why
-// Apply would not have retimed it (retimeSegment's note), or that the
-// duration came after it.
-void restoredRetiming(MotionEditor& e, const SavedMotion& m, const Clip& segment, std::optional<double> asked) {
-  e.durationAsked = asked;  // (the shown motion is the saved one: no refinement for a duration on opening)
-  if (m.retimedFrames > 0) {
-    e.segmentSeconds = (segment.frameCount - 1) * segment.frameTime;
-    e.playedSeconds = (e.session.source.frameCount - 1) * segment.frameTime;
-    return;
-  }
-  SegmentRetiming r = retimeSegment(segment, asked);
-  noteRetiming(e, r, asked);
-  if (!r.clip) return;
-  // Saved at its own length where Apply now plays it over the duration (a file from before it).
-  char text[160];
-  std::snprintf(text, sizeof text, "the motion was saved at its own %.2f s; Refine afresh plays it over %.2f s",
-                r.fromSeconds, r.toSeconds);
-  e.playedSeconds = r.fromSeconds;
+// What a restored motion says of the sketch's duration: as after Apply when
+// it is timed as Apply would time it now (played over the duration, or at
+// its own length and why); else (saved before Apply retimed, or with the
+// duration changed since) how it was saved and what Refine afresh would do.
+// The shown motion is the saved one: nothing is refined for a duration on opening.
+void restoredRetiming(MotionEditor& e, const Clip& segment, std::optional<double> asked) {
+  const SegmentRetiming now = retimeSegment(segment, asked);
+  noteRetiming(e, now, asked);
+  const int saved = e.session.source.frameCount;
+  if (now.segmentOr(segment).frameCount == saved) return;
+  char text[200];
+  const double savedSeconds = (saved - 1) * segment.frameTime;
+  const int n = saved == segment.frameCount
+                    ? std::snprintf(text, sizeof text, "the motion was saved at its own %.2f s", savedSeconds)
+                    : std::snprintf(text, sizeof text, "the motion was saved played over %.2f s", savedSeconds);
+  if (now.clip) std::snprintf(text + n, sizeof text - n, "; Refine afresh plays it over %.2f s", now.toSeconds);
+  else std::snprintf(text + n, sizeof text - n, "; Refine afresh keeps its own %.2f s", now.fromSeconds);
+  e.playedSeconds = savedSeconds;
   e.durationNote = text;
 }
 
@@ -371,7 +370,7 @@ void showSavedMotion(AppState& s) {
   e->session.options.closingLaidOut = m.closingLaidOut;
   auto r = ms::restoreSavedMotion(m, segment, e->session.roles, s.doc, e->session.options);
   if (!r) return fail(r.error().str());
-  restoredRetiming(*e, m, segment, s.doc.durationSeconds);
+  restoredRetiming(*e, segment, s.doc.durationSeconds);
   dropAppliedMotion(s);
   s.cleanupCapture = m.lowPassHz > 0;
   showClip(s, ci, m.startFrame, m.endFrame, m.mirrored);  // (before the editor: showing another range drops one)
@@ -584,14 +583,12 @@ std::string refinementSummary(const MotionEditInfo& info) {
 }
 
 std::string durationSummary(const MotionEditInfo& info) {
+  if (!info.durationNote.empty()) return "Duration not applied: " + info.durationNote;
+  if (info.playedSeconds == info.segmentSeconds) return "";
   char text[160];
-  if (!info.durationAsked) return "";
-  if (info.playedSeconds != info.segmentSeconds) {
-    std::snprintf(text, sizeof text, "Played over %.2f s for the duration (the motion's own %.2f s)",
-                  info.playedSeconds, info.segmentSeconds);
-    return text;
-  }
-  return info.durationNote.empty() ? "" : "Duration not applied: " + info.durationNote;
+  std::snprintf(text, sizeof text, "Played over %.2f s for the duration (the motion's own %.2f s)",
+                info.playedSeconds, info.segmentSeconds);
+  return text;
 }
 
 std::string lowerFirst(std::string text) {

@@ -164,6 +164,22 @@ TEST(UiRetime, ApplyPlaysTheSegmentOverTheDurationAsRefineDurationDoesAndEditsSa
   auto again = refineSegment(retiming.segmentOr(w.segment), *t.roles, t.doc, w.camera, RefineOptions{});
   ASSERT_TRUE(again.ok());
   EXPECT_LT(largestGap(*shownRefinedMotion(t), again->clip), 1e-3) << "cm";
+  // The same file with the duration changed since (by hand): opened as saved, the summary says how it was saved
+  // and what Refine afresh would do.
+  auto doc = loadSketch(path);
+  ASSERT_TRUE(doc.ok());
+  doc->durationSeconds = 6.0;
+  const std::string changed = (dir / "changed.msketch.json").string();
+  ASSERT_FALSE(writeFileAtomic(changed, serializeSketch(*doc)).has_value());
+  AppState u;
+  openLibrary(u, w.db);
+  ASSERT_TRUE(openDocument(u, changed));
+  updateMotionEdit(u);
+  ASSERT_TRUE(motionApplied(u));
+  EXPECT_FALSE(motionRefining(u));
+  EXPECT_EQ(shownRange(u), editedShown);
+  EXPECT_EQ(durationSummary(motionEditInfo(u)),
+            "Duration not applied: the motion was saved played over 2.40 s; Refine afresh keeps its own 1.97 s");
   // Unapply shows the library segment again, over its own frames.
   dropAppliedMotion(t);
   EXPECT_EQ(t.rangeStart, kA);
