@@ -331,8 +331,10 @@ void restoredRetiming(MotionEditor& e, const Clip& segment, std::optional<double
   const int n = saved == segment.frameCount
                     ? std::snprintf(text, sizeof text, "the motion was saved at its own %.2f s", savedSeconds)
                     : std::snprintf(text, sizeof text, "the motion was saved played over %.2f s", savedSeconds);
-  if (now.clip) std::snprintf(text + n, sizeof text - n, "; Refine afresh plays it over %.2f s", now.toSeconds);
-  else std::snprintf(text + n, sizeof text - n, "; Refine afresh keeps its own %.2f s", now.fromSeconds);
+  if (now.clip)
+    std::snprintf(text + n, sizeof text - n, "; Refine afresh plays it over %.2f s", now.toSeconds);
+  else
+    std::snprintf(text + n, sizeof text - n, "; Refine afresh keeps its own %.2f s", now.fromSeconds);
   e.playedSeconds = savedSeconds;
   e.durationNote = text;
 }
@@ -586,8 +588,8 @@ std::string durationSummary(const MotionEditInfo& info) {
   if (!info.durationNote.empty()) return "Duration not applied: " + info.durationNote;
   if (info.playedSeconds == info.segmentSeconds) return "";
   char text[160];
-  std::snprintf(text, sizeof text, "Played over %.2f s for the duration (the motion's own %.2f s)",
-                info.playedSeconds, info.segmentSeconds);
+  std::snprintf(text, sizeof text, "Played over %.2f s for the duration (the motion's own %.2f s)", info.playedSeconds,
+                info.segmentSeconds);
   return text;
 }
 
