@@ -49,8 +49,9 @@ struct RefineJob {
 struct MotionEditor {
   int resultIndex = -1, clipIndex = -1, startFrame = 0, endFrame = 0;
   bool mirrored = false;  // the source is mirrorClip of the clip's segment (motion/mirror.h)
-  // The sketch's duration at Apply (refine/refine.h retimeSegment): the segment's own seconds and those it is
-  // played over (equal when not retimed), and why it was not retimed (empty when it was, or without a duration).
+  // The sketch's duration the segment was timed for (at Apply, then as it changes; refine/refine.h
+  // retimeSegment): the segment's own seconds and those it is played over (equal when not retimed), and why it
+  // was not retimed (empty when it was, or without a duration).
   std::optional<double> durationAsked;
   double segmentSeconds = 0, playedSeconds = 0;
   std::string durationNote;
@@ -469,8 +470,10 @@ void updateMotionEdit(AppState& s) {
   MotionEditor& e = *s.motionEditor;
   // The duration changed (step 4, or its undo): the motion is played over the new one, as Apply would.
   if (s.doc.durationSeconds != e.durationAsked && retimeApplied(s, e)) {
+    const std::string d = durationSummary(motionEditInfo(s));
     postSketchTabMessage(s, Message::info,
-                         "Refining again for the duration; " + lowerFirst(durationSummary(motionEditInfo(s))) + "...");
+                         d.empty() ? "Refining again at the motion's own length..."
+                                   : "Refining again for the duration; " + lowerFirst(d) + "...");
   }
   if (e.job && !e.job->done.load(std::memory_order_acquire)) {
     auto now = std::chrono::steady_clock::now();

@@ -180,6 +180,13 @@ TEST(UiRetime, ApplyPlaysTheSegmentOverTheDurationAsRefineDurationDoesAndEditsSa
   EXPECT_EQ(shownRange(u), editedShown);
   EXPECT_EQ(durationSummary(motionEditInfo(u)),
             "Duration not applied: the motion was saved played over 2.40 s; Refine afresh keeps its own 1.97 s");
+  // The duration unticked: the motion goes back to the segment's own length.
+  setSketchDuration(t, std::nullopt);
+  ASSERT_TRUE(waitForRefinement(t));
+  EXPECT_EQ(shownRefinedMotion(t)->frameCount, kB - kA + 1);
+  EXPECT_EQ(t.rangeEnd, kB);
+  EXPECT_EQ(durationSummary(motionEditInfo(t)), "");
+  EXPECT_NE(messagesText(t).find("Refining again at the motion's own length"), std::string::npos) << messagesText(t);
   // Unapply shows the library segment again, over its own frames.
   dropAppliedMotion(t);
   EXPECT_EQ(t.rangeStart, kA);
