@@ -49,7 +49,14 @@ struct RefineJob {
 struct MotionEditor {
   int resultIndex = -1, clipIndex = -1, startFrame = 0, endFrame = 0;
   bool mirrored = false;  // the source is mirrorClip of the clip's segment (motion/mirror.h)
-  EditSession session;  // source segment, roles, camera, options; current = the shown motion
+  // The sketch's duration the segment was timed for (at Apply, then as it changes; refine/refine.h
+  // retimeSegment): the segment's own seconds and those it is played over (equal when not retimed), and why it
+  // was not retimed (empty when it was, or without a duration).
+  std::optional<double> durationAsked;
+  double segmentSeconds = 0, playedSeconds = 0;
+  std::string durationNote;
+  Clip segment;         // the library's segment (mirrored when `mirrored`), before retiming
+  EditSession session;  // source segment (retimed to the duration), roles, camera, options; current = the shown motion
   std::map<std::uint64_t, std::shared_ptr<const RefineResult>> byKey;  // every motion refined so far
   std::uint64_t shownKey = 0, failedKey = 0;
   bool hasShown = false;
@@ -116,14 +123,27 @@ void startJob(MotionEditor& e, const SketchDocument& doc, std::uint64_t key) {
 }
 
 // Shows `r` in the 3D view: the refined frames replace the shown range of
-// the preview positions (same skeleton, same frame count).
+// the preview positions (same skeleton; a motion retimed to the sketch's
+// duration has more or fewer frames than the segment, and the range ends
+// where it ends).
 void install(AppState& s, MotionEditor& e, std::uint64_t key, const std::shared_ptr<const RefineResult>& r) {
   if (s.previewClip != e.clipIndex || s.previewPositions.empty()) return;  // (showing another clip drops the editor)
   const Clip& c = s.clips[e.clipIndex];
-  int J = c.jointCount();
+  const size_t F = size_t(c.jointCount()) * 3;  // floats per frame
   std::vector<float> refined = clipPositions(r->clip);
-  int frames = std::min(r->clip.frameCount, e.endFrame - e.startFrame + 1);
-  std::copy_n(refined.begin(), size_t(frames) * J * 3, s.previewPositions.begin() + size_t(e.startFrame) * J * 3);
+  // The frames shown for the segment now: its own, or the last motion installed's.
+  const long shown = long(e.endFrame - e.startFrame + 1) + long(s.previewPositions.size() / F) - c.frameCount;
+  const auto at = s.previewPositions.begin() + long(e.startFrame * F);
+  if (shown == r->clip.frameCount) {
+    std::copy(refined.begin(), refined.end(), at);
+  } else {
+    s.previewPositions.erase(at, at + shown * long(F));
+    s.previewPositions.insert(s.previewPositions.begin() + long(e.startFrame * F), refined.begin(), refined.end());
+  }
+  s.rangeStart = e.startFrame;
+  s.rangeEnd = e.startFrame + r->clip.frameCount - 1;
+  s.frame = std::clamp(s.frame, s.rangeStart, s.rangeEnd);
+  s.playTime = std::min(s.playTime, (s.rangeEnd - s.rangeStart) * c.frameTime);
   s.previewEdited = true;
   e.shownKey = key;
   e.hasShown = true;
@@ -166,6 +186,38 @@ bool appliedMotionShown(const AppState& s) {
   return motionApplied(s) && s.previewClip >= 0 && s.previewClip < int(s.clips.size());
 }
 
+bool appliedMotionIs(const AppState& s, int clipIndex, int startFrame, int endFrame, bool mirrored) {
+  if (!s.motionEditor) return false;
+  const MotionEditor& e = *s.motionEditor;
+  return e.clipIndex == clipIndex && e.startFrame == startFrame && e.endFrame == endFrame && e.mirrored == mirrored;
+}
+
+namespace {
+void noteRetiming(MotionEditor& e, const SegmentRetiming& r, std::optional<double> asked) {
+  e.durationAsked = asked;
+  e.segmentSeconds = r.fromSeconds;
+  e.playedSeconds = r.toSeconds;
+  e.durationNote = r.note;
+}
+
+// The applied segment played over the sketch's duration now, as Apply plays it. True when that changes the
+// frames refined from: the motions refined over the old ones are forgotten (undo / redo ones too) and the next
+// refinement starts afresh (the shown motion stays until it lands).
+bool retimeApplied(AppState& s, MotionEditor& e) {
+  const SegmentRetiming r = retimeSegment(e.segment, s.doc.durationSeconds);
+  noteRetiming(e, r, s.doc.durationSeconds);
+  const Clip& source = r.segmentOr(e.segment);
+  if (source.frameCount == e.session.source.frameCount) return false;  // (retime's frames follow from their count)
+  e.session.source = source;
+  ++e.generation;
+  e.byKey.clear();
+  e.shownKey = 0;
+  e.failedKey = 0;
+  e.afresh = true;
+  return true;
+}
+}  // namespace
+
 bool applyChosenResult(AppState& s) {
   if (s.chosenResult < 0 || s.chosenResult >= int(s.results.size())) {
     postMessage(s, Message::warning, "Choose a Find-motion result first");
@@ -189,8 +241,13 @@ bool applyChosenResult(AppState& s) {
   e->endFrame = r.endFrame;
   // A mirrored result refines the mirrored segment (its camera is that one's).
   e->mirrored = r.mirrored;
-  e->session.source = subClip(s.clips[r.clipIndex], r.startFrame, r.endFrame);
-  if (r.mirrored) e->session.source = mirrorClip(e->session.source);
+  Clip segment = subClip(s.clips[r.clipIndex], r.startFrame, r.endFrame);
+  if (r.mirrored) segment = mirrorClip(segment);
+  // Played over the sketch's duration where that keeps the motion what it is, as `refine --duration` does.
+  const SegmentRetiming retiming = retimeSegment(segment, s.doc.durationSeconds);
+  e->session.source = retiming.segmentOr(segment);
+  noteRetiming(*e, retiming, s.doc.durationSeconds);
+  e->segment = std::move(segment);
   e->session.roles = *s.roles;
   e->session.camera = *r.camera;
   e->session.options.sourceLowPassHz = cleanupHz(s.cleanupCapture);
@@ -201,9 +258,10 @@ bool applyChosenResult(AppState& s) {
   s.layer = Layer::trajectories;
   s.tool = Tool::pen;
   startJob(*e, s.doc, refinementKey(s.doc));
-  postSketchTabMessage(
-      s, Message::info,
-      "Refining " + s.clips[r.clipIndex].name + (r.mirrored ? " (mirrored)" : "") + " to the sketch...");
+  const std::string duration = durationSummary(motionEditInfo(s));
+  postSketchTabMessage(s, Message::info,
+                       "Refining " + s.clips[r.clipIndex].name + (r.mirrored ? " (mirrored)" : "") + " to the sketch" +
+                           (duration.empty() ? "" : "; " + lowerFirst(duration)) + "...");
   return true;
 }
 
@@ -230,11 +288,16 @@ void refineAfresh(AppState& s) {
   e.shownKey = 0;  // (the shown motion stays until the new one lands)
   e.failedKey = 0;
   e.byKey.erase(refinementKey(s.doc));
-  postSketchTabMessage(s, Message::info, "Refining the whole segment afresh, the lines timed anew...");
+  retimeApplied(s, e);  // as first applied: over the sketch's duration
+  const std::string duration = durationSummary(motionEditInfo(s));
+  postSketchTabMessage(s, Message::info,
+                       "Refining the whole segment afresh, the lines timed anew" +
+                           (duration.empty() ? "" : "; " + lowerFirst(duration)) + "...");
 }
 
 void dropAppliedMotion(AppState& s) {
   if (!s.motionEditor) return;
+  const int start = s.motionEditor->startFrame, end = s.motionEditor->endFrame;  // (the range a retimed motion hid)
   // A running worker finishes on its own copies; joining it here would block,
   // so the editor is kept aside until its job is done.
   // Its answer would be dropped: the refinement is asked to stop (RefineCall::cancelRequested).
@@ -245,15 +308,38 @@ void dropAppliedMotion(AppState& s) {
   }
   s.motionEditor.reset();
   if (s.previewEdited && s.previewClip >= 0) {
-    int clip = s.previewClip, a = s.rangeStart, b = s.rangeEnd;
+    const int clip = s.previewClip;
     const bool mirrored = s.previewMirrored;
     s.previewClip = -1;  // forces showClip to recompute the positions
-    showClip(s, clip, a, b, mirrored);
+    showClip(s, clip, start, end, mirrored);
   }
   s.previewEdited = false;
 }
 
 namespace {
+// What a restored motion says of the sketch's duration: as after Apply when
+// it is timed as Apply would time it now (played over the duration, or at
+// its own length and why); else (saved before Apply retimed, or with the
+// duration changed since) how it was saved and what Refine afresh would do.
+// The shown motion is the saved one: nothing is refined for a duration on opening.
+void restoredRetiming(MotionEditor& e, const Clip& segment, std::optional<double> asked) {
+  const SegmentRetiming now = retimeSegment(segment, asked);
+  noteRetiming(e, now, asked);
+  const int saved = e.session.source.frameCount;
+  if (now.segmentOr(segment).frameCount == saved) return;
+  char text[200];
+  const double savedSeconds = (saved - 1) * segment.frameTime;
+  const int n = saved == segment.frameCount
+                    ? std::snprintf(text, sizeof text, "the motion was saved at its own %.2f s", savedSeconds)
+                    : std::snprintf(text, sizeof text, "the motion was saved played over %.2f s", savedSeconds);
+  if (now.clip)
+    std::snprintf(text + n, sizeof text - n, "; Refine afresh plays it over %.2f s", now.toSeconds);
+  else
+    std::snprintf(text + n, sizeof text - n, "; Refine afresh keeps its own %.2f s", now.fromSeconds);
+  e.playedSeconds = savedSeconds;
+  e.durationNote = text;
+}
+
 // The motion saved with the sketch, shown as if it had just been refined:
 // the same segment, camera and cleanup, and its lines' timing, so the next
 // edit keeps what it would have kept before the sketch was closed.
@@ -277,14 +363,17 @@ void showSavedMotion(AppState& s) {
   e->startFrame = m.startFrame;
   e->endFrame = m.endFrame;
   e->mirrored = m.mirrored;
-  e->session.source = subClip(s.clips[ci], m.startFrame, m.endFrame);
-  if (m.mirrored) e->session.source = mirrorClip(e->session.source);
+  Clip segment = subClip(s.clips[ci], m.startFrame, m.endFrame);
+  if (m.mirrored) segment = mirrorClip(segment);
+  e->session.source = savedMotionSegment(m, segment);  // played over the duration, as it was refined
+  e->segment = segment;
   e->session.roles = *s.roles;
   e->session.camera = sketchCameraOf(m.camera);
   e->session.options.sourceLowPassHz = m.lowPassHz;
   e->session.options.closingLaidOut = m.closingLaidOut;
-  auto r = ms::restoreSavedMotion(m, e->session.source, e->session.roles, s.doc, e->session.options);
+  auto r = ms::restoreSavedMotion(m, segment, e->session.roles, s.doc, e->session.options);
   if (!r) return fail(r.error().str());
+  restoredRetiming(*e, segment, s.doc.durationSeconds);
   dropAppliedMotion(s);
   s.cleanupCapture = m.lowPassHz > 0;
   showClip(s, ci, m.startFrame, m.endFrame, m.mirrored);  // (before the editor: showing another range drops one)
@@ -298,9 +387,11 @@ void showSavedMotion(AppState& s) {
   s.layer = Layer::trajectories;
   s.tool = Tool::pen;
   s.savedMotion.reset();
-  postMessage(s, Message::info, "Showing the motion saved with the sketch: " + m.clip +
-                                    (m.mirrored ? " (mirrored)" : "") + " frames " +
-                                    std::to_string(m.startFrame) + "-" + std::to_string(m.endFrame));
+  const std::string duration = durationSummary(motionEditInfo(s));
+  postMessage(s, Message::info,
+              "Showing the motion saved with the sketch: " + m.clip + (m.mirrored ? " (mirrored)" : "") + " frames " +
+                  std::to_string(m.startFrame) + "-" + std::to_string(m.endFrame) +
+                  (duration.empty() ? "" : "; " + lowerFirst(duration)));
 }
 }  // namespace
 
@@ -377,6 +468,13 @@ void updateMotionEdit(AppState& s) {
   });
   if (!s.motionEditor) return;
   MotionEditor& e = *s.motionEditor;
+  // The duration changed (step 4, or its undo): the motion is played over the new one, as Apply would.
+  if (s.doc.durationSeconds != e.durationAsked && retimeApplied(s, e)) {
+    const std::string d = durationSummary(motionEditInfo(s));
+    postSketchTabMessage(s, Message::info,
+                         d.empty() ? "Refining again at the motion's own length..."
+                                   : "Refining again for the duration; " + lowerFirst(d) + "...");
+  }
   if (e.job && !e.job->done.load(std::memory_order_acquire)) {
     auto now = std::chrono::steady_clock::now();
     e.longestFrameGapMs =
@@ -402,6 +500,7 @@ void updateMotionEdit(AppState& s) {
         std::snprintf(line, sizeof line, " (%.0f ms on the worker; %d frames drawn meanwhile, longest gap %.0f ms)",
                       job->wallMs, e.framesWhileRefining, e.longestFrameGapMs);
         std::string text = "Refined motion: " + refinementSummary(info) + line;
+        if (const std::string d = durationSummary(info); !d.empty()) text += "; " + lowerFirst(d);
         if (!info.editedFrames.empty()) {
           text += "; the edit changed frames";
           for (size_t k = 0; k < info.editedFrames.size(); ++k)
@@ -488,6 +587,20 @@ std::string refinementSummary(const MotionEditInfo& info) {
   return text + unmet + (info.closingLaidOut ? "; closing figure read as beside the first, in place" : "");
 }
 
+std::string durationSummary(const MotionEditInfo& info) {
+  if (!info.durationNote.empty()) return "Duration not applied: " + info.durationNote;
+  if (info.playedSeconds == info.segmentSeconds) return "";
+  char text[160];
+  std::snprintf(text, sizeof text, "Played over %.2f s for the duration (the motion's own %.2f s)", info.playedSeconds,
+                info.segmentSeconds);
+  return text;
+}
+
+std::string lowerFirst(std::string text) {
+  if (!text.empty() && text[0] >= 'A' && text[0] <= 'Z') text[0] = char(text[0] - 'A' + 'a');
+  return text;
+}
+
 SummaryTone refinementTone(const MotionEditInfo& info) {
   if (info.initialUnmet.empty() && info.closingUnmet.empty()) return SummaryTone::met;
   if (info.initialBones == 0 || info.closingBones == 0) return SummaryTone::off;  // (compared by pixels)
@@ -538,6 +651,11 @@ MotionEditInfo motionEditInfo(const AppState& s) {
   }
   if (e.clipIndex >= 0 && e.clipIndex < int(s.clips.size())) info.clipName = s.clips[e.clipIndex].name;
   info.startFrame = e.startFrame;
+  info.endFrame = e.endFrame;
+  info.durationAsked = e.durationAsked;
+  info.segmentSeconds = e.segmentSeconds;
+  info.playedSeconds = e.playedSeconds;
+  info.durationNote = e.durationNote;
   return info;
 }
 
