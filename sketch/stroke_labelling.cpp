@@ -1339,6 +1339,16 @@ ArmsRead armsAlongTheBody(const ArmContext& c, const std::vector<Vec2>& leg) {
   }
   return out;
 }
+// Both arms on one path with the legs apart: seen from the side (the shoulders on the body line, where the path
+// joins it) where the path from there to the hand is nearer the template's arm than the arm and the shoulders' half
+// width together (a front view's arm reaching out, the other hand lost at the chest, runs on to the body line).
+bool sideViewArm(const ArmContext& c, const std::vector<Vec2>& poly, J base, J mid, J tip) {
+  const Figure& t = c.templ;
+  const double arm = c.k * (templateLength(t, base, mid) + templateLength(t, mid, tip));
+  const double half = c.k * length(t.at(base) - (t.at(J::l_shoulder) + t.at(J::r_shoulder)) * 0.5);
+  const double drawn = polyLength(poly);
+  return std::abs(drawn - arm) < std::abs(drawn - arm - half);
+}
 // The arms read with the basis's hands (canvas right first) as the wrists. crossed: -1, as crossedArms says;
 // 0 or 1, each arm across the chest or not (when the strokes could be followed). spurs: line ends that are
 // not hands or feet, to be taken into the arms' paths (withSpurs).
@@ -1370,7 +1380,8 @@ ArmsRead readArms(const ArmContext& c, const ArmsBasis& basis, int crossed, cons
     // ink merges a shoulder a few px off the body line with it.)
     std::optional<double> shoulderAt;
     // (Seen from the side, the shoulders are on the body line, not the T-pose's shoulders' width out along the arms.)
-    if (hands[0] == hands[1] && c.legsShared) sideViewArmUpTheBody(c, poly), shoulderAt = 0.0;
+    if (hands[0] == hands[1] && (c.legsShared || sideViewArm(c, poly, base, mid, tip)))
+      sideViewArmUpTheBody(c, poly), shoulderAt = 0.0;
     if (out.crossed) {
       poly = walks.path[1 - h];
       const Vec2 junction = (c.templ.at(J::l_shoulder) + c.templ.at(J::r_shoulder)) * 0.5;
@@ -1869,10 +1880,11 @@ StrokeLabelling readFigure(const FigureInk& f, const std::vector<cv::Point>& fee
       else
         leg.insert(leg.begin(), root);
     }
-    // (Both legs on one path, a side view: the hips hide each other at the template's drop below the root, its
-    // hips' width not seen.)
+    // (Both legs on one path, or both arms, a side view: the hips hide each other at the template's drop below the
+    // root, its hips' width not seen.)
     std::optional<double> hipAt;
-    if (const Vec2 down = templ.at(J::root) - templ.at(J::neck); sharedLegs && length(down) > 1e-9)
+    const bool sharedArms = hands.size() == 2 && hands[0] == hands[1];
+    if (const Vec2 down = templ.at(J::root) - templ.at(J::neck); (sharedLegs || sharedArms) && length(down) > 1e-9)
       hipAt = std::max(0.0, k * dot((templ.at(J::l_hip) + templ.at(J::r_hip)) * 0.5 - templ.at(J::root), down) /
                                 length(down));
     const LimbRead read = readLimb(leg, templ, left ? J::l_hip : J::r_hip, left ? J::r_hip : J::l_hip,
