@@ -1962,8 +1962,24 @@ StrokeLabelling readBest(const FigureInk& f, const std::vector<cv::Point>& feet,
   // (Both feet one line end: around where the template's proportions put the root, the chain then from the foot.)
   const size_t sharedAt = feet[0] == feet[1] ? sharedLegsRootAt(f, meetChain) : 0;
   const double from = sharedAt ? 0.6 * double(sharedAt) : 1, to = sharedAt ? 1.4 * double(sharedAt) : 0.5;
-  for (size_t i = size_t(from), tried = 0;
-       i < meetChain.size() && double(i) < (sharedAt ? to : to * double(meetChain.size())) && tried < 3; ++i) {
+  // (Beyond the lower half too while the legs from the feet up to there are no longer than 1.2 times the template's,
+  // scaled by the rules' root-to-neck: thighs drawn over each other, a side view sitting, meet at the knees.)
+  double upTo = 0, arc = 0;
+  if (!sharedAt) {
+    auto tl = [&](J a, J b) { return templateLength(f.templ, a, b); };
+    const double k = length(*best.joints[int(J::neck)] - rulesRoot) /
+                     std::max(1e-9, length(f.templ.at(J::neck) - f.templ.at(J::root)));
+    double feetArc = 0;
+    for (int h = 0; h < 2; ++h) {
+      std::vector<cv::Point> px;
+      f.paths.meet(feet[h], feet[1 - h], &px);
+      feetArc += 0.5 * polyLength(canvasPoly(r, px, false));
+    }
+    upTo = 1.2 * k * (tl(J::root, J::l_hip) + tl(J::l_hip, J::l_knee) + tl(J::l_knee, J::l_ankle)) - feetArc;
+  }
+  for (size_t i = size_t(from), tried = 0; i < meetChain.size() && tried < 3; ++i) {
+    if (i > 0) arc += length(r.toCanvas(meetChain[i]) - r.toCanvas(meetChain[i - 1]));
+    if (double(i) >= (sharedAt ? to : to * double(meetChain.size())) && arc > upTo) break;
     if (i == 0) continue;
     const Vec2 c = r.toCanvas(meetChain[i]);
     if (length(c - last) < 6 * r.unit || length(c - rulesRoot) < 12 * r.unit) continue;
@@ -1972,6 +1988,12 @@ StrokeLabelling readBest(const FigureInk& f, const std::vector<cv::Point>& feet,
       end = !f.ink.covered[e] && length(f.ink.ends[e] - c) < 2 * r.unit;
     for (size_t e = 0; e < f.ink.corners.size() && !end; ++e)  // (or turns sharply: a body drawn on into a leg)
       end = length(f.ink.corners[e] - c) < 2 * r.unit;
+    // (Beyond the lower half only where the chain turns there by over 45 degrees: a level thigh up into the body.)
+    if (end && double(i) >= to * double(meetChain.size()) && !sharedAt) {
+      const Vec2 low = c - r.toCanvas(meetChain[0]), high = *best.joints[int(J::neck)] - c;
+      end =
+          length(low) > 1e-9 && length(high) > 1e-9 && dot(low, high) < std::cos(M_PI / 4) * length(low) * length(high);
+    }
     if (end) last = c, ++tried, consider(feet, hands, i);
   }
   // Feet taken as two of the four lowest line ends other than the rules' (a figure lying or leaning on an arm has
