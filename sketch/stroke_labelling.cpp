@@ -1142,6 +1142,7 @@ struct ArmsRead {
   bool chestOk = false;
   bool walked = false;   // the arms could be followed along their pen strokes (a crossed reading exists)
   bool crossed = false;  // the reading took each arm across the chest
+  bool sideView = false;  // seen from the side: the shoulders on the body line
 };
 // The arm's pixel path (hand first) with a detour out to each line end in `spurs` that branches off it in
 // its half nearest the chest and is shorter than a third of it, and back: a shoulder drawn as a sharp V
@@ -1381,7 +1382,7 @@ ArmsRead readArms(const ArmContext& c, const ArmsBasis& basis, int crossed, cons
     std::optional<double> shoulderAt;
     // (Seen from the side, the shoulders are on the body line, not the T-pose's shoulders' width out along the arms.)
     if (hands[0] == hands[1] && (c.legsShared || sideViewArm(c, poly, base, mid, tip)))
-      sideViewArmUpTheBody(c, poly), shoulderAt = 0.0;
+      sideViewArmUpTheBody(c, poly), shoulderAt = 0.0, out.sideView = true;
     if (out.crossed) {
       poly = walks.path[1 - h];
       const Vec2 junction = (c.templ.at(J::l_shoulder) + c.templ.at(J::r_shoulder)) * 0.5;
@@ -1403,6 +1404,9 @@ ArmsRead readArms(const ArmContext& c, const ArmsBasis& basis, int crossed, cons
     if (c.fitted) c.fitted->emplace(key, read);
     out.joints[int(base)] = read.inner.base, out.joints[int(mid)] = read.inner.mid, out.joints[int(tip)] = read.tip;
     if (shoulderTip && !out.crossed) out.joints[int(base)] = penEndNear(c.ink, r.toCanvas(*shoulderTip), 8 * r.unit);
+    // (Seen from the side, the shoulder stays where the path starts on the body line: the ends of bones drawn one by
+    // one meeting beside a hanging upper arm, and the arm's own stroke meeting the body line, are lower.)
+    if (out.sideView && !poly.empty()) out.joints[int(base)] = poly.front();
     if (!out.chestOk || c.extraEnds)
       out.uncertain[int(base)] = out.uncertain[int(mid)] = out.uncertain[int(tip)] = true;
     if (!read.inner.baseFromInk) out.uncertain[int(base)] = true;

@@ -2117,6 +2117,9 @@ TEST(StrokeLabelling, ThirteenthHeldOutSet) {
   // side47: the root also tried up the body line beyond its lower half where the legs from the feet to there are no
   // longer than 1.2 times the T-pose's and the line turns there by over 45 degrees (a side view sitting: the thighs
   // drawn over each other meet at the knees): 1145 / 1344 (85.2%), 51 of 84 (sitting 2 -> 3 of 12; bars raised).
+  // side47: seen from the side, the shoulders kept where the arms' path starts on the body line (not moved to where
+  // bones drawn one by one meet beside a hanging upper arm): 1156 / 1344 (86.0%), 53 of 84 (sitting 3 -> 5 of 12;
+  // bars raised).
   expectHeldOutSet({"held out 13", 131313, poseOf13, drawnHeldOut13, {400, 560}, 50, 450, 7}, builds, styles,
-                   {0.851, 51, 84});
+                   {0.860, 53, 84});
 }
