@@ -1380,6 +1380,7 @@ ArmsRead readArms(const ArmContext& c, const ArmsBasis& basis, int crossed, cons
     // (Walked along the pen, the arm's shoulder is the pen's own turn near the chest, however near: the thinned
     // ink merges a shoulder a few px off the body line with it.)
     std::optional<double> shoulderAt;
+    const double visible = polyLength(poly);  // (of the arm's path before it is started up the body)
     // (Seen from the side, the shoulders are on the body line, not the T-pose's shoulders' width out along the arms.)
     if (hands[0] == hands[1] && (c.legsShared || sideViewArm(c, poly, base, mid, tip)))
       sideViewArmUpTheBody(c, poly), shoulderAt = 0.0, out.sideView = true;
@@ -1407,6 +1408,11 @@ ArmsRead readArms(const ArmContext& c, const ArmsBasis& basis, int crossed, cons
     // (Seen from the side, the shoulder stays where the path starts on the body line: the ends of bones drawn one by
     // one meeting beside a hanging upper arm, and the arm's own stroke meeting the body line, are lower.)
     if (out.sideView && !poly.empty()) out.joints[int(base)] = poly.front();
+    // (A hanging arm's part off the body line shorter than 0.8 of the template's forearm: the elbow is up in the
+    // body line's ink, the forearm's length back from the hand.)
+    if (const double fore = c.k * templateLength(c.templ, mid, tip);
+        out.sideView && visible < 0.8 * fore && polyLength(poly) > fore)
+      out.joints[int(mid)] = along(poly, polyLength(poly) - fore);
     if (!out.chestOk || c.extraEnds)
       out.uncertain[int(base)] = out.uncertain[int(mid)] = out.uncertain[int(tip)] = true;
     if (!read.inner.baseFromInk) out.uncertain[int(base)] = true;

@@ -2120,6 +2120,9 @@ TEST(StrokeLabelling, ThirteenthHeldOutSet) {
   // side47: seen from the side, the shoulders kept where the arms' path starts on the body line (not moved to where
   // bones drawn one by one meet beside a hanging upper arm): 1156 / 1344 (86.0%), 53 of 84 (sitting 3 -> 5 of 12;
   // bars raised).
+  // side47: seen from the side, an arm whose part off the body line is shorter than 0.8 of the T-pose's forearm has
+  // its elbow the forearm's length back from the hand, up in the body line's ink: 1157 / 1344 (86.1%), 54 of 84
+  // (standing 6 -> 7 of 12; bars raised).
   expectHeldOutSet({"held out 13", 131313, poseOf13, drawnHeldOut13, {400, 560}, 50, 450, 7}, builds, styles,
-                   {0.860, 53, 84});
+                   {0.860, 54, 84});
 }
