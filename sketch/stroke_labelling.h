@@ -25,7 +25,8 @@
 // ends is also read with both arms on one path (a side view's arms drawn over
 // each other), taken where that explains the ink clearly better; ink with three or two line ends also with both
 // legs on one path (a side view's legs drawn over each other), the root at the template's share of it, and where
-// both pairs share (seen from the side) the shoulders on the body line. A figure still not read whose ink thins to
+// both pairs share, or the arms share at a side view's arm length (seen from the side), the shoulders on the body
+// line. The root is also tried up the body line where it turns (thighs drawn over each other meeting at the knees). A figure still not read whose ink thins to
 // one or two line ends well below a head (a side view standing at rest) is read with the lowest end both feet and the
 // arms hanging along the body line, their hands at pen ends beside it, all marked uncertain. A T-pose read without a
 // template has the standard shoulders narrowed where its reach and head are small for the torso. Front view: the
