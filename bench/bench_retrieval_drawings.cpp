@@ -434,10 +434,19 @@ int main(int argc, char** argv) {
             for (SketchJoint j : d.lines) row["lines"].push_back(sketchJointName(j));
             row["end_delta"] = bench::poseAngleDegrees(d.truth, 0, d.truth, d.truth.frameCount - 1, roles);
             row["traits"] = motionTraits(d.truth, roles);
+            row["drawn_travel_px"] = length(d.doc.closing.at(SketchJoint::root) - d.doc.initial.at(SketchJoint::root));
             for (const RetrievalResult& r : *res) {
               row["results"].push_back({{"clip", r.clip}, {"action", issueAction(seenAction(r.clip, r.mirrored))},
                                         {"score", r.score}, {"start", r.startFrame}, {"end", r.endFrame},
                                         {"mirrored", r.mirrored}});
+              for (const Clip& c : clips)
+                if (c.name == r.clip) {  // the segment's root travel on the canvas under the result's camera
+                  Vec3 a = framePositions(c, r.startFrame)[size_t(roles[SketchJoint::root])];
+                  Vec3 e = framePositions(c, r.endFrame)[size_t(roles[SketchJoint::root])];
+                  if (r.mirrored) a.x = -a.x, e.x = -e.x;
+                  row["results"].back()["travel_px"] = length(r.camera.project(e) - r.camera.project(a));
+                  row["results"].back()["seconds"] = (r.endFrame - r.startFrame) * c.frameTime;
+                }
               if (row["results"].size() > 10) continue;
               for (const Clip& c : clips)
                 if (c.name == r.clip)
