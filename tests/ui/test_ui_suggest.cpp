@@ -268,3 +268,19 @@ TEST(UiSuggest, SketchesDrawnInAnotherStyleAreLabelledNearlyAsMeant) {
   EXPECT_GE(c.within, 136);
   EXPECT_GE(c.figuresWithin, 9);
 }
+
+// walk48's three sketches mouse-drawn at 1024x600 in a hurry, with the same habits in every figure (the notes in the
+// meant files): legs splayed as an inverted V, the postures' arms hanging longer than the T-pose's, shoulders
+// sloping down, a small head; a front-view walk, a three-quarter-view front kick, a side-view jump.
+TEST(UiSuggest, SketchesDrawnWithHurriedHabitsAreLabelledNearlyAsMeant) {
+  const MeantCount c = labelledAsMeant("walk48", {"walk1", "kick2", "jump3"});
+  EXPECT_EQ(c.joints, 144);
+  // Measured when the sketches came (main at 06592b5): 129 of 144 joints, 8 of 9 figures within the bar, as the
+  // drawer counted them at first sight in the window. On the straight legs of the inverted V the hips go some
+  // 20 screen px down the legs and the knees halfway from there to the feet, 10-16 px below the legs' middles
+  // (1-2 a figure, the jump's T-pose hip too); the jump's crouch puts both shoulders 40 px down the hanging arms
+  // (their elbows 18-20 px low, the arms' sides the other way round from the drawer's), its leap one shoulder and
+  // elbow 31 and 14 px down an arm.
+  EXPECT_GE(c.within, 129);
+  EXPECT_GE(c.figuresWithin, 8);
+}
