@@ -196,16 +196,10 @@ void handleInput(AppState& s, bool hovered) {
     beginErase(s);
     // Rebinding by dragging a line's start; while a motion is applied the pen
     // draws there instead (a stroke from a line's start redraws the line).
-    if (s.layer == Layer::trajectories && !eraser && !motionApplied(s)) {
-      for (int t = 0; t < int(s.doc.trajectories.size()); ++t) {
-        const auto& p = s.doc.trajectories[t].points;
-        if (!p.empty() && length(Vec2{p[0].x, p[0].y} - c) <= pickRadius) s.draggingTrajectory = t;
-      }
-    }
+    if (s.layer == Layer::trajectories && !eraser && !motionApplied(s))
+      s.draggingTrajectory = lineStartUnderPress(s.doc, c, pickRadius);
     if (s.tool == Tool::label && s.layer != Layer::trajectories) {
-      const Figure& f = layerFigure(s.doc, s.layer);
-      for (int j = 0; j < kSketchJointCount; ++j)
-        if (f.joints[j] && length(*f.joints[j] - c) <= pickRadius) s.draggingJoint = SketchJoint(j);
+      s.draggingJoint = jointUnderPress(layerFigure(s.doc, s.layer), c, pickRadius);
       if (!s.draggingJoint) {
         setJoint(s, s.layer, s.labelJoint, c);
         nextLabelJoint(s);

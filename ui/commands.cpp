@@ -214,6 +214,26 @@ SketchJoint lineJointAt(const Figure& f, Vec2 p, double tie, double* distance) {
   return chosen;
 }
 
+std::optional<SketchJoint> jointUnderPress(const Figure& f, Vec2 p, double radius) {
+  std::optional<SketchJoint> found;
+  double best = radius;
+  for (int j = 0; j < kSketchJointCount; ++j)
+    if (f.joints[j] && length(*f.joints[j] - p) <= best) best = length(*f.joints[j] - p), found = SketchJoint(j);
+  return found;
+}
+
+std::optional<int> lineStartUnderPress(const SketchDocument& d, Vec2 p, double radius) {
+  std::optional<int> found;
+  double best = radius;
+  for (int t = 0; t < int(d.trajectories.size()); ++t) {
+    const auto& pts = d.trajectories[t].points;
+    if (pts.empty()) continue;
+    const double dist = length(Vec2{pts[0].x, pts[0].y} - p);
+    if (dist <= best) best = dist, found = t;
+  }
+  return found;
+}
+
 // Joints closer together than this many screen pixels are a tie for a line's start (lineJointAt).
 static double lineJointTie(const AppState& s) { return 6.0 / std::max(1e-6, s.canvas.scale()); }
 
@@ -299,10 +319,24 @@ void clearJoint(AppState& s, Layer layer, SketchJoint j) {
   layerFigure(s.doc, layer).joints[int(j)].reset();
 }
 
+namespace {
+bool hasSidedJoint(const Figure& f) {
+  for (int j = 0; j < kSketchJointCount; ++j)
+    if (f.joints[j] && mirrorJoint(SketchJoint(j)) != SketchJoint(j)) return true;
+  return false;
+}
+}  // namespace
+
+std::string facingDisplay(const Figure& f) {
+  const Facing facing = figureFacing(f);
+  if (facing == Facing::unknown && hasSidedJoint(f)) return "side on";
+  return facingWords(facing);
+}
+
 void flipFigureSides(AppState& s, Layer layer) {
   if (layer == Layer::trajectories) return;
   Figure& f = layerFigure(s.doc, layer);
-  if (figureFacing(f) == Facing::unknown) {
+  if (!hasSidedJoint(f)) {
     postMessage(s, Message::warning, "Label the figure first (Suggest missing joints): then its facing can be flipped",
                 stepTopic(WorkflowStep::labels));
     return;
@@ -312,9 +346,10 @@ void flipFigureSides(AppState& s, Layer layer) {
   auto& flags = s.uncertainJoints[int(layer)];
   for (int j = 0; j < kSketchJointCount; ++j)
     if (const int m = int(mirrorJoint(SketchJoint(j))); m > j) std::swap(flags[j], flags[m]);
-  postMessage(s, Message::info,
-              std::string("Flipped: the figure faces ") + facingWords(figureFacing(f)) + " (Ctrl+Z undoes it)",
-              stepTopic(WorkflowStep::labels));
+  const std::string now = figureFacing(f) == Facing::unknown
+                              ? std::string("its left and right swapped, blue now its left")
+                              : std::string("the figure faces ") + facingWords(figureFacing(f));
+  postMessage(s, Message::info, "Flipped: " + now + " (Ctrl+Z undoes it)", stepTopic(WorkflowStep::labels));
 }
 
 namespace {

@@ -56,12 +56,21 @@ void suggestJointsOnEveryFigure(AppState& s);
 // Swaps the figure's left and right labels (sketch/facing.h flipSides): the
 // figure then faces the other way. Undoable; a figure without labels is left.
 void flipFigureSides(AppState& s, Layer layer);
+// Which way step 3 says the figure faces: "towards you", "away from you" (sketch/facing.h), "side on" when its
+// left and right joints are placed but neither side is clearly on the screen's right (a side view: Flip still
+// swaps them), "not known yet" when no left or right joint is placed.
+std::string facingDisplay(const Figure& f);
 void clearLayer(AppState& s, Layer layer);
 void rebindTrajectory(AppState& s, int trajectory, SketchJoint j);
 // The joint of `f` a line starting at `p` is drawn for: the nearest, or of joints within `tie` canvas px of the
 // nearest the one lines are most often drawn for (the root before a hip on it, then hands, feet, the head);
 // `distance` gets the nearest's distance. The root when `f` has no joint.
 SketchJoint lineJointAt(const Figure& f, Vec2 p, double tie, double* distance = nullptr);
+// The placed joint of `f` a press at `p` (canvas px) grabs: the nearest within `radius`, nullopt when none is
+// (two joints a few pixels apart, as a side view's shoulders: the one pressed on, whatever their order).
+std::optional<SketchJoint> jointUnderPress(const Figure& f, Vec2 p, double radius);
+// The line of `d` whose start a press at `p` grabs: the nearest start within `radius`, nullopt when none is.
+std::optional<int> lineStartUnderPress(const SketchDocument& d, Vec2 p, double radius);
 void setTrajectoryPenTiming(AppState& s, int trajectory, bool on);  // undoable (Trajectory::penTiming)
 // How long the motion takes (SketchDocument::durationSeconds; nullopt: any), undoable; a value out of
 // (0, kMaxSketchDurationSeconds] or the same as now is ignored. Results refresh as after a stroke.

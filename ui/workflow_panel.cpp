@@ -100,10 +100,10 @@ void leftRightFigure() {
 // Which way the program reads the figure (its l_ joints on your right: towards you), and the one-click flip.
 void facingLine(AppState& s) {
   if (s.layer == Layer::trajectories) return;
-  const Facing facing = figureFacing(layerFigure(s.doc, s.layer));
+  const std::string facing = facingDisplay(layerFigure(s.doc, s.layer));
   ImGui::AlignTextToFramePadding();
-  ImGui::Text("Facing: %s", facingWords(facing));
-  if (facing == Facing::unknown) return;
+  ImGui::Text("Facing: %s", facing.c_str());
+  if (facing == facingWords(Facing::unknown)) return;
   ImGui::SameLine();
   if (ImGui::Button("Flip##facing")) flipFigureSides(s, s.layer);
   if (ImGui::IsItemHovered())

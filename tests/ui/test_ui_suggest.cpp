@@ -191,6 +191,48 @@ TEST(UiSuggest, FlipSwapsTheSidesAndUndoBringsThemBack) {
   EXPECT_EQ(s.doc.tpose.at(SketchJoint::l_wrist).x, before.at(SketchJoint::l_wrist).x);
 }
 
+// A side view (walk48's jump, in the air, as Suggest labelled it: its arms' sides the other way round from the
+// drawer's) faces neither way on the screen; step 3 says "side on", and Flip still swaps its sides, undoably.
+TEST(UiSuggest, ASideViewFigureSaysSideOnAndFlips) {
+  auto doc = loadSketch(std::string(MS_UI_TEST_DATA) + "/walk48/mouse_jump3_suggested.msketch.json");
+  ASSERT_TRUE(doc.ok()) << doc.error().str();
+  AppState s;
+  s.doc = *doc;
+  setStep(s, WorkflowStep::labels);
+  setLayer(s, Layer::closing);
+  ASSERT_EQ(figureFacing(s.doc.closing), Facing::unknown) << "this check needs a figure facing neither way";
+  EXPECT_EQ(facingDisplay(s.doc.closing), "side on");
+  const Figure before = s.doc.closing;
+  flipFigureSides(s, Layer::closing);
+  EXPECT_EQ(s.doc.closing.at(SketchJoint::l_wrist).x, before.at(SketchJoint::r_wrist).x);
+  EXPECT_EQ(s.doc.closing.at(SketchJoint::r_shoulder).y, before.at(SketchJoint::l_shoulder).y);
+  ASSERT_TRUE(latestMessage(s, stepTopic(WorkflowStep::labels)));
+  EXPECT_NE(latestMessage(s, stepTopic(WorkflowStep::labels))->text.find("left and right swapped"), std::string::npos);
+  undo(s);
+  EXPECT_EQ(s.doc.closing.at(SketchJoint::l_wrist).x, before.at(SketchJoint::l_wrist).x);
+  EXPECT_EQ(facingDisplay(Figure{}), "not known yet");
+}
+
+// A press grabs the placed joint it is on, not the last in joint order of those within reach: a side view's
+// shoulders 7 px apart (walk48's crouch), l_ before r_ in joint order.
+TEST(UiSuggest, APressGrabsTheNearestJoint) {
+  Figure f;
+  f.joints[int(SketchJoint::l_shoulder)] = Vec2{485, 300};
+  f.joints[int(SketchJoint::r_shoulder)] = Vec2{478, 300};
+  f.joints[int(SketchJoint::root)] = Vec2{470, 338};
+  EXPECT_EQ(jointUnderPress(f, {485, 300}, 37), SketchJoint::l_shoulder);
+  EXPECT_EQ(jointUnderPress(f, {477, 301}, 37), SketchJoint::r_shoulder);
+  EXPECT_EQ(jointUnderPress(f, {471, 330}, 37), SketchJoint::root);
+  EXPECT_EQ(jointUnderPress(f, {600, 300}, 37), std::nullopt);
+  SketchDocument d;
+  d.trajectories.resize(2);
+  d.trajectories[0].points = {{100, 100, 0, 1}, {200, 100, 1, 1}};
+  d.trajectories[1].points = {{108, 100, 0, 1}, {200, 200, 1, 1}};
+  EXPECT_EQ(lineStartUnderPress(d, {101, 100}, 37), 0);
+  EXPECT_EQ(lineStartUnderPress(d, {107, 100}, 37), 1);
+  EXPECT_EQ(lineStartUnderPress(d, {300, 300}, 37), std::nullopt);
+}
+
 namespace {
 // Suggest afresh on each figure of tests/ui/data/DIR/mouse_NAME_suggested.msketch.json (its joints cleared):
 // how many joints land within 37 canvas px (10 screen px at the 1024x600 window's default zoom) of

@@ -1,0 +1,54 @@
+#!/usr/bin/env bash
+# End-to-end at 1024x600: a press on a placed joint grabs that joint, even when another is a few pixels away.
+# walk48's side-view crouch as Suggest labelled it puts both shoulders down the arms, 7 screen px apart, l_ before
+# r_ in joint order; a drag from the left shoulder's own ring up to where the arms meet the body must move the
+# left shoulder and leave the right one where it was. Screenshots in OUT_DIR for a person to look at.
+# Usage: gui_pick.sh MOTIONSKETCH DATA_DIR [OUT_DIR]
+APP=$1 DATA=$2 OUTDIR=${3:-}
+source "$(dirname "$0")/gui_lib.sh"
+start_xvfb
+private_workdir
+start_blank_1024x600
+cp "$DATA/walk48/mouse_jump3_suggested.msketch.json" "$WORK/jump.msketch.json"
+# The window's default view of the paper: canvas px = (800, 102.34) + (screen - (536, 187)) * 3.7165.
+screen_of() {
+  python3 -c "
+import json, sys
+j = json.load(open(sys.argv[1]))['initial']['joints'][sys.argv[2]]
+print('%d %d' % (round(536 + (j[0] - 800) / 3.7165), round(187 + (j[1] - 102.34) / 3.7165)))" "$1" "$2"
+}
+moved() {  # prints how far (screen px) JOINT of the initial posture is in FILE_B from where it is in FILE_A
+  python3 -c "
+import json, sys, math
+a = json.load(open(sys.argv[1]))['initial']['joints'][sys.argv[3]]
+b = json.load(open(sys.argv[2]))['initial']['joints'][sys.argv[3]]
+print('%.1f' % (math.dist(a, b) / 3.7165))" "$@"
+}
+
+xdotool key ctrl+o; sleep 0.8
+xdotool key ctrl+a; xdotool type --delay 20 "$WORK/jump.msketch.json"; sleep 0.2
+xdotool key Return; sleep 1.2
+grep -q "Opened .*jump.msketch.json" "$LOG" || fail "the jump sketch did not open"
+xdotool mousemove --sync 165 342; sleep 0.2; xdotool click 1; sleep 0.6  # step 3's header (Open leaves step 2 open)
+xdotool mousemove --sync 138 222; sleep 0.2; xdotool click 1; sleep 0.6  # its Initial posture button
+shot pick_before
+read -r LX LY < <(screen_of "$WORK/jump.msketch.json" l_shoulder)
+read -r RX RY < <(screen_of "$WORK/jump.msketch.json" r_shoulder)
+echo "left shoulder at $LX,$LY, right shoulder at $RX,$RY (screen px)"
+[ $(( (LX - RX) * (LX - RX) + (LY - RY) * (LY - RY) )) -le 100 ] ||
+  fail "this check needs the two shoulders within 10 px of each other (are they in the data as Suggest put them?)"
+cp "$WORK/jump.msketch.json" "$WORK/before.msketch.json"
+drag $(seg $LX,$LY $LX,$((LY - 40)))
+shot pick_after
+xdotool key ctrl+s; sleep 1.0
+grep -q "Saved .*jump.msketch.json" "$LOG" || fail "Ctrl+S did not save the sketch"
+L=$(moved "$WORK/before.msketch.json" "$WORK/jump.msketch.json" l_shoulder)
+R=$(moved "$WORK/before.msketch.json" "$WORK/jump.msketch.json" r_shoulder)
+echo "moved: left shoulder $L px, right shoulder $R px"
+python3 -c "import sys; sys.exit(0 if float('$L') > 30 else 1)" ||
+  fail "a drag from the left shoulder's ring did not move the left shoulder (it moved $L px; the right $R px)"
+python3 -c "import sys; sys.exit(0 if float('$R') < 1 else 1)" ||
+  fail "a drag from the left shoulder's ring moved the right shoulder $R px"
+echo "a press grabs the joint it is on: ok"
+quit_app || fail "the program did not quit"
+echo "PASS"

@@ -1,0 +1,37 @@
+#!/usr/bin/env bash
+# End-to-end at 1024x600: a side-view figure, labelled, faces neither way on the screen; step 3 says "side on"
+# and still offers Flip, which swaps its left and right. walk48's jump in the air, as Suggest labelled it, has
+# its arms' sides the other way round from its drawer's: Flip is the one click that puts them right.
+# Screenshots in OUT_DIR for a person to look at.
+# Usage: gui_sideon.sh MOTIONSKETCH DATA_DIR [OUT_DIR]
+APP=$1 DATA=$2 OUTDIR=${3:-}
+source "$(dirname "$0")/gui_lib.sh"
+start_xvfb
+private_workdir
+start_blank_1024x600
+cp "$DATA/walk48/mouse_jump3_suggested.msketch.json" "$WORK/jump.msketch.json"
+cp "$WORK/jump.msketch.json" "$WORK/before.msketch.json"
+
+xdotool key ctrl+o; sleep 0.8
+xdotool key ctrl+a; xdotool type --delay 20 "$WORK/jump.msketch.json"; sleep 0.2
+xdotool key Return; sleep 1.2
+grep -q "Opened .*jump.msketch.json" "$LOG" || fail "the jump sketch did not open"
+xdotool mousemove --sync 165 342; sleep 0.2; xdotool click 1; sleep 0.6  # step 3's header (Open leaves step 2 open)
+xdotool mousemove --sync 75 253; sleep 0.2; xdotool click 1; sleep 0.6   # its Closing posture button
+xdotool mousemove 1000 440; sleep 0.4
+shot sideon_before
+# "Facing: side on" and its Flip button on the row at y 346: the button is ImGui's blue between x 126 and 160.
+python3 "$(dirname "$0")/x_pixels.py" button-row 128 338 158 354 >/dev/null ||
+  fail "no Flip button beside the side-view figure's facing (step 3, closing posture)"
+xdotool mousemove --sync 143 346; sleep 0.2; xdotool click 1; sleep 0.6
+shot sideon_flipped
+grep -q "Flipped: its left and right swapped" "$LOG" || fail "Flip on the side-view figure did not swap its sides"
+xdotool key ctrl+s; sleep 1.0
+python3 -c "
+import json, sys
+a = json.load(open(sys.argv[1]))['closing']['joints']; b = json.load(open(sys.argv[2]))['closing']['joints']
+sys.exit(0 if b['l_wrist'] == a['r_wrist'] and b['r_knee'] == a['l_knee'] else 1)" \
+  "$WORK/before.msketch.json" "$WORK/jump.msketch.json" || fail "the saved figure's left and right are not swapped"
+echo "a side-view figure says side on and flips: ok"
+quit_app || fail "the program did not quit"
+echo "PASS"
