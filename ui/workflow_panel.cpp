@@ -446,6 +446,9 @@ void drawWorkflow(AppState& s) {
         flow(buttonWidth("Remove selected"));
         if (ImGui::Button("Remove selected")) clearJoint(s, s.layer, s.labelJoint);
         facingLine(s);
+        // Its word (what Suggest placed, a flip) under the buttons that made it: below the joint list it is out
+        // of the 1024x600 window's view.
+        stepMessage(s, st);
         jointChecklist(s);
         break;
       case WorkflowStep::trajectories:
@@ -489,7 +492,7 @@ void drawWorkflow(AppState& s) {
         }
         break;
     }
-    stepMessage(s, st);
+    if (st != WorkflowStep::labels) stepMessage(s, st);
     ImGui::Unindent(8);
     if (ignoreClick) ImGui::EndDisabled(), ImGui::PopStyleVar();
     ImGui::Spacing();

@@ -1,0 +1,34 @@
+#!/usr/bin/env bash
+# End-to-end at 1024x600: step 3's word about what its buttons did (a flip, what Suggest placed) shows right under
+# them, in view, with its dismiss button; below the joint list it was out of the window's view. walk48's walk,
+# labelled, flipped. Screenshots in OUT_DIR for a person to look at.
+# Usage: gui_stepmsg.sh MOTIONSKETCH DATA_DIR [OUT_DIR]
+APP=$1 DATA=$2 OUTDIR=${3:-}
+source "$(dirname "$0")/gui_lib.sh"
+PIX="python3 $(dirname "$0")/x_pixels.py"
+start_xvfb
+private_workdir
+start_blank_1024x600
+cp "$DATA/walk48/mouse_walk1_suggested.msketch.json" "$WORK/walk.msketch.json"
+# The step message's dismiss button: ImGui's blue in the panel's right column (x 262..270), below the Flip row;
+# nothing else there is button-coloured while step 3 is open.
+dismiss_in_view() { xdotool mousemove 1000 440; sleep 0.4; $PIX button-row 262 356 270 556 >/dev/null; }
+
+xdotool key ctrl+o; sleep 0.8
+xdotool key ctrl+a; xdotool type --delay 20 "$WORK/walk.msketch.json"; sleep 0.2
+xdotool key Return; sleep 1.2
+grep -q "Opened .*walk.msketch.json" "$LOG" || fail "the walk sketch did not open"
+xdotool mousemove --sync 165 342; sleep 0.2; xdotool click 1; sleep 0.6  # step 3's header (Open leaves step 2 open)
+xdotool mousemove --sync 138 222; sleep 0.2; xdotool click 1; sleep 0.6  # its Initial posture button
+dismiss_in_view && fail "a step message is in view before anything was done: this check needs none"
+xdotool mousemove --sync 176 346; sleep 0.2; xdotool click 1; sleep 0.8  # Flip (the figure faces you)
+grep -q "Flipped: the figure faces away from you" "$LOG" || fail "Flip did not turn the walk's first figure round"
+shot stepmsg_flipped
+dismiss_in_view || fail "after Flip, step 3's message (and its dismiss button) is not in view at 1024x600"
+echo "the flip's word is in view under step 3's buttons: ok"
+xdotool mousemove --sync 98 284; sleep 0.2; xdotool click 1; sleep 0.8  # Suggest missing joints: all placed
+shot stepmsg_suggest
+dismiss_in_view || fail "after Suggest, step 3's message is not in view at 1024x600"
+echo "Suggest's word is in view: ok"
+quit_app || fail "the program did not quit"
+echo "PASS"
