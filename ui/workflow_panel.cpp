@@ -97,9 +97,33 @@ void leftRightFigure() {
   ImGui::EndGroup();
 }
 
+// At the right end of the facing row, in view at 1024x600 (the full legend is below the joint list): a tiny
+// figure facing you, its hands marked r_ (orange, your left) and l_ (blue, your right); the legend on hover.
+void sidesBadge() {
+  ImDrawList* dl = ImGui::GetWindowDrawList();
+  const float rowH = ImGui::GetFrameHeight(), top = ImGui::GetCursorScreenPos().y;
+  const float cx = ImGui::GetWindowPos().x + ImGui::GetWindowContentRegionMax().x - 30;
+  const float fs = ImGui::GetFontSize() * 0.9f;
+  const ImU32 ink = IM_COL32(200, 205, 215, 255), left = IM_COL32(90, 200, 255, 255),
+              right = IM_COL32(255, 160, 90, 255);
+  const float neck = top + 8, hip = top + rowH - 9, foot = top + rowH - 1;
+  dl->AddCircle(ImVec2(cx, top + 4), 3, ink, 10, 1.2f);
+  dl->AddLine(ImVec2(cx, top + 7), ImVec2(cx, hip), ink, 1.2f);
+  dl->AddLine(ImVec2(cx, neck + 2), ImVec2(cx + 8, neck + 2), left, 2.0f);
+  dl->AddLine(ImVec2(cx, neck + 2), ImVec2(cx - 8, neck + 2), right, 2.0f);
+  dl->AddLine(ImVec2(cx, hip), ImVec2(cx + 5, foot), left, 2.0f);
+  dl->AddLine(ImVec2(cx, hip), ImVec2(cx - 5, foot), right, 2.0f);
+  const float wr = ImGui::GetFont()->CalcTextSizeA(fs, 1e9f, 0, "r_").x;
+  dl->AddText(ImGui::GetFont(), fs, ImVec2(cx - 10 - wr, neck - fs * 0.5f + 2), right, "r_");
+  dl->AddText(ImGui::GetFont(), fs, ImVec2(cx + 10, neck - fs * 0.5f + 2), left, "l_");
+  if (ImGui::IsMouseHoveringRect(ImVec2(cx - 28, top), ImVec2(cx + 28, top + rowH)))
+    ImGui::SetTooltip("l_ = the character's left: on your right as it faces you\nr_ = its right, on your left");
+}
+
 // Which way the program reads the figure (its l_ joints on your right: towards you), and the one-click flip.
 void facingLine(AppState& s) {
   if (s.layer == Layer::trajectories) return;
+  sidesBadge();
   const std::string facing = facingDisplay(layerFigure(s.doc, s.layer));
   ImGui::AlignTextToFramePadding();
   ImGui::Text("Facing: %s", facing.c_str());

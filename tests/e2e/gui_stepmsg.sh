@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # End-to-end at 1024x600: step 3's word about what its buttons did (a flip, what Suggest placed) shows right under
-# them, in view, with its dismiss button; below the joint list it was out of the window's view. walk48's walk,
-# labelled, flipped. Screenshots in OUT_DIR for a person to look at.
+# them, in view, with its dismiss button, and a small figure beside Facing says which side is the character's
+# left; below the joint list both were out of the window's view. walk48's walk, labelled, flipped. Screenshots in
+# OUT_DIR for a person to look at.
 # Usage: gui_stepmsg.sh MOTIONSKETCH DATA_DIR [OUT_DIR]
 APP=$1 DATA=$2 OUTDIR=${3:-}
 source "$(dirname "$0")/gui_lib.sh"
@@ -21,6 +22,13 @@ grep -q "Opened .*walk.msketch.json" "$LOG" || fail "the walk sketch did not ope
 xdotool mousemove --sync 165 342; sleep 0.2; xdotool click 1; sleep 0.6  # step 3's header (Open leaves step 2 open)
 xdotool mousemove --sync 138 222; sleep 0.2; xdotool click 1; sleep 0.6  # its Initial posture button
 dismiss_in_view && fail "a step message is in view before anything was done: this check needs none"
+# The small figure saying which side is the character's left, beside Facing at the panel's right: its blue (the
+# character's left arm and leg, 90 200 255) and orange (its right, 255 160 90) in view.
+BLUE=$($PIX colour 226 334 284 362 90 200 255); ORANGE=$($PIX colour 226 334 284 362 255 160 90)
+shot stepmsg_sides
+[ "$BLUE" -ge 3 ] && [ "$ORANGE" -ge 3 ] ||
+  fail "no small figure of the character's sides beside Facing at 1024x600 ($BLUE blue, $ORANGE orange pixels)"
+echo "the sides' small figure is in view beside Facing: ok"
 xdotool mousemove --sync 176 346; sleep 0.2; xdotool click 1; sleep 0.8  # Flip (the figure faces you)
 grep -q "Flipped: the figure faces away from you" "$LOG" || fail "Flip did not turn the walk's first figure round"
 shot stepmsg_flipped

@@ -16,6 +16,9 @@
 #     are red (an error's colour), every second pixel counted.
 #   x_pixels.py button-row X0 Y0 X1 Y1
 #     prints the first y whose row of the rectangle is button-coloured; exit 1 when none.
+#   x_pixels.py colour X0 Y0 X1 Y1 R G B [TOL]
+#     prints how many of the rectangle's pixels (every second one counted) are within TOL (default 40, the sum
+#     of the channels' differences) of R G B.
 import ctypes
 import ctypes.util
 import os
@@ -94,6 +97,11 @@ def main():
         ink = [i for i, p in enumerate(px) if sum(abs(a - b) for a, b in zip(p, bg)) > 60]
         right = max((x0 + 2 * (i % w) for i in ink), default=x0)
         print(right, sum(1 for i in ink if px[i][0] - px[i][2] > 80))
+        return 0
+    if cmd == "colour":
+        want = tuple(map(int, sys.argv[6:9]))
+        tol = int(sys.argv[9]) if len(sys.argv) > 9 else 40
+        print(sum(1 for p in pixels(x0, y0, x1, y1) if sum(abs(a - b) for a, b in zip(p, want)) <= tol))
         return 0
     if cmd == "button-row":
         for y in range(y0, y1):
