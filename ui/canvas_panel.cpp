@@ -125,6 +125,13 @@ void drawFigure(ImDrawList* dl, const AppState& s, Layer layer, float alpha) {
       for (const ImVec2& t : tries)
         if (const float c = cost(t); c < best) best = c, at = t;
       taken.push_back(ImVec4(at.x, at.y, at.x + w, at.y + fs));
+      // A name pushed away from its ring by crowded neighbours is joined to it by a thin line, so it does not read
+      // as the name of the ring it landed beside.
+      const ImVec2 near(std::clamp(q.x, at.x - 1, at.x + w + 1), std::clamp(q.y, at.y, at.y + fs));
+      if (const float gap = std::hypot(near.x - q.x, near.y - q.y); gap > r + 5) {
+        const ImVec2 edge(q.x + (near.x - q.x) * (r + 1.5f) / gap, q.y + (near.y - q.y) * (r + 1.5f) / gap);
+        dl->AddLine(edge, near, IM_COL32(110, 116, 135, 210), 1.3f);
+      }
       dl->AddRectFilled(ImVec2(at.x - 1, at.y), ImVec2(at.x + w + 1, at.y + fs), IM_COL32(250, 248, 242, 170), 2);
       dl->AddText(ImGui::GetFont(), fs, at, IM_COL32(60, 64, 80, 230), name);
     }

@@ -2,7 +2,8 @@
 # End-to-end at 1024x600: a press on a placed joint grabs that joint, even when another is a few pixels away.
 # walk48's side-view crouch as Suggest labelled it puts both shoulders down the arms, 7 screen px apart, l_ before
 # r_ in joint order; a drag from the left shoulder's own ring up to where the arms meet the body must move the
-# left shoulder and leave the right one where it was. Screenshots in OUT_DIR for a person to look at.
+# left shoulder and leave the right one where it was. And a joint's name the crowd pushes away from its ring is
+# joined to it by a line. Screenshots in OUT_DIR for a person to look at.
 # Usage: gui_pick.sh MOTIONSKETCH DATA_DIR [OUT_DIR]
 APP=$1 DATA=$2 OUTDIR=${3:-}
 source "$(dirname "$0")/gui_lib.sh"
@@ -32,6 +33,12 @@ grep -q "Opened .*jump.msketch.json" "$LOG" || fail "the jump sketch did not ope
 xdotool mousemove --sync 165 342; sleep 0.2; xdotool click 1; sleep 0.6  # step 3's header (Open leaves step 2 open)
 xdotool mousemove --sync 138 222; sleep 0.2; xdotool click 1; sleep 0.6  # its Initial posture button
 shot pick_before
+# The crowd also pushes the root's name 20 px right of its ring: a thin grey line joins them (x 482..492 on the
+# ring's row, paper-coloured without it).
+xdotool mousemove 1000 440; sleep 0.4
+LEADER=$(python3 "$(dirname "$0")/x_pixels.py" colour 482 335 492 336 135 140 154)
+[ "$LEADER" -ge 3 ] || fail "no line joins the crouch's root to its name pushed aside ($LEADER grey pixels)"
+echo "a name pushed away from its ring is joined to it: ok"
 read -r LX LY < <(screen_of "$WORK/jump.msketch.json" l_shoulder)
 read -r RX RY < <(screen_of "$WORK/jump.msketch.json" r_shoulder)
 echo "left shoulder at $LX,$LY, right shoulder at $RX,$RY (screen px)"
