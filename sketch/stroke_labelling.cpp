@@ -1142,6 +1142,7 @@ struct ArmsRead {
   bool chestOk = false;
   bool walked = false;   // the arms could be followed along their pen strokes (a crossed reading exists)
   bool crossed = false;  // the reading took each arm across the chest
+  bool sideView = false;  // seen from the side: the shoulders on the body line
 };
 // The arm's pixel path (hand first) with a detour out to each line end in `spurs` that branches off it in
 // its half nearest the chest and is shorter than a third of it, and back: a shoulder drawn as a sharp V
@@ -1339,6 +1340,16 @@ ArmsRead armsAlongTheBody(const ArmContext& c, const std::vector<Vec2>& leg) {
   }
   return out;
 }
+// Both arms on one path with the legs apart: seen from the side (the shoulders on the body line, where the path
+// joins it) where the path from there to the hand is nearer the template's arm than the arm and the shoulders' half
+// width together (a front view's arm reaching out, the other hand lost at the chest, runs on to the body line).
+bool sideViewArm(const ArmContext& c, const std::vector<Vec2>& poly, J base, J mid, J tip) {
+  const Figure& t = c.templ;
+  const double arm = c.k * (templateLength(t, base, mid) + templateLength(t, mid, tip));
+  const double half = c.k * length(t.at(base) - (t.at(J::l_shoulder) + t.at(J::r_shoulder)) * 0.5);
+  const double drawn = polyLength(poly);
+  return std::abs(drawn - arm) < std::abs(drawn - arm - half);
+}
 // The arms read with the basis's hands (canvas right first) as the wrists. crossed: -1, as crossedArms says;
 // 0 or 1, each arm across the chest or not (when the strokes could be followed). spurs: line ends that are
 // not hands or feet, to be taken into the arms' paths (withSpurs).
@@ -1369,8 +1380,10 @@ ArmsRead readArms(const ArmContext& c, const ArmsBasis& basis, int crossed, cons
     // (Walked along the pen, the arm's shoulder is the pen's own turn near the chest, however near: the thinned
     // ink merges a shoulder a few px off the body line with it.)
     std::optional<double> shoulderAt;
+    const double visible = polyLength(poly);  // (of the arm's path before it is started up the body)
     // (Seen from the side, the shoulders are on the body line, not the T-pose's shoulders' width out along the arms.)
-    if (hands[0] == hands[1] && c.legsShared) sideViewArmUpTheBody(c, poly), shoulderAt = 0.0;
+    if (hands[0] == hands[1] && (c.legsShared || sideViewArm(c, poly, base, mid, tip)))
+      sideViewArmUpTheBody(c, poly), shoulderAt = 0.0, out.sideView = true;
     if (out.crossed) {
       poly = walks.path[1 - h];
       const Vec2 junction = (c.templ.at(J::l_shoulder) + c.templ.at(J::r_shoulder)) * 0.5;
@@ -1392,6 +1405,14 @@ ArmsRead readArms(const ArmContext& c, const ArmsBasis& basis, int crossed, cons
     if (c.fitted) c.fitted->emplace(key, read);
     out.joints[int(base)] = read.inner.base, out.joints[int(mid)] = read.inner.mid, out.joints[int(tip)] = read.tip;
     if (shoulderTip && !out.crossed) out.joints[int(base)] = penEndNear(c.ink, r.toCanvas(*shoulderTip), 8 * r.unit);
+    // (Seen from the side, the shoulder stays where the path starts on the body line: the ends of bones drawn one by
+    // one meeting beside a hanging upper arm, and the arm's own stroke meeting the body line, are lower.)
+    if (out.sideView && !poly.empty()) out.joints[int(base)] = poly.front();
+    // (A hanging arm's part off the body line shorter than 0.8 of the template's forearm: the elbow is up in the
+    // body line's ink, the forearm's length back from the hand.)
+    if (const double fore = c.k * templateLength(c.templ, mid, tip);
+        out.sideView && visible < 0.8 * fore && polyLength(poly) > fore)
+      out.joints[int(mid)] = along(poly, polyLength(poly) - fore);
     if (!out.chestOk || c.extraEnds)
       out.uncertain[int(base)] = out.uncertain[int(mid)] = out.uncertain[int(tip)] = true;
     if (!read.inner.baseFromInk) out.uncertain[int(base)] = true;
@@ -1869,10 +1890,11 @@ StrokeLabelling readFigure(const FigureInk& f, const std::vector<cv::Point>& fee
       else
         leg.insert(leg.begin(), root);
     }
-    // (Both legs on one path, a side view: the hips hide each other at the template's drop below the root, its
-    // hips' width not seen.)
+    // (Both legs on one path, or both arms, a side view: the hips hide each other at the template's drop below the
+    // root, its hips' width not seen.)
     std::optional<double> hipAt;
-    if (const Vec2 down = templ.at(J::root) - templ.at(J::neck); sharedLegs && length(down) > 1e-9)
+    const bool sharedArms = hands.size() == 2 && hands[0] == hands[1];
+    if (const Vec2 down = templ.at(J::root) - templ.at(J::neck); (sharedLegs || sharedArms) && length(down) > 1e-9)
       hipAt = std::max(0.0, k * dot((templ.at(J::l_hip) + templ.at(J::r_hip)) * 0.5 - templ.at(J::root), down) /
                                 length(down));
     const LimbRead read = readLimb(leg, templ, left ? J::l_hip : J::r_hip, left ? J::r_hip : J::l_hip,
@@ -1950,8 +1972,24 @@ StrokeLabelling readBest(const FigureInk& f, const std::vector<cv::Point>& feet,
   // (Both feet one line end: around where the template's proportions put the root, the chain then from the foot.)
   const size_t sharedAt = feet[0] == feet[1] ? sharedLegsRootAt(f, meetChain) : 0;
   const double from = sharedAt ? 0.6 * double(sharedAt) : 1, to = sharedAt ? 1.4 * double(sharedAt) : 0.5;
-  for (size_t i = size_t(from), tried = 0;
-       i < meetChain.size() && double(i) < (sharedAt ? to : to * double(meetChain.size())) && tried < 3; ++i) {
+  // (Beyond the lower half too while the legs from the feet up to there are no longer than 1.2 times the template's,
+  // scaled by the rules' root-to-neck: thighs drawn over each other, a side view sitting, meet at the knees.)
+  double upTo = 0, arc = 0;
+  if (!sharedAt) {
+    auto tl = [&](J a, J b) { return templateLength(f.templ, a, b); };
+    const double k = length(*best.joints[int(J::neck)] - rulesRoot) /
+                     std::max(1e-9, length(f.templ.at(J::neck) - f.templ.at(J::root)));
+    double feetArc = 0;
+    for (int h = 0; h < 2; ++h) {
+      std::vector<cv::Point> px;
+      f.paths.meet(feet[h], feet[1 - h], &px);
+      feetArc += 0.5 * polyLength(canvasPoly(r, px, false));
+    }
+    upTo = 1.2 * k * (tl(J::root, J::l_hip) + tl(J::l_hip, J::l_knee) + tl(J::l_knee, J::l_ankle)) - feetArc;
+  }
+  for (size_t i = size_t(from), tried = 0; i < meetChain.size() && tried < 3; ++i) {
+    if (i > 0) arc += length(r.toCanvas(meetChain[i]) - r.toCanvas(meetChain[i - 1]));
+    if (double(i) >= (sharedAt ? to : to * double(meetChain.size())) && arc > upTo) break;
     if (i == 0) continue;
     const Vec2 c = r.toCanvas(meetChain[i]);
     if (length(c - last) < 6 * r.unit || length(c - rulesRoot) < 12 * r.unit) continue;
@@ -1960,6 +1998,12 @@ StrokeLabelling readBest(const FigureInk& f, const std::vector<cv::Point>& feet,
       end = !f.ink.covered[e] && length(f.ink.ends[e] - c) < 2 * r.unit;
     for (size_t e = 0; e < f.ink.corners.size() && !end; ++e)  // (or turns sharply: a body drawn on into a leg)
       end = length(f.ink.corners[e] - c) < 2 * r.unit;
+    // (Beyond the lower half only where the chain turns there by over 45 degrees: a level thigh up into the body.)
+    if (end && double(i) >= to * double(meetChain.size()) && !sharedAt) {
+      const Vec2 low = c - r.toCanvas(meetChain[0]), high = *best.joints[int(J::neck)] - c;
+      end =
+          length(low) > 1e-9 && length(high) > 1e-9 && dot(low, high) < std::cos(M_PI / 4) * length(low) * length(high);
+    }
     if (end) last = c, ++tried, consider(feet, hands, i);
   }
   // Feet taken as two of the four lowest line ends other than the rules' (a figure lying or leaning on an arm has
