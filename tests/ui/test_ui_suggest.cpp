@@ -322,7 +322,7 @@ TEST(UiSuggest, SketchesDrawnWithHurriedHabitsAreLabelledNearlyAsMeant) {
   // 20 screen px down the legs and the knees halfway from there to the feet, 10-16 px below the legs' middles
   // (1-2 a figure, the jump's T-pose hip too); the jump's crouch puts both shoulders 40 px down the hanging arms
   // (their elbows 18-20 px low, the arms' sides the other way round from the drawer's), its leap one shoulder and
-  // elbow 31 and 14 px down an arm.
+  // elbow 31 and 14 px down an arm. The same with side47's side-view rules merged (main at 54ea543).
   EXPECT_GE(c.within, 129);
   EXPECT_GE(c.figuresWithin, 8);
 }
