@@ -250,7 +250,7 @@ void endStroke(AppState& s) {
     double snap = 30.0 / std::max(1e-6, s.canvas.scale());  // 30 screen pixels
     TrajectoryStrokeEdit e = classifyTrajectoryStroke(s.doc, stroke.points, snap);
     if (e.kind != TrajectoryStrokeEdit::newLine) {
-      edit(s, e.kind == TrajectoryStrokeEdit::overdraw ? "Overdraw trajectory" : "Redraw trajectory");
+      edit(s, e.kind == TrajectoryStrokeEdit::overdraw ? "Overdraw line" : "Redraw line");
       s.doc.trajectories[e.trajectory].points = std::move(e.points);
       return;
     }
@@ -260,7 +260,7 @@ void endStroke(AppState& s) {
     double d = 0;
     const SketchJoint j =
         lineJointAt(s.doc.initial, {stroke.points.front().x, stroke.points.front().y}, lineJointTie(s), &d);
-    edit(s, "Draw trajectory");
+    edit(s, "Draw line");
     s.doc.trajectories.push_back({j, std::move(stroke.points), ""});
     s.doc.trajectories.back().penTiming = s.penTimingForNewLines;
     if (d > 60)
@@ -492,7 +492,7 @@ void clearLayer(AppState& s, Layer layer) {
 
 void rebindTrajectory(AppState& s, int t, SketchJoint j) {
   if (t < 0 || t >= int(s.doc.trajectories.size()) || s.doc.trajectories[t].joint == j) return;
-  edit(s, std::string("Rebind trajectory to ") + sketchJointName(j));
+  edit(s, std::string("Rebind line to ") + sketchJointName(j));
   s.doc.trajectories[t].joint = j;
 }
 

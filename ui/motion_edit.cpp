@@ -58,6 +58,7 @@ struct MotionEditor {
   Clip segment;         // the library's segment (mirrored when `mirrored`), before retiming
   EditSession session;  // source segment (retimed to the duration), roles, camera, options; current = the shown motion
   std::map<std::uint64_t, std::shared_ptr<const RefineResult>> byKey;  // every motion refined so far
+  std::map<std::uint64_t, double> refineMsByKey;                       // and how long each took (ms)
   std::uint64_t shownKey = 0, failedKey = 0;
   bool hasShown = false;
   int generation = 0;  // bumped when the options change: older jobs' results are dropped
@@ -490,6 +491,7 @@ void updateMotionEdit(AppState& s) {
     } else if (job->result) {
       auto r = std::make_shared<const RefineResult>(std::move(*job->result));
       e.byKey[job->key] = r;
+      e.refineMsByKey[job->key] = job->wallMs;
       ++e.refinements;
       e.lastRefineMs = job->wallMs;
       if (job->key == refinementKey(s.doc)) {
@@ -521,6 +523,8 @@ void updateMotionEdit(AppState& s) {
   if (key == e.failedKey) return;
   if (auto it = e.byKey.find(key); it != e.byKey.end()) {
     install(s, e, key, it->second);  // undo / redo: the motion of that state, at once
+    const auto ms = e.refineMsByKey.find(key);  // (its own time, not the undone edit's; 0: restored from the file)
+    e.lastRefineMs = ms != e.refineMsByKey.end() ? ms->second : 0;
     return;
   }
   startJob(e, s.doc, key);

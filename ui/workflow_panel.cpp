@@ -271,7 +271,10 @@ void findMotionApplyControls(AppState& s) {
   if (info.refining) {
   } else if (info.refinements > 0) {
     ImGui::PushStyleColor(ImGuiCol_Text, summaryColor(info));
-    ImGui::TextWrapped("Refined (%.0f ms): %s", info.lastRefineMs, refinementSummary(info).c_str());
+    if (info.lastRefineMs > 0)
+      ImGui::TextWrapped("Refined (%.0f ms): %s", info.lastRefineMs, refinementSummary(info).c_str());
+    else  // (undone back to the motion saved with the sketch)
+      ImGui::TextWrapped("Refined: %s", refinementSummary(info).c_str());
     ImGui::PopStyleColor();
     refinementTooltip(info);
   } else if (info.shown) {

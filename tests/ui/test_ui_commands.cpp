@@ -291,7 +291,7 @@ TEST(UiCommands, TrajectoriesBindToTheNearestInitialJointAndRebind) {
   EXPECT_EQ(s.doc.trajectories[1].joint, SketchJoint::r_ankle);
   rebindTrajectory(s, 0, SketchJoint::head);
   EXPECT_EQ(s.doc.trajectories[0].joint, SketchJoint::head);
-  EXPECT_EQ(s.history.undoLabel(), "Rebind trajectory to head");
+  EXPECT_EQ(s.history.undoLabel(), "Rebind line to head");
   undo(s);
   EXPECT_EQ(s.doc.trajectories[0].joint, SketchJoint::l_wrist);
 }

@@ -200,6 +200,7 @@ TEST(UiMotionEdit, AnOverdrawRefinesTheMotionAndUndoRedoSwapItBackAtOnce) {
   ASSERT_EQ(motionEditInfo(s).refinements, 1);
   EXPECT_LT(motionEditInfo(s).trajectoryErrorPx, 10);
   std::vector<float> before = shownRange(s);
+  const double firstMs = motionEditInfo(s).lastRefineMs;
 
   // Overdraw the middle of the wrist line, 120 px higher.
   const auto line = s.doc.trajectories[0].points;
@@ -212,7 +213,7 @@ TEST(UiMotionEdit, AnOverdrawRefinesTheMotionAndUndoRedoSwapItBackAtOnce) {
   }
   drawStroke(s, stroke);
   ASSERT_EQ(s.doc.trajectories.size(), 1u) << "an overdraw edits the line, it adds none";
-  EXPECT_EQ(s.history.undoLabel(), "Overdraw trajectory");
+  EXPECT_EQ(s.history.undoLabel(), "Overdraw line");
   std::uint64_t editedKey = refinementKey(s.doc);
   updateMotionEdit(s);
   EXPECT_TRUE(motionRefining(s)) << "the edit starts a refinement on the worker";
@@ -229,6 +230,7 @@ TEST(UiMotionEdit, AnOverdrawRefinesTheMotionAndUndoRedoSwapItBackAtOnce) {
   updateMotionEdit(s);
   EXPECT_FALSE(motionRefining(s)) << "the previous motion is kept, not refined again";
   EXPECT_EQ(shownRange(s), before);
+  EXPECT_EQ(motionEditInfo(s).lastRefineMs, firstMs) << "step 5 says the shown motion's own refining time";
   EXPECT_EQ(s.doc.trajectories[0].points.size(), line.size());
   redo(s);
   updateMotionEdit(s);
@@ -461,7 +463,7 @@ TEST(UiMotionEdit, AnOverdrawKeepsTheMotionAwayFromIt) {
   const SketchDocument docBefore = s.doc;
   ASSERT_GE(s.doc.trajectories[0].points.size(), 40u);
   drawStroke(s, ms::test::bumpStroke(s.doc.trajectories[0].points, 0.4, 0.6, 10));
-  ASSERT_EQ(s.history.undoLabel(), "Overdraw trajectory");
+  ASSERT_EQ(s.history.undoLabel(), "Overdraw line");
   ASSERT_TRUE(waitForRefinement(s));
   const std::vector<float> after = shownRange(s);
   ASSERT_EQ(after.size(), before.size());
@@ -674,7 +676,7 @@ TEST(UiMotionEdit, AutosaveKeepsTheEditedMotionForRecovery) {
   for (size_t i = i0; i <= i1; ++i)
     stroke.push_back({line[i].x + 12 * std::sin(M_PI * double(i - i0) / double(i1 - i0)), line[i].y, 0, 1, 0, 0});
   drawStroke(s, stroke);
-  ASSERT_EQ(s.history.undoLabel(), "Overdraw trajectory");
+  ASSERT_EQ(s.history.undoLabel(), "Overdraw line");
   // The autosave comes due while the edit refines: it writes the motion shown
   // then (refined for the sketch before the stroke).
   s.now = 20;
