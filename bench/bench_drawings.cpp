@@ -11,7 +11,10 @@
 // stands on, and the 2D agreement.
 // Usage: bench_drawings [--cases N] [--seed S] [--data DIR] [--artist-share F] [--mirror-share F]
 //                       [--readings proportions,positions,paper] [--beside H [--beside-lines-stay]] [--layout 0|1]
-//                       [--elevation-from-bones 0|1] [--habits 0|1|legs|...] [--dump-dir D]   -> JSON on stdout
+//                       [--elevation-from-bones 0|1] [--habits 0|1|legs|...] [--dump-dir D] [--leg-splay 0|1]
+//                       -> JSON on stdout
+// --leg-splay 0: the figures read with the legs as drawn (RefineOptions::legSplayFromTpose and
+// RetrievalOptions::proportions.legSplay off).
 // --habits 1: every drawing drawn with a hand's habits (artist_sketch.h DrawingHabits: legs splayed, hanging
 // arms longer, the postures' hips narrower, shoulders sloping), the same drawings otherwise; each case
 // reports its habit amounts; --habits legs|arms|hips|shoulders: that habit alone.
@@ -72,6 +75,7 @@ int main(int argc, char** argv) {
   std::string dumpDir;  // --dump-dir D: each case's sketch written to D/case_N.msketch.json
   bool layout = true;  // RetrievalOptions::layout (off: the figures' placement is always travel)
   bool elevationFromBones = RefineOptions{}.elevationFromBones;
+  bool legSplay = RefineOptions{}.legSplayFromTpose;  // --leg-splay 0|1: retrieval's and refinement's alike
   std::vector<std::string> readings = {"proportions", "positions", "paper"};
   for (int i = 1; i + 1 < argc; ++i) {
     if (!std::strcmp(argv[i], "--cases"))
@@ -100,6 +104,8 @@ int main(int argc, char** argv) {
       layout = std::atoi(argv[++i]) != 0;
     else if (!std::strcmp(argv[i], "--elevation-from-bones"))
       elevationFromBones = std::atoi(argv[++i]) != 0;
+    else if (!std::strcmp(argv[i], "--leg-splay"))
+      legSplay = std::atoi(argv[++i]) != 0;
     else if (!std::strcmp(argv[i], "--readings")) {
       readings.clear();
       std::stringstream ss(argv[++i]);
@@ -140,6 +146,7 @@ int main(int argc, char** argv) {
                         {"beside", drawing.besideInPlace},
                         {"habits", drawing.habits ? (drawing.habitOnly.empty() ? "all" : drawing.habitOnly) : "none"},
                         {"elevation_from_bones", elevationFromBones},
+                        {"leg_splay", legSplay},
                         {"cases", nlohmann::json::array()}};
   std::map<std::string, Tally> tally;
   int retrieved = 0, top1 = 0, top5 = 0;
@@ -153,6 +160,7 @@ int main(int argc, char** argv) {
     RetrievalOptions ro;
     ro.top = 5;
     ro.layout.enabled = layout;
+    ro.proportions.legSplay = legSplay;
     auto res = retriever.retrieve(d.doc, ro);
     nlohmann::json cj = {{"sketch_from", b.name},
                          {"frames", {d.startFrame, d.endFrame}},
@@ -203,6 +211,7 @@ int main(int argc, char** argv) {
         o.posture.reading = FigureReading::Paper;
       o.closingLaidOut = chosen.laidOutBy.has_value();  // as the program refines the result it found
       o.elevationFromBones = elevationFromBones;
+      o.legSplayFromTpose = legSplay;
       auto r = refineSegment(segA, *roles, d.doc, chosen.camera, o);
       if (!r) {
         cj[name] = {{"error", r.error().str()}};

@@ -17,6 +17,7 @@
 #include "refine/fit_camera.h"
 #include "refine/metrics.h"
 #include "refine/trajectory.h"
+#include "sketch/figure_reading.h"
 #include "sketch/layout_reading.h"
 
 namespace ms {
@@ -362,9 +363,15 @@ std::optional<Vec2> closingLayoutOffset(const Clip& source, const JointRoles& ro
 RefineMetrics measureRefinement(const Clip& source, const Clip& refined, const JointRoles& roles,
                                 const SketchDocument& sketch, const SketchCamera& camera, const RefineOptions& options,
                                 const LineTimes& keptLineTimes) {
-  if (auto offset = closingLayoutOffset(source, roles, sketch, camera, options))
-    return measureAsRead(source, refined, roles, laidOutReading(sketch, *offset), camera, options, keptLineTimes);
-  return measureAsRead(source, refined, roles, sketch, camera, options, keptLineTimes);
+  const std::optional<Vec2> offset = closingLayoutOffset(source, roles, sketch, camera, options);
+  const SketchDocument laidOut = offset ? laidOutReading(sketch, *offset) : SketchDocument{};
+  const SketchDocument& drawn = offset ? laidOut : sketch;
+  // Read as refineSegment reads it (RefineOptions::legSplayFromTpose).
+  if (options.legSplayFromTpose && options.posture.reading == FigureReading::Proportions) {
+    const SketchDocument read = withoutLegSplay(drawn, readLegSplay(drawn.tpose, estimateImprecision(drawn.tpose)));
+    return measureAsRead(source, refined, roles, read, camera, options, onLinesOf(keptLineTimes, drawn, read));
+  }
+  return measureAsRead(source, refined, roles, drawn, camera, options, keptLineTimes);
 }
 
 namespace {
@@ -477,9 +484,17 @@ bool isRefineCancelled(const Error& e) { return e.field == "cancel"; }
 
 namespace {
 // refineSegment on the sketch as it is read (laid out or not).
-Expected<RefineResult> refineAsRead(const Clip& source, const JointRoles& roles, const SketchDocument& sketch,
+Expected<RefineResult> refineAsRead(const Clip& source, const JointRoles& roles, const SketchDocument& drawnSketch,
                                     const SketchCamera& givenCamera, const RefineOptions& options,
                                     const RefineCall& call) {
+  // The leg splay the T-pose shows taken off first (RefineOptions::legSplayFromTpose).
+  const bool unsplay = options.legSplayFromTpose && options.posture.reading == FigureReading::Proportions;
+  const SketchDocument unsplayed =
+      unsplay ? withoutLegSplay(drawnSketch, readLegSplay(drawnSketch.tpose, estimateImprecision(drawnSketch.tpose)))
+              : SketchDocument{};
+  const SketchDocument& sketch = unsplay ? unsplayed : drawnSketch;
+  // Kept timings are along the lines as drawn; carried onto the lines as read and back at the end.
+  const LineTimes keptLineTimes = unsplay ? onLinesOf(call.keptLineTimes, drawnSketch, sketch) : call.keptLineTimes;
   const auto cancelled = [&] { return call.cancelRequested && call.cancelRequested(); };
   const Error cancelledError{"", 0, "cancel", "the refinement was cancelled"};
   // The lines' timings are asked for several times in one refinement.
@@ -510,7 +525,7 @@ Expected<RefineResult> refineAsRead(const Clip& source, const JointRoles& roles,
   const DrawingRead drawn = readDrawing(source, roles, sketch, givenCamera, o);
   const bool byProportions = drawn.reading == FigureReading::Proportions;
   const SketchCamera& camera = drawn.camera;
-  auto lines = drawnLines(sketch, source, roles, camera, call.keptLineTimes);
+  auto lines = drawnLines(sketch, source, roles, camera, keptLineTimes);
   if (!lines) return lines.error();
   std::vector<refine_detail::TrajectoryTarget>& targets = lines->targets;
 
@@ -528,7 +543,7 @@ Expected<RefineResult> refineAsRead(const Clip& source, const JointRoles& roles,
   LineTimes keptOnRead;
   if (byProportions && !targets.empty()) {
     read = linesReadOnTheBody(sketch, e.ends, roles, camera, lines->backward);
-    keptOnRead = onLinesOf(call.keptLineTimes, sketch, read);
+    keptOnRead = onLinesOf(keptLineTimes, sketch, read);
     targets.clear();
     for (size_t i = 0; i < read.trajectories.size(); ++i)
       targets.push_back(lineTarget(read, i, source, roles, camera, keptOnRead));
@@ -544,7 +559,7 @@ Expected<RefineResult> refineAsRead(const Clip& source, const JointRoles& roles,
   if (byProportions && o.plantFeet) liftAboveFloor(r.clip, e.drawing.floorHeight, 0.5, roles[SketchJoint::root]);
   auto t3 = Clock::now();
   r.timing = {ms(t0, t3), ms(t0, t1), ms(t1, t2), ms(t2, t3)};
-  measureResult(r, source, roles, sketch, read, o, call.keptLineTimes, keptOnRead);
+  measureResult(r, source, roles, sketch, read, o, keptLineTimes, keptOnRead);
   // Where each frame was along each line (what an edit keeps; remembered
   // from the solve's own timing, line_timing.cpp), along the lines as drawn.
   for (size_t i = 0; i < targets.size(); ++i)
@@ -552,6 +567,7 @@ Expected<RefineResult> refineAsRead(const Clip& source, const JointRoles& roles,
         {timeDrawnLineArcs(source, roles, targets[i].joint, camera, targets[i].drawn, o.lineTiming, targets[i].kept),
          lines->backward[i]});
   if (!read.trajectories.empty()) r.lineTimes = onLinesOf(r.lineTimes, read, sketch);
+  if (unsplay) r.lineTimes = onLinesOf(r.lineTimes, sketch, drawnSketch);
   return r;
 }
 

@@ -156,6 +156,12 @@ struct RefineOptions {
   // to draw the body as seen from the wrong height (docs/refine.md). The
   // camera used is RefineResult::camera.
   bool elevationFromBones = true;
+  // Read in proportions, the figures' legs are first turned back by the
+  // T-pose's leg splay (sketch/figure_reading.h readLegSplay,
+  // withoutLegSplay; a hand's habit, not a pose), the lines moved along: the
+  // bone targets, the view's elevation and the metrics see the legs under
+  // the body. A T-pose drawn with its legs down reads as without.
+  bool legSplayFromTpose = true;
   // The closing figure is drawn beside the first, not where the motion ends (the retrieval result it refines
   // was found so: RetrievalResult::laidOutBy; saved with the motion as `closing_laid_out`). See refineSegment.
   bool closingLaidOut = false;

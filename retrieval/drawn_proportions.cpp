@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "motion/joint_roles.h"
+#include "sketch/figure_reading.h"
 
 namespace ms {
 
@@ -55,8 +56,10 @@ DrawnProportions drawnProportions(const Figure& tpose, const std::array<double, 
   return out;
 }
 
-SketchDocument inLibraryProportions(const SketchDocument& d, const std::array<double, 15>& L, double tolerance,
-                                    double jitterPx) {
+SketchDocument inLibraryProportions(const SketchDocument& drawn, const std::array<double, 15>& L, double tolerance,
+                                    double jitterPx, bool legSplay) {
+  const SketchDocument& d =
+      legSplay ? withoutLegSplay(drawn, readLegSplay(drawn.tpose, estimateImprecision(drawn.tpose))) : drawn;
   const DrawnProportions p = drawnProportions(d.tpose, L, tolerance, jitterPx);
   SketchDocument out = d;
   out.tpose = rebuilt(d.tpose, p);

@@ -97,6 +97,10 @@ struct ProportionSettings {
   // A part drawn within this share of the library's length (plus its joints'
   // jitter, fit.jointSigmaPx) is left as drawn (drawn_proportions.h).
   double tolerance = 0.1;
+  // Read so, the legs are first turned back by the T-pose's leg splay
+  // (sketch/figure_reading.h readLegSplay, withoutLegSplay): a hand's habit,
+  // not a pose.
+  bool legSplay = true;
 };
 
 // Soft preferences against over-short segments and for the joints that the

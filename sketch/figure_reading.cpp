@@ -1,5 +1,6 @@
 #include "sketch/figure_reading.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace ms {
@@ -51,6 +52,96 @@ DrawingImprecision estimateImprecision(const Figure& t) {
   DrawingImprecision out;
   if (lenN > 0) out.lengthSigma = std::sqrt(2.0) * std::sqrt(len2 / lenN);
   if (offN > 0) out.jitterPx = std::sqrt(off2 / offN) / 1.22;
+  return out;
+}
+
+namespace {
+
+using J = SketchJoint;
+constexpr J kHips[2] = {J::l_hip, J::r_hip};
+
+// Turns joint j and the joints below it in the stick figure about `pivot` by `radians` (canvas, y down).
+void turnBelow(Figure& f, J j, Vec2 pivot, double radians) {
+  if (f.has(j)) {
+    const Vec2 v = f.at(j) - pivot;
+    const double c = std::cos(radians), s = std::sin(radians);
+    f.set(j, pivot + Vec2{c * v.x - s * v.y, s * v.x + c * v.y});
+  }
+  for (auto [p, ch] : sketchBones())
+    if (p == j) turnBelow(f, ch, pivot, radians);
+}
+
+// -1 where leg k's hip lies left of the other's on the canvas, +1 right; 0 within 2 px.
+double sideOf(const Figure& f, int k) {
+  if (!f.has(J::l_hip) || !f.has(J::r_hip)) return 0;
+  const double dx = f.at(kHips[k]).x - f.at(kHips[1 - k]).x;
+  return std::abs(dx) > 2 ? (dx < 0 ? -1.0 : 1.0) : 0.0;
+}
+
+double spread(const Figure& f, J a, J b) { return f.has(a) && f.has(b) ? length(f.at(a) - f.at(b)) : 0; }
+
+}  // namespace
+
+LegSplay readLegSplay(const Figure& t, const DrawingImprecision& imp, double toleranceRad) {
+  LegSplay out;
+  for (J j : {J::l_hip, J::r_hip, J::l_ankle, J::r_ankle, J::l_shoulder, J::r_shoulder, J::l_wrist, J::r_wrist,
+              J::neck, J::root})
+    if (!t.has(j)) return out;
+  // Down as the T-pose is read: perpendicular to its arms held out (each shoulder to its wrist: level
+  // wherever the shoulders are drawn), on the side of its root from its neck.
+  const Vec2 la = t.at(J::l_wrist) - t.at(J::l_shoulder), ra = t.at(J::r_shoulder) - t.at(J::r_wrist);
+  if (!(length(la) > 1 && length(ra) > 1)) return out;
+  const Vec2 across = la * (1.0 / length(la)) + ra * (1.0 / length(ra));
+  if (!(length(across) > 0.5)) return out;  // arms not held out to either side
+  Vec2 down = Vec2{-across.y, across.x} * (1.0 / length(across));
+  const Vec2 body = t.at(J::root) - t.at(J::neck);
+  if (down.x * body.x + down.y * body.y < 0) down = down * -1.0;
+  for (int k = 0; k < 2; ++k) {
+    const double side = sideOf(t, k);
+    const Vec2 leg = t.at(k == 0 ? J::l_ankle : J::r_ankle) - t.at(kHips[k]);
+    const double L = length(leg);
+    if (side == 0 || !(L > 1)) continue;
+    // Signed angle from `down` to the leg (canvas sense: + turns a downward bone to the left), outward > 0.
+    const double turn = std::atan2(down.x * leg.y - down.y * leg.x, down.x * leg.x + down.y * leg.y);
+    const double outward = -side * turn;
+    const double dead = std::max(0.0, toleranceRad) + 2 * std::sqrt(2.0) * std::max(0.0, imp.jitterPx) / L;
+    out.outwardRad[size_t(k)] = std::copysign(std::max(0.0, std::abs(outward) - dead), outward);
+  }
+  return out;
+}
+
+Figure withoutLegSplay(const Figure& f, const Figure& t, const LegSplay& splay) {
+  Figure out = f;
+  if (!splay.any() || !f.has(J::l_hip) || !f.has(J::r_hip)) return out;
+  const double hips = spread(t, J::l_hip, J::r_hip), shoulders = spread(t, J::l_shoulder, J::r_shoulder);
+  double shown = 0;
+  if (hips > 1) shown = std::max(shown, spread(f, J::l_hip, J::r_hip) / hips);
+  if (shoulders > 1) shown = std::max(shown, spread(f, J::l_shoulder, J::r_shoulder) / shoulders);
+  shown = std::min(shown, 1.0);
+  for (int k = 0; k < 2; ++k) {
+    const double side = sideOf(f, k) != 0 ? sideOf(f, k) : sideOf(t, k);
+    if (side == 0 || splay.outwardRad[size_t(k)] == 0) continue;
+    turnBelow(out, k == 0 ? J::l_knee : J::r_knee, f.at(kHips[k]), side * splay.outwardRad[size_t(k)] * shown);
+  }
+  return out;
+}
+
+SketchDocument withoutLegSplay(const SketchDocument& d, const LegSplay& splay) {
+  SketchDocument out = d;
+  if (!splay.any()) return out;
+  out.tpose = withoutLegSplay(d.tpose, d.tpose, splay);
+  out.initial = withoutLegSplay(d.initial, d.tpose, splay);
+  out.closing = withoutLegSplay(d.closing, d.tpose, splay);
+  for (Trajectory& tr : out.trajectories) {
+    const J j = tr.joint;
+    if (tr.points.size() < 2 || !d.initial.has(j) || !d.closing.has(j)) continue;
+    const Vec2 d0 = out.initial.at(j) - d.initial.at(j), d1 = out.closing.at(j) - d.closing.at(j);
+    const size_t n = tr.points.size();
+    for (size_t i = 0; i < n; ++i) {
+      const double s = double(i) / double(n - 1);
+      tr.points[i].x += d0.x * (1 - s) + d1.x * s, tr.points[i].y += d0.y * (1 - s) + d1.y * s;
+    }
+  }
   return out;
 }
 

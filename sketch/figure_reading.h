@@ -4,6 +4,7 @@
 // never by its absolute length or its joint's position. Canvas pixels, y down.
 #pragma once
 
+#include <array>
 #include <optional>
 
 #include "sketch/document.h"
@@ -38,5 +39,37 @@ struct DrawingImprecision {
   double jitterPx = 4;
 };
 DrawingImprecision estimateImprecision(const Figure& tpose);
+
+// A hand's leg splay (issue 22: legs drawn apart as an inverted V in every
+// figure of a drawing), read from its T-pose: per leg (left, right), how far
+// the drawn T-pose's leg (hip to ankle) is turned away from the other leg off
+// the direction the library's T-pose has as the T-pose figure is read
+// (frontal, arms held out level, legs straight down beside each other: the
+// legs perpendicular to the arms, each arm from its shoulder to its wrist,
+// wherever the shoulders are drawn), radians, canvas. Only
+// what exceeds the drawing's own imprecision counts: a dead zone of
+// toleranceRad + 2 sqrt(2) jitterPx / (the leg's drawn length) (a leg's
+// direction from two joints each off by the jitter), the rest kept; a T-pose
+// drawn with its legs down reads as no splay (both 0).
+struct LegSplay {
+  std::array<double, 2> outwardRad{};  // left, right; > 0 away from the other leg, < 0 toward it
+  bool any() const { return outwardRad[0] != 0 || outwardRad[1] != 0; }
+};
+LegSplay readLegSplay(const Figure& tpose, const DrawingImprecision& imprecision,
+                      double toleranceRad = 3 * 3.14159265358979323846 / 180);
+
+// `figure` with each leg (knee, ankle, toe) turned about its hip back toward
+// the other leg by its splay, scaled by how frontally the figure shows its
+// body: the larger of its hips' and its shoulders' spread against the
+// T-pose's (at most 1; a side view shows no splay to take off). A leg's side
+// is where its hip lies from the other's on the canvas (the T-pose's where
+// the hips are within 2 px). Unchanged when `splay` has none.
+Figure withoutLegSplay(const Figure& figure, const Figure& tpose, const LegSplay& splay);
+
+// The drawing with its T-pose, initial and closing figures read without the
+// splay (above), each line moved with its joint (its shift at the initial
+// figure blended to its shift at the closing one along the line; a toe's
+// line with the toe). Unchanged when `splay` has none.
+SketchDocument withoutLegSplay(const SketchDocument& sketch, const LegSplay& splay);
 
 }  // namespace ms

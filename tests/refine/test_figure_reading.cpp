@@ -87,6 +87,57 @@ TEST(FigureReading, ATPoseTellsHowPreciselyItWasDrawn) {
   EXPECT_DOUBLE_EQ(estimateImprecision(Figure{}).lengthSigma, DrawingImprecision{}.lengthSigma);
 }
 
+// A hand that splays the legs (an inverted V, bench/artist_sketch.h DrawingHabits) shows it in the T-pose: the
+// splay is read against the T-pose's own arms, taken off every figure's legs about the hips as far as the
+// figure shows its body frontally, and a T-pose drawn with its legs down (or within its own imprecision of
+// down) reads as none.
+TEST(FigureReading, ATPosesLegSplayIsReadAgainstItsArmsAndTakenOffTheLegs) {
+  const Clip c = fixture::loaded("walk");
+  const JointRoles roles = *mapJointRoles(*c.skeleton);
+  const Figure straight = frontalTPose(c, roles, 0, 2.5, {800, 500});
+  const DrawingImprecision exact{0, 0};
+  EXPECT_FALSE(readLegSplay(straight, exact).any());
+  // Turned as a whole on the canvas, it is still straight: the arms say where down is.
+  Figure tilted = straight;
+  for (int j = 0; j < kSketchJointCount; ++j) {
+    if (!tilted.has(SketchJoint(j))) continue;
+    const Vec2 v = tilted.at(SketchJoint(j)) - Vec2{800, 500};
+    const double a = 10 * M_PI / 180;
+    tilted.set(SketchJoint(j), Vec2{800 + std::cos(a) * v.x - std::sin(a) * v.y,
+                                    500 + std::sin(a) * v.x + std::cos(a) * v.y});
+  }
+  EXPECT_FALSE(readLegSplay(tilted, exact).any());
+  // Legs splayed 20 degrees (the bench's habit): read as 20 less the tolerance, each leg away from the other.
+  bench::DrawingHabits h;
+  h.legSplayDegrees = 20;
+  SketchDocument doc;
+  doc.tpose = straight;
+  doc.initial = doc.closing = straight;
+  bench::applyDrawingHabits(doc, h);
+  const LegSplay s = readLegSplay(doc.tpose, exact, 2 * M_PI / 180);
+  EXPECT_NEAR(s.outwardRad[0] * 180 / M_PI, 18, 0.5);  // (the fixture's shoulders, not quite level)
+  EXPECT_NEAR(s.outwardRad[1] * 180 / M_PI, 18, 0.5);
+  // Within the drawing's imprecision it is none: 20 degrees of a 200 px leg is 70 px, a jitter of 30 px more.
+  EXPECT_FALSE(readLegSplay(doc.tpose, DrawingImprecision{0, 30}, 2 * M_PI / 180).any());
+  // Taken off, the legs are back to 2 degrees off down (the tolerance) and the other joints stay.
+  const Figure back = withoutLegSplay(doc.initial, doc.tpose, s);
+  for (auto [hip, ankle] :
+       {std::pair{SketchJoint::l_hip, SketchJoint::l_ankle}, std::pair{SketchJoint::r_hip, SketchJoint::r_ankle}}) {
+    const Vec2 leg = back.at(ankle) - back.at(hip);
+    EXPECT_NEAR(std::abs(std::atan2(leg.x, leg.y)) * 180 / M_PI, 2, 0.5);
+  }
+  for (SketchJoint j : {SketchJoint::root, SketchJoint::l_hip, SketchJoint::neck, SketchJoint::r_wrist})
+    EXPECT_EQ(back.at(j).x, doc.initial.at(j).x);
+  // A side view shows no splay to take off; a straight T-pose changes nothing.
+  Figure side = doc.initial;
+  for (SketchJoint j : {SketchJoint::l_hip, SketchJoint::r_hip}) side.set(j, doc.initial.at(SketchJoint::root));
+  for (SketchJoint j : {SketchJoint::l_shoulder, SketchJoint::r_shoulder}) side.set(j, doc.initial.at(SketchJoint::neck));
+  const Figure sideBack = withoutLegSplay(side, doc.tpose, s);
+  EXPECT_EQ(sideBack.at(SketchJoint::l_ankle).x, side.at(SketchJoint::l_ankle).x);
+  const SketchDocument none = withoutLegSplay(doc, readLegSplay(straight, exact));
+  EXPECT_EQ(none.initial.at(SketchJoint::l_ankle).x, doc.initial.at(SketchJoint::l_ankle).x);
+}
+
 // The source segment is the performance drawn, so the honest refinement
 // changes nearly nothing; drawn with long legs and a long torso, the
 // positional reading bends and lifts the body to meet the drawn joints.
@@ -126,6 +177,40 @@ TEST(FigureReading, AnArtistsProportionsDoNotBendTheBody) {
 
 // Drawn in the skeleton's own proportions, exactly, a figure is met to the
 // pixel as before.
+// A held-out walk drawn by a hand that splays the legs (22 degrees, in the T-pose and both postures alike,
+// bench/artist_sketch.h DrawingHabits) and refined on its own performance: the splay the T-pose shows is the
+// hand's, so the refined legs stay under the body, where reading the legs as drawn splays the 3D thighs.
+TEST(FigureReading, AHandsLegSplayIsNotAPose) {
+  MS_REQUIRE_SHARED_DATA();
+  const Clip walk = load("dataset-1_walk_normal_001");
+  const JointRoles roles = *mapJointRoles(*walk.skeleton);
+  const Clip truth = subClip(walk, 40, 99);
+  bench::ArtistStyle style;
+  style.legs = 1.2, style.torso = 1.1;
+  SketchCamera camera;
+  SketchDocument sketch = artistSketch(truth, roles, style, camera, 20, {SketchJoint::root, SketchJoint::l_wrist});
+  bench::DrawingHabits h;
+  h.legSplayDegrees = 22;
+  bench::applyDrawingHabits(sketch, h);
+  const int last = truth.frameCount - 1;
+  double legs[2];
+  for (int k = 0; k < 2; ++k) {
+    RefineOptions o;
+    o.legSplayFromTpose = k == 0;
+    auto r = refineSegment(truth, roles, sketch, camera, o);
+    ASSERT_TRUE(r.ok()) << r.error().str();
+    // Thighs and shins (sketchBones() 10, 11, 13, 14), both end poses, against the performance.
+    const std::vector<double> a = bench::poseBoneAnglesDegrees(r->clip, 0, truth, 0, roles),
+                              b = bench::poseBoneAnglesDegrees(r->clip, last, truth, last, roles);
+    legs[k] = 0;
+    for (int bone : {10, 11, 13, 14}) legs[k] += (a[size_t(bone)] + b[size_t(bone)]) / 8;
+    if (k == 0) EXPECT_LT(std::abs(medianOf(bench::lowestJointHeights(r->clip)) -
+                                   medianOf(bench::lowestJointHeights(truth))), 1.5) << "feet stay on the floor";
+  }
+  EXPECT_LT(legs[0], 4.0) << "the legs read under the body";
+  EXPECT_GT(legs[1], legs[0] + 3.0) << "read as drawn, the legs splay in 3D";
+}
+
 TEST(FigureReading, AnExactProjectionIsStillMetToThePixel) {
   MS_REQUIRE_SHARED_DATA();
   const Clip walk = load("dataset-1_walk_normal_001");
