@@ -132,17 +132,24 @@ SketchDocument withoutLegSplay(const SketchDocument& d, const LegSplay& splay) {
   out.tpose = withoutLegSplay(d.tpose, d.tpose, splay);
   out.initial = withoutLegSplay(d.initial, d.tpose, splay);
   out.closing = withoutLegSplay(d.closing, d.tpose, splay);
-  for (Trajectory& tr : out.trajectories) {
+  moveLinesWithJoints(d, out);
+  return out;
+}
+
+void moveLinesWithJoints(const SketchDocument& before, SketchDocument& after) {
+  for (size_t k = 0; k < after.trajectories.size() && k < before.trajectories.size(); ++k) {
+    Trajectory& tr = after.trajectories[k];
     const J j = tr.joint;
-    if (tr.points.size() < 2 || !d.initial.has(j) || !d.closing.has(j)) continue;
-    const Vec2 d0 = out.initial.at(j) - d.initial.at(j), d1 = out.closing.at(j) - d.closing.at(j);
+    if (tr.points.size() < 2 || !before.initial.has(j) || !before.closing.has(j) || !after.initial.has(j) ||
+        !after.closing.has(j))
+      continue;
+    const Vec2 d0 = after.initial.at(j) - before.initial.at(j), d1 = after.closing.at(j) - before.closing.at(j);
     const size_t n = tr.points.size();
     for (size_t i = 0; i < n; ++i) {
       const double s = double(i) / double(n - 1);
       tr.points[i].x += d0.x * (1 - s) + d1.x * s, tr.points[i].y += d0.y * (1 - s) + d1.y * s;
     }
   }
-  return out;
 }
 
 }  // namespace ms

@@ -56,7 +56,7 @@ struct LegSplay {
   bool any() const { return outwardRad[0] != 0 || outwardRad[1] != 0; }
 };
 LegSplay readLegSplay(const Figure& tpose, const DrawingImprecision& imprecision,
-                      double toleranceRad = 3 * 3.14159265358979323846 / 180);
+                      double toleranceRad = 2 * 3.14159265358979323846 / 180);
 
 // `figure` with each leg (knee, ankle, toe) turned about its hip back toward
 // the other leg by its splay, scaled by how frontally the figure shows its
@@ -71,5 +71,11 @@ Figure withoutLegSplay(const Figure& figure, const Figure& tpose, const LegSplay
 // figure blended to its shift at the closing one along the line; a toe's
 // line with the toe). Unchanged when `splay` has none.
 SketchDocument withoutLegSplay(const SketchDocument& sketch, const LegSplay& splay);
+
+// Each line of `after` (the lines of `before`, its figures read otherwise)
+// moved with its joint: by the joint's shift from `before`'s initial figure
+// to `after`'s, blended along the line's points to its shift at the closing
+// figures. Lines whose joint either figure lacks stay.
+void moveLinesWithJoints(const SketchDocument& before, SketchDocument& after);
 
 }  // namespace ms
