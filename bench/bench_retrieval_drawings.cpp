@@ -42,7 +42,8 @@
 // --duration-weight W, --duration-tolerance R, --duration-window R: SegmentPriorSettings::target*.
 // Usage: bench_retrieval_drawings [--data DIR] [--seeds 1,2,3] [--clips N] [--variants paper,previous,...]
 //        [--hold-out clip|style|none] [--beside H] [--duration-guess F] [--habits 0|1|legs|...]
-//        [--library-proportions 0|1] [--leg-splay 0|1] [--unlined-travel-weight W] [--line-overrun-weight W] [--travel-margin R]
+//        [--library-proportions 0|1] [--leg-splay 0|1] [--unlined-travel-weight W] [--line-overrun-weight W]
+//        [--travel-margin R]
 //        [--centroid-weight W] [--bone-vector-weight W] [--paper-distance-weight W] [--fit-weight W]
 //        [--fit-joint-sigma PX] [--fit-candidates N] [--fit-line-weight W] [--fit-scale-sigma S]
 //        [--trajectory-candidates N] [--position-weight W] [--trajectory-weight W]

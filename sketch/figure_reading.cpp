@@ -84,8 +84,8 @@ double spread(const Figure& f, J a, J b) { return f.has(a) && f.has(b) ? length(
 
 LegSplay readLegSplay(const Figure& t, const DrawingImprecision& imp, double toleranceRad) {
   LegSplay out;
-  for (J j : {J::l_hip, J::r_hip, J::l_ankle, J::r_ankle, J::l_shoulder, J::r_shoulder, J::l_wrist, J::r_wrist,
-              J::neck, J::root})
+  for (J j : {J::l_hip, J::r_hip, J::l_ankle, J::r_ankle, J::l_shoulder, J::r_shoulder, J::l_wrist, J::r_wrist, J::neck,
+              J::root})
     if (!t.has(j)) return out;
   // Down as the T-pose is read: perpendicular to its arms held out (each shoulder to its wrist: level
   // wherever the shoulders are drawn), on the side of its root from its neck.

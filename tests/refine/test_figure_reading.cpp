@@ -103,8 +103,8 @@ TEST(FigureReading, ATPosesLegSplayIsReadAgainstItsArmsAndTakenOffTheLegs) {
     if (!tilted.has(SketchJoint(j))) continue;
     const Vec2 v = tilted.at(SketchJoint(j)) - Vec2{800, 500};
     const double a = 10 * M_PI / 180;
-    tilted.set(SketchJoint(j), Vec2{800 + std::cos(a) * v.x - std::sin(a) * v.y,
-                                    500 + std::sin(a) * v.x + std::cos(a) * v.y});
+    tilted.set(SketchJoint(j),
+               Vec2{800 + std::cos(a) * v.x - std::sin(a) * v.y, 500 + std::sin(a) * v.x + std::cos(a) * v.y});
   }
   EXPECT_FALSE(readLegSplay(tilted, exact).any());
   // Legs splayed 20 degrees (the bench's habit): read as 20 less the tolerance, each leg away from the other.
@@ -131,7 +131,8 @@ TEST(FigureReading, ATPosesLegSplayIsReadAgainstItsArmsAndTakenOffTheLegs) {
   // A side view shows no splay to take off; a straight T-pose changes nothing.
   Figure side = doc.initial;
   for (SketchJoint j : {SketchJoint::l_hip, SketchJoint::r_hip}) side.set(j, doc.initial.at(SketchJoint::root));
-  for (SketchJoint j : {SketchJoint::l_shoulder, SketchJoint::r_shoulder}) side.set(j, doc.initial.at(SketchJoint::neck));
+  for (SketchJoint j : {SketchJoint::l_shoulder, SketchJoint::r_shoulder})
+    side.set(j, doc.initial.at(SketchJoint::neck));
   const Figure sideBack = withoutLegSplay(side, doc.tpose, s);
   EXPECT_EQ(sideBack.at(SketchJoint::l_ankle).x, side.at(SketchJoint::l_ankle).x);
   const SketchDocument none = withoutLegSplay(doc, readLegSplay(straight, exact));
@@ -204,8 +205,10 @@ TEST(FigureReading, AHandsLegSplayIsNotAPose) {
                               b = bench::poseBoneAnglesDegrees(r->clip, last, truth, last, roles);
     legs[k] = 0;
     for (int bone : {10, 11, 13, 14}) legs[k] += (a[size_t(bone)] + b[size_t(bone)]) / 8;
-    if (k == 0) EXPECT_LT(std::abs(medianOf(bench::lowestJointHeights(r->clip)) -
-                                   medianOf(bench::lowestJointHeights(truth))), 1.5) << "feet stay on the floor";
+    if (k == 0)
+      EXPECT_LT(std::abs(medianOf(bench::lowestJointHeights(r->clip)) - medianOf(bench::lowestJointHeights(truth))),
+                1.5)
+          << "feet stay on the floor";
   }
   EXPECT_LT(legs[0], 4.0) << "the legs read under the body";
   EXPECT_GT(legs[1], legs[0] + 3.0) << "read as drawn, the legs splay in 3D";
