@@ -1599,6 +1599,55 @@ ArmsRead bestArms(const ArmContext& c, const InkEvidence& evidence, const Stroke
   }
   return bestScore > first - std::max(0.03 * first, 3 * c.r.fine) ? rules : best;
 }
+// An arm read the wrong way round: its hand lost in the body's ink (a far arm hanging along the body in a
+// three-quarter view), the short stub its upper arm leaves beside the neck is the one line end it has and was
+// taken for the hand, the arm read short and upward from a shoulder in the body line. Such an arm (its bones
+// together under 0.6 of the template's arm, the hand within 45 degrees of straight above the shoulder) is read
+// again from that line end as the shoulder, followed along its pen strokes (strokeWalk) to the stroke end nearest
+// the template's arm length (0.75 to 1.3 of it, over half the arm below the line end: hanging) as the hand, the elbow at its share there; taken where the arms then
+// explain the ink with bones nearer the template's lengths clearly better (3%), the arm marked uncertain.
+ArmsRead armTurnedRound(const ArmContext& c, const InkEvidence& evidence, const StrokeLabelling& body,
+                        ArmsRead arms) {
+  auto score = [&](const ArmsRead& a) {
+    double off = 0;
+    for (auto [x, y] : {std::pair{J::l_shoulder, J::l_elbow},
+                        {J::l_elbow, J::l_wrist},
+                        {J::r_shoulder, J::r_elbow},
+                        {J::r_elbow, J::r_wrist}})
+      off += std::abs(length(*a.joints[int(x)] - *a.joints[int(y)]) - templateLength(c.templ, x, y) * c.k);
+    return scoreReading(evidence, readingBones(c.r, body, a)).total() + 0.5 * off * c.r.scale;
+  };
+  for (bool left : {true, false}) {
+    const J s = left ? J::l_shoulder : J::r_shoulder, e = left ? J::l_elbow : J::r_elbow;
+    const J w = left ? J::l_wrist : J::r_wrist;
+    if (!arms.joints[int(s)] || !arms.joints[int(e)] || !arms.joints[int(w)]) continue;
+    const Vec2 S = *arms.joints[int(s)], E = *arms.joints[int(e)], W = *arms.joints[int(w)];
+    const double upper = templateLength(c.templ, s, e) * c.k, arm = upper + templateLength(c.templ, e, w) * c.k;
+    if (arm < 1e-9 || length(S - E) + length(E - W) > 0.6 * arm || S.y - W.y < 0.7 * length(S - W)) continue;
+    std::vector<size_t> ends;
+    const std::vector<Vec2> walk =
+        strokeWalk(c.drawing, c.headStroke, W, 14 * c.r.unit, 12 * c.r.unit, 1.5 * arm, &ends);
+    if (walk.size() < 2) continue;
+    std::vector<double> arc(walk.size(), 0);
+    for (size_t i = 1; i < walk.size(); ++i) arc[i] = arc[i - 1] + length(walk[i] - walk[i - 1]);
+    std::optional<size_t> hand;
+    for (size_t i : ends)
+      if (arc[i] > 0.75 * arm && arc[i] < 1.3 * arm && walk[i].y - walk[0].y > 0.5 * arm &&
+          (!hand || std::abs(arc[i] - arm) < std::abs(arc[*hand] - arm)))
+        hand = i;
+    if (!hand) continue;
+    ArmsRead turned = arms;
+    const std::vector<Vec2> path(walk.begin(), walk.begin() + long(*hand) + 1);
+    turned.joints[int(s)] = walk[0], turned.joints[int(w)] = walk[*hand];
+    turned.joints[int(e)] = along(path, arc[*hand] * upper / arm);
+    const double before = score(arms), after = score(turned);
+    if (after < before - std::max(0.03 * before, 3 * c.r.fine)) {
+      arms = turned;
+      for (J j : {s, e, w}) arms.uncertain[int(j)] = true;
+    }
+  }
+  return arms;
+}
 // The figure with each limb drawn as a tube (two lines side by side, a few px apart, along their whole length: an
 // arm's outline open at both ends) as the one line between them. Two strokes of about the same length (within a
 // third, and 15% of the figure's height or more: not a sketchy hand's short strokes), neither the head's, every
@@ -1911,7 +1960,8 @@ StrokeLabelling readFigure(const FigureInk& f, const std::vector<cv::Point>& fee
                            ink,       armsTempl,    k, root, f.ends.size() > 4, &fitted,  sharedLegs};
   const ArmsRead arms = hands.empty() ? armsAlongTheBody(context, firstLeg)
                         : quick       ? readArms(context, armsBasis(context, hands), -1)
-                                      : bestArms(context, f.evidence, out, f.ends, feet, hands);
+                                      : armTurnedRound(context, f.evidence, out,
+                                                       bestArms(context, f.evidence, out, f.ends, feet, hands));
   for (J j : {J::l_shoulder, J::l_elbow, J::l_wrist, J::r_shoulder, J::r_elbow, J::r_wrist})
     out.joints[int(j)] = arms.joints[int(j)], out.uncertain[int(j)] = arms.uncertain[int(j)];
   jointsOntoCorners(out, arms.chest, f.evidence, ink, r, armsTempl, k);
