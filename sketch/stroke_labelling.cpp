@@ -1603,8 +1603,9 @@ ArmsRead bestArms(const ArmContext& c, const InkEvidence& evidence, const Stroke
 // three-quarter view), the short stub its upper arm leaves beside the neck is the one line end it has and was
 // taken for the hand, the arm read short and upward from a shoulder in the body line. Such an arm (its bones
 // together under 0.6 of the template's arm, the hand within 45 degrees of straight above the shoulder) is read
-// again from that line end as the shoulder, followed along its pen strokes (strokeWalk) to the stroke end nearest
-// the template's arm length (0.75 to 1.3 of it, over half the arm below the line end: hanging) as the hand, the elbow at its share there; taken where the arms then
+// again from that line end, followed along its pen strokes (strokeWalk): the shoulder the walk's point farthest
+// off the body line in its first 0.4 of the template's arm, the hand the stroke end nearest the arm's length on
+// from there (0.75 to 1.3 of it, over half the arm below the shoulder: hanging), the elbow at its share there; taken where the arms then
 // explain the ink with bones nearer the template's lengths clearly better (3%), the arm marked uncertain.
 ArmsRead armTurnedRound(const ArmContext& c, const InkEvidence& evidence, const StrokeLabelling& body,
                         ArmsRead arms) {
@@ -1630,16 +1631,30 @@ ArmsRead armTurnedRound(const ArmContext& c, const InkEvidence& evidence, const 
     if (walk.size() < 2) continue;
     std::vector<double> arc(walk.size(), 0);
     for (size_t i = 1; i < walk.size(); ++i) arc[i] = arc[i - 1] + length(walk[i] - walk[i - 1]);
+    auto offTorso = [&](Vec2 p) {
+      double d = 1e300;
+      for (size_t i = 1; i < c.torso.size(); ++i) {
+        const Vec2 a = c.torso[i - 1], ab = c.torso[i] - a;
+        const double t = std::clamp(dot(p - a, ab) / std::max(1e-9, dot(ab, ab)), 0.0, 1.0);
+        d = std::min(d, length(p - (a + ab * t)));
+      }
+      return d;
+    };
+    size_t sh = 0;  // the shoulder: the walk's point farthest off the body line in its first 0.4 of the arm
+    for (size_t i = 1; i < walk.size() && arc[i] < 0.4 * arm; ++i)
+      if (offTorso(walk[i]) > offTorso(walk[sh])) sh = i;
     std::optional<size_t> hand;
-    for (size_t i : ends)
-      if (arc[i] > 0.75 * arm && arc[i] < 1.3 * arm && walk[i].y - walk[0].y > 0.5 * arm &&
-          (!hand || std::abs(arc[i] - arm) < std::abs(arc[*hand] - arm)))
+    for (size_t i : ends) {
+      const double a = arc[i] - arc[sh];
+      if (a > 0.75 * arm && a < 1.3 * arm && walk[i].y - walk[sh].y > 0.5 * arm &&
+          (!hand || std::abs(a - arm) < std::abs(arc[*hand] - arc[sh] - arm)))
         hand = i;
+    }
     if (!hand) continue;
     ArmsRead turned = arms;
-    const std::vector<Vec2> path(walk.begin(), walk.begin() + long(*hand) + 1);
-    turned.joints[int(s)] = walk[0], turned.joints[int(w)] = walk[*hand];
-    turned.joints[int(e)] = along(path, arc[*hand] * upper / arm);
+    const std::vector<Vec2> path(walk.begin() + long(sh), walk.begin() + long(*hand) + 1);
+    turned.joints[int(s)] = walk[sh], turned.joints[int(w)] = walk[*hand];
+    turned.joints[int(e)] = along(path, (arc[*hand] - arc[sh]) * upper / arm);
     const double before = score(arms), after = score(turned);
     if (after < before - std::max(0.03 * before, 3 * c.r.fine)) {
       arms = turned;
