@@ -1954,8 +1954,11 @@ TEST(StrokeLabelling, TwelfthHeldOutSet) {
   // side47: both arms on one path with the legs apart read as seen from the side (the shoulders where the path joins
   // the body line, where it is nearer the T-pose's arm than the arm and half the shoulders; the hips at the root's
   // drop): 1068 / 1344 (79.5%), 49 of 84 (bars raised).
+  // label49: an arm read short and upward from the body line read again from its line end along its pen strokes
+  // (the three-quarter walk's far arm hanging along the body, its stub at the shoulder taken for the hand):
+  // 1072 / 1344 (79.8%), 51 of 84 (bars raised).
   expectHeldOutSet({"held out 12", 121212, poseOf12, drawnHeldOut12, {400, 560}, 50, 450, 7}, builds, styles,
-                   {0.794, 49, 83});
+                   {0.797, 51, 83});
 }
 
 // A thirteenth held-out set, made at the start of label40 before any of its rules: three other builds (a child
