@@ -578,7 +578,7 @@ std::optional<double> penCornerArc(const std::vector<Vec2>& pen, double from, do
 }
 LimbRead readLimb(std::vector<Vec2> path, const Figure& templ, J base, J pairBase, J mid, J tip, double k,
                   const InkPoints& ink, const Raster& r, std::optional<Vec2> across = {},
-                  std::optional<double> baseAt = {}) {
+                  std::optional<double> baseAt = {}, bool baseKnown = false) {
   const double rasterScale = 1 / r.unit;
   double nearestEnd = 14 / rasterScale;
   std::optional<Vec2> penEnd;
@@ -661,6 +661,13 @@ LimbRead readLimb(std::vector<Vec2> path, const Figure& templ, J base, J pairBas
     (baseBest <= midBest ? midCorner : baseCorner).reset();
   if (baseCorner) fit.base = *baseCorner, fit.baseFromInk = true;
   if (midCorner) fit.mid = *midCorner, fit.midFromInk = true;
+  // baseKnown: a base whose place the caller knows (both legs on one path: the hips hidden behind each other at
+  // the template's drop below the root) and the ink does not mark stays there: the fit's bend where another limb's ink ends beside the path
+  // (a hand hanging at the thigh thins into the leg's line) is no joint; the mid then at its share from there.
+  if (baseKnown && baseAt && !fit.baseFromInk && *baseAt < total) {
+    fit.base = along(path, *baseAt);
+    if (!fit.midFromInk) fit.mid = along(path, *baseAt + prior.midRatio * (total - *baseAt));
+  }
   // A mid moved onto its corner leaves a base the fit had bent towards that corner (it rounds it with both):
   // where the path from the junction to the mid is straight, the base goes at its expected arc length.
   if (midCorner && !baseCorner) {
@@ -1962,7 +1969,8 @@ StrokeLabelling readFigure(const FigureInk& f, const std::vector<cv::Point>& fee
       hipAt = std::max(0.0, k * dot((templ.at(J::l_hip) + templ.at(J::r_hip)) * 0.5 - templ.at(J::root), down) /
                                 length(down));
     const LimbRead read = readLimb(leg, templ, left ? J::l_hip : J::r_hip, left ? J::r_hip : J::l_hip,
-                                   left ? J::l_knee : J::r_knee, left ? J::l_ankle : J::r_ankle, k, ink, r, {}, hipAt);
+                                   left ? J::l_knee : J::r_knee, left ? J::l_ankle : J::r_ankle, k, ink, r, {}, hipAt,
+                                   sharedLegs);
     if (left) firstLeg = leg;
     out.joints[int(left ? J::l_hip : J::r_hip)] = read.inner.base;
     out.joints[int(left ? J::l_knee : J::r_knee)] = read.inner.mid;
