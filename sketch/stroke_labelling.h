@@ -29,7 +29,9 @@
 // line. The root is also tried up the body line where it turns (thighs drawn over each other meeting at the knees). A figure still not read whose ink thins to
 // one or two line ends well below a head (a side view standing at rest) is read with the lowest end both feet and the
 // arms hanging along the body line, their hands at pen ends beside it, all marked uncertain. A T-pose read without a
-// template has the standard shoulders narrowed where its reach and head are small for the torso. Front view: the
+// template has the standard shoulders narrowed where its reach and head are small for the torso. An arm read short
+// and upward from the body line is read again from that line end down its pen strokes (a far arm hanging along the
+// body, its hand lost in the body's ink), taken where that explains the ink clearly better. Front view: the
 // character's left (l_*) is the canvas right (sketch/facing.h flips it).
 // Canvas pixels, y down.
 #pragma once

@@ -2126,6 +2126,9 @@ TEST(StrokeLabelling, ThirteenthHeldOutSet) {
   // side47: seen from the side, an arm whose part off the body line is shorter than 0.8 of the T-pose's forearm has
   // its elbow the forearm's length back from the hand, up in the body line's ink: 1157 / 1344 (86.1%), 54 of 84
   // (standing 6 -> 7 of 12; bars raised).
+  // label49: both legs on one path, the hips kept at the T-pose's drop below the root where the ink marks no hip
+  // (the teen drawn each side in one stroke: its hanging hands bent the thinned legs' line 47 px low): 1160 / 1344
+  // (86.3%), 55 of 84 (standing 7 -> 8 of 12; bars raised).
   expectHeldOutSet({"held out 13", 131313, poseOf13, drawnHeldOut13, {400, 560}, 50, 450, 7}, builds, styles,
-                   {0.860, 54, 84});
+                   {0.863, 55, 84});
 }
