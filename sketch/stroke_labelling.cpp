@@ -662,8 +662,9 @@ LimbRead readLimb(std::vector<Vec2> path, const Figure& templ, J base, J pairBas
   if (baseCorner) fit.base = *baseCorner, fit.baseFromInk = true;
   if (midCorner) fit.mid = *midCorner, fit.midFromInk = true;
   // baseKnown: a base whose place the caller knows (both legs on one path: the hips hidden behind each other at
-  // the template's drop below the root) and the ink does not mark stays there: the fit's bend where another limb's ink ends beside the path
-  // (a hand hanging at the thigh thins into the leg's line) is no joint; the mid then at its share from there.
+  // the template's drop below the root) and the ink does not mark stays there: the fit's bend where another
+  // limb's ink ends beside the path (a hand hanging at the thigh thins into the leg's line) is no joint; the mid
+  // then at its share from there.
   if (baseKnown && baseAt && !fit.baseFromInk && *baseAt < total) {
     fit.base = along(path, *baseAt);
     if (!fit.midFromInk) fit.mid = along(path, *baseAt + prior.midRatio * (total - *baseAt));
@@ -1612,10 +1613,10 @@ ArmsRead bestArms(const ArmContext& c, const InkEvidence& evidence, const Stroke
 // together under 0.6 of the template's arm, the hand within 45 degrees of straight above the shoulder) is read
 // again from that line end, followed along its pen strokes (strokeWalk): the shoulder the walk's point farthest
 // off the body line in its first 0.4 of the template's arm, the hand the stroke end nearest the arm's length on
-// from there (0.75 to 1.3 of it, over half the arm below the shoulder: hanging), the elbow at its share there; taken where the arms then
-// explain the ink with bones nearer the template's lengths clearly better (3%), the arm marked uncertain.
-ArmsRead armTurnedRound(const ArmContext& c, const InkEvidence& evidence, const StrokeLabelling& body,
-                        ArmsRead arms) {
+// from there (0.75 to 1.3 of it, over half the arm below the shoulder: hanging), the elbow at its share there;
+// taken where the arms then explain the ink with bones nearer the template's lengths clearly better (3%), the arm
+// marked uncertain.
+ArmsRead armTurnedRound(const ArmContext& c, const InkEvidence& evidence, const StrokeLabelling& body, ArmsRead arms) {
   auto score = [&](const ArmsRead& a) {
     double off = 0;
     for (auto [x, y] : {std::pair{J::l_shoulder, J::l_elbow},
@@ -1968,9 +1969,9 @@ StrokeLabelling readFigure(const FigureInk& f, const std::vector<cv::Point>& fee
     if (const Vec2 down = templ.at(J::root) - templ.at(J::neck); (sharedLegs || sharedArms) && length(down) > 1e-9)
       hipAt = std::max(0.0, k * dot((templ.at(J::l_hip) + templ.at(J::r_hip)) * 0.5 - templ.at(J::root), down) /
                                 length(down));
-    const LimbRead read = readLimb(leg, templ, left ? J::l_hip : J::r_hip, left ? J::r_hip : J::l_hip,
-                                   left ? J::l_knee : J::r_knee, left ? J::l_ankle : J::r_ankle, k, ink, r, {}, hipAt,
-                                   sharedLegs);
+    const LimbRead read =
+        readLimb(leg, templ, left ? J::l_hip : J::r_hip, left ? J::r_hip : J::l_hip, left ? J::l_knee : J::r_knee,
+                 left ? J::l_ankle : J::r_ankle, k, ink, r, {}, hipAt, sharedLegs);
     if (left) firstLeg = leg;
     out.joints[int(left ? J::l_hip : J::r_hip)] = read.inner.base;
     out.joints[int(left ? J::l_knee : J::r_knee)] = read.inner.mid;
@@ -1981,10 +1982,10 @@ StrokeLabelling readFigure(const FigureInk& f, const std::vector<cv::Point>& fee
   std::map<std::pair<int, std::vector<std::pair<double, double>>>, LimbRead> fitted;
   const ArmContext context{f.drawing, f.headStroke, r, f.sk, f.paths,           fromRoot, torsoPx,   torso,
                            ink,       armsTempl,    k, root, f.ends.size() > 4, &fitted,  sharedLegs};
-  const ArmsRead arms = hands.empty() ? armsAlongTheBody(context, firstLeg)
-                        : quick       ? readArms(context, armsBasis(context, hands), -1)
-                                      : armTurnedRound(context, f.evidence, out,
-                                                       bestArms(context, f.evidence, out, f.ends, feet, hands));
+  const ArmsRead arms =
+      hands.empty() ? armsAlongTheBody(context, firstLeg)
+      : quick       ? readArms(context, armsBasis(context, hands), -1)
+                    : armTurnedRound(context, f.evidence, out, bestArms(context, f.evidence, out, f.ends, feet, hands));
   for (J j : {J::l_shoulder, J::l_elbow, J::l_wrist, J::r_shoulder, J::r_elbow, J::r_wrist})
     out.joints[int(j)] = arms.joints[int(j)], out.uncertain[int(j)] = arms.uncertain[int(j)];
   jointsOntoCorners(out, arms.chest, f.evidence, ink, r, armsTempl, k);
