@@ -1188,20 +1188,48 @@ struct ArmsBasis {
   ArmPaths arms;
   Vec2 chest;
   ArmWalks walks;
+  bool together = false;  // both arms drawn a few px apart all along (seen from the side), each path on to the torso
 };
+// Both arms drawn a few px apart along their whole length (pushing seen from the side; parted on a finer raster,
+// their paths meet out along the arms, not at the chest) are read as both on one path, each from its hand to
+// where it joins the torso: the paths from where they meet to the hands over a quarter of the template's arm
+// long and within a twentieth of it at each quarter of the way, and their meeting point off the torso (not two
+// hands resting together at the hips).
 ArmsBasis armsBasis(const ArmContext& c, const std::vector<cv::Point>& hands) {
   std::vector<cv::Point> armL;
-  if (hands[0] == hands[1]) {  // both arms on one drawn path (a side view): from the hand to where it joins the torso
-    std::unordered_set<int> onTorso;
-    for (cv::Point p : c.torsoPx) onTorso.insert(p.y * c.sk.on.cols + p.x);
+  std::unordered_set<int> onTorso;
+  for (cv::Point p : c.torsoPx) onTorso.insert(p.y * c.sk.on.cols + p.x);
+  auto toTorso = [&](cv::Point hand) {  // from the hand to where it joins the torso
     std::vector<cv::Point> path;
-    for (cv::Point p : c.fromRoot.chain(hands[0])) {
+    for (cv::Point p : c.fromRoot.chain(hand)) {
       path.push_back(p);
       if (onTorso.count(p.y * c.sk.on.cols + p.x)) break;
     }
+    return path;
+  };
+  if (hands[0] == hands[1]) {  // both arms on one drawn path (a side view)
+    const std::vector<cv::Point> path = toTorso(hands[0]);
     ArmsBasis b{hands, {path.back(), {path, path}}, {}, {}};
     b.chest = penEndNear(c.ink, c.r.toCanvas(path.back()), 4 * c.r.unit);
     return b;
+  }
+  {
+    std::vector<cv::Point> pa, pb;
+    const cv::Point m = c.fromRoot.meet(hands[0], hands[1], &pa);
+    c.fromRoot.meet(hands[1], hands[0], &pb);
+    const std::vector<Vec2> a = canvasPoly(c.r, pa, true), b = canvasPoly(c.r, pb, true);
+    const double arm = c.k * (templateLength(c.templ, J::l_shoulder, J::l_elbow) +
+                              templateLength(c.templ, J::l_elbow, J::l_wrist));
+    bool together = a.size() > 1 && b.size() > 1 && arm > 1e-9 && !onTorso.count(m.y * c.sk.on.cols + m.x) &&
+                    std::min(polyLength(a), polyLength(b)) > 0.25 * arm;
+    for (double q : {0.25, 0.5, 0.75, 1.0})
+      together = together && length(along(a, q * polyLength(a)) - along(b, q * polyLength(b))) < 0.05 * arm;
+    if (together) {
+      const std::vector<cv::Point> l = toTorso(hands[0]), r = toTorso(hands[1]);
+      ArmsBasis out{hands, {l.back(), {l, r}}, {}, {}, true};
+      out.chest = penEndNear(c.ink, c.r.toCanvas(l.back()), 4 * c.r.unit);
+      return out;
+    }
   }
   ArmsBasis b{hands,
               armsAcrossTheBody(c.sk, c.fromRoot, c.torsoPx, hands, c.fromRoot.meet(hands[0], hands[1], &armL),
@@ -1390,7 +1418,7 @@ ArmsRead readArms(const ArmContext& c, const ArmsBasis& basis, int crossed, cons
     std::optional<double> shoulderAt;
     const double visible = polyLength(poly);  // (of the arm's path before it is started up the body)
     // (Seen from the side, the shoulders are on the body line, not the T-pose's shoulders' width out along the arms.)
-    if (hands[0] == hands[1] && (c.legsShared || sideViewArm(c, poly, base, mid, tip)))
+    if ((hands[0] == hands[1] || basis.together) && (c.legsShared || sideViewArm(c, poly, base, mid, tip)))
       sideViewArmUpTheBody(c, poly), shoulderAt = 0.0, out.sideView = true;
     if (out.crossed) {
       poly = walks.path[1 - h];
