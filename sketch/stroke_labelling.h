@@ -31,7 +31,8 @@
 // arms hanging along the body line, their hands at pen ends beside it, all marked uncertain. A T-pose read without a
 // template has the standard shoulders narrowed where its reach and head are small for the torso. An arm read short
 // and upward from the body line is read again from that line end down its pen strokes (a far arm hanging along the
-// body, its hand lost in the body's ink), taken where that explains the ink clearly better. Front view: the
+// body, its hand lost in the body's ink), taken where that explains the ink clearly better; both arms drawn a few px
+// apart all along are read as on one path. Front view: the
 // character's left (l_*) is the canvas right (sketch/facing.h flips it).
 // Canvas pixels, y down.
 #pragma once

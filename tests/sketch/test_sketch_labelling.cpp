@@ -2129,6 +2129,8 @@ TEST(StrokeLabelling, ThirteenthHeldOutSet) {
   // label49: both legs on one path, the hips kept at the T-pose's drop below the root where the ink marks no hip
   // (the teen drawn each side in one stroke: its hanging hands bent the thinned legs' line 47 px low): 1160 / 1344
   // (86.3%), 55 of 84 (standing 7 -> 8 of 12; bars raised).
+  // label49: both arms drawn a few px apart all along (their thinned paths meeting out along the arms) read as on one
+  // path seen from the side: 1163 / 1344 (86.5%), 56 of 84 (pushing 2 -> 3 of 12; bars raised).
   expectHeldOutSet({"held out 13", 131313, poseOf13, drawnHeldOut13, {400, 560}, 50, 450, 7}, builds, styles,
-                   {0.863, 55, 84});
+                   {0.865, 56, 84});
 }
