@@ -1218,8 +1218,8 @@ ArmsBasis armsBasis(const ArmContext& c, const std::vector<cv::Point>& hands) {
     const cv::Point m = c.fromRoot.meet(hands[0], hands[1], &pa);
     c.fromRoot.meet(hands[1], hands[0], &pb);
     const std::vector<Vec2> a = canvasPoly(c.r, pa, true), b = canvasPoly(c.r, pb, true);
-    const double arm = c.k * (templateLength(c.templ, J::l_shoulder, J::l_elbow) +
-                              templateLength(c.templ, J::l_elbow, J::l_wrist));
+    const double arm =
+        c.k * (templateLength(c.templ, J::l_shoulder, J::l_elbow) + templateLength(c.templ, J::l_elbow, J::l_wrist));
     bool together = a.size() > 1 && b.size() > 1 && arm > 1e-9 && !onTorso.count(m.y * c.sk.on.cols + m.x) &&
                     std::min(polyLength(a), polyLength(b)) > 0.25 * arm;
     for (double q : {0.25, 0.5, 0.75, 1.0})
