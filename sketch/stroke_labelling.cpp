@@ -2152,8 +2152,9 @@ StrokeLabelling readBest(const FigureInk& f, const std::vector<cv::Point>& feet,
 // ends, the two lowest the feet and both arms on the third's path; kLegsShared, 3 line ends, the lowest both feet,
 // the two others the hands; kBothShared, 2 line ends, the lower both feet, the other both hands; kArmsAlong, 1 or 2
 // line ends and a head found, the lowest both feet (with 2, each a foot), the arms hanging along the body line
-// (armsAlongTheBody).
-enum Shared { kNoneShared, kArmsShared, kLegsShared, kBothShared, kArmsAlong };
+// (armsAlongTheBody); kBothOf3Upper and kBothOf3Lower, 3 line ends, the lowest both feet, the upper or the lower
+// of the others both hands (the third the end of a line drawn across the body, an inverted triangle's corner).
+enum Shared { kNoneShared, kArmsShared, kLegsShared, kBothShared, kArmsAlong, kBothOf3Upper, kBothOf3Lower };
 static StrokeLabelling labelStrokesAt(const Figure& pen, const Figure* template_, double fine, int relaxed,
                                       double* unexplained = nullptr, bool quickArms = false,
                                       Shared shared = kNoneShared, double* headsBelow = nullptr) {
@@ -2228,6 +2229,8 @@ static StrokeLabelling labelStrokesAt(const Figure& pen, const Figure* template_
   const auto feetHands = shared == kArmsShared   ? std::pair{std::vector{low[0], low[1]}, std::vector{low[2], low[2]}}
                          : shared == kLegsShared ? std::pair{std::vector{low[0], low[0]}, std::vector{low[1], low[2]}}
                          : shared == kBothShared ? std::pair{std::vector{low[0], low[0]}, std::vector{low[1], low[1]}}
+                         : shared == kBothOf3Upper ? std::pair{std::vector{low[0], low[0]}, std::vector{low[2], low[2]}}
+                         : shared == kBothOf3Lower ? std::pair{std::vector{low[0], low[0]}, std::vector{low[1], low[1]}}
                          : shared == kArmsAlong  ? std::pair{std::vector{low[0], low.back()}, std::vector<cv::Point>{}}
                                                  : feetAndHands(ends, paths);
   const InkEvidence evidence = wholeInk(drawing, loopHead ? drawnHead->stroke : -1, r);
@@ -2246,7 +2249,7 @@ static StrokeLabelling labelStrokesAt(const Figure& pen, const Figure* template_
                          loopHead ? drawnHead->stroke : -1,
                          ends};
   // (Both feet one line end: each hand's path joins the body's above where the root is then, or it is a leg.)
-  if (shared == kLegsShared || shared == kBothShared) {
+  if (shared == kLegsShared || shared == kBothShared || shared == kBothOf3Upper || shared == kBothOf3Lower) {
     const std::vector<cv::Point> body = paths.chain(feetHands.first[0]);
     const size_t rootAt = sharedLegsRootAt(figure, body);
     std::unordered_map<int, size_t> onBody;
@@ -2307,6 +2310,14 @@ StrokeLabelling labelStrokes(const Figure& drawing, const Figure* template_) {
                                          firstEnds == 3 ? kLegsShared : kBothShared);
     if (one.ok && (!out.ok || sharedUnexplained < 0.7 * unexplained)) out = one, unexplained = sharedUnexplained;
   }
+  // With 3 line ends, both legs on the lowest's path and both arms on one of the others' (the third the end of a
+  // line drawn across the body: a side view's inverted-triangle torso), likewise.
+  for (Shared both : {kBothOf3Upper, kBothOf3Lower})
+    if (firstEnds == 3 && (!out.ok || unexplained > 0.2)) {
+      double sharedUnexplained = 0;
+      StrokeLabelling one = labelStrokesAt(drawing, template_, 1, 0, &sharedUnexplained, true, both);
+      if (one.ok && (!out.ok || sharedUnexplained < 0.7 * unexplained)) out = one, unexplained = sharedUnexplained;
+    }
   // A figure still not read whose ink thins to one or two line ends below a head (a side view standing at rest: the
   // legs drawn over each other, the arms hanging along the body line): the lowest end both feet, or each a foot, and
   // the arms along the body, guessed and marked uncertain, rather than nothing; where the ink reaches over three
