@@ -1957,8 +1957,10 @@ TEST(StrokeLabelling, TwelfthHeldOutSet) {
   // label49: an arm read short and upward from the body line read again from its line end along its pen strokes
   // (the three-quarter walk's far arm hanging along the body, its stub at the shoulder taken for the hand):
   // 1072 / 1344 (79.8%), 51 of 84 (bars raised).
+  // label49: with 3 line ends also read with both legs on the lowest's path and both arms on one other's (the
+  // crouch in the caret style 11 -> 5 to correct): 1078 / 1344 (80.2%), 51 of 84 (bars raised).
   expectHeldOutSet({"held out 12", 121212, poseOf12, drawnHeldOut12, {400, 560}, 50, 450, 7}, builds, styles,
-                   {0.797, 51, 83});
+                   {0.802, 51, 83});
 }
 
 // A thirteenth held-out set, made at the start of label40 before any of its rules: three other builds (a child
