@@ -2226,11 +2226,11 @@ static StrokeLabelling labelStrokesAt(const Figure& pen, const Figure* template_
     else if (low[0].x < low[1].x)
       std::swap(low[0], low[1]);
   }
+  if (shared == kBothOf3Upper) std::swap(low[1], low[2]);  // (low[1] both hands, as for kBothShared)
+  const bool bothShared = shared == kBothShared || shared == kBothOf3Upper || shared == kBothOf3Lower;
   const auto feetHands = shared == kArmsShared   ? std::pair{std::vector{low[0], low[1]}, std::vector{low[2], low[2]}}
                          : shared == kLegsShared ? std::pair{std::vector{low[0], low[0]}, std::vector{low[1], low[2]}}
-                         : shared == kBothShared ? std::pair{std::vector{low[0], low[0]}, std::vector{low[1], low[1]}}
-                         : shared == kBothOf3Upper ? std::pair{std::vector{low[0], low[0]}, std::vector{low[2], low[2]}}
-                         : shared == kBothOf3Lower ? std::pair{std::vector{low[0], low[0]}, std::vector{low[1], low[1]}}
+                         : bothShared            ? std::pair{std::vector{low[0], low[0]}, std::vector{low[1], low[1]}}
                          : shared == kArmsAlong  ? std::pair{std::vector{low[0], low.back()}, std::vector<cv::Point>{}}
                                                  : feetAndHands(ends, paths);
   const InkEvidence evidence = wholeInk(drawing, loopHead ? drawnHead->stroke : -1, r);
@@ -2249,7 +2249,7 @@ static StrokeLabelling labelStrokesAt(const Figure& pen, const Figure* template_
                          loopHead ? drawnHead->stroke : -1,
                          ends};
   // (Both feet one line end: each hand's path joins the body's above where the root is then, or it is a leg.)
-  if (shared == kLegsShared || shared == kBothShared || shared == kBothOf3Upper || shared == kBothOf3Lower) {
+  if (shared == kLegsShared || bothShared) {
     const std::vector<cv::Point> body = paths.chain(feetHands.first[0]);
     const size_t rootAt = sharedLegsRootAt(figure, body);
     std::unordered_map<int, size_t> onBody;
