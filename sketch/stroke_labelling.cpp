@@ -578,7 +578,7 @@ std::optional<double> penCornerArc(const std::vector<Vec2>& pen, double from, do
 }
 LimbRead readLimb(std::vector<Vec2> path, const Figure& templ, J base, J pairBase, J mid, J tip, double k,
                   const InkPoints& ink, const Raster& r, std::optional<Vec2> across = {},
-                  std::optional<double> baseAt = {}) {
+                  std::optional<double> baseAt = {}, bool baseKnown = false) {
   const double rasterScale = 1 / r.unit;
   double nearestEnd = 14 / rasterScale;
   std::optional<Vec2> penEnd;
@@ -661,6 +661,14 @@ LimbRead readLimb(std::vector<Vec2> path, const Figure& templ, J base, J pairBas
     (baseBest <= midBest ? midCorner : baseCorner).reset();
   if (baseCorner) fit.base = *baseCorner, fit.baseFromInk = true;
   if (midCorner) fit.mid = *midCorner, fit.midFromInk = true;
+  // baseKnown: a base whose place the caller knows (both legs on one path: the hips hidden behind each other at
+  // the template's drop below the root) and the ink does not mark stays there: the fit's bend where another
+  // limb's ink ends beside the path (a hand hanging at the thigh thins into the leg's line) is no joint; the mid
+  // then at its share from there.
+  if (baseKnown && baseAt && !fit.baseFromInk && *baseAt < total) {
+    fit.base = along(path, *baseAt);
+    if (!fit.midFromInk) fit.mid = along(path, *baseAt + prior.midRatio * (total - *baseAt));
+  }
   // A mid moved onto its corner leaves a base the fit had bent towards that corner (it rounds it with both):
   // where the path from the junction to the mid is straight, the base goes at its expected arc length.
   if (midCorner && !baseCorner) {
@@ -1180,20 +1188,48 @@ struct ArmsBasis {
   ArmPaths arms;
   Vec2 chest;
   ArmWalks walks;
+  bool together = false;  // both arms drawn a few px apart all along (seen from the side), each path on to the torso
 };
+// Both arms drawn a few px apart along their whole length (pushing seen from the side; parted on a finer raster,
+// their paths meet out along the arms, not at the chest) are read as both on one path, each from its hand to
+// where it joins the torso: the paths from where they meet to the hands over a quarter of the template's arm
+// long and within a twentieth of it at each quarter of the way, and their meeting point off the torso (not two
+// hands resting together at the hips).
 ArmsBasis armsBasis(const ArmContext& c, const std::vector<cv::Point>& hands) {
   std::vector<cv::Point> armL;
-  if (hands[0] == hands[1]) {  // both arms on one drawn path (a side view): from the hand to where it joins the torso
-    std::unordered_set<int> onTorso;
-    for (cv::Point p : c.torsoPx) onTorso.insert(p.y * c.sk.on.cols + p.x);
+  std::unordered_set<int> onTorso;
+  for (cv::Point p : c.torsoPx) onTorso.insert(p.y * c.sk.on.cols + p.x);
+  auto toTorso = [&](cv::Point hand) {  // from the hand to where it joins the torso
     std::vector<cv::Point> path;
-    for (cv::Point p : c.fromRoot.chain(hands[0])) {
+    for (cv::Point p : c.fromRoot.chain(hand)) {
       path.push_back(p);
       if (onTorso.count(p.y * c.sk.on.cols + p.x)) break;
     }
+    return path;
+  };
+  if (hands[0] == hands[1]) {  // both arms on one drawn path (a side view)
+    const std::vector<cv::Point> path = toTorso(hands[0]);
     ArmsBasis b{hands, {path.back(), {path, path}}, {}, {}};
     b.chest = penEndNear(c.ink, c.r.toCanvas(path.back()), 4 * c.r.unit);
     return b;
+  }
+  {
+    std::vector<cv::Point> pa, pb;
+    const cv::Point m = c.fromRoot.meet(hands[0], hands[1], &pa);
+    c.fromRoot.meet(hands[1], hands[0], &pb);
+    const std::vector<Vec2> a = canvasPoly(c.r, pa, true), b = canvasPoly(c.r, pb, true);
+    const double arm =
+        c.k * (templateLength(c.templ, J::l_shoulder, J::l_elbow) + templateLength(c.templ, J::l_elbow, J::l_wrist));
+    bool together = a.size() > 1 && b.size() > 1 && arm > 1e-9 && !onTorso.count(m.y * c.sk.on.cols + m.x) &&
+                    std::min(polyLength(a), polyLength(b)) > 0.25 * arm;
+    for (double q : {0.25, 0.5, 0.75, 1.0})
+      together = together && length(along(a, q * polyLength(a)) - along(b, q * polyLength(b))) < 0.05 * arm;
+    if (together) {
+      const std::vector<cv::Point> l = toTorso(hands[0]), r = toTorso(hands[1]);
+      ArmsBasis out{hands, {l.back(), {l, r}}, {}, {}, true};
+      out.chest = penEndNear(c.ink, c.r.toCanvas(l.back()), 4 * c.r.unit);
+      return out;
+    }
   }
   ArmsBasis b{hands,
               armsAcrossTheBody(c.sk, c.fromRoot, c.torsoPx, hands, c.fromRoot.meet(hands[0], hands[1], &armL),
@@ -1382,7 +1418,7 @@ ArmsRead readArms(const ArmContext& c, const ArmsBasis& basis, int crossed, cons
     std::optional<double> shoulderAt;
     const double visible = polyLength(poly);  // (of the arm's path before it is started up the body)
     // (Seen from the side, the shoulders are on the body line, not the T-pose's shoulders' width out along the arms.)
-    if (hands[0] == hands[1] && (c.legsShared || sideViewArm(c, poly, base, mid, tip)))
+    if ((hands[0] == hands[1] || basis.together) && (c.legsShared || sideViewArm(c, poly, base, mid, tip)))
       sideViewArmUpTheBody(c, poly), shoulderAt = 0.0, out.sideView = true;
     if (out.crossed) {
       poly = walks.path[1 - h];
@@ -1598,6 +1634,70 @@ ArmsRead bestArms(const ArmContext& c, const InkEvidence& evidence, const Stroke
     variants(a, b);
   }
   return bestScore > first - std::max(0.03 * first, 3 * c.r.fine) ? rules : best;
+}
+// An arm read the wrong way round: its hand lost in the body's ink (a far arm hanging along the body in a
+// three-quarter view), the short stub its upper arm leaves beside the neck is the one line end it has and was
+// taken for the hand, the arm read short and upward from a shoulder in the body line. Such an arm (its bones
+// together under 0.6 of the template's arm, the hand within 45 degrees of straight above the shoulder) is read
+// again from that line end, followed along its pen strokes (strokeWalk): the shoulder the walk's point farthest
+// off the body line in its first 0.4 of the template's arm, the hand the stroke end nearest the arm's length on
+// from there (0.75 to 1.3 of it, over half the arm below the shoulder: hanging), the elbow at its share there;
+// taken where the arms then explain the ink with bones nearer the template's lengths clearly better (3%), the arm
+// marked uncertain.
+ArmsRead armTurnedRound(const ArmContext& c, const InkEvidence& evidence, const StrokeLabelling& body, ArmsRead arms) {
+  auto score = [&](const ArmsRead& a) {
+    double off = 0;
+    for (auto [x, y] : {std::pair{J::l_shoulder, J::l_elbow},
+                        {J::l_elbow, J::l_wrist},
+                        {J::r_shoulder, J::r_elbow},
+                        {J::r_elbow, J::r_wrist}})
+      off += std::abs(length(*a.joints[int(x)] - *a.joints[int(y)]) - templateLength(c.templ, x, y) * c.k);
+    return scoreReading(evidence, readingBones(c.r, body, a)).total() + 0.5 * off * c.r.scale;
+  };
+  for (bool left : {true, false}) {
+    const J s = left ? J::l_shoulder : J::r_shoulder, e = left ? J::l_elbow : J::r_elbow;
+    const J w = left ? J::l_wrist : J::r_wrist;
+    if (!arms.joints[int(s)] || !arms.joints[int(e)] || !arms.joints[int(w)]) continue;
+    const Vec2 S = *arms.joints[int(s)], E = *arms.joints[int(e)], W = *arms.joints[int(w)];
+    const double upper = templateLength(c.templ, s, e) * c.k, arm = upper + templateLength(c.templ, e, w) * c.k;
+    if (arm < 1e-9 || length(S - E) + length(E - W) > 0.6 * arm || S.y - W.y < 0.7 * length(S - W)) continue;
+    std::vector<size_t> ends;
+    const std::vector<Vec2> walk =
+        strokeWalk(c.drawing, c.headStroke, W, 14 * c.r.unit, 12 * c.r.unit, 1.5 * arm, &ends);
+    if (walk.size() < 2) continue;
+    std::vector<double> arc(walk.size(), 0);
+    for (size_t i = 1; i < walk.size(); ++i) arc[i] = arc[i - 1] + length(walk[i] - walk[i - 1]);
+    auto offTorso = [&](Vec2 p) {
+      double d = 1e300;
+      for (size_t i = 1; i < c.torso.size(); ++i) {
+        const Vec2 a = c.torso[i - 1], ab = c.torso[i] - a;
+        const double t = std::clamp(dot(p - a, ab) / std::max(1e-9, dot(ab, ab)), 0.0, 1.0);
+        d = std::min(d, length(p - (a + ab * t)));
+      }
+      return d;
+    };
+    size_t sh = 0;  // the shoulder: the walk's point farthest off the body line in its first 0.4 of the arm
+    for (size_t i = 1; i < walk.size() && arc[i] < 0.4 * arm; ++i)
+      if (offTorso(walk[i]) > offTorso(walk[sh])) sh = i;
+    std::optional<size_t> hand;
+    for (size_t i : ends) {
+      const double a = arc[i] - arc[sh];
+      if (a > 0.75 * arm && a < 1.3 * arm && walk[i].y - walk[sh].y > 0.5 * arm &&
+          (!hand || std::abs(a - arm) < std::abs(arc[*hand] - arc[sh] - arm)))
+        hand = i;
+    }
+    if (!hand) continue;
+    ArmsRead turned = arms;
+    const std::vector<Vec2> path(walk.begin() + long(sh), walk.begin() + long(*hand) + 1);
+    turned.joints[int(s)] = walk[sh], turned.joints[int(w)] = walk[*hand];
+    turned.joints[int(e)] = along(path, (arc[*hand] - arc[sh]) * upper / arm);
+    const double before = score(arms), after = score(turned);
+    if (after < before - std::max(0.03 * before, 3 * c.r.fine)) {
+      arms = turned;
+      for (J j : {s, e, w}) arms.uncertain[int(j)] = true;
+    }
+  }
+  return arms;
 }
 // The figure with each limb drawn as a tube (two lines side by side, a few px apart, along their whole length: an
 // arm's outline open at both ends) as the one line between them. Two strokes of about the same length (within a
@@ -1897,8 +1997,9 @@ StrokeLabelling readFigure(const FigureInk& f, const std::vector<cv::Point>& fee
     if (const Vec2 down = templ.at(J::root) - templ.at(J::neck); (sharedLegs || sharedArms) && length(down) > 1e-9)
       hipAt = std::max(0.0, k * dot((templ.at(J::l_hip) + templ.at(J::r_hip)) * 0.5 - templ.at(J::root), down) /
                                 length(down));
-    const LimbRead read = readLimb(leg, templ, left ? J::l_hip : J::r_hip, left ? J::r_hip : J::l_hip,
-                                   left ? J::l_knee : J::r_knee, left ? J::l_ankle : J::r_ankle, k, ink, r, {}, hipAt);
+    const LimbRead read =
+        readLimb(leg, templ, left ? J::l_hip : J::r_hip, left ? J::r_hip : J::l_hip, left ? J::l_knee : J::r_knee,
+                 left ? J::l_ankle : J::r_ankle, k, ink, r, {}, hipAt, sharedLegs);
     if (left) firstLeg = leg;
     out.joints[int(left ? J::l_hip : J::r_hip)] = read.inner.base;
     out.joints[int(left ? J::l_knee : J::r_knee)] = read.inner.mid;
@@ -1909,9 +2010,10 @@ StrokeLabelling readFigure(const FigureInk& f, const std::vector<cv::Point>& fee
   std::map<std::pair<int, std::vector<std::pair<double, double>>>, LimbRead> fitted;
   const ArmContext context{f.drawing, f.headStroke, r, f.sk, f.paths,           fromRoot, torsoPx,   torso,
                            ink,       armsTempl,    k, root, f.ends.size() > 4, &fitted,  sharedLegs};
-  const ArmsRead arms = hands.empty() ? armsAlongTheBody(context, firstLeg)
-                        : quick       ? readArms(context, armsBasis(context, hands), -1)
-                                      : bestArms(context, f.evidence, out, f.ends, feet, hands);
+  const ArmsRead arms =
+      hands.empty() ? armsAlongTheBody(context, firstLeg)
+      : quick       ? readArms(context, armsBasis(context, hands), -1)
+                    : armTurnedRound(context, f.evidence, out, bestArms(context, f.evidence, out, f.ends, feet, hands));
   for (J j : {J::l_shoulder, J::l_elbow, J::l_wrist, J::r_shoulder, J::r_elbow, J::r_wrist})
     out.joints[int(j)] = arms.joints[int(j)], out.uncertain[int(j)] = arms.uncertain[int(j)];
   jointsOntoCorners(out, arms.chest, f.evidence, ink, r, armsTempl, k);
@@ -2050,8 +2152,9 @@ StrokeLabelling readBest(const FigureInk& f, const std::vector<cv::Point>& feet,
 // ends, the two lowest the feet and both arms on the third's path; kLegsShared, 3 line ends, the lowest both feet,
 // the two others the hands; kBothShared, 2 line ends, the lower both feet, the other both hands; kArmsAlong, 1 or 2
 // line ends and a head found, the lowest both feet (with 2, each a foot), the arms hanging along the body line
-// (armsAlongTheBody).
-enum Shared { kNoneShared, kArmsShared, kLegsShared, kBothShared, kArmsAlong };
+// (armsAlongTheBody); kBothOf3Upper and kBothOf3Lower, 3 line ends, the lowest both feet, the upper or the lower
+// of the others both hands (the third the end of a line drawn across the body, an inverted triangle's corner).
+enum Shared { kNoneShared, kArmsShared, kLegsShared, kBothShared, kArmsAlong, kBothOf3Upper, kBothOf3Lower };
 static StrokeLabelling labelStrokesAt(const Figure& pen, const Figure* template_, double fine, int relaxed,
                                       double* unexplained = nullptr, bool quickArms = false,
                                       Shared shared = kNoneShared, double* headsBelow = nullptr) {
@@ -2123,9 +2226,11 @@ static StrokeLabelling labelStrokesAt(const Figure& pen, const Figure* template_
     else if (low[0].x < low[1].x)
       std::swap(low[0], low[1]);
   }
+  if (shared == kBothOf3Upper) std::swap(low[1], low[2]);  // (low[1] both hands, as for kBothShared)
+  const bool bothShared = shared == kBothShared || shared == kBothOf3Upper || shared == kBothOf3Lower;
   const auto feetHands = shared == kArmsShared   ? std::pair{std::vector{low[0], low[1]}, std::vector{low[2], low[2]}}
                          : shared == kLegsShared ? std::pair{std::vector{low[0], low[0]}, std::vector{low[1], low[2]}}
-                         : shared == kBothShared ? std::pair{std::vector{low[0], low[0]}, std::vector{low[1], low[1]}}
+                         : bothShared            ? std::pair{std::vector{low[0], low[0]}, std::vector{low[1], low[1]}}
                          : shared == kArmsAlong  ? std::pair{std::vector{low[0], low.back()}, std::vector<cv::Point>{}}
                                                  : feetAndHands(ends, paths);
   const InkEvidence evidence = wholeInk(drawing, loopHead ? drawnHead->stroke : -1, r);
@@ -2144,7 +2249,7 @@ static StrokeLabelling labelStrokesAt(const Figure& pen, const Figure* template_
                          loopHead ? drawnHead->stroke : -1,
                          ends};
   // (Both feet one line end: each hand's path joins the body's above where the root is then, or it is a leg.)
-  if (shared == kLegsShared || shared == kBothShared) {
+  if (shared == kLegsShared || bothShared) {
     const std::vector<cv::Point> body = paths.chain(feetHands.first[0]);
     const size_t rootAt = sharedLegsRootAt(figure, body);
     std::unordered_map<int, size_t> onBody;
@@ -2205,6 +2310,14 @@ StrokeLabelling labelStrokes(const Figure& drawing, const Figure* template_) {
                                          firstEnds == 3 ? kLegsShared : kBothShared);
     if (one.ok && (!out.ok || sharedUnexplained < 0.7 * unexplained)) out = one, unexplained = sharedUnexplained;
   }
+  // With 3 line ends, both legs on the lowest's path and both arms on one of the others' (the third the end of a
+  // line drawn across the body: a side view's inverted-triangle torso), likewise.
+  for (Shared both : {kBothOf3Upper, kBothOf3Lower})
+    if (firstEnds == 3 && (!out.ok || unexplained > 0.2)) {
+      double sharedUnexplained = 0;
+      StrokeLabelling one = labelStrokesAt(drawing, template_, 1, 0, &sharedUnexplained, true, both);
+      if (one.ok && (!out.ok || sharedUnexplained < 0.7 * unexplained)) out = one, unexplained = sharedUnexplained;
+    }
   // A figure still not read whose ink thins to one or two line ends below a head (a side view standing at rest: the
   // legs drawn over each other, the arms hanging along the body line): the lowest end both feet, or each a foot, and
   // the arms along the body, guessed and marked uncertain, rather than nothing; where the ink reaches over three

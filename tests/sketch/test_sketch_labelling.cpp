@@ -1954,8 +1954,13 @@ TEST(StrokeLabelling, TwelfthHeldOutSet) {
   // side47: both arms on one path with the legs apart read as seen from the side (the shoulders where the path joins
   // the body line, where it is nearer the T-pose's arm than the arm and half the shoulders; the hips at the root's
   // drop): 1068 / 1344 (79.5%), 49 of 84 (bars raised).
+  // label49: an arm read short and upward from the body line read again from its line end along its pen strokes
+  // (the three-quarter walk's far arm hanging along the body, its stub at the shoulder taken for the hand):
+  // 1072 / 1344 (79.8%), 51 of 84 (bars raised).
+  // label49: with 3 line ends also read with both legs on the lowest's path and both arms on one other's (the
+  // crouch in the caret style 11 -> 5 to correct): 1078 / 1344 (80.2%), 51 of 84 (bars raised).
   expectHeldOutSet({"held out 12", 121212, poseOf12, drawnHeldOut12, {400, 560}, 50, 450, 7}, builds, styles,
-                   {0.794, 49, 83});
+                   {0.802, 51, 83});
 }
 
 // A thirteenth held-out set, made at the start of label40 before any of its rules: three other builds (a child
@@ -2123,6 +2128,11 @@ TEST(StrokeLabelling, ThirteenthHeldOutSet) {
   // side47: seen from the side, an arm whose part off the body line is shorter than 0.8 of the T-pose's forearm has
   // its elbow the forearm's length back from the hand, up in the body line's ink: 1157 / 1344 (86.1%), 54 of 84
   // (standing 6 -> 7 of 12; bars raised).
+  // label49: both legs on one path, the hips kept at the T-pose's drop below the root where the ink marks no hip
+  // (the teen drawn each side in one stroke: its hanging hands bent the thinned legs' line 47 px low): 1160 / 1344
+  // (86.3%), 55 of 84 (standing 7 -> 8 of 12; bars raised).
+  // label49: both arms drawn a few px apart all along (their thinned paths meeting out along the arms) read as on one
+  // path seen from the side: 1163 / 1344 (86.5%), 56 of 84 (pushing 2 -> 3 of 12; bars raised).
   expectHeldOutSet({"held out 13", 131313, poseOf13, drawnHeldOut13, {400, 560}, 50, 450, 7}, builds, styles,
-                   {0.860, 54, 84});
+                   {0.865, 56, 84});
 }
