@@ -582,9 +582,12 @@ std::string refinementSummary(const MotionEditInfo& info) {
     std::snprintf(line, sizeof line, "end poses %.1f / %.1f px%s from the sketch", info.initialErrorPx,
                   info.closingErrorPx, lines);
   std::string text = line, unmet;
+  // On a pose that looks as drawn, bones left short of the drawing are what keeps it natural, not a failure.
+  const char* lead =
+      refinementTone(info) == SummaryTone::close ? "; kept natural, short of the drawing: " : "; not met: ";
   for (auto [names, figure] : {std::pair{&info.initialUnmet, "initial"}, {&info.closingUnmet, "closing"}}) {
     if (names->empty()) continue;
-    unmet += unmet.empty() ? "; not met: " : ", ";
+    unmet += unmet.empty() ? lead : ", ";
     unmet += names->size() <= 2 ? commaJoined(*names) + " on the " + figure + " posture"
                                 : std::to_string(names->size()) + " bones of the " + figure + " posture";
   }

@@ -95,13 +95,13 @@ TEST(UiCommands, TheRefinementIsReportedInTheUsersWords) {
   EXPECT_EQ(unmetBonesList(info), "");
   info.closingUnmet = {"left knee-ankle"};
   EXPECT_EQ(refinementSummary(info),
-            "bones 3.1\u00b0 / 4.3\u00b0 from the figures, lines 4.0 px; not met: left knee-ankle on the closing "
-            "posture");
+            "bones 3.1\u00b0 / 4.3\u00b0 from the figures, lines 4.0 px; kept natural, short of the drawing: left "
+            "knee-ankle on the closing posture");
   // Three or more bones of a figure are counted; the list names them all.
   info.initialUnmet = {"root-spine", "spine-left shoulder", "right hip-knee"};
   EXPECT_EQ(refinementSummary(info),
-            "bones 3.1\u00b0 / 4.3\u00b0 from the figures, lines 4.0 px; not met: 3 bones of the initial posture, "
-            "left knee-ankle on the closing posture");
+            "bones 3.1\u00b0 / 4.3\u00b0 from the figures, lines 4.0 px; kept natural, short of the drawing: 3 bones "
+            "of the initial posture, left knee-ankle on the closing posture");
   EXPECT_EQ(unmetBonesList(info),
             "Initial posture, not met: root-spine, spine-left shoulder, right hip-knee\n"
             "Closing posture, not met: left knee-ankle");
@@ -110,6 +110,10 @@ TEST(UiCommands, TheRefinementIsReportedInTheUsersWords) {
   EXPECT_EQ(refinementTone(info), SummaryTone::close);
   info.closingAngleDegrees = kCloseSummaryDegrees + 0.5;
   EXPECT_EQ(refinementTone(info), SummaryTone::off);
+  EXPECT_EQ(refinementSummary(info),
+            "bones 3.1\u00b0 / 8.5\u00b0 from the figures, lines 4.0 px; not met: 3 bones of the initial posture, "
+            "left knee-ankle on the closing posture")
+      << "a figure off by more on average: its bones are not met";
   info.closingAngleDegrees = 4.26;
   info.initialUnmet.clear(), info.closingUnmet.clear();
   EXPECT_EQ(refinementTone(info), SummaryTone::met);
