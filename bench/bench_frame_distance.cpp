@@ -75,8 +75,9 @@ int main(int argc, char** argv) {
           if (!armJoint(j)) cen += length((p[j] - pc) - (fv[j] - fc) * (1 / scale));
         cen = 100 * scale * cen / kPostureJoints / height;
         for (int b = 0; b < 15; ++b)
-          if (!armBone(b)) bon += length(p[int(bones[b].second)] - p[int(bones[b].first)] -
-                        (fv[int(bones[b].second)] - fv[int(bones[b].first)]) * (1 / scale));
+          if (!armBone(b))
+            bon += length(p[int(bones[b].second)] - p[int(bones[b].first)] -
+                          (fv[int(bones[b].second)] - fv[int(bones[b].first)]) * (1 / scale));
         bon = 100 * scale * bon / 15 / height;
         const PostureFeatures pf = postureFeatures(p, len);
         double a = 0, rr = 0, pp = 0;
@@ -84,16 +85,18 @@ int main(int argc, char** argv) {
         for (int i = 0; i < 15; ++i) {
           ang[i] = angleDifference(sf.angle[i], pf.angle[i]);
           if (armBone(i)) continue;
-          a += ang[i], rr += std::abs(sf.ratio[i] - pf.ratio[i]), pp += armJoint(i + 1) ? 0 : length(sf.relative[i] - pf.relative[i]);
+          a += ang[i], rr += std::abs(sf.ratio[i] - pf.ratio[i]),
+              pp += armJoint(i + 1) ? 0 : length(sf.relative[i] - pf.relative[i]);
         }
         const double total = 0.6 * (a + rr + pp) + cen + bon;
         if (total < best)
           best = total, bc = cen, bb = bon, bd = a + rr + pp, ba = a, br = rr, bp = pp, byaw = yi * 10, bel = el,
           bang = ang, bratio = pf.ratio;
       }
-    std::printf("{\"frame\":%d,\"d\":%.2f,\"dist\":%.2f,\"angles\":%.2f,\"ratios\":%.2f,\"positions\":%.2f,"
-                "\"centroid\":%.2f,\"bone\":%.2f,\"yaw\":%.0f,\"elev\":%.0f,\"boneAngleDeg\":[",
-                g, best, bd, ba, br, bp, bc, bb, byaw, bel);
+    std::printf(
+        "{\"frame\":%d,\"d\":%.2f,\"dist\":%.2f,\"angles\":%.2f,\"ratios\":%.2f,\"positions\":%.2f,"
+        "\"centroid\":%.2f,\"bone\":%.2f,\"yaw\":%.0f,\"elev\":%.0f,\"boneAngleDeg\":[",
+        g, best, bd, ba, br, bp, bc, bb, byaw, bel);
     for (int b = 0; b < 15; ++b) std::printf("%s%.0f", b ? "," : "", bang[b] / deg);
     std::printf("],\"ratio\":[");
     for (int b = 0; b < 15; ++b) std::printf("%s%.2f", b ? "," : "", bratio[b]);
