@@ -4,6 +4,7 @@
 // sums) and the 15 bones' angle differences at that view. The drawing is read as the default method reads it
 // (library proportions, leg splay). Prints JSON lines, one per frame.
 //   bench_frame_distance SKETCH DB CLIP initial|closing [--as-drawn|--without-arms]
+//   bench_frame_distance SKETCH DB --retrieve
 // --without-arms: the arms' bones (spine to shoulder, upper arm, forearm) and joints (shoulders, elbows, wrists)
 // left out of every term (the sums over the rest, not renormalised).
 #include <cmath>
@@ -21,8 +22,29 @@
 
 using namespace ms;
 
+// --retrieve in place of CLIP and figure: the default method over the whole library, trajectory threshold 0,
+// top 10, one JSON line per result.
+int retrieveAll(const std::string& sketch, const std::string& db) {
+  auto doc = loadSketch(sketch);
+  auto lib = Library::open(db, LibraryMode::create);
+  if (!doc || !lib) return 2;
+  std::vector<Clip> clips = (*lib)->loadAllClips();
+  const SketchRetriever r = SketchRetriever::build(clips);
+  RetrievalOptions o;
+  o.trajectoryThreshold = 0;
+  auto res = r.retrieve(*doc, o);
+  if (!res) return 2;
+  for (const RetrievalResult& x : *res)
+    std::printf(
+        "{\"clip\":\"%s\",\"frames\":[%d,%d],\"score\":%.1f,\"initial\":%.2f,\"closing\":%.2f,"
+        "\"mirrored\":%d}\n",
+        x.clip.c_str(), x.startFrame, x.endFrame, x.score, x.initialDistance, x.closingDistance, x.mirrored);
+  return 0;
+}
+
 int main(int argc, char** argv) {
-  if (argc < 5) return std::fprintf(stderr, "usage: SKETCH DB CLIP initial|closing [--as-drawn]\n"), 2;
+  if (argc == 4 && std::string(argv[3]) == "--retrieve") return retrieveAll(argv[1], argv[2]);
+  if (argc < 5) return std::fprintf(stderr, "usage: SKETCH DB CLIP initial|closing [--as-drawn|--without-arms]\n"), 2;
   const bool asDrawn = argc > 5 && std::string(argv[5]) == "--as-drawn";
   const bool noArms = argc > 5 && std::string(argv[5]) == "--without-arms";
   auto armBone = [&](int b) { return noArms && b >= 3 && b <= 8; };
