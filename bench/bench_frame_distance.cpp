@@ -9,6 +9,7 @@
 // left out of every term (the sums over the rest, not renormalised).
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <numbers>
 #include <string>
 
@@ -23,7 +24,8 @@
 using namespace ms;
 
 // --retrieve in place of CLIP and figure: the default method over the whole library, trajectory threshold 0,
-// top 10, one JSON line per result.
+// top 10, one JSON line per result. KICK_BUDGET=N: N initial, paired and trajectory candidates (budget) and the
+// top 400; KICK_FIT=N: N segments re-ranked by the camera fit.
 int retrieveAll(const std::string& sketch, const std::string& db) {
   auto doc = loadSketch(sketch);
   auto lib = Library::open(db, LibraryMode::create);
@@ -32,6 +34,11 @@ int retrieveAll(const std::string& sketch, const std::string& db) {
   const SketchRetriever r = SketchRetriever::build(clips);
   RetrievalOptions o;
   o.trajectoryThreshold = 0;
+  if (const char* e = std::getenv("KICK_BUDGET")) {
+    o.budget.initialCandidates = std::atoi(e), o.budget.pairedCandidates = std::atoi(e);
+    o.budget.trajectoryCandidates = std::atoi(e), o.top = 400;
+  }
+  if (const char* e = std::getenv("KICK_FIT")) o.fit.candidates = std::atoi(e);
   auto res = r.retrieve(*doc, o);
   if (!res) return 2;
   for (const RetrievalResult& x : *res)
