@@ -368,7 +368,7 @@ RefineMetrics measureRefinement(const Clip& source, const Clip& refined, const J
   const SketchDocument& drawn = offset ? laidOut : sketch;
   // Read as refineSegment reads it (RefineOptions::legSplayFromTpose).
   if (options.legSplayFromTpose && options.posture.reading == FigureReading::Proportions) {
-    const SketchDocument read = withoutLegSplay(drawn, readLegSplay(drawn.tpose, estimateImprecision(drawn.tpose)));
+    const SketchDocument read = withoutItsLegSplay(drawn);
     return measureAsRead(source, refined, roles, read, camera, options, onLinesOf(keptLineTimes, drawn, read));
   }
   return measureAsRead(source, refined, roles, drawn, camera, options, keptLineTimes);
@@ -489,9 +489,7 @@ Expected<RefineResult> refineAsRead(const Clip& source, const JointRoles& roles,
                                     const RefineCall& call) {
   // The leg splay the T-pose shows taken off first (RefineOptions::legSplayFromTpose).
   const bool unsplay = options.legSplayFromTpose && options.posture.reading == FigureReading::Proportions;
-  const SketchDocument unsplayed =
-      unsplay ? withoutLegSplay(drawnSketch, readLegSplay(drawnSketch.tpose, estimateImprecision(drawnSketch.tpose)))
-              : SketchDocument{};
+  const SketchDocument unsplayed = unsplay ? withoutItsLegSplay(drawnSketch) : SketchDocument{};
   const SketchDocument& sketch = unsplay ? unsplayed : drawnSketch;
   // Kept timings are along the lines as drawn; carried onto the lines as read and back at the end.
   const LineTimes keptLineTimes = unsplay ? onLinesOf(call.keptLineTimes, drawnSketch, sketch) : call.keptLineTimes;

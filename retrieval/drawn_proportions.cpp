@@ -58,8 +58,7 @@ DrawnProportions drawnProportions(const Figure& tpose, const std::array<double, 
 
 SketchDocument inLibraryProportions(const SketchDocument& drawn, const std::array<double, 15>& L, double tolerance,
                                     double jitterPx, bool legSplay) {
-  const SketchDocument& d =
-      legSplay ? withoutLegSplay(drawn, readLegSplay(drawn.tpose, estimateImprecision(drawn.tpose))) : drawn;
+  const SketchDocument& d = legSplay ? withoutItsLegSplay(drawn) : drawn;
   const DrawnProportions p = drawnProportions(d.tpose, L, tolerance, jitterPx);
   SketchDocument out = d;
   out.tpose = rebuilt(d.tpose, p);

@@ -136,6 +136,10 @@ SketchDocument withoutLegSplay(const SketchDocument& d, const LegSplay& splay) {
   return out;
 }
 
+SketchDocument withoutItsLegSplay(const SketchDocument& d) {
+  return withoutLegSplay(d, readLegSplay(d.tpose, estimateImprecision(d.tpose)));
+}
+
 void moveLinesWithJoints(const SketchDocument& before, SketchDocument& after) {
   for (size_t k = 0; k < after.trajectories.size() && k < before.trajectories.size(); ++k) {
     Trajectory& tr = after.trajectories[k];

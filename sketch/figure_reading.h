@@ -71,6 +71,9 @@ Figure withoutLegSplay(const Figure& figure, const Figure& tpose, const LegSplay
 // figure blended to its shift at the closing one along the line; a toe's
 // line with the toe). Unchanged when `splay` has none.
 SketchDocument withoutLegSplay(const SketchDocument& sketch, const LegSplay& splay);
+// The drawing without the splay its own T-pose shows (readLegSplay with estimateImprecision of its T-pose), as
+// retrieval's and refinement's readings in proportions take it off.
+SketchDocument withoutItsLegSplay(const SketchDocument& sketch);
 
 // Each line of `after` (the lines of `before`, its figures read otherwise)
 // moved with its joint: by the joint's shift from `before`'s initial figure
