@@ -576,6 +576,41 @@ std::optional<double> penCornerArc(const std::vector<Vec2>& pen, double from, do
   }
   return at;
 }
+// The polyline ending at `end`.
+std::vector<Vec2> withEnd(std::vector<Vec2> p, Vec2 end) {
+  if (p.empty() || length(p.back() - end) > 1e-9) p.push_back(end);
+  return p;
+}
+// A leg drawn as one straight line from the root to the foot (an inverted V: no corner or meeting stroke ends
+// mark the hip or the knee; label50) has its hip a little way down the line from the root, halfway between where
+// the line has dropped the template's hip drop below the root and the template's root-to-hip length along it
+// (drawers differ: the hips at the apex a little apart, or some way down the line), and its knee at the
+// template's share of root-to-knee in root-to-knee-to-ankle along the line from the root (the thigh drawn from
+// the root, not halfway from the hip on). Where the line bends (over 4% of its length off straight), the fit's
+// places stay. The path starts at the root (the thinned legs meet below the apex).
+void straightLegJoints(LimbJoints& fit, std::vector<Vec2> path, Vec2 root, const Figure& templ, J base, J mid, J tip,
+                       double k, double rasterScale) {
+  if (fit.baseFromInk || fit.midFromInk || path.size() < 2) return;
+  if (length(path.front() - root) > 1e-9) path.insert(path.begin(), root);
+  const double total = polyLength(path), skip = std::min(7 / rasterScale, 0.1 * total);
+  if (total < 4 * 7 / rasterScale) return;
+  const Vec2 a = along(path, skip), e = path.back(), ae = e - a;
+  if (length(ae) < 1e-9) return;
+  for (double d = skip; d < total; d += 1) {
+    const Vec2 p = along(path, d);
+    if (std::abs(ae.x * (a.y - p.y) - (a.x - p.x) * ae.y) / length(ae) > 0.04 * total) return;
+  }
+  const Vec2 down0 = templ.at(J::root) - templ.at(J::neck);
+  if (length(down0) < 1e-9) return;
+  const Vec2 down = down0 * (1 / length(down0)), u = ae * (1 / length(ae));
+  const double drop = k * dot(templ.at(base) - templ.at(J::root), down),
+               reach = k * templateLength(templ, J::root, base);
+  const double hipAt = 0.5 * (reach + std::min(reach, drop / std::max(1e-3, dot(u, down))));
+  const double toKnee = templateLength(templ, J::root, mid), toAnkle = toKnee + templateLength(templ, mid, tip);
+  if (hipAt <= 0 || toAnkle < 1e-9) return;
+  fit.base = along(path, hipAt);
+  fit.mid = along(path, std::max(hipAt, total * toKnee / toAnkle));
+}
 LimbRead readLimb(std::vector<Vec2> path, const Figure& templ, J base, J pairBase, J mid, J tip, double k,
                   const InkPoints& ink, const Raster& r, std::optional<Vec2> across = {},
                   std::optional<double> baseAt = {}, bool baseKnown = false) {
@@ -1997,9 +2032,12 @@ StrokeLabelling readFigure(const FigureInk& f, const std::vector<cv::Point>& fee
     if (const Vec2 down = templ.at(J::root) - templ.at(J::neck); (sharedLegs || sharedArms) && length(down) > 1e-9)
       hipAt = std::max(0.0, k * dot((templ.at(J::l_hip) + templ.at(J::r_hip)) * 0.5 - templ.at(J::root), down) /
                                 length(down));
-    const LimbRead read =
+    LimbRead read =
         readLimb(leg, templ, left ? J::l_hip : J::r_hip, left ? J::r_hip : J::l_hip, left ? J::l_knee : J::r_knee,
                  left ? J::l_ankle : J::r_ankle, k, ink, r, {}, hipAt, sharedLegs);
+    if (!sharedLegs && !sharedArms)
+      straightLegJoints(read.inner, withEnd(leg, read.tip), root, templ, left ? J::l_hip : J::r_hip,
+                        left ? J::l_knee : J::r_knee, left ? J::l_ankle : J::r_ankle, k, 1 / r.unit);
     if (left) firstLeg = leg;
     out.joints[int(left ? J::l_hip : J::r_hip)] = read.inner.base;
     out.joints[int(left ? J::l_knee : J::r_knee)] = read.inner.mid;
