@@ -647,7 +647,9 @@ TEST(StrokeLabelling, SecondHeldOutSet) {
   // across the body was read the wrong way round; 740 and 41 before the straight-limb rule).
   // label32: a reading that leaves a tenth of its ink unexplained is read again on a raster 1.5 times finer and that
   // reading taken where it leaves under 70% of it: 935 / 960 (97.4%), 60 of 60 (figures as before; bars raised).
-  expectHeldOutSet({"held out 2", 90210, poseOf2, drawnHeldOut2, {320, 520}, 40, 380, 5}, builds, styles, {0.973, 60});
+  // label50: a leg drawn straight from the root (an inverted V) has its hip a little way down it and its knee at the
+  // T-pose's root-to-knee share from the root: 938 / 960 (97.7%), 60 of 60 (bars raised).
+  expectHeldOutSet({"held out 2", 90210, poseOf2, drawnHeldOut2, {320, 520}, 40, 380, 5}, builds, styles, {0.977, 60});
 }
 
 // A third held-out set, made after the rules of this pass (the head loop left out of the raster, touching
@@ -1016,8 +1018,10 @@ TEST(StrokeLabelling, FifthHeldOutSet) {
   // label36: a figure with three line ends also read with both arms on the one path (a side view's arms drawn a few
   // px apart merge in the thinned ink), where the reading leaves over a fifth of the ink unexplained, and taken where
   // it leaves under 90% of that: 1240 / 1344 (92.3%), 70 of 84 (figures as before; bars raised).
+  // label50: a leg drawn straight from the root (an inverted V) has its hip a little way down it and its knee at the
+  // T-pose's root-to-knee share from the root: 1242 / 1344 (92.4%), 70 of 84 (bars raised).
   expectHeldOutSet({"held out 5", 26026, poseOf5, drawnHeldOut5, {360, 520}, 45, 430, 7}, builds, styles,
-                   {0.922, 70, 84});
+                   {0.924, 70, 84});
 }
 
 // A sixth held-out set, made after the label26 rules were final and measured once, as it came out: the true
@@ -1259,8 +1263,10 @@ TEST(StrokeLabelling, SeventhHeldOutSet) {
   // label40's second rule: both arms on one path and both legs on another (seen from the side), the arms' path
   // started up the body to the T-pose's shoulders' height and the shoulders where it starts: 1144 / 1344 (85.1%), 52
   // of 84 (a figure with 9 to correct now 10).
+  // label50: a leg drawn straight from the root (an inverted V) has its hip a little way down it and its knee at the
+  // T-pose's root-to-knee share from the root: 1145 / 1344 (85.2%), 52 of 84 (bars raised).
   expectHeldOutSet({"held out 7", 70707, poseOf7, drawnHeldOut7, {400, 540}, 40, 420, 7}, builds, styles,
-                   {0.851, 52, 84});
+                   {0.8519, 52, 84});
 }
 
 // An eighth held-out set, made after the last label27 rule (set 7 was measured once before the hairpin, two-arc
@@ -1394,8 +1400,10 @@ TEST(StrokeLabelling, EighthHeldOutSet) {
   // label42's T-pose shoulders narrowed where both the reach and the head are small for the torso (for walk35's new
   // user): 1266 / 1344 (94.2%), 75 of 84 -- 2 joints lost, no figure (the very short arms' shaky T-pose 0 -> 2 to
   // correct: a shoulder and elbow 36-40 px off); the share bar lowered by those 2 joints, the figures' bar kept.
+  // label50: a leg drawn straight from the root (an inverted V) has its hip a little way down it and its knee at the
+  // T-pose's root-to-knee share from the root: 1267 / 1344 (94.3%), 75 of 84 (bars raised).
   expectHeldOutSet({"held out 8", 80808, poseOf8, drawnHeldOut8, {420, 560}, 60, 460, 7}, builds, styles,
-                   {0.9419, 75, 83});
+                   {0.9426, 75, 83});
 }
 
 // A ninth held-out set, made at the start of the label28 pass, before any of its rules, and measured once, as it
@@ -1653,8 +1661,10 @@ TEST(StrokeLabelling, TenthHeldOutSet) {
   // left: 1078 / 1344 (80.2%), 60 of 84 (figures as label37 left them; bars raised).
   // side47: the root also tried up the body line where the thighs meet at the knees (set 13's comment): 1083 / 1344
   // (80.6%), 60 of 84 (bars raised).
+  // label50: a leg drawn straight from the root (an inverted V) has its hip a little way down it and its knee at the
+  // T-pose's root-to-knee share from the root: 1089 / 1344 (81.0%), 61 of 84 (bars raised).
   expectHeldOutSet({"held out 10", 101010, poseOf10, drawnHeldOut10, {400, 560}, 50, 450, 7}, builds, styles,
-                   {0.805, 60, 84});
+                   {0.810, 61, 84});
 }
 
 // An eleventh held-out set, made at the start of the label30 pass, before any of its rules, and measured once, as
@@ -2133,6 +2143,8 @@ TEST(StrokeLabelling, ThirteenthHeldOutSet) {
   // (86.3%), 55 of 84 (standing 7 -> 8 of 12; bars raised).
   // label49: both arms drawn a few px apart all along (their thinned paths meeting out along the arms) read as on one
   // path seen from the side: 1163 / 1344 (86.5%), 56 of 84 (pushing 2 -> 3 of 12; bars raised).
+  // label50: a leg drawn straight from the root (an inverted V) has its hip a little way down it and its knee at the
+  // T-pose's root-to-knee share from the root: 1167 / 1344 (86.8%), 57 of 84 (bars raised).
   expectHeldOutSet({"held out 13", 131313, poseOf13, drawnHeldOut13, {400, 560}, 50, 450, 7}, builds, styles,
-                   {0.865, 56, 84});
+                   {0.868, 57, 84});
 }

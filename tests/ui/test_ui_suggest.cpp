@@ -323,6 +323,8 @@ TEST(UiSuggest, SketchesDrawnWithHurriedHabitsAreLabelledNearlyAsMeant) {
   // (1-2 a figure, the jump's T-pose hip too); the jump's crouch puts both shoulders 40 px down the hanging arms
   // (their elbows 18-20 px low, the arms' sides the other way round from the drawer's), its leap one shoulder and
   // elbow 31 and 14 px down an arm. The same with side47's side-view rules merged (main at 54ea543).
-  EXPECT_GE(c.within, 129);
+  // label50 (a leg drawn straight from the root has its hip a little way down it, its knee at the T-pose's
+  // root-to-knee share from the root): 135 of 144, 8 of 9; the three T-poses and the kick's initial 0 to correct.
+  EXPECT_GE(c.within, 135);
   EXPECT_GE(c.figuresWithin, 8);
 }
