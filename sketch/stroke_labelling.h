@@ -32,7 +32,9 @@
 // template has the standard shoulders narrowed where its reach and head are small for the torso. An arm read short
 // and upward from the body line is read again from that line end down its pen strokes (a far arm hanging along the
 // body, its hand lost in the body's ink), taken where that explains the ink clearly better; both arms drawn a few px
-// apart all along are read as on one path; ink with three line ends also with both pairs each on one path. Front
+// apart all along are read as on one path; ink with three line ends also with both pairs each on one path. A leg
+// drawn as one straight line from the root (an inverted V) has its hip a little way down it and its knee at the
+// template's root-to-knee share from the root. Front
 // view: the
 // character's left (l_*) is the canvas right (sketch/facing.h flips it).
 // Canvas pixels, y down.
