@@ -22,9 +22,10 @@
 #include "motion/joint_roles.h"
 #include "motion/mirror.h"
 #include "refine/metrics.h"
+#include "refine/trajectory.h"
+#include "sketch/figure_reading.h"
 #include "testsupport/pen_wobble.h"
 #include "testsupport/refine_sketch.h"
-#include "refine/trajectory.h"
 #include "testsupport/synthetic_sketch.h"
 
 namespace ms::bench {
@@ -120,16 +121,6 @@ inline void moveSubtree(Figure& f, SketchJoint j, Vec2 by) {
   for (auto [p, c] : sketchBones())
     if (p == j) moveSubtree(f, c, by);
 }
-// Turns joint j and every joint below it about `pivot` by `radians` (canvas: x right, y down).
-inline void turnSubtree(Figure& f, SketchJoint j, Vec2 pivot, double radians) {
-  if (f.has(j)) {
-    const Vec2 v = f.at(j) - pivot;
-    const double c = std::cos(radians), s = std::sin(radians);
-    f.set(j, pivot + Vec2{c * v.x - s * v.y, s * v.x + c * v.y});
-  }
-  for (auto [p, ch] : sketchBones())
-    if (p == j) turnSubtree(f, ch, pivot, radians);
-}
 }  // namespace detail
 
 // `h` applied to one figure as drawn; `posture`: the initial or closing figure (the hips' spread),
@@ -137,7 +128,7 @@ inline void turnSubtree(Figure& f, SketchJoint j, Vec2 pivot, double radians) {
 // where this figure's hips are within 2 px of each other; `tposeHipsPx` the T-pose's hips' canvas spread.
 inline void applyDrawingHabits(Figure& f, const DrawingHabits& h, bool posture, const std::array<double, 2>& tposeSide,
                                double tposeHipsPx) {
-  using detail::moveSubtree, detail::turnSubtree;
+  using detail::moveSubtree;
   using J = SketchJoint;
   if (!f.has(J::root) || !f.has(J::l_hip) || !f.has(J::r_hip)) return;
   const Vec2 root = f.at(J::root);

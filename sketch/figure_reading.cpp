@@ -55,21 +55,20 @@ DrawingImprecision estimateImprecision(const Figure& t) {
   return out;
 }
 
-namespace {
-
-using J = SketchJoint;
-constexpr J kHips[2] = {J::l_hip, J::r_hip};
-
-// Turns joint j and the joints below it in the stick figure about `pivot` by `radians` (canvas, y down).
-void turnBelow(Figure& f, J j, Vec2 pivot, double radians) {
+void turnSubtree(Figure& f, SketchJoint j, Vec2 pivot, double radians) {
   if (f.has(j)) {
     const Vec2 v = f.at(j) - pivot;
     const double c = std::cos(radians), s = std::sin(radians);
     f.set(j, pivot + Vec2{c * v.x - s * v.y, s * v.x + c * v.y});
   }
   for (auto [p, ch] : sketchBones())
-    if (p == j) turnBelow(f, ch, pivot, radians);
+    if (p == j) turnSubtree(f, ch, pivot, radians);
 }
+
+namespace {
+
+using J = SketchJoint;
+constexpr J kHips[2] = {J::l_hip, J::r_hip};
 
 // -1 where leg k's hip lies left of the other's on the canvas, +1 right; 0 within 2 px.
 double sideOf(const Figure& f, int k) {
@@ -121,7 +120,7 @@ Figure withoutLegSplay(const Figure& f, const Figure& t, const LegSplay& splay) 
   for (int k = 0; k < 2; ++k) {
     const double side = sideOf(f, k) != 0 ? sideOf(f, k) : sideOf(t, k);
     if (side == 0 || splay.outwardRad[size_t(k)] == 0) continue;
-    turnBelow(out, k == 0 ? J::l_knee : J::r_knee, f.at(kHips[k]), side * splay.outwardRad[size_t(k)] * shown);
+    turnSubtree(out, k == 0 ? J::l_knee : J::r_knee, f.at(kHips[k]), side * splay.outwardRad[size_t(k)] * shown);
   }
   return out;
 }

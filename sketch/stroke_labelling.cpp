@@ -1619,6 +1619,17 @@ std::vector<std::vector<cv::Point>> otherHands(const ArmContext& c, const std::v
   for (cv::Point e : hidden) add(e, hands[1]), add(hands[0], e);
   return pairs;
 }
+// The arms' bones against the template's lengths: half the sum of their differences, raster px (a reading
+// whose bones are nearer the template's lengths is the likelier one).
+double armLengthsOff(const ArmContext& c, const ArmsRead& a) {
+  double off = 0;
+  for (auto [x, y] : {std::pair{J::l_shoulder, J::l_elbow},
+                      {J::l_elbow, J::l_wrist},
+                      {J::r_shoulder, J::r_elbow},
+                      {J::r_elbow, J::r_wrist}})
+    off += std::abs(length(*a.joints[int(x)] - *a.joints[int(y)]) - templateLength(c.templ, x, y) * c.k);
+  return 0.5 * off * c.r.scale;
+}
 // Of the readings of the arms (the rules' hands or another pair, otherHands; each arm as the thinned ink runs,
 // followed across the chest along its pen strokes, or out to a sharp shoulder's tip, withSpurs), the one that
 // explains the ink best (sketch/reading_score.h) at bone lengths nearest the template's: the rules' unless
@@ -1628,29 +1639,19 @@ ArmsRead bestArms(const ArmContext& c, const InkEvidence& evidence, const Stroke
                   const std::vector<cv::Point>& hands) {
   const ArmsBasis rulesBasis = armsBasis(c, hands);
   const ArmsRead rules = readArms(c, rulesBasis, -1);
-  // The arms' bones against the template's lengths (half the difference, raster px): the ink alone cannot
-  // tell a hand from a sharp shoulder, or a crossing from an elbow.
-  auto lengthsOff = [&](const ArmsRead& a) {
-    double off = 0;
-    for (auto [x, y] : {std::pair{J::l_shoulder, J::l_elbow},
-                        {J::l_elbow, J::l_wrist},
-                        {J::r_shoulder, J::r_elbow},
-                        {J::r_elbow, J::r_wrist}})
-      off += std::abs(length(*a.joints[int(x)] - *a.joints[int(y)]) - templateLength(c.templ, x, y) * c.k);
-    return 0.5 * off * c.r.scale;
-  };
+  // (The ink alone cannot tell a hand from a sharp shoulder, or a crossing from an elbow: the bones' lengths too.)
   const ReadingScore rulesInk = scoreReading(evidence, readingBones(c.r, body, rules));
   // (On sets 1-5 of tests/sketch/test_sketch_labelling.cpp another reading won only where over 6% of the
   // ink was unexplained, on 22 of 340 figures; each reading costs a limb fit per arm. The ink's length, raster
   // px: its pixels over its width, 3.)
   if (rulesInk.total() < std::max(3 * c.r.fine, 0.05 * double(evidence.ink.size()) / 3)) return rules;
-  const double first = rulesInk.total() + lengthsOff(rules);
+  const double first = rulesInk.total() + armLengthsOff(c, rules);
   ArmsRead best = rules;
   double bestScore = first;
   auto consider = [&](const ArmsRead& a) {
     // (Front view: the character's left shoulder is on the canvas right, crossed arms or not.)
     if (a.joints[int(J::l_shoulder)]->x < a.joints[int(J::r_shoulder)]->x) return;
-    const double s = scoreReading(evidence, readingBones(c.r, body, a)).total() + lengthsOff(a);
+    const double s = scoreReading(evidence, readingBones(c.r, body, a)).total() + armLengthsOff(c, a);
     if (s < bestScore) bestScore = s, best = a;
   };
   auto variants = [&](const ArmsRead& a, const ArmsBasis& b) {
@@ -1681,13 +1682,7 @@ ArmsRead bestArms(const ArmContext& c, const InkEvidence& evidence, const Stroke
 // marked uncertain.
 ArmsRead armTurnedRound(const ArmContext& c, const InkEvidence& evidence, const StrokeLabelling& body, ArmsRead arms) {
   auto score = [&](const ArmsRead& a) {
-    double off = 0;
-    for (auto [x, y] : {std::pair{J::l_shoulder, J::l_elbow},
-                        {J::l_elbow, J::l_wrist},
-                        {J::r_shoulder, J::r_elbow},
-                        {J::r_elbow, J::r_wrist}})
-      off += std::abs(length(*a.joints[int(x)] - *a.joints[int(y)]) - templateLength(c.templ, x, y) * c.k);
-    return scoreReading(evidence, readingBones(c.r, body, a)).total() + 0.5 * off * c.r.scale;
+    return scoreReading(evidence, readingBones(c.r, body, a)).total() + armLengthsOff(c, a);
   };
   for (bool left : {true, false}) {
     const J s = left ? J::l_shoulder : J::r_shoulder, e = left ? J::l_elbow : J::r_elbow;

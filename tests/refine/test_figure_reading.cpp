@@ -176,8 +176,6 @@ TEST(FigureReading, AnArtistsProportionsDoNotBendTheBody) {
   EXPECT_LE(unmet, 2);
 }
 
-// Drawn in the skeleton's own proportions, exactly, a figure is met to the
-// pixel as before.
 // A held-out walk drawn by a hand that splays the legs (22 degrees, in the T-pose and both postures alike,
 // bench/artist_sketch.h DrawingHabits) and refined on its own performance: the splay the T-pose shows is the
 // hand's, so the refined legs stay under the body, where reading the legs as drawn splays the 3D thighs.
@@ -214,6 +212,8 @@ TEST(FigureReading, AHandsLegSplayIsNotAPose) {
   EXPECT_GT(legs[1], legs[0] + 3.0) << "read as drawn, the legs splay in 3D";
 }
 
+// Drawn in the skeleton's own proportions, exactly, a figure is met to the
+// pixel as before.
 TEST(FigureReading, AnExactProjectionIsStillMetToThePixel) {
   MS_REQUIRE_SHARED_DATA();
   const Clip walk = load("dataset-1_walk_normal_001");

@@ -28,6 +28,7 @@
 #include "ui/commands.h"
 #include "ui/motion_edit.h"
 #include "ui/panels.h"
+#include "ui_fixtures.h"
 
 using namespace ms;
 using namespace ms::ui;
@@ -41,22 +42,9 @@ void drawStroke(AppState& s, const std::vector<InkPoint>& pts) {
   endStroke(s);
 }
 
-// Waits (calling the per-frame update) until no refinement runs.
-bool waitForRefinement(AppState& s, double seconds = 60) {
-  auto t0 = std::chrono::steady_clock::now();
-  do {
-    updateMotionEdit(s);
-    if (!motionRefining(s)) return true;
-    std::this_thread::sleep_for(std::chrono::milliseconds(5));
-  } while (std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() < seconds);
-  return false;
-}
+using ms::test::shownRange;
+using ms::test::waitForRefinement;
 
-std::vector<float> shownRange(const AppState& s) {
-  int J = s.clips[s.previewClip].jointCount();
-  return {s.previewPositions.begin() + size_t(s.rangeStart) * J * 3,
-          s.previewPositions.begin() + size_t(s.rangeEnd + 1) * J * 3};
-}
 // Opens a new library of the given shared clips (names without .bvh) in
 // `s`, in the test folder `name`. Returns the folder, or an empty path when
 // the library did not open with all of the clips and their joint roles.

@@ -30,20 +30,9 @@ namespace {
 const char* kClip = "dataset-1_bye_normal_001";
 constexpr int kA = 20, kB = 79;  // 60 frames at 30 fps: 1.97 s
 
-bool waitForRefinement(AppState& s, double seconds = 90) {
-  auto t0 = std::chrono::steady_clock::now();
-  do {
-    updateMotionEdit(s);
-    if (!motionRefining(s)) return true;
-    std::this_thread::sleep_for(std::chrono::milliseconds(5));
-  } while (std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() < seconds);
-  return false;
-}
-
-std::vector<float> shownRange(const AppState& s) {
-  const size_t F = size_t(s.clips[s.previewClip].jointCount()) * 3;
-  return {s.previewPositions.begin() + long(s.rangeStart * F), s.previewPositions.begin() + long((s.rangeEnd + 1) * F)};
-}
+// Longer than the other UI tests' wait: a retimed refinement on a loaded machine.
+bool waitForRefinement(AppState& s) { return ms::test::waitForRefinement(s, 90); }
+using ms::test::shownRange;
 
 // The largest distance between the two motions' joints over all frames, cm (infinite when the frames differ).
 double largestGap(const Clip& a, const Clip& b) {

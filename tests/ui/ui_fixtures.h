@@ -1,17 +1,21 @@
 // Shared set-ups of the UI tests: a library of shared or fixture clips opened in the
-// window's state, a recovery file, named empty clips, a drawn straight stroke.
+// window's state, waiting for a refinement and the range it shows, a recovery file,
+// named empty clips, a drawn straight stroke.
 #pragma once
 
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <filesystem>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "../test_util.h"
 #include "motion/library.h"
 #include "testsupport/fixture_clips.h"
 #include "ui/commands.h"
+#include "ui/motion_edit.h"
 
 namespace ms::test {
 
@@ -43,6 +47,22 @@ inline std::string openFixtureClipLibrary(ui::AppState& s, const std::string& na
   std::vector<std::string> paths;
   for (const auto& c : clips) paths.push_back(fixture::fixturePath(c));
   return openClipLibrary(s, name, paths);
+}
+
+// Waits (calling the per-frame update) until no refinement runs; false after `seconds`.
+inline bool waitForRefinement(ui::AppState& s, double seconds = 60) {
+  const auto t0 = std::chrono::steady_clock::now();
+  do {
+    ui::updateMotionEdit(s);
+    if (!ui::motionRefining(s)) return true;
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  } while (std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() < seconds);
+  return false;
+}
+// The 3D view's positions of the shown range (s.rangeStart..s.rangeEnd of the previewed clip).
+inline std::vector<float> shownRange(const ui::AppState& s) {
+  const size_t F = size_t(s.clips[s.previewClip].jointCount()) * 3;
+  return {s.previewPositions.begin() + long(s.rangeStart * F), s.previewPositions.begin() + long((s.rangeEnd + 1) * F)};
 }
 
 // A window state whose library has n clips named clip0, clip1, ... (no frames).
