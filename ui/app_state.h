@@ -293,6 +293,7 @@ struct AppState {
   bool penDown = false;            // mouse button / pen tip currently held on the canvas
   bool eraseRecorded = false;      // this eraser drag already has its undo step
   SketchJoint labelJoint = SketchJoint::root;  // the joint the label tool places next
+  bool labelJointPicked = false;  // labelJoint was clicked in step 3's list: the next press grabs it from a crowd
   // Joints Suggest placed as guesses to check, per figure (tpose, initial,
   // closing); cleared when the user places or drags the joint.
   std::array<std::array<bool, kSketchJointCount>, 3> uncertainJoints{};

@@ -206,7 +206,9 @@ void handleInput(AppState& s, bool hovered) {
     if (s.layer == Layer::trajectories && !eraser && !motionApplied(s))
       s.draggingTrajectory = lineStartUnderPress(s.doc, c, pickRadius);
     if (s.tool == Tool::label && s.layer != Layer::trajectories) {
-      s.draggingJoint = jointUnderPress(layerFigure(s.doc, s.layer), c, pickRadius);
+      const auto picked = s.labelJointPicked ? std::optional(s.labelJoint) : std::nullopt;
+      s.labelJointPicked = false;
+      s.draggingJoint = jointUnderPress(layerFigure(s.doc, s.layer), c, pickRadius, picked);
       if (!s.draggingJoint) {
         setJoint(s, s.layer, s.labelJoint, c);
         nextLabelJoint(s);

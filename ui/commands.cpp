@@ -214,7 +214,8 @@ SketchJoint lineJointAt(const Figure& f, Vec2 p, double tie, double* distance) {
   return chosen;
 }
 
-std::optional<SketchJoint> jointUnderPress(const Figure& f, Vec2 p, double radius) {
+std::optional<SketchJoint> jointUnderPress(const Figure& f, Vec2 p, double radius, std::optional<SketchJoint> chosen) {
+  if (chosen && f.joints[int(*chosen)] && length(*f.joints[int(*chosen)] - p) <= radius) return chosen;
   std::optional<SketchJoint> found;
   double best = radius;
   for (int j = 0; j < kSketchJointCount; ++j)
@@ -333,6 +334,10 @@ std::string facingDisplay(const Figure& f) {
   return facingWords(facing);
 }
 
+namespace {
+std::string figureWords(Layer layer);
+}  // namespace
+
 void flipFigureSides(AppState& s, Layer layer) {
   if (layer == Layer::trajectories) return;
   Figure& f = layerFigure(s.doc, layer);
@@ -346,10 +351,12 @@ void flipFigureSides(AppState& s, Layer layer) {
   auto& flags = s.uncertainJoints[int(layer)];
   for (int j = 0; j < kSketchJointCount; ++j)
     if (const int m = int(mirrorJoint(SketchJoint(j))); m > j) std::swap(flags[j], flags[m]);
+  // The note names the figure: it stays in step 3 while another figure is chosen, whose facing may differ.
   const std::string now = figureFacing(f) == Facing::unknown
                               ? std::string("its left and right swapped, blue now its left")
-                              : std::string("the figure faces ") + facingWords(figureFacing(f));
-  postMessage(s, Message::info, "Flipped: " + now + " (Ctrl+Z undoes it)", stepTopic(WorkflowStep::labels));
+                              : std::string("it faces ") + facingWords(figureFacing(f));
+  postMessage(s, Message::info, "Flipped " + figureWords(layer) + ": " + now + " (Ctrl+Z undoes it)",
+              stepTopic(WorkflowStep::labels));
 }
 
 namespace {

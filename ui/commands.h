@@ -67,8 +67,11 @@ void rebindTrajectory(AppState& s, int trajectory, SketchJoint j);
 // `distance` gets the nearest's distance. The root when `f` has no joint.
 SketchJoint lineJointAt(const Figure& f, Vec2 p, double tie, double* distance = nullptr);
 // The placed joint of `f` a press at `p` (canvas px) grabs: the nearest within `radius`, nullopt when none is
-// (two joints a few pixels apart, as a side view's shoulders: the one pressed on, whatever their order).
-std::optional<SketchJoint> jointUnderPress(const Figure& f, Vec2 p, double radius);
+// (two joints a few pixels apart, as a side view's shoulders: the one pressed on, whatever their order). Where
+// `chosen` (the joint picked in step 3's list) is placed within `radius` it wins over a nearer one: a joint on top
+// of another (a side view's neck on its shoulder, a knee dragged onto the other) can be picked and moved.
+std::optional<SketchJoint> jointUnderPress(const Figure& f, Vec2 p, double radius,
+                                           std::optional<SketchJoint> chosen = std::nullopt);
 // The line of `d` whose start a press at `p` grabs: the nearest start within `radius`, nullopt when none is.
 std::optional<int> lineStartUnderPress(const SketchDocument& d, Vec2 p, double radius);
 void setTrajectoryPenTiming(AppState& s, int trajectory, bool on);  // undoable (Trajectory::penTiming)

@@ -138,7 +138,8 @@ void jointChecklist(AppState& s) {
   const Figure& f = layerFigure(s.doc, s.layer);
   const auto& unsure = s.uncertainJoints[std::min(int(s.layer), 2)];
   ImGui::PushTextWrapPos(0);
-  ImGui::TextDisabled("Click a joint to place it next; drag placed joints to move.");
+  ImGui::TextDisabled("Click a joint to place it next, or to grab it where joints lie on one another; drag placed "
+                      "joints to move.");
   ImGui::PopTextWrapPos();
   int doubtful = 0;
   if (ImGui::BeginTable("joints", 3, ImGuiTableFlags_SizingStretchSame)) {
@@ -155,11 +156,13 @@ void jointChecklist(AppState& s) {
       std::string label = std::string(next ? "> " : "") + sketchJointName(j) + (guess ? " ?" : "");
       if (ImGui::Selectable(label.c_str(), next)) {
         s.labelJoint = SketchJoint(j);
+        s.labelJointPicked = true;
         setTool(s, Tool::label);
       }
       ImGui::PopStyleColor();
       if (ImGui::IsItemHovered())
-        ImGui::SetTooltip("%s%s", jointDisplayName(SketchJoint(j)).c_str(), guess ? ": a guess, check it" : "");
+        ImGui::SetTooltip("%s%s", jointDisplayName(SketchJoint(j)).c_str(),
+                          guess ? ": a guess; click it on the figure if it is right, or drag it where it belongs" : "");
     }
     ImGui::EndTable();
   }
@@ -168,7 +171,8 @@ void jointChecklist(AppState& s) {
   if (missing > 0) ImGui::TextColored(ImVec4(1, 0.55f, 0.45f, 1), "%d required joint%s missing on %s", missing,
                                        missing == 1 ? "" : "s", layerName(s.layer));
   else if (doubtful > 0)
-    ImGui::TextColored(ImVec4(1, 0.82f, 0.35f, 1), "All placed on %s; %d marked ? are guesses: check them",
+    ImGui::TextColored(ImVec4(1, 0.82f, 0.35f, 1),
+                       "All placed on %s; %d marked ? are guesses: click each if right, or drag it",
                        layerName(s.layer), doubtful);
   else ImGui::TextColored(ImVec4(0.45f, 0.85f, 0.55f, 1), "All required joints placed on %s", layerName(s.layer));
   ImGui::PopTextWrapPos();

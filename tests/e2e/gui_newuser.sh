@@ -82,7 +82,7 @@ import -window root "$OUTDIR/newuser_facing.png" 2>/dev/null
 xdotool mousemove --sync 176 346; sleep 0.2; xdotool click 1; sleep 0.6
 xdotool mousemove 1000 590; sleep 0.3
 import -window root "$OUTDIR/newuser_flipped.png" 2>/dev/null
-grep -q "Flipped: the figure faces away from you" "$LOG" || fail "Flip did not turn the figure away"
+grep -q "Flipped the .*: it faces away from you" "$LOG" || fail "Flip did not turn the figure away"
 xdotool key ctrl+s; sleep 1
 sides() { python3 -c "import json,sys; j=json.load(open(sys.argv[1]))['tpose']['joints']; print('front' if j['l_wrist'][0] > j['r_wrist'][0] and j['l_ankle'][0] > j['r_ankle'][0] else 'back')" "$SAVED"; }
 [ "$(sides)" = back ] || fail "after Flip the character's left is still on the screen's right"

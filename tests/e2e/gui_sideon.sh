@@ -25,7 +25,7 @@ python3 "$(dirname "$0")/x_pixels.py" button-row 128 338 158 354 >/dev/null ||
   fail "no Flip button beside the side-view figure's facing (step 3, closing posture)"
 xdotool mousemove --sync 143 346; sleep 0.2; xdotool click 1; sleep 0.6
 shot sideon_flipped
-grep -q "Flipped: its left and right swapped" "$LOG" || fail "Flip on the side-view figure did not swap its sides"
+grep -q "Flipped the .*: its left and right swapped" "$LOG" || fail "Flip on the side-view figure did not swap its sides"
 xdotool key ctrl+s; sleep 1.0
 python3 -c "
 import json, sys

@@ -30,7 +30,7 @@ shot stepmsg_sides
   fail "no small figure of the character's sides beside Facing at 1024x600 ($BLUE blue, $ORANGE orange pixels)"
 echo "the sides' small figure is in view beside Facing: ok"
 xdotool mousemove --sync 176 346; sleep 0.2; xdotool click 1; sleep 0.8  # Flip (the figure faces you)
-grep -q "Flipped: the figure faces away from you" "$LOG" || fail "Flip did not turn the walk's first figure round"
+grep -q "Flipped the .*: it faces away from you" "$LOG" || fail "Flip did not turn the walk's first figure round"
 shot stepmsg_flipped
 dismiss_in_view || fail "after Flip, step 3's message (and its dismiss button) is not in view at 1024x600"
 echo "the flip's word is in view under step 3's buttons: ok"

@@ -16,6 +16,9 @@
 #     are red (an error's colour), every second pixel counted.
 #   x_pixels.py button-row X0 Y0 X1 Y1
 #     prints the first y whose row of the rectangle is button-coloured; exit 1 when none.
+#   x_pixels.py colour-row X0 Y0 X1 Y1 R G B [TOL]
+#     prints the first y whose row of the rectangle has 3 or more pixels within TOL of R G B (text of that colour
+#     starts there); exit 1 when none.
 #   x_pixels.py colour X0 Y0 X1 Y1 R G B [TOL]
 #     prints how many of the rectangle's pixels (every second one counted) are within TOL (default 40, the sum
 #     of the channels' differences) of R G B.
@@ -103,6 +106,14 @@ def main():
         tol = int(sys.argv[9]) if len(sys.argv) > 9 else 40
         print(sum(1 for p in pixels(x0, y0, x1, y1) if sum(abs(a - b) for a, b in zip(p, want)) <= tol))
         return 0
+    if cmd == "colour-row":
+        want = tuple(map(int, sys.argv[6:9]))
+        tol = int(sys.argv[9]) if len(sys.argv) > 9 else 40
+        for y in range(y0, y1):
+            if sum(1 for p in pixels(x0, y, x1, y + 1) if sum(abs(a - b) for a, b in zip(p, want)) <= tol) >= 3:
+                print(y)
+                return 0
+        return 1
     if cmd == "button-row":
         for y in range(y0, y1):
             row = pixels(x0, y, x1, y + 1)

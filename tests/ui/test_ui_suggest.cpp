@@ -213,6 +213,39 @@ TEST(UiSuggest, ASideViewFigureSaysSideOnAndFlips) {
   EXPECT_EQ(facingDisplay(Figure{}), "not known yet");
 }
 
+// Flip's note stays in step 3 while another figure is chosen there; it names the figure it turned (it said "the
+// figure faces away from you" under the initial posture's "Facing: towards you" after the closing was flipped).
+TEST(UiSuggest, FlipsNoteNamesTheFigureItTurned) {
+  auto doc = loadSketch(std::string(MS_UI_TEST_DATA) + "/walk59/mouse_walk1_suggested.msketch.json");
+  ASSERT_TRUE(doc.ok()) << doc.error().str();
+  AppState s;
+  s.doc = *doc;
+  setStep(s, WorkflowStep::labels);
+  ASSERT_EQ(figureFacing(s.doc.closing), Facing::towardViewer) << "this check needs the walk as Suggest read it";
+  flipFigureSides(s, Layer::closing);
+  setLayer(s, Layer::initial);
+  ASSERT_TRUE(latestMessage(s, stepTopic(WorkflowStep::labels)));
+  const std::string note = latestMessage(s, stepTopic(WorkflowStep::labels))->text;
+  EXPECT_NE(note.find("Flipped the closing posture: it faces away from you"), std::string::npos) << note;
+  EXPECT_EQ(note.find("the figure"), std::string::npos) << note;
+}
+
+// A joint on top of another (walk59's side-view run: the neck Suggest put where the arms start, on a shoulder; a
+// knee dragged onto the other knee to swap them) is grabbed when it was clicked in step 3's list just before;
+// else the press grabs the nearest as before, and a listed joint out of reach or not placed changes nothing.
+TEST(UiSuggest, AJointClickedInTheListIsGrabbedFromUnderAnother) {
+  Figure f;
+  f.joints[int(SketchJoint::neck)] = Vec2{400, 205};
+  f.joints[int(SketchJoint::l_shoulder)] = Vec2{400, 205};
+  f.joints[int(SketchJoint::r_shoulder)] = Vec2{402, 210};
+  EXPECT_EQ(jointUnderPress(f, {400, 205}, 37, SketchJoint::neck), SketchJoint::neck);
+  EXPECT_EQ(jointUnderPress(f, {402, 210}, 37, SketchJoint::neck), SketchJoint::neck);
+  EXPECT_EQ(jointUnderPress(f, {400, 205}, 37, SketchJoint::l_shoulder), SketchJoint::l_shoulder);
+  EXPECT_EQ(jointUnderPress(f, {402, 210}, 37), SketchJoint::r_shoulder);
+  EXPECT_EQ(jointUnderPress(f, {402, 210}, 37, SketchJoint::head), SketchJoint::r_shoulder);
+  EXPECT_EQ(jointUnderPress(f, {402, 260}, 37, SketchJoint::neck), std::nullopt);
+}
+
 // A press grabs the placed joint it is on, not the last in joint order of those within reach: a side view's
 // shoulders 7 px apart (walk48's crouch), l_ before r_ in joint order.
 TEST(UiSuggest, APressGrabsTheNearestJoint) {
@@ -327,4 +360,22 @@ TEST(UiSuggest, SketchesDrawnWithHurriedHabitsAreLabelledNearlyAsMeant) {
   // root-to-knee share from the root): 135 of 144, 8 of 9; the three T-poses and the kick's initial 0 to correct.
   EXPECT_GE(c.within, 135);
   EXPECT_GE(c.figuresWithin, 8);
+}
+
+// walk59's three sketches mouse-drawn at 1024x600 by a fourth new user (the notes in the meant files): a walk in a
+// three-quarter view from behind-left in few long strokes, a side-view run in one stroke per bone, a front-view
+// wave with the left hand in the drawer's own proportions (a short torso, long legs).
+TEST(UiSuggest, SketchesDrawnFromBehindAndInOwnProportionsAreLabelledAsMeasured) {
+  const MeantCount c = labelledAsMeant("walk59", {"walk1", "run2", "wave3"});
+  EXPECT_EQ(c.joints, 144);
+  // Measured when the sketches came (main at a6ff1b9), as the drawer counted them at first sight in the window:
+  // 87 of 144 joints, 1 of 9 figures within the bar (the run's T-pose). The walk's postures are read facing the
+  // viewer (left and right of the arms and legs swapped; Flip puts the arms right, and the closing's crossed legs
+  // then need their ankles and knees swapped), and one knee per figure sits 20 px below the root instead of at the
+  // leg's middle (10 and 11 to correct, the T-pose 3). The run's side-view postures give the forward arm and the
+  // forward leg the same side (arm and leg swing opposite: 7 and 8), and put the neck where the arms start. The
+  // wave's short torso is not read: the root 36-39 px down the legs below where the left leg's stroke starts, the
+  // hips with it, the spine and knees 17-22 px low (6 on each figure).
+  EXPECT_GE(c.within, 87);
+  EXPECT_GE(c.figuresWithin, 1);
 }
