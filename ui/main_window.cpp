@@ -79,7 +79,7 @@ void drawStatusBar(AppState& s) {
   const std::string text =
       m ? m->text
       : s.tab == SideTab::sketch
-          ? "Ready. Draw with the pen; wheel zooms, middle drag pans, right drag rotates the canvas."
+          ? "Ready. Wheel zooms, middle drag pans, right drag turns the canvas."  // (whole at 1024 px wide)
           : "Ready.";
   std::string line = text;  // on one line, cut to the room left of the counts; the whole text on hover
   std::replace(line.begin(), line.end(), '\n', ' ');
