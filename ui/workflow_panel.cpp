@@ -120,6 +120,17 @@ void sidesBadge() {
     ImGui::SetTooltip("l_ = the character's left: on your right as it faces you\nr_ = its right, on your left");
 }
 
+// The last item's tooltip while it is hovered, but not after a press until the pointer leaves it (`key` names the
+// item): a tooltip left open over the canvas by the button just pressed covered what the press changed (Suggest's
+// and Flip's lay over the figures' hips and arms in walk59's walk-through).
+void tooltipUntilPressed(bool pressed, const char* key, const char* text) {
+  ImGuiStorage* st = ImGui::GetStateStorage();
+  const ImGuiID id = ImGui::GetID((std::string(key) + "##tooltip-pressed").c_str());
+  if (pressed) st->SetBool(id, true);
+  if (!ImGui::IsItemHovered()) st->SetBool(id, false);
+  else if (!st->GetBool(id)) ImGui::SetTooltip("%s", text);
+}
+
 // Which way the program reads the figure (its l_ joints on your right: towards you), and the one-click flip.
 void facingLine(AppState& s) {
   if (s.layer == Layer::trajectories) return;
@@ -129,9 +140,9 @@ void facingLine(AppState& s) {
   ImGui::Text("Facing: %s", facing.c_str());
   if (facing == facingWords(Facing::unknown)) return;
   ImGui::SameLine();
-  if (ImGui::Button("Flip##facing")) flipFigureSides(s, s.layer);
-  if (ImGui::IsItemHovered())
-    ImGui::SetTooltip("Swap the figure's left and right labels (blue = its left, orange = its right)");
+  const bool flip = ImGui::Button("Flip##facing");
+  if (flip) flipFigureSides(s, s.layer);
+  tooltipUntilPressed(flip, "Flip", "Swap the figure's left and right labels (blue = its left, orange = its right)");
 }
 
 void jointChecklist(AppState& s) {
@@ -472,9 +483,12 @@ void drawWorkflow(AppState& s) {
             "Place the joints on each figure. Suggest reads them all from your strokes, the T-pose first; then "
             "confirm or drag.");
         layerButtons(s, {Layer::tpose, Layer::initial, Layer::closing});
-        if (ImGui::Button("Suggest missing joints")) suggestJointsOnEveryFigure(s);
-        if (ImGui::IsItemHovered())
-          ImGui::SetTooltip("Read the missing joints of every figure from your strokes; guesses are marked ?");
+        {
+          const bool suggest = ImGui::Button("Suggest missing joints");
+          if (suggest) suggestJointsOnEveryFigure(s);
+          tooltipUntilPressed(suggest, "Suggest",
+                              "Read the missing joints of every figure from your strokes; guesses are marked ?");
+        }
         flow(buttonWidth("Remove selected"));
         if (ImGui::Button("Remove selected")) clearJoint(s, s.layer, s.labelJoint);
         facingLine(s);

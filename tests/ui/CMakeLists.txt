@@ -44,8 +44,10 @@ if(TARGET ms_gui)
            ${CMAKE_CURRENT_SOURCE_DIR}/data)
   add_test(NAME gui_idlehint_e2e COMMAND bash ${PROJECT_SOURCE_DIR}/tests/e2e/gui_idlehint.sh
            $<TARGET_FILE:motionsketch>)
+  add_test(NAME gui_tooltip_e2e COMMAND bash ${PROJECT_SOURCE_DIR}/tests/e2e/gui_tooltip.sh $<TARGET_FILE:motionsketch>
+           ${CMAKE_CURRENT_SOURCE_DIR}/data)
   set_tests_properties(gui_draw_e2e gui_screens_e2e gui_redraw_e2e gui_script_e2e gui_unsaved_e2e gui_newuser_e2e
                        gui_messages_e2e gui_label_e2e gui_suggest_all_e2e gui_search_e2e gui_cancel_e2e gui_banner_e2e
                        gui_fold_e2e gui_pick_e2e gui_sideon_e2e gui_stepmsg_e2e gui_stack_e2e
-                       gui_idlehint_e2e PROPERTIES LABELS "e2e;gui" TIMEOUT 900 SKIP_RETURN_CODE 77)
+                       gui_idlehint_e2e gui_tooltip_e2e PROPERTIES LABELS "e2e;gui" TIMEOUT 900 SKIP_RETURN_CODE 77)
 endif()
