@@ -119,83 +119,101 @@ class Parser {
     return std::nullopt;
   }
 
+  // Reads the joint name ending the ROOT / JOINT line, and the brace after it.
+  Expected<std::string> parseJointName(const Skeleton& s, int line) {
+    std::string_view name = tok_.restOfLine();
+    bool braceOnLine = false;
+    if (!name.empty() && name.back() == '{') {
+      braceOnLine = true;
+      name.remove_suffix(1);
+      while (!name.empty() && (name.back() == ' ' || name.back() == '\t')) name.remove_suffix(1);
+    }
+    if (name.empty()) return err(line, "expected a joint name after ROOT/JOINT");
+    // A brace in a name would not survive a write and read back ("Hip{ {"
+    // is read as "Hip" and a brace on its line).
+    if (name.find_first_of("{}") != std::string_view::npos)
+      return err(line, "joint name '" + std::string(name) + "' contains a brace");
+    if (int(s.joints.size()) >= kMaxBvhJoints)
+      return err(line, "more than " + std::to_string(kMaxBvhJoints) + " joints");
+    std::string n(name);
+    if (!names_.insert(n).second) return err(line, "duplicate joint name '" + n + "'");
+    if (!braceOnLine)
+      if (auto e = expect("{")) return *e;
+    return n;
+  }
+
+  // Reads "N channel..." after CHANNELS into j.channels.
+  std::optional<Error> parseChannels(Joint& j) {
+    Token c = tok_.next();
+    double cnt;
+    if (!parseDouble(c.text, cnt) || cnt != std::floor(cnt) || cnt < 0 || cnt > 6)
+      return err(c.line, "expected a channel count from 0 to 6 in joint '" + j.name + "', found '" + show(c) + "'");
+    bool seen[6] = {};
+    for (int k = 0; k < int(cnt); ++k) {
+      Token ct = tok_.next();
+      Channel ch;
+      if (!parseChannel(ct.text, ch))
+        return err(ct.line, "unknown channel '" + show(ct) + "' in joint '" + j.name +
+                                "' (expected Xposition, Yposition, Zposition, Xrotation, Yrotation or Zrotation)");
+      if (seen[int(ch)]) return err(ct.line, "channel '" + show(ct) + "' repeated in joint '" + j.name + "'");
+      seen[int(ch)] = true;
+      j.channels.push_back(ch);
+    }
+    return std::nullopt;
+  }
+
+  // Reads a joint's head (name, brace, OFFSET, CHANNELS if any) after ROOT /
+  // JOINT and appends the joint to s; its children and brace come after.
+  std::optional<Error> openJoint(Skeleton& s, int parent, int line) {
+    auto name = parseJointName(s, line);
+    if (!name) return name.error();
+    Joint j;
+    j.name = *name;
+    j.parent = parent;
+    Token t = tok_.next();
+    if (t.text != "OFFSET") return err(t.line, "expected OFFSET in joint '" + j.name + "', found '" + show(t) + "'");
+    if (auto e = parseVec3(j.offset)) return e;
+    t = tok_.next();
+    if (t.text == "CHANNELS") {
+      if (auto e = parseChannels(j)) return e;
+      pending_ = std::nullopt;
+    } else {
+      pending_ = t;  // joint without CHANNELS
+    }
+    s.joints.push_back(std::move(j));
+    return std::nullopt;
+  }
+
+  // Reads "Site { OFFSET x y z }" after End into j's end site.
+  std::optional<Error> parseEndSite(Joint& j) {
+    Token site = tok_.next();
+    if (site.text != "Site") return err(site.line, "expected 'Site' after 'End', found '" + show(site) + "'");
+    if (auto e = expect("{")) return e;
+    if (auto e = expect("OFFSET")) return e;
+    if (auto e = parseVec3(j.endSite)) return e;
+    j.hasEndSite = true;
+    return expect("}");
+  }
+
   // Parses "name { OFFSET .. CHANNELS .. children }" after ROOT/JOINT.
   // Iterative over an explicit stack so deep hierarchies cannot overflow.
   std::optional<Error> parseJoint(Skeleton& s, int parent, int keywordLine) {
-    struct Frame {
-      int joint;
-    };
-    std::vector<Frame> stack;
-    auto open = [&](int par, int line) -> std::optional<Error> {
-      std::string_view name = tok_.restOfLine();
-      bool braceOnLine = false;
-      if (!name.empty() && name.back() == '{') {
-        braceOnLine = true;
-        name.remove_suffix(1);
-        while (!name.empty() && (name.back() == ' ' || name.back() == '\t')) name.remove_suffix(1);
-      }
-      if (name.empty()) return err(line, "expected a joint name after ROOT/JOINT");
-      // A brace in a name would not survive a write and read back ("Hip{ {"
-      // is read as "Hip" and a brace on its line).
-      if (name.find_first_of("{}") != std::string_view::npos)
-        return err(line, "joint name '" + std::string(name) + "' contains a brace");
-      if (int(s.joints.size()) >= kMaxBvhJoints)
-        return err(line, "more than " + std::to_string(kMaxBvhJoints) + " joints");
-      std::string n(name);
-      if (!names_.insert(n).second) return err(line, "duplicate joint name '" + n + "'");
-      if (!braceOnLine)
-        if (auto e = expect("{")) return e;
-      Joint j;
-      j.name = n;
-      j.parent = par;
-      Token t = tok_.next();
-      if (t.text != "OFFSET") return err(t.line, "expected OFFSET in joint '" + n + "', found '" + show(t) + "'");
-      if (auto e = parseVec3(j.offset)) return e;
-      t = tok_.next();
-      if (t.text == "CHANNELS") {
-        Token c = tok_.next();
-        double cnt;
-        if (!parseDouble(c.text, cnt) || cnt != std::floor(cnt) || cnt < 0 || cnt > 6)
-          return err(c.line, "expected a channel count from 0 to 6 in joint '" + n + "', found '" + show(c) + "'");
-        bool seen[6] = {};
-        for (int k = 0; k < int(cnt); ++k) {
-          Token ct = tok_.next();
-          Channel ch;
-          if (!parseChannel(ct.text, ch))
-            return err(ct.line, "unknown channel '" + show(ct) + "' in joint '" + n +
-                                    "' (expected Xposition, Yposition, Zposition, Xrotation, Yrotation or Zrotation)");
-          if (seen[int(ch)]) return err(ct.line, "channel '" + show(ct) + "' repeated in joint '" + n + "'");
-          seen[int(ch)] = true;
-          j.channels.push_back(ch);
-        }
-        pending_ = std::nullopt;
-      } else {
-        pending_ = t;  // joint without CHANNELS
-      }
-      s.joints.push_back(std::move(j));
-      stack.push_back({int(s.joints.size()) - 1});
-      return std::nullopt;
-    };
-    if (auto e = open(parent, keywordLine)) return e;
-    while (!stack.empty()) {
+    std::vector<int> open;  // the joints whose closing brace is still to come
+    if (auto e = openJoint(s, parent, keywordLine)) return e;
+    open.push_back(int(s.joints.size()) - 1);
+    while (!open.empty()) {
       Token t = pending_ ? *pending_ : tok_.next();
       pending_ = std::nullopt;
       if (t.text == "}") {
-        stack.pop_back();
+        open.pop_back();
       } else if (t.text == "JOINT") {
-        if (auto e = open(stack.back().joint, t.line)) return e;
+        if (auto e = openJoint(s, open.back(), t.line)) return e;
+        open.push_back(int(s.joints.size()) - 1);
       } else if (t.text == "End" || t.text == "End Site") {
-        Token site = tok_.next();
-        if (site.text != "Site") return err(site.line, "expected 'Site' after 'End', found '" + show(site) + "'");
-        if (auto e = expect("{")) return e;
-        if (auto e = expect("OFFSET")) return e;
-        Joint& j = s.joints[stack.back().joint];
-        if (auto e = parseVec3(j.endSite)) return e;
-        j.hasEndSite = true;
-        if (auto e = expect("}")) return e;
+        if (auto e = parseEndSite(s.joints[open.back()])) return e;
       } else {
-        return err(t.line, "expected JOINT, End Site or '}' in joint '" + s.joints[stack.back().joint].name +
-                               "', found '" + show(t) + "'");
+        return err(t.line, "expected JOINT, End Site or '}' in joint '" + s.joints[open.back()].name + "', found '" +
+                               show(t) + "'");
       }
     }
     return std::nullopt;
