@@ -374,15 +374,8 @@ void startState(ui::AppState& state, const GuiOptions& o, const PenInput* pen) {
   wireRetrieval(state);
   wireHistogramSearch(state);
   openLibrary(state, o.db.empty() ? defaultLibraryPath() : o.db);
-  if (!o.open.empty() && ui::openDocument(state, o.open)) {
-    // Start where the document needs work.
-    bool hasT = state.doc.tpose.has(SketchJoint::root),
-         hasPost = !state.doc.initial.strokes.empty() || state.doc.initial.has(SketchJoint::root);
-    ui::setStep(state, !hasT      ? ui::WorkflowStep::tpose
-                       : !hasPost ? ui::WorkflowStep::postures
-                                  : ui::WorkflowStep::labels);
-  } else
-    ui::setStep(state, ui::WorkflowStep::tpose);
+  // Start where the document needs work: an opened sketch is put on its step as File > Open puts it.
+  if (o.open.empty() || !ui::openDocument(state, o.open)) ui::setStep(state, ui::stepDocumentNeeds(state.doc));
   if (o.benchFrames > 0) fillBenchSketch(state);
   if (!o.searchQuery.empty()) startupSearch(state, o.searchQuery);
   if (!o.scriptText.empty()) startupScript(state, o);

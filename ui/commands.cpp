@@ -580,6 +580,12 @@ void setStep(AppState& s, WorkflowStep step) {
     case WorkflowStep::findMotion: break;
   }
 }
+WorkflowStep stepDocumentNeeds(const SketchDocument& d) {
+  auto drawn = [](const Figure& f) { return !f.strokes.empty() || f.has(SketchJoint::root); };
+  if (!drawn(d.tpose)) return WorkflowStep::tpose;
+  if (drawn(d.initial)) return WorkflowStep::labels;  // (a T-pose not labelled yet is labelled there too)
+  return d.tpose.has(SketchJoint::root) ? WorkflowStep::postures : WorkflowStep::tpose;  // unlabelled: maybe unfinished
+}
 void clickStepHeader(AppState& s, WorkflowStep step) {
   if (step == s.step)
     s.stepFolded = !s.stepFolded;
@@ -688,7 +694,7 @@ void newDocument(AppState& s) {
   s.results.clear(), s.resultThumbnails.clear(), s.chosenResult = -1;  // found for the old sketch
   s.sketchCamera.reset();
   s.uncertainJoints = {};
-  setStep(s, WorkflowStep::tpose);  // a new sketch starts at step 1, on the T-pose layer
+  setStep(s, stepDocumentNeeds(s.doc));  // a new sketch starts at step 1, on the T-pose layer
   markDocumentSaved(s);
   // The old sketch's words go with it (a Keys tab "undid ..." must not stay on the status line).
   s.messages.clear();
@@ -717,6 +723,7 @@ bool openDocument(AppState& s, const std::string& path) {
   s.uncertainJoints = {};
   s.results.clear(), s.resultThumbnails.clear(), s.chosenResult = -1;  // found for the sketch before
   s.sketchCamera.reset();
+  setStep(s, stepDocumentNeeds(s.doc));  // (before "Opened": a step change clears the old step's words)
   const auto bounds = drawingBounds(s.doc);
   if (bounds && (bounds->first.x < 0 || bounds->first.y < 0 || bounds->second.x > s.doc.canvasWidth ||
                  bounds->second.y > s.doc.canvasHeight)) {
@@ -896,6 +903,7 @@ void acceptRecovery(AppState& s) {
   s.recoveryOffer.reset();
   if (origin && !origin->empty()) s.documentPath = *origin;
   s.canvas.canvasSize = {s.doc.canvasWidth, s.doc.canvasHeight};
+  setStep(s, stepDocumentNeeds(s.doc));
   postMessage(s, Message::info, "Recovered the autosaved sketch (save it to keep it)");
   takeSavedMotionOf(s, s.doc, s.recoveryPath);
   takeSavedKeysOf(s, s.doc, s.recoveryPath);

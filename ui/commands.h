@@ -83,6 +83,12 @@ void redo(AppState& s);
 void setLayer(AppState& s, Layer l);
 void setTool(AppState& s, Tool t);
 void setStep(AppState& s, WorkflowStep step);
+// The step a document just put in place (--open, File > Open, a recovered autosave, New) starts on: where it
+// needs work. Step 3 (the labels) once the T-pose and the initial posture are drawn (ink or a root), labelled or
+// not; before that step 2 when the T-pose has its root, else step 1 (a T-pose of ink alone may be unfinished).
+// Every way of replacing the document opens it through this, so the same sketch shows the same step however it
+// came; a motion saved with the sketch then moves on to step 5 once it is shown.
+WorkflowStep stepDocumentNeeds(const SketchDocument& d);
 // A click on a step's header in the left panel: another step's opens that step (setStep); the open step's own
 // folds it shut, or opens it again, so all five headers fit the panel (a 1024x600 window hides steps 4 and 5
 // under step 3's joint list). Any step change opens the step.
@@ -113,7 +119,9 @@ void requestNew(AppState& s);
 void requestOpen(AppState& s, const std::string& path);
 void requestQuit(AppState& s);
 void newDocument(AppState& s);  // at once, unsaved changes or not; back to step 1 (the T-pose)
-bool openDocument(AppState& s, const std::string& path);  // errors go to documentError, never a crash
+// Errors go to documentError, never a crash (the sketch and its step then stay); an opened sketch starts on
+// stepDocumentNeeds.
+bool openDocument(AppState& s, const std::string& path);
 // View > Fit canvas: the whole paper in view, unrotated; New does it (not the
 // last sketch's zoom or fitted view). Open keeps the view for a drawing inside the paper.
 void fitCanvas(AppState& s);
@@ -149,7 +157,7 @@ std::string renderRecovery(const RecoverySnapshot& snapshot);
 // dropping a queued one): saving, discarding the offer, a clean quit.
 void removeRecoveryFiles(AppState& s);
 void checkRecovery(AppState& s);                          // at start-up: offer the recovery file
-void acceptRecovery(AppState& s);
+void acceptRecovery(AppState& s);  // the autosave replaces the sketch, on stepDocumentNeeds
 void discardRecovery(AppState& s);
 
 // --- library and 3D view

@@ -6,13 +6,15 @@ need Xvfb
 need xdotool
 need python3
 
+# MS_XVFB_DISPLAY=N (or :N) starts it on display N instead (runs beside others that keep to their own numbers).
 start_xvfb() {
   # -displayfd lets the server pick a free display (no race with other servers).
-  local fifo
+  local fifo at=()
+  [ -n "${MS_XVFB_DISPLAY:-}" ] && at=(":${MS_XVFB_DISPLAY#:}")
   fifo=$(mktemp -u)
   mkfifo "$fifo"
   # -noreset: a program started right after the last one quit must not meet a resetting server.
-  Xvfb -displayfd 3 -screen 0 1600x900x24 -nolisten tcp -noreset 3>"$fifo" >/dev/null 2>&1 &
+  Xvfb "${at[@]}" -displayfd 3 -screen 0 1600x900x24 -nolisten tcp -noreset 3>"$fifo" >/dev/null 2>&1 &
   XVFB_PID=$!
   local d=""
   read -r -t 10 d <"$fifo"
