@@ -8,10 +8,7 @@
 # Usage: gui_banner.sh MOTIONSKETCH DATA_DIR [OUT_DIR]
 APP=$1 DATA=$2 OUTDIR=${3:-}
 source "$(dirname "$0")/gui_lib.sh"
-PIX="python3 $(dirname "$0")/x_pixels.py"
-start_xvfb
-private_workdir
-start_blank_1024x600
+start_blank_session
 # The left panel's first lines under the tab bar: x 10..280, y 64..104; how many red pixels (an error's colour).
 top_red() { xdotool mousemove 1000 440; sleep 0.5; $PIX text 10 64 280 104 | cut -d' ' -f2; }
 open_file() {
@@ -22,7 +19,9 @@ open_file() {
 
 open_file "$DATA/walk39/mouse_run2_suggested.msketch.json"
 grep -q "Opened .*mouse_run2_suggested" "$LOG" || fail "the run sketch did not open"
-xdotool mousemove --sync 165 342; sleep 0.2; xdotool click 1; sleep 0.6  # step 3 (step 1 open)
+# Open puts the labelled sketch on step 3 (no header to click: one at step 3's old place would press its Flip).
+xdotool mousemove 1000 440; sleep 0.4
+$PIX button-row 50 131 280 149 >/dev/null || fail "Open did not land on step 3 (no step 3 header under steps 1 and 2)"
 xdotool mousemove --sync 150 450; sleep 0.2
 for _ in 1 2 3 4 5 6 7 8; do xdotool click 5; sleep 0.05; done  # the wheel: the panel scrolled to its end
 sleep 0.5

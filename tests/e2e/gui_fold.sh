@@ -8,10 +8,7 @@
 # Usage: gui_fold.sh MOTIONSKETCH DATA_DIR [OUT_DIR]
 APP=$1 DATA=$2 OUTDIR=${3:-}
 source "$(dirname "$0")/gui_lib.sh"
-PIX="python3 $(dirname "$0")/x_pixels.py"
-start_xvfb
-private_workdir
-start_blank_1024x600
+start_blank_session
 # A step header is a button-coloured row across the panel (x 50..280); the headers are 31 px apart from y 67.
 header_at() { xdotool mousemove 1000 440; sleep 0.4; $PIX button-row 50 $(($1 - 9)) 280 $(($1 + 9)) >/dev/null; }
 
@@ -19,8 +16,14 @@ xdotool key ctrl+o; sleep 0.8
 xdotool key ctrl+a; xdotool type --delay 20 "$DATA/walk39/mouse_run2_suggested.msketch.json"; sleep 0.2
 xdotool key Return; sleep 1.2
 grep -q "Opened .*mouse_run2_suggested" "$LOG" || fail "the run sketch did not open"
-# A double-click on step 3's header (step 1 open): the first opens step 3, which brings its Flip under the
-# pointer; the second must not press it.
+shot fold_opened
+header_at 140 || fail "Open did not land on step 3 (no step 3 header right under steps 1 and 2)"
+header_at 171 && fail "Open did not land on step 3 (step 4's header right under step 3's)"
+echo "Open lands on step 3: ok"
+# A double-click on step 3's header with step 1 open (step 1's header first, then a pause longer than a
+# double-click): the first click opens step 3, which brings its Flip under the pointer; the second must not press it.
+xdotool mousemove --sync 165 78; sleep 0.2; xdotool click 1; sleep 1.0  # step 1's header
+header_at 342 || fail "step 1 opened, no step 3 header at y 342 to double-click"
 xdotool mousemove --sync 165 342; sleep 0.2; xdotool click --repeat 2 --delay 120 1; sleep 0.6
 shot fold_step3_open
 grep -q "Flipped" "$LOG" && fail "the second click of a double-click on step 3's header pressed Flip"

@@ -9,9 +9,7 @@
 # Usage: gui_label.sh MOTIONSKETCH [OUT_DIR]
 APP=$1 OUTDIR=${2:-}
 source "$(dirname "$0")/gui_lib.sh"
-start_xvfb
-private_workdir
-start_blank_1024x600
+start_blank_session
 
 # The canvas's paper lies at x 321..751, y 159..429 in this window: the head a circle of radius 18.
 drag $(ring 536 182 18)

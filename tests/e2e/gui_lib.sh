@@ -5,6 +5,7 @@ need() { command -v "$1" >/dev/null 2>&1 || { echo "SKIP: $1 not installed"; exi
 need Xvfb
 need xdotool
 need python3
+PIX="python3 $(dirname "${BASH_SOURCE[0]}")/x_pixels.py"  # x_pixels.py: pixels of the screen, buttons on it
 
 # MS_XVFB_DISPLAY=N (or :N) starts it on display N instead (runs beside others that keep to their own numbers).
 start_xvfb() {
@@ -129,6 +130,14 @@ drag() {
     else xdotool mousemove ${p%,*} ${p#*,}; sleep 0.02; fi
   done
   sleep 0.1; xdotool mouseup 1; sleep 0.3
+}
+
+# The start of the tests at 1024x600 on an empty library: a private X server (start_xvfb) and work folder
+# (private_workdir), then the program in its window (start_blank_1024x600). ($PIX reads the screen's pixels.)
+start_blank_session() {
+  start_xvfb
+  private_workdir
+  start_blank_1024x600
 }
 
 # The program ($APP) on an empty library in a 1024x600 window, saving to $SAVED

@@ -8,10 +8,7 @@
 # Usage: gui_messages.sh MOTIONSKETCH DATA_DIR [OUT_DIR]
 APP=$1 DATA=$2 OUTDIR=${3:-}
 source "$(dirname "$0")/gui_lib.sh"
-PIX="python3 $(dirname "$0")/x_pixels.py"
-start_xvfb
-private_workdir
-start_blank_1024x600
+start_blank_session
 # The status line's message: x 0..585 (the counts start right of it), y 571..591.
 status() { xdotool mousemove 1000 440; sleep 0.5; $PIX text 4 571 585 591; }
 right() { status | cut -d' ' -f1; }

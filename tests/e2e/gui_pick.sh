@@ -7,9 +7,7 @@
 # Usage: gui_pick.sh MOTIONSKETCH DATA_DIR [OUT_DIR]
 APP=$1 DATA=$2 OUTDIR=${3:-}
 source "$(dirname "$0")/gui_lib.sh"
-start_xvfb
-private_workdir
-start_blank_1024x600
+start_blank_session
 cp "$DATA/walk48/mouse_jump3_suggested.msketch.json" "$WORK/jump.msketch.json"
 # The window's default view of the paper: canvas px = (800, 102.34) + (screen - (536, 187)) * 3.7165.
 screen_of() {
@@ -30,13 +28,13 @@ xdotool key ctrl+o; sleep 0.8
 xdotool key ctrl+a; xdotool type --delay 20 "$WORK/jump.msketch.json"; sleep 0.2
 xdotool key Return; sleep 1.2
 grep -q "Opened .*jump.msketch.json" "$LOG" || fail "the jump sketch did not open"
-xdotool mousemove --sync 165 342; sleep 0.2; xdotool click 1; sleep 0.6  # step 3's header (Open leaves step 2 open)
-xdotool mousemove --sync 138 222; sleep 0.2; xdotool click 1; sleep 0.6  # its Initial posture button
+# Open puts the labelled sketch on step 3 (with steps 1 and 2 shut): its Initial posture button.
+xdotool mousemove --sync 138 222; sleep 0.2; xdotool click 1; sleep 0.6
 shot pick_before
 # The crowd also pushes the root's name 20 px right of its ring: a thin grey line joins them (x 482..492 on the
 # ring's row, paper-coloured without it).
 xdotool mousemove 1000 440; sleep 0.4
-LEADER=$(python3 "$(dirname "$0")/x_pixels.py" colour 482 335 492 336 135 140 154)
+LEADER=$($PIX colour 482 335 492 336 135 140 154)
 [ "$LEADER" -ge 3 ] || fail "no line joins the crouch's root to its name pushed aside ($LEADER grey pixels)"
 echo "a name pushed away from its ring is joined to it: ok"
 read -r LX LY < <(screen_of "$WORK/jump.msketch.json" l_shoulder)

@@ -6,9 +6,7 @@
 # Usage: gui_sideon.sh MOTIONSKETCH DATA_DIR [OUT_DIR]
 APP=$1 DATA=$2 OUTDIR=${3:-}
 source "$(dirname "$0")/gui_lib.sh"
-start_xvfb
-private_workdir
-start_blank_1024x600
+start_blank_session
 cp "$DATA/walk48/mouse_jump3_suggested.msketch.json" "$WORK/jump.msketch.json"
 cp "$WORK/jump.msketch.json" "$WORK/before.msketch.json"
 
@@ -16,12 +14,12 @@ xdotool key ctrl+o; sleep 0.8
 xdotool key ctrl+a; xdotool type --delay 20 "$WORK/jump.msketch.json"; sleep 0.2
 xdotool key Return; sleep 1.2
 grep -q "Opened .*jump.msketch.json" "$LOG" || fail "the jump sketch did not open"
-xdotool mousemove --sync 165 342; sleep 0.2; xdotool click 1; sleep 0.6  # step 3's header (Open leaves step 2 open)
-xdotool mousemove --sync 75 253; sleep 0.2; xdotool click 1; sleep 0.6   # its Closing posture button
+# Open puts the labelled sketch on step 3 (with steps 1 and 2 shut): its Closing posture button.
+xdotool mousemove --sync 75 253; sleep 0.2; xdotool click 1; sleep 0.6
 xdotool mousemove 1000 440; sleep 0.4
 shot sideon_before
 # "Facing: side on" and its Flip button on the row at y 346: the button is ImGui's blue between x 126 and 160.
-python3 "$(dirname "$0")/x_pixels.py" button-row 128 338 158 354 >/dev/null ||
+$PIX button-row 128 338 158 354 >/dev/null ||
   fail "no Flip button beside the side-view figure's facing (step 3, closing posture)"
 xdotool mousemove --sync 143 346; sleep 0.2; xdotool click 1; sleep 0.6
 shot sideon_flipped

@@ -6,10 +6,7 @@
 # Usage: gui_stepmsg.sh MOTIONSKETCH DATA_DIR [OUT_DIR]
 APP=$1 DATA=$2 OUTDIR=${3:-}
 source "$(dirname "$0")/gui_lib.sh"
-PIX="python3 $(dirname "$0")/x_pixels.py"
-start_xvfb
-private_workdir
-start_blank_1024x600
+start_blank_session
 cp "$DATA/walk48/mouse_walk1_suggested.msketch.json" "$WORK/walk.msketch.json"
 # The step message's dismiss button: ImGui's blue in the panel's right column (x 262..270), below the Flip row;
 # nothing else there is button-coloured while step 3 is open.
@@ -19,8 +16,8 @@ xdotool key ctrl+o; sleep 0.8
 xdotool key ctrl+a; xdotool type --delay 20 "$WORK/walk.msketch.json"; sleep 0.2
 xdotool key Return; sleep 1.2
 grep -q "Opened .*walk.msketch.json" "$LOG" || fail "the walk sketch did not open"
-xdotool mousemove --sync 165 342; sleep 0.2; xdotool click 1; sleep 0.6  # step 3's header (Open leaves step 2 open)
-xdotool mousemove --sync 138 222; sleep 0.2; xdotool click 1; sleep 0.6  # its Initial posture button
+# Open puts the labelled sketch on step 3 (with steps 1 and 2 shut): its Initial posture button.
+xdotool mousemove --sync 138 222; sleep 0.2; xdotool click 1; sleep 0.6
 dismiss_in_view && fail "a step message is in view before anything was done: this check needs none"
 # The small figure saying which side is the character's left, beside Facing at the panel's right: its blue (the
 # character's left arm and leg, 90 200 255) and orange (its right, 255 160 90) in view.

@@ -8,9 +8,7 @@
 # Usage: gui_suggest_all.sh MOTIONSKETCH [OUT_DIR]
 APP=$1 OUTDIR=${2:-}
 source "$(dirname "$0")/gui_lib.sh"
-start_xvfb
-private_workdir
-start_blank_1024x600
+start_blank_session
 
 # The canvas's paper lies at x 321..751, y 159..429 in this window. The T-pose (step 1 is open):
 drag $(ring 536 170 20)

@@ -38,7 +38,7 @@ xdotool key ctrl+a; xdotool type --delay 40 "$DATA/wave.msketch.json"; sleep 0.2
 xdotool key Return; sleep 1
 [ "$(asked 'opening wave.msketch.json')" = 1 ] || fail "Open with an unsaved stroke did not ask"
 import -window root "$OUTDIR/unsaved_open_prompt.png" 2>/dev/null
-# Discard: the wave opens.
+# Nothing opens before the answer, nor on Cancel (Esc): the sketch and its step stay.
 xdotool mousemove 0 0
 grep -q "Opened .*wave.msketch.json" "$LOG" && fail "Open replaced the sketch before the answer"
 xdotool key Escape; sleep 0.5
