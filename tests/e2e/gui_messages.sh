@@ -30,8 +30,10 @@ saved=$(right)
 drag $(seg 460,320 520,360)
 shot messages_edited
 [ "$(right)" != "$saved" ] || fail "'Saved ...' stays on the status line after an edit"
-xdotool mousemove --sync 170 290; sleep 0.2; xdotool click 1; sleep 0.6  # step 2
+xdotool mousemove --sync 170 311; sleep 0.2; xdotool click 1; sleep 0.6  # step 2's header (step 1 open)
 shot messages_step2
+xdotool mousemove 1000 440; sleep 0.4
+$PIX button-row 50 100 280 118 >/dev/null || fail "step 2 did not open (its header is not right under step 1's)"
 [ "$(right)" != "$saved" ] || fail "'Saved ...' came back on the status line on a step change (the sketch changed)"
 echo "saved word goes with the next edit: ok"
 
