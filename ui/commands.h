@@ -157,7 +157,7 @@ std::string renderRecovery(const RecoverySnapshot& snapshot);
 // dropping a queued one): saving, discarding the offer, a clean quit.
 void removeRecoveryFiles(AppState& s);
 void checkRecovery(AppState& s);                          // at start-up: offer the recovery file
-void acceptRecovery(AppState& s);  // the autosave replaces the sketch, on stepDocumentNeeds
+void acceptRecovery(AppState& s);                         // the autosave replaces the sketch, on stepDocumentNeeds
 void discardRecovery(AppState& s);
 
 // --- library and 3D view

@@ -47,7 +47,7 @@ TEST(UiOpenStep, FileOpenLandsOnTheStepTheSketchNeedsFromAnyStep) {
     const char* file;
     WorkflowStep expected;
   } cases[] = {
-      {"wave.msketch.json", WorkflowStep::labels},                   // labelled throughout, with lines
+      {"wave.msketch.json", WorkflowStep::labels},  // labelled throughout, with lines
       {"walk48/mouse_jump3_suggested.msketch.json", WorkflowStep::labels},
       {"mouse_walker_caret_arms.msketch.json", WorkflowStep::labels},  // three figures drawn, no joint placed
       {"mouse_hand_on_head.msketch.json", WorkflowStep::tpose},        // only the T-pose drawn, not labelled
