@@ -169,8 +169,59 @@ nlohmann::json motionTraits(const Clip& c, const JointRoles& roles) {
       up = std::max(up, v);
       if (f == 0 || f + 1 == F.size()) upEnds = std::max(upEnds, v);
     }
+  // Steps: the extremes of the ankles' spread along the hips' facing (0.1 h hysteresis), each a foot's strike;
+  // cadence: steps per second between the first and the last extreme.
+  std::vector<int> strikes;
+  {
+    double lo = 1e300, hi = -1e300;
+    int dir = 0, at_ = 0;
+    for (size_t f = 0; f < F.size(); ++f) {
+      const Vec3 lat = at(F[f], SketchJoint::l_hip) - at(F[f], SketchJoint::r_hip);
+      const Vec3 fwd = normalized(Vec3{-lat.z, 0, lat.x});
+      const double v = dot(at(F[f], SketchJoint::l_ankle) - at(F[f], SketchJoint::r_ankle), fwd);
+      if (v > hi) hi = v, at_ = dir >= 0 ? int(f) : at_;
+      if (v < lo) lo = v, at_ = dir <= 0 ? int(f) : at_;
+      if (dir >= 0 && v < hi - 0.1 * h) {
+        if (dir > 0) strikes.push_back(at_);
+        dir = -1, lo = v, at_ = int(f);
+      } else if (dir <= 0 && v > lo + 0.1 * h) {
+        if (dir < 0) strikes.push_back(at_);
+        dir = 1, hi = v, at_ = int(f);
+      }
+    }
+  }
+  const double cadence = strikes.size() >= 2 ? double(strikes.size() - 1) /
+                                                    ((strikes.back() - strikes.front()) * c.frameTime)
+                                              : 0.0;
   const Vec3 r0 = at(F.front(), SketchJoint::root), r1 = at(F.back(), SketchJoint::root);
-  return {{"seconds", c.duration()},
+  // Vertical ranges in leg lengths (hip to knee to ankle, first frame), view-free as a drawing shows them: per
+  // wrist and the root its height less the line from its first to its last frame's; per ankle its rise over
+  // the lowest the ankles get.
+  const double leg = length(at(F[0], SketchJoint::l_hip) - at(F[0], SketchJoint::l_knee)) +
+                     length(at(F[0], SketchJoint::l_knee) - at(F[0], SketchJoint::l_ankle));
+  auto vrange = [&](SketchJoint j) {
+    const double y0 = at(F.front(), j).y, y1 = at(F.back(), j).y;
+    double lo = 1e300, hi = -1e300;
+    for (size_t f = 0; f < F.size(); ++f) {
+      const double v = at(F[f], j).y - (y0 + (y1 - y0) * double(f) / double(std::max<size_t>(1, F.size() - 1)));
+      lo = std::min(lo, v), hi = std::max(hi, v);
+    }
+    return (hi - lo) / leg;
+  };
+  double ankleRise = 0;
+  for (const auto& P : F)
+    ankleRise = std::max({ankleRise, (at(P, SketchJoint::l_ankle).y - floorY) / leg,
+                          (at(P, SketchJoint::r_ankle).y - floorY) / leg});
+  double endsDy = 0;
+  for (const auto* P : {&F.front(), &F.back()})
+    endsDy = std::max(endsDy, std::abs(at(*P, SketchJoint::l_ankle).y - at(*P, SketchJoint::r_ankle).y) / leg);
+  return {{"steps", strikes.size()},
+          {"wrist_vrange", std::max(vrange(SketchJoint::l_wrist), vrange(SketchJoint::r_wrist))},
+          {"root_vrange", vrange(SketchJoint::root)},
+          {"ankle_rise", ankleRise},
+          {"ends_ankle_dy", endsDy},
+          {"cadence", cadence},
+          {"seconds", c.duration()},
           {"speed", std::hypot(r1.x - r0.x, r1.z - r0.z) / h / c.duration()},
           {"flight", double(flight) / c.frameCount},
           {"knee", knee},
@@ -272,6 +323,12 @@ int main(int argc, char** argv) {
       now.prior.targetTolerance = std::stod(next());
     else if (a == "--duration-window")
       now.prior.targetWindow = std::stod(next());
+    else if (a == "--bob-weight")
+      now.prior.bobWeight = std::stod(next());
+    else if (a == "--bob-tolerance")
+      now.prior.bobTolerance = std::stod(next());
+    else if (a == "--bob-floor")
+      now.prior.bobFloor = std::stod(next());
     else if (a == "--beside-lines-stay")
       besideLinesFollow = false;
     else if (a == "--hold-out") {
@@ -438,6 +495,17 @@ int main(int argc, char** argv) {
             row["end_delta"] = bench::poseAngleDegrees(d.truth, 0, d.truth, d.truth.frameCount - 1, roles);
             row["traits"] = motionTraits(d.truth, roles);
             row["drawn_travel_px"] = length(d.doc.closing.at(SketchJoint::root) - d.doc.initial.at(SketchJoint::root));
+            for (const Figure* f : {&d.doc.tpose, &d.doc.initial, &d.doc.closing}) {  // the drawing itself
+              nlohmann::json fig = nlohmann::json::object();
+              for (int j = 0; j < kSketchJointCount; ++j)
+                if (f->joints[size_t(j)]) fig[sketchJointName(SketchJoint(j))] = {f->joints[size_t(j)]->x, f->joints[size_t(j)]->y};
+              row["sketch"]["figures"].push_back(fig);
+            }
+            for (const Trajectory& tr : d.doc.trajectories) {
+              nlohmann::json pts = nlohmann::json::array();
+              for (const InkPoint& q : tr.points) pts.push_back({q.x, q.y});
+              row["sketch"]["lines"].push_back({{"joint", sketchJointName(tr.joint)}, {"points", pts}});
+            }
             for (const RetrievalResult& r : *res) {
               row["results"].push_back({{"clip", r.clip}, {"action", issueAction(seenAction(r.clip, r.mirrored))},
                                         {"score", r.score}, {"start", r.startFrame}, {"end", r.endFrame},
