@@ -28,9 +28,10 @@
 // whose own performance it holds). "by_action" gives the same counts per
 // drawn action (the issue's reading). MS_EVAL_DUMP=FILE writes one JSON line
 // per drawing and variant: the drawing (clip, frames, yaw, lined joints, how
-// far its pose moves, what the drawn segment does: motionTraits) and every result asked for (--top), the
-// first 10 with their traits, for analysis; MS_TRAITS_OF=NAME prints the traits of every 1 s window of
-// the clips whose name holds NAME, and exits. "by_visible_action" is "by_action" without the waves whose
+// far its pose moves, what the drawn segment does: motionTraits, with its steps, cadence and vertical ranges:
+// gaitTraits), the drawing itself ("sketch": the T-pose, initial and closing figures' joints and each line's
+// points) and every result asked for (--top), the first 10 with their traits, for analysis; MS_TRAITS_OF=NAME
+// prints the traits of every 1 s window of the clips whose name holds NAME, and exits. "by_visible_action" is "by_action" without the waves whose
 // wrists do not go to and fro (reverse under twice at 0.02 body heights): their hand waves beyond the
 // wrist, the stick figure's last joint, so no drawing shows them as a wave.
 // --beside H: a motion in place (its root travelling under 0.3 figure
@@ -111,6 +112,60 @@ PostureStore storeWithout(const PostureStore& s, int k) {
   return out;
 }
 
+// A gait's measures for the dump (F the segment's joint positions, h the body height, floorY the lowest ankle):
+// steps, the extremes of the ankles' spread along the hips' facing (0.1 h hysteresis), each a foot's strike, and
+// cadence, steps per second between the first and the last; vertical ranges in leg lengths (hip to knee to
+// ankle, first frame), view-free as a drawing shows them (the views are 0-15 degrees from level): per wrist and
+// the root its height less the line from its first frame's to its last frame's, the ankles' highest rise over
+// floorY, and the larger height gap between the ankles at the two ends.
+nlohmann::json gaitTraits(const std::vector<std::vector<Vec3>>& F, const JointRoles& roles, double frameTime, double h,
+                          double floorY) {
+  auto at = [&](const std::vector<Vec3>& P, SketchJoint j) { return P[size_t(roles[j])]; };
+  std::vector<int> strikes;  // the extremes after the first (reversals, as the wrists' count)
+  double lo = 1e300, hi = -1e300;
+  int dir = 0, hiAt = 0, loAt = 0;
+  for (int f = 0; f < int(F.size()); ++f) {
+    const Vec3 lat = at(F[size_t(f)], SketchJoint::l_hip) - at(F[size_t(f)], SketchJoint::r_hip);
+    const Vec3 facing = normalized(Vec3{-lat.z, 0, lat.x});
+    const double v = dot(at(F[size_t(f)], SketchJoint::l_ankle) - at(F[size_t(f)], SketchJoint::r_ankle), facing);
+    if (v > hi) hi = v, hiAt = f;
+    if (v < lo) lo = v, loAt = f;
+    if (dir >= 0 && v < hi - 0.1 * h) {
+      if (dir > 0) strikes.push_back(hiAt);
+      dir = -1, lo = v, loAt = f;
+    } else if (dir <= 0 && v > lo + 0.1 * h) {
+      if (dir < 0) strikes.push_back(loAt);
+      dir = 1, hi = v, hiAt = f;
+    }
+  }
+  const double cadence =
+      strikes.size() >= 2 ? double(strikes.size() - 1) / ((strikes.back() - strikes.front()) * frameTime) : 0.0;
+  const double leg = length(at(F[0], SketchJoint::l_hip) - at(F[0], SketchJoint::l_knee)) +
+                     length(at(F[0], SketchJoint::l_knee) - at(F[0], SketchJoint::l_ankle));
+  auto vrange = [&](SketchJoint j) {
+    const double y0 = at(F.front(), j).y, y1 = at(F.back(), j).y;
+    double lo = 1e300, hi = -1e300;
+    for (size_t f = 0; f < F.size(); ++f) {
+      const double v = at(F[f], j).y - (y0 + (y1 - y0) * double(f) / double(std::max<size_t>(1, F.size() - 1)));
+      lo = std::min(lo, v), hi = std::max(hi, v);
+    }
+    return (hi - lo) / leg;
+  };
+  double ankleRise = 0;
+  for (const auto& P : F)
+    ankleRise = std::max(
+        {ankleRise, (at(P, SketchJoint::l_ankle).y - floorY) / leg, (at(P, SketchJoint::r_ankle).y - floorY) / leg});
+  double endsDy = 0;
+  for (const auto* P : {&F.front(), &F.back()})
+    endsDy = std::max(endsDy, std::abs(at(*P, SketchJoint::l_ankle).y - at(*P, SketchJoint::r_ankle).y) / leg);
+  return {{"steps", strikes.size()},
+          {"cadence", cadence},
+          {"wrist_vrange", std::max(vrange(SketchJoint::l_wrist), vrange(SketchJoint::r_wrist))},
+          {"root_vrange", vrange(SketchJoint::root)},
+          {"ankle_rise", ankleRise},
+          {"ends_ankle_dy", endsDy}};
+}
+
 // What a segment does, for the dump's analysis (body height h: the head over the lowest ankle at its first
 // frame): duration, root ground speed in h/s, the share of frames with both feet off the floor by 0.03 h,
 // knee and elbow flexion (degrees, mean of both sides at both ends), the trunk's lean from vertical, and
@@ -169,67 +224,18 @@ nlohmann::json motionTraits(const Clip& c, const JointRoles& roles) {
       up = std::max(up, v);
       if (f == 0 || f + 1 == F.size()) upEnds = std::max(upEnds, v);
     }
-  // Steps: the extremes of the ankles' spread along the hips' facing (0.1 h hysteresis), each a foot's strike;
-  // cadence: steps per second between the first and the last extreme.
-  std::vector<int> strikes;
-  {
-    double lo = 1e300, hi = -1e300;
-    int dir = 0, at_ = 0;
-    for (size_t f = 0; f < F.size(); ++f) {
-      const Vec3 lat = at(F[f], SketchJoint::l_hip) - at(F[f], SketchJoint::r_hip);
-      const Vec3 fwd = normalized(Vec3{-lat.z, 0, lat.x});
-      const double v = dot(at(F[f], SketchJoint::l_ankle) - at(F[f], SketchJoint::r_ankle), fwd);
-      if (v > hi) hi = v, at_ = dir >= 0 ? int(f) : at_;
-      if (v < lo) lo = v, at_ = dir <= 0 ? int(f) : at_;
-      if (dir >= 0 && v < hi - 0.1 * h) {
-        if (dir > 0) strikes.push_back(at_);
-        dir = -1, lo = v, at_ = int(f);
-      } else if (dir <= 0 && v > lo + 0.1 * h) {
-        if (dir < 0) strikes.push_back(at_);
-        dir = 1, hi = v, at_ = int(f);
-      }
-    }
-  }
-  const double cadence = strikes.size() >= 2 ? double(strikes.size() - 1) /
-                                                    ((strikes.back() - strikes.front()) * c.frameTime)
-                                              : 0.0;
   const Vec3 r0 = at(F.front(), SketchJoint::root), r1 = at(F.back(), SketchJoint::root);
-  // Vertical ranges in leg lengths (hip to knee to ankle, first frame), view-free as a drawing shows them: per
-  // wrist and the root its height less the line from its first to its last frame's; per ankle its rise over
-  // the lowest the ankles get.
-  const double leg = length(at(F[0], SketchJoint::l_hip) - at(F[0], SketchJoint::l_knee)) +
-                     length(at(F[0], SketchJoint::l_knee) - at(F[0], SketchJoint::l_ankle));
-  auto vrange = [&](SketchJoint j) {
-    const double y0 = at(F.front(), j).y, y1 = at(F.back(), j).y;
-    double lo = 1e300, hi = -1e300;
-    for (size_t f = 0; f < F.size(); ++f) {
-      const double v = at(F[f], j).y - (y0 + (y1 - y0) * double(f) / double(std::max<size_t>(1, F.size() - 1)));
-      lo = std::min(lo, v), hi = std::max(hi, v);
-    }
-    return (hi - lo) / leg;
-  };
-  double ankleRise = 0;
-  for (const auto& P : F)
-    ankleRise = std::max({ankleRise, (at(P, SketchJoint::l_ankle).y - floorY) / leg,
-                          (at(P, SketchJoint::r_ankle).y - floorY) / leg});
-  double endsDy = 0;
-  for (const auto* P : {&F.front(), &F.back()})
-    endsDy = std::max(endsDy, std::abs(at(*P, SketchJoint::l_ankle).y - at(*P, SketchJoint::r_ankle).y) / leg);
-  return {{"steps", strikes.size()},
-          {"wrist_vrange", std::max(vrange(SketchJoint::l_wrist), vrange(SketchJoint::r_wrist))},
-          {"root_vrange", vrange(SketchJoint::root)},
-          {"ankle_rise", ankleRise},
-          {"ends_ankle_dy", endsDy},
-          {"cadence", cadence},
-          {"seconds", c.duration()},
-          {"speed", std::hypot(r1.x - r0.x, r1.z - r0.z) / h / c.duration()},
-          {"flight", double(flight) / c.frameCount},
-          {"knee", knee},
-          {"elbow", elbow},
-          {"lean", lean},
-          {"wrist_reversals", rev},
-          {"wrist_up", up},
-          {"wrist_up_ends", upEnds}};
+  nlohmann::json out = gaitTraits(F, roles, c.frameTime, h, floorY);
+  out.update(nlohmann::json{{"seconds", c.duration()},
+                            {"speed", std::hypot(r1.x - r0.x, r1.z - r0.z) / h / c.duration()},
+                            {"flight", double(flight) / c.frameCount},
+                            {"knee", knee},
+                            {"elbow", elbow},
+                            {"lean", lean},
+                            {"wrist_reversals", rev},
+                            {"wrist_up", up},
+                            {"wrist_up_ends", upEnds}});
+  return out;
 }
 
 struct Tally {
@@ -323,12 +329,6 @@ int main(int argc, char** argv) {
       now.prior.targetTolerance = std::stod(next());
     else if (a == "--duration-window")
       now.prior.targetWindow = std::stod(next());
-    else if (a == "--bob-weight")
-      now.prior.bobWeight = std::stod(next());
-    else if (a == "--bob-tolerance")
-      now.prior.bobTolerance = std::stod(next());
-    else if (a == "--bob-floor")
-      now.prior.bobFloor = std::stod(next());
     else if (a == "--beside-lines-stay")
       besideLinesFollow = false;
     else if (a == "--hold-out") {
@@ -482,9 +482,9 @@ int main(int argc, char** argv) {
             continue;
           }
           if (dump) {
-            nlohmann::json row = {{"kind", kinds[kind]}, {"variant", v}, {"truth", issueAction(truth)},
-                                  {"clip", d.clip}, {"yaw", d.yawDegrees}, {"seed", seed},
-                                  {"start", d.startFrame}, {"end", d.endFrame}};
+            nlohmann::json row = {{"kind", kinds[kind]}, {"variant", v},          {"truth", issueAction(truth)},
+                                  {"clip", d.clip},      {"yaw", d.yawDegrees},   {"elevation", d.elevationDegrees},
+                                  {"seed", seed},        {"start", d.startFrame}, {"end", d.endFrame}};
             if (d.habits) row["habits"] = bench::habitsJson(*d.habits);
             if (d.doc.durationSeconds) row["duration"] = *d.doc.durationSeconds;
             double act = 0;
@@ -498,7 +498,7 @@ int main(int argc, char** argv) {
             for (const Figure* f : {&d.doc.tpose, &d.doc.initial, &d.doc.closing}) {  // the drawing itself
               nlohmann::json fig = nlohmann::json::object();
               for (int j = 0; j < kSketchJointCount; ++j)
-                if (f->joints[size_t(j)]) fig[sketchJointName(SketchJoint(j))] = {f->joints[size_t(j)]->x, f->joints[size_t(j)]->y};
+                if (const auto& q = f->joints[size_t(j)]) fig[sketchJointName(SketchJoint(j))] = {q->x, q->y};
               row["sketch"]["figures"].push_back(fig);
             }
             for (const Trajectory& tr : d.doc.trajectories) {

@@ -759,13 +759,7 @@ class ImprovedSearch {
     p.sim = 1, p.offset = 0;
     for (size_t l = 0; l < s.lines.size(); ++l) {
       // Every second frame is plenty before resampling to trajectorySamples points.
-      const std::vector<Vec2> projected = projectedPath(st_, s.lines[l].joint, p.gi, p.gc, cam, 2);
-      auto path = resampleByArcLength(projected, o_.trajectorySamples);
-      if (o_.prior.bobWeight != 0) {
-        const double f = std::max(o_.prior.bobFloor * s.figureHeight, 1e-6);
-        const double r = std::log((verticalSpread(s.lines[l].points) + f) / (verticalSpread(projected) + f));
-        p.prior += o_.prior.bobWeight * std::max(0.0, std::abs(r) - std::log(std::max(o_.prior.bobTolerance, 1.0)));
-      }
+      auto path = resampleByArcLength(projectedPath(st_, s.lines[l].joint, p.gi, p.gc, cam, 2), o_.trajectorySamples);
       p.sim = std::min(p.sim, turningAngleSimilarity(turningAngles(path), drawnAngles[l], o_.turningEpsilon));
       double off = 0;
       for (size_t q = 0; q < path.size(); ++q) off += length(path[q] - drawnLines[l][q]);

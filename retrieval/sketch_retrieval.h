@@ -132,12 +132,6 @@ struct SegmentPriorSettings {
   double unlinedTravelWeight = 40;
   double lineOverrunWeight = 40;
   double travelMargin = 1.5;
-  // Per line, its vertical spread about its chord (trajectory_distance.h verticalSpread), drawn a against the
-  // projected path's b: bobWeight * max(0, |ln((a + F) / (b + F))| - ln bobTolerance), F = bobFloor * the
-  // T-pose figure's height.
-  double bobWeight = 0;
-  double bobTolerance = 1.3;
-  double bobFloor = 0.03;
 };
 
 // How many candidates each pass keeps (speed against recall).

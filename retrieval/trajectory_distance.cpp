@@ -79,16 +79,4 @@ std::vector<Vec2> resampleByArcLength(std::span<const Vec2> p, int count) {
   return out;
 }
 
-double verticalSpread(std::span<const Vec2> points) {
-  const double total = pathLength(points);
-  if (points.size() < 2 || total <= 0) return 0;
-  double run = 0, lo = 0, hi = 0;
-  for (size_t i = 0; i < points.size(); ++i) {
-    if (i > 0) run += length(points[i] - points[i - 1]);
-    const double v = points[i].y - (points.front().y + (points.back().y - points.front().y) * run / total);
-    lo = std::min(lo, v), hi = std::max(hi, v);
-  }
-  return hi - lo;
-}
-
 }  // namespace ms

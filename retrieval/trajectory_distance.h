@@ -40,8 +40,4 @@ std::vector<Vec2> resampleByArcLength(std::span<const Vec2> points, int count);
 // Polyline length.
 double pathLength(std::span<const Vec2> points);
 
-// How far the polyline goes up and down about its chord: the range of y less the chord's y at the same share of
-// the arc length (first point to last). The same for any sampling of one curve; 0 for fewer than 2 points.
-double verticalSpread(std::span<const Vec2> points);
-
 }  // namespace ms
