@@ -31,9 +31,9 @@
 // far its pose moves, what the drawn segment does: motionTraits, with its steps, cadence and vertical ranges:
 // gaitTraits), the drawing itself ("sketch": the T-pose, initial and closing figures' joints and each line's
 // points) and every result asked for (--top), the first 10 with their traits, for analysis; MS_TRAITS_OF=NAME
-// prints the traits of every 1 s window of the clips whose name holds NAME, and exits. "by_visible_action" is "by_action" without the waves whose
-// wrists do not go to and fro (reverse under twice at 0.02 body heights): their hand waves beyond the
-// wrist, the stick figure's last joint, so no drawing shows them as a wave.
+// prints the traits of every 1 s window of the clips whose name holds NAME, and exits. "by_visible_action" is
+// "by_action" without the waves whose wrists do not go to and fro (reverse under twice at 0.02 body heights):
+// their hand waves beyond the wrist, the stick figure's last joint, so no drawing shows them as a wave.
 // --beside H: a motion in place (its root travelling under 0.3 figure
 // heights on the canvas) is drawn with the closing figure H figure heights
 // to the right of the first, as people lay two poses out side by side.
