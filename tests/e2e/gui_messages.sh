@@ -8,10 +8,7 @@
 # Usage: gui_messages.sh MOTIONSKETCH DATA_DIR [OUT_DIR]
 APP=$1 DATA=$2 OUTDIR=${3:-}
 source "$(dirname "$0")/gui_lib.sh"
-PIX="python3 $(dirname "$0")/x_pixels.py"
-start_xvfb
-private_workdir
-start_blank_1024x600
+start_blank_session
 # The status line's message: x 0..585 (the counts start right of it), y 571..591.
 status() { xdotool mousemove 1000 440; sleep 0.5; $PIX text 4 571 585 591; }
 right() { status | cut -d' ' -f1; }
@@ -33,8 +30,10 @@ saved=$(right)
 drag $(seg 460,320 520,360)
 shot messages_edited
 [ "$(right)" != "$saved" ] || fail "'Saved ...' stays on the status line after an edit"
-xdotool mousemove --sync 170 290; sleep 0.2; xdotool click 1; sleep 0.6  # step 2
+xdotool mousemove --sync 170 311; sleep 0.2; xdotool click 1; sleep 0.6  # step 2's header (step 1 open)
 shot messages_step2
+xdotool mousemove 1000 440; sleep 0.4
+$PIX button-row 50 100 280 118 >/dev/null || fail "step 2 did not open (its header is not right under step 1's)"
 [ "$(right)" != "$saved" ] || fail "'Saved ...' came back on the status line on a step change (the sketch changed)"
 echo "saved word goes with the next edit: ok"
 
