@@ -33,8 +33,8 @@ xdotool key ctrl+o; sleep 0.8
 xdotool key ctrl+a; xdotool type --delay 20 "$WORK/run.msketch.json"; sleep 0.2
 xdotool key Return; sleep 1.2
 grep -q "Opened .*run.msketch.json" "$LOG" || fail "the run sketch did not open"
-click_at 165 342  # step 3's header (Open leaves step 2 open)
-click_at 138 222  # its Initial posture button
+# Open puts the labelled sketch on step 3 (with steps 1 and 2 shut): its Initial posture button.
+click_at 138 222
 read -r NX NY < <(screen_of "$WORK/run.msketch.json" neck)
 read -r LX LY < <(screen_of "$WORK/run.msketch.json" l_shoulder)
 echo "neck at $NX,$NY, left shoulder at $LX,$LY (screen px)"

@@ -24,7 +24,7 @@ xdotool key ctrl+o; sleep 0.8
 xdotool key ctrl+a; xdotool type --delay 20 "$WORK/wave.msketch.json"; sleep 0.2
 xdotool key Return; sleep 1.2
 grep -q "Opened .*wave.msketch.json" "$LOG" || fail "the wave sketch did not open"
-xdotool mousemove --sync 165 342; sleep 0.2; xdotool click 1; sleep 0.6  # step 3's header (Open leaves step 2 open)
+# (Open puts the drawn sketch on step 3, with steps 1 and 2 shut.)
 press_and_rest 98 284  # Suggest missing joints
 shot tooltip_suggest
 grep -q "Placed joints from your strokes" "$LOG" || fail "Suggest did not place the joints (is it at 98,284?)"
