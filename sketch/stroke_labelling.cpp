@@ -1445,7 +1445,10 @@ ArmsRead readArms(const ArmContext& c, const ArmsBasis& basis, int crossed, cons
       c.fromRoot.meet(hands[h], hands[1 - h], &px);
     std::optional<cv::Point> shoulderTip;
     std::vector<Vec2> poly = canvasPoly(r, spurs.empty() ? px : withSpurs(c.fromRoot, px, spurs, &shoulderTip), true);
-    for (Vec2& p : poly) p = nearestInk(c.ink, p, snap);
+    // (Both arms drawn a few px apart, on one path or all along: the pen's nearest ink alternates between the two
+    // arms' strokes, a zigzag that lengthens the path by up to a third; their thinned ink runs midway between them.)
+    if (hands[0] != hands[1] && !basis.together)
+      for (Vec2& p : poly) p = nearestInk(c.ink, p, snap);
     const J base = left ? J::l_shoulder : J::r_shoulder, mid = left ? J::l_elbow : J::r_elbow,
             tip = left ? J::l_wrist : J::r_wrist;
     // (Walked along the pen, the arm's shoulder is the pen's own turn near the chest, however near: the thinned
@@ -1453,7 +1456,8 @@ ArmsRead readArms(const ArmContext& c, const ArmsBasis& basis, int crossed, cons
     std::optional<double> shoulderAt;
     const double visible = polyLength(poly);  // (of the arm's path before it is started up the body)
     // (Seen from the side, the shoulders are on the body line, not the T-pose's shoulders' width out along the arms.)
-    if ((hands[0] == hands[1] || basis.together) && (c.legsShared || sideViewArm(c, poly, base, mid, tip)))
+    // (Both arms drawn a few px apart all along are seen from the side whatever their length.)
+    if ((hands[0] == hands[1] && (c.legsShared || sideViewArm(c, poly, base, mid, tip))) || basis.together)
       sideViewArmUpTheBody(c, poly), shoulderAt = 0.0, out.sideView = true;
     if (out.crossed) {
       poly = walks.path[1 - h];

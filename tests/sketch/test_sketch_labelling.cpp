@@ -1969,8 +1969,11 @@ TEST(StrokeLabelling, TwelfthHeldOutSet) {
   // 1072 / 1344 (79.8%), 51 of 84 (bars raised).
   // label49: with 3 line ends also read with both legs on the lowest's path and both arms on one other's (the
   // crouch in the caret style 11 -> 5 to correct): 1078 / 1344 (80.2%), 51 of 84 (bars raised).
+  // label58: both arms on one path or drawn a few px apart all along read on the thinned ink (the pen's nearest ink
+  // alternates between the two arms' strokes), and arms a few px apart all along seen from the side whatever their
+  // length: 1078 / 1344 (80.2%), 52 of 84 (the crouch seen from the side 0 -> 1 of 12: the chibi's, a dot head; bars raised).
   expectHeldOutSet({"held out 12", 121212, poseOf12, drawnHeldOut12, {400, 560}, 50, 450, 7}, builds, styles,
-                   {0.802, 51, 83});
+                   {0.802, 52, 83});
 }
 
 // A thirteenth held-out set, made at the start of label40 before any of its rules: three other builds (a child
@@ -2145,6 +2148,38 @@ TEST(StrokeLabelling, ThirteenthHeldOutSet) {
   // path seen from the side: 1163 / 1344 (86.5%), 56 of 84 (pushing 2 -> 3 of 12; bars raised).
   // label50: a leg drawn straight from the root (an inverted V) has its hip a little way down it and its knee at the
   // T-pose's root-to-knee share from the root: 1167 / 1344 (86.8%), 57 of 84 (bars raised).
+  // label58: both arms on one path or drawn a few px apart all along read on the thinned ink, not snapped to the
+  // pen's nearest ink (which alternates between the two arms' strokes, a zigzag a third longer than the arm, so the
+  // arms were taken for a front view's, the shoulders the T-pose's shoulders' width out along them), and arms a few
+  // px apart all along seen from the side whatever their length: 1182 / 1344 (87.9%), 60 of 84 (pushing 3 -> 4 of 12,
+  // sitting on a chair 5 -> 6, standing seen from the side 8 -> 9; bars raised).
   expectHeldOutSet({"held out 13", 131313, poseOf13, drawnHeldOut13, {400, 560}, 50, 450, 7}, builds, styles,
-                   {0.868, 57, 84});
+                   {0.879, 60, 84});
+}
+
+// Pushing seen from the side, both arms level forward a few px apart all along (set 13's pose and styles, the lanky
+// teen and the stocky adult, other mouse wobble; label58): the pen's nearest ink alternates between the two arms'
+// strokes, a zigzag that made their path a third longer than drawn, so they were taken for a front view's arms, the
+// shoulders the T-pose's shoulders' width out along them. Read on the thinned ink midway between the two, seen from
+// the side: the shoulders on the body line.
+TEST(StrokeLabelling, BothArmsAFewPxApartAllAlongHaveTheirShouldersOnTheBodyLine) {
+  const Proportions builds[] = {{135, 24, 90, 86, 14, 122, 118, 30}, {118, 40, 60, 56, 28, 64, 60, 32}};
+  int near = 0, within20 = 0, figures = 0;
+  for (const Proportions& p : builds)
+    for (int style : {0, 3})
+      for (unsigned seed = 1; seed <= 6; ++seed) {
+        std::mt19937 rng(seed);
+        const Figure tpose = poseOf13(p, {400, 560}, 0), truth = poseOf13(p, {850, 560}, 3);
+        const StrokeLabelling l = labelStrokes(drawnHeldOut13(truth, style, rng), &tpose);
+        ASSERT_TRUE(l.ok) << l.why;
+        double worst = 0;
+        for (J j : {J::l_shoulder, J::r_shoulder}) worst = std::max(worst, length(*l.joints[int(j)] - truth.at(j)));
+        std::printf("  pushing, style %d, seed %u: the shoulders at most %.0f px off\n", style, seed, worst);
+        near += worst <= 10, within20 += worst <= 20, ++figures;
+      }
+  std::printf("pushing seen from the side: both shoulders within 10 px on %d of %d figures, within 20 px on %d\n", near,
+              figures, within20);
+  // Before label58 (main at a6ff1b9): 4 and 9 of 24 (the shoulders 22-49 px out along the arms on most).
+  EXPECT_GE(near, 7);
+  EXPECT_GE(within20, 16);
 }
