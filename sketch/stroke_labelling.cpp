@@ -478,18 +478,29 @@ std::optional<cv::Point> nearestSkeletonPixel(const InkSkeleton& sk, const Raste
 }
 // Where the body leaves a loop head: the skeleton pixel nearest the loop's bottom, with 0.75 times its distance
 // out from the loop added (a torso bent forward reaches the loop from its side, the ink under the loop then an
-// arm's, further out from it).
+// arm's, further out from it). The bottom is straight below the centre, or towards the body's thinned ink on the whole
+// (its pixels' mean) where that leans over 10 degrees from straight down (and under 45): a figure leaning forward has
+// its neck at the loop's side, and arms held forward pass under the loop's lowest point (label58).
 std::optional<cv::Point> loopNeckPixel(const InkSkeleton& sk, const Raster& r, Vec2 centre, double radius) {
-  const Vec2 bottom = centre + Vec2{0, radius};
+  std::vector<cv::Point> on;
+  Vec2 sum{0, 0};
+  for (int y = 0; y < sk.on.rows; ++y)
+    for (int x = 0; x < sk.on.cols; ++x)
+      if (sk.on.at<uchar>(y, x)) on.push_back({x, y}), sum = sum + r.toCanvas({x, y});
+  Vec2 down{0, 1};
+  if (!on.empty()) {
+    const Vec2 d = sum * (1.0 / double(on.size())) - centre;
+    if (const double l = length(d); l > 1e-9 && d.y > std::cos(M_PI / 4) * l && std::abs(d.x) > std::sin(M_PI / 18) * l)
+      down = d * (1 / l);
+  }
+  const Vec2 bottom = centre + down * radius;
   std::optional<cv::Point> best;
   double bestD = 1e300;
-  for (int y = 0; y < sk.on.rows; ++y)
-    for (int x = 0; x < sk.on.cols; ++x) {
-      if (!sk.on.at<uchar>(y, x)) continue;
-      const Vec2 c = r.toCanvas({x, y});
-      if (const double d = length(c - bottom) + 0.75 * std::max(0.0, length(c - centre) - radius); d < bestD)
-        bestD = d, best = cv::Point(x, y);
-    }
+  for (cv::Point p : on) {
+    const Vec2 c = r.toCanvas(p);
+    if (const double d = length(c - bottom) + 0.75 * std::max(0.0, length(c - centre) - radius); d < bestD)
+      bestD = d, best = p;
+  }
   return best;
 }
 

@@ -1265,8 +1265,11 @@ TEST(StrokeLabelling, SeventhHeldOutSet) {
   // of 84 (a figure with 9 to correct now 10).
   // label50: a leg drawn straight from the root (an inverted V) has its hip a little way down it and its knee at the
   // T-pose's root-to-knee share from the root: 1145 / 1344 (85.2%), 52 of 84 (bars raised).
+  // label58: a loop head's neck looked for towards the body's thinned ink on the whole where that leans over 10
+  // degrees from straight down (a figure leaning: arms held forward pass under the loop's lowest point): 1147 / 1344
+  // (85.3%), 52 of 84 (bars raised).
   expectHeldOutSet({"held out 7", 70707, poseOf7, drawnHeldOut7, {400, 540}, 40, 420, 7}, builds, styles,
-                   {0.8519, 52, 84});
+                   {0.853, 52, 84});
 }
 
 // An eighth held-out set, made after the last label27 rule (set 7 was measured once before the hairpin, two-arc
@@ -1663,8 +1666,11 @@ TEST(StrokeLabelling, TenthHeldOutSet) {
   // (80.6%), 60 of 84 (bars raised).
   // label50: a leg drawn straight from the root (an inverted V) has its hip a little way down it and its knee at the
   // T-pose's root-to-knee share from the root: 1089 / 1344 (81.0%), 61 of 84 (bars raised).
+  // label58: a loop head's neck looked for towards the body's thinned ink on the whole where that leans over 10
+  // degrees from straight down (a figure leaning: arms held forward pass under the loop's lowest point): 1090 / 1344
+  // (81.1%), 62 of 84 (bars raised).
   expectHeldOutSet({"held out 10", 101010, poseOf10, drawnHeldOut10, {400, 560}, 50, 450, 7}, builds, styles,
-                   {0.810, 61, 84});
+                   {0.811, 62, 84});
 }
 
 // An eleventh held-out set, made at the start of the label30 pass, before any of its rules, and measured once, as
@@ -1777,8 +1783,11 @@ TEST(StrokeLabelling, EleventhHeldOutSet) {
   // of 12; bars raised). Left: bending forward (4), running (2).
   // label32: a reading that leaves a tenth of its ink unexplained is read again on a raster 1.5 times finer and that
   // reading taken where it leaves under 70% of it: 1308 / 1344 (97.3%), 80 of 84 (78 before; bars raised).
+  // label58: a loop head's neck looked for towards the body's thinned ink on the whole where that leans over 10
+  // degrees from straight down (a figure leaning: arms held forward pass under the loop's lowest point): 1315 / 1344
+  // (97.8%), 81 of 84 (bending forward 10 -> 12 of 12, running 10 -> 9; bars raised).
   expectHeldOutSet({"held out 11", 111111, poseOf11, drawnHeldOut11, {400, 560}, 50, 430, 7}, builds, styles,
-                   {0.973, 80, 84});
+                   {0.978, 81, 84});
 }
 
 // A twelfth held-out set, made at the start of the label32 pass, before any of its rules, and measured once, as it
@@ -1972,8 +1981,11 @@ TEST(StrokeLabelling, TwelfthHeldOutSet) {
   // label58: both arms on one path or drawn a few px apart all along read on the thinned ink (the pen's nearest ink
   // alternates between the two arms' strokes), and arms a few px apart all along seen from the side whatever their
   // length: 1078 / 1344 (80.2%), 52 of 84 (the crouch seen from the side 0 -> 1 of 12: the chibi's, a dot head; bars raised).
+  // label58: a loop head's neck looked for towards the body's thinned ink on the whole where that leans over 10
+  // degrees from straight down (a figure leaning: arms held forward pass under the loop's lowest point): 1084 / 1344
+  // (80.7%), 54 of 84 (the three-quarter walk leaning forward 4 -> 6 of 12; bars raised).
   expectHeldOutSet({"held out 12", 121212, poseOf12, drawnHeldOut12, {400, 560}, 50, 450, 7}, builds, styles,
-                   {0.802, 52, 83});
+                   {0.806, 54, 83});
 }
 
 // A thirteenth held-out set, made at the start of label40 before any of its rules: three other builds (a child
@@ -2153,8 +2165,11 @@ TEST(StrokeLabelling, ThirteenthHeldOutSet) {
   // arms were taken for a front view's, the shoulders the T-pose's shoulders' width out along them), and arms a few
   // px apart all along seen from the side whatever their length: 1182 / 1344 (87.9%), 60 of 84 (pushing 3 -> 4 of 12,
   // sitting on a chair 5 -> 6, standing seen from the side 8 -> 9; bars raised).
+  // label58: a loop head's neck looked for towards the body's thinned ink on the whole where that leans over 10
+  // degrees from straight down (a figure leaning: arms held forward pass under the loop's lowest point): 1185 / 1344
+  // (88.2%), 62 of 84 (pushing 4 -> 6 of 12; bars raised).
   expectHeldOutSet({"held out 13", 131313, poseOf13, drawnHeldOut13, {400, 560}, 50, 450, 7}, builds, styles,
-                   {0.879, 60, 84});
+                   {0.881, 62, 84});
 }
 
 // Pushing seen from the side, both arms level forward a few px apart all along (set 13's pose and styles, the lanky
@@ -2179,7 +2194,8 @@ TEST(StrokeLabelling, BothArmsAFewPxApartAllAlongHaveTheirShouldersOnTheBodyLine
       }
   std::printf("pushing seen from the side: both shoulders within 10 px on %d of %d figures, within 20 px on %d\n", near,
               figures, within20);
-  // Before label58 (main at a6ff1b9): 4 and 9 of 24 (the shoulders 22-49 px out along the arms on most).
-  EXPECT_GE(near, 7);
+  // Before label58 (main at a6ff1b9): 4 and 9 of 24 (the shoulders 22-49 px out along the arms on most); with the
+  // arms on the thinned ink 7 and 16; with the leaning figure's neck towards its body's ink 8 and 16.
+  EXPECT_GE(near, 8);
   EXPECT_GE(within20, 16);
 }
