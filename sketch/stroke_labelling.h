@@ -6,7 +6,8 @@
 // a raster, thinned to a one-pixel skeleton (OpenCV, Zhang-Suen), and the
 // skeleton's ends and junctions are matched to the stick-figure topology:
 // the head (a loop or dot stroke, sketch/stroke_head.h; else a hole in the
-// ink at its top), the two lowest ends (ankles), the two other far ends
+// ink at its top; a loop's neck towards the body's ink where the figure
+// leans), the two lowest ends (ankles), the two other far ends
 // (wrists); where the legs' paths meet is the root (at the pen's own stroke
 // end or corner there), where the arms' paths meet the chest. Shoulders and
 // elbows, hips and knees are fitted along each limb's path
@@ -32,7 +33,8 @@
 // template has the standard shoulders narrowed where its reach and head are small for the torso. An arm read short
 // and upward from the body line is read again from that line end down its pen strokes (a far arm hanging along the
 // body, its hand lost in the body's ink), taken where that explains the ink clearly better; both arms drawn a few px
-// apart all along are read as on one path; ink with three line ends also with both pairs each on one path. A leg
+// apart all along are read as on one path (on the thinned ink, seen from the side); ink with three line ends also
+// with both pairs each on one path. A leg
 // drawn as one straight line from the root (an inverted V) has its hip a little way down it and its knee at the
 // template's root-to-knee share from the root. Front
 // view: the

@@ -1980,7 +1980,8 @@ TEST(StrokeLabelling, TwelfthHeldOutSet) {
   // crouch in the caret style 11 -> 5 to correct): 1078 / 1344 (80.2%), 51 of 84 (bars raised).
   // label58: both arms on one path or drawn a few px apart all along read on the thinned ink (the pen's nearest ink
   // alternates between the two arms' strokes), and arms a few px apart all along seen from the side whatever their
-  // length: 1078 / 1344 (80.2%), 52 of 84 (the crouch seen from the side 0 -> 1 of 12: the chibi's, a dot head; bars raised).
+  // length: 1078 / 1344 (80.2%), 52 of 84 (the crouch seen from the side 0 -> 1 of 12: the chibi's, a dot head;
+  // bars raised).
   // label58: a loop head's neck looked for towards the body's thinned ink on the whole where that leans over 10
   // degrees from straight down (a figure leaning: arms held forward pass under the loop's lowest point): 1084 / 1344
   // (80.7%), 54 of 84 (the three-quarter walk leaning forward 4 -> 6 of 12; bars raised).
