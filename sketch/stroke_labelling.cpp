@@ -478,18 +478,29 @@ std::optional<cv::Point> nearestSkeletonPixel(const InkSkeleton& sk, const Raste
 }
 // Where the body leaves a loop head: the skeleton pixel nearest the loop's bottom, with 0.75 times its distance
 // out from the loop added (a torso bent forward reaches the loop from its side, the ink under the loop then an
-// arm's, further out from it).
+// arm's, further out from it). The bottom is straight below the centre, or towards the body's thinned ink on the whole
+// (its pixels' mean) where that leans over 10 degrees from straight down (and under 45): a figure leaning forward has
+// its neck at the loop's side, and arms held forward pass under the loop's lowest point (label58).
 std::optional<cv::Point> loopNeckPixel(const InkSkeleton& sk, const Raster& r, Vec2 centre, double radius) {
-  const Vec2 bottom = centre + Vec2{0, radius};
+  std::vector<cv::Point> on;
+  Vec2 sum{0, 0};
+  for (int y = 0; y < sk.on.rows; ++y)
+    for (int x = 0; x < sk.on.cols; ++x)
+      if (sk.on.at<uchar>(y, x)) on.push_back({x, y}), sum = sum + r.toCanvas({x, y});
+  Vec2 down{0, 1};
+  if (!on.empty()) {
+    const Vec2 d = sum * (1.0 / double(on.size())) - centre;
+    if (const double l = length(d); l > 1e-9 && d.y > std::cos(M_PI / 4) * l && std::abs(d.x) > std::sin(M_PI / 18) * l)
+      down = d * (1 / l);
+  }
+  const Vec2 bottom = centre + down * radius;
   std::optional<cv::Point> best;
   double bestD = 1e300;
-  for (int y = 0; y < sk.on.rows; ++y)
-    for (int x = 0; x < sk.on.cols; ++x) {
-      if (!sk.on.at<uchar>(y, x)) continue;
-      const Vec2 c = r.toCanvas({x, y});
-      if (const double d = length(c - bottom) + 0.75 * std::max(0.0, length(c - centre) - radius); d < bestD)
-        bestD = d, best = cv::Point(x, y);
-    }
+  for (cv::Point p : on) {
+    const Vec2 c = r.toCanvas(p);
+    if (const double d = length(c - bottom) + 0.75 * std::max(0.0, length(c - centre) - radius); d < bestD)
+      bestD = d, best = p;
+  }
   return best;
 }
 
@@ -1445,7 +1456,10 @@ ArmsRead readArms(const ArmContext& c, const ArmsBasis& basis, int crossed, cons
       c.fromRoot.meet(hands[h], hands[1 - h], &px);
     std::optional<cv::Point> shoulderTip;
     std::vector<Vec2> poly = canvasPoly(r, spurs.empty() ? px : withSpurs(c.fromRoot, px, spurs, &shoulderTip), true);
-    for (Vec2& p : poly) p = nearestInk(c.ink, p, snap);
+    // (Both arms drawn a few px apart, on one path or all along: the pen's nearest ink alternates between the two
+    // arms' strokes, a zigzag that lengthens the path by up to a third; their thinned ink runs midway between them.)
+    if (hands[0] != hands[1] && !basis.together)
+      for (Vec2& p : poly) p = nearestInk(c.ink, p, snap);
     const J base = left ? J::l_shoulder : J::r_shoulder, mid = left ? J::l_elbow : J::r_elbow,
             tip = left ? J::l_wrist : J::r_wrist;
     // (Walked along the pen, the arm's shoulder is the pen's own turn near the chest, however near: the thinned
@@ -1453,7 +1467,8 @@ ArmsRead readArms(const ArmContext& c, const ArmsBasis& basis, int crossed, cons
     std::optional<double> shoulderAt;
     const double visible = polyLength(poly);  // (of the arm's path before it is started up the body)
     // (Seen from the side, the shoulders are on the body line, not the T-pose's shoulders' width out along the arms.)
-    if ((hands[0] == hands[1] || basis.together) && (c.legsShared || sideViewArm(c, poly, base, mid, tip)))
+    // (Both arms drawn a few px apart all along are seen from the side whatever their length.)
+    if ((hands[0] == hands[1] && (c.legsShared || sideViewArm(c, poly, base, mid, tip))) || basis.together)
       sideViewArmUpTheBody(c, poly), shoulderAt = 0.0, out.sideView = true;
     if (out.crossed) {
       poly = walks.path[1 - h];
