@@ -1275,6 +1275,22 @@ ArmsBasis armsBasis(const ArmContext& c, const std::vector<cv::Point>& hands) {
   b.walks = crossedArms(c.drawing, c.headStroke, c.r, hands, b.chest, c.torso, c.templ, c.k);
   return b;
 }
+// The arm's pen stroke (from the hand) runs merged with the body's in the raster from where its thinned path starts
+// (`from`, where the two part) up to where it meets the body's stroke (`meets`): every point of it from the one
+// nearest `from` on within 5 px of the standard raster of the body's stroke (the ink's width and the closing's
+// there), and that point within as much of `from`. (An arm drawn from the neck hanging beside the body line, as a
+// side view's: the thinned ink parts it from the body far down.)
+bool mergedWithTheBody(const ArmContext& c, const std::vector<Vec2>& pen, const std::vector<InkPoint>& body,
+                       size_t meets, Vec2 from) {
+  const double merged = 5 * c.r.unit;
+  size_t near = 0;
+  for (size_t i = 1; i <= meets; ++i)
+    if (length(pen[i] - from) < length(pen[near] - from)) near = i;
+  if (length(pen[near] - from) > merged) return false;
+  for (size_t i = near; i <= meets; ++i)
+    if (distanceToPolyline(body, pen[i]) > merged) return false;
+  return true;
+}
 // An arm drawn as its own pen stroke from the hand to the body line (alone, or with the other arm in one
 // stroke through the body): where it leaves the body steeply (a caret, a hanging arm), the thinned ink
 // merges it with the body line, so the arm's path over the thinned ink (junction first) starts where they
@@ -1286,15 +1302,22 @@ std::optional<Vec2> armFromItsStroke(const ArmContext& c, std::vector<Vec2>& pol
   if (poly.size() < 2 || length(t) < 1e-9 || chest.y >= c.root.y) return std::nullopt;
   const Vec2 down = t * (1 / length(t)), from = poly.front(), hand = poly.back();
   const Stroke* own = nullptr;   // the arm's pen stroke: the one with an end at the hand
-  const Stroke* body = nullptr;  // the body's: the one nearest the torso's middle
-  const Vec2 torsoMiddle = along(c.torso, 0.5 * polyLength(c.torso));
+  const Stroke* body = nullptr;  // the body's: the one nearest the torso along it
+  // (At each tenth of the way up, not at its middle alone: an arm hanging beside the body line merges with it in the
+  // thinned ink, and the torso's path may run on the arm's stroke there.)
+  auto offTorso = [&](const Stroke& st) {
+    double d = 0;
+    for (double q = 0.1; q < 0.95; q += 0.1)
+      d += distanceToPolyline(st.points, along(c.torso, q * polyLength(c.torso)));
+    return d;
+  };
   // (The thinned ink ends short of the pen's end, most on a short diagonal arm.)
   double ownEnd = std::max({8 * c.r.unit, 0.5 * polyLength(poly), 0.12 * polyLength(c.torso)});
   for (const Stroke& st : c.drawing.strokes) {
     if (st.points.size() < 2) continue;
     const Vec2 a{st.points.front().x, st.points.front().y}, b{st.points.back().x, st.points.back().y};
     if (const double e = std::min(length(a - hand), length(b - hand)); e < ownEnd) ownEnd = e, own = &st;
-    if (!body || distanceToPolyline(st.points, torsoMiddle) < distanceToPolyline(body->points, torsoMiddle)) body = &st;
+    if (!body || offTorso(st) < offTorso(*body)) body = &st;
   }
   // (The arm's stroke runs along its path: not another limb's stroke ending near the hand.)
   if (!own || !body || own == body ||
@@ -1306,6 +1329,9 @@ std::optional<Vec2> armFromItsStroke(const ArmContext& c, std::vector<Vec2>& pol
   size_t meets = pen.size();
   for (size_t i = 0; i < pen.size() && meets == pen.size(); ++i)
     if (distanceToPolyline(body->points, pen[i]) < 3) meets = i;
+  // (A stroke drawn from the body line that starts a few px beside it, merged with it in the raster: it meets the
+  // body at that end.)
+  if (meets == pen.size() && distanceToPolyline(body->points, pen.back()) < 2 / c.r.scale + 3) meets = pen.size() - 1;
   if (meets == pen.size() || meets < 2) return std::nullopt;
   // Where it first meets the body is where it leaves it when it ends there, or runs on from there as the other
   // arm; not where it only crosses the body on its way in to the chest (a forearm across the body).
@@ -1320,11 +1346,38 @@ std::optional<Vec2> armFromItsStroke(const ArmContext& c, std::vector<Vec2>& pol
       out = pen[k] - at;
       break;
     }
-  if (length(at - from) > 0.2 * polyLength(c.torso) || length(out) < 1e-9 || dot(out, down) < 0.5 * length(out))
+  if ((length(at - from) > 0.2 * polyLength(c.torso) && !mergedWithTheBody(c, pen, body->points, meets, from)) ||
+      length(out) < 1e-9 || dot(out, down) < 0.5 * length(out))
     return std::nullopt;
   std::vector<Vec2> arm(pen.begin(), pen.begin() + std::ptrdiff_t(meets) + 1);
   std::reverse(arm.begin(), arm.end());
   poly = arm;
+  return at;
+}
+// An arm drawn as its own stroke from high up the body line (above the template's shoulders' height: from the neck),
+// running down beside it merged with it in the raster (armFromItsStroke's `poly`, from where it leaves the body):
+// the shoulder bone is seen end on (a side view), so the shoulder is on the arm's stroke where it passes the
+// body line's point at the template's shoulders' height (its nearest point, within 5 px of the standard raster), not
+// the template's half shoulder width down along it. Its arc length along `poly`; none: not such an arm.
+std::optional<double> hangingArmShoulderArc(const ArmContext& c, const std::vector<Vec2>& poly) {
+  const Figure& t = c.templ;
+  const Vec2 root = t.at(J::root), up = t.at(J::neck) - root;
+  const Vec2 shoulders = (t.at(J::l_shoulder) + t.at(J::r_shoulder)) * 0.5;
+  if (poly.size() < 2 || dot(up, up) < 1e-9) return std::nullopt;
+  const double neck = templateLength(t, J::root, J::spine) + templateLength(t, J::spine, J::neck);
+  const double shoulderArc = c.k * neck * dot(shoulders - root, up) / dot(up, up);
+  if (shoulderArc <= 0 || shoulderArc >= polyLength(c.torso) || arcOfNearest(c.torso, poly.front()) < shoulderArc)
+    return std::nullopt;
+  const Vec2 s = along(c.torso, shoulderArc);
+  const double at = arcOfNearest(poly, s);
+  if (length(along(poly, at) - s) > 5 * c.r.unit || at >= 0.5 * polyLength(poly)) return std::nullopt;
+  // (Down beside the body line from where it leaves it, within 15 degrees of it to the shoulder or a quarter of the
+  // arm's path, whichever is farther: not a front view's narrow shoulder bone out from the neck.)
+  const Vec2 a = poly.front(), b = along(poly, std::max(at, 0.25 * polyLength(poly)));
+  const Vec2 torsoDown = along(c.torso, arcOfNearest(c.torso, b)) - along(c.torso, arcOfNearest(c.torso, a));
+  if (length(b - a) < 1e-9 || length(torsoDown) < 0.5 * length(b - a) ||
+      dot(b - a, torsoDown) < std::cos(15 * M_PI / 180) * length(b - a) * length(torsoDown))
+    return std::nullopt;
   return at;
 }
 // Both arms on one path and both legs on another, a figure seen from the side: the arms' path (junction first)
@@ -1450,7 +1503,7 @@ ArmsRead readArms(const ArmContext& c, const ArmsBasis& basis, int crossed, cons
             tip = left ? J::l_wrist : J::r_wrist;
     // (Walked along the pen, the arm's shoulder is the pen's own turn near the chest, however near: the thinned
     // ink merges a shoulder a few px off the body line with it.)
-    std::optional<double> shoulderAt;
+    std::optional<double> shoulderAt, hanging;  // hanging: hangingArmShoulderArc's
     const double visible = polyLength(poly);  // (of the arm's path before it is started up the body)
     // (Seen from the side, the shoulders are on the body line, not the T-pose's shoulders' width out along the arms.)
     if ((hands[0] == hands[1] || basis.together) && (c.legsShared || sideViewArm(c, poly, base, mid, tip)))
@@ -1459,8 +1512,11 @@ ArmsRead readArms(const ArmContext& c, const ArmsBasis& basis, int crossed, cons
       poly = walks.path[1 - h];
       const Vec2 junction = (c.templ.at(J::l_shoulder) + c.templ.at(J::r_shoulder)) * 0.5;
       shoulderAt = penCornerArc(poly, 3 * r.unit, 1.2 * c.k * length(c.templ.at(base) - junction), 45);
-    } else if (const std::optional<Vec2> at = armFromItsStroke(c, poly, out.chest))
+    } else if (const std::optional<Vec2> at = out.sideView ? std::nullopt : armFromItsStroke(c, poly, out.chest)) {
       leaves = at;
+      hanging = hangingArmShoulderArc(c, poly);
+      if (hanging) shoulderAt = hanging;
+    }
     // Across the body at the chest (the torso from the chest to the root, turned a quarter).
     std::optional<Vec2> across;
     if (const Vec2 t = c.root - out.chest; out.chestOk && !out.crossed && length(t) > 1e-9)
@@ -1479,6 +1535,14 @@ ArmsRead readArms(const ArmContext& c, const ArmsBasis& basis, int crossed, cons
     // (Seen from the side, the shoulder stays where the path starts on the body line: the ends of bones drawn one by
     // one meeting beside a hanging upper arm, and the arm's own stroke meeting the body line, are lower.)
     if (out.sideView && !poly.empty()) out.joints[int(base)] = poly.front();
+    // (An arm hanging from the neck beside the body line: the shoulder where it passes the template's shoulders'
+    // height, whatever pen corners lie near; the elbow at its share from there where the ink marks none.)
+    if (hanging) {
+      out.joints[int(base)] = along(poly, *hanging);
+      const double upper = templateLength(c.templ, base, mid), fore = templateLength(c.templ, mid, tip);
+      if (!read.inner.midFromInk && upper + fore > 1e-9)
+        out.joints[int(mid)] = along(poly, *hanging + (polyLength(poly) - *hanging) * upper / (upper + fore));
+    }
     // (A hanging arm's part off the body line shorter than 0.8 of the template's forearm: the elbow is up in the
     // body line's ink, the forearm's length back from the hand.)
     if (const double fore = c.k * templateLength(c.templ, mid, tip);

@@ -307,7 +307,9 @@ TEST(UiSuggest, SketchesDrawnInAnotherStyleAreLabelledNearlyAsMeant) {
   // line, one down the back arm); the guard's elbows sit 38-46 px above the V's tips (2 on the initial, 1 on the
   // closing). The same with label40's side-view reading merged (main at 73539a1): these arms are drawn one stroke
   // each, not on one path.
-  EXPECT_GE(c.within, 136);
+  // label57 (an arm drawn from the neck hanging beside the body line read along its own stroke, its shoulder where
+  // it passes the T-pose's shoulders' height): 139 of 144 (the run's l_shoulder on both postures now within 37 px).
+  EXPECT_GE(c.within, 139);
   EXPECT_GE(c.figuresWithin, 9);
 }
 
@@ -325,6 +327,9 @@ TEST(UiSuggest, SketchesDrawnWithHurriedHabitsAreLabelledNearlyAsMeant) {
   // elbow 31 and 14 px down an arm. The same with side47's side-view rules merged (main at 54ea543).
   // label50 (a leg drawn straight from the root has its hip a little way down it, its knee at the T-pose's
   // root-to-knee share from the root): 135 of 144, 8 of 9; the three T-poses and the kick's initial 0 to correct.
-  EXPECT_GE(c.within, 135);
-  EXPECT_GE(c.figuresWithin, 8);
+  // label57 (an arm drawn from the neck hanging beside the body line, merged with it in the ink, read along its own
+  // stroke, its shoulder where it passes the T-pose's shoulders' height): 139 of 144, 9 of 9 (the crouch 6 -> 2:
+  // its wrists, the arms' sides the other way round from the drawer's).
+  EXPECT_GE(c.within, 139);
+  EXPECT_GE(c.figuresWithin, 9);
 }
