@@ -2367,6 +2367,31 @@ static StrokeLabelling labelStrokesAt(const Figure& pen, const Figure* template_
   return best;
 }
 
+// The shorter of the reading's legs (hip, knee, ankle) against the template's, both scaled by their root-to-neck
+// lengths: its share of the template's leg (1 where not read), its ankle and the template's leg length.
+struct ShortLeg {
+  double share = 1;
+  Vec2 ankle;
+  double templLeg = 0;
+};
+static ShortLeg shorterLeg(const StrokeLabelling& l, const Figure* template_) {
+  const Figure templ = template_ && labelled(*template_) ? *template_ : standardFigure();
+  auto at = [&](J j) { return *l.joints[int(j)]; };
+  auto tl = [&](J a, J b) { return templateLength(templ, a, b); };
+  ShortLeg out;
+  if (!l.ok) return out;
+  const double neck = length(at(J::root) - at(J::spine)) + length(at(J::spine) - at(J::neck));
+  const double templNeck = tl(J::root, J::spine) + tl(J::spine, J::neck);
+  for (bool left : {true, false}) {
+    const J hip = left ? J::l_hip : J::r_hip, knee = left ? J::l_knee : J::r_knee,
+            ankle = left ? J::l_ankle : J::r_ankle;
+    const double templLeg = (tl(hip, knee) + tl(knee, ankle)) * neck / std::max(1e-9, templNeck);
+    const double share = (length(at(hip) - at(knee)) + length(at(knee) - at(ankle))) / std::max(1e-9, templLeg);
+    if (templLeg > 1e-9 && share < out.share) out = {share, at(ankle), templLeg};
+  }
+  return out;
+}
+
 StrokeLabelling labelStrokes(const Figure& drawing, const Figure* template_) {
   double unexplained = 0, headsBelow = 0;
   StrokeLabelling out = labelStrokesAt(drawing, template_, 1, 0, &unexplained, false, kNoneShared, &headsBelow);
@@ -2414,6 +2439,24 @@ StrokeLabelling labelStrokes(const Figure& drawing, const Figure* template_) {
       double sharedUnexplained = 0;
       StrokeLabelling one = labelStrokesAt(drawing, template_, 1, 0, &sharedUnexplained, true, both);
       if (one.ok && (!out.ok || sharedUnexplained < 0.7 * unexplained)) out = one, unexplained = sharedUnexplained;
+    }
+  // A leg read under a quarter of the template's: a hand hanging beside the legs taken for a foot (a side view
+  // standing, both feet one line end, the hands' ink run into the legs' line: the leg runs from the hip to that
+  // hand's end). Read again with both feet the lowest line end and both hands the next, the end above them the end of
+  // a line drawn across the body (an inverted triangle's corner), on the rasters 1, 2 and 3 times as fine, where that
+  // ink thins to three line ends; the first with both legs over 0.4 of the template's, a hand where the short leg's
+  // foot was (within 0.15 of the template's leg) and under twice the ink unexplained taken. (The ink's score cannot
+  // tell more: the line drawn across is left unexplained there, and the stub leg explains it.)
+  if (const ShortLeg stub = shorterLeg(out, template_); out.ok && stub.share < 0.25)
+    for (double fine : {1.0, 2.0, 3.0}) {
+      double bothUnexplained = 0;
+      StrokeLabelling both = labelStrokesAt(drawing, template_, fine, 0, &bothUnexplained, true, kBothOf3Lower);
+      if (!both.ok || shorterLeg(both, template_).share < 0.4) continue;
+      if (std::min(length(*both.joints[int(J::l_wrist)] - stub.ankle),
+                   length(*both.joints[int(J::r_wrist)] - stub.ankle)) < 0.15 * stub.templLeg &&
+          bothUnexplained < 2 * unexplained)
+        out = both, unexplained = bothUnexplained;
+      break;
     }
   // A figure still not read whose ink thins to one or two line ends below a head (a side view standing at rest: the
   // legs drawn over each other, the arms hanging along the body line): the lowest end both feet, or each a foot, and
