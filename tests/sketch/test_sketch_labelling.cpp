@@ -2,11 +2,13 @@
 // measured on drawings in several styles made from labelled figures: the
 // share of joints placed within 10 canvas pixels of where they were drawn.
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <fstream>
 #include <optional>
 #include <random>
 #include <tuple>
@@ -371,6 +373,38 @@ TEST(StrokeLabelling, AMouseDrawnWalkerWithCaretArms) {
 TEST(StrokeLabelling, AMouseDrawnWaveWithAHangingArm) {
   for (int wrong : mouseDrawnPostures("mouse_wave_hanging_arm.msketch.json", "wave, an arm hanging"))
     EXPECT_LE(wrong, 2);
+}
+
+// A side view's crouch drawn with the mouse (walk48's jump, tests/ui/data/walk48): both arms drawn from the neck, each
+// its own stroke hanging down beside the body line (merged with it in the ink for 60-200 px), swung back. Read with
+// the T-pose's labels, as Suggest does: both shoulders on the arms' strokes near where the drawer meant them (40 px
+// down from the neck, where the T-pose's shoulders' height is), not 150 px down the arms where the thinned ink parts
+// them from the body; the elbows and hands as meant, whichever arm is taken for the left (the ink cannot tell).
+TEST(StrokeLabelling, AMouseDrawnCrouchWithArmsHangingFromTheNeck) {
+  const std::string base = std::string(MS_UI_TEST_DATA) + "/walk48/mouse_jump3";
+  auto d = loadSketch(base + "_suggested.msketch.json");
+  ASSERT_TRUE(d) << d.error().str();
+  std::ifstream in(base + "_meant.json");
+  const nlohmann::json meant = nlohmann::json::parse(in)["meant"]["initial"];
+  const StrokeLabelling t = labelStrokes(d->tpose, nullptr);
+  ASSERT_TRUE(t.ok) << t.why;
+  Figure tpose = d->tpose;
+  for (int j = 0; j < kSketchJointCount; ++j) tpose.joints[j] = t.joints[j];
+  const StrokeLabelling l = labelStrokes(d->initial, &tpose);
+  ASSERT_TRUE(l.ok) << l.why;
+  auto off = [&](J got, J want) {
+    const nlohmann::json& m = meant[sketchJointName(int(want))];
+    return length(*l.joints[int(got)] - Vec2{m[0].get<double>(), m[1].get<double>()});
+  };
+  // (Either arm the left: the larger offset of each pairing, the better pairing.)
+  auto pairOff = [&](J l_, J r_) {
+    return std::min(std::max(off(l_, l_), off(r_, r_)), std::max(off(l_, r_), off(r_, l_)));
+  };
+  EXPECT_LT(pairOff(J::l_shoulder, J::r_shoulder), 20);
+  EXPECT_LT(pairOff(J::l_elbow, J::r_elbow), 20);
+  EXPECT_LT(pairOff(J::l_wrist, J::r_wrist), 10);
+  for (J j : {J::l_shoulder, J::r_shoulder, J::l_elbow, J::r_elbow})
+    std::printf("  crouch: %s at (%.0f, %.0f)\n", sketchJointName(int(j)), l.joints[int(j)]->x, l.joints[int(j)]->y);
 }
 
 // Held out (not used while choosing the method's constants): other
