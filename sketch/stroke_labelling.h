@@ -34,7 +34,10 @@
 // body, its hand lost in the body's ink), taken where that explains the ink clearly better; both arms drawn a few px
 // apart all along are read as on one path; ink with three line ends also with both pairs each on one path. A leg
 // drawn as one straight line from the root (an inverted V) has its hip a little way down it and its knee at the
-// template's root-to-knee share from the root. Front
+// template's root-to-knee share from the root. An arm drawn from the neck hanging beside the body line, merged with
+// it in the ink, is read along its own stroke, its shoulder where it passes the template's shoulders' height. A leg
+// read under a quarter of the template's (a hand hanging beside the legs taken for a foot) is read again with both
+// feet the lowest line end and both hands the next, taken where that finds a hand at the stub's foot. Front
 // view: the
 // character's left (l_*) is the canvas right (sketch/facing.h flips it).
 // Canvas pixels, y down.
