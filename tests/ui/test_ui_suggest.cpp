@@ -380,7 +380,8 @@ TEST(UiSuggest, SketchesDrawnFromBehindAndInOwnProportionsAreLabelledAsMeasured)
   // leg's middle (10 and 11 to correct, the T-pose 3). The run's side-view postures give the forward arm and the
   // forward leg the same side (arm and leg swing opposite: 7 and 8), and put the neck where the arms start. The
   // wave's short torso is not read: the root 36-39 px down the legs below where the left leg's stroke starts, the
-  // hips with it, the spine and knees 17-22 px low (6 on each figure).
+  // hips with it, the spine and knees 17-22 px low (6 on each figure). The same with label57's and label58's rules
+  // merged (main at f6046f9).
   EXPECT_GE(c.within, 87);
   EXPECT_GE(c.figuresWithin, 1);
 }
