@@ -12,9 +12,12 @@
 // Usage: bench_drawings [--cases N] [--seed S] [--data DIR] [--artist-share F] [--mirror-share F]
 //                       [--readings proportions,positions,paper] [--beside H [--beside-lines-stay]] [--layout 0|1]
 //                       [--elevation-from-bones 0|1] [--habits 0|1|legs|...] [--dump-dir D] [--leg-splay 0|1]
-//                       -> JSON on stdout
+//                       [--limb-lengthening 0|1] [--posture-hips 0|1] -> JSON on stdout
 // --leg-splay 0: the figures read with the legs as drawn (RefineOptions::legSplayFromTpose and
-// RetrievalOptions::proportions.legSplay off).
+// RetrievalOptions::proportions.legSplay off). --limb-lengthening 0: the limbs read as long as drawn
+// (RefineOptions::limbLengtheningFromTpose and RetrievalOptions::proportions.limbLengthening off).
+// --posture-hips 0: the postures' hips read as drawn (RefineOptions::postureHipsFromShoulders and
+// RetrievalOptions::proportions.postureHips off).
 // --habits 1: every drawing drawn with a hand's habits (artist_sketch.h DrawingHabits: legs splayed, hanging
 // arms longer, the postures' hips narrower, shoulders sloping), the same drawings otherwise; each case
 // reports its habit amounts; --habits legs|arms|hips|shoulders: that habit alone.
@@ -76,6 +79,8 @@ int main(int argc, char** argv) {
   bool layout = true;  // RetrievalOptions::layout (off: the figures' placement is always travel)
   bool elevationFromBones = RefineOptions{}.elevationFromBones;
   bool legSplay = RefineOptions{}.legSplayFromTpose;  // --leg-splay 0|1: retrieval's and refinement's alike
+  bool limbLengthening = RefineOptions{}.limbLengtheningFromTpose;  // --limb-lengthening 0|1: the same
+  bool postureHips = RefineOptions{}.postureHipsFromShoulders;       // --posture-hips 0|1: the same
   std::vector<std::string> readings = {"proportions", "positions", "paper"};
   for (int i = 1; i + 1 < argc; ++i) {
     if (!std::strcmp(argv[i], "--cases"))
@@ -106,6 +111,10 @@ int main(int argc, char** argv) {
       elevationFromBones = std::atoi(argv[++i]) != 0;
     else if (!std::strcmp(argv[i], "--leg-splay"))
       legSplay = std::atoi(argv[++i]) != 0;
+    else if (!std::strcmp(argv[i], "--limb-lengthening"))
+      limbLengthening = std::atoi(argv[++i]) != 0;
+    else if (!std::strcmp(argv[i], "--posture-hips"))
+      postureHips = std::atoi(argv[++i]) != 0;
     else if (!std::strcmp(argv[i], "--readings")) {
       readings.clear();
       std::stringstream ss(argv[++i]);
@@ -147,6 +156,8 @@ int main(int argc, char** argv) {
                         {"habits", drawing.habits ? (drawing.habitOnly.empty() ? "all" : drawing.habitOnly) : "none"},
                         {"elevation_from_bones", elevationFromBones},
                         {"leg_splay", legSplay},
+                        {"limb_lengthening", limbLengthening},
+                        {"posture_hips", postureHips},
                         {"cases", nlohmann::json::array()}};
   std::map<std::string, Tally> tally;
   int retrieved = 0, top1 = 0, top5 = 0;
@@ -161,6 +172,8 @@ int main(int argc, char** argv) {
     ro.top = 5;
     ro.layout.enabled = layout;
     ro.proportions.legSplay = legSplay;
+    ro.proportions.limbLengthening = limbLengthening;
+    ro.proportions.postureHips = postureHips;
     auto res = retriever.retrieve(d.doc, ro);
     nlohmann::json cj = {{"sketch_from", b.name},
                          {"frames", {d.startFrame, d.endFrame}},
@@ -212,6 +225,8 @@ int main(int argc, char** argv) {
       o.closingLaidOut = chosen.laidOutBy.has_value();  // as the program refines the result it found
       o.elevationFromBones = elevationFromBones;
       o.legSplayFromTpose = legSplay;
+      o.limbLengtheningFromTpose = limbLengthening;
+      o.postureHipsFromShoulders = postureHips;
       auto r = refineSegment(segA, *roles, d.doc, chosen.camera, o);
       if (!r) {
         cj[name] = {{"error", r.error().str()}};

@@ -65,7 +65,7 @@ int main(int argc, char** argv) {
   const SketchRetriever r = SketchRetriever::build(clips);
   const PostureStore& st = r.store();
   const auto& meanBones = r.meanBoneLengths();
-  SketchDocument d = asDrawn ? *doc : inLibraryProportions(*doc, meanBones, 0.1, 8, true);
+  SketchDocument d = asDrawn ? *doc : inLibraryProportions(*doc, meanBones, 0.1, 8, HandsHabits{false, false, true});
   const double scale = *tposeScale(d.tpose, std::span<const double>(meanBones));
   const Figure& f = std::string(argv[4]) == "initial" ? d.initial : d.closing;
   const auto& bones = sketchBones();

@@ -42,7 +42,8 @@
 // --duration-weight W, --duration-tolerance R, --duration-window R: SegmentPriorSettings::target*.
 // Usage: bench_retrieval_drawings [--data DIR] [--seeds 1,2,3] [--clips N] [--variants paper,previous,...]
 //        [--hold-out clip|style|none] [--beside H] [--duration-guess F] [--habits 0|1|legs|...]
-//        [--library-proportions 0|1] [--leg-splay 0|1] [--unlined-travel-weight W] [--line-overrun-weight W]
+//        [--library-proportions 0|1] [--leg-splay 0|1] [--limb-lengthening 0|1]
+//        [--posture-hips 0|1] [--unlined-travel-weight W] [--line-overrun-weight W]
 //        [--travel-margin R]
 //        [--centroid-weight W] [--bone-vector-weight W] [--paper-distance-weight W] [--fit-weight W]
 //        [--fit-joint-sigma PX] [--fit-candidates N] [--fit-line-weight W] [--fit-scale-sigma S]
@@ -233,7 +234,7 @@ int main(int argc, char** argv) {
           "usage: bench_retrieval_drawings [--data DIR] [--seeds 1,2,3] [--clips N] [--variants "
           "paper,previous,previous_unmirrored,default] [--top N] [--hold-out clip|style|none]\n"
           "  knobs of the default variant: "
-          "--library-proportions 0|1 --leg-splay 0|1 "
+          "--library-proportions 0|1 --leg-splay 0|1 --limb-lengthening 0|1 --posture-hips 0|1 "
           "--unlined-travel-weight W --line-overrun-weight W --travel-margin R --centroid-weight W "
           "--bone-vector-weight W --paper-distance-weight W --fit-weight W --fit-joint-sigma PX --fit-candidates N "
           "--fit-line-weight W --fit-scale-sigma S --trajectory-candidates N "
@@ -306,6 +307,10 @@ int main(int argc, char** argv) {
       now.proportions.library = std::stoi(next()) != 0;
     else if (a == "--leg-splay")
       now.proportions.legSplay = std::stoi(next()) != 0;
+    else if (a == "--limb-lengthening")
+      now.proportions.limbLengthening = std::stoi(next()) != 0;
+    else if (a == "--posture-hips")
+      now.proportions.postureHips = std::stoi(next()) != 0;
     else if (a == "--unlined-travel-weight")
       now.prior.unlinedTravelWeight = std::stod(next());
     else if (a == "--line-overrun-weight")
@@ -522,6 +527,8 @@ int main(int argc, char** argv) {
                              {"window", now.prior.targetWindow}};
   out["default_knobs"] = {{"library_proportions", now.proportions.library},
                           {"leg_splay", now.proportions.legSplay},
+                          {"limb_lengthening", now.proportions.limbLengthening},
+                          {"posture_hips", now.proportions.postureHips},
                           {"unlined_travel_weight", now.prior.unlinedTravelWeight},
                           {"line_overrun_weight", now.prior.lineOverrunWeight},
                           {"travel_margin", now.prior.travelMargin},

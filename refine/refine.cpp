@@ -348,6 +348,17 @@ RefineMetrics measureAsRead(const Clip& source, const Clip& refined, const Joint
 
 }  // namespace
 
+namespace {
+// The hand's habits refinement takes off the drawing (RefineOptions::postureHipsFromShoulders,
+// limbLengtheningFromTpose, legSplayFromTpose), and whether it does (the Proportions reading only).
+HandsHabits handsHabits(const RefineOptions& o) {
+  return {o.postureHipsFromShoulders, o.limbLengtheningFromTpose, o.legSplayFromTpose};
+}
+bool readsHandsHabits(const RefineOptions& o) {
+  return handsHabits(o).any() && o.posture.reading == FigureReading::Proportions;
+}
+}  // namespace
+
 // The drawn root's travel less `source`'s seen through `camera`.
 std::optional<Vec2> closingLayoutOffset(const Clip& source, const JointRoles& roles, const SketchDocument& sketch,
                                         const SketchCamera& camera, const RefineOptions& options) {
@@ -366,9 +377,9 @@ RefineMetrics measureRefinement(const Clip& source, const Clip& refined, const J
   const std::optional<Vec2> offset = closingLayoutOffset(source, roles, sketch, camera, options);
   const SketchDocument laidOut = offset ? laidOutReading(sketch, *offset) : SketchDocument{};
   const SketchDocument& drawn = offset ? laidOut : sketch;
-  // Read as refineSegment reads it (RefineOptions::legSplayFromTpose).
-  if (options.legSplayFromTpose && options.posture.reading == FigureReading::Proportions) {
-    const SketchDocument read = withoutItsLegSplay(drawn);
+  // Read as refineSegment reads it (RefineOptions::legSplayFromTpose and the other habits).
+  if (readsHandsHabits(options)) {
+    const SketchDocument read = withoutHandsHabits(drawn, handsHabits(options));
     return measureAsRead(source, refined, roles, read, camera, options, onLinesOf(keptLineTimes, drawn, read));
   }
   return measureAsRead(source, refined, roles, drawn, camera, options, keptLineTimes);
@@ -487,9 +498,9 @@ namespace {
 Expected<RefineResult> refineAsRead(const Clip& source, const JointRoles& roles, const SketchDocument& drawnSketch,
                                     const SketchCamera& givenCamera, const RefineOptions& options,
                                     const RefineCall& call) {
-  // The leg splay the T-pose shows taken off first (RefineOptions::legSplayFromTpose).
-  const bool unsplay = options.legSplayFromTpose && options.posture.reading == FigureReading::Proportions;
-  const SketchDocument unsplayed = unsplay ? withoutItsLegSplay(drawnSketch) : SketchDocument{};
+  // The hand's habits the drawing shows taken off first (RefineOptions::legSplayFromTpose and the others).
+  const bool unsplay = readsHandsHabits(options);
+  const SketchDocument unsplayed = unsplay ? withoutHandsHabits(drawnSketch, handsHabits(options)) : SketchDocument{};
   const SketchDocument& sketch = unsplay ? unsplayed : drawnSketch;
   // Kept timings are along the lines as drawn; carried onto the lines as read and back at the end.
   const LineTimes keptLineTimes = unsplay ? onLinesOf(call.keptLineTimes, drawnSketch, sketch) : call.keptLineTimes;

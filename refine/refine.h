@@ -162,6 +162,14 @@ struct RefineOptions {
   // bone targets, the view's elevation and the metrics see the legs under
   // the body. A T-pose drawn with its legs down reads as without.
   bool legSplayFromTpose = true;
+  // Read in proportions, a posture limb drawn longer than the T-pose's past the drawing's imprecision is read
+  // shorter by that first (sketch/figure_reading.h readLimbLengthening: a foreshortening above 1 is the
+  // hand's), its lines moved along; a drawing without reads as without.
+  bool limbLengtheningFromTpose = true;
+  // Read in proportions, the postures' hips drawn narrower than the T-pose's while their shoulders show the
+  // body frontal are read that much wider first (sketch/figure_reading.h readPostureHipNarrowing), the legs
+  // and lines along; a drawing without reads as without.
+  bool postureHipsFromShoulders = true;
   // The closing figure is drawn beside the first, not where the motion ends (the retrieval result it refines
   // was found so: RetrievalResult::laidOutBy; saved with the motion as `closing_laid_out`). See refineSegment.
   bool closingLaidOut = false;

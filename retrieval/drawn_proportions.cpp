@@ -57,8 +57,8 @@ DrawnProportions drawnProportions(const Figure& tpose, const std::array<double, 
 }
 
 SketchDocument inLibraryProportions(const SketchDocument& drawn, const std::array<double, 15>& L, double tolerance,
-                                    double jitterPx, bool legSplay) {
-  const SketchDocument& d = legSplay ? withoutItsLegSplay(drawn) : drawn;
+                                    double jitterPx, const HandsHabits& habits) {
+  const SketchDocument d = withoutHandsHabits(drawn, habits);
   const DrawnProportions p = drawnProportions(d.tpose, L, tolerance, jitterPx);
   SketchDocument out = d;
   out.tpose = rebuilt(d.tpose, p);

@@ -14,6 +14,7 @@
 #include <array>
 
 #include "sketch/document.h"
+#include "sketch/figure_reading.h"
 
 namespace ms {
 
@@ -37,12 +38,12 @@ DrawnProportions drawnProportions(const Figure& tpose, const std::array<double, 
 
 // The sketch with its T-pose, initial and closing figures rebuilt in the
 // library's proportions, and its lines moved with their joints (above).
-// Strokes, settings and canvas unchanged; toes follow their ankle. With
-// legSplay the legs are first turned back by the T-pose's leg splay beyond
-// the drawing's own imprecision (sketch/figure_reading.h readLegSplay with
-// estimateImprecision of the T-pose, withoutLegSplay), lines moved along; a
-// T-pose drawn with its legs down reads as without.
+// Strokes, settings and canvas unchanged; toes follow their ankle. The hand's
+// habits in `habits` are taken off first (sketch/figure_reading.h
+// withoutHandsHabits: the postures' narrowed hips, limbs drawn longer than the
+// T-pose's, the leg splay, each beyond the drawing's own imprecision); a
+// drawing without them reads as without.
 SketchDocument inLibraryProportions(const SketchDocument& sketch, const std::array<double, 15>& boneLengths3D,
-                                    double tolerance = 0.1, double jitterPx = 8, bool legSplay = false);
+                                    double tolerance = 0.1, double jitterPx = 8, const HandsHabits& habits = {});
 
 }  // namespace ms

@@ -101,6 +101,12 @@ struct ProportionSettings {
   // (sketch/figure_reading.h readLegSplay, withoutLegSplay): a hand's habit,
   // not a pose.
   bool legSplay = true;
+  // Read so, a posture limb drawn longer than the T-pose's past the drawing's imprecision is read shorter by
+  // that (sketch/figure_reading.h readLimbLengthening): a foreshortening above 1 is the hand's, not a pose.
+  bool limbLengthening = true;
+  // Read so, the postures' hips drawn narrower than the T-pose's while their shoulders show the body frontal
+  // are read that much wider (sketch/figure_reading.h readPostureHipNarrowing).
+  bool postureHips = true;
 };
 
 // Soft preferences against over-short segments and for the joints that the

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 
 namespace ms {
 
@@ -137,6 +139,112 @@ SketchDocument withoutLegSplay(const SketchDocument& d, const LegSplay& splay) {
 
 SketchDocument withoutItsLegSplay(const SketchDocument& d) {
   return withoutLegSplay(d, readLegSplay(d.tpose, estimateImprecision(d.tpose)));
+}
+
+namespace {
+
+constexpr J kLimbs[4][3] = {{J::l_shoulder, J::l_elbow, J::l_wrist},
+                            {J::r_shoulder, J::r_elbow, J::r_wrist},
+                            {J::l_hip, J::l_knee, J::l_ankle},
+                            {J::r_hip, J::r_knee, J::r_ankle}};
+
+void moveSubtree(Figure& f, J j, Vec2 by) {
+  if (f.has(j)) f.set(j, f.at(j) + by);
+  for (auto [p, ch] : sketchBones())
+    if (p == j) moveSubtree(f, ch, by);
+}
+
+}  // namespace
+
+LimbLengthening readLimbLengthening(const Figure& f, const Figure& t, const DrawingImprecision& imp) {
+  LimbLengthening out;
+  const bool perBone = std::getenv("H55_PERBONE") != nullptr, plane = std::getenv("H55_PLANE") != nullptr;
+  for (int k = 0; k < 4; ++k) {
+    std::array<double, 2> factor{1, 1};
+    for (int b = 0; b < 2; ++b) {
+      const std::optional<DrawnBone> bone = readDrawnBone(f, t, kLimbs[k][b], kLimbs[k][b + 1]);
+      if (!bone) {
+        factor = {1, 1};
+        break;
+      }
+      const double bound = 1 + std::sqrt(2.0) * std::max(0.0, imp.lengthSigma) +
+                           2 * std::max(0.0, imp.jitterPx) / bone->tposeLengthPx;
+      if (bone->foreshortening > bound) factor[size_t(b)] = plane ? bone->foreshortening : bone->foreshortening / bound;
+    }
+    if (!perBone) factor[0] = factor[1] = std::max(factor[0], factor[1]);
+    out.factor[size_t(k)] = factor;
+  }
+  return out;
+}
+
+Figure withoutLimbLengthening(const Figure& f, const LimbLengthening& l) {
+  Figure out = f;
+  for (int k = 0; k < 4; ++k) {
+    const J* limb = kLimbs[k];
+    if (!f.has(limb[0]) || !f.has(limb[1]) || !f.has(limb[2])) continue;
+    for (int b = 0; b < 2; ++b) {
+      const double by = l.factor[size_t(k)][size_t(b)];
+      if (by == 1 || !(by > 0)) continue;
+      // The bone as drawn, shortened, from where its parent joint now is.
+      const Vec2 bone = f.at(limb[b + 1]) - f.at(limb[b]);
+      moveSubtree(out, limb[b + 1], out.at(limb[b]) + bone * (1 / by) - out.at(limb[b + 1]));
+    }
+  }
+  return out;
+}
+
+SketchDocument withoutItsLimbLengthening(const SketchDocument& d) {
+  const DrawingImprecision imp = estimateImprecision(d.tpose);
+  const LimbLengthening a = readLimbLengthening(d.initial, d.tpose, imp);
+  const LimbLengthening b = readLimbLengthening(d.closing, d.tpose, imp);
+  SketchDocument out = d;
+  if (!a.any() && !b.any()) return out;
+  out.initial = withoutLimbLengthening(d.initial, a);
+  out.closing = withoutLimbLengthening(d.closing, b);
+  moveLinesWithJoints(d, out);
+  return out;
+}
+
+double readPostureHipNarrowing(const SketchDocument& d, const DrawingImprecision& imp, double frontalShare) {
+  const Figure& t = d.tpose;
+  const double hips = spread(t, J::l_hip, J::r_hip), shoulders = spread(t, J::l_shoulder, J::r_shoulder);
+  if (!(hips > 1 && shoulders > 1) || !t.has(J::root)) return 1;
+  double q = 0;
+  for (const Figure* f : {&d.initial, &d.closing}) {
+    const double s = spread(*f, J::l_shoulder, J::r_shoulder) / shoulders;
+    if (!(s >= frontalShare) || !f->has(J::root)) continue;
+    q = std::max(q, spread(*f, J::l_hip, J::r_hip) / hips / s);
+  }
+  if (!(q > 0)) return 1;
+  const double jitter = std::max(0.0, imp.jitterPx);
+  const double bound = 1 + 2 * std::max(0.0, imp.lengthSigma) + 2 * jitter / hips + 2 * jitter / shoulders;
+  return std::max(1.0, 1 / (q * bound));
+}
+
+SketchDocument withoutPostureHipNarrowing(const SketchDocument& d, double factor) {
+  SketchDocument out = d;
+  if (factor == 1 || !(factor > 0)) return out;
+  for (Figure* f : {&out.initial, &out.closing}) {
+    if (!f->has(J::root)) continue;
+    const Vec2 root = f->at(J::root);
+    for (J hip : kHips)
+      if (f->has(hip)) moveSubtree(*f, hip, (f->at(hip) - root) * (factor - 1));
+  }
+  moveLinesWithJoints(d, out);
+  return out;
+}
+
+SketchDocument withoutItsPostureHipNarrowing(const SketchDocument& d) {
+  const double factor = readPostureHipNarrowing(d, estimateImprecision(d.tpose));
+  if (std::getenv("H55_DEBUG") && factor != 1) std::fprintf(stderr, "H55 hips %.3f\n", factor);
+  return withoutPostureHipNarrowing(d, factor);
+}
+
+SketchDocument withoutHandsHabits(const SketchDocument& d, const HandsHabits& h) {
+  SketchDocument out = h.postureHips ? withoutItsPostureHipNarrowing(d) : d;
+  if (h.limbLengthening) out = withoutItsLimbLengthening(out);
+  if (h.legSplay) out = withoutItsLegSplay(out);
+  return out;
 }
 
 void moveLinesWithJoints(const SketchDocument& before, SketchDocument& after) {

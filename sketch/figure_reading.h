@@ -79,6 +79,62 @@ SketchDocument withoutLegSplay(const SketchDocument& sketch, const LegSplay& spl
 // retrieval's and refinement's readings in proportions take it off.
 SketchDocument withoutItsLegSplay(const SketchDocument& sketch);
 
+// Limbs drawn longer than their T-pose's (issue 22: a hand that draws hanging arms longer than the T-pose's
+// level ones). A bone's foreshortening (readDrawnBone) above 1 is no projection of the body: past the
+// drawing's own imprecision, 1 + sqrt(2) lengthSigma + 2 jitterPx / (the bone's T-pose length) (its length
+// in two figures, each from two joints), it is the hand's. The hand lengthens a limb as a whole, so per limb
+// (left arm, right arm, left leg, right leg; each two bones) the factor is the larger of its bones'
+// foreshortening over its own bound, the limb's bones both read that many times shorter (the longer one at
+// its bound); 1 (no lengthening) where neither bone is past its bound or a joint is missing.
+struct LimbLengthening {
+  // Left arm, right arm, left leg, right leg; per limb its proximal and distal bone, >= 1.
+  std::array<std::array<double, 2>, 4> factor{{{1, 1}, {1, 1}, {1, 1}, {1, 1}}};
+  bool any() const {
+    for (const auto& l : factor)
+      if (l[0] != 1 || l[1] != 1) return true;
+    return false;
+  }
+};
+LimbLengthening readLimbLengthening(const Figure& figure, const Figure& tpose, const DrawingImprecision& imprecision);
+
+// `figure` with each limb's bones drawn `lengthening` times shorter, each from its joint's new place (the
+// wrist, ankle and toe follow; the toe keeps its bone). Unchanged when `lengthening` has none.
+Figure withoutLimbLengthening(const Figure& figure, const LimbLengthening& lengthening);
+
+// The drawing with its initial and closing figures read without the lengthening each shows against the
+// T-pose (readLimbLengthening with estimateImprecision of the T-pose), lines moved with their joints
+// (moveLinesWithJoints). Unchanged where no limb is drawn past its bound.
+SketchDocument withoutItsLimbLengthening(const SketchDocument& sketch);
+
+// The postures' hips drawn narrower than the T-pose's (issue 22: a hand that bunches the hips at the root in
+// its standing figures, not in its T-pose). A posture's hips may be seen narrower because the body is turned;
+// its shoulders say how far: a figure whose shoulders are drawn at least frontalShare as wide as the T-pose's
+// counts, its hips' spread over the T-pose's against its shoulders' (q). The hand narrows the hips alike in
+// both postures, the body's counter-turn differs between them, so the drawing's q is the largest of the
+// figures that count; only what lies beyond the drawing's own imprecision is the hand's (q times 1 + 2
+// lengthSigma + 2 jitterPx / (the T-pose's hips' spread) + 2 jitterPx / (its shoulders' spread), the spreads'
+// lengths in two figures). The factor (>= 1) is how many times farther from the root the postures' hips are
+// read; 1 when q is within that or no figure counts.
+double readPostureHipNarrowing(const SketchDocument& sketch, const DrawingImprecision& imprecision,
+                               double frontalShare = 0.8);
+
+// The drawing with its initial and closing figures' hips (their legs along) `factor` times as far from the
+// root, lines moved with their joints. Unchanged when `factor` is 1.
+SketchDocument withoutPostureHipNarrowing(const SketchDocument& sketch, double factor);
+// withoutPostureHipNarrowing by readPostureHipNarrowing with estimateImprecision of the T-pose.
+SketchDocument withoutItsPostureHipNarrowing(const SketchDocument& sketch);
+
+// Which of a hand's habits a reading takes off the drawing (each read from the drawing itself, above), and the
+// drawing so read: the postures' hips first (their legs along), then the limbs' lengthening, then the leg
+// splay. A drawing that shows none of them reads as drawn.
+struct HandsHabits {
+  bool postureHips = false;      // withoutItsPostureHipNarrowing
+  bool limbLengthening = false;  // withoutItsLimbLengthening
+  bool legSplay = false;         // withoutItsLegSplay
+  bool any() const { return postureHips || limbLengthening || legSplay; }
+};
+SketchDocument withoutHandsHabits(const SketchDocument& sketch, const HandsHabits& habits);
+
 // Each line of `after` (the lines of `before`, its figures read otherwise)
 // moved with its joint: by the joint's shift from `before`'s initial figure
 // to `after`'s, blended along the line's points to its shift at the closing
