@@ -2,8 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 
 namespace ms {
 
@@ -158,7 +156,6 @@ void moveSubtree(Figure& f, J j, Vec2 by) {
 
 LimbLengthening readLimbLengthening(const Figure& f, const Figure& t, const DrawingImprecision& imp) {
   LimbLengthening out;
-  const bool perBone = std::getenv("H55_PERBONE") != nullptr, plane = std::getenv("H55_PLANE") != nullptr;
   for (int k = 0; k < 4; ++k) {
     std::array<double, 2> factor{1, 1};
     for (int b = 0; b < 2; ++b) {
@@ -169,9 +166,8 @@ LimbLengthening readLimbLengthening(const Figure& f, const Figure& t, const Draw
       }
       const double bound = 1 + std::sqrt(2.0) * std::max(0.0, imp.lengthSigma) +
                            2 * std::max(0.0, imp.jitterPx) / bone->tposeLengthPx;
-      if (bone->foreshortening > bound) factor[size_t(b)] = plane ? bone->foreshortening : bone->foreshortening / bound;
+      if (bone->foreshortening > bound) factor[size_t(b)] = bone->foreshortening / bound;
     }
-    if (!perBone) factor[0] = factor[1] = std::max(factor[0], factor[1]);
     out.factor[size_t(k)] = factor;
   }
   return out;
@@ -217,7 +213,9 @@ double readPostureHipNarrowing(const SketchDocument& d, const DrawingImprecision
   }
   if (!(q > 0)) return 1;
   const double jitter = std::max(0.0, imp.jitterPx);
-  const double bound = 1 + 2 * std::max(0.0, imp.lengthSigma) + 2 * jitter / hips + 2 * jitter / shoulders;
+  const double sigma = std::max(0.0, imp.lengthSigma);
+  const double bound =
+      1 + std::sqrt(2 * sigma * sigma + 4 * jitter * jitter / (hips * hips) + 4 * jitter * jitter / (shoulders * shoulders));
   return std::max(1.0, 1 / (q * bound));
 }
 
@@ -236,7 +234,6 @@ SketchDocument withoutPostureHipNarrowing(const SketchDocument& d, double factor
 
 SketchDocument withoutItsPostureHipNarrowing(const SketchDocument& d) {
   const double factor = readPostureHipNarrowing(d, estimateImprecision(d.tpose));
-  if (std::getenv("H55_DEBUG") && factor != 1) std::fprintf(stderr, "H55 hips %.3f\n", factor);
   return withoutPostureHipNarrowing(d, factor);
 }
 

@@ -82,10 +82,11 @@ SketchDocument withoutItsLegSplay(const SketchDocument& sketch);
 // Limbs drawn longer than their T-pose's (issue 22: a hand that draws hanging arms longer than the T-pose's
 // level ones). A bone's foreshortening (readDrawnBone) above 1 is no projection of the body: past the
 // drawing's own imprecision, 1 + sqrt(2) lengthSigma + 2 jitterPx / (the bone's T-pose length) (its length
-// in two figures, each from two joints), it is the hand's. The hand lengthens a limb as a whole, so per limb
-// (left arm, right arm, left leg, right leg; each two bones) the factor is the larger of its bones'
-// foreshortening over its own bound, the limb's bones both read that many times shorter (the longer one at
-// its bound); 1 (no lengthening) where neither bone is past its bound or a joint is missing.
+// in two figures, each from two joints), it is the hand's, and the bone lies in the picture plane. Per limb
+// bone (upper arms, forearms, thighs, shins) the factor is its foreshortening over that bound (the bone read
+// back to its bound), 1 where it is within it or a joint of the limb is missing. (One factor per limb, the
+// larger of its two bones', read the other bone foreshortened where the hand had drawn it in the plane:
+// bench/RESULTS.md.)
 struct LimbLengthening {
   // Left arm, right arm, left leg, right leg; per limb its proximal and distal bone, >= 1.
   std::array<std::array<double, 2>, 4> factor{{{1, 1}, {1, 1}, {1, 1}, {1, 1}}};
@@ -97,8 +98,8 @@ struct LimbLengthening {
 };
 LimbLengthening readLimbLengthening(const Figure& figure, const Figure& tpose, const DrawingImprecision& imprecision);
 
-// `figure` with each limb's bones drawn `lengthening` times shorter, each from its joint's new place (the
-// wrist, ankle and toe follow; the toe keeps its bone). Unchanged when `lengthening` has none.
+// `figure` with each limb bone drawn `lengthening` times shorter, each from its parent joint's new place (the
+// joints below follow; the toe keeps its bone). Unchanged when `lengthening` has none.
 Figure withoutLimbLengthening(const Figure& figure, const LimbLengthening& lengthening);
 
 // The drawing with its initial and closing figures read without the lengthening each shows against the
@@ -111,10 +112,10 @@ SketchDocument withoutItsLimbLengthening(const SketchDocument& sketch);
 // its shoulders say how far: a figure whose shoulders are drawn at least frontalShare as wide as the T-pose's
 // counts, its hips' spread over the T-pose's against its shoulders' (q). The hand narrows the hips alike in
 // both postures, the body's counter-turn differs between them, so the drawing's q is the largest of the
-// figures that count; only what lies beyond the drawing's own imprecision is the hand's (q times 1 + 2
-// lengthSigma + 2 jitterPx / (the T-pose's hips' spread) + 2 jitterPx / (its shoulders' spread), the spreads'
-// lengths in two figures). The factor (>= 1) is how many times farther from the root the postures' hips are
-// read; 1 when q is within that or no figure counts.
+// figures that count; only what lies beyond the drawing's own imprecision is the hand's: q times 1 +
+// sqrt(2 lengthSigma^2 + (2 jitterPx / the T-pose's hips' spread)^2 + (2 jitterPx / its shoulders' spread)^2)
+// (four spreads, each a length from two joints, in two figures). The factor (>= 1) is how many times farther
+// from the root the postures' hips are read; 1 when q is within that or no figure counts.
 double readPostureHipNarrowing(const SketchDocument& sketch, const DrawingImprecision& imprecision,
                                double frontalShare = 0.8);
 

@@ -212,6 +212,115 @@ TEST(FigureReading, AHandsLegSplayIsNotAPose) {
   EXPECT_GT(legs[1], legs[0] + 3.0) << "read as drawn, the legs splay in 3D";
 }
 
+// A hand that bunches the postures' hips at the root (bench/artist_sketch.h DrawingHabits, not in its T-pose):
+// where a figure's shoulders show the body frontal, its hips narrower than the T-pose's are the hand's, read
+// back out alike in both postures (the legs along); a side view says nothing, and a drawing without the habit
+// (or within its own imprecision) reads as drawn.
+TEST(FigureReading, ThePosturesNarrowedHipsAreTheHandsWhereTheShouldersShowTheBodyFrontal) {
+  const Clip c = fixture::loaded("walk");
+  const JointRoles roles = *mapJointRoles(*c.skeleton);
+  SketchDocument doc;
+  doc.tpose = doc.initial = doc.closing = frontalTPose(c, roles, 0, 2.5, {800, 500});
+  const DrawingImprecision exact{0, 0};
+  EXPECT_EQ(readPostureHipNarrowing(doc, exact), 1.0);
+  bench::DrawingHabits h;
+  h.postureHipSpread = 0.6;
+  SketchDocument narrow = doc;
+  bench::applyDrawingHabits(narrow, h);
+  EXPECT_NEAR(readPostureHipNarrowing(narrow, exact), 1 / 0.6, 1e-9);
+  const SketchDocument back = withoutPostureHipNarrowing(narrow, 1 / 0.6);
+  for (SketchJoint j : {SketchJoint::l_hip, SketchJoint::r_ankle, SketchJoint::l_toe, SketchJoint::r_wrist}) {
+    EXPECT_NEAR(back.initial.at(j).x, doc.initial.at(j).x, 1e-9) << sketchJointName(j);
+    EXPECT_NEAR(back.closing.at(j).y, doc.closing.at(j).y, 1e-9) << sketchJointName(j);
+  }
+  EXPECT_EQ(back.tpose.at(SketchJoint::l_hip).x, narrow.tpose.at(SketchJoint::l_hip).x) << "the T-pose as drawn";
+  // Only what lies beyond the drawing's imprecision: a jitter of 30 px on hips ~80 px apart leaves 0.6 as drawn.
+  EXPECT_EQ(readPostureHipNarrowing(narrow, DrawingImprecision{0, 30}), 1.0);
+  // Shoulders drawn narrow too (the body turned): not the hand's.
+  SketchDocument turned = narrow;
+  for (Figure* f : {&turned.initial, &turned.closing})
+    for (SketchJoint sh : {SketchJoint::l_shoulder, SketchJoint::r_shoulder})
+      f->set(sh, f->at(SketchJoint::neck) + (f->at(sh) - f->at(SketchJoint::neck)) * 0.6);
+  EXPECT_EQ(readPostureHipNarrowing(turned, exact), 1.0);
+  // One posture frontal is enough; the drawing's q is its largest (the other counter-turned narrower still).
+  SketchDocument one = narrow;
+  for (SketchJoint sh : {SketchJoint::l_shoulder, SketchJoint::r_shoulder})
+    one.closing.set(sh, one.closing.at(SketchJoint::neck));
+  EXPECT_NEAR(readPostureHipNarrowing(one, exact), 1 / 0.6, 1e-9);
+  const SketchDocument same = withoutItsPostureHipNarrowing(doc);
+  EXPECT_EQ(same.initial.at(SketchJoint::l_ankle).x, doc.initial.at(SketchJoint::l_ankle).x);
+}
+
+// A hand that draws hanging arms longer than the T-pose's level ones (DrawingHabits): a bone past its
+// T-pose length by more than the drawing's imprecision is the hand's, read back to that bound; bones within
+// it, and the other limbs, stay as drawn.
+TEST(FigureReading, ABoneDrawnLongerThanItsTPosesIsTheHands) {
+  const Clip c = fixture::loaded("walk");
+  const JointRoles roles = *mapJointRoles(*c.skeleton);
+  const Figure tpose = frontalTPose(c, roles, 0, 2.5, {800, 500});
+  Figure hanging = tpose;
+  // The left arm hanging straight down, drawn 1.3 times as long; the right one level, as long as the T-pose's.
+  using J = SketchJoint;
+  const double upper = length(tpose.at(J::l_elbow) - tpose.at(J::l_shoulder)),
+               fore = length(tpose.at(J::l_wrist) - tpose.at(J::l_elbow));
+  hanging.set(J::l_elbow, tpose.at(J::l_shoulder) + Vec2{0, 1.3 * upper});
+  hanging.set(J::l_wrist, hanging.at(J::l_elbow) + Vec2{0, 1.3 * fore});
+  const DrawingImprecision imp{0.05, 2};
+  const LimbLengthening l = readLimbLengthening(hanging, tpose, imp);
+  const double boundUpper = 1 + std::sqrt(2.0) * 0.05 + 4 / upper;
+  EXPECT_NEAR(l.factor[0][0], 1.3 / boundUpper, 1e-9);
+  EXPECT_EQ(l.factor[1][0], 1.0);
+  EXPECT_EQ(l.factor[2][1], 1.0);
+  const Figure read = withoutLimbLengthening(hanging, l);
+  EXPECT_NEAR(length(read.at(J::l_elbow) - read.at(J::l_shoulder)) / upper, boundUpper, 1e-9);
+  EXPECT_NEAR(read.at(J::l_wrist).x, tpose.at(J::l_shoulder).x, 1e-9) << "each bone keeps its direction";
+  EXPECT_EQ(read.at(J::r_wrist).x, hanging.at(J::r_wrist).x);
+  // Within the imprecision: as drawn.
+  EXPECT_FALSE(readLimbLengthening(hanging, tpose, DrawingImprecision{0.3, 2}).any());
+  EXPECT_FALSE(readLimbLengthening(tpose, tpose, DrawingImprecision{0, 0}).any());
+}
+
+// A held-out walk drawn by a hand that bunches the postures' hips at the root (0.6 of their spread, not in the
+// T-pose; bench/artist_sketch.h DrawingHabits), seen nearly from the front, refined on its own performance:
+// the shoulders say the body has not turned, so the narrow hips are the hand's and the refined pelvis stays as
+// the performance holds it, where reading the hips as drawn turns it.
+TEST(FigureReading, AHandsNarrowPostureHipsAreNotATurnedPelvis) {
+  MS_REQUIRE_SHARED_DATA();
+  const Clip walk = load("dataset-1_walk_normal_001");
+  const JointRoles roles = *mapJointRoles(*walk.skeleton);
+  const Clip truth = subClip(walk, 40, 99);
+  bench::ArtistStyle style;
+  style.legs = 1.2, style.torso = 1.1;
+  SketchCamera camera;
+  SketchDocument sketch = artistSketch(truth, roles, style, camera, 20, {SketchJoint::root, SketchJoint::l_wrist});
+  bench::DrawingHabits h;
+  h.postureHipSpread = 0.6;
+  bench::applyDrawingHabits(sketch, h);
+  const int last = truth.frameCount - 1;
+  double hips[2], unmet[2];
+  for (int k = 0; k < 2; ++k) {
+    RefineOptions o;
+    o.postureHipsFromShoulders = k == 0;
+    auto r = refineSegment(truth, roles, sketch, camera, o);
+    ASSERT_TRUE(r.ok()) << r.error().str();
+    // Root-hips and thighs (sketchBones() 9, 10, 12, 13), both end poses, against the performance.
+    const std::vector<double> a = bench::poseBoneAnglesDegrees(r->clip, 0, truth, 0, roles),
+                              b = bench::poseBoneAnglesDegrees(r->clip, last, truth, last, roles);
+    hips[k] = 0;
+    for (int bone : {9, 10, 12, 13}) hips[k] += (a[size_t(bone)] + b[size_t(bone)]) / 8;
+    unmet[k] = 0;
+    for (const FigureAgreement* g : {&r->metrics.initialAgreement, &r->metrics.closingAgreement})
+      for (const std::string& u : g->unmet) unmet[k] += u == "root-l_hip" || u == "root-r_hip";
+    if (k == 0)
+      EXPECT_LT(std::abs(medianOf(bench::lowestJointHeights(r->clip)) - medianOf(bench::lowestJointHeights(truth))),
+                1.5)
+          << "feet stay on the floor";
+  }
+  EXPECT_LT(hips[0], 3.0) << "the pelvis as performed";
+  EXPECT_GT(hips[1], hips[0] + 2.0) << "read as drawn, the pelvis turns";
+  EXPECT_LT(unmet[0], unmet[1]) << "the root-hip bones met where they are read as the hand's";
+}
+
 // Drawn in the skeleton's own proportions, exactly, a figure is met to the
 // pixel as before.
 TEST(FigureReading, AnExactProjectionIsStillMetToThePixel) {
