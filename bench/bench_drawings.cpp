@@ -80,7 +80,7 @@ int main(int argc, char** argv) {
   bool elevationFromBones = RefineOptions{}.elevationFromBones;
   bool legSplay = RefineOptions{}.legSplayFromTpose;  // --leg-splay 0|1: retrieval's and refinement's alike
   bool limbLengthening = RefineOptions{}.limbLengtheningFromTpose;  // --limb-lengthening 0|1: the same
-  bool postureHips = RefineOptions{}.postureHipsFromShoulders;       // --posture-hips 0|1: the same
+  bool postureHips = RefineOptions{}.postureHipsFromShoulders;      // --posture-hips 0|1: the same
   std::vector<std::string> readings = {"proportions", "positions", "paper"};
   for (int i = 1; i + 1 < argc; ++i) {
     if (!std::strcmp(argv[i], "--cases"))

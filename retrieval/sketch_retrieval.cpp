@@ -1054,12 +1054,11 @@ Expected<std::vector<RetrievalResult>> SketchRetriever::retrieve(const SketchDoc
   // Default method: the drawing read in the library's proportions
   // (drawn_proportions.h); results' cameras still anchor on the figure as drawn.
   const bool read = o.method == RetrievalMethod::improved && o.proportions.library;
-  const SketchDocument readSketch = read ? inLibraryProportions(sketch, meanBoneLengths_, o.proportions.tolerance,
-                                                                o.fit.jointSigmaPx,
-                                                                HandsHabits{o.proportions.postureHips,
-                                                                            o.proportions.limbLengthening,
-                                                                            o.proportions.legSplay})
-                                         : SketchDocument{};
+  const SketchDocument readSketch =
+      read ? inLibraryProportions(
+                 sketch, meanBoneLengths_, o.proportions.tolerance, o.fit.jointSigmaPx,
+                 HandsHabits{o.proportions.postureHips, o.proportions.limbLengthening, o.proportions.legSplay})
+           : SketchDocument{};
   const SketchDocument& used = read ? readSketch : sketch;
   auto side = prepareSketch(used, meanBoneLengths_, o, store_.pivot, file, stats.notes);
   if (!side) return side.error();

@@ -164,8 +164,8 @@ LimbLengthening readLimbLengthening(const Figure& f, const Figure& t, const Draw
         factor = {1, 1};
         break;
       }
-      const double bound = 1 + std::sqrt(2.0) * std::max(0.0, imp.lengthSigma) +
-                           2 * std::max(0.0, imp.jitterPx) / bone->tposeLengthPx;
+      const double bound =
+          1 + std::sqrt(2.0) * std::max(0.0, imp.lengthSigma) + 2 * std::max(0.0, imp.jitterPx) / bone->tposeLengthPx;
       if (bone->foreshortening > bound) factor[size_t(b)] = bone->foreshortening / bound;
     }
     out.factor[size_t(k)] = factor;
@@ -214,8 +214,8 @@ double readPostureHipNarrowing(const SketchDocument& d, const DrawingImprecision
   if (!(q > 0)) return 1;
   const double jitter = std::max(0.0, imp.jitterPx);
   const double sigma = std::max(0.0, imp.lengthSigma);
-  const double bound =
-      1 + std::sqrt(2 * sigma * sigma + 4 * jitter * jitter / (hips * hips) + 4 * jitter * jitter / (shoulders * shoulders));
+  const double bound = 1 + std::sqrt(2 * sigma * sigma + 4 * jitter * jitter / (hips * hips) +
+                                     4 * jitter * jitter / (shoulders * shoulders));
   return std::max(1.0, 1 / (q * bound));
 }
 
