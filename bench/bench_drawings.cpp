@@ -16,8 +16,8 @@
 // --leg-splay 0: the figures read with the legs as drawn (RefineOptions::legSplayFromTpose and
 // RetrievalOptions::proportions.legSplay off). --limb-lengthening 0: the limbs read as long as drawn
 // (RefineOptions::limbLengtheningFromTpose and RetrievalOptions::proportions.limbLengthening off).
-// --posture-hips 0: the postures' hips read as drawn (RefineOptions::postureHipsFromShoulders and
-// RetrievalOptions::proportions.postureHips off).
+// --posture-hips 0|1: refinement reads the postures' narrowed hips or not (RefineOptions::
+// postureHipsFromShoulders; retrieval's proportions.postureHips stays at its default, off).
 // --habits 1: every drawing drawn with a hand's habits (artist_sketch.h DrawingHabits: legs splayed, hanging
 // arms longer, the postures' hips narrower, shoulders sloping), the same drawings otherwise; each case
 // reports its habit amounts; --habits legs|arms|hips|shoulders: that habit alone.
@@ -80,7 +80,7 @@ int main(int argc, char** argv) {
   bool elevationFromBones = RefineOptions{}.elevationFromBones;
   bool legSplay = RefineOptions{}.legSplayFromTpose;  // --leg-splay 0|1: retrieval's and refinement's alike
   bool limbLengthening = RefineOptions{}.limbLengtheningFromTpose;  // --limb-lengthening 0|1: the same
-  bool postureHips = RefineOptions{}.postureHipsFromShoulders;      // --posture-hips 0|1: the same
+  bool postureHips = RefineOptions{}.postureHipsFromShoulders;      // --posture-hips 0|1: refinement's
   std::vector<std::string> readings = {"proportions", "positions", "paper"};
   for (int i = 1; i + 1 < argc; ++i) {
     if (!std::strcmp(argv[i], "--cases"))
@@ -173,7 +173,6 @@ int main(int argc, char** argv) {
     ro.layout.enabled = layout;
     ro.proportions.legSplay = legSplay;
     ro.proportions.limbLengthening = limbLengthening;
-    ro.proportions.postureHips = postureHips;
     auto res = retriever.retrieve(d.doc, ro);
     nlohmann::json cj = {{"sketch_from", b.name},
                          {"frames", {d.startFrame, d.endFrame}},

@@ -105,8 +105,9 @@ struct ProportionSettings {
   // that (sketch/figure_reading.h readLimbLengthening): a foreshortening above 1 is the hand's, not a pose.
   bool limbLengthening = true;
   // Read so, the postures' hips drawn narrower than the T-pose's while their shoulders show the body frontal
-  // are read that much wider (sketch/figure_reading.h readPostureHipNarrowing).
-  bool postureHips = true;
+  // are read that much wider (sketch/figure_reading.h readPostureHipNarrowing). Off: on retrieval it cost a
+  // walk without habits (bench/RESULTS.md, session 23); refinement reads them (RefineOptions).
+  bool postureHips = false;
 };
 
 // Soft preferences against over-short segments and for the joints that the
