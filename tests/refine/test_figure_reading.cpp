@@ -234,7 +234,7 @@ TEST(FigureReading, ThePosturesNarrowedHipsAreTheHandsWhereTheShouldersShowTheBo
     EXPECT_NEAR(back.closing.at(j).y, doc.closing.at(j).y, 1e-9) << sketchJointName(j);
   }
   EXPECT_EQ(back.tpose.at(SketchJoint::l_hip).x, narrow.tpose.at(SketchJoint::l_hip).x) << "the T-pose as drawn";
-  // Only what lies beyond the drawing's imprecision: a jitter of 30 px on hips ~80 px apart leaves 0.6 as drawn.
+  // Only what lies beyond the drawing's imprecision: a jitter of 30 px, a large share of the spreads, leaves 0.6.
   EXPECT_EQ(readPostureHipNarrowing(narrow, DrawingImprecision{0, 30}), 1.0);
   // Shoulders drawn narrow too (the body turned): not the hand's.
   SketchDocument turned = narrow;
