@@ -44,7 +44,8 @@
 //        [--hold-out clip|style|none] [--beside H] [--duration-guess F] [--habits 0|1|legs|...]
 //        [--library-proportions 0|1] [--leg-splay 0|1] [--unlined-travel-weight W] [--line-overrun-weight W]
 //        [--travel-margin R]
-//        [--centroid-weight W] [--bone-vector-weight W] [--paper-distance-weight W] [--fit-weight W]
+//        [--centroid-weight W] [--bone-vector-weight W] [--feet-weight W] [--feet-cap C]
+//        [--paper-distance-weight W] [--fit-weight W]
 //        [--fit-joint-sigma PX] [--fit-candidates N] [--fit-line-weight W] [--fit-scale-sigma S]
 //        [--trajectory-candidates N] [--position-weight W] [--trajectory-weight W]
 //        [--mirrored-cost C] [--initial-candidates N] [--paired-candidates N]
@@ -235,7 +236,7 @@ int main(int argc, char** argv) {
           "  knobs of the default variant: "
           "--library-proportions 0|1 --leg-splay 0|1 "
           "--unlined-travel-weight W --line-overrun-weight W --travel-margin R --centroid-weight W "
-          "--bone-vector-weight W --paper-distance-weight W --fit-weight W --fit-joint-sigma PX --fit-candidates N "
+          "--bone-vector-weight W --feet-weight W --feet-cap C --paper-distance-weight W --fit-weight W --fit-joint-sigma PX --fit-candidates N "
           "--fit-line-weight W --fit-scale-sigma S --trajectory-candidates N "
           "--position-weight W --trajectory-weight W --mirrored-cost C --initial-candidates N --paired-candidates N "
           "--layout 0|1 --layout-cost C --layout-cost-without-lines C [--beside H [--beside-lines-stay]] [--lines N]\n"
@@ -286,6 +287,10 @@ int main(int argc, char** argv) {
       now.terms.centroid = std::stod(next());
     else if (a == "--bone-vector-weight")
       now.terms.boneVector = std::stod(next());
+    else if (a == "--feet-weight")
+      now.terms.feet = std::stod(next());
+    else if (a == "--feet-cap")
+      now.terms.feetCap = std::stod(next());
     else if (a == "--paper-distance-weight")
       now.terms.paperDistance = std::stod(next());
     else if (a == "--fit-weight")
@@ -527,6 +532,8 @@ int main(int argc, char** argv) {
                           {"travel_margin", now.prior.travelMargin},
                           {"centroid_weight", now.terms.centroid},
                           {"bone_vector_weight", now.terms.boneVector},
+                          {"feet_weight", now.terms.feet},
+                          {"feet_cap", now.terms.feetCap},
                           {"paper_distance_weight", now.terms.paperDistance},
                           {"fit_weight", now.fit.weight}};
   for (auto& [kind, byVariant] : tally)

@@ -29,6 +29,12 @@ double angleDifference(double a, double b) {
   return d > std::numbers::pi ? 2 * std::numbers::pi - d : d;
 }
 
+double footCost(Vec2 projected, Vec2 drawn, double sigmaPx, double cap) {
+  const Vec2 d = projected - drawn;
+  const double s2 = std::max(sigmaPx * sigmaPx, 1e-12);
+  return std::min(cap, (d.x * d.x + d.y * d.y) / (4 * s2));
+}
+
 PostureFeatures postureFeatures(std::span<const Vec2, kPostureJoints> j, std::span<const double, 15> ref) {
   PostureFeatures f;
   const auto& bones = sketchBones();

@@ -50,6 +50,16 @@ double postureDistance(const PostureFeatures& p, const PostureFeatures& s, const
 double postureDistanceFast(std::span<const Vec2, kPostureJoints> joints, std::span<const double, 15> referenceLengths,
                            const PostureFeatures& s, const PostureWeights& w);
 
+// The default method's feet term for one foot (sketch_retrieval.h
+// ScoreTerms::feet): the drawn ankle -> toe vector against the projected
+// one, both canvas pixels, as the negative log-likelihood of the difference
+// under the drawing's jitter (ankle and toe each sigmaPx per axis, so the
+// difference 2 sigma^2 per axis), at most `cap`:
+//   min(cap, |projected - drawn|^2 / (4 sigmaPx^2)).
+// Being a difference of vectors, a foot foreshortened in both (pointing
+// along the line of sight) costs little whatever its 2D direction.
+double footCost(Vec2 projected, Vec2 drawn, double sigmaPx, double cap);
+
 // |a - b| on the circle, radians in [0, pi].
 double angleDifference(double a, double b);
 

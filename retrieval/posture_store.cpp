@@ -38,7 +38,7 @@ bool appendPostureStore(PostureStore& into, const PostureStore& part) {
   }
   if (into.quantum != part.quantum || into.pivot != part.pivot) return false;
   const size_t old = size_t(into.frames);
-  for (int r = 0; r < 45; ++r) {
+  for (int r = 0; r < kCanonicalRows; ++r) {
     auto& row = into.canonical[r];
     row.resize(old);
     row.insert(row.end(), part.canonical[r].begin(), part.canonical[r].end());  // keeps the padding at the end
@@ -63,15 +63,24 @@ struct ClipWork {
   int firstFrame;
 };
 
-// World positions of the 16 posture joints of every frame of a clip.
+bool hasBothToes(const JointRoles& roles) { return roles.has(SketchJoint::l_toe) && roles.has(SketchJoint::r_toe); }
+
+// World positions of the 16 posture joints and the two toes of every frame
+// of a clip (kSketchJointCount a frame); without both toes, the ankles in
+// their place.
 std::vector<Vec3> postureJointPositions(const Clip& clip, const JointRoles& roles) {
   std::vector<float> all = clipPositions(clip);
   const int J = clip.jointCount();
-  std::vector<Vec3> out(size_t(clip.frameCount) * kPostureJoints);
+  std::array<int, kSketchJointCount> source = roles.joint;
+  if (!hasBothToes(roles)) {
+    source[int(SketchJoint::l_toe)] = roles[SketchJoint::l_ankle];
+    source[int(SketchJoint::r_toe)] = roles[SketchJoint::r_ankle];
+  }
+  std::vector<Vec3> out(size_t(clip.frameCount) * kSketchJointCount);
   for (int f = 0; f < clip.frameCount; ++f)
-    for (int j = 0; j < kPostureJoints; ++j) {
-      const float* p = &all[(size_t(f) * J + roles.joint[j]) * 3];
-      out[size_t(f) * kPostureJoints + j] = {p[0], p[1], p[2]};
+    for (int j = 0; j < kSketchJointCount; ++j) {
+      const float* p = &all[(size_t(f) * J + source[j]) * 3];
+      out[size_t(f) * kSketchJointCount + j] = {p[0], p[1], p[2]};
     }
   return out;
 }
@@ -93,12 +102,13 @@ PostureStore buildPostureStore(std::span<const Clip> clips, const PostureStoreOp
     work.push_back({&c, *roles, frames});
     StoredClip sc;
     sc.name = c.name, sc.firstFrame = frames, sc.frameCount = c.frameCount, sc.frameTime = c.frameTime;
+    sc.hasToes = hasBothToes(*roles);
     s.clips.push_back(sc);
     frames += c.frameCount;
   }
   s.frames = frames;
   if (options.progressTotal) options.progressTotal->fetch_add(frames, std::memory_order_relaxed);
-  s.canonical.assign(45, std::vector<std::int16_t>(size_t(frames) + kStorePadding));
+  s.canonical.assign(kCanonicalRows, std::vector<std::int16_t>(size_t(frames) + kStorePadding));
   s.root.assign(size_t(frames) * 3, 0.f);
   s.alpha.assign(size_t(frames), 0.f);
   s.beta.assign(size_t(frames), 0.f);
@@ -121,7 +131,7 @@ PostureStore buildPostureStore(std::span<const Clip> clips, const PostureStoreOp
     std::array<double, 15> lengthSum{};
     const auto& bones = sketchBones();
     for (int f = 0; f < cw.clip->frameCount; ++f) {
-      const Vec3* p = &pos[size_t(f) * kPostureJoints];
+      const Vec3* p = &pos[size_t(f) * kSketchJointCount];
       Vec3 n = pelvisNormal(p[int(pivotJoint)], p[int(SketchJoint::l_hip)], p[int(SketchJoint::r_hip)]);
       if (length(n) == 0) n = {0, 0, 1};
       NormalAngles a = normalAngles(n);
@@ -129,7 +139,7 @@ PostureStore buildPostureStore(std::span<const Clip> clips, const PostureStoreOp
       const int g = cw.firstFrame + f;
       s.alpha[g] = float(a.alpha), s.beta[g] = float(a.beta);
       for (int k = 0; k < 3; ++k) s.root[size_t(g) * 3 + k] = float(p[0][k]);
-      for (int j = 1; j < kPostureJoints; ++j) {
+      for (int j = 1; j < kSketchJointCount; ++j) {
         Vec3 c = rotate(toHeading, p[j] - p[0]);
         for (int k = 0; k < 3; ++k)
           s.canonical[(j - 1) * 3 + k][g] = std::int16_t(std::clamp<long>(std::lround(c[k] * inv), -32767, 32767));

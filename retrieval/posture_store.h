@@ -4,12 +4,15 @@
 // root, turned about +Y so that the frame's pelvis normal faces +Z in the
 // horizontal plane ("canonical": p' = R_y(beta') (p - root); the body's tilt
 // is kept), quantised to int16; the root's world position; and the pelvis
-// normal angles (alpha', beta'). 110 bytes a frame. Because every frame is
+// normal angles (alpha', beta'); the two toes (optional joints) the same way
+// as the posture joints, where the clip has them. 122 bytes a frame. Because every frame is
 // canonical, a view yaw relative to the body is one matrix for the whole
 // library.
 //
 // Layout (structure of arrays, for SIMD over frames):
-//   canonical[(joint - 1) * 3 + axis][frame]  int16, units of `quantum`
+//   canonical[(joint - 1) * 3 + axis][frame]  int16, units of `quantum`;
+//                                             joints 1..15, then l_toe, r_toe
+//                                             (16, 17; a clip without toes: its ankles)
 //   root[frame * 3 + axis]                    float, file units (world)
 //   alpha[frame], beta[frame]                 float, radians
 #pragma once
@@ -34,16 +37,19 @@ struct StoredClip {
   int frameCount = 0;
   double frameTime = 1.0 / 30;              // seconds
   std::array<float, 15> boneLengths{};       // 3D posture bone lengths, file units (mean over the clip)
+  bool hasToes = false;                      // both toes mapped (SketchJoint::l_toe, r_toe)
 };
 
 // Zero frames after the last one, so SIMD blocks may read past the end.
 constexpr int kStorePadding = 64;
+// Rows of PostureStore::canonical: 3 per joint 1..15 and per toe.
+constexpr int kCanonicalRows = 3 * (kSketchJointCount - 1);
 
 struct PostureStore {
   PelvisPivot pivot = PelvisPivot::spine;
   int frames = 0;
   float quantum = 0.1f;  // file units per int16 step
-  std::vector<std::vector<std::int16_t>> canonical;  // 45 rows x (frames + kStorePadding)
+  std::vector<std::vector<std::int16_t>> canonical;  // kCanonicalRows rows x (frames + kStorePadding)
   std::vector<float> root;                           // frames x 3
   std::vector<float> alpha, beta;                    // frames
   std::vector<StoredClip> clips;
@@ -53,7 +59,7 @@ struct PostureStore {
   std::size_t featureBytes() const;
   // The clip holding a store frame (binary search).
   int clipOfFrame(int frame) const;
-  // Canonical (root-relative, heading on +Z) position of posture joint j (1..15), file units.
+  // Canonical (root-relative, heading on +Z) position of posture joint j (1..15) or toe (16, 17), file units.
   Vec3 canonicalJoint(int frame, int joint) const {
     const int r = (joint - 1) * 3;
     return {canonical[r][frame] * double(quantum), canonical[r + 1][frame] * double(quantum),

@@ -50,6 +50,13 @@ struct SketchSide {
                       // there)
   // The 15 posture bones (child - parent), view coordinates divided by the scale (file units).
   std::array<std::array<Vec2, kPostureBones>, 2> bone;
+  // Both toes drawn in both postures: the feet term (ScoreTerms::feet) is on.
+  bool hasFeet = false;
+  // Per posture, the drawn ankle -> toe vectors (left, right), view coordinates, pixels.
+  std::array<std::array<Vec2, 2>, 2> foot{};
+  // The drawn legs' length over the legs as read (drawn_proportions.h moves legs, not feet): a projected foot
+  // times the clip's scale times this is drawn as the artist draws feet.
+  double footFactor = 1;
   // The coarse joints (posture_kernel.h) about their own centroid, file units.
   std::array<std::array<float, kCoarseJointCount>, 2> coarseX, coarseY;
   struct Line {
@@ -154,9 +161,17 @@ Expected<SketchSide> prepareSketch(const SketchDocument& d, const std::array<dou
     for (int b = 0; b < kPostureBones; ++b)
       s.bone[k][b] = (view[int(bones[b].second)] - view[int(bones[b].first)]) * (1.0 / s.scale);
     if (k == 0) s.resultAnchor = s.centroidCanvas[0];
+    for (int side = 0; side < 2; ++side) {
+      const SketchJoint ankle = side == 0 ? SketchJoint::l_ankle : SketchJoint::r_ankle;
+      const SketchJoint toe = side == 0 ? SketchJoint::l_toe : SketchJoint::r_toe;
+      if (f.has(toe)) s.foot[k][side] = canvasToView(f.at(toe)) - canvasToView(f.at(ankle));
+    }
     s.rootCanvas[k] = f.at(SketchJoint::root);
     for (int j = 0; j < kPostureJoints; ++j) s.canvasJoints[k][j] = f.at(SketchJoint(j));
   }
+  s.hasFeet = true;
+  for (int k = 0; k < 2; ++k)
+    s.hasFeet = s.hasFeet && figureOf(d, k).has(SketchJoint::l_toe) && figureOf(d, k).has(SketchJoint::r_toe);
   for (const Trajectory& t : d.trajectories) {
     SketchSide::Line line;
     int j = int(t.joint);
@@ -266,6 +281,31 @@ double boneTerm(const std::array<Vec2, kPostureJoints>& p, double scale, const S
   for (int b = 0; b < kPostureBones; ++b)
     vec[b] = length(p[int(bones[b].second)] - p[int(bones[b].first)] - s.bone[fig][b]);
   return o.terms.boneVector * (100.0 * scale / s.figureHeight) * mean(vec);
+}
+
+// The projected ankle -> toe vectors (left, right) of a store frame under a canonical -> view rotation, view
+// units (file units).
+using FeetView = std::array<Vec2, 2>;
+FeetView projectFeet(const PostureStore& st, int g, const Mat3& m) {
+  FeetView out;
+  for (int side = 0; side < 2; ++side) {
+    const Vec3 c = st.canonicalJoint(g, side == 0 ? int(SketchJoint::l_toe) : int(SketchJoint::r_toe)) -
+                   st.canonicalJoint(g, side == 0 ? int(SketchJoint::l_ankle) : int(SketchJoint::r_ankle));
+    out[side] = {m.m[0][0] * c.x + m.m[0][1] * c.y + m.m[0][2] * c.z, m.m[1][0] * c.x + m.m[1][1] * c.y + m.m[1][2] * c.z};
+  }
+  return out;
+}
+
+// The feet term (ScoreTerms::feet) of a figure for a clip at `scale` (canvas pixels per file unit), 0 without
+// drawn toes or stored ones.
+double feetTerm(const PostureStore& st, int g, const StoredClip& clip, const Mat3& canonicalToView, double scale,
+                const SketchSide& s, int fig, const RetrievalOptions& o) {
+  if (o.terms.feet == 0 || !s.hasFeet || !clip.hasToes) return 0;
+  const FeetView feet = projectFeet(st, g, canonicalToView);
+  double d = 0;
+  for (int side = 0; side < 2; ++side)
+    d += footCost(feet[side] * (scale * s.footFactor), s.foot[fig][side], o.fit.jointSigmaPx, o.terms.feetCap);
+  return o.terms.feet * d;
 }
 
 // The position part of the default method's figure distance (without the paper's Dist).
@@ -591,7 +631,8 @@ class ImprovedSearch {
       for (const Quat& r : refineRotations) {
         const Quat canonicalToView = r * yaw0;
         auto proj = projectCanonicalFrame(st_, gi, canonicalToView);
-        byShape.push_back({shapeDistance(proj, scale, s, 0, o_), canonicalToView, proj});
+        const double feet = feetTerm(st_, gi, clip, toMatrix(canonicalToView), scale, s, 0, o_);
+        byShape.push_back({shapeDistance(proj, scale, s, 0, o_) + feet, canonicalToView, proj});
       }
       std::sort(byShape.begin(), byShape.end(), [](const View& a, const View& b) { return a.d < b.d; });
       byShape.resize(std::min(byShape.size(), size_t(o_.budget.viewsWithDistance)));
@@ -699,8 +740,9 @@ class ImprovedSearch {
         const Quat closingToInitial = toCanonical * st_.fromCanonical(p.gc);
         double best = std::numeric_limits<double>::infinity();
         for (const auto& [di, canonicalToView] : views0_[ii]) {
-          auto proj = projectCanonicalFrame(st_, p.gc, canonicalToView * closingToInitial);
-          double dc = shapeDistance(proj, scale, s, 1, o_);
+          const Quat closingView = canonicalToView * closingToInitial;
+          auto proj = projectCanonicalFrame(st_, p.gc, closingView);
+          double dc = shapeDistance(proj, scale, s, 1, o_) + feetTerm(st_, p.gc, clip, toMatrix(closingView), scale, s, 1, o_);
           if (o_.terms.paperDistance != 0)
             dc += o_.terms.paperDistance * postureDistanceFast(proj, len, s.features[1], s.weights);
           if (di + dc < best) best = di + dc, p.di = di, p.dc = dc, p.worldToView = canonicalToView * toCanonical;
@@ -942,6 +984,17 @@ std::vector<RetrievalResult> retrieveImproved(const PostureStore& st, const std:
   return ImprovedSearch(st, meanBones, sides, o, stats).run();
 }
 
+// The T-pose's four leg bones (thighs, shins) as drawn over their length as read in the library's proportions.
+double drawnLegsOverRead(const Figure& drawn, const Figure& read) {
+  double a = 0, b = 0;
+  const auto& bones = sketchBones();
+  for (int k : {10, 11, 13, 14}) {
+    auto [p, c] = bones[size_t(k)];
+    a += length(drawn.at(c) - drawn.at(p)), b += length(read.at(c) - read.at(p));
+  }
+  return b > 1e-9 ? a / b : 1.0;
+}
+
 // Mean of a figure's 16 posture joints, canvas pixels.
 Vec2 drawnCentroid(const Figure& f) {
   Vec2 c{0, 0};
@@ -1024,6 +1077,8 @@ std::optional<Error> validateRetrievalOptions(const RetrievalOptions& o) {
                                                     {o.terms.trajectory, "terms.trajectory"},
                                                     {o.terms.position, "terms.position"},
                                                     {o.terms.boneVector, "terms.boneVector"},
+                                                    {o.terms.feet, "terms.feet"},
+                                                    {o.terms.feetCap, "terms.feetCap"},
                                                     {o.fit.weight, "fit.weight"},
                                                     {o.fit.lineWeight, "fit.lineWeight"},
                                                     {o.views.yawRefineDegrees, "views.yawRefineDegrees"},
@@ -1061,6 +1116,7 @@ Expected<std::vector<RetrievalResult>> SketchRetriever::retrieve(const SketchDoc
   auto side = prepareSketch(used, meanBoneLengths_, o, store_.pivot, file, stats.notes);
   if (!side) return side.error();
   side->resultAnchor = drawnCentroid(sketch.initial);
+  side->footFactor = read ? drawnLegsOverRead(sketch.tpose, readSketch.tpose) : 1.0;
   if (store_.frames == 0) return Error{file, 0, "", "the library holds no clips with the canonical joints"};
   for (int k = 0; k < 2; ++k)
     stats.initialNormals[k] = side->recovery[0].normals[k], stats.closingNormals[k] = side->recovery[1].normals[k];
@@ -1083,6 +1139,7 @@ Expected<std::vector<RetrievalResult>> SketchRetriever::retrieve(const SketchDoc
     auto m = prepareSketch(mirrorSketch(used), meanBoneLengths_, o, store_.pivot, file, mirroredNotes);
     if (!m) return m.error();
     m->resultAnchor = drawnCentroid(mirrorSketch(sketch).initial);
+    m->footFactor = side->footFactor;
     mirrored = std::move(*m);
   }
   std::vector<RetrievalResult> out;

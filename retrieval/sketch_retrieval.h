@@ -162,6 +162,15 @@ struct ScoreTerms {
   // T-pose figure's height, mean over the 15 posture bones, like the
   // centroid term): |sketched bone / scale - projected bone|.
   double boneVector = 1;
+  // On the feet term of the initial / closing distance, where the drawing has
+  // both toes in both postures (sketches without toes: no term): per foot,
+  // the drawn ankle -> toe vector against the projected one (scaled as the
+  // drawing's legs are), min(feetCap, |difference|^2 / (2 * 2 sigma^2)) with
+  // sigma = fit.jointSigmaPx (ankle and toe each carry the drawing's jitter).
+  // A foot pointing along the line of sight is short on the canvas and its
+  // direction adds little: only the difference of the two vectors counts.
+  double feet = 1;
+  double feetCap = 8;      // per foot, so a foot drawn wrong costs at most this
   double trajectory = 10;  // on (1 - similarity)
   double position = 15;    // on mean trajectory offset / figure height
 };
