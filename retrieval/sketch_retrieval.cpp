@@ -291,7 +291,8 @@ FeetView projectFeet(const PostureStore& st, int g, const Mat3& m) {
   for (int side = 0; side < 2; ++side) {
     const Vec3 c = st.canonicalJoint(g, side == 0 ? int(SketchJoint::l_toe) : int(SketchJoint::r_toe)) -
                    st.canonicalJoint(g, side == 0 ? int(SketchJoint::l_ankle) : int(SketchJoint::r_ankle));
-    out[side] = {m.m[0][0] * c.x + m.m[0][1] * c.y + m.m[0][2] * c.z, m.m[1][0] * c.x + m.m[1][1] * c.y + m.m[1][2] * c.z};
+    out[side] = {m.m[0][0] * c.x + m.m[0][1] * c.y + m.m[0][2] * c.z,
+                 m.m[1][0] * c.x + m.m[1][1] * c.y + m.m[1][2] * c.z};
   }
   return out;
 }
@@ -742,7 +743,8 @@ class ImprovedSearch {
         for (const auto& [di, canonicalToView] : views0_[ii]) {
           const Quat closingView = canonicalToView * closingToInitial;
           auto proj = projectCanonicalFrame(st_, p.gc, closingView);
-          double dc = shapeDistance(proj, scale, s, 1, o_) + feetTerm(st_, p.gc, clip, toMatrix(closingView), scale, s, 1, o_);
+          double dc =
+              shapeDistance(proj, scale, s, 1, o_) + feetTerm(st_, p.gc, clip, toMatrix(closingView), scale, s, 1, o_);
           if (o_.terms.paperDistance != 0)
             dc += o_.terms.paperDistance * postureDistanceFast(proj, len, s.features[1], s.weights);
           if (di + dc < best) best = di + dc, p.di = di, p.dc = dc, p.worldToView = canonicalToView * toCanonical;

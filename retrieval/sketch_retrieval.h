@@ -169,8 +169,8 @@ struct ScoreTerms {
   // sigma = fit.jointSigmaPx (ankle and toe each carry the drawing's jitter).
   // A foot pointing along the line of sight is short on the canvas and its
   // direction adds little: only the difference of the two vectors counts.
-  double feet = 1;
-  double feetCap = 8;      // per foot, so a foot drawn wrong costs at most this
+  double feet = 2;
+  double feetCap = 12;     // per foot, so a foot drawn wrong costs at most this
   double trajectory = 10;  // on (1 - similarity)
   double position = 15;    // on mean trajectory offset / figure height
 };
