@@ -31,7 +31,9 @@
 //             initial/closing distance = terms.paperDistance * Dist
 //               + terms.centroid * mean joint offset about the centroid
 //               + terms.boneVector * mean bone-vector offset (both % of
-//               the T-pose figure's height);
+//               the T-pose figure's height)
+//               + terms.feet * the drawn feet against the projected ones
+//               (where the drawing has both toes; ScoreTerms::feet);
 //             score = initial + closing + terms.trajectory * (1 - similarity)
 //               + terms.position * mean trajectory offset / figure height
 //               + the over-short costs (segment_prior.h, nats):
