@@ -292,6 +292,8 @@ int main(int argc, char** argv) {
       now.terms.feet = std::stod(next());
     else if (a == "--feet-cap")
       now.terms.feetCap = std::stod(next());
+    else if (a == "--feet-floor")
+      now.terms.feetFloor = std::stod(next());
     else if (a == "--paper-distance-weight")
       now.terms.paperDistance = std::stod(next());
     else if (a == "--fit-weight")

@@ -75,6 +75,7 @@ int main(int argc, char** argv) {
     else if (a == "--default-only") defaultOnly = true;
     else if (a == "--bone-vector-weight" && i + 1 < argc) base.terms.boneVector = std::atof(argv[++i]);
     else if (a == "--feet-weight" && i + 1 < argc) base.terms.feet = std::atof(argv[++i]);
+    else if (a == "--feet-floor" && i + 1 < argc) base.terms.feetFloor = std::atof(argv[++i]);
     else if (a == "--mirrored-cost" && i + 1 < argc) base.mirror.cost = std::atof(argv[++i]);
     else if (a == "--library-proportions" && i + 1 < argc) base.proportions.library = std::atoi(argv[++i]) != 0;
     else if (a == "--unlined-travel-weight" && i + 1 < argc) base.prior.unlinedTravelWeight = std::atof(argv[++i]);

@@ -21,6 +21,7 @@
 #include "retrieval/segment_fit.h"
 #include "retrieval/segment_prior.h"
 #include "retrieval/trajectory_distance.h"
+#include "sketch/figure_reading.h"
 
 namespace ms {
 
@@ -57,6 +58,8 @@ struct SketchSide {
   // The drawn legs' length over the legs as read (drawn_proportions.h moves legs, not feet): a projected foot
   // times the clip's scale times this is drawn as the artist draws feet.
   double footFactor = 1;
+  // Whether the drawn feet can tell which way they point (ScoreTerms::feetFloor).
+  bool feetReadable = true;
   // The coarse joints (posture_kernel.h) about their own centroid, file units.
   std::array<std::array<float, kCoarseJointCount>, 2> coarseX, coarseY;
   struct Line {
@@ -297,11 +300,28 @@ FeetView projectFeet(const PostureStore& st, int g, const Mat3& m) {
   return out;
 }
 
+// The drawn legs' mean length (hip -> knee -> ankle) in `tpose`, pixels; 0 without them.
+double drawnLegPx(const Figure& tpose) {
+  using J = SketchJoint;
+  double sum = 0;
+  int n = 0;
+  for (const auto& leg : {std::array{J::l_hip, J::l_knee, J::l_ankle}, std::array{J::r_hip, J::r_knee, J::r_ankle}})
+    if (tpose.has(leg[0]) && tpose.has(leg[1]) && tpose.has(leg[2]))
+      sum += length(tpose.at(leg[1]) - tpose.at(leg[0])) + length(tpose.at(leg[2]) - tpose.at(leg[1])), ++n;
+  return n > 0 ? sum / n : 0;
+}
+
+// Whether the drawing's feet can tell which way they point (ScoreTerms::feetFloor): its drawn legs at least
+// feetFloor times the jitter its T-pose shows (sketch/figure_reading.h estimateImprecision).
+bool feetReadable(const Figure& tpose, const ScoreTerms& t) {
+  return drawnLegPx(tpose) >= t.feetFloor * estimateImprecision(tpose).jitterPx;
+}
+
 // The feet term (ScoreTerms::feet) of a figure for a clip at `scale` (canvas pixels per file unit), 0 without
 // drawn toes or stored ones.
 double feetTerm(const PostureStore& st, int g, const StoredClip& clip, const Mat3& canonicalToView, double scale,
                 const SketchSide& s, int fig, const RetrievalOptions& o) {
-  if (o.terms.feet == 0 || !s.hasFeet || !clip.hasToes) return 0;
+  if (o.terms.feet == 0 || !s.feetReadable || !s.hasFeet || !clip.hasToes) return 0;
   const FeetView feet = projectFeet(st, g, canonicalToView);
   double d = 0;
   for (int side = 0; side < 2; ++side)
@@ -1081,6 +1101,7 @@ std::optional<Error> validateRetrievalOptions(const RetrievalOptions& o) {
                                                     {o.terms.boneVector, "terms.boneVector"},
                                                     {o.terms.feet, "terms.feet"},
                                                     {o.terms.feetCap, "terms.feetCap"},
+                                                    {o.terms.feetFloor, "terms.feetFloor"},
                                                     {o.fit.weight, "fit.weight"},
                                                     {o.fit.lineWeight, "fit.lineWeight"},
                                                     {o.views.yawRefineDegrees, "views.yawRefineDegrees"},
@@ -1119,6 +1140,7 @@ Expected<std::vector<RetrievalResult>> SketchRetriever::retrieve(const SketchDoc
   if (!side) return side.error();
   side->resultAnchor = drawnCentroid(sketch.initial);
   side->footFactor = read ? drawnLegsOverRead(sketch.tpose, readSketch.tpose) : 1.0;
+  side->feetReadable = feetReadable(sketch.tpose, o.terms);
   if (store_.frames == 0) return Error{file, 0, "", "the library holds no clips with the canonical joints"};
   for (int k = 0; k < 2; ++k)
     stats.initialNormals[k] = side->recovery[0].normals[k], stats.closingNormals[k] = side->recovery[1].normals[k];
@@ -1142,6 +1164,7 @@ Expected<std::vector<RetrievalResult>> SketchRetriever::retrieve(const SketchDoc
     if (!m) return m.error();
     m->resultAnchor = drawnCentroid(mirrorSketch(sketch).initial);
     m->footFactor = side->footFactor;
+    m->feetReadable = side->feetReadable;
     mirrored = std::move(*m);
   }
   std::vector<RetrievalResult> out;

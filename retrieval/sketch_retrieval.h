@@ -173,6 +173,11 @@ struct ScoreTerms {
   // direction adds little: only the difference of the two vectors counts.
   double feet = 2;
   double feetCap = 12;     // per foot, so a foot drawn wrong costs at most this
+  // Only a drawing whose feet can tell their direction has the term: its T-pose's mean drawn leg (hip ->
+  // knee -> ankle) at least feetFloor times the jitter the T-pose shows (sketch/figure_reading.h
+  // estimateImprecision). A foot is about a fifth of a leg, and the front / back difference it carries is
+  // a fraction of the foot (2 sin(elevation) of it); under that, jitter decides which way a foot points.
+  double feetFloor = 60;
   double trajectory = 10;  // on (1 - similarity)
   double position = 15;    // on mean trajectory offset / figure height
 };

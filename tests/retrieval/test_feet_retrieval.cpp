@@ -16,6 +16,7 @@
 #include "recon/pelvis_plane.h"
 #include "retrieval/posture_distance.h"
 #include "retrieval/sketch_retrieval.h"
+#include "sketch/figure_reading.h"
 #include "tests/retrieval/shared_library.h"
 #include "tests/test_util.h"
 #include "testsupport/refine_sketch.h"
@@ -105,4 +106,41 @@ TEST(FeetTerm, ASketchWithoutToesReadsAsWithoutTheTerm) {
     EXPECT_EQ((*a)[k].startFrame, (*b)[k].startFrame);
     EXPECT_EQ((*a)[k].score, (*b)[k].score);
   }
+}
+
+// A drawing whose T-pose shows a jitter too large against its legs (ScoreTerms::feetFloor) reads as without
+// the feet term; the same drawing with the floor at 0 has the term.
+TEST(FeetTerm, FeetTooShortForTheJitterReadAsWithoutTheTerm) {
+  MS_REQUIRE_SHARED_DATA();
+  const test::SharedLibrary& sh = test::sharedLibrary();
+  const Clip* walk = nullptr;
+  for (const Clip& c : sh.clips)
+    if (c.name == "dataset-1_walk_musical_002") walk = &c;
+  ASSERT_NE(walk, nullptr);
+  const Clip seg = subClip(*walk, 10, 70);
+  SketchDocument doc = sketchFromClip(seg, sh.roles, cameraForClip(seg, 0, 20, 10, 1000.0), {SketchJoint::root});
+  using J = SketchJoint;
+  ASSERT_TRUE(doc.tpose.has(J::l_hip) && doc.tpose.has(J::l_knee) && doc.tpose.has(J::l_ankle));
+  const double leg = length(doc.tpose.at(J::l_knee) - doc.tpose.at(J::l_hip)) +
+                     length(doc.tpose.at(J::l_ankle) - doc.tpose.at(J::l_knee));
+  // Each elbow and knee off its limb's line by leg / 30: a jitter of about leg / 37 (figure_reading.h).
+  const double off = leg / 30;
+  for (J m : {J::l_knee, J::r_knee}) doc.tpose.joints[int(m)] = doc.tpose.at(m) + Vec2{off, 0};
+  for (J m : {J::l_elbow, J::r_elbow}) doc.tpose.joints[int(m)] = doc.tpose.at(m) + Vec2{0, off};
+  ASSERT_LT(leg, RetrievalOptions{}.terms.feetFloor * estimateImprecision(doc.tpose).jitterPx);
+  RetrievalOptions with, without, floorless;
+  with.top = without.top = floorless.top = 5;
+  without.terms.feet = 0;
+  floorless.terms.feetFloor = 0;
+  auto a = sh.retriever().retrieve(doc, with), b = sh.retriever().retrieve(doc, without);
+  auto c = sh.retriever().retrieve(doc, floorless);
+  ASSERT_TRUE(a.ok() && b.ok() && c.ok());
+  ASSERT_EQ(a->size(), b->size());
+  for (size_t k = 0; k < a->size(); ++k) {
+    EXPECT_EQ((*a)[k].clip, (*b)[k].clip);
+    EXPECT_EQ((*a)[k].startFrame, (*b)[k].startFrame);
+    EXPECT_EQ((*a)[k].score, (*b)[k].score);
+  }
+  ASSERT_FALSE(c->empty());
+  EXPECT_NE(c->front().score, a->front().score);
 }
