@@ -33,7 +33,8 @@
 //               + terms.boneVector * mean bone-vector offset (both % of
 //               the T-pose figure's height)
 //               + terms.feet * the drawn feet against the projected ones
-//               (where the drawing has both toes; ScoreTerms::feet);
+//               (where the drawing has both toes and its legs are long
+//               against its jitter; ScoreTerms::feet, feetFloor);
 //             score = initial + closing + terms.trajectory * (1 - similarity)
 //               + terms.position * mean trajectory offset / figure height
 //               + the over-short costs (segment_prior.h, nats):
