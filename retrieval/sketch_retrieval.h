@@ -31,7 +31,10 @@
 //             initial/closing distance = terms.paperDistance * Dist
 //               + terms.centroid * mean joint offset about the centroid
 //               + terms.boneVector * mean bone-vector offset (both % of
-//               the T-pose figure's height);
+//               the T-pose figure's height)
+//               + terms.feet * the drawn feet against the projected ones
+//               (where the drawing has both toes and its legs are long
+//               against its jitter; ScoreTerms::feet, feetFloor);
 //             score = initial + closing + terms.trajectory * (1 - similarity)
 //               + terms.position * mean trajectory offset / figure height
 //               + the over-short costs (segment_prior.h, nats):
@@ -169,6 +172,20 @@ struct ScoreTerms {
   // T-pose figure's height, mean over the 15 posture bones, like the
   // centroid term): |sketched bone / scale - projected bone|.
   double boneVector = 1;
+  // On the feet term of the initial / closing distance, where the drawing has
+  // both toes in both postures (sketches without toes: no term): per foot,
+  // the drawn ankle -> toe vector against the projected one (scaled as the
+  // drawing's legs are), min(feetCap, |difference|^2 / (2 * 2 sigma^2)) with
+  // sigma = fit.jointSigmaPx (ankle and toe each carry the drawing's jitter).
+  // A foot pointing along the line of sight is short on the canvas and its
+  // direction adds little: only the difference of the two vectors counts.
+  double feet = 2;
+  double feetCap = 12;     // per foot, so a foot drawn wrong costs at most this
+  // Only a drawing whose feet can tell their direction has the term: its T-pose's mean drawn leg (hip ->
+  // knee -> ankle) at least feetFloor times the jitter the T-pose shows (sketch/figure_reading.h
+  // estimateImprecision). A foot is about a fifth of a leg, and the front / back difference it carries is
+  // a fraction of the foot (2 sin(elevation) of it); under that, jitter decides which way a foot points.
+  double feetFloor = 60;
   double trajectory = 10;  // on (1 - similarity)
   double position = 15;    // on mean trajectory offset / figure height
 };
