@@ -1934,7 +1934,8 @@ struct FigureInk {
 
 // The pen's own line of a leg from the root to the foot: the stroke that ends at the foot (within 8 px of the
 // standard raster) and passes within 2.5 px of the root, from its point nearest the root on; none: no such stroke.
-std::optional<std::vector<Vec2>> penLeg(const FigureInk& f, Vec2 root, Vec2 foot) {
+// above (optional): the length of that stroke's line before its point nearest the root (canvas px).
+std::optional<std::vector<Vec2>> penLeg(const FigureInk& f, Vec2 root, Vec2 foot, double* above = nullptr) {
   const double unit = f.r.unit;
   for (size_t s = 0; s < f.drawing.strokes.size(); ++s) {
     std::vector<Vec2> p;
@@ -1948,6 +1949,7 @@ std::optional<std::vector<Vec2>> penLeg(const FigureInk& f, Vec2 root, Vec2 foot
     if (length(p[from] - root) > 2.5 * unit || polyLength(p) - arcOfNearest(p, p[from]) < 20 * unit) continue;
     std::vector<Vec2> leg{root};
     leg.insert(leg.end(), p.begin() + long(from) + 1, p.end());
+    if (above) *above = arcOfNearest(p, p[from]);
     return leg;
   }
   return std::nullopt;
@@ -1957,7 +1959,11 @@ std::optional<std::vector<Vec2>> penLeg(const FigureInk& f, Vec2 root, Vec2 foot
 // stroke): the two lines part at a narrow angle, and the thinned ink runs them together below where the pen
 // parted them. The index along meetChain (from where the legs' paths meet up the torso) of that stroke's start,
 // where its other end is at a foot, its start is on the chain's lower third, farther from where the paths meet
-// than the root snaps to a pen end, and the other foot's pen line also runs from there (penLeg); 0: none.
+// than the root snaps to a pen end, and the other foot's pen line also runs from there (penLeg); 0: none. A start
+// on the chain's lower half beyond its third (a torso short for the legs: the narrow fork's merged stem is then a
+// larger share of the chain) is taken only where the other leg's pen line is the body line drawn on into it (its
+// stroke running on up the chain from there) and both pen lines pass within the ink's merging width of where the
+// paths meet (the stem the thinning ran them into: not a line drawn elsewhere that reaches a foot).
 size_t legStrokeStart(const FigureInk& f, const std::vector<cv::Point>& meetChain, const std::vector<cv::Point>& feet) {
   const Raster& r = f.r;
   size_t best = 0;
@@ -1971,13 +1977,29 @@ size_t legStrokeStart(const FigureInk& f, const std::vector<cv::Point>& meetChai
         continue;
       // (Beyond where the root snaps to a pen end anyway: readFigure's penEndNear.)
       if (length(r.toCanvas(meetChain[0]) - start) < 8 * r.unit) continue;
-      double nearest = 2.5 * r.unit;
-      size_t at = 0;
-      for (size_t i = 1; double(i) < meetChain.size() / 3.0; ++i)
-        if (const double d = length(r.toCanvas(meetChain[i]) - start); d < nearest) nearest = d, at = i;
+      // (The nearest chain pixel on the lower third, and on the lower half: the latter where it is farther up.)
+      double nearest = 2.5 * r.unit, nearestLow = nearest;
+      size_t at = 0, atLow = 0;
+      for (size_t i = 1; double(i) < meetChain.size() / 2.0; ++i)
+        if (const double d = length(r.toCanvas(meetChain[i]) - start); d < nearest) {
+          nearest = d, at = i;
+          if (double(i) < meetChain.size() / 3.0) nearestLow = d, atLow = i;
+        }
       // (And the other leg's pen line from there too: the body line drawn on into it, or a stroke of its own;
       // not a leg drawn from the foot inward past the root, over the body line's end.)
       const Vec2 other = r.toCanvas(feet[length(r.toCanvas(feet[0]) - end) < length(r.toCanvas(feet[1]) - end)]);
+      if (at != atLow) {  // (the ink's width and its closing, raster px: rasterize)
+        double above = 0;
+        const std::optional<std::vector<Vec2>> otherLeg = penLeg(f, start, other, &above);
+        std::vector<InkPoint> line;
+        if (otherLeg)
+          for (const Vec2& q : *otherLeg) line.push_back({q.x, q.y});
+        const Vec2 meet = r.toCanvas(meetChain[0]);
+        const double merging = 6 / r.scale;
+        if (!otherLeg || above < 8 * r.unit || distanceToPolyline(pts, meet) > merging ||
+            distanceToPolyline(line, meet) > merging)
+          at = atLow;
+      }
       if (at && penLeg(f, start, other)) best = std::max(best, at);
     }
   }
