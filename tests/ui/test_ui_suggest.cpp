@@ -382,6 +382,9 @@ TEST(UiSuggest, SketchesDrawnFromBehindAndInOwnProportionsAreLabelledAsMeasured)
   // wave's short torso is not read: the root 36-39 px down the legs below where the left leg's stroke starts, the
   // hips with it, the spine and knees 17-22 px low (6 on each figure). The same with label57's and label58's rules
   // merged (main at f6046f9).
-  EXPECT_GE(c.within, 87);
-  EXPECT_GE(c.figuresWithin, 1);
+  // label61 (a leg stroke started up the body line's lower half, beyond its third, where the body line runs on into
+  // the other leg and both pen lines pass through the merged stem's foot, puts the root there): 105 of 144, 4 of 9;
+  // the wave's three figures 0 to correct.
+  EXPECT_GE(c.within, 105);
+  EXPECT_GE(c.figuresWithin, 4);
 }
