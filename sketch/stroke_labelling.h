@@ -29,7 +29,11 @@
 // knee at the template's root-to-knee share from the root. An arm drawn from the neck hanging beside the body line,
 // merged with it in the ink, is read along its own stroke, its shoulder where it passes the template's shoulders'
 // height. A leg read under a quarter of the template's (a hand hanging beside the legs taken for a foot) is read again
-// with both feet the lowest line end and both hands the next, taken where that finds a hand at the stub's foot. Front
+// with both feet the lowest line end and both hands the next, taken where that finds a hand at the stub's foot. A
+// leg drawn as its own stroke from the body line (the body drawn on into the other leg) has the root where it starts,
+// looked for on the lower third of the body's path from where the thinned legs meet, or its lower half where the
+// body line runs on into the other leg and both pen lines pass through where the thinned legs meet (a short torso on
+// long legs: the narrow fork's merged stem a larger share of the path). Front
 // view: the character's left (l_*) is the canvas right (sketch/facing.h flips it). Canvas pixels, y down.
 #pragma once
 
