@@ -78,6 +78,7 @@ int main(int argc, char** argv) {
     else if (a == "--feet-floor" && i + 1 < argc) base.terms.feetFloor = std::atof(argv[++i]);
     else if (a == "--mirrored-cost" && i + 1 < argc) base.mirror.cost = std::atof(argv[++i]);
     else if (a == "--library-proportions" && i + 1 < argc) base.proportions.library = std::atoi(argv[++i]) != 0;
+    else if (a == "--limb-lengthening" && i + 1 < argc) base.proportions.limbLengthening = std::atoi(argv[++i]) != 0;
     else if (a == "--unlined-travel-weight" && i + 1 < argc) base.prior.unlinedTravelWeight = std::atof(argv[++i]);
     else if (a == "--line-overrun-weight" && i + 1 < argc) base.prior.lineOverrunWeight = std::atof(argv[++i]);
     else if (a == "--travel-margin" && i + 1 < argc) base.prior.travelMargin = std::atof(argv[++i]);
