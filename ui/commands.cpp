@@ -1078,6 +1078,7 @@ void searchAsYouDraw(AppState& s) {
   if (!s.resultsAsYouDraw || !s.retrieve || s.editCount == s.searchedAtEdit) return;
   if (s.penDown || s.draggingJoint || s.retrievalJob || motionApplied(s) || s.tab != SideTab::sketch) return;
   if (!missingForSearch(s.doc).empty()) return;  // (and no "still needs" word: Find motion says it when pressed)
+  if (s.clips.empty()) return;  // nothing to find: the 3D view says so, Find motion says it when pressed
   s.searchedAtEdit = s.editCount;
   startRetrieval(s);
 }

@@ -142,6 +142,12 @@ TEST(UiSuggest, ResultsRefreshAfterEachEditOnceTheSketchIsComplete) {
   ASSERT_TRUE(openDocument(s, std::string(MS_UI_TEST_DATA) + "/wave.msketch.json"));
   settle();
   EXPECT_EQ(calls.load(), 0) << "opening is not an edit";
+  setJoint(s, Layer::initial, SketchJoint::l_wrist, s.doc.initial.at(SketchJoint::l_wrist) + Vec2{1, 1}, "Move joint");
+  settle();
+  EXPECT_EQ(calls.load(), 0) << "an empty library is not searched at every edit (Find motion says it is empty)";
+  EXPECT_TRUE(
+      std::none_of(s.messages.begin(), s.messages.end(), [](const auto& m) { return m.tier == Message::error; }));
+  s.clips.emplace_back();  // a library to search
   setLayer(s, Layer::trajectories);
   stroke(s, {s.doc.initial.at(SketchJoint::head), s.doc.initial.at(SketchJoint::head) + Vec2{80, -40}});
   s.penDown = true;
