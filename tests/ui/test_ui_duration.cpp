@@ -18,6 +18,7 @@ TEST(UiDuration, SettingTheDurationIsUndoableAndTheSearchAsYouDrawRunsWithIt) {
   ASSERT_FALSE(s.doc.durationSeconds.has_value()) << "the test sketch has no duration";
   s.resultsAsYouDraw = true;
   s.tab = SideTab::sketch;
+  s.clips.emplace_back();  // a library to search (an empty one is not searched as you draw)
   int calls = 0;
   std::optional<double> seen;
   s.retrieve = [&](const SketchDocument& d, JobProgress&) -> Expected<std::vector<ResultRow>> {
