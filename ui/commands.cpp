@@ -701,6 +701,7 @@ void newDocument(AppState& s) {
   s.results.clear(), s.resultThumbnails.clear(), s.chosenResult = -1;  // found for the old sketch
   s.sketchCamera.reset();
   s.uncertainJoints = {};
+  s.labelJoint = SketchJoint::root, s.labelJointPicked = false;  // the old sketch's choice in step 3's list goes
   setStep(s, stepDocumentNeeds(s.doc));  // a new sketch starts at step 1, on the T-pose layer
   markDocumentSaved(s);
   // The old sketch's words go with it (a Keys tab "undid ..." must not stay on the status line).
@@ -730,6 +731,7 @@ bool openDocument(AppState& s, const std::string& path) {
   s.uncertainJoints = {};
   s.results.clear(), s.resultThumbnails.clear(), s.chosenResult = -1;  // found for the sketch before
   s.sketchCamera.reset();
+  s.labelJoint = SketchJoint::root, s.labelJointPicked = false;  // the sketch before's choice in step 3's list goes
   setStep(s, stepDocumentNeeds(s.doc));  // (before "Opened": a step change clears the old step's words)
   const auto bounds = drawingBounds(s.doc);
   if (bounds && (bounds->first.x < 0 || bounds->first.y < 0 || bounds->second.x > s.doc.canvasWidth ||
@@ -910,6 +912,7 @@ void acceptRecovery(AppState& s) {
   s.recoveryOffer.reset();
   if (origin && !origin->empty()) s.documentPath = *origin;
   s.canvas.canvasSize = {s.doc.canvasWidth, s.doc.canvasHeight};
+  s.labelJoint = SketchJoint::root, s.labelJointPicked = false;
   setStep(s, stepDocumentNeeds(s.doc));
   postMessage(s, Message::info, "Recovered the autosaved sketch (save it to keep it)");
   takeSavedMotionOf(s, s.doc, s.recoveryPath);

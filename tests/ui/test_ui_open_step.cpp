@@ -123,3 +123,19 @@ TEST(UiOpenStep, ARecoveredAutosaveAndNewChooseTheStepAsOpenDoes) {
     EXPECT_EQ(s.tool, Tool::pen);
   }
 }
+
+// The joint chosen in step 3's list is the old sketch's choice: opening another, or New, starts the list afresh
+// (walk59: "> l_toe" stayed chosen on the next sketch, and its next press would have grabbed that joint).
+TEST(UiOpenStep, TheJointChosenInTheListIsForgottenWithTheSketch) {
+  AppState s;
+  ASSERT_TRUE(openDocument(s, kData + "/wave.msketch.json"));
+  const SketchJoint first = s.labelJoint;  // the first joint the sketch lacks (its toes) or the root
+  s.labelJoint = SketchJoint::r_elbow, s.labelJointPicked = true;
+  ASSERT_TRUE(openDocument(s, kData + "/wave.msketch.json"));
+  EXPECT_FALSE(s.labelJointPicked);
+  EXPECT_EQ(s.labelJoint, first);
+  s.labelJoint = SketchJoint::l_toe, s.labelJointPicked = true;
+  newDocument(s);
+  EXPECT_FALSE(s.labelJointPicked);
+  EXPECT_EQ(s.labelJoint, SketchJoint::root) << "a blank sketch's list starts at its first joint";
+}
