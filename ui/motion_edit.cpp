@@ -574,12 +574,13 @@ std::string commaJoined(const std::vector<std::string>& names) {
 
 std::string refinementSummary(const MotionEditInfo& info) {
   char line[200], lines[48] = "";
-  if (info.lines > 0) std::snprintf(lines, sizeof lines, ", lines %.1f px", info.trajectoryErrorPx);
+  // In the drawing's words: the first and last poses against the two figures drawn, the paths against the lines.
+  if (info.lines > 0) std::snprintf(lines, sizeof lines, ", paths %.1f px off your lines", info.trajectoryErrorPx);
   if (info.initialBones > 0 && info.closingBones > 0)
-    std::snprintf(line, sizeof line, "bones %.1f\u00b0 / %.1f\u00b0 from the figures%s", info.initialAngleDegrees,
+    std::snprintf(line, sizeof line, "poses %.1f\u00b0 / %.1f\u00b0 off your two figures%s", info.initialAngleDegrees,
                   info.closingAngleDegrees, lines);
   else
-    std::snprintf(line, sizeof line, "end poses %.1f / %.1f px%s from the sketch", info.initialErrorPx,
+    std::snprintf(line, sizeof line, "poses %.1f / %.1f px off your two figures%s", info.initialErrorPx,
                   info.closingErrorPx, lines);
   std::string text = line, unmet;
   // On a pose that looks as drawn, bones left short of the drawing are what keeps it natural, not a failure.

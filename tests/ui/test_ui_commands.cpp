@@ -91,16 +91,18 @@ TEST(UiCommands, TheRefinementIsReportedInTheUsersWords) {
   info.initialAngleDegrees = 3.14, info.closingAngleDegrees = 4.26;
   info.lines = 2;
   // Figures in the artist's proportions: the bones' angles, not the joints' pixels.
-  EXPECT_EQ(refinementSummary(info), "bones 3.1\u00b0 / 4.3\u00b0 from the figures, lines 4.0 px");
+  EXPECT_EQ(refinementSummary(info), "poses 3.1\u00b0 / 4.3\u00b0 off your two figures, paths 4.0 px off your lines");
   EXPECT_EQ(unmetBonesList(info), "");
   info.closingUnmet = {"left knee-ankle"};
   EXPECT_EQ(refinementSummary(info),
-            "bones 3.1\u00b0 / 4.3\u00b0 from the figures, lines 4.0 px; kept natural, short of the drawing: left "
+            "poses 3.1\u00b0 / 4.3\u00b0 off your two figures, paths 4.0 px off your lines; kept natural, short of the "
+            "drawing: left "
             "knee-ankle on the closing posture");
   // Three or more bones of a figure are counted; the list names them all.
   info.initialUnmet = {"root-spine", "spine-left shoulder", "right hip-knee"};
   EXPECT_EQ(refinementSummary(info),
-            "bones 3.1\u00b0 / 4.3\u00b0 from the figures, lines 4.0 px; kept natural, short of the drawing: 3 bones "
+            "poses 3.1\u00b0 / 4.3\u00b0 off your two figures, paths 4.0 px off your lines; kept natural, short of the "
+            "drawing: 3 bones "
             "of the initial posture, left knee-ankle on the closing posture");
   EXPECT_EQ(unmetBonesList(info),
             "Initial posture, not met: root-spine, spine-left shoulder, right hip-knee\n"
@@ -111,7 +113,8 @@ TEST(UiCommands, TheRefinementIsReportedInTheUsersWords) {
   info.closingAngleDegrees = kCloseSummaryDegrees + 0.5;
   EXPECT_EQ(refinementTone(info), SummaryTone::off);
   EXPECT_EQ(refinementSummary(info),
-            "bones 3.1\u00b0 / 8.5\u00b0 from the figures, lines 4.0 px; not met: 3 bones of the initial posture, "
+            "poses 3.1\u00b0 / 8.5\u00b0 off your two figures, paths 4.0 px off your lines; not met: 3 bones of the "
+            "initial posture, "
             "left knee-ankle on the closing posture")
       << "a figure off by more on average: its bones are not met";
   info.closingAngleDegrees = 4.26;
@@ -119,16 +122,17 @@ TEST(UiCommands, TheRefinementIsReportedInTheUsersWords) {
   EXPECT_EQ(refinementTone(info), SummaryTone::met);
   // A closing figure drawn beside the first, read as the page's layout (sketch/layout_reading.h), is said.
   info.closingLaidOut = true;
-  EXPECT_EQ(refinementSummary(info), "bones 3.1\u00b0 / 4.3\u00b0 from the figures, lines 4.0 px; closing figure read "
-                                     "as beside the first, in place");
+  EXPECT_EQ(refinementSummary(info),
+            "poses 3.1\u00b0 / 4.3\u00b0 off your two figures, paths 4.0 px off your lines; closing figure read "
+            "as beside the first, in place");
   info.closingLaidOut = false;
   info.closingBones = 0;  // not compared: the end poses in pixels
-  EXPECT_EQ(refinementSummary(info), "end poses 45.5 / 46.9 px, lines 4.0 px from the sketch");
+  EXPECT_EQ(refinementSummary(info), "poses 45.5 / 46.9 px off your two figures, paths 4.0 px off your lines");
   // A sketch with no lines (a walk read from its two figures): nothing said of lines, not "lines 0.0 px".
   info.lines = 0, info.trajectoryErrorPx = 0;
-  EXPECT_EQ(refinementSummary(info), "end poses 45.5 / 46.9 px from the sketch");
+  EXPECT_EQ(refinementSummary(info), "poses 45.5 / 46.9 px off your two figures");
   info.closingBones = 15;
-  EXPECT_EQ(refinementSummary(info), "bones 3.1\u00b0 / 4.3\u00b0 from the figures");
+  EXPECT_EQ(refinementSummary(info), "poses 3.1\u00b0 / 4.3\u00b0 off your two figures");
 }
 
 TEST(UiCommands, BadFilesGiveAnErrorAndKeepTheAppWorking) {

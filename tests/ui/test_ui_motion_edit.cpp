@@ -566,7 +566,7 @@ TEST(UiMotionEdit, TheMotionIsSavedWithTheSketchAndShownWhenItIsOpenedAgain) {
   EXPECT_EQ(back.initialUnmet, was.initialUnmet);
   EXPECT_EQ(back.closingUnmet, was.closingUnmet);
   EXPECT_EQ(refinementSummary(back), refinementSummary(was));
-  EXPECT_NE(refinementSummary(was).find("from the figures"), std::string::npos) << refinementSummary(was);
+  EXPECT_NE(refinementSummary(was).find("off your two figures"), std::string::npos) << refinementSummary(was);
   EXPECT_EQ(back.clipName, "dataset-1_bye_normal_001");
   ASSERT_TRUE(t.sketchCamera) << "the 3D view can look through the camera the motion was found with";
   EXPECT_NEAR(t.sketchCamera->scale, s.sketchCamera->scale, 1e-9);
