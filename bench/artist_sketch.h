@@ -114,21 +114,11 @@ inline DrawingHabits randomDrawingHabits(std::mt19937& rng) {
   return h;
 }
 
-namespace detail {
-// Moves joint j and every joint below it in the stick figure by `by`.
-inline void moveSubtree(Figure& f, SketchJoint j, Vec2 by) {
-  if (f.has(j)) f.set(j, f.at(j) + by);
-  for (auto [p, c] : sketchBones())
-    if (p == j) moveSubtree(f, c, by);
-}
-}  // namespace detail
-
 // `h` applied to one figure as drawn; `posture`: the initial or closing figure (the hips' spread),
 // `tposeSide[k]` the T-pose's side (-1 left, +1 right on the canvas) of the left (k = 0) and right hip, used
 // where this figure's hips are within 2 px of each other; `tposeHipsPx` the T-pose's hips' canvas spread.
 inline void applyDrawingHabits(Figure& f, const DrawingHabits& h, bool posture, const std::array<double, 2>& tposeSide,
                                double tposeHipsPx) {
-  using detail::moveSubtree;
   using J = SketchJoint;
   if (!f.has(J::root) || !f.has(J::l_hip) || !f.has(J::r_hip)) return;
   const Vec2 root = f.at(J::root);

@@ -146,13 +146,13 @@ constexpr J kLimbs[4][3] = {{J::l_shoulder, J::l_elbow, J::l_wrist},
                             {J::l_hip, J::l_knee, J::l_ankle},
                             {J::r_hip, J::r_knee, J::r_ankle}};
 
+}  // namespace
+
 void moveSubtree(Figure& f, J j, Vec2 by) {
   if (f.has(j)) f.set(j, f.at(j) + by);
   for (auto [p, ch] : sketchBones())
     if (p == j) moveSubtree(f, ch, by);
 }
-
-}  // namespace
 
 LimbLengthening readLimbLengthening(const Figure& f, const Figure& t, const DrawingImprecision& imp) {
   LimbLengthening out;

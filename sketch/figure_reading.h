@@ -43,6 +43,8 @@ DrawingImprecision estimateImprecision(const Figure& tpose);
 // Turns joint j and every joint below it in the stick figure (sketchBones()) about `pivot` by `radians`
 // (canvas: x right, y down; + turns a downward bone to the left).
 void turnSubtree(Figure& f, SketchJoint j, Vec2 pivot, double radians);
+// Moves joint j and every joint below it in the stick figure (sketchBones()) by `by`.
+void moveSubtree(Figure& f, SketchJoint j, Vec2 by);
 
 // A hand's leg splay (issue 22: legs drawn apart as an inverted V in every
 // figure of a drawing), read from its T-pose: per leg (left, right), how far
