@@ -593,6 +593,14 @@ WorkflowStep stepDocumentNeeds(const SketchDocument& d) {
   if (drawn(d.initial)) return WorkflowStep::labels;  // (a T-pose not labelled yet is labelled there too)
   return d.tpose.has(SketchJoint::root) ? WorkflowStep::postures : WorkflowStep::tpose;  // unlabelled: maybe unfinished
 }
+namespace {
+// A document just put in place (New, Open, a recovered autosave) starts on the step it needs, its joint list
+// afresh: the sketch before's choice in step 3's list is not this one's.
+void startWhereTheDocumentNeedsWork(AppState& s) {
+  s.labelJoint = SketchJoint::root, s.labelJointPicked = false;
+  setStep(s, stepDocumentNeeds(s.doc));
+}
+}  // namespace
 void clickStepHeader(AppState& s, WorkflowStep step) {
   if (step == s.step)
     s.stepFolded = !s.stepFolded;
@@ -701,8 +709,7 @@ void newDocument(AppState& s) {
   s.results.clear(), s.resultThumbnails.clear(), s.chosenResult = -1;  // found for the old sketch
   s.sketchCamera.reset();
   s.uncertainJoints = {};
-  s.labelJoint = SketchJoint::root, s.labelJointPicked = false;  // the old sketch's choice in step 3's list goes
-  setStep(s, stepDocumentNeeds(s.doc));  // a new sketch starts at step 1, on the T-pose layer
+  startWhereTheDocumentNeedsWork(s);  // a new sketch starts at step 1, on the T-pose layer
   markDocumentSaved(s);
   // The old sketch's words go with it (a Keys tab "undid ..." must not stay on the status line).
   s.messages.clear();
@@ -731,8 +738,7 @@ bool openDocument(AppState& s, const std::string& path) {
   s.uncertainJoints = {};
   s.results.clear(), s.resultThumbnails.clear(), s.chosenResult = -1;  // found for the sketch before
   s.sketchCamera.reset();
-  s.labelJoint = SketchJoint::root, s.labelJointPicked = false;  // the sketch before's choice in step 3's list goes
-  setStep(s, stepDocumentNeeds(s.doc));  // (before "Opened": a step change clears the old step's words)
+  startWhereTheDocumentNeedsWork(s);  // (before "Opened": a step change clears the old step's words)
   const auto bounds = drawingBounds(s.doc);
   if (bounds && (bounds->first.x < 0 || bounds->first.y < 0 || bounds->second.x > s.doc.canvasWidth ||
                  bounds->second.y > s.doc.canvasHeight)) {
@@ -912,8 +918,7 @@ void acceptRecovery(AppState& s) {
   s.recoveryOffer.reset();
   if (origin && !origin->empty()) s.documentPath = *origin;
   s.canvas.canvasSize = {s.doc.canvasWidth, s.doc.canvasHeight};
-  s.labelJoint = SketchJoint::root, s.labelJointPicked = false;
-  setStep(s, stepDocumentNeeds(s.doc));
+  startWhereTheDocumentNeedsWork(s);
   postMessage(s, Message::info, "Recovered the autosaved sketch (save it to keep it)");
   takeSavedMotionOf(s, s.doc, s.recoveryPath);
   takeSavedKeysOf(s, s.doc, s.recoveryPath);
