@@ -11,13 +11,8 @@ source "$(dirname "$0")/gui_lib.sh"
 start_blank_session
 # The left panel's first lines under the tab bar: x 10..280, y 64..104; how many red pixels (an error's colour).
 top_red() { xdotool mousemove 1000 440; sleep 0.5; $PIX text 10 64 280 104 | cut -d' ' -f2; }
-open_file() {
-  xdotool key ctrl+o; sleep 0.8
-  xdotool key ctrl+a; xdotool type --delay 20 "$1"; sleep 0.2
-  xdotool key Return; sleep 1.2
-}
 
-open_file "$DATA/walk39/mouse_run2_suggested.msketch.json"
+open_sketch "$DATA/walk39/mouse_run2_suggested.msketch.json"
 grep -q "Opened .*mouse_run2_suggested" "$LOG" || fail "the run sketch did not open"
 # Open puts the labelled sketch on step 3 (no header to click: one at step 3's old place would press its Flip).
 xdotool mousemove 1000 440; sleep 0.4
@@ -28,7 +23,7 @@ sleep 0.5
 shot banner_scrolled
 [ "$(top_red)" -eq 0 ] || fail "red at the top of the scrolled panel before any error"
 
-open_file "$DATA/broken.msketch.json"
+open_sketch "$DATA/broken.msketch.json"
 grep -q "Could not open .*broken.msketch.json" "$LOG" || fail "the broken file did not fail to open"
 shot banner_open_failed
 red=$(top_red)

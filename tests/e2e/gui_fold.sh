@@ -12,9 +12,7 @@ start_blank_session
 # A step header is a button-coloured row across the panel (x 50..280); the headers are 31 px apart from y 67.
 header_at() { xdotool mousemove 1000 440; sleep 0.4; $PIX button-row 50 $(($1 - 9)) 280 $(($1 + 9)) >/dev/null; }
 
-xdotool key ctrl+o; sleep 0.8
-xdotool key ctrl+a; xdotool type --delay 20 "$DATA/walk39/mouse_run2_suggested.msketch.json"; sleep 0.2
-xdotool key Return; sleep 1.2
+open_sketch "$DATA/walk39/mouse_run2_suggested.msketch.json"
 grep -q "Opened .*mouse_run2_suggested" "$LOG" || fail "the run sketch did not open"
 shot fold_opened
 header_at 140 || fail "Open did not land on step 3 (no step 3 header right under steps 1 and 2)"

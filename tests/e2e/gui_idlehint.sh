@@ -6,9 +6,7 @@
 # Usage: gui_idlehint.sh MOTIONSKETCH [OUT_DIR]
 APP=$1 OUTDIR=${2:-}
 source "$(dirname "$0")/gui_lib.sh"
-start_xvfb
-private_workdir
-start_blank_1024x600
+start_blank_session
 # (the start's "Pen input: ..." note goes with the first stroke; then the line shows the hint)
 draw_stroke 500 220 0 8 12
 xdotool mousemove 1000 440; sleep 0.6

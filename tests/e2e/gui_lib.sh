@@ -132,6 +132,31 @@ drag() {
   sleep 0.1; xdotool mouseup 1; sleep 0.3
 }
 
+# File > Open (Ctrl+O) of FILE: its path typed into the dialog's field, Enter.
+open_sketch() {
+  xdotool key ctrl+o; sleep 0.8
+  xdotool key ctrl+a; xdotool type --delay 20 "$1"; sleep 0.2
+  xdotool key Return; sleep 1.2
+}
+
+# The screen pixel "x y" of JOINT of FILE's initial posture, in the 1024x600 window's default view of the paper
+# (canvas px = (800, 102.34) + (screen - (536, 187)) * 3.7165).
+initial_joint_on_screen() {
+  python3 -c "
+import json, sys
+j = json.load(open(sys.argv[1]))['initial']['joints'][sys.argv[2]]
+print('%d %d' % (round(536 + (j[0] - 800) / 3.7165), round(187 + (j[1] - 102.34) / 3.7165)))" "$1" "$2"
+}
+
+# How far (screen px in that view) JOINT of the initial posture is in FILE_B from where it is in FILE_A.
+initial_joint_moved() {
+  python3 -c "
+import json, sys, math
+a = json.load(open(sys.argv[1]))['initial']['joints'][sys.argv[3]]
+b = json.load(open(sys.argv[2]))['initial']['joints'][sys.argv[3]]
+print('%.1f' % (math.dist(a, b) / 3.7165))" "$@"
+}
+
 # The start of the tests at 1024x600 on an empty library: a private X server (start_xvfb) and work folder
 # (private_workdir), then the program in its window (start_blank_1024x600). ($PIX reads the screen's pixels.)
 start_blank_session() {

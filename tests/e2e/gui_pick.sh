@@ -9,24 +9,8 @@ APP=$1 DATA=$2 OUTDIR=${3:-}
 source "$(dirname "$0")/gui_lib.sh"
 start_blank_session
 cp "$DATA/walk48/mouse_jump3_suggested.msketch.json" "$WORK/jump.msketch.json"
-# The window's default view of the paper: canvas px = (800, 102.34) + (screen - (536, 187)) * 3.7165.
-screen_of() {
-  python3 -c "
-import json, sys
-j = json.load(open(sys.argv[1]))['initial']['joints'][sys.argv[2]]
-print('%d %d' % (round(536 + (j[0] - 800) / 3.7165), round(187 + (j[1] - 102.34) / 3.7165)))" "$1" "$2"
-}
-moved() {  # prints how far (screen px) JOINT of the initial posture is in FILE_B from where it is in FILE_A
-  python3 -c "
-import json, sys, math
-a = json.load(open(sys.argv[1]))['initial']['joints'][sys.argv[3]]
-b = json.load(open(sys.argv[2]))['initial']['joints'][sys.argv[3]]
-print('%.1f' % (math.dist(a, b) / 3.7165))" "$@"
-}
 
-xdotool key ctrl+o; sleep 0.8
-xdotool key ctrl+a; xdotool type --delay 20 "$WORK/jump.msketch.json"; sleep 0.2
-xdotool key Return; sleep 1.2
+open_sketch "$WORK/jump.msketch.json"
 grep -q "Opened .*jump.msketch.json" "$LOG" || fail "the jump sketch did not open"
 # Open puts the labelled sketch on step 3 (with steps 1 and 2 shut): its Initial posture button.
 xdotool mousemove --sync 138 222; sleep 0.2; xdotool click 1; sleep 0.6
@@ -37,8 +21,8 @@ xdotool mousemove 1000 440; sleep 0.4
 LEADER=$($PIX colour 482 335 492 336 135 140 154)
 [ "$LEADER" -ge 3 ] || fail "no line joins the crouch's root to its name pushed aside ($LEADER grey pixels)"
 echo "a name pushed away from its ring is joined to it: ok"
-read -r LX LY < <(screen_of "$WORK/jump.msketch.json" l_shoulder)
-read -r RX RY < <(screen_of "$WORK/jump.msketch.json" r_shoulder)
+read -r LX LY < <(initial_joint_on_screen "$WORK/jump.msketch.json" l_shoulder)
+read -r RX RY < <(initial_joint_on_screen "$WORK/jump.msketch.json" r_shoulder)
 echo "left shoulder at $LX,$LY, right shoulder at $RX,$RY (screen px)"
 [ $(( (LX - RX) * (LX - RX) + (LY - RY) * (LY - RY) )) -le 100 ] ||
   fail "this check needs the two shoulders within 10 px of each other (are they in the data as Suggest put them?)"
@@ -47,8 +31,8 @@ drag $(seg $LX,$LY $LX,$((LY - 40)))
 shot pick_after
 xdotool key ctrl+s; sleep 1.0
 grep -q "Saved .*jump.msketch.json" "$LOG" || fail "Ctrl+S did not save the sketch"
-L=$(moved "$WORK/before.msketch.json" "$WORK/jump.msketch.json" l_shoulder)
-R=$(moved "$WORK/before.msketch.json" "$WORK/jump.msketch.json" r_shoulder)
+L=$(initial_joint_moved "$WORK/before.msketch.json" "$WORK/jump.msketch.json" l_shoulder)
+R=$(initial_joint_moved "$WORK/before.msketch.json" "$WORK/jump.msketch.json" r_shoulder)
 echo "moved: left shoulder $L px, right shoulder $R px"
 python3 -c "import sys; sys.exit(0 if float('$L') > 30 else 1)" ||
   fail "a drag from the left shoulder's ring did not move the left shoulder (it moved $L px; the right $R px)"

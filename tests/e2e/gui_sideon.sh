@@ -10,9 +10,7 @@ start_blank_session
 cp "$DATA/walk48/mouse_jump3_suggested.msketch.json" "$WORK/jump.msketch.json"
 cp "$WORK/jump.msketch.json" "$WORK/before.msketch.json"
 
-xdotool key ctrl+o; sleep 0.8
-xdotool key ctrl+a; xdotool type --delay 20 "$WORK/jump.msketch.json"; sleep 0.2
-xdotool key Return; sleep 1.2
+open_sketch "$WORK/jump.msketch.json"
 grep -q "Opened .*jump.msketch.json" "$LOG" || fail "the jump sketch did not open"
 # Open puts the labelled sketch on step 3 (with steps 1 and 2 shut): its Closing posture button.
 xdotool mousemove --sync 75 253; sleep 0.2; xdotool click 1; sleep 0.6

@@ -7,36 +7,18 @@
 # Usage: gui_stack.sh MOTIONSKETCH DATA_DIR [OUT_DIR]
 APP=$1 DATA=$2 OUTDIR=${3:-}
 source "$(dirname "$0")/gui_lib.sh"
-start_xvfb
-private_workdir
-start_blank_1024x600
+start_blank_session
 cp "$DATA/walk59/mouse_run2_suggested.msketch.json" "$WORK/run.msketch.json"
-# The window's default view of the paper: canvas px = (800, 102.34) + (screen - (536, 187)) * 3.7165.
-screen_of() {
-  python3 -c "
-import json, sys
-j = json.load(open(sys.argv[1]))['initial']['joints'][sys.argv[2]]
-print('%d %d' % (round(536 + (j[0] - 800) / 3.7165), round(187 + (j[1] - 102.34) / 3.7165)))" "$1" "$2"
-}
-moved() {  # prints how far (screen px) JOINT of the initial posture is in FILE_B from where it is in FILE_A
-  python3 -c "
-import json, sys, math
-a = json.load(open(sys.argv[1]))['initial']['joints'][sys.argv[3]]
-b = json.load(open(sys.argv[2]))['initial']['joints'][sys.argv[3]]
-print('%.1f' % (math.dist(a, b) / 3.7165))" "$@"
-}
 click_at() {
   xdotool mousemove --sync "$1" "$2"; sleep 0.15; xdotool mousedown 1; sleep 0.15; xdotool mouseup 1; sleep 0.6
 }
 
-xdotool key ctrl+o; sleep 0.8
-xdotool key ctrl+a; xdotool type --delay 20 "$WORK/run.msketch.json"; sleep 0.2
-xdotool key Return; sleep 1.2
+open_sketch "$WORK/run.msketch.json"
 grep -q "Opened .*run.msketch.json" "$LOG" || fail "the run sketch did not open"
 # Open puts the labelled sketch on step 3 (with steps 1 and 2 shut): its Initial posture button.
 click_at 138 222
-read -r NX NY < <(screen_of "$WORK/run.msketch.json" neck)
-read -r LX LY < <(screen_of "$WORK/run.msketch.json" l_shoulder)
+read -r NX NY < <(initial_joint_on_screen "$WORK/run.msketch.json" neck)
+read -r LX LY < <(initial_joint_on_screen "$WORK/run.msketch.json" l_shoulder)
 echo "neck at $NX,$NY, left shoulder at $LX,$LY (screen px)"
 [ $(( (NX - LX) * (NX - LX) + (NY - LY) * (NY - LY) )) -le 4 ] ||
   fail "this check needs the neck on the left shoulder (are they in the data as Suggest put them?)"
@@ -51,8 +33,8 @@ xdotool mousemove 1000 440; sleep 0.4
 shot stack_after
 xdotool key ctrl+s; sleep 1.0
 grep -q "Saved .*run.msketch.json" "$LOG" || fail "Ctrl+S did not save the sketch"
-N=$(moved "$WORK/before.msketch.json" "$WORK/run.msketch.json" neck)
-L=$(moved "$WORK/before.msketch.json" "$WORK/run.msketch.json" l_shoulder)
+N=$(initial_joint_moved "$WORK/before.msketch.json" "$WORK/run.msketch.json" neck)
+L=$(initial_joint_moved "$WORK/before.msketch.json" "$WORK/run.msketch.json" l_shoulder)
 echo "moved: neck $N px, left shoulder $L px"
 python3 -c "import sys; sys.exit(0 if float('$N') > 10 else 1)" ||
   fail "after clicking neck in the list, a drag from the shoulder it lies on did not move it ($N px; shoulder $L px)"

@@ -12,9 +12,7 @@ cp "$DATA/walk48/mouse_walk1_suggested.msketch.json" "$WORK/walk.msketch.json"
 # nothing else there is button-coloured while step 3 is open.
 dismiss_in_view() { xdotool mousemove 1000 440; sleep 0.4; $PIX button-row 262 356 270 556 >/dev/null; }
 
-xdotool key ctrl+o; sleep 0.8
-xdotool key ctrl+a; xdotool type --delay 20 "$WORK/walk.msketch.json"; sleep 0.2
-xdotool key Return; sleep 1.2
+open_sketch "$WORK/walk.msketch.json"
 grep -q "Opened .*walk.msketch.json" "$LOG" || fail "the walk sketch did not open"
 # Open puts the labelled sketch on step 3 (with steps 1 and 2 shut): its Initial posture button.
 xdotool mousemove --sync 138 222; sleep 0.2; xdotool click 1; sleep 0.6

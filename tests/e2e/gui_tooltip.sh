@@ -7,10 +7,7 @@
 # Usage: gui_tooltip.sh MOTIONSKETCH DATA_DIR [OUT_DIR]
 APP=$1 DATA=$2 OUTDIR=${3:-}
 source "$(dirname "$0")/gui_lib.sh"
-PIX="python3 $(dirname "$0")/x_pixels.py"
-start_xvfb
-private_workdir
-start_blank_1024x600
+start_blank_session
 # walk59's wave with its joints taken off: Suggest has every figure to read.
 python3 -c "
 import json, sys
@@ -20,9 +17,7 @@ json.dump(d, open(sys.argv[2], 'w'))" "$DATA/walk59/mouse_wave3_suggested.msketc
 press_and_rest() {  # press at X Y and leave the pointer there 1.5 s
   xdotool mousemove --sync "$1" "$2"; sleep 0.3; xdotool mousedown 1; sleep 0.15; xdotool mouseup 1; sleep 1.5
 }
-xdotool key ctrl+o; sleep 0.8
-xdotool key ctrl+a; xdotool type --delay 20 "$WORK/wave.msketch.json"; sleep 0.2
-xdotool key Return; sleep 1.2
+open_sketch "$WORK/wave.msketch.json"
 grep -q "Opened .*wave.msketch.json" "$LOG" || fail "the wave sketch did not open"
 # (Open puts the drawn sketch on step 3, with steps 1 and 2 shut.)
 press_and_rest 98 284  # Suggest missing joints
