@@ -40,6 +40,34 @@ double medianOf(std::vector<double> v) {
   std::sort(v.begin(), v.end());
   return v[v.size() / 2];
 }
+
+// Frames 40-99 of `walk` (`truth`) drawn as an artist of longer legs and torso draws them, 20 degrees round, lines
+// on the root and the left wrist, with the hand's habits `h`.
+SketchDocument walkDrawnWithHabits(const Clip& walk, const JointRoles& roles, const bench::DrawingHabits& h,
+                                   Clip& truth, SketchCamera& camera) {
+  truth = subClip(walk, 40, 99);
+  bench::ArtistStyle style;
+  style.legs = 1.2, style.torso = 1.1;
+  SketchDocument sketch = artistSketch(truth, roles, style, camera, 20, {SketchJoint::root, SketchJoint::l_wrist});
+  bench::applyDrawingHabits(sketch, h);
+  return sketch;
+}
+
+// The mean angle (degrees) of `bones` (sketchBones() indices) of both end poses of `refined` against `truth`.
+double endPoseBonesOff(const Clip& refined, const Clip& truth, const JointRoles& roles,
+                       std::initializer_list<int> bones) {
+  const int last = truth.frameCount - 1;
+  const std::vector<double> a = bench::poseBoneAnglesDegrees(refined, 0, truth, 0, roles),
+                            b = bench::poseBoneAnglesDegrees(refined, last, truth, last, roles);
+  double sum = 0;
+  for (int bone : bones) sum += a[size_t(bone)] + b[size_t(bone)];
+  return sum / (2.0 * double(bones.size()));
+}
+
+// How far (cm) the refined motion's median lowest joint is from the performance's.
+double lowestJointLift(const Clip& refined, const Clip& truth) {
+  return std::abs(medianOf(bench::lowestJointHeights(refined)) - medianOf(bench::lowestJointHeights(truth)));
+}
 }  // namespace
 
 TEST(FigureReading, ADrawnBoneIsItsDirectionAndForeshorteningAgainstTheTPose) {
@@ -183,30 +211,19 @@ TEST(FigureReading, AHandsLegSplayIsNotAPose) {
   MS_REQUIRE_SHARED_DATA();
   const Clip walk = load("dataset-1_walk_normal_001");
   const JointRoles roles = *mapJointRoles(*walk.skeleton);
-  const Clip truth = subClip(walk, 40, 99);
-  bench::ArtistStyle style;
-  style.legs = 1.2, style.torso = 1.1;
-  SketchCamera camera;
-  SketchDocument sketch = artistSketch(truth, roles, style, camera, 20, {SketchJoint::root, SketchJoint::l_wrist});
   bench::DrawingHabits h;
   h.legSplayDegrees = 22;
-  bench::applyDrawingHabits(sketch, h);
-  const int last = truth.frameCount - 1;
+  Clip truth;
+  SketchCamera camera;
+  const SketchDocument sketch = walkDrawnWithHabits(walk, roles, h, truth, camera);
   double legs[2];
   for (int k = 0; k < 2; ++k) {
     RefineOptions o;
     o.legSplayFromTpose = k == 0;
     auto r = refineSegment(truth, roles, sketch, camera, o);
     ASSERT_TRUE(r.ok()) << r.error().str();
-    // Thighs and shins (sketchBones() 10, 11, 13, 14), both end poses, against the performance.
-    const std::vector<double> a = bench::poseBoneAnglesDegrees(r->clip, 0, truth, 0, roles),
-                              b = bench::poseBoneAnglesDegrees(r->clip, last, truth, last, roles);
-    legs[k] = 0;
-    for (int bone : {10, 11, 13, 14}) legs[k] += (a[size_t(bone)] + b[size_t(bone)]) / 8;
-    if (k == 0)
-      EXPECT_LT(std::abs(medianOf(bench::lowestJointHeights(r->clip)) - medianOf(bench::lowestJointHeights(truth))),
-                1.5)
-          << "feet stay on the floor";
+    legs[k] = endPoseBonesOff(r->clip, truth, roles, {10, 11, 13, 14});  // thighs and shins
+    if (k == 0) EXPECT_LT(lowestJointLift(r->clip, truth), 1.5) << "feet stay on the floor";
   }
   EXPECT_LT(legs[0], 4.0) << "the legs read under the body";
   EXPECT_GT(legs[1], legs[0] + 3.0) << "read as drawn, the legs splay in 3D";
@@ -288,33 +305,22 @@ TEST(FigureReading, AHandsNarrowPostureHipsAreNotATurnedPelvis) {
   MS_REQUIRE_SHARED_DATA();
   const Clip walk = load("dataset-1_walk_normal_001");
   const JointRoles roles = *mapJointRoles(*walk.skeleton);
-  const Clip truth = subClip(walk, 40, 99);
-  bench::ArtistStyle style;
-  style.legs = 1.2, style.torso = 1.1;
-  SketchCamera camera;
-  SketchDocument sketch = artistSketch(truth, roles, style, camera, 20, {SketchJoint::root, SketchJoint::l_wrist});
   bench::DrawingHabits h;
   h.postureHipSpread = 0.6;
-  bench::applyDrawingHabits(sketch, h);
-  const int last = truth.frameCount - 1;
+  Clip truth;
+  SketchCamera camera;
+  const SketchDocument sketch = walkDrawnWithHabits(walk, roles, h, truth, camera);
   double hips[2], unmet[2];
   for (int k = 0; k < 2; ++k) {
     RefineOptions o;
     o.postureHipsFromShoulders = k == 0;
     auto r = refineSegment(truth, roles, sketch, camera, o);
     ASSERT_TRUE(r.ok()) << r.error().str();
-    // Root-hips and thighs (sketchBones() 9, 10, 12, 13), both end poses, against the performance.
-    const std::vector<double> a = bench::poseBoneAnglesDegrees(r->clip, 0, truth, 0, roles),
-                              b = bench::poseBoneAnglesDegrees(r->clip, last, truth, last, roles);
-    hips[k] = 0;
-    for (int bone : {9, 10, 12, 13}) hips[k] += (a[size_t(bone)] + b[size_t(bone)]) / 8;
+    hips[k] = endPoseBonesOff(r->clip, truth, roles, {9, 10, 12, 13});  // root-hips and thighs
     unmet[k] = 0;
     for (const FigureAgreement* g : {&r->metrics.initialAgreement, &r->metrics.closingAgreement})
       for (const std::string& u : g->unmet) unmet[k] += u == "root-l_hip" || u == "root-r_hip";
-    if (k == 0)
-      EXPECT_LT(std::abs(medianOf(bench::lowestJointHeights(r->clip)) - medianOf(bench::lowestJointHeights(truth))),
-                1.5)
-          << "feet stay on the floor";
+    if (k == 0) EXPECT_LT(lowestJointLift(r->clip, truth), 1.5) << "feet stay on the floor";
   }
   EXPECT_LT(hips[0], 3.0) << "the pelvis as performed";
   EXPECT_GT(hips[1], hips[0] + 2.0) << "read as drawn, the pelvis turns";

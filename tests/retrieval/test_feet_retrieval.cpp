@@ -46,6 +46,27 @@ double offLineOfSight(const bench::Drawing& d, const JointRoles& roles) {
   return std::atan2(std::abs(v.x), std::abs(v.z)) * 180 / M_PI;
 }
 
+// An exact sketch of frames 10-70 of the shared library's walk_musical_002, 20 degrees round, a root line.
+SketchDocument musicalWalkSketch(const test::SharedLibrary& sh) {
+  const Clip* walk = nullptr;
+  for (const Clip& c : sh.clips)
+    if (c.name == "dataset-1_walk_musical_002") walk = &c;
+  EXPECT_NE(walk, nullptr);
+  if (!walk) return {};
+  const Clip seg = subClip(*walk, 10, 70);
+  return sketchFromClip(seg, sh.roles, cameraForClip(seg, 0, 20, 10, 1000.0), {SketchJoint::root});
+}
+
+// The same results, in the same order, with the same scores.
+void expectSameResults(const std::vector<RetrievalResult>& a, const std::vector<RetrievalResult>& b) {
+  ASSERT_EQ(a.size(), b.size());
+  for (size_t k = 0; k < a.size(); ++k) {
+    EXPECT_EQ(a[k].clip, b[k].clip);
+    EXPECT_EQ(a[k].startFrame, b[k].startFrame);
+    EXPECT_EQ(a[k].score, b[k].score);
+  }
+}
+
 }  // namespace
 
 // One performer's two walks held out (the library keeps the performer's walk-back, walk-left, walk-right
@@ -86,12 +107,8 @@ TEST(FeetTerm, WalksDrawnAlongTheLineOfSightFindWalks) {
 TEST(FeetTerm, ASketchWithoutToesReadsAsWithoutTheTerm) {
   MS_REQUIRE_SHARED_DATA();
   const test::SharedLibrary& sh = test::sharedLibrary();
-  const Clip* walk = nullptr;
-  for (const Clip& c : sh.clips)
-    if (c.name == "dataset-1_walk_musical_002") walk = &c;
-  ASSERT_NE(walk, nullptr);
-  const Clip seg = subClip(*walk, 10, 70);
-  SketchDocument doc = sketchFromClip(seg, sh.roles, cameraForClip(seg, 0, 20, 10, 1000.0), {SketchJoint::root});
+  SketchDocument doc = musicalWalkSketch(sh);
+  ASSERT_TRUE(doc.tpose.has(SketchJoint::root)) << "no walk_musical_002 in the library";
   for (Figure* f : {&doc.tpose, &doc.initial, &doc.closing})
     for (SketchJoint toe : {SketchJoint::l_toe, SketchJoint::r_toe}) f->joints[int(toe)].reset();
   RetrievalOptions with, without;
@@ -100,12 +117,7 @@ TEST(FeetTerm, ASketchWithoutToesReadsAsWithoutTheTerm) {
   ASSERT_GT(with.terms.feet, 0);
   auto a = sh.retriever().retrieve(doc, with), b = sh.retriever().retrieve(doc, without);
   ASSERT_TRUE(a.ok() && b.ok());
-  ASSERT_EQ(a->size(), b->size());
-  for (size_t k = 0; k < a->size(); ++k) {
-    EXPECT_EQ((*a)[k].clip, (*b)[k].clip);
-    EXPECT_EQ((*a)[k].startFrame, (*b)[k].startFrame);
-    EXPECT_EQ((*a)[k].score, (*b)[k].score);
-  }
+  expectSameResults(*a, *b);
 }
 
 // A drawing whose T-pose shows a jitter too large against its legs (ScoreTerms::feetFloor) reads as without
@@ -113,12 +125,8 @@ TEST(FeetTerm, ASketchWithoutToesReadsAsWithoutTheTerm) {
 TEST(FeetTerm, FeetTooShortForTheJitterReadAsWithoutTheTerm) {
   MS_REQUIRE_SHARED_DATA();
   const test::SharedLibrary& sh = test::sharedLibrary();
-  const Clip* walk = nullptr;
-  for (const Clip& c : sh.clips)
-    if (c.name == "dataset-1_walk_musical_002") walk = &c;
-  ASSERT_NE(walk, nullptr);
-  const Clip seg = subClip(*walk, 10, 70);
-  SketchDocument doc = sketchFromClip(seg, sh.roles, cameraForClip(seg, 0, 20, 10, 1000.0), {SketchJoint::root});
+  SketchDocument doc = musicalWalkSketch(sh);
+  ASSERT_TRUE(doc.tpose.has(SketchJoint::root)) << "no walk_musical_002 in the library";
   using J = SketchJoint;
   ASSERT_TRUE(doc.tpose.has(J::l_hip) && doc.tpose.has(J::l_knee) && doc.tpose.has(J::l_ankle));
   const double leg = length(doc.tpose.at(J::l_knee) - doc.tpose.at(J::l_hip)) +
@@ -135,12 +143,7 @@ TEST(FeetTerm, FeetTooShortForTheJitterReadAsWithoutTheTerm) {
   auto a = sh.retriever().retrieve(doc, with), b = sh.retriever().retrieve(doc, without);
   auto c = sh.retriever().retrieve(doc, floorless);
   ASSERT_TRUE(a.ok() && b.ok() && c.ok());
-  ASSERT_EQ(a->size(), b->size());
-  for (size_t k = 0; k < a->size(); ++k) {
-    EXPECT_EQ((*a)[k].clip, (*b)[k].clip);
-    EXPECT_EQ((*a)[k].startFrame, (*b)[k].startFrame);
-    EXPECT_EQ((*a)[k].score, (*b)[k].score);
-  }
+  expectSameResults(*a, *b);
   ASSERT_FALSE(c->empty());
   EXPECT_NE(c->front().score, a->front().score);
 }
