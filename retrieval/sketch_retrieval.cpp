@@ -1006,15 +1006,10 @@ std::vector<RetrievalResult> retrieveImproved(const PostureStore& st, const std:
   return ImprovedSearch(st, meanBones, sides, o, stats).run();
 }
 
-// The T-pose's four leg bones (thighs, shins) as drawn over their length as read in the library's proportions.
+// The T-pose's legs (thighs, shins) as drawn over their length as read in the library's proportions.
 double drawnLegsOverRead(const Figure& drawn, const Figure& read) {
-  double a = 0, b = 0;
-  const auto& bones = sketchBones();
-  for (int k : {10, 11, 13, 14}) {
-    auto [p, c] = bones[size_t(k)];
-    a += length(drawn.at(c) - drawn.at(p)), b += length(read.at(c) - read.at(p));
-  }
-  return b > 1e-9 ? a / b : 1.0;
+  const double b = drawnLegPx(read);
+  return b > 1e-9 ? drawnLegPx(drawn) / b : 1.0;
 }
 
 // Mean of a figure's 16 posture joints, canvas pixels.
